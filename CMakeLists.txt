@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavplan VERSION 0.1.0 DESCRIPTION "UAV 3D trajectory planning: improved sparse A* and differential-evolution replanning" LANGUAGES CXX)
+
+# Tests and benchmarks default on only when uavplan is the top-level project, so that a
+# consumer embedding it with add_subdirectory does not build them.
+if(PROJECT_IS_TOP_LEVEL)
+  set(uavplan_top_level ON)
+else()
+  set(uavplan_top_level OFF)
+endif()
+option(UAVPLAN_BUILD_TESTS "Build the unit and end-to-end tests" ${uavplan_top_level})
+option(UAVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${uavplan_top_level})
+option(UAVPLAN_BUILD_APPS "Build the uavplan command-line program" ON)
+option(UAVPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(UAVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+# Debian ships GeographicLib's find module outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+include(cmake/uavplan_compile_options.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GDAL REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_subdirectory(src)
+
+if(UAVPLAN_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps/uavplan)
+endif()
+
+if(UAVPLAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(UAVPLAN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/uavplan_install.cmake)

@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the root app through one
+// add_*_command function. A command's callback stores its exit status in `exit_code`;
+// InputError thrown from a callback is turned into a one-line message and exit 2 by main.
+#include <CLI/CLI.hpp>
+
+namespace uavplan::cli {
+
+struct CommandContext {
+  int exit_code = 0;
+};
+
+void add_validate_command(CLI::App& app, CommandContext& context);
+void add_check_command(CLI::App& app, CommandContext& context);
+
+}  // namespace uavplan::cli

@@ -1,0 +1,26 @@
+#include <exception>
+#include <iostream>
+
+#include "command.hpp"
+#include "uavplan/core/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"uavplan: UAV 3D trajectory planning (improved sparse A* + differential evolution)"};
+  app.set_version_flag("--version", std::string("uavplan ") + UAVPLAN_VERSION);
+  app.require_subcommand(1);
+  uavplan::cli::CommandContext context;
+  uavplan::cli::add_validate_command(app, context);
+  uavplan::cli::add_check_command(app, context);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const uavplan::InputError& e) {
+    std::cerr << "uavplan: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "uavplan: error: " << e.what() << '\n';
+    return 3;
+  }
+  return context.exit_code;
+}

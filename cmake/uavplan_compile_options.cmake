@@ -1,0 +1,12 @@
+# Warnings and sanitizers are attached to our own targets through this interface library,
+# never forced into CMAKE_CXX_FLAGS, so a consumer's flags stay its own.
+add_library(uavplan_compile_options INTERFACE)
+target_compile_features(uavplan_compile_options INTERFACE cxx_std_20)
+target_compile_options(uavplan_compile_options INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor>
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${UAVPLAN_WARNINGS_AS_ERRORS}>>:-Werror>)
+if(UAVPLAN_SANITIZE)
+  target_compile_options(uavplan_compile_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(uavplan_compile_options INTERFACE -fsanitize=address,undefined)
+endif()

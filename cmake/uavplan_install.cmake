@@ -1,0 +1,20 @@
+include(CMakePackageConfigHelpers)
+
+install(TARGETS uavplan uavplan_compile_options EXPORT uavplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/uavplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(UAVPLAN_BUILD_APPS)
+  install(TARGETS uavplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(EXPORT uavplanTargets NAMESPACE uavplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavplan)
+configure_package_config_file(cmake/uavplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/uavplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/uavplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/uavplanConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/uavplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavplan)

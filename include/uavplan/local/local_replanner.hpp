@@ -1,0 +1,58 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/map/map_query.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+#include "uavplan/vehicle/vehicle_limits.hpp"
+
+namespace uavplan {
+
+/// A local repair: replace the reference between local_start and local_goal with a
+/// detour that joins the reference at both ends within the turn limit.
+struct LocalProblem {
+  const MapQuery& map;  ///< the map as known now (pop-up threats fused in)
+  const VehicleLimits& vehicle;
+  const TrajectoryValidator& validator;
+  const CostModel& cost;
+  Vec3 approach_from;  ///< waypoint flown before local_start (for the join turn)
+  Vec3 local_start;
+  Vec3 local_goal;
+  Vec3 depart_to;      ///< reference waypoint after local_goal (for the join turn)
+  /// Longest detour allowed (remaining range budget), metres.
+  double max_length_m;
+  /// Wall-clock budget for real-time use.
+  double time_budget_s = 0.05;
+  std::uint64_t seed = 1;
+};
+
+enum class LocalStatus { Success, Infeasible, Budget, InvalidProblem };
+std::string_view to_string(LocalStatus status) noexcept;
+
+struct LocalResult {
+  LocalStatus status = LocalStatus::Infeasible;
+  std::string reason;
+  /// local_start .. local_goal inclusive.
+  std::vector<Vec3> detour;
+  /// The validator's verdict on approach_from + detour + depart_to.
+  ValidationReport verdict;
+  CostBreakdown cost;
+  double wall_time_s = 0.0;
+  std::size_t iterations = 0;   ///< DE generations or A* expansions
+  std::size_t evaluations = 0;  ///< objective evaluations or nodes generated
+  std::string stop_reason;
+};
+
+class LocalReplanner {
+ public:
+  virtual ~LocalReplanner() = default;
+  virtual std::string_view name() const = 0;
+  virtual LocalResult replan(const LocalProblem& problem) = 0;
+};
+
+}  // namespace uavplan

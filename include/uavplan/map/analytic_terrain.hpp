@@ -1,0 +1,46 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uavplan/map/terrain_source.hpp"
+
+namespace uavplan {
+
+/// Eq. 8 coefficients and the affine scaling to metres: z1_m = scale_m * (z1 + offset).
+/// The formula's x, y are in formula units (local metres / horizontal_unit_m).
+struct BaseTerrain {
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0, f = 0.0, g = 0.0;
+  double scale_m = 1.0;
+  double offset = 0.0;
+};
+
+/// One natural peak of eq. 9: centre and attenuations in metres, height in metres.
+struct Peak {
+  std::string name;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double height_m = 0.0;
+  double x_decay_m = 1.0;
+  double y_decay_m = 1.0;
+};
+
+/// Ground from eqs. 8 and 9: max(z1, z2) (the peaks' sum is one layer, eq. 9).
+class AnalyticTerrain final : public TerrainSource {
+ public:
+  AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks,
+                  double horizontal_unit_m);
+
+  double height_m(double x_m, double y_m) const override;
+  /// Eq. 8 alone, metres (0 when the scenario has no base terrain).
+  double base_height_m(double x_m, double y_m) const;
+  /// Eq. 9 alone, metres.
+  double peaks_height_m(double x_m, double y_m) const;
+
+ private:
+  std::optional<BaseTerrain> base_;
+  std::vector<Peak> peaks_;
+  double unit_m_;
+};
+
+}  // namespace uavplan

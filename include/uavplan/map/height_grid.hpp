@@ -1,0 +1,43 @@
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "uavplan/map/map_bounds.hpp"
+
+namespace uavplan {
+
+/// Heights on a regular node grid covering the bounds: node (i, j) is at
+/// (x_min + i * spacing, y_min + j * spacing). Queries between nodes are bilinear;
+/// outside the bounds they clamp to the nearest edge node.
+class HeightGrid {
+ public:
+  HeightGrid() = default;
+  HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m = 0.0);
+
+  std::size_t columns() const noexcept { return columns_; }  // along x
+  std::size_t rows() const noexcept { return rows_; }        // along y
+  double spacing_m() const noexcept { return spacing_m_; }
+  const MapBounds& bounds() const noexcept { return bounds_; }
+
+  double node_x_m(std::size_t i) const noexcept { return bounds_.x_min_m + double(i) * spacing_m_; }
+  double node_y_m(std::size_t j) const noexcept { return bounds_.y_min_m + double(j) * spacing_m_; }
+  double& at(std::size_t i, std::size_t j) noexcept { return values_[j * columns_ + i]; }
+  double at(std::size_t i, std::size_t j) const noexcept { return values_[j * columns_ + i]; }
+
+  double bilinear(double x_m, double y_m) const noexcept;
+  /// Node index range [first, last] covering a box, clamped to the grid.
+  void node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1, std::size_t& j0,
+                  std::size_t& j1) const noexcept;
+
+  /// Number of nodes a grid over these bounds would have; checked before allocating.
+  static double node_count(const MapBounds& bounds, double spacing_m) noexcept;
+
+ private:
+  MapBounds bounds_;
+  double spacing_m_ = 1.0;
+  std::size_t columns_ = 0;
+  std::size_t rows_ = 0;
+  std::vector<double> values_;
+};
+
+}  // namespace uavplan

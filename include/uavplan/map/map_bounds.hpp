@@ -1,0 +1,19 @@
+#pragma once
+
+namespace uavplan {
+
+/// Axis-aligned horizontal extent of a flight area, metres in the local frame.
+struct MapBounds {
+  double x_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_min_m = 0.0;
+  double y_max_m = 0.0;
+
+  bool contains(double x, double y) const noexcept {
+    return x >= x_min_m && x <= x_max_m && y >= y_min_m && y <= y_max_m;
+  }
+  double width_m() const noexcept { return x_max_m - x_min_m; }
+  double depth_m() const noexcept { return y_max_m - y_min_m; }
+};
+
+}  // namespace uavplan

@@ -1,0 +1,27 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "uavplan/map/analytic_terrain.hpp"
+#include "uavplan/map/building.hpp"
+#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/map/no_fly_zone.hpp"
+#include "uavplan/map/threat.hpp"
+
+namespace uavplan {
+
+/// Everything known about a flight area before take-off: its extent and grid
+/// resolution, and the layers of SPEC §3 that are fused into the equivalent digital map.
+struct MapSpec {
+  MapBounds bounds;
+  double resolution_m = 100.0;
+  /// Metres per formula unit in eqs. 8-10 (the paper's map unit; 1000 = km).
+  double horizontal_unit_m = 1000.0;
+  std::optional<BaseTerrain> base_terrain;
+  std::vector<Peak> peaks;
+  std::vector<Threat> threats;
+  std::vector<Building> buildings;
+  std::vector<NoFlyZone> no_fly_zones;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,83 @@
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "uavplan/core/trajectory.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/map/map_query.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+#include "uavplan/vehicle/vehicle_limits.hpp"
+
+namespace uavplan {
+
+/// One planning query. The map, validator and cost are borrowed, never copied.
+struct PlanningProblem {
+  const MapQuery& map;
+  const VehicleLimits& vehicle;
+  const TrajectoryValidator& validator;
+  const CostModel& cost;
+  Vec3 start;
+  Vec3 goal;
+  /// l_max for this query (eq. 4), metres.
+  double max_range_m;
+  /// The waypoint flown before start, if any: the first turn at start is then limited too
+  /// (local replanning joins an existing path).
+  std::optional<Vec3> approach_from;
+  /// The waypoint flown after goal, if any: the turn at goal is then limited too.
+  std::optional<Vec3> depart_to;
+};
+
+/// Budgets every planner honours.
+struct PlannerOptions {
+  double time_budget_s = 30.0;
+  std::size_t node_budget = 20'000'000;
+};
+
+enum class PlanStatus {
+  Success,          ///< a trajectory was found (see the verdict for feasibility)
+  StartInfeasible,  ///< the start breaks a constraint (terrain, no-fly zone, bounds ...)
+  GoalInfeasible,
+  NoPath,           ///< the search space is exhausted: unreachable within the limits
+  NodeBudget,
+  TimeBudget,
+};
+std::string_view to_string(PlanStatus status) noexcept;
+
+struct PlanStats {
+  double wall_time_s = 0.0;
+  std::size_t nodes_expanded = 0;
+  std::size_t nodes_generated = 0;
+  std::size_t open_peak = 0;
+};
+
+/// What a planner returns. The verdict is always the validator's, never the planner's
+/// own opinion; an infeasible path is returned with its violations, not hidden.
+struct PlanResult {
+  PlanStatus status = PlanStatus::NoPath;
+  std::string reason;
+  Trajectory trajectory;
+  ValidationReport verdict;
+  CostBreakdown cost;
+  PlanStats stats;
+
+  bool found() const noexcept { return status == PlanStatus::Success; }
+  bool feasible() const noexcept { return found() && verdict.feasible(); }
+};
+
+/// A tunable parameter as a planner declares it (name, value), so tools and benchmarks
+/// can record and sweep parameters without knowing the planner.
+using PlannerParameter = std::pair<std::string, double>;
+
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  virtual std::string_view name() const = 0;
+  virtual std::vector<PlannerParameter> parameters() const = 0;
+  virtual PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) = 0;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,33 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "uavplan/core/geo_origin.hpp"
+#include "uavplan/core/vec.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/map/map_spec.hpp"
+#include "uavplan/scenario/pop_up_event.hpp"
+#include "uavplan/vehicle/vehicle_limits.hpp"
+
+namespace uavplan {
+
+/// One planning problem as a scenario file describes it.
+struct Scenario {
+  std::string name;
+  std::string description;
+  /// Where it was read from ("<built-in paper-mountain>" for the built-in scene).
+  std::string source;
+  MapSpec map;
+  VehicleLimits vehicle;
+  CostWeights cost;
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();
+  std::uint64_t seed = 1;
+  std::vector<PopUpEvent> events;
+  /// Geodetic position of the local origin; exporters use a documented default without.
+  std::optional<GeoOrigin> origin;
+};
+
+}  // namespace uavplan

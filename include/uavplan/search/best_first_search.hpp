@@ -1,0 +1,169 @@
+#pragma once
+// The one A* core. A problem type supplies states, keys for duplicate detection,
+// successors and a heuristic; the search knows nothing else, so the sparse (heading fan)
+// and grid (26-connected terrain or voxel) planners share it.
+#include <algorithm>
+#include <chrono>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+namespace uavplan {
+
+struct SearchLimits {
+  std::size_t max_expansions = std::numeric_limits<std::size_t>::max();
+  double max_seconds = std::numeric_limits<double>::infinity();
+};
+
+enum class SearchStatus {
+  Found,          ///< a goal state was expanded: the path is optimal for the heuristic
+  Exhausted,      ///< the open list ran empty: no path exists under the problem's rules
+  NodeBudget,     ///< max_expansions reached first
+  TimeBudget,     ///< max_seconds reached first
+};
+
+struct SearchStats {
+  std::size_t expanded = 0;
+  std::size_t generated = 0;
+  std::size_t open_peak = 0;
+  double seconds = 0.0;
+};
+
+template <class State>
+struct SearchResult {
+  SearchStatus status = SearchStatus::Exhausted;
+  std::vector<State> path;  ///< start .. goal when Found
+  double cost = 0.0;
+  SearchStats stats;
+};
+
+/// What a problem must offer. expand() calls emit(child_state, edge_cost) per successor.
+template <class P>
+concept SearchProblem = requires(const P& p, const typename P::State& s) {
+  typename P::State;
+  typename P::Key;
+  typename P::KeyHash;
+  { p.key(s) } -> std::convertible_to<typename P::Key>;
+  { p.heuristic(s) } -> std::convertible_to<double>;
+  { p.is_goal(s) } -> std::convertible_to<bool>;
+};
+
+/// Best-first (A*) search with a reusable workspace: node storage and the open list keep
+/// their capacity between runs, so repeated planning does not allocate once warm.
+template <SearchProblem Problem>
+class BestFirstSearch {
+ public:
+  using State = typename Problem::State;
+  using Key = typename Problem::Key;
+
+  SearchResult<State> run(const Problem& problem, const State& start, const SearchLimits& limits) {
+    const auto t0 = std::chrono::steady_clock::now();
+    reset();
+    SearchResult<State> result;
+    auto& stats = result.stats;
+
+    push_node(problem, start, 0.0, no_parent);
+    stats.generated = 1;
+    while (!open_.empty()) {
+      const OpenEntry top = open_.top();
+      open_.pop();
+      Node& node = nodes_[top.node];
+      if (node.closed || top.g > node.g) continue;  // stale entry
+      if (problem.is_goal(node.state)) {
+        result.status = SearchStatus::Found;
+        result.cost = node.g;
+        extract_path(top.node, result.path);
+        break;
+      }
+      node.closed = true;
+      if (stats.expanded >= limits.max_expansions) {
+        result.status = SearchStatus::NodeBudget;
+        break;
+      }
+      ++stats.expanded;
+      if ((stats.expanded & 255u) == 0 && elapsed_s(t0) > limits.max_seconds) {
+        result.status = SearchStatus::TimeBudget;
+        break;
+      }
+      const std::uint32_t parent = top.node;
+      const State parent_state = node.state;  // nodes_ may reallocate while expanding
+      const double parent_g = node.g;
+      problem.expand(parent_state, [&](const State& child, double edge_cost) {
+        ++stats.generated;
+        relax(problem, child, parent_g + edge_cost, parent);
+      });
+      stats.open_peak = std::max(stats.open_peak, open_.size());
+    }
+    stats.seconds = elapsed_s(t0);
+    return result;
+  }
+
+ private:
+  static constexpr std::uint32_t no_parent = std::numeric_limits<std::uint32_t>::max();
+
+  struct Node {
+    State state;
+    double g;
+    std::uint32_t parent;
+    bool closed;
+  };
+  struct OpenEntry {
+    double f;
+    double g;
+    std::uint32_t node;
+    // Lowest f first; among equal f, deepest (largest g) first.
+    bool operator<(const OpenEntry& o) const noexcept {
+      return f != o.f ? f > o.f : g < o.g;
+    }
+  };
+  struct OpenQueue : std::priority_queue<OpenEntry> {
+    void clear() noexcept { this->c.clear(); }
+    void reserve(std::size_t n) { this->c.reserve(n); }
+  };
+
+  void reset() {
+    nodes_.clear();
+    index_.clear();
+    open_.clear();
+  }
+
+  void push_node(const Problem& problem, const State& s, double g, std::uint32_t parent) {
+    const auto id = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{s, g, parent, false});
+    index_.emplace(problem.key(s), id);
+    open_.push(OpenEntry{g + problem.heuristic(s), g, id});
+  }
+
+  void relax(const Problem& problem, const State& child, double g, std::uint32_t parent) {
+    const auto it = index_.find(problem.key(child));
+    if (it == index_.end()) {
+      push_node(problem, child, g, parent);
+      return;
+    }
+    Node& existing = nodes_[it->second];
+    if (existing.closed || g >= existing.g) return;
+    existing.state = child;
+    existing.g = g;
+    existing.parent = parent;
+    open_.push(OpenEntry{g + problem.heuristic(child), g, it->second});
+  }
+
+  void extract_path(std::uint32_t id, std::vector<State>& path) const {
+    for (; id != no_parent; id = nodes_[id].parent) path.push_back(nodes_[id].state);
+    std::reverse(path.begin(), path.end());
+  }
+
+  static double elapsed_s(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  std::vector<Node> nodes_;
+  std::unordered_map<Key, std::uint32_t, typename Problem::KeyHash> index_;
+  OpenQueue open_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,46 @@
+#pragma once
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/core/vec.hpp"
+
+namespace uavplan {
+
+enum class ViolationKind {
+  NonFinite,     ///< a coordinate is NaN or infinite
+  TooFewPoints,  ///< fewer than two waypoints
+  OutOfBounds,   ///< outside the map's horizontal extent
+  MinLegLength,  ///< eq. 3
+  MaxRange,      ///< eq. 4
+  Clearance,     ///< eq. 5, sampled along segments
+  Turn,          ///< eq. 6
+  Climb,         ///< eq. 7
+  NoFlyZone,     ///< inside a no-fly zone
+  Ceiling,       ///< above the ceiling
+};
+
+std::string_view to_string(ViolationKind kind) noexcept;
+
+/// One broken constraint: which, on which segment (index of its first waypoint; for a
+/// turn, the waypoint where it turns), where, and by how much in the constraint's unit
+/// (metres for lengths, clearance and altitude; radians for angles).
+struct Violation {
+  ViolationKind kind;
+  std::size_t segment = 0;
+  Vec3 where = Vec3::Zero();
+  double amount = 0.0;
+};
+
+/// The validator's verdict on a whole trajectory.
+struct ValidationReport {
+  std::vector<Violation> violations;
+  double length_m = 0.0;
+  double max_range_m = 0.0;
+  double min_clearance_m = 0.0;  ///< smallest clearance seen along the samples
+
+  bool feasible() const noexcept { return violations.empty(); }
+  std::size_t count(ViolationKind kind) const noexcept;
+};
+
+}  // namespace uavplan

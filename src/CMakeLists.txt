@@ -1,0 +1,14 @@
+add_library(uavplan)
+add_library(uavplan::uavplan ALIAS uavplan)
+set_target_properties(uavplan PROPERTIES EXPORT_NAME uavplan)
+target_include_directories(uavplan PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(uavplan
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json uavplan_compile_options
+  PRIVATE yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
+
+# Each component lists its own sources (explicitly, no globs) in its folder.
+foreach(component core map vehicle cost search planners local sim scenario io plot)
+  add_subdirectory(${component})
+endforeach()

@@ -1,0 +1,4 @@
+target_sources(uavplan PRIVATE
+  atomic_file.cpp
+  report_json.cpp
+  trajectory_csv.cpp)

@@ -1,0 +1,31 @@
+#include "uavplan/map/threat.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace uavplan {
+
+namespace {
+double denominator(const Threat& t, double x_m, double y_m, double unit_m) noexcept {
+  const double dx = (x_m - t.x_m) / unit_m;
+  const double dy = (y_m - t.y_m) / unit_m;
+  return t.b + t.c * dx * dx + t.d * dy * dy;
+}
+}  // namespace
+
+double Threat::height_m(double x_m_, double y_m_, double unit_m) const noexcept {
+  return alpha / std::pow(denominator(*this, x_m_, y_m_, unit_m), n);
+}
+
+double Threat::probability(double x_m_, double y_m_, double unit_m) const noexcept {
+  return std::pow(b / denominator(*this, x_m_, y_m_, unit_m), n);
+}
+
+Vec2 Threat::support_half_extent_m(double cutoff_m, double unit_m) const noexcept {
+  // alpha / D^n >= cutoff  <=>  D <= (alpha / cutoff)^(1/n); solve each axis alone.
+  const double d_max = std::pow(alpha / cutoff_m, 1.0 / n);
+  const double excess = std::max(0.0, d_max - b);
+  return {std::sqrt(excess / c) * unit_m, std::sqrt(excess / d) * unit_m};
+}
+
+}  // namespace uavplan

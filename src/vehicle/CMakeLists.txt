@@ -1,0 +1,3 @@
+target_sources(uavplan PRIVATE
+  trajectory_validator.cpp
+  violation.cpp)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavplan_consumer LANGUAGES CXX)
+find_package(uavplan REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE uavplan::uavplan)

@@ -1,0 +1,94 @@
+#include "uavplan/map/equivalent_digital_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace uavplan {
+namespace {
+
+// Flat ground at the datum: no base terrain layer at all.
+MapSpec flat_spec() {
+  MapSpec spec;
+  spec.bounds = {0.0, 10000.0, 0.0, 6000.0};
+  spec.resolution_m = 100.0;
+  return spec;
+}
+
+TEST(EquivalentDigitalMap, Eq12FusesMaxOfLayers) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"p", 5000, 3000, 800, 1000, 1000}};
+  spec.threats = {{"t", 2000, 3000, 500.0, 1.0, 1.0, 1.0, 1.0}};
+  const EquivalentDigitalMap map(spec);
+  // At grid nodes the fused height is exactly max(z1, z2, z3).
+  // Peak centre: the threat's tail (500 / (1 + 9) = 50 m) is below the peak.
+  EXPECT_NEAR(map.obstacle_height_m(5000, 3000), 800.0, 1e-9);
+  EXPECT_NEAR(map.obstacle_height_m(2000, 3000), 500.0, 1e-9);
+  EXPECT_NEAR(map.ground_height_m(2000, 3000), 800.0 * std::exp(-9.0), 1e-9);
+  EXPECT_NEAR(map.threat_height_m(3000, 3000), 250.0, 1e-9);
+}
+
+TEST(EquivalentDigitalMap, BilinearBetweenNodes) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"p", 5000, 3000, 800, 1000, 1000}};
+  const EquivalentDigitalMap map(spec);
+  const double h00 = map.ground_height_m(4900, 2900), h10 = map.ground_height_m(5000, 2900);
+  const double h01 = map.ground_height_m(4900, 3000), h11 = map.ground_height_m(5000, 3000);
+  const double expected = 0.25 * (h00 + h10 + h01 + h11);
+  EXPECT_NEAR(map.ground_height_m(4950, 2950), expected, 1e-9);
+}
+
+TEST(EquivalentDigitalMap, BuildingsAreExactPrisms) {
+  MapSpec spec = flat_spec();
+  spec.buildings = {{"tower", {{1000, 1000}, {1200, 1000}, {1200, 1300}, {1000, 1300}}, 250.0}};
+  const EquivalentDigitalMap map(spec);
+  EXPECT_DOUBLE_EQ(map.obstacle_height_m(1100, 1150), 250.0);
+  EXPECT_DOUBLE_EQ(map.obstacle_height_m(1201, 1150), 0.0);  // sharp wall, no smearing
+  EXPECT_DOUBLE_EQ(map.obstacle_height_m(999, 1150), 0.0);
+}
+
+TEST(EquivalentDigitalMap, ThreatProbabilityCombines) {
+  MapSpec spec = flat_spec();
+  spec.threats = {{"a", 3000, 3000, 100, 1, 1, 1, 1}, {"b", 5000, 3000, 100, 1, 1, 1, 1}};
+  const EquivalentDigitalMap map(spec);
+  // Midway: each p = 1 / (1 + 1) = 0.5, combined 1 - 0.5 * 0.5.
+  EXPECT_NEAR(map.threat_probability({4000, 3000, 500}), 0.75, 1e-12);
+}
+
+TEST(EquivalentDigitalMap, RuntimeThreatTouchesOnlyItsRegion) {
+  MapSpec spec = flat_spec();
+  EquivalentDigitalMap map(spec);
+  EXPECT_EQ(map.revision(), 0u);
+  EXPECT_FALSE(map.changed_region().has_value());
+  map.add_threat({"pop", 6000, 3000, 900, 1, 25, 25, 2});  // support ~1.3 km
+  EXPECT_EQ(map.revision(), 1u);
+  ASSERT_TRUE(map.changed_region().has_value());
+  EXPECT_TRUE(map.changed_region()->contains(6000, 3000));
+  EXPECT_FALSE(map.changed_region()->contains(100, 100));
+  EXPECT_NEAR(map.obstacle_height_m(6000, 3000), 900.0, 1e-9);
+  EXPECT_DOUBLE_EQ(map.obstacle_height_m(100, 100), 0.0);
+  EXPECT_GT(map.threat_probability({6000, 3000, 10}), 0.99);
+
+  NoFlyZone zone;
+  zone.shape = NoFlyZone::Shape::Circle;
+  zone.centre = {2000, 2000};
+  zone.radius_m = 300;
+  map.add_no_fly_zone(zone);
+  EXPECT_EQ(map.revision(), 2u);
+  EXPECT_NE(map.no_fly_zone_at({2100, 2000, 500}), nullptr);
+  EXPECT_EQ(map.no_fly_zone_at({2400, 2000, 500}), nullptr);
+}
+
+TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {
+  MapSpec spec = flat_spec();
+  spec.resolution_m = 0.01;
+  EXPECT_THROW(EquivalentDigitalMap{spec}, std::invalid_argument);
+  spec.resolution_m = -5;
+  EXPECT_THROW(EquivalentDigitalMap{spec}, std::invalid_argument);
+  spec.resolution_m = 100;
+  spec.bounds.x_max_m = spec.bounds.x_min_m;
+  EXPECT_THROW(EquivalentDigitalMap{spec}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uavplan
