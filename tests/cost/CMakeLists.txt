@@ -1,0 +1,2 @@
+uavplan_add_test(uavplan_cost_tests
+  cost_model_test.cpp)

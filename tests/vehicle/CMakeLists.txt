@@ -1,0 +1,2 @@
+uavplan_add_test(uavplan_vehicle_tests
+  trajectory_validator_test.cpp)

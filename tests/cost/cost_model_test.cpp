@@ -1,0 +1,61 @@
+#include "uavplan/cost/cost_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "uavplan/map/equivalent_digital_map.hpp"
+
+namespace uavplan {
+namespace {
+
+MapSpec threat_world() {
+  MapSpec spec;
+  spec.bounds = {-20000, 20000, -20000, 20000};
+  spec.resolution_m = 100;
+  // p = 1 / (1 + r^2) with r in km along the x axis (c = d = 1, n = 1).
+  spec.threats = {{"sam", 0, 0, 200, 1, 1, 1, 1}};
+  return spec;
+}
+
+TEST(CostModel, LengthOnlyWhenNoThreats) {
+  MapSpec spec = threat_world();
+  spec.threats.clear();
+  const EquivalentDigitalMap map(spec);
+  const CostModel cost(map, {2.0, 5.0});
+  const std::vector<Vec3> pts{{0, 0, 100}, {3000, 4000, 100}, {3000, 4000, 1100}};
+  const CostBreakdown c = cost.evaluate(pts);
+  EXPECT_NEAR(c.length_m, 6000.0, 1e-9);
+  EXPECT_DOUBLE_EQ(c.exposure_m, 0.0);
+  EXPECT_NEAR(c.total, 12000.0, 1e-9);
+}
+
+TEST(CostModel, ExposureIsTheIntegralOfProbability) {
+  const EquivalentDigitalMap map(threat_world());
+  const CostModel cost(map, {1.0, 10.0});
+  // Straight through the centre from -10 km to 10 km: integral of 1/(1+r^2) dr (r in km)
+  // = 2 atan(10) km.
+  const Vec3 a{-10000, 0, 500}, b{10000, 0, 500};
+  const double expected_m = 2.0 * std::atan(10.0) * 1000.0;
+  EXPECT_NEAR(cost.segment_exposure_m(a, b), expected_m, 1.0);
+  const CostBreakdown c = cost.evaluate(std::vector<Vec3>{a, b});
+  EXPECT_NEAR(c.length_m, 20000.0, 1e-9);
+  EXPECT_NEAR(c.total, 20000.0 + 10.0 * c.exposure_m, 1e-9);
+  EXPECT_NEAR(cost.segment_cost(a, b), c.total, 1e-9);
+}
+
+TEST(CostModel, JIsAdditiveOverSegmentsAndBoundedBelow) {
+  const EquivalentDigitalMap map(threat_world());
+  const CostModel cost(map, {1.0, 3.0});
+  const std::vector<Vec3> pts{{-8000, -3000, 400}, {-1000, 2000, 400}, {6000, -1000, 400}};
+  const CostBreakdown whole = cost.evaluate(pts);
+  EXPECT_NEAR(whole.total, cost.segment_cost(pts[0], pts[1]) + cost.segment_cost(pts[1], pts[2]),
+              1e-9);
+  EXPECT_LE(cost.lower_bound(pts[0], pts[2]), whole.total);
+  EXPECT_GT(whole.exposure_m, 0.0);
+}
+
+}  // namespace
+}  // namespace uavplan
