@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
+# ccache (installed by setup) makes rebuilds cheap; CMake reads this variable itself.
+export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
 cmake --preset release >/dev/null
 cmake --build --preset release --target uavplan_cli
 ./build/release/apps/uavplan/uavplan validate

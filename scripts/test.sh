@@ -5,6 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
+# ccache (installed by setup) makes rebuilds cheap; CMake reads this variable itself.
+export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
 jobs=$(nproc)
 
 echo "== release build and tests"

@@ -1,6 +1,14 @@
 add_executable(uavplan_cli
   main.cpp
+  bench_voxel_command.cpp
   check_command.cpp
+  compare_command.cpp
+  export_command.cpp
+  map_command.cpp
+  plot_command.cpp
+  run_command.cpp
+  run_directory.cpp
+  scenario_argument.cpp
   validate_command.cpp)
 set_target_properties(uavplan_cli PROPERTIES OUTPUT_NAME uavplan)
 target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan CLI11::CLI11 nlohmann_json::nlohmann_json)

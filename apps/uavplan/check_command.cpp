@@ -1,11 +1,142 @@
+// `uavplan check [SCENARIO] TRAJECTORY.csv`: judges any trajectory file with the one
+// validator (SPEC §4). Exit 0 when feasible, 1 when not, 2 on bad input.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "command.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
 
-// Placeholder registration until the check command is implemented (issue 2).
+namespace {
+
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+
+struct CheckOptions {
+  std::string first;   // SCENARIO, or TRAJECTORY when it is the only argument
+  std::string second;  // TRAJECTORY
+  std::string json_path;
+  bool with_events = false;
+};
+
+std::string fixed(double v, int decimals = 1) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+/// The violation's amount in words, in the constraint's unit (degrees for angles).
+std::string describe_amount(const Violation& v, const VehicleLimits& limits) {
+  switch (v.kind) {
+    case ViolationKind::NonFinite: return "a coordinate is NaN or infinite";
+    case ViolationKind::TooFewPoints:
+      return "only " + fixed(v.amount, 0) + " waypoint(s); a trajectory needs at least 2";
+    case ViolationKind::OutOfBounds: return fixed(v.amount) + " m outside the map bounds";
+    case ViolationKind::MinLegLength:
+      return "segment is " + fixed(v.amount) + " m shorter than l_min (" +
+             fixed(limits.min_leg_length_m) + " m)";
+    case ViolationKind::MaxRange: return "path is " + fixed(v.amount) + " m longer than l_max";
+    case ViolationKind::Clearance:
+      return fixed(v.amount) + " m short of the " + fixed(limits.min_clearance_m) +
+             " m clearance above the equivalent height";
+    case ViolationKind::Turn:
+      return "turn exceeds the " + fixed(limits.max_turn_rad * rad_to_deg) + " deg limit by " +
+             fixed(v.amount * rad_to_deg, 2) + " deg";
+    case ViolationKind::Climb:
+      return "climb/dive angle exceeds the " + fixed(limits.max_climb_rad * rad_to_deg) +
+             " deg limit by " + fixed(v.amount * rad_to_deg, 2) + " deg";
+    case ViolationKind::NoFlyZone: return fixed(v.amount) + " m flown inside a no-fly zone";
+    case ViolationKind::Ceiling: return fixed(v.amount) + " m above the ceiling";
+  }
+  return fixed(v.amount);
+}
+
+void run_check(const CheckOptions& options, CommandContext& context) {
+  const bool builtin = options.second.empty();
+  const std::string scenario_argument = builtin ? std::string() : options.first;
+  const std::string trajectory_path = builtin ? options.first : options.second;
+
+  const Scenario s = load_scenario_argument(scenario_argument);
+  const Trajectory trajectory = read_trajectory_csv(trajectory_path);
+  EquivalentDigitalMap map(s.map);
+  if (options.with_events) {
+    for (const PopUpEvent& e : s.events) {
+      if (e.threat) map.add_threat(*e.threat);
+      if (e.no_fly_zone) map.add_no_fly_zone(*e.no_fly_zone);
+    }
+  }
+  const TrajectoryValidator validator(map, s.vehicle);
+  const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
+  const ValidationReport report = validator.validate(trajectory.points, l_max);
+  const CostBreakdown cost = CostModel(map, s.cost).evaluate(trajectory.points);
+
+  std::ostream& out = std::cout;
+  out << "scenario:      " << s.name << " (" << s.source << ")"
+      << (options.with_events ? ", with every pop-up event fused in" : "") << '\n';
+  out << "trajectory:    " << trajectory_path << " (" << trajectory.size() << " waypoints)\n";
+  out << "length:        " << fixed(report.length_m) << " m (l_max " << fixed(l_max) << " m)\n";
+  if (std::isfinite(report.min_clearance_m)) {
+    out << "min clearance: " << fixed(report.min_clearance_m) << " m (h_min "
+        << fixed(s.vehicle.min_clearance_m) << " m)\n";
+  }
+  out << "cost:          J " << fixed(cost.total) << " (length " << fixed(cost.length_m)
+      << " m, exposure " << fixed(cost.exposure_m) << " m)\n";
+  out << "verdict:       " << (report.feasible() ? "FEASIBLE" : "INFEASIBLE");
+  if (!report.feasible()) {
+    out << " (" << report.violations.size() << (report.violations.size() == 1 ? " violation)" : " violations)");
+  }
+  out << '\n';
+  for (std::size_t k = 0; k < report.violations.size(); ++k) {
+    const Violation& v = report.violations[k];
+    out << "  " << k + 1 << ". " << to_string(v.kind) << ", "
+        << (v.kind == ViolationKind::Turn ? "at waypoint " : "segment ") << v.segment << ", at ("
+        << fixed(v.where.x()) << ", " << fixed(v.where.y()) << ", " << fixed(v.where.z())
+        << ") m: " << describe_amount(v, s.vehicle) << '\n';
+  }
+
+  if (!options.json_path.empty()) {
+    const nlohmann::json doc = {{"scenario", s.name},
+                                {"scenario_source", s.source},
+                                {"trajectory", trajectory_path},
+                                {"waypoints", trajectory.size()},
+                                {"with_events", options.with_events},
+                                {"verdict", to_json(report)},
+                                {"cost", to_json(cost)}};
+    write_file_atomically(options.json_path, doc.dump(2) + "\n");
+  }
+  context.exit_code = report.feasible() ? 0 : 1;
+}
+
+}  // namespace
+
 void add_check_command(CLI::App& app, CommandContext& context) {
-  auto* cmd = app.add_subcommand("check", "check (not implemented yet)");
-  cmd->callback([&context] { context.exit_code = 4; });
+  auto options = std::make_shared<CheckOptions>();
+  auto* cmd = app.add_subcommand(
+      "check",
+      "check a trajectory CSV (x,y,z,... metres, local frame) against every constraint of the "
+      "scenario; exit 0 if feasible, 1 if not, 2 on bad input");
+  cmd->add_option("SCENARIO", options->first,
+                  std::string(scenario_argument_help) +
+                      "; with a single argument, that argument is the trajectory and the "
+                      "built-in scene is used")
+      ->required();
+  cmd->add_option("TRAJECTORY", options->second, "trajectory CSV file");
+  cmd->add_option("--json", options->json_path, "also write the verdict as JSON to this file");
+  cmd->add_flag("--with-events", options->with_events,
+                "judge against the map with every pop-up threat and no-fly zone fused in");
+  cmd->callback([options, &context] { run_check(*options, context); });
 }
 
 }  // namespace uavplan::cli

@@ -12,5 +12,11 @@ struct CommandContext {
 
 void add_validate_command(CLI::App& app, CommandContext& context);
 void add_check_command(CLI::App& app, CommandContext& context);
+void add_export_command(CLI::App& app, CommandContext& context);
+void add_map_command(CLI::App& app, CommandContext& context);
+void add_run_command(CLI::App& app, CommandContext& context);
+void add_compare_command(CLI::App& app, CommandContext& context);
+void add_plot_command(CLI::App& app, CommandContext& context);
+void add_bench_voxel_command(CLI::App& app, CommandContext& context);
 
 }  // namespace uavplan::cli

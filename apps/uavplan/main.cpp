@@ -11,6 +11,12 @@ int main(int argc, char** argv) {
   uavplan::cli::CommandContext context;
   uavplan::cli::add_validate_command(app, context);
   uavplan::cli::add_check_command(app, context);
+  uavplan::cli::add_export_command(app, context);
+  uavplan::cli::add_map_command(app, context);
+  uavplan::cli::add_run_command(app, context);
+  uavplan::cli::add_compare_command(app, context);
+  uavplan::cli::add_plot_command(app, context);
+  uavplan::cli::add_bench_voxel_command(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -57,7 +57,9 @@ Trajectory parse_trajectory_csv(std::istream& in, const std::string& source) {
     if (!trim(line).empty()) break;
   }
   if (trim(line).empty()) throw InputError(source, "header", "file is empty (expected a header x,y,z,...)");
-  const auto header = split(line);
+  // Copied: the views from split() point into `line`, which the row loop overwrites.
+  const auto header_views = split(line);
+  const std::vector<std::string> header(header_views.begin(), header_views.end());
   if (header.size() < 3 || header[0] != "x" || header[1] != "y" || header[2] != "z") {
     throw InputError(source, "header", "the first three columns must be x,y,z");
   }
@@ -73,10 +75,10 @@ Trajectory parse_trajectory_csv(std::istream& in, const std::string& source) {
                                           std::to_string(cells.size()));
     }
     Vec3 p;
-    for (int k = 0; k < 3; ++k) p[k] = parse_number(cells[k], source, where + ", column " + std::string(header[k]));
+    for (int k = 0; k < 3; ++k) p[k] = parse_number(cells[k], source, where + ", column " + header[k]);
     traj.points.push_back(p);
     for (std::size_t k = 3; k < columns; ++k) {
-      traj.extra_values.push_back(parse_number(cells[k], source, where + ", column " + std::string(header[k])));
+      traj.extra_values.push_back(parse_number(cells[k], source, where + ", column " + header[k]));
     }
   }
   if (traj.points.empty()) throw InputError(source, "rows", "no waypoints after the header");

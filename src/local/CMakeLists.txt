@@ -1,0 +1,6 @@
+target_sources(uavplan PRIVATE
+  de_local_replanner.cpp
+  differential_evolution.cpp
+  local_replan_support.cpp
+  local_status.cpp
+  sparse_astar_local_replanner.cpp)

@@ -4,4 +4,5 @@ target_sources(uavplan PRIVATE
   height_grid.cpp
   no_fly_zone.cpp
   polygon.cpp
-  threat.cpp)
+  threat.cpp
+  voxel_map.cpp)

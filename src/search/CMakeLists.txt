@@ -1,0 +1,1 @@
+target_sources(uavplan PRIVATE voxel_astar.cpp)

@@ -1,0 +1,7 @@
+target_sources(uavplan PRIVATE
+  event_monitor.cpp
+  flight_simulator.cpp
+  mission_runner.cpp
+  plan_repair.cpp
+  point_mass.cpp
+  waypoint_guidance.cpp)

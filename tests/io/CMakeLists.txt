@@ -1,0 +1,13 @@
+# Mission exports and the GeoTIFF map (issue 5): GDAL reads the files back.
+uavplan_add_test(uavplan_export_tests
+  export_kml_geojson_csv_test.cpp
+  export_local_geodetic_frame_test.cpp
+  export_qgc_wpl_test.cpp
+  geotiff_map_export_test.cpp)
+target_link_libraries(uavplan_export_tests PRIVATE GDAL::GDAL)
+
+# Scenario loader, trajectory CSV and atomic writer (issue 2).
+uavplan_add_test(uavplan_io_tests
+  atomic_file_test.cpp
+  scenario_loader_test.cpp
+  trajectory_csv_test.cpp)

@@ -1,0 +1,3 @@
+uavplan_add_test(uavplan_search_tests
+  moving_ai_test.cpp
+  voxel_astar_test.cpp)

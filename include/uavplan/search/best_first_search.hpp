@@ -42,6 +42,8 @@ struct SearchResult {
 };
 
 /// What a problem must offer. expand() calls emit(child_state, edge_cost) per successor.
+/// A problem may instead offer expand(state, emit, is_closed): is_closed(child) tells it
+/// that a successor is already closed, so it need not compute that edge at all.
 template <class P>
 concept SearchProblem = requires(const P& p, const typename P::State& s) {
   typename P::State;
@@ -50,6 +52,15 @@ concept SearchProblem = requires(const P& p, const typename P::State& s) {
   { p.key(s) } -> std::convertible_to<typename P::Key>;
   { p.heuristic(s) } -> std::convertible_to<double>;
   { p.is_goal(s) } -> std::convertible_to<bool>;
+};
+
+/// Optional: a problem whose keys are dense integers in [0, index_count()) (a lattice,
+/// say) gets a flat array for duplicate detection instead of a hash map. Only the slots a
+/// run touches are reset, so a large index range costs memory, not time per run.
+template <class P>
+concept DenseIndexedProblem = SearchProblem<P> && requires(const P& p, const typename P::State& s) {
+  { p.index(s) } -> std::convertible_to<std::size_t>;
+  { p.index_count() } -> std::convertible_to<std::size_t>;
 };
 
 /// Best-first (A*) search with a reusable workspace: node storage and the open list keep
@@ -63,6 +74,7 @@ class BestFirstSearch {
   SearchResult<State> run(const Problem& problem, const State& start, const SearchLimits& limits) {
     const auto t0 = std::chrono::steady_clock::now();
     reset();
+    prepare(problem);
     SearchResult<State> result;
     auto& stats = result.stats;
 
@@ -92,10 +104,17 @@ class BestFirstSearch {
       const std::uint32_t parent = top.node;
       const State parent_state = node.state;  // nodes_ may reallocate while expanding
       const double parent_g = node.g;
-      problem.expand(parent_state, [&](const State& child, double edge_cost) {
+      const auto emit = [&](const State& child, double edge_cost) {
         ++stats.generated;
         relax(problem, child, parent_g + edge_cost, parent);
-      });
+      };
+      if constexpr (requires { problem.expand(parent_state, emit, closed_probe{}); }) {
+        // Problems with costly edges can skip successors that are already closed.
+        problem.expand(parent_state, emit,
+                       [&](const State& child) { return is_closed(problem, child); });
+      } else {
+        problem.expand(parent_state, emit);
+      }
       stats.open_peak = std::max(stats.open_peak, open_.size());
     }
     stats.seconds = elapsed_s(t0);
@@ -125,31 +144,69 @@ class BestFirstSearch {
     void reserve(std::size_t n) { this->c.reserve(n); }
   };
 
+  static constexpr bool dense = DenseIndexedProblem<Problem>;
+
+  /// Stands in for the closed-test callable when detecting the three-argument expand.
+  struct closed_probe {
+    bool operator()(const State&) const noexcept { return false; }
+  };
+
+  bool is_closed(const Problem& problem, const State& s) const {
+    const std::uint32_t id = find_node(problem, s);
+    return id != no_parent && nodes_[id].closed;
+  }
+
   void reset() {
     nodes_.clear();
     index_.clear();
     open_.clear();
+    // Slots are recorded when first used, so a run that stopped early (or threw) still
+    // leaves nothing stale behind for the next one.
+    for (const std::size_t slot : dense_touched_) dense_index_[slot] = no_parent;
+    dense_touched_.clear();
+  }
+
+  void prepare(const Problem& problem) {
+    if constexpr (dense) {
+      const std::size_t count = problem.index_count();
+      if (dense_index_.size() < count) dense_index_.resize(count, no_parent);
+    }
   }
 
   void push_node(const Problem& problem, const State& s, double g, std::uint32_t parent) {
     const auto id = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(Node{s, g, parent, false});
-    index_.emplace(problem.key(s), id);
+    if constexpr (dense) {
+      const std::size_t slot = problem.index(s);
+      dense_index_[slot] = id;
+      dense_touched_.push_back(slot);
+    } else {
+      index_.emplace(problem.key(s), id);
+    }
     open_.push(OpenEntry{g + problem.heuristic(s), g, id});
   }
 
+  std::uint32_t find_node(const Problem& problem, const State& s) const {
+    if constexpr (dense) {
+      return dense_index_[problem.index(s)];
+    } else {
+      const auto it = index_.find(problem.key(s));
+      return it == index_.end() ? no_parent : it->second;
+    }
+  }
+
   void relax(const Problem& problem, const State& child, double g, std::uint32_t parent) {
-    const auto it = index_.find(problem.key(child));
-    if (it == index_.end()) {
+    const std::uint32_t id = find_node(problem, child);
+    if (id == no_parent) {
       push_node(problem, child, g, parent);
       return;
     }
-    Node& existing = nodes_[it->second];
+    Node& existing = nodes_[id];
     if (existing.closed || g >= existing.g) return;
     existing.state = child;
     existing.g = g;
     existing.parent = parent;
-    open_.push(OpenEntry{g + problem.heuristic(child), g, it->second});
+    open_.push(OpenEntry{g + problem.heuristic(child), g, id});
   }
 
   void extract_path(std::uint32_t id, std::vector<State>& path) const {
@@ -164,6 +221,8 @@ class BestFirstSearch {
   std::vector<Node> nodes_;
   std::unordered_map<Key, std::uint32_t, typename Problem::KeyHash> index_;
   OpenQueue open_;
+  std::vector<std::uint32_t> dense_index_;  // dense mode: node id per slot, or no_parent
+  std::vector<std::size_t> dense_touched_;
 };
 
 }  // namespace uavplan

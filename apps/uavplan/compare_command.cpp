@@ -1,0 +1,321 @@
+// `uavplan compare`: the paper's Table 2 (SPEC §9) — sparse A* (global and local) against
+// improved sparse A* + DE, on each scene, over several seeds.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/io/simulation_json.hpp"
+#include "uavplan/plot/mission_figures.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct Method {
+  std::string label;
+  std::string global;
+  std::string local;
+};
+
+const std::vector<Method>& table2_methods() {
+  static const std::vector<Method> methods{
+      {"A: sparse A* + sparse A*", "sparse-astar", "sparse-astar"},
+      {"B: improved sparse A* + DE", "improved-sparse-astar", "de"}};
+  return methods;
+}
+
+/// The default scenes: the built-in mountain and the urban file, found from the working
+/// directory (the repository root) or from the source tree the program was built from.
+std::vector<std::string> default_scenarios() {
+  const std::filesystem::path urban = "scenarios/paper-urban.yaml";
+  if (std::filesystem::is_regular_file(urban)) return {"-", urban.string()};
+  throw InputError(urban.string(), "SCENARIO",
+                   "not found from the working directory: run from the repository root or name the "
+                   "scenario files");
+}
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;
+  std::size_t seeds = 5;
+  std::string out = "compare";
+  bool plan_once = false;
+  double global_budget_s = 60.0;
+  double local_budget_s = 0.05;
+  // Figures: DIR/<scene>-comparison.png, the first seed of each method side by side.
+  bool plot = false;
+};
+
+/// Mean, standard deviation (population), min and max of a sample.
+struct Spread {
+  double mean = 0.0, std = 0.0, min = 0.0, max = 0.0;
+  std::size_t n = 0;
+};
+
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  double sq = 0.0;
+  for (double x : v) sq += (x - s.mean) * (x - s.mean);
+  s.std = std::sqrt(sq / double(v.size()));
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  return s;
+}
+
+nlohmann::json to_json(const Spread& s) {
+  return {{"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"max", s.max}, {"n", s.n}};
+}
+
+std::string fmt(const Spread& s, double scale, int digits) {
+  if (s.n == 0) return "-";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.*f ± %.*f", digits, s.mean * scale, digits, s.std * scale);
+  return buf;
+}
+
+/// One row of Table 2: one method on one scene over the seeds.
+struct Row {
+  std::string scene;
+  Method method;
+  std::vector<nlohmann::json> runs;
+  std::vector<double> plan_time_s, nodes, ref_length_m, ref_cost, final_length_m, final_cost,
+      final_exposure_m, flown_length_m, flown_cost, replans, latency_mean_s, latency_max_s;
+  std::size_t flown_feasible = 0;   // goal reached and flown path passes the validator
+  std::size_t final_feasible = 0;   // final waypoints pass the validator
+  std::size_t reference_feasible = 0;
+  std::size_t flights = 0;
+};
+
+void add_run(Row& row, const MissionRun& run) {
+  const PlanResult& g = run.global;
+  row.plan_time_s.push_back(g.stats.wall_time_s);
+  row.nodes.push_back(double(g.stats.nodes_expanded));
+  if (g.feasible()) ++row.reference_feasible;
+  if (g.trajectory.size() >= 2) {
+    row.ref_length_m.push_back(g.cost.length_m);
+    row.ref_cost.push_back(g.cost.total);
+  }
+  nlohmann::json j = {{"seed", run.seed}, {"global", to_json(g)}, {"success", run.success()}};
+  if (run.flight) {
+    const SimulationResult& f = *run.flight;
+    ++row.flights;
+    row.final_length_m.push_back(f.final_waypoints_cost.length_m);
+    row.final_cost.push_back(f.final_waypoints_cost.total);
+    row.final_exposure_m.push_back(f.final_waypoints_cost.exposure_m);
+    row.flown_length_m.push_back(f.flown_length_m);
+    row.flown_cost.push_back(f.flown_cost.total);
+    const ReplanStatistics st = replan_statistics(f);
+    row.replans.push_back(double(st.events));
+    if (st.events > 0) {
+      row.latency_mean_s.push_back(st.latency_mean_s);
+      row.latency_max_s.push_back(st.latency_max_s);
+    }
+    if (run.success()) ++row.flown_feasible;
+    if (f.final_waypoints_verdict.feasible()) ++row.final_feasible;
+    j["flight"] = simulation_summary_json(f);
+    j["events"] = simulation_events_json(f);
+  }
+  row.runs.push_back(std::move(j));
+}
+
+nlohmann::json row_json(const Row& r, std::size_t seeds) {
+  return {{"scene", r.scene},
+          {"method", r.method.label},
+          {"global_planner", r.method.global},
+          {"local_replanner", r.method.local},
+          {"seeds", seeds},
+          {"planning_time_s", to_json(spread(r.plan_time_s))},
+          {"nodes_expanded", to_json(spread(r.nodes))},
+          {"reference_length_m", to_json(spread(r.ref_length_m))},
+          {"reference_cost_j", to_json(spread(r.ref_cost))},
+          {"final_length_m", to_json(spread(r.final_length_m))},
+          {"final_cost_j", to_json(spread(r.final_cost))},
+          {"final_exposure_m", to_json(spread(r.final_exposure_m))},
+          {"flown_length_m", to_json(spread(r.flown_length_m))},
+          {"flown_cost_j", to_json(spread(r.flown_cost))},
+          {"replans", to_json(spread(r.replans))},
+          {"replan_latency_mean_s", to_json(spread(r.latency_mean_s))},
+          {"replan_latency_max_s", to_json(spread(r.latency_max_s))},
+          {"reference_feasible", r.reference_feasible},
+          {"final_waypoints_feasible", r.final_feasible},
+          {"flown_feasible", r.flown_feasible},
+          {"runs", r.runs}};
+}
+
+std::vector<std::string> header() {
+  return {"scene",        "method",       "plan time s",  "nodes",       "final length km",
+          "final J",      "exposure m",   "flown km",     "replans",     "replan ms mean",
+          "replan ms max", "feasible"};
+}
+
+std::vector<std::string> cells(const Row& r, std::size_t seeds) {
+  const Spread lat_max = spread(r.latency_max_s);
+  char worst[64];
+  std::snprintf(worst, sizeof worst, "%.1f", lat_max.max * 1000.0);
+  char ok[64];
+  std::snprintf(ok, sizeof ok, "%zu/%zu", r.flown_feasible, seeds);
+  return {r.scene,
+          r.method.label,
+          fmt(spread(r.plan_time_s), 1.0, 2),
+          fmt(spread(r.nodes), 1.0, 0),
+          fmt(spread(r.final_length_m), 1e-3, 2),
+          fmt(spread(r.final_cost), 1.0, 0),
+          fmt(spread(r.final_exposure_m), 1.0, 0),
+          fmt(spread(r.flown_length_m), 1e-3, 2),
+          fmt(spread(r.replans), 1.0, 1),
+          fmt(spread(r.latency_mean_s), 1000.0, 1),
+          lat_max.n ? std::string(worst) : "-",
+          ok};
+}
+
+std::string markdown(const std::vector<Row>& rows, std::size_t seeds, const std::string& command) {
+  std::ostringstream md;
+  md << "# Table 2 reproduction\n\n";
+  md << "Command: `" << command << "`\n\n";
+  md << "Mean ± standard deviation over " << seeds << " seeds. Lengths and J are of the final waypoints "
+        "(reference with detours spliced in), flown km is the simulated flight; replan latency is the "
+        "wall time of the replanning calls of one event; feasible = goal reached and the flown path "
+        "passes the validator against the final map.\n\n";
+  const auto h = header();
+  md << "|";
+  for (const auto& c : h) md << " " << c << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < h.size(); ++i) md << (i < 2 ? " --- |" : " ---: |");
+  md << "\n";
+  for (const Row& r : rows) {
+    md << "|";
+    for (const auto& c : cells(r, seeds)) md << " " << c << " |";
+    md << "\n";
+  }
+  return md.str();
+}
+
+void print_table(const std::vector<Row>& rows, std::size_t seeds) {
+  std::vector<std::vector<std::string>> table{header()};
+  for (const Row& r : rows) table.push_back(cells(r, seeds));
+  std::vector<std::size_t> width(table.front().size(), 0);
+  // "±" is two bytes and one column.
+  auto columns = [](const std::string& s) {
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+  };
+  for (const auto& row : table)
+    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], columns(row[i]));
+  std::ostringstream out;
+  for (const auto& row : table) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      out << row[i] << std::string(width[i] - columns(row[i]) + 2, ' ');
+    }
+    out << "\n";
+  }
+  std::cout << out.str();
+}
+
+int run_compare(const CompareOptions& options, const std::string& command) {
+  if (options.seeds == 0 || options.seeds > 1000) throw InputError("", "--seeds", "must be in [1, 1000]");
+  if (!(options.global_budget_s > 0.0)) throw InputError("", "--global-budget", "must be positive");
+  if (!(options.local_budget_s > 0.0)) throw InputError("", "--local-budget", "must be positive");
+  const std::vector<std::string> names = options.scenarios.empty() ? default_scenarios() : options.scenarios;
+  std::vector<Scenario> scenes;
+  for (const auto& n : names) scenes.push_back(load_scenario_argument(n));  // all inputs checked first
+  const std::filesystem::path dir(options.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string(), "--out", "cannot create the output directory: " + ec.message());
+  }
+
+  std::vector<Row> rows;
+  bool all_ok = true;
+  for (const Scenario& scene : scenes) {
+    const EquivalentDigitalMap map(scene.map);
+    std::vector<MissionRun> plotted;
+    for (const Method& method : table2_methods()) {
+      Row row;
+      row.scene = scene.name;
+      row.method = method;
+      MissionConfig config;
+      config.global_planner = method.global;
+      config.local_replanner = method.local;
+      config.global_options.time_budget_s = options.global_budget_s;
+      config.simulation.local_time_budget_s = options.local_budget_s;
+      std::optional<PlanResult> once;
+      for (std::size_t k = 0; k < options.seeds; ++k) {
+        config.seed = scene.seed + k;
+        if (!once || !options.plan_once) once = plan_reference(scene, map, config);
+        const MissionRun run = fly_reference(scene, map, config, *once);
+        if (options.plot && k == 0) plotted.push_back(run);
+        all_ok = all_ok && run.success();
+        add_run(row, run);
+        std::cerr << "  " << scene.name << " / " << method.label << " / seed " << *config.seed << ": "
+                  << (run.success() ? "ok" : "FAILED") << '\n';
+      }
+      rows.push_back(std::move(row));
+    }
+    if (plotted.size() == 2) {
+      const auto figure = dir / (scene.name + "-comparison.png");
+      plot::draw_mission_comparison(scene, plotted[0], table2_methods()[0].label, plotted[1],
+                                    table2_methods()[1].label, figure);
+      std::cout << "figure: " << figure.string() << '\n';
+    }
+  }
+
+  nlohmann::json j = {{"command", command}, {"seeds", options.seeds}, {"plan_once", options.plan_once},
+                      {"global_budget_s", options.global_budget_s},
+                      {"local_budget_s", options.local_budget_s}, {"rows", nlohmann::json::array()}};
+  for (const Row& r : rows) j["rows"].push_back(row_json(r, options.seeds));
+  write_file_atomically(dir / "compare.json", j.dump(2) + "\n");
+  write_file_atomically(dir / "compare.md", markdown(rows, options.seeds, command));
+  print_table(rows, options.seeds);
+  std::cout << "files: " << (dir / "compare.json").string() << ", " << (dir / "compare.md").string() << '\n';
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<CompareOptions>();
+  auto* cmd = app.add_subcommand(
+      "compare", "the paper's Table 2: sparse A* (global + local) against improved sparse A* + DE, "
+                 "on each scene over several seeds; writes DIR/compare.json and DIR/compare.md");
+  cmd->add_option("SCENARIO", options->scenarios,
+                  "scenario files or run directories ('-' = built-in paper mountain); default: the "
+                  "built-in mountain and scenarios/paper-urban.yaml (run from the repository root)");
+  cmd->add_option("--seeds", options->seeds, "number of seeds, from each scenario's seed on (default 5)");
+  cmd->add_option("--out", options->out, "output directory (default: compare)");
+  cmd->add_flag("--plan-once", options->plan_once,
+                "plan each reference once per scene and method instead of once per seed (the global "
+                "planners are deterministic; only their timing varies)");
+  cmd->add_flag("--plot", options->plot,
+                "also draw DIR/<scene>-comparison.png: both methods side by side (first seed)");
+  cmd->add_option("--global-budget", options->global_budget_s,
+                  "wall-clock budget of one global plan, seconds (default 60)");
+  cmd->add_option("--local-budget", options->local_budget_s,
+                  "wall-clock budget of one local replanning call, seconds (default 0.05)");
+  cmd->callback([options, &context, cmd] {
+    std::string command = "uavplan compare";
+    for (const auto& s : options->scenarios) command += " " + s;
+    command += " --seeds " + std::to_string(options->seeds);
+    if (options->plan_once) command += " --plan-once";
+    (void)cmd;
+    context.exit_code = run_compare(*options, command);
+  });
+}
+
+}  // namespace uavplan::cli

@@ -1,0 +1,61 @@
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "command.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/io/geotiff_map_export.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/io/mission_export.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario/scenario.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct MapOptions {
+  std::string scenario;
+  std::string out = "map.tif";
+  std::optional<double> resolution_m;
+  bool with_events = false;
+};
+
+void run_map(const MapOptions& options) {
+  const Scenario scenario = load_scenario_argument(options.scenario);
+  if (const std::string warning = default_origin_warning(scenario); !warning.empty())
+    std::cerr << "uavplan: warning: " << warning << '\n';
+  EquivalentDigitalMap map(scenario.map);
+  if (options.with_events) {
+    for (const auto& event : scenario.events) {
+      if (event.threat) map.add_threat(*event.threat);
+      if (event.no_fly_zone) map.add_no_fly_zone(*event.no_fly_zone);
+    }
+  }
+  GeoTiffMapOptions tiff;
+  tiff.pixel_size_m = options.resolution_m;
+  write_geotiff_map(options.out, map, origin_or_default(scenario), tiff);
+  std::cout << options.out << '\n';
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<MapOptions>();
+  auto* cmd = app.add_subcommand(
+      "map", "write the equivalent digital map as a GeoTIFF (bands: fused height, terrain, threat "
+             "height, threat probability, no-fly mask)");
+  cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
+  cmd->add_option("--out", options->out, "output GeoTIFF (default: map.tif)");
+  cmd->add_option("--resolution", options->resolution_m, "pixel size in metres (default: the map's grid)");
+  cmd->add_flag("--with-events", options->with_events,
+                "fuse the scenario's pop-up threats and no-fly zones in (the map after they appear)");
+  cmd->callback([options, &context] {
+    run_map(*options);
+    context.exit_code = 0;
+  });
+}
+
+}  // namespace uavplan::cli

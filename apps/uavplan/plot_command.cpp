@@ -1,0 +1,58 @@
+// `uavplan plot DIR`: re-draw the figures of a finished run (or plan) directory.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/plot/run_directory_plot.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct PlotOptions {
+  std::string directory;
+  std::string format = "png";
+  int width_px = 1200;
+  int height_px = 800;
+};
+
+std::vector<plot::FigureFormat> formats_from(const std::string& name) {
+  if (name == "png") return {plot::FigureFormat::Png};
+  if (name == "svg") return {plot::FigureFormat::Svg};
+  if (name == "both") return {plot::FigureFormat::Png, plot::FigureFormat::Svg};
+  throw InputError("", "--format", "must be png, svg or both, not '" + name + "'");
+}
+
+void run_plot(const PlotOptions& options) {
+  const auto formats = formats_from(options.format);
+  if (options.width_px < 200 || options.height_px < 150 || options.width_px > 8000 ||
+      options.height_px > 8000) {
+    throw InputError("", "--width/--height", "width must be 200..8000 and height 150..8000 pixels");
+  }
+  for (const auto& path : plot::plot_run_directory(options.directory, formats,
+                                                   {options.width_px, options.height_px})) {
+    std::cout << path.string() << '\n';
+  }
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<PlotOptions>();
+  auto* cmd = app.add_subcommand(
+      "plot", "draw a run or plan directory's figures into DIR/figures/: perspective (3D view), "
+              "top (contours), profile (altitude along the path)");
+  cmd->add_option("DIR", options->directory, "run or plan output directory")->required();
+  cmd->add_option("--format", options->format, "png (default), svg or both");
+  cmd->add_option("--width", options->width_px, "figure width in pixels (default 1200)");
+  cmd->add_option("--height", options->height_px, "figure height in pixels (default 800)");
+  cmd->callback([options, &context] {
+    run_plot(*options);
+    context.exit_code = 0;
+  });
+}
+
+}  // namespace uavplan::cli

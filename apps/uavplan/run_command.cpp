@@ -1,0 +1,141 @@
+// `uavplan run`: plan the reference with a global planner, fly it in simulation with
+// pop-up events and local replanning (SPEC §8), and write a run directory.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "run_directory.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/plot/run_directory_plot.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string global = "improved-sparse-astar";
+  std::string local = "de";
+  std::optional<std::uint64_t> seed;
+  std::string out = "run";
+  double time_step_s = 0.5;
+  double local_budget_s = 0.05;
+  bool no_fallback = false;
+  // Figures: `--plot` redraws from the finished directory (the same as `uavplan plot DIR`).
+  bool plot = false;
+};
+
+void print_summary(const Scenario& scenario, const MissionRun& run, const std::filesystem::path& dir) {
+  std::ostringstream out;
+  char line[256];
+  out << "scenario  " << scenario.name << "  (" << scenario.source << ")\n";
+  out << "methods   global " << run.global_planner << ", local " << run.local_replanner << ", seed "
+      << run.seed << "\n";
+  const auto& g = run.global;
+  std::snprintf(line, sizeof line,
+                "reference %s: %zu waypoints, %.2f km, J %.1f, exposure %.1f m, %.3f s, %zu nodes, %s\n",
+                std::string(to_string(g.status)).c_str(), g.trajectory.size(), g.cost.length_m / 1000.0,
+                g.cost.total, g.cost.exposure_m, g.stats.wall_time_s, g.stats.nodes_expanded,
+                g.verdict.feasible() ? "feasible"
+                                     : (std::to_string(g.verdict.violations.size()) + " violations").c_str());
+  out << line;
+  if (!run.flight) {
+    out << "flight    not flown: " << g.reason << "\n";
+  } else {
+    const SimulationResult& f = *run.flight;
+    for (const auto& d : f.detections) {
+      std::snprintf(line, sizeof line, "detected  %s (%s, %s) at t = %.1f s, %.0f m away: %s\n",
+                    d.name.c_str(), d.kind.c_str(), d.detection.c_str(), d.time_s, d.distance_m,
+                    d.action.c_str());
+      out << line;
+    }
+    for (const auto& r : f.replans) {
+      std::snprintf(line, sizeof line,
+                    "replan %zu  t = %.1f s, %zu attempt(s), %.1f ms, detour %.2f km (J %.1f): %s\n",
+                    r.index, r.time_s, r.attempts.size(), 1000.0 * r.latency_s,
+                    r.detour_cost.length_m / 1000.0, r.detour_cost.total,
+                    r.accepted ? "accepted" : ("REJECTED: " + r.reason).c_str());
+      out << line;
+    }
+    std::snprintf(line, sizeof line, "flight    %s after %.1f s: flown %.2f km, J %.1f, exposure %.1f m\n",
+                  std::string(to_string(f.status)).c_str(), f.flight_time_s, f.flown_length_m / 1000.0,
+                  f.flown_cost.total, f.flown_cost.exposure_m);
+    out << line;
+    std::snprintf(line, sizeof line, "verdict   flown path %s (min clearance %.1f m); final waypoints %s\n",
+                  f.flown_verdict.feasible() ? "feasible" : "INFEASIBLE", f.flown_verdict.min_clearance_m,
+                  f.final_waypoints_verdict.feasible() ? "feasible" : "INFEASIBLE");
+    out << line;
+    for (std::size_t i = 0; i < f.flown_verdict.violations.size() && i < 5; ++i) {
+      const Violation& v = f.flown_verdict.violations[i];
+      std::snprintf(line, sizeof line, "          %s at (%.0f, %.0f, %.0f) by %.3g\n",
+                    std::string(to_string(v.kind)).c_str(), v.where.x(), v.where.y(), v.where.z(), v.amount);
+      out << line;
+    }
+  }
+  out << "result    " << (run.success() ? "SUCCESS" : "FAILURE") << "; files in " << dir.string() << "\n";
+  std::cout << out.str();
+}
+
+int run_run(const RunOptions& options) {
+  MissionConfig config;
+  config.global_planner = options.global;
+  config.local_replanner = options.local;
+  config.seed = options.seed;
+  config.global_fallback = !options.no_fallback;
+  config.simulation.time_step_s = options.time_step_s;
+  config.simulation.local_time_budget_s = options.local_budget_s;
+  // Fail on a bad name before any work.
+  (void)make_global_planner(options.global);
+  (void)make_local_replanner(options.local);
+  if (!(options.time_step_s > 0.0) || options.time_step_s > 10.0) {
+    throw InputError("", "--time-step", "must be in (0, 10] seconds");
+  }
+  if (!(options.local_budget_s > 0.0)) throw InputError("", "--local-budget", "must be positive");
+
+  const Scenario scenario = load_scenario_argument(options.scenario);
+  const std::string text = scenario_argument_text(options.scenario);
+  const MissionRun run = run_mission(scenario, config);
+  const std::filesystem::path dir(options.out);
+  write_run_directory(dir, text, scenario, run);
+  print_summary(scenario, run, dir);
+  if (options.plot) {
+    const plot::FigureFormat png[] = {plot::FigureFormat::Png};
+    for (const auto& file : plot::plot_run_directory(dir, png)) std::cout << "figure    " << file.string() << "\n";
+  }
+  return run.success() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand(
+      "run", "plan a reference trajectory, fly it in simulation with pop-up events and local "
+             "replanning, and write a run directory (reference.csv, waypoints.csv, trajectory.csv, "
+             "events.json, metrics.json, scenario.yaml)");
+  cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
+  cmd->add_option("--global", options->global,
+                  "global planner: sparse-astar, improved-sparse-astar (default), grid-astar");
+  cmd->add_option("--local", options->local, "local replanner: de (default), sparse-astar, none");
+  cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
+  cmd->add_option("--out", options->out, "run directory to write (default: run)");
+  cmd->add_option("--time-step", options->time_step_s, "simulation step, seconds (default 0.5)");
+  cmd->add_option("--local-budget", options->local_budget_s,
+                  "wall-clock budget of one local replanning call, seconds (default 0.05)");
+  cmd->add_flag("--plot", options->plot,
+                "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
+  cmd->add_flag("--no-global-fallback", options->no_fallback,
+                "do not fall back to a global re-plan when every local attempt fails");
+  cmd->callback([options, &context] { context.exit_code = run_run(*options); });
+}
+
+}  // namespace uavplan::cli

@@ -1,0 +1,71 @@
+#include "run_directory.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/simulation_json.hpp"
+#include "uavplan/io/trajectory_csv.hpp"
+
+namespace uavplan::cli {
+
+std::string scenario_argument_text(const std::string& argument) {
+  if (argument.empty() || argument == "-") return std::string(builtin_paper_mountain_yaml());
+  std::filesystem::path path(argument);
+  if (std::filesystem::is_directory(path)) path /= "scenario.yaml";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+namespace {
+
+Trajectory waypoints(const std::vector<Vec3>& points) {
+  Trajectory t;
+  t.points = points;
+  return t;
+}
+
+}  // namespace
+
+void write_run_directory(const std::filesystem::path& dir, const std::string& scenario_text,
+                         const Scenario& scenario, const MissionRun& run) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string(), "--out", "cannot create the run directory: " + ec.message());
+  }
+  write_file_atomically(dir / "scenario.yaml", scenario_text);
+  write_trajectory_csv(dir / "reference.csv", run.global.trajectory);
+
+  nlohmann::json metrics = {{"command", "run"},
+                            {"scenario", scenario.name},
+                            {"scenario_source", scenario.source},
+                            {"global_planner", run.global_planner},
+                            {"local_replanner", run.local_replanner},
+                            {"seed", run.seed},
+                            {"success", run.success()},
+                            {"global", to_json(run.global)}};
+  nlohmann::json events = {{"detections", nlohmann::json::array()}, {"replans", nlohmann::json::array()}};
+  if (run.flight) {
+    const SimulationResult& f = *run.flight;
+    write_trajectory_csv(dir / "waypoints.csv", waypoints(f.final_waypoints));
+    write_trajectory_csv(dir / "trajectory.csv", f.flown);
+    metrics["flight"] = simulation_summary_json(f);
+    events = simulation_events_json(f);
+  } else {
+    // Nothing was flown: the files exist (so tools find them) and say so by being empty.
+    write_trajectory_csv(dir / "waypoints.csv", run.global.trajectory);
+    write_trajectory_csv(dir / "trajectory.csv", Trajectory{});
+    metrics["flight"] = nullptr;
+  }
+  write_file_atomically(dir / "events.json", events.dump(2) + "\n");
+  write_file_atomically(dir / "metrics.json", metrics.dump(2) + "\n");
+}
+
+}  // namespace uavplan::cli

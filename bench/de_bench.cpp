@@ -1,0 +1,121 @@
+// Latency of one local replan on the paper's mountain scene (SPEC §9) with its pop-up
+// threat at (32, 15) km cutting a straight reference leg flown north along x = 32 km at
+// 800 m: DE (with and without the final polish) against the sparse-A* local replanner.
+// Each repetition is one replan with its own seed, so the repetition statistics (mean,
+// median, p90, p99) are the latency distribution of a single replan.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace {
+
+using namespace uavplan;
+
+/// The pop-up situation, built once per benchmark.
+struct PopUpScene {
+  Scenario scenario = builtin_paper_mountain();
+  EquivalentDigitalMap map{scenario.map};
+  TrajectoryValidator validator{map, scenario.vehicle};
+  CostModel cost{map, scenario.cost};
+  // The reference leg: clear of the static terrain and threats, cut by the pop-up.
+  Vec3 approach_from{32000, 8000, 800};
+  Vec3 local_start{32000, 9500, 800};  // detection at 6 km sensor range, plus lead
+  Vec3 local_goal{32000, 20500, 800};
+  Vec3 depart_to{32000, 22000, 800};
+
+  PopUpScene() {
+    if (!validator.segment_ok(local_start, local_goal)) {
+      throw std::logic_error("bench scene: the reference leg must be clear before the pop-up");
+    }
+    for (const PopUpEvent& e : scenario.events) {
+      if (e.threat) map.add_threat(*e.threat);
+    }
+    if (validator.segment_ok(local_start, local_goal)) {
+      throw std::logic_error("bench scene: the pop-up threat must cut the reference leg");
+    }
+  }
+
+  LocalProblem problem(std::uint64_t seed) const {
+    return LocalProblem{map,        scenario.vehicle, validator,  cost,
+                        approach_from, local_start,   local_goal, depart_to,
+                        1.5 * (local_goal - local_start).norm(), 0.05, seed};
+  }
+};
+
+const PopUpScene& scene() {
+  static const PopUpScene s;  // built on first use, read-only afterwards
+  return s;
+}
+
+double percentile(const std::vector<double>& v, double q) {
+  std::vector<double> s(v);
+  std::sort(s.begin(), s.end());
+  const auto i = static_cast<std::size_t>(std::ceil(q * double(s.size()))) - 1;
+  return s[std::min(i, s.size() - 1)];
+}
+
+void run_replans(benchmark::State& state, LocalReplanner& replanner) {
+  const PopUpScene& s = scene();
+  // Seeds advance with every call of this function (one per repetition).
+  static std::uint64_t calls = 0;
+  const std::uint64_t seed = ++calls;
+  LocalResult r;
+  for (auto _ : state) {
+    r = replanner.replan(s.problem(seed));
+    benchmark::DoNotOptimize(r.detour.data());
+  }
+  state.counters["cost"] = r.cost.total;
+  state.counters["length_m"] = r.cost.length_m;
+  state.counters["feasible"] = r.status == LocalStatus::Success ? 1.0 : 0.0;
+  state.counters["generations"] = double(r.iterations);
+  state.counters["evaluations"] = double(r.evaluations);
+}
+
+void BM_DeReplan(benchmark::State& state) {
+  DeLocalReplanner de;
+  run_replans(state, de);
+}
+
+void BM_DeReplanNoPolish(benchmark::State& state) {
+  DeLocalReplannerOptions o;
+  o.polish_evaluations = 0;
+  DeLocalReplanner de(o);
+  run_replans(state, de);
+}
+
+void BM_SparseAStarReplan(benchmark::State& state) {
+  SparseAStarLocalReplanner astar;
+  run_replans(state, astar);
+}
+
+void latency(benchmark::internal::Benchmark* b) {
+  b->Iterations(1)
+      ->Repetitions(100)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->ComputeStatistics("p50", [](const std::vector<double>& v) { return percentile(v, 0.50); })
+      ->ComputeStatistics("p90", [](const std::vector<double>& v) { return percentile(v, 0.90); })
+      ->ComputeStatistics("p99", [](const std::vector<double>& v) { return percentile(v, 0.99); })
+      ->ComputeStatistics("max", [](const std::vector<double>& v) { return percentile(v, 1.0); })
+      ->ReportAggregatesOnly(true);
+}
+
+BENCHMARK(BM_DeReplan)->Apply(latency);
+BENCHMARK(BM_DeReplanNoPolish)->Apply(latency);
+BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
+
+}  // namespace
+
+BENCHMARK_MAIN();

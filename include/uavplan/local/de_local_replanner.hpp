@@ -1,0 +1,72 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/local/differential_evolution.hpp"
+#include "uavplan/local/local_replanner.hpp"
+
+namespace uavplan {
+
+/// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
+struct DeLocalReplannerOptions {
+  /// Table 1 defaults, plus a stall stop (40 generations without a 1e-4 relative gain)
+  /// so a replan ends when its best has settled. The time budget and the seed are taken
+  /// from the LocalProblem.
+  DeOptions de{.stall_generations = 40};
+  /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
+  /// Table 1's D = 20. Fewer are used when the chord is too short for K + 1 legs of at
+  /// least l_min (the along-chord spacing is fixed, so every leg is then long enough).
+  std::size_t waypoints = 10;
+  /// Largest lateral offset from the chord; 0 = automatic, 0.6 x chord in [1, 6] km.
+  double lateral_bound_m = 0.0;
+  /// Largest climb above the chord; 0 = automatic: up to the ceiling (above datum) from
+  /// the lower end of the chord, otherwise 1500 m.
+  double climb_bound_m = 0.0;
+  /// Largest descent below the chord.
+  double descent_bound_m = 500.0;
+  /// Penalty per metre-equivalent of violation (see penalty_offset_m).
+  double penalty_weight = 10.0;
+  /// Added once to any violating candidate, so a feasible detour beats an infeasible one
+  /// unless it is this much longer; 0 = automatic: the chord's length.
+  double penalty_offset_m = 0.0;
+  /// Metre-equivalent of one radian of turn or climb excess.
+  double angle_penalty_m_per_rad = 1000.0;
+  /// Sampling step of clearance, no-fly zones and exposure during evolution; 0 = the
+  /// map's resolution. The winner is judged by the full validator at its own finer step.
+  double coarse_step_m = 0.0;
+  /// Extra clearance demanded during evolution, against terrain peaking between coarse
+  /// samples.
+  double coarse_clearance_margin_m = 5.0;
+  /// The best few members (by fitness) that the full validator judges at the end; the
+  /// first it accepts wins.
+  std::size_t finalists = 8;
+  /// Objective evaluations of the pattern search that polishes DE's winner (coordinate
+  /// steps, halved when a sweep finds nothing); 0 = pure DE.
+  std::size_t polish_evaluations = 400;
+  /// Fraction of the problem's time budget given to evolution; the rest is for the
+  /// final validation.
+  double evolution_budget_fraction = 0.9;
+};
+
+/// Local replanning by differential evolution (SPEC §7): the detour from local_start to
+/// local_goal is K waypoints at fixed, even stations along the start-goal chord, each
+/// moved sideways (horizontal normal of the chord) and vertically from the chord. The
+/// fitness is J (eq. 13) of the detour plus penalties for every §4 violation, the join
+/// turns at both ends included. Only a detour the TrajectoryValidator accepts (judging
+/// approach_from + detour + depart_to) is returned as Success.
+class DeLocalReplanner final : public LocalReplanner {
+ public:
+  explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
+
+  std::string_view name() const override { return "de"; }
+  LocalResult replan(const LocalProblem& problem) override;
+
+  const DeLocalReplannerOptions& options() const noexcept { return options_; }
+
+ private:
+  DeLocalReplannerOptions options_;
+};
+
+}  // namespace uavplan

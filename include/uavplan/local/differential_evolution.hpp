@@ -1,0 +1,113 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <random>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace uavplan {
+
+/// Parameters of DE/rand/1/bin (SPEC §7, eqs. 16-18). Defaults are the paper's Table 1;
+/// the dimension D is the number of bounds given to the optimiser (Table 1's D = 20 is the
+/// local replanner's default encoding).
+struct DeOptions {
+  std::size_t population = 40;  ///< NP, at least 4 (rand/1 needs three others)
+  double scale_factor = 0.6;    ///< F of eq. 16
+  double crossover_rate = 0.2;  ///< CR of eq. 17
+  /// Convergence (Table 1's error target epsilon): the population has converged when
+  /// std(costs) <= tolerance * max(|mean(costs)|, convergence_floor). The paper's own
+  /// rule, |f(best)| >= epsilon "or" t <= T, is garbled (it never stops while t <= T and
+  /// assumes a known optimum of 0), so a relative spread of the population's costs is used.
+  double tolerance = 0.01;
+  /// Scale under which the convergence test becomes absolute, for objectives whose
+  /// optimum is near 0 (std(costs) <= tolerance * floor).
+  double convergence_floor = 1e-12;
+  std::size_t max_generations = 20'000;
+  /// Stall stop (not in the paper; 0 = off): stop when the best cost has not improved by
+  /// more than stall_improvement x max(|best|, convergence_floor) for this many
+  /// generations. Real-time callers use it: the spread test above can take far longer
+  /// than the best needs to settle.
+  std::size_t stall_generations = 0;
+  double stall_improvement = 1e-4;
+  /// Wall-clock budget in seconds; infinity = none. Checked after every trial evaluation
+  /// once the initial population is evaluated (that is always done in full).
+  double time_budget_s = std::numeric_limits<double>::infinity();
+  std::uint64_t seed = 1;
+};
+
+enum class DeStopReason { Converged, Stalled, GenerationLimit, TimeBudget };
+std::string_view to_string(DeStopReason reason) noexcept;
+
+struct DeResult {
+  std::vector<double> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::size_t generations = 0;  ///< completed generations
+  std::size_t evaluations = 0;  ///< objective calls, the initial population included
+  DeStopReason stop_reason = DeStopReason::GenerationLimit;
+  double wall_time_s = 0.0;
+  /// The final population (population x D, row-major); costs[i] is member i's cost.
+  std::vector<double> population;
+  std::vector<double> costs;
+};
+
+/// The uniform mappings of a 64-bit Mersenne Twister used by the optimiser, spelled out
+/// here because std::uniform_real_distribution and std::uniform_int_distribution differ
+/// between standard libraries: the same seed gives the same search everywhere.
+class DeRandom {
+ public:
+  explicit DeRandom(std::uint64_t seed) : engine_(seed) {}
+  /// Uniform in [0, 1): the top 53 bits of one draw.
+  double uniform() noexcept { return double(engine_() >> 11) * 0x1.0p-53; }
+  /// Uniform in [lo, hi).
+  double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
+  /// Uniform integer in [0, n), n >= 1, without modulo bias (rejection).
+  std::size_t below(std::size_t n) noexcept;
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+/// DE/rand/1/bin over a box-bounded objective (SPEC §7, Algorithm 1): initial members
+/// uniform in the box (or given), mutation V = X_p1 + F (X_p2 - X_p3) with p1, p2, p3
+/// distinct and != i, binomial crossover with rate CR and one forced index, greedy
+/// selection (the trial replaces its parent when f(trial) <= f(parent)). A mutant
+/// component outside [lo, hi] bounces back: it is redrawn uniformly between the bound it
+/// crossed and the base vector's component (which is inside), so the search stays in the
+/// box without piling members onto its faces. NaN costs count as +infinity.
+/// Stops on convergence, the generation limit or the time budget, whichever comes first.
+/// The generation loop does not allocate. Deterministic under a seed (time budget aside).
+class DifferentialEvolution {
+ public:
+  using Objective = std::function<double(std::span<const double>)>;
+  /// An objective that may stop early: when it can prove f(x) > cutoff it may return any
+  /// value > cutoff (the trial loses to its parent either way). The cutoff is the
+  /// parent's cost, +infinity while the initial population is evaluated.
+  using BoundedObjective = std::function<double(std::span<const double>, double cutoff)>;
+
+  /// Throws std::invalid_argument on empty or mismatched bounds, lower > upper,
+  /// non-finite bounds, population < 4, F outside (0, 2], CR outside [0, 1].
+  DifferentialEvolution(std::vector<double> lower, std::vector<double> upper,
+                        DeOptions options = {});
+
+  std::size_t dimension() const noexcept { return lower_.size(); }
+  const DeOptions& options() const noexcept { return options_; }
+
+  /// Minimise f. initial: up to `population` members (each of size D, clamped into the
+  /// box) that replace the first uniform ones; the rest are uniform in the box.
+  DeResult minimise(const Objective& f, std::span<const std::vector<double>> initial = {});
+  DeResult minimise(const BoundedObjective& f, std::span<const std::vector<double>> initial = {});
+
+ private:
+  std::vector<double> lower_;
+  std::vector<double> upper_;
+  DeOptions options_;
+  // Working storage, reused across calls.
+  std::vector<double> members_;
+  std::vector<double> costs_;
+  std::vector<double> trial_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,65 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/planners/global_planner.hpp"
+#include "uavplan/planners/sparse_astar.hpp"
+
+namespace uavplan {
+
+/// The three post-processing stages of the improved sparse A* (SPEC §6.2); each can be
+/// switched off for ablation.
+struct ImprovedSparseAStarOptions {
+  SparseAStarOptions search;
+
+  /// (a) Keep only feature points: where eq. 15's discrete second difference of x, y
+  /// (or of z: a climb that starts or ends) reaches feature_tolerance_m.
+  bool extract_feature_points = true;
+  /// Eq. 15's threshold. The paper's 10e-5 is in km-sized map units; in metres a
+  /// centimetre separates rounding noise on a straight run from a real bend.
+  double feature_tolerance_m = 0.01;
+
+  /// (b) Drop a point when the direct leg between its neighbours keeps every constraint
+  /// and lowers J; repeated until nothing can be dropped.
+  bool reject_redundant_points = true;
+
+  /// (c) Secondary optimisation: merge legs shorter than l_min where that stays feasible,
+  /// and subdivide legs longer than 2 l_min into pieces of at least l_min whose inner
+  /// points are moved towards terrain_clearance_m above the equivalent height (terrain
+  /// following), within the climb limit and the clearance check.
+  bool secondary_optimisation = true;
+  bool follow_terrain = true;
+  double terrain_clearance_m = 100.0;
+};
+
+/// Sparse A* followed by feature-point extraction, redundant-point rejection and the
+/// secondary optimisation. Every stage keeps every constraint of SPEC §4 (checked with the
+/// validator's own predicates); the result goes through the validator like any other.
+class ImprovedSparseAStar final : public GlobalPlanner {
+ public:
+  explicit ImprovedSparseAStar(ImprovedSparseAStarOptions options = {});
+
+  std::string_view name() const override { return "improved-sparse-astar"; }
+  std::vector<PlannerParameter> parameters() const override;
+  PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) override;
+
+  const ImprovedSparseAStarOptions& options() const noexcept { return options_; }
+
+  // The stages on their own, for tests and ablation; each keeps start and goal.
+  /// Stage (a): indices of the feature points of `path` (first and last always).
+  static std::vector<std::size_t> feature_point_indices(std::span<const Vec3> path,
+                                                        double tolerance_m);
+  /// Stage (b): removes redundant points in place.
+  static void reject_redundant_points(const PlanningProblem& problem, std::vector<Vec3>& points);
+  /// Stage (c): l_min repair and terrain-following subdivision, in place.
+  static void secondary_optimisation(const PlanningProblem& problem, std::vector<Vec3>& points,
+                                     bool follow_terrain, double terrain_clearance_m);
+
+ private:
+  ImprovedSparseAStarOptions options_;
+  SparseAStar sparse_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,66 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/planners/global_planner.hpp"
+
+namespace uavplan {
+
+/// Tuning of the sparse A* search (SPEC §6.1). Lengths in metres. Values left unset are
+/// derived from the vehicle at plan time (documented per field); parameters() reports an
+/// unset value as 0.
+struct SparseAStarOptions {
+  /// Headings in the fan around the parent heading, spread evenly over
+  /// [-theta_max, +theta_max]. Odd, so that flying straight on is always a child.
+  int heading_branches = 7;
+  /// Climb angles spread evenly over [-phi_max, +phi_max]. Odd, so level flight is a child.
+  int climb_branches = 5;
+  /// 3D length of every edge; unset = the vehicle's l_min (eq. 3), the paper's choice.
+  std::optional<double> step_length_m;
+  /// Duplicate-detection cell, horizontal side; unset = the step. Half the step finds a
+  /// slightly shorter sparse path on the paper mountain (43.7 vs 44.4 km) for about 4x
+  /// the expansions; after the improvement stages both give 43.2 km.
+  std::optional<double> cell_xy_m;
+  /// Duplicate-detection cell, vertical side.
+  double cell_z_m = 100.0;
+  /// Heading bins of the duplicate key over 360 deg; unset = one per fan spacing, so
+  /// every heading the fan can reach has its own bin.
+  std::optional<int> heading_bins;
+  /// A node this close to the goal (3D) tries a direct final leg into it; unset =
+  /// 1.5 x step, so the last leg is never much longer than the others.
+  std::optional<double> goal_radius_m;
+};
+
+/// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,
+/// children only inside the manoeuvre envelope (a heading fan within +-theta_max and climb
+/// angles within +-phi_max at step l_min), pruned at once by the validator's segment check
+/// (clearance, no-fly zones, ceiling, map bounds) and by the range bound
+/// g_length + |child - goal| > l_max. Edge cost is the cost model's eq. 13 segment cost and
+/// the heuristic its admissible lower bound, so the result is optimal on the discretised
+/// search graph. Without problem.approach_from the first heading is free (any heading at
+/// take-off); with it the first turn is limited like every other one.
+class SparseAStar final : public GlobalPlanner {
+ public:
+  explicit SparseAStar(SparseAStarOptions options = {});
+  ~SparseAStar() override;
+  SparseAStar(SparseAStar&&) noexcept;
+  SparseAStar& operator=(SparseAStar&&) noexcept;
+
+  std::string_view name() const override { return "sparse-astar"; }
+  std::vector<PlannerParameter> parameters() const override;
+  /// Throws std::invalid_argument for options that make no sense (even branch counts,
+  /// non-positive lengths).
+  PlanResult plan(const PlanningProblem& problem, const PlannerOptions& options) override;
+
+  const SparseAStarOptions& options() const noexcept { return options_; }
+
+ private:
+  struct Workspace;
+  SparseAStarOptions options_;
+  // The search's node storage and open list, kept between plans so re-planning reuses them.
+  std::unique_ptr<Workspace> workspace_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,32 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "uavplan/core/vec.hpp"
+#include "uavplan/scenario/pop_up_event.hpp"
+
+namespace uavplan {
+
+/// Decides when each pop-up event becomes known to the vehicle (SPEC §8): it exists from
+/// appear_time_s on; a Sensor event is detected once the vehicle is within sensor_range_m
+/// horizontally of its anchor, a Broadcast event at its appear time wherever the vehicle
+/// is. Each event is reported once.
+class EventMonitor {
+ public:
+  EventMonitor(std::span<const PopUpEvent> events, double sensor_range_m);
+
+  /// Indices (into the events given) newly known at this time and position, in order.
+  std::vector<std::size_t> poll(double time_s, const Vec3& position);
+  /// Horizontal distance from the position to the event's anchor, metres.
+  double distance_m(std::size_t index, const Vec3& position) const;
+  bool known(std::size_t index) const { return known_[index]; }
+  std::size_t pending() const noexcept;
+
+ private:
+  std::span<const PopUpEvent> events_;
+  double sensor_range_m_;
+  std::vector<bool> known_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,181 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/core/trajectory.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/local/local_replanner.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/planners/global_planner.hpp"
+#include "uavplan/scenario/pop_up_event.hpp"
+#include "uavplan/sim/waypoint_guidance.hpp"
+#include "uavplan/vehicle/vehicle_limits.hpp"
+
+namespace uavplan {
+
+/// Options of the flight simulation (docs/simulation.md). Zero means "derive from the
+/// vehicle" where stated.
+struct SimulationOptions {
+  /// Fixed integration and event-polling step of simulated time, seconds.
+  double time_step_s = 0.5;
+  /// Simulated-time limit; zero: 3 x l_max / V.
+  double time_limit_s = 0.0;
+  /// Guidance carrot distance; zero: the turn radius V / eta (at least 4 steps of flight).
+  double lookahead_m = 0.0;
+  /// Waypoint acceptance radius; zero: 2 steps of flight.
+  double acceptance_radius_m = 0.0;
+  /// The mission ends when the vehicle comes this close (3D) to the goal, metres.
+  double goal_radius_m = 100.0;
+  /// The detour starts this much flight time ahead of the vehicle (covers the replanner's
+  /// latency and the turn onto the detour), seconds.
+  double replan_lead_time_s = 4.0;
+  /// Replan also when a new threat adds more exposure (integral of p, metres) to the
+  /// remaining plan than this fraction of the remaining plan's length, although the plan
+  /// stays feasible.
+  double exposure_threshold_fraction = 0.05;
+  /// Wall-clock budget handed to the local replanner per attempt, seconds.
+  double local_time_budget_s = 0.05;
+  /// Local goals tried, each one waypoint farther than the last, before giving up locally.
+  std::size_t max_local_goal_tries = 4;
+  /// A local goal must lie this far (horizontally) outside the new obstacle's footprint;
+  /// zero: l_min.
+  double influence_margin_m = 0.0;
+  /// A threat's footprint is where its probability is at least this (eq. 10 tails are
+  /// long: a height cutoff would reach across the map).
+  double threat_influence_probability = 0.1;
+  /// When every local attempt fails, re-plan from the local start to the goal with the
+  /// global planner (if one is given).
+  bool global_fallback = true;
+  PlannerOptions global_fallback_options{10.0, 2'000'000};
+  /// Recorded trajectory keeps every k-th step (the last state is always kept).
+  std::size_t record_every = 1;
+};
+
+enum class MissionStatus { GoalReached, MissedGoal, TimeLimit, Crashed };
+std::string_view to_string(MissionStatus status) noexcept;
+
+/// A pop-up event as the vehicle learnt of it.
+struct DetectionRecord {
+  std::string name;
+  std::string kind;       ///< "threat" or "no-fly zone"
+  std::string detection;  ///< "sensor" or "broadcast"
+  double time_s = 0.0;
+  Vec3 position = Vec3::Zero();
+  double distance_m = 0.0;  ///< horizontal distance to the event's anchor
+  /// What the check of the remaining plan decided: "none" (unaffected), "replanned",
+  /// "replan-failed".
+  std::string action;
+  /// Added exposure of the remaining plan caused by this detection batch, metres.
+  double added_exposure_m = 0.0;
+  std::size_t violations = 0;  ///< safety violations found on the remaining plan
+};
+
+/// One call of a replanner (local, or the global fallback) for one replanning event.
+struct ReplanAttempt {
+  std::string planner;  ///< the replanner's name
+  bool global = false;
+  std::size_t goal_index = 0;  ///< index of the local goal in the plan of that moment
+  Vec3 local_goal = Vec3::Zero();
+  double max_length_m = 0.0;
+  std::string status;
+  std::string stop_reason;
+  double latency_s = 0.0;  ///< wall time of the call
+  std::size_t iterations = 0;
+  std::size_t evaluations = 0;
+  CostBreakdown detour_cost;
+  std::size_t detour_points = 0;
+  bool accepted = false;
+  std::string reason;  ///< why accepted or rejected
+};
+
+/// One replanning event (SPEC §8): what caused it, where, and each attempt.
+struct ReplanRecord {
+  std::size_t index = 0;
+  double time_s = 0.0;
+  Vec3 position = Vec3::Zero();
+  std::vector<std::string> causes;  ///< names of the events detected in this batch
+  std::vector<std::string> cause_kinds;
+  std::string trigger;  ///< the violations or the exposure that made the plan unacceptable
+  Vec3 local_start = Vec3::Zero();
+  Vec3 approach_from = Vec3::Zero();
+  double lead_distance_m = 0.0;  ///< plan length from the vehicle to the local start
+  std::vector<ReplanAttempt> attempts;
+  bool accepted = false;
+  std::string reason;
+  /// The accepted attempt's figures (zeros when none was accepted).
+  double latency_s = 0.0;  ///< sum over the attempts: time to the decision
+  std::size_t iterations = 0;
+  CostBreakdown detour_cost;
+  CostBreakdown replaced_cost;  ///< the part of the old plan it replaced, on the new map
+  /// The decision came later than the lead time allowed (wall latency > lead time).
+  bool late = false;
+};
+
+struct SimulationResult {
+  MissionStatus status = MissionStatus::TimeLimit;
+  std::string reason;
+  /// Flown states in time: x, y, z and the columns t, yaw, pitch, yaw_rate, pitch_rate
+  /// (radians, radians per second) and target (the waypoint index being flown to).
+  Trajectory flown;
+  std::vector<Vec3> reference;
+  /// The reference with every accepted detour spliced in.
+  std::vector<Vec3> final_waypoints;
+  std::vector<DetectionRecord> detections;
+  std::vector<ReplanRecord> replans;
+  /// Validator verdicts against the final map (everything known at the end), l_max of the
+  /// mission. The flown path's verdict leaves out eq. 3: its samples are not waypoints.
+  ValidationReport final_waypoints_verdict;
+  ValidationReport flown_verdict;
+  CostBreakdown final_waypoints_cost;
+  CostBreakdown flown_cost;
+  double flight_time_s = 0.0;
+  double flown_length_m = 0.0;
+  /// Largest horizontal distance between the vehicle and the plan it was following.
+  double max_cross_track_m = 0.0;
+  /// Largest altitude difference (vehicle minus plan at the projection), both signs.
+  double max_above_plan_m = 0.0;
+  double max_below_plan_m = 0.0;
+  double max_range_m = 0.0;
+  std::shared_ptr<const EquivalentDigitalMap> final_map;
+
+  /// The goal was reached and the flown path passes the validator against the final map.
+  bool success() const noexcept {
+    return status == MissionStatus::GoalReached && flown_verdict.feasible();
+  }
+};
+
+/// Flies a reference trajectory in simulated time (SPEC §8): point-mass kinematics of
+/// eq. 2 under WaypointGuidance, pop-up events through an EventMonitor, and the
+/// replanning state machine (detect -> fuse into the map -> check the rest of the plan ->
+/// local replan -> validate -> splice). The initial map is copied; the result holds the
+/// final one.
+class FlightSimulator {
+ public:
+  FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle,
+                  CostWeights weights, SimulationOptions options = {});
+
+  /// reference: the global plan (start .. goal). local: the replanner (nullptr: never
+  /// replan, fly through). fallback: the global planner used when every local attempt
+  /// fails (nullptr: none). seed: every random choice of the replanners derives from it.
+  SimulationResult run(std::span<const Vec3> reference, std::span<const PopUpEvent> events,
+                       LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed) const;
+
+  const SimulationOptions& options() const noexcept { return options_; }
+
+ private:
+  const EquivalentDigitalMap& initial_map_;
+  VehicleLimits vehicle_;
+  CostWeights weights_;
+  SimulationOptions options_;
+};
+
+/// Seed of the replanner for replanning event `event_index`, attempt `attempt`.
+std::uint64_t replan_seed(std::uint64_t mission_seed, std::size_t event_index, std::size_t attempt) noexcept;
+
+}  // namespace uavplan

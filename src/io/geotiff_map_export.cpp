@@ -1,0 +1,152 @@
+#include "uavplan/io/geotiff_map_export.hpp"
+
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+
+namespace uavplan {
+
+namespace {
+
+// Same node count rule as HeightGrid: one past the far edge when the extent is not a
+// whole number of pixels, so the raster covers the whole map.
+std::size_t pixel_count(double extent_m, double pixel_m) {
+  return static_cast<std::size_t>(std::ceil(extent_m / pixel_m - 1e-9)) + 1;
+}
+
+struct DatasetCloser {
+  void operator()(GDALDataset* ds) const noexcept { GDALClose(GDALDataset::ToHandle(ds)); }
+};
+
+const char* band_name(int band) {
+  switch (static_cast<MapBand>(band)) {
+    case MapBand::FusedHeight: return "fused_height_m";
+    case MapBand::Terrain: return "terrain_height_m";
+    case MapBand::ThreatHeight: return "threat_height_m";
+    case MapBand::ThreatProbability: return "threat_probability";
+    case MapBand::NoFlyMask: return "no_fly_mask";
+  }
+  return "";
+}
+
+float band_value(const EquivalentDigitalMap& map, int band, double x, double y) {
+  switch (static_cast<MapBand>(band)) {
+    case MapBand::FusedHeight: return static_cast<float>(map.obstacle_height_m(x, y));
+    case MapBand::Terrain: return static_cast<float>(map.ground_height_m(x, y));
+    case MapBand::ThreatHeight: return static_cast<float>(map.threat_height_m(x, y));
+    case MapBand::ThreatProbability:
+      return static_cast<float>(map.threat_probability(Vec3(x, y, map.obstacle_height_m(x, y))));
+    case MapBand::NoFlyMask:
+      for (const auto& zone : map.spec().no_fly_zones)
+        if (zone.contains_horizontal(Vec2(x, y))) return 1.0f;
+      return 0.0f;
+  }
+  return 0.0f;
+}
+
+void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout) {
+  std::vector<float> row_values(layout.columns);
+  for (int band = 1; band <= map_band_count; ++band) {
+    GDALRasterBand* raster = ds.GetRasterBand(band);
+    raster->SetDescription(band_name(band));
+    if (band <= static_cast<int>(MapBand::ThreatHeight)) raster->SetUnitType("m");
+    for (std::size_t row = 0; row < layout.rows; ++row) {
+      const double y = layout.centre_y_m(row);
+      for (std::size_t col = 0; col < layout.columns; ++col)
+        row_values[col] = band_value(map, band, layout.centre_x_m(col), y);
+      if (raster->RasterIO(GF_Write, 0, static_cast<int>(row), static_cast<int>(layout.columns), 1,
+                           row_values.data(), static_cast<int>(layout.columns), 1, GDT_Float32, 0,
+                           0, nullptr) != CE_None)
+        throw std::runtime_error(std::string("writing band failed: ") + CPLGetLastErrorMsg());
+    }
+  }
+}
+
+void georeference(GDALDataset& ds, const GeoTiffMapLayout& layout, const GeoOrigin& origin) {
+  std::array<double, 6> transform = layout.geotransform();
+  ds.SetGeoTransform(transform.data());
+  const LocalGeodeticFrame frame(origin);
+  OGRSpatialReference srs;
+  if (srs.importFromProj4(frame.proj_string().c_str()) != OGRERR_NONE)
+    throw std::runtime_error("cannot build the local frame's CRS");
+  srs.SetProjCS("uavplan local frame (orthographic at the origin)");
+  if (ds.SetSpatialRef(&srs) != CE_None)
+    throw std::runtime_error(std::string("cannot set the CRS: ") + CPLGetLastErrorMsg());
+  char value[64];
+  std::snprintf(value, sizeof value, "%.12g", origin.latitude_deg);
+  ds.SetMetadataItem("UAVPLAN_ORIGIN_LATITUDE_DEG", value);
+  std::snprintf(value, sizeof value, "%.12g", origin.longitude_deg);
+  ds.SetMetadataItem("UAVPLAN_ORIGIN_LONGITUDE_DEG", value);
+  std::snprintf(value, sizeof value, "%.12g", origin.altitude_m);
+  ds.SetMetadataItem("UAVPLAN_ORIGIN_ALTITUDE_M", value);
+  ds.SetMetadataItem("UAVPLAN_VERTICAL_REFERENCE",
+                     "metres above the map datum (local z); AMSL = value + UAVPLAN_ORIGIN_ALTITUDE_M");
+  ds.SetMetadataItem("AREA_OR_POINT", "Area");
+}
+
+}  // namespace
+
+GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
+                                    const GeoTiffMapOptions& options) {
+  const double s = options.pixel_size_m.value_or(map.resolution_m());
+  if (!std::isfinite(s) || s <= 0.0)
+    throw InputError("", "--resolution", "the pixel size must be a positive number of metres");
+  const MapBounds& b = map.bounds();
+  GeoTiffMapLayout layout;
+  layout.pixel_size_m = s;
+  layout.columns = pixel_count(b.width_m(), s);
+  layout.rows = pixel_count(b.depth_m(), s);
+  if (double(layout.columns) * double(layout.rows) > EquivalentDigitalMap::max_grid_nodes)
+    throw InputError("", "--resolution", "the pixel size gives more pixels than a map grid may hold");
+  layout.x_first_centre_m = b.x_min_m;
+  layout.y_top_centre_m = b.y_min_m + double(layout.rows - 1) * s;
+  return layout;
+}
+
+void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
+                       const GeoOrigin& origin, const GeoTiffMapOptions& options) {
+  const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
+  GDALAllRegister();
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+  if (driver == nullptr) throw std::runtime_error(path.string() + ": GDAL has no GTiff driver");
+
+  std::filesystem::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  try {
+    const char* create_options[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", nullptr};
+    CPLErrorReset();
+    {
+      std::unique_ptr<GDALDataset, DatasetCloser> ds(driver->Create(
+          tmp.c_str(), static_cast<int>(layout.columns), static_cast<int>(layout.rows),
+          map_band_count, GDT_Float32, const_cast<char**>(create_options)));
+      if (!ds) throw std::runtime_error(std::string("cannot create: ") + CPLGetLastErrorMsg());
+      georeference(*ds, layout, origin);
+      fill(*ds, map, layout);
+      ds->FlushCache();
+    }
+    if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal)
+      throw std::runtime_error(CPLGetLastErrorMsg());
+    std::filesystem::rename(tmp, path);
+  } catch (const InputError&) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw;
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace uavplan

@@ -1,0 +1,684 @@
+#include "uavplan/io/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <new>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/polygon.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace uavplan {
+
+namespace {
+
+// Caps that keep a hostile or mistyped file from exhausting memory or time. They are far
+// above any real mission (a city district has a few thousand buildings).
+constexpr std::size_t max_list_items = 10'000;      // peaks, threats, zones, events
+constexpr std::size_t max_buildings = 200'000;
+constexpr std::size_t max_polygon_vertices = 10'000;
+constexpr double max_abs_coordinate_m = 1.0e8;      // 100,000 km: beyond any local frame
+constexpr std::uintmax_t max_file_bytes = 64u << 20;
+constexpr int supported_format_version = 1;
+
+constexpr double deg_to_rad = std::numbers::pi / 180.0;
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string indexed(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Undefined: break;
+  }
+  return "nothing";
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+/// Strict typed access to a YAML tree: every failure names the file, the dotted field
+/// path and the reason.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
+    throw InputError(file_, path, reason);
+  }
+
+  /// The node must be a mapping whose keys are all in `allowed`, without duplicates.
+  void expect_map(const YAML::Node& n, const std::string& path,
+                  std::initializer_list<std::string_view> allowed) const {
+    if (!n.IsMap()) fail(path, "expected a mapping, got " + describe(n));
+    std::set<std::string> seen;
+    for (const auto& entry : n) {
+      if (!entry.first.IsScalar()) fail(path, "keys must be plain names");
+      const std::string& key = entry.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(join(path, key), "unknown field (allowed here: " + list + ")");
+      }
+      if (!seen.insert(key).second) fail(join(path, key), "field given twice");
+    }
+  }
+
+  static bool has(const YAML::Node& map, const char* key) { return bool(map[key]); }
+
+  YAML::Node required(const YAML::Node& map, const std::string& path, const char* key) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(join(path, key), "missing required field");
+    return n;
+  }
+
+  std::vector<YAML::Node> list(const YAML::Node& n, const std::string& path,
+                               std::size_t max_items) const {
+    if (!n.IsSequence()) fail(path, "expected a list, got " + describe(n));
+    if (n.size() > max_items) {
+      fail(path, "has " + std::to_string(n.size()) + " items, more than the limit of " +
+                     std::to_string(max_items));
+    }
+    return {n.begin(), n.end()};
+  }
+
+  double number(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(path, "expected a number, got " + describe(n));
+    // A quoted scalar ("100") is text in YAML; numbers must be written plain.
+    if (n.Tag() == "!") fail(path, "expected a number, got the quoted text " + describe(n));
+    std::string_view s = n.Scalar();
+    const std::string_view original = s;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (is_special_float(s)) fail(path, "must be a finite number, got '" + std::string(original) + "'");
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ptr != s.data() + s.size()) {
+      fail(path, "expected a number, got '" + std::string(original) + "'");
+    }
+    if (ec == std::errc::result_out_of_range || !std::isfinite(v)) {
+      fail(path, "must be a finite number, got '" + std::string(original) + "'");
+    }
+    if (ec != std::errc()) fail(path, "expected a number, got '" + std::string(original) + "'");
+    return v;
+  }
+
+  double number(const YAML::Node& map, const std::string& path, const char* key) const {
+    return number(required(map, path, key), join(path, key));
+  }
+
+  double number_or(const YAML::Node& map, const std::string& path, const char* key,
+                   double fallback) const {
+    return has(map, key) ? number(map[key], join(path, key)) : fallback;
+  }
+
+  double positive(const YAML::Node& map, const std::string& path, const char* key) const {
+    return check_positive(number(map, path, key), join(path, key));
+  }
+
+  double positive_or(const YAML::Node& map, const std::string& path, const char* key,
+                     double fallback) const {
+    return has(map, key) ? check_positive(number(map[key], join(path, key)), join(path, key))
+                         : fallback;
+  }
+
+  double check_positive(double v, const std::string& path) const {
+    if (!(v > 0.0)) fail(path, "must be greater than 0, got " + format_number(v));
+    return v;
+  }
+
+  double check_non_negative(double v, const std::string& path) const {
+    if (v < 0.0) fail(path, "must not be negative, got " + format_number(v));
+    return v;
+  }
+
+  double coordinate(const YAML::Node& map, const std::string& path, const char* key) const {
+    return check_coordinate(number(map, path, key), join(path, key));
+  }
+
+  double check_coordinate(double v, const std::string& path) const {
+    if (std::abs(v) > max_abs_coordinate_m) {
+      fail(path, "magnitude " + format_number(v) + " m is beyond the limit of " +
+                     format_number(max_abs_coordinate_m) + " m");
+    }
+    return v;
+  }
+
+  /// Angle in degrees in (0, max_deg], returned in radians.
+  double angle_deg(const YAML::Node& map, const std::string& path, const char* key,
+                   double fallback_rad, double max_deg) const {
+    if (!has(map, key)) return fallback_rad;
+    const double deg = number(map[key], join(path, key));
+    if (!(deg > 0.0) || deg > max_deg) {
+      fail(join(path, key), "must be in (0, " + format_number(max_deg) + "] degrees, got " +
+                                format_number(deg));
+    }
+    return deg * deg_to_rad;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(path, "expected a text value, got " + describe(n));
+    return n.Scalar();
+  }
+
+  std::string text_or(const YAML::Node& map, const std::string& path, const char* key,
+                      std::string fallback) const {
+    return has(map, key) ? text(map[key], join(path, key)) : std::move(fallback);
+  }
+
+  std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar() || n.Tag() == "!") {
+      fail(path, "expected a non-negative integer, got " + describe(n));
+    }
+    const std::string& s = n.Scalar();
+    std::uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
+      fail(path, "expected a non-negative integer (at most 2^64 - 1), got '" + s + "'");
+    }
+    return v;
+  }
+
+  Vec2 point2(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence() || n.size() != 2) {
+      fail(path, "expected a vertex [x_m, y_m], got " + describe(n));
+    }
+    return {check_coordinate(number(n[0], path + "[0]"), path + "[0]"),
+            check_coordinate(number(n[1], path + "[1]"), path + "[1]")};
+  }
+
+  std::vector<Vec2> polygon(const YAML::Node& n, const std::string& path) const {
+    std::vector<Vec2> ring;
+    for (const YAML::Node& v : list(n, path, max_polygon_vertices)) {
+      ring.push_back(point2(v, indexed(path, ring.size())));
+    }
+    // A repeated closing vertex is allowed (the point test accepts closed rings).
+    std::size_t distinct = ring.size();
+    if (distinct > 1 && ring.front() == ring.back()) --distinct;
+    if (distinct < 3) {
+      fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(distinct));
+    }
+    double twice_area = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2& a = ring[i];
+      const Vec2& b = ring[(i + 1) % ring.size()];
+      twice_area += a.x() * b.y() - b.x() * a.y();
+    }
+    if (!(std::abs(twice_area) > 0.0)) fail(path, "polygon has zero area");
+    return ring;
+  }
+
+  const std::string& file() const noexcept { return file_; }
+
+ private:
+  static bool is_special_float(std::string_view s) {
+    if (!s.empty() && s.front() == '-') s.remove_prefix(1);
+    for (std::string_view special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "nan", "NaN",
+                                     "inf", "Inf", "infinity", "Infinity"}) {
+      if (s == special) return true;
+    }
+    return false;
+  }
+
+  std::string file_;
+};
+
+// ---------------------------------------------------------------------------------------
+// Map layers
+
+MapBounds read_bounds(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
+  MapBounds b{r.coordinate(n, path, "x_min_m"), r.coordinate(n, path, "x_max_m"),
+              r.coordinate(n, path, "y_min_m"), r.coordinate(n, path, "y_max_m")};
+  if (!(b.x_max_m > b.x_min_m)) {
+    r.fail(join(path, "x_max_m"), "must be greater than x_min_m (" + format_number(b.x_min_m) + ")");
+  }
+  if (!(b.y_max_m > b.y_min_m)) {
+    r.fail(join(path, "y_max_m"), "must be greater than y_min_m (" + format_number(b.y_min_m) + ")");
+  }
+  return b;
+}
+
+BaseTerrain read_base_terrain(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"a", "b", "c", "d", "e", "f", "g", "scale_m", "offset"});
+  BaseTerrain t;
+  t.a = r.number(n, path, "a");
+  t.b = r.number(n, path, "b");
+  t.c = r.number(n, path, "c");
+  t.d = r.number(n, path, "d");
+  t.e = r.number(n, path, "e");
+  t.f = r.number(n, path, "f");
+  t.g = r.number(n, path, "g");
+  t.scale_m = r.number_or(n, path, "scale_m", 1.0);
+  t.offset = r.number_or(n, path, "offset", 0.0);
+  return t;
+}
+
+Peak read_peak(const Reader& r, const YAML::Node& n, const std::string& path, std::size_t i) {
+  r.expect_map(n, path, {"name", "x_m", "y_m", "height_m", "x_decay_m", "y_decay_m"});
+  Peak p;
+  p.name = r.text_or(n, path, "name", "peak " + std::to_string(i));
+  p.x_m = r.coordinate(n, path, "x_m");
+  p.y_m = r.coordinate(n, path, "y_m");
+  p.height_m = r.check_non_negative(r.number(n, path, "height_m"), join(path, "height_m"));
+  p.x_decay_m = r.positive(n, path, "x_decay_m");
+  p.y_decay_m = r.positive(n, path, "y_decay_m");
+  return p;
+}
+
+Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path,
+                   const std::string& default_name) {
+  r.expect_map(n, path, {"name", "x_m", "y_m", "alpha", "b", "c", "d", "n"});
+  Threat t;
+  t.name = r.text_or(n, path, "name", default_name);
+  t.x_m = r.coordinate(n, path, "x_m");
+  t.y_m = r.coordinate(n, path, "y_m");
+  t.alpha = r.positive(n, path, "alpha");
+  t.b = r.positive(n, path, "b");
+  t.c = r.positive(n, path, "c");
+  t.d = r.positive(n, path, "d");
+  t.n = r.positive(n, path, "n");
+  return t;
+}
+
+Building read_building(const Reader& r, const YAML::Node& n, const std::string& path,
+                       std::size_t i) {
+  r.expect_map(n, path, {"name", "footprint", "x_m", "y_m", "width_m", "depth_m", "height_m"});
+  Building b;
+  b.name = r.text_or(n, path, "name", "building " + std::to_string(i));
+  b.height_m = r.number(n, path, "height_m");
+  const bool box = Reader::has(n, "x_m") || Reader::has(n, "y_m") || Reader::has(n, "width_m") ||
+                   Reader::has(n, "depth_m");
+  if (Reader::has(n, "footprint")) {
+    if (box) r.fail(path, "give either footprint or the box fields x_m, y_m, width_m, depth_m, not both");
+    b.footprint = r.polygon(n["footprint"], join(path, "footprint"));
+    return b;
+  }
+  if (!box) r.fail(join(path, "footprint"), "missing: give footprint or x_m, y_m, width_m, depth_m");
+  const double x = r.coordinate(n, path, "x_m");
+  const double y = r.coordinate(n, path, "y_m");
+  const double hw = r.positive(n, path, "width_m") / 2.0;
+  const double hd = r.positive(n, path, "depth_m") / 2.0;
+  b.footprint = {{x - hw, y - hd}, {x + hw, y - hd}, {x + hw, y + hd}, {x - hw, y + hd}};
+  return b;
+}
+
+NoFlyZone read_no_fly_zone(const Reader& r, const YAML::Node& n, const std::string& path,
+                           const std::string& default_name) {
+  r.expect_map(n, path, {"name", "circle", "polygon", "floor_m", "ceiling_m"});
+  NoFlyZone z;
+  z.name = r.text_or(n, path, "name", default_name);
+  const bool circle = Reader::has(n, "circle");
+  const bool polygon = Reader::has(n, "polygon");
+  if (circle == polygon) r.fail(path, "give exactly one of circle or polygon");
+  if (circle) {
+    const std::string cpath = join(path, "circle");
+    const YAML::Node c = n["circle"];
+    r.expect_map(c, cpath, {"x_m", "y_m", "radius_m"});
+    z.shape = NoFlyZone::Shape::Circle;
+    z.centre = {r.coordinate(c, cpath, "x_m"), r.coordinate(c, cpath, "y_m")};
+    z.radius_m = r.positive(c, cpath, "radius_m");
+  } else {
+    z.shape = NoFlyZone::Shape::Polygon;
+    z.polygon = r.polygon(n["polygon"], join(path, "polygon"));
+  }
+  z.floor_m = r.number_or(n, path, "floor_m", z.floor_m);
+  z.ceiling_m = r.number_or(n, path, "ceiling_m", z.ceiling_m);
+  if (!(z.floor_m < z.ceiling_m)) {
+    r.fail(join(path, "floor_m"), "must be below ceiling_m (" + format_number(z.ceiling_m) + ")");
+  }
+  return z;
+}
+
+MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "base_terrain", "peaks",
+                         "threats", "buildings", "no_fly_zones"});
+  MapSpec spec;
+  spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
+  spec.resolution_m = r.positive(n, path, "resolution_m");
+  if (spec.resolution_m > std::min(spec.bounds.width_m(), spec.bounds.depth_m())) {
+    r.fail(join(path, "resolution_m"), "is larger than the map itself (" +
+                                           format_number(spec.bounds.width_m()) + " m x " +
+                                           format_number(spec.bounds.depth_m()) + " m)");
+  }
+  const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
+  if (!(nodes <= EquivalentDigitalMap::max_grid_nodes)) {
+    r.fail(join(path, "resolution_m"),
+           "the map grid would have " + format_number(nodes) + " nodes, more than the limit of " +
+               format_number(EquivalentDigitalMap::max_grid_nodes) +
+               "; use a coarser resolution or a smaller area");
+  }
+  spec.horizontal_unit_m = r.positive_or(n, path, "horizontal_unit_m", spec.horizontal_unit_m);
+  if (Reader::has(n, "base_terrain")) {
+    spec.base_terrain = read_base_terrain(r, n["base_terrain"], join(path, "base_terrain"));
+  }
+  if (Reader::has(n, "peaks")) {
+    const std::string p = join(path, "peaks");
+    for (const YAML::Node& item : r.list(n["peaks"], p, max_list_items)) {
+      const std::size_t i = spec.peaks.size();
+      spec.peaks.push_back(read_peak(r, item, indexed(p, i), i));
+    }
+  }
+  if (Reader::has(n, "threats")) {
+    const std::string p = join(path, "threats");
+    for (const YAML::Node& item : r.list(n["threats"], p, max_list_items)) {
+      const std::size_t i = spec.threats.size();
+      spec.threats.push_back(read_threat(r, item, indexed(p, i), "threat " + std::to_string(i)));
+    }
+  }
+  if (Reader::has(n, "buildings")) {
+    const std::string p = join(path, "buildings");
+    for (const YAML::Node& item : r.list(n["buildings"], p, max_buildings)) {
+      const std::size_t i = spec.buildings.size();
+      spec.buildings.push_back(read_building(r, item, indexed(p, i), i));
+    }
+  }
+  if (Reader::has(n, "no_fly_zones")) {
+    const std::string p = join(path, "no_fly_zones");
+    for (const YAML::Node& item : r.list(n["no_fly_zones"], p, max_list_items)) {
+      const std::size_t i = spec.no_fly_zones.size();
+      spec.no_fly_zones.push_back(
+          read_no_fly_zone(r, item, indexed(p, i), "no-fly zone " + std::to_string(i)));
+    }
+  }
+  return spec;
+}
+
+// ---------------------------------------------------------------------------------------
+// Vehicle, cost, events, positions
+
+Ceiling read_ceiling(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"reference", "value_m"});
+  Ceiling c;
+  const std::string ref = r.text(r.required(n, path, "reference"), join(path, "reference"));
+  if (ref == "above_datum") {
+    c.reference = Ceiling::Reference::AboveDatum;
+  } else if (ref == "above_ground") {
+    c.reference = Ceiling::Reference::AboveGround;
+  } else {
+    r.fail(join(path, "reference"), "must be above_datum or above_ground, got '" + ref + "'");
+  }
+  c.value_m = r.number(n, path, "value_m");
+  if (c.reference == Ceiling::Reference::AboveGround) r.check_positive(c.value_m, join(path, "value_m"));
+  return c;
+}
+
+VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"speed_mps", "min_leg_length_m", "max_range_m", "max_range_factor",
+                         "min_clearance_m", "max_turn_deg", "max_climb_deg", "ceiling",
+                         "sensor_range_m", "max_yaw_rate_deg_s", "max_pitch_rate_deg_s"});
+  VehicleLimits v;
+  v.speed_mps = r.positive_or(n, path, "speed_mps", v.speed_mps);
+  v.min_leg_length_m = r.positive_or(n, path, "min_leg_length_m", v.min_leg_length_m);
+  if (Reader::has(n, "max_range_m") && Reader::has(n, "max_range_factor")) {
+    r.fail(join(path, "max_range_m"), "give either max_range_m or max_range_factor, not both");
+  }
+  if (Reader::has(n, "max_range_m")) v.max_range_m = r.positive(n, path, "max_range_m");
+  v.max_range_factor = r.number_or(n, path, "max_range_factor", v.max_range_factor);
+  if (!(v.max_range_factor >= 1.0)) {
+    r.fail(join(path, "max_range_factor"),
+           "must be at least 1 (no path is shorter than the straight line), got " +
+               format_number(v.max_range_factor));
+  }
+  if (Reader::has(n, "min_clearance_m")) {
+    v.min_clearance_m =
+        r.check_non_negative(r.number(n["min_clearance_m"], join(path, "min_clearance_m")),
+                             join(path, "min_clearance_m"));
+  }
+  v.max_turn_rad = r.angle_deg(n, path, "max_turn_deg", v.max_turn_rad, 180.0);
+  v.max_climb_rad = r.angle_deg(n, path, "max_climb_deg", v.max_climb_rad, 90.0);
+  if (Reader::has(n, "ceiling")) v.ceiling = read_ceiling(r, n["ceiling"], join(path, "ceiling"));
+  v.sensor_range_m = r.positive_or(n, path, "sensor_range_m", v.sensor_range_m);
+  if (Reader::has(n, "max_yaw_rate_deg_s")) {
+    v.max_yaw_rate_radps = r.positive(n, path, "max_yaw_rate_deg_s") * deg_to_rad;
+  }
+  if (Reader::has(n, "max_pitch_rate_deg_s")) {
+    v.max_pitch_rate_radps = r.positive(n, path, "max_pitch_rate_deg_s") * deg_to_rad;
+  }
+  return v;
+}
+
+CostWeights read_cost(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"w_length", "w_exposure"});
+  CostWeights w;
+  // w_length > 0 keeps w1 x distance an informative admissible heuristic for A*.
+  w.length = r.positive_or(n, path, "w_length", w.length);
+  if (Reader::has(n, "w_exposure")) {
+    w.exposure = r.check_non_negative(r.number(n["w_exposure"], join(path, "w_exposure")),
+                                      join(path, "w_exposure"));
+  }
+  return w;
+}
+
+Vec3 read_position(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"x_m", "y_m", "z_m"});
+  return {r.coordinate(n, path, "x_m"), r.coordinate(n, path, "y_m"),
+          r.coordinate(n, path, "z_m")};
+}
+
+GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"latitude_deg", "longitude_deg", "altitude_m"});
+  GeoOrigin o;
+  o.latitude_deg = r.number(n, path, "latitude_deg");
+  if (std::abs(o.latitude_deg) > 90.0) r.fail(join(path, "latitude_deg"), "must be in [-90, 90]");
+  o.longitude_deg = r.number(n, path, "longitude_deg");
+  if (std::abs(o.longitude_deg) > 180.0) {
+    r.fail(join(path, "longitude_deg"), "must be in [-180, 180]");
+  }
+  o.altitude_m = r.number_or(n, path, "altitude_m", 0.0);
+  if (std::abs(o.altitude_m) > 1.0e5) r.fail(join(path, "altitude_m"), "must be within 100 km of sea level");
+  return o;
+}
+
+PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& path,
+                      std::size_t i, const MapBounds& bounds) {
+  r.expect_map(n, path, {"name", "appear_time_s", "detection", "threat", "no_fly_zone"});
+  PopUpEvent e;
+  e.name = r.text_or(n, path, "name", "event " + std::to_string(i));
+  e.appear_time_s =
+      r.check_non_negative(r.number_or(n, path, "appear_time_s", 0.0), join(path, "appear_time_s"));
+  const std::string detection = r.text_or(n, path, "detection", "sensor");
+  if (detection == "sensor") {
+    e.detection = PopUpEvent::Detection::Sensor;
+  } else if (detection == "broadcast") {
+    e.detection = PopUpEvent::Detection::Broadcast;
+  } else {
+    r.fail(join(path, "detection"), "must be sensor or broadcast, got '" + detection + "'");
+  }
+  const bool threat = Reader::has(n, "threat");
+  const bool zone = Reader::has(n, "no_fly_zone");
+  if (threat == zone) r.fail(path, "give exactly one of threat or no_fly_zone");
+  if (threat) {
+    e.threat = read_threat(r, n["threat"], join(path, "threat"), e.name);
+  } else {
+    e.no_fly_zone = read_no_fly_zone(r, n["no_fly_zone"], join(path, "no_fly_zone"), e.name);
+  }
+  const Vec2 anchor = e.anchor();
+  if (!bounds.contains(anchor.x(), anchor.y())) {
+    r.fail(join(path, threat ? "threat" : "no_fly_zone"),
+           "its centre (" + format_number(anchor.x()) + ", " + format_number(anchor.y()) +
+               ") is outside the map bounds");
+  }
+  return e;
+}
+
+// ---------------------------------------------------------------------------------------
+// Consistency of start and goal with the built map, judged by the validator's own rules.
+
+std::string locate(const Vec3& p) {
+  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) + ")";
+}
+
+/// Why the validator's point check rejects p, or an empty string when it accepts it.
+std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValidator& validator,
+                          const Vec3& p) {
+  if (validator.point_ok(p)) return {};
+  const MapBounds& b = map.bounds();
+  if (!b.contains(p.x(), p.y())) {
+    return "position " + locate(p) + " is outside the map bounds x in [" + format_number(b.x_min_m) +
+           ", " + format_number(b.x_max_m) + "], y in [" + format_number(b.y_min_m) + ", " +
+           format_number(b.y_max_m) + "]";
+  }
+  const VehicleLimits& v = validator.limits();
+  const double ground = map.ground_height_m(p.x(), p.y());
+  if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m) {
+    return "altitude " + format_number(p.z()) + " m is above the ceiling of " +
+           format_number(v.ceiling.value_m) + " m above the datum";
+  }
+  if (v.ceiling.reference == Ceiling::Reference::AboveGround && p.z() - ground > v.ceiling.value_m) {
+    return "altitude " + format_number(p.z() - ground) + " m above ground is above the ceiling of " +
+           format_number(v.ceiling.value_m) + " m above ground";
+  }
+  if (const NoFlyZone* zone = map.no_fly_zone_at(p)) {
+    return "position " + locate(p) + " is inside no-fly zone '" + zone->name + "'";
+  }
+  const double obstacle = map.obstacle_height_m(p.x(), p.y());
+  const double clearance = p.z() - obstacle;
+  if (clearance < v.min_clearance_m) {
+    // Name what the point is too close to: whichever layer sets the equivalent height.
+    std::string what = "the terrain (ground " + format_number(ground) + " m)";
+    const auto building = map.building_height_m(p.x(), p.y());
+    if (building && *building >= obstacle) {
+      std::string name;
+      for (const Building& bd : map.spec().buildings) {
+        if (bd.height_m == *building && point_in_polygon(horizontal(p), bd.footprint)) name = bd.name;
+      }
+      what = "building '" + name + "' (top " + format_number(*building) + " m)";
+    } else if (map.threat_height_m(p.x(), p.y()) > ground) {
+      what = "the threat field (equivalent height " + format_number(obstacle) + " m)";
+    }
+    const std::string relation = clearance < 0.0 ? " is below " : " is only " + format_number(clearance) + " m above ";
+    return "altitude " + format_number(p.z()) + " m" + relation + what +
+           "; vehicle.min_clearance_m requires " + format_number(v.min_clearance_m) + " m";
+  }
+  return "position " + locate(p) + " fails the validator's point check";
+}
+
+void check_consistency(const Reader& r, const Scenario& s) {
+  std::optional<EquivalentDigitalMap> map;
+  try {
+    map.emplace(s.map);
+  } catch (const std::bad_alloc&) {
+    r.fail("map", "not enough memory to build the map grid");
+  } catch (const std::invalid_argument& e) {
+    r.fail("map", e.what());
+  }
+  const TrajectoryValidator validator(*map, s.vehicle);
+  if (const std::string why = point_problem(*map, validator, s.start); !why.empty()) r.fail("start", why);
+  if (const std::string why = point_problem(*map, validator, s.goal); !why.empty()) r.fail("goal", why);
+  const double distance = (s.goal - s.start).norm();
+  if (!(distance > 0.0)) r.fail("goal", "coincides with the start");
+  if (s.vehicle.max_range_m && *s.vehicle.max_range_m < distance) {
+    r.fail("vehicle.max_range_m", "is shorter than the straight-line distance from start to goal (" +
+                                      format_number(distance) + " m)");
+  }
+}
+
+Scenario read_scenario(const YAML::Node& root, const std::string& source) {
+  const Reader r(source);
+  if (!root.IsDefined() || root.IsNull()) r.fail("", "the scenario is empty");
+  r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "map",
+                          "vehicle", "cost", "start", "goal", "events"});
+  if (Reader::has(root, "format_version")) {
+    const std::uint64_t version = r.unsigned_integer(root["format_version"], "format_version");
+    if (version != supported_format_version) {
+      r.fail("format_version", "unsupported version " + std::to_string(version) +
+                                   " (this program reads version " +
+                                   std::to_string(supported_format_version) + ")");
+    }
+  }
+  Scenario s;
+  s.source = source;
+  s.name = r.text_or(root, "", "name", "");
+  s.description = r.text_or(root, "", "description", "");
+  if (Reader::has(root, "seed")) s.seed = r.unsigned_integer(root["seed"], "seed");
+  if (Reader::has(root, "geo_origin")) s.origin = read_geo_origin(r, root["geo_origin"], "geo_origin");
+  s.map = read_map(r, r.required(root, "", "map"), "map");
+  if (Reader::has(root, "vehicle")) s.vehicle = read_vehicle(r, root["vehicle"], "vehicle");
+  if (Reader::has(root, "cost")) s.cost = read_cost(r, root["cost"], "cost");
+  s.start = read_position(r, r.required(root, "", "start"), "start");
+  s.goal = read_position(r, r.required(root, "", "goal"), "goal");
+  if (Reader::has(root, "events")) {
+    for (const YAML::Node& item : r.list(root["events"], "events", max_list_items)) {
+      const std::size_t i = s.events.size();
+      s.events.push_back(read_event(r, item, indexed("events", i), i, s.map.bounds));
+    }
+  }
+  check_consistency(r, s);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    std::string where;
+    if (!e.mark.is_null()) {
+      where = " at line " + std::to_string(e.mark.line + 1) + ", column " +
+              std::to_string(e.mark.column + 1);
+    }
+    throw InputError(source_name, "", "YAML syntax error" + where + ": " + e.msg);
+  }
+  try {
+    return read_scenario(root, source_name);
+  } catch (const YAML::Exception& e) {
+    // Defensive: the reader checks node types first, so this means a yaml-cpp surprise.
+    throw InputError(source_name, "", std::string("malformed YAML structure: ") + e.what());
+  }
+}
+
+Scenario load_scenario_file(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(source, "", "cannot open scenario file (missing or not a regular file)");
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(source, "", "cannot read scenario file: " + ec.message());
+  if (size > max_file_bytes) {
+    throw InputError(source, "", "scenario file is " + std::to_string(size) +
+                                     " bytes, more than the limit of " +
+                                     std::to_string(max_file_bytes));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(source, "", "cannot open scenario file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(source, "", "error while reading scenario file");
+  Scenario s = load_scenario_text(text, source);
+  if (s.name.empty()) s.name = path.stem().string();
+  return s;
+}
+
+Scenario builtin_paper_mountain() {
+  return load_scenario_text(builtin_paper_mountain_yaml(), "<built-in paper-mountain>");
+}
+
+}  // namespace uavplan

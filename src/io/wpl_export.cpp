@@ -1,0 +1,39 @@
+#include "uavplan/io/wpl_export.hpp"
+
+#include <cstdio>
+
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+
+namespace uavplan {
+
+namespace {
+
+constexpr int mav_cmd_nav_waypoint = 16;
+constexpr int mav_frame_global = 0;
+
+void append_item(std::string& out, std::size_t seq, int current, const GeodeticPoint& g) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%zu\t%d\t%d\t%d\t0.000000\t0.000000\t0.000000\t0.000000\t%.8f\t%.8f\t%.6f\t1\n",
+                seq, current, mav_frame_global, mav_cmd_nav_waypoint, g.latitude_deg,
+                g.longitude_deg, g.altitude_m);
+  out += line;
+}
+
+}  // namespace
+
+std::string format_wpl(const Mission& mission) {
+  const LocalGeodeticFrame frame(mission.origin);
+  std::string out = "QGC WPL 110\n";
+  append_item(out, 0, 1, frame.to_geodetic(mission.waypoints.points.front()));
+  for (std::size_t i = 0; i < mission.waypoints.size(); ++i)
+    append_item(out, i + 1, 0, frame.to_geodetic(mission.waypoints.points[i]));
+  return out;
+}
+
+void write_wpl(const std::filesystem::path& path, const Mission& mission) {
+  write_file_atomically(path, format_wpl(mission));
+}
+
+}  // namespace uavplan

@@ -1,0 +1,236 @@
+#include "uavplan/planners/improved_sparse_astar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "uavplan/core/trajectory.hpp"
+#include "uavplan/planners/planner_support.hpp"
+
+namespace uavplan {
+
+namespace {
+
+// Same slack as the validator's length check, so a leg exactly l_min long is accepted.
+constexpr double length_slack_m = 1e-6;
+// A removal must lower J by more than rounding noise, or the loop could cycle on ties.
+constexpr double min_gain = 1e-9;
+
+/// Whether dropping points[i] keeps every constraint of SPEC §4 that the new leg
+/// points[i-1] -> points[i+1] touches: clearance/no-fly/ceiling/bounds (segment_ok), climb,
+/// the turns at both neighbours (and at the ends against approach_from / depart_to), l_min
+/// unless it becomes the last leg, and the range. Returns the drop in J, or nullopt.
+std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<Vec3>& q,
+                                   std::size_t i, double total_length_m, bool require_gain) {
+  const std::size_t n = q.size();
+  if (i == 0 || i + 1 >= n) return std::nullopt;
+  const Vec3& a = q[i - 1];
+  const Vec3& b = q[i];
+  const Vec3& c = q[i + 1];
+  const TrajectoryValidator& v = pb.validator;
+  const double ac = (c - a).norm();
+  const bool becomes_last = i + 2 == n;
+  if (!becomes_last && ac + length_slack_m < pb.vehicle.min_leg_length_m) return std::nullopt;
+  const double new_length = total_length_m - (b - a).norm() - (c - b).norm() + ac;
+  if (new_length > pb.max_range_m + length_slack_m) return std::nullopt;
+  const double gain = pb.cost.segment_cost(a, b) + pb.cost.segment_cost(b, c) -
+                      pb.cost.segment_cost(a, c);
+  if (require_gain && !(gain > min_gain)) return std::nullopt;
+  if (!v.climb_ok(a, c)) return std::nullopt;
+  if (i >= 2) {
+    if (!v.turn_ok(q[i - 2], a, c)) return std::nullopt;
+  } else if (pb.approach_from && !v.turn_ok(*pb.approach_from, a, c)) {
+    return std::nullopt;
+  }
+  if (i + 2 < n) {
+    if (!v.turn_ok(a, c, q[i + 2])) return std::nullopt;
+  } else if (pb.depart_to && !v.turn_ok(a, c, *pb.depart_to)) {
+    return std::nullopt;
+  }
+  if (!v.segment_ok(a, c)) return std::nullopt;
+  return gain;
+}
+
+/// Stage (a) with a safety net: a merged run is re-checked with segment_ok (its samples
+/// fall elsewhere than the original legs'), and kept whole when the check fails.
+std::vector<Vec3> keep_feature_points(const PlanningProblem& pb, const std::vector<Vec3>& path,
+                                      double tolerance_m) {
+  const auto idx = ImprovedSparseAStar::feature_point_indices(path, tolerance_m);
+  std::vector<Vec3> out;
+  out.reserve(idx.size());
+  out.push_back(path[idx.front()]);
+  for (std::size_t k = 1; k < idx.size(); ++k) {
+    const std::size_t i0 = idx[k - 1];
+    const std::size_t i1 = idx[k];
+    if (i1 > i0 + 1 && !pb.validator.segment_ok(path[i0], path[i1])) {
+      for (std::size_t m = i0 + 1; m < i1; ++m) out.push_back(path[m]);
+    }
+    out.push_back(path[i1]);
+  }
+  return out;
+}
+
+/// Moves the inner points of one subdivided leg a -> b towards the target clearance, left
+/// to right. Each point tries the full move, then smaller ones; the chord height stays
+/// feasible as a fallback because the leg to the next chord point was checked already.
+void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, std::size_t first,
+                           std::size_t last, const Vec3& b, double clearance_m) {
+  const TrajectoryValidator& v = pb.validator;
+  for (std::size_t m = first; m < last; ++m) {
+    const Vec3& prev = pts[m - 1];
+    const Vec3& next = m + 1 < last ? pts[m + 1] : b;
+    const Vec3 chord = pts[m];
+    const double target = pb.map.obstacle_height_m(chord.x(), chord.y()) + clearance_m;
+    for (const double s : {1.0, 0.5, 0.25}) {
+      const Vec3 cand(chord.x(), chord.y(), chord.z() + s * (target - chord.z()));
+      if (v.climb_ok(prev, cand) && v.climb_ok(cand, next) && v.segment_ok(prev, cand) &&
+          v.segment_ok(cand, next)) {
+        pts[m] = cand;
+        break;
+      }
+    }
+  }
+}
+
+std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& q, bool follow,
+                            double clearance_m) {
+  const double lmin = pb.vehicle.min_leg_length_m;
+  std::vector<Vec3> out;
+  out.reserve(q.size() * 4);
+  out.push_back(q.front());
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    const Vec3& a = q[i - 1];
+    const Vec3& b = q[i];
+    // Pieces are measured horizontally, so a later height change cannot make one shorter
+    // than l_min, and every inner point turns by zero (the horizontal line is kept).
+    const double horizontal_m = (horizontal(b) - horizontal(a)).norm();
+    const auto pieces = lmin > 0.0 ? static_cast<std::size_t>(std::floor(horizontal_m / lmin)) : 1;
+    const std::size_t first = out.size();
+    for (std::size_t m = 1; m < pieces; ++m) out.push_back(a + (double(m) / double(pieces)) * (b - a));
+    if (follow && pieces >= 2) follow_terrain_on_leg(pb, out, first, out.size(), b, clearance_m);
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+ImprovedSparseAStar::ImprovedSparseAStar(ImprovedSparseAStarOptions options)
+    : options_(options), sparse_(options.search) {
+  if (!(options_.feature_tolerance_m >= 0.0) || !(options_.terrain_clearance_m >= 0.0)) {
+    throw std::invalid_argument("improved sparse A*: tolerances must be non-negative");
+  }
+}
+
+std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
+  auto params = sparse_.parameters();
+  params.push_back({"extract_feature_points", options_.extract_feature_points ? 1.0 : 0.0});
+  params.push_back({"feature_tolerance_m", options_.feature_tolerance_m});
+  params.push_back({"reject_redundant_points", options_.reject_redundant_points ? 1.0 : 0.0});
+  params.push_back({"secondary_optimisation", options_.secondary_optimisation ? 1.0 : 0.0});
+  params.push_back({"follow_terrain", options_.follow_terrain ? 1.0 : 0.0});
+  params.push_back({"terrain_clearance_m", options_.terrain_clearance_m});
+  return params;
+}
+
+std::vector<std::size_t> ImprovedSparseAStar::feature_point_indices(std::span<const Vec3> path,
+                                                                    double tolerance_m) {
+  std::vector<std::size_t> idx;
+  if (path.empty()) return idx;
+  idx.push_back(0);
+  for (std::size_t n = 1; n + 1 < path.size(); ++n) {
+    const Vec3 before = path[n] - path[n - 1];
+    const Vec3 after = path[n + 1] - path[n];
+    // Eq. 15 on x and y; z is added so that the start or end of a climb survives too
+    // (dropping it would change the altitude profile, not just the waypoint count).
+    const double second = std::abs(after.x() - before.x()) + std::abs(after.y() - before.y()) +
+                          std::abs(after.z() - before.z());
+    if (second >= tolerance_m) idx.push_back(n);
+  }
+  if (path.size() > 1) idx.push_back(path.size() - 1);
+  return idx;
+}
+
+void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb,
+                                                  std::vector<Vec3>& q) {
+  // Greedy: always drop the point whose removal lowers J most. Only the candidates next to
+  // a removal change, so their gains are re-evaluated and the rest are kept.
+  constexpr double none = -std::numeric_limits<double>::infinity();
+  double total = polyline_length_m(q);
+  std::vector<double> gain(q.size(), none);
+  auto evaluate = [&](std::size_t i) {
+    const auto g = removal_gain(pb, q, i, total, true);
+    gain[i] = g ? *g : none;
+  };
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) evaluate(i);
+  while (q.size() > 2) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+      if (gain[i] > none && (best == 0 || gain[i] > gain[best])) best = i;
+    }
+    if (best == 0) break;
+    total += (q[best + 1] - q[best - 1]).norm() - (q[best] - q[best - 1]).norm() -
+             (q[best + 1] - q[best]).norm();
+    q.erase(q.begin() + static_cast<std::ptrdiff_t>(best));
+    gain.erase(gain.begin() + static_cast<std::ptrdiff_t>(best));
+    // Candidate j looks at points j-2 .. j+2, so j in [best-2, best+1] saw the change.
+    const std::size_t lo = best >= 3 ? best - 2 : 1;
+    const std::size_t hi = std::min(best + 2, q.size() - 1);
+    for (std::size_t j = lo; j < hi; ++j) evaluate(j);
+  }
+}
+
+void ImprovedSparseAStar::secondary_optimisation(const PlanningProblem& pb, std::vector<Vec3>& q,
+                                                 bool follow_terrain, double terrain_clearance_m) {
+  // l_min first: a leg (not the last) shorter than l_min loses one of its ends when the
+  // result stays feasible, even if J rises a little: eq. 3 is a hard constraint.
+  const double lmin = pb.vehicle.min_leg_length_m;
+  for (bool changed = true; changed && q.size() > 2;) {
+    changed = false;
+    const double total = polyline_length_m(q);
+    for (std::size_t i = 0; i + 2 < q.size(); ++i) {
+      if ((q[i + 1] - q[i]).norm() + length_slack_m >= lmin) continue;
+      for (const std::size_t drop : {i + 1, i}) {
+        if (removal_gain(pb, q, drop, total, false)) {
+          q.erase(q.begin() + static_cast<std::ptrdiff_t>(drop));
+          changed = true;
+          break;
+        }
+      }
+      if (changed) break;
+    }
+  }
+  std::vector<Vec3> out = subdivide(pb, q, follow_terrain, terrain_clearance_m);
+  // Terrain following lengthens the path a little; never past l_max.
+  if (follow_terrain && polyline_length_m(out) > pb.max_range_m) out = subdivide(pb, q, false, 0.0);
+  q = std::move(out);
+}
+
+PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result = sparse_.plan(problem, options);
+  if (!result.found()) return result;
+
+  std::vector<Vec3> q = result.trajectory.points;
+  if (options_.extract_feature_points) q = keep_feature_points(problem, q, options_.feature_tolerance_m);
+  if (options_.reject_redundant_points) reject_redundant_points(problem, q);
+  if (options_.secondary_optimisation) {
+    const auto before = problem.validator.validate(q, problem.max_range_m);
+    std::vector<Vec3> refined = q;
+    secondary_optimisation(problem, refined, options_.follow_terrain, options_.terrain_clearance_m);
+    // Every step above checks its constraints, but the validator samples a subdivided leg
+    // at other places than the whole one; never trade a feasible path for a worse one.
+    const auto after = problem.validator.validate(refined, problem.max_range_m);
+    if (after.violations.size() <= before.violations.size()) q = std::move(refined);
+  }
+  finish_plan_result(problem, std::move(q), result);
+  result.stats.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace uavplan

@@ -1,0 +1,376 @@
+#include "uavplan/planners/sparse_astar.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <limits>
+
+#include "uavplan/planners/planner_support.hpp"
+#include "uavplan/search/best_first_search.hpp"
+
+namespace uavplan {
+
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+constexpr int max_heading_bins = 511;
+constexpr int max_branches = 63;
+
+/// To (-pi, pi]; the search only ever adds a few fan spacings, so no fmod is needed.
+double wrap_angle(double a) noexcept {
+  while (a > std::numbers::pi) a -= two_pi;
+  while (a <= -std::numbers::pi) a += two_pi;
+  return a;
+}
+
+/// Open-addressing map from packed cell keys to the best g seen, for the expand() hot
+/// path (std::unordered_map's node allocation and pointer chasing dominated it). ~0 is
+/// the empty slot, which is the goal key and never stored.
+class BestGTable {
+ public:
+  static constexpr std::uint64_t empty = ~std::uint64_t{0};
+
+  void clear() {
+    if (keys_.empty()) reserve_slots(1u << 14);
+    for (const std::size_t slot : used_) keys_[slot] = empty;
+    used_.clear();
+  }
+  /// The stored g for key, or nullptr.
+  double* find(std::uint64_t key) noexcept {
+    for (std::size_t i = slot_of(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return &values_[i];
+      if (keys_[i] == empty) return nullptr;
+    }
+  }
+  void set(std::uint64_t key, double g) {
+    if (double* v = find(key)) {
+      *v = g;
+      return;
+    }
+    if (2 * (used_.size() + 1) > keys_.size()) grow();
+    insert_new(key, g);
+  }
+
+ private:
+  std::size_t slot_of(std::uint64_t k) const noexcept {
+    k ^= k >> 30;  // splitmix64 finaliser: packed cell keys are highly regular
+    k *= 0xbf58476d1ce4e5b9ULL;
+    k ^= k >> 27;
+    k *= 0x94d049bb133111ebULL;
+    k ^= k >> 31;
+    return static_cast<std::size_t>(k) & mask_;
+  }
+  void insert_new(std::uint64_t key, double g) {
+    std::size_t i = slot_of(key);
+    while (keys_[i] != empty) i = (i + 1) & mask_;
+    keys_[i] = key;
+    values_[i] = g;
+    used_.push_back(i);
+  }
+  void reserve_slots(std::size_t n) {
+    keys_.assign(n, empty);
+    values_.assign(n, 0.0);
+    mask_ = n - 1;
+  }
+  void grow() {
+    std::vector<std::uint64_t> old_keys;
+    std::vector<double> old_values;
+    std::vector<std::size_t> old_used;
+    old_keys.swap(keys_);
+    old_values.swap(values_);
+    old_used.swap(used_);
+    reserve_slots(old_keys.size() * 2);
+    used_.reserve(old_used.size() * 2);
+    for (const std::size_t slot : old_used) insert_new(old_keys[slot], old_values[slot]);
+  }
+
+  std::vector<std::uint64_t> keys_;
+  std::vector<double> values_;
+  std::vector<std::size_t> used_;
+  std::size_t mask_ = 0;
+};
+
+/// The resolved, per-query numbers the search needs; everything derived once.
+struct SparseSetup {
+  double step_m;
+  double cell_xy_m;
+  double cell_z_m;
+  int heading_bins;
+  double goal_radius_m;
+  double heading_spacing_rad;  ///< between neighbouring fan headings
+  double base_heading_rad;     ///< the heading lattice is aligned with start -> goal
+  // Per climb branch: horizontal and vertical part of one step.
+  std::array<double, max_branches> climb_horizontal_m{};
+  std::array<double, max_branches> climb_vertical_m{};
+  int climbs = 1;
+  int fan_half = 0;  ///< fan offsets are -fan_half .. +fan_half spacings
+};
+
+struct SparseState {
+  Vec3 p;
+  double heading_rad;  ///< of the edge that reached p (start: the fixed or base heading)
+  double length_m;     ///< path length from the start, for the range bound
+  double g;            ///< cost from the start, the same sum the core keeps
+  bool free_heading;   ///< the start without approach_from: any first heading
+  bool goal;
+};
+
+/// The search problem handed to the shared A* core. Keys pack a duplicate-detection cell
+/// (x, y, z, heading bin) into 64 bits; the goal has a key of its own.
+class SparseSearchProblem {
+ public:
+  using State = SparseState;
+  using Key = std::uint64_t;
+  struct KeyHash {
+    std::size_t operator()(Key k) const noexcept {
+      // splitmix64 finaliser: packed cell keys are highly regular.
+      k ^= k >> 30;
+      k *= 0xbf58476d1ce4e5b9ULL;
+      k ^= k >> 27;
+      k *= 0x94d049bb133111ebULL;
+      k ^= k >> 31;
+      return static_cast<std::size_t>(k);
+    }
+  };
+  static constexpr Key goal_key = ~Key{0};
+
+  /// Best g per key as the core will hold it (every child is emitted through here), with
+  /// -inf for closed keys. Lets expand() skip the sampled segment check for a child the
+  /// core would drop anyway (closed cell, or no better than what is already open).
+  SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, BestGTable& best_g)
+      : pb_(problem), s_(setup), best_g_(best_g) {}
+
+  Key key(const State& s) const noexcept { return s.goal ? goal_key : key_of(s.p, s.heading_rad); }
+
+  double heuristic(const State& s) const noexcept {
+    return s.goal ? 0.0 : pb_.cost.lower_bound(s.p, pb_.goal);
+  }
+  bool is_goal(const State& s) const noexcept { return s.goal; }
+
+  template <class Emit>
+  void expand(const State& s, Emit&& emit) const {
+    if (s.goal) return;
+    // The core calls expand() once per node it closes, so this mirrors its closed set.
+    best_g_.set(key(s), -std::numeric_limits<double>::infinity());
+    try_goal_leg(s, emit);
+    if (s.free_heading) {
+      const double spacing = two_pi / s_.heading_bins;
+      for (int k = 0; k < s_.heading_bins; ++k) {
+        try_heading(s, s_.base_heading_rad + k * spacing, emit);
+      }
+    } else {
+      for (int k = -s_.fan_half; k <= s_.fan_half; ++k) {
+        try_heading(s, s.heading_rad + k * s_.heading_spacing_rad, emit);
+      }
+    }
+  }
+
+ private:
+  Key key_of(const Vec3& p, double heading_rad) const noexcept {
+    const MapBounds& b = pb_.map.bounds();
+    const auto ix = cell_index((p.x() - b.x_min_m) / s_.cell_xy_m, 20);
+    const auto iy = cell_index((p.y() - b.y_min_m) / s_.cell_xy_m, 20);
+    const auto iz = cell_index(p.z() / s_.cell_z_m + double(1 << 13), 14);
+    const double rel = wrap_angle(heading_rad - s_.base_heading_rad);
+    const double bin_width = two_pi / s_.heading_bins;
+    auto ih = static_cast<std::int64_t>(std::floor(rel / bin_width + 0.5));
+    ih = ((ih % s_.heading_bins) + s_.heading_bins) % s_.heading_bins;
+    return (ix << 43) | (iy << 23) | (iz << 9) | static_cast<Key>(ih);
+  }
+
+  static Key cell_index(double v, int bits) noexcept {
+    const double top = double((Key{1} << bits) - 1);
+    return static_cast<Key>(std::clamp(std::floor(v), 0.0, top));
+  }
+
+  template <class Emit>
+  void try_heading(const State& s, double heading, Emit& emit) const {
+    heading = wrap_angle(heading);
+    const double c = std::cos(heading);
+    const double sn = std::sin(heading);
+    const double length = s.length_m + s_.step_m;
+    const TrajectoryValidator& v = pb_.validator;
+    for (int j = 0; j < s_.climbs; ++j) {
+      const double h = s_.climb_horizontal_m[j];
+      const Vec3 child(s.p.x() + h * c, s.p.y() + h * sn, s.p.z() + s_.climb_vertical_m[j]);
+      // Range bound first: it is the cheapest rule and prunes most late in the search.
+      if (length + (pb_.goal - child).norm() > pb_.max_range_m) continue;
+      // The core drops a child whose cell is closed or holds a g at least as good; with the
+      // cost's lower bound that is known before the sampled segment check, the bulk of
+      // the work in a dense search.
+      const Key k = key_of(child, heading);
+      double* known = best_g_.find(k);
+      if (known && s.g + pb_.cost.lower_bound(s.p, child) >= *known) continue;
+      // The end point alone rejects most bad children before the sampled segment check.
+      if (!v.point_ok(child) || !v.segment_ok(s.p, child)) continue;
+      const double edge = pb_.cost.segment_cost(s.p, child);
+      const double g = s.g + edge;
+      if (known) {
+        if (g >= *known) continue;
+        *known = g;
+      } else {
+        best_g_.set(k, g);
+      }
+      emit(State{child, heading, length, g, false, false}, edge);
+    }
+  }
+
+  template <class Emit>
+  void try_goal_leg(const State& s, Emit& emit) const {
+    const Vec3& g = pb_.goal;
+    const double leg = (g - s.p).norm();
+    if (leg > s_.goal_radius_m || s.length_m + leg > pb_.max_range_m) return;
+    const TrajectoryValidator& v = pb_.validator;
+    if (!v.climb_ok(s.p, g)) return;
+    if (!s.free_heading) {
+      // A point one metre behind along the arriving heading stands in for the parent.
+      const Vec3 behind(s.p.x() - std::cos(s.heading_rad), s.p.y() - std::sin(s.heading_rad),
+                        s.p.z());
+      if (!v.turn_ok(behind, s.p, g)) return;
+    }
+    if (pb_.depart_to && !v.turn_ok(s.p, g, *pb_.depart_to)) return;
+    if (!v.segment_ok(s.p, g)) return;
+    const double heading = std::atan2(g.y() - s.p.y(), g.x() - s.p.x());
+    const double edge = pb_.cost.segment_cost(s.p, g);
+    emit(State{g, heading, s.length_m + leg, s.g + edge, false, true}, edge);
+  }
+
+  const PlanningProblem& pb_;
+  const SparseSetup& s_;
+  BestGTable& best_g_;
+};
+
+void check_options(const SparseAStarOptions& o) {
+  auto odd = [](int n) { return n >= 1 && n <= max_branches && n % 2 == 1; };
+  if (!odd(o.heading_branches)) {
+    throw std::invalid_argument("sparse A*: heading_branches must be odd, in [1, 63]");
+  }
+  if (!odd(o.climb_branches)) {
+    throw std::invalid_argument("sparse A*: climb_branches must be odd, in [1, 63]");
+  }
+  auto positive = [](const std::optional<double>& v) { return !v || (*v > 0 && std::isfinite(*v)); };
+  if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) ||
+      !(o.cell_z_m > 0 && std::isfinite(o.cell_z_m))) {
+    throw std::invalid_argument("sparse A*: lengths must be positive and finite");
+  }
+  if (o.heading_bins && (*o.heading_bins < 1 || *o.heading_bins > max_heading_bins)) {
+    throw std::invalid_argument("sparse A*: heading_bins must be in [1, 511]");
+  }
+}
+
+SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
+  SparseSetup s;
+  const VehicleLimits& lim = pb.vehicle;
+  s.step_m = o.step_length_m.value_or(lim.min_leg_length_m);
+  if (!(s.step_m > 0.0)) throw std::invalid_argument("sparse A*: step length must be positive");
+  s.cell_xy_m = o.cell_xy_m.value_or(s.step_m);
+  s.cell_z_m = o.cell_z_m;
+  s.goal_radius_m = o.goal_radius_m.value_or(1.5 * s.step_m);
+  s.fan_half = (o.heading_branches - 1) / 2;
+  s.heading_spacing_rad = s.fan_half > 0 ? lim.max_turn_rad / s.fan_half : two_pi / 36.0;
+  s.heading_bins = o.heading_bins.value_or(std::clamp(
+      static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
+  s.base_heading_rad = std::atan2(pb.goal.y() - pb.start.y(), pb.goal.x() - pb.start.x());
+  s.climbs = o.climb_branches;
+  const int climb_half = (o.climb_branches - 1) / 2;
+  for (int j = 0; j < s.climbs; ++j) {
+    const double phi = climb_half > 0 ? lim.max_climb_rad * double(j - climb_half) / climb_half : 0.0;
+    s.climb_horizontal_m[j] = s.step_m * std::cos(phi);
+    s.climb_vertical_m[j] = s.step_m * std::sin(phi);
+  }
+  return s;
+}
+
+std::string format_m(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.0f m", v);
+  return buf;
+}
+
+}  // namespace
+
+struct SparseAStar::Workspace {
+  BestFirstSearch<SparseSearchProblem> search;
+  BestGTable best_g;
+};
+
+SparseAStar::SparseAStar(SparseAStarOptions options)
+    : options_(options), workspace_(std::make_unique<Workspace>()) {
+  check_options(options_);
+}
+SparseAStar::~SparseAStar() = default;
+SparseAStar::SparseAStar(SparseAStar&&) noexcept = default;
+SparseAStar& SparseAStar::operator=(SparseAStar&&) noexcept = default;
+
+std::vector<PlannerParameter> SparseAStar::parameters() const {
+  const auto& o = options_;
+  return {{"heading_branches", double(o.heading_branches)},
+          {"climb_branches", double(o.climb_branches)},
+          {"step_length_m", o.step_length_m.value_or(0.0)},
+          {"cell_xy_m", o.cell_xy_m.value_or(0.0)},
+          {"cell_z_m", o.cell_z_m},
+          {"heading_bins", double(o.heading_bins.value_or(0))},
+          {"goal_radius_m", o.goal_radius_m.value_or(0.0)}};
+}
+
+PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  auto finish = [&](std::vector<Vec3> points) {
+    finish_plan_result(problem, std::move(points), result);
+    result.stats.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(result);
+  };
+  if (!check_endpoints(problem, result)) return finish({});
+
+  const SparseSetup setup = make_setup(options_, problem);
+  workspace_->best_g.clear();
+  const SparseSearchProblem search_problem(problem, setup, workspace_->best_g);
+  SparseState start{problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
+  if (problem.approach_from) {
+    const Vec2 d = horizontal(problem.start) - horizontal(*problem.approach_from);
+    if (d.norm() > 1e-9) {
+      start.heading_rad = std::atan2(d.y(), d.x());
+      start.free_heading = false;
+    }
+  }
+  SearchLimits limits;
+  limits.max_expansions = options.node_budget;
+  limits.max_seconds = options.time_budget_s;
+  const auto found = workspace_->search.run(search_problem, start, limits);
+  result.stats.nodes_expanded = found.stats.expanded;
+  result.stats.nodes_generated = found.stats.generated;
+  result.stats.open_peak = found.stats.open_peak;
+  result.status = to_plan_status(found.status);
+
+  std::vector<Vec3> points;
+  switch (found.status) {
+    case SearchStatus::Found:
+      points.reserve(found.path.size());
+      for (const SparseState& s : found.path) points.push_back(s.p);
+      break;
+    case SearchStatus::Exhausted:
+      result.reason = "no path: every route within l_max = " + format_m(problem.max_range_m) +
+                      " breaks a constraint (search space exhausted after " +
+                      std::to_string(found.stats.expanded) + " expansions)";
+      break;
+    case SearchStatus::NodeBudget:
+      result.reason = "node budget of " + std::to_string(options.node_budget) +
+                      " expansions exhausted before reaching the goal";
+      break;
+    case SearchStatus::TimeBudget:
+      result.reason = "time budget of " + std::to_string(options.time_budget_s) +
+                      " s exhausted before reaching the goal";
+      break;
+  }
+  return finish(std::move(points));
+}
+
+}  // namespace uavplan

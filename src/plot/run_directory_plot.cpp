@@ -1,0 +1,125 @@
+#include "uavplan/plot/run_directory_plot.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/trajectory_csv.hpp"
+
+namespace uavplan::plot {
+
+namespace {
+
+std::optional<Vec3> as_position(const nlohmann::json& j) {
+  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number()) {
+    return Vec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+  }
+  return std::nullopt;
+}
+
+/// What events.json (docs/simulation.md) tells the figures: the names of the events the
+/// vehicle detected and where each replanning started.
+struct EventSummary {
+  std::vector<Vec3> replan_positions;
+  std::set<std::string> detected;
+};
+
+std::optional<EventSummary> read_events(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), "", std::string("not valid JSON: ") + e.what());
+  }
+  EventSummary summary;
+  if (!j.is_object()) throw InputError(path.string(), "", "expected a JSON object");
+  for (const char* key : {"detections", "replans"}) {
+    if (j.contains(key) && !j[key].is_array()) {
+      throw InputError(path.string(), key, "expected an array");
+    }
+  }
+  for (const auto& d : j.value("detections", nlohmann::json::array())) {
+    if (d.is_object() && d.contains("name") && d["name"].is_string()) {
+      summary.detected.insert(d["name"].get<std::string>());
+    }
+  }
+  for (const auto& r : j.value("replans", nlohmann::json::array())) {
+    if (!r.is_object() || !r.contains("position")) continue;
+    const auto position = as_position(r["position"]);
+    if (!position) throw InputError(path.string(), "replans[].position", "expected [x, y, z]");
+    summary.replan_positions.push_back(*position);
+  }
+  return summary;
+}
+
+std::vector<Vec3> points_or_empty(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return {};
+  return read_trajectory_csv(path).points;
+}
+
+}  // namespace
+
+RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
+  const auto scenario_path = dir / "scenario.yaml";
+  if (!std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string(), "", "not a directory (expected a run or plan output directory)");
+  }
+  if (!std::filesystem::exists(scenario_path)) {
+    throw InputError(scenario_path.string(), "", "missing: a run directory holds a copy of its scenario");
+  }
+  const Scenario scenario = load_scenario_file(scenario_path);
+  RunDirectoryContents out;
+  out.map = std::make_unique<EquivalentDigitalMap>(scenario.map);
+  const std::optional<EventSummary> events = read_events(dir / "events.json");
+  RunPlotData& data = out.data;
+  for (const PopUpEvent& e : scenario.events) {
+    // A run's figure shows the map the flight ended with: only the events it detected.
+    // Without events.json (a plan directory) every event is drawn, so the figure shows
+    // what the plan will meet.
+    if (events && !events->detected.contains(e.name)) continue;
+    if (e.threat) {
+      out.map->add_threat(*e.threat);
+      data.pop_up_names.push_back(e.threat->name);
+    }
+    if (e.no_fly_zone) {
+      out.map->add_no_fly_zone(*e.no_fly_zone);
+      data.pop_up_names.push_back(e.no_fly_zone->name);
+    }
+    data.pop_up_names.push_back(e.name);
+  }
+  data.title = scenario.name.empty() ? dir.filename().string() : scenario.name;
+  data.start = scenario.start;
+  data.goal = scenario.goal;
+  data.min_clearance_m = scenario.vehicle.min_clearance_m;
+  data.ceiling = scenario.vehicle.ceiling;
+  if (events) data.replan_positions = events->replan_positions;
+  const auto reference = dir / "reference.csv";
+  const auto trajectory = dir / "trajectory.csv";
+  if (!std::filesystem::exists(trajectory)) {
+    throw InputError(trajectory.string(), "", "missing: nothing to draw");
+  }
+  if (std::filesystem::exists(reference)) {
+    data.reference = read_trajectory_csv(reference);
+    data.flown = read_trajectory_csv(trajectory);
+    data.waypoints = points_or_empty(dir / "waypoints.csv");
+  } else {
+    // A plan directory: its one trajectory is the planned reference.
+    data.reference = read_trajectory_csv(trajectory);
+    data.reference_label = "planned trajectory";
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> plot_run_directory(const std::filesystem::path& directory,
+                                                      std::span<const FigureFormat> formats,
+                                                      FigureSize size) {
+  const RunDirectoryContents contents = load_run_directory(directory);
+  return draw_run_figures(*contents.map, contents.data, directory / "figures", formats, size);
+}
+
+}  // namespace uavplan::plot

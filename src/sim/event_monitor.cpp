@@ -1,0 +1,31 @@
+#include "uavplan/sim/event_monitor.hpp"
+
+#include <algorithm>
+
+namespace uavplan {
+
+EventMonitor::EventMonitor(std::span<const PopUpEvent> events, double sensor_range_m)
+    : events_(events), sensor_range_m_(sensor_range_m), known_(events.size(), false) {}
+
+double EventMonitor::distance_m(std::size_t index, const Vec3& position) const {
+  return (events_[index].anchor() - horizontal(position)).norm();
+}
+
+std::vector<std::size_t> EventMonitor::poll(double time_s, const Vec3& position) {
+  std::vector<std::size_t> found;
+  for (std::size_t i = 0; i < events_.size(); ++i) {
+    if (known_[i] || time_s < events_[i].appear_time_s) continue;
+    const bool seen = events_[i].detection == PopUpEvent::Detection::Broadcast ||
+                      distance_m(i, position) <= sensor_range_m_;
+    if (!seen) continue;
+    known_[i] = true;
+    found.push_back(i);
+  }
+  return found;
+}
+
+std::size_t EventMonitor::pending() const noexcept {
+  return static_cast<std::size_t>(std::count(known_.begin(), known_.end(), false));
+}
+
+}  // namespace uavplan

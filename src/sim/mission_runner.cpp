@@ -1,0 +1,66 @@
+#include "uavplan/sim/mission_runner.hpp"
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace uavplan {
+
+std::vector<std::string> local_replanner_names() { return {"de", "sparse-astar", "none"}; }
+
+std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
+  if (name == "de") return std::make_unique<DeLocalReplanner>();
+  if (name == "sparse-astar") return std::make_unique<SparseAStarLocalReplanner>();
+  if (name == "none") return nullptr;
+  std::string valid;
+  for (const auto& n : local_replanner_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("", "--local", "unknown local replanner '" + std::string(name) + "' (valid: " + valid + ")");
+}
+
+PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
+                          const MissionConfig& config) {
+  std::unique_ptr<GlobalPlanner> global = make_global_planner(config.global_planner);
+  const TrajectoryValidator validator(map, scenario.vehicle);
+  const CostModel cost(map, scenario.cost);
+  const PlanningProblem problem{map,
+                                scenario.vehicle,
+                                validator,
+                                cost,
+                                scenario.start,
+                                scenario.goal,
+                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
+                                std::nullopt,
+                                std::nullopt};
+  return global->plan(problem, config.global_options);
+}
+
+MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
+                         const MissionConfig& config, const PlanResult& reference) {
+  MissionRun run;
+  run.global_planner = config.global_planner;
+  run.local_replanner = config.local_replanner;
+  run.seed = config.seed.value_or(scenario.seed);
+  run.global = reference;
+  if (reference.trajectory.size() < 2) return run;
+  std::unique_ptr<GlobalPlanner> fallback =
+      config.global_fallback ? make_global_planner(config.global_planner) : nullptr;
+  std::unique_ptr<LocalReplanner> local = make_local_replanner(config.local_replanner);
+  const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, config.simulation);
+  run.flight = simulator.run(reference.trajectory.points, scenario.events, local.get(), fallback.get(),
+                             run.seed);
+  return run;
+}
+
+MissionRun run_mission(const Scenario& scenario, const MissionConfig& config) {
+  // Check both names before any work.
+  (void)make_global_planner(config.global_planner);
+  (void)make_local_replanner(config.local_replanner);
+  const EquivalentDigitalMap map(scenario.map);
+  return fly_reference(scenario, map, config, plan_reference(scenario, map, config));
+}
+
+}  // namespace uavplan

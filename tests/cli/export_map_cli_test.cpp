@@ -1,0 +1,134 @@
+// `uavplan export` and `uavplan map` run as a user would: files appear, GDAL opens them,
+// bad input exits 2 with a message, the default origin is announced.
+#include <gtest/gtest.h>
+#include <gdal_priv.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path data_dir = UAVPLAN_TEST_DATA_DIR;
+const fs::path source_dir = UAVPLAN_SOURCE_DIR;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+CliRun run(const std::string& arguments) {
+  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
+  CliRun result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// A run directory as `plan` leaves it: scenario.yaml and trajectory.csv.
+fs::path run_directory(const std::string& name, const fs::path& scenario) {
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_export_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(scenario, dir / "scenario.yaml");
+  fs::copy_file(data_dir / "feasible.csv", dir / "trajectory.csv");
+  return dir;
+}
+
+TEST(CliExport, AllFormatsIntoTheRunDirectory) {
+  const fs::path dir = run_directory("all", source_dir / "scenarios" / "paper-mountain.yaml");
+  const CliRun r = run("export " + quoted(dir.string()) + " --format all");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(contains(r.output, "warning")) << r.output;  // the scene has an origin
+  for (const char* name : {"mission.plan", "mission.waypoints", "mission.kml", "mission.geojson", "mission.csv"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
+    EXPECT_TRUE(contains(r.output, name)) << r.output;
+  }
+  std::ifstream plan(dir / "mission.plan");
+  const auto json = nlohmann::json::parse(plan);
+  EXPECT_EQ(json["fileType"], "Plan");
+  EXPECT_EQ(json["mission"]["items"].size(), 3u);  // feasible.csv holds 3 waypoints
+}
+
+TEST(CliExport, OutDirectoryRepeatedFormatsAndDefaultOriginWarning) {
+  // flat-box.yaml has no geo_origin: the default one is used, with a warning.
+  const fs::path dir = run_directory("out", data_dir / "flat-box.yaml");
+  const fs::path out = dir / "exports";
+  const CliRun r = run("export " + quoted(dir.string()) + " --format kml --format wpl,geojson --out " +
+                       quoted(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "warning")) << r.output;
+  EXPECT_TRUE(contains(r.output, "default origin")) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(out / "mission.kml"));
+  EXPECT_TRUE(fs::is_regular_file(out / "mission.waypoints"));
+  EXPECT_TRUE(fs::is_regular_file(out / "mission.geojson"));
+  EXPECT_FALSE(fs::exists(out / "mission.plan"));
+}
+
+TEST(CliExport, BadInputExitsTwoWithAMessage) {
+  const CliRun missing = run("export /nonexistent/run --format kml");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_TRUE(contains(missing.output, "/nonexistent/run")) << missing.output;
+
+  const fs::path dir = run_directory("bad", data_dir / "flat-box.yaml");
+  const CliRun format = run("export " + quoted(dir.string()) + " --format shapefile");
+  EXPECT_EQ(format.exit_code, 2) << format.output;
+  EXPECT_TRUE(contains(format.output, "--format")) << format.output;
+
+  fs::remove(dir / "trajectory.csv");
+  const CliRun no_waypoints = run("export " + quoted(dir.string()) + " --format kml");
+  EXPECT_EQ(no_waypoints.exit_code, 2) << no_waypoints.output;
+  EXPECT_TRUE(contains(no_waypoints.output, "waypoints.csv")) << no_waypoints.output;
+
+  fs::remove(dir / "scenario.yaml");
+  const CliRun no_scenario = run("export " + quoted(dir.string()) + " --format kml");
+  EXPECT_EQ(no_scenario.exit_code, 2) << no_scenario.output;
+  EXPECT_TRUE(contains(no_scenario.output, "scenario.yaml")) << no_scenario.output;
+}
+
+TEST(CliMap, WritesAGeoTiffGdalOpens) {
+  const fs::path dir = fs::temp_directory_path() / "uavplan_cli_map";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path tif = dir / "map.tif";
+  const CliRun r = run("map " + quoted((data_dir / "flat-box.yaml").string()) + " --out " + quoted(tif.string()) +
+                       " --resolution 200");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "default origin")) << r.output;
+  GDALAllRegister();
+  GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(tif.c_str(), GA_ReadOnly));
+  ASSERT_NE(ds, nullptr);
+  EXPECT_EQ(ds->GetRasterXSize(), 51);  // 10 km / 200 m + 1
+  EXPECT_EQ(ds->GetRasterCount(), 5);
+  float centre = 0;  // the 300 m tower at (5000, 5000): column 25, row 25
+  EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 25, 25, 1, 1, &centre, 1, 1, GDT_Float32, 0, 0, nullptr),
+            CE_None);
+  EXPECT_NEAR(centre, 300.0, 1e-3);
+  GDALClose(GDALDataset::ToHandle(ds));
+
+  const CliRun bad = run("map " + quoted((data_dir / "flat-box.yaml").string()) + " --out " + quoted(tif.string()) +
+                         " --resolution -5");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  const CliRun none = run("map /nonexistent.yaml");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+}
+
+}  // namespace

@@ -1,0 +1,126 @@
+// Runs `uavplan run` and `uavplan compare` as a user would, on a small fast scene.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+CliRun run(const std::string& arguments) {
+  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
+  CliRun result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("uavplan-cli-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
+  const fs::path dir = fresh_dir("run");
+  const CliRun r = run("run " + quoted(scene.string()) + " --seed 3 --out " + quoted(dir.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("SUCCESS"), std::string::npos) << r.output;
+  for (const char* f : {"reference.csv", "waypoints.csv", "trajectory.csv", "events.json", "metrics.json",
+                        "scenario.yaml"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  }
+  EXPECT_EQ(slurp(dir / "scenario.yaml"), slurp(scene));
+  EXPECT_EQ(slurp(dir / "trajectory.csv").substr(0, 40).rfind("x,y,z,t,yaw,pitch", 0), 0u);
+
+  const auto metrics = nlohmann::json::parse(slurp(dir / "metrics.json"));
+  EXPECT_EQ(metrics["seed"], 3);
+  EXPECT_EQ(metrics["global_planner"], "improved-sparse-astar");
+  EXPECT_EQ(metrics["local_replanner"], "de");
+  EXPECT_TRUE(metrics["success"].get<bool>());
+  EXPECT_TRUE(metrics["flight"]["flown"]["verdict"]["feasible"].get<bool>());
+  EXPECT_EQ(metrics["flight"]["status"], "goal-reached");
+  EXPECT_TRUE(metrics["global"].contains("verdict"));
+  EXPECT_GE(metrics["flight"]["replanning"]["accepted"].get<int>(), 1);
+
+  const auto events = nlohmann::json::parse(slurp(dir / "events.json"));
+  ASSERT_EQ(events["detections"].size(), 1u);
+  EXPECT_GT(events["detections"][0]["time_s"].get<double>(), 0.0);
+  ASSERT_GE(events["replans"].size(), 1u);
+  EXPECT_TRUE(events["replans"][0]["accepted"].get<bool>());
+  EXPECT_EQ(events["replans"][0]["causes"][0], "pop-up");
+  fs::remove_all(dir);
+}
+
+TEST(CliRun, WithoutReplanningTheMissionFailsWithExitOne) {
+  const fs::path dir = fresh_dir("none");
+  const CliRun r = run("run " + quoted(scene.string()) + " --local none --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto metrics = nlohmann::json::parse(slurp(dir / "metrics.json"));
+  EXPECT_FALSE(metrics["success"].get<bool>());
+  fs::remove_all(dir);
+}
+
+TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
+  const fs::path dir = fresh_dir("bad");
+  CliRun r = run("run " + quoted(scene.string()) + " --local genetic --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--local"), std::string::npos) << r.output;
+  r = run("run /nonexistent/scene.yaml --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run("run " + quoted(scene.string()) + " --time-step -1 --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "metrics.json"));
+  fs::remove_all(dir);
+}
+
+TEST(CliCompare, WritesTableTwoFiles) {
+  const fs::path dir = fresh_dir("compare");
+  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::is_regular_file(dir / "compare.json")) << r.output;
+  ASSERT_TRUE(fs::is_regular_file(dir / "compare.md"));
+  const auto j = nlohmann::json::parse(slurp(dir / "compare.json"));
+  ASSERT_EQ(j["rows"].size(), 2u);  // methods A and B on the one scene
+  for (const auto& row : j["rows"]) {
+    EXPECT_EQ(row["runs"].size(), 2u);
+    EXPECT_EQ(row["flown_feasible"], 2);
+    EXPECT_GT(row["final_length_m"]["mean"].get<double>(), 12000.0);
+  }
+  EXPECT_EQ(j["rows"][0]["global_planner"], "sparse-astar");
+  EXPECT_EQ(j["rows"][1]["local_replanner"], "de");
+  EXPECT_NE(slurp(dir / "compare.md").find("| scene |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,182 @@
+// Runs the built `uavplan` program as a user would and checks exit codes and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path data_dir = UAVPLAN_TEST_DATA_DIR;
+const fs::path source_dir = UAVPLAN_SOURCE_DIR;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+CliRun run(const std::string& arguments) {
+  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
+  CliRun result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string data(const std::string& name) { return quoted((data_dir / name).string()); }
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(CliBasics, HelpAndVersion) {
+  const CliRun help = run("--help");
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_TRUE(contains(help.output, "validate")) << help.output;
+  EXPECT_TRUE(contains(help.output, "check")) << help.output;
+  const CliRun version = run("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_TRUE(contains(version.output, "uavplan ")) << version.output;
+}
+
+TEST(CliValidate, BuiltInSceneWhenOmittedOrDash) {
+  for (const std::string args : {"validate", "validate -"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "paper-mountain (<built-in paper-mountain>)")) << r.output;
+    EXPECT_TRUE(contains(r.output, "7 peaks")) << r.output;
+    EXPECT_TRUE(contains(r.output, "grid 501 x 301")) << r.output;
+    EXPECT_TRUE(contains(r.output, "direct flight:     infeasible")) << r.output;
+    EXPECT_TRUE(contains(r.output, "pop-up-threat")) << r.output;
+    EXPECT_TRUE(contains(r.output, "scenario OK")) << r.output;
+  }
+}
+
+TEST(CliValidate, ShippedUrbanScene) {
+  const CliRun r = run("validate " + quoted((source_dir / "scenarios" / "paper-urban.yaml").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "paper-urban")) << r.output;
+  EXPECT_TRUE(contains(r.output, "broadcast")) << r.output;
+}
+
+TEST(CliValidate, MalformedScenarioExitsTwoNamingFileAndField) {
+  const fs::path bad = source_dir / "tests" / "io" / "data" / "bad_nan_peak_height.yaml";
+  const CliRun r = run("validate " + quoted(bad.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, bad.string())) << r.output;
+  EXPECT_TRUE(contains(r.output, "field 'map.peaks[0].height_m'")) << r.output;
+  EXPECT_TRUE(contains(r.output, "finite")) << r.output;
+}
+
+TEST(CliValidate, MissingScenarioExitsTwo) {
+  const CliRun r = run("validate " + data("no-such-scenario.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "no-such-scenario.yaml")) << r.output;
+}
+
+TEST(CliCheck, FeasibleTrajectoryExitsZero) {
+  const CliRun r = run("check " + data("flat-box.yaml") + " " + data("feasible.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "verdict:       FEASIBLE")) << r.output;
+  EXPECT_TRUE(contains(r.output, "length:        8000.0 m")) << r.output;
+}
+
+TEST(CliCheck, EachBrokenConstraintExitsOneAndIsListed) {
+  struct Case {
+    const char* csv;
+    const char* kind;
+    const char* detail;
+  };
+  for (const Case& c : {Case{"sharp_turn.csv", "turn, at waypoint 1", "deg limit by 75.00 deg"},
+                        Case{"through_building.csv", "clearance, segment 0", "m short of the 40.0 m clearance"},
+                        Case{"through_no_fly_zone.csv", "no_fly_zone, segment 0", "m flown inside a no-fly zone"}}) {
+    const CliRun r = run("check " + data("flat-box.yaml") + " " + data(c.csv));
+    EXPECT_EQ(r.exit_code, 1) << c.csv << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "verdict:       INFEASIBLE")) << r.output;
+    EXPECT_TRUE(contains(r.output, c.kind)) << c.csv << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.detail)) << c.csv << "\n" << r.output;
+  }
+}
+
+TEST(CliCheck, BadTrajectoryFilesExitTwo) {
+  for (const char* csv : {"bad_header.csv", "nan_value.csv", "no-such-trajectory.csv"}) {
+    const CliRun r = run("check " + data("flat-box.yaml") + " " + data(csv));
+    EXPECT_EQ(r.exit_code, 2) << csv << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, csv)) << r.output;
+  }
+  const CliRun nan = run("check " + data("flat-box.yaml") + " " + data("nan_value.csv"));
+  EXPECT_TRUE(contains(nan.output, "line 3, column y")) << nan.output;
+}
+
+TEST(CliCheck, BadScenarioExitsTwo) {
+  const fs::path bad = source_dir / "tests" / "io" / "data" / "bad_start_outside_map.yaml";
+  const CliRun r = run("check " + quoted(bad.string()) + " " + data("feasible.csv"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "field 'start'")) << r.output;
+}
+
+TEST(CliCheck, BuiltInSceneWithOneArgumentOrDash) {
+  for (const std::string prefix : {"check ", "check - "}) {
+    const CliRun r = run(prefix + data("mountain_straight_line.csv"));
+    EXPECT_EQ(r.exit_code, 1) << prefix << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "<built-in paper-mountain>")) << r.output;
+    EXPECT_TRUE(contains(r.output, "clearance")) << r.output;
+  }
+}
+
+TEST(CliCheck, WithEventsJudgesAgainstTheMapAfterThePopUps) {
+  // Clear of the static map, straight through the pop-up threat of the built-in scene.
+  const CliRun before = run("check " + data("mountain_through_pop_up.csv"));
+  EXPECT_EQ(before.exit_code, 0) << before.output;
+  const CliRun after = run("check " + data("mountain_through_pop_up.csv") + " --with-events");
+  EXPECT_EQ(after.exit_code, 1) << after.output;
+  EXPECT_TRUE(contains(after.output, "with every pop-up event fused in")) << after.output;
+  EXPECT_TRUE(contains(after.output, "clearance")) << after.output;
+}
+
+TEST(CliCheck, MissingArgumentsIsAUsageError) {
+  const CliRun r = run("check");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.exit_code, 1);  // never mistaken for an infeasible verdict
+}
+
+TEST(CliCheck, JsonReportIsWritten) {
+  const fs::path dir = fs::temp_directory_path() / "uavplan_cli_check_json";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path good = dir / "good.json";
+  const fs::path bad = dir / "bad.json";
+  EXPECT_EQ(run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " +
+                quoted(good.string())).exit_code, 0);
+  EXPECT_EQ(run("check " + data("flat-box.yaml") + " " + data("through_no_fly_zone.csv") + " --json " +
+                quoted(bad.string())).exit_code, 1);
+  const nlohmann::json g = nlohmann::json::parse(std::ifstream(good));
+  EXPECT_EQ(g.at("verdict").at("feasible"), true);
+  EXPECT_EQ(g.at("waypoints"), 3);
+  EXPECT_DOUBLE_EQ(g.at("cost").at("length_m").get<double>(), 8000.0);
+  const nlohmann::json b = nlohmann::json::parse(std::ifstream(bad));
+  EXPECT_EQ(b.at("verdict").at("feasible"), false);
+  EXPECT_EQ(b.at("verdict").at("violations").at(0).at("kind"), "no_fly_zone");
+  // Writing into a missing directory fails without leaving anything behind.
+  const CliRun missing = run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " +
+                          quoted((dir / "missing" / "x.json").string()));
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,464 @@
+#include "uavplan/io/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace uavplan {
+namespace {
+
+const std::filesystem::path data_dir = UAVPLAN_TEST_DATA_DIR;
+const std::filesystem::path scenario_dir = std::filesystem::path(UAVPLAN_SOURCE_DIR) / "scenarios";
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---------------------------------------------------------------------------------------
+// The shipped scenes
+
+TEST(ScenarioLoader, BuiltInIsTheShippedMountainFile) {
+  // The YAML file is the single source of truth: the compiled-in copy is the same text.
+  EXPECT_EQ(std::string(builtin_paper_mountain_yaml()), read_text(scenario_dir / "paper-mountain.yaml"));
+  const Scenario s = builtin_paper_mountain();
+  EXPECT_EQ(s.source, "<built-in paper-mountain>");
+  EXPECT_EQ(s.name, "paper-mountain");
+}
+
+TEST(ScenarioLoader, PaperMountainMatchesSpecSection9) {
+  const Scenario s = load_scenario_file(scenario_dir / "paper-mountain.yaml");
+  EXPECT_EQ(s.map.bounds.x_min_m, 0.0);
+  EXPECT_EQ(s.map.bounds.x_max_m, 50000.0);
+  EXPECT_EQ(s.map.bounds.y_min_m, 0.0);
+  EXPECT_EQ(s.map.bounds.y_max_m, 30000.0);
+  EXPECT_EQ(s.map.resolution_m, 100.0);
+  EXPECT_EQ(s.map.horizontal_unit_m, 1000.0);
+  ASSERT_TRUE(s.map.base_terrain);
+  const BaseTerrain& t = *s.map.base_terrain;
+  EXPECT_EQ(t.a, 1.0);
+  EXPECT_EQ(t.b, 0.3);
+  EXPECT_EQ(t.c, 0.6);
+  EXPECT_EQ(t.d, 0.2);
+  EXPECT_EQ(t.e, 0.4);
+  EXPECT_EQ(t.f, 0.5);
+  EXPECT_EQ(t.g, 0.35);
+  EXPECT_EQ(t.scale_m, 120.0);
+  EXPECT_EQ(t.offset, 2.5);
+  ASSERT_EQ(s.map.peaks.size(), 7u);
+  const double peaks[7][5] = {{10, 8, 1900, 4, 4},  {18, 16, 2300, 5, 3.5}, {26, 9, 2100, 4.5, 5},
+                              {28, 22, 1800, 4, 4}, {15, 25, 1600, 5, 4},   {36, 13, 1700, 3.5, 4.5},
+                              {22, 4, 1500, 4, 3}};
+  for (std::size_t i = 0; i < 7; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_DOUBLE_EQ(s.map.peaks[i].x_m, peaks[i][0] * 1000.0);
+    EXPECT_DOUBLE_EQ(s.map.peaks[i].y_m, peaks[i][1] * 1000.0);
+    EXPECT_DOUBLE_EQ(s.map.peaks[i].height_m, peaks[i][2]);
+    EXPECT_DOUBLE_EQ(s.map.peaks[i].x_decay_m, peaks[i][3] * 1000.0);
+    EXPECT_DOUBLE_EQ(s.map.peaks[i].y_decay_m, peaks[i][4] * 1000.0);
+  }
+  EXPECT_EQ(s.vehicle.ceiling.reference, Ceiling::Reference::AboveDatum);
+  EXPECT_EQ(s.vehicle.ceiling.value_m, 1000.0);
+  EXPECT_EQ(s.start, Vec3(2000, 2000, 600));
+  EXPECT_EQ(s.goal, Vec3(35000, 20000, 900));
+  EXPECT_EQ(s.vehicle.min_clearance_m, 40.0);
+  EXPECT_NEAR(s.vehicle.max_turn_rad, 60 * deg, 1e-12);
+  EXPECT_NEAR(s.vehicle.max_climb_rad, 30 * deg, 1e-12);
+  EXPECT_FALSE(s.vehicle.max_range_m);
+  EXPECT_EQ(s.vehicle.max_range_factor, 1.5);
+  EXPECT_EQ(s.vehicle.speed_mps, 60.0);
+  EXPECT_EQ(s.vehicle.min_leg_length_m, 1000.0);
+  EXPECT_EQ(s.map.threats.size(), 2u);
+  ASSERT_TRUE(s.origin);
+  // Loading is deterministic: the built-in copy and the file give the same scene.
+  const Scenario builtin = builtin_paper_mountain();
+  EXPECT_EQ(builtin.start, s.start);
+  EXPECT_EQ(builtin.map.peaks.size(), s.map.peaks.size());
+  EXPECT_EQ(builtin.events.size(), s.events.size());
+}
+
+TEST(ScenarioLoader, PaperMountainEndpointsAreClearAndTheDirectLineIsNot) {
+  const Scenario s = builtin_paper_mountain();
+  const EquivalentDigitalMap map(s.map);
+  const TrajectoryValidator validator(map, s.vehicle);
+  EXPECT_TRUE(validator.point_ok(s.start));
+  EXPECT_TRUE(validator.point_ok(s.goal));
+  // SPEC §9: about 160 m and 450 m above the ground.
+  EXPECT_NEAR(s.start.z() - map.ground_height_m(s.start.x(), s.start.y()), 160.0, 15.0);
+  EXPECT_NEAR(s.goal.z() - map.ground_height_m(s.goal.x(), s.goal.y()), 450.0, 15.0);
+  const std::vector<Vec3> line{s.start, s.goal};
+  const ValidationReport report = validator.validate(line, s.vehicle.resolved_max_range_m(s.start, s.goal));
+  EXPECT_FALSE(report.feasible());
+  EXPECT_GT(report.count(ViolationKind::Clearance), 0u);
+  // The peaks on the way rise above what the ceiling allows: no altitude clears them.
+  double highest = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    const Vec3 p = s.start + (s.goal - s.start) * (k / 1000.0);
+    highest = std::max(highest, map.obstacle_height_m(p.x(), p.y()));
+  }
+  EXPECT_GT(highest + s.vehicle.min_clearance_m, s.vehicle.ceiling.value_m);
+}
+
+TEST(ScenarioLoader, PaperMountainPopUpIsImpassableAndDetectedInFlight) {
+  const Scenario s = builtin_paper_mountain();
+  ASSERT_EQ(s.events.size(), 1u);
+  const PopUpEvent& e = s.events[0];
+  ASSERT_TRUE(e.threat);
+  EXPECT_EQ(e.detection, PopUpEvent::Detection::Sensor);
+  const Vec2 centre = e.anchor();
+  EXPECT_LT((centre - Vec2(32000, 15000)).norm(), 1000.0);
+  EXPECT_LT(s.vehicle.sensor_range_m, (centre - horizontal(s.start)).norm());
+  EquivalentDigitalMap map(s.map);
+  map.add_threat(*e.threat);
+  // Impassable under the ceiling within 1.5 km of its centre, in every direction.
+  for (int k = 0; k < 16; ++k) {
+    const double a = k * std::numbers::pi / 8.0;
+    for (double r : {0.0, 750.0, 1500.0}) {
+      const Vec2 p = centre + r * Vec2(std::cos(a), std::sin(a));
+      EXPECT_GT(map.obstacle_height_m(p.x(), p.y()) + s.vehicle.min_clearance_m, s.vehicle.ceiling.value_m)
+          << "at (" << p.x() << ", " << p.y() << ")";
+    }
+  }
+}
+
+TEST(ScenarioLoader, PaperUrbanLayout) {
+  const Scenario s = load_scenario_file(scenario_dir / "paper-urban.yaml");
+  EXPECT_EQ(s.name, "paper-urban");
+  EXPECT_EQ(s.start, Vec3(300, 300, 60));
+  EXPECT_EQ(s.goal, Vec3(4500, 2300, 100));
+  EXPECT_EQ(s.map.horizontal_unit_m, 100.0);
+  ASSERT_EQ(s.vehicle.ceiling.reference, Ceiling::Reference::AboveDatum);
+  const double ceiling = s.vehicle.ceiling.value_m;
+  std::size_t towers = 0;
+  for (const Building& b : s.map.buildings) towers += b.height_m + s.vehicle.min_clearance_m > ceiling;
+  EXPECT_GE(towers, 10u);
+  EXPECT_LT(towers, s.map.buildings.size());  // others can be overflown
+
+  const EquivalentDigitalMap map(s.map);
+  const TrajectoryValidator validator(map, s.vehicle);
+  EXPECT_TRUE(validator.point_ok(s.start));
+  EXPECT_TRUE(validator.point_ok(s.goal));
+  const std::vector<Vec3> line{s.start, s.goal};
+  EXPECT_FALSE(validator.validate(line, std::nullopt).feasible());
+
+  // The new no-fly zone at the paper's (40, 15) sits in the gap between the two tower
+  // districts through which the way to the goal runs, and is declared in flight.
+  ASSERT_EQ(s.events.size(), 1u);
+  const PopUpEvent& e = s.events[0];
+  ASSERT_TRUE(e.no_fly_zone);
+  EXPECT_EQ(e.detection, PopUpEvent::Detection::Broadcast);
+  EXPECT_GT(e.appear_time_s, 0.0);
+  EXPECT_EQ(e.anchor(), Vec2(4000, 1500));
+  const Vec3 in_gap(4000, 1400, 150);  // a street crossing, below the ceiling
+  EXPECT_TRUE(validator.point_ok(in_gap));
+  EquivalentDigitalMap after(s.map);
+  after.add_no_fly_zone(*e.no_fly_zone);
+  EXPECT_FALSE(TrajectoryValidator(after, s.vehicle).point_ok(in_gap));
+}
+
+TEST(ScenarioLoader, EveryFieldIsRead) {
+  const Scenario s = load_scenario_file(data_dir / "valid_every_field.yaml");
+  EXPECT_EQ(s.name, "every-field");
+  EXPECT_EQ(s.description, "a scenario that sets every field");
+  EXPECT_EQ(s.seed, 18446744073709551615ull);
+  ASSERT_TRUE(s.origin);
+  EXPECT_EQ(s.origin->latitude_deg, -33.5);
+  EXPECT_EQ(s.origin->longitude_deg, 151.25);
+  EXPECT_EQ(s.origin->altitude_m, 12.5);
+  EXPECT_EQ(s.map.bounds.x_min_m, -2000.0);
+  EXPECT_EQ(s.map.resolution_m, 50.0);
+  EXPECT_EQ(s.map.horizontal_unit_m, 500.0);
+  ASSERT_TRUE(s.map.base_terrain);
+  EXPECT_EQ(s.map.base_terrain->g, 0.7);
+  EXPECT_EQ(s.map.base_terrain->offset, 3.0);
+  ASSERT_EQ(s.map.peaks.size(), 2u);
+  EXPECT_EQ(s.map.peaks[0].name, "knoll");
+  EXPECT_EQ(s.map.peaks[1].name, "peak 1");  // default name
+  ASSERT_EQ(s.map.threats.size(), 1u);
+  EXPECT_EQ(s.map.threats[0].n, 1.5);
+  EXPECT_EQ(s.map.threats[0].d, 0.25);
+  ASSERT_EQ(s.map.buildings.size(), 2u);
+  // Box shorthand: centre and size become a four-vertex footprint.
+  const auto& box = s.map.buildings[0].footprint;
+  ASSERT_EQ(box.size(), 4u);
+  EXPECT_EQ(box[0], Vec2(950, 1980));
+  EXPECT_EQ(box[2], Vec2(1050, 2020));
+  EXPECT_EQ(s.map.buildings[1].footprint.size(), 7u);
+  EXPECT_EQ(s.map.buildings[1].height_m, 60.0);
+  ASSERT_EQ(s.map.no_fly_zones.size(), 2u);
+  EXPECT_EQ(s.map.no_fly_zones[0].shape, NoFlyZone::Shape::Circle);
+  EXPECT_TRUE(std::isinf(s.map.no_fly_zones[0].ceiling_m));  // default band: ground to infinity
+  EXPECT_EQ(s.map.no_fly_zones[1].shape, NoFlyZone::Shape::Polygon);
+  EXPECT_EQ(s.map.no_fly_zones[1].floor_m, 100.0);
+  EXPECT_EQ(s.map.no_fly_zones[1].ceiling_m, 400.0);
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].appear_time_s, 30.5);
+  EXPECT_EQ(s.events[0].detection, PopUpEvent::Detection::Sensor);
+  ASSERT_TRUE(s.events[0].threat);
+  EXPECT_EQ(s.events[0].threat->name, "late-threat");  // takes the event's name
+  EXPECT_EQ(s.events[1].detection, PopUpEvent::Detection::Broadcast);
+  EXPECT_EQ(s.events[1].appear_time_s, 0.0);
+  ASSERT_TRUE(s.events[1].no_fly_zone);
+  EXPECT_EQ(s.events[1].no_fly_zone->ceiling_m, 1000.0);
+  const VehicleLimits& v = s.vehicle;
+  EXPECT_EQ(v.speed_mps, 22.5);
+  EXPECT_EQ(v.min_leg_length_m, 150.0);
+  ASSERT_TRUE(v.max_range_m);
+  EXPECT_EQ(*v.max_range_m, 20000.0);
+  EXPECT_EQ(v.min_clearance_m, 25.0);
+  EXPECT_NEAR(v.max_turn_rad, 45 * deg, 1e-12);
+  EXPECT_NEAR(v.max_climb_rad, 20 * deg, 1e-12);
+  EXPECT_EQ(v.ceiling.reference, Ceiling::Reference::AboveGround);
+  EXPECT_EQ(v.ceiling.value_m, 400.0);
+  EXPECT_EQ(v.sensor_range_m, 750.0);
+  EXPECT_NEAR(v.max_yaw_rate_radps, 18 * deg, 1e-12);
+  EXPECT_NEAR(v.max_pitch_rate_radps, 9 * deg, 1e-12);
+  EXPECT_EQ(s.cost.length, 2.0);
+  EXPECT_EQ(s.cost.exposure, 0.0);
+  EXPECT_EQ(s.start, Vec3(-1500, -500, 120));
+}
+
+TEST(ScenarioLoader, DefaultsArePapersWhenVehicleAndCostAreOmitted) {
+  const Scenario s = load_scenario_text(
+      "map: {bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}, resolution_m: 10}\n"
+      "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 900, y_m: 900, z_m: 50}\n",
+      "inline");
+  const VehicleLimits defaults;
+  EXPECT_EQ(s.vehicle.min_clearance_m, defaults.min_clearance_m);
+  EXPECT_EQ(s.vehicle.max_turn_rad, defaults.max_turn_rad);
+  EXPECT_EQ(s.vehicle.max_range_factor, 1.5);
+  EXPECT_EQ(s.vehicle.ceiling.reference, Ceiling::Reference::None);
+  EXPECT_EQ(s.cost.length, 1.0);
+  EXPECT_EQ(s.map.horizontal_unit_m, 1000.0);
+  EXPECT_FALSE(s.map.base_terrain);
+  EXPECT_FALSE(s.origin);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.source, "inline");
+}
+
+TEST(ScenarioLoader, FileNameIsTheDefaultName) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "uavplan_loader_test_name";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "my-scene.yaml";
+  std::ofstream(file) << "map: {bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}, "
+                         "resolution_m: 10}\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
+                         "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
+  EXPECT_EQ(load_scenario_file(file).name, "my-scene");
+  std::filesystem::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------
+// Malformed files: each names the field and the reason.
+
+struct BadCase {
+  const char* file;
+  const char* field;
+  const char* reason;
+};
+
+class MalformedScenario : public testing::TestWithParam<BadCase> {};
+
+TEST_P(MalformedScenario, NamesFileFieldAndReason) {
+  const BadCase& c = GetParam();
+  const std::filesystem::path path = data_dir / c.file;
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  try {
+    load_scenario_file(path);
+    FAIL() << c.file << " was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(e.field(), c.field) << e.what();
+    EXPECT_NE(e.reason().find(c.reason), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.file), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DataFiles, MalformedScenario,
+    testing::Values(
+        BadCase{"bad_unknown_top_field.yaml", "colour", "unknown field (allowed here: format_version"},
+        BadCase{"bad_unknown_nested_field.yaml", "map.peaks[0].heigth_m", "unknown field"},
+        BadCase{"bad_wrong_type_resolution.yaml", "map.resolution_m", "expected a number, got 'fine'"},
+        BadCase{"bad_quoted_number.yaml", "map.resolution_m", "quoted text"},
+        BadCase{"bad_negative_resolution.yaml", "map.resolution_m", "greater than 0"},
+        BadCase{"bad_nan_peak_height.yaml", "map.peaks[0].height_m", "finite"},
+        BadCase{"bad_infinite_start.yaml", "start.z_m", "finite"},
+        BadCase{"bad_huge_grid.yaml", "map.resolution_m", "more than the limit"},
+        BadCase{"bad_missing_goal.yaml", "goal", "missing required field"},
+        BadCase{"bad_inverted_bounds.yaml", "map.bounds.x_max_m", "greater than x_min_m"},
+        BadCase{"bad_start_outside_map.yaml", "start", "outside the map bounds"},
+        BadCase{"bad_start_below_terrain.yaml", "start", "below the terrain"},
+        BadCase{"bad_goal_in_no_fly_zone.yaml", "goal", "inside no-fly zone 'airport'"},
+        BadCase{"bad_start_in_building.yaml", "start", "building 'tower'"},
+        BadCase{"bad_goal_above_ceiling.yaml", "goal", "above the ceiling"},
+        BadCase{"bad_event_with_both.yaml", "events[0]", "exactly one of threat or no_fly_zone"},
+        BadCase{"bad_event_with_neither.yaml", "events[0]", "exactly one of threat or no_fly_zone"},
+        BadCase{"bad_polygon_two_vertices.yaml", "map.buildings[0].footprint", "at least 3 vertices"},
+        BadCase{"bad_threat_zero_b.yaml", "map.threats[0].b", "greater than 0"},
+        BadCase{"bad_climb_angle_out_of_range.yaml", "vehicle.max_climb_deg", "(0, 90] degrees"},
+        BadCase{"bad_no_fly_floor_above_ceiling.yaml", "map.no_fly_zones[0].floor_m", "below ceiling_m"},
+        BadCase{"bad_both_range_limits.yaml", "vehicle.max_range_m", "either max_range_m or max_range_factor"},
+        BadCase{"bad_zero_leg_length.yaml", "vehicle.min_leg_length_m", "greater than 0"},
+        BadCase{"bad_negative_weight.yaml", "cost.w_exposure", "must not be negative"},
+        BadCase{"bad_bad_ceiling_reference.yaml", "vehicle.ceiling.reference", "above_datum or above_ground"},
+        BadCase{"bad_yaml_syntax_error.yaml", "", "YAML syntax error at line 6"},
+        BadCase{"bad_peaks_not_a_list.yaml", "map.peaks", "expected a list"},
+        BadCase{"bad_unsupported_version.yaml", "format_version", "unsupported version 2"},
+        BadCase{"bad_range_shorter_than_line.yaml", "vehicle.max_range_m", "shorter than the straight-line"}));
+
+// Inline cases that are easier to build in code than to store.
+
+std::string tiny_with(const std::string& extra_map, const std::string& extra_top = "") {
+  return "map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n"
+         "  resolution_m: 10\n" + extra_map +
+         "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 900, y_m: 900, z_m: 50}\n" + extra_top;
+}
+
+void expect_error(const std::string& text, const std::string& field, const std::string& reason) {
+  try {
+    load_scenario_text(text, "inline.yaml");
+    FAIL() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "inline.yaml");
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioLoader, RejectsTooManyItems) {
+  // The count is checked before any item is read, so the items need not be peaks.
+  std::string peaks = "  peaks: [0";
+  for (int i = 0; i < 10000; ++i) peaks += ",0";
+  expect_error(tiny_with(peaks + "]\n"), "map.peaks", "more than the limit");
+}
+
+TEST(ScenarioLoader, RejectsEmptyAndNonMappingDocuments) {
+  expect_error("", "", "empty");
+  expect_error("# only a comment\n", "", "empty");
+  expect_error("- 1\n- 2\n", "", "expected a mapping");
+  expect_error("just text", "", "expected a mapping");
+}
+
+TEST(ScenarioLoader, RejectsDuplicateKeys) {
+  expect_error(tiny_with("  resolution_m: 20\n"), "map.resolution_m", "given twice");
+}
+
+TEST(ScenarioLoader, RejectsDeepNestingWithoutCrashing) {
+  std::string deep = "map: ";
+  for (int i = 0; i < 5000; ++i) deep += "[";
+  expect_error(deep, "", "YAML syntax error");
+}
+
+TEST(ScenarioLoader, RejectsBadValuesInline) {
+  expect_error(tiny_with("  horizontal_unit_m: 0\n"), "map.horizontal_unit_m", "greater than 0");
+  expect_error(tiny_with("  peaks:\n    - {x_m: 1, y_m: 1, height_m: 1, x_decay_m: 0, y_decay_m: 1}\n"),
+               "map.peaks[0].x_decay_m", "greater than 0");
+  expect_error(tiny_with("  peaks:\n    - {x_m: 1, y_m: 1, height_m: -5, x_decay_m: 1, y_decay_m: 1}\n"),
+               "map.peaks[0].height_m", "must not be negative");
+  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: -1, n: 1}\n"),
+               "map.threats[0].d", "greater than 0");
+  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: 1, n: 0}\n"),
+               "map.threats[0].n", "greater than 0");
+  expect_error(tiny_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, height_m: 20}\n"),
+               "map.buildings[0].depth_m", "missing required field");
+  expect_error(tiny_with("  buildings:\n    - {x_m: 500, footprint: [[0, 0], [1, 0], [1, 1]], height_m: 20}\n"),
+               "map.buildings[0]", "not both");
+  expect_error(tiny_with("  buildings:\n    - {footprint: [[0, 0], [1, 0], [2, 0]], height_m: 20}\n"),
+               "map.buildings[0].footprint", "zero area");
+  expect_error(tiny_with("  buildings:\n    - {footprint: [[0, 0], [1, 0], [1]], height_m: 20}\n"),
+               "map.buildings[0].footprint[2]", "expected a vertex");
+  expect_error(tiny_with("  no_fly_zones:\n    - {circle: {x_m: 1, y_m: 1, radius_m: 5}, polygon: [[0, 0], [1, 0], [1, 1]]}\n"),
+               "map.no_fly_zones[0]", "exactly one of circle or polygon");
+  expect_error(tiny_with("", "vehicle: {max_turn_deg: 0}\n"), "vehicle.max_turn_deg", "(0, 180]");
+  expect_error(tiny_with("", "vehicle: {max_range_factor: 0.9}\n"), "vehicle.max_range_factor", "at least 1");
+  expect_error(tiny_with("", "vehicle: {speed_mps: -1}\n"), "vehicle.speed_mps", "greater than 0");
+  expect_error(tiny_with("", "vehicle: {min_clearance_m: -1}\n"), "vehicle.min_clearance_m", "negative");
+  expect_error(tiny_with("", "cost: {w_length: 0}\n"), "cost.w_length", "greater than 0");
+  expect_error(tiny_with("", "seed: -3\n"), "seed", "non-negative integer");
+  expect_error(tiny_with("", "seed: 1.5\n"), "seed", "non-negative integer");
+  expect_error(tiny_with("", "geo_origin: {latitude_deg: 91, longitude_deg: 0}\n"),
+               "geo_origin.latitude_deg", "[-90, 90]");
+  expect_error(tiny_with("", "events:\n  - {detection: radar, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
+               "events[0].detection", "sensor or broadcast");
+  expect_error(tiny_with("", "events:\n  - {appear_time_s: -1, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
+               "events[0].appear_time_s", "negative");
+  expect_error(tiny_with("", "events:\n  - {threat: {x_m: 5000, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
+               "events[0].threat", "outside the map");
+  expect_error(tiny_with("", "name: [a, b]\n"), "name", "expected a text value");
+  expect_error(tiny_with("  bounds_extra: 1\n"), "map.bounds_extra", "unknown field");
+  expect_error(tiny_with("  resolution_m_typo: 1\n"), "map.resolution_m_typo", "unknown field");
+  expect_error(tiny_with("", "start_m: 1\n"), "start_m", "unknown field");
+  expect_error(tiny_with("  peaks:\n    - {x_m: 1e400, y_m: 1, height_m: 1, x_decay_m: 1, y_decay_m: 1}\n"),
+               "map.peaks[0].x_m", "finite");
+  expect_error(tiny_with("  peaks:\n    - {x_m: 1e12, y_m: 1, height_m: 1, x_decay_m: 1, y_decay_m: 1}\n"),
+               "map.peaks[0].x_m", "beyond the limit");
+  expect_error("map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n  resolution_m: 10\n"
+               "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 100, y_m: 100, z_m: 50}\n",
+               "goal", "coincides with the start");
+}
+
+TEST(ScenarioLoader, ClearanceReasonNamesTheThreatField) {
+  expect_error(tiny_with("  threats:\n    - {name: sam, x_m: 100, y_m: 100, alpha: 500, b: 1, c: 1, d: 1, n: 1}\n"),
+               "start", "threat field");
+}
+
+TEST(ScenarioLoader, MutatedFilesGiveInputErrorsNeverCrashes) {
+  // Every line deleted, and every value replaced by junk in turn: the loader either
+  // accepts the result or names a field; no other exception, no crash.
+  const std::string text = read_text(data_dir / "valid_every_field.yaml");
+  std::vector<std::string> lines;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  auto join_lines = [&](std::size_t skip, const std::string& replacement) {
+    std::string out;
+    for (std::size_t i = 0; i < lines.size(); ++i) out += (i == skip ? replacement : lines[i]) + "\n";
+    return out;
+  };
+  std::size_t rejected = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    const std::size_t colon = line.find(": ");
+    std::vector<std::string> variants{""};
+    if (colon != std::string::npos) {
+      for (const char* junk : {"-1e999", ".nan", "[]", "zzz"}) {
+        variants.push_back(line.substr(0, colon + 2) + junk);
+      }
+    }
+    for (const std::string& variant : variants) {
+      try {
+        load_scenario_text(join_lines(i, variant), "mutant.yaml");
+      } catch (const InputError& e) {
+        ++rejected;
+        EXPECT_EQ(e.file(), "mutant.yaml");
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "line " << i + 1 << " -> '" << variant << "': " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(rejected, lines.size());
+}
+
+TEST(ScenarioLoader, MissingFileIsAnInputError) {
+  try {
+    load_scenario_file(data_dir / "does-not-exist.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace uavplan

@@ -1,0 +1,177 @@
+#include "uavplan/local/de_local_replanner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "local_test_worlds.hpp"
+#include "uavplan/core/trajectory.hpp"
+
+namespace uavplan {
+namespace {
+
+using test::LocalWorld;
+
+/// Replanner options for tests: the stop never depends on the clock (a generous budget
+/// and a generation limit), so the result is the same under any sanitizer or load.
+DeLocalReplannerOptions test_options() {
+  DeLocalReplannerOptions o;
+  o.de.max_generations = 150;
+  return o;
+}
+
+/// The detour joined to the reference at both ends passes the validator.
+void expect_valid_join(const LocalProblem& p, const LocalResult& r) {
+  ASSERT_GE(r.detour.size(), 2u);
+  EXPECT_EQ(r.detour.front(), p.local_start);
+  EXPECT_EQ(r.detour.back(), p.local_goal);
+  std::vector<Vec3> all{p.approach_from};
+  all.insert(all.end(), r.detour.begin(), r.detour.end());
+  all.push_back(p.depart_to);
+  const ValidationReport report = p.validator.validate(all, std::nullopt);
+  EXPECT_TRUE(report.feasible()) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_LE(polyline_length_m(r.detour), p.max_length_m + 1e-6);
+  EXPECT_NEAR(r.cost.total, p.cost.evaluate(r.detour).total, 1e-9);
+}
+
+double max_lateral_m(const LocalResult& r) {
+  double m = 0.0;
+  for (const Vec3& q : r.detour) m = std::max(m, std::abs(q.y() - 10000.0));
+  return m;
+}
+
+double max_altitude_m(const LocalResult& r) {
+  double m = 0.0;
+  for (const Vec3& q : r.detour) m = std::max(m, q.z());
+  return m;
+}
+
+TEST(DeLocalReplanner, StatusNames) {
+  EXPECT_EQ(to_string(LocalStatus::Success), "success");
+  EXPECT_EQ(to_string(LocalStatus::Infeasible), "infeasible");
+  EXPECT_EQ(to_string(LocalStatus::Budget), "budget");
+  EXPECT_EQ(to_string(LocalStatus::InvalidProblem), "invalid problem");
+}
+
+TEST(DeLocalReplanner, ClearChordIsKeptNearlyStraight) {
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  // The chord itself is among the starting members, and nothing beats it.
+  EXPECT_NEAR(r.cost.length_m, (p.local_goal - p.local_start).norm(), 1e-6);
+}
+
+TEST(DeLocalReplanner, ClimbsOverALowWideRidge) {
+  const LocalWorld w(test::ridge_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  ASSERT_FALSE(p.validator.segment_ok(p.local_start, p.local_goal));
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  EXPECT_GE(max_altitude_m(r), 300.0 + 40.0);
+  EXPECT_LE(max_altitude_m(r), 1000.0);
+  // Going over costs a few hundred metres of climb, not a long way round.
+  EXPECT_LT(r.cost.length_m, 1.1 * (p.local_goal - p.local_start).norm());
+}
+
+TEST(DeLocalReplanner, GoesAroundATowerAboveTheCeiling) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  EXPECT_GT(max_lateral_m(r), 850.0);
+}
+
+TEST(DeLocalReplanner, JoinTurnsAreJudged) {
+  // The reference arrives from the south-west at 45 deg and leaves to the south-east: the
+  // first and last legs of the detour must bend within 60 deg of those headings.
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  LocalProblem p = w.problem();
+  p.approach_from = Vec3(2500, 8500, 200);
+  p.depart_to = Vec3(17500, 8500, 200);
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+}
+
+TEST(DeLocalReplanner, StartInsideANewThreatFailsClearly) {
+  LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  // A pop-up threat right on top of the vehicle, far higher than it flies.
+  w.map->add_threat(Threat{"popup", 4000, 10000, 900, 1.0, 4.0, 4.0, 1.0});
+  const LocalProblem p = w.problem();
+  ASSERT_FALSE(p.validator.point_ok(p.local_start));
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  EXPECT_EQ(r.status, LocalStatus::Infeasible);
+  EXPECT_FALSE(r.verdict.feasible());
+  EXPECT_NE(r.reason.find("local_start"), std::string::npos) << r.reason;
+  // The least-violating escape is still handed back, start and goal in place.
+  ASSERT_GE(r.detour.size(), 2u);
+  EXPECT_EQ(r.detour.front(), p.local_start);
+  EXPECT_EQ(r.detour.back(), p.local_goal);
+}
+
+TEST(DeLocalReplanner, InvalidProblems) {
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  DeLocalReplanner de(test_options());
+  LocalProblem same = w.problem();
+  same.local_goal = same.local_start;
+  EXPECT_EQ(de.replan(same).status, LocalStatus::InvalidProblem);
+  LocalProblem nan = w.problem();
+  nan.local_start.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(de.replan(nan).status, LocalStatus::InvalidProblem);
+  LocalProblem no_range = w.problem();
+  no_range.max_length_m = 0.0;
+  const LocalResult r = de.replan(no_range);
+  EXPECT_EQ(r.status, LocalStatus::InvalidProblem);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+TEST(DeLocalReplanner, RangeTooShortIsReportedNotHidden) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  LocalProblem p = w.problem();
+  p.max_length_m = (p.local_goal - p.local_start).norm() + 10.0;  // no room to go around
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  EXPECT_NE(r.status, LocalStatus::Success);
+  EXPECT_FALSE(r.verdict.feasible());
+  EXPECT_FALSE(r.reason.empty());
+}
+
+TEST(DeLocalReplanner, SameSeedSameDetour) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  DeLocalReplanner a(test_options()), b(test_options());
+  const LocalResult ra = a.replan(w.problem(30.0, 9));
+  const LocalResult rb = b.replan(w.problem(30.0, 9));
+  EXPECT_EQ(ra.detour, rb.detour);
+  EXPECT_EQ(ra.evaluations, rb.evaluations);
+}
+
+TEST(DeLocalReplanner, AvoidsExposureWhenItIsCheap) {
+  // A tower on the reference and a static threat field on its north side: going round
+  // by the south is both feasible and unexposed.
+  MapSpec spec = test::tower_world();
+  spec.threats.push_back(Threat{"sam", 10000, 12500, 100.0, 1.0, 2.0, 2.0, 1.0});
+  const LocalWorld w(spec, test::ceiling_1000(), CostWeights{1.0, 5.0});
+  const LocalProblem p = w.problem();
+  DeLocalReplanner de(test_options());
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  double mean_dy = 0.0;
+  for (const Vec3& q : r.detour) mean_dy += q.y() - 10000.0;
+  EXPECT_LT(mean_dy, 0.0);
+}
+
+}  // namespace
+}  // namespace uavplan

@@ -1,0 +1,254 @@
+#include "uavplan/local/differential_evolution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+namespace uavplan {
+namespace {
+
+double sphere(std::span<const double> x) {
+  double s = 0.0;
+  for (double v : x) s += v * v;
+  return s;
+}
+
+double rosenbrock(std::span<const double> x) {
+  double s = 0.0;
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    s += 100.0 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1.0 - x[i], 2);
+  }
+  return s;
+}
+
+double rastrigin(std::span<const double> x) {
+  double s = 10.0 * double(x.size());
+  for (double v : x) s += v * v - 10.0 * std::cos(2.0 * std::numbers::pi * v);
+  return s;
+}
+
+double ackley(std::span<const double> x) {
+  double sq = 0.0, cs = 0.0;
+  for (double v : x) {
+    sq += v * v;
+    cs += std::cos(2.0 * std::numbers::pi * v);
+  }
+  const double n = double(x.size());
+  return -20.0 * std::exp(-0.2 * std::sqrt(sq / n)) - std::exp(cs / n) + 20.0 + std::numbers::e;
+}
+
+DifferentialEvolution make(std::size_t dim, double lo, double hi, DeOptions o) {
+  return DifferentialEvolution(std::vector<double>(dim, lo), std::vector<double>(dim, hi), o);
+}
+
+TEST(DifferentialEvolution, SphereReachesZero) {
+  DeOptions o;  // Table 1's F and CR
+  o.max_generations = 1500;
+  auto de = make(10, -5.0, 5.0, o);
+  const DeResult r = de.minimise(sphere);
+  EXPECT_LT(r.best_cost, 1e-6);
+  for (double v : r.best) EXPECT_NEAR(v, 0.0, 1e-3);
+  EXPECT_NEAR(sphere(r.best), r.best_cost, 1e-15);
+}
+
+TEST(DifferentialEvolution, RosenbrockFindsTheValley) {
+  DeOptions o;
+  o.scale_factor = 0.7;
+  o.crossover_rate = 0.9;  // Rosenbrock is not separable: a high CR moves variables together
+  o.max_generations = 3000;
+  auto de = make(4, -5.0, 10.0, o);
+  const DeResult r = de.minimise(rosenbrock);
+  EXPECT_LT(r.best_cost, 1e-6);
+  for (double v : r.best) EXPECT_NEAR(v, 1.0, 1e-2);
+}
+
+TEST(DifferentialEvolution, RastriginEscapesLocalMinima) {
+  DeOptions o;
+  o.scale_factor = 0.5;
+  o.crossover_rate = 0.1;  // separable: a low CR searches coordinate-wise
+  o.max_generations = 2000;
+  auto de = make(5, -5.12, 5.12, o);
+  const DeResult r = de.minimise(rastrigin);
+  EXPECT_LT(r.best_cost, 1e-6);
+  for (double v : r.best) EXPECT_NEAR(v, 0.0, 1e-3);
+}
+
+TEST(DifferentialEvolution, AckleyReachesZero) {
+  DeOptions o;
+  o.scale_factor = 0.5;
+  o.max_generations = 2000;
+  auto de = make(10, -32.768, 32.768, o);
+  const DeResult r = de.minimise(ackley);
+  EXPECT_LT(r.best_cost, 1e-4);
+  for (double v : r.best) EXPECT_NEAR(v, 0.0, 1e-4);
+}
+
+TEST(DifferentialEvolution, SameSeedSameSearch) {
+  DeOptions o;
+  o.max_generations = 50;
+  o.seed = 42;
+  auto a = make(6, -5.0, 5.0, o);
+  auto b = make(6, -5.0, 5.0, o);
+  const DeResult ra = a.minimise(rastrigin);
+  const DeResult rb = b.minimise(rastrigin);
+  EXPECT_EQ(ra.best, rb.best);
+  EXPECT_EQ(ra.best_cost, rb.best_cost);
+  EXPECT_EQ(ra.population, rb.population);
+  EXPECT_EQ(ra.evaluations, rb.evaluations);
+  // The same optimiser object gives the same answer again (no state leaks between runs).
+  EXPECT_EQ(a.minimise(rastrigin).population, ra.population);
+}
+
+TEST(DifferentialEvolution, DifferentSeedDifferentSearch) {
+  DeOptions o;
+  o.max_generations = 20;
+  o.seed = 1;
+  auto a = make(6, -5.0, 5.0, o);
+  o.seed = 2;
+  auto b = make(6, -5.0, 5.0, o);
+  EXPECT_NE(a.minimise(rastrigin).population, b.minimise(rastrigin).population);
+}
+
+TEST(DifferentialEvolution, StopsOnConvergence) {
+  DeOptions o;
+  o.tolerance = 0.01;
+  o.convergence_floor = 1.0;  // absolute: std(costs) <= 0.01
+  o.max_generations = 100'000;
+  auto de = make(3, -5.0, 5.0, o);
+  const DeResult r = de.minimise(sphere);
+  EXPECT_EQ(r.stop_reason, DeStopReason::Converged);
+  EXPECT_LT(r.generations, o.max_generations);
+  EXPECT_LT(r.best_cost, 0.05);
+}
+
+TEST(DifferentialEvolution, ConstantObjectiveConvergesAtOnce) {
+  auto de = make(4, -1.0, 1.0, DeOptions{});
+  const DeResult r = de.minimise([](std::span<const double>) { return 7.0; });
+  EXPECT_EQ(r.stop_reason, DeStopReason::Converged);
+  EXPECT_EQ(r.generations, 0u);
+  EXPECT_EQ(r.best_cost, 7.0);
+}
+
+TEST(DifferentialEvolution, StopsAtGenerationLimit) {
+  DeOptions o;
+  o.max_generations = 7;
+  o.population = 10;
+  auto de = make(5, -5.0, 5.0, o);
+  const DeResult r = de.minimise(rastrigin);
+  EXPECT_EQ(r.stop_reason, DeStopReason::GenerationLimit);
+  EXPECT_EQ(r.generations, 7u);
+  EXPECT_EQ(r.evaluations, 10u * 8u);  // initial population + 7 generations
+}
+
+TEST(DifferentialEvolution, StopsOnTimeBudget) {
+  DeOptions o;
+  o.time_budget_s = 0.02;
+  o.max_generations = 1'000'000;
+  auto de = make(5, -5.0, 5.0, o);
+  const auto slow = [](std::span<const double> x) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    return rastrigin(x);
+  };
+  const DeResult r = de.minimise(slow);
+  EXPECT_EQ(r.stop_reason, DeStopReason::TimeBudget);
+  EXPECT_GE(r.wall_time_s, 0.02);
+  EXPECT_LT(r.wall_time_s, 1.0);
+  EXPECT_TRUE(std::isfinite(r.best_cost));
+  EXPECT_NEAR(rastrigin(r.best), r.best_cost, 1e-12);
+}
+
+TEST(DifferentialEvolution, EveryCandidateStaysInTheBox) {
+  DeOptions o;
+  o.scale_factor = 1.5;  // large steps push mutants out of the box often
+  o.max_generations = 100;
+  const std::vector<double> lo{-1.0, 0.0, 10.0}, hi{1.0, 0.5, 20.0};
+  DifferentialEvolution de(lo, hi, o);
+  bool outside = false;
+  const auto f = [&](std::span<const double> x) {
+    for (std::size_t j = 0; j < x.size(); ++j) outside |= x[j] < lo[j] || x[j] > hi[j];
+    // Minimum outside the box (at -5, 5, 0): the search presses against the faces.
+    return std::pow(x[0] + 5, 2) + std::pow(x[1] - 5, 2) + x[2] * x[2];
+  };
+  const DeResult r = de.minimise(f);
+  EXPECT_FALSE(outside);
+  EXPECT_NEAR(r.best[0], -1.0, 1e-2);
+  EXPECT_NEAR(r.best[1], 0.5, 1e-2);
+  EXPECT_NEAR(r.best[2], 10.0, 1e-2);
+}
+
+TEST(DifferentialEvolution, InitialMembersAreUsedAndClamped) {
+  DeOptions o;
+  o.max_generations = 0;
+  auto de = make(3, -5.0, 5.0, o);
+  const std::vector<std::vector<double>> seeds{{0.0, 0.0, 0.0}, {100.0, -100.0, 0.0}};
+  const DeResult r = de.minimise(sphere, seeds);
+  EXPECT_EQ(r.best_cost, 0.0);
+  EXPECT_EQ(r.population[3], 5.0);
+  EXPECT_EQ(r.population[4], -5.0);
+}
+
+TEST(DifferentialEvolution, NanCostsNeverWin) {
+  DeOptions o;
+  o.max_generations = 30;
+  auto de = make(2, -1.0, 1.0, o);
+  const DeResult r = de.minimise([](std::span<const double> x) {
+    return x[0] > 0.0 ? std::numeric_limits<double>::quiet_NaN() : x[0] * x[0] + x[1] * x[1];
+  });
+  EXPECT_TRUE(std::isfinite(r.best_cost));
+  EXPECT_LE(r.best[0], 0.0);
+}
+
+TEST(DifferentialEvolution, BoundedObjectiveMayStopEarly) {
+  // An objective that gives up above the cutoff must reach the same optimum.
+  DeOptions o;
+  o.max_generations = 300;
+  auto full = make(4, -5.0, 5.0, o);
+  auto early = make(4, -5.0, 5.0, o);
+  const DifferentialEvolution::BoundedObjective cut = [](std::span<const double> x, double cutoff) {
+    double s = 0.0;
+    for (double v : x) {
+      s += v * v;
+      if (s > cutoff) return s;
+    }
+    return s;
+  };
+  const DeResult a = full.minimise(sphere);
+  const DeResult b = early.minimise(cut);
+  EXPECT_EQ(a.best, b.best);  // same decisions, so the same search
+}
+
+TEST(DifferentialEvolution, RejectsBadConfiguration) {
+  EXPECT_THROW(DifferentialEvolution({}, {}), std::invalid_argument);
+  EXPECT_THROW(DifferentialEvolution({0.0}, {0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(DifferentialEvolution({1.0}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(DifferentialEvolution({0.0}, {std::numeric_limits<double>::infinity()}),
+               std::invalid_argument);
+  DeOptions o;
+  o.population = 3;
+  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+  o = DeOptions{};
+  o.crossover_rate = 1.5;
+  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+}
+
+TEST(DeRandom, MappingIsSpelledOut) {
+  DeRandom r(12345);
+  std::mt19937_64 e(12345);
+  for (int k = 0; k < 100; ++k) {
+    EXPECT_EQ(r.uniform(), double(e() >> 11) * 0x1.0p-53);
+  }
+  DeRandom q(7);
+  for (int k = 0; k < 1000; ++k) {
+    const double u = q.uniform();
+    EXPECT_GE(u, 0.0);
+    EXPECT_LT(u, 1.0);
+    EXPECT_LT(q.below(3), 3u);
+  }
+}
+
+}  // namespace
+}  // namespace uavplan

@@ -1,0 +1,79 @@
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "local_test_worlds.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+
+namespace uavplan {
+namespace {
+
+using test::LocalWorld;
+
+void expect_feasible_join(const LocalProblem& p, const LocalResult& r) {
+  ASSERT_GE(r.detour.size(), 2u);
+  EXPECT_EQ(r.detour.front(), p.local_start);
+  EXPECT_EQ(r.detour.back(), p.local_goal);
+  std::vector<Vec3> all{p.approach_from};
+  all.insert(all.end(), r.detour.begin(), r.detour.end());
+  all.push_back(p.depart_to);
+  EXPECT_TRUE(p.validator.validate(all, std::nullopt).feasible()) << r.reason;
+}
+
+TEST(SparseAStarLocalReplanner, SuccessMeansTheValidatorAgrees) {
+  for (const MapSpec& spec : {test::ridge_world(), test::tower_world()}) {
+    const LocalWorld w(spec, test::ceiling_1000());
+    const LocalProblem p = w.problem();
+    SparseAStarLocalReplanner astar;
+    const LocalResult r = astar.replan(p);
+    if (r.status == LocalStatus::Success) {
+      expect_feasible_join(p, r);
+    } else {
+      EXPECT_FALSE(r.reason.empty());
+    }
+  }
+}
+
+TEST(SparseAStarLocalReplanner, StartInsideANewThreatFailsClearly) {
+  LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  w.map->add_threat(Threat{"popup", 4000, 10000, 900, 1.0, 4.0, 4.0, 1.0});
+  SparseAStarLocalReplanner astar;
+  const LocalResult r = astar.replan(w.problem());
+  EXPECT_NE(r.status, LocalStatus::Success);
+  EXPECT_FALSE(r.reason.empty());
+}
+
+TEST(SparseAStarLocalReplanner, InvalidProblem) {
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  LocalProblem p = w.problem();
+  p.local_goal = p.local_start;
+  SparseAStarLocalReplanner astar;
+  EXPECT_EQ(astar.replan(p).status, LocalStatus::InvalidProblem);
+}
+
+// DE against the baseline on the same problems: both detours must be feasible, and DE's
+// must not cost more (within 1 %): docs/local-replanning.md lists the measured costs.
+TEST(LocalReplannerComparison, DeMatchesOrBeatsSparseAStar) {
+  for (const MapSpec& spec : {test::ridge_world(), test::tower_world()}) {
+    const LocalWorld w(spec, test::ceiling_1000());
+    const LocalProblem p = w.problem();
+    DeLocalReplannerOptions o;
+    o.de.max_generations = 150;
+    DeLocalReplanner de(o);
+    SparseAStarLocalReplanner astar;
+    const LocalResult rd = de.replan(p);
+    const LocalResult ra = astar.replan(p);
+    ASSERT_EQ(rd.status, LocalStatus::Success) << rd.reason;
+    RecordProperty("de_cost", std::to_string(rd.cost.total));
+    RecordProperty("astar_cost", std::to_string(ra.cost.total));
+    RecordProperty("astar_status", std::string(to_string(ra.status)));
+    if (ra.status == LocalStatus::Success) {
+      EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace uavplan

@@ -1,0 +1,261 @@
+#include "uavplan/planners/sparse_astar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "test_worlds.hpp"
+
+namespace uavplan {
+namespace {
+
+using test::World;
+
+double max_abs_turn(const std::vector<Vec3>& p) {
+  double worst = 0.0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    worst = std::max(worst, TrajectoryValidator::turn_angle_rad(p[i - 1], p[i], p[i + 1]));
+  }
+  return worst;
+}
+
+double max_z(const std::vector<Vec3>& p) {
+  double z = -1e300;
+  for (const auto& q : p) z = std::max(z, q.z());
+  return z;
+}
+
+// The only rule the straight route start -> goal breaks is `kind`.
+void expect_direct_route_blocked_only_by(const World& w, const Vec3& a, const Vec3& b,
+                                         ViolationKind kind) {
+  const std::vector<Vec3> direct{a, b};
+  const auto report = w.validator->validate(direct, std::nullopt);
+  ASSERT_FALSE(report.feasible());
+  for (const auto& v : report.violations) EXPECT_EQ(v.kind, kind) << to_string(v.kind);
+}
+
+TEST(SparseAStar, FlatWorldGoesStraightToTheGoal) {
+  World w(test::flat_spec(10'000, 4'000), VehicleLimits{});
+  const Vec3 start(1000, 2000, 200), goal(9000, 2000, 200);
+  SparseAStar planner;
+  const auto r = planner.plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_NEAR(r.cost.length_m, 8000.0, 1.0);
+  EXPECT_EQ(r.trajectory.points.front(), start);
+  EXPECT_EQ(r.trajectory.points.back(), goal);
+  EXPECT_GT(r.stats.nodes_expanded, 0u);
+  EXPECT_GE(r.stats.nodes_generated, r.stats.nodes_expanded);
+}
+
+TEST(SparseAStar, TerrainChildrenArePrunedSoThePathGoesAroundTheRidge) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  test::add_wall(spec, 5000, 0, 6000, 2000);
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};  // no way over the ridge
+  World w(spec, lim);
+  const Vec3 start(1000, 2000, 300), goal(9000, 2000, 300);
+  expect_direct_route_blocked_only_by(w, start, goal, ViolationKind::Clearance);
+  SparseAStar planner;
+  const auto r = planner.plan(w.problem(start, goal, 30'000.0), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  double max_y = 0.0;
+  for (const auto& p : r.trajectory.points) max_y = std::max(max_y, p.y());
+  EXPECT_GT(max_y, 6000.0);  // around the end of the ridge
+}
+
+TEST(SparseAStar, NoFlyZoneChildrenArePruned) {
+  MapSpec spec = test::flat_spec(10'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 5000, 4000, 1500));
+  World w(spec, VehicleLimits{});
+  const Vec3 start(1000, 4000, 200), goal(9000, 4000, 200);
+  expect_direct_route_blocked_only_by(w, start, goal, ViolationKind::NoFlyZone);
+  SparseAStar planner;
+  const auto r = planner.plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_EQ(r.verdict.count(ViolationKind::NoFlyZone), 0u);
+  EXPECT_GT(r.cost.length_m, 8000.0);
+}
+
+TEST(SparseAStar, CeilingChildrenArePrunedSoThePathGoesAroundInsteadOfOver) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  test::add_wall(spec, 5000, 0, 6000, 500);
+  const Vec3 start(1000, 2000, 300), goal(9000, 2000, 300);
+  const SparseAStarOptions options;
+
+  World open_sky(spec, VehicleLimits{});
+  const auto over = SparseAStar(options).plan(open_sky.problem(start, goal, 30'000.0), {});
+  ASSERT_EQ(over.status, PlanStatus::Success) << over.reason;
+  ASSERT_GT(max_z(over.trajectory.points), 600.0);  // without a ceiling it climbs over
+
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 600.0};
+  World capped(spec, lim);
+  const auto around = SparseAStar(options).plan(capped.problem(start, goal, 30'000.0), {});
+  ASSERT_EQ(around.status, PlanStatus::Success) << around.reason;
+  EXPECT_TRUE(around.verdict.feasible());
+  EXPECT_LE(max_z(around.trajectory.points), 600.0);
+  EXPECT_EQ(around.verdict.count(ViolationKind::Ceiling), 0u);
+}
+
+TEST(SparseAStar, RangeBoundPrunesDetoursLongerThanLmax) {
+  MapSpec spec = test::flat_spec(10'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 5000, 4000, 1500));
+  World w(spec, VehicleLimits{});
+  const Vec3 start(1000, 4000, 200), goal(9000, 4000, 200);
+  SparseAStar planner;
+  const auto free_range = planner.plan(w.problem(start, goal, 20'000.0), {});
+  ASSERT_EQ(free_range.status, PlanStatus::Success) << free_range.reason;
+  const double detour = free_range.cost.length_m;
+
+  // Just enough: the same detour, within the bound.
+  const auto enough = planner.plan(w.problem(start, goal, detour + 1.0), {});
+  ASSERT_EQ(enough.status, PlanStatus::Success) << enough.reason;
+  EXPECT_LE(enough.cost.length_m, detour + 1.0);
+  EXPECT_TRUE(enough.verdict.feasible());
+
+  // The straight line (8 km) is blocked; no detour fits in 8.5 km.
+  const auto too_short = planner.plan(w.problem(start, goal, 8'500.0), {});
+  EXPECT_EQ(too_short.status, PlanStatus::NoPath);
+  EXPECT_NE(too_short.reason.find("l_max"), std::string::npos) << too_short.reason;
+  EXPECT_TRUE(too_short.trajectory.empty());
+}
+
+TEST(SparseAStar, EveryTurnAndClimbIsWithinTheEnvelope) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  test::add_wall(spec, 5000, 0, 6000, 2000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 7500, 7500, 1000));
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
+  World w(spec, lim);
+  const auto r = SparseAStar().plan(w.problem({1000, 2000, 300}, {9000, 2000, 700}, 30'000.0), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_LE(max_abs_turn(r.trajectory.points), lim.max_turn_rad + 1e-9);
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    EXPECT_TRUE(w.validator->climb_ok(r.trajectory.points[i - 1], r.trajectory.points[i]));
+  }
+}
+
+TEST(SparseAStar, ApproachAndDepartDirectionsLimitTheFirstAndLastTurn) {
+  World w(test::flat_spec(10'000, 10'000), VehicleLimits{});
+  const Vec3 start(3000, 5000, 200), goal(7000, 5000, 200);
+  auto pb = w.problem(start, goal, 30'000.0);
+  pb.approach_from = Vec3(4000, 5000, 200);  // arriving westwards, the goal lies east
+  pb.depart_to = Vec3(7000, 4000, 200);      // leaving southwards
+  const auto r = SparseAStar().plan(pb, {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  const auto& p = r.trajectory.points;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_LE(TrajectoryValidator::turn_angle_rad(*pb.approach_from, p[0], p[1]),
+            w.vehicle.max_turn_rad + 1e-9);
+  EXPECT_LE(TrajectoryValidator::turn_angle_rad(p[p.size() - 2], p.back(), *pb.depart_to),
+            w.vehicle.max_turn_rad + 1e-9);
+  EXPECT_GT(r.cost.length_m, 4000.0 + 1000.0);  // turning round costs a loop
+}
+
+TEST(SparseAStar, TinyNodeBudgetStopsWithNodeBudget) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  test::add_wall(spec, 5000, 0, 6000, 2000);
+  World w(spec, VehicleLimits{});
+  PlannerOptions budget;
+  budget.node_budget = 3;
+  const auto r = SparseAStar().plan(w.problem({1000, 2000, 300}, {9000, 2000, 300}), budget);
+  EXPECT_EQ(r.status, PlanStatus::NodeBudget);
+  EXPECT_LE(r.stats.nodes_expanded, 3u);
+  EXPECT_FALSE(r.verdict.feasible());  // no trajectory: the verdict says so
+}
+
+TEST(SparseAStar, TinyTimeBudgetStopsWithTimeBudget) {
+  MapSpec spec = test::flat_spec(20'000, 20'000);
+  test::add_wall(spec, 10'000, 0, 16'000, 3000);
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
+  World w(spec, lim);
+  PlannerOptions budget;
+  budget.time_budget_s = 1e-9;
+  const auto r = SparseAStar().plan(w.problem({1000, 2000, 300}, {19000, 2000, 300}, 80'000.0), budget);
+  EXPECT_EQ(r.status, PlanStatus::TimeBudget);
+  EXPECT_NE(r.reason.find("time budget"), std::string::npos);
+}
+
+TEST(SparseAStar, GoalWalledInByTerrainFailsFastWithNoPath) {
+  MapSpec spec = test::flat_spec(8'000, 8'000);
+  for (int k = 0; k < 24; ++k) {  // a ring of peaks around the goal, over the ceiling
+    const double a = 2.0 * std::numbers::pi * k / 24.0;
+    spec.peaks.push_back(Peak{"ring", 5000 + 1800 * std::cos(a), 4000 + 1800 * std::sin(a), 2000, 350, 350});
+  }
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
+  World w(spec, lim);
+  const Vec3 start(1000, 4000, 300), goal(5000, 4000, 300);
+  ASSERT_TRUE(w.validator->point_ok(goal));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = SparseAStar().plan(w.problem(start, goal), {});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.status, PlanStatus::NoPath) << r.reason;
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_LT(s, 5.0);  // a sanity bound only; speed is measured in bench/
+}
+
+TEST(SparseAStar, InfeasibleStartAndGoalAreReportedWithTheReason) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  spec.no_fly_zones.push_back(test::circle_zone("tower", 8000, 8000, 500));
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
+  World w(spec, lim);
+  SparseAStar planner;
+  const Vec3 ok(1000, 1000, 200);
+
+  auto r = planner.plan(w.problem({2000, 2000, 10}, {5000, 5000, 200}), {});
+  EXPECT_EQ(r.status, PlanStatus::StartInfeasible);
+  EXPECT_NE(r.reason.find("terrain"), std::string::npos) << r.reason;
+
+  r = planner.plan(w.problem(ok, {8000, 8000, 200}), {});
+  EXPECT_EQ(r.status, PlanStatus::GoalInfeasible);
+  EXPECT_NE(r.reason.find("no-fly zone 'tower'"), std::string::npos) << r.reason;
+
+  r = planner.plan(w.problem(ok, {5000, 5000, 1500}), {});
+  EXPECT_EQ(r.status, PlanStatus::GoalInfeasible);
+  EXPECT_NE(r.reason.find("ceiling"), std::string::npos) << r.reason;
+
+  r = planner.plan(w.problem({-500, 1000, 200}, {5000, 5000, 200}), {});
+  EXPECT_EQ(r.status, PlanStatus::StartInfeasible);
+  EXPECT_NE(r.reason.find("bounds"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.found());
+}
+
+TEST(SparseAStar, IsDeterministicAcrossRunsAndInstances) {
+  MapSpec spec = test::flat_spec(10'000, 10'000);
+  test::add_wall(spec, 5000, 0, 6000, 2000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 7500, 7500, 1000));
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
+  World w(spec, lim);
+  const auto pb = w.problem({1000, 2000, 300}, {9000, 2000, 700}, 30'000.0);
+  SparseAStar a;
+  const auto r1 = a.plan(pb, {});
+  const auto r2 = a.plan(pb, {});  // warm workspace
+  const auto r3 = SparseAStar().plan(pb, {});
+  ASSERT_EQ(r1.status, PlanStatus::Success);
+  EXPECT_EQ(r1.trajectory.points, r2.trajectory.points);
+  EXPECT_EQ(r1.trajectory.points, r3.trajectory.points);
+  EXPECT_EQ(r1.stats.nodes_expanded, r3.stats.nodes_expanded);
+}
+
+TEST(SparseAStar, RejectsOptionsThatMakeNoSense) {
+  SparseAStarOptions even;
+  even.heading_branches = 6;
+  EXPECT_THROW(SparseAStar{even}, std::invalid_argument);
+  SparseAStarOptions zero_step;
+  zero_step.step_length_m = 0.0;
+  EXPECT_THROW(SparseAStar{zero_step}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uavplan
