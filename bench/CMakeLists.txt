@@ -9,3 +9,8 @@ target_compile_definitions(uavplan_bench_voxel PRIVATE
 # DE local replanning latency on the paper mountain pop-up, beside the sparse-A* local replanner.
 add_executable(uavplan_bench_de de_bench.cpp)
 target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan benchmark::benchmark)
+
+# Global planning time of sparse A* and improved sparse A* on both paper scenes.
+add_executable(uavplan_bench_planners planners_bench.cpp)
+target_link_libraries(uavplan_bench_planners PRIVATE uavplan::uavplan benchmark::benchmark)
+target_compile_definitions(uavplan_bench_planners PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -47,10 +47,10 @@ struct PopUpScene {
     }
   }
 
-  LocalProblem problem(std::uint64_t seed) const {
+  LocalProblem problem(std::uint64_t seed, double budget_s) const {
     return LocalProblem{map,        scenario.vehicle, validator,  cost,
                         approach_from, local_start,   local_goal, depart_to,
-                        1.5 * (local_goal - local_start).norm(), 0.05, seed};
+                        1.5 * (local_goal - local_start).norm(), budget_s, seed};
   }
 };
 
@@ -66,14 +66,14 @@ double percentile(const std::vector<double>& v, double q) {
   return s[std::min(i, s.size() - 1)];
 }
 
-void run_replans(benchmark::State& state, LocalReplanner& replanner) {
+void run_replans(benchmark::State& state, LocalReplanner& replanner, double budget_s = 0.05) {
   const PopUpScene& s = scene();
   // Seeds advance with every call of this function (one per repetition).
   static std::uint64_t calls = 0;
   const std::uint64_t seed = ++calls;
   LocalResult r;
   for (auto _ : state) {
-    r = replanner.replan(s.problem(seed));
+    r = replanner.replan(s.problem(seed, budget_s));
     benchmark::DoNotOptimize(r.detour.data());
   }
   state.counters["cost"] = r.cost.total;
@@ -95,14 +95,30 @@ void BM_DeReplanNoPolish(benchmark::State& state) {
   run_replans(state, de);
 }
 
+// What the generations add: the seeded shapes and the polish alone, and DE run for 1000
+// generations with no stall stop and a budget that never binds.
+void BM_SeedsAndPolishOnly(benchmark::State& state) {
+  DeLocalReplannerOptions o;
+  o.de.max_generations = 0;
+  DeLocalReplanner de(o);
+  run_replans(state, de);
+}
+
+void BM_DeReplan1000Generations(benchmark::State& state) {
+  DeLocalReplannerOptions o;
+  o.de.max_generations = 1000;
+  o.de.stall_generations = 0;
+  DeLocalReplanner de(o);
+  run_replans(state, de, 10.0);
+}
+
 void BM_SparseAStarReplan(benchmark::State& state) {
   SparseAStarLocalReplanner astar;
   run_replans(state, astar);
 }
 
-void latency(benchmark::internal::Benchmark* b) {
+void statistics(benchmark::internal::Benchmark* b) {
   b->Iterations(1)
-      ->Repetitions(100)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->ComputeStatistics("p50", [](const std::vector<double>& v) { return percentile(v, 0.50); })
@@ -112,8 +128,13 @@ void latency(benchmark::internal::Benchmark* b) {
       ->ReportAggregatesOnly(true);
 }
 
+void latency(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(100)); }
+void few(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(10)); }
+
 BENCHMARK(BM_DeReplan)->Apply(latency);
 BENCHMARK(BM_DeReplanNoPolish)->Apply(latency);
+BENCHMARK(BM_SeedsAndPolishOnly)->Apply(latency);
+BENCHMARK(BM_DeReplan1000Generations)->Apply(few);
 BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
 
 }  // namespace

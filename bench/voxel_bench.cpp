@@ -86,7 +86,9 @@ void BM_GridAStarPaperMountain(benchmark::State& state) {
   uavplan::PlanResult r;
   for (auto _ : state) {
     r = planner.plan(problem, {});
-    benchmark::DoNotOptimize(r.cost.total);
+    // A pointer, not the double: GCC 12 miscompiled DoNotOptimize(double&) here (the
+    // value read back afterwards was garbage).
+    benchmark::DoNotOptimize(r.trajectory.points.data());
   }
   state.counters["found"] = r.found() ? 1.0 : 0.0;
   state.counters["J"] = r.cost.total;

@@ -5,6 +5,7 @@ add_executable(uavplan_cli
   compare_command.cpp
   export_command.cpp
   map_command.cpp
+  plan_command.cpp
   plot_command.cpp
   run_command.cpp
   run_directory.cpp

@@ -94,7 +94,8 @@ struct Row {
   Method method;
   std::vector<nlohmann::json> runs;
   std::vector<double> plan_time_s, nodes, ref_length_m, ref_cost, final_length_m, final_cost,
-      final_exposure_m, flown_length_m, flown_cost, replans, latency_mean_s, latency_max_s;
+      final_exposure_m, flown_length_m, flown_cost, replans, calls, fallbacks, latency_mean_s,
+      latency_max_s, detour_cost;
   std::size_t flown_feasible = 0;   // goal reached and flown path passes the validator
   std::size_t final_feasible = 0;   // final waypoints pass the validator
   std::size_t reference_feasible = 0;
@@ -121,6 +122,11 @@ void add_run(Row& row, const MissionRun& run) {
     row.flown_cost.push_back(f.flown_cost.total);
     const ReplanStatistics st = replan_statistics(f);
     row.replans.push_back(double(st.events));
+    row.calls.push_back(double(st.calls));
+    row.fallbacks.push_back(double(st.global_fallbacks));
+    for (const ReplanRecord& rec : f.replans) {
+      if (rec.accepted) row.detour_cost.push_back(rec.detour_cost.total);
+    }
     if (st.events > 0) {
       row.latency_mean_s.push_back(st.latency_mean_s);
       row.latency_max_s.push_back(st.latency_max_s);
@@ -149,6 +155,9 @@ nlohmann::json row_json(const Row& r, std::size_t seeds) {
           {"flown_length_m", to_json(spread(r.flown_length_m))},
           {"flown_cost_j", to_json(spread(r.flown_cost))},
           {"replans", to_json(spread(r.replans))},
+          {"replanner_calls", to_json(spread(r.calls))},
+          {"global_fallbacks", to_json(spread(r.fallbacks))},
+          {"detour_cost_j", to_json(spread(r.detour_cost))},
           {"replan_latency_mean_s", to_json(spread(r.latency_mean_s))},
           {"replan_latency_max_s", to_json(spread(r.latency_max_s))},
           {"reference_feasible", r.reference_feasible},
@@ -159,7 +168,7 @@ nlohmann::json row_json(const Row& r, std::size_t seeds) {
 
 std::vector<std::string> header() {
   return {"scene",        "method",       "plan time s",  "nodes",       "final length km",
-          "final J",      "exposure m",   "flown km",     "replans",     "replan ms mean",
+          "final J",      "exposure m",   "flown km",     "replans",     "calls",       "fallbacks",   "detour J",    "replan ms mean",
           "replan ms max", "feasible"};
 }
 
@@ -178,6 +187,9 @@ std::vector<std::string> cells(const Row& r, std::size_t seeds) {
           fmt(spread(r.final_exposure_m), 1.0, 0),
           fmt(spread(r.flown_length_m), 1e-3, 2),
           fmt(spread(r.replans), 1.0, 1),
+          fmt(spread(r.calls), 1.0, 1),
+          fmt(spread(r.fallbacks), 1.0, 1),
+          fmt(spread(r.detour_cost), 1.0, 0),
           fmt(spread(r.latency_mean_s), 1000.0, 1),
           lat_max.n ? std::string(worst) : "-",
           ok};
@@ -189,8 +201,10 @@ std::string markdown(const std::vector<Row>& rows, std::size_t seeds, const std:
   md << "Command: `" << command << "`\n\n";
   md << "Mean ± standard deviation over " << seeds << " seeds. Lengths and J are of the final waypoints "
         "(reference with detours spliced in), flown km is the simulated flight; replan latency is the "
-        "wall time of the replanning calls of one event; feasible = goal reached and the flown path "
-        "passes the validator against the final map.\n\n";
+        "wall time of all the replanning calls of one event (calls = replanner calls per flight: local "
+        "attempts plus any global fallback; fallbacks = replans solved by the global planner after "
+        "every local attempt failed; detour J = eq. 13 cost of each accepted detour); feasible = goal reached and the flown path passes the "
+        "validator against the final map. Wall times depend on the machine and its load.\n\n";
   const auto h = header();
   md << "|";
   for (const auto& c : h) md << " " << c << " |";

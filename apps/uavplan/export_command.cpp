@@ -42,7 +42,13 @@ void add_export_option(CLI::App& command, std::vector<std::string>& formats) {
       ->delimiter(',');
 }
 
-void check_export_formats(const std::vector<std::string>& formats) { (void)parse_mission_formats(formats); }
+void check_export_formats(const std::vector<std::string>& formats) {
+  try {
+    (void)parse_mission_formats(formats);
+  } catch (const InputError& e) {
+    throw InputError("", "--export", e.reason());
+  }
+}
 
 void export_run_directory(const std::filesystem::path& dir, const std::vector<std::string>& formats,
                           const std::filesystem::path& out_dir) {

@@ -43,8 +43,9 @@ void run_plot(const PlotOptions& options) {
 void add_plot_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<PlotOptions>();
   auto* cmd = app.add_subcommand(
-      "plot", "draw a run or plan directory's figures into DIR/figures/: perspective (3D view), "
-              "top (contours), profile (altitude along the path)");
+      "plot",
+      "draw a run or plan directory's figures into DIR/figures/: perspective (3D view), "
+      "top (contours), profile (altitude along the path)");
   cmd->add_option("DIR", options->directory, "run or plan output directory")->required();
   cmd->add_option("--format", options->format, "png (default), svg or both");
   cmd->add_option("--width", options->width_px, "figure width in pixels (default 1200)");

@@ -8,9 +8,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "run_directory.hpp"
+#include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/planners/planner_factory.hpp"
@@ -32,6 +34,7 @@ struct RunOptions {
   bool no_fallback = false;
   // Figures: `--plot` redraws from the finished directory (the same as `uavplan plot DIR`).
   bool plot = false;
+  std::vector<std::string> export_formats;
 };
 
 void print_summary(const Scenario& scenario, const MissionRun& run, const std::filesystem::path& dir) {
@@ -96,6 +99,7 @@ int run_run(const RunOptions& options) {
   // Fail on a bad name before any work.
   (void)make_global_planner(options.global);
   (void)make_local_replanner(options.local);
+  check_export_formats(options.export_formats);
   if (!(options.time_step_s > 0.0) || options.time_step_s > 10.0) {
     throw InputError("", "--time-step", "must be in (0, 10] seconds");
   }
@@ -111,6 +115,16 @@ int run_run(const RunOptions& options) {
     const plot::FigureFormat png[] = {plot::FigureFormat::Png};
     for (const auto& file : plot::plot_run_directory(dir, png)) std::cout << "figure    " << file.string() << "\n";
   }
+  if (!options.export_formats.empty()) {
+    // waypoints.csv holds the final waypoints, or the reference when nothing was flown.
+    const bool has_waypoints =
+        run.flight ? !run.flight->final_waypoints.empty() : !run.global.trajectory.empty();
+    if (has_waypoints) {
+      export_run_directory(dir, options.export_formats);
+    } else {
+      std::cerr << "uavplan: warning: no waypoints, so no mission files were exported\n";
+    }
+  }
   return run.success() ? 0 : 1;
 }
 
@@ -123,8 +137,10 @@ void add_run_command(CLI::App& app, CommandContext& context) {
              "replanning, and write a run directory (reference.csv, waypoints.csv, trajectory.csv, "
              "events.json, metrics.json, scenario.yaml)");
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
+  std::string names;
+  for (const auto& n : global_planner_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--global", options->global,
-                  "global planner: sparse-astar, improved-sparse-astar (default), grid-astar");
+                  "global planner: " + names + " (default: improved-sparse-astar)");
   cmd->add_option("--local", options->local, "local replanner: de (default), sparse-astar, none");
   cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
@@ -135,6 +151,7 @@ void add_run_command(CLI::App& app, CommandContext& context) {
                 "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
   cmd->add_flag("--no-global-fallback", options->no_fallback,
                 "do not fall back to a global re-plan when every local attempt fails");
+  add_export_option(*cmd, options->export_formats);
   cmd->callback([options, &context] { context.exit_code = run_run(*options); });
 }
 

@@ -12,8 +12,9 @@ namespace uavplan {
 
 namespace {
 
-// Newton steps on the tangent-plane height: each gains many digits, so a handful of
-// steps reach the millimetre-free level far below the tolerance of any export.
+// Steps along the origin's up axis to the ellipsoid: the height error shrinks by about
+// (distance / Earth radius)^2 per step, so two or three steps reach 1e-9 m even 100 km
+// out; the cap only guards against a non-finite input.
 constexpr int max_iterations = 8;
 constexpr double height_tolerance_m = 1e-9;
 

@@ -32,6 +32,9 @@ constexpr std::size_t max_list_items = 10'000;      // peaks, threats, zones, ev
 constexpr std::size_t max_buildings = 200'000;
 constexpr std::size_t max_polygon_vertices = 10'000;
 constexpr double max_abs_coordinate_m = 1.0e8;      // 100,000 km: beyond any local frame
+// Heights far beyond any terrain, but small enough that sums over every layer stay finite:
+// an infinite height would turn into NaN in the bilinear blend and pass clearance checks.
+constexpr double max_abs_height_m = 1.0e5;
 constexpr std::uintmax_t max_file_bytes = 64u << 20;
 constexpr int supported_format_version = 1;
 
@@ -169,6 +172,14 @@ class Reader {
     return v;
   }
 
+  double check_height(double v, const std::string& path) const {
+    if (std::abs(v) > max_abs_height_m) {
+      fail(path, "magnitude " + format_number(v) + " m is beyond the limit of " +
+                     format_number(max_abs_height_m) + " m");
+    }
+    return v;
+  }
+
   /// Angle in degrees in (0, max_deg], returned in radians.
   double angle_deg(const YAML::Node& map, const std::string& path, const char* key,
                    double fallback_rad, double max_deg) const {
@@ -276,6 +287,13 @@ BaseTerrain read_base_terrain(const Reader& r, const YAML::Node& n, const std::s
   t.g = r.number(n, path, "g");
   t.scale_m = r.number_or(n, path, "scale_m", 1.0);
   t.offset = r.number_or(n, path, "offset", 0.0);
+  // |sin|, |cos| <= 1 bound eq. 8, so this is the highest the base terrain can reach.
+  const double reach = std::abs(t.scale_m) * (1.0 + std::abs(t.b) + std::abs(t.c) + std::abs(t.e) +
+                                              std::abs(t.f) + std::abs(t.offset));
+  if (!(reach <= max_abs_height_m)) {
+    r.fail(join(path, "scale_m"), "the base terrain could reach " + format_number(reach) +
+                                      " m, beyond the limit of " + format_number(max_abs_height_m) + " m");
+  }
   return t;
 }
 
@@ -285,7 +303,8 @@ Peak read_peak(const Reader& r, const YAML::Node& n, const std::string& path, st
   p.name = r.text_or(n, path, "name", "peak " + std::to_string(i));
   p.x_m = r.coordinate(n, path, "x_m");
   p.y_m = r.coordinate(n, path, "y_m");
-  p.height_m = r.check_non_negative(r.number(n, path, "height_m"), join(path, "height_m"));
+  p.height_m = r.check_height(
+      r.check_non_negative(r.number(n, path, "height_m"), join(path, "height_m")), join(path, "height_m"));
   p.x_decay_m = r.positive(n, path, "x_decay_m");
   p.y_decay_m = r.positive(n, path, "y_decay_m");
   return p;
@@ -303,6 +322,12 @@ Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path
   t.c = r.positive(n, path, "c");
   t.d = r.positive(n, path, "d");
   t.n = r.positive(n, path, "n");
+  const double peak = t.alpha / std::pow(t.b, t.n);  // the field at the centre (eq. 10)
+  if (!(peak <= max_abs_height_m)) {
+    r.fail(join(path, "alpha"), "the threat field would reach alpha / b^n = " + format_number(peak) +
+                                    " m at its centre, beyond the limit of " +
+                                    format_number(max_abs_height_m) + " m");
+  }
   return t;
 }
 
@@ -311,7 +336,7 @@ Building read_building(const Reader& r, const YAML::Node& n, const std::string& 
   r.expect_map(n, path, {"name", "footprint", "x_m", "y_m", "width_m", "depth_m", "height_m"});
   Building b;
   b.name = r.text_or(n, path, "name", "building " + std::to_string(i));
-  b.height_m = r.number(n, path, "height_m");
+  b.height_m = r.check_height(r.number(n, path, "height_m"), join(path, "height_m"));
   const bool box = Reader::has(n, "x_m") || Reader::has(n, "y_m") || Reader::has(n, "width_m") ||
                    Reader::has(n, "depth_m");
   if (Reader::has(n, "footprint")) {

@@ -83,7 +83,10 @@ ReplanStatistics replan_statistics(const SimulationResult& result) {
     s.latency_max_s = std::max(s.latency_max_s, r.latency_s);
     s.iterations_total += r.iterations;
     if (r.late) ++s.late;
-    for (const auto& a : r.attempts) s.call_latency_max_s = std::max(s.call_latency_max_s, a.latency_s);
+    for (const auto& a : r.attempts) {
+      s.call_latency_max_s = std::max(s.call_latency_max_s, a.latency_s);
+      if (a.global && a.accepted) ++s.global_fallbacks;
+    }
   }
   s.latency_mean_s = s.events > 0 ? sum / double(s.events) : 0.0;
   return s;
@@ -98,7 +101,8 @@ nlohmann::json to_json(const ReplanStatistics& s) {
           {"latency_max_s", s.latency_max_s},
           {"call_latency_max_s", s.call_latency_max_s},
           {"iterations_total", s.iterations_total},
-          {"late", s.late}};
+          {"late", s.late},
+          {"global_fallbacks", s.global_fallbacks}};
 }
 
 nlohmann::json simulation_summary_json(const SimulationResult& r) {

@@ -58,6 +58,7 @@ class DetourFitness {
       : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
         points_(frame.waypoints + 4) {
     step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
+    exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
     weight_ = o.penalty_weight;
     angle_m_ = o.angle_penalty_m_per_rad;
     margin_m_ = o.coarse_clearance_margin_m;
@@ -138,11 +139,18 @@ class DetourFitness {
         violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -
                                        limits_.ceiling.value_m);
       }
-      if (exposure_counts && k < cells) {
-        // Midpoint of the sub-interval, as the cost model integrates.
-        exposure += map_.threat_probability(a + ((double(k) + 0.5) / double(cells)) * (b - a)) * ds;
-      }
     }
+    if (exposure_counts) exposure += leg_exposure(a, b, len);
+  }
+
+  /// Midpoint rule at the exposure step, as the cost model integrates (at its own step).
+  double leg_exposure(const Vec3& a, const Vec3& b, double len) const {
+    const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / exposure_step_m_)));
+    double sum = 0.0;
+    for (std::size_t k = 0; k < cells; ++k) {
+      sum += map_.threat_probability(a + ((double(k) + 0.5) / double(cells)) * (b - a));
+    }
+    return sum * len / double(cells);
   }
 
   const LocalProblem& p_;
@@ -151,6 +159,7 @@ class DetourFitness {
   const MapQuery& map_;
   std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
   double step_m_ = 100.0;
+  double exposure_step_m_ = 400.0;
   double weight_ = 10.0;
   double angle_m_ = 1000.0;
   double margin_m_ = 5.0;
@@ -275,11 +284,12 @@ std::vector<std::vector<double>> initial_members(std::size_t members, std::size_
 /// finding the basin and slow at its floor; this takes the last metres off cheaply.
 double polish(DetourFitness& fitness, std::vector<double>& x, double cost,
               std::span<const double> lower, std::span<const double> upper,
-              std::size_t max_evaluations, std::size_t& evaluations) {
+              std::size_t max_evaluations, Clock::time_point deadline,
+              std::size_t& evaluations) {
   std::vector<double> step(x.size());
   for (std::size_t j = 0; j < x.size(); ++j) step[j] = 0.02 * (upper[j] - lower[j]);
   std::size_t used = 0;
-  while (used < max_evaluations) {
+  while (used < max_evaluations && Clock::now() < deadline) {
     bool improved = false;
     for (std::size_t j = 0; j < x.size() && used < max_evaluations; ++j) {
       if (step[j] < 1.0) continue;
@@ -307,6 +317,34 @@ double polish(DetourFitness& fitness, std::vector<double>& x, double cost,
   }
   evaluations += used;
   return cost;
+}
+
+/// The full validator has the last word: it judges the polished winner, then the fittest
+/// members in order; the first it accepts is the answer. Without one, the winner is
+/// returned with its verdict. Returns whether the detour in `out` is feasible.
+bool pick_detour(const LocalProblem& problem, const ChordFrame& frame, const DeResult& run,
+                 std::size_t finalists, LocalResult& out) {
+  std::vector<std::size_t> order(run.costs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&run](std::size_t a, std::size_t b) { return run.costs[a] < run.costs[b]; });
+  const std::size_t dim = run.best.size();
+  std::vector<Vec3> detour(frame.waypoints + 2);
+  finalists = std::clamp<std::size_t>(finalists, 1, order.size());
+  for (std::size_t f = 0; f <= finalists; ++f) {
+    const std::span<const double> x =
+        f == 0 ? std::span<const double>(run.best)
+               : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
+    frame.decode(x, detour);
+    ValidationReport verdict = local_detail::judge_detour(problem, detour);
+    const bool feasible = verdict.feasible();
+    if (feasible || f == 0) {
+      out.detour = detour;
+      out.verdict = std::move(verdict);
+    }
+    if (feasible) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -350,32 +388,13 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
       [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
   DeResult run = optimiser.minimise(objective, seeds);
   if (options_.polish_evaluations > 0) {
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(de.time_budget_s));
     run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
-                           options_.polish_evaluations, run.evaluations);
+                           options_.polish_evaluations, deadline, run.evaluations);
   }
 
-  // The full validator has the last word: judge the polished winner, then the fittest
-  // members in order.
-  std::vector<std::size_t> order(run.costs.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&run](std::size_t a, std::size_t b) { return run.costs[a] < run.costs[b]; });
-  const std::size_t dim = 2 * k;
-  std::vector<Vec3> detour(k + 2);
-  bool feasible = false;
-  const std::size_t finalists = std::clamp<std::size_t>(options_.finalists, 1, order.size());
-  for (std::size_t f = 0; f <= finalists && !feasible; ++f) {
-    const std::span<const double> x =
-        f == 0 ? std::span<const double>(run.best)
-               : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
-    frame.decode(x, detour);
-    ValidationReport verdict = local_detail::judge_detour(problem, detour);
-    feasible = verdict.feasible();
-    if (feasible || f == 0) {
-      result.detour = detour;
-      result.verdict = std::move(verdict);
-    }
-  }
+  const bool feasible = pick_detour(problem, frame, run, options_.finalists, result);
   result.cost = problem.cost.evaluate(result.detour);
   result.iterations = run.generations;
   result.evaluations = run.evaluations;

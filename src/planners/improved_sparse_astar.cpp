@@ -97,7 +97,7 @@ void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, st
 }
 
 std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& q, bool follow,
-                            double clearance_m) {
+                            double clearance_m, double max_cost_increase) {
   const double lmin = pb.vehicle.min_leg_length_m;
   std::vector<Vec3> out;
   out.reserve(q.size() * 4);
@@ -111,7 +111,17 @@ std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& 
     const auto pieces = lmin > 0.0 ? static_cast<std::size_t>(std::floor(horizontal_m / lmin)) : 1;
     const std::size_t first = out.size();
     for (std::size_t m = 1; m < pieces; ++m) out.push_back(a + (double(m) / double(pieces)) * (b - a));
-    if (follow && pieces >= 2) follow_terrain_on_leg(pb, out, first, out.size(), b, clearance_m);
+    if (follow && pieces >= 2) {
+      const std::vector<Vec3> chord(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+      follow_terrain_on_leg(pb, out, first, out.size(), b, clearance_m);
+      double followed = pb.cost.segment_cost(out[first - 1], out[first]);
+      for (std::size_t m = first + 1; m < out.size(); ++m) followed += pb.cost.segment_cost(out[m - 1], out[m]);
+      followed += pb.cost.segment_cost(out.back(), b);
+      const double straight = pb.cost.segment_cost(a, b);
+      if (followed > straight * (1.0 + max_cost_increase)) {
+        std::copy(chord.begin(), chord.end(), out.begin() + static_cast<std::ptrdiff_t>(first));
+      }
+    }
     out.push_back(b);
   }
   return out;
@@ -121,7 +131,8 @@ std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& 
 
 ImprovedSparseAStar::ImprovedSparseAStar(ImprovedSparseAStarOptions options)
     : options_(options), sparse_(options.search) {
-  if (!(options_.feature_tolerance_m >= 0.0) || !(options_.terrain_clearance_m >= 0.0)) {
+  if (!(options_.feature_tolerance_m >= 0.0) || !(options_.terrain_clearance_m >= 0.0) ||
+      !(options_.terrain_follow_max_cost_increase >= 0.0)) {
     throw std::invalid_argument("improved sparse A*: tolerances must be non-negative");
   }
 }
@@ -134,6 +145,7 @@ std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
   params.push_back({"secondary_optimisation", options_.secondary_optimisation ? 1.0 : 0.0});
   params.push_back({"follow_terrain", options_.follow_terrain ? 1.0 : 0.0});
   params.push_back({"terrain_clearance_m", options_.terrain_clearance_m});
+  params.push_back({"terrain_follow_max_cost_increase", options_.terrain_follow_max_cost_increase});
   return params;
 }
 
@@ -185,7 +197,8 @@ void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb,
 }
 
 void ImprovedSparseAStar::secondary_optimisation(const PlanningProblem& pb, std::vector<Vec3>& q,
-                                                 bool follow_terrain, double terrain_clearance_m) {
+                                                 bool follow_terrain, double terrain_clearance_m,
+                                                 double max_cost_increase) {
   // l_min first: a leg (not the last) shorter than l_min loses one of its ends when the
   // result stays feasible, even if J rises a little: eq. 3 is a hard constraint.
   const double lmin = pb.vehicle.min_leg_length_m;
@@ -204,9 +217,9 @@ void ImprovedSparseAStar::secondary_optimisation(const PlanningProblem& pb, std:
       if (changed) break;
     }
   }
-  std::vector<Vec3> out = subdivide(pb, q, follow_terrain, terrain_clearance_m);
+  std::vector<Vec3> out = subdivide(pb, q, follow_terrain, terrain_clearance_m, max_cost_increase);
   // Terrain following lengthens the path a little; never past l_max.
-  if (follow_terrain && polyline_length_m(out) > pb.max_range_m) out = subdivide(pb, q, false, 0.0);
+  if (follow_terrain && polyline_length_m(out) > pb.max_range_m) out = subdivide(pb, q, false, 0.0, 0.0);
   q = std::move(out);
 }
 
@@ -221,7 +234,8 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
   if (options_.secondary_optimisation) {
     const auto before = problem.validator.validate(q, problem.max_range_m);
     std::vector<Vec3> refined = q;
-    secondary_optimisation(problem, refined, options_.follow_terrain, options_.terrain_clearance_m);
+    secondary_optimisation(problem, refined, options_.follow_terrain, options_.terrain_clearance_m,
+                           options_.terrain_follow_max_cost_increase);
     // Every step above checks its constraints, but the validator samples a subdivided leg
     // at other places than the whole one; never trade a feasible path for a worse one.
     const auto after = problem.validator.validate(refined, problem.max_range_m);

@@ -256,7 +256,7 @@ void check_options(const SparseAStarOptions& o) {
   }
   auto positive = [](const std::optional<double>& v) { return !v || (*v > 0 && std::isfinite(*v)); };
   if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) ||
-      !(o.cell_z_m > 0 && std::isfinite(o.cell_z_m))) {
+      !positive(o.cell_z_m)) {
     throw std::invalid_argument("sparse A*: lengths must be positive and finite");
   }
   if (o.heading_bins && (*o.heading_bins < 1 || *o.heading_bins > max_heading_bins)) {
@@ -270,7 +270,7 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.step_m = o.step_length_m.value_or(lim.min_leg_length_m);
   if (!(s.step_m > 0.0)) throw std::invalid_argument("sparse A*: step length must be positive");
   s.cell_xy_m = o.cell_xy_m.value_or(s.step_m);
-  s.cell_z_m = o.cell_z_m;
+  s.cell_z_m = o.cell_z_m.value_or(0.5 * s.step_m);
   s.goal_radius_m = o.goal_radius_m.value_or(1.5 * s.step_m);
   s.fan_half = (o.heading_branches - 1) / 2;
   s.heading_spacing_rad = s.fan_half > 0 ? lim.max_turn_rad / s.fan_half : two_pi / 36.0;
@@ -314,7 +314,7 @@ std::vector<PlannerParameter> SparseAStar::parameters() const {
           {"climb_branches", double(o.climb_branches)},
           {"step_length_m", o.step_length_m.value_or(0.0)},
           {"cell_xy_m", o.cell_xy_m.value_or(0.0)},
-          {"cell_z_m", o.cell_z_m},
+          {"cell_z_m", o.cell_z_m.value_or(0.0)},
           {"heading_bins", double(o.heading_bins.value_or(0))},
           {"goal_radius_m", o.goal_radius_m.value_or(0.0)}};
 }

@@ -75,11 +75,24 @@ double threat_zone_excess_m(const EquivalentDigitalMap& map, double x, double y,
   return std::min(excess, gate);
 }
 
+RgbColour building_colour(double height_m, double tallest_m, const Ceiling& ceiling) {
+  if (ceiling.reference == Ceiling::Reference::AboveDatum && height_m > ceiling.value_m) {
+    return {0.16, 0.16, 0.22};
+  }
+  const double t = tallest_m > 0.0 ? std::clamp(height_m / tallest_m, 0.0, 1.0) : 0.5;
+  return RgbColour{0.86, 0.87, 0.90}.mixed_with({0.36, 0.38, 0.46}, t);
+}
+
+bool ground_is_flat(const SceneExtent& extent) {
+  return extent.ground_high_m - extent.ground_low_m <= 1.0 + 1e-9;
+}
+
 std::vector<LegendEntry> run_legend_entries(const EquivalentDigitalMap& map,
                                             const RunPlotData& data, bool with_profile_lines) {
   using K = LegendEntry::Kind;
   std::vector<LegendEntry> out;
-  if (!data.reference.empty()) out.push_back({K::Line, FigurePalette::reference, data.reference_label});
+  if (!data.reference.empty())
+    out.push_back({K::Line, FigurePalette::reference, data.reference_label});
   if (!data.flown.empty()) out.push_back({K::Line, FigurePalette::flown, data.flown_label});
   if (!data.waypoints.empty()) {
     out.push_back({K::Marker, FigurePalette::flown, "final waypoints", MarkerShape::Circle});
@@ -87,17 +100,32 @@ std::vector<LegendEntry> run_legend_entries(const EquivalentDigitalMap& map,
   out.push_back({K::Marker, {1.0, 1.0, 1.0}, "start", MarkerShape::Triangle});
   out.push_back({K::Marker, {1.0, 0.85, 0.1}, "goal", MarkerShape::Star});
   if (!data.replan_positions.empty()) {
-    out.push_back({K::Marker, FigurePalette::replan_event, "replanning started", MarkerShape::Diamond});
+    out.push_back(
+        {K::Marker, FigurePalette::replan_event, "replanning started", MarkerShape::Diamond});
   }
   if (with_profile_lines) return out;
   bool static_threat = false, pop_threat = false, static_zone = false, pop_zone = false;
-  for (const Threat& t : map.spec().threats) (is_pop_up(data, t.name) ? pop_threat : static_threat) = true;
-  for (const NoFlyZone& z : map.spec().no_fly_zones) (is_pop_up(data, z.name) ? pop_zone : static_zone) = true;
-  if (static_threat) out.push_back({K::Patch, FigurePalette::static_threat.with_alpha(0.6), "threat zone"});
-  if (pop_threat) out.push_back({K::Patch, FigurePalette::pop_up.with_alpha(0.7), "pop-up threat (in flight)"});
-  if (static_zone) out.push_back({K::Patch, FigurePalette::no_fly_zone.with_alpha(0.35), "no-fly zone"});
-  if (pop_zone) out.push_back({K::Patch, FigurePalette::pop_up.with_alpha(0.35), "new no-fly zone (in flight)"});
-  if (!map.spec().buildings.empty()) out.push_back({K::Patch, FigurePalette::building, "building"});
+  for (const Threat& t : map.spec().threats)
+    (is_pop_up(data, t.name) ? pop_threat : static_threat) = true;
+  for (const NoFlyZone& z : map.spec().no_fly_zones)
+    (is_pop_up(data, z.name) ? pop_zone : static_zone) = true;
+  if (static_threat)
+    out.push_back({K::Patch, FigurePalette::static_threat.with_alpha(0.6), "threat zone"});
+  if (pop_threat)
+    out.push_back({K::Patch, FigurePalette::pop_up.with_alpha(0.7), "pop-up threat (in flight)"});
+  if (static_zone)
+    out.push_back({K::Patch, FigurePalette::no_fly_zone.with_alpha(0.35), "no-fly zone"});
+  if (pop_zone)
+    out.push_back(
+        {K::Patch, FigurePalette::pop_up.with_alpha(0.35), "new no-fly zone (in flight)"});
+  if (!map.spec().buildings.empty())
+    out.push_back({K::Patch, building_colour(1.0, 2.0, {}), "building"});
+  if (data.ceiling.reference == Ceiling::Reference::AboveDatum &&
+      std::any_of(map.spec().buildings.begin(), map.spec().buildings.end(),
+                  [&](const Building& b) { return b.height_m > data.ceiling.value_m; })) {
+    out.push_back({K::Patch, building_colour(data.ceiling.value_m + 1.0, 0.0, data.ceiling),
+                   "building above the ceiling"});
+  }
   return out;
 }
 

@@ -35,6 +35,12 @@ Vec2 threat_core_half_axes_m(const Threat& threat, double horizontal_unit_m);
 double threat_zone_excess_m(const EquivalentDigitalMap& map, double x_m, double y_m,
                             const Threat** strongest);
 
+/// Buildings in the top view: pale when low, dark when tall; above an AMSL ceiling they
+/// take the darkest shade (they must be flown around, not over).
+RgbColour building_colour(double height_m, double tallest_m, const Ceiling& ceiling);
+/// The ground is flat (an urban scene): the top view's colour bar shows building heights.
+bool ground_is_flat(const SceneExtent& extent);
+
 /// The entries every run figure's legend shows, only for what is present.
 std::vector<LegendEntry> run_legend_entries(const EquivalentDigitalMap& map,
                                             const RunPlotData& data, bool with_profile_lines);

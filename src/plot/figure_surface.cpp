@@ -14,11 +14,20 @@ std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -68,15 +77,16 @@ void FigureSurface::save(const std::filesystem::path& path) {
   cairo_destroy(cr_);
   cr_ = nullptr;
   if (drawing != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(path.string() + ": drawing failed: " +
-                             cairo_status_to_string(drawing));
+    throw std::runtime_error(path.string() +
+                             ": drawing failed: " + cairo_status_to_string(drawing));
   }
   if (format_ == FigureFormat::Png) {
     cairo_surface_flush(surface_);
-    const cairo_status_t st = cairo_surface_write_to_png_stream(surface_, &FigureSurface::append, this);
+    const cairo_status_t st =
+        cairo_surface_write_to_png_stream(surface_, &FigureSurface::append, this);
     if (st != CAIRO_STATUS_SUCCESS) {
-      throw std::runtime_error(path.string() + ": PNG encoding failed: " +
-                               cairo_status_to_string(st));
+      throw std::runtime_error(path.string() +
+                               ": PNG encoding failed: " + cairo_status_to_string(st));
     }
   } else {
     cairo_surface_finish(surface_);

@@ -38,8 +38,7 @@ double draw_legend(cairo_t* cr, double x, double y, std::span<const LegendEntry>
       case LegendEntry::Kind::Line:
       case LegendEntry::Kind::DashedLine: {
         const double xy[4] = {sx, cy, sx + swatch, cy};
-        stroke_with_halo(cr, xy, e.colour, 2.5 * ui_scale,
-                         e.kind == LegendEntry::Kind::DashedLine);
+        stroke_with_halo(cr, xy, e.colour, 2.5 * ui_scale, e.kind == LegendEntry::Kind::DashedLine);
         break;
       }
       case LegendEntry::Kind::Patch:

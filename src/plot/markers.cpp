@@ -55,7 +55,7 @@ void draw_marker(cairo_t* cr, double x, double y, MarkerShape shape, double size
 }
 
 void stroke_with_halo(cairo_t* cr, std::span<const double> xy, const RgbColour& colour,
-                      double width, bool dashed) {
+                      double width, bool dashed, bool halo) {
   if (xy.size() < 4) return;
   // Thinner than this, anti-aliasing washes the colour out at small figure sizes.
   width = std::max(width, 1.3);
@@ -67,10 +67,12 @@ void stroke_with_halo(cairo_t* cr, std::span<const double> xy, const RgbColour& 
     cairo_move_to(cr, xy[0], xy[1]);
     for (std::size_t k = 2; k + 1 < xy.size(); k += 2) cairo_line_to(cr, xy[k], xy[k + 1]);
   };
-  trace();
-  cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
-  cairo_set_line_width(cr, width + 3.0);
-  cairo_stroke(cr);
+  if (halo) {
+    trace();
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
+    cairo_set_line_width(cr, width + 3.0);
+    cairo_stroke(cr);
+  }
   trace();
   if (dashed) {
     const double dash[2] = {3.0 * width, 2.0 * width};

@@ -1,18 +1,16 @@
 #include "uavplan/plot/perspective_camera.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
-
 namespace uavplan::plot {
 
 PerspectiveCamera::PerspectiveCamera(const MapBounds& bounds, double z_low_m, double z_high_m,
-                                     const CameraSetup& setup, double viewport_x,
-                                     double viewport_y, double viewport_width,
-                                     double viewport_height)
+                                     const CameraSetup& setup, double viewport_x, double viewport_y,
+                                     double viewport_width, double viewport_height)
     : centre_m_(0.5 * (bounds.x_min_m + bounds.x_max_m), 0.5 * (bounds.y_min_m + bounds.y_max_m)),
       half_extent_m_(0.5 * std::max(bounds.width_m(), bounds.depth_m())),
       z_low_m_(z_low_m) {
@@ -32,12 +30,23 @@ PerspectiveCamera::PerspectiveCamera(const MapBounds& bounds, double z_low_m, do
   up_ = right_.cross(forward_);
 
   // Fit the projected corners of the whole box into the viewport, centred.
+  std::array<Vec3, 8> corners;
+  for (int k = 0; k < 8; ++k) {
+    corners[std::size_t(k)] =
+        Vec3((k & 1) ? bounds.x_max_m : bounds.x_min_m, (k & 2) ? bounds.y_max_m : bounds.y_min_m,
+             (k & 4) ? z_high_m : z_low_m);
+  }
+  fit_points(corners, viewport_x, viewport_y, viewport_width, viewport_height);
+}
+
+void PerspectiveCamera::fit_points(std::span<const Vec3> world_m, double viewport_x,
+                                   double viewport_y, double viewport_width,
+                                   double viewport_height) noexcept {
   double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
   double min_y = min_x, max_y = -min_x;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 corner((k & 1) ? bounds.x_max_m : bounds.x_min_m,
-                      (k & 2) ? bounds.y_max_m : bounds.y_min_m, (k & 4) ? z_high_m : z_low_m);
-    const Vec3 c = camera_space(corner);
+  for (const Vec3& p : world_m) {
+    const Vec3 c = camera_space(p);
+    if (!(c.z() > 1e-9)) continue;
     const double sx = c.x() / c.z();
     const double sy = -c.y() / c.z();
     min_x = std::min(min_x, sx);
@@ -45,6 +54,7 @@ PerspectiveCamera::PerspectiveCamera(const MapBounds& bounds, double z_low_m, do
     min_y = std::min(min_y, sy);
     max_y = std::max(max_y, sy);
   }
+  if (!(max_x >= min_x) || !(max_y >= min_y)) return;
   scale_ = std::min(viewport_width / std::max(max_x - min_x, 1e-12),
                     viewport_height / std::max(max_y - min_y, 1e-12));
   offset_x_ = viewport_x + 0.5 * viewport_width - scale_ * 0.5 * (min_x + max_x);

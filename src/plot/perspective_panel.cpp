@@ -1,12 +1,11 @@
 // The 3D view: the equivalent digital map as a shaded mesh, drawn back to front together
 // with building prisms and no-fly-zone walls (painter's algorithm), then the paths on top.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "figure_panels.hpp"
 #include "figure_scene.hpp"
@@ -46,7 +45,10 @@ class SceneFaces {
  public:
   SceneFaces(const EquivalentDigitalMap& map, const RunPlotData& data,
              const PerspectiveCamera& camera, const SceneExtent& extent)
-      : map_(map), data_(data), camera_(camera), extent_(extent),
+      : map_(map),
+        data_(data),
+        camera_(camera),
+        extent_(extent),
         colours_(extent.ground_low_m, extent.ground_high_m) {}
 
   void add_terrain(int cells_long_side);
@@ -74,7 +76,8 @@ RgbColour SceneFaces::cell_colour(double x, double y) const {
   const Threat* top = nullptr;
   const double excess = threat_zone_excess_m(map_, x, y, &top);
   if (top != nullptr && excess > 0.0) {
-    c = c.mixed_with(threat_colour(data_, top->name), std::clamp(0.45 + excess / 400.0, 0.45, 0.85));
+    c = c.mixed_with(threat_colour(data_, top->name),
+                     std::clamp(0.45 + excess / 400.0, 0.45, 0.85));
   }
   return c;
 }
@@ -148,12 +151,13 @@ void SceneFaces::add_buildings() {
       roof.push_back(camera_.project({p.x(), p.y(), bd.height_m}));
       const Vec2 edge = q - p;
       const Vec3 outward = Vec3(edge.y(), -edge.x(), 0.0).normalized() * orientation;
-      const Vec3 centre = camera_.to_view_frame({0.5 * (p.x() + q.x()), 0.5 * (p.y() + q.y()),
-                                                 0.5 * (base + bd.height_m)});
+      const Vec3 centre = camera_.to_view_frame(
+          {0.5 * (p.x() + q.x()), 0.5 * (p.y() + q.y()), 0.5 * (base + bd.height_m)});
       if (outward.dot(centre - camera_.eye()) >= 0.0) continue;  // faces away
       add({camera_.project({p.x(), p.y(), base}), camera_.project({q.x(), q.y(), base}),
-           camera_.project({q.x(), q.y(), bd.height_m}), camera_.project({p.x(), p.y(), bd.height_m})},
-          clamped(FigurePalette::building.shaded(lambert(outward) + 0.1)), true);
+           camera_.project({q.x(), q.y(), bd.height_m}),
+           camera_.project({p.x(), p.y(), bd.height_m})},
+          clamped(FigurePalette::building.shaded(0.45 + 0.6 * lambert(outward))), true);
     }
     add(std::move(roof), clamped(FigurePalette::building.shaded(1.25)), true);
   }
@@ -197,7 +201,8 @@ void SceneFaces::draw(cairo_t* cr) {
   for (const Face& f : faces_) {
     cairo_new_path(cr);
     cairo_move_to(cr, f.points[0].x, f.points[0].y);
-    for (std::size_t k = 1; k < f.points.size(); ++k) cairo_line_to(cr, f.points[k].x, f.points[k].y);
+    for (std::size_t k = 1; k < f.points.size(); ++k)
+      cairo_line_to(cr, f.points[k].x, f.points[k].y);
     cairo_close_path(cr);
     set_colour(cr, f.fill);
     if (f.seal_seams) {
@@ -271,7 +276,10 @@ void draw_threat_cores(cairo_t* cr, const PerspectiveCamera& camera,
     if (is_pop_up(data, t.name)) {
       const ScreenPoint c = camera.project({t.x_m, t.y_m, map.obstacle_height_m(t.x_m, t.y_m)});
       draw_text(cr, c.x, c.y - 8.0 * ui, t.name.empty() ? "pop-up threat" : t.name,
-                {.size_px = 12.0 * ui, .bold = true, .colour = {0.45, 0.2, 0.0}, .align_x = 0.5,
+                {.size_px = 12.0 * ui,
+                 .bold = true,
+                 .colour = {0.45, 0.2, 0.0},
+                 .align_x = 0.5,
                  .align_y = 1.0});
     }
   }
@@ -279,7 +287,8 @@ void draw_threat_cores(cairo_t* cr, const PerspectiveCamera& camera,
 
 void axis_labels_along(cairo_t* cr, const PerspectiveCamera& camera, const Vec3& from,
                        const Vec3& to, const Vec3& outward, double value_from, double value_to,
-                       double label_scale, const std::string& title, double ui) {
+                       double label_scale, const std::string& title, double ui,
+                       bool skip_first = false) {
   const auto ticks = nice_ticks(value_from * label_scale, value_to * label_scale, 6);
   const double step = nice_tick_step(value_from * label_scale, value_to * label_scale, 6);
   const TextStyle style{.size_px = 11.0 * ui};
@@ -305,6 +314,8 @@ void axis_labels_along(cairo_t* cr, const PerspectiveCamera& camera, const Vec3&
     draw_text(cr, s.x + distance_px * dir.x(), s.y + distance_px * dir.y(), text, st);
   };
   for (double v : ticks) {
+    // The vertical axis's first label would sit on the base edge's last one.
+    if (skip_first && v == ticks.front()) continue;
     const double t = (v / label_scale - value_from) / (value_to - value_from);
     place(t, 8.0 * ui, format_tick(v, step), style);
   }
@@ -331,20 +342,59 @@ void draw_box_axes(cairo_t* cr, const PerspectiveCamera& camera, const MapBounds
                     "y north (km)", ui);
   // Labels point away from the y axis so the two sets never meet at the corner.
   axis_labels_along(cr, camera, {x_front, y_back, z0}, {x_front, y_back, e.z_high_m},
-                    {(cx < 0.0 ? -reach : reach), (cy < 0.0 ? reach : -reach), 0.0}, z0, e.z_high_m, 1.0,
-                    "altitude (m)", ui);
+                    {(cx < 0.0 ? -reach : reach), (cy < 0.0 ? reach : -reach), 0.0}, z0, e.z_high_m,
+                    1.0, "altitude (m)", ui, true);
+}
+
+/// What the view actually shows (a coarse sample of the surface, building tops, zone
+/// walls, the paths, the base and the altitude axis), so the fit wastes no space on the
+/// empty upper corners of the box.
+std::vector<Vec3> drawn_points(const EquivalentDigitalMap& map, const RunPlotData& data,
+                               const SceneExtent& e, const CameraSetup& setup) {
+  const MapBounds& b = map.bounds();
+  std::vector<Vec3> pts;
+  for (int j = 0; j <= 24; ++j) {
+    for (int i = 0; i <= 40; ++i) {
+      const double x = b.x_min_m + b.width_m() * i / 40.0, y = b.y_min_m + b.depth_m() * j / 24.0;
+      pts.emplace_back(x, y, map.fused_grid().bilinear(x, y));
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    pts.emplace_back((k & 1) ? b.x_max_m : b.x_min_m, (k & 2) ? b.y_max_m : b.y_min_m, e.z_low_m);
+  }
+  const double x_front = std::cos(setup.azimuth_rad) < 0.0 ? b.x_min_m : b.x_max_m;
+  const double y_back = std::sin(setup.azimuth_rad) < 0.0 ? b.y_max_m : b.y_min_m;
+  pts.emplace_back(x_front, y_back, e.z_high_m);
+  for (const Building& bd : map.spec().buildings) {
+    for (const Vec2& v : bd.footprint) pts.emplace_back(v.x(), v.y(), bd.height_m);
+  }
+  for (const NoFlyZone& z : map.spec().no_fly_zones) {
+    const MapBounds f = z.footprint_bounds();
+    const double top = std::min(z.ceiling_m, e.z_high_m);
+    for (int k = 0; k < 4; ++k) {
+      pts.emplace_back((k & 1) ? f.x_max_m : f.x_min_m, (k & 2) ? f.y_max_m : f.y_min_m, top);
+    }
+  }
+  for (const auto* path : {&data.reference.points, &data.flown.points}) {
+    pts.insert(pts.end(), path->begin(), path->end());
+  }
+  pts.push_back(data.start);
+  pts.push_back(data.goal);
+  return pts;
 }
 
 }  // namespace
 
-void draw_perspective_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
-                            const RunPlotData& data, bool vector_output, double ui,
-                            const CameraSetup& setup) {
+double draw_perspective_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
+                              const RunPlotData& data, bool vector_output, double ui,
+                              const CameraSetup& setup) {
   const SceneExtent extent = scene_extent(map, data);
   const PixelRect view{area.x + 95.0 * ui, area.y + 10.0 * ui, area.width - 130.0 * ui,
                        area.height - 55.0 * ui};
-  const PerspectiveCamera camera(map.bounds(), extent.z_low_m, extent.z_high_m, setup, view.x,
-                                 view.y, view.width, view.height);
+  PerspectiveCamera camera(map.bounds(), extent.z_low_m, extent.z_high_m, setup, view.x, view.y,
+                           view.width, view.height);
+  camera.fit_points(drawn_points(map, data, extent, setup), view.x, view.y, view.width,
+                    view.height);
   cairo_save(cr);
   cairo_rectangle(cr, area.x, area.y, area.width, area.height);
   cairo_clip(cr);
@@ -371,10 +421,9 @@ void draw_perspective_panel(cairo_t* cr, const PixelRect& area, const Equivalent
   drop_line(cr, camera, map, data.goal, ui);
   // Flown first and wider, the reference on top and thinner: where the two coincide both
   // stay visible (a red core in a green band).
-  stroke_with_halo(cr, projected(camera, data.flown.points), FigurePalette::flown, 3.6 * ui,
-                   false);
+  stroke_with_halo(cr, projected(camera, data.flown.points), FigurePalette::flown, 4.4 * ui, false);
   stroke_with_halo(cr, projected(camera, data.reference.points), FigurePalette::reference,
-                   data.flown.empty() ? 2.8 * ui : 1.6 * ui, false);
+                   data.flown.empty() ? 2.8 * ui : 1.8 * ui, false, data.flown.empty());
   for (const Vec3& w : data.waypoints) {
     const ScreenPoint s = camera.project(w);
     draw_marker(cr, s.x, s.y, MarkerShape::Circle, 6.0 * ui, FigurePalette::flown);
@@ -392,6 +441,7 @@ void draw_perspective_panel(cairo_t* cr, const PixelRect& area, const Equivalent
   draw_text(cr, s.x + 11.0 * ui, s.y, "start", tag);
   draw_text(cr, g.x + 13.0 * ui, g.y, "goal", tag);
   cairo_restore(cr);
+  return camera.vertical_exaggeration();
 }
 
 }  // namespace uavplan::plot

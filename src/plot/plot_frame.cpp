@@ -6,8 +6,7 @@
 
 namespace uavplan::plot {
 
-PlotFrame::PlotFrame(const PixelRect& area, AxisRange x, AxisRange y)
-    : area_(area), x_(x), y_(y) {
+PlotFrame::PlotFrame(const PixelRect& area, AxisRange x, AxisRange y) : area_(area), x_(x), y_(y) {
   if (!(x_.high > x_.low)) x_.high = x_.low + 1.0;
   if (!(y_.high > y_.low)) y_.high = y_.low + 1.0;
 }

@@ -46,9 +46,9 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
   const std::vector<Vec3>& path = main_path(data);
   const double step = 0.5 * map.resolution_m();
   const AltitudeProfile p = sample_altitude_profile(map, path, step);
-  const AltitudeProfile ref =
-      data.flown.empty() ? AltitudeProfile{}
-                         : sample_altitude_profile(map, data.reference.points, step);
+  const AltitudeProfile ref = data.flown.empty()
+                                  ? AltitudeProfile{}
+                                  : sample_altitude_profile(map, data.reference.points, step);
   std::vector<double> floor(p.size()), ceiling(p.size()), base(p.size());
   double low = std::numeric_limits<double>::infinity(), high = -low;
   const bool has_ceiling = data.ceiling.reference != Ceiling::Reference::None;
@@ -68,7 +68,9 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
   }
   low = std::min(0.0, low);
   const double headroom = 0.08 * (high - low);
-  const double length = p.size() > 0 ? std::max(p.distance_m.back(), ref.size() > 0 ? ref.distance_m.back() : 0.0) : 1.0;
+  const double length =
+      p.size() > 0 ? std::max(p.distance_m.back(), ref.size() > 0 ? ref.distance_m.back() : 0.0)
+                   : 1.0;
   const PixelRect inner{area.x + 75.0 * ui, area.y + 10.0 * ui, area.width - 90.0 * ui,
                         area.height - 60.0 * ui};
   const PlotFrame frame(inner, {0.0, std::max(length, 1.0)}, {low, high + headroom});
@@ -83,7 +85,8 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
   stroke_with_halo(cr, curve(frame, p.distance_m, p.ground_m), {0.40, 0.30, 0.20}, 1.2 * ui, false);
   stroke_with_halo(cr, curve(frame, p.distance_m, floor), {0.35, 0.35, 0.35}, 1.4 * ui, true);
   if (has_ceiling) {
-    stroke_with_halo(cr, curve(frame, p.distance_m, ceiling), FigurePalette::ceiling, 1.6 * ui, true);
+    stroke_with_halo(cr, curve(frame, p.distance_m, ceiling), FigurePalette::ceiling, 1.6 * ui,
+                     true);
   }
   for (const Vec3& r : data.replan_positions) {
     const double x = frame.px(distance_along_path_m(path, horizontal(r)));
@@ -96,13 +99,15 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
     cairo_line_to(cr, x, inner.bottom());
     cairo_stroke(cr);
     cairo_restore(cr);
-    draw_marker(cr, x, frame.py(r.z()), MarkerShape::Diamond, 12.0 * ui, FigurePalette::replan_event);
+    draw_marker(cr, x, frame.py(r.z()), MarkerShape::Diamond, 12.0 * ui,
+                FigurePalette::replan_event);
   }
   if (ref.size() > 0) {
     stroke_with_halo(cr, curve(frame, ref.distance_m, ref.altitude_m), FigurePalette::reference,
                      1.8 * ui, true);
   }
-  const RgbColour path_colour = data.flown.empty() ? FigurePalette::reference : FigurePalette::flown;
+  const RgbColour path_colour =
+      data.flown.empty() ? FigurePalette::reference : FigurePalette::flown;
   stroke_with_halo(cr, curve(frame, p.distance_m, p.altitude_m), path_colour, 2.6 * ui, false);
   if (!data.waypoints.empty() && !data.flown.empty()) {
     for (const Vec3& w : data.waypoints) {
@@ -117,8 +122,8 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
     draw_marker(cr, frame.px(p.distance_m.back()), frame.py(path.back().z()), MarkerShape::Star,
                 18.0 * ui, {1.0, 0.85, 0.1});
   }
-  frame.draw_axes(cr, "horizontal distance along the path (km)", "altitude above datum (m)",
-                  1e-3, 1.0, ui, true);
+  frame.draw_axes(cr, "horizontal distance along the path (km)", "altitude above datum (m)", 1e-3,
+                  1.0, ui, true);
 }
 
 }  // namespace uavplan::plot

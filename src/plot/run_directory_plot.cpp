@@ -57,9 +57,39 @@ std::optional<EventSummary> read_events(const std::filesystem::path& path) {
   return summary;
 }
 
+/// "<scenario> - <methods>" from metrics.json when it names them (run: global_planner and
+/// local_replanner; plan: planner.name); a missing or unreadable file only loses the suffix.
+std::string methods_from_metrics(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return {};
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) return {};
+  auto text = [&](const nlohmann::json& v) {
+    return v.is_string() ? v.get<std::string>() : std::string();
+  };
+  const std::string global = text(j.value("global_planner", nlohmann::json()));
+  const std::string local = text(j.value("local_replanner", nlohmann::json()));
+  if (!global.empty()) return local.empty() ? global : global + " + " + local;
+  if (j.contains("planner") && j["planner"].is_object())
+    return text(j["planner"].value("name", nlohmann::json()));
+  return {};
+}
+
+/// A run whose global plan failed writes header-only CSVs: an empty path, not an error.
+Trajectory read_maybe_empty(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  int rows = 0;
+  while (rows < 2 && std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) ++rows;
+  }
+  if (rows < 2) return {};
+  return read_trajectory_csv(path);
+}
+
 std::vector<Vec3> points_or_empty(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return {};
-  return read_trajectory_csv(path).points;
+  return read_maybe_empty(path).points;
 }
 
 }  // namespace
@@ -70,7 +100,8 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
     throw InputError(dir.string(), "", "not a directory (expected a run or plan output directory)");
   }
   if (!std::filesystem::exists(scenario_path)) {
-    throw InputError(scenario_path.string(), "", "missing: a run directory holds a copy of its scenario");
+    throw InputError(scenario_path.string(), "",
+                     "missing: a run directory holds a copy of its scenario");
   }
   const Scenario scenario = load_scenario_file(scenario_path);
   RunDirectoryContents out;
@@ -93,6 +124,9 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
     data.pop_up_names.push_back(e.name);
   }
   data.title = scenario.name.empty() ? dir.filename().string() : scenario.name;
+  if (const std::string methods = methods_from_metrics(dir / "metrics.json"); !methods.empty()) {
+    data.title += " - " + methods;
+  }
   data.start = scenario.start;
   data.goal = scenario.goal;
   data.min_clearance_m = scenario.vehicle.min_clearance_m;
@@ -104,12 +138,12 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
     throw InputError(trajectory.string(), "", "missing: nothing to draw");
   }
   if (std::filesystem::exists(reference)) {
-    data.reference = read_trajectory_csv(reference);
-    data.flown = read_trajectory_csv(trajectory);
+    data.reference = read_maybe_empty(reference);
+    data.flown = read_maybe_empty(trajectory);
     data.waypoints = points_or_empty(dir / "waypoints.csv");
   } else {
     // A plan directory: its one trajectory is the planned reference.
-    data.reference = read_trajectory_csv(trajectory);
+    data.reference = read_maybe_empty(trajectory);
     data.reference_label = "planned trajectory";
   }
   return out;

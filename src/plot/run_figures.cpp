@@ -30,7 +30,8 @@ std::string format_m(double metres) {
 
 std::string map_subtitle(const EquivalentDigitalMap& map, const RunPlotData& data,
                          const std::string& view) {
-  std::string s = joined(view, "; equivalent digital map (eq. 12), h_min ", format_m(data.min_clearance_m));
+  std::string s =
+      joined(view, "; equivalent digital map (eq. 12), h_min ", format_m(data.min_clearance_m));
   if (data.ceiling.reference == Ceiling::Reference::AboveDatum) {
     s += joined(", ceiling ", format_m(data.ceiling.value_m), " above datum");
   } else if (data.ceiling.reference == Ceiling::Reference::AboveGround) {
@@ -66,13 +67,15 @@ std::vector<LegendEntry> profile_legend(const RunPlotData& data) {
     out.push_back({K::Line, FigurePalette::reference, "planned altitude"});
   }
   out.push_back({K::Patch, {0.62, 0.50, 0.36}, "ground below the path"});
-  out.push_back({K::Patch, FigurePalette::static_threat.with_alpha(0.45), "threat / building height (eq. 12)"});
+  out.push_back({K::Patch, FigurePalette::static_threat.with_alpha(0.45),
+                 "threat / building height (eq. 12)"});
   out.push_back({K::DashedLine, {0.35, 0.35, 0.35}, "equivalent height + h_min"});
   if (data.ceiling.reference != Ceiling::Reference::None) {
     out.push_back({K::DashedLine, FigurePalette::ceiling, "ceiling"});
   }
   if (!data.replan_positions.empty()) {
-    out.push_back({K::Marker, FigurePalette::replan_event, "replanning started", MarkerShape::Diamond});
+    out.push_back(
+        {K::Marker, FigurePalette::replan_event, "replanning started", MarkerShape::Diamond});
   }
   return out;
 }
@@ -86,8 +89,11 @@ void render_perspective_view(const EquivalentDigitalMap& map, const RunPlotData&
   cairo_t* cr = figure.context();
   const auto entries = run_legend_entries(map, data, false);
   const LegendLayout layout = layout_with_legend(figure, entries, ui);
-  draw_perspective_panel(cr, layout.panel, map, data, figure.format() == FigureFormat::Svg, ui);
-  draw_figure_title(cr, figure.width(), ui, data.title, map_subtitle(map, data, "3D view (heights exaggerated)"));
+  const double exaggeration =
+      draw_perspective_panel(cr, layout.panel, map, data, figure.format() == FigureFormat::Svg, ui);
+  char view[64];
+  std::snprintf(view, sizeof view, "3D view, heights exaggerated x%.1f", exaggeration);
+  draw_figure_title(cr, figure.width(), ui, data.title, map_subtitle(map, data, view));
   draw_legend(cr, layout.legend_x, layout.legend_y, entries, ui);
   figure.save(out);
 }
@@ -100,7 +106,8 @@ void render_top_view(const EquivalentDigitalMap& map, const RunPlotData& data,
   const auto entries = run_legend_entries(map, data, false);
   const LegendLayout layout = layout_with_legend(figure, entries, ui);
   draw_top_panel(cr, layout.panel, map, data, ui, true);
-  draw_figure_title(cr, figure.width(), ui, data.title, map_subtitle(map, data, "top view, ground contours"));
+  draw_figure_title(cr, figure.width(), ui, data.title,
+                    map_subtitle(map, data, "top view, ground contours"));
   draw_legend(cr, layout.legend_x, layout.legend_y, entries, ui);
   figure.save(out);
 }
@@ -113,7 +120,9 @@ void render_altitude_profile(const EquivalentDigitalMap& map, const RunPlotData&
   const auto entries = profile_legend(data);
   const LegendLayout layout = layout_with_legend(figure, entries, ui);
   draw_profile_panel(cr, layout.panel, map, data, ui);
-  draw_figure_title(cr, figure.width(), ui, data.title, map_subtitle(map, data, "altitude profile along the flown path"));
+  const char* view = data.flown.empty() ? "altitude profile along the planned path"
+                                        : "altitude profile along the flown path";
+  draw_figure_title(cr, figure.width(), ui, data.title, map_subtitle(map, data, view));
   draw_legend(cr, layout.legend_x, layout.legend_y, entries, ui);
   figure.save(out);
 }
@@ -157,8 +166,8 @@ void draw_comparison_figure(const ComparisonSide& a, const ComparisonSide& b,
     draw_text(cr, x + 0.5 * column, top + 19.0 * ui, side.summary,
               {.size_px = 11.5 * ui, .colour = {0.3, 0.3, 0.33}, .align_x = 0.5});
     const double panel_top = top + 36.0 * ui;
-    draw_perspective_panel(cr, {x, panel_top, column, row - 36.0 * ui}, side.map, side.data,
-                           vector, ui);
+    draw_perspective_panel(cr, {x, panel_top, column, row - 36.0 * ui}, side.map, side.data, vector,
+                           ui);
     draw_top_panel(cr, {x, top + row, column, row}, side.map, side.data, ui, false);
   }
   cairo_save(cr);
@@ -168,7 +177,7 @@ void draw_comparison_figure(const ComparisonSide& a, const ComparisonSide& b,
   cairo_stroke(cr);
   cairo_restore(cr);
   draw_figure_title(cr, figure.width(), ui, title,
-                    map_subtitle(a.map, a.data, joined("left: ", a.data.title, ", right: ", b.data.title)));
+                    map_subtitle(a.map, a.data, "3D views above, top views below"));
   // One legend for both, laid out in columns along the bottom.
   auto entries = run_legend_entries(a.map, a.data, false);
   for (const auto& e : run_legend_entries(b.map, b.data, false)) {
@@ -184,7 +193,8 @@ void draw_comparison_figure(const ComparisonSide& a, const ComparisonSide& b,
     const std::span<const LegendEntry> chunk(entries.data() + first, count);
     draw_legend(cr, x, legend_top, chunk, ui);
     double widest = 0.0;
-    for (const auto& e : chunk) widest = std::max(widest, text_width(cr, e.label, {.size_px = 12.0 * ui}));
+    for (const auto& e : chunk)
+      widest = std::max(widest, text_width(cr, e.label, {.size_px = 12.0 * ui}));
     x += widest + 60.0 * ui;
   }
   figure.save(out);

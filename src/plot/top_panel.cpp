@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "figure_panels.hpp"
@@ -20,8 +22,7 @@ namespace uavplan::plot {
 namespace {
 
 /// The map resampled on a lattice of about `cells` nodes along the longer side.
-HeightGrid resampled(const MapBounds& b, double resolution_m, int cells,
-                     const auto& value_at) {
+HeightGrid resampled(const MapBounds& b, double resolution_m, int cells, const auto& value_at) {
   const double spacing =
       std::max(resolution_m, std::max(b.width_m(), b.depth_m()) / std::max(cells, 2));
   HeightGrid grid(b, spacing);
@@ -50,8 +51,9 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
   const double px_x = b.width_m() / w, px_y = b.depth_m() / h;
   const Vec3 light = Vec3(-1.0, 1.0, 1.2).normalized();
   // Hill shading exaggerated so that relief reads at map scale.
-  const double relief = std::max(1.0, 0.02 * std::max(b.width_m(), b.depth_m()) /
-                                          std::max(extent.ground_high_m - extent.ground_low_m, 1.0));
+  const double relief =
+      std::max(1.0, 0.02 * std::max(b.width_m(), b.depth_m()) /
+                        std::max(extent.ground_high_m - extent.ground_low_m, 1.0));
   for (int r = 0; r < h; ++r) {
     const double y = b.y_max_m - (r + 0.5) * px_y;
     auto* row = reinterpret_cast<std::uint32_t*>(pixels + std::ptrdiff_t(r) * stride);
@@ -59,8 +61,10 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
       const double x = b.x_min_m + (c + 0.5) * px_x;
       const double ground = map.ground_height_m(x, y);
       const double e = 0.75 * std::max(px_x, map.resolution_m());
-      const double gx = (map.fused_grid().bilinear(x + e, y) - map.fused_grid().bilinear(x - e, y)) / (2 * e);
-      const double gy = (map.fused_grid().bilinear(x, y + e) - map.fused_grid().bilinear(x, y - e)) / (2 * e);
+      const double gx =
+          (map.fused_grid().bilinear(x + e, y) - map.fused_grid().bilinear(x - e, y)) / (2 * e);
+      const double gy =
+          (map.fused_grid().bilinear(x, y + e) - map.fused_grid().bilinear(x, y - e)) / (2 * e);
       const Vec3 normal = Vec3(-relief * gx, -relief * gy, 1.0).normalized();
       const double shade = std::clamp(0.55 + 0.55 * normal.dot(light), 0.3, 1.1);
       RgbColour colour = colours.at(ground);
@@ -96,8 +100,9 @@ void stroke_segments(cairo_t* cr, const PlotFrame& frame, const std::vector<Cont
 
 void draw_contours(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
                    const SceneExtent& extent, double ui) {
-  const HeightGrid ground = resampled(map.bounds(), map.resolution_m(), 250,
-                                      [&](double x, double y) { return map.ground_height_m(x, y); });
+  const HeightGrid ground =
+      resampled(map.bounds(), map.resolution_m(), 250,
+                [&](double x, double y) { return map.ground_height_m(x, y); });
   const double step = nice_tick_step(extent.ground_low_m, extent.ground_high_m, 12);
   cairo_save(cr);
   for (double level : nice_ticks(extent.ground_low_m, extent.ground_high_m, 12)) {
@@ -115,11 +120,12 @@ void draw_threats(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
   for (const Threat& t : map.spec().threats) {
     const RgbColour colour = threat_colour(data, t.name);
     // Outline of where this threat dominates eq. 12 (the zone planners must avoid).
-    const HeightGrid excess = resampled(map.bounds(), map.resolution_m(), 250, [&](double x, double y) {
-      const Threat* top = nullptr;
-      const double e = threat_zone_excess_m(map, x, y, &top);
-      return top == &t ? e : -1.0;
-    });
+    const HeightGrid excess =
+        resampled(map.bounds(), map.resolution_m(), 250, [&](double x, double y) {
+          const Threat* top = nullptr;
+          const double e = threat_zone_excess_m(map, x, y, &top);
+          return top == &t ? e : -1.0;
+        });
     cairo_save(cr);
     set_colour(cr, colour.shaded(0.7));
     cairo_set_line_width(cr, 1.6 * ui);
@@ -131,7 +137,10 @@ void draw_threats(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
       const double a = 2.0 * std::numbers::pi * k / 72.0;
       const double x = frame.px(t.x_m + half.x() * std::cos(a));
       const double y = frame.py(t.y_m + half.y() * std::sin(a));
-      if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
     const double dash[2] = {5.0 * ui, 3.0 * ui};
     cairo_set_dash(cr, dash, 2, 0.0);
@@ -155,25 +164,32 @@ void zone_path(cairo_t* cr, const PlotFrame& frame, const NoFlyZone& z) {
   } else {
     for (std::size_t k = 0; k < z.polygon.size(); ++k) {
       const double x = frame.px(z.polygon[k].x()), y = frame.py(z.polygon[k].y());
-      if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
   }
   cairo_close_path(cr);
 }
 
-void draw_zones_and_buildings(cairo_t* cr, const PlotFrame& frame,
-                              const EquivalentDigitalMap& map, const RunPlotData& data,
-                              double ui) {
+void draw_zones_and_buildings(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
+                              const RunPlotData& data, double ui) {
   cairo_save(cr);
+  double tallest = 0.0;
+  for (const Building& bd : map.spec().buildings) tallest = std::max(tallest, bd.height_m);
   for (const Building& bd : map.spec().buildings) {
     if (bd.footprint.size() < 3) continue;
     cairo_new_path(cr);
     for (std::size_t k = 0; k < bd.footprint.size(); ++k) {
       const double x = frame.px(bd.footprint[k].x()), y = frame.py(bd.footprint[k].y());
-      if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
     cairo_close_path(cr);
-    set_colour(cr, FigurePalette::building);
+    set_colour(cr, building_colour(bd.height_m, tallest, data.ceiling));
     cairo_fill_preserve(cr);
     set_colour(cr, FigurePalette::ink.with_alpha(0.8));
     cairo_set_line_width(cr, 0.8 * ui);
@@ -200,16 +216,16 @@ std::vector<double> frame_points(const PlotFrame& frame, const std::vector<Vec3>
   return xy;
 }
 
-double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area,
-                       const SceneExtent& extent, double ui) {
-  const TerrainColourMap colours(extent.ground_low_m, extent.ground_high_m);
+double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area, double low, double high,
+                       const std::function<RgbColour(double)>& colour_at, const std::string& label,
+                       double ui) {
   const double w = 14.0 * ui;
   const double top = frame_area.y + 0.1 * frame_area.height;
   const double h = 0.8 * frame_area.height;
   cairo_pattern_t* gradient = cairo_pattern_create_linear(0.0, top + h, 0.0, top);
   for (int k = 0; k <= 20; ++k) {
     const double t = k / 20.0;
-    const RgbColour c = colours.at(extent.ground_low_m + t * (extent.ground_high_m - extent.ground_low_m));
+    const RgbColour c = colour_at(low + t * (high - low));
     cairo_pattern_add_color_stop_rgb(gradient, t, c.r, c.g, c.b);
   }
   cairo_save(cr);
@@ -220,10 +236,10 @@ double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area,
   set_colour(cr, FigurePalette::ink);
   cairo_set_line_width(cr, 1.0 * ui);
   cairo_stroke(cr);
-  const double step = nice_tick_step(extent.ground_low_m, extent.ground_high_m, 6);
+  const double step = nice_tick_step(low, high, 6);
   double widest = 0.0;
-  for (double v : nice_ticks(extent.ground_low_m, extent.ground_high_m, 6)) {
-    const double y = top + h - (v - extent.ground_low_m) / (extent.ground_high_m - extent.ground_low_m) * h;
+  for (double v : nice_ticks(low, high, 6)) {
+    const double y = top + h - (v - low) / (high - low) * h;
     cairo_move_to(cr, x + w, y);
     cairo_line_to(cr, x + w + 4.0 * ui, y);
     cairo_stroke(cr);
@@ -231,8 +247,9 @@ double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area,
     widest = std::max(widest, text_width(cr, format_tick(v, step), style));
     draw_text(cr, x + w + 6.0 * ui, y, format_tick(v, step), style);
   }
-  draw_text(cr, x + w + 10.0 * ui + widest, top + 0.5 * h, "ground height (m)",
-            {.size_px = 12.0 * ui, .align_x = 0.5, .align_y = 0.0, .angle_rad = -0.5 * std::numbers::pi});
+  draw_text(
+      cr, x + w + 8.0 * ui + widest, top + 0.5 * h, label,
+      {.size_px = 12.0 * ui, .align_x = 0.5, .align_y = 1.0, .angle_rad = -0.5 * std::numbers::pi});
   cairo_restore(cr);
   return x + w + 30.0 * ui + widest;
 }
@@ -246,8 +263,8 @@ double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigita
   const double bar = colour_bar ? 75.0 * ui : 0.0;
   const PixelRect inner{area.x + 65.0 * ui, area.y + 8.0 * ui, area.width - 80.0 * ui - bar,
                         area.height - 55.0 * ui};
-  const PlotFrame frame = PlotFrame::with_equal_aspect(inner, {b.x_min_m, b.x_max_m},
-                                                       {b.y_min_m, b.y_max_m});
+  const PlotFrame frame =
+      PlotFrame::with_equal_aspect(inner, {b.x_min_m, b.x_max_m}, {b.y_min_m, b.y_max_m});
   cairo_save(cr);
   frame.clip(cr);
   paint_raster(cr, frame, map, data, extent);
@@ -255,12 +272,13 @@ double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigita
   draw_zones_and_buildings(cr, frame, map, data, ui);
   draw_threats(cr, frame, map, data, ui);
   // As in the 3D view: flown wide underneath, reference thin on top.
-  stroke_with_halo(cr, frame_points(frame, data.flown.points), FigurePalette::flown, 3.6 * ui,
+  stroke_with_halo(cr, frame_points(frame, data.flown.points), FigurePalette::flown, 4.4 * ui,
                    false);
   stroke_with_halo(cr, frame_points(frame, data.reference.points), FigurePalette::reference,
-                   data.flown.empty() ? 2.6 * ui : 1.5 * ui, false);
+                   data.flown.empty() ? 2.6 * ui : 1.8 * ui, false, data.flown.empty());
   for (const Vec3& w : data.waypoints) {
-    draw_marker(cr, frame.px(w.x()), frame.py(w.y()), MarkerShape::Circle, 6.0 * ui, FigurePalette::flown);
+    draw_marker(cr, frame.px(w.x()), frame.py(w.y()), MarkerShape::Circle, 6.0 * ui,
+                FigurePalette::flown);
   }
   for (const Vec3& r : data.replan_positions) {
     draw_marker(cr, frame.px(r.x()), frame.py(r.y()), MarkerShape::Diamond, 13.0 * ui,
@@ -273,7 +291,18 @@ double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigita
   cairo_restore(cr);
   frame.draw_axes(cr, "x east (km)", "y north (km)", 1e-3, 1e-3, ui, false);
   if (!colour_bar) return frame.area().right();
-  return draw_colour_bar(cr, frame.area().right() + 14.0 * ui, frame.area(), extent, ui);
+  const double bar_x = frame.area().right() + 14.0 * ui;
+  if (ground_is_flat(extent) && !map.spec().buildings.empty()) {
+    double tallest = 0.0;
+    for (const Building& bd : map.spec().buildings) tallest = std::max(tallest, bd.height_m);
+    return draw_colour_bar(
+        cr, bar_x, frame.area(), 0.0, std::max(tallest, 1.0),
+        [&](double h) { return building_colour(h, tallest, {}); }, "building height (m)", ui);
+  }
+  const TerrainColourMap colours(extent.ground_low_m, extent.ground_high_m);
+  return draw_colour_bar(
+      cr, bar_x, frame.area(), extent.ground_low_m, extent.ground_high_m,
+      [&](double h) { return colours.at(h); }, "ground height (m)", ui);
 }
 
 }  // namespace uavplan::plot

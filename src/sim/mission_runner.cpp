@@ -46,9 +46,11 @@ MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& m
   run.seed = config.seed.value_or(scenario.seed);
   run.global = reference;
   if (reference.trajectory.size() < 2) return run;
-  std::unique_ptr<GlobalPlanner> fallback =
-      config.global_fallback ? make_global_planner(config.global_planner) : nullptr;
   std::unique_ptr<LocalReplanner> local = make_local_replanner(config.local_replanner);
+  // The fallback belongs to replanning: "--local none" flies the reference unchanged.
+  std::unique_ptr<GlobalPlanner> fallback = config.global_fallback && local != nullptr
+                                                ? make_global_planner(config.global_planner)
+                                                : nullptr;
   const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, config.simulation);
   run.flight = simulator.run(reference.trajectory.points, scenario.events, local.get(), fallback.get(),
                              run.seed);

@@ -84,7 +84,8 @@ bool TrajectoryValidator::climb_ok(const Vec3& a, const Vec3& b) const {
 
 bool TrajectoryValidator::point_ok(const Vec3& p) const {
   if (!finite(p) || !map_.bounds().contains(p.x(), p.y())) return false;
-  if (p.z() - map_.obstacle_height_m(p.x(), p.y()) < limits_.min_clearance_m) return false;
+  // Written so that a NaN height (a broken map source) counts as a violation, not as clear.
+  if (!(p.z() - map_.obstacle_height_m(p.x(), p.y()) >= limits_.min_clearance_m)) return false;
   if (map_.no_fly_zone_at(p) != nullptr) return false;
   switch (limits_.ceiling.reference) {
     case Ceiling::Reference::None: break;
@@ -126,7 +127,9 @@ void TrajectoryValidator::check_segment(const Vec3& a, const Vec3& b, std::size_
     const double gap = p.z() - map_.obstacle_height_m(p.x(), p.y());
     report.min_clearance_m = std::min(report.min_clearance_m, gap);
     const double deficit = limits_.min_clearance_m - gap;
-    clearance.observe(deficit > 0.0, deficit, p, index, out);
+    // A NaN height (a broken map source) is a violation of unknown size, never "clear".
+    const double amount = std::isnan(deficit) ? std::numeric_limits<double>::infinity() : deficit;
+    clearance.observe(!(deficit <= 0.0), amount, p, index, out);
 
     const bool in_zone = map_.no_fly_zone_at(p) != nullptr;
     zone_run_m = in_zone ? zone_run_m + spacing : 0.0;

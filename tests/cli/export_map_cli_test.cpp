@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <gdal_priv.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -45,7 +46,7 @@ bool contains(const std::string& text, const std::string& part) {
 
 /// A run directory as `plan` leaves it: scenario.yaml and trajectory.csv.
 fs::path run_directory(const std::string& name, const fs::path& scenario) {
-  const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_export_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_export_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy_file(scenario, dir / "scenario.yaml");
@@ -66,6 +67,7 @@ TEST(CliExport, AllFormatsIntoTheRunDirectory) {
   const auto json = nlohmann::json::parse(plan);
   EXPECT_EQ(json["fileType"], "Plan");
   EXPECT_EQ(json["mission"]["items"].size(), 3u);  // feasible.csv holds 3 waypoints
+  fs::remove_all(dir);
 }
 
 TEST(CliExport, OutDirectoryRepeatedFormatsAndDefaultOriginWarning) {
@@ -81,6 +83,7 @@ TEST(CliExport, OutDirectoryRepeatedFormatsAndDefaultOriginWarning) {
   EXPECT_TRUE(fs::is_regular_file(out / "mission.waypoints"));
   EXPECT_TRUE(fs::is_regular_file(out / "mission.geojson"));
   EXPECT_FALSE(fs::exists(out / "mission.plan"));
+  fs::remove_all(dir);
 }
 
 TEST(CliExport, BadInputExitsTwoWithAMessage) {
@@ -102,10 +105,31 @@ TEST(CliExport, BadInputExitsTwoWithAMessage) {
   const CliRun no_scenario = run("export " + quoted(dir.string()) + " --format kml");
   EXPECT_EQ(no_scenario.exit_code, 2) << no_scenario.output;
   EXPECT_TRUE(contains(no_scenario.output, "scenario.yaml")) << no_scenario.output;
+  fs::remove_all(dir);
+}
+
+TEST(CliExport, PlanWritesMissionFilesWithExportOption) {
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_plan_export_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const CliRun r = run("plan " + quoted((data_dir / "flat-box.yaml").string()) + " --out " + quoted(dir.string()) +
+                       " --export wpl --export geojson");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "mission.waypoints"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "mission.geojson"));
+  EXPECT_FALSE(fs::exists(dir / "mission.kml"));
+  fs::remove_all(dir);
+
+  // A bad name fails before any planning, naming the option.
+  const CliRun bad = run("plan " + quoted((data_dir / "flat-box.yaml").string()) + " --out " + quoted(dir.string()) +
+                         " --export shapefile");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "--export")) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  fs::remove_all(dir);
 }
 
 TEST(CliMap, WritesAGeoTiffGdalOpens) {
-  const fs::path dir = fs::temp_directory_path() / "uavplan_cli_map";
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_map_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path tif = dir / "map.tif";
@@ -129,6 +153,7 @@ TEST(CliMap, WritesAGeoTiffGdalOpens) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   const CliRun none = run("map /nonexistent.yaml");
   EXPECT_EQ(none.exit_code, 2) << none.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
 
 TEST(CliCompare, WritesTableTwoFiles) {
   const fs::path dir = fresh_dir("compare");
-  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --out " + quoted(dir.string()));
+  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 1 --out " + quoted(dir.string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.json")) << r.output;
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.md"));
@@ -115,7 +115,7 @@ TEST(CliCompare, WritesTableTwoFiles) {
   for (const auto& row : j["rows"]) {
     EXPECT_EQ(row["runs"].size(), 2u);
     EXPECT_EQ(row["flown_feasible"], 2);
-    EXPECT_GT(row["final_length_m"]["mean"].get<double>(), 12000.0);
+    EXPECT_GT(row["final_length_m"]["mean"].get<double>(), 12100.0);  // a detour
   }
   EXPECT_EQ(j["rows"][0]["global_planner"], "sparse-astar");
   EXPECT_EQ(j["rows"][1]["local_replanner"], "de");

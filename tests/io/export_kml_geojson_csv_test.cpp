@@ -64,7 +64,7 @@ class ExportKml : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
   const Mission mission = fixture_mission();
-  const auto dir = test::fresh_directory(std::string("kml_") + GetParam());
+  const test::ScratchDirectory dir(std::string("kml_") + GetParam());
   write_kml(dir / "m.kml", mission);
   const Dataset ds = open_vector(dir / "m.kml", GetParam());
   ASSERT_NE(ds, nullptr) << "GDAL could not parse the KML with " << GetParam();
@@ -114,8 +114,11 @@ TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
 TEST_P(ExportKml, DriverRefusesMalformedXml) {
   std::string kml = format_kml(fixture_mission());
   kml.replace(kml.find("<name>Start</name>"), 18, "<name>S & T</name>");
-  const auto dir = test::fresh_directory(std::string("kml_bad_") + GetParam());
-  std::ofstream(dir / "bad.kml") << kml;
+  const test::ScratchDirectory dir(std::string("kml_bad_") + GetParam());
+  {
+    std::ofstream out(dir / "bad.kml");
+    out << kml;
+  }
   CPLPushErrorHandler(CPLQuietErrorHandler);
   const Dataset ds = open_vector(dir / "bad.kml", GetParam());
   CPLPopErrorHandler();
@@ -189,7 +192,7 @@ TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
 
 TEST(ExportGeoJson, GdalReadsIt) {
   const Mission mission = fixture_mission();
-  const auto dir = test::fresh_directory("geojson_gdal");
+  const test::ScratchDirectory dir("geojson_gdal");
   write_geojson(dir / "m.geojson", mission);
   const Dataset ds = open_vector(dir / "m.geojson", "GeoJSON");
   ASSERT_NE(ds, nullptr);
@@ -220,7 +223,7 @@ TEST(ExportGeodeticCsv, AddsLatLonAltColumnsThatRoundTrip) {
   waypoints.extra_columns = {"t"};
   for (std::size_t i = 0; i < waypoints.size(); ++i) waypoints.extra_values.push_back(10.0 * double(i));
   const Mission mission = make_mission(test::export_scenario(), waypoints);
-  const auto dir = test::fresh_directory("csv");
+  const test::ScratchDirectory dir("csv");
   write_geodetic_csv(dir / "m.csv", mission);
   const Trajectory back = read_trajectory_csv(dir / "m.csv");
   ASSERT_EQ(back.extra_columns, (std::vector<std::string>{"t", "lat_deg", "lon_deg", "alt_amsl_m"}));
@@ -249,7 +252,8 @@ TEST(ExportDispatcher, FormatNamesAndAll) {
 }
 
 TEST(ExportDispatcher, WritesEveryFileAndNoTemporaries) {
-  const auto dir = test::fresh_directory("dispatch") / "nested";
+  const test::ScratchDirectory scratch("dispatch");
+  const std::filesystem::path dir = scratch / "nested";
   const auto written = export_mission(test::export_scenario(), test::export_waypoints(), "all", dir);
   ASSERT_EQ(written.size(), 5u);
   std::size_t files = 0;

@@ -128,7 +128,7 @@ TEST(ExportQgcPlan, GeofenceHoldsEveryNoFlyZoneAsExclusion) {
 
 TEST(ExportQgcPlan, ReaderRoundTripsOurPlan) {
   const Mission mission = fixture_mission();
-  const auto dir = test::fresh_directory("plan_round_trip");
+  const test::ScratchDirectory dir("plan_round_trip");
   write_qgc_plan(dir / "m.plan", mission);
   const QgcPlan plan = read_qgc_plan(dir / "m.plan");
   ASSERT_EQ(plan.items.size(), mission.waypoints.size());

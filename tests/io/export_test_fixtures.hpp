@@ -2,6 +2,8 @@
 // A small scenario and run result shared by the export tests: an origin away from the
 // equator and the prime meridian, static and pop-up no-fly zones of every kind, and
 // waypoints spread over tens of kilometres so curvature matters.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -65,12 +67,31 @@ inline Trajectory export_waypoints() {
   return t;
 }
 
-/// A fresh, empty directory under the system temporary directory.
-inline std::filesystem::path fresh_directory(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("uavplan_export_tests_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A fresh, empty directory under the system temporary directory, removed again at the
+/// end of the test; unique per process so concurrent test runs (two build trees,
+/// ctest -j) never share one.
+class ScratchDirectory {
+ public:
+  explicit ScratchDirectory(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("uavplan_export_tests_" + std::to_string(::getpid()) + "_" + name)) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  operator const std::filesystem::path&() const noexcept { return path_; }
+  friend std::filesystem::path operator/(const ScratchDirectory& dir, const std::filesystem::path& name) {
+    return dir.path_ / name;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace uavplan::test

@@ -70,7 +70,7 @@ double expected(const EquivalentDigitalMap& map, MapBand band, double x, double 
 
 TEST(GeoTiffMapExport, ReadsBackAsTheMapsOwnQueries) {
   const EquivalentDigitalMap map(small_map());
-  const auto dir = test::fresh_directory("geotiff");
+  const test::ScratchDirectory dir("geotiff");
   write_geotiff_map(dir / "map.tif", map, origin);
   const Dataset ds = open_raster(dir / "map.tif");
   ASSERT_NE(ds, nullptr);
@@ -114,7 +114,7 @@ TEST(GeoTiffMapExport, ReadsBackAsTheMapsOwnQueries) {
 
 TEST(GeoTiffMapExport, BandsShowTheBuildingTheThreatAndTheZone) {
   const EquivalentDigitalMap map(small_map());
-  const auto dir = test::fresh_directory("geotiff_features");
+  const test::ScratchDirectory dir("geotiff_features");
   write_geotiff_map(dir / "map.tif", map, origin);
   const Dataset ds = open_raster(dir / "map.tif");
   ASSERT_NE(ds, nullptr);
@@ -141,7 +141,7 @@ TEST(GeoTiffMapExport, BandsShowTheBuildingTheThreatAndTheZone) {
 
 TEST(GeoTiffMapExport, CrsIsTheLocalFrame) {
   const EquivalentDigitalMap map(small_map());
-  const auto dir = test::fresh_directory("geotiff_crs");
+  const test::ScratchDirectory dir("geotiff_crs");
   write_geotiff_map(dir / "map.tif", map, origin);
   const Dataset ds = open_raster(dir / "map.tif");
   ASSERT_NE(ds, nullptr);
@@ -170,7 +170,7 @@ TEST(GeoTiffMapExport, PixelSizeOptionAndRunTimeChanges) {
   EquivalentDigitalMap map(small_map());
   Threat popup{"popup", 1000.0, 2500.0, 300.0, 1.0, 1.0, 1.0, 1.0};
   map.add_threat(popup);
-  const auto dir = test::fresh_directory("geotiff_options");
+  const test::ScratchDirectory dir("geotiff_options");
   GeoTiffMapOptions options;
   options.pixel_size_m = 250.0;
   write_geotiff_map(dir / "map.tif", map, origin, options);
@@ -188,7 +188,7 @@ TEST(GeoTiffMapExport, FailuresLeaveNothingBehind) {
   const EquivalentDigitalMap map(small_map());
   GeoTiffMapOptions bad;
   bad.pixel_size_m = -1.0;
-  const auto dir = test::fresh_directory("geotiff_fail");
+  const test::ScratchDirectory dir("geotiff_fail");
   EXPECT_THROW(write_geotiff_map(dir / "map.tif", map, origin, bad), InputError);
   CPLPushErrorHandler(CPLQuietErrorHandler);  // GDAL reports the failed create itself
   EXPECT_THROW(write_geotiff_map(dir / "missing" / "map.tif", map, origin), std::runtime_error);

@@ -405,6 +405,15 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "map.peaks[0].x_m", "finite");
   expect_error(tiny_with("  peaks:\n    - {x_m: 1e12, y_m: 1, height_m: 1, x_decay_m: 1, y_decay_m: 1}\n"),
                "map.peaks[0].x_m", "beyond the limit");
+  // Heights that would overflow the fused map (and turn into NaN) are refused.
+  expect_error(tiny_with("  peaks:\n    - {x_m: 1, y_m: 1, height_m: 1e300, x_decay_m: 1, y_decay_m: 1}\n"),
+               "map.peaks[0].height_m", "beyond the limit");
+  expect_error(tiny_with("  threats:\n    - {x_m: 500, y_m: 500, alpha: 1, b: 1e-300, c: 1, d: 1, n: 2}\n"),
+               "map.threats[0].alpha", "beyond the limit");
+  expect_error(tiny_with("  base_terrain: {a: 0, b: 0, c: 0, d: 0, e: 0, f: 0, g: 0, scale_m: 1e300}\n"),
+               "map.base_terrain.scale_m", "beyond the limit");
+  expect_error(tiny_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, depth_m: 10, height_m: 2e5}\n"),
+               "map.buildings[0].height_m", "beyond the limit");
   expect_error("map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n  resolution_m: 10\n"
                "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 100, y_m: 100, z_m: 50}\n",
                "goal", "coincides with the start");

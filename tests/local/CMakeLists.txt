@@ -1,6 +1,4 @@
 uavplan_add_test(uavplan_local_tests
   de_local_replanner_test.cpp
   differential_evolution_test.cpp
-  sparse_astar_local_replanner_test.cpp
-  zz_scratch_test.cpp
-  zz_scratch2_test.cpp)
+  sparse_astar_local_replanner_test.cpp)

@@ -148,6 +148,17 @@ TEST(DeLocalReplanner, RangeTooShortIsReportedNotHidden) {
   EXPECT_FALSE(r.reason.empty());
 }
 
+TEST(DeLocalReplanner, TinyBudgetStillAnswersHonestly) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem(1e-4);
+  DeLocalReplanner de;  // default options: the clock decides
+  const LocalResult r = de.replan(p);
+  EXPECT_LT(r.wall_time_s, 0.5);
+  EXPECT_EQ(r.status == LocalStatus::Success, r.verdict.feasible()) << r.reason;
+  EXPECT_TRUE(r.status == LocalStatus::Success || r.status == LocalStatus::Budget) << r.reason;
+  if (r.status == LocalStatus::Success) expect_valid_join(p, r);
+}
+
 TEST(DeLocalReplanner, SameSeedSameDetour) {
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   DeLocalReplanner a(test_options()), b(test_options());

@@ -133,6 +133,22 @@ TEST(DifferentialEvolution, ConstantObjectiveConvergesAtOnce) {
   EXPECT_EQ(r.best_cost, 7.0);
 }
 
+TEST(DifferentialEvolution, StopsWhenTheBestStalls) {
+  DeOptions o;
+  o.stall_generations = 25;
+  o.max_generations = 100'000;
+  auto de = make(2, -1.0, 1.0, o);
+  // A plateau: nothing ever improves on the initial best.
+  const DeResult r = de.minimise([](std::span<const double>) { return 1.0 + 0.0; });
+  EXPECT_NE(r.stop_reason, DeStopReason::GenerationLimit);
+  DeOptions s = o;
+  s.tolerance = 0.0;  // spread test off: only the stall rule can stop a rugged search
+  auto rugged = make(5, -5.12, 5.12, s);
+  const DeResult q = rugged.minimise(rastrigin);
+  EXPECT_EQ(q.stop_reason, DeStopReason::Stalled);
+  EXPECT_LT(q.generations, s.max_generations);
+}
+
 TEST(DifferentialEvolution, StopsAtGenerationLimit) {
   DeOptions o;
   o.max_generations = 7;
@@ -148,6 +164,7 @@ TEST(DifferentialEvolution, StopsOnTimeBudget) {
   DeOptions o;
   o.time_budget_s = 0.02;
   o.max_generations = 1'000'000;
+  o.population = 8;
   auto de = make(5, -5.0, 5.0, o);
   const auto slow = [](std::span<const double> x) {
     std::this_thread::sleep_for(std::chrono::microseconds(200));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "local_test_worlds.hpp"
@@ -53,26 +55,41 @@ TEST(SparseAStarLocalReplanner, InvalidProblem) {
   EXPECT_EQ(astar.replan(p).status, LocalStatus::InvalidProblem);
 }
 
-// DE against the baseline on the same problems: both detours must be feasible, and DE's
-// must not cost more (within 1 %): docs/local-replanning.md lists the measured costs.
-TEST(LocalReplannerComparison, DeMatchesOrBeatsSparseAStar) {
-  for (const MapSpec& spec : {test::ridge_world(), test::tower_world()}) {
-    const LocalWorld w(spec, test::ceiling_1000());
-    const LocalProblem p = w.problem();
-    DeLocalReplannerOptions o;
-    o.de.max_generations = 150;
-    DeLocalReplanner de(o);
-    SparseAStarLocalReplanner astar;
-    const LocalResult rd = de.replan(p);
-    const LocalResult ra = astar.replan(p);
-    ASSERT_EQ(rd.status, LocalStatus::Success) << rd.reason;
-    RecordProperty("de_cost", std::to_string(rd.cost.total));
-    RecordProperty("astar_cost", std::to_string(ra.cost.total));
-    RecordProperty("astar_status", std::string(to_string(ra.status)));
-    if (ra.status == LocalStatus::Success) {
-      EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total);
-    }
+// DE against the baseline on the same problem: both detours must be feasible, and DE's
+// must not cost more (within 1 %). The costs are recorded as test properties
+// (--gtest_output=json) for docs/local-replanning.md.
+void compare_on(const char* name, MapSpec spec, CostWeights weights) {
+  const LocalWorld w(std::move(spec), test::ceiling_1000(), weights);
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o;
+  o.de.max_generations = 150;
+  DeLocalReplanner de(o);
+  SparseAStarLocalReplanner astar;
+  const LocalResult rd = de.replan(p);
+  const LocalResult ra = astar.replan(p);
+  ASSERT_EQ(rd.status, LocalStatus::Success) << name << ": " << rd.reason;
+  const std::string n = name;
+  ::testing::Test::RecordProperty(n + "_de_cost", std::to_string(rd.cost.total));
+  ::testing::Test::RecordProperty(n + "_astar_cost", std::to_string(ra.cost.total));
+  ::testing::Test::RecordProperty(n + "_astar_status", std::string(to_string(ra.status)));
+  if (ra.status == LocalStatus::Success) {
+    expect_feasible_join(p, ra);
+    EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total) << name;
   }
+}
+
+TEST(LocalReplannerComparison, RidgeDeMatchesOrBeatsSparseAStar) {
+  compare_on("ridge", test::ridge_world(), {});
+}
+
+TEST(LocalReplannerComparison, TowerDeMatchesOrBeatsSparseAStar) {
+  compare_on("tower", test::tower_world(), {});
+}
+
+TEST(LocalReplannerComparison, TowerWithThreatDeMatchesOrBeatsSparseAStar) {
+  MapSpec exposed = test::tower_world();
+  exposed.threats.push_back(Threat{"sam", 10000, 12500, 100.0, 1.0, 2.0, 2.0, 1.0});
+  compare_on("tower_threat", std::move(exposed), {1.0, 5.0});
 }
 
 }  // namespace

@@ -1,5 +1,4 @@
 uavplan_add_test(uavplan_planners_tests
   grid_astar_test.cpp
   sparse_astar_test.cpp
-  improved_sparse_astar_test.cpp
-  scratch_test.cpp)
+  improved_sparse_astar_test.cpp)

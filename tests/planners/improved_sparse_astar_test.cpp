@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <numbers>
 
 #include "test_worlds.hpp"
+#include "uavplan/io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {
@@ -92,7 +94,7 @@ TEST(SecondaryOptimisation, LongLegsAreSubdividedAndFollowTheTerrain) {
   const Vec3 a(1000, 2000, 500), b(6500, 2000, 500);
   std::vector<Vec3> q{a, b};
   auto pb = w.problem(a, b, 20'000.0);
-  ImprovedSparseAStar::secondary_optimisation(pb, q, true, 100.0);
+  ImprovedSparseAStar::secondary_optimisation(pb, q, true, 100.0, 1.0);
   ASSERT_EQ(q.size(), 6u);  // 5.5 km -> 5 pieces of 1.1 km
   EXPECT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
   for (std::size_t i = 1; i < q.size(); ++i) EXPECT_GE((q[i] - q[i - 1]).norm(), 1000.0);
@@ -108,9 +110,18 @@ TEST(SecondaryOptimisation, TerrainFollowingStaysClearOfARidge) {
   const Vec3 a(1000, 2000, 500), b(7000, 2000, 500);
   std::vector<Vec3> q{a, b};
   auto pb = w.problem(a, b, 20'000.0);
-  ImprovedSparseAStar::secondary_optimisation(pb, q, true, 100.0);
+  ImprovedSparseAStar::secondary_optimisation(pb, q, true, 100.0, 1.0);
   EXPECT_GT(q.size(), 2u);
   EXPECT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+}
+
+TEST(SecondaryOptimisation, TerrainFollowingThatCostsTooMuchStaysOnTheChord) {
+  World w(test::flat_spec(10'000, 4'000), VehicleLimits{});
+  const Vec3 a(1000, 2000, 500), b(6500, 2000, 500);
+  std::vector<Vec3> q{a, b};
+  ImprovedSparseAStar::secondary_optimisation(w.problem(a, b, 20'000.0), q, true, 100.0, 0.002);
+  ASSERT_EQ(q.size(), 6u);
+  for (const auto& p : q) EXPECT_DOUBLE_EQ(p.z(), 500.0);  // lowering would add 2.6% length
 }
 
 TEST(SecondaryOptimisation, ALegShorterThanLminIsMergedAway) {
@@ -136,12 +147,11 @@ TEST(ImprovedSparseAStar, WithEveryStageOffItIsSparseAStar) {
   EXPECT_EQ(improved.trajectory.points, sparse.trajectory.points);
 }
 
-TEST(ImprovedSparseAStar, EachStageKeepsTheDetourFeasibleAndNeverRaisesJ) {
+TEST(ImprovedSparseAStar, EachStageKeepsTheDetourFeasibleAndCheaperThanSparse) {
   MapSpec spec = test::flat_spec(10'000, 8'000);
   spec.no_fly_zones.push_back(test::circle_zone("zone", 5000, 4000, 1500));
   World w(spec, VehicleLimits{});
-  // At 100 m over flat ground the path is already at the terrain-following clearance.
-  const auto pb = w.problem({1000, 4000, 100}, {9000, 4000, 100});
+  const auto pb = w.problem({1000, 4000, 200}, {9000, 4000, 200});
   const auto sparse = SparseAStar().plan(pb, {});
   ASSERT_TRUE(sparse.feasible()) << sparse.reason;
   ImprovedSparseAStarOptions o;
@@ -151,26 +161,49 @@ TEST(ImprovedSparseAStar, EachStageKeepsTheDetourFeasibleAndNeverRaisesJ) {
   o.reject_redundant_points = true;
   const auto ab = ImprovedSparseAStar(o).plan(pb, {});
   o.secondary_optimisation = true;
+  o.follow_terrain = false;
+  const auto abc_chord = ImprovedSparseAStar(o).plan(pb, {});
+  o.follow_terrain = true;
   const auto abc = ImprovedSparseAStar(o).plan(pb, {});
-  for (const auto* r : {&a, &ab, &abc}) EXPECT_TRUE(r->feasible());
+  for (const auto* r : {&a, &ab, &abc_chord, &abc}) EXPECT_TRUE(r->feasible());
   EXPECT_LE(a.trajectory.size(), sparse.trajectory.size());
   EXPECT_NEAR(a.cost.total, sparse.cost.total, 1e-6);  // (a) only drops collinear points
   EXPECT_LT(ab.cost.total, sparse.cost.total);
-  EXPECT_LE(abc.cost.total, ab.cost.total + 1e-6);  // flat ground: nothing to follow
+  // Subdividing on the chord changes nothing but the waypoint count ...
+  EXPECT_NEAR(abc_chord.cost.total, ab.cost.total, 1e-6);
+  EXPECT_GE(abc_chord.trajectory.size(), ab.trajectory.size());
+  // ... terrain following may cost a little length, never the gain over sparse A*.
+  EXPECT_LT(abc.cost.total, sparse.cost.total);
 }
 
-TEST(ImprovedSparseAStar, PaperMountainIsFeasibleShorterAndCheaperThanSparse) {
-  World w(test::paper_mountain_spec(), test::paper_vehicle());
-  const auto pb = w.problem(test::paper_mountain_start, test::paper_mountain_goal);
-  const auto sparse = SparseAStar().plan(pb, {});
-  const auto improved = ImprovedSparseAStar().plan(pb, {});
+// Both paper scenes from the shipped scenario files. The search runs with 2 l_min steps on
+// a coarser duplicate grid than the default so the test stays fast under sanitizers (edges
+// longer than l_min are still feasible); the defaults'
+// numbers are in docs/results.md (uavplan plan) and bench/planners_bench.cpp.
+class PaperScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperScenes, ImprovedIsFeasibleShorterAndCheaperThanSparse) {
+  const Scenario sc = load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/" + GetParam());
+  World w(sc.map, sc.vehicle, sc.cost);
+  const auto pb = w.problem(sc.start, sc.goal);
+  ImprovedSparseAStarOptions o;
+  o.search.step_length_m = 2.0 * sc.vehicle.min_leg_length_m;
+  o.search.cell_xy_m = 2.0 * sc.vehicle.min_leg_length_m;
+  o.search.cell_z_m = sc.vehicle.min_leg_length_m;
+  const auto sparse = SparseAStar(o.search).plan(pb, {});
+  const auto improved = ImprovedSparseAStar(o).plan(pb, {});
   ASSERT_EQ(sparse.status, PlanStatus::Success) << sparse.reason;
   ASSERT_EQ(improved.status, PlanStatus::Success) << improved.reason;
-  EXPECT_TRUE(improved.verdict.feasible());
   EXPECT_TRUE(sparse.verdict.feasible());
+  EXPECT_TRUE(improved.verdict.feasible());
+  EXPECT_EQ(improved.stats.nodes_expanded, sparse.stats.nodes_expanded);  // same search
   EXPECT_LT(improved.cost.length_m, sparse.cost.length_m);
   EXPECT_LT(improved.cost.total, sparse.cost.total);
+  EXPECT_LT(improved.trajectory.size(), sparse.trajectory.size());
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperScenes,
+                         ::testing::Values("paper-mountain.yaml", "paper-urban.yaml"));
 
 }  // namespace
 }  // namespace uavplan

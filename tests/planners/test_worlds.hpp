@@ -59,7 +59,8 @@ inline NoFlyZone circle_zone(const char* name, double x_m, double y_m, double r_
   return z;
 }
 
-/// SPEC §9's mountain scene in C++ (the same numbers as scenarios/paper-mountain.yaml).
+/// SPEC §9's mountain scene in C++ (the same numbers as scenarios/paper-mountain.yaml,
+/// without its threats); the grid A* tests use it.
 inline MapSpec paper_mountain_spec() {
   MapSpec spec;
   spec.bounds = {0.0, 50'000.0, 0.0, 30'000.0};

@@ -25,7 +25,7 @@ TEST(PerspectiveCamera, HigherPointsAppearHigherAndCloser) {
   const PerspectiveCamera camera(bounds, 0.0, 2500.0, {}, 0.0, 0.0, 1000.0, 700.0);
   const ScreenPoint low = camera.project({25000.0, 15000.0, 0.0});
   const ScreenPoint high = camera.project({25000.0, 15000.0, 2000.0});
-  EXPECT_LT(high.y, low.y);  // y grows downwards on the image
+  EXPECT_LT(high.y, low.y);          // y grows downwards on the image
   EXPECT_LT(high.depth, low.depth);  // the camera looks down
 }
 
@@ -41,7 +41,9 @@ TEST(PerspectiveCamera, AutomaticExaggerationMakesReliefAQuarterOfTheWidth) {
   EXPECT_DOUBLE_EQ(camera.vertical_exaggeration(), 0.25 * 50000.0 / 2500.0);
   CameraSetup fixed;
   fixed.vertical_exaggeration = 2.0;
-  EXPECT_DOUBLE_EQ(PerspectiveCamera(bounds, 0.0, 2500.0, fixed, 0.0, 0.0, 10.0, 10.0).vertical_exaggeration(), 2.0);
+  EXPECT_DOUBLE_EQ(
+      PerspectiveCamera(bounds, 0.0, 2500.0, fixed, 0.0, 0.0, 10.0, 10.0).vertical_exaggeration(),
+      2.0);
 }
 
 }  // namespace uavplan::plot

@@ -20,8 +20,8 @@ constexpr FigureSize small{360, 240};
 
 /// A run directory as `uavplan run` writes it (docs/simulation.md), with made-up paths.
 fs::path make_run_dir(const std::string& name, bool with_reference, const std::string& events) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("uavplan_plotdir_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("uavplan_plotdir_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   write_file_atomically(dir / "scenario.yaml", builtin_paper_mountain_yaml());
@@ -93,6 +93,27 @@ TEST(RunDirectoryPlot, PlanDirectoryDrawsItsTrajectoryAsTheReference) {
   fs::remove_all(dir);
 }
 
+TEST(RunDirectoryPlot, FailedRunWithHeaderOnlyFilesStillDrawsTheMap) {
+  const auto dir = make_run_dir("failed", true, R"({"detections": [], "replans": []})");
+  for (const char* name : {"reference.csv", "trajectory.csv", "waypoints.csv"}) {
+    write_file_atomically(dir / name, "x,y,z\n");
+  }
+  const RunDirectoryContents c = load_run_directory(dir);
+  EXPECT_TRUE(c.data.reference.empty());
+  EXPECT_TRUE(c.data.flown.empty());
+  const std::vector<FigureFormat> png{FigureFormat::Png};
+  EXPECT_EQ(plot_run_directory(dir, png, small).size(), 3u);
+  fs::remove_all(dir);
+}
+
+TEST(RunDirectoryPlot, TitleNamesTheMethodsFromMetrics) {
+  const auto dir = make_run_dir("title", true, R"({"detections": [], "replans": []})");
+  write_file_atomically(dir / "metrics.json",
+                        R"({"global_planner": "improved-sparse-astar", "local_replanner": "de"})");
+  EXPECT_EQ(load_run_directory(dir).data.title, "paper-mountain - improved-sparse-astar + de");
+  fs::remove_all(dir);
+}
+
 TEST(RunDirectoryPlot, BadInputNamesTheFile) {
   const auto missing = fs::temp_directory_path() / "uavplan_plotdir_does_not_exist";
   EXPECT_THROW(load_run_directory(missing), InputError);
@@ -104,7 +125,8 @@ TEST(RunDirectoryPlot, BadInputNamesTheFile) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("events.json"), std::string::npos);
   }
-  write_file_atomically(dir / "events.json", R"({"detections": [], "replans": [{"position": [1, 2]}]})");
+  write_file_atomically(dir / "events.json",
+                        R"({"detections": [], "replans": [{"position": [1, 2]}]})");
   EXPECT_THROW(load_run_directory(dir), InputError);
   fs::remove(dir / "events.json");
   fs::remove(dir / "scenario.yaml");

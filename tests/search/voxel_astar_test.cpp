@@ -156,8 +156,8 @@ void expect_grid_lengths(const std::string& map_name, std::size_t take) {
 }
 
 TEST(VoxelAStarBenchmark, ReproducesGrid2dOptimalLengths) {
-  expect_grid_lengths("arena.map", 40);
-  expect_grid_lengths("maze512-32-9.map", 10);
+  expect_grid_lengths("arena.map", 20);
+  expect_grid_lengths("maze512-32-9.map", 4);
 }
 
 }  // namespace

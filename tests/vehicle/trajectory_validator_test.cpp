@@ -161,5 +161,29 @@ TEST_F(ValidatorTest, EveryViolationIsReported) {
   EXPECT_EQ(report.count(ViolationKind::MaxRange), 1u);
 }
 
+// A map source that has lost its data: every height is NaN.
+class NanMap final : public MapQuery {
+ public:
+  const MapBounds& bounds() const override { return bounds_; }
+  double resolution_m() const override { return 100.0; }
+  double ground_height_m(double, double) const override { return std::nan(""); }
+  double obstacle_height_m(double, double) const override { return std::nan(""); }
+  double threat_probability(const Vec3&) const override { return 0.0; }
+  const NoFlyZone* no_fly_zone_at(const Vec3&) const override { return nullptr; }
+
+ private:
+  MapBounds bounds_{0, 1000, 0, 1000};
+};
+
+TEST(TrajectoryValidator, NanHeightsAreViolationsNotClearance) {
+  const NanMap map;
+  const VehicleLimits limits;
+  const TrajectoryValidator validator(map, limits);
+  EXPECT_FALSE(validator.point_ok({100, 100, 500}));
+  EXPECT_FALSE(validator.segment_ok({100, 100, 500}, {900, 100, 500}));
+  const auto report = validator.validate(std::vector<Vec3>{{100, 100, 500}, {900, 100, 500}}, std::nullopt);
+  EXPECT_EQ(report.count(ViolationKind::Clearance), 1u);
+}
+
 }  // namespace
 }  // namespace uavplan

@@ -26,6 +26,7 @@ struct ReplanStatistics {
   double call_latency_max_s = 0.0;  ///< slowest single replanner call
   std::size_t iterations_total = 0;
   std::size_t late = 0;
+  std::size_t global_fallbacks = 0;  ///< events solved by the global fallback
 };
 ReplanStatistics replan_statistics(const SimulationResult& result);
 nlohmann::json to_json(const ReplanStatistics& stats);

@@ -36,6 +36,10 @@ struct DeLocalReplannerOptions {
   /// Sampling step of clearance, no-fly zones and exposure during evolution; 0 = the
   /// map's resolution. The winner is judged by the full validator at its own finer step.
   double coarse_step_m = 0.0;
+  /// Step of the exposure integral during evolution; 0 = 4 x the coarse step. Threat
+  /// probability varies over kilometres and costs one pow() per threat per sample, so it
+  /// is the dearest term; the reported cost is always the cost model's own.
+  double exposure_step_m = 0.0;
   /// Extra clearance demanded during evolution, against terrain peaking between coarse
   /// samples.
   double coarse_clearance_margin_m = 5.0;

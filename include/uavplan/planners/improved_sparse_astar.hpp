@@ -32,6 +32,10 @@ struct ImprovedSparseAStarOptions {
   bool secondary_optimisation = true;
   bool follow_terrain = true;
   double terrain_clearance_m = 100.0;
+  /// A subdivided leg keeps its terrain-following heights only when they raise the leg's
+  /// J by at most this fraction; otherwise it stays on the chord. J has no altitude term,
+  /// so following the ground is never free; this keeps it from undoing stage (b)'s gain.
+  double terrain_follow_max_cost_increase = 0.002;
 };
 
 /// Sparse A* followed by feature-point extraction, redundant-point rejection and the
@@ -55,7 +59,8 @@ class ImprovedSparseAStar final : public GlobalPlanner {
   static void reject_redundant_points(const PlanningProblem& problem, std::vector<Vec3>& points);
   /// Stage (c): l_min repair and terrain-following subdivision, in place.
   static void secondary_optimisation(const PlanningProblem& problem, std::vector<Vec3>& points,
-                                     bool follow_terrain, double terrain_clearance_m);
+                                     bool follow_terrain, double terrain_clearance_m,
+                                     double max_cost_increase = 0.002);
 
  private:
   ImprovedSparseAStarOptions options_;

@@ -19,12 +19,13 @@ struct SparseAStarOptions {
   int climb_branches = 5;
   /// 3D length of every edge; unset = the vehicle's l_min (eq. 3), the paper's choice.
   std::optional<double> step_length_m;
-  /// Duplicate-detection cell, horizontal side; unset = the step. Half the step finds a
-  /// slightly shorter sparse path on the paper mountain (43.7 vs 44.4 km) for about 4x
-  /// the expansions; after the improvement stages both give 43.2 km.
+  /// Duplicate-detection cell, horizontal side; unset = the step. Half the step costs
+  /// about 3-5x the expansions on the paper scenes for a path within 1% after the
+  /// improvement stages (docs/planners.md).
   std::optional<double> cell_xy_m;
-  /// Duplicate-detection cell, vertical side.
-  double cell_z_m = 100.0;
+  /// Duplicate-detection cell, vertical side; unset = half the step (500 m on the paper
+  /// mountain, 50 m in the paper city).
+  std::optional<double> cell_z_m;
   /// Heading bins of the duplicate key over 360 deg; unset = one per fan spacing, so
   /// every heading the fan can reach has its own bin.
   std::optional<int> heading_bins;

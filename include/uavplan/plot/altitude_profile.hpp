@@ -9,9 +9,9 @@ namespace uavplan::plot {
 
 /// A path sampled along its horizontal length, with what lies below each sample.
 struct AltitudeProfile {
-  std::vector<double> distance_m;  ///< horizontal distance from the first point
-  std::vector<double> altitude_m;  ///< path altitude
-  std::vector<double> ground_m;    ///< natural ground below
+  std::vector<double> distance_m;    ///< horizontal distance from the first point
+  std::vector<double> altitude_m;    ///< path altitude
+  std::vector<double> ground_m;      ///< natural ground below
   std::vector<double> equivalent_m;  ///< eq. 12 height below (threats, buildings fused)
   /// Horizontal distance of each input point (the waypoints' positions on the x axis).
   std::vector<double> vertex_distance_m;

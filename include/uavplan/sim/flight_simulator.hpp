@@ -53,8 +53,6 @@ struct SimulationOptions {
   /// global planner (if one is given).
   bool global_fallback = true;
   PlannerOptions global_fallback_options{10.0, 2'000'000};
-  /// Recorded trajectory keeps every k-th step (the last state is always kept).
-  std::size_t record_every = 1;
 };
 
 enum class MissionStatus { GoalReached, MissedGoal, TimeLimit, Crashed };

@@ -30,7 +30,8 @@ struct MissionConfig {
   std::optional<std::uint64_t> seed;
   PlannerOptions global_options{};
   SimulationOptions simulation{};
-  /// Use the global planner as the fallback when every local attempt fails.
+  /// Use the global planner as the fallback when every local attempt fails (never with
+  /// the "none" local replanner: that flies the reference unchanged).
   bool global_fallback = true;
 };
 

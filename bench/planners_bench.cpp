@@ -1,0 +1,78 @@
+// Global planning time on the paper scenes (SPEC §9): sparse A* and improved sparse A*,
+// one full plan() per iteration on a warm planner (the workspace is reused, as when a
+// mission planner re-plans). Counters: expansions, path length and J of the last plan.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/planners/improved_sparse_astar.hpp"
+#include "uavplan/planners/sparse_astar.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace {
+
+using namespace uavplan;
+
+struct Scene {
+  explicit Scene(const std::string& file)
+      : scenario(load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/" + file)),
+        map(scenario.map),
+        validator(map, scenario.vehicle),
+        cost(map, scenario.cost) {}
+
+  PlanningProblem problem() const {
+    return {map,  scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
+            std::nullopt, std::nullopt};
+  }
+
+  Scenario scenario;
+  EquivalentDigitalMap map;
+  TrajectoryValidator validator;
+  CostModel cost;
+};
+
+const Scene& scene(const std::string& file) {
+  // One map per scene for the whole run: building it is not what is measured.
+  static const Scene mountain("paper-mountain.yaml");
+  static const Scene urban("paper-urban.yaml");
+  return file == "mountain" ? mountain : urban;
+}
+
+template <class Planner>
+void plan_scene(benchmark::State& state, const std::string& which) {
+  const Scene& s = scene(which);
+  const PlanningProblem pb = s.problem();
+  Planner planner;
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(pb, {});
+    benchmark::DoNotOptimize(r.trajectory.points.data());
+  }
+  if (!r.found()) {
+    state.SkipWithError(r.reason.c_str());
+    return;
+  }
+  state.counters["expanded"] = double(r.stats.nodes_expanded);
+  state.counters["length_km"] = r.cost.length_m / 1000.0;
+  state.counters["J"] = r.cost.total;
+  state.counters["feasible"] = r.verdict.feasible() ? 1.0 : 0.0;
+}
+
+void BM_SparseAStar_Mountain(benchmark::State& st) { plan_scene<SparseAStar>(st, "mountain"); }
+void BM_ImprovedSparseAStar_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain"); }
+void BM_SparseAStar_Urban(benchmark::State& st) { plan_scene<SparseAStar>(st, "urban"); }
+void BM_ImprovedSparseAStar_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban"); }
+
+BENCHMARK(BM_SparseAStar_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedSparseAStar_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SparseAStar_Urban)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedSparseAStar_Urban)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

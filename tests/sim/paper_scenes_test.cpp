@@ -1,0 +1,163 @@
+// End to end on the paper's scenes: the reference (planned once by improved sparse A* and
+// stored in tests/sim/data, so the test does not pay for global planning in Debug) is
+// flown with the real DE and sparse-A* local replanners; the pop-up threat (mountain) and
+// the new no-fly zone (urban) must cut it, be detected in flight and be avoided.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/sim/flight_simulator.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PaperCase {
+  const char* scenario;
+  const char* reference;
+  const char* local;
+  /// The replanner needs more work than an unoptimised build does in a test-sized budget
+  /// (DE on the urban scene: ~25 generations; sparse A* on the mountain: thousands of
+  /// expansions): there only the cut, the detection and the attempt are checked.
+  bool needs_optimised_build = false;
+};
+
+class PaperScene : public ::testing::TestWithParam<PaperCase> {};
+
+TEST_P(PaperScene, PopUpCutsTheReferenceAndIsAvoidedInFlight) {
+  const PaperCase c = GetParam();
+  const Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / c.scenario);
+  const Trajectory reference = read_trajectory_csv(fs::path(UAVPLAN_TEST_DATA_DIR) / c.reference);
+  const EquivalentDigitalMap map(scenario.map);
+  const double l_max = scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal);
+  {
+    const TrajectoryValidator before(map, scenario.vehicle);
+    ASSERT_TRUE(before.validate(reference.points, l_max).feasible())
+        << "stored reference is stale for " << c.scenario << ": re-plan it with `uavplan run`";
+  }
+  ASSERT_FALSE(scenario.events.empty());
+
+  SimulationOptions options;
+  // Real-time budgets are for optimised builds; Debug and sanitizer builds are 10-30x slower.
+#ifdef NDEBUG
+  options.local_time_budget_s = 0.2;
+#else
+  options.local_time_budget_s = 1.0;
+#endif
+  options.max_local_goal_tries = 2;
+  const FlightSimulator sim(map, scenario.vehicle, scenario.cost, options);
+  auto local = make_local_replanner(c.local);
+  const SimulationResult r = sim.run(reference.points, scenario.events, local.get(), nullptr, scenario.seed);
+
+  // The event cuts the reference: on the final map the reference is no longer feasible.
+  const TrajectoryValidator after(*r.final_map, scenario.vehicle);
+  EXPECT_FALSE(after.validate(reference.points, l_max).feasible());
+  ASSERT_FALSE(r.detections.empty());
+  EXPECT_GT(r.detections[0].time_s, 0.0);
+  ASSERT_FALSE(r.replans.empty());
+  std::string attempts;
+  for (const auto& a : r.replans[0].attempts) {
+    attempts += "\n  " + a.planner + " -> goal " + std::to_string(a.goal_index) + ": " + a.status + ", " +
+                std::to_string(a.latency_s) + " s, " + std::to_string(a.iterations) + " it, " + a.reason;
+  }
+  EXPECT_FALSE(r.replans[0].attempts.empty());
+#ifndef NDEBUG
+  if (c.needs_optimised_build) return;
+#endif
+  EXPECT_TRUE(r.replans[0].accepted) << r.replans[0].reason << attempts;
+  EXPECT_EQ(r.status, MissionStatus::GoalReached) << r.reason;
+  EXPECT_TRUE(r.flown_verdict.feasible());
+  EXPECT_TRUE(r.final_waypoints_verdict.feasible());
+  EXPECT_TRUE(r.success());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, PaperScene,
+    ::testing::Values(PaperCase{"scenarios/paper-mountain.yaml", "paper-mountain-reference.csv", "de"},
+                      PaperCase{"scenarios/paper-urban.yaml", "paper-urban-reference.csv", "de", true},
+                      PaperCase{"scenarios/paper-mountain.yaml", "paper-mountain-reference.csv",
+                                "sparse-astar", true}),
+    [](const ::testing::TestParamInfo<PaperCase>& param_info) {
+      std::string name = fs::path(param_info.param.scenario).stem().string() + "_" + param_info.param.local;
+      for (char& ch : name) {
+        if (ch == '-') ch = '_';
+      }
+      return name;
+    });
+
+TEST(PaperScene, BuiltInMountainIsTheFileAndItsPopUpIsDetectedBySensor) {
+  const Scenario builtin = builtin_paper_mountain();
+  ASSERT_EQ(builtin.events.size(), 1u);
+  EXPECT_EQ(builtin.events[0].detection, PopUpEvent::Detection::Sensor);
+  // Detected in flight: the sensor range is shorter than the threat's distance from the start.
+  EXPECT_LT(builtin.vehicle.sensor_range_m, (builtin.events[0].anchor() - horizontal(builtin.start)).norm());
+}
+
+}  // namespace
+}  // namespace uavplan
+
+namespace uavplan {
+namespace {
+
+TEST(MissionRunner, SmallSceneEndToEndWithRealPlanners) {
+  const Scenario scenario =
+      load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
+  MissionConfig config;  // improved sparse A* + DE
+  config.simulation.local_time_budget_s = 0.5;
+  const MissionRun run = run_mission(scenario, config);
+  ASSERT_TRUE(run.global.feasible()) << run.global.reason;
+  ASSERT_TRUE(run.flight);
+  EXPECT_EQ(run.seed, scenario.seed);
+  ASSERT_EQ(run.flight->replans.size(), 1u);
+  EXPECT_TRUE(run.flight->replans[0].accepted) << run.flight->replans[0].reason;
+  EXPECT_GT(run.flight->replans[0].iterations, 0u);
+  EXPECT_TRUE(run.success());
+}
+
+TEST(MissionRunner, UnknownReplannerNameIsAnInputError) {
+  EXPECT_THROW((void)make_local_replanner("genetic"), InputError);
+  EXPECT_EQ(make_local_replanner("none"), nullptr);
+}
+
+}  // namespace
+}  // namespace uavplan
+
+namespace uavplan {
+namespace {
+
+/// With a generation limit instead of a wall-clock stop, a flight with DE replanning is
+/// reproducible under its seed.
+TEST(MissionRunner, DeFlightIsReproducibleUnderItsSeed) {
+  const Scenario scenario =
+      load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
+  const EquivalentDigitalMap map(scenario.map);
+  const Trajectory reference{{{1000, 0, 300}, {3000, 0, 300}, {5000, 0, 300}, {7000, 0, 300},
+                              {9000, 0, 300}, {11000, 0, 300}, {13000, 0, 300}},
+                             {},
+                             {}};
+  SimulationOptions options;
+  options.local_time_budget_s = 60.0;  // never reached: the generation limit stops DE
+  const FlightSimulator sim(map, scenario.vehicle, scenario.cost, options);
+  auto fly = [&](std::uint64_t seed) {
+    DeLocalReplannerOptions de;
+    de.de.max_generations = 25;
+    DeLocalReplanner local(de);
+    return sim.run(reference.points, scenario.events, &local, nullptr, seed);
+  };
+  const SimulationResult a = fly(5);
+  const SimulationResult b = fly(5);
+  ASSERT_EQ(a.replans.size(), 1u);
+  EXPECT_TRUE(a.replans[0].accepted) << a.replans[0].reason;
+  EXPECT_EQ(a.final_waypoints, b.final_waypoints);
+  EXPECT_EQ(a.flown.points, b.flown.points);
+  EXPECT_TRUE(a.success());
+}
+
+}  // namespace
+}  // namespace uavplan
