@@ -68,6 +68,34 @@ void BM_ImprovedSparseAStar_Mountain(benchmark::State& st) { plan_scene<Improved
 void BM_SparseAStar_Urban(benchmark::State& st) { plan_scene<SparseAStar>(st, "urban"); }
 void BM_ImprovedSparseAStar_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban"); }
 
+// Ablation of the improvement stages: arg 0 = none (sparse A*), 1 = (a) feature points,
+// 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,
+// 4 = all (the default). The counters give length and J per configuration.
+void ablation(benchmark::State& state, const std::string& which) {
+  const Scene& s = scene(which);
+  const PlanningProblem pb = s.problem();
+  const auto stages = state.range(0);
+  ImprovedSparseAStarOptions o;
+  o.extract_feature_points = stages >= 1;
+  o.reject_redundant_points = stages >= 2;
+  o.secondary_optimisation = stages >= 3;
+  o.follow_terrain = stages >= 4;
+  ImprovedSparseAStar planner(o);
+  PlanResult r;
+  for (auto _ : state) {
+    r = planner.plan(pb, {});
+    benchmark::DoNotOptimize(r.trajectory.points.data());
+  }
+  state.counters["waypoints"] = double(r.trajectory.size());
+  state.counters["length_km"] = r.cost.length_m / 1000.0;
+  state.counters["J"] = r.cost.total;
+  state.counters["feasible"] = r.verdict.feasible() ? 1.0 : 0.0;
+}
+void BM_Ablation_Mountain(benchmark::State& st) { ablation(st, "mountain"); }
+void BM_Ablation_Urban(benchmark::State& st) { ablation(st, "urban"); }
+BENCHMARK(BM_Ablation_Mountain)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ablation_Urban)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_SparseAStar_Mountain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedSparseAStar_Mountain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SparseAStar_Urban)->Unit(benchmark::kMillisecond);

@@ -86,8 +86,8 @@ void BM_GridAStarPaperMountain(benchmark::State& state) {
   uavplan::PlanResult r;
   for (auto _ : state) {
     r = planner.plan(problem, {});
-    // A pointer, not the double: GCC 12 miscompiled DoNotOptimize(double&) here (the
-    // value read back afterwards was garbage).
+    // A pointer, not r.cost.total: with benchmark 1.7.1 and GCC 12 -O3, DoNotOptimize on
+    // that double (the "+m,r" asm constraint) left garbage in it afterwards.
     benchmark::DoNotOptimize(r.trajectory.points.data());
   }
   state.counters["found"] = r.found() ? 1.0 : 0.0;

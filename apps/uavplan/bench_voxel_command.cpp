@@ -39,11 +39,12 @@ VoxelMap load(const BenchVoxelArgs& a, std::vector<Problem>& problems) {
   const std::filesystem::path dir = scen.parent_path();
   if (scen.extension() == ".3dscen") {
     const VoxelScenarioFile file = read_voxel_scenarios(scen);
-    const std::filesystem::path map_file = 
+    const std::filesystem::path map_file =
         a.map_path.empty() ? dir / file.map_name : std::filesystem::path(a.map_path);
     VoxelMap map = read_voxel_map(map_file);
     check_problems_fit_map(file, map, scen.string());
-    for (const auto& p : file.problems) problems.push_back({p.start, p.goal, p.optimal_length, p.line});
+    for (const auto& p : file.problems)
+      problems.push_back({p.start, p.goal, p.optimal_length, p.line});
     return map;
   }
   if (scen.extension() == ".scen") {
@@ -92,10 +93,11 @@ int run_bench_voxel(const BenchVoxelArgs& a) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("matched %zu/%zu (tolerance %g) in %.3f s: %.3f ms per problem, %.0f expansions "
-              "per problem\n",
-              matched, total, a.tolerance, seconds, total ? 1e3 * seconds / double(total) : 0.0,
-              total ? double(expanded) / double(total) : 0.0);
+  std::printf(
+      "matched %zu/%zu (tolerance %g) in %.3f s: %.3f ms per problem, %.0f expansions "
+      "per problem\n",
+      matched, total, a.tolerance, seconds, total ? 1e3 * seconds / double(total) : 0.0,
+      total ? double(expanded) / double(total) : 0.0);
   return matched == total ? 0 : 1;
 }
 

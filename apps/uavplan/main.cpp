@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with exit code 0; every real command-line mistake
+    // is bad input and exits 2, like a bad file.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const uavplan::InputError& e) {
     std::cerr << "uavplan: error: " << e.what() << '\n';
     return 2;

@@ -57,3 +57,9 @@ void add_plot_command(CLI::App& app, CommandContext& context) {
 }
 
 }  // namespace uavplan::cli
+
+// Cairo's text rendering leaves fontconfig's process-wide caches allocated at exit; with
+// UAVPLAN_SANITIZE, LeakSanitizer would report them for every command that drew a figure
+// (plot, run --plot, compare --plot). Not our memory: suppressed by library name.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }

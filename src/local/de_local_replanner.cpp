@@ -353,8 +353,11 @@ DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(o
   if (options_.waypoints == 0) {
     throw std::invalid_argument("DE local replanner: waypoints must be at least 1");
   }
-  if (!(options_.evolution_budget_fraction > 0.0 && options_.evolution_budget_fraction <= 1.0)) {
-    throw std::invalid_argument("DE local replanner: evolution_budget_fraction must be in (0, 1]");
+  if (!(options_.evolution_budget_fraction > 0.0 &&
+        options_.evolution_budget_fraction <= options_.polish_budget_fraction &&
+        options_.polish_budget_fraction <= 1.0)) {
+    throw std::invalid_argument(
+        "DE local replanner: budget fractions must satisfy 0 < evolution <= polish <= 1");
   }
 }
 
@@ -388,8 +391,9 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
       [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
   DeResult run = optimiser.minimise(objective, seeds);
   if (options_.polish_evaluations > 0) {
-    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(de.time_budget_s));
+    const auto deadline =
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                 problem.time_budget_s * options_.polish_budget_fraction));
     run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
                            options_.polish_evaluations, deadline, run.evaluations);
   }

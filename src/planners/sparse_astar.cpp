@@ -37,15 +37,15 @@ class BestGTable {
   static constexpr std::uint64_t empty = ~std::uint64_t{0};
 
   void clear() {
-    if (keys_.empty()) reserve_slots(1u << 14);
-    for (const std::size_t slot : used_) keys_[slot] = empty;
+    if (slots_.empty()) reserve_slots(1u << 14);
+    for (const std::size_t slot : used_) slots_[slot].key = empty;
     used_.clear();
   }
   /// The stored g for key, or nullptr.
   double* find(std::uint64_t key) noexcept {
     for (std::size_t i = slot_of(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return &values_[i];
-      if (keys_[i] == empty) return nullptr;
+      if (slots_[i].key == key) return &slots_[i].g;
+      if (slots_[i].key == empty) return nullptr;
     }
   }
   void set(std::uint64_t key, double g) {
@@ -53,7 +53,7 @@ class BestGTable {
       *v = g;
       return;
     }
-    if (2 * (used_.size() + 1) > keys_.size()) grow();
+    if (2 * (used_.size() + 1) > slots_.size()) grow();
     insert_new(key, g);
   }
 
@@ -68,30 +68,30 @@ class BestGTable {
   }
   void insert_new(std::uint64_t key, double g) {
     std::size_t i = slot_of(key);
-    while (keys_[i] != empty) i = (i + 1) & mask_;
-    keys_[i] = key;
-    values_[i] = g;
+    while (slots_[i].key != empty) i = (i + 1) & mask_;
+    slots_[i] = Slot{key, g};
     used_.push_back(i);
   }
   void reserve_slots(std::size_t n) {
-    keys_.assign(n, empty);
-    values_.assign(n, 0.0);
+    slots_.assign(n, Slot{empty, 0.0});
     mask_ = n - 1;
   }
   void grow() {
-    std::vector<std::uint64_t> old_keys;
-    std::vector<double> old_values;
+    std::vector<Slot> old_slots;
     std::vector<std::size_t> old_used;
-    old_keys.swap(keys_);
-    old_values.swap(values_);
+    old_slots.swap(slots_);
     old_used.swap(used_);
-    reserve_slots(old_keys.size() * 2);
+    reserve_slots(old_slots.size() * 2);
     used_.reserve(old_used.size() * 2);
-    for (const std::size_t slot : old_used) insert_new(old_keys[slot], old_values[slot]);
+    for (const std::size_t slot : old_used) insert_new(old_slots[slot].key, old_slots[slot].g);
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<double> values_;
+  // Key and value side by side: one cache line per probe.
+  struct Slot {
+    std::uint64_t key;
+    double g;
+  };
+  std::vector<Slot> slots_;
   std::vector<std::size_t> used_;
   std::size_t mask_ = 0;
 };

@@ -399,7 +399,9 @@ double draw_perspective_panel(cairo_t* cr, const PixelRect& area, const Equivale
   cairo_rectangle(cr, area.x, area.y, area.width, area.height);
   cairo_clip(cr);
   SceneFaces faces(map, data, camera, extent);
-  faces.add_terrain(vector_output ? 90 : 160);
+  // About one mesh cell per 5 pixels, fewer for SVG (every quad is a path there).
+  const int cells = std::clamp(int(view.width / 5.0), 20, vector_output ? 90 : 160);
+  faces.add_terrain(cells);
   faces.add_buildings();
   faces.add_no_fly_zones();
   faces.draw(cr);

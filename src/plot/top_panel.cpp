@@ -98,10 +98,15 @@ void stroke_segments(cairo_t* cr, const PlotFrame& frame, const std::vector<Cont
   cairo_stroke(cr);
 }
 
+/// Iso-lines need no more detail than a node every 3 pixels of the frame.
+int contour_cells(const PlotFrame& frame) {
+  return std::clamp(int(std::max(frame.area().width, frame.area().height) / 3.0), 20, 250);
+}
+
 void draw_contours(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
                    const SceneExtent& extent, double ui) {
   const HeightGrid ground =
-      resampled(map.bounds(), map.resolution_m(), 250,
+      resampled(map.bounds(), map.resolution_m(), contour_cells(frame),
                 [&](double x, double y) { return map.ground_height_m(x, y); });
   const double step = nice_tick_step(extent.ground_low_m, extent.ground_high_m, 12);
   cairo_save(cr);
@@ -121,7 +126,7 @@ void draw_threats(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
     const RgbColour colour = threat_colour(data, t.name);
     // Outline of where this threat dominates eq. 12 (the zone planners must avoid).
     const HeightGrid excess =
-        resampled(map.bounds(), map.resolution_m(), 250, [&](double x, double y) {
+        resampled(map.bounds(), map.resolution_m(), contour_cells(frame), [&](double x, double y) {
           const Threat* top = nullptr;
           const double e = threat_zone_excess_m(map, x, y, &top);
           return top == &t ? e : -1.0;

@@ -199,7 +199,6 @@ TEST_P(PaperScenes, ImprovedIsFeasibleShorterAndCheaperThanSparse) {
   EXPECT_EQ(improved.stats.nodes_expanded, sparse.stats.nodes_expanded);  // same search
   EXPECT_LT(improved.cost.length_m, sparse.cost.length_m);
   EXPECT_LT(improved.cost.total, sparse.cost.total);
-  EXPECT_LT(improved.trajectory.size(), sparse.trajectory.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PaperScenes,

@@ -3,6 +3,7 @@ uavplan_add_test(uavplan_plot_tests
   axis_ticks_test.cpp
   marching_squares_test.cpp
   perspective_camera_test.cpp
+  plot_test_environment.cpp
   run_directory_plot_test.cpp
   run_figures_test.cpp
   terrain_colour_map_test.cpp)

@@ -24,7 +24,11 @@ fs::path make_run_dir(const std::string& name, bool with_reference, const std::s
       fs::temp_directory_path() / ("uavplan_plotdir_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  write_file_atomically(dir / "scenario.yaml", builtin_paper_mountain_yaml());
+  // The paper scene on a 500 m grid: the same layers, 25 times fewer nodes to build.
+  std::string yaml(builtin_paper_mountain_yaml());
+  const auto at = yaml.find("resolution_m: 100\n");
+  if (at != std::string::npos) yaml.replace(at, 17, "resolution_m: 500");
+  write_file_atomically(dir / "scenario.yaml", yaml);
   Trajectory reference, flown;
   reference.points = {{2000, 2000, 600}, {20000, 11000, 950}, {35000, 20000, 900}};
   flown.points = {{2000, 2000, 600}, {20000, 11000, 950}, {30000, 12000, 950}, {35000, 20000, 900}};

@@ -75,13 +75,12 @@ TEST(MovingAiVoxelScenarios, RejectsMalformedInputNamingTheLine) {
   EXPECT_EQ(error_field([] { parse_voxel_scenarios("version 2\nm\n", "t"); }), "line 1");
   EXPECT_EQ(error_field([] { parse_voxel_scenarios("versio 1\nm\n", "t"); }), "line 1");
   EXPECT_EQ(error_field([] { parse_voxel_scenarios("version 1\n", "t"); }), "line 2");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5\n", "t"); }),
-            "line 3");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5\n", "t"); }), "line 3");
   EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1 9\n", "t"); }),
             "line 3");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1\n1 2 3 4 5 a 1 1",
-                                                    "t"); }),
-            "line 4");
+  EXPECT_EQ(
+      error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1\n1 2 3 4 5 a 1 1", "t"); }),
+      "line 4");
   EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 nan 1\n", "t"); }),
             "line 3");
   EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 -2 1\n", "t"); }),
@@ -124,7 +123,8 @@ TEST(MovingAiGrid2d, ReadsArenaMapAndScenarios) {
 }
 
 TEST(MovingAiGrid2d, ParsesTerrainCharactersAndRejectsBadMaps) {
-  const VoxelMap map = parse_grid_map_2d("type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@G\r\nTSW", "t");
+  const VoxelMap map =
+      parse_grid_map_2d("type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@G\r\nTSW", "t");
   EXPECT_FALSE(map.blocked(0, 0, 0));
   EXPECT_TRUE(map.blocked(1, 0, 0));
   EXPECT_FALSE(map.blocked(2, 0, 0));

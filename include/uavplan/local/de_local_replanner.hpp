@@ -33,8 +33,9 @@ struct DeLocalReplannerOptions {
   double penalty_offset_m = 0.0;
   /// Metre-equivalent of one radian of turn or climb excess.
   double angle_penalty_m_per_rad = 1000.0;
-  /// Sampling step of clearance, no-fly zones and exposure during evolution; 0 = the
-  /// map's resolution. The winner is judged by the full validator at its own finer step.
+  /// Sampling step of clearance, no-fly zones and an above-ground ceiling during
+  /// evolution; 0 = the map's resolution. The winner is judged by the full validator at
+  /// its own finer step.
   double coarse_step_m = 0.0;
   /// Step of the exposure integral during evolution; 0 = 4 x the coarse step. Threat
   /// probability varies over kilometres and costs one pow() per threat per sample, so it
@@ -49,9 +50,10 @@ struct DeLocalReplannerOptions {
   /// Objective evaluations of the pattern search that polishes DE's winner (coordinate
   /// steps, halved when a sweep finds nothing); 0 = pure DE.
   std::size_t polish_evaluations = 400;
-  /// Fraction of the problem's time budget given to evolution; the rest is for the
-  /// final validation.
-  double evolution_budget_fraction = 0.9;
+  /// Fractions of the problem's time budget: evolution stops at the first, the polish at
+  /// the second; the rest is for the final validation.
+  double evolution_budget_fraction = 0.8;
+  double polish_budget_fraction = 0.95;
 };
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to
