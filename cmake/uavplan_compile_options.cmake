@@ -4,7 +4,10 @@ add_library(uavplan_compile_options INTERFACE)
 target_compile_features(uavplan_compile_options INTERFACE cxx_std_20)
 target_compile_options(uavplan_compile_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor>
-  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${UAVPLAN_WARNINGS_AS_ERRORS}>>:-Werror>)
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${UAVPLAN_WARNINGS_AS_ERRORS}>>:-Werror>
+  # GCC 12 reports -Wrestrict inside libstdc++'s std::string copy at -O2/-O3 for correct
+  # code (GCC bugs 105329, 105651; fixed in GCC 13), so the warning is off there only.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(UAVPLAN_SANITIZE)
   target_compile_options(uavplan_compile_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

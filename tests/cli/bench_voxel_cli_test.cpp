@@ -1,13 +1,12 @@
 // Runs `uavplan bench-voxel` as a user would, on the Moving AI benchmark files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "cli_runner.hpp"
 
 namespace {
 
@@ -15,25 +14,10 @@ namespace fs = std::filesystem;
 
 const std::string data_dir = UAVPLAN_SHARED_DATA_DIR;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-CliRun run(const std::string& arguments) {
-  const std::string command = "'" + std::string(UAVPLAN_CLI) + "' " + arguments + " 2>&1";
-  CliRun result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-    result.output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using uavplan::cli_test::CliRun;
+using uavplan::cli_test::contains;
+using uavplan::cli_test::quoted;
+using uavplan::cli_test::run;
 
 TEST(BenchVoxelCli, ArenaGridMatchesEveryOptimalLength) {
   const CliRun r = run("bench-voxel '" + data_dir + "/grid2d/arena.map.scen'");

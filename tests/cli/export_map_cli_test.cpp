@@ -2,16 +2,15 @@
 // bad input exits 2 with a message, the default origin is announced.
 #include <gtest/gtest.h>
 #include <gdal_priv.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
 
 namespace {
 
@@ -20,29 +19,10 @@ namespace fs = std::filesystem;
 const fs::path data_dir = UAVPLAN_TEST_DATA_DIR;
 const fs::path source_dir = UAVPLAN_SOURCE_DIR;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-CliRun run(const std::string& arguments) {
-  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
-  CliRun result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using uavplan::cli_test::CliRun;
+using uavplan::cli_test::contains;
+using uavplan::cli_test::quoted;
+using uavplan::cli_test::run;
 
 /// A run directory as `plan` leaves it: scenario.yaml and trajectory.csv.
 fs::path run_directory(const std::string& name, const fs::path& scenario) {

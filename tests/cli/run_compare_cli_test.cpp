@@ -1,10 +1,7 @@
 // Runs `uavplan run` and `uavplan compare` as a user would, on a small fast scene.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,31 +9,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-CliRun run(const std::string& arguments) {
-  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
-  CliRun result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using uavplan::cli_test::CliRun;
+using uavplan::cli_test::contains;
+using uavplan::cli_test::quoted;
+using uavplan::cli_test::run;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

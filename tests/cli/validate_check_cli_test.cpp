@@ -1,14 +1,13 @@
 // Runs the built `uavplan` program as a user would and checks exit codes and messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
 
 namespace {
 
@@ -17,31 +16,12 @@ namespace fs = std::filesystem;
 const fs::path data_dir = UAVPLAN_TEST_DATA_DIR;
 const fs::path source_dir = UAVPLAN_SOURCE_DIR;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-CliRun run(const std::string& arguments) {
-  const std::string command = quoted(UAVPLAN_CLI) + " " + arguments + " 2>&1";
-  CliRun result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using uavplan::cli_test::CliRun;
+using uavplan::cli_test::contains;
+using uavplan::cli_test::quoted;
+using uavplan::cli_test::run;
 
 std::string data(const std::string& name) { return quoted((data_dir / name).string()); }
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 TEST(CliBasics, HelpAndVersion) {
   const CliRun help = run("--help");

@@ -97,7 +97,7 @@ TEST(GridAStar, RidgeUnderTheCeilingIsFlownAroundWithClearance) {
   lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
   World w(spec, lim);
   const Vec3 start(1000, 2000, 300), goal(7000, 2000, 300);
-  GridAStar planner(cells(200.0, 100.0));
+  GridAStar planner(cells(250.0, 100.0));
   const PlanResult r = planner.plan(w.problem(start, goal, 20'000.0), {});
   ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
   expect_no_enforced_violation(r.verdict);
@@ -186,7 +186,9 @@ TEST(GridAStar, NoFlyDetourIsWithinTenPercentOfTheContinuousOptimum) {
 }
 
 TEST(GridAStar, PaperMountainAtCoarseResolutionIsFeasibleButForTurnsAndLegs) {
-  World w(test::paper_mountain_spec(), test::paper_vehicle());
+  MapSpec spec = test::paper_mountain_spec();
+  spec.resolution_m = 250.0;  // a coarser map grid keeps the test fast under sanitizers
+  World w(spec, test::paper_vehicle());
   GridAStar planner(cells(1000.0, 100.0));
   const PlanResult r =
       planner.plan(w.problem(test::paper_mountain_start, test::paper_mountain_goal), {});

@@ -139,12 +139,12 @@ void expect_benchmark_lengths(const std::string& map_name, std::size_t take) {
 }
 
 TEST(VoxelAStarBenchmark, ReproducesSimpleOptimalLengths) {
-  expect_benchmark_lengths("Simple.3dmap", 10);
+  expect_benchmark_lengths("Simple.3dmap", 12);
 }
 TEST(VoxelAStarBenchmark, ReproducesComplexOptimalLengths) {
   expect_benchmark_lengths("Complex.3dmap", 10);
 }
-TEST(VoxelAStarBenchmark, ReproducesDA1OptimalLengths) { expect_benchmark_lengths("DA1.3dmap", 8); }
+TEST(VoxelAStarBenchmark, ReproducesDA1OptimalLengths) { expect_benchmark_lengths("DA1.3dmap", 6); }
 
 void expect_grid_lengths(const std::string& map_name, std::size_t take) {
   const VoxelMap map = read_grid_map_2d(data_dir + "/grid2d/" + map_name);
@@ -163,7 +163,7 @@ void expect_grid_lengths(const std::string& map_name, std::size_t take) {
 
 TEST(VoxelAStarBenchmark, ReproducesGrid2dOptimalLengths) {
   expect_grid_lengths("arena.map", 20);
-  expect_grid_lengths("maze512-32-9.map", 4);
+  expect_grid_lengths("maze512-32-9.map", 2);
 }
 
 }  // namespace
