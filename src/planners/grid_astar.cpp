@@ -135,8 +135,8 @@ GridAStar::GridAStar(GridAStarOptions options)
     throw InputError(options_source, "horizontal_cell_m",
                      "must be positive (or 0 for the map resolution)");
   }
-  if (!(options_.vertical_cell_m > 0.0) || !std::isfinite(options_.vertical_cell_m)) {
-    throw InputError(options_source, "vertical_cell_m", "must be positive");
+  if (!(options_.vertical_cell_m >= 0.0) || !std::isfinite(options_.vertical_cell_m)) {
+    throw InputError(options_source, "vertical_cell_m", "must be positive (or 0 for automatic)");
   }
   if (options_.snap_radius_cells < 0) {
     throw InputError(options_source, "snap_radius_cells", "must not be negative");
@@ -171,7 +171,12 @@ LatticeGeometry make_geometry(const PlanningProblem& problem, const GridAStarOpt
   const MapBounds& b = map.bounds();
   LatticeGeometry geo;
   geo.h = o.horizontal_cell_m > 0.0 ? o.horizontal_cell_m : map.resolution_m();
-  geo.v = o.vertical_cell_m;
+  // Automatic: at most 50 m, and small enough that a face move (one horizontal cell) may
+  // climb one level within the climb limit; otherwise a fine horizontal lattice (a city at
+  // 10 m) could never change altitude at all.
+  geo.v = o.vertical_cell_m > 0.0
+              ? o.vertical_cell_m
+              : std::min(50.0, geo.h * std::tan(problem.vehicle.max_climb_rad));
   const double nx = std::max(1.0, std::floor(b.width_m() / geo.h + 1e-9));
   const double ny = std::max(1.0, std::floor(b.depth_m() / geo.h + 1e-9));
   // Centre the cells so the outer nodes keep the same margin to both edges.
@@ -247,6 +252,9 @@ PlanResult GridAStar::plan(const PlanningProblem& problem, const PlannerOptions&
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
   const auto finish = [&]() -> PlanResult& {
+    // A failure still carries the validator's verdict (too few points), never an empty
+    // report that would read as feasible.
+    if (result.trajectory.empty()) finish_plan_result(problem, {}, result);
     result.stats.wall_time_s = seconds_since(t0);
     return result;
   };

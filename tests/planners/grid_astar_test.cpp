@@ -197,9 +197,35 @@ TEST(GridAStar, PaperMountainAtCoarseResolutionIsFeasibleButForTurnsAndLegs) {
   EXPECT_LE(r.cost.length_m, 1.5 * (test::paper_mountain_goal - test::paper_mountain_start).norm());
 }
 
+TEST(GridAStar, FineLatticeCanStillChangeAltitude) {
+  // 1 km at 20 m cells from 100 m to 300 m: with a fixed 50 m vertical cell no lattice
+  // move could climb within 30 deg (50 m over at most 28 m); the automatic vertical cell
+  // (20 m x tan 30 deg) lets every face move climb one level.
+  MapSpec spec = test::flat_spec(1500, 600);
+  spec.resolution_m = 20;
+  World w(spec, VehicleLimits{});
+  const Vec3 start(100, 300, 100), goal(1400, 300, 300);
+  GridAStarOptions o;
+  o.max_lattice_nodes = 2.0e5;
+  const PlanResult r = GridAStar(o).plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  expect_no_enforced_violation(r.verdict);
+  EXPECT_EQ(r.trajectory.points.back(), goal);
+}
+
+TEST(GridAStar, FailureCarriesTheValidatorsVerdict) {
+  const World w = no_fly_world();
+  PlannerOptions budget;
+  budget.node_budget = 1;
+  const PlanResult r = GridAStar(cells(200, 50)).plan(w.problem({300, 1500, 100}, {4700, 1500, 100}), budget);
+  ASSERT_FALSE(r.found());
+  EXPECT_FALSE(r.verdict.feasible());
+  EXPECT_EQ(r.verdict.count(ViolationKind::TooFewPoints), 1u);
+}
+
 TEST(GridAStar, BadOptionsAreInputErrors) {
   GridAStarOptions o;
-  o.vertical_cell_m = 0.0;
+  o.vertical_cell_m = -1.0;  // 0 means automatic; negative is an error
   EXPECT_THROW(GridAStar{o}, InputError);
   o = {};
   o.horizontal_cell_m = -5.0;

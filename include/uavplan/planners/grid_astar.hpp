@@ -11,8 +11,9 @@ namespace uavplan {
 struct GridAStarOptions {
   /// Horizontal lattice spacing (x and y), metres; 0 means the map's resolution.
   double horizontal_cell_m = 0.0;
-  /// Vertical lattice spacing, metres.
-  double vertical_cell_m = 50.0;
+  /// Vertical lattice spacing, metres; 0 means automatic: min(50 m, horizontal cell x
+  /// tan(max climb)), so that one horizontal step can climb one level.
+  double vertical_cell_m = 0.0;
   /// Altitude band of the lattice, metres above the datum. Without a value the band runs
   /// from the lowest obstacle height plus h_min to the ceiling (or, with no ceiling, to the
   /// highest obstacle plus h_min and one vertical cell); start and goal altitudes are
