@@ -1,4 +1,5 @@
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
@@ -26,6 +27,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const uavplan::InputError& e) {
+    std::cerr << "uavplan: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An output directory that cannot be created (a file in the way, no permission) is bad
+    // input too.
     std::cerr << "uavplan: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

@@ -130,6 +130,11 @@ int run_plan(const PlanCommandOptions& o) {
                                 std::nullopt,  std::nullopt};
   const PlanResult result = planner->plan(problem, options);
 
+  // A plan directory holds one plan: files an earlier `run` left here would otherwise be
+  // read by plot and export as if they belonged to this plan.
+  for (const char* stale : {"reference.csv", "waypoints.csv", "events.json"}) {
+    std::filesystem::remove(dir / stale, ec);
+  }
   write_file_atomically(dir / "scenario.yaml", text);
   write_trajectory_csv(dir / "trajectory.csv", result.trajectory);
   write_file_atomically(dir / "metrics.json",

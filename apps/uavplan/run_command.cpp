@@ -100,8 +100,8 @@ int run_run(const RunOptions& options) {
   (void)make_global_planner(options.global);
   (void)make_local_replanner(options.local);
   check_export_formats(options.export_formats);
-  if (!(options.time_step_s > 0.0) || options.time_step_s > 10.0) {
-    throw InputError("", "--time-step", "must be in (0, 10] seconds");
+  if (!(options.time_step_s >= 0.01) || options.time_step_s > 10.0) {
+    throw InputError("", "--time-step", "must be in [0.01, 10] seconds");
   }
   if (!(options.local_budget_s > 0.0)) throw InputError("", "--local-budget", "must be positive");
 

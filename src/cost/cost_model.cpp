@@ -1,5 +1,6 @@
 #include "uavplan/cost/cost_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace uavplan {
@@ -10,7 +11,8 @@ CostModel::CostModel(const MapQuery& map, CostWeights weights)
 double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
   if (len <= 0.0) return 0.0;
-  const auto n = static_cast<std::size_t>(std::ceil(len / step_m_));
+  // Capped like the validator's sampling: an absurd segment must not overflow the count.
+  const auto n = static_cast<std::size_t>(std::min(std::ceil(len / step_m_), 1.0e6));
   const double h = len / double(n);
   double sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {

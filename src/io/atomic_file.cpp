@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "uavplan/core/input_error.hpp"
+
 namespace uavplan {
 
 namespace {
@@ -36,7 +38,9 @@ void write_file_atomically(const std::filesystem::path& path,
   } catch (const std::exception& e) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error(path.string() + ": " + e.what());
+    // An output that cannot be written is the user's input (the --out path) going wrong:
+    // InputError, so the program says so in one line and exits 2.
+    throw InputError(path.string(), "", std::string("cannot write the file: ") + e.what());
   }
 }
 

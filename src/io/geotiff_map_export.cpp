@@ -21,8 +21,8 @@ namespace {
 
 // Same node count rule as HeightGrid: one past the far edge when the extent is not a
 // whole number of pixels, so the raster covers the whole map.
-std::size_t pixel_count(double extent_m, double pixel_m) {
-  return static_cast<std::size_t>(std::ceil(extent_m / pixel_m - 1e-9)) + 1;
+double pixel_count(double extent_m, double pixel_m) {
+  return std::ceil(extent_m / pixel_m - 1e-9) + 1.0;
 }
 
 struct DatasetCloser {
@@ -105,10 +105,16 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
   const MapBounds& b = map.bounds();
   GeoTiffMapLayout layout;
   layout.pixel_size_m = s;
-  layout.columns = pixel_count(b.width_m(), s);
-  layout.rows = pixel_count(b.depth_m(), s);
-  if (double(layout.columns) * double(layout.rows) > EquivalentDigitalMap::max_grid_nodes)
+  // Counted in floating point and checked before the cast: a tiny pixel would overflow
+  // size_t, a huge one would give a 1 x 1 raster far outside the map.
+  const double columns = pixel_count(b.width_m(), s);
+  const double rows = pixel_count(b.depth_m(), s);
+  if (!(columns * rows <= EquivalentDigitalMap::max_grid_nodes))
     throw InputError("", "--resolution", "the pixel size gives more pixels than a map grid may hold");
+  if (s > std::max(b.width_m(), b.depth_m()))
+    throw InputError("", "--resolution", "the pixel size is larger than the map");
+  layout.columns = static_cast<std::size_t>(columns);
+  layout.rows = static_cast<std::size_t>(rows);
   layout.x_first_centre_m = b.x_min_m;
   layout.y_top_centre_m = b.y_min_m + double(layout.rows - 1) * s;
   return layout;
@@ -123,6 +129,11 @@ void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
 
   std::filesystem::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
+  // GDAL would print its own "ERROR n:" line besides ours; keep its messages for ours only.
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  struct PopHandler {
+    ~PopHandler() { CPLPopErrorHandler(); }
+  } pop_handler;
   try {
     const char* create_options[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", nullptr};
     CPLErrorReset();
@@ -145,7 +156,8 @@ void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
   } catch (const std::exception& e) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error(path.string() + ": " + e.what());
+    // The output path is the user's input: report it like any bad input (exit 2).
+    throw InputError(path.string(), "--out", std::string("cannot write the GeoTIFF: ") + e.what());
   }
 }
 

@@ -72,7 +72,9 @@ std::vector<MissionFormat> parse_mission_formats(const std::vector<std::string>&
 
 std::filesystem::path export_mission(const Mission& mission, MissionFormat format,
                                      const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error) throw InputError(out_dir.string(), "--out", "cannot create the directory: " + error.message());
   const std::filesystem::path path = out_dir / mission_file_name(format);
   switch (format) {
     case MissionFormat::QgcPlan: write_qgc_plan(path, mission); break;

@@ -13,11 +13,15 @@ constexpr int mav_cmd_nav_waypoint = 16;
 constexpr int mav_frame_global = 0;
 
 void append_item(std::string& out, std::size_t seq, int current, const GeodeticPoint& g) {
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "%zu\t%d\t%d\t%d\t0.000000\t0.000000\t0.000000\t0.000000\t%.8f\t%.8f\t%.6f\t1\n",
-                seq, current, mav_frame_global, mav_cmd_nav_waypoint, g.latitude_deg,
-                g.longitude_deg, g.altitude_m);
+  constexpr const char* layout =
+      "%zu\t%d\t%d\t%d\t0.000000\t0.000000\t0.000000\t0.000000\t%.8f\t%.8f\t%.6f\t1\n";
+  // Sized from snprintf's own count, so no value can truncate a row.
+  const int n = std::snprintf(nullptr, 0, layout, seq, current, mav_frame_global, mav_cmd_nav_waypoint,
+                              g.latitude_deg, g.longitude_deg, g.altitude_m);
+  std::string line(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(line.data(), line.size(), layout, seq, current, mav_frame_global, mav_cmd_nav_waypoint,
+                g.latitude_deg, g.longitude_deg, g.altitude_m);
+  line.pop_back();
   out += line;
 }
 

@@ -367,6 +367,7 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   if (auto why = local_detail::invalid_problem_reason(problem)) {
     result.status = LocalStatus::InvalidProblem;
     result.reason = *why;
+    result.verdict = problem.validator.validate({}, std::nullopt);  // too few points: not feasible
     result.wall_time_s = seconds_since(t0);
     return result;
   }

@@ -35,6 +35,9 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
   LocalResult result;
   auto finish = [&] {
+    // No detour still gets the validator's verdict (too few points), never an empty
+    // report that would read as feasible.
+    if (result.detour.empty()) result.verdict = problem.validator.validate({}, std::nullopt);
     result.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;

@@ -99,6 +99,7 @@ void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, st
 std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& q, bool follow,
                             double clearance_m, double max_cost_increase) {
   const double lmin = pb.vehicle.min_leg_length_m;
+  if (q.size() < 2) return q;
   std::vector<Vec3> out;
   out.reserve(q.size() * 4);
   out.push_back(q.front());

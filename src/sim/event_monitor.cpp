@@ -1,11 +1,20 @@
 #include "uavplan/sim/event_monitor.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace uavplan {
 
 EventMonitor::EventMonitor(std::span<const PopUpEvent> events, double sensor_range_m)
-    : events_(events), sensor_range_m_(sensor_range_m), known_(events.size(), false) {}
+    : events_(events), sensor_range_m_(sensor_range_m), known_(events.size(), false) {
+  for (const PopUpEvent& e : events_) {
+    if (e.threat.has_value() == e.no_fly_zone.has_value()) {
+      throw std::invalid_argument("pop-up event '" + e.name +
+                                  "' must hold exactly one of a threat and a no-fly zone");
+    }
+  }
+}
 
 double EventMonitor::distance_m(std::size_t index, const Vec3& position) const {
   return (events_[index].anchor() - horizontal(position)).norm();

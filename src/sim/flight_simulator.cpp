@@ -393,6 +393,14 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   AppliedRates rates;
   record(result.flown, state, rates, mission.target);
   result.status = MissionStatus::TimeLimit;
+  // A time step too small for the time limit would never finish (or never advance time at
+  // all once t + dt == t): refuse it instead of hanging.
+  if (!(time_limit / dt <= max_simulation_steps)) {
+    result.reason = "the time step is too small: the time limit would need more than " +
+                    std::to_string(static_cast<long long>(max_simulation_steps)) + " steps";
+    result.final_waypoints = result.reference;
+    return result;
+  }
   result.reason = "simulated-time limit reached before the goal";
   while (state.time_s < time_limit) {
     const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "uavplan/core/trajectory.hpp"
 
@@ -24,9 +25,14 @@ double outside_distance_m(const MapBounds& b, const Vec3& p) noexcept {
   return std::hypot(dx, dy);
 }
 
+// No segment inside a map that EquivalentDigitalMap accepts needs more samples than this;
+// a longer one leaves the map (reported as out of bounds), so capping keeps an absurd
+// coordinate from overflowing the count or sampling for hours.
+constexpr double max_samples_per_segment = 1.0e6;
+
 std::size_t sample_count(const Vec3& a, const Vec3& b, double step_m) noexcept {
-  const double len = (b - a).norm();
-  return static_cast<std::size_t>(std::ceil(len / step_m)) + 1;  // both ends included
+  const double n = std::ceil((b - a).norm() / step_m);
+  return static_cast<std::size_t>(std::min(n, max_samples_per_segment)) + 1;  // both ends
 }
 
 /// Tracks one constraint along a segment so each contiguous violating stretch is reported
@@ -57,7 +63,12 @@ TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimit
                                          ValidatorOptions options)
     : map_(map),
       limits_(limits),
-      step_m_(map.resolution_m() * options.sample_fraction_of_resolution) {}
+      step_m_(map.resolution_m() * options.sample_fraction_of_resolution) {
+  if (!(step_m_ > 0.0) || !std::isfinite(step_m_)) {
+    throw std::invalid_argument("validator sample step must be positive: check the map resolution "
+                                "and sample_fraction_of_resolution");
+  }
+}
 
 double TrajectoryValidator::turn_angle_rad(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
   const Vec2 u = horizontal(b) - horizontal(a);

@@ -88,6 +88,20 @@ TEST(CliExport, BadInputExitsTwoWithAMessage) {
   fs::remove_all(dir);
 }
 
+TEST(CliExport, UnwritableOutputsExitTwoWithOneLine) {
+  // A file where the output directory should be, for export and for map.
+  const fs::path dir = run_directory("unwritable", data_dir / "flat-box.yaml");
+  const std::string blocked = quoted((dir / "scenario.yaml" / "out").string());
+  const CliRun e = run("export " + quoted(dir.string()) + " --format kml --out " + blocked);
+  EXPECT_EQ(e.exit_code, 2) << e.output;
+  EXPECT_TRUE(contains(e.output, "--out")) << e.output;
+  const CliRun m = run("map " + quoted((data_dir / "flat-box.yaml").string()) + " --out " +
+                       quoted((dir / "scenario.yaml" / "map.tif").string()));
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_FALSE(contains(m.output, "ERROR 4")) << m.output;  // GDAL's own line is not printed
+  fs::remove_all(dir);
+}
+
 TEST(CliExport, PlanWritesMissionFilesWithExportOption) {
   const fs::path dir = fs::temp_directory_path() / ("uavplan_cli_plan_export_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -84,6 +84,9 @@ TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   r = run("run " + quoted(scene.string()) + " --time-step -1 --out " + quoted(dir.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  // A step so small that simulated time would never reach the goal is refused, not flown.
+  r = run("run " + quoted(scene.string()) + " --time-step 1e-300 --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(fs::exists(dir / "metrics.json"));
   fs::remove_all(dir);
 }

@@ -338,6 +338,12 @@ void expect_error(const std::string& text, const std::string& field, const std::
   }
 }
 
+TEST(ScenarioLoader, RejectsTextThatIsNotUtf8) {
+  // A Latin-1 e-acute in a name would later break every JSON and KML writer.
+  expect_error(tiny_with("", "name: caf\xe9\n"), "", "not valid UTF-8");
+  EXPECT_NO_THROW(load_scenario_text(tiny_with("", "name: caf\xc3\xa9\n"), "inline.yaml"));
+}
+
 TEST(ScenarioLoader, RejectsTooManyItems) {
   // The count is checked before any item is read, so the items need not be peaks.
   std::string peaks = "  peaks: [0";

@@ -135,6 +135,9 @@ TEST(DeLocalReplanner, InvalidProblems) {
   const LocalResult r = de.replan(no_range);
   EXPECT_EQ(r.status, LocalStatus::InvalidProblem);
   EXPECT_FALSE(r.reason.empty());
+  // A refusal never carries a verdict that reads as feasible.
+  EXPECT_FALSE(r.verdict.feasible());
+  EXPECT_FALSE(de.replan(same).verdict.feasible());
 }
 
 TEST(DeLocalReplanner, RangeTooShortIsReportedNotHidden) {

@@ -52,7 +52,9 @@ TEST(SparseAStarLocalReplanner, InvalidProblem) {
   LocalProblem p = w.problem();
   p.local_goal = p.local_start;
   SparseAStarLocalReplanner astar;
-  EXPECT_EQ(astar.replan(p).status, LocalStatus::InvalidProblem);
+  const LocalResult r = astar.replan(p);
+  EXPECT_EQ(r.status, LocalStatus::InvalidProblem);
+  EXPECT_FALSE(r.verdict.feasible());  // no detour is never reported as a feasible one
 }
 
 // DE against the baseline on the same problem: both detours must be feasible, and DE's

@@ -175,6 +175,15 @@ class NanMap final : public MapQuery {
   MapBounds bounds_{0, 1000, 0, 1000};
 };
 
+TEST(TrajectoryValidator, AbsurdCoordinatesAreReportedNotSampledForever) {
+  const NanMap map;  // any map: the segment leaves it at once
+  const VehicleLimits limits;
+  const TrajectoryValidator validator(map, limits);
+  const auto report = validator.validate(std::vector<Vec3>{{100, 100, 500}, {1e300, 100, 500}}, std::nullopt);
+  EXPECT_GE(report.count(ViolationKind::OutOfBounds), 1u);
+  EXPECT_THROW(TrajectoryValidator(map, limits, ValidatorOptions{0.0}), std::invalid_argument);
+}
+
 TEST(TrajectoryValidator, NanHeightsAreViolationsNotClearance) {
   const NanMap map;
   const VehicleLimits limits;

@@ -21,6 +21,9 @@ namespace uavplan {
 
 /// Options of the flight simulation (docs/simulation.md). Zero means "derive from the
 /// vehicle" where stated.
+/// Most integration steps one flight may take (time limit / time step).
+inline constexpr double max_simulation_steps = 1.0e7;
+
 struct SimulationOptions {
   /// Fixed integration and event-polling step of simulated time, seconds.
   double time_step_s = 0.5;
