@@ -2,15 +2,15 @@
 
 # Grid A* reference: Moving AI voxel scenarios and GridAStar on the paper mountain scene.
 add_executable(uavplan_bench_voxel voxel_bench.cpp)
-target_link_libraries(uavplan_bench_voxel PRIVATE uavplan::uavplan benchmark::benchmark)
+target_link_libraries(uavplan_bench_voxel PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
 target_compile_definitions(uavplan_bench_voxel PRIVATE
   UAVPLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 # DE local replanning latency on the paper mountain pop-up, beside the sparse-A* local replanner.
 add_executable(uavplan_bench_de de_bench.cpp)
-target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan benchmark::benchmark)
+target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
 
 # Global planning time of sparse A* and improved sparse A* on both paper scenes.
 add_executable(uavplan_bench_planners planners_bench.cpp)
-target_link_libraries(uavplan_bench_planners PRIVATE uavplan::uavplan benchmark::benchmark)
+target_link_libraries(uavplan_bench_planners PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
 target_compile_definitions(uavplan_bench_planners PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

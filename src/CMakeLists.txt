@@ -4,9 +4,13 @@ set_target_properties(uavplan PROPERTIES EXPORT_NAME uavplan)
 target_include_directories(uavplan PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Our warnings and sanitizers apply to our own targets only (BUILD_INTERFACE, linked
+# explicitly by apps, tests and benchmarks), never to a project that consumes the package;
+# consumers get just the language level.
+target_compile_features(uavplan PUBLIC cxx_std_20)
 target_link_libraries(uavplan
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json uavplan_compile_options
-  PRIVATE yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.
 foreach(component core map vehicle cost search planners local sim scenario io plot)

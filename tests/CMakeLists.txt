@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test executable per component; each folder adds its own with uavplan_add_test.
 function(uavplan_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE uavplan::uavplan GTest::gtest GTest::gtest_main
+  target_link_libraries(${name} PRIVATE uavplan::uavplan uavplan_compile_options GTest::gtest GTest::gtest_main
                         nlohmann_json::nlohmann_json yaml-cpp)
   target_compile_definitions(${name} PRIVATE
     UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,5 +12,5 @@ add_executable(uavplan_cli
   scenario_argument.cpp
   validate_command.cpp)
 set_target_properties(uavplan_cli PROPERTIES OUTPUT_NAME uavplan)
-target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan uavplan_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(uavplan_cli PRIVATE UAVPLAN_VERSION="${PROJECT_VERSION}")

@@ -1,24 +1,27 @@
 // Built against an installed uavplan: checks that headers, library and dependencies are
-// all found through the package config, and that the library answers a real query.
+// all found through the package config, and runs the README's library example (on the
+// built-in scene instead of a file) to check it still compiles and plans.
 #include <cstdio>
 
+#include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
+#include "uavplan/planners/planner_factory.hpp"
 
 int main() {
-  uavplan::MapSpec spec;
-  spec.bounds = {0, 1000, 0, 1000};
-  spec.resolution_m = 50;
-  spec.peaks = {{"hill", 500, 500, 300, 200, 200}};
-  const uavplan::EquivalentDigitalMap map(spec);
-  const uavplan::VehicleLimits limits;
-  const uavplan::TrajectoryValidator validator(map, limits);
-  const bool over_hill_low = validator.point_ok({500, 500, 320});
-  const bool over_hill_high = validator.point_ok({500, 500, 400});
-  if (over_hill_low || !over_hill_high) {
-    std::puts("consumer: unexpected validator answer");
+  const auto scenario = uavplan::builtin_paper_mountain();
+  uavplan::EquivalentDigitalMap map(scenario.map);
+  uavplan::TrajectoryValidator validator(map, scenario.vehicle);
+  uavplan::CostModel cost(map, scenario.cost);
+  auto planner = uavplan::make_global_planner("improved-sparse-astar");
+  auto result = planner->plan({map, scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+                               scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
+                             std::nullopt, std::nullopt},
+                              {});
+  if (!result.feasible()) {
+    std::printf("consumer: plan not feasible: %s\n", result.reason.c_str());
     return 1;
   }
-  std::puts("consumer: find_package(uavplan) works");
+  std::printf("consumer: find_package(uavplan) works; planned %.2f km, J %.1f, feasible\n",
+              result.cost.length_m / 1000.0, result.cost.total);
   return 0;
 }
