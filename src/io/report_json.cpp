@@ -20,6 +20,7 @@ nlohmann::json to_json(const ValidationReport& report) {
   nlohmann::json violations = nlohmann::json::array();
   for (const auto& v : report.violations) violations.push_back(to_json(v));
   return {{"feasible", report.feasible()},
+          {"validated", report.validated},
           {"violation_count", report.violations.size()},
           {"violations", violations},
           {"length_m", report.length_m},

@@ -164,6 +164,7 @@ ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
                                                std::optional<double> max_range_m,
                                                bool last_leg_may_be_short) const {
   ValidationReport report;
+  report.validated = true;
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   report.max_range_m = max_range_m.value_or(std::numeric_limits<double>::infinity());
   auto& out = report.violations;

@@ -184,6 +184,12 @@ TEST(TrajectoryValidator, AbsurdCoordinatesAreReportedNotSampledForever) {
   EXPECT_THROW(TrajectoryValidator(map, limits, ValidatorOptions{0.0}), std::invalid_argument);
 }
 
+TEST(ValidationReport, OnlyTheValidatorMakesAReportFeasible) {
+  const ValidationReport unfilled;
+  EXPECT_TRUE(unfilled.violations.empty());
+  EXPECT_FALSE(unfilled.feasible());
+}
+
 TEST(TrajectoryValidator, NanHeightsAreViolationsNotClearance) {
   const NanMap map;
   const VehicleLimits limits;

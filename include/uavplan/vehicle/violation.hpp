@@ -38,8 +38,11 @@ struct ValidationReport {
   double length_m = 0.0;
   double max_range_m = 0.0;
   double min_clearance_m = 0.0;  ///< smallest clearance seen along the samples
+  /// Set only by TrajectoryValidator::validate: a report nobody filled in (a planner's
+  /// early return, say) must never read as feasible.
+  bool validated = false;
 
-  bool feasible() const noexcept { return violations.empty(); }
+  bool feasible() const noexcept { return validated && violations.empty(); }
   std::size_t count(ViolationKind kind) const noexcept;
 };
 
