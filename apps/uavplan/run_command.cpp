@@ -30,7 +30,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::string out = "run";
   double time_step_s = 0.5;
-  double local_budget_s = 0.05;
+  double local_budget_s = 1.0;
   bool no_fallback = false;
   // Figures: `--plot` redraws from the finished directory (the same as `uavplan plot DIR`).
   bool plot = false;
@@ -146,7 +146,9 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
   cmd->add_option("--time-step", options->time_step_s, "simulation step, seconds (default 0.5)");
   cmd->add_option("--local-budget", options->local_budget_s,
-                  "wall-clock budget of one local replanning call, seconds (default 0.05)");
+                  "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
+                  "earlier on stall, so results do not depend on the load; smaller values bound "
+                  "latency harder but can cut DE short)");
   cmd->add_flag("--plot", options->plot,
                 "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
   cmd->add_flag("--no-global-fallback", options->no_fallback,

@@ -42,8 +42,11 @@ struct SimulationOptions {
   /// remaining plan than this fraction of the remaining plan's length, although the plan
   /// stays feasible.
   double exposure_threshold_fraction = 0.05;
-  /// Wall-clock budget handed to the local replanner per attempt, seconds.
-  double local_time_budget_s = 0.05;
+  /// Wall-clock budget handed to the local replanner per attempt, seconds. A cap, not a
+  /// target: DE normally stops first on stall or convergence (tens of milliseconds on the
+  /// paper scenes), so the same seed gives the same detour whatever the machine's load. A
+  /// tighter budget trades that reproducibility for a hard latency bound.
+  double local_time_budget_s = 1.0;
   /// Local goals tried, each one waypoint farther than the last, before giving up locally.
   std::size_t max_local_goal_tries = 4;
   /// A local goal must lie this far (horizontally) outside the new obstacle's footprint;
