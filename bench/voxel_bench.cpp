@@ -12,6 +12,7 @@
 #include "uavplan/io/moving_ai.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/planners/grid_astar.hpp"
 #include "uavplan/search/voxel_astar.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -73,7 +74,7 @@ BENCHMARK_CAPTURE(BM_VoxelAllScenarios, DA1, std::string("DA1"))
 /// = vertical cell, metres.
 void BM_GridAStarPaperMountain(benchmark::State& state) {
   const uavplan::Scenario scene = uavplan::builtin_paper_mountain();
-  const uavplan::EquivalentDigitalMap map(scene.map);
+  const uavplan::EquivalentDigitalMap map = uavplan::planning_map(scene);
   const uavplan::TrajectoryValidator validator(map, scene.vehicle);
   const uavplan::CostModel cost(map, scene.cost);
   const uavplan::PlanningProblem problem{

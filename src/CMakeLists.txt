@@ -13,6 +13,6 @@ target_link_libraries(uavplan
   PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.
-foreach(component core map vehicle cost search planners local sim scenario io plot)
+foreach(component core path map vehicle cost search planners local sim scenario io plot)
   add_subdirectory(${component})
 endforeach()

@@ -1,5 +1,6 @@
 // `uavplan check [SCENARIO] TRAJECTORY.csv`: judges any trajectory file with the one
 // validator (SPEC §4). Exit 0 when feasible, 1 when not, 2 on bad input.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,7 @@
 
 #include "command.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
@@ -29,6 +31,7 @@ struct CheckOptions {
   std::string second;  // TRAJECTORY
   std::string json_path;
   bool with_events = false;
+  std::string model = "auto";
 };
 
 std::string fixed(double v, int decimals = 1) {
@@ -49,8 +52,15 @@ std::string describe_amount(const Violation& v, const VehicleLimits& limits) {
              fixed(limits.min_leg_length_m) + " m)";
     case ViolationKind::MaxRange: return "path is " + fixed(v.amount) + " m longer than l_max";
     case ViolationKind::Clearance:
-      return fixed(v.amount) + " m short of the " + fixed(limits.min_clearance_m) +
-             " m clearance above the equivalent height";
+      return fixed(v.amount) + " m short of the required clearance above the equivalent height "
+             "(h_min " + fixed(limits.min_clearance_m) + " m)";
+    case ViolationKind::LateralClearance:
+      return "an obstacle " + fixed(v.amount) + " m inside the lateral margin (" +
+             fixed(limits.min_lateral_clearance_m) + " m)";
+    case ViolationKind::TurnRadius:
+      return "leg " + fixed(v.amount) + " m too short to hold the turn arcs at its ends";
+    case ViolationKind::PitchRadius:
+      return "leg " + fixed(v.amount) + " m too short to hold its pitch transitions";
     case ViolationKind::Turn:
       return "turn exceeds the " + fixed(limits.max_turn_rad * rad_to_deg) + " deg limit by " +
              fixed(v.amount * rad_to_deg, 2) + " deg";
@@ -70,26 +80,44 @@ void run_check(const CheckOptions& options, CommandContext& context) {
 
   const Scenario s = load_scenario_argument(scenario_argument);
   const Trajectory trajectory = read_trajectory_csv(trajectory_path);
-  EquivalentDigitalMap map(s.map);
+  PathModel model = PathModel::Flyable;
+  if (options.model == "flown") {
+    model = PathModel::Polyline;
+  } else if (options.model == "auto") {
+    const auto& cols = trajectory.extra_columns;
+    if (std::find(cols.begin(), cols.end(), "t") != cols.end()) model = PathModel::Polyline;
+  } else if (options.model != "plan") {
+    throw InputError("", "--model", "must be plan, flown or auto, got '" + options.model + "'");
+  }
+  EquivalentDigitalMap map(s.map, TrajectoryValidator::required_lateral_margin_m(s.vehicle, model));
   if (options.with_events) {
     for (const PopUpEvent& e : s.events) {
       if (e.threat) map.add_threat(*e.threat);
       if (e.no_fly_zone) map.add_no_fly_zone(*e.no_fly_zone);
     }
   }
-  const TrajectoryValidator validator(map, s.vehicle);
+  const TrajectoryValidator validator(map, s.vehicle, {model});
   const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
-  const ValidationReport report = validator.validate(trajectory.points, l_max);
-  const CostBreakdown cost = CostModel(map, s.cost).evaluate(trajectory.points);
+  const FlyablePath path = validator.path_of(trajectory.points);
+  ValidationReport report = validator.validate(path, l_max);
+  // A flown track's samples are not waypoints: eq. 3 does not apply to them.
+  if (model == PathModel::Polyline) {
+    std::erase_if(report.violations, [](const Violation& v) { return v.kind == ViolationKind::MinLegLength; });
+  }
+  const CostBreakdown cost = CostModel(map, s.cost).evaluate(path);
 
   std::ostream& out = std::cout;
   out << "scenario:      " << s.name << " (" << s.source << ")"
       << (options.with_events ? ", with every pop-up event fused in" : "") << '\n';
-  out << "trajectory:    " << trajectory_path << " (" << trajectory.size() << " waypoints)\n";
+  out << "trajectory:    " << trajectory_path << " (" << trajectory.size()
+      << (model == PathModel::Flyable ? " waypoints, certified as the flyable path along them with the "
+                                        "tracking tolerance)\n"
+                                      : " samples of a flown track, judged with the bare limits)\n");
   out << "length:        " << fixed(report.length_m) << " m (l_max " << fixed(l_max) << " m)\n";
   if (std::isfinite(report.min_clearance_m)) {
     out << "min clearance: " << fixed(report.min_clearance_m) << " m (h_min "
-        << fixed(s.vehicle.min_clearance_m) << " m)\n";
+        << fixed(s.vehicle.min_clearance_m) << " m, lateral margin " << fixed(map.lateral_margin_m())
+        << " m)\n";
   }
   out << "cost:          J " << fixed(cost.total) << " (length " << fixed(cost.length_m)
       << " m, exposure " << fixed(cost.exposure_m) << " m)\n";
@@ -112,6 +140,7 @@ void run_check(const CheckOptions& options, CommandContext& context) {
                                 {"trajectory", trajectory_path},
                                 {"waypoints", trajectory.size()},
                                 {"with_events", options.with_events},
+                                {"model", model == PathModel::Flyable ? "plan" : "flown"},
                                 {"verdict", to_json(report)},
                                 {"cost", to_json(cost)}};
     write_file_atomically(options.json_path, doc.dump(2) + "\n");
@@ -134,6 +163,10 @@ void add_check_command(CLI::App& app, CommandContext& context) {
       ->required();
   cmd->add_option("TRAJECTORY", options->second, "trajectory CSV file");
   cmd->add_option("--json", options->json_path, "also write the verdict as JSON to this file");
+  cmd->add_option("--model", options->model,
+                  "plan: waypoints, certified as the flyable path along them (fillets, pitch "
+                  "transitions, tracking tolerance); flown: samples of a flown track, judged as a "
+                  "polyline with the bare limits; auto (default): flown when the CSV has a 't' column");
   cmd->add_flag("--with-events", options->with_events,
                 "judge against the map with every pop-up threat and no-fly zone fused in");
   cmd->callback([options, &context] { run_check(*options, context); });

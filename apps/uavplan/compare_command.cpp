@@ -13,6 +13,7 @@
 
 #include "command.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
@@ -258,7 +259,7 @@ int run_compare(const CompareOptions& options, const std::string& command) {
   std::vector<Row> rows;
   bool all_ok = true;
   for (const Scenario& scene : scenes) {
-    const EquivalentDigitalMap map(scene.map);
+    const EquivalentDigitalMap map = planning_map(scene);
     std::vector<MissionRun> plotted;
     for (const Method& method : table2_methods()) {
       Row row;

@@ -10,6 +10,7 @@
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/io/mission_export.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan::cli {
@@ -27,7 +28,7 @@ void run_map(const MapOptions& options) {
   const Scenario scenario = load_scenario_argument(options.scenario);
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';
-  EquivalentDigitalMap map(scenario.map);
+  EquivalentDigitalMap map = planning_map(scenario);
   if (options.with_events) {
     for (const auto& event : scenario.events) {
       if (event.threat) map.add_threat(*event.threat);

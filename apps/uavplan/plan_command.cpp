@@ -16,6 +16,7 @@
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/atomic_file.hpp"
@@ -120,7 +121,7 @@ int run_plan(const PlanCommandOptions& o) {
     throw InputError(dir.string(), "--out", "cannot create the output directory" +
                                                 (ec ? ": " + ec.message() : std::string()));
   }
-  const EquivalentDigitalMap map(scenario.map);
+  const EquivalentDigitalMap map = planning_map(scenario);
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
   const PlanningProblem problem{map,           scenario.vehicle,

@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
@@ -70,7 +71,7 @@ void print_events(std::ostream& out, const Scenario& s) {
 
 void run_validate(const std::string& argument) {
   const Scenario s = load_scenario_argument(argument);
-  const EquivalentDigitalMap map(s.map);
+  const EquivalentDigitalMap map = planning_map(s);
   const TrajectoryValidator validator(map, s.vehicle);
   std::ostream& out = std::cout;
 

@@ -9,7 +9,7 @@ It is deterministic (fixed seed), so regenerating without edits gives the same f
 import random
 
 PITCH = 200.0      # block pitch, metres (street grid)
-BLOCK = 150.0      # block footprint side, metres (streets 50 m wide)
+BLOCK = 120.0      # block footprint side, metres (streets 80 m wide)
 COLS, ROWS = 25, 15  # 5 km x 3 km
 START = (300.0, 300.0)
 GOAL = (4500.0, 2300.0)
@@ -47,10 +47,12 @@ def main():
 # are (300 m, 300 m) and (4500 m, 2300 m) and the new no-fly zone at (40, 15) is at
 # (4000 m, 1500 m). Vertically 1 paper unit = 20 m: the start at z 3 is 60 m and the goal
 # at z 5 is 100 m above the flat ground (the datum, 0 m).
-# Layout: a street grid of 150 m x 150 m blocks with 50 m streets (200 m pitch); low and
-# mid-rise blocks (12-130 m) can be overflown below the 180 m ceiling with the 40 m
-# clearance, towers (190-300 m) cannot. A porous downtown of towers lies across the
-# straight start-goal line and a solid district of towers (whole 200 m plots, no streets,
+# Layout: a street grid of 120 m x 120 m blocks with 80 m streets (200 m pitch); low and
+# mid-rise blocks (12-130 m) can be overflown below the 200 m ceiling with the 40 m
+# clearance, towers (190-300 m) cannot. The vehicle keeps 20 m laterally from every wall
+# (vehicle.min_lateral_clearance_m, SPEC 4.1) plus its 5 m tracking tolerance, so a street
+# between two walls taller than the flight level leaves a 30 m wide corridor. A porous
+# downtown of towers lies across the straight start-goal line and a solid district of towers (whole 200 m plots, no streets,
 # up to the north edge of the map) stands west of the goal and another fills the south-east
 # corner, so the path weaves through or around them and reaches the goal through the gap
 # between the two districts, where the no-fly zone declared in flight cuts it.
@@ -58,8 +60,8 @@ def main():
 format_version: 1
 name: paper-urban
 description: >-
-  Paper scene 2: a 5 km x 3 km city on flat ground, street grid with overflyable blocks
-  and towers above the 180 m ceiling; a circular no-fly zone (radius 350 m) at
+  Paper scene 2: a 5 km x 3 km city on flat ground, street grid (80 m streets) with
+  overflyable blocks and towers above the 200 m ceiling; a circular no-fly zone (radius 350 m) at
   (4000 m, 1500 m) is broadcast 150 s into the flight.
 seed: 2
 # Arbitrary but plausible: central Frankfurt am Main (exporters only).
@@ -95,7 +97,7 @@ vehicle:
   min_clearance_m: 40
   max_turn_deg: 60
   max_climb_deg: 30
-  ceiling: {reference: above_datum, value_m: 180}
+  ceiling: {reference: above_datum, value_m: 200}
   sensor_range_m: 400
   max_yaw_rate_deg_s: 30
   max_pitch_rate_deg_s: 20

@@ -5,21 +5,51 @@
 
 namespace uavplan {
 
-CostModel::CostModel(const MapQuery& map, CostWeights weights)
-    : map_(map), weights_(weights), step_m_(map.resolution_m() * 0.5) {}
+namespace {
+
+/// Adaptive Simpson on [a, b] of f, with the classic Richardson correction.
+template <class F>
+double simpson(F& f, double a, double fa, double m, double fm, double b, double fb, double whole,
+               double tol, int depth) {
+  const double lm = 0.5 * (a + m);
+  const double rm = 0.5 * (m + b);
+  const double flm = f(lm);
+  const double frm = f(rm);
+  const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+  const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+  const double delta = left + right - whole;
+  if (depth <= 0 || std::abs(delta) <= 15.0 * tol) return left + right + delta / 15.0;
+  return simpson(f, a, fa, lm, flm, m, fm, left, 0.5 * tol, depth - 1) +
+         simpson(f, m, fm, rm, frm, b, fb, right, 0.5 * tol, depth - 1);
+}
+
+template <class F>
+double integrate(F&& f, double tol) {
+  const double fa = f(0.0), fm = f(0.5), fb = f(1.0);
+  const double whole = (fa + 4.0 * fm + fb) / 6.0;
+  return simpson(f, 0.0, fa, 0.5, fm, 1.0, fb, whole, tol, 20);
+}
+
+}  // namespace
+
+CostModel::CostModel(const MapQuery& map, CostWeights weights) : map_(map), weights_(weights) {}
 
 double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
-  if (len <= 0.0) return 0.0;
-  // Capped like the validator's sampling: an absurd segment must not overflow the count.
-  const auto n = static_cast<std::size_t>(std::min(std::ceil(len / step_m_), 1.0e6));
-  const double h = len / double(n);
-  double sum = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = (double(k) + 0.5) / double(n);
-    sum += map_.threat_probability(a + t * (b - a));
-  }
-  return sum * h;
+  if (!(len > 0.0) || !std::isfinite(len)) return 0.0;
+  const Vec3 d = b - a;
+  auto p = [&](double u) { return map_.threat_probability(a + u * d); };
+  return len * integrate(p, exposure_tolerance_m / len);
+}
+
+double CostModel::piece_exposure_m(const PathPiece& piece) const {
+  const double h = piece.horizontal_length_m;
+  auto dp = [&](double u) {
+    // p times the 3D length element |dP/du|.
+    return map_.threat_probability(piece.at(u)) * std::hypot(h, piece.z.slope(u));
+  };
+  if (!(piece.length_m() > 0.0)) return 0.0;
+  return integrate(dp, exposure_tolerance_m);
 }
 
 double CostModel::segment_cost(const Vec3& a, const Vec3& b) const {
@@ -33,6 +63,14 @@ CostBreakdown CostModel::evaluate(std::span<const Vec3> points) const {
     c.length_m += (points[i] - points[i - 1]).norm();
     c.exposure_m += segment_exposure_m(points[i - 1], points[i]);
   }
+  c.total = weights_.length * c.length_m + weights_.exposure * c.exposure_m;
+  return c;
+}
+
+CostBreakdown CostModel::evaluate(const FlyablePath& path) const {
+  CostBreakdown c;
+  c.length_m = path.length_m();
+  for (const PathPiece& p : path.pieces) c.exposure_m += piece_exposure_m(p);
   c.total = weights_.length * c.length_m + weights_.exposure * c.exposure_m;
   return c;
 }

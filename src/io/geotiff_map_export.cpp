@@ -36,6 +36,7 @@ const char* band_name(int band) {
     case MapBand::ThreatHeight: return "threat_height_m";
     case MapBand::ThreatProbability: return "threat_probability";
     case MapBand::NoFlyMask: return "no_fly_mask";
+    case MapBand::ClearanceFloor: return "clearance_floor_m";
   }
   return "";
 }
@@ -51,6 +52,7 @@ float band_value(const EquivalentDigitalMap& map, int band, double x, double y) 
       for (const auto& zone : map.spec().no_fly_zones)
         if (zone.contains_horizontal(Vec2(x, y))) return 1.0f;
       return 0.0f;
+    case MapBand::ClearanceFloor: return static_cast<float>(map.clearance_floor_m(x, y));
   }
   return 0.0f;
 }
@@ -60,7 +62,8 @@ void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayo
   for (int band = 1; band <= map_band_count; ++band) {
     GDALRasterBand* raster = ds.GetRasterBand(band);
     raster->SetDescription(band_name(band));
-    if (band <= static_cast<int>(MapBand::ThreatHeight)) raster->SetUnitType("m");
+    if (band <= static_cast<int>(MapBand::ThreatHeight) || band == static_cast<int>(MapBand::ClearanceFloor))
+      raster->SetUnitType("m");
     for (std::size_t row = 0; row < layout.rows; ++row) {
       const double y = layout.centre_y_m(row);
       for (std::size_t col = 0; col < layout.columns; ++col)

@@ -456,7 +456,8 @@ Ceiling read_ceiling(const Reader& r, const YAML::Node& n, const std::string& pa
 VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::string& path) {
   r.expect_map(n, path, {"speed_mps", "min_leg_length_m", "max_range_m", "max_range_factor",
                          "min_clearance_m", "max_turn_deg", "max_climb_deg", "ceiling",
-                         "sensor_range_m", "max_yaw_rate_deg_s", "max_pitch_rate_deg_s"});
+                         "sensor_range_m", "max_yaw_rate_deg_s", "max_pitch_rate_deg_s",
+                         "min_lateral_clearance_m", "tracking_tolerance_m", "planning_rate_fraction"});
   VehicleLimits v;
   v.speed_mps = r.positive_or(n, path, "speed_mps", v.speed_mps);
   v.min_leg_length_m = r.positive_or(n, path, "min_leg_length_m", v.min_leg_length_m);
@@ -474,6 +475,22 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
     v.min_clearance_m =
         r.check_non_negative(r.number(n["min_clearance_m"], join(path, "min_clearance_m")),
                              join(path, "min_clearance_m"));
+  }
+  const auto bounded_length = [&](const char* field, double fallback, double max_m) {
+    if (!Reader::has(n, field)) return fallback;
+    const double value = r.check_non_negative(r.number(n[field], join(path, field)), join(path, field));
+    if (value > max_m) {
+      r.fail(join(path, field), "must be at most " + format_number(max_m) + " m, got " + format_number(value));
+    }
+    return value;
+  };
+  v.min_lateral_clearance_m =
+      bounded_length("min_lateral_clearance_m", v.min_lateral_clearance_m, 1000.0);
+  v.tracking_tolerance_m = bounded_length("tracking_tolerance_m", v.tracking_tolerance_m, 100.0);
+  v.planning_rate_fraction = r.number_or(n, path, "planning_rate_fraction", v.planning_rate_fraction);
+  if (!(v.planning_rate_fraction > 0.0 && v.planning_rate_fraction <= 1.0)) {
+    r.fail(join(path, "planning_rate_fraction"),
+           "must be in (0, 1], got " + format_number(v.planning_rate_fraction));
   }
   v.max_turn_rad = r.angle_deg(n, path, "max_turn_deg", v.max_turn_rad, 180.0);
   v.max_climb_rad = r.angle_deg(n, path, "max_climb_deg", v.max_climb_rad, 90.0);
@@ -570,21 +587,32 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
            format_number(b.y_max_m) + "]";
   }
   const VehicleLimits& v = validator.limits();
+  const double allowance = validator.band_allowance_m();
+  const std::string less_allowance =
+      allowance > 0.0 ? " less the tracking tolerance of " + format_number(allowance) + " m" : "";
   const double ground = map.ground_height_m(p.x(), p.y());
-  if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m) {
+  if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m - allowance) {
     return "altitude " + format_number(p.z()) + " m is above the ceiling of " +
-           format_number(v.ceiling.value_m) + " m above the datum";
+           format_number(v.ceiling.value_m) + " m above the datum" + less_allowance;
   }
-  if (v.ceiling.reference == Ceiling::Reference::AboveGround && p.z() - ground > v.ceiling.value_m) {
+  if (v.ceiling.reference == Ceiling::Reference::AboveGround &&
+      p.z() - ground > v.ceiling.value_m - allowance) {
     return "altitude " + format_number(p.z() - ground) + " m above ground is above the ceiling of " +
-           format_number(v.ceiling.value_m) + " m above ground";
+           format_number(v.ceiling.value_m) + " m above ground" + less_allowance;
   }
-  if (const NoFlyZone* zone = map.no_fly_zone_at(p)) {
-    return "position " + locate(p) + " is inside no-fly zone '" + zone->name + "'";
+  const double margin = map.lateral_margin_m();
+  if (const NoFlyZone* zone = map.no_fly_zone_at(p, allowance)) {
+    if (zone->contains(p)) return "position " + locate(p) + " is inside no-fly zone '" + zone->name + "'";
+    return "position " + locate(p) + " is within " + format_number(margin) + " m of no-fly zone '" +
+           zone->name + "' (vehicle.min_lateral_clearance_m plus the tracking tolerance)";
   }
+  const double need = validator.required_clearance_m();
+  const std::string need_text =
+      "; vehicle.min_clearance_m" + std::string(allowance > 0.0 ? " plus the tracking tolerance" : "") +
+      " requires " + format_number(need) + " m";
   const double obstacle = map.obstacle_height_m(p.x(), p.y());
   const double clearance = p.z() - obstacle;
-  if (clearance < v.min_clearance_m) {
+  if (clearance < need) {
     // Name what the point is too close to: whichever layer sets the equivalent height.
     std::string what = "the terrain (ground " + format_number(ground) + " m)";
     const auto building = map.building_height_m(p.x(), p.y());
@@ -598,8 +626,15 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
       what = "the threat field (equivalent height " + format_number(obstacle) + " m)";
     }
     const std::string relation = clearance < 0.0 ? " is below " : " is only " + format_number(clearance) + " m above ";
-    return "altitude " + format_number(p.z()) + " m" + relation + what +
-           "; vehicle.min_clearance_m requires " + format_number(v.min_clearance_m) + " m";
+    return "altitude " + format_number(p.z()) + " m" + relation + what + need_text;
+  }
+  const double floor = map.clearance_floor_m(p.x(), p.y());
+  if (p.z() - floor < need) {
+    const double distance = map.obstacle_distance_m(p, p.z() - need, margin);
+    return "position " + locate(p) + " is " + format_number(distance) +
+           " m horizontally from an obstacle reaching " + format_number(floor) +
+           " m; the lateral margin (vehicle.min_lateral_clearance_m plus the tracking tolerance) is " +
+           format_number(margin) + " m";
   }
   return "position " + locate(p) + " fails the validator's point check";
 }
@@ -607,7 +642,7 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
 void check_consistency(const Reader& r, const Scenario& s) {
   std::optional<EquivalentDigitalMap> map;
   try {
-    map.emplace(s.map);
+    map.emplace(s.map, s.vehicle.certified_lateral_margin_m());
   } catch (const std::bad_alloc&) {
     r.fail("map", "not enough memory to build the map grid");
   } catch (const std::invalid_argument& e) {

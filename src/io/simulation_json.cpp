@@ -22,7 +22,20 @@ nlohmann::json to_json(const DetectionRecord& r) {
           {"distance_m", r.distance_m},
           {"action", r.action},
           {"added_exposure_m", r.added_exposure_m},
-          {"violations_on_remaining_plan", r.violations}};
+          {"violations_on_remaining_plan", r.violations},
+          {"no_reaction_distance", r.no_reaction_distance}};
+}
+
+nlohmann::json to_json(const ContingencyRecord& r) {
+  nlohmann::json out = {{"time_s", r.time_s},
+                        {"position", point(r.position)},
+                        {"action", r.action},
+                        {"reason", r.reason}};
+  if (r.radius_m > 0.0) {
+    out["hold_centre"] = point(r.centre);
+    out["hold_radius_m"] = r.radius_m;
+  }
+  return out;
 }
 
 nlohmann::json to_json(const ReplanAttempt& a) {
@@ -69,7 +82,9 @@ nlohmann::json simulation_events_json(const SimulationResult& result) {
   for (const auto& d : result.detections) detections.push_back(to_json(d));
   nlohmann::json replans = nlohmann::json::array();
   for (const auto& r : result.replans) replans.push_back(to_json(r));
-  return {{"detections", detections}, {"replans", replans}};
+  nlohmann::json contingencies = nlohmann::json::array();
+  for (const auto& c : result.contingencies) contingencies.push_back(to_json(c));
+  return {{"detections", detections}, {"replans", replans}, {"contingencies", contingencies}};
 }
 
 ReplanStatistics replan_statistics(const SimulationResult& result) {
@@ -109,6 +124,9 @@ nlohmann::json simulation_summary_json(const SimulationResult& r) {
   return {{"status", std::string(to_string(r.status))},
           {"reason", r.reason},
           {"success", r.success()},
+          {"safe", r.safe()},
+          {"unavoidable_event", r.had_unavoidable_event()},
+          {"contingency", r.contingencies.empty() ? std::string("none") : r.contingencies.back().action},
           {"flight_time_s", r.flight_time_s},
           {"max_range_m", r.max_range_m},
           {"flown",

@@ -56,7 +56,8 @@ class DetourFitness {
  public:
   DetourFitness(const LocalProblem& p, const ChordFrame& frame, const DeLocalReplannerOptions& o)
       : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
-        points_(frame.waypoints + 4) {
+        radii_(p.validator.radii()), clearance_m_(p.validator.required_clearance_m()),
+        allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4) {
     step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
     exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
     weight_ = o.penalty_weight;
@@ -85,11 +86,21 @@ class DetourFitness {
       const double climb = TrajectoryValidator::climb_angle_rad(a, b);
       violation += angle_m_ * std::max(0.0, climb - limits_.max_climb_rad);
     }
-    // Turns at local_start .. local_goal: the two joins with the reference included.
+    // Turns at local_start .. local_goal, the two joins with the reference included, and
+    // what the flyable path adds there (SPEC §4.1): the fillet and pitch transition must
+    // fit in half of each leg, and the fillet's middle (the point that cuts the corner
+    // most) must clear the floor.
     for (std::size_t i = 1; i <= n; ++i) {
-      const double turn =
-          TrajectoryValidator::turn_angle_rad(points_[i - 1], points_[i], points_[i + 1]);
+      const Vec3& a = points_[i - 1];
+      const Vec3& b = points_[i];
+      const Vec3& c = points_[i + 1];
+      const double turn = TrajectoryValidator::turn_angle_rad(a, b, c);
       violation += angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
+      const CornerExtent e = corner_extent(a, b, c, radii_);
+      const double half = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(),
+                                         (horizontal(c) - horizontal(b)).norm());
+      violation += std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
+      violation += fillet_deficit(a, b, c, e);
     }
     violation += std::max(0.0, length - p_.max_length_m);
     // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact.
@@ -99,7 +110,7 @@ class DetourFitness {
       violation += std::max({box.x_min_m - q.x(), 0.0, q.x() - box.x_max_m});
       violation += std::max({box.y_min_m - q.y(), 0.0, q.y() - box.y_max_m});
       if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum) {
-        violation += std::max(0.0, q.z() - limits_.ceiling.value_m);
+        violation += std::max(0.0, q.z() - (limits_.ceiling.value_m - allowance_m_));
       }
     }
     double fitness = w.length * length + penalty(violation);
@@ -131,16 +142,33 @@ class DetourFitness {
     const bool exposure_counts = p_.cost.weights().exposure != 0.0;
     for (std::size_t k = 0; k < samples; ++k) {
       const Vec3 q = a + (double(k) / double(cells)) * (b - a);
-      const double gap = q.z() - map_.obstacle_height_m(q.x(), q.y());
+      const double gap = q.z() - map_.clearance_floor_m(q.x(), q.y());
       // Integrated deficit in units of one sample step: depth and extent both count.
-      violation += std::max(0.0, limits_.min_clearance_m + margin_m_ - gap) * ds / step_m_;
-      if (map_.no_fly_zone_at(q) != nullptr) violation += ds;
+      violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
+      if (map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
       if (above_ground) {
         violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -
-                                       limits_.ceiling.value_m);
+                                       (limits_.ceiling.value_m - allowance_m_));
       }
     }
     if (exposure_counts) exposure += leg_exposure(a, b, len);
+  }
+
+  /// Clearance deficit at the middle of the fillet at b, where the flown arc is farthest
+  /// inside the corner, at the altitude of the pitch transition there.
+  double fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const {
+    if (e.tangent_m <= 0.0) return 0.0;
+    const Vec2 d_in = (horizontal(b) - horizontal(a)).normalized();
+    const Vec2 d_out = (horizontal(c) - horizontal(b)).normalized();
+    const Vec2 inside = d_out - d_in;
+    if (inside.norm() < 1e-9) return 0.0;
+    const double half_turn = 0.5 * std::abs(e.turn_rad);
+    const double radius = e.tangent_m / std::tan(half_turn);
+    const Vec2 mid = horizontal(b) + radius * (1.0 / std::cos(half_turn) - 1.0) * inside.normalized();
+    const double g_in = (b.z() - a.z()) / std::max((horizontal(b) - horizontal(a)).norm(), 1e-9);
+    const double g_out = (c.z() - b.z()) / std::max((horizontal(c) - horizontal(b)).norm(), 1e-9);
+    const double z = b.z() + 0.25 * e.transition_m * (g_out - g_in);
+    return std::max(0.0, clearance_m_ + margin_m_ - (z - map_.clearance_floor_m(mid.x(), mid.y())));
   }
 
   /// Midpoint rule at the exposure step, as the cost model integrates (at its own step).
@@ -157,6 +185,9 @@ class DetourFitness {
   const ChordFrame& frame_;
   const VehicleLimits& limits_;
   const MapQuery& map_;
+  TurnRadii radii_;
+  double clearance_m_;
+  double allowance_m_;
   std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
   double step_m_ = 100.0;
   double exposure_step_m_ = 400.0;
@@ -185,7 +216,8 @@ struct Box {
 Box offset_box(const LocalProblem& p, const DeLocalReplannerOptions& o) {
   Box b;
   const double chord = (horizontal(p.local_goal) - horizontal(p.local_start)).norm();
-  b.lateral = o.lateral_bound_m > 0.0 ? o.lateral_bound_m : std::clamp(0.6 * chord, 1000.0, 6000.0);
+  b.lateral = (o.lateral_bound_m > 0.0 ? o.lateral_bound_m : std::clamp(0.6 * chord, 1000.0, 6000.0)) *
+              std::max(1.0, p.window_scale);
   const Ceiling& c = p.validator.limits().ceiling;
   if (o.climb_bound_m > 0.0) {
     b.up = o.climb_bound_m;
@@ -367,7 +399,7 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   if (auto why = local_detail::invalid_problem_reason(problem)) {
     result.status = LocalStatus::InvalidProblem;
     result.reason = *why;
-    result.verdict = problem.validator.validate({}, std::nullopt);  // too few points: not feasible
+    result.verdict = problem.validator.validate(std::span<const Vec3>{}, std::nullopt);  // too few points: not feasible
     result.wall_time_s = seconds_since(t0);
     return result;
   }

@@ -37,7 +37,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
   auto finish = [&] {
     // No detour still gets the validator's verdict (too few points), never an empty
     // report that would read as feasible.
-    if (result.detour.empty()) result.verdict = problem.validator.validate({}, std::nullopt);
+    if (result.detour.empty()) result.verdict = problem.validator.validate(std::span<const Vec3>{}, std::nullopt);
     result.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;

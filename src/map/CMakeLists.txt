@@ -1,8 +1,10 @@
 target_sources(uavplan PRIVATE
   analytic_terrain.cpp
   equivalent_digital_map.cpp
+  grid_dilation.cpp
   height_grid.cpp
   no_fly_zone.cpp
   polygon.cpp
+  shape_intervals.cpp
   threat.cpp
   voxel_map.cpp)

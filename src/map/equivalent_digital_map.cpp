@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "uavplan/map/analytic_terrain.hpp"
+#include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/polygon.hpp"
+#include "uavplan/map/shape_intervals.hpp"
 
 namespace uavplan {
 
@@ -16,7 +19,7 @@ namespace {
 // below any clearance that matters and would otherwise make every threat touch every cell.
 constexpr double threat_cutoff_m = 0.5;
 
-void check_spec(const MapSpec& spec) {
+void check_spec(const MapSpec& spec, double margin_m) {
   const MapBounds& b = spec.bounds;
   if (!(std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) &&
         std::isfinite(b.y_max_m)) ||
@@ -28,6 +31,10 @@ void check_spec(const MapSpec& spec) {
   }
   if (!(spec.horizontal_unit_m > 0.0) || !std::isfinite(spec.horizontal_unit_m)) {
     throw std::invalid_argument("horizontal unit must be a positive finite number");
+  }
+  if (!(margin_m >= 0.0 && margin_m <= EquivalentDigitalMap::max_lateral_margin_m)) {
+    throw std::invalid_argument("lateral margin must be in [0, " +
+                                std::to_string(EquivalentDigitalMap::max_lateral_margin_m) + "] m");
   }
   const double nodes = HeightGrid::node_count(b, spec.resolution_m);
   if (nodes > EquivalentDigitalMap::max_grid_nodes) {
@@ -42,19 +49,51 @@ MapBounds unite(const MapBounds& a, const MapBounds& b) {
           std::min(a.y_min_m, b.y_min_m), std::max(a.y_max_m, b.y_max_m)};
 }
 
+MapBounds grow(const MapBounds& b, double m) {
+  return {b.x_min_m - m, b.x_max_m + m, b.y_min_m - m, b.y_max_m + m};
+}
+
+bool overlap(const MapBounds& a, const MapBounds& b) {
+  return a.x_min_m <= b.x_max_m && b.x_min_m <= a.x_max_m && a.y_min_m <= b.y_max_m &&
+         b.y_min_m <= a.y_max_m;
+}
+
+MapBounds threat_box(const Threat& threat, double unit_m) {
+  const Vec2 half = threat.support_half_extent_m(threat_cutoff_m, unit_m);
+  return {threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(), threat.y_m + half.y()};
+}
+
+bool zone_holds_horizontally(const NoFlyZone& z, const Vec2& p, double margin_m) {
+  if (z.shape == NoFlyZone::Shape::Circle) {
+    const double r = z.radius_m + margin_m;
+    return (p - z.centre).squaredNorm() <= r * r;
+  }
+  return distance_to_polygon(p, z.polygon) <= margin_m;
+}
+
 }  // namespace
 
-EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec)
-    : spec_(std::move(spec)) {
-  check_spec(spec_);
+EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m)
+    : spec_(std::move(spec)), margin_m_(lateral_margin_m) {
+  check_spec(spec_, margin_m_);
   const AnalyticTerrain terrain(spec_.base_terrain, spec_.peaks, spec_.horizontal_unit_m);
   build_ground(terrain);
 }
 
-EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground)
-    : spec_(std::move(spec)) {
-  check_spec(spec_);
+EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground,
+                                           double lateral_margin_m)
+    : spec_(std::move(spec)), margin_m_(lateral_margin_m) {
+  check_spec(spec_, margin_m_);
   build_ground(ground);
+}
+
+EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_margin_m) const {
+  check_spec(spec_, lateral_margin_m);
+  EquivalentDigitalMap out = *this;
+  out.margin_m_ = lateral_margin_m;
+  out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
+  out.index_buildings();
+  return out;
 }
 
 void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
@@ -67,15 +106,13 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   threat_field_ = HeightGrid(spec_.bounds, spec_.resolution_m, 0.0);
   fused_ = ground_;
   for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);
+  floor_ = dilate_height_grid(fused_, margin_m_);
   index_buildings();
 }
 
 void EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
-  const Vec2 half = threat.support_half_extent_m(threat_cutoff_m, spec_.horizontal_unit_m);
-  const MapBounds box{threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(),
-                      threat.y_m + half.y()};
   std::size_t i0, i1, j0, j1;
-  threat_field_.node_range(box, i0, i1, j0, j1);
+  threat_field_.node_range(threat_box(threat, spec_.horizontal_unit_m), i0, i1, j0, j1);
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
       const double f = threat.height_m(threat_field_.node_x_m(i), threat_field_.node_y_m(j),
@@ -87,25 +124,27 @@ void EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
   }
 }
 
+void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1,
+                                       std::size_t& r0, std::size_t& r1) const noexcept {
+  const MapBounds& b = spec_.bounds;
+  auto cell = [&](double v, double origin, std::size_t count) {
+    return static_cast<std::size_t>(
+        std::clamp(std::floor((v - origin) / bucket_size_m_), 0.0, double(count - 1)));
+  };
+  c0 = cell(box.x_min_m, b.x_min_m, bucket_columns_);
+  c1 = cell(box.x_max_m, b.x_min_m, bucket_columns_);
+  r0 = cell(box.y_min_m, b.y_min_m, bucket_rows_);
+  r1 = cell(box.y_max_m, b.y_min_m, bucket_rows_);
+}
+
 void EquivalentDigitalMap::index_buildings() {
   const MapBounds& b = spec_.bounds;
   bucket_size_m_ = std::max(spec_.resolution_m, std::max(b.width_m(), b.depth_m()) / 128.0);
   bucket_columns_ = static_cast<std::size_t>(std::ceil(b.width_m() / bucket_size_m_)) + 1;
   bucket_rows_ = static_cast<std::size_t>(std::ceil(b.depth_m() / bucket_size_m_)) + 1;
   building_boxes_.clear();
-  for (const Building& bd : spec_.buildings) building_boxes_.push_back(polygon_bounds(bd.footprint));
+  for (const Building& bd : spec_.buildings) building_boxes_.push_back(grow(polygon_bounds(bd.footprint), margin_m_));
 
-  auto bucket_span = [&](const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
-                         std::size_t& r1) {
-    auto cell = [&](double v, double origin, std::size_t count) {
-      return static_cast<std::size_t>(
-          std::clamp(std::floor((v - origin) / bucket_size_m_), 0.0, double(count - 1)));
-    };
-    c0 = cell(box.x_min_m, b.x_min_m, bucket_columns_);
-    c1 = cell(box.x_max_m, b.x_min_m, bucket_columns_);
-    r0 = cell(box.y_min_m, b.y_min_m, bucket_rows_);
-    r1 = cell(box.y_max_m, b.y_min_m, bucket_rows_);
-  };
   // Two passes (count, then fill) give a compact CSR layout with no per-bucket vectors.
   std::vector<std::uint32_t> counts(bucket_columns_ * bucket_rows_ + 1, 0);
   for (const MapBounds& box : building_boxes_) {
@@ -126,6 +165,29 @@ void EquivalentDigitalMap::index_buildings() {
   }
 }
 
+template <class F>
+void EquivalentDigitalMap::for_buildings_near(const MapBounds& box, F&& f) const {
+  if (building_boxes_.empty()) return;
+  std::size_t c0, c1, r0, r1;
+  bucket_span(box, c0, c1, r0, r1);
+  for (std::size_t r = r0; r <= r1; ++r) {
+    for (std::size_t c = c0; c <= c1; ++c) {
+      const std::size_t bucket = r * bucket_columns_ + c;
+      for (std::uint32_t k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
+        const std::uint32_t id = bucket_items_[k];
+        const MapBounds& bb = building_boxes_[id];
+        if (!overlap(bb, box)) continue;
+        // A building spans several buckets: visit it only in the first bucket the two
+        // boxes share, so it is seen once without a visited set.
+        std::size_t bc0, bc1, br0, br1;
+        bucket_span(bb, bc0, bc1, br0, br1);
+        if (c != std::max(c0, bc0) || r != std::max(r0, br0)) continue;
+        if (f(id)) return;
+      }
+    }
+  }
+}
+
 double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
   return ground_.bilinear(x_m, y_m);
 }
@@ -135,20 +197,13 @@ double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
 }
 
 std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double y_m) const {
-  if (building_boxes_.empty() || !spec_.bounds.contains(x_m, y_m)) return std::nullopt;
-  const auto c = static_cast<std::size_t>((x_m - spec_.bounds.x_min_m) / bucket_size_m_);
-  const auto r = static_cast<std::size_t>((y_m - spec_.bounds.y_min_m) / bucket_size_m_);
-  const std::size_t bucket = std::min(r, bucket_rows_ - 1) * bucket_columns_ +
-                             std::min(c, bucket_columns_ - 1);
   std::optional<double> top;
   const Vec2 p(x_m, y_m);
-  for (std::uint32_t k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
-    const std::uint32_t id = bucket_items_[k];
-    const MapBounds& box = building_boxes_[id];
-    if (!box.contains(x_m, y_m)) continue;
+  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (point_in_polygon(p, bd.footprint)) top = std::max(top.value_or(bd.height_m), bd.height_m);
-  }
+    return false;
+  });
   return top;
 }
 
@@ -156,6 +211,62 @@ double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
   const double h = fused_.bilinear(x_m, y_m);
   const auto building = building_height_m(x_m, y_m);
   return building ? std::max(h, *building) : h;
+}
+
+double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
+  double h = floor_.bilinear(x_m, y_m);
+  const Vec2 p(x_m, y_m);
+  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
+    const Building& bd = spec_.buildings[id];
+    if (bd.height_m > h && distance_to_polygon(p, bd.footprint) <= margin_m_) h = bd.height_m;
+    return false;
+  });
+  return h;
+}
+
+PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
+                                                     const PieceQuery& query) const {
+  return max_excess(piece, query, floor_, margin_m_);
+}
+
+PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece,
+                                                        const PieceQuery& query) const {
+  return max_excess(piece, query, fused_, 0.0);
+}
+
+PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const PieceQuery& query,
+                                               const HeightGrid& grid, double margin_m) const {
+  PieceExtremum best = grid.max_on_piece(piece, 1.0, -1.0, query);
+  if (best.value > query.decide_at || building_boxes_.empty()) return best;
+  PieceIntervals near;
+  for_buildings_near(piece.horizontal_bounds(), [&](std::uint32_t id) {
+    const Building& bd = spec_.buildings[id];
+    intervals_near_polygon(piece, bd.footprint, margin_m, near);
+    for (const auto& [u0, u1] : near) {
+      // Within the grown footprint the floor is the roof: the deepest point of the track
+      // there is where the altitude is lowest.
+      const double za = piece.z.at(u0);
+      const double zb = piece.z.at(u1);
+      double u = za <= zb ? u0 : u1;
+      double z_min = std::min(za, zb);
+      if (piece.z.c2 > 0.0) {
+        const double v = -piece.z.c1 / (2.0 * piece.z.c2);
+        if (v > u0 && v < u1 && piece.z.at(v) < z_min) {
+          u = v;
+          z_min = piece.z.at(v);
+        }
+      }
+      const double excess = bd.height_m - z_min;
+      if (excess > best.value) best = {excess, u, std::int64_t(id)};
+    }
+    return best.value > query.decide_at;
+  });
+  return best;
+}
+
+PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece,
+                                                            const PieceQuery& query) const {
+  return ground_.max_on_piece(piece, -1.0, 1.0, query);
 }
 
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
@@ -166,24 +277,48 @@ double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
   return 1.0 - safe;
 }
 
-const NoFlyZone* EquivalentDigitalMap::no_fly_zone_at(const Vec3& p) const {
+const NoFlyZone* EquivalentDigitalMap::no_fly_zone_at(const Vec3& p, double band_allowance_m) const {
   for (const NoFlyZone& z : spec_.no_fly_zones) {
-    if (z.contains(p)) return &z;
+    if (p.z() < z.floor_m - band_allowance_m || p.z() > z.ceiling_m + band_allowance_m) continue;
+    if (zone_holds_horizontally(z, horizontal(p), margin_m_)) return &z;
   }
   return nullptr;
+}
+
+double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, double search_m) const {
+  double best = search_m;
+  const Vec2 q = horizontal(p);
+  for_buildings_near(grow({q.x(), q.x(), q.y(), q.y()}, search_m), [&](std::uint32_t id) {
+    const Building& bd = spec_.buildings[id];
+    if (bd.height_m > level_m) best = std::min(best, distance_to_polygon(q, bd.footprint));
+    return false;
+  });
+  // The height field: rings out to the current best (a report, not a check).
+  constexpr int rings = 40;
+  constexpr int spokes = 72;
+  for (int k = 0; k <= rings; ++k) {
+    const double r = best * double(k) / rings;
+    bool hit = false;
+    for (int a = 0; a < (k == 0 ? 1 : spokes) && !hit; ++a) {
+      const double ang = 2.0 * std::numbers::pi * a / spokes;
+      hit = fused_.bilinear(q.x() + r * std::cos(ang), q.y() + r * std::sin(ang)) > level_m;
+    }
+    if (hit) return r;
+  }
+  return best;
 }
 
 void EquivalentDigitalMap::add_threat(const Threat& threat) {
   spec_.threats.push_back(threat);
   fuse_threat_into_grid(threat);
-  const Vec2 half = threat.support_half_extent_m(threat_cutoff_m, spec_.horizontal_unit_m);
-  mark_changed({threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(),
-                threat.y_m + half.y()});
+  const MapBounds box = threat_box(threat, spec_.horizontal_unit_m);
+  dilate_height_grid_region(fused_, margin_m_, box, floor_);
+  mark_changed(grow(box, margin_m_));
 }
 
 void EquivalentDigitalMap::add_no_fly_zone(const NoFlyZone& zone) {
   spec_.no_fly_zones.push_back(zone);
-  mark_changed(zone.footprint_bounds());
+  mark_changed(grow(zone.footprint_bounds(), margin_m_));
 }
 
 void EquivalentDigitalMap::mark_changed(const MapBounds& box) {

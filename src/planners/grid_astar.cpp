@@ -118,6 +118,26 @@ std::vector<Vec3> merge_collinear(const std::vector<Vec3>& points) {
   return out;
 }
 
+/// String pulling: from each kept point, the farthest later point reachable by one safe,
+/// climb-limited straight leg is kept next. The lattice's 45-degree staircase becomes
+/// long legs that can hold the fillets of SPEC §4.1; the turns that remain are the
+/// lattice's (the verdict reports those beyond the limit).
+std::vector<Vec3> pull_string(const TrajectoryValidator& v, const std::vector<Vec3>& points) {
+  if (points.size() <= 2) return points;
+  std::vector<Vec3> out{points.front()};
+  std::size_t i = 0;
+  while (i + 1 < points.size()) {
+    std::size_t j = i + 1;
+    while (j + 1 < points.size() && v.climb_ok(points[i], points[j + 1]) &&
+           v.segment_ok(points[i], points[j + 1])) {
+      ++j;
+    }
+    out.push_back(points[j]);
+    i = j;
+  }
+  return out;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -327,9 +347,9 @@ PlanResult GridAStar::plan(const PlanningProblem& problem, const PlannerOptions&
   points.push_back(problem.start);
   for (const LatticeState& st : r.path) points.push_back(geo.position(st.cell));
   points.push_back(problem.goal);
-  finish_plan_result(problem, merge_collinear(points), result);
+  finish_plan_result(problem, pull_string(problem.validator, merge_collinear(points)), result);
   result.reason = "optimal on the " + lattice +
-                  "; turn limit and minimum leg length are not enforced (see the verdict)";
+                  ", string-pulled; turn limit and minimum leg length are not enforced (see the verdict)";
   return finish();
 }
 

@@ -41,14 +41,16 @@ std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<
                       pb.cost.segment_cost(a, c);
   if (require_gain && !(gain > min_gain)) return std::nullopt;
   if (!v.climb_ok(a, c)) return std::nullopt;
+  // The corners at both ends of the new leg (and the neighbours' fit, which the
+  // half-leg rule of corner_ok covers).
   if (i >= 2) {
-    if (!v.turn_ok(q[i - 2], a, c)) return std::nullopt;
-  } else if (pb.approach_from && !v.turn_ok(*pb.approach_from, a, c)) {
+    if (!v.corner_ok(q[i - 2], a, c)) return std::nullopt;
+  } else if (pb.approach_from && !v.corner_ok(*pb.approach_from, a, c)) {
     return std::nullopt;
   }
   if (i + 2 < n) {
-    if (!v.turn_ok(a, c, q[i + 2])) return std::nullopt;
-  } else if (pb.depart_to && !v.turn_ok(a, c, *pb.depart_to)) {
+    if (!v.corner_ok(a, c, q[i + 2])) return std::nullopt;
+  } else if (pb.depart_to && !v.corner_ok(a, c, *pb.depart_to)) {
     return std::nullopt;
   }
   if (!v.segment_ok(a, c)) return std::nullopt;
@@ -87,11 +89,19 @@ void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, st
     const double target = pb.map.obstacle_height_m(chord.x(), chord.y()) + clearance_m;
     for (const double s : {1.0, 0.5, 0.25}) {
       const Vec3 cand(chord.x(), chord.y(), chord.z() + s * (target - chord.z()));
-      if (v.climb_ok(prev, cand) && v.climb_ok(cand, next) && v.segment_ok(prev, cand) &&
-          v.segment_ok(cand, next)) {
-        pts[m] = cand;
-        break;
+      if (!(v.climb_ok(prev, cand) && v.climb_ok(cand, next) && v.segment_ok(prev, cand) &&
+            v.segment_ok(cand, next))) {
+        continue;
       }
+      // The pitch transitions at the previous point, this one and the next change too.
+      const Vec3 keep = pts[m];
+      pts[m] = cand;
+      const std::vector<Vec3> window = {m >= 2 ? pts[m - 2] : prev, prev, cand, next,
+                                        m + 2 < last ? pts[m + 2] : b};
+      const bool corners = (m < 2 || v.corner_ok(window[0], prev, cand)) && v.corner_ok(prev, cand, next) &&
+                           v.corner_ok(cand, next, window[4]);
+      if (corners) break;
+      pts[m] = keep;
     }
   }
 }
@@ -229,18 +239,29 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
   PlanResult result = sparse_.plan(problem, options);
   if (!result.found()) return result;
 
+  // Every stage checks the constraints it touches, but the validator has the last word on
+  // the whole flyable path: a stage's output replaces the current path only when it is
+  // not worse, so a feasible path is never traded for an infeasible one.
   std::vector<Vec3> q = result.trajectory.points;
-  if (options_.extract_feature_points) q = keep_feature_points(problem, q, options_.feature_tolerance_m);
-  if (options_.reject_redundant_points) reject_redundant_points(problem, q);
+  std::size_t violations = result.verdict.violations.size();
+  auto adopt = [&](std::vector<Vec3> next) {
+    const std::size_t v = problem.validator.validate(next, problem.max_range_m).violations.size();
+    if (v <= violations) {
+      q = std::move(next);
+      violations = v;
+    }
+  };
+  if (options_.extract_feature_points) adopt(keep_feature_points(problem, q, options_.feature_tolerance_m));
+  if (options_.reject_redundant_points) {
+    std::vector<Vec3> next = q;
+    reject_redundant_points(problem, next);
+    adopt(std::move(next));
+  }
   if (options_.secondary_optimisation) {
-    const auto before = problem.validator.validate(q, problem.max_range_m);
-    std::vector<Vec3> refined = q;
-    secondary_optimisation(problem, refined, options_.follow_terrain, options_.terrain_clearance_m,
+    std::vector<Vec3> next = q;
+    secondary_optimisation(problem, next, options_.follow_terrain, options_.terrain_clearance_m,
                            options_.terrain_follow_max_cost_increase);
-    // Every step above checks its constraints, but the validator samples a subdivided leg
-    // at other places than the whole one; never trade a feasible path for a worse one.
-    const auto after = problem.validator.validate(refined, problem.max_range_m);
-    if (after.violations.size() <= before.violations.size()) q = std::move(refined);
+    adopt(std::move(next));
   }
   finish_plan_result(problem, std::move(q), result);
   result.stats.wall_time_s =

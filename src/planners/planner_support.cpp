@@ -23,21 +23,28 @@ std::string explain_point_infeasible(const TrajectoryValidator& validator, const
   const MapQuery& map = validator.map();
   const VehicleLimits& limits = validator.limits();
   if (!map.bounds().contains(p.x(), p.y())) return "outside the map bounds";
+  const double need = validator.required_clearance_m();
   const double gap = p.z() - map.obstacle_height_m(p.x(), p.y());
-  if (gap < limits.min_clearance_m) {
+  if (gap < need) {
     return "too close to the terrain: " + metres(gap) + " above the equivalent height, " +
-           metres(limits.min_clearance_m) + " clearance needed";
+           metres(need) + " clearance needed";
   }
-  if (const NoFlyZone* zone = map.no_fly_zone_at(p)) {
-    return "inside no-fly zone '" + zone->name + "'";
+  if (const NoFlyZone* zone = map.no_fly_zone_at(p, validator.band_allowance_m())) {
+    return (zone->contains(p) ? "inside no-fly zone '" : "within the lateral margin of no-fly zone '") +
+           zone->name + "'";
+  }
+  if (p.z() - map.clearance_floor_m(p.x(), p.y()) < need) {
+    return "an obstacle is within the lateral margin of " + metres(map.lateral_margin_m());
   }
   const Ceiling& c = limits.ceiling;
+  const double allowance = validator.band_allowance_m();
   if (c.reference == Ceiling::Reference::AboveDatum) {
-    return "above the ceiling: altitude " + metres(p.z()) + ", ceiling " + metres(c.value_m);
+    return "above the ceiling: altitude " + metres(p.z()) + ", ceiling " + metres(c.value_m - allowance) +
+           " after the tracking tolerance";
   }
   if (c.reference == Ceiling::Reference::AboveGround) {
     return "above the ceiling: " + metres(p.z() - map.ground_height_m(p.x(), p.y())) +
-           " above ground, ceiling " + metres(c.value_m) + " above ground";
+           " above ground, ceiling " + metres(c.value_m - allowance) + " above ground after the tracking tolerance";
   }
   return "rejected by the validator";
 }
@@ -70,8 +77,9 @@ void finish_plan_result(const PlanningProblem& problem, std::vector<Vec3> points
                         PlanResult& result) {
   result.trajectory = Trajectory{};
   result.trajectory.points = std::move(points);
-  result.verdict = problem.validator.validate(result.trajectory.points, problem.max_range_m);
-  result.cost = problem.cost.evaluate(result.trajectory.points);
+  result.path = problem.validator.path_of(result.trajectory.points);
+  result.verdict = problem.validator.validate(result.path, problem.max_range_m);
+  result.cost = problem.cost.evaluate(result.path);
 }
 
 }  // namespace uavplan

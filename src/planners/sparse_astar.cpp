@@ -114,6 +114,9 @@ struct SparseSetup {
 
 struct SparseState {
   Vec3 p;
+  /// Where the edge that reached p began (start: approach_from, if any): the corner at p
+  /// (fillet and pitch transition, SPEC §4.1) depends on it.
+  Vec3 from;
   double heading_rad;  ///< of the edge that reached p (start: the fixed or base heading)
   double length_m;     ///< path length from the start, for the range bound
   double g;            ///< cost from the start, the same sum the core keeps
@@ -209,6 +212,8 @@ class SparseSearchProblem {
       if (known && s.g + pb_.cost.lower_bound(s.p, child) >= *known) continue;
       // The end point alone rejects most bad children before the sampled segment check.
       if (!v.point_ok(child) || !v.segment_ok(s.p, child)) continue;
+      // The fillet and pitch transition at s.p towards this child must be flyable too.
+      if (!s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
       const double edge = pb_.cost.segment_cost(s.p, child);
       const double g = s.g + edge;
       if (known) {
@@ -217,7 +222,7 @@ class SparseSearchProblem {
       } else {
         best_g_.set(k, g);
       }
-      emit(State{child, heading, length, g, false, false}, edge);
+      emit(State{child, s.p, heading, length, g, false, false}, edge);
     }
   }
 
@@ -228,17 +233,12 @@ class SparseSearchProblem {
     if (leg > s_.goal_radius_m || s.length_m + leg > pb_.max_range_m) return;
     const TrajectoryValidator& v = pb_.validator;
     if (!v.climb_ok(s.p, g)) return;
-    if (!s.free_heading) {
-      // A point one metre behind along the arriving heading stands in for the parent.
-      const Vec3 behind(s.p.x() - std::cos(s.heading_rad), s.p.y() - std::sin(s.heading_rad),
-                        s.p.z());
-      if (!v.turn_ok(behind, s.p, g)) return;
-    }
-    if (pb_.depart_to && !v.turn_ok(s.p, g, *pb_.depart_to)) return;
+    if (!s.free_heading && !v.corner_ok(s.from, s.p, g)) return;
+    if (pb_.depart_to && !v.corner_ok(s.p, g, *pb_.depart_to)) return;
     if (!v.segment_ok(s.p, g)) return;
     const double heading = std::atan2(g.y() - s.p.y(), g.x() - s.p.x());
     const double edge = pb_.cost.segment_cost(s.p, g);
-    emit(State{g, heading, s.length_m + leg, s.g + edge, false, true}, edge);
+    emit(State{g, s.p, heading, s.length_m + leg, s.g + edge, false, true}, edge);
   }
 
   const PlanningProblem& pb_;
@@ -333,8 +333,9 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   const SparseSetup setup = make_setup(options_, problem);
   workspace_->best_g.clear();
   const SparseSearchProblem search_problem(problem, setup, workspace_->best_g);
-  SparseState start{problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
+  SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
   if (problem.approach_from) {
+    start.from = *problem.approach_from;
     const Vec2 d = horizontal(problem.start) - horizontal(*problem.approach_from);
     if (d.norm() > 1e-9) {
       start.heading_rad = std::atan2(d.y(), d.x());

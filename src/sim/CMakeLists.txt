@@ -4,4 +4,4 @@ target_sources(uavplan PRIVATE
   mission_runner.cpp
   plan_repair.cpp
   point_mass.cpp
-  waypoint_guidance.cpp)
+  path_guidance.cpp)

@@ -6,6 +6,7 @@
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
@@ -61,7 +62,7 @@ MissionRun run_mission(const Scenario& scenario, const MissionConfig& config) {
   // Check both names before any work.
   (void)make_global_planner(config.global_planner);
   (void)make_local_replanner(config.local_replanner);
-  const EquivalentDigitalMap map(scenario.map);
+  const EquivalentDigitalMap map = planning_map(scenario);
   return fly_reference(scenario, map, config, plan_reference(scenario, map, config));
 }
 

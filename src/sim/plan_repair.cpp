@@ -7,17 +7,6 @@ namespace uavplan {
 
 namespace {
 
-bool is_safety_kind(ViolationKind kind) noexcept {
-  switch (kind) {
-    case ViolationKind::Clearance:
-    case ViolationKind::NoFlyZone:
-    case ViolationKind::Ceiling:
-    case ViolationKind::OutOfBounds:
-    case ViolationKind::NonFinite: return true;
-    default: return false;
-  }
-}
-
 bool inside_grown(const MapBounds& box, double margin_m, const Vec3& p) noexcept {
   return p.x() >= box.x_min_m - margin_m && p.x() <= box.x_max_m + margin_m &&
          p.y() >= box.y_min_m - margin_m && p.y() <= box.y_max_m + margin_m;
@@ -34,39 +23,80 @@ Vec3 point_at_s(std::span<const Vec3> plan, std::span<const double> s, std::size
 
 }  // namespace
 
-RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost,
-                               std::span<const Vec3> plan, const PlanPosition& from) {
-  RemainingCheck check;
-  if (plan.size() < 2) return check;
-  std::vector<Vec3> rest;
-  rest.reserve(plan.size() - from.target + 1);
-  rest.push_back(from.point);
-  for (std::size_t i = from.target; i < plan.size(); ++i) rest.push_back(plan[i]);
+std::vector<double> cumulative_length_m(std::span<const Vec3> plan) {
+  std::vector<double> s(plan.size(), 0.0);
+  for (std::size_t i = 1; i < plan.size(); ++i) s[i] = s[i - 1] + (plan[i] - plan[i - 1]).norm();
+  return s;
+}
 
-  const ValidationReport report = validator.validate(rest, std::nullopt, true);
-  for (const Violation& v : report.violations) {
-    if (is_safety_kind(v.kind)) check.safety.push_back(v);
+PlanPosition locate_on_leg(std::span<const Vec3> plan, const Vec3& p, std::size_t leg) {
+  PlanPosition where;
+  if (plan.size() < 2) {
+    where.target = 0;
+    where.point = plan.empty() ? p : plan.front();
+    return where;
   }
-  check.exposure_m = cost.evaluate(rest).exposure_m;
-  if (check.safety.empty()) return check;
+  where.target = std::clamp<std::size_t>(leg + 1, 1, plan.size() - 1);
+  const Vec3& a = plan[where.target - 1];
+  const Vec3& b = plan[where.target];
+  const Vec2 ab = horizontal(b) - horizontal(a);
+  const double len2 = ab.squaredNorm();
+  where.t = len2 > 1e-12 ? std::clamp(ab.dot(horizontal(p) - horizontal(a)) / len2, 0.0, 1.0) : 1.0;
+  where.point = a + where.t * (b - a);
+  double s = 0.0;
+  for (std::size_t i = 1; i < where.target; ++i) s += (plan[i] - plan[i - 1]).norm();
+  where.s_m = s + where.t * (b - a).norm();
+  return where;
+}
 
-  // The validator reports each bad stretch at its worst sample; the start and end of the
-  // unsafe part come from sampling point_ok, the same rule.
-  const double step = validator.sample_step_m();
-  double s0 = from.s_m;
-  for (std::size_t j = 0; j + 1 < rest.size(); ++j) {
-    const Vec3& a = rest[j];
-    const Vec3& b = rest[j + 1];
-    const double len = (b - a).norm();
-    const auto n = static_cast<std::size_t>(std::ceil(len / step)) + 1;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double t = n == 1 ? 0.0 : double(k) / double(n - 1);
-      if (validator.point_ok(a + t * (b - a))) continue;
-      const double s = s0 + t * len;
-      if (!check.first_bad_s_m) check.first_bad_s_m = s;
-      check.last_bad_s_m = s;
-    }
-    s0 += len;
+Vec3 point_along_plan(std::span<const Vec3> plan, const PlanPosition& from, double distance_m) noexcept {
+  if (plan.size() < 2) return from.point;
+  std::size_t seg = std::max<std::size_t>(from.target, 1);
+  Vec3 p = from.point;
+  double left = distance_m;
+  while (seg < plan.size()) {
+    const double to_end = (plan[seg] - p).norm();
+    if (left <= to_end) return to_end > 1e-12 ? Vec3(p + (left / to_end) * (plan[seg] - p)) : p;
+    left -= to_end;
+    p = plan[seg];
+    ++seg;
+  }
+  return plan.back();
+}
+
+RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost,
+                               const FlyablePath& path, double from_m) {
+  RemainingCheck check;
+  if (path.pieces.empty()) return check;
+  check.safety = validator.check_safety(path, from_m).violations;
+  for (std::size_t k = 0; k < path.pieces.size(); ++k) {
+    const double s0 = path.piece_start_m[k];
+    const double s1 = path.piece_start_m[k + 1];
+    if (s1 <= from_m) continue;
+    const double u_from = from_m > s0 && s1 > s0 ? (from_m - s0) / (s1 - s0) : 0.0;
+    const PathPiece rest = path.pieces[k].sub_piece(u_from, 1.0);
+    check.exposure_m += cost.piece_exposure_m(rest);
+    if (validator.piece_ok(rest)) continue;
+    // The unsafe stretch's ends, to a metre, by bisection on piece_ok of growing pieces:
+    // the same rule as the check itself.
+    const double metres = std::max(rest.length_m(), 1.0);
+    auto bisect = [&](bool from_start) {
+      double ok = 0.0, bad = 1.0;  // fraction of `rest` from the chosen end
+      while ((bad - ok) * metres > 1.0) {
+        const double mid = 0.5 * (ok + bad);
+        const PathPiece part = from_start ? rest.sub_piece(0.0, mid) : rest.sub_piece(1.0 - mid, 1.0);
+        (validator.piece_ok(part) ? ok : bad) = mid;
+      }
+      return from_start ? bad : 1.0 - bad;
+    };
+    const std::size_t leg = rest.leg;
+    auto polyline_s = [&](double u) {
+      return locate_on_leg(path.waypoints, rest.at(u), leg).s_m;
+    };
+    const double first = polyline_s(bisect(true));
+    const double last = polyline_s(bisect(false));
+    if (!check.first_bad_s_m) check.first_bad_s_m = first;
+    check.last_bad_s_m = std::max(check.last_bad_s_m.value_or(last), last);
   }
   return check;
 }

@@ -2,54 +2,80 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
+#include <string>
 
-#include "uavplan/core/trajectory.hpp"
+#include "uavplan/map/no_fly_zone.hpp"
+#include "uavplan/map/shape_intervals.hpp"
 
 namespace uavplan {
 
 namespace {
 
-// Angles are compared with a little slack so that a path built exactly at a limit (a
-// sparse-A* fan edge, say) is not rejected for rounding.
-constexpr double angle_slack_rad = 1e-9;
-constexpr double length_slack_m = 1e-6;
+constexpr double inf = std::numeric_limits<double>::infinity();
+// Coordinates beyond this are reported as out of bounds without building any geometry:
+// no map reaches that far, and squares of such numbers overflow.
+constexpr double max_coordinate_m = 1e9;
 
-bool finite(const Vec3& p) noexcept { return p.allFinite(); }
-
-double outside_distance_m(const MapBounds& b, const Vec3& p) noexcept {
-  const double dx = std::max({b.x_min_m - p.x(), 0.0, p.x() - b.x_max_m});
-  const double dy = std::max({b.y_min_m - p.y(), 0.0, p.y() - b.y_max_m});
+double outside_distance_m(const MapBounds& b, const MapBounds& box) noexcept {
+  const double dx = std::max({b.x_min_m - box.x_min_m, 0.0, box.x_max_m - b.x_max_m});
+  const double dy = std::max({b.y_min_m - box.y_min_m, 0.0, box.y_max_m - b.y_max_m});
   return std::hypot(dx, dy);
 }
 
-// No segment inside a map that EquivalentDigitalMap accepts needs more samples than this;
-// a longer one leaves the map (reported as out of bounds), so capping keeps an absurd
-// coordinate from overflowing the count or sampling for hours.
-constexpr double max_samples_per_segment = 1.0e6;
-
-std::size_t sample_count(const Vec3& a, const Vec3& b, double step_m) noexcept {
-  const double n = std::ceil((b - a).norm() / step_m);
-  return static_cast<std::size_t>(std::min(n, max_samples_per_segment)) + 1;  // both ends
+bool finite_piece(const PathPiece& p) noexcept {
+  return p.from.allFinite() && p.to.allFinite() && p.centre.allFinite() && std::isfinite(p.z.c0) &&
+         std::isfinite(p.z.c1) && std::isfinite(p.z.c2) && std::isfinite(p.radius_m) &&
+         std::isfinite(p.start_angle_rad) && std::isfinite(p.sweep_rad);
 }
 
-/// Tracks one constraint along a segment so each contiguous violating stretch is reported
-/// once, at its worst sample.
-struct RunTracker {
+/// Largest |climb angle| on a piece: the grade is linear in u, so its ends bound it.
+double piece_climb_rad(const PathPiece& p) noexcept {
+  return std::atan(std::max(std::abs(p.grade_at(0.0)), std::abs(p.grade_at(1.0))));
+}
+
+/// Where, along a piece, it is inside the zone (grown by the margin) at an altitude
+/// inside the zone's band (widened by the allowance). Returns the horizontal length of
+/// that stretch (0: no conflict) and its middle.
+double zone_conflict(const PathPiece& piece, const NoFlyZone& zone, double margin_m,
+                     double allowance_m, double& u_mid) {
+  PieceIntervals near;
+  if (zone.shape == NoFlyZone::Shape::Circle) {
+    intervals_in_circle(piece, zone.centre, zone.radius_m + margin_m, near);
+  } else {
+    intervals_near_polygon(piece, zone.polygon, margin_m, near);
+  }
+  const double lo = zone.floor_m - allowance_m;
+  const double hi = zone.ceiling_m + allowance_m;
+  double length = 0.0;
+  for (const auto& [u0, u1] : near) {
+    double z_min, z_max;
+    piece.z.range(u0, u1, z_min, z_max);
+    // The altitude is continuous: it meets the band iff its range on the stretch does.
+    if (z_max < lo || z_min > hi) continue;
+    const double stretch = (u1 - u0) * piece.horizontal_length_m;
+    if (length == 0.0 || stretch > length) u_mid = 0.5 * (u0 + u1);
+    length += std::max(stretch, 1e-9);
+  }
+  return length;
+}
+
+/// Merges the violations of one kind on consecutive pieces into one, at the worst.
+struct Stretch {
   ViolationKind kind;
   bool active = false;
   Violation worst{};
 
-  void observe(bool violated, double amount, const Vec3& where, std::size_t segment,
+  void observe(bool violated, double amount, const Vec3& where, std::size_t leg,
                std::vector<Violation>& out) {
-    if (violated) {
-      if (!active || amount > worst.amount) worst = Violation{kind, segment, where, amount};
-      active = true;
-    } else {
+    if (!violated) {
       flush(out);
+      return;
     }
+    if (!active || amount > worst.amount) worst = Violation{kind, leg, where, amount};
+    active = true;
   }
   void flush(std::vector<Violation>& out) {
     if (active) out.push_back(worst);
@@ -59,15 +85,31 @@ struct RunTracker {
 
 }  // namespace
 
+double TrajectoryValidator::required_lateral_margin_m(const VehicleLimits& limits,
+                                                      PathModel model) noexcept {
+  return limits.min_lateral_clearance_m + (model == PathModel::Flyable ? limits.tracking_tolerance_m : 0.0);
+}
+
 TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits,
                                          ValidatorOptions options)
-    : map_(map),
-      limits_(limits),
-      step_m_(map.resolution_m() * options.sample_fraction_of_resolution) {
-  if (!(step_m_ > 0.0) || !std::isfinite(step_m_)) {
-    throw std::invalid_argument("validator sample step must be positive: check the map resolution "
-                                "and sample_fraction_of_resolution");
+    : map_(map), limits_(limits), model_(options.path_model) {
+  const double need = required_lateral_margin_m(limits, model_);
+  if (!(std::abs(map.lateral_margin_m() - need) <= 1e-9)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "the map is inflated by a lateral margin of %.3f m but this validator needs "
+                  "%.3f m (vehicle min_lateral_clearance_m%s): build the map with that margin",
+                  map.lateral_margin_m(), need,
+                  model_ == PathModel::Flyable ? " + tracking_tolerance_m" : "");
+    throw std::invalid_argument(buf);
   }
+  allowance_m_ = model_ == PathModel::Flyable ? limits.tracking_tolerance_m : 0.0;
+  clearance_m_ = limits.min_clearance_m + allowance_m_;
+  radii_ = model_ == PathModel::Flyable ? limits.turn_radii() : TurnRadii{};
+}
+
+FlyablePath TrajectoryValidator::path_of(std::span<const Vec3> points) const {
+  return model_ == PathModel::Flyable ? make_flyable_path(points, radii_) : make_polyline_path(points);
 }
 
 double TrajectoryValidator::turn_angle_rad(const Vec3& a, const Vec3& b, const Vec3& c) noexcept {
@@ -86,129 +128,293 @@ double TrajectoryValidator::climb_angle_rad(const Vec3& a, const Vec3& b) noexce
 }
 
 bool TrajectoryValidator::turn_ok(const Vec3& a, const Vec3& b, const Vec3& c) const {
-  return turn_angle_rad(a, b, c) <= limits_.max_turn_rad + angle_slack_rad;
+  return turn_angle_rad(a, b, c) <= limits_.max_turn_rad + angle_tolerance_rad;
 }
 
 bool TrajectoryValidator::climb_ok(const Vec3& a, const Vec3& b) const {
-  return climb_angle_rad(a, b) <= limits_.max_climb_rad + angle_slack_rad;
+  return climb_angle_rad(a, b) <= limits_.max_climb_rad + angle_tolerance_rad;
 }
 
 bool TrajectoryValidator::point_ok(const Vec3& p) const {
-  if (!finite(p) || !map_.bounds().contains(p.x(), p.y())) return false;
+  if (!p.allFinite() || !map_.bounds().contains(p.x(), p.y())) return false;
   // Written so that a NaN height (a broken map source) counts as a violation, not as clear.
-  if (!(p.z() - map_.obstacle_height_m(p.x(), p.y()) >= limits_.min_clearance_m)) return false;
-  if (map_.no_fly_zone_at(p) != nullptr) return false;
+  if (!(p.z() - map_.clearance_floor_m(p.x(), p.y()) >= clearance_m_ - length_tolerance_m)) return false;
+  if (map_.no_fly_zone_at(p, allowance_m_) != nullptr) return false;
+  const double ceiling = limits_.ceiling.value_m - allowance_m_ + length_tolerance_m;
   switch (limits_.ceiling.reference) {
     case Ceiling::Reference::None: break;
     case Ceiling::Reference::AboveDatum:
-      if (p.z() > limits_.ceiling.value_m) return false;
+      if (p.z() > ceiling) return false;
       break;
     case Ceiling::Reference::AboveGround:
-      if (p.z() - map_.ground_height_m(p.x(), p.y()) > limits_.ceiling.value_m) return false;
+      if (!(p.z() - map_.ground_height_m(p.x(), p.y()) <= ceiling)) return false;
       break;
   }
   return true;
 }
 
 bool TrajectoryValidator::segment_ok(const Vec3& a, const Vec3& b) const {
-  const std::size_t n = sample_count(a, b, step_m_);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = n == 1 ? 0.0 : double(k) / double(n - 1);
-    if (!point_ok(a + t * (b - a))) return false;
+  return piece_ok(PathPiece::line(a, b, 0));
+}
+
+bool TrajectoryValidator::piece_ok(const PathPiece& piece) const {
+  if (!finite_piece(piece)) return false;
+  if (outside_distance_m(map_.bounds(), piece.horizontal_bounds()) > 0.0) return false;
+  PieceQuery q;
+  q.decide_at = length_tolerance_m - clearance_m_;
+  if (map_.max_floor_excess(piece, q).value > q.decide_at) return false;
+  const double ceiling = limits_.ceiling.value_m - allowance_m_ + length_tolerance_m;
+  if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum) {
+    double z_min, z_max;
+    piece.z.range(0.0, 1.0, z_min, z_max);
+    if (z_max > ceiling) return false;
+  } else if (limits_.ceiling.reference == Ceiling::Reference::AboveGround) {
+    q.decide_at = ceiling;
+    if (map_.max_height_above_ground(piece, q).value > ceiling) return false;
+  }
+  double u_mid = 0.0;
+  for (const NoFlyZone& zone : map_.no_fly_zones()) {
+    if (zone_conflict(piece, zone, map_.lateral_margin_m(), allowance_m_, u_mid) > 0.0) return false;
   }
   return true;
 }
 
-void TrajectoryValidator::check_segment(const Vec3& a, const Vec3& b, std::size_t index,
-                                        ValidationReport& report) const {
-  RunTracker bounds{ViolationKind::OutOfBounds};
-  RunTracker clearance{ViolationKind::Clearance};
-  RunTracker zone{ViolationKind::NoFlyZone};
-  RunTracker ceiling{ViolationKind::Ceiling};
-  auto& out = report.violations;
-  const std::size_t n = sample_count(a, b, step_m_);
-  const double spacing = n > 1 ? (b - a).norm() / double(n - 1) : 0.0;
-  double zone_run_m = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = n == 1 ? 0.0 : double(k) / double(n - 1);
-    const Vec3 p = a + t * (b - a);
-    const double outside = outside_distance_m(map_.bounds(), p);
-    bounds.observe(outside > 0.0, outside, p, index, out);
-
-    const double gap = p.z() - map_.obstacle_height_m(p.x(), p.y());
-    report.min_clearance_m = std::min(report.min_clearance_m, gap);
-    const double deficit = limits_.min_clearance_m - gap;
-    // A NaN height (a broken map source) is a violation of unknown size, never "clear".
-    const double amount = std::isnan(deficit) ? std::numeric_limits<double>::infinity() : deficit;
-    clearance.observe(!(deficit <= 0.0), amount, p, index, out);
-
-    const bool in_zone = map_.no_fly_zone_at(p) != nullptr;
-    zone_run_m = in_zone ? zone_run_m + spacing : 0.0;
-    zone.observe(in_zone, zone_run_m, p, index, out);
-
-    double excess = 0.0;
-    if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum) {
-      excess = p.z() - limits_.ceiling.value_m;
-    } else if (limits_.ceiling.reference == Ceiling::Reference::AboveGround) {
-      excess = p.z() - map_.ground_height_m(p.x(), p.y()) - limits_.ceiling.value_m;
-    }
-    ceiling.observe(excess > 0.0, excess, p, index, out);
+bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  if (!turn_ok(a, b, c)) return false;
+  if (model_ == PathModel::Polyline) return true;
+  const CornerExtent e = corner_extent(a, b, c, radii_);
+  if (e.tangent_m <= 0.0 && e.transition_m <= 0.0) return true;
+  const double half_in = 0.5 * (horizontal(b) - horizontal(a)).norm() + length_tolerance_m;
+  const double half_out = 0.5 * (horizontal(c) - horizontal(b)).norm() + length_tolerance_m;
+  if (std::max(e.tangent_m, e.transition_m) > std::min(half_in, half_out)) return false;
+  const Vec3 corner[3] = {0.5 * (a + b), b, 0.5 * (b + c)};
+  const FlyablePath local = make_flyable_path(corner, radii_);
+  const double climb_limit = limits_.max_climb_rad + angle_tolerance_rad;
+  for (const PathPiece& p : local.pieces) {
+    // Straight pieces at the leg's own grade lie on the legs, which segment_ok judges.
+    if (!p.is_arc() && p.z.c2 == 0.0) continue;
+    if (piece_climb_rad(p) > climb_limit || !piece_ok(p)) return false;
   }
-  bounds.flush(out);
-  clearance.flush(out);
-  zone.flush(out);
-  ceiling.flush(out);
+  return true;
 }
 
 ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
                                                std::optional<double> max_range_m,
                                                bool last_leg_may_be_short) const {
+  for (const Vec3& p : points) {
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > max_coordinate_m) {
+      // No geometry to build; report the bad coordinates alone.
+      ValidationReport report;
+      report.validated = true;
+      report.max_range_m = max_range_m.value_or(inf);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Vec3& q = points[i];
+        if (!q.allFinite()) {
+          report.violations.push_back({ViolationKind::NonFinite, i, q, 0.0});
+        } else if (q.cwiseAbs().maxCoeff() > max_coordinate_m) {
+          const MapBounds& b = map_.bounds();
+          const double dx = std::max({b.x_min_m - q.x(), 0.0, q.x() - b.x_max_m});
+          const double dy = std::max({b.y_min_m - q.y(), 0.0, q.y() - b.y_max_m});
+          report.violations.push_back({ViolationKind::OutOfBounds, i, q, std::hypot(dx, dy)});
+        }
+      }
+      return report;
+    }
+  }
+  return validate(path_of(points), max_range_m, last_leg_may_be_short);
+}
+
+ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
+                                               std::optional<double> max_range_m,
+                                               bool last_leg_may_be_short) const {
   ValidationReport report;
   report.validated = true;
-  report.min_clearance_m = std::numeric_limits<double>::infinity();
-  report.max_range_m = max_range_m.value_or(std::numeric_limits<double>::infinity());
+  report.min_clearance_m = inf;
+  report.max_range_m = max_range_m.value_or(inf);
   auto& out = report.violations;
+  const std::vector<Vec3>& points = path.waypoints;
   if (points.size() < 2) {
     out.push_back({ViolationKind::TooFewPoints, 0,
                    points.empty() ? Vec3::Zero() : points.front(), double(points.size())});
     return report;
   }
-  bool all_finite = true;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!finite(points[i])) {
-      out.push_back({ViolationKind::NonFinite, i, points[i], 0.0});
-      all_finite = false;
-    }
+    if (!points[i].allFinite()) out.push_back({ViolationKind::NonFinite, i, points[i], 0.0});
   }
-  if (!all_finite) return report;
+  if (!out.empty()) return report;
 
-  const std::size_t segments = points.size() - 1;
-  for (std::size_t i = 0; i < segments; ++i) {
+  const std::size_t legs = points.size() - 1;
+  for (std::size_t i = 0; i < legs; ++i) {
     const Vec3& a = points[i];
     const Vec3& b = points[i + 1];
-    check_segment(a, b, i, report);
     const double len = (b - a).norm();
-    const bool exempt = last_leg_may_be_short && i + 1 == segments;
-    if (!exempt && len + length_slack_m < limits_.min_leg_length_m) {
+    const bool exempt = last_leg_may_be_short && i + 1 == legs;
+    if (!exempt && len + length_tolerance_m < limits_.min_leg_length_m) {
       out.push_back({ViolationKind::MinLegLength, i, a, limits_.min_leg_length_m - len});
-    }
-    const double climb = climb_angle_rad(a, b);
-    if (climb > limits_.max_climb_rad + angle_slack_rad) {
-      out.push_back({ViolationKind::Climb, i, a, climb - limits_.max_climb_rad});
     }
     if (i > 0) {
       const double turn = turn_angle_rad(points[i - 1], a, b);
-      if (turn > limits_.max_turn_rad + angle_slack_rad) {
+      if (turn > limits_.max_turn_rad + angle_tolerance_rad) {
         out.push_back({ViolationKind::Turn, i, a, turn - limits_.max_turn_rad});
       }
     }
+    if (i < path.turn_shortfall_m.size() && path.turn_shortfall_m[i] > length_tolerance_m) {
+      out.push_back({ViolationKind::TurnRadius, i, a, path.turn_shortfall_m[i]});
+    }
+    if (i < path.pitch_shortfall_m.size() && path.pitch_shortfall_m[i] > length_tolerance_m) {
+      out.push_back({ViolationKind::PitchRadius, i, a, path.pitch_shortfall_m[i]});
+    }
   }
-  report.length_m = polyline_length_m(points);
-  if (max_range_m && report.length_m > *max_range_m + length_slack_m) {
-    out.push_back({ViolationKind::MaxRange, segments - 1, points.back(),
-                   report.length_m - *max_range_m});
+  check_pieces(path, 0.0, report);
+  report.length_m = path.length_m();
+  if (max_range_m && report.length_m > *max_range_m + length_tolerance_m) {
+    out.push_back({ViolationKind::MaxRange, legs - 1, points.back(), report.length_m - *max_range_m});
   }
   return report;
+}
+
+ValidationReport TrajectoryValidator::check_safety(const FlyablePath& path, double from_m) const {
+  ValidationReport report;
+  report.validated = true;
+  report.min_clearance_m = inf;
+  report.max_range_m = inf;
+  if (path.pieces.empty()) {
+    report.violations.push_back({ViolationKind::TooFewPoints, 0,
+                                 path.waypoints.empty() ? Vec3::Zero() : path.waypoints.front(),
+                                 double(path.waypoints.size())});
+    return report;
+  }
+  check_pieces(path, from_m, report);
+  report.length_m = std::max(0.0, path.length_m() - from_m);
+  return report;
+}
+
+void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
+                                       ValidationReport& report) const {
+  Stretch bounds{ViolationKind::OutOfBounds};
+  Stretch clearance{ViolationKind::Clearance};
+  Stretch lateral{ViolationKind::LateralClearance};
+  Stretch zone{ViolationKind::NoFlyZone};
+  Stretch ceiling{ViolationKind::Ceiling};
+  Stretch climb_stretch{ViolationKind::Climb};
+  auto& out = report.violations;
+  PieceQuery precise;
+  precise.precise = true;
+  const double margin = map_.lateral_margin_m();
+  const double ceiling_m = limits_.ceiling.value_m - allowance_m_;
+
+  for (std::size_t k = 0; k < path.pieces.size(); ++k) {
+    const double s0 = path.piece_start_m[k];
+    const double s1 = path.piece_start_m[k + 1];
+    if (s1 <= from_m && k + 1 < path.pieces.size()) continue;
+    PathPiece piece = path.pieces[k];
+    if (from_m > s0 && s1 > s0) piece = piece.sub_piece(std::min((from_m - s0) / (s1 - s0), 1.0), 1.0);
+    const std::size_t leg = piece.leg;
+
+    const MapBounds box = piece.horizontal_bounds();
+    const double outside = outside_distance_m(map_.bounds(), box);
+    bounds.observe(outside > 0.0, outside, piece.at(0.5), leg, out);
+
+    const PieceExtremum floor = map_.max_floor_excess(piece, precise);
+    const double gap = -floor.value;
+    report.min_clearance_m = std::min(report.min_clearance_m, gap);
+    const double deficit = clearance_m_ - gap;
+    bool vertical = false, sideways = false;
+    double vertical_amount = 0.0, lateral_amount = 0.0;
+    Vec3 vertical_at = piece.at(floor.u), lateral_at = vertical_at;
+    if (!(deficit <= length_tolerance_m)) {
+      // Too low over what is directly below (eq. 5), or only too close sideways (§4.1).
+      // A NaN height (a broken map source) is a violation of unknown size, never "clear".
+      const PieceExtremum below = map_.max_obstacle_excess(piece, precise);
+      const double vertical_deficit = clearance_m_ + below.value;
+      if (std::isnan(deficit) || !(vertical_deficit <= length_tolerance_m)) {
+        vertical = true;
+        vertical_amount = std::isnan(vertical_deficit) ? inf : vertical_deficit;
+        vertical_at = piece.at(below.u);
+      } else {
+        sideways = true;
+        lateral_amount = lateral_intrusion(piece, margin, lateral_at);
+      }
+    }
+    clearance.observe(vertical, vertical_amount, vertical_at, leg, out);
+    lateral.observe(sideways, lateral_amount, lateral_at, leg, out);
+
+    const double climb = piece_climb_rad(piece);
+    climb_stretch.observe(climb > limits_.max_climb_rad + angle_tolerance_rad, climb - limits_.max_climb_rad,
+                          piece.at(0.0), leg, out);
+
+    double in_zone = 0.0;
+    double zone_u = 0.5;
+    for (const NoFlyZone& z : map_.no_fly_zones()) {
+      double u = 0.5;
+      const double len = zone_conflict(piece, z, margin, allowance_m_, u);
+      if (len > in_zone) {
+        in_zone = len;
+        zone_u = u;
+      }
+    }
+    zone.observe(in_zone > 0.0, in_zone, piece.at(zone_u), leg, out);
+
+    double excess = -inf;
+    double excess_u = 0.0;
+    if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum) {
+      double z_min, z_max;
+      piece.z.range(0.0, 1.0, z_min, z_max);
+      excess = z_max - ceiling_m;
+      excess_u = piece.z.at(1.0) >= piece.z.at(0.0) ? 1.0 : 0.0;
+      if (piece.z.c2 < 0.0) {
+        const double v = -piece.z.c1 / (2.0 * piece.z.c2);
+        if (v > 0.0 && v < 1.0) excess_u = v;
+      }
+    } else if (limits_.ceiling.reference == Ceiling::Reference::AboveGround) {
+      const PieceExtremum agl = map_.max_height_above_ground(piece, precise);
+      excess = agl.value - ceiling_m;
+      excess_u = agl.u;
+    }
+    ceiling.observe(excess > length_tolerance_m, excess, piece.at(excess_u), leg, out);
+  }
+  bounds.flush(out);
+  clearance.flush(out);
+  lateral.flush(out);
+  zone.flush(out);
+  ceiling.flush(out);
+  climb_stretch.flush(out);
+}
+
+double TrajectoryValidator::lateral_intrusion(const PathPiece& piece, double margin, Vec3& where) const {
+  // How far inside the margin the nearest obstacle above the vehicle's clearance level
+  // comes along the piece: sampled, then refined round the closest sample. A report, not
+  // the check (which is exact).
+  constexpr int samples = 64;
+  auto distance = [&](double u) {
+    const Vec3 p = piece.at(u);
+    return map_.obstacle_distance_m(p, p.z() - clearance_m_, margin);
+  };
+  double best_u = 0.0, best = inf;
+  for (int k = 0; k <= samples; ++k) {
+    const double u = double(k) / samples;
+    const double d = distance(u);
+    if (d < best) {
+      best = d;
+      best_u = u;
+    }
+  }
+  double lo = std::max(0.0, best_u - 1.0 / samples), hi = std::min(1.0, best_u + 1.0 / samples);
+  for (int k = 0; k < 30; ++k) {
+    const double a = lo + (hi - lo) / 3.0, b = hi - (hi - lo) / 3.0;
+    if (distance(a) < distance(b)) {
+      hi = b;
+    } else {
+      lo = a;
+    }
+  }
+  const double mid = 0.5 * (lo + hi);
+  if (distance(mid) < best) {
+    best = distance(mid);
+    best_u = mid;
+  }
+  where = piece.at(best_u);
+  return std::max(margin - best, 1e-3);
 }
 
 }  // namespace uavplan

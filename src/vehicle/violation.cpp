@@ -12,6 +12,9 @@ std::string_view to_string(ViolationKind kind) noexcept {
     case ViolationKind::MinLegLength: return "min_leg_length";
     case ViolationKind::MaxRange: return "max_range";
     case ViolationKind::Clearance: return "clearance";
+    case ViolationKind::LateralClearance: return "lateral_clearance";
+    case ViolationKind::TurnRadius: return "turn_radius";
+    case ViolationKind::PitchRadius: return "pitch_radius";
     case ViolationKind::Turn: return "turn";
     case ViolationKind::Climb: return "climb";
     case ViolationKind::NoFlyZone: return "no_fly_zone";

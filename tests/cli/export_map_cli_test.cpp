@@ -135,11 +135,14 @@ TEST(CliMap, WritesAGeoTiffGdalOpens) {
   GDALDataset* ds = GDALDataset::FromHandle(GDALOpen(tif.c_str(), GA_ReadOnly));
   ASSERT_NE(ds, nullptr);
   EXPECT_EQ(ds->GetRasterXSize(), 51);  // 10 km / 200 m + 1
-  EXPECT_EQ(ds->GetRasterCount(), 5);
+  EXPECT_EQ(ds->GetRasterCount(), 6);
   float centre = 0;  // the 300 m tower at (5000, 5000): column 25, row 25
   EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 25, 25, 1, 1, &centre, 1, 1, GDT_Float32, 0, 0, nullptr),
             CE_None);
   EXPECT_NEAR(centre, 300.0, 1e-3);
+  // Band 1 is the physical height; band 6 the configuration-space floor, which a tower
+  // also sets within the lateral margin outside its walls.
+  EXPECT_STREQ(ds->GetRasterBand(6)->GetDescription(), "clearance_floor_m");
   GDALClose(GDALDataset::ToHandle(ds));
 
   const CliRun bad = run("map " + quoted((data_dir / "flat-box.yaml").string()) + " --out " + quoted(tif.string()) +

@@ -82,7 +82,7 @@ TEST(CliCheck, EachBrokenConstraintExitsOneAndIsListed) {
     const char* detail;
   };
   for (const Case& c : {Case{"sharp_turn.csv", "turn, at waypoint 1", "deg limit by 75.00 deg"},
-                        Case{"through_building.csv", "clearance, segment 0", "m short of the 40.0 m clearance"},
+                        Case{"through_building.csv", "clearance, segment 0", "m short of the required clearance"},
                         Case{"through_no_fly_zone.csv", "no_fly_zone, segment 0", "m flown inside a no-fly zone"}}) {
     const CliRun r = run("check " + data("flat-box.yaml") + " " + data(c.csv));
     EXPECT_EQ(r.exit_code, 1) << c.csv << "\n" << r.output;

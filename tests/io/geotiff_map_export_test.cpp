@@ -63,7 +63,8 @@ double expected(const EquivalentDigitalMap& map, MapBand band, double x, double 
     case MapBand::Terrain: return map.ground_height_m(x, y);
     case MapBand::ThreatHeight: return map.threat_height_m(x, y);
     case MapBand::ThreatProbability: return map.threat_probability(Vec3(x, y, 1000.0));
-    case MapBand::NoFlyMask: return map.no_fly_zone_at(Vec3(x, y, 0.0)) ? 1.0 : 0.0;
+    case MapBand::NoFlyMask: return map.no_fly_zone_at(Vec3(x, y, 0.0), 0.0) ? 1.0 : 0.0;
+    case MapBand::ClearanceFloor: return map.clearance_floor_m(x, y);
   }
   return NAN;
 }

@@ -11,6 +11,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
@@ -92,7 +93,7 @@ TEST(ScenarioLoader, PaperMountainMatchesSpecSection9) {
 
 TEST(ScenarioLoader, PaperMountainEndpointsAreClearAndTheDirectLineIsNot) {
   const Scenario s = builtin_paper_mountain();
-  const EquivalentDigitalMap map(s.map);
+  const EquivalentDigitalMap map = planning_map(s);
   const TrajectoryValidator validator(map, s.vehicle);
   EXPECT_TRUE(validator.point_ok(s.start));
   EXPECT_TRUE(validator.point_ok(s.goal));
@@ -121,7 +122,7 @@ TEST(ScenarioLoader, PaperMountainPopUpIsImpassableAndDetectedInFlight) {
   const Vec2 centre = e.anchor();
   EXPECT_LT((centre - Vec2(32000, 15000)).norm(), 1000.0);
   EXPECT_LT(s.vehicle.sensor_range_m, (centre - horizontal(s.start)).norm());
-  EquivalentDigitalMap map(s.map);
+  EquivalentDigitalMap map = planning_map(s);
   map.add_threat(*e.threat);
   // Impassable under the ceiling within 1.5 km of its centre, in every direction.
   for (int k = 0; k < 16; ++k) {
@@ -147,7 +148,7 @@ TEST(ScenarioLoader, PaperUrbanLayout) {
   EXPECT_GE(towers, 10u);
   EXPECT_LT(towers, s.map.buildings.size());  // others can be overflown
 
-  const EquivalentDigitalMap map(s.map);
+  const EquivalentDigitalMap map = planning_map(s);
   const TrajectoryValidator validator(map, s.vehicle);
   EXPECT_TRUE(validator.point_ok(s.start));
   EXPECT_TRUE(validator.point_ok(s.goal));
@@ -164,7 +165,7 @@ TEST(ScenarioLoader, PaperUrbanLayout) {
   EXPECT_EQ(e.anchor(), Vec2(4000, 1500));
   const Vec3 in_gap(4000, 1400, 150);  // a street crossing, below the ceiling
   EXPECT_TRUE(validator.point_ok(in_gap));
-  EquivalentDigitalMap after(s.map);
+  EquivalentDigitalMap after = planning_map(s);
   after.add_no_fly_zone(*e.no_fly_zone);
   EXPECT_FALSE(TrajectoryValidator(after, s.vehicle).point_ok(in_gap));
 }

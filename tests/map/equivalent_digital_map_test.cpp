@@ -75,8 +75,8 @@ TEST(EquivalentDigitalMap, RuntimeThreatTouchesOnlyItsRegion) {
   zone.radius_m = 300;
   map.add_no_fly_zone(zone);
   EXPECT_EQ(map.revision(), 2u);
-  EXPECT_NE(map.no_fly_zone_at({2100, 2000, 500}), nullptr);
-  EXPECT_EQ(map.no_fly_zone_at({2400, 2000, 500}), nullptr);
+  EXPECT_NE(map.no_fly_zone_at({2100, 2000, 500}, 0.0), nullptr);
+  EXPECT_EQ(map.no_fly_zone_at({2400, 2000, 500}, 0.0), nullptr);
 }
 
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {

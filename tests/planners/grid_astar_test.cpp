@@ -15,10 +15,12 @@ namespace {
 
 using test::World;
 
-/// The constraints the grid reference enforces; it relaxes only turn and l_min.
+/// The constraints the grid reference enforces; it relaxes only the turn limit (and with it
+/// whether its lattice corners' fillets and pitch transitions fit their legs) and l_min.
 void expect_no_enforced_violation(const ValidationReport& verdict) {
   for (const Violation& v : verdict.violations) {
-    EXPECT_TRUE(v.kind == ViolationKind::Turn || v.kind == ViolationKind::MinLegLength)
+    EXPECT_TRUE(v.kind == ViolationKind::Turn || v.kind == ViolationKind::MinLegLength ||
+                v.kind == ViolationKind::TurnRadius || v.kind == ViolationKind::PitchRadius)
         << to_string(v.kind) << " on segment " << v.segment << " by " << v.amount;
   }
 }

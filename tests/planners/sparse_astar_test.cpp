@@ -111,12 +111,15 @@ TEST(SparseAStar, RangeBoundPrunesDetoursLongerThanLmax) {
   SparseAStar planner;
   const auto free_range = planner.plan(w.problem(start, goal, 20'000.0), {});
   ASSERT_EQ(free_range.status, PlanStatus::Success) << free_range.reason;
-  const double detour = free_range.cost.length_m;
+  // The range bound prunes on the waypoint polyline's length (the flown fillets are
+  // shorter, so the bound is on the safe side).
+  const double detour = polyline_length_m(free_range.trajectory.points);
 
   // Just enough: the same detour, within the bound.
   const auto enough = planner.plan(w.problem(start, goal, detour + 1.0), {});
   ASSERT_EQ(enough.status, PlanStatus::Success) << enough.reason;
-  EXPECT_LE(enough.cost.length_m, detour + 1.0);
+  EXPECT_LE(polyline_length_m(enough.trajectory.points), detour + 1.0);
+  EXPECT_LE(enough.cost.length_m, polyline_length_m(enough.trajectory.points));
   EXPECT_TRUE(enough.verdict.feasible());
 
   // The straight line (8 km) is blocked; no detour fits in 8.5 km.

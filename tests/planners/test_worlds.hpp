@@ -22,7 +22,7 @@ struct World {
   std::unique_ptr<CostModel> cost;
 
   World(MapSpec spec, VehicleLimits limits, CostWeights weights = {})
-      : map(std::make_unique<EquivalentDigitalMap>(std::move(spec))),
+      : map(std::make_unique<EquivalentDigitalMap>(std::move(spec), limits.certified_lateral_margin_m())),
         vehicle(limits),
         validator(std::make_unique<TrajectoryValidator>(*map, vehicle)),
         cost(std::make_unique<CostModel>(*map, weights)) {}

@@ -13,7 +13,7 @@ namespace {
 using test::SidestepReplanner;
 
 struct Scene {
-  EquivalentDigitalMap map{test::flat_spec()};
+  EquivalentDigitalMap map{test::flat_spec(), test::test_vehicle().certified_lateral_margin_m()};
   VehicleLimits vehicle = test::test_vehicle();
   CostWeights weights{};
 };
@@ -209,7 +209,7 @@ TEST(FlightSimulator, FlyingIntoRisingGroundIsACrash) {
   wall.footprint = {{15000, -9000}, {15500, -9000}, {15500, 9000}, {15000, 9000}};
   wall.height_m = 2000.0;
   spec.buildings.push_back(wall);
-  const EquivalentDigitalMap map(spec);
+  const EquivalentDigitalMap map(spec, test::test_vehicle().certified_lateral_margin_m());
   const FlightSimulator sim(map, test::test_vehicle(), CostWeights{});
   const SimulationResult r = sim.run(test::straight_reference(), {}, nullptr, nullptr, 1);
   EXPECT_EQ(r.status, MissionStatus::Crashed);
@@ -219,8 +219,7 @@ TEST(FlightSimulator, FlyingIntoRisingGroundIsACrash) {
 
 TEST(PlanRepair, DetourStartKeepsMinimumLegAndStaysBeforeTheUnsafePart) {
   const std::vector<Vec3> plan = test::straight_reference();
-  const WaypointGuidance g(GuidanceOptions{});
-  const PlanPosition at = g.locate({2500, 0, 300}, plan, 1);  // 1.5 km into leg 1 -> 3 km
+  const PlanPosition at = locate_on_leg(plan, {2500, 0, 300}, 0);  // 1.5 km into leg 1 -> 3 km
   std::string why;
   // Lead 200 m lands 300 m before the waypoint at 3 km: the leg from 1 km keeps l_min.
   auto start = choose_detour_start(plan, at, 200.0, 50.0, 1000.0, 12000.0, why);

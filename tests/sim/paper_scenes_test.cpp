@@ -10,6 +10,7 @@
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/io/trajectory_csv.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
@@ -34,7 +35,7 @@ TEST_P(PaperScene, PopUpCutsTheReferenceAndIsAvoidedInFlight) {
   const PaperCase c = GetParam();
   const Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / c.scenario);
   const Trajectory reference = read_trajectory_csv(fs::path(UAVPLAN_TEST_DATA_DIR) / c.reference);
-  const EquivalentDigitalMap map(scenario.map);
+  const EquivalentDigitalMap map = planning_map(scenario);
   const double l_max = scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal);
   {
     const TrajectoryValidator before(map, scenario.vehicle);
@@ -136,7 +137,7 @@ namespace {
 TEST(MissionRunner, DeFlightIsReproducibleUnderItsSeed) {
   const Scenario scenario =
       load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
-  const EquivalentDigitalMap map(scenario.map);
+  const EquivalentDigitalMap map = planning_map(scenario);
   const Trajectory reference{{{1000, 0, 300}, {3000, 0, 300}, {5000, 0, 300}, {7000, 0, 300},
                               {9000, 0, 300}, {11000, 0, 300}, {13000, 0, 300}},
                              {},

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "uavplan/sim/point_mass.hpp"
-#include "uavplan/sim/waypoint_guidance.hpp"
+#include "uavplan/sim/plan_repair.hpp"
 
 namespace uavplan {
 namespace {
@@ -66,23 +66,9 @@ TEST(PointMassKinematics, FullRateTurnHasTheTurnRadius) {
   EXPECT_NEAR(s.position.y(), 500.0, 0.5);
 }
 
-TEST(WaypointGuidance, SwitchesAtAcceptanceRadiusAndBisector) {
-  GuidanceOptions opt;
-  opt.acceptance_radius_m = 50.0;
-  const WaypointGuidance g(opt);
-  const std::vector<Vec3> plan{{0, 0, 0}, {1000, 0, 0}, {1000, 1000, 0}, {2000, 1000, 0}};
-  EXPECT_EQ(g.advance_target({500, 0, 0}, plan, 1), 1u);
-  EXPECT_EQ(g.advance_target({970, 0, 0}, plan, 1), 2u);
-  // Past the bisector of the 90-degree corner at (1000, 0) although 100 m off it.
-  EXPECT_EQ(g.advance_target({1000, 100, 0}, plan, 1), 2u);
-  // Never past the last waypoint.
-  EXPECT_EQ(g.advance_target({5000, 1000, 0}, plan, 3), 3u);
-}
-
-TEST(WaypointGuidance, PointAlongPlanWalksAcrossWaypoints) {
-  const WaypointGuidance g(GuidanceOptions{});
+TEST(PlanRepair, PointAlongPlanWalksAcrossWaypoints) {
   const std::vector<Vec3> plan{{0, 0, 0}, {1000, 0, 0}, {1000, 1000, 0}};
-  const PlanPosition at = g.locate({400, 30, 0}, plan, 1);
+  const PlanPosition at = locate_on_leg(plan, {400, 30, 0}, 0);
   EXPECT_NEAR(at.s_m, 400.0, 1e-9);
   const Vec3 p = point_along_plan(plan, at, 900.0);
   EXPECT_NEAR(p.x(), 1000.0, 1e-9);

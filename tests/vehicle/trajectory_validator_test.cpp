@@ -15,83 +15,130 @@ namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
-// A 10 x 6 km flat area at the datum with one sharp ridge of buildings, one no-fly zone
-// and a ceiling, so that each constraint can be broken alone.
+Building box_building(const char* name, double x0, double y0, double x1, double y1, double h) {
+  return {name, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, h};
+}
+
+// A 10 x 6 km flat area at the datum with a thin 300 m wall, a 300 m pillar, a circular
+// zone from the ground, a square zone floating between 200 and 400 m and a ceiling, so
+// that each constraint can be broken alone (SPEC §4 and §4.1).
 class ValidatorTest : public ::testing::Test {
  protected:
   static MapSpec world() {
     MapSpec spec;
     spec.bounds = {0, 10000, 0, 6000};
     spec.resolution_m = 100;
-    spec.buildings = {{"wall", {{5000, 0}, {5020, 0}, {5020, 2000}, {5000, 2000}}, 300.0}};
-    NoFlyZone zone;
-    zone.name = "airfield";
-    zone.shape = NoFlyZone::Shape::Circle;
-    zone.centre = {8000, 4000};
-    zone.radius_m = 500;
-    zone.floor_m = 0;
-    zone.ceiling_m = 400;
-    spec.no_fly_zones = {zone};
+    spec.buildings = {box_building("wall", 5000, 0, 5020, 2000, 300.0)};
+    NoFlyZone airfield;
+    airfield.name = "airfield";
+    airfield.shape = NoFlyZone::Shape::Circle;
+    airfield.centre = {8000, 5200};
+    airfield.radius_m = 500;
+    airfield.floor_m = 0;
+    airfield.ceiling_m = 400;
+    NoFlyZone band;
+    band.name = "band";
+    band.shape = NoFlyZone::Shape::Polygon;
+    band.polygon = {{7000, 2500}, {8000, 2500}, {8000, 3500}, {7000, 3500}};
+    band.floor_m = 200;
+    band.ceiling_m = 400;
+    spec.no_fly_zones = {airfield, band};
     return spec;
   }
   static VehicleLimits limits() {
     VehicleLimits v;
+    v.speed_mps = 50;
+    v.max_yaw_rate_radps = 0.2;
+    v.max_pitch_rate_radps = 0.2;
     v.min_leg_length_m = 500;
     v.min_clearance_m = 40;
+    v.min_lateral_clearance_m = 20;
+    v.tracking_tolerance_m = 5;
     v.max_turn_rad = 60 * deg;
     v.max_climb_rad = 30 * deg;
     v.ceiling = {Ceiling::Reference::AboveDatum, 800};
     return v;
   }
-  EquivalentDigitalMap map_{world()};
   VehicleLimits limits_ = limits();
+  EquivalentDigitalMap map_{world(), limits_.certified_lateral_margin_m()};
   TrajectoryValidator validator_{map_, limits_};
 
   ValidationReport check(const std::vector<Vec3>& pts,
                          std::optional<double> range = std::nullopt) const {
     return validator_.validate(pts, range);
   }
+  static void expect_only(const ValidationReport& r, ViolationKind kind) {
+    ASSERT_EQ(r.violations.size(), 1u) << "expected exactly one " << to_string(kind);
+    EXPECT_EQ(r.violations.front().kind, kind) << to_string(r.violations.front().kind);
+  }
 };
 
 TEST_F(ValidatorTest, FeasibleTrajectoryPasses) {
-  // South of nothing, over the wall's end at y > 2000, well clear of the zone.
   const std::vector<Vec3> pts{{1000, 3000, 200}, {3000, 3000, 200}, {5000, 3500, 200},
-                              {7000, 3000, 200}, {9000, 2500, 250}};
+                              {6500, 4200, 200}, {9000, 4000, 450}};
   const auto report = check(pts, 20000.0);
   EXPECT_TRUE(report.feasible()) << report.violations.size();
-  EXPECT_NEAR(report.length_m, polyline_length_m(pts), 1e-9);
-  EXPECT_NEAR(report.min_clearance_m, 200.0, 1e-9);
+  // The flown length is the flyable path's: shorter than the polyline by the fillets.
+  EXPECT_LT(report.length_m, polyline_length_m(pts));
+  EXPECT_GT(report.length_m, polyline_length_m(pts) - 100.0);
+  // Exact on the legs; on the fillets an upper bound within the arc tolerance.
+  EXPECT_NEAR(report.min_clearance_m, 200.0, PieceQuery::arc_tolerance_m);
+  EXPECT_LE(report.min_clearance_m, 200.0);
 }
 
-TEST_F(ValidatorTest, ClearanceIsSampledAlongSegmentsNotOnlyAtWaypoints) {
+TEST_F(ValidatorTest, ClearanceIsExactAlongSegmentsNotOnlyAtWaypoints) {
   // Both waypoints are far from the 20 m thick wall; only the segment between crosses it.
-  const std::vector<Vec3> pts{{3000, 1000, 200}, {7000, 1000, 200}};
-  const auto report = check(pts);
-  ASSERT_EQ(report.count(ViolationKind::Clearance), 1u);
+  const std::vector<Vec3> over{{3000, 1000, 340}, {7000, 1000, 340}};
+  const auto report = check(over);
+  expect_only(report, ViolationKind::Clearance);
   const Violation& v = report.violations.front();
   EXPECT_EQ(v.segment, 0u);
-  EXPECT_NEAR(v.where.x(), 5010, 15);
-  EXPECT_NEAR(v.amount, 300 + 40 - 200, 1e-9);  // wall top + h_min - altitude
-  EXPECT_FALSE(validator_.segment_ok(pts[0], pts[1]));
-  EXPECT_TRUE(validator_.point_ok(pts[0]));
-  EXPECT_TRUE(validator_.point_ok(pts[1]));
+  EXPECT_NEAR(v.where.x(), 5010, 35);
+  // Wall top + h_min + tracking tolerance - altitude.
+  EXPECT_NEAR(v.amount, 300 + 40 + 5 - 340, 1e-9);
+  EXPECT_FALSE(validator_.segment_ok(over[0], over[1]));
+  EXPECT_TRUE(validator_.point_ok(over[0]));
+  EXPECT_TRUE(validator_.point_ok(over[1]));
+  // The twin 6 m higher clears by a metre.
+  EXPECT_TRUE(check({{3000, 1000, 346}, {7000, 1000, 346}}).feasible());
+}
+
+TEST_F(ValidatorTest, LateralClearanceAtAWall) {
+  // Parallel to the wall's west face (x = 5000) at 200 m, below its top: 20 m away is
+  // inside the 25 m certified margin (20 m lateral + 5 m tracking tolerance).
+  const auto close = check({{4980, 2500, 200}, {4980, 100, 200}});
+  expect_only(close, ViolationKind::LateralClearance);
+  EXPECT_NEAR(close.violations.front().amount, 5.0, 1e-6);
+  EXPECT_FALSE(validator_.point_ok({4980, 1000, 200}));
+  // 26 m away passes, and so does a pass above the wall's top by h_min + tolerance.
+  EXPECT_TRUE(check({{4974, 2500, 200}, {4974, 100, 200}}).feasible());
+  EXPECT_TRUE(check({{4980, 2500, 346}, {4980, 100, 346}}).feasible());
+
+  // A flown track is judged with the bare 20 m: 22 m passes, 18 m does not.
+  const EquivalentDigitalMap bare(world(), limits_.min_lateral_clearance_m);
+  const TrajectoryValidator flown(bare, limits_, {PathModel::Polyline});
+  EXPECT_TRUE(flown.validate(std::vector<Vec3>{{4978, 2500, 200}, {4978, 100, 200}}, std::nullopt).feasible());
+  const auto near_wall = flown.validate(std::vector<Vec3>{{4982, 2500, 200}, {4982, 100, 200}}, std::nullopt);
+  expect_only(near_wall, ViolationKind::LateralClearance);
+  EXPECT_NEAR(near_wall.violations.front().amount, 2.0, 1e-6);
 }
 
 TEST_F(ValidatorTest, MinLegLengthExceptLast) {
   const std::vector<Vec3> pts{{1000, 3000, 200}, {1300, 3000, 200}, {2300, 3000, 200},
                               {2400, 3000, 200}};
   const auto report = check(pts);
-  ASSERT_EQ(report.count(ViolationKind::MinLegLength), 1u);  // the last short leg is exempt
+  expect_only(report, ViolationKind::MinLegLength);  // the last short leg is exempt
   EXPECT_EQ(report.violations.front().segment, 0u);
   EXPECT_NEAR(report.violations.front().amount, 200.0, 1e-9);
   EXPECT_EQ(validator_.validate(pts, std::nullopt, false).count(ViolationKind::MinLegLength), 2u);
+  EXPECT_TRUE(check({{1000, 3000, 200}, {1500, 3000, 200}, {2500, 3000, 200}}).feasible());
 }
 
 TEST_F(ValidatorTest, MaxRange) {
   const std::vector<Vec3> pts{{1000, 3000, 200}, {4000, 3000, 200}};
   EXPECT_TRUE(check(pts, 3000.0).feasible());
   const auto report = check(pts, 2500.0);
-  ASSERT_EQ(report.count(ViolationKind::MaxRange), 1u);
+  expect_only(report, ViolationKind::MaxRange);
   EXPECT_NEAR(report.violations.front().amount, 500.0, 1e-9);
 }
 
@@ -102,7 +149,7 @@ TEST_F(ValidatorTest, TurnLimitUsesHorizontalProjection) {
   const Vec3 c_bad = b + 1000 * Vec3(std::cos(bad), std::sin(bad), 0);
   EXPECT_TRUE(check({a, b, c_ok}).feasible());
   const auto report = check({a, b, c_bad});
-  ASSERT_EQ(report.count(ViolationKind::Turn), 1u);
+  expect_only(report, ViolationKind::Turn);
   EXPECT_EQ(report.violations.front().segment, 1u);
   EXPECT_NEAR(report.violations.front().amount, 1 * deg, 1e-9);
   EXPECT_NEAR(TrajectoryValidator::turn_angle_rad(a, b, c_bad), bad, 1e-12);
@@ -114,35 +161,161 @@ TEST_F(ValidatorTest, ClimbLimit) {
   const Vec3 bad{2000, 3000, 100 + 1000 * std::tan(31 * deg)};
   EXPECT_TRUE(check({a, ok}).feasible());
   const auto report = check({a, bad});
-  ASSERT_EQ(report.count(ViolationKind::Climb), 1u);
+  expect_only(report, ViolationKind::Climb);
   EXPECT_NEAR(report.violations.front().amount, 1 * deg, 1e-9);
   // A dive is limited the same way.
   EXPECT_EQ(check({bad, {3000, 3000, 100}}).count(ViolationKind::Climb), 1u);
 }
 
-TEST_F(ValidatorTest, NoFlyZoneHonoursAltitudeBand) {
-  const std::vector<Vec3> through{{6000, 4000, 300}, {10000, 4000, 300}};
-  const auto report = check(through);
-  ASSERT_EQ(report.count(ViolationKind::NoFlyZone), 1u);
-  EXPECT_NEAR(report.violations.front().amount, 1000.0, 30.0);  // length flown inside
-  // Above the zone's ceiling (400 m) the same ground track is allowed.
-  EXPECT_TRUE(check({{6000, 4000, 500}, {10000, 4000, 500}}).feasible());
+TEST_F(ValidatorTest, ClimbOnAFilletIsSteeperThanOnItsLegs) {
+  // Two legs climbing at 28 deg with a 60 deg turn between them: the fillet flies the
+  // same height gain over a shorter horizontal arc (by tan(30)/(pi/6) = 1.103), so it
+  // climbs at 30.4 deg although both legs are within the 30 deg limit.
+  auto climbing = [](double climb) {
+    const double g = std::tan(climb);
+    const Vec3 a{1000, 1000, 50}, b{1600, 1000, 50 + 600 * g};
+    const Vec3 c = b + Vec3(600 * std::cos(60 * deg), 600 * std::sin(60 * deg), 600 * g);
+    return std::vector<Vec3>{a, b, c};
+  };
+  const auto report = check(climbing(28 * deg));
+  expect_only(report, ViolationKind::Climb);
+  EXPECT_EQ(report.violations.front().segment, 0u);
+  EXPECT_TRUE(check(climbing(26 * deg)).feasible());
+  // As a polyline (a flown track) the same points only have their legs' 28 deg.
+  const EquivalentDigitalMap bare(world(), limits_.min_lateral_clearance_m);
+  const TrajectoryValidator flown(bare, limits_, {PathModel::Polyline});
+  EXPECT_TRUE(flown.validate(climbing(28 * deg), std::nullopt).feasible());
 }
 
-TEST_F(ValidatorTest, CeilingAboveDatumAndAboveGround) {
-  const auto report = check({{1000, 3000, 200}, {3000, 3000, 850}});
-  ASSERT_EQ(report.count(ViolationKind::Ceiling), 1u);
-  EXPECT_NEAR(report.violations.front().amount, 50.0, 1e-9);
+TEST_F(ValidatorTest, FilletThatClipsAPillarWhileBothLegsClear) {
+  // A 60 deg left turn at (3000, 4000): the fillet (radius 312.5 m) cuts inside the corner
+  // by 312.5 (1 / cos 30 - 1) = 48 m on the bisector. A 10 m pillar there, 300 m tall, is
+  // 42 m from either leg (clear of the 25 m margin) but right under the fillet.
+  const Vec3 a{1500, 4000, 200}, b{3000, 4000, 200};
+  const Vec3 c = b + 1500 * Vec3(std::cos(60 * deg), std::sin(60 * deg), 0);
+  const Vec2 inside = Vec2(std::cos(120 * deg), std::sin(120 * deg));  // bisector, inwards
+  const Vec2 spot = horizontal(b) + 48.4 * inside;
+  auto with_pillar = [&](double height) {
+    MapSpec spec = world();
+    spec.buildings.push_back(box_building("pillar", spot.x() - 5, spot.y() - 5, spot.x() + 5, spot.y() + 5, height));
+    return spec;
+  };
+  const EquivalentDigitalMap tall(with_pillar(300.0), limits_.certified_lateral_margin_m());
+  const TrajectoryValidator v(tall, limits_);
+  EXPECT_TRUE(v.segment_ok(a, b));
+  EXPECT_TRUE(v.segment_ok(b, c));
+  EXPECT_FALSE(v.corner_ok(a, b, c));
+  const auto report = v.validate(std::vector<Vec3>{a, b, c}, std::nullopt);
+  expect_only(report, ViolationKind::Clearance);
+  EXPECT_NEAR((horizontal(report.violations.front().where) - spot).norm(), 0.0, 8.0);
 
-  VehicleLimits agl = limits_;
-  agl.ceiling = {Ceiling::Reference::AboveGround, 150};
-  const TrajectoryValidator v(map_, agl);
-  EXPECT_FALSE(v.point_ok({1000, 3000, 200}));
-  EXPECT_TRUE(v.point_ok({1000, 3000, 120}));
+  const EquivalentDigitalMap low(with_pillar(150.0), limits_.certified_lateral_margin_m());
+  const TrajectoryValidator v_low(low, limits_);
+  EXPECT_TRUE(v_low.corner_ok(a, b, c));
+  EXPECT_TRUE(v_low.validate(std::vector<Vec3>{a, b, c}, std::nullopt).feasible());
+}
+
+TEST_F(ValidatorTest, LegTooShortForItsFillets) {
+  // Two 59 deg turns joined by a leg: each fillet needs 312.5 tan(29.5) = 177 m of it.
+  VehicleLimits v = limits_;
+  v.min_leg_length_m = 100;
+  const TrajectoryValidator validator(map_, v);
+  auto zigzag = [](double middle_m) {
+    const double t = 59 * deg;
+    const Vec3 a{1000, 1000, 200}, b{2000, 1000, 200};
+    const Vec3 c = b + middle_m * Vec3(std::cos(t), std::sin(t), 0);
+    const Vec3 d = c + Vec3(1000, 0, 0);
+    return std::vector<Vec3>{a, b, c, d};
+  };
+  const auto report = validator.validate(zigzag(300), std::nullopt);
+  expect_only(report, ViolationKind::TurnRadius);
+  EXPECT_EQ(report.violations.front().segment, 1u);
+  EXPECT_NEAR(report.violations.front().amount, 2 * 312.5 * std::tan(29.5 * deg) - 300, 1e-6);
+  EXPECT_TRUE(validator.validate(zigzag(360), std::nullopt).feasible());
+}
+
+TEST_F(ValidatorTest, LegTooShortForItsPitchTransitions) {
+  // Level, a climb at grade 0.5 over L metres, level: each pitch transition needs
+  // 312.5 * 0.5 / 2 = 78.1 m of the climbing leg.
+  VehicleLimits v = limits_;
+  v.min_leg_length_m = 100;
+  const TrajectoryValidator validator(map_, v);
+  auto step = [](double climb_m) {
+    return std::vector<Vec3>{{1000, 4500, 200}, {2000, 4500, 200}, {2000 + climb_m, 4500, 200 + 0.5 * climb_m},
+                             {3000 + climb_m, 4500, 200 + 0.5 * climb_m}};
+  };
+  const auto report = validator.validate(step(150), std::nullopt);
+  expect_only(report, ViolationKind::PitchRadius);
+  EXPECT_NEAR(report.violations.front().amount, 312.5 * 0.5 - 150, 1e-6);
+  EXPECT_TRUE(validator.validate(step(170), std::nullopt).feasible());
+}
+
+TEST_F(ValidatorTest, CircularZoneFromTheGround) {
+  const auto through = check({{6000, 5200, 300}, {10000, 5200, 300}});
+  expect_only(through, ViolationKind::NoFlyZone);
+  // Inside the circle grown by the 25 m margin: 2 x 525 m along its diameter.
+  EXPECT_NEAR(through.violations.front().amount, 1050.0, 1e-3);
+  // Above the zone's ceiling (400 m) plus the tolerance the same ground track is allowed.
+  EXPECT_TRUE(check({{6000, 5200, 406}, {10000, 5200, 406}}).feasible());
+  // Beside it: 30 m off the circle passes, 20 m off (inside the margin) does not.
+  EXPECT_TRUE(check({{6000, 5730, 300}, {10000, 5730, 300}}).feasible());
+  expect_only(check({{6000, 5720, 300}, {10000, 5720, 300}}), ViolationKind::NoFlyZone);
+}
+
+TEST_F(ValidatorTest, PolygonZoneWithAFloor) {
+  // Under the floor (200 m) less the tolerance: allowed; in the band: a violation.
+  EXPECT_TRUE(check({{6000, 3000, 190}, {9000, 3000, 190}}).feasible());
+  const auto in_band = check({{6000, 3000, 300}, {9000, 3000, 300}});
+  expect_only(in_band, ViolationKind::NoFlyZone);
+  EXPECT_NEAR(in_band.violations.front().amount, 1000.0 + 2 * 25.0, 1e-3);
+  expect_only(check({{6000, 3000, 197}, {9000, 3000, 197}}), ViolationKind::NoFlyZone);
+  // A climb that crosses the floor inside the footprint is caught although both ends are
+  // outside the band.
+  expect_only(check({{7100, 2000, 150}, {7100, 3000, 450}}), ViolationKind::NoFlyZone);
+  // Beside the polygon at 30 m passes, at 20 m does not.
+  EXPECT_TRUE(check({{6970, 2000, 300}, {6970, 4000, 300}}).feasible());
+  expect_only(check({{6980, 2000, 300}, {6980, 4000, 300}}), ViolationKind::NoFlyZone);
+}
+
+TEST_F(ValidatorTest, CeilingAboveDatum) {
+  const auto report = check({{1000, 3000, 200}, {3000, 3000, 850}});
+  expect_only(report, ViolationKind::Ceiling);
+  EXPECT_NEAR(report.violations.front().amount, 850.0 - (800.0 - 5.0), 1e-9);
+  EXPECT_TRUE(check({{1000, 3000, 200}, {3000, 3000, 795}}).feasible());
+}
+
+TEST(TrajectoryValidator, CeilingAboveGroundOnSlopedTerrain) {
+  // A hill: a level leg across its flank has more and more air below it as the ground
+  // falls away, so an above-ground ceiling breaks part-way along, not at either end.
+  MapSpec spec;
+  spec.bounds = {0, 6000, 0, 4000};
+  spec.resolution_m = 100;
+  spec.peaks = {{"hill", 3000, 2000, 500, 1000, 1000}};
+  VehicleLimits v;
+  v.ceiling = {Ceiling::Reference::AboveGround, 300};
+  v.tracking_tolerance_m = 5;
+  const EquivalentDigitalMap map(spec, v.certified_lateral_margin_m());
+  const TrajectoryValidator validator(map, v);
+  const Vec3 a{3000, 2000, 780}, b{4500, 2000, 780};  // from the top down the east flank
+  const auto report = validator.validate(std::vector<Vec3>{a, b}, std::nullopt);
+  ASSERT_EQ(report.violations.size(), 1u);
+  EXPECT_EQ(report.violations.front().kind, ViolationKind::Ceiling);
+  // The amount is the largest height above the grid's ground less the ceiling (295 m),
+  // measured here by brute force on the map's own ground query.
+  double worst = 0.0;
+  for (int k = 0; k <= 150000; ++k) {
+    const Vec3 p = a + (double(k) / 150000.0) * (b - a);
+    worst = std::max(worst, p.z() - map.ground_height_m(p.x(), p.y()));
+  }
+  EXPECT_NEAR(report.violations.front().amount, worst - 295.0, 1e-3);
+  EXPECT_TRUE(validator.point_ok(a));
+  EXPECT_FALSE(validator.point_ok(b));
+  // Descending with the ground keeps under it: the twin passes.
+  EXPECT_TRUE(validator.validate(std::vector<Vec3>{{3000, 2000, 700}, {4500, 2000, 320}}, std::nullopt).feasible());
 }
 
 TEST_F(ValidatorTest, OutOfBoundsNonFiniteAndTooFewPoints) {
-  EXPECT_EQ(check({{9000, 3000, 200}, {11000, 3000, 200}}).count(ViolationKind::OutOfBounds), 1u);
+  expect_only(check({{9000, 3000, 200}, {11000, 3000, 200}}), ViolationKind::OutOfBounds);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(check({{1000, 3000, 200}, {nan, 3000, 200}}).count(ViolationKind::NonFinite), 1u);
   EXPECT_EQ(check({{1000, 3000, 200}}).count(ViolationKind::TooFewPoints), 1u);
@@ -150,7 +323,7 @@ TEST_F(ValidatorTest, OutOfBoundsNonFiniteAndTooFewPoints) {
 }
 
 TEST_F(ValidatorTest, EveryViolationIsReported) {
-  // One trajectory breaking four constraints at once: the report lists each.
+  // One trajectory breaking five constraints at once: the report lists each.
   const std::vector<Vec3> pts{{3000, 1000, 200}, {3100, 1000, 200}, {7000, 1000, 200},
                               {7000, 4000, 900}};
   const auto report = check(pts, 3000.0);
@@ -161,27 +334,41 @@ TEST_F(ValidatorTest, EveryViolationIsReported) {
   EXPECT_EQ(report.count(ViolationKind::MaxRange), 1u);
 }
 
-// A map source that has lost its data: every height is NaN.
-class NanMap final : public MapQuery {
- public:
-  const MapBounds& bounds() const override { return bounds_; }
-  double resolution_m() const override { return 100.0; }
-  double ground_height_m(double, double) const override { return std::nan(""); }
-  double obstacle_height_m(double, double) const override { return std::nan(""); }
-  double threat_probability(const Vec3&) const override { return 0.0; }
-  const NoFlyZone* no_fly_zone_at(const Vec3&) const override { return nullptr; }
+TEST_F(ValidatorTest, RemainingSafetyIsCheckedFromAPointOn) {
+  // The wall is crossed 2 km into the path: from 2.5 km on, the rest is safe.
+  const FlyablePath path = validator_.path_of(std::vector<Vec3>{{3000, 1000, 200}, {9000, 1000, 200}});
+  EXPECT_EQ(validator_.check_safety(path, 0.0).count(ViolationKind::Clearance), 1u);
+  EXPECT_TRUE(validator_.check_safety(path, 2500.0).feasible());
+}
 
- private:
-  MapBounds bounds_{0, 1000, 0, 1000};
+// A map source that has lost its data: every height is NaN.
+class NanSource final : public TerrainSource {
+ public:
+  double height_m(double, double) const override { return std::nan(""); }
 };
 
-TEST(TrajectoryValidator, AbsurdCoordinatesAreReportedNotSampledForever) {
-  const NanMap map;  // any map: the segment leaves it at once
+MapSpec nan_spec() {
+  MapSpec spec;
+  spec.bounds = {0, 1000, 0, 1000};
+  spec.resolution_m = 100;
+  return spec;
+}
+
+TEST(TrajectoryValidator, AbsurdCoordinatesAreReportedNotWalkedForever) {
   const VehicleLimits limits;
+  const EquivalentDigitalMap map(nan_spec(), NanSource{}, limits.certified_lateral_margin_m());
   const TrajectoryValidator validator(map, limits);
   const auto report = validator.validate(std::vector<Vec3>{{100, 100, 500}, {1e300, 100, 500}}, std::nullopt);
   EXPECT_GE(report.count(ViolationKind::OutOfBounds), 1u);
-  EXPECT_THROW(TrajectoryValidator(map, limits, ValidatorOptions{0.0}), std::invalid_argument);
+}
+
+TEST(TrajectoryValidator, RefusesAMapInflatedByTheWrongMargin) {
+  const VehicleLimits limits;
+  const EquivalentDigitalMap bare(nan_spec(), NanSource{}, 0.0);
+  EXPECT_THROW(TrajectoryValidator(bare, limits), std::invalid_argument);
+  VehicleLimits paper = limits;
+  paper.min_lateral_clearance_m = 0.0;
+  EXPECT_NO_THROW(TrajectoryValidator(bare, paper, ValidatorOptions{PathModel::Polyline}));
 }
 
 TEST(ValidationReport, OnlyTheValidatorMakesAReportFeasible) {
@@ -191,8 +378,8 @@ TEST(ValidationReport, OnlyTheValidatorMakesAReportFeasible) {
 }
 
 TEST(TrajectoryValidator, NanHeightsAreViolationsNotClearance) {
-  const NanMap map;
   const VehicleLimits limits;
+  const EquivalentDigitalMap map(nan_spec(), NanSource{}, limits.certified_lateral_margin_m());
   const TrajectoryValidator validator(map, limits);
   EXPECT_FALSE(validator.point_ok({100, 100, 500}));
   EXPECT_FALSE(validator.segment_ok({100, 100, 500}, {900, 100, 500}));

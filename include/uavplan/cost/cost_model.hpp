@@ -3,6 +3,7 @@
 
 #include "uavplan/core/vec.hpp"
 #include "uavplan/map/map_query.hpp"
+#include "uavplan/path/flyable_path.hpp"
 
 namespace uavplan {
 
@@ -19,15 +20,22 @@ struct CostBreakdown {
   double total = 0.0;       ///< J = w1 * length + w2 * exposure
 };
 
-/// Eq. 13, J = sum(w1 L_i + w2 P_i), with P_i the integral of p along segment i
-/// (midpoint rule at no more than half the map resolution).
+/// Eq. 13, J = sum(w1 L_i + w2 P_i), with P_i the integral of the threat probability p
+/// along piece i (3D arc length). The integral is adaptive Simpson to within
+/// exposure_tolerance_m per piece (the quadrature's own error estimate; p is smooth).
 class CostModel {
  public:
+  static constexpr double exposure_tolerance_m = 1e-3;
+
   CostModel(const MapQuery& map, CostWeights weights);
 
   double segment_exposure_m(const Vec3& a, const Vec3& b) const;
+  double piece_exposure_m(const PathPiece& piece) const;
   double segment_cost(const Vec3& a, const Vec3& b) const;
+  /// J of the straight polyline through the points (search edges, flown samples).
   CostBreakdown evaluate(std::span<const Vec3> points) const;
+  /// J of what is flown: the pieces of a flyable path.
+  CostBreakdown evaluate(const FlyablePath& path) const;
   /// Admissible lower bound on the cost from a to b: w1 * |a - b|.
   double lower_bound(const Vec3& a, const Vec3& b) const noexcept {
     return weights_.length * (b - a).norm();
@@ -39,7 +47,6 @@ class CostModel {
  private:
   const MapQuery& map_;
   CostWeights weights_;
-  double step_m_;
 };
 
 }  // namespace uavplan

@@ -23,8 +23,13 @@ enum class MapBand : int {
   ThreatProbability = 4,
   /// 1 where a no-fly zone's footprint covers the pixel centre (any altitude band), else 0.
   NoFlyMask = 5,
+  /// The configuration-space floor (SPEC §4.1): the equivalent height dilated by the map's
+  /// lateral margin, buildings grown by it. MapQuery::clearance_floor_m; equal to band 1
+  /// when the margin is 0. Bands 1-5 stay physical, so others can check a path against
+  /// the real obstacles.
+  ClearanceFloor = 6,
 };
-inline constexpr int map_band_count = 5;
+inline constexpr int map_band_count = 6;
 
 /// Pixel grid of the export. Pixel centres are at x_min + i * s (east) and, from the top
 /// row down, y_top - j * s; with the default s = the map's resolution they are exactly

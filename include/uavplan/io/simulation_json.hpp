@@ -10,8 +10,9 @@ namespace uavplan {
 nlohmann::json to_json(const DetectionRecord& record);
 nlohmann::json to_json(const ReplanAttempt& attempt);
 nlohmann::json to_json(const ReplanRecord& record);
+nlohmann::json to_json(const ContingencyRecord& record);
 
-/// {"detections": [...], "replans": [...]}
+/// {"detections": [...], "replans": [...], "contingencies": [...]}
 nlohmann::json simulation_events_json(const SimulationResult& result);
 
 /// Replanning statistics over one flight: events, accepted, failed, replanner calls and

@@ -29,6 +29,9 @@ struct LocalProblem {
   /// Wall-clock budget for real-time use.
   double time_budget_s = 0.05;
   std::uint64_t seed = 1;
+  /// Widens a replanner's search window (DE: its automatic lateral bound) when retrying
+  /// from a hold after a normal attempt failed.
+  double window_scale = 1.0;
 };
 
 enum class LocalStatus { Success, Infeasible, Budget, InvalidProblem };

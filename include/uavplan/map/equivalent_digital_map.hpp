@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "uavplan/map/height_grid.hpp"
@@ -15,22 +16,42 @@ namespace uavplan {
 /// grids (bilinear between nodes), buildings and no-fly zones kept as exact geometry.
 /// Threats and no-fly zones discovered in flight are fused in place: only the grid cells
 /// a new threat reaches are touched, and the changed region is tracked for replanners.
+///
+/// The configuration space of SPEC §4.1 is built here, once: the fused grid dilated by
+/// the lateral margin (grid_dilation.hpp) and a building index over footprints grown by
+/// it; no-fly footprints are buffered exactly at query time. A pop-up threat re-dilates
+/// only the region it touched.
 class EquivalentDigitalMap final : public MapQuery {
  public:
-  /// Largest grid accepted, in nodes per layer (about 0.5 GiB over all layers).
+  /// Largest grid accepted, in nodes per layer (about 0.6 GiB over all layers).
   static constexpr double max_grid_nodes = 2.0e7;
+  /// Largest lateral margin accepted, metres (a margin is a safety distance, not a
+  /// planning-area change).
+  static constexpr double max_lateral_margin_m = 5000.0;
 
   /// Ground from the spec's analytic layers (eqs. 8-9).
-  explicit EquivalentDigitalMap(MapSpec spec);
+  explicit EquivalentDigitalMap(MapSpec spec, double lateral_margin_m = 0.0);
   /// Ground from any source (a DEM, say); the spec's base terrain and peaks are ignored.
-  EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground);
+  EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground, double lateral_margin_m = 0.0);
+
+  /// The same map (with every change fused so far) inflated by another margin: the
+  /// flown track is judged with the bare margin, a plan with the tracking allowance too.
+  EquivalentDigitalMap with_lateral_margin(double lateral_margin_m) const;
 
   const MapBounds& bounds() const override { return spec_.bounds; }
   double resolution_m() const override { return spec_.resolution_m; }
   double ground_height_m(double x_m, double y_m) const override;
   double obstacle_height_m(double x_m, double y_m) const override;
   double threat_probability(const Vec3& p) const override;
-  const NoFlyZone* no_fly_zone_at(const Vec3& p) const override;
+
+  double lateral_margin_m() const override { return margin_m_; }
+  double clearance_floor_m(double x_m, double y_m) const override;
+  PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const override;
+  PieceExtremum max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const override;
+  PieceExtremum max_height_above_ground(const PathPiece& piece, const PieceQuery& query) const override;
+  std::span<const NoFlyZone> no_fly_zones() const override { return spec_.no_fly_zones; }
+  const NoFlyZone* no_fly_zone_at(const Vec3& p, double band_allowance_m) const override;
+  double obstacle_distance_m(const Vec3& p, double level_m, double search_m) const override;
 
   /// Sum of the threat fields (eq. 11) at a point, metres.
   double threat_height_m(double x_m, double y_m) const;
@@ -53,24 +74,39 @@ class EquivalentDigitalMap final : public MapQuery {
   const HeightGrid& threat_grid() const noexcept { return threat_field_; }
   /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
   const HeightGrid& fused_grid() const noexcept { return fused_; }
+  /// The fused grid dilated by the lateral margin (the configuration-space floor without
+  /// buildings).
+  const HeightGrid& floor_grid() const noexcept { return floor_; }
 
  private:
   void build_ground(const TerrainSource& ground);
   void fuse_threat_into_grid(const Threat& threat);
   void index_buildings();
   void mark_changed(const MapBounds& box);
+  /// Buckets covered by a box, clamped to the index.
+  void bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
+                   std::size_t& r1) const noexcept;
+  /// Largest (surface - z) along a piece for a height grid and buildings grown by margin_m.
+  PieceExtremum max_excess(const PathPiece& piece, const PieceQuery& query, const HeightGrid& grid,
+                           double margin_m) const;
+  /// Calls f(id) once for every building whose grown box meets `box`.
+  template <class F>
+  void for_buildings_near(const MapBounds& box, F&& f) const;
 
   MapSpec spec_;
+  double margin_m_ = 0.0;
   HeightGrid ground_;
   HeightGrid threat_field_;
   HeightGrid fused_;
-  // Buildings bucketed on a coarse grid (CSR layout) so a height query looks at a few.
+  HeightGrid floor_;
+  // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
+  // query looks at a few.
   double bucket_size_m_ = 1.0;
   std::size_t bucket_columns_ = 0;
   std::size_t bucket_rows_ = 0;
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> bucket_items_;
-  std::vector<MapBounds> building_boxes_;
+  std::vector<MapBounds> building_boxes_;  ///< grown by the margin
   std::uint64_t revision_ = 0;
   std::optional<MapBounds> changed_;
 };

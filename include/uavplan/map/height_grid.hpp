@@ -3,6 +3,8 @@
 #include <vector>
 
 #include "uavplan/map/map_bounds.hpp"
+#include "uavplan/map/piece_extremum.hpp"
+#include "uavplan/path/path_piece.hpp"
 
 namespace uavplan {
 
@@ -29,6 +31,15 @@ class HeightGrid {
   void node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1, std::size_t& j0,
                   std::size_t& j1) const noexcept;
 
+  /// Largest value over u in [0, 1] of  field_sign * h(x(u), y(u)) + altitude_sign * z(u)
+  /// along a piece (SPEC §4.1 "exact, not sampled"). On a line the walk visits every
+  /// cell the line crosses, where the bilinear height along the line is a quadratic in u
+  /// and so is the sum: its maximum is taken exactly. On an arc each cell's stretch is
+  /// bounded from above with a curvature bound and bisected until within
+  /// PieceQuery::arc_tolerance_m. NaN heights give +infinity: never "clear".
+  PieceExtremum max_on_piece(const PathPiece& piece, double field_sign, double altitude_sign,
+                             const PieceQuery& query) const noexcept;
+
   /// Number of nodes a grid over these bounds would have; checked before allocating.
   static double node_count(const MapBounds& bounds, double spacing_m) noexcept;
 
@@ -38,6 +49,14 @@ class HeightGrid {
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
   std::vector<double> values_;
+
+  struct CellPatch;
+  CellPatch patch(std::size_t i, std::size_t j) const noexcept;
+  bool cell_of(const Vec2& p, std::size_t& i, std::size_t& j) const noexcept;
+  void max_on_line(const PathPiece& piece, double fs, double zs, const PieceQuery& q,
+                   PieceExtremum& best) const noexcept;
+  void max_on_arc(const PathPiece& piece, double fs, double zs, const PieceQuery& q,
+                  PieceExtremum& best) const noexcept;
 };
 
 }  // namespace uavplan

@@ -1,31 +1,61 @@
 #pragma once
+#include <span>
 
 #include "uavplan/core/vec.hpp"
 #include "uavplan/map/map_bounds.hpp"
+#include "uavplan/map/piece_extremum.hpp"
+#include "uavplan/path/path_piece.hpp"
 
 namespace uavplan {
 
 struct NoFlyZone;
 
 /// The one view of a flight area that planners, the validator and the cost use. It hides
-/// where the heights come from (analytic layers, a DEM, a voxel map). Queries are const
-/// and thread-safe for concurrent readers.
+/// where the heights come from (analytic layers, a DEM). Queries are const and
+/// thread-safe for concurrent readers.
+///
+/// Two surfaces: the physical equivalent height of eq. 12 (what is really there), and the
+/// configuration space of SPEC §4.1: the same obstacles grown horizontally by the lateral
+/// margin (the height field dilated, buildings and no-fly footprints buffered), inflated
+/// once when the map is built so that no planner pays for the margin per query.
 class MapQuery {
  public:
   virtual ~MapQuery() = default;
 
   virtual const MapBounds& bounds() const = 0;
-  /// Grid spacing of the underlying height data, metres; validators sample finer.
+  /// Grid spacing of the underlying height data, metres.
   virtual double resolution_m() const = 0;
   /// Natural ground alone (terrain and peaks), metres above the datum.
   virtual double ground_height_m(double x_m, double y_m) const = 0;
-  /// Equivalent height of eq. 12: max(terrain, peaks, threat field, buildings). The
-  /// clearance constraint is measured from this.
+  /// Physical equivalent height of eq. 12: max(terrain, peaks, threat field, buildings).
   virtual double obstacle_height_m(double x_m, double y_m) const = 0;
   /// Combined threat probability 1 - prod(1 - p_k) at a point, in [0, 1].
   virtual double threat_probability(const Vec3& p) const = 0;
-  /// The first no-fly zone containing the point, or nullptr.
-  virtual const NoFlyZone* no_fly_zone_at(const Vec3& p) const = 0;
+
+  /// Horizontal margin of the configuration space, metres.
+  virtual double lateral_margin_m() const = 0;
+  /// Configuration-space floor: the highest equivalent height within lateral_margin_m
+  /// horizontally. Clearance (eq. 5 with SPEC §4.1) is measured from it.
+  virtual double clearance_floor_m(double x_m, double y_m) const = 0;
+  /// Largest value of floor(x(u), y(u)) - z(u) along a piece (exact on lines, bounded
+  /// within PieceQuery::arc_tolerance_m on arcs).
+  virtual PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
+  /// Largest value of obstacle_height_m(x(u), y(u)) - z(u) along a piece: the physical
+  /// surface, without the margin (exact like max_floor_excess). With it the validator
+  /// tells a vertical clearance violation from a lateral one.
+  virtual PieceExtremum max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
+  /// Largest height above the (physical) ground along a piece, for a ceiling above ground.
+  virtual PieceExtremum max_height_above_ground(const PathPiece& piece,
+                                                const PieceQuery& query) const = 0;
+  /// Every no-fly zone (physical footprints; buffer them by lateral_margin_m).
+  virtual std::span<const NoFlyZone> no_fly_zones() const = 0;
+  /// The first no-fly zone whose footprint grown by lateral_margin_m holds p with p's
+  /// altitude inside its band widened by band_allowance_m, or nullptr.
+  virtual const NoFlyZone* no_fly_zone_at(const Vec3& p, double band_allowance_m) const = 0;
+  /// Horizontal distance from p to the nearest physical obstacle (terrain, threat field,
+  /// building) that rises above level_m, searched out to search_m (search_m when none is
+  /// closer). For reports: how far inside the margin a lateral violation is.
+  virtual double obstacle_distance_m(const Vec3& p, double level_m, double search_m) const = 0;
 };
 
 }  // namespace uavplan

@@ -9,6 +9,7 @@
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/map/map_query.hpp"
+#include "uavplan/path/flyable_path.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 #include "uavplan/vehicle/vehicle_limits.hpp"
 
@@ -59,7 +60,11 @@ struct PlanStats {
 struct PlanResult {
   PlanStatus status = PlanStatus::NoPath;
   std::string reason;
+  /// The waypoints.
   Trajectory trajectory;
+  /// What is flown along them (legs, fillets, pitch transitions): what the verdict and
+  /// the cost are about.
+  FlyablePath path;
   ValidationReport verdict;
   CostBreakdown cost;
   PlanStats stats;

@@ -14,7 +14,7 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
 #include "uavplan/scenario/pop_up_event.hpp"
-#include "uavplan/sim/waypoint_guidance.hpp"
+#include "uavplan/sim/path_guidance.hpp"
 #include "uavplan/vehicle/vehicle_limits.hpp"
 
 namespace uavplan {
@@ -29,10 +29,8 @@ struct SimulationOptions {
   double time_step_s = 0.5;
   /// Simulated-time limit; zero: 3 x l_max / V.
   double time_limit_s = 0.0;
-  /// Guidance carrot distance; zero: the turn radius V / eta (at least 4 steps of flight).
-  double lookahead_m = 0.0;
-  /// Waypoint acceptance radius; zero: 2 steps of flight.
-  double acceptance_radius_m = 0.0;
+  /// Guidance convergence length (PathGuidanceOptions); zero: 4 steps of flight.
+  double cross_track_length_m = 0.0;
   /// The mission ends when the vehicle comes this close (3D) to the goal, metres.
   double goal_radius_m = 100.0;
   /// The detour starts this much flight time ahead of the vehicle (covers the replanner's
@@ -59,9 +57,20 @@ struct SimulationOptions {
   /// global planner (if one is given).
   bool global_fallback = true;
   PlannerOptions global_fallback_options{10.0, 2'000'000};
+  /// SPEC §4.1: when no feasible continuation is found, hold in a validated loiter (or,
+  /// where no hold fits, turn back to the start), and keep retrying from the hold.
+  bool contingency = true;
+  /// Seconds between retries while holding; zero: one lap of the hold.
+  double hold_retry_interval_s = 0.0;
+  /// Retries from a hold before it is kept for good.
+  std::size_t max_hold_retries = 12;
+  /// Retries from a hold ask the local replanner for a window this many times wider.
+  double hold_window_scale = 2.0;
 };
 
-enum class MissionStatus { GoalReached, MissedGoal, TimeLimit, Crashed };
+/// GoalReached: at the goal. Holding: ended in a validated hold because no continuation
+/// was found (a safe answer). ReturnedToStart: turned back to the start (a safe answer).
+enum class MissionStatus { GoalReached, MissedGoal, TimeLimit, Crashed, Holding, ReturnedToStart };
 std::string_view to_string(MissionStatus status) noexcept;
 
 /// A pop-up event as the vehicle learnt of it.
@@ -78,6 +87,24 @@ struct DetectionRecord {
   /// Added exposure of the remaining plan caused by this detection batch, metres.
   double added_exposure_m = 0.0;
   std::size_t violations = 0;  ///< safety violations found on the remaining plan
+  /// The event appeared around the vehicle: its own position already broke a safety
+  /// limit when it became known, so no manoeuvre could avoid it.
+  bool no_reaction_distance = false;
+};
+
+/// A safe answer taken when no feasible continuation was found (SPEC §4.1), or a retry
+/// from it.
+struct ContingencyRecord {
+  double time_s = 0.0;
+  Vec3 position = Vec3::Zero();
+  /// "hold" (entered a validated loiter), "hold-retry" (looked for a continuation from
+  /// it), "hold-exit" (left it on an accepted continuation), "return" (turned back to the
+  /// start), "none" (no hold or return could be validated).
+  std::string action;
+  std::string reason;
+  /// The loiter: centre, radius and altitude (for "hold").
+  Vec3 centre = Vec3::Zero();
+  double radius_m = 0.0;
 };
 
 /// One call of a replanner (local, or the global fallback) for one replanning event.
@@ -132,32 +159,54 @@ struct SimulationResult {
   std::vector<Vec3> final_waypoints;
   std::vector<DetectionRecord> detections;
   std::vector<ReplanRecord> replans;
-  /// Validator verdicts against the final map (everything known at the end), l_max of the
-  /// mission. The flown path's verdict leaves out eq. 3: its samples are not waypoints.
+  std::vector<ContingencyRecord> contingencies;
+  /// The final waypoints' verdict: their flyable path certified against the final map
+  /// (everything known at the end), l_max of the mission.
   ValidationReport final_waypoints_verdict;
+  /// The flown track judged with the bare limits (no tracking allowance) against the map
+  /// as it was at each moment: every pop-up event counts from its appearance time,
+  /// whether the vehicle had detected it or not. Eq. 3 is left out: samples are not
+  /// waypoints.
   ValidationReport flown_verdict;
   CostBreakdown final_waypoints_cost;
   CostBreakdown flown_cost;
   double flight_time_s = 0.0;
   double flown_length_m = 0.0;
-  /// Largest horizontal distance between the vehicle and the plan it was following.
+  /// Largest horizontal distance between the vehicle and the certified path it was
+  /// following (SPEC §4.1: stays within VehicleLimits::tracking_tolerance_m).
   double max_cross_track_m = 0.0;
-  /// Largest altitude difference (vehicle minus plan at the projection), both signs.
+  /// Largest altitude difference (vehicle minus path at the projection), both signs.
   double max_above_plan_m = 0.0;
   double max_below_plan_m = 0.0;
   double max_range_m = 0.0;
   std::shared_ptr<const EquivalentDigitalMap> final_map;
 
-  /// The goal was reached and the flown path passes the validator against the final map.
+  /// The goal was reached and the flown track passes the validator.
   bool success() const noexcept {
     return status == MissionStatus::GoalReached && flown_verdict.feasible();
+  }
+  /// A safe outcome (SPEC §4.1): the flown track passes the validator and the vehicle
+  /// reached the goal, or ended in a validated hold or back at the start.
+  bool safe() const noexcept {
+    return flown_verdict.feasible() &&
+           (status == MissionStatus::GoalReached || status == MissionStatus::Holding ||
+            status == MissionStatus::ReturnedToStart);
+  }
+  /// Some event appeared around the vehicle (DetectionRecord::no_reaction_distance).
+  bool had_unavoidable_event() const noexcept {
+    for (const DetectionRecord& d : detections) {
+      if (d.no_reaction_distance) return true;
+    }
+    return false;
   }
 };
 
 /// Flies a reference trajectory in simulated time (SPEC §8): point-mass kinematics of
-/// eq. 2 under WaypointGuidance, pop-up events through an EventMonitor, and the
-/// replanning state machine (detect -> fuse into the map -> check the rest of the plan ->
-/// local replan -> validate -> splice). The initial map is copied; the result holds the
+/// eq. 2 under PathGuidance along the flyable path, pop-up events through an
+/// EventMonitor, and the replanning state machine (detect -> fuse into the map -> check
+/// the rest of the plan -> local replan -> validate -> splice; when nothing is accepted,
+/// hold or turn back and retry). The initial map must be inflated for plans
+/// (VehicleLimits::certified_lateral_margin_m); it is copied, and the result holds the
 /// final one.
 class FlightSimulator {
  public:

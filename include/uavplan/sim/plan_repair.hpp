@@ -9,17 +9,34 @@
 
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/map/map_bounds.hpp"
-#include "uavplan/sim/waypoint_guidance.hpp"
+#include "uavplan/path/flyable_path.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
 
-/// Safety of the plan from the vehicle's projection on (point, plan[target], ..., goal).
+/// Where a point is along a waypoint polyline: on the leg plan[target-1] -> plan[target]
+/// at fraction t (horizontal projection), s_m metres of 3D polyline length from plan[0].
+struct PlanPosition {
+  std::size_t target = 1;
+  double t = 0.0;
+  double s_m = 0.0;
+  Vec3 point = Vec3::Zero();  ///< the projection on the polyline
+};
+
+/// Cumulative 3D polyline length at each waypoint.
+std::vector<double> cumulative_length_m(std::span<const Vec3> plan);
+/// The projection of p on leg `leg` (plan[leg] -> plan[leg + 1]).
+PlanPosition locate_on_leg(std::span<const Vec3> plan, const Vec3& p, std::size_t leg);
+/// Point at 3D polyline length distance_m beyond `from`, clamped at the last waypoint.
+Vec3 point_along_plan(std::span<const Vec3> plan, const PlanPosition& from, double distance_m) noexcept;
+
+/// Safety of a plan's flyable path from 3D path length from_m on.
 struct RemainingCheck {
-  /// Violations that make the plan unsafe to fly (clearance, no-fly zone, ceiling, out of
-  /// bounds); eq. 3, 6 and 7 at the vehicle's own position are not its business.
+  /// Violations that make the plan unsafe to fly (clearance, lateral clearance, no-fly
+  /// zone, ceiling, out of bounds).
   std::vector<Violation> safety;
-  /// Plan arc length (from plan[0]) of the first and last unsafe sample; nullopt if safe.
+  /// Polyline length (from plan[0], as PlanPosition::s_m) of the first and last unsafe
+  /// point, to a metre; nullopt if safe.
   std::optional<double> first_bad_s_m;
   std::optional<double> last_bad_s_m;
   double exposure_m = 0.0;
@@ -27,7 +44,7 @@ struct RemainingCheck {
 };
 
 RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost,
-                               std::span<const Vec3> plan, const PlanPosition& from);
+                               const FlyablePath& path, double from_m);
 
 /// Where a detour starts: on segment plan[segment_end - 1] -> plan[segment_end], equal to
 /// plan[segment_end] when at_waypoint.

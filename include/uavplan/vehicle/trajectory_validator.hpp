@@ -5,36 +5,74 @@
 
 #include "uavplan/core/vec.hpp"
 #include "uavplan/map/map_query.hpp"
+#include "uavplan/path/flyable_path.hpp"
 #include "uavplan/vehicle/vehicle_limits.hpp"
 #include "uavplan/vehicle/violation.hpp"
 
 namespace uavplan {
 
-struct ValidatorOptions {
-  /// Clearance, no-fly zones and ceiling are sampled along every segment at no more than
-  /// this fraction of the map resolution.
-  double sample_fraction_of_resolution = 0.25;
+/// The one set of tolerances every planner and the validator share (SPEC §4.1 "one
+/// tolerance"): a value is within its limit when it is no more than this past it.
+inline constexpr double length_tolerance_m = 1e-6;
+inline constexpr double angle_tolerance_rad = 1e-9;
+
+/// What a list of points stands for.
+enum class PathModel {
+  /// Waypoints of a plan: certified as the flyable path along them (fillets, pitch
+  /// transitions), with the vehicle's tracking tolerance added to every distance limit.
+  Flyable,
+  /// Samples of a flown track: judged as the polyline through them with the bare limits.
+  Polyline,
 };
 
-/// The single source of truth for SPEC §4. validate() checks a whole trajectory; the
-/// smaller checks are the same code, exposed so planners prune with exactly the rules
-/// that will judge them.
+struct ValidatorOptions {
+  PathModel path_model = PathModel::Flyable;
+};
+
+/// The single source of truth for SPEC §4 and §4.1. validate() checks a whole path;
+/// the smaller checks are the same code, exposed so planners prune with exactly the rules
+/// that will judge them. Every check is exact on the map's geometry (no sampling), see
+/// HeightGrid::max_on_piece and shape_intervals.hpp.
+///
+/// The map must be inflated by required_lateral_margin_m(): the margin lives in the map
+/// (configuration space), so planners and the validator read one inflated surface.
 class TrajectoryValidator {
  public:
+  /// Throws std::invalid_argument when the map's lateral margin is not the one needed.
   TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits,
                       ValidatorOptions options = {});
 
-  /// Every violation of the trajectory. max_range_m: l_max to check against (eq. 4);
-  /// nullopt skips the range check (a local detour is judged as part of a whole).
-  /// last_leg_may_be_short: eq. 3 exempts the final segment.
+  /// The lateral margin a map must carry for this path model.
+  static double required_lateral_margin_m(const VehicleLimits& limits, PathModel model) noexcept;
+
+  /// The path flown along these points under this validator's model.
+  FlyablePath path_of(std::span<const Vec3> points) const;
+
+  /// Every violation of the path along the points. max_range_m: l_max to check against
+  /// (eq. 4, on the flown length); nullopt skips it (a local detour is judged as part of
+  /// a whole). last_leg_may_be_short: eq. 3 exempts the final leg.
   ValidationReport validate(std::span<const Vec3> points, std::optional<double> max_range_m,
                             bool last_leg_may_be_short = true) const;
+  ValidationReport validate(const FlyablePath& path, std::optional<double> max_range_m,
+                            bool last_leg_may_be_short = true) const;
+  /// Only the safety constraints (bounds, clearance, lateral clearance, no-fly zones,
+  /// ceiling) of the pieces that end after 3D arc length from_m, clipped there: the rest
+  /// of a plan being flown.
+  ValidationReport check_safety(const FlyablePath& path, double from_m) const;
 
-  /// A point inside the map, finite, clear of ground by h_min, outside every no-fly
-  /// zone and below the ceiling.
+  /// A point inside the map, finite, clear of the configuration-space floor by the
+  /// required clearance, outside every (buffered) no-fly zone and below the ceiling.
   bool point_ok(const Vec3& p) const;
-  /// point_ok at every sample along the segment (both ends included).
+  /// A straight leg a -> b with linear altitude: the safety constraints along it.
   bool segment_ok(const Vec3& a, const Vec3& b) const;
+  /// The safety constraints along one piece.
+  bool piece_ok(const PathPiece& piece) const;
+  /// Everything at the inner waypoint b of a -> b -> c that the flyable path adds to the
+  /// two straight legs: the turn limit (eq. 6), the fillet and pitch transition fitting in
+  /// half of each leg (so that any neighbours fit too), and the fillet's and transition's
+  /// pieces being safe and within the climb limit. Safe legs plus corner_ok at every inner
+  /// waypoint make a path that validate() accepts (apart from eqs. 3 and 4).
+  bool corner_ok(const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Eq. 6 at b for the path a -> b -> c.
   bool turn_ok(const Vec3& a, const Vec3& b, const Vec3& c) const;
   /// Eq. 7 for the segment a -> b.
@@ -45,18 +83,27 @@ class TrajectoryValidator {
   /// Climb angle of a segment, radians in [0, pi/2].
   static double climb_angle_rad(const Vec3& a, const Vec3& b) noexcept;
 
-  /// Sampling step used along segments, metres.
-  double sample_step_m() const noexcept { return step_m_; }
   const MapQuery& map() const noexcept { return map_; }
   const VehicleLimits& limits() const noexcept { return limits_; }
+  PathModel path_model() const noexcept { return model_; }
+  const TurnRadii& radii() const noexcept { return radii_; }
+  /// h_min plus, for plans, the tracking tolerance.
+  double required_clearance_m() const noexcept { return clearance_m_; }
+  /// Distance allowance added to the ceiling and no-fly bands (the tracking tolerance
+  /// for plans, 0 for flown tracks).
+  double band_allowance_m() const noexcept { return allowance_m_; }
 
  private:
-  void check_segment(const Vec3& a, const Vec3& b, std::size_t index,
-                     ValidationReport& report) const;
+  void check_pieces(const FlyablePath& path, double from_m, ValidationReport& report) const;
+  /// How far inside the lateral margin an obstacle comes along a piece, and where.
+  double lateral_intrusion(const PathPiece& piece, double margin, Vec3& where) const;
 
   const MapQuery& map_;
   VehicleLimits limits_;
-  double step_m_;
+  PathModel model_;
+  TurnRadii radii_;
+  double clearance_m_;
+  double allowance_m_;
 };
 
 }  // namespace uavplan

@@ -13,11 +13,14 @@ enum class ViolationKind {
   OutOfBounds,   ///< outside the map's horizontal extent
   MinLegLength,  ///< eq. 3
   MaxRange,      ///< eq. 4
-  Clearance,     ///< eq. 5, sampled along segments
+  Clearance,     ///< eq. 5: too low over the obstacle directly below
+  LateralClearance,  ///< SPEC §4.1: an obstacle closer horizontally than the lateral margin
   Turn,          ///< eq. 6
   Climb,         ///< eq. 7
   NoFlyZone,     ///< inside a no-fly zone
   Ceiling,       ///< above the ceiling
+  TurnRadius,    ///< SPEC §4.1: a leg too short to hold the turn fillets at its ends
+  PitchRadius,   ///< SPEC §4.1: a leg too short to hold its pitch transitions
 };
 
 std::string_view to_string(ViolationKind kind) noexcept;
@@ -37,7 +40,9 @@ struct ValidationReport {
   std::vector<Violation> violations;
   double length_m = 0.0;
   double max_range_m = 0.0;
-  double min_clearance_m = 0.0;  ///< smallest clearance seen along the samples
+  /// Smallest height above the configuration-space floor (the equivalent height within
+  /// the lateral margin) along the path, metres.
+  double min_clearance_m = 0.0;
   /// Set only by TrajectoryValidator::validate: a report nobody filled in (a planner's
   /// early return, say) must never read as feasible.
   bool validated = false;

@@ -9,7 +9,7 @@
 
 int main() {
   const auto scenario = uavplan::builtin_paper_mountain();
-  uavplan::EquivalentDigitalMap map(scenario.map);
+  uavplan::EquivalentDigitalMap map(scenario.map, scenario.vehicle.certified_lateral_margin_m());
   uavplan::TrajectoryValidator validator(map, scenario.vehicle);
   uavplan::CostModel cost(map, scenario.cost);
   auto planner = uavplan::make_global_planner("improved-sparse-astar");

@@ -1,0 +1,3 @@
+target_sources(uavplan PRIVATE
+  flyable_path.cpp
+  path_piece.cpp)
