@@ -1,6 +1,7 @@
 add_executable(uavplan_cli
   main.cpp
   bench_voxel_command.cpp
+  campaign_command.cpp
   check_command.cpp
   compare_command.cpp
   export_command.cpp

@@ -19,5 +19,6 @@ void add_compare_command(CLI::App& app, CommandContext& context);
 void add_plot_command(CLI::App& app, CommandContext& context);
 void add_bench_voxel_command(CLI::App& app, CommandContext& context);
 void add_plan_command(CLI::App& app, CommandContext& context);
+void add_campaign_command(CLI::App& app, CommandContext& context);
 
 }  // namespace uavplan::cli

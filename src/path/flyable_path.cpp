@@ -45,13 +45,17 @@ double speed_factor(double abs_turn) noexcept {
 /// The path's description leg by leg in sigma, from which pieces are cut.
 class PathLayout {
  public:
-  PathLayout(std::span<const Vec3> w, std::vector<Leg> legs, std::vector<Corner> corners)
-      : w_(w), legs_(std::move(legs)), c_(std::move(corners)) {
-    sigma_.assign(w.size(), 0.0);
+  /// sigma: room for w.size() values (filled here).
+  PathLayout(std::span<const Vec3> w, std::span<const Leg> legs, std::span<const Corner> corners,
+             std::span<double> sigma)
+      : w_(w), legs_(legs), c_(corners), sigma_(sigma) {
+    sigma_[0] = 0.0;
     for (std::size_t k = 0; k < legs_.size(); ++k) sigma_[k + 1] = sigma_[k] + legs_[k].length_m;
   }
 
-  void cut(std::vector<PathPiece>& out) const {
+  /// Calls out(piece) for every piece, leg by leg.
+  template <class Out>
+  void cut(Out&& out) const {
     for (std::size_t k = 0; k < legs_.size(); ++k) cut_leg(k, out);
   }
 
@@ -76,12 +80,13 @@ class PathLayout {
     return c_[i].start_angle_rad + t * c_[i].turn_rad;
   }
 
-  void cut_leg(std::size_t k, std::vector<PathPiece>& out) const {
+  template <class Out>
+  void cut_leg(std::size_t k, Out& out) const {
     const Leg& leg = legs_[k];
     const double s0 = sigma_[k];
     const double s1 = sigma_[k + 1];
     if (leg.vertical) {
-      out.push_back(PathPiece::line(w_[k], w_[k + 1], k));
+      out(PathPiece::line(w_[k], w_[k + 1], k));
       return;
     }
     const bool has_start_corner = k >= 1;
@@ -118,7 +123,7 @@ class PathLayout {
       p.z.c0 = za;
       p.z.c2 = 2.0 * (za - 2.0 * zm + zb);
       p.z.c1 = zb - za - p.z.c2;
-      out.push_back(p);
+      out(p);
     }
   }
 
@@ -133,10 +138,69 @@ class PathLayout {
   }
 
   std::span<const Vec3> w_;
-  std::vector<Leg> legs_;
-  std::vector<Corner> c_;
-  std::vector<double> sigma_;
+  std::span<const Leg> legs_;
+  std::span<const Corner> c_;
+  std::span<double> sigma_;
 };
+
+void make_legs(std::span<const Vec3> w, std::span<Leg> legs) noexcept {
+  for (std::size_t k = 0; k + 1 < w.size(); ++k) {
+    Leg& leg = legs[k];
+    leg.start = horizontal(w[k]);
+    const Vec2 d = horizontal(w[k + 1]) - leg.start;
+    leg.length_m = std::hypot(d.x(), d.y());
+    leg.vertical = leg.length_m < min_horizontal_m;
+    leg.dir = leg.vertical ? Vec2::Zero() : Vec2(d / leg.length_m);
+    leg.grade = leg.vertical ? 0.0 : (w[k + 1].z() - w[k].z()) / leg.length_m;
+  }
+}
+
+/// Shrinks the extents that do not fit their legs (recording the shortfalls, if asked)
+/// and places every fillet.
+void fit_corners(std::span<const Vec3> w, std::span<const Leg> legs, std::span<Corner> corners,
+                 std::span<double> turn_shortfall, std::span<double> pitch_shortfall) noexcept {
+  const std::size_t n = w.size();
+  auto scale = [&](std::size_t k, bool turn) {
+    if (k >= legs.size()) return 1.0;
+    const double L = legs[k].length_m;
+    const double need = turn ? corners[k].tangent_m + corners[k + 1].tangent_m
+                             : corners[k].transition_m + corners[k + 1].transition_m;
+    return need > L && need > 0.0 ? L / need : 1.0;
+  };
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double L = legs[k].length_m;
+    if (!turn_shortfall.empty()) {
+      turn_shortfall[k] = std::max(0.0, corners[k].tangent_m + corners[k + 1].tangent_m - L);
+      pitch_shortfall[k] = std::max(0.0, corners[k].transition_m + corners[k + 1].transition_m - L);
+    }
+  }
+  // A corner shrinks by the tighter of its two legs' scales, each read from the extents
+  // before anything shrank: leg i's is taken before corner i changes.
+  double before_turn = scale(0, true), before_pitch = scale(0, false);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double after_turn = scale(i, true), after_pitch = scale(i, false);
+    corners[i].tangent_m *= std::min(before_turn, after_turn);
+    corners[i].transition_m *= std::min(before_pitch, after_pitch);
+    before_turn = after_turn;
+    before_pitch = after_pitch;
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    Corner& c = corners[i];
+    const double abs_turn = std::min(std::abs(c.turn_rad), max_fillet_turn_rad);
+    if (c.tangent_m <= 0.0 || abs_turn <= 1e-12) {
+      c.tangent_m = 0.0;
+      continue;
+    }
+    c.radius_m = c.tangent_m / std::tan(0.5 * abs_turn);
+    const Vec2& d_in = legs[i - 1].dir;
+    const Vec2 t1 = horizontal(w[i]) - c.tangent_m * d_in;
+    const double side = c.turn_rad > 0.0 ? 1.0 : -1.0;
+    c.centre = t1 + side * c.radius_m * left_normal(d_in);
+    const Vec2 r = t1 - c.centre;
+    c.start_angle_rad = std::atan2(r.y(), r.x());
+    c.turn_rad = side * abs_turn;
+  }
+}
 
 void finish_lengths(FlyablePath& path) {
   path.piece_start_m.assign(path.pieces.size() + 1, 0.0);
@@ -173,15 +237,7 @@ FlyablePath make_flyable_path(std::span<const Vec3> w, const TurnRadii& radii) {
   if (n < 2) return path;
 
   std::vector<Leg> legs(n - 1);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    Leg& leg = legs[k];
-    leg.start = horizontal(w[k]);
-    const Vec2 d = horizontal(w[k + 1]) - leg.start;
-    leg.length_m = std::hypot(d.x(), d.y());
-    leg.vertical = leg.length_m < min_horizontal_m;
-    leg.dir = leg.vertical ? Vec2::Zero() : Vec2(d / leg.length_m);
-    leg.grade = leg.vertical ? 0.0 : (w[k + 1].z() - w[k].z()) / leg.length_m;
-  }
+  make_legs(w, legs);
   std::vector<Corner> corners(n);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const CornerExtent e = corner_extent(w[i - 1], w[i], w[i + 1], radii);
@@ -191,44 +247,34 @@ FlyablePath make_flyable_path(std::span<const Vec3> w, const TurnRadii& radii) {
     path.tangent_m[i] = e.tangent_m;
     path.transition_m[i] = e.transition_m;
   }
-
-  // Fit: a leg must hold the extents at both of its ends; shrink the ones that do not.
   path.turn_shortfall_m.assign(n - 1, 0.0);
   path.pitch_shortfall_m.assign(n - 1, 0.0);
-  std::vector<double> turn_scale(n - 1, 1.0);
-  std::vector<double> pitch_scale(n - 1, 1.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double L = legs[k].length_m;
-    const double t = corners[k].tangent_m + corners[k + 1].tangent_m;
-    const double v = corners[k].transition_m + corners[k + 1].transition_m;
-    path.turn_shortfall_m[k] = std::max(0.0, t - L);
-    path.pitch_shortfall_m[k] = std::max(0.0, v - L);
-    if (t > L) turn_scale[k] = t > 0.0 ? L / t : 1.0;
-    if (v > L) pitch_scale[k] = v > 0.0 ? L / v : 1.0;
-  }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    Corner& c = corners[i];
-    c.tangent_m *= std::min(turn_scale[i - 1], turn_scale[i]);
-    c.transition_m *= std::min(pitch_scale[i - 1], pitch_scale[i]);
-    const double abs_turn = std::min(std::abs(c.turn_rad), max_fillet_turn_rad);
-    if (c.tangent_m <= 0.0 || abs_turn <= 1e-12) {
-      c.tangent_m = 0.0;
-      continue;
-    }
-    c.radius_m = c.tangent_m / std::tan(0.5 * abs_turn);
-    const Vec2& d_in = legs[i - 1].dir;
-    const Vec2 t1 = horizontal(w[i]) - c.tangent_m * d_in;
-    const double side = c.turn_rad > 0.0 ? 1.0 : -1.0;
-    c.centre = t1 + side * c.radius_m * left_normal(d_in);
-    const Vec2 r = t1 - c.centre;
-    c.start_angle_rad = std::atan2(r.y(), r.x());
-    c.turn_rad = side * abs_turn;
-  }
-
-  PathLayout layout(w, std::move(legs), std::move(corners));
-  layout.cut(path.pieces);
+  fit_corners(w, legs, corners, path.turn_shortfall_m, path.pitch_shortfall_m);
+  std::vector<double> sigma(n);
+  const PathLayout layout(w, legs, corners, sigma);
+  layout.cut([&](const PathPiece& p) { path.pieces.push_back(p); });
   finish_lengths(path);
   return path;
+}
+
+std::size_t corner_pieces(const Vec3& a, const Vec3& b, const Vec3& c, const TurnRadii& radii,
+                          std::span<PathPiece, max_corner_pieces> out) noexcept {
+  const std::array<Vec3, 3> w{a, b, c};
+  std::array<Leg, 2> legs;
+  make_legs(w, legs);
+  std::array<Corner, 3> corners{};
+  const CornerExtent e = corner_extent(a, b, c, radii);
+  corners[1].turn_rad = e.turn_rad;
+  corners[1].tangent_m = e.tangent_m;
+  corners[1].transition_m = e.transition_m;
+  fit_corners(w, legs, corners, {}, {});
+  std::array<double, 3> sigma{};
+  const PathLayout layout(w, legs, corners, sigma);
+  std::size_t count = 0;
+  layout.cut([&](const PathPiece& p) {
+    if (count < out.size()) out[count++] = p;
+  });
+  return count;
 }
 
 FlyablePath make_polyline_path(std::span<const Vec3> points) {

@@ -1,6 +1,7 @@
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -187,10 +188,11 @@ bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c)
   const double half_in = 0.5 * (horizontal(b) - horizontal(a)).norm() + length_tolerance_m;
   const double half_out = 0.5 * (horizontal(c) - horizontal(b)).norm() + length_tolerance_m;
   if (std::max(e.tangent_m, e.transition_m) > std::min(half_in, half_out)) return false;
-  const Vec3 corner[3] = {0.5 * (a + b), b, 0.5 * (b + c)};
-  const FlyablePath local = make_flyable_path(corner, radii_);
+  std::array<PathPiece, max_corner_pieces> pieces;
+  const std::size_t count = corner_pieces(0.5 * (a + b), b, 0.5 * (b + c), radii_, pieces);
   const double climb_limit = limits_.max_climb_rad + angle_tolerance_rad;
-  for (const PathPiece& p : local.pieces) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const PathPiece& p = pieces[k];
     // Straight pieces at the leg's own grade lie on the legs, which segment_ok judges.
     if (!p.is_arc() && p.z.c2 == 0.0) continue;
     if (piece_climb_rad(p) > climb_limit || !piece_ok(p)) return false;

@@ -1,3 +1,5 @@
 uavplan_add_test(uavplan_map_tests
   analytic_terrain_test.cpp
-  equivalent_digital_map_test.cpp)
+  equivalent_digital_map_test.cpp
+  exact_check_property_test.cpp
+  flyable_path_test.cpp)

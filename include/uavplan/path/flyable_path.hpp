@@ -69,4 +69,11 @@ struct CornerExtent {
 };
 CornerExtent corner_extent(const Vec3& a, const Vec3& b, const Vec3& c, const TurnRadii& radii) noexcept;
 
+/// Most pieces a three-point path a -> b -> c has (five cuts per leg).
+inline constexpr std::size_t max_corner_pieces = 10;
+/// The pieces of make_flyable_path({a, b, c}) without allocating: the planners' corner
+/// check runs for every child they generate. Returns how many were written.
+std::size_t corner_pieces(const Vec3& a, const Vec3& b, const Vec3& c, const TurnRadii& radii,
+                          std::span<PathPiece, max_corner_pieces> out) noexcept;
+
 }  // namespace uavplan

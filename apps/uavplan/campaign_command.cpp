@@ -1,0 +1,252 @@
+// `uavplan campaign [SCENARIO]`: seeded random pop-up events along the scene's reference,
+// each flown with each local replanner; every flight classified safe, unavoidable or
+// unsafe (docs/safety.md). Exit 0 when no flight is unsafe, 1 otherwise.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/sim/campaign.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct CampaignCliOptions {
+  std::string scenario;
+  std::size_t events = 200;
+  std::uint64_t seed = 1;
+  std::string local = "de,sparse-astar";
+  std::string out = "campaign";
+  std::size_t jobs = 1;
+  double local_budget_s = 1.0;
+};
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double at = q * double(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - double(lo)) * (v[hi] - v[lo]);
+}
+
+/// One method's line of the table.
+struct Tally {
+  std::size_t flights = 0, affected = 0, safe = 0, goal = 0, hold = 0, returned = 0, unavoidable = 0, unsafe = 0;
+  std::vector<double> latency_s, detour_cost;
+};
+
+Tally tally(const std::vector<CampaignFlight>& flights, const std::string& method) {
+  Tally t;
+  for (const CampaignFlight& f : flights) {
+    if (f.local_replanner != method) continue;
+    ++t.flights;
+    if (f.affected) {
+      ++t.affected;
+      t.latency_s.push_back(f.latency_max_s);
+    }
+    if (f.accepted_replans > 0) t.detour_cost.push_back(f.detour_cost);
+    switch (f.outcome) {
+      case CampaignOutcome::Safe:
+        ++t.safe;
+        if (f.status == MissionStatus::GoalReached) ++t.goal;
+        if (f.status == MissionStatus::Holding) ++t.hold;
+        if (f.status == MissionStatus::ReturnedToStart) ++t.returned;
+        break;
+      case CampaignOutcome::Unavoidable: ++t.unavoidable; break;
+      case CampaignOutcome::Unsafe: ++t.unsafe; break;
+    }
+  }
+  return t;
+}
+
+nlohmann::json to_json(const Tally& t) {
+  double sum = 0.0;
+  for (double c : t.detour_cost) sum += c;
+  return {{"flights", t.flights},
+          {"affected", t.affected},
+          {"safe", t.safe},
+          {"safe_goal_reached", t.goal},
+          {"safe_holding", t.hold},
+          {"safe_returned", t.returned},
+          {"unavoidable", t.unavoidable},
+          {"unsafe", t.unsafe},
+          {"replan_latency_p50_s", percentile(t.latency_s, 0.5)},
+          {"replan_latency_p99_s", percentile(t.latency_s, 0.99)},
+          {"replan_latency_max_s", t.latency_s.empty() ? 0.0 : *std::max_element(t.latency_s.begin(), t.latency_s.end())},
+          {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
+}
+
+nlohmann::json to_json(const CampaignFlight& f) {
+  nlohmann::json e = {{"name", f.event.name}, {"appear_time_s", f.event.appear_time_s}};
+  if (f.event.threat) {
+    e["threat"] = {{"x_m", f.event.threat->x_m}, {"y_m", f.event.threat->y_m}, {"alpha", f.event.threat->alpha},
+                   {"c", f.event.threat->c}, {"d", f.event.threat->d}};
+  } else if (f.event.no_fly_zone) {
+    e["no_fly_zone"] = {{"x_m", f.event.no_fly_zone->centre.x()}, {"y_m", f.event.no_fly_zone->centre.y()},
+                        {"radius_m", f.event.no_fly_zone->radius_m}};
+  }
+  return {{"event_index", f.event_index},
+          {"event", e},
+          {"local_replanner", f.local_replanner},
+          {"outcome", std::string(to_string(f.outcome))},
+          {"status", std::string(to_string(f.status))},
+          {"reason", f.reason},
+          {"contingency", f.contingency},
+          {"affected", f.affected},
+          {"replans", f.replans},
+          {"accepted_replans", f.accepted_replans},
+          {"replan_latency_max_s", f.latency_max_s},
+          {"detour_cost", f.detour_cost},
+          {"flown_cost", f.flown_cost},
+          {"flown_violations", f.flown_violations},
+          {"first_violation", f.first_violation},
+          {"max_cross_track_m", f.max_cross_track_m}};
+}
+
+std::vector<std::string> row(const std::string& method, const Tally& t) {
+  char buf[16][64];
+  std::snprintf(buf[0], 64, "%zu", t.flights);
+  std::snprintf(buf[1], 64, "%zu", t.affected);
+  std::snprintf(buf[2], 64, "%zu (%zu goal, %zu hold, %zu return)", t.safe, t.goal, t.hold, t.returned);
+  std::snprintf(buf[3], 64, "%zu", t.unavoidable);
+  std::snprintf(buf[4], 64, "%zu", t.unsafe);
+  std::snprintf(buf[5], 64, "%.1f / %.1f", percentile(t.latency_s, 0.5) * 1e3, percentile(t.latency_s, 0.99) * 1e3);
+  double sum = 0.0;
+  for (double c : t.detour_cost) sum += c;
+  std::snprintf(buf[6], 64, "%.0f", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size()));
+  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6]};
+}
+
+const std::vector<std::string> columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
+                                       "replan ms p50 / p99", "detour J mean"};
+
+void run(const CampaignCliOptions& o, const std::string& command, CommandContext& context) {
+  if (o.events == 0 || o.events > 100000) throw InputError("", "--events", "must be in [1, 100000]");
+  if (o.jobs == 0 || o.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
+  if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0)) throw InputError("", "--local-budget", "must be in (0, 60] s");
+  const std::vector<std::string> methods = split(o.local);
+  if (methods.empty()) throw InputError("", "--local", "name at least one local replanner");
+  for (const std::string& m : methods) {
+    if (m == "none") throw InputError("", "--local", "'none' never replans: a campaign compares replanners");
+  }
+  const Scenario scenario = load_scenario_argument(o.scenario);
+  const std::filesystem::path dir(o.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir.string(), "--out", "cannot create the output directory: " + ec.message());
+  }
+  CampaignOptions options;
+  options.events = o.events;
+  options.seed = o.seed;
+  options.local_replanners = methods;
+  options.jobs = o.jobs;
+  options.mission.simulation.local_time_budget_s = o.local_budget_s;
+  const CampaignResult result = run_campaign(scenario, options);
+
+  std::vector<std::vector<std::string>> table{columns};
+  nlohmann::json summary = nlohmann::json::object();
+  std::size_t unsafe = 0;
+  for (const std::string& m : methods) {
+    const Tally t = tally(result.flights, m);
+    unsafe += t.unsafe;
+    table.push_back(row(m, t));
+    summary[m] = to_json(t);
+  }
+  nlohmann::json flights = nlohmann::json::array();
+  for (const CampaignFlight& f : result.flights) flights.push_back(to_json(f));
+  const nlohmann::json doc = {{"command", command},
+                              {"scenario", scenario.name},
+                              {"scenario_source", scenario.source},
+                              {"events", o.events},
+                              {"seed", o.seed},
+                              {"event_kind", result.kind == CampaignEventKind::Threat ? "threat" : "no-fly zone"},
+                              {"reference", to_json(result.reference)},
+                              {"summary", summary},
+                              {"flights", flights}};
+  write_file_atomically(dir / "campaign.json", doc.dump(2) + "\n");
+
+  std::ostringstream md;
+  md << "# Random pop-up campaign: " << scenario.name << "\n\nCommand: `" << command << "`\n\n";
+  md << "|";
+  for (const auto& c : columns) md << " " << c << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << (i == 0 ? " --- |" : " ---: |");
+  md << "\n";
+  for (std::size_t r = 1; r < table.size(); ++r) {
+    md << "|";
+    for (const auto& c : table[r]) md << " " << c << " |";
+    md << "\n";
+  }
+  md << "\nNot safe:\n\n";
+  for (const CampaignFlight& f : result.flights) {
+    if (f.outcome == CampaignOutcome::Safe) continue;
+    md << "- event " << f.event_index << " (" << f.local_replanner << "): " << to_string(f.outcome) << ", "
+       << to_string(f.status) << ", " << f.first_violation << "\n";
+  }
+  write_file_atomically(dir / "campaign.md", md.str());
+
+  std::vector<std::size_t> width(columns.size(), 0);
+  for (const auto& r : table)
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  std::cout << "campaign  " << scenario.name << ": " << o.events << " "
+            << (result.kind == CampaignEventKind::Threat ? "threats" : "no-fly zones") << " along the reference ("
+            << result.reference.trajectory.size() << " waypoints), seed " << o.seed << "\n";
+  for (const auto& r : table) {
+    for (std::size_t i = 0; i < r.size(); ++i) std::cout << r[i] << std::string(width[i] - r[i].size() + 2, ' ');
+    std::cout << '\n';
+  }
+  std::cout << "files: " << (dir / "campaign.json").string() << ", " << (dir / "campaign.md").string() << '\n';
+  context.exit_code = unsafe == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void add_campaign_command(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<CampaignCliOptions>();
+  auto* cmd = app.add_subcommand(
+      "campaign",
+      "fly seeded random pop-up events along the scene's reference with each local replanner and "
+      "classify every flight safe, unavoidable or unsafe; exit 1 if any is unsafe");
+  cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
+  cmd->add_option("--events", options->events, "number of random events (default 200)");
+  cmd->add_option("--seed", options->seed, "seed of the draw and of the flights (default 1)");
+  cmd->add_option("--local", options->local, "comma-separated local replanners (default de,sparse-astar)");
+  cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");
+  cmd->add_option("--jobs", options->jobs, "flights run in parallel (default 1; results do not depend on it)");
+  cmd->add_option("--local-budget", options->local_budget_s,
+                  "wall-clock cap of one local replanning call, seconds (default 1)");
+  cmd->callback([options, &context] {
+    std::string command = "uavplan campaign";
+    if (!options->scenario.empty()) command += " " + options->scenario;
+    command += " --events " + std::to_string(options->events) + " --seed " + std::to_string(options->seed) +
+               " --local " + options->local;
+    run(*options, command, context);
+  });
+}
+
+}  // namespace uavplan::cli

@@ -1,0 +1,102 @@
+#pragma once
+// A campaign of random pop-up events (SPEC §4.1, docs/safety.md): seeded events drawn
+// along a scene's reference, each flown with each local replanner, every flight
+// classified as safe, unavoidable or unsafe.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/scenario/pop_up_event.hpp"
+#include "uavplan/scenario/scenario.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan {
+
+enum class CampaignEventKind { Threat, NoFlyZone };
+
+/// How events are drawn. Distances are in the scenario's formula units
+/// (map.horizontal_unit_m), so one set of defaults fits the mountain (km) and the city
+/// (100 m). Every draw is uniform in its interval.
+struct CampaignEventRanges {
+  /// Where along the reference (fraction of its length) the event is centred, and how
+  /// far to either side of it.
+  double along_min = 0.15, along_max = 0.9;
+  double offset_units = 1.5;
+  /// Threats (eq. 10): alpha, and c = d (the spread; b = 1, n = 1).
+  double alpha_min = 1200.0, alpha_max = 3600.0;
+  double spread_min = 0.25, spread_max = 0.5;
+  /// No-fly circles: radius.
+  double radius_min_units = 1.5, radius_max_units = 3.5;
+  /// Appearance time as a fraction of the time the vehicle needs to reach the event's
+  /// place along the reference: late events can appear around the vehicle.
+  double appear_min = 0.0, appear_max = 1.05;
+};
+
+/// The scenario's own events' kind (no-fly zones when it has any), threats otherwise.
+CampaignEventKind campaign_kind_of(const Scenario& scenario) noexcept;
+
+/// `count` events along `reference`, deterministic in `seed`. Threats are sensed
+/// (Detection::Sensor), no-fly zones broadcast.
+std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span<const Vec3> reference,
+                                             std::size_t count, std::uint64_t seed, CampaignEventKind kind,
+                                             const CampaignEventRanges& ranges = {});
+
+/// safe: the flown track passes the validator and the vehicle reached the goal, or ended
+/// in a validated hold or back at the start. unavoidable: not safe, and the event
+/// appeared around the vehicle (its position already broke a bare limit when it became
+/// known). unsafe: anything else, the outcome that must never happen.
+enum class CampaignOutcome { Safe, Unavoidable, Unsafe };
+std::string_view to_string(CampaignOutcome outcome) noexcept;
+CampaignOutcome classify_flight(const SimulationResult& flight) noexcept;
+
+struct CampaignOptions {
+  std::size_t events = 200;
+  std::uint64_t seed = 1;
+  std::vector<std::string> local_replanners{"de", "sparse-astar"};
+  /// Global planner, budgets and simulation options of every flight.
+  MissionConfig mission{};
+  CampaignEventRanges ranges{};
+  /// Flights run on this many threads (results do not depend on it, apart from timing).
+  std::size_t jobs = 1;
+};
+
+/// One flight of the campaign: the event, the method, and what came of it.
+struct CampaignFlight {
+  std::size_t event_index = 0;
+  std::string local_replanner;
+  PopUpEvent event;
+  CampaignOutcome outcome = CampaignOutcome::Unsafe;
+  MissionStatus status = MissionStatus::TimeLimit;
+  std::string reason;
+  /// "none", or the last contingency action taken (hold, return, ...).
+  std::string contingency = "none";
+  std::size_t replans = 0;
+  std::size_t accepted_replans = 0;
+  /// Slowest replanning decision (all attempts of one event), seconds.
+  double latency_max_s = 0.0;
+  /// Sum of the accepted detours' J, and of the parts of the plan they replaced.
+  double detour_cost = 0.0;
+  bool affected = false;  ///< the event made the plan unacceptable (a replan was asked for)
+  std::size_t flown_violations = 0;
+  std::string first_violation;  ///< of the flown track, for unsafe and unavoidable flights
+  double flown_cost = 0.0;
+  double max_cross_track_m = 0.0;
+};
+
+struct CampaignResult {
+  std::string scenario;
+  CampaignEventKind kind = CampaignEventKind::Threat;
+  PlanResult reference;
+  std::vector<CampaignFlight> flights;
+};
+
+/// Plans the scenario's reference once (on what is known before take-off) and flies it
+/// with every drawn event alone (the scenario's own events are replaced) and each local
+/// replanner. Throws InputError when a replanner name is unknown or the reference cannot
+/// be planned.
+CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options);
+
+}  // namespace uavplan

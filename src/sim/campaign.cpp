@@ -1,0 +1,173 @@
+#include "uavplan/sim/campaign.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/local/differential_evolution.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/sim/plan_repair.hpp"
+
+namespace uavplan {
+
+namespace {
+
+/// Position and horizontal left normal at 3D arc length s along a polyline.
+void along(std::span<const Vec3> plan, double s, Vec3& point, Vec2& normal) {
+  const std::vector<double> cum = cumulative_length_m(plan);
+  std::size_t k = 1;
+  while (k + 1 < plan.size() && cum[k] < s) ++k;
+  const double len = cum[k] - cum[k - 1];
+  const double t = len > 0.0 ? std::clamp((s - cum[k - 1]) / len, 0.0, 1.0) : 0.0;
+  point = plan[k - 1] + t * (plan[k] - plan[k - 1]);
+  Vec2 d = horizontal(plan[k]) - horizontal(plan[k - 1]);
+  d = d.norm() > 1e-9 ? Vec2(d.normalized()) : Vec2::UnitX();
+  normal = Vec2(-d.y(), d.x());
+}
+
+std::string describe_first(const ValidationReport& verdict) {
+  if (verdict.violations.empty()) return {};
+  const Violation& v = verdict.violations.front();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s at (%.0f, %.0f, %.0f) by %.3g", std::string(to_string(v.kind)).c_str(),
+                v.where.x(), v.where.y(), v.where.z(), v.amount);
+  return buf;
+}
+
+CampaignFlight summarise(std::size_t index, const std::string& local, const PopUpEvent& event,
+                         const SimulationResult& f) {
+  CampaignFlight out;
+  out.event_index = index;
+  out.local_replanner = local;
+  out.event = event;
+  out.outcome = classify_flight(f);
+  out.status = f.status;
+  out.reason = f.reason;
+  if (!f.contingencies.empty()) out.contingency = f.contingencies.back().action;
+  out.replans = f.replans.size();
+  for (const ReplanRecord& r : f.replans) {
+    out.affected = true;
+    out.latency_max_s = std::max(out.latency_max_s, r.latency_s);
+    if (r.accepted) {
+      ++out.accepted_replans;
+      out.detour_cost += r.detour_cost.total;
+    }
+  }
+  out.flown_violations = f.flown_verdict.violations.size();
+  out.first_violation = describe_first(f.flown_verdict);
+  out.flown_cost = f.flown_cost.total;
+  out.max_cross_track_m = f.max_cross_track_m;
+  return out;
+}
+
+}  // namespace
+
+CampaignEventKind campaign_kind_of(const Scenario& scenario) noexcept {
+  for (const PopUpEvent& e : scenario.events) {
+    if (e.no_fly_zone) return CampaignEventKind::NoFlyZone;
+  }
+  return CampaignEventKind::Threat;
+}
+
+std::string_view to_string(CampaignOutcome outcome) noexcept {
+  switch (outcome) {
+    case CampaignOutcome::Safe: return "safe";
+    case CampaignOutcome::Unavoidable: return "unavoidable";
+    case CampaignOutcome::Unsafe: return "unsafe";
+  }
+  return "unknown";
+}
+
+CampaignOutcome classify_flight(const SimulationResult& flight) noexcept {
+  if (flight.safe()) return CampaignOutcome::Safe;
+  if (flight.had_unavoidable_event()) return CampaignOutcome::Unavoidable;
+  return CampaignOutcome::Unsafe;
+}
+
+std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span<const Vec3> reference,
+                                             std::size_t count, std::uint64_t seed, CampaignEventKind kind,
+                                             const CampaignEventRanges& r) {
+  std::vector<PopUpEvent> events;
+  if (reference.size() < 2) return events;
+  const double unit = scenario.map.horizontal_unit_m;
+  const double length = polyline_length_m(reference);
+  DeRandom rng(seed * 0x9E3779B97F4A7C15ULL + 0x632BE59BD9B4E019ULL);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double s = length * rng.uniform(r.along_min, r.along_max);
+    Vec3 at;
+    Vec2 normal;
+    along(reference, s, at, normal);
+    const Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
+    PopUpEvent e;
+    e.name = "campaign-" + std::to_string(i);
+    e.appear_time_s = rng.uniform(r.appear_min, r.appear_max) * s / scenario.vehicle.speed_mps;
+    if (kind == CampaignEventKind::Threat) {
+      Threat t;
+      t.name = e.name;
+      t.x_m = centre.x();
+      t.y_m = centre.y();
+      t.alpha = rng.uniform(r.alpha_min, r.alpha_max);
+      t.b = 1.0;
+      t.c = t.d = rng.uniform(r.spread_min, r.spread_max);
+      t.n = 1.0;
+      e.detection = PopUpEvent::Detection::Sensor;
+      e.threat = t;
+    } else {
+      NoFlyZone z;
+      z.name = e.name;
+      z.shape = NoFlyZone::Shape::Circle;
+      z.centre = centre;
+      z.radius_m = rng.uniform(r.radius_min_units, r.radius_max_units) * unit;
+      e.detection = PopUpEvent::Detection::Broadcast;
+      e.no_fly_zone = z;
+    }
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
+CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options) {
+  for (const std::string& name : options.local_replanners) (void)make_local_replanner(name);
+  CampaignResult result;
+  result.scenario = scenario.name;
+  result.kind = campaign_kind_of(scenario);
+  const EquivalentDigitalMap map = planning_map(scenario);
+  result.reference = plan_reference(scenario, map, options.mission);
+  if (!result.reference.feasible()) {
+    throw InputError(scenario.source, "start/goal",
+                     "the campaign needs a feasible reference, and " + options.mission.global_planner +
+                         " found none: " + result.reference.reason);
+  }
+  const std::vector<PopUpEvent> events = draw_campaign_events(
+      scenario, result.reference.trajectory.points, options.events, options.seed, result.kind, options.ranges);
+
+  // Every (event, method) flight is independent: a fixed slot per flight keeps the order
+  // (and so the output) the same whatever the number of threads.
+  const std::size_t methods = options.local_replanners.size();
+  result.flights.resize(events.size() * methods);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t job = next++; job < result.flights.size(); job = next++) {
+      const std::size_t e = job / methods;
+      const std::string& local = options.local_replanners[job % methods];
+      Scenario one = scenario;
+      one.events = {events[e]};
+      MissionConfig config = options.mission;
+      config.local_replanner = local;
+      config.seed = options.seed + e;
+      const MissionRun run = fly_reference(one, map, config, result.reference);
+      result.flights[job] = summarise(e, local, events[e], *run.flight);
+    }
+  };
+  const std::size_t threads = std::clamp<std::size_t>(options.jobs, 1, 64);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return result;
+}
+
+}  // namespace uavplan

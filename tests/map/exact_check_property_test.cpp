@@ -1,0 +1,243 @@
+// SPEC §4.1 "exact, not sampled": the exact checks against brute-force sampling at 1 cm
+// on random pieces. A brute-force sample that finds more than the exact check is a miss,
+// and there must be none.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/grid_dilation.hpp"
+#include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/polygon.hpp"
+#include "uavplan/map/shape_intervals.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace uavplan {
+namespace {
+
+constexpr double sample_m = 0.01;
+
+/// A rough random height field: 2 m cells, heights 0-50 m, so that a 10 m segment
+/// crosses several cells whose patches bend every which way.
+HeightGrid rough_grid(std::mt19937_64& rng) {
+  HeightGrid g(MapBounds{0.0, 80.0, 0.0, 80.0}, 2.0);
+  std::uniform_real_distribution<double> h(0.0, 50.0);
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = h(rng);
+  return g;
+}
+
+/// Largest height step between neighbouring nodes over grid spacing: a slope bound.
+double slope_bound(const HeightGrid& g) {
+  double m = 0.0;
+  for (std::size_t j = 0; j + 1 < g.rows(); ++j)
+    for (std::size_t i = 0; i + 1 < g.columns(); ++i) {
+      m = std::max({m, std::abs(g.at(i + 1, j) - g.at(i, j)), std::abs(g.at(i, j + 1) - g.at(i, j)),
+                    std::abs(g.at(i + 1, j + 1) - g.at(i, j))});
+    }
+  return 2.0 * m / g.spacing_m();
+}
+
+double brute_max(const HeightGrid& g, const PathPiece& p) {
+  const double len = std::max(p.horizontal_length_m, 1e-9);
+  const auto n = static_cast<std::size_t>(std::ceil(len / sample_m));
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double u = double(k) / double(n);
+    const Vec3 q = p.at(u);
+    best = std::max(best, g.bilinear(q.x(), q.y()) - q.z());
+  }
+  return best;
+}
+
+TEST(ExactChecks, LineMaximumNeverMissesWhatOneCentimetreSamplingFinds) {
+  std::mt19937_64 rng(7);
+  const HeightGrid g = rough_grid(rng);
+  const double slope = slope_bound(g);
+  std::uniform_real_distribution<double> pos(5.0, 75.0), len(0.0, 10.0), ang(0.0, 2.0 * std::numbers::pi),
+      z(0.0, 60.0);
+  PieceQuery precise;
+  precise.precise = true;
+  int misses = 0;
+  double worst_gap = 0.0;
+  constexpr int trials = 100000;
+  for (int t = 0; t < trials; ++t) {
+    const Vec3 a(pos(rng), pos(rng), z(rng));
+    const double l = len(rng), th = ang(rng);
+    const Vec3 b(a.x() + l * std::cos(th), a.y() + l * std::sin(th), z(rng));
+    const PathPiece p = PathPiece::line(a, b, 0);
+    const double exact = g.max_on_piece(p, 1.0, -1.0, precise).value;
+    const double brute = brute_max(g, p);
+    if (brute > exact + 1e-9) ++misses;
+    // Between samples the function rises at most its slope times half a step.
+    const double dz = l > 0 ? std::abs(b.z() - a.z()) / l : 0.0;
+    worst_gap = std::max(worst_gap, (exact - brute) / ((slope + dz) * sample_m / 2 + 1e-9));
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_LE(worst_gap, 1.0) << "the exact maximum exceeded what sampling allows for";
+}
+
+TEST(ExactChecks, ArcBoundNeverMissesAndIsWithinItsTolerance) {
+  std::mt19937_64 rng(11);
+  const HeightGrid g = rough_grid(rng);
+  const double slope = slope_bound(g);
+  std::uniform_real_distribution<double> pos(25.0, 55.0), radius(3.0, 20.0), ang(-std::numbers::pi, std::numbers::pi),
+      z(0.0, 60.0);
+  PieceQuery precise;
+  precise.precise = true;
+  int misses = 0, loose = 0;
+  constexpr int trials = 20000;
+  for (int t = 0; t < trials; ++t) {
+    PathPiece p;
+    p.shape = PathPiece::Shape::Arc;
+    p.centre = Vec2(pos(rng), pos(rng));
+    p.radius_m = radius(rng);
+    p.start_angle_rad = ang(rng);
+    p.sweep_rad = ang(rng);
+    p.horizontal_length_m = p.radius_m * std::abs(p.sweep_rad);
+    const double z0 = z(rng), z1 = z(rng);
+    p.z = {z0, z1 - z0, 0.0};
+    const double exact = g.max_on_piece(p, 1.0, -1.0, precise).value;
+    const double brute = brute_max(g, p);
+    if (brute > exact + 1e-9) ++misses;
+    const double dz = std::abs(z1 - z0) / std::max(p.horizontal_length_m, 1e-9);
+    if (exact - brute > PieceQuery::arc_tolerance_m + (slope + dz) * sample_m / 2 + 1e-9) ++loose;
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(loose, 0);
+}
+
+TEST(ExactChecks, BufferedPolygonIntervalsHoldEverySampleInside) {
+  std::mt19937_64 rng(3);
+  // An L-shaped (non-convex) footprint.
+  const std::vector<Vec2> ring{{20, 20}, {60, 20}, {60, 35}, {35, 35}, {35, 60}, {20, 60}};
+  std::uniform_real_distribution<double> pos(0.0, 80.0), margin(0.0, 8.0), radius(3.0, 30.0),
+      ang(-std::numbers::pi, std::numbers::pi);
+  int misses = 0, extra = 0;
+  constexpr int trials = 6000;
+  for (int t = 0; t < trials; ++t) {
+    PathPiece p;
+    if (t % 2 == 0) {
+      p = PathPiece::line(Vec3(pos(rng), pos(rng), 0), Vec3(pos(rng), pos(rng), 0), 0);
+    } else {
+      p.shape = PathPiece::Shape::Arc;
+      p.centre = Vec2(pos(rng), pos(rng));
+      p.radius_m = radius(rng);
+      p.start_angle_rad = ang(rng);
+      p.sweep_rad = ang(rng);
+      p.horizontal_length_m = p.radius_m * std::abs(p.sweep_rad);
+    }
+    const double m = margin(rng);
+    PieceIntervals near;
+    intervals_near_polygon(p, ring, m, near);
+    const auto n = static_cast<std::size_t>(std::ceil(std::max(p.horizontal_length_m, 1e-9) / sample_m));
+    for (std::size_t k = 0; k <= n; ++k) {
+      const double u = double(k) / double(n);
+      // Own arithmetic: inside the ring, or within m of one of its edges.
+      const Vec2 q = p.horizontal_at(u);
+      double d = point_in_polygon(q, ring) ? 0.0 : std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        const Vec2 e = ring[i] - ring[j];
+        const double s = std::clamp((q - ring[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+        d = std::min(d, (q - (ring[j] + s * e)).norm());
+      }
+      bool in = false;
+      for (const auto& [u0, u1] : near) in = in || (u >= u0 - 1e-12 && u <= u1 + 1e-12);
+      if (d < m - 1e-9 && !in) ++misses;
+      if (d > m + 1e-6 && in) ++extra;
+    }
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_EQ(extra, 0);
+}
+
+TEST(ExactChecks, ValidatorSegmentCheckNeverMissesASampledViolation) {
+  // The whole validator on a map with rough terrain, a building and a zone: whenever
+  // point_ok fails at some 1 cm sample of a segment, segment_ok must fail too.
+  std::mt19937_64 rng(5);
+  MapSpec spec;
+  spec.bounds = {0, 200, 0, 200};
+  spec.resolution_m = 10;
+  spec.peaks = {{"a", 60, 60, 80, 15, 20}, {"b", 140, 120, 70, 20, 10}};
+  spec.buildings = {{"block", {{90, 30}, {120, 30}, {120, 80}, {90, 80}}, 90.0}};
+  NoFlyZone zone;
+  zone.name = "zone";
+  zone.shape = NoFlyZone::Shape::Circle;
+  zone.centre = {60, 150};
+  zone.radius_m = 25;
+  zone.floor_m = 60;
+  zone.ceiling_m = 120;
+  spec.no_fly_zones = {zone};
+  VehicleLimits v;
+  v.min_clearance_m = 10;
+  v.min_lateral_clearance_m = 5;
+  v.tracking_tolerance_m = 1;
+  v.ceiling = {Ceiling::Reference::AboveDatum, 150};
+  const EquivalentDigitalMap map(spec, v.certified_lateral_margin_m());
+  const TrajectoryValidator validator(map, v);
+  std::uniform_real_distribution<double> pos(5.0, 195.0), len(0.0, 40.0), ang(0.0, 2.0 * std::numbers::pi),
+      z(40.0, 160.0);
+  int misses = 0, caught = 0;
+  constexpr int trials = 2000;
+  for (int t = 0; t < trials; ++t) {
+    const Vec3 a(pos(rng), pos(rng), z(rng));
+    const double l = len(rng), th = ang(rng);
+    const Vec3 b(std::clamp(a.x() + l * std::cos(th), 0.0, 200.0), std::clamp(a.y() + l * std::sin(th), 0.0, 200.0),
+                 z(rng));
+    const bool ok = validator.segment_ok(a, b);
+    const auto n = static_cast<std::size_t>(std::ceil(std::max((b - a).norm(), 1e-9) / sample_m));
+    bool sampled_bad = false;
+    for (std::size_t k = 0; k <= n && !sampled_bad; ++k) sampled_bad = !validator.point_ok(a + (double(k) / double(n)) * (b - a));
+    if (sampled_bad && ok) ++misses;
+    if (sampled_bad) ++caught;
+  }
+  EXPECT_EQ(misses, 0);
+  EXPECT_GT(caught, trials / 10);  // the random segments do hit obstacles
+}
+
+TEST(GridDilation, EveryNodeHoldsTheLargestHeightWithinTheMargin) {
+  // Own arithmetic: the largest height of the bilinear field over the disc of the margin
+  // round each node, measured as a bilinear patch's maximum over a disc is: at a grid
+  // node inside it or on its boundary circle (sampled finely here). The dilated node is
+  // never below the disc's maximum, and never above the maximum over the circumscribed
+  // 16-gon's circle (at most 2 % wider).
+  std::mt19937_64 rng(13);
+  HeightGrid g(MapBounds{0.0, 60.0, 0.0, 60.0}, 6.0);
+  std::uniform_real_distribution<double> h(0.0, 30.0);
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = h(rng);
+  constexpr int angles = 7200;
+  auto disc_max = [&](double cx, double cy, double r, double& slack) {
+    double best = -1e300;
+    for (std::size_t j = 0; j < g.rows(); ++j)
+      for (std::size_t i = 0; i < g.columns(); ++i)
+        if (std::hypot(g.node_x_m(i) - cx, g.node_y_m(j) - cy) <= r) best = std::max(best, g.at(i, j));
+    for (int a = 0; a < angles; ++a) {
+      const double t = 2.0 * std::numbers::pi * a / angles;
+      best = std::max(best, g.bilinear(cx + r * std::cos(t), cy + r * std::sin(t)));
+    }
+    // Between two boundary samples the field rises at most its slope (30 m per cell
+    // along a diagonal) times half their spacing.
+    slack = (30.0 * 2.0 / 6.0) * (std::numbers::pi * r / angles);
+    return best;
+  };
+  for (const double r : {2.5, 4.0, 9.0}) {  // inside one cell, nearly a cell, wider than one
+    const HeightGrid d = dilate_height_grid(g, r);
+    const double wide = r / std::cos(std::numbers::pi / dilation_polygon_sides);
+    for (std::size_t j = 0; j < g.rows(); ++j) {
+      for (std::size_t i = 0; i < g.columns(); ++i) {
+        double slack_in = 0, slack_out = 0;
+        const double inner = disc_max(g.node_x_m(i), g.node_y_m(j), r, slack_in);
+        const double outer = disc_max(g.node_x_m(i), g.node_y_m(j), wide, slack_out);
+        EXPECT_GE(d.at(i, j), inner - 1e-9) << "node " << i << ", " << j << ", r " << r;
+        EXPECT_LE(d.at(i, j), outer + slack_out) << "node " << i << ", " << j << ", r " << r;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace uavplan
