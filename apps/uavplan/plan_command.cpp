@@ -21,6 +21,7 @@
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
+#include "uavplan/io/mission.hpp"
 #include "uavplan/io/trajectory_csv.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/planner_factory.hpp"
@@ -138,6 +139,11 @@ int run_plan(const PlanCommandOptions& o) {
   }
   write_file_atomically(dir / "scenario.yaml", text);
   write_trajectory_csv(dir / "trajectory.csv", result.trajectory);
+  // The certified flyable path (fillets, pitch transitions) densified, for consumers that
+  // need what is flown rather than waypoints.
+  Trajectory flown_path;
+  flown_path.points = result.path.densify(flyable_step_m);
+  write_trajectory_csv(dir / "path.csv", flown_path);
   write_file_atomically(dir / "metrics.json",
                         metrics_json(scenario, *planner, options, problem, result).dump(2) + "\n");
   print_summary(scenario, *planner, problem, result, dir);

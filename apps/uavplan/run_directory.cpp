@@ -5,6 +5,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/mission.hpp"
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/io/simulation_json.hpp"
@@ -55,12 +56,18 @@ void write_run_directory(const std::filesystem::path& dir, const std::string& sc
   if (run.flight) {
     const SimulationResult& f = *run.flight;
     write_trajectory_csv(dir / "waypoints.csv", waypoints(f.final_waypoints));
+    // The certified flyable path of the final waypoints, densified (what a consumer that
+    // needs a line rather than waypoints should draw or fly).
+    write_trajectory_csv(dir / "path.csv",
+                         waypoints(make_flyable_path(f.final_waypoints, scenario.vehicle.turn_radii())
+                                       .densify(flyable_step_m)));
     write_trajectory_csv(dir / "trajectory.csv", f.flown);
     metrics["flight"] = simulation_summary_json(f);
     events = simulation_events_json(f);
   } else {
     // Nothing was flown: the files exist (so tools find them) and say so by being empty.
     write_trajectory_csv(dir / "waypoints.csv", run.global.trajectory);
+    write_trajectory_csv(dir / "path.csv", waypoints(run.global.path.densify(flyable_step_m)));
     write_trajectory_csv(dir / "trajectory.csv", Trajectory{});
     metrics["flight"] = nullptr;
   }

@@ -54,14 +54,16 @@ json zone_feature(const LocalGeodeticFrame& frame, const MissionNoFlyZone& entry
 json geojson_feature_collection(const Mission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   json line = json::array();
-  for (const Vec3& p : mission.waypoints.points) line.push_back(position(frame.to_geodetic(p)));
+  // The flyable path (fillets and pitch transitions), densified: what is flown.
+  for (const Vec3& p : mission.flyable) line.push_back(position(frame.to_geodetic(p)));
 
   json features = json::array();
   features.push_back(feature({{"type", "LineString"}, {"coordinates", line}},
                              {{"kind", "trajectory"},
                               {"name", mission.name},
                               {"waypoint_count", mission.waypoints.size()},
-                              {"length_m", polyline_length_m(mission.waypoints.points)},
+                              {"length_m", polyline_length_m(mission.flyable)},
+                              {"densified_every_m", flyable_step_m},
                               {"cruise_speed_mps", mission.cruise_speed_mps},
                               {"altitude_reference", "AMSL"}}));
   features.push_back(feature({{"type", "Point"}, {"coordinates", position(frame.to_geodetic(mission.start))}},

@@ -98,6 +98,8 @@ std::string xml_escape(std::string_view text) {
 std::string format_kml(const Mission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   double highest = std::max(mission.start.z(), mission.goal.z());
+  // The flyable path never rises above its highest waypoint (a pitch transition lies
+  // between the altitudes at its ends, or below over a crest).
   for (const Vec3& p : mission.waypoints.points) highest = std::max(highest, p.z());
 
   std::string out =
@@ -120,9 +122,10 @@ std::string format_kml(const Mission& mission) {
          "<Placemark><name>Trajectory</name><styleUrl>#trajectory</styleUrl>"
          "<LineString><extrude>0</extrude><tessellate>0</tessellate>"
          "<altitudeMode>absolute</altitudeMode><coordinates>";
-  for (std::size_t i = 0; i < mission.waypoints.size(); ++i) {
+  // The flyable path (fillets and pitch transitions), densified: what is flown.
+  for (std::size_t i = 0; i < mission.flyable.size(); ++i) {
     if (i > 0) out += ' ';
-    append_coordinate(out, frame.to_geodetic(mission.waypoints.points[i]));
+    append_coordinate(out, frame.to_geodetic(mission.flyable[i]));
   }
   out += "</coordinates></LineString></Placemark>\n";
   append_point(out, frame, "Start", mission.start);

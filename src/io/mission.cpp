@@ -7,6 +7,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/path/flyable_path.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan {
@@ -44,6 +45,9 @@ Mission make_mission(const Scenario& scenario, const Trajectory& waypoints) {
   mission.origin = origin_or_default(scenario);
   mission.origin_is_default = !scenario.origin.has_value();
   mission.waypoints = waypoints;
+  const FlyablePath path = make_flyable_path(waypoints.points, scenario.vehicle.turn_radii());
+  mission.flyable = path.densify(flyable_step_m);
+  for (const double t : path.tangent_m) mission.acceptance_radius_m.push_back(std::max(t, min_acceptance_radius_m));
   mission.start = scenario.start;
   mission.goal = scenario.goal;
   mission.cruise_speed_mps = scenario.vehicle.speed_mps;

@@ -12,7 +12,7 @@ constexpr int mav_frame_global = 0;
 // QGroundControlQmlGlobal::AltMode: 1 relative, 2 absolute (MAV_FRAME_GLOBAL).
 constexpr int qgc_altitude_mode_absolute = 2;
 
-nlohmann::json waypoint_item(const GeodeticPoint& g, int jump_id) {
+nlohmann::json waypoint_item(const GeodeticPoint& g, int jump_id, double acceptance_radius_m) {
   nlohmann::json item;
   item["AMSLAltAboveTerrain"] = nullptr;
   item["Altitude"] = g.altitude_m;
@@ -22,8 +22,9 @@ nlohmann::json waypoint_item(const GeodeticPoint& g, int jump_id) {
   item["doJumpId"] = jump_id;
   item["frame"] = mav_frame_global;
   // hold time, acceptance radius, pass radius, yaw (NaN: keep heading), lat, lon, alt.
-  item["params"] = nlohmann::json::array({0, 0, 0, nullptr, g.latitude_deg, g.longitude_deg,
-                                          g.altitude_m});
+  // The acceptance radius is where the certified path leaves the leg for its fillet.
+  item["params"] = nlohmann::json::array({0, acceptance_radius_m, 0, nullptr, g.latitude_deg,
+                                          g.longitude_deg, g.altitude_m});
   item["type"] = "SimpleItem";
   return item;
 }
@@ -57,7 +58,8 @@ nlohmann::json qgc_plan_json(const Mission& mission, const QgcPlanOptions& optio
   const LocalGeodeticFrame frame(mission.origin);
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t i = 0; i < mission.waypoints.size(); ++i)
-    items.push_back(waypoint_item(frame.to_geodetic(mission.waypoints.points[i]), int(i) + 1));
+    items.push_back(waypoint_item(frame.to_geodetic(mission.waypoints.points[i]), int(i) + 1,
+                                  mission.acceptance_radius_m.at(i)));
   const GeodeticPoint home = frame.to_geodetic(mission.waypoints.points.front());
 
   nlohmann::json plan;

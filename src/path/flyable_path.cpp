@@ -310,8 +310,10 @@ std::vector<Vec3> FlyablePath::densify(double max_step_m) const {
   if (pieces.empty()) return waypoints;
   const double step = max_step_m > 0.0 ? max_step_m : std::numeric_limits<double>::infinity();
   for (const PathPiece& p : pieces) {
-    const double len = p.length_m();
-    const auto count = static_cast<std::size_t>(std::clamp(std::ceil(len / step), 1.0, 1e6));
+    // Equal steps in u are at most this long in 3D: the speed |dP/du| is largest at an end
+    // (the altitude's slope is linear in u), so no chord exceeds the step.
+    const double fastest = std::hypot(p.horizontal_length_m, std::max(std::abs(p.z.slope(0.0)), std::abs(p.z.slope(1.0))));
+    const auto count = static_cast<std::size_t>(std::clamp(std::ceil(fastest / step), 1.0, 1e6));
     for (std::size_t j = 0; j < count; ++j) out.push_back(p.at(double(j) / double(count)));
   }
   out.push_back(pieces.back().at(1.0));

@@ -97,6 +97,32 @@ bool breaks_bare_limits(const EquivalentDigitalMap& map, const VehicleLimits& v,
   return false;
 }
 
+/// Could the vehicle reach a sustainable safe state from this one: fly level straight on
+/// for a while (none, a quarter of a lap, ..., two laps), then circle at the full rate
+/// either way for a whole lap, all the while clear of the bare limits? When no such escape
+/// exists, the event that just appeared left it no reaction distance (SPEC §4.1:
+/// reported as such). A straight flight alone is no escape: it only postpones.
+bool escape_exists(const EquivalentDigitalMap& map, const VehicleLimits& v, const VehicleState& state, double dt) {
+  if (breaks_bare_limits(map, v, state.position)) return false;
+  if (!(v.max_yaw_rate_radps > 0.0) || !(dt > 0.0)) return true;
+  const PointMassKinematics kinematics(v);
+  const double lap_s = 2.0 * std::numbers::pi / v.max_yaw_rate_radps;
+  constexpr int straight_quarters = 8;
+  for (int q = 0; q <= straight_quarters; ++q) {
+    const double straight_s = q * lap_s / 4.0;
+    for (const double rate : {v.max_yaw_rate_radps, -v.max_yaw_rate_radps}) {
+      VehicleState s = state;
+      bool clear = true;
+      for (double t = 0.0; t < straight_s + lap_s && clear; t += dt) {
+        kinematics.step(s, {t < straight_s ? 0.0 : rate, -s.pitch_rad / dt}, dt);
+        clear = !breaks_bare_limits(map, v, s.position);
+      }
+      if (clear) return true;
+    }
+  }
+  return false;
+}
+
 /// A level loiter circle entered tangentially at `entry` with heading `heading`.
 struct HoldPattern {
   Vec2 centre = Vec2::Zero();
@@ -205,46 +231,92 @@ class Replanning {
       rec.distance_m = monitor.distance_m(i, state.position);
       result.detections.push_back(rec);
     }
-    const bool around = breaks_bare_limits(*m_.map, vehicle_, state.position);
+    const bool around = !escape_exists(*m_.map, vehicle_, state, options_.time_step_s);
+    pending_ = {found, footprints, 0};
+    const Response r = respond(events, state, exposure_before, result);
+    for (std::size_t k = first_record; k < result.detections.size(); ++k) {
+      result.detections[k].action = r.action;
+      result.detections[k].added_exposure_m = r.added_exposure_m;
+      result.detections[k].violations = r.violations;
+      result.detections[k].no_reaction_distance = around;
+    }
+  }
 
+  /// Called every step: a hold retries on its schedule, and a plan left unsafe after a
+  /// failed repair (nothing could be validated) is looked at again every lead time: the
+  /// vehicle keeps trying to get out rather than flying on into it.
+  void tick(std::span<const PopUpEvent> events, const VehicleState& state, SimulationResult& result) {
+    if (m_.in_hold_circle()) {
+      if (state.time_s >= m_.next_retry_s) retry_from_hold(state, result, false);
+      return;
+    }
+    if (!pending_.unresolved || state.time_s < pending_.next_s) return;
+    if (pending_.retries >= max_unresolved_retries) {
+      pending_.unresolved = false;
+      return;
+    }
+    ++pending_.retries;
+    respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, m_.route_s()).exposure_m, result);
+  }
+
+ private:
+  static constexpr std::size_t max_unresolved_retries = 4;
+
+  /// The events of the last detection batch, and whether the plan was left unsafe.
+  struct Pending {
+    std::vector<std::size_t> found;
+    std::vector<MapBounds> footprints;
+    std::size_t retries = 0;
+    bool unresolved = false;
+    double next_s = 0.0;
+  };
+  struct Response {
+    std::string action = "none";
+    double added_exposure_m = 0.0;
+    std::size_t violations = 0;
+  };
+
+  /// Checks the rest of the plan on the current map and, when it is unacceptable,
+  /// repairs it, or takes a contingency.
+  Response respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
+                   SimulationResult& result) {
+    Response r;
+    const double s_now = m_.route_s();
     RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, s_now);
-    const double added = check.exposure_m - exposure_before;
+    r.added_exposure_m = check.exposure_m - exposure_before;
+    r.violations = check.safety.size();
     std::string trigger;
     if (!check.safe()) {
       trigger = describe(check.safety);
-    } else if (added > options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
-      trigger = "exposure +" + std::to_string(std::lround(added)) + " m over the threshold";
+    } else if (r.added_exposure_m >
+               options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
+      trigger = "exposure +" + std::to_string(std::lround(r.added_exposure_m)) + " m over the threshold";
     }
-    std::string action = "none";
-    if (!trigger.empty()) {
-      const std::size_t event_index = result.replans.size();
-      bool ok = false;
-      if (m_.in_hold_circle()) {
-        // The hold itself is no longer acceptable: leave it at once if anything is.
-        ok = retry_from_hold(state, result, true);
-      } else {
-        ok = repair(events, found, state, check, trigger, footprints, result);
-      }
-      action = ok ? "replanned" : "replan-failed";
-      // Without any replanner the vehicle flies its plan unchanged (a baseline, not a
-      // mission): the contingency belongs to replanning.
-      if (!ok && options_.contingency && !m_.in_hold_circle() && (local_ != nullptr || fallback_ != nullptr)) {
-        action = contingency(state, check, footprints, found, events, event_index, result);
-      }
+    pending_.unresolved = false;
+    if (trigger.empty()) return r;
+    const std::size_t event_index = result.replans.size();
+    bool ok = false;
+    if (m_.in_hold_circle()) {
+      // The hold itself is no longer acceptable: leave it at once if anything is.
+      ok = retry_from_hold(state, result, true);
+    } else {
+      ok = repair(events, pending_.found, state, check, trigger, pending_.footprints, result);
     }
-    for (std::size_t r = first_record; r < result.detections.size(); ++r) {
-      result.detections[r].action = action;
-      result.detections[r].added_exposure_m = added;
-      result.detections[r].violations = check.safety.size();
-      result.detections[r].no_reaction_distance = around;
+    r.action = ok ? "replanned" : "replan-failed";
+    // Without any replanner the vehicle flies its plan unchanged (a baseline, not a
+    // mission): the contingency belongs to replanning.
+    const bool replanners = local_ != nullptr || fallback_ != nullptr;
+    if (!ok && options_.contingency && !m_.in_hold_circle() && replanners) {
+      r.action = contingency(state, check, pending_.footprints, pending_.found, events, event_index, result);
     }
+    if (r.action == "replan-failed" && replanners && options_.contingency && !check.safe()) {
+      pending_.unresolved = true;
+      pending_.next_s = state.time_s + options_.replan_lead_time_s;
+    }
+    return r;
   }
 
-  /// Called every step: a hold retries on its schedule.
-  void tick(const VehicleState& state, SimulationResult& result) {
-    if (!m_.in_hold_circle() || state.time_s < m_.next_retry_s) return;
-    retry_from_hold(state, result, false);
-  }
+ public:
 
  private:
   PlanPosition where_on_plan(const VehicleState& state) const {
@@ -489,13 +561,39 @@ class Replanning {
     const PlanPosition where = where_on_plan(state);
     std::string why;
     std::optional<DetourStart> entry = detour_start(where, check, why);
-    if (!m_.returning && entry && enter_hold(*entry, check, footprints, found, events, event_index, state, rec)) {
+    if (!m_.returning && entry &&
+        enter_hold(*entry, HoldMode::AtDetourStart, check, footprints, found, events, event_index, state, rec)) {
       result.contingencies.push_back(rec);
       return "hold";
+    }
+    // The unsafe part is too close to reach a hold entry ahead: turn onto a loiter at once.
+    if (!m_.returning) {
+      DetourStart here;
+      here.segment_end = where.target;
+      here.point = where.point;
+      here.s_m = where.s_m;
+      here.approach_from = m_.plan[where.target - 1];
+      if (enter_hold(here, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
+        result.contingencies.push_back(rec);
+        return "hold";
+      }
     }
     if (!m_.returning && entry && turn_back(*entry, state, where.s_m, rec)) {
       result.contingencies.push_back(rec);
       return "return";
+    }
+    // The last resort before flying on: a loiter the guidance can still fly safely,
+    // judged without most of the tracking tolerance.
+    if (!m_.returning) {
+      DetourStart here;
+      here.segment_end = where.target;
+      here.point = where.point;
+      here.s_m = where.s_m;
+      here.approach_from = m_.plan[where.target - 1];
+      if (enter_hold(here, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
+        result.contingencies.push_back(rec);
+        return "emergency-hold";
+      }
     }
     rec.action = "none";
     if (rec.reason.empty()) {
@@ -506,60 +604,130 @@ class Replanning {
     return "replan-failed";
   }
 
-  bool enter_hold(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
-                  const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
-                  std::size_t event_index, const VehicleState& state, ContingencyRecord& rec) {
+  /// Where a hold starts: tangentially at the detour start on the plan; at once where the
+  /// vehicle is, on its heading (the unsafe part is too close for anything else); or, when
+  /// no certified hold fits at all, an emergency loiter after up to two laps of straight
+  /// flight, validated with a reduced tracking allowance (emergency_tolerance_m).
+  enum class HoldMode { AtDetourStart, Immediate, Emergency };
+  /// The guidance stays well within this of its path (docs/simulation.md: 0.4 m measured).
+  static constexpr double emergency_tolerance_m = 1.0;
+
+  /// The map and validator an emergency hold is judged with: the bare limits plus
+  /// emergency_tolerance_m, on the map as known now.
+  const TrajectoryValidator& emergency_validator() {
+    if (!emergency_map_ || emergency_revision_ != m_.map->revision()) {
+      emergency_limits_ = vehicle_;
+      emergency_limits_.tracking_tolerance_m = std::min(emergency_tolerance_m, vehicle_.tracking_tolerance_m);
+      emergency_map_ = std::make_unique<EquivalentDigitalMap>(
+          m_.map->with_lateral_margin(emergency_limits_.certified_lateral_margin_m()));
+      emergency_validator_ = std::make_unique<TrajectoryValidator>(*emergency_map_, emergency_limits_);
+      emergency_revision_ = m_.map->revision();
+    }
+    return *emergency_validator_;
+  }
+
+  bool enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
+                  const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                  std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
+                  ContingencyRecord& rec) {
+    const bool here = mode != HoldMode::AtDetourStart;
     const double radius = m_.validator.radii().horizontal_m;
     const Vec3& a = m_.plan[entry.segment_end - 1];
     const Vec3& b = m_.plan[entry.segment_end];
     const Vec2 d = horizontal(b) - horizontal(a);
-    if (!(radius > 0.0) || d.norm() < 1e-9) {
+    if (!(radius > 0.0) || (!here && d.norm() < 1e-9)) {
       rec.reason = "no turn radius or no direction to hold on";
       return false;
     }
-    const double heading = std::atan2(d.y(), d.x());
+    const double heading = here ? state.yaw_rad : std::atan2(d.y(), d.x());
     std::vector<Vec3> truncated(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(entry.segment_end));
-    if (!entry.at_waypoint) truncated.push_back(entry.point);
-    else truncated.push_back(m_.plan[entry.segment_end]);
-    const FlyablePath approach = m_.validator.path_of(truncated);
-    for (const bool left : {true, false}) {
-      const HoldPattern hold = HoldPattern::at(truncated.back(), heading, radius, left);
-      const auto circle = hold.pieces(truncated.size() - 2);
-      if (!m_.validator.piece_ok(circle[0]) || !m_.validator.piece_ok(circle[1])) continue;
-      // The way to the entry must be safe too (it is the plan's, up to before the unsafe
-      // part, but its last fillet changed).
-      if (!check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - 1.0)).safe()) break;
-      // Remember what the hold interrupted, to resume from it.
-      m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point}, entry.segment_end + (entry.at_waypoint ? 1 : 0));
-      m_.resume_goals = local_goals(entry, check, footprints, found, events);
-      for (std::size_t& g : m_.resume_goals) g += entry.at_waypoint ? 0 : 1;  // the entry became a waypoint
-      std::erase_if(m_.resume_goals, [&](std::size_t g) { return g >= m_.resume_plan.size(); });
-      if (m_.resume_goals.empty() || m_.resume_goals.back() != m_.resume_plan.size() - 1) {
-        m_.resume_goals.push_back(m_.resume_plan.size() - 1);
+    truncated.push_back(here ? state.position : entry.at_waypoint ? m_.plan[entry.segment_end] : entry.point);
+    // A hold from where the vehicle is has no way to it to fly (or judge) first.
+    const FlyablePath approach = here ? FlyablePath{} : m_.validator.path_of(truncated);
+    if (!here && !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - 1.0)).safe()) {
+      rec.reason = "the way to the hold entry is not safe";
+      return false;
+    }
+    const TrajectoryValidator& judge = mode == HoldMode::Emergency ? emergency_validator() : m_.validator;
+    const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
+    // An emergency loiter may use the full yaw rate: entered from the vehicle's own state
+    // (its position and heading, or straight on from them) a constant full-rate turn is
+    // flown exactly, so it needs no room for corrections.
+    std::vector<double> radii{radius};
+    if (mode == HoldMode::Emergency && vehicle_.max_yaw_rate_radps > 0.0) {
+      radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
+    }
+    for (const double r : radii) {
+    const double lap_m = 2.0 * std::numbers::pi * r;
+    const int straight_quarters = mode == HoldMode::AtDetourStart ? 0 : 8;
+    for (int q = 0; q <= straight_quarters; ++q) {
+      const Vec3 entry_point = truncated.back() + (q * lap_m / 4.0) * dir;
+      std::vector<PathPiece> lead;
+      if (q > 0) {
+        lead.push_back(PathPiece::line(truncated.back(), entry_point, truncated.size() - 2));
+        if (!judge.piece_ok(lead.back())) break;  // a longer straight only goes further in
       }
-      m_.resume_event = event_index;
-      m_.plan = truncated;
-      m_.route = approach;
-      m_.hold_first = m_.route.pieces.size();
-      m_.route.pieces.push_back(circle[0]);
-      m_.route.pieces.push_back(circle[1]);
-      m_.route.piece_start_m.push_back(m_.route.length_m() + circle[0].length_m());
-      m_.route.piece_start_m.push_back(m_.route.piece_start_m.back() + circle[1].length_m());
-      m_.hold = hold;
-      m_.retries = 0;
-      const double lap_s = 2.0 * std::numbers::pi * radius / vehicle_.speed_mps;
-      const double interval = options_.hold_retry_interval_s > 0.0 ? options_.hold_retry_interval_s : lap_s;
-      m_.next_retry_s = state.time_s + (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps + interval;
-      rec.action = "hold";
-      rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
-      rec.radius_m = radius;
-      rec.reason = std::string("no feasible continuation; loiter ") + (left ? "left" : "right") +
-                   " on the turn radius entered at (" + std::to_string(std::lround(entry.point.x())) + ", " +
-                   std::to_string(std::lround(entry.point.y())) + "), validated against the map";
-      return true;
+      for (const bool left : {true, false}) {
+        const HoldPattern hold = HoldPattern::at(entry_point, heading, r, left);
+        const auto circle = hold.pieces(truncated.size() - 2);
+        if (!judge.piece_ok(circle[0]) || !judge.piece_ok(circle[1])) continue;
+        remember_resume(entry, check, footprints, found, events, event_index);
+        m_.plan = truncated;
+        m_.route = approach;
+        m_.route.waypoints = truncated;
+        if (m_.route.piece_start_m.empty()) m_.route.piece_start_m.push_back(0.0);
+        for (const PathPiece& piece : lead) append_piece(piece);
+        m_.hold_first = m_.route.pieces.size();
+        for (const PathPiece& piece : circle) append_piece(piece);
+        if (here) m_.progress = {0, 0.0};
+        m_.hold = hold;
+        m_.retries = 0;
+        const double lap_s = lap_m / vehicle_.speed_mps;
+        const double interval = options_.hold_retry_interval_s > 0.0 ? options_.hold_retry_interval_s : lap_s;
+        const double to_entry_s = here ? q * lap_s / 4.0 : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps;
+        m_.next_retry_s = state.time_s + to_entry_s + interval;
+        rec.action = mode == HoldMode::Emergency ? "emergency-hold" : "hold";
+        rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
+        rec.radius_m = r;
+        const std::string where_text = "(" + std::to_string(std::lround(entry_point.x())) + ", " +
+                                       std::to_string(std::lround(entry_point.y())) + ")";
+        rec.reason = std::string("no feasible continuation; loiter ") + (left ? "left" : "right") +
+                     " on the turn radius entered " +
+                     (mode == HoldMode::AtDetourStart ? "at " + where_text
+                      : mode == HoldMode::Immediate   ? "at once where the vehicle is " + where_text
+                                                      : "after " + std::to_string(std::lround(q * lap_m / 4.0)) +
+                                                            " m straight on at " + where_text) +
+                     (mode == HoldMode::Emergency
+                          ? ": no certified hold fits, so it is validated with the bare limits plus a " +
+                                std::to_string(std::lround(judge.band_allowance_m())) + " m tracking allowance"
+                          : ", validated against the map");
+        return true;
+      }
+    }
     }
     rec.reason = "no loiter circle at the hold entry clears the map";
     return false;
+  }
+
+  void append_piece(const PathPiece& piece) {
+    m_.route.pieces.push_back(piece);
+    m_.route.piece_start_m.push_back(m_.route.piece_start_m.back() + piece.length_m());
+  }
+
+  /// What a hold interrupts (the old plan with the entry made a waypoint) and the local
+  /// goals to try on it, to resume from the hold.
+  void remember_resume(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
+                       const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
+                       std::size_t event_index) {
+    m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point},
+                                   entry.segment_end + (entry.at_waypoint ? 1 : 0));
+    m_.resume_goals = local_goals(entry, check, footprints, found, events);
+    for (std::size_t& g : m_.resume_goals) g += entry.at_waypoint ? 0 : 1;
+    std::erase_if(m_.resume_goals, [&](std::size_t g) { return g >= m_.resume_plan.size(); });
+    if (m_.resume_goals.empty() || m_.resume_goals.back() != m_.resume_plan.size() - 1) {
+      m_.resume_goals.push_back(m_.resume_plan.size() - 1);
+    }
+    m_.resume_event = event_index;
   }
 
   bool turn_back(const DetourStart& entry, const VehicleState& state, double vehicle_s, ContingencyRecord& rec) {
@@ -608,26 +776,42 @@ class Replanning {
     rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
     rec.radius_m = hold.radius_m;
 
+    // Exit points round the circle, from one lead ahead on: the vehicle leaves on the
+    // tangent at x, straight to l, where the continuation starts.
+    struct Exit {
+      PathProgress at;
+      Vec3 x, l;
+      double flown_m;
+    };
+    std::vector<Exit> exits;
     const double lead = vehicle_.speed_mps * options_.replan_lead_time_s;
-    const PathProgress exit_at = advance_on_circle(lead);
-    const PathPiece& arc = m_.route.pieces[exit_at.piece];
-    const Vec3 x = arc.at(exit_at.u);
-    const double heading = arc.heading_at(exit_at.u);
-    const Vec3 l = x + vehicle_.min_leg_length_m * Vec3(std::cos(heading), std::sin(heading), 0.0);
-    const double flown_m = m_.flown_m + lead;
+    const double lap_m = 2.0 * std::numbers::pi * hold.radius_m;
+    constexpr int exit_points = 8;
+    for (int k = 0; k < exit_points; ++k) {
+      const double ahead = lead + lap_m * k / exit_points;
+      const PathProgress at = advance_on_circle(ahead);
+      const PathPiece& arc = m_.route.pieces[at.piece];
+      const Vec3 x = arc.at(at.u);
+      const double heading = arc.heading_at(at.u);
+      const Vec3 l = x + vehicle_.min_leg_length_m * Vec3(std::cos(heading), std::sin(heading), 0.0);
+      if (m_.validator.point_ok(l) && m_.validator.segment_ok(x, l)) exits.push_back({at, x, l, m_.flown_m + ahead});
+    }
     std::vector<Vec3>& old = m_.resume_plan;
     const std::vector<double> s = cumulative_length_m(old);
 
     std::vector<Vec3> accepted;
-    std::string why = "every attempt failed";
+    std::size_t used = 0;
+    std::string why = exits.empty() ? "no exit from the hold clears the map" : "every attempt failed";
     std::size_t attempt_no = 0;
-    if (local_ != nullptr && (x - l).norm() > 0.0) {
+    for (std::size_t e = 0; e < exits.size() && accepted.empty() && local_ != nullptr; ++e) {
+      const Vec3& x = exits[e].x;
+      const Vec3& l = exits[e].l;
       for (std::size_t g : m_.resume_goals) {
         ReplanAttempt attempt;
-        const double max_length = m_.max_range_m - flown_m - (l - x).norm() - (s.back() - s[g]);
+        const double max_length = m_.max_range_m - exits[e].flown_m - (l - x).norm() - (s.back() - s[g]);
         if (!(max_length > 0.0)) continue;
         LocalResult local = run_local(x, l, old, g, max_length,
-                                      replan_seed(seed_, 1000 + m_.resume_event, m_.retries * 16 + attempt_no++),
+                                      replan_seed(seed_, 1000 + m_.resume_event, m_.retries * 256 + attempt_no++),
                                       options_.hold_window_scale, attempt);
         if (local.status != LocalStatus::Success) {
           why = attempt.reason;
@@ -640,13 +824,20 @@ class Replanning {
                                           max_length, plan, 0.0);
         if (reason.empty()) {
           accepted = std::move(plan);
+          used = e;
           rec.reason = "local " + attempt.planner + " from the hold to waypoint " + std::to_string(g);
           break;
         }
         why = reason;
       }
     }
-    if (accepted.empty() && fallback_ != nullptr && options_.global_fallback) {
+    // The global planner and the way back start from the first exit that clears.
+    const PathProgress exit_at = !accepted.empty() ? exits[used].at : !exits.empty() ? exits.front().at : m_.progress;
+    const Vec3 x = !exits.empty() ? exits[used].x : state.position;
+    const Vec3 l = !exits.empty() ? exits[used].l : state.position;
+    const double flown_m = !exits.empty() ? exits[used].flown_m : m_.flown_m;
+    bool no_route = false;  // the global planner proved there is none within the range
+    if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback) {
       PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, old.back(),
                               std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x,
                               depart_point(old, old.size() - 1, m_.validator)};
@@ -663,18 +854,53 @@ class Replanning {
         }
       } else {
         why = "global re-plan from the hold: " + plan.reason;
+        no_route = plan.status == PlanStatus::NoPath;
+      }
+    }
+    if (accepted.empty() && !exits.empty() && !m_.returning &&
+        (no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
+      // Holding longer only burns the range a way back needs: turn back to the start now.
+      accepted = way_back(x, l, flown_m, why);
+      if (!accepted.empty()) {
+        rec.action = "return";
+        rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it";
+        leave_hold(exit_at, std::move(accepted));
+        m_.returning = true;
+        result.contingencies.push_back(rec);
+        return true;
       }
     }
     if (accepted.empty()) {
       rec.reason = (now ? "the hold became unsafe and " : "") + std::string("no continuation from the hold yet (") +
                    why + ")";
       result.contingencies.push_back(rec);
+      if (no_route) m_.retries = std::max<std::size_t>(options_.max_hold_retries, 1);  // nothing will change
       return false;
     }
     leave_hold(exit_at, std::move(accepted));
     rec.action = "hold-exit";
     result.contingencies.push_back(rec);
     return true;
+  }
+
+  /// A plan from the hold's exit x (leaving on its tangent to l) back to the start, or
+  /// empty (with why) when none is safe within the range left.
+  std::vector<Vec3> way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const {
+    if (fallback_ == nullptr) return {};
+    PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, m_.home,
+                            std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x, std::nullopt};
+    PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+    if (!plan.found()) {
+      why += "; no way back to the start: " + plan.reason;
+      return {};
+    }
+    std::vector<Vec3> back{x};
+    back.insert(back.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
+    if (!plan.verdict.feasible() || !check_remaining(m_.validator, m_.cost, m_.validator.path_of(back), 0.0).safe()) {
+      why += "; the way back is not safe";
+      return {};
+    }
+    return back;
   }
 
   PathProgress advance_on_circle(double distance_m) const {
@@ -725,6 +951,11 @@ class Replanning {
   LocalReplanner* local_;
   GlobalPlanner* fallback_;
   std::uint64_t seed_;
+  Pending pending_;
+  VehicleLimits emergency_limits_;
+  std::unique_ptr<EquivalentDigitalMap> emergency_map_;
+  std::unique_ptr<TrajectoryValidator> emergency_validator_;
+  std::uint64_t emergency_revision_ = ~std::uint64_t{0};
 };
 
 bool physically_hit(const EquivalentDigitalMap& map, const Vec3& p) {
@@ -858,7 +1089,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   while (state.time_s < time_limit) {
     const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position);
     if (!found.empty()) replanning.handle(events, found, state, monitor, result);
-    replanning.tick(state, result);
+    replanning.tick(events, state, result);
     if (mission.hold && mission.retries >= std::max<std::size_t>(options_.max_hold_retries, 1) &&
         mission.in_hold_circle()) {
       result.status = MissionStatus::Holding;

@@ -40,8 +40,8 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   const CliRun r = run("run " + quoted(scene.string()) + " --seed 3 --out " + quoted(dir.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("SUCCESS"), std::string::npos) << r.output;
-  for (const char* f : {"reference.csv", "waypoints.csv", "trajectory.csv", "events.json", "metrics.json",
-                        "scenario.yaml"}) {
+  for (const char* f : {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json",
+                        "metrics.json", "scenario.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   }
   EXPECT_EQ(slurp(dir / "scenario.yaml"), slurp(scene));
@@ -108,6 +108,55 @@ TEST(CliCompare, WritesTableTwoFiles) {
   EXPECT_EQ(j["rows"][1]["local_replanner"], "de");
   EXPECT_NE(slurp(dir / "compare.md").find("| scene |"), std::string::npos);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
+  const fs::path dir = fresh_dir("campaign");
+  const CliRun r = run("campaign " + quoted(scene.string()) + " --events 4 --seed 2 --out " + quoted(dir.string()));
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+  const auto doc = nlohmann::json::parse(slurp(dir / "campaign.json"));
+  ASSERT_EQ(doc["flights"].size(), 8u);  // 4 events x 2 methods
+  std::size_t unsafe = 0;
+  for (const auto& f : doc["flights"]) {
+    const std::string outcome = f["outcome"];
+    EXPECT_TRUE(outcome == "safe" || outcome == "unavoidable" || outcome == "unsafe") << outcome;
+    unsafe += outcome == "unsafe";
+    // Only a flown track the validator accepts counts as safe.
+    if (outcome == "safe") {
+      EXPECT_EQ(f["flown_violations"], 0) << f.dump();
+    }
+  }
+  // The exit status says whether any flight was unsafe.
+  EXPECT_EQ(r.exit_code, unsafe == 0 ? 0 : 1) << r.output;
+  for (const char* method : {"de", "sparse-astar"}) {
+    const auto& s = doc["summary"][method];
+    EXPECT_EQ(s["flights"], 4);
+    EXPECT_EQ(s["safe"].get<int>() + s["unavoidable"].get<int>() + s["unsafe"].get<int>(), 4) << s.dump();
+  }
+  EXPECT_TRUE(contains(slurp(dir / "campaign.md"), "| de |")) << slurp(dir / "campaign.md");
+  // The same seed draws the same events and flies them the same way.
+  const fs::path again = fresh_dir("campaign-again");
+  ASSERT_EQ(run("campaign " + quoted(scene.string()) + " --events 4 --seed 2 --jobs 2 --out " + quoted(again.string())).exit_code,
+            r.exit_code);
+  const auto doc2 = nlohmann::json::parse(slurp(again / "campaign.json"));
+  for (std::size_t i = 0; i < doc["flights"].size(); ++i) {
+    EXPECT_EQ(doc["flights"][i]["event"], doc2["flights"][i]["event"]);
+    EXPECT_EQ(doc["flights"][i]["outcome"], doc2["flights"][i]["outcome"]);
+    EXPECT_EQ(doc["flights"][i]["flown_cost"], doc2["flights"][i]["flown_cost"]);
+  }
+  fs::remove_all(dir);
+  fs::remove_all(again);
+}
+
+TEST(CliCampaign, BadOptionsExitTwo) {
+  for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0"}) {
+    const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+  }
 }
 
 }  // namespace

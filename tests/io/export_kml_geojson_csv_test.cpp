@@ -73,12 +73,17 @@ TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
 
   ASSERT_TRUE(features.count("Trajectory"));
   const auto* line = features.at("Trajectory")->toLineString();
-  ASSERT_EQ(static_cast<std::size_t>(line->getNumPoints()), mission.waypoints.size());
+  // The line is the densified flyable path, starting and ending on the first and last
+  // waypoint, every point of it at most the densification step from the next.
+  ASSERT_EQ(static_cast<std::size_t>(line->getNumPoints()), mission.flyable.size());
+  ASSERT_GT(mission.flyable.size(), mission.waypoints.size());
   for (int i = 0; i < line->getNumPoints(); ++i) {
     OGRPoint p;
     line->getPoint(i, &p);
-    EXPECT_NEAR((local_of(frame, p) - mission.waypoints.points[std::size_t(i)]).norm(), 0.0, 0.01);
+    EXPECT_NEAR((local_of(frame, p) - mission.flyable[std::size_t(i)]).norm(), 0.0, 0.01);
   }
+  EXPECT_LT((mission.flyable.front() - mission.waypoints.points.front()).norm(), 1e-6);
+  EXPECT_LT((mission.flyable.back() - mission.waypoints.points.back()).norm(), 1e-6);
   ASSERT_TRUE(features.count("Start") && features.count("Goal"));
   EXPECT_NEAR((local_of(frame, *features.at("Start")->toPoint()) - mission.start).norm(), 0.0, 0.01);
   EXPECT_NEAR((local_of(frame, *features.at("Goal")->toPoint()) - mission.goal).norm(), 0.0, 0.01);
@@ -149,12 +154,15 @@ TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
   }
   const json& line = (*by_kind_name.at("trajectory:" + mission.name))["geometry"];
   ASSERT_EQ(line["type"], "LineString");
-  ASSERT_EQ(line["coordinates"].size(), mission.waypoints.size());
-  for (std::size_t i = 0; i < mission.waypoints.size(); ++i) {
+  ASSERT_EQ(line["coordinates"].size(), mission.flyable.size());
+  for (std::size_t i = 0; i < mission.flyable.size(); ++i) {
     const json& c = line["coordinates"][i];
     ASSERT_EQ(c.size(), 3u);  // [lon, lat, alt]
     const Vec3 back = frame.to_local({c[1].get<double>(), c[0].get<double>(), c[2].get<double>()});
-    EXPECT_NEAR((back - mission.waypoints.points[i]).norm(), 0.0, 1e-6) << i;
+    EXPECT_NEAR((back - mission.flyable[i]).norm(), 0.0, 1e-6) << i;
+    if (i > 0) {
+      EXPECT_LE((mission.flyable[i] - mission.flyable[i - 1]).norm(), flyable_step_m + 1e-6);
+    }
   }
   const json& start = (*by_kind_name.at("start:Start"))["geometry"]["coordinates"];
   EXPECT_NEAR((frame.to_local({start[1].get<double>(), start[0].get<double>(), start[2].get<double>()}) -

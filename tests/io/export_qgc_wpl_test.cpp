@@ -104,6 +104,43 @@ TEST(ExportQgcPlan, CoordinatesConvertBackToTheWaypoints) {
   EXPECT_EQ(plan["mission"]["cruiseSpeed"], 42.0);
 }
 
+TEST(ExportQgcPlan, AcceptanceRadiusIsWhereTheFilletLeavesTheLeg) {
+  // Own arithmetic: tangent length R tan(theta / 2) with R = V / (yaw rate x the planning
+  // fraction) and theta the horizontal turn at the waypoint; the ends have no turn.
+  const Scenario scenario = test::export_scenario();
+  const Mission mission = fixture_mission();
+  const json plan = json::parse(format_qgc_plan(mission));
+  const auto& items = plan["mission"]["items"];
+  const auto& w = mission.waypoints.points;
+  const double R = scenario.vehicle.speed_mps /
+                   (scenario.vehicle.max_yaw_rate_radps * scenario.vehicle.planning_rate_fraction);
+  ASSERT_EQ(items.size(), w.size());
+  int turning = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    double expected = min_acceptance_radius_m;
+    if (i > 0 && i + 1 < w.size()) {
+      const Vec2 u = horizontal(w[i]) - horizontal(w[i - 1]), v = horizontal(w[i + 1]) - horizontal(w[i]);
+      const double theta = std::abs(std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v)));
+      expected = std::max(expected, R * std::tan(theta / 2));
+      turning += theta > 1e-6;
+    }
+    EXPECT_NEAR(items[i]["params"][1].get<double>(), expected, 1e-6) << i;
+  }
+  EXPECT_GT(turning, 0);
+  // The WPL file carries the same radius as p2 (its sixth field), after the home item.
+  std::istringstream wpl(format_wpl(mission));
+  std::string line;
+  std::getline(wpl, line);  // header
+  std::getline(wpl, line);  // home
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    ASSERT_TRUE(std::getline(wpl, line));
+    std::istringstream fields(line);
+    std::string f;
+    for (int k = 0; k < 6; ++k) std::getline(fields, f, '\t');
+    EXPECT_NEAR(std::stod(f), items[i]["params"][1].get<double>(), 1e-5) << i;
+  }
+}
+
 TEST(ExportQgcPlan, GeofenceHoldsEveryNoFlyZoneAsExclusion) {
   const Mission mission = fixture_mission();
   const LocalGeodeticFrame frame(mission.origin);

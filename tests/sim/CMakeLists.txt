@@ -1,4 +1,5 @@
 uavplan_add_test(uavplan_sim_tests
+  certified_flight_test.cpp
   flight_simulator_test.cpp
   paper_scenes_test.cpp
   point_mass_test.cpp)

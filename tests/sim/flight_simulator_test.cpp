@@ -149,9 +149,12 @@ TEST(FlightSimulator, ThreatAppearingOnTopOfTheVehicleIsAClearFailureNotACrash) 
   const SimulationResult r = sim.run(test::straight_reference(), events, &local, nullptr, 1);
   ASSERT_EQ(r.detections.size(), 1u);
   EXPECT_NEAR(r.detections[0].time_s, 100.0, 1e-9);
-  ASSERT_EQ(r.replans.size(), 1u);
-  EXPECT_FALSE(r.replans[0].accepted);
+  // Nothing can be validated: the first attempt says why, and the plan is looked at again
+  // a few times as the vehicle moves on (it takes the first way out that opens).
+  ASSERT_GE(r.replans.size(), 1u);
+  for (const ReplanRecord& rec : r.replans) EXPECT_FALSE(rec.accepted);
   EXPECT_NE(r.replans[0].reason.find("no room"), std::string::npos) << r.replans[0].reason;
+  EXPECT_TRUE(r.detections[0].no_reaction_distance);
   EXPECT_NE(r.status, MissionStatus::Crashed);
   EXPECT_FALSE(r.flown_verdict.feasible());
   EXPECT_FALSE(r.success());

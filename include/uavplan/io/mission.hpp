@@ -28,12 +28,24 @@ struct Mission {
   bool origin_is_default = false;
   /// Final waypoints, local frame; extra columns are kept for the CSV export.
   Trajectory waypoints;
+  /// What is flown along them (SPEC §4.1): the flyable path with the vehicle's turn radii,
+  /// densified every flyable_step_m for the formats that draw a line (KML, GeoJSON).
+  std::vector<Vec3> flyable;
+  /// Per waypoint, where the vehicle leaves the leg for its fillet: the fillet's tangent
+  /// length, at least min_acceptance_radius_m. QGroundControl / MAVLink missions keep the
+  /// waypoints and carry this as their acceptance radius.
+  std::vector<double> acceptance_radius_m;
   Vec3 start = Vec3::Zero();
   Vec3 goal = Vec3::Zero();
   double cruise_speed_mps = 0.0;
   /// Static zones first, then the pop-up ones in event order.
   std::vector<MissionNoFlyZone> no_fly_zones;
 };
+
+/// Spacing of Mission::flyable, metres.
+inline constexpr double flyable_step_m = 10.0;
+/// Smallest acceptance radius written (a waypoint without a turn still needs one).
+inline constexpr double min_acceptance_radius_m = 5.0;
 
 /// Throws InputError when the waypoints are empty or not finite.
 Mission make_mission(const Scenario& scenario, const Trajectory& waypoints);

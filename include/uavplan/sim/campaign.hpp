@@ -45,9 +45,9 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
                                              const CampaignEventRanges& ranges = {});
 
 /// safe: the flown track passes the validator and the vehicle reached the goal, or ended
-/// in a validated hold or back at the start. unavoidable: not safe, and the event
-/// appeared around the vehicle (its position already broke a bare limit when it became
-/// known). unsafe: anything else, the outcome that must never happen.
+/// in a validated hold or back at the start. unavoidable: not safe, and the event left no
+/// reaction distance (DetectionRecord::no_reaction_distance: no straight or full-rate
+/// escape kept clear of it). unsafe: anything else, the outcome that must never happen.
 enum class CampaignOutcome { Safe, Unavoidable, Unsafe };
 std::string_view to_string(CampaignOutcome outcome) noexcept;
 CampaignOutcome classify_flight(const SimulationResult& flight) noexcept;

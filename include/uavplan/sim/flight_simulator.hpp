@@ -62,8 +62,11 @@ struct SimulationOptions {
   bool contingency = true;
   /// Seconds between retries while holding; zero: one lap of the hold.
   double hold_retry_interval_s = 0.0;
-  /// Retries from a hold before it is kept for good.
-  std::size_t max_hold_retries = 12;
+  /// Retries from a hold (one a lap) before turning back to the start; the vehicle also
+  /// turns back at once when the global planner finds no route from the hold within the
+  /// range left (holding longer only burns the range a way back needs). Where no way back
+  /// is safe either, it keeps holding.
+  std::size_t max_hold_retries = 3;
   /// Retries from a hold ask the local replanner for a window this many times wider.
   double hold_window_scale = 2.0;
 };
@@ -87,8 +90,9 @@ struct DetectionRecord {
   /// Added exposure of the remaining plan caused by this detection batch, metres.
   double added_exposure_m = 0.0;
   std::size_t violations = 0;  ///< safety violations found on the remaining plan
-  /// The event appeared around the vehicle: its own position already broke a safety
-  /// limit when it became known, so no manoeuvre could avoid it.
+  /// The event left no reaction distance: when it became known, neither flying straight
+  /// on nor a full-rate turn either way kept the vehicle clear of the bare limits for a
+  /// lap (it appeared around the vehicle, or too close ahead to turn away).
   bool no_reaction_distance = false;
 };
 
