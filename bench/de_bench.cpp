@@ -26,7 +26,7 @@ using namespace uavplan;
 /// The pop-up situation, built once per benchmark.
 struct PopUpScene {
   Scenario scenario = builtin_paper_mountain();
-  EquivalentDigitalMap map{scenario.map};
+  EquivalentDigitalMap map{scenario.map, scenario.vehicle.certified_lateral_margin_m()};
   TrajectoryValidator validator{map, scenario.vehicle};
   CostModel cost{map, scenario.cost};
   // The reference leg: clear of the static terrain and threats, cut by the pop-up.

@@ -20,7 +20,7 @@ using namespace uavplan;
 struct Scene {
   explicit Scene(const std::string& file)
       : scenario(load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/" + file)),
-        map(scenario.map),
+        map(scenario.map, scenario.vehicle.certified_lateral_margin_m()),
         validator(map, scenario.vehicle),
         cost(map, scenario.cost) {}
 

@@ -117,6 +117,8 @@ nlohmann::json to_json(const CampaignFlight& f) {
           {"reason", f.reason},
           {"contingency", f.contingency},
           {"affected", f.affected},
+          {"detection_distance_m", f.detection_distance_m},
+          {"no_reaction_distance", f.no_reaction_distance},
           {"replans", f.replans},
           {"accepted_replans", f.accepted_replans},
           {"replan_latency_max_s", f.latency_max_s},

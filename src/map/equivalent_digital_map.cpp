@@ -92,6 +92,7 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
   out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
+  out.refresh_summaries();
   out.index_buildings();
   return out;
 }
@@ -107,7 +108,14 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   fused_ = ground_;
   for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);
   floor_ = dilate_height_grid(fused_, margin_m_);
+  refresh_summaries();
   index_buildings();
+}
+
+void EquivalentDigitalMap::refresh_summaries() {
+  ground_.rebuild_summary();
+  fused_.rebuild_summary();
+  floor_.rebuild_summary();
 }
 
 void EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
@@ -157,9 +165,11 @@ void EquivalentDigitalMap::index_buildings() {
   bucket_start_ = counts;
   bucket_items_.assign(counts.back(), 0);
   std::vector<std::uint32_t> cursor(counts.begin(), counts.end() - 1);
+  building_first_bucket_.clear();
   for (std::uint32_t id = 0; id < building_boxes_.size(); ++id) {
     std::size_t c0, c1, r0, r1;
     bucket_span(building_boxes_[id], c0, c1, r0, r1);
+    building_first_bucket_.emplace_back(c0, r0);
     for (std::size_t r = r0; r <= r1; ++r)
       for (std::size_t c = c0; c <= c1; ++c) bucket_items_[cursor[r * bucket_columns_ + c]++] = id;
   }
@@ -179,8 +189,7 @@ void EquivalentDigitalMap::for_buildings_near(const MapBounds& box, F&& f) const
         if (!overlap(bb, box)) continue;
         // A building spans several buckets: visit it only in the first bucket the two
         // boxes share, so it is seen once without a visited set.
-        std::size_t bc0, bc1, br0, br1;
-        bucket_span(bb, bc0, bc1, br0, br1);
+        const auto [bc0, br0] = building_first_bucket_[id];
         if (c != std::max(c0, bc0) || r != std::max(r0, br0)) continue;
         if (f(id)) return;
       }
@@ -239,8 +248,14 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
   PieceExtremum best = grid.max_on_piece(piece, 1.0, -1.0, query);
   if (best.value > query.decide_at || building_boxes_.empty()) return best;
   PieceIntervals near;
+  double piece_z_min, piece_z_max;
+  piece.z.range(0.0, 1.0, piece_z_min, piece_z_max);
   for_buildings_near(piece.horizontal_bounds(), [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
+    // Its roof minus the piece's lowest altitude bounds what it can add: a roof that cannot
+    // beat the best so far (or decide the query) needs no geometry.
+    const double most = bd.height_m - piece_z_min;
+    if (!(most > best.value) || (!query.precise && !(most > query.decide_at))) return false;
     intervals_near_polygon(piece, bd.footprint, margin_m, near);
     for (const auto& [u0, u1] : near) {
       // Within the grown footprint the floor is the roof: the deepest point of the track
@@ -313,6 +328,7 @@ void EquivalentDigitalMap::add_threat(const Threat& threat) {
   fuse_threat_into_grid(threat);
   const MapBounds box = threat_box(threat, spec_.horizontal_unit_m);
   dilate_height_grid_region(fused_, margin_m_, box, floor_);
+  refresh_summaries();
   mark_changed(grow(box, margin_m_));
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace uavplan {
 
@@ -35,39 +37,49 @@ struct DilationPolygon {
   }
 };
 
-/// The polygon's edges split where they cross the two grid lines through the node, each
-/// piece tagged with the quadrant (cell) it lies in: when the polygon is smaller than a
-/// cell, every piece is inside one of the node's four cells, whose bilinear patch along it
-/// is a quadratic.
-struct QuadrantEdges {
+/// The polygon round a node cut into pieces that each lie in one grid cell, with that
+/// cell's offset from the node and the piece in the cell's own coordinates (fx, fy in
+/// [0, 1]), and the nodes inside the polygon: the same for every node of a grid, so it is
+/// built once. Along each piece the cell's bilinear patch is a quadratic.
+struct DilationStencil {
   struct Piece {
-    Vec2 a, b;    ///< offsets from the node, metres
-    int di, dj;   ///< the cell is (i + di, j + dj): di, dj in {-1, 0}
+    Vec2 a, b;     ///< cell coordinates
+    long di, dj;   ///< the cell is (i + di, j + dj)
   };
-  std::array<Piece, dilation_polygon_sides + 4> pieces{};
-  std::size_t count = 0;
+  std::vector<Piece> pieces;
+  std::vector<std::pair<long, long>> inside;
+  long reach = 0;  ///< every cell and node used is within this many of the node
 
-  explicit QuadrantEdges(const DilationPolygon& poly) {
+  DilationStencil(const DilationPolygon& poly, double spacing) {
+    const double s = spacing;
     for (int k = 0; k < dilation_polygon_sides; ++k) {
       const Vec2 a = poly.vertex[k];
       const Vec2 b = poly.vertex[(k + 1) % dilation_polygon_sides];
-      // The vertices are never on an axis (they sit half a step off the tangent points,
-      // which include the axes): an edge crosses at most one axis.
-      double t = -1.0;
-      if ((a.x() > 0) != (b.x() > 0)) t = a.x() / (a.x() - b.x());
-      if ((a.y() > 0) != (b.y() > 0)) t = a.y() / (a.y() - b.y());
-      if (t > 0.0 && t < 1.0) {
-        const Vec2 m = a + t * (b - a);
-        add(a, m);
-        add(m, b);
-      } else {
-        add(a, b);
+      std::vector<double> cuts{0.0, 1.0};
+      for (int axis = 0; axis < 2; ++axis) {
+        const double lo = std::min(a[axis], b[axis]) / s, hi = std::max(a[axis], b[axis]) / s;
+        for (long line = long(std::ceil(lo)); double(line) <= hi; ++line) {
+          const double d = b[axis] - a[axis];
+          if (std::abs(d) > 1e-15) cuts.push_back((double(line) * s - a[axis]) / d);
+        }
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+        const double t0 = std::clamp(cuts[c], 0.0, 1.0), t1 = std::clamp(cuts[c + 1], 0.0, 1.0);
+        if (t1 - t0 < 1e-12) continue;
+        const Vec2 p0 = a + t0 * (b - a), p1 = a + t1 * (b - a);
+        const Vec2 mid = 0.5 * (p0 + p1);
+        const long di = long(std::floor(mid.x() / s)), dj = long(std::floor(mid.y() / s));
+        const Vec2 origin(double(di) * s, double(dj) * s);
+        pieces.push_back({(p0 - origin) / s, (p1 - origin) / s, di, dj});
+        reach = std::max({reach, std::abs(di) + 1, std::abs(dj) + 1});
       }
     }
-  }
-  void add(const Vec2& a, const Vec2& b) {
-    const Vec2 mid = 0.5 * (a + b);
-    pieces[count++] = {a, b, mid.x() > 0 ? 0 : -1, mid.y() > 0 ? 0 : -1};
+    const auto span = static_cast<long>(std::floor(poly.circumradius_m / s));
+    for (long dj = -span; dj <= span; ++dj)
+      for (long di = -span; di <= span; ++di)
+        if (poly.contains(Vec2(double(di), double(dj)) * s)) inside.emplace_back(di, dj);
+    reach = std::max(reach, span);
   }
 };
 
@@ -89,15 +101,15 @@ double patch_max(const HeightGrid& f, std::size_t ci, std::size_t cj, const Vec2
   return std::isnan(g0 + g1 + g2) ? std::numeric_limits<double>::quiet_NaN() : best;
 }
 
-double interior_node_dilation(const HeightGrid& f, const QuadrantEdges& edges, std::size_t i, std::size_t j) {
+double stencil_dilation(const HeightGrid& f, const DilationStencil& st, std::size_t i, std::size_t j) {
   double top = f.at(i, j);
-  const double s = f.spacing_m();
-  for (std::size_t k = 0; k < edges.count; ++k) {
-    const auto& e = edges.pieces[k];
-    const std::size_t ci = std::size_t(long(i) + e.di), cj = std::size_t(long(j) + e.dj);
-    // Cell-local coordinates: the node is at (-di, -dj) in its cell.
-    const Vec2 origin(double(-e.di), double(-e.dj));
-    const double v = patch_max(f, ci, cj, origin + e.a / s, origin + e.b / s);
+  for (const auto& [di, dj] : st.inside) {
+    const double v = f.at(std::size_t(long(i) + di), std::size_t(long(j) + dj));
+    if (std::isnan(v)) return v;
+    top = std::max(top, v);
+  }
+  for (const auto& e : st.pieces) {
+    const double v = patch_max(f, std::size_t(long(i) + e.di), std::size_t(long(j) + e.dj), e.a, e.b);
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
@@ -150,19 +162,19 @@ void dilate_height_grid_region(const HeightGrid& field, double radius_m, const M
     return;
   }
   const DilationPolygon poly(radius_m);
-  const QuadrantEdges edges(poly);
+  const DilationStencil stencil(poly, field.spacing_m());
   const double grow = poly.circumradius_m;
   const MapBounds reach{box.x_min_m - grow, box.x_max_m + grow, box.y_min_m - grow, box.y_max_m + grow};
   std::size_t i0, i1, j0, j1;
   field.node_range(reach, i0, i1, j0, j1);
-  // A polygon inside the node's four cells (the usual case: a margin of tens of metres on
-  // a grid of tens to hundreds) takes the fast path; border nodes and wide margins walk.
-  const bool small = poly.circumradius_m < field.spacing_m();
+  // Nodes whose stencil stays inside the grid take the precomputed pieces; the few near
+  // the border walk each edge (max_on_piece clamps outside the grid like bilinear does).
+  const long r = stencil.reach;
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
-      const bool interior = i >= 1 && j >= 1 && i + 1 < field.columns() && j + 1 < field.rows();
-      dilated.at(i, j) = small && interior ? interior_node_dilation(field, edges, i, j)
-                                           : node_dilation(field, poly, i, j);
+      const bool interior = long(i) >= r && long(j) >= r && long(i) + r < long(field.columns()) &&
+                            long(j) + r < long(field.rows());
+      dilated.at(i, j) = interior ? stencil_dilation(field, stencil, i, j) : node_dilation(field, poly, i, j);
     }
   }
 }

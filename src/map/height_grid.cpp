@@ -103,10 +103,73 @@ bool HeightGrid::cell_of(const Vec2& p, std::size_t& i, std::size_t& j) const no
   return true;
 }
 
+void HeightGrid::rebuild_summary() {
+  const std::size_t cells_x = columns_ > 1 ? columns_ - 1 : 1;
+  const std::size_t cells_y = rows_ > 1 ? rows_ - 1 : 1;
+  block_columns_ = (cells_x + summary_block - 1) / summary_block;
+  block_rows_ = (cells_y + summary_block - 1) / summary_block;
+  block_min_.assign(block_columns_ * block_rows_, std::numeric_limits<double>::infinity());
+  block_max_.assign(block_columns_ * block_rows_, -std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < rows_; ++j) {
+    for (std::size_t i = 0; i < columns_; ++i) {
+      const double v = values_[j * columns_ + i];
+      // A node bounds every cell it is a corner of: the blocks on both sides of a line.
+      const std::size_t bi0 = i > 0 ? (i - 1) / summary_block : 0, bi1 = std::min(i / summary_block, block_columns_ - 1);
+      const std::size_t bj0 = j > 0 ? (j - 1) / summary_block : 0, bj1 = std::min(j / summary_block, block_rows_ - 1);
+      for (std::size_t bj = bj0; bj <= bj1; ++bj) {
+        for (std::size_t bi = bi0; bi <= bi1; ++bi) {
+          double& lo = block_min_[bj * block_columns_ + bi];
+          double& hi = block_max_[bj * block_columns_ + bi];
+          // NaN poisons the block: never a bound below the truth.
+          lo = std::isnan(v) || std::isnan(lo) ? std::numeric_limits<double>::quiet_NaN() : std::min(lo, v);
+          hi = std::isnan(v) || std::isnan(hi) ? std::numeric_limits<double>::quiet_NaN() : std::max(hi, v);
+        }
+      }
+    }
+  }
+  summary_stale_ = false;
+}
+
+double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) const noexcept {
+  constexpr double unknown = std::numeric_limits<double>::infinity();
+  if (summary_stale_ || block_max_.empty()) return unknown;
+  const double block_m = spacing_m_ * double(summary_block);
+  // Every block the piece's bounding box touches: a few blocks for a planner's edge.
+  const MapBounds box = piece.horizontal_bounds();
+  const double fx0 = (box.x_min_m - bounds_.x_min_m) / block_m;
+  const double fx1 = (box.x_max_m - bounds_.x_min_m) / block_m;
+  const double fy0 = (box.y_min_m - bounds_.y_min_m) / block_m;
+  const double fy1 = (box.y_max_m - bounds_.y_min_m) / block_m;
+  if (!(fx0 >= 0.0 && fy0 >= 0.0 && fx1 < double(block_columns_) && fy1 < double(block_rows_))) return unknown;
+  const auto i0 = static_cast<std::size_t>(fx0), i1 = static_cast<std::size_t>(fx1);
+  const auto j0 = static_cast<std::size_t>(fy0), j1 = static_cast<std::size_t>(fy1);
+  if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16) return unknown;  // a long piece: walk it
+  double field = -unknown;
+  for (std::size_t j = j0; j <= j1; ++j) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const double v = fs > 0.0 ? fs * block_max_[j * block_columns_ + i] : fs * block_min_[j * block_columns_ + i];
+      if (std::isnan(v)) return unknown;
+      field = std::max(field, v);
+    }
+  }
+  double z_min, z_max;
+  piece.z.range(0.0, 1.0, z_min, z_max);
+  return field + (zs > 0.0 ? zs * z_max : zs * z_min);
+}
+
 PieceExtremum HeightGrid::max_on_piece(const PathPiece& piece, double field_sign,
                                        double altitude_sign, const PieceQuery& query) const noexcept {
   PieceExtremum best;
   if (values_.empty()) return best;
+  if (!query.precise) {
+    // A decision: when the blocks the piece crosses cannot reach the threshold, that is the
+    // answer (an upper bound, as decisions may return).
+    const double bound = summary_bound(piece, field_sign, altitude_sign);
+    if (bound <= query.decide_at) {
+      best.value = bound;
+      return best;
+    }
+  }
   if (piece.is_arc()) {
     max_on_arc(piece, field_sign, altitude_sign, query, best);
   } else {

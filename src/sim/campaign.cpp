@@ -56,6 +56,10 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
       out.detour_cost += r.detour_cost.total;
     }
   }
+  if (!f.detections.empty()) {
+    out.detection_distance_m = f.detections.front().distance_m;
+    out.no_reaction_distance = f.detections.front().no_reaction_distance;
+  }
   out.flown_violations = f.flown_verdict.violations.size();
   out.first_violation = describe_first(f.flown_verdict);
   out.flown_cost = f.flown_cost.total;

@@ -63,11 +63,15 @@ double zone_conflict(const PathPiece& piece, const NoFlyZone& zone, double margi
   return length;
 }
 
-/// Merges the violations of one kind on consecutive pieces into one, at the worst.
+/// Merges the violations of one kind on consecutive pieces into one, at the worst piece;
+/// its amount is the worst piece's, or, for a length (`accumulate`: how far flown inside a
+/// zone), the sum over the stretch.
 struct Stretch {
   ViolationKind kind;
+  bool accumulate = false;
   bool active = false;
   Violation worst{};
+  double best_piece = 0.0;
 
   void observe(bool violated, double amount, const Vec3& where, std::size_t leg,
                std::vector<Violation>& out) {
@@ -75,7 +79,13 @@ struct Stretch {
       flush(out);
       return;
     }
-    if (!active || amount > worst.amount) worst = Violation{kind, leg, where, amount};
+    const double total = accumulate && active ? worst.amount + amount : amount;
+    if (!active || amount > best_piece) {
+      worst = Violation{kind, leg, where, total};
+      best_piece = amount;
+    } else if (accumulate) {
+      worst.amount = total;
+    }
     active = true;
   }
   void flush(std::vector<Violation>& out) {
@@ -296,7 +306,7 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
   Stretch bounds{ViolationKind::OutOfBounds};
   Stretch clearance{ViolationKind::Clearance};
   Stretch lateral{ViolationKind::LateralClearance};
-  Stretch zone{ViolationKind::NoFlyZone};
+  Stretch zone{ViolationKind::NoFlyZone, true};
   Stretch ceiling{ViolationKind::Ceiling};
   Stretch climb_stretch{ViolationKind::Climb};
   auto& out = report.violations;

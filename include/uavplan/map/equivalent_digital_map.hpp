@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "uavplan/map/height_grid.hpp"
@@ -82,6 +83,8 @@ class EquivalentDigitalMap final : public MapQuery {
   void build_ground(const TerrainSource& ground);
   void fuse_threat_into_grid(const Threat& threat);
   void index_buildings();
+  /// The grids' block summaries, after any of them changed.
+  void refresh_summaries();
   void mark_changed(const MapBounds& box);
   /// Buckets covered by a box, clamped to the index.
   void bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
@@ -107,6 +110,7 @@ class EquivalentDigitalMap final : public MapQuery {
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> bucket_items_;
   std::vector<MapBounds> building_boxes_;  ///< grown by the margin
+  std::vector<std::pair<std::size_t, std::size_t>> building_first_bucket_;  ///< column, row
   std::uint64_t revision_ = 0;
   std::optional<MapBounds> changed_;
 };

@@ -23,7 +23,11 @@ class HeightGrid {
 
   double node_x_m(std::size_t i) const noexcept { return bounds_.x_min_m + double(i) * spacing_m_; }
   double node_y_m(std::size_t j) const noexcept { return bounds_.y_min_m + double(j) * spacing_m_; }
-  double& at(std::size_t i, std::size_t j) noexcept { return values_[j * columns_ + i]; }
+  /// Writing a node makes the block summary stale until rebuild_summary().
+  double& at(std::size_t i, std::size_t j) noexcept {
+    summary_stale_ = true;
+    return values_[j * columns_ + i];
+  }
   double at(std::size_t i, std::size_t j) const noexcept { return values_[j * columns_ + i]; }
 
   double bilinear(double x_m, double y_m) const noexcept;
@@ -40,6 +44,11 @@ class HeightGrid {
   PieceExtremum max_on_piece(const PathPiece& piece, double field_sign, double altitude_sign,
                              const PieceQuery& query) const noexcept;
 
+  /// Recomputes the per-block minimum and maximum (blocks of summary_block cells) that let
+  /// a decision skip the cell walk where a whole block cannot reach the threshold.
+  void rebuild_summary();
+  static constexpr std::size_t summary_block = 8;
+
   /// Number of nodes a grid over these bounds would have; checked before allocating.
   static double node_count(const MapBounds& bounds, double spacing_m) noexcept;
 
@@ -49,6 +58,16 @@ class HeightGrid {
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
   std::vector<double> values_;
+  // Block summary: min and max of the nodes of each summary_block x summary_block cells.
+  std::size_t block_columns_ = 0;
+  std::size_t block_rows_ = 0;
+  std::vector<double> block_min_;
+  std::vector<double> block_max_;
+  bool summary_stale_ = true;
+
+  /// An upper bound of the piece's value from the block summary, or +inf where it cannot
+  /// tell (stale summary, outside the grid, a long piece).
+  double summary_bound(const PathPiece& piece, double fs, double zs) const noexcept;
 
   struct CellPatch;
   CellPatch patch(std::size_t i, std::size_t j) const noexcept;

@@ -80,6 +80,10 @@ struct CampaignFlight {
   /// Sum of the accepted detours' J, and of the parts of the plan they replaced.
   double detour_cost = 0.0;
   bool affected = false;  ///< the event made the plan unacceptable (a replan was asked for)
+  /// Horizontal distance from the vehicle to the event's centre when it became known
+  /// (negative when it never did), and whether it left no reaction distance.
+  double detection_distance_m = -1.0;
+  bool no_reaction_distance = false;
   std::size_t flown_violations = 0;
   std::string first_violation;  ///< of the flown track, for unsafe and unavoidable flights
   double flown_cost = 0.0;
