@@ -7,10 +7,15 @@ namespace uavplan {
 
 namespace {
 
+// Levels of bisection before the error estimate may stop it (8 panels, 17 samples): a
+// threat's peak must not hide between the first few samples.
+constexpr int min_levels = 3;
+constexpr int max_levels = 20;
+
 /// Adaptive Simpson on [a, b] of f, with the classic Richardson correction.
 template <class F>
 double simpson(F& f, double a, double fa, double m, double fm, double b, double fb, double whole,
-               double tol, int depth) {
+               double tol, int level) {
   const double lm = 0.5 * (a + m);
   const double rm = 0.5 * (m + b);
   const double flm = f(lm);
@@ -18,16 +23,18 @@ double simpson(F& f, double a, double fa, double m, double fm, double b, double 
   const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
   const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
   const double delta = left + right - whole;
-  if (depth <= 0 || std::abs(delta) <= 15.0 * tol) return left + right + delta / 15.0;
-  return simpson(f, a, fa, lm, flm, m, fm, left, 0.5 * tol, depth - 1) +
-         simpson(f, m, fm, rm, frm, b, fb, right, 0.5 * tol, depth - 1);
+  if (level >= max_levels || (level >= min_levels && std::abs(delta) <= 15.0 * tol)) {
+    return left + right + delta / 15.0;
+  }
+  return simpson(f, a, fa, lm, flm, m, fm, left, 0.5 * tol, level + 1) +
+         simpson(f, m, fm, rm, frm, b, fb, right, 0.5 * tol, level + 1);
 }
 
 template <class F>
 double integrate(F&& f, double tol) {
   const double fa = f(0.0), fm = f(0.5), fb = f(1.0);
   const double whole = (fa + 4.0 * fm + fb) / 6.0;
-  return simpson(f, 0.0, fa, 0.5, fm, 1.0, fb, whole, tol, 20);
+  return simpson(f, 0.0, fa, 0.5, fm, 1.0, fb, whole, tol, 1);
 }
 
 }  // namespace

@@ -57,5 +57,34 @@ TEST(CostModel, JIsAdditiveOverSegmentsAndBoundedBelow) {
   EXPECT_GT(whole.exposure_m, 0.0);
 }
 
+TEST(CostModel, ExposureIsWithinItsStatedToleranceOnLinesAndArcs) {
+  // Against a fine midpoint sum of the threat probability (10^5 points per piece): the
+  // adaptive quadrature stays within CostModel::exposure_tolerance_m.
+  const EquivalentDigitalMap map(threat_world());
+  const CostModel cost(map, {1.0, 3.0});
+  auto fine = [&](const PathPiece& p) {
+    constexpr int n = 100000;
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double u = (k + 0.5) / n;
+      sum += map.threat_probability(p.at(u)) * std::hypot(p.horizontal_length_m, p.z.slope(u)) / n;
+    }
+    return sum;
+  };
+  PathPiece arc;
+  arc.shape = PathPiece::Shape::Arc;
+  arc.centre = {3500, 3000};
+  arc.radius_m = 800;
+  arc.start_angle_rad = -1.0;
+  arc.sweep_rad = 2.2;
+  arc.horizontal_length_m = 800 * 2.2;
+  arc.z = {300, 150, -40};
+  for (const PathPiece& p : {PathPiece::line({1000, 2500, 300}, {7000, 3500, 500}, 0), arc}) {
+    const double expected = fine(p);
+    EXPECT_GT(expected, 10.0);  // the pieces do pass through the threat
+    EXPECT_NEAR(cost.piece_exposure_m(p), expected, CostModel::exposure_tolerance_m);
+  }
+}
+
 }  // namespace
 }  // namespace uavplan

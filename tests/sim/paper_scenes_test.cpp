@@ -45,12 +45,11 @@ TEST_P(PaperScene, PopUpCutsTheReferenceAndIsAvoidedInFlight) {
   ASSERT_FALSE(scenario.events.empty());
 
   SimulationOptions options;
-  // Real-time budgets are for optimised builds; Debug and sanitizer builds are 10-30x slower.
-#ifdef NDEBUG
-  options.local_time_budget_s = 0.2;
-#else
-  options.local_time_budget_s = 1.0;
-#endif
+  // No wall-clock budget decides the outcome: the replanners stop on their own rules (DE on
+  // stall or convergence, sparse A* when it finds the goal), so the test passes or fails
+  // the same in an optimised, a Debug or a sanitizer build, on a busy machine or not. The
+  // cap only bounds a runaway.
+  options.local_time_budget_s = 120.0;
   options.max_local_goal_tries = 2;
   const FlightSimulator sim(map, scenario.vehicle, scenario.cost, options);
   auto local = make_local_replanner(c.local);
@@ -109,8 +108,8 @@ namespace {
 TEST(MissionRunner, SmallSceneEndToEndWithRealPlanners) {
   const Scenario scenario =
       load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
-  MissionConfig config;  // improved sparse A* + DE
-  config.simulation.local_time_budget_s = 0.5;
+  MissionConfig config;  // improved sparse A* + DE; DE stops on stall, not on a budget
+  config.simulation.local_time_budget_s = 120.0;
   const MissionRun run = run_mission(scenario, config);
   ASSERT_TRUE(run.global.feasible()) << run.global.reason;
   ASSERT_TRUE(run.flight);

@@ -215,6 +215,30 @@ TEST_F(ValidatorTest, FilletThatClipsAPillarWhileBothLegsClear) {
   EXPECT_TRUE(v_low.validate(std::vector<Vec3>{a, b, c}, std::nullopt).feasible());
 }
 
+TEST_F(ValidatorTest, FilletThatClipsATerrainPeakWhileBothLegsClear) {
+  // The same corner over a sharp natural peak (eq. 9, 20 m decay) on a 10 m grid, centred
+  // where the fillet cuts the corner most: 300 m tall it breaks the fillet's clearance,
+  // while at the legs (42 m away, 17 m beyond the 25 m margin) it has fallen to 146 m.
+  const Vec3 a{1500, 4000, 200}, b{3000, 4000, 200};
+  const Vec3 c = b + 1500 * Vec3(std::cos(60 * deg), std::sin(60 * deg), 0);
+  const Vec2 spot = horizontal(b) + 48.4 * Vec2(std::cos(120 * deg), std::sin(120 * deg));
+  auto peak_map = [&](double height) {
+    MapSpec spec;
+    spec.bounds = {0, 5000, 2000, 6000};
+    spec.resolution_m = 10;
+    spec.peaks = {{"needle", spot.x(), spot.y(), height, 20, 20}};
+    return EquivalentDigitalMap(spec, limits_.certified_lateral_margin_m());
+  };
+  const EquivalentDigitalMap tall = peak_map(300.0);
+  const TrajectoryValidator v(tall, limits_);
+  EXPECT_TRUE(v.segment_ok(a, b));
+  EXPECT_TRUE(v.segment_ok(b, c));
+  EXPECT_FALSE(v.corner_ok(a, b, c));
+  expect_only(v.validate(std::vector<Vec3>{a, b, c}, std::nullopt), ViolationKind::Clearance);
+  const EquivalentDigitalMap low = peak_map(150.0);
+  EXPECT_TRUE(TrajectoryValidator(low, limits_).validate(std::vector<Vec3>{a, b, c}, std::nullopt).feasible());
+}
+
 TEST_F(ValidatorTest, LegTooShortForItsFillets) {
   // Two 59 deg turns joined by a leg: each fillet needs 312.5 tan(29.5) = 177 m of it.
   VehicleLimits v = limits_;
