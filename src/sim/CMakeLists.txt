@@ -1,8 +1,12 @@
 target_sources(uavplan PRIVATE
   event_monitor.cpp
   flight_simulator.cpp
+  flown_track_judge.cpp
   mission_runner.cpp
+  bare_limits.cpp
   campaign.cpp
+  contingency.cpp
   plan_repair.cpp
   point_mass.cpp
+  replanning.cpp
   path_guidance.cpp)

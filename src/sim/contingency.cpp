@@ -1,0 +1,395 @@
+// The safe answers when no detour exists (SPEC §4.1, docs/simulation.md "Contingency"):
+// holds, retries from them, the way back to the start.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "replanning.hpp"
+
+namespace uavplan::sim_detail {
+
+std::string Replanning::contingency(const VehicleState& state, const RemainingCheck& check,
+                        const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                        std::span<const PopUpEvent> events, std::size_t event_index,
+                        SimulationResult& result) {
+  ContingencyRecord rec;
+  rec.time_s = state.time_s;
+  rec.position = state.position;
+  const auto taken = [&](std::string action) {
+    result.contingencies.push_back(rec);
+    return action;
+  };
+  if (m_.returning) {
+    rec.action = "none";
+    rec.reason = "already returning to the start";
+    return taken("replan-failed");
+  }
+  const PlanPosition where = where_on_plan(state);
+  std::string why;
+  const std::optional<DetourStart> entry = detour_start(where, check, why);
+  // Where the vehicle is, for a hold entered at once.
+  DetourStart here;
+  here.segment_end = where.target;
+  here.point = where.point;
+  here.s_m = where.s_m;
+  here.approach_from = m_.plan[where.target - 1];
+  if (entry && enter_hold(*entry, HoldMode::AtDetourStart, check, footprints, found, events, event_index, state, rec)) {
+    return taken("hold");
+  }
+  // The unsafe part is too close to reach a hold entry ahead: turn onto a loiter at once.
+  if (enter_hold(here, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
+    return taken("hold");
+  }
+  if (entry && turn_back(*entry, state, where.s_m, rec)) return taken("return");
+  // The last resort before flying on: a loiter the guidance can still fly safely,
+  // judged without most of the tracking tolerance.
+  if (enter_hold(here, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
+    return taken("emergency-hold");
+  }
+  rec.action = "none";
+  if (rec.reason.empty()) {
+    rec.reason = entry ? "no loiter circle and no way back to the start could be validated"
+                       : "no room to enter a hold or turn back: " + why;
+  }
+  return taken("replan-failed");
+}
+
+const TrajectoryValidator& Replanning::emergency_validator() {
+  if (!emergency_map_ || emergency_revision_ != m_.map->revision()) {
+    emergency_limits_ = vehicle_;
+    emergency_limits_.tracking_tolerance_m = std::min(emergency_tolerance_m, vehicle_.tracking_tolerance_m);
+    emergency_map_ = std::make_unique<EquivalentDigitalMap>(
+        m_.map->with_lateral_margin(emergency_limits_.certified_lateral_margin_m()));
+    emergency_validator_ = std::make_unique<TrajectoryValidator>(*emergency_map_, emergency_limits_);
+    emergency_revision_ = m_.map->revision();
+  }
+  return *emergency_validator_;
+}
+
+bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
+                const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
+                ContingencyRecord& rec) {
+  const bool here = mode != HoldMode::AtDetourStart;
+  const double radius = m_.validator.radii().horizontal_m;
+  const Vec3& a = m_.plan[entry.segment_end - 1];
+  const Vec3& b = m_.plan[entry.segment_end];
+  const Vec2 d = horizontal(b) - horizontal(a);
+  if (!(radius > 0.0) || (!here && d.norm() < 1e-9)) {
+    rec.reason = "no turn radius or no direction to hold on";
+    return false;
+  }
+  const double heading = here ? state.yaw_rad : std::atan2(d.y(), d.x());
+  std::vector<Vec3> truncated(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(entry.segment_end));
+  truncated.push_back(here ? state.position : entry.at_waypoint ? m_.plan[entry.segment_end] : entry.point);
+  // A hold from where the vehicle is has no way to it to fly (or judge) first.
+  const FlyablePath approach = here ? FlyablePath{} : m_.validator.path_of(truncated);
+  if (!here && !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - 1.0)).safe()) {
+    rec.reason = "the way to the hold entry is not safe";
+    return false;
+  }
+  const TrajectoryValidator& judge = mode == HoldMode::Emergency ? emergency_validator() : m_.validator;
+  const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
+  // An emergency loiter may use the full yaw rate: entered from the vehicle's own state
+  // (its position and heading, or straight on from them) a constant full-rate turn is
+  // flown exactly, so it needs no room for corrections.
+  std::vector<double> radii{radius};
+  if (mode == HoldMode::Emergency && vehicle_.max_yaw_rate_radps > 0.0) {
+    radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
+  }
+  for (const double r : radii) {
+    const double lap_m = 2.0 * std::numbers::pi * r;
+    const int straight_quarters = mode == HoldMode::AtDetourStart ? 0 : 8;
+    for (int q = 0; q <= straight_quarters; ++q) {
+      const Vec3 entry_point = truncated.back() + (q * lap_m / 4.0) * dir;
+      std::vector<PathPiece> lead;
+      if (q > 0) {
+        lead.push_back(PathPiece::line(truncated.back(), entry_point, truncated.size() - 2));
+        if (!judge.piece_ok(lead.back())) break;  // a longer straight only goes further in
+      }
+      for (const bool left : {true, false}) {
+        const HoldPattern hold = HoldPattern::at(entry_point, heading, r, left);
+        const auto circle = hold.pieces(truncated.size() - 2);
+        if (!judge.piece_ok(circle[0]) || !judge.piece_ok(circle[1])) continue;
+        remember_resume(entry, check, footprints, found, events, event_index);
+        adopt_hold(hold, truncated, approach, lead, circle, here ? q * lap_m / 4.0 / vehicle_.speed_mps
+                                                                 : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps,
+                   state);
+        rec.action = mode == HoldMode::Emergency ? "emergency-hold" : "hold";
+        rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
+        rec.radius_m = r;
+        rec.reason = hold_reason(mode, left, entry_point, q * lap_m / 4.0, judge.band_allowance_m());
+        return true;
+      }
+    }
+  }
+  rec.reason = "no loiter circle at the hold entry clears the map";
+  return false;
+}
+
+void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& truncated, const FlyablePath& approach,
+                const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
+                const VehicleState& state) {
+  const bool here = approach.pieces.empty();
+  m_.plan = truncated;
+  m_.route = approach;
+  m_.route.waypoints = truncated;
+  if (m_.route.piece_start_m.empty()) m_.route.piece_start_m.push_back(0.0);
+  for (const PathPiece& piece : lead) append_piece(piece);
+  m_.hold_first = m_.route.pieces.size();
+  for (const PathPiece& piece : circle) append_piece(piece);
+  if (here) m_.progress = {0, 0.0};
+  m_.hold = hold;
+  m_.retries = 0;
+  const double lap_s = 2.0 * std::numbers::pi * hold.radius_m / vehicle_.speed_mps;
+  const double interval = options_.hold_retry_interval_s > 0.0 ? options_.hold_retry_interval_s : lap_s;
+  m_.next_retry_s = state.time_s + to_entry_s + interval;
+}
+
+std::string Replanning::hold_reason(HoldMode mode, bool left, const Vec3& entry, double straight_m,
+                               double allowance_m) {
+  const std::string at = "(" + std::to_string(std::lround(entry.x())) + ", " + std::to_string(std::lround(entry.y())) + ")";
+  std::string text = std::string("no feasible continuation; loiter ") + (left ? "left" : "right") +
+                     " on the turn radius entered ";
+  if (mode == HoldMode::AtDetourStart) {
+    text += "at " + at;
+  } else if (straight_m > 0.0) {
+    text += "after " + std::to_string(std::lround(straight_m)) + " m straight on, at " + at;
+  } else {
+    text += "at once where the vehicle is " + at;
+  }
+  return text + (mode == HoldMode::Emergency
+                     ? ": no certified hold fits, so it is validated with the bare limits plus a " +
+                           std::to_string(std::lround(allowance_m)) + " m tracking allowance"
+                     : ", validated against the map");
+}
+
+void Replanning::append_piece(const PathPiece& piece) {
+  m_.route.pieces.push_back(piece);
+  m_.route.piece_start_m.push_back(m_.route.piece_start_m.back() + piece.length_m());
+}
+
+void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
+                     const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
+                     std::size_t event_index) {
+  m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point},
+                                 entry.segment_end + (entry.at_waypoint ? 1 : 0));
+  m_.resume_goals = local_goals(entry, check, footprints, found, events);
+  for (std::size_t& g : m_.resume_goals) g += entry.at_waypoint ? 0 : 1;
+  std::erase_if(m_.resume_goals, [&](std::size_t g) { return g >= m_.resume_plan.size(); });
+  if (m_.resume_goals.empty() || m_.resume_goals.back() != m_.resume_plan.size() - 1) {
+    m_.resume_goals.push_back(m_.resume_plan.size() - 1);
+  }
+  m_.resume_event = event_index;
+}
+
+bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, double vehicle_s, ContingencyRecord& rec) {
+  if (fallback_ == nullptr) {
+    rec.reason += "; no global planner to turn back with";
+    return false;
+  }
+  const double flown = entry.s_m;
+  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, entry.point, m_.home,
+                          std::max(1.0, m_.max_range_m - flown), entry.approach_from, std::nullopt};
+  PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+  if (!plan.found()) {
+    rec.reason += "; no way back to the start: " + plan.reason;
+    return false;
+  }
+  std::vector<Vec3> spliced(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(entry.segment_end));
+  spliced.insert(spliced.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
+  const FlyablePath path = m_.validator.path_of(spliced);
+  const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, std::max(0.0, vehicle_s - 1.0));
+  if (!after.safe() || !plan.verdict.feasible()) {
+    rec.reason += "; the way back is not safe: " + describe(after.safe() ? plan.verdict.violations : after.safety);
+    return false;
+  }
+  const std::size_t leg = m_.route.pieces.empty() ? 0 : m_.route.pieces[std::min(m_.progress.piece, m_.route.pieces.size() - 1)].leg;
+  m_.set_plan(std::move(spliced));
+  relocate(state, leg);
+  m_.returning = true;
+  rec.action = "return";
+  rec.reason = "no feasible continuation and no hold fits; turning back to the start (" +
+               std::to_string(std::lround(plan.cost.length_m)) + " m)";
+  return true;
+}
+
+bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& result, bool now) {
+  const HoldPattern& hold = *m_.hold;
+  const double lap_s = 2.0 * std::numbers::pi * hold.radius_m / vehicle_.speed_mps;
+  m_.next_retry_s = state.time_s + (options_.hold_retry_interval_s > 0.0 ? options_.hold_retry_interval_s : lap_s);
+  ++m_.retries;
+  ContingencyRecord rec;
+  rec.time_s = state.time_s;
+  rec.position = state.position;
+  rec.action = "hold-retry";
+  rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
+  rec.radius_m = hold.radius_m;
+
+  // Exit points round the circle, from one lead ahead on: the vehicle leaves on the
+  // tangent at x, straight to l, where the continuation starts.
+  struct Exit {
+    PathProgress at;
+    Vec3 x, l;
+    double flown_m;
+  };
+  std::vector<Exit> exits;
+  const double lead = vehicle_.speed_mps * options_.replan_lead_time_s;
+  const double lap_m = 2.0 * std::numbers::pi * hold.radius_m;
+  constexpr int exit_points = 8;
+  for (int k = 0; k < exit_points; ++k) {
+    const double ahead = lead + lap_m * k / exit_points;
+    const PathProgress at = advance_on_circle(ahead);
+    const PathPiece& arc = m_.route.pieces[at.piece];
+    const Vec3 x = arc.at(at.u);
+    const double heading = arc.heading_at(at.u);
+    const Vec3 l = x + vehicle_.min_leg_length_m * Vec3(std::cos(heading), std::sin(heading), 0.0);
+    if (m_.validator.point_ok(l) && m_.validator.segment_ok(x, l)) exits.push_back({at, x, l, m_.flown_m + ahead});
+  }
+  std::vector<Vec3>& old = m_.resume_plan;
+  const std::vector<double> s = cumulative_length_m(old);
+
+  std::vector<Vec3> accepted;
+  std::size_t used = 0;
+  std::string why = exits.empty() ? "no exit from the hold clears the map" : "every attempt failed";
+  std::size_t attempt_no = 0;
+  for (std::size_t e = 0; e < exits.size() && accepted.empty() && local_ != nullptr; ++e) {
+    const Vec3& x = exits[e].x;
+    const Vec3& l = exits[e].l;
+    for (std::size_t g : m_.resume_goals) {
+      ReplanAttempt attempt;
+      const double max_length = m_.max_range_m - exits[e].flown_m - (l - x).norm() - (s.back() - s[g]);
+      if (!(max_length > 0.0)) continue;
+      LocalResult local = run_local(x, l, old, g, max_length,
+                                    replan_seed(seed_, 1000 + m_.resume_event, m_.retries * 256 + attempt_no++),
+                                    options_.hold_window_scale, attempt);
+      if (local.status != LocalStatus::Success) {
+        why = attempt.reason;
+        continue;
+      }
+      std::vector<Vec3> plan{x};
+      plan.insert(plan.end(), local.detour.begin(), local.detour.end());
+      plan.insert(plan.end(), old.begin() + std::ptrdiff_t(g) + 1, old.end());
+      const std::string reason = accept(local.detour, x, l, old[g], depart_point(old, g, m_.validator),
+                                        max_length, plan, 0.0);
+      if (reason.empty()) {
+        accepted = std::move(plan);
+        used = e;
+        rec.reason = "local " + attempt.planner + " from the hold to waypoint " + std::to_string(g);
+        break;
+      }
+      why = reason;
+    }
+  }
+  // The global planner and the way back start from the first exit that clears.
+  const PathProgress exit_at = !accepted.empty() ? exits[used].at : !exits.empty() ? exits.front().at : m_.progress;
+  const Vec3 x = !exits.empty() ? exits[used].x : state.position;
+  const Vec3 l = !exits.empty() ? exits[used].l : state.position;
+  const double flown_m = !exits.empty() ? exits[used].flown_m : m_.flown_m;
+  bool no_route = false;  // the global planner proved there is none within the range
+  if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback) {
+    PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, old.back(),
+                            std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x,
+                            depart_point(old, old.size() - 1, m_.validator)};
+    PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+    if (plan.found()) {
+      std::vector<Vec3> candidate{x};
+      candidate.insert(candidate.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
+      const FlyablePath path = m_.validator.path_of(candidate);
+      if (plan.verdict.feasible() && check_remaining(m_.validator, m_.cost, path, 0.0).safe()) {
+        accepted = std::move(candidate);
+        rec.reason = "global " + std::string(fallback_->name()) + " from the hold to the goal";
+      } else {
+        why = "global re-plan from the hold rejected by the validator";
+      }
+    } else {
+      why = "global re-plan from the hold: " + plan.reason;
+      no_route = plan.status == PlanStatus::NoPath;
+    }
+  }
+  if (accepted.empty() && !exits.empty() && !m_.returning &&
+      (no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
+    // Holding longer only burns the range a way back needs: turn back to the start now.
+    accepted = way_back(x, l, flown_m, why);
+    if (!accepted.empty()) {
+      rec.action = "return";
+      rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it";
+      leave_hold(exit_at, std::move(accepted));
+      m_.returning = true;
+      result.contingencies.push_back(rec);
+      return true;
+    }
+  }
+  if (accepted.empty()) {
+    rec.reason = (now ? "the hold became unsafe and " : "") + std::string("no continuation from the hold yet (") +
+                 why + ")";
+    result.contingencies.push_back(rec);
+    if (no_route) m_.retries = std::max<std::size_t>(options_.max_hold_retries, 1);  // nothing will change
+    return false;
+  }
+  leave_hold(exit_at, std::move(accepted));
+  rec.action = "hold-exit";
+  result.contingencies.push_back(rec);
+  return true;
+}
+
+std::vector<Vec3> Replanning::way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const {
+  if (fallback_ == nullptr) return {};
+  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, m_.home,
+                          std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x, std::nullopt};
+  PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+  if (!plan.found()) {
+    why += "; no way back to the start: " + plan.reason;
+    return {};
+  }
+  std::vector<Vec3> back{x};
+  back.insert(back.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
+  if (!plan.verdict.feasible() || !check_remaining(m_.validator, m_.cost, m_.validator.path_of(back), 0.0).safe()) {
+    why += "; the way back is not safe";
+    return {};
+  }
+  return back;
+}
+
+PathProgress Replanning::advance_on_circle(double distance_m) const {
+  PathProgress at = m_.progress;
+  double left = distance_m;
+  while (true) {
+    const double len = m_.route.pieces[at.piece].horizontal_length_m;
+    const double rest = (1.0 - at.u) * len;
+    if (left <= rest) {
+      at.u += left / len;
+      return at;
+    }
+    left -= rest;
+    at.piece = at.piece + 1 < m_.route.pieces.size() ? at.piece + 1 : m_.hold_first;
+    at.u = 0.0;
+  }
+}
+
+void Replanning::leave_hold(PathProgress exit_at, std::vector<Vec3> plan) {
+  FlyablePath route = m_.validator.path_of(plan);
+  std::vector<PathPiece> lead;
+  PathProgress at = m_.progress;
+  while (true) {
+    const PathPiece& arc = m_.route.pieces[at.piece];
+    if (at.piece == exit_at.piece && exit_at.u >= at.u) {
+      if (exit_at.u > at.u) lead.push_back(arc.sub_piece(at.u, exit_at.u));
+      break;
+    }
+    if (at.u < 1.0) lead.push_back(arc.sub_piece(at.u, 1.0));
+    at = {at.piece + 1 < m_.route.pieces.size() ? at.piece + 1 : m_.hold_first, 0.0};
+  }
+  for (PathPiece& p : lead) p.leg = 0;
+  route.pieces.insert(route.pieces.begin(), lead.begin(), lead.end());
+  route.piece_start_m.assign(route.pieces.size() + 1, 0.0);
+  for (std::size_t k = 0; k < route.pieces.size(); ++k) {
+    route.piece_start_m[k + 1] = route.piece_start_m[k] + route.pieces[k].length_m();
+  }
+  m_.plan = std::move(plan);
+  m_.route = std::move(route);
+  m_.progress = {0, 0.0};
+  m_.hold.reset();
+}
+
+}  // namespace uavplan::sim_detail

@@ -1,0 +1,355 @@
+#include "replanning.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "bare_limits.hpp"
+
+namespace uavplan::sim_detail {
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string_view local_status_name(LocalStatus status) noexcept {
+  switch (status) {
+    case LocalStatus::Success: return "success";
+    case LocalStatus::Infeasible: return "infeasible";
+    case LocalStatus::Budget: return "budget";
+    case LocalStatus::InvalidProblem: return "invalid-problem";
+  }
+  return "unknown";
+}
+
+std::string describe(const std::vector<Violation>& violations) {
+  std::ostringstream out;
+  std::size_t shown = 0;
+  for (const Violation& v : violations) {
+    if (shown++ == 3) {
+      out << ", ...";
+      break;
+    }
+    if (shown > 1) out << ", ";
+    out << to_string(v.kind) << " at (" << std::lround(v.where.x()) << ", " << std::lround(v.where.y())
+        << ", " << std::lround(v.where.z()) << ") by " << v.amount;
+  }
+  return out.str();
+}
+
+MapBounds footprint_of(const PopUpEvent& event, double min_probability, double unit_m) {
+  if (event.no_fly_zone) return event.no_fly_zone->footprint_bounds();
+  const Threat& t = *event.threat;
+  // p = (b / (b + c dx^2 + d dy^2))^n >= P  <=>  c dx^2 + d dy^2 <= b (P^(-1/n) - 1).
+  const double p = std::clamp(min_probability, 1e-9, 1.0);
+  const double reach = std::max(0.0, t.b * (std::pow(p, -1.0 / t.n) - 1.0));
+  const double hx = std::sqrt(reach / std::max(t.c, 1e-12)) * unit_m;
+  const double hy = std::sqrt(reach / std::max(t.d, 1e-12)) * unit_m;
+  return {t.x_m - hx, t.x_m + hx, t.y_m - hy, t.y_m + hy};
+}
+
+void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+            const VehicleState& state, const EventMonitor& monitor, SimulationResult& result) {
+  const double s_now = m_.route_s();
+  const double exposure_before = check_remaining(m_.validator, m_.cost, m_.route, s_now).exposure_m;
+  std::vector<MapBounds> footprints;
+  const std::size_t first_record = result.detections.size();
+  for (std::size_t i : found) {
+    const PopUpEvent& e = events[i];
+    if (e.threat) m_.map->add_threat(*e.threat);
+    if (e.no_fly_zone) m_.map->add_no_fly_zone(*e.no_fly_zone);
+    footprints.push_back(footprint_of(e, options_.threat_influence_probability, m_.map->spec().horizontal_unit_m));
+    DetectionRecord rec;
+    rec.name = e.name;
+    rec.kind = e.threat ? "threat" : "no-fly zone";
+    rec.detection = e.detection == PopUpEvent::Detection::Sensor ? "sensor" : "broadcast";
+    rec.time_s = state.time_s;
+    rec.position = state.position;
+    rec.distance_m = monitor.distance_m(i, state.position);
+    result.detections.push_back(rec);
+  }
+  const bool around = !escape_exists(*m_.map, vehicle_, state, options_.time_step_s);
+  pending_ = {found, footprints, 0};
+  const Response r = respond(events, state, exposure_before, result);
+  for (std::size_t k = first_record; k < result.detections.size(); ++k) {
+    result.detections[k].action = r.action;
+    result.detections[k].added_exposure_m = r.added_exposure_m;
+    result.detections[k].violations = r.violations;
+    result.detections[k].no_reaction_distance = around;
+  }
+}
+
+void Replanning::tick(std::span<const PopUpEvent> events, const VehicleState& state, SimulationResult& result) {
+  if (m_.in_hold_circle()) {
+    if (state.time_s >= m_.next_retry_s) retry_from_hold(state, result, false);
+    return;
+  }
+  if (!pending_.unresolved || state.time_s < pending_.next_s) return;
+  if (pending_.retries >= max_unresolved_retries) {
+    pending_.unresolved = false;
+    return;
+  }
+  ++pending_.retries;
+  respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, m_.route_s()).exposure_m, result);
+}
+
+Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
+                 SimulationResult& result) {
+  Response r;
+  const double s_now = m_.route_s();
+  RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, s_now);
+  r.added_exposure_m = check.exposure_m - exposure_before;
+  r.violations = check.safety.size();
+  std::string trigger;
+  if (!check.safe()) {
+    trigger = describe(check.safety);
+  } else if (r.added_exposure_m >
+             options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
+    trigger = "exposure +" + std::to_string(std::lround(r.added_exposure_m)) + " m over the threshold";
+  }
+  pending_.unresolved = false;
+  if (trigger.empty()) return r;
+  const std::size_t event_index = result.replans.size();
+  bool ok = false;
+  if (m_.in_hold_circle()) {
+    // The hold itself is no longer acceptable: leave it at once if anything is.
+    ok = retry_from_hold(state, result, true);
+  } else {
+    ok = repair(events, pending_.found, state, check, trigger, pending_.footprints, result);
+  }
+  r.action = ok ? "replanned" : "replan-failed";
+  // Without any replanner the vehicle flies its plan unchanged (a baseline, not a
+  // mission): the contingency belongs to replanning.
+  const bool replanners = local_ != nullptr || fallback_ != nullptr;
+  if (!ok && options_.contingency && !m_.in_hold_circle() && replanners) {
+    r.action = contingency(state, check, pending_.footprints, pending_.found, events, event_index, result);
+  }
+  if (r.action == "replan-failed" && replanners && options_.contingency && !check.safe()) {
+    pending_.unresolved = true;
+    pending_.next_s = state.time_s + options_.replan_lead_time_s;
+  }
+  return r;
+}
+
+PlanPosition Replanning::where_on_plan(const VehicleState& state) const {
+  const std::size_t k = std::min(m_.progress.piece, m_.route.pieces.size() - 1);
+  return locate_on_leg(m_.plan, state.position, m_.route.pieces.empty() ? 0 : m_.route.pieces[k].leg);
+}
+
+LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
+                      std::size_t goal, double max_length, std::uint64_t seed, double window,
+                      ReplanAttempt& attempt) {
+  attempt.planner = std::string(local_->name());
+  attempt.goal_index = goal;
+  attempt.local_goal = plan[goal];
+  attempt.max_length_m = max_length;
+  const Vec3 depart = depart_point(plan, goal, m_.validator);
+  LocalProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, approach, start, plan[goal], depart, max_length};
+  problem.time_budget_s = options_.local_time_budget_s;
+  problem.seed = seed;
+  problem.window_scale = window;
+  const auto t0 = Clock::now();
+  LocalResult local = local_->replan(problem);
+  attempt.latency_s = seconds_since(t0);
+  attempt.status = std::string(local_status_name(local.status));
+  attempt.stop_reason = local.stop_reason;
+  attempt.iterations = local.iterations;
+  attempt.evaluations = local.evaluations;
+  attempt.detour_cost = local.cost;
+  attempt.detour_points = local.detour.size();
+  if (local.status != LocalStatus::Success) attempt.reason = local.reason.empty() ? attempt.status : local.reason;
+  return local;
+}
+
+bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+            const VehicleState& state, const RemainingCheck& check, const std::string& trigger,
+            const std::vector<MapBounds>& footprints, SimulationResult& result) {
+  ReplanRecord rec = new_record(events, found, state, trigger, result);
+  const PlanPosition where = where_on_plan(state);
+  std::string why;
+  const auto start = detour_start(where, check, why);
+  if (!start) {
+    rec.reason = why;
+    result.replans.push_back(std::move(rec));
+    return false;
+  }
+  rec.local_start = start->point;
+  rec.approach_from = start->approach_from;
+  rec.lead_distance_m = start->s_m - where.s_m;
+  const std::vector<double> s = cumulative_length_m(m_.plan);
+  const std::vector<std::size_t> goals = local_goals(*start, check, footprints, found, events);
+
+  std::size_t attempt_no = 0;
+  if (local_ != nullptr) {
+    for (std::size_t g : goals) {
+      ReplanAttempt attempt;
+      const double max_length = m_.max_range_m - start->s_m - (s.back() - s[g]);
+      LocalResult local = run_local(start->approach_from, start->point, m_.plan, g, max_length,
+                                    replan_seed(seed_, rec.index, attempt_no++), 1.0, attempt);
+      rec.latency_s += attempt.latency_s;
+      if (local.status == LocalStatus::Success) {
+        std::vector<Vec3> spliced = splice_detour(m_.plan, *start, local.detour, g);
+        attempt.reason = accept(local.detour, start->approach_from, start->point, m_.plan[g],
+                                depart_point(m_.plan, g, m_.validator), max_length, spliced, where.s_m);
+        attempt.accepted = attempt.reason.empty();
+        if (attempt.accepted) {
+          attempt.reason = "validator accepts the detour and the rest of the plan";
+          rec.replaced_cost = replaced_cost(*start, g);
+          adopt(std::move(spliced), state, rec, attempt);
+        }
+      }
+      const bool ok = attempt.accepted;
+      rec.attempts.push_back(std::move(attempt));
+      if (ok) break;
+    }
+  }
+  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback) {
+    try_global(*start, state, where.s_m, rec);
+  }
+  if (!rec.accepted) {
+    rec.reason = local_ == nullptr && (fallback_ == nullptr || !options_.global_fallback)
+                     ? "no replanner"
+                     : "no attempt gave a detour the validator accepts";
+  }
+  rec.late = rec.latency_s > rec.lead_distance_m / vehicle_.speed_mps;
+  const bool accepted = rec.accepted;
+  result.replans.push_back(std::move(rec));
+  return accepted;
+}
+
+ReplanRecord Replanning::new_record(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+                        const VehicleState& state, const std::string& trigger,
+                        const SimulationResult& result) const {
+  ReplanRecord rec;
+  rec.index = result.replans.size();
+  rec.time_s = state.time_s;
+  rec.position = state.position;
+  for (std::size_t i : found) {
+    rec.causes.push_back(events[i].name);
+    rec.cause_kinds.push_back(events[i].threat ? "threat" : "no-fly zone");
+  }
+  rec.trigger = trigger;
+  return rec;
+}
+
+std::optional<DetourStart> Replanning::detour_start(const PlanPosition& where, const RemainingCheck& check,
+                                        std::string& why) const {
+  const double step_m = vehicle_.speed_mps * options_.time_step_s;
+  const double lead_m = vehicle_.speed_mps * options_.replan_lead_time_s;
+  return choose_detour_start(m_.plan, where, lead_m, 2.0 * step_m, vehicle_.min_leg_length_m,
+                             check.first_bad_s_m, why);
+}
+
+std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const RemainingCheck& check,
+                                     const std::vector<MapBounds>& footprints,
+                                     const std::vector<std::size_t>& found,
+                                     std::span<const PopUpEvent> events) const {
+  const double margin = options_.influence_margin_m > 0.0 ? options_.influence_margin_m
+                                                          : vehicle_.min_leg_length_m;
+  // Past the unsafe part by a margin, and outside every new no-fly zone; a threat's
+  // footprint only counts when it made the plan too exposed rather than unsafe (its
+  // reach in clearance is what the unsafe part already measures).
+  std::vector<MapBounds> avoid;
+  for (std::size_t k = 0; k < found.size() && k < footprints.size(); ++k) {
+    if (events[found[k]].no_fly_zone || check.safe()) avoid.push_back(footprints[k]);
+  }
+  std::optional<double> past;
+  if (check.last_bad_s_m) past = *check.last_bad_s_m + margin;
+  return candidate_local_goals(m_.plan, start, past, avoid, margin,
+                               std::max<std::size_t>(options_.max_local_goal_tries, 1));
+}
+
+std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
+                   const Vec3& goal, const Vec3& depart, double max_length_m,
+                   const std::vector<Vec3>& new_plan, double vehicle_s) const {
+  if (detour.size() < 2) return "detour has fewer than two points";
+  if ((detour.front() - start).norm() > 1.0 || (detour.back() - goal).norm() > 1.0) {
+    return "detour does not join the plan at the local start and goal";
+  }
+  std::vector<Vec3> joined;
+  joined.reserve(detour.size() + 2);
+  joined.push_back(approach);
+  joined.insert(joined.end(), detour.begin(), detour.end());
+  joined.push_back(depart);
+  const ValidationReport verdict = m_.validator.validate(joined, std::nullopt, true);
+  if (!verdict.feasible()) return "validator rejects the detour: " + describe(verdict.violations);
+  const double len = polyline_length_m(detour);
+  if (len > max_length_m + length_tolerance_m) {
+    return "detour of " + std::to_string(std::lround(len)) + " m exceeds the range left (" +
+           std::to_string(std::lround(max_length_m)) + " m)";
+  }
+  const FlyablePath path = m_.validator.path_of(new_plan);
+  const double from = std::clamp(vehicle_s - 1.0, 0.0, path.length_m());
+  const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, from);
+  if (!after.safe()) return "the plan after the detour is still unsafe: " + describe(after.safety);
+  return {};
+}
+
+CostBreakdown Replanning::replaced_cost(const DetourStart& start, std::size_t goal) const {
+  std::vector<Vec3> old{start.point};
+  for (std::size_t i = start.segment_end + (start.at_waypoint ? 1 : 0); i <= goal; ++i) {
+    old.push_back(m_.plan[i]);
+  }
+  return m_.cost.evaluate(m_.validator.path_of(old));
+}
+
+void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
+           const ReplanAttempt& attempt) {
+  const std::size_t leg = m_.route.pieces.empty() ? 0 : m_.route.pieces[std::min(m_.progress.piece, m_.route.pieces.size() - 1)].leg;
+  m_.set_plan(std::move(plan));
+  relocate(state, leg);
+  rec.accepted = true;
+  rec.reason = attempt.reason;
+  rec.iterations = attempt.iterations;
+  rec.detour_cost = attempt.detour_cost;
+}
+
+void Replanning::relocate(const VehicleState& state, std::size_t leg) {
+  std::size_t k = 0;
+  while (k + 1 < m_.route.pieces.size() && m_.route.pieces[k].leg < leg) ++k;
+  m_.progress = {k, 0.0};
+  const PathGuidance finder(PathGuidanceOptions{}, options_.time_step_s);
+  m_.progress = finder.locate(m_.route, state.position, m_.progress).at;
+}
+
+void Replanning::try_global(const DetourStart& start, const VehicleState& state, double vehicle_s, ReplanRecord& rec) {
+  ReplanAttempt attempt;
+  attempt.planner = std::string(fallback_->name());
+  attempt.global = true;
+  attempt.goal_index = m_.plan.size() - 1;
+  attempt.local_goal = m_.plan.back();
+  attempt.max_length_m = m_.max_range_m - start.s_m;
+  // Judged with the same depart point as the local attempts, so the planner knows the
+  // turn it will be held to at the goal.
+  const Vec3 depart = depart_point(m_.plan, m_.plan.size() - 1, m_.validator);
+  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, start.point, m_.plan.back(),
+                          attempt.max_length_m, start.approach_from, depart};
+  const auto t0 = Clock::now();
+  PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+  attempt.latency_s = seconds_since(t0);
+  rec.latency_s += attempt.latency_s;
+  fill_global_attempt(plan, attempt);
+  if (plan.found()) {
+    std::vector<Vec3> spliced = splice_detour(m_.plan, start, plan.trajectory.points, m_.plan.size() - 1);
+    attempt.reason = accept(plan.trajectory.points, start.approach_from, start.point, m_.plan.back(),
+                            depart, attempt.max_length_m, spliced, vehicle_s);
+    attempt.accepted = attempt.reason.empty();
+    if (attempt.accepted) {
+      attempt.reason = "global re-plan from the local start accepted by the validator";
+      rec.replaced_cost = replaced_cost(start, m_.plan.size() - 1);
+      adopt(std::move(spliced), state, rec, attempt);
+    }
+  }
+  rec.attempts.push_back(std::move(attempt));
+}
+
+void Replanning::fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt) {
+  attempt.status = std::string(to_string(plan.status));
+  attempt.stop_reason = plan.reason;
+  attempt.iterations = plan.stats.nodes_expanded;
+  attempt.evaluations = plan.stats.nodes_generated;
+  attempt.detour_cost = plan.cost;
+  attempt.detour_points = plan.trajectory.size();
+  if (!plan.found()) attempt.reason = plan.reason.empty() ? attempt.status : plan.reason;
+}
+
+}  // namespace uavplan::sim_detail

@@ -1,0 +1,232 @@
+#pragma once
+// The replanning state machine of the flight simulation (docs/simulation.md): what one run
+// mutates (Mission) and the repair, hold and retry logic (Replanning). Private to src/sim;
+// replanning.cpp holds the repair, contingency.cpp the safe answers when no detour exists.
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/sim/event_monitor.hpp"
+#include "uavplan/sim/flight_simulator.hpp"
+#include "uavplan/sim/path_guidance.hpp"
+#include "uavplan/sim/plan_repair.hpp"
+
+namespace uavplan::sim_detail {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0);
+std::string_view local_status_name(LocalStatus status) noexcept;
+/// The first few violations in words, for reasons and triggers.
+std::string describe(const std::vector<Violation>& violations);
+/// Where a new event reaches: a zone's footprint, or where a threat's probability is at
+/// least min_probability.
+MapBounds footprint_of(const PopUpEvent& event, double min_probability, double unit_m);
+
+/// A level loiter circle entered tangentially at `entry` with heading `heading`.
+struct HoldPattern {
+  Vec2 centre = Vec2::Zero();
+  double radius_m = 0.0;
+  double altitude_m = 0.0;
+  bool left = true;
+  double entry_angle_rad = 0.0;
+
+  /// The circle as two half arcs, starting at the entry point.
+  std::array<PathPiece, 2> pieces(std::size_t leg) const {
+    std::array<PathPiece, 2> out;
+    for (int k = 0; k < 2; ++k) {
+      PathPiece& p = out[k];
+      p.shape = PathPiece::Shape::Arc;
+      p.centre = centre;
+      p.radius_m = radius_m;
+      p.sweep_rad = (left ? 1.0 : -1.0) * std::numbers::pi;
+      p.start_angle_rad = entry_angle_rad + k * p.sweep_rad;
+      p.z = {altitude_m, 0.0, 0.0};
+      p.horizontal_length_m = radius_m * std::numbers::pi;
+      p.leg = leg;
+    }
+    return out;
+  }
+  static HoldPattern at(const Vec3& entry, double heading, double radius, bool left) {
+    HoldPattern h;
+    h.radius_m = radius;
+    h.altitude_m = entry.z();
+    h.left = left;
+    const Vec2 normal(-std::sin(heading), std::cos(heading));
+    h.centre = horizontal(entry) + (left ? 1.0 : -1.0) * radius * normal;
+    const Vec2 r = horizontal(entry) - h.centre;
+    h.entry_angle_rad = std::atan2(r.y(), r.x());
+    return h;
+  }
+};
+
+/// Everything one run mutates, so run() itself stays const and re-entrant.
+struct Mission {
+  std::shared_ptr<EquivalentDigitalMap> map;
+  TrajectoryValidator validator;
+  CostModel cost;
+  /// The waypoints being flown; `route` is what the guidance follows: their flyable path,
+  /// possibly after the rest of a hold circle, or ending in one.
+  std::vector<Vec3> plan;
+  FlyablePath route;
+  PathProgress progress;
+  double max_range_m = 0.0;
+  Vec3 home = Vec3::Zero();
+  bool returning = false;
+  double flown_m = 0.0;  ///< 3D length flown so far
+
+  // A validated hold: the route ends in its circle (from piece hold_first on), flown round
+  // until a continuation is accepted.
+  std::optional<HoldPattern> hold;
+  std::size_t hold_first = 0;
+  double next_retry_s = 0.0;
+  std::size_t retries = 0;
+  /// What the hold interrupted: the old plan (with the entry as a waypoint), the entry on
+  /// it, and the local goals to try.
+  std::vector<Vec3> resume_plan;
+  std::vector<std::size_t> resume_goals;
+  std::size_t resume_event = 0;
+
+  Mission(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle, CostWeights weights)
+      : map(std::make_shared<EquivalentDigitalMap>(initial)),
+        validator(*map, vehicle),
+        cost(*map, weights) {}
+
+  void set_plan(std::vector<Vec3> waypoints) {
+    plan = std::move(waypoints);
+    route = validator.path_of(plan);
+  }
+  double route_s() const {
+    if (route.pieces.empty()) return 0.0;
+    const std::size_t k = std::min(progress.piece, route.pieces.size() - 1);
+    return route.piece_start_m[k] + progress.u * (route.piece_start_m[k + 1] - route.piece_start_m[k]);
+  }
+  bool in_hold_circle() const { return hold && progress.piece >= hold_first; }
+};
+
+class Replanning {
+ public:
+  Replanning(Mission& mission, const VehicleLimits& vehicle, const SimulationOptions& options,
+             LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed)
+      : m_(mission), vehicle_(vehicle), options_(options), local_(local), fallback_(fallback), seed_(seed) {}
+  /// Fuses the newly known events and repairs the plan if it has become unacceptable.
+  void handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+              const VehicleState& state, const EventMonitor& monitor, SimulationResult& result);
+  /// Called every step: a hold retries on its schedule, and a plan left unsafe after a
+  /// failed repair (nothing could be validated) is looked at again every lead time: the
+  /// vehicle keeps trying to get out rather than flying on into it.
+  void tick(std::span<const PopUpEvent> events, const VehicleState& state, SimulationResult& result);
+
+ private:
+  static constexpr std::size_t max_unresolved_retries = 4;
+  /// The events of the last detection batch, and whether the plan was left unsafe.
+  struct Pending {
+    std::vector<std::size_t> found;
+    std::vector<MapBounds> footprints;
+    std::size_t retries = 0;
+    bool unresolved = false;
+    double next_s = 0.0;
+  };
+  struct Response {
+    std::string action = "none";
+    double added_exposure_m = 0.0;
+    std::size_t violations = 0;
+  };
+  /// Checks the rest of the plan on the current map and, when it is unacceptable,
+  /// repairs it, or takes a contingency.
+  Response respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
+                   SimulationResult& result);
+
+  PlanPosition where_on_plan(const VehicleState& state) const;
+  LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
+                        std::size_t goal, double max_length, std::uint64_t seed, double window,
+                        ReplanAttempt& attempt);
+  bool repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+              const VehicleState& state, const RemainingCheck& check, const std::string& trigger,
+              const std::vector<MapBounds>& footprints, SimulationResult& result);
+  ReplanRecord new_record(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
+                          const VehicleState& state, const std::string& trigger,
+                          const SimulationResult& result) const;
+  std::optional<DetourStart> detour_start(const PlanPosition& where, const RemainingCheck& check,
+                                          std::string& why) const;
+  std::vector<std::size_t> local_goals(const DetourStart& start, const RemainingCheck& check,
+                                       const std::vector<MapBounds>& footprints,
+                                       const std::vector<std::size_t>& found,
+                                       std::span<const PopUpEvent> events) const;
+  /// Empty when acceptable, else why not. The detour is judged joined to the plan at both
+  /// ends, and the whole new plan from the vehicle on must be safe as flown.
+  std::string accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
+                     const Vec3& goal, const Vec3& depart, double max_length_m,
+                     const std::vector<Vec3>& new_plan, double vehicle_s) const;
+  CostBreakdown replaced_cost(const DetourStart& start, std::size_t goal) const;
+  /// The new plan replaces the old one; the vehicle's leg is unchanged (the detour starts
+  /// ahead of it), so its progress is found again from the first piece of that leg.
+  void adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
+             const ReplanAttempt& attempt);
+  void relocate(const VehicleState& state, std::size_t leg);
+  void try_global(const DetourStart& start, const VehicleState& state, double vehicle_s, ReplanRecord& rec);
+  static void fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt);
+  // ---- contingency (SPEC §4.1: a safe answer when no detour exists) ----
+  std::string contingency(const VehicleState& state, const RemainingCheck& check,
+                          const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                          std::span<const PopUpEvent> events, std::size_t event_index,
+                          SimulationResult& result);
+  /// Where a hold starts: tangentially at the detour start on the plan; at once where the
+  /// vehicle is, on its heading (the unsafe part is too close for anything else); or, when
+  /// no certified hold fits at all, an emergency loiter after up to two laps of straight
+  /// flight, validated with a reduced tracking allowance (emergency_tolerance_m).
+  enum class HoldMode { AtDetourStart, Immediate, Emergency };
+  /// The guidance stays well within this of its path (docs/simulation.md: 0.4 m measured).
+  static constexpr double emergency_tolerance_m = 1.0;
+  /// The map and validator an emergency hold is judged with: the bare limits plus
+  /// emergency_tolerance_m, on the map as known now.
+  const TrajectoryValidator& emergency_validator();
+  bool enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
+                  const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                  std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
+                  ContingencyRecord& rec);
+  /// The route becomes the way to the hold (if any), the straight lead-in and the circle.
+  void adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& truncated, const FlyablePath& approach,
+                  const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
+                  const VehicleState& state);
+  static std::string hold_reason(HoldMode mode, bool left, const Vec3& entry, double straight_m,
+                                 double allowance_m);
+  void append_piece(const PathPiece& piece);
+  /// What a hold interrupts (the old plan with the entry made a waypoint) and the local
+  /// goals to try on it, to resume from the hold.
+  void remember_resume(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
+                       const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
+                       std::size_t event_index);
+  bool turn_back(const DetourStart& entry, const VehicleState& state, double vehicle_s, ContingencyRecord& rec);
+  /// From the hold: leave at the circle point one lead ahead, on its tangent, towards a
+  /// goal past the unsafe part (local replanner with a widened window, then the global
+  /// planner). `now`: the hold itself became unacceptable.
+  bool retry_from_hold(const VehicleState& state, SimulationResult& result, bool now);
+  /// A plan from the hold's exit x (leaving on its tangent to l) back to the start, or
+  /// empty (with why) when none is safe within the range left.
+  std::vector<Vec3> way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const;
+  PathProgress advance_on_circle(double distance_m) const;
+  /// The route becomes: the rest of the circle to the exit point, then the new plan.
+  void leave_hold(PathProgress exit_at, std::vector<Vec3> plan);
+  Mission& m_;
+  const VehicleLimits& vehicle_;
+  const SimulationOptions& options_;
+  LocalReplanner* local_;
+  GlobalPlanner* fallback_;
+  std::uint64_t seed_;
+  Pending pending_;
+  VehicleLimits emergency_limits_;
+  std::unique_ptr<EquivalentDigitalMap> emergency_map_;
+  std::unique_ptr<TrajectoryValidator> emergency_validator_;
+  std::uint64_t emergency_revision_ = ~std::uint64_t{0};
+};
+
+}  // namespace uavplan::sim_detail
