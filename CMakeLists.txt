@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 # Debian ships GeographicLib's find module outside CMake's default module path.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 include(cmake/uavplan_compile_options.cmake)
+include(cmake/uavplan_build_speed.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

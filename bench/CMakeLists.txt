@@ -14,3 +14,4 @@ target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan uavplan_compile_
 add_executable(uavplan_bench_planners planners_bench.cpp)
 target_link_libraries(uavplan_bench_planners PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
 target_compile_definitions(uavplan_bench_planners PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+

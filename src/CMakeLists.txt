@@ -11,6 +11,7 @@ target_compile_features(uavplan PUBLIC cxx_std_20)
 target_link_libraries(uavplan
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> Threads::Threads yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
+uavplan_precompile(uavplan)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.
 foreach(component core path map vehicle cost search planners local sim scenario io plot)

@@ -1,5 +1,22 @@
 include(GoogleTest)
 
+# The test executables share one precompiled header (GoogleTest, nlohmann-json, Eigen and
+# the standard library), built once by this object library, and compile their own code at
+# -O1: the library under test keeps the build type's optimisation, and the tests' bodies
+# are not what is measured (docs/building.md).
+add_library(uavplan_test_pch OBJECT pch_host.cpp)
+target_link_libraries(uavplan_test_pch PRIVATE uavplan::uavplan uavplan_compile_options GTest::gtest
+                      nlohmann_json::nlohmann_json)
+uavplan_precompile(uavplan_test_pch JSON GTEST)
+if(UAVPLAN_SANITIZE)
+  # Instrumented code is the slow part of a sanitizer build; the tests' own code at -O0
+  # compiles in half the time of -O1, and the library under test stays optimised.
+  set(uavplan_test_optimisation -O0)
+else()
+  set(uavplan_test_optimisation $<$<NOT:$<CONFIG:Debug>>:-O1>)
+endif()
+target_compile_options(uavplan_test_pch PRIVATE ${uavplan_test_optimisation})
+
 # One test executable per component; each folder adds its own with uavplan_add_test.
 function(uavplan_add_test name)
   add_executable(${name} ${ARGN})
@@ -9,7 +26,18 @@ function(uavplan_add_test name)
     UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UAVPLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     UAVPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_precompile_headers(${name} REUSE_FROM uavplan_test_pch)
+  target_compile_options(${name} PRIVATE ${uavplan_test_optimisation})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Test files whose own loops are the work (brute-force sampling against the exact checks)
+# keep -O1 in the sanitizer build too, where -O0 would make them minutes long; they build
+# without the shared header, which needs the same optimisation level.
+function(uavplan_optimise_test_sources)
+  if(UAVPLAN_SANITIZE)
+    set_source_files_properties(${ARGN} PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O1)
+  endif()
 endfunction()
 
 foreach(component map vehicle cost search planners local sim io plot cli)

@@ -143,7 +143,7 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6]};
 }
 
-const std::vector<std::string> columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
+const std::vector<std::string> campaign_columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
                                        "replan ms p50 / p99", "detour J mean"};
 
 void run(const CampaignCliOptions& o, const std::string& command, CommandContext& context) {
@@ -170,7 +170,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
   const CampaignResult result = run_campaign(scenario, options);
 
-  std::vector<std::vector<std::string>> table{columns};
+  std::vector<std::vector<std::string>> table{campaign_columns};
   nlohmann::json summary = nlohmann::json::object();
   std::size_t unsafe = 0;
   for (const std::string& m : methods) {
@@ -195,9 +195,9 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   std::ostringstream md;
   md << "# Random pop-up campaign: " << scenario.name << "\n\nCommand: `" << command << "`\n\n";
   md << "|";
-  for (const auto& c : columns) md << " " << c << " |";
+  for (const auto& c : campaign_columns) md << " " << c << " |";
   md << "\n|";
-  for (std::size_t i = 0; i < columns.size(); ++i) md << (i == 0 ? " --- |" : " ---: |");
+  for (std::size_t i = 0; i < campaign_columns.size(); ++i) md << (i == 0 ? " --- |" : " ---: |");
   md << "\n";
   for (std::size_t r = 1; r < table.size(); ++r) {
     md << "|";
@@ -212,7 +212,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   }
   write_file_atomically(dir / "campaign.md", md.str());
 
-  std::vector<std::size_t> width(columns.size(), 0);
+  std::vector<std::size_t> width(campaign_columns.size(), 0);
   for (const auto& r : table)
     for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
   std::cout << "campaign  " << scenario.name << ": " << o.events << " "
