@@ -59,7 +59,7 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
       std::snprintf(line, sizeof line, "detected  %s (%s, %s) at t = %.1f s, %.0f m away: %s%s\n",
                     d.name.c_str(), d.kind.c_str(), d.detection.c_str(), d.time_s, d.distance_m,
                     d.action.c_str(),
-                    d.no_reaction_distance ? " (no reaction distance: no escape could keep clear of it)" : "");
+                    d.no_reaction_distance ? " (no reaction distance: no continuation found, and no straight-then-full-rate-turn escape keeps clear of it)" : "");
       out << line;
     }
     for (const auto& r : f.replans) {

@@ -67,9 +67,13 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
     rec.distance_m = monitor.distance_m(i, state.position);
     result.detections.push_back(rec);
   }
-  const bool around = !escape_exists(*m_.map, vehicle_, state, options_.time_step_s);
   pending_ = {found, footprints, 0};
   const Response r = respond(events, state, exposure_before, result);
+  // A repair, hold or way back is itself an escape; only when none was found, and the
+  // rest of the plan is unsafe, is the event judged by the escape manoeuvres.
+  const bool answered = r.action != "none" && r.action != "replan-failed";
+  const bool around = !answered && r.violations > 0 &&
+                      !escape_exists(*m_.map, vehicle_, state, options_.time_step_s);
   for (std::size_t k = first_record; k < result.detections.size(); ++k) {
     result.detections[k].action = r.action;
     result.detections[k].added_exposure_m = r.added_exposure_m;

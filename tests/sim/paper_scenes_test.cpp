@@ -60,6 +60,8 @@ TEST_P(PaperScene, PopUpCutsTheReferenceAndIsAvoidedInFlight) {
   EXPECT_FALSE(after.validate(reference.points, l_max).feasible());
   ASSERT_FALSE(r.detections.empty());
   EXPECT_GT(r.detections[0].time_s, 0.0);
+  // Seen kilometres ahead and repaired: it left reaction distance, whatever the streets.
+  EXPECT_FALSE(r.detections[0].no_reaction_distance);
   ASSERT_FALSE(r.replans.empty());
   std::string attempts;
   for (const auto& a : r.replans[0].attempts) {

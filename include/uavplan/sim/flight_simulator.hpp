@@ -90,9 +90,12 @@ struct DetectionRecord {
   /// Added exposure of the remaining plan caused by this detection batch, metres.
   double added_exposure_m = 0.0;
   std::size_t violations = 0;  ///< safety violations found on the remaining plan
-  /// The event left no reaction distance: when it became known, neither flying straight
-  /// on nor a full-rate turn either way kept the vehicle clear of the bare limits for a
-  /// lap (it appeared around the vehicle, or too close ahead to turn away).
+  /// The event left no reaction distance: the rest of the plan became unsafe, no repair,
+  /// hold or way back was found, and no escape manoeuvre (straight on for 0 to 2 laps'
+  /// time, then a full-rate level turn either way for a lap) kept the vehicle clear of
+  /// the bare limits: it appeared around the vehicle, too close ahead to turn away, or
+  /// where the airspace left no room to turn (a street narrower than the turn circle
+  /// plus twice the lateral margin).
   bool no_reaction_distance = false;
 };
 
