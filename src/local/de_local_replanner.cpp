@@ -88,7 +88,7 @@ class DetourFitness {
     }
     // Turns at local_start .. local_goal, the two joins with the reference included, and
     // what the flyable path adds there (SPEC §4.1): the fillet and pitch transition must
-    // fit in half of each leg, and the fillet's middle (the point that cuts the corner
+    // fit in their share of each leg, and the fillet's middle (the point that cuts the corner
     // most) must clear the floor.
     for (std::size_t i = 1; i <= n; ++i) {
       const Vec3& a = points_[i - 1];
@@ -97,8 +97,10 @@ class DetourFitness {
       const double turn = TrajectoryValidator::turn_angle_rad(a, b, c);
       violation += angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
       const CornerExtent e = corner_extent(a, b, c, radii_);
-      const double half = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(),
-                                         (horizontal(c) - horizontal(b)).norm());
+      // The approach leg has no fillet at its far end (it is where the vehicle is), so the
+      // first corner may use all of it; every other leg is shared by two corners.
+      const double before = (horizontal(b) - horizontal(a)).norm();
+      const double half = std::min(i == 1 ? before : 0.5 * before, 0.5 * (horizontal(c) - horizontal(b)).norm());
       violation += std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
       violation += fillet_deficit(a, b, c, e);
     }

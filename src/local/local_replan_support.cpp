@@ -32,7 +32,10 @@ ValidationReport judge_detour(const LocalProblem& p, std::span<const Vec3> detou
   const std::vector<Vec3> all = joined_polyline(p, detour);
   const double fixed_legs =
       (p.local_start - p.approach_from).norm() + (p.depart_to - p.local_goal).norm();
-  return p.validator.validate(all, p.max_length_m + fixed_legs, /*last_leg_may_be_short=*/true);
+  // The approach leg is what is left of the leg being flown: l_min was the reference's
+  // business (a normal start keeps it, a late start cannot); its fillet must still fit.
+  return p.validator.validate(all, p.max_length_m + fixed_legs, /*last_leg_may_be_short=*/true,
+                              /*first_leg_may_be_short=*/true);
 }
 
 std::string describe_violations(const LocalProblem& p, const ValidationReport& verdict,

@@ -145,7 +145,8 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
     return std::nullopt;
   }
   // No start keeps l_min before it: start between the vehicle and the unsafe part anyway,
-  // on the current line, and judge the join turn against a virtual point on that line.
+  // on the current line, and judge the join turn against the straight that is really left
+  // before it (from the vehicle), so that the detour's first turn fits there.
   const double at = vehicle.s_m + std::max(min_lead_m, std::min(lead_m, 0.5 * room));
   std::size_t k = std::max<std::size_t>(vehicle.target, 1);
   while (k + 1 < plan.size() && s[k] < at) ++k;
@@ -157,7 +158,7 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
   if (start.at_waypoint) start.point = plan[k];
   Vec3 dir = plan[k] - plan[k - 1];
   dir = dir.norm() > 1e-9 ? Vec3(dir.normalized()) : Vec3::UnitX();
-  start.approach_from = start.point - min_leg_m * dir;
+  start.approach_from = start.point - std::max(start.s_m - vehicle.s_m, 1.0) * dir;
   start.short_leg = true;
   return start;
 }

@@ -262,6 +262,28 @@ std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const
                                std::max<std::size_t>(options_.max_local_goal_tries, 1));
 }
 
+namespace {
+
+// The detour was judged with its own approach leg; the plan the vehicle will fly joins it
+// to the leg the vehicle is on, which may be too short for both turns. A leg ahead of the
+// vehicle whose fillets or transitions had to be shrunk is a turn the vehicle cannot fly.
+std::string unflyable_leg_ahead(const FlyablePath& path, double from_m) {
+  for (std::size_t k = 0; k < path.pieces.size(); ++k) {
+    if (path.piece_start_m[k + 1] <= from_m) continue;
+    const std::size_t leg = path.pieces[k].leg;
+    const double turn = leg < path.turn_shortfall_m.size() ? path.turn_shortfall_m[leg] : 0.0;
+    const double pitch = leg < path.pitch_shortfall_m.size() ? path.pitch_shortfall_m[leg] : 0.0;
+    if (turn > length_tolerance_m || pitch > length_tolerance_m) {
+      return "the joined plan's leg " + std::to_string(leg) + " is " +
+             std::to_string(std::lround(std::max(turn, pitch))) +
+             " m too short for its turns: the vehicle could not fly the join";
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
                    const Vec3& goal, const Vec3& depart, double max_length_m,
                    const std::vector<Vec3>& new_plan, double vehicle_s) const {
@@ -274,7 +296,7 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
   joined.push_back(approach);
   joined.insert(joined.end(), detour.begin(), detour.end());
   joined.push_back(depart);
-  const ValidationReport verdict = m_.validator.validate(joined, std::nullopt, true);
+  const ValidationReport verdict = m_.validator.validate(joined, std::nullopt, true, true);
   if (!verdict.feasible()) return "validator rejects the detour: " + describe(verdict.violations);
   const double len = polyline_length_m(detour);
   if (len > max_length_m + length_tolerance_m) {
@@ -283,6 +305,7 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
   }
   const FlyablePath path = m_.validator.path_of(new_plan);
   const double from = std::clamp(vehicle_s - 1.0, 0.0, path.length_m());
+  if (const std::string join = unflyable_leg_ahead(path, from); !join.empty()) return join;
   const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, from);
   if (!after.safe()) return "the plan after the detour is still unsafe: " + describe(after.safety);
   return {};

@@ -212,7 +212,7 @@ bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c)
 
 ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
                                                std::optional<double> max_range_m,
-                                               bool last_leg_may_be_short) const {
+                                               bool last_leg_may_be_short, bool first_leg_may_be_short) const {
   for (const Vec3& p : points) {
     if (!p.allFinite() || p.cwiseAbs().maxCoeff() > max_coordinate_m) {
       // No geometry to build; report the bad coordinates alone.
@@ -233,12 +233,12 @@ ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
       return report;
     }
   }
-  return validate(path_of(points), max_range_m, last_leg_may_be_short);
+  return validate(path_of(points), max_range_m, last_leg_may_be_short, first_leg_may_be_short);
 }
 
 ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
                                                std::optional<double> max_range_m,
-                                               bool last_leg_may_be_short) const {
+                                               bool last_leg_may_be_short, bool first_leg_may_be_short) const {
   ValidationReport report;
   report.validated = true;
   report.min_clearance_m = inf;
@@ -260,7 +260,7 @@ ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
     const Vec3& a = points[i];
     const Vec3& b = points[i + 1];
     const double len = (b - a).norm();
-    const bool exempt = last_leg_may_be_short && i + 1 == legs;
+    const bool exempt = (last_leg_may_be_short && i + 1 == legs) || (first_leg_may_be_short && i == 0);
     if (!exempt && len + length_tolerance_m < limits_.min_leg_length_m) {
       out.push_back({ViolationKind::MinLegLength, i, a, limits_.min_leg_length_m - len});
     }

@@ -14,6 +14,7 @@
 #include "uavplan/path/flyable_path.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/sim/campaign.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
@@ -186,6 +187,37 @@ TEST(CertifiedFlight, WithoutTheContingencyTheSameFlightEntersTheZone) {
   EXPECT_TRUE(r.contingencies.empty());
   EXPECT_FALSE(r.safe());
   EXPECT_GT(r.flown_verdict.count(ViolationKind::NoFlyZone), 0u);
+}
+
+TEST(CertifiedFlight, ALateDetourStartJoinsWithATurnTheVehicleCanFly) {
+  // Campaign event 183 (seed 1) on the paper mountain: a strong threat sensed 2.9 km
+  // away, whose influence reaches the plan right ahead of the vehicle. The detour then has
+  // to start on the leg being flown; it was judged with a virtual 1 km approach, so DE's
+  // first turn did not fit the 103 m really left: the guidance strayed 31 m and the
+  // flown track came 16 m from the threat's surface (unsafe). The join must be flyable.
+  Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / "scenarios" / "paper-mountain.yaml");
+  PopUpEvent e;
+  e.name = "campaign-183";
+  e.appear_time_s = 185.50143430730043;
+  e.detection = PopUpEvent::Detection::Sensor;
+  Threat t;
+  t.name = e.name;
+  t.x_m = 15802.378908925391;
+  t.y_m = 407.58790025719213;
+  t.alpha = 3338.3284711690103;
+  t.b = t.n = 1.0;
+  t.c = t.d = 0.4814711767559014;
+  e.threat = t;
+  scenario.events = {e};
+  MissionConfig config;
+  config.local_replanner = "de";
+  config.seed = 184;
+  const MissionRun run = run_mission(scenario, config);
+  ASSERT_TRUE(run.flight);
+  const SimulationResult& r = *run.flight;
+  ASSERT_FALSE(r.detections.empty());
+  EXPECT_NE(classify_flight(r), CampaignOutcome::Unsafe) << r.reason;
+  EXPECT_LE(r.max_cross_track_m, scenario.vehicle.tracking_tolerance_m);
 }
 
 TEST(CertifiedFlight, AZoneAppearingAroundTheVehicleIsReportedAsUnavoidable) {

@@ -235,6 +235,14 @@ TEST(PlanRepair, DetourStartKeepsMinimumLegAndStaysBeforeTheUnsafePart) {
   ASSERT_TRUE(start);
   EXPECT_NEAR(start->point.x(), 4000.0, 1e-6);
   EXPECT_GE((start->point - start->approach_from).norm(), 1000.0 - 1e-6);
+  // Unsafe part 400 m ahead of a vehicle 100 m into the first leg: no start keeps l_min
+  // before it, so the start is on the line, and the join is judged from the vehicle.
+  const PlanPosition early = locate_on_leg(plan, {1100, 0, 300}, 0);
+  start = choose_detour_start(plan, early, 200.0, 50.0, 1000.0, early.s_m + 400.0, why);
+  ASSERT_TRUE(start);
+  EXPECT_TRUE(start->short_leg);
+  EXPECT_NEAR(start->point.x(), 1300.0, 1e-6);
+  EXPECT_NEAR((horizontal(start->approach_from) - Vec2(1100.0, 0.0)).norm(), 0.0, 1e-6);
   // Unsafe part 30 m ahead: no room.
   EXPECT_FALSE(choose_detour_start(plan, at, 200.0, 50.0, 1000.0, at.s_m + 30.0, why));
   EXPECT_NE(why.find("no room"), std::string::npos);

@@ -52,8 +52,9 @@ struct DetourStart {
   std::size_t segment_end = 1;
   Vec3 point = Vec3::Zero();
   bool at_waypoint = false;
-  /// The point flown before it (for the join turn); a virtual point on the same line when
-  /// the real leg before it is shorter than l_min (short_leg).
+  /// The point flown before it (for the join turn); when the real leg before it is shorter
+  /// than l_min (short_leg), the vehicle's place on that line: the detour's first fillet
+  /// must fit in the straight left before the start.
   Vec3 approach_from = Vec3::Zero();
   bool short_leg = false;
   double s_m = 0.0;  ///< plan arc length at the point

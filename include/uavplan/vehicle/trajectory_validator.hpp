@@ -50,11 +50,14 @@ class TrajectoryValidator {
 
   /// Every violation of the path along the points. max_range_m: l_max to check against
   /// (eq. 4, on the flown length); nullopt skips it (a local detour is judged as part of
-  /// a whole). last_leg_may_be_short: eq. 3 exempts the final leg.
+  /// a whole). last_leg_may_be_short: eq. 3 exempts the final leg. first_leg_may_be_short:
+  /// the first leg is the remainder of a leg being flown (a detour judged from where the
+  /// vehicle is), so only its fillet is held to it, not l_min.
   ValidationReport validate(std::span<const Vec3> points, std::optional<double> max_range_m,
-                            bool last_leg_may_be_short = true) const;
+                            bool last_leg_may_be_short = true, bool first_leg_may_be_short = false) const;
   ValidationReport validate(const FlyablePath& path, std::optional<double> max_range_m,
-                            bool last_leg_may_be_short = true) const;
+                            bool last_leg_may_be_short = true,
+                            bool first_leg_may_be_short = false) const;
   /// Only the safety constraints (bounds, clearance, lateral clearance, no-fly zones,
   /// ceiling) of the pieces that end after 3D arc length from_m, clipped there: the rest
   /// of a plan being flown.
