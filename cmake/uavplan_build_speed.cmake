@@ -21,11 +21,13 @@ function(uavplan_precompile target)
     list(APPEND headers <benchmark/benchmark.h>)
   endif()
   target_precompile_headers(${target} PRIVATE ${headers})
+  target_compile_options(${target} PRIVATE ${uavplan_pch_warning_workaround})
 endfunction()
 
 # GCC 12 loses the system-header mark of precompiled headers for its middle-end warnings,
 # so libstdc++'s own std::string internals then report -Warray-bounds, -Wstringop-overflow
 # and -Wstringop-overread for correct code (not reported without the PCH; fixed in GCC 13).
-# Those three are off for GCC 12 with precompiled headers only.
-target_compile_options(uavplan_compile_options INTERFACE
+# Those three are off for GCC 12 on the targets that use a precompiled header only (the
+# library and the tests); the CLI and the benchmarks keep them.
+set(uavplan_pch_warning_workaround
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread>)

@@ -27,6 +27,7 @@ function(uavplan_add_test name)
     UAVPLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     UAVPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_precompile_headers(${name} REUSE_FROM uavplan_test_pch)
+  target_compile_options(${name} PRIVATE ${uavplan_pch_warning_workaround})
   target_compile_options(${name} PRIVATE ${uavplan_test_optimisation})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()

@@ -40,7 +40,7 @@ std::string Replanning::contingency(const VehicleState& state, const RemainingCh
   if (enter_hold(here, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
     return taken("hold");
   }
-  if (entry && turn_back(*entry, state, where.s_m, rec)) return taken("return");
+  if (entry && turn_back(*entry, state, rec)) return taken("return");
   // The last resort before flying on: a loiter the guidance can still fly safely,
   // judged without most of the tracking tolerance.
   if (enter_hold(here, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
@@ -183,7 +183,7 @@ void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck&
   m_.resume_event = event_index;
 }
 
-bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, double vehicle_s, ContingencyRecord& rec) {
+bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, ContingencyRecord& rec) {
   if (fallback_ == nullptr) {
     rec.reason += "; no global planner to turn back with";
     return false;
@@ -199,12 +199,17 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
   std::vector<Vec3> spliced(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(entry.segment_end));
   spliced.insert(spliced.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
   const FlyablePath path = m_.validator.path_of(spliced);
-  const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, std::max(0.0, vehicle_s - 1.0));
+  const std::size_t leg = m_.current_leg();
+  if (const std::string join = unflyable_leg_from(path, leg); !join.empty()) {
+    rec.reason += "; the way back: " + join;
+    return false;
+  }
+  const RemainingCheck after =
+      check_remaining(m_.validator, m_.cost, path, std::max(0.0, arc_on(path, state.position, leg, options_.time_step_s) - 1.0));
   if (!after.safe() || !plan.verdict.feasible()) {
     rec.reason += "; the way back is not safe: " + describe(after.safe() ? plan.verdict.violations : after.safety);
     return false;
   }
-  const std::size_t leg = m_.route.pieces.empty() ? 0 : m_.route.pieces[std::min(m_.progress.piece, m_.route.pieces.size() - 1)].leg;
   m_.set_plan(std::move(spliced));
   relocate(state, leg);
   m_.returning = true;
@@ -271,7 +276,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       plan.insert(plan.end(), local.detour.begin(), local.detour.end());
       plan.insert(plan.end(), old.begin() + std::ptrdiff_t(g) + 1, old.end());
       const std::string reason = accept(local.detour, x, l, old[g], depart_point(old, g, m_.validator),
-                                        max_length, plan, 0.0);
+                                        max_length, plan, x, 0);
       if (reason.empty()) {
         accepted = std::move(plan);
         used = e;

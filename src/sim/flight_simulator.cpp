@@ -5,7 +5,7 @@
 
 #include "replanning.hpp"
 #include "uavplan/sim/event_monitor.hpp"
-#include "uavplan/sim/flown_track_judge.hpp"
+#include "flown_track_judge.hpp"
 #include "uavplan/sim/point_mass.hpp"
 
 namespace uavplan {

@@ -1,4 +1,4 @@
-#include "uavplan/sim/flown_track_judge.hpp"
+#include "flown_track_judge.hpp"
 
 #include <algorithm>
 #include <limits>

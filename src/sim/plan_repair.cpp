@@ -158,7 +158,8 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
   if (start.at_waypoint) start.point = plan[k];
   Vec3 dir = plan[k] - plan[k - 1];
   dir = dir.norm() > 1e-9 ? Vec3(dir.normalized()) : Vec3::UnitX();
-  start.approach_from = start.point - std::max(start.s_m - vehicle.s_m, 1.0) * dir;
+  // The straight left starts at the vehicle, or at the waypoint the start lies past.
+  start.approach_from = start.point - std::max(start.s_m - std::max(vehicle.s_m, s[k - 1]), 1.0) * dir;
   start.short_leg = true;
   return start;
 }

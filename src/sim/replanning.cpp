@@ -193,7 +193,8 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       if (local.status == LocalStatus::Success) {
         std::vector<Vec3> spliced = splice_detour(m_.plan, *start, local.detour, g);
         attempt.reason = accept(local.detour, start->approach_from, start->point, m_.plan[g],
-                                depart_point(m_.plan, g, m_.validator), max_length, spliced, where.s_m);
+                                depart_point(m_.plan, g, m_.validator), max_length, spliced, state.position,
+                                m_.current_leg());
         attempt.accepted = attempt.reason.empty();
         if (attempt.accepted) {
           attempt.reason = "validator accepts the detour and the rest of the plan";
@@ -207,7 +208,7 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
     }
   }
   if (!rec.accepted && fallback_ != nullptr && options_.global_fallback) {
-    try_global(*start, state, where.s_m, rec);
+    try_global(*start, state, rec);
   }
   if (!rec.accepted) {
     rec.reason = local_ == nullptr && (fallback_ == nullptr || !options_.global_fallback)
@@ -262,19 +263,15 @@ std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const
                                std::max<std::size_t>(options_.max_local_goal_tries, 1));
 }
 
-namespace {
-
 // The detour was judged with its own approach leg; the plan the vehicle will fly joins it
-// to the leg the vehicle is on, which may be too short for both turns. A leg ahead of the
-// vehicle whose fillets or transitions had to be shrunk is a turn the vehicle cannot fly.
-std::string unflyable_leg_ahead(const FlyablePath& path, double from_m) {
-  for (std::size_t k = 0; k < path.pieces.size(); ++k) {
-    if (path.piece_start_m[k + 1] <= from_m) continue;
-    const std::size_t leg = path.pieces[k].leg;
-    const double turn = leg < path.turn_shortfall_m.size() ? path.turn_shortfall_m[leg] : 0.0;
-    const double pitch = leg < path.pitch_shortfall_m.size() ? path.pitch_shortfall_m[leg] : 0.0;
+// to the leg the vehicle is on, which may be too short for both turns. A leg from the
+// vehicle's on whose fillets or transitions had to be shrunk is a turn it cannot fly.
+std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg) {
+  for (std::size_t i = leg; i < path.turn_shortfall_m.size(); ++i) {
+    const double turn = path.turn_shortfall_m[i];
+    const double pitch = i < path.pitch_shortfall_m.size() ? path.pitch_shortfall_m[i] : 0.0;
     if (turn > length_tolerance_m || pitch > length_tolerance_m) {
-      return "the joined plan's leg " + std::to_string(leg) + " is " +
+      return "the joined plan's leg " + std::to_string(i) + " is " +
              std::to_string(std::lround(std::max(turn, pitch))) +
              " m too short for its turns: the vehicle could not fly the join";
     }
@@ -282,11 +279,19 @@ std::string unflyable_leg_ahead(const FlyablePath& path, double from_m) {
   return {};
 }
 
-}  // namespace
+double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
+  if (path.pieces.empty()) return 0.0;
+  std::size_t k = 0;
+  while (k + 1 < path.pieces.size() && path.pieces[k].leg < leg) ++k;
+  const PathGuidance finder(PathGuidanceOptions{}, time_step_s);
+  const PathProgress at = finder.locate(path, position, {k, 0.0}).at;
+  const double s0 = path.piece_start_m[at.piece];
+  return s0 + at.u * (path.piece_start_m[at.piece + 1] - s0);
+}
 
 std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
                    const Vec3& goal, const Vec3& depart, double max_length_m,
-                   const std::vector<Vec3>& new_plan, double vehicle_s) const {
+                   const std::vector<Vec3>& new_plan, const Vec3& position, std::size_t vehicle_leg) const {
   if (detour.size() < 2) return "detour has fewer than two points";
   if ((detour.front() - start).norm() > 1.0 || (detour.back() - goal).norm() > 1.0) {
     return "detour does not join the plan at the local start and goal";
@@ -304,8 +309,8 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
            std::to_string(std::lround(max_length_m)) + " m)";
   }
   const FlyablePath path = m_.validator.path_of(new_plan);
-  const double from = std::clamp(vehicle_s - 1.0, 0.0, path.length_m());
-  if (const std::string join = unflyable_leg_ahead(path, from); !join.empty()) return join;
+  if (const std::string join = unflyable_leg_from(path, vehicle_leg); !join.empty()) return join;
+  const double from = std::max(0.0, arc_on(path, position, vehicle_leg, options_.time_step_s) - 1.0);
   const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, from);
   if (!after.safe()) return "the plan after the detour is still unsafe: " + describe(after.safety);
   return {};
@@ -321,7 +326,7 @@ CostBreakdown Replanning::replaced_cost(const DetourStart& start, std::size_t go
 
 void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
            const ReplanAttempt& attempt) {
-  const std::size_t leg = m_.route.pieces.empty() ? 0 : m_.route.pieces[std::min(m_.progress.piece, m_.route.pieces.size() - 1)].leg;
+  const std::size_t leg = m_.current_leg();
   m_.set_plan(std::move(plan));
   relocate(state, leg);
   rec.accepted = true;
@@ -338,7 +343,7 @@ void Replanning::relocate(const VehicleState& state, std::size_t leg) {
   m_.progress = finder.locate(m_.route, state.position, m_.progress).at;
 }
 
-void Replanning::try_global(const DetourStart& start, const VehicleState& state, double vehicle_s, ReplanRecord& rec) {
+void Replanning::try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec) {
   ReplanAttempt attempt;
   attempt.planner = std::string(fallback_->name());
   attempt.global = true;
@@ -358,7 +363,7 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
   if (plan.found()) {
     std::vector<Vec3> spliced = splice_detour(m_.plan, start, plan.trajectory.points, m_.plan.size() - 1);
     attempt.reason = accept(plan.trajectory.points, start.approach_from, start.point, m_.plan.back(),
-                            depart, attempt.max_length_m, spliced, vehicle_s);
+                            depart, attempt.max_length_m, spliced, state.position, m_.current_leg());
     attempt.accepted = attempt.reason.empty();
     if (attempt.accepted) {
       attempt.reason = "global re-plan from the local start accepted by the validator";

@@ -110,7 +110,17 @@ struct Mission {
     return route.piece_start_m[k] + progress.u * (route.piece_start_m[k + 1] - route.piece_start_m[k]);
   }
   bool in_hold_circle() const { return hold && progress.piece >= hold_first; }
+  /// The leg of `plan` the vehicle is flying (a splice keeps the legs up to it).
+  std::size_t current_leg() const {
+    return route.pieces.empty() ? 0 : route.pieces[std::min(progress.piece, route.pieces.size() - 1)].leg;
+  }
 };
+
+/// Arc length of the vehicle's place on a new plan's flyable path, found from the first
+/// piece of the leg it is flying, as the guidance finds it.
+double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s);
+/// Empty when every turn of the path from `leg` on fits its legs; else which leg does not.
+std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg);
 
 class Replanning {
  public:
@@ -162,17 +172,18 @@ class Replanning {
                                        const std::vector<std::size_t>& found,
                                        std::span<const PopUpEvent> events) const;
   /// Empty when acceptable, else why not. The detour is judged joined to the plan at both
-  /// ends, and the whole new plan from the vehicle on must be safe as flown.
+  /// ends, and the whole new plan from the vehicle (at `position` on leg `vehicle_leg` of
+  /// it) on must be flyable and safe as flown.
   std::string accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
                      const Vec3& goal, const Vec3& depart, double max_length_m,
-                     const std::vector<Vec3>& new_plan, double vehicle_s) const;
+                     const std::vector<Vec3>& new_plan, const Vec3& position, std::size_t vehicle_leg) const;
   CostBreakdown replaced_cost(const DetourStart& start, std::size_t goal) const;
   /// The new plan replaces the old one; the vehicle's leg is unchanged (the detour starts
   /// ahead of it), so its progress is found again from the first piece of that leg.
   void adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
              const ReplanAttempt& attempt);
   void relocate(const VehicleState& state, std::size_t leg);
-  void try_global(const DetourStart& start, const VehicleState& state, double vehicle_s, ReplanRecord& rec);
+  void try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec);
   static void fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt);
   // ---- contingency (SPEC §4.1: a safe answer when no detour exists) ----
   std::string contingency(const VehicleState& state, const RemainingCheck& check,
@@ -205,7 +216,7 @@ class Replanning {
   void remember_resume(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
                        const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
                        std::size_t event_index);
-  bool turn_back(const DetourStart& entry, const VehicleState& state, double vehicle_s, ContingencyRecord& rec);
+  bool turn_back(const DetourStart& entry, const VehicleState& state, ContingencyRecord& rec);
   /// From the hold: leave at the circle point one lead ahead, on its tangent, towards a
   /// goal past the unsafe part (local replanner with a widened window, then the global
   /// planner). `now`: the hold itself became unacceptable.

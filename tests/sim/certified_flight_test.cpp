@@ -216,6 +216,11 @@ TEST(CertifiedFlight, ALateDetourStartJoinsWithATurnTheVehicleCanFly) {
   ASSERT_TRUE(run.flight);
   const SimulationResult& r = *run.flight;
   ASSERT_FALSE(r.detections.empty());
+  ASSERT_FALSE(r.replans.empty());
+  // The case under test: the detour had to start on the leg being flown, short of l_min.
+  EXPECT_LT(r.replans.front().lead_distance_m, scenario.vehicle.min_leg_length_m);
+  // Whatever the replanners then find (DE stops on a clock budget, so a loaded machine may
+  // end elsewhere), the flight must not be unsafe, nor stray from what was certified.
   EXPECT_NE(classify_flight(r), CampaignOutcome::Unsafe) << r.reason;
   EXPECT_LE(r.max_cross_track_m, scenario.vehicle.tracking_tolerance_m);
 }

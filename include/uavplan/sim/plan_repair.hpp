@@ -53,8 +53,8 @@ struct DetourStart {
   Vec3 point = Vec3::Zero();
   bool at_waypoint = false;
   /// The point flown before it (for the join turn); when the real leg before it is shorter
-  /// than l_min (short_leg), the vehicle's place on that line: the detour's first fillet
-  /// must fit in the straight left before the start.
+  /// than l_min (short_leg), where the straight left before the start begins (the
+  /// vehicle, or the waypoint the start lies past): the detour's first fillet must fit it.
   Vec3 approach_from = Vec3::Zero();
   bool short_leg = false;
   double s_m = 0.0;  ///< plan arc length at the point
