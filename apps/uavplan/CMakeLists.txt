@@ -16,6 +16,6 @@ set_target_properties(uavplan_cli PROPERTIES OUTPUT_NAME uavplan)
 target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan uavplan_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(uavplan_cli PRIVATE UAVPLAN_VERSION="${PROJECT_VERSION}")
 # Every command includes CLI11 2.1, whose header alone emits about 2,000 functions (its
-# global validators): 15 s per file at -O3. One unity batch per half of the commands compiles
-# it twice instead of thirteen times.
-set_target_properties(uavplan_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+# global validators): 15 s per file at -O3, a minute under the sanitizers. One unity batch
+# compiles it once instead of thirteen times.
+set_target_properties(uavplan_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

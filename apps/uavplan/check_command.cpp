@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "fixed_format.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/cost/cost_model.hpp"
@@ -24,8 +25,6 @@ namespace uavplan::cli {
 
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
-
 struct CheckOptions {
   std::string first;   // SCENARIO, or TRAJECTORY when it is the only argument
   std::string second;  // TRAJECTORY
@@ -33,12 +32,6 @@ struct CheckOptions {
   bool with_events = false;
   std::string model = "auto";
 };
-
-std::string fixed(double v, int decimals = 1) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 /// The violation's amount in words, in the constraint's unit (degrees for angles).
 std::string describe_amount(const Violation& v, const VehicleLimits& limits) {

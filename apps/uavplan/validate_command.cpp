@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "fixed_format.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
@@ -18,14 +19,6 @@
 namespace uavplan::cli {
 
 namespace {
-
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
-
-std::string fixed(double v, int decimals = 1) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 std::string point(const Vec3& p) {
   return "(" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) + ") m";
