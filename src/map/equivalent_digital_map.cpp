@@ -92,7 +92,7 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
   out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
-  out.refresh_summaries();
+  out.floor_.rebuild_summary();  // the ground and fused grids are copied with theirs
   out.index_buildings();
   return out;
 }
@@ -328,7 +328,8 @@ void EquivalentDigitalMap::add_threat(const Threat& threat) {
   fuse_threat_into_grid(threat);
   const MapBounds box = threat_box(threat, spec_.horizontal_unit_m);
   dilate_height_grid_region(fused_, margin_m_, box, floor_);
-  refresh_summaries();
+  fused_.rebuild_summary();  // the ground is unchanged
+  floor_.rebuild_summary();
   mark_changed(grow(box, margin_m_));
 }
 

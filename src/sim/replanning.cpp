@@ -279,14 +279,12 @@ std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg) {
   return {};
 }
 
-double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
-  if (path.pieces.empty()) return 0.0;
+PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
+  if (path.pieces.empty()) return {};
   std::size_t k = 0;
   while (k + 1 < path.pieces.size() && path.pieces[k].leg < leg) ++k;
   const PathGuidance finder(PathGuidanceOptions{}, time_step_s);
-  const PathProgress at = finder.locate(path, position, {k, 0.0}).at;
-  const double s0 = path.piece_start_m[at.piece];
-  return s0 + at.u * (path.piece_start_m[at.piece + 1] - s0);
+  return finder.locate(path, position, {k, 0.0}).at;
 }
 
 std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
@@ -336,11 +334,7 @@ void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, Replan
 }
 
 void Replanning::relocate(const VehicleState& state, std::size_t leg) {
-  std::size_t k = 0;
-  while (k + 1 < m_.route.pieces.size() && m_.route.pieces[k].leg < leg) ++k;
-  m_.progress = {k, 0.0};
-  const PathGuidance finder(PathGuidanceOptions{}, options_.time_step_s);
-  m_.progress = finder.locate(m_.route, state.position, m_.progress).at;
+  m_.progress = progress_on(m_.route, state.position, leg, options_.time_step_s);
 }
 
 void Replanning::try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec) {

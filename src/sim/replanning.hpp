@@ -31,6 +31,13 @@ std::string describe(const std::vector<Violation>& violations);
 /// least min_probability.
 MapBounds footprint_of(const PopUpEvent& event, double min_probability, double unit_m);
 
+/// Arc length of a place on the path (0 on an empty path).
+inline double arc_length_at(const FlyablePath& path, const PathProgress& at) {
+  if (path.pieces.empty()) return 0.0;
+  const std::size_t k = std::min(at.piece, path.pieces.size() - 1);
+  return path.piece_start_m[k] + at.u * (path.piece_start_m[k + 1] - path.piece_start_m[k]);
+}
+
 /// A level loiter circle entered tangentially at `entry` with heading `heading`.
 struct HoldPattern {
   Vec2 centre = Vec2::Zero();
@@ -104,11 +111,7 @@ struct Mission {
     plan = std::move(waypoints);
     route = validator.path_of(plan);
   }
-  double route_s() const {
-    if (route.pieces.empty()) return 0.0;
-    const std::size_t k = std::min(progress.piece, route.pieces.size() - 1);
-    return route.piece_start_m[k] + progress.u * (route.piece_start_m[k + 1] - route.piece_start_m[k]);
-  }
+  double route_s() const { return arc_length_at(route, progress); }
   bool in_hold_circle() const { return hold && progress.piece >= hold_first; }
   /// The leg of `plan` the vehicle is flying (a splice keeps the legs up to it).
   std::size_t current_leg() const {
@@ -116,9 +119,13 @@ struct Mission {
   }
 };
 
-/// Arc length of the vehicle's place on a new plan's flyable path, found from the first
-/// piece of the leg it is flying, as the guidance finds it.
-double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s);
+/// The vehicle's place on a plan's flyable path, found from the first piece of the leg it
+/// is flying, as the guidance finds it.
+PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s);
+/// Its arc length.
+inline double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
+  return arc_length_at(path, progress_on(path, position, leg, time_step_s));
+}
 /// Empty when every turn of the path from `leg` on fits its legs; else which leg does not.
 std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg);
 
