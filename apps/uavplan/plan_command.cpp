@@ -21,6 +21,7 @@
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
+#include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/io/mission.hpp"
 #include "uavplan/io/trajectory_csv.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
@@ -137,7 +138,7 @@ int run_plan(const PlanCommandOptions& o) {
   for (const char* stale : {"reference.csv", "waypoints.csv", "events.json"}) {
     std::filesystem::remove(dir / stale, ec);
   }
-  write_file_atomically(dir / "scenario.yaml", text);
+  write_file_atomically(dir / "scenario.yaml", relocatable_scenario_text(text, scenario));
   write_trajectory_csv(dir / "trajectory.csv", result.trajectory);
   // The certified flyable path (fillets, pitch transitions) densified, for consumers that
   // need what is flown rather than waypoints.

@@ -41,7 +41,7 @@ void write_run_directory(const std::filesystem::path& dir, const std::string& sc
   if (ec || !std::filesystem::is_directory(dir)) {
     throw InputError(dir.string(), "--out", "cannot create the run directory: " + ec.message());
   }
-  write_file_atomically(dir / "scenario.yaml", scenario_text);
+  write_file_atomically(dir / "scenario.yaml", relocatable_scenario_text(scenario_text, scenario));
   write_trajectory_csv(dir / "reference.csv", run.global.trajectory);
 
   nlohmann::json metrics = {{"command", "run"},

@@ -1,5 +1,6 @@
 target_sources(uavplan PRIVATE
   atomic_file.cpp
+  elevation_raster.cpp
   geodetic_csv_export.cpp
   geojson_export.cpp
   geotiff_map_export.cpp

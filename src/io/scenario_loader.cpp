@@ -17,6 +17,9 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/io/elevation_raster.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/polygon.hpp"
@@ -70,7 +73,54 @@ std::string format_number(double v) {
 /// path and the reason.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, std::filesystem::path base_dir)
+      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  /// Geographic fields are converted through the frame at this origin (geo_origin).
+  void set_origin(const GeoOrigin& origin) { frame_.emplace(origin); }
+  const LocalGeodeticFrame* frame() const noexcept { return frame_ ? &*frame_ : nullptr; }
+  /// Relative file names in the scenario start here (its directory, or file_base_dir).
+  void set_base_dir(std::filesystem::path dir) { base_dir_ = std::move(dir); }
+
+  /// A file the scenario names, resolved against the base directory.
+  std::filesystem::path file_path(const YAML::Node& map, const std::string& path, const char* key) const {
+    const std::string name = text(required(map, path, key), join(path, key));
+    if (name.empty()) fail(join(path, key), "must name a file");
+    const std::filesystem::path file(name);
+    return file.is_absolute() ? file : base_dir_ / file;
+  }
+
+  /// A horizontal position given either as local metres (x_key, y_key) or as WGS84
+  /// latitude_deg / longitude_deg.
+  Vec2 place(const YAML::Node& n, const std::string& path, const char* x_key = "x_m",
+             const char* y_key = "y_m") const {
+    const bool geographic = has(n, "latitude_deg") || has(n, "longitude_deg");
+    if (geographic && (has(n, x_key) || has(n, y_key))) {
+      fail(path, std::string("give either ") + x_key + ", " + y_key +
+                     " or latitude_deg, longitude_deg, not both");
+    }
+    if (!geographic) return {coordinate(n, path, x_key), coordinate(n, path, y_key)};
+    return local_of(latitude(n, path, "latitude_deg"), longitude(n, path, "longitude_deg"), path);
+  }
+
+  double latitude(const YAML::Node& n, const std::string& path, const char* key) const {
+    const double v = number(n, path, key);
+    if (std::abs(v) > 90.0) fail(join(path, key), "must be in [-90, 90] degrees, got " + format_number(v));
+    return v;
+  }
+
+  double longitude(const YAML::Node& n, const std::string& path, const char* key) const {
+    const double v = number(n, path, key);
+    if (std::abs(v) > 180.0) fail(join(path, key), "must be in [-180, 180] degrees, got " + format_number(v));
+    return v;
+  }
+
+  /// Local (x, y) of a WGS84 position.
+  Vec2 local_of(double latitude_deg, double longitude_deg, const std::string& path) const {
+    if (!frame_) fail(path, "a geographic position needs geo_origin (the local frame's origin)");
+    const Vec3 local = frame_->to_local(GeodeticPoint{latitude_deg, longitude_deg, frame_->origin().altitude_m});
+    return {check_coordinate(local.x(), path), check_coordinate(local.y(), path)};
+  }
 
   [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
     throw InputError(file_, path, reason);
@@ -228,6 +278,10 @@ class Reader {
     for (const YAML::Node& v : list(n, path, max_polygon_vertices)) {
       ring.push_back(point2(v, indexed(path, ring.size())));
     }
+    return checked_ring(std::move(ring), path);
+  }
+
+  std::vector<Vec2> checked_ring(std::vector<Vec2> ring, const std::string& path) const {
     // A repeated closing vertex is allowed (the point test accepts closed rings).
     std::size_t distinct = ring.size();
     if (distinct > 1 && ring.front() == ring.back()) --distinct;
@@ -244,6 +298,21 @@ class Reader {
     return ring;
   }
 
+  /// A polygon given as [latitude_deg, longitude_deg] vertices, in local metres.
+  std::vector<Vec2> polygon_lat_lon(const YAML::Node& n, const std::string& path) const {
+    std::vector<Vec2> ring;
+    for (const YAML::Node& v : list(n, path, max_polygon_vertices)) {
+      const std::string vpath = indexed(path, ring.size());
+      if (!v.IsSequence() || v.size() != 2) fail(vpath, "expected a vertex [latitude_deg, longitude_deg], got " + describe(v));
+      const double lat = number(v[0], vpath + "[0]");
+      const double lon = number(v[1], vpath + "[1]");
+      if (std::abs(lat) > 90.0) fail(vpath + "[0]", "latitude must be in [-90, 90] degrees, got " + format_number(lat));
+      if (std::abs(lon) > 180.0) fail(vpath + "[1]", "longitude must be in [-180, 180] degrees, got " + format_number(lon));
+      ring.push_back(local_of(lat, lon, vpath));
+    }
+    return checked_ring(std::move(ring), path);
+  }
+
   const std::string& file() const noexcept { return file_; }
 
  private:
@@ -257,6 +326,8 @@ class Reader {
   }
 
   std::string file_;
+  std::filesystem::path base_dir_;
+  std::optional<LocalGeodeticFrame> frame_;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -312,11 +383,12 @@ Peak read_peak(const Reader& r, const YAML::Node& n, const std::string& path, st
 
 Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path,
                    const std::string& default_name) {
-  r.expect_map(n, path, {"name", "x_m", "y_m", "alpha", "b", "c", "d", "n"});
+  r.expect_map(n, path, {"name", "x_m", "y_m", "latitude_deg", "longitude_deg", "alpha", "b", "c", "d", "n"});
   Threat t;
   t.name = r.text_or(n, path, "name", default_name);
-  t.x_m = r.coordinate(n, path, "x_m");
-  t.y_m = r.coordinate(n, path, "y_m");
+  const Vec2 centre = r.place(n, path);
+  t.x_m = centre.x();
+  t.y_m = centre.y();
   t.alpha = r.positive(n, path, "alpha");
   t.b = r.positive(n, path, "b");
   t.c = r.positive(n, path, "c");
@@ -355,22 +427,28 @@ Building read_building(const Reader& r, const YAML::Node& n, const std::string& 
 
 NoFlyZone read_no_fly_zone(const Reader& r, const YAML::Node& n, const std::string& path,
                            const std::string& default_name) {
-  r.expect_map(n, path, {"name", "circle", "polygon", "floor_m", "ceiling_m"});
+  r.expect_map(n, path, {"name", "circle", "polygon", "polygon_lat_lon", "floor_m", "ceiling_m"});
   NoFlyZone z;
   z.name = r.text_or(n, path, "name", default_name);
   const bool circle = Reader::has(n, "circle");
   const bool polygon = Reader::has(n, "polygon");
-  if (circle == polygon) r.fail(path, "give exactly one of circle or polygon");
+  const bool polygon_lat_lon = Reader::has(n, "polygon_lat_lon");
+  if (int(circle) + int(polygon) + int(polygon_lat_lon) != 1) {
+    r.fail(path, "give exactly one of circle, polygon or polygon_lat_lon");
+  }
   if (circle) {
     const std::string cpath = join(path, "circle");
     const YAML::Node c = n["circle"];
-    r.expect_map(c, cpath, {"x_m", "y_m", "radius_m"});
+    r.expect_map(c, cpath, {"x_m", "y_m", "latitude_deg", "longitude_deg", "radius_m"});
     z.shape = NoFlyZone::Shape::Circle;
-    z.centre = {r.coordinate(c, cpath, "x_m"), r.coordinate(c, cpath, "y_m")};
+    z.centre = r.place(c, cpath);
     z.radius_m = r.positive(c, cpath, "radius_m");
-  } else {
+  } else if (polygon) {
     z.shape = NoFlyZone::Shape::Polygon;
     z.polygon = r.polygon(n["polygon"], join(path, "polygon"));
+  } else {
+    z.shape = NoFlyZone::Shape::Polygon;
+    z.polygon = r.polygon_lat_lon(n["polygon_lat_lon"], join(path, "polygon_lat_lon"));
   }
   z.floor_m = r.number_or(n, path, "floor_m", z.floor_m);
   z.ceiling_m = r.number_or(n, path, "ceiling_m", z.ceiling_m);
@@ -380,9 +458,48 @@ NoFlyZone read_no_fly_zone(const Reader& r, const YAML::Node& n, const std::stri
   return z;
 }
 
+ElevationRequest read_elevation_request(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"file", "resampling", "voids"});
+  ElevationRequest e;
+  e.scenario_file = r.file();
+  e.field = path;
+  e.file = r.file_path(n, path, "file");
+  const std::string how = r.text_or(n, path, "resampling", "conservative");
+  if (how == "conservative") {
+    e.resampling = ElevationResampling::Conservative;
+  } else if (how == "bilinear") {
+    e.resampling = ElevationResampling::Bilinear;
+  } else {
+    r.fail(join(path, "resampling"), "must be conservative or bilinear, got '" + how + "'");
+  }
+  const std::string voids = r.text_or(n, path, "voids", "refuse");
+  if (voids == "refuse") {
+    e.voids = ElevationVoids::Refuse;
+  } else if (voids == "fill_from_rim") {
+    e.voids = ElevationVoids::FillFromRim;
+  } else {
+    r.fail(join(path, "voids"), "must be refuse or fill_from_rim, got '" + voids + "'");
+  }
+  return e;
+}
+
+void read_elevation(const Reader& r, const YAML::Node& n, const std::string& path, MapSpec& spec) {
+  if (!r.frame()) r.fail(path, "an elevation raster needs geo_origin, which places the map on the Earth");
+  if (spec.base_terrain || !spec.peaks.empty()) {
+    r.fail(path, "give either an elevation raster or base_terrain / peaks, not both");
+  }
+  const ElevationRequest request = read_elevation_request(r, n, path);
+  try {
+    spec.elevation = load_elevation(request, *r.frame(), spec.bounds, spec.resolution_m);
+    spec.elevation_file = request.file;
+  } catch (const std::bad_alloc&) {
+    r.fail(path, "not enough memory to read the elevation raster");
+  }
+}
+
 MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path) {
-  r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "base_terrain", "peaks",
-                         "threats", "buildings", "no_fly_zones"});
+  r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain",
+                         "peaks", "threats", "buildings", "no_fly_zones"});
   MapSpec spec;
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
@@ -409,6 +526,7 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path) 
       spec.peaks.push_back(read_peak(r, item, indexed(p, i), i));
     }
   }
+  if (Reader::has(n, "elevation")) read_elevation(r, n["elevation"], join(path, "elevation"), spec);
   if (Reader::has(n, "threats")) {
     const std::string p = join(path, "threats");
     for (const YAML::Node& item : r.list(n["threats"], p, max_list_items)) {
@@ -517,10 +635,46 @@ CostWeights read_cost(const Reader& r, const YAML::Node& n, const std::string& p
   return w;
 }
 
-Vec3 read_position(const Reader& r, const YAML::Node& n, const std::string& path) {
-  r.expect_map(n, path, {"x_m", "y_m", "z_m"});
-  return {r.coordinate(n, path, "x_m"), r.coordinate(n, path, "y_m"),
-          r.coordinate(n, path, "z_m")};
+/// Local metres (x_m, y_m, z_m above the datum) or WGS84 (latitude_deg, longitude_deg,
+/// altitude_m with altitude_reference amsl or agl).
+struct PositionSpec {
+  Vec3 point = Vec3::Zero();
+  bool above_ground = false;  ///< point.z() is a height above the ground, still to add
+};
+
+PositionSpec read_position(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.expect_map(n, path, {"x_m", "y_m", "z_m", "latitude_deg", "longitude_deg", "altitude_m",
+                         "altitude_reference"});
+  PositionSpec out;
+  const Vec2 xy = r.place(n, path);
+  if (!Reader::has(n, "latitude_deg")) {
+    if (Reader::has(n, "altitude_m") || Reader::has(n, "altitude_reference")) {
+      r.fail(path, "altitude_m and altitude_reference go with latitude_deg, longitude_deg; use z_m with x_m, y_m");
+    }
+    out.point = {xy.x(), xy.y(), r.coordinate(n, path, "z_m")};
+    return out;
+  }
+  if (Reader::has(n, "z_m")) r.fail(join(path, "z_m"), "a geographic position gives altitude_m, not z_m");
+  const double altitude = r.check_height(r.number(n, path, "altitude_m"), join(path, "altitude_m"));
+  const std::string reference = r.text_or(n, path, "altitude_reference", "amsl");
+  if (reference == "amsl") {
+    out.point = {xy.x(), xy.y(), altitude - r.frame()->origin().altitude_m};
+  } else if (reference == "agl") {
+    out.point = {xy.x(), xy.y(), altitude};
+    out.above_ground = true;
+  } else {
+    r.fail(join(path, "altitude_reference"), "must be amsl or agl, got '" + reference + "'");
+  }
+  return out;
+}
+
+/// Resolves a height above ground against the scenario's own ground layer.
+Vec3 resolve_position(const PositionSpec& p, const MapSpec& map) {
+  if (!p.above_ground) return p.point;
+  const double ground =
+      map.elevation ? map.elevation->height_m(p.point.x(), p.point.y())
+                    : AnalyticTerrain(map.base_terrain, map.peaks, map.horizontal_unit_m).height_m(p.point.x(), p.point.y());
+  return {p.point.x(), p.point.y(), ground + p.point.z()};
 }
 
 GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::string& path) {
@@ -659,11 +813,12 @@ void check_consistency(const Reader& r, const Scenario& s) {
   }
 }
 
-Scenario read_scenario(const YAML::Node& root, const std::string& source) {
-  const Reader r(source);
+Scenario read_scenario(const YAML::Node& root, const std::string& source,
+                       const std::filesystem::path& base_dir) {
+  Reader r(source, base_dir);
   if (!root.IsDefined() || root.IsNull()) r.fail("", "the scenario is empty");
-  r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "map",
-                          "vehicle", "cost", "start", "goal", "events"});
+  r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "file_base_dir",
+                          "map", "vehicle", "cost", "start", "goal", "events"});
   if (Reader::has(root, "format_version")) {
     const std::uint64_t version = r.unsigned_integer(root["format_version"], "format_version");
     if (version != supported_format_version) {
@@ -677,12 +832,22 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source) {
   s.name = r.text_or(root, "", "name", "");
   s.description = r.text_or(root, "", "description", "");
   if (Reader::has(root, "seed")) s.seed = r.unsigned_integer(root["seed"], "seed");
-  if (Reader::has(root, "geo_origin")) s.origin = read_geo_origin(r, root["geo_origin"], "geo_origin");
+  if (Reader::has(root, "geo_origin")) {
+    s.origin = read_geo_origin(r, root["geo_origin"], "geo_origin");
+    r.set_origin(*s.origin);
+  }
+  s.file_base_dir = base_dir;
+  if (Reader::has(root, "file_base_dir")) {
+    s.file_base_dir = r.text(root["file_base_dir"], "file_base_dir");
+    if (!s.file_base_dir.is_absolute()) s.file_base_dir = base_dir / s.file_base_dir;
+    r.set_base_dir(s.file_base_dir);
+  }
   s.map = read_map(r, r.required(root, "", "map"), "map");
+  if (s.map.elevation) s.external_files.push_back(s.map.elevation_file);
   if (Reader::has(root, "vehicle")) s.vehicle = read_vehicle(r, root["vehicle"], "vehicle");
   if (Reader::has(root, "cost")) s.cost = read_cost(r, root["cost"], "cost");
-  s.start = read_position(r, r.required(root, "", "start"), "start");
-  s.goal = read_position(r, r.required(root, "", "goal"), "goal");
+  s.start = resolve_position(read_position(r, r.required(root, "", "start"), "start"), s.map);
+  s.goal = resolve_position(read_position(r, r.required(root, "", "goal"), "goal"), s.map);
   if (Reader::has(root, "events")) {
     for (const YAML::Node& item : r.list(root["events"], "events", max_list_items)) {
       const std::size_t i = s.events.size();
@@ -715,7 +880,8 @@ std::size_t first_invalid_utf8(std::string_view text) {
 
 }  // namespace
 
-Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name) {
+Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name,
+                            const std::filesystem::path& base_dir) {
   if (const std::size_t bad = first_invalid_utf8(yaml_text); bad != std::string_view::npos) {
     throw InputError(source_name, "", "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }
@@ -731,7 +897,7 @@ Scenario load_scenario_text(std::string_view yaml_text, const std::string& sourc
     throw InputError(source_name, "", "YAML syntax error" + where + ": " + e.msg);
   }
   try {
-    return read_scenario(root, source_name);
+    return read_scenario(root, source_name, base_dir);
   } catch (const YAML::Exception& e) {
     // Defensive: the reader checks node types first, so this means a yaml-cpp surprise.
     throw InputError(source_name, "", std::string("malformed YAML structure: ") + e.what());
@@ -755,13 +921,30 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
   if (!in) throw InputError(source, "", "cannot open scenario file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(source, "", "error while reading scenario file");
-  Scenario s = load_scenario_text(text, source);
+  Scenario s = load_scenario_text(text, source, std::filesystem::absolute(path, ec).parent_path());
   if (s.name.empty()) s.name = path.stem().string();
   return s;
 }
 
 Scenario builtin_paper_mountain() {
   return load_scenario_text(builtin_paper_mountain_yaml(), "<built-in paper-mountain>");
+}
+
+std::string relocatable_scenario_text(std::string_view text, const Scenario& scenario) {
+  std::string out(text);
+  if (scenario.external_files.empty()) return out;
+  try {
+    if (YAML::Load(out)["file_base_dir"]) return out;
+  } catch (const YAML::Exception&) {
+    return out;  // it was loaded from this text, so this does not happen
+  }
+  std::string dir = std::filesystem::absolute(scenario.file_base_dir).lexically_normal().string();
+  std::string quoted;
+  for (char c : dir) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  if (!out.empty() && out.back() != '\n') out += '\n';
+  out += "# Added by uavplan when copying the scenario: its relative file names start here.\n";
+  out += "file_base_dir: '" + quoted + "'\n";
+  return out;
 }
 
 }  // namespace uavplan

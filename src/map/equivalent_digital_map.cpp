@@ -76,6 +76,19 @@ bool zone_holds_horizontally(const NoFlyZone& z, const Vec2& p, double margin_m)
 EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m)
     : spec_(std::move(spec)), margin_m_(lateral_margin_m) {
   check_spec(spec_, margin_m_);
+  if (spec_.elevation) {
+    const HeightGrid& raster = spec_.elevation->grid();
+    const HeightGrid probe(spec_.bounds, spec_.resolution_m);
+    if (raster.spacing_m() == spec_.resolution_m && raster.columns() == probe.columns() &&
+        raster.rows() == probe.rows() && raster.bounds().x_min_m == spec_.bounds.x_min_m &&
+        raster.bounds().y_min_m == spec_.bounds.y_min_m) {
+      ground_ = raster;  // already resampled to this grid: copy, do not resample twice
+      fuse_layers();
+    } else {
+      build_ground(*spec_.elevation);
+    }
+    return;
+  }
   const AnalyticTerrain terrain(spec_.base_terrain, spec_.peaks, spec_.horizontal_unit_m);
   build_ground(terrain);
 }
@@ -104,6 +117,10 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
       ground_.at(i, j) = source.height_m(ground_.node_x_m(i), ground_.node_y_m(j));
     }
   }
+  fuse_layers();
+}
+
+void EquivalentDigitalMap::fuse_layers() {
   threat_field_ = HeightGrid(spec_.bounds, spec_.resolution_m, 0.0);
   fused_ = ground_;
   for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);

@@ -388,7 +388,7 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
   expect_error(tiny_with("  buildings:\n    - {footprint: [[0, 0], [1, 0], [1]], height_m: 20}\n"),
                "map.buildings[0].footprint[2]", "expected a vertex");
   expect_error(tiny_with("  no_fly_zones:\n    - {circle: {x_m: 1, y_m: 1, radius_m: 5}, polygon: [[0, 0], [1, 0], [1, 1]]}\n"),
-               "map.no_fly_zones[0]", "exactly one of circle or polygon");
+               "map.no_fly_zones[0]", "exactly one of circle, polygon or polygon_lat_lon");
   expect_error(tiny_with("", "vehicle: {max_turn_deg: 0}\n"), "vehicle.max_turn_deg", "(0, 180]");
   expect_error(tiny_with("", "vehicle: {max_range_factor: 0.9}\n"), "vehicle.max_range_factor", "at least 1");
   expect_error(tiny_with("", "vehicle: {speed_mps: -1}\n"), "vehicle.speed_mps", "greater than 0");

@@ -11,8 +11,15 @@ namespace uavplan {
 /// syntax error to a start inside terrain, throws InputError naming the file, the field
 /// (dotted path, e.g. "map.peaks[2].height_m") and the reason.
 Scenario load_scenario_file(const std::filesystem::path& path);
-/// Same, from text; source_name is used in messages.
-Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name);
+/// Same, from text; source_name is used in messages and relative file names (an elevation
+/// raster, airspace files) start at base_dir.
+Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name,
+                            const std::filesystem::path& base_dir = std::filesystem::current_path());
+
+/// The scenario's text as a copy elsewhere (a run directory's scenario.yaml) must say it:
+/// when the scenario names files by relative paths, a file_base_dir line pointing at the
+/// original's directory is appended, so the copy still finds them.
+std::string relocatable_scenario_text(std::string_view text, const Scenario& scenario);
 
 /// The paper's mountain scene (scenarios/paper-mountain.yaml, compiled in).
 Scenario builtin_paper_mountain();

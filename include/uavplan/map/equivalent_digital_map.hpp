@@ -30,7 +30,8 @@ class EquivalentDigitalMap final : public MapQuery {
   /// planning-area change).
   static constexpr double max_lateral_margin_m = 5000.0;
 
-  /// Ground from the spec's analytic layers (eqs. 8-9).
+  /// Ground from the spec's elevation raster when it has one, else from its analytic
+  /// layers (eqs. 8-9).
   explicit EquivalentDigitalMap(MapSpec spec, double lateral_margin_m = 0.0);
   /// Ground from any source (a DEM, say); the spec's base terrain and peaks are ignored.
   EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground, double lateral_margin_m = 0.0);
@@ -81,6 +82,8 @@ class EquivalentDigitalMap final : public MapQuery {
 
  private:
   void build_ground(const TerrainSource& ground);
+  /// Threats, the fused and dilated grids and the building index, once ground_ is set.
+  void fuse_layers();
   void fuse_threat_into_grid(const Threat& threat);
   void index_buildings();
   /// The grids' block summaries, after any of them changed.

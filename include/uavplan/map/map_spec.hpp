@@ -1,9 +1,12 @@
 #pragma once
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/building.hpp"
+#include "uavplan/map/grid_terrain.hpp"
 #include "uavplan/map/map_bounds.hpp"
 #include "uavplan/map/no_fly_zone.hpp"
 #include "uavplan/map/threat.hpp"
@@ -17,6 +20,11 @@ struct MapSpec {
   double resolution_m = 100.0;
   /// Metres per formula unit in eqs. 8-10 (the paper's map unit; 1000 = km).
   double horizontal_unit_m = 1000.0;
+  /// Ground from an elevation raster, already on this spec's grid; when set, it replaces
+  /// the analytic layers (base_terrain and peaks must then be empty). Shared because it is
+  /// immutable and large.
+  std::shared_ptr<const GridTerrain> elevation;
+  std::filesystem::path elevation_file;
   std::optional<BaseTerrain> base_terrain;
   std::vector<Peak> peaks;
   std::vector<Threat> threats;

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@ struct Scenario {
   std::vector<PopUpEvent> events;
   /// Geodetic position of the local origin; exporters use a documented default without.
   std::optional<GeoOrigin> origin;
+  /// Where the scenario's relative file names start (its own directory by default).
+  std::filesystem::path file_base_dir;
+  /// Files the scenario reads besides itself (elevation raster, airspace files).
+  std::vector<std::filesystem::path> external_files;
+  /// What the loader did that a user should know of (airspace features skipped, voids
+  /// filled); commands print them.
+  std::vector<std::string> notes;
 };
 
 }  // namespace uavplan

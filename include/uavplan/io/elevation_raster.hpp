@@ -1,0 +1,55 @@
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "uavplan/map/grid_terrain.hpp"
+#include "uavplan/map/map_bounds.hpp"
+
+namespace uavplan {
+
+class LocalGeodeticFrame;
+
+/// How raster samples become planning-grid heights.
+enum class ElevationResampling {
+  /// Each node takes the highest sample within one grid cell of it (plus one raster
+  /// pixel), so the planning map's bilinear ground is nowhere below the raster's own
+  /// bilinear surface: clearance certified on the map holds over the raster.
+  Conservative,
+  /// Each node takes the raster's bilinear value at its position: closest to the data,
+  /// but a peak between nodes is flattened when the grid is coarser than the raster.
+  Bilinear,
+};
+
+/// What to do with nodata samples (SRTM voids) near the flight area.
+enum class ElevationVoids {
+  Refuse,         ///< an InputError naming the file and where the first void is
+  FillFromRim,    ///< each void region takes the height of the highest valid sample around it
+};
+
+/// One elevation raster as a scenario names it (docs/real-terrain.md).
+struct ElevationRequest {
+  std::filesystem::path file;
+  ElevationResampling resampling = ElevationResampling::Conservative;
+  ElevationVoids voids = ElevationVoids::Refuse;
+  /// The scenario file and field named in errors.
+  std::string scenario_file;
+  std::string field = "map.elevation";
+};
+
+/// Largest raster window read for one map, in samples (4 bytes each).
+inline constexpr double max_elevation_window_samples = 1.0e8;
+
+/// Reads any raster GDAL opens (SRTM .hgt, GeoTIFF, a VRT mosaic, any CRS with a
+/// geotransform) and resamples it onto the planning grid (bounds, spacing) of the local
+/// frame: each node's position goes local -> WGS84 (frame) -> the raster's CRS (OGR) ->
+/// pixel. Heights are the raster's values (scale, offset and feet applied) minus the
+/// frame origin's altitude, so z stays "above the map's datum". Throws InputError naming
+/// the file and the reason: unreadable, no CRS or geotransform, area outside the raster,
+/// voids under the Refuse rule, a window beyond max_elevation_window_samples.
+std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
+                                                  const LocalGeodeticFrame& frame,
+                                                  const MapBounds& bounds, double spacing_m);
+
+}  // namespace uavplan

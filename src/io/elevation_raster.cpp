@@ -1,0 +1,396 @@
+#include "uavplan/io/elevation_raster.hpp"
+
+#include <cpl_error.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+
+namespace uavplan {
+
+namespace {
+
+// The local -> pixel mapping is computed exactly every this many metres and interpolated
+// in between: it is smooth (its second derivative is of order 1 / Earth radius), so the
+// interpolation is off by about (500 m)^2 / (8 x 6371 km) = 5 mm, far below a pixel.
+constexpr double exact_pixel_step_m = 500.0;
+
+struct DatasetCloser {
+  void operator()(GDALDataset* ds) const noexcept { GDALClose(GDALDataset::ToHandle(ds)); }
+};
+
+/// GDAL reports through a global handler; the error is put into our own message instead.
+class QuietGdal {
+ public:
+  QuietGdal() {
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLErrorReset();
+  }
+  ~QuietGdal() { CPLPopErrorHandler(); }
+  QuietGdal(const QuietGdal&) = delete;
+  QuietGdal& operator=(const QuietGdal&) = delete;
+  static std::string last() {
+    const char* msg = CPLGetLastErrorMsg();
+    return msg && *msg ? std::string(": ") + msg : std::string();
+  }
+};
+
+void register_drivers() {
+  static std::once_flag once;
+  std::call_once(once, [] { GDALAllRegister(); });
+}
+
+std::string number(double v, int precision = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, v);
+  return buf;
+}
+
+class Refusal {
+ public:
+  explicit Refusal(const ElevationRequest& r) : r_(r) {}
+  [[noreturn]] void operator()(const std::string& reason) const {
+    throw InputError(r_.scenario_file, r_.field + ".file", "'" + r_.file.string() + "': " + reason);
+  }
+
+ private:
+  const ElevationRequest& r_;
+};
+
+double metres_per_unit(const std::string& unit, const Refusal& refuse) {
+  std::string u;
+  for (char c : unit) u += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (u.empty() || u == "m" || u == "metre" || u == "meter" || u == "metres" || u == "meters") return 1.0;
+  if (u == "ft" || u == "foot" || u == "feet" || u == "international foot") return 0.3048;
+  if (u == "us survey foot" || u == "us-ft" || u == "ftus") return 1200.0 / 3937.0;
+  refuse("band 1 has the vertical unit '" + unit + "'; metres or feet are understood");
+}
+
+/// Local frame position -> continuous pixel coordinates of the raster (pixel corners at
+/// integers, so sample (c, r) is at (c + 0.5, r + 0.5)).
+class PixelMapping {
+ public:
+  PixelMapping(GDALDataset& ds, const LocalGeodeticFrame& frame, const Refusal& refuse) : frame_(frame) {
+    std::array<double, 6> gt{};
+    if (ds.GetGeoTransform(gt.data()) != CE_None) {
+      refuse("has no geotransform (georeferencing); give a GeoTIFF, .hgt or VRT with one");
+    }
+    std::copy(gt.begin(), gt.end(), forward_.begin());
+    if (!GDALInvGeoTransform(gt.data(), inverse_.data())) refuse("its geotransform cannot be inverted");
+    const OGRSpatialReference* crs = ds.GetSpatialRef();
+    if (!crs || crs->IsEmpty()) refuse("has no coordinate reference system");
+    raster_crs_ = *crs;
+    raster_crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    OGRSpatialReference wgs84;
+    wgs84.SetWellKnownGeogCS("WGS84");
+    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+    if (!raster_crs_.IsSame(&wgs84)) {
+      to_raster_.reset(OGRCreateCoordinateTransformation(&wgs84, &raster_crs_));
+      to_wgs84_.reset(OGRCreateCoordinateTransformation(&raster_crs_, &wgs84));
+      if (!to_raster_ || !to_wgs84_) refuse("no transformation from WGS84 to its CRS" + QuietGdal::last());
+    }
+  }
+
+  /// Pixel coordinates of a local (x, y); false when the CRS transformation fails.
+  bool pixel(double x_m, double y_m, double& px, double& py) const {
+    const GeodeticPoint g = frame_.to_geodetic(Vec3(x_m, y_m, 0.0));
+    double u = g.longitude_deg, v = g.latitude_deg;
+    if (to_raster_ && !to_raster_->Transform(1, &u, &v)) return false;
+    px = inverse_[0] + u * inverse_[1] + v * inverse_[2];
+    py = inverse_[3] + u * inverse_[4] + v * inverse_[5];
+    return std::isfinite(px) && std::isfinite(py);
+  }
+
+  /// WGS84 latitude and longitude of a sample, for messages.
+  std::pair<double, double> lat_lon_of_sample(double column, double row) const {
+    double u = forward_[0] + (column + 0.5) * forward_[1] + (row + 0.5) * forward_[2];
+    double v = forward_[3] + (column + 0.5) * forward_[4] + (row + 0.5) * forward_[5];
+    if (to_wgs84_) to_wgs84_->Transform(1, &u, &v);
+    return {v, u};
+  }
+
+ private:
+  struct TransformDeleter {
+    void operator()(OGRCoordinateTransformation* t) const noexcept {
+      OGRCoordinateTransformation::DestroyCT(t);
+    }
+  };
+  const LocalGeodeticFrame& frame_;
+  std::array<double, 6> forward_{};
+  std::array<double, 6> inverse_{};
+  OGRSpatialReference raster_crs_;
+  std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_raster_;
+  std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_wgs84_;
+};
+
+/// Pixel coordinates of every node (i, j) of the planning grid, i in [-1, columns] and j
+/// in [-1, rows] (one node beyond each edge, the reach of the edge nodes' cells),
+/// interpolated from exact values on a coarser lattice.
+class NodePixels {
+ public:
+  NodePixels(const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse)
+      : grid_(grid) {
+    step_ = std::max<std::size_t>(1, static_cast<std::size_t>(exact_pixel_step_m / grid.spacing_m()));
+    lattice_columns_ = (grid.columns() + 1) / step_ + 2;
+    lattice_rows_ = (grid.rows() + 1) / step_ + 2;
+    lattice_.resize(lattice_columns_ * lattice_rows_);
+    for (std::size_t b = 0; b < lattice_rows_; ++b) {
+      for (std::size_t a = 0; a < lattice_columns_; ++a) {
+        const double x = grid.bounds().x_min_m + (double(a * step_) - 1.0) * grid.spacing_m();
+        const double y = grid.bounds().y_min_m + (double(b * step_) - 1.0) * grid.spacing_m();
+        auto& p = lattice_[b * lattice_columns_ + a];
+        if (!mapping.pixel(x, y, p[0], p[1])) {
+          refuse("the flight area cannot be transformed into the raster's CRS" + QuietGdal::last());
+        }
+      }
+    }
+  }
+
+  /// Pixel coordinates of node (i - 1, j - 1): indices are shifted by one so that the
+  /// node beyond the west and south edges is index 0.
+  std::array<double, 2> at(std::size_t i, std::size_t j) const noexcept {
+    const std::size_t a = std::min(i / step_, lattice_columns_ - 2);
+    const std::size_t b = std::min(j / step_, lattice_rows_ - 2);
+    const double fu = double(i - a * step_) / double(step_);
+    const double fv = double(j - b * step_) / double(step_);
+    std::array<double, 2> out{};
+    for (int k = 0; k < 2; ++k) {
+      const double p00 = lattice_[b * lattice_columns_ + a][k];
+      const double p10 = lattice_[b * lattice_columns_ + a + 1][k];
+      const double p01 = lattice_[(b + 1) * lattice_columns_ + a][k];
+      const double p11 = lattice_[(b + 1) * lattice_columns_ + a + 1][k];
+      out[k] = (p00 * (1 - fu) + p10 * fu) * (1 - fv) + (p01 * (1 - fu) + p11 * fu) * fv;
+    }
+    return out;
+  }
+
+  /// Smallest and largest pixel coordinates over every node (the lattice bounds them).
+  void extent(double& px0, double& px1, double& py0, double& py1) const noexcept {
+    px0 = py0 = std::numeric_limits<double>::infinity();
+    px1 = py1 = -std::numeric_limits<double>::infinity();
+    for (const auto& p : lattice_) {
+      px0 = std::min(px0, p[0]);
+      px1 = std::max(px1, p[0]);
+      py0 = std::min(py0, p[1]);
+      py1 = std::max(py1, p[1]);
+    }
+  }
+
+ private:
+  const HeightGrid& grid_;
+  std::size_t step_ = 1;
+  std::size_t lattice_columns_ = 0;
+  std::size_t lattice_rows_ = 0;
+  std::vector<std::array<double, 2>> lattice_;
+};
+
+/// The raster samples around the flight area, as metres.
+struct Window {
+  long column0 = 0, row0 = 0;
+  long columns = 0, rows = 0;
+  std::vector<float> heights;
+  std::vector<unsigned char> is_void;
+
+  float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
+};
+
+Window read_window(GDALDataset& ds, const NodePixels& nodes, const PixelMapping& mapping,
+                   const Refusal& refuse) {
+  double px0, px1, py0, py1;
+  nodes.extent(px0, px1, py0, py1);
+  // Sample indices: sample c sits at pixel coordinate c + 0.5; two samples more on every
+  // side cover the conservative rule's one-pixel reach.
+  const long c0 = static_cast<long>(std::floor(px0 - 0.5)) - 2;
+  const long c1 = static_cast<long>(std::ceil(px1 - 0.5)) + 2;
+  const long r0 = static_cast<long>(std::floor(py0 - 0.5)) - 2;
+  const long r1 = static_cast<long>(std::ceil(py1 - 0.5)) + 2;
+  const long width = ds.GetRasterXSize(), height = ds.GetRasterYSize();
+  if (c0 < 0 || r0 < 0 || c1 >= width || r1 >= height) {
+    const auto [lat_a, lon_a] = mapping.lat_lon_of_sample(0, double(height - 1));
+    const auto [lat_b, lon_b] = mapping.lat_lon_of_sample(double(width - 1), 0);
+    std::string side = c0 < 0 ? "west" : c1 >= width ? "east" : r0 < 0 ? "north" : "south";
+    refuse("the flight area (map.bounds, plus one grid cell) reaches beyond the raster's " + side +
+           " edge; the raster's samples cover latitude " + number(std::min(lat_a, lat_b)) + " to " +
+           number(std::max(lat_a, lat_b)) + " and longitude " + number(std::min(lon_a, lon_b)) + " to " +
+           number(std::max(lon_a, lon_b)) + " (a VRT mosaic of neighbouring tiles covers more)");
+  }
+  Window w;
+  w.column0 = c0;
+  w.row0 = r0;
+  w.columns = c1 - c0 + 1;
+  w.rows = r1 - r0 + 1;
+  const double samples = double(w.columns) * double(w.rows);
+  if (samples > max_elevation_window_samples) {
+    refuse("the flight area covers " + number(samples, 0) + " raster samples, more than the limit of " +
+           number(max_elevation_window_samples, 0) + "; use a coarser raster (gdalwarp -tr) or a smaller area");
+  }
+  w.heights.resize(std::size_t(samples));
+  GDALRasterBand* band = ds.GetRasterBand(1);
+  if (band->RasterIO(GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
+                     int(w.columns), int(w.rows), GDT_Float32, 0, 0, nullptr) != CE_None) {
+    refuse("cannot read its samples" + QuietGdal::last());
+  }
+  int has_nodata = 0;
+  const double nodata = band->GetNoDataValue(&has_nodata);
+  int has_scale = 0, has_offset = 0;
+  const double scale = band->GetScale(&has_scale);
+  const double offset = band->GetOffset(&has_offset);
+  const double unit = metres_per_unit(band->GetUnitType() ? band->GetUnitType() : "", refuse);
+  w.is_void.assign(w.heights.size(), 0);
+  for (std::size_t k = 0; k < w.heights.size(); ++k) {
+    const float v = w.heights[k];
+    if (!std::isfinite(v) || (has_nodata && double(v) == double(float(nodata)))) {
+      w.is_void[k] = 1;
+      continue;
+    }
+    w.heights[k] = float(((has_scale ? scale : 1.0) * v + (has_offset ? offset : 0.0)) * unit);
+  }
+  return w;
+}
+
+/// Fills every 8-connected void region with the highest valid sample touching it.
+void fill_voids(Window& w, const Refusal& refuse) {
+  std::vector<long> stack, region;
+  std::vector<unsigned char> seen(w.is_void.size(), 0);
+  for (std::size_t start = 0; start < w.is_void.size(); ++start) {
+    if (!w.is_void[start] || seen[start]) continue;
+    float rim = -std::numeric_limits<float>::infinity();
+    region.clear();
+    stack.assign(1, long(start));
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const long k = stack.back();
+      stack.pop_back();
+      region.push_back(k);
+      const long c = k % w.columns, r = k / w.columns;
+      for (long dr = -1; dr <= 1; ++dr) {
+        for (long dc = -1; dc <= 1; ++dc) {
+          const long cc = c + dc, rr = r + dr;
+          if (cc < 0 || rr < 0 || cc >= w.columns || rr >= w.rows) continue;
+          const long n = rr * w.columns + cc;
+          if (!w.is_void[std::size_t(n)]) {
+            rim = std::max(rim, w.heights[std::size_t(n)]);
+          } else if (!seen[std::size_t(n)]) {
+            seen[std::size_t(n)] = 1;
+            stack.push_back(n);
+          }
+        }
+      }
+    }
+    if (!std::isfinite(rim)) refuse("every sample around the flight area is a void (nodata)");
+    for (long k : region) w.heights[std::size_t(k)] = rim;
+  }
+  std::fill(w.is_void.begin(), w.is_void.end(), 0);
+}
+
+void refuse_voids(const Window& w, const PixelMapping& mapping, const Refusal& refuse) {
+  std::size_t count = 0, first = 0;
+  for (std::size_t k = 0; k < w.is_void.size(); ++k) {
+    if (w.is_void[k] && count++ == 0) first = k;
+  }
+  if (count == 0) return;
+  const long c = w.column0 + long(first) % w.columns, r = w.row0 + long(first) / w.columns;
+  const auto [lat, lon] = mapping.lat_lon_of_sample(double(c), double(r));
+  refuse(std::to_string(count) + " void (nodata) samples lie under the flight area, the first at latitude " +
+         number(lat) + ", longitude " + number(lon) + " (column " + std::to_string(c) + ", row " +
+         std::to_string(r) + "); fill them (map.elevation.voids: fill_from_rim) or choose another area");
+}
+
+double bilinear_sample(const Window& w, double px, double py) noexcept {
+  const double sx = std::clamp(px - 0.5 - double(w.column0), 0.0, double(w.columns - 1));
+  const double sy = std::clamp(py - 0.5 - double(w.row0), 0.0, double(w.rows - 1));
+  const long c = std::min(static_cast<long>(sx), w.columns - 2);
+  const long r = std::min(static_cast<long>(sy), w.rows - 2);
+  const double fu = sx - double(c), fv = sy - double(r);
+  return (w.at(c, r) * (1 - fu) + w.at(c + 1, r) * fu) * (1 - fv) +
+         (w.at(c, r + 1) * (1 - fu) + w.at(c + 1, r + 1) * fu) * fv;
+}
+
+/// Highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
+double highest_sample(const Window& w, double px0, double px1, double py0, double py1) noexcept {
+  const long c0 = std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0);
+  const long c1 = std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0);
+  const long r0 = std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0);
+  const long r1 = std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0);
+  float best = -std::numeric_limits<float>::infinity();
+  for (long r = r0; r <= r1; ++r) {
+    const float* row = &w.heights[std::size_t(r * w.columns)];
+    for (long c = c0; c <= c1; ++c) best = std::max(best, row[c]);
+  }
+  return best;
+}
+
+void resample(HeightGrid& grid, const Window& w, const NodePixels& nodes, ElevationResampling how,
+              double datum_m) {
+  for (std::size_t j = 0; j < grid.rows(); ++j) {
+    for (std::size_t i = 0; i < grid.columns(); ++i) {
+      double h = 0.0;
+      if (how == ElevationResampling::Bilinear) {
+        const auto p = nodes.at(i + 1, j + 1);
+        h = bilinear_sample(w, p[0], p[1]);
+      } else {
+        // The node's bilinear weight reaches its eight neighbours: bound that square.
+        double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
+        for (std::size_t dj = 0; dj < 3; ++dj) {
+          for (std::size_t di = 0; di < 3; ++di) {
+            const auto p = nodes.at(i + di, j + dj);
+            px0 = std::min(px0, p[0]);
+            px1 = std::max(px1, p[0]);
+            py0 = std::min(py0, p[1]);
+            py1 = std::max(py1, p[1]);
+          }
+        }
+        h = highest_sample(w, px0, px1, py0, py1);
+      }
+      grid.at(i, j) = h - datum_m;
+    }
+  }
+}
+
+const char* resampling_name(ElevationResampling how) {
+  return how == ElevationResampling::Bilinear ? "bilinear" : "conservative";
+}
+
+}  // namespace
+
+std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
+                                                  const LocalGeodeticFrame& frame,
+                                                  const MapBounds& bounds, double spacing_m) {
+  const Refusal refuse(request);
+  register_drivers();
+  const QuietGdal quiet;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
+  const std::unique_ptr<GDALDataset, DatasetCloser> ds(GDALDataset::FromHandle(
+      GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+  if (!ds) refuse("GDAL cannot open it as a raster" + QuietGdal::last());
+  if (ds->GetRasterCount() < 1) refuse("has no raster band");
+  const PixelMapping mapping(*ds, frame, refuse);
+  HeightGrid grid(bounds, spacing_m);
+  const NodePixels nodes(mapping, grid, refuse);
+  Window window = read_window(*ds, nodes, mapping, refuse);
+  if (request.voids == ElevationVoids::FillFromRim) {
+    fill_voids(window, refuse);
+  } else {
+    refuse_voids(window, mapping, refuse);
+  }
+  resample(grid, window, nodes, request.resampling, frame.origin().altitude_m);
+  grid.rebuild_summary();
+  const std::string description = request.file.filename().string() + " (" +
+                                  ds->GetDriver()->GetDescription() + ", " +
+                                  resampling_name(request.resampling) + " resampling)";
+  return std::make_shared<const GridTerrain>(std::move(grid), description);
+}
+
+}  // namespace uavplan
