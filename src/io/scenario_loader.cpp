@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/io/airspace_file.hpp"
 #include "uavplan/io/elevation_raster.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/map/analytic_terrain.hpp"
@@ -497,9 +498,78 @@ void read_elevation(const Reader& r, const YAML::Node& n, const std::string& pat
   }
 }
 
-MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path) {
+/// Lowest and highest ground under a footprint's bounding box, sampled at the grid's
+/// resolution (used to turn heights above ground into heights above the datum).
+std::pair<double, double> ground_range(const MapSpec& spec, const MapBounds& box) {
+  const AnalyticTerrain analytic(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);
+  const TerrainSource& ground = spec.elevation ? static_cast<const TerrainSource&>(*spec.elevation) : analytic;
+  const double x0 = std::max(box.x_min_m, spec.bounds.x_min_m), x1 = std::min(box.x_max_m, spec.bounds.x_max_m);
+  const double y0 = std::max(box.y_min_m, spec.bounds.y_min_m), y1 = std::min(box.y_max_m, spec.bounds.y_max_m);
+  const double step = spec.resolution_m;
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (double y = y0;; y = std::min(y + step, y1)) {
+    for (double x = x0;; x = std::min(x + step, x1)) {
+      const double h = ground.height_m(x, y);
+      low = std::min(low, h);
+      high = std::max(high, h);
+      if (x >= x1) break;
+    }
+    if (y >= y1) break;
+  }
+  return {low, high};
+}
+
+bool overlaps(const MapBounds& a, const MapBounds& b) {
+  return a.x_min_m <= b.x_max_m && b.x_min_m <= a.x_max_m && a.y_min_m <= b.y_max_m && b.y_min_m <= a.y_max_m;
+}
+
+/// The zones of an airspace file that reach the flight area, in the local frame. A lower
+/// limit above ground becomes a floor above the lowest ground under the zone and an upper
+/// one a ceiling above the highest, so the zone only grows.
+std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n, const std::string& path,
+                                           const MapSpec& spec, std::vector<std::string>& notes,
+                                           std::vector<std::filesystem::path>& files) {
+  r.expect_map(n, path, {"file"});
+  if (!r.frame()) r.fail(path, "an airspace file needs geo_origin, which places the map on the Earth");
+  const std::filesystem::path file = r.file_path(n, path, "file");
+  files.push_back(file);
+  const double datum = r.frame()->origin().altitude_m;
+  std::vector<NoFlyZone> zones;
+  for (const AirspaceFeature& f : read_airspace_file(file)) {
+    NoFlyZone z;
+    z.name = f.name;
+    z.shape = NoFlyZone::Shape::Polygon;
+    for (const auto& v : f.ring_lat_lon_deg) z.polygon.push_back(r.local_of(v[0], v[1], join(path, "file")));
+    const std::string where = "'" + file.filename().string() + "' " + f.field + " '" + f.name + "'";
+    if (!overlaps(z.footprint_bounds(), spec.bounds)) {
+      notes.push_back("airspace " + where + " lies outside the flight area: skipped");
+      continue;
+    }
+    const bool agl = (f.lower && f.lower->reference == AirspaceLimit::Reference::Agl) ||
+                     (f.upper && f.upper->reference == AirspaceLimit::Reference::Agl);
+    const auto [low, high] = agl ? ground_range(spec, z.footprint_bounds()) : std::pair{0.0, 0.0};
+    const auto datum_height = [&](const AirspaceLimit& l, double ground) {
+      return l.reference == AirspaceLimit::Reference::Agl ? ground + l.value_m : l.value_m - datum;
+    };
+    if (f.lower) z.floor_m = datum_height(*f.lower, low);
+    if (f.upper) z.ceiling_m = datum_height(*f.upper, high);
+    if (!(z.floor_m < z.ceiling_m)) {
+      notes.push_back("airspace " + where + " has no height left above the ground: skipped");
+      continue;
+    }
+    if (f.holes_ignored > 0) {
+      notes.push_back("airspace " + where + ": " + std::to_string(f.holes_ignored) +
+                      " inner ring(s) ignored, the zone is treated as solid");
+    }
+    zones.push_back(std::move(z));
+  }
+  return zones;
+}
+
+MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, std::vector<std::string>& notes,
+                 std::vector<std::filesystem::path>& files) {
   r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain",
-                         "peaks", "threats", "buildings", "no_fly_zones"});
+                         "peaks", "threats", "buildings", "no_fly_zones", "airspace"});
   MapSpec spec;
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
@@ -547,6 +617,16 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path) 
       const std::size_t i = spec.no_fly_zones.size();
       spec.no_fly_zones.push_back(
           read_no_fly_zone(r, item, indexed(p, i), "no-fly zone " + std::to_string(i)));
+    }
+  }
+  if (Reader::has(n, "airspace")) {
+    const std::string p = join(path, "airspace");
+    const std::vector<YAML::Node> items = r.list(n["airspace"], p, max_list_items);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      for (NoFlyZone& z : read_airspace_zones(r, items[i], indexed(p, i), spec, notes, files)) {
+        if (spec.no_fly_zones.size() >= max_list_items * 10) r.fail(p, "too many airspace zones (limit 100000)");
+        spec.no_fly_zones.push_back(std::move(z));
+      }
     }
   }
   return spec;
@@ -691,9 +771,7 @@ GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::strin
   return o;
 }
 
-PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& path,
-                      std::size_t i, const MapBounds& bounds) {
-  r.expect_map(n, path, {"name", "appear_time_s", "detection", "threat", "no_fly_zone"});
+PopUpEvent read_event_timing(const Reader& r, const YAML::Node& n, const std::string& path, std::size_t i) {
   PopUpEvent e;
   e.name = r.text_or(n, path, "name", "event " + std::to_string(i));
   e.appear_time_s =
@@ -706,6 +784,12 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
   } else {
     r.fail(join(path, "detection"), "must be sensor or broadcast, got '" + detection + "'");
   }
+  return e;
+}
+
+PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& path,
+                      std::size_t i, const MapBounds& bounds) {
+  PopUpEvent e = read_event_timing(r, n, path, i);
   const bool threat = Reader::has(n, "threat");
   const bool zone = Reader::has(n, "no_fly_zone");
   if (threat == zone) r.fail(path, "give exactly one of threat or no_fly_zone");
@@ -842,7 +926,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
     if (!s.file_base_dir.is_absolute()) s.file_base_dir = base_dir / s.file_base_dir;
     r.set_base_dir(s.file_base_dir);
   }
-  s.map = read_map(r, r.required(root, "", "map"), "map");
+  s.map = read_map(r, r.required(root, "", "map"), "map", s.notes, s.external_files);
   if (s.map.elevation) s.external_files.push_back(s.map.elevation_file);
   if (Reader::has(root, "vehicle")) s.vehicle = read_vehicle(r, root["vehicle"], "vehicle");
   if (Reader::has(root, "cost")) s.cost = read_cost(r, root["cost"], "cost");
@@ -851,7 +935,23 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
   if (Reader::has(root, "events")) {
     for (const YAML::Node& item : r.list(root["events"], "events", max_list_items)) {
       const std::size_t i = s.events.size();
-      s.events.push_back(read_event(r, item, indexed("events", i), i, s.map.bounds));
+      const std::string path = indexed("events", s.events.size());
+      if (!Reader::has(item, "airspace_file")) {
+        s.events.push_back(read_event(r, item, path, s.events.size(), s.map.bounds));
+        continue;
+      }
+      // A zone file published in flight: one event per zone, all at the same moment.
+      r.expect_map(item, path, {"name", "appear_time_s", "detection", "airspace_file"});
+      const PopUpEvent timing = read_event_timing(r, item, path, s.events.size());
+      YAML::Node file_item;
+      file_item["file"] = item["airspace_file"];
+      for (NoFlyZone& z : read_airspace_zones(r, file_item, path, s.map, s.notes, s.external_files)) {
+        PopUpEvent e = timing;
+        e.name = timing.name + ": " + z.name;
+        e.no_fly_zone = std::move(z);
+        if (s.events.size() >= max_list_items) r.fail("events", "too many events (limit 10000)");
+        s.events.push_back(std::move(e));
+      }
     }
   }
   check_consistency(r, s);

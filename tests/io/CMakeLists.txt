@@ -11,3 +11,8 @@ uavplan_add_test(uavplan_io_tests
   atomic_file_test.cpp
   scenario_loader_test.cpp
   trajectory_csv_test.cpp)
+
+# Real ground (issue 9): elevation rasters through GDAL, geographic scenarios, airspace.
+uavplan_add_test(uavplan_real_ground_tests
+  elevation_raster_test.cpp)
+target_link_libraries(uavplan_real_ground_tests PRIVATE GDAL::GDAL ${GeographicLib_LIBRARIES})

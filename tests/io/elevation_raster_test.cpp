@@ -1,0 +1,350 @@
+// Elevation rasters through GDAL (issue 9). Heights are checked against the test's own
+// reader of the SRTM tile (big-endian int16, row 0 north, 1/1200 degree spacing, per
+// ../shared/data/SOURCES.md) and against rasters the tests write themselves.
+#include <GeographicLib/UTMUPS.hpp>
+#include <gdal_priv.h>
+#include <gdal_utils.h>
+#include <ogr_spatialref.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/io/elevation_raster.hpp"
+#include "uavplan/io/local_geodetic_frame.hpp"
+
+namespace fs = std::filesystem;
+using namespace uavplan;
+
+namespace {
+
+const fs::path shared_dem = fs::path(UAVPLAN_SHARED_DATA_DIR) / "dem";
+
+/// The test's own SRTM reader: sample (row, column) of a 1201 x 1201 tile.
+class SrtmTile {
+ public:
+  SrtmTile(const fs::path& file, double south_deg, double west_deg) : south_(south_deg), west_(west_deg) {
+    std::ifstream in(file, std::ios::binary);
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.size() != 1201u * 1201u * 2u) throw std::runtime_error("unexpected tile size");
+    samples_.resize(1201u * 1201u);
+    for (std::size_t k = 0; k < samples_.size(); ++k) {
+      samples_[k] = static_cast<std::int16_t>((bytes[2 * k] << 8) | bytes[2 * k + 1]);
+    }
+  }
+  double at(int row, int column) const { return samples_[std::size_t(row) * 1201 + std::size_t(column)]; }
+  /// The four samples around a position; their maximum bounds the tile's bilinear surface.
+  double highest_around(double lat, double lon) const {
+    const double r = (south_ + 1.0 - lat) * 1200.0, c = (lon - west_) * 1200.0;
+    const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
+    return std::max({at(r0, c0), at(r0 + 1, c0), at(r0, c0 + 1), at(r0 + 1, c0 + 1)});
+  }
+  double bilinear(double lat, double lon) const {
+    const double r = (south_ + 1.0 - lat) * 1200.0, c = (lon - west_) * 1200.0;
+    const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
+    const double fr = r - r0, fc = c - c0;
+    return (at(r0, c0) * (1 - fc) + at(r0, c0 + 1) * fc) * (1 - fr) +
+           (at(r0 + 1, c0) * (1 - fc) + at(r0 + 1, c0 + 1) * fc) * fr;
+  }
+
+ private:
+  double south_, west_;
+  std::vector<std::int16_t> samples_;
+};
+
+class TempDir {
+ public:
+  TempDir() : path_(fs::temp_directory_path() / ("uavplan-dem-" + std::to_string(::getpid()) + "-" +
+                                                 std::to_string(counter()++))) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  static int& counter() {
+    static int n = 0;
+    return n;
+  }
+  fs::path path_;
+};
+
+struct RasterSpec {
+  int width = 0, height = 0;
+  std::array<double, 6> geotransform{};
+  int epsg = 4326;
+  std::optional<double> nodata;
+  std::string unit;
+};
+
+/// Writes a one-band Float32 GeoTIFF with heights from f(column, row).
+template <class F>
+void write_geotiff(const fs::path& file, const RasterSpec& spec, F&& f) {
+  GDALAllRegister();
+  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+  ASSERT_NE(driver, nullptr);
+  GDALDataset* ds = driver->Create(file.c_str(), spec.width, spec.height, 1, GDT_Float32, nullptr);
+  ASSERT_NE(ds, nullptr);
+  std::array<double, 6> gt = spec.geotransform;
+  ds->SetGeoTransform(gt.data());
+  OGRSpatialReference crs;
+  crs.importFromEPSG(spec.epsg);
+  ds->SetSpatialRef(&crs);
+  GDALRasterBand* band = ds->GetRasterBand(1);
+  if (spec.nodata) band->SetNoDataValue(*spec.nodata);
+  if (!spec.unit.empty()) band->SetUnitType(spec.unit.c_str());
+  std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height));
+  for (int r = 0; r < spec.height; ++r)
+    for (int c = 0; c < spec.width; ++c) values[std::size_t(r) * spec.width + c] = float(f(c, r));
+  ASSERT_EQ(band->RasterIO(GF_Write, 0, 0, spec.width, spec.height, values.data(), spec.width, spec.height,
+                           GDT_Float32, 0, 0, nullptr),
+            CE_None);
+  GDALClose(ds);
+}
+
+ElevationRequest request_for(const fs::path& file, ElevationResampling how = ElevationResampling::Bilinear) {
+  ElevationRequest r;
+  r.file = file;
+  r.resampling = how;
+  r.scenario_file = "test.yaml";
+  return r;
+}
+
+MapBounds square(double half_m) { return {-half_m, half_m, -half_m, half_m}; }
+
+}  // namespace
+
+TEST(ElevationRaster, ReferenceElevationsReadBackAtTheirCoordinates) {
+  struct Reference {
+    const char* tile;
+    double south, west, lat, lon, metres;
+    int row, column;
+  };
+  // ../shared/data/SOURCES.md, "Reference values I read directly from the grid".
+  const Reference refs[] = {{"N00E010.hgt", 0, 10, 0.5, 10.5, 651, 600, 600},
+                            {"N00E010.hgt", 0, 10, 0.9, 10.2, 319, 120, 240},
+                            {"N57E011.hgt", 57, 11, 57.7, 11.9, 13, 360, 1080}};
+  for (const Reference& ref : refs) {
+    SCOPED_TRACE(ref.tile + std::string(" ") + std::to_string(ref.lat));
+    const SrtmTile tile(shared_dem / ref.tile, ref.south, ref.west);
+    ASSERT_EQ(tile.at(ref.row, ref.column), ref.metres) << "the test's own reader disagrees with SOURCES.md";
+    const LocalGeodeticFrame frame(GeoOrigin{ref.lat, ref.lon, 0.0});
+    // A node on the reference point (1800 m = 60 cells of 30 m): bilinear gives the sample.
+    const auto on_node = load_elevation(request_for(shared_dem / ref.tile), frame, square(1800), 30.0);
+    EXPECT_NEAR(on_node->height_m(0.0, 0.0), ref.metres, 0.5);
+    // Off the nodes the map blends its neighbours: within the range of the 3 x 3 samples
+    // around the reference (the resampling tolerance).
+    double low = 1e9, high = -1e9;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        low = std::min(low, tile.at(ref.row + dr, ref.column + dc));
+        high = std::max(high, tile.at(ref.row + dr, ref.column + dc));
+      }
+    const auto off_node = load_elevation(request_for(shared_dem / ref.tile), frame, square(2000), 70.0);
+    EXPECT_GE(off_node->height_m(0.0, 0.0), low - 1e-3);
+    EXPECT_LE(off_node->height_m(0.0, 0.0), high + 1e-3);
+  }
+}
+
+TEST(ElevationRaster, BilinearMatchesTheTilesOwnSurfaceBetweenNodes) {
+  const SrtmTile tile(shared_dem / "N00E010.hgt", 0, 10);
+  const LocalGeodeticFrame frame(GeoOrigin{0.55, 10.3, 0.0});
+  // A grid much finer than the tile: the map's bilinear blend of the tile's bilinear
+  // surface stays within the surface's change over one 10 m cell.
+  const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt"), frame, square(1500), 10.0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1400.0, 1400.0);
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double x = u(rng), y = u(rng);
+    const GeodeticPoint g = frame.to_geodetic(Vec3(x, y, 0.0));
+    worst = std::max(worst, std::abs(terrain->height_m(x, y) - tile.bilinear(g.latitude_deg, g.longitude_deg)));
+  }
+  EXPECT_LT(worst, 3.0);
+  EXPECT_GT(worst, 0.0);  // the test did compare heights that vary
+}
+
+TEST(ElevationRaster, ConservativeResamplingIsNeverBelowTheRawSamples) {
+  const SrtmTile tile(shared_dem / "N00E010.hgt", 0, 10);
+  const LocalGeodeticFrame frame(GeoOrigin{0.42, 10.6, 0.0});
+  for (double spacing : {30.0, 90.0, 250.0}) {
+    SCOPED_TRACE(spacing);
+    const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt", ElevationResampling::Conservative),
+                                        frame, square(6000), spacing);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-5900.0, 5900.0);
+    double worst_excess = 1e9, largest_lift = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+      const double x = u(rng), y = u(rng);
+      const GeodeticPoint g = frame.to_geodetic(Vec3(x, y, 0.0));
+      const double raw = tile.highest_around(g.latitude_deg, g.longitude_deg);
+      worst_excess = std::min(worst_excess, terrain->height_m(x, y) - raw);
+      largest_lift = std::max(largest_lift, terrain->height_m(x, y) - raw);
+    }
+    EXPECT_GE(worst_excess, 0.0) << "the planning ground dips below a raw sample";
+    EXPECT_GT(largest_lift, 0.0);
+  }
+}
+
+TEST(ElevationRaster, AnotherProjectionIsTransformed) {
+  // A UTM zone 32N raster (EPSG:32632) whose height is a plane in easting and northing:
+  // the map must give that plane at every node's own UTM coordinates.
+  TempDir dir;
+  const fs::path file = dir.path() / "utm.tif";
+  const double e0 = 500000.0, n0 = 80000.0, pixel = 50.0;
+  const auto plane = [](double e, double n) { return 200.0 + 0.004 * (e - 520000.0) - 0.003 * (n - 60000.0); };
+  RasterSpec spec{800, 800, {e0, pixel, 0.0, n0, 0.0, -pixel}, 32632, std::nullopt, "metre"};
+  write_geotiff(file, spec, [&](int c, int r) { return plane(e0 + (c + 0.5) * pixel, n0 - (r + 0.5) * pixel); });
+  const LocalGeodeticFrame frame(GeoOrigin{0.55, 9.2, 0.0});  // inside the raster, zone 32
+  const auto terrain = load_elevation(request_for(file), frame, square(5000), 100.0);
+  const HeightGrid& grid = terrain->grid();
+  double worst = 0.0;
+  for (std::size_t j = 0; j < grid.rows(); j += 7) {
+    for (std::size_t i = 0; i < grid.columns(); i += 7) {
+      const GeodeticPoint g = frame.to_geodetic(Vec3(grid.node_x_m(i), grid.node_y_m(j), 0.0));
+      int zone = 0;
+      bool north = true;
+      double e = 0.0, n = 0.0;
+      GeographicLib::UTMUPS::Forward(g.latitude_deg, g.longitude_deg, zone, north, e, n, 32);
+      worst = std::max(worst, std::abs(grid.at(i, j) - plane(e, n)));
+    }
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(ElevationRaster, FeetAndTheOriginAltitudeAreApplied) {
+  TempDir dir;
+  const fs::path file = dir.path() / "feet.tif";
+  RasterSpec spec{200, 200, {10.0, 0.001, 0.0, 1.0, 0.0, -0.001}, 4326, std::nullopt, "ft"};
+  write_geotiff(file, spec, [](int, int) { return 1000.0; });
+  const LocalGeodeticFrame frame(GeoOrigin{0.9, 10.1, 100.0});
+  const auto terrain = load_elevation(request_for(file), frame, square(2000), 100.0);
+  EXPECT_NEAR(terrain->height_m(0.0, 0.0), 304.8 - 100.0, 1e-3);
+}
+
+TEST(ElevationRaster, VoidsAreRefusedWithTheirPlaceOrFilledFromTheirRim) {
+  TempDir dir;
+  const fs::path file = dir.path() / "voids.tif";
+  // 0.001-degree pixels from (10 E, 1 N); a 3 x 3 void at columns 100-102, rows 100-102
+  // (about 0.8995 N, 10.1005 E) inside a ring of 500 m, elsewhere 100 m.
+  RasterSpec spec{200, 200, {10.0, 0.001, 0.0, 1.0, 0.0, -0.001}, 4326, -32768.0, ""};
+  write_geotiff(file, spec, [](int c, int r) {
+    if (c >= 100 && c <= 102 && r >= 100 && r <= 102) return -32768.0;
+    if (c >= 99 && c <= 103 && r >= 99 && r <= 103) return 500.0;
+    return 100.0;
+  });
+  const LocalGeodeticFrame frame(GeoOrigin{0.8985, 10.1015, 0.0});
+  try {
+    load_elevation(request_for(file), frame, square(3000), 50.0);
+    FAIL() << "a raster with voids under the area was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.yaml");
+    EXPECT_EQ(e.field(), "map.elevation.file");
+    EXPECT_NE(e.reason().find("voids.tif"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("9 void (nodata) samples"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("latitude 0.8995"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("longitude 10.1005"), std::string::npos) << e.what();
+  }
+  ElevationRequest fill = request_for(file);
+  fill.voids = ElevationVoids::FillFromRim;
+  const auto terrain = load_elevation(fill, frame, square(3000), 50.0);
+  const Vec3 centre = frame.to_local(GeodeticPoint{0.8985 + 0.001, 10.1015 - 0.001, 0.0});
+  EXPECT_NEAR(terrain->height_m(centre.x(), centre.y()), 500.0, 1e-3);
+  EXPECT_NEAR(terrain->height_m(2500.0, 2500.0), 100.0, 1e-3);
+}
+
+TEST(ElevationRaster, AVrtMosaicOfTwoTilesReadsAsTheWholeTile) {
+  // The tile cut in two GeoTIFFs (west and east of 10.5 E) and joined again by a VRT: an
+  // area across the seam must read exactly as from the tile itself.
+  GDALAllRegister();
+  TempDir dir;
+  const std::string hgt = (shared_dem / "N00E010.hgt").string();
+  const auto cut = [&](const fs::path& out, const char* x0, const char* width) {
+    const char* argv[] = {"-srcwin", x0, "0", width, "1201", nullptr};
+    GDALTranslateOptions* options = GDALTranslateOptionsNew(const_cast<char**>(argv), nullptr);
+    GDALDatasetH src = GDALOpen(hgt.c_str(), GA_ReadOnly);
+    ASSERT_NE(src, nullptr);
+    GDALDatasetH dst = GDALTranslate(out.c_str(), src, options, nullptr);
+    ASSERT_NE(dst, nullptr);
+    GDALClose(dst);
+    GDALClose(src);
+    GDALTranslateOptionsFree(options);
+  };
+  cut(dir.path() / "west.tif", "0", "600");
+  cut(dir.path() / "east.tif", "600", "601");
+  const std::string parts[] = {(dir.path() / "west.tif").string(), (dir.path() / "east.tif").string()};
+  const char* names[] = {parts[0].c_str(), parts[1].c_str()};
+  const fs::path vrt = dir.path() / "mosaic.vrt";
+  GDALDatasetH mosaic = GDALBuildVRT(vrt.c_str(), 2, nullptr, names, nullptr, nullptr);
+  ASSERT_NE(mosaic, nullptr);
+  GDALClose(mosaic);
+
+  const LocalGeodeticFrame frame(GeoOrigin{0.6, 10.5, 0.0});
+  for (ElevationResampling how : {ElevationResampling::Bilinear, ElevationResampling::Conservative}) {
+    const auto from_tile = load_elevation(request_for(shared_dem / "N00E010.hgt", how), frame, square(4000), 90.0);
+    const auto from_vrt = load_elevation(request_for(vrt, how), frame, square(4000), 90.0);
+    const HeightGrid& a = from_tile->grid();
+    const HeightGrid& b = from_vrt->grid();
+    ASSERT_EQ(a.columns(), b.columns());
+    ASSERT_EQ(a.rows(), b.rows());
+    double worst = 0.0;
+    for (std::size_t j = 0; j < a.rows(); ++j)
+      for (std::size_t i = 0; i < a.columns(); ++i) worst = std::max(worst, std::abs(a.at(i, j) - b.at(i, j)));
+    EXPECT_EQ(worst, 0.0);
+  }
+}
+
+TEST(ElevationRaster, RefusesWhatItCannotUseNamingTheFileAndReason) {
+  const LocalGeodeticFrame frame(GeoOrigin{0.5, 10.5, 0.0});
+  const auto reason_of = [&](const ElevationRequest& r, const MapBounds& b) -> std::string {
+    try {
+      load_elevation(r, frame, b, 100.0);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "map.elevation.file");
+      EXPECT_NE(e.reason().find(r.file.filename().string()), std::string::npos) << e.what();
+      return e.reason();
+    }
+    ADD_FAILURE() << "accepted " << r.file;
+    return {};
+  };
+  EXPECT_NE(reason_of(request_for("/nonexistent/dem.tif"), square(1000)).find("missing"), std::string::npos);
+  EXPECT_NE(reason_of(request_for(shared_dem / "N00E010.hgt"), square(60000)).find("beyond the raster"),
+            std::string::npos);
+  TempDir dir;
+  const fs::path junk = dir.path() / "junk.tif";
+  std::ofstream(junk) << "not a raster";
+  EXPECT_NE(reason_of(request_for(junk), square(1000)).find("GDAL cannot open it"), std::string::npos);
+  const fs::path no_crs = dir.path() / "nocrs.tif";
+  {
+    GDALAllRegister();
+    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(no_crs.c_str(), 10, 10, 1,
+                                                                              GDT_Float32, nullptr);
+    ASSERT_NE(ds, nullptr);
+    GDALClose(ds);
+  }
+  const std::string why = reason_of(request_for(no_crs), square(1000));
+  EXPECT_TRUE(why.find("geotransform") != std::string::npos || why.find("coordinate reference") != std::string::npos)
+      << why;
+}
+
+TEST(GeodeticFrame, Wgs84ToLocalAndBackIsBelowAMillimetre) {
+  const LocalGeodeticFrame frame(GeoOrigin{0.545, 10.275, 0.0});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-0.5, 0.5);
+  double worst_m = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    const GeodeticPoint g{0.545 + d(rng), 10.275 + d(rng), 300.0 + 100 * d(rng)};
+    const GeodeticPoint back = frame.to_geodetic(frame.to_local(g));
+    const double north_m = (back.latitude_deg - g.latitude_deg) * 110574.0;
+    const double east_m = (back.longitude_deg - g.longitude_deg) * 111320.0;
+    worst_m = std::max({worst_m, std::hypot(north_m, east_m), std::abs(back.altitude_m - g.altitude_m)});
+  }
+  EXPECT_LT(worst_m, 1e-3);
+}
