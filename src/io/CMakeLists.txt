@@ -1,4 +1,5 @@
 target_sources(uavplan PRIVATE
+  airspace_file.cpp
   atomic_file.cpp
   geodetic_csv_export.cpp
   geojson_export.cpp

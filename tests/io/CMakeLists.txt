@@ -6,8 +6,9 @@ uavplan_add_test(uavplan_export_tests
   geotiff_map_export_test.cpp)
 target_link_libraries(uavplan_export_tests PRIVATE GDAL::GDAL)
 
-# Scenario loader, trajectory CSV and atomic writer (issue 2).
+# Scenario loader, trajectory CSV, atomic writer (issue 2) and airspace files.
 uavplan_add_test(uavplan_io_tests
+  airspace_file_test.cpp
   atomic_file_test.cpp
   scenario_loader_test.cpp
   trajectory_csv_test.cpp)
