@@ -9,10 +9,10 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <nlohmann/json.hpp>
-#include <numeric>
 #include <sstream>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "uavplan/core/input_error.hpp"
 
@@ -29,7 +29,7 @@ constexpr std::size_t max_features = 100'000;
 // The self-intersection test is quadratic in the worst case.
 constexpr std::size_t max_ring_vertices = 10'000;
 constexpr std::uintmax_t max_file_bytes = 64u << 20;
-// Far above any airspace (the highest ED-269 zones stop at FL660, about 20 km).
+// Far above any airspace: 100 km is where space begins.
 constexpr double max_abs_limit_m = 1.0e5;
 constexpr double metres_per_foot = 0.3048;
 
@@ -135,28 +135,43 @@ std::string describe_edge(const std::vector<LonLat>& ring, std::size_t i) {
          format_number(b[1]) + ", lon " + format_number(b[0]) + ")";
 }
 
-/// Edges i < j of an n-vertex ring that meet, or nullopt. Edges are swept in order of
-/// their western end so that a real ring compares each edge with its few neighbours in
-/// longitude, not with all others.
-std::optional<std::pair<std::size_t, std::size_t>> crossing_edges(const std::vector<LonLat>& ring) {
+/// An edge's bounding box; edge i runs from vertex i to vertex i + 1 (mod n).
+struct EdgeBox {
+  double west, east, south, north;
+  std::size_t i;
+};
+
+std::vector<EdgeBox> edge_boxes(const std::vector<LonLat>& ring) {
+  std::vector<EdgeBox> boxes;
+  boxes.reserve(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const LonLat &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    boxes.push_back({std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
+                     std::max(a[1], b[1]), i});
+  }
+  std::sort(boxes.begin(), boxes.end(),
+            [](const EdgeBox& l, const EdgeBox& r) { return l.west < r.west; });
+  return boxes;
+}
+
+bool edges_meet(const std::vector<LonLat>& ring, std::size_t i, std::size_t j) {
   const std::size_t n = ring.size();
-  auto west = [&](std::size_t i) { return std::min(ring[i][0], ring[(i + 1) % n][0]); };
-  auto east = [&](std::size_t i) { return std::max(ring[i][0], ring[(i + 1) % n][0]); };
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return west(a) < west(b); });
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t b = a + 1; b < n && west(order[b]) <= east(order[a]); ++b) {
-      const std::size_t i = std::min(order[a], order[b]);
-      const std::size_t j = std::max(order[a], order[b]);
-      const LonLat &p1 = ring[i], &p2 = ring[(i + 1) % n], &q1 = ring[j], &q2 = ring[(j + 1) % n];
-      const bool adjacent_after = j == i + 1;           // share p2 == q1
-      const bool adjacent_wrap = i == 0 && j == n - 1;  // share p1 == q2
-      const bool meet = adjacent_after  ? folds_back(p1, p2, q2)
-                        : adjacent_wrap ? folds_back(q1, p1, p2)
-                                        : segments_meet(p1, p2, q1, q2);
-      if (meet) return std::pair{i, j};
+  const LonLat &p1 = ring[i], &p2 = ring[(i + 1) % n], &q1 = ring[j], &q2 = ring[(j + 1) % n];
+  if (j == i + 1) return folds_back(p1, p2, q2);            // they share p2 == q1
+  if (i == 0 && j == n - 1) return folds_back(q1, p1, p2);  // they share p1 == q2
+  return segments_meet(p1, p2, q1, q2);
+}
+
+/// Edges i < j of the ring that meet, or nullopt. Edges are swept in order of their
+/// western end and compared only when their boxes overlap, so a real ring compares each
+/// edge with its few neighbours, not with all others.
+std::optional<std::pair<std::size_t, std::size_t>> crossing_edges(const std::vector<LonLat>& ring) {
+  const std::vector<EdgeBox> boxes = edge_boxes(ring);
+  for (auto a = boxes.begin(); a != boxes.end(); ++a) {
+    for (auto b = a + 1; b != boxes.end() && b->west <= a->east; ++b) {
+      if (b->south > a->north || b->north < a->south) continue;
+      const std::size_t i = std::min(a->i, b->i), j = std::max(a->i, b->i);
+      if (edges_meet(ring, i, j)) return std::pair{i, j};
     }
   }
   return std::nullopt;

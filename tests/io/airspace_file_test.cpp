@@ -260,6 +260,12 @@ TEST(AirspaceFile, RefusesSelfIntersectingRing) {
   expect_geojson_refused(collection(feature_json("Square", polygon(square)) + "," +
                                     feature_json("Bowtie", polygon(bow_tie))),
                          "features[1].geometry.coordinates[0]", "Bowtie", "crosses itself");
+  // A figure eight whose loops only touch at one vertex is refused too.
+  const std::string eight =
+      "[[24.0, 60.0], [24.2, 60.0], [24.1, 60.1], [24.2, 60.2], [24.0, 60.2], [24.1, 60.1], [24.0, "
+      "60.0]]";
+  expect_geojson_refused(collection(feature_json("Eight", polygon(eight))),
+                         "features[0].geometry.coordinates[0]", "Eight", "crosses itself");
 }
 
 TEST(AirspaceFile, RefusesRingThatFoldsBackOnItself) {
