@@ -1,4 +1,5 @@
 target_sources(uavplan PRIVATE
+  airspace_file.cpp
   atomic_file.cpp
   elevation_raster.cpp
   geodetic_csv_export.cpp
