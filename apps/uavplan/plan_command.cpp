@@ -65,6 +65,7 @@ void print_summary(const Scenario& scenario, const GlobalPlanner& planner,
   std::ostringstream out;
   char line[320];
   out << "scenario  " << scenario.name << "  (" << scenario.source << ")\n";
+  for (const std::string& note : scenario.notes) out << "note      " << note << '\n';
   std::snprintf(line, sizeof line, "problem   start (%.0f, %.0f, %.0f) -> goal (%.0f, %.0f, %.0f), l_max %.2f km\n",
                 problem.start.x(), problem.start.y(), problem.start.z(), problem.goal.x(),
                 problem.goal.y(), problem.goal.z(), problem.max_range_m / 1000.0);

@@ -41,6 +41,7 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
   std::ostringstream out;
   char line[256];
   out << "scenario  " << scenario.name << "  (" << scenario.source << ")\n";
+  for (const std::string& note : scenario.notes) out << "note      " << note << '\n';
   out << "methods   global " << run.global_planner << ", local " << run.local_replanner << ", seed "
       << run.seed << "\n";
   const auto& g = run.global;

@@ -93,6 +93,10 @@ void run_validate(const std::string& argument) {
   out << "terrain:           ground " << fixed(lowest) << " to " << fixed(highest)
       << " m; highest equivalent height (eq. 12, with threats and buildings) "
       << fixed(equivalent) << " m\n";
+  if (s.map.elevation) {
+    out << "elevation:         " << s.map.elevation->description() << ", heights above mean sea level"
+        << (s.origin && s.origin->altitude_m != 0.0 ? " less the origin's altitude" : "") << '\n';
+  }
   out << "layers:            base terrain " << (s.map.base_terrain ? "yes" : "no") << ", "
       << s.map.peaks.size() << " peaks, " << s.map.threats.size() << " threats, "
       << s.map.buildings.size() << " buildings, " << s.map.no_fly_zones.size()
@@ -136,6 +140,7 @@ void run_validate(const std::string& argument) {
   }
   out << "seed:              " << s.seed << '\n';
   print_events(out, s);
+  for (const std::string& note : s.notes) out << "note:              " << note << '\n';
   out << "scenario OK\n";
 }
 

@@ -934,7 +934,6 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
   s.goal = resolve_position(read_position(r, r.required(root, "", "goal"), "goal"), s.map);
   if (Reader::has(root, "events")) {
     for (const YAML::Node& item : r.list(root["events"], "events", max_list_items)) {
-      const std::size_t i = s.events.size();
       const std::string path = indexed("events", s.events.size());
       if (!Reader::has(item, "airspace_file")) {
         s.events.push_back(read_event(r, item, path, s.events.size(), s.map.bounds));
