@@ -4,6 +4,14 @@
 # can find_package(uavplan) from an install.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The tests read the benchmark maps, DEM tiles and mission files of the shared data folder,
+# the sibling of this clone (UAVPLAN_SHARED_DATA_DIR in tests/CMakeLists.txt): without it
+# a dozen tests would fail one by one, so say once what is missing instead.
+if [ ! -d ../shared/data ]; then
+  echo "scripts/test.sh: the shared test data directory is missing: expected $(cd .. && pwd)/shared/data" \
+    "(next to this clone; the tests read its voxel3d/, grid2d/ and missions/ files)" >&2
+  exit 1
+fi
 ./scripts/setup.sh
 # ccache (installed by setup) makes rebuilds cheap; CMake reads this variable itself.
 export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
