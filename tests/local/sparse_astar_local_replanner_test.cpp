@@ -25,16 +25,16 @@ void expect_feasible_join(const LocalProblem& p, const LocalResult& r) {
 }
 
 TEST(SparseAStarLocalReplanner, SuccessMeansTheValidatorAgrees) {
+  // Both worlds leave a way over (the ridge) or round (the tower) within the range: the
+  // baseline must find it, and the validator must accept what it found.
   for (const MapSpec& spec : {test::ridge_world(), test::tower_world()}) {
     const LocalWorld w(spec, test::ceiling_1000());
     const LocalProblem p = w.problem();
     SparseAStarLocalReplanner astar;
     const LocalResult r = astar.replan(p);
-    if (r.status == LocalStatus::Success) {
-      expect_feasible_join(p, r);
-    } else {
-      EXPECT_FALSE(r.reason.empty());
-    }
+    ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+    EXPECT_TRUE(r.verdict.feasible());
+    expect_feasible_join(p, r);
   }
 }
 
@@ -57,9 +57,10 @@ TEST(SparseAStarLocalReplanner, InvalidProblem) {
   EXPECT_FALSE(r.verdict.feasible());  // no detour is never reported as a feasible one
 }
 
-// DE against the baseline on the same problem: both detours must be feasible, and DE's
-// must not cost more (within 1 %). The costs are recorded as test properties
-// (--gtest_output=json) for docs/local-replanning.md.
+// DE against the baseline on the same problem: both must succeed (each world leaves a way
+// through within the range and the 30 s budget never decides), both detours must be
+// feasible, and DE's must not cost more (within 1 %). The costs are recorded as test
+// properties (--gtest_output=json) for docs/local-replanning.md.
 void compare_on(const char* name, MapSpec spec, CostWeights weights) {
   const LocalWorld w(std::move(spec), test::ceiling_1000(), weights);
   const LocalProblem p = w.problem();
@@ -69,15 +70,21 @@ void compare_on(const char* name, MapSpec spec, CostWeights weights) {
   SparseAStarLocalReplanner astar;
   const LocalResult rd = de.replan(p);
   const LocalResult ra = astar.replan(p);
-  ASSERT_EQ(rd.status, LocalStatus::Success) << name << ": " << rd.reason;
   const std::string n = name;
   ::testing::Test::RecordProperty(n + "_de_cost", std::to_string(rd.cost.total));
   ::testing::Test::RecordProperty(n + "_astar_cost", std::to_string(ra.cost.total));
   ::testing::Test::RecordProperty(n + "_astar_status", std::string(to_string(ra.status)));
-  if (ra.status == LocalStatus::Success) {
-    expect_feasible_join(p, ra);
-    EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total) << name;
+  ASSERT_EQ(rd.status, LocalStatus::Success) << name << ": " << rd.reason;
+  ASSERT_EQ(ra.status, LocalStatus::Success) << name << ": " << ra.reason;
+  {
+    SCOPED_TRACE(n + ", DE");
+    expect_feasible_join(p, rd);
   }
+  {
+    SCOPED_TRACE(n + ", sparse A*");
+    expect_feasible_join(p, ra);
+  }
+  EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total) << name;
 }
 
 TEST(LocalReplannerComparison, RidgeDeMatchesOrBeatsSparseAStar) {
