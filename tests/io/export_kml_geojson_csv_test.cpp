@@ -54,6 +54,14 @@ std::map<std::string, std::unique_ptr<OGRGeometry>> features_by_name(GDALDataset
   return out;
 }
 
+/// The driver the test reads with is registered: a GDAL built without it fails the test
+/// rather than letting a refusal to open anything pass for a refusal of bad XML.
+::testing::AssertionResult driver_registered(const char* driver) {
+  GDALAllRegister();
+  if (GetGDALDriverManager()->GetDriverByName(driver) != nullptr) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "this GDAL has no " << driver << " driver (ogrinfo --formats)";
+}
+
 Vec3 local_of(const LocalGeodeticFrame& frame, const OGRPoint& p) {
   return frame.to_local({p.getY(), p.getX(), p.getZ()});
 }
@@ -64,6 +72,7 @@ class ExportKml : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
   const Mission mission = fixture_mission();
+  ASSERT_TRUE(driver_registered(GetParam()));
   const test::ScratchDirectory dir(std::string("kml_") + GetParam());
   write_kml(dir / "m.kml", mission);
   const Dataset ds = open_vector(dir / "m.kml", GetParam());
@@ -117,9 +126,18 @@ TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
 // Both drivers parse with expat, a strict XML parser: an unescaped '&' is refused, so the
 // test above passing means the export is well-formed XML.
 TEST_P(ExportKml, DriverRefusesMalformedXml) {
+  ASSERT_TRUE(driver_registered(GetParam()));
   std::string kml = format_kml(fixture_mission());
-  kml.replace(kml.find("<name>Start</name>"), 18, "<name>S & T</name>");
   const test::ScratchDirectory dir(std::string("kml_bad_") + GetParam());
+  {
+    std::ofstream out(dir / "good.kml");
+    out << kml;
+  }
+  // The same file before the damage opens: the refusal below is the XML's doing.
+  ASSERT_NE(open_vector(dir / "good.kml", GetParam()), nullptr);
+  const std::size_t start = kml.find("<name>Start</name>");
+  ASSERT_NE(start, std::string::npos);
+  kml.replace(start, 18, "<name>S & T</name>");
   {
     std::ofstream out(dir / "bad.kml");
     out << kml;
