@@ -130,8 +130,7 @@ TEST(CliCheck, WithEventsJudgesAgainstTheMapAfterThePopUps) {
 
 TEST(CliCheck, MissingArgumentsIsAUsageError) {
   const CliRun r = run("check");
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.exit_code, 1);  // never mistaken for an infeasible verdict
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // bad input, never mistaken for an infeasible verdict
 }
 
 TEST(CliCheck, JsonReportIsWritten) {
@@ -154,7 +153,8 @@ TEST(CliCheck, JsonReportIsWritten) {
   // Writing into a missing directory fails without leaving anything behind.
   const CliRun missing = run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " +
                           quoted((dir / "missing" / "x.json").string()));
-  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;  // an output path that cannot be written
+  EXPECT_TRUE(contains(missing.output, (dir / "missing" / "x.json").string())) << missing.output;
   EXPECT_FALSE(fs::exists(dir / "missing"));
   fs::remove_all(dir);
 }
