@@ -93,6 +93,8 @@ TEST(ExportQgcPlan, CoordinatesConvertBackToTheWaypoints) {
   const json plan = json::parse(format_qgc_plan(mission));
   const LocalGeodeticFrame frame(mission.origin);
   const auto& items = plan["mission"]["items"];
+  ASSERT_FALSE(mission.waypoints.points.empty());
+  ASSERT_EQ(items.size(), mission.waypoints.size());
   for (std::size_t i = 0; i < mission.waypoints.size(); ++i) {
     const json& p = items[i]["params"];
     const Vec3 back = frame.to_local({p[4].get<double>(), p[5].get<double>(), p[6].get<double>()});
@@ -246,6 +248,8 @@ std::size_t tab_fields(const std::string& line) {
 TEST(ExportWpl, MatchesTheRealWaypointFilesLayout) {
   const auto real = lines_of(slurp(missions / "qgc_MissionPlanner.waypoints.txt"));
   const auto ours = lines_of(format_wpl(fixture_mission()));
+  ASSERT_FALSE(real.empty()) << "could not read " << (missions / "qgc_MissionPlanner.waypoints.txt");
+  ASSERT_FALSE(ours.empty());
   EXPECT_EQ(ours.front(), real.front());
   EXPECT_EQ(ours.front(), "QGC WPL 110");
   for (std::size_t i = 1; i < real.size(); ++i) EXPECT_EQ(tab_fields(real[i]), 12u);
@@ -255,6 +259,8 @@ TEST(ExportWpl, MatchesTheRealWaypointFilesLayout) {
   // Home at index 0 in frame 0 like the QGC file's, current = 1; waypoints cmd 16.
   const auto real_items = read_wpl(missions / "qgc_MissionPlanner.waypoints.txt");
   const auto items = parse_wpl(format_wpl(fixture_mission()), "ours.waypoints");
+  ASSERT_FALSE(real_items.empty());
+  ASSERT_FALSE(items.empty());
   EXPECT_EQ(items[0].seq, real_items[0].seq);
   EXPECT_EQ(items[0].current, real_items[0].current);
   EXPECT_EQ(items[0].frame, real_items[0].frame);
@@ -270,6 +276,8 @@ TEST(ExportWpl, MatchesTheRealWaypointFilesLayout) {
 TEST(ExportWpl, CoordinatesConvertBackWithinACentimetre) {
   const Mission mission = fixture_mission();
   const auto items = parse_wpl(format_wpl(mission), "ours.waypoints");
+  ASSERT_FALSE(mission.waypoints.points.empty());
+  ASSERT_EQ(items.size(), mission.waypoints.size() + 1);  // home + waypoints
   const LocalGeodeticFrame frame(mission.origin);
   auto local = [&frame](const WplItem& item) {
     return frame.to_local({item.params[4], item.params[5], item.params[6]});
