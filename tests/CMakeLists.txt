@@ -17,6 +17,16 @@ else()
 endif()
 target_compile_options(uavplan_test_pch PRIVATE ${uavplan_test_optimisation})
 
+# Wall-clock bounds in the tests (a time budget honoured within a bound) are multiplied
+# by this: instrumented or unoptimised code runs several times slower, and the machines
+# are shared. Only a bound that is itself the property under test is scaled; where the
+# clock is not what is tested, the tests give budgets that never decide the outcome.
+if(UAVPLAN_SANITIZE)
+  set(uavplan_test_time_scale 10)
+else()
+  set(uavplan_test_time_scale $<IF:$<CONFIG:Debug>,4,1>)
+endif()
+
 # One test executable per component; each folder adds its own with uavplan_add_test.
 function(uavplan_add_test name)
   add_executable(${name} ${ARGN})
@@ -25,7 +35,8 @@ function(uavplan_add_test name)
   target_compile_definitions(${name} PRIVATE
     UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UAVPLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-    UAVPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    UAVPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    UAVPLAN_TEST_TIME_SCALE=${uavplan_test_time_scale})
   target_precompile_headers(${name} REUSE_FROM uavplan_test_pch)
   target_compile_options(${name} PRIVATE ${uavplan_pch_warning_workaround})
   target_compile_options(${name} PRIVATE ${uavplan_test_optimisation})

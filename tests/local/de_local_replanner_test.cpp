@@ -156,10 +156,16 @@ TEST(DeLocalReplanner, TinyBudgetStillAnswersHonestly) {
   const LocalProblem p = w.problem(1e-4);
   DeLocalReplanner de;  // default options: the clock decides
   const LocalResult r = de.replan(p);
-  EXPECT_LT(r.wall_time_s, 0.5);
+  // The 0.1 ms budget is honoured: a bound (scaled for slow builds), not a speed target.
+  EXPECT_LT(r.wall_time_s, 0.5 * UAVPLAN_TEST_TIME_SCALE);
+  // Either outcome is legitimate here, the clock decides; each must be the honest one.
   EXPECT_EQ(r.status == LocalStatus::Success, r.verdict.feasible()) << r.reason;
-  EXPECT_TRUE(r.status == LocalStatus::Success || r.status == LocalStatus::Budget) << r.reason;
-  if (r.status == LocalStatus::Success) expect_valid_join(p, r);
+  ASSERT_TRUE(r.status == LocalStatus::Success || r.status == LocalStatus::Budget) << r.reason;
+  if (r.status == LocalStatus::Success) {
+    expect_valid_join(p, r);
+  } else {
+    EXPECT_FALSE(r.reason.empty());
+  }
 }
 
 TEST(DeLocalReplanner, SameSeedSameDetour) {

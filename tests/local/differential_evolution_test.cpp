@@ -173,7 +173,7 @@ TEST(DifferentialEvolution, StopsOnTimeBudget) {
   const DeResult r = de.minimise(slow);
   EXPECT_EQ(r.stop_reason, DeStopReason::TimeBudget);
   EXPECT_GE(r.wall_time_s, 0.02);
-  EXPECT_LT(r.wall_time_s, 1.0);
+  EXPECT_LT(r.wall_time_s, 1.0 * UAVPLAN_TEST_TIME_SCALE);  // a bound, scaled for slow builds
   EXPECT_TRUE(std::isfinite(r.best_cost));
   EXPECT_NEAR(rastrigin(r.best), r.best_cost, 1e-12);
 }

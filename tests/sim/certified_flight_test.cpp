@@ -97,6 +97,9 @@ TEST(CertifiedFlight, UrbanFlightsKeepTheLateralMarginFromEveryWall) {
     MissionConfig config;
     config.global_planner = std::string(local) == "de" ? "improved-sparse-astar" : "sparse-astar";
     config.local_replanner = local;
+    // The clock never decides the flight (what is tested is the margin): the replanners
+    // stop on their own rules, the cap only bounds a runaway.
+    config.simulation.local_time_budget_s = 120.0;
     const MissionRun run = run_mission(scenario, config);
     ASSERT_TRUE(run.flight) << local;
     ASSERT_EQ(run.flight->status, MissionStatus::GoalReached) << local << ": " << run.flight->reason;
@@ -212,6 +215,7 @@ TEST(CertifiedFlight, ALateDetourStartJoinsWithATurnTheVehicleCanFly) {
   MissionConfig config;
   config.local_replanner = "de";
   config.seed = 184;
+  config.simulation.local_time_budget_s = 120.0;  // DE stops on stall, never on the clock
   const MissionRun run = run_mission(scenario, config);
   ASSERT_TRUE(run.flight);
   const SimulationResult& r = *run.flight;
@@ -219,8 +223,8 @@ TEST(CertifiedFlight, ALateDetourStartJoinsWithATurnTheVehicleCanFly) {
   ASSERT_FALSE(r.replans.empty());
   // The case under test: the detour had to start on the leg being flown, short of l_min.
   EXPECT_LT(r.replans.front().lead_distance_m, scenario.vehicle.min_leg_length_m);
-  // Whatever the replanners then find (DE stops on a clock budget, so a loaded machine may
-  // end elsewhere), the flight must not be unsafe, nor stray from what was certified.
+  // Whatever the replanners then find, the flight must not be unsafe, nor stray from what
+  // was certified.
   EXPECT_NE(classify_flight(r), CampaignOutcome::Unsafe) << r.reason;
   EXPECT_LE(r.max_cross_track_m, scenario.vehicle.tracking_tolerance_m);
 }
