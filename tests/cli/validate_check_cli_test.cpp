@@ -1,5 +1,6 @@
 // Runs the built `uavplan` program as a user would and checks exit codes and messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -66,6 +67,47 @@ TEST(CliValidate, MissingScenarioExitsTwo) {
   const CliRun r = run("validate " + data("no-such-scenario.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "no-such-scenario.yaml")) << r.output;
+}
+
+// Bad input: one line on stderr that starts with the program's name and names the file;
+// nothing on stdout, so a script that reads stdout never takes an error for a result.
+void expect_one_error_line_naming(const CliRun& r, const std::string& file) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.out, "") << "stdout of a bad-input run:\n" << r.out;
+  EXPECT_EQ(r.err.rfind("uavplan: error: ", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, file)) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line:\n" << r.err;
+}
+
+TEST(CliStreams, AMissingScenarioIsReportedOnStderrOnly) {
+  const std::string missing = (data_dir / "no-such-scenario.yaml").string();
+  const fs::path never = fs::temp_directory_path() / ("uavplan-cli-streams-" + std::to_string(::getpid()));
+  expect_one_error_line_naming(run("validate " + quoted(missing)), missing);
+  for (const std::string command : {"plan ", "run "}) {
+    SCOPED_TRACE(command);
+    expect_one_error_line_naming(run(command + quoted(missing) + " --out " + quoted(never.string())), missing);
+    EXPECT_FALSE(fs::exists(never));
+  }
+}
+
+TEST(CliStreams, AMalformedYamlScenarioIsReportedOnStderrOnly) {
+  const fs::path bad = source_dir / "tests" / "io" / "data" / "bad_yaml_syntax_error.yaml";
+  ASSERT_TRUE(fs::is_regular_file(bad));
+  expect_one_error_line_naming(run("validate " + quoted(bad.string())), bad.string());
+  expect_one_error_line_naming(run("check " + quoted(bad.string()) + " " + data("feasible.csv")), bad.string());
+}
+
+TEST(CliStreams, ABadTrajectoryFileIsReportedOnStderrOnly) {
+  expect_one_error_line_naming(run("check " + data("flat-box.yaml") + " " + data("nan_value.csv")),
+                               (data_dir / "nan_value.csv").string());
+}
+
+TEST(CliStreams, AResultGoesToStdoutAndLeavesStderrEmpty) {
+  const CliRun r = run("check " + data("flat-box.yaml") + " " + data("feasible.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.out, "verdict:       FEASIBLE")) << r.out;
+  EXPECT_EQ(r.err, "");
 }
 
 TEST(CliCheck, FeasibleTrajectoryExitsZero) {
