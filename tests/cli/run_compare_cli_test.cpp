@@ -66,6 +66,25 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   fs::remove_all(dir);
 }
 
+TEST(CliRun, TheSameSeedWritesTheSameFilesByteForByte) {
+  // Default budgets: DE stops on stall or convergence long before its 1 s cap, so the same
+  // seed flies the same detour whatever the machine's load (SimulationOptions).
+  const fs::path a = fresh_dir("seed-a");
+  const fs::path b = fresh_dir("seed-b");
+  for (const fs::path& dir : {a, b}) {
+    const CliRun r = run("run --seed 5 --out " + quoted(dir.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const char* file : {"trajectory.csv", "waypoints.csv", "reference.csv", "path.csv"}) {
+    SCOPED_TRACE(file);
+    const std::string first = slurp(a / file);
+    ASSERT_FALSE(first.empty());
+    EXPECT_TRUE(first == slurp(b / file)) << "two runs with --seed 5 wrote different " << file;
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(CliRun, WithoutReplanningTheMissionFailsWithExitOne) {
   const fs::path dir = fresh_dir("none");
   const CliRun r = run("run " + quoted(scene.string()) + " --local none --out " + quoted(dir.string()));
