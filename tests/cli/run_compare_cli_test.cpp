@@ -68,11 +68,14 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
 
 TEST(CliRun, TheSameSeedWritesTheSameFilesByteForByte) {
   // Default budgets: DE stops on stall or convergence long before its 1 s cap, so the same
-  // seed flies the same detour whatever the machine's load (SimulationOptions).
+  // seed flies the same detour whatever the machine's load (SimulationOptions). Slow
+  // builds (sanitizers, Debug) scale the cap, so that there too it never decides.
+  const std::string budget =
+      UAVPLAN_TEST_TIME_SCALE > 1 ? " --local-budget " + std::to_string(UAVPLAN_TEST_TIME_SCALE) : "";
   const fs::path a = fresh_dir("seed-a");
   const fs::path b = fresh_dir("seed-b");
   for (const fs::path& dir : {a, b}) {
-    const CliRun r = run("run --seed 5 --out " + quoted(dir.string()));
+    const CliRun r = run("run --seed 5" + budget + " --out " + quoted(dir.string()));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   for (const char* file : {"trajectory.csv", "waypoints.csv", "reference.csv", "path.csv"}) {
