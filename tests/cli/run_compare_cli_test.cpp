@@ -66,6 +66,28 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   fs::remove_all(dir);
 }
 
+TEST(CliRun, TheSameSeedWritesTheSameFilesByteForByte) {
+  // Default budgets: DE stops on stall or convergence long before its 1 s cap, so the same
+  // seed flies the same detour whatever the machine's load (SimulationOptions). Slow
+  // builds (sanitizers, Debug) scale the cap, so that there too it never decides.
+  const std::string budget =
+      UAVPLAN_TEST_TIME_SCALE > 1 ? " --local-budget " + std::to_string(UAVPLAN_TEST_TIME_SCALE) : "";
+  const fs::path a = fresh_dir("seed-a");
+  const fs::path b = fresh_dir("seed-b");
+  for (const fs::path& dir : {a, b}) {
+    const CliRun r = run("run --seed 5" + budget + " --out " + quoted(dir.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  for (const char* file : {"trajectory.csv", "waypoints.csv", "reference.csv", "path.csv"}) {
+    SCOPED_TRACE(file);
+    const std::string first = slurp(a / file);
+    ASSERT_FALSE(first.empty());
+    EXPECT_TRUE(first == slurp(b / file)) << "two runs with --seed 5 wrote different " << file;
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(CliRun, WithoutReplanningTheMissionFailsWithExitOne) {
   const fs::path dir = fresh_dir("none");
   const CliRun r = run("run " + quoted(scene.string()) + " --local none --out " + quoted(dir.string()));
