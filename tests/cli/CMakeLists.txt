@@ -12,4 +12,5 @@ if(TARGET uavplan_cli)
   target_link_libraries(uavplan_cli_export_tests PRIVATE GDAL::GDAL)
   uavplan_add_cli_test(uavplan_cli_bench_voxel_tests bench_voxel_cli_test.cpp)  # bench-voxel
   uavplan_add_cli_test(uavplan_cli_plot_tests plot_cli_test.cpp)             # plot
+  uavplan_add_cli_test(uavplan_cli_real_ground_tests real_gabon_cli_test.cpp)  # run on real ground
 endif()
