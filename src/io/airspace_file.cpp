@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavplan/core/input_error.hpp"
+#include "utf8_validation.hpp"
 
 namespace uavplan {
 
@@ -725,27 +726,6 @@ class KmlReader {
   std::vector<AirspaceFeature> out_;
 };
 
-/// Offset of the first byte that breaks UTF-8, or npos. Names end up in JSON, KML and
-/// figures, which all require UTF-8; minixml does not check it. (The scenario loader has
-/// the same check.)
-std::size_t first_invalid_utf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t len = c < 0x80           ? 1
-                            : (c >> 5) == 0x6  ? 2
-                            : (c >> 4) == 0xE  ? 3
-                            : (c >> 3) == 0x1E ? 4
-                                               : 0;
-    if (len == 0 || i + len > text.size()) return i;
-    for (std::size_t k = 1; k < len; ++k) {
-      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
-    }
-    i += len;
-  }
-  return std::string_view::npos;
-}
-
 }  // namespace
 
 AirspaceFormat airspace_format_of(const std::filesystem::path& file) {
@@ -766,7 +746,7 @@ std::vector<AirspaceFeature> read_airspace_text(std::string_view text, AirspaceF
                      "airspace file is " + std::to_string(text.size()) +
                          " bytes, more than the limit of " + std::to_string(max_file_bytes));
   }
-  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
+  if (const std::size_t bad = io_detail::first_invalid_utf8(text); bad != std::string_view::npos) {
     throw InputError(source_name, "",
                      "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "utf8_validation.hpp"
 #include "uavplan/io/airspace_file.hpp"
 #include "uavplan/io/elevation_raster.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
@@ -959,29 +960,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
 
 }  // namespace
 
-namespace {
-
-/// Offset of the first byte that breaks UTF-8, or npos. Names and descriptions end up in
-/// JSON, KML and figures, which all require UTF-8, so a Latin-1 file is refused up front.
-std::size_t first_invalid_utf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (len == 0 || i + len > text.size()) return i;
-    for (std::size_t k = 1; k < len; ++k) {
-      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return i;
-    }
-    i += len;
-  }
-  return std::string_view::npos;
-}
-
-}  // namespace
-
 Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name,
                             const std::filesystem::path& base_dir) {
-  if (const std::size_t bad = first_invalid_utf8(yaml_text); bad != std::string_view::npos) {
+  if (const std::size_t bad = io_detail::first_invalid_utf8(yaml_text); bad != std::string_view::npos) {
     throw InputError(source_name, "", "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }
   YAML::Node root;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/lon_lat_polygon.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -44,14 +46,6 @@ class RawTile {
   std::vector<std::int16_t> heights_;
 };
 
-bool inside(const nlohmann::json& ring, double lat, double lon) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const double xi = ring[i][0], yi = ring[i][1], xj = ring[j][0], yj = ring[j][1];
-    if ((yi > lat) != (yj > lat) && lon < (xj - xi) * (lat - yi) / (yj - yi) + xi) in = !in;
-  }
-  return in;
-}
 
 }  // namespace
 
@@ -91,7 +85,7 @@ TEST(RealGabonCli, RunsPlotsExportsAndClearsTheRawTerrainEverywhere) {
     least_clearance = std::min(least_clearance, altitude - ground);
     highest_ground = std::max(highest_ground, ground);
     highest_altitude = std::max(highest_altitude, altitude);
-    in_zone += inside(restricted, lat, lon);
+    in_zone += uavplan::test_support::inside_lon_lat_ring(restricted, lat, lon);
   }
   EXPECT_GE(least_clearance, 40.0) << "h_min of the scenario";
   EXPECT_LE(highest_altitude, 650.0) << "the ceiling";

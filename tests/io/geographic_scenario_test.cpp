@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../support/lon_lat_polygon.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -37,15 +39,6 @@ std::string finnish_scene(const std::string& start) {
          "goal: {latitude_deg: 60.10, longitude_deg: 24.60, altitude_m: 300}\n";
 }
 
-/// Even-odd point in polygon over [lon, lat] pairs: the test's own arithmetic.
-bool inside(const nlohmann::json& ring, double lat, double lon) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const double xi = ring[i][0], yi = ring[i][1], xj = ring[j][0], yj = ring[j][1];
-    if ((yi > lat) != (yj > lat) && lon < (xj - xi) * (lat - yi) / (yj - yi) + xi) in = !in;
-  }
-  return in;
-}
 
 }  // namespace
 
@@ -68,7 +61,7 @@ TEST(GeographicScenario, AStartInsideAFinnishZoneIsRefusedNamingTheZone) {
   const nlohmann::json file = nlohmann::json::parse(in);
   const nlohmann::json& ring = file["features"][0]["geometry"]["coordinates"][0];
   ASSERT_EQ(file["features"][0]["properties"]["name"], "Helsinki-Vantaa CTR N");
-  ASSERT_TRUE(inside(ring, 60.35, 24.95));
+  ASSERT_TRUE(test_support::inside_lon_lat_ring(ring, 60.35, 24.95));
   try {
     load_scenario_text(finnish_scene("{latitude_deg: 60.35, longitude_deg: 24.95, altitude_m: 300}"), "finland.yaml");
     FAIL() << "a start inside Helsinki-Vantaa CTR N was accepted";
