@@ -93,8 +93,9 @@ const Scenario& scenario() {
 }
 
 void BM_Build100kmPlanningMap(benchmark::State& state) {
+  const Scenario& s = scenario();  // loaded outside the timing
   for (auto _ : state) {
-    const EquivalentDigitalMap map = planning_map(scenario());
+    const EquivalentDigitalMap map = planning_map(s);
     benchmark::DoNotOptimize(map.floor_grid().rows());
   }
   report_memory(state);
@@ -121,8 +122,9 @@ void BM_Plan100km(benchmark::State& state) {
 }
 
 void BM_Fly100km(benchmark::State& state) {
+  const Scenario& s = scenario();
   MissionRun run;
-  for (auto _ : state) run = run_mission(scenario(), {});
+  for (auto _ : state) run = run_mission(s, {});
   state.counters["success"] = run.success() ? 1.0 : 0.0;
   report_memory(state);
 }

@@ -333,18 +333,31 @@ double highest_sample(const Window& w, double px0, double px1, double py0, doubl
 
 void resample(HeightGrid& grid, const Window& w, const NodePixels& nodes, ElevationResampling how,
               double datum_m) {
+  // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
+  // in a ring so that each node row is interpolated once.
+  const std::size_t width = grid.columns() + 2;
+  std::array<std::vector<std::array<double, 2>>, 3> ring;
+  const auto fill_row = [&](std::size_t shifted_j) {
+    auto& row = ring[shifted_j % 3];
+    row.resize(width);
+    for (std::size_t i = 0; i < width; ++i) row[i] = nodes.at(i, shifted_j);
+  };
+  fill_row(0);
+  fill_row(1);
   for (std::size_t j = 0; j < grid.rows(); ++j) {
+    fill_row(j + 2);
+    const auto& here = ring[(j + 1) % 3];
     for (std::size_t i = 0; i < grid.columns(); ++i) {
       double h = 0.0;
       if (how == ElevationResampling::Bilinear) {
-        const auto p = nodes.at(i + 1, j + 1);
-        h = bilinear_sample(w, p[0], p[1]);
+        h = bilinear_sample(w, here[i + 1][0], here[i + 1][1]);
       } else {
         // The node's bilinear weight reaches its eight neighbours: bound that square.
         double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
         for (std::size_t dj = 0; dj < 3; ++dj) {
+          const auto& row = ring[(j + dj) % 3];
           for (std::size_t di = 0; di < 3; ++di) {
-            const auto p = nodes.at(i + di, j + dj);
+            const auto& p = row[i + di];
             px0 = std::min(px0, p[0]);
             px1 = std::max(px1, p[0]);
             py0 = std::min(py0, p[1]);

@@ -46,7 +46,13 @@ struct DilationStencil {
     Vec2 a, b;     ///< cell coordinates
     long di, dj;   ///< the cell is (i + di, j + dj)
   };
-  std::vector<Piece> pieces;
+  std::vector<Piece> pieces;  ///< grouped by cell
+  /// Pieces [first, first + count) lie in cell (i + di, j + dj).
+  struct Cell {
+    long di, dj;
+    std::size_t first, count;
+  };
+  std::vector<Cell> cells;
   std::vector<std::pair<long, long>> inside;
   long reach = 0;  ///< every cell and node used is within this many of the node
 
@@ -74,6 +80,15 @@ struct DilationStencil {
         pieces.push_back({(p0 - origin) / s, (p1 - origin) / s, di, dj});
         reach = std::max({reach, std::abs(di) + 1, std::abs(dj) + 1});
       }
+    }
+    std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& p, const Piece& q) {
+      return std::pair(p.dj, p.di) < std::pair(q.dj, q.di);
+    });
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (cells.empty() || cells.back().di != pieces[k].di || cells.back().dj != pieces[k].dj) {
+        cells.push_back({pieces[k].di, pieces[k].dj, k, 0});
+      }
+      ++cells.back().count;
     }
     const auto span = static_cast<long>(std::floor(poly.circumradius_m / s));
     for (long dj = -span; dj <= span; ++dj)
@@ -108,10 +123,18 @@ double stencil_dilation(const HeightGrid& f, const DilationStencil& st, std::siz
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
-  for (const auto& e : st.pieces) {
-    const double v = patch_max(f, std::size_t(long(i) + e.di), std::size_t(long(j) + e.dj), e.a, e.b);
-    if (std::isnan(v)) return v;
-    top = std::max(top, v);
+  for (const auto& cell : st.cells) {
+    const std::size_t ci = std::size_t(long(i) + cell.di), cj = std::size_t(long(j) + cell.dj);
+    // A bilinear patch never exceeds its highest corner: most cells cannot raise the top.
+    const double h00 = f.at(ci, cj), h10 = f.at(ci + 1, cj), h01 = f.at(ci, cj + 1), h11 = f.at(ci + 1, cj + 1);
+    if (std::isnan(h00 + h10 + h01 + h11)) return std::numeric_limits<double>::quiet_NaN();
+    if (std::max({h00, h10, h01, h11}) <= top) continue;
+    for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
+      const auto& e = st.pieces[k];
+      const double v = patch_max(f, ci, cj, e.a, e.b);
+      if (std::isnan(v)) return v;
+      top = std::max(top, v);
+    }
   }
   return top;
 }
