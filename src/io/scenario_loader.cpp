@@ -942,7 +942,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
       }
       // A zone file published in flight: one event per zone, all at the same moment.
       r.expect_map(item, path, {"name", "appear_time_s", "detection", "airspace_file"});
-      const PopUpEvent timing = read_event_timing(r, item, path, s.events.size());
+      PopUpEvent timing = read_event_timing(r, item, path, s.events.size());
+      // A zone file is published, not sensed: broadcast unless the event says otherwise.
+      if (!Reader::has(item, "detection")) timing.detection = PopUpEvent::Detection::Broadcast;
       YAML::Node file_item;
       file_item["file"] = item["airspace_file"];
       for (NoFlyZone& z : read_airspace_zones(r, file_item, path, s.map, s.notes, s.external_files)) {

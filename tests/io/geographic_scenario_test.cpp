@@ -151,7 +151,7 @@ TEST(GeographicScenario, AZoneFilePublishedInFlightBecomesOneEventPerZone) {
       "start: {x_m: -2500, y_m: -2500, z_m: 100}\n"
       "goal: {x_m: 2500, y_m: 2500, z_m: 100}\n"
       "events:\n"
-      "  - {name: geofence, appear_time_s: 30, detection: broadcast, airspace_file: " +
+      "  - {name: geofence, appear_time_s: 30, airspace_file: " +
       (shared / "nofly/qgc_PolygonGood.kml").string() + "}\n";
   const Scenario s = load_scenario_text(text, "kml.yaml");
   ASSERT_EQ(s.events.size(), 1u);
