@@ -1,0 +1,99 @@
+// Scaling of global planning (issue 10, item 5): the paper's mountain terrain stretched
+// over squares of 50 to 200 km, planned on grids of 200 m to 25 m cells. Per case: the
+// planning map's build time and heap, one improved sparse A* plan (the timed loop) and its
+// expansions per second. Cases whose grid is over the 2e7-node cap are refused by the map
+// and reported as skipped. bench/tools/scaling_table.py turns the JSON output into the
+// table and plot of docs/performance.md.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <ctime>
+#include <memory>
+#include <string>
+
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/planners/improved_sparse_astar.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace {
+
+using namespace uavplan;
+
+/// The paper mountain (SPEC §9) scaled to a side of `side_km`: the same relief, peaks and
+/// start/goal placement, so only the size and the cell change between cases.
+std::string stretched_mountain(double side_km, double cell_m) {
+  const double k = side_km / 50.0;
+  const auto m = [k](double paper_km) { return std::to_string(paper_km * 1000.0 * k); };
+  std::string peaks;
+  const double p[7][5] = {{10, 8, 1900, 4, 4}, {18, 16, 2300, 5, 3.5}, {26, 9, 2100, 4.5, 5}, {28, 22, 1800, 4, 4},
+                          {15, 25, 1600, 5, 4}, {36, 13, 1700, 3.5, 4.5}, {22, 4, 1500, 4, 3}};
+  for (const auto& q : p) {
+    peaks += "    - {x_m: " + m(q[0]) + ", y_m: " + m(q[1]) + ", height_m: " + std::to_string(q[2]) +
+             ", x_decay_m: " + m(q[3]) + ", y_decay_m: " + m(q[4]) + "}\n";
+  }
+  return "name: stretched-mountain\n"
+         "map:\n"
+         "  bounds: {x_min_m: 0, x_max_m: " + m(50) + ", y_min_m: 0, y_max_m: " + m(50) + "}\n"
+         "  resolution_m: " + std::to_string(cell_m) + "\n"
+         "  horizontal_unit_m: " + std::to_string(1000.0 * k) + "\n"
+         "  base_terrain: {a: 1.0, b: 0.3, c: 0.6, d: 0.2, e: 0.4, f: 0.5, g: 0.35, scale_m: 120, offset: 2.5}\n"
+         "  peaks:\n" + peaks +
+         "vehicle: {speed_mps: 60, max_range_factor: 1.5, ceiling: {reference: above_datum, value_m: 1000}}\n"
+         "start: {x_m: " + m(2) + ", y_m: " + m(2) + ", z_m: 600}\n"
+         "goal: {x_m: " + m(35) + ", y_m: " + m(20) + ", z_m: 900}\n";
+}
+
+double heap_bytes() {
+  const struct mallinfo2 info = mallinfo2();
+  return double(info.uordblks) + double(info.hblkhd);
+}
+
+void BM_PlanScaling(benchmark::State& state) {
+  const double side_km = double(state.range(0));
+  const double cell_m = double(state.range(1));
+  const double nodes = HeightGrid::node_count(MapBounds{0, side_km * 1000, 0, side_km * 1000}, cell_m);
+  state.counters["nodes"] = nodes;
+  if (nodes > EquivalentDigitalMap::max_grid_nodes) {
+    state.SkipWithError("grid over the 2e7-node cap (refused by the map)");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const Scenario s = load_scenario_text(stretched_mountain(side_km, cell_m), "stretched-mountain");
+  const double heap_before = heap_bytes();
+  // CPU time, like the plan's: the machines are shared.
+  const std::clock_t t0 = std::clock();
+  const auto map = std::make_unique<EquivalentDigitalMap>(planning_map(s));
+  state.counters["map_build_s"] = double(std::clock() - t0) / CLOCKS_PER_SEC;
+  state.counters["map_MB"] = (heap_bytes() - heap_before) / 1e6;
+  const TrajectoryValidator validator(*map, s.vehicle);
+  const CostModel cost(*map, s.cost);
+  const PlanningProblem problem{*map, s.vehicle, validator, cost, s.start, s.goal,
+                                s.vehicle.resolved_max_range_m(s.start, s.goal), std::nullopt, std::nullopt};
+  ImprovedSparseAStar planner;
+  PlanResult r;
+  for (auto _ : state) r = planner.plan(problem, {});
+  if (!r.found()) {
+    state.SkipWithError(r.reason.c_str());
+    return;
+  }
+  state.counters["expanded"] = double(r.stats.nodes_expanded);
+  state.counters["expanded_per_s"] =
+      benchmark::Counter(double(r.stats.nodes_expanded) * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["length_km"] = r.cost.length_m / 1000.0;
+  state.counters["feasible"] = r.verdict.feasible() ? 1.0 : 0.0;
+}
+
+// Map size at 100 m cells, then cell size on the 50 km square, then the largest grids.
+BENCHMARK(BM_PlanScaling)
+    ->ArgNames({"side_km", "cell_m"})
+    ->Args({50, 100})->Args({100, 100})->Args({150, 100})->Args({200, 100})
+    ->Args({50, 200})->Args({50, 50})->Args({50, 25})
+    ->Args({100, 25})->Args({200, 50})->Args({200, 25})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
