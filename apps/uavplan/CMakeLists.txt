@@ -5,6 +5,7 @@ add_executable(uavplan_cli
   check_command.cpp
   compare_command.cpp
   export_command.cpp
+  interruption.cpp
   map_command.cpp
   plan_command.cpp
   plot_command.cpp

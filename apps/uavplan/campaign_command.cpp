@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/atomic_file.hpp"
@@ -147,6 +148,7 @@ const std::vector<std::string> campaign_columns{"local", "flights", "affected", 
                                        "replan ms p50 / p99", "detour J mean"};
 
 void run(const CampaignCliOptions& o, const std::string& command, CommandContext& context) {
+  install_interrupt_handlers();
   if (o.events == 0 || o.events > 100000) throw InputError("", "--events", "must be in [1, 100000]");
   if (o.jobs == 0 || o.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
   if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0)) throw InputError("", "--local-budget", "must be in (0, 60] s");
@@ -168,7 +170,10 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.local_replanners = methods;
   options.jobs = o.jobs;
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
+  options.mission.stop = interrupt_token();
+  OwnedOutputs owned(dir, {"campaign.json", "campaign.md"});
   const CampaignResult result = run_campaign(scenario, options);
+  throw_if_interrupted();
 
   std::vector<std::vector<std::string>> table{campaign_columns};
   nlohmann::json summary = nlohmann::json::object();
@@ -211,6 +216,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
        << to_string(f.status) << ", " << f.first_violation << "\n";
   }
   write_file_atomically(dir / "campaign.md", md.str());
+  owned.keep();
 
   std::vector<std::size_t> width(campaign_columns.size(), 0);
   for (const auto& r : table)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/core/input_error.hpp"
@@ -243,6 +244,7 @@ void print_table(const std::vector<Row>& rows, std::size_t seeds) {
 }
 
 int run_compare(const CompareOptions& options, const std::string& command) {
+  install_interrupt_handlers();
   if (options.seeds == 0 || options.seeds > 1000) throw InputError("", "--seeds", "must be in [1, 1000]");
   if (!(options.global_budget_s > 0.0)) throw InputError("", "--global-budget", "must be positive");
   if (!(options.local_budget_s > 0.0)) throw InputError("", "--local-budget", "must be positive");
@@ -255,6 +257,8 @@ int run_compare(const CompareOptions& options, const std::string& command) {
   if (ec || !std::filesystem::is_directory(dir)) {
     throw InputError(dir.string(), "--out", "cannot create the output directory: " + ec.message());
   }
+  OwnedOutputs owned(dir, {"compare.json", "compare.md"});
+  for (const Scenario& scene : scenes) owned.own(scene.name + "-comparison.png");
 
   std::vector<Row> rows;
   bool all_ok = true;
@@ -270,11 +274,14 @@ int run_compare(const CompareOptions& options, const std::string& command) {
       config.local_replanner = method.local;
       config.global_options.time_budget_s = options.global_budget_s;
       config.simulation.local_time_budget_s = options.local_budget_s;
+      config.stop = interrupt_token();
       std::optional<PlanResult> once;
       for (std::size_t k = 0; k < options.seeds; ++k) {
         config.seed = scene.seed + k;
         if (!once || !options.plan_once) once = plan_reference(scene, map, config);
+        throw_if_interrupted();
         const MissionRun run = fly_reference(scene, map, config, *once);
+        throw_if_interrupted();
         if (options.plot && k == 0) plotted.push_back(run);
         all_ok = all_ok && run.success();
         add_run(row, run);
@@ -297,6 +304,7 @@ int run_compare(const CompareOptions& options, const std::string& command) {
   for (const Row& r : rows) j["rows"].push_back(row_json(r, options.seeds));
   write_file_atomically(dir / "compare.json", j.dump(2) + "\n");
   write_file_atomically(dir / "compare.md", markdown(rows, options.seeds, command));
+  owned.keep();
   print_table(rows, options.seeds);
   std::cout << "files: " << (dir / "compare.json").string() << ", " << (dir / "compare.md").string() << '\n';
   return all_ok ? 0 : 1;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "run_directory_export.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/mission_export.hpp"
@@ -62,8 +63,10 @@ void export_run_directory(const std::filesystem::path& dir, const std::vector<st
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';
   const Mission mission = make_mission(scenario, waypoints);
-  for (const MissionFormat format : chosen)
+  for (const MissionFormat format : chosen) {
+    throw_if_interrupted();
     std::cout << export_mission(mission, format, out_dir.empty() ? dir : out_dir).string() << '\n';
+  }
 }
 
 void add_export_command(CLI::App& app, CommandContext& context) {
@@ -81,7 +84,17 @@ void add_export_command(CLI::App& app, CommandContext& context) {
   cmd->callback([options, &context] {
     if (!std::filesystem::is_directory(options->run_dir))
       throw InputError(options->run_dir, "", "not a directory (expected a run directory from plan/run)");
+    install_interrupt_handlers();
+    check_export_formats(options->formats);
+    // The files this export writes: an export that does not finish removes all of them
+    // (each is replaced atomically, so until then they are the earlier export's), and no
+    // mission file is left from an earlier export beside half of this one's.
+    const std::filesystem::path out = options->out_dir.empty() ? options->run_dir : options->out_dir;
+    OwnedOutputs owned(out, {});
+    for (const MissionFormat format : parse_mission_formats(options->formats))
+      owned.add(out / mission_file_name(format));
     export_run_directory(options->run_dir, options->formats, options->out_dir);
+    owned.keep();
     context.exit_code = 0;
   });
 }

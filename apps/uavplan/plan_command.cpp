@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
@@ -101,6 +102,7 @@ void print_summary(const Scenario& scenario, const GlobalPlanner& planner,
 }
 
 int run_plan(const PlanCommandOptions& o) {
+  install_interrupt_handlers();
   // Bad names and budgets fail before any work.
   std::unique_ptr<GlobalPlanner> planner = make_global_planner(o.planner);
   check_export_formats(o.export_formats);
@@ -124,6 +126,14 @@ int run_plan(const PlanCommandOptions& o) {
     throw InputError(dir.string(), "--out", "cannot create the output directory" +
                                                 (ec ? ": " + ec.message() : std::string()));
   }
+  // A plan directory holds one plan: files an earlier `run` or `plan` left here would
+  // otherwise be read by plot and export as if they belonged to this plan; an interrupted
+  // or failed plan removes its own (docs/robustness.md).
+  OwnedOutputs owned(dir, {"trajectory.csv", "path.csv", "metrics.json", "reference.csv", "waypoints.csv",
+                           "events.json"});
+  owned.own(run_directory_derived_files());
+  own_scenario_copy(owned, dir, o.scenario);
+  options.stop = interrupt_token();
   const EquivalentDigitalMap map = planning_map(scenario);
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
@@ -133,12 +143,7 @@ int run_plan(const PlanCommandOptions& o) {
                                 scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
                                 std::nullopt,  std::nullopt};
   const PlanResult result = planner->plan(problem, options);
-
-  // A plan directory holds one plan: files an earlier `run` left here would otherwise be
-  // read by plot and export as if they belonged to this plan.
-  for (const char* stale : {"reference.csv", "waypoints.csv", "events.json"}) {
-    std::filesystem::remove(dir / stale, ec);
-  }
+  throw_if_interrupted();
   write_file_atomically(dir / "scenario.yaml", relocatable_scenario_text(text, scenario));
   write_trajectory_csv(dir / "trajectory.csv", result.trajectory);
   // The certified flyable path (fillets, pitch transitions) densified, for consumers that
@@ -148,7 +153,6 @@ int run_plan(const PlanCommandOptions& o) {
   write_trajectory_csv(dir / "path.csv", flown_path);
   write_file_atomically(dir / "metrics.json",
                         metrics_json(scenario, *planner, options, problem, result).dump(2) + "\n");
-  print_summary(scenario, *planner, problem, result, dir);
   if (!o.export_formats.empty()) {
     if (result.trajectory.empty()) {
       std::cerr << "uavplan: warning: no trajectory, so no mission files were exported\n";
@@ -156,6 +160,8 @@ int run_plan(const PlanCommandOptions& o) {
       export_run_directory(dir, o.export_formats);
     }
   }
+  owned.keep();
+  print_summary(scenario, *planner, problem, result, dir);
   return result.feasible() ? 0 : 1;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
@@ -94,6 +95,7 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
 }
 
 int run_run(const RunOptions& options) {
+  install_interrupt_handlers();
   MissionConfig config;
   config.global_planner = options.global;
   config.local_replanner = options.local;
@@ -112,13 +114,21 @@ int run_run(const RunOptions& options) {
 
   const Scenario scenario = load_scenario_argument(options.scenario);
   const std::string text = scenario_argument_text(options.scenario);
-  const MissionRun run = run_mission(scenario, config);
   const std::filesystem::path dir(options.out);
+  // The run directory holds this run's files only: an earlier run's are removed now, and
+  // an interrupted or failed run removes its own (docs/robustness.md).
+  OwnedOutputs owned(dir, {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json",
+                           "metrics.json"});
+  owned.own(run_directory_derived_files());
+  own_scenario_copy(owned, dir, options.scenario);
+  config.stop = interrupt_token();
+  const MissionRun run = run_mission(scenario, config);
+  throw_if_interrupted();
   write_run_directory(dir, text, scenario, run);
-  print_summary(scenario, run, dir);
+  std::vector<std::filesystem::path> figures;
   if (options.plot) {
     const plot::FigureFormat png[] = {plot::FigureFormat::Png};
-    for (const auto& file : plot::plot_run_directory(dir, png)) std::cout << "figure    " << file.string() << "\n";
+    figures = plot::plot_run_directory(dir, png);
   }
   if (!options.export_formats.empty()) {
     // waypoints.csv holds the final waypoints, or the reference when nothing was flown.
@@ -130,6 +140,9 @@ int run_run(const RunOptions& options) {
       std::cerr << "uavplan: warning: no waypoints, so no mission files were exported\n";
     }
   }
+  owned.keep();
+  print_summary(scenario, run, dir);
+  for (const auto& file : figures) std::cout << "figure    " << file.string() << "\n";
   return run.success() ? 0 : 1;
 }
 

@@ -24,6 +24,18 @@ std::string scenario_argument_text(const std::string& argument) {
   return text.str();
 }
 
+void own_scenario_copy(OwnedOutputs& owned, const std::filesystem::path& dir,
+                       const std::string& scenario_argument) {
+  const std::filesystem::path copy = dir / "scenario.yaml";
+  if (!scenario_argument.empty() && scenario_argument != "-") {
+    std::filesystem::path input(scenario_argument);
+    if (std::filesystem::is_directory(input)) input /= "scenario.yaml";
+    std::error_code ec;
+    if (std::filesystem::equivalent(input, copy, ec)) return;
+  }
+  owned.own("scenario.yaml");
+}
+
 namespace {
 
 Trajectory waypoints(const std::vector<Vec3>& points) {

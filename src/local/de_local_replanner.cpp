@@ -417,6 +417,7 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   }
   DeOptions de = options_.de;
   de.seed = problem.seed;
+  de.stop = problem.stop;
   de.time_budget_s = problem.time_budget_s * options_.evolution_budget_fraction;
   DifferentialEvolution optimiser(lower, upper, de);
   DetourFitness fitness(problem, frame, options_);

@@ -172,7 +172,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
         std::copy(trial_.begin(), trial_.end(), members_.begin() + std::ptrdiff_t(i * dim));
         costs_[i] = cost;
       }
-      out_of_time = elapsed_s() >= options_.time_budget_s;
+      out_of_time = elapsed_s() >= options_.time_budget_s || options_.stop.stop_requested();
     }
     if (done == np) ++result.generations;
     if (out_of_time) {

@@ -52,6 +52,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
                               problem.max_length_m, problem.approach_from, problem.depart_to};
   PlannerOptions budget;
   budget.time_budget_s = problem.time_budget_s;
+  budget.stop = problem.stop;
   budget.node_budget = options_.node_budget;
   PlanResult plan = planner_.plan(query, budget);
   result.iterations = plan.stats.nodes_expanded;

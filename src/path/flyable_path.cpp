@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
+
+#include "uavplan/core/input_error.hpp"
 
 namespace uavplan {
 
@@ -309,11 +312,24 @@ std::vector<Vec3> FlyablePath::densify(double max_step_m) const {
   std::vector<Vec3> out;
   if (pieces.empty()) return waypoints;
   const double step = max_step_m > 0.0 ? max_step_m : std::numeric_limits<double>::infinity();
-  for (const PathPiece& p : pieces) {
-    // Equal steps in u are at most this long in 3D: the speed |dP/du| is largest at an end
-    // (the altitude's slope is linear in u), so no chord exceeds the step.
+  // Equal steps in u are at most this long in 3D: the speed |dP/du| is largest at an end
+  // (the altitude's slope is linear in u), so no chord exceeds the step.
+  const auto steps_of = [step](const PathPiece& p) {
     const double fastest = std::hypot(p.horizontal_length_m, std::max(std::abs(p.z.slope(0.0)), std::abs(p.z.slope(1.0))));
-    const auto count = static_cast<std::size_t>(std::clamp(std::ceil(fastest / step), 1.0, 1e6));
+    return static_cast<std::size_t>(std::clamp(std::ceil(fastest / step), 1.0, 1e6));
+  };
+  // The count is the waypoints' doing (a file's coordinates): bounded before allocating.
+  double total = 1.0;
+  for (const PathPiece& p : pieces) total += double(steps_of(p));
+  if (!(total <= max_densified_points)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "densified every %.3g m the path would have %.3g points, more than %.3g",
+                  max_step_m, total, max_densified_points);
+    throw InputError("", "waypoints", why);
+  }
+  out.reserve(static_cast<std::size_t>(total));
+  for (const PathPiece& p : pieces) {
+    const std::size_t count = steps_of(p);
     for (std::size_t j = 0; j < count; ++j) out.push_back(p.at(double(j) / double(count)));
   }
   out.push_back(pieces.back().at(1.0));

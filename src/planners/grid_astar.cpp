@@ -202,6 +202,12 @@ LatticeGeometry make_geometry(const PlanningProblem& problem, const GridAStarOpt
   // Centre the cells so the outer nodes keep the same margin to both edges.
   geo.x0 = b.x_min_m + 0.5 * (b.width_m() - (nx - 1.0) * geo.h);
   geo.y0 = b.y_min_m + 0.5 * (b.depth_m() - (ny - 1.0) * geo.h);
+  // Before the ground scan below, which visits every column: a tiny cell would never end.
+  if (!(nx * ny <= o.max_lattice_nodes)) {
+    throw InputError(options_source, "horizontal_cell_m",
+                     "the lattice would have " + fmt("%.3g", nx * ny) + " columns, more than " +
+                         fmt("%.3g", o.max_lattice_nodes) + " nodes; use larger cells");
+  }
 
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
@@ -311,6 +317,7 @@ PlanResult GridAStar::plan(const PlanningProblem& problem, const PlannerOptions&
   SearchLimits limits;
   limits.max_expansions = options.node_budget;
   limits.max_seconds = std::max(0.0, options.time_budget_s - seconds_since(t0));
+  limits.stop = options.stop;
   const TerrainProblem search_problem(geo.extent, policy, *g);
   const double first_leg_m = (geo.position(*s) - problem.start).norm();
   const SearchResult<LatticeState> r =
@@ -337,8 +344,10 @@ PlanResult GridAStar::plan(const PlanningProblem& problem, const PlannerOptions&
                       " expansions exhausted on the " + lattice;
       return finish();
     case SearchStatus::TimeBudget:
-      result.reason = "time budget of " + fmt("%.3g s", options.time_budget_s) +
-                      " exhausted on the " + lattice;
+      result.reason = (options.stop.stop_requested()
+                           ? std::string("stopped on request")
+                           : "time budget of " + fmt("%.3g s", options.time_budget_s) + " exhausted") +
+                      " on the " + lattice;
       return finish();
   }
 

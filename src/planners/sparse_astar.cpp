@@ -345,6 +345,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   SearchLimits limits;
   limits.max_expansions = options.node_budget;
   limits.max_seconds = options.time_budget_s;
+  limits.stop = options.stop;
   const auto found = workspace_->search.run(search_problem, start, limits);
   result.stats.nodes_expanded = found.stats.expanded;
   result.stats.nodes_generated = found.stats.generated;
@@ -367,8 +368,10 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
                       " expansions exhausted before reaching the goal";
       break;
     case SearchStatus::TimeBudget:
-      result.reason = "time budget of " + std::to_string(options.time_budget_s) +
-                      " s exhausted before reaching the goal";
+      result.reason = options.stop.stop_requested()
+                          ? std::string("stopped on request before reaching the goal")
+                          : "time budget of " + std::to_string(options.time_budget_s) +
+                                " s exhausted before reaching the goal";
       break;
   }
   return finish(std::move(points));

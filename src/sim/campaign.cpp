@@ -155,6 +155,7 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t job = next++; job < result.flights.size(); job = next++) {
+      if (options.mission.stop.stop_requested()) break;  // the rest stays unflown
       const std::size_t e = job / methods;
       const std::string& local = options.local_replanners[job % methods];
       Scenario one = scenario;

@@ -55,7 +55,9 @@ void record(Trajectory& flown, const VehicleState& s, const AppliedRates& rates,
 
 FlightSimulator::FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle,
                                  CostWeights weights, SimulationOptions options)
-    : initial_map_(initial_map), vehicle_(vehicle), weights_(weights), options_(options) {}
+    : initial_map_(initial_map), vehicle_(vehicle), weights_(weights), options_(options) {
+  options_.global_fallback_options.stop = options_.stop;
+}
 
 SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
                                       std::span<const PopUpEvent> events, LocalReplanner* local,
@@ -108,6 +110,10 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.reason = "simulated-time limit reached before the goal";
   Vec3 last_position = state.position;
   while (state.time_s < time_limit) {
+    if (options_.stop.stop_requested()) {
+      result.reason = "stopped on request before the goal";
+      break;
+    }
     const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position);
     if (!found.empty()) replanning.handle(events, found, state, monitor, result);
     replanning.tick(events, state, result);

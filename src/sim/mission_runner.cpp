@@ -36,7 +36,9 @@ PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& 
                                 scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
                                 std::nullopt,
                                 std::nullopt};
-  return global->plan(problem, config.global_options);
+  PlannerOptions options = config.global_options;
+  options.stop = config.stop;
+  return global->plan(problem, options);
 }
 
 MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
@@ -52,7 +54,9 @@ MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& m
   std::unique_ptr<GlobalPlanner> fallback = config.global_fallback && local != nullptr
                                                 ? make_global_planner(config.global_planner)
                                                 : nullptr;
-  const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, config.simulation);
+  SimulationOptions simulation = config.simulation;
+  simulation.stop = config.stop;
+  const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, simulation);
   run.flight = simulator.run(reference.trajectory.points, scenario.events, local.get(), fallback.get(),
                              run.seed);
   return run;

@@ -149,6 +149,7 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
   const Vec3 depart = depart_point(plan, goal, m_.validator);
   LocalProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, approach, start, plan[goal], depart, max_length};
   problem.time_budget_s = options_.local_time_budget_s;
+  problem.stop = options_.stop;
   problem.seed = seed;
   problem.window_scale = window;
   const auto t0 = Clock::now();

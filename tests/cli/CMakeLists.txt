@@ -13,4 +13,5 @@ if(TARGET uavplan_cli)
   uavplan_add_cli_test(uavplan_cli_bench_voxel_tests bench_voxel_cli_test.cpp)  # bench-voxel
   uavplan_add_cli_test(uavplan_cli_plot_tests plot_cli_test.cpp)             # plot
   uavplan_add_cli_test(uavplan_cli_real_ground_tests real_gabon_cli_test.cpp)  # run on real ground
+  uavplan_add_cli_test(uavplan_cli_interrupt_tests interrupt_cli_test.cpp)  # signals, exit codes 3/130/143
 endif()

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/core/stop_token.hpp"
+
 namespace uavplan {
 
 /// Parameters of DE/rand/1/bin (SPEC §7, eqs. 16-18). Defaults are the paper's Table 1;
@@ -36,6 +38,8 @@ struct DeOptions {
   /// once the initial population is evaluated (that is always done in full).
   double time_budget_s = std::numeric_limits<double>::infinity();
   std::uint64_t seed = 1;
+  /// Polled with the clock; a request ends the run as TimeBudget.
+  StopToken stop{};
 };
 
 enum class DeStopReason { Converged, Stalled, GenerationLimit, TimeBudget };

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/core/stop_token.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/map/map_query.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -32,6 +33,8 @@ struct LocalProblem {
   /// Widens a replanner's search window (DE: its automatic lateral bound) when retrying
   /// from a hold after a normal attempt failed.
   double window_scale = 1.0;
+  /// A stop request ends the attempt as the time budget would (status Budget).
+  StopToken stop{};
 };
 
 enum class LocalStatus { Success, Infeasible, Budget, InvalidProblem };

@@ -47,8 +47,11 @@ struct FlyablePath {
   /// proportional to length within a piece.
   Vec3 at_length(double s_m) const noexcept;
   /// Points along the path no more than max_step_m apart (piece ends always included),
-  /// for consumers that need a polyline: CSV, mission densification, figures.
+  /// for consumers that need a polyline: CSV, mission densification, figures. Throws
+  /// InputError (field "waypoints") past max_densified_points, before allocating.
   std::vector<Vec3> densify(double max_step_m) const;
+  /// 1e7 points (240 MB): 100,000 km at the 10 m step of the mission files.
+  static constexpr double max_densified_points = 1.0e7;
 };
 
 /// Builds the flyable path of a waypoint polyline. Waypoints need not be distinct; a

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "uavplan/core/stop_token.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/map/map_query.hpp"
@@ -36,6 +37,9 @@ struct PlanningProblem {
 struct PlannerOptions {
   double time_budget_s = 30.0;
   std::size_t node_budget = 20'000'000;
+  /// A stop request ends the search as the time budget would (status TimeBudget, a reason
+  /// that says it was stopped).
+  StopToken stop{};
 };
 
 enum class PlanStatus {

@@ -12,11 +12,16 @@
 #include <unordered_map>
 #include <vector>
 
+#include "uavplan/core/stop_token.hpp"
+
 namespace uavplan {
 
 struct SearchLimits {
   std::size_t max_expansions = std::numeric_limits<std::size_t>::max();
   double max_seconds = std::numeric_limits<double>::infinity();
+  /// Polled with the clock (first expansion, then every 256); a request ends the run as
+  /// TimeBudget.
+  StopToken stop{};
 };
 
 enum class SearchStatus {
@@ -97,7 +102,10 @@ class BestFirstSearch {
         break;
       }
       ++stats.expanded;
-      if ((stats.expanded & 255u) == 0 && elapsed_s(t0) > limits.max_seconds) {
+      // At the first expansion (a stop already requested, or no time at all, ends the run
+      // before any work) and every 256th after.
+      if ((stats.expanded & 255u) == 1 &&
+          (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested())) {
         result.status = SearchStatus::TimeBudget;
         break;
       }

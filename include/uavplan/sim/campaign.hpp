@@ -56,7 +56,8 @@ struct CampaignOptions {
   std::size_t events = 200;
   std::uint64_t seed = 1;
   std::vector<std::string> local_replanners{"de", "sparse-astar"};
-  /// Global planner, budgets and simulation options of every flight.
+  /// Global planner, budgets and simulation options of every flight. A request on
+  /// mission.stop ends the campaign early: flights not yet started are left default.
   MissionConfig mission{};
   CampaignEventRanges ranges{};
   /// Flights run on this many threads (results do not depend on it, apart from timing).

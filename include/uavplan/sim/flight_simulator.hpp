@@ -69,6 +69,10 @@ struct SimulationOptions {
   std::size_t max_hold_retries = 3;
   /// Retries from a hold ask the local replanner for a window this many times wider.
   double hold_window_scale = 2.0;
+  /// Polled every step and handed to every replanning call (local and fallback): a
+  /// request ends the flight early, as the simulated-time limit would (MissionStatus
+  /// TimeLimit, a reason that says it was stopped).
+  StopToken stop{};
 };
 
 /// GoalReached: at the goal. Holding: ended in a validated hold because no continuation

@@ -33,6 +33,9 @@ struct MissionConfig {
   /// Use the global planner as the fallback when every local attempt fails (never with
   /// the "none" local replanner: that flies the reference unchanged).
   bool global_fallback = true;
+  /// Handed to the global plan and to the flight (overrides global_options.stop and
+  /// simulation.stop): a request ends the mission early with incomplete results.
+  StopToken stop{};
 };
 
 struct MissionRun {

@@ -1,0 +1,247 @@
+// SIGINT / SIGTERM in the middle of long commands (docs/robustness.md, "Interruption and
+// exit codes"): exit 128 + signal, one line on stderr, no temporary left, and none of the
+// command's files left in the output directory (neither this run's nor an earlier run's).
+// Also exit 3 for an internal error.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using uavplan::cli_test::contains;
+using uavplan::cli_test::quoted;
+
+const fs::path small_scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("uavplan-interrupt-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The program running as a child process, stdout discarded, stderr to a file.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const fs::path& err_file) : err_file_(err_file) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int out = ::open("/dev/null", O_WRONLY);
+      const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (out < 0 || err < 0) ::_exit(127);
+      ::dup2(out, STDOUT_FILENO);
+      ::dup2(err, STDERR_FILENO);
+      std::vector<char*> argv;
+      std::string program = UAVPLAN_CLI;
+      argv.push_back(program.data());
+      std::vector<std::string> copy = args;
+      for (std::string& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(program.c_str(), argv.data());
+      ::_exit(127);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+  }
+
+  bool started() const { return pid_ > 0; }
+  /// Still running (not exited yet)?
+  bool running() {
+    if (reaped_) return false;
+    const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
+    if (r == pid_) reaped_ = true;
+    return !reaped_;
+  }
+  /// Waits until stderr holds `text` (true) or the child exits or the time is up (false).
+  bool wait_for_stderr(const std::string& text, std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+      if (contains(slurp(err_file_), text)) return true;
+      if (!running()) return false;
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  void signal(int sig) { ::kill(pid_, sig); }
+  /// The exit code, -1 for death by a signal; -2 (and the child killed) if it did not end
+  /// within `limit`.
+  int wait_exit(std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (running()) {
+      if (std::chrono::steady_clock::now() >= end) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, &status_, 0);
+        reaped_ = true;
+        return -2;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+  }
+  std::string err() const { return slurp(err_file_); }
+
+ private:
+  fs::path err_file_;
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool reaped_ = false;
+};
+
+/// Every file under dir (recursively), relative.
+std::vector<std::string> files_under(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) out.push_back(fs::relative(e.path(), dir).string());
+  }
+  return out;
+}
+
+std::size_t count_lines_with(const std::string& text, const std::string& part) {
+  std::istringstream in(text);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += contains(line, part) ? 1 : 0;
+  return n;
+}
+
+/// Starts the command, waits until it is working (`progress` on stderr, else `delay`),
+/// fails loudly if it ended before the signal, sends the signal, and checks the exit
+/// code, the one-line message and that the output directory holds nothing but `kept`.
+void interrupt_and_check(const std::vector<std::string>& args, const fs::path& dir, int sig,
+                         const std::string& progress, const std::vector<std::string>& kept) {
+  const fs::path err_file = dir.parent_path() / (dir.filename().string() + ".stderr");
+  Child child(args, err_file);
+  ASSERT_TRUE(child.started());
+  if (!progress.empty()) {
+    ASSERT_TRUE(child.wait_for_stderr(progress, 120s))
+        << "the command never showed progress '" << progress << "' (ended early?):\n" << child.err();
+  } else {
+    std::this_thread::sleep_for(500ms);
+  }
+  ASSERT_TRUE(child.running())
+      << "the command finished before the signal: the test would prove nothing; make it longer\n"
+      << child.err();
+  child.signal(sig);
+  const int code = child.wait_exit(60s);
+  const std::string err = child.err();
+  ASSERT_NE(code, -2) << "no exit within 60 s of the signal\n" << err;
+  EXPECT_EQ(code, 128 + sig) << err;
+  EXPECT_EQ(count_lines_with(err, "interrupted"), 1u) << err;
+  EXPECT_TRUE(contains(err, sig == SIGINT ? "uavplan: interrupted by SIGINT" : "uavplan: interrupted by SIGTERM"))
+      << err;
+  std::vector<std::string> left = files_under(dir);
+  std::sort(left.begin(), left.end());
+  std::vector<std::string> expected = kept;
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(left, expected) << "the interrupted command left files behind (or removed the user's)";
+  for (const std::string& f : left) EXPECT_FALSE(contains(f, ".tmp")) << f;
+  fs::remove(err_file);
+}
+
+void write_stale(const fs::path& file) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "stale: from an earlier run\n";
+}
+
+TEST(CliInterrupt, RunStoppedBySigtermLeavesNoFileOfItsOwnNorOfAnEarlierRun) {
+  const fs::path dir = fresh_dir("run");
+  // An earlier run's files, and one file that is not the command's (kept).
+  for (const char* f : {"events.json", "trajectory.csv", "metrics.json", "scenario.yaml", "figures/top.png",
+                        "mission.kml"})
+    write_stale(dir / f);
+  write_stale(dir / "notes.txt");
+  // The grid A* reference on the paper mountain takes seconds (tens under sanitizers).
+  interrupt_and_check({"run", "-", "--global", "grid-astar", "--out", dir.string()}, dir, SIGTERM, "", {"notes.txt"});
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, CompareStoppedBySigintBetweenSeeds) {
+  const fs::path dir = fresh_dir("compare");
+  write_stale(dir / "compare.json");
+  write_stale(dir / "compare.md");
+  // 200 seeds take minutes; the signal comes after the first seed's progress line.
+  interrupt_and_check({"compare", small_scene.string(), "--seeds", "200", "--out", dir.string()}, dir, SIGINT,
+                      "/ seed ", {});
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, PlanStoppedBySigintInsideTheSearch) {
+  const fs::path dir = fresh_dir("plan");
+  write_stale(dir / "trajectory.csv");
+  write_stale(dir / "events.json");  // from an earlier `run` into the same directory
+  interrupt_and_check({"plan", "-", "--planner", "grid-astar", "--time-budget", "600", "--out", dir.string()}, dir,
+                      SIGINT, "", {});
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, CampaignStoppedBySigint) {
+  const fs::path dir = fresh_dir("campaign");
+  write_stale(dir / "campaign.json");
+  interrupt_and_check({"campaign", small_scene.string(), "--events", "5000", "--out", dir.string()}, dir, SIGINT, "",
+                      {});
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, AFinishedRunRemovesTheFilesAnEarlierRunDerived) {
+  // Not interrupted: figures and mission files of an earlier run would describe that run,
+  // so a run that writes none of them removes them.
+  const fs::path dir = fresh_dir("finished");
+  write_stale(dir / "figures/top.png");
+  write_stale(dir / "mission.plan");
+  write_stale(dir / "notes.txt");
+  const auto r = uavplan::cli_test::run("run " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "figures/top.png"));
+  EXPECT_FALSE(fs::exists(dir / "mission.plan"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
+  EXPECT_NE(slurp(dir / "events.json").find("detections"), std::string::npos);
+  // A run directory given as both the scenario and --out keeps its scenario.yaml.
+  const auto again = uavplan::cli_test::run("run " + quoted(dir.string()) + " --out " + quoted(dir.string()));
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "scenario.yaml"));
+  fs::remove_all(dir);
+}
+
+TEST(CliExitCodes, AnInternalErrorExitsThreeAndAsksForAReport) {
+  // The documented test-only trigger (docs/robustness.md): no input reaches an internal
+  // error on purpose.
+  ::setenv("UAVPLAN_TEST_INTERNAL_ERROR", "1", 1);
+  const auto r = uavplan::cli_test::run("validate");
+  ::unsetenv("UAVPLAN_TEST_INTERNAL_ERROR");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.err, "uavplan: internal error:")) << r.err;
+  EXPECT_TRUE(contains(r.err, "please report it")) << r.err;
+  // Without it, the same command succeeds.
+  EXPECT_EQ(uavplan::cli_test::run("validate").exit_code, 0);
+}
+
+}  // namespace
