@@ -33,6 +33,8 @@ namespace uavplan::cli {
 
 namespace {
 
+constexpr std::size_t max_node_budget = 100'000'000;
+
 struct PlanCommandOptions {
   std::string scenario;
   std::string planner = "improved-sparse-astar";
@@ -114,7 +116,9 @@ int run_plan(const PlanCommandOptions& o) {
     options.time_budget_s = *o.time_budget_s;
   }
   if (o.node_budget) {
-    if (*o.node_budget == 0) throw InputError("", "--node-budget", "must be at least 1");
+    // The search keeps every generated node: the budget bounds its memory too.
+    if (*o.node_budget == 0 || *o.node_budget > max_node_budget)
+      throw InputError("", "--node-budget", "must be in [1, 100000000]");
     options.node_budget = *o.node_budget;
   }
   const Scenario scenario = load_scenario_argument(o.scenario);

@@ -231,6 +231,43 @@ TEST(CliInterrupt, AFinishedRunRemovesTheFilesAnEarlierRunDerived) {
   fs::remove_all(dir);
 }
 
+TEST(CliResourceLimits, EveryInputSizedOptionIsBoundedWithExitTwoNamingIt) {
+  // docs/robustness.md, "Resource limits": refused before any allocation or work.
+  const std::string scene = quoted(small_scene.string());
+  const fs::path dir = fresh_dir("limits");
+  const std::string out = " --out " + quoted(dir.string());
+  const struct {
+    std::string args;
+    std::string option;
+  } cases[] = {
+      {"compare " + scene + " --seeds 1001" + out, "--seeds"},
+      {"campaign " + scene + " --events 100001" + out, "--events"},
+      {"campaign " + scene + " --jobs 65" + out, "--jobs"},
+      {"run " + scene + " --time-step 0.001" + out, "--time-step"},
+      {"run " + scene + " --time-step 11" + out, "--time-step"},
+      {"plan " + scene + " --node-budget 100000001" + out, "--node-budget"},
+      {"plot " + quoted(dir.string()) + " --width 8001", "--width"},
+  };
+  for (const auto& c : cases) {
+    const auto r = uavplan::cli_test::run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.err, c.option)) << c.args << "\n" << r.err;
+    EXPECT_EQ(count_lines_with(r.err, "uavplan: error:"), 1u) << r.err;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CliResourceLimits, AScenarioFilePastSixtyFourMebibytesIsRefusedUnread) {
+  const fs::path dir = fresh_dir("big-file");
+  const fs::path big = dir / "huge.yaml";
+  { std::ofstream(big) << "name: x\n"; }
+  fs::resize_file(big, (64u << 20) + 1);  // sparse: no 64 MiB written
+  const auto r = uavplan::cli_test::run("validate " + quoted(big.string()));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.err, "more than the limit")) << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(CliExitCodes, AnInternalErrorExitsThreeAndAsksForAReport) {
   // The documented test-only trigger (docs/robustness.md): no input reaches an internal
   // error on purpose.
