@@ -85,7 +85,6 @@ void add_export_command(CLI::App& app, CommandContext& context) {
     if (!std::filesystem::is_directory(options->run_dir))
       throw InputError(options->run_dir, "", "not a directory (expected a run directory from plan/run)");
     install_interrupt_handlers();
-    check_export_formats(options->formats);
     // The files this export writes: an export that does not finish removes all of them
     // (each is replaced atomically, so until then they are the earlier export's), and no
     // mission file is left from an earlier export beside half of this one's.
