@@ -92,6 +92,21 @@ class Child {
     }
     return false;
   }
+  /// Waits until the child catches `sig` (its handler is installed: /proc/PID/status,
+  /// SigCgt), so a signal sent under heavy load never meets the default action instead.
+  bool wait_until_catching(int sig, std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end && running()) {
+      std::istringstream status(slurp("/proc/" + std::to_string(pid_) + "/status"));
+      for (std::string line; std::getline(status, line);) {
+        if (line.rfind("SigCgt:", 0) != 0) continue;
+        const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+        if ((mask >> (sig - 1)) & 1u) return true;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
   void signal(int sig) { ::kill(pid_, sig); }
   /// The exit code, -1 for death by a signal; -2 (and the child killed) if it did not end
   /// within `limit`.
@@ -141,11 +156,13 @@ void interrupt_and_check(const std::vector<std::string>& args, const fs::path& d
   const fs::path err_file = dir.parent_path() / (dir.filename().string() + ".stderr");
   Child child(args, err_file);
   ASSERT_TRUE(child.started());
+  ASSERT_TRUE(child.wait_until_catching(sig, 120s))
+      << "the command never installed its signal handler (ended early?):\n" << child.err();
   if (!progress.empty()) {
     ASSERT_TRUE(child.wait_for_stderr(progress, 120s))
         << "the command never showed progress '" << progress << "' (ended early?):\n" << child.err();
   } else {
-    std::this_thread::sleep_for(500ms);
+    std::this_thread::sleep_for(500ms);  // into the long work (loading takes less)
   }
   ASSERT_TRUE(child.running())
       << "the command finished before the signal: the test would prove nothing; make it longer\n"
