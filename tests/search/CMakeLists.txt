@@ -1,3 +1,4 @@
 uavplan_add_test(uavplan_search_tests
   moving_ai_test.cpp
-  voxel_astar_test.cpp)
+  voxel_astar_test.cpp
+  search_stop_test.cpp)
