@@ -1,5 +1,6 @@
 target_sources(uavplan PRIVATE
   de_local_replanner.cpp
+  detour_objective.cpp
   differential_evolution.cpp
   local_replan_support.cpp
   local_status.cpp

@@ -1,0 +1,115 @@
+#pragma once
+// The DE local replanner's encoding and objective, public so that other optimisers (the
+// pagmo2 peers in src/peers) can be run on exactly the same problem. DeLocalReplanner is
+// built from these; nothing here changes what it does.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "uavplan/core/vec.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/local/local_replanner.hpp"
+
+namespace uavplan {
+
+/// The detour encoding: waypoint k (1..K) sits at station t_k = k / (K + 1) of the
+/// start-goal chord (in 3D, so the altitude is interpolated too), moved by x[2k-2] along
+/// the chord's horizontal left normal and by x[2k-1] vertically.
+struct DetourEncoding {
+  Vec3 start;
+  Vec3 goal;
+  Vec3 normal;  ///< horizontal, left of the chord
+  std::size_t waypoints = 0;
+
+  DetourEncoding(const Vec3& s, const Vec3& g, std::size_t k) : start(s), goal(g), waypoints(k) {
+    const Vec2 d = (horizontal(g) - horizontal(s)).normalized();
+    normal = Vec3(-d.y(), d.x(), 0.0);
+  }
+
+  std::size_t dimension() const noexcept { return 2 * waypoints; }
+  Vec3 waypoint(std::span<const double> x, std::size_t k) const {
+    const double t = double(k + 1) / double(waypoints + 1);
+    return start + t * (goal - start) + x[2 * k] * normal + x[2 * k + 1] * Vec3::UnitZ();
+  }
+  /// Writes local_start, the K waypoints and local_goal into out (size K + 2).
+  void decode(std::span<const double> x, std::span<Vec3> out) const {
+    out[0] = start;
+    for (std::size_t k = 0; k < waypoints; ++k) out[k + 1] = waypoint(x, k);
+    out[waypoints + 1] = goal;
+  }
+  std::vector<Vec3> decode(std::span<const double> x) const {
+    std::vector<Vec3> out(waypoints + 2);
+    decode(x, out);
+    return out;
+  }
+};
+
+/// The search space of one local problem under the replanner's options: the encoding
+/// (K reduced so every leg can be l_min long), the box of offsets, and the structured
+/// starting members the replanner seeds its population with.
+class DetourSearchSpace {
+ public:
+  /// The problem must be valid (DeLocalReplanner checks it first).
+  DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options);
+
+  const DetourEncoding& encoding() const noexcept { return encoding_; }
+  const std::vector<double>& lower() const noexcept { return lower_; }
+  const std::vector<double>& upper() const noexcept { return upper_; }
+  /// `members` starting vectors: the chord; plateaus left, right and over the blocked
+  /// stretch; whole-chord bumps; random smooth shapes from `seed`.
+  std::vector<std::vector<double>> initial_members(std::size_t members, std::uint64_t seed) const;
+
+ private:
+  const LocalProblem& problem_;
+  DetourEncoding encoding_;
+  double lateral_ = 0.0;
+  double up_ = 0.0;
+  double down_ = 0.0;
+  std::vector<double> lower_;
+  std::vector<double> upper_;
+};
+
+/// The fitness of a candidate during evolution: J of the detour plus weighted penalties
+/// for every SPEC §4 violation, by amount so the search has a slope to follow. Cheap exact
+/// terms come first (length, legs, turns, climbs, range, ceiling above datum, bounds),
+/// then the sampled ones (clearance, no-fly zones, ceiling above ground, exposure) at a
+/// coarse step, giving up as soon as the partial sum proves the trial loses (cutoff; pass
+/// +infinity for the full value). Keeps a working buffer: one instance per thread.
+/// The problem and the encoding are borrowed and must outlive it.
+class DetourObjective {
+ public:
+  DetourObjective(const LocalProblem& p, const DetourEncoding& frame, const DeLocalReplannerOptions& o);
+
+  double operator()(std::span<const double> x, double cutoff);
+
+ private:
+  double penalty(double violation) const noexcept {
+    return violation > 0.0 ? offset_ + weight_ * violation : 0.0;
+  }
+  void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
+                  double& violation) const;
+  double fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
+  double leg_exposure(const Vec3& a, const Vec3& b, double len) const;
+
+  const LocalProblem& p_;
+  const DetourEncoding& frame_;
+  const VehicleLimits& limits_;
+  const MapQuery& map_;
+  TurnRadii radii_;
+  double clearance_m_;
+  double allowance_m_;
+  std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
+  double step_m_ = 100.0;
+  double exposure_step_m_ = 400.0;
+  double weight_ = 10.0;
+  double angle_m_ = 1000.0;
+  double margin_m_ = 5.0;
+  double offset_ = 0.0;
+};
+
+/// The validator's verdict on approach_from + detour + depart_to, exactly as the local
+/// replanners judge their own detours (range: max_length_m plus the two fixed legs).
+ValidationReport judge_local_detour(const LocalProblem& problem, std::span<const Vec3> detour);
+
+}  // namespace uavplan

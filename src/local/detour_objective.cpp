@@ -1,0 +1,284 @@
+#include "uavplan/local/detour_objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "local_replan_support.hpp"
+#include "uavplan/map/no_fly_zone.hpp"
+
+namespace uavplan {
+
+namespace {
+
+/// Number of intermediate waypoints for this chord: at most K, and few enough that the
+/// fixed along-chord spacing keeps every leg at least l_min long.
+std::size_t effective_waypoints(const LocalProblem& p, std::size_t k) {
+  const double chord = (horizontal(p.local_goal) - horizontal(p.local_start)).norm();
+  const double lmin = p.validator.limits().min_leg_length_m;
+  if (lmin <= 0.0) return std::max<std::size_t>(k, 1);
+  const double fit = std::floor(chord / lmin) - 1.0;
+  return std::clamp<std::size_t>(fit >= 1.0 ? std::size_t(fit) : 1, 1, std::max<std::size_t>(k, 1));
+}
+
+struct Box {
+  double lateral = 0.0;
+  double up = 0.0;
+  double down = 0.0;
+};
+
+Box offset_box(const LocalProblem& p, const DeLocalReplannerOptions& o) {
+  Box b;
+  const double chord = (horizontal(p.local_goal) - horizontal(p.local_start)).norm();
+  b.lateral = (o.lateral_bound_m > 0.0 ? o.lateral_bound_m : std::clamp(0.6 * chord, 1000.0, 6000.0)) *
+              std::max(1.0, p.window_scale);
+  const Ceiling& c = p.validator.limits().ceiling;
+  if (o.climb_bound_m > 0.0) {
+    b.up = o.climb_bound_m;
+  } else if (c.reference == Ceiling::Reference::AboveDatum) {
+    b.up = std::max(0.0, c.value_m - std::min(p.local_start.z(), p.local_goal.z()));
+  } else {
+    b.up = 1500.0;
+  }
+  b.down = std::max(0.0, o.descent_bound_m);
+  return b;
+}
+
+/// The stretch [t0, t1] of the chord (as fractions of it) where the straight chord
+/// breaks a point constraint, or [0.3, 0.7] when it breaks none.
+std::pair<double, double> blocked_stretch(const LocalProblem& p) {
+  const double len = (p.local_goal - p.local_start).norm();
+  const auto n = std::max<std::size_t>(2, std::size_t(std::ceil(len / p.map.resolution_m())));
+  double t0 = 2.0, t1 = -1.0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double t = double(k) / double(n);
+    if (!p.validator.point_ok(p.local_start + t * (p.local_goal - p.local_start))) {
+      t0 = std::min(t0, t);
+      t1 = std::max(t1, t);
+    }
+  }
+  return t1 >= t0 ? std::pair{t0, t1} : std::pair{0.3, 0.7};
+}
+
+/// 1 on [t0, t1], easing to 0 over `ramp` on both sides (smoothstep).
+double plateau(double t, double t0, double t1, double ramp) {
+  const auto ease = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+  };
+  if (t < t0) return ease(1.0 - (t0 - t) / ramp);
+  if (t > t1) return ease(1.0 - (t - t1) / ramp);
+  return 1.0;
+}
+
+/// Starting members: the chord itself; detours left, right and over the blocked stretch
+/// of the chord at several sizes; whole-chord bumps; random smooth shapes (three sine
+/// modes per axis). DE then refines. Uniform random members (Algorithm 1) would be
+/// zig-zags that break the turn limit almost everywhere.
+std::vector<std::vector<double>> initial_members(std::size_t members, std::size_t k,
+                                                 const Box& box,
+                                                 std::pair<double, double> blocked,
+                                                 std::uint64_t seed) {
+  std::vector<std::vector<double>> out;
+  auto shape = [&](auto lateral, auto vertical) {
+    std::vector<double> x(2 * k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const double t = double(i + 1) / double(k + 1);
+      x[2 * i] = lateral(t);
+      x[2 * i + 1] = vertical(t);
+    }
+    out.push_back(std::move(x));
+  };
+  const auto zero = [](double) { return 0.0; };
+  const double pi = std::numbers::pi;
+  const auto [t0, t1] = blocked;
+  shape(zero, zero);
+  for (double a : {1.0 / 3.0, 2.0 / 3.0, 1.0}) {
+    const auto local = [&, a](double sign, double size) {
+      return [=](double t) { return sign * a * size * plateau(t, t0, t1, 0.25); };
+    };
+    shape(local(1.0, box.lateral), zero);
+    shape(local(-1.0, box.lateral), zero);
+    shape(zero, local(1.0, box.up));
+  }
+  for (double a : {0.25, 0.5, 0.75, 1.0}) {
+    shape([&](double t) { return a * box.lateral * std::sin(pi * t); }, zero);
+    shape([&](double t) { return -a * box.lateral * std::sin(pi * t); }, zero);
+    shape(zero, [&](double t) { return a * box.up * std::sin(pi * t); });
+  }
+  DeRandom rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  while (out.size() < members) {
+    double lat[3], ver[3];
+    for (int m = 0; m < 3; ++m) {
+      const double scale = m == 0 ? 1.0 : 0.3;
+      lat[m] = scale * rng.uniform(-box.lateral, box.lateral);
+      ver[m] = scale * rng.uniform(-box.down, box.up);
+    }
+    auto modes = [pi](const double* a) {
+      return [a, pi](double t) {
+        return a[0] * std::sin(pi * t) + a[1] * std::sin(2 * pi * t) + a[2] * std::sin(3 * pi * t);
+      };
+    };
+    shape(modes(lat), modes(ver));
+  }
+  out.resize(members);
+  return out;
+}
+
+}  // namespace
+
+DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options)
+    : problem_(problem),
+      encoding_(problem.local_start, problem.local_goal, effective_waypoints(problem, options.waypoints)) {
+  const Box box = offset_box(problem, options);
+  lateral_ = box.lateral;
+  up_ = box.up;
+  down_ = box.down;
+  const std::size_t k = encoding_.waypoints;
+  lower_.resize(2 * k);
+  upper_.resize(2 * k);
+  for (std::size_t i = 0; i < k; ++i) {
+    lower_[2 * i] = -box.lateral;
+    upper_[2 * i] = box.lateral;
+    lower_[2 * i + 1] = -box.down;
+    upper_[2 * i + 1] = box.up;
+  }
+}
+
+std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t members,
+                                                                    std::uint64_t seed) const {
+  return uavplan::initial_members(members, encoding_.waypoints, Box{lateral_, up_, down_},
+                                  blocked_stretch(problem_), seed);
+}
+
+DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& frame, const DeLocalReplannerOptions& o)
+    : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
+      radii_(p.validator.radii()), clearance_m_(p.validator.required_clearance_m()),
+      allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4) {
+  step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
+  exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
+  weight_ = o.penalty_weight;
+  angle_m_ = o.angle_penalty_m_per_rad;
+  margin_m_ = o.coarse_clearance_margin_m;
+  const double chord = (p.local_goal - p.local_start).norm();
+  offset_ = o.penalty_offset_m > 0.0 ? o.penalty_offset_m : chord;
+  points_.front() = p.approach_from;
+  points_.back() = p.depart_to;
+}
+
+
+double DetourObjective::operator()(std::span<const double> x, double cutoff) {
+  const std::size_t n = frame_.waypoints + 2;  // detour points, local_start .. local_goal
+  std::span<Vec3> detour(points_.data() + 1, n);
+  frame_.decode(x, detour);
+  const CostWeights& w = p_.cost.weights();
+
+  double length = 0.0;
+  double violation = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Vec3& a = detour[i];
+    const Vec3& b = detour[i + 1];
+    const double leg = (b - a).norm();
+    length += leg;
+    violation += std::max(0.0, limits_.min_leg_length_m - leg);
+    const double climb = TrajectoryValidator::climb_angle_rad(a, b);
+    violation += angle_m_ * std::max(0.0, climb - limits_.max_climb_rad);
+  }
+  // Turns at local_start .. local_goal, the two joins with the reference included, and
+  // what the flyable path adds there (SPEC §4.1): the fillet and pitch transition must
+  // fit in their share of each leg, and the fillet's middle (the point that cuts the corner
+  // most) must clear the floor.
+  for (std::size_t i = 1; i <= n; ++i) {
+    const Vec3& a = points_[i - 1];
+    const Vec3& b = points_[i];
+    const Vec3& c = points_[i + 1];
+    const double turn = TrajectoryValidator::turn_angle_rad(a, b, c);
+    violation += angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
+    const CornerExtent e = corner_extent(a, b, c, radii_);
+    // The approach leg has no fillet at its far end (it is where the vehicle is), so the
+    // first corner may use all of it; every other leg is shared by two corners.
+    const double before = (horizontal(b) - horizontal(a)).norm();
+    const double half = std::min(i == 1 ? before : 0.5 * before, 0.5 * (horizontal(c) - horizontal(b)).norm());
+    violation += std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
+    violation += fillet_deficit(a, b, c, e);
+  }
+  violation += std::max(0.0, length - p_.max_length_m);
+  // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact.
+  const MapBounds& box = map_.bounds();
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec3& q = detour[i];
+    violation += std::max({box.x_min_m - q.x(), 0.0, q.x() - box.x_max_m});
+    violation += std::max({box.y_min_m - q.y(), 0.0, q.y() - box.y_max_m});
+    if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum) {
+      violation += std::max(0.0, q.z() - (limits_.ceiling.value_m - allowance_m_));
+    }
+  }
+  double fitness = w.length * length + penalty(violation);
+  if (fitness > cutoff) return fitness;
+
+  double exposure = 0.0;
+  double sampled = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    sample_leg(detour[i], detour[i + 1], i + 2 == n, exposure, sampled);
+    fitness = w.length * length + w.exposure * exposure + penalty(violation + sampled);
+    if (fitness > cutoff) return fitness;
+  }
+  return fitness;
+}
+
+/// Samples a leg (its end point only for the last leg, so shared waypoints count once).
+void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
+                double& violation) const {
+  const double len = (b - a).norm();
+  const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / step_m_)));
+  const double ds = len / double(cells);
+  const std::size_t samples = include_end ? cells + 1 : cells;
+  const bool above_ground = limits_.ceiling.reference == Ceiling::Reference::AboveGround;
+  const bool exposure_counts = p_.cost.weights().exposure != 0.0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const Vec3 q = a + (double(k) / double(cells)) * (b - a);
+    const double gap = q.z() - map_.clearance_floor_m(q.x(), q.y());
+    // Integrated deficit in units of one sample step: depth and extent both count.
+    violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
+    if (map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
+    if (above_ground) {
+      violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -
+                                     (limits_.ceiling.value_m - allowance_m_));
+    }
+  }
+  if (exposure_counts) exposure += leg_exposure(a, b, len);
+}
+
+/// Clearance deficit at the middle of the fillet at b, where the flown arc is farthest
+/// inside the corner, at the altitude of the pitch transition there.
+double DetourObjective::fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const {
+  if (e.tangent_m <= 0.0) return 0.0;
+  const Vec2 d_in = (horizontal(b) - horizontal(a)).normalized();
+  const Vec2 d_out = (horizontal(c) - horizontal(b)).normalized();
+  const Vec2 inside = d_out - d_in;
+  if (inside.norm() < 1e-9) return 0.0;
+  const double half_turn = 0.5 * std::abs(e.turn_rad);
+  const double radius = e.tangent_m / std::tan(half_turn);
+  const Vec2 mid = horizontal(b) + radius * (1.0 / std::cos(half_turn) - 1.0) * inside.normalized();
+  const double g_in = (b.z() - a.z()) / std::max((horizontal(b) - horizontal(a)).norm(), 1e-9);
+  const double g_out = (c.z() - b.z()) / std::max((horizontal(c) - horizontal(b)).norm(), 1e-9);
+  const double z = b.z() + 0.25 * e.transition_m * (g_out - g_in);
+  return std::max(0.0, clearance_m_ + margin_m_ - (z - map_.clearance_floor_m(mid.x(), mid.y())));
+}
+
+/// Midpoint rule at the exposure step, as the cost model integrates (at its own step).
+double DetourObjective::leg_exposure(const Vec3& a, const Vec3& b, double len) const {
+  const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / exposure_step_m_)));
+  double sum = 0.0;
+  for (std::size_t k = 0; k < cells; ++k) {
+    sum += map_.threat_probability(a + ((double(k) + 0.5) / double(cells)) * (b - a));
+  }
+  return sum * len / double(cells);
+}
+
+ValidationReport judge_local_detour(const LocalProblem& problem, std::span<const Vec3> detour) {
+  return local_detail::judge_detour(problem, detour);
+}
+
+}  // namespace uavplan
