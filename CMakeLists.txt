@@ -13,6 +13,9 @@ option(UAVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${uavplan_t
 option(UAVPLAN_BUILD_APPS "Build the uavplan command-line program" ON)
 option(UAVPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(UAVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The peers (OMPL's RRT*, Informed RRT*, BIT*, RRTConnect; pagmo2's DE, SaDE, de1220,
+# CMA-ES, PSO) for `uavplan bench peers`: their own library, never part of uavplan.
+option(UAVPLAN_WITH_PEERS "Build the OMPL and pagmo2 peers (uavplan_peers) and `uavplan bench peers`" OFF)
 
 include(GNUInstallDirs)
 # Debian ships GeographicLib's find module outside CMake's default module path.
@@ -30,6 +33,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(src)
+
+if(UAVPLAN_WITH_PEERS)
+  find_package(ompl QUIET)
+  find_package(pagmo QUIET)
+  if(NOT ompl_FOUND OR NOT pagmo_FOUND)
+    message(FATAL_ERROR "UAVPLAN_WITH_PEERS=ON needs OMPL (found: ${ompl_FOUND}) and pagmo2 "
+                        "(found: ${pagmo_FOUND}); on Debian: UAVPLAN_WITH_PEERS=1 ./scripts/setup.sh "
+                        "(libompl-dev, libpagmo-dev)")
+  endif()
+  add_subdirectory(src/peers)
+endif()
 
 if(UAVPLAN_BUILD_APPS)
   find_package(CLI11 REQUIRED)

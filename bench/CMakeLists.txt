@@ -19,3 +19,10 @@ target_compile_definitions(uavplan_bench_planners PRIVATE UAVPLAN_SOURCE_DIR="${
 # Real ground at scale: a 100 km x 100 km area at 30 m cells (load, map, plan, fly, memory).
 add_executable(uavplan_bench_real_terrain real_terrain_bench.cpp)
 target_link_libraries(uavplan_bench_real_terrain PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark GDAL::GDAL)
+
+# The peers (OMPL planners, pagmo2 optimisers) on the paper scenes; only with UAVPLAN_WITH_PEERS.
+if(UAVPLAN_WITH_PEERS)
+  add_executable(uavplan_bench_peers peers_bench.cpp)
+  target_link_libraries(uavplan_bench_peers PRIVATE uavplan::peers uavplan_compile_options benchmark::benchmark)
+  target_compile_definitions(uavplan_bench_peers PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -31,3 +31,16 @@ ctest --preset asan -j "$jobs"
 
 echo "== install and consume with find_package"
 ./tests/cmake_export/run.sh build/release
+
+echo "== peers (OMPL, pagmo2): build, tests, and a brief run on both paper scenes"
+# Optional in the library (UAVPLAN_WITH_PEERS), built here so it cannot rot; only the peers'
+# targets and the CLI. Timings are not asserted: a failing command fails the step.
+UAVPLAN_WITH_PEERS=1 ./scripts/setup.sh
+cmake --preset peers
+cmake --build --preset peers -j "$jobs" --target uavplan_peers_tests uavplan_cli uavplan_bench_peers
+build/peers/tests/peers/uavplan_peers_tests
+for scene in paper-mountain paper-urban; do
+  build/peers/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
+    --json "build/peers/bench-peers-$scene.json"
+done
+build/peers/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'

@@ -12,6 +12,13 @@ add_executable(uavplan_cli
   run_directory.cpp
   scenario_argument.cpp
   validate_command.cpp)
+# `bench peers` needs the optional peers library; without it the command says so.
+if(UAVPLAN_WITH_PEERS)
+  target_sources(uavplan_cli PRIVATE peers_command.cpp)
+  target_link_libraries(uavplan_cli PRIVATE uavplan::peers)
+else()
+  target_sources(uavplan_cli PRIVATE bench_peers_unavailable.cpp)
+endif()
 set_target_properties(uavplan_cli PROPERTIES OUTPUT_NAME uavplan)
 target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan uavplan_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(uavplan_cli PRIVATE UAVPLAN_VERSION="${PROJECT_VERSION}")

@@ -20,5 +20,7 @@ void add_plot_command(CLI::App& app, CommandContext& context);
 void add_bench_voxel_command(CLI::App& app, CommandContext& context);
 void add_plan_command(CLI::App& app, CommandContext& context);
 void add_campaign_command(CLI::App& app, CommandContext& context);
+/// `bench peers`: peers_command.cpp with UAVPLAN_WITH_PEERS, bench_peers_unavailable.cpp without.
+void add_bench_command(CLI::App& app, CommandContext& context);
 
 }  // namespace uavplan::cli

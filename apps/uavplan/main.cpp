@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   uavplan::cli::add_bench_voxel_command(app, context);
   uavplan::cli::add_plan_command(app, context);
   uavplan::cli::add_campaign_command(app, context);
+  uavplan::cli::add_bench_command(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,395 @@
+// `uavplan bench peers [SCENARIO]`: our planners against their peers on the same problem,
+// from one run. Global: improved sparse A* against OMPL's RRT*, Informed RRT*, BIT* and
+// RRTConnect (time to the first solution and the first feasible one, best J within each
+// budget, our validator's verdict on every peer path, ratio ours / best feasible peer).
+// Local: the scenario's first pop-up as `uavplan run` poses it, our DE against pagmo2's
+// algorithms at equal objective evaluations. Built only with -DUAVPLAN_WITH_PEERS=ON.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "fixed_format.hpp"
+#include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/peers/ompl_global_planner.hpp"
+#include "uavplan/peers/pagmo_local_peers.hpp"
+#include "uavplan/peers/pop_up_problem.hpp"
+#include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace uavplan::cli {
+
+namespace {
+
+struct PeersArgs {
+  std::string scenario;
+  std::vector<double> budgets{0.01, 0.1, 1.0};
+  std::optional<std::uint64_t> seed;
+  std::string json;
+};
+
+std::string budget_label(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%gs", seconds);
+  return buf;
+}
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+/// "feasible" or the violation kinds with their counts ("turn x12, min_leg_length x3").
+std::string verdict_text(const ValidationReport& v) {
+  if (v.feasible()) return "feasible";
+  std::map<std::string, int> kinds;
+  for (const Violation& x : v.violations) ++kinds[std::string(to_string(x.kind))];
+  std::string s;
+  for (const auto& [k, n] : kinds) s += (s.empty() ? "" : ", ") + k + " x" + std::to_string(n);
+  return s.empty() ? "not validated" : s;
+}
+
+nlohmann::json violation_counts(const ValidationReport& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Violation& x : v.violations) {
+    const std::string k(to_string(x.kind));
+    j[k] = j.value(k, 0) + 1;
+  }
+  return j;
+}
+
+struct BudgetPoint {
+  double budget_s = 0.0;
+  bool has_solution = false;
+  double time_s = 0.0;  ///< when the planner's best solution by then was reported
+  PlanResult judged;    ///< that solution, judged by our validator
+  /// The cheapest solution reported by then that our validator accepts (the planner's
+  /// own best by its straight-line J may be rejected while an earlier one is not).
+  bool has_feasible = false;
+  double feasible_time_s = 0.0;
+  PlanResult best_feasible;
+};
+
+struct PeerRun {
+  std::string name;
+  PlanStatus status = PlanStatus::NoPath;
+  std::size_t solutions = 0;
+  double first_solution_s = std::numeric_limits<double>::quiet_NaN();
+  double first_feasible_s = std::numeric_limits<double>::quiet_NaN();
+  std::vector<BudgetPoint> at;
+};
+
+PeerRun run_ompl(OmplPlannerKind kind, const PlanningProblem& pb, const std::vector<double>& budgets) {
+  OmplGlobalPlanner planner({.kind = kind});
+  const PlanResult end = planner.plan(pb, {.time_budget_s = budgets.back()});
+  PeerRun run;
+  run.name = std::string(planner.name());
+  run.status = end.status;
+  const auto& h = planner.history();
+  run.solutions = h.size();
+  if (!h.empty()) run.first_solution_s = h.front().time_s;
+  // Judged after the run, so the judging is not in the planner's time.
+  std::vector<PlanResult> judged;
+  judged.reserve(h.size());
+  for (const OmplSolution& s : h) judged.push_back(judge_waypoints(pb, s.points));
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (judged[i].feasible()) {
+      run.first_feasible_s = h[i].time_s;
+      break;
+    }
+  }
+  for (double b : budgets) {
+    BudgetPoint p;
+    p.budget_s = b;
+    for (std::size_t i = 0; i < h.size() && h[i].time_s <= b; ++i) {
+      p.has_solution = true;
+      p.time_s = h[i].time_s;
+      p.judged = judged[i];
+      if (judged[i].feasible() && (!p.has_feasible || judged[i].cost.total < p.best_feasible.cost.total)) {
+        p.has_feasible = true;
+        p.feasible_time_s = h[i].time_s;
+        p.best_feasible = judged[i];
+      }
+    }
+    run.at.push_back(std::move(p));
+  }
+  return run;
+}
+
+/// "latest J[*] / best feasible J": * marks a latest path our validator rejects.
+std::string cell(const BudgetPoint& p) {
+  if (!p.has_solution) return "-";
+  char buf[64];
+  if (p.has_feasible) {
+    std::snprintf(buf, sizeof buf, "%.0f%s / %.0f", p.judged.cost.total, p.judged.feasible() ? "" : "*",
+                  p.best_feasible.cost.total);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.0f* / -", p.judged.cost.total);
+  }
+  return buf;
+}
+
+struct LocalRow {
+  std::string name;
+  bool seeded = true;
+  LocalResult result;
+};
+
+nlohmann::json local_json(const LocalRow& r) {
+  return {{"name", r.name},
+          {"seeded_population", r.seeded},
+          {"status", std::string(to_string(r.result.status))},
+          {"feasible", r.result.status == LocalStatus::Success},
+          {"J", num(r.result.cost.total)},
+          {"length_m", num(r.result.cost.length_m)},
+          {"exposure_m", num(r.result.cost.exposure_m)},
+          {"evaluations", r.result.evaluations},
+          {"generations", r.result.iterations},
+          {"wall_time_s", r.result.wall_time_s},
+          {"verdict", to_json(r.result.verdict)}};
+}
+
+int run_bench_peers(PeersArgs a) {
+  if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
+  for (double b : a.budgets) {
+    if (!(b > 0.0) || !std::isfinite(b)) throw InputError("", "--budgets", "every budget must be a positive number of seconds");
+  }
+  std::sort(a.budgets.begin(), a.budgets.end());
+  const Scenario scenario = load_scenario_argument(a.scenario);
+  const std::uint64_t seed = a.seed.value_or(scenario.seed);
+  set_ompl_seed(static_cast<std::uint32_t>(seed));  // before any OMPL object exists
+  const EquivalentDigitalMap map = planning_map(scenario);
+  const TrajectoryValidator validator(map, scenario.vehicle);
+  const CostModel cost(map, scenario.cost);
+  const PlanningProblem pb{map,           scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+                           scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
+                           std::nullopt,  std::nullopt};
+
+  // Ours: improved sparse A*, one plan (deterministic; it has no anytime result).
+  auto ours_planner = make_global_planner("improved-sparse-astar");
+  const PlanResult ours = ours_planner->plan(pb, {.time_budget_s = std::max(60.0, a.budgets.back())});
+
+  std::vector<PeerRun> peers;
+  for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
+                            OmplPlannerKind::RrtConnect}) {
+    peers.push_back(run_ompl(k, pb, a.budgets));
+  }
+
+  std::printf("uavplan bench peers: %s (seed %llu), budgets", scenario.name.c_str(),
+              static_cast<unsigned long long>(seed));
+  for (double b : a.budgets) std::printf(" %gs", b);
+  std::printf("\n\nglobal planning: J of the flyable path at each budget, as \"latest / best feasible\":\n"
+              "latest = the planner's best path by then (by its own straight-line J), * = our validator rejects it;\n"
+              "best feasible = the cheapest path reported by then that our validator accepts\n");
+  std::printf("%-24s %9s %10s %6s", "planner", "first s", "feasible s", "paths");
+  for (double b : a.budgets) std::printf("  %-17s", ("J @ " + budget_label(b)).c_str());
+  std::printf("\n");
+  std::printf("%-24s %9.3f %10s %6d", "improved-sparse-astar", ours.stats.wall_time_s,
+              ours.feasible() ? fixed(ours.stats.wall_time_s, 3).c_str() : "-", ours.found() ? 1 : 0);
+  for (double b : a.budgets) {
+    std::string c = "-";
+    if (ours.found() && ours.stats.wall_time_s <= b) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.0f%s / %s", ours.cost.total, ours.feasible() ? "" : "*",
+                    ours.feasible() ? fixed(ours.cost.total, 0).c_str() : "-");
+      c = buf;
+    }
+    std::printf("  %-17s", c.c_str());
+  }
+  std::printf("\n");
+  for (const PeerRun& p : peers) {
+    std::printf("%-24s %9s %10s %6zu", p.name.c_str(),
+                std::isfinite(p.first_solution_s) ? fixed(p.first_solution_s, 3).c_str() : "-",
+                std::isfinite(p.first_feasible_s) ? fixed(p.first_feasible_s, 3).c_str() : "-", p.solutions);
+    for (const BudgetPoint& b : p.at) std::printf("  %-17s", cell(b).c_str());
+    std::printf("\n");
+  }
+
+  // Ratio ours / best feasible peer at each budget (below 1: ours is cheaper). Ours has no
+  // anytime result: it is taken at its final J, and a budget shorter than its planning
+  // time is marked '+'.
+  nlohmann::json ratios = nlohmann::json::array();
+  std::printf("%-24s %9s %10s %6s", "ours J / best feasible", "", "", "");
+  bool any_early = false;
+  for (std::size_t i = 0; i < a.budgets.size(); ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    std::string who;
+    for (const PeerRun& p : peers) {
+      const BudgetPoint& b = p.at[i];
+      if (b.has_feasible && b.best_feasible.cost.total < best) {
+        best = b.best_feasible.cost.total;
+        who = p.name;
+      }
+    }
+    const bool have = std::isfinite(best) && ours.feasible();
+    const bool ours_done = ours.stats.wall_time_s <= a.budgets[i];
+    any_early |= have && !ours_done;
+    const double ratio = have ? ours.cost.total / best : std::numeric_limits<double>::quiet_NaN();
+    char buf[64];
+    if (have) {
+      std::snprintf(buf, sizeof buf, "%.3f%s", ratio, ours_done ? "" : "+");
+    } else {
+      std::snprintf(buf, sizeof buf, "no feasible peer");
+    }
+    std::printf("  %-17s", buf);
+    ratios.push_back({{"budget_s", a.budgets[i]},
+                      {"best_feasible_peer", who.empty() ? nlohmann::json() : nlohmann::json(who)},
+                      {"best_feasible_peer_J", num(best)},
+                      {"ours_J", num(ours.cost.total)},
+                      {"ours_finished_within_budget", ours_done},
+                      {"ratio", num(ratio)}});
+  }
+  std::printf("\n");
+  if (any_early) {
+    std::printf("+ ours had not finished within this budget (it takes %.3f s); the ratio uses its final J\n",
+                ours.stats.wall_time_s);
+  }
+  std::printf("verdicts on each planner's latest path at %s (OMPL cannot honour the turn limit, l_min,\n"
+              "the fillets or the range; every verdict is in the JSON):\n",
+              budget_label(a.budgets.back()).c_str());
+  for (const PeerRun& p : peers) {
+    const BudgetPoint& last = p.at.back();
+    std::printf("  %-22s %s\n", p.name.c_str(),
+                last.has_solution ? verdict_text(last.judged.verdict).c_str() : "no path");
+  }
+
+  // Local: the first pop-up as `uavplan run` poses it.
+  nlohmann::json local = nullptr;
+  const std::unique_ptr<CapturedLocalProblem> captured =
+      ours.found() ? capture_first_local_problem(scenario, map, ours.trajectory.points, seed) : nullptr;
+  std::printf("\nlocal replanning: ");
+  if (!captured) {
+    std::printf("no local replanning happens in this scenario's flight (no pop-up touched the plan)\n");
+  } else {
+    const LocalProblem lp = captured->problem();
+    std::vector<LocalRow> rows;
+    DeLocalReplanner de;
+    rows.push_back({"de (ours, seeds + DE + polish)", true, de.replan(lp)});
+    const std::size_t evaluations = std::max<std::size_t>(rows.front().result.evaluations, 80);
+    for (bool seeded : {true, false}) {
+      for (PagmoAlgorithm alg : pagmo_algorithms()) {
+        PagmoLocalOptions o;
+        o.algorithm = alg;
+        o.evaluations = evaluations;
+        o.seeded_population = seeded;
+        rows.push_back({std::string(to_string(alg)), seeded, run_pagmo_local(lp, o)});
+      }
+    }
+    std::printf("first pop-up detour, chord %.0f m, budget %zu evaluations (ours' count)\n",
+                (lp.local_goal - lp.local_start).norm(), evaluations);
+    std::printf("%-32s %-8s %10s %8s %10s %8s  %s\n", "replanner", "start", "J", "evals", "time ms", "J ratio",
+                "verdict");
+    double best_peer = std::numeric_limits<double>::infinity();
+    std::string best_name;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i].result.status == LocalStatus::Success && rows[i].result.cost.total < best_peer) {
+        best_peer = rows[i].result.cost.total;
+        best_name = rows[i].name + (rows[i].seeded ? " (seeded)" : " (uniform)");
+      }
+    }
+    const double ours_j = rows.front().result.cost.total;
+    for (const LocalRow& r : rows) {
+      const bool ok = r.result.status == LocalStatus::Success;
+      std::printf("%-32s %-8s %10.1f %8zu %10.2f %8.4f  %s\n", r.name.c_str(), r.seeded ? "seeded" : "uniform",
+                  r.result.cost.total, r.result.evaluations, 1e3 * r.result.wall_time_s,
+                  ok ? ours_j / r.result.cost.total : std::numeric_limits<double>::quiet_NaN(),
+                  verdict_text(r.result.verdict).c_str());
+    }
+    const bool ours_ok = rows.front().result.status == LocalStatus::Success;
+    const double ratio = ours_ok && std::isfinite(best_peer) ? ours_j / best_peer : std::numeric_limits<double>::quiet_NaN();
+    std::printf("ours J / best feasible peer (%s): %s\n", best_name.empty() ? "none" : best_name.c_str(),
+                std::isfinite(ratio) ? fixed(ratio, 4).c_str() : "n/a");
+    nlohmann::json jrows = nlohmann::json::array();
+    for (const LocalRow& r : rows) jrows.push_back(local_json(r));
+    local = {{"problem",
+              {{"approach_from", {lp.approach_from.x(), lp.approach_from.y(), lp.approach_from.z()}},
+               {"local_start", {lp.local_start.x(), lp.local_start.y(), lp.local_start.z()}},
+               {"local_goal", {lp.local_goal.x(), lp.local_goal.y(), lp.local_goal.z()}},
+               {"depart_to", {lp.depart_to.x(), lp.depart_to.y(), lp.depart_to.z()}},
+               {"max_length_m", lp.max_length_m},
+               {"time_budget_s", lp.time_budget_s},
+               {"seed", lp.seed}}},
+             {"evaluation_budget", evaluations},
+             {"rows", jrows},
+             {"best_feasible_peer", best_name.empty() ? nlohmann::json() : nlohmann::json(best_name)},
+             {"ratio_ours_to_best_feasible_peer", num(ratio)}};
+  }
+
+  if (!a.json.empty()) {
+    nlohmann::json jp = nlohmann::json::array();
+    for (const PeerRun& p : peers) {
+      nlohmann::json at = nlohmann::json::array();
+      for (const BudgetPoint& b : p.at) {
+        at.push_back({{"budget_s", b.budget_s},
+                      {"has_solution", b.has_solution},
+                      {"latest",
+                       b.has_solution ? nlohmann::json{{"reported_at_s", num(b.time_s)},
+                                                       {"J", num(b.judged.cost.total)},
+                                                       {"length_m", num(b.judged.cost.length_m)},
+                                                       {"feasible", b.judged.feasible()},
+                                                       {"waypoints", b.judged.trajectory.size()},
+                                                       {"violations", violation_counts(b.judged.verdict)},
+                                                       {"verdict", to_json(b.judged.verdict)}}
+                                      : nlohmann::json()},
+                      {"best_feasible",
+                       b.has_feasible ? nlohmann::json{{"reported_at_s", num(b.feasible_time_s)},
+                                                       {"J", num(b.best_feasible.cost.total)},
+                                                       {"length_m", num(b.best_feasible.cost.length_m)},
+                                                       {"waypoints", b.best_feasible.trajectory.size()}}
+                                      : nlohmann::json()}});
+      }
+      jp.push_back({{"name", p.name},
+                    {"status", std::string(to_string(p.status))},
+                    {"solutions", p.solutions},
+                    {"first_solution_s", num(p.first_solution_s)},
+                    {"first_feasible_s", num(p.first_feasible_s)},
+                    {"at_budget", at}});
+    }
+    const nlohmann::json doc = {
+        {"command", "bench peers"},
+        {"scenario", {{"name", scenario.name}, {"source", scenario.source}}},
+        {"seed", seed},
+        {"budgets_s", a.budgets},
+        {"global",
+         {{"ours", {{"name", "improved-sparse-astar"}, {"result", to_json(ours)}, {"feasible", ours.feasible()}}},
+          {"peers", jp},
+          {"ratio_ours_to_best_feasible_peer", ratios}}},
+        {"local", local}};
+    write_file_atomically(a.json, doc.dump(2) + "\n");
+    std::printf("\nwrote %s\n", a.json.c_str());
+  }
+  return ours.feasible() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, CommandContext& context) {
+  auto* bench = app.add_subcommand("bench", "benchmarks against peer libraries");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<PeersArgs>();
+  auto* cmd = bench->add_subcommand(
+      "peers",
+      "improved sparse A* against OMPL RRT*, Informed RRT*, BIT*, RRTConnect, and DE against pagmo2 DE, "
+      "SaDE, de1220, CMA-ES, PSO on the same problem; every peer path judged by our validator");
+  cmd->add_option("SCENARIO", args->scenario, scenario_argument_help);
+  cmd->add_option("--budgets", args->budgets, "wall-clock budgets of the OMPL planners, seconds (default 0.01,0.1,1)")
+      ->delimiter(',');
+  cmd->add_option("--seed", args->seed, "seed of OMPL, pagmo and the flight (default: the scenario's)");
+  cmd->add_option("--json", args->json, "also write the results as JSON to this file");
+  cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args); });
+}
+
+}  // namespace uavplan::cli

@@ -1,0 +1,28 @@
+# The peers library: OMPL and pagmo2 behind uavplan's own interfaces. Their headers are
+# SYSTEM includes (their warnings are not ours) and private: no public header of
+# uavplan_peers includes them, so the CLI and the tests compile without them.
+add_library(uavplan_peers STATIC
+  ompl_global_planner.cpp
+  pagmo_local_peers.cpp
+  pop_up_problem.cpp)
+add_library(uavplan::peers ALIAS uavplan_peers)
+
+# OMPL 1.5 exports variables, not a target; its include list also names /usr/include and
+# Eigen, which are kept out (the first is implicit, the second comes from Eigen3::Eigen).
+# Debian 12's list also names libboost_filesystem.so and libboost_system.so, which
+# libompl-dev does not install (libompl.so finds its own shared dependencies), so only the
+# entries that exist as files are linked.
+set(uavplan_ompl_libraries)
+foreach(lib IN LISTS OMPL_LIBRARIES)
+  if(IS_ABSOLUTE "${lib}" AND EXISTS "${lib}")
+    list(APPEND uavplan_ompl_libraries "${lib}")
+  endif()
+endforeach()
+add_library(uavplan_ompl INTERFACE)
+target_include_directories(uavplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+target_link_libraries(uavplan_ompl INTERFACE ${uavplan_ompl_libraries})
+
+target_link_libraries(uavplan_peers
+  PUBLIC uavplan::uavplan
+  PRIVATE uavplan_compile_options uavplan_ompl Pagmo::pagmo)
+# Imported targets' include directories are SYSTEM already (Pagmo::pagmo, Boost).
