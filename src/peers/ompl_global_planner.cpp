@@ -23,6 +23,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/planners/planner_support.hpp"
 
 namespace uavplan {
@@ -196,6 +197,25 @@ std::string_view to_string(OmplPlannerKind kind) noexcept {
     case OmplPlannerKind::RrtConnect: return "ompl-rrtconnect";
   }
   return "ompl";
+}
+
+std::vector<std::string> ompl_planner_names() {
+  std::vector<std::string> out;
+  for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
+                            OmplPlannerKind::RrtConnect}) {
+    out.emplace_back(to_string(k));
+  }
+  return out;
+}
+
+std::unique_ptr<GlobalPlanner> make_ompl_planner(std::string_view name) {
+  for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
+                            OmplPlannerKind::RrtConnect}) {
+    if (name == to_string(k)) return std::make_unique<OmplGlobalPlanner>(OmplPlannerOptions{.kind = k});
+  }
+  std::string valid;
+  for (const auto& n : ompl_planner_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("", "planner", "unknown OMPL planner '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
 void set_ompl_seed(std::uint32_t seed) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../local/local_test_worlds.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/detour_objective.hpp"
 #include "uavplan/local/differential_evolution.hpp"
@@ -71,6 +72,11 @@ TEST(OmplPeerTest, InfeasibleStartIsReportedNotPlanned) {
   const PlanResult r = planner.plan(pb, {.time_budget_s = 0.1});
   EXPECT_EQ(r.status, PlanStatus::StartInfeasible);
   EXPECT_FALSE(r.feasible());
+}
+
+TEST(OmplPeerTest, FactoryBuildsEveryNamedPlanner) {
+  for (const std::string& n : ompl_planner_names()) EXPECT_EQ(make_ompl_planner(n)->name(), n);
+  EXPECT_THROW(make_ompl_planner("ompl-prm"), InputError);
 }
 
 TEST(PagmoPeerTest, ObjectiveIsTheDeReplannersObjective) {

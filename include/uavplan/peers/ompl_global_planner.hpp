@@ -81,6 +81,13 @@ class OmplGlobalPlanner final : public GlobalPlanner {
   std::vector<OmplSolution> history_;
 };
 
+/// The peers' counterpart of make_global_planner (the core factory cannot know them): an
+/// OmplGlobalPlanner by its name (to_string of a kind), default options. Throws InputError
+/// naming the valid names otherwise.
+std::unique_ptr<GlobalPlanner> make_ompl_planner(std::string_view name);
+/// Every name make_ompl_planner accepts, in a stable order.
+std::vector<std::string> ompl_planner_names();
+
 /// Seeds OMPL's process-wide random number generator. OMPL accepts this only before its
 /// first random number generator exists, so call it first; calls after the first are
 /// ignored.
