@@ -23,3 +23,10 @@ target_link_libraries(uavplan_bench_real_terrain PRIVATE uavplan::uavplan uavpla
 # Global planning against map size and cell size (table and plot in docs/performance.md).
 add_executable(uavplan_bench_scaling scaling_bench.cpp)
 target_link_libraries(uavplan_bench_scaling PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
+
+# The peers (OMPL planners, pagmo2 optimisers) on the paper scenes; only with UAVPLAN_WITH_PEERS.
+if(UAVPLAN_WITH_PEERS)
+  add_executable(uavplan_bench_peers peers_bench.cpp)
+  target_link_libraries(uavplan_bench_peers PRIVATE uavplan::peers uavplan_compile_options benchmark::benchmark)
+  target_compile_definitions(uavplan_bench_peers PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   uavplan::cli::add_bench_voxel_command(app, context);
   uavplan::cli::add_plan_command(app, context);
   uavplan::cli::add_campaign_command(app, context);
+  uavplan::cli::add_bench_command(app, context);
   using uavplan::cli::interrupt_signal;
   try {
     // For the exit-3 test only (docs/robustness.md): no input reaches an internal error
