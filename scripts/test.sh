@@ -33,14 +33,17 @@ echo "== install and consume with find_package"
 ./tests/cmake_export/run.sh build/release
 
 echo "== peers (OMPL, pagmo2): build, tests, and a brief run on both paper scenes"
-# Optional in the library (UAVPLAN_WITH_PEERS), built here so it cannot rot; only the peers'
-# targets and the CLI. Timings are not asserted: a failing command fails the step.
+# Optional in the library (UAVPLAN_WITH_PEERS), built here so it cannot rot: in the release
+# build directory, so that only the peers' targets and the CLI compile again, and switched
+# off afterwards so that the release build is the default one again. Timings are not
+# asserted: a failing command fails the step.
 UAVPLAN_WITH_PEERS=1 ./scripts/setup.sh
-cmake --preset peers
-cmake --build --preset peers -j "$jobs" --target uavplan_peers_tests uavplan_cli uavplan_bench_peers
-build/peers/tests/peers/uavplan_peers_tests
+cmake --preset release -DUAVPLAN_WITH_PEERS=ON
+cmake --build --preset release -j "$jobs" --target uavplan_peers_tests uavplan_cli uavplan_bench_peers
+build/release/tests/peers/uavplan_peers_tests
 for scene in paper-mountain paper-urban; do
-  build/peers/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
-    --json "build/peers/bench-peers-$scene.json"
+  build/release/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
+    --json "build/release/bench-peers-$scene.json"
 done
-build/peers/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'
+build/release/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'
+cmake --preset release -DUAVPLAN_WITH_PEERS=OFF >/dev/null
