@@ -13,6 +13,9 @@ option(UAVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${uavplan_t
 option(UAVPLAN_BUILD_APPS "Build the uavplan command-line program" ON)
 option(UAVPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(UAVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets of fuzz/ (clang only; the fuzz preset, docs/robustness.md): the
+# library is then instrumented for coverage and built with ASan + UBSan.
+option(UAVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 
 include(GNUInstallDirs)
 # Debian ships GeographicLib's find module outside CMake's default module path.
@@ -45,6 +48,10 @@ endif()
 if(UAVPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(UAVPLAN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/uavplan_install.cmake)

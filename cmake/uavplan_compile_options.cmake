@@ -13,3 +13,14 @@ if(UAVPLAN_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(uavplan_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(UAVPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UAVPLAN_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Coverage instrumentation for libFuzzer in everything of ours; the fuzz targets add
+  # -fsanitize=fuzzer (the driver) themselves.
+  target_compile_options(uavplan_compile_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  target_link_options(uavplan_compile_options INTERFACE -fsanitize=address,undefined)
+endif()

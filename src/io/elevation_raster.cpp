@@ -139,8 +139,7 @@ class PixelMapping {
 /// interpolated from exact values on a coarser lattice.
 class NodePixels {
  public:
-  NodePixels(const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse)
-      : grid_(grid) {
+  NodePixels(const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse) {
     step_ = std::max<std::size_t>(1, static_cast<std::size_t>(exact_pixel_step_m / grid.spacing_m()));
     lattice_columns_ = (grid.columns() + 1) / step_ + 2;
     lattice_rows_ = (grid.rows() + 1) / step_ + 2;
@@ -188,7 +187,6 @@ class NodePixels {
   }
 
  private:
-  const HeightGrid& grid_;
   std::size_t step_ = 1;
   std::size_t lattice_columns_ = 0;
   std::size_t lattice_rows_ = 0;

@@ -279,7 +279,8 @@ std::vector<std::vector<double>> initial_members(std::size_t members, std::size_
   };
   const auto zero = [](double) { return 0.0; };
   const double pi = std::numbers::pi;
-  const auto [t0, t1] = blocked;
+  // Not a structured binding: clang before 16 cannot capture one in a lambda (fuzz preset).
+  const double t0 = blocked.first, t1 = blocked.second;
   shape(zero, zero);
   for (double a : {1.0 / 3.0, 2.0 / 3.0, 1.0}) {
     const auto local = [&, a](double sign, double size) {

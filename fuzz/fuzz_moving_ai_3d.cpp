@@ -1,0 +1,54 @@
+// libFuzzer target: the Moving AI 3D readers, parse_voxel_map (.3dmap) and
+// parse_voxel_scenarios (.3dscen). Each input is read as both: the wrong one fails on the
+// first line, so one corpus serves both. fuzz_input.hpp caps the input at 1 MiB.
+//
+// A .3dmap lists only the blocked voxels, so its size line alone decides the allocation:
+// the reader accepts up to VoxelMap::max_voxels (2^31, 2 GiB of bytes) by design, which a
+// 20-byte input can ask for. Maps declaring more than 2^24 voxels but no more than the
+// limit are skipped here so that libFuzzer's memory limit does not report that design;
+// sizes beyond the limit still reach the reader, which must refuse them.
+#include <charconv>
+#include <cstdint>
+
+#include "fuzz_input.hpp"
+#include "uavplan/io/moving_ai.hpp"
+
+namespace {
+
+constexpr double max_fuzzed_voxels = double(std::uint64_t(1) << 24);
+
+/// The size X*Y*Z the first line declares ("voxel X Y Z", blanks and tabs between), or 0.
+double declared_voxels(std::string_view text) {
+  text = text.substr(0, text.find('\n'));
+  double product = 1.0;
+  int numbers = 0;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && text[i] != ' ' && text[i] != '\t' && text[i] != '\r') ++i;
+    if (i == start) break;
+    std::int32_t v = 0;
+    const auto [ptr, ec] = std::from_chars(text.data() + start, text.data() + i, v);
+    if (ec == std::errc() && ptr == text.data() + i) {
+      product *= double(v);
+      ++numbers;
+    }
+  }
+  return numbers == 3 ? product : 0.0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text = uavplan::fuzz::as_text(data, size);
+  const double voxels = declared_voxels(text);
+  if (voxels <= double(uavplan::VoxelMap::max_voxels) && voxels > max_fuzzed_voxels) return 0;
+  uavplan::fuzz::run_reader(data, size, [](std::string_view t) {
+    (void)uavplan::parse_voxel_map(t, "fuzz.3dmap");
+  });
+  uavplan::fuzz::run_reader(data, size, [](std::string_view t) {
+    (void)uavplan::parse_voxel_scenarios(t, "fuzz.3dscen");
+  });
+  return 0;
+}
