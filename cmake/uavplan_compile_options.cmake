@@ -17,10 +17,13 @@ if(UAVPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "UAVPLAN_FUZZ needs clang (libFuzzer); use the fuzz preset")
   endif()
-  # Coverage instrumentation for libFuzzer in everything of ours; the fuzz targets add
-  # -fsanitize=fuzzer (the driver) themselves.
+  # Coverage instrumentation for libFuzzer, restricted to the readers by the allowlist and
+  # without Eigen (fuzz/coverage_*list.txt); the fuzz targets add -fsanitize=fuzzer (the
+  # driver).
   target_compile_options(uavplan_compile_options INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
+    -fno-omit-frame-pointer
+    -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/fuzz/coverage_allowlist.txt
+    -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/coverage_ignorelist.txt)
   target_link_options(uavplan_compile_options INTERFACE -fsanitize=address,undefined)
 endif()

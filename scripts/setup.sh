@@ -9,6 +9,9 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgdal-dev gdal-bin libgeographiclib-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The fuzz preset (fuzz/run.sh): clang, and its libFuzzer and sanitizer runtimes, which
+  # clang only recommends.
+  clang libclang-rt-dev
 )
 if [[ "${UAVPLAN_WITH_PEERS:-0}" == "1" ]]; then
   packages+=(libompl-dev libpagmo-dev)

@@ -31,3 +31,7 @@ ctest --preset asan -j "$jobs"
 
 echo "== install and consume with find_package"
 ./tests/cmake_export/run.sh build/release
+
+# Last, and bounded: about 20 s per reader (docs/robustness.md, "Fuzzing").
+echo "== fuzzing every reader (libFuzzer, ASan + UBSan)"
+./fuzz/run.sh "${UAVPLAN_FUZZ_SECONDS:-20}"

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Builds the fuzz preset (clang, libFuzzer, ASan + UBSan) and runs every reader's fuzz
+# target for the given seconds (default 60). Seeds are copied into a scratch corpus under
+# build/fuzz/corpus/<target>, which keeps what earlier runs found. Exits non-zero when any
+# target reports a finding (a crash, a sanitizer report, an uncaught exception, a timeout
+# or running out of memory) and prints the file that reproduces it:
+#   build/fuzz/fuzz/fuzz_<target> build/fuzz/findings/<target>-crash-...
+# FUZZ_TARGETS="wpl qgc_plan" runs only those. docs/robustness.md, "Fuzzing".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+targets=(${FUZZ_TARGETS:-scenario_loader trajectory_csv qgc_plan wpl moving_ai_3d moving_ai_2d airspace})
+shared=../shared/data
+
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+  export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
+fi
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$(nproc)"
+
+bin=build/fuzz/fuzz
+corpus=build/fuzz/corpus
+findings=build/fuzz/findings
+logs=build/fuzz/logs
+mkdir -p "$findings" "$logs"
+
+# seed TARGET FILE...: copies the files that exist (the shared data may be absent).
+seed() {
+  local dir=$corpus/$1
+  shift
+  mkdir -p "$dir"
+  for f in "$@"; do
+    if [ -f "$f" ]; then cp "$f" "$dir/seed-$(basename "$f")"; fi
+  done
+}
+seed scenario_loader scenarios/*.yaml tests/io/data/*.yaml
+seed trajectory_csv tests/*/data/*.csv
+seed qgc_plan "$shared"/missions/*.plan
+seed wpl "$shared"/missions/*.txt
+seed moving_ai_3d "$shared"/voxel3d/Simple.3dmap
+if [ -f "$shared/voxel3d/Simple.3dmap" ]; then
+  # A cheaper variant too: every input allocates its whole grid (105 x 132 x 105 there).
+  awk 'NR == 1 {print "voxel 64 64 64"; next} $1 < 64 && $2 < 64 && $3 < 64' "$shared/voxel3d/Simple.3dmap" \
+    >"$corpus/moving_ai_3d/seed-Simple-low.3dmap"
+fi
+if [ -f "$shared/voxel3d/Simple.3dmap.3dscen" ]; then
+  head -n 40 "$shared/voxel3d/Simple.3dmap.3dscen" >"$corpus/moving_ai_3d/seed-Simple-head.3dscen"
+fi
+seed moving_ai_2d "$shared"/grid2d/arena.map "$shared"/grid2d/arena.map.scen
+seed airspace scenarios/data/*.geojson "$shared"/nofly/*.geojson "$shared"/nofly/*.kml
+
+dict_of() {
+  case $1 in
+    scenario_loader) echo fuzz/dict/yaml.dict ;;
+    qgc_plan) echo fuzz/dict/json.dict ;;
+    airspace) echo "$logs/airspace.dict" ;;
+  esac
+}
+# The airspace target reads GeoJSON and KML: both dictionaries in one file.
+cat fuzz/dict/json.dict fuzz/dict/kml.dict >"$logs/airspace.dict"
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+failed=()
+printf '%-16s %12s %8s %s\n' target executions seconds result
+for t in "${targets[@]}"; do
+  dict=$(dict_of "$t")
+  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+        -artifact_prefix="$findings/$t-")
+  if [ -n "$dict" ]; then args+=(-dict="$dict"); fi
+  start=$SECONDS
+  if "$bin/fuzz_$t" "${args[@]}" "$corpus/$t" >"$logs/$t.log" 2>&1; then
+    result=ok
+  else
+    result=FINDING
+    failed+=("$t")
+  fi
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$logs/$t.log" | tail -n 1)
+  printf '%-16s %12s %8s %s\n' "$t" "${execs:-?}" "$((SECONDS - start))" "$result"
+done
+
+if ((${#failed[@]} > 0)); then
+  for t in "${failed[@]}"; do
+    echo "== finding in fuzz_$t (log: $logs/$t.log)" >&2
+    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*uncaught exception|.*terminate called)' "$logs/$t.log" | head -n 5 >&2 || true
+    sed -n 's/^.*Test unit written to \(.*\)$/reproduce: '"${bin//\//\\/}"'\/fuzz_'"$t"' \1/p' "$logs/$t.log" >&2
+  done
+  exit 1
+fi
