@@ -5,7 +5,8 @@
 # target reports a finding (a crash, a sanitizer report, an uncaught exception, a timeout
 # or running out of memory) and prints the file that reproduces it:
 #   build/fuzz/fuzz/fuzz_<target> build/fuzz/findings/<target>-crash-...
-# FUZZ_TARGETS="wpl qgc_plan" runs only those. docs/robustness.md, "Fuzzing".
+# FUZZ_TARGETS="wpl qgc_plan" runs only those; FUZZ_TIMEOUT (default 10) is the seconds one
+# input may take. docs/robustness.md, "Fuzzing".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -66,7 +67,7 @@ failed=()
 printf '%-16s %12s %8s %s\n' target executions seconds result
 for t in "${targets[@]}"; do
   dict=$(dict_of "$t")
-  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-10}" -print_final_stats=1
         -artifact_prefix="$findings/$t-")
   if [ -n "$dict" ]; then args+=(-dict="$dict"); fi
   start=$SECONDS

@@ -239,25 +239,37 @@ VoxelMap parse_grid_map_2d(std::string_view text, const std::string& source) {
     r.fail("expected 'map'");
   }
   if (double(width) * double(height) > double(VoxelMap::max_voxels)) r.fail("map too large");
-  VoxelMap map(width, height, 1);
-  for (std::int32_t y = 0; y < height; ++y) {
-    if (!r.next(line)) {
-      r.fail("map ends after " + std::to_string(y) + " of " + std::to_string(height) + " rows");
-    }
-    if (std::int32_t(line.size()) != width) {
-      r.fail("row has " + std::to_string(line.size()) + " characters, expected " +
-             std::to_string(width));
-    }
-    for (std::int32_t x = 0; x < width; ++x) {
-      switch (line[std::size_t(x)]) {
-        case '.': case 'G': case 'S': break;
-        case '@': case 'O': case 'T': case 'W': map.set_blocked(x, y, 0); break;
-        default:
-          r.fail("unknown terrain character '" + std::string(1, line[std::size_t(x)]) +
-                 "' at column " + std::to_string(x));
+  // Two passes over the rows: the first checks them all, the second fills the map, so that
+  // a 44-byte header declaring 46,000 x 46,000 cells is refused by its missing rows before
+  // 2 GiB are allocated (libFuzzer's out-of-memory report; docs/robustness.md, Fuzzing).
+  const LineReader rows = r;
+  const auto scan = [&](LineReader& reader, VoxelMap* map) {
+    for (std::int32_t y = 0; y < height; ++y) {
+      if (!reader.next(line)) {
+        reader.fail("map ends after " + std::to_string(y) + " of " + std::to_string(height) +
+                    " rows");
+      }
+      if (std::int32_t(line.size()) != width) {
+        reader.fail("row has " + std::to_string(line.size()) + " characters, expected " +
+                    std::to_string(width));
+      }
+      for (std::int32_t x = 0; x < width; ++x) {
+        switch (line[std::size_t(x)]) {
+          case '.': case 'G': case 'S': break;
+          case '@': case 'O': case 'T': case 'W':
+            if (map) map->set_blocked(x, y, 0);
+            break;
+          default:
+            reader.fail("unknown terrain character '" + std::string(1, line[std::size_t(x)]) +
+                        "' at column " + std::to_string(x));
+        }
       }
     }
-  }
+  };
+  scan(r, nullptr);
+  VoxelMap map(width, height, 1);
+  LineReader fill = rows;
+  scan(fill, &map);
   if (!r.rest_blank()) {
     r.next(line);
     r.fail("text after the last map row");

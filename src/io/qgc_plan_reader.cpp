@@ -14,6 +14,12 @@ namespace {
 
 using nlohmann::json;
 
+// QGroundControl writes the SimpleItems of a survey in its TransectStyleComplexItem.Items;
+// a ComplexItem inside those is already unusual. The limit keeps the recursion below from
+// overflowing the stack: a 1 MB file nesting ComplexItems 16,000 deep did (fuzzing,
+// docs/robustness.md).
+constexpr int max_complex_item_depth = 16;
+
 class PlanParser {
  public:
   explicit PlanParser(std::string source) : source_(std::move(source)) {}
@@ -72,8 +78,13 @@ class PlanParser {
     return out;
   }
 
-  void items(const json& list, const std::string& path, std::vector<QgcMissionItem>& out) const {
+  void items(const json& list, const std::string& path, std::vector<QgcMissionItem>& out,
+             int depth = 0) const {
     if (!list.is_array()) fail(path, "must be an array");
+    if (depth > max_complex_item_depth) {
+      fail(path, "ComplexItems nested more than " + std::to_string(max_complex_item_depth) +
+                     " deep");
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string item_path = path + "[" + std::to_string(i) + "]";
       const json& type = member(list[i], "type", item_path);
@@ -82,7 +93,7 @@ class PlanParser {
       } else if (type == "ComplexItem") {
         const json& transect = member(list[i], "TransectStyleComplexItem", item_path);
         items(member(transect, "Items", item_path + ".TransectStyleComplexItem"),
-              item_path + ".TransectStyleComplexItem.Items", out);
+              item_path + ".TransectStyleComplexItem.Items", out, depth + 1);
       } else {
         fail(item_path + ".type", "must be \"SimpleItem\" or \"ComplexItem\"");
       }

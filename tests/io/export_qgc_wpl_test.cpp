@@ -229,6 +229,30 @@ TEST(ExportQgcPlan, ReaderRejectsBrokenPlansWithTheirField) {
   EXPECT_THROW(read_qgc_plan("/nonexistent/none.plan"), InputError);
 }
 
+// Found by fuzzing (docs/robustness.md): ComplexItems nested 16,000 deep in a 1 MB plan
+// overflowed the stack of the recursive reader. Deep nesting is now an InputError naming
+// the list (1,000 levels, which the old reader accepted, are enough to show it); a few
+// levels still read.
+TEST(ExportQgcPlan, ReaderRefusesComplexItemsNestedTooDeep) {
+  const auto nested = [](int depth) {
+    std::string items;
+    for (int k = 0; k < depth; ++k) items += R"([{"type":"ComplexItem","TransectStyleComplexItem":{"Items":)";
+    items += "[]";
+    for (int k = 0; k < depth; ++k) items += "}}]";
+    return R"({"fileType":"Plan","version":1,"mission":{"version":2,"firmwareType":12,)"
+           R"("vehicleType":2,"cruiseSpeed":15,"hoverSpeed":5,"plannedHomePosition":[1,2,3],)"
+           R"("items":)" + items + "}}";
+  };
+  EXPECT_TRUE(parse_qgc_plan(nested(3), "x.plan").items.empty());
+  try {
+    parse_qgc_plan(nested(1000), "x.plan");
+    FAIL() << "1,000 nested ComplexItems accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.reason().find("nested"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field().rfind("mission.items[0].TransectStyleComplexItem.Items[0]", 0), 0u) << e.field();
+  }
+}
+
 // --- QGC WPL 110 ---------------------------------------------------------------------
 
 std::vector<std::string> lines_of(const std::string& text) {

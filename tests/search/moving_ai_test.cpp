@@ -142,6 +142,24 @@ TEST(MovingAiGrid2d, ParsesTerrainCharactersAndRejectsBadMaps) {
             "line 2");
 }
 
+// Found by fuzzing (docs/robustness.md): a 44-byte header asked for 46,000 x 46,000 cells
+// and the reader allocated the 2 GiB grid before it found that no row follows. The rows
+// are now checked before the map is allocated; the errors name the same lines as before.
+TEST(MovingAiGrid2d, RefusesMissingRowsBeforeAllocatingTheMap) {
+  const std::string huge = "type octile\nheight 46000\nwidth 46000\nmap\n";
+  EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge, "t"); }), "line 5");
+  EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge + std::string(46000, '.') + "\n", "t"); }),
+            "line 6");
+  EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge + "..x\n", "t"); }), "line 5");
+  // A broken last row is refused with its line, and a good map is filled as before.
+  const std::string head = "type octile\nheight 2\nwidth 2\nmap\n";
+  EXPECT_EQ(error_field([&] { parse_grid_map_2d(head + "..\n.?\n", "t"); }), "line 6");
+  const VoxelMap map = parse_grid_map_2d(head + "@.\n.W\n", "t");
+  EXPECT_EQ(map.blocked_count(), 2u);
+  EXPECT_TRUE(map.blocked(0, 0, 0));
+  EXPECT_TRUE(map.blocked(1, 1, 0));
+}
+
 TEST(MovingAiFiles, MissingFileIsAnInputError) {
   EXPECT_THROW(read_voxel_map(data_dir + "/voxel3d/no-such.3dmap"), InputError);
 }
