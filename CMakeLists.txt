@@ -16,6 +16,9 @@ option(UAVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 # The peers (OMPL's RRT*, Informed RRT*, BIT*, RRTConnect; pagmo2's DE, SaDE, de1220,
 # CMA-ES, PSO) for `uavplan bench peers`: their own library, never part of uavplan.
 option(UAVPLAN_WITH_PEERS "Build the OMPL and pagmo2 peers (uavplan_peers) and `uavplan bench peers`" OFF)
+# The libFuzzer targets of fuzz/ (clang only; the fuzz preset, docs/robustness.md): the
+# library is then instrumented for coverage and built with ASan + UBSan.
+option(UAVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 
 include(GNUInstallDirs)
 # Debian ships GeographicLib's find module outside CMake's default module path.
@@ -66,6 +69,10 @@ endif()
 if(UAVPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(UAVPLAN_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/uavplan_install.cmake)

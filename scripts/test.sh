@@ -47,3 +47,7 @@ for scene in paper-mountain paper-urban; do
 done
 build/release/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'
 cmake --preset release -DUAVPLAN_WITH_PEERS=OFF >/dev/null
+
+# Last, and bounded: about 10 s per reader (docs/robustness.md, "Fuzzing").
+echo "== fuzzing every reader (libFuzzer, ASan + UBSan)"
+./fuzz/run.sh "${UAVPLAN_FUZZ_SECONDS:-10}"
