@@ -4,3 +4,16 @@ uavplan_add_test(uavplan_sim_tests
   paper_scenes_test.cpp
   point_mass_test.cpp)
 uavplan_optimise_test_sources(certified_flight_test.cpp)
+
+# Seeded random worlds (issue 11): planners, missions and determinism over generated
+# scenarios. Fewer worlds under the sanitizers, where every world costs ~10x.
+uavplan_add_test(uavplan_random_worlds_tests
+  random_worlds_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/random_world.cpp)
+target_include_directories(uavplan_random_worlds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+if(UAVPLAN_SANITIZE)
+  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=40)
+else()
+  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=160)
+endif()
+uavplan_optimise_test_sources(random_worlds_test.cpp)

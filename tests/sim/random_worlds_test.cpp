@@ -1,0 +1,478 @@
+// Issue 11, item 2: properties over hundreds of seeded random worlds
+// (tests/support/random_world.hpp): every planner's answer is the validator's, within its
+// budget; what a planner calls feasible is safe by the test's own arithmetic on the raw
+// layers; missions end in a documented outcome; the same seed gives the same outputs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "random_world.hpp"
+#include "uavplan/io/report_json.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/simulation_json.hpp"
+#include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+#ifndef UAVPLAN_RANDOM_WORLDS
+#define UAVPLAN_RANDOM_WORLDS 160
+#endif
+
+namespace uavplan {
+namespace {
+
+using test::RandomWorld;
+using test::WorldKind;
+
+/// Worlds of the planner property; missions and determinism run on every k-th of them.
+constexpr int world_count = UAVPLAN_RANDOM_WORLDS;
+constexpr int mission_every = 8;
+constexpr int determinism_every = 32;
+/// The first seed: worlds are seeds first_seed, first_seed + 1, ...
+constexpr std::uint64_t first_seed = 1000;
+
+/// The budgets of the planner property. The node budget is what normally stops a search
+/// (grid A* gets a small one, so that it often runs out: a failure with a reason); the
+/// time budget is the property under test: honoured within a generous slack.
+PlannerOptions property_options(std::string_view planner) {
+  PlannerOptions o;
+  o.time_budget_s = 0.2;
+  o.node_budget = planner == "grid-astar" ? 20'000 : 10'000;
+  return o;
+}
+double time_bound_s(const PlannerOptions& o) {
+  return (o.time_budget_s + 2.0) * UAVPLAN_TEST_TIME_SCALE;
+}
+
+RandomWorld make_world(int index) {
+  const auto i = std::uint64_t(index);
+  return test::make_random_world(first_seed + i, test::world_size_for(i), test::world_kind_for(i));
+}
+/// Each world is generated and loaded once per process (the determinism test makes its
+/// own second copies).
+const RandomWorld& world(int index) {
+  static std::vector<RandomWorld> cache = [] {
+    std::vector<RandomWorld> worlds;
+    for (int i = 0; i < world_count; ++i) worlds.push_back(make_world(i));
+    return worlds;
+  }();
+  return cache.at(std::size_t(index));
+}
+
+std::string label(const RandomWorld& w) {
+  return "world seed " + std::to_string(w.seed) + " (used " + std::to_string(w.used_seed) + ", " +
+         std::string(test::to_string(w.size)) + ", " + std::string(test::to_string(w.kind)) + ")";
+}
+
+// ---------------------------------------------------------------------------------------
+// The test's own arithmetic on the raw layers (never the map's code).
+
+/// Eq. 8 in metres (0 without base terrain).
+double eq8_m(const Scenario& s, double x_m, double y_m) {
+  if (!s.map.base_terrain) return 0.0;
+  const BaseTerrain& t = *s.map.base_terrain;
+  const double u = s.map.horizontal_unit_m;
+  const double x = x_m / u, y = y_m / u, r = std::hypot(x, y);
+  return t.scale_m * (std::sin(y + t.a) + t.b * std::sin(x) + t.c * std::cos(t.d * r) + t.e * std::cos(y) +
+                      t.f * std::sin(t.g * r) + t.offset);
+}
+/// Eq. 9 in metres.
+double eq9_m(const Scenario& s, double x_m, double y_m) {
+  double z = 0.0;
+  for (const Peak& p : s.map.peaks) {
+    const double a = (x_m - p.x_m) / p.x_decay_m, b = (y_m - p.y_m) / p.y_decay_m;
+    z += p.height_m * std::exp(-(a * a + b * b));
+  }
+  return z;
+}
+double ground_m(const Scenario& s, double x, double y) { return std::max(eq8_m(s, x, y), eq9_m(s, x, y)); }
+/// Eqs. 10-11 in metres.
+double threat_sum_m(const Scenario& s, double x_m, double y_m) {
+  double f = 0.0;
+  const double u = s.map.horizontal_unit_m;
+  for (const Threat& t : s.map.threats) {
+    const double dx = (x_m - t.x_m) / u, dy = (y_m - t.y_m) / u;
+    f += t.alpha / std::pow(t.b + t.c * dx * dx + t.d * dy * dy, t.n);
+  }
+  return f;
+}
+
+/// How far below the analytic surface the map's grid may lie between its nodes: the
+/// bilinear interpolation error h^2/8 (max|f_xx| + max|f_yy|), with the second
+/// derivatives bounded from the coefficients (derivation in docs/robustness.md). The map
+/// samples eqs. 8-11 on its grid by design (docs/scenario-format.md); this is the
+/// tolerance that design implies, not a fudge.
+struct Tolerances {
+  double ground_m = 0.0;
+  double threat_m = 0.0;
+};
+Tolerances interpolation_tolerances(const Scenario& s) {
+  const double h = s.map.resolution_m, u = s.map.horizontal_unit_m;
+  const double k = h * h / 8.0;
+  Tolerances tol;
+  double base = 0.0;
+  if (s.map.base_terrain) {
+    const BaseTerrain& t = *s.map.base_terrain;
+    const MapBounds& b = s.map.bounds;
+    // Distance of the map from the origin of eq. 8, formula units (sin(g r) bends as 1/r).
+    const double dx = std::max({b.x_min_m, 0.0, -b.x_max_m}), dy = std::max({b.y_min_m, 0.0, -b.y_max_m});
+    const double r_min = std::max(std::hypot(dx, dy) / u, 1e-9);
+    const double radial = 2.0 * std::abs(t.c) * t.d * t.d + std::abs(t.f) * (t.g * t.g + std::abs(t.g) / r_min);
+    const double fxx = std::abs(t.b) + radial, fyy = 1.0 + std::abs(t.e) + radial;
+    base = k * std::abs(t.scale_m) / (u * u) * (fxx + fyy);
+  }
+  double peaks = 0.0;
+  for (const Peak& p : s.map.peaks) {
+    peaks += k * 2.0 * p.height_m * (1.0 / (p.x_decay_m * p.x_decay_m) + 1.0 / (p.y_decay_m * p.y_decay_m));
+  }
+  // max(z1, z2) lies at most max(e1, e2) above the interpolant of the max.
+  tol.ground_m = std::max(base, peaks);
+  double threats = 0.0;
+  for (const Threat& t : s.map.threats) {
+    const double lead = t.alpha * t.n * (2.0 + 4.0 * (t.n + 1.0)) / std::pow(t.b, t.n + 1.0) / (u * u);
+    // Plus the 0.5 m below which the map leaves a threat's tail out of its grid
+    // (threat_cutoff_m in src/map/equivalent_digital_map.cpp).
+    threats += k * lead * (t.c + t.d) + 0.5;
+  }
+  tol.threat_m = threats;
+  return tol;
+}
+
+double box_distance(const Building& b, const Vec2& p) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const Vec2& v : b.footprint) {
+    x0 = std::min(x0, v.x());
+    x1 = std::max(x1, v.x());
+    y0 = std::min(y0, v.y());
+    y1 = std::max(y1, v.y());
+  }
+  return std::hypot(std::max({x0 - p.x(), 0.0, p.x() - x1}), std::max({y0 - p.y(), 0.0, p.y() - y1}));
+}
+
+/// Horizontal distance from p to a zone's footprint (0 inside): even-odd rule and
+/// segment distances for polygons.
+double zone_distance(const NoFlyZone& z, const Vec2& p) {
+  if (z.shape == NoFlyZone::Shape::Circle) return std::max(0.0, (p - z.centre).norm() - z.radius_m);
+  bool inside = false;
+  double best = std::numeric_limits<double>::infinity();
+  const auto& v = z.polygon;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    const Vec2 a = v[j], b = v[i];
+    if ((b.y() > p.y()) != (a.y() > p.y()) && p.x() < (a.x() - b.x()) * (p.y() - b.y()) / (a.y() - b.y()) + b.x())
+      inside = !inside;
+    const Vec2 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (p - (a + t * ab)).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+/// The worst amount (metres) by which a sampled path breaks each safety rule; <= 0: kept.
+struct SafetyMeasure {
+  double terrain_m = -1e300, threat_m = -1e300, building_m = -1e300, zone_m = -1e300, ceiling_m = -1e300,
+         bounds_m = -1e300;
+  std::string where;
+  std::size_t samples = 0;
+};
+
+/// Samples the path every step_m and checks it against the raw layers: clearance of
+/// h_min + tracking tolerance (what a plan is certified with) above the analytic ground
+/// and threat sum less their interpolation tolerances, and above every building roof
+/// within the certified lateral margin; outside every zone grown by that margin within its
+/// band widened by the tracking tolerance; under an above-datum ceiling less the tolerance.
+SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples) {
+  const VehicleLimits& v = s.vehicle;
+  const double need = v.min_clearance_m + v.tracking_tolerance_m;
+  const double margin = v.min_lateral_clearance_m + v.tracking_tolerance_m;
+  const Tolerances tol = interpolation_tolerances(s);
+  const MapBounds& b = s.map.bounds;
+  SafetyMeasure m;
+  auto worst = [&](double& slot, double amount, const Vec3& p, const char* what) {
+    if (amount > slot) {
+      slot = amount;
+      if (amount > 0.0) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s %.3f m at (%.1f, %.1f, %.1f)", what, amount, p.x(), p.y(), p.z());
+        m.where = buf;
+      }
+    }
+  };
+  for (const Vec3& p : samples) {
+    ++m.samples;
+    const Vec2 q(p.x(), p.y());
+    worst(m.terrain_m, ground_m(s, p.x(), p.y()) + need - tol.ground_m - p.z(), p, "terrain clearance short by");
+    if (!s.map.threats.empty())
+      worst(m.threat_m, threat_sum_m(s, p.x(), p.y()) + need - tol.threat_m - p.z(), p, "threat clearance short by");
+    for (const Building& bd : s.map.buildings) {
+      if (box_distance(bd, q) < margin - 1e-6) worst(m.building_m, bd.height_m + need - p.z(), p, "building clearance short by");
+    }
+    for (const NoFlyZone& z : s.map.no_fly_zones) {
+      const double inward = margin - zone_distance(z, q);  // > 0: within the grown footprint
+      if (inward <= 1e-6) continue;
+      const double below_top = z.ceiling_m + v.tracking_tolerance_m - p.z();
+      const double above_floor = p.z() - (z.floor_m - v.tracking_tolerance_m);
+      if (below_top > 1e-6 && above_floor > 1e-6) worst(m.zone_m, std::min({inward, below_top, above_floor}), p, "inside a zone by");
+    }
+    if (v.ceiling.reference == Ceiling::Reference::AboveDatum)
+      worst(m.ceiling_m, p.z() - (v.ceiling.value_m - v.tracking_tolerance_m), p, "above the ceiling by");
+    worst(m.bounds_m, std::max({b.x_min_m - p.x(), p.x() - b.x_max_m, b.y_min_m - p.y(), p.y() - b.y_max_m}), p,
+          "outside the bounds by");
+  }
+  return m;
+}
+
+/// Tolerance on exact geometry (buildings, zones, ceiling, bounds): rounding only.
+constexpr double exact_tolerance_m = 1e-6;
+
+// ---------------------------------------------------------------------------------------
+
+TEST(RandomWorlds, TheGeneratorIsDeterministicAndEveryWorldLoads) {
+  std::map<WorldKind, int> kinds;
+  std::size_t refusals = 0, refused_worlds = 0;
+  for (int i = 0; i < world_count; ++i) {
+    const RandomWorld& w = world(i);
+    ++kinds[w.kind];
+    refusals += w.refusals;
+    refused_worlds += w.refusals > 0;
+    // The same seed writes the same text, and the text loads (make_random_world asserts it).
+    EXPECT_EQ(w.yaml, test::random_world_yaml(w.used_seed, w.size, w.kind)) << label(w);
+    const RandomWorld again = make_world(i);
+    EXPECT_EQ(again.used_seed, w.used_seed) << label(w);
+    EXPECT_EQ(again.refusals, w.refusals) << label(w);
+    if (w.kind == WorldKind::WalledIn) {
+      EXPECT_EQ(w.scenario.vehicle.ceiling.reference, Ceiling::Reference::AboveDatum) << label(w);
+    }
+  }
+  EXPECT_GT(kinds[WorldKind::Easy], 0);
+  EXPECT_GT(kinds[WorldKind::Cluttered], 0);
+  EXPECT_GT(kinds[WorldKind::WalledIn], 0);
+  RecordProperty("worlds", world_count);
+  RecordProperty("start_goal_refusals", int(refusals));
+  RecordProperty("worlds_with_refusals", int(refused_worlds));
+  std::printf("[ worlds   ] %d worlds; the loader refused %zu starts/goals (in %zu worlds) before accepting\n",
+              world_count, refusals, refused_worlds);
+}
+
+struct PlannerTally {
+  int feasible = 0, infeasible_found = 0, failed = 0, checked_safe = 0;
+  std::map<std::string, int> statuses;
+  double slowest_s = 0.0;
+  SafetyMeasure worst;
+};
+
+TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAndFeasibleMeansSafe) {
+  std::map<std::string, PlannerTally> tally;
+  for (int i = 0; i < world_count; ++i) {
+    const RandomWorld& w = world(i);
+    const Scenario& s = w.scenario;
+    const EquivalentDigitalMap map = planning_map(s);
+    const TrajectoryValidator validator(map, s.vehicle);
+    const CostModel cost(map, s.cost);
+    const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
+    const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal, l_max, std::nullopt, std::nullopt};
+    for (const std::string& name : global_planner_names()) {
+      const auto planner = make_global_planner(name);
+      const PlannerOptions options = property_options(name);
+      const auto t0 = std::chrono::steady_clock::now();
+      const PlanResult r = planner->plan(problem, options);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      PlannerTally& t = tally[name];
+      if (std::getenv("UAVPLAN_RANDOM_WORLDS_TRACE"))
+        std::printf("trace %d %s %s %s %s %.3f\n", i, std::string(test::to_string(w.size)).c_str(),
+                    std::string(test::to_string(w.kind)).c_str(), name.c_str(), std::string(to_string(r.status)).c_str(), wall);
+      t.slowest_s = std::max(t.slowest_s, wall);
+      ++t.statuses[std::string(to_string(r.status))];
+      const std::string where = label(w) + ", " + name + ", status " + std::string(to_string(r.status));
+      EXPECT_LE(wall, time_bound_s(options)) << where << ": the time budget was " << options.time_budget_s << " s";
+      if (!r.found()) {
+        ++t.failed;
+        EXPECT_FALSE(r.reason.empty()) << where << ": a failure without a reason";
+        EXPECT_FALSE(r.feasible()) << where;
+        continue;
+      }
+      ASSERT_GE(r.trajectory.size(), 2u) << where;
+      EXPECT_EQ(r.trajectory.points.front(), s.start) << where;
+      EXPECT_EQ(r.trajectory.points.back(), s.goal) << where;
+      // The verdict must be the validator's: judge the returned waypoints again.
+      const ValidationReport again = validator.validate(r.trajectory.points, l_max);
+      EXPECT_TRUE(r.verdict.validated) << where;
+      if (r.feasible()) {
+        EXPECT_TRUE(again.feasible()) << where << ": the planner says feasible, the validator finds "
+                                      << again.violations.size() << " violations, the first "
+                                      << (again.violations.empty() ? std::string("-")
+                                                                   : std::string(to_string(again.violations[0].kind)));
+      }
+      EXPECT_EQ(r.verdict.feasible(), again.feasible()) << where;
+      EXPECT_EQ(r.verdict.violations.size(), again.violations.size()) << where;
+      if (!r.feasible()) {
+        ++t.infeasible_found;
+        continue;
+      }
+      ++t.feasible;
+      EXPECT_NE(w.kind, WorldKind::WalledIn) << where << ": a feasible path into a walled-in goal";
+      // Independent safety: the certified flyable path sampled densely (the path the
+      // verdict is about; the planner's own, compared with the validator's).
+      ASSERT_FALSE(r.path.empty()) << where;
+      EXPECT_NEAR(r.path.length_m(), validator.path_of(r.trajectory.points).length_m(), 1e-6) << where;
+      const double step = std::min(5.0, s.map.resolution_m / 10.0);
+      const SafetyMeasure m = measure_safety(s, r.path.densify(step));
+      ++t.checked_safe;
+      EXPECT_LE(m.terrain_m, 0.0) << where << ": " << m.where;
+      EXPECT_LE(m.threat_m, 0.0) << where << ": " << m.where;
+      EXPECT_LE(m.building_m, exact_tolerance_m) << where << ": " << m.where;
+      EXPECT_LE(m.zone_m, exact_tolerance_m) << where << ": " << m.where;
+      EXPECT_LE(m.ceiling_m, exact_tolerance_m) << where << ": " << m.where;
+      EXPECT_LE(m.bounds_m, exact_tolerance_m) << where << ": " << m.where;
+      t.worst.terrain_m = std::max(t.worst.terrain_m, m.terrain_m);
+      t.worst.threat_m = std::max(t.worst.threat_m, m.threat_m);
+      t.worst.building_m = std::max(t.worst.building_m, m.building_m);
+      t.worst.zone_m = std::max(t.worst.zone_m, m.zone_m);
+      t.worst.samples += m.samples;
+    }
+  }
+  for (const auto& [name, t] : tally) {
+    std::string statuses;
+    for (const auto& [status, count] : t.statuses) statuses += " " + status + "=" + std::to_string(count);
+    auto shown = [](double v) { return v < -1e299 ? std::string("none near") : std::to_string(v); };
+    std::printf("[ planner  ] %-22s feasible %d, found-infeasible %d, failed %d (%s ); slowest call %.3f s; "
+                "%zu samples checked, worst margins (m, <= 0 kept): terrain %s threat %s building %s zone %s\n",
+                name.c_str(), t.feasible, t.infeasible_found, t.failed, statuses.c_str(), t.slowest_s,
+                t.worst.samples, shown(t.worst.terrain_m).c_str(), shown(t.worst.threat_m).c_str(),
+                shown(t.worst.building_m).c_str(), shown(t.worst.zone_m).c_str());
+    RecordProperty(name + "_feasible", t.feasible);
+    RecordProperty(name + "_failed", t.failed);
+    // Easy worlds are easy: every planner must find feasible paths in some of them.
+    EXPECT_GT(t.feasible, 0) << name;
+  }
+}
+
+bool documented(MissionStatus s) {
+  switch (s) {
+    case MissionStatus::GoalReached:
+    case MissionStatus::MissedGoal:
+    case MissionStatus::TimeLimit:
+    case MissionStatus::Crashed:
+    case MissionStatus::Holding:
+    case MissionStatus::ReturnedToStart: return true;
+  }
+  return false;
+}
+
+/// Budgets where the clock never decides (what is tested is the outcome and its
+/// reproducibility): the searches stop on their node budgets and DE on its own rules;
+/// the time caps only bound a runaway.
+MissionConfig mission_config() {
+  MissionConfig c;
+  c.global_options = {60.0, 30'000};
+  c.simulation.local_time_budget_s = 60.0;
+  c.simulation.global_fallback_options = {60.0, 30'000};
+  return c;
+}
+
+TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
+  int flown = 0, safe = 0, reached = 0, unavoidable = 0, no_reference = 0;
+  std::map<std::string, int> outcomes;
+  for (int i = 0; i < world_count; i += mission_every) {
+    const RandomWorld& w = world(i);
+    const MissionRun run = run_mission(w.scenario, mission_config());
+    const std::string where = label(w);
+    if (!run.global.found()) {
+      ++no_reference;
+      EXPECT_FALSE(run.global.reason.empty()) << where;
+      EXPECT_FALSE(run.flight) << where << ": flew without a reference";
+      continue;
+    }
+    ASSERT_TRUE(run.flight) << where << ": a reference was found but not flown";
+    const SimulationResult& f = *run.flight;
+    ++flown;
+    ++outcomes[std::string(to_string(f.status))];
+    EXPECT_TRUE(documented(f.status)) << where;
+    EXPECT_TRUE(f.flown_verdict.validated) << where << ": the flown track has no verdict";
+    EXPECT_GE(f.flown.size(), 2u) << where;
+    if (f.status != MissionStatus::GoalReached) {
+      EXPECT_FALSE(f.reason.empty()) << where;
+    }
+    safe += f.safe();
+    reached += f.status == MissionStatus::GoalReached;
+    unavoidable += f.had_unavoidable_event();
+    // docs/safety.md: a flight on a feasible reference is safe, or an event left it no
+    // reaction distance.
+    if (run.global.feasible()) {
+      EXPECT_TRUE(f.safe() || f.had_unavoidable_event())
+          << where << ": unsafe flight, status " << to_string(f.status) << " (" << f.reason << "), "
+          << f.flown_verdict.violations.size() << " flown violations"
+          << (f.flown_verdict.violations.empty() ? std::string()
+                                                 : ", first " + std::string(to_string(f.flown_verdict.violations[0].kind)));
+    }
+    if (w.kind == WorldKind::WalledIn) {
+      EXPECT_NE(f.status, MissionStatus::GoalReached) << where;
+    }
+  }
+  std::string o;
+  for (const auto& [status, count] : outcomes) o += " " + status + "=" + std::to_string(count);
+  std::printf("[ missions ] %d flown (%s ), %d safe, %d reached the goal, %d with an unavoidable event, %d without a reference\n",
+              flown, o.c_str(), safe, reached, unavoidable, no_reference);
+  RecordProperty("missions_flown", flown);
+  RecordProperty("missions_safe", safe);
+  EXPECT_GT(reached, 0);
+}
+
+/// The JSON without its wall-clock fields.
+nlohmann::json without_timing(nlohmann::json j) {
+  if (j.is_object()) {
+    for (const char* key : {"wall_time_s", "latency_s", "latency_mean_s", "latency_max_s", "call_latency_max_s", "late"})
+      j.erase(key);
+    for (auto& [k, v] : j.items()) v = without_timing(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) v = without_timing(v);
+  }
+  return j;
+}
+
+void expect_same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::string& where) {
+  ASSERT_EQ(a.size(), b.size()) << where;
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << where << ", point " << k;
+}
+
+TEST(RandomWorlds, TheSameSeedGivesTheSameOutputs) {
+  int compared = 0;
+  for (int i = 0; i < world_count; i += determinism_every) {
+    const RandomWorld& w1 = world(i);
+    const RandomWorld w2 = make_world(i);
+    ASSERT_EQ(w1.yaml, w2.yaml);
+    for (const std::string& name : global_planner_names()) {
+      MissionConfig c = mission_config();
+      c.global_planner = name;
+      const EquivalentDigitalMap m1 = planning_map(w1.scenario), m2 = planning_map(w2.scenario);
+      const PlanResult a = plan_reference(w1.scenario, m1, c), b = plan_reference(w2.scenario, m2, c);
+      const std::string where = label(w1) + ", " + name;
+      ASSERT_NE(a.status, PlanStatus::TimeBudget) << where << ": the clock decided (the budget is a cap here)";
+      expect_same_points(a.trajectory.points, b.trajectory.points, where);
+      EXPECT_EQ(without_timing(to_json(a)), without_timing(to_json(b))) << where;
+      ++compared;
+    }
+    const MissionRun r1 = run_mission(w1.scenario, mission_config()), r2 = run_mission(w2.scenario, mission_config());
+    ASSERT_EQ(r1.flight.has_value(), r2.flight.has_value()) << label(w1);
+    if (!r1.flight) continue;
+    expect_same_points(r1.flight->flown.points, r2.flight->flown.points, label(w1) + ", flown track");
+    expect_same_points(r1.flight->final_waypoints, r2.flight->final_waypoints, label(w1) + ", final waypoints");
+    EXPECT_EQ(without_timing(simulation_summary_json(*r1.flight)), without_timing(simulation_summary_json(*r2.flight)))
+        << label(w1);
+    EXPECT_EQ(without_timing(simulation_events_json(*r1.flight)), without_timing(simulation_events_json(*r2.flight)))
+        << label(w1);
+    ++compared;
+  }
+  RecordProperty("determinism_comparisons", compared);
+  EXPECT_GT(compared, 0);
+}
+
+}  // namespace
+}  // namespace uavplan
