@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -33,7 +35,11 @@ using test::RandomWorld;
 using test::WorldKind;
 
 /// Worlds of the planner property; missions and determinism run on every k-th of them.
-constexpr int world_count = UAVPLAN_RANDOM_WORLDS;
+/// UAVPLAN_RANDOM_WORLDS_COUNT in the environment runs another number (a longer hunt).
+const int world_count = [] {
+  const char* env = std::getenv("UAVPLAN_RANDOM_WORLDS_COUNT");
+  return env != nullptr ? std::max(1, std::atoi(env)) : UAVPLAN_RANDOM_WORLDS;
+}();
 constexpr int mission_every = 8;
 constexpr int determinism_every = 32;
 /// The first seed: worlds are seeds first_seed, first_seed + 1, ...
@@ -44,12 +50,16 @@ constexpr std::uint64_t first_seed = 1000;
 /// time budget is the property under test: honoured within a generous slack.
 PlannerOptions property_options(std::string_view planner) {
   PlannerOptions o;
-  o.time_budget_s = 0.2;
+  // UAVPLAN_RANDOM_WORLDS_BUDGET_S in the environment gives the searches longer (a hunt).
+  const char* env = std::getenv("UAVPLAN_RANDOM_WORLDS_BUDGET_S");
+  o.time_budget_s = env != nullptr ? std::max(0.01, std::atof(env)) : 0.2;
   o.node_budget = planner == "grid-astar" ? 20'000 : 10'000;
   return o;
 }
+/// Generous: the machines are shared (at a load of 9 on 2 cores a 1.5 s budget was once
+/// seen to return after 5.3 s of wall time, 1.1 s when replayed alone).
 double time_bound_s(const PlannerOptions& o) {
-  return (o.time_budget_s + 2.0) * UAVPLAN_TEST_TIME_SCALE;
+  return (2.0 * o.time_budget_s + 5.0) * UAVPLAN_TEST_TIME_SCALE;
 }
 
 RandomWorld make_world(int index) {
@@ -208,9 +218,22 @@ SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples
   for (const Vec3& p : samples) {
     ++m.samples;
     const Vec2 q(p.x(), p.y());
-    worst(m.terrain_m, ground_m(s, p.x(), p.y()) + need - tol.ground_m - p.z(), p, "terrain clearance short by");
-    if (!s.map.threats.empty())
-      worst(m.threat_m, threat_sum_m(s, p.x(), p.y()) + need - tol.threat_m - p.z(), p, "threat clearance short by");
+    // The ground and the threat field directly below and within the lateral margin
+    // (SPEC §4.1: no slope within it): the point and rings at half and the full margin.
+    double ground_near = ground_m(s, p.x(), p.y());
+    double threat_near = s.map.threats.empty() ? -1e300 : threat_sum_m(s, p.x(), p.y());
+    if (margin > 1e-3) {
+      for (int k = 0; k < 12; ++k) {
+        const double t = 2.0 * std::numbers::pi * k / 12.0;
+        for (double r : {0.5 * margin, margin - 1e-3}) {
+          const double x = p.x() + r * std::cos(t), y = p.y() + r * std::sin(t);
+          ground_near = std::max(ground_near, ground_m(s, x, y));
+          if (!s.map.threats.empty()) threat_near = std::max(threat_near, threat_sum_m(s, x, y));
+        }
+      }
+    }
+    worst(m.terrain_m, ground_near + need - tol.ground_m - p.z(), p, "terrain clearance short by");
+    if (!s.map.threats.empty()) worst(m.threat_m, threat_near + need - tol.threat_m - p.z(), p, "threat clearance short by");
     for (const Building& bd : s.map.buildings) {
       if (box_distance(bd, q) < margin - 1e-6) worst(m.building_m, bd.height_m + need - p.z(), p, "building clearance short by");
     }
@@ -270,8 +293,11 @@ struct PlannerTally {
 
 TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAndFeasibleMeansSafe) {
   std::map<std::string, PlannerTally> tally;
+  // UAVPLAN_RANDOM_WORLDS_ONLY=index in the environment replays one world (a failure's).
+  const char* only = std::getenv("UAVPLAN_RANDOM_WORLDS_ONLY");
   for (int i = 0; i < world_count; ++i) {
-    const RandomWorld& w = world(i);
+    if (only != nullptr && i != std::atoi(only)) continue;
+    const RandomWorld w = only != nullptr ? make_world(i) : world(i);
     const Scenario& s = w.scenario;
     const EquivalentDigitalMap map = planning_map(s);
     const TrajectoryValidator validator(map, s.vehicle);
@@ -282,16 +308,16 @@ TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAnd
       const auto planner = make_global_planner(name);
       const PlannerOptions options = property_options(name);
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const PlanResult r = planner->plan(problem, options);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
       PlannerTally& t = tally[name];
-      if (std::getenv("UAVPLAN_RANDOM_WORLDS_TRACE"))
-        std::printf("trace %d %s %s %s %s %.3f\n", i, std::string(test::to_string(w.size)).c_str(),
-                    std::string(test::to_string(w.kind)).c_str(), name.c_str(), std::string(to_string(r.status)).c_str(), wall);
       t.slowest_s = std::max(t.slowest_s, wall);
       ++t.statuses[std::string(to_string(r.status))];
       const std::string where = label(w) + ", " + name + ", status " + std::string(to_string(r.status));
-      EXPECT_LE(wall, time_bound_s(options)) << where << ": the time budget was " << options.time_budget_s << " s";
+      EXPECT_LE(wall, time_bound_s(options)) << where << ": the time budget was " << options.time_budget_s << " s (" << cpu
+                                      << " s of processor time)";
       if (!r.found()) {
         ++t.failed;
         EXPECT_FALSE(r.reason.empty()) << where << ": a failure without a reason";
@@ -350,7 +376,9 @@ TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAnd
     RecordProperty(name + "_feasible", t.feasible);
     RecordProperty(name + "_failed", t.failed);
     // Easy worlds are easy: every planner must find feasible paths in some of them.
-    EXPECT_GT(t.feasible, 0) << name;
+    if (only == nullptr) {
+      EXPECT_GT(t.feasible, 0) << name;
+    }
   }
 }
 
@@ -399,6 +427,18 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
     EXPECT_GE(f.flown.size(), 2u) << where;
     if (f.status != MissionStatus::GoalReached) {
       EXPECT_FALSE(f.reason.empty()) << where;
+    }
+    // What happened on a flight that is not safe (few lines; the unavoidable ones are
+    // expected, docs/robustness.md).
+    if (!f.safe()) {
+      std::printf("unsafe %s status %s reason %s\n", where.c_str(), std::string(to_string(f.status)).c_str(), f.reason.c_str());
+      for (const DetectionRecord& d : f.detections)
+        std::printf("  detection %s %s %s t=%.1f at (%.0f %.0f %.0f) dist %.0f action %s unavoidable %d\n", d.name.c_str(),
+                    d.kind.c_str(), d.detection.c_str(), d.time_s, d.position.x(), d.position.y(), d.position.z(),
+                    d.distance_m, d.action.c_str(), int(d.no_reaction_distance));
+      for (const Violation& v : f.flown_verdict.violations)
+        std::printf("  flown %s amount %.2f at (%.0f %.0f %.0f)\n", std::string(to_string(v.kind)).c_str(), v.amount,
+                    v.where.x(), v.where.y(), v.where.z());
     }
     safe += f.safe();
     reached += f.status == MissionStatus::GoalReached;
