@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,15 +67,13 @@ RandomWorld make_world(int index) {
   const auto i = std::uint64_t(index);
   return test::make_random_world(first_seed + i, test::world_size_for(i), test::world_kind_for(i));
 }
-/// Each world is generated and loaded once per process (the determinism test makes its
-/// own second copies).
+/// Each world is generated and loaded once per process, when first asked for (the
+/// determinism test makes its own second copies).
 const RandomWorld& world(int index) {
-  static std::vector<RandomWorld> cache = [] {
-    std::vector<RandomWorld> worlds;
-    for (int i = 0; i < world_count; ++i) worlds.push_back(make_world(i));
-    return worlds;
-  }();
-  return cache.at(std::size_t(index));
+  static std::vector<std::optional<RandomWorld>> cache(static_cast<std::size_t>(world_count));
+  std::optional<RandomWorld>& slot = cache.at(std::size_t(index));
+  if (!slot) slot = make_world(index);
+  return *slot;
 }
 
 std::string label(const RandomWorld& w) {
@@ -491,6 +490,8 @@ TEST(RandomWorlds, TheSameSeedGivesTheSameOutputs) {
     for (const std::string& name : global_planner_names()) {
       MissionConfig c = mission_config();
       c.global_planner = name;
+      // The property test's node budgets, with a time cap that never decides.
+      c.global_options = {60.0, property_options(name).node_budget};
       const EquivalentDigitalMap m1 = planning_map(w1.scenario), m2 = planning_map(w2.scenario);
       const PlanResult a = plan_reference(w1.scenario, m1, c), b = plan_reference(w2.scenario, m2, c);
       const std::string where = label(w1) + ", " + name;
