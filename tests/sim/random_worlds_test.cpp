@@ -283,6 +283,31 @@ TEST(RandomWorlds, TheGeneratorIsDeterministicAndEveryWorldLoads) {
               world_count, refusals, refused_worlds);
 }
 
+TEST(RandomWorlds, TheIndependentCheckBitesOnPointsInsideEachLayer) {
+  // The safety check of the planner property must be able to fail: points on the
+  // ground, at a roof, at a zone's centre and above the ceiling of a generated world.
+  int checked = 0;
+  for (int i = 0; i < world_count && checked == 0; ++i) {
+    const Scenario& s = world(i).scenario;
+    if (s.map.no_fly_zones.empty() || s.map.buildings.empty() ||
+        s.vehicle.ceiling.reference != Ceiling::Reference::AboveDatum)
+      continue;
+    const Building& b = s.map.buildings.front();
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& v : b.footprint) c += v / double(b.footprint.size());
+    const NoFlyZone& z = s.map.no_fly_zones.front();
+    const Vec2 zc = z.shape == NoFlyZone::Shape::Circle ? z.centre : z.polygon.front();
+    const double zone_z = std::isfinite(z.floor_m) ? z.floor_m + 1.0 : std::min(z.ceiling_m - 1.0, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), ground_m(s, s.start.x(), s.start.y()) - 100.0)}).terrain_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(c.x(), c.y(), b.height_m)}).building_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(zc.x(), zc.y(), zone_z)}).zone_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), s.vehicle.ceiling.value_m + 1.0)}).ceiling_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(s.map.bounds.x_min_m - 1.0, s.start.y(), s.start.z())}).bounds_m, 0.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1) << "no generated world has a zone, a building and an above-datum ceiling";
+}
+
 struct PlannerTally {
   int feasible = 0, infeasible_found = 0, failed = 0, checked_safe = 0;
   std::map<std::string, int> statuses;
