@@ -53,14 +53,15 @@ PlannerOptions property_options(std::string_view planner) {
   PlannerOptions o;
   // UAVPLAN_RANDOM_WORLDS_BUDGET_S in the environment gives the searches longer (a hunt).
   const char* env = std::getenv("UAVPLAN_RANDOM_WORLDS_BUDGET_S");
-  o.time_budget_s = env != nullptr ? std::max(0.01, std::atof(env)) : 0.2;
+  // Slow builds (sanitizers) get the same work in the budget: it scales with the build.
+  o.time_budget_s = env != nullptr ? std::max(0.01, std::atof(env)) : 0.2 * UAVPLAN_TEST_TIME_SCALE;
   o.node_budget = planner == "grid-astar" ? 20'000 : 10'000;
   return o;
 }
 /// Generous: the machines are shared (at a load of 9 on 2 cores a 1.5 s budget was once
 /// seen to return after 5.3 s of wall time, 1.1 s when replayed alone).
 double time_bound_s(const PlannerOptions& o) {
-  return (2.0 * o.time_budget_s + 5.0) * UAVPLAN_TEST_TIME_SCALE;
+  return 2.0 * o.time_budget_s + 5.0 * UAVPLAN_TEST_TIME_SCALE;
 }
 
 RandomWorld make_world(int index) {
