@@ -63,3 +63,7 @@ void add_plot_command(CLI::App& app, CommandContext& context) {
 // (plot, run --plot, compare --plot). Not our memory: suppressed by library name.
 extern "C" const char* __lsan_default_suppressions();
 extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\n"; }
+// And without the table of suppressions used at exit, which would otherwise be the only
+// text on stderr of a successful command that drew a figure.
+extern "C" const char* __lsan_default_options();
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
