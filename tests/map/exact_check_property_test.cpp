@@ -117,7 +117,8 @@ TEST(ExactChecks, BufferedPolygonIntervalsHoldEverySampleInside) {
   std::uniform_real_distribution<double> pos(0.0, 80.0), margin(0.0, 8.0), radius(3.0, 30.0),
       ang(-std::numbers::pi, std::numbers::pi);
   int misses = 0, extra = 0;
-  constexpr int trials = 6000;
+  // Fewer pieces in the slow builds (sanitizers, Debug), where this loop takes 16x longer.
+  constexpr int trials = UAVPLAN_TEST_TIME_SCALE > 1 ? 1500 : 6000;
   for (int t = 0; t < trials; ++t) {
     PathPiece p;
     if (t % 2 == 0) {

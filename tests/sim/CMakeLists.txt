@@ -13,7 +13,7 @@ uavplan_add_test(uavplan_random_worlds_tests
   ${PROJECT_SOURCE_DIR}/tests/support/random_world.cpp)
 target_include_directories(uavplan_random_worlds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 if(UAVPLAN_SANITIZE)
-  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=24)
+  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=12)
 else()
   target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=160)
 endif()
