@@ -26,19 +26,12 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using uavplan::cli_test::contains;
 using uavplan::cli_test::quoted;
+using uavplan::cli_test::slurp;
 
 const fs::path small_scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("uavplan-interrupt-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = uavplan::cli_test::fresh_dir("interrupt-" + name);
   fs::create_directories(dir);
   return dir;
 }

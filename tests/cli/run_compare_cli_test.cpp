@@ -18,22 +18,11 @@ namespace fs = std::filesystem;
 const fs::path scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
 
 using uavplan::cli_test::CliRun;
+using uavplan::cli_test::fresh_dir;
+using uavplan::cli_test::slurp;
 using uavplan::cli_test::contains;
 using uavplan::cli_test::quoted;
 using uavplan::cli_test::run;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("uavplan-cli-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
 
 TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   const fs::path dir = fresh_dir("run");
