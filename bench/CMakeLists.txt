@@ -30,3 +30,8 @@ if(UAVPLAN_WITH_PEERS)
   target_link_libraries(uavplan_bench_peers PRIVATE uavplan::peers uavplan_compile_options benchmark::benchmark)
   target_compile_definitions(uavplan_bench_peers PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The stages of `uavplan run` (load, planning map, mission) on both paper scenes.
+add_executable(uavplan_bench_run run_bench.cpp)
+target_link_libraries(uavplan_bench_run PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
+target_compile_definitions(uavplan_bench_run PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

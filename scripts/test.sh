@@ -24,6 +24,9 @@ cmake --preset release
 cmake --build --preset release -j "$jobs"
 ctest --preset release -j "$jobs"
 
+echo "== every benchmark once, briefly (no timing asserted)"
+./bench/tools/smoke.sh build/release
+
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake --preset asan
 cmake --build --preset asan -j "$jobs"

@@ -71,7 +71,7 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   const std::string scenario_argument = builtin ? std::string() : options.first;
   const std::string trajectory_path = builtin ? options.first : options.second;
 
-  const Scenario s = load_scenario_argument(scenario_argument);
+  Scenario s = load_scenario_argument(scenario_argument);
   const Trajectory trajectory = read_trajectory_csv(trajectory_path);
   PathModel model = PathModel::Flyable;
   if (options.model == "flown") {
@@ -82,6 +82,9 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   } else if (options.model != "plan") {
     throw InputError("", "--model", "must be plan, flown or auto, got '" + options.model + "'");
   }
+  // Judged with the margin of the model asked for, not the planning one: the loader's map
+  // is let go first so that two large maps are never held at once.
+  s.checked_map.reset();
   EquivalentDigitalMap map(s.map, TrajectoryValidator::required_lateral_margin_m(s.vehicle, model));
   if (options.with_events) {
     for (const PopUpEvent& e : s.events) {

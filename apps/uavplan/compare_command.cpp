@@ -263,7 +263,8 @@ int run_compare(const CompareOptions& options, const std::string& command) {
   std::vector<Row> rows;
   bool all_ok = true;
   for (const Scenario& scene : scenes) {
-    const EquivalentDigitalMap map = planning_map(scene);
+    const auto shared_map = shared_planning_map(scene);
+    const EquivalentDigitalMap& map = *shared_map;
     std::vector<MissionRun> plotted;
     for (const Method& method : table2_methods()) {
       Row row;

@@ -28,13 +28,17 @@ void run_map(const MapOptions& options) {
   const Scenario scenario = load_scenario_argument(options.scenario);
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';
-  EquivalentDigitalMap map = planning_map(scenario);
+  const auto planning = shared_planning_map(scenario);
+  // A copy only when the events are fused into it.
+  std::optional<EquivalentDigitalMap> with_events;
   if (options.with_events) {
+    with_events.emplace(*planning);
     for (const auto& event : scenario.events) {
-      if (event.threat) map.add_threat(*event.threat);
-      if (event.no_fly_zone) map.add_no_fly_zone(*event.no_fly_zone);
+      if (event.threat) with_events->add_threat(*event.threat);
+      if (event.no_fly_zone) with_events->add_no_fly_zone(*event.no_fly_zone);
     }
   }
+  const EquivalentDigitalMap& map = with_events ? *with_events : *planning;
   GeoTiffMapOptions tiff;
   tiff.pixel_size_m = options.resolution_m;
   write_geotiff_map(options.out, map, origin_or_default(scenario), tiff);

@@ -171,7 +171,8 @@ int run_bench_peers(PeersArgs a) {
   const Scenario scenario = load_scenario_argument(a.scenario);
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   set_ompl_seed(static_cast<std::uint32_t>(seed));  // before any OMPL object exists
-  const EquivalentDigitalMap map = planning_map(scenario);
+  const auto shared_map = shared_planning_map(scenario);
+  const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
   const PlanningProblem pb{map,           scenario.vehicle, validator, cost, scenario.start, scenario.goal,

@@ -138,7 +138,8 @@ int run_plan(const PlanCommandOptions& o) {
   owned.own(run_directory_derived_files());
   own_scenario_copy(owned, dir, o.scenario);
   options.stop = interrupt_token();
-  const EquivalentDigitalMap map = planning_map(scenario);
+  const auto shared_map = shared_planning_map(scenario);
+  const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
   const PlanningProblem problem{map,           scenario.vehicle,

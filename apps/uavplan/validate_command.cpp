@@ -64,7 +64,8 @@ void print_events(std::ostream& out, const Scenario& s) {
 
 void run_validate(const std::string& argument) {
   const Scenario s = load_scenario_argument(argument);
-  const EquivalentDigitalMap map = planning_map(s);
+  const auto shared_map = shared_planning_map(s);
+  const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, s.vehicle);
   std::ostream& out = std::cout;
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <memory>
 #include <new>
 #include <numbers>
 #include <set>
@@ -878,10 +879,12 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
   return "position " + locate(p) + " fails the validator's point check";
 }
 
-void check_consistency(const Reader& r, const Scenario& s) {
-  std::optional<EquivalentDigitalMap> map;
+// Builds the planning map once, to check the start and goal on it; the scenario keeps it
+// for the command (planning_map.hpp).
+void check_consistency(const Reader& r, Scenario& s) {
+  std::shared_ptr<const EquivalentDigitalMap> map;
   try {
-    map.emplace(s.map, s.vehicle.certified_lateral_margin_m());
+    map = std::make_shared<const EquivalentDigitalMap>(s.map, s.vehicle.certified_lateral_margin_m());
   } catch (const std::bad_alloc&) {
     r.fail("map", "not enough memory to build the map grid");
   } catch (const std::invalid_argument& e) {
@@ -896,6 +899,7 @@ void check_consistency(const Reader& r, const Scenario& s) {
     r.fail("vehicle.max_range_m", "is shorter than the straight-line distance from start to goal (" +
                                       format_number(distance) + " m)");
   }
+  s.checked_map = std::move(map);
 }
 
 Scenario read_scenario(const YAML::Node& root, const std::string& source,

@@ -112,11 +112,7 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
 
 void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   ground_ = HeightGrid(spec_.bounds, spec_.resolution_m);
-  for (std::size_t j = 0; j < ground_.rows(); ++j) {
-    for (std::size_t i = 0; i < ground_.columns(); ++i) {
-      ground_.at(i, j) = source.height_m(ground_.node_x_m(i), ground_.node_y_m(j));
-    }
-  }
+  source.sample_nodes(ground_);
   fuse_layers();
 }
 

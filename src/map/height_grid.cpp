@@ -108,23 +108,28 @@ void HeightGrid::rebuild_summary() {
   const std::size_t cells_y = rows_ > 1 ? rows_ - 1 : 1;
   block_columns_ = (cells_x + summary_block - 1) / summary_block;
   block_rows_ = (cells_y + summary_block - 1) / summary_block;
-  block_min_.assign(block_columns_ * block_rows_, std::numeric_limits<double>::infinity());
-  block_max_.assign(block_columns_ * block_rows_, -std::numeric_limits<double>::infinity());
-  for (std::size_t j = 0; j < rows_; ++j) {
-    for (std::size_t i = 0; i < columns_; ++i) {
-      const double v = values_[j * columns_ + i];
-      // A node bounds every cell it is a corner of: the blocks on both sides of a line.
-      const std::size_t bi0 = i > 0 ? (i - 1) / summary_block : 0, bi1 = std::min(i / summary_block, block_columns_ - 1);
-      const std::size_t bj0 = j > 0 ? (j - 1) / summary_block : 0, bj1 = std::min(j / summary_block, block_rows_ - 1);
-      for (std::size_t bj = bj0; bj <= bj1; ++bj) {
-        for (std::size_t bi = bi0; bi <= bi1; ++bi) {
-          double& lo = block_min_[bj * block_columns_ + bi];
-          double& hi = block_max_[bj * block_columns_ + bi];
-          // NaN poisons the block: never a bound below the truth.
-          lo = std::isnan(v) || std::isnan(lo) ? std::numeric_limits<double>::quiet_NaN() : std::min(lo, v);
-          hi = std::isnan(v) || std::isnan(hi) ? std::numeric_limits<double>::quiet_NaN() : std::max(hi, v);
+  block_min_.resize(block_columns_ * block_rows_);
+  block_max_.resize(block_columns_ * block_rows_);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  // A block bounds its cells, so it takes every node that is a corner of one: nodes
+  // b * block to (b + 1) * block along each axis, shared with the next block. Block by
+  // block, every node is read about once (node by node it was up to four times).
+  for (std::size_t bj = 0; bj < block_rows_; ++bj) {
+    const std::size_t j0 = bj * summary_block, j1 = std::min(j0 + summary_block, rows_ - 1);
+    for (std::size_t bi = 0; bi < block_columns_; ++bi) {
+      const std::size_t i0 = bi * summary_block, i1 = std::min(i0 + summary_block, columns_ - 1);
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      bool poisoned = false;  // NaN poisons the block: never a bound below the truth
+      for (std::size_t j = j0; j <= j1 && !poisoned; ++j) {
+        for (std::size_t i = i0; i <= i1; ++i) {
+          const double v = values_[j * columns_ + i];
+          poisoned |= std::isnan(v);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
         }
       }
+      block_min_[bj * block_columns_ + bi] = poisoned ? nan : lo;
+      block_max_[bj * block_columns_ + bi] = poisoned ? nan : hi;
     }
   }
   summary_stale_ = false;

@@ -138,7 +138,8 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
   CampaignResult result;
   result.scenario = scenario.name;
   result.kind = campaign_kind_of(scenario);
-  const EquivalentDigitalMap map = planning_map(scenario);
+  const auto shared_map = shared_planning_map(scenario);
+  const EquivalentDigitalMap& map = *shared_map;
   result.reference = plan_reference(scenario, map, options.mission);
   if (!result.reference.feasible()) {
     throw InputError(scenario.source, "start/goal",

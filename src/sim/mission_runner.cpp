@@ -66,7 +66,8 @@ MissionRun run_mission(const Scenario& scenario, const MissionConfig& config) {
   // Check both names before any work.
   (void)make_global_planner(config.global_planner);
   (void)make_local_replanner(config.local_replanner);
-  const EquivalentDigitalMap map = planning_map(scenario);
+  const auto shared_map = shared_planning_map(scenario);
+  const EquivalentDigitalMap& map = *shared_map;
   return fly_reference(scenario, map, config, plan_reference(scenario, map, config));
 }
 

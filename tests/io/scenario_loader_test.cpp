@@ -170,6 +170,36 @@ TEST(ScenarioLoader, PaperUrbanLayout) {
   EXPECT_FALSE(TrajectoryValidator(after, s.vehicle).point_ok(in_gap));
 }
 
+TEST(ScenarioLoader, CommandsReuseTheMapTheLoaderBuiltOnlyWhileItStillMatches) {
+  Scenario s = load_scenario_file(scenario_dir / "paper-mountain.yaml");
+  ASSERT_TRUE(s.checked_map);
+  EXPECT_EQ(shared_planning_map(s).get(), s.checked_map.get());
+
+  // A threat added after loading must be on the map a command plans on.
+  Threat extra;
+  extra.name = "added-after-loading";
+  extra.x_m = 45000;
+  extra.y_m = 5000;
+  extra.alpha = 500;
+  Scenario with_threat = s;
+  with_threat.map.threats.push_back(extra);
+  const auto rebuilt = shared_planning_map(with_threat);
+  EXPECT_NE(rebuilt.get(), s.checked_map.get());
+  EXPECT_GT(rebuilt->threat_height_m(45000, 5000) - s.checked_map->threat_height_m(45000, 5000), 400.0);
+
+  // So must a vehicle whose margin changed.
+  Scenario wider = s;
+  wider.vehicle.min_lateral_clearance_m += 25.0;
+  const auto inflated = shared_planning_map(wider);
+  EXPECT_NE(inflated.get(), s.checked_map.get());
+  EXPECT_DOUBLE_EQ(inflated->lateral_margin_m(), s.checked_map->lateral_margin_m() + 25.0);
+
+  // Without the loader's map, a command builds its own.
+  Scenario no_cache = s;
+  no_cache.checked_map.reset();
+  EXPECT_NE(shared_planning_map(no_cache).get(), s.checked_map.get());
+}
+
 TEST(ScenarioLoader, EveryFieldIsRead) {
   const Scenario s = load_scenario_file(data_dir / "valid_every_field.yaml");
   EXPECT_EQ(s.name, "every-field");

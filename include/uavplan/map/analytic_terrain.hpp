@@ -13,6 +13,8 @@ struct BaseTerrain {
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0, f = 0.0, g = 0.0;
   double scale_m = 1.0;
   double offset = 0.0;
+
+  friend bool operator==(const BaseTerrain&, const BaseTerrain&) = default;
 };
 
 /// One natural peak of eq. 9: centre and attenuations in metres, height in metres.
@@ -23,6 +25,8 @@ struct Peak {
   double height_m = 0.0;
   double x_decay_m = 1.0;
   double y_decay_m = 1.0;
+
+  friend bool operator==(const Peak&, const Peak&) = default;
 };
 
 /// Ground from eqs. 8 and 9: max(z1, z2) (the peaks' sum is one layer, eq. 9).
@@ -32,9 +36,13 @@ class AnalyticTerrain final : public TerrainSource {
                   double horizontal_unit_m);
 
   double height_m(double x_m, double y_m) const override;
+  /// Every node at the cost of two trigonometric calls and a square root each: the
+  /// formula's terms in x or y alone are computed once per column or row.
+  void sample_nodes(HeightGrid& grid) const override;
   /// Eq. 8 alone, metres (0 when the scenario has no base terrain).
   double base_height_m(double x_m, double y_m) const;
-  /// Eq. 9 alone, metres.
+  /// Eq. 9 alone, metres. Each peak's exp(-u^2 - v^2) is taken as exp(-u^2) exp(-v^2),
+  /// which lets sample_nodes compute each factor once per column or row.
   double peaks_height_m(double x_m, double y_m) const;
 
  private:

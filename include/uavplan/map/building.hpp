@@ -13,6 +13,8 @@ struct Building {
   std::string name;
   std::vector<Vec2> footprint;
   double height_m = 0.0;
+
+  friend bool operator==(const Building&, const Building&) = default;
 };
 
 }  // namespace uavplan

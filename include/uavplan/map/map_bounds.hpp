@@ -9,6 +9,8 @@ struct MapBounds {
   double y_min_m = 0.0;
   double y_max_m = 0.0;
 
+  friend bool operator==(const MapBounds&, const MapBounds&) = default;
+
   bool contains(double x, double y) const noexcept {
     return x >= x_min_m && x <= x_max_m && y >= y_min_m && y <= y_max_m;
   }

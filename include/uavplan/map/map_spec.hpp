@@ -30,6 +30,10 @@ struct MapSpec {
   std::vector<Threat> threats;
   std::vector<Building> buildings;
   std::vector<NoFlyZone> no_fly_zones;
+
+  /// Layer by layer; the elevation grid is compared by identity (it is shared and
+  /// immutable, and comparing 10^7 samples would cost what it is meant to save).
+  friend bool operator==(const MapSpec&, const MapSpec&) = default;
 };
 
 }  // namespace uavplan

@@ -21,6 +21,8 @@ struct NoFlyZone {
   double floor_m = -std::numeric_limits<double>::infinity();
   double ceiling_m = std::numeric_limits<double>::infinity();
 
+  friend bool operator==(const NoFlyZone&, const NoFlyZone&) = default;
+
   bool contains_horizontal(const Vec2& p) const noexcept;
   bool contains(const Vec3& p) const noexcept {
     return p.z() >= floor_m && p.z() <= ceiling_m && contains_horizontal(horizontal(p));

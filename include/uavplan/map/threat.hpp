@@ -20,6 +20,8 @@ struct Threat {
   double d = 1.0;
   double n = 1.0;
 
+  friend bool operator==(const Threat&, const Threat&) = default;
+
   /// Height of the threat field at a point, metres (eq. 10).
   double height_m(double x_m_, double y_m_, double horizontal_unit_m) const noexcept;
   /// Threat probability at a point, in [0, 1].

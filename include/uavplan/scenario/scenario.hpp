@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "uavplan/vehicle/vehicle_limits.hpp"
 
 namespace uavplan {
+
+class EquivalentDigitalMap;
 
 /// One planning problem as a scenario file describes it.
 struct Scenario {
@@ -36,6 +39,10 @@ struct Scenario {
   /// What the loader did that a user should know of (airspace features skipped, voids
   /// filled); commands print them.
   std::vector<std::string> notes;
+  /// The planning map the loader built to check the start and goal. planning_map() hands
+  /// it on while the map and the vehicle's margin are still those it was built from, so a
+  /// command does not build the same map a second time.
+  std::shared_ptr<const EquivalentDigitalMap> checked_map;
 };
 
 }  // namespace uavplan
