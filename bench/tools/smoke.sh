@@ -2,7 +2,8 @@
 # Runs every benchmark binary of a build once, briefly, so that the benchmarks cannot rot:
 # a benchmark that crashes, throws or reports an error (SkipWithError: a plan not found, a
 # mission that failed) fails this script. No timing is asserted. The largest cases are
-# filtered to their smallest argument (the 100 km real-terrain case runs as it is: about
+# filtered to their smallest argument, the DE latency benchmarks keep their 100
+# repetitions but the 1000-generation one is left out (the 100 km real-terrain case runs as it is: about
 # 15 s and 1.4 GB). Usage: bench/tools/smoke.sh [BUILD_DIR] (default build/release).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -10,6 +11,7 @@ bench=${1:-build/release}/bench
 declare -A filter=(
   [uavplan_bench_scaling]='side_km:50/cell_m:200'
   [uavplan_bench_voxel]='Simple|GridAStarPaperMountain/500/100'
+  [uavplan_bench_de]='-1000Generations'
 )
 status=0
 for exe in "$bench"/uavplan_bench_*; do

@@ -98,9 +98,28 @@ struct DilationStencil {
   }
 };
 
-/// Largest value of the bilinear patch of cell (ci, cj) along a straight piece, exactly.
-double patch_max(const HeightGrid& f, std::size_t ci, std::size_t cj, const Vec2& a_cell, const Vec2& b_cell) {
-  const double h00 = f.at(ci, cj), h10 = f.at(ci + 1, cj), h01 = f.at(ci, cj + 1), h11 = f.at(ci + 1, cj + 1);
+/// The grid's nodes as the bilinear surface sees them: a node outside the grid takes the
+/// value of the nearest node inside (HeightGrid::bilinear clamps the same way), so a
+/// stencil that reaches past the border needs no special case.
+struct ClampedNodes {
+  const HeightGrid& f;
+  long last_i, last_j;
+  explicit ClampedNodes(const HeightGrid& grid)
+      : f(grid), last_i(long(grid.columns()) - 1), last_j(long(grid.rows()) - 1) {}
+  double operator()(long i, long j) const noexcept {
+    return f.at(std::size_t(std::clamp(i, 0L, last_i)), std::size_t(std::clamp(j, 0L, last_j)));
+  }
+};
+
+/// The grid's nodes where the whole stencil is known to be inside.
+struct InteriorNodes {
+  const HeightGrid& f;
+  double operator()(long i, long j) const noexcept { return f.at(std::size_t(i), std::size_t(j)); }
+};
+
+/// Largest value of the bilinear patch with corners h00..h11 along a straight piece
+/// (cell coordinates), exactly.
+double patch_max(double h00, double h10, double h01, double h11, const Vec2& a_cell, const Vec2& b_cell) {
   const double B = h10 - h00, C = h01 - h00, D = h11 - h10 - h01 + h00;
   const double a0 = a_cell.x(), a1 = b_cell.x() - a_cell.x();
   const double b0 = a_cell.y(), b1 = b_cell.y() - a_cell.y();
@@ -116,52 +135,26 @@ double patch_max(const HeightGrid& f, std::size_t ci, std::size_t cj, const Vec2
   return std::isnan(g0 + g1 + g2) ? std::numeric_limits<double>::quiet_NaN() : best;
 }
 
-double stencil_dilation(const HeightGrid& f, const DilationStencil& st, std::size_t i, std::size_t j) {
-  double top = f.at(i, j);
+template <class Nodes>
+double stencil_dilation(const Nodes& node, const DilationStencil& st, long i, long j) {
+  double top = node(i, j);
   for (const auto& [di, dj] : st.inside) {
-    const double v = f.at(std::size_t(long(i) + di), std::size_t(long(j) + dj));
+    const double v = node(i + di, j + dj);
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
   for (const auto& cell : st.cells) {
-    const std::size_t ci = std::size_t(long(i) + cell.di), cj = std::size_t(long(j) + cell.dj);
+    const long ci = i + cell.di, cj = j + cell.dj;
     // A bilinear patch never exceeds its highest corner: most cells cannot raise the top.
-    const double h00 = f.at(ci, cj), h10 = f.at(ci + 1, cj), h01 = f.at(ci, cj + 1), h11 = f.at(ci + 1, cj + 1);
+    const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
     if (std::isnan(h00 + h10 + h01 + h11)) return std::numeric_limits<double>::quiet_NaN();
     if (std::max({h00, h10, h01, h11}) <= top) continue;
     for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
       const auto& e = st.pieces[k];
-      const double v = patch_max(f, ci, cj, e.a, e.b);
+      const double v = patch_max(h00, h10, h01, h11, e.a, e.b);
       if (std::isnan(v)) return v;
       top = std::max(top, v);
     }
-  }
-  return top;
-}
-
-double node_dilation(const HeightGrid& f, const DilationPolygon& poly, std::size_t i, std::size_t j) {
-  const Vec2 centre(f.node_x_m(i), f.node_y_m(j));
-  double top = f.at(i, j);
-  // Nodes inside the polygon.
-  const double reach = poly.circumradius_m / f.spacing_m();
-  const auto span = static_cast<long>(std::floor(reach));
-  for (long dj = -span; dj <= span; ++dj) {
-    for (long di = -span; di <= span; ++di) {
-      const long ii = long(i) + di;
-      const long jj = long(j) + dj;
-      if (ii < 0 || jj < 0 || ii >= long(f.columns()) || jj >= long(f.rows())) continue;
-      if (!poly.contains(Vec2(double(di), double(dj)) * f.spacing_m())) continue;
-      top = std::max(top, f.at(std::size_t(ii), std::size_t(jj)));
-    }
-  }
-  // Its edges, exactly.
-  PieceQuery precise;
-  precise.precise = true;
-  for (int k = 0; k < dilation_polygon_sides; ++k) {
-    const Vec2 a = centre + poly.vertex[k];
-    const Vec2 b = centre + poly.vertex[(k + 1) % dilation_polygon_sides];
-    const PathPiece edge = PathPiece::line(Vec3(a.x(), a.y(), 0.0), Vec3(b.x(), b.y(), 0.0), 0);
-    top = std::max(top, f.max_on_piece(edge, 1.0, 0.0, precise).value);
   }
   return top;
 }
@@ -190,14 +183,17 @@ void dilate_height_grid_region(const HeightGrid& field, double radius_m, const M
   const MapBounds reach{box.x_min_m - grow, box.x_max_m + grow, box.y_min_m - grow, box.y_max_m + grow};
   std::size_t i0, i1, j0, j1;
   field.node_range(reach, i0, i1, j0, j1);
-  // Nodes whose stencil stays inside the grid take the precomputed pieces; the few near
-  // the border walk each edge (max_on_piece clamps outside the grid like bilinear does).
+  // Nodes whose stencil reaches past the border read clamped nodes, the surface
+  // bilinear interpolation gives there; the others skip the clamping.
   const long r = stencil.reach;
+  const InteriorNodes interior_nodes{field};
+  const ClampedNodes clamped_nodes(field);
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
-      const bool interior = long(i) >= r && long(j) >= r && long(i) + r < long(field.columns()) &&
-                            long(j) + r < long(field.rows());
-      dilated.at(i, j) = interior ? stencil_dilation(field, stencil, i, j) : node_dilation(field, poly, i, j);
+      const long li = long(i), lj = long(j);
+      const bool interior = li >= r && lj >= r && li + r < long(field.columns()) && lj + r < long(field.rows());
+      dilated.at(i, j) = interior ? stencil_dilation(interior_nodes, stencil, li, lj)
+                                  : stencil_dilation(clamped_nodes, stencil, li, lj);
     }
   }
 }
