@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "fixed_format.hpp"
+#include "interruption.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/cost/cost_model.hpp"
@@ -71,8 +72,13 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   const std::string scenario_argument = builtin ? std::string() : options.first;
   const std::string trajectory_path = builtin ? options.first : options.second;
 
+  install_interrupt_handlers();
   const Scenario s = load_scenario_argument(scenario_argument);
   const Trajectory trajectory = read_trajectory_csv(trajectory_path);
+  // The verdict file is replaced atomically; a check interrupted before its end removes it
+  // (an earlier check's verdict would read as this one's). Bad input leaves it alone.
+  OwnedOutputs owned({}, {});
+  if (!options.json_path.empty()) owned.add(options.json_path);
   PathModel model = PathModel::Flyable;
   if (options.model == "flown") {
     model = PathModel::Polyline;
@@ -98,6 +104,8 @@ void run_check(const CheckOptions& options, CommandContext& context) {
     std::erase_if(report.violations, [](const Violation& v) { return v.kind == ViolationKind::MinLegLength; });
   }
   const CostBreakdown cost = CostModel(map, s.cost).evaluate(path);
+  // The judging is done in one go (seconds for a long track); the signal is looked at after.
+  throw_if_interrupted();
 
   std::ostream& out = std::cout;
   out << "scenario:      " << s.name << " (" << s.source << ")"
@@ -138,6 +146,7 @@ void run_check(const CheckOptions& options, CommandContext& context) {
                                 {"cost", to_json(cost)}};
     write_file_atomically(options.json_path, doc.dump(2) + "\n");
   }
+  owned.keep();
   context.exit_code = report.feasible() ? 0 : 1;
 }
 

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/io/geotiff_map_export.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/io/mission_export.hpp"
@@ -25,10 +27,23 @@ struct MapOptions {
 };
 
 void run_map(const MapOptions& options) {
+  // Refused up front: the GeoTIFF cannot replace a directory, and the clean-up below must
+  // never remove one.
+  if (std::filesystem::is_directory(options.out))
+    throw InputError(options.out, "--out", "is a directory; give the GeoTIFF's file name");
+  install_interrupt_handlers();
   const Scenario scenario = load_scenario_argument(options.scenario);
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';
+  // The GeoTIFF is replaced atomically, so until the write ends the file there is an
+  // earlier map's; a map that is interrupted or whose write fails removes it (as `export`
+  // does its files), so that it never leaves a map that looks like this run's. A scenario
+  // that does not load leaves it alone.
+  OwnedOutputs owned({}, {});
+  owned.add(options.out);
+  throw_if_interrupted();
   EquivalentDigitalMap map = planning_map(scenario);
+  throw_if_interrupted();
   if (options.with_events) {
     for (const auto& event : scenario.events) {
       if (event.threat) map.add_threat(*event.threat);
@@ -37,7 +52,9 @@ void run_map(const MapOptions& options) {
   }
   GeoTiffMapOptions tiff;
   tiff.pixel_size_m = options.resolution_m;
-  write_geotiff_map(options.out, map, origin_or_default(scenario), tiff);
+  tiff.stop = interrupt_token();
+  if (!write_geotiff_map(options.out, map, origin_or_default(scenario), tiff)) throw_if_interrupted();
+  owned.keep();
   std::cout << options.out << '\n';
 }
 

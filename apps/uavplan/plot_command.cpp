@@ -1,10 +1,12 @@
 // `uavplan plot DIR`: re-draw the figures of a finished run (or plan) directory.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
+#include "interruption.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/plot/run_directory_plot.hpp"
 
@@ -32,10 +34,35 @@ void run_plot(const PlotOptions& options) {
       options.height_px > 8000) {
     throw InputError("", "--width/--height", "width must be 200..8000 and height 150..8000 pixels");
   }
-  for (const auto& path : plot::plot_run_directory(options.directory, formats,
-                                                   {options.width_px, options.height_px})) {
-    std::cout << path.string() << '\n';
+  install_interrupt_handlers();
+  const plot::RunDirectoryContents contents = plot::load_run_directory(options.directory);
+  // The figures asked for are replaced one by one, atomically; a plot that does not
+  // finish removes all of them (as `export` does its files), so that the directory never
+  // shows some figures of this drawing beside others of an earlier one.
+  const std::filesystem::path figures = std::filesystem::path(options.directory) / "figures";
+  using Render = void (*)(const EquivalentDigitalMap&, const plot::RunPlotData&, const std::filesystem::path&,
+                          plot::FigureSize);
+  const struct {
+    const char* name;
+    Render render;
+  } views[] = {{"perspective.", plot::render_perspective_view},
+               {"top.", plot::render_top_view},
+               {"profile.", plot::render_altitude_profile}};
+  OwnedOutputs owned(figures, {});
+  for (const plot::FigureFormat format : formats)
+    for (const auto& view : views) owned.add(figures / (view.name + std::string(plot::figure_extension(format))));
+  std::filesystem::create_directories(figures);
+  std::vector<std::filesystem::path> written;
+  for (const plot::FigureFormat format : formats) {
+    for (const auto& view : views) {
+      // A figure takes up to seconds; the signal is looked at between them.
+      throw_if_interrupted();
+      written.push_back(figures / (view.name + std::string(plot::figure_extension(format))));
+      view.render(*contents.map, contents.data, written.back(), {options.width_px, options.height_px});
+    }
   }
+  owned.keep();
+  for (const auto& path : written) std::cout << path.string() << '\n';
 }
 
 }  // namespace

@@ -57,7 +57,9 @@ float band_value(const EquivalentDigitalMap& map, int band, double x, double y) 
   return 0.0f;
 }
 
-void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout) {
+/// False when a stop was requested before the raster was complete.
+bool fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout,
+          const StopToken& stop) {
   std::vector<float> row_values(layout.columns);
   for (int band = 1; band <= map_band_count; ++band) {
     GDALRasterBand* raster = ds.GetRasterBand(band);
@@ -65,6 +67,7 @@ void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayo
     if (band <= static_cast<int>(MapBand::ThreatHeight) || band == static_cast<int>(MapBand::ClearanceFloor))
       raster->SetUnitType("m");
     for (std::size_t row = 0; row < layout.rows; ++row) {
+      if (stop.stop_requested()) return false;
       const double y = layout.centre_y_m(row);
       for (std::size_t col = 0; col < layout.columns; ++col)
         row_values[col] = band_value(map, band, layout.centre_x_m(col), y);
@@ -74,6 +77,7 @@ void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayo
         throw std::runtime_error(std::string("writing band failed: ") + CPLGetLastErrorMsg());
     }
   }
+  return true;
 }
 
 void georeference(GDALDataset& ds, const GeoTiffMapLayout& layout, const GeoOrigin& origin) {
@@ -123,7 +127,7 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
   return layout;
 }
 
-void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
+bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options) {
   const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
   GDALAllRegister();
@@ -140,18 +144,25 @@ void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
   try {
     const char* create_options[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", nullptr};
     CPLErrorReset();
+    bool complete = false;
     {
       std::unique_ptr<GDALDataset, DatasetCloser> ds(driver->Create(
           tmp.c_str(), static_cast<int>(layout.columns), static_cast<int>(layout.rows),
           map_band_count, GDT_Float32, const_cast<char**>(create_options)));
       if (!ds) throw std::runtime_error(std::string("cannot create: ") + CPLGetLastErrorMsg());
       georeference(*ds, layout, origin);
-      fill(*ds, map, layout);
-      ds->FlushCache();
+      complete = fill(*ds, map, layout, options.stop);
+      if (complete) ds->FlushCache();
+    }
+    if (!complete) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      return false;
     }
     if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal)
       throw std::runtime_error(CPLGetLastErrorMsg());
     std::filesystem::rename(tmp, path);
+    return true;
   } catch (const InputError&) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);

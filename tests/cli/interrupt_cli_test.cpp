@@ -221,6 +221,61 @@ TEST(CliInterrupt, CampaignStoppedBySigint) {
   fs::remove_all(dir);
 }
 
+TEST(CliInterrupt, MapStoppedBySigtermInsideTheGeoTiffWriteLeavesNoTemporaryNorAnEarlierMap) {
+  const fs::path dir = fresh_dir("map");
+  write_stale(dir / "map.tif");  // an earlier map at the same path (removed: not this run's)
+  write_stale(dir / "notes.txt");
+  // A 20 m map of the paper mountain: 3.75 million pixels x 6 bands, tens of seconds.
+  interrupt_and_check({"map", "-", "--resolution", "20", "--out", (dir / "map.tif").string()}, dir, SIGTERM, "",
+                      {"notes.txt"});
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, PlotStoppedBySigintBetweenFiguresRemovesEveryFigureItOwns) {
+  const fs::path dir = fresh_dir("plot");
+  const auto planned = uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
+  ASSERT_EQ(planned.exit_code, 0) << planned.output;
+  std::vector<std::string> plan_files = files_under(dir);
+  ASSERT_FALSE(plan_files.empty());
+  // Figures of an earlier drawing (removed: they would sit beside this one's).
+  write_stale(dir / "figures/top.png");
+  write_stale(dir / "figures/profile.svg");
+  // Six figures of 3000 x 3000 pixels: about 3 s of processor time (the PNGs most), so the
+  // signal meets the first or second figure; the one being drawn is finished, then removed.
+  interrupt_and_check({"plot", dir.string(), "--format", "both", "--width", "3000", "--height", "3000"}, dir, SIGINT,
+                      "", plan_files);
+  fs::remove_all(dir);
+}
+
+TEST(CliInterrupt, AnUninterruptedMapAndPlotKeepTheirFiles) {
+  // The clean-up above is for unfinished commands only: a finished map and plot keep
+  // every file they wrote, and a scenario that does not load leaves an earlier map alone.
+  const fs::path dir = fresh_dir("finished-map-plot");
+  const fs::path tif = dir / "map.tif";
+  const auto map = uavplan::cli_test::run("map " + quoted(small_scene.string()) + " --out " + quoted(tif.string()));
+  EXPECT_EQ(map.exit_code, 0) << map.output;
+  EXPECT_GT(fs::file_size(tif), 0u);
+  const auto bad = uavplan::cli_test::run("map " + quoted((dir / "missing.yaml").string()) + " --out " +
+                                          quoted(tif.string()));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(fs::is_regular_file(tif)) << "a scenario that did not load removed the earlier map";
+  const auto onto_dir = uavplan::cli_test::run("map " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
+  EXPECT_EQ(onto_dir.exit_code, 2) << onto_dir.output;
+  EXPECT_TRUE(contains(onto_dir.err, "--out")) << onto_dir.err;
+  EXPECT_TRUE(fs::is_directory(dir));
+  const fs::path run_dir = dir / "plan";
+  const auto planned = uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(run_dir.string()));
+  ASSERT_EQ(planned.exit_code, 0) << planned.output;
+  const auto plotted = uavplan::cli_test::run("plot " + quoted(run_dir.string()) + " --format both");
+  EXPECT_EQ(plotted.exit_code, 0) << plotted.output;
+  for (const char* f : {"perspective.png", "top.png", "profile.png", "perspective.svg", "top.svg", "profile.svg"}) {
+    EXPECT_GT(fs::file_size(run_dir / "figures" / f), 0u) << f;
+    EXPECT_TRUE(contains(plotted.out, (run_dir / "figures" / f).string())) << plotted.out;
+  }
+  for (const std::string& f : files_under(dir)) EXPECT_FALSE(contains(f, ".tmp")) << f;
+  fs::remove_all(dir);
+}
+
 TEST(CliInterrupt, AFinishedRunRemovesTheFilesAnEarlierRunDerived) {
   // Not interrupted: figures and mission files of an earlier run would describe that run,
   // so a run that writes none of them removes them.

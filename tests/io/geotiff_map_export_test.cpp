@@ -4,8 +4,10 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "export_test_fixtures.hpp"
@@ -195,6 +197,24 @@ TEST(GeoTiffMapExport, FailuresLeaveNothingBehind) {
   EXPECT_THROW(write_geotiff_map(dir / "missing" / "map.tif", map, origin), std::runtime_error);
   CPLPopErrorHandler();
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(GeoTiffMapExport, AStopRequestWritesNothingAndLeavesAnEarlierMapAlone) {
+  const EquivalentDigitalMap map(small_map());
+  const test::ScratchDirectory dir("geotiff_stop");
+  ASSERT_TRUE(write_geotiff_map(dir / "earlier.tif", map, origin));
+  const auto earlier_size = std::filesystem::file_size(dir / "earlier.tif");
+  const std::atomic<int> flag{15};
+  GeoTiffMapOptions stopped;
+  stopped.stop = StopToken(&flag);
+  EXPECT_FALSE(write_geotiff_map(dir / "map.tif", map, origin, stopped));
+  EXPECT_FALSE(write_geotiff_map(dir / "earlier.tif", map, origin, stopped));
+  // Nothing new, no temporary: only the earlier map, as it was.
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"earlier.tif"});
+  EXPECT_EQ(std::filesystem::file_size(dir / "earlier.tif"), earlier_size);
+  ASSERT_NE(open_raster(dir / "earlier.tif"), nullptr);
 }
 
 }  // namespace

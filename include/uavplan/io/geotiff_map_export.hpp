@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "uavplan/core/geo_origin.hpp"
+#include "uavplan/core/stop_token.hpp"
 
 namespace uavplan {
 
@@ -58,6 +59,9 @@ struct GeoTiffMapLayout {
 struct GeoTiffMapOptions {
   /// Pixel size in metres; default: the map's grid resolution.
   std::optional<double> pixel_size_m;
+  /// Polled before every row of every band (a fine map takes minutes): a stop request ends
+  /// the write with nothing at the path and no temporary left.
+  StopToken stop{};
 };
 
 GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
@@ -69,7 +73,8 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
 /// projection centred at the origin (LocalGeodeticFrame::proj_string), so pixel
 /// coordinates are local x, y metres. Written to a temporary file and renamed; throws
 /// std::runtime_error naming the path on failure, InputError for a bad pixel size.
-void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
+/// Returns false, having written nothing, when options.stop asked to stop.
+bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options = {});
 
 }  // namespace uavplan
