@@ -4,3 +4,17 @@ uavplan_add_test(uavplan_planners_tests
   improved_sparse_astar_test.cpp
   planner_factory_test.cpp
   stop_request_test.cpp)
+
+# Issue 11: the sparse planners against the test's own reference optimum (a fine-lattice
+# A* over the relaxed problem) on small seeded worlds; fewer worlds under the sanitizers.
+uavplan_add_test(uavplan_reference_optimum_tests
+  reference_optimum_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/random_world.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/relaxed_reference.cpp)
+target_include_directories(uavplan_reference_optimum_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+if(UAVPLAN_SANITIZE)
+  target_compile_definitions(uavplan_reference_optimum_tests PRIVATE UAVPLAN_REFERENCE_WORLDS=2)
+else()
+  target_compile_definitions(uavplan_reference_optimum_tests PRIVATE UAVPLAN_REFERENCE_WORLDS=10)
+endif()
+uavplan_optimise_test_sources(reference_optimum_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/relaxed_reference.cpp)
