@@ -51,12 +51,14 @@ struct RelaxedReference {
   std::size_t nodes = 0;
 };
 
-/// A* over the lattice: 16 horizontal directions (the 8 neighbours and the 8 knight's
-/// moves, so no direction is more than 13.3 deg from a move; in open space a lattice path
-/// is then at most 2.7 % longer than straight, against 8.2 % with 8 directions) times
-/// every level step the climb limit allows. Edge cost is CostModel::segment_cost, the
+/// Lazy A* (an edge is checked only when its entry reaches the front) over the lattice,
+/// then string pulling and the taut-string step. 16 horizontal directions (the 8
+/// neighbours and the 8 knight's moves, so no direction is more than 13.3 deg from a move;
+/// in open space a lattice path is then at most 2.7 % longer than straight, against 8.2 %
+/// with 8 directions) times every level step the climb limit allows. Edge cost is CostModel::segment_cost, the
 /// heuristic CostModel::lower_bound (admissible and consistent), so the lattice path is
-/// optimal on the lattice. problem.max_range_m, approach_from and depart_to are ignored.
+/// optimal on the lattice; the taut path is no dearer than it. problem.max_range_m,
+/// approach_from and depart_to are ignored.
 RelaxedReference relaxed_reference_optimum(const PlanningProblem& problem, const RelaxedLattice& lattice);
 
 }  // namespace uavplan::test
