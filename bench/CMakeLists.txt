@@ -10,6 +10,10 @@ target_compile_definitions(uavplan_bench_voxel PRIVATE
 add_executable(uavplan_bench_de de_bench.cpp)
 target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)
 
+# The DE ablation and variants over many random pop-up events, against sparse A* (a table).
+add_executable(uavplan_de_events de_events.cpp)
+target_link_libraries(uavplan_de_events PRIVATE uavplan::uavplan uavplan_compile_options)
+
 # Global planning time of sparse A* and improved sparse A* on both paper scenes.
 add_executable(uavplan_bench_planners planners_bench.cpp)
 target_link_libraries(uavplan_bench_planners PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark)

@@ -1,6 +1,7 @@
 // Latency of one local replan on the paper's mountain scene (SPEC §9) with its pop-up
 // threat at (32, 15) km cutting a straight reference leg flown north along x = 32 km at
-// 800 m: DE (with and without the final polish) against the sparse-A* local replanner.
+// 800 m: DE (with and without the final polish, the ablation rows, the adaptive variants)
+// against the sparse-A* local replanner.
 // Each repetition is one replan with its own seed, so the repetition statistics (mean,
 // median, p90, p99) are the latency distribution of a single replan.
 #include <benchmark/benchmark.h>
@@ -66,7 +67,9 @@ double percentile(const std::vector<double>& v, double q) {
   return s[std::min(i, s.size() - 1)];
 }
 
-void run_replans(benchmark::State& state, LocalReplanner& replanner, double budget_s = 0.05) {
+// The mission's cap (SimulationOptions::local_time_budget_s): every replanner stops on its
+// own rule long before it, so the result does not depend on the machine's load.
+void run_replans(benchmark::State& state, LocalReplanner& replanner, double budget_s = 1.0) {
   const PopUpScene& s = scene();
   // Seeds advance with every call of this function (one per repetition).
   static std::uint64_t calls = 0;
@@ -112,6 +115,36 @@ void BM_DeReplan1000Generations(benchmark::State& state) {
   run_replans(state, de, 10.0);
 }
 
+// The ablation of docs/local-replanning.md: the paper's Algorithm 1 (uniform start, no
+// polish), DE alone from a uniform start (with the polish), and the adaptive variants.
+DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy, bool polish) {
+  DeLocalReplannerOptions o;
+  o.initial_population = start;
+  o.de.strategy = strategy;
+  if (!polish) o.polish_evaluations = 0;
+  return o;
+}
+
+void BM_PaperAlgorithm1(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, false));
+  run_replans(state, de);
+}
+
+void BM_DeOnlyUniformStart(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, true));
+  run_replans(state, de);
+}
+
+void BM_JdeReplan(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::JDE, true));
+  run_replans(state, de);
+}
+
+void BM_ShadeReplan(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::Shade, true));
+  run_replans(state, de);
+}
+
 void BM_SparseAStarReplan(benchmark::State& state) {
   SparseAStarLocalReplanner astar;
   run_replans(state, astar);
@@ -135,6 +168,10 @@ BENCHMARK(BM_DeReplan)->Apply(latency);
 BENCHMARK(BM_DeReplanNoPolish)->Apply(latency);
 BENCHMARK(BM_SeedsAndPolishOnly)->Apply(latency);
 BENCHMARK(BM_DeReplan1000Generations)->Apply(few);
+BENCHMARK(BM_PaperAlgorithm1)->Apply(latency);
+BENCHMARK(BM_DeOnlyUniformStart)->Apply(latency);
+BENCHMARK(BM_JdeReplan)->Apply(latency);
+BENCHMARK(BM_ShadeReplan)->Apply(latency);
 BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
 
 }  // namespace

@@ -4,4 +4,5 @@ target_sources(uavplan PRIVATE
   differential_evolution.cpp
   local_replan_support.cpp
   local_status.cpp
-  sparse_astar_local_replanner.cpp)
+  sparse_astar_local_replanner.cpp
+  threat_probability_grid.cpp)

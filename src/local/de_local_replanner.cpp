@@ -62,8 +62,8 @@ double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
 }
 
 /// The full validator has the last word: it judges the polished winner, then the fittest
-/// members in order; the first it accepts is the answer. Without one, the winner is
-/// returned with its verdict. Returns whether the detour in `out` is feasible.
+/// members in order (`finalists` of them, 0 = the winner alone); the first it accepts is
+/// the answer. Without one, the winner is returned with its verdict. Returns whether the detour in `out` is feasible.
 bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run,
                  std::size_t finalists, LocalResult& out) {
   std::vector<std::size_t> order(run.costs.size());
@@ -72,7 +72,7 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
                    [&run](std::size_t a, std::size_t b) { return run.costs[a] < run.costs[b]; });
   const std::size_t dim = run.best.size();
   std::vector<Vec3> detour(frame.waypoints + 2);
-  finalists = std::clamp<std::size_t>(finalists, 1, order.size());
+  finalists = std::min(finalists, order.size());
   for (std::size_t f = 0; f <= finalists; ++f) {
     const std::span<const double> x =
         f == 0 ? std::span<const double>(run.best)
@@ -90,6 +90,14 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
 }
 
 }  // namespace
+
+std::string_view to_string(DeInitialPopulation start) noexcept {
+  switch (start) {
+    case DeInitialPopulation::Seeded: return "seeded";
+    case DeInitialPopulation::Uniform: return "uniform";
+  }
+  return "unknown";
+}
 
 DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(options) {
   if (options_.waypoints == 0) {
@@ -123,7 +131,9 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   de.time_budget_s = problem.time_budget_s * options_.evolution_budget_fraction;
   DifferentialEvolution optimiser(lower, upper, de);
   DetourObjective fitness(problem, frame, options_);
-  const auto seeds = space.initial_members(de.population, problem.seed);
+  const auto seeds = options_.initial_population == DeInitialPopulation::Seeded
+                         ? space.initial_members(de.population, problem.seed)
+                         : std::vector<std::vector<double>>{};
   const DifferentialEvolution::BoundedObjective objective =
       [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
   DeResult run = optimiser.minimise(objective, seeds);
@@ -135,7 +145,12 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
                            options_.polish_evaluations, deadline, run.evaluations);
   }
 
-  const bool feasible = pick_detour(problem, frame, run, options_.finalists, result);
+  // When local_start or local_goal itself breaks a constraint no detour can pass, and
+  // judging the finalists (a full validation each, the dearest step of a replan when the
+  // candidates violate) would only confirm it: the winner alone is judged.
+  const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
+                            !problem.validator.point_ok(problem.local_goal);
+  const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options_.finalists, result);
   result.cost = problem.cost.evaluate(result.detour);
   result.iterations = run.generations;
   result.evaluations = run.evaluations;
@@ -144,8 +159,6 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     result.status = LocalStatus::Success;
     result.reason = "feasible detour";
   } else {
-    const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
-                              !problem.validator.point_ok(problem.local_goal);
     result.status = run.stop_reason == DeStopReason::TimeBudget && !endpoint_bad
                         ? LocalStatus::Budget
                         : LocalStatus::Infeasible;

@@ -7,6 +7,7 @@
 
 #include "local_replan_support.hpp"
 #include "uavplan/map/no_fly_zone.hpp"
+#include "uavplan/local/threat_probability_grid.hpp"
 
 namespace uavplan {
 
@@ -153,10 +154,26 @@ std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t 
                                   blocked_stretch(problem_), seed);
 }
 
+namespace {
+
+/// The horizontal window the encoding can reach (chord end points, lateral bound on
+/// either side), for the threat probability grid.
+ThreatProbabilityGrid window_grid(const LocalProblem& p, const DeLocalReplannerOptions& o) {
+  const double reach = offset_box(p, o).lateral + p.map.resolution_m();
+  const double x0 = std::min(p.local_start.x(), p.local_goal.x()) - reach;
+  const double x1 = std::max(p.local_start.x(), p.local_goal.x()) + reach;
+  const double y0 = std::min(p.local_start.y(), p.local_goal.y()) - reach;
+  const double y1 = std::max(p.local_start.y(), p.local_goal.y()) + reach;
+  return ThreatProbabilityGrid(p.map, x0, x1, y0, y1, p.map.resolution_m());
+}
+
+}  // namespace
+
 DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& frame, const DeLocalReplannerOptions& o)
     : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
       radii_(p.validator.radii()), clearance_m_(p.validator.required_clearance_m()),
-      allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4) {
+      allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4),
+      threat_(window_grid(p, o)) {
   step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
   exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
   weight_ = o.penalty_weight;
@@ -230,7 +247,7 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
 
 /// Samples a leg (its end point only for the last leg, so shared waypoints count once).
 void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
-                double& violation) const {
+                double& violation) {
   const double len = (b - a).norm();
   const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / step_m_)));
   const double ds = len / double(cells);
@@ -269,11 +286,11 @@ double DetourObjective::fillet_deficit(const Vec3& a, const Vec3& b, const Vec3&
 }
 
 /// Midpoint rule at the exposure step, as the cost model integrates (at its own step).
-double DetourObjective::leg_exposure(const Vec3& a, const Vec3& b, double len) const {
+double DetourObjective::leg_exposure(const Vec3& a, const Vec3& b, double len) {
   const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / exposure_step_m_)));
   double sum = 0.0;
   for (std::size_t k = 0; k < cells; ++k) {
-    sum += map_.threat_probability(a + ((double(k) + 0.5) / double(cells)) * (b - a));
+    sum += threat_(a + ((double(k) + 0.5) / double(cells)) * (b - a));
   }
   return sum * len / double(cells);
 }

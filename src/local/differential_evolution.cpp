@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +28,25 @@ std::size_t DeRandom::below(std::size_t n) noexcept {
   std::uint64_t draw = engine_();
   while (draw >= limit) draw = engine_();
   return static_cast<std::size_t>(draw % range);
+}
+
+double DeRandom::normal(double mean, double sd) noexcept {
+  const double u1 = 1.0 - uniform();  // (0, 1]: log is finite
+  const double u2 = uniform();
+  return mean + sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+double DeRandom::cauchy(double location, double scale) noexcept {
+  return location + scale * std::tan(std::numbers::pi * (uniform() - 0.5));
+}
+
+std::string_view to_string(DeStrategy strategy) noexcept {
+  switch (strategy) {
+    case DeStrategy::RandOneBin: return "rand1bin";
+    case DeStrategy::JDE: return "jde";
+    case DeStrategy::Shade: return "shade";
+  }
+  return "unknown";
 }
 
 namespace {
@@ -115,8 +136,23 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
   }
   result.evaluations = np;
 
-  const double F = options_.scale_factor;
-  const double CR = options_.crossover_rate;
+  const bool adaptive = options_.strategy != DeStrategy::RandOneBin;
+  member_f_.assign(adaptive ? np : 0, options_.scale_factor);
+  member_cr_.assign(adaptive ? np : 0, options_.crossover_rate);
+  const bool shade = options_.strategy == DeStrategy::Shade;
+  history_f_.assign(shade ? np : 0, 0.5);
+  history_cr_.assign(shade ? np : 0, 0.5);
+  success_f_.clear();
+  success_cr_.clear();
+  success_gain_.clear();
+  success_f_.reserve(np);
+  success_cr_.reserve(np);
+  success_gain_.reserve(np);
+  ranked_.resize(np);
+  std::size_t history_slot = 0;
+  // current-to-pbest picks its guide among the best p x NP members (at least two).
+  const std::size_t pbest = std::max<std::size_t>(2, std::size_t(std::ceil(0.1 * double(np))));
+
   bool out_of_time = false;
   result.stop_reason = DeStopReason::GenerationLimit;
   double best_ref = *std::min_element(costs_.begin(), costs_.end());
@@ -139,42 +175,38 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
       }
     }
     if (result.generations >= options_.max_generations) break;
+    if (shade) {
+      std::iota(ranked_.begin(), ranked_.end(), std::size_t{0});
+      std::partial_sort(ranked_.begin(), ranked_.begin() + std::ptrdiff_t(pbest), ranked_.end(),
+                        [this](std::size_t a, std::size_t b) { return costs_[a] < costs_[b]; });
+      success_f_.clear();
+      success_cr_.clear();
+      success_gain_.clear();
+    }
     std::size_t done = 0;
     for (std::size_t i = 0; i < np && !out_of_time; ++i, ++done) {
-      std::size_t p1, p2, p3;
-      do p1 = rng.below(np); while (p1 == i);
-      do p2 = rng.below(np); while (p2 == i || p2 == p1);
-      do p3 = rng.below(np); while (p3 == i || p3 == p1 || p3 == p2);
-      const double* xi = &members_[i * dim];
-      const double* x1 = &members_[p1 * dim];
-      const double* x2 = &members_[p2 * dim];
-      const double* x3 = &members_[p3 * dim];
-      const std::size_t forced = rng.below(dim);
-      for (std::size_t j = 0; j < dim; ++j) {
-        // Eq. 17: take the mutant's component with probability CR, and always at `forced`.
-        // One uniform draw per component whatever the branch, so the stream stays aligned.
-        const bool take = rng.uniform() <= CR || j == forced;
-        if (!take) {
-          trial_[j] = xi[j];
-          continue;
-        }
-        double v = x1[j] + F * (x2[j] - x3[j]);  // eq. 16
-        if (v < lower_[j]) {
-          v = lower_[j] + rng.uniform() * (x1[j] - lower_[j]);
-        } else if (v > upper_[j]) {
-          v = upper_[j] - rng.uniform() * (upper_[j] - x1[j]);
-        }
-        trial_[j] = v;
-      }
+      const Control c = control(rng, i);
+      make_trial(rng, i, c, pbest);
       const double cost = sanitise(f(std::span<const double>(trial_), costs_[i]));
       ++result.evaluations;
       if (cost <= costs_[i]) {  // eq. 18
+        if (shade && cost < costs_[i]) {
+          success_f_.push_back(c.f);
+          success_cr_.push_back(c.cr);
+          const double gain = costs_[i] - cost;
+          success_gain_.push_back(std::isfinite(gain) ? std::min(gain, 1e100) : 1e100);  // the sum stays finite
+        }
         std::copy(trial_.begin(), trial_.end(), members_.begin() + std::ptrdiff_t(i * dim));
         costs_[i] = cost;
+        if (adaptive) {
+          member_f_[i] = c.f;
+          member_cr_[i] = c.cr;
+        }
       }
       out_of_time = elapsed_s() >= options_.time_budget_s || options_.stop.stop_requested();
     }
     if (done == np) ++result.generations;
+    if (shade && update_history(history_slot)) history_slot = (history_slot + 1) % np;
     if (out_of_time) {
       result.stop_reason = DeStopReason::TimeBudget;
       break;
@@ -189,6 +221,79 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
   result.costs = costs_;
   result.wall_time_s = elapsed_s();
   return result;
+}
+
+DifferentialEvolution::Control DifferentialEvolution::control(DeRandom& rng,
+                                                              std::size_t i) const noexcept {
+  switch (options_.strategy) {
+    case DeStrategy::RandOneBin: return {options_.scale_factor, options_.crossover_rate};
+    case DeStrategy::JDE: {
+      // Brest et al.: tau1 = tau2 = 0.1, F in [0.1, 1]. Two draws always, so the stream
+      // does not depend on the branch taken.
+      const double rf = rng.uniform(), f_new = 0.1 + 0.9 * rng.uniform();
+      const double rc = rng.uniform(), cr_new = rng.uniform();
+      return {rf < 0.1 ? f_new : member_f_[i], rc < 0.1 ? cr_new : member_cr_[i]};
+    }
+    case DeStrategy::Shade: {
+      const std::size_t r = rng.below(history_f_.size());
+      const double cr = std::clamp(rng.normal(history_cr_[r], 0.1), 0.0, 1.0);
+      double f = rng.cauchy(history_f_[r], 0.1);
+      for (int tries = 0; f <= 0.0 && tries < 16; ++tries) f = rng.cauchy(history_f_[r], 0.1);
+      return {std::clamp(f, 0.05, 1.0), cr};
+    }
+  }
+  return {options_.scale_factor, options_.crossover_rate};
+}
+
+void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Control& c,
+                                       std::size_t pbest) noexcept {
+  const std::size_t np = options_.population;
+  const std::size_t dim = lower_.size();
+  const double* xi = &members_[i * dim];
+  std::size_t p1, p2, p3;
+  do p1 = rng.below(np); while (p1 == i);
+  do p2 = rng.below(np); while (p2 == i || p2 == p1);
+  do p3 = rng.below(np); while (p3 == i || p3 == p1 || p3 == p2);
+  const bool to_pbest = options_.strategy == DeStrategy::Shade;
+  // rand/1: V = X_p1 + F (X_p2 - X_p3), eq. 16. current-to-pbest/1:
+  // V = X_i + F (X_pbest - X_i) + F (X_p2 - X_p3); its base vector is X_i.
+  const double* guide = to_pbest ? &members_[ranked_[rng.below(pbest)] * dim] : nullptr;
+  const double* base = to_pbest ? xi : &members_[p1 * dim];
+  const double* x2 = &members_[p2 * dim];
+  const double* x3 = &members_[p3 * dim];
+  const std::size_t forced = rng.below(dim);
+  for (std::size_t j = 0; j < dim; ++j) {
+    // Eq. 17: take the mutant's component with probability CR, and always at `forced`.
+    // One uniform draw per component whatever the branch, so the stream stays aligned.
+    const bool take = rng.uniform() <= c.cr || j == forced;
+    if (!take) {
+      trial_[j] = xi[j];
+      continue;
+    }
+    double v = base[j] + c.f * (x2[j] - x3[j]);
+    if (to_pbest) v += c.f * (guide[j] - xi[j]);
+    if (v < lower_[j]) {
+      v = lower_[j] + rng.uniform() * (base[j] - lower_[j]);
+    } else if (v > upper_[j]) {
+      v = upper_[j] - rng.uniform() * (upper_[j] - base[j]);
+    }
+    trial_[j] = v;
+  }
+}
+
+bool DifferentialEvolution::update_history(std::size_t slot) noexcept {
+  if (success_gain_.empty()) return false;
+  const double total = std::accumulate(success_gain_.begin(), success_gain_.end(), 0.0);
+  double cr = 0.0, f2 = 0.0, f1 = 0.0;
+  for (std::size_t s = 0; s < success_gain_.size(); ++s) {
+    const double w = total > 0.0 ? success_gain_[s] / total : 1.0 / double(success_gain_.size());
+    cr += w * success_cr_[s];
+    f2 += w * success_f_[s] * success_f_[s];
+    f1 += w * success_f_[s];
+  }
+  history_cr_[slot] = cr;
+  history_f_[slot] = f1 > 0.0 ? f2 / f1 : history_f_[slot];  // Lehmer mean
+  return true;
 }
 
 }  // namespace uavplan

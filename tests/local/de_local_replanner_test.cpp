@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "local_test_worlds.hpp"
 #include "uavplan/core/trajectory.hpp"
+#include "uavplan/local/detour_objective.hpp"
 
 namespace uavplan {
 namespace {
@@ -191,6 +194,91 @@ TEST(DeLocalReplanner, AvoidsExposureWhenItIsCheap) {
   double mean_dy = 0.0;
   for (const Vec3& q : r.detour) mean_dy += q.y() - 10000.0;
   EXPECT_LT(mean_dy, 0.0);
+}
+
+/// The ablation's options: the start and the strategy, generations on or off, no polish
+/// (so what is compared is the start and the evolution alone), no clock in the stop.
+DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy, std::size_t generations) {
+  DeLocalReplannerOptions o = test_options();
+  o.initial_population = start;
+  o.de.strategy = strategy;
+  o.de.max_generations = generations;
+  o.polish_evaluations = 0;
+  return o;
+}
+
+TEST(DeLocalReplanner, UniformStartIgnoresTheStructuredSeeds) {
+  // On a clear chord the chord itself is the first seed and nothing beats it: a seeded
+  // start with no generations returns it; Algorithm 1's uniform start cannot.
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  const LocalResult seeded = DeLocalReplanner(ablation(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, 0)).replan(p);
+  ASSERT_EQ(seeded.status, LocalStatus::Success) << seeded.reason;
+  EXPECT_NEAR(seeded.cost.length_m, (p.local_goal - p.local_start).norm(), 1e-6);
+  const DeLocalReplannerOptions uniform_options = ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, 0);
+  const LocalResult uniform = DeLocalReplanner(uniform_options).replan(p);
+  const DetourSearchSpace space(p, uniform_options);
+  const std::vector<double> x = space.encoding().encode(uniform.detour);
+  for (const std::vector<double>& seed : space.initial_members(uniform_options.de.population, p.seed)) {
+    double farthest = 0.0;
+    for (std::size_t j = 0; j < x.size(); ++j) farthest = std::max(farthest, std::abs(x[j] - seed[j]));
+    EXPECT_GT(farthest, 1.0);  // not one of the seeds
+  }
+  EXPECT_GT(uniform.cost.length_m, seeded.cost.length_m + 1.0);
+}
+
+TEST(DeLocalReplanner, SeededEvolutionNeverEndsWorseThanItsSeeds) {
+  // Greedy selection keeps the best member, so the winner's fitness is at most the best
+  // seed's, for every strategy; and the generations do change the answer.
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  for (DeStrategy strategy : {DeStrategy::RandOneBin, DeStrategy::JDE, DeStrategy::Shade}) {
+    SCOPED_TRACE(std::string(to_string(strategy)));
+    const DeLocalReplannerOptions o = ablation(DeInitialPopulation::Seeded, strategy, 60);
+    const LocalResult r = DeLocalReplanner(o).replan(p);
+    ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+    expect_valid_join(p, r);
+    const DetourSearchSpace space(p, o);
+    DetourObjective fitness(p, space.encoding(), o);
+    const double inf = std::numeric_limits<double>::infinity();
+    double best_seed = inf;
+    for (const std::vector<double>& seed : space.initial_members(o.de.population, p.seed)) {
+      best_seed = std::min(best_seed, fitness(seed, inf));
+    }
+    const double winner = fitness(space.encoding().encode(r.detour), inf);
+    EXPECT_LE(winner, best_seed + 1e-9);
+    EXPECT_LT(winner, best_seed - 1.0);  // 60 generations improve on the seeds here
+  }
+}
+
+TEST(DeLocalReplanner, EveryStrategyAndStartIsReproducible) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  for (DeInitialPopulation start : {DeInitialPopulation::Seeded, DeInitialPopulation::Uniform}) {
+    for (DeStrategy strategy : {DeStrategy::RandOneBin, DeStrategy::JDE, DeStrategy::Shade}) {
+      SCOPED_TRACE(std::string(to_string(start)) + " " + std::string(to_string(strategy)));
+      DeLocalReplannerOptions o = test_options();
+      o.initial_population = start;
+      o.de.strategy = strategy;
+      const LocalResult a = DeLocalReplanner(o).replan(w.problem(30.0, 5));
+      const LocalResult b = DeLocalReplanner(o).replan(w.problem(30.0, 5));
+      EXPECT_EQ(a.detour, b.detour);
+      EXPECT_EQ(a.evaluations, b.evaluations);
+      EXPECT_EQ(a.status, b.status);
+    }
+  }
+}
+
+TEST(DeLocalReplanner, StartNames) {
+  EXPECT_EQ(to_string(DeInitialPopulation::Seeded), "seeded");
+  EXPECT_EQ(to_string(DeInitialPopulation::Uniform), "uniform");
+}
+
+TEST(DetourEncoding, EncodeInvertsDecode) {
+  const DetourEncoding e(Vec3(1000, 2000, 300), Vec3(9000, 5000, 700), 4);
+  const std::vector<double> x{120.0, -40.0, -300.0, 15.0, 0.0, 0.0, 800.0, -250.0};
+  const std::vector<double> back = e.encode(e.decode(x));
+  ASSERT_EQ(back.size(), x.size());
+  for (std::size_t j = 0; j < x.size(); ++j) EXPECT_NEAR(back[j], x[j], 1e-9);
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace uavplan {
 namespace {
@@ -250,6 +253,88 @@ TEST(DifferentialEvolution, RejectsBadConfiguration) {
   o = DeOptions{};
   o.crossover_rate = 1.5;
   EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+}
+
+constexpr DeStrategy all_strategies[] = {DeStrategy::RandOneBin, DeStrategy::JDE, DeStrategy::Shade};
+
+TEST(DifferentialEvolution, AdaptiveVariantsReachKnownMinima) {
+  for (DeStrategy strategy : {DeStrategy::JDE, DeStrategy::Shade}) {
+    SCOPED_TRACE(std::string(to_string(strategy)));
+    DeOptions o;
+    o.strategy = strategy;
+    o.max_generations = 1500;
+    auto sphere_de = make(10, -5.0, 5.0, o);
+    const DeResult s = sphere_de.minimise(sphere);
+    EXPECT_LT(s.best_cost, 1e-6);
+    EXPECT_NEAR(sphere(s.best), s.best_cost, 1e-15);
+    // Rosenbrock needs a high CR, which the fixed Table 1 rule (CR 0.2) does not have:
+    // the adaptive variants must find it themselves.
+    o.max_generations = 3000;
+    auto rosen_de = make(4, -5.0, 10.0, o);
+    const DeResult r = rosen_de.minimise(rosenbrock);
+    EXPECT_LT(r.best_cost, 1e-6);
+    for (double v : r.best) EXPECT_NEAR(v, 1.0, 1e-2);
+  }
+}
+
+TEST(DifferentialEvolution, EachStrategyIsDeterministicAndDistinct) {
+  std::vector<std::vector<double>> populations;
+  for (DeStrategy strategy : all_strategies) {
+    DeOptions o;
+    o.strategy = strategy;
+    o.max_generations = 30;
+    o.seed = 9;
+    auto a = make(6, -5.0, 5.0, o);
+    auto b = make(6, -5.0, 5.0, o);
+    const DeResult ra = a.minimise(rastrigin);
+    EXPECT_EQ(ra.population, b.minimise(rastrigin).population) << to_string(strategy);
+    EXPECT_EQ(ra.population, a.minimise(rastrigin).population) << to_string(strategy);
+    populations.push_back(ra.population);
+  }
+  // The same seed, but each strategy makes its own trials.
+  EXPECT_NE(populations[0], populations[1]);
+  EXPECT_NE(populations[0], populations[2]);
+  EXPECT_NE(populations[1], populations[2]);
+}
+
+TEST(DifferentialEvolution, NoStrategyEverLosesItsBestInitialMember) {
+  // Greedy selection: the best can only improve on the best member handed in.
+  const std::vector<std::vector<double>> seeds{{0.3, -0.2, 0.1, 0.4, -0.1}};
+  for (DeStrategy strategy : all_strategies) {
+    DeOptions o;
+    o.strategy = strategy;
+    o.max_generations = 40;
+    auto de = make(5, -5.12, 5.12, o);
+    const DeResult r = de.minimise(rastrigin, seeds);
+    EXPECT_LE(r.best_cost, rastrigin(seeds[0])) << to_string(strategy);
+    EXPECT_NEAR(rastrigin(r.best), r.best_cost, 1e-12);
+  }
+}
+
+TEST(DifferentialEvolution, StrategyNames) {
+  EXPECT_EQ(to_string(DeStrategy::RandOneBin), "rand1bin");
+  EXPECT_EQ(to_string(DeStrategy::JDE), "jde");
+  EXPECT_EQ(to_string(DeStrategy::Shade), "shade");
+}
+
+TEST(DeRandom, NormalAndCauchyHaveTheirCentres) {
+  DeRandom r(3);
+  std::vector<double> n, c;
+  for (int k = 0; k < 20001; ++k) {
+    n.push_back(r.normal(2.0, 0.5));
+    c.push_back(r.cauchy(-1.0, 0.1));
+  }
+  double mean = 0.0, var = 0.0;
+  for (double v : n) mean += v;
+  mean /= double(n.size());
+  for (double v : n) var += (v - mean) * (v - mean);
+  EXPECT_NEAR(mean, 2.0, 0.02);
+  EXPECT_NEAR(std::sqrt(var / double(n.size())), 0.5, 0.02);
+  // A Cauchy has no mean: its median is the location, its quartiles location -/+ scale.
+  std::sort(c.begin(), c.end());
+  EXPECT_NEAR(c[10000], -1.0, 0.01);
+  EXPECT_NEAR(c[5000], -1.1, 0.01);
+  EXPECT_NEAR(c[15000], -0.9, 0.01);
 }
 
 TEST(DeRandom, MappingIsSpelledOut) {

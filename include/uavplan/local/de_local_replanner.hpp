@@ -9,12 +9,23 @@
 
 namespace uavplan {
 
+/// Where evolution starts (the ablation of docs/local-replanning.md, "What does the work").
+enum class DeInitialPopulation {
+  /// The structured shapes of DetourSearchSpace::initial_members (chord, plateaus,
+  /// bumps, smooth random shapes from the seed).
+  Seeded,
+  /// The paper's Algorithm 1: every member uniform in the box (from the seed).
+  Uniform,
+};
+std::string_view to_string(DeInitialPopulation start) noexcept;
+
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
 struct DeLocalReplannerOptions {
   /// Table 1 defaults, plus a stall stop (40 generations without a 1e-4 relative gain)
   /// so a replan ends when its best has settled. The time budget and the seed are taken
   /// from the LocalProblem.
   DeOptions de{.stall_generations = 40};
+  DeInitialPopulation initial_population = DeInitialPopulation::Seeded;
   /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
   /// Table 1's D = 20. Fewer are used when the chord is too short for K + 1 legs of at
   /// least l_min (the along-chord spacing is fixed, so every leg is then long enough).
@@ -45,7 +56,7 @@ struct DeLocalReplannerOptions {
   /// samples.
   double coarse_clearance_margin_m = 5.0;
   /// The best few members (by fitness) that the full validator judges at the end; the
-  /// first it accepts wins.
+  /// first it accepts wins (0 = the winner alone).
   std::size_t finalists = 8;
   /// Objective evaluations of the pattern search that polishes DE's winner (coordinate
   /// steps, halved when a sweep finds nothing); 0 = pure DE.

@@ -10,6 +10,7 @@
 #include "uavplan/core/vec.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/local_replanner.hpp"
+#include "uavplan/local/threat_probability_grid.hpp"
 
 namespace uavplan {
 
@@ -42,6 +43,18 @@ struct DetourEncoding {
     std::vector<Vec3> out(waypoints + 2);
     decode(x, out);
     return out;
+  }
+  /// The inverse of decode for a detour whose waypoints sit at the encoding's stations
+  /// (any detour decode produced): each waypoint's offsets from its chord point.
+  std::vector<double> encode(std::span<const Vec3> detour) const {
+    std::vector<double> x(dimension());
+    for (std::size_t k = 0; k < waypoints; ++k) {
+      const double t = double(k + 1) / double(waypoints + 1);
+      const Vec3 d = detour[k + 1] - (start + t * (goal - start));
+      x[2 * k] = d.dot(normal);
+      x[2 * k + 1] = d.z();
+    }
+    return x;
   }
 };
 
@@ -88,9 +101,9 @@ class DetourObjective {
     return violation > 0.0 ? offset_ + weight_ * violation : 0.0;
   }
   void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
-                  double& violation) const;
+                  double& violation);
   double fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
-  double leg_exposure(const Vec3& a, const Vec3& b, double len) const;
+  double leg_exposure(const Vec3& a, const Vec3& b, double len);
 
   const LocalProblem& p_;
   const DetourEncoding& frame_;
@@ -100,6 +113,7 @@ class DetourObjective {
   double clearance_m_;
   double allowance_m_;
   std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
+  ThreatProbabilityGrid threat_;  ///< over the search window, at the map's resolution
   double step_m_ = 100.0;
   double exposure_step_m_ = 400.0;
   double weight_ = 10.0;

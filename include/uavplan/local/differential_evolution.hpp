@@ -12,6 +12,23 @@
 
 namespace uavplan {
 
+/// How trials are made (docs/local-replanning.md, "Variants").
+enum class DeStrategy {
+  /// The paper's DE/rand/1/bin with the fixed F and CR below (eqs. 16-18, Algorithm 1).
+  RandOneBin,
+  /// jDE (Brest et al. 2006): rand/1/bin where every member carries its own F and CR;
+  /// a trial redraws them with probability 0.1 each (F in [0.1, 1], CR in [0, 1]) and the
+  /// member keeps the trial's values when the trial wins. scale_factor and crossover_rate
+  /// are the members' starting values.
+  JDE,
+  /// SHADE (Tanabe & Fukunaga 2013) without the external archive: current-to-pbest/1/bin
+  /// (p = 0.1 of the population), F and CR drawn around a success history of `population`
+  /// slots (Cauchy / normal, scale 0.1), updated after each generation from the
+  /// improvement-weighted (Lehmer) means of the winning trials' values.
+  Shade,
+};
+std::string_view to_string(DeStrategy strategy) noexcept;
+
 /// Parameters of DE/rand/1/bin (SPEC §7, eqs. 16-18). Defaults are the paper's Table 1;
 /// the dimension D is the number of bounds given to the optimiser (Table 1's D = 20 is the
 /// local replanner's default encoding).
@@ -19,6 +36,7 @@ struct DeOptions {
   std::size_t population = 40;  ///< NP, at least 4 (rand/1 needs three others)
   double scale_factor = 0.6;    ///< F of eq. 16
   double crossover_rate = 0.2;  ///< CR of eq. 17
+  DeStrategy strategy = DeStrategy::RandOneBin;
   /// Convergence (Table 1's error target epsilon): the population has converged when
   /// std(costs) <= tolerance * max(|mean(costs)|, convergence_floor). The paper's own
   /// rule, |f(best)| >= epsilon "or" t <= T, is garbled (it never stops while t <= T and
@@ -69,6 +87,10 @@ class DeRandom {
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
   /// Uniform integer in [0, n), n >= 1, without modulo bias (rejection).
   std::size_t below(std::size_t n) noexcept;
+  /// Normal(mean, sd), Box-Muller from two uniform draws.
+  double normal(double mean, double sd) noexcept;
+  /// Cauchy(location, scale) from one uniform draw.
+  double cauchy(double location, double scale) noexcept;
 
  private:
   std::mt19937_64 engine_;
@@ -105,6 +127,16 @@ class DifferentialEvolution {
   DeResult minimise(const BoundedObjective& f, std::span<const std::vector<double>> initial = {});
 
  private:
+  struct Control {
+    double f;
+    double cr;
+  };
+  Control control(DeRandom& rng, std::size_t i) const noexcept;
+  /// Writes member i's trial into trial_.
+  void make_trial(DeRandom& rng, std::size_t i, const Control& c, std::size_t pbest) noexcept;
+  /// SHADE: writes this generation's successes into history slot `slot`; false if none.
+  bool update_history(std::size_t slot) noexcept;
+
   std::vector<double> lower_;
   std::vector<double> upper_;
   DeOptions options_;
@@ -112,6 +144,15 @@ class DifferentialEvolution {
   std::vector<double> members_;
   std::vector<double> costs_;
   std::vector<double> trial_;
+  // Per-member control parameters (jDE, SHADE) and SHADE's history and successes.
+  std::vector<double> member_f_;
+  std::vector<double> member_cr_;
+  std::vector<double> history_f_;
+  std::vector<double> history_cr_;
+  std::vector<double> success_f_;
+  std::vector<double> success_cr_;
+  std::vector<double> success_gain_;
+  std::vector<std::size_t> ranked_;
 };
 
 }  // namespace uavplan

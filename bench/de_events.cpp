@@ -1,0 +1,280 @@
+// The DE ablation over many random pop-up events (docs/local-replanning.md, "What does
+// the work"): the reference of a paper scene is planned once with improved sparse A*;
+// campaign events (sim/campaign.hpp, seed 1) are flown one at a time until the first
+// local problem the replanning state machine poses, exactly as `uavplan run` poses it;
+// every DE variant and the sparse-A* local replanner then solve that same problem.
+// Prints one markdown row per variant: feasible detours, wins against sparse A* on J, the
+// J ratio, evaluations and CPU time per replan.
+//
+//   uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...]
+//
+// Without a scenario: the built-in paper mountain. Every replanner gets a 60 s budget, so
+// each stops on its own rule (stall, generation limit, polish count) and the table is the
+// same on any machine for a build; the times are CPU times.
+#include <algorithm>
+#include <atomic>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/sim/campaign.hpp"
+#include "uavplan/sim/flight_simulator.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace {
+
+using namespace uavplan;
+
+/// The first local problem of one flight, with a copy of the map as it was then.
+class CapturedProblem {
+ public:
+  CapturedProblem(const LocalProblem& seen, const EquivalentDigitalMap& map_then)
+      : map_(map_then), vehicle_(seen.vehicle),
+        validator_(map_, vehicle_, ValidatorOptions{seen.validator.path_model()}),
+        cost_(map_, seen.cost.weights()), seen_(seen) {}
+  LocalProblem problem() const {
+    return LocalProblem{map_, vehicle_, validator_, cost_, seen_.approach_from, seen_.local_start,
+                        seen_.local_goal, seen_.depart_to, seen_.max_length_m, seen_.time_budget_s,
+                        seen_.seed, seen_.window_scale};
+  }
+
+ private:
+  struct Geometry {
+    explicit Geometry(const LocalProblem& p)
+        : approach_from(p.approach_from), local_start(p.local_start), local_goal(p.local_goal),
+          depart_to(p.depart_to), max_length_m(p.max_length_m), time_budget_s(p.time_budget_s),
+          seed(p.seed), window_scale(p.window_scale) {}
+    Vec3 approach_from, local_start, local_goal, depart_to;
+    double max_length_m, time_budget_s;
+    std::uint64_t seed;
+    double window_scale;
+  };
+  EquivalentDigitalMap map_;
+  VehicleLimits vehicle_;
+  TrajectoryValidator validator_;
+  CostModel cost_;
+  Geometry seen_;
+};
+
+/// Keeps the first problem it is asked and stops the flight there.
+class Recorder final : public LocalReplanner {
+ public:
+  explicit Recorder(std::atomic<int>& stop) : stop_(stop) {}
+  std::string_view name() const override { return "recorder"; }
+  LocalResult replan(const LocalProblem& p) override {
+    if (!first_) {
+      first_ = std::make_unique<CapturedProblem>(p, dynamic_cast<const EquivalentDigitalMap&>(p.map));
+      stop_.store(1);
+    }
+    LocalResult r;
+    r.status = LocalStatus::Budget;
+    return r;
+  }
+  std::unique_ptr<CapturedProblem> take() { return std::move(first_); }
+
+ private:
+  std::atomic<int>& stop_;
+  std::unique_ptr<CapturedProblem> first_;
+};
+
+struct Variant {
+  std::string name;
+  DeLocalReplannerOptions options;
+};
+
+DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, bool generations,
+                             bool polish, std::size_t stall = 40) {
+  DeLocalReplannerOptions o;
+  o.initial_population = start;
+  o.de.strategy = strategy;
+  o.de.stall_generations = stall;
+  if (!generations) o.de.max_generations = 0;
+  if (!polish) o.polish_evaluations = 0;
+  return o;
+}
+
+std::vector<Variant> all_variants() {
+  using S = DeStrategy;
+  using P = DeInitialPopulation;
+  return {
+      {"paper", make(P::Uniform, S::RandOneBin, true, false)},
+      {"seeding-only", make(P::Seeded, S::RandOneBin, false, true)},
+      {"de-only", make(P::Uniform, S::RandOneBin, true, true)},
+      {"both", make(P::Seeded, S::RandOneBin, true, true)},
+      {"both-no-polish", make(P::Seeded, S::RandOneBin, true, false)},
+      {"jde-de-only", make(P::Uniform, S::JDE, true, true)},
+      {"jde-both", make(P::Seeded, S::JDE, true, true)},
+      {"shade-de-only", make(P::Uniform, S::Shade, true, true)},
+      {"shade-both", make(P::Seeded, S::Shade, true, true)},
+      {"both-stall10", make(P::Seeded, S::RandOneBin, true, true, 10)},
+      {"jde-both-stall10", make(P::Seeded, S::JDE, true, true, 10)},
+      {"shade-both-stall10", make(P::Seeded, S::Shade, true, true, 10)},
+      {"shade-both-stall20", make(P::Seeded, S::Shade, true, true, 20)},
+  };
+}
+
+struct Outcome {
+  bool feasible = false;
+  double j = 0.0;
+  double ms = 0.0;
+  double evaluations = 0.0;
+};
+
+/// CPU time of this thread, milliseconds: the machine the tables were measured on is
+/// shared, and wall time there measures the other users' load.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+Outcome solve(LocalReplanner& r, LocalProblem p) {
+  // A budget that never binds: every replanner stops on its own rule, so the table does
+  // not depend on the machine's load.
+  p.time_budget_s = 60.0;
+  const double t0 = thread_cpu_ms();
+  const LocalResult res = r.replan(p);
+  Outcome o;
+  o.ms = thread_cpu_ms() - t0;
+  o.feasible = res.status == LocalStatus::Success;
+  o.j = res.cost.total;
+  o.evaluations = double(res.evaluations);
+  return o;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::ceil(q * double(v.size())));
+  return v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path;
+  std::size_t wanted = 200;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--events" && i + 1 < argc) {
+      wanted = std::size_t(std::strtoul(argv[++i], nullptr, 10));
+    } else if (a == "--variants" && i + 1 < argc) {
+      only = "," + std::string(argv[++i]) + ",";
+    } else {
+      scenario_path = std::string(a);
+    }
+  }
+  const Scenario scenario = scenario_path.empty() ? builtin_paper_mountain() : load_scenario_file(scenario_path);
+  const EquivalentDigitalMap map = planning_map(scenario);
+  const MissionConfig config;
+  const PlanResult reference = plan_reference(scenario, map, config);
+  if (!reference.feasible()) {
+    std::fprintf(stderr, "%s: no feasible reference: %s\n", scenario.name.c_str(), reference.reason.c_str());
+    return 1;
+  }
+  // Three times the wanted number are drawn: an event that never touches the plan poses no problem.
+  const std::vector<PopUpEvent> events = draw_campaign_events(
+      scenario, reference.trajectory.points, 3 * wanted, 1, campaign_kind_of(scenario));
+
+  std::vector<Variant> variants;
+  for (Variant& v : all_variants()) {
+    if (only.empty() || only.find("," + v.name + ",") != std::string::npos) variants.push_back(std::move(v));
+  }
+  SparseAStarLocalReplanner astar;
+  std::vector<Outcome> astar_out;
+  // The seeds-and-polish answer of each problem, for "does the evolution add anything".
+  const DeLocalReplannerOptions seeding_only = make(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, false, true);
+  std::vector<Outcome> seeding;
+  std::vector<std::vector<Outcome>> out(variants.size());
+  std::size_t flown = 0;
+  std::size_t solvable = 0;  // problems where some replanner found a feasible detour
+  const auto print_table = [&] {
+  const std::size_t n = astar_out.size();
+    std::printf("%s: %zu local problems from %zu events flown (campaign seed 1); %zu have a feasible detour "
+                "from some replanner\n\n", scenario.name.c_str(), n, flown, solvable);
+    std::printf("| replanner | feasible | beats A* on J | A* only feasible | J / J_A* (median, both feasible) "
+                "| J / J_A* (mean) | better / worse than seeding-only | J / J_seeding (mean) | evaluations p50 "
+                "| CPU ms p50 | CPU ms p99 |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::vector<double> ams;
+    std::size_t afeas = 0;
+    for (const Outcome& a : astar_out) {
+      ams.push_back(a.ms);
+      afeas += a.feasible;
+    }
+    std::printf("| sparse-astar | %zu | | | | | | | | %.1f | %.1f |\n", afeas, quantile(ams, 0.5), quantile(ams, 0.99));
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      std::size_t feasible = 0, wins = 0, astar_only = 0, better = 0, worse = 0, both_seeded = 0;
+      std::vector<double> ratio, ms, evals;
+      double ratio_sum = 0.0, seeded_sum = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const Outcome& d = out[v][k];
+        const Outcome& a = astar_out[k];
+        feasible += d.feasible;
+        ms.push_back(d.ms);
+        evals.push_back(d.evaluations);
+        // A win: a feasible detour, and either A* has none or DE's J is lower.
+        wins += d.feasible && (!a.feasible || d.j < a.j);
+        astar_only += a.feasible && !d.feasible;
+        const Outcome& z = seeding[k];
+        // Better: feasible where seeding-only is not, or cheaper by more than 0.01 %.
+        better += d.feasible && (!z.feasible || d.j < z.j * (1.0 - 1e-4));
+        worse += z.feasible && (!d.feasible || d.j > z.j * (1.0 + 1e-4));
+        if (d.feasible && z.feasible) {
+          seeded_sum += d.j / z.j;
+          ++both_seeded;
+        }
+        if (d.feasible && a.feasible) {
+          ratio.push_back(d.j / a.j);
+          ratio_sum += d.j / a.j;
+        }
+      }
+      std::printf("| %s | %zu | %zu (%.1f %%) | %zu | %.4f | %.4f | %zu / %zu | %.4f | %.0f | %.1f | %.1f |\n",
+                  variants[v].name.c_str(), feasible, wins, 100.0 * double(wins) / double(n), astar_only,
+                  quantile(ratio, 0.5), ratio_sum / double(std::max<std::size_t>(1, ratio.size())), better, worse,
+                  seeded_sum / double(std::max<std::size_t>(1, both_seeded)), quantile(evals, 0.5),
+                  quantile(ms, 0.5), quantile(ms, 0.99));
+    }
+    std::fflush(stdout);
+  };
+  for (std::size_t e = 0; e < events.size() && astar_out.size() < wanted; ++e) {
+    std::atomic<int> stop{0};
+    SimulationOptions sim;
+    sim.stop = StopToken(&stop);
+    const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, sim);
+    Recorder recorder(stop);
+    const std::vector<PopUpEvent> one{events[e]};
+    (void)simulator.run(reference.trajectory.points, one, &recorder, nullptr, 1 + e);
+    ++flown;
+    const std::unique_ptr<CapturedProblem> captured = recorder.take();
+    if (!captured) continue;
+    const LocalProblem p = captured->problem();
+    astar_out.push_back(solve(astar, p));
+    {
+      DeLocalReplanner de(seeding_only);
+      seeding.push_back(solve(de, p));
+    }
+    bool any = astar_out.back().feasible || seeding.back().feasible;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      DeLocalReplanner de(variants[v].options);
+      out[v].push_back(solve(de, p));
+      any |= out[v].back().feasible;
+    }
+    solvable += any;
+    std::fprintf(stderr, "\r%zu problems", astar_out.size());
+    if (astar_out.size() % 25 == 0 && astar_out.size() < wanted) print_table();  // partial tables
+  }
+
+  print_table();
+  return 0;
+}
