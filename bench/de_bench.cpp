@@ -116,7 +116,7 @@ void BM_DeReplan1000Generations(benchmark::State& state) {
 }
 
 // The ablation of docs/local-replanning.md: the paper's Algorithm 1 (uniform start, no
-// polish), DE alone from a uniform start (with the polish), and the adaptive variants.
+// polish), DE alone from a uniform start (with the polish), and the other strategies.
 DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy, bool polish) {
   DeLocalReplannerOptions o;
   o.initial_population = start;
@@ -131,7 +131,7 @@ void BM_PaperAlgorithm1(benchmark::State& state) {
 }
 
 void BM_DeOnlyUniformStart(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, true));
+  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeLocalReplannerOptions{}.de.strategy, true));
   run_replans(state, de);
 }
 
@@ -140,8 +140,9 @@ void BM_JdeReplan(benchmark::State& state) {
   run_replans(state, de);
 }
 
-void BM_ShadeReplan(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::Shade, true));
+// The default before SHADE: the paper's fixed F and CR from the seeded start.
+void BM_RandOneBinReplan(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, true));
   run_replans(state, de);
 }
 
@@ -171,7 +172,7 @@ BENCHMARK(BM_DeReplan1000Generations)->Apply(few);
 BENCHMARK(BM_PaperAlgorithm1)->Apply(latency);
 BENCHMARK(BM_DeOnlyUniformStart)->Apply(latency);
 BENCHMARK(BM_JdeReplan)->Apply(latency);
-BENCHMARK(BM_ShadeReplan)->Apply(latency);
+BENCHMARK(BM_RandOneBinReplan)->Apply(latency);
 BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
 
 }  // namespace

@@ -21,10 +21,12 @@ std::string_view to_string(DeInitialPopulation start) noexcept;
 
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
 struct DeLocalReplannerOptions {
-  /// Table 1 defaults, plus a stall stop (40 generations without a 1e-4 relative gain)
-  /// so a replan ends when its best has settled. The time budget and the seed are taken
-  /// from the LocalProblem.
-  DeOptions de{.stall_generations = 40};
+  /// Table 1's population, SHADE's adaptive F and CR (chosen by measurement over random
+  /// pop-up events, docs/local-replanning.md §4: better detours than the paper's fixed
+  /// F 0.6 / CR 0.2 from fewer evaluations), and a stall stop (40 generations without a
+  /// 1e-4 relative gain) so a replan ends when its best has settled. The time budget and
+  /// the seed are taken from the LocalProblem.
+  DeOptions de{.strategy = DeStrategy::Shade, .stall_generations = 40};
   DeInitialPopulation initial_population = DeInitialPopulation::Seeded;
   /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
   /// Table 1's D = 20. Fewer are used when the chord is too short for K + 1 legs of at
