@@ -35,4 +35,13 @@ for exe in "$bench"/uavplan_bench_*; do
   fi
   echo "$name: ok ($(grep -c '^BM_' <<<"$out") rows, $(( $(date +%s) - start )) s)"
 done
+# The DE ablation tool over random pop-up events, on three events.
+if [ -x "$bench/uavplan_de_events" ]; then
+  if "$bench/uavplan_de_events" --events 3 --variants shade-both >/dev/null; then
+    echo "uavplan_de_events: ok (3 events)"
+  else
+    echo "bench/tools/smoke.sh: uavplan_de_events failed" >&2
+    status=1
+  fi
+fi
 exit $status
