@@ -35,13 +35,18 @@ seed() {
     if [ -f "$f" ]; then cp "$f" "$dir/seed-$(basename "$f")"; fi
   done
 }
-seed scenario_loader scenarios/*.yaml tests/io/data/*.yaml
+# The scenario loader builds the map of every scenario it accepts: coarse copies of the
+# project's scenarios (fuzz/seeds/scenario_loader, up to 1,581 nodes) rather than the
+# scenarios themselves (150,801 nodes, 1-2 s per input under ASan), and real-gabon.yaml,
+# whose raster is refused before any map is built.
+seed scenario_loader fuzz/seeds/scenario_loader/*.yaml tests/io/data/*.yaml scenarios/real-gabon.yaml
 seed trajectory_csv tests/*/data/*.csv
 seed qgc_plan "$shared"/missions/*.plan
 seed wpl "$shared"/missions/*.txt
-seed moving_ai_3d "$shared"/voxel3d/Simple.3dmap
 if [ -f "$shared/voxel3d/Simple.3dmap" ]; then
-  # A cheaper variant too: every input allocates its whole grid (105 x 132 x 105 there).
+  # Not Simple.3dmap itself: every input allocates its whole grid (105 x 132 x 105 there,
+  # 1.46 M voxels); its obstacles below 64 in a 64^3 grid instead.
+  mkdir -p "$corpus/moving_ai_3d"
   awk 'NR == 1 {print "voxel 64 64 64"; next} $1 < 64 && $2 < 64 && $3 < 64' "$shared/voxel3d/Simple.3dmap" \
     >"$corpus/moving_ai_3d/seed-Simple-low.3dmap"
 fi
@@ -49,13 +54,28 @@ if [ -f "$shared/voxel3d/Simple.3dmap.3dscen" ]; then
   head -n 40 "$shared/voxel3d/Simple.3dmap.3dscen" >"$corpus/moving_ai_3d/seed-Simple-head.3dscen"
 fi
 seed moving_ai_2d "$shared"/grid2d/arena.map "$shared"/grid2d/arena.map.scen
-seed airspace scenarios/data/*.geojson "$shared"/nofly/*.geojson "$shared"/nofly/*.kml
+seed airspace fuzz/seeds/airspace/* scenarios/data/*.geojson "$shared"/nofly/*.kml
+# The first 3 zones of each Finnish file (51 and 28 zones, 59 KB and 19 KB): every zone has
+# the same form, and the reader's time grows with the input's length.
+for f in "$shared"/nofly/*.geojson; do
+  if [ -f "$f" ] && command -v python3 >/dev/null; then
+    python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["features"] = d["features"][:3]; sys.stdout.buffer.write(json.dumps(d, ensure_ascii=False, indent=1).encode())' \
+      "$f" >"$corpus/airspace/seed-$(basename "$f" .geojson)-head.geojson"
+  fi
+done
 
 dict_of() {
   case $1 in
     scenario_loader) echo fuzz/dict/yaml.dict ;;
     qgc_plan) echo fuzz/dict/json.dict ;;
     airspace) echo "$logs/airspace.dict" ;;
+  esac
+}
+# Inputs longer than this are cut (also the corpus files, when read): the targets whose
+# time per input follows its length. Their seeds are all shorter.
+max_len_of() {
+  case $1 in
+    scenario_loader | airspace) echo 4096 ;;
   esac
 }
 # The airspace target reads GeoJSON and KML: both dictionaries in one file.
@@ -70,6 +90,8 @@ for t in "${targets[@]}"; do
   args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-10}" -print_final_stats=1
         -artifact_prefix="$findings/$t-")
   if [ -n "$dict" ]; then args+=(-dict="$dict"); fi
+  max_len=$(max_len_of "$t")
+  if [ -n "$max_len" ]; then args+=(-max_len="$max_len"); fi
   start=$SECONDS
   if "$bin/fuzz_$t" "${args[@]}" "$corpus/$t" >"$logs/$t.log" 2>&1; then
     result=ok
