@@ -4,9 +4,11 @@
 //
 // A .3dmap lists only the blocked voxels, so its size line alone decides the allocation:
 // the reader accepts up to VoxelMap::max_voxels (2^31, 2 GiB of bytes) by design, which a
-// 20-byte input can ask for. Maps declaring more than 2^24 voxels but no more than the
-// limit are skipped here so that libFuzzer's memory limit does not report that design;
-// sizes beyond the limit still reach the reader, which must refuse them.
+// 20-byte input can ask for. Maps declaring more than 2^18 voxels (64^3, the largest seed)
+// but no more than the limit are skipped here: libFuzzer's memory limit would report that
+// design, and allocating and filling the grid (up to 16 MiB below 2^24) was about half of
+// the target's time, while the reader runs the same code for any size. Sizes beyond the
+// limit still reach the reader, which must refuse them.
 #include <charconv>
 #include <cstdint>
 
@@ -15,7 +17,7 @@
 
 namespace {
 
-constexpr double max_fuzzed_voxels = double(std::uint64_t(1) << 24);
+constexpr double max_fuzzed_voxels = double(std::uint64_t(1) << 18);
 
 /// The size X*Y*Z the first line declares ("voxel X Y Z", blanks and tabs between), or 0.
 double declared_voxels(std::string_view text) {
