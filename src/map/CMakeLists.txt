@@ -1,5 +1,6 @@
 target_sources(uavplan PRIVATE
   analytic_terrain.cpp
+  clearance_floor_bounds.cpp
   equivalent_digital_map.cpp
   grid_dilation.cpp
   height_grid.cpp

@@ -146,6 +146,10 @@ ImprovedSparseAStar::ImprovedSparseAStar(ImprovedSparseAStarOptions options)
       !(options_.terrain_follow_max_cost_increase >= 0.0)) {
     throw std::invalid_argument("improved sparse A*: tolerances must be non-negative");
   }
+  const PathRelaxationOptions& r = options_.relaxation;
+  if (!(r.initial_step_fraction > 0.0) || !(r.min_step_fraction > 0.0) || r.max_passes < 0) {
+    throw std::invalid_argument("improved sparse A*: relaxation steps must be positive, passes >= 0");
+  }
 }
 
 std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
@@ -153,6 +157,11 @@ std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
   params.push_back({"extract_feature_points", options_.extract_feature_points ? 1.0 : 0.0});
   params.push_back({"feature_tolerance_m", options_.feature_tolerance_m});
   params.push_back({"reject_redundant_points", options_.reject_redundant_points ? 1.0 : 0.0});
+  params.push_back({"shortcut", options_.shortcut ? 1.0 : 0.0});
+  params.push_back({"relax_waypoints", options_.relax_waypoints ? 1.0 : 0.0});
+  params.push_back({"relaxation_initial_step_fraction", options_.relaxation.initial_step_fraction});
+  params.push_back({"relaxation_min_step_fraction", options_.relaxation.min_step_fraction});
+  params.push_back({"relaxation_max_passes", double(options_.relaxation.max_passes)});
   params.push_back({"secondary_optimisation", options_.secondary_optimisation ? 1.0 : 0.0});
   params.push_back({"follow_terrain", options_.follow_terrain ? 1.0 : 0.0});
   params.push_back({"terrain_clearance_m", options_.terrain_clearance_m});
@@ -256,6 +265,15 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
     std::vector<Vec3> next = q;
     reject_redundant_points(problem, next);
     adopt(std::move(next));
+  }
+  if (options_.shortcut || options_.relax_waypoints) {
+    std::vector<Vec3> next = q;
+    if (options_.shortcut) shortcut_path(problem, next);
+    if (options_.relax_waypoints) relax_waypoints(problem, next, options_.relaxation);
+    // The stage lowers the polyline's J; what is reported is the flyable path's.
+    const double before = problem.cost.evaluate(problem.validator.path_of(q)).total;
+    const double after = problem.cost.evaluate(problem.validator.path_of(next)).total;
+    if (after < before) adopt(std::move(next));
   }
   if (options_.secondary_optimisation) {
     std::vector<Vec3> next = q;

@@ -11,6 +11,7 @@
 #include <string>
 #include <limits>
 
+#include "uavplan/planners/cost_to_go_grid.hpp"
 #include "uavplan/planners/planner_support.hpp"
 #include "uavplan/search/best_first_search.hpp"
 
@@ -146,13 +147,18 @@ class SparseSearchProblem {
   /// Best g per key as the core will hold it (every child is emitted through here), with
   /// -inf for closed keys. Lets expand() skip the sampled segment check for a child the
   /// core would drop anyway (closed cell, or no better than what is already open).
-  SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, BestGTable& best_g)
-      : pb_(problem), s_(setup), best_g_(best_g) {}
+  /// cost_to_go: nullptr, or an active grid for the heuristic and the range bound.
+  SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, BestGTable& best_g,
+                      const CostToGoGrid* cost_to_go)
+      : pb_(problem), s_(setup), best_g_(best_g), cost_to_go_(cost_to_go) {}
 
   Key key(const State& s) const noexcept { return s.goal ? goal_key : key_of(s.p, s.heading_rad); }
 
   double heuristic(const State& s) const noexcept {
-    return s.goal ? 0.0 : pb_.cost.lower_bound(s.p, pb_.goal);
+    if (s.goal) return 0.0;
+    // Every edge costs at least w1 times its 3D length (exposure is never negative), and
+    // the rest of any path is at least as long as remaining_m says.
+    return pb_.cost.weights().length * remaining_m(s.p);
   }
   bool is_goal(const State& s) const noexcept { return s.goal; }
 
@@ -175,6 +181,14 @@ class SparseSearchProblem {
   }
 
  private:
+  /// A lower bound on the length of any feasible path from p to the goal.
+  double remaining_m(const Vec3& p) const noexcept {
+    if (!cost_to_go_) return (pb_.goal - p).norm();
+    // A curve's 3D length is at least the hypotenuse of its horizontal length and its net
+    // height change (triangle inequality on the integrals).
+    return std::hypot(cost_to_go_->lower_bound_m(p), pb_.goal.z() - p.z());
+  }
+
   Key key_of(const Vec3& p, double heading_rad) const noexcept {
     const MapBounds& b = pb_.map.bounds();
     const auto ix = cell_index((p.x() - b.x_min_m) / s_.cell_xy_m, 20);
@@ -203,7 +217,7 @@ class SparseSearchProblem {
       const double h = s_.climb_horizontal_m[j];
       const Vec3 child(s.p.x() + h * c, s.p.y() + h * sn, s.p.z() + s_.climb_vertical_m[j]);
       // Range bound first: it is the cheapest rule and prunes most late in the search.
-      if (length + (pb_.goal - child).norm() > pb_.max_range_m) continue;
+      if (length + remaining_m(child) > pb_.max_range_m) continue;
       // The core drops a child whose cell is closed or holds a g at least as good; with the
       // cost's lower bound that is known before the sampled segment check, the bulk of
       // the work in a dense search.
@@ -244,6 +258,7 @@ class SparseSearchProblem {
   const PlanningProblem& pb_;
   const SparseSetup& s_;
   BestGTable& best_g_;
+  const CostToGoGrid* cost_to_go_;
 };
 
 void check_options(const SparseAStarOptions& o) {
@@ -298,6 +313,7 @@ std::string format_m(double v) {
 struct SparseAStar::Workspace {
   BestFirstSearch<SparseSearchProblem> search;
   BestGTable best_g;
+  CostToGoGrid cost_to_go;
 };
 
 SparseAStar::SparseAStar(SparseAStarOptions options)
@@ -316,7 +332,8 @@ std::vector<PlannerParameter> SparseAStar::parameters() const {
           {"cell_xy_m", o.cell_xy_m.value_or(0.0)},
           {"cell_z_m", o.cell_z_m.value_or(0.0)},
           {"heading_bins", double(o.heading_bins.value_or(0))},
-          {"goal_radius_m", o.goal_radius_m.value_or(0.0)}};
+          {"goal_radius_m", o.goal_radius_m.value_or(0.0)},
+          {"obstacle_aware_heuristic", o.obstacle_aware_heuristic ? 1.0 : 0.0}};
 }
 
 PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOptions& options) {
@@ -332,7 +349,14 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
 
   const SparseSetup setup = make_setup(options_, problem);
   workspace_->best_g.clear();
-  const SparseSearchProblem search_problem(problem, setup, workspace_->best_g);
+  const CostToGoGrid* cost_to_go = nullptr;
+  // h is w1 x a length bound: admissible only with w1 >= 0 and w2 >= 0.
+  const CostWeights& w = problem.cost.weights();
+  if (options_.obstacle_aware_heuristic && w.length > 0.0 && w.exposure >= 0.0) {
+    workspace_->cost_to_go.build(problem);
+    if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
+  }
+  const SparseSearchProblem search_problem(problem, setup, workspace_->best_g, cost_to_go);
   SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
   if (problem.approach_from) {
     start.from = *problem.approach_from;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "uavplan/planners/global_planner.hpp"
+#include "uavplan/planners/path_relaxation.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
 
 namespace uavplan {
@@ -25,6 +26,15 @@ struct ImprovedSparseAStarOptions {
   /// and lowers J; repeated until nothing can be dropped.
   bool reject_redundant_points = true;
 
+  /// (b+) Continuous post-optimisation between (b) and (c), beyond the paper: shortcuts
+  /// over several points and waypoint relaxation (path_relaxation.hpp), so that the path
+  /// is not tied to the fan's headings and step. Both keep every constraint they touch
+  /// and lower J; the result is adopted only when the validator finds no more violations
+  /// and the flyable path's J is lower.
+  bool shortcut = true;
+  bool relax_waypoints = true;
+  PathRelaxationOptions relaxation;
+
   /// (c) Secondary optimisation: merge legs shorter than l_min where that stays feasible,
   /// and subdivide legs longer than 2 l_min into pieces of at least l_min whose inner
   /// points are moved towards terrain_clearance_m above the equivalent height (terrain
@@ -38,8 +48,8 @@ struct ImprovedSparseAStarOptions {
   double terrain_follow_max_cost_increase = 0.002;
 };
 
-/// Sparse A* followed by feature-point extraction, redundant-point rejection and the
-/// secondary optimisation. Every stage keeps every constraint of SPEC §4 (checked with the
+/// Sparse A* followed by feature-point extraction, redundant-point rejection, shortcutting
+/// and waypoint relaxation, and the secondary optimisation. Every stage keeps every constraint of SPEC §4 (checked with the
 /// validator's own predicates); the result goes through the validator like any other.
 class ImprovedSparseAStar final : public GlobalPlanner {
  public:

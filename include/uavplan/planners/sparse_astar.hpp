@@ -32,15 +32,20 @@ struct SparseAStarOptions {
   /// A node this close to the goal (3D) tries a direct final leg into it; unset =
   /// 1.5 x step, so the last leg is never much longer than the others.
   std::optional<double> goal_radius_m;
+  /// Heuristic and range bound from an obstacle-aware cost-to-go (CostToGoGrid: columns
+  /// no altitude can fly, under an above-datum ceiling) instead of the straight line alone.
+  /// Both stay lower bounds, so the search stays admissible; off gives w1 x distance.
+  bool obstacle_aware_heuristic = true;
 };
 
 /// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,
 /// children only inside the manoeuvre envelope (a heading fan within +-theta_max and climb
 /// angles within +-phi_max at step l_min), pruned at once by the validator's segment check
 /// (clearance, no-fly zones, ceiling, map bounds) and by the range bound
-/// g_length + |child - goal| > l_max. Edge cost is the cost model's eq. 13 segment cost and
+/// g_length + (lower bound of the remaining length) > l_max. Edge cost is the cost model's eq. 13 segment cost and
 /// the heuristic its admissible lower bound, so the result is optimal on the discretised
-/// search graph. Without problem.approach_from the first heading is free (any heading at
+/// search graph (up to the duplicate cells). The heuristic is w1 times the larger of the
+/// 3D distance and CostToGoGrid's bound. Without problem.approach_from the first heading is free (any heading at
 /// take-off); with it the first turn is limited like every other one.
 class SparseAStar final : public GlobalPlanner {
  public:

@@ -1,0 +1,95 @@
+#include "uavplan/map/clearance_floor_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "uavplan/map/polygon.hpp"
+#include "uavplan/map/shape_intervals.hpp"
+
+namespace uavplan {
+
+namespace {
+
+/// Whether the ring turns one way only (a repeated closing vertex is allowed). For a
+/// convex footprint F the distance to F is a convex function, so its largest value over a
+/// box is at one of the box's corners.
+bool is_convex(std::span<const Vec2> ring) {
+  std::size_t n = ring.size();
+  if (n >= 2 && ring.front() == ring.back()) --n;
+  if (n < 3) return false;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = ring[(i + 1) % n] - ring[i];
+    const Vec2 e2 = ring[(i + 2) % n] - ring[(i + 1) % n];
+    const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+    if (cross == 0.0) continue;
+    const int s = cross > 0.0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return sign != 0;
+}
+
+std::size_t clamp_index(double v, std::size_t count) {
+  if (!(v > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(v), count - 1);
+}
+
+}  // namespace
+
+void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m,
+                                  double cell_m, std::size_t columns, std::size_t rows,
+                                  std::span<double> out) {
+  constexpr double unknown = -std::numeric_limits<double>::infinity();
+  if (columns == 0 || rows == 0 || out.size() < columns * rows || !(cell_m > 0.0)) return;
+  const HeightGrid& g = map.floor_grid();
+  const double margin_m = map.lateral_margin_m();
+  const double sp = g.spacing_m();
+  const MapBounds& gb = g.bounds();
+  // A bilinear patch is a convex combination of its four nodes, and outside the grid the
+  // height clamps to the edge nodes: the smallest node of every patch a cell meets bounds
+  // the floor grid over the cell from below.
+  for (std::size_t j = 0; j < rows; ++j) {
+    const double y_lo = y0_m + double(j) * cell_m;
+    const std::size_t r0 = clamp_index(std::floor((y_lo - gb.y_min_m) / sp), g.rows());
+    const std::size_t r1 = clamp_index(std::ceil((y_lo + cell_m - gb.y_min_m) / sp), g.rows());
+    for (std::size_t i = 0; i < columns; ++i) {
+      const double x_lo = x0_m + double(i) * cell_m;
+      const std::size_t c0 = clamp_index(std::floor((x_lo - gb.x_min_m) / sp), g.columns());
+      const std::size_t c1 = clamp_index(std::ceil((x_lo + cell_m - gb.x_min_m) / sp), g.columns());
+      double low = std::numeric_limits<double>::infinity();
+      for (std::size_t r = r0; r <= r1; ++r) {
+        for (std::size_t c = c0; c <= c1; ++c) low = std::min(low, g.at(c, r));
+      }
+      // NaN (a broken source) proves nothing.
+      out[j * columns + i] = std::isnan(low) ? unknown : low;
+    }
+  }
+  // A building raises the floor to its roof within margin_m of its footprint; it counts
+  // only where that holds over a whole cell, which for a convex footprint is checked at
+  // the cell's corners. Other footprints are left out (a weaker bound, still a bound).
+  for (const Building& bd : map.spec().buildings) {
+    if (!is_convex(bd.footprint)) continue;
+    const MapBounds box = polygon_bounds(bd.footprint);
+    const auto first = [&](double v, double origin, std::size_t count) {
+      return clamp_index(std::floor((v - margin_m - origin) / cell_m), count);
+    };
+    const std::size_t i0 = first(box.x_min_m, x0_m, columns), i1 = first(box.x_max_m + 2 * margin_m, x0_m, columns);
+    const std::size_t j0 = first(box.y_min_m, y0_m, rows), j1 = first(box.y_max_m + 2 * margin_m, y0_m, rows);
+    for (std::size_t j = j0; j <= j1; ++j) {
+      for (std::size_t i = i0; i <= i1; ++i) {
+        double& v = out[j * columns + i];
+        if (!(bd.height_m > v)) continue;
+        const double x = x0_m + double(i) * cell_m, y = y0_m + double(j) * cell_m;
+        const bool covered = distance_to_polygon({x, y}, bd.footprint) <= margin_m &&
+                             distance_to_polygon({x + cell_m, y}, bd.footprint) <= margin_m &&
+                             distance_to_polygon({x, y + cell_m}, bd.footprint) <= margin_m &&
+                             distance_to_polygon({x + cell_m, y + cell_m}, bd.footprint) <= margin_m;
+        if (covered) v = bd.height_m;
+      }
+    }
+  }
+}
+
+}  // namespace uavplan
