@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/scenario_loader.hpp"
@@ -43,11 +44,14 @@ const Scene& scene(const std::string& file) {
   return file == "mountain" ? mountain : urban;
 }
 
-template <class Planner>
-void plan_scene(benchmark::State& state, const std::string& which) {
+template <class Planner, class Options = void>
+void plan_scene(benchmark::State& state, const std::string& which, const Options* options = nullptr) {
   const Scene& s = scene(which);
   const PlanningProblem pb = s.problem();
-  Planner planner;
+  Planner planner = [&] {
+    if constexpr (std::is_void_v<Options>) return Planner();
+    else return options ? Planner(*options) : Planner();
+  }();
   PlanResult r;
   for (auto _ : state) {
     r = planner.plan(pb, {});
@@ -67,6 +71,41 @@ void BM_SparseAStar_Mountain(benchmark::State& st) { plan_scene<SparseAStar>(st,
 void BM_ImprovedSparseAStar_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain"); }
 void BM_SparseAStar_Urban(benchmark::State& st) { plan_scene<SparseAStar>(st, "urban"); }
 void BM_ImprovedSparseAStar_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban"); }
+
+// The faster, stronger search (docs/performance.md): the obstacle-aware cost-to-go
+// heuristic, and for the improved planner the shortcut and waypoint-relaxation stage too.
+SparseAStarOptions fast_search() {
+  SparseAStarOptions o;
+  o.obstacle_aware_heuristic = true;
+  return o;
+}
+ImprovedSparseAStarOptions fast_improved() {
+  ImprovedSparseAStarOptions o;
+  o.search = fast_search();
+  o.shortcut = o.relax_waypoints = true;
+  return o;
+}
+// Only the heuristic: the same stages as the default improved planner.
+ImprovedSparseAStarOptions heuristic_only_improved() {
+  ImprovedSparseAStarOptions o;
+  o.search = fast_search();
+  return o;
+}
+const SparseAStarOptions fast_sparse_options = fast_search();
+const ImprovedSparseAStarOptions fast_improved_options = fast_improved();
+const ImprovedSparseAStarOptions heuristic_improved_options = heuristic_only_improved();
+void BM_SparseAStarCostToGo_Mountain(benchmark::State& st) { plan_scene<SparseAStar>(st, "mountain", &fast_sparse_options); }
+void BM_SparseAStarCostToGo_Urban(benchmark::State& st) { plan_scene<SparseAStar>(st, "urban", &fast_sparse_options); }
+void BM_ImprovedCostToGo_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain", &heuristic_improved_options); }
+void BM_ImprovedCostToGo_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban", &heuristic_improved_options); }
+void BM_ImprovedCostToGoRelaxed_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain", &fast_improved_options); }
+void BM_ImprovedCostToGoRelaxed_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban", &fast_improved_options); }
+BENCHMARK(BM_SparseAStarCostToGo_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedCostToGo_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedCostToGoRelaxed_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SparseAStarCostToGo_Urban)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedCostToGo_Urban)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedCostToGoRelaxed_Urban)->Unit(benchmark::kMillisecond);
 
 // Ablation of the improvement stages: arg 0 = none (sparse A*), 1 = (a) feature points,
 // 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,

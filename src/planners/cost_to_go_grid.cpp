@@ -53,6 +53,7 @@ bool CostToGoGrid::cell_free(std::ptrdiff_t i, std::ptrdiff_t j) const noexcept 
 
 void CostToGoGrid::build(const PlanningProblem& pb) {
   active_ = false;
+  goal_ = horizontal(pb.goal);  // lower_bound_m() falls back on the straight line to it
   const Ceiling& ceiling = pb.vehicle.ceiling;
   if (ceiling.reference != Ceiling::Reference::AboveDatum) return;
   // The floor bounds need the map's layers; another MapQuery keeps the straight line.
@@ -67,7 +68,6 @@ void CostToGoGrid::build(const PlanningProblem& pb) {
   rows_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(region.depth_m() / cell_m_)));
   x0_m_ = region.x_min_m;
   y0_m_ = region.y_min_m;
-  goal_ = horizontal(pb.goal);
 
   floor_bound_m_.assign(columns_ * rows_, 0.0);
   clearance_floor_lower_bounds(*map, x0_m_, y0_m_, cell_m_, columns_, rows_, floor_bound_m_);

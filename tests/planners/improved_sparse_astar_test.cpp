@@ -157,6 +157,7 @@ TEST(ImprovedSparseAStar, EachStageKeepsTheDetourFeasibleAndCheaperThanSparse) {
   ImprovedSparseAStarOptions o;
   o.secondary_optimisation = false;
   o.reject_redundant_points = false;
+  o.shortcut = o.relax_waypoints = false;
   const auto a = ImprovedSparseAStar(o).plan(pb, {});
   o.reject_redundant_points = true;
   const auto ab = ImprovedSparseAStar(o).plan(pb, {});
@@ -174,6 +175,11 @@ TEST(ImprovedSparseAStar, EachStageKeepsTheDetourFeasibleAndCheaperThanSparse) {
   EXPECT_GE(abc_chord.trajectory.size(), ab.trajectory.size());
   // ... terrain following may cost a little length, never the gain over sparse A*.
   EXPECT_LT(abc.cost.total, sparse.cost.total);
+  // Shortcuts and waypoint relaxation leave the fan's headings: the detour hugs the zone.
+  o.shortcut = o.relax_waypoints = true;
+  const auto relaxed = ImprovedSparseAStar(o).plan(pb, {});
+  EXPECT_TRUE(relaxed.feasible());
+  EXPECT_LT(relaxed.cost.total, abc.cost.total);
 }
 
 // Both paper scenes from the shipped scenario files. The search runs with 2 l_min steps on

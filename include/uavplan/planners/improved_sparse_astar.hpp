@@ -30,9 +30,10 @@ struct ImprovedSparseAStarOptions {
   /// over several points and waypoint relaxation (path_relaxation.hpp), so that the path
   /// is not tied to the fan's headings and step. Both keep every constraint they touch
   /// and lower J; the result is adopted only when the validator finds no more violations
-  /// and the flyable path's J is lower.
-  bool shortcut = true;
-  bool relax_waypoints = true;
+  /// and the flyable path's J is lower. Off by default for the same reason as
+  /// SparseAStarOptions::obstacle_aware_heuristic: it changes the reference path.
+  bool shortcut = false;
+  bool relax_waypoints = false;
   PathRelaxationOptions relaxation;
 
   /// (c) Secondary optimisation: merge legs shorter than l_min where that stays feasible,

@@ -35,7 +35,9 @@ struct SparseAStarOptions {
   /// Heuristic and range bound from an obstacle-aware cost-to-go (CostToGoGrid: columns
   /// no altitude can fly, under an above-datum ceiling) instead of the straight line alone.
   /// Both stay lower bounds, so the search stays admissible; off gives w1 x distance.
-  bool obstacle_aware_heuristic = true;
+  /// Off by default until the missions and campaigns that depend on today's reference
+  /// path are re-run with it (docs/performance.md, "Faster, stronger global search").
+  bool obstacle_aware_heuristic = false;
 };
 
 /// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,

@@ -1,0 +1,119 @@
+#include "uavplan/planners/path_relaxation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "test_worlds.hpp"
+#include "uavplan/planners/improved_sparse_astar.hpp"
+
+namespace uavplan {
+namespace {
+
+using test::World;
+
+World flat_world_with_ceiling(MapSpec spec) {
+  VehicleLimits v;
+  v.ceiling = Ceiling{Ceiling::Reference::AboveDatum, 1000.0};
+  return World(std::move(spec), v);
+}
+
+TEST(PathRelaxation, AKinkInOpenSkyIsPulledTowardsTheStraightLine) {
+  const World w = flat_world_with_ceiling(test::flat_spec(12'000, 6'000));
+  const auto pb = w.problem({1'000, 3'000, 200}, {11'000, 3'000, 200}, 40'000.0);
+  std::vector<Vec3> q{pb.start, {6'000, 4'000, 200}, pb.goal};
+  ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+  const double before = w.cost->evaluate(q).total;
+  const double gain = relax_waypoints(pb, q);
+  const double after = w.cost->evaluate(q).total;
+  EXPECT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+  EXPECT_NEAR(before - after, gain, 1e-6);
+  // The kink alone costs 2 hypot(5, 1) km - 10 km = 198 m; nearly all of it is gone.
+  EXPECT_LT(after, 10'000.0 + 5.0);
+  EXPECT_EQ(q.front(), pb.start);
+  EXPECT_EQ(q.back(), pb.goal);
+}
+
+TEST(PathRelaxation, ShortcutJoinsAcrossSeveralPointsWhenThatIsFeasible) {
+  const World w = flat_world_with_ceiling(test::flat_spec(12'000, 6'000));
+  const auto pb = w.problem({1'000, 3'000, 200}, {11'000, 3'000, 200}, 40'000.0);
+  std::vector<Vec3> q{pb.start, {3'500, 3'300, 200}, {6'000, 3'000, 200}, {8'500, 2'700, 200}, pb.goal};
+  EXPECT_EQ(shortcut_path(pb, q), 3u);
+  EXPECT_EQ(q.size(), 2u);
+}
+
+TEST(PathRelaxation, TheRelaxedDetourStaysOutOfANoFlyZoneByOwnArithmetic) {
+  MapSpec spec = test::flat_spec(12'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 6'000, 4'000, 1'500));
+  const World w = flat_world_with_ceiling(spec);
+  const auto pb = w.problem({1'000, 4'000, 200}, {11'000, 4'000, 200}, 40'000.0);
+  // A wide detour north of the zone.
+  std::vector<Vec3> q{pb.start, {3'500, 6'500, 200}, {8'500, 6'500, 200}, pb.goal};
+  ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+  const double before = w.cost->evaluate(q).total;
+  relax_waypoints(pb, q);
+  EXPECT_LT(w.cost->evaluate(q).total, before - 500.0);  // it really moved in
+  // Every flown point keeps the zone's radius plus the lateral margin from its centre.
+  const double keep = 1'500.0 + w.map->lateral_margin_m();
+  for (const PathPiece& piece : w.validator->path_of(q).pieces) {
+    for (int k = 0; k <= 200; ++k) {
+      const Vec3 p = piece.at(k / 200.0);
+      EXPECT_GE(std::hypot(p.x() - 6'000.0, p.y() - 4'000.0), keep - 1e-6);
+    }
+  }
+}
+
+// The paper mountain without threats: improved sparse A* with and without the new stage,
+// and every constraint of the result re-derived here from the geometry and the map alone.
+TEST(PathRelaxation, ThePostOptimisedMountainPathKeepsEveryConstraintByOwnArithmetic) {
+  World w(test::paper_mountain_spec(), test::paper_vehicle());
+  const auto pb = w.problem(test::paper_mountain_start, test::paper_mountain_goal);
+  ImprovedSparseAStarOptions off;
+  off.shortcut = off.relax_waypoints = false;
+  const auto plain = ImprovedSparseAStar(off).plan(pb, {});
+  ImprovedSparseAStarOptions on;
+  on.shortcut = on.relax_waypoints = true;
+  on.search.obstacle_aware_heuristic = true;
+  const auto relaxed = ImprovedSparseAStar(on).plan(pb, {});
+  ASSERT_TRUE(plain.feasible()) << plain.reason;
+  ASSERT_TRUE(relaxed.feasible()) << relaxed.reason;
+  EXPECT_LT(relaxed.cost.total, plain.cost.total);
+
+  const VehicleLimits& v = w.vehicle;
+  const auto& q = relaxed.trajectory.points;
+  ASSERT_GE(q.size(), 2u);
+  EXPECT_EQ(q.front(), pb.start);
+  EXPECT_EQ(q.back(), pb.goal);
+  double length = 0.0;
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    const Vec3 d = q[i] - q[i - 1];
+    const double horizontal_m = std::hypot(d.x(), d.y());
+    length += d.norm();
+    if (i + 1 < q.size()) {
+      EXPECT_GE(d.norm(), v.min_leg_length_m - 1e-6) << "leg " << i;  // eq. 3
+    }
+    EXPECT_LE(std::atan2(std::abs(d.z()), horizontal_m), v.max_climb_rad + 1e-9) << "leg " << i;  // eq. 7
+    if (i + 1 < q.size()) {  // eq. 6 at q[i]
+      const Vec3 e = q[i + 1] - q[i];
+      double turn = std::abs(std::atan2(e.y(), e.x()) - std::atan2(d.y(), d.x()));
+      if (turn > std::numbers::pi) turn = 2 * std::numbers::pi - turn;
+      EXPECT_LE(turn, v.max_turn_rad + 1e-9) << "corner " << i;
+    }
+  }
+  EXPECT_LE(length, pb.max_range_m + 1e-6);  // eq. 4
+  // Eq. 5 with the lateral margin and the ceiling, on what is flown, every 10 m.
+  for (const PathPiece& piece : relaxed.path.pieces) {
+    const int samples = std::max(2, static_cast<int>(piece.length_m() / 10.0));
+    for (int k = 0; k <= samples; ++k) {
+      const Vec3 p = piece.at(double(k) / samples);
+      EXPECT_GE(p.z() - w.map->obstacle_height_m(p.x(), p.y()), v.min_clearance_m - 1e-6);
+      EXPECT_GE(p.z() - w.map->clearance_floor_m(p.x(), p.y()), v.min_clearance_m - 1e-6);
+      EXPECT_LE(p.z(), v.ceiling.value_m + 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace uavplan
