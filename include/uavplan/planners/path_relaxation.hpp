@@ -11,14 +11,15 @@ struct PlanningProblem;
 /// Tuning of the continuous post-optimisation of a waypoint path.
 struct PathRelaxationOptions {
   /// First move of a waypoint, as a fraction of l_min; halved after every pass that
-  /// improves nothing, down to min_step_fraction.
+  /// improves nothing, down to min_step_fraction. (On the paper scenes 1/256 and a second
+  /// refinement gain under 0.15 % of J for about 1.5x the time: docs/performance.md.)
   double initial_step_fraction = 0.25;
-  double min_step_fraction = 1.0 / 256.0;
+  double min_step_fraction = 1.0 / 64.0;
   /// Passes over the whole path at most (each pass tries every inner waypoint).
   int max_passes = 60;
   /// Rounds after the first in which every leg of 2 l_min or more is split at its middle
   /// and the search runs again (followed, like the first, by shortcut_path).
-  int refinements = 2;
+  int refinements = 1;
 };
 
 /// Shortcutting: joins points[i] directly to the farthest points[j] it can (every point in
