@@ -73,22 +73,30 @@ class LocalCheck {
 
 std::size_t shortcut_path(const PlanningProblem& pb, std::vector<Vec3>& q) {
   std::size_t removed = 0;
-  double total = polyline_length_m(q);
+  // Prefix sums of the legs' cost and length, so a candidate shortcut costs one new
+  // segment cost instead of the sum of all the legs it replaces.
+  std::vector<double> cost_before, length_before;
+  auto prefix = [&] {
+    cost_before.assign(q.size(), 0.0);
+    length_before.assign(q.size(), 0.0);
+    for (std::size_t k = 1; k < q.size(); ++k) {
+      cost_before[k] = cost_before[k - 1] + pb.cost.segment_cost(q[k - 1], q[k]);
+      length_before[k] = length_before[k - 1] + (q[k] - q[k - 1]).norm();
+    }
+  };
+  prefix();
   for (std::size_t i = 0; i + 2 < q.size(); ++i) {
     // The farthest j first: the longest shortcut that pays removes the most.
     for (std::size_t j = q.size() - 1; j > i + 1; --j) {
-      double old_cost = 0.0, old_length = 0.0;
-      for (std::size_t k = i; k < j; ++k) {
-        old_cost += pb.cost.segment_cost(q[k], q[k + 1]);
-        old_length += (q[k + 1] - q[k]).norm();
-      }
-      const double new_length = total - old_length + (q[j] - q[i]).norm();
+      const double old_cost = cost_before[j] - cost_before[i];
+      const double old_length = length_before[j] - length_before[i];
+      const double new_length = length_before.back() - old_length + (q[j] - q[i]).norm();
       if (new_length > pb.max_range_m + length_tolerance_m) continue;
       if (!(pb.cost.segment_cost(q[i], q[j]) < old_cost - min_gain)) continue;
       if (!LocalCheck(pb, q).direct_ok(i, j)) continue;
       q.erase(q.begin() + static_cast<std::ptrdiff_t>(i + 1), q.begin() + static_cast<std::ptrdiff_t>(j));
       removed += j - i - 1;
-      total = new_length;
+      prefix();
       break;
     }
   }
