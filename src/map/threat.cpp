@@ -11,9 +11,12 @@ double denominator(const Threat& t, double x_m, double y_m, double unit_m) noexc
   const double dy = (y_m - t.y_m) / unit_m;
   return t.b + t.c * dx * dx + t.d * dy * dy;
 }
-// pow(x, 1) is x exactly, and n = 1 is the common case (the paper's threats), where the
-// call was a tenth of the map's build.
+
+// pow(x, 1) is x exactly (IEEE 754), so the common n = 1 skips the call and gives the same
+// bits; the probability is evaluated at every quadrature sample of every cost integral,
+// and the height at every node the threat reaches when the map is built.
 double power(double x, double n) noexcept { return n == 1.0 ? x : std::pow(x, n); }
+
 }  // namespace
 
 double Threat::height_m(double x_m_, double y_m_, double unit_m) const noexcept {
