@@ -10,7 +10,12 @@ target_include_directories(uavplan PUBLIC
 target_compile_features(uavplan PUBLIC cxx_std_20)
 target_link_libraries(uavplan
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> Threads::Threads yaml-cpp GDAL::GDAL ${GeographicLib_LIBRARIES} PkgConfig::CAIRO)
+  PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> Threads::Threads yaml-cpp ${GeographicLib_LIBRARIES} PkgConfig::CAIRO
+          ${CMAKE_DL_LIBS})
+# GDAL is not linked: src/io/gdal_library.cpp opens it on first use (dlopen), so that a
+# run that reads no raster, KML or GeoTIFF never maps it (docs/architecture.md). Only its
+# headers are needed to build.
+target_include_directories(uavplan SYSTEM PRIVATE $<TARGET_PROPERTY:GDAL::GDAL,INTERFACE_INCLUDE_DIRECTORIES>)
 uavplan_precompile(uavplan)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.

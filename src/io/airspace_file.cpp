@@ -1,20 +1,19 @@
 #include "uavplan/io/airspace_file.hpp"
 
-#include <cpl_error.h>
-#include <cpl_minixml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "uavplan/core/input_error.hpp"
+#include "gdal_library.hpp"
 #include "utf8_validation.hpp"
 
 namespace uavplan {
@@ -541,7 +540,7 @@ class GeoJsonReader {
 };
 
 // ---------------------------------------------------------------------------------------
-// KML (OGC 12-007r2), read with GDAL's minixml
+// KML (OGC 12-007r2), read with GDAL's minixml (loaded on first use: gdal_library.hpp)
 
 /// The element's name without a namespace prefix: kml:Placemark is a Placemark.
 std::string_view local_name(const CPLXMLNode* n) {
@@ -586,7 +585,9 @@ class KmlReader {
   explicit KmlReader(const std::string& source) : source_(source) {}
 
   std::vector<AirspaceFeature> read(std::string_view text) {
-    const CPLXMLTreeCloser tree(parse(std::string(text)));
+    const io_detail::GdalApi& gdal = io_detail::gdal_api(source_, "");
+    const std::unique_ptr<CPLXMLNode, decltype(gdal.CPLDestroyXMLNode)> tree(parse(gdal, std::string(text)),
+                                                                              gdal.CPLDestroyXMLNode);
     const CPLXMLNode* kml = nullptr;
     for (const CPLXMLNode* n = tree.get(); n; n = n->psNext) {
       if (is_element(n, "kml")) kml = n;
@@ -597,14 +598,14 @@ class KmlReader {
   }
 
  private:
-  CPLXMLNode* parse(const std::string& text) const {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-    CPLXMLNode* tree = CPLParseXMLString(text.c_str());
-    const std::string message = CPLGetLastErrorType() == CE_None ? "" : CPLGetLastErrorMsg();
-    CPLPopErrorHandler();
+  CPLXMLNode* parse(const io_detail::GdalApi& gdal, const std::string& text) const {
+    gdal.CPLPushErrorHandler(gdal.CPLQuietErrorHandler);
+    gdal.CPLErrorReset();
+    CPLXMLNode* tree = gdal.CPLParseXMLString(text.c_str());
+    const std::string message = gdal.CPLGetLastErrorType() == CE_None ? "" : gdal.CPLGetLastErrorMsg();
+    gdal.CPLPopErrorHandler();
     if (!tree || !message.empty()) {
-      CPLDestroyXMLNode(tree);
+      gdal.CPLDestroyXMLNode(tree);
       throw InputError(
           source_, "",
           "not valid XML: " + (message.empty() ? std::string("empty document") : message));

@@ -1,9 +1,5 @@
 #include "uavplan/io/elevation_raster.hpp"
 
-#include <cpl_error.h>
-#include <gdal_priv.h>
-#include <ogr_spatialref.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,44 +7,91 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
+#include "gdal_library.hpp"
 
 namespace uavplan {
 
 namespace {
+
+using io_detail::GdalApi;
 
 // The local -> pixel mapping is computed exactly every this many metres and interpolated
 // in between: it is smooth (its second derivative is of order 1 / Earth radius), so the
 // interpolation is off by about (500 m)^2 / (8 x 6371 km) = 5 mm, far below a pixel.
 constexpr double exact_pixel_step_m = 500.0;
 
-struct DatasetCloser {
-  void operator()(GDALDataset* ds) const noexcept { GDALClose(GDALDataset::ToHandle(ds)); }
+/// An open dataset, closed when it goes out of scope.
+class Dataset {
+ public:
+  Dataset(const GdalApi& gdal, GDALDatasetH handle) : gdal_(gdal), handle_(handle) {}
+  ~Dataset() {
+    if (handle_ != nullptr) gdal_.GDALClose(handle_);
+  }
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+  GDALDatasetH get() const noexcept { return handle_; }
+
+ private:
+  const GdalApi& gdal_;
+  GDALDatasetH handle_;
+};
+
+/// A spatial reference we own (created or cloned), released when it goes out of scope.
+class SpatialReference {
+ public:
+  SpatialReference(const GdalApi& gdal, OGRSpatialReferenceH handle) : gdal_(gdal), handle_(handle) {}
+  ~SpatialReference() {
+    if (handle_ != nullptr) gdal_.OSRRelease(handle_);
+  }
+  SpatialReference(const SpatialReference&) = delete;
+  SpatialReference& operator=(const SpatialReference&) = delete;
+  OGRSpatialReferenceH get() const noexcept { return handle_; }
+
+ private:
+  const GdalApi& gdal_;
+  OGRSpatialReferenceH handle_;
 };
 
 /// GDAL reports through a global handler; the error is put into our own message instead.
 class QuietGdal {
  public:
-  QuietGdal() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
+  explicit QuietGdal(const GdalApi& gdal) : gdal_(gdal) {
+    gdal_.CPLPushErrorHandler(gdal_.CPLQuietErrorHandler);
+    gdal_.CPLErrorReset();
   }
-  ~QuietGdal() { CPLPopErrorHandler(); }
+  ~QuietGdal() { gdal_.CPLPopErrorHandler(); }
   QuietGdal(const QuietGdal&) = delete;
   QuietGdal& operator=(const QuietGdal&) = delete;
-  static std::string last() {
-    const char* msg = CPLGetLastErrorMsg();
-    return msg && *msg ? std::string(": ") + msg : std::string();
-  }
+
+ private:
+  const GdalApi& gdal_;
 };
 
-void register_drivers() {
+/// GDAL's last error message as ": message", or nothing.
+std::string last_gdal_error(const GdalApi& gdal) {
+  const char* msg = gdal.CPLGetLastErrorMsg();
+  return msg && *msg ? std::string(": ") + msg : std::string();
+}
+
+/// As OGRSpatialReference::IsEmpty, which the C API lacks: only an empty reference has no
+/// WKT2 form (WKT2, unlike WKT1, expresses every CRS that PROJ holds).
+bool is_empty(const GdalApi& gdal, OGRSpatialReferenceH crs) {
+  const char* const options[] = {"FORMAT=WKT2_2019", nullptr};
+  char* wkt = nullptr;
+  const bool empty = gdal.OSRExportToWktEx(crs, &wkt, options) != OGRERR_NONE || wkt == nullptr || *wkt == '\0';
+  gdal.VSIFree(wkt);
+  return empty;
+}
+
+void register_drivers(const GdalApi& gdal) {
   static std::once_flag once;
-  std::call_once(once, [] { GDALAllRegister(); });
+  std::call_once(once, [&gdal] { gdal.GDALAllRegister(); });
 }
 
 std::string number(double v, int precision = 6) {
@@ -81,24 +124,27 @@ double metres_per_unit(const std::string& unit, const Refusal& refuse) {
 /// integers, so sample (c, r) is at (c + 0.5, r + 0.5)).
 class PixelMapping {
  public:
-  PixelMapping(GDALDataset& ds, const LocalGeodeticFrame& frame, const Refusal& refuse) : frame_(frame) {
+  PixelMapping(const GdalApi& gdal, GDALDatasetH ds, const LocalGeodeticFrame& frame, const Refusal& refuse)
+      : gdal_(gdal), frame_(frame), to_raster_(nullptr, {&gdal}), to_wgs84_(nullptr, {&gdal}) {
     std::array<double, 6> gt{};
-    if (ds.GetGeoTransform(gt.data()) != CE_None) {
+    if (gdal.GDALGetGeoTransform(ds, gt.data()) != CE_None) {
       refuse("has no geotransform (georeferencing); give a GeoTIFF, .hgt or VRT with one");
     }
     std::copy(gt.begin(), gt.end(), forward_.begin());
-    if (!GDALInvGeoTransform(gt.data(), inverse_.data())) refuse("its geotransform cannot be inverted");
-    const OGRSpatialReference* crs = ds.GetSpatialRef();
-    if (!crs || crs->IsEmpty()) refuse("has no coordinate reference system");
-    raster_crs_ = *crs;
-    raster_crs_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    OGRSpatialReference wgs84;
-    wgs84.SetWellKnownGeogCS("WGS84");
-    wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (!raster_crs_.IsSame(&wgs84)) {
-      to_raster_.reset(OGRCreateCoordinateTransformation(&wgs84, &raster_crs_));
-      to_wgs84_.reset(OGRCreateCoordinateTransformation(&raster_crs_, &wgs84));
-      if (!to_raster_ || !to_wgs84_) refuse("no transformation from WGS84 to its CRS" + QuietGdal::last());
+    if (!gdal.GDALInvGeoTransform(gt.data(), inverse_.data())) refuse("its geotransform cannot be inverted");
+    const OGRSpatialReferenceH crs = gdal.GDALGetSpatialRef(ds);
+    if (!crs || is_empty(gdal, crs)) refuse("has no coordinate reference system");
+    // A copy, as the dataset's own reference must keep its axis order.
+    const SpatialReference raster_crs(gdal, gdal.OSRClone(crs));
+    gdal.OSRSetAxisMappingStrategy(raster_crs.get(), OAMS_TRADITIONAL_GIS_ORDER);
+    const SpatialReference wgs84(gdal, gdal.OSRNewSpatialReference(nullptr));
+    gdal.OSRSetWellKnownGeogCS(wgs84.get(), "WGS84");
+    gdal.OSRSetAxisMappingStrategy(wgs84.get(), OAMS_TRADITIONAL_GIS_ORDER);
+    if (!gdal.OSRIsSame(raster_crs.get(), wgs84.get())) {
+      // The transformations keep copies of both references.
+      to_raster_.reset(gdal.OCTNewCoordinateTransformation(wgs84.get(), raster_crs.get()));
+      to_wgs84_.reset(gdal.OCTNewCoordinateTransformation(raster_crs.get(), wgs84.get()));
+      if (!to_raster_ || !to_wgs84_) refuse("no transformation from WGS84 to its CRS" + last_gdal_error(gdal));
     }
   }
 
@@ -106,7 +152,7 @@ class PixelMapping {
   bool pixel(double x_m, double y_m, double& px, double& py) const {
     const GeodeticPoint g = frame_.to_geodetic(Vec3(x_m, y_m, 0.0));
     double u = g.longitude_deg, v = g.latitude_deg;
-    if (to_raster_ && !to_raster_->Transform(1, &u, &v)) return false;
+    if (to_raster_ && !gdal_.OCTTransform(to_raster_.get(), 1, &u, &v, nullptr)) return false;
     px = inverse_[0] + u * inverse_[1] + v * inverse_[2];
     py = inverse_[3] + u * inverse_[4] + v * inverse_[5];
     return std::isfinite(px) && std::isfinite(py);
@@ -116,22 +162,22 @@ class PixelMapping {
   std::pair<double, double> lat_lon_of_sample(double column, double row) const {
     double u = forward_[0] + (column + 0.5) * forward_[1] + (row + 0.5) * forward_[2];
     double v = forward_[3] + (column + 0.5) * forward_[4] + (row + 0.5) * forward_[5];
-    if (to_wgs84_) to_wgs84_->Transform(1, &u, &v);
+    if (to_wgs84_) gdal_.OCTTransform(to_wgs84_.get(), 1, &u, &v, nullptr);
     return {v, u};
   }
 
  private:
   struct TransformDeleter {
-    void operator()(OGRCoordinateTransformation* t) const noexcept {
-      OGRCoordinateTransformation::DestroyCT(t);
-    }
+    const GdalApi* gdal;
+    void operator()(OGRCoordinateTransformationH t) const noexcept { gdal->OCTDestroyCoordinateTransformation(t); }
   };
+  using Transform = std::unique_ptr<std::remove_pointer_t<OGRCoordinateTransformationH>, TransformDeleter>;
+  const GdalApi& gdal_;
   const LocalGeodeticFrame& frame_;
   std::array<double, 6> forward_{};
   std::array<double, 6> inverse_{};
-  OGRSpatialReference raster_crs_;
-  std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_raster_;
-  std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_wgs84_;
+  Transform to_raster_;
+  Transform to_wgs84_;
 };
 
 /// Pixel coordinates of every node (i, j) of the planning grid, i in [-1, columns] and j
@@ -139,7 +185,7 @@ class PixelMapping {
 /// interpolated from exact values on a coarser lattice.
 class NodePixels {
  public:
-  NodePixels(const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse) {
+  NodePixels(const GdalApi& gdal, const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse) {
     step_ = std::max<std::size_t>(1, static_cast<std::size_t>(exact_pixel_step_m / grid.spacing_m()));
     lattice_columns_ = (grid.columns() + 1) / step_ + 2;
     lattice_rows_ = (grid.rows() + 1) / step_ + 2;
@@ -150,7 +196,7 @@ class NodePixels {
         const double y = grid.bounds().y_min_m + (double(b * step_) - 1.0) * grid.spacing_m();
         auto& p = lattice_[b * lattice_columns_ + a];
         if (!mapping.pixel(x, y, p[0], p[1])) {
-          refuse("the flight area cannot be transformed into the raster's CRS" + QuietGdal::last());
+          refuse("the flight area cannot be transformed into the raster's CRS" + last_gdal_error(gdal));
         }
       }
     }
@@ -203,7 +249,7 @@ struct Window {
   float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
 };
 
-Window read_window(GDALDataset& ds, const NodePixels& nodes, const PixelMapping& mapping,
+Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes, const PixelMapping& mapping,
                    const Refusal& refuse) {
   double px0, px1, py0, py1;
   nodes.extent(px0, px1, py0, py1);
@@ -213,7 +259,7 @@ Window read_window(GDALDataset& ds, const NodePixels& nodes, const PixelMapping&
   const long c1 = static_cast<long>(std::ceil(px1 - 0.5)) + 2;
   const long r0 = static_cast<long>(std::floor(py0 - 0.5)) - 2;
   const long r1 = static_cast<long>(std::ceil(py1 - 0.5)) + 2;
-  const long width = ds.GetRasterXSize(), height = ds.GetRasterYSize();
+  const long width = gdal.GDALGetRasterXSize(ds), height = gdal.GDALGetRasterYSize(ds);
   if (c0 < 0 || r0 < 0 || c1 >= width || r1 >= height) {
     const auto [lat_a, lon_a] = mapping.lat_lon_of_sample(0, double(height - 1));
     const auto [lat_b, lon_b] = mapping.lat_lon_of_sample(double(width - 1), 0);
@@ -234,17 +280,18 @@ Window read_window(GDALDataset& ds, const NodePixels& nodes, const PixelMapping&
            number(max_elevation_window_samples, 0) + "; use a coarser raster (gdalwarp -tr) or a smaller area");
   }
   w.heights.resize(std::size_t(samples));
-  GDALRasterBand* band = ds.GetRasterBand(1);
-  if (band->RasterIO(GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
-                     int(w.columns), int(w.rows), GDT_Float32, 0, 0, nullptr) != CE_None) {
-    refuse("cannot read its samples" + QuietGdal::last());
+  const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
+  if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
+                        int(w.columns), int(w.rows), GDT_Float32, 0, 0) != CE_None) {
+    refuse("cannot read its samples" + last_gdal_error(gdal));
   }
   int has_nodata = 0;
-  const double nodata = band->GetNoDataValue(&has_nodata);
+  const double nodata = gdal.GDALGetRasterNoDataValue(band, &has_nodata);
   int has_scale = 0, has_offset = 0;
-  const double scale = band->GetScale(&has_scale);
-  const double offset = band->GetOffset(&has_offset);
-  const double unit = metres_per_unit(band->GetUnitType() ? band->GetUnitType() : "", refuse);
+  const double scale = gdal.GDALGetRasterScale(band, &has_scale);
+  const double offset = gdal.GDALGetRasterOffset(band, &has_offset);
+  const char* unit_type = gdal.GDALGetRasterUnitType(band);
+  const double unit = metres_per_unit(unit_type ? unit_type : "", refuse);
   w.is_void.assign(w.heights.size(), 0);
   for (std::size_t k = 0; k < w.heights.size(); ++k) {
     const float v = w.heights[k];
@@ -379,18 +426,19 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
                                                   const LocalGeodeticFrame& frame,
                                                   const MapBounds& bounds, double spacing_m) {
   const Refusal refuse(request);
-  register_drivers();
-  const QuietGdal quiet;
+  const GdalApi& gdal = io_detail::gdal_api(request.scenario_file, request.field);
+  register_drivers(gdal);
+  const QuietGdal quiet(gdal);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
-  const std::unique_ptr<GDALDataset, DatasetCloser> ds(GDALDataset::FromHandle(
-      GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) refuse("GDAL cannot open it as a raster" + QuietGdal::last());
-  if (ds->GetRasterCount() < 1) refuse("has no raster band");
-  const PixelMapping mapping(*ds, frame, refuse);
+  const Dataset ds(gdal, gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
+                                         nullptr, nullptr));
+  if (!ds.get()) refuse("GDAL cannot open it as a raster" + last_gdal_error(gdal));
+  if (gdal.GDALGetRasterCount(ds.get()) < 1) refuse("has no raster band");
+  const PixelMapping mapping(gdal, ds.get(), frame, refuse);
   HeightGrid grid(bounds, spacing_m);
-  const NodePixels nodes(mapping, grid, refuse);
-  Window window = read_window(*ds, nodes, mapping, refuse);
+  const NodePixels nodes(gdal, mapping, grid, refuse);
+  Window window = read_window(gdal, ds.get(), nodes, mapping, refuse);
   if (request.voids == ElevationVoids::FillFromRim) {
     fill_voids(window, refuse);
   } else {
@@ -399,7 +447,7 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
   resample(grid, window, nodes, request.resampling, frame.origin().altitude_m);
   grid.rebuild_summary();
   const std::string description = request.file.filename().string() + " (" +
-                                  ds->GetDriver()->GetDescription() + ", " +
+                                  gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(ds.get())) + ", " +
                                   resampling_name(request.resampling) + " resampling)";
   return std::make_shared<const GridTerrain>(std::move(grid), description);
 }

@@ -1,7 +1,5 @@
 #include "uavplan/io/geotiff_map_export.hpp"
 
-#include <gdal_priv.h>
-#include <ogr_spatialref.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -9,15 +7,19 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "gdal_library.hpp"
 
 namespace uavplan {
 
 namespace {
+
+using io_detail::GdalApi;
 
 // Same node count rule as HeightGrid: one past the far edge when the extent is not a
 // whole number of pixels, so the raster covers the whole map.
@@ -25,8 +27,20 @@ double pixel_count(double extent_m, double pixel_m) {
   return std::ceil(extent_m / pixel_m - 1e-9) + 1.0;
 }
 
-struct DatasetCloser {
-  void operator()(GDALDataset* ds) const noexcept { GDALClose(GDALDataset::ToHandle(ds)); }
+/// A dataset being written, closed (and so flushed) when it goes out of scope.
+class Dataset {
+ public:
+  Dataset(const GdalApi& gdal, GDALDatasetH handle) : gdal_(gdal), handle_(handle) {}
+  ~Dataset() {
+    if (handle_ != nullptr) gdal_.GDALClose(handle_);
+  }
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+  GDALDatasetH get() const noexcept { return handle_; }
+
+ private:
+  const GdalApi& gdal_;
+  GDALDatasetH handle_;
 };
 
 const char* band_name(int band) {
@@ -57,45 +71,46 @@ float band_value(const EquivalentDigitalMap& map, int band, double x, double y) 
   return 0.0f;
 }
 
-void fill(GDALDataset& ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout) {
+void fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout) {
   std::vector<float> row_values(layout.columns);
   for (int band = 1; band <= map_band_count; ++band) {
-    GDALRasterBand* raster = ds.GetRasterBand(band);
-    raster->SetDescription(band_name(band));
+    const GDALRasterBandH raster = gdal.GDALGetRasterBand(ds, band);
+    gdal.GDALSetDescription(raster, band_name(band));
     if (band <= static_cast<int>(MapBand::ThreatHeight) || band == static_cast<int>(MapBand::ClearanceFloor))
-      raster->SetUnitType("m");
+      gdal.GDALSetRasterUnitType(raster, "m");
     for (std::size_t row = 0; row < layout.rows; ++row) {
       const double y = layout.centre_y_m(row);
       for (std::size_t col = 0; col < layout.columns; ++col)
         row_values[col] = band_value(map, band, layout.centre_x_m(col), y);
-      if (raster->RasterIO(GF_Write, 0, static_cast<int>(row), static_cast<int>(layout.columns), 1,
-                           row_values.data(), static_cast<int>(layout.columns), 1, GDT_Float32, 0,
-                           0, nullptr) != CE_None)
-        throw std::runtime_error(std::string("writing band failed: ") + CPLGetLastErrorMsg());
+      if (gdal.GDALRasterIO(raster, GF_Write, 0, static_cast<int>(row), static_cast<int>(layout.columns), 1,
+                            row_values.data(), static_cast<int>(layout.columns), 1, GDT_Float32, 0,
+                            0) != CE_None)
+        throw std::runtime_error(std::string("writing band failed: ") + gdal.CPLGetLastErrorMsg());
     }
   }
 }
 
-void georeference(GDALDataset& ds, const GeoTiffMapLayout& layout, const GeoOrigin& origin) {
+void georeference(const GdalApi& gdal, GDALDatasetH ds, const GeoTiffMapLayout& layout, const GeoOrigin& origin) {
   std::array<double, 6> transform = layout.geotransform();
-  ds.SetGeoTransform(transform.data());
+  gdal.GDALSetGeoTransform(ds, transform.data());
   const LocalGeodeticFrame frame(origin);
-  OGRSpatialReference srs;
-  if (srs.importFromProj4(frame.proj_string().c_str()) != OGRERR_NONE)
+  const std::unique_ptr<std::remove_pointer_t<OGRSpatialReferenceH>, decltype(gdal.OSRRelease)> srs(
+      gdal.OSRNewSpatialReference(nullptr), gdal.OSRRelease);
+  if (gdal.OSRImportFromProj4(srs.get(), frame.proj_string().c_str()) != OGRERR_NONE)
     throw std::runtime_error("cannot build the local frame's CRS");
-  srs.SetProjCS("uavplan local frame (orthographic at the origin)");
-  if (ds.SetSpatialRef(&srs) != CE_None)
-    throw std::runtime_error(std::string("cannot set the CRS: ") + CPLGetLastErrorMsg());
+  gdal.OSRSetProjCS(srs.get(), "uavplan local frame (orthographic at the origin)");
+  if (gdal.GDALSetSpatialRef(ds, srs.get()) != CE_None)
+    throw std::runtime_error(std::string("cannot set the CRS: ") + gdal.CPLGetLastErrorMsg());
   char value[64];
   std::snprintf(value, sizeof value, "%.12g", origin.latitude_deg);
-  ds.SetMetadataItem("UAVPLAN_ORIGIN_LATITUDE_DEG", value);
+  gdal.GDALSetMetadataItem(ds, "UAVPLAN_ORIGIN_LATITUDE_DEG", value, nullptr);
   std::snprintf(value, sizeof value, "%.12g", origin.longitude_deg);
-  ds.SetMetadataItem("UAVPLAN_ORIGIN_LONGITUDE_DEG", value);
+  gdal.GDALSetMetadataItem(ds, "UAVPLAN_ORIGIN_LONGITUDE_DEG", value, nullptr);
   std::snprintf(value, sizeof value, "%.12g", origin.altitude_m);
-  ds.SetMetadataItem("UAVPLAN_ORIGIN_ALTITUDE_M", value);
-  ds.SetMetadataItem("UAVPLAN_VERTICAL_REFERENCE",
-                     "metres above the map datum (local z); AMSL = value + UAVPLAN_ORIGIN_ALTITUDE_M");
-  ds.SetMetadataItem("AREA_OR_POINT", "Area");
+  gdal.GDALSetMetadataItem(ds, "UAVPLAN_ORIGIN_ALTITUDE_M", value, nullptr);
+  gdal.GDALSetMetadataItem(ds, "UAVPLAN_VERTICAL_REFERENCE",
+                           "metres above the map datum (local z); AMSL = value + UAVPLAN_ORIGIN_ALTITUDE_M", nullptr);
+  gdal.GDALSetMetadataItem(ds, "AREA_OR_POINT", "Area", nullptr);
 }
 
 }  // namespace
@@ -126,31 +141,33 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
 void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options) {
   const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
-  GDALAllRegister();
-  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
+  const GdalApi& gdal = io_detail::gdal_api(path.string(), "--out");
+  gdal.GDALAllRegister();
+  const GDALDriverH driver = gdal.GDALGetDriverByName("GTiff");
   if (driver == nullptr) throw std::runtime_error(path.string() + ": GDAL has no GTiff driver");
 
   std::filesystem::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
   // GDAL would print its own "ERROR n:" line besides ours; keep its messages for ours only.
-  CPLPushErrorHandler(CPLQuietErrorHandler);
+  gdal.CPLPushErrorHandler(gdal.CPLQuietErrorHandler);
   struct PopHandler {
-    ~PopHandler() { CPLPopErrorHandler(); }
-  } pop_handler;
+    const GdalApi& gdal;
+    ~PopHandler() { gdal.CPLPopErrorHandler(); }
+  } pop_handler{gdal};
   try {
     const char* create_options[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", nullptr};
-    CPLErrorReset();
+    gdal.CPLErrorReset();
     {
-      std::unique_ptr<GDALDataset, DatasetCloser> ds(driver->Create(
-          tmp.c_str(), static_cast<int>(layout.columns), static_cast<int>(layout.rows),
-          map_band_count, GDT_Float32, const_cast<char**>(create_options)));
-      if (!ds) throw std::runtime_error(std::string("cannot create: ") + CPLGetLastErrorMsg());
-      georeference(*ds, layout, origin);
-      fill(*ds, map, layout);
-      ds->FlushCache();
+      const Dataset ds(gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns),
+                                             static_cast<int>(layout.rows), map_band_count, GDT_Float32,
+                                             const_cast<char**>(create_options)));
+      if (!ds.get()) throw std::runtime_error(std::string("cannot create: ") + gdal.CPLGetLastErrorMsg());
+      georeference(gdal, ds.get(), layout, origin);
+      fill(gdal, ds.get(), map, layout);
+      gdal.GDALFlushCache(ds.get());
     }
-    if (CPLGetLastErrorType() == CE_Failure || CPLGetLastErrorType() == CE_Fatal)
-      throw std::runtime_error(CPLGetLastErrorMsg());
+    if (gdal.CPLGetLastErrorType() == CE_Failure || gdal.CPLGetLastErrorType() == CE_Fatal)
+      throw std::runtime_error(gdal.CPLGetLastErrorMsg());
     std::filesystem::rename(tmp, path);
   } catch (const InputError&) {
     std::error_code ignored;

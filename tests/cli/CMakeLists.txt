@@ -14,4 +14,10 @@ if(TARGET uavplan_cli)
   uavplan_add_cli_test(uavplan_cli_plot_tests plot_cli_test.cpp)             # plot
   uavplan_add_cli_test(uavplan_cli_real_ground_tests real_gabon_cli_test.cpp)  # run on real ground
   uavplan_add_cli_test(uavplan_cli_interrupt_tests interrupt_cli_test.cpp)  # signals, exit codes 3/130/143
+  uavplan_add_cli_test(uavplan_cli_lazy_gdal_tests lazy_gdal_cli_test.cpp)  # GDAL loaded on first use only
+  # The program itself does not link libgdal; the export CLI tests (which link GDAL to read
+  # the GeoTIFF back) are the control that the check finds a linked libgdal.
+  add_test(NAME uavplan_cli_does_not_link_gdal
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:uavplan_cli>
+                   -DCONTROL=$<TARGET_FILE:uavplan_cli_export_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_gdal_at_start_up.cmake)
 endif()

@@ -1,0 +1,25 @@
+# cmake -DPROGRAM=... -DCONTROL=... -P no_gdal_at_start_up.cmake
+# The uavplan program must not depend on libgdal, directly or through another library: GDAL
+# and its hundred-odd dependencies would then be mapped at every start-up
+# (src/io/gdal_library.hpp). CONTROL is a test program that links GDAL itself: the same
+# check must find libgdal there, so that the check cannot pass by listing nothing.
+function(dependencies_of program out)
+  execute_process(COMMAND ldd ${program} OUTPUT_VARIABLE listed ERROR_VARIABLE errors RESULT_VARIABLE result)
+  if(NOT result EQUAL 0 OR NOT listed MATCHES "libc\\.so")
+    message(FATAL_ERROR "ldd ${program} failed (${result}): ${errors}")
+  endif()
+  set(${out} "${listed}" PARENT_SCOPE)
+endfunction()
+
+dependencies_of(${CONTROL} control)
+if(NOT control MATCHES "libgdal\\.so")
+  message(FATAL_ERROR "the control ${CONTROL} links GDAL, yet ldd lists no libgdal:\n${control}")
+endif()
+dependencies_of(${PROGRAM} program)
+if(program MATCHES "[^\n]*libgdal\\.so[^\n]*")
+  message(FATAL_ERROR "${PROGRAM} depends on GDAL at start-up (${CMAKE_MATCH_0}); GDAL must be opened "
+                      "on first use through src/io/gdal_library.hpp, never linked")
+endif()
+string(REGEX MATCHALL "\n" lines "${program}")
+list(LENGTH lines count)
+message(STATUS "${PROGRAM}: ${count} shared libraries at start-up, none of them GDAL")
