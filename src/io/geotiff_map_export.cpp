@@ -71,7 +71,9 @@ float band_value(const EquivalentDigitalMap& map, int band, double x, double y) 
   return 0.0f;
 }
 
-void fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout) {
+/// False when a stop was requested before the raster was complete.
+bool fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map, const GeoTiffMapLayout& layout,
+          const StopToken& stop) {
   std::vector<float> row_values(layout.columns);
   for (int band = 1; band <= map_band_count; ++band) {
     const GDALRasterBandH raster = gdal.GDALGetRasterBand(ds, band);
@@ -79,6 +81,7 @@ void fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map,
     if (band <= static_cast<int>(MapBand::ThreatHeight) || band == static_cast<int>(MapBand::ClearanceFloor))
       gdal.GDALSetRasterUnitType(raster, "m");
     for (std::size_t row = 0; row < layout.rows; ++row) {
+      if (stop.stop_requested()) return false;
       const double y = layout.centre_y_m(row);
       for (std::size_t col = 0; col < layout.columns; ++col)
         row_values[col] = band_value(map, band, layout.centre_x_m(col), y);
@@ -88,6 +91,7 @@ void fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map,
         throw std::runtime_error(std::string("writing band failed: ") + gdal.CPLGetLastErrorMsg());
     }
   }
+  return true;
 }
 
 void georeference(const GdalApi& gdal, GDALDatasetH ds, const GeoTiffMapLayout& layout, const GeoOrigin& origin) {
@@ -138,7 +142,7 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
   return layout;
 }
 
-void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
+bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options) {
   const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
   const GdalApi& gdal = io_detail::gdal_api(path.string(), "--out");
@@ -157,18 +161,25 @@ void write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
   try {
     const char* create_options[] = {"COMPRESS=DEFLATE", "PREDICTOR=3", nullptr};
     gdal.CPLErrorReset();
+    bool complete = false;
     {
       const Dataset ds(gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns),
                                              static_cast<int>(layout.rows), map_band_count, GDT_Float32,
                                              const_cast<char**>(create_options)));
       if (!ds.get()) throw std::runtime_error(std::string("cannot create: ") + gdal.CPLGetLastErrorMsg());
       georeference(gdal, ds.get(), layout, origin);
-      fill(gdal, ds.get(), map, layout);
-      gdal.GDALFlushCache(ds.get());
+      complete = fill(gdal, ds.get(), map, layout, options.stop);
+      if (complete) gdal.GDALFlushCache(ds.get());
+    }
+    if (!complete) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      return false;
     }
     if (gdal.CPLGetLastErrorType() == CE_Failure || gdal.CPLGetLastErrorType() == CE_Fatal)
       throw std::runtime_error(gdal.CPLGetLastErrorMsg());
     std::filesystem::rename(tmp, path);
+    return true;
   } catch (const InputError&) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
