@@ -20,27 +20,12 @@ namespace uavplan {
 namespace {
 
 using io_detail::GdalApi;
+using io_detail::GdalDataset;
 
 // The local -> pixel mapping is computed exactly every this many metres and interpolated
 // in between: it is smooth (its second derivative is of order 1 / Earth radius), so the
 // interpolation is off by about (500 m)^2 / (8 x 6371 km) = 5 mm, far below a pixel.
 constexpr double exact_pixel_step_m = 500.0;
-
-/// An open dataset, closed when it goes out of scope.
-class Dataset {
- public:
-  Dataset(const GdalApi& gdal, GDALDatasetH handle) : gdal_(gdal), handle_(handle) {}
-  ~Dataset() {
-    if (handle_ != nullptr) gdal_.GDALClose(handle_);
-  }
-  Dataset(const Dataset&) = delete;
-  Dataset& operator=(const Dataset&) = delete;
-  GDALDatasetH get() const noexcept { return handle_; }
-
- private:
-  const GdalApi& gdal_;
-  GDALDatasetH handle_;
-};
 
 /// A spatial reference we own (created or cloned), released when it goes out of scope.
 class SpatialReference {
@@ -431,7 +416,7 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
   const QuietGdal quiet(gdal);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
-  const Dataset ds(gdal, gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
+  const GdalDataset ds(gdal, gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
                                          nullptr, nullptr));
   if (!ds.get()) refuse("GDAL cannot open it as a raster" + last_gdal_error(gdal));
   if (gdal.GDALGetRasterCount(ds.get()) < 1) refuse("has no raster band");

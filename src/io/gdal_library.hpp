@@ -87,4 +87,20 @@ std::string gdal_library_name();
 /// the failure is remembered, each later call throws the same reason.
 const GdalApi& gdal_api(const std::string& file, const std::string& field);
 
+/// An open dataset, closed (and so, when written, flushed) when it goes out of scope.
+class GdalDataset {
+ public:
+  GdalDataset(const GdalApi& gdal, GDALDatasetH handle) : gdal_(gdal), handle_(handle) {}
+  ~GdalDataset() {
+    if (handle_ != nullptr) gdal_.GDALClose(handle_);
+  }
+  GdalDataset(const GdalDataset&) = delete;
+  GdalDataset& operator=(const GdalDataset&) = delete;
+  GDALDatasetH get() const noexcept { return handle_; }
+
+ private:
+  const GdalApi& gdal_;
+  GDALDatasetH handle_;
+};
+
 }  // namespace uavplan::io_detail

@@ -20,28 +20,13 @@ namespace uavplan {
 namespace {
 
 using io_detail::GdalApi;
+using io_detail::GdalDataset;
 
 // Same node count rule as HeightGrid: one past the far edge when the extent is not a
 // whole number of pixels, so the raster covers the whole map.
 double pixel_count(double extent_m, double pixel_m) {
   return std::ceil(extent_m / pixel_m - 1e-9) + 1.0;
 }
-
-/// A dataset being written, closed (and so flushed) when it goes out of scope.
-class Dataset {
- public:
-  Dataset(const GdalApi& gdal, GDALDatasetH handle) : gdal_(gdal), handle_(handle) {}
-  ~Dataset() {
-    if (handle_ != nullptr) gdal_.GDALClose(handle_);
-  }
-  Dataset(const Dataset&) = delete;
-  Dataset& operator=(const Dataset&) = delete;
-  GDALDatasetH get() const noexcept { return handle_; }
-
- private:
-  const GdalApi& gdal_;
-  GDALDatasetH handle_;
-};
 
 const char* band_name(int band) {
   switch (static_cast<MapBand>(band)) {
@@ -163,7 +148,7 @@ bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
     gdal.CPLErrorReset();
     bool complete = false;
     {
-      const Dataset ds(gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns),
+      const GdalDataset ds(gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns),
                                              static_cast<int>(layout.rows), map_band_count, GDT_Float32,
                                              const_cast<char**>(create_options)));
       if (!ds.get()) throw std::runtime_error(std::string("cannot create: ") + gdal.CPLGetLastErrorMsg());
