@@ -830,6 +830,10 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
   const double allowance = validator.band_allowance_m();
   const std::string less_allowance =
       allowance > 0.0 ? " less the tracking tolerance of " + format_number(allowance) + " m" : "";
+  if (std::min({p.x() - b.x_min_m, b.x_max_m - p.x(), p.y() - b.y_min_m, b.y_max_m - p.y()}) < allowance) {
+    return "position " + locate(p) + " is within the tracking tolerance of " + format_number(allowance) +
+           " m of the map's edge (a plan keeps that far inside the map bounds)";
+  }
   const double ground = map.ground_height_m(p.x(), p.y());
   if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m - allowance) {
     return "altitude " + format_number(p.z()) + " m is above the ceiling of " +

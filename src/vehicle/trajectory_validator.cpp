@@ -116,6 +116,12 @@ TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimit
   }
   allowance_m_ = model_ == PathModel::Flyable ? limits.tracking_tolerance_m : 0.0;
   clearance_m_ = limits.min_clearance_m + allowance_m_;
+  // A plan keeps the tracking tolerance from the map's edge as from everything else: the
+  // vehicle flies within it of the plan, and a plan along the edge had its flown track
+  // leave the map by centimetres (three flights of the mountain campaign with SHADE).
+  const MapBounds& b = map.bounds();
+  flyable_bounds_ = {b.x_min_m + allowance_m_, b.x_max_m - allowance_m_, b.y_min_m + allowance_m_,
+                     b.y_max_m - allowance_m_};
   radii_ = model_ == PathModel::Flyable ? limits.turn_radii() : TurnRadii{};
 }
 
@@ -147,7 +153,7 @@ bool TrajectoryValidator::climb_ok(const Vec3& a, const Vec3& b) const {
 }
 
 bool TrajectoryValidator::point_ok(const Vec3& p) const {
-  if (!p.allFinite() || !map_.bounds().contains(p.x(), p.y())) return false;
+  if (!p.allFinite() || !flyable_bounds_.contains(p.x(), p.y())) return false;
   // Written so that a NaN height (a broken map source) counts as a violation, not as clear.
   if (!(p.z() - map_.clearance_floor_m(p.x(), p.y()) >= clearance_m_ - length_tolerance_m)) return false;
   if (map_.no_fly_zone_at(p, allowance_m_) != nullptr) return false;
@@ -170,7 +176,7 @@ bool TrajectoryValidator::segment_ok(const Vec3& a, const Vec3& b) const {
 
 bool TrajectoryValidator::piece_ok(const PathPiece& piece) const {
   if (!finite_piece(piece)) return false;
-  if (outside_distance_m(map_.bounds(), piece.horizontal_bounds()) > 0.0) return false;
+  if (outside_distance_m(flyable_bounds_, piece.horizontal_bounds()) > 0.0) return false;
   PieceQuery q;
   q.decide_at = length_tolerance_m - clearance_m_;
   if (map_.max_floor_excess(piece, q).value > q.decide_at) return false;
@@ -224,7 +230,7 @@ ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
         if (!q.allFinite()) {
           report.violations.push_back({ViolationKind::NonFinite, i, q, 0.0});
         } else if (q.cwiseAbs().maxCoeff() > max_coordinate_m) {
-          const MapBounds& b = map_.bounds();
+          const MapBounds& b = flyable_bounds_;
           const double dx = std::max({b.x_min_m - q.x(), 0.0, q.x() - b.x_max_m});
           const double dy = std::max({b.y_min_m - q.y(), 0.0, q.y() - b.y_max_m});
           report.violations.push_back({ViolationKind::OutOfBounds, i, q, std::hypot(dx, dy)});
@@ -324,7 +330,7 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
     const std::size_t leg = piece.leg;
 
     const MapBounds box = piece.horizontal_bounds();
-    const double outside = outside_distance_m(map_.bounds(), box);
+    const double outside = outside_distance_m(flyable_bounds_, box);
     bounds.observe(outside > 0.0, outside, piece.at(0.5), leg, out);
 
     const PieceExtremum floor = map_.max_floor_excess(piece, precise);

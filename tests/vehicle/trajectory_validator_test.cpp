@@ -275,15 +275,16 @@ TEST_F(ValidatorTest, LegTooShortForItsPitchTransitions) {
 }
 
 TEST_F(ValidatorTest, CircularZoneFromTheGround) {
-  const auto through = check({{6000, 5200, 300}, {10000, 5200, 300}});
+  // Ending 10 m inside the eastern edge (a plan keeps the 5 m tracking tolerance from it).
+  const auto through = check({{6000, 5200, 300}, {9990, 5200, 300}});
   expect_only(through, ViolationKind::NoFlyZone);
   // Inside the circle grown by the 25 m margin: 2 x 525 m along its diameter.
   EXPECT_NEAR(through.violations.front().amount, 1050.0, 1e-3);
   // Above the zone's ceiling (400 m) plus the tolerance the same ground track is allowed.
-  EXPECT_TRUE(check({{6000, 5200, 406}, {10000, 5200, 406}}).feasible());
+  EXPECT_TRUE(check({{6000, 5200, 406}, {9990, 5200, 406}}).feasible());
   // Beside it: 30 m off the circle passes, 20 m off (inside the margin) does not.
-  EXPECT_TRUE(check({{6000, 5730, 300}, {10000, 5730, 300}}).feasible());
-  expect_only(check({{6000, 5720, 300}, {10000, 5720, 300}}), ViolationKind::NoFlyZone);
+  EXPECT_TRUE(check({{6000, 5730, 300}, {9990, 5730, 300}}).feasible());
+  expect_only(check({{6000, 5720, 300}, {9990, 5720, 300}}), ViolationKind::NoFlyZone);
 }
 
 TEST_F(ValidatorTest, PolygonZoneWithAFloor) {
@@ -344,6 +345,26 @@ TEST_F(ValidatorTest, OutOfBoundsNonFiniteAndTooFewPoints) {
   EXPECT_EQ(check({{1000, 3000, 200}, {nan, 3000, 200}}).count(ViolationKind::NonFinite), 1u);
   EXPECT_EQ(check({{1000, 3000, 200}}).count(ViolationKind::TooFewPoints), 1u);
   EXPECT_EQ(check({}).count(ViolationKind::TooFewPoints), 1u);
+}
+
+TEST_F(ValidatorTest, APlanKeepsTheTrackingToleranceFromTheMapEdgeAFlownTrackNeedNot) {
+  // 3 m inside the northern edge (y = 6000): the vehicle, flying within the 5 m tracking
+  // tolerance of this plan, could leave the map by 2 m, so the plan is out of bounds by
+  // that much; a flown track there is inside.
+  const std::vector<Vec3> along_edge{{1000, 5997, 200}, {3000, 5997, 200}};
+  const auto plan = check(along_edge);
+  expect_only(plan, ViolationKind::OutOfBounds);
+  EXPECT_NEAR(plan.violations.front().amount, 5.0 - 3.0, 1e-9);
+  EXPECT_FALSE(validator_.point_ok(along_edge.front()));
+  EXPECT_TRUE(validator_.point_ok({1000, 5994, 200}));
+
+  const EquivalentDigitalMap bare =
+      map_.with_lateral_margin(TrajectoryValidator::required_lateral_margin_m(limits_, PathModel::Polyline));
+  const TrajectoryValidator flown(bare, limits_, ValidatorOptions{PathModel::Polyline});
+  EXPECT_TRUE(flown.validate(along_edge, std::nullopt).feasible());
+  EXPECT_EQ(flown.validate(std::vector<Vec3>{{1000, 6001, 200}, {3000, 6001, 200}}, std::nullopt)
+                .count(ViolationKind::OutOfBounds),
+            1u);
 }
 
 TEST_F(ValidatorTest, EveryViolationIsReported) {

@@ -107,6 +107,8 @@ class TrajectoryValidator {
   TurnRadii radii_;
   double clearance_m_;
   double allowance_m_;
+  /// The map's extent less the allowance on every side: where a plan may go.
+  MapBounds flyable_bounds_;
 };
 
 }  // namespace uavplan
