@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -162,8 +163,18 @@ void statistics(benchmark::internal::Benchmark* b) {
       ->ReportAggregatesOnly(true);
 }
 
-void latency(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(100)); }
-void few(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(10)); }
+/// The latency rows repeat one replan to give its distribution; bench/tools/smoke.sh
+/// lowers the count with UAVPLAN_BENCH_REPETITIONS (never raises it) to run each briefly.
+int repetitions(int normal) {
+  if (const char* e = std::getenv("UAVPLAN_BENCH_REPETITIONS")) {
+    const int n = std::atoi(e);
+    if (n >= 1 && n < normal) return n;
+  }
+  return normal;
+}
+
+void latency(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(repetitions(100))); }
+void few(benchmark::internal::Benchmark* b) { statistics(b->Repetitions(repetitions(10))); }
 
 BENCHMARK(BM_DeReplan)->Apply(latency);
 BENCHMARK(BM_DeReplanNoPolish)->Apply(latency);

@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
@@ -161,16 +162,28 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string scenario_path;
   std::size_t wanted = 200;
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...]\n");
+      return 0;
+    }
     if (a == "--events" && i + 1 < argc) {
-      wanted = std::size_t(std::strtoul(argv[++i], nullptr, 10));
+      char* end = nullptr;
+      wanted = std::size_t(std::strtoul(argv[++i], &end, 10));
+      if (*end != '\0' || wanted == 0 || wanted > 100000) {
+        std::fprintf(stderr, "uavplan_de_events: --events must be a whole number in [1, 100000]\n");
+        return 2;
+      }
     } else if (a == "--variants" && i + 1 < argc) {
       only = "," + std::string(argv[++i]) + ",";
+    } else if (a.starts_with("-")) {
+      std::fprintf(stderr, "uavplan_de_events: unknown option %s (see --help)\n", argv[i]);
+      return 2;
     } else {
       scenario_path = std::string(a);
     }
@@ -277,4 +290,13 @@ int main(int argc, char** argv) {
 
   print_table();
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const uavplan::InputError& e) {
+    std::fprintf(stderr, "uavplan_de_events: %s\n", e.what());
+    return 2;
+  }
 }

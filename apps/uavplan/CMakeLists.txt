@@ -1,5 +1,6 @@
 add_executable(uavplan_cli
   main.cpp
+  bench_command.cpp
   bench_voxel_command.cpp
   campaign_command.cpp
   check_command.cpp
@@ -13,13 +14,17 @@ add_executable(uavplan_cli
   run_directory.cpp
   scenario_argument.cpp
   validate_command.cpp)
-# `bench peers` needs the optional peers library; without it the command says so.
+# `bench peers` needs the optional peers library; without it the command says so. Its
+# command line is in the unity batch below either way; only the run differs, in a file
+# outside the batch, so switching the peers on compiles that one file and not the batch.
 if(UAVPLAN_WITH_PEERS)
-  target_sources(uavplan_cli PRIVATE peers_command.cpp)
+  set(uavplan_bench_peers_source peers_command.cpp)
   target_link_libraries(uavplan_cli PRIVATE uavplan::peers)
 else()
-  target_sources(uavplan_cli PRIVATE bench_peers_unavailable.cpp)
+  set(uavplan_bench_peers_source bench_peers_unavailable.cpp)
 endif()
+target_sources(uavplan_cli PRIVATE ${uavplan_bench_peers_source})
+set_source_files_properties(${uavplan_bench_peers_source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set_target_properties(uavplan_cli PROPERTIES OUTPUT_NAME uavplan)
 target_link_libraries(uavplan_cli PRIVATE uavplan::uavplan uavplan_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(uavplan_cli PRIVATE UAVPLAN_VERSION="${PROJECT_VERSION}")
@@ -27,3 +32,9 @@ target_compile_definitions(uavplan_cli PRIVATE UAVPLAN_VERSION="${PROJECT_VERSIO
 # global validators): 15 s per file at -O3, a minute under the sanitizers. One unity batch
 # compiles it once instead of thirteen times.
 set_target_properties(uavplan_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+# In the sanitizer build the CLI's own code (option parsing, files, reports) is compiled
+# at -O0: the work its tests exercise is in the library, which keeps -O1, and CLI11's
+# functions at -O1 under ASan made this batch the longest single compile of CI.
+if(UAVPLAN_SANITIZE)
+  target_compile_options(uavplan_cli PRIVATE -O0)
+endif()

@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "command.hpp"
+#include "bench_peers.hpp"
 #include "fixed_format.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
@@ -29,20 +29,15 @@
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
 #include "uavplan/peers/pop_up_problem.hpp"
+#include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario/random_endpoints.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
 
 namespace {
-
-struct PeersArgs {
-  std::string scenario;
-  std::vector<double> budgets{0.01, 0.1, 1.0};
-  std::optional<std::uint64_t> seed;
-  std::string json;
-};
 
 std::string budget_label(double seconds) {
   char buf[32];
@@ -162,7 +157,200 @@ nlohmann::json local_json(const LocalRow& r) {
           {"verdict", to_json(r.result.verdict)}};
 }
 
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = q * double(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+}
+
+/// Our two configurations in the pairs comparison: the default, and the global search's
+/// optional stages switched on (obstacle-aware heuristic, shortcuts, waypoint relaxation;
+/// docs/performance.md, "Faster, stronger global search").
+std::unique_ptr<GlobalPlanner> ours_planner(bool stronger) {
+  if (!stronger) return make_global_planner("improved-sparse-astar");
+  ImprovedSparseAStarOptions o;
+  o.search.obstacle_aware_heuristic = true;
+  o.shortcut = true;
+  o.relax_waypoints = true;
+  return std::make_unique<ImprovedSparseAStar>(o);
+}
+constexpr const char* ours_names[2] = {"improved-sparse-astar", "improved-sparse-astar+relax"};
+
+/// One random pair: ours (both configurations) and the best feasible peer at the budget.
+struct PairRow {
+  EndpointPair pair;
+  PlanResult ours[2];
+  double best_peer_j = std::numeric_limits<double>::infinity();
+  double best_peer_time_s = std::numeric_limits<double>::quiet_NaN();  ///< when it reported that path
+  std::string best_peer;
+  std::vector<PeerRun> peers;
+  bool compared(int v) const { return ours[v].feasible() && std::isfinite(best_peer_j); }
+  double ratio(int v) const {
+    return compared(v) ? ours[v].cost.total / best_peer_j : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+/// Over the pairs, for one of our configurations.
+struct PairSummary {
+  std::vector<double> ratios, times;
+  std::size_t only_ours = 0, only_peer = 0, neither = 0;
+  double worst() const {
+    return ratios.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(ratios.begin(), ratios.end());
+  }
+};
+
+PairSummary summarise(const std::vector<PairRow>& rows, int v) {
+  PairSummary m;
+  for (const PairRow& r : rows) {
+    m.times.push_back(r.ours[v].stats.wall_time_s);
+    if (r.compared(v)) {
+      m.ratios.push_back(r.ratio(v));
+    } else if (r.ours[v].feasible()) {
+      ++m.only_ours;
+    } else if (std::isfinite(r.best_peer_j)) {
+      ++m.only_peer;
+    } else {
+      ++m.neither;
+    }
+  }
+  return m;
+}
+
+nlohmann::json ours_json(const PlanResult& r) {
+  return {{"status", std::string(to_string(r.status))},
+          {"feasible", r.feasible()},
+          {"J", r.found() ? num(r.cost.total) : nlohmann::json()},
+          {"wall_time_s", r.stats.wall_time_s},
+          {"verdict", to_json(r.verdict)}};
+}
+
+/// `--pairs N`: N seeded random start/goal pairs over the scenario's map, each planned by
+/// ours (default, and with the optional search stages) and by every OMPL planner for the
+/// pair budget; the per-pair ratio of J, and the median and worst over the pairs both
+/// sides solved.
+int run_bench_peers_pairs(const PeersArgs& a) {
+  if (!(a.pair_budget_s > 0.0) || !std::isfinite(a.pair_budget_s) || a.pair_budget_s > 3600.0) {
+    throw InputError("", "--pair-budget", "must be a positive number of seconds, at most 3600");
+  }
+  if (a.pairs > 10000) throw InputError("", "--pairs", "at most 10000 pairs");
+  const Scenario scenario = load_scenario_argument(a.scenario);
+  const std::uint64_t seed = a.seed.value_or(scenario.seed);
+  set_ompl_seed(static_cast<std::uint32_t>(seed));
+  const auto shared_map = shared_planning_map(scenario);
+  const EquivalentDigitalMap& map = *shared_map;
+  const TrajectoryValidator validator(map, scenario.vehicle);
+  const CostModel cost(map, scenario.cost);
+  const std::vector<EndpointPair> pairs =
+      random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
+
+  std::printf("uavplan bench peers --pairs %zu: %s (seed %llu), OMPL budget %gs per planner and pair\n"
+              "J of each pair by ours (default; +relax = the optional search stages on) and by the best\n"
+              "OMPL path our validator accepts within the budget; ratio = ours / that peer\n\n",
+              a.pairs, scenario.name.c_str(), static_cast<unsigned long long>(seed), a.pair_budget_s);
+  std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %-22s %7s %7s\n", "pair", "chord m", "ours J", "s", "+relax J", "s",
+              "peer J", "s", "best peer", "ratio", "+relax");
+  std::vector<PairRow> rows;
+  rows.reserve(pairs.size());
+  std::unique_ptr<GlobalPlanner> planners[2] = {ours_planner(false), ours_planner(true)};
+  auto j_text = [](const PlanResult& r) { return r.feasible() ? fixed(r.cost.total, 0) : std::string("-"); };
+  auto ratio_text = [](double v) { return std::isfinite(v) ? fixed(v, 3) : std::string("-"); };
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    PairRow row;
+    row.pair = pairs[i];
+    const PlanningProblem pb{map, scenario.vehicle, validator, cost, row.pair.start, row.pair.goal,
+                             scenario.vehicle.resolved_max_range_m(row.pair.start, row.pair.goal),
+                             std::nullopt, std::nullopt};
+    for (int v = 0; v < 2; ++v) row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
+    for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
+                              OmplPlannerKind::RrtConnect}) {
+      row.peers.push_back(run_ompl(k, pb, {a.pair_budget_s}));
+      const BudgetPoint& b = row.peers.back().at.front();
+      if (b.has_feasible && b.best_feasible.cost.total < row.best_peer_j) {
+        row.best_peer_j = b.best_feasible.cost.total;
+        row.best_peer_time_s = b.feasible_time_s;
+        row.best_peer = row.peers.back().name;
+      }
+    }
+    std::printf("%4zu %8.0f %9s %7.3f %9s %7.3f %9s %7s %-22s %7s %7s\n", i, (row.pair.goal - row.pair.start).norm(),
+                j_text(row.ours[0]).c_str(), row.ours[0].stats.wall_time_s, j_text(row.ours[1]).c_str(),
+                row.ours[1].stats.wall_time_s,
+                std::isfinite(row.best_peer_j) ? fixed(row.best_peer_j, 0).c_str() : "-",
+                std::isfinite(row.best_peer_time_s) ? fixed(row.best_peer_time_s, 3).c_str() : "-",
+                row.best_peer.empty() ? "none feasible" : row.best_peer.c_str(), ratio_text(row.ratio(0)).c_str(),
+                ratio_text(row.ratio(1)).c_str());
+    std::fflush(stdout);
+    rows.push_back(std::move(row));
+  }
+
+  std::vector<double> peer_times;
+  for (const PairRow& r : rows) {
+    if (std::isfinite(r.best_peer_time_s)) peer_times.push_back(r.best_peer_time_s);
+  }
+  const double peer_time = quantile(peer_times, 0.5);
+  const PairSummary sums[2] = {summarise(rows, 0), summarise(rows, 1)};
+  nlohmann::json jsums = nlohmann::json::object();
+  std::printf("\n%zu pairs; the best peer's path was reported at %.4f s (median; budget %gs)\n", rows.size(),
+              peer_time, a.pair_budget_s);
+  for (int v = 0; v < 2; ++v) {
+    const PairSummary& m = sums[v];
+    const double t = quantile(m.times, 0.5);
+    std::printf("%-28s both feasible %zu, only ours %zu, only a peer %zu, neither %zu; J ratio median %s, "
+                "p90 %s, worst %s; median time %.4f s (%.4f of the peer's)\n",
+                ours_names[v], m.ratios.size(), m.only_ours, m.only_peer, m.neither,
+                fixed(quantile(m.ratios, 0.5), 3).c_str(), fixed(quantile(m.ratios, 0.9), 3).c_str(),
+                fixed(m.worst(), 3).c_str(), t, t / peer_time);
+    jsums[ours_names[v]] = {{"both_feasible", m.ratios.size()},
+                            {"only_ours_feasible", m.only_ours},
+                            {"only_peer_feasible", m.only_peer},
+                            {"neither_feasible", m.neither},
+                            {"ratio_median", num(quantile(m.ratios, 0.5))},
+                            {"ratio_p90", num(quantile(m.ratios, 0.9))},
+                            {"ratio_worst", num(m.worst())},
+                            {"median_wall_time_s", num(t)}};
+  }
+
+  if (!a.json.empty()) {
+    nlohmann::json jrows = nlohmann::json::array();
+    for (const PairRow& r : rows) {
+      nlohmann::json jp = nlohmann::json::array();
+      for (const PeerRun& p : r.peers) {
+        const BudgetPoint& b = p.at.front();
+        jp.push_back({{"name", p.name},
+                      {"first_solution_s", num(p.first_solution_s)},
+                      {"first_feasible_s", num(p.first_feasible_s)},
+                      {"best_feasible_J", b.has_feasible ? num(b.best_feasible.cost.total) : nlohmann::json()},
+                      {"best_feasible_reported_at_s", b.has_feasible ? num(b.feasible_time_s) : nlohmann::json()},
+                      {"latest_verdict", b.has_solution ? to_json(b.judged.verdict) : nlohmann::json()}});
+      }
+      jrows.push_back({{"start", {r.pair.start.x(), r.pair.start.y(), r.pair.start.z()}},
+                       {"goal", {r.pair.goal.x(), r.pair.goal.y(), r.pair.goal.z()}},
+                       {"ours", {{ours_names[0], ours_json(r.ours[0])}, {ours_names[1], ours_json(r.ours[1])}}},
+                       {"best_feasible_peer", r.best_peer.empty() ? nlohmann::json() : nlohmann::json(r.best_peer)},
+                       {"best_feasible_peer_J", num(r.best_peer_j)},
+                       {"best_feasible_peer_reported_at_s", num(r.best_peer_time_s)},
+                       {"ratio", {{ours_names[0], num(r.ratio(0))}, {ours_names[1], num(r.ratio(1))}}},
+                       {"peers", jp}});
+    }
+    const nlohmann::json doc = {
+        {"command", "bench peers --pairs"},
+        {"scenario", {{"name", scenario.name}, {"source", scenario.source}}},
+        {"seed", seed},
+        {"pair_budget_s", a.pair_budget_s},
+        {"summary", {{"pairs", rows.size()}, {"best_peer_median_reported_at_s", num(peer_time)}, {"ours", jsums}}},
+        {"pairs", jrows}};
+    write_file_atomically(a.json, doc.dump(2) + "\n");
+    std::printf("\nwrote %s\n", a.json.c_str());
+  }
+  return sums[0].only_peer == 0 ? 0 : 1;
+}
+
+}  // namespace
+
 int run_bench_peers(PeersArgs a) {
+  if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
   for (double b : a.budgets) {
     if (!(b > 0.0) || !std::isfinite(b)) throw InputError("", "--budgets", "every budget must be a positive number of seconds");
@@ -373,24 +561,6 @@ int run_bench_peers(PeersArgs a) {
     std::printf("\nwrote %s\n", a.json.c_str());
   }
   return ours.feasible() ? 0 : 1;
-}
-
-}  // namespace
-
-void add_bench_command(CLI::App& app, CommandContext& context) {
-  auto* bench = app.add_subcommand("bench", "benchmarks against peer libraries");
-  bench->require_subcommand(1);
-  auto args = std::make_shared<PeersArgs>();
-  auto* cmd = bench->add_subcommand(
-      "peers",
-      "improved sparse A* against OMPL RRT*, Informed RRT*, BIT*, RRTConnect, and DE against pagmo2 DE, "
-      "SaDE, de1220, CMA-ES, PSO on the same problem; every peer path judged by our validator");
-  cmd->add_option("SCENARIO", args->scenario, scenario_argument_help);
-  cmd->add_option("--budgets", args->budgets, "wall-clock budgets of the OMPL planners, seconds (default 0.01,0.1,1)")
-      ->delimiter(',');
-  cmd->add_option("--seed", args->seed, "seed of OMPL, pagmo and the flight (default: the scenario's)");
-  cmd->add_option("--json", args->json, "also write the results as JSON to this file");
-  cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args); });
 }
 
 }  // namespace uavplan::cli

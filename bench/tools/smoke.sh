@@ -2,9 +2,9 @@
 # Runs every benchmark binary of a build once, briefly, so that the benchmarks cannot rot:
 # a benchmark that crashes, throws or reports an error (SkipWithError: a plan not found, a
 # mission that failed) fails this script. No timing is asserted. The largest cases are
-# filtered to their smallest argument, the DE latency benchmarks keep their 100
-# repetitions but the 1000-generation one is left out (the 100 km real-terrain case runs as it is: about
-# 15 s and 1.4 GB). Usage: bench/tools/smoke.sh [BUILD_DIR] (default build/release).
+# filtered to their smallest argument, the DE latency benchmarks run 3 repetitions instead
+# of 100 (UAVPLAN_BENCH_REPETITIONS) and the 1000-generation one is left out (the 100 km
+# real-terrain case runs as it is: about 12 s and 1.4 GB). Usage: bench/tools/smoke.sh [BUILD_DIR] (default build/release).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bench=${1:-build/release}/bench
@@ -13,6 +13,7 @@ declare -A filter=(
   [uavplan_bench_voxel]='Simple|GridAStarPaperMountain/500/100'
   [uavplan_bench_de]='-1000Generations'
 )
+export UAVPLAN_BENCH_REPETITIONS=3
 status=0
 for exe in "$bench"/uavplan_bench_*; do
   name=$(basename "$exe")

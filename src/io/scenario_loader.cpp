@@ -76,8 +76,10 @@ std::string format_number(double v) {
 /// path and the reason.
 class Reader {
  public:
-  Reader(std::string file, std::filesystem::path base_dir)
-      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+  Reader(std::string file, std::filesystem::path base_dir, const ScenarioLimits& limits)
+      : file_(std::move(file)), base_dir_(std::move(base_dir)), limits_(limits) {}
+
+  const ScenarioLimits& limits() const noexcept { return limits_; }
 
   /// Geographic fields are converted through the frame at this origin (geo_origin).
   void set_origin(const GeoOrigin& origin) { frame_.emplace(origin); }
@@ -330,6 +332,7 @@ class Reader {
 
   std::string file_;
   std::filesystem::path base_dir_;
+  ScenarioLimits limits_;
   std::optional<LocalGeodeticFrame> frame_;
 };
 
@@ -581,10 +584,11 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
                                            format_number(spec.bounds.depth_m()) + " m)");
   }
   const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
-  if (!(nodes <= EquivalentDigitalMap::max_grid_nodes)) {
+  const double node_limit = std::min(r.limits().max_grid_nodes, EquivalentDigitalMap::max_grid_nodes);
+  if (!(nodes <= node_limit)) {
     r.fail(join(path, "resolution_m"),
            "the map grid would have " + format_number(nodes) + " nodes, more than the limit of " +
-               format_number(EquivalentDigitalMap::max_grid_nodes) +
+               format_number(node_limit) +
                "; use a coarser resolution or a smaller area");
   }
   spec.horizontal_unit_m = r.positive_or(n, path, "horizontal_unit_m", spec.horizontal_unit_m);
@@ -907,8 +911,8 @@ void check_consistency(const Reader& r, Scenario& s) {
 }
 
 Scenario read_scenario(const YAML::Node& root, const std::string& source,
-                       const std::filesystem::path& base_dir) {
-  Reader r(source, base_dir);
+                       const std::filesystem::path& base_dir, const ScenarioLimits& limits) {
+  Reader r(source, base_dir, limits);
   if (!root.IsDefined() || root.IsNull()) r.fail("", "the scenario is empty");
   r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "file_base_dir",
                           "map", "vehicle", "cost", "start", "goal", "events"});
@@ -971,7 +975,7 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
 }  // namespace
 
 Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name,
-                            const std::filesystem::path& base_dir) {
+                            const std::filesystem::path& base_dir, const ScenarioLimits& limits) {
   if (const std::size_t bad = io_detail::first_invalid_utf8(yaml_text); bad != std::string_view::npos) {
     throw InputError(source_name, "", "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }
@@ -987,7 +991,7 @@ Scenario load_scenario_text(std::string_view yaml_text, const std::string& sourc
     throw InputError(source_name, "", "YAML syntax error" + where + ": " + e.msg);
   }
   try {
-    return read_scenario(root, source_name, base_dir);
+    return read_scenario(root, source_name, base_dir, limits);
   } catch (const YAML::Exception& e) {
     // Defensive: the reader checks node types first, so this means a yaml-cpp surprise.
     throw InputError(source_name, "", std::string("malformed YAML structure: ") + e.what());

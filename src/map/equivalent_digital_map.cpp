@@ -1,6 +1,7 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -324,12 +325,27 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   // The height field: rings out to the current best (a report, not a check).
   constexpr int rings = 40;
   constexpr int spokes = 72;
+  // No node of the disc's box above the level (with room for the rounding of the
+  // bilinear blend): no ring can hit, the answer is the same without walking them. Most
+  // samples of a piece that passes one obstacle end here.
+  const double top = fused_.max_node_in(grow({q.x(), q.x(), q.y(), q.y()}, best));
+  if (top < level_m - 1e-9 * (1.0 + std::abs(level_m))) return best;
+  struct Spoke {
+    double c, s;
+  };
+  static const std::array<Spoke, spokes> directions = [] {
+    std::array<Spoke, spokes> d{};
+    for (int a = 0; a < spokes; ++a) {
+      const double ang = 2.0 * std::numbers::pi * a / spokes;
+      d[a] = {std::cos(ang), std::sin(ang)};
+    }
+    return d;
+  }();
   for (int k = 0; k <= rings; ++k) {
     const double r = best * double(k) / rings;
     bool hit = false;
     for (int a = 0; a < (k == 0 ? 1 : spokes) && !hit; ++a) {
-      const double ang = 2.0 * std::numbers::pi * a / spokes;
-      hit = fused_.bilinear(q.x() + r * std::cos(ang), q.y() + r * std::sin(ang)) > level_m;
+      hit = fused_.bilinear(q.x() + r * directions[a].c, q.y() + r * directions[a].s) > level_m;
     }
     if (hit) return r;
   }

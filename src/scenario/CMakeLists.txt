@@ -1,0 +1,2 @@
+target_sources(uavplan PRIVATE
+  random_endpoints.cpp)

@@ -382,6 +382,29 @@ TEST(ScenarioLoader, RejectsTooManyItems) {
   expect_error(tiny_with(peaks + "]\n"), "map.peaks", "more than the limit");
 }
 
+TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
+  // The tiny map is 1 km square at 10 m cells; the loader counts (1000 / 10 + 2)^2 =
+  // 10,404 nodes (HeightGrid::node_count, which allows a node past each far edge).
+  const std::string text = tiny_with("");
+  EXPECT_NO_THROW(load_scenario_text(text, "inline.yaml", std::filesystem::current_path(),
+                                     ScenarioLimits{.max_grid_nodes = 10404}));
+  try {
+    load_scenario_text(text, "inline.yaml", std::filesystem::current_path(),
+                       ScenarioLimits{.max_grid_nodes = 10403});
+    FAIL() << "a 10,404-node map was accepted under a limit of 10,403";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "map.resolution_m");
+    EXPECT_NE(e.reason().find("10404 nodes, more than the limit of 10403"), std::string::npos) << e.what();
+  }
+  // 100 km square at 10 m: 10^8 nodes, past the library's own bound whatever the caller asks.
+  const std::string huge = "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
+                           "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
+                           "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
+  EXPECT_THROW(load_scenario_text(huge, "inline.yaml", std::filesystem::current_path(),
+                                  ScenarioLimits{.max_grid_nodes = 1e12}),
+               InputError);
+}
+
 TEST(ScenarioLoader, RejectsEmptyAndNonMappingDocuments) {
   expect_error("", "", "empty");
   expect_error("# only a comment\n", "", "empty");

@@ -3,9 +3,19 @@
 #include <string>
 #include <string_view>
 
+#include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan {
+
+/// What the loader lets a scenario ask for. The default is the library's own bound; a
+/// caller with less memory or time (a fuzzer, a service loading untrusted files) can
+/// lower it, and a larger map is then refused with the same InputError as one past the
+/// library's bound.
+struct ScenarioLimits {
+  /// Nodes of the map grid (bounds / resolution_m), checked before anything is built.
+  double max_grid_nodes = EquivalentDigitalMap::max_grid_nodes;
+};
 
 /// Reads a YAML scenario file (docs/scenario-format.md). Every problem, from a YAML
 /// syntax error to a start inside terrain, throws InputError naming the file, the field
@@ -14,7 +24,8 @@ Scenario load_scenario_file(const std::filesystem::path& path);
 /// Same, from text; source_name is used in messages and relative file names (an elevation
 /// raster, airspace files) start at base_dir.
 Scenario load_scenario_text(std::string_view yaml_text, const std::string& source_name,
-                            const std::filesystem::path& base_dir = std::filesystem::current_path());
+                            const std::filesystem::path& base_dir = std::filesystem::current_path(),
+                            const ScenarioLimits& limits = {});
 
 /// The scenario's text as a copy elsewhere (a run directory's scenario.yaml) must say it:
 /// when the scenario names files by relative paths, a file_base_dir line pointing at the

@@ -35,6 +35,10 @@ class HeightGrid {
   void node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1, std::size_t& j0,
                   std::size_t& j1) const noexcept;
 
+  /// Largest node value of node_range(box): no bilinear query inside the box (or clamped
+  /// into it) exceeds it.
+  double max_node_in(const MapBounds& box) const noexcept;
+
   /// Largest value over u in [0, 1] of  field_sign * h(x(u), y(u)) + altitude_sign * z(u)
   /// along a piece (SPEC §4.1 "exact, not sampled"). On a line the walk visits every
   /// cell the line crosses, where the bilinear height along the line is a quadratic in u

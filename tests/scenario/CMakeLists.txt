@@ -1,0 +1,2 @@
+uavplan_add_test(uavplan_scenario_tests
+  random_endpoints_test.cpp)
