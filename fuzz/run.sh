@@ -6,7 +6,7 @@
 # or running out of memory) and prints the file that reproduces it:
 #   build/fuzz/fuzz/fuzz_<target> build/fuzz/findings/<target>-crash-...
 # FUZZ_TARGETS="wpl qgc_plan" runs only those; FUZZ_TIMEOUT (default 10) is the seconds one
-# input may take. docs/robustness.md, "Fuzzing".
+# input may take; FUZZ_JOBS (default: the number of cores) how many targets run at once. docs/robustness.md, "Fuzzing".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -83,12 +83,13 @@ cat fuzz/dict/json.dict fuzz/dict/kml.dict >"$logs/airspace.dict"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-failed=()
-printf '%-16s %12s %8s %s\n' target executions seconds result
-for t in "${targets[@]}"; do
+# run_target TARGET: one bounded libFuzzer run; its line of the table goes to $logs/TARGET.row
+# and "FINDING" marks a failure there.
+run_target() {
+  local t=$1 dict max_len start result execs
   dict=$(dict_of "$t")
-  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-10}" -print_final_stats=1
-        -artifact_prefix="$findings/$t-")
+  local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout="${FUZZ_TIMEOUT:-10}" -print_final_stats=1
+              -artifact_prefix="$findings/$t-")
   if [ -n "$dict" ]; then args+=(-dict="$dict"); fi
   max_len=$(max_len_of "$t")
   if [ -n "$max_len" ]; then args+=(-max_len="$max_len"); fi
@@ -97,10 +98,29 @@ for t in "${targets[@]}"; do
     result=ok
   else
     result=FINDING
-    failed+=("$t")
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$logs/$t.log" | tail -n 1)
-  printf '%-16s %12s %8s %s\n' "$t" "${execs:-?}" "$((SECONDS - start))" "$result"
+  printf '%-16s %12s %8s %s\n' "$t" "${execs:-?}" "$((SECONDS - start))" "$result" >"$logs/$t.row"
+}
+
+# FUZZ_JOBS targets at a time (default: one per core); each target is one process.
+jobs=${FUZZ_JOBS:-$(nproc)}
+running=0
+for t in "${targets[@]}"; do
+  rm -f "$logs/$t.row"
+  run_target "$t" &
+  running=$((running + 1))
+  if ((running >= jobs)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+failed=()
+printf '%-16s %12s %8s %s\n' target executions seconds result
+for t in "${targets[@]}"; do
+  if [ -f "$logs/$t.row" ]; then cat "$logs/$t.row"; else printf '%-16s %12s %8s %s\n' "$t" "?" "?" "FINDING"; fi
+  if ! grep -q ' ok$' "$logs/$t.row" 2>/dev/null; then failed+=("$t"); fi
 done
 
 if ((${#failed[@]} > 0)); then

@@ -22,6 +22,23 @@ target_link_libraries(uavplan
 uavplan_precompile(uavplan)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.
-foreach(component core path map vehicle cost search planners local sim scenario io plot)
+set(uavplan_components core path map vehicle cost search planners local sim scenario io plot)
+# The fuzz targets read files: they need the readers and what a scenario's checks use (the
+# map, the validator), not the planners, the simulation or the figures. The library is a
+# static archive, so leaving those out of the fuzz build costs nothing at link time (no
+# reader's object refers to them) and saves compiling half the library a third time in CI.
+if(UAVPLAN_FUZZ)
+  list(REMOVE_ITEM uavplan_components search planners local sim plot)
+endif()
+foreach(component ${uavplan_components})
   add_subdirectory(${component})
 endforeach()
+
+# The files that build or read JSON compile as one unit: each instantiated nlohmann-json's
+# templates on its own (10-20 s per file at -O3, longer under the sanitizers, most of it
+# that same code), once per file. Every other file compiles on its own as usual.
+set_source_files_properties(io/airspace_file.cpp io/geojson_export.cpp io/qgc_plan_export.cpp
+                            io/qgc_plan_reader.cpp io/report_json.cpp io/simulation_json.cpp
+                            plot/run_directory_plot.cpp
+                            PROPERTIES UNITY_GROUP json)
+set_target_properties(uavplan PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

@@ -383,9 +383,13 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       for (const SparseState& s : found.path) points.push_back(s.p);
       break;
     case SearchStatus::Exhausted:
-      result.reason = "no path: every route within l_max = " + format_m(problem.max_range_m) +
-                      " breaks a constraint (search space exhausted after " +
-                      std::to_string(found.stats.expanded) + " expansions)";
+      // The lattice (steps of l_min, the heading fan, one node per cell and heading) is
+      // not every path: a narrow passage can lie between its nodes, so this is not a proof
+      // that no feasible path exists (docs/performance.md, "Random start/goal pairs").
+      result.reason = "no path on the search lattice: every lattice route within l_max = " +
+                      format_m(problem.max_range_m) + " breaks a constraint (search space exhausted after " +
+                      std::to_string(found.stats.expanded) +
+                      " expansions); a finer lattice or another planner may still find one";
       break;
     case SearchStatus::NodeBudget:
       result.reason = "node budget of " + std::to_string(options.node_budget) +

@@ -15,6 +15,7 @@ target_include_directories(uavplan_random_worlds_tests PRIVATE ${PROJECT_SOURCE_
 if(UAVPLAN_SANITIZE)
   target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=12)
 else()
-  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=160)
+  target_compile_definitions(uavplan_random_worlds_tests PRIVATE UAVPLAN_RANDOM_WORLDS=160
+                             UAVPLAN_RANDOM_WORLD_SHARDS=4)
 endif()
 uavplan_optimise_test_sources(random_worlds_test.cpp)

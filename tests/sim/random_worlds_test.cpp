@@ -28,6 +28,11 @@
 #ifndef UAVPLAN_RANDOM_WORLDS
 #define UAVPLAN_RANDOM_WORLDS 160
 #endif
+// The planner property runs as this many tests, each on every k-th world, so that ctest
+// runs them side by side (the whole property was the longest test of the suite).
+#ifndef UAVPLAN_RANDOM_WORLD_SHARDS
+#define UAVPLAN_RANDOM_WORLD_SHARDS 1
+#endif
 
 namespace uavplan {
 namespace {
@@ -316,12 +321,15 @@ struct PlannerTally {
   SafetyMeasure worst;
 };
 
-TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAndFeasibleMeansSafe) {
+class RandomWorldShard : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAndFeasibleMeansSafe) {
   std::map<std::string, PlannerTally> tally;
+  const int shard = GetParam();
   // UAVPLAN_RANDOM_WORLDS_ONLY=index in the environment replays one world (a failure's).
   const char* only = std::getenv("UAVPLAN_RANDOM_WORLDS_ONLY");
   for (int i = 0; i < world_count; ++i) {
-    if (only != nullptr && i != std::atoi(only)) continue;
+    if (only != nullptr ? i != std::atoi(only) : i % UAVPLAN_RANDOM_WORLD_SHARDS != shard) continue;
     const RandomWorld w = only != nullptr ? make_world(i) : world(i);
     const Scenario& s = w.scenario;
     const EquivalentDigitalMap map = planning_map(s);
@@ -402,10 +410,12 @@ TEST(RandomWorlds, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAnd
     RecordProperty(name + "_failed", t.failed);
     // Easy worlds are easy: every planner must find feasible paths in some of them.
     if (only == nullptr) {
-      EXPECT_GT(t.feasible, 0) << name;
+      EXPECT_GT(t.feasible, 0) << name << " (shard " << shard << " of " << UAVPLAN_RANDOM_WORLD_SHARDS << ")";
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(RandomWorlds, RandomWorldShard, ::testing::Range(0, UAVPLAN_RANDOM_WORLD_SHARDS));
 
 bool documented(MissionStatus s) {
   switch (s) {
