@@ -34,11 +34,14 @@ foreach(component ${uavplan_components})
   add_subdirectory(${component})
 endforeach()
 
-# The files that build or read JSON compile as one unit: each instantiated nlohmann-json's
-# templates on its own (10-20 s per file at -O3, longer under the sanitizers, most of it
-# that same code), once per file. Every other file compiles on its own as usual.
-set_source_files_properties(io/airspace_file.cpp io/geojson_export.cpp io/qgc_plan_export.cpp
-                            io/qgc_plan_reader.cpp io/report_json.cpp io/simulation_json.cpp
-                            plot/run_directory_plot.cpp
-                            PROPERTIES UNITY_GROUP json)
+# The files that read or write JSON compile as two units, readers and writers: each
+# instantiated nlohmann-json's templates on its own (10-20 s per file at -O3, longer under
+# the sanitizers, most of it that same code). Two, not one: a unit is one object in the
+# archive, and the readers' object must not pull the writers' references to the planners
+# and the simulation into a program that links only the readers (the fuzz targets, built
+# without those components). Every other file compiles on its own as usual.
+set_source_files_properties(io/airspace_file.cpp io/qgc_plan_reader.cpp PROPERTIES UNITY_GROUP json_readers)
+set_source_files_properties(io/geojson_export.cpp io/qgc_plan_export.cpp io/report_json.cpp
+                            io/simulation_json.cpp plot/run_directory_plot.cpp
+                            PROPERTIES UNITY_GROUP json_writers)
 set_target_properties(uavplan PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
