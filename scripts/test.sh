@@ -48,6 +48,9 @@ for scene in paper-mountain paper-urban; do
   build/release/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
     --json "build/release/bench-peers-$scene.json"
 done
+# The random-pairs comparison too, on two pairs (bench peers --pairs; docs/performance.md).
+build/release/apps/uavplan/uavplan bench peers scenarios/paper-urban.yaml --pairs 2 --pair-budget 0.01 \
+  --json build/release/bench-peers-pairs.json
 build/release/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'
 cmake --preset release -DUAVPLAN_WITH_PEERS=OFF >/dev/null
 
