@@ -23,7 +23,8 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--json", args->json, "also write the results as JSON to this file");
   cmd->add_option("--pairs", args->pairs,
                   "plan N seeded random start/goal pairs over the scenario's map instead of its own pair "
-                  "(global planners only); prints the median and worst ratio of J");
+                  "(global planners only, --pair-budget instead of --budgets; ours gets at least 60 s); "
+                  "prints the median and worst ratio of J");
   cmd->add_option("--pair-budget", args->pair_budget_s,
                   "with --pairs: each OMPL planner's budget per pair, seconds (default 1)");
   cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args); });

@@ -328,8 +328,13 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   // No node of the disc's box above the level (with room for the rounding of the
   // bilinear blend): no ring can hit, the answer is the same without walking them. Most
   // samples of a piece that passes one obstacle end here.
-  const double top = fused_.max_node_in(grow({q.x(), q.x(), q.y(), q.y()}, best));
-  if (top < level_m - 1e-9 * (1.0 + std::abs(level_m))) return best;
+  // Only while the box holds fewer nodes than the rings sample, so that the check never
+  // costs more than what it saves (a wide margin on a fine grid).
+  const double side_nodes = 2.0 * best / fused_.spacing_m() + 2.0;
+  if (side_nodes * side_nodes <= double(rings * spokes)) {
+    const double top = fused_.max_node_in(grow({q.x(), q.x(), q.y(), q.y()}, best));
+    if (top < level_m - 1e-9 * (1.0 + std::abs(level_m))) return best;
+  }
   struct Spoke {
     double c, s;
   };

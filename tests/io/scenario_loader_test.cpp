@@ -400,9 +400,14 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
   const std::string huge = "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
                            "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
                            "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
-  EXPECT_THROW(load_scenario_text(huge, "inline.yaml", std::filesystem::current_path(),
-                                  ScenarioLimits{.max_grid_nodes = 1e12}),
-               InputError);
+  try {
+    load_scenario_text(huge, "inline.yaml", std::filesystem::current_path(), ScenarioLimits{.max_grid_nodes = 1e12});
+    FAIL() << "a 10^8-node map was accepted under a caller's limit of 10^12";
+  } catch (const InputError& e) {
+    // The loader's own refusal, before any map is built, at the library's bound.
+    EXPECT_EQ(e.field(), "map.resolution_m") << e.what();
+    EXPECT_NE(e.reason().find("more than the limit of 20000000"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScenarioLoader, RejectsEmptyAndNonMappingDocuments) {

@@ -329,7 +329,7 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
   // UAVPLAN_RANDOM_WORLDS_ONLY=index in the environment replays one world (a failure's).
   const char* only = std::getenv("UAVPLAN_RANDOM_WORLDS_ONLY");
   for (int i = 0; i < world_count; ++i) {
-    if (only != nullptr ? i != std::atoi(only) : i % UAVPLAN_RANDOM_WORLD_SHARDS != shard) continue;
+    if (i % UAVPLAN_RANDOM_WORLD_SHARDS != shard || (only != nullptr && i != std::atoi(only))) continue;
     const RandomWorld w = only != nullptr ? make_world(i) : world(i);
     const Scenario& s = w.scenario;
     const EquivalentDigitalMap map = planning_map(s);
@@ -397,6 +397,7 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
       t.worst.samples += m.samples;
     }
   }
+  if (tally.empty()) GTEST_SKIP() << "no world falls in shard " << shard << " (world count " << world_count << ")";
   for (const auto& [name, t] : tally) {
     std::string statuses;
     for (const auto& [status, count] : t.statuses) statuses += " " + status + "=" + std::to_string(count);
