@@ -107,6 +107,19 @@ BENCHMARK(BM_SparseAStarCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGoRelaxed_Urban)->Unit(benchmark::kMillisecond);
 
+// Weighted A* (heuristic_weight = arg 0 / 10, climb_branches = arg 1) with the heuristic
+// and the relaxation stages.
+void weighted(benchmark::State& state, const std::string& which) {
+  ImprovedSparseAStarOptions o = fast_improved();
+  o.search.heuristic_weight = double(state.range(0)) / 10.0;
+  o.search.climb_branches = int(state.range(1));
+  plan_scene<ImprovedSparseAStar>(state, which, &o);
+}
+void BM_ImprovedWeighted_Mountain(benchmark::State& st) { weighted(st, "mountain"); }
+void BM_ImprovedWeighted_Urban(benchmark::State& st) { weighted(st, "urban"); }
+BENCHMARK(BM_ImprovedWeighted_Mountain)->ArgsProduct({{10, 12, 15}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedWeighted_Urban)->ArgsProduct({{10, 12, 15}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
+
 // Ablation of the improvement stages: arg 0 = none (sparse A*), 1 = (a) feature points,
 // 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,
 // 4 = all (the default). The counters give length and J per configuration.

@@ -5,5 +5,6 @@ target_sources(uavplan PRIVATE
   path_relaxation.cpp
   planner_factory.cpp
   planner_support.cpp
+  refined_sparse_astar.cpp
   sparse_astar.cpp)
 target_sources(uavplan PRIVATE grid_astar.cpp)

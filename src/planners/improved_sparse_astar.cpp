@@ -162,6 +162,7 @@ std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
   params.push_back({"relaxation_initial_step_fraction", options_.relaxation.initial_step_fraction});
   params.push_back({"relaxation_min_step_fraction", options_.relaxation.min_step_fraction});
   params.push_back({"relaxation_max_passes", double(options_.relaxation.max_passes)});
+  params.push_back({"relaxation_refinements", double(options_.relaxation.refinements)});
   params.push_back({"secondary_optimisation", options_.secondary_optimisation ? 1.0 : 0.0});
   params.push_back({"follow_terrain", options_.follow_terrain ? 1.0 : 0.0});
   params.push_back({"terrain_clearance_m", options_.terrain_clearance_m});

@@ -137,9 +137,16 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
         const double length = total_length - (q[i] - q[i - 1]).norm() - (q[i + 1] - q[i]).norm() +
                               (b - q[i - 1]).norm() + (q[i + 1] - b).norm();
         if (length > pb.max_range_m + length_tolerance_m) continue;
+        // Exposure is never negative, so a move whose new legs' length alone costs what
+        // the old legs did cannot pay; most moves of a taut path end here, before the two
+        // exposure integrals.
+        const double old_cost = leg_cost[i - 1] + leg_cost[i];
+        const double out_bound = pb.cost.lower_bound(b, q[i + 1]);
+        if (!(old_cost - pb.cost.lower_bound(q[i - 1], b) - out_bound > min_gain)) continue;
         const double in = pb.cost.segment_cost(q[i - 1], b);
+        if (!(old_cost - in - out_bound > min_gain)) continue;
         const double out = pb.cost.segment_cost(b, q[i + 1]);
-        const double gain = leg_cost[i - 1] + leg_cost[i] - in - out;
+        const double gain = old_cost - in - out;
         if (!(gain > min_gain)) continue;
         if (!LocalCheck(pb, q).leg_ok(i - 1, b, i + 1)) continue;
         q[i] = b;

@@ -111,6 +111,7 @@ struct SparseSetup {
   std::array<double, max_branches> climb_vertical_m{};
   int climbs = 1;
   int fan_half = 0;  ///< fan offsets are -fan_half .. +fan_half spacings
+  double heuristic_weight = 1.0;
 };
 
 struct SparseState {
@@ -150,7 +151,8 @@ class SparseSearchProblem {
   /// cost_to_go: nullptr, or an active grid for the heuristic and the range bound.
   SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, BestGTable& best_g,
                       const CostToGoGrid* cost_to_go)
-      : pb_(problem), s_(setup), best_g_(best_g), cost_to_go_(cost_to_go) {}
+      : pb_(problem), s_(setup), best_g_(best_g), cost_to_go_(cost_to_go),
+        heuristic_scale_(setup.heuristic_weight * problem.cost.weights().length) {}
 
   Key key(const State& s) const noexcept { return s.goal ? goal_key : key_of(s.p, s.heading_rad); }
 
@@ -158,7 +160,7 @@ class SparseSearchProblem {
     if (s.goal) return 0.0;
     // Every edge costs at least w1 times its 3D length (exposure is never negative), and
     // the rest of any path is at least as long as remaining_m says.
-    return pb_.cost.weights().length * remaining_m(s.p);
+    return heuristic_scale_ * remaining_m(s.p);
   }
   bool is_goal(const State& s) const noexcept { return s.goal; }
 
@@ -259,6 +261,7 @@ class SparseSearchProblem {
   const SparseSetup& s_;
   BestGTable& best_g_;
   const CostToGoGrid* cost_to_go_;
+  double heuristic_scale_;  ///< w x w1: the heuristic is this times a length bound
 };
 
 void check_options(const SparseAStarOptions& o) {
@@ -269,10 +272,16 @@ void check_options(const SparseAStarOptions& o) {
   if (!odd(o.climb_branches)) {
     throw std::invalid_argument("sparse A*: climb_branches must be odd, in [1, 63]");
   }
+  if (o.exhausted_retry_climb_branches != 0 && !odd(o.exhausted_retry_climb_branches)) {
+    throw std::invalid_argument("sparse A*: exhausted_retry_climb_branches must be 0 or odd, in [1, 63]");
+  }
   auto positive = [](const std::optional<double>& v) { return !v || (*v > 0 && std::isfinite(*v)); };
   if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) ||
       !positive(o.cell_z_m)) {
     throw std::invalid_argument("sparse A*: lengths must be positive and finite");
+  }
+  if (!(o.heuristic_weight >= 1.0 && std::isfinite(o.heuristic_weight))) {
+    throw std::invalid_argument("sparse A*: heuristic_weight must be finite and >= 1");
   }
   if (o.heading_bins && (*o.heading_bins < 1 || *o.heading_bins > max_heading_bins)) {
     throw std::invalid_argument("sparse A*: heading_bins must be in [1, 511]");
@@ -293,6 +302,7 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
       static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
   s.base_heading_rad = std::atan2(pb.goal.y() - pb.start.y(), pb.goal.x() - pb.start.x());
   s.climbs = o.climb_branches;
+  s.heuristic_weight = o.heuristic_weight;
   const int climb_half = (o.climb_branches - 1) / 2;
   for (int j = 0; j < s.climbs; ++j) {
     const double phi = climb_half > 0 ? lim.max_climb_rad * double(j - climb_half) / climb_half : 0.0;
@@ -306,6 +316,25 @@ std::string format_m(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.0f m", v);
   return buf;
+}
+
+/// One search on the lattice `lattice` describes.
+SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const SparseAStarOptions& lattice,
+                                         const CostToGoGrid* cost_to_go, const SearchLimits& limits,
+                                         BestFirstSearch<SparseSearchProblem>& search, BestGTable& best_g) {
+  const SparseSetup setup = make_setup(lattice, problem);
+  best_g.clear();
+  const SparseSearchProblem search_problem(problem, setup, best_g, cost_to_go);
+  SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
+  if (problem.approach_from) {
+    start.from = *problem.approach_from;
+    const Vec2 d = horizontal(problem.start) - horizontal(*problem.approach_from);
+    if (d.norm() > 1e-9) {
+      start.heading_rad = std::atan2(d.y(), d.x());
+      start.free_heading = false;
+    }
+  }
+  return search.run(search_problem, start, limits);
 }
 
 }  // namespace
@@ -333,7 +362,9 @@ std::vector<PlannerParameter> SparseAStar::parameters() const {
           {"cell_z_m", o.cell_z_m.value_or(0.0)},
           {"heading_bins", double(o.heading_bins.value_or(0))},
           {"goal_radius_m", o.goal_radius_m.value_or(0.0)},
-          {"obstacle_aware_heuristic", o.obstacle_aware_heuristic ? 1.0 : 0.0}};
+          {"obstacle_aware_heuristic", o.obstacle_aware_heuristic ? 1.0 : 0.0},
+          {"heuristic_weight", o.heuristic_weight},
+          {"exhausted_retry_climb_branches", double(o.exhausted_retry_climb_branches)}};
 }
 
 PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOptions& options) {
@@ -347,8 +378,6 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   };
   if (!check_endpoints(problem, result)) return finish({});
 
-  const SparseSetup setup = make_setup(options_, problem);
-  workspace_->best_g.clear();
   const CostToGoGrid* cost_to_go = nullptr;
   // h is w1 x a length bound: admissible only with w1 >= 0 and w2 >= 0.
   const CostWeights& w = problem.cost.weights();
@@ -356,21 +385,27 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     workspace_->cost_to_go.build(problem);
     if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
   }
-  const SparseSearchProblem search_problem(problem, setup, workspace_->best_g, cost_to_go);
-  SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
-  if (problem.approach_from) {
-    start.from = *problem.approach_from;
-    const Vec2 d = horizontal(problem.start) - horizontal(*problem.approach_from);
-    if (d.norm() > 1e-9) {
-      start.heading_rad = std::atan2(d.y(), d.x());
-      start.free_heading = false;
-    }
-  }
   SearchLimits limits;
   limits.max_expansions = options.node_budget;
   limits.max_seconds = options.time_budget_s;
   limits.stop = options.stop;
-  const auto found = workspace_->search.run(search_problem, start, limits);
+  auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, workspace_->best_g);
+  const int retry_climbs = options_.exhausted_retry_climb_branches;
+  const bool retried = found.status == SearchStatus::Exhausted && retry_climbs > options_.climb_branches;
+  if (retried) {
+    // What the first lattice used comes off both budgets, so the two searches together
+    // stay within what the caller gave.
+    SparseAStarOptions finer = options_;
+    finer.climb_branches = retry_climbs;
+    SearchLimits rest = limits;
+    rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
+    rest.max_seconds -= found.stats.seconds;
+    const SearchStats first = found.stats;
+    found = search_lattice(problem, finer, cost_to_go, rest, workspace_->search, workspace_->best_g);
+    found.stats.expanded += first.expanded;
+    found.stats.generated += first.generated;
+    found.stats.open_peak = std::max(found.stats.open_peak, first.open_peak);
+  }
   result.stats.nodes_expanded = found.stats.expanded;
   result.stats.nodes_generated = found.stats.generated;
   result.stats.open_peak = found.stats.open_peak;
@@ -388,8 +423,9 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       // that no feasible path exists (docs/performance.md, "Random start/goal pairs").
       result.reason = "no path on the search lattice: every lattice route within l_max = " +
                       format_m(problem.max_range_m) + " breaks a constraint (search space exhausted after " +
-                      std::to_string(found.stats.expanded) +
-                      " expansions); a finer lattice or another planner may still find one";
+                      std::to_string(found.stats.expanded) + " expansions" +
+                      (retried ? ", the second time with " + std::to_string(retry_climbs) + " climb branches" : "") +
+                      "); a finer lattice or another planner may still find one";
       break;
     case SearchStatus::NodeBudget:
       result.reason = "node budget of " + std::to_string(options.node_budget) +

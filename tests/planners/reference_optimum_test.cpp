@@ -43,7 +43,8 @@ constexpr std::uint64_t first_seed = 7000;
 /// the worlds. The planners keep the turn limit, l_min and the fillets that the reference
 /// drops, so where the gaps are tight they pay for it: over 36 worlds
 /// (docs/robustness.md) the ratio reached 1.13 (improved) and 1.17 (sparse A*) on two
-/// cluttered ones, with medians of 1.010 and 1.034. The per-world factors leave room above
+/// cluttered ones, with medians of 1.010 and 1.034; the refined planner reached 1.091 with
+/// a median of 1.0002 (and came 0.85 % below the reference once). The per-world factors leave room above
 /// those; the medians catch what they cannot: J 20 % (even 5 %) higher than today's on
 /// most worlds breaks them.
 struct Bound {
@@ -51,7 +52,8 @@ struct Bound {
   double per_world;
   double median;
 };
-constexpr Bound bounds[] = {{"sparse-astar", 1.25, 1.06}, {"improved-sparse-astar", 1.20, 1.03}};
+constexpr Bound bounds[] = {
+    {"sparse-astar", 1.25, 1.06}, {"improved-sparse-astar", 1.20, 1.03}, {"refined-sparse-astar", 1.15, 1.01}};
 /// How far below the reference a planner may come. The planners solve a harder problem than
 /// the reference, so only the reference's own distance above the relaxation's optimum lets
 /// them: between the 100 m and 50 m lattices the better one was up to 6.4 % lower than the

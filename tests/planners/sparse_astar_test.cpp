@@ -206,6 +206,67 @@ TEST(SparseAStar, GoalWalledInByTerrainFailsFastWithNoPath) {
   EXPECT_LT(s, 5.0);  // a sanity bound only; speed is measured in bench/
 }
 
+// A ridge across the whole map under a low ceiling: the only way over is a band of about
+// 100 m between the ridge's clearance floor and the ceiling, which the default climb fan
+// (0, +-259 and +-500 m per 1 km step) cannot reach from the start's altitude.
+TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPath) {
+  MapSpec spec = test::flat_spec(20'000, 6'000);
+  test::add_wall(spec, 10'000, -1'000, 7'000, 75.0);
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 300.0};
+  World w(spec, lim);
+  const Vec3 start(2000, 3000, 100), goal(18'000, 3000, 100);
+  // The band over the ridge, by the test's own arithmetic on the raw ground: the crest plus
+  // the clearance and the tracking tolerance, up to the ceiling less the tolerance.
+  double crest = 0.0;
+  for (double y = 0.0; y <= 6000.0; y += 50.0) {
+    for (double x = 9000.0; x <= 11'000.0; x += 10.0) {
+      double h = 0.0;
+      for (const Peak& p : spec.peaks) {
+        const double u = (x - p.x_m) / p.x_decay_m, v = (y - p.y_m) / p.y_decay_m;
+        h += p.height_m * std::exp(-u * u - v * v);
+      }
+      crest = std::max(crest, h);
+    }
+  }
+  const double band_low = crest + lim.min_clearance_m + lim.tracking_tolerance_m;
+  const double band_high = 300.0 - lim.tracking_tolerance_m;
+  ASSERT_GT(band_low, start.z() + 87.0);   // one coarse step of 259 m overshoots ...
+  ASSERT_LT(band_high, start.z() + 259.0);  // ... and level flight hits the ridge
+
+  SparseAStarOptions coarse_only;
+  coarse_only.exhausted_retry_climb_branches = 0;
+  const auto coarse = SparseAStar(coarse_only).plan(w.problem(start, goal), {});
+  ASSERT_EQ(coarse.status, PlanStatus::NoPath) << coarse.reason;
+  EXPECT_EQ(coarse.reason.find("second time"), std::string::npos) << coarse.reason;
+
+  const auto r = SparseAStar().plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_GT(r.stats.nodes_expanded, coarse.stats.nodes_expanded);  // both searches are counted
+  // Over the ridge inside the band, by the waypoints themselves.
+  bool crossed = false;
+  const auto& p = r.trajectory.points;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (p[i - 1].x() < 10'000.0 && p[i].x() >= 10'000.0) {
+      crossed = true;
+      const double t = (10'000.0 - p[i - 1].x()) / (p[i].x() - p[i - 1].x());
+      const double z = p[i - 1].z() + t * (p[i].z() - p[i - 1].z());
+      EXPECT_GE(z, band_low - 1e-6);
+      EXPECT_LE(z, band_high + 1e-6);
+    }
+  }
+  EXPECT_TRUE(crossed);
+
+  // A goal no lattice reaches: both searches run, and the reason says so.
+  MapSpec closed = spec;
+  test::add_wall(closed, 15'000, -1'000, 7'000, 400.0);
+  World w2(closed, lim);
+  const auto none = SparseAStar().plan(w2.problem(start, goal), {});
+  EXPECT_EQ(none.status, PlanStatus::NoPath);
+  EXPECT_NE(none.reason.find("the second time with 13 climb branches"), std::string::npos) << none.reason;
+}
+
 TEST(SparseAStar, InfeasibleStartAndGoalAreReportedWithTheReason) {
   MapSpec spec = test::flat_spec(10'000, 10'000);
   spec.no_fly_zones.push_back(test::circle_zone("tower", 8000, 8000, 500));

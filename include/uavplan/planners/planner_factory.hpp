@@ -9,7 +9,7 @@
 namespace uavplan {
 
 /// A global planner by its command-line name ("sparse-astar", "improved-sparse-astar",
-/// "grid-astar"), with default options. Throws InputError naming the valid names otherwise.
+/// "refined-sparse-astar", "grid-astar"), with default options. Throws InputError naming the valid names otherwise.
 std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name);
 
 /// Every name make_global_planner accepts, in a stable order.

@@ -38,6 +38,19 @@ struct SparseAStarOptions {
   /// Off by default until the missions and campaigns that depend on today's reference
   /// path are re-run with it (docs/performance.md, "Faster, stronger global search").
   bool obstacle_aware_heuristic = false;
+  /// Weighted A*: f = g + heuristic_weight x h. 1 is plain A* (optimal on the lattice);
+  /// w > 1 expands far fewer nodes for a path whose J is at most w times the lattice's
+  /// optimum (bounded suboptimal), which the continuous post-optimisation of the improved
+  /// planner then pulls taut. Must be finite and >= 1.
+  double heuristic_weight = 1.0;
+  /// When the lattice is exhausted without reaching the goal, search once more with this
+  /// many climb branches (odd, in [1, 63]; ignored unless more than climb_branches) before
+  /// reporting no path. The fan's climbs at step l_min are coarse (+-259 and +-500 m with
+  /// 5 branches on the paper mountain), so a vertical band narrower than that between
+  /// the terrain and the ceiling is invisible to it; 13 branches resolve 87 m. Only a
+  /// search that would have failed runs twice, so every path found at the first attempt
+  /// is unchanged. 0 = no retry.
+  int exhausted_retry_climb_branches = 13;
 };
 
 /// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,
