@@ -29,7 +29,6 @@
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
 #include "uavplan/peers/pop_up_problem.hpp"
-#include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/random_endpoints.hpp"
@@ -166,18 +165,9 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
 }
 
-/// Our two configurations in the pairs comparison: the default, and the global search's
-/// optional stages switched on (obstacle-aware heuristic, shortcuts, waypoint relaxation;
-/// docs/performance.md, "Faster, stronger global search").
-std::unique_ptr<GlobalPlanner> ours_planner(bool stronger) {
-  if (!stronger) return make_global_planner("improved-sparse-astar");
-  ImprovedSparseAStarOptions o;
-  o.search.obstacle_aware_heuristic = true;
-  o.shortcut = true;
-  o.relax_waypoints = true;
-  return std::make_unique<ImprovedSparseAStar>(o);
-}
-constexpr const char* ours_names[2] = {"improved-sparse-astar", "improved-sparse-astar+relax"};
+/// Our two configurations in every comparison: the paper's improved sparse A* (the default
+/// reference planner) and the refined one (docs/performance.md, "Refined sparse A*").
+constexpr const char* ours_names[2] = {"improved-sparse-astar", "refined-sparse-astar"};
 
 /// One random pair: ours (both configurations) and the best feasible peer at the budget.
 struct PairRow {
@@ -247,14 +237,15 @@ int run_bench_peers_pairs(const PeersArgs& a) {
       random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
 
   std::printf("uavplan bench peers --pairs %zu: %s (seed %llu), OMPL budget %gs per planner and pair\n"
-              "J of each pair by ours (default; +relax = the optional search stages on) and by the best\n"
+              "J of each pair by ours (improved = the paper's planner; refined = refined-sparse-astar) and by the best\n"
               "OMPL path our validator accepts within the budget; ratio = ours / that peer\n\n",
               a.pairs, scenario.name.c_str(), static_cast<unsigned long long>(seed), a.pair_budget_s);
-  std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %-22s %7s %7s\n", "pair", "chord m", "ours J", "s", "+relax J", "s",
-              "peer J", "s", "best peer", "ratio", "+relax");
+  std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %-22s %7s %7s\n", "pair", "chord m", "ours J", "s", "refined J", "s",
+              "peer J", "s", "best peer", "ratio", "refined");
   std::vector<PairRow> rows;
   rows.reserve(pairs.size());
-  std::unique_ptr<GlobalPlanner> planners[2] = {ours_planner(false), ours_planner(true)};
+  std::unique_ptr<GlobalPlanner> planners[2] = {make_global_planner(ours_names[0]),
+                                                make_global_planner(ours_names[1])};
   auto j_text = [](const PlanResult& r) { return r.feasible() ? fixed(r.cost.total, 0) : std::string("-"); };
   auto ratio_text = [](double v) { return std::isfinite(v) ? fixed(v, 3) : std::string("-"); };
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -367,9 +358,13 @@ int run_bench_peers(PeersArgs a) {
                            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
                            std::nullopt,  std::nullopt};
 
-  // Ours: improved sparse A*, one plan (deterministic; it has no anytime result).
-  auto ours_planner = make_global_planner("improved-sparse-astar");
-  const PlanResult ours = ours_planner->plan(pb, {.time_budget_s = std::max(60.0, a.budgets.back())});
+  // Ours: one plan per configuration (deterministic; neither has an anytime result).
+  PlanResult ours_runs[2];
+  for (int v = 0; v < 2; ++v) {
+    ours_runs[v] = make_global_planner(ours_names[v])->plan(pb, {.time_budget_s = std::max(60.0, a.budgets.back())});
+  }
+  // The paper's planner's reference is what the local comparison below flies.
+  const PlanResult& ours = ours_runs[0];
 
   std::vector<PeerRun> peers;
   for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
@@ -386,19 +381,21 @@ int run_bench_peers(PeersArgs a) {
   std::printf("%-24s %9s %10s %6s", "planner", "first s", "feasible s", "paths");
   for (double b : a.budgets) std::printf("  %-17s", ("J @ " + budget_label(b)).c_str());
   std::printf("\n");
-  std::printf("%-24s %9.3f %10s %6d", "improved-sparse-astar", ours.stats.wall_time_s,
-              ours.feasible() ? fixed(ours.stats.wall_time_s, 3).c_str() : "-", ours.found() ? 1 : 0);
-  for (double b : a.budgets) {
-    std::string c = "-";
-    if (ours.found() && ours.stats.wall_time_s <= b) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.0f%s / %s", ours.cost.total, ours.feasible() ? "" : "*",
-                    ours.feasible() ? fixed(ours.cost.total, 0).c_str() : "-");
-      c = buf;
+  for (const PlanResult& r : ours_runs) {
+    std::printf("%-24s %9.3f %10s %6d", ours_names[&r - ours_runs], r.stats.wall_time_s,
+                r.feasible() ? fixed(r.stats.wall_time_s, 3).c_str() : "-", r.found() ? 1 : 0);
+    for (double b : a.budgets) {
+      std::string c = "-";
+      if (r.found() && r.stats.wall_time_s <= b) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.0f%s / %s", r.cost.total, r.feasible() ? "" : "*",
+                      r.feasible() ? fixed(r.cost.total, 0).c_str() : "-");
+        c = buf;
+      }
+      std::printf("  %-17s", c.c_str());
     }
-    std::printf("  %-17s", c.c_str());
+    std::printf("\n");
   }
-  std::printf("\n");
   for (const PeerRun& p : peers) {
     std::printf("%-24s %9s %10s %6zu", p.name.c_str(),
                 std::isfinite(p.first_solution_s) ? fixed(p.first_solution_s, 3).c_str() : "-",
@@ -410,41 +407,44 @@ int run_bench_peers(PeersArgs a) {
   // Ratio ours / best feasible peer at each budget (below 1: ours is cheaper). Ours has no
   // anytime result: it is taken at its final J, and a budget shorter than its planning
   // time is marked '+'.
-  nlohmann::json ratios = nlohmann::json::array();
-  std::printf("%-24s %9s %10s %6s", "ours J / best feasible", "", "", "");
-  bool any_early = false;
-  for (std::size_t i = 0; i < a.budgets.size(); ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    std::string who;
-    for (const PeerRun& p : peers) {
-      const BudgetPoint& b = p.at[i];
-      if (b.has_feasible && b.best_feasible.cost.total < best) {
-        best = b.best_feasible.cost.total;
-        who = p.name;
+  nlohmann::json ratios[2] = {nlohmann::json::array(), nlohmann::json::array()};
+  for (int v = 0; v < 2; ++v) {
+    const PlanResult& r = ours_runs[v];
+    std::printf("%-24s %9s %10s %6s", v == 0 ? "improved / best feasible" : "refined / best feasible", "", "", "");
+    bool any_early = false;
+    for (std::size_t i = 0; i < a.budgets.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      std::string who;
+      for (const PeerRun& p : peers) {
+        const BudgetPoint& b = p.at[i];
+        if (b.has_feasible && b.best_feasible.cost.total < best) {
+          best = b.best_feasible.cost.total;
+          who = p.name;
+        }
       }
+      const bool have = std::isfinite(best) && r.feasible();
+      const bool done = r.stats.wall_time_s <= a.budgets[i];
+      any_early |= have && !done;
+      const double ratio = have ? r.cost.total / best : std::numeric_limits<double>::quiet_NaN();
+      char buf[64];
+      if (have) {
+        std::snprintf(buf, sizeof buf, "%.3f%s", ratio, done ? "" : "+");
+      } else {
+        std::snprintf(buf, sizeof buf, "no feasible peer");
+      }
+      std::printf("  %-17s", buf);
+      ratios[v].push_back({{"budget_s", a.budgets[i]},
+                           {"best_feasible_peer", who.empty() ? nlohmann::json() : nlohmann::json(who)},
+                           {"best_feasible_peer_J", num(best)},
+                           {"ours_J", num(r.cost.total)},
+                           {"ours_finished_within_budget", done},
+                           {"ratio", num(ratio)}});
     }
-    const bool have = std::isfinite(best) && ours.feasible();
-    const bool ours_done = ours.stats.wall_time_s <= a.budgets[i];
-    any_early |= have && !ours_done;
-    const double ratio = have ? ours.cost.total / best : std::numeric_limits<double>::quiet_NaN();
-    char buf[64];
-    if (have) {
-      std::snprintf(buf, sizeof buf, "%.3f%s", ratio, ours_done ? "" : "+");
-    } else {
-      std::snprintf(buf, sizeof buf, "no feasible peer");
+    std::printf("\n");
+    if (any_early) {
+      std::printf("+ %s had not finished within this budget (it takes %.3f s); the ratio uses its final J\n",
+                  ours_names[v], r.stats.wall_time_s);
     }
-    std::printf("  %-17s", buf);
-    ratios.push_back({{"budget_s", a.budgets[i]},
-                      {"best_feasible_peer", who.empty() ? nlohmann::json() : nlohmann::json(who)},
-                      {"best_feasible_peer_J", num(best)},
-                      {"ours_J", num(ours.cost.total)},
-                      {"ours_finished_within_budget", ours_done},
-                      {"ratio", num(ratio)}});
-  }
-  std::printf("\n");
-  if (any_early) {
-    std::printf("+ ours had not finished within this budget (it takes %.3f s); the ratio uses its final J\n",
-                ours.stats.wall_time_s);
   }
   std::printf("verdicts on each planner's latest path at %s (OMPL cannot honour the turn limit, l_min,\n"
               "the fillets or the range; every verdict is in the JSON):\n",
@@ -553,9 +553,12 @@ int run_bench_peers(PeersArgs a) {
         {"seed", seed},
         {"budgets_s", a.budgets},
         {"global",
-         {{"ours", {{"name", "improved-sparse-astar"}, {"result", to_json(ours)}, {"feasible", ours.feasible()}}},
+         {{"ours", {{"name", ours_names[0]}, {"result", to_json(ours)}, {"feasible", ours.feasible()}}},
+          {"ours_refined",
+           {{"name", ours_names[1]}, {"result", to_json(ours_runs[1])}, {"feasible", ours_runs[1].feasible()}}},
           {"peers", jp},
-          {"ratio_ours_to_best_feasible_peer", ratios}}},
+          {"ratio_ours_to_best_feasible_peer", ratios[0]},
+          {"ratio_refined_to_best_feasible_peer", ratios[1]}}},
         {"local", local}};
     write_file_atomically(a.json, doc.dump(2) + "\n");
     std::printf("\nwrote %s\n", a.json.c_str());
