@@ -11,6 +11,7 @@
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
+#include "uavplan/planners/refined_sparse_astar.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
@@ -107,18 +108,23 @@ BENCHMARK(BM_SparseAStarCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGoRelaxed_Urban)->Unit(benchmark::kMillisecond);
 
-// Weighted A* (heuristic_weight = arg 0 / 10, climb_branches = arg 1) with the heuristic
-// and the relaxation stages.
+// The refined planner (refined_sparse_astar_options), and the sweep that chose its
+// weighted A* factor (arg 0 / 10) and climb branches (arg 1), with the heuristic and the
+// relaxation stages on.
+void BM_Refined_Mountain(benchmark::State& st) { plan_scene<RefinedSparseAStar>(st, "mountain"); }
+void BM_Refined_Urban(benchmark::State& st) { plan_scene<RefinedSparseAStar>(st, "urban"); }
+BENCHMARK(BM_Refined_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Refined_Urban)->Unit(benchmark::kMillisecond);
 void weighted(benchmark::State& state, const std::string& which) {
   ImprovedSparseAStarOptions o = fast_improved();
   o.search.heuristic_weight = double(state.range(0)) / 10.0;
   o.search.climb_branches = int(state.range(1));
   plan_scene<ImprovedSparseAStar>(state, which, &o);
 }
-void BM_ImprovedWeighted_Mountain(benchmark::State& st) { weighted(st, "mountain"); }
-void BM_ImprovedWeighted_Urban(benchmark::State& st) { weighted(st, "urban"); }
-BENCHMARK(BM_ImprovedWeighted_Mountain)->ArgsProduct({{10, 12, 15}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ImprovedWeighted_Urban)->ArgsProduct({{10, 12, 15}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
+void BM_RefinedSweep_Mountain(benchmark::State& st) { weighted(st, "mountain"); }
+void BM_RefinedSweep_Urban(benchmark::State& st) { weighted(st, "urban"); }
+BENCHMARK(BM_RefinedSweep_Mountain)->ArgsProduct({{10, 11, 12}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RefinedSweep_Urban)->ArgsProduct({{10, 11, 12}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
 
 // Ablation of the improvement stages: arg 0 = none (sparse A*), 1 = (a) feature points,
 // 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,

@@ -2,7 +2,7 @@
 # Runs every benchmark binary of a build once, briefly, so that the benchmarks cannot rot:
 # a benchmark that crashes, throws or reports an error (SkipWithError: a plan not found, a
 # mission that failed) fails this script. No timing is asserted. The largest cases are
-# filtered to their smallest argument, the DE latency benchmarks run 3 repetitions instead
+# filtered to their smallest argument, the refined planner's parameter sweep is left out, the DE latency benchmarks run 3 repetitions instead
 # of 100 (UAVPLAN_BENCH_REPETITIONS) and the 1000-generation one is left out (the 100 km
 # real-terrain case runs as it is: about 12 s and 1.4 GB). Usage: bench/tools/smoke.sh [BUILD_DIR] (default build/release).
 set -euo pipefail
@@ -12,6 +12,7 @@ declare -A filter=(
   [uavplan_bench_scaling]='side_km:50/cell_m:200'
   [uavplan_bench_voxel]='Simple|GridAStarPaperMountain/500/100'
   [uavplan_bench_de]='-1000Generations'
+  [uavplan_bench_planners]='-Sweep'
 )
 export UAVPLAN_BENCH_REPETITIONS=3
 status=0

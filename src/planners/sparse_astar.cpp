@@ -112,6 +112,7 @@ struct SparseSetup {
   int climbs = 1;
   int fan_half = 0;  ///< fan offsets are -fan_half .. +fan_half spacings
   double heuristic_weight = 1.0;
+  bool lazy = false;  ///< edge checks deferred to SparseSearchProblem::accept
 };
 
 struct SparseState {
@@ -124,6 +125,11 @@ struct SparseState {
   double g;            ///< cost from the start, the same sum the core keeps
   bool free_heading;   ///< the start without approach_from: any first heading
   bool goal;
+  // Lazy edge checks: whether the edge from -> p still waits for the validator, and the
+  // corner at `from` it makes (with corner_from before it; none after a free start).
+  bool unchecked = false;
+  bool check_corner = false;
+  Vec3 corner_from = Vec3::Zero();
 };
 
 /// The search problem handed to the shared A* core. Keys pack a duplicate-detection cell
@@ -163,6 +169,21 @@ class SparseSearchProblem {
     return heuristic_scale_ * remaining_m(s.p);
   }
   bool is_goal(const State& s) const noexcept { return s.goal; }
+
+  /// Lazy edge checks: the validator's checks of the edge that reached s, deferred from
+  /// try_heading. Returns s's g, or +inf for an edge the validator refuses (its cell is
+  /// free again).
+  double accept(State& s) const {
+    if (!s.unchecked) return s.g;
+    const TrajectoryValidator& v = pb_.validator;
+    if (v.point_ok(s.p) && v.segment_ok(s.from, s.p) &&
+        (!s.check_corner || v.corner_ok(s.corner_from, s.from, s.p))) {
+      s.unchecked = false;
+      return s.g;
+    }
+    best_g_.set(key(s), std::numeric_limits<double>::infinity());
+    return std::numeric_limits<double>::infinity();
+  }
 
   template <class Emit>
   void expand(const State& s, Emit&& emit) const {
@@ -226,10 +247,15 @@ class SparseSearchProblem {
       const Key k = key_of(child, heading);
       double* known = best_g_.find(k);
       if (known && s.g + pb_.cost.lower_bound(s.p, child) >= *known) continue;
-      // The end point alone rejects most bad children before the sampled segment check.
-      if (!v.point_ok(child) || !v.segment_ok(s.p, child)) continue;
-      // The fillet and pitch transition at s.p towards this child must be flyable too.
-      if (!s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
+      if (!s_.lazy) {
+        // The end point alone rejects most bad children before the sampled segment check.
+        if (!v.point_ok(child) || !v.segment_ok(s.p, child)) continue;
+        // The fillet and pitch transition at s.p towards this child must be flyable too.
+        if (!s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
+      }
+      // Costed at once even when lazy: queued at a lower bound of the cost instead, the
+      // threats' exposure was unseen until a node was taken, and on the paper mountain the
+      // refined planner's J rose by 11 % (docs/performance.md, "Lazy edge checks").
       const double edge = pb_.cost.segment_cost(s.p, child);
       const double g = s.g + edge;
       if (known) {
@@ -238,7 +264,7 @@ class SparseSearchProblem {
       } else {
         best_g_.set(k, g);
       }
-      emit(State{child, s.p, heading, length, g, false, false}, edge);
+      emit(State{child, s.p, heading, length, g, false, false, s_.lazy, !s.free_heading, s.from}, edge);
     }
   }
 
@@ -303,6 +329,7 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.base_heading_rad = std::atan2(pb.goal.y() - pb.start.y(), pb.goal.x() - pb.start.x());
   s.climbs = o.climb_branches;
   s.heuristic_weight = o.heuristic_weight;
+  s.lazy = o.lazy_edge_checks;
   const int climb_half = (o.climb_branches - 1) / 2;
   for (int j = 0; j < s.climbs; ++j) {
     const double phi = climb_half > 0 ? lim.max_climb_rad * double(j - climb_half) / climb_half : 0.0;
@@ -364,7 +391,8 @@ std::vector<PlannerParameter> SparseAStar::parameters() const {
           {"goal_radius_m", o.goal_radius_m.value_or(0.0)},
           {"obstacle_aware_heuristic", o.obstacle_aware_heuristic ? 1.0 : 0.0},
           {"heuristic_weight", o.heuristic_weight},
-          {"exhausted_retry_climb_branches", double(o.exhausted_retry_climb_branches)}};
+          {"exhausted_retry_climb_branches", double(o.exhausted_retry_climb_branches)},
+          {"lazy_edge_checks", o.lazy_edge_checks ? 1.0 : 0.0}};
 }
 
 PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOptions& options) {
@@ -390,21 +418,29 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   limits.max_seconds = options.time_budget_s;
   limits.stop = options.stop;
   auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, workspace_->best_g);
+  // Another search after an exhausted one: what the searches before used comes off both
+  // budgets, so together they stay within what the caller gave, and the statistics add up.
+  auto search_again = [&](const SparseAStarOptions& lattice) {
+    SearchLimits rest = limits;
+    rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
+    rest.max_seconds -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const SearchStats before = found.stats;
+    found = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search, workspace_->best_g);
+    found.stats.expanded += before.expanded;
+    found.stats.generated += before.generated;
+    found.stats.refused += before.refused;
+    found.stats.open_peak = std::max(found.stats.open_peak, before.open_peak);
+  };
+  SparseAStarOptions eager = options_;
+  eager.lazy_edge_checks = false;
+  // A lazy search may miss a path the eager one finds (see lazy_edge_checks).
+  if (found.status == SearchStatus::Exhausted && options_.lazy_edge_checks) search_again(eager);
   const int retry_climbs = options_.exhausted_retry_climb_branches;
   const bool retried = found.status == SearchStatus::Exhausted && retry_climbs > options_.climb_branches;
   if (retried) {
-    // What the first lattice used comes off both budgets, so the two searches together
-    // stay within what the caller gave.
-    SparseAStarOptions finer = options_;
+    SparseAStarOptions finer = eager;
     finer.climb_branches = retry_climbs;
-    SearchLimits rest = limits;
-    rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
-    rest.max_seconds -= found.stats.seconds;
-    const SearchStats first = found.stats;
-    found = search_lattice(problem, finer, cost_to_go, rest, workspace_->search, workspace_->best_g);
-    found.stats.expanded += first.expanded;
-    found.stats.generated += first.generated;
-    found.stats.open_peak = std::max(found.stats.open_peak, first.open_peak);
+    search_again(finer);
   }
   result.stats.nodes_expanded = found.stats.expanded;
   result.stats.nodes_generated = found.stats.generated;

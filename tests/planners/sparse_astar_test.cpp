@@ -267,6 +267,69 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
   EXPECT_NE(none.reason.find("the second time with 13 climb branches"), std::string::npos) << none.reason;
 }
 
+// Lazy edge checks queue successors before the validator's checks; the ones the search
+// takes must still be checked, so the zone is avoided as by the eager search. Measured
+// here with the test's own arithmetic: every sample of every leg stays outside the zone's
+// circle grown by the lateral margin.
+TEST(SparseAStar, LazyEdgeChecksStillKeepThePathOutOfTheZone) {
+  MapSpec spec = test::flat_spec(10'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 5000, 4000, 1500));
+  const VehicleLimits lim;
+  World w(spec, lim);
+  const Vec3 start(1000, 4000, 200), goal(9000, 4000, 200);
+  expect_direct_route_blocked_only_by(w, start, goal, ViolationKind::NoFlyZone);
+  SparseAStarOptions lazy;
+  lazy.lazy_edge_checks = true;
+  const auto r = SparseAStar(lazy).plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  const double keep_out = 1500.0 + lim.certified_lateral_margin_m();
+  const auto& p = r.trajectory.points;
+  ASSERT_GE(p.size(), 3u);  // not the straight line
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    for (int k = 0; k <= 100; ++k) {
+      const Vec3 q = p[i - 1] + (k / 100.0) * (p[i] - p[i - 1]);
+      EXPECT_GT(std::hypot(q.x() - 5000.0, q.y() - 4000.0), keep_out - 1e-6) << "leg " << i << ", sample " << k;
+    }
+  }
+  // Same search graph as the eager planner; only the order of work differs, so the cost
+  // is the eager one's or a little above (a refused successor can push out a good one).
+  const auto eager = SparseAStar().plan(w.problem(start, goal), {});
+  ASSERT_EQ(eager.status, PlanStatus::Success) << eager.reason;
+  EXPECT_GE(r.cost.total, eager.cost.total * (1.0 - 1e-9));
+  EXPECT_LE(r.cost.total, eager.cost.total * 1.05);
+  EXPECT_EQ(r.trajectory.points, SparseAStar(lazy).plan(w.problem(start, goal), {}).trajectory.points);
+}
+
+// Where the lazy search loses every way through (a refused successor pushed the only
+// good one out of its cell), the eager search runs before no path is reported.
+TEST(SparseAStar, AnExhaustedLazySearchIsRunAgainEagerly) {
+  MapSpec spec = test::flat_spec(20'000, 6'000);
+  test::add_wall(spec, 10'000, -1'000, 7'000, 75.0);
+  VehicleLimits lim;
+  lim.ceiling = {Ceiling::Reference::AboveDatum, 300.0};
+  World w(spec, lim);
+  const Vec3 start(2000, 3000, 100), goal(18'000, 3000, 100);
+  SparseAStarOptions lazy;
+  lazy.lazy_edge_checks = true;
+  lazy.exhausted_retry_climb_branches = 0;
+  const auto r = SparseAStar(lazy).plan(w.problem(start, goal), {});
+  EXPECT_EQ(r.status, PlanStatus::NoPath);
+  SparseAStarOptions eager = lazy;
+  eager.lazy_edge_checks = false;
+  const auto e = SparseAStar(eager).plan(w.problem(start, goal), {});
+  EXPECT_EQ(e.status, PlanStatus::NoPath);
+  // Both searches ran and are counted. Exhausted, each expands every cell it can reach
+  // once; the lazy one lost a few (830 of the eager one's 850 when written), so without
+  // the eager run after it the count would be below the eager one's alone.
+  EXPECT_GT(r.stats.nodes_expanded, e.stats.nodes_expanded + e.stats.nodes_expanded / 2);
+  // And with the finer fan after both, the path over the ridge is found.
+  lazy.exhausted_retry_climb_branches = 13;
+  const auto found = SparseAStar(lazy).plan(w.problem(start, goal), {});
+  ASSERT_EQ(found.status, PlanStatus::Success) << found.reason;
+  EXPECT_TRUE(found.verdict.feasible());
+}
+
 TEST(SparseAStar, InfeasibleStartAndGoalAreReportedWithTheReason) {
   MapSpec spec = test::flat_spec(10'000, 10'000);
   spec.no_fly_zones.push_back(test::circle_zone("tower", 8000, 8000, 500));

@@ -51,6 +51,14 @@ struct SparseAStarOptions {
   /// search that would have failed runs twice, so every path found at the first attempt
   /// is unchanged. 0 = no retry.
   int exhausted_retry_climb_branches = 13;
+  /// Lazy edge checks: a successor enters the open list with its exact cost but before the
+  /// validator's point, segment and corner checks, which run only when the search takes it
+  /// off the list (a refused one frees its cell). Most successors are never taken, so
+  /// most checks are never made. A refused successor may have pushed a feasible one for the
+  /// same cell out before, so the search is no longer optimal on the lattice, and it may
+  /// be exhausted where the eager one is not: then the eager search runs (and after it the
+  /// finer retry above). Off by default: the paper's planners stay as they were.
+  bool lazy_edge_checks = false;
 };
 
 /// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,

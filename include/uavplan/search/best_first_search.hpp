@@ -35,6 +35,7 @@ struct SearchStats {
   std::size_t expanded = 0;
   std::size_t generated = 0;
   std::size_t open_peak = 0;
+  std::size_t refused = 0;  ///< states accept() turned down (lazy problems only)
   double seconds = 0.0;
 };
 
@@ -49,6 +50,13 @@ struct SearchResult {
 /// What a problem must offer. expand() calls emit(child_state, edge_cost) per successor.
 /// A problem may instead offer expand(state, emit, is_closed): is_closed(child) tells it
 /// that a successor is already closed, so it need not compute that edge at all.
+/// A problem may also offer accept(State&) -> double (lazy evaluation): it is asked when a
+/// state leaves the open list, before the goal test and the expansion, and returns the
+/// state's true g. +infinity refuses it: the state is dropped and its key is free again,
+/// so a later successor may take it. A g above the one it was queued with (emitted with a
+/// lower bound of its edge's cost) puts it back in the queue at the true g. A problem
+/// that emits successors before checking and costing them pays only for the states the
+/// search actually reaches.
 template <class P>
 concept SearchProblem = requires(const P& p, const typename P::State& s) {
   typename P::State;
@@ -89,7 +97,21 @@ class BestFirstSearch {
       const OpenEntry top = open_.top();
       open_.pop();
       Node& node = nodes_[top.node];
-      if (node.closed || top.g > node.g) continue;  // stale entry
+      // Stale: a better g for the node was pushed since, or the node was refused (g = inf).
+      if (node.closed || top.g != node.g) continue;
+      if constexpr (requires { problem.accept(node.state); }) {
+        const double g = problem.accept(node.state);
+        if (!(g < std::numeric_limits<double>::infinity())) {
+          node.g = std::numeric_limits<double>::infinity();
+          ++stats.refused;
+          continue;
+        }
+        if (g > node.g) {
+          node.g = g;
+          open_.push(OpenEntry{g + problem.heuristic(node.state), g, top.node});
+          continue;
+        }
+      }
       if (problem.is_goal(node.state)) {
         result.status = SearchStatus::Found;
         result.cost = node.g;
