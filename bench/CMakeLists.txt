@@ -13,6 +13,9 @@ target_link_libraries(uavplan_bench_de PRIVATE uavplan::uavplan uavplan_compile_
 # The DE ablation and variants over many random pop-up events, against sparse A* (a table).
 add_executable(uavplan_de_events de_events.cpp)
 target_link_libraries(uavplan_de_events PRIVATE uavplan::uavplan uavplan_compile_options)
+# Our sparse A* options re-scored on the pairs of a stored `bench peers --pairs` run.
+add_executable(uavplan_pairs_sweep pairs_sweep.cpp)
+target_link_libraries(uavplan_pairs_sweep PRIVATE uavplan::uavplan uavplan_compile_options)
 
 # Global planning time of sparse A* and improved sparse A* on both paper scenes.
 add_executable(uavplan_bench_planners planners_bench.cpp)

@@ -51,6 +51,8 @@ done
 # The random-pairs comparison too, on two pairs (bench peers --pairs; docs/performance.md).
 build/release/apps/uavplan/uavplan bench peers scenarios/paper-urban.yaml --pairs 2 --pair-budget 0.01 \
   --json build/release/bench-peers-pairs.json
+# ... and our options re-scored on those two pairs (the sweep tool of docs/performance.md).
+build/release/bench/uavplan_pairs_sweep scenarios/paper-urban.yaml build/release/bench-peers-pairs.json --weight 1.2
 build/release/bench/uavplan_bench_peers --benchmark_filter='RrtConnect_Mountain/50|BitStar_Mountain/50|OursDe|Pagmo_De$'
 cmake --preset release -DUAVPLAN_WITH_PEERS=OFF >/dev/null
 

@@ -20,6 +20,7 @@
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
+#include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/sim/campaign.hpp"
 
 namespace uavplan::cli {
@@ -31,6 +32,7 @@ struct CampaignCliOptions {
   std::size_t events = 200;
   std::uint64_t seed = 1;
   std::string local = "de,sparse-astar";
+  std::string global = "improved-sparse-astar";
   std::string out = "campaign";
   std::size_t jobs = 1;
   double local_budget_s = 1.0;
@@ -157,6 +159,12 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   for (const std::string& m : methods) {
     if (m == "none") throw InputError("", "--local", "'none' never replans: a campaign compares replanners");
   }
+  const auto planners = global_planner_names();
+  if (std::find(planners.begin(), planners.end(), o.global) == planners.end()) {
+    std::string valid;
+    for (const auto& n : planners) valid += (valid.empty() ? "" : ", ") + n;
+    throw InputError("", "--global", "unknown planner '" + o.global + "' (valid: " + valid + ")");
+  }
   const Scenario scenario = load_scenario_argument(o.scenario);
   const std::filesystem::path dir(o.out);
   std::error_code ec;
@@ -170,6 +178,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.local_replanners = methods;
   options.jobs = o.jobs;
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
+  options.mission.global_planner = o.global;
   options.mission.stop = interrupt_token();
   OwnedOutputs owned(dir, {"campaign.json", "campaign.md"});
   const CampaignResult result = run_campaign(scenario, options);
@@ -244,6 +253,8 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--events", options->events, "number of random events (default 200)");
   cmd->add_option("--seed", options->seed, "seed of the draw and of the flights (default 1)");
   cmd->add_option("--local", options->local, "comma-separated local replanners (default de,sparse-astar)");
+  cmd->add_option("--global", options->global,
+                  "global planner of the reference and of the fallback (default improved-sparse-astar)");
   cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");
   cmd->add_option("--jobs", options->jobs, "flights run in parallel (default 1; results do not depend on it)");
   cmd->add_option("--local-budget", options->local_budget_s,
@@ -253,6 +264,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
     if (!options->scenario.empty()) command += " " + options->scenario;
     command += " --events " + std::to_string(options->events) + " --seed " + std::to_string(options->seed) +
                " --local " + options->local;
+    if (options->global != "improved-sparse-astar") command += " --global " + options->global;
     run(*options, command, context);
   });
 }

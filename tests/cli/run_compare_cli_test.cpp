@@ -164,10 +164,33 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
 }
 
 TEST(CliCampaign, BadOptionsExitTwo) {
-  for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0"}) {
+  for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }
+  const CliRun r = run("campaign " + quoted(scene.string()) + " --global rrt --out /tmp/uavplan-never");
+  EXPECT_TRUE(contains(r.err, "--global") && contains(r.err, "refined-sparse-astar")) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/uavplan-never/campaign.json"));
+}
+
+TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {
+  const fs::path paper = fresh_dir("campaign-paper");
+  const fs::path refined = fresh_dir("campaign-refined");
+  const std::string base = "campaign " + quoted(scene.string()) + " --events 1 --local sparse-astar --out ";
+  const CliRun a = run(base + quoted(paper.string()));
+  const CliRun b = run(base + quoted(refined.string()) + " --global refined-sparse-astar");
+  ASSERT_TRUE(a.exit_code == 0 || a.exit_code == 1) << a.output;
+  ASSERT_TRUE(b.exit_code == 0 || b.exit_code == 1) << b.output;
+  const auto da = nlohmann::json::parse(slurp(paper / "campaign.json"));
+  const auto db = nlohmann::json::parse(slurp(refined / "campaign.json"));
+  EXPECT_FALSE(contains(da["command"].get<std::string>(), "--global")) << da["command"];
+  EXPECT_TRUE(contains(db["command"].get<std::string>(), "--global refined-sparse-astar")) << db["command"];
+  // Another planner, another search: the refined one's 9 climb branches generate more.
+  ASSERT_EQ(da["reference"]["status"], "success");
+  ASSERT_EQ(db["reference"]["status"], "success");
+  EXPECT_GT(db["reference"]["stats"]["nodes_generated"].get<double>(), da["reference"]["stats"]["nodes_generated"].get<double>());
+  fs::remove_all(paper);
+  fs::remove_all(refined);
 }
 
 }  // namespace

@@ -212,21 +212,27 @@ TEST(CertifiedFlight, ALateDetourStartJoinsWithATurnTheVehicleCanFly) {
   t.c = t.d = 0.4814711767559014;
   e.threat = t;
   scenario.events = {e};
-  MissionConfig config;
-  config.local_replanner = "de";
-  config.seed = 184;
-  config.simulation.local_time_budget_s = 120.0;  // DE stops on stall, never on the clock
-  const MissionRun run = run_mission(scenario, config);
-  ASSERT_TRUE(run.flight);
-  const SimulationResult& r = *run.flight;
-  ASSERT_FALSE(r.detections.empty());
-  ASSERT_FALSE(r.replans.empty());
-  // The case under test: the detour had to start on the leg being flown, short of l_min.
-  EXPECT_LT(r.replans.front().lead_distance_m, scenario.vehicle.min_leg_length_m);
-  // Whatever the replanners then find, the flight must not be unsafe, nor stray from what
-  // was certified.
-  EXPECT_NE(classify_flight(r), CampaignOutcome::Unsafe) << r.reason;
-  EXPECT_LE(r.max_cross_track_m, scenario.vehicle.tracking_tolerance_m);
+  // The paper's reference, and the refined planner's (another path past the same threat:
+  // an earlier relaxed reference made this event fly 44 m off track, docs/safety.md).
+  for (const char* global : {"improved-sparse-astar", "refined-sparse-astar"}) {
+    SCOPED_TRACE(global);
+    MissionConfig config;
+    config.global_planner = global;
+    config.local_replanner = "de";
+    config.seed = 184;
+    config.simulation.local_time_budget_s = 120.0;  // DE stops on stall, never on the clock
+    const MissionRun run = run_mission(scenario, config);
+    ASSERT_TRUE(run.flight);
+    const SimulationResult& r = *run.flight;
+    ASSERT_FALSE(r.detections.empty());
+    ASSERT_FALSE(r.replans.empty());
+    // The case under test: the detour had to start on the leg being flown, short of l_min.
+    EXPECT_LT(r.replans.front().lead_distance_m, scenario.vehicle.min_leg_length_m);
+    // Whatever the replanners then find, the flight must not be unsafe, nor stray from
+    // what was certified.
+    EXPECT_NE(classify_flight(r), CampaignOutcome::Unsafe) << r.reason;
+    EXPECT_LE(r.max_cross_track_m, scenario.vehicle.tracking_tolerance_m);
+  }
 }
 
 TEST(CertifiedFlight, AZoneAppearingAroundTheVehicleIsReportedAsUnavoidable) {

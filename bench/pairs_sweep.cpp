@@ -1,0 +1,148 @@
+// Re-scores configurations of our sparse A* on the random start/goal pairs of a stored
+// `uavplan bench peers --pairs` run (docs/performance.md, "Refined sparse A*"): the pairs
+// are drawn again from the run's seed, ours replans each with the options given, and its
+// J is divided by the best peer's J stored in the run's JSON. So a sweep over our options
+// costs seconds instead of an OMPL run per configuration, and every configuration meets
+// the same peer paths.
+//
+//   uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]
+//                       [--heading-branches N] [--relax 0|1] [--lazy 0|1]
+//
+// Defaults: the refined planner's options. Prints the pairs over 1.02 x the peer, the ones
+// only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/planners/refined_sparse_astar.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario/random_endpoints.hpp"
+#include "uavplan/vehicle/trajectory_validator.hpp"
+
+namespace {
+
+using namespace uavplan;
+
+constexpr const char* usage =
+    "usage: uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]\n"
+    "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1]\n";
+
+double number(std::string_view flag, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v)) {
+    throw InputError("", std::string(flag), "not a number: '" + std::string(text) + "'");
+  }
+  return v;
+}
+
+ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
+  ImprovedSparseAStarOptions o = refined_sparse_astar_options();
+  for (int i = 3; i < argc; i += 2) {
+    const std::string_view flag = argv[i];
+    if (i + 1 >= argc) throw InputError("", std::string(flag), "needs a value");
+    const double v = number(flag, argv[i + 1]);
+    if (flag == "--weight") {
+      o.search.heuristic_weight = v;
+    } else if (flag == "--climb-branches") {
+      o.search.climb_branches = static_cast<int>(v);
+    } else if (flag == "--heading-branches") {
+      o.search.heading_branches = static_cast<int>(v);
+    } else if (flag == "--relax") {
+      o.shortcut = o.relax_waypoints = v != 0.0;
+    } else if (flag == "--lazy") {
+      o.search.lazy_edge_checks = v != 0.0;
+    } else {
+      throw InputError("", std::string(flag), "unknown option");
+    }
+  }
+  return o;
+}
+
+nlohmann::json read_pairs_run(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "", "cannot be read");
+  nlohmann::json run = nlohmann::json::parse(in, nullptr, false);
+  if (run.is_discarded() || !run.is_object() || !run.contains("pairs") || !run["pairs"].is_array() ||
+      !run.contains("seed") || !run["seed"].is_number_unsigned()) {
+    throw InputError(file, "pairs", "not the JSON of `uavplan bench peers --pairs`");
+  }
+  return run;
+}
+
+double quantile_of(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * double(v.size() - 1) + 0.5)];
+}
+
+int run(int argc, char** argv) {
+  if (argc >= 2 && (std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h")) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  if (argc < 3) {
+    std::fputs(usage, stderr);
+    return 2;
+  }
+  const ImprovedSparseAStarOptions options = parse_options(argc, argv);
+  const Scenario scenario = load_scenario_file(argv[1]);
+  const nlohmann::json stored = read_pairs_run(argv[2]);
+  const auto map = shared_planning_map(scenario);
+  const TrajectoryValidator validator(*map, scenario.vehicle);
+  const CostModel cost(*map, scenario.cost);
+  const auto pairs = random_endpoint_pairs(*map, validator, scenario.vehicle,
+                                           {.count = stored["pairs"].size(), .seed = stored["seed"].get<std::uint64_t>()});
+  ImprovedSparseAStar planner(options);
+  std::vector<double> ratios, cpu;
+  int only_peer = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const EndpointPair& p = pairs[i];
+    const PlanningProblem pb{*map, scenario.vehicle, validator, cost, p.start, p.goal,
+                             scenario.vehicle.resolved_max_range_m(p.start, p.goal), std::nullopt, std::nullopt};
+    const std::clock_t c0 = std::clock();
+    const PlanResult r = planner.plan(pb, {.time_budget_s = 60.0});
+    cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
+    const nlohmann::json& peer = stored["pairs"][i]["best_feasible_peer_J"];
+    if (!peer.is_number()) continue;
+    if (!r.feasible()) {
+      ++only_peer;
+      std::printf("pair %zu: no feasible path (%s); the peer had J %.0f\n", i, r.reason.c_str(), peer.get<double>());
+      continue;
+    }
+    ratios.push_back(r.cost.total / peer.get<double>());
+    if (ratios.back() > 1.02) std::printf("pair %zu: ratio %.3f\n", i, ratios.back());
+  }
+  std::printf("weight %.2f, climb branches %d, heading branches %d, relax %d, lazy %d: %zu compared, "
+              "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
+              options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
+              options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
+              quantile_of(ratios, 0.5), ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()),
+              quantile_of(cpu, 0.5), cpu.empty() ? 0.0 : [&] { double s = 0; for (double c : cpu) s += c; return s / double(cpu.size()); }());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const uavplan::InputError& e) {
+    std::fprintf(stderr, "uavplan_pairs_sweep: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "uavplan_pairs_sweep: %s\n", e.what());
+    return 2;
+  }
+}
