@@ -121,6 +121,16 @@ std::vector<Variant> all_variants() {
       {"jde-both-stall10", make(P::Seeded, S::JDE, true, true, 10)},
       {"shade-both-stall10", make(P::Seeded, S::Shade, true, true, 10)},
       {"shade-both-stall20", make(P::Seeded, S::Shade, true, true, 20)},
+      {"shade-astar-seed", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.sparse_astar_seed_budget_fraction = 0.3;
+         return o;
+       }()},
+      {"astar-seed-only", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, false, true);
+         o.sparse_astar_seed_budget_fraction = 0.3;
+         return o;
+       }()},
   };
 }
 

@@ -47,6 +47,18 @@ double number(std::string_view flag, const char* text) {
   return v;
 }
 
+int branches(std::string_view flag, double v) {
+  if (!(v >= 1.0 && v <= 63.0) || v != std::floor(v) || static_cast<int>(v) % 2 == 0) {
+    throw InputError("", std::string(flag), "must be an odd whole number in [1, 63]");
+  }
+  return static_cast<int>(v);
+}
+
+bool switch_value(std::string_view flag, double v) {
+  if (v != 0.0 && v != 1.0) throw InputError("", std::string(flag), "must be 0 or 1");
+  return v == 1.0;
+}
+
 ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
   ImprovedSparseAStarOptions o = refined_sparse_astar_options();
   for (int i = 3; i < argc; i += 2) {
@@ -54,15 +66,16 @@ ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
     if (i + 1 >= argc) throw InputError("", std::string(flag), "needs a value");
     const double v = number(flag, argv[i + 1]);
     if (flag == "--weight") {
+      if (!(v >= 1.0 && v <= 100.0)) throw InputError("", "--weight", "must be in [1, 100]");
       o.search.heuristic_weight = v;
     } else if (flag == "--climb-branches") {
-      o.search.climb_branches = static_cast<int>(v);
+      o.search.climb_branches = branches(flag, v);
     } else if (flag == "--heading-branches") {
-      o.search.heading_branches = static_cast<int>(v);
+      o.search.heading_branches = branches(flag, v);
     } else if (flag == "--relax") {
-      o.shortcut = o.relax_waypoints = v != 0.0;
+      o.shortcut = o.relax_waypoints = switch_value(flag, v);
     } else if (flag == "--lazy") {
-      o.search.lazy_edge_checks = v != 0.0;
+      o.search.lazy_edge_checks = switch_value(flag, v);
     } else {
       throw InputError("", std::string(flag), "unknown option");
     }
@@ -77,6 +90,9 @@ nlohmann::json read_pairs_run(const std::string& file) {
   if (run.is_discarded() || !run.is_object() || !run.contains("pairs") || !run["pairs"].is_array() ||
       !run.contains("seed") || !run["seed"].is_number_unsigned()) {
     throw InputError(file, "pairs", "not the JSON of `uavplan bench peers --pairs`");
+  }
+  for (const nlohmann::json& row : run["pairs"]) {
+    if (!row.is_object()) throw InputError(file, "pairs", "a pair is not an object");
   }
   return run;
 }
@@ -99,6 +115,11 @@ int run(int argc, char** argv) {
   const ImprovedSparseAStarOptions options = parse_options(argc, argv);
   const Scenario scenario = load_scenario_file(argv[1]);
   const nlohmann::json stored = read_pairs_run(argv[2]);
+  // The pairs are drawn again from the scenario's map: another scenario gives other pairs.
+  const nlohmann::json name = stored.value("/scenario/name"_json_pointer, nlohmann::json());
+  if (!name.is_string() || name.get<std::string>() != scenario.name) {
+    throw InputError(argv[2], "scenario.name", "the run is not of scenario '" + scenario.name + "'");
+  }
   const auto map = shared_planning_map(scenario);
   const TrajectoryValidator validator(*map, scenario.vehicle);
   const CostModel cost(*map, scenario.cost);
@@ -114,7 +135,7 @@ int run(int argc, char** argv) {
     const std::clock_t c0 = std::clock();
     const PlanResult r = planner.plan(pb, {.time_budget_s = 60.0});
     cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
-    const nlohmann::json& peer = stored["pairs"][i]["best_feasible_peer_J"];
+    const nlohmann::json peer = stored["pairs"][i].value("best_feasible_peer_J", nlohmann::json());
     if (!peer.is_number()) continue;
     if (!r.feasible()) {
       ++only_peer;
@@ -124,7 +145,7 @@ int run(int argc, char** argv) {
     ratios.push_back(r.cost.total / peer.get<double>());
     if (ratios.back() > 1.02) std::printf("pair %zu: ratio %.3f\n", i, ratios.back());
   }
-  std::printf("weight %.2f, climb branches %d, heading branches %d, relax %d, lazy %d: %zu compared, "
+  std::printf("weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d: %zu compared, "
               "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
               options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
               options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
@@ -141,7 +162,7 @@ int main(int argc, char** argv) {
   } catch (const uavplan::InputError& e) {
     std::fprintf(stderr, "uavplan_pairs_sweep: %s\n", e.what());
     return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // a malformed JSON value, options the planner refuses
     std::fprintf(stderr, "uavplan_pairs_sweep: %s\n", e.what());
     return 2;
   }

@@ -108,9 +108,9 @@ BENCHMARK(BM_SparseAStarCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGo_Urban)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGoRelaxed_Urban)->Unit(benchmark::kMillisecond);
 
-// The refined planner (refined_sparse_astar_options), and the sweep that chose its
-// weighted A* factor (arg 0 / 10) and climb branches (arg 1), with the heuristic and the
-// relaxation stages on.
+// The refined planner (refined_sparse_astar_options), and the same sweep of its weighted
+// A* factor (arg 0 / 10) and climb branches (arg 1) on the paper scenes that
+// uavplan_pairs_sweep made over the random pairs, which chose them.
 void BM_Refined_Mountain(benchmark::State& st) { plan_scene<RefinedSparseAStar>(st, "mountain"); }
 void BM_Refined_Urban(benchmark::State& st) { plan_scene<RefinedSparseAStar>(st, "urban"); }
 BENCHMARK(BM_Refined_Mountain)->Unit(benchmark::kMillisecond);

@@ -159,11 +159,10 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   for (const std::string& m : methods) {
     if (m == "none") throw InputError("", "--local", "'none' never replans: a campaign compares replanners");
   }
-  const auto planners = global_planner_names();
-  if (std::find(planners.begin(), planners.end(), o.global) == planners.end()) {
-    std::string valid;
-    for (const auto& n : planners) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError("", "--global", "unknown planner '" + o.global + "' (valid: " + valid + ")");
+  try {
+    (void)make_global_planner(o.global);  // an unknown name fails before any work
+  } catch (const InputError& e) {
+    throw InputError("", "--global", e.reason());
   }
   const Scenario scenario = load_scenario_argument(o.scenario);
   const std::filesystem::path dir(o.out);
@@ -201,6 +200,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
                               {"events", o.events},
                               {"seed", o.seed},
                               {"event_kind", result.kind == CampaignEventKind::Threat ? "threat" : "no-fly zone"},
+                              {"global_planner", o.global},
                               {"reference", to_json(result.reference)},
                               {"summary", summary},
                               {"flights", flights}};

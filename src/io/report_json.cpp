@@ -36,6 +36,7 @@ nlohmann::json to_json(const PlanStats& s) {
   return {{"wall_time_s", s.wall_time_s},
           {"nodes_expanded", s.nodes_expanded},
           {"nodes_generated", s.nodes_generated},
+          {"nodes_refused", s.nodes_refused},
           {"open_peak", s.open_peak}};
 }
 

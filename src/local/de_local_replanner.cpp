@@ -10,6 +10,7 @@
 
 #include "local_replan_support.hpp"
 #include "uavplan/local/detour_objective.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
 
 namespace uavplan {
 
@@ -125,15 +126,29 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   const DetourEncoding& frame = space.encoding();
   const std::vector<double>& lower = space.lower();
   const std::vector<double>& upper = space.upper();
+  auto seeds = options_.initial_population == DeInitialPopulation::Seeded
+                   ? space.initial_members(options_.de.population, problem.seed)
+                   : std::vector<std::vector<double>>{};
+  double seeding_s = 0.0;
+  if (!seeds.empty() && options_.sparse_astar_seed_budget_fraction > 0.0) {
+    const auto a0 = Clock::now();
+    LocalProblem first = problem;
+    first.time_budget_s = problem.time_budget_s * options_.sparse_astar_seed_budget_fraction;
+    const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+    if (lattice.status == LocalStatus::Success) {
+      std::vector<double> x = frame.sample(lattice.detour);
+      for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
+      seeds.back() = std::move(x);
+    }
+    seeding_s = seconds_since(a0);
+  }
   DeOptions de = options_.de;
   de.seed = problem.seed;
   de.stop = problem.stop;
-  de.time_budget_s = problem.time_budget_s * options_.evolution_budget_fraction;
+  // What the sparse A* seeding took comes off the evolution's share of the budget.
+  de.time_budget_s = std::max(0.0, problem.time_budget_s * options_.evolution_budget_fraction - seeding_s);
   DifferentialEvolution optimiser(lower, upper, de);
   DetourObjective fitness(problem, frame, options_);
-  const auto seeds = options_.initial_population == DeInitialPopulation::Seeded
-                         ? space.initial_members(de.population, problem.seed)
-                         : std::vector<std::vector<double>>{};
   const DifferentialEvolution::BoundedObjective objective =
       [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
   DeResult run = optimiser.minimise(objective, seeds);

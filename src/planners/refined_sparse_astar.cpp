@@ -6,7 +6,7 @@ ImprovedSparseAStarOptions refined_sparse_astar_options() {
   ImprovedSparseAStarOptions o;
   o.search.obstacle_aware_heuristic = true;
   // Chosen over 1.0 and 1.2, and 5, 9 and 13 climb branches, on the pairs of
-  // docs/performance.md: 1.0 doubles the time for no better median, 1.2 and 13 branches
+  // docs/performance.md: 1.0 triples the mountain's time for no better median, 1.2 and 13 branches
   // let some city pairs end over 1.02 x OMPL's J, 5 branches miss the mountain's passes.
   o.search.heuristic_weight = 1.1;
   o.search.climb_branches = 9;

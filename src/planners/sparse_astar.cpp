@@ -171,18 +171,16 @@ class SparseSearchProblem {
   bool is_goal(const State& s) const noexcept { return s.goal; }
 
   /// Lazy edge checks: the validator's checks of the edge that reached s, deferred from
-  /// try_heading. Returns s's g, or +inf for an edge the validator refuses (its cell is
-  /// free again).
-  double accept(State& s) const {
-    if (!s.unchecked) return s.g;
+  /// try_heading. A refused edge frees its cell for a later successor.
+  bool accept(const State& s) const {
+    if (!s.unchecked) return true;
     const TrajectoryValidator& v = pb_.validator;
     if (v.point_ok(s.p) && v.segment_ok(s.from, s.p) &&
         (!s.check_corner || v.corner_ok(s.corner_from, s.from, s.p))) {
-      s.unchecked = false;
-      return s.g;
+      return true;
     }
     best_g_.set(key(s), std::numeric_limits<double>::infinity());
-    return std::numeric_limits<double>::infinity();
+    return false;
   }
 
   template <class Emit>
@@ -418,32 +416,46 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   limits.max_seconds = options.time_budget_s;
   limits.stop = options.stop;
   auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, workspace_->best_g);
-  // Another search after an exhausted one: what the searches before used comes off both
-  // budgets, so together they stay within what the caller gave, and the statistics add up.
+  // Further searches after an exhausted one (lazy -> eager, then the finer climb fan):
+  // what the searches before used comes off both budgets, so together they stay within
+  // what the caller gave, and the statistics add up. A later search that runs out of budget
+  // leaves the answer at the exhausted one's: callers treat "no path" and "out of budget"
+  // differently (a hold turns back at once only on no path), and a search cut short
+  // proves nothing either way.
+  int searches = 1;
+  bool later_cut_short = false;
   auto search_again = [&](const SparseAStarOptions& lattice) {
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
     rest.max_seconds -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const SearchStats before = found.stats;
-    found = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search, workspace_->best_g);
-    found.stats.expanded += before.expanded;
-    found.stats.generated += before.generated;
-    found.stats.refused += before.refused;
-    found.stats.open_peak = std::max(found.stats.open_peak, before.open_peak);
+    auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search, workspace_->best_g);
+    ++searches;
+    next.stats.expanded += found.stats.expanded;
+    next.stats.generated += found.stats.generated;
+    next.stats.refused += found.stats.refused;
+    next.stats.open_peak = std::max(next.stats.open_peak, found.stats.open_peak);
+    const bool budget = next.status == SearchStatus::NodeBudget ||
+                        (next.status == SearchStatus::TimeBudget && !options.stop.stop_requested());
+    if (budget) {
+      later_cut_short = true;
+      found.stats = next.stats;
+    } else {
+      found = std::move(next);
+    }
   };
   SparseAStarOptions eager = options_;
   eager.lazy_edge_checks = false;
   // A lazy search may miss a path the eager one finds (see lazy_edge_checks).
   if (found.status == SearchStatus::Exhausted && options_.lazy_edge_checks) search_again(eager);
   const int retry_climbs = options_.exhausted_retry_climb_branches;
-  const bool retried = found.status == SearchStatus::Exhausted && retry_climbs > options_.climb_branches;
-  if (retried) {
+  if (found.status == SearchStatus::Exhausted && !later_cut_short && retry_climbs > options_.climb_branches) {
     SparseAStarOptions finer = eager;
     finer.climb_branches = retry_climbs;
     search_again(finer);
   }
   result.stats.nodes_expanded = found.stats.expanded;
   result.stats.nodes_generated = found.stats.generated;
+  result.stats.nodes_refused = found.stats.refused;
   result.stats.open_peak = found.stats.open_peak;
   result.status = to_plan_status(found.status);
 
@@ -453,16 +465,23 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       points.reserve(found.path.size());
       for (const SparseState& s : found.path) points.push_back(s.p);
       break;
-    case SearchStatus::Exhausted:
+    case SearchStatus::Exhausted: {
       // The lattice (steps of l_min, the heading fan, one node per cell and heading) is
       // not every path: a narrow passage can lie between its nodes, so this is not a proof
       // that no feasible path exists (docs/performance.md, "Random start/goal pairs").
+      std::string searched = std::to_string(found.stats.expanded) + " expansions";
+      if (searches > 1) {
+        searched += " in " + std::to_string(searches) + " searches";
+        if (retry_climbs > options_.climb_branches) {
+          searched += ", the last with " + std::to_string(retry_climbs) + " climb branches";
+        }
+        if (later_cut_short) searched += ", which ran out of budget";
+      }
       result.reason = "no path on the search lattice: every lattice route within l_max = " +
                       format_m(problem.max_range_m) + " breaks a constraint (search space exhausted after " +
-                      std::to_string(found.stats.expanded) + " expansions" +
-                      (retried ? ", the second time with " + std::to_string(retry_climbs) + " climb branches" : "") +
-                      "); a finer lattice or another planner may still find one";
+                      searched + "); a finer lattice or another planner may still find one";
       break;
+    }
     case SearchStatus::NodeBudget:
       result.reason = "node budget of " + std::to_string(options.node_budget) +
                       " expansions exhausted before reaching the goal";

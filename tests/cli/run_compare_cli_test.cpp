@@ -185,9 +185,12 @@ TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {
   const auto db = nlohmann::json::parse(slurp(refined / "campaign.json"));
   EXPECT_FALSE(contains(da["command"].get<std::string>(), "--global")) << da["command"];
   EXPECT_TRUE(contains(db["command"].get<std::string>(), "--global refined-sparse-astar")) << db["command"];
-  // Another planner, another search: the refined one's 9 climb branches generate more.
+  EXPECT_EQ(da["global_planner"], "improved-sparse-astar");
+  EXPECT_EQ(db["global_planner"], "refined-sparse-astar");
   ASSERT_EQ(da["reference"]["status"], "success");
   ASSERT_EQ(db["reference"]["status"], "success");
+  // And it planned: on this scene the refined planner's 9 climb branches generate more
+  // successors than the paper's 5 for the same few expansions.
   EXPECT_GT(db["reference"]["stats"]["nodes_generated"].get<double>(), da["reference"]["stats"]["nodes_generated"].get<double>());
   fs::remove_all(paper);
   fs::remove_all(refined);

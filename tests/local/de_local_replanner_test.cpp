@@ -11,6 +11,7 @@
 #include "local_test_worlds.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/local/detour_objective.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
 
 namespace uavplan {
 namespace {
@@ -279,6 +280,45 @@ TEST(DetourEncoding, EncodeInvertsDecode) {
   const std::vector<double> back = e.encode(e.decode(x));
   ASSERT_EQ(back.size(), x.size());
   for (std::size_t j = 0; j < x.size(); ++j) EXPECT_NEAR(back[j], x[j], 1e-9);
+}
+
+TEST(DetourEncoding, SampleReadsAnyPathAtTheStations) {
+  const DetourEncoding e(Vec3(0, 0, 300), Vec3(5000, 0, 300), 4);  // stations at x = 1000 .. 4000
+  // A path with its own corners between the stations: at x = 1000 it is halfway up its
+  // first leg (0, 0, 300) -> (2000, 600, 500), i.e. 300 m left and 100 m up.
+  const std::vector<Vec3> path{{0, 0, 300}, {2000, 600, 500}, {2500, 600, 500}, {5000, 0, 300}};
+  const std::vector<double> x = e.sample(path);
+  ASSERT_EQ(x.size(), 8u);
+  EXPECT_NEAR(x[0], 300.0, 1e-9);
+  EXPECT_NEAR(x[1], 100.0, 1e-9);
+  EXPECT_NEAR(x[2], 600.0, 1e-9);  // x = 2000: the corner itself
+  EXPECT_NEAR(x[3], 200.0, 1e-9);
+  EXPECT_NEAR(x[4], 600.0 * 2.0 / 2.5, 1e-9);  // x = 3000 on the last leg, 1/5 of the way down
+  EXPECT_NEAR(x[5], 200.0 * 2.0 / 2.5, 1e-9);
+  // A detour decode produced reads back as itself.
+  const std::vector<double> y{120.0, -40.0, -300.0, 15.0, 0.0, 0.0, 800.0, -250.0};
+  const std::vector<double> back = e.sample(e.decode(y));
+  for (std::size_t j = 0; j < y.size(); ++j) EXPECT_NEAR(back[j], y[j], 1e-9);
+}
+
+// The sparse A* seed option: the lattice detour joins the starting members, the answer is
+// still DE's own, feasible and joined like any other, and reproducible.
+TEST(DeLocalReplanner, ASparseAStarSeedLeavesTheAnswerToTheEvolution) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();  // 30 s: the lattice search is never cut short here
+  LocalProblem first = p;
+  first.time_budget_s = 0.3 * p.time_budget_s;
+  ASSERT_EQ(SparseAStarLocalReplanner().replan(first).status, LocalStatus::Success);  // there is a seed
+  DeLocalReplannerOptions o = test_options();
+  o.sparse_astar_seed_budget_fraction = 0.3;
+  DeLocalReplanner de(o);
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  EXPECT_GT(max_lateral_m(r), 850.0);
+  EXPECT_EQ(r.detour, DeLocalReplanner(o).replan(p).detour);
+  // The detour is in DE's encoding (K stations), not the lattice's waypoints.
+  EXPECT_EQ(r.detour.size(), o.waypoints + 2);
 }
 
 }  // namespace

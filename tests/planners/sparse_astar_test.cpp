@@ -231,8 +231,13 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
   }
   const double band_low = crest + lim.min_clearance_m + lim.tracking_tolerance_m;
   const double band_high = 300.0 - lim.tracking_tolerance_m;
-  ASSERT_GT(band_low, start.z() + 87.0);   // one coarse step of 259 m overshoots ...
-  ASSERT_LT(band_high, start.z() + 259.0);  // ... and level flight hits the ridge
+  // The premise: the band is out of reach of the coarse fan (level flight hits the ridge,
+  // one 259 m climb overshoots the ceiling) ...
+  ASSERT_GT(band_low, start.z());
+  ASSERT_LT(band_high, start.z() + 259.0);
+  // ... but two 87 m climbs of the finer fan land in it.
+  ASSERT_GT(band_high, start.z() + 2 * 87.0);
+  ASSERT_LT(band_low, start.z() + 2 * 87.0);
 
   SparseAStarOptions coarse_only;
   coarse_only.exhausted_retry_climb_branches = 0;
@@ -264,7 +269,19 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
   World w2(closed, lim);
   const auto none = SparseAStar().plan(w2.problem(start, goal), {});
   EXPECT_EQ(none.status, PlanStatus::NoPath);
-  EXPECT_NE(none.reason.find("the second time with 13 climb branches"), std::string::npos) << none.reason;
+  EXPECT_NE(none.reason.find("in 2 searches, the last with 13 climb branches"), std::string::npos) << none.reason;
+
+  // A budget that runs out in the second search leaves the first one's answer: the coarse
+  // lattice was exhausted, and "no path" is what a caller acts on (a hold turns back).
+  const auto coarse_closed = SparseAStar(coarse_only).plan(w2.problem(start, goal), {});
+  ASSERT_EQ(coarse_closed.status, PlanStatus::NoPath);
+  PlannerOptions tight;
+  tight.node_budget = coarse_closed.stats.nodes_expanded + 5;
+  ASSERT_LT(tight.node_budget, none.stats.nodes_expanded);  // the second search needs more
+  const auto cut = SparseAStar().plan(w2.problem(start, goal), tight);
+  EXPECT_EQ(cut.status, PlanStatus::NoPath) << cut.reason;
+  EXPECT_NE(cut.reason.find("which ran out of budget"), std::string::npos) << cut.reason;
+  EXPECT_LE(cut.stats.nodes_expanded, tight.node_budget);
 }
 
 // Lazy edge checks queue successors before the validator's checks; the ones the search
@@ -283,6 +300,8 @@ TEST(SparseAStar, LazyEdgeChecksStillKeepThePathOutOfTheZone) {
   const auto r = SparseAStar(lazy).plan(w.problem(start, goal), {});
   ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
   EXPECT_TRUE(r.verdict.feasible());
+  // The lazy search ran: it queued successors inside the zone and refused them when taken.
+  EXPECT_GT(r.stats.nodes_refused, 0u);
   const double keep_out = 1500.0 + lim.certified_lateral_margin_m();
   const auto& p = r.trajectory.points;
   ASSERT_GE(p.size(), 3u);  // not the straight line
@@ -298,11 +317,16 @@ TEST(SparseAStar, LazyEdgeChecksStillKeepThePathOutOfTheZone) {
   ASSERT_EQ(eager.status, PlanStatus::Success) << eager.reason;
   EXPECT_GE(r.cost.total, eager.cost.total * (1.0 - 1e-9));
   EXPECT_LE(r.cost.total, eager.cost.total * 1.05);
+  EXPECT_EQ(eager.stats.nodes_refused, 0u);
+  // And it found the path itself: had it run dry and handed over to the eager search, its
+  // expansions would include every cell it reached on top of the eager search's.
+  EXPECT_LT(r.stats.nodes_expanded, eager.stats.nodes_expanded * 3 / 2);
   EXPECT_EQ(r.trajectory.points, SparseAStar(lazy).plan(w.problem(start, goal), {}).trajectory.points);
 }
 
-// Where the lazy search loses every way through (a refused successor pushed the only
-// good one out of its cell), the eager search runs before no path is reported.
+// An exhausted lazy search is followed by the eager one before no path is reported (a
+// refused successor may have pushed the only good one out of its cell). Here neither
+// finds a path; the expansions show that both ran.
 TEST(SparseAStar, AnExhaustedLazySearchIsRunAgainEagerly) {
   MapSpec spec = test::flat_spec(20'000, 6'000);
   test::add_wall(spec, 10'000, -1'000, 7'000, 75.0);

@@ -67,6 +67,11 @@ struct DeLocalReplannerOptions {
   /// the second; the rest is for the final validation.
   double evolution_budget_fraction = 0.8;
   double polish_budget_fraction = 0.95;
+  /// 0 = off. Otherwise, with the seeded start, the local sparse A* first gets this fraction
+  /// of the time budget, and its detour (when it finds one), sampled at the encoding's
+  /// stations (DetourEncoding::sample), replaces the last structured starting member.
+  /// The evolution still decides: the answer is DE's, never A*'s as such.
+  double sparse_astar_seed_budget_fraction = 0.0;
 };
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to

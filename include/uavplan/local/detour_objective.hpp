@@ -56,6 +56,37 @@ struct DetourEncoding {
     }
     return x;
   }
+  /// Any path from start to goal (another planner's detour) in this encoding: at each
+  /// station, the offsets of the first point where the path's projection on the chord
+  /// reaches the station's distance (the path's last point if it never does). A path that
+  /// turns back along the chord is not representable; this is its first crossing.
+  std::vector<double> sample(std::span<const Vec3> path) const {
+    std::vector<double> x(dimension());
+    if (path.empty()) return x;
+    const Vec2 a = horizontal(start);
+    const Vec2 chord = horizontal(goal) - a;
+    const double length = chord.norm();
+    const Vec2 along = length > 0.0 ? Vec2(chord / length) : Vec2(1.0, 0.0);
+    auto station_of = [&](const Vec3& p) { return (horizontal(p) - a).dot(along); };
+    std::size_t i = 0;
+    for (std::size_t k = 0; k < waypoints; ++k) {
+      const double t = double(k + 1) / double(waypoints + 1);
+      const double target = t * length;
+      Vec3 q = path.back();
+      for (; i + 1 < path.size(); ++i) {
+        const double s0 = station_of(path[i]), s1 = station_of(path[i + 1]);
+        if (s1 >= target && s0 <= target) {
+          const double f = s1 > s0 ? (target - s0) / (s1 - s0) : 0.0;
+          q = path[i] + f * (path[i + 1] - path[i]);
+          break;
+        }
+      }
+      const Vec3 d = q - (start + t * (goal - start));
+      x[2 * k] = d.dot(normal);
+      x[2 * k + 1] = d.z();
+    }
+    return x;
+  }
 };
 
 /// The search space of one local problem under the replanner's options: the encoding

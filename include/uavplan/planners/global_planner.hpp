@@ -56,6 +56,8 @@ struct PlanStats {
   double wall_time_s = 0.0;
   std::size_t nodes_expanded = 0;
   std::size_t nodes_generated = 0;
+  /// Successors a lazy search queued and then refused when it took them (0 otherwise).
+  std::size_t nodes_refused = 0;
   std::size_t open_peak = 0;
 };
 

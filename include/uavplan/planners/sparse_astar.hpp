@@ -57,7 +57,8 @@ struct SparseAStarOptions {
   /// most checks are never made. A refused successor may have pushed a feasible one for the
   /// same cell out before, so the search is no longer optimal on the lattice, and it may
   /// be exhausted where the eager one is not: then the eager search runs (and after it the
-  /// finer retry above). Off by default: the paper's planners stay as they were.
+  /// finer retry above). Off everywhere: on the paper scenes it was no faster and its paths
+  /// were worse (docs/performance.md, "Refined sparse A*").
   bool lazy_edge_checks = false;
 };
 

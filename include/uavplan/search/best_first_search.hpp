@@ -25,7 +25,8 @@ struct SearchLimits {
 };
 
 enum class SearchStatus {
-  Found,          ///< a goal state was expanded: the path is optimal for the heuristic
+  Found,          ///< a goal state was expanded: optimal on the problem's graph when the
+                  ///< heuristic is admissible and no state was refused
   Exhausted,      ///< the open list ran empty: no path exists under the problem's rules
   NodeBudget,     ///< max_expansions reached first
   TimeBudget,     ///< max_seconds reached first
@@ -50,13 +51,10 @@ struct SearchResult {
 /// What a problem must offer. expand() calls emit(child_state, edge_cost) per successor.
 /// A problem may instead offer expand(state, emit, is_closed): is_closed(child) tells it
 /// that a successor is already closed, so it need not compute that edge at all.
-/// A problem may also offer accept(State&) -> double (lazy evaluation): it is asked when a
-/// state leaves the open list, before the goal test and the expansion, and returns the
-/// state's true g. +infinity refuses it: the state is dropped and its key is free again,
-/// so a later successor may take it. A g above the one it was queued with (emitted with a
-/// lower bound of its edge's cost) puts it back in the queue at the true g. A problem
-/// that emits successors before checking and costing them pays only for the states the
-/// search actually reaches.
+/// A problem may also offer accept(state) -> bool (lazy evaluation): it is asked when a
+/// state leaves the open list, before the goal test and the expansion; a state it refuses
+/// is dropped and its key is free again, so a later successor may take it. A problem that
+/// emits successors before checking them pays only for the states the search reaches.
 template <class P>
 concept SearchProblem = requires(const P& p, const typename P::State& s) {
   typename P::State;
@@ -100,15 +98,14 @@ class BestFirstSearch {
       // Stale: a better g for the node was pushed since, or the node was refused (g = inf).
       if (node.closed || top.g != node.g) continue;
       if constexpr (requires { problem.accept(node.state); }) {
-        const double g = problem.accept(node.state);
-        if (!(g < std::numeric_limits<double>::infinity())) {
+        if (!problem.accept(node.state)) {
           node.g = std::numeric_limits<double>::infinity();
-          ++stats.refused;
-          continue;
-        }
-        if (g > node.g) {
-          node.g = g;
-          open_.push(OpenEntry{g + problem.heuristic(node.state), g, top.node});
+          // Refusals cost checks but are no expansions: the clock is polled on them too.
+          if ((++stats.refused & 255u) == 0 &&
+              (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested())) {
+            result.status = SearchStatus::TimeBudget;
+            break;
+          }
           continue;
         }
       }
