@@ -209,13 +209,27 @@ TEST(SparseAStar, GoalWalledInByTerrainFailsFastWithNoPath) {
 // A ridge across the whole map under a low ceiling: the only way over is a band of about
 // 100 m between the ridge's clearance floor and the ceiling, which the default climb fan
 // (0, +-259 and +-500 m per 1 km step) cannot reach from the start's altitude.
+struct RidgeUnderLowCeiling {
+  MapSpec spec = [] {
+    MapSpec s = test::flat_spec(20'000, 6'000);
+    test::add_wall(s, 10'000, -1'000, 7'000, 75.0);
+    return s;
+  }();
+  VehicleLimits lim = [] {
+    VehicleLimits l;
+    l.ceiling = {Ceiling::Reference::AboveDatum, 300.0};
+    return l;
+  }();
+  Vec3 start{2000, 3000, 100};
+  Vec3 goal{18'000, 3000, 100};
+};
+
 TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPath) {
-  MapSpec spec = test::flat_spec(20'000, 6'000);
-  test::add_wall(spec, 10'000, -1'000, 7'000, 75.0);
-  VehicleLimits lim;
-  lim.ceiling = {Ceiling::Reference::AboveDatum, 300.0};
+  const RidgeUnderLowCeiling ridge;
+  const MapSpec& spec = ridge.spec;
+  const VehicleLimits& lim = ridge.lim;
   World w(spec, lim);
-  const Vec3 start(2000, 3000, 100), goal(18'000, 3000, 100);
+  const Vec3 start = ridge.start, goal = ridge.goal;
   // The band over the ridge, by the test's own arithmetic on the raw ground: the crest plus
   // the clearance and the tracking tolerance, up to the ceiling less the tolerance.
   double crest = 0.0;
@@ -328,12 +342,9 @@ TEST(SparseAStar, LazyEdgeChecksStillKeepThePathOutOfTheZone) {
 // refused successor may have pushed the only good one out of its cell). Here neither
 // finds a path; the expansions show that both ran.
 TEST(SparseAStar, AnExhaustedLazySearchIsRunAgainEagerly) {
-  MapSpec spec = test::flat_spec(20'000, 6'000);
-  test::add_wall(spec, 10'000, -1'000, 7'000, 75.0);
-  VehicleLimits lim;
-  lim.ceiling = {Ceiling::Reference::AboveDatum, 300.0};
-  World w(spec, lim);
-  const Vec3 start(2000, 3000, 100), goal(18'000, 3000, 100);
+  const RidgeUnderLowCeiling ridge;
+  World w(ridge.spec, ridge.lim);
+  const Vec3 start = ridge.start, goal = ridge.goal;
   SparseAStarOptions lazy;
   lazy.lazy_edge_checks = true;
   lazy.exhausted_retry_climb_branches = 0;
