@@ -6,9 +6,9 @@
 // the same peer paths.
 //
 //   uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]
-//                       [--heading-branches N] [--relax 0|1] [--lazy 0|1]
+//                       [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]
 //
-// Defaults: the refined planner's options. Prints the pairs over 1.02 x the peer, the ones
+// Defaults: the refined planner's options (--cell-z: the duplicate cell's height, metres). Prints the pairs over 1.02 x the peer, the ones
 // only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
 #include <algorithm>
 #include <cmath>
@@ -36,7 +36,7 @@ using namespace uavplan;
 
 constexpr const char* usage =
     "usage: uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]\n"
-    "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1]\n";
+    "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]\n";
 
 double number(std::string_view flag, const char* text) {
   char* end = nullptr;
@@ -76,6 +76,9 @@ ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
       o.shortcut = o.relax_waypoints = switch_value(flag, v);
     } else if (flag == "--lazy") {
       o.search.lazy_edge_checks = switch_value(flag, v);
+    } else if (flag == "--cell-z") {
+      if (!(v > 0.0 && v <= 1e5)) throw InputError("", "--cell-z", "must be in (0, 100000] m");
+      o.search.cell_z_m = v;
     } else {
       throw InputError("", std::string(flag), "unknown option");
     }
