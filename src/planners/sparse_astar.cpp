@@ -448,7 +448,9 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   // A lazy search may miss a path the eager one finds (see lazy_edge_checks).
   if (found.status == SearchStatus::Exhausted && options_.lazy_edge_checks) search_again(eager);
   const int retry_climbs = options_.exhausted_retry_climb_branches;
-  if (found.status == SearchStatus::Exhausted && !later_cut_short && retry_climbs > options_.climb_branches) {
+  const bool finer_ran =
+      found.status == SearchStatus::Exhausted && !later_cut_short && retry_climbs > options_.climb_branches;
+  if (finer_ran) {
     SparseAStarOptions finer = eager;
     finer.climb_branches = retry_climbs;
     search_again(finer);
@@ -472,7 +474,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       std::string searched = std::to_string(found.stats.expanded) + " expansions";
       if (searches > 1) {
         searched += " in " + std::to_string(searches) + " searches";
-        if (retry_climbs > options_.climb_branches) {
+        if (finer_ran) {
           searched += ", the last with " + std::to_string(retry_climbs) + " climb branches";
         }
         if (later_cut_short) searched += ", which ran out of budget";
