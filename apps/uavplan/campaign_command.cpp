@@ -264,7 +264,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
     if (!options->scenario.empty()) command += " " + options->scenario;
     command += " --events " + std::to_string(options->events) + " --seed " + std::to_string(options->seed) +
                " --local " + options->local;
-    if (options->global != "improved-sparse-astar") command += " --global " + options->global;
+    if (options->global != CampaignCliOptions{}.global) command += " --global " + options->global;
     run(*options, command, context);
   });
 }

@@ -407,21 +407,26 @@ int run_bench_peers(PeersArgs a) {
   // Ratio ours / best feasible peer at each budget (below 1: ours is cheaper). Ours has no
   // anytime result: it is taken at its final J, and a budget shorter than its planning
   // time is marked '+'.
+  // The best feasible peer at each budget, the same for both of ours.
+  std::vector<double> best_j(a.budgets.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::string> best_peer_name(a.budgets.size());
+  for (std::size_t i = 0; i < a.budgets.size(); ++i) {
+    for (const PeerRun& p : peers) {
+      const BudgetPoint& b = p.at[i];
+      if (b.has_feasible && b.best_feasible.cost.total < best_j[i]) {
+        best_j[i] = b.best_feasible.cost.total;
+        best_peer_name[i] = p.name;
+      }
+    }
+  }
   nlohmann::json ratios[2] = {nlohmann::json::array(), nlohmann::json::array()};
   for (int v = 0; v < 2; ++v) {
     const PlanResult& r = ours_runs[v];
     std::printf("%-24s %9s %10s %6s", v == 0 ? "improved / best feasible" : "refined / best feasible", "", "", "");
     bool any_early = false;
     for (std::size_t i = 0; i < a.budgets.size(); ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      std::string who;
-      for (const PeerRun& p : peers) {
-        const BudgetPoint& b = p.at[i];
-        if (b.has_feasible && b.best_feasible.cost.total < best) {
-          best = b.best_feasible.cost.total;
-          who = p.name;
-        }
-      }
+      const double best = best_j[i];
+      const std::string& who = best_peer_name[i];
       const bool have = std::isfinite(best) && r.feasible();
       const bool done = r.stats.wall_time_s <= a.budgets[i];
       any_early |= have && !done;

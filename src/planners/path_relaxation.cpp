@@ -138,8 +138,8 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
                               (b - q[i - 1]).norm() + (q[i + 1] - b).norm();
         if (length > pb.max_range_m + length_tolerance_m) continue;
         // Exposure is never negative, so a move whose new legs' length alone costs what
-        // the old legs did cannot pay; most moves of a taut path end here, before the two
-        // exposure integrals.
+        // the old legs did cannot pay: it ends here, before the two exposure integrals
+        // (a small saving, measured in docs/performance.md: the corner checks cost more).
         const double old_cost = leg_cost[i - 1] + leg_cost[i];
         const double out_bound = pb.cost.lower_bound(b, q[i + 1]);
         if (!(old_cost - pb.cost.lower_bound(q[i - 1], b) - out_bound > min_gain)) continue;
