@@ -3,9 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -94,13 +94,24 @@ Trajectory read_trajectory_csv(const std::filesystem::path& path) {
 void format_trajectory_csv(std::ostream& out, const Trajectory& traj) {
   out << "x,y,z";
   for (const auto& name : traj.extra_columns) out << ',' << name;
-  out << '\n' << std::setprecision(std::numeric_limits<double>::max_digits10);
+  out << '\n';
+  // %.17g (round-trips every double), by to_chars: the stream's own formatting took most
+  // of the time of writing a run directory.
+  std::string line;
+  auto append = [&line](double v) {
+    char digits[32];
+    const auto end = std::to_chars(digits, digits + sizeof digits, v, std::chars_format::general,
+                                   std::numeric_limits<double>::max_digits10).ptr;
+    line.append(digits, end);
+  };
   const std::size_t extra = traj.extra_columns.size();
   for (std::size_t i = 0; i < traj.points.size(); ++i) {
     const Vec3& p = traj.points[i];
-    out << p.x() << ',' << p.y() << ',' << p.z();
-    for (std::size_t k = 0; k < extra; ++k) out << ',' << traj.extra_values[i * extra + k];
-    out << '\n';
+    line.clear();
+    append(p.x()), line += ',', append(p.y()), line += ',', append(p.z());
+    for (std::size_t k = 0; k < extra; ++k) line += ',', append(traj.extra_values[i * extra + k]);
+    line += '\n';
+    out << line;
   }
 }
 

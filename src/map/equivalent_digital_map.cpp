@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -101,11 +104,18 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& gr
   build_ground(ground);
 }
 
-EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_margin_m) const {
+EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_margin_m,
+                                                               std::span<const Threat> more_threats) const {
   check_spec(spec_, lateral_margin_m);
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
+  for (const Threat& t : more_threats) {
+    out.spec_.threats.push_back(t);
+    out.fuse_threat_into_grid(t);
+    out.mark_changed(grow(threat_box(t, out.spec_.horizontal_unit_m), lateral_margin_m));
+  }
   out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
+  if (!more_threats.empty()) out.fused_.rebuild_summary();
   out.floor_.rebuild_summary();  // the ground and fused grids are copied with theirs
   out.index_buildings();
   return out;
@@ -132,18 +142,25 @@ void EquivalentDigitalMap::refresh_summaries() {
   floor_.rebuild_summary();
 }
 
-void EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
+std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
   std::size_t i0, i1, j0, j1;
   threat_field_.node_range(threat_box(threat, spec_.horizontal_unit_m), i0, i1, j0, j1);
+  std::size_t ci0 = i1 + 1, ci1 = 0, cj0 = j1 + 1, cj1 = 0;
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
       const double f = threat.height_m(threat_field_.node_x_m(i), threat_field_.node_y_m(j),
                                        spec_.horizontal_unit_m);
       // Eq. 11 sums the threat fields; eq. 12 takes the maximum with the ground.
       threat_field_.at(i, j) += f;
-      fused_.at(i, j) = std::max(ground_.at(i, j), threat_field_.at(i, j));
+      const double fused = std::max(ground_.at(i, j), threat_field_.at(i, j));
+      // Compared bit for bit: a node whose value stands needs no new dilation.
+      if (std::bit_cast<std::uint64_t>(fused) == std::bit_cast<std::uint64_t>(fused_.at(i, j))) continue;
+      fused_.at(i, j) = fused;
+      ci0 = std::min(ci0, i), ci1 = std::max(ci1, i), cj0 = std::min(cj0, j), cj1 = std::max(cj1, j);
     }
   }
+  if (ci0 > ci1) return std::nullopt;
+  return MapBounds{fused_.node_x_m(ci0), fused_.node_x_m(ci1), fused_.node_y_m(cj0), fused_.node_y_m(cj1)};
 }
 
 void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1,
@@ -293,6 +310,17 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
   return best;
 }
 
+double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
+  double top = floor_.summary_max_in(box);
+  if (!(top < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
+  // Within a building's grown footprint the floor is its roof.
+  for_buildings_near(box, [&](std::uint32_t id) {
+    top = std::max(top, spec_.buildings[id].height_m);
+    return false;
+  });
+  return top;
+}
+
 PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece,
                                                             const PieceQuery& query) const {
   return ground_.max_on_piece(piece, -1.0, 1.0, query);
@@ -359,12 +387,15 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
 
 void EquivalentDigitalMap::add_threat(const Threat& threat) {
   spec_.threats.push_back(threat);
-  fuse_threat_into_grid(threat);
-  const MapBounds box = threat_box(threat, spec_.horizontal_unit_m);
-  dilate_height_grid_region(fused_, margin_m_, box, floor_);
-  fused_.rebuild_summary();  // the ground is unchanged
-  floor_.rebuild_summary();
-  mark_changed(grow(box, margin_m_));
+  // A long-tailed threat reaches most of the map, but it only raises the nodes where it
+  // tops the ground: the floor is dilated again round those alone.
+  if (const std::optional<MapBounds> raised = fuse_threat_into_grid(threat)) {
+    dilate_height_grid_region(fused_, margin_m_, *raised, floor_);
+    fused_.rebuild_summary();  // the ground is unchanged
+    floor_.rebuild_summary();
+  }
+  // Exposure changes wherever the threat field was written, raised or not.
+  mark_changed(grow(threat_box(threat, spec_.horizontal_unit_m), margin_m_));
 }
 
 void EquivalentDigitalMap::add_no_fly_zone(const NoFlyZone& zone) {

@@ -42,15 +42,18 @@ struct DilationPolygon {
 /// [0, 1]), and the nodes inside the polygon: the same for every node of a grid, so it is
 /// built once. Along each piece the cell's bilinear patch is a quadratic.
 struct DilationStencil {
+  /// A piece from (a0, b0) to (a0 + a1, b0 + b1) in cell coordinates, with the product
+  /// patch_max needs for every node kept.
   struct Piece {
-    Vec2 a, b;     ///< cell coordinates
-    long di, dj;   ///< the cell is (i + di, j + dj)
+    double a0, a1, b0, b1, cross;  ///< cross = a0 b1 + a1 b0
+    long di, dj;                   ///< the cell is (i + di, j + dj)
   };
   std::vector<Piece> pieces;  ///< grouped by cell
   /// Pieces [first, first + count) lie in cell (i + di, j + dj).
   struct Cell {
     long di, dj;
     std::size_t first, count;
+    double x0, x1, y0, y1;  ///< the box, in cell coordinates, that holds the pieces
   };
   std::vector<Cell> cells;
   std::vector<std::pair<long, long>> inside;
@@ -77,7 +80,9 @@ struct DilationStencil {
         const Vec2 mid = 0.5 * (p0 + p1);
         const long di = long(std::floor(mid.x() / s)), dj = long(std::floor(mid.y() / s));
         const Vec2 origin(double(di) * s, double(dj) * s);
-        pieces.push_back({(p0 - origin) / s, (p1 - origin) / s, di, dj});
+        const Vec2 from = (p0 - origin) / s, to = (p1 - origin) / s;
+        const double a0 = from.x(), a1 = to.x() - from.x(), b0 = from.y(), b1 = to.y() - from.y();
+        pieces.push_back({a0, a1, b0, b1, a0 * b1 + a1 * b0, di, dj});
         reach = std::max({reach, std::abs(di) + 1, std::abs(dj) + 1});
       }
     }
@@ -85,10 +90,14 @@ struct DilationStencil {
       return std::pair(p.dj, p.di) < std::pair(q.dj, q.di);
     });
     for (std::size_t k = 0; k < pieces.size(); ++k) {
-      if (cells.empty() || cells.back().di != pieces[k].di || cells.back().dj != pieces[k].dj) {
-        cells.push_back({pieces[k].di, pieces[k].dj, k, 0});
+      const Piece& e = pieces[k];
+      if (cells.empty() || cells.back().di != e.di || cells.back().dj != e.dj) {
+        cells.push_back({e.di, e.dj, k, 0, e.a0, e.a0, e.b0, e.b0});
       }
-      ++cells.back().count;
+      Cell& c = cells.back();
+      ++c.count;
+      c.x0 = std::min({c.x0, e.a0, e.a0 + e.a1}), c.x1 = std::max({c.x1, e.a0, e.a0 + e.a1});
+      c.y0 = std::min({c.y0, e.b0, e.b0 + e.b1}), c.y1 = std::max({c.y1, e.b0, e.b0 + e.b1});
     }
     const auto span = static_cast<long>(std::floor(poly.circumradius_m / s));
     for (long dj = -span; dj <= span; ++dj)
@@ -117,22 +126,45 @@ struct InteriorNodes {
   double operator()(long i, long j) const noexcept { return f.at(std::size_t(i), std::size_t(j)); }
 };
 
-/// Largest value of the bilinear patch with corners h00..h11 along a straight piece
-/// (cell coordinates), exactly.
-double patch_max(double h00, double h10, double h01, double h11, const Vec2& a_cell, const Vec2& b_cell) {
-  const double B = h10 - h00, C = h01 - h00, D = h11 - h10 - h01 + h00;
-  const double a0 = a_cell.x(), a1 = b_cell.x() - a_cell.x();
-  const double b0 = a_cell.y(), b1 = b_cell.y() - a_cell.y();
-  const double g0 = h00 + B * a0 + C * b0 + D * a0 * b0;
-  const double g1 = B * a1 + C * b1 + D * (a0 * b1 + a1 * b0);
-  const double g2 = D * a1 * b1;
-  double best = std::max(g0, g0 + g1 + g2);
+/// The bilinear patch h00 + B x + C y + D x y of one cell.
+struct Patch {
+  double h00, B, C, D;
+  Patch(double h00_, double h10, double h01, double h11)
+      : h00(h00_), B(h10 - h00_), C(h01 - h00_), D(h11 - h10 - h01 + h00_) {}
+};
+
+/// Largest value of the patch along a straight piece, exactly: along it the patch is the
+/// quadratic g0 + g1 t + g2 t^2, t in [0, 1]. Inlined into the stencil's loop, where it
+/// is most of the time of building a map.
+inline double patch_max(const Patch& p, const DilationStencil::Piece& e) {
+  const double g0 = p.h00 + p.B * e.a0 + p.C * e.b0 + p.D * e.a0 * e.b0;
+  const double g1 = p.B * e.a1 + p.C * e.b1 + p.D * e.cross;
+  const double g2 = p.D * e.a1 * e.b1;
+  const double end = g0 + g1 + g2;
+  double best = std::max(g0, end);
   if (g2 < 0.0) {
     const double t = -g1 / (2.0 * g2);
     if (t > 0.0 && t < 1.0) best = std::max(best, g0 + t * (g1 + t * g2));
   }
   // NaN heights stay NaN: never a clear floor.
-  return std::isnan(g0 + g1 + g2) ? std::numeric_limits<double>::quiet_NaN() : best;
+  return std::isnan(end) ? std::numeric_limits<double>::quiet_NaN() : best;
+}
+
+/// An upper bound of the patch over the cell's box: a bilinear patch is linear along each
+/// axis, so over an axis-aligned box it is largest at a corner.
+double box_bound(const Patch& p, const DilationStencil::Cell& c) {
+  auto at = [&p](double x, double y) { return p.h00 + p.B * x + p.C * y + p.D * x * y; };
+  return std::max({at(c.x0, c.y0), at(c.x1, c.y0), at(c.x0, c.y1), at(c.x1, c.y1)});
+}
+
+/// Largest value of the patch along the cell's pieces; NaN if any is NaN.
+double cell_max(const Patch& patch, const DilationStencil& st, const DilationStencil::Cell& cell, double top) {
+  for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
+    const double v = patch_max(patch, st.pieces[k]);
+    if (std::isnan(v)) return v;
+    top = std::max(top, v);
+  }
+  return top;
 }
 
 template <class Nodes>
@@ -143,21 +175,83 @@ double stencil_dilation(const Nodes& node, const DilationStencil& st, long i, lo
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
-  for (const auto& cell : st.cells) {
+  auto corners = [&node, i, j](const DilationStencil::Cell& cell, double (&h)[4]) {
     const long ci = i + cell.di, cj = j + cell.dj;
+    h[0] = node(ci, cj), h[1] = node(ci + 1, cj), h[2] = node(ci, cj + 1), h[3] = node(ci + 1, cj + 1);
+  };
+  // First pass: a NaN corner anywhere makes the node NaN, and the cell whose box bound is
+  // highest is found. Its pieces, evaluated first, usually hold the node's maximum, so the
+  // box bounds let the second pass skip most other cells' pieces. A cell is skipped only
+  // when its bound is clearly below the top (by more than the bound's rounding), so the
+  // result is the same, bit for bit, as evaluating every piece.
+  const DilationStencil::Cell* best = nullptr;
+  double best_bound = -std::numeric_limits<double>::infinity();
+  for (const auto& cell : st.cells) {
+    double h[4];
+    corners(cell, h);
+    if (std::isnan(h[0] + h[1] + h[2] + h[3])) return std::numeric_limits<double>::quiet_NaN();
     // A bilinear patch never exceeds its highest corner: most cells cannot raise the top.
-    const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
-    if (std::isnan(h00 + h10 + h01 + h11)) return std::numeric_limits<double>::quiet_NaN();
-    if (std::max({h00, h10, h01, h11}) <= top) continue;
-    for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
-      const auto& e = st.pieces[k];
-      const double v = patch_max(h00, h10, h01, h11, e.a, e.b);
-      if (std::isnan(v)) return v;
-      top = std::max(top, v);
-    }
+    if (std::max({h[0], h[1], h[2], h[3]}) <= top) continue;
+    const double bound = box_bound(Patch(h[0], h[1], h[2], h[3]), cell);
+    if (!(bound <= best_bound)) best = &cell, best_bound = bound;
+  }
+  if (!best) return top;
+  {
+    double h[4];
+    corners(*best, h);
+    top = cell_max(Patch(h[0], h[1], h[2], h[3]), st, *best, top);
+    if (std::isnan(top)) return top;
+  }
+  const double slack = 1e-9 * (1.0 + std::abs(top));
+  for (const auto& cell : st.cells) {
+    if (&cell == best) continue;
+    double h[4];
+    corners(cell, h);
+    if (std::max({h[0], h[1], h[2], h[3]}) <= top) continue;
+    const Patch patch(h[0], h[1], h[2], h[3]);
+    if (box_bound(patch, cell) < top - slack) continue;
+    top = cell_max(patch, st, cell, top);
+    if (std::isnan(top)) return top;
   }
   return top;
 }
+
+/// Larger of two heights, NaN if either is.
+double max_or_nan(double a, double b) noexcept { return std::isnan(a) || a > b ? a : b; }
+
+/// The largest node within `reach` nodes along each axis of every node of a region, NaN
+/// where one of them is: every node a stencil reads lies in that square. Built with a
+/// row pass and a column pass, so each node costs about 4 reach + 2 reads, not a stencil.
+class WindowMax {
+ public:
+  WindowMax(const HeightGrid& f, long reach, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1)
+      : reach_(reach), i0_(long(i0)), columns_(long(i1 - i0 + 1)),
+        r0_(std::max(0L, long(j0) - reach)), r1_(std::min(long(f.rows()) - 1, long(j1) + reach)) {
+    const long last_i = long(f.columns()) - 1;
+    rows_.resize(std::size_t((r1_ - r0_ + 1) * columns_));
+    for (long r = r0_; r <= r1_; ++r) {
+      double* out = &rows_[std::size_t((r - r0_) * columns_)];
+      for (long c = 0; c < columns_; ++c) {
+        const long i = i0_ + c;
+        double top = f.at(std::size_t(std::max(0L, i - reach)), std::size_t(r));
+        for (long k = std::max(0L, i - reach) + 1; k <= std::min(last_i, i + reach); ++k)
+          top = max_or_nan(top, f.at(std::size_t(k), std::size_t(r)));
+        out[c] = top;
+      }
+    }
+  }
+  double at(std::size_t i, std::size_t j) const noexcept {
+    const long c = long(i) - i0_, lj = long(j);
+    const long first = std::max(r0_, lj - reach_), last = std::min(r1_, lj + reach_);
+    double top = rows_[std::size_t((first - r0_) * columns_ + c)];
+    for (long r = first + 1; r <= last; ++r) top = max_or_nan(top, rows_[std::size_t((r - r0_) * columns_ + c)]);
+    return top;
+  }
+
+ private:
+  long reach_, i0_, columns_, r0_, r1_;
+  std::vector<double> rows_;
+};
 
 }  // namespace
 
@@ -188,8 +282,21 @@ void dilate_height_grid_region(const HeightGrid& field, double radius_m, const M
   const long r = stencil.reach;
   const InteriorNodes interior_nodes{field};
   const ClampedNodes clamped_nodes(field);
+  // Where a node is the highest of its window, no piece can rise above it: the node is its
+  // own dilation (flat ground, ridge tops), and the stencil is not walked. The window costs
+  // about 4 r + 2 reads a node, so it is built only for stencils that read many more (a
+  // margin of several cells; one of under a cell reads 17 nodes, and the window would cost
+  // more than it saves on a mountain's slopes).
+  const std::size_t stencil_reads = stencil.inside.size() + 4 * stencil.cells.size();
+  const bool use_window = stencil_reads > std::size_t(8 * (2 * r + 1));
+  const WindowMax window(field, use_window ? r : 0, i0, use_window ? i1 : i0, j0, use_window ? j1 : j0);
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
+      const double centre = field.at(i, j);
+      if (use_window && window.at(i, j) <= centre) {
+        dilated.at(i, j) = centre;
+        continue;
+      }
       const long li = long(i), lj = long(j);
       const bool interior = li >= r && lj >= r && li + r < long(field.columns()) && lj + r < long(field.rows());
       dilated.at(i, j) = interior ? stencil_dilation(interior_nodes, stencil, li, lj)

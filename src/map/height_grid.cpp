@@ -146,12 +146,11 @@ void HeightGrid::rebuild_summary() {
   summary_stale_ = false;
 }
 
-double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) const noexcept {
+double HeightGrid::block_extreme(const MapBounds& box, double fs) const noexcept {
   constexpr double unknown = std::numeric_limits<double>::infinity();
   if (summary_stale_ || block_max_.empty()) return unknown;
   const double block_m = spacing_m_ * double(summary_block);
-  // Every block the piece's bounding box touches: a few blocks for a planner's edge.
-  const MapBounds box = piece.horizontal_bounds();
+  // Every block the box touches: a few blocks for a planner's edge.
   const double fx0 = (box.x_min_m - bounds_.x_min_m) / block_m;
   const double fx1 = (box.x_max_m - bounds_.x_min_m) / block_m;
   const double fy0 = (box.y_min_m - bounds_.y_min_m) / block_m;
@@ -159,7 +158,7 @@ double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) c
   if (!(fx0 >= 0.0 && fy0 >= 0.0 && fx1 < double(block_columns_) && fy1 < double(block_rows_))) return unknown;
   const auto i0 = static_cast<std::size_t>(fx0), i1 = static_cast<std::size_t>(fx1);
   const auto j0 = static_cast<std::size_t>(fy0), j1 = static_cast<std::size_t>(fy1);
-  if ((i1 - i0 + 1) * (j1 - j0 + 1) > 16) return unknown;  // a long piece: walk it
+  if ((i1 - i0 + 1) * (j1 - j0 + 1) > max_summary_blocks) return unknown;  // a long piece: walk it
   double field = -unknown;
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
@@ -168,6 +167,14 @@ double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) c
       field = std::max(field, v);
     }
   }
+  return field;
+}
+
+double HeightGrid::summary_max_in(const MapBounds& box) const noexcept { return block_extreme(box, 1.0); }
+
+double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) const noexcept {
+  const double field = block_extreme(piece.horizontal_bounds(), fs);
+  if (field == std::numeric_limits<double>::infinity()) return field;
   double z_min, z_max;
   piece.z.range(0.0, 1.0, z_min, z_max);
   return field + (zs > 0.0 ? zs * z_max : zs * z_min);

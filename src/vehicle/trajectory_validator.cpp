@@ -207,13 +207,54 @@ bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c)
   std::array<PathPiece, max_corner_pieces> pieces;
   const std::size_t count = corner_pieces(0.5 * (a + b), b, 0.5 * (b + c), radii_, pieces);
   const double climb_limit = limits_.max_climb_rad + angle_tolerance_rad;
+  // Straight pieces at the leg's own grade lie on the legs, which segment_ok judges.
+  auto judged = [&pieces](std::size_t k) { return pieces[k].is_arc() || pieces[k].z.c2 != 0.0; };
+  double z_low = inf, z_high = -inf;
+  bool finite = true;
   for (std::size_t k = 0; k < count; ++k) {
+    if (!judged(k)) continue;
     const PathPiece& p = pieces[k];
-    // Straight pieces at the leg's own grade lie on the legs, which segment_ok judges.
-    if (!p.is_arc() && p.z.c2 == 0.0) continue;
-    if (piece_climb_rad(p) > climb_limit || !piece_ok(p)) return false;
+    if (piece_climb_rad(p) > climb_limit) return false;
+    finite = finite && finite_piece(p);
+    double lo, hi;
+    p.z.range(0.0, 1.0, lo, hi);
+    z_low = std::min(z_low, lo), z_high = std::max(z_high, hi);
+  }
+  if (finite && corner_clear_at_once(a, b, c, z_low, z_high)) return true;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (judged(k) && !piece_ok(pieces[k])) return false;
   }
   return true;
+}
+
+bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c,
+                                               double z_low, double z_high) const {
+  if (!(z_low <= z_high)) return z_low == inf;  // no piece to judge
+  // The pieces run along the legs and round an arc tangent to both, so over the triangle
+  // of the half legs' ends and b (grown by a metre for the tangent's length tolerance).
+  const Vec2 p = 0.5 * (horizontal(a) + horizontal(b)), q = horizontal(b), r = 0.5 * (horizontal(b) + horizontal(c));
+  constexpr double grow_m = 1.0;
+  const MapBounds box{std::min({p.x(), q.x(), r.x()}) - grow_m, std::max({p.x(), q.x(), r.x()}) + grow_m,
+                      std::min({p.y(), q.y(), r.y()}) - grow_m, std::max({p.y(), q.y(), r.y()}) + grow_m};
+  if (outside_distance_m(flyable_bounds_, box) > 0.0) return false;
+  if (limits_.ceiling.reference == Ceiling::Reference::AboveGround) return false;
+  if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum &&
+      z_high > limits_.ceiling.value_m - allowance_m_ + length_tolerance_m) {
+    return false;
+  }
+  const double reach_m = map_.lateral_margin_m() + grow_m;
+  for (const NoFlyZone& zone : map_.no_fly_zones()) {
+    const MapBounds f = zone.footprint_bounds();
+    if (f.x_min_m - reach_m <= box.x_max_m && box.x_min_m <= f.x_max_m + reach_m &&
+        f.y_min_m - reach_m <= box.y_max_m && box.y_min_m <= f.y_max_m + reach_m) {
+      return false;
+    }
+  }
+  // piece_ok's floor test is max_floor_excess <= tolerance - clearance, where an arc's
+  // excess may be bounded up to its tolerance above the truth: with twice that to spare,
+  // every piece passes it, so the answer is the one the pieces would give.
+  const double decide_at = length_tolerance_m - clearance_m_ - 2.0 * PieceQuery::arc_tolerance_m;
+  return map_.floor_upper_bound_m(box) - z_low <= decide_at;
 }
 
 ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,

@@ -79,6 +79,50 @@ TEST(EquivalentDigitalMap, RuntimeThreatTouchesOnlyItsRegion) {
   EXPECT_EQ(map.no_fly_zone_at({2400, 2000, 500}, 0.0), nullptr);
 }
 
+// A threat added in flight must leave the map exactly as if it had been known from the
+// start: the floor is dilated again only round the nodes the threat raised, so a threat
+// whose long tail runs under a peak, and one that raises nothing, are the cases to check.
+TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
+  spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
+  const Threat tail{"tail", 3500, 3000, 600.0, 1.0, 0.5, 0.5, 1.0};   // reaches the whole map
+  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 20.0, 20.0, 1.0};  // under the ridge top
+  const Threat compact{"compact", 8200, 1500, 900.0, 1.0, 25.0, 25.0, 2.0};  // its box ends on the flat
+  const double margin_m = 130.0;  // more than a cell: the stencil reaches two nodes out
+  for (const Threat& added : {tail, buried, compact}) {
+    SCOPED_TRACE(added.name);
+    EquivalentDigitalMap in_flight(spec, margin_m);
+    in_flight.add_threat(added);
+    MapSpec known = spec;
+    known.threats.push_back(added);
+    const EquivalentDigitalMap from_start(known, margin_m);
+    const HeightGrid& a = in_flight.floor_grid();
+    const HeightGrid& b = from_start.floor_grid();
+    ASSERT_EQ(a.columns(), b.columns());
+    ASSERT_EQ(a.rows(), b.rows());
+    std::size_t differing = 0;
+    for (std::size_t j = 0; j < a.rows(); ++j)
+      for (std::size_t i = 0; i < a.columns(); ++i)
+        differing += a.at(i, j) != b.at(i, j) || in_flight.fused_grid().at(i, j) != from_start.fused_grid().at(i, j);
+    EXPECT_EQ(differing, 0u);
+  }
+  // The cases are what they claim: the tail tops the flat ground far off but not the
+  // ridge, and the buried threat tops nothing.
+  const double ridge_top = 900.0;
+  EXPECT_GT(tail.height_m(9000, 500, spec.horizontal_unit_m), 0.5);
+  EXPECT_LT(tail.height_m(5000, 3000, spec.horizontal_unit_m), ridge_top - 300.0);
+  EXPECT_LT(buried.height_m(5000, 3000, spec.horizontal_unit_m), 0.5 * ridge_top);
+  const EquivalentDigitalMap bare(spec, margin_m);
+  EquivalentDigitalMap with_buried(spec, margin_m);
+  with_buried.add_threat(buried);
+  std::size_t raised = 0;
+  for (std::size_t j = 0; j < bare.fused_grid().rows(); ++j)
+    for (std::size_t i = 0; i < bare.fused_grid().columns(); ++i)
+      raised += with_buried.fused_grid().at(i, j) != bare.fused_grid().at(i, j);
+  EXPECT_EQ(raised, 0u);
+}
+
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {
   MapSpec spec = flat_spec();
   spec.resolution_m = 0.01;

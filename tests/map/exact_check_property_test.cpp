@@ -240,5 +240,36 @@ TEST(GridDilation, EveryNodeHoldsTheLargestHeightWithinTheMargin) {
   }
 }
 
+TEST(GridDilation, FlatGroundStaysFlatAndAVoidPoisonsWhatItsMarginReaches) {
+  // A plateau with one void (NaN) node: the nodes far from the void keep the plateau's
+  // height, and every node whose margin disc holds the void is NaN (never a clear floor),
+  // although each is the highest of its neighbourhood, which lets the dilation skip the
+  // stencil on flat ground.
+  HeightGrid g(MapBounds{0.0, 120.0, 0.0, 120.0}, 6.0);
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = 5.0;
+  const std::size_t vi = 10, vj = 9;
+  g.at(vi, vj) = std::numeric_limits<double>::quiet_NaN();
+  for (const double r : {4.0, 13.0}) {  // under a cell, and a stencil of several cells
+    const HeightGrid d = dilate_height_grid(g, r);
+    const double wide = r / std::cos(std::numbers::pi / dilation_polygon_sides) + 6.0 * std::sqrt(2.0);
+    std::size_t poisoned = 0, flat = 0;
+    for (std::size_t j = 0; j < g.rows(); ++j) {
+      for (std::size_t i = 0; i < g.columns(); ++i) {
+        const double dist = std::hypot(g.node_x_m(i) - g.node_x_m(vi), g.node_y_m(j) - g.node_y_m(vj));
+        if (dist <= r) {
+          EXPECT_TRUE(std::isnan(d.at(i, j))) << "node " << i << ", " << j << ", r " << r;
+          ++poisoned;
+        } else if (dist > wide) {
+          EXPECT_EQ(d.at(i, j), 5.0) << "node " << i << ", " << j << ", r " << r;
+          ++flat;
+        }
+      }
+    }
+    EXPECT_GE(poisoned, r > 6.0 ? 9u : 1u);
+    EXPECT_GT(flat, 300u);
+  }
+}
+
 }  // namespace
 }  // namespace uavplan

@@ -2,13 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/path/flyable_path.hpp"
 
 namespace uavplan {
 namespace {
@@ -237,6 +241,73 @@ TEST_F(ValidatorTest, FilletThatClipsATerrainPeakWhileBothLegsClear) {
   expect_only(v.validate(std::vector<Vec3>{a, b, c}, std::nullopt), ViolationKind::Clearance);
   const EquivalentDigitalMap low = peak_map(150.0);
   EXPECT_TRUE(TrajectoryValidator(low, limits_).validate(std::vector<Vec3>{a, b, c}, std::nullopt).feasible());
+}
+
+// corner_ok settles most corners with one bound of the floor over the triangle of the
+// half legs, and checks the pieces one by one only where that bound cannot tell. Over
+// random corners among hills, walls and zones its verdict must be the pieces' own, the
+// pieces must lie over that triangle (measured here by sampling them), and an accepted
+// corner must keep the clearance everywhere along its pieces (measured here too).
+TEST_F(ValidatorTest, ACornerSettledAtOnceHasThePiecesOwnVerdict) {
+  MapSpec spec = world();
+  spec.peaks = {{"hill", 3000, 3000, 450, 900, 700}, {"knoll", 6500, 1500, 250, 400, 400}};
+  spec.buildings.push_back(box_building("tower", 2000, 1000, 2040, 1040, 380.0));
+  const EquivalentDigitalMap map(spec, limits_.certified_lateral_margin_m());
+  const TrajectoryValidator v(map, limits_);
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> ux(1500, 8500), uy(1000, 5000), uz(60, 760), ulen(400, 2200),
+      uturn(-65 * deg, 65 * deg), uheading(-std::numbers::pi, std::numbers::pi), ugrade(-0.35, 0.35);
+  const double decide_at = length_tolerance_m - v.required_clearance_m() - 2.0 * PieceQuery::arc_tolerance_m;
+  int accepted = 0, rejected = 0, settled_by_bound = 0, near_ground_accepted = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Vec3 b{ux(rng), uy(rng), uz(rng)};
+    const double h0 = uheading(rng), h1 = h0 + uturn(rng), l0 = ulen(rng), l1 = ulen(rng);
+    const Vec3 a = b - Vec3(l0 * std::cos(h0), l0 * std::sin(h0), l0 * ugrade(rng));
+    const Vec3 c = b + Vec3(l1 * std::cos(h1), l1 * std::sin(h1), l1 * ugrade(rng));
+    const bool verdict = v.corner_ok(a, b, c);
+    // The pieces' own verdict, as corner_ok defines it.
+    bool pieces_ok = v.turn_ok(a, b, c);
+    const CornerExtent e = corner_extent(a, b, c, v.radii());
+    const double half = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(), (horizontal(c) - horizontal(b)).norm());
+    if (pieces_ok && std::max(e.tangent_m, e.transition_m) > half + length_tolerance_m) pieces_ok = false;
+    std::array<PathPiece, max_corner_pieces> pieces;
+    const std::size_t count = pieces_ok ? corner_pieces(0.5 * (a + b), b, 0.5 * (b + c), v.radii(), pieces) : 0;
+    const Vec2 p = 0.5 * (horizontal(a) + horizontal(b)), q = horizontal(b), r = 0.5 * (horizontal(b) + horizontal(c));
+    const MapBounds triangle_box{std::min({p.x(), q.x(), r.x()}) - 1.0, std::max({p.x(), q.x(), r.x()}) + 1.0,
+                                 std::min({p.y(), q.y(), r.y()}) - 1.0, std::max({p.y(), q.y(), r.y()}) + 1.0};
+    double z_low = std::numeric_limits<double>::infinity();
+    double least_clearance = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < count; ++k) {
+      const PathPiece& piece = pieces[k];
+      if (!piece.is_arc() && piece.z.c2 == 0.0) continue;
+      const double grade = std::max(std::abs(piece.grade_at(0.0)), std::abs(piece.grade_at(1.0)));
+      pieces_ok = pieces_ok && std::atan(grade) <= limits_.max_climb_rad + angle_tolerance_rad && v.piece_ok(piece);
+      for (int i = 0; i <= 400; ++i) {
+        const Vec3 s = piece.at(i / 400.0);
+        EXPECT_TRUE(triangle_box.contains(s.x(), s.y())) << "trial " << trial << ": a piece leaves the triangle";
+        z_low = std::min(z_low, s.z());
+        least_clearance = std::min(least_clearance, s.z() - map.clearance_floor_m(s.x(), s.y()));
+      }
+    }
+    ASSERT_EQ(verdict, pieces_ok) << "trial " << trial;
+    if (!verdict) {
+      ++rejected;
+      continue;
+    }
+    ++accepted;
+    if (count > 0) {
+      EXPECT_GE(least_clearance, v.required_clearance_m() - 1e-3) << "trial " << trial;
+    }
+    if (map.floor_upper_bound_m(triangle_box) - z_low <= decide_at - 1.0) {
+      ++settled_by_bound;
+    } else {
+      ++near_ground_accepted;
+    }
+  }
+  // Both ways of deciding were taken, and both verdicts occur.
+  EXPECT_GT(rejected, 100);
+  EXPECT_GT(settled_by_bound, 100);
+  EXPECT_GT(near_ground_accepted, 20);
 }
 
 TEST_F(ValidatorTest, LegTooShortForItsFillets) {

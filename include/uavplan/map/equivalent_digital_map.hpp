@@ -38,7 +38,10 @@ class EquivalentDigitalMap final : public MapQuery {
 
   /// The same map (with every change fused so far) inflated by another margin: the
   /// flown track is judged with the bare margin, a plan with the tracking allowance too.
-  EquivalentDigitalMap with_lateral_margin(double lateral_margin_m) const;
+  /// `more_threats` are fused first, as add_threat would, but the grid is dilated once
+  /// (a threat known before the judged track begins costs no second dilation).
+  EquivalentDigitalMap with_lateral_margin(double lateral_margin_m,
+                                           std::span<const Threat> more_threats = {}) const;
 
   const MapBounds& bounds() const override { return spec_.bounds; }
   double resolution_m() const override { return spec_.resolution_m; }
@@ -49,6 +52,7 @@ class EquivalentDigitalMap final : public MapQuery {
   double lateral_margin_m() const override { return margin_m_; }
   double clearance_floor_m(double x_m, double y_m) const override;
   PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const override;
+  double floor_upper_bound_m(const MapBounds& box) const override;
   PieceExtremum max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const override;
   PieceExtremum max_height_above_ground(const PathPiece& piece, const PieceQuery& query) const override;
   std::span<const NoFlyZone> no_fly_zones() const override { return spec_.no_fly_zones; }
@@ -84,7 +88,9 @@ class EquivalentDigitalMap final : public MapQuery {
   void build_ground(const TerrainSource& ground);
   /// Threats, the fused and dilated grids and the building index, once ground_ is set.
   void fuse_layers();
-  void fuse_threat_into_grid(const Threat& threat);
+  /// Adds the threat to the threat and fused grids; returns the box of the nodes whose
+  /// fused value it changed, if any.
+  std::optional<MapBounds> fuse_threat_into_grid(const Threat& threat);
   void index_buildings();
   /// The grids' block summaries, after any of them changed.
   void refresh_summaries();

@@ -48,6 +48,12 @@ class HeightGrid {
   PieceExtremum max_on_piece(const PathPiece& piece, double field_sign, double altitude_sign,
                              const PieceQuery& query) const noexcept;
 
+  /// An upper bound of the bilinear surface over a box from the block summary, or +inf
+  /// where it cannot tell (stale summary, a box reaching outside the grid or over more
+  /// than max_summary_blocks blocks, a NaN node).
+  double summary_max_in(const MapBounds& box) const noexcept;
+  static constexpr std::size_t max_summary_blocks = 16;
+
   /// Recomputes the per-block minimum and maximum (blocks of summary_block cells) that let
   /// a decision skip the cell walk where a whole block cannot reach the threshold.
   void rebuild_summary();
@@ -72,6 +78,8 @@ class HeightGrid {
   /// An upper bound of the piece's value from the block summary, or +inf where it cannot
   /// tell (stale summary, outside the grid, a long piece).
   double summary_bound(const PathPiece& piece, double fs, double zs) const noexcept;
+  /// Largest of field_sign * the blocks' maxima (minima when negative) over a box, or +inf.
+  double block_extreme(const MapBounds& box, double field_sign) const noexcept;
 
   struct CellPatch;
   CellPatch patch(std::size_t i, std::size_t j) const noexcept;

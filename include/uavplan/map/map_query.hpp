@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <span>
 
 #include "uavplan/core/vec.hpp"
@@ -40,6 +41,13 @@ class MapQuery {
   /// Largest value of floor(x(u), y(u)) - z(u) along a piece (exact on lines, bounded
   /// within PieceQuery::arc_tolerance_m on arcs).
   virtual PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
+  /// An upper bound of the configuration-space floor over a horizontal box, metres, that
+  /// lets a check settle a whole region at once (a corner's pieces). +inf when the source
+  /// cannot tell cheaply, the default: the caller then checks piece by piece.
+  virtual double floor_upper_bound_m(const MapBounds& box) const {
+    (void)box;
+    return std::numeric_limits<double>::infinity();
+  }
   /// Largest value of obstacle_height_m(x(u), y(u)) - z(u) along a piece: the physical
   /// surface, without the margin (exact like max_floor_excess). With it the validator
   /// tells a vertical clearance violation from a lateral one.

@@ -98,6 +98,10 @@ class TrajectoryValidator {
 
  private:
   void check_pieces(const FlyablePath& path, double from_m, ValidationReport& report) const;
+  /// Whether the corner's judged pieces (altitudes within [z_low, z_high]) all pass
+  /// piece_ok, settled with one bound of the floor over the corner's triangle; false
+  /// when that cannot tell, and the pieces are then checked one by one.
+  bool corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c, double z_low, double z_high) const;
   /// How far inside the lateral margin an obstacle comes along a piece, and where.
   double lateral_intrusion(const PathPiece& piece, double margin, Vec3& where) const;
 
