@@ -166,9 +166,13 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
 void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1,
                                        std::size_t& r0, std::size_t& r1) const noexcept {
   const MapBounds& b = spec_.bounds;
-  auto cell = [&](double v, double origin, std::size_t count) {
-    return static_cast<std::size_t>(
-        std::clamp(std::floor((v - origin) / bucket_size_m_), 0.0, double(count - 1)));
+  // Monotonic in v, and the same function files a building and finds it: a point in a
+  // building's box always lands in one of its buckets. (A multiply, not a division and a
+  // floor: this runs for every clearance query in a city.)
+  auto cell = [&](double v, double origin, std::size_t count) -> std::size_t {
+    const double f = (v - origin) * buckets_per_m_;
+    if (!(f > 0.0)) return 0;  // also NaN
+    return f < double(count - 1) ? static_cast<std::size_t>(f) : count - 1;
   };
   c0 = cell(box.x_min_m, b.x_min_m, bucket_columns_);
   c1 = cell(box.x_max_m, b.x_min_m, bucket_columns_);
@@ -178,9 +182,10 @@ void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, st
 
 void EquivalentDigitalMap::index_buildings() {
   const MapBounds& b = spec_.bounds;
-  bucket_size_m_ = std::max(spec_.resolution_m, std::max(b.width_m(), b.depth_m()) / 128.0);
-  bucket_columns_ = static_cast<std::size_t>(std::ceil(b.width_m() / bucket_size_m_)) + 1;
-  bucket_rows_ = static_cast<std::size_t>(std::ceil(b.depth_m() / bucket_size_m_)) + 1;
+  const double bucket_size_m = std::max(spec_.resolution_m, std::max(b.width_m(), b.depth_m()) / 128.0);
+  buckets_per_m_ = 1.0 / bucket_size_m;
+  bucket_columns_ = static_cast<std::size_t>(std::ceil(b.width_m() / bucket_size_m)) + 1;
+  bucket_rows_ = static_cast<std::size_t>(std::ceil(b.depth_m() / bucket_size_m)) + 1;
   building_boxes_.clear();
   for (const Building& bd : spec_.buildings) building_boxes_.push_back(grow(polygon_bounds(bd.footprint), margin_m_));
 

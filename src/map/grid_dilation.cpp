@@ -53,7 +53,6 @@ struct DilationStencil {
   struct Cell {
     long di, dj;
     std::size_t first, count;
-    double x0, x1, y0, y1;  ///< the box, in cell coordinates, that holds the pieces
   };
   std::vector<Cell> cells;
   std::vector<std::pair<long, long>> inside;
@@ -90,14 +89,10 @@ struct DilationStencil {
       return std::pair(p.dj, p.di) < std::pair(q.dj, q.di);
     });
     for (std::size_t k = 0; k < pieces.size(); ++k) {
-      const Piece& e = pieces[k];
-      if (cells.empty() || cells.back().di != e.di || cells.back().dj != e.dj) {
-        cells.push_back({e.di, e.dj, k, 0, e.a0, e.a0, e.b0, e.b0});
+      if (cells.empty() || cells.back().di != pieces[k].di || cells.back().dj != pieces[k].dj) {
+        cells.push_back({pieces[k].di, pieces[k].dj, k, 0});
       }
-      Cell& c = cells.back();
-      ++c.count;
-      c.x0 = std::min({c.x0, e.a0, e.a0 + e.a1}), c.x1 = std::max({c.x1, e.a0, e.a0 + e.a1});
-      c.y0 = std::min({c.y0, e.b0, e.b0 + e.b1}), c.y1 = std::max({c.y1, e.b0, e.b0 + e.b1});
+      ++cells.back().count;
     }
     const auto span = static_cast<long>(std::floor(poly.circumradius_m / s));
     for (long dj = -span; dj <= span; ++dj)
@@ -134,8 +129,7 @@ struct Patch {
 };
 
 /// Largest value of the patch along a straight piece, exactly: along it the patch is the
-/// quadratic g0 + g1 t + g2 t^2, t in [0, 1]. Inlined into the stencil's loop, where it
-/// is most of the time of building a map.
+/// quadratic g0 + g1 t + g2 t^2, t in [0, 1].
 inline double patch_max(const Patch& p, const DilationStencil::Piece& e) {
   const double g0 = p.h00 + p.B * e.a0 + p.C * e.b0 + p.D * e.a0 * e.b0;
   const double g1 = p.B * e.a1 + p.C * e.b1 + p.D * e.cross;
@@ -150,14 +144,7 @@ inline double patch_max(const Patch& p, const DilationStencil::Piece& e) {
   return std::isnan(end) ? std::numeric_limits<double>::quiet_NaN() : best;
 }
 
-/// An upper bound of the patch over the cell's box: a bilinear patch is linear along each
-/// axis, so over an axis-aligned box it is largest at a corner.
-double box_bound(const Patch& p, const DilationStencil::Cell& c) {
-  auto at = [&p](double x, double y) { return p.h00 + p.B * x + p.C * y + p.D * x * y; };
-  return std::max({at(c.x0, c.y0), at(c.x1, c.y0), at(c.x0, c.y1), at(c.x1, c.y1)});
-}
-
-/// Largest value of the patch along the cell's pieces; NaN if any is NaN.
+/// Largest value of the patch along the cell's pieces, or NaN if any is.
 double cell_max(const Patch& patch, const DilationStencil& st, const DilationStencil::Cell& cell, double top) {
   for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
     const double v = patch_max(patch, st.pieces[k]);
@@ -175,42 +162,13 @@ double stencil_dilation(const Nodes& node, const DilationStencil& st, long i, lo
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
-  auto corners = [&node, i, j](const DilationStencil::Cell& cell, double (&h)[4]) {
+  for (const auto& cell : st.cells) {
     const long ci = i + cell.di, cj = j + cell.dj;
-    h[0] = node(ci, cj), h[1] = node(ci + 1, cj), h[2] = node(ci, cj + 1), h[3] = node(ci + 1, cj + 1);
-  };
-  // First pass: a NaN corner anywhere makes the node NaN, and the cell whose box bound is
-  // highest is found. Its pieces, evaluated first, usually hold the node's maximum, so the
-  // box bounds let the second pass skip most other cells' pieces. A cell is skipped only
-  // when its bound is clearly below the top (by more than the bound's rounding), so the
-  // result is the same, bit for bit, as evaluating every piece.
-  const DilationStencil::Cell* best = nullptr;
-  double best_bound = -std::numeric_limits<double>::infinity();
-  for (const auto& cell : st.cells) {
-    double h[4];
-    corners(cell, h);
-    if (std::isnan(h[0] + h[1] + h[2] + h[3])) return std::numeric_limits<double>::quiet_NaN();
+    const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
+    if (std::isnan(h00 + h10 + h01 + h11)) return std::numeric_limits<double>::quiet_NaN();
     // A bilinear patch never exceeds its highest corner: most cells cannot raise the top.
-    if (std::max({h[0], h[1], h[2], h[3]}) <= top) continue;
-    const double bound = box_bound(Patch(h[0], h[1], h[2], h[3]), cell);
-    if (!(bound <= best_bound)) best = &cell, best_bound = bound;
-  }
-  if (!best) return top;
-  {
-    double h[4];
-    corners(*best, h);
-    top = cell_max(Patch(h[0], h[1], h[2], h[3]), st, *best, top);
-    if (std::isnan(top)) return top;
-  }
-  const double slack = 1e-9 * (1.0 + std::abs(top));
-  for (const auto& cell : st.cells) {
-    if (&cell == best) continue;
-    double h[4];
-    corners(cell, h);
-    if (std::max({h[0], h[1], h[2], h[3]}) <= top) continue;
-    const Patch patch(h[0], h[1], h[2], h[3]);
-    if (box_bound(patch, cell) < top - slack) continue;
-    top = cell_max(patch, st, cell, top);
+    if (std::max({h00, h10, h01, h11}) <= top) continue;
+    top = cell_max(Patch(h00, h10, h01, h11), st, cell, top);
     if (std::isnan(top)) return top;
   }
   return top;

@@ -113,7 +113,7 @@ class EquivalentDigitalMap final : public MapQuery {
   HeightGrid floor_;
   // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
   // query looks at a few.
-  double bucket_size_m_ = 1.0;
+  double buckets_per_m_ = 1.0;
   std::size_t bucket_columns_ = 0;
   std::size_t bucket_rows_ = 0;
   std::vector<std::uint32_t> bucket_start_;
