@@ -254,12 +254,26 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
   const std::size_t samples = include_end ? cells + 1 : cells;
   const bool above_ground = limits_.ceiling.reference == Ceiling::Reference::AboveGround;
   const bool exposure_counts = p_.cost.weights().exposure != 0.0;
+  // One bound of the floor over the leg's box (grown by a metre) settles every sample's
+  // clearance when the leg stays above it by the clearance and a micrometre for the
+  // bilinear's rounding: each sample's deficit is then exactly 0, as the walk would find.
+  const MapBounds box{std::min(a.x(), b.x()) - 1.0, std::max(a.x(), b.x()) + 1.0,
+                      std::min(a.y(), b.y()) - 1.0, std::max(a.y(), b.y()) + 1.0};
+  const bool floor_clear =
+      map_.floor_upper_bound_m(box) + clearance_m_ + margin_m_ + 1e-6 <= std::min(a.z(), b.z());
+  const bool zones = !map_.no_fly_zones().empty();
+  if (floor_clear && !zones && !above_ground) {
+    if (exposure_counts) exposure += leg_exposure(a, b, len);
+    return;
+  }
   for (std::size_t k = 0; k < samples; ++k) {
     const Vec3 q = a + (double(k) / double(cells)) * (b - a);
-    const double gap = q.z() - map_.clearance_floor_m(q.x(), q.y());
-    // Integrated deficit in units of one sample step: depth and extent both count.
-    violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
-    if (map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
+    if (!floor_clear) {
+      const double gap = q.z() - map_.clearance_floor_m(q.x(), q.y());
+      // Integrated deficit in units of one sample step: depth and extent both count.
+      violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
+    }
+    if (zones && map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
     if (above_ground) {
       violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -
                                      (limits_.ceiling.value_m - allowance_m_));

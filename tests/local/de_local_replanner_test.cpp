@@ -252,6 +252,33 @@ TEST(DeLocalReplanner, SeededEvolutionNeverEndsWorseThanItsSeeds) {
   }
 }
 
+TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
+  // Over flat ground at the datum the clearance floor is 0 m: a detour flown 2 m inside the
+  // required clearance (plus the objective's coarse margin) must carry the penalty, one
+  // 2 m outside it none, while their lengths differ by about a metre. (The objective
+  // settles a leg with one floor bound over its box when it is clear: this is the case
+  // where the bound must not settle it.)
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace space(p, o);
+  DetourObjective fitness(p, space.encoding(), o);
+  const double needed = p.validator.required_clearance_m() + o.coarse_clearance_margin_m;
+  auto level_detour = [&](double z) {
+    std::vector<Vec3> path{p.local_start};
+    for (double x = 5000; x <= 15000; x += 1000) path.push_back({x, 10000, z});
+    path.push_back(p.local_goal);
+    return path;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Vec3> inside = level_detour(needed - 2.0), outside = level_detour(needed + 2.0);
+  const double f_inside = fitness(space.encoding().sample(inside), inf);
+  const double f_outside = fitness(space.encoding().sample(outside), inf);
+  EXPECT_LT(std::abs(polyline_length_m(inside) - polyline_length_m(outside)), 2.0);
+  EXPECT_GT(f_inside, f_outside + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
+  EXPECT_LT(f_outside, 2.0 * polyline_length_m(outside));  // no penalty: about its length
+}
+
 TEST(DeLocalReplanner, EveryStrategyAndStartIsReproducible) {
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   for (DeInitialPopulation start : {DeInitialPopulation::Seeded, DeInitialPopulation::Uniform}) {
