@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/grid_dilation.hpp"
@@ -152,9 +153,12 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
                                        spec_.horizontal_unit_m);
       // Eq. 11 sums the threat fields; eq. 12 takes the maximum with the ground.
       threat_field_.at(i, j) += f;
-      const double fused = std::max(ground_.at(i, j), threat_field_.at(i, j));
+      // Read through const: a non-const read would mark the grid's block summary stale.
+      const double fused = std::max(std::as_const(ground_).at(i, j), std::as_const(threat_field_).at(i, j));
       // Compared bit for bit: a node whose value stands needs no new dilation.
-      if (std::bit_cast<std::uint64_t>(fused) == std::bit_cast<std::uint64_t>(fused_.at(i, j))) continue;
+      if (std::bit_cast<std::uint64_t>(fused) == std::bit_cast<std::uint64_t>(std::as_const(fused_).at(i, j))) {
+        continue;
+      }
       fused_.at(i, j) = fused;
       ci0 = std::min(ci0, i), ci1 = std::max(ci1, i), cj0 = std::min(cj0, j), cj1 = std::max(cj1, j);
     }

@@ -149,6 +149,7 @@ void HeightGrid::rebuild_summary() {
 double HeightGrid::block_extreme(const MapBounds& box, double fs) const noexcept {
   constexpr double unknown = std::numeric_limits<double>::infinity();
   if (summary_stale_ || block_max_.empty()) return unknown;
+  if (!(box.x_min_m <= box.x_max_m && box.y_min_m <= box.y_max_m)) return unknown;  // also NaN
   const double block_m = spacing_m_ * double(summary_block);
   // Every block the box touches: a few blocks for a planner's edge.
   const double fx0 = (box.x_min_m - bounds_.x_min_m) / block_m;

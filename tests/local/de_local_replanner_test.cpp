@@ -277,6 +277,27 @@ TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
   EXPECT_LT(std::abs(polyline_length_m(inside) - polyline_length_m(outside)), 2.0);
   EXPECT_GT(f_inside, f_outside + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
   EXPECT_LT(f_outside, 2.0 * polyline_length_m(outside));  // no penalty: about its length
+
+  // High above the ground, but through a no-fly zone: the floor bound settles the
+  // clearance, never the zone.
+  MapSpec zoned = test::flat_20km();
+  NoFlyZone zone;
+  zone.name = "zone";
+  zone.shape = NoFlyZone::Shape::Circle;
+  zone.centre = {10000, 10000};
+  zone.radius_m = 400;
+  zone.floor_m = 0;
+  zone.ceiling_m = 2000;
+  zoned.no_fly_zones = {zone};
+  const LocalWorld wz(zoned, test::ceiling_1000());
+  const LocalProblem pz = wz.problem();
+  const DetourSearchSpace zspace(pz, o);
+  DetourObjective zfitness(pz, zspace.encoding(), o);
+  const std::vector<Vec3> high = level_detour(needed + 300.0);
+  const double f_free = fitness(space.encoding().sample(high), inf);
+  const double f_zoned = zfitness(zspace.encoding().sample(high), inf);
+  EXPECT_LT(f_free, 2.0 * polyline_length_m(high));
+  EXPECT_GT(f_zoned, f_free + 0.5 * (pz.local_goal - pz.local_start).norm());
 }
 
 TEST(DeLocalReplanner, EveryStrategyAndStartIsReproducible) {

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace uavplan {
 namespace {
@@ -89,23 +92,34 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
   const Threat tail{"tail", 3500, 3000, 600.0, 1.0, 0.5, 0.5, 1.0};   // reaches the whole map
   const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 20.0, 20.0, 1.0};  // under the ridge top
   const Threat compact{"compact", 8200, 1500, 900.0, 1.0, 25.0, 25.0, 2.0};  // its box ends on the flat
-  const double margin_m = 130.0;  // more than a cell: the stencil reaches two nodes out
-  for (const Threat& added : {tail, buried, compact}) {
-    SCOPED_TRACE(added.name);
-    EquivalentDigitalMap in_flight(spec, margin_m);
-    in_flight.add_threat(added);
-    MapSpec known = spec;
-    known.threats.push_back(added);
-    const EquivalentDigitalMap from_start(known, margin_m);
-    const HeightGrid& a = in_flight.floor_grid();
-    const HeightGrid& b = from_start.floor_grid();
-    ASSERT_EQ(a.columns(), b.columns());
-    ASSERT_EQ(a.rows(), b.rows());
+  auto differing_nodes = [](const EquivalentDigitalMap& x, const EquivalentDigitalMap& y) {
+    const HeightGrid& a = x.floor_grid();
+    const HeightGrid& b = y.floor_grid();
+    EXPECT_EQ(a.columns(), b.columns());
+    EXPECT_EQ(a.rows(), b.rows());
     std::size_t differing = 0;
-    for (std::size_t j = 0; j < a.rows(); ++j)
-      for (std::size_t i = 0; i < a.columns(); ++i)
-        differing += a.at(i, j) != b.at(i, j) || in_flight.fused_grid().at(i, j) != from_start.fused_grid().at(i, j);
-    EXPECT_EQ(differing, 0u);
+    for (std::size_t j = 0; j < std::min(a.rows(), b.rows()); ++j)
+      for (std::size_t i = 0; i < std::min(a.columns(), b.columns()); ++i)
+        differing += a.at(i, j) != b.at(i, j) || x.fused_grid().at(i, j) != y.fused_grid().at(i, j);
+    return differing;
+  };
+  // 130 m: more than a cell, the stencil reaches two nodes out; 350 m: a stencil wide
+  // enough that the dilation skips it where a node tops its window.
+  for (const double margin_m : {130.0, 350.0}) {
+    for (const Threat& added : {tail, buried, compact}) {
+      SCOPED_TRACE(added.name + " at " + std::to_string(margin_m) + " m");
+      EquivalentDigitalMap in_flight(spec, margin_m);
+      in_flight.add_threat(added);
+      MapSpec known = spec;
+      known.threats.push_back(added);
+      const EquivalentDigitalMap from_start(known, margin_m);
+      EXPECT_EQ(differing_nodes(in_flight, from_start), 0u);
+      // The same threat fused while the map is inflated by another margin (the judge's).
+      const EquivalentDigitalMap other(spec, 130.0);
+      const std::vector<Threat> more{added};
+      EXPECT_EQ(differing_nodes(other.with_lateral_margin(margin_m, more), from_start), 0u);
+      EXPECT_EQ(other.with_lateral_margin(margin_m, more).spec().threats.size(), known.threats.size());
+    }
   }
   // The cases are what they claim: the tail tops the flat ground far off but not the
   // ridge, and the buried threat tops nothing.
@@ -113,8 +127,8 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
   EXPECT_GT(tail.height_m(9000, 500, spec.horizontal_unit_m), 0.5);
   EXPECT_LT(tail.height_m(5000, 3000, spec.horizontal_unit_m), ridge_top - 300.0);
   EXPECT_LT(buried.height_m(5000, 3000, spec.horizontal_unit_m), 0.5 * ridge_top);
-  const EquivalentDigitalMap bare(spec, margin_m);
-  EquivalentDigitalMap with_buried(spec, margin_m);
+  const EquivalentDigitalMap bare(spec, 130.0);
+  EquivalentDigitalMap with_buried(spec, 130.0);
   with_buried.add_threat(buried);
   std::size_t raised = 0;
   for (std::size_t j = 0; j < bare.fused_grid().rows(); ++j)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/map/grid_dilation.hpp"
@@ -241,32 +243,66 @@ TEST(GridDilation, EveryNodeHoldsTheLargestHeightWithinTheMargin) {
 }
 
 TEST(GridDilation, FlatGroundStaysFlatAndAVoidPoisonsWhatItsMarginReaches) {
-  // A plateau with one void (NaN) node: the nodes far from the void keep the plateau's
-  // height, and every node whose margin disc holds the void is NaN (never a clear floor),
-  // although each is the highest of its neighbourhood, which lets the dilation skip the
-  // stencil on flat ground.
+  // A plateau with two void (NaN) nodes, one in the middle and one by a corner of the grid:
+  // a node's dilation is NaN exactly when its margin polygon (the circumscribed 16-gon the
+  // dilation uses) holds a void or crosses a cell with a void corner, and the plateau's
+  // height everywhere else, although each plateau node is the highest of its neighbourhood,
+  // which lets the dilation skip its stencil on flat ground. Which cells the polygon meets
+  // is measured here by sampling its edges.
   HeightGrid g(MapBounds{0.0, 120.0, 0.0, 120.0}, 6.0);
   for (std::size_t j = 0; j < g.rows(); ++j)
     for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = 5.0;
-  const std::size_t vi = 10, vj = 9;
-  g.at(vi, vj) = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::size_t, std::size_t>> voids{{10, 9}, {1, 19}};
+  for (const auto& [vi, vj] : voids) g.at(vi, vj) = std::numeric_limits<double>::quiet_NaN();
+  const double s = g.spacing_m();
+  auto is_void = [&](long i, long j) {
+    // Nodes outside the grid read as the nearest node inside, as the surface does.
+    i = std::clamp(i, 0L, long(g.columns()) - 1), j = std::clamp(j, 0L, long(g.rows()) - 1);
+    for (const auto& [vi, vj] : voids)
+      if (std::size_t(i) == vi && std::size_t(j) == vj) return true;
+    return false;
+  };
   for (const double r : {4.0, 13.0}) {  // under a cell, and a stencil of several cells
+    SCOPED_TRACE(r);
     const HeightGrid d = dilate_height_grid(g, r);
-    const double wide = r / std::cos(std::numbers::pi / dilation_polygon_sides) + 6.0 * std::sqrt(2.0);
+    const int n = dilation_polygon_sides;
+    const double half = std::numbers::pi / n, circum = r / std::cos(half);
     std::size_t poisoned = 0, flat = 0;
     for (std::size_t j = 0; j < g.rows(); ++j) {
       for (std::size_t i = 0; i < g.columns(); ++i) {
-        const double dist = std::hypot(g.node_x_m(i) - g.node_x_m(vi), g.node_y_m(j) - g.node_y_m(vj));
-        if (dist <= r) {
-          EXPECT_TRUE(std::isnan(d.at(i, j))) << "node " << i << ", " << j << ", r " << r;
+        const Vec2 c(g.node_x_m(i), g.node_y_m(j));
+        bool reads_void = false;
+        // A void node inside the polygon (its apothem r bounds the inscribed disc; nodes
+        // between r and the circumradius are tested against every edge).
+        for (long dj = -4; dj <= 4 && !reads_void; ++dj) {
+          for (long di = -4; di <= 4 && !reads_void; ++di) {
+            const Vec2 q(di * s, dj * s);
+            bool inside = true;
+            for (int k = 0; k < n && inside; ++k)
+              inside = q.dot(Vec2(std::cos(2 * half * k), std::sin(2 * half * k))) <= r + 1e-9;
+            reads_void = inside && is_void(long(i) + di, long(j) + dj);
+          }
+        }
+        // A cell the boundary crosses whose corner is a void.
+        for (int k = 0; k < n && !reads_void; ++k) {
+          const Vec2 a = c + circum * Vec2(std::cos(2 * half * k - half), std::sin(2 * half * k - half));
+          const Vec2 b = c + circum * Vec2(std::cos(2 * half * k + half), std::sin(2 * half * k + half));
+          for (int t = 0; t < 400 && !reads_void; ++t) {
+            const Vec2 p = a + ((t + 0.5) / 400.0) * (b - a);
+            const long ci = long(std::floor(p.x() / s)), cj = long(std::floor(p.y() / s));
+            reads_void = is_void(ci, cj) || is_void(ci + 1, cj) || is_void(ci, cj + 1) || is_void(ci + 1, cj + 1);
+          }
+        }
+        if (reads_void) {
+          EXPECT_TRUE(std::isnan(d.at(i, j))) << "node " << i << ", " << j;
           ++poisoned;
-        } else if (dist > wide) {
-          EXPECT_EQ(d.at(i, j), 5.0) << "node " << i << ", " << j << ", r " << r;
+        } else {
+          EXPECT_EQ(d.at(i, j), 5.0) << "node " << i << ", " << j;
           ++flat;
         }
       }
     }
-    EXPECT_GE(poisoned, r > 6.0 ? 9u : 1u);
+    EXPECT_GE(poisoned, r > 6.0 ? 40u : 8u);
     EXPECT_GT(flat, 300u);
   }
 }

@@ -43,7 +43,9 @@ class MapQuery {
   virtual PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
   /// An upper bound of the configuration-space floor over a horizontal box, metres, that
   /// lets a check settle a whole region at once (a corner's pieces). +inf when the source
-  /// cannot tell cheaply, the default: the caller then checks piece by piece.
+  /// cannot tell cheaply, the default: the caller then checks piece by piece. A bound of
+  /// the grid's nodes: the bilinear surface between them may exceed it by rounding (about
+  /// an ulp), so callers keep a small slack.
   virtual double floor_upper_bound_m(const MapBounds& box) const {
     (void)box;
     return std::numeric_limits<double>::infinity();
