@@ -1,6 +1,7 @@
 uavplan_add_test(uavplan_sim_tests
   certified_flight_test.cpp
   flight_simulator_test.cpp
+  flown_track_judge_test.cpp
   paper_scenes_test.cpp
   point_mass_test.cpp
   simulation_stop_test.cpp)
