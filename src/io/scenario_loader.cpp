@@ -524,10 +524,6 @@ std::pair<double, double> ground_range(const MapSpec& spec, const MapBounds& box
   return {low, high};
 }
 
-bool overlaps(const MapBounds& a, const MapBounds& b) {
-  return a.x_min_m <= b.x_max_m && b.x_min_m <= a.x_max_m && a.y_min_m <= b.y_max_m && b.y_min_m <= a.y_max_m;
-}
-
 /// The zones of an airspace file that reach the flight area, in the local frame. A lower
 /// limit above ground becomes a floor above the lowest ground under the zone and an upper
 /// one a ceiling above the highest, so the zone only grows.
@@ -546,7 +542,7 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
     z.shape = NoFlyZone::Shape::Polygon;
     for (const auto& v : f.ring_lat_lon_deg) z.polygon.push_back(r.local_of(v[0], v[1], join(path, "file")));
     const std::string where = "'" + file.filename().string() + "' " + f.field + " '" + f.name + "'";
-    if (!overlaps(z.footprint_bounds(), spec.bounds)) {
+    if (!z.footprint_bounds().overlaps(spec.bounds)) {
       notes.push_back("airspace " + where + " lies outside the flight area: skipped");
       continue;
     }

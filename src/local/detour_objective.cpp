@@ -257,8 +257,9 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
   // One bound of the floor over the leg's box (grown by a metre) settles every sample's
   // clearance when the leg stays above it by the clearance and a micrometre for the
   // bilinear's rounding: each sample's deficit is then exactly 0, as the walk would find.
-  const MapBounds box{std::min(a.x(), b.x()) - 1.0, std::max(a.x(), b.x()) + 1.0,
-                      std::min(a.y(), b.y()) - 1.0, std::max(a.y(), b.y()) + 1.0};
+  const MapBounds box =
+      MapBounds{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())}
+          .grown(1.0);
   const bool floor_clear =
       map_.floor_upper_bound_m(box) + clearance_m_ + margin_m_ + 1e-6 <= std::min(a.z(), b.z());
   const bool zones = !map_.no_fly_zones().empty();

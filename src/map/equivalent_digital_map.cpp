@@ -54,15 +54,6 @@ MapBounds unite(const MapBounds& a, const MapBounds& b) {
           std::min(a.y_min_m, b.y_min_m), std::max(a.y_max_m, b.y_max_m)};
 }
 
-MapBounds grow(const MapBounds& b, double m) {
-  return {b.x_min_m - m, b.x_max_m + m, b.y_min_m - m, b.y_max_m + m};
-}
-
-bool overlap(const MapBounds& a, const MapBounds& b) {
-  return a.x_min_m <= b.x_max_m && b.x_min_m <= a.x_max_m && a.y_min_m <= b.y_max_m &&
-         b.y_min_m <= a.y_max_m;
-}
-
 MapBounds threat_box(const Threat& threat, double unit_m) {
   const Vec2 half = threat.support_half_extent_m(threat_cutoff_m, unit_m);
   return {threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(), threat.y_m + half.y()};
@@ -110,11 +101,7 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
   check_spec(spec_, lateral_margin_m);
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
-  for (const Threat& t : more_threats) {
-    out.spec_.threats.push_back(t);
-    out.fuse_threat_into_grid(t);
-    out.mark_changed(grow(threat_box(t, out.spec_.horizontal_unit_m), lateral_margin_m));
-  }
+  for (const Threat& t : more_threats) out.record_threat(t);
   out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
   if (!more_threats.empty()) out.fused_.rebuild_summary();
   out.floor_.rebuild_summary();  // the ground and fused grids are copied with theirs
@@ -191,7 +178,7 @@ void EquivalentDigitalMap::index_buildings() {
   bucket_columns_ = static_cast<std::size_t>(std::ceil(b.width_m() / bucket_size_m)) + 1;
   bucket_rows_ = static_cast<std::size_t>(std::ceil(b.depth_m() / bucket_size_m)) + 1;
   building_boxes_.clear();
-  for (const Building& bd : spec_.buildings) building_boxes_.push_back(grow(polygon_bounds(bd.footprint), margin_m_));
+  for (const Building& bd : spec_.buildings) building_boxes_.push_back(polygon_bounds(bd.footprint).grown(margin_m_));
 
   // Two passes (count, then fill) give a compact CSR layout with no per-bucket vectors.
   std::vector<std::uint32_t> counts(bucket_columns_ * bucket_rows_ + 1, 0);
@@ -226,7 +213,7 @@ void EquivalentDigitalMap::for_buildings_near(const MapBounds& box, F&& f) const
       for (std::uint32_t k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
         const std::uint32_t id = bucket_items_[k];
         const MapBounds& bb = building_boxes_[id];
-        if (!overlap(bb, box)) continue;
+        if (!bb.overlaps(box)) continue;
         // A building spans several buckets: visit it only in the first bucket the two
         // boxes share, so it is seen once without a visited set.
         const auto [bc0, br0] = building_first_bucket_[id];
@@ -354,7 +341,7 @@ const NoFlyZone* EquivalentDigitalMap::no_fly_zone_at(const Vec3& p, double band
 double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, double search_m) const {
   double best = search_m;
   const Vec2 q = horizontal(p);
-  for_buildings_near(grow({q.x(), q.x(), q.y(), q.y()}, search_m), [&](std::uint32_t id) {
+  for_buildings_near(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(search_m), [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (bd.height_m > level_m) best = std::min(best, distance_to_polygon(q, bd.footprint));
     return false;
@@ -369,7 +356,7 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   // costs more than what it saves (a wide margin on a fine grid).
   const double side_nodes = 2.0 * best / fused_.spacing_m() + 2.0;
   if (side_nodes * side_nodes <= double(rings * spokes)) {
-    const double top = fused_.max_node_in(grow({q.x(), q.x(), q.y(), q.y()}, best));
+    const double top = fused_.max_node_in(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(best));
     if (top < level_m - 1e-9 * (1.0 + std::abs(level_m))) return best;
   }
   struct Spoke {
@@ -394,22 +381,27 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   return best;
 }
 
-void EquivalentDigitalMap::add_threat(const Threat& threat) {
+std::optional<MapBounds> EquivalentDigitalMap::record_threat(const Threat& threat) {
   spec_.threats.push_back(threat);
+  const std::optional<MapBounds> raised = fuse_threat_into_grid(threat);
+  // Exposure changes wherever the threat field was written, raised or not.
+  mark_changed(threat_box(threat, spec_.horizontal_unit_m).grown(margin_m_));
+  return raised;
+}
+
+void EquivalentDigitalMap::add_threat(const Threat& threat) {
   // A long-tailed threat reaches most of the map, but it only raises the nodes where it
   // tops the ground: the floor is dilated again round those alone.
-  if (const std::optional<MapBounds> raised = fuse_threat_into_grid(threat)) {
+  if (const std::optional<MapBounds> raised = record_threat(threat)) {
     dilate_height_grid_region(fused_, margin_m_, *raised, floor_);
     fused_.rebuild_summary();  // the ground is unchanged
     floor_.rebuild_summary();
   }
-  // Exposure changes wherever the threat field was written, raised or not.
-  mark_changed(grow(threat_box(threat, spec_.horizontal_unit_m), margin_m_));
 }
 
 void EquivalentDigitalMap::add_no_fly_zone(const NoFlyZone& zone) {
   spec_.no_fly_zones.push_back(zone);
-  mark_changed(grow(zone.footprint_bounds(), margin_m_));
+  mark_changed(zone.footprint_bounds().grown(margin_m_));
 }
 
 void EquivalentDigitalMap::mark_changed(const MapBounds& box) {

@@ -182,6 +182,7 @@ double max_or_nan(double a, double b) noexcept { return std::isnan(a) || a > b ?
 /// row pass and a column pass, so each node costs about 4 reach + 2 reads, not a stencil.
 class WindowMax {
  public:
+  WindowMax() = default;  ///< empty: not to be read
   WindowMax(const HeightGrid& f, long reach, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1)
       : reach_(reach), i0_(long(i0)), columns_(long(i1 - i0 + 1)),
         r0_(std::max(0L, long(j0) - reach)), r1_(std::min(long(f.rows()) - 1, long(j1) + reach)) {
@@ -207,7 +208,7 @@ class WindowMax {
   }
 
  private:
-  long reach_, i0_, columns_, r0_, r1_;
+  long reach_ = 0, i0_ = 0, columns_ = 0, r0_ = 0, r1_ = 0;
   std::vector<double> rows_;
 };
 
@@ -247,7 +248,8 @@ void dilate_height_grid_region(const HeightGrid& field, double radius_m, const M
   // more than it saves on a mountain's slopes).
   const std::size_t stencil_reads = stencil.inside.size() + 4 * stencil.cells.size();
   const bool use_window = stencil_reads > std::size_t(8 * (2 * r + 1));
-  const WindowMax window(field, use_window ? r : 0, i0, use_window ? i1 : i0, j0, use_window ? j1 : j0);
+  WindowMax window;
+  if (use_window) window = WindowMax(field, r, i0, i1, j0, j1);
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
       const double centre = field.at(i, j);

@@ -234,8 +234,9 @@ bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, con
   // of the half legs' ends and b (grown by a metre for the tangent's length tolerance).
   const Vec2 p = 0.5 * (horizontal(a) + horizontal(b)), q = horizontal(b), r = 0.5 * (horizontal(b) + horizontal(c));
   constexpr double grow_m = 1.0;
-  const MapBounds box{std::min({p.x(), q.x(), r.x()}) - grow_m, std::max({p.x(), q.x(), r.x()}) + grow_m,
-                      std::min({p.y(), q.y(), r.y()}) - grow_m, std::max({p.y(), q.y(), r.y()}) + grow_m};
+  const MapBounds box = MapBounds{std::min({p.x(), q.x(), r.x()}), std::max({p.x(), q.x(), r.x()}),
+                                  std::min({p.y(), q.y(), r.y()}), std::max({p.y(), q.y(), r.y()})}
+                            .grown(grow_m);
   if (outside_distance_m(flyable_bounds_, box) > 0.0) return false;
   if (limits_.ceiling.reference == Ceiling::Reference::AboveGround) return false;
   if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum &&
@@ -244,11 +245,7 @@ bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, con
   }
   const double reach_m = map_.lateral_margin_m() + grow_m;
   for (const NoFlyZone& zone : map_.no_fly_zones()) {
-    const MapBounds f = zone.footprint_bounds();
-    if (f.x_min_m - reach_m <= box.x_max_m && box.x_min_m <= f.x_max_m + reach_m &&
-        f.y_min_m - reach_m <= box.y_max_m && box.y_min_m <= f.y_max_m + reach_m) {
-      return false;
-    }
+    if (zone.footprint_bounds().grown(reach_m).overlaps(box)) return false;
   }
   // piece_ok's floor test is max_floor_excess <= tolerance - clearance, where an arc's
   // excess may be bounded up to its tolerance above the truth: with twice that to spare,

@@ -91,6 +91,9 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Adds the threat to the threat and fused grids; returns the box of the nodes whose
   /// fused value it changed, if any.
   std::optional<MapBounds> fuse_threat_into_grid(const Threat& threat);
+  /// A threat found at run time: added to the spec, fused and marked changed (at this
+  /// map's margin); returns what fuse_threat_into_grid does. The floor is the caller's.
+  std::optional<MapBounds> record_threat(const Threat& threat);
   void index_buildings();
   /// The grids' block summaries, after any of them changed.
   void refresh_summaries();

@@ -16,6 +16,12 @@ struct MapBounds {
   }
   double width_m() const noexcept { return x_max_m - x_min_m; }
   double depth_m() const noexcept { return y_max_m - y_min_m; }
+  /// The box grown by m metres on every side.
+  MapBounds grown(double m) const noexcept { return {x_min_m - m, x_max_m + m, y_min_m - m, y_max_m + m}; }
+  /// Whether the two closed boxes share a point.
+  bool overlaps(const MapBounds& o) const noexcept {
+    return x_min_m <= o.x_max_m && o.x_min_m <= x_max_m && y_min_m <= o.y_max_m && o.y_min_m <= y_max_m;
+  }
 };
 
 }  // namespace uavplan
