@@ -245,19 +245,20 @@ class SparseSearchProblem {
       const Key k = key_of(child, heading);
       double* known = best_g_.find(k);
       if (known && s.g + pb_.cost.lower_bound(s.p, child) >= *known) continue;
-      if (!s_.lazy) {
-        // The end point alone rejects most bad children before the sampled segment check.
-        if (!v.point_ok(child) || !v.segment_ok(s.p, child)) continue;
-        // The fillet and pitch transition at s.p towards this child must be flyable too.
-        if (!s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
-      }
+      // The end point alone rejects most bad children before the sampled segment check.
+      if (!s_.lazy && (!v.point_ok(child) || !v.segment_ok(s.p, child))) continue;
       // Costed at once even when lazy: queued at a lower bound of the cost instead, the
       // threats' exposure was unseen until a node was taken, and on the paper mountain the
       // refined planner's J rose by 11 % (docs/performance.md, "Lazy edge checks").
       const double edge = pb_.cost.segment_cost(s.p, child);
       const double g = s.g + edge;
+      if (known && g >= *known) continue;
+      // The fillet and pitch transition at s.p towards this child must be flyable too.
+      // Checked last, as the dearest rule: near threats the exact cost drops a third of
+      // the children its lower bound kept, and whether a child is dropped does not depend
+      // on the order of the tests.
+      if (!s_.lazy && !s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
       if (known) {
-        if (g >= *known) continue;
         *known = g;
       } else {
         best_g_.set(k, g);
