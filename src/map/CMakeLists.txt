@@ -3,6 +3,7 @@ target_sources(uavplan PRIVATE
   clearance_floor_bounds.cpp
   equivalent_digital_map.cpp
   grid_dilation.cpp
+  lazy_dilated_grid.cpp
   height_grid.cpp
   no_fly_zone.cpp
   polygon.cpp

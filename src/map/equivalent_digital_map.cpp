@@ -102,9 +102,8 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
   for (const Threat& t : more_threats) out.record_threat(t);
-  out.floor_ = dilate_height_grid(out.fused_, lateral_margin_m);
-  if (!more_threats.empty()) out.fused_.rebuild_summary();
-  out.floor_.rebuild_summary();  // the ground and fused grids are copied with theirs
+  out.floor_.reset(out.fused_, lateral_margin_m);
+  if (!more_threats.empty()) out.fused_.rebuild_summary();  // the ground's is copied
   out.index_buildings();
   return out;
 }
@@ -119,7 +118,12 @@ void EquivalentDigitalMap::fuse_layers() {
   threat_field_ = HeightGrid(spec_.bounds, spec_.resolution_m, 0.0);
   fused_ = ground_;
   for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);
-  floor_ = dilate_height_grid(fused_, margin_m_);
+  // The planning map is dilated whole, at once: a search reads much of it, and a query
+  // of a grid dilated everywhere skips the tile checks (measured: lazily, the paper
+  // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). The
+  // maps derived from it in flight are dilated where they are read.
+  floor_.reset(fused_, margin_m_);
+  (void)floor_.everywhere(fused_);
   refresh_summaries();
   index_buildings();
 }
@@ -127,7 +131,6 @@ void EquivalentDigitalMap::fuse_layers() {
 void EquivalentDigitalMap::refresh_summaries() {
   ground_.rebuild_summary();
   fused_.rebuild_summary();
-  floor_.rebuild_summary();
 }
 
 std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
@@ -250,7 +253,7 @@ double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
 }
 
 double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
-  double h = floor_.bilinear(x_m, y_m);
+  double h = floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m);
   const Vec2 p(x_m, y_m);
   for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
@@ -262,7 +265,7 @@ double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
 
 PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
                                                      const PieceQuery& query) const {
-  return max_excess(piece, query, floor_, margin_m_);
+  return max_excess(piece, query, floor_.over(fused_, piece.horizontal_bounds()), margin_m_);
 }
 
 PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece,
@@ -307,7 +310,7 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
 }
 
 double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
-  double top = floor_.summary_max_in(box);
+  double top = floor_.over(fused_, box).summary_max_in(box);
   if (!(top < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
   // Within a building's grown footprint the floor is its roof.
   for_buildings_near(box, [&](std::uint32_t id) {
@@ -393,9 +396,8 @@ void EquivalentDigitalMap::add_threat(const Threat& threat) {
   // A long-tailed threat reaches most of the map, but it only raises the nodes where it
   // tops the ground: the floor is dilated again round those alone.
   if (const std::optional<MapBounds> raised = record_threat(threat)) {
-    dilate_height_grid_region(fused_, margin_m_, *raised, floor_);
+    floor_.forget(fused_, *raised);
     fused_.rebuild_summary();  // the ground is unchanged
-    floor_.rebuild_summary();
   }
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <utility>
 #include <vector>
@@ -214,55 +215,67 @@ class WindowMax {
 
 }  // namespace
 
-HeightGrid dilate_height_grid(const HeightGrid& field, double radius_m) {
-  HeightGrid out = field;
-  if (!(radius_m > 0.0)) return out;
-  dilate_height_grid_region(field, radius_m, field.bounds(), out);
-  return out;
+/// What a dilator keeps between calls: the stencil, built once for a radius and spacing.
+struct GridDilator::Stencil {
+  DilationPolygon polygon;
+  DilationStencil stencil;
+  /// Where a node is the highest of its window, no piece can rise above it: the node is
+  /// its own dilation (flat ground, ridge tops), and the stencil is not walked. The window
+  /// costs about 4 r + 2 reads a node, so it is built only for stencils that read many
+  /// more (a margin of several cells; one of under a cell reads 17 nodes, and the window
+  /// would cost more than it saves on a mountain's slopes).
+  bool use_window;
+  Stencil(double radius_m, double spacing_m)
+      : polygon(radius_m), stencil(polygon, spacing_m),
+        use_window(stencil.inside.size() + 4 * stencil.cells.size() >
+                   std::size_t(8 * (2 * stencil.reach + 1))) {}
+};
+
+GridDilator::GridDilator(double radius_m, double spacing_m) {
+  if (radius_m > 0.0) stencil_ = std::make_shared<const Stencil>(radius_m, spacing_m);
 }
 
-void dilate_height_grid_region(const HeightGrid& field, double radius_m, const MapBounds& box,
-                               HeightGrid& dilated) {
-  if (!(radius_m > 0.0)) {
-    std::size_t i0, i1, j0, j1;
-    field.node_range(box, i0, i1, j0, j1);
+MapBounds GridDilator::reach(const MapBounds& box) const {
+  return stencil_ ? box.grown(stencil_->polygon.circumradius_m) : box;
+}
+
+void GridDilator::dilate(const HeightGrid& field, std::size_t i0, std::size_t i1, std::size_t j0,
+                         std::size_t j1, HeightGrid& out) const {
+  if (!stencil_) {
     for (std::size_t j = j0; j <= j1; ++j)
-      for (std::size_t i = i0; i <= i1; ++i) dilated.at(i, j) = field.at(i, j);
+      for (std::size_t i = i0; i <= i1; ++i) out.set_keeping_summary(i, j, field.at(i, j));
     return;
   }
-  const DilationPolygon poly(radius_m);
-  const DilationStencil stencil(poly, field.spacing_m());
-  const double grow = poly.circumradius_m;
-  const MapBounds reach{box.x_min_m - grow, box.x_max_m + grow, box.y_min_m - grow, box.y_max_m + grow};
-  std::size_t i0, i1, j0, j1;
-  field.node_range(reach, i0, i1, j0, j1);
+  const DilationStencil& stencil = stencil_->stencil;
   // Nodes whose stencil reaches past the border read clamped nodes, the surface
   // bilinear interpolation gives there; the others skip the clamping.
   const long r = stencil.reach;
   const InteriorNodes interior_nodes{field};
   const ClampedNodes clamped_nodes(field);
-  // Where a node is the highest of its window, no piece can rise above it: the node is its
-  // own dilation (flat ground, ridge tops), and the stencil is not walked. The window costs
-  // about 4 r + 2 reads a node, so it is built only for stencils that read many more (a
-  // margin of several cells; one of under a cell reads 17 nodes, and the window would cost
-  // more than it saves on a mountain's slopes).
-  const std::size_t stencil_reads = stencil.inside.size() + 4 * stencil.cells.size();
-  const bool use_window = stencil_reads > std::size_t(8 * (2 * r + 1));
+  const bool use_window = stencil_->use_window;
   WindowMax window;
   if (use_window) window = WindowMax(field, r, i0, i1, j0, j1);
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
       const double centre = field.at(i, j);
       if (use_window && window.at(i, j) <= centre) {
-        dilated.at(i, j) = centre;
+        out.set_keeping_summary(i, j, centre);
         continue;
       }
       const long li = long(i), lj = long(j);
       const bool interior = li >= r && lj >= r && li + r < long(field.columns()) && lj + r < long(field.rows());
-      dilated.at(i, j) = interior ? stencil_dilation(interior_nodes, stencil, li, lj)
-                                  : stencil_dilation(clamped_nodes, stencil, li, lj);
+      out.set_keeping_summary(i, j, interior ? stencil_dilation(interior_nodes, stencil, li, lj)
+                                             : stencil_dilation(clamped_nodes, stencil, li, lj));
     }
   }
+}
+
+HeightGrid dilate_height_grid(const HeightGrid& field, double radius_m) {
+  HeightGrid out = field;
+  if (!(radius_m > 0.0) || field.columns() == 0 || field.rows() == 0) return out;
+  GridDilator(radius_m, field.spacing_m()).dilate(field, 0, field.columns() - 1, 0, field.rows() - 1, out);
+  out.rebuild_summary();  // the copy carried the field's
+  return out;
 }
 
 }  // namespace uavplan

@@ -114,36 +114,54 @@ bool HeightGrid::cell_of(const Vec2& p, std::size_t& i, std::size_t& j) const no
   return true;
 }
 
-void HeightGrid::rebuild_summary() {
+void HeightGrid::size_summary() {
   const std::size_t cells_x = columns_ > 1 ? columns_ - 1 : 1;
   const std::size_t cells_y = rows_ > 1 ? rows_ - 1 : 1;
   block_columns_ = (cells_x + summary_block - 1) / summary_block;
   block_rows_ = (cells_y + summary_block - 1) / summary_block;
   block_min_.resize(block_columns_ * block_rows_);
   block_max_.resize(block_columns_ * block_rows_);
+}
+
+void HeightGrid::rebuild_summary() {
+  size_summary();
+  for (std::size_t bj = 0; bj < block_rows_; ++bj) {
+    for (std::size_t bi = 0; bi < block_columns_; ++bi) refresh_summary_block(bi, bj);
+  }
+  summary_stale_ = false;
+}
+
+void HeightGrid::clear_summary() {
+  size_summary();
+  std::fill(block_min_.begin(), block_min_.end(), std::numeric_limits<double>::quiet_NaN());
+  std::fill(block_max_.begin(), block_max_.end(), std::numeric_limits<double>::quiet_NaN());
+  summary_stale_ = false;
+}
+
+void HeightGrid::forget_summary_block(std::size_t bi, std::size_t bj) noexcept {
+  block_min_[bj * block_columns_ + bi] = std::numeric_limits<double>::quiet_NaN();
+  block_max_[bj * block_columns_ + bi] = std::numeric_limits<double>::quiet_NaN();
+}
+
+void HeightGrid::refresh_summary_block(std::size_t bi, std::size_t bj) noexcept {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   // A block bounds its cells, so it takes every node that is a corner of one: nodes
   // b * block to (b + 1) * block along each axis, shared with the next block. Block by
   // block, every node is read about once (node by node it was up to four times).
-  for (std::size_t bj = 0; bj < block_rows_; ++bj) {
-    const std::size_t j0 = bj * summary_block, j1 = std::min(j0 + summary_block, rows_ - 1);
-    for (std::size_t bi = 0; bi < block_columns_; ++bi) {
-      const std::size_t i0 = bi * summary_block, i1 = std::min(i0 + summary_block, columns_ - 1);
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      bool poisoned = false;  // NaN poisons the block: never a bound below the truth
-      for (std::size_t j = j0; j <= j1 && !poisoned; ++j) {
-        for (std::size_t i = i0; i <= i1; ++i) {
-          const double v = values_[j * columns_ + i];
-          poisoned |= std::isnan(v);
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-      }
-      block_min_[bj * block_columns_ + bi] = poisoned ? nan : lo;
-      block_max_[bj * block_columns_ + bi] = poisoned ? nan : hi;
+  const std::size_t j0 = bj * summary_block, j1 = std::min(j0 + summary_block, rows_ - 1);
+  const std::size_t i0 = bi * summary_block, i1 = std::min(i0 + summary_block, columns_ - 1);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  bool poisoned = false;  // NaN poisons the block: never a bound below the truth
+  for (std::size_t j = j0; j <= j1 && !poisoned; ++j) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const double v = values_[j * columns_ + i];
+      poisoned |= std::isnan(v);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
   }
-  summary_stale_ = false;
+  block_min_[bj * block_columns_ + bi] = poisoned ? nan : lo;
+  block_max_[bj * block_columns_ + bi] = poisoned ? nan : hi;
 }
 
 double HeightGrid::block_extreme(const MapBounds& box, double fs) const noexcept {

@@ -154,18 +154,16 @@ bool TrajectoryValidator::climb_ok(const Vec3& a, const Vec3& b) const {
 
 bool TrajectoryValidator::point_ok(const Vec3& p) const {
   if (!p.allFinite() || !flyable_bounds_.contains(p.x(), p.y())) return false;
+  // The rules in order of cost (the verdict is their conjunction): a third of a search's
+  // children are above a datum ceiling, known without a map query.
+  const double ceiling = limits_.ceiling.value_m - allowance_m_ + length_tolerance_m;
+  if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > ceiling) return false;
   // Written so that a NaN height (a broken map source) counts as a violation, not as clear.
   if (!(p.z() - map_.clearance_floor_m(p.x(), p.y()) >= clearance_m_ - length_tolerance_m)) return false;
   if (map_.no_fly_zone_at(p, allowance_m_) != nullptr) return false;
-  const double ceiling = limits_.ceiling.value_m - allowance_m_ + length_tolerance_m;
-  switch (limits_.ceiling.reference) {
-    case Ceiling::Reference::None: break;
-    case Ceiling::Reference::AboveDatum:
-      if (p.z() > ceiling) return false;
-      break;
-    case Ceiling::Reference::AboveGround:
-      if (!(p.z() - map_.ground_height_m(p.x(), p.y()) <= ceiling)) return false;
-      break;
+  if (limits_.ceiling.reference == Ceiling::Reference::AboveGround &&
+      !(p.z() - map_.ground_height_m(p.x(), p.y()) <= ceiling)) {
+    return false;
   }
   return true;
 }

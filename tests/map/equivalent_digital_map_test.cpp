@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace uavplan {
@@ -135,6 +137,55 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
     for (std::size_t i = 0; i < bare.fused_grid().columns(); ++i)
       raised += with_buried.fused_grid().at(i, j) != bare.fused_grid().at(i, j);
   EXPECT_EQ(raised, 0u);
+}
+
+// The maps derived in flight (the judge's at another margin, the flight's after a pop-up)
+// dilate their floor only where they are read (LazyDilatedGrid): read before anything
+// dilates the rest, they must answer every query as the maps built with the change do.
+TEST(EquivalentDigitalMap, AMapDerivedInFlightAnswersAsTheMapBuiltWithItBeforeItIsDilatedWhole) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
+  spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
+  const Threat added{"pop-up", 6500, 2000, 700.0, 1.0, 8.0, 8.0, 1.0};
+  MapSpec known = spec;
+  known.threats.push_back(added);
+  const std::vector<Threat> more{added};
+  const EquivalentDigitalMap planning(spec, 130.0);
+  EquivalentDigitalMap in_flight = planning;
+  in_flight.add_threat(added);
+  const EquivalentDigitalMap judged = planning.with_lateral_margin(60.0, more);
+  const EquivalentDigitalMap built_130(known, 130.0), built_60(known, 60.0);
+  std::mt19937_64 rng(21);
+  const MapBounds& b = spec.bounds;
+  std::uniform_real_distribution<double> x(b.x_min_m - 200.0, b.x_max_m + 200.0), y(b.y_min_m - 200.0, b.y_max_m + 200.0);
+  std::uniform_real_distribution<double> z(0.0, 1200.0), leg(-900.0, 900.0);
+  PieceQuery precise;
+  precise.precise = true;
+  PieceQuery decision;
+  decision.decide_at = -50.0;
+  int floor_reads = 0;
+  for (int q = 0; q < 600; ++q) {
+    const double px = x(rng), py = y(rng);
+    const Vec3 a(px, py, z(rng)), c(px + leg(rng), py + leg(rng), z(rng));
+    const PathPiece piece = PathPiece::line(a, c, 0);
+    const MapBounds box = piece.horizontal_bounds();
+    using Pair = std::pair<const EquivalentDigitalMap*, const EquivalentDigitalMap*>;
+    for (const auto& [lazy, built] : {Pair{&in_flight, &built_130}, Pair{&judged, &built_60}}) {
+      ASSERT_EQ(lazy->clearance_floor_m(px, py), built->clearance_floor_m(px, py)) << "at " << px << ", " << py;
+      const PieceExtremum e = lazy->max_floor_excess(piece, precise);
+      const PieceExtremum f = built->max_floor_excess(piece, precise);
+      ASSERT_EQ(e.value, f.value);
+      ASSERT_EQ(e.u, f.u);
+      ASSERT_EQ(lazy->max_floor_excess(piece, decision).value, built->max_floor_excess(piece, decision).value);
+      ASSERT_EQ(lazy->floor_upper_bound_m(box), built->floor_upper_bound_m(box));
+      floor_reads += 4;
+    }
+  }
+  EXPECT_EQ(floor_reads, 600 * 2 * 4);
+  // And the cases are what they claim: the pop-up raises the floor, and a narrower
+  // margin gives a lower floor, where the queries went.
+  EXPECT_GT(built_130.clearance_floor_m(6500, 2000), planning.clearance_floor_m(6500, 2000) + 100.0);
+  EXPECT_LT(built_60.clearance_floor_m(5000, 2500), built_130.clearance_floor_m(5000, 2500));
 }
 
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/lazy_dilated_grid.hpp"
 #include "uavplan/map/map_query.hpp"
 #include "uavplan/map/map_spec.hpp"
 #include "uavplan/map/terrain_source.hpp"
@@ -81,8 +82,8 @@ class EquivalentDigitalMap final : public MapQuery {
   /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
   const HeightGrid& fused_grid() const noexcept { return fused_; }
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
-  /// buildings).
-  const HeightGrid& floor_grid() const noexcept { return floor_; }
+  /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
+  const HeightGrid& floor_grid() const { return floor_.everywhere(fused_); }
 
  private:
   void build_ground(const TerrainSource& ground);
@@ -113,7 +114,7 @@ class EquivalentDigitalMap final : public MapQuery {
   HeightGrid ground_;
   HeightGrid threat_field_;
   HeightGrid fused_;
-  HeightGrid floor_;
+  LazyDilatedGrid floor_;  ///< of fused_
   // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
   // query looks at a few.
   double buckets_per_m_ = 1.0;

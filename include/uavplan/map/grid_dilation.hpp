@@ -1,4 +1,7 @@
 #pragma once
+#include <cstddef>
+#include <memory>
+
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/map_bounds.hpp"
 
@@ -17,9 +20,24 @@ inline constexpr int dilation_polygon_sides = 16;
 /// radius_m <= 0 returns the field unchanged.
 HeightGrid dilate_height_grid(const HeightGrid& field, double radius_m);
 
-/// Recomputes, in `dilated` (a grid of the same shape), the nodes whose polygon reaches
-/// into `box` of `field`: after the field changed inside box.
-void dilate_height_grid_region(const HeightGrid& field, double radius_m, const MapBounds& box,
-                               HeightGrid& dilated);
+/// The dilation of dilate_height_grid by one radius, for grids of one spacing, a range of
+/// nodes at a time (LazyDilatedGrid fills a tile per call); the stencil is built once.
+/// Copies share it.
+class GridDilator {
+ public:
+  GridDilator() = default;  ///< the identity
+  GridDilator(double radius_m, double spacing_m);
+  /// The box within which a node's dilation can depend on the field inside `box`.
+  MapBounds reach(const MapBounds& box) const;
+  /// Writes the dilation of `field`'s nodes [i0, i1] x [j0, j1] into the same nodes of
+  /// `out` (a grid of the field's shape), the same values dilate_height_grid gives there,
+  /// with HeightGrid::set_keeping_summary: keeping out's summary is the caller's work.
+  void dilate(const HeightGrid& field, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
+              HeightGrid& out) const;
+
+ private:
+  struct Stencil;
+  std::shared_ptr<const Stencil> stencil_;  ///< null: radius <= 0
+};
 
 }  // namespace uavplan

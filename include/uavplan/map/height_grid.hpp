@@ -59,6 +59,21 @@ class HeightGrid {
   void rebuild_summary();
   static constexpr std::size_t summary_block = 8;
 
+  // For a writer that keeps the summary itself, a block at a time (LazyDilatedGrid): the
+  // summary is then never stale as a whole, and a block it has not refreshed is unknown
+  // (no bound, as for a NaN node).
+  /// Writes a node and leaves the summary as it is.
+  void set_keeping_summary(std::size_t i, std::size_t j, double v) noexcept { values_[j * columns_ + i] = v; }
+  /// Every block unknown.
+  void clear_summary();
+  /// Block (bi, bj) from its nodes, or unknown again. Blocks are summary_block cells wide;
+  /// block b holds nodes b * summary_block to (b + 1) * summary_block along each axis.
+  void refresh_summary_block(std::size_t bi, std::size_t bj) noexcept;
+  void forget_summary_block(std::size_t bi, std::size_t bj) noexcept;
+  /// Blocks along x and y, once the summary is built or cleared.
+  std::size_t summary_columns() const noexcept { return block_columns_; }
+  std::size_t summary_rows() const noexcept { return block_rows_; }
+
   /// Number of nodes a grid over these bounds would have; checked before allocating.
   static double node_count(const MapBounds& bounds, double spacing_m) noexcept;
 
@@ -74,6 +89,8 @@ class HeightGrid {
   std::vector<double> block_min_;
   std::vector<double> block_max_;
   bool summary_stale_ = true;
+
+  void size_summary();
 
   /// An upper bound of the piece's value from the block summary, or +inf where it cannot
   /// tell (stale summary, outside the grid, a long piece).

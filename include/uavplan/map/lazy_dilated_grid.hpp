@@ -1,0 +1,92 @@
+#pragma once
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "uavplan/map/grid_dilation.hpp"
+#include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/map_bounds.hpp"
+
+namespace uavplan {
+
+/// The dilation of a height field (dilate_height_grid), computed a tile of nodes at a time
+/// when a query first reads there. A flight's maps are read along a corridor: the judge's
+/// map along the flown track, the flight's map round a pop-up after it is fused, a search's
+/// map where the search went, so most of a grid is never dilated at all. Every node read
+/// holds exactly the value the whole dilation gives it, and the block summary over it is
+/// the one HeightGrid::rebuild_summary would build: queries answer bit for bit the same.
+///
+/// Reads may come from several threads at once (a campaign's flights share one planning
+/// map): tiles are filled under a lock and published with release stores. Changes (reset,
+/// forget) are not thread-safe, like any non-const call.
+class LazyDilatedGrid {
+ public:
+  /// Tiles are this many summary blocks wide, so a tile's blocks are its own.
+  static constexpr std::size_t tile_blocks = 4;
+  static constexpr std::size_t tile_nodes = tile_blocks * HeightGrid::summary_block;
+
+  LazyDilatedGrid() = default;
+  LazyDilatedGrid(const LazyDilatedGrid& other);
+  LazyDilatedGrid& operator=(const LazyDilatedGrid& other);
+  LazyDilatedGrid(LazyDilatedGrid&& other) noexcept;
+  LazyDilatedGrid& operator=(LazyDilatedGrid&& other) noexcept;
+  ~LazyDilatedGrid() = default;
+
+  /// The dilation of `field` by radius_m, nothing computed yet. Every later call takes
+  /// the same field (the owner's), changed only between calls to forget().
+  void reset(const HeightGrid& field, double radius_m);
+  /// The field changed inside `box`: the nodes whose dilation that can alter are computed
+  /// again when next read.
+  void forget(const HeightGrid& field, const MapBounds& box);
+  /// The grid, exact at every node a query over `box` reads: the nodes of the cells it
+  /// meets and those of the summary blocks over them (bilinear, max_on_piece and
+  /// summary_max_in within the box read nothing else).
+  const HeightGrid& over(const HeightGrid& field, const MapBounds& box) const {
+    // Inline: the hot queries (a point's floor) come here, mostly once all is dilated.
+    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    return over_tiles(field, box);
+  }
+  /// The grid, exact at the nodes a bilinear query at (x, y) reads: over() for a point,
+  /// checked with one flag (the hot query: a point's floor).
+  const HeightGrid& at_point(const HeightGrid& field, double x_m, double y_m) const {
+    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    return at_point_tiles(field, x_m, y_m);
+  }
+  /// The grid, exact everywhere.
+  const HeightGrid& everywhere(const HeightGrid& field) const;
+
+ private:
+  void copy_from(const LazyDilatedGrid& other);
+  const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
+  const HeightGrid& at_point_tiles(const HeightGrid& field, double x_m, double y_m) const;
+  /// around_ready_[t] = tile t and its eight neighbours are ready, under the lock.
+  void update_around(std::size_t ti, std::size_t tj) const noexcept;
+  bool ready(std::size_t ti, std::size_t tj) const noexcept {
+    return ready_[tj * tile_columns_ + ti].load(std::memory_order_acquire) != 0;
+  }
+  /// Fills tiles [ti0, ti1] x [tj0, tj1] that are not ready, under the lock.
+  void fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
+            std::size_t tj1) const;
+  /// Tiles holding nodes [n0, n1] along an axis of `tiles` tiles.
+  static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0,
+                        std::size_t& t1) noexcept;
+
+  GridDilator dilator_;
+  mutable HeightGrid grid_;
+  std::size_t tile_columns_ = 0;
+  std::size_t tile_rows_ = 0;
+  double tiles_per_m_ = 0.0;  ///< 1 / a tile's width
+  mutable std::unique_ptr<std::atomic<std::uint8_t>[]> ready_;
+  /// Tile and its eight neighbours ready: a point query in the tile reads nothing else
+  /// (the guard of over() is under a tile).
+  mutable std::unique_ptr<std::atomic<std::uint8_t>[]> around_ready_;
+  mutable std::vector<std::uint8_t> block_known_;  ///< under the lock
+  mutable std::size_t ready_count_ = 0;             ///< under the lock
+  mutable std::atomic<bool> all_ready_{false};
+  mutable std::mutex lock_;
+};
+
+}  // namespace uavplan

@@ -1,0 +1,233 @@
+#include "uavplan/map/lazy_dilated_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace uavplan {
+
+namespace {
+
+constexpr std::size_t block = HeightGrid::summary_block;
+
+/// Summary blocks holding a node of [n0, n1] along an axis (block b holds nodes b * block
+/// to (b + 1) * block), clamped to `blocks`.
+void block_span(std::size_t n0, std::size_t n1, std::size_t blocks, std::size_t& b0, std::size_t& b1) {
+  b0 = n0 == 0 ? 0 : (n0 - 1) / block;
+  b1 = std::min(n1 / block, blocks - 1);
+}
+
+}  // namespace
+
+LazyDilatedGrid::LazyDilatedGrid(const LazyDilatedGrid& other) { copy_from(other); }
+
+LazyDilatedGrid& LazyDilatedGrid::operator=(const LazyDilatedGrid& other) {
+  if (this != &other) copy_from(other);
+  return *this;
+}
+
+LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
+    : dilator_(std::move(other.dilator_)), grid_(std::move(other.grid_)), tile_columns_(other.tile_columns_),
+      tile_rows_(other.tile_rows_), tiles_per_m_(other.tiles_per_m_), ready_(std::move(other.ready_)),
+      around_ready_(std::move(other.around_ready_)), block_known_(std::move(other.block_known_)),
+      ready_count_(other.ready_count_), all_ready_(other.all_ready_.load()) {}
+
+LazyDilatedGrid& LazyDilatedGrid::operator=(LazyDilatedGrid&& other) noexcept {
+  if (this == &other) return *this;
+  dilator_ = std::move(other.dilator_);
+  grid_ = std::move(other.grid_);
+  tile_columns_ = other.tile_columns_;
+  tile_rows_ = other.tile_rows_;
+  tiles_per_m_ = other.tiles_per_m_;
+  ready_ = std::move(other.ready_);
+  around_ready_ = std::move(other.around_ready_);
+  block_known_ = std::move(other.block_known_);
+  all_ready_.store(other.all_ready_.load());
+  ready_count_ = other.ready_count_;
+  return *this;
+}
+
+void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
+  // Another thread may be filling the source's tiles: copy a consistent state.
+  const std::lock_guard guard(other.lock_);
+  dilator_ = other.dilator_;
+  grid_ = other.grid_;
+  tile_columns_ = other.tile_columns_;
+  tile_rows_ = other.tile_rows_;
+  tiles_per_m_ = other.tiles_per_m_;
+  const std::size_t tiles = tile_columns_ * tile_rows_;
+  ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
+  around_ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    ready_[t].store(other.ready_[t].load(std::memory_order_relaxed));
+    around_ready_[t].store(other.around_ready_[t].load(std::memory_order_relaxed));
+  }
+  block_known_ = other.block_known_;
+  ready_count_ = other.ready_count_;
+  all_ready_.store(other.all_ready_.load());
+}
+
+void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
+  dilator_ = GridDilator(radius_m, field.spacing_m());
+  grid_ = field;  // the shape; every node is written before it is read
+  grid_.clear_summary();
+  tile_columns_ = (field.columns() + tile_nodes - 1) / tile_nodes;
+  tile_rows_ = (field.rows() + tile_nodes - 1) / tile_nodes;
+  tiles_per_m_ = 1.0 / (double(tile_nodes) * field.spacing_m());
+  const std::size_t tiles = tile_columns_ * tile_rows_;
+  ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
+  around_ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    ready_[t].store(0, std::memory_order_relaxed);
+    around_ready_[t].store(0, std::memory_order_relaxed);
+  }
+  block_known_.assign(grid_.summary_columns() * grid_.summary_rows(), 0);
+  ready_count_ = 0;
+  all_ready_.store(tiles == 0, std::memory_order_release);
+}
+
+void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box) {
+  if (tile_columns_ == 0 || tile_rows_ == 0) return;
+  std::size_t i0, i1, j0, j1;
+  field.node_range(dilator_.reach(box), i0, i1, j0, j1);
+  std::size_t ti0, ti1, tj0, tj1;
+  tile_span(i0, i1, tile_columns_, ti0, ti1);
+  tile_span(j0, j1, tile_rows_, tj0, tj1);
+  for (std::size_t tj = tj0; tj <= tj1; ++tj) {
+    for (std::size_t ti = ti0; ti <= ti1; ++ti) {
+      std::atomic<std::uint8_t>& r = ready_[tj * tile_columns_ + ti];
+      if (r.load(std::memory_order_relaxed)) --ready_count_;
+      r.store(0, std::memory_order_relaxed);
+    }
+  }
+  for (std::size_t tj = tj0 ? tj0 - 1 : 0; tj <= std::min(tj1 + 1, tile_rows_ - 1); ++tj) {
+    for (std::size_t ti = ti0 ? ti0 - 1 : 0; ti <= std::min(ti1 + 1, tile_columns_ - 1); ++ti) {
+      around_ready_[tj * tile_columns_ + ti].store(0, std::memory_order_relaxed);
+    }
+  }
+  // Every block holding a node of those tiles loses its summary.
+  std::size_t bi0, bi1, bj0, bj1;
+  block_span(ti0 * tile_nodes, std::min((ti1 + 1) * tile_nodes, grid_.columns()) - 1, grid_.summary_columns(), bi0,
+             bi1);
+  block_span(tj0 * tile_nodes, std::min((tj1 + 1) * tile_nodes, grid_.rows()) - 1, grid_.summary_rows(), bj0, bj1);
+  for (std::size_t bj = bj0; bj <= bj1; ++bj) {
+    for (std::size_t bi = bi0; bi <= bi1; ++bi) {
+      block_known_[bj * grid_.summary_columns() + bi] = 0;
+      grid_.forget_summary_block(bi, bj);
+    }
+  }
+  all_ready_.store(false, std::memory_order_release);
+}
+
+void LazyDilatedGrid::tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0,
+                                std::size_t& t1) noexcept {
+  t0 = std::min(n0 / tile_nodes, tiles - 1);
+  t1 = std::min(n1 / tile_nodes, tiles - 1);
+}
+
+const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const MapBounds& box) const {
+  // The summary blocks over the box reach a block past it, the bilinear a cell; a cell
+  // more covers the rounding of the multiply (a tile too many is only work).
+  constexpr double guard = double(block + 3) / double(tile_nodes);
+  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;  // never reset: nothing to read
+  const MapBounds& b = grid_.bounds();
+  const double fx0 = (box.x_min_m - b.x_min_m) * tiles_per_m_ - guard;
+  const double fx1 = (box.x_max_m - b.x_min_m) * tiles_per_m_ + guard;
+  const double fy0 = (box.y_min_m - b.y_min_m) * tiles_per_m_ - guard;
+  const double fy1 = (box.y_max_m - b.y_min_m) * tiles_per_m_ + guard;
+  // NaN reads no definite place, so it may read anywhere; an infinite box is all tiles.
+  if (!(fx0 <= fx1 && fy0 <= fy1)) return everywhere(field);
+  auto tile = [](double f, std::size_t tiles) {
+    return f > 0.0 ? std::size_t(std::int64_t(std::min(f, double(tiles - 1)))) : std::size_t{0};
+  };
+  const std::size_t ti0 = tile(fx0, tile_columns_), ti1 = tile(fx1, tile_columns_);
+  const std::size_t tj0 = tile(fy0, tile_rows_), tj1 = tile(fy1, tile_rows_);
+  for (std::size_t tj = tj0; tj <= tj1; ++tj) {
+    for (std::size_t ti = ti0; ti <= ti1; ++ti) {
+      if (!ready(ti, tj)) {
+        fill(field, ti0, ti1, tj0, tj1);
+        return grid_;
+      }
+    }
+  }
+  return grid_;
+}
+
+const HeightGrid& LazyDilatedGrid::at_point_tiles(const HeightGrid& field, double x_m, double y_m) const {
+  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;
+  const MapBounds& b = grid_.bounds();
+  const double fx = (x_m - b.x_min_m) * tiles_per_m_, fy = (y_m - b.y_min_m) * tiles_per_m_;
+  // Outside the grid the bilinear reads the nearest edge nodes: those of the edge tile.
+  if (fx == fx && fy == fy) {
+    auto tile = [](double f, std::size_t tiles) {
+      return f > 0.0 ? std::size_t(std::int64_t(std::min(f, double(tiles - 1)))) : std::size_t{0};
+    };
+    const std::size_t t = tile(fy, tile_rows_) * tile_columns_ + tile(fx, tile_columns_);
+    if (around_ready_[t].load(std::memory_order_acquire)) return grid_;
+  }
+  return over_tiles(field, MapBounds{x_m, x_m, y_m, y_m});
+}
+
+void LazyDilatedGrid::update_around(std::size_t ti, std::size_t tj) const noexcept {
+  bool all = true;
+  for (std::size_t nj = tj ? tj - 1 : 0; nj <= std::min(tj + 1, tile_rows_ - 1) && all; ++nj)
+    for (std::size_t ni = ti ? ti - 1 : 0; ni <= std::min(ti + 1, tile_columns_ - 1); ++ni)
+      all = all && ready_[nj * tile_columns_ + ni].load(std::memory_order_relaxed) != 0;
+  around_ready_[tj * tile_columns_ + ti].store(all ? 1 : 0, std::memory_order_release);
+}
+
+const HeightGrid& LazyDilatedGrid::everywhere(const HeightGrid& field) const {
+  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;
+  if (!all_ready_.load(std::memory_order_acquire)) fill(field, 0, tile_columns_ - 1, 0, tile_rows_ - 1);
+  return grid_;
+}
+
+void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
+                           std::size_t tj1) const {
+  const std::lock_guard guard(lock_);
+  std::vector<std::size_t> filled;  // published only once their blocks are summarised
+  for (std::size_t tj = tj0; tj <= tj1; ++tj) {
+    for (std::size_t ti = ti0; ti <= ti1; ++ti) {
+      if (ready_[tj * tile_columns_ + ti].load(std::memory_order_relaxed)) continue;
+      const std::size_t i0 = ti * tile_nodes, i1 = std::min(i0 + tile_nodes, grid_.columns()) - 1;
+      const std::size_t j0 = tj * tile_nodes, j1 = std::min(j0 + tile_nodes, grid_.rows()) - 1;
+      dilator_.dilate(field, i0, i1, j0, j1, grid_);
+      filled.push_back(tj * tile_columns_ + ti);
+    }
+  }
+  if (filled.empty()) return;
+  auto done = [&](std::size_t ti, std::size_t tj) {
+    const std::size_t t = tj * tile_columns_ + ti;
+    return ready_[t].load(std::memory_order_relaxed) != 0 || std::find(filled.begin(), filled.end(), t) != filled.end();
+  };
+  // A block is summarised once all the tiles holding its nodes are filled: those of a
+  // filled tile, and the last row and column of blocks of the tiles before it.
+  const std::size_t bc = grid_.summary_columns(), br = grid_.summary_rows();
+  for (const std::size_t t : filled) {
+    const std::size_t ti = t % tile_columns_, tj = t / tile_columns_;
+    std::size_t bi0, bi1, bj0, bj1;
+    block_span(ti * tile_nodes, std::min((ti + 1) * tile_nodes, grid_.columns()) - 1, bc, bi0, bi1);
+    block_span(tj * tile_nodes, std::min((tj + 1) * tile_nodes, grid_.rows()) - 1, br, bj0, bj1);
+    for (std::size_t bj = bj0; bj <= bj1; ++bj) {
+      for (std::size_t bi = bi0; bi <= bi1; ++bi) {
+        if (block_known_[bj * bc + bi]) continue;
+        std::size_t ci0, ci1, cj0, cj1;
+        tile_span(bi * block, std::min((bi + 1) * block, grid_.columns() - 1), tile_columns_, ci0, ci1);
+        tile_span(bj * block, std::min((bj + 1) * block, grid_.rows() - 1), tile_rows_, cj0, cj1);
+        if (!done(ci0, cj0) || !done(ci1, cj0) || !done(ci0, cj1) || !done(ci1, cj1)) continue;
+        grid_.refresh_summary_block(bi, bj);
+        block_known_[bj * bc + bi] = 1;
+      }
+    }
+  }
+  for (const std::size_t t : filled) ready_[t].store(1, std::memory_order_release);
+  for (const std::size_t t : filled) {
+    const std::size_t ti = t % tile_columns_, tj = t / tile_columns_;
+    for (std::size_t nj = tj ? tj - 1 : 0; nj <= std::min(tj + 1, tile_rows_ - 1); ++nj)
+      for (std::size_t ni = ti ? ti - 1 : 0; ni <= std::min(ti + 1, tile_columns_ - 1); ++ni) update_around(ni, nj);
+  }
+  ready_count_ += filled.size();
+  if (ready_count_ == tile_columns_ * tile_rows_) all_ready_.store(true, std::memory_order_release);
+}
+
+}  // namespace uavplan
