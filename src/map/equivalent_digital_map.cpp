@@ -263,6 +263,25 @@ double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
   return h;
 }
 
+bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, double need_m) const {
+  // z - h is monotone in h, so z - (the floor) >= need holds exactly when it holds for the
+  // grid and for every building within the margin: only a roof that would break it needs
+  // its distance, and the first such decides.
+  // (A roof that is not above the grid never counts, as in clearance_floor_m: a NaN one.)
+  const double h = floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m);
+  if (!(z_m - h >= need_m)) return false;
+  const Vec2 p(x_m, y_m);
+  bool clear = true;
+  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
+    const Building& bd = spec_.buildings[id];
+    if (bd.height_m > h && !(z_m - bd.height_m >= need_m) && distance_to_polygon(p, bd.footprint) <= margin_m_) {
+      clear = false;
+    }
+    return !clear;
+  });
+  return clear;
+}
+
 PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
                                                      const PieceQuery& query) const {
   return max_excess(piece, query, floor_.over(fused_, piece.horizontal_bounds()), margin_m_);

@@ -159,7 +159,7 @@ bool TrajectoryValidator::point_ok(const Vec3& p) const {
   const double ceiling = limits_.ceiling.value_m - allowance_m_ + length_tolerance_m;
   if (limits_.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > ceiling) return false;
   // Written so that a NaN height (a broken map source) counts as a violation, not as clear.
-  if (!(p.z() - map_.clearance_floor_m(p.x(), p.y()) >= clearance_m_ - length_tolerance_m)) return false;
+  if (!map_.floor_clears(p.x(), p.y(), p.z(), clearance_m_ - length_tolerance_m)) return false;
   if (map_.no_fly_zone_at(p, allowance_m_) != nullptr) return false;
   if (limits_.ceiling.reference == Ceiling::Reference::AboveGround &&
       !(p.z() - map_.ground_height_m(p.x(), p.y()) <= ceiling)) {

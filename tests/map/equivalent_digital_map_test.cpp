@@ -188,6 +188,32 @@ TEST(EquivalentDigitalMap, AMapDerivedInFlightAnswersAsTheMapBuiltWithItBeforeIt
   EXPECT_LT(built_60.clearance_floor_m(5000, 2500), built_130.clearance_floor_m(5000, 2500));
 }
 
+// The validator's point check asks floor_clears, which stops at the first roof that
+// decides: it must answer exactly as z - clearance_floor_m >= need does, roofs side by
+// side and nested, a low roof beside a tall one, over a hill.
+TEST(EquivalentDigitalMap, FloorClearsAnswersAsTheFloorDoes) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"hill", 2000, 2000, 120, 600, 600}};
+  spec.buildings = {{"low", {{1000, 1000}, {1300, 1000}, {1300, 1300}, {1000, 1300}}, 40.0},
+                    {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0},
+                    {"inner", {{1100, 1100}, {1200, 1100}, {1200, 1200}, {1100, 1200}}, 90.0},
+                    {"l-shape", {{1700, 1700}, {2100, 1700}, {2100, 1800}, {1800, 1800}, {1800, 2100}, {1700, 2100}}, 130.0}};
+  const EquivalentDigitalMap map(spec, 30.0);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> xy(900.0, 2300.0), z(0.0, 260.0), need(0.0, 60.0);
+  int clear = 0, blocked_by_a_roof = 0;
+  for (int q = 0; q < 20000; ++q) {
+    const double x = xy(rng), y = xy(rng), zz = z(rng), n = need(rng);
+    const bool expected = zz - map.clearance_floor_m(x, y) >= n;
+    ASSERT_EQ(map.floor_clears(x, y, zz, n), expected) << x << ", " << y << ", z " << zz << ", need " << n;
+    clear += expected;
+    blocked_by_a_roof += !expected && zz - map.floor_grid().bilinear(x, y) >= n;
+  }
+  // Both answers, and refusals that only a roof decides, were asked.
+  EXPECT_GT(clear, 2000);
+  EXPECT_GT(blocked_by_a_roof, 500);
+}
+
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {
   MapSpec spec = flat_spec();
   spec.resolution_m = 0.01;

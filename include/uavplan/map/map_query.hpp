@@ -38,6 +38,12 @@ class MapQuery {
   /// Configuration-space floor: the highest equivalent height within lateral_margin_m
   /// horizontally. Clearance (eq. 5 with SPEC §4.1) is measured from it.
   virtual double clearance_floor_m(double x_m, double y_m) const = 0;
+  /// Whether z_m - clearance_floor_m(x_m, y_m) >= need_m, false for a NaN floor: the same
+  /// arithmetic, so the same answer, but a source may stop at the first obstacle that
+  /// decides it (a validator's point check needs no more).
+  virtual bool floor_clears(double x_m, double y_m, double z_m, double need_m) const {
+    return z_m - clearance_floor_m(x_m, y_m) >= need_m;
+  }
   /// Largest value of floor(x(u), y(u)) - z(u) along a piece (exact on lines, bounded
   /// within PieceQuery::arc_tolerance_m on arcs).
   virtual PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
