@@ -32,6 +32,9 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 
+echo "== ThreadSanitizer on the floor that threads share (the lazily dilated grid)"
+./tests/tsan/run.sh build/tsan
+
 echo "== install and consume with find_package"
 ./tests/cmake_export/run.sh build/release
 

@@ -284,7 +284,7 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
 
 PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
                                                      const PieceQuery& query) const {
-  return max_excess(piece, query, floor_.over(fused_, piece.horizontal_bounds()), margin_m_);
+  return max_excess(piece, query, floor_.over(fused_, piece), margin_m_);
 }
 
 PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece,

@@ -21,19 +21,6 @@ HeightGrid::HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m)
   values_.assign(columns_ * rows_, fill_m);
 }
 
-double HeightGrid::bilinear(double x_m, double y_m) const noexcept {
-  const double u = std::clamp((x_m - bounds_.x_min_m) / spacing_m_, 0.0, double(columns_ - 1));
-  const double v = std::clamp((y_m - bounds_.y_min_m) / spacing_m_, 0.0, double(rows_ - 1));
-  const auto i = std::min(static_cast<std::size_t>(u), columns_ >= 2 ? columns_ - 2 : 0);
-  const auto j = std::min(static_cast<std::size_t>(v), rows_ >= 2 ? rows_ - 2 : 0);
-  const std::size_t i1 = std::min(i + 1, columns_ - 1);
-  const std::size_t j1 = std::min(j + 1, rows_ - 1);
-  const double fu = u - double(i);
-  const double fv = v - double(j);
-  const double h00 = at(i, j), h10 = at(i1, j), h01 = at(i, j1), h11 = at(i1, j1);
-  return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
-}
-
 double HeightGrid::max_node_in(const MapBounds& box) const noexcept {
   std::size_t i0, i1, j0, j1;
   node_range(box, i0, i1, j0, j1);

@@ -137,11 +137,8 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
   const double fy1 = (box.y_max_m - b.y_min_m) * tiles_per_m_ + guard;
   // NaN reads no definite place, so it may read anywhere; an infinite box is all tiles.
   if (!(fx0 <= fx1 && fy0 <= fy1)) return everywhere(field);
-  auto tile = [](double f, std::size_t tiles) {
-    return f > 0.0 ? std::size_t(std::int64_t(std::min(f, double(tiles - 1)))) : std::size_t{0};
-  };
-  const std::size_t ti0 = tile(fx0, tile_columns_), ti1 = tile(fx1, tile_columns_);
-  const std::size_t tj0 = tile(fy0, tile_rows_), tj1 = tile(fy1, tile_rows_);
+  const std::size_t ti0 = tile_of(fx0, tile_columns_), ti1 = tile_of(fx1, tile_columns_);
+  const std::size_t tj0 = tile_of(fy0, tile_rows_), tj1 = tile_of(fy1, tile_rows_);
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (!ready(ti, tj)) {
@@ -151,21 +148,6 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
     }
   }
   return grid_;
-}
-
-const HeightGrid& LazyDilatedGrid::at_point_tiles(const HeightGrid& field, double x_m, double y_m) const {
-  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;
-  const MapBounds& b = grid_.bounds();
-  const double fx = (x_m - b.x_min_m) * tiles_per_m_, fy = (y_m - b.y_min_m) * tiles_per_m_;
-  // Outside the grid the bilinear reads the nearest edge nodes: those of the edge tile.
-  if (fx == fx && fy == fy) {
-    auto tile = [](double f, std::size_t tiles) {
-      return f > 0.0 ? std::size_t(std::int64_t(std::min(f, double(tiles - 1)))) : std::size_t{0};
-    };
-    const std::size_t t = tile(fy, tile_rows_) * tile_columns_ + tile(fx, tile_columns_);
-    if (around_ready_[t].load(std::memory_order_acquire)) return grid_;
-  }
-  return over_tiles(field, MapBounds{x_m, x_m, y_m, y_m});
 }
 
 void LazyDilatedGrid::update_around(std::size_t ti, std::size_t tj) const noexcept {

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -30,7 +31,19 @@ class HeightGrid {
   }
   double at(std::size_t i, std::size_t j) const noexcept { return values_[j * columns_ + i]; }
 
-  double bilinear(double x_m, double y_m) const noexcept;
+  /// Inline: every map query comes here.
+  double bilinear(double x_m, double y_m) const noexcept {
+    const double u = std::clamp((x_m - bounds_.x_min_m) / spacing_m_, 0.0, double(columns_ - 1));
+    const double v = std::clamp((y_m - bounds_.y_min_m) / spacing_m_, 0.0, double(rows_ - 1));
+    const auto i = std::min(static_cast<std::size_t>(u), columns_ >= 2 ? columns_ - 2 : 0);
+    const auto j = std::min(static_cast<std::size_t>(v), rows_ >= 2 ? rows_ - 2 : 0);
+    const std::size_t i1 = std::min(i + 1, columns_ - 1);
+    const std::size_t j1 = std::min(j + 1, rows_ - 1);
+    const double fu = u - double(i);
+    const double fv = v - double(j);
+    const double h00 = at(i, j), h10 = at(i1, j), h01 = at(i, j1), h11 = at(i1, j1);
+    return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
+  }
   /// Node index range [first, last] covering a box, clamped to the grid.
   void node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1, std::size_t& j0,
                   std::size_t& j1) const noexcept;

@@ -49,11 +49,24 @@ class LazyDilatedGrid {
     if (all_ready_.load(std::memory_order_acquire)) return grid_;
     return over_tiles(field, box);
   }
+  /// over() the piece's horizontal box, which is computed only if the grid is not yet
+  /// dilated everywhere (an arc's box costs a few trigonometric calls).
+  const HeightGrid& over(const HeightGrid& field, const PathPiece& piece) const {
+    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    return over_tiles(field, piece.horizontal_bounds());
+  }
   /// The grid, exact at the nodes a bilinear query at (x, y) reads: over() for a point,
   /// checked with one flag (the hot query: a point's floor).
   const HeightGrid& at_point(const HeightGrid& field, double x_m, double y_m) const {
     if (all_ready_.load(std::memory_order_acquire)) return grid_;
-    return at_point_tiles(field, x_m, y_m);
+    // Outside the grid the bilinear reads the nearest edge nodes: those of the edge tile.
+    const MapBounds& b = grid_.bounds();
+    const double fx = (x_m - b.x_min_m) * tiles_per_m_, fy = (y_m - b.y_min_m) * tiles_per_m_;
+    if (tile_columns_ != 0 && fx == fx && fy == fy) {  // not NaN
+      const std::size_t t = tile_of(fy, tile_rows_) * tile_columns_ + tile_of(fx, tile_columns_);
+      if (around_ready_[t].load(std::memory_order_acquire)) return grid_;
+    }
+    return over_tiles(field, MapBounds{x_m, x_m, y_m, y_m});
   }
   /// The grid, exact everywhere.
   const HeightGrid& everywhere(const HeightGrid& field) const;
@@ -61,7 +74,10 @@ class LazyDilatedGrid {
  private:
   void copy_from(const LazyDilatedGrid& other);
   const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
-  const HeightGrid& at_point_tiles(const HeightGrid& field, double x_m, double y_m) const;
+  /// The tile along an axis of `tiles` holding position f (in tiles), clamped.
+  static std::size_t tile_of(double f, std::size_t tiles) noexcept {
+    return f > 0.0 ? std::size_t(std::int64_t(f < double(tiles - 1) ? f : double(tiles - 1))) : std::size_t{0};
+  }
   /// around_ready_[t] = tile t and its eight neighbours are ready, under the lock.
   void update_around(std::size_t ti, std::size_t tj) const noexcept;
   bool ready(std::size_t ti, std::size_t tj) const noexcept {
