@@ -2,7 +2,8 @@
 """CPU time (user + system, microsecond resolution from getrusage) of whole uavplan
 processes on both paper scenes, for two builds of the program run in alternating order,
 so that a baseline and a change share the machine's load (docs/performance.md, "The
-whole run"). Prints the median of each and their ratio.
+whole run"). Prints the fastest run, the first quartile and the median of each, and
+their ratios.
 
     bench/tools/compare_process_cpu.py [-n REPS] BEFORE AFTER   # two uavplan executables
 """
@@ -57,13 +58,23 @@ def main():
                     if done.returncode != 0:
                         sys.exit(f"{exe} {' '.join(argv_run)} failed: {done.stderr.decode(errors='replace')}")
                     samples[(name, command)].append(child_cpu_s() - start)
-    print(f"{'command':18s} {'before ms':>10s} {'after ms':>10s} {'after/before':>13s}   "
-          f"(median CPU of {args.n} runs each, alternating)")
-    for command in commands:
-        before = statistics.median(samples[("before", command)]) * 1e3
-        after = statistics.median(samples[("after", command)]) * 1e3
-        print(f"{command:18s} {before:10.1f} {after:10.1f} {after / before:13.3f}")
+    # Noise on a shared machine only adds time: the fastest run and the first quartile are
+    # printed beside the median.
+    def q25(v):
+        return sorted(v)[(len(v) - 1) // 4]
 
+    print(f"{'command':18s} {'before ms':>24s} {'after ms':>24s} {'after/before':>20s}")
+    print(f"{'':18s} {'min / q25 / median':>24s} {'min / q25 / median':>24s} {'min, q25, median':>20s}"
+          f"   (CPU of {args.n} runs each, alternating)")
+    for command in commands:
+        stats = {}
+        for name in builds:
+            v = samples[(name, command)]
+            stats[name] = (min(v) * 1e3, q25(v) * 1e3, statistics.median(v) * 1e3)
+        b, a = stats["before"], stats["after"]
+        cell = lambda t: f"{t[0]:.1f} / {t[1]:.1f} / {t[2]:.1f}"
+        ratios = ", ".join(f"{x / y:.3f}" for x, y in zip(a, b))
+        print(f"{command:18s} {cell(b):>24s} {cell(a):>24s} {ratios:>20s}")
 
 if __name__ == "__main__":
     main()

@@ -53,6 +53,24 @@ void expect_box_reads_match(const HeightGrid& lazy, const HeightGrid& ref, const
       << "box " << box.x_min_m << ".." << box.x_max_m << " x " << box.y_min_m << ".." << box.y_max_m;
 }
 
+/// Every node of the lazily dilated grid, once dilated everywhere, equals the eager one.
+void expect_whole_grid_matches(const LazyDilatedGrid& lazy, const HeightGrid& field, const HeightGrid& ref) {
+  const HeightGrid& all = lazy.everywhere(field);
+  for (std::size_t j = 0; j < field.rows(); ++j)
+    for (std::size_t i = 0; i < field.columns(); ++i) ASSERT_EQ(all.at(i, j), ref.at(i, j)) << i << ", " << j;
+}
+
+/// A rough field, its eager dilation and a lazy one not yet read.
+struct Case {
+  HeightGrid field;
+  HeightGrid ref;
+  LazyDilatedGrid lazy;
+  Case(std::size_t columns, std::size_t rows, std::uint64_t seed, double r)
+      : field(rough_field(columns, rows, 10.0, seed)), ref(eager(field, r)) {
+    lazy.reset(field, r);
+  }
+};
+
 TEST(LazyDilatedGrid, WhatAQueryReadsIsTheWholeDilationsValueAndSummary) {
   // 150 x 110 nodes: 5 x 4 tiles, the last ones partial, so tile and block edges fall
   // apart from the grid's edge.
@@ -71,9 +89,8 @@ TEST(LazyDilatedGrid, WhatAQueryReadsIsTheWholeDilationsValueAndSummary) {
       expect_box_reads_match(lazy.over(field, box), ref, box);
     }
     // Then every node and block.
+    expect_whole_grid_matches(lazy, field, ref);
     const HeightGrid& all = lazy.everywhere(field);
-    for (std::size_t j = 0; j < field.rows(); ++j)
-      for (std::size_t i = 0; i < field.columns(); ++i) ASSERT_EQ(all.at(i, j), ref.at(i, j)) << i << ", " << j;
     for (int q = 0; q < 200; ++q) {
       const MapBounds box = random_box(rng, field.bounds(), 150.0);
       ASSERT_EQ(all.summary_max_in(box), ref.summary_max_in(box));
@@ -154,20 +171,16 @@ TEST(LazyDilatedGrid, AChangedFieldIsDilatedAgainWhereItsDilationCanChange) {
     const MapBounds box = random_box(rng, field.bounds(), 200.0);
     expect_box_reads_match(lazy.over(field, box), ref, box);
   }
-  const HeightGrid& all = lazy.everywhere(field);
-  for (std::size_t j = 0; j < field.rows(); ++j)
-    for (std::size_t i = 0; i < field.columns(); ++i) ASSERT_EQ(all.at(i, j), ref.at(i, j)) << i << ", " << j;
+  expect_whole_grid_matches(lazy, field, ref);
 }
 
 TEST(LazyDilatedGrid, ACopyKeepsWhatWasDilatedAndGoesOnExactly) {
-  const HeightGrid field = rough_field(120, 100, 10.0, 9);
-  const double r = 14.0;
-  const HeightGrid ref = eager(field, r);
-  LazyDilatedGrid lazy;
-  lazy.reset(field, r);
-  (void)lazy.over(field, MapBounds{0.0, 300.0, 0.0, 300.0});
-  const LazyDilatedGrid copy = lazy;
-  LazyDilatedGrid moved = LazyDilatedGrid(lazy);
+  const Case c(120, 100, 9, 14.0);
+  const HeightGrid& field = c.field;
+  const HeightGrid& ref = c.ref;
+  (void)c.lazy.over(field, MapBounds{0.0, 300.0, 0.0, 300.0});
+  const LazyDilatedGrid copy = c.lazy;
+  LazyDilatedGrid moved = LazyDilatedGrid(c.lazy);
   std::mt19937_64 rng(4);
   for (int q = 0; q < 200; ++q) {
     const MapBounds box = random_box(rng, field.bounds(), 200.0);
@@ -178,11 +191,10 @@ TEST(LazyDilatedGrid, ACopyKeepsWhatWasDilatedAndGoesOnExactly) {
 
 TEST(LazyDilatedGrid, ThreadsReadingAtOnceSeeTheWholeDilation) {
   // A campaign's flights read one planning map from several threads.
-  const HeightGrid field = rough_field(260, 220, 10.0, 13);
-  const double r = 27.0;
-  const HeightGrid ref = eager(field, r);
-  LazyDilatedGrid lazy;
-  lazy.reset(field, r);
+  const Case c(260, 220, 13, 27.0);
+  const HeightGrid& field = c.field;
+  const HeightGrid& ref = c.ref;
+  const LazyDilatedGrid& lazy = c.lazy;
   constexpr int threads = 4;
   std::vector<int> mismatches(threads, 0);
   std::vector<std::thread> pool;
@@ -203,9 +215,7 @@ TEST(LazyDilatedGrid, ThreadsReadingAtOnceSeeTheWholeDilation) {
   }
   for (std::thread& th : pool) th.join();
   for (int t = 0; t < threads; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
-  const HeightGrid& all = lazy.everywhere(field);
-  for (std::size_t j = 0; j < field.rows(); ++j)
-    for (std::size_t i = 0; i < field.columns(); ++i) ASSERT_EQ(all.at(i, j), ref.at(i, j));
+  expect_whole_grid_matches(lazy, field, ref);
 }
 
 }  // namespace
