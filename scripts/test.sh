@@ -32,7 +32,7 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 
-echo "== ThreadSanitizer on the floor that threads share (the lazily dilated grid)"
+echo "== ThreadSanitizer on the lazily dilated floor (written by reads, safe for concurrent ones)"
 ./tests/tsan/run.sh build/tsan
 
 echo "== install and consume with find_package"

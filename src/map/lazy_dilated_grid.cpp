@@ -30,7 +30,9 @@ LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
     : dilator_(std::move(other.dilator_)), grid_(std::move(other.grid_)), tile_columns_(other.tile_columns_),
       tile_rows_(other.tile_rows_), tiles_per_m_(other.tiles_per_m_), ready_(std::move(other.ready_)),
       around_ready_(std::move(other.around_ready_)), block_known_(std::move(other.block_known_)),
-      ready_count_(other.ready_count_), all_ready_(other.all_ready_.load()) {}
+      ready_count_(other.ready_count_), all_ready_(other.all_ready_.load()) {
+  other.forget_shape();
+}
 
 LazyDilatedGrid& LazyDilatedGrid::operator=(LazyDilatedGrid&& other) noexcept {
   if (this == &other) return *this;
@@ -44,12 +46,23 @@ LazyDilatedGrid& LazyDilatedGrid::operator=(LazyDilatedGrid&& other) noexcept {
   block_known_ = std::move(other.block_known_);
   all_ready_.store(other.all_ready_.load());
   ready_count_ = other.ready_count_;
+  other.forget_shape();
   return *this;
 }
 
+void LazyDilatedGrid::forget_shape() noexcept {
+  // Moved from: no tiles, so no query reads the flags it no longer has.
+  tile_columns_ = tile_rows_ = 0;
+  ready_count_ = 0;
+  all_ready_.store(false, std::memory_order_relaxed);
+}
+
 void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
-  // Another thread may be filling the source's tiles: copy a consistent state.
-  const std::lock_guard guard(other.lock_);
+  // Another thread may be filling the source's tiles: copy a consistent state. A grid
+  // dilated everywhere is never written by reads, so its copies (a campaign's flights
+  // each copy the planning map) need not wait for each other.
+  std::unique_lock guard(other.lock_, std::defer_lock);
+  if (!other.all_ready_.load(std::memory_order_acquire)) guard.lock();
   dilator_ = other.dilator_;
   grid_ = other.grid_;
   tile_columns_ = other.tile_columns_;
@@ -130,12 +143,17 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
   // more covers the rounding of the multiply (a tile too many is only work).
   constexpr double guard = double(block + 3) / double(tile_nodes);
   if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;  // never reset: nothing to read
+  // Outside the grid the queries read the edge nodes: a box beyond the far edge must still
+  // reach back from it (the last tile may hold a single node column), so it is clamped
+  // into the grid first (NaN stays NaN).
   const MapBounds& b = grid_.bounds();
-  const double fx0 = (box.x_min_m - b.x_min_m) * tiles_per_m_ - guard;
-  const double fx1 = (box.x_max_m - b.x_min_m) * tiles_per_m_ + guard;
-  const double fy0 = (box.y_min_m - b.y_min_m) * tiles_per_m_ - guard;
-  const double fy1 = (box.y_max_m - b.y_min_m) * tiles_per_m_ + guard;
-  // NaN reads no definite place, so it may read anywhere; an infinite box is all tiles.
+  auto in_x = [&](double x) { return x < b.x_min_m ? b.x_min_m : (x > b.x_max_m ? b.x_max_m : x); };
+  auto in_y = [&](double y) { return y < b.y_min_m ? b.y_min_m : (y > b.y_max_m ? b.y_max_m : y); };
+  const double fx0 = (in_x(box.x_min_m) - b.x_min_m) * tiles_per_m_ - guard;
+  const double fx1 = (in_x(box.x_max_m) - b.x_min_m) * tiles_per_m_ + guard;
+  const double fy0 = (in_y(box.y_min_m) - b.y_min_m) * tiles_per_m_ - guard;
+  const double fy1 = (in_y(box.y_max_m) - b.y_min_m) * tiles_per_m_ + guard;
+  // NaN reads no definite place, so it may read anywhere.
   if (!(fx0 <= fx1 && fy0 <= fy1)) return everywhere(field);
   const std::size_t ti0 = tile_of(fx0, tile_columns_), ti1 = tile_of(fx1, tile_columns_);
   const std::size_t tj0 = tile_of(fy0, tile_rows_), tj1 = tile_of(fy1, tile_rows_);
@@ -167,7 +185,13 @@ const HeightGrid& LazyDilatedGrid::everywhere(const HeightGrid& field) const {
 void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
                            std::size_t tj1) const {
   const std::lock_guard guard(lock_);
-  std::vector<std::size_t> filled;  // published only once their blocks are summarised
+  const std::size_t tiles = tile_columns_ * tile_rows_;
+  if (ready_count_ == 0 && ti0 == 0 && tj0 == 0 && ti1 + 1 == tile_columns_ && tj1 + 1 == tile_rows_) {
+    fill_whole(field);
+    return;
+  }
+  std::vector<std::size_t> filled;                // published only once their blocks are summarised
+  std::vector<std::uint8_t> filled_now(tiles, 0);  // so that done() is a lookup, not a search
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (ready_[tj * tile_columns_ + ti].load(std::memory_order_relaxed)) continue;
@@ -175,12 +199,13 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
       const std::size_t j0 = tj * tile_nodes, j1 = std::min(j0 + tile_nodes, grid_.rows()) - 1;
       dilator_.dilate(field, i0, i1, j0, j1, grid_);
       filled.push_back(tj * tile_columns_ + ti);
+      filled_now[tj * tile_columns_ + ti] = 1;
     }
   }
   if (filled.empty()) return;
   auto done = [&](std::size_t ti, std::size_t tj) {
     const std::size_t t = tj * tile_columns_ + ti;
-    return ready_[t].load(std::memory_order_relaxed) != 0 || std::find(filled.begin(), filled.end(), t) != filled.end();
+    return filled_now[t] != 0 || ready_[t].load(std::memory_order_relaxed) != 0;
   };
   // A block is summarised once all the tiles holding its nodes are filled: those of a
   // filled tile, and the last row and column of blocks of the tiles before it.
@@ -209,7 +234,20 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
       for (std::size_t ni = ti ? ti - 1 : 0; ni <= std::min(ti + 1, tile_columns_ - 1); ++ni) update_around(ni, nj);
   }
   ready_count_ += filled.size();
-  if (ready_count_ == tile_columns_ * tile_rows_) all_ready_.store(true, std::memory_order_release);
+  if (ready_count_ == tiles) all_ready_.store(true, std::memory_order_release);
+}
+
+void LazyDilatedGrid::fill_whole(const HeightGrid& field) const {
+  // Nothing is ready, so no reader looks at any node or block: the grid is dilated in one
+  // pass as dilate_height_grid does (one window for a wide stencil, not one per tile).
+  dilator_.dilate(field, 0, grid_.columns() - 1, 0, grid_.rows() - 1, grid_);
+  grid_.rebuild_summary();
+  std::fill(block_known_.begin(), block_known_.end(), std::uint8_t{1});
+  const std::size_t tiles = tile_columns_ * tile_rows_;
+  for (std::size_t t = 0; t < tiles; ++t) ready_[t].store(1, std::memory_order_release);
+  for (std::size_t t = 0; t < tiles; ++t) around_ready_[t].store(1, std::memory_order_release);
+  ready_count_ = tiles;
+  all_ready_.store(true, std::memory_order_release);
 }
 
 }  // namespace uavplan

@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "uavplan/map/grid_dilation.hpp"
@@ -180,12 +182,43 @@ TEST(LazyDilatedGrid, ACopyKeepsWhatWasDilatedAndGoesOnExactly) {
   const HeightGrid& ref = c.ref;
   (void)c.lazy.over(field, MapBounds{0.0, 300.0, 0.0, 300.0});
   const LazyDilatedGrid copy = c.lazy;
-  LazyDilatedGrid moved = LazyDilatedGrid(c.lazy);
+  LazyDilatedGrid source = c.lazy;
+  LazyDilatedGrid moved(std::move(source));
+  LazyDilatedGrid assigned;
+  LazyDilatedGrid other = c.lazy;
+  assigned = std::move(other);
   std::mt19937_64 rng(4);
   for (int q = 0; q < 200; ++q) {
     const MapBounds box = random_box(rng, field.bounds(), 200.0);
     expect_box_reads_match(copy.over(field, box), ref, box);
     expect_box_reads_match(moved.over(field, box), ref, box);
+    expect_box_reads_match(assigned.over(field, box), ref, box);
+  }
+}
+
+TEST(LazyDilatedGrid, AQueryBeyondTheFarEdgeReadsTheEdgeNodesDilated) {
+  // 33 x 33 nodes: the last tile holds a single column and row of nodes, and a query far
+  // beyond the far edge reads the last two (the bilinear clamps), one in the tile before.
+  // A void beside them must come through: the whole dilation has NaN where its margin
+  // reaches (nodes 31), though those nodes themselves are not void.
+  HeightGrid field = rough_field(33, 33, 10.0, 23);
+  field.at(30, 20) = std::numeric_limits<double>::quiet_NaN();
+  field.at(20, 30) = std::numeric_limits<double>::quiet_NaN();
+  const double r = 6.0;
+  const HeightGrid ref = eager(field, r);
+  auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  for (const double far : {1.0e3, 1.0e6}) {
+    LazyDilatedGrid lazy;
+    lazy.reset(field, r);
+    const double x = 320.0 + far, y = 200.0;  // beyond x_max, at the void's row
+    EXPECT_TRUE(same(lazy.at_point(field, x, y).bilinear(x, y), ref.bilinear(x, y))) << far;
+    EXPECT_TRUE(std::isnan(ref.bilinear(x, y)));  // so the check above could fail:
+    EXPECT_FALSE(std::isnan(field.at(31, 20)));     // what an undilated node would give
+    LazyDilatedGrid boxed;
+    boxed.reset(field, r);
+    const MapBounds box{200.0, 200.0, 320.0 + far, 320.0 + far};  // beyond y_max
+    EXPECT_TRUE(same(boxed.over(field, box).bilinear(200.0, 320.0 + far), ref.bilinear(200.0, 320.0 + far)));
+    EXPECT_TRUE(std::isnan(ref.bilinear(200.0, 320.0 + far)));
   }
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# ThreadSanitizer on the one structure that threads share and write: the lazily dilated
-# floor (a campaign's flights read one planning map at once, and a read may fill tiles).
+# ThreadSanitizer on the one structure that reads write: the lazily dilated floor, which
+# must stay safe when threads read one map at once (docs/robustness.md, "Threads").
 # Built by hand from the few sources it needs, so that this costs seconds, not a third
 # build of the library. Usage: tests/tsan/run.sh [BUILD_DIR] (default build/tsan).
 set -euo pipefail

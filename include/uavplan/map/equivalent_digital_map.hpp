@@ -21,8 +21,9 @@ namespace uavplan {
 ///
 /// The configuration space of SPEC §4.1 is built here, once: the fused grid dilated by
 /// the lateral margin (grid_dilation.hpp) and a building index over footprints grown by
-/// it; no-fly footprints are buffered exactly at query time. A pop-up threat re-dilates
-/// only the region it touched.
+/// it; no-fly footprints are buffered exactly at query time. A pop-up threat forgets the
+/// floor only where it can change it, and that is dilated again where a query next reads
+/// (LazyDilatedGrid).
 class EquivalentDigitalMap final : public MapQuery {
  public:
   /// Largest grid accepted, in nodes per layer (about 0.6 GiB over all layers).

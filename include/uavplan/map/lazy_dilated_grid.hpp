@@ -19,9 +19,11 @@ namespace uavplan {
 /// holds exactly the value the whole dilation gives it, and the block summary over it is
 /// the one HeightGrid::rebuild_summary would build: queries answer bit for bit the same.
 ///
-/// Reads may come from several threads at once (a campaign's flights share one planning
-/// map): tiles are filled under a lock and published with release stores. Changes (reset,
-/// forget) are not thread-safe, like any non-const call.
+/// Reads may come from several threads at once, as with any const object: tiles are filled
+/// under a lock and published with release stores. (A campaign's flights share the planning
+/// map, whose grid is dilated whole when built and so never written by a read; the maps
+/// derived in flight are each flight's own.) Changes (reset, forget) are not thread-safe,
+/// like any non-const call.
 class LazyDilatedGrid {
  public:
   /// Tiles are this many summary blocks wide, so a tile's blocks are its own.
@@ -73,6 +75,9 @@ class LazyDilatedGrid {
 
  private:
   void copy_from(const LazyDilatedGrid& other);
+  void forget_shape() noexcept;
+  /// The whole grid in one pass, when nothing is ready yet (under the lock).
+  void fill_whole(const HeightGrid& field) const;
   const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
   /// The tile along an axis of `tiles` holding position f (in tiles), clamped.
   static std::size_t tile_of(double f, std::size_t tiles) noexcept {
