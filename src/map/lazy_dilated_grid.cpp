@@ -17,6 +17,11 @@ void block_span(std::size_t n0, std::size_t n1, std::size_t blocks, std::size_t&
   b1 = std::min(n1 / block, blocks - 1);
 }
 
+/// The last node of tile t along an axis of `nodes` nodes (the last tile may be partial).
+std::size_t last_node_of_tile(std::size_t t, std::size_t nodes) {
+  return std::min((t + 1) * LazyDilatedGrid::tile_nodes, nodes) - 1;
+}
+
 }  // namespace
 
 LazyDilatedGrid::LazyDilatedGrid(const LazyDilatedGrid& other) { copy_from(other); }
@@ -120,9 +125,8 @@ void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box) {
   }
   // Every block holding a node of those tiles loses its summary.
   std::size_t bi0, bi1, bj0, bj1;
-  block_span(ti0 * tile_nodes, std::min((ti1 + 1) * tile_nodes, grid_.columns()) - 1, grid_.summary_columns(), bi0,
-             bi1);
-  block_span(tj0 * tile_nodes, std::min((tj1 + 1) * tile_nodes, grid_.rows()) - 1, grid_.summary_rows(), bj0, bj1);
+  block_span(ti0 * tile_nodes, last_node_of_tile(ti1, grid_.columns()), grid_.summary_columns(), bi0, bi1);
+  block_span(tj0 * tile_nodes, last_node_of_tile(tj1, grid_.rows()), grid_.summary_rows(), bj0, bj1);
   for (std::size_t bj = bj0; bj <= bj1; ++bj) {
     for (std::size_t bi = bi0; bi <= bi1; ++bi) {
       block_known_[bj * grid_.summary_columns() + bi] = 0;
@@ -195,9 +199,8 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (ready_[tj * tile_columns_ + ti].load(std::memory_order_relaxed)) continue;
-      const std::size_t i0 = ti * tile_nodes, i1 = std::min(i0 + tile_nodes, grid_.columns()) - 1;
-      const std::size_t j0 = tj * tile_nodes, j1 = std::min(j0 + tile_nodes, grid_.rows()) - 1;
-      dilator_.dilate(field, i0, i1, j0, j1, grid_);
+      dilator_.dilate(field, ti * tile_nodes, last_node_of_tile(ti, grid_.columns()), tj * tile_nodes,
+                      last_node_of_tile(tj, grid_.rows()), grid_);
       filled.push_back(tj * tile_columns_ + ti);
       filled_now[tj * tile_columns_ + ti] = 1;
     }
@@ -213,8 +216,8 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
   for (const std::size_t t : filled) {
     const std::size_t ti = t % tile_columns_, tj = t / tile_columns_;
     std::size_t bi0, bi1, bj0, bj1;
-    block_span(ti * tile_nodes, std::min((ti + 1) * tile_nodes, grid_.columns()) - 1, bc, bi0, bi1);
-    block_span(tj * tile_nodes, std::min((tj + 1) * tile_nodes, grid_.rows()) - 1, br, bj0, bj1);
+    block_span(ti * tile_nodes, last_node_of_tile(ti, grid_.columns()), bc, bi0, bi1);
+    block_span(tj * tile_nodes, last_node_of_tile(tj, grid_.rows()), br, bj0, bj1);
     for (std::size_t bj = bj0; bj <= bj1; ++bj) {
       for (std::size_t bi = bi0; bi <= bi1; ++bi) {
         if (block_known_[bj * bc + bi]) continue;
