@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "local_replan_support.hpp"
@@ -183,6 +184,9 @@ DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& fr
   offset_ = o.penalty_offset_m > 0.0 ? o.penalty_offset_m : chord;
   points_.front() = p.approach_from;
   points_.back() = p.depart_to;
+  corners_.reserve(points_.size());
+  floor_points_.reserve(points_.size());
+  climb_grade_ = limits_.max_climb_rad < 1.5 ? 0.999 * std::tan(limits_.max_climb_rad) : 0.0;
 }
 
 
@@ -200,26 +204,53 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     const double leg = (b - a).norm();
     length += leg;
     violation += std::max(0.0, limits_.min_leg_length_m - leg);
-    const double climb = TrajectoryValidator::climb_angle_rad(a, b);
-    violation += angle_m_ * std::max(0.0, climb - limits_.max_climb_rad);
+    // atan2 only where the climb may exceed the limit: below a grade a part in a
+    // thousand under it, the excess is 0 whatever atan2 rounds to.
+    const double dz = std::abs(b.z() - a.z());
+    if (!(dz <= climb_grade_ * (horizontal(b) - horizontal(a)).norm())) {
+      const double climb = TrajectoryValidator::climb_angle_rad(a, b);
+      violation += angle_m_ * std::max(0.0, climb - limits_.max_climb_rad);
+    }
   }
   // Turns at local_start .. local_goal, the two joins with the reference included, and
   // what the flyable path adds there (SPEC §4.1): the fillet and pitch transition must
   // fit in their share of each leg, and the fillet's middle (the point that cuts the corner
-  // most) must clear the floor.
+  // most) must clear the floor. The fillets' floors are asked in one call; the terms are
+  // then added corner by corner, in the order a single pass would add them.
+  corners_.clear();
+  floor_points_.clear();
   for (std::size_t i = 1; i <= n; ++i) {
     const Vec3& a = points_[i - 1];
     const Vec3& b = points_[i];
     const Vec3& c = points_[i + 1];
-    const double turn = TrajectoryValidator::turn_angle_rad(a, b, c);
-    violation += angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
     const CornerExtent e = corner_extent(a, b, c, radii_);
+    // corner_extent's turn is turn_angle_rad's (the same atan2) wherever both legs have
+    // a horizontal direction; it is 0 below 1e-9 m, where turn_angle_rad still measures.
+    const double before = (horizontal(b) - horizontal(a)).norm();
+    const double after = (horizontal(c) - horizontal(b)).norm();
+    const double turn = before >= 1e-9 && after >= 1e-9 ? std::abs(e.turn_rad)
+                                                        : TrajectoryValidator::turn_angle_rad(a, b, c);
+    CornerTerms t;
+    t.turn = angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
     // The approach leg has no fillet at its far end (it is where the vehicle is), so the
     // first corner may use all of it; every other leg is shared by two corners.
-    const double before = (horizontal(b) - horizontal(a)).norm();
-    const double half = std::min(i == 1 ? before : 0.5 * before, 0.5 * (horizontal(c) - horizontal(b)).norm());
-    violation += std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
-    violation += fillet_deficit(a, b, c, e);
+    const double half = std::min(i == 1 ? before : 0.5 * before, 0.5 * after);
+    t.fit = std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
+    if (const auto mid = fillet_middle(a, b, c, e)) {
+      t.floor_index = floor_points_.size();
+      t.fillet_z = mid->z();
+      floor_points_.push_back(horizontal(*mid));
+    }
+    corners_.push_back(t);
+  }
+  floors_.resize(floor_points_.size());
+  map_.clearance_floors_m(floor_points_, floors_);
+  for (const CornerTerms& t : corners_) {
+    violation += t.turn;
+    violation += t.fit;
+    if (t.floor_index != no_floor) {
+      violation += std::max(0.0, clearance_m_ + margin_m_ - (t.fillet_z - floors_[t.floor_index]));
+    }
   }
   violation += std::max(0.0, length - p_.max_length_m);
   // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact.
@@ -267,10 +298,19 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
     if (exposure_counts) exposure += leg_exposure(a, b, len);
     return;
   }
+  if (!floor_clear) {
+    // The whole leg's floor in one map call (the same values as a call per sample).
+    floor_points_.resize(samples);
+    floors_.resize(samples);
+    for (std::size_t k = 0; k < samples; ++k) {
+      floor_points_[k] = horizontal(a + (double(k) / double(cells)) * (b - a));
+    }
+    map_.clearance_floors_m(floor_points_, floors_);
+  }
   for (std::size_t k = 0; k < samples; ++k) {
     const Vec3 q = a + (double(k) / double(cells)) * (b - a);
     if (!floor_clear) {
-      const double gap = q.z() - map_.clearance_floor_m(q.x(), q.y());
+      const double gap = q.z() - floors_[k];
       // Integrated deficit in units of one sample step: depth and extent both count.
       violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
     }
@@ -283,21 +323,23 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
   if (exposure_counts) exposure += leg_exposure(a, b, len);
 }
 
-/// Clearance deficit at the middle of the fillet at b, where the flown arc is farthest
-/// inside the corner, at the altitude of the pitch transition there.
-double DetourObjective::fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const {
-  if (e.tangent_m <= 0.0) return 0.0;
+/// The middle of the fillet at b, where the flown arc is farthest inside the corner, at
+/// the altitude of the pitch transition there; none without a fillet.
+std::optional<Vec3> DetourObjective::fillet_middle(const Vec3& a, const Vec3& b, const Vec3& c,
+                                                   const CornerExtent& e) const {
+  if (e.tangent_m <= 0.0) return std::nullopt;
   const Vec2 d_in = (horizontal(b) - horizontal(a)).normalized();
   const Vec2 d_out = (horizontal(c) - horizontal(b)).normalized();
   const Vec2 inside = d_out - d_in;
-  if (inside.norm() < 1e-9) return 0.0;
+  if (inside.norm() < 1e-9) return std::nullopt;
   const double half_turn = 0.5 * std::abs(e.turn_rad);
-  const double radius = e.tangent_m / std::tan(half_turn);
+  // Below 3 rad the turn is not capped, so corner_extent's tan is this one.
+  const double tan_half = std::abs(e.turn_rad) <= 3.0 ? e.tan_half_turn : std::tan(half_turn);
+  const double radius = e.tangent_m / tan_half;
   const Vec2 mid = horizontal(b) + radius * (1.0 / std::cos(half_turn) - 1.0) * inside.normalized();
   const double g_in = (b.z() - a.z()) / std::max((horizontal(b) - horizontal(a)).norm(), 1e-9);
   const double g_out = (c.z() - b.z()) / std::max((horizontal(c) - horizontal(b)).norm(), 1e-9);
-  const double z = b.z() + 0.25 * e.transition_m * (g_out - g_in);
-  return std::max(0.0, clearance_m_ + margin_m_ - (z - map_.clearance_floor_m(mid.x(), mid.y())));
+  return Vec3(mid.x(), mid.y(), b.z() + 0.25 * e.transition_m * (g_out - g_in));
 }
 
 /// Midpoint rule at the exposure step, as the cost model integrates (at its own step).

@@ -252,15 +252,36 @@ double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
   return building ? std::max(h, *building) : h;
 }
 
-double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
-  double h = floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m);
-  const Vec2 p(x_m, y_m);
-  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
+double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h) const {
+  for_buildings_near({p.x(), p.x(), p.y(), p.y()}, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (bd.height_m > h && distance_to_polygon(p, bd.footprint) <= margin_m_) h = bd.height_m;
     return false;
   });
   return h;
+}
+
+double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
+  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m));
+}
+
+void EquivalentDigitalMap::clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const {
+  if (points.empty()) return;
+  // One readiness check for the points' box instead of one per point; a NaN coordinate
+  // has no box and reads wherever a point query would (everywhere).
+  MapBounds box{points[0].x(), points[0].x(), points[0].y(), points[0].y()};
+  bool finite = true;
+  for (const Vec2& p : points) {
+    finite = finite && p.x() == p.x() && p.y() == p.y();
+    box.x_min_m = std::min(box.x_min_m, p.x());
+    box.x_max_m = std::max(box.x_max_m, p.x());
+    box.y_min_m = std::min(box.y_min_m, p.y());
+    box.y_max_m = std::max(box.y_max_m, p.y());
+  }
+  const HeightGrid& grid = finite ? floor_.over(fused_, box) : floor_.everywhere(fused_);
+  for (std::size_t k = 0; k < points.size(); ++k) floors[k] = grid.bilinear(points[k].x(), points[k].y());
+  if (building_boxes_.empty()) return;
+  for (std::size_t k = 0; k < points.size(); ++k) floors[k] = with_roofs_near(points[k], floors[k]);
 }
 
 bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, double need_m) const {

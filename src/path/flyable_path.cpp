@@ -39,10 +39,11 @@ struct Corner {
   double start_angle_rad = 0.0;
 };
 
-double speed_factor(double abs_turn) noexcept {
+/// tan_half = tan(abs_turn / 2), which the caller has already.
+double speed_factor(double abs_turn, double tan_half) noexcept {
   // Horizontal arc length 2T in sigma is flown as R theta: the arc is slower in sigma by
   // tan(theta/2) / (theta/2) >= 1, so its grades and pitch curvature are that much steeper.
-  return abs_turn > 1e-9 ? std::tan(0.5 * abs_turn) / (0.5 * abs_turn) : 1.0;
+  return abs_turn > 1e-9 ? tan_half / (0.5 * abs_turn) : 1.0;
 }
 
 /// The path's description leg by leg in sigma, from which pieces are cut.
@@ -223,10 +224,13 @@ CornerExtent corner_extent(const Vec3& a, const Vec3& b, const Vec3& c, const Tu
   if (lu < min_horizontal_m || lv < min_horizontal_m) return e;
   e.turn_rad = std::atan2(cross2(u, v), u.dot(v));
   const double abs_turn = std::min(std::abs(e.turn_rad), max_fillet_turn_rad);
-  e.tangent_m = radii.horizontal_m * std::tan(0.5 * abs_turn);
+  // One tan for the tangent and the speed factor (the search's corner check and DE's
+  // fitness call this for every candidate corner).
+  e.tan_half_turn = std::tan(0.5 * abs_turn);
+  e.tangent_m = radii.horizontal_m * e.tan_half_turn;
   const double g_in = (b.z() - a.z()) / lu;
   const double g_out = (c.z() - b.z()) / lv;
-  const double f = speed_factor(abs_turn);
+  const double f = speed_factor(abs_turn, e.tan_half_turn);
   e.transition_m = 0.5 * radii.vertical_m * std::abs(g_out - g_in) * f * f;
   return e;
 }

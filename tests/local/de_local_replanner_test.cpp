@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -298,6 +299,35 @@ TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
   const double f_zoned = zfitness(zspace.encoding().sample(high), inf);
   EXPECT_LT(f_free, 2.0 * polyline_length_m(high));
   EXPECT_GT(f_zoned, f_free + 0.5 * (pz.local_goal - pz.local_start).norm());
+}
+
+TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
+  // A plateau reached by a first leg (and left by a last one) half a degree steeper than
+  // the climb limit carries the violation penalty; half a degree under it, none. (The
+  // objective takes atan2 only for legs that may exceed the limit: this is where it must.)
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace space(p, o);
+  DetourObjective fitness(p, space.encoding(), o);
+  const std::size_t k = space.encoding().waypoints;
+  ASSERT_GE(k, 3u);
+  const double leg = (p.local_goal - p.local_start).norm() / double(k + 1);
+  const double limit = p.validator.limits().max_climb_rad;
+  auto plateau = [&](double angle) {
+    std::vector<double> x(space.encoding().dimension(), 0.0);
+    for (std::size_t i = 0; i < k; ++i) x[2 * i + 1] = leg * std::tan(angle);
+    return x;
+  };
+  const double half_degree = 0.5 * std::numbers::pi / 180.0;
+  const std::vector<double> under = plateau(limit - half_degree), over = plateau(limit + half_degree);
+  // The plateau's altitude, measured here: both stay under the ceiling.
+  ASSERT_LT(p.local_start.z() + over[1], 1000.0 - p.validator.band_allowance_m());
+  const double inf = std::numeric_limits<double>::infinity();
+  const double f_under = fitness(under, inf), f_over = fitness(over, inf);
+  const double length_under = polyline_length_m(space.encoding().decode(under));
+  EXPECT_NEAR(f_under, length_under, 0.1 * length_under);  // no penalty: about its length
+  EXPECT_GT(f_over, f_under + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
 }
 
 TEST(DeLocalReplanner, EveryStrategyAndStartIsReproducible) {

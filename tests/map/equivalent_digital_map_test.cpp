@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <utility>
@@ -212,6 +213,53 @@ TEST(EquivalentDigitalMap, FloorClearsAnswersAsTheFloorDoes) {
   // Both answers, and refusals that only a roof decides, were asked.
   EXPECT_GT(clear, 2000);
   EXPECT_GT(blocked_by_a_roof, 500);
+}
+
+/// Equal, or both NaN.
+bool same_floor(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+TEST(EquivalentDigitalMap, FloorsAskedForALegAnswerAsTheFloorAtEachPoint) {
+  // Roofs over a hill and a pop-up fused in flight, so the floor is dilated lazily: the
+  // batch reads a map of its own first (nothing filled for it yet) and must give, point
+  // for point, what clearance_floor_m gives on an identical map. Legs run beyond the
+  // map's edges too, and a NaN coordinate reads a NaN floor as the single query does.
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"hill", 2000, 2000, 120, 600, 600}};
+  spec.buildings = {{"low", {{1000, 1000}, {1300, 1000}, {1300, 1300}, {1000, 1300}}, 40.0},
+                    {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0}};
+  const Threat pop{"pop", 6000, 3000, 900, 1, 25, 25, 2};
+  EquivalentDigitalMap batch(spec, 30.0), single(spec, 30.0);
+  batch.add_threat(pop);
+  single.add_threat(pop);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-500.0, 10500.0), y(-500.0, 6500.0);
+  std::uniform_int_distribution<int> count(1, 40);
+  std::vector<Vec2> points;
+  std::vector<double> floors;
+  int on_roofs = 0, on_the_pop_up = 0;
+  for (int leg = 0; leg < 400; ++leg) {
+    const Vec2 a(x(rng), y(rng));
+    const Vec2 b = leg % 2 ? Vec2(x(rng), y(rng)) : Vec2(a + Vec2(300.0, -200.0));  // long and short legs
+    const int n = count(rng);
+    points.resize(std::size_t(n));
+    for (int k = 0; k < n; ++k) points[std::size_t(k)] = a + (double(k) / double(n)) * (b - a);
+    if (leg % 50 == 7) points[std::size_t(n) / 2].x() = std::numeric_limits<double>::quiet_NaN();
+    floors.assign(points.size(), -1.0);
+    batch.clearance_floors_m(points, floors);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double expected = single.clearance_floor_m(points[k].x(), points[k].y());
+      ASSERT_TRUE(same_floor(floors[k], expected))
+          << "leg " << leg << " point " << k << " (" << points[k].x() << ", " << points[k].y()
+          << "): " << floors[k] << " vs " << expected;
+      on_roofs += expected >= 40.0 && expected == std::round(expected);
+      on_the_pop_up += expected > 300.0;
+    }
+  }
+  // The legs did cross roofs and the pop-up's field.
+  EXPECT_GT(on_roofs, 0);
+  EXPECT_GT(on_the_pop_up, 5);
+  // Nothing to ask: nothing written.
+  batch.clearance_floors_m({}, {});
 }
 
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {

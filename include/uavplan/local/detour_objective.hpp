@@ -4,6 +4,7 @@
 // built from these; nothing here changes what it does.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -133,7 +134,7 @@ class DetourObjective {
   }
   void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
                   double& violation);
-  double fillet_deficit(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
+  std::optional<Vec3> fillet_middle(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
   double leg_exposure(const Vec3& a, const Vec3& b, double len);
 
   const LocalProblem& p_;
@@ -144,6 +145,17 @@ class DetourObjective {
   double clearance_m_;
   double allowance_m_;
   std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
+  std::vector<Vec2> floor_points_;  ///< a leg's samples or the fillets' middles, for one floor query
+  std::vector<double> floors_;
+  static constexpr std::size_t no_floor = std::size_t(-1);
+  struct CornerTerms {
+    double turn = 0.0;  ///< weighted turn excess
+    double fit = 0.0;   ///< fillet or transition longer than its share of the legs
+    double fillet_z = 0.0;
+    std::size_t floor_index = no_floor;  ///< the fillet middle's place in floor_points_
+  };
+  std::vector<CornerTerms> corners_;
+  double climb_grade_ = 0.0;  ///< a grade surely under the climb limit (0: always atan2)
   ThreatProbabilityGrid threat_;  ///< over the search window, at the map's resolution
   double step_m_ = 100.0;
   double exposure_step_m_ = 400.0;

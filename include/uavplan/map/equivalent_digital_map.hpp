@@ -53,6 +53,7 @@ class EquivalentDigitalMap final : public MapQuery {
 
   double lateral_margin_m() const override { return margin_m_; }
   double clearance_floor_m(double x_m, double y_m) const override;
+  void clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const override;
   bool floor_clears(double x_m, double y_m, double z_m, double need_m) const override;
   PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const override;
   double floor_upper_bound_m(const MapBounds& box) const override;
@@ -107,6 +108,8 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Largest (surface - z) along a piece for a height grid and buildings grown by margin_m.
   PieceExtremum max_excess(const PathPiece& piece, const PieceQuery& query, const HeightGrid& grid,
                            double margin_m) const;
+  /// h raised to the roof of every building within the margin of p that is above it.
+  double with_roofs_near(const Vec2& p, double h) const;
   /// Calls f(id) once for every building whose grown box meets `box`.
   template <class F>
   void for_buildings_near(const MapBounds& box, F&& f) const;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <limits>
 #include <span>
 
@@ -38,6 +39,12 @@ class MapQuery {
   /// Configuration-space floor: the highest equivalent height within lateral_margin_m
   /// horizontally. Clearance (eq. 5 with SPEC §4.1) is measured from it.
   virtual double clearance_floor_m(double x_m, double y_m) const = 0;
+  /// clearance_floor_m at each point, into floors (as many): the same values, asked once
+  /// for a whole leg's samples, so a source can settle what the points share (where its
+  /// data is ready, which buildings are near) once instead of per point.
+  virtual void clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const {
+    for (std::size_t k = 0; k < points.size(); ++k) floors[k] = clearance_floor_m(points[k].x(), points[k].y());
+  }
   /// Whether z_m - clearance_floor_m(x_m, y_m) >= need_m, false for a NaN floor: the same
   /// arithmetic, so the same answer, but a source may stop at the first obstacle that
   /// decides it (a validator's point check needs no more).
