@@ -157,21 +157,26 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
   return MapBounds{fused_.node_x_m(ci0), fused_.node_x_m(ci1), fused_.node_y_m(cj0), fused_.node_y_m(cj1)};
 }
 
+namespace {
+
+/// The bucket along an axis holding v. Monotonic in v, and the same function files a
+/// building and finds it: a point in a building's box always lands in one of its buckets.
+/// (A multiply, not a division and a floor: this runs for every clearance query in a city.)
+inline std::size_t bucket_of(double v, double origin, double per_m, std::size_t count) noexcept {
+  const double f = (v - origin) * per_m;
+  if (!(f > 0.0)) return 0;  // also NaN
+  return f < double(count - 1) ? static_cast<std::size_t>(f) : count - 1;
+}
+
+}  // namespace
+
 void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1,
                                        std::size_t& r0, std::size_t& r1) const noexcept {
   const MapBounds& b = spec_.bounds;
-  // Monotonic in v, and the same function files a building and finds it: a point in a
-  // building's box always lands in one of its buckets. (A multiply, not a division and a
-  // floor: this runs for every clearance query in a city.)
-  auto cell = [&](double v, double origin, std::size_t count) -> std::size_t {
-    const double f = (v - origin) * buckets_per_m_;
-    if (!(f > 0.0)) return 0;  // also NaN
-    return f < double(count - 1) ? static_cast<std::size_t>(f) : count - 1;
-  };
-  c0 = cell(box.x_min_m, b.x_min_m, bucket_columns_);
-  c1 = cell(box.x_max_m, b.x_min_m, bucket_columns_);
-  r0 = cell(box.y_min_m, b.y_min_m, bucket_rows_);
-  r1 = cell(box.y_max_m, b.y_min_m, bucket_rows_);
+  c0 = bucket_of(box.x_min_m, b.x_min_m, buckets_per_m_, bucket_columns_);
+  c1 = bucket_of(box.x_max_m, b.x_min_m, buckets_per_m_, bucket_columns_);
+  r0 = bucket_of(box.y_min_m, b.y_min_m, buckets_per_m_, bucket_rows_);
+  r1 = bucket_of(box.y_max_m, b.y_min_m, buckets_per_m_, bucket_rows_);
 }
 
 void EquivalentDigitalMap::index_buildings() {
@@ -227,6 +232,21 @@ void EquivalentDigitalMap::for_buildings_near(const MapBounds& box, F&& f) const
   }
 }
 
+template <class F>
+void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
+  if (building_boxes_.empty()) return;
+  // for_buildings_near of the point's box, for one bucket: a point lies in a single one,
+  // where every building it can see is in its first shared bucket. (Every clearance query
+  // of a city's search and DE fitness comes here.)
+  const MapBounds& b = spec_.bounds;
+  const std::size_t bucket = bucket_of(p.y(), b.y_min_m, buckets_per_m_, bucket_rows_) * bucket_columns_ +
+                             bucket_of(p.x(), b.x_min_m, buckets_per_m_, bucket_columns_);
+  for (std::uint32_t k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
+    const std::uint32_t id = bucket_items_[k];
+    if (building_boxes_[id].contains(p.x(), p.y()) && f(id)) return;
+  }
+}
+
 double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
   return ground_.bilinear(x_m, y_m);
 }
@@ -238,7 +258,7 @@ double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
 std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double y_m) const {
   std::optional<double> top;
   const Vec2 p(x_m, y_m);
-  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
+  for_buildings_at(p, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (point_in_polygon(p, bd.footprint)) top = std::max(top.value_or(bd.height_m), bd.height_m);
     return false;
@@ -253,7 +273,7 @@ double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
 }
 
 double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h) const {
-  for_buildings_near({p.x(), p.x(), p.y(), p.y()}, [&](std::uint32_t id) {
+  for_buildings_at(p, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (bd.height_m > h && distance_to_polygon(p, bd.footprint) <= margin_m_) h = bd.height_m;
     return false;
@@ -293,7 +313,7 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
   if (!(z_m - h >= need_m)) return false;
   const Vec2 p(x_m, y_m);
   bool clear = true;
-  for_buildings_near({x_m, x_m, y_m, y_m}, [&](std::uint32_t id) {
+  for_buildings_at(p, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
     if (bd.height_m > h && !(z_m - bd.height_m >= need_m) && distance_to_polygon(p, bd.footprint) <= margin_m_) {
       clear = false;

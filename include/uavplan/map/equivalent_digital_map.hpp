@@ -110,9 +110,12 @@ class EquivalentDigitalMap final : public MapQuery {
                            double margin_m) const;
   /// h raised to the roof of every building within the margin of p that is above it.
   double with_roofs_near(const Vec2& p, double h) const;
-  /// Calls f(id) once for every building whose grown box meets `box`.
+  /// Calls f(id) once for every building whose grown box meets `box`, until f returns true.
   template <class F>
   void for_buildings_near(const MapBounds& box, F&& f) const;
+  /// for_buildings_near of the point's box, faster.
+  template <class F>
+  void for_buildings_at(const Vec2& p, F&& f) const;
 
   MapSpec spec_;
   double margin_m_ = 0.0;
