@@ -64,7 +64,10 @@ double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
 
 /// The full validator has the last word: it judges the polished winner, then the fittest
 /// members in order (`finalists` of them, 0 = the winner alone); the first it accepts is
-/// the answer. Without one, the winner is returned with its verdict. Returns whether the detour in `out` is feasible.
+/// the answer. Without one, the winner is returned with its verdict. Returns whether the
+/// detour in `out` is feasible. Candidates are screened (the same verdict, without
+/// measuring the violations of the rejected ones); only a winner that no finalist
+/// replaces is judged in full, for its report.
 bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run,
                  std::size_t finalists, LocalResult& out) {
   std::vector<std::size_t> order(run.costs.size());
@@ -79,14 +82,15 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
         f == 0 ? std::span<const double>(run.best)
                : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
     frame.decode(x, detour);
-    ValidationReport verdict = local_detail::judge_detour(problem, detour);
-    const bool feasible = verdict.feasible();
-    if (feasible || f == 0) {
+    ValidationReport verdict = local_detail::screen_detour(problem, detour);
+    if (verdict.feasible()) {
       out.detour = detour;
-      out.verdict = std::move(verdict);
+      out.verdict = std::move(verdict);  // a feasible path's screen is its full report
+      return true;
     }
-    if (feasible) return true;
   }
+  out.detour = frame.decode(run.best);
+  out.verdict = local_detail::judge_detour(problem, out.detour);
   return false;
 }
 

@@ -238,18 +238,17 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     t.fit = std::max(0.0, std::max(e.tangent_m, e.transition_m) - half);
     if (const auto mid = fillet_middle(a, b, c, e)) {
       t.floor_index = floor_points_.size();
-      t.fillet_z = mid->z();
-      floor_points_.push_back(horizontal(*mid));
+      floor_points_.push_back(*mid);
     }
     corners_.push_back(t);
   }
-  floors_.resize(floor_points_.size());
-  map_.clearance_floors_m(floor_points_, floors_);
+  shortfalls_.resize(floor_points_.size());
+  map_.clearance_shortfalls_m(floor_points_, clearance_m_ + margin_m_, shortfalls_);
   for (const CornerTerms& t : corners_) {
     violation += t.turn;
     violation += t.fit;
     if (t.floor_index != no_floor) {
-      violation += std::max(0.0, clearance_m_ + margin_m_ - (t.fillet_z - floors_[t.floor_index]));
+      violation += shortfalls_[t.floor_index];
     }
   }
   violation += std::max(0.0, length - p_.max_length_m);
@@ -299,21 +298,16 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
     return;
   }
   if (!floor_clear) {
-    // The whole leg's floor in one map call (the same values as a call per sample).
+    // The whole leg's clearance in one map call (the same values as a call per sample).
     floor_points_.resize(samples);
-    floors_.resize(samples);
-    for (std::size_t k = 0; k < samples; ++k) {
-      floor_points_[k] = horizontal(a + (double(k) / double(cells)) * (b - a));
-    }
-    map_.clearance_floors_m(floor_points_, floors_);
+    shortfalls_.resize(samples);
+    for (std::size_t k = 0; k < samples; ++k) floor_points_[k] = a + (double(k) / double(cells)) * (b - a);
+    map_.clearance_shortfalls_m(floor_points_, clearance_m_ + margin_m_, shortfalls_);
   }
   for (std::size_t k = 0; k < samples; ++k) {
     const Vec3 q = a + (double(k) / double(cells)) * (b - a);
-    if (!floor_clear) {
-      const double gap = q.z() - floors_[k];
-      // Integrated deficit in units of one sample step: depth and extent both count.
-      violation += std::max(0.0, clearance_m_ + margin_m_ - gap) * ds / step_m_;
-    }
+    // Integrated deficit in units of one sample step: depth and extent both count.
+    if (!floor_clear) violation += shortfalls_[k] * ds / step_m_;
     if (zones && map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
     if (above_ground) {
       violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -

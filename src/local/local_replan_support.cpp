@@ -28,14 +28,27 @@ std::vector<Vec3> joined_polyline(const LocalProblem& p, std::span<const Vec3> d
   return out;
 }
 
-ValidationReport judge_detour(const LocalProblem& p, std::span<const Vec3> detour) {
+namespace {
+
+ValidationReport judge_joined(const LocalProblem& p, std::span<const Vec3> detour, bool screening) {
   const std::vector<Vec3> all = joined_polyline(p, detour);
   const double fixed_legs =
       (p.local_start - p.approach_from).norm() + (p.depart_to - p.local_goal).norm();
   // The approach leg is what is left of the leg being flown: l_min was the reference's
   // business (a normal start keeps it, a late start cannot); its fillet must still fit.
-  return p.validator.validate(all, p.max_length_m + fixed_legs, /*last_leg_may_be_short=*/true,
-                              /*first_leg_may_be_short=*/true);
+  const double range = p.max_length_m + fixed_legs;
+  return screening ? p.validator.screen(all, range, /*last_leg_may_be_short=*/true, /*first_leg_may_be_short=*/true)
+                   : p.validator.validate(all, range, /*last_leg_may_be_short=*/true, /*first_leg_may_be_short=*/true);
+}
+
+}  // namespace
+
+ValidationReport judge_detour(const LocalProblem& p, std::span<const Vec3> detour) {
+  return judge_joined(p, detour, false);
+}
+
+ValidationReport screen_detour(const LocalProblem& p, std::span<const Vec3> detour) {
+  return judge_joined(p, detour, true);
 }
 
 std::string describe_violations(const LocalProblem& p, const ValidationReport& verdict,

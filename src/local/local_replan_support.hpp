@@ -21,6 +21,10 @@ std::vector<Vec3> joined_polyline(const LocalProblem& problem, std::span<const V
 /// of the reference that goes on past it, so it is not held to l_min.
 ValidationReport judge_detour(const LocalProblem& problem, std::span<const Vec3> detour);
 
+/// judge_detour's verdict from TrajectoryValidator::screen: the same verdict, and the
+/// same report when feasible; for choosing among candidates.
+ValidationReport screen_detour(const LocalProblem& problem, std::span<const Vec3> detour);
+
 /// A short text naming the violations of a verdict on joined_polyline (the first and
 /// last segments are the fixed legs to and from the reference), and the start or goal
 /// themselves when they break a constraint.

@@ -285,13 +285,14 @@ double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
   return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m));
 }
 
-void EquivalentDigitalMap::clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const {
+void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
+                                                  std::span<double> shortfalls) const {
   if (points.empty()) return;
   // One readiness check for the points' box instead of one per point; a NaN coordinate
   // has no box and reads wherever a point query would (everywhere).
   MapBounds box{points[0].x(), points[0].x(), points[0].y(), points[0].y()};
   bool finite = true;
-  for (const Vec2& p : points) {
+  for (const Vec3& p : points) {
     finite = finite && p.x() == p.x() && p.y() == p.y();
     box.x_min_m = std::min(box.x_min_m, p.x());
     box.x_max_m = std::max(box.x_max_m, p.x());
@@ -299,9 +300,23 @@ void EquivalentDigitalMap::clearance_floors_m(std::span<const Vec2> points, std:
     box.y_max_m = std::max(box.y_max_m, p.y());
   }
   const HeightGrid& grid = finite ? floor_.over(fused_, box) : floor_.everywhere(fused_);
-  for (std::size_t k = 0; k < points.size(); ++k) floors[k] = grid.bilinear(points[k].x(), points[k].y());
-  if (building_boxes_.empty()) return;
-  for (std::size_t k = 0; k < points.size(); ++k) floors[k] = with_roofs_near(points[k], floors[k]);
+  // need - (z - h) is monotone in h and the floor is the highest of the grid and the roofs
+  // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
+  // own is not above 0 cannot change it and needs no distance (nor do those under the
+  // floor so far, as in clearance_floor_m: a NaN roof never counts).
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec3& p = points[k];
+    double h = grid.bilinear(p.x(), p.y());
+    for_buildings_at(horizontal(p), [&](std::uint32_t id) {
+      const Building& bd = spec_.buildings[id];
+      if (bd.height_m > h && need_m - (p.z() - bd.height_m) > 0.0 &&
+          distance_to_polygon(horizontal(p), bd.footprint) <= margin_m_) {
+        h = bd.height_m;
+      }
+      return false;
+    });
+    shortfalls[k] = std::max(0.0, need_m - (p.z() - h));
+  }
 }
 
 bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, double need_m) const {

@@ -255,6 +255,18 @@ bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, con
 ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
                                                std::optional<double> max_range_m,
                                                bool last_leg_may_be_short, bool first_leg_may_be_short) const {
+  return judge(points, max_range_m, last_leg_may_be_short, first_leg_may_be_short, false);
+}
+
+ValidationReport TrajectoryValidator::screen(std::span<const Vec3> points,
+                                             std::optional<double> max_range_m,
+                                             bool last_leg_may_be_short, bool first_leg_may_be_short) const {
+  return judge(points, max_range_m, last_leg_may_be_short, first_leg_may_be_short, true);
+}
+
+ValidationReport TrajectoryValidator::judge(std::span<const Vec3> points, std::optional<double> max_range_m,
+                                            bool last_leg_may_be_short, bool first_leg_may_be_short,
+                                            bool screening) const {
   for (const Vec3& p : points) {
     if (!p.allFinite() || p.cwiseAbs().maxCoeff() > max_coordinate_m) {
       // No geometry to build; report the bad coordinates alone.
@@ -275,12 +287,18 @@ ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
       return report;
     }
   }
-  return validate(path_of(points), max_range_m, last_leg_may_be_short, first_leg_may_be_short);
+  return judge(path_of(points), max_range_m, last_leg_may_be_short, first_leg_may_be_short, screening);
 }
 
 ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
                                                std::optional<double> max_range_m,
                                                bool last_leg_may_be_short, bool first_leg_may_be_short) const {
+  return judge(path, max_range_m, last_leg_may_be_short, first_leg_may_be_short, false);
+}
+
+ValidationReport TrajectoryValidator::judge(const FlyablePath& path, std::optional<double> max_range_m,
+                                            bool last_leg_may_be_short, bool first_leg_may_be_short,
+                                            bool screening) const {
   ValidationReport report;
   report.validated = true;
   report.min_clearance_m = inf;
@@ -319,7 +337,8 @@ ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
       out.push_back({ViolationKind::PitchRadius, i, a, path.pitch_shortfall_m[i]});
     }
   }
-  check_pieces(path, 0.0, report);
+  if (screening && !out.empty()) return report;
+  check_pieces(path, 0.0, report, screening);
   report.length_m = path.length_m();
   if (max_range_m && report.length_m > *max_range_m + length_tolerance_m) {
     out.push_back({ViolationKind::MaxRange, legs - 1, points.back(), report.length_m - *max_range_m});
@@ -338,13 +357,13 @@ ValidationReport TrajectoryValidator::check_safety(const FlyablePath& path, doub
                                  double(path.waypoints.size())});
     return report;
   }
-  check_pieces(path, from_m, report);
+  check_pieces(path, from_m, report, false);
   report.length_m = std::max(0.0, path.length_m() - from_m);
   return report;
 }
 
-void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
-                                       ValidationReport& report) const {
+void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m, ValidationReport& report,
+                                       bool screening) const {
   Stretch bounds{ViolationKind::OutOfBounds};
   Stretch clearance{ViolationKind::Clearance};
   Stretch lateral{ViolationKind::LateralClearance};
@@ -387,7 +406,9 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
         vertical_at = piece.at(below.u);
       } else {
         sideways = true;
-        lateral_amount = lateral_intrusion(piece, margin, lateral_at);
+        // A screen needs the verdict only, not how far in the obstacle comes (the dearest
+        // part of judging a violating path: a ring search round 100-odd points).
+        lateral_amount = screening ? margin : lateral_intrusion(piece, margin, lateral_at);
       }
     }
     clearance.observe(vertical, vertical_amount, vertical_at, leg, out);
@@ -426,6 +447,10 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m,
       excess_u = agl.u;
     }
     ceiling.observe(excess > length_tolerance_m, excess, piece.at(excess_u), leg, out);
+    if (screening && (bounds.active || clearance.active || lateral.active || zone.active ||
+                      ceiling.active || climb_stretch.active)) {
+      break;  // the verdict is settled
+    }
   }
   bounds.flush(out);
   clearance.flush(out);

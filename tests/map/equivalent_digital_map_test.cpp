@@ -215,51 +215,61 @@ TEST(EquivalentDigitalMap, FloorClearsAnswersAsTheFloorDoes) {
   EXPECT_GT(blocked_by_a_roof, 500);
 }
 
-/// Equal, or both NaN.
-bool same_floor(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
-
-TEST(EquivalentDigitalMap, FloorsAskedForALegAnswerAsTheFloorAtEachPoint) {
+TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes) {
   // Roofs over a hill and a pop-up fused in flight, so the floor is dilated lazily: the
   // batch reads a map of its own first (nothing filled for it yet) and must give, point
-  // for point, what clearance_floor_m gives on an identical map. Legs run beyond the
-  // map's edges too, and a NaN coordinate reads a NaN floor as the single query does.
+  // for point, max(0, need - (z - clearance_floor_m)) on an identical map, bit for bit.
+  // Legs run beyond the map's edges, at heights below, among and above the roofs (where
+  // the batch skips roofs), and a NaN coordinate answers as the single query does. At 10 m
+  // cells a lazy tile is 320 m wide, so a leg's points read several.
   MapSpec spec = flat_spec();
+  spec.resolution_m = 10.0;
+  spec.bounds = {0.0, 4000.0, 0.0, 3000.0};
   spec.peaks = {{"hill", 2000, 2000, 120, 600, 600}};
   spec.buildings = {{"low", {{1000, 1000}, {1300, 1000}, {1300, 1300}, {1000, 1300}}, 40.0},
-                    {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0}};
-  const Threat pop{"pop", 6000, 3000, 900, 1, 25, 25, 2};
+                    {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0},
+                    {"inner", {{1100, 1100}, {1200, 1100}, {1200, 1200}, {1100, 1200}}, 90.0}};
+  const Threat pop{"pop", 3000, 1500, 900, 1, 25, 25, 2};
   EquivalentDigitalMap batch(spec, 30.0), single(spec, 30.0);
   batch.add_threat(pop);
   single.add_threat(pop);
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> x(-500.0, 10500.0), y(-500.0, 6500.0);
+  std::uniform_real_distribution<double> x(-500.0, 4500.0), y(-500.0, 3500.0), z(0.0, 400.0);
+  std::uniform_real_distribution<double> near_roofs(800.0, 1700.0), need(0.0, 80.0);
   std::uniform_int_distribution<int> count(1, 40);
-  std::vector<Vec2> points;
-  std::vector<double> floors;
-  int on_roofs = 0, on_the_pop_up = 0;
-  for (int leg = 0; leg < 400; ++leg) {
-    const Vec2 a(x(rng), y(rng));
-    const Vec2 b = leg % 2 ? Vec2(x(rng), y(rng)) : Vec2(a + Vec2(300.0, -200.0));  // long and short legs
+  std::vector<Vec3> points;
+  std::vector<double> shortfalls;
+  int short_by_a_roof = 0, clear_over_a_roof = 0, on_the_pop_up = 0;
+  for (int leg = 0; leg < 600; ++leg) {
+    const bool among_roofs = leg % 3 == 0;
+    const Vec3 a = among_roofs ? Vec3(near_roofs(rng), near_roofs(rng), z(rng)) : Vec3(x(rng), y(rng), z(rng));
+    const Vec3 b = leg % 2 ? Vec3(x(rng), y(rng), z(rng)) : Vec3(a + Vec3(300.0, -200.0, 50.0));
     const int n = count(rng);
+    const double want = need(rng);
     points.resize(std::size_t(n));
     for (int k = 0; k < n; ++k) points[std::size_t(k)] = a + (double(k) / double(n)) * (b - a);
-    if (leg % 50 == 7) points[std::size_t(n) / 2].x() = std::numeric_limits<double>::quiet_NaN();
-    floors.assign(points.size(), -1.0);
-    batch.clearance_floors_m(points, floors);
+    // NaN last: it reads the floor everywhere, after which nothing is lazy.
+    if (leg >= 590 && leg % 2 == 0) points[std::size_t(n) / 2].x() = std::numeric_limits<double>::quiet_NaN();
+    shortfalls.assign(points.size(), -1.0);
+    batch.clearance_shortfalls_m(points, want, shortfalls);
     for (std::size_t k = 0; k < points.size(); ++k) {
-      const double expected = single.clearance_floor_m(points[k].x(), points[k].y());
-      ASSERT_TRUE(same_floor(floors[k], expected))
-          << "leg " << leg << " point " << k << " (" << points[k].x() << ", " << points[k].y()
-          << "): " << floors[k] << " vs " << expected;
-      on_roofs += expected >= 40.0 && expected == std::round(expected);
-      on_the_pop_up += expected > 300.0;
+      const Vec3& p = points[k];
+      const double floor = single.clearance_floor_m(p.x(), p.y());
+      const double expected = std::max(0.0, want - (p.z() - floor));
+      ASSERT_EQ(shortfalls[k], expected) << "leg " << leg << " point " << k << " (" << p.x() << ", "
+                                         << p.y() << ", " << p.z() << "), need " << want;
+      const double grid_only = std::max(0.0, want - (p.z() - single.floor_grid().bilinear(p.x(), p.y())));
+      short_by_a_roof += expected > grid_only;
+      clear_over_a_roof += expected == 0.0 && floor >= 40.0 && floor > single.floor_grid().bilinear(p.x(), p.y());
+      on_the_pop_up += floor > 300.0;
     }
   }
-  // The legs did cross roofs and the pop-up's field.
-  EXPECT_GT(on_roofs, 0);
+  // Roofs made shortfalls, points cleared roofs, and legs crossed the pop-up's field.
+  EXPECT_GT(short_by_a_roof, 20);
+  EXPECT_GT(clear_over_a_roof, 20);
   EXPECT_GT(on_the_pop_up, 5);
   // Nothing to ask: nothing written.
-  batch.clearance_floors_m({}, {});
+  batch.clearance_shortfalls_m({}, 10.0, {});
 }
 
 TEST(EquivalentDigitalMap, RejectsAbsurdGrids) {

@@ -450,6 +450,52 @@ TEST_F(ValidatorTest, EveryViolationIsReported) {
   EXPECT_EQ(report.count(ViolationKind::MaxRange), 1u);
 }
 
+TEST_F(ValidatorTest, AScreenGivesTheVerdictOfTheFullJudgement) {
+  // Random four-point paths over the wall, the zones and under the ceiling: screen() must
+  // accept exactly what validate() accepts, with the same report when it does, and reject
+  // with at least one violation (it stops at the first and leaves a lateral intrusion
+  // unmeasured). Feasible paths, lateral-only rejections and others are all drawn.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> x(200.0, 9800.0), y(200.0, 5800.0), z(150.0, 820.0);
+  int feasible = 0, lateral_only = 0, too_long_only = 0, rejected = 0;
+  for (int n = 0; n < 1500; ++n) {
+    std::vector<Vec3> pts{{x(rng), y(rng), z(rng)}};
+    for (int k = 0; k < 3; ++k) {
+      // Short hops from the last point, so that many paths turn and climb within limits.
+      const Vec3& last = pts.back();
+      const double heading = 2.0 * std::numbers::pi * std::uniform_real_distribution<double>(0, 1)(rng);
+      const double step = std::uniform_real_distribution<double>(400.0, 2500.0)(rng);
+      pts.push_back({std::clamp(last.x() + step * std::cos(heading), 100.0, 9900.0),
+                     std::clamp(last.y() + step * std::sin(heading), 100.0, 5900.0),
+                     std::clamp(last.z() + std::uniform_real_distribution<double>(-300.0, 300.0)(rng), 100.0, 850.0)});
+    }
+    if (n % 10 == 0) {  // along the wall's west face, some inside the margin only sideways
+      const double face = std::uniform_real_distribution<double>(4950.0, 4990.0)(rng);
+      const double level = std::uniform_real_distribution<double>(150.0, 290.0)(rng);
+      pts = {{face, 2500, level}, {face, 100, level}};
+    }
+    const double range = n % 3 == 0 ? 4000.0 : 9000.0;  // some too long, nothing else wrong
+    const ValidationReport full = validator_.validate(pts, range);
+    const ValidationReport screened = validator_.screen(pts, range);
+    ASSERT_EQ(screened.feasible(), full.feasible()) << "path " << n;
+    if (full.feasible()) {
+      ++feasible;
+      EXPECT_EQ(screened.length_m, full.length_m);
+      EXPECT_EQ(screened.min_clearance_m, full.min_clearance_m);
+      EXPECT_EQ(screened.max_range_m, full.max_range_m);
+    } else {
+      ++rejected;
+      EXPECT_FALSE(screened.violations.empty());
+      lateral_only += full.violations.size() == full.count(ViolationKind::LateralClearance);
+      too_long_only += full.violations.size() == full.count(ViolationKind::MaxRange);
+    }
+  }
+  EXPECT_GT(feasible, 30);
+  EXPECT_GT(rejected, 300);
+  EXPECT_GT(lateral_only, 0);
+  EXPECT_GT(too_long_only, 0);
+}
+
 TEST_F(ValidatorTest, RemainingSafetyIsCheckedFromAPointOn) {
   // The wall is crossed 2 km into the path: from 2.5 km on, the rest is safe.
   const FlyablePath path = validator_.path_of(std::vector<Vec3>{{3000, 1000, 200}, {9000, 1000, 200}});

@@ -145,13 +145,12 @@ class DetourObjective {
   double clearance_m_;
   double allowance_m_;
   std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
-  std::vector<Vec2> floor_points_;  ///< a leg's samples or the fillets' middles, for one floor query
-  std::vector<double> floors_;
+  std::vector<Vec3> floor_points_;  ///< a leg's samples or the fillets' middles, for one map query
+  std::vector<double> shortfalls_;  ///< their clearance shortfalls
   static constexpr std::size_t no_floor = std::size_t(-1);
   struct CornerTerms {
     double turn = 0.0;  ///< weighted turn excess
     double fit = 0.0;   ///< fillet or transition longer than its share of the legs
-    double fillet_z = 0.0;
     std::size_t floor_index = no_floor;  ///< the fillet middle's place in floor_points_
   };
   std::vector<CornerTerms> corners_;

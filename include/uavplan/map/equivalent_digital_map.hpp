@@ -53,7 +53,8 @@ class EquivalentDigitalMap final : public MapQuery {
 
   double lateral_margin_m() const override { return margin_m_; }
   double clearance_floor_m(double x_m, double y_m) const override;
-  void clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const override;
+  void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
+                              std::span<double> shortfalls) const override;
   bool floor_clears(double x_m, double y_m, double z_m, double need_m) const override;
   PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const override;
   double floor_upper_bound_m(const MapBounds& box) const override;

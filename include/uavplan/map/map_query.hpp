@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -39,11 +40,17 @@ class MapQuery {
   /// Configuration-space floor: the highest equivalent height within lateral_margin_m
   /// horizontally. Clearance (eq. 5 with SPEC §4.1) is measured from it.
   virtual double clearance_floor_m(double x_m, double y_m) const = 0;
-  /// clearance_floor_m at each point, into floors (as many): the same values, asked once
-  /// for a whole leg's samples, so a source can settle what the points share (where its
-  /// data is ready, which buildings are near) once instead of per point.
-  virtual void clearance_floors_m(std::span<const Vec2> points, std::span<double> floors) const {
-    for (std::size_t k = 0; k < points.size(); ++k) floors[k] = clearance_floor_m(points[k].x(), points[k].y());
+  /// How far each point is inside a clearance of need_m over the floor, into shortfalls
+  /// (as many): max(0, need_m - (z - clearance_floor_m(x, y))) with that arithmetic, so the
+  /// same values, asked once for a whole leg's samples. A source may settle what the points
+  /// share once (where its data is ready, which buildings are near) and, as floor_clears,
+  /// skip the roofs that cannot raise a shortfall.
+  virtual void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
+                                      std::span<double> shortfalls) const {
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec3& p = points[k];
+      shortfalls[k] = std::max(0.0, need_m - (p.z() - clearance_floor_m(p.x(), p.y())));
+    }
   }
   /// Whether z_m - clearance_floor_m(x_m, y_m) >= need_m, false for a NaN floor: the same
   /// arithmetic, so the same answer, but a source may stop at the first obstacle that

@@ -58,6 +58,12 @@ class TrajectoryValidator {
   ValidationReport validate(const FlyablePath& path, std::optional<double> max_range_m,
                             bool last_leg_may_be_short = true,
                             bool first_leg_may_be_short = false) const;
+  /// validate()'s verdict, found sooner: it stops at the first violation and does not
+  /// measure how far inside the margin a lateral intrusion comes. A feasible path gets
+  /// validate()'s whole report; an infeasible one at least one violation, whose amount and
+  /// place are not for reporting. For choosing among candidates.
+  ValidationReport screen(std::span<const Vec3> points, std::optional<double> max_range_m,
+                          bool last_leg_may_be_short = true, bool first_leg_may_be_short = false) const;
   /// Only the safety constraints (bounds, clearance, lateral clearance, no-fly zones,
   /// ceiling) of the pieces that end after 3D arc length from_m, clipped there: the rest
   /// of a plan being flown.
@@ -97,7 +103,12 @@ class TrajectoryValidator {
   double band_allowance_m() const noexcept { return allowance_m_; }
 
  private:
-  void check_pieces(const FlyablePath& path, double from_m, ValidationReport& report) const;
+  ValidationReport judge(std::span<const Vec3> points, std::optional<double> max_range_m,
+                         bool last_leg_may_be_short, bool first_leg_may_be_short, bool screening) const;
+  ValidationReport judge(const FlyablePath& path, std::optional<double> max_range_m,
+                         bool last_leg_may_be_short, bool first_leg_may_be_short, bool screening) const;
+  /// screening: stop at the first violation and leave lateral intrusions unmeasured.
+  void check_pieces(const FlyablePath& path, double from_m, ValidationReport& report, bool screening) const;
   /// Whether the corner's judged pieces (altitudes within [z_low, z_high]) all pass
   /// piece_ok, settled with one bound of the floor over the corner's triangle; false
   /// when that cannot tell, and the pieces are then checked one by one.
