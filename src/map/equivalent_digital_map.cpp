@@ -304,6 +304,13 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
   // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
   // own is not above 0 cannot change it and needs no distance (nor do those under the
   // floor so far, as in clearance_floor_m: a NaN roof never counts).
+  if (building_boxes_.empty()) {
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec3& p = points[k];
+      shortfalls[k] = std::max(0.0, need_m - (p.z() - grid.bilinear(p.x(), p.y())));
+    }
+    return;
+  }
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec3& p = points[k];
     double h = grid.bilinear(p.x(), p.y());
