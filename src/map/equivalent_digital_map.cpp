@@ -307,7 +307,7 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
   if (building_boxes_.empty()) {
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec3& p = points[k];
-      shortfalls[k] = std::max(0.0, need_m - (p.z() - grid.bilinear(p.x(), p.y())));
+      shortfalls[k] = clearance_shortfall_m(need_m - (p.z() - grid.bilinear(p.x(), p.y())));
     }
     return;
   }
@@ -322,7 +322,7 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
       }
       return false;
     });
-    shortfalls[k] = std::max(0.0, need_m - (p.z() - h));
+    shortfalls[k] = clearance_shortfall_m(need_m - (p.z() - h));
   }
 }
 

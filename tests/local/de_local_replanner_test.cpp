@@ -13,6 +13,7 @@
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/local/detour_objective.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
+#include "uavplan/map/terrain_source.hpp"
 
 namespace uavplan {
 namespace {
@@ -328,6 +329,33 @@ TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
   const double length_under = polyline_length_m(space.encoding().decode(under));
   EXPECT_NEAR(f_under, length_under, 0.1 * length_under);  // no penalty: about its length
   EXPECT_GT(f_over, f_under + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
+}
+
+TEST(DeLocalReplanner, TheFitnessCountsAVoidInTheGroundAsNoClearance) {
+  // A DEM void (NaN heights) under the chord: the straight detour over it must carry the
+  // violation penalty, as if it were too low, and not pass as clear ground.
+  class VoidSource final : public TerrainSource {
+   public:
+    double height_m(double x, double y) const override {
+      return std::hypot(x - 10000.0, y - 10000.0) < 800.0 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    }
+  };
+  const VehicleLimits v = test::ceiling_1000();
+  const EquivalentDigitalMap map(test::flat_20km(), VoidSource{}, v.certified_lateral_margin_m());
+  const TrajectoryValidator validator(map, v);
+  const CostModel cost(map, CostWeights{});
+  const LocalWorld flat(test::flat_20km(), v);
+  const LocalProblem clear = flat.problem();
+  const LocalProblem over_void{map, v, validator, cost, clear.approach_from, clear.local_start,
+                               clear.local_goal, clear.depart_to, clear.max_length_m, 30.0, 1};
+  DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace space(clear, o), void_space(over_void, o);
+  DetourObjective f_clear(clear, space.encoding(), o), f_void(over_void, void_space.encoding(), o);
+  const std::vector<double> chord(space.encoding().dimension(), 0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double chord_m = (clear.local_goal - clear.local_start).norm();
+  EXPECT_LT(f_clear(chord, inf), 1.1 * chord_m);  // flat ground: about its length
+  EXPECT_GT(f_void(chord, inf), f_clear(chord, inf) + 0.5 * chord_m);  // the offset is the chord
 }
 
 TEST(DeLocalReplanner, EveryStrategyAndStartIsReproducible) {

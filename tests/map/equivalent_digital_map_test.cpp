@@ -239,7 +239,7 @@ TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes
   std::uniform_int_distribution<int> count(1, 40);
   std::vector<Vec3> points;
   std::vector<double> shortfalls;
-  int short_by_a_roof = 0, clear_over_a_roof = 0, on_the_pop_up = 0;
+  int short_by_a_roof = 0, clear_over_a_roof = 0, on_the_pop_up = 0, nan_is_no_clearance = 0;
   for (int leg = 0; leg < 600; ++leg) {
     const bool among_roofs = leg % 3 == 0;
     const Vec3 a = among_roofs ? Vec3(near_roofs(rng), near_roofs(rng), z(rng)) : Vec3(x(rng), y(rng), z(rng));
@@ -255,10 +255,12 @@ TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec3& p = points[k];
       const double floor = single.clearance_floor_m(p.x(), p.y());
-      const double expected = std::max(0.0, want - (p.z() - floor));
+      const double expected = MapQuery::clearance_shortfall_m(want - (p.z() - floor));
       ASSERT_EQ(shortfalls[k], expected) << "leg " << leg << " point " << k << " (" << p.x() << ", "
                                          << p.y() << ", " << p.z() << "), need " << want;
-      const double grid_only = std::max(0.0, want - (p.z() - single.floor_grid().bilinear(p.x(), p.y())));
+      const double grid_only =
+          MapQuery::clearance_shortfall_m(want - (p.z() - single.floor_grid().bilinear(p.x(), p.y())));
+      nan_is_no_clearance += std::isnan(p.x()) && expected == std::numeric_limits<double>::infinity();
       short_by_a_roof += expected > grid_only;
       clear_over_a_roof += expected == 0.0 && floor >= 40.0 && floor > single.floor_grid().bilinear(p.x(), p.y());
       on_the_pop_up += floor > 300.0;
@@ -268,6 +270,7 @@ TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes
   EXPECT_GT(short_by_a_roof, 20);
   EXPECT_GT(clear_over_a_roof, 20);
   EXPECT_GT(on_the_pop_up, 5);
+  EXPECT_GT(nan_is_no_clearance, 0);  // a NaN floor is never clearance
   // Nothing to ask: nothing written.
   batch.clearance_shortfalls_m({}, 10.0, {});
 }

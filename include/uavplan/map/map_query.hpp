@@ -1,5 +1,4 @@
 #pragma once
-#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -41,16 +40,22 @@ class MapQuery {
   /// horizontally. Clearance (eq. 5 with SPEC §4.1) is measured from it.
   virtual double clearance_floor_m(double x_m, double y_m) const = 0;
   /// How far each point is inside a clearance of need_m over the floor, into shortfalls
-  /// (as many): max(0, need_m - (z - clearance_floor_m(x, y))) with that arithmetic, so the
-  /// same values, asked once for a whole leg's samples. A source may settle what the points
+  /// (as many): clearance_shortfall_m(need_m - (z - clearance_floor_m(x, y))), so the same
+  /// values, asked once for a whole leg's samples. A source may settle what the points
   /// share once (where its data is ready, which buildings are near) and, as floor_clears,
   /// skip the roofs that cannot raise a shortfall.
   virtual void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
                                       std::span<double> shortfalls) const {
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec3& p = points[k];
-      shortfalls[k] = std::max(0.0, need_m - (p.z() - clearance_floor_m(p.x(), p.y())));
+      shortfalls[k] = clearance_shortfall_m(need_m - (p.z() - clearance_floor_m(p.x(), p.y())));
     }
+  }
+  /// A signed shortfall (need - gap) as a shortfall: 0 when clear, +inf when the floor is
+  /// NaN (a void in a source is never clearance, as for the validator).
+  static double clearance_shortfall_m(double need_minus_gap) noexcept {
+    return need_minus_gap > 0.0 ? need_minus_gap
+                                : (need_minus_gap == need_minus_gap ? 0.0 : std::numeric_limits<double>::infinity());
   }
   /// Whether z_m - clearance_floor_m(x_m, y_m) >= need_m, false for a NaN floor: the same
   /// arithmetic, so the same answer, but a source may stop at the first obstacle that
