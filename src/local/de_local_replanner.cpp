@@ -77,6 +77,11 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   const std::size_t dim = run.best.size();
   std::vector<Vec3> detour(frame.waypoints + 2);
   finalists = std::min(finalists, order.size());
+  if (finalists == 0) {  // the winner alone: its screen would only be done again in full
+    out.detour = frame.decode(run.best);
+    out.verdict = local_detail::judge_detour(problem, out.detour);
+    return out.verdict.feasible();
+  }
   for (std::size_t f = 0; f <= finalists; ++f) {
     const std::span<const double> x =
         f == 0 ? std::span<const double>(run.best)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -186,11 +187,19 @@ DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& fr
   points_.back() = p.depart_to;
   corners_.reserve(points_.size());
   floor_points_.reserve(points_.size());
-  climb_grade_ = limits_.max_climb_rad < 1.5 ? 0.999 * std::tan(limits_.max_climb_rad) : 0.0;
+  // The skip below is exact only for a positive limit under 90 degrees and a finite
+  // weight (0 x an infinite weight is NaN, which the old arithmetic kept).
+  skip_climb_ = limits_.max_climb_rad > 0.0 && limits_.max_climb_rad < 1.5 && std::isfinite(angle_m_);
+  climb_grade_ = skip_climb_ ? 0.999 * std::tan(limits_.max_climb_rad) : 0.0;
 }
 
 
 double DetourObjective::operator()(std::span<const double> x, double cutoff) {
+  // A non-finite offset (another optimiser's candidate) has no detour to judge; its legs'
+  // sample counts would be ceil(NaN).
+  for (const double v : x) {
+    if (!std::isfinite(v)) return std::numeric_limits<double>::infinity();
+  }
   const std::size_t n = frame_.waypoints + 2;  // detour points, local_start .. local_goal
   std::span<Vec3> detour(points_.data() + 1, n);
   frame_.decode(x, detour);
@@ -207,7 +216,7 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     // atan2 only where the climb may exceed the limit: below a grade a part in a
     // thousand under it, the excess is 0 whatever atan2 rounds to.
     const double dz = std::abs(b.z() - a.z());
-    if (!(dz <= climb_grade_ * (horizontal(b) - horizontal(a)).norm())) {
+    if (!skip_climb_ || !(dz <= climb_grade_ * (horizontal(b) - horizontal(a)).norm())) {
       const double climb = TrajectoryValidator::climb_angle_rad(a, b);
       violation += angle_m_ * std::max(0.0, climb - limits_.max_climb_rad);
     }

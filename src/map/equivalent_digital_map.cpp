@@ -1,6 +1,7 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -287,6 +288,7 @@ double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
 
 void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
                                                   std::span<double> shortfalls) const {
+  assert(shortfalls.size() >= points.size());
   if (points.empty()) return;
   // One readiness check for the points' box instead of one per point; a NaN coordinate
   // has no box and reads wherever a point query would (everywhere).
@@ -302,7 +304,7 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
   const HeightGrid& grid = finite ? floor_.over(fused_, box) : floor_.everywhere(fused_);
   // need - (z - h) is monotone in h and the floor is the highest of the grid and the roofs
   // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
-  // own is not above 0 cannot change it and needs no distance (nor do those under the
+  // own is at most 0 cannot change it and needs no distance (nor do those under the
   // floor so far, as in clearance_floor_m: a NaN roof never counts).
   if (building_boxes_.empty()) {
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -316,7 +318,7 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
     double h = grid.bilinear(p.x(), p.y());
     for_buildings_at(horizontal(p), [&](std::uint32_t id) {
       const Building& bd = spec_.buildings[id];
-      if (bd.height_m > h && need_m - (p.z() - bd.height_m) > 0.0 &&
+      if (bd.height_m > h && !(need_m - (p.z() - bd.height_m) <= 0.0) &&
           distance_to_polygon(horizontal(p), bd.footprint) <= margin_m_) {
         h = bd.height_m;
       }

@@ -97,6 +97,31 @@ TEST(DeLocalReplanner, GoesAroundATowerAboveTheCeiling) {
   EXPECT_GT(max_lateral_m(r), 850.0);
 }
 
+TEST(DeLocalReplanner, ADetourItCannotFindComesWithTheFullVerdict) {
+  // Boxed in (a few metres sideways, ten up) against a tower above the ceiling, no member
+  // is feasible: the winner must carry validate()'s whole report, every violation with its
+  // amount and place, not the screen that only decided it was rejected.
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = test_options();
+  o.de.max_generations = 20;
+  o.lateral_bound_m = 5.0;
+  o.climb_bound_m = 10.0;
+  ASSERT_GT(o.finalists, 0u);
+  const LocalResult r = DeLocalReplanner(o).replan(p);
+  ASSERT_NE(r.status, LocalStatus::Success);
+  const ValidationReport full = judge_local_detour(p, r.detour);
+  ASSERT_FALSE(full.feasible());
+  ASSERT_EQ(r.verdict.violations.size(), full.violations.size());
+  for (std::size_t k = 0; k < full.violations.size(); ++k) {
+    EXPECT_EQ(r.verdict.violations[k].kind, full.violations[k].kind);
+    EXPECT_EQ(r.verdict.violations[k].segment, full.violations[k].segment);
+    EXPECT_EQ(r.verdict.violations[k].amount, full.violations[k].amount);
+    EXPECT_EQ(r.verdict.violations[k].where, full.violations[k].where);
+  }
+  EXPECT_EQ(r.verdict.min_clearance_m, full.min_clearance_m);
+}
+
 TEST(DeLocalReplanner, JoinTurnsAreJudged) {
   // The reference arrives from the south-west at 45 deg and leaves to the south-east: the
   // first and last legs of the detour must bend within 60 deg of those headings.
@@ -303,8 +328,8 @@ TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
 }
 
 TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
-  // A plateau reached by a first leg (and left by a last one) half a degree steeper than
-  // the climb limit carries the violation penalty; half a degree under it, none. (The
+  // A plateau reached by a first leg (and left by a last one) a hair steeper than the
+  // climb limit carries the violation penalty; a hair under it, none. (The
   // objective takes atan2 only for legs that may exceed the limit: this is where it must.)
   const LocalWorld w(test::flat_20km(), test::ceiling_1000());
   const LocalProblem p = w.problem();
@@ -320,8 +345,8 @@ TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
     for (std::size_t i = 0; i < k; ++i) x[2 * i + 1] = leg * std::tan(angle);
     return x;
   };
-  const double half_degree = 0.5 * std::numbers::pi / 180.0;
-  const std::vector<double> under = plateau(limit - half_degree), over = plateau(limit + half_degree);
+  // A microradian either side: the skip's grade is a part in a thousand under the limit.
+  const std::vector<double> under = plateau(limit - 1e-6), over = plateau(limit + 1e-6);
   // The plateau's altitude, measured here: both stay under the ceiling.
   ASSERT_LT(p.local_start.z() + over[1], 1000.0 - p.validator.band_allowance_m());
   const double inf = std::numeric_limits<double>::infinity();

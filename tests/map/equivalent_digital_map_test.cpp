@@ -1,4 +1,5 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/shape_intervals.hpp"
 
 #include <gtest/gtest.h>
 
@@ -255,6 +256,14 @@ TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec3& p = points[k];
       const double floor = single.clearance_floor_m(p.x(), p.y());
+      // The floor's own buildings, found by brute force over all of them, not the index.
+      double brute = single.floor_grid().bilinear(p.x(), p.y());
+      for (const Building& bd : spec.buildings) {
+        if (bd.height_m > brute && distance_to_polygon(horizontal(p), bd.footprint) <= single.lateral_margin_m()) {
+          brute = bd.height_m;
+        }
+      }
+      ASSERT_TRUE(brute == floor || (std::isnan(brute) && std::isnan(floor))) << p.x() << ", " << p.y();
       const double expected = MapQuery::clearance_shortfall_m(want - (p.z() - floor));
       ASSERT_EQ(shortfalls[k], expected) << "leg " << leg << " point " << k << " (" << p.x() << ", "
                                          << p.y() << ", " << p.z() << "), need " << want;

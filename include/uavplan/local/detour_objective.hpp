@@ -154,7 +154,8 @@ class DetourObjective {
     std::size_t floor_index = no_floor;  ///< the fillet middle's place in floor_points_
   };
   std::vector<CornerTerms> corners_;
-  double climb_grade_ = 0.0;  ///< a grade surely under the climb limit (0: always atan2)
+  bool skip_climb_ = false;   ///< whether legs under climb_grade_ may skip their atan2
+  double climb_grade_ = 0.0;  ///< a grade surely under the climb limit
   ThreatProbabilityGrid threat_;  ///< over the search window, at the map's resolution
   double step_m_ = 100.0;
   double exposure_step_m_ = 400.0;

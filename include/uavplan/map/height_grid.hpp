@@ -35,6 +35,8 @@ class HeightGrid {
   double bilinear(double x_m, double y_m) const noexcept {
     const double u = std::clamp((x_m - bounds_.x_min_m) / spacing_m_, 0.0, double(columns_ - 1));
     const double v = std::clamp((y_m - bounds_.y_min_m) / spacing_m_, 0.0, double(rows_ - 1));
+    // NaN in, NaN out, without casting NaN to an index (undefined behaviour).
+    if (!(u == u && v == v)) return u + v;
     const auto i = std::min(static_cast<std::size_t>(u), columns_ >= 2 ? columns_ - 2 : 0);
     const auto j = std::min(static_cast<std::size_t>(v), rows_ >= 2 ? rows_ - 2 : 0);
     const std::size_t i1 = std::min(i + 1, columns_ - 1);

@@ -41,9 +41,9 @@ class MapQuery {
   virtual double clearance_floor_m(double x_m, double y_m) const = 0;
   /// How far each point is inside a clearance of need_m over the floor, into shortfalls
   /// (as many): clearance_shortfall_m(need_m - (z - clearance_floor_m(x, y))), so the same
-  /// values, asked once for a whole leg's samples. A source may settle what the points
-  /// share once (where its data is ready, which buildings are near) and, as floor_clears,
-  /// skip the roofs that cannot raise a shortfall.
+  /// values, asked once for a whole leg's samples (shortfalls holds at least as many). A
+  /// source may settle what the points share once (the map: where its lazy floor is
+  /// ready) and, as floor_clears, skip the obstacles that cannot raise a shortfall.
   virtual void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
                                       std::span<double> shortfalls) const {
     for (std::size_t k = 0; k < points.size(); ++k) {

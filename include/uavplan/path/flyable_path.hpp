@@ -69,7 +69,8 @@ struct CornerExtent {
   double turn_rad = 0.0;  ///< signed horizontal turn at b (left positive)
   double tangent_m = 0.0;
   double transition_m = 0.0;
-  /// tan of half the turn (capped just short of a reversal): tangent_m / radii.horizontal_m
+  /// tan of half |turn_rad| (capped just short of a reversal), from which tangent_m is
+  /// made; 0 when a leg has no horizontal extent.
   double tan_half_turn = 0.0;
 };
 CornerExtent corner_extent(const Vec3& a, const Vec3& b, const Vec3& c, const TurnRadii& radii) noexcept;
