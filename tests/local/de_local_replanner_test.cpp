@@ -356,6 +356,24 @@ TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
   EXPECT_GT(f_over, f_under + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
 }
 
+TEST(DeLocalReplanner, TheFitnessOfANonFiniteCandidateIsInfinite) {
+  // Another optimiser may hand the objective a NaN or infinite offset: it must lose at
+  // once (its legs' sample counts would be ceil(NaN)), not loop.
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace space(p, o);
+  DetourObjective fitness(p, space.encoding(), o);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> x(space.encoding().dimension(), 0.0);
+  EXPECT_LT(fitness(x, inf), inf);
+  x[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fitness(x, inf), inf);
+  x[0] = 0.0;
+  x.back() = -inf;
+  EXPECT_EQ(fitness(x, inf), inf);
+}
+
 TEST(DeLocalReplanner, TheFitnessCountsAVoidInTheGroundAsNoClearance) {
   // A DEM void (NaN heights) under the chord: the straight detour over it must carry the
   // violation penalty, as if it were too low, and not pass as clear ground.
