@@ -77,12 +77,9 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   const std::size_t dim = run.best.size();
   std::vector<Vec3> detour(frame.waypoints + 2);
   finalists = std::min(finalists, order.size());
-  if (finalists == 0) {  // the winner alone: its screen would only be done again in full
-    out.detour = frame.decode(run.best);
-    out.verdict = local_detail::judge_detour(problem, out.detour);
-    return out.verdict.feasible();
-  }
-  for (std::size_t f = 0; f <= finalists; ++f) {
+  // The winner alone (no finalists) is judged once, in full, below: a screen first would
+  // only be done again.
+  for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
     const std::span<const double> x =
         f == 0 ? std::span<const double>(run.best)
                : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
@@ -96,7 +93,7 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   }
   out.detour = frame.decode(run.best);
   out.verdict = local_detail::judge_detour(problem, out.detour);
-  return false;
+  return out.verdict.feasible();
 }
 
 }  // namespace

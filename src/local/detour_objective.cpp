@@ -306,15 +306,15 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
     if (exposure_counts) exposure += leg_exposure(a, b, len);
     return;
   }
+  floor_points_.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) floor_points_[k] = a + (double(k) / double(cells)) * (b - a);
   if (!floor_clear) {
     // The whole leg's clearance in one map call (the same values as a call per sample).
-    floor_points_.resize(samples);
     shortfalls_.resize(samples);
-    for (std::size_t k = 0; k < samples; ++k) floor_points_[k] = a + (double(k) / double(cells)) * (b - a);
     map_.clearance_shortfalls_m(floor_points_, clearance_m_ + margin_m_, shortfalls_);
   }
   for (std::size_t k = 0; k < samples; ++k) {
-    const Vec3 q = a + (double(k) / double(cells)) * (b - a);
+    const Vec3& q = floor_points_[k];
     // Integrated deficit in units of one sample step: depth and extent both count.
     if (!floor_clear) violation += shortfalls_[k] * ds / step_m_;
     if (zones && map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;

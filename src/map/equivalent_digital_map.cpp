@@ -1,9 +1,9 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <cmath>
 #include <limits>
@@ -273,17 +273,21 @@ double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
   return building ? std::max(h, *building) : h;
 }
 
-double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h) const {
+template <class Counts>
+double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h, Counts counts) const {
   for_buildings_at(p, [&](std::uint32_t id) {
     const Building& bd = spec_.buildings[id];
-    if (bd.height_m > h && distance_to_polygon(p, bd.footprint) <= margin_m_) h = bd.height_m;
+    if (bd.height_m > h && counts(bd.height_m) && distance_to_polygon(p, bd.footprint) <= margin_m_) {
+      h = bd.height_m;
+    }
     return false;
   });
   return h;
 }
 
 double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
-  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m));
+  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m),
+                         [](double) { return true; });
 }
 
 void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
@@ -315,15 +319,8 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec3& p = points[k];
-    double h = grid.bilinear(p.x(), p.y());
-    for_buildings_at(horizontal(p), [&](std::uint32_t id) {
-      const Building& bd = spec_.buildings[id];
-      if (bd.height_m > h && !(need_m - (p.z() - bd.height_m) <= 0.0) &&
-          distance_to_polygon(horizontal(p), bd.footprint) <= margin_m_) {
-        h = bd.height_m;
-      }
-      return false;
-    });
+    const double h = with_roofs_near(horizontal(p), grid.bilinear(p.x(), p.y()),
+                                     [&](double top) { return !(need_m - (p.z() - top) <= 0.0); });
     shortfalls[k] = clearance_shortfall_m(need_m - (p.z() - h));
   }
 }

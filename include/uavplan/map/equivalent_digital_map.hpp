@@ -109,8 +109,10 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Largest (surface - z) along a piece for a height grid and buildings grown by margin_m.
   PieceExtremum max_excess(const PathPiece& piece, const PieceQuery& query, const HeightGrid& grid,
                            double margin_m) const;
-  /// h raised to the roof of every building within the margin of p that is above it.
-  double with_roofs_near(const Vec2& p, double h) const;
+  /// h raised to the roof of every building within the margin of p that is above it and
+  /// that counts(roof height) admits (the shortfall query skips roofs that cannot matter).
+  template <class Counts>
+  double with_roofs_near(const Vec2& p, double h, Counts counts) const;
   /// Calls f(id) once for every building whose grown box meets `box`, until f returns true.
   template <class F>
   void for_buildings_near(const MapBounds& box, F&& f) const;
