@@ -367,6 +367,15 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
     // beat the best so far (or decide the query) needs no geometry.
     const double most = bd.height_m - piece_z_min;
     if (!(most > best.value) || (!query.precise && !(most > query.decide_at))) return false;
+    // A roof above the whole piece by more than decide_at decides a decision wherever the
+    // piece meets its grown footprint, so only whether it does matters, not where (in a
+    // city most refusals are a leg by a tower). The value is then the least excess there.
+    const double least = bd.height_m - piece_z_max;
+    if (!query.precise && margin_m > 0.0 && !piece.is_arc() && least > query.decide_at) {
+      if (!line_near_polygon(piece.from, piece.to, bd.footprint, margin_m)) return false;
+      best = {least, 0.5, std::int64_t(id)};
+      return true;
+    }
     intervals_near_polygon(piece, bd.footprint, margin_m, near);
     for (const auto& [u0, u1] : near) {
       // Within the grown footprint the floor is the roof: the deepest point of the track

@@ -50,10 +50,12 @@ struct DilationStencil {
     long di, dj;                   ///< the cell is (i + di, j + dj)
   };
   std::vector<Piece> pieces;  ///< grouped by cell
-  /// Pieces [first, first + count) lie in cell (i + di, j + dj).
+  /// Pieces [first, first + count) lie in cell (i + di, j + dj), within the box
+  /// [x_lo, x_hi] x [y_lo, y_hi] of the cell's coordinates.
   struct Cell {
     long di, dj;
     std::size_t first, count;
+    double x_lo = 1.0, x_hi = 0.0, y_lo = 1.0, y_hi = 0.0;
   };
   std::vector<Cell> cells;
   std::vector<std::pair<long, long>> inside;
@@ -93,7 +95,11 @@ struct DilationStencil {
       if (cells.empty() || cells.back().di != pieces[k].di || cells.back().dj != pieces[k].dj) {
         cells.push_back({pieces[k].di, pieces[k].dj, k, 0});
       }
-      ++cells.back().count;
+      Cell& cell = cells.back();
+      ++cell.count;
+      const Piece& p = pieces[k];
+      cell.x_lo = std::min({cell.x_lo, p.a0, p.a0 + p.a1}), cell.x_hi = std::max({cell.x_hi, p.a0, p.a0 + p.a1});
+      cell.y_lo = std::min({cell.y_lo, p.b0, p.b0 + p.b1}), cell.y_hi = std::max({cell.y_hi, p.b0, p.b0 + p.b1});
     }
     const auto span = static_cast<long>(std::floor(poly.circumradius_m / s));
     for (long dj = -span; dj <= span; ++dj)
@@ -125,6 +131,7 @@ struct InteriorNodes {
 /// The bilinear patch h00 + B x + C y + D x y of one cell.
 struct Patch {
   double h00, B, C, D;
+  Patch() = default;  ///< uninitialised: a scratch slot
   Patch(double h00_, double h10, double h01, double h11)
       : h00(h00_), B(h10 - h00_), C(h01 - h00_), D(h11 - h10 - h01 + h00_) {}
 };
@@ -145,6 +152,18 @@ inline double patch_max(const Patch& p, const DilationStencil::Piece& e) {
   return std::isnan(end) ? std::numeric_limits<double>::quiet_NaN() : best;
 }
 
+/// An upper bound of the patch over the cell's pieces: the largest of its values at the
+/// corners of their box (a bilinear patch is linear along each axis, so over a rectangle
+/// it peaks at a corner). Most margins are a fraction of a cell, so the box is a small
+/// corner of the cell, and this bound is far tighter than the cell's highest node.
+inline double box_bound(const Patch& p, const DilationStencil::Cell& cell) {
+  auto at_column = [&](double x) {
+    const double base = p.h00 + p.B * x, slope = p.C + p.D * x;
+    return base + std::max(slope * cell.y_lo, slope * cell.y_hi);
+  };
+  return std::max(at_column(cell.x_lo), at_column(cell.x_hi));
+}
+
 /// Largest value of the patch along the cell's pieces, or NaN if any is.
 double cell_max(const Patch& patch, const DilationStencil& st, const DilationStencil::Cell& cell, double top) {
   for (std::size_t k = cell.first; k < cell.first + cell.count; ++k) {
@@ -155,6 +174,39 @@ double cell_max(const Patch& patch, const DilationStencil& st, const DilationSte
   return top;
 }
 
+/// What one stencil cell can still add: nothing (a bound no higher than the top so far:
+/// its highest node, or the bound over its pieces), or its patch to walk. The slack covers the rounding
+/// of both the bound and patch_max (a few ulps of the heights), so a skipped cell could not
+/// have raised the top by even a rounding: the result is the same to the bit. NaN corners
+/// give a NaN bound, which is never skipped.
+struct CellBound {
+  double bound;
+  Patch patch;
+};
+
+template <class Nodes>
+inline __attribute__((always_inline)) void bound_cell(const Nodes& node, const DilationStencil::Cell& cell, long i, long j, double top, CellBound& out) {
+  const long ci = i + cell.di, cj = j + cell.dj;
+  const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
+  if (std::isnan(h00 + h10 + h01 + h11)) {
+    out.bound = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  // A bilinear patch never exceeds its highest corner (most cells cannot raise the top),
+  // nor the bound over its pieces' box.
+  const double highest = std::max({h00, h10, h01, h11});
+  if (highest <= top) {
+    out.bound = top;
+    return;
+  }
+  out.patch = Patch(h00, h10, h01, h11);
+  const double slack = 1e-10 * (1.0 + std::max(std::abs(highest), std::abs(std::min({h00, h10, h01, h11}))));
+  out.bound = std::min(highest, box_bound(out.patch, cell) + slack);
+}
+
+/// Stencils of at most this many cells are walked highest bound first.
+constexpr std::size_t ordered_cells = 16;
+
 template <class Nodes>
 double stencil_dilation(const Nodes& node, const DilationStencil& st, long i, long j) {
   double top = node(i, j);
@@ -163,13 +215,32 @@ double stencil_dilation(const Nodes& node, const DilationStencil& st, long i, lo
     if (std::isnan(v)) return v;
     top = std::max(top, v);
   }
-  for (const auto& cell : st.cells) {
-    const long ci = i + cell.di, cj = j + cell.dj;
-    const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
-    if (std::isnan(h00 + h10 + h01 + h11)) return std::numeric_limits<double>::quiet_NaN();
-    // A bilinear patch never exceeds its highest corner: most cells cannot raise the top.
-    if (std::max({h00, h10, h01, h11}) <= top) continue;
-    top = cell_max(Patch(h00, h10, h01, h11), st, cell, top);
+  const std::size_t n = st.cells.size();
+  if (n > ordered_cells) {
+    CellBound b;
+    for (const auto& cell : st.cells) {
+      bound_cell(node, cell, i, j, top, b);
+      if (std::isnan(b.bound)) return b.bound;
+      if (b.bound <= top) continue;
+      top = cell_max(b.patch, st, cell, top);
+      if (std::isnan(top)) return top;
+    }
+    return top;
+  }
+  // The cell with the highest bound first: on a slope it holds the maximum, and the
+  // others' bounds are then mostly below it (a quarter fewer cells walked on the paper
+  // mountain, docs/performance.md). The maximum does not depend on the order.
+  std::array<CellBound, ordered_cells> bounds;
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    bound_cell(node, st.cells[k], i, j, top, bounds[k]);
+    if (std::isnan(bounds[k].bound)) return bounds[k].bound;
+    if (bounds[k].bound > bounds[first].bound) first = k;
+  }
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t k = step == 0 ? first : (step <= first ? step - 1 : step);
+    if (bounds[k].bound <= top) continue;
+    top = cell_max(bounds[k].patch, st, st.cells[k], top);
     if (std::isnan(top)) return top;
   }
   return top;

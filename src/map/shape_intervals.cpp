@@ -107,7 +107,46 @@ void classify(const PathPiece& piece, Candidates& cand, Inside&& inside, PieceIn
   }
 }
 
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) noexcept {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Whether segments pq and ab cross (or touch), by the signs of the orientations.
+bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) noexcept {
+  const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
+  return ((d1 <= 0.0 && d2 >= 0.0) || (d1 >= 0.0 && d2 <= 0.0)) && ((d3 <= 0.0 && d4 >= 0.0) || (d3 >= 0.0 && d4 <= 0.0));
+}
+
+double squared_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) noexcept {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).squaredNorm();
+}
+
 }  // namespace
+
+bool line_near_polygon(const Vec2& p, const Vec2& q, std::span<const Vec2> ring, double margin_m) noexcept {
+  if (ring.empty()) return false;
+  const MapBounds line{std::min(p.x(), q.x()), std::max(p.x(), q.x()), std::min(p.y(), q.y()), std::max(p.y(), q.y())};
+  if (boxes_apart(line, polygon_bounds(ring), margin_m)) return false;
+  if (ring.size() >= 3 && point_in_polygon(p, ring)) return true;
+  // Outside at p: the segment meets the grown polygon iff it crosses the boundary or
+  // comes within the margin of it, and two segments that do not cross are nearest at an
+  // end of one of them.
+  const double m2 = margin_m * margin_m;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2& a = ring[j];
+    const Vec2& b = ring[i];
+    if (segments_cross(p, q, a, b)) return true;
+    if (squared_segment_distance(p, a, b) <= m2 || squared_segment_distance(q, a, b) <= m2 ||
+        squared_segment_distance(a, p, q) <= m2 || squared_segment_distance(b, p, q) <= m2) {
+      return true;
+    }
+  }
+  return false;
+}
 
 void PieceIntervals::add(double u0, double u1) noexcept {
   if (count > 0 && u0 <= items[count - 1].second + 1e-12) {

@@ -123,6 +123,9 @@ TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimit
   flyable_bounds_ = {b.x_min_m + allowance_m_, b.x_max_m - allowance_m_, b.y_min_m + allowance_m_,
                      b.y_max_m - allowance_m_};
   radii_ = model_ == PathModel::Flyable ? limits.turn_radii() : TurnRadii{};
+  // Where tan is monotone and finite; elsewhere the uncut corner test is not used.
+  const double climb_limit = limits.max_climb_rad + angle_tolerance_rad;
+  climb_tan_limit_ = climb_limit > 0.0 && climb_limit < 1.5 ? std::tan(climb_limit) * (1.0 - 1e-12) : 0.0;
 }
 
 FlyablePath TrajectoryValidator::path_of(std::span<const Vec3> points) const {
@@ -195,13 +198,20 @@ bool TrajectoryValidator::piece_ok(const PathPiece& piece) const {
 }
 
 bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c) const {
-  if (!turn_ok(a, b, c)) return false;
-  if (model_ == PathModel::Polyline) return true;
+  if (model_ == PathModel::Polyline) return turn_ok(a, b, c);
   const CornerExtent e = corner_extent(a, b, c, radii_);
+  const double leg_in = (horizontal(b) - horizontal(a)).norm();
+  const double leg_out = (horizontal(c) - horizontal(b)).norm();
+  // corner_extent's turn is turn_angle_rad's (the same atan2) wherever both legs have a
+  // horizontal direction; it is 0 below 1e-9 m, where turn_angle_rad still measures.
+  const double turn = leg_in >= 1e-9 && leg_out >= 1e-9 ? std::abs(e.turn_rad) : turn_angle_rad(a, b, c);
+  if (!(turn <= limits_.max_turn_rad + angle_tolerance_rad)) return false;
   if (e.tangent_m <= 0.0 && e.transition_m <= 0.0) return true;
-  const double half_in = 0.5 * (horizontal(b) - horizontal(a)).norm() + length_tolerance_m;
-  const double half_out = 0.5 * (horizontal(c) - horizontal(b)).norm() + length_tolerance_m;
+  const double half_in = 0.5 * leg_in + length_tolerance_m;
+  const double half_out = 0.5 * leg_out + length_tolerance_m;
   if (std::max(e.tangent_m, e.transition_m) > std::min(half_in, half_out)) return false;
+  // Most corners are clear at once: decided on bounds of the pieces, before they are cut.
+  if (corner_clear_uncut(a, b, c, e, leg_in, leg_out)) return true;
   std::array<PathPiece, max_corner_pieces> pieces;
   const std::size_t count = corner_pieces(0.5 * (a + b), b, 0.5 * (b + c), radii_, pieces);
   const double climb_limit = limits_.max_climb_rad + angle_tolerance_rad;
@@ -223,6 +233,28 @@ bool TrajectoryValidator::corner_ok(const Vec3& a, const Vec3& b, const Vec3& c)
     if (judged(k) && !piece_ok(pieces[k])) return false;
   }
   return true;
+}
+
+bool TrajectoryValidator::corner_clear_uncut(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e,
+                                             double leg_in, double leg_out) const {
+  if (!(a.allFinite() && b.allFinite() && c.allFinite() && std::isfinite(e.tangent_m) &&
+        std::isfinite(e.transition_m) && climb_tan_limit_ > 0.0)) {
+    return false;
+  }
+  // The pieces' altitude follows the legs between the half legs' ends and b, and the
+  // pitch transition is a parabola tangent to both (a quadratic Bezier with b's altitude
+  // as its middle control point), so every piece lies within the three altitudes. The
+  // grade is the legs' between them, on the arc steeper by the speed factor
+  // tan(turn / 2) / (turn / 2). The bounds are widened by far more than their rounding, so
+  // whenever the cut pieces would pass at once, so do these (never the converse).
+  const double z_mid_in = 0.5 * (a.z() + b.z()), z_mid_out = 0.5 * (b.z() + c.z());
+  const double z_low = std::min({z_mid_in, b.z(), z_mid_out}), z_high = std::max({z_mid_in, b.z(), z_mid_out});
+  const double rounding = 1e-9 * (1.0 + std::max(std::abs(z_low), std::abs(z_high)));
+  const double grade = std::max(std::abs(b.z() - a.z()) / leg_in, std::abs(c.z() - b.z()) / leg_out);
+  const double abs_turn = std::abs(e.turn_rad);
+  const double speed = abs_turn > 1e-9 ? e.tan_half_turn / (0.5 * abs_turn) : 1.0;
+  if (!(grade * speed * (1.0 + 1e-6) <= climb_tan_limit_)) return false;
+  return corner_clear_at_once(a, b, c, z_low - rounding, z_high + rounding);
 }
 
 bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c,

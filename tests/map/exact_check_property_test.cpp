@@ -157,6 +157,64 @@ TEST(ExactChecks, BufferedPolygonIntervalsHoldEverySampleInside) {
   EXPECT_EQ(extra, 0);
 }
 
+// line_near_polygon answers only whether a segment meets the grown footprint (the
+// decision the search's segment check needs by a tower). Measured here by sampling the
+// segment every centimetre with its own distance arithmetic: a sample within the margin
+// means it must say yes; the samples' least distance more than half a step beyond the
+// margin (distance is 1-Lipschitz along the segment) means it must say no. Segments are
+// drawn about the L-shaped footprint, many of them grazing it.
+TEST(ExactChecks, ALineNearAPolygonIsFoundWhereverASampleIsWithinTheMargin) {
+  std::mt19937_64 rng(41);
+  const std::vector<Vec2> ring{{20, 20}, {60, 20}, {60, 35}, {35, 35}, {35, 60}, {20, 60}};
+  std::uniform_real_distribution<double> pos(0.0, 80.0), margin(0.5, 8.0), unit(0.0, 1.0);
+  auto own_distance = [&](const Vec2& q) {
+    double d = point_in_polygon(q, ring) ? 0.0 : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+      const Vec2 e = ring[i] - ring[j];
+      const double s = std::clamp((q - ring[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (q - (ring[j] + s * e)).norm());
+    }
+    return d;
+  };
+  constexpr int trials = UAVPLAN_TEST_TIME_SCALE > 1 ? 1000 : 4000;
+  int near_seen = 0, apart_seen = 0, disagree_with_intervals = 0;
+  for (int t = 0; t < trials; ++t) {
+    const double m = margin(rng);
+    Vec2 p(pos(rng), pos(rng)), q(pos(rng), pos(rng));
+    if (t % 2 == 1) {
+      // A short segment whose nearest approach to a vertex or an edge is about the margin.
+      const std::size_t k = std::size_t(unit(rng) * double(ring.size())) % ring.size();
+      const Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
+      const Vec2 at = a + unit(rng) * (b - a);
+      const Vec2 out = Vec2(b.y() - a.y(), a.x() - b.x()).normalized();
+      const Vec2 along = (b - a).normalized();
+      const Vec2 centre = at + (m + 0.4 * (unit(rng) - 0.5)) * (unit(rng) < 0.5 ? out : Vec2(-out));
+      p = centre - 5.0 * along, q = centre + 5.0 * along;
+    }
+    const double length = (q - p).norm();
+    const auto n = static_cast<std::size_t>(std::ceil(std::max(length, 1e-9) / sample_m));
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k <= n; ++k) least = std::min(least, own_distance(p + (double(k) / double(n)) * (q - p)));
+    const bool found = line_near_polygon(p, q, ring, m);
+    if (least <= m) {
+      ++near_seen;
+      EXPECT_TRUE(found) << "trial " << t << ": a sample " << least << " m from the footprint, margin " << m;
+    } else if (least - 0.5 * length / double(n) > m + 1e-9) {
+      ++apart_seen;
+      EXPECT_FALSE(found) << "trial " << t << ": every sample beyond the margin, by " << least - m << " m";
+    }
+    // Away from a graze, the answer is whether intervals_near_polygon holds a stretch.
+    if (std::abs(least - m) > 1e-3) {
+      PieceIntervals near;
+      intervals_near_polygon(PathPiece::line(Vec3(p.x(), p.y(), 0), Vec3(q.x(), q.y(), 0), 0), ring, m, near);
+      disagree_with_intervals += int(found == near.empty());
+    }
+  }
+  EXPECT_GT(near_seen, trials / 5);
+  EXPECT_GT(apart_seen, trials / 5);
+  EXPECT_EQ(disagree_with_intervals, 0);
+}
+
 TEST(ExactChecks, ValidatorSegmentCheckNeverMissesASampledViolation) {
   // The whole validator on a map with rough terrain, a building and a zone: whenever
   // point_ok fails at some 1 cm sample of a segment, segment_ok must fail too.
@@ -237,6 +295,54 @@ TEST(GridDilation, EveryNodeHoldsTheLargestHeightWithinTheMargin) {
         const double outer = disc_max(g.node_x_m(i), g.node_y_m(j), wide, slack_out);
         EXPECT_GE(d.at(i, j), inner - 1e-9) << "node " << i << ", " << j << ", r " << r;
         EXPECT_LE(d.at(i, j), outer + slack_out) << "node " << i << ", " << j << ", r " << r;
+      }
+    }
+  }
+}
+
+TEST(GridDilation, EveryNodeHoldsTheLargestHeightOverItsPolygon) {
+  // Tighter than the disc bounds above: the dilation is the maximum over the
+  // circumscribed 16-gon itself (own arithmetic: its vertices at r / cos(pi / 16), its
+  // edges sampled 400 times each, and the grid nodes inside it), so a cell of the stencil
+  // that is skipped or walked wrongly shows, wherever its piece holds the maximum.
+  std::mt19937_64 rng(17);
+  HeightGrid g(MapBounds{0.0, 60.0, 0.0, 60.0}, 6.0);
+  std::uniform_real_distribution<double> h(0.0, 30.0);
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = h(rng);
+  constexpr int sides = dilation_polygon_sides, per_edge = 400;
+  const double half = std::numbers::pi / sides;
+  for (const double r : {2.5, 4.0, 9.0, 14.0}) {
+    SCOPED_TRACE(r);
+    const HeightGrid d = dilate_height_grid(g, r);
+    const double circum = r / std::cos(half);
+    // Between two samples of an edge the field rises at most its slope (30 m per cell
+    // along a diagonal) times half their spacing.
+    const double edge_m = 2.0 * circum * std::sin(half);
+    const double slack = (30.0 * 2.0 / 6.0) * 0.5 * edge_m / per_edge;
+    for (std::size_t j = 0; j < g.rows(); ++j) {
+      for (std::size_t i = 0; i < g.columns(); ++i) {
+        const Vec2 c(g.node_x_m(i), g.node_y_m(j));
+        double best = -1e300;
+        for (std::size_t nj = 0; nj < g.rows(); ++nj) {
+          for (std::size_t ni = 0; ni < g.columns(); ++ni) {
+            const Vec2 q = Vec2(g.node_x_m(ni), g.node_y_m(nj)) - c;
+            bool inside = true;
+            for (int k = 0; k < sides && inside; ++k)
+              inside = q.dot(Vec2(std::cos(2 * half * k), std::sin(2 * half * k))) <= r + 1e-9;
+            if (inside) best = std::max(best, g.at(ni, nj));
+          }
+        }
+        for (int k = 0; k < sides; ++k) {
+          const Vec2 a = c + circum * Vec2(std::cos(2 * half * k - half), std::sin(2 * half * k - half));
+          const Vec2 b = c + circum * Vec2(std::cos(2 * half * k + half), std::sin(2 * half * k + half));
+          for (int s = 0; s <= per_edge; ++s) {
+            const Vec2 q = a + (double(s) / per_edge) * (b - a);
+            best = std::max(best, g.bilinear(q.x(), q.y()));
+          }
+        }
+        EXPECT_GE(d.at(i, j), best - 1e-9) << "node " << i << ", " << j;
+        EXPECT_LE(d.at(i, j), best + slack) << "node " << i << ", " << j;
       }
     }
   }

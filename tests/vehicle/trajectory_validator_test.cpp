@@ -310,6 +310,28 @@ TEST_F(ValidatorTest, ACornerSettledAtOnceHasThePiecesOwnVerdict) {
   EXPECT_GT(near_ground_accepted, 20);
 }
 
+TEST_F(ValidatorTest, ACornerWhoseArcIsSteeperThanItsLegsIsRefused) {
+  // Both legs climb at the same grade g under the 30 deg limit, so there is no pitch
+  // transition; but the fillet of a 60 deg turn flies 2T of the legs' horizontal length
+  // as R theta, so its grade is g tan(30 deg) / (pi / 6) = 1.103 g (own arithmetic). At
+  // g = 0.55 (28.8 deg) the arc climbs at 31.2 deg; at g = 0.50 it climbs at 28.9 deg.
+  // Open ground far below: only the climb can refuse this corner.
+  auto corner_at_grade = [](double g) {
+    const double len = 450.0, t = 60 * deg;
+    const Vec3 a{1500, 4000, 100}, b = a + Vec3(len, 0, g * len);
+    const Vec3 c = b + Vec3(len * std::cos(t), len * std::sin(t), g * len);
+    return std::array<Vec3, 3>{a, b, c};
+  };
+  const double factor = std::tan(30 * deg) / (30 * deg);
+  ASSERT_GT(std::atan(0.55 * factor), limits_.max_climb_rad + angle_tolerance_rad);
+  ASSERT_LT(std::atan(0.50 * factor), limits_.max_climb_rad);
+  const auto steep = corner_at_grade(0.55), gentle = corner_at_grade(0.50);
+  EXPECT_TRUE(validator_.climb_ok(steep[0], steep[1]));
+  EXPECT_TRUE(validator_.climb_ok(steep[1], steep[2]));
+  EXPECT_FALSE(validator_.corner_ok(steep[0], steep[1], steep[2]));
+  EXPECT_TRUE(validator_.corner_ok(gentle[0], gentle[1], gentle[2]));
+}
+
 TEST_F(ValidatorTest, LegTooShortForItsFillets) {
   // Two 59 deg turns joined by a leg: each fillet needs 312.5 tan(29.5) = 177 m of it.
   VehicleLimits v = limits_;

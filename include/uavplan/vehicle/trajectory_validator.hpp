@@ -113,6 +113,10 @@ class TrajectoryValidator {
   /// piece_ok, settled with one bound of the floor over the corner's triangle; false
   /// when that cannot tell, and the pieces are then checked one by one.
   bool corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c, double z_low, double z_high) const;
+  /// corner_clear_at_once before the corner's pieces are cut, on bounds of their altitude
+  /// and grade: true only where the cut pieces would be clear at once.
+  bool corner_clear_uncut(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e, double leg_in,
+                          double leg_out) const;
   /// How far inside the lateral margin an obstacle comes along a piece, and where.
   double lateral_intrusion(const PathPiece& piece, double margin, Vec3& where) const;
 
@@ -122,6 +126,7 @@ class TrajectoryValidator {
   TurnRadii radii_;
   double clearance_m_;
   double allowance_m_;
+  double climb_tan_limit_ = 0.0;  ///< tan of the climb limit (with its tolerance), a hair under
   /// The map's extent less the allowance on every side: where a plan may go.
   MapBounds flyable_bounds_;
 };
