@@ -6,7 +6,10 @@
 // Prints one markdown row per variant: feasible detours, wins against sparse A* on J, the
 // J ratio, evaluations and CPU time per replan.
 //
-//   uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...]
+//   uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...] [--per-problem]
+//
+// --per-problem also prints, for each problem, its chord and every row's verdict, J,
+// waypoints and violation kinds (what a replanner fails on).
 //
 // Without a scenario: the built-in paper mountain. Every replanner gets a 60 s budget, so
 // each stops on its own rule (stall, generation limit, polish count) and the table is the
@@ -121,6 +124,16 @@ std::vector<Variant> all_variants() {
       {"jde-both-stall10", make(P::Seeded, S::JDE, true, true, 10)},
       {"shade-both-stall10", make(P::Seeded, S::Shade, true, true, 10)},
       {"shade-both-stall20", make(P::Seeded, S::Shade, true, true, 20)},
+      {"shade-both-k20", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.waypoints = 20;
+         return o;
+       }()},
+      {"shade-both-k30", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.waypoints = 30;
+         return o;
+       }()},
       {"shade-astar-seed", [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.sparse_astar_seed_budget_fraction = 0.3;
@@ -139,6 +152,8 @@ struct Outcome {
   double j = 0.0;
   double ms = 0.0;
   double evaluations = 0.0;
+  std::size_t waypoints = 0;
+  std::string violations;  ///< the verdict's kinds, for --per-problem
 };
 
 /// CPU time of this thread, milliseconds: the machine the tables were measured on is
@@ -160,6 +175,11 @@ Outcome solve(LocalReplanner& r, LocalProblem p) {
   o.feasible = res.status == LocalStatus::Success;
   o.j = res.cost.total;
   o.evaluations = double(res.evaluations);
+  o.waypoints = res.detour.size();
+  for (const Violation& v : res.verdict.violations) {
+    const std::string kind(to_string(v.kind));
+    if (o.violations.find(kind) == std::string::npos) o.violations += (o.violations.empty() ? "" : "+") + kind;
+  }
   return o;
 }
 
@@ -176,10 +196,11 @@ int run(int argc, char** argv) {
   std::string scenario_path;
   std::size_t wanted = 200;
   std::string only;
+  bool per_problem = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...]\n");
+      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...] [--per-problem]\n");
       return 0;
     }
     if (a == "--events" && i + 1 < argc) {
@@ -189,6 +210,8 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "uavplan_de_events: --events must be a whole number in [1, 100000]\n");
         return 2;
       }
+    } else if (a == "--per-problem") {
+      per_problem = true;
     } else if (a == "--variants" && i + 1 < argc) {
       only = "," + std::string(argv[++i]) + ",";
     } else if (a.starts_with("-")) {
@@ -294,6 +317,17 @@ int run(int argc, char** argv) {
       any |= out[v].back().feasible;
     }
     solvable += any;
+    if (per_problem) {
+      auto show = [](const char* name, const Outcome& o) {
+        std::printf("  %s: %s J %.1f, %zu points%s%s\n", name, o.feasible ? "feasible" : "infeasible", o.j,
+                    o.waypoints, o.violations.empty() ? "" : ", ", o.violations.c_str());
+      };
+      std::printf("problem %zu: chord %.0f m, max length %.0f m\n", astar_out.size(),
+                  (p.local_goal - p.local_start).norm(), p.max_length_m);
+      show("sparse-astar", astar_out.back());
+      show("seeding-only", seeding.back());
+      for (std::size_t v = 0; v < variants.size(); ++v) show(variants[v].name.c_str(), out[v].back());
+    }
     std::fprintf(stderr, "\r%zu problems", astar_out.size());
     if (astar_out.size() % 25 == 0 && astar_out.size() < wanted) print_table();  // partial tables
   }

@@ -9,6 +9,10 @@ install(TARGETS uavplan EXPORT uavplanTargets
 install(DIRECTORY include/uavplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN peers EXCLUDE)
 if(UAVPLAN_BUILD_APPS)
   install(TARGETS uavplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # `uavplan bench peers` runs it from beside the program.
+  if(TARGET uavplan_peers_cli)
+    install(TARGETS uavplan_peers_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endif()
 install(EXPORT uavplanTargets NAMESPACE uavplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uavplan)
 configure_package_config_file(cmake/uavplanConfig.cmake.in

@@ -47,6 +47,9 @@ UAVPLAN_WITH_PEERS=1 ./scripts/setup.sh
 cmake --preset release -DUAVPLAN_WITH_PEERS=ON
 cmake --build --preset release -j "$jobs" --target uavplan_peers_tests uavplan_cli uavplan_bench_peers
 build/release/tests/peers/uavplan_peers_tests
+# uavplan itself starts without the peers; `bench peers` runs its twin uavplan-peers.
+cmake -DPROGRAM=build/release/apps/uavplan/uavplan -DTWIN=build/release/apps/uavplan/uavplan-peers \
+  -DWORK_DIR=build/release/peers_beside -P tests/cli/peers_beside_the_program.cmake
 for scene in paper-mountain paper-urban; do
   build/release/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
     --json "build/release/bench-peers-$scene.json"

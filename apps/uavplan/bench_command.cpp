@@ -27,7 +27,7 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
                   "prints the median and worst ratio of J");
   cmd->add_option("--pair-budget", args->pair_budget_s,
                   "with --pairs: each OMPL planner's budget per pair, seconds (default 1)");
-  cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args); });
+  cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args, context.arguments); });
 }
 
 }  // namespace uavplan::cli

@@ -1,12 +1,14 @@
 #pragma once
 // `uavplan bench peers`: its options, and the function that runs it. The command line is
 // defined in bench_command.cpp (with the other commands, in the CLI's one unity batch);
-// the run is peers_command.cpp with UAVPLAN_WITH_PEERS and bench_peers_unavailable.cpp
-// without. Neither includes CLI11, so switching the peers on or off compiles one small
-// file again, not the whole batch.
+// the run is peers_command.cpp in uavplan-peers (built with UAVPLAN_WITH_PEERS),
+// bench_peers_exec.cpp in uavplan of that build (it runs uavplan-peers in its place), and
+// bench_peers_unavailable.cpp without the peers. None includes CLI11, so switching the
+// peers on or off compiles one small file again, not the whole batch.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,7 @@ struct PeersArgs {
   double pair_budget_s = 1.0;
 };
 
-/// Runs the comparison and returns the exit code.
-int run_bench_peers(PeersArgs args);
+/// Runs the comparison and returns the exit code. command_line: the program's argv.
+int run_bench_peers(PeersArgs args, std::span<char* const> command_line);
 
 }  // namespace uavplan::cli

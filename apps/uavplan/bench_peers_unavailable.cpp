@@ -5,7 +5,7 @@
 
 namespace uavplan::cli {
 
-int run_bench_peers(PeersArgs) {
+int run_bench_peers(PeersArgs, std::span<char* const>) {
   std::cerr << "uavplan: error: `bench peers` needs a build with -DUAVPLAN_WITH_PEERS=ON "
                "(OMPL and pagmo2: UAVPLAN_WITH_PEERS=1 ./scripts/setup.sh)\n";
   return 2;

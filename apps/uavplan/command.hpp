@@ -3,11 +3,14 @@
 // add_*_command function. A command's callback stores its exit status in `exit_code`;
 // InputError thrown from a callback is turned into a one-line message and exit 2 by main.
 #include <CLI/CLI.hpp>
+#include <span>
 
 namespace uavplan::cli {
 
 struct CommandContext {
   int exit_code = 0;
+  /// The program's own argv (a command that hands itself to another program passes it on).
+  std::span<char* const> arguments;
 };
 
 void add_validate_command(CLI::App& app, CommandContext& context);

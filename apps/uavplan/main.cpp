@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("uavplan ") + UAVPLAN_VERSION);
   app.require_subcommand(1);
   uavplan::cli::CommandContext context;
+  context.arguments = std::span<char* const>(argv, std::size_t(argc));
   uavplan::cli::add_validate_command(app, context);
   uavplan::cli::add_check_command(app, context);
   uavplan::cli::add_export_command(app, context);

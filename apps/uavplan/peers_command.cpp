@@ -340,7 +340,7 @@ int run_bench_peers_pairs(const PeersArgs& a) {
 
 }  // namespace
 
-int run_bench_peers(PeersArgs a) {
+int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
   for (double b : a.budgets) {

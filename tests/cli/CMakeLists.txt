@@ -20,4 +20,9 @@ if(TARGET uavplan_cli)
   add_test(NAME uavplan_cli_does_not_link_gdal
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:uavplan_cli>
                    -DCONTROL=$<TARGET_FILE:uavplan_cli_export_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_gdal_at_start_up.cmake)
+  if(TARGET uavplan_peers_cli)
+    add_test(NAME uavplan_cli_runs_the_peers_beside_it
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:uavplan_cli> -DTWIN=$<TARGET_FILE:uavplan_peers_cli>
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/peers_beside -P ${CMAKE_CURRENT_SOURCE_DIR}/peers_beside_the_program.cmake)
+  endif()
 endif()
