@@ -134,6 +134,22 @@ std::vector<Variant> all_variants() {
          o.waypoints = 30;
          return o;
        }()},
+      {"shade-lattice", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.lattice_frame_budget_fraction = 0.3;
+         return o;
+       }()},
+      {"shade-lattice-and-chord", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.lattice_frame_budget_fraction = 0.3;
+         o.lattice_frame_with_chord = true;
+         return o;
+       }()},
+      {"lattice-seeding-only", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, false, true);
+         o.lattice_frame_budget_fraction = 0.3;
+         return o;
+       }()},
       {"shade-astar-seed", [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.sparse_astar_seed_budget_fraction = 0.3;

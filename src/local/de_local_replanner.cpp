@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -77,6 +78,23 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   const std::size_t dim = run.best.size();
   std::vector<Vec3> detour(frame.waypoints + 2);
   finalists = std::min(finalists, order.size());
+  // A lattice frame's own detour (x = 0) is feasible when the lattice search said so; DE
+  // may have traded it for members its coarse fitness prefers, so the answer is never a
+  // feasible detour dearer than it (nor none, when it is feasible).
+  std::optional<std::pair<std::vector<Vec3>, ValidationReport>> lattice;
+  if (!frame.base_points.empty() && finalists > 0) {
+    frame.decode(std::vector<double>(dim, 0.0), detour);
+    ValidationReport verdict = local_detail::screen_detour(problem, detour);
+    if (verdict.feasible()) lattice.emplace(detour, std::move(verdict));
+  }
+  auto take_lattice_if_cheaper = [&] {
+    if (lattice && (!out.verdict.feasible() ||
+                    problem.cost.evaluate(lattice->first).total < problem.cost.evaluate(out.detour).total)) {
+      out.detour = std::move(lattice->first);
+      out.verdict = std::move(lattice->second);
+    }
+    return out.verdict.feasible();
+  };
   // The winner alone (no finalists) is judged once, in full, below: a screen first would
   // only be done again.
   for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
@@ -88,12 +106,81 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
     if (verdict.feasible()) {
       out.detour = detour;
       out.verdict = std::move(verdict);  // a feasible path's screen is its full report
-      return true;
+      return take_lattice_if_cheaper();
     }
+  }
+  if (lattice) {
+    out.detour = std::move(lattice->first);
+    out.verdict = std::move(lattice->second);
+    return true;
   }
   out.detour = frame.decode(run.best);
   out.verdict = local_detail::judge_detour(problem, out.detour);
   return out.verdict.feasible();
+}
+
+/// One evolution in one frame: DE from the frame's starting members, the polish, the
+/// finalists judged. seeding_s: what the lattice search took, off the evolution's share.
+LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& problem,
+                   const DetourSearchSpace& space, double seeding_s, Clock::time_point t0) {
+  LocalResult result;
+  const DetourEncoding& frame = space.encoding();
+  const std::vector<double>& lower = space.lower();
+  const std::vector<double>& upper = space.upper();
+  auto seeds = options.initial_population == DeInitialPopulation::Seeded
+                   ? space.initial_members(options.de.population, problem.seed)
+                   : std::vector<std::vector<double>>{};
+  if (!seeds.empty() && options.sparse_astar_seed_budget_fraction > 0.0 && frame.base_points.empty()) {
+    const auto a0 = Clock::now();
+    LocalProblem first = problem;
+    first.time_budget_s = problem.time_budget_s * options.sparse_astar_seed_budget_fraction;
+    const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+    if (lattice.status == LocalStatus::Success) {
+      std::vector<double> x = frame.sample(lattice.detour);
+      for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
+      seeds.back() = std::move(x);
+    }
+    seeding_s += seconds_since(a0);
+  }
+  DeOptions de = options.de;
+  de.seed = problem.seed;
+  de.stop = problem.stop;
+  // What the sparse A* seeding took comes off the evolution's share of the budget.
+  de.time_budget_s = std::max(0.0, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);
+  DifferentialEvolution optimiser(lower, upper, de);
+  DetourObjective fitness(problem, frame, options);
+  const DifferentialEvolution::BoundedObjective objective =
+      [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
+  DeResult run = optimiser.minimise(objective, seeds);
+  if (options.polish_evaluations > 0) {
+    const auto deadline =
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                 problem.time_budget_s * options.polish_budget_fraction));
+    run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
+                           options.polish_evaluations, deadline, run.evaluations);
+  }
+
+  // When local_start or local_goal itself breaks a constraint no detour can pass, and
+  // judging the finalists (a full validation each, the dearest step of a replan when the
+  // candidates violate) would only confirm it: the winner alone is judged.
+  const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
+                            !problem.validator.point_ok(problem.local_goal);
+  const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, result);
+  result.cost = problem.cost.evaluate(result.detour);
+  result.iterations = run.generations;
+  result.evaluations = run.evaluations;
+  result.stop_reason = std::string(to_string(run.stop_reason));
+  if (feasible) {
+    result.status = LocalStatus::Success;
+    result.reason = "feasible detour";
+  } else {
+    result.status = run.stop_reason == DeStopReason::TimeBudget && !endpoint_bad
+                        ? LocalStatus::Budget
+                        : LocalStatus::Infeasible;
+    result.reason = "no feasible detour found (" + result.stop_reason + "); best candidate: " +
+                    local_detail::describe_violations(problem, result.verdict, result.detour.size());
+  }
+  return result;
 }
 
 }  // namespace
@@ -128,63 +215,42 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     result.wall_time_s = seconds_since(t0);
     return result;
   }
-  const DetourSearchSpace space(problem, options_);
-  const DetourEncoding& frame = space.encoding();
-  const std::vector<double>& lower = space.lower();
-  const std::vector<double>& upper = space.upper();
-  auto seeds = options_.initial_population == DeInitialPopulation::Seeded
-                   ? space.initial_members(options_.de.population, problem.seed)
-                   : std::vector<std::vector<double>>{};
+  // A lattice frame: the local sparse A* first, and DE then moves its detour's waypoints.
   double seeding_s = 0.0;
-  if (!seeds.empty() && options_.sparse_astar_seed_budget_fraction > 0.0) {
+  std::vector<Vec3> lattice_detour;
+  if (options_.lattice_frame_budget_fraction > 0.0) {
     const auto a0 = Clock::now();
     LocalProblem first = problem;
-    first.time_budget_s = problem.time_budget_s * options_.sparse_astar_seed_budget_fraction;
-    const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
-    if (lattice.status == LocalStatus::Success) {
-      std::vector<double> x = frame.sample(lattice.detour);
-      for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
-      seeds.back() = std::move(x);
-    }
+    first.time_budget_s = problem.time_budget_s * options_.lattice_frame_budget_fraction;
+    LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+    if (lattice.status == LocalStatus::Success && lattice.detour.size() >= 3) lattice_detour = std::move(lattice.detour);
     seeding_s = seconds_since(a0);
   }
-  DeOptions de = options_.de;
-  de.seed = problem.seed;
-  de.stop = problem.stop;
-  // What the sparse A* seeding took comes off the evolution's share of the budget.
-  de.time_budget_s = std::max(0.0, problem.time_budget_s * options_.evolution_budget_fraction - seeding_s);
-  DifferentialEvolution optimiser(lower, upper, de);
-  DetourObjective fitness(problem, frame, options_);
-  const DifferentialEvolution::BoundedObjective objective =
-      [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
-  DeResult run = optimiser.minimise(objective, seeds);
-  if (options_.polish_evaluations > 0) {
-    const auto deadline =
-        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                 problem.time_budget_s * options_.polish_budget_fraction));
-    run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
-                           options_.polish_evaluations, deadline, run.evaluations);
+  std::optional<DetourSearchSpace> lattice_space;
+  if (!lattice_detour.empty()) {
+    lattice_space.emplace(problem, options_, lattice_detour);
+    if (lattice_space->encoding().waypoints == 0) lattice_space.reset();
   }
-
-  // When local_start or local_goal itself breaks a constraint no detour can pass, and
-  // judging the finalists (a full validation each, the dearest step of a replan when the
-  // candidates violate) would only confirm it: the winner alone is judged.
-  const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
-                            !problem.validator.point_ok(problem.local_goal);
-  const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options_.finalists, result);
-  result.cost = problem.cost.evaluate(result.detour);
-  result.iterations = run.generations;
-  result.evaluations = run.evaluations;
-  result.stop_reason = std::string(to_string(run.stop_reason));
-  if (feasible) {
-    result.status = LocalStatus::Success;
-    result.reason = "feasible detour";
+  if (lattice_space && !options_.lattice_frame_with_chord) {
+    result = evolve(options_, problem, *lattice_space, seeding_s, t0);
+  } else if (lattice_space) {
+    // Both frames, each with half of what is left of the budget; the better detour wins
+    // (feasible over infeasible, then the lower J).
+    const double left = std::max(0.0, problem.time_budget_s - seconds_since(t0));
+    LocalProblem half = problem;
+    half.time_budget_s = 0.5 * left;
+    const DetourSearchSpace chord(problem, options_);
+    LocalResult a = evolve(options_, half, chord, 0.0, Clock::now());
+    LocalResult b = evolve(options_, half, *lattice_space, 0.0, Clock::now());
+    const bool take_b = (b.status == LocalStatus::Success) != (a.status == LocalStatus::Success)
+                            ? b.status == LocalStatus::Success
+                            : b.cost.total < a.cost.total;
+    const std::size_t evaluations = a.evaluations + b.evaluations, generations = a.iterations + b.iterations;
+    result = take_b ? std::move(b) : std::move(a);
+    result.evaluations = evaluations;
+    result.iterations = generations;
   } else {
-    result.status = run.stop_reason == DeStopReason::TimeBudget && !endpoint_bad
-                        ? LocalStatus::Budget
-                        : LocalStatus::Infeasible;
-    result.reason = "no feasible detour found (" + result.stop_reason + "); best candidate: " +
-                    local_detail::describe_violations(problem, result.verdict, result.detour.size());
+    result = evolve(options_, problem, DetourSearchSpace(problem, options_), seeding_s, t0);
   }
   result.wall_time_s = seconds_since(t0);
   return result;

@@ -1,6 +1,7 @@
 #include "uavplan/local/detour_objective.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -130,7 +131,98 @@ std::vector<std::vector<double>> initial_members(std::size_t members, std::size_
   return out;
 }
 
+/// The points of a detour where it turns or changes grade (its waypoints less those on
+/// the straight line between their neighbours, to a millimetre): the lattice's detours
+/// continue straight through many of theirs.
+std::vector<Vec3> turning_points(std::span<const Vec3> detour) {
+  std::vector<Vec3> kept;
+  for (std::size_t i = 1; i + 1 < detour.size(); ++i) {
+    const Vec3& a = kept.empty() ? detour.front() : kept.back();
+    const Vec3& c = detour[i + 1];
+    const Vec3 ac = c - a;
+    const double t = ac.squaredNorm() > 0.0 ? std::clamp((detour[i] - a).dot(ac) / ac.squaredNorm(), 0.0, 1.0) : 0.0;
+    if ((detour[i] - (a + t * ac)).norm() > 1e-3) kept.push_back(detour[i]);
+  }
+  return kept;
+}
+
+/// Horizontal unit normals of the bisectors at each point of `inner` (between its
+/// neighbours, start and goal at the ends): a waypoint moved along it keeps its legs'
+/// directions balanced.
+std::vector<Vec3> bisector_normals(const Vec3& start, std::span<const Vec3> inner, const Vec3& goal) {
+  std::vector<Vec3> out;
+  for (std::size_t k = 0; k < inner.size(); ++k) {
+    const Vec3& a = k == 0 ? start : inner[k - 1];
+    const Vec3& c = k + 1 == inner.size() ? goal : inner[k + 1];
+    const Vec2 in = horizontal(inner[k]) - horizontal(a), out_dir = horizontal(c) - horizontal(inner[k]);
+    Vec2 d = (in.norm() > 0.0 ? Vec2(in.normalized()) : Vec2::Zero()) +
+             (out_dir.norm() > 0.0 ? Vec2(out_dir.normalized()) : Vec2::Zero());
+    if (d.norm() < 1e-9) d = in.norm() > 0.0 ? Vec2(in) : Vec2(1.0, 0.0);
+    d.normalize();
+    out.emplace_back(-d.y(), d.x(), 0.0);
+  }
+  return out;
+}
+
+/// Random smooth shapes round a lattice frame: x = 0 (the lattice detour) first, then
+/// three sine modes per axis at sizes from a tenth of the box to all of it.
+std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<const double> lower,
+                                                 std::span<const double> upper, std::uint64_t seed) {
+  const std::size_t k = lower.size() / 2;
+  std::vector<std::vector<double>> out{std::vector<double>(2 * k, 0.0)};
+  DeRandom rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  const double pi = std::numbers::pi;
+  for (std::size_t m = 1; m < members; ++m) {
+    const double size = std::array<double, 4>{0.1, 0.25, 0.5, 1.0}[m % 4];
+    double lat[3], ver[3];
+    for (int j = 0; j < 3; ++j) {
+      lat[j] = rng.uniform(-1.0, 1.0) * (j == 0 ? 1.0 : 0.3);
+      ver[j] = rng.uniform(-1.0, 1.0) * (j == 0 ? 1.0 : 0.3);
+    }
+    std::vector<double> x(2 * k);
+    for (std::size_t i = 0; i < k; ++i) {
+      const double t = double(i + 1) / double(k + 1);
+      const double wl = lat[0] * std::sin(pi * t) + lat[1] * std::sin(2 * pi * t) + lat[2] * std::sin(3 * pi * t);
+      const double wv = ver[0] * std::sin(pi * t) + ver[1] * std::sin(2 * pi * t) + ver[2] * std::sin(3 * pi * t);
+      x[2 * i] = std::clamp(size * wl * upper[2 * i], lower[2 * i], upper[2 * i]);
+      x[2 * i + 1] = std::clamp(size * (wv >= 0.0 ? wv * upper[2 * i + 1] : -wv * lower[2 * i + 1]),
+                                lower[2 * i + 1], upper[2 * i + 1]);
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
 }  // namespace
+
+DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options,
+                                     std::span<const Vec3> lattice_detour)
+    : problem_(problem),
+      encoding_(problem.local_start, problem.local_goal, turning_points(lattice_detour),
+                std::vector<Vec3>{}),
+      lattice_(true) {
+  encoding_.normals = bisector_normals(problem.local_start, encoding_.base_points, problem.local_goal);
+  const Box box = offset_box(problem, options);
+  const std::size_t k = encoding_.waypoints;
+  lower_.resize(2 * k);
+  upper_.resize(2 * k);
+  const Ceiling& c = problem.validator.limits().ceiling;
+  for (std::size_t i = 0; i < k; ++i) {
+    const Vec3& a = i == 0 ? problem.local_start : encoding_.base_points[i - 1];
+    const Vec3& b = encoding_.base_points[i];
+    const Vec3& d = i + 1 == k ? problem.local_goal : encoding_.base_points[i + 1];
+    const double reach = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(), (horizontal(d) - horizontal(b)).norm());
+    lateral_ = std::max(lateral_, reach);
+    lower_[2 * i] = -reach;
+    upper_[2 * i] = reach;
+    lower_[2 * i + 1] = -box.down;
+    upper_[2 * i + 1] = options.climb_bound_m > 0.0 ? options.climb_bound_m
+                        : c.reference == Ceiling::Reference::AboveDatum ? std::max(0.0, c.value_m - b.z())
+                                                                         : 1500.0;
+  }
+  up_ = box.up;
+  down_ = box.down;
+}
 
 DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options)
     : problem_(problem),
@@ -152,6 +244,7 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
 
 std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t members,
                                                                     std::uint64_t seed) const {
+  if (lattice_) return lattice_members(members, lower_, upper_, seed);
   return uavplan::initial_members(members, encoding_.waypoints, Box{lateral_, up_, down_},
                                   blocked_stretch(problem_), seed);
 }
@@ -159,14 +252,23 @@ std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t 
 namespace {
 
 /// The horizontal window the encoding can reach (chord end points, lateral bound on
-/// either side), for the threat probability grid.
-ThreatProbabilityGrid window_grid(const LocalProblem& p, const DeLocalReplannerOptions& o) {
-  const double reach = offset_box(p, o).lateral + p.map.resolution_m();
-  const double x0 = std::min(p.local_start.x(), p.local_goal.x()) - reach;
-  const double x1 = std::max(p.local_start.x(), p.local_goal.x()) + reach;
-  const double y0 = std::min(p.local_start.y(), p.local_goal.y()) - reach;
-  const double y1 = std::max(p.local_start.y(), p.local_goal.y()) + reach;
-  return ThreatProbabilityGrid(p.map, x0, x1, y0, y1, p.map.resolution_m());
+/// either side; a lattice frame's waypoints, half their legs on either side), for the
+/// threat probability grid.
+ThreatProbabilityGrid window_grid(const LocalProblem& p, const DetourEncoding& frame,
+                                  const DeLocalReplannerOptions& o) {
+  double x0 = std::min(p.local_start.x(), p.local_goal.x()), x1 = std::max(p.local_start.x(), p.local_goal.x());
+  double y0 = std::min(p.local_start.y(), p.local_goal.y()), y1 = std::max(p.local_start.y(), p.local_goal.y());
+  double reach = offset_box(p, o).lateral + p.map.resolution_m();
+  if (!frame.base_points.empty()) {
+    reach = p.map.resolution_m();
+    Vec3 previous = p.local_start;
+    for (const Vec3& b : frame.base_points) {
+      x0 = std::min(x0, b.x()), x1 = std::max(x1, b.x()), y0 = std::min(y0, b.y()), y1 = std::max(y1, b.y());
+      reach = std::max(reach, 0.5 * (horizontal(b) - horizontal(previous)).norm() + p.map.resolution_m());
+      previous = b;
+    }
+  }
+  return ThreatProbabilityGrid(p.map, x0 - reach, x1 + reach, y0 - reach, y1 + reach, p.map.resolution_m());
 }
 
 }  // namespace
@@ -175,7 +277,7 @@ DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& fr
     : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
       radii_(p.validator.radii()), clearance_m_(p.validator.required_clearance_m()),
       allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4),
-      threat_(window_grid(p, o)) {
+      threat_(window_grid(p, frame, o)) {
   step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
   exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
   weight_ = o.penalty_weight;

@@ -11,10 +11,18 @@
 
 namespace uavplan {
 
-std::vector<std::string> local_replanner_names() { return {"de", "sparse-astar", "none"}; }
+std::vector<std::string> local_replanner_names() { return {"de", "de-lattice", "sparse-astar", "none"}; }
 
 std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
   if (name == "de") return std::make_unique<DeLocalReplanner>();
+  if (name == "de-lattice") {
+    // DE in both frames, the chord's and the local sparse A*'s detour's
+    // (docs/local-replanning.md, "A lattice frame").
+    DeLocalReplannerOptions o;
+    o.lattice_frame_budget_fraction = 0.3;
+    o.lattice_frame_with_chord = true;
+    return std::make_unique<DeLocalReplanner>(o);
+  }
   if (name == "sparse-astar") return std::make_unique<SparseAStarLocalReplanner>();
   if (name == "none") return nullptr;
   std::string valid;

@@ -470,5 +470,83 @@ TEST(DeLocalReplanner, ASparseAStarSeedLeavesTheAnswerToTheEvolution) {
   EXPECT_EQ(r.detour.size(), o.waypoints + 2);
 }
 
+
+TEST(DetourEncoding, ALatticeFrameDecodesZeroAsItsWaypointsAndEncodeInvertsDecode) {
+  const std::vector<Vec3> base{{2000, 1000, 300}, {4000, 3000, 500}, {6000, 3000, 400}};
+  const std::vector<Vec3> normals{{0, 1, 0}, {-std::sqrt(0.5), std::sqrt(0.5), 0}, {0, 1, 0}};
+  const DetourEncoding e(Vec3(0, 0, 300), Vec3(8000, 0, 300), base, normals);
+  ASSERT_EQ(e.waypoints, 3u);
+  const std::vector<Vec3> zero = e.decode(std::vector<double>(6, 0.0));
+  ASSERT_EQ(zero.size(), 5u);
+  for (std::size_t k = 0; k < base.size(); ++k) EXPECT_EQ(zero[k + 1], base[k]);
+  const std::vector<double> x{120.0, -40.0, -300.0, 15.0, 55.0, 250.0};
+  const std::vector<Vec3> moved = e.decode(x);
+  // Own arithmetic: waypoint 2 moved 300 m against its normal and 15 m up.
+  EXPECT_NEAR(moved[2].x(), 4000 + 300 * std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(moved[2].y(), 3000 - 300 * std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(moved[2].z(), 515.0, 1e-9);
+  const std::vector<double> back = e.encode(moved);
+  for (std::size_t j = 0; j < x.size(); ++j) EXPECT_NEAR(back[j], x[j], 1e-9);
+}
+
+// A lattice frame keeps the lattice detour's turns (not the points it flies straight
+// through), moves each along the normal of its corner's bisector, by at most half its
+// shorter leg (so the waypoints keep their order), and starts from the detour itself.
+TEST(DetourSearchSpace, ALatticeFrameKeepsTheTurnsAndBoundsEachMoveByHalfItsShorterLeg) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();  // local_start (4000, 10000, 200), local_goal (16000, 10000, 200)
+  // Straight through (6000, 10000) and (7000, 10500); turns at (8000, 11000) and (12000, 11000).
+  const std::vector<Vec3> lattice{p.local_start,        {6000, 10000, 200}, {7000, 10500, 200},
+                                  {8000, 11000, 200},   {12000, 11000, 300}, p.local_goal};
+  const DetourSearchSpace space(p, test_options(), lattice);
+  const DetourEncoding& e = space.encoding();
+  ASSERT_EQ(e.waypoints, 3u);
+  EXPECT_EQ(e.base_points[0], lattice[1]);  // where the detour turns left
+  EXPECT_EQ(e.base_points[1], lattice[3]);
+  EXPECT_EQ(e.base_points[2], lattice[4]);
+  const std::vector<Vec3> zero = e.decode(space.initial_members(40, 1).front());
+  ASSERT_EQ(zero.size(), 5u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(zero[k + 1], e.base_points[k]);
+  const std::vector<Vec3> ends{p.local_start, e.base_points[0], e.base_points[1], e.base_points[2], p.local_goal};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Vec2 in = (horizontal(ends[k + 1]) - horizontal(ends[k])).normalized();
+    const Vec2 out = (horizontal(ends[k + 2]) - horizontal(ends[k + 1])).normalized();
+    const Vec3& n = e.normals[k];
+    EXPECT_NEAR(n.z(), 0.0, 1e-12);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(Vec2(n.x(), n.y()).dot(in + out), 0.0, 1e-9) << "normal " << k << " is not across the bisector";
+    const double half = 0.5 * std::min((horizontal(ends[k + 1]) - horizontal(ends[k])).norm(),
+                                       (horizontal(ends[k + 2]) - horizontal(ends[k + 1])).norm());
+    EXPECT_NEAR(space.upper()[2 * k], half, 1e-9);
+    EXPECT_NEAR(space.lower()[2 * k], -half, 1e-9);
+  }
+}
+
+// With the lattice frame DE starts from the local sparse A*'s detour: its answer is
+// feasible, joined like any other, never dearer than that detour, reproducible, and
+// still goes round the tower (measured here from the detour's own points).
+TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  LocalProblem first = p;
+  first.time_budget_s = 0.3 * p.time_budget_s;
+  const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+  ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
+  for (const bool with_chord : {false, true}) {
+    SCOPED_TRACE(with_chord);
+    DeLocalReplannerOptions o = test_options();
+    o.lattice_frame_budget_fraction = 0.3;
+    o.lattice_frame_with_chord = with_chord;
+    DeLocalReplanner de(o);
+    EXPECT_EQ(de.name(), "de-lattice");
+    const LocalResult r = de.replan(p);
+    ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+    expect_valid_join(p, r);
+    EXPECT_LE(r.cost.total, lattice.cost.total + 1e-9);
+    EXPECT_GT(max_lateral_m(r), 850.0);
+    EXPECT_EQ(r.detour, DeLocalReplanner(o).replan(p).detour);
+  }
+}
+
 }  // namespace
 }  // namespace uavplan

@@ -72,6 +72,15 @@ struct DeLocalReplannerOptions {
   /// stations (DetourEncoding::sample), replaces the last structured starting member.
   /// The evolution still decides: the answer is DE's, never A*'s as such.
   double sparse_astar_seed_budget_fraction = 0.0;
+  /// 0 = off. Otherwise the local sparse A* first gets this fraction of the time budget,
+  /// and when it finds a detour DE evolves that detour's own waypoints (a lattice frame,
+  /// DetourSearchSpace) instead of waypoints on the chord, starting from it and from smooth
+  /// shapes round it; without one, the chord frame as usual. Measured in
+  /// docs/local-replanning.md ("A lattice frame").
+  double lattice_frame_budget_fraction = 0.0;
+  /// With a lattice frame: evolve the chord frame too (each with half the budget left)
+  /// and return the better detour (feasible first, then the lower J).
+  bool lattice_frame_with_chord = false;
 };
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to
@@ -84,7 +93,9 @@ class DeLocalReplanner final : public LocalReplanner {
  public:
   explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
 
-  std::string_view name() const override { return "de"; }
+  std::string_view name() const override {
+    return options_.lattice_frame_budget_fraction > 0.0 ? "de-lattice" : "de";
+  }
   LocalResult replan(const LocalProblem& problem) override;
 
   const DeLocalReplannerOptions& options() const noexcept { return options_; }

@@ -17,20 +17,31 @@ namespace uavplan {
 
 /// The detour encoding: waypoint k (1..K) sits at station t_k = k / (K + 1) of the
 /// start-goal chord (in 3D, so the altitude is interpolated too), moved by x[2k-2] along
-/// the chord's horizontal left normal and by x[2k-1] vertically.
+/// the chord's horizontal left normal and by x[2k-1] vertically. A lattice frame
+/// (DetourSearchSpace with a lattice detour) moves another planner's waypoints instead:
+/// waypoint k is base_points[k] moved by x[2k-2] along normals[k] and x[2k-1] vertically.
 struct DetourEncoding {
   Vec3 start;
   Vec3 goal;
   Vec3 normal;  ///< horizontal, left of the chord
   std::size_t waypoints = 0;
+  std::vector<Vec3> base_points;  ///< a lattice frame's waypoints; empty for the chord's
+  std::vector<Vec3> normals;      ///< a lattice frame's horizontal normals, one per waypoint
 
   DetourEncoding(const Vec3& s, const Vec3& g, std::size_t k) : start(s), goal(g), waypoints(k) {
     const Vec2 d = (horizontal(g) - horizontal(s)).normalized();
     normal = Vec3(-d.y(), d.x(), 0.0);
   }
+  /// A lattice frame: the waypoints to move and, for each, its horizontal unit normal.
+  DetourEncoding(const Vec3& s, const Vec3& g, std::vector<Vec3> base, std::vector<Vec3> base_normals)
+      : DetourEncoding(s, g, base.size()) {
+    base_points = std::move(base);
+    normals = std::move(base_normals);
+  }
 
   std::size_t dimension() const noexcept { return 2 * waypoints; }
   Vec3 waypoint(std::span<const double> x, std::size_t k) const {
+    if (!base_points.empty()) return base_points[k] + x[2 * k] * normals[k] + x[2 * k + 1] * Vec3::UnitZ();
     const double t = double(k + 1) / double(waypoints + 1);
     return start + t * (goal - start) + x[2 * k] * normal + x[2 * k + 1] * Vec3::UnitZ();
   }
@@ -51,8 +62,8 @@ struct DetourEncoding {
     std::vector<double> x(dimension());
     for (std::size_t k = 0; k < waypoints; ++k) {
       const double t = double(k + 1) / double(waypoints + 1);
-      const Vec3 d = detour[k + 1] - (start + t * (goal - start));
-      x[2 * k] = d.dot(normal);
+      const Vec3 d = detour[k + 1] - (base_points.empty() ? start + t * (goal - start) : base_points[k]);
+      x[2 * k] = d.dot(base_points.empty() ? normal : normals[k]);
       x[2 * k + 1] = d.z();
     }
     return x;
@@ -61,6 +72,7 @@ struct DetourEncoding {
   /// station, the offsets of the first point where the path's projection on the chord
   /// reaches the station's distance (the path's last point if it never does). A path that
   /// turns back along the chord is not representable; this is its first crossing.
+  /// Chord frames only.
   std::vector<double> sample(std::span<const Vec3> path) const {
     std::vector<double> x(dimension());
     if (path.empty()) return x;
@@ -97,12 +109,18 @@ class DetourSearchSpace {
  public:
   /// The problem must be valid (DeLocalReplanner checks it first).
   DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options);
+  /// A lattice frame round `lattice_detour` (local_start ... local_goal, another
+  /// planner's feasible detour): its waypoints where it turns, each free to move by up to
+  /// half its shorter leg along the bisector's normal, and vertically as the chord frame.
+  DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options,
+                    std::span<const Vec3> lattice_detour);
 
   const DetourEncoding& encoding() const noexcept { return encoding_; }
   const std::vector<double>& lower() const noexcept { return lower_; }
   const std::vector<double>& upper() const noexcept { return upper_; }
   /// `members` starting vectors: the chord; plateaus left, right and over the blocked
-  /// stretch; whole-chord bumps; random smooth shapes from `seed`.
+  /// stretch; whole-chord bumps; random smooth shapes from `seed`. In a lattice frame:
+  /// the lattice detour itself, then random smooth shapes round it at several sizes.
   std::vector<std::vector<double>> initial_members(std::size_t members, std::uint64_t seed) const;
 
  private:
@@ -111,6 +129,7 @@ class DetourSearchSpace {
   double lateral_ = 0.0;
   double up_ = 0.0;
   double down_ = 0.0;
+  bool lattice_ = false;
   std::vector<double> lower_;
   std::vector<double> upper_;
 };
