@@ -99,6 +99,9 @@ struct Variant {
 DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, bool generations,
                              bool polish, std::size_t stall = 40) {
   DeLocalReplannerOptions o;
+  // The chord frame alone: these rows are the ablation of the paper's encoding (the
+  // replanner's default adds the lattice rescue: row "default").
+  o.lattice_frame_budget_fraction = 0.0;
   o.initial_population = start;
   o.de.strategy = strategy;
   o.de.stall_generations = stall;
@@ -111,6 +114,7 @@ std::vector<Variant> all_variants() {
   using S = DeStrategy;
   using P = DeInitialPopulation;
   return {
+      {"default", DeLocalReplannerOptions{}},
       {"paper", make(P::Uniform, S::RandOneBin, true, false)},
       {"seeding-only", make(P::Seeded, S::RandOneBin, false, true)},
       {"de-only", make(P::Uniform, S::RandOneBin, true, true)},
@@ -142,7 +146,13 @@ std::vector<Variant> all_variants() {
       {"shade-lattice-and-chord", [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.lattice_frame_budget_fraction = 0.3;
-         o.lattice_frame_with_chord = true;
+         o.lattice_use = DeLatticeUse::Beside;
+         return o;
+       }()},
+      {"shade-chord-then-lattice", [] {
+         DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
+         o.lattice_frame_budget_fraction = 0.3;
+         o.lattice_use = DeLatticeUse::WhenChordFails;
          return o;
        }()},
       {"lattice-seeding-only", [] {

@@ -183,6 +183,31 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   return result;
 }
 
+/// The better of two replans of one problem (a feasible detour first, then the lower J),
+/// in `into`, counting both replans' generations and evaluations.
+void keep_better(LocalResult& into, LocalResult other) {
+  const bool ok_into = into.status == LocalStatus::Success, ok_other = other.status == LocalStatus::Success;
+  const std::size_t evaluations = into.evaluations + other.evaluations, generations = into.iterations + other.iterations;
+  if (ok_other != ok_into ? ok_other : other.cost.total < into.cost.total) into = std::move(other);
+  into.evaluations = evaluations;
+  into.iterations = generations;
+}
+
+/// The local sparse A*, with its share of the problem's budget, and the lattice frame
+/// round its detour; none when it finds none (or one without a turn). seconds: its time.
+std::optional<DetourSearchSpace> make_lattice_space(const LocalProblem& problem, const DeLocalReplannerOptions& o,
+                                                    double& seconds) {
+  const auto a0 = Clock::now();
+  LocalProblem first = problem;
+  first.time_budget_s = problem.time_budget_s * o.lattice_frame_budget_fraction;
+  const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+  seconds = seconds_since(a0);
+  if (lattice.status != LocalStatus::Success || lattice.detour.size() < 3) return std::nullopt;
+  std::optional<DetourSearchSpace> space(std::in_place, problem, o, lattice.detour);
+  if (space->encoding().waypoints == 0) return std::nullopt;
+  return space;
+}
+
 }  // namespace
 
 std::string_view to_string(DeInitialPopulation start) noexcept {
@@ -215,42 +240,38 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     result.wall_time_s = seconds_since(t0);
     return result;
   }
-  // A lattice frame: the local sparse A* first, and DE then moves its detour's waypoints.
-  double seeding_s = 0.0;
-  std::vector<Vec3> lattice_detour;
-  if (options_.lattice_frame_budget_fraction > 0.0) {
-    const auto a0 = Clock::now();
-    LocalProblem first = problem;
-    first.time_budget_s = problem.time_budget_s * options_.lattice_frame_budget_fraction;
-    LocalResult lattice = SparseAStarLocalReplanner().replan(first);
-    if (lattice.status == LocalStatus::Success && lattice.detour.size() >= 3) lattice_detour = std::move(lattice.detour);
-    seeding_s = seconds_since(a0);
-  }
-  std::optional<DetourSearchSpace> lattice_space;
-  if (!lattice_detour.empty()) {
-    lattice_space.emplace(problem, options_, lattice_detour);
-    if (lattice_space->encoding().waypoints == 0) lattice_space.reset();
-  }
-  if (lattice_space && !options_.lattice_frame_with_chord) {
-    result = evolve(options_, problem, *lattice_space, seeding_s, t0);
-  } else if (lattice_space) {
-    // Both frames, each with half of what is left of the budget; the better detour wins
-    // (feasible over infeasible, then the lower J).
-    const double left = std::max(0.0, problem.time_budget_s - seconds_since(t0));
+  if (!(options_.lattice_frame_budget_fraction > 0.0)) {
+    result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
+  } else if (options_.lattice_use == DeLatticeUse::WhenChordFails) {
+    // The chord frame with half the budget; the lattice search and its frame only when
+    // that finds no feasible detour, with what is left.
     LocalProblem half = problem;
-    half.time_budget_s = 0.5 * left;
-    const DetourSearchSpace chord(problem, options_);
-    LocalResult a = evolve(options_, half, chord, 0.0, Clock::now());
-    LocalResult b = evolve(options_, half, *lattice_space, 0.0, Clock::now());
-    const bool take_b = (b.status == LocalStatus::Success) != (a.status == LocalStatus::Success)
-                            ? b.status == LocalStatus::Success
-                            : b.cost.total < a.cost.total;
-    const std::size_t evaluations = a.evaluations + b.evaluations, generations = a.iterations + b.iterations;
-    result = take_b ? std::move(b) : std::move(a);
-    result.evaluations = evaluations;
-    result.iterations = generations;
+    half.time_budget_s = 0.5 * problem.time_budget_s;
+    result = evolve(options_, half, DetourSearchSpace(problem, options_), 0.0, t0);
+    if (result.status != LocalStatus::Success) {
+      LocalProblem rest = problem;
+      rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));
+      const auto t1 = Clock::now();
+      double lattice_s = 0.0;
+      if (std::optional<DetourSearchSpace> lattice = make_lattice_space(rest, options_, lattice_s)) {
+        LocalResult b = evolve(options_, rest, *lattice, lattice_s, t1);
+        keep_better(result, std::move(b));
+      }
+    }
   } else {
-    result = evolve(options_, problem, DetourSearchSpace(problem, options_), seeding_s, t0);
+    double lattice_s = 0.0;
+    std::optional<DetourSearchSpace> lattice = make_lattice_space(problem, options_, lattice_s);
+    if (!lattice) {
+      result = evolve(options_, problem, DetourSearchSpace(problem, options_), lattice_s, t0);
+    } else if (options_.lattice_use == DeLatticeUse::Instead) {
+      result = evolve(options_, problem, *lattice, lattice_s, t0);
+    } else {
+      // Both frames, each with half of what is left of the budget.
+      LocalProblem half = problem;
+      half.time_budget_s = 0.5 * std::max(0.0, problem.time_budget_s - seconds_since(t0));
+      result = evolve(options_, half, DetourSearchSpace(problem, options_), 0.0, Clock::now());
+      keep_better(result, evolve(options_, half, *lattice, 0.0, Clock::now()));
+    }
   }
   result.wall_time_s = seconds_since(t0);
   return result;

@@ -20,7 +20,7 @@ std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
     // (docs/local-replanning.md, "A lattice frame").
     DeLocalReplannerOptions o;
     o.lattice_frame_budget_fraction = 0.3;
-    o.lattice_frame_with_chord = true;
+    o.lattice_use = DeLatticeUse::Beside;
     return std::make_unique<DeLocalReplanner>(o);
   }
   if (name == "sparse-astar") return std::make_unique<SparseAStarLocalReplanner>();

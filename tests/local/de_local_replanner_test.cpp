@@ -107,6 +107,7 @@ TEST(DeLocalReplanner, ADetourItCannotFindComesWithTheFullVerdict) {
   o.de.max_generations = 20;
   o.lateral_bound_m = 5.0;
   o.climb_bound_m = 10.0;
+  o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone (the lattice would rescue it)
   ASSERT_GT(o.finalists, 0u);
   const LocalResult r = DeLocalReplanner(o).replan(p);
   ASSERT_NE(r.status, LocalStatus::Success);
@@ -532,11 +533,11 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
   first.time_budget_s = 0.3 * p.time_budget_s;
   const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
   ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
-  for (const bool with_chord : {false, true}) {
-    SCOPED_TRACE(with_chord);
+  for (const DeLatticeUse use : {DeLatticeUse::Instead, DeLatticeUse::Beside}) {
+    SCOPED_TRACE(int(use));
     DeLocalReplannerOptions o = test_options();
     o.lattice_frame_budget_fraction = 0.3;
-    o.lattice_frame_with_chord = with_chord;
+    o.lattice_use = use;
     DeLocalReplanner de(o);
     EXPECT_EQ(de.name(), "de-lattice");
     const LocalResult r = de.replan(p);
@@ -546,6 +547,34 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
     EXPECT_GT(max_lateral_m(r), 850.0);
     EXPECT_EQ(r.detour, DeLocalReplanner(o).replan(p).detour);
   }
+}
+
+
+// The default rescue: a chord frame boxed in against the tower (a few metres sideways)
+// finds nothing feasible, and the lattice frame round the local sparse A*'s detour then
+// answers, feasible, joined, no dearer than that detour, round the tower.
+TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = test_options();
+  o.de.max_generations = 20;
+  o.lateral_bound_m = 5.0;
+  o.climb_bound_m = 10.0;
+  ASSERT_EQ(o.lattice_use, DeLatticeUse::WhenChordFails);  // the default
+  DeLocalReplannerOptions chord_only = o;
+  chord_only.lattice_frame_budget_fraction = 0.0;
+  ASSERT_NE(DeLocalReplanner(chord_only).replan(p).status, LocalStatus::Success);
+  LocalProblem rest = p;
+  rest.time_budget_s = 0.3 * 0.5 * p.time_budget_s;  // at most what the rescue's search gets
+  const LocalResult lattice = SparseAStarLocalReplanner().replan(rest);
+  ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
+  DeLocalReplanner de(o);
+  EXPECT_EQ(de.name(), "de");
+  const LocalResult r = de.replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  EXPECT_LE(r.cost.total, lattice.cost.total + 1e-9);
+  EXPECT_GT(max_lateral_m(r), 850.0);
 }
 
 }  // namespace

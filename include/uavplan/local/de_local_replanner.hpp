@@ -19,6 +19,14 @@ enum class DeInitialPopulation {
 };
 std::string_view to_string(DeInitialPopulation start) noexcept;
 
+/// Which frames a DE replan evolves when the lattice frame is on: the better detour of
+/// two is the feasible one, then the one with the lower J.
+enum class DeLatticeUse {
+  Instead,         ///< the lattice frame whenever the local sparse A* finds a detour
+  Beside,          ///< both frames, each with half the budget left
+  WhenChordFails,  ///< the chord frame (half the budget), then the lattice frame only when it failed
+};
+
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
 struct DeLocalReplannerOptions {
   /// Table 1's population, SHADE's adaptive F and CR (chosen by measurement over random
@@ -72,15 +80,15 @@ struct DeLocalReplannerOptions {
   /// stations (DetourEncoding::sample), replaces the last structured starting member.
   /// The evolution still decides: the answer is DE's, never A*'s as such.
   double sparse_astar_seed_budget_fraction = 0.0;
-  /// 0 = off. Otherwise the local sparse A* first gets this fraction of the time budget,
-  /// and when it finds a detour DE evolves that detour's own waypoints (a lattice frame,
-  /// DetourSearchSpace) instead of waypoints on the chord, starting from it and from smooth
-  /// shapes round it; without one, the chord frame as usual. Measured in
-  /// docs/local-replanning.md ("A lattice frame").
-  double lattice_frame_budget_fraction = 0.0;
-  /// With a lattice frame: evolve the chord frame too (each with half the budget left)
-  /// and return the better detour (feasible first, then the lower J).
-  bool lattice_frame_with_chord = false;
+  /// 0 = off (the chord frame alone). Otherwise the local sparse A* gets this fraction of
+  /// the time budget (of what is left, after a failed chord frame), and when it finds a
+  /// detour DE evolves that detour's own waypoints (a lattice frame, DetourSearchSpace)
+  /// as `lattice_use` says. By default the lattice frame rescues a replan whose chord
+  /// frame found no feasible detour: measured over random pop-up events it then finds one
+  /// wherever any replanner does, and a chord frame that succeeds is as before
+  /// (docs/local-replanning.md, "A lattice frame").
+  double lattice_frame_budget_fraction = 0.3;
+  DeLatticeUse lattice_use = DeLatticeUse::WhenChordFails;
 };
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to
@@ -94,7 +102,9 @@ class DeLocalReplanner final : public LocalReplanner {
   explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
 
   std::string_view name() const override {
-    return options_.lattice_frame_budget_fraction > 0.0 ? "de-lattice" : "de";
+    return options_.lattice_frame_budget_fraction > 0.0 && options_.lattice_use != DeLatticeUse::WhenChordFails
+               ? "de-lattice"
+               : "de";
   }
   LocalResult replan(const LocalProblem& problem) override;
 
