@@ -3,13 +3,7 @@
 # and its hundred-odd dependencies would then be mapped at every start-up
 # (src/io/gdal_library.hpp). CONTROL is a test program that links GDAL itself: the same
 # check must find libgdal there, so that the check cannot pass by listing nothing.
-function(dependencies_of program out)
-  execute_process(COMMAND ldd ${program} OUTPUT_VARIABLE listed ERROR_VARIABLE errors RESULT_VARIABLE result)
-  if(NOT result EQUAL 0 OR NOT listed MATCHES "libc\\.so")
-    message(FATAL_ERROR "ldd ${program} failed (${result}): ${errors}")
-  endif()
-  set(${out} "${listed}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/dependencies_of.cmake)
 
 dependencies_of(${CONTROL} control)
 if(NOT control MATCHES "libgdal\\.so")

@@ -3,13 +3,7 @@
 # load cost every start-up 0.09 s of CPU; apps/uavplan/CMakeLists.txt): uavplan-peers, its
 # twin that `bench peers` runs, must, as the control that the check finds them. And a
 # program whose twin is missing must say which file it needs and exit 2, not crash.
-function(dependencies_of program out)
-  execute_process(COMMAND ldd ${program} OUTPUT_VARIABLE listed ERROR_VARIABLE errors RESULT_VARIABLE result)
-  if(NOT result EQUAL 0 OR NOT listed MATCHES "libc\\.so")
-    message(FATAL_ERROR "ldd ${program} failed (${result}): ${errors}")
-  endif()
-  set(${out} "${listed}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/dependencies_of.cmake)
 
 dependencies_of(${TWIN} twin)
 if(NOT twin MATCHES "libompl\\.so" OR NOT twin MATCHES "libpagmo\\.so")

@@ -472,6 +472,18 @@ TEST(DeLocalReplanner, ASparseAStarSeedLeavesTheAnswerToTheEvolution) {
 }
 
 
+/// A lattice-frame answer on the tower world: feasible, joined, no dearer than the
+/// lattice detour, round the tower (from its own points), and reproducible.
+void expect_round_the_tower_no_dearer_than(const LocalProblem& p, const DeLocalReplannerOptions& o,
+                                           const LocalResult& lattice) {
+  const LocalResult r = DeLocalReplanner(o).replan(p);
+  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+  expect_valid_join(p, r);
+  EXPECT_LE(r.cost.total, lattice.cost.total + 1e-9);
+  EXPECT_GT(max_lateral_m(r), 850.0);
+  EXPECT_EQ(r.detour, DeLocalReplanner(o).replan(p).detour);
+}
+
 TEST(DetourEncoding, ALatticeFrameDecodesZeroAsItsWaypointsAndEncodeInvertsDecode) {
   const std::vector<Vec3> base{{2000, 1000, 300}, {4000, 3000, 500}, {6000, 3000, 400}};
   const std::vector<Vec3> normals{{0, 1, 0}, {-std::sqrt(0.5), std::sqrt(0.5), 0}, {0, 1, 0}};
@@ -538,14 +550,8 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
     DeLocalReplannerOptions o = test_options();
     o.lattice_frame_budget_fraction = 0.3;
     o.lattice_use = use;
-    DeLocalReplanner de(o);
-    EXPECT_EQ(de.name(), "de-lattice");
-    const LocalResult r = de.replan(p);
-    ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
-    expect_valid_join(p, r);
-    EXPECT_LE(r.cost.total, lattice.cost.total + 1e-9);
-    EXPECT_GT(max_lateral_m(r), 850.0);
-    EXPECT_EQ(r.detour, DeLocalReplanner(o).replan(p).detour);
+    EXPECT_EQ(DeLocalReplanner(o).name(), "de-lattice");
+    expect_round_the_tower_no_dearer_than(p, o, lattice);
   }
 }
 
@@ -568,13 +574,8 @@ TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
   rest.time_budget_s = 0.3 * 0.5 * p.time_budget_s;  // at most what the rescue's search gets
   const LocalResult lattice = SparseAStarLocalReplanner().replan(rest);
   ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
-  DeLocalReplanner de(o);
-  EXPECT_EQ(de.name(), "de");
-  const LocalResult r = de.replan(p);
-  ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
-  expect_valid_join(p, r);
-  EXPECT_LE(r.cost.total, lattice.cost.total + 1e-9);
-  EXPECT_GT(max_lateral_m(r), 850.0);
+  EXPECT_EQ(DeLocalReplanner(o).name(), "de");
+  expect_round_the_tower_no_dearer_than(p, o, lattice);
 }
 
 }  // namespace

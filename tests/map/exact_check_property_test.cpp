@@ -55,6 +55,17 @@ double brute_max(const HeightGrid& g, const PathPiece& p) {
   return best;
 }
 
+/// Own arithmetic: 0 inside the ring, else the distance to its nearest edge.
+double own_distance_to_polygon(const Vec2& q, const std::vector<Vec2>& ring) {
+  double d = point_in_polygon(q, ring) ? 0.0 : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec2 e = ring[i] - ring[j];
+    const double s = std::clamp((q - ring[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    d = std::min(d, (q - (ring[j] + s * e)).norm());
+  }
+  return d;
+}
+
 TEST(ExactChecks, LineMaximumNeverMissesWhatOneCentimetreSamplingFinds) {
   std::mt19937_64 rng(7);
   const HeightGrid g = rough_grid(rng);
@@ -140,13 +151,7 @@ TEST(ExactChecks, BufferedPolygonIntervalsHoldEverySampleInside) {
     for (std::size_t k = 0; k <= n; ++k) {
       const double u = double(k) / double(n);
       // Own arithmetic: inside the ring, or within m of one of its edges.
-      const Vec2 q = p.horizontal_at(u);
-      double d = point_in_polygon(q, ring) ? 0.0 : std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-        const Vec2 e = ring[i] - ring[j];
-        const double s = std::clamp((q - ring[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-        d = std::min(d, (q - (ring[j] + s * e)).norm());
-      }
+      const double d = own_distance_to_polygon(p.horizontal_at(u), ring);
       bool in = false;
       for (const auto& [u0, u1] : near) in = in || (u >= u0 - 1e-12 && u <= u1 + 1e-12);
       if (d < m - 1e-9 && !in) ++misses;
@@ -167,15 +172,7 @@ TEST(ExactChecks, ALineNearAPolygonIsFoundWhereverASampleIsWithinTheMargin) {
   std::mt19937_64 rng(41);
   const std::vector<Vec2> ring{{20, 20}, {60, 20}, {60, 35}, {35, 35}, {35, 60}, {20, 60}};
   std::uniform_real_distribution<double> pos(0.0, 80.0), margin(0.5, 8.0), unit(0.0, 1.0);
-  auto own_distance = [&](const Vec2& q) {
-    double d = point_in_polygon(q, ring) ? 0.0 : std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-      const Vec2 e = ring[i] - ring[j];
-      const double s = std::clamp((q - ring[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-      d = std::min(d, (q - (ring[j] + s * e)).norm());
-    }
-    return d;
-  };
+  auto own_distance = [&](const Vec2& q) { return own_distance_to_polygon(q, ring); };
   constexpr int trials = UAVPLAN_TEST_TIME_SCALE > 1 ? 1000 : 4000;
   int near_seen = 0, apart_seen = 0, disagree_with_intervals = 0;
   for (int t = 0; t < trials; ++t) {
