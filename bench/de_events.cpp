@@ -141,6 +141,7 @@ std::vector<Variant> all_variants() {
       {"shade-lattice", [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.lattice_frame_budget_fraction = 0.3;
+         o.lattice_use = DeLatticeUse::Instead;
          return o;
        }()},
       {"shade-lattice-and-chord", [] {
@@ -158,6 +159,7 @@ std::vector<Variant> all_variants() {
       {"lattice-seeding-only", [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, false, true);
          o.lattice_frame_budget_fraction = 0.3;
+         o.lattice_use = DeLatticeUse::Instead;
          return o;
        }()},
       {"shade-astar-seed", [] {

@@ -145,8 +145,11 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   DeOptions de = options.de;
   de.seed = problem.seed;
   de.stop = problem.stop;
-  // What the sparse A* seeding took comes off the evolution's share of the budget.
-  de.time_budget_s = std::max(0.0, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);
+  // What the sparse A* seeding took comes off the evolution's share of the budget. A
+  // search that overran it (it reads the clock every 256 expansions) leaves the
+  // evolution an instant: the starting members are still evaluated and judged.
+  constexpr double instant_s = 1e-6;
+  de.time_budget_s = std::max(instant_s, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);
   DifferentialEvolution optimiser(lower, upper, de);
   DetourObjective fitness(problem, frame, options);
   const DifferentialEvolution::BoundedObjective objective =
@@ -243,12 +246,11 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   if (!(options_.lattice_frame_budget_fraction > 0.0)) {
     result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
   } else if (options_.lattice_use == DeLatticeUse::WhenChordFails) {
-    // The chord frame with half the budget; the lattice search and its frame only when
-    // that finds no feasible detour, with what is left.
-    LocalProblem half = problem;
-    half.time_budget_s = 0.5 * problem.time_budget_s;
-    result = evolve(options_, half, DetourSearchSpace(problem, options_), 0.0, t0);
-    if (result.status != LocalStatus::Success) {
+    // The chord frame exactly as without the lattice (the whole budget, so a replan it
+    // solves is the same even when the clock stops it); the lattice search and its frame
+    // only when it finds no feasible detour, with what is left.
+    result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
+    if (result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));
       const auto t1 = Clock::now();

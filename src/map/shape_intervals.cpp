@@ -111,10 +111,12 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) noexcept {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-/// Whether segments pq and ab cross (or touch), by the signs of the orientations.
+/// Whether segments pq and ab cross properly (each one's ends strictly on either side of
+/// the other's line). Touching and collinear cases are not crossings here: an end of one
+/// then lies on the other, at distance 0, which the distance tests find.
 bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) noexcept {
   const double d1 = cross(a, b, p), d2 = cross(a, b, q), d3 = cross(p, q, a), d4 = cross(p, q, b);
-  return ((d1 <= 0.0 && d2 >= 0.0) || (d1 >= 0.0 && d2 <= 0.0)) && ((d3 <= 0.0 && d4 >= 0.0) || (d3 >= 0.0 && d4 <= 0.0));
+  return ((d1 < 0.0 && d2 > 0.0) || (d1 > 0.0 && d2 < 0.0)) && ((d3 < 0.0 && d4 > 0.0) || (d3 > 0.0 && d4 < 0.0));
 }
 
 double squared_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) noexcept {

@@ -578,5 +578,40 @@ TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
   expect_round_the_tower_no_dearer_than(p, o, lattice);
 }
 
+
+// The rescue leaves a replan that the chord frame solves as it was: the same detour as
+// the chord frame alone (stall and generation stops, so no clock decides here).
+TEST(DeLocalReplanner, TheRescueLeavesASolvedReplanAsTheChordFrameAloneGivesIt) {
+  for (const MapSpec& spec : {test::tower_world(), test::ridge_world()}) {
+    const LocalWorld w(spec, test::ceiling_1000());
+    const LocalProblem p = w.problem();
+    DeLocalReplannerOptions chord_only = test_options();
+    chord_only.lattice_frame_budget_fraction = 0.0;
+    const LocalResult alone = DeLocalReplanner(chord_only).replan(p);
+    ASSERT_EQ(alone.status, LocalStatus::Success) << alone.reason;
+    const LocalResult rescued = DeLocalReplanner(test_options()).replan(p);
+    EXPECT_EQ(rescued.detour, alone.detour);
+    EXPECT_EQ(rescued.evaluations, alone.evaluations);
+  }
+}
+
+// Budgets so small that the lattice search overruns its share (it reads the clock every
+// 256 expansions) leave the rescue's evolution an instant, never a refusal: every replan
+// answers, and says Success only with a feasible verdict.
+TEST(DeLocalReplanner, ARescueWithNoTimeLeftStillAnswersHonestly) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  for (const double budget : {0.002, 0.005, 0.01, 0.02, 0.05}) {
+    SCOPED_TRACE(budget);
+    const LocalProblem p = w.problem(budget);
+    DeLocalReplannerOptions o;
+    o.lateral_bound_m = 5.0;  // the chord frame cannot pass: the rescue runs when time is left
+    o.climb_bound_m = 10.0;
+    LocalResult r;
+    ASSERT_NO_THROW(r = DeLocalReplanner(o).replan(p));
+    EXPECT_EQ(r.status == LocalStatus::Success, r.verdict.feasible()) << r.reason;
+    EXPECT_FALSE(r.detour.empty());
+  }
+}
+
 }  // namespace
 }  // namespace uavplan

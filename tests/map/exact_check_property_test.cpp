@@ -212,6 +212,37 @@ TEST(ExactChecks, ALineNearAPolygonIsFoundWhereverASampleIsWithinTheMargin) {
   EXPECT_EQ(disagree_with_intervals, 0);
 }
 
+// Collinear and degenerate cases, each with its true distance from own arithmetic: a
+// ring closed by repeating its first vertex (as scenario files may write it), a segment
+// along the extension of an edge, a segment across a U-shaped footprint's notch, a
+// zero-length segment on an edge's line, and a segment along an edge itself.
+TEST(ExactChecks, ALineNearAPolygonIsNotFooledByCollinearOrRepeatedPoints) {
+  const std::vector<Vec2> closed_square{{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}};
+  const std::vector<Vec2> u_shape{{0, 0}, {30, 0}, {30, 30}, {20, 30}, {20, 10}, {10, 10}, {10, 30}, {0, 30}};
+  struct Case {
+    const std::vector<Vec2>* ring;
+    Vec2 p, q;
+    double margin;
+  };
+  const std::vector<Case> cases{
+      {&closed_square, {15, -3}, {20, -4}, 5.0},   // 5.83 m from the corner (10, 0)
+      {&closed_square, {15, 0}, {20, 0}, 4.0},     // on the bottom edge's line, 5 m beyond its end
+      {&closed_square, {15, 0}, {20, 0}, 6.0},     // the same, within the margin
+      {&u_shape, {12, 20}, {18, 20}, 1.0},         // across the notch, 2 m from both arms
+      {&u_shape, {12, 20}, {18, 20}, 2.5},
+      {&closed_square, {0, -7}, {0, -7}, 5.0},     // a point on the left edge's line, 7 m below
+      {&closed_square, {0, -7}, {0, -7}, 7.5},
+      {&closed_square, {2, 0}, {8, 0}, 0.5},       // along an edge
+  };
+  for (const Case& c : cases) {
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 10000; ++k) least = std::min(least, own_distance_to_polygon(c.p + (k / 10000.0) * (c.q - c.p), *c.ring));
+    EXPECT_EQ(line_near_polygon(c.p, c.q, *c.ring, c.margin), least <= c.margin)
+        << "segment (" << c.p.transpose() << ") - (" << c.q.transpose() << "), margin " << c.margin << ", distance "
+        << least;
+  }
+}
+
 TEST(ExactChecks, ValidatorSegmentCheckNeverMissesASampledViolation) {
   // The whole validator on a map with rough terrain, a building and a zone: whenever
   // point_ok fails at some 1 cm sample of a segment, segment_ok must fail too.
