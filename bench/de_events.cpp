@@ -347,11 +347,13 @@ int run(int argc, char** argv) {
     solvable += any;
     if (per_problem) {
       auto show = [](const char* name, const Outcome& o) {
-        std::printf("  %s: %s J %.1f, %zu points%s%s\n", name, o.feasible ? "feasible" : "infeasible", o.j,
-                    o.waypoints, o.violations.empty() ? "" : ", ", o.violations.c_str());
+        std::printf("  %s: %s J %.1f, %zu points, %.1f ms%s%s\n", name, o.feasible ? "feasible" : "infeasible", o.j,
+                    o.waypoints, o.ms, o.violations.empty() ? "" : ", ", o.violations.c_str());
       };
-      std::printf("problem %zu: chord %.0f m, max length %.0f m\n", astar_out.size(),
-                  (p.local_goal - p.local_start).norm(), p.max_length_m);
+      std::printf("problem %zu: chord %.0f m, max length %.0f m%s%s\n", astar_out.size(),
+                  (p.local_goal - p.local_start).norm(), p.max_length_m,
+                  p.validator.point_ok(p.local_start) ? "" : ", local_start breaks a rule",
+                  p.validator.point_ok(p.local_goal) ? "" : ", local_goal breaks a rule");
       show("sparse-astar", astar_out.back());
       show("seeding-only", seeding.back());
       for (std::size_t v = 0; v < variants.size(); ++v) show(variants[v].name.c_str(), out[v].back());
