@@ -328,52 +328,80 @@ TEST(GridDilation, EveryNodeHoldsTheLargestHeightWithinTheMargin) {
   }
 }
 
+/// Own arithmetic: the largest bilinear height of g over the circumscribed 16-gon of
+/// apothem r round c (its edges sampled `per_edge` times each, and the nodes inside it).
+double polygon_max(const HeightGrid& g, const Vec2& c, double r, int per_edge) {
+  constexpr int sides = dilation_polygon_sides;
+  const double half = std::numbers::pi / sides;
+  const double circum = r / std::cos(half);
+  double best = -1e300;
+  for (std::size_t nj = 0; nj < g.rows(); ++nj) {
+    for (std::size_t ni = 0; ni < g.columns(); ++ni) {
+      const Vec2 q = Vec2(g.node_x_m(ni), g.node_y_m(nj)) - c;
+      bool inside = true;
+      for (int k = 0; k < sides && inside; ++k)
+        inside = q.dot(Vec2(std::cos(2 * half * k), std::sin(2 * half * k))) <= r + 1e-9;
+      if (inside) best = std::max(best, g.at(ni, nj));
+    }
+  }
+  for (int k = 0; k < sides; ++k) {
+    const Vec2 a = c + circum * Vec2(std::cos(2 * half * k - half), std::sin(2 * half * k - half));
+    const Vec2 b = c + circum * Vec2(std::cos(2 * half * k + half), std::sin(2 * half * k + half));
+    for (int s = 0; s <= per_edge; ++s) {
+      const Vec2 q = a + (double(s) / per_edge) * (b - a);
+      best = std::max(best, g.bilinear(q.x(), q.y()));
+    }
+  }
+  return best;
+}
+
 TEST(GridDilation, EveryNodeHoldsTheLargestHeightOverItsPolygon) {
   // Tighter than the disc bounds above: the dilation is the maximum over the
-  // circumscribed 16-gon itself (own arithmetic: its vertices at r / cos(pi / 16), its
-  // edges sampled 400 times each, and the grid nodes inside it), so a cell of the stencil
-  // that is skipped or walked wrongly shows, wherever its piece holds the maximum.
+  // circumscribed 16-gon itself (polygon_max), so a cell of the stencil that is skipped
+  // or walked wrongly shows, wherever its piece holds the maximum.
   std::mt19937_64 rng(17);
   HeightGrid g(MapBounds{0.0, 60.0, 0.0, 60.0}, 6.0);
   std::uniform_real_distribution<double> h(0.0, 30.0);
   for (std::size_t j = 0; j < g.rows(); ++j)
     for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = h(rng);
-  constexpr int sides = dilation_polygon_sides, per_edge = 400;
-  const double half = std::numbers::pi / sides;
+  constexpr int per_edge = 400;
   for (const double r : {2.5, 4.0, 9.0, 14.0}) {
     SCOPED_TRACE(r);
     const HeightGrid d = dilate_height_grid(g, r);
-    const double circum = r / std::cos(half);
     // Between two samples of an edge the field rises at most its slope (30 m per cell
     // along a diagonal) times half their spacing.
-    const double edge_m = 2.0 * circum * std::sin(half);
+    const double edge_m = 2.0 * r * std::tan(std::numbers::pi / dilation_polygon_sides);
     const double slack = (30.0 * 2.0 / 6.0) * 0.5 * edge_m / per_edge;
     for (std::size_t j = 0; j < g.rows(); ++j) {
       for (std::size_t i = 0; i < g.columns(); ++i) {
-        const Vec2 c(g.node_x_m(i), g.node_y_m(j));
-        double best = -1e300;
-        for (std::size_t nj = 0; nj < g.rows(); ++nj) {
-          for (std::size_t ni = 0; ni < g.columns(); ++ni) {
-            const Vec2 q = Vec2(g.node_x_m(ni), g.node_y_m(nj)) - c;
-            bool inside = true;
-            for (int k = 0; k < sides && inside; ++k)
-              inside = q.dot(Vec2(std::cos(2 * half * k), std::sin(2 * half * k))) <= r + 1e-9;
-            if (inside) best = std::max(best, g.at(ni, nj));
-          }
-        }
-        for (int k = 0; k < sides; ++k) {
-          const Vec2 a = c + circum * Vec2(std::cos(2 * half * k - half), std::sin(2 * half * k - half));
-          const Vec2 b = c + circum * Vec2(std::cos(2 * half * k + half), std::sin(2 * half * k + half));
-          for (int s = 0; s <= per_edge; ++s) {
-            const Vec2 q = a + (double(s) / per_edge) * (b - a);
-            best = std::max(best, g.bilinear(q.x(), q.y()));
-          }
-        }
+        const double best = polygon_max(g, Vec2(g.node_x_m(i), g.node_y_m(j)), r, per_edge);
         EXPECT_GE(d.at(i, j), best - 1e-9) << "node " << i << ", " << j;
         EXPECT_LE(d.at(i, j), best + slack) << "node " << i << ", " << j;
       }
     }
   }
+}
+
+TEST(GridDilation, TheCellWithTheHighestBoundNeedNotHoldTheMaximum) {
+  // Round the node at (20, 20) of a 10 m grid, margin 4 m (under a cell: one quadrant
+  // cell each side): the north-east cell rises as 100 x y (in cell units) to a 100 m
+  // corner, the south-west one falls linearly from 34 m at its far corner. Own
+  // arithmetic: over the 16-gon the north-east cell reaches about 100 x 0.283^2 = 8.0 m
+  // but bounds at 100 x 0.408^2 = 16.6 m (its pieces' box corner); the south-west one
+  // reaches 17 x 0.566 = 9.6 m and bounds at 17 x 0.816 = 13.9 m. So the cell with the
+  // highest bound is walked first and does not hold the maximum: the others must still be
+  // walked, the south-west one first in the stencil's own order.
+  HeightGrid g(MapBounds{0.0, 40.0, 0.0, 40.0}, 10.0);
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = 0.0;
+  g.at(3, 3) = 100.0;                                // north-east of the node (2, 2)
+  g.at(1, 1) = 34.0, g.at(2, 1) = 17.0, g.at(1, 2) = 17.0;  // the south-west cell: 17 (u + v)
+  const double r = 4.0;
+  const double best = polygon_max(g, Vec2(20.0, 20.0), r, 4000);
+  ASSERT_GT(best, 9.0);  // the south-west cell's, not the north-east's 8 m
+  const HeightGrid d = dilate_height_grid(g, r);
+  EXPECT_GE(d.at(2, 2), best - 1e-9);
+  EXPECT_LE(d.at(2, 2), best + 1e-3);
 }
 
 TEST(GridDilation, FlatGroundStaysFlatAndAVoidPoisonsWhatItsMarginReaches) {
