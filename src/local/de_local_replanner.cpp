@@ -119,6 +119,16 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   return out.verdict.feasible();
 }
 
+/// The local sparse A* on the problem with `fraction` of its budget; seconds: its time.
+LocalResult lattice_search(const LocalProblem& problem, double fraction, double& seconds) {
+  const auto a0 = Clock::now();
+  LocalProblem first = problem;
+  first.time_budget_s = problem.time_budget_s * fraction;
+  LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+  seconds = seconds_since(a0);
+  return lattice;
+}
+
 /// One evolution in one frame: DE from the frame's starting members, the polish, the
 /// finalists judged. seeding_s: what the lattice search took, off the evolution's share.
 LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& problem,
@@ -131,16 +141,14 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
                    ? space.initial_members(options.de.population, problem.seed)
                    : std::vector<std::vector<double>>{};
   if (!seeds.empty() && options.sparse_astar_seed_budget_fraction > 0.0 && frame.base_points.empty()) {
-    const auto a0 = Clock::now();
-    LocalProblem first = problem;
-    first.time_budget_s = problem.time_budget_s * options.sparse_astar_seed_budget_fraction;
-    const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+    double search_s = 0.0;
+    const LocalResult lattice = lattice_search(problem, options.sparse_astar_seed_budget_fraction, search_s);
     if (lattice.status == LocalStatus::Success) {
       std::vector<double> x = frame.sample(lattice.detour);
       for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
       seeds.back() = std::move(x);
     }
-    seeding_s += seconds_since(a0);
+    seeding_s += search_s;
   }
   DeOptions de = options.de;
   de.seed = problem.seed;
@@ -200,11 +208,7 @@ void keep_better(LocalResult& into, LocalResult other) {
 /// round its detour; none when it finds none (or one without a turn). seconds: its time.
 std::optional<DetourSearchSpace> make_lattice_space(const LocalProblem& problem, const DeLocalReplannerOptions& o,
                                                     double& seconds) {
-  const auto a0 = Clock::now();
-  LocalProblem first = problem;
-  first.time_budget_s = problem.time_budget_s * o.lattice_frame_budget_fraction;
-  const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
-  seconds = seconds_since(a0);
+  const LocalResult lattice = lattice_search(problem, o.lattice_frame_budget_fraction, seconds);
   if (lattice.status != LocalStatus::Success || lattice.detour.size() < 3) return std::nullopt;
   std::optional<DetourSearchSpace> space(std::in_place, problem, o, lattice.detour);
   if (space->encoding().waypoints == 0) return std::nullopt;

@@ -32,21 +32,30 @@ struct Box {
   double down = 0.0;
 };
 
+/// How far a waypoint at altitude z may climb: the option, else up to an above-datum
+/// ceiling, else 1500 m.
+double climb_room(const LocalProblem& p, const DeLocalReplannerOptions& o, double z) {
+  const Ceiling& c = p.validator.limits().ceiling;
+  if (o.climb_bound_m > 0.0) return o.climb_bound_m;
+  if (c.reference == Ceiling::Reference::AboveDatum) return std::max(0.0, c.value_m - z);
+  return 1500.0;
+}
+
 Box offset_box(const LocalProblem& p, const DeLocalReplannerOptions& o) {
   Box b;
   const double chord = (horizontal(p.local_goal) - horizontal(p.local_start)).norm();
   b.lateral = (o.lateral_bound_m > 0.0 ? o.lateral_bound_m : std::clamp(0.6 * chord, 1000.0, 6000.0)) *
               std::max(1.0, p.window_scale);
-  const Ceiling& c = p.validator.limits().ceiling;
-  if (o.climb_bound_m > 0.0) {
-    b.up = o.climb_bound_m;
-  } else if (c.reference == Ceiling::Reference::AboveDatum) {
-    b.up = std::max(0.0, c.value_m - std::min(p.local_start.z(), p.local_goal.z()));
-  } else {
-    b.up = 1500.0;
-  }
+  b.up = climb_room(p, o, std::min(p.local_start.z(), p.local_goal.z()));
   b.down = std::max(0.0, o.descent_bound_m);
   return b;
+}
+
+/// a[0] sin(pi t) + a[1] sin(2 pi t) + a[2] sin(3 pi t): a smooth shape along the detour
+/// that vanishes at both ends.
+double three_modes(const double* a, double t) {
+  const double pi = std::numbers::pi;
+  return a[0] * std::sin(pi * t) + a[1] * std::sin(2 * pi * t) + a[2] * std::sin(3 * pi * t);
 }
 
 /// The stretch [t0, t1] of the chord (as fractions of it) where the straight chord
@@ -120,12 +129,7 @@ std::vector<std::vector<double>> initial_members(std::size_t members, std::size_
       lat[m] = scale * rng.uniform(-box.lateral, box.lateral);
       ver[m] = scale * rng.uniform(-box.down, box.up);
     }
-    auto modes = [pi](const double* a) {
-      return [a, pi](double t) {
-        return a[0] * std::sin(pi * t) + a[1] * std::sin(2 * pi * t) + a[2] * std::sin(3 * pi * t);
-      };
-    };
-    shape(modes(lat), modes(ver));
+    shape([&lat](double t) { return three_modes(lat, t); }, [&ver](double t) { return three_modes(ver, t); });
   }
   out.resize(members);
   return out;
@@ -171,7 +175,6 @@ std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<
   const std::size_t k = lower.size() / 2;
   std::vector<std::vector<double>> out{std::vector<double>(2 * k, 0.0)};
   DeRandom rng(seed ^ 0x9e3779b97f4a7c15ULL);
-  const double pi = std::numbers::pi;
   for (std::size_t m = 1; m < members; ++m) {
     const double size = std::array<double, 4>{0.1, 0.25, 0.5, 1.0}[m % 4];
     double lat[3], ver[3];
@@ -182,8 +185,7 @@ std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<
     std::vector<double> x(2 * k);
     for (std::size_t i = 0; i < k; ++i) {
       const double t = double(i + 1) / double(k + 1);
-      const double wl = lat[0] * std::sin(pi * t) + lat[1] * std::sin(2 * pi * t) + lat[2] * std::sin(3 * pi * t);
-      const double wv = ver[0] * std::sin(pi * t) + ver[1] * std::sin(2 * pi * t) + ver[2] * std::sin(3 * pi * t);
+      const double wl = three_modes(lat, t), wv = three_modes(ver, t);
       x[2 * i] = std::clamp(size * wl * upper[2 * i], lower[2 * i], upper[2 * i]);
       x[2 * i + 1] = std::clamp(size * (wv >= 0.0 ? wv * upper[2 * i + 1] : -wv * lower[2 * i + 1]),
                                 lower[2 * i + 1], upper[2 * i + 1]);
@@ -202,26 +204,21 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
                 std::vector<Vec3>{}),
       lattice_(true) {
   encoding_.normals = bisector_normals(problem.local_start, encoding_.base_points, problem.local_goal);
-  const Box box = offset_box(problem, options);
+  // The box is per waypoint (lattice_members reads it): lateral_, up_ and down_ serve the
+  // chord frame's structured members only.
   const std::size_t k = encoding_.waypoints;
   lower_.resize(2 * k);
   upper_.resize(2 * k);
-  const Ceiling& c = problem.validator.limits().ceiling;
   for (std::size_t i = 0; i < k; ++i) {
     const Vec3& a = i == 0 ? problem.local_start : encoding_.base_points[i - 1];
     const Vec3& b = encoding_.base_points[i];
     const Vec3& d = i + 1 == k ? problem.local_goal : encoding_.base_points[i + 1];
     const double reach = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(), (horizontal(d) - horizontal(b)).norm());
-    lateral_ = std::max(lateral_, reach);
     lower_[2 * i] = -reach;
     upper_[2 * i] = reach;
-    lower_[2 * i + 1] = -box.down;
-    upper_[2 * i + 1] = options.climb_bound_m > 0.0 ? options.climb_bound_m
-                        : c.reference == Ceiling::Reference::AboveDatum ? std::max(0.0, c.value_m - b.z())
-                                                                         : 1500.0;
+    lower_[2 * i + 1] = -std::max(0.0, options.descent_bound_m);
+    upper_[2 * i + 1] = climb_room(problem, options, b.z());
   }
-  up_ = box.up;
-  down_ = box.down;
 }
 
 DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options)

@@ -230,7 +230,8 @@ CornerExtent corner_extent(const Vec3& a, const Vec3& b, const Vec3& c, const Tu
   e.tangent_m = radii.horizontal_m * e.tan_half_turn;
   const double g_in = (b.z() - a.z()) / lu;
   const double g_out = (c.z() - b.z()) / lv;
-  const double f = speed_factor(abs_turn, e.tan_half_turn);
+  e.speed_factor = speed_factor(abs_turn, e.tan_half_turn);
+  const double f = e.speed_factor;
   e.transition_m = 0.5 * radii.vertical_m * std::abs(g_out - g_in) * f * f;
   return e;
 }

@@ -251,9 +251,7 @@ bool TrajectoryValidator::corner_clear_uncut(const Vec3& a, const Vec3& b, const
   const double z_low = std::min({z_mid_in, b.z(), z_mid_out}), z_high = std::max({z_mid_in, b.z(), z_mid_out});
   const double rounding = 1e-9 * (1.0 + std::max(std::abs(z_low), std::abs(z_high)));
   const double grade = std::max(std::abs(b.z() - a.z()) / leg_in, std::abs(c.z() - b.z()) / leg_out);
-  const double abs_turn = std::abs(e.turn_rad);
-  const double speed = abs_turn > 1e-9 ? e.tan_half_turn / (0.5 * abs_turn) : 1.0;
-  if (!(grade * speed * (1.0 + 1e-6) <= climb_tan_limit_)) return false;
+  if (!(grade * e.speed_factor * (1.0 + 1e-6) <= climb_tan_limit_)) return false;
   return corner_clear_at_once(a, b, c, z_low - rounding, z_high + rounding);
 }
 

@@ -28,6 +28,15 @@ DeLocalReplannerOptions test_options() {
   return o;
 }
 
+/// `o` with the chord frame boxed in against the tower world's tower (a few metres
+/// sideways, ten up) and stopped after 20 generations: no chord-frame member is feasible.
+DeLocalReplannerOptions boxed_in(DeLocalReplannerOptions o) {
+  o.de.max_generations = 20;
+  o.lateral_bound_m = 5.0;
+  o.climb_bound_m = 10.0;
+  return o;
+}
+
 /// The detour joined to the reference at both ends passes the validator.
 void expect_valid_join(const LocalProblem& p, const LocalResult& r) {
   ASSERT_GE(r.detour.size(), 2u);
@@ -103,10 +112,7 @@ TEST(DeLocalReplanner, ADetourItCannotFindComesWithTheFullVerdict) {
   // amount and place, not the screen that only decided it was rejected.
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   const LocalProblem p = w.problem();
-  DeLocalReplannerOptions o = test_options();
-  o.de.max_generations = 20;
-  o.lateral_bound_m = 5.0;
-  o.climb_bound_m = 10.0;
+  DeLocalReplannerOptions o = boxed_in(test_options());
   o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone (the lattice would rescue it)
   ASSERT_GT(o.finalists, 0u);
   const LocalResult r = DeLocalReplanner(o).replan(p);
@@ -562,10 +568,7 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
 TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   const LocalProblem p = w.problem();
-  DeLocalReplannerOptions o = test_options();
-  o.de.max_generations = 20;
-  o.lateral_bound_m = 5.0;
-  o.climb_bound_m = 10.0;
+  const DeLocalReplannerOptions o = boxed_in(test_options());
   ASSERT_EQ(o.lattice_use, DeLatticeUse::WhenChordFails);  // the default
   DeLocalReplannerOptions chord_only = o;
   chord_only.lattice_frame_budget_fraction = 0.0;
@@ -603,9 +606,8 @@ TEST(DeLocalReplanner, ARescueWithNoTimeLeftStillAnswersHonestly) {
   for (const double budget : {0.002, 0.005, 0.01, 0.02, 0.05}) {
     SCOPED_TRACE(budget);
     const LocalProblem p = w.problem(budget);
-    DeLocalReplannerOptions o;
-    o.lateral_bound_m = 5.0;  // the chord frame cannot pass: the rescue runs when time is left
-    o.climb_bound_m = 10.0;
+    // The chord frame cannot pass: the rescue runs when time is left.
+    const DeLocalReplannerOptions o = boxed_in(DeLocalReplannerOptions{});
     LocalResult r;
     ASSERT_NO_THROW(r = DeLocalReplanner(o).replan(p));
     EXPECT_EQ(r.status == LocalStatus::Success, r.verdict.feasible()) << r.reason;

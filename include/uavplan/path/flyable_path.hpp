@@ -72,6 +72,9 @@ struct CornerExtent {
   /// tan of half |turn_rad| (capped just short of a reversal), from which tangent_m is
   /// made; 0 when a leg has no horizontal extent.
   double tan_half_turn = 0.0;
+  /// How much steeper the fillet's grades are than the legs': it flies their horizontal
+  /// 2 tangent_m as an arc of R turn, tan(turn / 2) / (turn / 2) >= 1.
+  double speed_factor = 1.0;
 };
 CornerExtent corner_extent(const Vec3& a, const Vec3& b, const Vec3& c, const TurnRadii& radii) noexcept;
 
