@@ -15,6 +15,7 @@
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/polygon.hpp"
+#include "uavplan/map/shared_grid.hpp"
 #include "uavplan/map/shape_intervals.hpp"
 
 namespace uavplan {
@@ -79,7 +80,9 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
     if (raster.spacing_m() == spec_.resolution_m && raster.columns() == probe.columns() &&
         raster.rows() == probe.rows() && raster.bounds().x_min_m == spec_.bounds.x_min_m &&
         raster.bounds().y_min_m == spec_.bounds.y_min_m) {
-      ground_ = raster;  // already resampled to this grid: copy, do not resample twice
+      HeightGrid ground = raster;  // already resampled to this grid: copy, do not resample twice
+      ground.rebuild_summary();
+      ground_ = std::make_shared<const HeightGrid>(std::move(ground));
       fuse_layers();
     } else {
       build_ground(*spec_.elevation);
@@ -100,62 +103,65 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& gr
 EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_margin_m,
                                                                std::span<const Threat> more_threats) const {
   check_spec(spec_, lateral_margin_m);
+  // The copy shares every grid (a floor dilated everywhere too, which reset then lets go).
   EquivalentDigitalMap out = *this;
   out.margin_m_ = lateral_margin_m;
-  for (const Threat& t : more_threats) out.record_threat(t);
-  out.floor_.reset(out.fused_, lateral_margin_m);
-  if (!more_threats.empty()) out.fused_.rebuild_summary();  // the ground's is copied
+  bool raised = false;
+  for (const Threat& t : more_threats) raised = out.record_threat(t).has_value() || raised;
+  out.floor_.reset(*out.fused_, lateral_margin_m);
+  if (raised) out.fused_->rebuild_summary();  // owned once raised
   out.index_buildings();
   return out;
 }
 
 void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
-  ground_ = HeightGrid(spec_.bounds, spec_.resolution_m);
-  source.sample_nodes(ground_);
+  HeightGrid ground(spec_.bounds, spec_.resolution_m);
+  source.sample_nodes(ground);
+  ground.rebuild_summary();
+  ground_ = std::make_shared<const HeightGrid>(std::move(ground));
   fuse_layers();
 }
 
+
 void EquivalentDigitalMap::fuse_layers() {
-  threat_field_ = HeightGrid(spec_.bounds, spec_.resolution_m, 0.0);
-  fused_ = ground_;
+  threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
+  fused_ = std::make_shared<HeightGrid>(*ground_);
   for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);
   // The planning map is dilated whole, at once: a search reads much of it, and a query
   // of a grid dilated everywhere skips the tile checks (measured: lazily, the paper
   // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). The
   // maps derived from it in flight are dilated where they are read.
-  floor_.reset(fused_, margin_m_);
-  (void)floor_.everywhere(fused_);
-  refresh_summaries();
+  floor_.reset(*fused_, margin_m_);
+  (void)floor_.everywhere(*fused_);
+  fused_->rebuild_summary();
   index_buildings();
 }
 
-void EquivalentDigitalMap::refresh_summaries() {
-  ground_.rebuild_summary();
-  fused_.rebuild_summary();
-}
-
 std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
+  HeightGrid& field = writable(threat_field_);
+  const HeightGrid& ground = *ground_;
+  HeightGrid* fused = nullptr;  // owned at its first change: a threat under the ground copies nothing
   std::size_t i0, i1, j0, j1;
-  threat_field_.node_range(threat_box(threat, spec_.horizontal_unit_m), i0, i1, j0, j1);
+  field.node_range(threat_box(threat, spec_.horizontal_unit_m), i0, i1, j0, j1);
   std::size_t ci0 = i1 + 1, ci1 = 0, cj0 = j1 + 1, cj1 = 0;
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
-      const double f = threat.height_m(threat_field_.node_x_m(i), threat_field_.node_y_m(j),
-                                       spec_.horizontal_unit_m);
+      const double f = threat.height_m(field.node_x_m(i), field.node_y_m(j), spec_.horizontal_unit_m);
       // Eq. 11 sums the threat fields; eq. 12 takes the maximum with the ground.
-      threat_field_.at(i, j) += f;
+      field.at(i, j) += f;
       // Read through const: a non-const read would mark the grid's block summary stale.
-      const double fused = std::max(std::as_const(ground_).at(i, j), std::as_const(threat_field_).at(i, j));
+      const double top = std::max(ground.at(i, j), std::as_const(field).at(i, j));
       // Compared bit for bit: a node whose value stands needs no new dilation.
-      if (std::bit_cast<std::uint64_t>(fused) == std::bit_cast<std::uint64_t>(std::as_const(fused_).at(i, j))) {
+      if (std::bit_cast<std::uint64_t>(top) == std::bit_cast<std::uint64_t>(std::as_const(*fused_).at(i, j))) {
         continue;
       }
-      fused_.at(i, j) = fused;
+      if (fused == nullptr) fused = &writable(fused_);
+      fused->at(i, j) = top;
       ci0 = std::min(ci0, i), ci1 = std::max(ci1, i), cj0 = std::min(cj0, j), cj1 = std::max(cj1, j);
     }
   }
   if (ci0 > ci1) return std::nullopt;
-  return MapBounds{fused_.node_x_m(ci0), fused_.node_x_m(ci1), fused_.node_y_m(cj0), fused_.node_y_m(cj1)};
+  return MapBounds{field.node_x_m(ci0), field.node_x_m(ci1), field.node_y_m(cj0), field.node_y_m(cj1)};
 }
 
 namespace {
@@ -249,11 +255,11 @@ void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
 }
 
 double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
-  return ground_.bilinear(x_m, y_m);
+  return ground_->bilinear(x_m, y_m);
 }
 
 double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
-  return threat_field_.bilinear(x_m, y_m);
+  return threat_field_->bilinear(x_m, y_m);
 }
 
 std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double y_m) const {
@@ -268,7 +274,7 @@ std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double
 }
 
 double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
-  const double h = fused_.bilinear(x_m, y_m);
+  const double h = fused_->bilinear(x_m, y_m);
   const auto building = building_height_m(x_m, y_m);
   return building ? std::max(h, *building) : h;
 }
@@ -286,7 +292,7 @@ double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h, Counts cou
 }
 
 double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
-  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m),
+  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(*fused_, x_m, y_m).bilinear(x_m, y_m),
                          [](double) { return true; });
 }
 
@@ -305,7 +311,7 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
     box.y_min_m = std::min(box.y_min_m, p.y());
     box.y_max_m = std::max(box.y_max_m, p.y());
   }
-  const HeightGrid& grid = finite ? floor_.over(fused_, box) : floor_.everywhere(fused_);
+  const HeightGrid& grid = finite ? floor_.over(*fused_, box) : floor_.everywhere(*fused_);
   // need - (z - h) is monotone in h and the floor is the highest of the grid and the roofs
   // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
   // own is at most 0 cannot change it and needs no distance (nor do those under the
@@ -330,7 +336,7 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
   // grid and for every building within the margin: only a roof that would break it needs
   // its distance, and the first such decides.
   // (A roof that is not above the grid never counts, as in clearance_floor_m: a NaN one.)
-  const double h = floor_.at_point(fused_, x_m, y_m).bilinear(x_m, y_m);
+  const double h = floor_.at_point(*fused_, x_m, y_m).bilinear(x_m, y_m);
   if (!(z_m - h >= need_m)) return false;
   const Vec2 p(x_m, y_m);
   bool clear = true;
@@ -346,12 +352,12 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
 
 PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
                                                      const PieceQuery& query) const {
-  return max_excess(piece, query, floor_.over(fused_, piece), margin_m_);
+  return max_excess(piece, query, floor_.over(*fused_, piece), margin_m_);
 }
 
 PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece,
                                                         const PieceQuery& query) const {
-  return max_excess(piece, query, fused_, 0.0);
+  return max_excess(piece, query, *fused_, 0.0);
 }
 
 PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const PieceQuery& query,
@@ -400,7 +406,7 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
 }
 
 double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
-  double top = floor_.over(fused_, box).summary_max_in(box);
+  double top = floor_.over(*fused_, box).summary_max_in(box);
   if (!(top < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
   // Within a building's grown footprint the floor is its roof.
   for_buildings_near(box, [&](std::uint32_t id) {
@@ -412,7 +418,7 @@ double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
 
 PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece,
                                                             const PieceQuery& query) const {
-  return ground_.max_on_piece(piece, -1.0, 1.0, query);
+  return ground_->max_on_piece(piece, -1.0, 1.0, query);
 }
 
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
@@ -447,9 +453,10 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   // samples of a piece that passes one obstacle end here.
   // Only while the box holds fewer nodes than the rings sample, so that the check never
   // costs more than what it saves (a wide margin on a fine grid).
-  const double side_nodes = 2.0 * best / fused_.spacing_m() + 2.0;
+  const HeightGrid& fused = *fused_;
+  const double side_nodes = 2.0 * best / fused.spacing_m() + 2.0;
   if (side_nodes * side_nodes <= double(rings * spokes)) {
-    const double top = fused_.max_node_in(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(best));
+    const double top = fused.max_node_in(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(best));
     if (top < level_m - 1e-9 * (1.0 + std::abs(level_m))) return best;
   }
   struct Spoke {
@@ -467,7 +474,7 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
     const double r = best * double(k) / rings;
     bool hit = false;
     for (int a = 0; a < (k == 0 ? 1 : spokes) && !hit; ++a) {
-      hit = fused_.bilinear(q.x() + r * directions[a].c, q.y() + r * directions[a].s) > level_m;
+      hit = fused.bilinear(q.x() + r * directions[a].c, q.y() + r * directions[a].s) > level_m;
     }
     if (hit) return r;
   }
@@ -486,8 +493,8 @@ void EquivalentDigitalMap::add_threat(const Threat& threat) {
   // A long-tailed threat reaches most of the map, but it only raises the nodes where it
   // tops the ground: the floor is dilated again round those alone.
   if (const std::optional<MapBounds> raised = record_threat(threat)) {
-    floor_.forget(fused_, *raised);
-    fused_.rebuild_summary();  // the ground is unchanged
+    floor_.forget(*fused_, *raised);
+    fused_->rebuild_summary();  // owned: it was raised
   }
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -18,7 +20,21 @@ HeightGrid::HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m)
   // every point inside the bounds lies between nodes.
   columns_ = static_cast<std::size_t>(std::ceil(bounds.width_m() / spacing_m - 1e-9)) + 1;
   rows_ = static_cast<std::size_t>(std::ceil(bounds.depth_m() / spacing_m - 1e-9)) + 1;
-  values_.assign(columns_ * rows_, fill_m);
+  if (std::bit_cast<std::uint64_t>(fill_m) == 0) {
+    values_ = decltype(values_)(columns_ * rows_);  // calloc's zeros, no page touched
+  } else {
+    values_.assign(columns_ * rows_, fill_m);
+  }
+}
+
+HeightGrid HeightGrid::zeros_shaped_like(const HeightGrid& other) {
+  HeightGrid out;
+  out.bounds_ = other.bounds_;
+  out.spacing_m_ = other.spacing_m_;
+  out.columns_ = other.columns_;
+  out.rows_ = other.rows_;
+  out.values_ = decltype(out.values_)(other.values_.size());
+  return out;
 }
 
 double HeightGrid::max_node_in(const MapBounds& box) const noexcept {

@@ -1,5 +1,7 @@
 #include "uavplan/map/lazy_dilated_grid.hpp"
 
+#include "uavplan/map/shared_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -62,14 +64,24 @@ void LazyDilatedGrid::forget_shape() noexcept {
   all_ready_.store(false, std::memory_order_relaxed);
 }
 
+const HeightGrid& LazyDilatedGrid::nodes() const noexcept {
+  static const HeightGrid none;
+  return grid_ ? *grid_ : none;
+}
+
 void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
   // Another thread may be filling the source's tiles: copy a consistent state. A grid
   // dilated everywhere is never written by reads, so its copies (a campaign's flights
-  // each copy the planning map) need not wait for each other.
+  // each copy the planning map) need not wait for each other, and share its nodes.
   std::unique_lock guard(other.lock_, std::defer_lock);
-  if (!other.all_ready_.load(std::memory_order_acquire)) guard.lock();
+  const bool shareable = other.all_ready_.load(std::memory_order_acquire);
+  if (!shareable) guard.lock();
   dilator_ = other.dilator_;
-  grid_ = other.grid_;
+  if (shareable || !other.grid_) {
+    grid_ = other.grid_;
+  } else {
+    grid_ = std::make_shared<HeightGrid>(*other.grid_);
+  }
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
   tiles_per_m_ = other.tiles_per_m_;
@@ -87,8 +99,10 @@ void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
 
 void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
   dilator_ = GridDilator(radius_m, field.spacing_m());
-  grid_ = field;  // the shape; every node is written before it is read
-  grid_.clear_summary();
+  // The field's shape, zeros that touch no page: every node is written before it is
+  // read, and a lazy floor is written only along the corridor that is read.
+  grid_ = std::make_shared<HeightGrid>(HeightGrid::zeros_shaped_like(field));
+  grid_->clear_summary();
   tile_columns_ = (field.columns() + tile_nodes - 1) / tile_nodes;
   tile_rows_ = (field.rows() + tile_nodes - 1) / tile_nodes;
   tiles_per_m_ = 1.0 / (double(tile_nodes) * field.spacing_m());
@@ -99,13 +113,14 @@ void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
     ready_[t].store(0, std::memory_order_relaxed);
     around_ready_[t].store(0, std::memory_order_relaxed);
   }
-  block_known_.assign(grid_.summary_columns() * grid_.summary_rows(), 0);
+  block_known_.assign(grid_->summary_columns() * grid_->summary_rows(), 0);
   ready_count_ = 0;
   all_ready_.store(tiles == 0, std::memory_order_release);
 }
 
 void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box) {
   if (tile_columns_ == 0 || tile_rows_ == 0) return;
+  HeightGrid& grid = writable(grid_);
   std::size_t i0, i1, j0, j1;
   field.node_range(dilator_.reach(box), i0, i1, j0, j1);
   std::size_t ti0, ti1, tj0, tj1;
@@ -125,12 +140,12 @@ void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box) {
   }
   // Every block holding a node of those tiles loses its summary.
   std::size_t bi0, bi1, bj0, bj1;
-  block_span(ti0 * tile_nodes, last_node_of_tile(ti1, grid_.columns()), grid_.summary_columns(), bi0, bi1);
-  block_span(tj0 * tile_nodes, last_node_of_tile(tj1, grid_.rows()), grid_.summary_rows(), bj0, bj1);
+  block_span(ti0 * tile_nodes, last_node_of_tile(ti1, grid.columns()), grid.summary_columns(), bi0, bi1);
+  block_span(tj0 * tile_nodes, last_node_of_tile(tj1, grid.rows()), grid.summary_rows(), bj0, bj1);
   for (std::size_t bj = bj0; bj <= bj1; ++bj) {
     for (std::size_t bi = bi0; bi <= bi1; ++bi) {
-      block_known_[bj * grid_.summary_columns() + bi] = 0;
-      grid_.forget_summary_block(bi, bj);
+      block_known_[bj * grid.summary_columns() + bi] = 0;
+      grid.forget_summary_block(bi, bj);
     }
   }
   all_ready_.store(false, std::memory_order_release);
@@ -146,11 +161,11 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
   // The summary blocks over the box reach a block past it, the bilinear a cell; a cell
   // more covers the rounding of the multiply (a tile too many is only work).
   constexpr double guard = double(block + 3) / double(tile_nodes);
-  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;  // never reset: nothing to read
+  if (tile_columns_ == 0 || tile_rows_ == 0) return nodes();  // never reset: nothing to read
   // Outside the grid the queries read the edge nodes: a box beyond the far edge must still
   // reach back from it (the last tile may hold a single node column), so it is clamped
   // into the grid first (NaN stays NaN).
-  const MapBounds& b = grid_.bounds();
+  const MapBounds& b = grid_->bounds();
   auto in_x = [&](double x) { return x < b.x_min_m ? b.x_min_m : (x > b.x_max_m ? b.x_max_m : x); };
   auto in_y = [&](double y) { return y < b.y_min_m ? b.y_min_m : (y > b.y_max_m ? b.y_max_m : y); };
   const double fx0 = (in_x(box.x_min_m) - b.x_min_m) * tiles_per_m_ - guard;
@@ -165,11 +180,11 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (!ready(ti, tj)) {
         fill(field, ti0, ti1, tj0, tj1);
-        return grid_;
+        return *grid_;
       }
     }
   }
-  return grid_;
+  return *grid_;
 }
 
 void LazyDilatedGrid::update_around(std::size_t ti, std::size_t tj) const noexcept {
@@ -181,14 +196,15 @@ void LazyDilatedGrid::update_around(std::size_t ti, std::size_t tj) const noexce
 }
 
 const HeightGrid& LazyDilatedGrid::everywhere(const HeightGrid& field) const {
-  if (tile_columns_ == 0 || tile_rows_ == 0) return grid_;
+  if (tile_columns_ == 0 || tile_rows_ == 0) return nodes();
   if (!all_ready_.load(std::memory_order_acquire)) fill(field, 0, tile_columns_ - 1, 0, tile_rows_ - 1);
-  return grid_;
+  return *grid_;
 }
 
 void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
                            std::size_t tj1) const {
   const std::lock_guard guard(lock_);
+  HeightGrid& grid = *grid_;  // not shared: not dilated everywhere
   const std::size_t tiles = tile_columns_ * tile_rows_;
   if (ready_count_ == 0 && ti0 == 0 && tj0 == 0 && ti1 + 1 == tile_columns_ && tj1 + 1 == tile_rows_) {
     fill_whole(field);
@@ -199,8 +215,8 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (ready_[tj * tile_columns_ + ti].load(std::memory_order_relaxed)) continue;
-      dilator_.dilate(field, ti * tile_nodes, last_node_of_tile(ti, grid_.columns()), tj * tile_nodes,
-                      last_node_of_tile(tj, grid_.rows()), grid_);
+      dilator_.dilate(field, ti * tile_nodes, last_node_of_tile(ti, grid.columns()), tj * tile_nodes,
+                      last_node_of_tile(tj, grid.rows()), grid);
       filled.push_back(tj * tile_columns_ + ti);
       filled_now[tj * tile_columns_ + ti] = 1;
     }
@@ -212,20 +228,20 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
   };
   // A block is summarised once all the tiles holding its nodes are filled: those of a
   // filled tile, and the last row and column of blocks of the tiles before it.
-  const std::size_t bc = grid_.summary_columns(), br = grid_.summary_rows();
+  const std::size_t bc = grid.summary_columns(), br = grid.summary_rows();
   for (const std::size_t t : filled) {
     const std::size_t ti = t % tile_columns_, tj = t / tile_columns_;
     std::size_t bi0, bi1, bj0, bj1;
-    block_span(ti * tile_nodes, last_node_of_tile(ti, grid_.columns()), bc, bi0, bi1);
-    block_span(tj * tile_nodes, last_node_of_tile(tj, grid_.rows()), br, bj0, bj1);
+    block_span(ti * tile_nodes, last_node_of_tile(ti, grid.columns()), bc, bi0, bi1);
+    block_span(tj * tile_nodes, last_node_of_tile(tj, grid.rows()), br, bj0, bj1);
     for (std::size_t bj = bj0; bj <= bj1; ++bj) {
       for (std::size_t bi = bi0; bi <= bi1; ++bi) {
         if (block_known_[bj * bc + bi]) continue;
         std::size_t ci0, ci1, cj0, cj1;
-        tile_span(bi * block, std::min((bi + 1) * block, grid_.columns() - 1), tile_columns_, ci0, ci1);
-        tile_span(bj * block, std::min((bj + 1) * block, grid_.rows() - 1), tile_rows_, cj0, cj1);
+        tile_span(bi * block, std::min((bi + 1) * block, grid.columns() - 1), tile_columns_, ci0, ci1);
+        tile_span(bj * block, std::min((bj + 1) * block, grid.rows() - 1), tile_rows_, cj0, cj1);
         if (!done(ci0, cj0) || !done(ci1, cj0) || !done(ci0, cj1) || !done(ci1, cj1)) continue;
-        grid_.refresh_summary_block(bi, bj);
+        grid.refresh_summary_block(bi, bj);
         block_known_[bj * bc + bi] = 1;
       }
     }
@@ -243,8 +259,9 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
 void LazyDilatedGrid::fill_whole(const HeightGrid& field) const {
   // Nothing is ready, so no reader looks at any node or block: the grid is dilated in one
   // pass as dilate_height_grid does (one window for a wide stencil, not one per tile).
-  dilator_.dilate(field, 0, grid_.columns() - 1, 0, grid_.rows() - 1, grid_);
-  grid_.rebuild_summary();
+  HeightGrid& grid = *grid_;  // not shared: not dilated everywhere
+  dilator_.dilate(field, 0, grid.columns() - 1, 0, grid.rows() - 1, grid);
+  grid.rebuild_summary();
   std::fill(block_known_.begin(), block_known_.end(), std::uint8_t{1});
   const std::size_t tiles = tile_columns_ * tile_rows_;
   for (std::size_t t = 0; t < tiles; ++t) ready_[t].store(1, std::memory_order_release);

@@ -412,9 +412,15 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     workspace_->cost_to_go.build(problem);
     if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
   }
+  auto seconds_left = [&] {
+    return options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // The budget is the whole call's: the endpoint checks and the heuristic's grid come off
+  // it too (a tiny budget used to leave the search a microsecond of its own, and a fast
+  // machine could expand 256 nodes in it before the clock was read).
   SearchLimits limits;
   limits.max_expansions = options.node_budget;
-  limits.max_seconds = options.time_budget_s;
+  limits.max_seconds = seconds_left();
   limits.stop = options.stop;
   auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, workspace_->best_g);
   // Further searches after an exhausted one (lazy -> eager, then the finer climb fan):
@@ -428,7 +434,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   auto search_again = [&](const SparseAStarOptions& lattice) {
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
-    rest.max_seconds -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rest.max_seconds = seconds_left();
     auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search, workspace_->best_g);
     ++searches;
     next.stats.expanded += found.stats.expanded;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -188,6 +190,73 @@ TEST(EquivalentDigitalMap, AMapDerivedInFlightAnswersAsTheMapBuiltWithItBeforeIt
   // margin gives a lower floor, where the queries went.
   EXPECT_GT(built_130.clearance_floor_m(6500, 2000), planning.clearance_floor_m(6500, 2000) + 100.0);
   EXPECT_LT(built_60.clearance_floor_m(5000, 2500), built_130.clearance_floor_m(5000, 2500));
+}
+
+// A map's copies (the flight's, the judge's) share its grids until they change one: a
+// threat fused into a copy must leave the map it came from as it was, node for node, and
+// what is shared must really be shared (a copy made whole again would pass every other
+// test and cost a run its memory: docs/performance.md, "Maps that share their grids").
+TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
+  MapSpec spec = flat_spec();
+  spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
+  spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
+  const Threat added{"pop-up", 6500, 2000, 700.0, 1.0, 8.0, 8.0, 1.0};
+  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 20.0, 20.0, 1.0};  // raises no node
+  const EquivalentDigitalMap planning(spec, 130.0);
+  const EquivalentDigitalMap twin(spec, 130.0);  // built alike, never copied
+  auto same_nodes = [](const HeightGrid& a, const HeightGrid& b) {
+    if (a.columns() != b.columns() || a.rows() != b.rows()) return false;
+    for (std::size_t j = 0; j < a.rows(); ++j)
+      for (std::size_t i = 0; i < a.columns(); ++i)
+        if (std::bit_cast<std::uint64_t>(a.at(i, j)) != std::bit_cast<std::uint64_t>(b.at(i, j))) return false;
+    return true;
+  };
+  auto as_built = [&](const EquivalentDigitalMap& m) {
+    return same_nodes(m.ground_grid(), twin.ground_grid()) && same_nodes(m.threat_grid(), twin.threat_grid()) &&
+           same_nodes(m.fused_grid(), twin.fused_grid()) && same_nodes(m.floor_grid(), twin.floor_grid());
+  };
+
+  EquivalentDigitalMap in_flight = planning;
+  EXPECT_EQ(&in_flight.ground_grid(), &planning.ground_grid());
+  EXPECT_EQ(&in_flight.threat_grid(), &planning.threat_grid());
+  EXPECT_EQ(&in_flight.fused_grid(), &planning.fused_grid());
+  EXPECT_EQ(&in_flight.floor_grid(), &planning.floor_grid());
+  in_flight.add_threat(buried);  // its tail writes the threat layer, raises nothing
+  EXPECT_NE(&in_flight.threat_grid(), &planning.threat_grid());
+  EXPECT_EQ(&in_flight.fused_grid(), &planning.fused_grid());
+  in_flight.add_threat(added);
+  EXPECT_EQ(&in_flight.ground_grid(), &planning.ground_grid());
+  EXPECT_NE(&in_flight.fused_grid(), &planning.fused_grid());
+  EXPECT_NE(&in_flight.floor_grid(), &planning.floor_grid());
+  EXPECT_TRUE(as_built(planning));
+
+  // The copy's change is real, and is the map built with the threats.
+  MapSpec known = spec;
+  known.threats.push_back(buried);
+  known.threats.push_back(added);
+  const EquivalentDigitalMap built(known, 130.0);
+  EXPECT_FALSE(same_nodes(in_flight.fused_grid(), planning.fused_grid()));
+  EXPECT_TRUE(same_nodes(in_flight.fused_grid(), built.fused_grid()));
+  EXPECT_TRUE(same_nodes(in_flight.threat_grid(), built.threat_grid()));
+  EXPECT_TRUE(same_nodes(in_flight.floor_grid(), built.floor_grid()));
+
+  // The judge's map at another margin shares the layers and dilates its own floor; a
+  // threat fused into it later leaves the planning map alone too.
+  EquivalentDigitalMap judged = planning.with_lateral_margin(60.0);
+  EXPECT_EQ(&judged.fused_grid(), &planning.fused_grid());
+  EXPECT_EQ(&judged.threat_grid(), &planning.threat_grid());
+  EXPECT_EQ(&judged.ground_grid(), &planning.ground_grid());
+  EXPECT_GT(planning.clearance_floor_m(5000, 2500), judged.clearance_floor_m(5000, 2500));
+  judged.add_threat(added);
+  const std::vector<Threat> early{added};
+  EXPECT_TRUE(same_nodes(judged.floor_grid(), planning.with_lateral_margin(60.0, early).floor_grid()));
+  EXPECT_TRUE(as_built(planning));
+  // And a copy of a copy changed after it keeps what it copied.
+  const EquivalentDigitalMap later = in_flight;
+  in_flight.add_threat(Threat{"third", 3000, 4500, 800.0, 1.0, 8.0, 8.0, 1.0});
+  EXPECT_TRUE(same_nodes(later.fused_grid(), built.fused_grid()));
+  EXPECT_TRUE(same_nodes(later.floor_grid(), built.floor_grid()));
+  EXPECT_FALSE(same_nodes(in_flight.fused_grid(), built.fused_grid()));
 }
 
 // The validator's point check asks floor_clears, which stops at the first roof that

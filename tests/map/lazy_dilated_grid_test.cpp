@@ -109,12 +109,12 @@ TEST(LazyDilatedGrid, AQueryDilatesOnlyTheTilesNearIt) {
   const HeightGrid ref = eager(field, 6.0);
   const HeightGrid& g = lazy.at_point(field, 5.0, 5.0);
   EXPECT_EQ(g.at(0, 0), ref.at(0, 0));
-  // The far tiles still hold the field's own values (the shape's copy), not the dilation.
+  // The far tiles still hold the fresh grid's zeros, not the dilation.
   int dilated_elsewhere = 0;
   for (std::size_t j = 170; j < 200; ++j) {
     for (std::size_t i = 170; i < 200; ++i) {
-      EXPECT_EQ(g.at(i, j), field.at(i, j)) << i << ", " << j;
-      dilated_elsewhere += ref.at(i, j) != field.at(i, j);
+      EXPECT_EQ(g.at(i, j), 0.0) << i << ", " << j;
+      dilated_elsewhere += ref.at(i, j) != 0.0;
     }
   }
   EXPECT_GT(dilated_elsewhere, 100);  // so the check above could fail
@@ -194,6 +194,71 @@ TEST(LazyDilatedGrid, ACopyKeepsWhatWasDilatedAndGoesOnExactly) {
     expect_box_reads_match(moved.over(field, box), ref, box);
     expect_box_reads_match(assigned.over(field, box), ref, box);
   }
+}
+
+// A copy of a grid dilated everywhere shares its nodes; changing the copy must give it
+// nodes of its own and leave the source's as they were.
+TEST(LazyDilatedGrid, ACopyDilatedEverywhereSharesItsNodesUntilItChanges) {
+  const Case c(140, 120, 17, 27.0);
+  const HeightGrid& ref = c.ref;
+  (void)c.lazy.everywhere(c.field);
+  LazyDilatedGrid copy = c.lazy;
+  EXPECT_EQ(&copy.everywhere(c.field), &c.lazy.everywhere(c.field));
+  // A copy of a grid not yet dilated everywhere has nodes of its own at once: reads fill
+  // its tiles, so sharing them would let one copy's reads write the other's nodes.
+  LazyDilatedGrid partial;
+  partial.reset(c.field, 27.0);
+  (void)partial.over(c.field, MapBounds{0.0, 200.0, 0.0, 200.0});
+  const LazyDilatedGrid partial_copy = partial;
+  EXPECT_NE(&partial_copy.over(c.field, MapBounds{0.0, 10.0, 0.0, 10.0}),
+            &partial.over(c.field, MapBounds{0.0, 10.0, 0.0, 10.0}));
+
+  HeightGrid raised = c.field;
+  const MapBounds tower{600.0, 640.0, 300.0, 330.0};
+  for (std::size_t j = 0; j < raised.rows(); ++j)
+    for (std::size_t i = 0; i < raised.columns(); ++i)
+      if (tower.contains(raised.node_x_m(i), raised.node_y_m(j))) raised.at(i, j) += 900.0;
+  raised.rebuild_summary();
+  copy.forget(raised, tower);
+  const HeightGrid raised_ref = eager(raised, 27.0);
+  expect_whole_grid_matches(copy, raised, raised_ref);
+  expect_whole_grid_matches(c.lazy, c.field, ref);
+  EXPECT_NE(&copy.everywhere(raised), &c.lazy.everywhere(c.field));
+  // The tower is there in the copy and not in the source.
+  EXPECT_GT(copy.everywhere(raised).bilinear(620.0, 315.0), ref.bilinear(620.0, 315.0) + 500.0);
+}
+
+// A campaign's flights each copy the planning map and change their copy at once.
+TEST(LazyDilatedGrid, ThreadsChangingTheirCopiesAtOnceLeaveTheSharedNodesAlone) {
+  const Case c(200, 180, 19, 27.0);
+  (void)c.lazy.everywhere(c.field);
+  constexpr int threads = 4;
+  std::vector<int> mismatches(threads, 0);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      HeightGrid raised = c.field;
+      const double x0 = 200.0 + 300.0 * t;
+      const MapBounds tower{x0, x0 + 40.0, 500.0, 540.0};
+      for (std::size_t j = 0; j < raised.rows(); ++j)
+        for (std::size_t i = 0; i < raised.columns(); ++i)
+          if (tower.contains(raised.node_x_m(i), raised.node_y_m(j))) raised.at(i, j) += 900.0;
+      raised.rebuild_summary();
+      LazyDilatedGrid copy = c.lazy;
+      copy.forget(raised, tower);
+      const HeightGrid ref = eager(raised, 27.0);
+      std::mt19937_64 rng(200 + t);
+      for (int q = 0; q < 300; ++q) {
+        const MapBounds box = random_box(rng, raised.bounds(), 300.0);
+        const double x = 0.5 * (box.x_min_m + box.x_max_m), y = 0.5 * (box.y_min_m + box.y_max_m);
+        if (copy.over(raised, box).bilinear(x, y) != ref.bilinear(x, y)) ++mismatches[t];
+        if (c.lazy.over(c.field, box).bilinear(x, y) != c.ref.bilinear(x, y)) ++mismatches[t];
+      }
+    });
+  }
+  for (std::thread& th : pool) th.join();
+  for (int t = 0; t < threads; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
+  expect_whole_grid_matches(c.lazy, c.field, c.ref);
 }
 
 TEST(LazyDilatedGrid, AQueryBeyondTheFarEdgeReadsTheEdgeNodesDilated) {

@@ -81,13 +81,13 @@ class EquivalentDigitalMap final : public MapQuery {
   void clear_changes() noexcept { changed_.reset(); }
 
   const MapSpec& spec() const noexcept { return spec_; }
-  const HeightGrid& ground_grid() const noexcept { return ground_; }
-  const HeightGrid& threat_grid() const noexcept { return threat_field_; }
+  const HeightGrid& ground_grid() const noexcept { return *ground_; }
+  const HeightGrid& threat_grid() const noexcept { return *threat_field_; }
   /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
-  const HeightGrid& fused_grid() const noexcept { return fused_; }
+  const HeightGrid& fused_grid() const noexcept { return *fused_; }
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
   /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
-  const HeightGrid& floor_grid() const { return floor_.everywhere(fused_); }
+  const HeightGrid& floor_grid() const { return floor_.everywhere(*fused_); }
 
  private:
   void build_ground(const TerrainSource& ground);
@@ -101,7 +101,6 @@ class EquivalentDigitalMap final : public MapQuery {
   std::optional<MapBounds> record_threat(const Threat& threat);
   void index_buildings();
   /// The grids' block summaries, after any of them changed.
-  void refresh_summaries();
   void mark_changed(const MapBounds& box);
   /// Buckets covered by a box, clamped to the index.
   void bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
@@ -122,10 +121,13 @@ class EquivalentDigitalMap final : public MapQuery {
 
   MapSpec spec_;
   double margin_m_ = 0.0;
-  HeightGrid ground_;
-  HeightGrid threat_field_;
-  HeightGrid fused_;
-  LazyDilatedGrid floor_;  ///< of fused_
+  // The grids are shared with the copies of this map (a flight's, a judge's) until one of
+  // them changes a grid: a copy costs no memory until a threat is fused into it, and the
+  // ground, which nothing changes, is held once however many copies there are.
+  std::shared_ptr<const HeightGrid> ground_;
+  std::shared_ptr<HeightGrid> threat_field_;
+  std::shared_ptr<HeightGrid> fused_;
+  LazyDilatedGrid floor_;  ///< of *fused_
   // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
   // query looks at a few.
   double buckets_per_m_ = 1.0;

@@ -5,6 +5,7 @@
 
 #include "uavplan/map/map_bounds.hpp"
 #include "uavplan/map/piece_extremum.hpp"
+#include "uavplan/map/zero_page_allocator.hpp"
 #include "uavplan/path/path_piece.hpp"
 
 namespace uavplan {
@@ -15,7 +16,12 @@ namespace uavplan {
 class HeightGrid {
  public:
   HeightGrid() = default;
+  /// Every node fill_m. A grid of zeros touches no memory until it is written (its
+  /// storage comes zeroed from calloc): a layer written in a few places, or a lazily
+  /// dilated floor, costs page faults only where it is written.
   HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m = 0.0);
+  /// A grid of `other`'s bounds, spacing and node counts, every node zero (untouched).
+  static HeightGrid zeros_shaped_like(const HeightGrid& other);
 
   std::size_t columns() const noexcept { return columns_; }  // along x
   std::size_t rows() const noexcept { return rows_; }        // along y
@@ -97,7 +103,7 @@ class HeightGrid {
   double spacing_m_ = 1.0;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
-  std::vector<double> values_;
+  std::vector<double, ZeroPageAllocator<double>> values_;
   // Block summary: min and max of the nodes of each summary_block x summary_block cells.
   std::size_t block_columns_ = 0;
   std::size_t block_rows_ = 0;

@@ -24,6 +24,11 @@ namespace uavplan {
 /// map, whose grid is dilated whole when built and so never written by a read; the maps
 /// derived in flight are each flight's own.) Changes (reset, forget) are not thread-safe,
 /// like any non-const call.
+///
+/// A copy of a grid dilated everywhere shares its nodes (a flight's map and a judge's are
+/// copies of the planning map, and most never change its floor): a shared grid is never
+/// written, since reads write only a grid that is not yet dilated everywhere, and reset()
+/// and forget() give this copy nodes of its own first.
 class LazyDilatedGrid {
  public:
   /// Tiles are this many summary blocks wide, so a tile's blocks are its own.
@@ -48,25 +53,27 @@ class LazyDilatedGrid {
   /// summary_max_in within the box read nothing else).
   const HeightGrid& over(const HeightGrid& field, const MapBounds& box) const {
     // Inline: the hot queries (a point's floor) come here, mostly once all is dilated.
-    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    if (all_ready_.load(std::memory_order_acquire)) return *grid_;
     return over_tiles(field, box);
   }
   /// over() the piece's horizontal box, which is computed only if the grid is not yet
   /// dilated everywhere (an arc's box costs a few trigonometric calls).
   const HeightGrid& over(const HeightGrid& field, const PathPiece& piece) const {
-    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    if (all_ready_.load(std::memory_order_acquire)) return *grid_;
     return over_tiles(field, piece.horizontal_bounds());
   }
   /// The grid, exact at the nodes a bilinear query at (x, y) reads: over() for a point,
   /// checked with one flag (the hot query: a point's floor).
   const HeightGrid& at_point(const HeightGrid& field, double x_m, double y_m) const {
-    if (all_ready_.load(std::memory_order_acquire)) return grid_;
+    if (all_ready_.load(std::memory_order_acquire)) return *grid_;
     // Outside the grid the bilinear reads the nearest edge nodes: those of the edge tile.
-    const MapBounds& b = grid_.bounds();
-    const double fx = (x_m - b.x_min_m) * tiles_per_m_, fy = (y_m - b.y_min_m) * tiles_per_m_;
-    if (tile_columns_ != 0 && fx == fx && fy == fy) {  // not NaN
-      const std::size_t t = tile_of(fy, tile_rows_) * tile_columns_ + tile_of(fx, tile_columns_);
-      if (around_ready_[t].load(std::memory_order_acquire)) return grid_;
+    if (tile_columns_ != 0) {  // reset, so grid_ is set
+      const MapBounds& b = grid_->bounds();
+      const double fx = (x_m - b.x_min_m) * tiles_per_m_, fy = (y_m - b.y_min_m) * tiles_per_m_;
+      if (fx == fx && fy == fy) {  // not NaN
+        const std::size_t t = tile_of(fy, tile_rows_) * tile_columns_ + tile_of(fx, tile_columns_);
+        if (around_ready_[t].load(std::memory_order_acquire)) return *grid_;
+      }
     }
     return over_tiles(field, MapBounds{x_m, x_m, y_m, y_m});
   }
@@ -75,6 +82,8 @@ class LazyDilatedGrid {
 
  private:
   void copy_from(const LazyDilatedGrid& other);
+  /// The nodes, or an empty grid before the first reset (and once moved from).
+  const HeightGrid& nodes() const noexcept;
   void forget_shape() noexcept;
   /// The whole grid in one pass, when nothing is ready yet (under the lock).
   void fill_whole(const HeightGrid& field) const;
@@ -96,7 +105,9 @@ class LazyDilatedGrid {
                         std::size_t& t1) noexcept;
 
   GridDilator dilator_;
-  mutable HeightGrid grid_;
+  /// Shared between copies only while dilated everywhere (never written then); null before
+  /// the first reset. Reads fill the nodes of a grid that is not shared.
+  std::shared_ptr<HeightGrid> grid_;
   std::size_t tile_columns_ = 0;
   std::size_t tile_rows_ = 0;
   double tiles_per_m_ = 0.0;  ///< 1 / a tile's width

@@ -1,0 +1,48 @@
+#pragma once
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+namespace uavplan {
+
+/// An allocator for vectors of arithmetic values whose memory comes from calloc and whose
+/// elements are left as calloc gave them: zero. A large block comes from pages the kernel
+/// maps on first touch, so a grid that is written only where it is read (a lazily dilated
+/// floor, a threat layer) costs page faults only there; with std::allocator the vector's
+/// value-initialisation touches every page (on this project's VMs a minor fault costs
+/// several microseconds; docs/performance.md, "Maps that share their grids").
+/// Only for types whose all-zero bytes are the value zero (IEEE doubles, integers).
+template <class T>
+struct ZeroPageAllocator {
+  static_assert(std::is_arithmetic_v<T>, "all-zero bytes must be the value zero");
+  using value_type = T;
+
+  ZeroPageAllocator() noexcept = default;
+  template <class U>
+  ZeroPageAllocator(const ZeroPageAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    if (n == 0) n = 1;
+    void* p = std::calloc(n, sizeof(T));
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+
+  /// Default-initialisation writes nothing: the element keeps calloc's zero (or, after a
+  /// resize that shrank and grew again, its old value, which every caller overwrites).
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+
+  friend bool operator==(const ZeroPageAllocator&, const ZeroPageAllocator&) noexcept { return true; }
+};
+
+}  // namespace uavplan
