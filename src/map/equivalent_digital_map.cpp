@@ -82,7 +82,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
         raster.bounds().y_min_m == spec_.bounds.y_min_m) {
       HeightGrid ground = raster;  // already resampled to this grid: copy, do not resample twice
       ground.rebuild_summary();
-      ground_ = std::make_shared<const HeightGrid>(std::move(ground));
+      ground_ = std::make_shared<HeightGrid>(std::move(ground));  // not const: fused_ may share it
       fuse_layers();
     } else {
       build_ground(*spec_.elevation);
@@ -118,22 +118,26 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   HeightGrid ground(spec_.bounds, spec_.resolution_m);
   source.sample_nodes(ground);
   ground.rebuild_summary();
-  ground_ = std::make_shared<const HeightGrid>(std::move(ground));
+  ground_ = std::make_shared<HeightGrid>(std::move(ground));  // not const: fused_ may share it
   fuse_layers();
 }
 
 
 void EquivalentDigitalMap::fuse_layers() {
   threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
-  fused_ = std::make_shared<HeightGrid>(*ground_);
-  for (const Threat& t : spec_.threats) fuse_threat_into_grid(t);
+  // The fused layer starts as the ground itself: ground_ holds it too, so writable() copies
+  // it before the first threat that tops the ground writes a node, and a map without such a
+  // threat (a city) holds one grid for both. (Created non-const, so writing the copy is fine.)
+  fused_ = std::const_pointer_cast<HeightGrid>(ground_);
+  bool raised = false;
+  for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
   // The planning map is dilated whole, at once: a search reads much of it, and a query
   // of a grid dilated everywhere skips the tile checks (measured: lazily, the paper
   // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). The
   // maps derived from it in flight are dilated where they are read.
   floor_.reset(*fused_, margin_m_);
   (void)floor_.everywhere(*fused_);
-  fused_->rebuild_summary();
+  if (raised) fused_->rebuild_summary();  // else it is the ground's, built with it
   index_buildings();
 }
 

@@ -251,6 +251,22 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   const std::vector<Threat> early{added};
   EXPECT_TRUE(same_nodes(judged.floor_grid(), planning.with_lateral_margin(60.0, early).floor_grid()));
   EXPECT_TRUE(as_built(planning));
+  // Without a threat that tops the ground, the fused layer is the ground grid itself, and
+  // the first that does gives the map a fused grid of its own, the ground left as it was.
+  MapSpec hills = flat_spec();
+  hills.peaks = spec.peaks;
+  const EquivalentDigitalMap city(hills, 130.0);
+  EXPECT_EQ(&city.fused_grid(), &city.ground_grid());
+  EquivalentDigitalMap city_in_flight = city;
+  city_in_flight.add_threat(added);
+  EXPECT_NE(&city_in_flight.fused_grid(), &city_in_flight.ground_grid());
+  EXPECT_EQ(&city_in_flight.ground_grid(), &city.ground_grid());
+  EXPECT_TRUE(same_nodes(city.fused_grid(), EquivalentDigitalMap(hills, 130.0).ground_grid()));
+  MapSpec hills_known = hills;
+  hills_known.threats.push_back(added);
+  EXPECT_TRUE(same_nodes(city_in_flight.fused_grid(), EquivalentDigitalMap(hills_known, 130.0).fused_grid()));
+  EXPECT_FALSE(same_nodes(city_in_flight.fused_grid(), city.fused_grid()));
+  EXPECT_NE(&planning.fused_grid(), &planning.ground_grid());  // its static threat tops the flat
   // And a copy of a copy changed after it keeps what it copied.
   const EquivalentDigitalMap later = in_flight;
   in_flight.add_threat(Threat{"third", 3000, 4500, 800.0, 1.0, 8.0, 8.0, 1.0});

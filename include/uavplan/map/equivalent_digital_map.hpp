@@ -123,7 +123,8 @@ class EquivalentDigitalMap final : public MapQuery {
   double margin_m_ = 0.0;
   // The grids are shared with the copies of this map (a flight's, a judge's) until one of
   // them changes a grid: a copy costs no memory until a threat is fused into it, and the
-  // ground, which nothing changes, is held once however many copies there are.
+  // ground, which nothing changes, is held once however many copies there are. The fused
+  // layer is the ground grid itself until a threat tops the ground somewhere.
   std::shared_ptr<const HeightGrid> ground_;
   std::shared_ptr<HeightGrid> threat_field_;
   std::shared_ptr<HeightGrid> fused_;
