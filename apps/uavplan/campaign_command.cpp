@@ -252,7 +252,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
   cmd->add_option("--events", options->events, "number of random events (default 200)");
   cmd->add_option("--seed", options->seed, "seed of the draw and of the flights (default 1)");
-  cmd->add_option("--local", options->local, "comma-separated local replanners: de, de-lattice, sparse-astar (default de,sparse-astar)");
+  cmd->add_option("--local", options->local, "comma-separated local replanners: de, de-chord, de-lattice, sparse-astar (default de,sparse-astar)");
   cmd->add_option("--global", options->global,
                   "global planner of the reference and of the fallback (default improved-sparse-astar)");
   cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");

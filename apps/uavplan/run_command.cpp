@@ -159,7 +159,7 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   for (const auto& n : global_planner_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--global", options->global,
                   "global planner: " + names + " (default: improved-sparse-astar)");
-  cmd->add_option("--local", options->local, "local replanner: de (default), de-lattice (DE round the local sparse A*'s detour too), sparse-astar, none");
+  cmd->add_option("--local", options->local, "local replanner: de (default: the chord frame, rescued round the local sparse A*'s detour when it fails), de-chord (the chord frame alone), de-lattice (both frames always), sparse-astar, none");
   cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
   cmd->add_option("--time-step", options->time_step_s, "simulation step, seconds (default 0.5)");

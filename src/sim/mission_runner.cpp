@@ -11,10 +11,19 @@
 
 namespace uavplan {
 
-std::vector<std::string> local_replanner_names() { return {"de", "de-lattice", "sparse-astar", "none"}; }
+std::vector<std::string> local_replanner_names() {
+  return {"de", "de-chord", "de-lattice", "sparse-astar", "none"};
+}
 
 std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
   if (name == "de") return std::make_unique<DeLocalReplanner>();
+  if (name == "de-chord") {
+    // The chord frame alone, without the lattice frame's rescue: DE as it was before the
+    // rescue became the default (docs/local-replanning.md, "A lattice frame").
+    DeLocalReplannerOptions o;
+    o.lattice_frame_budget_fraction = 0.0;
+    return std::make_unique<DeLocalReplanner>(o);
+  }
   if (name == "de-lattice") {
     // DE in both frames, the chord's and the local sparse A*'s detour's
     // (docs/local-replanning.md, "A lattice frame").

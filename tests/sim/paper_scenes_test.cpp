@@ -127,6 +127,28 @@ TEST(MissionRunner, UnknownReplannerNameIsAnInputError) {
   EXPECT_EQ(make_local_replanner("none"), nullptr);
 }
 
+// Reports name the local replanner by name(): each name the CLI takes must come back as
+// itself, so that a run with the chord frame alone is never reported as the default.
+TEST(MissionRunner, EveryLocalReplannerReportsTheNameItWasMadeBy) {
+  int made = 0;
+  for (const std::string& name : local_replanner_names()) {
+    const auto local = make_local_replanner(name);
+    if (name == "none") continue;
+    ASSERT_NE(local, nullptr) << name;
+    EXPECT_EQ(local->name(), name);
+    ++made;
+  }
+  EXPECT_EQ(made, 4);
+  const auto chord = make_local_replanner("de-chord");
+  const auto* de = dynamic_cast<const DeLocalReplanner*>(chord.get());
+  ASSERT_NE(de, nullptr);
+  EXPECT_EQ(de->options().lattice_frame_budget_fraction, 0.0);  // no rescue
+  const auto default_de = make_local_replanner("de");
+  const auto* rescued = dynamic_cast<const DeLocalReplanner*>(default_de.get());
+  ASSERT_NE(rescued, nullptr);
+  EXPECT_GT(rescued->options().lattice_frame_budget_fraction, 0.0);
+}
+
 }  // namespace
 }  // namespace uavplan
 

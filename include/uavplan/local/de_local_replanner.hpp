@@ -102,9 +102,9 @@ class DeLocalReplanner final : public LocalReplanner {
   explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
 
   std::string_view name() const override {
-    return options_.lattice_frame_budget_fraction > 0.0 && options_.lattice_use != DeLatticeUse::WhenChordFails
-               ? "de-lattice"
-               : "de";
+    // Each configuration the CLI offers reports its own name (make_local_replanner).
+    if (!(options_.lattice_frame_budget_fraction > 0.0)) return "de-chord";
+    return options_.lattice_use == DeLatticeUse::WhenChordFails ? "de" : "de-lattice";
   }
   LocalResult replan(const LocalProblem& problem) override;
 
