@@ -30,73 +30,6 @@ double wrap_angle(double a) noexcept {
   return a;
 }
 
-/// Open-addressing map from packed cell keys to the best g seen, for the expand() hot
-/// path (std::unordered_map's node allocation and pointer chasing dominated it). ~0 is
-/// the empty slot, which is the goal key and never stored.
-class BestGTable {
- public:
-  static constexpr std::uint64_t empty = ~std::uint64_t{0};
-
-  void clear() {
-    if (slots_.empty()) reserve_slots(1u << 14);
-    for (const std::size_t slot : used_) slots_[slot].key = empty;
-    used_.clear();
-  }
-  /// The stored g for key, or nullptr.
-  double* find(std::uint64_t key) noexcept {
-    for (std::size_t i = slot_of(key);; i = (i + 1) & mask_) {
-      if (slots_[i].key == key) return &slots_[i].g;
-      if (slots_[i].key == empty) return nullptr;
-    }
-  }
-  void set(std::uint64_t key, double g) {
-    if (double* v = find(key)) {
-      *v = g;
-      return;
-    }
-    if (2 * (used_.size() + 1) > slots_.size()) grow();
-    insert_new(key, g);
-  }
-
- private:
-  std::size_t slot_of(std::uint64_t k) const noexcept {
-    k ^= k >> 30;  // splitmix64 finaliser: packed cell keys are highly regular
-    k *= 0xbf58476d1ce4e5b9ULL;
-    k ^= k >> 27;
-    k *= 0x94d049bb133111ebULL;
-    k ^= k >> 31;
-    return static_cast<std::size_t>(k) & mask_;
-  }
-  void insert_new(std::uint64_t key, double g) {
-    std::size_t i = slot_of(key);
-    while (slots_[i].key != empty) i = (i + 1) & mask_;
-    slots_[i] = Slot{key, g};
-    used_.push_back(i);
-  }
-  void reserve_slots(std::size_t n) {
-    slots_.assign(n, Slot{empty, 0.0});
-    mask_ = n - 1;
-  }
-  void grow() {
-    std::vector<Slot> old_slots;
-    std::vector<std::size_t> old_used;
-    old_slots.swap(slots_);
-    old_used.swap(used_);
-    reserve_slots(old_slots.size() * 2);
-    used_.reserve(old_used.size() * 2);
-    for (const std::size_t slot : old_used) insert_new(old_slots[slot].key, old_slots[slot].g);
-  }
-
-  // Key and value side by side: one cache line per probe.
-  struct Slot {
-    std::uint64_t key;
-    double g;
-  };
-  std::vector<Slot> slots_;
-  std::vector<std::size_t> used_;
-  std::size_t mask_ = 0;
-};
-
 /// The resolved, per-query numbers the search needs; everything derived once.
 struct SparseSetup {
   double step_m;
@@ -105,6 +38,7 @@ struct SparseSetup {
   int heading_bins;
   double goal_radius_m;
   double heading_spacing_rad;  ///< between neighbouring fan headings
+  double heading_bin_width_rad;  ///< 2 pi / heading_bins
   double base_heading_rad;     ///< the heading lattice is aligned with start -> goal
   // Per climb branch: horizontal and vertical part of one step.
   std::array<double, max_branches> climb_horizontal_m{};
@@ -151,13 +85,9 @@ class SparseSearchProblem {
   };
   static constexpr Key goal_key = ~Key{0};
 
-  /// Best g per key as the core will hold it (every child is emitted through here), with
-  /// -inf for closed keys. Lets expand() skip the sampled segment check for a child the
-  /// core would drop anyway (closed cell, or no better than what is already open).
   /// cost_to_go: nullptr, or an active grid for the heuristic and the range bound.
-  SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, BestGTable& best_g,
-                      const CostToGoGrid* cost_to_go)
-      : pb_(problem), s_(setup), best_g_(best_g), cost_to_go_(cost_to_go),
+  SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, const CostToGoGrid* cost_to_go)
+      : pb_(problem), s_(setup), cost_to_go_(cost_to_go),
         heuristic_scale_(setup.heuristic_weight * problem.cost.weights().length) {}
 
   Key key(const State& s) const noexcept { return s.goal ? goal_key : key_of(s.p, s.heading_rad); }
@@ -179,24 +109,24 @@ class SparseSearchProblem {
         (!s.check_corner || v.corner_ok(s.corner_from, s.from, s.p))) {
       return true;
     }
-    best_g_.set(key(s), std::numeric_limits<double>::infinity());
-    return false;
+    return false;  // the core frees its cell (g = inf)
   }
 
-  template <class Emit>
-  void expand(const State& s, Emit&& emit) const {
+  /// known_g(key): the g the core holds for a cell, +inf if none, -inf if closed (the
+  /// core's own table: one lookup per child, no mirror of it here). It lets try_heading
+  /// skip the checks of a child the core would drop anyway.
+  template <class Emit, class KnownG>
+  void expand_knowing(const State& s, Emit&& emit, KnownG&& known_g) const {
     if (s.goal) return;
-    // The core calls expand() once per node it closes, so this mirrors its closed set.
-    best_g_.set(key(s), -std::numeric_limits<double>::infinity());
     try_goal_leg(s, emit);
     if (s.free_heading) {
       const double spacing = two_pi / s_.heading_bins;
       for (int k = 0; k < s_.heading_bins; ++k) {
-        try_heading(s, s_.base_heading_rad + k * spacing, emit);
+        try_heading(s, s_.base_heading_rad + k * spacing, emit, known_g);
       }
     } else {
       for (int k = -s_.fan_half; k <= s_.fan_half; ++k) {
-        try_heading(s, s.heading_rad + k * s_.heading_spacing_rad, emit);
+        try_heading(s, s.heading_rad + k * s_.heading_spacing_rad, emit, known_g);
       }
     }
   }
@@ -215,20 +145,32 @@ class SparseSearchProblem {
     const auto ix = cell_index((p.x() - b.x_min_m) / s_.cell_xy_m, 20);
     const auto iy = cell_index((p.y() - b.y_min_m) / s_.cell_xy_m, 20);
     const auto iz = cell_index(p.z() / s_.cell_z_m + double(1 << 13), 14);
+    // Every child's key is computed twice (here and by the core), so no library floor
+    // and no integer division: rel is in (-pi, pi], so the bin before wrapping is in
+    // [-bins / 2, bins / 2] and one add or subtract wraps it, as the modulo did.
     const double rel = wrap_angle(heading_rad - s_.base_heading_rad);
-    const double bin_width = two_pi / s_.heading_bins;
-    auto ih = static_cast<std::int64_t>(std::floor(rel / bin_width + 0.5));
-    ih = ((ih % s_.heading_bins) + s_.heading_bins) % s_.heading_bins;
+    std::int64_t ih = floor_to_int(rel / s_.heading_bin_width_rad + 0.5);
+    if (ih < 0) ih += s_.heading_bins;
+    if (ih >= s_.heading_bins) ih -= s_.heading_bins;
     return (ix << 43) | (iy << 23) | (iz << 9) | static_cast<Key>(ih);
   }
 
-  static Key cell_index(double v, int bits) noexcept {
-    const double top = double((Key{1} << bits) - 1);
-    return static_cast<Key>(std::clamp(std::floor(v), 0.0, top));
+  /// floor(x) for finite x well inside the int64 range, exactly.
+  static std::int64_t floor_to_int(double x) noexcept {
+    const auto t = static_cast<std::int64_t>(x);  // towards zero
+    return double(t) > x ? t - 1 : t;
   }
 
-  template <class Emit>
-  void try_heading(const State& s, double heading, Emit& emit) const {
+  /// clamp(floor(v), 0, 2^bits - 1): below 1 (or NaN) is cell 0, where truncation and
+  /// floor agree on [0, top] and clamping makes them agree below it.
+  static Key cell_index(double v, int bits) noexcept {
+    const Key top = (Key{1} << bits) - 1;
+    if (!(v >= 1.0)) return 0;
+    return v >= double(top) ? top : static_cast<Key>(v);
+  }
+
+  template <class Emit, class KnownG>
+  void try_heading(const State& s, double heading, Emit& emit, KnownG& known_g) const {
     heading = wrap_angle(heading);
     const double c = std::cos(heading);
     const double sn = std::sin(heading);
@@ -242,9 +184,8 @@ class SparseSearchProblem {
       // The core drops a child whose cell is closed or holds a g at least as good; with the
       // cost's lower bound that is known before the sampled segment check, the bulk of
       // the work in a dense search.
-      const Key k = key_of(child, heading);
-      double* known = best_g_.find(k);
-      if (known && s.g + pb_.cost.lower_bound(s.p, child) >= *known) continue;
+      const double known = known_g(key_of(child, heading));
+      if (s.g + pb_.cost.lower_bound(s.p, child) >= known) continue;
       // The end point alone rejects most bad children before the sampled segment check.
       if (!s_.lazy && (!v.point_ok(child) || !v.segment_ok(s.p, child))) continue;
       // Costed at once even when lazy: queued at a lower bound of the cost instead, the
@@ -252,17 +193,12 @@ class SparseSearchProblem {
       // refined planner's J rose by 11 % (docs/performance.md, "Lazy edge checks").
       const double edge = pb_.cost.segment_cost(s.p, child);
       const double g = s.g + edge;
-      if (known && g >= *known) continue;
+      if (g >= known) continue;
       // The fillet and pitch transition at s.p towards this child must be flyable too.
       // Checked last, as the dearest rule: near threats the exact cost drops a third of
       // the children its lower bound kept, and whether a child is dropped does not depend
       // on the order of the tests.
       if (!s_.lazy && !s.free_heading && !v.corner_ok(s.from, s.p, child)) continue;
-      if (known) {
-        *known = g;
-      } else {
-        best_g_.set(k, g);
-      }
       emit(State{child, s.p, heading, length, g, false, false, s_.lazy, !s.free_heading, s.from}, edge);
     }
   }
@@ -284,7 +220,6 @@ class SparseSearchProblem {
 
   const PlanningProblem& pb_;
   const SparseSetup& s_;
-  BestGTable& best_g_;
   const CostToGoGrid* cost_to_go_;
   double heuristic_scale_;  ///< w x w1: the heuristic is this times a length bound
 };
@@ -325,6 +260,7 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.heading_spacing_rad = s.fan_half > 0 ? lim.max_turn_rad / s.fan_half : two_pi / 36.0;
   s.heading_bins = o.heading_bins.value_or(std::clamp(
       static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
+  s.heading_bin_width_rad = two_pi / s.heading_bins;
   s.base_heading_rad = std::atan2(pb.goal.y() - pb.start.y(), pb.goal.x() - pb.start.x());
   s.climbs = o.climb_branches;
   s.heuristic_weight = o.heuristic_weight;
@@ -347,10 +283,9 @@ std::string format_m(double v) {
 /// One search on the lattice `lattice` describes.
 SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const SparseAStarOptions& lattice,
                                          const CostToGoGrid* cost_to_go, const SearchLimits& limits,
-                                         BestFirstSearch<SparseSearchProblem>& search, BestGTable& best_g) {
+                                         BestFirstSearch<SparseSearchProblem>& search) {
   const SparseSetup setup = make_setup(lattice, problem);
-  best_g.clear();
-  const SparseSearchProblem search_problem(problem, setup, best_g, cost_to_go);
+  const SparseSearchProblem search_problem(problem, setup, cost_to_go);
   SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
   if (problem.approach_from) {
     start.from = *problem.approach_from;
@@ -367,7 +302,6 @@ SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const S
 
 struct SparseAStar::Workspace {
   BestFirstSearch<SparseSearchProblem> search;
-  BestGTable best_g;
   CostToGoGrid cost_to_go;
 };
 
@@ -422,7 +356,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   limits.max_expansions = options.node_budget;
   limits.max_seconds = seconds_left();
   limits.stop = options.stop;
-  auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, workspace_->best_g);
+  auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search);
   // Further searches after an exhausted one (lazy -> eager, then the finer climb fan):
   // what the searches before used comes off both budgets, so together they stay within
   // what the caller gave, and the statistics add up. A later search that runs out of budget
@@ -435,7 +369,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
     rest.max_seconds = seconds_left();
-    auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search, workspace_->best_g);
+    auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search);
     ++searches;
     next.stats.expanded += found.stats.expanded;
     next.stats.generated += found.stats.generated;

@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <vector>
 
 #include "uavplan/core/stop_token.hpp"
+#include "uavplan/search/flat_node_index.hpp"
 
 namespace uavplan {
 
@@ -51,6 +51,9 @@ struct SearchResult {
 /// What a problem must offer. expand() calls emit(child_state, edge_cost) per successor.
 /// A problem may instead offer expand(state, emit, is_closed): is_closed(child) tells it
 /// that a successor is already closed, so it need not compute that edge at all.
+/// Or expand_knowing(state, emit, known_g) (sparse keys): known_g(key) is the g the search
+/// holds for a key, +inf if none and -inf once closed, so a problem whose edges are dear
+/// can skip a successor the search would drop without keeping a table of its own.
 /// A problem may also offer accept(state) -> bool (lazy evaluation): it is asked when a
 /// state leaves the open list, before the goal test and the expansion; a state it refuses
 /// is dropped and its key is free again, so a later successor may take it. A problem that
@@ -135,7 +138,11 @@ class BestFirstSearch {
         ++stats.generated;
         relax(problem, child, parent_g + edge_cost, parent);
       };
-      if constexpr (requires { problem.expand(parent_state, emit, closed_probe{}); }) {
+      if constexpr (requires { problem.expand_knowing(parent_state, emit, known_g_probe{}); }) {
+        // Problems with costly edges can skip successors the search would drop: into a
+        // closed key, or no better than the g it holds for the key.
+        problem.expand_knowing(parent_state, emit, [&](const Key& key) { return known_g(key); });
+      } else if constexpr (requires { problem.expand(parent_state, emit, closed_probe{}); }) {
         // Problems with costly edges can skip successors that are already closed.
         problem.expand(parent_state, emit,
                        [&](const State& child) { return is_closed(problem, child); });
@@ -150,6 +157,7 @@ class BestFirstSearch {
 
  private:
   static constexpr std::uint32_t no_parent = std::numeric_limits<std::uint32_t>::max();
+  static_assert(FlatNodeIndex<Key, typename Problem::KeyHash>::none == no_parent);
 
   struct Node {
     State state;
@@ -177,6 +185,19 @@ class BestFirstSearch {
   struct closed_probe {
     bool operator()(const State&) const noexcept { return false; }
   };
+  /// Stands in for the known-g callable when detecting expand_knowing.
+  struct known_g_probe {
+    double operator()(const Key&) const noexcept { return 0.0; }
+  };
+
+  /// The g held for a key: +inf if no node has it, -inf once closed (sparse keys only).
+  double known_g(const Key& key) const noexcept {
+    static_assert(!dense, "expand_knowing is for problems with sparse keys");
+    const std::uint32_t id = index_.find(key);
+    if (id == no_parent) return std::numeric_limits<double>::infinity();
+    const Node& n = nodes_[id];
+    return n.closed ? -std::numeric_limits<double>::infinity() : n.g;
+  }
 
   bool is_closed(const Problem& problem, const State& s) const {
     const std::uint32_t id = find_node(problem, s);
@@ -208,7 +229,7 @@ class BestFirstSearch {
       dense_index_[slot] = id;
       dense_touched_.push_back(slot);
     } else {
-      index_.emplace(problem.key(s), id);
+      index_.insert(problem.key(s), id);
     }
     open_.push(OpenEntry{g + problem.heuristic(s), g, id});
   }
@@ -217,8 +238,7 @@ class BestFirstSearch {
     if constexpr (dense) {
       return dense_index_[problem.index(s)];
     } else {
-      const auto it = index_.find(problem.key(s));
-      return it == index_.end() ? no_parent : it->second;
+      return index_.find(problem.key(s));
     }
   }
 
@@ -246,7 +266,7 @@ class BestFirstSearch {
   }
 
   std::vector<Node> nodes_;
-  std::unordered_map<Key, std::uint32_t, typename Problem::KeyHash> index_;
+  FlatNodeIndex<Key, typename Problem::KeyHash> index_;  // sparse keys: key -> node id
   OpenQueue open_;
   std::vector<std::uint32_t> dense_index_;  // dense mode: node id per slot, or no_parent
   std::vector<std::size_t> dense_touched_;
