@@ -32,7 +32,7 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 
-echo "== ThreadSanitizer on the lazily dilated floor (written by reads, safe for concurrent ones)"
+echo "== ThreadSanitizer on the lazily dilated floor and the grids maps share (safe for concurrent readers and writers of copies)"
 ./tests/tsan/run.sh build/tsan
 
 echo "== install and consume with find_package"

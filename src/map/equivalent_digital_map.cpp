@@ -82,7 +82,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
         raster.bounds().y_min_m == spec_.bounds.y_min_m) {
       HeightGrid ground = raster;  // already resampled to this grid: copy, do not resample twice
       ground.rebuild_summary();
-      ground_ = std::make_shared<HeightGrid>(std::move(ground));  // not const: fused_ may share it
+      ground_ = std::make_shared<HeightGrid>(std::move(ground));  // made non-const: see writable()
       fuse_layers();
     } else {
       build_ground(*spec_.elevation);
@@ -103,22 +103,29 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& gr
 EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_margin_m,
                                                                std::span<const Threat> more_threats) const {
   check_spec(spec_, lateral_margin_m);
-  // The copy shares every grid (a floor dilated everywhere too, which reset then lets go).
-  EquivalentDigitalMap out = *this;
-  out.margin_m_ = lateral_margin_m;
+  EquivalentDigitalMap out(*this, lateral_margin_m, WithoutFloor{});
   bool raised = false;
   for (const Threat& t : more_threats) raised = out.record_threat(t).has_value() || raised;
   out.floor_.reset(*out.fused_, lateral_margin_m);
-  if (raised) out.fused_->rebuild_summary();  // owned once raised
+  if (raised) writable(out.fused_).rebuild_summary();  // owned once raised: no copy
   out.index_buildings();
   return out;
 }
+
+EquivalentDigitalMap::EquivalentDigitalMap(const EquivalentDigitalMap& other, double lateral_margin_m, WithoutFloor)
+    : spec_(other.spec_),
+      margin_m_(lateral_margin_m),
+      ground_(other.ground_),
+      threat_field_(other.threat_field_),
+      fused_(other.fused_),
+      revision_(other.revision_),
+      changed_(other.changed_) {}
 
 void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   HeightGrid ground(spec_.bounds, spec_.resolution_m);
   source.sample_nodes(ground);
   ground.rebuild_summary();
-  ground_ = std::make_shared<HeightGrid>(std::move(ground));  // not const: fused_ may share it
+  ground_ = std::make_shared<HeightGrid>(std::move(ground));  // made non-const: see writable()
   fuse_layers();
 }
 
@@ -127,8 +134,8 @@ void EquivalentDigitalMap::fuse_layers() {
   threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
   // The fused layer starts as the ground itself: ground_ holds it too, so writable() copies
   // it before the first threat that tops the ground writes a node, and a map without such a
-  // threat (a city) holds one grid for both. (Created non-const, so writing the copy is fine.)
-  fused_ = std::const_pointer_cast<HeightGrid>(ground_);
+  // threat (a city) holds one grid for both.
+  fused_ = ground_;
   bool raised = false;
   for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
   // The planning map is dilated whole, at once: a search reads much of it, and a query
@@ -137,7 +144,7 @@ void EquivalentDigitalMap::fuse_layers() {
   // maps derived from it in flight are dilated where they are read.
   floor_.reset(*fused_, margin_m_);
   (void)floor_.everywhere(*fused_);
-  if (raised) fused_->rebuild_summary();  // else it is the ground's, built with it
+  if (raised) writable(fused_).rebuild_summary();  // else it is the ground's, built with it
   index_buildings();
 }
 
@@ -156,7 +163,7 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
       // Read through const: a non-const read would mark the grid's block summary stale.
       const double top = std::max(ground.at(i, j), std::as_const(field).at(i, j));
       // Compared bit for bit: a node whose value stands needs no new dilation.
-      if (std::bit_cast<std::uint64_t>(top) == std::bit_cast<std::uint64_t>(std::as_const(*fused_).at(i, j))) {
+      if (std::bit_cast<std::uint64_t>(top) == std::bit_cast<std::uint64_t>(fused_->at(i, j))) {
         continue;
       }
       if (fused == nullptr) fused = &writable(fused_);
@@ -498,7 +505,7 @@ void EquivalentDigitalMap::add_threat(const Threat& threat) {
   // tops the ground: the floor is dilated again round those alone.
   if (const std::optional<MapBounds> raised = record_threat(threat)) {
     floor_.forget(*fused_, *raised);
-    fused_->rebuild_summary();  // owned: it was raised
+    writable(fused_).rebuild_summary();  // owned since it was raised: no copy
   }
 }
 

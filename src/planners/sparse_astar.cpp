@@ -112,7 +112,7 @@ class SparseSearchProblem {
     return false;  // the core frees its cell (g = inf)
   }
 
-  /// known_g(key): the g the core holds for a cell, +inf if none, -inf if closed (the
+  /// known_g(key): the g the core holds for a cell, NaN if none, -inf if closed (the
   /// core's own table: one lookup per child, no mirror of it here). It lets try_heading
   /// skip the checks of a child the core would drop anyway.
   template <class Emit, class KnownG>

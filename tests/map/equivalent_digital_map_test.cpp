@@ -239,6 +239,30 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   EXPECT_TRUE(same_nodes(in_flight.fused_grid(), built.fused_grid()));
   EXPECT_TRUE(same_nodes(in_flight.threat_grid(), built.threat_grid()));
   EXPECT_TRUE(same_nodes(in_flight.floor_grid(), built.floor_grid()));
+  // And so are the block summaries the decisions read (a copy made while the summary is
+  // rebuilt in place would show here, not in the nodes).
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> x(-100.0, 10100.0), y(-100.0, 6100.0), size(0.0, 1500.0);
+  for (int q = 0; q < 300; ++q) {
+    const double x0 = x(rng), y0 = y(rng);
+    const MapBounds box{x0, x0 + size(rng), y0, y0 + size(rng)};
+    ASSERT_EQ(in_flight.fused_grid().summary_max_in(box), built.fused_grid().summary_max_in(box));
+    ASSERT_EQ(in_flight.floor_upper_bound_m(box), built.floor_upper_bound_m(box));
+    ASSERT_EQ(planning.fused_grid().summary_max_in(box), twin.fused_grid().summary_max_in(box));
+    ASSERT_EQ(planning.floor_upper_bound_m(box), twin.floor_upper_bound_m(box));
+  }
+  // A map no other holds changes its grids in place: no copy, the same result.
+  EquivalentDigitalMap alone(spec, 130.0);
+  const HeightGrid* fused_before = &alone.fused_grid();
+  const HeightGrid* threat_before = &alone.threat_grid();
+  const HeightGrid* floor_before = &alone.floor_grid();
+  alone.add_threat(buried);
+  alone.add_threat(added);
+  EXPECT_EQ(&alone.fused_grid(), fused_before);
+  EXPECT_EQ(&alone.threat_grid(), threat_before);
+  EXPECT_EQ(&alone.floor_grid(), floor_before);
+  EXPECT_TRUE(same_nodes(alone.fused_grid(), built.fused_grid()));
+  EXPECT_TRUE(same_nodes(alone.floor_grid(), built.floor_grid()));
 
   // The judge's map at another margin shares the layers and dilates its own floor; a
   // threat fused into it later leaves the planning map alone too.

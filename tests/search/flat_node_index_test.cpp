@@ -75,11 +75,21 @@ struct GridProblem {
   bool knowing = false;
   mutable std::unordered_map<Key, double> emitted;  // best g emitted per key (own record)
   mutable std::unordered_map<Key, bool> expanded;
-  mutable int probes = 0, mismatches = 0, skipped = 0;
+  mutable std::unordered_map<Key, bool> refused_once;
+  mutable int probes = 0, mismatches = 0, skipped = 0, refused = 0;
 
   Key key(const State& s) const noexcept { return (std::uint64_t(s.x) << 32) | std::uint64_t(s.y); }
   double heuristic(const State& s) const noexcept { return std::hypot(size - 1 - s.x, size - 1 - s.y); }
   bool is_goal(const State& s) const noexcept { return s.x == size - 1 && s.y == size - 1; }
+  /// Lazy refusals: a state in every eleventh cell is turned down the first time it is
+  /// taken; the search then holds g = +inf for its key until a later successor takes it.
+  bool accept(const State& s) const {
+    if ((3 * s.x + s.y) % 11 != 0 || (s.x == 0 && s.y == 0) || is_goal(s) || refused_once[key(s)]) return true;
+    refused_once[key(s)] = true;
+    emitted[key(s)] = std::numeric_limits<double>::infinity();
+    ++refused;
+    return false;
+  }
 
   template <class Emit>
   void children(const State& s, Emit& emit, const std::function<bool(const State&, double)>& keep) const {
@@ -107,14 +117,14 @@ struct GridProblem {
     if (!knowing) return expand(s, emit);
     ++probes;
     mismatches += known_g(key(s)) != -std::numeric_limits<double>::infinity();  // closed: itself
-    mismatches += known_g(Key{1} << 60) != std::numeric_limits<double>::infinity();  // never seen
+    mismatches += !std::isnan(known_g(Key{1} << 60));  // never seen: no comparison holds
     children(s, emit, [&](const State& c, double g) {
       const double known = known_g(key(c));
       const auto it = emitted.find(key(c));
-      const double mine = expanded.count(key(c))                    ? -std::numeric_limits<double>::infinity()
-                          : it == emitted.end()                     ? std::numeric_limits<double>::infinity()
-                                                                    : it->second;
-      mismatches += known != mine;
+      const double mine = expanded.count(key(c))  ? -std::numeric_limits<double>::infinity()
+                          : it == emitted.end()   ? std::numeric_limits<double>::quiet_NaN()
+                                                  : it->second;
+      mismatches += !(known == mine || (std::isnan(known) && std::isnan(mine)));
       if (g >= known) {
         ++skipped;
         return false;
@@ -139,6 +149,8 @@ TEST(FlatNodeIndex, TheSearchTellsAProblemTheGItHoldsAndTheAnswerStands) {
   EXPECT_GT(knowing.probes, 100);
   EXPECT_EQ(knowing.mismatches, 0);
   EXPECT_GT(knowing.skipped, 100);  // the skip was exercised
+  EXPECT_GT(knowing.refused, 10);   // and so were refused keys (g = +inf)
+  EXPECT_EQ(knowing.refused, plain.refused);
   EXPECT_LT(b.stats.generated, a.stats.generated);
 }
 

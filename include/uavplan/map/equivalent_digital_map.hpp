@@ -90,6 +90,13 @@ class EquivalentDigitalMap final : public MapQuery {
   const HeightGrid& floor_grid() const { return floor_.everywhere(*fused_); }
 
  private:
+  struct WithoutFloor {};
+  /// `other` at another margin, sharing its grids, with no floor and no building index yet
+  /// (with_lateral_margin builds both for the margin: a floor not yet dilated everywhere,
+  /// the flight's after a pop-up, would otherwise be copied whole only to be replaced).
+  /// Every member that is neither the floor nor the building index is copied here.
+  EquivalentDigitalMap(const EquivalentDigitalMap& other, double lateral_margin_m, WithoutFloor);
+
   void build_ground(const TerrainSource& ground);
   /// Threats, the fused and dilated grids and the building index, once ground_ is set.
   void fuse_layers();
@@ -119,15 +126,19 @@ class EquivalentDigitalMap final : public MapQuery {
   template <class F>
   void for_buildings_at(const Vec2& p, F&& f) const;
 
+  // (A member added here is copied by the WithoutFloor constructor too, unless it is the
+  // floor's or the building index's.)
   MapSpec spec_;
   double margin_m_ = 0.0;
   // The grids are shared with the copies of this map (a flight's, a judge's) until one of
   // them changes a grid: a copy costs no memory until a threat is fused into it, and the
   // ground, which nothing changes, is held once however many copies there are. The fused
   // layer is the ground grid itself until a threat tops the ground somewhere.
+  // Held through const: writes go through writable() alone, so no read in a const call can
+  // touch a grid another map shares (a non-const at() marks the block summary stale).
   std::shared_ptr<const HeightGrid> ground_;
-  std::shared_ptr<HeightGrid> threat_field_;
-  std::shared_ptr<HeightGrid> fused_;
+  std::shared_ptr<const HeightGrid> threat_field_;
+  std::shared_ptr<const HeightGrid> fused_;
   LazyDilatedGrid floor_;  ///< of *fused_
   // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
   // query looks at a few.

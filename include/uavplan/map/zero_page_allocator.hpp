@@ -12,7 +12,9 @@ namespace uavplan {
 /// maps on first touch, so a grid that is written only where it is read (a lazily dilated
 /// floor, a threat layer) costs page faults only there; with std::allocator the vector's
 /// value-initialisation touches every page (on this project's VMs a minor fault costs
-/// several microseconds; docs/performance.md, "Maps that share their grids").
+/// several microseconds; docs/performance.md, "Maps that share their grids"). That a large
+/// block comes untouched is glibc's way (fresh pages above its mmap threshold, whose
+/// memset calloc skips); elsewhere the result is the same, only the faults differ.
 /// Only for types whose all-zero bytes are the value zero (IEEE doubles, integers).
 template <class T>
 struct ZeroPageAllocator {
@@ -31,11 +33,13 @@ struct ZeroPageAllocator {
   }
   void deallocate(T* p, std::size_t) noexcept { std::free(p); }
 
-  /// Default-initialisation writes nothing: the element keeps calloc's zero (or, after a
-  /// resize that shrank and grew again, its old value, which every caller overwrites).
+  /// Value-initialisation does nothing: calloc's zero bytes already are the elements (an
+  /// implicit-lifetime type's objects begin in storage calloc returns, holding the value
+  /// its zero bytes represent). A placement new would leave them indeterminate instead.
+  /// HeightGrid only ever sizes a fresh vector this way.
   template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
+  void construct(U*) noexcept {
+    static_assert(std::is_trivially_default_constructible_v<U>);
   }
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {

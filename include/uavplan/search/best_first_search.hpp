@@ -52,8 +52,9 @@ struct SearchResult {
 /// A problem may instead offer expand(state, emit, is_closed): is_closed(child) tells it
 /// that a successor is already closed, so it need not compute that edge at all.
 /// Or expand_knowing(state, emit, known_g) (sparse keys): known_g(key) is the g the search
-/// holds for a key, +inf if none and -inf once closed, so a problem whose edges are dear
-/// can skip a successor the search would drop without keeping a table of its own.
+/// holds for a key, NaN if none (no comparison holds) and -inf once closed, so a problem
+/// whose edges are dear can skip a successor the search would drop (g >= known_g) without
+/// keeping a table of its own.
 /// A problem may also offer accept(state) -> bool (lazy evaluation): it is asked when a
 /// state leaves the open list, before the goal test and the expansion; a state it refuses
 /// is dropped and its key is free again, so a later successor may take it. A problem that
@@ -190,11 +191,13 @@ class BestFirstSearch {
     double operator()(const Key&) const noexcept { return 0.0; }
   };
 
-  /// The g held for a key: +inf if no node has it, -inf once closed (sparse keys only).
+  /// The g held for a key: NaN if no node has it (every comparison with it is false, so a
+  /// problem skips nothing it has no node for, whatever its costs), -inf once closed
+  /// (sparse keys only).
   double known_g(const Key& key) const noexcept {
     static_assert(!dense, "expand_knowing is for problems with sparse keys");
     const std::uint32_t id = index_.find(key);
-    if (id == no_parent) return std::numeric_limits<double>::infinity();
+    if (id == no_parent) return std::numeric_limits<double>::quiet_NaN();
     const Node& n = nodes_[id];
     return n.closed ? -std::numeric_limits<double>::infinity() : n.g;
   }

@@ -17,9 +17,10 @@
 
 namespace uavplan {
 
-/// A local replanner by its command-line name: "de" (DeLocalReplanner), "sparse-astar"
-/// (SparseAStarLocalReplanner) or "none" (nullptr: never replan). Throws InputError
-/// naming the valid names otherwise.
+/// A local replanner by its command-line name: "de" (DeLocalReplanner: the chord frame,
+/// rescued by the lattice frame), "de-chord" (the chord frame alone), "de-lattice" (both
+/// frames), "sparse-astar" (SparseAStarLocalReplanner) or "none" (nullptr: never replan);
+/// each reports that name. Throws InputError naming the valid names otherwise.
 std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name);
 std::vector<std::string> local_replanner_names();
 
