@@ -1,10 +1,10 @@
 #include "uavplan/map/lazy_dilated_grid.hpp"
 
-#include "uavplan/map/shared_grid.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include "uavplan/map/shared_grid.hpp"
 
 namespace uavplan {
 
