@@ -129,7 +129,6 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   fuse_layers();
 }
 
-
 void EquivalentDigitalMap::fuse_layers() {
   threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
   // The fused layer starts as the ground itself: ground_ holds it too, so writable() copies
