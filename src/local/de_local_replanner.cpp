@@ -66,9 +66,9 @@ double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
 /// The full validator has the last word: it judges the polished winner, then the fittest
 /// members in order (`finalists` of them, 0 = the winner alone); the first it accepts is
 /// the answer. Without one, the winner is returned with its verdict. Returns whether the
-/// detour in `out` is feasible. Candidates are screened (the same verdict, without
-/// measuring the violations of the rejected ones); only a winner that no finalist
-/// replaces is judged in full, for its report.
+/// detour in `out` is feasible, and sets its detour, verdict and cost. Candidates are
+/// screened (the same verdict, without measuring the violations of the rejected ones);
+/// only a winner that no finalist replaces is judged in full, for its report.
 bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run,
                  std::size_t finalists, LocalResult& out) {
   std::vector<std::size_t> order(run.costs.size());
@@ -87,12 +87,10 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
     ValidationReport verdict = local_detail::screen_detour(problem, detour);
     if (verdict.feasible()) lattice.emplace(detour, std::move(verdict));
   }
-  auto take_lattice_if_cheaper = [&] {
-    if (lattice && (!out.verdict.feasible() ||
-                    problem.cost.evaluate(lattice->first).total < problem.cost.evaluate(out.detour).total)) {
-      out.detour = std::move(lattice->first);
-      out.verdict = std::move(lattice->second);
-    }
+  auto take = [&](std::vector<Vec3> d, ValidationReport verdict) {
+    out.detour = std::move(d);
+    out.verdict = std::move(verdict);
+    out.cost = problem.cost.evaluate(out.detour);
     return out.verdict.feasible();
   };
   // The winner alone (no finalists) is judged once, in full, below: a screen first would
@@ -104,19 +102,22 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
     frame.decode(x, detour);
     ValidationReport verdict = local_detail::screen_detour(problem, detour);
     if (verdict.feasible()) {
-      out.detour = detour;
-      out.verdict = std::move(verdict);  // a feasible path's screen is its full report
-      return take_lattice_if_cheaper();
+      take(detour, std::move(verdict));  // a feasible path's screen is its full report
+      if (lattice) {
+        const auto lattice_cost = problem.cost.evaluate(lattice->first);
+        if (lattice_cost.total < out.cost.total) {
+          out.detour = std::move(lattice->first);
+          out.verdict = std::move(lattice->second);
+          out.cost = lattice_cost;
+        }
+      }
+      return true;
     }
   }
-  if (lattice) {
-    out.detour = std::move(lattice->first);
-    out.verdict = std::move(lattice->second);
-    return true;
-  }
-  out.detour = frame.decode(run.best);
-  out.verdict = local_detail::judge_detour(problem, out.detour);
-  return out.verdict.feasible();
+  if (lattice) return take(std::move(lattice->first), std::move(lattice->second));
+  std::vector<Vec3> winner = frame.decode(run.best);
+  ValidationReport verdict = local_detail::judge_detour(problem, winner);
+  return take(std::move(winner), std::move(verdict));
 }
 
 /// The local sparse A* on the problem with `fraction` of its budget; seconds: its time.
@@ -177,7 +178,6 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
                             !problem.validator.point_ok(problem.local_goal);
   const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, result);
-  result.cost = problem.cost.evaluate(result.detour);
   result.iterations = run.generations;
   result.evaluations = run.evaluations;
   result.stop_reason = std::string(to_string(run.stop_reason));
@@ -247,14 +247,13 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     result.wall_time_s = seconds_since(t0);
     return result;
   }
-  if (!(options_.lattice_frame_budget_fraction > 0.0)) {
-    result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
-  } else if (options_.lattice_use == DeLatticeUse::WhenChordFails) {
+  const bool lattice_on = options_.lattice_frame_budget_fraction > 0.0;
+  if (!lattice_on || options_.lattice_use == DeLatticeUse::WhenChordFails) {
     // The chord frame exactly as without the lattice (the whole budget, so a replan it
     // solves is the same even when the clock stops it); the lattice search and its frame
     // only when it finds no feasible detour, with what is left.
     result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
-    if (result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
+    if (lattice_on && result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));
       const auto t1 = Clock::now();

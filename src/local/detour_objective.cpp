@@ -201,8 +201,7 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
                                      std::span<const Vec3> lattice_detour)
     : problem_(problem),
       encoding_(problem.local_start, problem.local_goal, turning_points(lattice_detour),
-                std::vector<Vec3>{}),
-      lattice_(true) {
+                std::vector<Vec3>{}) {
   encoding_.normals = bisector_normals(problem.local_start, encoding_.base_points, problem.local_goal);
   // The box is per waypoint (lattice_members reads it): lateral_, up_ and down_ serve the
   // chord frame's structured members only.
@@ -241,7 +240,7 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
 
 std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t members,
                                                                     std::uint64_t seed) const {
-  if (lattice_) return lattice_members(members, lower_, upper_, seed);
+  if (!encoding_.base_points.empty()) return lattice_members(members, lower_, upper_, seed);
   return uavplan::initial_members(members, encoding_.waypoints, Box{lateral_, up_, down_},
                                   blocked_stretch(problem_), seed);
 }

@@ -24,7 +24,8 @@ std::string_view to_string(DeInitialPopulation start) noexcept;
 enum class DeLatticeUse {
   Instead,         ///< the lattice frame whenever the local sparse A* finds a detour
   Beside,          ///< both frames, each with half the budget left
-  WhenChordFails,  ///< the chord frame (half the budget), then the lattice frame only when it failed
+  WhenChordFails,  ///< the chord frame (the whole budget), then the lattice frame with what is
+                   ///< left, only when the chord frame found no feasible detour
 };
 
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.

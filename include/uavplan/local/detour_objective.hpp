@@ -129,7 +129,6 @@ class DetourSearchSpace {
   double lateral_ = 0.0;
   double up_ = 0.0;
   double down_ = 0.0;
-  bool lattice_ = false;
   std::vector<double> lower_;
   std::vector<double> upper_;
 };
