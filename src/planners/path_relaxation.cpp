@@ -61,8 +61,12 @@ class LocalCheck {
     const auto& [a, b, c] = abc;
     if (!long_enough(a, b, first + 1) || !long_enough(b, c, last)) return false;
     if (!v.climb_ok(a, b) || !v.climb_ok(b, c)) return false;
-    if (!corner_before(first, b) || !v.corner_ok(a, b, c) || !corner_after(b, last)) return false;
-    return v.point_ok(b) && v.segment_ok(a, b) && v.segment_ok(b, c);
+    // The verdict is the conjunction, so the order is only the cost: the corners, with
+    // their fillet and pitch pieces, are the dearest checks and go last, the corner at b
+    // (which refuses three in five of a city relaxation's candidates) before its
+    // neighbours' (one in twenty). Measured in docs/performance.md.
+    if (!v.point_ok(b) || !v.segment_ok(a, b) || !v.segment_ok(b, c) || !v.corner_ok(a, b, c)) return false;
+    return corner_before(first, b) && corner_after(b, last);
   }
 
   const PlanningProblem& pb_;
@@ -120,6 +124,26 @@ std::vector<Vec3> pattern_directions() {
   return d;
 }
 
+/// Which points a pass at the current step need not try again. A point that found no
+/// move is tried again only once a point its checks read (two on either side) has moved
+/// or the step has shrunk: until then it would meet the same candidates with the same
+/// costs and the same verdicts. A point some candidate of which was skipped on the range
+/// alone is not marked, since that depends on the whole path's length.
+class StuckPoints {
+ public:
+  explicit StuckPoints(std::size_t count) : stuck_(count, false) {}
+  bool is_stuck(std::size_t i) const { return stuck_[i]; }
+  void mark(std::size_t i) { stuck_[i] = true; }
+  void moved(std::size_t i) {
+    const std::size_t first = i >= 2 ? i - 2 : 0, last = std::min(i + 2, stuck_.size() - 1);
+    for (std::size_t k = first; k <= last; ++k) stuck_[k] = false;
+  }
+  void clear() { std::fill(stuck_.begin(), stuck_.end(), false); }
+
+ private:
+  std::vector<bool> stuck_;
+};
+
 /// One pattern search over the inner points at the given starting step.
 double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRelaxationOptions& o,
                   const std::vector<Vec3>& directions) {
@@ -128,15 +152,22 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
   double gained = 0.0;
   std::vector<double> leg_cost(q.size() - 1);
   for (std::size_t k = 0; k + 1 < q.size(); ++k) leg_cost[k] = pb.cost.segment_cost(q[k], q[k + 1]);
+  StuckPoints stuck(q.size());
   double step = o.initial_step_fraction * lmin;
   for (int pass = 0; pass < o.max_passes && step >= o.min_step_fraction * lmin; ++pass) {
     bool improved = false;
     for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+      if (stuck.is_stuck(i)) continue;
+      bool range_decided = false;
+      bool moved = false;
       for (const Vec3& d : directions) {
         const Vec3 b = q[i] + step * d;
         const double length = total_length - (q[i] - q[i - 1]).norm() - (q[i + 1] - q[i]).norm() +
                               (b - q[i - 1]).norm() + (q[i + 1] - b).norm();
-        if (length > pb.max_range_m + length_tolerance_m) continue;
+        if (length > pb.max_range_m + length_tolerance_m) {
+          range_decided = true;
+          continue;
+        }
         // Exposure is never negative, so a move whose new legs' length alone costs what
         // the old legs did cannot pay: it ends here, before the two exposure integrals
         // (a small saving, measured in docs/performance.md: the corner checks cost more).
@@ -154,11 +185,16 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
         leg_cost[i] = out;
         total_length = length;
         gained += gain;
-        improved = true;
+        improved = moved = true;
+        stuck.moved(i);
         break;  // the next point; this one is tried again in the next pass
       }
+      if (!moved && !range_decided) stuck.mark(i);
     }
-    if (!improved) step *= 0.5;
+    if (!improved) {
+      step *= 0.5;
+      stuck.clear();
+    }
   }
   return gained;
 }

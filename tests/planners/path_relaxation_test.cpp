@@ -65,6 +65,43 @@ TEST(PathRelaxation, TheRelaxedDetourStaysOutOfANoFlyZoneByOwnArithmetic) {
   }
 }
 
+// The search skips a point that found no move until a point its checks read moves. Were
+// that skip wrong anywhere, a point would be left with a move that still pays at the
+// finest step; so every one of the 26 moves there is tried on the whole path here.
+TEST(PathRelaxation, NoPointIsLeftWithAMoveThatPaysAtTheFinestStep) {
+  MapSpec spec = test::flat_spec(12'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 6'000, 4'000, 1'500));
+  const World w = flat_world_with_ceiling(spec);
+  const auto pb = w.problem({1'000, 4'000, 200}, {11'000, 4'000, 200}, 40'000.0);
+  std::vector<Vec3> q{pb.start, {2'500, 5'600, 260}, {4'500, 6'600, 180}, {7'500, 6'600, 240},
+                      {9'500, 5'600, 200}, pb.goal};
+  ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+  PathRelaxationOptions o;
+  o.refinements = 0;
+  o.max_passes = 100'000;  // so only the step ends the search
+  relax_waypoints(pb, q, o);
+  ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
+  ASSERT_GE(q.size(), 4u);  // the shortcut cannot cross the zone, so points are left to try
+  const double step = o.min_step_fraction * pb.vehicle.min_leg_length_m;
+  const double j = w.cost->evaluate(q).total;
+  int tried = 0;
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    for (int x = -1; x <= 1; ++x) {
+      for (int y = -1; y <= 1; ++y) {
+        for (int z = -1; z <= 1; ++z) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          std::vector<Vec3> moved = q;
+          moved[i] += step * Vec3(x, y, z).normalized();
+          ++tried;
+          if (!w.validator->validate(moved, pb.max_range_m).feasible()) continue;
+          EXPECT_GE(w.cost->evaluate(moved).total, j - 1e-6) << "point " << i << " move " << x << y << z;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(tried, 26 * static_cast<int>(q.size() - 2));
+}
+
 // The paper mountain without threats: improved sparse A* with and without the new stage,
 // and every constraint of the result re-derived here from the geometry and the map alone.
 TEST(PathRelaxation, ThePostOptimisedMountainPathKeepsEveryConstraintByOwnArithmetic) {
