@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "uavplan/map/polygon.hpp"
 #include "uavplan/map/shape_intervals.hpp"
@@ -69,6 +70,9 @@ void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, 
   // A building raises the floor to its roof within margin_m of its footprint; it counts
   // only where that holds over a whole cell, which for a convex footprint is checked at
   // the cell's corners. Other footprints are left out (a weaker bound, still a bound).
+  // A cell's corners are its neighbours' too: each corner's distance is measured once per
+  // building, when a cell first needs it (-1 unknown, 0 beyond the margin, 1 within it).
+  std::vector<signed char> within;
   for (const Building& bd : map.spec().buildings) {
     if (!is_convex(bd.footprint)) continue;
     const MapBounds box = polygon_bounds(bd.footprint);
@@ -77,15 +81,22 @@ void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, 
     };
     const std::size_t i0 = first(box.x_min_m, x0_m, columns), i1 = first(box.x_max_m + 2 * margin_m, x0_m, columns);
     const std::size_t j0 = first(box.y_min_m, y0_m, rows), j1 = first(box.y_max_m + 2 * margin_m, y0_m, rows);
+    const std::size_t corner_columns = i1 - i0 + 2;
+    within.assign(corner_columns * (j1 - j0 + 2), -1);
+    const auto corner_within = [&](std::size_t i, std::size_t j) {
+      signed char& w = within[(j - j0) * corner_columns + (i - i0)];
+      if (w < 0) {
+        const Vec2 c(x0_m + double(i) * cell_m, y0_m + double(j) * cell_m);
+        w = distance_to_polygon(c, bd.footprint) <= margin_m ? 1 : 0;
+      }
+      return w == 1;
+    };
     for (std::size_t j = j0; j <= j1; ++j) {
       for (std::size_t i = i0; i <= i1; ++i) {
         double& v = out[j * columns + i];
         if (!(bd.height_m > v)) continue;
-        const double x = x0_m + double(i) * cell_m, y = y0_m + double(j) * cell_m;
-        const bool covered = distance_to_polygon({x, y}, bd.footprint) <= margin_m &&
-                             distance_to_polygon({x + cell_m, y}, bd.footprint) <= margin_m &&
-                             distance_to_polygon({x, y + cell_m}, bd.footprint) <= margin_m &&
-                             distance_to_polygon({x + cell_m, y + cell_m}, bd.footprint) <= margin_m;
+        const bool covered = corner_within(i, j) && corner_within(i + 1, j) && corner_within(i, j + 1) &&
+                             corner_within(i + 1, j + 1);
         if (covered) v = bd.height_m;
       }
     }
