@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/planners/global_planner.hpp"
@@ -14,6 +15,10 @@ namespace {
 // A move must lower J by more than rounding noise, or the search could cycle on ties.
 constexpr double min_gain = 1e-9;
 
+/// The bit that names the point `offset` places from a moved point (-2 to 2) among those a
+/// check read.
+constexpr unsigned reads_bit(int offset) { return 1u << unsigned(offset + 2); }
+
 /// The validator's checks for everything that changes when the legs around points[i] are
 /// replaced by a -> b -> c (a = points[i-1] or the new neighbour, c the next point):
 /// l_min, climb, the corners at a, b and c (with the neighbours beyond) and both legs.
@@ -21,12 +26,27 @@ class LocalCheck {
  public:
   LocalCheck(const PlanningProblem& pb, const std::vector<Vec3>& q) : pb_(pb), q_(q) {}
 
-  /// Whether the leg q[first] -> b -> q[last] (b replacing everything strictly between
-  /// first and last; b absent when first + 1 == last) keeps every constraint.
-  bool leg_ok(std::size_t first, const Vec3& b, std::size_t last) const {
-    const Vec3& a = q_[first];
-    const Vec3& c = q_[last];
-    return legs_ok(first, {a, b, c}, last);
+  /// Which points a refused move of q[i] to b read, as reads_bit(offset from i) of each,
+  /// or 0 when the legs q[i-1] -> b -> q[i+1] keep every constraint. Only the first
+  /// refusing check is named: it stays a refusal while those points stay where they are.
+  unsigned refusal(std::size_t i, const Vec3& b) const {
+    const TrajectoryValidator& v = pb_.validator;
+    const Vec3& a = q_[i - 1];
+    const Vec3& c = q_[i + 1];
+    constexpr unsigned in_leg = reads_bit(-1) | reads_bit(0), out_leg = reads_bit(0) | reads_bit(1);
+    if (!long_enough(a, b, i) || !v.climb_ok(a, b)) return in_leg;
+    if (!long_enough(b, c, i + 1) || !v.climb_ok(b, c)) return out_leg;
+    // The verdict is the conjunction, so the order is only the cost: the corners, with
+    // their fillet and pitch pieces, are the dearest checks and go last, the corner at b
+    // (which refuses three in five of a city relaxation's candidates) before its
+    // neighbours' (one in twenty). Measured in docs/performance.md.
+    if (!v.point_ok(b)) return reads_bit(0);
+    if (!v.segment_ok(a, b)) return in_leg;
+    if (!v.segment_ok(b, c)) return out_leg;
+    if (!v.corner_ok(a, b, c)) return in_leg | out_leg;
+    if (!corner_before(i - 1, b)) return in_leg | reads_bit(-2);
+    if (!corner_after(b, i + 1)) return out_leg | reads_bit(2);
+    return 0;
   }
   bool direct_ok(std::size_t first, std::size_t last) const {
     const TrajectoryValidator& v = pb_.validator;
@@ -55,18 +75,6 @@ class LocalCheck {
     const TrajectoryValidator& v = pb_.validator;
     if (last + 1 < q_.size()) return v.corner_ok(prev, q_[last], q_[last + 1]);
     return !pb_.depart_to || v.corner_ok(prev, q_[last], *pb_.depart_to);
-  }
-  bool legs_ok(std::size_t first, const std::array<Vec3, 3>& abc, std::size_t last) const {
-    const TrajectoryValidator& v = pb_.validator;
-    const auto& [a, b, c] = abc;
-    if (!long_enough(a, b, first + 1) || !long_enough(b, c, last)) return false;
-    if (!v.climb_ok(a, b) || !v.climb_ok(b, c)) return false;
-    // The verdict is the conjunction, so the order is only the cost: the corners, with
-    // their fillet and pitch pieces, are the dearest checks and go last, the corner at b
-    // (which refuses three in five of a city relaxation's candidates) before its
-    // neighbours' (one in twenty). Measured in docs/performance.md.
-    if (!v.point_ok(b) || !v.segment_ok(a, b) || !v.segment_ok(b, c) || !v.corner_ok(a, b, c)) return false;
-    return corner_before(first, b) && corner_after(b, last);
   }
 
   const PlanningProblem& pb_;
@@ -124,24 +132,54 @@ std::vector<Vec3> pattern_directions() {
   return d;
 }
 
-/// Which points a pass at the current step need not try again. A point that found no
-/// move is tried again only once a point its checks read (two on either side) has moved
-/// or the step has shrunk: until then it would meet the same candidates with the same
-/// costs and the same verdicts. A point some candidate of which was skipped on the range
-/// alone is not marked, since that depends on the whole path's length.
-class StuckPoints {
+/// What the pattern search already knows at the current step. A move refused by a check
+/// stays refused while the points that check read stay where they are: then it is not
+/// checked again. A point none of whose moves was accepted is not tried at all until one
+/// of the points its checks read (two on either side) moves. Both reset when the step
+/// shrinks. The range alone is never remembered: it depends on the whole path's length.
+class PatternMemory {
  public:
-  explicit StuckPoints(std::size_t count) : stuck_(count, false) {}
+  PatternMemory(std::size_t points, std::size_t directions)
+      : directions_(directions), refused_(points * directions), moved_at_(points, 0), stuck_(points, false) {}
+
   bool is_stuck(std::size_t i) const { return stuck_[i]; }
-  void mark(std::size_t i) { stuck_[i] = true; }
+  void mark_stuck(std::size_t i) { stuck_[i] = true; }
+
+  /// Whether the move of q[i] in direction k was refused since the step was set, by a
+  /// check whose points have not moved since.
+  bool still_refused(std::size_t i, std::size_t k) const {
+    const Refusal& r = refused_[i * directions_ + k];
+    if (r.reads == 0 || r.at < step_set_at_) return false;
+    for (int offset = -2; offset <= 2; ++offset) {
+      if (!(r.reads & reads_bit(offset))) continue;
+      const auto j = std::ptrdiff_t(i) + offset;
+      // Outside the path a check reads the approach or the departure, which never move.
+      if (j >= 0 && j < std::ptrdiff_t(moved_at_.size()) && moved_at_[std::size_t(j)] > r.at) return false;
+    }
+    return true;
+  }
+  void refuse(std::size_t i, std::size_t k, unsigned reads) { refused_[i * directions_ + k] = {reads, clock_}; }
+
   void moved(std::size_t i) {
+    moved_at_[i] = ++clock_;
     const std::size_t first = i >= 2 ? i - 2 : 0, last = std::min(i + 2, stuck_.size() - 1);
     for (std::size_t k = first; k <= last; ++k) stuck_[k] = false;
   }
-  void clear() { std::fill(stuck_.begin(), stuck_.end(), false); }
+  void step_shrunk() {
+    step_set_at_ = ++clock_;
+    std::fill(stuck_.begin(), stuck_.end(), false);
+  }
 
  private:
+  struct Refusal {
+    unsigned reads = 0;    ///< reads_bit of each point the refusing check read
+    std::uint64_t at = 0;  ///< the clock when it was refused
+  };
+  std::size_t directions_;
+  std::vector<Refusal> refused_;
+  std::vector<std::uint64_t> moved_at_;  ///< the clock at each point's last move
   std::vector<bool> stuck_;
+  std::uint64_t clock_ = 1, step_set_at_ = 1;  // ticks once per move and per step
 };
 
 /// One pattern search over the inner points at the given starting step.
@@ -152,48 +190,62 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
   double gained = 0.0;
   std::vector<double> leg_cost(q.size() - 1);
   for (std::size_t k = 0; k + 1 < q.size(); ++k) leg_cost[k] = pb.cost.segment_cost(q[k], q[k + 1]);
-  StuckPoints stuck(q.size());
+  PatternMemory memory(q.size(), directions.size());
+  constexpr unsigned cost_reads = reads_bit(-1) | reads_bit(0) | reads_bit(1);
   double step = o.initial_step_fraction * lmin;
   for (int pass = 0; pass < o.max_passes && step >= o.min_step_fraction * lmin; ++pass) {
     bool improved = false;
     for (std::size_t i = 1; i + 1 < q.size(); ++i) {
-      if (stuck.is_stuck(i)) continue;
+      if (o.remember_refusals && memory.is_stuck(i)) continue;
       bool range_decided = false;
       bool moved = false;
-      for (const Vec3& d : directions) {
-        const Vec3 b = q[i] + step * d;
+      for (std::size_t k = 0; k < directions.size(); ++k) {
+        const Vec3 b = q[i] + step * directions[k];
         const double length = total_length - (q[i] - q[i - 1]).norm() - (q[i + 1] - q[i]).norm() +
                               (b - q[i - 1]).norm() + (q[i + 1] - b).norm();
         if (length > pb.max_range_m + length_tolerance_m) {
           range_decided = true;
           continue;
         }
+        if (o.remember_refusals && memory.still_refused(i, k)) continue;
         // Exposure is never negative, so a move whose new legs' length alone costs what
         // the old legs did cannot pay: it ends here, before the two exposure integrals
         // (a small saving, measured in docs/performance.md: the corner checks cost more).
         const double old_cost = leg_cost[i - 1] + leg_cost[i];
         const double out_bound = pb.cost.lower_bound(b, q[i + 1]);
-        if (!(old_cost - pb.cost.lower_bound(q[i - 1], b) - out_bound > min_gain)) continue;
-        const double in = pb.cost.segment_cost(q[i - 1], b);
-        if (!(old_cost - in - out_bound > min_gain)) continue;
-        const double out = pb.cost.segment_cost(b, q[i + 1]);
-        const double gain = old_cost - in - out;
-        if (!(gain > min_gain)) continue;
-        if (!LocalCheck(pb, q).leg_ok(i - 1, b, i + 1)) continue;
+        double in = 0.0, out = 0.0, gain = 0.0;
+        bool pays = old_cost - pb.cost.lower_bound(q[i - 1], b) - out_bound > min_gain;
+        if (pays) {
+          in = pb.cost.segment_cost(q[i - 1], b);
+          pays = old_cost - in - out_bound > min_gain;
+        }
+        if (pays) {
+          out = pb.cost.segment_cost(b, q[i + 1]);
+          gain = old_cost - in - out;
+          pays = gain > min_gain;
+        }
+        if (!pays) {
+          memory.refuse(i, k, cost_reads);
+          continue;
+        }
+        if (const unsigned reads = LocalCheck(pb, q).refusal(i, b); reads != 0) {
+          memory.refuse(i, k, reads);
+          continue;
+        }
         q[i] = b;
         leg_cost[i - 1] = in;
         leg_cost[i] = out;
         total_length = length;
         gained += gain;
         improved = moved = true;
-        stuck.moved(i);
+        memory.moved(i);
         break;  // the next point; this one is tried again in the next pass
       }
-      if (!moved && !range_decided) stuck.mark(i);
+      if (!moved && !range_decided) memory.mark_stuck(i);
     }
     if (!improved) {
       step *= 0.5;
-      stuck.clear();
+      memory.step_shrunk();
     }
   }
   return gained;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "test_worlds.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
@@ -100,6 +101,49 @@ TEST(PathRelaxation, NoPointIsLeftWithAMoveThatPaysAtTheFinestStep) {
     }
   }
   EXPECT_EQ(tried, 26 * static_cast<int>(q.size() - 2));
+}
+
+// Seeded worlds of towers, zones and a ridge, flown by a vehicle whose wide fillets fill
+// its short legs' halves, so that corners refuse moves often: the search that remembers
+// its refusals must end on exactly the points of the one that checks every move again.
+TEST(PathRelaxation, RememberingRefusalsGivesThePathOfCheckingEveryMoveAgain) {
+  int compared = 0, moved = 0;
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> x(3'000, 9'000), y(1'500, 6'500), r(300, 700);
+    MapSpec spec = test::flat_spec(12'000, 8'000);
+    for (int k = 0; k < 3; ++k) spec.no_fly_zones.push_back(test::circle_zone("zone", x(rng), y(rng), r(rng)));
+    for (int k = 0; k < 6; ++k) {
+      const double cx = x(rng), cy = y(rng), h = r(rng);
+      spec.buildings.push_back(
+          Building{"tower", {{cx - 150, cy - 150}, {cx + 150, cy - 150}, {cx + 150, cy + 150}, {cx - 150, cy + 150}}, h});
+    }
+    test::add_wall(spec, x(rng), 500, 3'000, 450);
+    VehicleLimits v;
+    v.ceiling = Ceiling{Ceiling::Reference::AboveDatum, 1000.0};
+    v.min_leg_length_m = 600.0;
+    v.max_turn_rad = 40.0 * std::numbers::pi / 180.0;
+    v.max_yaw_rate_radps = 0.03;
+    v.max_climb_rad = 12.0 * std::numbers::pi / 180.0;
+    const World w(spec, v);
+    // Both ways: a refusal the point behind lifts is one the point ahead lifts on the way back.
+    const Vec3 west{1'000, 4'000, 200}, east{11'000, 4'000, 200};
+    const auto pb = seed % 2 == 1 ? w.problem(west, east, 40'000.0) : w.problem(east, west, 40'000.0);
+    ImprovedSparseAStarOptions plain;
+    plain.shortcut = plain.relax_waypoints = false;
+    const auto planned = ImprovedSparseAStar(plain).plan(pb, {});
+    if (!planned.feasible()) continue;
+    std::vector<Vec3> remembering = planned.trajectory.points, checking = remembering;
+    PathRelaxationOptions o;
+    const double gain = relax_waypoints(pb, remembering, o);
+    o.remember_refusals = false;
+    relax_waypoints(pb, checking, o);
+    EXPECT_EQ(remembering, checking) << "seed " << seed;
+    ++compared;
+    moved += gain > 1.0 ? 1 : 0;
+  }
+  EXPECT_GE(compared, 6);
+  EXPECT_GE(moved, 6);  // the relaxation had work to do
 }
 
 // The paper mountain without threats: improved sparse A* with and without the new stage,

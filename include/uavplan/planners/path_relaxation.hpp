@@ -20,6 +20,10 @@ struct PathRelaxationOptions {
   /// Rounds after the first in which every leg of 2 l_min or more is split at its middle
   /// and the search runs again (followed, like the first, by shortcut_path).
   int refinements = 1;
+  /// Whether a pass skips the moves whose refusal still stands (the points the refusing
+  /// check read have not moved) and the points none of whose moves can have changed. It
+  /// gives the same path as trying everything again, only faster; off is for checking that.
+  bool remember_refusals = true;
 };
 
 /// Shortcutting: joins points[i] directly to the farthest points[j] it can (every point in
