@@ -4,6 +4,8 @@
 // the new no-fly zone (urban) must cut it, be detected in flight and be avoided.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include "uavplan/core/input_error.hpp"
@@ -147,6 +149,12 @@ TEST(MissionRunner, EveryLocalReplannerReportsTheNameItWasMadeBy) {
   const auto* rescued = dynamic_cast<const DeLocalReplanner*>(default_de.get());
   ASSERT_NE(rescued, nullptr);
   EXPECT_GT(rescued->options().lattice_frame_budget_fraction, 0.0);
+  // A configuration the CLI does not offer reports no name it does.
+  DeLocalReplannerOptions lattice_only;
+  lattice_only.lattice_use = DeLatticeUse::Instead;
+  const std::string only(DeLocalReplanner(lattice_only).name());
+  const std::vector<std::string> offered = local_replanner_names();
+  EXPECT_EQ(std::count(offered.begin(), offered.end(), only), 0) << only;
 }
 
 }  // namespace

@@ -103,9 +103,15 @@ class DeLocalReplanner final : public LocalReplanner {
   explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
 
   std::string_view name() const override {
-    // Each configuration the CLI offers reports its own name (make_local_replanner).
+    // Each configuration the CLI offers reports its own name (make_local_replanner); the
+    // lattice frame alone is not offered there, and must not pass for one that is.
     if (!(options_.lattice_frame_budget_fraction > 0.0)) return "de-chord";
-    return options_.lattice_use == DeLatticeUse::WhenChordFails ? "de" : "de-lattice";
+    switch (options_.lattice_use) {
+      case DeLatticeUse::WhenChordFails: return "de";
+      case DeLatticeUse::Beside: return "de-lattice";
+      case DeLatticeUse::Instead: return "de-lattice-only";
+    }
+    return "de";
   }
   LocalResult replan(const LocalProblem& problem) override;
 
