@@ -179,13 +179,14 @@ class SparseSearchProblem {
     for (int j = 0; j < s_.climbs; ++j) {
       const double h = s_.climb_horizontal_m[j];
       const Vec3 child(s.p.x() + h * c, s.p.y() + h * sn, s.p.z() + s_.climb_vertical_m[j]);
-      // Range bound first: it is the cheapest rule and prunes most late in the search.
-      if (length + remaining_m(child) > pb_.max_range_m) continue;
       // The core drops a child whose cell is closed or holds a g at least as good; with the
       // cost's lower bound that is known before the sampled segment check, the bulk of
-      // the work in a dense search.
+      // the work in a dense search. Then the range bound: with the cost-to-go grid it
+      // costs more than the lookup (four corner distances and a hypot), and either drop
+      // is a drop, so only the cost depends on the order (callgrind: 1-3 % of a plan).
       const double known = known_g(key_of(child, heading));
       if (s.g + pb_.cost.lower_bound(s.p, child) >= known) continue;
+      if (length + remaining_m(child) > pb_.max_range_m) continue;
       // The end point alone rejects most bad children before the sampled segment check.
       if (!s_.lazy && (!v.point_ok(child) || !v.segment_ok(s.p, child))) continue;
       // Costed at once even when lazy: queued at a lower bound of the cost instead, the

@@ -556,7 +556,7 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
     DeLocalReplannerOptions o = test_options();
     o.lattice_frame_budget_fraction = 0.3;
     o.lattice_use = use;
-    EXPECT_EQ(DeLocalReplanner(o).name(), "de-lattice");
+    EXPECT_EQ(DeLocalReplanner(o).name(), use == DeLatticeUse::Beside ? "de-lattice" : "de-lattice-only");
     expect_round_the_tower_no_dearer_than(p, o, lattice);
   }
 }
