@@ -1,6 +1,7 @@
 #include "uavplan/cost/cost_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace uavplan {
@@ -11,6 +12,7 @@ namespace {
 // threat's peak must not hide between the first few samples.
 constexpr int min_levels = 3;
 constexpr int max_levels = 20;
+constexpr int first_panels = 2 << min_levels;  // the samples at levels up to min_levels: u = k / 16
 
 /// Adaptive Simpson on [a, b] of f, with the classic Richardson correction.
 template <class F>
@@ -45,7 +47,18 @@ double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
   if (!(len > 0.0) || !std::isfinite(len)) return 0.0;
   const Vec3 d = b - a;
-  auto p = [&](double u) { return map_.threat_probability(a + u * d); };
+  // The first min_levels of bisection always sample u = k / first_panels: those are asked
+  // of the map in one call. The bisection's u are the same dyadic numbers, so the same
+  // points and values; a deeper sample is asked alone.
+  std::array<Vec3, first_panels + 1> points;
+  std::array<double, first_panels + 1> first;
+  for (int k = 0; k <= first_panels; ++k) points[k] = a + (double(k) / first_panels) * d;
+  map_.threat_probabilities(points, first);
+  auto p = [&](double u) {
+    const double slot = u * first_panels;
+    const auto k = static_cast<int>(slot);
+    return double(k) == slot ? first[k] : map_.threat_probability(a + u * d);
+  };
   return len * integrate(p, exposure_tolerance_m / len);
 }
 

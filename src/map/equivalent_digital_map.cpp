@@ -439,6 +439,19 @@ double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
   return 1.0 - safe;
 }
 
+void EquivalentDigitalMap::threat_probabilities(std::span<const Vec3> points, std::span<double> out) const {
+  // Each point's product in threat_probability's order, so the same bits; threats outside,
+  // so the inner loop over the points is one threat's arithmetic.
+  const std::size_t n = points.size();
+  for (std::size_t k = 0; k < n; ++k) out[k] = 1.0;
+  for (const Threat& t : spec_.threats) {
+    for (std::size_t k = 0; k < n; ++k) {
+      out[k] *= 1.0 - t.probability(points[k].x(), points[k].y(), spec_.horizontal_unit_m);
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) out[k] = 1.0 - out[k];
+}
+
 const NoFlyZone* EquivalentDigitalMap::no_fly_zone_at(const Vec3& p, double band_allowance_m) const {
   for (const NoFlyZone& z : spec_.no_fly_zones) {
     if (p.z() < z.floor_m - band_allowance_m || p.z() > z.ceiling_m + band_allowance_m) continue;

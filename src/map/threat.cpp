@@ -5,26 +5,8 @@
 
 namespace uavplan {
 
-namespace {
-double denominator(const Threat& t, double x_m, double y_m, double unit_m) noexcept {
-  const double dx = (x_m - t.x_m) / unit_m;
-  const double dy = (y_m - t.y_m) / unit_m;
-  return t.b + t.c * dx * dx + t.d * dy * dy;
-}
-
-// pow(x, 1) is x exactly (IEEE 754), so the common n = 1 skips the call and gives the same
-// bits; the probability is evaluated at every quadrature sample of every cost integral,
-// and the height at every node the threat reaches when the map is built.
-double power(double x, double n) noexcept { return n == 1.0 ? x : std::pow(x, n); }
-
-}  // namespace
-
 double Threat::height_m(double x_m_, double y_m_, double unit_m) const noexcept {
-  return alpha / power(denominator(*this, x_m_, y_m_, unit_m), n);
-}
-
-double Threat::probability(double x_m_, double y_m_, double unit_m) const noexcept {
-  return power(b / denominator(*this, x_m_, y_m_, unit_m), n);
+  return alpha / power(denominator(x_m_, y_m_, unit_m), n);
 }
 
 Vec2 Threat::support_half_extent_m(double cutoff_m, double unit_m) const noexcept {

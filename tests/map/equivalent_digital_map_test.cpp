@@ -64,6 +64,32 @@ TEST(EquivalentDigitalMap, ThreatProbabilityCombines) {
   EXPECT_NEAR(map.threat_probability({4000, 3000, 500}), 0.75, 1e-12);
 }
 
+// The batch answers a quadrature's samples in one call; it must be the point query's
+// arithmetic, bit for bit, whatever the threats' exponents (pow or not) and count.
+TEST(EquivalentDigitalMap, ThreatProbabilitiesAreThePointQueriesBitForBit) {
+  for (int threats = 0; threats <= 3; ++threats) {
+    MapSpec spec = flat_spec();
+    spec.horizontal_unit_m = 1000.0;
+    const Threat all[3] = {{"a", 3000, 3000, 100, 1, 1, 1, 1}, {"b", 5200, 2500, 100, 1.5, 0.7, 1.3, 2.0},
+                           {"c", 8000, 4000, 100, 2, 1, 1, 0.5}};
+    spec.threats.assign(all, all + threats);
+    const EquivalentDigitalMap map(spec);
+    std::mt19937 rng(7u + unsigned(threats));
+    std::uniform_real_distribution<double> x(-500, 10500), y(-500, 6500), z(0, 2000);
+    std::vector<Vec3> points(37);
+    for (Vec3& p : points) p = Vec3(x(rng), y(rng), z(rng));
+    std::vector<double> batch(points.size(), -1.0);
+    map.threat_probabilities(points, batch);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(batch[k]), std::bit_cast<std::uint64_t>(map.threat_probability(points[k])))
+          << threats << " threats, point " << k;
+    }
+    if (threats > 0) {
+      EXPECT_GT(*std::max_element(batch.begin(), batch.end()), 0.0);
+    }
+  }
+}
+
 TEST(EquivalentDigitalMap, RuntimeThreatTouchesOnlyItsRegion) {
   MapSpec spec = flat_spec();
   EquivalentDigitalMap map(spec);

@@ -50,6 +50,7 @@ class EquivalentDigitalMap final : public MapQuery {
   double ground_height_m(double x_m, double y_m) const override;
   double obstacle_height_m(double x_m, double y_m) const override;
   double threat_probability(const Vec3& p) const override;
+  void threat_probabilities(std::span<const Vec3> points, std::span<double> out) const override;
 
   double lateral_margin_m() const override { return margin_m_; }
   double clearance_floor_m(double x_m, double y_m) const override;

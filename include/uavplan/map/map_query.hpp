@@ -33,6 +33,12 @@ class MapQuery {
   virtual double obstacle_height_m(double x_m, double y_m) const = 0;
   /// Combined threat probability 1 - prod(1 - p_k) at a point, in [0, 1].
   virtual double threat_probability(const Vec3& p) const = 0;
+  /// threat_probability at each point, into out (as many): the same values, asked once for
+  /// a quadrature's samples, so a source answers them in its own loop instead of one
+  /// virtual call per sample.
+  virtual void threat_probabilities(std::span<const Vec3> points, std::span<double> out) const {
+    for (std::size_t k = 0; k < points.size(); ++k) out[k] = threat_probability(points[k]);
+  }
 
   /// Horizontal margin of the configuration space, metres.
   virtual double lateral_margin_m() const = 0;
