@@ -19,9 +19,10 @@ constexpr double min_gain = 1e-9;
 /// check read.
 constexpr unsigned reads_bit(int offset) { return 1u << unsigned(offset + 2); }
 
-/// The validator's checks for everything that changes when the legs around points[i] are
-/// replaced by a -> b -> c (a = points[i-1] or the new neighbour, c the next point):
-/// l_min, climb, the corners at a, b and c (with the neighbours beyond) and both legs.
+/// The validator's checks for everything a local change of the path touches: l_min, climb,
+/// the legs, and the corners at their ends (with the neighbours beyond, or the approach and
+/// the departure at the path's ends). refusal() judges a moved point, direct_ok() a leg
+/// that replaces the points between its ends.
 class LocalCheck {
  public:
   LocalCheck(const PlanningProblem& pb, const std::vector<Vec3>& q) : pb_(pb), q_(q) {}

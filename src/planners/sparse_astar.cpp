@@ -183,7 +183,7 @@ class SparseSearchProblem {
       // cost's lower bound that is known before the sampled segment check, the bulk of
       // the work in a dense search. Then the range bound: with the cost-to-go grid it
       // costs more than the lookup (four corner distances and a hypot), and either drop
-      // is a drop, so only the cost depends on the order (callgrind: 1-3 % of a plan).
+      // is a drop, so only the cost depends on the order (callgrind: 0.3-3 % of a plan).
       const double known = known_g(key_of(child, heading));
       if (s.g + pb_.cost.lower_bound(s.p, child) >= known) continue;
       if (length + remaining_m(child) > pb_.max_range_m) continue;

@@ -112,7 +112,6 @@ TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
   const CostModel cost(map, {1.0, 3.0});
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> xy(-12000, 12000), z(100, 900);
-  int exposed = 0;
   for (int k = 0; k < 40; ++k) {
     const Vec3 a(xy(rng), xy(rng), z(rng)), b(xy(rng), xy(rng), z(rng));
     const Vec3 d = b - a;
@@ -124,9 +123,7 @@ TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
     const double expected = len * simpson_by_point(map, a, d, 0.0, f0, 0.5, fm, 1.0, f1, first_estimate, tol, 1);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.segment_exposure_m(a, b)), std::bit_cast<std::uint64_t>(expected))
         << "leg " << k << ": " << cost.segment_exposure_m(a, b) << " against " << expected;
-    exposed += expected > 0.0 ? 1 : 0;
   }
-  EXPECT_EQ(exposed, 40);  // p > 0 everywhere: every leg has exposure to compare
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "test_worlds.hpp"
+#include "uavplan/core/trajectory.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 
 namespace uavplan {
@@ -71,18 +72,20 @@ TEST(PathRelaxation, TheRelaxedDetourStaysOutOfANoFlyZoneByOwnArithmetic) {
 // finest step; so every one of the 26 moves there is tried on the whole path here.
 TEST(PathRelaxation, NoPointIsLeftWithAMoveThatPaysAtTheFinestStep) {
   MapSpec spec = test::flat_spec(12'000, 8'000);
-  spec.no_fly_zones.push_back(test::circle_zone("zone", 6'000, 4'000, 1'500));
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 6'000, 3'500, 2'600));
   const World w = flat_world_with_ceiling(spec);
-  const auto pb = w.problem({1'000, 4'000, 200}, {11'000, 4'000, 200}, 40'000.0);
-  std::vector<Vec3> q{pb.start, {2'500, 5'600, 260}, {4'500, 6'600, 180}, {7'500, 6'600, 240},
-                      {9'500, 5'600, 200}, pb.goal};
+  const auto pb = w.problem({1'000, 3'500, 200}, {11'000, 3'500, 200}, 40'000.0);
+  std::vector<Vec3> q{pb.start, {2'300, 5'600, 260}, {4'200, 7'000, 180}, {7'800, 7'000, 240},
+                      {9'700, 5'600, 200}, pb.goal};
   ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
   PathRelaxationOptions o;
   o.refinements = 0;
   o.max_passes = 100'000;  // so only the step ends the search
   relax_waypoints(pb, q, o);
   ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
-  ASSERT_GE(q.size(), 4u);  // the shortcut cannot cross the zone, so points are left to try
+  // The search's own end: the shortcut after it removed nothing (no kept point has a new
+  // neighbour), and points are left to try.
+  ASSERT_EQ(q.size(), 6u);
   const double step = o.min_step_fraction * pb.vehicle.min_leg_length_m;
   const double j = w.cost->evaluate(q).total;
   int tried = 0;
@@ -119,6 +122,8 @@ TEST(PathRelaxation, RememberingRefusalsGivesThePathOfCheckingEveryMoveAgain) {
           Building{"tower", {{cx - 150, cy - 150}, {cx + 150, cy - 150}, {cx + 150, cy + 150}, {cx - 150, cy + 150}}, h});
     }
     test::add_wall(spec, x(rng), 500, 3'000, 450);
+    spec.horizontal_unit_m = 1000.0;
+    spec.threats.push_back({"radar", x(rng), y(rng), 150, 1, 1, 1, 1});  // moves may trade length for exposure
     VehicleLimits v;
     v.ceiling = Ceiling{Ceiling::Reference::AboveDatum, 1000.0};
     v.min_leg_length_m = 600.0;
@@ -134,10 +139,14 @@ TEST(PathRelaxation, RememberingRefusalsGivesThePathOfCheckingEveryMoveAgain) {
     const auto planned = ImprovedSparseAStar(plain).plan(pb, {});
     if (!planned.feasible()) continue;
     std::vector<Vec3> remembering = planned.trajectory.points, checking = remembering;
+    // Half the worlds with a range a hair over the planned length, so that the range, which
+    // is never remembered, refuses moves too.
+    PlanningProblem relaxed = pb;
+    if (seed % 4 < 2) relaxed.max_range_m = polyline_length_m(planned.trajectory.points) + 20.0;
     PathRelaxationOptions o;
-    const double gain = relax_waypoints(pb, remembering, o);
+    const double gain = relax_waypoints(relaxed, remembering, o);
     o.remember_refusals = false;
-    relax_waypoints(pb, checking, o);
+    relax_waypoints(relaxed, checking, o);
     EXPECT_EQ(remembering, checking) << "seed " << seed;
     ++compared;
     moved += gain > 1.0 ? 1 : 0;

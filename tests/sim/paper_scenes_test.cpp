@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/scenario_loader.hpp"
