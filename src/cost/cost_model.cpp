@@ -64,11 +64,18 @@ double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
 
 double CostModel::piece_exposure_m(const PathPiece& piece) const {
   const double h = piece.horizontal_length_m;
-  auto dp = [&](double u) {
-    // p times the 3D length element |dP/du|.
-    return map_.threat_probability(piece.at(u)) * std::hypot(h, piece.z.slope(u));
-  };
   if (!(piece.length_m() > 0.0)) return 0.0;
+  // As for a leg: the first levels' samples are asked of the map in one call.
+  std::array<Vec3, first_panels + 1> points;
+  std::array<double, first_panels + 1> first;
+  for (int k = 0; k <= first_panels; ++k) points[k] = piece.at(double(k) / first_panels);
+  map_.threat_probabilities(points, first);
+  auto dp = [&](double u) {
+    const double slot = u * first_panels;
+    const auto k = static_cast<int>(slot);
+    const double p = double(k) == slot ? first[k] : map_.threat_probability(piece.at(u));
+    return p * std::hypot(h, piece.z.slope(u));  // p times the 3D length element |dP/du|
+  };
   return integrate(dp, exposure_tolerance_m);
 }
 

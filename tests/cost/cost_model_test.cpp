@@ -126,5 +126,47 @@ TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
   }
 }
 
+// The same for a flown piece (an arc climbing on a parabola), whose integrand is p times
+// the 3D length element.
+template <class F>
+double adaptive_simpson(F& f, double lo, double f_lo, double mid, double f_mid, double hi, double f_hi,
+                        double whole, double tol, int level) {
+  const double lm = 0.5 * (lo + mid), rm = 0.5 * (mid + hi);
+  const double f_lm = f(lm), f_rm = f(rm);
+  const double left = (mid - lo) / 6.0 * (f_lo + 4.0 * f_lm + f_mid);
+  const double right = (hi - mid) / 6.0 * (f_mid + 4.0 * f_rm + f_hi);
+  const double delta = left + right - whole;
+  if (level >= 20 || (level >= 3 && std::abs(delta) <= 15.0 * tol)) return left + right + delta / 15.0;
+  return adaptive_simpson(f, lo, f_lo, lm, f_lm, mid, f_mid, left, 0.5 * tol, level + 1) +
+         adaptive_simpson(f, mid, f_mid, rm, f_rm, hi, f_hi, right, 0.5 * tol, level + 1);
+}
+
+TEST(CostModel, APiecesExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
+  MapSpec spec = threat_world();
+  spec.threats.push_back({"radar", 4000, -2500, 150, 1.5, 2, 0.5, 2});
+  const EquivalentDigitalMap map(spec);
+  const CostModel cost(map, {1.0, 3.0});
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> xy(-8000, 8000), radius(300, 3000), angle(-3.0, 3.0), z(100, 900);
+  for (int k = 0; k < 30; ++k) {
+    PathPiece arc;
+    arc.shape = PathPiece::Shape::Arc;
+    arc.centre = {xy(rng), xy(rng)};
+    arc.radius_m = radius(rng);
+    arc.start_angle_rad = angle(rng);
+    arc.sweep_rad = 0.5 * angle(rng);
+    arc.horizontal_length_m = arc.radius_m * std::abs(arc.sweep_rad);
+    arc.z = {z(rng), 0.1 * z(rng), -0.05 * z(rng)};
+    auto f = [&](double u) {
+      return map.threat_probability(arc.at(u)) * std::hypot(arc.horizontal_length_m, arc.z.slope(u));
+    };
+    const double f0 = f(0.0), fm = f(0.5), f1 = f(1.0);
+    const double expected = adaptive_simpson(f, 0.0, f0, 0.5, fm, 1.0, f1, (f0 + 4.0 * fm + f1) / 6.0,
+                                             CostModel::exposure_tolerance_m, 1);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.piece_exposure_m(arc)), std::bit_cast<std::uint64_t>(expected))
+        << "arc " << k << ": " << cost.piece_exposure_m(arc) << " against " << expected;
+  }
+}
+
 }  // namespace
 }  // namespace uavplan
