@@ -91,43 +91,8 @@ TEST(CostModel, ExposureIsWithinItsStatedToleranceOnLinesAndArcs) {
 
 // A leg's exposure asks the map for the quadrature's first 17 samples in one call; that
 // must change no value. Against adaptive Simpson written out here (the same rule: 8
-// panels before the error estimate may stop it, at most 20 levels, tolerance
-// exposure_tolerance_m / length) with one point query per sample: the same bits.
-double simpson_by_point(const MapQuery& map, const Vec3& a, const Vec3& d, double lo, double f_lo, double mid,
-                        double f_mid, double hi, double f_hi, double whole, double tol, int level) {
-  const double lm = 0.5 * (lo + mid), rm = 0.5 * (mid + hi);
-  const double f_lm = map.threat_probability(a + lm * d), f_rm = map.threat_probability(a + rm * d);
-  const double left = (mid - lo) / 6.0 * (f_lo + 4.0 * f_lm + f_mid);
-  const double right = (hi - mid) / 6.0 * (f_mid + 4.0 * f_rm + f_hi);
-  const double delta = left + right - whole;
-  if (level >= 20 || (level >= 3 && std::abs(delta) <= 15.0 * tol)) return left + right + delta / 15.0;
-  return simpson_by_point(map, a, d, lo, f_lo, lm, f_lm, mid, f_mid, left, 0.5 * tol, level + 1) +
-         simpson_by_point(map, a, d, mid, f_mid, rm, f_rm, hi, f_hi, right, 0.5 * tol, level + 1);
-}
-
-TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
-  MapSpec spec = threat_world();
-  spec.threats.push_back({"radar", 4000, -2500, 150, 1.5, 2, 0.5, 2});
-  const EquivalentDigitalMap map(spec);
-  const CostModel cost(map, {1.0, 3.0});
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> xy(-12000, 12000), z(100, 900);
-  for (int k = 0; k < 40; ++k) {
-    const Vec3 a(xy(rng), xy(rng), z(rng)), b(xy(rng), xy(rng), z(rng));
-    const Vec3 d = b - a;
-    const double len = d.norm();
-    const double f0 = map.threat_probability(a), fm = map.threat_probability(a + 0.5 * d),
-                 f1 = map.threat_probability(a + 1.0 * d);
-    const double tol = CostModel::exposure_tolerance_m / len;
-    const double first_estimate = (f0 + 4.0 * fm + f1) / 6.0;
-    const double expected = len * simpson_by_point(map, a, d, 0.0, f0, 0.5, fm, 1.0, f1, first_estimate, tol, 1);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.segment_exposure_m(a, b)), std::bit_cast<std::uint64_t>(expected))
-        << "leg " << k << ": " << cost.segment_exposure_m(a, b) << " against " << expected;
-  }
-}
-
-// The same for a flown piece (an arc climbing on a parabola), whose integrand is p times
-// the 3D length element.
+// panels before the error estimate may stop it, at most 20 levels) with one point query
+// per sample: the same bits.
 template <class F>
 double adaptive_simpson(F& f, double lo, double f_lo, double mid, double f_mid, double hi, double f_hi,
                         double whole, double tol, int level) {
@@ -141,10 +106,42 @@ double adaptive_simpson(F& f, double lo, double f_lo, double mid, double f_mid, 
          adaptive_simpson(f, mid, f_mid, rm, f_rm, hi, f_hi, right, 0.5 * tol, level + 1);
 }
 
-TEST(CostModel, APiecesExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
+/// threat_world with a second threat of another shape and exponent (pow, not n = 1).
+MapSpec two_threat_world() {
   MapSpec spec = threat_world();
   spec.threats.push_back({"radar", 4000, -2500, 150, 1.5, 2, 0.5, 2});
-  const EquivalentDigitalMap map(spec);
+  return spec;
+}
+
+/// The rule over [0, 1], as CostModel starts it.
+template <class F>
+double adaptive_simpson(F&& f, double tol) {
+  const double f0 = f(0.0), fm = f(0.5), f1 = f(1.0);
+  return adaptive_simpson(f, 0.0, f0, 0.5, fm, 1.0, f1, (f0 + 4.0 * fm + f1) / 6.0, tol, 1);
+}
+
+TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
+  const EquivalentDigitalMap map(two_threat_world());
+  const CostModel cost(map, {1.0, 3.0});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> xy(-12000, 12000), z(100, 900);
+  for (int k = 0; k < 40; ++k) {
+    const Vec3 a(xy(rng), xy(rng), z(rng)), b(xy(rng), xy(rng), z(rng));
+    const Vec3 d = b - a;
+    const double len = d.norm();
+    // a + 0 d and a + 1 d are the points CostModel samples at u = 0 and 1.
+    const double expected =
+        len * adaptive_simpson([&](double u) { return map.threat_probability(a + u * d); },
+                               CostModel::exposure_tolerance_m / len);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.segment_exposure_m(a, b)), std::bit_cast<std::uint64_t>(expected))
+        << "leg " << k << ": " << cost.segment_exposure_m(a, b) << " against " << expected;
+  }
+}
+
+// The same for a flown piece (an arc climbing on a parabola), whose integrand is p times
+// the 3D length element.
+TEST(CostModel, APiecesExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
+  const EquivalentDigitalMap map(two_threat_world());
   const CostModel cost(map, {1.0, 3.0});
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> xy(-8000, 8000), radius(300, 3000), angle(-3.0, 3.0), z(100, 900);
@@ -157,12 +154,11 @@ TEST(CostModel, APiecesExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
     arc.sweep_rad = 0.5 * angle(rng);
     arc.horizontal_length_m = arc.radius_m * std::abs(arc.sweep_rad);
     arc.z = {z(rng), 0.1 * z(rng), -0.05 * z(rng)};
-    auto f = [&](double u) {
-      return map.threat_probability(arc.at(u)) * std::hypot(arc.horizontal_length_m, arc.z.slope(u));
-    };
-    const double f0 = f(0.0), fm = f(0.5), f1 = f(1.0);
-    const double expected = adaptive_simpson(f, 0.0, f0, 0.5, fm, 1.0, f1, (f0 + 4.0 * fm + f1) / 6.0,
-                                             CostModel::exposure_tolerance_m, 1);
+    const double expected = adaptive_simpson(
+        [&](double u) {
+          return map.threat_probability(arc.at(u)) * std::hypot(arc.horizontal_length_m, arc.z.slope(u));
+        },
+        CostModel::exposure_tolerance_m);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.piece_exposure_m(arc)), std::bit_cast<std::uint64_t>(expected))
         << "arc " << k << ": " << cost.piece_exposure_m(arc) << " against " << expected;
   }
