@@ -39,6 +39,24 @@ double integrate(F&& f, double tol) {
   return simpson(f, 0.0, fa, 0.5, fm, 1.0, fb, whole, tol, 1);
 }
 
+/// integrate() of integrand(u, p(at(u))) over [0, 1], p the map's threat probability. The
+/// first min_levels of bisection always sample u = k / first_panels: those are asked of
+/// the map in one call. The bisection's u are the same dyadic numbers, so the same points
+/// and values; a deeper sample is asked alone.
+template <class At, class Integrand>
+double integrate_probability(const MapQuery& map, At&& at, Integrand&& integrand, double tol) {
+  std::array<Vec3, first_panels + 1> points;
+  std::array<double, first_panels + 1> first;
+  for (int k = 0; k <= first_panels; ++k) points[k] = at(double(k) / first_panels);
+  map.threat_probabilities(points, first);
+  auto f = [&](double u) {
+    const double slot = u * first_panels;
+    const auto k = static_cast<int>(slot);
+    return integrand(u, double(k) == slot ? first[k] : map.threat_probability(at(u)));
+  };
+  return integrate(f, tol);
+}
+
 }  // namespace
 
 CostModel::CostModel(const MapQuery& map, CostWeights weights) : map_(map), weights_(weights) {}
@@ -47,36 +65,17 @@ double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
   if (!(len > 0.0) || !std::isfinite(len)) return 0.0;
   const Vec3 d = b - a;
-  // The first min_levels of bisection always sample u = k / first_panels: those are asked
-  // of the map in one call. The bisection's u are the same dyadic numbers, so the same
-  // points and values; a deeper sample is asked alone.
-  std::array<Vec3, first_panels + 1> points;
-  std::array<double, first_panels + 1> first;
-  for (int k = 0; k <= first_panels; ++k) points[k] = a + (double(k) / first_panels) * d;
-  map_.threat_probabilities(points, first);
-  auto p = [&](double u) {
-    const double slot = u * first_panels;
-    const auto k = static_cast<int>(slot);
-    return double(k) == slot ? first[k] : map_.threat_probability(a + u * d);
-  };
-  return len * integrate(p, exposure_tolerance_m / len);
+  return len * integrate_probability(map_, [&](double u) -> Vec3 { return a + u * d; },
+                                     [](double, double p) { return p; }, exposure_tolerance_m / len);
 }
 
 double CostModel::piece_exposure_m(const PathPiece& piece) const {
   const double h = piece.horizontal_length_m;
   if (!(piece.length_m() > 0.0)) return 0.0;
-  // As for a leg: the first levels' samples are asked of the map in one call.
-  std::array<Vec3, first_panels + 1> points;
-  std::array<double, first_panels + 1> first;
-  for (int k = 0; k <= first_panels; ++k) points[k] = piece.at(double(k) / first_panels);
-  map_.threat_probabilities(points, first);
-  auto dp = [&](double u) {
-    const double slot = u * first_panels;
-    const auto k = static_cast<int>(slot);
-    const double p = double(k) == slot ? first[k] : map_.threat_probability(piece.at(u));
-    return p * std::hypot(h, piece.z.slope(u));  // p times the 3D length element |dP/du|
-  };
-  return integrate(dp, exposure_tolerance_m);
+  // p times the 3D length element |dP/du|.
+  return integrate_probability(map_, [&](double u) { return piece.at(u); },
+                               [&](double u, double p) { return p * std::hypot(h, piece.z.slope(u)); },
+                               exposure_tolerance_m);
 }
 
 double CostModel::segment_cost(const Vec3& a, const Vec3& b) const {

@@ -120,9 +120,8 @@ class SparseSearchProblem {
     if (s.goal) return;
     try_goal_leg(s, emit);
     if (s.free_heading) {
-      const double spacing = two_pi / s_.heading_bins;
       for (int k = 0; k < s_.heading_bins; ++k) {
-        try_heading(s, s_.base_heading_rad + k * spacing, emit, known_g);
+        try_heading(s, s_.base_heading_rad + k * s_.heading_bin_width_rad, emit, known_g);
       }
     } else {
       for (int k = -s_.fan_half; k <= s_.fan_half; ++k) {

@@ -108,7 +108,7 @@ class EquivalentDigitalMap final : public MapQuery {
   /// map's margin); returns what fuse_threat_into_grid does. The floor is the caller's.
   std::optional<MapBounds> record_threat(const Threat& threat);
   void index_buildings();
-  /// The grids' block summaries, after any of them changed.
+  /// A new revision, with box added to the region changed since clear_changes().
   void mark_changed(const MapBounds& box);
   /// Buckets covered by a box, clamped to the index.
   void bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
