@@ -27,6 +27,9 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
                   "prints the median and worst ratio of J");
   cmd->add_option("--pair-budget", args->pair_budget_s,
                   "with --pairs: each OMPL planner's budget per pair, seconds (default 1)");
+  cmd->add_option("--local-seeds", args->local_seeds,
+                  "run the local comparison for N seeds (--seed, --seed + 1, ...) and print, per optimiser, "
+                  "the feasible count, the median J and how often ours was cheaper (default 1)");
   cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args, context.arguments); });
 }
 

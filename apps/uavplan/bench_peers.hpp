@@ -22,6 +22,9 @@ struct PeersArgs {
   /// With pairs > 0: random start/goal pairs instead of the scenario's own (no local part).
   std::size_t pairs = 0;
   double pair_budget_s = 1.0;
+  /// The local comparison on this many seeds (seed, seed + 1, ...): one seed is one draw of
+  /// each stochastic optimiser, so the medians and win counts over several are the result.
+  std::size_t local_seeds = 1;
 };
 
 /// Runs the comparison and returns the exit code. command_line: the program's argv.

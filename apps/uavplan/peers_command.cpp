@@ -165,6 +165,141 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
 }
 
+/// Our DE and every pagmo2 algorithm (from our starting members and from pagmo's uniform
+/// population) on one local problem, the peers at our evaluation count.
+struct LocalComparison {
+  std::vector<LocalRow> rows;  ///< ours first
+  std::size_t evaluations = 0;
+  double best_peer = std::numeric_limits<double>::infinity();
+  std::string best_name;
+
+  bool ours_ok() const { return rows.front().result.status == LocalStatus::Success; }
+  double ratio() const {
+    return ours_ok() && std::isfinite(best_peer) ? rows.front().result.cost.total / best_peer
+                                                 : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+std::string row_label(const LocalRow& r) { return r.name + (r.seeded ? " (seeded)" : " (uniform)"); }
+
+LocalComparison compare_local(const LocalProblem& lp) {
+  LocalComparison c;
+  DeLocalReplanner de;
+  c.rows.push_back({"de (ours, seeds + DE + polish)", true, de.replan(lp)});
+  c.evaluations = std::max<std::size_t>(c.rows.front().result.evaluations, 80);
+  for (bool seeded : {true, false}) {
+    for (PagmoAlgorithm alg : pagmo_algorithms()) {
+      PagmoLocalOptions o;
+      o.algorithm = alg;
+      o.evaluations = c.evaluations;
+      o.seeded_population = seeded;
+      c.rows.push_back({std::string(to_string(alg)), seeded, run_pagmo_local(lp, o)});
+    }
+  }
+  for (std::size_t i = 1; i < c.rows.size(); ++i) {
+    const LocalRow& r = c.rows[i];
+    if (r.result.status == LocalStatus::Success && r.result.cost.total < c.best_peer) {
+      c.best_peer = r.result.cost.total;
+      c.best_name = row_label(r);
+    }
+  }
+  return c;
+}
+
+void print_local(const LocalComparison& c, const LocalProblem& lp) {
+  std::printf("first pop-up detour, chord %.0f m, budget %zu evaluations (ours' count)\n",
+              (lp.local_goal - lp.local_start).norm(), c.evaluations);
+  std::printf("%-32s %-8s %10s %8s %10s %8s  %s\n", "replanner", "start", "J", "evals", "time ms", "J ratio",
+              "verdict");
+  const double ours_j = c.rows.front().result.cost.total;
+  for (const LocalRow& r : c.rows) {
+    const bool ok = r.result.status == LocalStatus::Success;
+    std::printf("%-32s %-8s %10.1f %8zu %10.2f %8.4f  %s\n", r.name.c_str(), r.seeded ? "seeded" : "uniform",
+                r.result.cost.total, r.result.evaluations, 1e3 * r.result.wall_time_s,
+                ok ? ours_j / r.result.cost.total : std::numeric_limits<double>::quiet_NaN(),
+                verdict_text(r.result.verdict).c_str());
+  }
+  const double ratio = c.ratio();
+  std::printf("ours J / best feasible peer (%s): %s\n", c.best_name.empty() ? "none" : c.best_name.c_str(),
+              std::isfinite(ratio) ? fixed(ratio, 4).c_str() : "n/a");
+}
+
+nlohmann::json local_json(const LocalComparison& c, const LocalProblem& lp) {
+  nlohmann::json jrows = nlohmann::json::array();
+  for (const LocalRow& r : c.rows) jrows.push_back(local_json(r));
+  return {{"problem",
+           {{"approach_from", {lp.approach_from.x(), lp.approach_from.y(), lp.approach_from.z()}},
+            {"local_start", {lp.local_start.x(), lp.local_start.y(), lp.local_start.z()}},
+            {"local_goal", {lp.local_goal.x(), lp.local_goal.y(), lp.local_goal.z()}},
+            {"depart_to", {lp.depart_to.x(), lp.depart_to.y(), lp.depart_to.z()}},
+            {"max_length_m", lp.max_length_m},
+            {"time_budget_s", lp.time_budget_s},
+            {"seed", lp.seed}}},
+          {"evaluation_budget", c.evaluations},
+          {"rows", jrows},
+          {"best_feasible_peer", c.best_name.empty() ? nlohmann::json() : nlohmann::json(c.best_name)},
+          {"ratio_ours_to_best_feasible_peer", num(c.ratio())}};
+}
+
+/// `--local-seeds N`: one seed's comparison is one draw of every optimiser; over N seeds,
+/// per row, how often it found a feasible detour, its median J, and in how many seeds ours
+/// was cheaper (ours feasible and the row not, or a lower J); then ours / best peer.
+nlohmann::json print_local_seeds(const std::vector<LocalComparison>& runs, std::uint64_t seed) {
+  const std::size_t n = runs.size();
+  std::printf("\nlocal replanning over %zu seeds (%llu to %llu), each at ours' evaluation count:\n", n,
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + n - 1));
+  std::printf("%-32s %-8s %9s %10s %12s %16s\n", "replanner", "start", "feasible", "median J", "evals p50",
+              "ours cheaper in");
+  nlohmann::json jrows = nlohmann::json::array();
+  for (std::size_t i = 0; i < runs.front().rows.size(); ++i) {
+    std::vector<double> js, evals;
+    std::size_t feasible = 0, ours_cheaper = 0;
+    for (const LocalComparison& c : runs) {
+      const LocalResult& r = c.rows[i].result;
+      const bool ok = r.status == LocalStatus::Success;
+      feasible += ok;
+      js.push_back(ok ? r.cost.total : std::numeric_limits<double>::infinity());
+      evals.push_back(double(r.evaluations));
+      ours_cheaper += c.ours_ok() && (!ok || c.rows.front().result.cost.total < r.cost.total);
+    }
+    // An infeasible seed counts as +infinity, so the median is a feasible J only when
+    // more than half the seeds found one.
+    std::sort(js.begin(), js.end());
+    const double median_j = n % 2 ? js[n / 2] : 0.5 * (js[n / 2 - 1] + js[n / 2]);
+    const LocalRow& r = runs.front().rows[i];
+    const std::string cheaper = i == 0 ? "-" : std::to_string(ours_cheaper) + " / " + std::to_string(n);
+    std::printf("%-32s %-8s %4zu / %-3zu %10s %12.0f %16s\n", r.name.c_str(), r.seeded ? "seeded" : "uniform",
+                feasible, n, std::isfinite(median_j) ? fixed(median_j, 1).c_str() : "-", quantile(evals, 0.5),
+                cheaper.c_str());
+    jrows.push_back({{"name", r.name},
+                     {"seeded_population", r.seeded},
+                     {"feasible", feasible},
+                     {"median_J", num(median_j)},
+                     {"evaluations_p50", quantile(evals, 0.5)},
+                     {"ours_cheaper", i == 0 ? nlohmann::json() : nlohmann::json(ours_cheaper)}});
+  }
+  std::vector<double> ratios;
+  std::size_t wins = 0;
+  for (const LocalComparison& c : runs) {
+    const double q = c.ratio();
+    if (std::isfinite(q)) ratios.push_back(q);
+    wins += c.ours_ok() && !(c.best_peer <= c.rows.front().result.cost.total);
+  }
+  const double median = quantile(ratios, 0.5);
+  const double worst = ratios.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                      : *std::max_element(ratios.begin(), ratios.end());
+  std::printf("ours J / best feasible peer: median %s, worst %s (over %zu seeds where both found one); "
+              "ours cheapest of all in %zu of %zu\n",
+              std::isfinite(median) ? fixed(median, 4).c_str() : "n/a",
+              std::isfinite(worst) ? fixed(worst, 4).c_str() : "n/a", ratios.size(), wins, n);
+  return {{"seeds", n},
+          {"first_seed", seed},
+          {"rows", jrows},
+          {"ratio_median", num(median)},
+          {"ratio_worst", num(worst)},
+          {"ours_cheapest", wins}};
+}
+
 /// Our two configurations in every comparison: the paper's improved sparse A* (the default
 /// reference planner) and the refined one (docs/performance.md, "Refined sparse A*").
 constexpr const char* ours_names[2] = {"improved-sparse-astar", "refined-sparse-astar"};
@@ -341,6 +476,10 @@ int run_bench_peers_pairs(const PeersArgs& a) {
 }  // namespace
 
 int run_bench_peers(PeersArgs a, std::span<char* const>) {
+  if (a.local_seeds == 0 || a.local_seeds > 1000) throw InputError("", "--local-seeds", "give 1 to 1000 seeds");
+  if (a.pairs > 0 && a.local_seeds > 1) {
+    throw InputError("", "--local-seeds", "--pairs compares the global planners only; it has no local part");
+  }
   if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
   for (double b : a.budgets) {
@@ -460,66 +599,26 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
                 last.has_solution ? verdict_text(last.judged.verdict).c_str() : "no path");
   }
 
-  // Local: the first pop-up as `uavplan run` poses it.
+  // Local: the first pop-up as `uavplan run` poses it, for each seed asked.
   nlohmann::json local = nullptr;
-  const std::unique_ptr<CapturedLocalProblem> captured =
-      ours.found() ? capture_first_local_problem(scenario, map, ours.trajectory.points, seed) : nullptr;
+  nlohmann::json local_seeds = nullptr;
   std::printf("\nlocal replanning: ");
-  if (!captured) {
-    std::printf("no local replanning happens in this scenario's flight (no pop-up touched the plan)\n");
-  } else {
+  std::vector<LocalComparison> comparisons;
+  for (std::size_t s = 0; s < a.local_seeds && ours.found(); ++s) {
+    const std::unique_ptr<CapturedLocalProblem> captured =
+        capture_first_local_problem(scenario, map, ours.trajectory.points, seed + s);
+    if (!captured) break;  // the flight's pop-ups do not depend on the seed
     const LocalProblem lp = captured->problem();
-    std::vector<LocalRow> rows;
-    DeLocalReplanner de;
-    rows.push_back({"de (ours, seeds + DE + polish)", true, de.replan(lp)});
-    const std::size_t evaluations = std::max<std::size_t>(rows.front().result.evaluations, 80);
-    for (bool seeded : {true, false}) {
-      for (PagmoAlgorithm alg : pagmo_algorithms()) {
-        PagmoLocalOptions o;
-        o.algorithm = alg;
-        o.evaluations = evaluations;
-        o.seeded_population = seeded;
-        rows.push_back({std::string(to_string(alg)), seeded, run_pagmo_local(lp, o)});
-      }
+    comparisons.push_back(compare_local(lp));
+    if (s == 0) {
+      print_local(comparisons.front(), lp);
+      local = local_json(comparisons.front(), lp);
     }
-    std::printf("first pop-up detour, chord %.0f m, budget %zu evaluations (ours' count)\n",
-                (lp.local_goal - lp.local_start).norm(), evaluations);
-    std::printf("%-32s %-8s %10s %8s %10s %8s  %s\n", "replanner", "start", "J", "evals", "time ms", "J ratio",
-                "verdict");
-    double best_peer = std::numeric_limits<double>::infinity();
-    std::string best_name;
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-      if (rows[i].result.status == LocalStatus::Success && rows[i].result.cost.total < best_peer) {
-        best_peer = rows[i].result.cost.total;
-        best_name = rows[i].name + (rows[i].seeded ? " (seeded)" : " (uniform)");
-      }
-    }
-    const double ours_j = rows.front().result.cost.total;
-    for (const LocalRow& r : rows) {
-      const bool ok = r.result.status == LocalStatus::Success;
-      std::printf("%-32s %-8s %10.1f %8zu %10.2f %8.4f  %s\n", r.name.c_str(), r.seeded ? "seeded" : "uniform",
-                  r.result.cost.total, r.result.evaluations, 1e3 * r.result.wall_time_s,
-                  ok ? ours_j / r.result.cost.total : std::numeric_limits<double>::quiet_NaN(),
-                  verdict_text(r.result.verdict).c_str());
-    }
-    const bool ours_ok = rows.front().result.status == LocalStatus::Success;
-    const double ratio = ours_ok && std::isfinite(best_peer) ? ours_j / best_peer : std::numeric_limits<double>::quiet_NaN();
-    std::printf("ours J / best feasible peer (%s): %s\n", best_name.empty() ? "none" : best_name.c_str(),
-                std::isfinite(ratio) ? fixed(ratio, 4).c_str() : "n/a");
-    nlohmann::json jrows = nlohmann::json::array();
-    for (const LocalRow& r : rows) jrows.push_back(local_json(r));
-    local = {{"problem",
-              {{"approach_from", {lp.approach_from.x(), lp.approach_from.y(), lp.approach_from.z()}},
-               {"local_start", {lp.local_start.x(), lp.local_start.y(), lp.local_start.z()}},
-               {"local_goal", {lp.local_goal.x(), lp.local_goal.y(), lp.local_goal.z()}},
-               {"depart_to", {lp.depart_to.x(), lp.depart_to.y(), lp.depart_to.z()}},
-               {"max_length_m", lp.max_length_m},
-               {"time_budget_s", lp.time_budget_s},
-               {"seed", lp.seed}}},
-             {"evaluation_budget", evaluations},
-             {"rows", jrows},
-             {"best_feasible_peer", best_name.empty() ? nlohmann::json() : nlohmann::json(best_name)},
-             {"ratio_ours_to_best_feasible_peer", num(ratio)}};
+  }
+  if (comparisons.empty()) {
+    std::printf("no local replanning happens in this scenario's flight (no pop-up touched the plan)\n");
+  } else if (a.local_seeds > 1) {
+    local_seeds = print_local_seeds(comparisons, seed);
   }
 
   if (!a.json.empty()) {
@@ -564,7 +663,8 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
           {"peers", jp},
           {"ratio_ours_to_best_feasible_peer", ratios[0]},
           {"ratio_refined_to_best_feasible_peer", ratios[1]}}},
-        {"local", local}};
+        {"local", local},
+        {"local_seeds", local_seeds}};
     write_file_atomically(a.json, doc.dump(2) + "\n");
     std::printf("\nwrote %s\n", a.json.c_str());
   }

@@ -92,6 +92,10 @@ DifferentialEvolution::DifferentialEvolution(std::vector<double> lower, std::vec
   if (!(options_.tolerance >= 0.0) || !(options_.convergence_floor >= 0.0)) {
     throw std::invalid_argument("differential evolution: tolerance and floor must be >= 0");
   }
+  if (!(options_.shade_memory_f > 0.0 && options_.shade_memory_f <= 1.0) ||
+      !(options_.shade_memory_cr >= 0.0 && options_.shade_memory_cr <= 1.0)) {
+    throw std::invalid_argument("differential evolution: SHADE's starting F must be in (0, 1] and CR in [0, 1]");
+  }
   if (!(options_.stall_improvement >= 0.0)) {
     throw std::invalid_argument("differential evolution: stall_improvement must be >= 0");
   }
@@ -140,8 +144,8 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
   member_f_.assign(adaptive ? np : 0, options_.scale_factor);
   member_cr_.assign(adaptive ? np : 0, options_.crossover_rate);
   const bool shade = options_.strategy == DeStrategy::Shade;
-  history_f_.assign(shade ? np : 0, 0.5);
-  history_cr_.assign(shade ? np : 0, 0.5);
+  history_f_.assign(shade ? np : 0, options_.shade_memory_f);
+  history_cr_.assign(shade ? np : 0, options_.shade_memory_cr);
   success_f_.clear();
   success_cr_.clear();
   success_gain_.clear();
@@ -149,6 +153,8 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
   success_cr_.reserve(np);
   success_gain_.reserve(np);
   ranked_.resize(np);
+  archive_.assign(shade && options_.archive ? np * dim : 0, 0.0);
+  archived_ = 0;
   std::size_t history_slot = 0;
   // current-to-pbest picks its guide among the best p x NP members (at least two).
   const std::size_t pbest = std::max<std::size_t>(2, std::size_t(std::ceil(0.1 * double(np))));
@@ -196,6 +202,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
           const double gain = costs_[i] - cost;
           success_gain_.push_back(std::isfinite(gain) ? std::min(gain, 1e100) : 1e100);  // the sum stays finite
         }
+        if (!archive_.empty() && cost < costs_[i]) archive_parent(rng, i);
         std::copy(trial_.begin(), trial_.end(), members_.begin() + std::ptrdiff_t(i * dim));
         costs_[i] = cost;
         if (adaptive) {
@@ -253,14 +260,21 @@ void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Contr
   std::size_t p1, p2, p3;
   do p1 = rng.below(np); while (p1 == i);
   do p2 = rng.below(np); while (p2 == i || p2 == p1);
-  do p3 = rng.below(np); while (p3 == i || p3 == p1 || p3 == p2);
   const bool to_pbest = options_.strategy == DeStrategy::Shade;
+  const double* x3 = nullptr;
+  if (!archive_.empty()) {
+    // SHADE draws X_p3 from the population and the archive, distinct from i and p2.
+    do p3 = rng.below(np + archived_); while (p3 == i || p3 == p2);
+    x3 = p3 < np ? &members_[p3 * dim] : &archive_[(p3 - np) * dim];
+  } else {
+    do p3 = rng.below(np); while (p3 == i || p3 == p1 || p3 == p2);
+    x3 = &members_[p3 * dim];
+  }
   // rand/1: V = X_p1 + F (X_p2 - X_p3), eq. 16. current-to-pbest/1:
   // V = X_i + F (X_pbest - X_i) + F (X_p2 - X_p3); its base vector is X_i.
   const double* guide = to_pbest ? &members_[ranked_[rng.below(pbest)] * dim] : nullptr;
   const double* base = to_pbest ? xi : &members_[p1 * dim];
   const double* x2 = &members_[p2 * dim];
-  const double* x3 = &members_[p3 * dim];
   const std::size_t forced = rng.below(dim);
   for (std::size_t j = 0; j < dim; ++j) {
     // Eq. 17: take the mutant's component with probability CR, and always at `forced`.
@@ -279,6 +293,13 @@ void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Contr
     }
     trial_[j] = v;
   }
+}
+
+void DifferentialEvolution::archive_parent(DeRandom& rng, std::size_t i) noexcept {
+  const std::size_t dim = lower_.size();
+  const std::size_t capacity = archive_.size() / dim;
+  const std::size_t slot = archived_ < capacity ? archived_++ : rng.below(capacity);
+  std::copy_n(members_.begin() + std::ptrdiff_t(i * dim), dim, archive_.begin() + std::ptrdiff_t(slot * dim));
 }
 
 bool DifferentialEvolution::update_history(std::size_t slot) noexcept {

@@ -311,6 +311,100 @@ TEST(DifferentialEvolution, NoStrategyEverLosesItsBestInitialMember) {
   }
 }
 
+TEST(DifferentialEvolution, ShadesArchiveReachesKnownMinimaAndIsDeterministic) {
+  DeOptions o;
+  o.strategy = DeStrategy::Shade;
+  o.archive = true;
+  o.max_generations = 1500;
+  o.seed = 5;
+  auto de = make(10, -5.0, 5.0, o);
+  const DeResult s = de.minimise(sphere);
+  EXPECT_LT(s.best_cost, 1e-6);
+  EXPECT_NEAR(sphere(s.best), s.best_cost, 1e-15);
+  EXPECT_EQ(s.population, de.minimise(sphere).population);  // the archive starts empty each run
+  o.max_generations = 3000;
+  auto rosen = make(4, -5.0, 10.0, o);
+  const DeResult r = rosen.minimise(rosenbrock);
+  EXPECT_LT(r.best_cost, 1e-6);
+  for (double v : r.best) EXPECT_NEAR(v, 1.0, 1e-2);
+  // The archive feeds the difference vectors: the same seed without it searches otherwise.
+  o.max_generations = 30;
+  DeOptions without = o;
+  without.archive = false;
+  EXPECT_NE(make(6, -5.0, 5.0, o).minimise(rastrigin).population,
+            make(6, -5.0, 5.0, without).minimise(rastrigin).population);
+}
+
+TEST(DifferentialEvolution, ShadesArchiveKeepsCandidatesInTheBox) {
+  DeOptions o;
+  o.strategy = DeStrategy::Shade;
+  o.archive = true;
+  o.max_generations = 200;
+  const std::vector<double> lo{-1.0, 0.0, 10.0}, hi{1.0, 0.5, 20.0};
+  DifferentialEvolution de(lo, hi, o);
+  bool outside = false;
+  const auto f = [&](std::span<const double> x) {
+    for (std::size_t j = 0; j < x.size(); ++j) outside |= x[j] < lo[j] || x[j] > hi[j];
+    return std::pow(x[0] + 5, 2) + std::pow(x[1] - 5, 2) + x[2] * x[2];
+  };
+  const DeResult r = de.minimise(f);
+  EXPECT_FALSE(outside);
+  EXPECT_NEAR(r.best[0], -1.0, 1e-2);
+  EXPECT_NEAR(r.best[1], 0.5, 1e-2);
+  EXPECT_NEAR(r.best[2], 10.0, 1e-2);
+}
+
+TEST(DifferentialEvolution, ShadesStartingCrossoverRateIsWhatTheFirstTrialsUse) {
+  // With the history started at CR 1 a trial takes the mutant's component almost
+  // everywhere (the normal draw, sd 0.1, clamps to 1 half the time); started at CR 0 it
+  // keeps the parent's almost everywhere. Count the components the first generation's
+  // trials change.
+  const auto changed_fraction = [](double cr) {
+    DeOptions o;
+    o.strategy = DeStrategy::Shade;
+    o.shade_memory_cr = cr;
+    o.max_generations = 1;
+    o.population = 20;
+    const std::size_t dim = 10;
+    std::vector<std::vector<double>> members;
+    DeRandom rng(3);
+    for (std::size_t i = 0; i < o.population; ++i) {
+      std::vector<double> x(dim);
+      for (double& v : x) v = rng.uniform(-5.0, 5.0);
+      members.push_back(x);
+    }
+    std::size_t changed = 0, trials = 0;
+    // A cost that rises with every call: no trial replaces its parent, so the first
+    // generation's parents are the members given.
+    std::size_t calls = 0;
+    const auto rising = [&](std::span<const double> x) {
+      if (calls >= o.population) {
+        const std::vector<double>& parent = members[calls - o.population];
+        for (std::size_t j = 0; j < dim; ++j) changed += x[j] != parent[j];
+        ++trials;
+      }
+      return double(++calls);
+    };
+    auto de = make(dim, -5.0, 5.0, o);
+    de.minimise(rising, members);
+    EXPECT_EQ(trials, o.population);
+    return double(changed) / double(trials * dim);
+  };
+  EXPECT_GT(changed_fraction(1.0), 0.8);
+  EXPECT_LT(changed_fraction(0.0), 0.25);  // the forced index, and CR draws above 0
+}
+
+TEST(DifferentialEvolution, RejectsBadShadeMemory) {
+  DeOptions o;
+  o.shade_memory_cr = 1.5;
+  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+  o = DeOptions{};
+  o.shade_memory_f = 0.0;
+  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+  o.shade_memory_f = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+}
+
 TEST(DifferentialEvolution, StrategyNames) {
   EXPECT_EQ(to_string(DeStrategy::RandOneBin), "rand1bin");
   EXPECT_EQ(to_string(DeStrategy::JDE), "jde");

@@ -21,10 +21,10 @@ enum class DeStrategy {
   /// member keeps the trial's values when the trial wins. scale_factor and crossover_rate
   /// are the members' starting values.
   JDE,
-  /// SHADE (Tanabe & Fukunaga 2013) without the external archive: current-to-pbest/1/bin
-  /// (p = 0.1 of the population), F and CR drawn around a success history of `population`
-  /// slots (Cauchy / normal, scale 0.1), updated after each generation from the
-  /// improvement-weighted (Lehmer) means of the winning trials' values.
+  /// SHADE (Tanabe & Fukunaga 2013): current-to-pbest/1/bin (p = 0.1 of the population),
+  /// F and CR drawn around a success history of `population` slots (Cauchy / normal,
+  /// scale 0.1), updated after each generation from the improvement-weighted (Lehmer)
+  /// means of the winning trials' values; the external archive when DeOptions::archive.
   Shade,
 };
 std::string_view to_string(DeStrategy strategy) noexcept;
@@ -52,6 +52,16 @@ struct DeOptions {
   /// than the best needs to settle.
   std::size_t stall_generations = 0;
   double stall_improvement = 1e-4;
+  /// SHADE only: the external archive of Tanabe & Fukunaga. A parent that a strictly
+  /// better trial replaces is kept (up to `population` of them; when full, a random one
+  /// makes room), and the second member of the difference vector is drawn from the
+  /// population and the archive together. It keeps the spread a greedy selection removes.
+  bool archive = false;
+  /// SHADE only: where the success history of F and CR starts (Tanabe & Fukunaga: 0.5
+  /// both). A history slot moves only when a generation has winners, so the start is
+  /// what the first generations draw around.
+  double shade_memory_f = 0.5;
+  double shade_memory_cr = 0.5;
   /// Wall-clock budget in seconds; infinity = none. Checked after every trial evaluation
   /// once the initial population is evaluated (that is always done in full).
   double time_budget_s = std::numeric_limits<double>::infinity();
@@ -134,6 +144,8 @@ class DifferentialEvolution {
   Control control(DeRandom& rng, std::size_t i) const noexcept;
   /// Writes member i's trial into trial_.
   void make_trial(DeRandom& rng, std::size_t i, const Control& c, std::size_t pbest) noexcept;
+  /// SHADE with the archive: keeps member i (about to be replaced) in the archive.
+  void archive_parent(DeRandom& rng, std::size_t i) noexcept;
   /// SHADE: writes this generation's successes into history slot `slot`; false if none.
   bool update_history(std::size_t slot) noexcept;
 
@@ -153,6 +165,9 @@ class DifferentialEvolution {
   std::vector<double> success_cr_;
   std::vector<double> success_gain_;
   std::vector<std::size_t> ranked_;
+  // SHADE's archive: archived_ parents of dimension D, row-major.
+  std::vector<double> archive_;
+  std::size_t archived_ = 0;
 };
 
 }  // namespace uavplan
