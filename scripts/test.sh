@@ -52,7 +52,7 @@ cmake -DPROGRAM=build/release/apps/uavplan/uavplan -DTWIN=build/release/apps/uav
   -DWORK_DIR=build/release/peers_beside -P tests/cli/peers_beside_the_program.cmake
 for scene in paper-mountain paper-urban; do
   build/release/apps/uavplan/uavplan bench peers "scenarios/$scene.yaml" --budgets 0.01,0.05 \
-    --json "build/release/bench-peers-$scene.json"
+    --local-seeds 2 --json "build/release/bench-peers-$scene.json"
 done
 # The random-pairs comparison too, on two pairs (bench peers --pairs; docs/performance.md).
 build/release/apps/uavplan/uavplan bench peers scenarios/paper-urban.yaml --pairs 2 --pair-budget 0.01 \

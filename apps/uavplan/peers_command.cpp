@@ -26,6 +26,7 @@
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/peers/local_seed_summary.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
 #include "uavplan/peers/pop_up_problem.hpp"
@@ -241,63 +242,49 @@ nlohmann::json local_json(const LocalComparison& c, const LocalProblem& lp) {
           {"ratio_ours_to_best_feasible_peer", num(c.ratio())}};
 }
 
-/// `--local-seeds N`: one seed's comparison is one draw of every optimiser; over N seeds,
-/// per row, how often it found a feasible detour, its median J, and in how many seeds ours
-/// was cheaper (ours feasible and the row not, or a lower J); then ours / best peer.
+/// `--local-seeds N`: per row, the feasible count, the median J and in how many seeds ours
+/// was cheaper; then ours / best peer (local_seed_summary.hpp).
 nlohmann::json print_local_seeds(const std::vector<LocalComparison>& runs, std::uint64_t seed) {
+  std::vector<std::vector<LocalOutcome>> outcomes;
+  for (const LocalComparison& c : runs) {
+    std::vector<LocalOutcome>& o = outcomes.emplace_back();
+    for (const LocalRow& r : c.rows) {
+      o.push_back({r.result.status == LocalStatus::Success, r.result.cost.total, r.result.evaluations});
+    }
+  }
+  const LocalSeedSummary sum = summarise_local_seeds(outcomes);
   const std::size_t n = runs.size();
   std::printf("\nlocal replanning over %zu seeds (%llu to %llu), each at ours' evaluation count:\n", n,
               static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed + n - 1));
   std::printf("%-32s %-8s %9s %10s %12s %16s\n", "replanner", "start", "feasible", "median J", "evals p50",
               "ours cheaper in");
   nlohmann::json jrows = nlohmann::json::array();
-  for (std::size_t i = 0; i < runs.front().rows.size(); ++i) {
-    std::vector<double> js, evals;
-    std::size_t feasible = 0, ours_cheaper = 0;
-    for (const LocalComparison& c : runs) {
-      const LocalResult& r = c.rows[i].result;
-      const bool ok = r.status == LocalStatus::Success;
-      feasible += ok;
-      js.push_back(ok ? r.cost.total : std::numeric_limits<double>::infinity());
-      evals.push_back(double(r.evaluations));
-      ours_cheaper += c.ours_ok() && (!ok || c.rows.front().result.cost.total < r.cost.total);
-    }
-    // An infeasible seed counts as +infinity, so the median is a feasible J only when
-    // more than half the seeds found one.
-    std::sort(js.begin(), js.end());
-    const double median_j = n % 2 ? js[n / 2] : 0.5 * (js[n / 2 - 1] + js[n / 2]);
+  for (std::size_t i = 0; i < sum.rows.size(); ++i) {
+    const LocalRowSummary& row = sum.rows[i];
     const LocalRow& r = runs.front().rows[i];
-    const std::string cheaper = i == 0 ? "-" : std::to_string(ours_cheaper) + " / " + std::to_string(n);
+    const std::string cheaper = i == 0 ? "-" : std::to_string(row.ours_cheaper) + " / " + std::to_string(n);
     std::printf("%-32s %-8s %4zu / %-3zu %10s %12.0f %16s\n", r.name.c_str(), r.seeded ? "seeded" : "uniform",
-                feasible, n, std::isfinite(median_j) ? fixed(median_j, 1).c_str() : "-", quantile(evals, 0.5),
-                cheaper.c_str());
+                row.feasible, n, std::isfinite(row.median_j) ? fixed(row.median_j, 1).c_str() : "-",
+                row.evaluations_p50, cheaper.c_str());
     jrows.push_back({{"name", r.name},
                      {"seeded_population", r.seeded},
-                     {"feasible", feasible},
-                     {"median_J", num(median_j)},
-                     {"evaluations_p50", quantile(evals, 0.5)},
-                     {"ours_cheaper", i == 0 ? nlohmann::json() : nlohmann::json(ours_cheaper)}});
+                     {"feasible", row.feasible},
+                     {"median_J", num(row.median_j)},
+                     {"evaluations_p50", row.evaluations_p50},
+                     {"ours_cheaper", i == 0 ? nlohmann::json() : nlohmann::json(row.ours_cheaper)}});
   }
-  std::vector<double> ratios;
-  std::size_t wins = 0;
-  for (const LocalComparison& c : runs) {
-    const double q = c.ratio();
-    if (std::isfinite(q)) ratios.push_back(q);
-    wins += c.ours_ok() && !(c.best_peer <= c.rows.front().result.cost.total);
-  }
-  const double median = quantile(ratios, 0.5);
-  const double worst = ratios.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                      : *std::max_element(ratios.begin(), ratios.end());
   std::printf("ours J / best feasible peer: median %s, worst %s (over %zu seeds where both found one); "
               "ours cheapest of all in %zu of %zu\n",
-              std::isfinite(median) ? fixed(median, 4).c_str() : "n/a",
-              std::isfinite(worst) ? fixed(worst, 4).c_str() : "n/a", ratios.size(), wins, n);
+              std::isfinite(sum.ratio_median) ? fixed(sum.ratio_median, 4).c_str() : "n/a",
+              std::isfinite(sum.ratio_worst) ? fixed(sum.ratio_worst, 4).c_str() : "n/a", sum.ratios.size(),
+              sum.ours_cheapest, n);
   return {{"seeds", n},
           {"first_seed", seed},
           {"rows", jrows},
-          {"ratio_median", num(median)},
-          {"ratio_worst", num(worst)},
-          {"ours_cheapest", wins}};
+          {"ratios", sum.ratios},
+          {"ratio_median", num(sum.ratio_median)},
+          {"ratio_worst", num(sum.ratio_worst)},
+          {"ours_cheapest", sum.ours_cheapest}};
 }
 
 /// Our two configurations in every comparison: the paper's improved sparse A* (the default
