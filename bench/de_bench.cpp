@@ -118,32 +118,44 @@ void BM_DeReplan1000Generations(benchmark::State& state) {
 
 // The ablation of docs/local-replanning.md: the paper's Algorithm 1 (uniform start, no
 // polish), DE alone from a uniform start (with the polish), and the other strategies.
-DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy, bool polish) {
+// de: the engine's settings for the row.
+DeLocalReplannerOptions ablation(DeInitialPopulation start, DeOptions de, bool polish) {
   DeLocalReplannerOptions o;
   o.initial_population = start;
-  o.de.strategy = strategy;
+  o.de = de;
   if (!polish) o.polish_evaluations = 0;
   return o;
 }
 
+/// Table 1's settings with this strategy and the replanner's stall stop: the rows as the
+/// ablation measured them, before SHADE's archive and starting CR.
+DeOptions table1(DeStrategy strategy) { return DeOptions{.strategy = strategy, .stall_generations = 40}; }
+
 void BM_PaperAlgorithm1(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, false));
+  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, table1(DeStrategy::RandOneBin), false));
   run_replans(state, de);
 }
 
 void BM_DeOnlyUniformStart(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeLocalReplannerOptions{}.de.strategy, true));
+  DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeLocalReplannerOptions{}.de, true));
   run_replans(state, de);
 }
 
 void BM_JdeReplan(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::JDE, true));
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::JDE), true));
   run_replans(state, de);
 }
 
 // The default before SHADE: the paper's fixed F and CR from the seeded start.
 void BM_RandOneBinReplan(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, true));
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::RandOneBin), true));
+  run_replans(state, de);
+}
+
+// The default before 17 Dec 2026 evening: SHADE without its archive, CR history from 0.5,
+// Table 1's spread stop; beside BM_DeReplan, the change measured in one run.
+void BM_PreviousDefaultReplan(benchmark::State& state) {
+  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::Shade), true));
   run_replans(state, de);
 }
 
@@ -184,6 +196,7 @@ BENCHMARK(BM_PaperAlgorithm1)->Apply(latency);
 BENCHMARK(BM_DeOnlyUniformStart)->Apply(latency);
 BENCHMARK(BM_JdeReplan)->Apply(latency);
 BENCHMARK(BM_RandOneBinReplan)->Apply(latency);
+BENCHMARK(BM_PreviousDefaultReplan)->Apply(latency);
 BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
 
 }  // namespace

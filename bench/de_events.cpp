@@ -103,10 +103,25 @@ DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, boo
   // replanner's default adds the lattice rescue: row "default").
   o.lattice_frame_budget_fraction = 0.0;
   o.initial_population = start;
-  o.de.strategy = strategy;
-  o.de.stall_generations = stall;
+  // The engine's Table 1 settings with the strategy and the stall stop named here, not
+  // the replanner's default DE (its archive, starting CR and spread stop came later), so
+  // these rows stay what the tables measured.
+  o.de = DeOptions{.strategy = strategy, .stall_generations = stall};
   if (!generations) o.de.max_generations = 0;
   if (!polish) o.polish_evaluations = 0;
+  return o;
+}
+
+/// The replanner's default with its DE as before 17 Dec 2026 evening (SHADE, CR history
+/// from 0.5, no archive, Table 1's spread stop), then with what changed, one by one
+/// (docs/local-replanning.md, "SHADE's archive and a high starting CR").
+DeLocalReplannerOptions default_with(double memory_cr, double tolerance, bool archive) {
+  DeLocalReplannerOptions o;
+  o.de = DeOptions{.strategy = DeStrategy::Shade,
+                   .tolerance = tolerance,
+                   .stall_generations = 40,
+                   .archive = archive,
+                   .shade_memory_cr = memory_cr};
   return o;
 }
 
@@ -115,6 +130,10 @@ std::vector<Variant> all_variants() {
   using P = DeInitialPopulation;
   return {
       {"default", DeLocalReplannerOptions{}},
+      {"previous-default", default_with(0.5, 0.01, false)},
+      {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
+      {"cr7-spread1e-4", default_with(0.7, 1e-4, false)},
+      {"cr7-spread1e-4-archive", default_with(0.7, 1e-4, true)},
       {"paper", make(P::Uniform, S::RandOneBin, true, false)},
       {"seeding-only", make(P::Seeded, S::RandOneBin, false, true)},
       {"de-only", make(P::Uniform, S::RandOneBin, true, true)},

@@ -30,6 +30,10 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--local-seeds", args->local_seeds,
                   "run the local comparison for N seeds (--seed, --seed + 1, ...) and print, per optimiser, "
                   "the feasible count, the median J and how often ours was cheaper (default 1)");
+  cmd->add_option("--de-tolerance", args->de_tolerance,
+                  "our DE's spread stop in the local comparison (the replanner's default otherwise)");
+  cmd->add_option("--de-archive", args->de_archive, "our DE with (1) or without (0) SHADE's archive");
+  cmd->add_option("--de-memory-cr", args->de_memory_cr, "where our DE's SHADE CR history starts, in [0, 1]");
   cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args, context.arguments); });
 }
 

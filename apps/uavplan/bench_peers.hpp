@@ -25,6 +25,11 @@ struct PeersArgs {
   /// The local comparison on this many seeds (seed, seed + 1, ...): one seed is one draw of
   /// each stochastic optimiser, so the medians and win counts over several are the result.
   std::size_t local_seeds = 1;
+  /// Our DE's engine settings in the local comparison, when given (the replanner's
+  /// defaults otherwise): how docs/local-replanning.md compared the variants.
+  std::optional<double> de_tolerance;
+  std::optional<bool> de_archive;
+  std::optional<double> de_memory_cr;
 };
 
 /// Runs the comparison and returns the exit code. command_line: the program's argv.

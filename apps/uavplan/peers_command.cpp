@@ -26,7 +26,7 @@
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
-#include "uavplan/peers/local_seed_summary.hpp"
+#include "uavplan/local/local_seed_summary.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
 #include "uavplan/peers/pop_up_problem.hpp"
@@ -170,6 +170,7 @@ double quantile(std::vector<double> v, double q) {
 /// population) on one local problem, the peers at our evaluation count.
 struct LocalComparison {
   std::vector<LocalRow> rows;  ///< ours first
+  DeOptions ours_de;           ///< our DE's engine settings (the time budget and seed aside)
   std::size_t evaluations = 0;
   double best_peer = std::numeric_limits<double>::infinity();
   std::string best_name;
@@ -183,9 +184,10 @@ struct LocalComparison {
 
 std::string row_label(const LocalRow& r) { return r.name + (r.seeded ? " (seeded)" : " (uniform)"); }
 
-LocalComparison compare_local(const LocalProblem& lp) {
+LocalComparison compare_local(const LocalProblem& lp, const DeLocalReplannerOptions& ours) {
   LocalComparison c;
-  DeLocalReplanner de;
+  c.ours_de = ours.de;
+  DeLocalReplanner de(ours);
   c.rows.push_back({"de (ours, seeds + DE + polish)", true, de.replan(lp)});
   c.evaluations = std::max<std::size_t>(c.rows.front().result.evaluations, 80);
   for (bool seeded : {true, false}) {
@@ -210,6 +212,9 @@ LocalComparison compare_local(const LocalProblem& lp) {
 void print_local(const LocalComparison& c, const LocalProblem& lp) {
   std::printf("first pop-up detour, chord %.0f m, budget %zu evaluations (ours' count)\n",
               (lp.local_goal - lp.local_start).norm(), c.evaluations);
+  std::printf("ours: %s, archive %s, CR history from %g, spread stop %g, stall %zu generations\n",
+              std::string(to_string(c.ours_de.strategy)).c_str(), c.ours_de.archive ? "on" : "off",
+              c.ours_de.shade_memory_cr, c.ours_de.tolerance, c.ours_de.stall_generations);
   std::printf("%-32s %-8s %10s %8s %10s %8s  %s\n", "replanner", "start", "J", "evals", "time ms", "J ratio",
               "verdict");
   const double ours_j = c.rows.front().result.cost.total;
@@ -237,6 +242,13 @@ nlohmann::json local_json(const LocalComparison& c, const LocalProblem& lp) {
             {"time_budget_s", lp.time_budget_s},
             {"seed", lp.seed}}},
           {"evaluation_budget", c.evaluations},
+          {"ours_de",
+           {{"strategy", std::string(to_string(c.ours_de.strategy))},
+            {"tolerance", c.ours_de.tolerance},
+            {"stall_generations", c.ours_de.stall_generations},
+            {"archive", c.ours_de.archive},
+            {"shade_memory_f", c.ours_de.shade_memory_f},
+            {"shade_memory_cr", c.ours_de.shade_memory_cr}}},
           {"rows", jrows},
           {"best_feasible_peer", c.best_name.empty() ? nlohmann::json() : nlohmann::json(c.best_name)},
           {"ratio_ours_to_best_feasible_peer", num(c.ratio())}};
@@ -467,6 +479,15 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.pairs > 0 && a.local_seeds > 1) {
     throw InputError("", "--local-seeds", "--pairs compares the global planners only; it has no local part");
   }
+  if (a.de_tolerance && !(*a.de_tolerance >= 0.0 && std::isfinite(*a.de_tolerance))) {
+    throw InputError("", "--de-tolerance", "give a finite number >= 0");
+  }
+  if (a.de_memory_cr && !(*a.de_memory_cr >= 0.0 && *a.de_memory_cr <= 1.0)) {
+    throw InputError("", "--de-memory-cr", "give a number in [0, 1]");
+  }
+  if (a.pairs > 0 && (a.de_tolerance || a.de_archive || a.de_memory_cr)) {
+    throw InputError("", "--de-*", "--pairs compares the global planners only; it has no local part");
+  }
   if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
   for (double b : a.budgets) {
@@ -591,12 +612,16 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   nlohmann::json local_seeds = nullptr;
   std::printf("\nlocal replanning: ");
   std::vector<LocalComparison> comparisons;
+  DeLocalReplannerOptions ours_de;
+  if (a.de_tolerance) ours_de.de.tolerance = *a.de_tolerance;
+  if (a.de_archive) ours_de.de.archive = *a.de_archive;
+  if (a.de_memory_cr) ours_de.de.shade_memory_cr = *a.de_memory_cr;
   for (std::size_t s = 0; s < a.local_seeds && ours.found(); ++s) {
     const std::unique_ptr<CapturedLocalProblem> captured =
         capture_first_local_problem(scenario, map, ours.trajectory.points, seed + s);
     if (!captured) break;  // the flight's pop-ups do not depend on the seed
     const LocalProblem lp = captured->problem();
-    comparisons.push_back(compare_local(lp));
+    comparisons.push_back(compare_local(lp, ours_de));
     if (s == 0) {
       print_local(comparisons.front(), lp);
       local = local_json(comparisons.front(), lp);

@@ -3,6 +3,7 @@ target_sources(uavplan PRIVATE
   detour_objective.cpp
   differential_evolution.cpp
   local_replan_support.cpp
+  local_seed_summary.cpp
   local_status.cpp
   sparse_astar_local_replanner.cpp
   threat_probability_grid.cpp)

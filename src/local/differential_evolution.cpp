@@ -263,7 +263,8 @@ void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Contr
   const bool to_pbest = options_.strategy == DeStrategy::Shade;
   const double* x3 = nullptr;
   if (!archive_.empty()) {
-    // SHADE draws X_p3 from the population and the archive, distinct from i and p2.
+    // SHADE draws X_p3 from the population and the archive, distinct from i and p2. p1,
+    // drawn above for rand/1, is no term of current-to-pbest's vector, so p3 may equal it.
     do p3 = rng.below(np + archived_); while (p3 == i || p3 == p2);
     x3 = p3 < np ? &members_[p3 * dim] : &archive_[(p3 - np) * dim];
   } else {

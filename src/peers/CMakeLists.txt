@@ -4,7 +4,6 @@
 add_library(uavplan_peers STATIC
   ompl_global_planner.cpp
   pagmo_local_peers.cpp
-  local_seed_summary.cpp
   pop_up_problem.cpp)
 add_library(uavplan::peers ALIAS uavplan_peers)
 

@@ -182,22 +182,29 @@ TEST(DifferentialEvolution, StopsOnTimeBudget) {
 }
 
 TEST(DifferentialEvolution, EveryCandidateStaysInTheBox) {
-  DeOptions o;
-  o.scale_factor = 1.5;  // large steps push mutants out of the box often
-  o.max_generations = 100;
-  const std::vector<double> lo{-1.0, 0.0, 10.0}, hi{1.0, 0.5, 20.0};
-  DifferentialEvolution de(lo, hi, o);
-  bool outside = false;
-  const auto f = [&](std::span<const double> x) {
-    for (std::size_t j = 0; j < x.size(); ++j) outside |= x[j] < lo[j] || x[j] > hi[j];
-    // Minimum outside the box (at -5, 5, 0): the search presses against the faces.
-    return std::pow(x[0] + 5, 2) + std::pow(x[1] - 5, 2) + x[2] * x[2];
-  };
-  const DeResult r = de.minimise(f);
-  EXPECT_FALSE(outside);
-  EXPECT_NEAR(r.best[0], -1.0, 1e-2);
-  EXPECT_NEAR(r.best[1], 0.5, 1e-2);
-  EXPECT_NEAR(r.best[2], 10.0, 1e-2);
+  DeOptions wide;
+  wide.scale_factor = 1.5;  // large steps push mutants out of the box often
+  wide.max_generations = 100;
+  DeOptions archived;  // SHADE's archive: difference vectors from replaced parents too
+  archived.strategy = DeStrategy::Shade;
+  archived.archive = true;
+  archived.max_generations = 200;
+  for (const DeOptions& o : {wide, archived}) {
+    SCOPED_TRACE(std::string(to_string(o.strategy)));
+    const std::vector<double> lo{-1.0, 0.0, 10.0}, hi{1.0, 0.5, 20.0};
+    DifferentialEvolution de(lo, hi, o);
+    bool outside = false;
+    const auto f = [&](std::span<const double> x) {
+      for (std::size_t j = 0; j < x.size(); ++j) outside |= x[j] < lo[j] || x[j] > hi[j];
+      // Minimum outside the box (at -5, 5, 0): the search presses against the faces.
+      return std::pow(x[0] + 5, 2) + std::pow(x[1] - 5, 2) + x[2] * x[2];
+    };
+    const DeResult r = de.minimise(f);
+    EXPECT_FALSE(outside);
+    EXPECT_NEAR(r.best[0], -1.0, 1e-2);
+    EXPECT_NEAR(r.best[1], 0.5, 1e-2);
+    EXPECT_NEAR(r.best[2], 10.0, 1e-2);
+  }
 }
 
 TEST(DifferentialEvolution, InitialMembersAreUsedAndClamped) {
@@ -327,82 +334,113 @@ TEST(DifferentialEvolution, ShadesArchiveReachesKnownMinimaAndIsDeterministic) {
   const DeResult r = rosen.minimise(rosenbrock);
   EXPECT_LT(r.best_cost, 1e-6);
   for (double v : r.best) EXPECT_NEAR(v, 1.0, 1e-2);
-  // The archive feeds the difference vectors: the same seed without it searches otherwise.
-  o.max_generations = 30;
-  DeOptions without = o;
-  without.archive = false;
-  EXPECT_NE(make(6, -5.0, 5.0, o).minimise(rastrigin).population,
-            make(6, -5.0, 5.0, without).minimise(rastrigin).population);
 }
 
-TEST(DifferentialEvolution, ShadesArchiveKeepsCandidatesInTheBox) {
+// The population's spread: the root mean square distance of its members to their centroid.
+double spread(const DeResult& r, std::size_t dim) {
+  const std::size_t n = r.population.size() / dim;
+  std::vector<double> centre(dim, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < dim; ++j) centre[j] += r.population[i * dim + j] / double(n);
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < dim; ++j) sum += std::pow(r.population[i * dim + j] - centre[j], 2);
+  }
+  return std::sqrt(sum / double(n));
+}
+
+TEST(DifferentialEvolution, ShadesArchiveKeepsThePopulationSpreadOut) {
+  // Replaced parents are still drawn into difference vectors, so the population closes
+  // up more slowly on a sphere; drawing from the population alone (an archive that stays
+  // empty) closes it up as without the option. Spread after the same number of
+  // generations, over five seeds each way.
+  const auto spread_after = [](bool archive) {
+    double total = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      DeOptions o;
+      o.strategy = DeStrategy::Shade;
+      o.archive = archive;
+      o.max_generations = 60;
+      o.tolerance = 0.0;
+      o.seed = seed;
+      total += spread(make(10, -5.0, 5.0, o).minimise(sphere), 10);
+    }
+    return total;
+  };
+  EXPECT_GT(spread_after(true), 1.5 * spread_after(false));
+}
+
+/// What the first generation's trials do from SHADE's starting history: the share of
+/// components they take from the mutant, and the mean distance a changed component moves.
+/// The cost rises with every call, so no trial replaces its parent and the parents of
+/// that generation are the members given.
+struct FirstTrials {
+  double changed_share = 0.0;
+  double mean_step = 0.0;
+};
+
+FirstTrials first_trials(double memory_f, double memory_cr) {
   DeOptions o;
   o.strategy = DeStrategy::Shade;
-  o.archive = true;
-  o.max_generations = 200;
-  const std::vector<double> lo{-1.0, 0.0, 10.0}, hi{1.0, 0.5, 20.0};
-  DifferentialEvolution de(lo, hi, o);
-  bool outside = false;
-  const auto f = [&](std::span<const double> x) {
-    for (std::size_t j = 0; j < x.size(); ++j) outside |= x[j] < lo[j] || x[j] > hi[j];
-    return std::pow(x[0] + 5, 2) + std::pow(x[1] - 5, 2) + x[2] * x[2];
+  o.shade_memory_f = memory_f;
+  o.shade_memory_cr = memory_cr;
+  o.max_generations = 1;
+  o.population = 20;
+  const std::size_t dim = 10;
+  std::vector<std::vector<double>> members;
+  DeRandom rng(3);
+  for (std::size_t i = 0; i < o.population; ++i) {
+    std::vector<double> x(dim);
+    for (double& v : x) v = rng.uniform(-5.0, 5.0);
+    members.push_back(x);
+  }
+  std::size_t calls = 0, changed = 0, trials = 0;
+  double moved = 0.0;
+  const auto rising = [&](std::span<const double> x) {
+    if (calls >= o.population) {
+      const std::vector<double>& parent = members[calls - o.population];
+      for (std::size_t j = 0; j < dim; ++j) {
+        if (x[j] == parent[j]) continue;
+        ++changed;
+        moved += std::abs(x[j] - parent[j]);
+      }
+      ++trials;
+    }
+    return double(++calls);
   };
-  const DeResult r = de.minimise(f);
-  EXPECT_FALSE(outside);
-  EXPECT_NEAR(r.best[0], -1.0, 1e-2);
-  EXPECT_NEAR(r.best[1], 0.5, 1e-2);
-  EXPECT_NEAR(r.best[2], 10.0, 1e-2);
+  make(dim, -5.0, 5.0, o).minimise(rising, members);
+  EXPECT_EQ(trials, o.population);
+  return {double(changed) / double(trials * dim), changed > 0 ? moved / double(changed) : 0.0};
 }
 
-TEST(DifferentialEvolution, ShadesStartingCrossoverRateIsWhatTheFirstTrialsUse) {
-  // With the history started at CR 1 a trial takes the mutant's component almost
-  // everywhere (the normal draw, sd 0.1, clamps to 1 half the time); started at CR 0 it
-  // keeps the parent's almost everywhere. Count the components the first generation's
-  // trials change.
-  const auto changed_fraction = [](double cr) {
-    DeOptions o;
-    o.strategy = DeStrategy::Shade;
-    o.shade_memory_cr = cr;
-    o.max_generations = 1;
-    o.population = 20;
-    const std::size_t dim = 10;
-    std::vector<std::vector<double>> members;
-    DeRandom rng(3);
-    for (std::size_t i = 0; i < o.population; ++i) {
-      std::vector<double> x(dim);
-      for (double& v : x) v = rng.uniform(-5.0, 5.0);
-      members.push_back(x);
-    }
-    std::size_t changed = 0, trials = 0;
-    // A cost that rises with every call: no trial replaces its parent, so the first
-    // generation's parents are the members given.
-    std::size_t calls = 0;
-    const auto rising = [&](std::span<const double> x) {
-      if (calls >= o.population) {
-        const std::vector<double>& parent = members[calls - o.population];
-        for (std::size_t j = 0; j < dim; ++j) changed += x[j] != parent[j];
-        ++trials;
-      }
-      return double(++calls);
-    };
-    auto de = make(dim, -5.0, 5.0, o);
-    de.minimise(rising, members);
-    EXPECT_EQ(trials, o.population);
-    return double(changed) / double(trials * dim);
-  };
-  EXPECT_GT(changed_fraction(1.0), 0.8);
-  EXPECT_LT(changed_fraction(0.0), 0.25);  // the forced index, and CR draws above 0
+TEST(DifferentialEvolution, ShadesStartingHistoryIsWhatTheFirstTrialsUse) {
+  // CR 1: the mutant's component almost everywhere (the normal draw, sd 0.1, clamps to 1
+  // half the time); CR 0: the forced index and the draws a little above 0.
+  EXPECT_GT(first_trials(0.5, 1.0).changed_share, 0.8);
+  EXPECT_LT(first_trials(0.5, 0.0).changed_share, 0.25);
+  // F scales the mutant's step: F near 1 against F near 0.05 (Cauchy, scale 0.1, clamped
+  // to [0.05, 1]; its tail and the bounce-back at the box keep the ratio near 3.5, and a
+  // history that ignored the option would give 1).
+  EXPECT_GT(first_trials(1.0, 0.9).mean_step, 2.0 * first_trials(0.05, 0.9).mean_step);
 }
 
 TEST(DifferentialEvolution, RejectsBadShadeMemory) {
-  DeOptions o;
-  o.shade_memory_cr = 1.5;
-  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
-  o = DeOptions{};
-  o.shade_memory_f = 0.0;
-  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
-  o.shade_memory_f = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double cr : {1.5, -0.1, nan}) {
+    DeOptions o;
+    o.shade_memory_cr = cr;
+    EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument) << cr;
+  }
+  for (double f : {0.0, 1.5, nan}) {
+    DeOptions o;
+    o.shade_memory_f = f;
+    EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument) << f;
+  }
+  DeOptions edges;
+  edges.shade_memory_f = 1.0;
+  edges.shade_memory_cr = 0.0;
+  EXPECT_NO_THROW(DifferentialEvolution({0.0}, {1.0}, edges));
 }
 
 TEST(DifferentialEvolution, StrategyNames) {

@@ -56,6 +56,7 @@ struct DeOptions {
   /// better trial replaces is kept (up to `population` of them; when full, a random one
   /// makes room), and the second member of the difference vector is drawn from the
   /// population and the archive together. It keeps the spread a greedy selection removes.
+  /// As selection here, the archive is updated at once, not at the end of a generation.
   bool archive = false;
   /// SHADE only: where the success history of F and CR starts (Tanabe & Fukunaga: 0.5
   /// both). A history slot moves only when a generation has winners, so the start is
@@ -108,7 +109,7 @@ class DeRandom {
 
 /// DE/rand/1/bin over a box-bounded objective (SPEC §7, Algorithm 1): initial members
 /// uniform in the box (or given), mutation V = X_p1 + F (X_p2 - X_p3) with p1, p2, p3
-/// distinct and != i, binomial crossover with rate CR and one forced index, greedy
+/// distinct and != i (SHADE's variants: DeStrategy::Shade), binomial crossover with rate CR and one forced index, greedy
 /// selection (the trial replaces its parent when f(trial) <= f(parent)). A mutant
 /// component outside [lo, hi] bounces back: it is redrawn uniformly between the bound it
 /// crossed and the base vector's component (which is inside), so the search stays in the
@@ -124,7 +125,8 @@ class DifferentialEvolution {
   using BoundedObjective = std::function<double(std::span<const double>, double cutoff)>;
 
   /// Throws std::invalid_argument on empty or mismatched bounds, lower > upper,
-  /// non-finite bounds, population < 4, F outside (0, 2], CR outside [0, 1].
+  /// non-finite bounds, population < 4, F outside (0, 2], CR outside [0, 1], SHADE's
+  /// starting F outside (0, 1] or CR outside [0, 1].
   DifferentialEvolution(std::vector<double> lower, std::vector<double> upper,
                         DeOptions options = {});
 

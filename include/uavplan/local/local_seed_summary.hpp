@@ -1,7 +1,7 @@
 #pragma once
-// The local comparison of `bench peers --local-seeds N` summarised over its seeds: one
-// seed is one draw of every stochastic optimiser, so what a comparison says is how often
-// and by how much, not one run's J.
+// A comparison of local replanners summarised over its seeds (`bench peers --local-seeds
+// N`): one seed is one draw of every stochastic optimiser, so what a comparison says is
+// how often and by how much, not one run's J.
 #include <cstddef>
 #include <limits>
 #include <span>

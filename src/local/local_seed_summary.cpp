@@ -1,4 +1,4 @@
-#include "uavplan/peers/local_seed_summary.hpp"
+#include "uavplan/local/local_seed_summary.hpp"
 
 #include <algorithm>
 #include <stdexcept>
