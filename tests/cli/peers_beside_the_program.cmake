@@ -32,4 +32,22 @@ execute_process(COMMAND ${WORK_DIR}/${name} bench peers ${WORK_DIR}/missing.yaml
 if(NOT result EQUAL 2 OR NOT err MATCHES "missing\\.yaml" OR err MATCHES "failed to start")
   message(FATAL_ERROR "with its twin, `bench peers` on a missing file gave exit ${result} and:\n${out}${err}")
 endif()
+# Its options' own errors name the option, exit 2, and come before any planning (no
+# scenario is read, no JSON is written).
+foreach(bad "--local-seeds;0" "--local-seeds;1001" "--pairs;2;--local-seeds;2" "--de-memory-cr;1.5"
+            "--de-tolerance;-1" "--pairs;2;--de-archive;0")
+  list(GET bad 0 option)
+  if(bad MATCHES "--pairs")
+    list(GET bad 2 option)
+  endif()
+  execute_process(COMMAND ${WORK_DIR}/${name} bench peers ${WORK_DIR}/missing.yaml ${bad} --json ${WORK_DIR}/bad.json
+                  RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REPLACE "-" "\\-" pattern "${option}")
+  if(option MATCHES "^--de-" AND bad MATCHES "--pairs")
+    set(pattern "--de-\\*")
+  endif()
+  if(NOT result EQUAL 2 OR NOT err MATCHES "${pattern}" OR EXISTS ${WORK_DIR}/bad.json)
+    message(FATAL_ERROR "`bench peers ${bad}` gave exit ${result} and:\n${out}${err}")
+  endif()
+endforeach()
 message(STATUS "${PROGRAM}: no peer library at start-up; `bench peers` runs ${TWIN}")

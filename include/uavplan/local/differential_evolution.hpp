@@ -56,7 +56,8 @@ struct DeOptions {
   /// better trial replaces is kept (up to `population` of them; when full, a random one
   /// makes room), and the second member of the difference vector is drawn from the
   /// population and the archive together. It keeps the spread a greedy selection removes.
-  /// As selection here, the archive is updated at once, not at the end of a generation.
+  /// Like selection here (asynchronous, docs/local-replanning.md §1), the archive changes
+  /// at once, not at the end of a generation.
   bool archive = false;
   /// SHADE only: where the success history of F and CR starts (Tanabe & Fukunaga: 0.5
   /// both). A history slot moves only when a generation has winners, so the start is
@@ -109,11 +110,12 @@ class DeRandom {
 
 /// DE/rand/1/bin over a box-bounded objective (SPEC §7, Algorithm 1): initial members
 /// uniform in the box (or given), mutation V = X_p1 + F (X_p2 - X_p3) with p1, p2, p3
-/// distinct and != i (SHADE's variants: DeStrategy::Shade), binomial crossover with rate CR and one forced index, greedy
-/// selection (the trial replaces its parent when f(trial) <= f(parent)). A mutant
-/// component outside [lo, hi] bounces back: it is redrawn uniformly between the bound it
-/// crossed and the base vector's component (which is inside), so the search stays in the
-/// box without piling members onto its faces. NaN costs count as +infinity.
+/// distinct and != i (SHADE's own mutation and draws: DeStrategy::Shade, DeOptions::archive),
+/// binomial crossover with rate CR and one forced index, greedy selection (the trial
+/// replaces its parent when f(trial) <= f(parent)). A mutant component outside [lo, hi]
+/// bounces back: it is redrawn uniformly between the bound it crossed and the base
+/// vector's component (which is inside), so the search stays in the box without piling
+/// members onto its faces. NaN costs count as +infinity.
 /// Stops on convergence, the generation limit or the time budget, whichever comes first.
 /// The generation loop does not allocate. Deterministic under a seed (time budget aside).
 class DifferentialEvolution {
