@@ -152,11 +152,16 @@ void BM_RandOneBinReplan(benchmark::State& state) {
   run_replans(state, de);
 }
 
-// The default before 17 Dec 2026 evening: SHADE without its archive, CR history from 0.5,
-// Table 1's spread stop; beside BM_DeReplan, the change measured in one run.
-void BM_PreviousDefaultReplan(benchmark::State& state) {
-  DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::Shade), true));
-  run_replans(state, de);
+// The candidate that won the pop-up against pagmo2 and was not made the default
+// (docs/local-replanning.md, "SHADE's archive and a high starting CR"): SHADE with its
+// archive, CR history from 0.9, spread stop 1e-4.
+void BM_ShadeArchiveReplan(benchmark::State& state) {
+  DeOptions de = table1(DeStrategy::Shade);
+  de.archive = true;
+  de.shade_memory_cr = 0.9;
+  de.tolerance = 1e-4;
+  DeLocalReplanner replanner(ablation(DeInitialPopulation::Seeded, de, true));
+  run_replans(state, replanner);
 }
 
 void BM_SparseAStarReplan(benchmark::State& state) {
@@ -196,7 +201,7 @@ BENCHMARK(BM_PaperAlgorithm1)->Apply(latency);
 BENCHMARK(BM_DeOnlyUniformStart)->Apply(latency);
 BENCHMARK(BM_JdeReplan)->Apply(latency);
 BENCHMARK(BM_RandOneBinReplan)->Apply(latency);
-BENCHMARK(BM_PreviousDefaultReplan)->Apply(latency);
+BENCHMARK(BM_ShadeArchiveReplan)->Apply(latency);
 BENCHMARK(BM_SparseAStarReplan)->Apply(latency);
 
 }  // namespace

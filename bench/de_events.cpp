@@ -1,13 +1,15 @@
 // The DE ablation over many random pop-up events (docs/local-replanning.md, "What does
 // the work"): the reference of a paper scene is planned once with improved sparse A*;
-// campaign events (sim/campaign.hpp, seed 1) are flown one at a time until the first
+// campaign events (sim/campaign.hpp, seed 1 or --seed) are flown one at a time until the first
 // local problem the replanning state machine poses, exactly as `uavplan run` poses it;
 // every DE variant and the sparse-A* local replanner then solve that same problem.
 // Prints one markdown row per variant: feasible detours, wins against sparse A* on J, the
 // J ratio, evaluations and CPU time per replan.
 //
-//   uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...] [--per-problem]
+//   uavplan_de_events [scenario.yaml] [--events N] [--seed S] [--variants a,b,...] [--per-problem]
 //
+// --seed draws other events (and flies event e with seed S + e): problems no variant was
+// chosen on, to see whether a choice holds beyond the events it was made on.
 // --per-problem also prints, for each problem, its chord and every row's verdict, J,
 // waypoints and violation kinds (what a replanner fails on).
 //
@@ -112,9 +114,9 @@ DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, boo
   return o;
 }
 
-/// The replanner's default with its DE as before 17 Dec 2026 evening (SHADE, CR history
-/// from 0.5, no archive, Table 1's spread stop), then with what changed, one by one
-/// (docs/local-replanning.md, "SHADE's archive and a high starting CR").
+/// The replanner's default (lattice rescue included) with its DE changed: CR history from
+/// `memory_cr`, the spread stop, SHADE's archive (docs/local-replanning.md, "SHADE's
+/// archive and a high starting CR"; with 0.5, 0.01 and no archive it is the default).
 DeLocalReplannerOptions default_with(double memory_cr, double tolerance, bool archive) {
   DeLocalReplannerOptions o;
   o.de = DeOptions{.strategy = DeStrategy::Shade,
@@ -130,7 +132,7 @@ std::vector<Variant> all_variants() {
   using P = DeInitialPopulation;
   return {
       {"default", DeLocalReplannerOptions{}},
-      {"previous-default", default_with(0.5, 0.01, false)},
+      {"cr9-spread1e-4-archive", default_with(0.9, 1e-4, true)},
       {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
       {"cr7-spread1e-4", default_with(0.7, 1e-4, false)},
       {"cr7-spread1e-4-archive", default_with(0.7, 1e-4, true)},
@@ -244,10 +246,12 @@ int run(int argc, char** argv) {
   std::size_t wanted = 200;
   std::string only;
   bool per_problem = false;
+  std::uint64_t seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--variants a,b,...] [--per-problem]\n");
+      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--seed S] [--variants a,b,...] "
+                  "[--per-problem]\n");
       return 0;
     }
     if (a == "--events" && i + 1 < argc) {
@@ -255,6 +259,13 @@ int run(int argc, char** argv) {
       wanted = std::size_t(std::strtoul(argv[++i], &end, 10));
       if (*end != '\0' || wanted == 0 || wanted > 100000) {
         std::fprintf(stderr, "uavplan_de_events: --events must be a whole number in [1, 100000]\n");
+        return 2;
+      }
+    } else if (a == "--seed" && i + 1 < argc) {
+      char* end = nullptr;
+      seed = std::strtoull(argv[++i], &end, 10);
+      if (*end != '\0' || seed == 0 || seed > 1'000'000'000) {
+        std::fprintf(stderr, "uavplan_de_events: --seed must be a whole number in [1, 1e9]\n");
         return 2;
       }
     } else if (a == "--per-problem") {
@@ -278,7 +289,7 @@ int run(int argc, char** argv) {
   }
   // Three times the wanted number are drawn: an event that never touches the plan poses no problem.
   const std::vector<PopUpEvent> events = draw_campaign_events(
-      scenario, reference.trajectory.points, 3 * wanted, 1, campaign_kind_of(scenario));
+      scenario, reference.trajectory.points, 3 * wanted, seed, campaign_kind_of(scenario));
 
   std::vector<Variant> variants;
   for (Variant& v : all_variants()) {
@@ -294,8 +305,9 @@ int run(int argc, char** argv) {
   std::size_t solvable = 0;  // problems where some replanner found a feasible detour
   const auto print_table = [&] {
   const std::size_t n = astar_out.size();
-    std::printf("%s: %zu local problems from %zu events flown (campaign seed 1); %zu have a feasible detour "
-                "from some replanner\n\n", scenario.name.c_str(), n, flown, solvable);
+    std::printf("%s: %zu local problems from %zu events flown (campaign seed %llu); %zu have a feasible detour "
+                "from some replanner\n\n", scenario.name.c_str(), n, flown, static_cast<unsigned long long>(seed),
+                solvable);
     std::printf("| replanner | feasible | beats A* on J | A* only feasible | J / J_A* (median, both feasible) "
                 "| J / J_A* (mean) | better / worse than seeding-only | J / J_seeding (mean) | evaluations p50 "
                 "| CPU ms p50 | CPU ms p99 |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -347,7 +359,7 @@ int run(int argc, char** argv) {
     const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, sim);
     Recorder recorder(stop);
     const std::vector<PopUpEvent> one{events[e]};
-    (void)simulator.run(reference.trajectory.points, one, &recorder, nullptr, 1 + e);
+    (void)simulator.run(reference.trajectory.points, one, &recorder, nullptr, seed + e);
     ++flown;
     const std::unique_ptr<CapturedProblem> captured = recorder.take();
     if (!captured) continue;

@@ -32,17 +32,13 @@ enum class DeLatticeUse {
 struct DeLocalReplannerOptions {
   /// Table 1's population, SHADE's adaptive F and CR (chosen by measurement over random
   /// pop-up events, docs/local-replanning.md §4: better detours than the paper's fixed
-  /// F 0.6 / CR 0.2 from fewer evaluations), with its external archive and its CR history
-  /// started at 0.9 (a detour's neighbouring waypoints are coupled, and a high CR moves
-  /// them together), and two stops: the population's spread under 1e-4 of its mean cost,
-  /// or 40 generations without a 1e-4 relative gain, so a replan ends when its best has
-  /// settled (docs/local-replanning.md, "SHADE's archive and a high starting CR"). The
-  /// time budget and the seed are taken from the LocalProblem.
-  DeOptions de{.strategy = DeStrategy::Shade,
-               .tolerance = 1e-4,
-               .stall_generations = 40,
-               .archive = true,
-               .shade_memory_cr = 0.9};
+  /// F 0.6 / CR 0.2 from fewer evaluations), and a stall stop (40 generations without a
+  /// 1e-4 relative gain) so a replan ends when its best has settled. SHADE's archive and
+  /// a CR history from 0.9 win the pop-up against pagmo2 but find fewer feasible detours
+  /// over random events no setting was chosen on, so they are options, not the default
+  /// (docs/local-replanning.md, "SHADE's archive and a high starting CR"). The time budget
+  /// and the seed are taken from the LocalProblem.
+  DeOptions de{.strategy = DeStrategy::Shade, .stall_generations = 40};
   DeInitialPopulation initial_population = DeInitialPopulation::Seeded;
   /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
   /// Table 1's D = 20. Fewer are used when the chord is too short for K + 1 legs of at
