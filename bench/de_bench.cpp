@@ -128,7 +128,7 @@ DeLocalReplannerOptions ablation(DeInitialPopulation start, DeOptions de, bool p
 }
 
 /// Table 1's settings with this strategy and the replanner's stall stop: the rows as the
-/// ablation measured them, before SHADE's archive and starting CR.
+/// ablation measured them, whatever the replanner's default becomes.
 DeOptions table1(DeStrategy strategy) { return DeOptions{.strategy = strategy, .stall_generations = 40}; }
 
 void BM_PaperAlgorithm1(benchmark::State& state) {

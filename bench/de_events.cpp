@@ -106,8 +106,7 @@ DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, boo
   o.lattice_frame_budget_fraction = 0.0;
   o.initial_population = start;
   // The engine's Table 1 settings with the strategy and the stall stop named here, not
-  // the replanner's default DE (its archive, starting CR and spread stop came later), so
-  // these rows stay what the tables measured.
+  // whatever the replanner's default DE is, so these rows stay what the tables measured.
   o.de = DeOptions{.strategy = strategy, .stall_generations = stall};
   if (!generations) o.de.max_generations = 0;
   if (!polish) o.polish_evaluations = 0;
