@@ -265,10 +265,13 @@ TEST(DifferentialEvolution, RejectsBadConfiguration) {
 constexpr DeStrategy all_strategies[] = {DeStrategy::RandOneBin, DeStrategy::JDE, DeStrategy::Shade};
 
 TEST(DifferentialEvolution, AdaptiveVariantsReachKnownMinima) {
-  for (DeStrategy strategy : {DeStrategy::JDE, DeStrategy::Shade}) {
-    SCOPED_TRACE(std::string(to_string(strategy)));
-    DeOptions o;
-    o.strategy = strategy;
+  DeOptions jde, shade, archived;
+  jde.strategy = DeStrategy::JDE;
+  shade.strategy = archived.strategy = DeStrategy::Shade;
+  archived.archive = true;  // SHADE's archive: difference vectors from replaced parents too
+  archived.seed = 5;
+  for (DeOptions o : {jde, shade, archived}) {
+    SCOPED_TRACE(std::string(to_string(o.strategy)) + (o.archive ? " with the archive" : ""));
     o.max_generations = 1500;
     auto sphere_de = make(10, -5.0, 5.0, o);
     const DeResult s = sphere_de.minimise(sphere);
@@ -302,6 +305,16 @@ TEST(DifferentialEvolution, EachStrategyIsDeterministicAndDistinct) {
   EXPECT_NE(populations[0], populations[1]);
   EXPECT_NE(populations[0], populations[2]);
   EXPECT_NE(populations[1], populations[2]);
+  // SHADE's archive starts empty on every run: the same object searches the same way again.
+  DeOptions archived;
+  archived.strategy = DeStrategy::Shade;
+  archived.archive = true;
+  archived.max_generations = 30;
+  archived.seed = 9;
+  auto c = make(6, -5.0, 5.0, archived);
+  const DeResult rc = c.minimise(rastrigin);
+  EXPECT_EQ(rc.population, c.minimise(rastrigin).population);
+  EXPECT_EQ(rc.population, make(6, -5.0, 5.0, archived).minimise(rastrigin).population);
 }
 
 TEST(DifferentialEvolution, NoStrategyEverLosesItsBestInitialMember) {
@@ -316,24 +329,6 @@ TEST(DifferentialEvolution, NoStrategyEverLosesItsBestInitialMember) {
     EXPECT_LE(r.best_cost, rastrigin(seeds[0])) << to_string(strategy);
     EXPECT_NEAR(rastrigin(r.best), r.best_cost, 1e-12);
   }
-}
-
-TEST(DifferentialEvolution, ShadesArchiveReachesKnownMinimaAndIsDeterministic) {
-  DeOptions o;
-  o.strategy = DeStrategy::Shade;
-  o.archive = true;
-  o.max_generations = 1500;
-  o.seed = 5;
-  auto de = make(10, -5.0, 5.0, o);
-  const DeResult s = de.minimise(sphere);
-  EXPECT_LT(s.best_cost, 1e-6);
-  EXPECT_NEAR(sphere(s.best), s.best_cost, 1e-15);
-  EXPECT_EQ(s.population, de.minimise(sphere).population);  // the archive starts empty each run
-  o.max_generations = 3000;
-  auto rosen = make(4, -5.0, 10.0, o);
-  const DeResult r = rosen.minimise(rosenbrock);
-  EXPECT_LT(r.best_cost, 1e-6);
-  for (double v : r.best) EXPECT_NEAR(v, 1.0, 1e-2);
 }
 
 // The population's spread: the root mean square distance of its members to their centroid.
