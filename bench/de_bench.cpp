@@ -3,7 +3,9 @@
 // 800 m: DE (with and without the final polish, the ablation rows, the adaptive variants)
 // against the sparse-A* local replanner.
 // Each repetition is one replan with its own seed, so the repetition statistics (mean,
-// median, p90, p99) are the latency distribution of a single replan.
+// median, p90, p99) are the latency distribution of a single replan. Every benchmark flies
+// seeds 1, 2, ... of its own, so what it measures does not depend on which others
+// --benchmark_filter runs before it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -70,11 +72,16 @@ double percentile(const std::vector<double>& v, double q) {
 
 // The mission's cap (SimulationOptions::local_time_budget_s): every replanner stops on its
 // own rule long before it, so the result does not depend on the machine's load.
-void run_replans(benchmark::State& state, LocalReplanner& replanner, double budget_s = 1.0) {
+/// One benchmark's repetitions, counted: repetition k replans with seed k.
+struct RepetitionSeeds {
+  std::uint64_t last = 0;
+  std::uint64_t next() { return ++last; }
+};
+
+void run_replans(benchmark::State& state, LocalReplanner& replanner, RepetitionSeeds& seeds,
+                 double budget_s = 1.0) {
   const PopUpScene& s = scene();
-  // Seeds advance with every call of this function (one per repetition).
-  static std::uint64_t calls = 0;
-  const std::uint64_t seed = ++calls;
+  const std::uint64_t seed = seeds.next();
   LocalResult r;
   for (auto _ : state) {
     r = replanner.replan(s.problem(seed, budget_s));
@@ -89,14 +96,16 @@ void run_replans(benchmark::State& state, LocalReplanner& replanner, double budg
 
 void BM_DeReplan(benchmark::State& state) {
   DeLocalReplanner de;
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 void BM_DeReplanNoPolish(benchmark::State& state) {
   DeLocalReplannerOptions o;
   o.polish_evaluations = 0;
   DeLocalReplanner de(o);
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 // What the generations add: the seeded shapes and the polish alone, and DE run for 1000
@@ -105,7 +114,8 @@ void BM_SeedsAndPolishOnly(benchmark::State& state) {
   DeLocalReplannerOptions o;
   o.de.max_generations = 0;
   DeLocalReplanner de(o);
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 void BM_DeReplan1000Generations(benchmark::State& state) {
@@ -113,7 +123,8 @@ void BM_DeReplan1000Generations(benchmark::State& state) {
   o.de.max_generations = 1000;
   o.de.stall_generations = 0;
   DeLocalReplanner de(o);
-  run_replans(state, de, 10.0);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds, 10.0);
 }
 
 // The ablation of docs/local-replanning.md: the paper's Algorithm 1 (uniform start, no
@@ -133,23 +144,27 @@ DeOptions table1(DeStrategy strategy) { return DeOptions{.strategy = strategy, .
 
 void BM_PaperAlgorithm1(benchmark::State& state) {
   DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, table1(DeStrategy::RandOneBin), false));
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 void BM_DeOnlyUniformStart(benchmark::State& state) {
   DeLocalReplanner de(ablation(DeInitialPopulation::Uniform, DeLocalReplannerOptions{}.de, true));
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 void BM_JdeReplan(benchmark::State& state) {
   DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::JDE), true));
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 // The default before SHADE: the paper's fixed F and CR from the seeded start.
 void BM_RandOneBinReplan(benchmark::State& state) {
   DeLocalReplanner de(ablation(DeInitialPopulation::Seeded, table1(DeStrategy::RandOneBin), true));
-  run_replans(state, de);
+  static RepetitionSeeds seeds;
+  run_replans(state, de, seeds);
 }
 
 // The candidate that won the pop-up against pagmo2 and was not made the default
@@ -161,12 +176,14 @@ void BM_ShadeArchiveReplan(benchmark::State& state) {
   de.shade_memory_cr = 0.9;
   de.tolerance = 1e-4;
   DeLocalReplanner replanner(ablation(DeInitialPopulation::Seeded, de, true));
-  run_replans(state, replanner);
+  static RepetitionSeeds seeds;
+  run_replans(state, replanner, seeds);
 }
 
 void BM_SparseAStarReplan(benchmark::State& state) {
   SparseAStarLocalReplanner astar;
-  run_replans(state, astar);
+  static RepetitionSeeds seeds;
+  run_replans(state, astar, seeds);
 }
 
 void statistics(benchmark::internal::Benchmark* b) {

@@ -133,6 +133,11 @@ std::vector<Variant> all_variants() {
       {"default", DeLocalReplannerOptions{}},
       {"cr9-spread1e-4-archive", default_with(0.9, 1e-4, true)},
       {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
+      {"cr9-spread1e-4-archive-chord", [] {
+         DeLocalReplannerOptions o = default_with(0.9, 1e-4, true);
+         o.lattice_frame_budget_fraction = 0.0;
+         return o;
+       }()},
       {"cr7-spread1e-4", default_with(0.7, 1e-4, false)},
       {"cr7-spread1e-4-archive", default_with(0.7, 1e-4, true)},
       {"paper", make(P::Uniform, S::RandOneBin, true, false)},
