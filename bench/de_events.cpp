@@ -10,7 +10,8 @@
 //
 // --seed draws other events (and flies event e with seed S + e): problems no variant was
 // chosen on, to see whether a choice holds beyond the events it was made on.
-// --per-problem also prints, for each problem, its chord and every row's verdict, J,
+// --per-problem also prints, for each problem, its chord and every row's verdict, J (every
+// digit, so that bench/tools/de_events_cascade.py counts wins as the table does),
 // waypoints and violation kinds (what a replanner fails on).
 //
 // Without a scenario: the built-in paper mountain. Every replanner gets a 60 s budget, so
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/cost/cost_comparison.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
@@ -133,6 +135,22 @@ std::vector<Variant> all_variants() {
       {"default", DeLocalReplannerOptions{}},
       {"cr9-spread1e-4-archive", default_with(0.9, 1e-4, true)},
       {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
+      {"margin0", [] {
+         DeLocalReplannerOptions o;
+         o.coarse_clearance_margin_m = 0.0;
+         return o;
+       }()},
+      {"margin2", [] {
+         DeLocalReplannerOptions o;
+         o.coarse_clearance_margin_m = 2.0;
+         return o;
+       }()},
+      {"de-lattice-margin0", [] {
+         DeLocalReplannerOptions o;
+         o.coarse_clearance_margin_m = 0.0;
+         o.lattice_use = DeLatticeUse::Beside;
+         return o;
+       }()},
       {"cr9-spread1e-4-archive-chord", [] {
          DeLocalReplannerOptions o = default_with(0.9, 1e-4, true);
          o.lattice_frame_budget_fraction = 0.0;
@@ -332,8 +350,9 @@ int run(int argc, char** argv) {
         feasible += d.feasible;
         ms.push_back(d.ms);
         evals.push_back(d.evaluations);
-        // A win: a feasible detour, and either A* has none or DE's J is lower.
-        wins += d.feasible && (!a.feasible || d.j < a.j);
+        // A win: a feasible detour, and either A* has none or DE's J is lower by more than
+        // rounding (a lattice frame that gives back A*'s own detour is a tie).
+        wins += d.feasible && (!a.feasible || cheaper_beyond_rounding(d.j, a.j));
         astar_only += a.feasible && !d.feasible;
         const Outcome& z = seeding[k];
         // Better: feasible where seeding-only is not, or cheaper by more than 0.01 %.
@@ -382,7 +401,7 @@ int run(int argc, char** argv) {
     solvable += any;
     if (per_problem) {
       auto show = [](const char* name, const Outcome& o) {
-        std::printf("  %s: %s J %.1f, %zu points, %.1f ms%s%s\n", name, o.feasible ? "feasible" : "infeasible", o.j,
+        std::printf("  %s: %s J %.17g, %zu points, %.1f ms%s%s\n", name, o.feasible ? "feasible" : "infeasible", o.j,
                     o.waypoints, o.ms, o.violations.empty() ? "" : ", ", o.violations.c_str());
       };
       std::printf("problem %zu: chord %.0f m, max length %.0f m%s%s\n", astar_out.size(),

@@ -10,14 +10,16 @@ THEN's elsewhere, so it needs no run of its own.
     bench/tools/de_events_cascade.py FILE... [--first ROW] [--then ROW]
 
 Prints, per file, for THEN, FIRST and the cascade: feasible detours, wins against the
-local sparse A* (feasible, and A* infeasible or dearer; de_events' own rule), and the
-cascade against THEN problem by problem where both are feasible.
+local sparse A* (feasible, and A* infeasible or dearer by more than WIN_TOLERANCE of its
+J; de_events' own rule), and the cascade against THEN problem by problem where both are
+feasible.
 """
 import argparse
 import re
 import statistics
 import sys
 
+WIN_TOLERANCE = 1e-9  # cost_rounding_fraction, include/uavplan/cost/cost_comparison.hpp
 ROW = re.compile(r"  ([\w.-]+): (feasible|infeasible) J (\S+),")
 
 
@@ -60,7 +62,7 @@ def main():
             for p in ps:
                 ok, j = outcome(p, row)
                 star_ok, star_j = p["sparse-astar"]
-                wins += ok and (not star_ok or j < star_j)
+                wins += ok and (not star_ok or j < star_j * (1.0 - WIN_TOLERANCE))
             print(f"  {row:32s} feasible {feasible:4d}  beats A* {wins:4d}")
         ratios = [outcome(p, "cascade")[1] / p[a.then][1] for p in ps if outcome(p, "cascade")[0] and p[a.then][0]]
         if ratios:

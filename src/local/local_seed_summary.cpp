@@ -1,5 +1,7 @@
 #include "uavplan/local/local_seed_summary.hpp"
 
+#include "uavplan/cost/cost_comparison.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -35,7 +37,7 @@ LocalSeedSummary summarise_local_seeds(std::span<const std::vector<LocalOutcome>
       row.feasible += o.feasible;
       js.push_back(o.feasible ? o.j : inf);
       evaluations.push_back(double(o.evaluations));
-      row.ours_cheaper += r > 0 && s.front().feasible && (!o.feasible || s.front().j < o.j);
+      row.ours_cheaper += r > 0 && s.front().feasible && (!o.feasible || cheaper_beyond_rounding(s.front().j, o.j));
     }
     row.median_j = median(js);
     row.evaluations_p50 = median(evaluations);
@@ -47,7 +49,7 @@ LocalSeedSummary summarise_local_seeds(std::span<const std::vector<LocalOutcome>
     }
     if (!s.front().feasible) continue;
     if (best_peer < inf) out.ratios.push_back(s.front().j / best_peer);
-    out.ours_cheapest += s.front().j < best_peer;
+    out.ours_cheapest += cheaper_beyond_rounding(s.front().j, best_peer);
   }
   if (!out.ratios.empty()) {
     out.ratio_median = median(out.ratios);

@@ -1,8 +1,11 @@
 #include "uavplan/local/local_seed_summary.hpp"
 
+#include "uavplan/cost/cost_comparison.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -57,6 +60,33 @@ TEST(LocalSeedSummary, MedianIsInfiniteWhenHalfTheSeedsFail) {
   EXPECT_EQ(s.ours_cheapest, 1u);  // no peer found one
   EXPECT_TRUE(s.ratios.empty());
   EXPECT_TRUE(std::isnan(s.ratio_median));
+}
+
+TEST(LocalSeedSummary, AJWithinRoundingOfAnotherIsATie) {
+  // The same detour reached two ways differs in J by parts in 10^10: no win either way.
+  // A part in 10^8 is a real difference, and counts.
+  const double j = 21322.8;
+  const std::vector<std::vector<LocalOutcome>> seeds{
+      {ok(j * (1.0 - 5e-10)), ok(j)},  // ours lower by rounding: a tie
+      {ok(j), ok(j * (1.0 - 5e-10))},  // the peer lower by rounding: a tie, ours not cheaper
+      {ok(j * (1.0 - 1e-8)), ok(j)},   // ours lower by more: a win
+  };
+  const LocalSeedSummary s = summarise_local_seeds(seeds);
+  EXPECT_EQ(s.rows[1].ours_cheaper, 1u);
+  EXPECT_EQ(s.ours_cheapest, 1u);
+  ASSERT_EQ(s.ratios.size(), 3u);
+  EXPECT_LT(s.ratios[0], 1.0);  // the ratios are the plain quotients
+}
+
+TEST(CostComparison, CheaperOnlyBeyondRounding) {
+  EXPECT_TRUE(cheaper_beyond_rounding(99.0, 100.0));
+  EXPECT_FALSE(cheaper_beyond_rounding(100.0, 100.0));
+  EXPECT_FALSE(cheaper_beyond_rounding(100.0 * (1.0 - 1e-10), 100.0));
+  EXPECT_TRUE(cheaper_beyond_rounding(100.0 * (1.0 - 1e-8), 100.0));
+  EXPECT_FALSE(cheaper_beyond_rounding(101.0, 100.0));
+  EXPECT_TRUE(cheaper_beyond_rounding(1e9, std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(cheaper_beyond_rounding(std::numeric_limits<double>::quiet_NaN(), 100.0));
+  EXPECT_FALSE(cheaper_beyond_rounding(1.0, std::numeric_limits<double>::quiet_NaN()));
 }
 
 TEST(LocalSeedSummary, RejectsNoSeedsAndRaggedRows) {

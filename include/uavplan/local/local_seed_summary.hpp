@@ -22,7 +22,8 @@ struct LocalRowSummary {
   /// feasible J only when more than half the seeds found one.
   double median_j = std::numeric_limits<double>::infinity();
   double evaluations_p50 = 0.0;
-  /// Seeds where ours (row 0) was feasible and this row either was not or had a higher J.
+  /// Seeds where ours (row 0) was feasible and this row either was not or had a higher J
+  /// (beyond rounding: cheaper_beyond_rounding, cost/cost_comparison.hpp).
   std::size_t ours_cheaper = 0;
 };
 
@@ -33,7 +34,8 @@ struct LocalSeedSummary {
   std::vector<double> ratios;
   double ratio_median = std::numeric_limits<double>::quiet_NaN();
   double ratio_worst = std::numeric_limits<double>::quiet_NaN();
-  /// Seeds where ours was feasible and no peer was feasible at or below its J.
+  /// Seeds where ours was feasible and no peer was feasible at or below its J (within
+  /// rounding).
   std::size_t ours_cheapest = 0;
 };
 
