@@ -151,6 +151,23 @@ std::vector<Variant> all_variants() {
          o.lattice_use = DeLatticeUse::Beside;
          return o;
        }()},
+      {"rescue-cost-to-go", [] {
+         DeLocalReplannerOptions o;
+         o.lattice_search.search.obstacle_aware_heuristic = true;
+         return o;
+       }()},
+      {"rescue-cost-to-go-w11", [] {
+         DeLocalReplannerOptions o;
+         o.lattice_search.search.obstacle_aware_heuristic = true;
+         o.lattice_search.search.heuristic_weight = 1.1;
+         return o;
+       }()},
+      {"de-lattice-cost-to-go", [] {
+         DeLocalReplannerOptions o;
+         o.lattice_search.search.obstacle_aware_heuristic = true;
+         o.lattice_use = DeLatticeUse::Beside;
+         return o;
+       }()},
       {"cr9-spread1e-4-archive-chord", [] {
          DeLocalReplannerOptions o = default_with(0.9, 1e-4, true);
          o.lattice_frame_budget_fraction = 0.0;

@@ -121,11 +121,12 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
 }
 
 /// The local sparse A* on the problem with `fraction` of its budget; seconds: its time.
-LocalResult lattice_search(const LocalProblem& problem, double fraction, double& seconds) {
+LocalResult lattice_search(const LocalProblem& problem, const DeLocalReplannerOptions& o, double fraction,
+                           double& seconds) {
   const auto a0 = Clock::now();
   LocalProblem first = problem;
   first.time_budget_s = problem.time_budget_s * fraction;
-  LocalResult lattice = SparseAStarLocalReplanner().replan(first);
+  LocalResult lattice = SparseAStarLocalReplanner(o.lattice_search).replan(first);
   seconds = seconds_since(a0);
   return lattice;
 }
@@ -143,7 +144,7 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
                    : std::vector<std::vector<double>>{};
   if (!seeds.empty() && options.sparse_astar_seed_budget_fraction > 0.0 && frame.base_points.empty()) {
     double search_s = 0.0;
-    const LocalResult lattice = lattice_search(problem, options.sparse_astar_seed_budget_fraction, search_s);
+    const LocalResult lattice = lattice_search(problem, options, options.sparse_astar_seed_budget_fraction, search_s);
     if (lattice.status == LocalStatus::Success) {
       std::vector<double> x = frame.sample(lattice.detour);
       for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], lower[j], upper[j]);
@@ -208,7 +209,7 @@ void keep_better(LocalResult& into, LocalResult other) {
 /// round its detour; none when it finds none (or one without a turn). seconds: its time.
 std::optional<DetourSearchSpace> make_lattice_space(const LocalProblem& problem, const DeLocalReplannerOptions& o,
                                                     double& seconds) {
-  const LocalResult lattice = lattice_search(problem, o.lattice_frame_budget_fraction, seconds);
+  const LocalResult lattice = lattice_search(problem, o, o.lattice_frame_budget_fraction, seconds);
   if (lattice.status != LocalStatus::Success || lattice.detour.size() < 3) return std::nullopt;
   std::optional<DetourSearchSpace> space(std::in_place, problem, o, lattice.detour);
   if (space->encoding().waypoints == 0) return std::nullopt;

@@ -582,6 +582,21 @@ TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
 }
 
 
+// The rescue's search is its own (DeLocalReplannerOptions::lattice_search), not the
+// baseline's: a search allowed one node finds no detour to start from, so the boxed-in
+// replan that the default rescues stays unsolved.
+TEST(DeLocalReplanner, TheRescueSearchesWithItsOwnOptions) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  const DeLocalReplannerOptions o = boxed_in(test_options());
+  ASSERT_EQ(DeLocalReplanner(o).replan(p).status, LocalStatus::Success);
+  DeLocalReplannerOptions starved = o;
+  starved.lattice_search.node_budget = 1;
+  const LocalResult r = DeLocalReplanner(starved).replan(p);
+  EXPECT_NE(r.status, LocalStatus::Success);
+  EXPECT_FALSE(r.verdict.feasible());
+}
+
 // The rescue leaves a replan that the chord frame solves as it was: the same detour as
 // the chord frame alone (stall and generation stops, so no clock decides here).
 TEST(DeLocalReplanner, TheRescueLeavesASolvedReplanAsTheChordFrameAloneGivesIt) {

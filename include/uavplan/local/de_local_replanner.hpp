@@ -6,6 +6,7 @@
 
 #include "uavplan/local/differential_evolution.hpp"
 #include "uavplan/local/local_replanner.hpp"
+#include "uavplan/local/sparse_astar_local_replanner.hpp"
 
 namespace uavplan {
 
@@ -93,6 +94,9 @@ struct DeLocalReplannerOptions {
   /// (docs/local-replanning.md, "A lattice frame").
   double lattice_frame_budget_fraction = 0.3;
   DeLatticeUse lattice_use = DeLatticeUse::WhenChordFails;
+  /// The local sparse A* whose detour the lattice frame (and the A* seeding above) starts
+  /// from; its own options, so that it may search otherwise than the Table 2 baseline.
+  SparseAStarLocalReplannerOptions lattice_search{};
 };
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to
