@@ -359,8 +359,10 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     }
   }
   violation += std::max(0.0, length - p_.max_length_m);
-  // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact.
-  const MapBounds& box = map_.bounds();
+  // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact. The
+  // box is the validator's, the map less the tracking allowance on every side: against the
+  // map's own edge a detour that hugged it passed here and was refused at the end.
+  const MapBounds& box = p_.validator.flyable_bounds();
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Vec3& q = detour[i];
     violation += std::max({box.x_min_m - q.x(), 0.0, q.x() - box.x_max_m});

@@ -334,6 +334,41 @@ TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
   EXPECT_GT(f_zoned, f_free + 0.5 * (pz.local_goal - pz.local_start).norm());
 }
 
+TEST(DeLocalReplanner, TheFitnessKeepsThePlansDistanceFromTheMapEdge) {
+  // A reference 10 m inside the northern edge of the map: a detour 3 m from the edge is
+  // inside the map but not the tracking tolerance (5 m) inside it, which the validator
+  // refuses (a plan stays that far in, docs/safety.md), so the fitness must penalise it
+  // too; one 7 m from the edge, about a metre longer, carries no penalty.
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const double edge = w.map->bounds().y_max_m;
+  const double tolerance = w.vehicle.tracking_tolerance_m;
+  ASSERT_EQ(tolerance, 5.0);
+  const double y = edge - 10.0;
+  const Vec3 a(2000, y, 200), s(4000, y, 200), g(16000, y, 200), d(18000, y, 200);
+  const LocalProblem p{*w.map, w.vehicle, *w.validator, *w.cost, a, s, g, d, 1.5 * (g - s).norm(), 30.0, 1};
+  DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace space(p, o);
+  DetourObjective fitness(p, space.encoding(), o);
+  auto along = [&](double from_edge) {
+    std::vector<Vec3> path{s};
+    for (double x = 5000; x <= 15000; x += 1000) path.push_back({x, edge - from_edge, 200});
+    path.push_back(g);
+    return path;
+  };
+  const std::vector<Vec3> hugging = along(3.0), inside = along(7.0);
+  const auto judged = [&](const std::vector<Vec3>& detour) { return judge_local_detour(p, detour); };
+  const ValidationReport refused = judged(hugging);
+  EXPECT_FALSE(refused.feasible());
+  EXPECT_TRUE(std::any_of(refused.violations.begin(), refused.violations.end(),
+                          [](const Violation& v) { return v.kind == ViolationKind::OutOfBounds; }));
+  EXPECT_TRUE(judged(inside).feasible());
+  const double inf = std::numeric_limits<double>::infinity();
+  const double f_hugging = fitness(space.encoding().sample(hugging), inf);
+  const double f_inside = fitness(space.encoding().sample(inside), inf);
+  EXPECT_GT(f_hugging, f_inside + 0.5 * (g - s).norm());  // the offset is the chord
+  EXPECT_LT(f_inside, 2.0 * polyline_length_m(inside));  // no penalty: about its length
+}
+
 TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
   // A plateau reached by a first leg (and left by a last one) a hair steeper than the
   // climb limit carries the violation penalty; a hair under it, none. (The

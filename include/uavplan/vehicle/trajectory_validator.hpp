@@ -101,6 +101,8 @@ class TrajectoryValidator {
   /// Distance allowance added to the ceiling and no-fly bands (the tracking tolerance
   /// for plans, 0 for flown tracks).
   double band_allowance_m() const noexcept { return allowance_m_; }
+  /// The map's extent less the band allowance on every side: where a plan's points may be.
+  const MapBounds& flyable_bounds() const noexcept { return flyable_bounds_; }
 
  private:
   ValidationReport judge(std::span<const Vec3> points, std::optional<double> max_range_m,
