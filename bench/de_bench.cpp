@@ -70,14 +70,14 @@ double percentile(const std::vector<double>& v, double q) {
   return s[std::min(i, s.size() - 1)];
 }
 
-// The mission's cap (SimulationOptions::local_time_budget_s): every replanner stops on its
-// own rule long before it, so the result does not depend on the machine's load.
 /// One benchmark's repetitions, counted: repetition k replans with seed k.
 struct RepetitionSeeds {
   std::uint64_t last = 0;
   std::uint64_t next() { return ++last; }
 };
 
+// The mission's cap (SimulationOptions::local_time_budget_s): every replanner stops on its
+// own rule long before it, so the result does not depend on the machine's load.
 void run_replans(benchmark::State& state, LocalReplanner& replanner, RepetitionSeeds& seeds,
                  double budget_s = 1.0) {
   const PopUpScene& s = scene();

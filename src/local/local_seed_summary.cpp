@@ -1,9 +1,9 @@
 #include "uavplan/local/local_seed_summary.hpp"
 
-#include "uavplan/cost/cost_comparison.hpp"
-
 #include <algorithm>
 #include <stdexcept>
+
+#include "uavplan/cost/cost_comparison.hpp"
 
 namespace uavplan {
 

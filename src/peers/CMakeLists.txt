@@ -27,13 +27,15 @@ target_link_libraries(uavplan_peers
   PRIVATE uavplan_compile_options uavplan_ompl Pagmo::pagmo)
 # Imported targets' include directories are SYSTEM already (Pagmo::pagmo, Boost).
 
-# pagmo2's CMA-ES holds Eigen vectors that libpagmo.so allocates and this file frees (the
-# algorithm's inline destructor). Eigen frees with std::free where it believes malloc
-# aligns to 16 bytes, a belief it drops under AddressSanitizer (Eigen/src/Core/util/
+# pagmo2's CMA-ES holds Eigen vectors that libpagmo.so allocates and pagmo_local_peers.cpp
+# frees (the algorithm's inline destructor). Eigen frees with std::free where it believes
+# malloc aligns to 16 bytes, a belief it drops under AddressSanitizer (Eigen/src/Core/util/
 # Memory.h); Debian's libpagmo, built without the sanitizer, allocated with std::malloc,
 # so a sanitised build freed through Eigen's own scheme and read before the block (a
 # heap-buffer-overflow in ~cmaes). ASan's malloc aligns to 16 bytes as glibc's does, which
-# the library relies on already: this file is told so, as the library was.
+# the library relies on already: the peers are told so, as the library was (the whole
+# target, so that its files agree on Eigen's allocator; uavplan itself keeps no Eigen
+# memory on the heap).
 if(UAVPLAN_SANITIZE)
-  set_source_files_properties(pagmo_local_peers.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  target_compile_definitions(uavplan_peers PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()

@@ -23,6 +23,10 @@ std::string explain_point_infeasible(const TrajectoryValidator& validator, const
   const MapQuery& map = validator.map();
   const VehicleLimits& limits = validator.limits();
   if (!map.bounds().contains(p.x(), p.y())) return "outside the map bounds";
+  if (!validator.flyable_bounds().contains(p.x(), p.y())) {
+    return "within " + metres(validator.band_allowance_m()) +
+           " of the map's edge (a plan keeps the tracking tolerance from it)";
+  }
   const double need = validator.required_clearance_m();
   const double gap = p.z() - map.obstacle_height_m(p.x(), p.y());
   if (gap < need) {
@@ -38,13 +42,16 @@ std::string explain_point_infeasible(const TrajectoryValidator& validator, const
   }
   const Ceiling& c = limits.ceiling;
   const double allowance = validator.band_allowance_m();
-  if (c.reference == Ceiling::Reference::AboveDatum) {
+  // Only a point that is above it is said to be above the ceiling: any other refusal the
+  // checks above do not name is reported as such, not as the ceiling.
+  if (c.reference == Ceiling::Reference::AboveDatum && p.z() > c.value_m - allowance) {
     return "above the ceiling: altitude " + metres(p.z()) + ", ceiling " + metres(c.value_m - allowance) +
            " after the tracking tolerance";
   }
-  if (c.reference == Ceiling::Reference::AboveGround) {
-    return "above the ceiling: " + metres(p.z() - map.ground_height_m(p.x(), p.y())) +
-           " above ground, ceiling " + metres(c.value_m - allowance) + " above ground after the tracking tolerance";
+  const double above_ground = p.z() - map.ground_height_m(p.x(), p.y());
+  if (c.reference == Ceiling::Reference::AboveGround && above_ground > c.value_m - allowance) {
+    return "above the ceiling: " + metres(above_ground) + " above ground, ceiling " + metres(c.value_m - allowance) +
+           " above ground after the tracking tolerance";
   }
   return "rejected by the validator";
 }

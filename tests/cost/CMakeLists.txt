@@ -1,2 +1,3 @@
 uavplan_add_test(uavplan_cost_tests
+  cost_comparison_test.cpp
   cost_model_test.cpp)

@@ -338,7 +338,8 @@ TEST(DeLocalReplanner, TheFitnessKeepsThePlansDistanceFromTheMapEdge) {
   // A reference 10 m inside the northern edge of the map: a detour 3 m from the edge is
   // inside the map but not the tracking tolerance (5 m) inside it, which the validator
   // refuses (a plan stays that far in, docs/safety.md), so the fitness must penalise it
-  // too; one 7 m from the edge, about a metre longer, carries no penalty.
+  // too; one 7 m from the edge (3 m off the chord, a few centimetres shorter) carries no
+  // penalty.
   const LocalWorld w(test::flat_20km(), test::ceiling_1000());
   const double edge = w.map->bounds().y_max_m;
   const double tolerance = w.vehicle.tracking_tolerance_m;
@@ -365,7 +366,8 @@ TEST(DeLocalReplanner, TheFitnessKeepsThePlansDistanceFromTheMapEdge) {
   const double inf = std::numeric_limits<double>::infinity();
   const double f_hugging = fitness(space.encoding().sample(hugging), inf);
   const double f_inside = fitness(space.encoding().sample(inside), inf);
-  EXPECT_GT(f_hugging, f_inside + 0.5 * (g - s).norm());  // the offset is the chord
+  // A violation adds penalty_offset_m, which defaults to the chord's length.
+  EXPECT_GT(f_hugging, f_inside + 0.5 * (g - s).norm());
   EXPECT_LT(f_inside, 2.0 * polyline_length_m(inside));  // no penalty: about its length
 }
 

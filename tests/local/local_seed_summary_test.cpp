@@ -1,11 +1,8 @@
 #include "uavplan/local/local_seed_summary.hpp"
 
-#include "uavplan/cost/cost_comparison.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -76,17 +73,6 @@ TEST(LocalSeedSummary, AJWithinRoundingOfAnotherIsATie) {
   EXPECT_EQ(s.ours_cheapest, 1u);
   ASSERT_EQ(s.ratios.size(), 3u);
   EXPECT_LT(s.ratios[0], 1.0);  // the ratios are the plain quotients
-}
-
-TEST(CostComparison, CheaperOnlyBeyondRounding) {
-  EXPECT_TRUE(cheaper_beyond_rounding(99.0, 100.0));
-  EXPECT_FALSE(cheaper_beyond_rounding(100.0, 100.0));
-  EXPECT_FALSE(cheaper_beyond_rounding(100.0 * (1.0 - 1e-10), 100.0));
-  EXPECT_TRUE(cheaper_beyond_rounding(100.0 * (1.0 - 1e-8), 100.0));
-  EXPECT_FALSE(cheaper_beyond_rounding(101.0, 100.0));
-  EXPECT_TRUE(cheaper_beyond_rounding(1e9, std::numeric_limits<double>::infinity()));
-  EXPECT_FALSE(cheaper_beyond_rounding(std::numeric_limits<double>::quiet_NaN(), 100.0));
-  EXPECT_FALSE(cheaper_beyond_rounding(1.0, std::numeric_limits<double>::quiet_NaN()));
 }
 
 TEST(LocalSeedSummary, RejectsNoSeedsAndRaggedRows) {

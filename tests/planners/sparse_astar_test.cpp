@@ -390,6 +390,14 @@ TEST(SparseAStar, InfeasibleStartAndGoalAreReportedWithTheReason) {
   EXPECT_EQ(r.status, PlanStatus::StartInfeasible);
   EXPECT_NE(r.reason.find("bounds"), std::string::npos) << r.reason;
   EXPECT_FALSE(r.found());
+
+  // Inside the map but 2 m from its edge, under the ceiling: the tracking tolerance (5 m)
+  // from the edge is the reason, not the ceiling.
+  ASSERT_EQ(lim.tracking_tolerance_m, 5.0);
+  r = planner.plan(w.problem({1000, 2, 200}, {5000, 5000, 200}), {});
+  EXPECT_EQ(r.status, PlanStatus::StartInfeasible);
+  EXPECT_NE(r.reason.find("of the map's edge"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("ceiling"), std::string::npos) << r.reason;
 }
 
 TEST(SparseAStar, IsDeterministicAcrossRunsAndInstances) {
