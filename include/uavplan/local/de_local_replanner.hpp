@@ -35,10 +35,11 @@ struct DeLocalReplannerOptions {
   /// pop-up events, docs/local-replanning.md §4: better detours than the paper's fixed
   /// F 0.6 / CR 0.2 from fewer evaluations), and a stall stop (40 generations without a
   /// 1e-4 relative gain) so a replan ends when its best has settled. SHADE's archive and
-  /// a CR history from 0.9 win the pop-up against pagmo2 but find fewer feasible detours
-  /// over random events no setting was chosen on, so they are options, not the default
-  /// (docs/local-replanning.md, "SHADE's archive and a high starting CR"). The time budget
-  /// and the seed are taken from the LocalProblem.
+  /// a CR history from 0.9 win the pop-up against pagmo2, but over random events no
+  /// setting was chosen on their detours are dearer on average, with a heavy tail, and a
+  /// few fewer are found in the city, so they are options, not the default
+  /// (docs/local-replanning.md, "SHADE's archive and a high starting CR" and "The map's
+  /// edge in the fitness"). The time budget and the seed are taken from the LocalProblem.
   DeOptions de{.strategy = DeStrategy::Shade, .stall_generations = 40};
   DeInitialPopulation initial_population = DeInitialPopulation::Seeded;
   /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
