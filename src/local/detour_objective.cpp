@@ -168,6 +168,28 @@ std::vector<Vec3> bisector_normals(const Vec3& start, std::span<const Vec3> inne
   return out;
 }
 
+/// How far a point may move along the horizontal unit direction d, back (lo <= 0) and
+/// forth (hi >= 0), and stay inside the box: the validator's flyable bounds, so no offset
+/// the encoding can reach is refused for the map's edge alone. A point outside the box
+/// (no interval through 0) leaves the bounds as they were.
+void clip_to_box(const MapBounds& box, const Vec3& p, const Vec3& d, double& lo, double& hi) {
+  double a = -std::numeric_limits<double>::infinity(), b = std::numeric_limits<double>::infinity();
+  const auto slab = [&](double x, double dx, double x0, double x1) {
+    if (dx == 0.0) {
+      if (x < x0 || x > x1) a = 1.0, b = -1.0;
+      return;
+    }
+    const double s0 = (x0 - x) / dx, s1 = (x1 - x) / dx;
+    a = std::max(a, std::min(s0, s1));
+    b = std::min(b, std::max(s0, s1));
+  };
+  slab(p.x(), d.x(), box.x_min_m, box.x_max_m);
+  slab(p.y(), d.y(), box.y_min_m, box.y_max_m);
+  if (!(a <= 0.0 && b >= 0.0)) return;
+  lo = std::max(lo, a);
+  hi = std::min(hi, b);
+}
+
 /// Random smooth shapes round a lattice frame: x = 0 (the lattice detour) first, then
 /// three sine modes per axis at sizes from a tenth of the box to all of it.
 std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<const double> lower,
@@ -186,7 +208,7 @@ std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<
     for (std::size_t i = 0; i < k; ++i) {
       const double t = double(i + 1) / double(k + 1);
       const double wl = three_modes(lat, t), wv = three_modes(ver, t);
-      x[2 * i] = std::clamp(size * wl * upper[2 * i], lower[2 * i], upper[2 * i]);
+      x[2 * i] = std::clamp(size * (wl >= 0.0 ? wl * upper[2 * i] : -wl * lower[2 * i]), lower[2 * i], upper[2 * i]);
       x[2 * i + 1] = std::clamp(size * (wv >= 0.0 ? wv * upper[2 * i + 1] : -wv * lower[2 * i + 1]),
                                 lower[2 * i + 1], upper[2 * i + 1]);
     }
@@ -215,6 +237,7 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
     const double reach = 0.5 * std::min((horizontal(b) - horizontal(a)).norm(), (horizontal(d) - horizontal(b)).norm());
     lower_[2 * i] = -reach;
     upper_[2 * i] = reach;
+    clip_to_box(problem.validator.flyable_bounds(), b, encoding_.normals[i], lower_[2 * i], upper_[2 * i]);
     lower_[2 * i + 1] = -std::max(0.0, options.descent_bound_m);
     upper_[2 * i + 1] = climb_room(problem, options, b.z());
   }
@@ -233,6 +256,9 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
   for (std::size_t i = 0; i < k; ++i) {
     lower_[2 * i] = -box.lateral;
     upper_[2 * i] = box.lateral;
+    const double t = double(i + 1) / double(k + 1);
+    clip_to_box(problem.validator.flyable_bounds(), problem.local_start + t * (problem.local_goal - problem.local_start),
+                encoding_.normal, lower_[2 * i], upper_[2 * i]);
     lower_[2 * i + 1] = -box.down;
     upper_[2 * i + 1] = box.up;
   }
@@ -264,7 +290,12 @@ ThreatProbabilityGrid window_grid(const LocalProblem& p, const DetourEncoding& f
       previous = b;
     }
   }
-  return ThreatProbabilityGrid(p.map, x0 - reach, x1 + reach, y0 - reach, y1 + reach, p.map.resolution_m());
+  // No further than a node past the map's edge: every offset the frame can reach is inside
+  // the flyable bounds (clip_to_box), and outside them the grid would only be allocated.
+  const MapBounds map = p.map.bounds().grown(p.map.resolution_m());
+  return ThreatProbabilityGrid(p.map, std::max(x0 - reach, map.x_min_m), std::min(x1 + reach, map.x_max_m),
+                               std::max(y0 - reach, map.y_min_m), std::min(y1 + reach, map.y_max_m),
+                               p.map.resolution_m());
 }
 
 }  // namespace

@@ -371,6 +371,56 @@ TEST(DeLocalReplanner, TheFitnessKeepsThePlansDistanceFromTheMapEdge) {
   EXPECT_LT(f_inside, 2.0 * polyline_length_m(inside));  // no penalty: about its length
 }
 
+TEST(DeLocalReplanner, NoOffsetTheFramesCanReachLeavesTheMapLessTheTrackingTolerance) {
+  // A slanted chord 400-1,400 m inside the northern edge, whose automatic lateral bound
+  // (0.6 of the 12 km chord, 6 km) reaches far past it: every waypoint at either end of
+  // its box must stay the tolerance inside the map (measured here from the map's corners),
+  // the edge side must still reach to within a metre of that line (not clipped short),
+  // and the far side keeps the whole bound.
+  const LocalWorld w(test::flat_20km(), test::ceiling_1000());
+  const MapBounds map = w.map->bounds();
+  const double tolerance = w.vehicle.tracking_tolerance_m;
+  ASSERT_EQ(tolerance, 5.0);
+  const auto inside = [&](const Vec3& q) {
+    return q.x() >= map.x_min_m + tolerance - 1e-6 && q.x() <= map.x_max_m - tolerance + 1e-6 &&
+           q.y() >= map.y_min_m + tolerance - 1e-6 && q.y() <= map.y_max_m - tolerance + 1e-6;
+  };
+  const Vec3 a(2000, 19500, 200), s(4000, 19600, 200), g(16000, 18600, 200), d(18000, 18500, 200);
+  const LocalProblem p{*w.map, w.vehicle, *w.validator, *w.cost, a, s, g, d, 1.5 * (g - s).norm(), 30.0, 1};
+  const DeLocalReplannerOptions o = test_options();
+  const DetourSearchSpace chord(p, o);
+  const DetourEncoding& e = chord.encoding();
+  ASSERT_GE(e.waypoints, 3u);
+  const double lateral = std::clamp(0.6 * (horizontal(g) - horizontal(s)).norm(), 1000.0, 6000.0);
+  for (std::size_t k = 0; k < e.waypoints; ++k) {
+    std::vector<double> low(e.dimension(), 0.0), high(e.dimension(), 0.0);
+    low[2 * k] = chord.lower()[2 * k];
+    high[2 * k] = chord.upper()[2 * k];
+    const Vec3 left = e.waypoint(high, k), right = e.waypoint(low, k);
+    EXPECT_TRUE(inside(left)) << "waypoint " << k << " at its upper bound: " << left.transpose();
+    EXPECT_TRUE(inside(right)) << "waypoint " << k << " at its lower bound: " << right.transpose();
+    // The normal points left of the chord (north-east here): the upper bound meets the
+    // northern line y_max - tolerance; the lower bound runs south the whole bound.
+    ASSERT_GT(e.normal.y(), 0.0);
+    EXPECT_NEAR(left.y(), map.y_max_m - tolerance, 1.0) << "waypoint " << k;
+    EXPECT_DOUBLE_EQ(chord.lower()[2 * k], -lateral) << "waypoint " << k;
+  }
+  // The lattice frame round a detour that runs 50 m inside the edge: half its legs
+  // (1-2 km) would reach past the map; they too stop the tolerance inside it.
+  const std::vector<Vec3> hugging{s, Vec3(7000, map.y_max_m - 50, 200), Vec3(12000, map.y_max_m - 50, 200), g};
+  const DetourSearchSpace lattice(p, o, hugging);
+  const DetourEncoding& l = lattice.encoding();
+  ASSERT_EQ(l.waypoints, 2u);
+  for (std::size_t k = 0; k < l.waypoints; ++k) {
+    for (const auto& bound : {lattice.lower(), lattice.upper()}) {
+      std::vector<double> x(l.dimension(), 0.0);
+      x[2 * k] = bound[2 * k];
+      EXPECT_TRUE(inside(l.waypoint(x, k))) << "lattice waypoint " << k << ": " << l.waypoint(x, k).transpose();
+    }
+    EXPECT_LT(lattice.lower()[2 * k], -1000.0) << "the side away from the edge keeps its reach";
+  }
+}
+
 TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
   // A plateau reached by a first leg (and left by a last one) a hair steeper than the
   // climb limit carries the violation penalty; a hair under it, none. (The
