@@ -15,11 +15,15 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "fixed_format.hpp"
 #include "interruption.hpp"
+#include "run_directory.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/scenario_with_events.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/sim/campaign.hpp"
 
@@ -36,6 +40,7 @@ struct CampaignCliOptions {
   std::string out = "campaign";
   std::size_t jobs = 1;
   double local_budget_s = 1.0;
+  std::vector<std::size_t> only;
 };
 
 std::vector<std::string> split(const std::string& text) {
@@ -149,11 +154,49 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
 const std::vector<std::string> campaign_columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
                                        "replan ms p50 / p99", "detour J mean"};
 
+std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
+
+/// What flies one local replanner's flight of an event file as the campaign flew it.
+std::string run_command_of(const CampaignCliOptions& o, const std::filesystem::path& file, const std::string& local) {
+  std::string command = "uavplan run " + file.string() + " --local " + local;
+  if (o.global != CampaignCliOptions{}.global) command += " --global " + o.global;
+  if (o.local_budget_s != CampaignCliOptions{}.local_budget_s) {
+    command += " --local-budget " + round_trip(o.local_budget_s);
+  }
+  return command;
+}
+
+/// DIR/event-N.yaml for each --only event: the scenario with that event alone and the
+/// flight's seed, which `uavplan run` flies as the campaign did. Returns a line per file
+/// for the summary.
+std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, const std::string& command,
+                                               const Scenario& scenario, const std::string& text,
+                                               const CampaignResult& result, const std::filesystem::path& dir) {
+  std::vector<std::string> lines;
+  const std::string relocatable = relocatable_scenario_text(text, scenario);
+  for (const std::size_t e : o.only) {
+    const Scenario one = campaign_event_scenario(scenario, result.events, e, o.seed);
+    const std::filesystem::path file = dir / event_file_name(e);
+    std::string comment = "Event " + std::to_string(e) + " of `" + command + "`, alone, with the flight's seed.\n" +
+                          "Written by uavplan campaign --only; fly it as the campaign did with:\n";
+    for (const std::string& local : split(o.local)) comment += "  " + run_command_of(o, file, local) + "\n";
+    write_file_atomically(file, scenario_text_with_events(relocatable, scenario.source, one.events, one.seed, comment));
+    lines.push_back("event " + std::to_string(e) + ": " + file.string() + " (" + run_command_of(o, file, split(o.local).front()) + ")");
+  }
+  return lines;
+}
+
 void run(const CampaignCliOptions& o, const std::string& command, CommandContext& context) {
   install_interrupt_handlers();
   if (o.events == 0 || o.events > 100000) throw InputError("", "--events", "must be in [1, 100000]");
   if (o.jobs == 0 || o.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
   if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0)) throw InputError("", "--local-budget", "must be in (0, 60] s");
+  for (const std::size_t e : o.only) {
+    if (e >= o.events) {
+      throw InputError("", "--only", "event " + std::to_string(e) + " is not among the " + std::to_string(o.events) +
+                                         " drawn (0 to " + std::to_string(o.events - 1) + ")");
+    }
+  }
   const std::vector<std::string> methods = split(o.local);
   if (methods.empty()) throw InputError("", "--local", "name at least one local replanner");
   for (const std::string& m : methods) {
@@ -179,9 +222,13 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
   options.mission.global_planner = o.global;
   options.mission.stop = interrupt_token();
+  options.only_events = o.only;
   OwnedOutputs owned(dir, {"campaign.json", "campaign.md"});
+  for (const std::size_t e : o.only) owned.own(event_file_name(e));
   const CampaignResult result = run_campaign(scenario, options);
   throw_if_interrupted();
+  const std::vector<std::string> event_files =
+      write_event_scenarios(o, command, scenario, scenario_argument_text(o.scenario), result, dir);
 
   std::vector<std::vector<std::string>> table{campaign_columns};
   nlohmann::json summary = nlohmann::json::object();
@@ -198,6 +245,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
                               {"scenario", scenario.name},
                               {"scenario_source", scenario.source},
                               {"events", o.events},
+                              {"only_events", o.only},
                               {"seed", o.seed},
                               {"event_kind", result.kind == CampaignEventKind::Threat ? "threat" : "no-fly zone"},
                               {"global_planner", o.global},
@@ -238,6 +286,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
     std::cout << '\n';
   }
   std::cout << "files: " << (dir / "campaign.json").string() << ", " << (dir / "campaign.md").string() << '\n';
+  for (const std::string& line : event_files) std::cout << line << '\n';
   context.exit_code = unsafe == 0 ? 0 : 1;
 }
 
@@ -259,12 +308,25 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--jobs", options->jobs, "flights run in parallel (default 1; results do not depend on it)");
   cmd->add_option("--local-budget", options->local_budget_s,
                   "wall-clock cap of one local replanning call, seconds (default 1)");
+  cmd->add_option("--only", options->only,
+                  "fly only these events (comma-separated indices of the events drawn, as in campaign.json), "
+                  "each as in the whole campaign, and write DIR/event-N.yaml: the scenario with that event "
+                  "alone and the flight's seed, for `uavplan run`")
+      ->delimiter(',');
   cmd->callback([options, &context] {
     std::string command = "uavplan campaign";
     if (!options->scenario.empty()) command += " " + options->scenario;
     command += " --events " + std::to_string(options->events) + " --seed " + std::to_string(options->seed) +
                " --local " + options->local;
     if (options->global != CampaignCliOptions{}.global) command += " --global " + options->global;
+    if (options->local_budget_s != CampaignCliOptions{}.local_budget_s) {
+      command += " --local-budget " + round_trip(options->local_budget_s);
+    }
+    if (!options->only.empty()) {
+      std::string list;
+      for (const std::size_t e : options->only) list += (list.empty() ? "" : ",") + std::to_string(e);
+      command += " --only " + list;
+    }
     run(*options, command, context);
   });
 }

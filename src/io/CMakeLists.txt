@@ -17,6 +17,7 @@ target_sources(uavplan PRIVATE
   wpl_reader.cpp
   report_json.cpp
   scenario_loader.cpp
+  scenario_with_events.cpp
   simulation_json.cpp
   trajectory_csv.cpp)
 

@@ -133,8 +133,23 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
   return events;
 }
 
+Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
+                                 std::size_t index, std::uint64_t campaign_seed) {
+  Scenario one = scenario;
+  one.events = {events[index]};
+  one.seed = campaign_seed + index;
+  return one;
+}
+
 CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options) {
   for (const std::string& name : options.local_replanners) (void)make_local_replanner(name);
+  for (const std::size_t index : options.only_events) {
+    if (index >= options.events) {
+      throw InputError("", "only_events", "event " + std::to_string(index) + " is not among the " +
+                                              std::to_string(options.events) + " drawn (0 to " +
+                                              std::to_string(options.events - 1) + ")");
+    }
+  }
   CampaignResult result;
   result.scenario = scenario.name;
   result.kind = campaign_kind_of(scenario);
@@ -146,24 +161,29 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
                      "the campaign needs a feasible reference, and " + options.mission.global_planner +
                          " found none: " + result.reference.reason);
   }
-  const std::vector<PopUpEvent> events = draw_campaign_events(
-      scenario, result.reference.trajectory.points, options.events, options.seed, result.kind, options.ranges);
+  result.events = draw_campaign_events(scenario, result.reference.trajectory.points, options.events, options.seed,
+                                       result.kind, options.ranges);
+  const std::vector<PopUpEvent>& events = result.events;
 
+  std::vector<std::size_t> flown = options.only_events;
+  if (flown.empty()) {
+    flown.resize(events.size());
+    for (std::size_t e = 0; e < flown.size(); ++e) flown[e] = e;
+  }
   // Every (event, method) flight is independent: a fixed slot per flight keeps the order
   // (and so the output) the same whatever the number of threads.
   const std::size_t methods = options.local_replanners.size();
-  result.flights.resize(events.size() * methods);
+  result.flights.resize(flown.size() * methods);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t job = next++; job < result.flights.size(); job = next++) {
       if (options.mission.stop.stop_requested()) break;  // the rest stays unflown
-      const std::size_t e = job / methods;
+      const std::size_t e = flown[job / methods];
       const std::string& local = options.local_replanners[job % methods];
-      Scenario one = scenario;
-      one.events = {events[e]};
+      const Scenario one = campaign_event_scenario(scenario, events, e, options.seed);
       MissionConfig config = options.mission;
       config.local_replanner = local;
-      config.seed = options.seed + e;
+      config.seed = one.seed;
       const MissionRun run = fly_reference(one, map, config, result.reference);
       result.flights[job] = summarise(e, local, events[e], *run.flight);
     }

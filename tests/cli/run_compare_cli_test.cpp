@@ -163,6 +163,55 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
   fs::remove_all(again);
 }
 
+TEST(CliCampaign, OnlyFliesTheNamedEventsAsTheWholeCampaignAndWritesEachForRun) {
+  const fs::path all = fresh_dir("campaign-all");
+  const fs::path only = fresh_dir("campaign-only");
+  const std::string base = "campaign " + quoted(scene.string()) + " --events 4 --seed 2 --local de --out ";
+  const CliRun a = run(base + quoted(all.string()));
+  ASSERT_TRUE(a.exit_code == 0 || a.exit_code == 1) << a.output;
+  const CliRun o = run(base + quoted(only.string()) + " --only 3,1");
+  ASSERT_EQ(o.exit_code, a.exit_code) << o.output;
+  const auto whole = nlohmann::json::parse(slurp(all / "campaign.json"));
+  const auto part = nlohmann::json::parse(slurp(only / "campaign.json"));
+  ASSERT_EQ(whole["flights"].size(), 4u);
+  ASSERT_EQ(part["flights"].size(), 2u);
+  EXPECT_EQ(part["only_events"], nlohmann::json::array({3, 1}));
+  const std::size_t wanted[] = {3, 1};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& f = part["flights"][i];
+    const auto& g = whole["flights"][wanted[i]];
+    ASSERT_EQ(f["event_index"], wanted[i]);
+    EXPECT_EQ(f["event"], g["event"]);
+    EXPECT_EQ(f["status"], g["status"]);
+    EXPECT_EQ(f["flown_cost"], g["flown_cost"]) << "event " << wanted[i];
+    EXPECT_GT(f["flown_cost"].get<double>(), 0.0);
+  }
+  // Each event's file flies, under `uavplan run`, the flight the campaign flew.
+  for (std::size_t i = 0; i < 2; ++i) {
+    const fs::path file = only / ("event-" + std::to_string(wanted[i]) + ".yaml");
+    ASSERT_TRUE(fs::is_regular_file(file)) << o.output;
+    EXPECT_TRUE(contains(o.output, file.string())) << o.output;
+    EXPECT_TRUE(contains(slurp(file), "uavplan run " + file.string() + " --local de")) << slurp(file);
+    const fs::path dir = fresh_dir("campaign-event-run");
+    const CliRun r = run("run " + quoted(file.string()) + " --local de --out " + quoted(dir.string()));
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+    const auto metrics = nlohmann::json::parse(slurp(dir / "metrics.json"));
+    EXPECT_EQ(metrics["seed"], 2 + wanted[i]);
+    EXPECT_EQ(metrics["flight"]["flown"]["cost"]["cost_j"], part["flights"][i]["flown_cost"]) << file;
+    EXPECT_EQ(metrics["flight"]["status"], part["flights"][i]["status"]) << file;
+    fs::remove_all(dir);
+  }
+  // An index past the draw is refused before any flight, naming the option.
+  const fs::path never = fresh_dir("campaign-only-never");
+  const CliRun bad = run(base + quoted(never.string()) + " --only 4");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.err, "--only") && contains(bad.err, "0 to 3")) << bad.err;
+  EXPECT_FALSE(fs::exists(never / "campaign.json"));
+  fs::remove_all(all);
+  fs::remove_all(only);
+  fs::remove_all(never);
+}
+
 TEST(CliCampaign, BadOptionsExitTwo) {
   for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");

@@ -11,6 +11,7 @@ uavplan_add_test(uavplan_io_tests
   airspace_file_test.cpp
   atomic_file_test.cpp
   scenario_loader_test.cpp
+  scenario_with_events_test.cpp
   trajectory_csv_test.cpp)
 
 # Real ground (issue 9): elevation rasters through GDAL, geographic scenarios, airspace.

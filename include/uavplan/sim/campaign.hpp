@@ -62,6 +62,10 @@ struct CampaignOptions {
   CampaignEventRanges ranges{};
   /// Flights run on this many threads (results do not depend on it, apart from timing).
   std::size_t jobs = 1;
+  /// When not empty, only these events (indices into the `events` drawn) are flown: each
+  /// the same flight as in the whole campaign, since the draw and a flight's seed do not
+  /// depend on which others fly. Each index must be below `events`.
+  std::vector<std::size_t> only_events{};
 };
 
 /// One flight of the campaign: the event, the method, and what came of it.
@@ -95,13 +99,21 @@ struct CampaignResult {
   std::string scenario;
   CampaignEventKind kind = CampaignEventKind::Threat;
   PlanResult reference;
+  /// Every event drawn (also those only_events left unflown), in draw order.
+  std::vector<PopUpEvent> events;
   std::vector<CampaignFlight> flights;
 };
 
 /// Plans the scenario's reference once (on what is known before take-off) and flies it
 /// with every drawn event alone (the scenario's own events are replaced) and each local
-/// replanner. Throws InputError when a replanner name is unknown or the reference cannot
-/// be planned.
+/// replanner. Throws InputError when a replanner name is unknown, an only_events index is
+/// out of range, or the reference cannot be planned.
 CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options);
+
+/// The scenario that `uavplan run` flies as the campaign flies event `index`: the
+/// scenario with that event as its only one, and the flight's seed (the campaign's seed
+/// plus the index) as its seed. The event must be one of `events`.
+Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
+                                 std::size_t index, std::uint64_t campaign_seed);
 
 }  // namespace uavplan
