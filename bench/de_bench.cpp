@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
@@ -61,13 +62,6 @@ struct PopUpScene {
 const PopUpScene& scene() {
   static const PopUpScene s;  // built on first use, read-only afterwards
   return s;
-}
-
-double percentile(const std::vector<double>& v, double q) {
-  std::vector<double> s(v);
-  std::sort(s.begin(), s.end());
-  const auto i = static_cast<std::size_t>(std::ceil(q * double(s.size()))) - 1;
-  return s[std::min(i, s.size() - 1)];
 }
 
 /// One benchmark's repetitions, counted: repetition k replans with seed k.
@@ -190,10 +184,10 @@ void statistics(benchmark::internal::Benchmark* b) {
   b->Iterations(1)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
-      ->ComputeStatistics("p50", [](const std::vector<double>& v) { return percentile(v, 0.50); })
-      ->ComputeStatistics("p90", [](const std::vector<double>& v) { return percentile(v, 0.90); })
-      ->ComputeStatistics("p99", [](const std::vector<double>& v) { return percentile(v, 0.99); })
-      ->ComputeStatistics("max", [](const std::vector<double>& v) { return percentile(v, 1.0); })
+      ->ComputeStatistics("p50", [](const std::vector<double>& v) { return nearest_rank_quantile(v, 0.50); })
+      ->ComputeStatistics("p90", [](const std::vector<double>& v) { return nearest_rank_quantile(v, 0.90); })
+      ->ComputeStatistics("p99", [](const std::vector<double>& v) { return nearest_rank_quantile(v, 0.99); })
+      ->ComputeStatistics("max", [](const std::vector<double>& v) { return nearest_rank_quantile(v, 1.0); })
       ->ReportAggregatesOnly(true);
 }
 

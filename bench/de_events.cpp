@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_comparison.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
@@ -271,13 +272,6 @@ Outcome solve(LocalReplanner& r, LocalProblem p) {
   return o;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(q * double(v.size())));
-  return v[std::min(v.size() - 1, i == 0 ? 0 : i - 1)];
-}
-
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -356,7 +350,7 @@ int run(int argc, char** argv) {
       ams.push_back(a.ms);
       afeas += a.feasible;
     }
-    std::printf("| sparse-astar | %zu | | | | | | | | %.1f | %.1f |\n", afeas, quantile(ams, 0.5), quantile(ams, 0.99));
+    std::printf("| sparse-astar | %zu | | | | | | | | %.1f | %.1f |\n", afeas, nearest_rank_quantile(ams, 0.5), nearest_rank_quantile(ams, 0.99));
     for (std::size_t v = 0; v < variants.size(); ++v) {
       std::size_t feasible = 0, wins = 0, astar_only = 0, better = 0, worse = 0, both_seeded = 0;
       std::vector<double> ratio, ms, evals;
@@ -386,9 +380,9 @@ int run(int argc, char** argv) {
       }
       std::printf("| %s | %zu | %zu (%.1f %%) | %zu | %.4f | %.4f | %zu / %zu | %.4f | %.0f | %.1f | %.1f |\n",
                   variants[v].name.c_str(), feasible, wins, 100.0 * double(wins) / double(n), astar_only,
-                  quantile(ratio, 0.5), ratio_sum / double(std::max<std::size_t>(1, ratio.size())), better, worse,
-                  seeded_sum / double(std::max<std::size_t>(1, both_seeded)), quantile(evals, 0.5),
-                  quantile(ms, 0.5), quantile(ms, 0.99));
+                  nearest_rank_quantile(ratio, 0.5), ratio_sum / double(std::max<std::size_t>(1, ratio.size())), better, worse,
+                  seeded_sum / double(std::max<std::size_t>(1, both_seeded)), nearest_rank_quantile(evals, 0.5),
+                  nearest_rank_quantile(ms, 0.5), nearest_rank_quantile(ms, 0.99));
     }
     std::fflush(stdout);
   };

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/planners/refined_sparse_astar.hpp"
@@ -100,12 +101,6 @@ nlohmann::json read_pairs_run(const std::string& file) {
   return run;
 }
 
-double quantile_of(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * double(v.size() - 1) + 0.5)];
-}
-
 int run(int argc, char** argv) {
   if (argc >= 2 && (std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h")) {
     std::fputs(usage, stdout);
@@ -152,8 +147,8 @@ int run(int argc, char** argv) {
               "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
               options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
               options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
-              quantile_of(ratios, 0.5), ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()),
-              quantile_of(cpu, 0.5), cpu.empty() ? 0.0 : [&] { double s = 0; for (double c : cpu) s += c; return s / double(cpu.size()); }());
+              interpolated_quantile(ratios, 0.5), ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()),
+              interpolated_quantile(cpu, 0.5), cpu.empty() ? 0.0 : [&] { double s = 0; for (double c : cpu) s += c; return s / double(cpu.size()); }());
   return 0;
 }
 

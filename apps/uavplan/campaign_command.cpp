@@ -20,6 +20,7 @@
 #include "run_directory.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/io/scenario_loader.hpp"
@@ -52,15 +53,6 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * double(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - double(lo)) * (v[hi] - v[lo]);
-}
-
 /// One method's line of the table.
 struct Tally {
   std::size_t flights = 0, affected = 0, safe = 0, goal = 0, hold = 0, returned = 0, unavoidable = 0, unsafe = 0;
@@ -91,6 +83,11 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
   return t;
 }
 
+/// 0 when no flight was affected (no replan, no latency): the table's and the JSON's zero.
+double latency_quantile(const Tally& t, double q) {
+  return t.latency_s.empty() ? 0.0 : interpolated_quantile(t.latency_s, q);
+}
+
 nlohmann::json to_json(const Tally& t) {
   double sum = 0.0;
   for (double c : t.detour_cost) sum += c;
@@ -102,8 +99,8 @@ nlohmann::json to_json(const Tally& t) {
           {"safe_returned", t.returned},
           {"unavoidable", t.unavoidable},
           {"unsafe", t.unsafe},
-          {"replan_latency_p50_s", percentile(t.latency_s, 0.5)},
-          {"replan_latency_p99_s", percentile(t.latency_s, 0.99)},
+          {"replan_latency_p50_s", latency_quantile(t, 0.5)},
+          {"replan_latency_p99_s", latency_quantile(t, 0.99)},
           {"replan_latency_max_s", t.latency_s.empty() ? 0.0 : *std::max_element(t.latency_s.begin(), t.latency_s.end())},
           {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
 }
@@ -144,7 +141,7 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   std::snprintf(buf[2], 64, "%zu (%zu goal, %zu hold, %zu return)", t.safe, t.goal, t.hold, t.returned);
   std::snprintf(buf[3], 64, "%zu", t.unavoidable);
   std::snprintf(buf[4], 64, "%zu", t.unsafe);
-  std::snprintf(buf[5], 64, "%.1f / %.1f", percentile(t.latency_s, 0.5) * 1e3, percentile(t.latency_s, 0.99) * 1e3);
+  std::snprintf(buf[5], 64, "%.1f / %.1f", latency_quantile(t, 0.5) * 1e3, latency_quantile(t, 0.99) * 1e3);
   double sum = 0.0;
   for (double c : t.detour_cost) sum += c;
   std::snprintf(buf[6], 64, "%.0f", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size()));

@@ -22,6 +22,7 @@
 #include "fixed_format.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
@@ -155,15 +156,6 @@ nlohmann::json local_json(const LocalRow& r) {
           {"generations", r.result.iterations},
           {"wall_time_s", r.result.wall_time_s},
           {"verdict", to_json(r.result.verdict)}};
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const double pos = q * double(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
 }
 
 /// Our DE and every pagmo2 algorithm (from our starting members and from pagmo's uniform
@@ -414,25 +406,25 @@ int run_bench_peers_pairs(const PeersArgs& a) {
   for (const PairRow& r : rows) {
     if (std::isfinite(r.best_peer_time_s)) peer_times.push_back(r.best_peer_time_s);
   }
-  const double peer_time = quantile(peer_times, 0.5);
+  const double peer_time = interpolated_quantile(peer_times, 0.5);
   const PairSummary sums[2] = {summarise(rows, 0), summarise(rows, 1)};
   nlohmann::json jsums = nlohmann::json::object();
   std::printf("\n%zu pairs; the best peer's path was reported at %.4f s (median; budget %gs)\n", rows.size(),
               peer_time, a.pair_budget_s);
   for (int v = 0; v < 2; ++v) {
     const PairSummary& m = sums[v];
-    const double t = quantile(m.times, 0.5);
+    const double t = interpolated_quantile(m.times, 0.5);
     std::printf("%-28s both feasible %zu, only ours %zu, only a peer %zu, neither %zu; J ratio median %s, "
                 "p90 %s, worst %s; median time %.4f s (%.4f of the peer's)\n",
                 ours_names[v], m.ratios.size(), m.only_ours, m.only_peer, m.neither,
-                fixed(quantile(m.ratios, 0.5), 3).c_str(), fixed(quantile(m.ratios, 0.9), 3).c_str(),
+                fixed(interpolated_quantile(m.ratios, 0.5), 3).c_str(), fixed(interpolated_quantile(m.ratios, 0.9), 3).c_str(),
                 fixed(m.worst(), 3).c_str(), t, t / peer_time);
     jsums[ours_names[v]] = {{"both_feasible", m.ratios.size()},
                             {"only_ours_feasible", m.only_ours},
                             {"only_peer_feasible", m.only_peer},
                             {"neither_feasible", m.neither},
-                            {"ratio_median", num(quantile(m.ratios, 0.5))},
-                            {"ratio_p90", num(quantile(m.ratios, 0.9))},
+                            {"ratio_median", num(interpolated_quantile(m.ratios, 0.5))},
+                            {"ratio_p90", num(interpolated_quantile(m.ratios, 0.9))},
                             {"ratio_worst", num(m.worst())},
                             {"median_wall_time_s", num(t)}};
   }

@@ -1,22 +1,13 @@
 #include "uavplan/local/local_seed_summary.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
+#include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_comparison.hpp"
 
 namespace uavplan {
-
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
 
 LocalSeedSummary summarise_local_seeds(std::span<const std::vector<LocalOutcome>> seeds) {
   if (seeds.empty() || seeds.front().empty()) {
@@ -39,8 +30,8 @@ LocalSeedSummary summarise_local_seeds(std::span<const std::vector<LocalOutcome>
       evaluations.push_back(double(o.evaluations));
       row.ours_cheaper += r > 0 && s.front().feasible && (!o.feasible || cheaper_beyond_rounding(s.front().j, o.j));
     }
-    row.median_j = median(js);
-    row.evaluations_p50 = median(evaluations);
+    row.median_j = interpolated_quantile(js, 0.5);
+    row.evaluations_p50 = interpolated_quantile(evaluations, 0.5);
   }
   for (const auto& s : seeds) {
     double best_peer = inf;
@@ -52,7 +43,7 @@ LocalSeedSummary summarise_local_seeds(std::span<const std::vector<LocalOutcome>
     out.ours_cheapest += cheaper_beyond_rounding(s.front().j, best_peer);
   }
   if (!out.ratios.empty()) {
-    out.ratio_median = median(out.ratios);
+    out.ratio_median = interpolated_quantile(out.ratios, 0.5);
     out.ratio_worst = *std::max_element(out.ratios.begin(), out.ratios.end());
   }
   return out;

@@ -1,0 +1,2 @@
+uavplan_add_test(uavplan_core_tests
+  sample_quantile_test.cpp)
