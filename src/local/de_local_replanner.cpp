@@ -70,7 +70,7 @@ double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
 /// screened (the same verdict, without measuring the violations of the rejected ones);
 /// only a winner that no finalist replaces is judged in full, for its report.
 bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run,
-                 std::size_t finalists, LocalResult& out) {
+                 std::size_t finalists, Clock::time_point deadline, LocalResult& out) {
   std::vector<std::size_t> order(run.costs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
@@ -95,12 +95,19 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   };
   // The winner alone (no finalists) is judged once, in full, below: a screen first would
   // only be done again.
+  // Past the problem's deadline the screens stop; and when the clock ended the evolution,
+  // an infeasible winner keeps its screen's report (the same verdict, its violations not
+  // all listed: only the reason's text reads them) instead of a full judgement, which took
+  // 2-5 ms on the mountain (half a 10 ms budget).
+  std::optional<ValidationReport> winner_screen;
   for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
+    if (f > 0 && Clock::now() >= deadline) break;
     const std::span<const double> x =
         f == 0 ? std::span<const double>(run.best)
                : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
     frame.decode(x, detour);
     ValidationReport verdict = local_detail::screen_detour(problem, detour);
+    if (f == 0 && !verdict.feasible()) winner_screen = verdict;
     if (verdict.feasible()) {
       take(detour, std::move(verdict));  // a feasible path's screen is its full report
       if (lattice) {
@@ -116,6 +123,9 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   }
   if (lattice) return take(std::move(lattice->first), std::move(lattice->second));
   std::vector<Vec3> winner = frame.decode(run.best);
+  if (winner_screen && (run.stop_reason == DeStopReason::TimeBudget || Clock::now() >= deadline)) {
+    return take(std::move(winner), std::move(*winner_screen));
+  }
   ValidationReport verdict = local_detail::judge_detour(problem, winner);
   return take(std::move(winner), std::move(verdict));
 }
@@ -178,7 +188,9 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   // candidates violate) would only confirm it: the winner alone is judged.
   const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
                             !problem.validator.point_ok(problem.local_goal);
-  const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, result);
+  const auto deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(problem.time_budget_s));
+  const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, deadline, result);
   result.iterations = run.generations;
   result.evaluations = run.evaluations;
   result.stop_reason = std::string(to_string(run.stop_reason));
@@ -254,6 +266,11 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     // solves is the same even when the clock stops it); the lattice search and its frame
     // only when it finds no feasible detour, with what is left.
     result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
+    // Any time left, however little, is worth the rescue: the lattice search overruns a
+    // tiny share (it reads the clock every 256 expansions) but in the city it then often
+    // hands back a feasible detour, which is cheaper than the next attempt. Waiting for a
+    // tenth of the budget instead kept 10 ms replans inside it but made the city's
+    // decisions slower (p50 12 -> 19 ms over 200 random events) and dearer (J +8 %).
     if (lattice_on && result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));

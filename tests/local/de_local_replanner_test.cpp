@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -682,6 +684,43 @@ TEST(DeLocalReplanner, TheRescueSearchesWithItsOwnOptions) {
   const LocalResult r = DeLocalReplanner(starved).replan(p);
   EXPECT_NE(r.status, LocalStatus::Success);
   EXPECT_FALSE(r.verdict.feasible());
+}
+
+// When the clock (or a stop request, which ends DE the same way) ended the evolution, an
+// infeasible winner keeps its screen's report, which stops at the first violation, and
+// is not judged in full again; a DE that stopped on its own is. (No time is measured:
+// the stop request decides, before the first generation.)
+TEST(DeLocalReplanner, AReplanTheClockStoppedGivesTheScreensVerdictOfItsWinner) {
+  // The tower, and a no-fly zone on the chord before it: the winner breaks two constraints.
+  MapSpec spec = test::tower_world();
+  NoFlyZone zone;
+  zone.name = "before-the-tower";
+  zone.shape = NoFlyZone::Shape::Circle;
+  zone.centre = Vec2(6500, 10000);
+  zone.radius_m = 500;
+  spec.no_fly_zones.push_back(zone);
+  const LocalWorld w(spec, test::ceiling_1000());
+  DeLocalReplannerOptions o = boxed_in(test_options());
+  o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone: one winner to judge
+  o.de.max_generations = 0;               // the same starting members either way
+  o.polish_evaluations = 0;
+  const LocalProblem free_run = w.problem();
+  const LocalResult judged = DeLocalReplanner(o).replan(free_run);
+  ASSERT_EQ(judged.stop_reason, "generation limit") << judged.reason;
+  ASSERT_FALSE(judged.verdict.feasible());
+  ASSERT_GE(judged.verdict.violations.size(), 2u) << judged.reason;  // a full report
+  std::atomic<int> stop{1};
+  LocalProblem stopped = free_run;
+  stopped.stop = StopToken(&stop);
+  DeLocalReplannerOptions unlimited = o;  // the stop, not the generation limit, ends it
+  unlimited.de.max_generations = 150;
+  const LocalResult screened = DeLocalReplanner(unlimited).replan(stopped);
+  ASSERT_EQ(screened.stop_reason, "time budget") << screened.reason;
+  EXPECT_EQ(screened.status, LocalStatus::Budget);
+  EXPECT_EQ(screened.detour, judged.detour);  // the same winner, judged the cheaper way
+  ASSERT_FALSE(screened.verdict.feasible());
+  EXPECT_EQ(screened.verdict.violations.size(), 1u) << screened.reason;
+  EXPECT_EQ(screened.verdict.violations.front().kind, judged.verdict.violations.front().kind);
 }
 
 // The rescue leaves a replan that the chord frame solves as it was: the same detour as
