@@ -56,7 +56,7 @@ std::vector<std::string> split(const std::string& text) {
 /// One method's line of the table.
 struct Tally {
   std::size_t flights = 0, affected = 0, safe = 0, goal = 0, hold = 0, returned = 0, unavoidable = 0, unsafe = 0;
-  std::vector<double> latency_s, detour_cost;
+  std::vector<double> latency_s, local_attempt_s, detour_cost;
 };
 
 Tally tally(const std::vector<CampaignFlight>& flights, const std::string& method) {
@@ -67,6 +67,7 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
     if (f.affected) {
       ++t.affected;
       t.latency_s.push_back(f.latency_max_s);
+      t.local_attempt_s.push_back(f.local_attempt_max_s);
     }
     if (f.accepted_replans > 0) t.detour_cost.push_back(f.detour_cost);
     switch (f.outcome) {
@@ -102,6 +103,8 @@ nlohmann::json to_json(const Tally& t) {
           {"replan_latency_p50_s", latency_quantile(t, 0.5)},
           {"replan_latency_p99_s", latency_quantile(t, 0.99)},
           {"replan_latency_max_s", t.latency_s.empty() ? 0.0 : *std::max_element(t.latency_s.begin(), t.latency_s.end())},
+          {"local_attempt_max_s",
+           t.local_attempt_s.empty() ? 0.0 : *std::max_element(t.local_attempt_s.begin(), t.local_attempt_s.end())},
           {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
 }
 
@@ -127,6 +130,7 @@ nlohmann::json to_json(const CampaignFlight& f) {
           {"replans", f.replans},
           {"accepted_replans", f.accepted_replans},
           {"replan_latency_max_s", f.latency_max_s},
+          {"local_attempt_max_s", f.local_attempt_max_s},
           {"detour_cost", f.detour_cost},
           {"flown_cost", f.flown_cost},
           {"flown_violations", f.flown_violations},
@@ -145,11 +149,13 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   double sum = 0.0;
   for (double c : t.detour_cost) sum += c;
   std::snprintf(buf[6], 64, "%.0f", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size()));
-  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6]};
+  std::snprintf(buf[7], 64, "%.1f",
+                t.local_attempt_s.empty() ? 0.0 : 1e3 * *std::max_element(t.local_attempt_s.begin(), t.local_attempt_s.end()));
+  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7]};
 }
 
 const std::vector<std::string> campaign_columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
-                                       "replan ms p50 / p99", "detour J mean"};
+                                       "replan ms p50 / p99", "detour J mean", "slowest local call ms"};
 
 std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
 

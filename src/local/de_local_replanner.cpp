@@ -166,7 +166,7 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   de.seed = problem.seed;
   de.stop = problem.stop;
   // What the sparse A* seeding took comes off the evolution's share of the budget. A
-  // search that overran it (it reads the clock every 256 expansions) leaves the
+  // search that overran it (it reads the clock every 16 expansions) leaves the
   // evolution an instant: the starting members are still evaluated and judged.
   constexpr double instant_s = 1e-6;
   de.time_budget_s = std::max(instant_s, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);

@@ -51,6 +51,9 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   for (const ReplanRecord& r : f.replans) {
     out.affected = true;
     out.latency_max_s = std::max(out.latency_max_s, r.latency_s);
+    for (const ReplanAttempt& a : r.attempts) {
+      if (!a.global) out.local_attempt_max_s = std::max(out.local_attempt_max_s, a.latency_s);
+    }
     if (r.accepted) {
       ++out.accepted_replans;
       out.detour_cost += r.detour_cost.total;

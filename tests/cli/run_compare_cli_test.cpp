@@ -132,6 +132,7 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
   const auto doc = nlohmann::json::parse(slurp(dir / "campaign.json"));
   ASSERT_EQ(doc["flights"].size(), 8u);  // 4 events x 2 methods
   std::size_t unsafe = 0;
+  double slowest_call = 0.0, slowest_decision = 0.0;
   for (const auto& f : doc["flights"]) {
     const std::string outcome = f["outcome"];
     EXPECT_TRUE(outcome == "safe" || outcome == "unavoidable" || outcome == "unsafe") << outcome;
@@ -140,7 +141,14 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
     if (outcome == "safe") {
       EXPECT_EQ(f["flown_violations"], 0) << f.dump();
     }
+    // One call of the local replanner is part of one decision (a replan from inside the
+    // threat makes no call: both are 0 then).
+    EXPECT_LE(f["local_attempt_max_s"].get<double>(), f["replan_latency_max_s"].get<double>()) << f.dump();
+    slowest_call = std::max(slowest_call, f["local_attempt_max_s"].get<double>());
+    slowest_decision = std::max(slowest_decision, f["replan_latency_max_s"].get<double>());
   }
+  ASSERT_GT(slowest_decision, 0.0) << "no flight replanned: the calls are not checked";
+  EXPECT_GT(slowest_call, 0.0);
   // The exit status says whether any flight was unsafe.
   EXPECT_EQ(r.exit_code, unsafe == 0 ? 0 : 1) << r.output;
   for (const char* method : {"de", "sparse-astar"}) {

@@ -17,10 +17,14 @@
 namespace uavplan {
 
 struct SearchLimits {
+  /// Expansions (and refusals) between two reads of the clock and the stop flag. 16: a
+  /// mountain expansion of the local replanner's lattice costs about 9 us, so every 256
+  /// let a 0.2 ms budget run 2.4 ms; a clock read (tens of ns) every 16 costs nothing seen.
+  static constexpr std::size_t clock_poll_interval = 16;
   std::size_t max_expansions = std::numeric_limits<std::size_t>::max();
   double max_seconds = std::numeric_limits<double>::infinity();
-  /// Polled with the clock (first expansion, then every 256); a request ends the run as
-  /// TimeBudget.
+  /// Polled with the clock (first expansion, then every clock_poll_interval); a request
+  /// ends the run as TimeBudget.
   StopToken stop{};
 };
 
@@ -105,7 +109,7 @@ class BestFirstSearch {
         if (!problem.accept(node.state)) {
           node.g = std::numeric_limits<double>::infinity();
           // Refusals cost checks but are no expansions: the clock is polled on them too.
-          if ((++stats.refused & 255u) == 0 &&
+          if (++stats.refused % SearchLimits::clock_poll_interval == 0 &&
               (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested())) {
             result.status = SearchStatus::TimeBudget;
             break;
@@ -126,8 +130,8 @@ class BestFirstSearch {
       }
       ++stats.expanded;
       // At the first expansion (a stop already requested, or no time at all, ends the run
-      // before any work) and every 256th after.
-      if ((stats.expanded & 255u) == 1 &&
+      // before any work) and every clock_poll_interval-th after.
+      if (stats.expanded % SearchLimits::clock_poll_interval == 1 &&
           (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested())) {
         result.status = SearchStatus::TimeBudget;
         break;
