@@ -41,6 +41,7 @@ struct CampaignCliOptions {
   std::string out = "campaign";
   std::size_t jobs = 1;
   double local_budget_s = 1.0;
+  double decision_budget_s = 0.0;
   std::vector<std::size_t> only;
 };
 
@@ -56,7 +57,7 @@ std::vector<std::string> split(const std::string& text) {
 /// One method's line of the table.
 struct Tally {
   std::size_t flights = 0, affected = 0, safe = 0, goal = 0, hold = 0, returned = 0, unavoidable = 0, unsafe = 0;
-  std::vector<double> latency_s, local_attempt_s, detour_cost;
+  std::vector<double> latency_s, local_attempt_s, decision_s, detour_cost;
 };
 
 Tally tally(const std::vector<CampaignFlight>& flights, const std::string& method) {
@@ -68,6 +69,7 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
       ++t.affected;
       t.latency_s.push_back(f.latency_max_s);
       t.local_attempt_s.push_back(f.local_attempt_max_s);
+      t.decision_s.push_back(f.decision_max_s);
     }
     if (f.accepted_replans > 0) t.detour_cost.push_back(f.detour_cost);
     switch (f.outcome) {
@@ -85,9 +87,9 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
 }
 
 /// 0 when no flight was affected (no replan, no latency): the table's and the JSON's zero.
-double latency_quantile(const Tally& t, double q) {
-  return t.latency_s.empty() ? 0.0 : interpolated_quantile(t.latency_s, q);
-}
+double quantile_or_zero(const std::vector<double>& v, double q) { return v.empty() ? 0.0 : interpolated_quantile(v, q); }
+double latency_quantile(const Tally& t, double q) { return quantile_or_zero(t.latency_s, q); }
+double largest(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
 nlohmann::json to_json(const Tally& t) {
   double sum = 0.0;
@@ -102,9 +104,10 @@ nlohmann::json to_json(const Tally& t) {
           {"unsafe", t.unsafe},
           {"replan_latency_p50_s", latency_quantile(t, 0.5)},
           {"replan_latency_p99_s", latency_quantile(t, 0.99)},
-          {"replan_latency_max_s", t.latency_s.empty() ? 0.0 : *std::max_element(t.latency_s.begin(), t.latency_s.end())},
-          {"local_attempt_max_s",
-           t.local_attempt_s.empty() ? 0.0 : *std::max_element(t.local_attempt_s.begin(), t.local_attempt_s.end())},
+          {"replan_latency_max_s", largest(t.latency_s)},
+          {"local_attempt_max_s", largest(t.local_attempt_s)},
+          {"decision_p99_s", quantile_or_zero(t.decision_s, 0.99)},
+          {"decision_max_s", largest(t.decision_s)},
           {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
 }
 
@@ -131,6 +134,7 @@ nlohmann::json to_json(const CampaignFlight& f) {
           {"accepted_replans", f.accepted_replans},
           {"replan_latency_max_s", f.latency_max_s},
           {"local_attempt_max_s", f.local_attempt_max_s},
+          {"decision_max_s", f.decision_max_s},
           {"detour_cost", f.detour_cost},
           {"flown_cost", f.flown_cost},
           {"flown_violations", f.flown_violations},
@@ -149,13 +153,14 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   double sum = 0.0;
   for (double c : t.detour_cost) sum += c;
   std::snprintf(buf[6], 64, "%.0f", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size()));
-  std::snprintf(buf[7], 64, "%.1f",
-                t.local_attempt_s.empty() ? 0.0 : 1e3 * *std::max_element(t.local_attempt_s.begin(), t.local_attempt_s.end()));
-  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7]};
+  std::snprintf(buf[7], 64, "%.1f", 1e3 * largest(t.local_attempt_s));
+  std::snprintf(buf[8], 64, "%.1f / %.1f", 1e3 * quantile_or_zero(t.decision_s, 0.99), 1e3 * largest(t.decision_s));
+  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8]};
 }
 
 const std::vector<std::string> campaign_columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
-                                       "replan ms p50 / p99", "detour J mean", "slowest local call ms"};
+                                       "replan ms p50 / p99", "detour J mean", "slowest local call ms",
+                                       "decision ms p99 / max"};
 
 std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
 
@@ -165,6 +170,9 @@ std::string run_command_of(const CampaignCliOptions& o, const std::filesystem::p
   if (o.global != CampaignCliOptions{}.global) command += " --global " + o.global;
   if (o.local_budget_s != CampaignCliOptions{}.local_budget_s) {
     command += " --local-budget " + round_trip(o.local_budget_s);
+  }
+  if (o.decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
+    command += " --decision-budget " + round_trip(o.decision_budget_s);
   }
   return command;
 }
@@ -194,6 +202,9 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   if (o.events == 0 || o.events > 100000) throw InputError("", "--events", "must be in [1, 100000]");
   if (o.jobs == 0 || o.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
   if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0)) throw InputError("", "--local-budget", "must be in (0, 60] s");
+  if (!(o.decision_budget_s >= 0.0 && o.decision_budget_s <= 600.0)) {
+    throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
+  }
   for (const std::size_t e : o.only) {
     if (e >= o.events) {
       throw InputError("", "--only", "event " + std::to_string(e) + " is not among the " + std::to_string(o.events) +
@@ -223,6 +234,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.local_replanners = methods;
   options.jobs = o.jobs;
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
+  options.mission.simulation.decision_budget_s = o.decision_budget_s;
   options.mission.global_planner = o.global;
   options.mission.stop = interrupt_token();
   options.only_events = o.only;
@@ -311,6 +323,9 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--jobs", options->jobs, "flights run in parallel (default 1; results do not depend on it)");
   cmd->add_option("--local-budget", options->local_budget_s,
                   "wall-clock cap of one local replanning call, seconds (default 1)");
+  cmd->add_option("--decision-budget", options->decision_budget_s,
+                  "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
+                  "when spent the contingency answers (default 0: none)");
   cmd->add_option("--only", options->only,
                   "fly only these events (comma-separated indices of the events drawn, as in campaign.json), "
                   "each as in the whole campaign, and write DIR/event-N.yaml: the scenario with that event "
@@ -324,6 +339,9 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
     if (options->global != CampaignCliOptions{}.global) command += " --global " + options->global;
     if (options->local_budget_s != CampaignCliOptions{}.local_budget_s) {
       command += " --local-budget " + round_trip(options->local_budget_s);
+    }
+    if (options->decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
+      command += " --decision-budget " + round_trip(options->decision_budget_s);
     }
     if (!options->only.empty()) {
       std::string list;

@@ -32,6 +32,7 @@ struct RunOptions {
   std::string out = "run";
   double time_step_s = 0.5;
   double local_budget_s = 1.0;
+  double decision_budget_s = 0.0;
   bool no_fallback = false;
   // Figures: `--plot` redraws from the finished directory (the same as `uavplan plot DIR`).
   bool plot = false;
@@ -66,8 +67,8 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
     }
     for (const auto& r : f.replans) {
       std::snprintf(line, sizeof line,
-                    "replan %zu  t = %.1f s, %zu attempt(s), %.1f ms, detour %.2f km (J %.1f): %s\n",
-                    r.index, r.time_s, r.attempts.size(), 1000.0 * r.latency_s,
+                    "replan %zu  t = %.1f s, %zu attempt(s), %.1f ms (decision %.1f ms), detour %.2f km (J %.1f): %s\n",
+                    r.index, r.time_s, r.attempts.size(), 1000.0 * r.latency_s, 1000.0 * r.decision_s,
                     r.detour_cost.length_m / 1000.0, r.detour_cost.total,
                     r.accepted ? "accepted" : ("REJECTED: " + r.reason).c_str());
       out << line;
@@ -103,6 +104,7 @@ int run_run(const RunOptions& options) {
   config.global_fallback = !options.no_fallback;
   config.simulation.time_step_s = options.time_step_s;
   config.simulation.local_time_budget_s = options.local_budget_s;
+  config.simulation.decision_budget_s = options.decision_budget_s;
   // Fail on a bad name before any work.
   (void)make_global_planner(options.global);
   (void)make_local_replanner(options.local);
@@ -111,6 +113,9 @@ int run_run(const RunOptions& options) {
     throw InputError("", "--time-step", "must be in [0.01, 10] seconds");
   }
   if (!(options.local_budget_s > 0.0)) throw InputError("", "--local-budget", "must be positive");
+  if (!(options.decision_budget_s >= 0.0 && options.decision_budget_s <= 600.0)) {
+    throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
+  }
 
   const Scenario scenario = load_scenario_argument(options.scenario);
   const std::string text = scenario_argument_text(options.scenario);
@@ -167,6 +172,9 @@ void add_run_command(CLI::App& app, CommandContext& context) {
                   "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
                   "earlier on stall, so results do not depend on the load; smaller values bound "
                   "latency harder but can cut DE short)");
+  cmd->add_option("--decision-budget", options->decision_budget_s,
+                  "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
+                  "when spent the contingency (a hold, or the way back) answers (default 0: none)");
   cmd->add_flag("--plot", options->plot,
                 "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
   cmd->add_flag("--no-global-fallback", options->no_fallback,

@@ -35,6 +35,7 @@ nlohmann::json to_json(const ContingencyRecord& r) {
     out["hold_centre"] = point(r.centre);
     out["hold_radius_m"] = r.radius_m;
   }
+  if (r.decision_s > 0.0) out["decision_s"] = r.decision_s;
   return out;
 }
 
@@ -70,6 +71,7 @@ nlohmann::json to_json(const ReplanRecord& r) {
           {"accepted", r.accepted},
           {"reason", r.reason},
           {"latency_s", r.latency_s},
+          {"decision_s", r.decision_s},
           {"late", r.late},
           {"iterations", r.iterations},
           {"detour_cost", to_json(r.detour_cost)},
@@ -96,6 +98,7 @@ ReplanStatistics replan_statistics(const SimulationResult& result) {
     s.calls += r.attempts.size();
     sum += r.latency_s;
     s.latency_max_s = std::max(s.latency_max_s, r.latency_s);
+    s.decision_max_s = std::max(s.decision_max_s, r.decision_s);
     s.iterations_total += r.iterations;
     if (r.late) ++s.late;
     for (const auto& a : r.attempts) {
@@ -103,6 +106,7 @@ ReplanStatistics replan_statistics(const SimulationResult& result) {
       if (a.global && a.accepted) ++s.global_fallbacks;
     }
   }
+  for (const ContingencyRecord& c : result.contingencies) s.decision_max_s = std::max(s.decision_max_s, c.decision_s);
   s.latency_mean_s = s.events > 0 ? sum / double(s.events) : 0.0;
   return s;
 }
@@ -115,6 +119,7 @@ nlohmann::json to_json(const ReplanStatistics& s) {
           {"latency_mean_s", s.latency_mean_s},
           {"latency_max_s", s.latency_max_s},
           {"call_latency_max_s", s.call_latency_max_s},
+          {"decision_max_s", s.decision_max_s},
           {"iterations_total", s.iterations_total},
           {"late", s.late},
           {"global_fallbacks", s.global_fallbacks}};

@@ -47,10 +47,12 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   out.status = f.status;
   out.reason = f.reason;
   if (!f.contingencies.empty()) out.contingency = f.contingencies.back().action;
+  for (const ContingencyRecord& c : f.contingencies) out.decision_max_s = std::max(out.decision_max_s, c.decision_s);
   out.replans = f.replans.size();
   for (const ReplanRecord& r : f.replans) {
     out.affected = true;
     out.latency_max_s = std::max(out.latency_max_s, r.latency_s);
+    out.decision_max_s = std::max(out.decision_max_s, r.decision_s);
     for (const ReplanAttempt& a : r.attempts) {
       if (!a.global) out.local_attempt_max_s = std::max(out.local_attempt_max_s, a.latency_s);
     }

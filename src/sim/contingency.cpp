@@ -220,6 +220,8 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
 }
 
 bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& result, bool now) {
+  const auto t0 = Clock::now();
+  start_decision();
   const HoldPattern& hold = *m_.hold;
   const double lap_s = 2.0 * std::numbers::pi * hold.radius_m / vehicle_.speed_mps;
   m_.next_retry_s = state.time_s + (options_.hold_retry_interval_s > 0.0 ? options_.hold_retry_interval_s : lap_s);
@@ -258,10 +260,14 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   std::size_t used = 0;
   std::string why = exits.empty() ? "no exit from the hold clears the map" : "every attempt failed";
   std::size_t attempt_no = 0;
-  for (std::size_t e = 0; e < exits.size() && accepted.empty() && local_ != nullptr; ++e) {
+  for (std::size_t e = 0; e < exits.size() && accepted.empty() && local_ != nullptr && !decision_spent(); ++e) {
     const Vec3& x = exits[e].x;
     const Vec3& l = exits[e].l;
     for (std::size_t g : m_.resume_goals) {
+      if (decision_spent()) {
+        why = "the decision's budget ran out";
+        break;
+      }
       ReplanAttempt attempt;
       const double max_length = m_.max_range_m - exits[e].flown_m - (l - x).norm() - (s.back() - s[g]);
       if (!(max_length > 0.0)) continue;
@@ -292,11 +298,13 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   const Vec3 l = !exits.empty() ? exits[used].l : state.position;
   const double flown_m = !exits.empty() ? exits[used].flown_m : m_.flown_m;
   bool no_route = false;  // the global planner proved there is none within the range
-  if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback) {
+  if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
     PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, old.back(),
                             std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x,
                             depart_point(old, old.size() - 1, m_.validator)};
-    PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+    PlannerOptions budget = options_.global_fallback_options;
+    budget.time_budget_s = budget_for(budget.time_budget_s);
+    PlanResult plan = fallback_->plan(problem, budget);
     if (plan.found()) {
       std::vector<Vec3> candidate{x};
       candidate.insert(candidate.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
@@ -321,6 +329,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it";
       leave_hold(exit_at, std::move(accepted));
       m_.returning = true;
+      rec.decision_s = seconds_since(t0);
       result.contingencies.push_back(rec);
       return true;
     }
@@ -328,12 +337,14 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   if (accepted.empty()) {
     rec.reason = (now ? "the hold became unsafe and " : "") + std::string("no continuation from the hold yet (") +
                  why + ")";
+    rec.decision_s = seconds_since(t0);
     result.contingencies.push_back(rec);
     if (no_route) m_.retries = std::max<std::size_t>(options_.max_hold_retries, 1);  // nothing will change
     return false;
   }
   leave_hold(exit_at, std::move(accepted));
   rec.action = "hold-exit";
+  rec.decision_s = seconds_since(t0);
   result.contingencies.push_back(rec);
   return true;
 }

@@ -113,6 +113,8 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   pending_.unresolved = false;
   if (trigger.empty()) return r;
   const std::size_t event_index = result.replans.size();
+  const auto t0 = Clock::now();
+  start_decision();
   bool ok = false;
   if (m_.in_hold_circle()) {
     // The hold itself is no longer acceptable: leave it at once if anything is.
@@ -127,6 +129,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   if (!ok && options_.contingency && !m_.in_hold_circle() && replanners) {
     r.action = contingency(state, check, pending_.footprints, pending_.found, events, event_index, result);
   }
+  if (event_index < result.replans.size()) result.replans[event_index].decision_s = seconds_since(t0);
   if (r.action == "replan-failed" && replanners && options_.contingency && !check.safe()) {
     pending_.unresolved = true;
     pending_.next_s = state.time_s + options_.replan_lead_time_s;
@@ -139,6 +142,21 @@ PlanPosition Replanning::where_on_plan(const VehicleState& state) const {
   return locate_on_leg(m_.plan, state.position, m_.route.pieces.empty() ? 0 : m_.route.pieces[k].leg);
 }
 
+void Replanning::start_decision() {
+  decision_deadline_.reset();
+  if (options_.decision_budget_s > 0.0) {
+    decision_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(options_.decision_budget_s));
+  }
+}
+
+double Replanning::budget_for(double cap) const {
+  if (!decision_deadline_) return cap;
+  return std::clamp(std::chrono::duration<double>(*decision_deadline_ - Clock::now()).count(), 0.0, cap);
+}
+
+bool Replanning::decision_spent() const { return decision_deadline_ && Clock::now() >= *decision_deadline_; }
+
 LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
                       std::size_t goal, double max_length, std::uint64_t seed, double window,
                       ReplanAttempt& attempt) {
@@ -148,7 +166,7 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
   attempt.max_length_m = max_length;
   const Vec3 depart = depart_point(plan, goal, m_.validator);
   LocalProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, approach, start, plan[goal], depart, max_length};
-  problem.time_budget_s = options_.local_time_budget_s;
+  problem.time_budget_s = budget_for(options_.local_time_budget_s);
   problem.stop = options_.stop;
   problem.seed = seed;
   problem.window_scale = window;
@@ -186,6 +204,7 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
   std::size_t attempt_no = 0;
   if (local_ != nullptr) {
     for (std::size_t g : goals) {
+      if (decision_spent()) break;
       ReplanAttempt attempt;
       const double max_length = m_.max_range_m - start->s_m - (s.back() - s[g]);
       LocalResult local = run_local(start->approach_from, start->point, m_.plan, g, max_length,
@@ -208,13 +227,13 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       if (ok) break;
     }
   }
-  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback) {
+  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
     try_global(*start, state, rec);
   }
   if (!rec.accepted) {
-    rec.reason = local_ == nullptr && (fallback_ == nullptr || !options_.global_fallback)
-                     ? "no replanner"
-                     : "no attempt gave a detour the validator accepts";
+    rec.reason = local_ == nullptr && (fallback_ == nullptr || !options_.global_fallback) ? "no replanner"
+                 : decision_spent() ? "the decision's budget ran out before an attempt gave a detour the validator accepts"
+                                    : "no attempt gave a detour the validator accepts";
   }
   rec.late = rec.latency_s > rec.lead_distance_m / vehicle_.speed_mps;
   const bool accepted = rec.accepted;
@@ -350,8 +369,10 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
   const Vec3 depart = depart_point(m_.plan, m_.plan.size() - 1, m_.validator);
   PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, start.point, m_.plan.back(),
                           attempt.max_length_m, start.approach_from, depart};
+  PlannerOptions budget = options_.global_fallback_options;
+  budget.time_budget_s = budget_for(budget.time_budget_s);
   const auto t0 = Clock::now();
-  PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
+  PlanResult plan = fallback_->plan(problem, budget);
   attempt.latency_s = seconds_since(t0);
   rec.latency_s += attempt.latency_s;
   fill_global_attempt(plan, attempt);

@@ -162,6 +162,12 @@ class Replanning {
   Response respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
                    SimulationResult& result);
 
+  /// Starts the clock of a decision (SimulationOptions::decision_budget_s).
+  void start_decision();
+  /// `cap`, or what is left of the decision's budget when that is less (0 when spent).
+  double budget_for(double cap) const;
+  bool decision_spent() const;
+
   PlanPosition where_on_plan(const VehicleState& state) const;
   LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
                         std::size_t goal, double max_length, std::uint64_t seed, double window,
@@ -241,6 +247,7 @@ class Replanning {
   GlobalPlanner* fallback_;
   std::uint64_t seed_;
   Pending pending_;
+  std::optional<Clock::time_point> decision_deadline_;
   VehicleLimits emergency_limits_;
   std::unique_ptr<EquivalentDigitalMap> emergency_map_;
   std::unique_ptr<TrajectoryValidator> emergency_validator_;

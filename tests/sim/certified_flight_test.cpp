@@ -176,6 +176,49 @@ TEST(CertifiedFlight, NoDetourMeansAValidatedHoldThenTheWayBackNeverTheZone) {
   }
 }
 
+TEST(CertifiedFlight, ASpentDecisionBudgetStartsNoCallAndTheContingencyKeepsClearOfTheZone) {
+  // In open country a detour round the zone exists (first flight); with a decision budget
+  // spent before anything starts (a picosecond: no clock read can come before it), no
+  // replanner is called, the decision fails as when every call fails, and the hold and
+  // the way back answer, flown clear of the zone (own arithmetic).
+  const VehicleLimits vehicle = corridor_vehicle();
+  const EquivalentDigitalMap map(test::flat_spec(), vehicle.certified_lateral_margin_m());
+  test::SidestepReplanner local;
+  SparseAStar fallback;
+  const std::vector<PopUpEvent> events{closing_zone()};
+  const SimulationResult free = FlightSimulator(map, vehicle, CostWeights{}).run(test::straight_reference(), events,
+                                                                                 &local, &fallback, 1);
+  ASSERT_FALSE(free.replans.empty());
+  ASSERT_TRUE(free.replans.front().accepted) << free.replans.front().reason;
+  ASSERT_EQ(free.status, MissionStatus::GoalReached) << free.reason;
+
+  SimulationOptions options;
+  options.decision_budget_s = 1e-12;
+  const SimulationResult r = FlightSimulator(map, vehicle, CostWeights{}, options)
+                                 .run(test::straight_reference(), events, &local, &fallback, 1);
+  ASSERT_FALSE(r.replans.empty());
+  for (const ReplanRecord& rec : r.replans) {
+    EXPECT_TRUE(rec.attempts.empty()) << rec.reason;
+    EXPECT_FALSE(rec.accepted);
+    EXPECT_GT(rec.decision_s, 0.0);
+  }
+  EXPECT_NE(r.replans.front().reason.find("budget ran out"), std::string::npos) << r.replans.front().reason;
+  ASSERT_FALSE(r.contingencies.empty());
+  EXPECT_EQ(r.contingencies.front().action, "hold") << r.contingencies.front().reason;
+  EXPECT_TRUE(r.status == MissionStatus::ReturnedToStart || r.status == MissionStatus::Holding) << r.reason;
+  EXPECT_TRUE(r.safe());
+  const PopUpEvent zone = closing_zone();
+  std::size_t after = 0;
+  for (std::size_t i = 0; i < r.flown.size(); ++i) {
+    if (r.flown.extra(i, 0) < zone.appear_time_s) continue;
+    ++after;
+    const Vec2 p = horizontal(r.flown.points[i]);
+    EXPECT_GE((p - zone.no_fly_zone->centre).norm() - zone.no_fly_zone->radius_m, vehicle.min_lateral_clearance_m)
+        << "sample " << i;
+  }
+  EXPECT_GT(after, 100u);
+}
+
 TEST(CertifiedFlight, WithoutTheContingencyTheSameFlightEntersTheZone) {
   // The twin that shows the hold is what keeps it safe: the vehicle keeps the old plan.
   const VehicleLimits vehicle = corridor_vehicle();

@@ -25,6 +25,8 @@ struct ReplanStatistics {
   double latency_mean_s = 0.0;  ///< per replanning event (all its attempts)
   double latency_max_s = 0.0;
   double call_latency_max_s = 0.0;  ///< slowest single replanner call
+  /// Slowest whole decision (ReplanRecord::decision_s, a retry from a hold's too).
+  double decision_max_s = 0.0;
   std::size_t iterations_total = 0;
   std::size_t late = 0;
   std::size_t global_fallbacks = 0;  ///< events solved by the global fallback

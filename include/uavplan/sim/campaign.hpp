@@ -85,6 +85,8 @@ struct CampaignFlight {
   /// Slowest single call of the local replanner (the global fallback's left out): what
   /// --local-budget bounds, seconds.
   double local_attempt_max_s = 0.0;
+  /// Slowest whole decision (ReplanRecord::decision_s; a retry from a hold's too), seconds.
+  double decision_max_s = 0.0;
   /// Sum of the accepted detours' J, and of the parts of the plan they replaced.
   double detour_cost = 0.0;
   bool affected = false;  ///< the event made the plan unacceptable (a replan was asked for)

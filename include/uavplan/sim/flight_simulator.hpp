@@ -45,6 +45,12 @@ struct SimulationOptions {
   /// paper scenes), so the same seed gives the same detour whatever the machine's load. A
   /// tighter budget trades that reproducibility for a hard latency bound.
   double local_time_budget_s = 1.0;
+  /// Wall-clock budget of one whole decision (a replan: every local call and the global
+  /// fallback; a retry from a hold likewise), seconds; zero: none, each call has its own
+  /// budget only. No call starts once it is spent, and a call gets at most what is left:
+  /// the decision then fails as when every call fails, and the contingency answers (SPEC
+  /// §4.1). Like local_time_budget_s it trades reproducibility for a latency bound.
+  double decision_budget_s = 0.0;
   /// Local goals tried, each one waypoint farther than the last, before giving up locally.
   std::size_t max_local_goal_tries = 4;
   /// A local goal must lie this far (horizontally) outside the new obstacle's footprint;
@@ -116,6 +122,9 @@ struct ContingencyRecord {
   /// The loiter: centre, radius and altitude (for "hold").
   Vec3 centre = Vec3::Zero();
   double radius_m = 0.0;
+  /// Wall time of the retry from a hold ("hold-retry", "hold-exit", "return" after a
+  /// retry), seconds; 0 for the others, which are part of a replan's decision_s.
+  double decision_s = 0.0;
 };
 
 /// One call of a replanner (local, or the global fallback) for one replanning event.
@@ -152,6 +161,9 @@ struct ReplanRecord {
   std::string reason;
   /// The accepted attempt's figures (zeros when none was accepted).
   double latency_s = 0.0;  ///< sum over the attempts: time to the decision
+  /// Wall time of the whole decision: choosing the detour start, every attempt, the
+  /// checks of the spliced plan, and the contingency taken when every attempt failed.
+  double decision_s = 0.0;
   std::size_t iterations = 0;
   CostBreakdown detour_cost;
   CostBreakdown replaced_cost;  ///< the part of the old plan it replaced, on the new map
