@@ -98,6 +98,11 @@ TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
   // A step so small that simulated time would never reach the goal is refused, not flown.
   r = run("run " + quoted(scene.string()) + " --time-step 1e-300 --out " + quoted(dir.string()));
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  for (const char* budget : {"-1", "nan", "1e9"}) {
+    r = run("run " + quoted(scene.string()) + " --decision-budget " + budget + " --out " + quoted(dir.string()));
+    EXPECT_EQ(r.exit_code, 2) << budget << "\n" << r.output;
+    EXPECT_NE(r.output.find("--decision-budget"), std::string::npos) << r.output;
+  }
   EXPECT_FALSE(fs::exists(dir / "metrics.json"));
   fs::remove_all(dir);
 }
@@ -221,7 +226,8 @@ TEST(CliCampaign, OnlyFliesTheNamedEventsAsTheWholeCampaignAndWritesEachForRun) 
 }
 
 TEST(CliCampaign, BadOptionsExitTwo) {
-  for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt"}) {
+  for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt",
+                           "--decision-budget -1", "--decision-budget nan"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }
