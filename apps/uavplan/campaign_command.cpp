@@ -205,6 +205,11 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   if (!(o.decision_budget_s >= 0.0 && o.decision_budget_s <= 600.0)) {
     throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
   }
+  for (std::size_t i = 0; i < o.only.size(); ++i) {
+    if (std::find(o.only.begin(), o.only.begin() + std::ptrdiff_t(i), o.only[i]) != o.only.begin() + std::ptrdiff_t(i)) {
+      throw InputError("", "--only", "event " + std::to_string(o.only[i]) + " is named twice");
+    }
+  }
   for (const std::size_t e : o.only) {
     if (e >= o.events) {
       throw InputError("", "--only", "event " + std::to_string(e) + " is not among the " + std::to_string(o.events) +

@@ -1,5 +1,6 @@
 #pragma once
-// Number formatting shared by the commands that print reports (check, validate).
+// Number formatting shared by the commands that print reports (check, validate) or
+// write command lines (campaign).
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>

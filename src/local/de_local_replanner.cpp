@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "local_replan_support.hpp"
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/local/detour_objective.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
 
@@ -101,7 +102,7 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   // 2-5 ms on the mountain (half a 10 ms budget).
   std::optional<ValidationReport> winner_screen;
   for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
-    if (f > 0 && Clock::now() >= deadline) break;
+    if (f > 0 && (Clock::now() >= deadline || problem.stop.stop_requested())) break;
     const std::span<const double> x =
         f == 0 ? std::span<const double>(run.best)
                : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
@@ -176,9 +177,7 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
       [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
   DeResult run = optimiser.minimise(objective, seeds);
   if (options.polish_evaluations > 0) {
-    const auto deadline =
-        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                 problem.time_budget_s * options.polish_budget_fraction));
+    const auto deadline = deadline_after(t0, problem.time_budget_s * options.polish_budget_fraction);
     run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
                            options.polish_evaluations, deadline, run.evaluations);
   }
@@ -188,8 +187,7 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   // candidates violate) would only confirm it: the winner alone is judged.
   const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
                             !problem.validator.point_ok(problem.local_goal);
-  const auto deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(problem.time_budget_s));
+  const auto deadline = deadline_after(t0, problem.time_budget_s);
   const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, deadline, result);
   result.iterations = run.generations;
   result.evaluations = run.evaluations;
@@ -266,11 +264,10 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     // solves is the same even when the clock stops it); the lattice search and its frame
     // only when it finds no feasible detour, with what is left.
     result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
-    // Any time left, however little, is worth the rescue: the lattice search overruns a
-    // tiny share (it reads the clock every 256 expansions) but in the city it then often
-    // hands back a feasible detour, which is cheaper than the next attempt. Waiting for a
-    // tenth of the budget instead kept 10 ms replans inside it but made the city's
-    // decisions slower (p50 12 -> 19 ms over 200 random events) and dearer (J +8 %).
+    // Any time left, however little, is worth the rescue: in the city the lattice search
+    // then often hands back a feasible detour, cheaper than the next attempt. Waiting for a
+    // tenth of the budget instead made the city's decisions slower (p50 12 -> 19 ms over
+    // 200 random events at 10 ms a call) and dearer (J +8 %).
     if (lattice_on && result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 #include "uavplan/core/input_error.hpp"
@@ -140,6 +141,7 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
 
 Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
                                  std::size_t index, std::uint64_t campaign_seed) {
+  if (index >= events.size()) throw std::out_of_range("campaign_event_scenario: no event " + std::to_string(index));
   Scenario one = scenario;
   one.events = {events[index]};
   one.seed = campaign_seed + index;

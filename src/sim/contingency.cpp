@@ -264,16 +264,14 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     const Vec3& x = exits[e].x;
     const Vec3& l = exits[e].l;
     for (std::size_t g : m_.resume_goals) {
-      if (decision_spent()) {
-        why = "the decision's budget ran out";
-        break;
-      }
+      const double budget = budget_for(options_.local_time_budget_s);
+      if (!(budget > 0.0)) break;
       ReplanAttempt attempt;
       const double max_length = m_.max_range_m - exits[e].flown_m - (l - x).norm() - (s.back() - s[g]);
       if (!(max_length > 0.0)) continue;
       LocalResult local = run_local(x, l, old, g, max_length,
                                     replan_seed(seed_, 1000 + m_.resume_event, m_.retries * 256 + attempt_no++),
-                                    options_.hold_window_scale, attempt);
+                                    options_.hold_window_scale, budget, attempt);
       if (local.status != LocalStatus::Success) {
         why = attempt.reason;
         continue;
@@ -292,6 +290,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       why = reason;
     }
   }
+  if (accepted.empty() && decision_spent()) why = "the decision's budget ran out";
   // The global planner and the way back start from the first exit that clears.
   const PathProgress exit_at = !accepted.empty() ? exits[used].at : !exits.empty() ? exits.front().at : m_.progress;
   const Vec3 x = !exits.empty() ? exits[used].x : state.position;

@@ -1,9 +1,11 @@
 #include "replanning.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "bare_limits.hpp"
+#include "uavplan/core/deadline.hpp"
 
 namespace uavplan::sim_detail {
 
@@ -144,21 +146,22 @@ PlanPosition Replanning::where_on_plan(const VehicleState& state) const {
 
 void Replanning::start_decision() {
   decision_deadline_.reset();
-  if (options_.decision_budget_s > 0.0) {
-    decision_deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(options_.decision_budget_s));
+  // Zero, negative, NaN or infinite: no budget (deadline_after saturates a huge one).
+  if (options_.decision_budget_s > 0.0 && std::isfinite(options_.decision_budget_s)) {
+    decision_deadline_ = deadline_after(Clock::now(), options_.decision_budget_s);
   }
 }
 
 double Replanning::budget_for(double cap) const {
   if (!decision_deadline_) return cap;
-  return std::clamp(std::chrono::duration<double>(*decision_deadline_ - Clock::now()).count(), 0.0, cap);
+  const double left = std::chrono::duration<double>(*decision_deadline_ - Clock::now()).count();
+  return std::min(cap, std::max(0.0, left));
 }
 
-bool Replanning::decision_spent() const { return decision_deadline_ && Clock::now() >= *decision_deadline_; }
+bool Replanning::decision_spent() const { return budget_for(1.0) <= 0.0; }
 
 LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
-                      std::size_t goal, double max_length, std::uint64_t seed, double window,
+                      std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
                       ReplanAttempt& attempt) {
   attempt.planner = std::string(local_->name());
   attempt.goal_index = goal;
@@ -166,7 +169,7 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
   attempt.max_length_m = max_length;
   const Vec3 depart = depart_point(plan, goal, m_.validator);
   LocalProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, approach, start, plan[goal], depart, max_length};
-  problem.time_budget_s = budget_for(options_.local_time_budget_s);
+  problem.time_budget_s = budget;
   problem.stop = options_.stop;
   problem.seed = seed;
   problem.window_scale = window;
@@ -204,11 +207,13 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
   std::size_t attempt_no = 0;
   if (local_ != nullptr) {
     for (std::size_t g : goals) {
-      if (decision_spent()) break;
+      // A call with no time left would be refused as an invalid problem: none starts.
+      const double budget = budget_for(options_.local_time_budget_s);
+      if (!(budget > 0.0)) break;
       ReplanAttempt attempt;
       const double max_length = m_.max_range_m - start->s_m - (s.back() - s[g]);
       LocalResult local = run_local(start->approach_from, start->point, m_.plan, g, max_length,
-                                    replan_seed(seed_, rec.index, attempt_no++), 1.0, attempt);
+                                    replan_seed(seed_, rec.index, attempt_no++), 1.0, budget, attempt);
       rec.latency_s += attempt.latency_s;
       if (local.status == LocalStatus::Success) {
         std::vector<Vec3> spliced = splice_detour(m_.plan, *start, local.detour, g);
@@ -227,7 +232,7 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       if (ok) break;
     }
   }
-  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
+  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback && budget_for(1.0) > 0.0) {
     try_global(*start, state, rec);
   }
   if (!rec.accepted) {

@@ -170,7 +170,7 @@ class Replanning {
 
   PlanPosition where_on_plan(const VehicleState& state) const;
   LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
-                        std::size_t goal, double max_length, std::uint64_t seed, double window,
+                        std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
                         ReplanAttempt& attempt);
   bool repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
               const VehicleState& state, const RemainingCheck& check, const std::string& trigger,

@@ -149,6 +149,8 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
     // One call of the local replanner is part of one decision (a replan from inside the
     // threat makes no call: both are 0 then).
     EXPECT_LE(f["local_attempt_max_s"].get<double>(), f["replan_latency_max_s"].get<double>()) << f.dump();
+    // And the whole decision (checks, contingency) takes at least as long as its calls.
+    EXPECT_GE(f["decision_max_s"].get<double>(), f["replan_latency_max_s"].get<double>()) << f.dump();
     slowest_call = std::max(slowest_call, f["local_attempt_max_s"].get<double>());
     slowest_decision = std::max(slowest_decision, f["replan_latency_max_s"].get<double>());
   }
@@ -227,7 +229,7 @@ TEST(CliCampaign, OnlyFliesTheNamedEventsAsTheWholeCampaignAndWritesEachForRun) 
 
 TEST(CliCampaign, BadOptionsExitTwo) {
   for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt",
-                           "--decision-budget -1", "--decision-budget nan"}) {
+                           "--decision-budget -1", "--decision-budget nan", "--only 1,1"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }

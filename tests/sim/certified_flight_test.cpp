@@ -205,6 +205,15 @@ TEST(CertifiedFlight, ASpentDecisionBudgetStartsNoCallAndTheContingencyKeepsClea
   EXPECT_NE(r.replans.front().reason.find("budget ran out"), std::string::npos) << r.replans.front().reason;
   ASSERT_FALSE(r.contingencies.empty());
   EXPECT_EQ(r.contingencies.front().action, "hold") << r.contingencies.front().reason;
+  // Each retry from the hold is a decision of its own, cut as short, and timed.
+  std::size_t retries = 0;
+  for (const ContingencyRecord& c : r.contingencies) {
+    if (c.action != "hold-retry") continue;
+    ++retries;
+    EXPECT_GT(c.decision_s, 0.0);
+    EXPECT_NE(c.reason.find("budget ran out"), std::string::npos) << c.reason;
+  }
+  EXPECT_GT(retries, 0u);
   EXPECT_TRUE(r.status == MissionStatus::ReturnedToStart || r.status == MissionStatus::Holding) << r.reason;
   EXPECT_TRUE(r.safe());
   const PopUpEvent zone = closing_zone();
@@ -217,6 +226,31 @@ TEST(CertifiedFlight, ASpentDecisionBudgetStartsNoCallAndTheContingencyKeepsClea
         << "sample " << i;
   }
   EXPECT_GT(after, 100u);
+}
+
+TEST(CertifiedFlight, EveryCallGetsAtMostWhatIsLeftOfTheDecisionsBudget) {
+  // Calls may have 30 s each, the decision 5 s: no call is offered more than 5 s, nor
+  // nothing; the (fast) sidestep still finds its detour, and each decision's wall time
+  // covers its calls'.
+  const VehicleLimits vehicle = corridor_vehicle();
+  const EquivalentDigitalMap map(test::flat_spec(), vehicle.certified_lateral_margin_m());
+  SimulationOptions options;
+  options.local_time_budget_s = 30.0;
+  options.decision_budget_s = 5.0;
+  test::SidestepReplanner local;
+  SparseAStar fallback;
+  const std::vector<PopUpEvent> events{closing_zone()};
+  const SimulationResult r = FlightSimulator(map, vehicle, CostWeights{}, options)
+                                 .run(test::straight_reference(), events, &local, &fallback, 1);
+  ASSERT_FALSE(local.budgets.empty());
+  for (const double b : local.budgets) {
+    EXPECT_LE(b, 5.0);
+    EXPECT_GT(b, 0.0);
+  }
+  ASSERT_FALSE(r.replans.empty());
+  EXPECT_TRUE(r.replans.front().accepted) << r.replans.front().reason;
+  for (const ReplanRecord& rec : r.replans) EXPECT_GE(rec.decision_s, rec.latency_s);
+  EXPECT_EQ(r.status, MissionStatus::GoalReached) << r.reason;
 }
 
 TEST(CertifiedFlight, WithoutTheContingencyTheSameFlightEntersTheZone) {

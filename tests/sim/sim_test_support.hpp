@@ -81,6 +81,7 @@ class SidestepReplanner final : public LocalReplanner {
   LocalResult replan(const LocalProblem& p) override {
     ++calls;
     seeds.push_back(p.seed);
+    budgets.push_back(p.time_budget_s);
     LocalResult r;
     const Vec3 chord = p.local_goal - p.local_start;
     Vec2 n(-chord.y(), chord.x());
@@ -117,6 +118,7 @@ class SidestepReplanner final : public LocalReplanner {
   }
   int calls = 0;
   std::vector<std::uint64_t> seeds;
+  std::vector<double> budgets;  ///< each call's time_budget_s
 };
 
 }  // namespace uavplan::test

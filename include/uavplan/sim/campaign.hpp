@@ -117,7 +117,8 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
 
 /// The scenario that `uavplan run` flies as the campaign flies event `index`: the
 /// scenario with that event as its only one, and the flight's seed (the campaign's seed
-/// plus the index) as its seed. The event must be one of `events`.
+/// plus the index) as its seed. Throws std::out_of_range when `index` is not one of
+/// `events`.
 Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
                                  std::size_t index, std::uint64_t campaign_seed);
 

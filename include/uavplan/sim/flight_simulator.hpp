@@ -46,10 +46,14 @@ struct SimulationOptions {
   /// tighter budget trades that reproducibility for a hard latency bound.
   double local_time_budget_s = 1.0;
   /// Wall-clock budget of one whole decision (a replan: every local call and the global
-  /// fallback; a retry from a hold likewise), seconds; zero: none, each call has its own
-  /// budget only. No call starts once it is spent, and a call gets at most what is left:
-  /// the decision then fails as when every call fails, and the contingency answers (SPEC
-  /// §4.1). Like local_time_budget_s it trades reproducibility for a latency bound.
+  /// fallback; a retry from a hold likewise), seconds; zero (or not finite): none, each
+  /// call has its own budget only. No replanner call starts once it is spent, and a call
+  /// gets at most what is left: the decision then fails as when every call fails, and the
+  /// contingency answers (SPEC §4.1). The contingency itself (the hold, the turn back, the
+  /// way back's global plan) is the safe answer and is not cut, so a decision can end
+  /// after its budget; and a retry from a hold cut short counts towards max_hold_retries,
+  /// so a tight budget turns holds into returns sooner. Like local_time_budget_s it trades
+  /// reproducibility for a latency bound.
   double decision_budget_s = 0.0;
   /// Local goals tried, each one waypoint farther than the last, before giving up locally.
   std::size_t max_local_goal_tries = 4;
