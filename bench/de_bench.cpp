@@ -9,9 +9,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -112,6 +114,19 @@ void BM_SeedsAndPolishOnly(benchmark::State& state) {
   run_replans(state, de, seeds);
 }
 
+// Against the 3 ms bar (about 600 evaluations of the pop-up's fitness): a short
+// evolution, and as its control the seeds with a polish of as many evaluations. Args:
+// population, generations, polish evaluations. Each row flies seeds 1..N of its own.
+void BM_ShortEvolution(benchmark::State& state) {
+  DeLocalReplannerOptions o;
+  o.de.population = std::size_t(state.range(0));
+  o.de.max_generations = std::size_t(state.range(1));
+  o.polish_evaluations = std::size_t(state.range(2));
+  DeLocalReplanner de(o);
+  static std::map<std::array<std::int64_t, 3>, RepetitionSeeds> seeds;
+  run_replans(state, de, seeds[{state.range(0), state.range(1), state.range(2)}]);
+}
+
 void BM_DeReplan1000Generations(benchmark::State& state) {
   DeLocalReplannerOptions o;
   o.de.max_generations = 1000;
@@ -208,6 +223,13 @@ BENCHMARK(BM_DeReplan)->Apply(latency);
 BENCHMARK(BM_DeReplanNoPolish)->Apply(latency);
 BENCHMARK(BM_SeedsAndPolishOnly)->Apply(latency);
 BENCHMARK(BM_DeReplan1000Generations)->Apply(few);
+BENCHMARK(BM_ShortEvolution)
+    ->Args({40, 0, 600})
+    ->Args({40, 10, 200})
+    ->Args({40, 14, 0})
+    ->Args({20, 20, 200})
+    ->Args({20, 30, 0})
+    ->Apply(latency);
 BENCHMARK(BM_PaperAlgorithm1)->Apply(latency);
 BENCHMARK(BM_DeOnlyUniformStart)->Apply(latency);
 BENCHMARK(BM_JdeReplan)->Apply(latency);
