@@ -123,8 +123,15 @@ void weighted(benchmark::State& state, const std::string& which) {
 }
 void BM_RefinedSweep_Mountain(benchmark::State& st) { weighted(st, "mountain"); }
 void BM_RefinedSweep_Urban(benchmark::State& st) { weighted(st, "urban"); }
-BENCHMARK(BM_RefinedSweep_Mountain)->ArgsProduct({{10, 11, 12}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RefinedSweep_Urban)->ArgsProduct({{10, 11, 12}, {5, 9, 13}})->Unit(benchmark::kMillisecond);
+// And the weights an approximate first answer would take (issue 10's 10 ms mountain plan).
+BENCHMARK(BM_RefinedSweep_Mountain)
+    ->ArgsProduct({{10, 11, 12}, {5, 9, 13}})
+    ->ArgsProduct({{15, 20, 30}, {9}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RefinedSweep_Urban)
+    ->ArgsProduct({{10, 11, 12}, {5, 9, 13}})
+    ->ArgsProduct({{15, 20, 30}, {9}})
+    ->Unit(benchmark::kMillisecond);
 
 // Ablation of the improvement stages: arg 0 = none (sparse A*), 1 = (a) feature points,
 // 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,
