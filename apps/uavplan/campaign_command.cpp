@@ -15,11 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "fixed_format.hpp"
 #include "interruption.hpp"
 #include "run_directory.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/round_trip_number.hpp"
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
@@ -169,10 +169,10 @@ std::string run_command_of(const CampaignCliOptions& o, const std::filesystem::p
   std::string command = "uavplan run " + file.string() + " --local " + local;
   if (o.global != CampaignCliOptions{}.global) command += " --global " + o.global;
   if (o.local_budget_s != CampaignCliOptions{}.local_budget_s) {
-    command += " --local-budget " + round_trip(o.local_budget_s);
+    command += " --local-budget " + round_trip_number(o.local_budget_s);
   }
   if (o.decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
-    command += " --decision-budget " + round_trip(o.decision_budget_s);
+    command += " --decision-budget " + round_trip_number(o.decision_budget_s);
   }
   return command;
 }
@@ -180,9 +180,10 @@ std::string run_command_of(const CampaignCliOptions& o, const std::filesystem::p
 /// DIR/event-N.yaml for each --only event: the scenario with that event alone and the
 /// flight's seed, which `uavplan run` flies as the campaign did. Returns a line per file
 /// for the summary.
-std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, const std::string& command,
-                                               const Scenario& scenario, const std::string& text,
-                                               const CampaignResult& result, const std::filesystem::path& dir) {
+std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, const std::vector<std::string>& methods,
+                                               const std::string& command, const Scenario& scenario,
+                                               const std::string& text, const CampaignResult& result,
+                                               const std::filesystem::path& dir) {
   std::vector<std::string> lines;
   const std::string relocatable = relocatable_scenario_text(text, scenario);
   for (const std::size_t e : o.only) {
@@ -190,9 +191,9 @@ std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, cons
     const std::filesystem::path file = dir / event_file_name(e);
     std::string comment = "Event " + std::to_string(e) + " of `" + command + "`, alone, with the flight's seed.\n" +
                           "Written by uavplan campaign --only; fly it as the campaign did with:\n";
-    for (const std::string& local : split(o.local)) comment += "  " + run_command_of(o, file, local) + "\n";
+    for (const std::string& local : methods) comment += "  " + run_command_of(o, file, local) + "\n";
     write_file_atomically(file, scenario_text_with_events(relocatable, scenario.source, one.events, one.seed, comment));
-    lines.push_back("event " + std::to_string(e) + ": " + file.string() + " (" + run_command_of(o, file, split(o.local).front()) + ")");
+    lines.push_back("event " + std::to_string(e) + ": " + file.string() + " (" + run_command_of(o, file, methods.front()) + ")");
   }
   return lines;
 }
@@ -205,17 +206,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   if (!(o.decision_budget_s >= 0.0 && o.decision_budget_s <= 600.0)) {
     throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
   }
-  for (std::size_t i = 0; i < o.only.size(); ++i) {
-    if (std::find(o.only.begin(), o.only.begin() + std::ptrdiff_t(i), o.only[i]) != o.only.begin() + std::ptrdiff_t(i)) {
-      throw InputError("", "--only", "event " + std::to_string(o.only[i]) + " is named twice");
-    }
-  }
-  for (const std::size_t e : o.only) {
-    if (e >= o.events) {
-      throw InputError("", "--only", "event " + std::to_string(e) + " is not among the " + std::to_string(o.events) +
-                                         " drawn (0 to " + std::to_string(o.events - 1) + ")");
-    }
-  }
+  if (const auto why = only_events_problem(o.only, o.events)) throw InputError("", "--only", *why);
   const std::vector<std::string> methods = split(o.local);
   if (methods.empty()) throw InputError("", "--local", "name at least one local replanner");
   for (const std::string& m : methods) {
@@ -248,7 +239,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   const CampaignResult result = run_campaign(scenario, options);
   throw_if_interrupted();
   const std::vector<std::string> event_files =
-      write_event_scenarios(o, command, scenario, scenario_argument_text(o.scenario), result, dir);
+      write_event_scenarios(o, methods, command, scenario, scenario_argument_text(o.scenario), result, dir);
 
   std::vector<std::vector<std::string>> table{campaign_columns};
   nlohmann::json summary = nlohmann::json::object();
@@ -343,10 +334,10 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
                " --local " + options->local;
     if (options->global != CampaignCliOptions{}.global) command += " --global " + options->global;
     if (options->local_budget_s != CampaignCliOptions{}.local_budget_s) {
-      command += " --local-budget " + round_trip(options->local_budget_s);
+      command += " --local-budget " + round_trip_number(options->local_budget_s);
     }
     if (options->decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
-      command += " --decision-budget " + round_trip(options->decision_budget_s);
+      command += " --decision-budget " + round_trip_number(options->decision_budget_s);
     }
     if (!options->only.empty()) {
       std::string list;

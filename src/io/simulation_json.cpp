@@ -98,7 +98,6 @@ ReplanStatistics replan_statistics(const SimulationResult& result) {
     s.calls += r.attempts.size();
     sum += r.latency_s;
     s.latency_max_s = std::max(s.latency_max_s, r.latency_s);
-    s.decision_max_s = std::max(s.decision_max_s, r.decision_s);
     s.iterations_total += r.iterations;
     if (r.late) ++s.late;
     for (const auto& a : r.attempts) {
@@ -106,7 +105,7 @@ ReplanStatistics replan_statistics(const SimulationResult& result) {
       if (a.global && a.accepted) ++s.global_fallbacks;
     }
   }
-  for (const ContingencyRecord& c : result.contingencies) s.decision_max_s = std::max(s.decision_max_s, c.decision_s);
+  s.decision_max_s = result.slowest_decision_s();
   s.latency_mean_s = s.events > 0 ? sum / double(s.events) : 0.0;
   return s;
 }

@@ -48,12 +48,11 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   out.status = f.status;
   out.reason = f.reason;
   if (!f.contingencies.empty()) out.contingency = f.contingencies.back().action;
-  for (const ContingencyRecord& c : f.contingencies) out.decision_max_s = std::max(out.decision_max_s, c.decision_s);
+  out.decision_max_s = f.slowest_decision_s();
   out.replans = f.replans.size();
   for (const ReplanRecord& r : f.replans) {
     out.affected = true;
     out.latency_max_s = std::max(out.latency_max_s, r.latency_s);
-    out.decision_max_s = std::max(out.decision_max_s, r.decision_s);
     for (const ReplanAttempt& a : r.attempts) {
       if (!a.global) out.local_attempt_max_s = std::max(out.local_attempt_max_s, a.latency_s);
     }
@@ -148,14 +147,24 @@ Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUp
   return one;
 }
 
+std::optional<std::string> only_events_problem(std::span<const std::size_t> only_events, std::size_t events) {
+  for (std::size_t i = 0; i < only_events.size(); ++i) {
+    const std::size_t e = only_events[i];
+    if (e >= events) {
+      return "event " + std::to_string(e) + " is not among the " + std::to_string(events) + " drawn (0 to " +
+             std::to_string(events - 1) + ")";
+    }
+    if (std::find(only_events.begin(), only_events.begin() + std::ptrdiff_t(i), e) != only_events.begin() + std::ptrdiff_t(i)) {
+      return "event " + std::to_string(e) + " is named twice";
+    }
+  }
+  return std::nullopt;
+}
+
 CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options) {
   for (const std::string& name : options.local_replanners) (void)make_local_replanner(name);
-  for (const std::size_t index : options.only_events) {
-    if (index >= options.events) {
-      throw InputError("", "only_events", "event " + std::to_string(index) + " is not among the " +
-                                              std::to_string(options.events) + " drawn (0 to " +
-                                              std::to_string(options.events - 1) + ")");
-    }
+  if (const auto why = only_events_problem(options.only_events, options.events)) {
+    throw InputError("", "only_events", *why);
   }
   CampaignResult result;
   result.scenario = scenario.name;

@@ -232,7 +232,7 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       if (ok) break;
     }
   }
-  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback && budget_for(1.0) > 0.0) {
+  if (!rec.accepted && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
     try_global(*start, state, rec);
   }
   if (!rec.accepted) {

@@ -4,6 +4,7 @@
 // classified as safe, unavoidable or unsafe.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -108,6 +109,10 @@ struct CampaignResult {
   std::vector<PopUpEvent> events;
   std::vector<CampaignFlight> flights;
 };
+
+/// Why `only_events` cannot be flown from a draw of `events` (an index past it, or one
+/// named twice), or nothing when it can: run_campaign's check, for a caller to make first.
+std::optional<std::string> only_events_problem(std::span<const std::size_t> only_events, std::size_t events);
 
 /// Plans the scenario's reference once (on what is known before take-off) and flies it
 /// with every drawn event alone (the scenario's own events are replaced) and each local

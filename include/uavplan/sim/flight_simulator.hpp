@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -218,6 +219,13 @@ struct SimulationResult {
     return flown_verdict.feasible() &&
            (status == MissionStatus::GoalReached || status == MissionStatus::Holding ||
             status == MissionStatus::ReturnedToStart);
+  }
+  /// The longest whole decision: a replan's decision_s, or a retry from a hold's.
+  double slowest_decision_s() const noexcept {
+    double s = 0.0;
+    for (const ReplanRecord& r : replans) s = std::max(s, r.decision_s);
+    for (const ContingencyRecord& c : contingencies) s = std::max(s, c.decision_s);
+    return s;
   }
   /// Some event appeared around the vehicle (DetectionRecord::no_reaction_distance).
   bool had_unavoidable_event() const noexcept {
