@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/circle_zone.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 
@@ -32,11 +33,7 @@ std::vector<PopUpEvent> awkward_events() {
   circle.name = "circle";
   circle.appear_time_s = 150.0;
   circle.detection = PopUpEvent::Detection::Broadcast;
-  NoFlyZone c;
-  c.name = "c";
-  c.shape = NoFlyZone::Shape::Circle;
-  c.centre = Vec2(4000.0 / 3.0, 2000.0 / 7.0);
-  c.radius_m = 350.125;
+  NoFlyZone c = test_support::circle_zone("c", 4000.0 / 3.0, 2000.0 / 7.0, 350.125);
   c.floor_m = 12.5;
   c.ceiling_m = 120.0 / 7.0 + 100.0;
   circle.no_fly_zone = c;
@@ -90,10 +87,7 @@ TEST(ScenarioWithEvents, NoEventsLeavesNoneAndTheDefaultsOfAZoneStayDefaults) {
   PopUpEvent e;
   e.name = "open";
   e.detection = PopUpEvent::Detection::Broadcast;
-  NoFlyZone z;
-  z.shape = NoFlyZone::Shape::Circle;
-  z.centre = Vec2(25000.0, 15000.0);
-  z.radius_m = 2000.0;
+  const NoFlyZone z = test_support::circle_zone("", 25000.0, 15000.0, 2000.0);
   e.no_fly_zone = z;
   const Scenario open = load_scenario_text(scenario_text_with_events(text, "built-in", {&e, 1}, 3, ""), "rewritten");
   ASSERT_EQ(open.events.size(), 1u);

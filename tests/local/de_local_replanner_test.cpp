@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/circle_zone.hpp"
 #include "local_test_worlds.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/local/detour_objective.hpp"
@@ -693,12 +694,7 @@ TEST(DeLocalReplanner, TheRescueSearchesWithItsOwnOptions) {
 TEST(DeLocalReplanner, AReplanTheClockStoppedGivesTheScreensVerdictOfItsWinner) {
   // The tower, and a no-fly zone on the chord before it: the winner breaks two constraints.
   MapSpec spec = test::tower_world();
-  NoFlyZone zone;
-  zone.name = "before-the-tower";
-  zone.shape = NoFlyZone::Shape::Circle;
-  zone.centre = Vec2(6500, 10000);
-  zone.radius_m = 500;
-  spec.no_fly_zones.push_back(zone);
+  spec.no_fly_zones.push_back(test_support::circle_zone("before-the-tower", 6500, 10000, 500));
   const LocalWorld w(spec, test::ceiling_1000());
   DeLocalReplannerOptions o = boxed_in(test_options());
   o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone: one winner to judge

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/circle_zone.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
@@ -50,14 +51,7 @@ inline void add_wall(MapSpec& spec, double x_m, double y0_m, double y1_m, double
   }
 }
 
-inline NoFlyZone circle_zone(const char* name, double x_m, double y_m, double r_m) {
-  NoFlyZone z;
-  z.name = name;
-  z.shape = NoFlyZone::Shape::Circle;
-  z.centre = Vec2(x_m, y_m);
-  z.radius_m = r_m;
-  return z;
-}
+using test_support::circle_zone;
 
 /// SPEC §9's mountain scene in C++ (the same numbers as scenarios/paper-mountain.yaml,
 /// without its threats); the grid A* tests use it.

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../support/circle_zone.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/local/local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
@@ -64,12 +65,7 @@ inline PopUpEvent zone_event(std::string name, double x_m, double y_m, double ra
   e.name = name;
   e.appear_time_s = appear_s;
   e.detection = detection;
-  NoFlyZone z;
-  z.name = std::move(name);
-  z.shape = NoFlyZone::Shape::Circle;
-  z.centre = Vec2(x_m, y_m);
-  z.radius_m = radius_m;
-  e.no_fly_zone = z;
+  e.no_fly_zone = test_support::circle_zone(std::move(name), x_m, y_m, radius_m);
   return e;
 }
 
