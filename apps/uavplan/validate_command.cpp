@@ -14,6 +14,7 @@
 #include "scenario_argument.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
@@ -41,11 +42,14 @@ void print_endpoint(std::ostream& out, const char* label, const Vec3& p,
       << fixed(p.z() - obstacle) << " m above the equivalent height\n";
 }
 
-void print_events(std::ostream& out, const Scenario& s) {
+void print_events(std::ostream& out, const Scenario& s, const EquivalentDigitalMap& map) {
   out << "events:            " << s.events.size() << '\n';
   for (const PopUpEvent& e : s.events) {
     const Vec2 anchor = e.anchor();
-    const double from_start = (anchor - horizontal(s.start)).norm();
+    const SimulationOptions defaults;
+    const PopUpEvent::ThreatReach reach{defaults.threat_influence_probability,
+                                        map.ground_grid().lowest_node_m() + s.vehicle.min_clearance_m};
+    const double from_start = e.reach_distance_m(horizontal(s.start), reach, s.map.horizontal_unit_m);
     out << "  - " << e.name << ": " << (e.threat ? "threat" : "no-fly zone") << " at ("
         << fixed(anchor.x()) << ", " << fixed(anchor.y()) << ") m, appears at "
         << fixed(e.appear_time_s) << " s, ";
@@ -54,7 +58,7 @@ void print_events(std::ostream& out, const Scenario& s) {
     } else {
       out << "detected by the sensor (range " << fixed(s.vehicle.sensor_range_m) << " m)";
     }
-    out << ", " << fixed(from_start / 1000.0, 2) << " km from the start";
+    out << ", its reach " << fixed(from_start / 1000.0, 2) << " km from the start";
     if (e.detection == PopUpEvent::Detection::Sensor && from_start <= s.vehicle.sensor_range_m) {
       out << " (already within sensor range at the start)";
     }
@@ -140,7 +144,7 @@ void run_validate(const std::string& argument) {
     out << "geo origin:        none (exporters use their documented default)\n";
   }
   out << "seed:              " << s.seed << '\n';
-  print_events(out, s);
+  print_events(out, s, map);
   for (const std::string& note : s.notes) out << "note:              " << note << '\n';
   out << "scenario OK\n";
 }

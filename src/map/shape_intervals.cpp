@@ -169,6 +169,30 @@ double distance_to_ring(const Vec2& p, std::span<const Vec2> ring) noexcept {
   return best;
 }
 
+double distance_to_ellipse(const Vec2& p, const Vec2& centre, const Vec2& half_axes) noexcept {
+  // In the first quadrant (the ellipse is symmetric), the nearest boundary point of an
+  // outside point (x, y) is (a^2 x / (t + a^2), b^2 y / (t + b^2)) for the root t > 0 of
+  // (a x / (t + a^2))^2 + (b y / (t + b^2))^2 = 1, which decreases in t: bisection.
+  const double a = std::abs(half_axes.x()), b = std::abs(half_axes.y());
+  const double x = std::abs(p.x() - centre.x()), y = std::abs(p.y() - centre.y());
+  if (!(a > 0.0) || !(b > 0.0)) {  // a segment along the other axis, or the centre
+    return std::hypot(std::max(0.0, x - a), std::max(0.0, y - b));
+  }
+  const double u = x / a, v = y / b;
+  if (u * u + v * v <= 1.0) return 0.0;
+  auto g = [&](double t) {
+    const double gx = a * x / (t + a * a), gy = b * y / (t + b * b);
+    return gx * gx + gy * gy - 1.0;
+  };
+  double lo = 0.0, hi = std::max(a, b) * std::hypot(x, y) + std::max(a * a, b * b);
+  for (int k = 0; k < 200 && hi - lo > 1e-12 * (1.0 + hi); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) > 0.0 ? lo : hi) = mid;
+  }
+  const double t = 0.5 * (lo + hi);
+  return std::hypot(x - a * a * x / (t + a * a), y - b * b * y / (t + b * b));
+}
+
 double distance_to_polygon(const Vec2& p, std::span<const Vec2> ring) noexcept {
   if (ring.size() >= 3 && point_in_polygon(p, ring)) return 0.0;
   return distance_to_ring(p, ring);

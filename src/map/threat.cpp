@@ -16,4 +16,11 @@ Vec2 Threat::support_half_extent_m(double cutoff_m, double unit_m) const noexcep
   return {std::sqrt(excess / c) * unit_m, std::sqrt(excess / d) * unit_m};
 }
 
+Vec2 Threat::influence_half_axes_m(double min_probability, double unit_m) const noexcept {
+  // p = (b / (b + c dx^2 + d dy^2))^n >= P  <=>  c dx^2 + d dy^2 <= b (P^(-1/n) - 1).
+  const double p = std::clamp(min_probability, 1e-9, 1.0);
+  const double reach = std::max(0.0, b * (std::pow(p, -1.0 / n) - 1.0));
+  return {std::sqrt(reach / std::max(c, 1e-12)) * unit_m, std::sqrt(reach / std::max(d, 1e-12)) * unit_m};
+}
+
 }  // namespace uavplan

@@ -6,8 +6,13 @@
 
 namespace uavplan {
 
-EventMonitor::EventMonitor(std::span<const PopUpEvent> events, double sensor_range_m)
-    : events_(events), sensor_range_m_(sensor_range_m), known_(events.size(), false) {
+EventMonitor::EventMonitor(std::span<const PopUpEvent> events, double sensor_range_m,
+                           PopUpEvent::ThreatReach reach, double horizontal_unit_m)
+    : events_(events),
+      sensor_range_m_(sensor_range_m),
+      reach_(reach),
+      unit_m_(horizontal_unit_m),
+      known_(events.size(), false) {
   for (const PopUpEvent& e : events_) {
     if (e.threat.has_value() == e.no_fly_zone.has_value()) {
       throw std::invalid_argument("pop-up event '" + e.name +
@@ -17,7 +22,7 @@ EventMonitor::EventMonitor(std::span<const PopUpEvent> events, double sensor_ran
 }
 
 double EventMonitor::distance_m(std::size_t index, const Vec3& position) const {
-  return (events_[index].anchor() - horizontal(position)).norm();
+  return events_[index].reach_distance_m(horizontal(position), reach_, unit_m_);
 }
 
 std::vector<std::size_t> EventMonitor::poll(double time_s, const Vec3& position) {

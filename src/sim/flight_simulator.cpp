@@ -85,7 +85,12 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   gopt.cross_track_length_m = options_.cross_track_length_m > 0.0 ? options_.cross_track_length_m : 4.0 * step_m;
   gopt.altitude_length_m = gopt.cross_track_length_m;
   const PathGuidance guidance(gopt, dt);
-  EventMonitor monitor(events, vehicle_.sensor_range_m);
+  // A threat is sensed by where it matters: where it is probable enough to count as
+  // exposure, and where its field could top the lowest ground plus h_min (it could break
+  // a clearance there).
+  const PopUpEvent::ThreatReach reach{options_.threat_influence_probability,
+                                      initial_map_.ground_grid().lowest_node_m() + vehicle_.min_clearance_m};
+  EventMonitor monitor(events, vehicle_.sensor_range_m, reach, mission.map->spec().horizontal_unit_m);
   Replanning replanning(mission, vehicle_, options_, local, fallback, seed);
 
   VehicleState state;

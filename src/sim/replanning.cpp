@@ -41,12 +41,8 @@ std::string describe(const std::vector<Violation>& violations) {
 MapBounds footprint_of(const PopUpEvent& event, double min_probability, double unit_m) {
   if (event.no_fly_zone) return event.no_fly_zone->footprint_bounds();
   const Threat& t = *event.threat;
-  // p = (b / (b + c dx^2 + d dy^2))^n >= P  <=>  c dx^2 + d dy^2 <= b (P^(-1/n) - 1).
-  const double p = std::clamp(min_probability, 1e-9, 1.0);
-  const double reach = std::max(0.0, t.b * (std::pow(p, -1.0 / t.n) - 1.0));
-  const double hx = std::sqrt(reach / std::max(t.c, 1e-12)) * unit_m;
-  const double hy = std::sqrt(reach / std::max(t.d, 1e-12)) * unit_m;
-  return {t.x_m - hx, t.x_m + hx, t.y_m - hy, t.y_m + hy};
+  const Vec2 half = t.influence_half_axes_m(min_probability, unit_m);
+  return {t.x_m - half.x(), t.x_m + half.x(), t.y_m - half.y(), t.y_m + half.y()};
 }
 
 void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,

@@ -1,8 +1,9 @@
 uavplan_add_test(uavplan_map_tests
   analytic_terrain_test.cpp
+  ellipse_distance_test.cpp
   equivalent_digital_map_test.cpp
   exact_check_property_test.cpp
   flyable_path_test.cpp
   lazy_dilated_grid_test.cpp
   map_copies_threads_test.cpp)
-uavplan_optimise_test_sources(exact_check_property_test.cpp)
+uavplan_optimise_test_sources(exact_check_property_test.cpp ellipse_distance_test.cpp)

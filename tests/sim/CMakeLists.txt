@@ -7,6 +7,14 @@ uavplan_add_test(uavplan_sim_tests
   simulation_stop_test.cpp)
 uavplan_optimise_test_sources(certified_flight_test.cpp)
 
+# The scenarios of ../shared/data/safety-findings, flown and judged by the test's own
+# arithmetic (tests/support/independent_judge).
+uavplan_add_test(uavplan_safety_findings_tests
+  safety_findings_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+target_include_directories(uavplan_safety_findings_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+uavplan_optimise_test_sources(safety_findings_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+
 # Seeded random worlds (issue 11): planners, missions and determinism over generated
 # scenarios. Fewer worlds under the sanitizers, where every world costs ~10x.
 uavplan_add_test(uavplan_random_worlds_tests

@@ -31,6 +31,9 @@ struct PieceIntervals {
 double distance_to_ring(const Vec2& p, std::span<const Vec2> ring) noexcept;
 /// Horizontal distance from p to the polygon: 0 inside it.
 double distance_to_polygon(const Vec2& p, std::span<const Vec2> ring) noexcept;
+/// Horizontal distance from p to the axis-aligned ellipse (filled): 0 inside it. Half-axes
+/// may be zero (a segment or a point).
+double distance_to_ellipse(const Vec2& p, const Vec2& centre, const Vec2& half_axes) noexcept;
 
 /// Where the piece is inside the polygon or closer than margin_m to it. The parameters
 /// where the track crosses the boundary of that grown polygon (its offset edges and the

@@ -33,6 +33,9 @@ struct Threat {
   /// Half-widths (metres) of the box outside which f < cutoff_m; used to bound the grid
   /// cells touched when a threat is fused at run time.
   Vec2 support_half_extent_m(double cutoff_m, double horizontal_unit_m) const noexcept;
+  /// Half-axes (metres) of the ellipse inside which the probability is at least
+  /// min_probability (in (0, 1]): the threat's region of influence.
+  Vec2 influence_half_axes_m(double min_probability, double horizontal_unit_m) const noexcept;
 
  private:
   double denominator(double x_m_, double y_m_, double unit_m) const noexcept {

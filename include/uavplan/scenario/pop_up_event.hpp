@@ -21,7 +21,20 @@ struct PopUpEvent {
   std::optional<Threat> threat;
   std::optional<NoFlyZone> no_fly_zone;
 
-  /// Horizontal reference point used for the sensor-range test.
+  /// What a threat reaches: where its probability is at least `probability`, and where
+  /// its field (eq. 10) is at least `height_m`.
+  struct ThreatReach {
+    double probability = 0.1;
+    double height_m = 0.5;
+  };
+  /// Horizontal distance from p to the nearest part of what the event reaches (0 inside
+  /// it): a zone's footprint, or a threat's region of `reach` (an ellipse: both are level
+  /// sets of eq. 10's denominator). The sensor-range test measures this, not the distance
+  /// to the centre: a zone larger than the range, or long and thin, is seen by its near
+  /// edge, and so is an elongated threat.
+  double reach_distance_m(const Vec2& p, const ThreatReach& reach, double horizontal_unit_m) const;
+
+  /// The event's centre (a threat's, a circle's, a polygon's vertex mean), for reports.
   Vec2 anchor() const {
     if (threat) return {threat->x_m, threat->y_m};
     if (no_fly_zone->shape == NoFlyZone::Shape::Circle) return no_fly_zone->centre;

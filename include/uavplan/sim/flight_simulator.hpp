@@ -98,7 +98,7 @@ struct DetectionRecord {
   std::string detection;  ///< "sensor" or "broadcast"
   double time_s = 0.0;
   Vec3 position = Vec3::Zero();
-  double distance_m = 0.0;  ///< horizontal distance to the event's anchor
+  double distance_m = 0.0;  ///< horizontal distance to the nearest part of the event's reach
   /// What the check of the remaining plan decided: "none" (unaffected), "replanned",
   /// "replan-failed".
   std::string action;

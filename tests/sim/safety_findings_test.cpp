@@ -1,0 +1,224 @@
+// The scenarios of ../shared/data/safety-findings (issues 28, 35, 36), flown as `uavplan run`
+// flies them and judged by the test's own arithmetic (tests/support/independent_judge):
+// never by the validator the flights are meant to satisfy. Beside each file, cases of our
+// own of the same class (other sizes, places, times).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "independent_judge.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::JudgeReport;
+
+fs::path finding(const std::string& name) { return fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / name; }
+
+struct Flight {
+  Scenario scenario;
+  MissionRun run;
+  JudgeReport judged;
+  std::vector<double> times;
+};
+
+/// Plans and flies the scenario as `uavplan run` does (its defaults), and judges it.
+Flight fly_and_judge(Scenario scenario, MissionConfig config = {}) {
+  Flight f;
+  f.scenario = std::move(scenario);
+  f.run = run_mission(f.scenario, config);
+  EXPECT_TRUE(f.run.global.found()) << f.run.global.reason;
+  if (!f.run.flight) return f;
+  const Trajectory& flown = f.run.flight->flown;
+  for (std::size_t i = 0; i < flown.points.size(); ++i) f.times.push_back(flown.extra(i, 0));
+  f.judged = test_support::judge_independently(f.scenario, flown.points, f.times, f.run.flight->max_range_m);
+  return f;
+}
+
+Flight fly_finding(const std::string& name, MissionConfig config = {}) {
+  return fly_and_judge(load_scenario_file(finding(name)), config);
+}
+
+std::string summary(const Flight& f) {
+  if (!f.run.flight) return "no flight";
+  const SimulationResult& r = *f.run.flight;
+  std::string s = std::string(to_string(r.status)) + ": " + r.reason + "; judge: " + f.judged.describe(0.5);
+  for (const ContingencyRecord& c : r.contingencies) s += "\n  " + c.action + " at " + std::to_string(c.time_s) + ": " + c.reason;
+  return s;
+}
+
+// A flight that reached the goal, or ended safely without it, and that the judge finds
+// within every limit.
+void expect_safe(const Flight& f) {
+  ASSERT_TRUE(f.run.flight.has_value());
+  EXPECT_TRUE(f.judged.safe(0.5)) << summary(f);
+  EXPECT_NE(f.run.flight->status, MissionStatus::Crashed) << summary(f);
+}
+
+TEST(SafetyFindingsJudge, TheJudgesOwnArithmeticSeesAKnownViolation) {
+  // A track straight through the middle of a zone, and one beside it: the judge must see
+  // the first and not the second, or every safe verdict below means nothing.
+  Scenario s = load_scenario_file(finding("C-flat.yaml"));
+  NoFlyZone z;
+  z.name = "box";
+  z.shape = NoFlyZone::Shape::Polygon;
+  z.polygon = {{4000, 4000}, {6000, 4000}, {6000, 5000}, {4000, 5000}};
+  s.map.no_fly_zones.push_back(z);
+  const std::vector<Vec3> through{{3000, 4500, 400}, {7000, 4500, 400}};
+  const std::vector<Vec3> beside{{3000, 5030, 400}, {7000, 5030, 400}};
+  const std::vector<double> t{0.0, 100.0};
+  const JudgeReport a = test_support::judge_independently(s, through, t, 0.0);
+  const JudgeReport b = test_support::judge_independently(s, beside, t, 0.0);
+  EXPECT_NEAR(a.zone_depth.amount_m, 500.0, 2.0);
+  EXPECT_FALSE(a.safe(0.5));
+  EXPECT_LT(b.zone_depth.amount_m, -29.0);
+  EXPECT_TRUE(b.safe(0.5)) << b.describe(0.5);
+  // 10 m beside: inside the 20 m lateral margin by 10 m.
+  const std::vector<Vec3> near{{3000, 5010, 400}, {7000, 5010, 400}};
+  EXPECT_NEAR(test_support::judge_independently(s, near, t, 0.0).zone_margin.amount_m, 10.0, 0.1);
+  // Over the hill's top (eq. 9: 100 m at (3000, 3000)) at 130 m: 10 m below h_min.
+  const std::vector<Vec3> over{{2000, 3000, 130}, {4000, 3000, 130}};
+  EXPECT_NEAR(test_support::judge_independently(s, over, t, 0.0).below_clearance.amount_m, 10.0, 0.01);
+  // 8 m beside the tower's wall (x = 6050) at 200 m, below its 300 m roof: 12 m inside.
+  const std::vector<Vec3> wall{{6058, 2000, 200}, {6058, 4000, 200}};
+  EXPECT_NEAR(test_support::judge_independently(s, wall, t, 0.0).lateral.amount_m, 12.0, 0.01);
+  // The range: 2000 m flown against 1500 m.
+  EXPECT_FALSE(test_support::judge_independently(s, wall, t, 1500.0).safe(0.5));
+}
+
+TEST(SafetyFindingsJudge, NonzeroWindingEnclosesARingListedTwiceAndAPentagram) {
+  const std::vector<Vec2> twice{{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  EXPECT_TRUE(test_support::encloses(twice, {5, 5}));
+  EXPECT_FALSE(test_support::encloses(twice, {15, 5}));
+  std::vector<Vec2> star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = M_PI / 2 + k * 4 * M_PI / 5;
+    star.emplace_back(10 * std::cos(a), 10 * std::sin(a));
+  }
+  EXPECT_TRUE(test_support::encloses(star, {0, 0}));  // the pentagon in the middle
+  EXPECT_TRUE(test_support::encloses(star, {0, 7}));  // a point of the star
+}
+
+
+// ---- sensing by the nearest part (issue 28, class 2): cases of our own ----
+
+fs::path scene(const char* name) { return fs::path(UAVPLAN_SOURCE_DIR) / "scenarios" / name; }
+
+/// The point at `fraction` of the scenario's reference plan, and the plan's direction there.
+struct OnReference {
+  Vec2 point, along, across;
+};
+OnReference on_reference(const Scenario& s, double fraction) {
+  Scenario quiet = s;
+  quiet.events.clear();
+  MissionConfig plan_only;
+  plan_only.local_replanner = "none";
+  const PlanResult ref = run_mission(quiet, plan_only).global;
+  EXPECT_TRUE(ref.found()) << ref.reason;
+  const std::vector<Vec3>& w = ref.trajectory.points;
+  double total = 0.0;
+  for (std::size_t i = 1; i < w.size(); ++i) total += (horizontal(w[i]) - horizontal(w[i - 1])).norm();
+  double at = fraction * total;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const Vec2 a = horizontal(w[i - 1]), b = horizontal(w[i]);
+    const double len = (b - a).norm();
+    if (at <= len || i + 1 == w.size()) {
+      const Vec2 along = (b - a) / len;
+      return {a + std::min(at, len) * along, along, Vec2(-along.y(), along.x())};
+    }
+    at -= len;
+  }
+  return {};
+}
+
+PopUpEvent sensed_zone(std::string name, NoFlyZone zone) {
+  PopUpEvent e;
+  e.name = name;
+  e.appear_time_s = 0.0;
+  e.detection = PopUpEvent::Detection::Sensor;
+  zone.name = std::move(name);
+  e.no_fly_zone = std::move(zone);
+  return e;
+}
+
+void expect_detected_and_safe(const Flight& f, const std::string& event) {
+  expect_safe(f);
+  ASSERT_TRUE(f.run.flight.has_value());
+  bool seen = false;
+  for (const DetectionRecord& d : f.run.flight->detections) seen = seen || d.name == event;
+  EXPECT_TRUE(seen) << event << " was never detected: " << summary(f);
+}
+
+TEST(SensingByTheNearestPart, AZoneWiderThanTheSensorRangeIsSeenByItsEdge) {
+  Scenario s = load_scenario_file(scene("paper-urban.yaml"));
+  s.events.clear();
+  const OnReference at = on_reference(s, 0.45);
+  const double radius = 3.0 * s.vehicle.sensor_range_m;
+  NoFlyZone z;
+  z.shape = NoFlyZone::Shape::Circle;
+  z.radius_m = radius;
+  z.centre = at.point + (radius - 60.0) * at.across;  // the reference passes 60 m inside it
+  s.events.push_back(sensed_zone("wide", z));
+  expect_detected_and_safe(fly_and_judge(s), "wide");
+}
+
+TEST(SensingByTheNearestPart, AThinPolygonAcrossThePathIsSeenWhereItCrosses) {
+  Scenario s = load_scenario_file(scene("paper-urban.yaml"));
+  s.events.clear();
+  const OnReference at = on_reference(s, 0.55);
+  // 30 m thick, 1.8 km long across the path, the path crossing it 700 m from its middle.
+  const Vec2 mid = at.point - 700.0 * at.across;
+  const Vec2 l = 900.0 * at.across, w = 15.0 * at.along;
+  NoFlyZone z;
+  z.shape = NoFlyZone::Shape::Polygon;
+  z.polygon = {mid - l - w, mid + l - w, mid + l + w, mid - l + w};
+  s.events.push_back(sensed_zone("thin", z));
+  expect_detected_and_safe(fly_and_judge(s), "thin");
+}
+
+TEST(SensingByTheNearestPart, AnElongatedThreatIsSeenByItsLongReach) {
+  Scenario s = load_scenario_file(scene("paper-mountain.yaml"));
+  s.events.clear();
+  const OnReference at = on_reference(s, 0.5);
+  PopUpEvent e;
+  e.name = "long-threat";
+  e.detection = PopUpEvent::Detection::Sensor;
+  Threat t;
+  t.name = e.name;
+  // Long along y (d small), its centre 1.5 sensor ranges north of the reference.
+  t.x_m = at.point.x();
+  t.y_m = at.point.y() + 1.5 * s.vehicle.sensor_range_m;
+  t.alpha = 2000.0;
+  t.b = 1.0;
+  t.c = 2.0;
+  t.d = 0.01;
+  t.n = 1.0;
+  e.threat = t;
+  s.events.push_back(e);
+  expect_detected_and_safe(fly_and_judge(s), "long-threat");
+}
+
+// ---- the files, as `uavplan run FILE` flies them ----
+
+class SafetyFinding : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SafetyFinding, FliesSafelyByTheIndependentJudge) { expect_safe(fly_finding(GetParam())); }
+
+INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
+                         ::testing::Values("F2a-urban-big-sensor-zone-never-seen.yaml",
+                                           "F2b-urban-long-polygon-never-seen.yaml",
+                                           "F2c-mountain-elongated-threat-never-seen.yaml"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           std::string n = std::string(p.param).substr(0, 3);
+                           for (char& c : n) c = (c == '-') ? '_' : c;
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace uavplan
