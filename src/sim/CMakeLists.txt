@@ -1,9 +1,9 @@
 target_sources(uavplan PRIVATE
+  escape_manoeuvre.cpp
   event_monitor.cpp
   flight_simulator.cpp
   flown_track_judge.cpp
   mission_runner.cpp
-  bare_limits.cpp
   campaign.cpp
   contingency.cpp
   plan_repair.cpp

@@ -2,6 +2,7 @@
 // holds, retries from them, the way back to the start.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "replanning.hpp"
@@ -19,39 +20,123 @@ std::string Replanning::contingency(const VehicleState& state, const RemainingCh
     result.contingencies.push_back(rec);
     return action;
   };
-  if (m_.returning) {
-    rec.action = "none";
-    rec.reason = "already returning to the start";
-    return taken("replan-failed");
-  }
+  least_harm_m_.reset();
   const PlanPosition where = where_on_plan(state);
   std::string why;
   const std::optional<DetourStart> entry = detour_start(where, check, why);
   // Where the vehicle is, for a hold entered at once.
-  DetourStart here;
-  here.segment_end = where.target;
-  here.point = where.point;
-  here.s_m = where.s_m;
-  here.approach_from = m_.plan[where.target - 1];
+  const DetourStart now = here(state);
+  // On the way back a hold resumes the way back; a new event there gets every answer a
+  // plan gets, but turning back again.
   if (entry && enter_hold(*entry, HoldMode::AtDetourStart, check, footprints, found, events, event_index, state, rec)) {
     return taken("hold");
   }
   // The unsafe part is too close to reach a hold entry ahead: turn onto a loiter at once.
-  if (enter_hold(here, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
+  if (enter_hold(now, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
     return taken("hold");
   }
-  if (entry && turn_back(*entry, state, rec)) return taken("return");
+  if (entry && !m_.returning && turn_back(*entry, state, rec)) return taken("return");
   // The last resort before flying on: a loiter the guidance can still fly safely,
   // judged without most of the tracking tolerance.
-  if (enter_hold(here, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
+  if (enter_hold(now, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
     return taken("emergency-hold");
   }
-  rec.action = "none";
-  if (rec.reason.empty()) {
-    rec.reason = entry ? "no loiter circle and no way back to the start could be validated"
-                       : "no room to enter a hold or turn back: " + why;
+  if (!entry && rec.reason.empty()) rec.reason = "no room to enter a hold or turn back: " + why;
+  // A least-harm hold is retried from as any hold is: from where it interrupted the plan.
+  remember_resume(entry ? *entry : now, check, footprints, found, events, event_index);
+  return taken(least_harm(state, rec));
+}
+
+DetourStart Replanning::here(const VehicleState& state) const {
+  const PlanPosition where = where_on_plan(state);
+  DetourStart h;
+  h.segment_end = where.target;
+  h.point = where.point;
+  h.s_m = where.s_m;
+  h.approach_from = m_.plan[where.target - 1];
+  return h;
+}
+
+std::string Replanning::leave_unsafe_hold(const VehicleState& state, SimulationResult& result) {
+  least_harm_m_.reset();
+  ContingencyRecord rec;
+  rec.time_s = state.time_s;
+  rec.position = state.position;
+  const auto taken = [&](std::string action) {
+    result.contingencies.push_back(rec);
+    return action;
+  };
+  const DetourStart now = here(state);
+  const RemainingCheck none;
+  if (enter_hold(now, HoldMode::Immediate, none, {}, {}, {}, m_.resume_event, state, rec, true)) return taken("hold");
+  if (enter_hold(now, HoldMode::Emergency, none, {}, {}, {}, m_.resume_event, state, rec, true)) {
+    return taken("emergency-hold");
   }
-  return taken("replan-failed");
+  return taken(least_harm(state, rec));
+}
+
+double Replanning::fly_on_excess_m(const VehicleState& state, double horizon_m, double stop_above) const {
+  std::vector<PathPiece> ahead;
+  PathProgress at = m_.progress;
+  double left = horizon_m;
+  for (std::size_t guard = 0; left > 0.0 && !m_.route.pieces.empty() && guard < 4 * m_.route.pieces.size() + 8;
+       ++guard) {
+    const PathPiece& p = m_.route.pieces[at.piece];
+    const double rest = (1.0 - at.u) * p.horizontal_length_m;
+    const double take = std::min(rest, left);
+    if (take > 0.0) ahead.push_back(p.sub_piece(at.u, at.u + take / std::max(p.horizontal_length_m, 1e-9)));
+    left -= take;
+    if (at.piece + 1 < m_.route.pieces.size()) {
+      at = {at.piece + 1, 0.0};
+    } else if (m_.hold) {
+      at = {m_.hold_first, 0.0};  // round the hold again
+    } else {
+      break;  // the plan ends: the rest is not flown along it
+    }
+  }
+  return flown_excess_m(*m_.map, vehicle_, escape_flight(), state, ahead, stop_above);
+}
+
+std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec) {
+  const double certified = m_.validator.radii().horizontal_m;
+  std::vector<double> radii;
+  if (vehicle_.max_yaw_rate_radps > 0.0) radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
+  if (certified > 0.0) radii.push_back(certified);
+  const std::size_t leg = m_.plan.size() >= 2 ? m_.plan.size() - 2 : 0;
+  const EscapeChoice best = least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, leg);
+  double horizon = 0.0;
+  for (const PathPiece& p : pieces_to_judge(best.manoeuvre, leg)) horizon += p.horizontal_length_m;
+  const double on = fly_on_excess_m(state, best.found ? horizon : 2.0 * std::numbers::pi * 500.0, best.excess_m);
+  const auto amount = [](double e) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", std::max(0.0, e));
+    return std::string(text);
+  };
+  if (!best.found || on <= best.excess_m) {
+    least_harm_m_ = on;
+    rec.action = "none";
+    rec.reason += std::string(rec.reason.empty() ? "" : "; ") + "nothing certified: flying on leaves the least (" +
+                  amount(on) + " m past a limit" +
+                  (best.found ? "; the best escape " + amount(best.excess_m) + " m)" : ")");
+    return "replan-failed";
+  }
+  least_harm_m_ = best.excess_m;
+  std::vector<Vec3> truncated(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(here(state).segment_end));
+  truncated.push_back(state.position);
+  const auto circle = best.manoeuvre.hold.pieces(truncated.size() - 2);
+  std::vector<PathPiece> lead = best.manoeuvre.lead;
+  for (PathPiece& p : lead) p.leg = truncated.size() - 2;
+  double lead_m = 0.0;
+  for (const PathPiece& p : lead) lead_m += p.horizontal_length_m;
+  adopt_hold(best.manoeuvre.hold, truncated, FlyablePath{}, lead, circle, lead_m / vehicle_.speed_mps, state);
+  rec.action = "least-harm";
+  rec.centre = Vec3(best.manoeuvre.hold.centre.x(), best.manoeuvre.hold.centre.y(), best.manoeuvre.hold.altitude_m);
+  rec.radius_m = best.manoeuvre.hold.radius_m;
+  rec.reason = "nothing certified: " + best.manoeuvre.describe() +
+               (best.excess_m > 0.0 ? " leaves the least, " + amount(best.excess_m) + " m past a limit (flying on: " +
+                                          amount(on) + " m)"
+                                    : " keeps clear of the bare limits (flying on: " + amount(on) + " m past one)");
+  return "least-harm";
 }
 
 const TrajectoryValidator& Replanning::emergency_validator() {
@@ -69,7 +154,7 @@ const TrajectoryValidator& Replanning::emergency_validator() {
 bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
                 const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
                 std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
-                ContingencyRecord& rec) {
+                ContingencyRecord& rec, bool keep_resume) {
   const bool here = mode != HoldMode::AtDetourStart;
   const double radius = m_.validator.radii().horizontal_m;
   const Vec3& a = m_.plan[entry.segment_end - 1];
@@ -89,7 +174,6 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
     return false;
   }
   const TrajectoryValidator& judge = mode == HoldMode::Emergency ? emergency_validator() : m_.validator;
-  const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
   // An emergency loiter may use the full yaw rate: entered from the vehicle's own state
   // (its position and heading, or straight on from them) a constant full-rate turn is
   // flown exactly, so it needs no room for corrections.
@@ -97,30 +181,42 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
   if (mode == HoldMode::Emergency && vehicle_.max_yaw_rate_radps > 0.0) {
     radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
   }
+  // From where the vehicle is, the hold may climb or descend on its turn (a hold above
+  // the blocks); level ones are tried first.
+  const std::vector<double> altitudes =
+      here ? escape_altitudes(*m_.map, vehicle_, truncated.back()) : std::vector<double>{truncated.back().z()};
+  const std::size_t leg = truncated.size() - 2;
   for (const double r : radii) {
-    const double lap_m = 2.0 * std::numbers::pi * r;
-    const int straight_quarters = mode == HoldMode::AtDetourStart ? 0 : 8;
-    for (int q = 0; q <= straight_quarters; ++q) {
-      const Vec3 entry_point = truncated.back() + (q * lap_m / 4.0) * dir;
-      std::vector<PathPiece> lead;
-      if (q > 0) {
-        lead.push_back(PathPiece::line(truncated.back(), entry_point, truncated.size() - 2));
-        if (!judge.piece_ok(lead.back())) break;  // a longer straight only goes further in
+    int first_bad_straight = 1 << 30;  // a longer straight only goes further in
+    const int quarters = mode == HoldMode::AtDetourStart ? 0 : 8;
+    for (const EscapeManoeuvre& m : escape_set(truncated.back(), heading, vehicle_, r, altitudes, leg, quarters)) {
+      const int q = int(std::lround(m.straight_m / (0.25 * std::numbers::pi * r)));  // eighths of a lap
+      if (q >= first_bad_straight) continue;
+      if (q > 0 && !judge.piece_ok(m.lead.front())) {
+        first_bad_straight = q;
+        continue;
       }
-      for (const bool left : {true, false}) {
-        const HoldPattern hold = HoldPattern::at(entry_point, heading, r, left);
-        const auto circle = hold.pieces(truncated.size() - 2);
-        if (!judge.piece_ok(circle[0]) || !judge.piece_ok(circle[1])) continue;
-        remember_resume(entry, check, footprints, found, events, event_index);
-        adopt_hold(hold, truncated, approach, lead, circle, here ? q * lap_m / 4.0 / vehicle_.speed_mps
-                                                                 : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps,
-                   state);
-        rec.action = mode == HoldMode::Emergency ? "emergency-hold" : "hold";
-        rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
-        rec.radius_m = r;
-        rec.reason = hold_reason(mode, left, entry_point, q * lap_m / 4.0, judge.band_allowance_m());
-        return true;
+      const bool lead_ok = std::all_of(m.lead.begin() + (q > 0 ? 1 : 0), m.lead.end(),
+                                       [&](const PathPiece& p) { return judge.piece_ok(p); });
+      const auto circle = m.hold.pieces(leg);
+      if (!lead_ok || !judge.piece_ok(circle[0]) || !judge.piece_ok(circle[1])) continue;
+      // A climb or descent from level flight begins and ends with pitch transients the
+      // path does not hold: it is taken only if it keeps clear as flown.
+      if (std::abs(m.climb_m) >= 0.5 &&
+          flown_excess_m(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), 0.0) > 0.0) {
+        continue;
       }
+      if (!keep_resume) remember_resume(entry, check, footprints, found, events, event_index);
+      double lead_m = 0.0;
+      for (const PathPiece& p : m.lead) lead_m += p.horizontal_length_m;
+      const double to_entry_s = here ? lead_m / vehicle_.speed_mps
+                                     : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps;
+      adopt_hold(m.hold, truncated, approach, m.lead, circle, to_entry_s, state);
+      rec.action = mode == HoldMode::Emergency ? "emergency-hold" : "hold";
+      rec.centre = Vec3(m.hold.centre.x(), m.hold.centre.y(), m.hold.altitude_m);
+      rec.radius_m = r;
+      rec.reason = hold_reason(mode, m, truncated.back(), judge.band_allowance_m());
+      return true;
     }
   }
   rec.reason = "no loiter circle at the hold entry clears the map";
@@ -146,8 +242,10 @@ void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& tr
   m_.next_retry_s = state.time_s + to_entry_s + interval;
 }
 
-std::string Replanning::hold_reason(HoldMode mode, bool left, const Vec3& entry, double straight_m,
-                               double allowance_m) {
+std::string Replanning::hold_reason(HoldMode mode, const EscapeManoeuvre& m, const Vec3& start, double allowance_m) {
+  const bool left = m.hold.left;
+  const double straight_m = m.straight_m;
+  const Vec3 entry = straight_m > 0.0 ? m.lead.front().at(1.0) : start;
   const std::string at = "(" + std::to_string(std::lround(entry.x())) + ", " + std::to_string(std::lround(entry.y())) + ")";
   std::string text = std::string("no feasible continuation; loiter ") + (left ? "left" : "right") +
                      " on the turn radius entered ";
@@ -157,6 +255,11 @@ std::string Replanning::hold_reason(HoldMode mode, bool left, const Vec3& entry,
     text += "after " + std::to_string(std::lround(straight_m)) + " m straight on, at " + at;
   } else {
     text += "at once where the vehicle is " + at;
+  }
+  if (std::abs(m.climb_m) >= 0.5) {
+    text += std::string(m.climb_m > 0.0 ? ", climbing " : ", descending ") +
+            std::to_string(std::lround(std::abs(m.climb_m))) + " m on the turn to " +
+            std::to_string(std::lround(m.hold.altitude_m)) + " m";
   }
   return text + (mode == HoldMode::Emergency
                      ? ": no certified hold fits, so it is validated with the bare limits plus a " +
@@ -247,6 +350,9 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   for (int k = 0; k < exit_points; ++k) {
     const double ahead = lead + lap_m * k / exit_points;
     const PathProgress at = advance_on_circle(ahead);
+    // When the hold itself became unsafe, only exits reached before its unsafe part count
+    // (farther ones are passed in order round the circle: none after the first that is not).
+    if (now && !circle_safe_to(at)) break;
     const PathPiece& arc = m_.route.pieces[at.piece];
     const Vec3 x = arc.at(at.u);
     const double heading = arc.heading_at(at.u);
@@ -320,7 +426,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     }
   }
   if (accepted.empty() && !exits.empty() && !m_.returning &&
-      (no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
+      (now || no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
     // Holding longer only burns the range a way back needs: turn back to the start now.
     accepted = way_back(x, l, flown_m, why);
     if (!accepted.empty()) {
@@ -364,6 +470,19 @@ std::vector<Vec3> Replanning::way_back(const Vec3& x, const Vec3& l, double flow
     return {};
   }
   return back;
+}
+
+bool Replanning::circle_safe_to(const PathProgress& exit_at) const {
+  PathProgress at = m_.progress;
+  for (int guard = 0; guard < 8; ++guard) {
+    const PathPiece& arc = m_.route.pieces[at.piece];
+    const bool last = at.piece == exit_at.piece && exit_at.u >= at.u;
+    const double to = last ? exit_at.u : 1.0;
+    if (to > at.u && !m_.validator.piece_ok(arc.sub_piece(at.u, to))) return false;
+    if (last) return true;
+    at = {at.piece + 1 < m_.route.pieces.size() ? at.piece + 1 : m_.hold_first, 0.0};
+  }
+  return false;
 }
 
 PathProgress Replanning::advance_on_circle(double distance_m) const {

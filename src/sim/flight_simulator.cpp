@@ -80,11 +80,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
 
   const PointMassKinematics kinematics(vehicle_);
   const double dt = options_.time_step_s;
-  const double step_m = vehicle_.speed_mps * dt;
-  PathGuidanceOptions gopt;
-  gopt.cross_track_length_m = options_.cross_track_length_m > 0.0 ? options_.cross_track_length_m : 4.0 * step_m;
-  gopt.altitude_length_m = gopt.cross_track_length_m;
-  const PathGuidance guidance(gopt, dt);
+  const PathGuidance guidance(sim_detail::flight_guidance_options(options_, vehicle_), dt);
   // A threat is sensed by where it matters: where it is probable enough to count as
   // exposure, and where its field could top the lowest ground plus h_min (it could break
   // a clearance there).

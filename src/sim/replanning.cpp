@@ -4,7 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "bare_limits.hpp"
 #include "uavplan/core/deadline.hpp"
 
 namespace uavplan::sim_detail {
@@ -68,10 +67,19 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
   pending_ = {found, footprints, 0};
   const Response r = respond(events, state, exposure_before, result);
   // A repair, hold or way back is itself an escape; only when none was found, and the
-  // rest of the plan is unsafe, is the event judged by the escape manoeuvres.
-  const bool answered = r.action != "none" && r.action != "replan-failed";
-  const bool around = !answered && r.violations > 0 &&
-                      !escape_exists(*m_.map, vehicle_, state, options_.time_step_s);
+  // rest of the plan is unsafe, is the event judged by the escape set: the contingency
+  // measured its least harm, or (without one) it is measured here.
+  const bool answered = r.action != "none" && r.action != "replan-failed" && r.action != "least-harm";
+  bool around = false;
+  if (!answered && r.violations > 0) {
+    if (least_harm_m_) {
+      around = *least_harm_m_ > 0.0;
+    } else {
+      const double full_rate = vehicle_.max_yaw_rate_radps > 0.0 ? vehicle_.speed_mps / vehicle_.max_yaw_rate_radps : 0.0;
+      const double radii[] = {full_rate};
+      around = least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, 0).excess_m > 0.0;
+    }
+  }
   for (std::size_t k = first_record; k < result.detections.size(); ++k) {
     result.detections[k].action = r.action;
     result.detections[k].added_exposure_m = r.added_exposure_m;
@@ -98,7 +106,10 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
                  SimulationResult& result) {
   Response r;
   const double s_now = m_.route_s();
-  RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, s_now);
+  // A hold is flown round and round: all of its circle is ahead, not only the rest of
+  // this lap.
+  const double s_check = m_.in_hold_circle() ? m_.route.piece_start_m[m_.hold_first] : s_now;
+  RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, s_check);
   r.added_exposure_m = check.exposure_m - exposure_before;
   r.violations = check.safety.size();
   std::string trigger;
@@ -114,7 +125,9 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   const auto t0 = Clock::now();
   start_decision();
   bool ok = false;
-  if (m_.in_hold_circle()) {
+  const bool in_hold = m_.in_hold_circle();
+  least_harm_m_.reset();
+  if (in_hold) {
     // The hold itself is no longer acceptable: leave it at once if anything is.
     ok = retry_from_hold(state, result, true);
   } else {
@@ -124,8 +137,12 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   // Without any replanner the vehicle flies its plan unchanged (a baseline, not a
   // mission): the contingency belongs to replanning.
   const bool replanners = local_ != nullptr || fallback_ != nullptr;
-  if (!ok && options_.contingency && !m_.in_hold_circle() && replanners) {
-    r.action = contingency(state, check, pending_.footprints, pending_.found, events, event_index, result);
+  if (!ok && options_.contingency && replanners) {
+    if (!in_hold) {
+      r.action = contingency(state, check, pending_.footprints, pending_.found, events, event_index, result);
+    } else if (!check.safe()) {
+      r.action = leave_unsafe_hold(state, result);
+    }
   }
   if (event_index < result.replans.size()) result.replans[event_index].decision_s = seconds_since(t0);
   if (r.action == "replan-failed" && replanners && options_.contingency && !check.safe()) {

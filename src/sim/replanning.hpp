@@ -17,7 +17,10 @@
 #include "uavplan/sim/event_monitor.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/sim/path_guidance.hpp"
+#include "uavplan/sim/point_mass.hpp"
 #include "uavplan/sim/plan_repair.hpp"
+#include "escape_manoeuvre.hpp"
+#include "hold_pattern.hpp"
 
 namespace uavplan::sim_detail {
 
@@ -37,43 +40,6 @@ inline double arc_length_at(const FlyablePath& path, const PathProgress& at) {
   const std::size_t k = std::min(at.piece, path.pieces.size() - 1);
   return path.piece_start_m[k] + at.u * (path.piece_start_m[k + 1] - path.piece_start_m[k]);
 }
-
-/// A level loiter circle entered tangentially at `entry` with heading `heading`.
-struct HoldPattern {
-  Vec2 centre = Vec2::Zero();
-  double radius_m = 0.0;
-  double altitude_m = 0.0;
-  bool left = true;
-  double entry_angle_rad = 0.0;
-
-  /// The circle as two half arcs, starting at the entry point.
-  std::array<PathPiece, 2> pieces(std::size_t leg) const {
-    std::array<PathPiece, 2> out;
-    for (int k = 0; k < 2; ++k) {
-      PathPiece& p = out[k];
-      p.shape = PathPiece::Shape::Arc;
-      p.centre = centre;
-      p.radius_m = radius_m;
-      p.sweep_rad = (left ? 1.0 : -1.0) * std::numbers::pi;
-      p.start_angle_rad = entry_angle_rad + k * p.sweep_rad;
-      p.z = {altitude_m, 0.0, 0.0};
-      p.horizontal_length_m = radius_m * std::numbers::pi;
-      p.leg = leg;
-    }
-    return out;
-  }
-  static HoldPattern at(const Vec3& entry, double heading, double radius, bool left) {
-    HoldPattern h;
-    h.radius_m = radius;
-    h.altitude_m = entry.z();
-    h.left = left;
-    const Vec2 normal(-std::sin(heading), std::cos(heading));
-    h.centre = horizontal(entry) + (left ? 1.0 : -1.0) * radius * normal;
-    const Vec2 r = horizontal(entry) - h.centre;
-    h.entry_angle_rad = std::atan2(r.y(), r.x());
-    return h;
-  }
-};
 
 /// Everything one run mutates, so run() itself stays const and re-entrant.
 struct Mission {
@@ -129,11 +95,27 @@ inline double arc_on(const FlyablePath& path, const Vec3& position, std::size_t 
 /// Empty when every turn of the path from `leg` on fits its legs; else which leg does not.
 std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg);
 
+/// The guidance the flight is flown with (and its escapes judged with).
+inline PathGuidanceOptions flight_guidance_options(const SimulationOptions& options, const VehicleLimits& vehicle) {
+  PathGuidanceOptions g;
+  const double step_m = vehicle.speed_mps * options.time_step_s;
+  g.cross_track_length_m = options.cross_track_length_m > 0.0 ? options.cross_track_length_m : 4.0 * step_m;
+  g.altitude_length_m = g.cross_track_length_m;
+  return g;
+}
+
 class Replanning {
  public:
   Replanning(Mission& mission, const VehicleLimits& vehicle, const SimulationOptions& options,
              LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed)
-      : m_(mission), vehicle_(vehicle), options_(options), local_(local), fallback_(fallback), seed_(seed) {}
+      : m_(mission),
+        vehicle_(vehicle),
+        options_(options),
+        local_(local),
+        fallback_(fallback),
+        seed_(seed),
+        guidance_(flight_guidance_options(options, vehicle), options.time_step_s),
+        kinematics_(vehicle) {}
   /// Fuses the newly known events and repairs the plan if it has become unacceptable.
   void handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
               const VehicleState& state, const EventMonitor& monitor, SimulationResult& result);
@@ -213,16 +195,28 @@ class Replanning {
   /// The map and validator an emergency hold is judged with: the bare limits plus
   /// emergency_tolerance_m, on the map as known now.
   const TrajectoryValidator& emergency_validator();
+  /// keep_resume: a hold entered from a hold (or its way out) keeps what the first hold
+  /// interrupted, to resume from.
   bool enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
                   const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
                   std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
-                  ContingencyRecord& rec);
+                  ContingencyRecord& rec, bool keep_resume = false);
+  /// Where the vehicle is, as a detour start on its plan (a hold entered at once).
+  DetourStart here(const VehicleState& state) const;
+  /// The hold became unsafe and no way out of it was found: a new hold from where the
+  /// vehicle is (certified, then emergency), else the least harm.
+  std::string leave_unsafe_hold(const VehicleState& state, SimulationResult& result);
+  /// When nothing is certified (SPEC §8.1): the escape manoeuvre that leaves the least
+  /// violation, flown as a hold, or flying on when that leaves less. Returns the action
+  /// ("least-harm" or "replan-failed") and sets least_harm_m_.
+  std::string least_harm(const VehicleState& state, ContingencyRecord& rec);
+  /// The worst bare excess flying on along the route from the vehicle for horizon_m.
+  double fly_on_excess_m(const VehicleState& state, double horizon_m, double stop_above) const;
   /// The route becomes the way to the hold (if any), the straight lead-in and the circle.
   void adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& truncated, const FlyablePath& approach,
                   const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
                   const VehicleState& state);
-  static std::string hold_reason(HoldMode mode, bool left, const Vec3& entry, double straight_m,
-                                 double allowance_m);
+  static std::string hold_reason(HoldMode mode, const EscapeManoeuvre& m, const Vec3& start, double allowance_m);
   void append_piece(const PathPiece& piece);
   /// What a hold interrupts (the old plan with the entry made a waypoint) and the local
   /// goals to try on it, to resume from the hold.
@@ -238,6 +232,8 @@ class Replanning {
   /// empty (with why) when none is safe within the range left.
   std::vector<Vec3> way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const;
   PathProgress advance_on_circle(double distance_m) const;
+  /// Whether the route from the vehicle round the hold to exit_at is certified.
+  bool circle_safe_to(const PathProgress& exit_at) const;
   /// The route becomes: the rest of the circle to the exit point, then the new plan.
   void leave_hold(PathProgress exit_at, std::vector<Vec3> plan);
   Mission& m_;
@@ -246,7 +242,13 @@ class Replanning {
   LocalReplanner* local_;
   GlobalPlanner* fallback_;
   std::uint64_t seed_;
+  PathGuidance guidance_;
+  PointMassKinematics kinematics_;
+  EscapeFlight escape_flight() const { return {guidance_, kinematics_, options_.time_step_s}; }
   Pending pending_;
+  /// The excess the last contingency's least-harm answer was expected to leave (nullopt:
+  /// a certified answer was taken, or none was looked for).
+  std::optional<double> least_harm_m_;
   std::optional<Clock::time_point> decision_deadline_;
   VehicleLimits emergency_limits_;
   std::unique_ptr<EquivalentDigitalMap> emergency_map_;

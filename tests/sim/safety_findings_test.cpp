@@ -211,9 +211,14 @@ class SafetyFinding : public ::testing::TestWithParam<const char*> {};
 TEST_P(SafetyFinding, FliesSafelyByTheIndependentJudge) { expect_safe(fly_finding(GetParam())); }
 
 INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
-                         ::testing::Values("F2a-urban-big-sensor-zone-never-seen.yaml",
+                         ::testing::Values("F1a-urban-zone-over-hold-undetected.yaml",
+                                           "F1b-urban-zone-over-hold-keeps-holding.yaml",
+                                           "F1c-mountain-threat-over-hold.yaml",
+                                           "F2a-urban-big-sensor-zone-never-seen.yaml",
                                            "F2b-urban-long-polygon-never-seen.yaml",
-                                           "F2c-mountain-elongated-threat-never-seen.yaml"),
+                                           "F2c-mountain-elongated-threat-never-seen.yaml",
+                                           "R2a-way-back-blocked-no-contingency.yaml",
+                                           "R3-unavoidable-but-climbing-escape.yaml"),
                          [](const ::testing::TestParamInfo<const char*>& p) {
                            std::string n = std::string(p.param).substr(0, 3);
                            for (char& c : n) c = (c == '-') ? '_' : c;

@@ -1,0 +1,201 @@
+#include "escape_manoeuvre.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "uavplan/map/no_fly_zone.hpp"
+#include "uavplan/map/shape_intervals.hpp"
+
+namespace uavplan::sim_detail {
+
+namespace {
+
+PathPiece arc_piece(const Vec2& centre, double radius, double start_angle, double sweep, double z0, double z1,
+                    std::size_t leg) {
+  PathPiece p;
+  p.shape = PathPiece::Shape::Arc;
+  p.centre = centre;
+  p.radius_m = radius;
+  p.start_angle_rad = start_angle;
+  p.sweep_rad = sweep;
+  p.z = {z0, z1 - z0, 0.0};
+  p.horizontal_length_m = radius * std::abs(sweep);
+  p.leg = leg;
+  return p;
+}
+
+// Signed horizontal distance to a zone's edge: positive outside, negative inside.
+double signed_zone_distance(const NoFlyZone& z, const Vec2& p) {
+  if (z.shape == NoFlyZone::Shape::Circle) return (p - z.centre).norm() - z.radius_m;
+  const double d = distance_to_ring(p, z.polygon);
+  return z.contains_horizontal(p) ? -d : d;
+}
+
+}  // namespace
+
+std::string EscapeManoeuvre::describe() const {
+  std::string text = straight_m > 0.0 ? "straight " + std::to_string(std::lround(straight_m)) + " m, then a " : "a ";
+  text += std::string(hold.left ? "left" : "right") + " turn (radius " + std::to_string(std::lround(hold.radius_m)) +
+          " m)";
+  if (std::abs(climb_m) >= 0.5) {
+    text += std::string(climb_m > 0.0 ? " climbing " : " descending ") + std::to_string(std::lround(std::abs(climb_m))) +
+            " m";
+  }
+  return text + " to a level circle at " + std::to_string(std::lround(hold.altitude_m)) + " m";
+}
+
+std::vector<double> escape_altitudes(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p) {
+  std::vector<double> out{p.z()};
+  // Up: to the ceiling less a metre; without one, as high again as the clearance.
+  // Below the ceiling by the tracking tolerance: the guidance overshoots a little where
+  // the climb levels off.
+  double top = p.z() + 4.0 * std::max(v.min_clearance_m, 50.0);
+  const double below = std::max(v.tracking_tolerance_m, 1.0);
+  if (v.ceiling.reference == Ceiling::Reference::AboveDatum) top = v.ceiling.value_m - below;
+  if (v.ceiling.reference == Ceiling::Reference::AboveGround) {
+    top = map.ground_height_m(p.x(), p.y()) + v.ceiling.value_m - below;
+  }
+  if (top > p.z() + 1.0) out.push_back(top);
+  // Down: to h_min (and a metre) over the equivalent height below, as a first guess.
+  const double low = map.obstacle_height_m(p.x(), p.y()) + v.min_clearance_m + 1.0;
+  if (low < p.z() - 1.0) out.push_back(low);
+  return out;
+}
+
+std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading, const VehicleLimits& v, double radius,
+                                        std::span<const double> altitudes, std::size_t leg, int straight_quarters) {
+  std::vector<EscapeManoeuvre> out;
+  if (!(radius > 0.0)) return out;
+  const double lap_m = 2.0 * std::numbers::pi * radius;
+  const Vec3 dir(std::cos(heading), std::sin(heading), 0.0);
+  // An escape may use the whole climb limit: it is flown from the vehicle's own state, and
+  // judged as flown (flown_excess_m), transients and all.
+  const double grade = std::tan(std::clamp(v.max_climb_rad, 0.0, 1.4));
+  for (const double z : altitudes) {
+    const double climb = z - position.z();
+    if (std::abs(climb) > 0.5 && !(grade > 0.0)) continue;
+    // Straight on in eighths of a lap: a turn begun a little later can clear a corner
+    // that one begun at once, or a quarter lap later, cannot.
+    for (int q = 0; q <= 2 * straight_quarters; ++q) {
+      const double straight = q * lap_m / 8.0;
+      const Vec3 entry = position + straight * dir;
+      for (const bool left : {true, false}) {
+        EscapeManoeuvre m;
+        m.straight_m = straight;
+        m.climb_m = climb;
+        if (q > 0) m.lead.push_back(PathPiece::line(position, entry, leg));
+        HoldPattern circle = HoldPattern::at(entry, heading, radius, left);
+        const double turn = left ? 1.0 : -1.0;
+        // The climbing (or descending) turn, in pieces of at most half a lap.
+        double angle = circle.entry_angle_rad;
+        double sweep_left = std::abs(climb) > 0.5 ? std::abs(climb) / grade / radius : 0.0;
+        double z_at = position.z();
+        while (sweep_left > 1e-9) {
+          const double sweep = std::min(sweep_left, std::numbers::pi);
+          const double z_next = z_at + climb * sweep / (std::abs(climb) / grade / radius);
+          m.lead.push_back(arc_piece(circle.centre, radius, angle, turn * sweep, z_at, z_next, leg));
+          angle += turn * sweep;
+          z_at = z_next;
+          sweep_left -= sweep;
+        }
+        circle.altitude_m = z;
+        circle.entry_angle_rad = angle;
+        m.hold = circle;
+        out.push_back(std::move(m));
+      }
+    }
+  }
+  return out;
+}
+
+double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p) {
+  const MapBounds& b = map.bounds();
+  double worst = std::max({b.x_min_m - p.x(), p.x() - b.x_max_m, b.y_min_m - p.y(), p.y() - b.y_max_m});
+  if (worst > 0.0) return worst;  // off the map nothing else is known
+  worst = std::max(worst, v.min_clearance_m - (p.z() - map.obstacle_height_m(p.x(), p.y())));
+  const double r = v.min_lateral_clearance_m;
+  if (r > 0.0) worst = std::max(worst, r - map.obstacle_distance_m(p, p.z() - v.min_clearance_m, r));
+  for (const NoFlyZone& z : map.no_fly_zones()) {
+    if (p.z() < z.floor_m || p.z() > z.ceiling_m) continue;
+    worst = std::max(worst, r - signed_zone_distance(z, horizontal(p)));
+  }
+  if (v.ceiling.reference == Ceiling::Reference::AboveDatum) worst = std::max(worst, p.z() - v.ceiling.value_m);
+  if (v.ceiling.reference == Ceiling::Reference::AboveGround) {
+    worst = std::max(worst, p.z() - map.ground_height_m(p.x(), p.y()) - v.ceiling.value_m);
+  }
+  return worst;
+}
+
+double worst_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, std::span<const PathPiece> pieces,
+                      double spacing_m, double stop_above) {
+  double worst = -std::numeric_limits<double>::infinity();
+  const double step = std::max(spacing_m, 0.1);
+  for (const PathPiece& piece : pieces) {
+    const int n = std::max(1, int(std::ceil(piece.horizontal_length_m / step)));
+    for (int k = 0; k <= n; ++k) {
+      worst = std::max(worst, bare_limit_excess_m(map, v, piece.at(double(k) / n)));
+      if (worst > stop_above) return worst;
+    }
+  }
+  return worst;
+}
+
+std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg) {
+  std::vector<PathPiece> out = m.lead;
+  const auto circle = m.hold.pieces(leg);
+  out.insert(out.end(), circle.begin(), circle.end());
+  return out;
+}
+
+double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                      const VehicleState& state, std::span<const PathPiece> pieces, double stop_above) {
+  FlyablePath path;
+  path.pieces.assign(pieces.begin(), pieces.end());
+  path.piece_start_m.assign(1, 0.0);
+  double horizontal = 0.0;
+  for (const PathPiece& p : pieces) {
+    path.piece_start_m.push_back(path.piece_start_m.back() + p.length_m());
+    horizontal += p.horizontal_length_m;
+  }
+  double worst = bare_limit_excess_m(map, v, state.position);
+  if (path.pieces.empty() || worst > stop_above) return worst;
+  const double dt = flight.time_step_s;
+  // A few steps past the end: the guidance may lag the path's end by a little.
+  const int steps = int(std::ceil(horizontal / std::max(v.speed_mps * dt, 1e-9))) + 2;
+  VehicleState s = state;
+  PathProgress progress;
+  for (int k = 0; k < steps; ++k) {
+    const TrackError where = flight.guidance.locate(path, s.position, progress);
+    progress = where.at;
+    if (where.past_end) break;
+    const Vec3 from = s.position;
+    flight.kinematics.step(s, flight.guidance.command(s, v.speed_mps, path, where), dt);
+    const int n = std::max(1, int(std::ceil((s.position - from).norm() / escape_sample_spacing_m)));
+    for (int j = 1; j <= n; ++j) {
+      worst = std::max(worst, bare_limit_excess_m(map, v, from + (double(j) / n) * (s.position - from)));
+      if (worst > stop_above) return worst;
+    }
+  }
+  return worst;
+}
+
+EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                                  const VehicleState& state, std::span<const double> radii, std::size_t leg) {
+  EscapeChoice best;
+  const std::vector<double> altitudes = escape_altitudes(map, v, state.position);
+  for (const double r : radii) {
+    for (EscapeManoeuvre& m : escape_set(state.position, state.yaw_rad, v, r, altitudes, leg)) {
+      const double e = flown_excess_m(map, v, flight, state, pieces_to_judge(m, leg), best.excess_m);
+      if (e < best.excess_m) {
+        best = {true, std::move(m), e};
+        // Clear of every limit: an escape, and the first in the order of preference.
+        if (best.excess_m <= 0.0) return best;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace uavplan::sim_detail

@@ -1,0 +1,91 @@
+#pragma once
+// The escape set (SPEC §4.1, §8.1): what the vehicle can still fly from its own state when
+// no plan is certified. Private to src/sim: the contingency flies one (a hold entered at
+// once, an emergency hold, or the least harmful when none is clear), and the label
+// "unavoidable" is given only when none keeps clear.
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hold_pattern.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/path/flyable_path.hpp"
+#include "uavplan/path/path_piece.hpp"
+#include "uavplan/sim/path_guidance.hpp"
+#include "uavplan/sim/point_mass.hpp"
+#include "uavplan/vehicle/vehicle_limits.hpp"
+
+namespace uavplan::sim_detail {
+
+/// Straight on from the vehicle for straight_m, then a turn on the hold's circle that
+/// climbs or descends (a helix at a grade within the climb limit) to the hold's altitude,
+/// then the level circle itself, flown until something better is found.
+struct EscapeManoeuvre {
+  std::vector<PathPiece> lead;  ///< the straight (if any) and the climbing or descending turn
+  HoldPattern hold;             ///< the level circle, entered where the lead ends
+  double straight_m = 0.0;
+  double climb_m = 0.0;  ///< the hold's altitude minus the start's
+
+  /// "straight 120 m, then a left turn climbing 80 m" and the like.
+  std::string describe() const;
+};
+
+/// The altitudes an escape may settle at from p: level first, then climbing to the
+/// highest the ceiling allows (less the tracking tolerance), then descending as far as the clearance
+/// over the ground below allows (an upper bound of where a descent helps; the excess
+/// measure judges it).
+std::vector<double> escape_altitudes(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p);
+
+/// Every manoeuvre from (position, heading) at the given turn radius: for each altitude in
+/// order, straight on for 0, 1/8, ..., 2 laps (straight_quarters quarters at most), then
+/// left and right. Level ones first, so that where a level hold exists it is the one taken.
+std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading_rad, const VehicleLimits& v,
+                                        double radius_m, std::span<const double> altitudes_m, std::size_t leg,
+                                        int straight_quarters = 8);
+
+/// How far p breaks the worst bare limit (h_min over the equivalent height, the lateral
+/// margin to obstacles and zones in their band, the ceiling, the map's edge), metres:
+/// positive breaks it by that much, <= 0 clears every limit by at least its absolute value.
+double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p);
+
+/// The worst bare_limit_excess_m along pieces sampled every spacing_m (ends included);
+/// stops as soon as it exceeds stop_above (the caller's best so far: it cannot win).
+double worst_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, std::span<const PathPiece> pieces,
+                      double spacing_m, double stop_above);
+
+/// The pieces a manoeuvre flies before it is settled: its lead and one lap of its circle.
+std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg);
+
+/// Samples of the excess measure along a manoeuvre, metres apart.
+inline constexpr double escape_sample_spacing_m = 1.0;
+
+/// How a manoeuvre is judged: flown from the vehicle's state by the simulator's own
+/// guidance and kinematics at its time step (what will be flown, transients included),
+/// the track between steps sampled every escape_sample_spacing_m.
+struct EscapeFlight {
+  const PathGuidance& guidance;
+  const PointMassKinematics& kinematics;
+  double time_step_s = 0.5;
+};
+
+/// The worst bare_limit_excess_m along the track flown from `state` following `pieces`
+/// (as one path) to their end; stops as soon as it exceeds stop_above.
+double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                      const VehicleState& state, std::span<const PathPiece> pieces, double stop_above);
+
+struct EscapeChoice {
+  bool found = false;  ///< the set was not empty
+  EscapeManoeuvre manoeuvre;
+  /// Its worst bare_limit_excess_m: <= 0 keeps clear of every bare limit (an escape);
+  /// else the least harm the set offers.
+  double excess_m = std::numeric_limits<double>::infinity();
+};
+
+/// The manoeuvre of the escape set (at each radius, every altitude of escape_altitudes)
+/// whose worst excess is least; ties go to the first in escape_set's order.
+EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                                  const VehicleState& state, std::span<const double> radii_m, std::size_t leg);
+
+}  // namespace uavplan::sim_detail
