@@ -75,7 +75,7 @@ std::string Replanning::leave_unsafe_hold(const VehicleState& state, SimulationR
   return taken(least_harm(state, rec));
 }
 
-double Replanning::fly_on_excess_m(const VehicleState& state, double horizon_m, double stop_above) const {
+Harm Replanning::fly_on_harm(const VehicleState& state, double horizon_m) const {
   std::vector<PathPiece> ahead;
   PathProgress at = m_.progress;
   double left = horizon_m;
@@ -94,7 +94,7 @@ double Replanning::fly_on_excess_m(const VehicleState& state, double horizon_m, 
       break;  // the plan ends: the rest is not flown along it
     }
   }
-  return flown_excess_m(*m_.map, vehicle_, escape_flight(), state, ahead, stop_above);
+  return flown_harm(*m_.map, vehicle_, escape_flight(), state, ahead);
 }
 
 std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec) {
@@ -106,21 +106,21 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
   const EscapeChoice best = least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, leg);
   double horizon = 0.0;
   for (const PathPiece& p : pieces_to_judge(best.manoeuvre, leg)) horizon += p.horizontal_length_m;
-  const double on = fly_on_excess_m(state, best.found ? horizon : 2.0 * std::numbers::pi * 500.0, best.excess_m);
+  const Harm on = fly_on_harm(state, best.found ? horizon : 2.0 * std::numbers::pi * 500.0);
   const auto amount = [](double e) {
     char text[32];
     std::snprintf(text, sizeof text, "%.1f", std::max(0.0, e));
     return std::string(text);
   };
-  if (!best.found || on <= best.excess_m) {
-    least_harm_m_ = on;
+  if (!best.found || !(best.harm < on)) {
+    least_harm_m_ = on.worst_m;
     rec.action = "none";
     rec.reason += std::string(rec.reason.empty() ? "" : "; ") + "nothing certified: flying on leaves the least (" +
-                  amount(on) + " m past a limit" +
-                  (best.found ? "; the best escape " + amount(best.excess_m) + " m)" : ")");
+                  amount(on.worst_m) + " m past a limit" +
+                  (best.found ? "; the best escape " + amount(best.harm.worst_m) + " m)" : ")");
     return "replan-failed";
   }
-  least_harm_m_ = best.excess_m;
+  least_harm_m_ = best.harm.worst_m;
   std::vector<Vec3> truncated(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(here(state).segment_end));
   truncated.push_back(state.position);
   const auto circle = best.manoeuvre.hold.pieces(truncated.size() - 2);
@@ -133,9 +133,10 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
   rec.centre = Vec3(best.manoeuvre.hold.centre.x(), best.manoeuvre.hold.centre.y(), best.manoeuvre.hold.altitude_m);
   rec.radius_m = best.manoeuvre.hold.radius_m;
   rec.reason = "nothing certified: " + best.manoeuvre.describe() +
-               (best.excess_m > 0.0 ? " leaves the least, " + amount(best.excess_m) + " m past a limit (flying on: " +
-                                          amount(on) + " m)"
-                                    : " keeps clear of the bare limits (flying on: " + amount(on) + " m past one)");
+               (!best.harm.clear() ? " leaves the least, " + amount(best.harm.worst_m) + " m past a limit for " +
+                                         std::to_string(std::lround(best.harm.past_m)) + " m (flying on: " +
+                                         amount(on.worst_m) + " m for " + std::to_string(std::lround(on.past_m)) + " m)"
+                                   : " keeps clear of the bare limits (flying on: " + amount(on.worst_m) + " m past one)");
   return "least-harm";
 }
 
@@ -203,7 +204,7 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
       // A climb or descent from level flight begins and ends with pitch transients the
       // path does not hold: it is taken only if it keeps clear as flown.
       if (std::abs(m.climb_m) >= 0.5 &&
-          flown_excess_m(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), 0.0) > 0.0) {
+          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), 0.0).clear()) {
         continue;
       }
       if (!keep_resume) remember_resume(entry, check, footprints, found, events, event_index);
@@ -291,9 +292,9 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
     rec.reason += "; no global planner to turn back with";
     return false;
   }
-  const double flown = entry.s_m;
   PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, entry.point, m_.home,
-                          std::max(1.0, m_.max_range_m - flown), entry.approach_from, std::nullopt};
+                          std::max(1.0, range_left_m(entry.s_m, where_on_plan(state))), entry.approach_from,
+                          std::nullopt};
   PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
   if (!plan.found()) {
     rec.reason += "; no way back to the start: " + plan.reason;
@@ -315,6 +316,7 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
   }
   m_.set_plan(std::move(spliced));
   relocate(state, leg);
+  note_plan_budget(state);
   m_.returning = true;
   rec.action = "return";
   rec.reason = "no feasible continuation and no hold fits; turning back to the start (" +
@@ -432,7 +434,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     if (!accepted.empty()) {
       rec.action = "return";
       rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it";
-      leave_hold(exit_at, std::move(accepted));
+      leave_hold(exit_at, std::move(accepted), flown_m);
       m_.returning = true;
       rec.decision_s = seconds_since(t0);
       result.contingencies.push_back(rec);
@@ -447,7 +449,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     if (no_route) m_.retries = std::max<std::size_t>(options_.max_hold_retries, 1);  // nothing will change
     return false;
   }
-  leave_hold(exit_at, std::move(accepted));
+  leave_hold(exit_at, std::move(accepted), flown_m);
   rec.action = "hold-exit";
   rec.decision_s = seconds_since(t0);
   result.contingencies.push_back(rec);
@@ -501,7 +503,7 @@ PathProgress Replanning::advance_on_circle(double distance_m) const {
   }
 }
 
-void Replanning::leave_hold(PathProgress exit_at, std::vector<Vec3> plan) {
+void Replanning::leave_hold(PathProgress exit_at, std::vector<Vec3> plan, double flown_at_exit_m) {
   FlyablePath route = m_.validator.path_of(plan);
   std::vector<PathPiece> lead;
   PathProgress at = m_.progress;
@@ -524,6 +526,7 @@ void Replanning::leave_hold(PathProgress exit_at, std::vector<Vec3> plan) {
   m_.route = std::move(route);
   m_.progress = {0, 0.0};
   m_.hold.reset();
+  m_.plan_budget_m = m_.max_range_m - flown_at_exit_m;
 }
 
 }  // namespace uavplan::sim_detail

@@ -128,20 +128,6 @@ double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits&
   return worst;
 }
 
-double worst_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, std::span<const PathPiece> pieces,
-                      double spacing_m, double stop_above) {
-  double worst = -std::numeric_limits<double>::infinity();
-  const double step = std::max(spacing_m, 0.1);
-  for (const PathPiece& piece : pieces) {
-    const int n = std::max(1, int(std::ceil(piece.horizontal_length_m / step)));
-    for (int k = 0; k <= n; ++k) {
-      worst = std::max(worst, bare_limit_excess_m(map, v, piece.at(double(k) / n)));
-      if (worst > stop_above) return worst;
-    }
-  }
-  return worst;
-}
-
 std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg) {
   std::vector<PathPiece> out = m.lead;
   const auto circle = m.hold.pieces(leg);
@@ -149,8 +135,8 @@ std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg
   return out;
 }
 
-double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
-                      const VehicleState& state, std::span<const PathPiece> pieces, double stop_above) {
+Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                const VehicleState& state, std::span<const PathPiece> pieces, double stop_above) {
   FlyablePath path;
   path.pieces.assign(pieces.begin(), pieces.end());
   path.piece_start_m.assign(1, 0.0);
@@ -159,8 +145,9 @@ double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, c
     path.piece_start_m.push_back(path.piece_start_m.back() + p.length_m());
     horizontal += p.horizontal_length_m;
   }
-  double worst = bare_limit_excess_m(map, v, state.position);
-  if (path.pieces.empty() || worst > stop_above) return worst;
+  Harm harm;
+  harm.worst_m = bare_limit_excess_m(map, v, state.position);
+  if (path.pieces.empty() || harm.worst_m > stop_above) return harm;
   const double dt = flight.time_step_s;
   // A few steps past the end: the guidance may lag the path's end by a little.
   const int steps = int(std::ceil(horizontal / std::max(v.speed_mps * dt, 1e-9))) + 2;
@@ -172,13 +159,16 @@ double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, c
     if (where.past_end) break;
     const Vec3 from = s.position;
     flight.kinematics.step(s, flight.guidance.command(s, v.speed_mps, path, where), dt);
-    const int n = std::max(1, int(std::ceil((s.position - from).norm() / escape_sample_spacing_m)));
+    const double len = (s.position - from).norm();
+    const int n = std::max(1, int(std::ceil(len / escape_sample_spacing_m)));
     for (int j = 1; j <= n; ++j) {
-      worst = std::max(worst, bare_limit_excess_m(map, v, from + (double(j) / n) * (s.position - from)));
-      if (worst > stop_above) return worst;
+      const double e = bare_limit_excess_m(map, v, from + (double(j) / n) * (s.position - from));
+      harm.worst_m = std::max(harm.worst_m, e);
+      if (e > 0.0) harm.past_m += len / n;
+      if (harm.worst_m > stop_above) return harm;
     }
   }
-  return worst;
+  return harm;
 }
 
 EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
@@ -187,11 +177,11 @@ EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const Vehicle
   const std::vector<double> altitudes = escape_altitudes(map, v, state.position);
   for (const double r : radii) {
     for (EscapeManoeuvre& m : escape_set(state.position, state.yaw_rad, v, r, altitudes, leg)) {
-      const double e = flown_excess_m(map, v, flight, state, pieces_to_judge(m, leg), best.excess_m);
-      if (e < best.excess_m) {
-        best = {true, std::move(m), e};
+      const Harm h = flown_harm(map, v, flight, state, pieces_to_judge(m, leg), Harm::give_up_above(best.harm));
+      if (h < best.harm) {
+        best = {true, std::move(m), h};
         // Clear of every limit: an escape, and the first in the order of preference.
-        if (best.excess_m <= 0.0) return best;
+        if (best.harm.clear()) return best;
       }
     }
   }

@@ -50,10 +50,24 @@ std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading_rad
 /// positive breaks it by that much, <= 0 clears every limit by at least its absolute value.
 double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p);
 
-/// The worst bare_limit_excess_m along pieces sampled every spacing_m (ends included);
-/// stops as soon as it exceeds stop_above (the caller's best so far: it cannot win).
-double worst_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, std::span<const PathPiece> pieces,
-                      double spacing_m, double stop_above);
+/// What a manoeuvre leaves, as flown: the worst excess (positive: past a limit by that
+/// much), and how far it flies past one. Ranked by the worst first (to the half metre),
+/// then by the distance past a limit: of two ways out of a zone the vehicle is already in,
+/// as deep at their worst (where the vehicle is now), the shorter wins.
+struct Harm {
+  double worst_m = -std::numeric_limits<double>::infinity();
+  double past_m = 0.0;
+  static constexpr double worst_resolution_m = 0.5;
+  bool clear() const noexcept { return worst_m <= 0.0; }
+  /// a leaves less than b.
+  friend bool operator<(const Harm& a, const Harm& b) noexcept {
+    if (a.worst_m < b.worst_m - worst_resolution_m) return true;
+    if (a.worst_m > b.worst_m + worst_resolution_m) return false;
+    return a.past_m < b.past_m || (a.past_m == b.past_m && a.worst_m < b.worst_m);
+  }
+  /// No manoeuvre can leave less than b once its own worst is beyond this.
+  static double give_up_above(const Harm& best) noexcept { return best.worst_m + worst_resolution_m; }
+};
 
 /// The pieces a manoeuvre flies before it is settled: its lead and one lap of its circle.
 std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg);
@@ -70,17 +84,18 @@ struct EscapeFlight {
   double time_step_s = 0.5;
 };
 
-/// The worst bare_limit_excess_m along the track flown from `state` following `pieces`
-/// (as one path) to their end; stops as soon as it exceeds stop_above.
-double flown_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
-                      const VehicleState& state, std::span<const PathPiece> pieces, double stop_above);
+/// The harm of the track flown from `state` following `pieces` (as one path) to their
+/// end; stops (with a worst above it) as soon as the worst exceeds stop_above.
+Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
+                const VehicleState& state, std::span<const PathPiece> pieces,
+                double stop_above = std::numeric_limits<double>::infinity());
 
 struct EscapeChoice {
   bool found = false;  ///< the set was not empty
   EscapeManoeuvre manoeuvre;
-  /// Its worst bare_limit_excess_m: <= 0 keeps clear of every bare limit (an escape);
-  /// else the least harm the set offers.
-  double excess_m = std::numeric_limits<double>::infinity();
+  /// Its harm: clear() keeps clear of every bare limit (an escape); else the least harm
+  /// the set offers.
+  Harm harm{std::numeric_limits<double>::infinity(), 0.0};
 };
 
 /// The manoeuvre of the escape set (at each radius, every altitude of escape_altitudes)

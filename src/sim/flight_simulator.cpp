@@ -77,6 +77,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   mission.home = reference.front();
   mission.max_range_m = vehicle_.resolved_max_range_m(reference.front(), reference.back());
   result.max_range_m = mission.max_range_m;
+  mission.plan_budget_m = mission.max_range_m;
 
   const PointMassKinematics kinematics(vehicle_);
   const double dt = options_.time_step_s;
@@ -164,7 +165,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.final_waypoints = mission.plan;
   result.flight_time_s = state.time_s;
   result.flown_length_m = polyline_length_m(result.flown.points);
-  result.final_waypoints_verdict = mission.validator.validate(mission.plan, mission.max_range_m, true);
+  result.final_waypoints_verdict = mission.validator.validate(mission.plan, mission.plan_budget_m, true);
   result.final_waypoints_cost = mission.cost.evaluate(mission.validator.path_of(mission.plan));
   result.flown_verdict = judge_flown_track(initial_map_, vehicle_, events, result.flown, mission.max_range_m);
   result.flown_cost = mission.cost.evaluate(result.flown.points);

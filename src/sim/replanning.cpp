@@ -77,7 +77,7 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
     } else {
       const double full_rate = vehicle_.max_yaw_rate_radps > 0.0 ? vehicle_.speed_mps / vehicle_.max_yaw_rate_radps : 0.0;
       const double radii[] = {full_rate};
-      around = least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, 0).excess_m > 0.0;
+      around = !least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, 0).harm.clear();
     }
   }
   for (std::size_t k = first_record; k < result.detections.size(); ++k) {
@@ -224,7 +224,7 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       const double budget = budget_for(options_.local_time_budget_s);
       if (!(budget > 0.0)) break;
       ReplanAttempt attempt;
-      const double max_length = m_.max_range_m - start->s_m - (s.back() - s[g]);
+      const double max_length = range_left_m(start->s_m, where) - (s.back() - s[g]);
       LocalResult local = run_local(start->approach_from, start->point, m_.plan, g, max_length,
                                     replan_seed(seed_, rec.index, attempt_no++), 1.0, budget, attempt);
       rec.latency_s += attempt.latency_s;
@@ -365,10 +365,19 @@ void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, Replan
   const std::size_t leg = m_.current_leg();
   m_.set_plan(std::move(plan));
   relocate(state, leg);
+  note_plan_budget(state);
   rec.accepted = true;
   rec.reason = attempt.reason;
   rec.iterations = attempt.iterations;
   rec.detour_cost = attempt.detour_cost;
+}
+
+double Replanning::range_left_m(double plan_s_m, const PlanPosition& where) const {
+  return m_.max_range_m - m_.flown_m - std::max(0.0, plan_s_m - where.s_m);
+}
+
+void Replanning::note_plan_budget(const VehicleState& state) {
+  m_.plan_budget_m = m_.max_range_m - m_.flown_m + where_on_plan(state).s_m;
 }
 
 void Replanning::relocate(const VehicleState& state, std::size_t leg) {
@@ -381,7 +390,7 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
   attempt.global = true;
   attempt.goal_index = m_.plan.size() - 1;
   attempt.local_goal = m_.plan.back();
-  attempt.max_length_m = m_.max_range_m - start.s_m;
+  attempt.max_length_m = range_left_m(start.s_m, where_on_plan(state));
   // Judged with the same depart point as the local attempts, so the planner knows the
   // turn it will be held to at the goal.
   const Vec3 depart = depart_point(m_.plan, m_.plan.size() - 1, m_.validator);

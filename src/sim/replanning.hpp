@@ -52,6 +52,9 @@ struct Mission {
   FlyablePath route;
   PathProgress progress;
   double max_range_m = 0.0;
+  /// The range the waypoints of `plan` may use from plan[0] on: max_range_m less what was
+  /// flown before the vehicle was on them where it is (the final waypoints' verdict).
+  double plan_budget_m = 0.0;
   Vec3 home = Vec3::Zero();
   bool returning = false;
   double flown_m = 0.0;  ///< 3D length flown so far
@@ -178,6 +181,12 @@ class Replanning {
   void adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
              const ReplanAttempt& attempt);
   void relocate(const VehicleState& state, std::size_t leg);
+  /// The flight's range left for a plan from the vehicle to the point plan_s_m along the
+  /// plan (SPEC §4 eq. 4 counts the whole flight: what was flown, holds included, and
+  /// what is left to fly). One number that every repair, hold exit and way back draws on.
+  double range_left_m(double plan_s_m, const PlanPosition& where) const;
+  /// Mission::plan_budget_m for a plan just adopted, the vehicle on it.
+  void note_plan_budget(const VehicleState& state);
   void try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec);
   static void fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt);
   // ---- contingency (SPEC §4.1: a safe answer when no detour exists) ----
@@ -210,8 +219,8 @@ class Replanning {
   /// violation, flown as a hold, or flying on when that leaves less. Returns the action
   /// ("least-harm" or "replan-failed") and sets least_harm_m_.
   std::string least_harm(const VehicleState& state, ContingencyRecord& rec);
-  /// The worst bare excess flying on along the route from the vehicle for horizon_m.
-  double fly_on_excess_m(const VehicleState& state, double horizon_m, double stop_above) const;
+  /// The harm of flying on along the route from the vehicle for horizon_m.
+  Harm fly_on_harm(const VehicleState& state, double horizon_m) const;
   /// The route becomes the way to the hold (if any), the straight lead-in and the circle.
   void adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& truncated, const FlyablePath& approach,
                   const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
@@ -235,7 +244,7 @@ class Replanning {
   /// Whether the route from the vehicle round the hold to exit_at is certified.
   bool circle_safe_to(const PathProgress& exit_at) const;
   /// The route becomes: the rest of the circle to the exit point, then the new plan.
-  void leave_hold(PathProgress exit_at, std::vector<Vec3> plan);
+  void leave_hold(PathProgress exit_at, std::vector<Vec3> plan, double flown_at_exit_m);
   Mission& m_;
   const VehicleLimits& vehicle_;
   const SimulationOptions& options_;

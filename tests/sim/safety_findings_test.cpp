@@ -204,6 +204,62 @@ TEST(SensingByTheNearestPart, AnElongatedThreatIsSeenByItsLongReach) {
   expect_detected_and_safe(fly_and_judge(s), "long-threat");
 }
 
+// ---- unavoidable by construction: the vehicle was already past a limit when it learnt ----
+
+/// The worst excess (zone depth plus margin, or lateral) the judge finds on the track's
+/// first sample at or after t_s: how far the event put the vehicle past a limit at once.
+double excess_at(const Flight& f, double t_s) {
+  std::size_t i = 0;
+  while (i + 1 < f.times.size() && f.times[i] < t_s) ++i;
+  const std::vector<Vec3> one{f.run.flight->flown.points[i], f.run.flight->flown.points[i]};
+  const std::vector<double> t{f.times[i], f.times[i]};
+  const JudgeReport r = test_support::judge_independently(f.scenario, one, t, 0.0);
+  return std::max({r.zone_margin.amount_m, r.lateral.amount_m, r.below_clearance.amount_m});
+}
+
+TEST(UnavoidableLeastHarm, AZoneAppearingAroundTheVehicleIsLeftNoDeeperAndTheRangeHolds) {
+  // R1a: since sensing by the nearest part, the detour flown before differs and the zone
+  // broadcast at 630 s appears with the vehicle 51 m inside it: unavoidable. The least
+  // harm must not take it deeper, and the whole flight stays within its range.
+  const Flight f = fly_finding("R1a-range-after-hold-exit.yaml");
+  ASSERT_TRUE(f.run.flight.has_value());
+  const double at_once = excess_at(f, 630.0);
+  EXPECT_GT(at_once, 20.0) << "the vehicle is inside the zone when it appears";
+  EXPECT_LE(f.judged.zone_margin.amount_m, at_once + 0.5) << summary(f);
+  EXPECT_LE(f.judged.length_m, f.judged.max_range_m + 0.5) << summary(f);
+  EXPECT_LE(f.judged.below_clearance.amount_m, 0.5) << summary(f);
+  EXPECT_LE(f.judged.lateral.amount_m, 0.5) << summary(f);
+}
+
+// ---- the range is spent once (issue 35, item 1) ----
+
+/// The track's own length up to time t_s (polyline of the flown samples).
+double flown_until(const Flight& f, double t_s) {
+  double len = 0.0;
+  const std::vector<Vec3>& p = f.run.flight->flown.points;
+  for (std::size_t i = 1; i < p.size() && f.times[i] <= t_s; ++i) len += (p[i] - p[i - 1]).norm();
+  return len;
+}
+
+TEST(RangeSpentOnce, EveryRepairIsOfferedAtMostTheRangeLeftWhenItStarts) {
+  std::size_t attempts = 0;
+  for (const char* name : {"R1a-range-after-hold-exit.yaml", "R1b-range-on-way-back.yaml",
+                           "R2a-way-back-blocked-no-contingency.yaml", "F1c-mountain-threat-over-hold.yaml"}) {
+    const Flight f = fly_finding(name);
+    ASSERT_TRUE(f.run.flight.has_value());
+    const SimulationResult& r = *f.run.flight;
+    for (const ReplanRecord& rec : r.replans) {
+      for (const ReplanAttempt& a : rec.attempts) {
+        ++attempts;
+        EXPECT_LE(a.max_length_m + flown_until(f, rec.time_s), r.max_range_m + 1.0)
+            << name << ": replan " << rec.index << " at " << rec.time_s << " s offered " << a.max_length_m << " m";
+      }
+    }
+    EXPECT_LE(f.judged.length_m, r.max_range_m + 0.5) << name << ": " << summary(f);
+  }
+  EXPECT_GT(attempts, 5u);  // the property was exercised
+}
+
 // ---- the files, as `uavplan run FILE` flies them ----
 
 class SafetyFinding : public ::testing::TestWithParam<const char*> {};
@@ -217,7 +273,7 @@ INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
                                            "F2a-urban-big-sensor-zone-never-seen.yaml",
                                            "F2b-urban-long-polygon-never-seen.yaml",
                                            "F2c-mountain-elongated-threat-never-seen.yaml",
-                                           "R2a-way-back-blocked-no-contingency.yaml",
+                                           "R1b-range-on-way-back.yaml", "R2a-way-back-blocked-no-contingency.yaml",
                                            "R3-unavoidable-but-climbing-escape.yaml"),
                          [](const ::testing::TestParamInfo<const char*>& p) {
                            std::string n = std::string(p.param).substr(0, 3);
