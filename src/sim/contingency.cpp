@@ -234,7 +234,9 @@ void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& tr
   if (m_.route.piece_start_m.empty()) m_.route.piece_start_m.push_back(0.0);
   for (const PathPiece& piece : lead) append_piece(piece);
   m_.hold_first = m_.route.pieces.size();
-  for (const PathPiece& piece : circle) append_piece(piece);
+  for (int lap = 0; lap < 2; ++lap) {  // twice: see the lap wrap in FlightSimulator::run
+    for (const PathPiece& piece : circle) append_piece(piece);
+  }
   if (here) m_.progress = {0, 0.0};
   m_.hold = hold;
   m_.retries = 0;

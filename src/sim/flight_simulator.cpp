@@ -128,9 +128,11 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
     }
 
     TrackError where = guidance.locate(mission.route, state.position, mission.progress);
-    if (mission.in_hold_circle() && where.at.piece + 1 == mission.route.pieces.size() && where.at.u >= 1.0) {
-      where = guidance.locate(mission.route, state.position, {mission.hold_first, 0.0});  // next lap
-    }
+    // The hold's circle is in the route twice, so that the guidance's look-ahead always
+    // sees the circle go on (at the end of a single lap it saw the path end and flew
+    // straight for a step, which a full-rate circle never makes good); entering the
+    // second lap is entering the first again.
+    if (mission.in_hold_circle() && where.at.piece >= mission.hold_first + 2) where.at.piece -= 2;
     mission.progress = where.at;
     const Vec3& goal = mission.plan.back();
     const double to_goal = (state.position - goal).norm();

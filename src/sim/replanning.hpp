@@ -59,7 +59,8 @@ struct Mission {
   bool returning = false;
   double flown_m = 0.0;  ///< 3D length flown so far
 
-  // A validated hold: the route ends in its circle (from piece hold_first on), flown round
+  // A validated hold: the route ends in its circle (from piece hold_first on, two laps of
+  // two half arcs each, the second where the guidance looks ahead past the first), flown round
   // until a continuation is accepted.
   std::optional<HoldPattern> hold;
   std::size_t hold_first = 0;

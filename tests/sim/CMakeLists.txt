@@ -11,9 +11,14 @@ uavplan_optimise_test_sources(certified_flight_test.cpp)
 # arithmetic (tests/support/independent_judge).
 uavplan_add_test(uavplan_safety_findings_tests
   safety_findings_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/independent_escape.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
 target_include_directories(uavplan_safety_findings_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-uavplan_optimise_test_sources(safety_findings_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+if(UAVPLAN_SANITIZE)
+  target_compile_definitions(uavplan_safety_findings_tests PRIVATE UAVPLAN_SANITIZED=1)
+endif()
+uavplan_optimise_test_sources(safety_findings_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp
+                              ${PROJECT_SOURCE_DIR}/tests/support/independent_escape.cpp)
 
 # Seeded random worlds (issue 11): planners, missions and determinism over generated
 # scenarios. Fewer worlds under the sanitizers, where every world costs ~10x.

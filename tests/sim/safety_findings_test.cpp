@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "independent_escape.hpp"
 #include "independent_judge.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
@@ -18,6 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using test_support::JudgeReport;
+
+// Under the sanitizers every flight costs ~10x: the cases of our own are thinned there
+// (the files themselves are all flown in both builds).
+#ifdef UAVPLAN_SANITIZED
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
 
 fs::path finding(const std::string& name) { return fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / name; }
 
@@ -206,6 +215,30 @@ TEST(SensingByTheNearestPart, AnElongatedThreatIsSeenByItsLongReach) {
 
 // ---- unavoidable by construction: the vehicle was already past a limit when it learnt ----
 
+/// The test's own escape search from the flown state at the first sample at or after t_s.
+test_support::EscapeSearchResult own_escapes_at(const Flight& f, double t_s) {
+  std::size_t i = 0;
+  while (i + 1 < f.times.size() && f.times[i] < t_s) ++i;
+  const Trajectory& flown = f.run.flight->flown;
+  const test_support::EscapeState state{flown.points[i], flown.extra(i, 1), flown.extra(i, 2), f.times[i]};
+  return test_support::search_escapes(f.scenario, state);
+}
+
+/// Safe by the judge, or, where the test's own escape search from the moment the event
+/// appeared finds nothing clear, past a limit by no more than the least that search
+/// leaves (its kinematics are not the simulator's: 2 m of slack).
+void expect_safe_or_least_harm(const Flight& f, double appear_s) {
+  ASSERT_TRUE(f.run.flight.has_value());
+  const test_support::EscapeSearchResult own = own_escapes_at(f, appear_s);
+  if (own.least_worst_m <= 0.5) {
+    expect_safe(f);
+    return;
+  }
+  EXPECT_LE(test_support::worst_excess(f.judged), own.least_worst_m + 2.0)
+      << "the test's own best escape (" << own.best << ") leaves " << own.least_worst_m << " m; " << summary(f);
+  EXPECT_LE(f.judged.length_m, f.judged.max_range_m + 0.5) << summary(f);
+}
+
 /// The worst excess (zone depth plus margin, or lateral) the judge finds on the track's
 /// first sample at or after t_s: how far the event put the vehicle past a limit at once.
 double excess_at(const Flight& f, double t_s) {
@@ -229,6 +262,89 @@ TEST(UnavoidableLeastHarm, AZoneAppearingAroundTheVehicleIsLeftNoDeeperAndTheRan
   EXPECT_LE(f.judged.length_m, f.judged.max_range_m + 0.5) << summary(f);
   EXPECT_LE(f.judged.below_clearance.amount_m, 0.5) << summary(f);
   EXPECT_LE(f.judged.lateral.amount_m, 0.5) << summary(f);
+}
+
+TEST(UnavoidableLeastHarm, AZoneJustInsideTheMarginIsNeverEnteredAndTheMarginNotLeftDeeper) {
+  // F1d: zh appears with the holding vehicle 19.5 m from it, 0.5 m inside the 20 m margin;
+  // a full-rate turn keeps it there, flying on went 52 m into the zone.
+  const Flight f = fly_finding("F1d-urban-unavoidable-52m-inside.yaml");
+  ASSERT_TRUE(f.run.flight.has_value());
+  const double at_once = excess_at(f, 118.5);
+  EXPECT_GT(at_once, 0.0);
+  EXPECT_LT(at_once, 1.0);
+  EXPECT_LE(f.judged.zone_depth.amount_m, 0.0) << summary(f);  // never inside the zone
+  EXPECT_LE(f.judged.zone_margin.amount_m, at_once + 0.5) << summary(f);
+  EXPECT_LE(f.judged.below_clearance.amount_m, 0.5) << summary(f);
+  EXPECT_LE(f.judged.lateral.amount_m, 0.5) << summary(f);
+  EXPECT_LE(f.judged.above_ceiling.amount_m, 0.5) << summary(f);
+}
+
+// ---- the way back keeps answering under a decision budget (issue 35, item 2) ----
+
+TEST(WayBackUnderADecisionBudget, AZoneOnTheWayBackIsAvoidedWhateverTheBudgetLeaves) {
+  // R2b and its 1,000 m and 1,200 m circles: every decision may run out; the contingency
+  // (not cut by the budget) must still keep the vehicle out. The outcome of each decision
+  // depends on the machine's speed; safety must not.
+  for (const double radius : {400.0, 1000.0, 1200.0}) {
+    Scenario s = load_scenario_file(finding("R2b-way-back-zone-decision-budget.yaml"));
+    for (PopUpEvent& e : s.events) {
+      if (e.name == "z-back2") e.no_fly_zone->radius_m = radius;
+    }
+    MissionConfig config;
+    config.simulation.local_time_budget_s = 0.01;
+    config.simulation.decision_budget_s = 0.01;
+    const Flight f = fly_and_judge(s, config);
+    SCOPED_TRACE("circle of radius " + std::to_string(radius));
+    expect_safe(f);
+  }
+}
+
+// ---- events during a hold (issue 28, class 1): cases of our own ----
+
+TEST(EventsDuringAHold, AZoneBroadcastOverTheHoldCircleAtEachPlaceAndSizeIsKeptClear) {
+  // F1a's scene: z2 closes the goal, the vehicle holds near (1796, 717) radius 36 m; a zone
+  // then appears beside the circle on each side, at sizes and times of our own.
+  std::size_t cases = 0;
+  for (const double angle_deg : {0.0, 90.0, 180.0, 270.0}) {
+    for (const double radius : {60.0, 150.0}) {
+      for (const double appear : {112.0, 125.0}) {
+        if (sanitized && (radius > 100.0 || int(angle_deg) % 180 != 0)) continue;
+        Scenario s = load_scenario_file(finding("F1a-urban-zone-over-hold-undetected.yaml"));
+        for (PopUpEvent& e : s.events) {
+          if (e.name != "zh") continue;
+          const double a = angle_deg * M_PI / 180.0;
+          // Its edge 45 m from the hold's centre: the circle (radius ~36 m) passes 9 m from it.
+          e.no_fly_zone->centre = Vec2(1796.0, 717.0) + (radius + 45.0) * Vec2(std::cos(a), std::sin(a));
+          e.no_fly_zone->radius_m = radius;
+          e.appear_time_s = appear;
+        }
+        const Flight f = fly_and_judge(s);
+        SCOPED_TRACE("zone at " + std::to_string(angle_deg) + " deg, radius " + std::to_string(radius) +
+                     ", at " + std::to_string(appear) + " s");
+        expect_safe_or_least_harm(f, appear);
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, sanitized ? 4u : 16u);
+}
+
+TEST(EventsDuringAHold, AThreatOverTheHoldCircleOnTheMountainIsKeptClear) {
+  // F1c's scene: the vehicle holds near (21174, 1237) from 300 s; a threat of our own
+  // then rises over the hold at other places and heights.
+  for (const double dx : {-300.0, 300.0}) {
+    for (const double alpha : {900.0, 2000.0}) {
+      Scenario s = load_scenario_file(finding("F1c-mountain-threat-over-hold.yaml"));
+      for (PopUpEvent& e : s.events) {
+        if (!e.threat || e.appear_time_s < 301.0) continue;
+        e.threat->x_m += dx;
+        e.threat->alpha = alpha;
+      }
+      const Flight f = fly_and_judge(s);
+      SCOPED_TRACE("threat moved " + std::to_string(dx) + " m, alpha " + std::to_string(alpha));
+      expect_safe_or_least_harm(f, 342.0);
+    }
+  }
 }
 
 // ---- the range is spent once (issue 35, item 1) ----
