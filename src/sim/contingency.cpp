@@ -280,6 +280,7 @@ void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck&
                      std::size_t event_index) {
   m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point},
                                  entry.segment_end + (entry.at_waypoint ? 1 : 0));
+  m_.resume_entry = entry.segment_end;
   m_.resume_goals = local_goals(entry, check, footprints, found, events);
   for (std::size_t& g : m_.resume_goals) g += entry.at_waypoint ? 0 : 1;
   std::erase_if(m_.resume_goals, [&](std::size_t g) { return g >= m_.resume_plan.size(); });
@@ -342,12 +343,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
 
   // Exit points round the circle, from one lead ahead on: the vehicle leaves on the
   // tangent at x, straight to l, where the continuation starts.
-  struct Exit {
-    PathProgress at;
-    Vec3 x, l;
-    double flown_m;
-  };
-  std::vector<Exit> exits;
+  std::vector<HoldExit> exits;
   const double lead = vehicle_.speed_mps * options_.replan_lead_time_s;
   const double lap_m = 2.0 * std::numbers::pi * hold.radius_m;
   constexpr int exit_points = 8;
@@ -426,17 +422,31 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       }
     } else {
       why = "global re-plan from the hold: " + plan.reason;
-      no_route = plan.status == PlanStatus::NoPath;
+      // No route, or a goal the new event made infeasible: events do not go away, so
+      // holding longer changes nothing.
+      no_route = plan.status == PlanStatus::NoPath || plan.status == PlanStatus::GoalInfeasible;
     }
   }
   if (accepted.empty() && !exits.empty() && !m_.returning &&
       (now || no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
-    // Holding longer only burns the range a way back needs: turn back to the start now.
-    accepted = way_back(x, l, flown_m, why);
+    // Holding longer only burns the range a way back needs: turn back to the start now,
+    // along the reference flown backwards if it is still safe (it was flown), else by a
+    // global plan.
+    std::size_t back_exit = 0;
+    accepted = way_back_along_reference(exits, back_exit, why);
+    PathProgress back_at = exits[back_exit].at;
+    double back_flown = exits[back_exit].flown_m;
+    const char* how = "along the way it came";
+    if (accepted.empty()) {
+      accepted = way_back(x, l, flown_m, why);
+      back_at = exit_at;
+      back_flown = flown_m;
+      how = "by a global plan";
+    }
     if (!accepted.empty()) {
       rec.action = "return";
-      rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it";
-      leave_hold(exit_at, std::move(accepted), flown_m);
+      rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it, " + how;
+      leave_hold(back_at, std::move(accepted), back_flown);
       m_.returning = true;
       rec.decision_s = seconds_since(t0);
       result.contingencies.push_back(rec);
@@ -456,6 +466,31 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   rec.decision_s = seconds_since(t0);
   result.contingencies.push_back(rec);
   return true;
+}
+
+std::vector<Vec3> Replanning::way_back_along_reference(const std::vector<HoldExit>& exits, std::size_t& used,
+                                                       std::string& why) const {
+  // The plan the hold interrupted, up to its entry, is the way the vehicle came: from the
+  // start, unless an earlier hold began it elsewhere.
+  const std::vector<Vec3>& old = m_.resume_plan;
+  if (old.empty() || (old.front() - m_.home).norm() > 1.0 || m_.resume_entry == 0) return {};
+  const std::size_t entry = std::min(m_.resume_entry, old.size() - 1);
+  for (std::size_t e = 0; e < exits.size(); ++e) {
+    const HoldExit& ex = exits[e];
+    // Join the reference at the first waypoint behind the entry far enough from l.
+    for (std::size_t j = entry; j-- > 0;) {
+      if ((old[j] - ex.l).norm() < vehicle_.min_leg_length_m && j > 0) continue;
+      std::vector<Vec3> back{ex.x, ex.l};
+      for (std::size_t i = j + 1; i-- > 0;) back.push_back(old[i]);
+      const double range = m_.max_range_m - ex.flown_m;
+      if (!m_.validator.validate(back, range, true).feasible()) break;  // farther joins turn more
+      if (!unflyable_leg_from(m_.validator.path_of(back), 0).empty()) break;
+      used = e;
+      return back;
+    }
+  }
+  why += "; the reference flown backwards is not certified from any exit";
+  return {};
 }
 
 std::vector<Vec3> Replanning::way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const {

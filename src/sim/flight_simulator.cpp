@@ -121,9 +121,14 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
     replanning.tick(events, state, result);
     if (mission.hold && mission.retries >= std::max<std::size_t>(options_.max_hold_retries, 1) &&
         mission.in_hold_circle()) {
+      // It can hold only until its range is spent: with no way out found, that is not a
+      // safe end (SimulationResult::safe).
       result.status = MissionStatus::Holding;
-      result.reason = "holding in a validated loiter: no continuation found after " +
-                      std::to_string(mission.retries) + " retries";
+      const double left_m = std::max(0.0, mission.max_range_m - mission.flown_m);
+      result.reason = "holding in a validated loiter: no continuation and no way back found after " +
+                      std::to_string(mission.retries) + " retries, with " + std::to_string(std::lround(left_m)) +
+                      " m of range (" + std::to_string(std::lround(left_m / vehicle_.speed_mps)) +
+                      " s of endurance) left";
       break;
     }
 

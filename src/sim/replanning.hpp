@@ -70,6 +70,8 @@ struct Mission {
   /// it, and the local goals to try.
   std::vector<Vec3> resume_plan;
   std::vector<std::size_t> resume_goals;
+  /// The hold's entry: its index in resume_plan.
+  std::size_t resume_entry = 0;
   std::size_t resume_event = 0;
 
   Mission(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle, CostWeights weights)
@@ -238,6 +240,17 @@ class Replanning {
   /// goal past the unsafe part (local replanner with a widened window, then the global
   /// planner). `now`: the hold itself became unacceptable.
   bool retry_from_hold(const VehicleState& state, SimulationResult& result, bool now);
+  /// A point round the hold where the vehicle may leave it: on the tangent at x, straight
+  /// to l; flown_m is the flight's length when it gets there.
+  struct HoldExit {
+    PathProgress at;
+    Vec3 x, l;
+    double flown_m;
+  };
+  /// The way the vehicle came, flown backwards from one of the exits (the first whose
+  /// join the validator accepts, in `used`), or empty (with why).
+  std::vector<Vec3> way_back_along_reference(const std::vector<HoldExit>& exits, std::size_t& used,
+                                             std::string& why) const;
   /// A plan from the hold's exit x (leaving on its tangent to l) back to the start, or
   /// empty (with why) when none is safe within the range left.
   std::vector<Vec3> way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const;

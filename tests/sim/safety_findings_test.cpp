@@ -347,6 +347,45 @@ TEST(EventsDuringAHold, AThreatOverTheHoldCircleOnTheMountainIsKeptClear) {
   }
 }
 
+// ---- a way back that exists, and the hold's endurance (issue 28, class 4) ----
+
+TEST(WayBackAndEndurance, TheWayBackThatExistsIsTakenAlongTheWayTheVehicleCame) {
+  const Flight f = fly_finding("F4-mountain-no-way-back-claimed.yaml");
+  ASSERT_TRUE(f.run.flight.has_value());
+  EXPECT_EQ(f.run.flight->status, MissionStatus::ReturnedToStart) << summary(f);
+  EXPECT_TRUE(f.run.flight->safe()) << summary(f);
+  // Back within the goal radius of the start, by the track's own last point.
+  EXPECT_LT((f.run.flight->flown.points.back() - f.scenario.start).norm(), 100.0 + 1e-6);
+  bool along_the_reference = false;
+  for (const ContingencyRecord& c : f.run.flight->contingencies) {
+    along_the_reference = along_the_reference || c.reason.find("along the way it came") != std::string::npos;
+  }
+  EXPECT_TRUE(along_the_reference) << summary(f);
+}
+
+TEST(WayBackAndEndurance, AFlightThatCanOnlyHoldUntilItsRangeIsSpentIsNotSafe) {
+  // F4 with the start closed too (a zone round it broadcast once the vehicle is far away):
+  // neither the goal nor the start can be reached, the vehicle can only hold.
+  Scenario s = load_scenario_file(finding("F4-mountain-no-way-back-claimed.yaml"));
+  PopUpEvent e;
+  e.name = "start-closed";
+  e.appear_time_s = 200.0;
+  e.detection = PopUpEvent::Detection::Broadcast;
+  NoFlyZone z;
+  z.name = e.name;
+  z.shape = NoFlyZone::Shape::Circle;
+  z.centre = horizontal(s.start);
+  z.radius_m = 1500.0;
+  e.no_fly_zone = z;
+  s.events.push_back(e);
+  const Flight f = fly_and_judge(s);
+  ASSERT_TRUE(f.run.flight.has_value());
+  EXPECT_EQ(f.run.flight->status, MissionStatus::Holding) << summary(f);
+  EXPECT_FALSE(f.run.flight->safe());
+  EXPECT_NE(f.run.flight->reason.find("s of endurance) left"), std::string::npos) << f.run.flight->reason;
+  EXPECT_TRUE(f.judged.safe(0.5)) << summary(f);  // safe so far, by the judge: but stranded
+}
+
 // ---- the range is spent once (issue 35, item 1) ----
 
 /// The track's own length up to time t_s (polyline of the flown samples).
@@ -389,6 +428,7 @@ INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
                                            "F2a-urban-big-sensor-zone-never-seen.yaml",
                                            "F2b-urban-long-polygon-never-seen.yaml",
                                            "F2c-mountain-elongated-threat-never-seen.yaml",
+                                           "F4-mountain-no-way-back-claimed.yaml",
                                            "R1b-range-on-way-back.yaml", "R2a-way-back-blocked-no-contingency.yaml",
                                            "R3-unavoidable-but-climbing-escape.yaml"),
                          [](const ::testing::TestParamInfo<const char*>& p) {

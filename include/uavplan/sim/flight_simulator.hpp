@@ -86,8 +86,9 @@ struct SimulationOptions {
   StopToken stop{};
 };
 
-/// GoalReached: at the goal. Holding: ended in a validated hold because no continuation
-/// was found (a safe answer). ReturnedToStart: turned back to the start (a safe answer).
+/// GoalReached: at the goal. Holding: ended in a validated hold because neither a
+/// continuation nor a way back was found: it can hold only until its range is spent, so
+/// not a safe end. ReturnedToStart: turned back to the start (a safe answer).
 enum class MissionStatus { GoalReached, MissedGoal, TimeLimit, Crashed, Holding, ReturnedToStart };
 std::string_view to_string(MissionStatus status) noexcept;
 
@@ -214,11 +215,11 @@ struct SimulationResult {
     return status == MissionStatus::GoalReached && flown_verdict.feasible();
   }
   /// A safe outcome (SPEC §4.1): the flown track passes the validator and the vehicle
-  /// reached the goal, or ended in a validated hold or back at the start.
+  /// reached the goal or came back to the start. A flight that ends holding with no way
+  /// out is not safe: a hold lasts only as long as the range left (issue 28).
   bool safe() const noexcept {
     return flown_verdict.feasible() &&
-           (status == MissionStatus::GoalReached || status == MissionStatus::Holding ||
-            status == MissionStatus::ReturnedToStart);
+           (status == MissionStatus::GoalReached || status == MissionStatus::ReturnedToStart);
   }
   /// The longest whole decision: a replan's decision_s, or a retry from a hold's.
   double slowest_decision_s() const noexcept {
