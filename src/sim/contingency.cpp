@@ -204,7 +204,7 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
       // A climb or descent from level flight begins and ends with pitch transients the
       // path does not hold: it is taken only if it keeps clear as flown.
       if (std::abs(m.climb_m) >= 0.5 &&
-          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), 0.0).clear()) {
+          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), {0.0, 0.0}).clear()) {
         continue;
       }
       if (!keep_resume) remember_resume(entry, check, footprints, found, events, event_index);

@@ -114,9 +114,15 @@ double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits&
   const MapBounds& b = map.bounds();
   double worst = std::max({b.x_min_m - p.x(), p.x() - b.x_max_m, b.y_min_m - p.y(), p.y() - b.y_max_m});
   if (worst > 0.0) return worst;  // off the map nothing else is known
-  worst = std::max(worst, v.min_clearance_m - (p.z() - map.obstacle_height_m(p.x(), p.y())));
   const double r = v.min_lateral_clearance_m;
-  if (r > 0.0) worst = std::max(worst, r - map.obstacle_distance_m(p, p.z() - v.min_clearance_m, r));
+  const double below = v.min_clearance_m - (p.z() - map.obstacle_height_m(p.x(), p.y()));
+  worst = std::max(worst, below);
+  // The lateral term is at most r, and nothing stands above the band within the map's
+  // own margin where its floor clears: the costly distance search only where it decides.
+  const bool floor_clear = map.lateral_margin_m() >= r && map.floor_clears(p.x(), p.y(), p.z(), v.min_clearance_m);
+  if (r > 0.0 && below < r && !floor_clear) {
+    worst = std::max(worst, r - map.obstacle_distance_m(p, p.z() - v.min_clearance_m, r));
+  }
   for (const NoFlyZone& z : map.no_fly_zones()) {
     if (p.z() < z.floor_m || p.z() > z.ceiling_m) continue;
     worst = std::max(worst, r - signed_zone_distance(z, horizontal(p)));
@@ -136,7 +142,7 @@ std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg
 }
 
 Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
-                const VehicleState& state, std::span<const PathPiece> pieces, double stop_above) {
+                const VehicleState& state, std::span<const PathPiece> pieces, const Harm& to_beat) {
   FlyablePath path;
   path.pieces.assign(pieces.begin(), pieces.end());
   path.piece_start_m.assign(1, 0.0);
@@ -147,12 +153,19 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   }
   Harm harm;
   harm.worst_m = bare_limit_excess_m(map, v, state.position);
-  if (path.pieces.empty() || harm.worst_m > stop_above) return harm;
+  // It cannot leave less than to_beat once it is worse at its worst, or as bad and
+  // longer past a limit: the rest is not flown.
+  const auto lost = [&] {
+    return harm.worst_m > to_beat.worst_m + Harm::worst_resolution_m ||
+           (harm.worst_m >= to_beat.worst_m - Harm::worst_resolution_m && harm.past_m > to_beat.past_m);
+  };
+  if (path.pieces.empty() || lost()) return harm;
   const double dt = flight.time_step_s;
   // A few steps past the end: the guidance may lag the path's end by a little.
   const int steps = int(std::ceil(horizontal / std::max(v.speed_mps * dt, 1e-9))) + 2;
   VehicleState s = state;
   PathProgress progress;
+  double next_m = escape_sample_spacing_m;  // the next sample, metres into the next step
   for (int k = 0; k < steps; ++k) {
     const TrackError where = flight.guidance.locate(path, s.position, progress);
     progress = where.at;
@@ -160,13 +173,19 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
     const Vec3 from = s.position;
     flight.kinematics.step(s, flight.guidance.command(s, v.speed_mps, path, where), dt);
     const double len = (s.position - from).norm();
-    const int n = std::max(1, int(std::ceil(len / escape_sample_spacing_m)));
-    for (int j = 1; j <= n; ++j) {
-      const double e = bare_limit_excess_m(map, v, from + (double(j) / n) * (s.position - from));
+    // The excess changes by at most about a metre per metre flown (distances to walls,
+    // zones and ground standing above the band), so a point clear by e metres needs no
+    // other sample for e metres on: samples every metre only near a limit.
+    for (double at = std::min(len, next_m); at <= len + 1e-9;) {
+      const double e = bare_limit_excess_m(map, v, from + (at / std::max(len, 1e-12)) * (s.position - from));
       harm.worst_m = std::max(harm.worst_m, e);
-      if (e > 0.0) harm.past_m += len / n;
-      if (harm.worst_m > stop_above) return harm;
+      const double step = std::clamp(-e, escape_sample_spacing_m, 25.0);
+      if (e > 0.0) harm.past_m += escape_sample_spacing_m;
+      if (lost()) return harm;
+      at += step;
+      next_m = at - len;
     }
+    next_m = std::max(next_m, 0.0);
   }
   return harm;
 }
@@ -177,7 +196,7 @@ EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const Vehicle
   const std::vector<double> altitudes = escape_altitudes(map, v, state.position);
   for (const double r : radii) {
     for (EscapeManoeuvre& m : escape_set(state.position, state.yaw_rad, v, r, altitudes, leg)) {
-      const Harm h = flown_harm(map, v, flight, state, pieces_to_judge(m, leg), Harm::give_up_above(best.harm));
+      const Harm h = flown_harm(map, v, flight, state, pieces_to_judge(m, leg), best.harm);
       if (h < best.harm) {
         best = {true, std::move(m), h};
         // Clear of every limit: an escape, and the first in the order of preference.

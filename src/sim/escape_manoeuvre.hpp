@@ -65,8 +65,6 @@ struct Harm {
     if (a.worst_m > b.worst_m + worst_resolution_m) return false;
     return a.past_m < b.past_m || (a.past_m == b.past_m && a.worst_m < b.worst_m);
   }
-  /// No manoeuvre can leave less than b once its own worst is beyond this.
-  static double give_up_above(const Harm& best) noexcept { return best.worst_m + worst_resolution_m; }
 };
 
 /// The pieces a manoeuvre flies before it is settled: its lead and one lap of its circle.
@@ -85,10 +83,10 @@ struct EscapeFlight {
 };
 
 /// The harm of the track flown from `state` following `pieces` (as one path) to their
-/// end; stops (with a worst above it) as soon as the worst exceeds stop_above.
+/// end; stops as soon as it cannot leave less than to_beat (its harm then not less).
 Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
                 const VehicleState& state, std::span<const PathPiece> pieces,
-                double stop_above = std::numeric_limits<double>::infinity());
+                const Harm& to_beat = {std::numeric_limits<double>::infinity(), 0.0});
 
 struct EscapeChoice {
   bool found = false;  ///< the set was not empty
