@@ -167,7 +167,8 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--local", options->local, "local replanner: de (default: the chord frame, rescued round the local sparse A*'s detour when it fails), de-chord (the chord frame alone), de-lattice (both frames always), sparse-astar, none");
   cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
-  cmd->add_option("--time-step", options->time_step_s, "simulation step, seconds (default 0.5)");
+  cmd->add_option("--time-step", options->time_step_s,
+                  "simulation step, seconds (default 0.5; a longer one is flown and recorded in sub-steps of at most 0.5 s)");
   cmd->add_option("--local-budget", options->local_budget_s,
                   "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
                   "earlier on stall, so results do not depend on the load; smaller values bound "

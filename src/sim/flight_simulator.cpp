@@ -79,16 +79,22 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.max_range_m = mission.max_range_m;
   mission.plan_budget_m = mission.max_range_m;
 
+  // A step longer than max_integration_step_s is flown in equal sub-steps no longer than
+  // that (each recorded): the guidance was measured to stray 6 m at 2 s and to hit a wall
+  // at 8-10 s (docs/simulation.md, "The time step").
+  SimulationOptions step_options = options_;
+  const double substeps = std::ceil(options_.time_step_s / max_integration_step_s - 1e-9);
+  if (substeps > 1.0) step_options.time_step_s = options_.time_step_s / substeps;
   const PointMassKinematics kinematics(vehicle_);
-  const double dt = options_.time_step_s;
-  const PathGuidance guidance(sim_detail::flight_guidance_options(options_, vehicle_), dt);
+  const double dt = step_options.time_step_s;
+  const PathGuidance guidance(sim_detail::flight_guidance_options(step_options, vehicle_), dt);
   // A threat is sensed by where it matters: where it is probable enough to count as
   // exposure, and where its field could top the lowest ground plus h_min (it could break
   // a clearance there).
-  const PopUpEvent::ThreatReach reach{options_.threat_influence_probability,
+  const PopUpEvent::ThreatReach reach{step_options.threat_influence_probability,
                                       initial_map_.ground_grid().lowest_node_m() + vehicle_.min_clearance_m};
   EventMonitor monitor(events, vehicle_.sensor_range_m, reach, mission.map->spec().horizontal_unit_m);
-  Replanning replanning(mission, vehicle_, options_, local, fallback, seed);
+  Replanning replanning(mission, vehicle_, step_options, local, fallback, seed);
 
   VehicleState state;
   state.position = reference.front();
@@ -96,7 +102,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   state.yaw_rad = first.heading_at(0.0);
   state.pitch_rad = std::clamp(flight_path_angle_rad(first, 0.0), -vehicle_.max_climb_rad, vehicle_.max_climb_rad);
   const double time_limit =
-      options_.time_limit_s > 0.0 ? options_.time_limit_s : 3.0 * mission.max_range_m / vehicle_.speed_mps;
+      step_options.time_limit_s > 0.0 ? step_options.time_limit_s : 3.0 * mission.max_range_m / vehicle_.speed_mps;
 
   AppliedRates rates;
   record(result.flown, state, rates, 0);
@@ -112,14 +118,14 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.reason = "simulated-time limit reached before the goal";
   Vec3 last_position = state.position;
   while (state.time_s < time_limit) {
-    if (options_.stop.stop_requested()) {
+    if (step_options.stop.stop_requested()) {
       result.reason = "stopped on request before the goal";
       break;
     }
     const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position);
     if (!found.empty()) replanning.handle(events, found, state, monitor, result);
     replanning.tick(events, state, result);
-    if (mission.hold && mission.retries >= std::max<std::size_t>(options_.max_hold_retries, 1) &&
+    if (mission.hold && mission.retries >= std::max<std::size_t>(step_options.max_hold_retries, 1) &&
         mission.in_hold_circle()) {
       // It can hold only until its range is spent: with no way out found, that is not a
       // safe end (SimulationResult::safe).
@@ -141,7 +147,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
     mission.progress = where.at;
     const Vec3& goal = mission.plan.back();
     const double to_goal = (state.position - goal).norm();
-    if (!mission.hold && to_goal <= options_.goal_radius_m) {
+    if (!mission.hold && to_goal <= step_options.goal_radius_m) {
       result.status = mission.returning ? MissionStatus::ReturnedToStart : MissionStatus::GoalReached;
       result.reason = "within " + std::to_string(std::lround(to_goal)) + " m of the " +
                       (mission.returning ? "start (turned back)" : "goal");

@@ -386,6 +386,30 @@ TEST(WayBackAndEndurance, AFlightThatCanOnlyHoldUntilItsRangeIsSpentIsNotSafe) {
   EXPECT_TRUE(f.judged.safe(0.5)) << summary(f);  // safe so far, by the judge: but stranded
 }
 
+// ---- the time step (issue 28, class 5) ----
+
+TEST(TimeStep, ALongStepIsFlownInSubStepsThatTrackAndHitNothing) {
+  // F5: the paper city at 10 s hit a building, at 8 s passed 15 m from a wall; of our own:
+  // 3 s in the city, 4 s on the mountain (6-31 m off the path before).
+  const std::vector<std::pair<const char*, double>> cases = {
+      {"F5", 10.0}, {"F5", 8.0}, {"F5", 3.0}, {"mountain", 4.0}};
+  for (const auto& [which, step] : cases) {
+    const Scenario s = std::string(which) == "F5" ? load_scenario_file(finding("F5-paper-urban.yaml"))
+                                                  : load_scenario_file(scene("paper-mountain.yaml"));
+    MissionConfig config;
+    config.simulation.time_step_s = step;
+    const Flight f = fly_and_judge(s, config);
+    SCOPED_TRACE(std::string(which) + " at " + std::to_string(step) + " s");
+    expect_safe(f);
+    ASSERT_TRUE(f.run.flight.has_value());
+    EXPECT_EQ(f.run.flight->status, MissionStatus::GoalReached) << summary(f);
+    for (std::size_t i = 1; i < f.times.size(); ++i) {
+      ASSERT_LE(f.times[i] - f.times[i - 1], 0.5 + 1e-9) << "a recorded step longer than the integration bound";
+    }
+    EXPECT_LE(f.run.flight->max_cross_track_m, s.vehicle.tracking_tolerance_m);
+  }
+}
+
 // ---- the range is spent once (issue 35, item 1) ----
 
 /// The track's own length up to time t_s (polyline of the flown samples).

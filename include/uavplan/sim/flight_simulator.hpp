@@ -24,9 +24,14 @@ namespace uavplan {
 /// vehicle" where stated.
 /// Most integration steps one flight may take (time limit / time step).
 inline constexpr double max_simulation_steps = 1.0e7;
+/// The longest step the flight is integrated with, seconds: the guidance tracks the paper
+/// scenes within 0.4 m at 0.5 s, 1.6 m at 1 s, 6 m at 2 s (docs/simulation.md).
+inline constexpr double max_integration_step_s = 0.5;
 
 struct SimulationOptions {
-  /// Fixed integration and event-polling step of simulated time, seconds.
+  /// Integration, event-polling and recording step of simulated time, seconds. A step
+  /// over max_integration_step_s is split into equal sub-steps no longer than that, each
+  /// flown, polled and recorded as a step.
   double time_step_s = 0.5;
   /// Simulated-time limit; zero: 3 x l_max / V.
   double time_limit_s = 0.0;
