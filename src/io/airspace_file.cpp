@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/map/polygon.hpp"
 #include "gdal_library.hpp"
 #include "utf8_validation.hpp"
 
@@ -96,103 +97,11 @@ void check_vertex_count(std::size_t positions, const FeatureSite& site, const st
   }
 }
 
-double cross(const LonLat& o, const LonLat& a, const LonLat& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-int orientation(const LonLat& o, const LonLat& a, const LonLat& b) {
-  const double c = cross(o, a, b);
-  return (c > 0.0) - (c < 0.0);
-}
-
-/// c is known to be collinear with a-b: does it lie within the segment?
-bool within(const LonLat& a, const LonLat& b, const LonLat& c) {
-  return std::min(a[0], b[0]) <= c[0] && c[0] <= std::max(a[0], b[0]) &&
-         std::min(a[1], b[1]) <= c[1] && c[1] <= std::max(a[1], b[1]);
-}
-
-/// Closed segments, so touching and collinear overlap count as meeting.
-bool segments_meet(const LonLat& p1, const LonLat& p2, const LonLat& q1, const LonLat& q2) {
-  const int o1 = orientation(p1, p2, q1);
-  const int o2 = orientation(p1, p2, q2);
-  const int o3 = orientation(q1, q2, p1);
-  const int o4 = orientation(q1, q2, p2);
-  if (o1 != o2 && o3 != o4) return true;
-  return (o1 == 0 && within(p1, p2, q1)) || (o2 == 0 && within(p1, p2, q2)) ||
-         (o3 == 0 && within(q1, q2, p1)) || (o4 == 0 && within(q1, q2, p2));
-}
-
-/// Edges sharing vertex v overlap only when they fold back on each other (a spike).
-bool folds_back(const LonLat& a, const LonLat& v, const LonLat& b) {
-  const double dot = (a[0] - v[0]) * (b[0] - v[0]) + (a[1] - v[1]) * (b[1] - v[1]);
-  return orientation(a, v, b) == 0 && dot > 0.0;
-}
-
 std::string describe_edge(const std::vector<LonLat>& ring, std::size_t i) {
   const LonLat& a = ring[i];
   const LonLat& b = ring[(i + 1) % ring.size()];
   return "(lat " + format_number(a[1]) + ", lon " + format_number(a[0]) + ")-(lat " +
          format_number(b[1]) + ", lon " + format_number(b[0]) + ")";
-}
-
-/// An edge's bounding box; edge i runs from vertex i to vertex i + 1 (mod n).
-struct EdgeBox {
-  double west, east, south, north;
-  std::size_t i;
-};
-
-std::vector<EdgeBox> edge_boxes(const std::vector<LonLat>& ring) {
-  std::vector<EdgeBox> boxes;
-  boxes.reserve(ring.size());
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const LonLat &a = ring[i], &b = ring[(i + 1) % ring.size()];
-    boxes.push_back({std::min(a[0], b[0]), std::max(a[0], b[0]), std::min(a[1], b[1]),
-                     std::max(a[1], b[1]), i});
-  }
-  std::sort(boxes.begin(), boxes.end(),
-            [](const EdgeBox& l, const EdgeBox& r) { return l.west < r.west; });
-  return boxes;
-}
-
-bool edges_meet(const std::vector<LonLat>& ring, std::size_t i, std::size_t j) {
-  const std::size_t n = ring.size();
-  const LonLat &p1 = ring[i], &p2 = ring[(i + 1) % n], &q1 = ring[j], &q2 = ring[(j + 1) % n];
-  if (j == i + 1) return folds_back(p1, p2, q2);            // they share p2 == q1
-  if (i == 0 && j == n - 1) return folds_back(q1, p1, p2);  // they share p1 == q2
-  return segments_meet(p1, p2, q1, q2);
-}
-
-/// Edges i < j of the ring that meet, or nullopt. Edges are swept in order of their
-/// western end and compared only when their boxes overlap, so a real ring compares each
-/// edge with its few neighbours, not with all others.
-std::optional<std::pair<std::size_t, std::size_t>> crossing_edges(const std::vector<LonLat>& ring) {
-  const std::vector<EdgeBox> boxes = edge_boxes(ring);
-  for (auto a = boxes.begin(); a != boxes.end(); ++a) {
-    for (auto b = a + 1; b != boxes.end() && b->west <= a->east; ++b) {
-      if (b->south > a->north || b->north < a->south) continue;
-      const std::size_t i = std::min(a->i, b->i), j = std::max(a->i, b->i);
-      if (edges_meet(ring, i, j)) return std::pair{i, j};
-    }
-  }
-  return std::nullopt;
-}
-
-double squared_distance(const LonLat& a, const LonLat& b) {
-  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
-}
-
-/// All vertices on one line: the ring encloses nothing. Tested on its own rather than by
-/// the signed area, which is also zero for a symmetric bow-tie.
-bool has_zero_area(const std::vector<LonLat>& ring) {
-  const LonLat& far =
-      *std::max_element(ring.begin(), ring.end(), [&](const LonLat& a, const LonLat& b) {
-        return squared_distance(ring[0], a) < squared_distance(ring[0], b);
-      });
-  // Relative to the ring's size: rounding leaves collinear vertices slightly off the line.
-  const double tolerance = 1e-12 * squared_distance(ring[0], far);
-  return std::all_of(ring.begin(), ring.end(), [&](const LonLat& p) {
-    return std::abs(cross(ring[0], far, p)) <= tolerance;
-  });
 }
 
 void drop_repeated_vertices(std::vector<LonLat>& ring) {
@@ -210,11 +119,18 @@ std::vector<std::array<double, 2>> finish_outer_ring(std::vector<LonLat> ring,
     site.fail(field, "the outer ring has " + std::to_string(ring.size()) +
                          " distinct vertices, fewer than 3");
   }
-  if (has_zero_area(ring))
+  // The geometry is map/polygon's, the one rule for every source of zones and footprints,
+  // applied here in degrees: x is the longitude, y the latitude.
+  std::vector<Vec2> degrees;
+  degrees.reserve(ring.size());
+  for (const LonLat& p : ring) degrees.emplace_back(p[0], p[1]);
+  if (ring_is_collinear(degrees))
     site.fail(field, "the outer ring has zero area (its vertices are collinear)");
-  if (const auto edges = crossing_edges(ring)) {
-    site.fail(field, "the outer ring crosses itself: edge " + describe_edge(ring, edges->first) +
-                         " meets edge " + describe_edge(ring, edges->second));
+  if (const auto crossing = first_self_crossing(degrees)) {
+    site.fail(field, "the outer ring crosses itself: edge " + describe_edge(ring, crossing->first_edge) +
+                         " meets edge " + describe_edge(ring, crossing->second_edge) + " at (lat " +
+                         format_number(crossing->point.y()) + ", lon " +
+                         format_number(crossing->point.x()) + ")");
   }
   std::vector<std::array<double, 2>> lat_lon;
   lat_lon.reserve(ring.size());

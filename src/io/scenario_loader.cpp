@@ -293,14 +293,28 @@ class Reader {
     if (distinct < 3) {
       fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(distinct));
     }
-    double twice_area = 0.0;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Vec2& a = ring[i];
-      const Vec2& b = ring[(i + 1) % ring.size()];
-      twice_area += a.x() * b.y() - b.x() * a.y();
+    if (ring_is_collinear(ring)) fail(path, "polygon has zero area (its vertices are collinear)");
+    // The one rule for every ring of a zone or footprint (map/polygon.hpp): the even-odd
+    // test would read the inside of a self-crossing ring as outside.
+    if (const auto crossing = first_self_crossing(ring)) {
+      fail(path, "the ring crosses or overlaps itself: edge " + describe_edge(ring, crossing->first_edge) +
+                     " meets edge " + describe_edge(ring, crossing->second_edge) + " at " +
+                     describe_point(crossing->point) +
+                     " m, so the even-odd rule would count parts of its inside as outside; list each "
+                     "vertex once, in order around the ring");
     }
-    if (!(std::abs(twice_area) > 0.0)) fail(path, "polygon has zero area");
     return ring;
+  }
+
+  /// Edge i of a ring as the user wrote it: its number and its two ends.
+  static std::string describe_edge(const std::vector<Vec2>& ring, std::size_t i) {
+    // Without the closing copy of vertex 0, as first_self_crossing numbers the edges.
+    const std::size_t n = ring.size() > 1 && ring.front() == ring.back() ? ring.size() - 1 : ring.size();
+    return std::to_string(i) + " " + describe_point(ring[i]) + "-" + describe_point(ring[(i + 1) % n]);
+  }
+
+  static std::string describe_point(const Vec2& p) {
+    return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
   }
 
   /// A polygon given as [latitude_deg, longitude_deg] vertices, in local metres.

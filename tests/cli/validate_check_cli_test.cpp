@@ -98,6 +98,18 @@ TEST(CliStreams, AMalformedYamlScenarioIsReportedOnStderrOnly) {
   expect_one_error_line_naming(run("check " + quoted(bad.string()) + " " + data("feasible.csv")), bad.string());
 }
 
+TEST(CliValidate, SelfCrossingZoneRingExitsTwoSayingWhereItCrosses) {
+  // Finding M1a (issue 36): a square listed twice, the goal inside it, used to validate.
+  const fs::path m1a =
+      fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / "M1a-doubled-ring-goal-inside-accepted.yaml";
+  ASSERT_TRUE(fs::is_regular_file(m1a)) << m1a;
+  const CliRun r = run("validate " + quoted(m1a.string()));
+  expect_one_error_line_naming(r, m1a.string());
+  EXPECT_TRUE(contains(r.err, "field 'map.no_fly_zones[0].polygon': the ring crosses or overlaps itself: edge 0 "
+                              "(8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m"))
+      << r.err;
+}
+
 TEST(CliStreams, ABadTrajectoryFileIsReportedOnStderrOnly) {
   expect_one_error_line_naming(run("check " + data("flat-box.yaml") + " " + data("nan_value.csv")),
                                (data_dir / "nan_value.csv").string());

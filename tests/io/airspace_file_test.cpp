@@ -260,6 +260,11 @@ TEST(AirspaceFile, RefusesSelfIntersectingRing) {
   expect_geojson_refused(collection(feature_json("Square", polygon(square)) + "," +
                                     feature_json("Bowtie", polygon(bow_tie))),
                          "features[1].geometry.coordinates[0]", "Bowtie", "crosses itself");
+  // Where, by map/polygon's first_self_crossing: the rule the scenario loader applies too.
+  expect_geojson_refused(collection(feature_json("Bowtie", polygon(bow_tie))),
+                         "features[0].geometry.coordinates[0]", "Bowtie",
+                         "edge (lat 60, lon 24)-(lat 60.1, lon 24.1) meets edge (lat 60, lon 24.1)-(lat "
+                         "60.1, lon 24) at (lat 60.05, lon 24.05)");
   // A figure eight whose loops only touch at one vertex is refused too.
   const std::string eight =
       "[[24.0, 60.0], [24.2, 60.0], [24.1, 60.1], [24.2, 60.2], [24.0, 60.2], [24.1, 60.1], [24.0, "

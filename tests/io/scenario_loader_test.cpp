@@ -484,6 +484,83 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "goal", "coincides with the start");
 }
 
+// ---------------------------------------------------------------------------------------
+// Rings that cross or overlap themselves (issue 36, item 1): the even-odd point test reads
+// their inside as outside, so every zone and footprint ring is refused if it has one.
+
+const std::filesystem::path findings_dir = std::filesystem::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+
+void expect_file_refused(const std::string& name, const std::string& field, const std::string& reason) {
+  const std::filesystem::path path = findings_dir / name;
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  try {
+    load_scenario_file(path);
+    FAIL() << name << " was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(e.reason().find("the ring crosses or overlaps itself"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioLoader, RefusesTheSelfCrossingZonesOfFindingsM1) {
+  // Each had its goal inside the zone and was accepted. The edges and points are where the
+  // rings first meet themselves: the doubled square's last edge of the first copy ends on
+  // its first edge, as does the keyhole's outer square; the pentagram's first edge crosses
+  // its horizontal bar at y = 5927.1.
+  expect_file_refused("M1a-doubled-ring-goal-inside-accepted.yaml", "map.no_fly_zones[0].polygon",
+                      "edge 0 (8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m");
+  expect_file_refused("M1b-pentagram-goal-inside-accepted.yaml", "map.no_fly_zones[0].polygon",
+                      "edge 0 (10000, 8000)-(11763.4, 2572.9) meets edge 2 (7146.8, 5927.1)-(12853.2, 5927.1) at (");
+  expect_file_refused("M1c-keyhole-goal-inside-accepted.yaml", "map.no_fly_zones[0].polygon",
+                      "edge 0 (8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m");
+}
+
+TEST(ScenarioLoader, RefusesASelfCrossingPopUpZoneAtLoadTime) {
+  // M1d broadcast the doubled square in flight, and the vehicle held inside it.
+  expect_file_refused("M1d-doubled-ring-hold-inside.yaml", "events[0].no_fly_zone.polygon", "meets edge 3");
+}
+
+TEST(ScenarioLoader, TheSquareOfM1aGivenOnceRefusesTheGoalInstead) {
+  // The control: the refusal above is the ring's, not the goal's place.
+  const std::string text = read_text(findings_dir / "M1a-doubled-ring-goal-inside-accepted.yaml");
+  const std::string doubled = ", [8000, 3000], [12000, 3000], [12000, 7000], [8000, 7000]]";
+  const std::size_t at = text.find(doubled);
+  ASSERT_NE(at, std::string::npos);
+  const std::string once = text.substr(0, at) + "]" + text.substr(at + doubled.size());
+  expect_error(once, "goal", "inside no-fly zone 'doubled-square'");
+}
+
+TEST(ScenarioLoader, EveryRingOfTheFormatObeysTheOneRule) {
+  const std::string bow_tie = "[[400, 400], [600, 600], [600, 400], [400, 600]]";
+  expect_error(tiny_with("  buildings:\n    - {footprint: " + bow_tie + ", height_m: 20}\n"),
+               "map.buildings[0].footprint", "edge 0 (400, 400)-(600, 600) meets edge 2 (600, 400)-(400, 600) at (500, 500) m");
+  expect_error(tiny_with("  no_fly_zones:\n    - {polygon: " + bow_tie + "}\n"), "map.no_fly_zones[0].polygon",
+               "crosses or overlaps itself");
+  expect_error(tiny_with("", "events:\n  - {no_fly_zone: {polygon: " + bow_tie + "}}\n"),
+               "events[0].no_fly_zone.polygon", "crosses or overlaps itself");
+  // The same in WGS84: the point is in local metres, in the frame at geo_origin.
+  expect_error(tiny_with("  no_fly_zones:\n    - {polygon_lat_lon: [[0.004, 0.004], [0.005, 0.005], [0.004, 0.005], [0.005, 0.004]]}\n",
+                         "geo_origin: {latitude_deg: 0, longitude_deg: 0}\n"),
+               "map.no_fly_zones[0].polygon_lat_lon", "crosses or overlaps itself");
+  // A vertex written twice in a row is a repeated vertex too.
+  expect_error(tiny_with("  no_fly_zones:\n    - {polygon: [[400, 400], [600, 400], [600, 400], [600, 600]]}\n"),
+               "map.no_fly_zones[0].polygon", "at (600, 400) m");
+}
+
+TEST(ScenarioLoader, RingsClosedByTheirFirstVertexAndConcaveRingsAreAccepted) {
+  const Scenario s = load_scenario_text(
+      tiny_with("  buildings:\n    - {footprint: [[400, 400], [600, 400], [600, 600], [400, 400]], height_m: 20}\n"
+                "  no_fly_zones:\n    - {polygon: [[300, 300], [700, 300], [700, 700], [600, 700], [600, 400], "
+                "[400, 400], [400, 700], [300, 700]]}\n"),
+      "inline.yaml");
+  ASSERT_EQ(s.map.buildings.size(), 1u);
+  EXPECT_EQ(s.map.buildings[0].footprint.size(), 4u);
+  ASSERT_EQ(s.map.no_fly_zones.size(), 1u);
+  EXPECT_EQ(s.map.no_fly_zones[0].polygon.size(), 8u);
+}
+
 TEST(ScenarioLoader, ClearanceReasonNamesTheThreatField) {
   expect_error(tiny_with("  threats:\n    - {name: sam, x_m: 100, y_m: 100, alpha: 500, b: 1, c: 1, d: 1, n: 1}\n"),
                "start", "threat field");

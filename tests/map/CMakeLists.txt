@@ -5,5 +5,6 @@ uavplan_add_test(uavplan_map_tests
   exact_check_property_test.cpp
   flyable_path_test.cpp
   lazy_dilated_grid_test.cpp
-  map_copies_threads_test.cpp)
+  map_copies_threads_test.cpp
+  polygon_test.cpp)
 uavplan_optimise_test_sources(exact_check_property_test.cpp ellipse_distance_test.cpp)
