@@ -24,6 +24,7 @@
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/footprint_ground.hpp"
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/polygon.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -423,26 +424,96 @@ Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path
   return t;
 }
 
-Building read_building(const Reader& r, const YAML::Node& n, const std::string& path,
-                       std::size_t i) {
-  r.expect_map(n, path, {"name", "footprint", "x_m", "y_m", "width_m", "depth_m", "height_m"});
+/// What a building's height_m is measured from.
+enum class HeightReference { AboveDatum, AboveGround };
+
+HeightReference read_height_reference(const Reader& r, const YAML::Node& n, const std::string& path,
+                                      const char* key, HeightReference fallback) {
+  if (!Reader::has(n, key)) return fallback;
+  const std::string ref = r.text(n[key], join(path, key));
+  if (ref == "above_datum") return HeightReference::AboveDatum;
+  if (ref == "above_ground") return HeightReference::AboveGround;
+  r.fail(join(path, key), "must be above_datum or above_ground, got '" + ref + "'");
+}
+
+/// The ground of the scenario as read so far (the buildings come after every ground
+/// layer): the elevation raster, else eqs. 8-9, sampled under footprints on the map's grid.
+class ScenarioGround {
+ public:
+  explicit ScenarioGround(const MapSpec& spec)
+      : spec_(spec), analytic_(spec.base_terrain, spec.peaks, spec.horizontal_unit_m) {}
+
+  FootprintGround highest_under(const std::vector<Vec2>& footprint) const {
+    const TerrainSource& source = spec_.elevation ? static_cast<const TerrainSource&>(*spec_.elevation) : analytic_;
+    return highest_ground_under(footprint, source, spec_.bounds, spec_.resolution_m);
+  }
+
+ private:
+  const MapSpec& spec_;
+  AnalyticTerrain analytic_;
+};
+
+/// A building given above the datum whose roof does not rise above the ground under it:
+/// most likely a height meant above the ground (issue 36, item 4).
+struct BuriedRoof {
+  std::string field;
+  std::string name;
+  double roof_m;
+  FootprintGround ground;
+};
+
+Building read_building(const Reader& r, const YAML::Node& n, const std::string& path, std::size_t i,
+                       const ScenarioGround& ground, HeightReference default_reference,
+                       std::vector<BuriedRoof>& buried) {
+  r.expect_map(n, path, {"name", "footprint", "x_m", "y_m", "width_m", "depth_m", "height_m", "height_reference"});
   Building b;
   b.name = r.text_or(n, path, "name", "building " + std::to_string(i));
   b.height_m = r.check_height(r.number(n, path, "height_m"), join(path, "height_m"));
+  const HeightReference reference = read_height_reference(r, n, path, "height_reference", default_reference);
   const bool box = Reader::has(n, "x_m") || Reader::has(n, "y_m") || Reader::has(n, "width_m") ||
                    Reader::has(n, "depth_m");
   if (Reader::has(n, "footprint")) {
     if (box) r.fail(path, "give either footprint or the box fields x_m, y_m, width_m, depth_m, not both");
     b.footprint = r.polygon(n["footprint"], join(path, "footprint"));
-    return b;
+  } else {
+    if (!box) r.fail(join(path, "footprint"), "missing: give footprint or x_m, y_m, width_m, depth_m");
+    const double x = r.coordinate(n, path, "x_m");
+    const double y = r.coordinate(n, path, "y_m");
+    const double hw = r.positive(n, path, "width_m") / 2.0;
+    const double hd = r.positive(n, path, "depth_m") / 2.0;
+    b.footprint = {{x - hw, y - hd}, {x + hw, y - hd}, {x + hw, y + hd}, {x - hw, y + hd}};
   }
-  if (!box) r.fail(join(path, "footprint"), "missing: give footprint or x_m, y_m, width_m, depth_m");
-  const double x = r.coordinate(n, path, "x_m");
-  const double y = r.coordinate(n, path, "y_m");
-  const double hw = r.positive(n, path, "width_m") / 2.0;
-  const double hd = r.positive(n, path, "depth_m") / 2.0;
-  b.footprint = {{x - hw, y - hd}, {x + hw, y - hd}, {x + hw, y + hd}, {x - hw, y + hd}};
+  const FootprintGround under = ground.highest_under(b.footprint);
+  if (reference == HeightReference::AboveGround) {
+    // Above the highest ground under it, so that no part of the roof is below the height
+    // asked for; the lower side of a building on a slope stands taller.
+    r.check_positive(b.height_m, join(path, "height_m"));
+    b.height_m = r.check_height(under.height_m + b.height_m, join(path, "height_m"));
+  } else if (b.height_m <= under.height_m) {
+    buried.push_back({path, b.name, b.height_m, under});
+  }
   return b;
+}
+
+/// A length for a message: to the decimetre, which is all a roof or the ground needs.
+std::string metres(double v) { return format_number(std::round(v * 10.0) / 10.0); }
+
+/// Notes naming the buried roofs: the first ten, then how many more.
+void note_buried_roofs(const std::vector<BuriedRoof>& buried, std::vector<std::string>& notes) {
+  constexpr std::size_t named = 10;
+  for (std::size_t k = 0; k < std::min(buried.size(), named); ++k) {
+    const BuriedRoof& b = buried[k];
+    notes.push_back("building '" + b.name + "' (" + b.field + "): its roof, " + metres(b.roof_m) +
+                    " m above the datum, is at or below the ground under its footprint, which reaches " +
+                    metres(b.ground.height_m) + " m at (" + metres(b.ground.where.x()) + ", " +
+                    metres(b.ground.where.y()) +
+                    ") m: building heights are measured above the datum (height_reference: above_ground "
+                    "measures them from the highest ground under the footprint)");
+  }
+  if (buried.size() > named) {
+    notes.push_back(std::to_string(buried.size() - named) + " more buildings (" + std::to_string(buried.size()) +
+                    " in all) have their roof at or below the ground under them");
+  }
 }
 
 NoFlyZone read_no_fly_zone(const Reader& r, const YAML::Node& n, const std::string& path,
@@ -584,7 +655,8 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
 MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, std::vector<std::string>& notes,
                  std::vector<std::filesystem::path>& files) {
   r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain",
-                         "peaks", "threats", "buildings", "no_fly_zones", "airspace"});
+                         "peaks", "threats", "buildings", "building_height_reference", "no_fly_zones",
+                         "airspace"});
   MapSpec spec;
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
@@ -620,12 +692,17 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
       spec.threats.push_back(read_threat(r, item, indexed(p, i), "threat " + std::to_string(i)));
     }
   }
+  const HeightReference building_reference =
+      read_height_reference(r, n, path, "building_height_reference", HeightReference::AboveDatum);
   if (Reader::has(n, "buildings")) {
     const std::string p = join(path, "buildings");
+    const ScenarioGround ground(spec);
+    std::vector<BuriedRoof> buried;
     for (const YAML::Node& item : r.list(n["buildings"], p, max_buildings)) {
       const std::size_t i = spec.buildings.size();
-      spec.buildings.push_back(read_building(r, item, indexed(p, i), i));
+      spec.buildings.push_back(read_building(r, item, indexed(p, i), i, ground, building_reference, buried));
     }
+    note_buried_roofs(buried, notes);
   }
   if (Reader::has(n, "no_fly_zones")) {
     const std::string p = join(path, "no_fly_zones");

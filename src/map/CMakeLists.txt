@@ -2,6 +2,7 @@ target_sources(uavplan PRIVATE
   analytic_terrain.cpp
   clearance_floor_bounds.cpp
   equivalent_digital_map.cpp
+  footprint_ground.cpp
   grid_dilation.cpp
   lazy_dilated_grid.cpp
   height_grid.cpp

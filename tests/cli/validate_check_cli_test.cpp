@@ -110,6 +110,28 @@ TEST(CliValidate, SelfCrossingZoneRingExitsTwoSayingWhereItCrosses) {
       << r.err;
 }
 
+TEST(CliValidate, NamesEachBuildingWhoseRoofIsUnderTheGround) {
+  // Finding M4 (issue 36): 70 m roofs meant above the ground, read above the datum, on
+  // slopes 700-880 m high; validate used to say nothing. It still accepts the scenario.
+  const fs::path m4 =
+      fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / "M4-roofs-under-the-ground-no-warning.yaml";
+  ASSERT_TRUE(fs::is_regular_file(m4)) << m4;
+  const CliRun r = run("validate " + quoted(m4.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.out, "scenario OK")) << r.out;
+  const char* names[] = {"hill-20", "hill-21", "hill-23", "hill-24", "hill-25",
+                         "hill-26", "hill-29", "hill-30", "hill-34", "hill-35"};
+  for (std::size_t i = 0; i < std::size(names); ++i) {
+    EXPECT_TRUE(contains(r.out, "note:              building '" + std::string(names[i]) + "' (map.buildings[" +
+                                    std::to_string(i) + "]): its roof, 70 m above the datum, is at or below "
+                                    "the ground under its footprint, which reaches "))
+        << names[i] << "\n" << r.out;
+  }
+  EXPECT_TRUE(contains(r.out, "building heights are measured above the datum")) << r.out;
+  // The ground that buries hill-20, to the decimetre (eqs. 8-9 under its 300 m box).
+  EXPECT_TRUE(contains(r.out, "which reaches 857.3 m at (23272, 1557.4) m")) << r.out;
+}
+
 TEST(CliStreams, ABadTrajectoryFileIsReportedOnStderrOnly) {
   expect_one_error_line_naming(run("check " + data("flat-box.yaml") + " " + data("nan_value.csv")),
                                (data_dir / "nan_value.csv").string());

@@ -10,7 +10,9 @@
 #include <string>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/polygon.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
@@ -559,6 +561,116 @@ TEST(ScenarioLoader, RingsClosedByTheirFirstVertexAndConcaveRingsAreAccepted) {
   EXPECT_EQ(s.map.buildings[0].footprint.size(), 4u);
   ASSERT_EQ(s.map.no_fly_zones.size(), 1u);
   EXPECT_EQ(s.map.no_fly_zones[0].polygon.size(), 8u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Building heights above the ground (issue 36, item 4)
+
+/// A 1 km square on eq. 8 with only sin(y) + sin(x) left, 100 m a unit of the formula:
+/// ground = 100 (sin(x / 1000) + sin(y / 1000)), rising to the north-east everywhere on it.
+std::string slope_with(const std::string& extra_map) {
+  return "map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n"
+         "  resolution_m: 10\n"
+         "  base_terrain: {a: 0, b: 1, c: 0, d: 0, e: 0, f: 0, g: 0, scale_m: 100}\n" + extra_map +
+         "start: {x_m: 100, y_m: 100, z_m: 100}\ngoal: {x_m: 900, y_m: 900, z_m: 300}\n";
+}
+
+double slope_ground_m(double x_m, double y_m) { return 100.0 * (std::sin(x_m / 1000.0) + std::sin(y_m / 1000.0)); }
+
+TEST(ScenarioLoader, AboveGroundRoofsStandAboveTheHighestGroundUnderThem) {
+  const Scenario s = load_scenario_text(
+      slope_with("  buildings:\n"
+                 "    - {name: box, x_m: 500, y_m: 500, width_m: 100, depth_m: 60, height_m: 30, height_reference: above_ground}\n"
+                 "    - {name: shed, footprint: [[300, 700], [360, 690], [330, 740]], height_m: 8, height_reference: above_ground}\n"
+                 "    - {name: datum, x_m: 700, y_m: 300, width_m: 40, depth_m: 40, height_m: 250}\n"),
+      "inline.yaml");
+  ASSERT_EQ(s.map.buildings.size(), 3u);
+  // The ground rises towards +x and +y, so the highest ground under a footprint is at one
+  // of its vertices: (550, 530) for the box, the higher of (330, 740) and (360, 690) for
+  // the shed.
+  EXPECT_NEAR(s.map.buildings[0].height_m, 30.0 + slope_ground_m(550, 530), 1e-9);
+  EXPECT_NEAR(s.map.buildings[1].height_m,
+              8.0 + std::max(slope_ground_m(330, 740), slope_ground_m(360, 690)), 1e-9);
+  // The default is unchanged: above the datum, as given.
+  EXPECT_EQ(s.map.buildings[2].height_m, 250.0);
+  EXPECT_TRUE(s.notes.empty()) << s.notes.front();
+}
+
+TEST(ScenarioLoader, AMapWideBuildingHeightReferenceCanBeOverriddenPerBuilding) {
+  const Scenario s = load_scenario_text(
+      slope_with("  building_height_reference: above_ground\n  buildings:\n"
+                 "    - {x_m: 500, y_m: 500, width_m: 100, depth_m: 100, height_m: 30}\n"
+                 "    - {x_m: 700, y_m: 300, width_m: 40, depth_m: 40, height_m: 250, height_reference: above_datum}\n"),
+      "inline.yaml");
+  ASSERT_EQ(s.map.buildings.size(), 2u);
+  EXPECT_NEAR(s.map.buildings[0].height_m, 30.0 + slope_ground_m(550, 550), 1e-9);
+  EXPECT_EQ(s.map.buildings[1].height_m, 250.0);
+}
+
+TEST(ScenarioLoader, BadBuildingHeightReferences) {
+  expect_error(slope_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, depth_m: 10, height_m: 30, "
+                          "height_reference: agl}\n"),
+               "map.buildings[0].height_reference", "above_datum or above_ground");
+  expect_error(slope_with("  building_height_reference: ground\n"), "map.building_height_reference",
+               "above_datum or above_ground");
+  expect_error(slope_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, depth_m: 10, height_m: 0, "
+                          "height_reference: above_ground}\n"),
+               "map.buildings[0].height_m", "greater than 0");
+}
+
+TEST(ScenarioLoader, RoofsUnderTheGroundOfFindingM4AreNamedInTheNotes) {
+  // Ten 70 m roofs given above the datum on slopes 700-880 m high: the default is kept, and
+  // each building is named with its roof and the ground that buries it.
+  const Scenario s = load_scenario_file(findings_dir / "M4-roofs-under-the-ground-no-warning.yaml");
+  ASSERT_EQ(s.map.buildings.size(), 10u);
+  ASSERT_EQ(s.notes.size(), 10u);
+  for (std::size_t i = 0; i < s.map.buildings.size(); ++i) {
+    const Building& b = s.map.buildings[i];
+    EXPECT_EQ(b.height_m, 70.0);
+    const std::string& note = s.notes[i];
+    EXPECT_NE(note.find("building '" + b.name + "' (map.buildings[" + std::to_string(i) + "])"), std::string::npos) << note;
+    EXPECT_NE(note.find("its roof, 70 m above the datum, is at or below the ground under its footprint"),
+              std::string::npos) << note;
+    EXPECT_NE(note.find("building heights are measured above the datum"), std::string::npos) << note;
+  }
+  // The ground named is the highest of eqs. 8-9 at the box's corners, where its sides cross
+  // the 100 m grid's lines and at the grid's nodes inside it: above the roof.
+  const AnalyticTerrain terrain(s.map.base_terrain, s.map.peaks, s.map.horizontal_unit_m);
+  const MapBounds box = polygon_bounds(s.map.buildings[0].footprint);
+  double highest = -1e9;
+  const auto sample = [&](double x, double y) { highest = std::max(highest, terrain.height_m(x, y)); };
+  for (const double y : {box.y_min_m, box.y_max_m})
+    for (const double x : {box.x_min_m, box.x_max_m}) sample(x, y);
+  for (double x = std::ceil(box.x_min_m / 100) * 100; x <= box.x_max_m; x += 100) {
+    sample(x, box.y_min_m);
+    sample(x, box.y_max_m);
+    for (double y = std::ceil(box.y_min_m / 100) * 100; y <= box.y_max_m; y += 100) sample(x, y);
+  }
+  for (double y = std::ceil(box.y_min_m / 100) * 100; y <= box.y_max_m; y += 100) {
+    sample(box.x_min_m, y);
+    sample(box.x_max_m, y);
+  }
+  EXPECT_GT(highest, 70.0);
+  std::ostringstream text;
+  text << "which reaches " << std::round(highest * 10) / 10 << " m";
+  EXPECT_NE(s.notes[0].find(text.str()), std::string::npos) << s.notes[0] << "\nexpected " << text.str();
+}
+
+TEST(ScenarioLoader, RoofsAboveTheGroundGiveNoNote) {
+  const Scenario urban = load_scenario_file(scenario_dir / "paper-urban.yaml");
+  ASSERT_FALSE(urban.map.buildings.empty());
+  for (const std::string& note : urban.notes) EXPECT_EQ(note.find("roof"), std::string::npos) << note;
+}
+
+TEST(ScenarioLoader, BeyondTenBuriedRoofsTheRestAreCounted) {
+  std::string buildings = "  buildings:\n";
+  for (int i = 0; i < 12; ++i) {
+    buildings += "    - {x_m: " + std::to_string(300 + 40 * i) + ", y_m: 600, width_m: 20, depth_m: 20, height_m: 5}\n";
+  }
+  const Scenario s = load_scenario_text(slope_with(buildings), "inline.yaml");
+  ASSERT_EQ(s.notes.size(), 11u);
+  EXPECT_NE(s.notes[9].find("'building 9'"), std::string::npos) << s.notes[9];
+  EXPECT_EQ(s.notes[10], "2 more buildings (12 in all) have their roof at or below the ground under them");
 }
 
 TEST(ScenarioLoader, ClearanceReasonNamesTheThreatField) {

@@ -4,6 +4,7 @@ uavplan_add_test(uavplan_map_tests
   equivalent_digital_map_test.cpp
   exact_check_property_test.cpp
   flyable_path_test.cpp
+  footprint_ground_test.cpp
   lazy_dilated_grid_test.cpp
   map_copies_threads_test.cpp
   polygon_test.cpp)

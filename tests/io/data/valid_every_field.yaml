@@ -14,9 +14,10 @@ map:
     - {x_m: 7000, y_m: 0, height_m: 0, x_decay_m: 1, y_decay_m: 1}
   threats:
     - {name: radar, x_m: 4000, y_m: 1000, alpha: 120, b: 2, c: 0.5, d: 0.25, n: 1.5}
+  building_height_reference: above_datum
   buildings:
     - {name: box, x_m: 1000, y_m: 2000, width_m: 100, depth_m: 40, height_m: 75}
-    - {name: ell, footprint: [[2000, 2000], [2200, 2000], [2200, 2100], [2100, 2100], [2100, 2300], [2000, 2300], [2000, 2000]], height_m: 60}
+    - {name: ell, footprint: [[2000, 2000], [2200, 2000], [2200, 2100], [2100, 2100], [2100, 2300], [2000, 2300], [2000, 2000]], height_m: 60, height_reference: above_datum}
   no_fly_zones:
     - {name: disc, circle: {x_m: 0, y_m: 3000, radius_m: 300}}
     - {name: band, polygon: [[5000, -500], [6000, -500], [6000, 500], [5000, 500]], floor_m: 100, ceiling_m: 400}
