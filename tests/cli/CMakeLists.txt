@@ -7,6 +7,9 @@ if(TARGET uavplan_cli)
   endfunction()
 
   uavplan_add_cli_test(uavplan_cli_tests validate_check_cli_test.cpp)        # validate, check
+  # The text reports' number format, a header of the program's own.
+  uavplan_add_test(uavplan_cli_format_tests fixed_format_test.cpp)
+  target_include_directories(uavplan_cli_format_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/uavplan)
   uavplan_add_cli_test(uavplan_cli_run_tests run_compare_cli_test.cpp)       # run, compare
   uavplan_add_cli_test(uavplan_cli_export_tests export_map_cli_test.cpp)     # export, map
   target_link_libraries(uavplan_cli_export_tests PRIVATE GDAL::GDAL)

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -166,6 +168,26 @@ TEST(CliCheck, EachBrokenConstraintExitsOneAndIsListed) {
     EXPECT_TRUE(contains(r.output, c.kind)) << c.csv << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, c.detail)) << c.csv << "\n" << r.output;
   }
+}
+
+TEST(CliCheck, HugeNumbersPrintWithAnExponentNotCutOff) {
+  // Finding F6 (issue 28): a waypoint at z = 1e308 printed as a 63-digit number, the 309
+  // digits of %.1f cut at the formatter's buffer.
+  const fs::path findings = fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+  const CliRun r = run("check " + quoted((findings / "F5-paper-urban.yaml").string()) + " " +
+                       quoted((findings / "F6-t_big.csv").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.out, "length:        1e+308 m (l_max 6978.1 m)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "cost:          J 1e+308 (length 1e+308 m, exposure 0.0 m)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "at (700.0, 420.0, 1e+308) m: 1e+308 m above the ceiling")) << r.out;
+  EXPECT_TRUE(contains(r.out, "path is 1e+308 m longer than l_max")) << r.out;
+  // No number of more than ten digits anywhere.
+  std::size_t run_of_digits = 0, longest = 0;
+  for (const char c : r.out) {
+    run_of_digits = std::isdigit(static_cast<unsigned char>(c)) ? run_of_digits + 1 : 0;
+    longest = std::max(longest, run_of_digits);
+  }
+  EXPECT_LE(longest, 10u) << r.out;
 }
 
 TEST(CliCheck, BadTrajectoryFilesExitTwo) {
