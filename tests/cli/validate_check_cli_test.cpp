@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -98,6 +100,40 @@ TEST(CliStreams, AMalformedYamlScenarioIsReportedOnStderrOnly) {
   expect_one_error_line_naming(run("check " + quoted(bad.string()) + " " + data("feasible.csv")), bad.string());
 }
 
+TEST(CliValidate, SelfCrossingZoneRingExitsTwoSayingWhereItCrosses) {
+  // Finding M1a (issue 36): a square listed twice, the goal inside it, used to validate.
+  const fs::path m1a =
+      fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / "M1a-doubled-ring-goal-inside-accepted.yaml";
+  ASSERT_TRUE(fs::is_regular_file(m1a)) << m1a;
+  const CliRun r = run("validate " + quoted(m1a.string()));
+  expect_one_error_line_naming(r, m1a.string());
+  EXPECT_TRUE(contains(r.err, "field 'map.no_fly_zones[0].polygon': the ring crosses or overlaps itself: edge 0 "
+                              "(8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m"))
+      << r.err;
+}
+
+TEST(CliValidate, NamesEachBuildingWhoseRoofIsUnderTheGround) {
+  // Finding M4 (issue 36): 70 m roofs meant above the ground, read above the datum, on
+  // slopes 700-880 m high; validate used to say nothing. It still accepts the scenario.
+  const fs::path m4 =
+      fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / "M4-roofs-under-the-ground-no-warning.yaml";
+  ASSERT_TRUE(fs::is_regular_file(m4)) << m4;
+  const CliRun r = run("validate " + quoted(m4.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.out, "scenario OK")) << r.out;
+  const char* names[] = {"hill-20", "hill-21", "hill-23", "hill-24", "hill-25",
+                         "hill-26", "hill-29", "hill-30", "hill-34", "hill-35"};
+  for (std::size_t i = 0; i < std::size(names); ++i) {
+    EXPECT_TRUE(contains(r.out, "note:              building '" + std::string(names[i]) + "' (map.buildings[" +
+                                    std::to_string(i) + "]): its roof, 70 m above the datum, is at or below "
+                                    "the ground under its footprint, which reaches "))
+        << names[i] << "\n" << r.out;
+  }
+  EXPECT_TRUE(contains(r.out, "building heights are measured above the datum")) << r.out;
+  // The ground that buries hill-20, to the decimetre (eqs. 8-9 under its 300 m box).
+  EXPECT_TRUE(contains(r.out, "which reaches 857.3 m at (23272, 1557.4) m")) << r.out;
+}
+
 TEST(CliStreams, ABadTrajectoryFileIsReportedOnStderrOnly) {
   expect_one_error_line_naming(run("check " + data("flat-box.yaml") + " " + data("nan_value.csv")),
                                (data_dir / "nan_value.csv").string());
@@ -132,6 +168,26 @@ TEST(CliCheck, EachBrokenConstraintExitsOneAndIsListed) {
     EXPECT_TRUE(contains(r.output, c.kind)) << c.csv << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, c.detail)) << c.csv << "\n" << r.output;
   }
+}
+
+TEST(CliCheck, HugeNumbersPrintWithAnExponentNotCutOff) {
+  // Finding F6 (issue 28): a waypoint at z = 1e308 printed as a 63-digit number, the 309
+  // digits of %.1f cut at the formatter's buffer.
+  const fs::path findings = fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+  const CliRun r = run("check " + quoted((findings / "F5-paper-urban.yaml").string()) + " " +
+                       quoted((findings / "F6-t_big.csv").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.out, "length:        1e+308 m (l_max 6978.1 m)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "cost:          J 1e+308 (length 1e+308 m, exposure 0.0 m)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "at (700.0, 420.0, 1e+308) m: 1e+308 m above the ceiling")) << r.out;
+  EXPECT_TRUE(contains(r.out, "path is 1e+308 m longer than l_max")) << r.out;
+  // No number of more than ten digits anywhere.
+  std::size_t run_of_digits = 0, longest = 0;
+  for (const char c : r.out) {
+    run_of_digits = std::isdigit(static_cast<unsigned char>(c)) ? run_of_digits + 1 : 0;
+    longest = std::max(longest, run_of_digits);
+  }
+  EXPECT_LE(longest, 10u) << r.out;
 }
 
 TEST(CliCheck, BadTrajectoryFilesExitTwo) {
