@@ -39,6 +39,7 @@ struct CampaignCliOptions {
   std::string local = "de,sparse-astar";
   std::string global = "improved-sparse-astar";
   std::string out = "campaign";
+  std::string mix = "single";
   std::size_t jobs = 1;
   double local_budget_s = 1.0;
   double decision_budget_s = 0.0;
@@ -111,17 +112,30 @@ nlohmann::json to_json(const Tally& t) {
           {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
 }
 
-nlohmann::json to_json(const CampaignFlight& f) {
-  nlohmann::json e = {{"name", f.event.name}, {"appear_time_s", f.event.appear_time_s}};
-  if (f.event.threat) {
-    e["threat"] = {{"x_m", f.event.threat->x_m}, {"y_m", f.event.threat->y_m}, {"alpha", f.event.threat->alpha},
-                   {"c", f.event.threat->c}, {"d", f.event.threat->d}};
-  } else if (f.event.no_fly_zone) {
-    e["no_fly_zone"] = {{"x_m", f.event.no_fly_zone->centre.x()}, {"y_m", f.event.no_fly_zone->centre.y()},
-                        {"radius_m", f.event.no_fly_zone->radius_m}};
+nlohmann::json to_json(const PopUpEvent& event) {
+  nlohmann::json e = {{"name", event.name},
+                      {"appear_time_s", event.appear_time_s},
+                      {"detection", event.detection == PopUpEvent::Detection::Sensor ? "sensor" : "broadcast"}};
+  if (event.threat) {
+    e["threat"] = {{"x_m", event.threat->x_m}, {"y_m", event.threat->y_m}, {"alpha", event.threat->alpha},
+                   {"c", event.threat->c}, {"d", event.threat->d}};
+  } else if (event.no_fly_zone && event.no_fly_zone->shape == NoFlyZone::Shape::Circle) {
+    e["no_fly_zone"] = {{"x_m", event.no_fly_zone->centre.x()}, {"y_m", event.no_fly_zone->centre.y()},
+                        {"radius_m", event.no_fly_zone->radius_m}};
+  } else if (event.no_fly_zone) {
+    nlohmann::json ring = nlohmann::json::array();
+    for (const Vec2& q : event.no_fly_zone->polygon) ring.push_back({q.x(), q.y()});
+    e["no_fly_zone"] = {{"polygon", ring}};
   }
+  return e;
+}
+
+nlohmann::json to_json(const CampaignFlight& f) {
+  nlohmann::json setup = nlohmann::json::array();
+  for (const PopUpEvent& s : f.setup) setup.push_back(to_json(s));
   return {{"event_index", f.event_index},
-          {"event", e},
+          {"event", to_json(f.event)},
+          {"setup", setup},
           {"local_replanner", f.local_replanner},
           {"outcome", std::string(to_string(f.outcome))},
           {"status", std::string(to_string(f.status))},
@@ -187,7 +201,7 @@ std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, cons
   std::vector<std::string> lines;
   const std::string relocatable = relocatable_scenario_text(text, scenario);
   for (const std::size_t e : o.only) {
-    const Scenario one = campaign_event_scenario(scenario, result.events, e, o.seed);
+    const Scenario one = campaign_event_scenario(scenario, result.events, e, o.seed, result.setups);
     const std::filesystem::path file = dir / event_file_name(e);
     std::string comment = "Event " + std::to_string(e) + " of `" + command + "`, alone, with the flight's seed.\n" +
                           "Written by uavplan campaign --only; fly it as the campaign did with:\n";
@@ -234,6 +248,9 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.mission.global_planner = o.global;
   options.mission.stop = interrupt_token();
   options.only_events = o.only;
+  const std::optional<CampaignMix> mix = campaign_mix_named(o.mix);
+  if (!mix) throw InputError("", "--mix", "must be single, hold, way-back or wide, not '" + o.mix + "'");
+  options.mix = *mix;
   OwnedOutputs owned(dir, {"campaign.json", "campaign.md"});
   for (const std::size_t e : o.only) owned.own(event_file_name(e));
   const CampaignResult result = run_campaign(scenario, options);
@@ -258,6 +275,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
                               {"events", o.events},
                               {"only_events", o.only},
                               {"seed", o.seed},
+                              {"mix", std::string(to_string(result.mix))},
                               {"event_kind", result.kind == CampaignEventKind::Threat ? "threat" : "no-fly zone"},
                               {"global_planner", o.global},
                               {"reference", to_json(result.reference)},
@@ -312,6 +330,10 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
   cmd->add_option("--events", options->events, "number of random events (default 200)");
   cmd->add_option("--seed", options->seed, "seed of the draw and of the flights (default 1)");
+  cmd->add_option("--mix", options->mix,
+                  "what each flight meets: single (one random event, default), hold (the goal closed, then an event "
+                  "beside the hold), way-back (the goal closed, then an event on the way back), wide (sensed zones "
+                  "wider than the sensor range, thin polygons, elongated threats)");
   cmd->add_option("--local", options->local, "comma-separated local replanners: de, de-chord, de-lattice, sparse-astar (default de,sparse-astar)");
   cmd->add_option("--global", options->global,
                   "global planner of the reference and of the fallback (default improved-sparse-astar)");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <numbers>
 #include <thread>
 
 #include "uavplan/core/input_error.hpp"
@@ -74,6 +75,165 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
 
 }  // namespace
 
+std::string_view to_string(CampaignMix mix) noexcept {
+  switch (mix) {
+    case CampaignMix::Single: return "single";
+    case CampaignMix::DuringHold: return "hold";
+    case CampaignMix::OnWayBack: return "way-back";
+    case CampaignMix::WideSensed: return "wide";
+  }
+  return "unknown";
+}
+
+std::optional<CampaignMix> campaign_mix_named(std::string_view name) noexcept {
+  for (const CampaignMix m : {CampaignMix::Single, CampaignMix::DuringHold, CampaignMix::OnWayBack,
+                              CampaignMix::WideSensed}) {
+    if (to_string(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+PopUpEvent zone_event(std::string name, double appear_s, PopUpEvent::Detection detection, NoFlyZone z) {
+  PopUpEvent e;
+  e.name = name;
+  e.appear_time_s = appear_s;
+  e.detection = detection;
+  z.name = std::move(name);
+  e.no_fly_zone = std::move(z);
+  return e;
+}
+
+NoFlyZone circle(const Vec2& centre, double radius_m) {
+  NoFlyZone z;
+  z.shape = NoFlyZone::Shape::Circle;
+  z.centre = centre;
+  z.radius_m = radius_m;
+  return z;
+}
+
+PopUpEvent threat_event(std::string name, double appear_s, const Vec2& centre, double alpha, double c, double d) {
+  PopUpEvent e;
+  e.name = name;
+  e.appear_time_s = appear_s;
+  e.detection = PopUpEvent::Detection::Sensor;
+  Threat t;
+  t.name = std::move(name);
+  t.x_m = centre.x();
+  t.y_m = centre.y();
+  t.alpha = alpha;
+  t.b = 1.0;
+  t.c = c;
+  t.d = d;
+  t.n = 1.0;
+  e.threat = t;
+  return e;
+}
+
+// Inside the map by a margin, so that a drawn centre is a valid event.
+Vec2 kept_inside(const Scenario& s, Vec2 p) {
+  const MapBounds& b = s.map.bounds;
+  const double m = 0.01 * std::min(b.width_m(), b.depth_m());
+  return {std::clamp(p.x(), b.x_min_m + m, b.x_max_m - m), std::clamp(p.y(), b.y_min_m + m, b.y_max_m - m)};
+}
+
+}  // namespace
+
+CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> reference, std::size_t count,
+                           std::uint64_t seed, CampaignEventKind kind, CampaignMix mix, const CampaignEventRanges& r) {
+  CampaignDraw out;
+  if (mix == CampaignMix::Single) {
+    out.events = draw_campaign_events(scenario, reference, count, seed, kind, r);
+    return out;
+  }
+  if (reference.size() < 2) return out;
+  const VehicleLimits& v = scenario.vehicle;
+  const double unit = scenario.map.horizontal_unit_m;
+  const double length = polyline_length_m(reference);
+  const double speed = std::max(v.speed_mps, 1e-9);
+  const double radius = v.turn_radii().horizontal_m > 0.0 ? v.turn_radii().horizontal_m : unit;
+  const double lap_s = 2.0 * std::numbers::pi * radius / speed;
+  // Each mix its own stream, so that a mix's draw does not depend on another's.
+  DeRandom rng(seed * 0x9E3779B97F4A7C15ULL + 0x1D8E4E27C47D124FULL * (std::uint64_t(mix) + 1));
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string name = "campaign-" + std::to_string(i);
+    std::vector<PopUpEvent> setup;
+    Vec3 at;
+    Vec2 normal;
+    if (mix == CampaignMix::WideSensed) {
+      const double s = length * rng.uniform(r.along_min, r.along_max);
+      along(reference, s, at, normal);
+      const Vec2 p = horizontal(at), tangent(normal.y(), -normal.x());
+      const double appear = rng.uniform(r.appear_min, r.appear_max) * s / speed;
+      const double side = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+      const double range = std::max(v.sensor_range_m, unit);
+      const int shape = int(rng.uniform(0.0, kind == CampaignEventKind::Threat ? 3.0 : 2.0));
+      if (shape == 0) {  // a circle wider than the sensor range, the path inside its edge
+        const double big = rng.uniform(1.0, 3.0) * range;
+        const double inside = rng.uniform(0.1, 0.5) * unit;
+        out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Sensor,
+                                        circle(kept_inside(scenario, p + side * (big - inside) * normal), big)));
+      } else if (shape == 1) {  // a thin polygon across the path, crossed off its middle
+        const double half = 0.5 * rng.uniform(2.0, 6.0) * range;
+        const double width = rng.uniform(0.2, 0.6) * unit;
+        const Vec2 mid = p - side * rng.uniform(0.3, 0.5) * 2.0 * half * normal;
+        NoFlyZone z;
+        z.shape = NoFlyZone::Shape::Polygon;
+        const Vec2 l = half * normal, w = 0.5 * width * tangent;
+        z.polygon = {mid - l - w, mid + l - w, mid + l + w, mid - l + w};
+        out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Sensor, z));
+      } else {  // an elongated threat, its long axis along x or y, centred off the path
+        const bool long_x = rng.uniform(0.0, 1.0) < 0.5;
+        const double narrow = rng.uniform(2.0, 5.0), wide = rng.uniform(0.005, 0.05);
+        const Vec2 off = (long_x ? Vec2(1.0, 0.0) : Vec2(0.0, 1.0)) * side * rng.uniform(1.0, 2.0) * range;
+        out.events.push_back(threat_event(name, appear, kept_inside(scenario, p + off),
+                                          rng.uniform(r.alpha_min, r.alpha_max), long_x ? wide : narrow,
+                                          long_x ? narrow : wide));
+      }
+      out.setups.push_back({});
+      continue;
+    }
+    // The goal closed at t_c: a broadcast zone round it, 1.5 formula units wide.
+    const double t_c = rng.uniform(0.15, 0.6) * length / speed;
+    setup.push_back(zone_event("goal-closed-" + std::to_string(i), t_c, PopUpEvent::Detection::Broadcast,
+                               circle(horizontal(reference.back()), 1.5 * unit)));
+    const double s_c = std::min(length, speed * t_c);
+    if (mix == CampaignMix::DuringHold) {
+      // Where it holds: about a lead ahead, a turn radius to either side.
+      along(reference, std::min(length, s_c + 4.0 * speed), at, normal);
+      const Vec2 tangent(normal.y(), -normal.x());
+      const Vec2 centre = horizontal(at) + rng.uniform(-3.0, 3.0) * radius * normal +
+                          rng.uniform(-2.0, 2.0) * radius * tangent;
+      const double appear = t_c + rng.uniform(5.0, 5.0 + 2.0 * lap_s);
+      if (kind == CampaignEventKind::NoFlyZone) {
+        out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Broadcast,
+                                        circle(kept_inside(scenario, centre), rng.uniform(0.5, 2.0) * radius)));
+      } else {
+        const double spread = rng.uniform(5.0, 30.0) * (unit / 1000.0) * (unit / 1000.0);
+        out.events.push_back(threat_event(name, appear, kept_inside(scenario, centre),
+                                          rng.uniform(r.alpha_min, r.alpha_max), spread, spread));
+      }
+    } else {  // OnWayBack: on the reference behind the vehicle, before it passes back there
+      const double s_b = rng.uniform(0.15, 0.85) * s_c;
+      along(reference, s_b, at, normal);
+      const Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
+      const double appear = t_c + lap_s + rng.uniform(0.0, 1.0) * (s_c - s_b) / speed;
+      if (kind == CampaignEventKind::NoFlyZone) {
+        out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Broadcast,
+                                        circle(kept_inside(scenario, centre),
+                                               rng.uniform(r.radius_min_units, r.radius_max_units) * unit)));
+      } else {
+        const double spread = rng.uniform(r.spread_min, r.spread_max);
+        out.events.push_back(threat_event(name, appear, kept_inside(scenario, centre),
+                                          rng.uniform(r.alpha_min, r.alpha_max), spread, spread));
+      }
+    }
+    out.setups.push_back(std::move(setup));
+  }
+  return out;
+}
+
 CampaignEventKind campaign_kind_of(const Scenario& scenario) noexcept {
   for (const PopUpEvent& e : scenario.events) {
     if (e.no_fly_zone) return CampaignEventKind::NoFlyZone;
@@ -139,10 +299,12 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
 }
 
 Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
-                                 std::size_t index, std::uint64_t campaign_seed) {
+                                 std::size_t index, std::uint64_t campaign_seed,
+                                 std::span<const std::vector<PopUpEvent>> setups) {
   if (index >= events.size()) throw std::out_of_range("campaign_event_scenario: no event " + std::to_string(index));
   Scenario one = scenario;
-  one.events = {events[index]};
+  one.events = index < setups.size() ? setups[index] : std::vector<PopUpEvent>{};
+  one.events.push_back(events[index]);
   one.seed = campaign_seed + index;
   return one;
 }
@@ -177,8 +339,11 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
                      "the campaign needs a feasible reference, and " + options.mission.global_planner +
                          " found none: " + result.reference.reason);
   }
-  result.events = draw_campaign_events(scenario, result.reference.trajectory.points, options.events, options.seed,
-                                       result.kind, options.ranges);
+  result.mix = options.mix;
+  CampaignDraw draw = draw_campaign(scenario, result.reference.trajectory.points, options.events, options.seed,
+                                    result.kind, options.mix, options.ranges);
+  result.events = std::move(draw.events);
+  result.setups = std::move(draw.setups);
   const std::vector<PopUpEvent>& events = result.events;
 
   std::vector<std::size_t> flown = options.only_events;
@@ -196,12 +361,13 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
       if (options.mission.stop.stop_requested()) break;  // the rest stays unflown
       const std::size_t e = flown[job / methods];
       const std::string& local = options.local_replanners[job % methods];
-      const Scenario one = campaign_event_scenario(scenario, events, e, options.seed);
+      const Scenario one = campaign_event_scenario(scenario, events, e, options.seed, result.setups);
       MissionConfig config = options.mission;
       config.local_replanner = local;
       config.seed = one.seed;
       const MissionRun run = fly_reference(one, map, config, result.reference);
       result.flights[job] = summarise(e, local, events[e], *run.flight);
+      if (e < result.setups.size()) result.flights[job].setup = result.setups[e];
     }
   };
   const std::size_t threads = std::clamp<std::size_t>(options.jobs, 1, 64);

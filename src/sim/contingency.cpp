@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "replanning.hpp"
+#include "uavplan/planners/planner_factory.hpp"
 
 namespace uavplan::sim_detail {
 
@@ -94,7 +95,8 @@ Harm Replanning::fly_on_harm(const VehicleState& state, double horizon_m) const 
       break;  // the plan ends: the rest is not flown along it
     }
   }
-  return flown_harm(*m_.map, vehicle_, escape_flight(), state, ahead);
+  // Its settled part: the last of what is flown on (the plan goes on; a hold circles).
+  return flown_harm(*m_.map, vehicle_, escape_flight(), state, ahead, ahead.empty() ? 0 : ahead.size() - 1);
 }
 
 std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec) {
@@ -204,7 +206,9 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
       // A climb or descent from level flight begins and ends with pitch transients the
       // path does not hold: it is taken only if it keeps clear as flown.
       if (std::abs(m.climb_m) >= 0.5 &&
-          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), {0.0, 0.0}).clear()) {
+          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), m.lead.size(),
+                      {0.0, 0.0, 0.0, true})
+               .clear()) {
         continue;
       }
       if (!keep_resume) remember_resume(entry, check, footprints, found, events, event_index);
@@ -397,36 +401,25 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     }
   }
   if (accepted.empty() && decision_spent()) why = "the decision's budget ran out";
-  // The global planner and the way back start from the first exit that clears.
-  const PathProgress exit_at = !accepted.empty() ? exits[used].at : !exits.empty() ? exits.front().at : m_.progress;
-  const Vec3 x = !exits.empty() ? exits[used].x : state.position;
-  const Vec3 l = !exits.empty() ? exits[used].l : state.position;
-  const double flown_m = !exits.empty() ? exits[used].flown_m : m_.flown_m;
-  bool no_route = false;  // the global planner proved there is none within the range
+  bool no_route = false;  // the global planners proved there is none within the range
   if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
-    PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, old.back(),
-                            std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x,
-                            depart_point(old, old.size() - 1, m_.validator)};
-    PlannerOptions budget = options_.global_fallback_options;
-    budget.time_budget_s = budget_for(budget.time_budget_s);
-    PlanResult plan = fallback_->plan(problem, budget);
-    if (plan.found()) {
-      std::vector<Vec3> candidate{x};
-      candidate.insert(candidate.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
-      const FlyablePath path = m_.validator.path_of(candidate);
-      if (plan.verdict.feasible() && check_remaining(m_.validator, m_.cost, path, 0.0).safe()) {
-        accepted = std::move(candidate);
-        rec.reason = "global " + std::string(fallback_->name()) + " from the hold to the goal";
-      } else {
-        why = "global re-plan from the hold rejected by the validator";
-      }
+    // To the goal, or home when the plan the hold interrupted was the way back.
+    std::string global_why;
+    PlanStatus status = PlanStatus::NoPath;
+    accepted = global_from_hold(exits, old.back(), depart_point(old, old.size() - 1, m_.validator), used, global_why,
+                                status);
+    if (!accepted.empty()) {
+      rec.reason = "global plan from the hold to the " + std::string(m_.returning ? "start" : "goal");
     } else {
-      why = "global re-plan from the hold: " + plan.reason;
+      why = "global re-plan from the hold: " + global_why;
       // No route, or a goal the new event made infeasible: events do not go away, so
       // holding longer changes nothing.
-      no_route = plan.status == PlanStatus::NoPath || plan.status == PlanStatus::GoalInfeasible;
+      no_route = status == PlanStatus::NoPath || status == PlanStatus::GoalInfeasible;
     }
   }
+  // Where the vehicle leaves: the exit of what was accepted, else the first that clears.
+  const PathProgress exit_at = !exits.empty() ? exits[used].at : m_.progress;
+  const double flown_m = !exits.empty() ? exits[used].flown_m : m_.flown_m;
   if (accepted.empty() && !exits.empty() && !m_.returning &&
       (now || no_route || m_.retries >= std::max<std::size_t>(options_.max_hold_retries, 1))) {
     // Holding longer only burns the range a way back needs: turn back to the start now,
@@ -438,9 +431,12 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     double back_flown = exits[back_exit].flown_m;
     const char* how = "along the way it came";
     if (accepted.empty()) {
-      accepted = way_back(x, l, flown_m, why);
-      back_at = exit_at;
-      back_flown = flown_m;
+      PlanStatus status = PlanStatus::NoPath;
+      std::string back_why;
+      accepted = global_from_hold(exits, m_.home, std::nullopt, back_exit, back_why, status);
+      if (accepted.empty()) why += "; no way back to the start: " + back_why;
+      back_at = exits[back_exit].at;
+      back_flown = exits[back_exit].flown_m;
       how = "by a global plan";
     }
     if (!accepted.empty()) {
@@ -493,22 +489,52 @@ std::vector<Vec3> Replanning::way_back_along_reference(const std::vector<HoldExi
   return {};
 }
 
-std::vector<Vec3> Replanning::way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const {
+std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exits, const Vec3& target,
+                                               const std::optional<Vec3>& depart, std::size_t& used, std::string& why,
+                                               PlanStatus& status) {
   if (fallback_ == nullptr) return {};
-  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, l, m_.home,
-                          std::max(1.0, m_.max_range_m - flown_m - (l - x).norm()), x, std::nullopt};
-  PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
-  if (!plan.found()) {
-    why += "; no way back to the start: " + plan.reason;
-    return {};
+  // A lattice that finds no way from one exit may from another heading, and a finer one
+  // where the fallback's does not: a way back that exists must be found before the
+  // vehicle is left to hold until its range is spent.
+  if (!finer_planner_ && std::string_view(fallback_->name()) != "refined-sparse-astar") {
+    finer_planner_ = make_global_planner("refined-sparse-astar");
   }
-  std::vector<Vec3> back{x};
-  back.insert(back.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
-  if (!plan.verdict.feasible() || !check_remaining(m_.validator, m_.cost, m_.validator.path_of(back), 0.0).safe()) {
-    why += "; the way back is not safe";
-    return {};
+  // Last, the complete search of the grid (grid A*, 26-connected): when it too finds no
+  // route, there is none on the grid within the range left, and holding is all that is
+  // left (Mission::goal_unreachable, home_unreachable). Its paths turn at 45 degrees and
+  // are often refused as flown; only its "no path" is used as a proof.
+  if (!complete_planner_) complete_planner_ = make_global_planner("grid-astar");
+  for (GlobalPlanner* planner : {fallback_, finer_planner_.get(), complete_planner_.get()}) {
+    if (planner == nullptr) continue;
+    for (std::size_t e = 0; e < exits.size() && !decision_spent(); ++e) {
+      if (planner == complete_planner_.get() && e > 0) break;  // the grid ignores the exit's heading
+      const HoldExit& ex = exits[e];
+      PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, ex.l, target,
+                              std::max(1.0, m_.max_range_m - ex.flown_m - (ex.l - ex.x).norm()), ex.x, depart};
+      PlannerOptions budget = options_.global_fallback_options;
+      budget.time_budget_s = budget_for(budget.time_budget_s);
+      PlanResult plan = planner->plan(problem, budget);
+      status = plan.status;
+      if (planner == complete_planner_.get() && plan.status == PlanStatus::NoPath) {
+        ((target - m_.home).norm() < 1.0 ? m_.home_unreachable : m_.goal_unreachable) = true;
+      }
+      if (!plan.found()) {
+        why = plan.reason;
+        // The target itself is closed: no exit or planner changes that.
+        if (plan.status == PlanStatus::GoalInfeasible) return {};
+        continue;
+      }
+      std::vector<Vec3> route{ex.x};
+      route.insert(route.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
+      if (!plan.verdict.feasible() || !check_remaining(m_.validator, m_.cost, m_.validator.path_of(route), 0.0).safe()) {
+        why = "the validator rejects " + std::string(planner->name()) + "'s plan from the hold";
+        continue;
+      }
+      used = e;
+      return route;
+    }
   }
-  return back;
+  return {};
 }
 
 bool Replanning::circle_safe_to(const PathProgress& exit_at) const {

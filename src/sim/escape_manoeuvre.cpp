@@ -110,6 +110,48 @@ std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading, co
   return out;
 }
 
+std::vector<EscapeManoeuvre> way_out_set(const Vec3& position, double heading, const VehicleLimits& v, double radius,
+                                         std::span<const double> altitudes, std::size_t leg) {
+  std::vector<EscapeManoeuvre> out;
+  if (!(radius > 0.0)) return out;
+  const double lap_m = 2.0 * std::numbers::pi * radius;
+  const double grade = std::tan(std::clamp(v.max_climb_rad, 0.0, 1.4));
+  for (const double z : altitudes) {
+    const double climb = z - position.z();
+    for (int turn_deg = 30; turn_deg < 360; turn_deg += 30) {
+      // Out of a zone as wide as many laps: straights up to 16 laps (pruned early when worse).
+      for (const double laps : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+        const double straight = laps * lap_m;
+        if (std::abs(climb) > grade * straight) continue;  // cannot get there on this straight
+        for (const bool left : {true, false}) {
+          EscapeManoeuvre m;
+          const double sign = left ? 1.0 : -1.0;
+          const HoldPattern first = HoldPattern::at(position, heading, radius, left);
+          const double sweep = sign * turn_deg * std::numbers::pi / 180.0;
+          m.lead.push_back(arc_piece(first.centre, radius, first.entry_angle_rad, sweep, position.z(), position.z(), leg));
+          const Vec3 turned = m.lead.back().at(1.0);
+          const double out_heading = heading + sweep;
+          const Vec3 end = turned + straight * Vec3(std::cos(out_heading), std::sin(out_heading), 0.0) +
+                           Vec3(0.0, 0.0, climb);
+          m.lead.push_back(PathPiece::line(turned, end, leg));
+          m.hold = HoldPattern::at(end, out_heading, radius, left);
+          m.straight_m = straight;
+          m.climb_m = climb;
+          out.push_back(std::move(m));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+double collision_depth_m(const EquivalentDigitalMap& map, const Vec3& p) {
+  if (!map.bounds().contains(p.x(), p.y())) return 0.0;
+  double top = map.ground_height_m(p.x(), p.y());
+  if (const auto roof = map.building_height_m(p.x(), p.y())) top = std::max(top, *roof);
+  return std::max(0.0, top - p.z());
+}
+
 double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p) {
   const MapBounds& b = map.bounds();
   double worst = std::max({b.x_min_m - p.x(), p.x() - b.x_max_m, b.y_min_m - p.y(), p.y() - b.y_max_m});
@@ -142,7 +184,8 @@ std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg
 }
 
 Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
-                const VehicleState& state, std::span<const PathPiece> pieces, const Harm& to_beat) {
+                const VehicleState& state, std::span<const PathPiece> pieces, std::size_t settled_from,
+                const Harm& to_beat) {
   FlyablePath path;
   path.pieces.assign(pieces.begin(), pieces.end());
   path.piece_start_m.assign(1, 0.0);
@@ -155,7 +198,13 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   harm.worst_m = bare_limit_excess_m(map, v, state.position);
   // It cannot leave less than to_beat once it is worse at its worst, or as bad and
   // longer past a limit: the rest is not flown.
+  // (While it may still end clear, its worst and distance past decide against to_beat only
+  // if that ends clear too.)
   const auto lost = [&] {
+    if (harm.collision_m > to_beat.collision_m + Harm::worst_resolution_m) return true;
+    if (harm.collision_m < to_beat.collision_m - Harm::worst_resolution_m) return false;
+    if (to_beat.ends_clear && !harm.ends_clear) return true;
+    if (!to_beat.ends_clear && harm.ends_clear) return false;
     return harm.worst_m > to_beat.worst_m + Harm::worst_resolution_m ||
            (harm.worst_m >= to_beat.worst_m - Harm::worst_resolution_m && harm.past_m > to_beat.past_m);
   };
@@ -176,11 +225,18 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
     // The excess changes by at most about a metre per metre flown (distances to walls,
     // zones and ground standing above the band), so a point clear by e metres needs no
     // other sample for e metres on: samples every metre only near a limit.
+    const bool settled = progress.piece >= settled_from;
     for (double at = std::min(len, next_m); at <= len + 1e-9;) {
-      const double e = bare_limit_excess_m(map, v, from + (at / std::max(len, 1e-12)) * (s.position - from));
+      const Vec3 q = from + (at / std::max(len, 1e-12)) * (s.position - from);
+      const double e = bare_limit_excess_m(map, v, q);
       harm.worst_m = std::max(harm.worst_m, e);
-      const double step = std::clamp(-e, escape_sample_spacing_m, 25.0);
-      if (e > 0.0) harm.past_m += escape_sample_spacing_m;
+      // Only below h_min can it be in the ground: look there alone.
+      if (e > v.min_clearance_m - 1.0) harm.collision_m = std::max(harm.collision_m, collision_depth_m(map, q));
+      if (settled && e > 0.0) harm.ends_clear = false;
+      // Deep inside (or far clear) the sign holds for about |e| metres: half of it is a safe
+      // stride inside, the worst then known to a quarter of its depth.
+      const double step = std::clamp(std::abs(e) * (e > 0.0 ? 0.5 : 1.0), escape_sample_spacing_m, 25.0);
+      if (e > 0.0) harm.past_m += step;
       if (lost()) return harm;
       at += step;
       next_m = at - len;
@@ -194,13 +250,17 @@ EscapeChoice least_harmful_escape(const EquivalentDigitalMap& map, const Vehicle
                                   const VehicleState& state, std::span<const double> radii, std::size_t leg) {
   EscapeChoice best;
   const std::vector<double> altitudes = escape_altitudes(map, v, state.position);
-  for (const double r : radii) {
-    for (EscapeManoeuvre& m : escape_set(state.position, state.yaw_rad, v, r, altitudes, leg)) {
-      const Harm h = flown_harm(map, v, flight, state, pieces_to_judge(m, leg), best.harm);
-      if (h < best.harm) {
-        best = {true, std::move(m), h};
-        // Clear of every limit: an escape, and the first in the order of preference.
-        if (best.harm.clear()) return best;
+  for (const bool ways_out : {false, true}) {
+    for (const double r : radii) {
+      std::vector<EscapeManoeuvre> set = ways_out ? way_out_set(state.position, state.yaw_rad, v, r, altitudes, leg)
+                                                  : escape_set(state.position, state.yaw_rad, v, r, altitudes, leg);
+      for (EscapeManoeuvre& m : set) {
+        const Harm h = flown_harm(map, v, flight, state, pieces_to_judge(m, leg), m.lead.size(), best.harm);
+        if (h < best.harm) {
+          best = {true, std::move(m), h};
+          // Clear of every limit: an escape, and the first in the order of preference.
+          if (best.harm.clear()) return best;
+        }
       }
     }
   }

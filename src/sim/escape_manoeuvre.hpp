@@ -45,6 +45,12 @@ std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading_rad
                                         double radius_m, std::span<const double> altitudes_m, std::size_t leg,
                                         int straight_quarters = 8);
 
+/// Ways out: a full-rate turn through 30, 60, ..., 330 degrees either way, then straight
+/// on for half a lap to 8 laps (climbing or descending on it to each altitude), then
+/// the circle: the shortest way out of a zone the vehicle is already in, or off a slope.
+std::vector<EscapeManoeuvre> way_out_set(const Vec3& position, double heading_rad, const VehicleLimits& v,
+                                         double radius_m, std::span<const double> altitudes_m, std::size_t leg);
+
 /// How far p breaks the worst bare limit (h_min over the equivalent height, the lateral
 /// margin to obstacles and zones in their band, the ceiling, the map's edge), metres:
 /// positive breaks it by that much, <= 0 clears every limit by at least its absolute value.
@@ -57,15 +63,33 @@ double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits&
 struct Harm {
   double worst_m = -std::numeric_limits<double>::infinity();
   double past_m = 0.0;
+  /// How deep into the ground or a building it flies (0: never): a crash outranks every
+  /// other harm, however deep a zone the vehicle is already in.
+  double collision_m = 0.0;
+  /// Whether it ends clear of every limit (its settled part, the last circle, is): one
+  /// that gets out, however deep it goes first, outranks one that circles inside.
+  bool ends_clear = true;
   static constexpr double worst_resolution_m = 0.5;
-  bool clear() const noexcept { return worst_m <= 0.0; }
+  bool clear() const noexcept { return worst_m <= 0.0 && collision_m <= 0.0; }
+  /// More than any manoeuvre leaves: what the first one flown is compared with.
+  static Harm worst_possible() noexcept {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {inf, 0.0, inf, false};
+  }
   /// a leaves less than b.
   friend bool operator<(const Harm& a, const Harm& b) noexcept {
+    if (a.collision_m < b.collision_m - worst_resolution_m) return true;
+    if (a.collision_m > b.collision_m + worst_resolution_m) return false;
+    if (a.ends_clear != b.ends_clear) return a.ends_clear;
     if (a.worst_m < b.worst_m - worst_resolution_m) return true;
     if (a.worst_m > b.worst_m + worst_resolution_m) return false;
     return a.past_m < b.past_m || (a.past_m == b.past_m && a.worst_m < b.worst_m);
   }
 };
+
+/// How far below the ground or a roof p is (0 above them): the physical obstacles, not
+/// the threat field or zones.
+double collision_depth_m(const EquivalentDigitalMap& map, const Vec3& p);
 
 /// The pieces a manoeuvre flies before it is settled: its lead and one lap of its circle.
 std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg);
@@ -83,17 +107,18 @@ struct EscapeFlight {
 };
 
 /// The harm of the track flown from `state` following `pieces` (as one path) to their
-/// end; stops as soon as it cannot leave less than to_beat (its harm then not less).
+/// end, its settled part from piece settled_from on (the circle it ends on); stops as soon
+/// as it cannot leave less than to_beat (its harm then not less).
 Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const EscapeFlight& flight,
-                const VehicleState& state, std::span<const PathPiece> pieces,
-                const Harm& to_beat = {std::numeric_limits<double>::infinity(), 0.0});
+                const VehicleState& state, std::span<const PathPiece> pieces, std::size_t settled_from,
+                const Harm& to_beat = Harm::worst_possible());
 
 struct EscapeChoice {
   bool found = false;  ///< the set was not empty
   EscapeManoeuvre manoeuvre;
   /// Its harm: clear() keeps clear of every bare limit (an escape); else the least harm
   /// the set offers.
-  Harm harm{std::numeric_limits<double>::infinity(), 0.0};
+  Harm harm = Harm::worst_possible();
 };
 
 /// The manoeuvre of the escape set (at each radius, every altitude of escape_altitudes)

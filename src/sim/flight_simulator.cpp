@@ -130,6 +130,9 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
       // It can hold only until its range is spent: with no way out found, that is not a
       // safe end (SimulationResult::safe).
       result.status = MissionStatus::Holding;
+      result.destinations_closed =
+          (mission.home_unreachable || !mission.validator.point_ok(mission.home)) &&
+          (mission.goal_unreachable || !mission.validator.point_ok(reference.back()));
       const double left_m = std::max(0.0, mission.max_range_m - mission.flown_m);
       result.reason = "holding in a validated loiter: no continuation and no way back found after " +
                       std::to_string(mission.retries) + " retries, with " + std::to_string(std::lround(left_m)) +
@@ -145,7 +148,9 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
     // second lap is entering the first again.
     if (mission.in_hold_circle() && where.at.piece >= mission.hold_first + 2) where.at.piece -= 2;
     mission.progress = where.at;
-    const Vec3& goal = mission.plan.back();
+    // The mission's own goal (or the start on the way back), never the plan's last point:
+    // a plan cut short by a hold ends elsewhere.
+    const Vec3& goal = mission.returning ? mission.home : reference.back();
     const double to_goal = (state.position - goal).norm();
     if (!mission.hold && to_goal <= step_options.goal_radius_m) {
       result.status = mission.returning ? MissionStatus::ReturnedToStart : MissionStatus::GoalReached;

@@ -125,7 +125,9 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   const auto t0 = Clock::now();
   start_decision();
   bool ok = false;
-  const bool in_hold = m_.in_hold_circle();
+  // On the way into a hold as in it: the plan is cut at the hold's entry, and what the
+  // hold interrupted is what to resume.
+  const bool in_hold = m_.hold.has_value();
   least_harm_m_.reset();
   if (in_hold) {
     // The hold itself is no longer acceptable: leave it at once if anything is.

@@ -72,6 +72,10 @@ struct Mission {
   std::vector<std::size_t> resume_goals;
   /// The hold's entry: its index in resume_plan.
   std::size_t resume_entry = 0;
+  /// The complete grid search found no route from the hold to the goal, or the start,
+  /// within the range left.
+  bool goal_unreachable = false;
+  bool home_unreachable = false;
   std::size_t resume_event = 0;
 
   Mission(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle, CostWeights weights)
@@ -251,9 +255,13 @@ class Replanning {
   /// join the validator accepts, in `used`), or empty (with why).
   std::vector<Vec3> way_back_along_reference(const std::vector<HoldExit>& exits, std::size_t& used,
                                              std::string& why) const;
-  /// A plan from the hold's exit x (leaving on its tangent to l) back to the start, or
-  /// empty (with why) when none is safe within the range left.
-  std::vector<Vec3> way_back(const Vec3& x, const Vec3& l, double flown_m, std::string& why) const;
+  /// A global plan from one of the exits (in `used`) to `target` (the goal, departing
+  /// towards `depart`, or the start), by the fallback and then a finer planner, from each
+  /// exit in turn; or empty, with why and the last planner's status, when none is safe
+  /// within the range left.
+  std::vector<Vec3> global_from_hold(const std::vector<HoldExit>& exits, const Vec3& target,
+                                     const std::optional<Vec3>& depart, std::size_t& used, std::string& why,
+                                     PlanStatus& status);
   PathProgress advance_on_circle(double distance_m) const;
   /// Whether the route from the vehicle round the hold to exit_at is certified.
   bool circle_safe_to(const PathProgress& exit_at) const;
@@ -265,6 +273,8 @@ class Replanning {
   LocalReplanner* local_;
   GlobalPlanner* fallback_;
   std::uint64_t seed_;
+  std::unique_ptr<GlobalPlanner> finer_planner_;     ///< the hold's second planner, made when first needed
+  std::unique_ptr<GlobalPlanner> complete_planner_;  ///< and its last, grid A*
   PathGuidance guidance_;
   PointMassKinematics kinematics_;
   EscapeFlight escape_flight() const { return {guidance_, kinematics_, options_.time_step_s}; }

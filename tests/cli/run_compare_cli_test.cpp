@@ -229,13 +229,32 @@ TEST(CliCampaign, OnlyFliesTheNamedEventsAsTheWholeCampaignAndWritesEachForRun) 
 
 TEST(CliCampaign, BadOptionsExitTwo) {
   for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt",
-                           "--decision-budget -1", "--decision-budget nan", "--only 1,1"}) {
+                           "--decision-budget -1", "--decision-budget nan", "--only 1,1", "--mix twice"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }
   const CliRun r = run("campaign " + quoted(scene.string()) + " --global rrt --out /tmp/uavplan-never");
   EXPECT_TRUE(contains(r.err, "--global") && contains(r.err, "refined-sparse-astar")) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/uavplan-never/campaign.json"));
+}
+
+TEST(CliCampaign, AMixSetsEachFlightsSceneAndTheEventFileHoldsIt) {
+  // --mix hold: the goal closed first, then the random event; event-0.yaml has both, so
+  // `uavplan run` flies what the campaign flew.
+  const fs::path dir = fresh_dir("campaign-mix");
+  const CliRun r = run("campaign " + quoted(scene.string()) + " --events 2 --mix hold --local sparse-astar --only 0 --out " +
+                       quoted(dir.string()));
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+  const auto doc = nlohmann::json::parse(slurp(dir / "campaign.json"));
+  EXPECT_EQ(doc["mix"], "hold");
+  ASSERT_EQ(doc["flights"].size(), 1u);
+  ASSERT_EQ(doc["flights"][0]["setup"].size(), 1u);
+  EXPECT_EQ(doc["flights"][0]["setup"][0]["detection"], "broadcast");
+  const std::string event_file = slurp(dir / "event-0.yaml");
+  EXPECT_TRUE(contains(event_file, "goal-closed-0")) << event_file;
+  EXPECT_TRUE(contains(event_file, "campaign-0")) << event_file;
+  const CliRun bad = run("campaign " + quoted(scene.string()) + " --mix twice --out /tmp/uavplan-never");
+  EXPECT_TRUE(contains(bad.err, "--mix") && contains(bad.err, "way-back")) << bad.err;
 }
 
 TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {

@@ -14,9 +14,17 @@ uavplan_add_test(uavplan_safety_findings_tests
   ${PROJECT_SOURCE_DIR}/tests/support/independent_escape.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
 target_include_directories(uavplan_safety_findings_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The random-event campaigns of both paper scenes in every mix, judged the same way.
+uavplan_add_test(uavplan_campaign_judged_tests
+  campaign_judged_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/independent_escape.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+target_include_directories(uavplan_campaign_judged_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 if(UAVPLAN_SANITIZE)
   target_compile_definitions(uavplan_safety_findings_tests PRIVATE UAVPLAN_SANITIZED=1)
+  target_compile_definitions(uavplan_campaign_judged_tests PRIVATE UAVPLAN_SANITIZED=1)
 endif()
+uavplan_optimise_test_sources(campaign_judged_test.cpp)
 uavplan_optimise_test_sources(safety_findings_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp
                               ${PROJECT_SOURCE_DIR}/tests/support/independent_escape.cpp)
 

@@ -46,6 +46,14 @@ EscapeSearchResult search_escapes(const Scenario& s, const EscapeState& start, c
           }
         }
         const double worst = worst_excess(judge_independently(s, track, times, 0.0, options));
+        // Its last lap: the circle it settles on.
+        std::size_t settled = track.size();
+        while (settled > 1 && times[settled - 1] > times.back() - lap_s) --settled;
+        const std::span<const Vec3> tail(track.data() + settled - 1, track.size() - settled + 1);
+        const std::span<const double> tail_t(times.data() + settled - 1, times.size() - settled + 1);
+        if (worst_excess(judge_independently(s, tail, tail_t, 0.0, options)) <= options.tolerance_m) {
+          best.least_worst_ending_clear_m = std::min(best.least_worst_ending_clear_m, worst);
+        }
         if (worst < best.least_worst_m) {
           best.least_worst_m = worst;
           best.best = "straight " + std::to_string(straight_s) + " s, turn " + (turn > 0 ? "left" : "right") +

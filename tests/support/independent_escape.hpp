@@ -5,6 +5,9 @@
 // the test's own and judged by the independent judge. Its best is what "unavoidable" must
 // be measured against: a flight may break a limit only where no escape of this set keeps
 // clear, and then by no more than the least this set leaves.
+#include <limits>
+#include <string>
+
 #include "independent_judge.hpp"
 
 namespace uavplan::test_support {
@@ -19,6 +22,9 @@ struct EscapeState {
 struct EscapeSearchResult {
   /// The least worst excess (m) over the set: <= tolerance means an escape existed.
   double least_worst_m = 0.0;
+  /// The least worst excess of those that end clear (their last lap within every limit):
+  /// ways out of a zone or a threat the vehicle is in, deeper first perhaps; +inf if none.
+  double least_worst_ending_clear_m = std::numeric_limits<double>::infinity();
   std::string best;  ///< which manoeuvre, in words
 };
 

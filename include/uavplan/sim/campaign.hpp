@@ -36,6 +36,30 @@ struct CampaignEventRanges {
   double appear_min = 0.0, appear_max = 1.05;
 };
 
+/// What each flight meets (docs/safety.md, "The campaign's mixes"). Single: one random
+/// event. DuringHold: the goal is closed at a random time (a broadcast zone round it), so
+/// the vehicle holds, then the random event appears beside where it holds. OnWayBack: the
+/// goal is closed the same way, so it turns back, then the random event appears on the
+/// way back. WideSensed: one random sensed event wider than the sensor can see across: a
+/// zone larger than the sensor range, a thin polygon across the path, an elongated threat.
+enum class CampaignMix { Single, DuringHold, OnWayBack, WideSensed };
+std::string_view to_string(CampaignMix mix) noexcept;
+/// By the names to_string gives ("single", "hold", "way-back", "wide"); nullopt otherwise.
+std::optional<CampaignMix> campaign_mix_named(std::string_view name) noexcept;
+
+/// The events a flight of a campaign meets: those that set its scene first (none in the
+/// Single mix), then the random one.
+struct CampaignDraw {
+  std::vector<PopUpEvent> events;                 ///< the random event of each flight
+  std::vector<std::vector<PopUpEvent>> setups;    ///< per flight, the events before it
+};
+
+/// `count` flights' events along `reference` for the mix, deterministic in `seed`. The
+/// Single mix draws draw_campaign_events' events, with no setups.
+CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> reference, std::size_t count,
+                           std::uint64_t seed, CampaignEventKind kind, CampaignMix mix,
+                           const CampaignEventRanges& ranges = {});
+
 /// The scenario's own events' kind (no-fly zones when it has any), threats otherwise.
 CampaignEventKind campaign_kind_of(const Scenario& scenario) noexcept;
 
@@ -57,6 +81,7 @@ struct CampaignOptions {
   std::size_t events = 200;
   std::uint64_t seed = 1;
   std::vector<std::string> local_replanners{"de", "sparse-astar"};
+  CampaignMix mix = CampaignMix::Single;
   /// Global planner, budgets and simulation options of every flight. A request on
   /// mission.stop ends the campaign early: flights not yet started are left default.
   MissionConfig mission{};
@@ -74,6 +99,7 @@ struct CampaignFlight {
   std::size_t event_index = 0;
   std::string local_replanner;
   PopUpEvent event;
+  std::vector<PopUpEvent> setup;  ///< the events that set the flight's scene first
   CampaignOutcome outcome = CampaignOutcome::Unsafe;
   MissionStatus status = MissionStatus::TimeLimit;
   std::string reason;
@@ -104,9 +130,12 @@ struct CampaignFlight {
 struct CampaignResult {
   std::string scenario;
   CampaignEventKind kind = CampaignEventKind::Threat;
+  CampaignMix mix = CampaignMix::Single;
   PlanResult reference;
   /// Every event drawn (also those only_events left unflown), in draw order.
   std::vector<PopUpEvent> events;
+  /// Per event, the events that set its flight's scene first (empty in the Single mix).
+  std::vector<std::vector<PopUpEvent>> setups;
   std::vector<CampaignFlight> flights;
 };
 
@@ -121,10 +150,11 @@ std::optional<std::string> only_events_problem(std::span<const std::size_t> only
 CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& options);
 
 /// The scenario that `uavplan run` flies as the campaign flies event `index`: the
-/// scenario with that event as its only one, and the flight's seed (the campaign's seed
-/// plus the index) as its seed. Throws std::out_of_range when `index` is not one of
-/// `events`.
+/// scenario with that event's setup and the event as its only events, and the flight's
+/// seed (the campaign's seed plus the index) as its seed. Throws std::out_of_range when
+/// `index` is not one of `events`.
 Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
-                                 std::size_t index, std::uint64_t campaign_seed);
+                                 std::size_t index, std::uint64_t campaign_seed,
+                                 std::span<const std::vector<PopUpEvent>> setups = {});
 
 }  // namespace uavplan

@@ -213,6 +213,10 @@ struct SimulationResult {
   double max_above_plan_m = 0.0;
   double max_below_plan_m = 0.0;
   double max_range_m = 0.0;
+  /// Ended holding with no destination left: the goal and the start are each closed by the
+  /// events (the validator refuses the point on the final map) or out of reach (the
+  /// complete grid search, grid A*, finds no route to it within the range left).
+  bool destinations_closed = false;
   std::shared_ptr<const EquivalentDigitalMap> final_map;
 
   /// The goal was reached and the flown track passes the validator.
@@ -233,8 +237,10 @@ struct SimulationResult {
     for (const ContingencyRecord& c : contingencies) s = std::max(s, c.decision_s);
     return s;
   }
-  /// Some event appeared around the vehicle (DetectionRecord::no_reaction_distance).
+  /// Some event appeared around the vehicle (DetectionRecord::no_reaction_distance), or
+  /// the events closed both the goal and the start (destinations_closed).
   bool had_unavoidable_event() const noexcept {
+    if (destinations_closed) return true;
     for (const DetectionRecord& d : detections) {
       if (d.no_reaction_distance) return true;
     }

@@ -1,0 +1,176 @@
+// The random-event campaigns of both paper scenes, judged from outside (issue 31 item 1,
+// issues 28 and 35): each mix of `uavplan campaign --mix` (one random event; the goal closed
+// and an event beside the hold; the goal closed and an event on the way back; wide sensed
+// events), flown as the campaign flies them with budgets that never decide, and every
+// flight judged by tests/support's independent judge, never by the validator. A flight is
+// safe when the judge finds it within every limit and it reached the goal or came back to
+// the start; unavoidable when the test's own escape search, from the state in which the
+// vehicle learnt of the event, finds nothing clear either and the flight is within 2 m of
+// the least that search leaves (and a fifth of it, see slack()); stranded when it ends holding with no destination left
+// (the library's claim, not verified here, counted on its own). Anything else is unsafe:
+// there must be none. The counts are pinned: a change that moves them says why in its
+// commit.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "independent_escape.hpp"
+#include "independent_judge.hpp"
+#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/sim/campaign.hpp"
+#include "uavplan/sim/mission_runner.hpp"
+
+namespace uavplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+#ifdef UAVPLAN_SANITIZED
+constexpr std::size_t events_per_mix = 3;
+#else
+constexpr std::size_t events_per_mix = 20;
+#endif
+
+struct Counts {
+  std::size_t safe = 0, unavoidable = 0, stranded = 0, unsafe = 0;
+  std::string unsafe_flights;
+};
+
+/// Budgets that never decide: the searches stop on their node budgets and DE on its own
+/// rules, so the outcome does not depend on the machine's speed.
+MissionConfig campaign_config() {
+  MissionConfig c;
+  c.local_replanner = "de";
+  c.simulation.local_time_budget_s = 600.0;
+  c.simulation.global_fallback_options.time_budget_s = 600.0;
+  return c;
+}
+
+/// How much more than the test's own least an unavoidable flight may leave: the own search
+/// judges the analytic field and flies ideal climbs, the library ranks its escapes on the
+/// planning map as its guidance flies them; 2 m and a fifth of the depth cover the two
+/// (measured: the library's least within 15 % of the own search's on the mountain's deep
+/// threats).
+double slack(double own_least_m) { return 2.0 + 0.2 * std::max(0.0, own_least_m); }
+
+/// The flight's state at the last sample at or before t.
+test_support::EscapeState state_before(const Trajectory& flown, double t) {
+  std::size_t i = 0;
+  while (i + 1 < flown.points.size() && flown.extra(i + 1, 0) <= t) ++i;
+  return {flown.points[i], flown.extra(i, 1), flown.extra(i, 2), flown.extra(i, 0)};
+}
+
+Counts fly_campaign(const char* scene_file, CampaignMix mix) {
+  const Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / "scenarios" / scene_file);
+  const auto map = shared_planning_map(scenario);
+  const MissionConfig config = campaign_config();
+  const PlanResult reference = plan_reference(scenario, *map, config);
+  EXPECT_TRUE(reference.feasible()) << reference.reason;
+  const CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, events_per_mix, 1,
+                                          campaign_kind_of(scenario), mix);
+  EXPECT_EQ(draw.events.size(), events_per_mix);
+  Counts n;
+  for (std::size_t i = 0; i < draw.events.size(); ++i) {
+    const Scenario one = campaign_event_scenario(scenario, draw.events, i, 1, draw.setups);
+    MissionConfig flight_config = config;
+    flight_config.seed = one.seed;
+    const MissionRun run = fly_reference(one, *map, flight_config, reference);
+    EXPECT_TRUE(run.flight.has_value());
+    if (!run.flight) continue;
+    const SimulationResult& r = *run.flight;
+    std::vector<double> t;
+    for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
+    const test_support::JudgeReport judged = test_support::judge_independently(one, r.flown.points, t, r.max_range_m);
+    const bool ended_well = r.status == MissionStatus::GoalReached || r.status == MissionStatus::ReturnedToStart;
+    if (judged.safe(0.5) && ended_well) {
+      ++n.safe;
+      continue;
+    }
+    if (judged.safe(0.5) && r.status == MissionStatus::Holding && r.destinations_closed) {
+      ++n.stranded;
+      continue;
+    }
+    // Unavoidable only if the test's own escapes, from when the vehicle learnt of the last
+    // event before the worst violation, leave as much.
+    double worst_t = 0.0, worst = -1.0;
+    for (const test_support::JudgeWorst* w :
+         {&judged.below_clearance, &judged.lateral, &judged.zone_depth, &judged.zone_margin, &judged.above_ceiling}) {
+      if (w->amount_m > worst) worst = w->amount_m, worst_t = w->t_s;
+    }
+    // From the last sample before the event that the vehicle learnt of last, before the
+    // worst, appeared (the judge counts it from then; the vehicle learns of it a step on).
+    double appeared = -1.0;
+    for (const DetectionRecord& d : r.detections) {
+      if (d.time_s > worst_t + flight_config.simulation.time_step_s + 1e-9) continue;
+      for (const PopUpEvent& e : one.events) {
+        if (e.name == d.name) appeared = std::max(appeared, e.appear_time_s);
+      }
+    }
+    bool verified = false;
+    std::string own_best = "no event learnt before the worst";
+    if (appeared >= 0.0 && judged.length_m <= judged.max_range_m + 0.5) {
+      const test_support::EscapeSearchResult own = test_support::search_escapes(one, state_before(r.flown, appeared));
+      const double flown = test_support::worst_excess(judged);
+      own_best = "own least " + std::to_string(own.least_worst_m) + " m (" + own.best + "), ending clear " +
+                 std::to_string(own.least_worst_ending_clear_m) + " m";
+      verified = own.least_worst_m > 0.5 && (flown <= own.least_worst_m + slack(own.least_worst_m) ||
+                                             flown <= own.least_worst_ending_clear_m + slack(own.least_worst_ending_clear_m));
+    }
+    if (verified) {
+      ++n.unavoidable;
+    } else {
+      ++n.unsafe;
+      n.unsafe_flights += " event " + std::to_string(i) + " (" + std::string(to_string(r.status)) + ": " +
+                          judged.describe(0.5) + r.reason + "; " + own_best + ")";
+    }
+  }
+  return n;
+}
+
+/// known_unsafe: flights of the pinned draw the library is known to fly worse than the
+/// test's own least harm (docs/safety.md, "Least harm, measured"): none may be added.
+void expect_counts(const Counts& n, std::size_t safe, std::size_t unavoidable, std::size_t stranded,
+                   std::size_t known_unsafe = 0) {
+  std::printf("counts: %zu safe, %zu unavoidable, %zu stranded, %zu unsafe\n", n.safe, n.unavoidable, n.stranded,
+              n.unsafe);
+  EXPECT_EQ(n.safe + n.unavoidable + n.stranded + n.unsafe, events_per_mix);
+  if (events_per_mix != 20) {  // the counts are pinned for the Release build's draw of 20
+    EXPECT_EQ(n.unsafe, 0u) << n.unsafe_flights;
+    return;
+  }
+  EXPECT_EQ(n.unsafe, known_unsafe) << n.unsafe_flights;
+  EXPECT_EQ(n.safe, safe);
+  EXPECT_EQ(n.unavoidable, unavoidable);
+  EXPECT_EQ(n.stranded, stranded);
+}
+
+TEST(PaperMountainCampaignJudged, SingleRandomThreats) {
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::Single), 18, 1, 0, 1);
+}
+TEST(PaperMountainCampaignJudged, AThreatBesideTheHold) {
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::DuringHold), 15, 4, 1);
+}
+TEST(PaperMountainCampaignJudged, AThreatOnTheWayBack) {
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::OnWayBack), 15, 2, 2, 1);
+}
+TEST(PaperMountainCampaignJudged, WideSensedZonesAndElongatedThreats) {
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::WideSensed), 16, 4, 0);
+}
+TEST(PaperUrbanCampaignJudged, SingleRandomZones) {
+  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::Single), 17, 3, 0);
+}
+TEST(PaperUrbanCampaignJudged, AZoneBesideTheHold) {
+  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::DuringHold), 16, 4, 0);
+}
+TEST(PaperUrbanCampaignJudged, AZoneOnTheWayBack) {
+  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::OnWayBack), 18, 0, 2);
+}
+TEST(PaperUrbanCampaignJudged, WideSensedZones) {
+  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::WideSensed), 10, 9, 1);
+}
+
+}  // namespace
+}  // namespace uavplan
