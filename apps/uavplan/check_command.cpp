@@ -20,6 +20,7 @@
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/io/trajectory_csv.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/vehicle/flown_dynamics.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
@@ -32,6 +33,7 @@ struct CheckOptions {
   std::string json_path;
   bool with_events = false;
   std::string model = "auto";
+  std::string plan_path;
 };
 
 /// The violation's amount in words, in the constraint's unit (degrees for angles).
@@ -63,6 +65,19 @@ std::string describe_amount(const Violation& v, const VehicleLimits& limits) {
              " deg limit by " + fixed(v.amount * rad_to_deg, 2) + " deg";
     case ViolationKind::NoFlyZone: return fixed(v.amount) + " m flown inside a no-fly zone";
     case ViolationKind::Ceiling: return fixed(v.amount) + " m above the ceiling";
+    case ViolationKind::TimeOrder: return "time does not advance: " + fixed(v.amount, 3) + " s back from the sample before";
+    case ViolationKind::Speed:
+      return "speed " + fixed(v.amount, 2) + " m/s outside the vehicle's " + fixed(limits.speed_mps) +
+             " m/s (10 % either way)";
+    case ViolationKind::TurnRate:
+      return "yaw rate " + fixed(v.amount * rad_to_deg, 2) + " deg/s over the " +
+             fixed(limits.max_yaw_rate_radps * rad_to_deg) + " deg/s limit";
+    case ViolationKind::PitchRate:
+      return "pitch rate " + fixed(v.amount * rad_to_deg, 2) + " deg/s over the " +
+             fixed(limits.max_pitch_rate_radps * rad_to_deg) + " deg/s limit";
+    case ViolationKind::Tracking:
+      return fixed(v.amount) + " m farther from the certified path than the tracking tolerance (" +
+             fixed(limits.tracking_tolerance_m) + " m)";
   }
   return fixed(v.amount);
 }
@@ -102,9 +117,29 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
   const FlyablePath path = validator.path_of(trajectory.points);
   ValidationReport report = validator.validate(path, l_max);
-  // A flown track's samples are not waypoints: eq. 3 does not apply to them.
+  // A flown track's samples are not waypoints: eq. 3 does not apply to them; its times,
+  // when it has them, are checked against the vehicle's dynamics (speed, time order, yaw
+  // and pitch rates), and against the plan it followed when one is given.
   if (model == PathModel::Polyline) {
     std::erase_if(report.violations, [](const Violation& v) { return v.kind == ViolationKind::MinLegLength; });
+    const auto& cols = trajectory.extra_columns;
+    const auto t = std::find(cols.begin(), cols.end(), "t");
+    if (t != cols.end()) {
+      std::vector<double> times(trajectory.size());
+      for (std::size_t i = 0; i < times.size(); ++i) times[i] = trajectory.extra(i, std::size_t(t - cols.begin()));
+      const std::vector<Violation> dynamics = check_flown_dynamics(trajectory.points, times, s.vehicle);
+      report.violations.insert(report.violations.end(), dynamics.begin(), dynamics.end());
+    }
+    if (!options.plan_path.empty()) {
+      const Trajectory plan = read_trajectory_csv(options.plan_path);
+      const EquivalentDigitalMap plan_map(s.map, s.vehicle.certified_lateral_margin_m());
+      const TrajectoryValidator plan_validator(plan_map, s.vehicle);
+      const std::vector<Violation> off =
+          check_tracking(trajectory.points, plan_validator.path_of(plan.points), s.vehicle);
+      report.violations.insert(report.violations.end(), off.begin(), off.end());
+    }
+  } else if (!options.plan_path.empty()) {
+    throw InputError(options.plan_path, "--plan", "a plan is compared with a flown track (--model flown, or a 't' column)");
   }
   const CostBreakdown cost = CostModel(map, s.cost).evaluate(path);
   // The judging is done in one go (seconds for a long track); the signal is looked at after.
@@ -168,6 +203,9 @@ void add_check_command(CLI::App& app, CommandContext& context) {
       ->required();
   cmd->add_option("TRAJECTORY", options->second, "trajectory CSV file");
   cmd->add_option("--json", options->json_path, "also write the verdict as JSON to this file");
+  cmd->add_option("--plan", options->plan_path,
+                  "with a flown track: the waypoints it followed (CSV); samples farther from their certified "
+                  "path than the tracking tolerance are violations");
   cmd->add_option("--model", options->model,
                   "plan: waypoints, certified as the flyable path along them (fillets, pitch "
                   "transitions, tracking tolerance); flown: samples of a flown track, judged as a "

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "uavplan/vehicle/flown_dynamics.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
@@ -78,6 +79,11 @@ ValidationReport judge_flown_track(const EquivalentDigitalMap& initial, const Ve
     }
   }
   total.length_m = whole.length_m;
+  // And what no map holds: the track's own dynamics (time, speed, yaw and pitch rates).
+  std::vector<double> times(n);
+  for (std::size_t i = 0; i < n; ++i) times[i] = flown.extra(i, 0);
+  const std::vector<Violation> dynamics = check_flown_dynamics(flown.points, times, vehicle);
+  total.violations.insert(total.violations.end(), dynamics.begin(), dynamics.end());
   return total;
 }
 

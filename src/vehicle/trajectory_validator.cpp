@@ -26,6 +26,29 @@ double outside_distance_m(const MapBounds& b, const MapBounds& box) noexcept {
   return std::hypot(dx, dy);
 }
 
+/// Where a piece first leaves the box: the start when it begins outside, else the
+/// boundary crossing after the first sample outside (65 samples, then bisection to a
+/// micrometre of u), the end if it never does.
+Vec3 first_exit(const PathPiece& piece, const MapBounds& b) noexcept {
+  const auto inside = [&](double u) {
+    const Vec2 h = piece.horizontal_at(u);
+    return b.contains(h.x(), h.y());
+  };
+  if (!inside(0.0)) return piece.at(0.0);
+  constexpr int samples = 64;
+  for (int k = 1; k <= samples; ++k) {
+    double hi = double(k) / samples;
+    if (inside(hi)) continue;
+    double lo = double(k - 1) / samples;
+    for (int i = 0; i < 40 && hi - lo > 1e-6; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (inside(mid) ? lo : hi) = mid;
+    }
+    return piece.at(hi);
+  }
+  return piece.at(1.0);
+}
+
 bool finite_piece(const PathPiece& p) noexcept {
   return p.from.allFinite() && p.to.allFinite() && p.centre.allFinite() && std::isfinite(p.z.c0) &&
          std::isfinite(p.z.c1) && std::isfinite(p.z.c2) && std::isfinite(p.radius_m) &&
@@ -69,6 +92,9 @@ double zone_conflict(const PathPiece& piece, const NoFlyZone& zone, double margi
 struct Stretch {
   ViolationKind kind;
   bool accumulate = false;
+  /// Report where the stretch begins (the first exit from the map) rather than where it
+  /// is worst, with the worst amount.
+  bool where_it_begins = false;
   bool active = false;
   Violation worst{};
   double best_piece = 0.0;
@@ -81,7 +107,8 @@ struct Stretch {
     }
     const double total = accumulate && active ? worst.amount + amount : amount;
     if (!active || amount > best_piece) {
-      worst = Violation{kind, leg, where, total};
+      const bool keep = active && where_it_begins;
+      worst = Violation{keep ? worst.kind : kind, keep ? worst.segment : leg, keep ? worst.where : where, total};
       best_piece = amount;
     } else if (accumulate) {
       worst.amount = total;
@@ -394,7 +421,7 @@ ValidationReport TrajectoryValidator::check_safety(const FlyablePath& path, doub
 
 void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m, ValidationReport& report,
                                        bool screening) const {
-  Stretch bounds{ViolationKind::OutOfBounds};
+  Stretch bounds{ViolationKind::OutOfBounds, false, true};
   Stretch clearance{ViolationKind::Clearance};
   Stretch lateral{ViolationKind::LateralClearance};
   Stretch zone{ViolationKind::NoFlyZone, true};
@@ -416,7 +443,7 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m, V
 
     const MapBounds box = piece.horizontal_bounds();
     const double outside = outside_distance_m(flyable_bounds_, box);
-    bounds.observe(outside > 0.0, outside, piece.at(0.5), leg, out);
+    bounds.observe(outside > 0.0, outside, outside > 0.0 ? first_exit(piece, flyable_bounds_) : piece.at(0.5), leg, out);
 
     const PieceExtremum floor = map_.max_floor_excess(piece, precise);
     const double gap = -floor.value;

@@ -19,6 +19,11 @@ std::string_view to_string(ViolationKind kind) noexcept {
     case ViolationKind::Climb: return "climb";
     case ViolationKind::NoFlyZone: return "no_fly_zone";
     case ViolationKind::Ceiling: return "ceiling";
+    case ViolationKind::TimeOrder: return "time_order";
+    case ViolationKind::Speed: return "speed";
+    case ViolationKind::TurnRate: return "turn_rate";
+    case ViolationKind::PitchRate: return "pitch_rate";
+    case ViolationKind::Tracking: return "tracking";
   }
   return "unknown";
 }

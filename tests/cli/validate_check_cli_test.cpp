@@ -190,6 +190,31 @@ TEST(CliCheck, HugeNumbersPrintWithAnExponentNotCutOff) {
   EXPECT_LE(longest, 10u) << r.out;
 }
 
+TEST(CliCheck, AFlownTrackIsCheckedAgainstTheVehiclesDynamicsAndReportedWhereItBreaks) {
+  // Findings C1-C4 (issue 30): each reported as what it is, at the right place.
+  const fs::path findings = fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+  const std::string scene = quoted((findings / "C-flat.yaml").string()) + " ";
+  const auto check = [&](const char* file) { return run("check " + scene + quoted((findings / file).string())); };
+  const CliRun c1 = check("C1-flown-instant-90-degree-corner.csv");
+  EXPECT_EQ(c1.exit_code, 1) << c1.output;
+  EXPECT_TRUE(contains(c1.out, "1. turn_rate, segment 1, at (2000.0, 1000.0, 400.0) m")) << c1.out;
+  const CliRun c2 = check("C2-flown-133x-speed.csv");
+  EXPECT_EQ(c2.exit_code, 1) << c2.output;
+  EXPECT_TRUE(contains(c2.out, "1. speed, segment 1")) << c2.out;
+  const CliRun c3 = check("C3-flown-time-backwards.csv");
+  EXPECT_EQ(c3.exit_code, 1) << c3.output;
+  EXPECT_TRUE(contains(c3.out, "1. time_order, segment 1")) << c3.out;
+  EXPECT_TRUE(contains(c3.out, "5.000 s back")) << c3.out;
+  const CliRun c4 = check("C4-out-of-bounds-reported-inside.csv");
+  EXPECT_EQ(c4.exit_code, 1) << c4.output;
+  EXPECT_TRUE(contains(c4.out, "out_of_bounds, segment 0, at (1000.0, -0.0, 400.0) m: 0.5 m outside")) << c4.out;
+  // --plan needs a flown track.
+  const CliRun plan_only = run("check " + scene + quoted((findings / "P1-straight-line.csv").string()) +
+                               " --model plan --plan " + quoted((findings / "P1-straight-line.csv").string()));
+  EXPECT_EQ(plan_only.exit_code, 2) << plan_only.output;
+  EXPECT_TRUE(contains(plan_only.err, "--plan")) << plan_only.err;
+}
+
 TEST(CliCheck, BadTrajectoryFilesExitTwo) {
   for (const char* csv : {"bad_header.csv", "nan_value.csv", "no-such-trajectory.csv"}) {
     const CliRun r = run("check " + data("flat-box.yaml") + " " + data(csv));

@@ -440,6 +440,36 @@ TEST_F(ValidatorTest, OutOfBoundsNonFiniteAndTooFewPoints) {
   EXPECT_EQ(check({}).count(ViolationKind::TooFewPoints), 1u);
 }
 
+TEST_F(ValidatorTest, EachViolationIsReportedWhereTheLimitIsBroken) {
+  // Issue 30 item 3 (C4 of the safety findings): an exit through the map's southern edge
+  // is reported where the track crosses it, not at the middle of the piece (which lay
+  // inside the map), with how far out it goes.
+  const EquivalentDigitalMap bare(world(), limits_.min_lateral_clearance_m);
+  const TrajectoryValidator flown(bare, limits_, {PathModel::Polyline});
+  const auto out = flown.validate(std::vector<Vec3>{{1000, 1000, 400}, {1000, -0.5, 400}}, std::nullopt);
+  expect_only(out, ViolationKind::OutOfBounds);
+  EXPECT_NEAR(out.violations.front().where.y(), 0.0, 1e-3);
+  EXPECT_NEAR(out.violations.front().where.x(), 1000.0, 1e-9);
+  EXPECT_NEAR(out.violations.front().amount, 0.5, 1e-9);
+  // Across the whole eastern edge: the first exit (x = 10000 less the plan's 5 m), not
+  // the farthest point.
+  const auto east = check({{9000, 1000, 400}, {9600, 1000, 400}, {10400, 1000, 400}});
+  ASSERT_EQ(east.count(ViolationKind::OutOfBounds), 1u);
+  for (const Violation& v : east.violations) {
+    if (v.kind == ViolationKind::OutOfBounds) {
+      EXPECT_NEAR(v.where.x(), 9995.0, 1e-3);
+    }
+  }
+  // Through the circular zone: the report lies inside the circle grown by the margin.
+  const auto zone = check({{6000, 5200, 300}, {9990, 5200, 300}});
+  expect_only(zone, ViolationKind::NoFlyZone);
+  EXPECT_LE((horizontal(zone.violations.front().where) - Vec2(8000, 5200)).norm(), 525.0 + 1e-6);
+  // Above the ceiling on a climb: at its top.
+  const auto high = check({{1000, 3000, 200}, {3000, 3000, 850}});
+  expect_only(high, ViolationKind::Ceiling);
+  EXPECT_NEAR(high.violations.front().where.z(), 850.0, 1.0);
+}
+
 TEST_F(ValidatorTest, APlanKeepsTheTrackingToleranceFromTheMapEdgeAFlownTrackNeedNot) {
   // 3 m inside the northern edge (y = 6000): the vehicle, flying within the 5 m tracking
   // tolerance of this plan, could leave the map by 2 m, so the plan is out of bounds by

@@ -21,6 +21,12 @@ enum class ViolationKind {
   Ceiling,       ///< above the ceiling
   TurnRadius,    ///< SPEC §4.1: a leg too short to hold the turn fillets at its ends
   PitchRadius,   ///< SPEC §4.1: a leg too short to hold its pitch transitions
+  // A flown track's dynamics (eq. 2; vehicle/flown_dynamics.hpp):
+  TimeOrder,     ///< a sample's time not after the one before (amount: by how much, s)
+  Speed,         ///< speed between samples off the vehicle's (amount: m/s off the band)
+  TurnRate,      ///< yaw rate over the limit (amount: rad/s over it)
+  PitchRate,     ///< pitch (flight-path angle) rate over the limit (amount: rad/s over it)
+  Tracking,      ///< farther from the certified path than the tracking tolerance (m over)
 };
 
 std::string_view to_string(ViolationKind kind) noexcept;
