@@ -402,12 +402,14 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   }
   if (accepted.empty() && decision_spent()) why = "the decision's budget ran out";
   bool no_route = false;  // the global planners proved there is none within the range
-  if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback && !decision_spent()) {
+  if (accepted.empty() && !exits.empty() && fallback_ != nullptr && options_.global_fallback &&
+      (!decision_spent() || m_.returning)) {
     // To the goal, or home when the plan the hold interrupted was the way back.
     std::string global_why;
     PlanStatus status = PlanStatus::NoPath;
-    accepted = global_from_hold(exits, old.back(), depart_point(old, old.size() - 1, m_.validator), used, global_why,
-                                status);
+    // On the way back this is the way back: a contingency, not cut by the decision budget.
+    accepted = global_from_hold(exits, old.back(), depart_point(old, old.size() - 1, m_.validator), !m_.returning,
+                                used, global_why, status);
     if (!accepted.empty()) {
       rec.reason = "global plan from the hold to the " + std::string(m_.returning ? "start" : "goal");
     } else {
@@ -433,7 +435,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     if (accepted.empty()) {
       PlanStatus status = PlanStatus::NoPath;
       std::string back_why;
-      accepted = global_from_hold(exits, m_.home, std::nullopt, back_exit, back_why, status);
+      accepted = global_from_hold(exits, m_.home, std::nullopt, false, back_exit, back_why, status);
       if (accepted.empty()) why += "; no way back to the start: " + back_why;
       back_at = exits[back_exit].at;
       back_flown = exits[back_exit].flown_m;
@@ -490,8 +492,8 @@ std::vector<Vec3> Replanning::way_back_along_reference(const std::vector<HoldExi
 }
 
 std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exits, const Vec3& target,
-                                               const std::optional<Vec3>& depart, std::size_t& used, std::string& why,
-                                               PlanStatus& status) {
+                                               const std::optional<Vec3>& depart, bool budgeted, std::size_t& used,
+                                               std::string& why, PlanStatus& status) {
   if (fallback_ == nullptr) return {};
   // A lattice that finds no way from one exit may from another heading, and a finer one
   // where the fallback's does not: a way back that exists must be found before the
@@ -506,13 +508,13 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
   if (!complete_planner_) complete_planner_ = make_global_planner("grid-astar");
   for (GlobalPlanner* planner : {fallback_, finer_planner_.get(), complete_planner_.get()}) {
     if (planner == nullptr) continue;
-    for (std::size_t e = 0; e < exits.size() && !decision_spent(); ++e) {
+    for (std::size_t e = 0; e < exits.size() && !(budgeted && decision_spent()); ++e) {
       if (planner == complete_planner_.get() && e > 0) break;  // the grid ignores the exit's heading
       const HoldExit& ex = exits[e];
       PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, ex.l, target,
                               std::max(1.0, m_.max_range_m - ex.flown_m - (ex.l - ex.x).norm()), ex.x, depart};
       PlannerOptions budget = options_.global_fallback_options;
-      budget.time_budget_s = budget_for(budget.time_budget_s);
+      if (budgeted) budget.time_budget_s = budget_for(budget.time_budget_s);
       PlanResult plan = planner->plan(problem, budget);
       status = plan.status;
       if (planner == complete_planner_.get() && plan.status == PlanStatus::NoPath) {

@@ -258,10 +258,11 @@ class Replanning {
   /// A global plan from one of the exits (in `used`) to `target` (the goal, departing
   /// towards `depart`, or the start), by the fallback and then a finer planner, from each
   /// exit in turn; or empty, with why and the last planner's status, when none is safe
-  /// within the range left.
+  /// within the range left. `budgeted`: within the decision's budget (a continuation);
+  /// else not cut (the way back, a contingency).
   std::vector<Vec3> global_from_hold(const std::vector<HoldExit>& exits, const Vec3& target,
-                                     const std::optional<Vec3>& depart, std::size_t& used, std::string& why,
-                                     PlanStatus& status);
+                                     const std::optional<Vec3>& depart, bool budgeted, std::size_t& used,
+                                     std::string& why, PlanStatus& status);
   PathProgress advance_on_circle(double distance_m) const;
   /// Whether the route from the vehicle round the hold to exit_at is certified.
   bool circle_safe_to(const PathProgress& exit_at) const;
