@@ -10,4 +10,5 @@ target_sources(uavplan PRIVATE
   polygon.cpp
   shape_intervals.cpp
   threat.cpp
+  threat_node_bounds.cpp
   voxel_map.cpp)

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <vector>
 
+#include "uavplan/map/cell_raises.hpp"
 #include "uavplan/map/height_grid.hpp"
 
 namespace uavplan {
@@ -11,7 +13,7 @@ namespace uavplan {
 namespace {
 
 // The parts of eq. 8 that depend on x or y alone, and the sum. height_m and sample_nodes
-// both go through these, so a node's value is the same bit for bit either way.
+// both go through these, so the formula at a node is the same bit for bit either way.
 struct BaseColumn {
   double x, sin_x;
 };
@@ -33,6 +35,88 @@ double peak_factor(double offset_m, double decay_m) {
   const double u = offset_m / decay_m;
   return std::exp(-u * u);
 }
+
+// ---- cell bounds (cell_raises.hpp) ----
+
+/// A peak's factor exp(-u^2) over one cell's interval along an axis, given its values at
+/// the interval's two nodes, in the forms the cell bounds take.
+struct PeakInterval {
+  double up;    ///< the factor whose product along both axes is the peak's maximum over a cell
+  double low;   ///< ... and the lowest of its four corners
+  double near;  ///< the factor's largest value on the interval: at the u nearest 0
+  double bend;  ///< a bound of |d^2/du^2 exp(-u^2)| = |4u^2 - 2| exp(-u^2) on the interval
+};
+
+PeakInterval peak_interval(double a_m, double b_m, const Peak& p, double centre_m, double decay_m, double f_a,
+                           double f_b) {
+  // exp(-u^2) falls off from u = 0: its largest value on the interval is at the point
+  // nearest the centre, its smallest at an end. For a positive height the peak's maximum
+  // over a cell is at the cell's point nearest the centre and its lowest corner at the
+  // farthest; a negative one the other way round.
+  const double u = (std::clamp(centre_m, a_m, b_m) - centre_m) / decay_m;
+  const double near = std::exp(-u * u);
+  const double far = std::min(f_a, f_b), high_end = std::max(f_a, f_b);
+  // |4u^2 - 2| e^-u^2 <= (4u^2 + 2) e^-u^2, which decreases once u^2 >= 1/2, so over the
+  // interval it is at most its value at the u nearest 0; and |4u^2 - 2| e^-u^2 is at most 2
+  // anywhere (at u = 0).
+  const double bend = u * u >= 0.5 ? std::min(2.0, (4.0 * u * u + 2.0) * near) : 2.0;
+  return p.height_m >= 0.0 ? PeakInterval{near, far, near, bend} : PeakInterval{far, high_end, near, bend};
+}
+
+/// Cell raises for eq. 8. Its second derivatives, in formula units: sin(Y + a) gives
+/// |f_YY| <= 1, b sin X |f_XX| <= |b|, e cos Y |f_YY| <= |e|; a radial term phi(rho) has
+/// phi_XX = phi'' X^2/rho^2 + (phi'/rho) Y^2/rho^2, so |phi_XX| <= max(|phi''|, |phi'|/rho)
+/// (likewise phi_YY): for c cos(d rho) that is |c| d^2 (|sin t| <= |t|), smooth at the
+/// origin. The last term, f sin(g rho) = s sin(|g| rho) with s = f sign(g), is a cone at
+/// the origin: |phi'|/rho = |f g| |cos(g rho)| / rho is unbounded there. It is split into
+/// the cone s |g| rho and the rest s (sin t - t), t = |g| rho, whose bound is |f| g^2
+/// (|sin t| <= 1, (1 - cos t) / t < 1) everywhere. Where s >= 0 the cone is convex and a
+/// bilinear interpolant, a convex blend of corners whose centroid is the point, is at or
+/// above any convex function (Jensen): it needs no raise. Where s < 0 it needs one: the
+/// smaller of |s g| (rho_XX + rho_YY = 1/rho) at the cell's rho_min, and its variation
+/// |s g| (rho_max - rho_min) over the cell (finite at the tip); or, where that is larger,
+/// the bound of the whole term, |f| max(g^2, |g| / rho_min) per axis.
+class BaseCellRaise {
+ public:
+  BaseCellRaise(const BaseTerrain& t, double unit_m, double spacing_m) : unit_m_(unit_m) {
+    const double k = interpolation_error_bound_m(spacing_m, 1.0, 0.0);  // h^2/8
+    const double per_unit2 = std::abs(t.scale_m) / (unit_m * unit_m);
+    g_ = std::abs(t.g);
+    const double cone_rest = 2.0 * std::abs(t.f) * g_ * g_;
+    steady_m_ = k * per_unit2 * (std::abs(t.b) + 1.0 + std::abs(t.e) + 2.0 * std::abs(t.c) * t.d * t.d + cone_rest);
+    // The cone's slope |s g| in metres per formula unit; a peak (needs a raise) when s < 0.
+    const double s = t.scale_m * t.f * (t.g < 0.0 ? -1.0 : 1.0);
+    peaked_ = s < 0.0 && g_ > 0.0;
+    slope_m_ = std::abs(s) * g_;
+    curvature_m_ = k * slope_m_ / (unit_m * unit_m);  // times 1 / rho_min: the cone's own bound
+    whole_per_bend_m_ = k * per_unit2 * 2.0 * std::abs(t.f);
+    rest_m_ = k * per_unit2 * cone_rest;
+  }
+
+  /// The raise of the cell [x0, x1] x [y0, y1] (metres).
+  double of_cell(double x0, double x1, double y0, double y1) const {
+    if (!peaked_) return steady_m_;
+    const double xn = std::clamp(0.0, x0, x1) / unit_m_, yn = std::clamp(0.0, y0, y1) / unit_m_;
+    const double xf = (std::abs(x0) > std::abs(x1) ? x0 : x1) / unit_m_;
+    const double yf = (std::abs(y0) > std::abs(y1) ? y0 : y1) / unit_m_;
+    const double rho_min = std::sqrt(xn * xn + yn * yn), rho_max = std::sqrt(xf * xf + yf * yf);
+    // Beyond rho = 1/|g| the whole term bends no more than the rest allows: steady_m_.
+    if (rho_min * g_ >= 1.0) return steady_m_;
+    const double cone = std::min(curvature_m_ / rho_min, slope_m_ * (rho_max - rho_min));  // rho_min 0: the variation
+    const double whole = whole_per_bend_m_ * g_ / rho_min;
+    return steady_m_ - rest_m_ + std::min(whole, rest_m_ + cone);
+  }
+
+ private:
+  double unit_m_;
+  double g_ = 0.0;
+  double steady_m_ = 0.0;  ///< the smooth terms' and the cone's rest, everywhere
+  bool peaked_ = false;
+  double slope_m_ = 0.0;
+  double curvature_m_ = 0.0;
+  double whole_per_bend_m_ = 0.0;
+  double rest_m_ = 0.0;
+};
 
 }  // namespace
 
@@ -65,24 +149,104 @@ double AnalyticTerrain::height_m(double x_m, double y_m) const {
 
 void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
   const std::size_t nx = grid.columns(), ny = grid.rows(), np = peaks_.size();
-  // Per peak, its factor at every column and at every row.
+  if (np == 0 && !base_) {  // flat at the datum (a city): nothing to bound
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) grid.at(i, j) = 0.0;
+    return;
+  }
+  const double k = interpolation_error_bound_m(grid.spacing_m(), 1.0, 0.0);  // h^2/8
+  // Per peak, its factor at every column and at every row (peak-fastest: the loops over
+  // a node's or a cell's peaks read them in a row).
   std::vector<double> fx(np * nx), fy(np * ny);
   std::vector<BaseColumn> columns;
   for (std::size_t i = 0; i < nx; ++i) {
     const double x_m = grid.node_x_m(i);
-    for (std::size_t k = 0; k < np; ++k) fx[k * nx + i] = peak_factor(x_m - peaks_[k].x_m, peaks_[k].x_decay_m);
+    for (std::size_t p = 0; p < np; ++p) fx[i * np + p] = peak_factor(x_m - peaks_[p].x_m, peaks_[p].x_decay_m);
     if (base_) columns.push_back(base_column(*base_, x_m / unit_m_));
   }
   for (std::size_t j = 0; j < ny; ++j) {
     const double y_m = grid.node_y_m(j);
-    for (std::size_t k = 0; k < np; ++k) fy[k * ny + j] = peak_factor(y_m - peaks_[k].y_m, peaks_[k].y_decay_m);
+    for (std::size_t p = 0; p < np; ++p) fy[j * np + p] = peak_factor(y_m - peaks_[p].y_m, peaks_[p].y_decay_m);
   }
+  // Eq. 9 at every node first: a cell's bound needs the sum at its four corners.
   for (std::size_t j = 0; j < ny; ++j) {
-    const BaseRow row = base_ ? base_row(*base_, grid.node_y_m(j) / unit_m_) : BaseRow{};
     for (std::size_t i = 0; i < nx; ++i) {
       double z2 = 0.0;
-      for (std::size_t k = 0; k < np; ++k) z2 += peaks_[k].height_m * (fx[k * nx + i] * fy[k * ny + j]);
-      const double z1 = base_ ? base_value(*base_, columns[i], row) : 0.0;
+      for (std::size_t p = 0; p < np; ++p) z2 += peaks_[p].height_m * (fx[i * np + p] * fy[j * np + p]);
+      grid.at(i, j) = z2;
+    }
+  }
+
+  // The peaks' cell bounds are separable too: per cell column and per cell row, each
+  // peak's factors (PeakInterval), the row's scaled by the peak's height.
+  struct ColumnPart {
+    double up, low, near_x, bend_x;  // PeakInterval's, bend / x_s^2
+  };
+  struct RowPart {
+    double up_h, low_h, near_k, bend_k;  // h up, h low, k |h| near, k |h| bend / y_s^2 (k = h^2/8)
+  };
+  const std::size_t cx = nx - 1, cy = ny - 1;
+  std::vector<ColumnPart> cell_columns(np * cx);
+  std::vector<RowPart> cell_rows(np * cy);
+  for (std::size_t i = 0; i < cx; ++i) {
+    for (std::size_t p = 0; p < np; ++p) {
+      const Peak& pk = peaks_[p];
+      const PeakInterval v = peak_interval(grid.node_x_m(i), grid.node_x_m(i + 1), pk, pk.x_m, pk.x_decay_m,
+                                           fx[i * np + p], fx[(i + 1) * np + p]);
+      const double xs2 = pk.x_decay_m * pk.x_decay_m;
+      cell_columns[i * np + p] = {v.up, v.low, v.near, v.bend / xs2};
+    }
+  }
+  for (std::size_t j = 0; j < cy; ++j) {
+    for (std::size_t p = 0; p < np; ++p) {
+      const Peak& pk = peaks_[p];
+      const PeakInterval v = peak_interval(grid.node_y_m(j), grid.node_y_m(j + 1), pk, pk.y_m, pk.y_decay_m,
+                                           fy[j * np + p], fy[(j + 1) * np + p]);
+      const double a = k * std::abs(pk.height_m);
+      const double ys2 = pk.y_decay_m * pk.y_decay_m;
+      cell_rows[j * np + p] = {pk.height_m * v.up, pk.height_m * v.low, a * v.near, a * v.bend / ys2};
+    }
+  }
+
+  CellRaiseRows peak_raises(cx, cy), base_raises(cx, cy);
+  const BaseCellRaise base_raise(base_.value_or(BaseTerrain{}), unit_m_, grid.spacing_m());
+  const HeightGrid& z2_nodes = grid;  // read through const: a non-const at() marks the summary stale
+  for (std::size_t j = 0; j < ny; ++j) {
+    // Rows j and j + 1 still hold eq. 9's sum: row j is written below, after this.
+    if (j < cy && np > 0) {
+      const std::span<double> e2 = peak_raises.cells();
+      for (std::size_t i = 0; i < cx; ++i) {
+        // Per peak the smaller of its curvature bound (|f_xx| <= |h|/x_s^2 bend_x near_y,
+        // f_yy likewise) and its maximum less its lowest corner; for the sum, also the
+        // sum of the maxima less the sum's lowest corner.
+        double each = 0.0, top = 0.0;
+        const ColumnPart* c = &cell_columns[i * np];
+        const RowPart* r = &cell_rows[j * np];
+        for (std::size_t p = 0; p < np; ++p) {
+          const double up = c[p].up * r[p].up_h;
+          top += up;
+          each += std::min(c[p].bend_x * r[p].near_k + c[p].near_x * r[p].bend_k, up - c[p].low * r[p].low_h);
+        }
+        const double lowest = std::min(
+            {z2_nodes.at(i, j), z2_nodes.at(i + 1, j), z2_nodes.at(i, j + 1), z2_nodes.at(i + 1, j + 1)});
+        const double least = std::min(each, top - lowest);
+        e2[i] = least < 0.0 ? 0.0 : least;
+      }
+    }
+    if (j < cy && base_) {
+      const std::span<double> e1 = base_raises.cells();
+      for (std::size_t i = 0; i < cx; ++i) {
+        e1[i] = base_raise.of_cell(grid.node_x_m(i), grid.node_x_m(i + 1), grid.node_y_m(j), grid.node_y_m(j + 1));
+      }
+    }
+    const std::span<const double> r2 = peak_raises.node_row(j);
+    const std::span<const double> r1 = base_raises.node_row(j);
+    const BaseRow row = base_ ? base_row(*base_, grid.node_y_m(j) / unit_m_) : BaseRow{};
+    for (std::size_t i = 0; i < nx; ++i) {
+      // max(z1, z2) node by node: the interpolant is monotone, so the max of two node
+      // values that each bound their layer bounds the max of the layers.
+      const double z2 = grid.at(i, j) + r2[i];
+      const double z1 = base_ ? base_value(*base_, columns[i], row) + r1[i] : 0.0;
       grid.at(i, j) = std::max(z1, z2);
     }
   }

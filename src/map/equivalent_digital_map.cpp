@@ -17,14 +17,23 @@
 #include "uavplan/map/polygon.hpp"
 #include "uavplan/map/shared_grid.hpp"
 #include "uavplan/map/shape_intervals.hpp"
+#include "uavplan/map/threat_node_bounds.hpp"
 
 namespace uavplan {
 
 namespace {
 
-// Threat field values below this many metres are not written into the grid: they are far
-// below any clearance that matters and would otherwise make every threat touch every cell.
+// Eq. 11 cut once, after the sum: the threat grid may leave out of the summed field at most
+// threat_cutoff_m anywhere, however many threats there are. Each threat is written over the
+// box outside which its own field is below threat_tail_m, so what it leaves out is below
+// threat_tail_m at every point, and the tails of max_threats_within_cutoff threats (the
+// scenario format's limits on map.threats and events together) sum to at most the cut-off.
+// A threat's own field is not cut at 0.5 m any more: 400 threats of 0.49 m each are a
+// 196 m field (finding M3). The cost of the small tail: a threat with n = 1 falls off as
+// 1/r^2 and now reaches every node of most maps (the paper's did already at 0.5 m).
 constexpr double threat_cutoff_m = 0.5;
+constexpr double threat_tail_m =
+    threat_cutoff_m / double(EquivalentDigitalMap::max_threats_within_cutoff);
 
 void check_spec(const MapSpec& spec, double margin_m) {
   const MapBounds& b = spec.bounds;
@@ -57,7 +66,7 @@ MapBounds unite(const MapBounds& a, const MapBounds& b) {
 }
 
 MapBounds threat_box(const Threat& threat, double unit_m) {
-  const Vec2 half = threat.support_half_extent_m(threat_cutoff_m, unit_m);
+  const Vec2 half = threat.support_half_extent_m(threat_tail_m, unit_m);
   return {threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(), threat.y_m + half.y()};
 }
 
@@ -151,14 +160,20 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
   HeightGrid& field = writable(threat_field_);
   const HeightGrid& ground = *ground_;
   HeightGrid* fused = nullptr;  // owned at its first change: a threat under the ground copies nothing
-  std::size_t i0, i1, j0, j1;
-  field.node_range(threat_box(threat, spec_.horizontal_unit_m), i0, i1, j0, j1);
-  std::size_t ci0 = i1 + 1, ci1 = 0, cj0 = j1 + 1, cj1 = 0;
-  for (std::size_t j = j0; j <= j1; ++j) {
-    for (std::size_t i = i0; i <= i1; ++i) {
-      const double f = threat.height_m(field.node_x_m(i), field.node_y_m(j), spec_.horizontal_unit_m);
-      // Eq. 11 sums the threat fields; eq. 12 takes the maximum with the ground.
-      field.at(i, j) += f;
+  ThreatNodeBounds::Window w;
+  field.node_range(threat_box(threat, spec_.horizontal_unit_m), w.i0, w.i1, w.j0, w.j1);
+  // Every cell that meets the box has its four corners in the window, and each is bounded
+  // from above by the threat's raised values; outside the window the threat is below
+  // threat_tail_m.
+  ThreatNodeBounds values(threat, spec_.horizontal_unit_m, field, w);
+  std::size_t ci0 = w.i1 + 1, ci1 = 0, cj0 = w.j1 + 1, cj1 = 0;
+  for (std::size_t j = w.j0; j <= w.j1; ++j) {
+    const std::span<const double> row = values.next_row();
+    for (std::size_t i = w.i0; i <= w.i1; ++i) {
+      // Eq. 11 sums the threat fields; eq. 12 takes the maximum with the ground. A sum of
+      // node values each bounding its threat over every cell bounds the sum (the
+      // interpolant is linear in its node values).
+      field.at(i, j) += row[i - w.i0];
       // Read through const: a non-const read would mark the grid's block summary stale.
       const double top = std::max(ground.at(i, j), std::as_const(field).at(i, j));
       // Compared bit for bit: a node whose value stands needs no new dilation.
@@ -270,6 +285,10 @@ double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
 
 double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
   return threat_field_->bilinear(x_m, y_m);
+}
+
+double EquivalentDigitalMap::threat_tail_bound_m() const noexcept {
+  return double(spec_.threats.size()) * threat_tail_m;
 }
 
 std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double y_m) const {

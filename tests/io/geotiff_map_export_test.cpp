@@ -134,7 +134,9 @@ TEST(GeoTiffMapExport, BandsShowTheBuildingTheThreatAndTheZone) {
   };
   EXPECT_NEAR(at(MapBand::FusedHeight, 1100.0, 500.0), 900.0, 1e-3);  // building top
   EXPECT_LT(at(MapBand::Terrain, 1100.0, 500.0), 900.0);
-  EXPECT_NEAR(at(MapBand::ThreatHeight, 3500.0, 2000.0), 200.0, 1e-3);  // alpha / b^n
+  // alpha / b^n, raised by its cell bound so that the grid holds the field between nodes:
+  // h^2/8 alpha n (2c + 2d) / (b^(n+1) unit^2) = 1 m.
+  EXPECT_NEAR(at(MapBand::ThreatHeight, 3500.0, 2000.0), 201.0, 1e-3);
   EXPECT_NEAR(at(MapBand::ThreatProbability, 3500.0, 2000.0), 1.0, 1e-6);
   EXPECT_EQ(at(MapBand::NoFlyMask, 4000.0, 500.0), 1.0);
   EXPECT_EQ(at(MapBand::NoFlyMask, 1000.0, 2500.0), 0.0);

@@ -1,5 +1,6 @@
 uavplan_add_test(uavplan_map_tests
   analytic_terrain_test.cpp
+  conservative_map_property_test.cpp
   ellipse_distance_test.cpp
   equivalent_digital_map_test.cpp
   exact_check_property_test.cpp
@@ -8,4 +9,5 @@ uavplan_add_test(uavplan_map_tests
   lazy_dilated_grid_test.cpp
   map_copies_threads_test.cpp
   polygon_test.cpp)
-uavplan_optimise_test_sources(exact_check_property_test.cpp ellipse_distance_test.cpp)
+uavplan_optimise_test_sources(exact_check_property_test.cpp ellipse_distance_test.cpp
+                               conservative_map_property_test.cpp)

@@ -29,12 +29,20 @@ TEST(EquivalentDigitalMap, Eq12FusesMaxOfLayers) {
   spec.peaks = {{"p", 5000, 3000, 800, 1000, 1000}};
   spec.threats = {{"t", 2000, 3000, 500.0, 1.0, 1.0, 1.0, 1.0}};
   const EquivalentDigitalMap map(spec);
-  // At grid nodes the fused height is exactly max(z1, z2, z3).
-  // Peak centre: the threat's tail (500 / (1 + 9) = 50 m) is below the peak.
-  EXPECT_NEAR(map.obstacle_height_m(5000, 3000), 800.0, 1e-9);
-  EXPECT_NEAR(map.obstacle_height_m(2000, 3000), 500.0, 1e-9);
-  EXPECT_NEAR(map.ground_height_m(2000, 3000), 800.0 * std::exp(-9.0), 1e-9);
-  EXPECT_NEAR(map.threat_height_m(3000, 3000), 250.0, 1e-9);
+  // At grid nodes the fused height is max(z1, z2, z3), each layer raised by the bound that
+  // makes its bilinear surface hold the formula over the cells round the node.
+  // Peak centre: the threat's tail (500 / (1 + 9) = 50 m) is below the peak. The peak is
+  // raised by its curvature bound h^2/8 |h| (2/x_s^2 + 2/y_s^2) = 4 m (less than its fall
+  // over a cell, 800 (1 - e^-0.02) = 15.8 m).
+  EXPECT_NEAR(map.obstacle_height_m(5000, 3000), 804.0, 1e-9);
+  // The threat's centre: h^2/8 alpha n (2c + 2d) / (b^(n+1) unit^2) = 2.5 m.
+  EXPECT_NEAR(map.obstacle_height_m(2000, 3000), 502.5, 1e-9);
+  // Elsewhere at or above the formula, by much less.
+  const double tail = 800.0 * std::exp(-9.0);
+  EXPECT_GE(map.ground_height_m(2000, 3000), tail);
+  EXPECT_LT(map.ground_height_m(2000, 3000), tail + 0.01);
+  EXPECT_GE(map.threat_height_m(3000, 3000), 250.0);
+  EXPECT_LT(map.threat_height_m(3000, 3000), 251.0);
 }
 
 TEST(EquivalentDigitalMap, BilinearBetweenNodes) {
@@ -95,12 +103,14 @@ TEST(EquivalentDigitalMap, RuntimeThreatTouchesOnlyItsRegion) {
   EquivalentDigitalMap map(spec);
   EXPECT_EQ(map.revision(), 0u);
   EXPECT_FALSE(map.changed_region().has_value());
-  map.add_threat({"pop", 6000, 3000, 900, 1, 25, 25, 2});  // support ~1.3 km
+  // Written where its field is at least the tail (2.5e-5 m): D <= 33, within 290 m (a
+  // threat with n = 1 would reach the whole map).
+  map.add_threat({"pop", 6000, 3000, 900, 1, 400, 400, 3});
   EXPECT_EQ(map.revision(), 1u);
   ASSERT_TRUE(map.changed_region().has_value());
   EXPECT_TRUE(map.changed_region()->contains(6000, 3000));
   EXPECT_FALSE(map.changed_region()->contains(100, 100));
-  EXPECT_NEAR(map.obstacle_height_m(6000, 3000), 900.0, 1e-9);
+  EXPECT_GE(map.obstacle_height_m(6000, 3000), 900.0);
   EXPECT_DOUBLE_EQ(map.obstacle_height_m(100, 100), 0.0);
   EXPECT_GT(map.threat_probability({6000, 3000, 10}), 0.99);
 
@@ -122,8 +132,10 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
   spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
   spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
   const Threat tail{"tail", 3500, 3000, 600.0, 1.0, 0.5, 0.5, 1.0};   // reaches the whole map
-  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 20.0, 20.0, 1.0};  // under the ridge top
-  const Threat compact{"compact", 8200, 1500, 900.0, 1.0, 25.0, 25.0, 2.0};  // its box ends on the flat
+  // Under the ridge top, and written only within 370 m of it (a threat with n = 1 would
+  // write its tail on the flat ground too).
+  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 400.0, 400.0, 3.0};
+  const Threat compact{"compact", 8200, 1500, 900.0, 1.0, 400.0, 400.0, 3.0};  // its box ends on the flat
   auto differing_nodes = [](const EquivalentDigitalMap& x, const EquivalentDigitalMap& y) {
     const HeightGrid& a = x.floor_grid();
     const HeightGrid& b = y.floor_grid();
@@ -227,7 +239,7 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
   spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
   const Threat added{"pop-up", 6500, 2000, 700.0, 1.0, 8.0, 8.0, 1.0};
-  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 20.0, 20.0, 1.0};  // raises no node
+  const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 400.0, 400.0, 3.0};  // raises no node
   const EquivalentDigitalMap planning(spec, 130.0);
   const EquivalentDigitalMap twin(spec, 130.0);  // built alike, never copied
   auto same_nodes = [](const HeightGrid& a, const HeightGrid& b) {

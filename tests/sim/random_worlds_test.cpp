@@ -120,11 +120,15 @@ double threat_sum_m(const Scenario& s, double x_m, double y_m) {
   return f;
 }
 
-/// How far below the analytic surface the map's grid may lie between its nodes: the
-/// bilinear interpolation error h^2/8 (max|f_xx| + max|f_yy|), with the second
-/// derivatives bounded from the coefficients (derivation in docs/robustness.md). The map
-/// samples eqs. 8-11 on its grid by design (docs/scenario-format.md); this is the
-/// tolerance that design implies, not a fudge.
+/// How far below the analytic surface the map's clearance floor may lie between its
+/// nodes. The ground and threat grids bound eqs. 8-11 from above over every cell
+/// (tests/map/conservative_map_property_test.cpp), but the floor within the lateral margin
+/// is bilinear between its dilated nodes, and between them it can read below the exact
+/// dilation by a second-order amount of the cell size (docs/safety.md, "Limits"; with no
+/// tolerance one world of this test, seed 1044, was 0.25 m short): the bilinear
+/// interpolation error h^2/8 (max|f_xx| + max|f_yy|) bounds that here, with the second
+/// derivatives bounded from the coefficients (derivation in docs/robustness.md), plus the
+/// threat tails the map leaves out (EquivalentDigitalMap::threat_tail_bound_m).
 struct Tolerances {
   double ground_m = 0.0;
   double threat_m = 0.0;
@@ -153,9 +157,9 @@ Tolerances interpolation_tolerances(const Scenario& s) {
   double threats = 0.0;
   for (const Threat& t : s.map.threats) {
     const double lead = t.alpha * t.n * (2.0 + 4.0 * (t.n + 1.0)) / std::pow(t.b, t.n + 1.0) / (u * u);
-    // Plus the 0.5 m below which the map leaves a threat's tail out of its grid
-    // (threat_cutoff_m in src/map/equivalent_digital_map.cpp).
-    threats += k * lead * (t.c + t.d) + 0.5;
+    // Plus the tail below which the map leaves a threat out of its grid, 0.5 m over the
+    // most threats a scenario holds (threat_tail_m in src/map/equivalent_digital_map.cpp).
+    threats += k * lead * (t.c + t.d) + 0.5 / double(EquivalentDigitalMap::max_threats_within_cutoff);
   }
   tol.threat_m = threats;
   return tol;

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -252,9 +254,26 @@ double excess_at(const Flight& f, double t_s) {
 
 TEST(UnavoidableLeastHarm, AZoneAppearingAroundTheVehicleIsLeftNoDeeperAndTheRangeHolds) {
   // R1a: since sensing by the nearest part, the detour flown before differs and the zone
-  // broadcast at 630 s appears with the vehicle 51 m inside it: unavoidable. The least
-  // harm must not take it deeper, and the whole flight stays within its range.
-  const Flight f = fly_finding("R1a-range-after-hold-exit.yaml");
+  // broadcast at 630 s appeared with the vehicle 51 m inside it: unavoidable. The least
+  // harm must not take it deeper, and the whole flight stays within its range. The detour
+  // moves with the map (since the map bounds the ground over its cells the file's zone
+  // appears 122 m away), so the zone is put where the vehicle is at 630 s: beside its
+  // track, on the left, the vehicle 51 m inside its 500 m circle.
+  Scenario s = load_scenario_file(finding("R1a-range-after-hold-exit.yaml"));
+  Scenario until = s;
+  std::erase_if(until.events, [](const PopUpEvent& e) { return e.appear_time_s >= 630.0; });
+  const Flight before = fly_and_judge(until);
+  ASSERT_TRUE(before.run.flight.has_value());
+  std::size_t i = 0;
+  while (i + 1 < before.times.size() && before.times[i] < 630.0) ++i;
+  ASSERT_GT(i, 0u);
+  const std::vector<Vec3>& track = before.run.flight->flown.points;
+  const Vec2 at = horizontal(track[i]), heading = (at - horizontal(track[i - 1])).normalized();
+  const Vec2 left(-heading.y(), heading.x());
+  for (PopUpEvent& e : s.events) {
+    if (e.name == "z-detour") e.no_fly_zone->centre = at + (e.no_fly_zone->radius_m - 51.0) * left;
+  }
+  const Flight f = fly_and_judge(s);
   ASSERT_TRUE(f.run.flight.has_value());
   const double at_once = excess_at(f, 630.0);
   EXPECT_GT(at_once, 20.0) << "the vehicle is inside the zone when it appears";
@@ -439,6 +458,37 @@ TEST(RangeSpentOnce, EveryRepairIsOfferedAtMostTheRangeLeftWhenItStarts) {
   EXPECT_GT(attempts, 5u);  // the property was exercised
 }
 
+// ---- one field, cut once (issue 36, item 3) ----
+
+TEST(OneFieldCutOnce, ManySmallThreatsAreRefusedAtTheStartOrFlownClearOfTheirSum) {
+  // M3: 400 threats of 0.49 m each, every one under the old per-threat cut-off of 0.5 m,
+  // sum to 195 m by the cluster and about 75 m at the start, 100 m up: eq. 11's field
+  // there leaves less than h_min. Either the loader refuses the start or the goal, naming
+  // it, or the flight keeps clear of the sum (the judge sums eq. 11 with no cut-off).
+  Scenario s;
+  try {
+    s = load_scenario_file(finding("M3-cut-off-before-the-sum.yaml"));
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find("'start'") != std::string::npos || what.find("'goal'") != std::string::npos) << what;
+    EXPECT_NE(what.find("threat field"), std::string::npos) << what;
+    s = {};
+  }
+  if (!s.map.threats.empty()) expect_safe(fly_and_judge(s));
+  // The same cluster with the start and the goal 300 m up: flown, and over the sum.
+  std::ifstream in(finding("M3-cut-off-before-the-sum.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string line : {"start: {x_m: 1000, y_m: 5000, z_m: ", "goal: {x_m: 19000, y_m: 5000, z_m: "}) {
+    const std::size_t at = text.find(line + "100}");
+    ASSERT_NE(at, std::string::npos) << line;
+    text.replace(at + line.size(), 3, "300");
+  }
+  const Flight f = fly_and_judge(load_scenario_text(text, "M3 with start and goal at 300 m"));
+  expect_safe(f);
+  ASSERT_TRUE(f.run.flight.has_value());
+  EXPECT_EQ(f.run.flight->status, MissionStatus::GoalReached) << summary(f);
+}
+
 // ---- the files, as `uavplan run FILE` flies them ----
 
 class SafetyFinding : public ::testing::TestWithParam<const char*> {};
@@ -452,6 +502,8 @@ INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
                                            "F2a-urban-big-sensor-zone-never-seen.yaml",
                                            "F2b-urban-long-polygon-never-seen.yaml",
                                            "F2c-mountain-elongated-threat-never-seen.yaml",
+                                           "F3a-mountain-subgrid-threat.yaml", "F3b-mountain-subgrid-peak.yaml",
+                                           "M2-threat-peak-between-nodes.yaml",
                                            "F4-mountain-no-way-back-claimed.yaml",
                                            "R1b-range-on-way-back.yaml", "R2a-way-back-blocked-no-contingency.yaml",
                                            "R3-unavoidable-but-climbing-escape.yaml"),

@@ -222,8 +222,10 @@ TEST_F(ValidatorTest, FilletThatClipsAPillarWhileBothLegsClear) {
 TEST_F(ValidatorTest, FilletThatClipsATerrainPeakWhileBothLegsClear) {
   // The same corner over a sharp natural peak (eq. 9, 20 m decay) on a 10 m grid, centred
   // where the fillet cuts the corner most: 300 m tall it breaks the fillet's clearance,
-  // while at the legs (42 m away, 17 m beyond the 25 m margin) it has fallen to 146 m.
-  const Vec3 a{1500, 4000, 200}, b{3000, 4000, 200};
+  // while at the legs (42 m away, 17 m beyond the 25 m margin) it has fallen to 146 m. The
+  // map bounds the peak over each cell, so on its steep flanks it reads up to 32 m higher
+  // (178 m at the legs' margin): the legs fly at 230 m.
+  const Vec3 a{1500, 4000, 230}, b{3000, 4000, 230};
   const Vec3 c = b + 1500 * Vec3(std::cos(60 * deg), std::sin(60 * deg), 0);
   const Vec2 spot = horizontal(b) + 48.4 * Vec2(std::cos(120 * deg), std::sin(120 * deg));
   auto peak_map = [&](double height) {

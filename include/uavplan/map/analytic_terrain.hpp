@@ -35,9 +35,18 @@ class AnalyticTerrain final : public TerrainSource {
   AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks,
                   double horizontal_unit_m);
 
+  /// The formula itself (eqs. 8-9), exact at every point.
   double height_m(double x_m, double y_m) const override;
-  /// Every node at the cost of two trigonometric calls and a square root each: the
-  /// formula's terms in x or y alone are computed once per column or row.
+  /// Node values whose bilinear interpolant is at or above height_m everywhere in every
+  /// cell (cell_raises.hpp): eq. 8 plus its interpolation error bound (from the
+  /// coefficients; near the origin, where its f sin(g rho) term is a cone, from the cone's
+  /// maximum over the cell), eq. 9's sum plus, per cell, the smaller of the sum of each
+  /// peak's least bound (its curvature bound, or its maximum over the cell less its lowest
+  /// corner) and the sum of the peaks' maxima less the sum's lowest corner; then their max.
+  /// A peak narrower than a cell, or a crest between nodes, is held at its height.
+  /// The formula's terms in x or y alone, and the peaks' cell bounds, are computed once
+  /// per column or row: each node costs two trigonometric calls and a square root, and
+  /// each cell a few multiplications a peak.
   void sample_nodes(HeightGrid& grid) const override;
   /// Eq. 8 alone, metres (0 when the scenario has no base terrain).
   double base_height_m(double x_m, double y_m) const;

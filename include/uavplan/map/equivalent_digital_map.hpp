@@ -14,8 +14,12 @@
 
 namespace uavplan {
 
-/// The equivalent digital map of eq. 12: the ground and the threat field sampled once into
+/// The equivalent digital map of eq. 12: the ground and the threat field held once in
 /// grids (bilinear between nodes), buildings and no-fly zones kept as exact geometry.
+/// The analytic layers (eqs. 8-11) are not sampled at the nodes but bounded: the node
+/// values are raised so that the bilinear surface is at or above the formula everywhere
+/// in every cell, a feature narrower than a cell or a crest between nodes included
+/// (cell_raises.hpp; the threat field within threat_tail_bound_m, below).
 /// Threats and no-fly zones discovered in flight are fused in place: only the grid cells
 /// a new threat reaches are touched, and the changed region is tracked for replanners.
 ///
@@ -31,6 +35,9 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Largest lateral margin accepted, metres (a margin is a safety distance, not a
   /// planning-area change).
   static constexpr double max_lateral_margin_m = 5000.0;
+  /// Threats (static and fused in flight) whose left-out tails stay within eq. 11's 0.5 m
+  /// cut-off in total (the scenario format's 10,000 threats and 10,000 events).
+  static constexpr std::size_t max_threats_within_cutoff = 20000;
 
   /// Ground from the spec's elevation raster when it has one, else from its analytic
   /// layers (eqs. 8-9).
@@ -65,12 +72,19 @@ class EquivalentDigitalMap final : public MapQuery {
   const NoFlyZone* no_fly_zone_at(const Vec3& p, double band_allowance_m) const override;
   double obstacle_distance_m(const Vec3& p, double level_m, double search_m) const override;
 
-  /// Sum of the threat fields (eq. 11) at a point, metres.
+  /// The threat grid at a point, metres: at or above the sum of the threat fields (eq. 11)
+  /// less threat_tail_bound_m().
   double threat_height_m(double x_m, double y_m) const;
+  /// The most the threat grid can read below eq. 11's sum anywhere, metres: each threat is
+  /// written where its own field is at least a tail of 0.5 m / max_threats_within_cutoff,
+  /// so this is the number of threats times that tail (0.5 m for the most threats a
+  /// scenario can hold).
+  double threat_tail_bound_m() const noexcept;
   /// Top of the tallest building whose footprint holds the point, or nullopt.
   std::optional<double> building_height_m(double x_m, double y_m) const;
 
-  /// Fuse a threat discovered in flight; touches only the cells it reaches.
+  /// Fuse a threat discovered in flight; touches only the cells it reaches, with the
+  /// values a map built with it has.
   void add_threat(const Threat& threat);
   /// Declare a no-fly zone in flight.
   void add_no_fly_zone(const NoFlyZone& zone);
@@ -101,8 +115,9 @@ class EquivalentDigitalMap final : public MapQuery {
   void build_ground(const TerrainSource& ground);
   /// Threats, the fused and dilated grids and the building index, once ground_ is set.
   void fuse_layers();
-  /// Adds the threat to the threat and fused grids; returns the box of the nodes whose
-  /// fused value it changed, if any.
+  /// Adds the threat's bounding node values (ThreatNodeBounds) to the threat grid over the
+  /// box where its field is at least the tail, and the fused grid; returns the box of the
+  /// nodes whose fused value it changed, if any.
   std::optional<MapBounds> fuse_threat_into_grid(const Threat& threat);
   /// A threat found at run time: added to the spec, fused and marked changed (at this
   /// map's margin); returns what fuse_threat_into_grid does. The floor is the caller's.

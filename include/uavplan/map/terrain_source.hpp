@@ -14,9 +14,12 @@ class TerrainSource {
   virtual ~TerrainSource() = default;
   /// Ground height above the datum at a local-frame position, metres.
   virtual double height_m(double x_m, double y_m) const = 0;
-  /// height_m at every node of the grid. A source may do it faster than node by node
-  /// (the analytic terrain reuses what depends on the row or the column alone), but the
-  /// values must be exactly those of height_m.
+  /// The planning grid's node values. This default takes height_m at every node: exact at
+  /// the nodes and bilinear between them, right for a source that is itself a grid no
+  /// coarser than the planning grid (a raster resampled onto it, conservatively or not:
+  /// real-terrain.md). A source with features narrower than a cell, or crests between
+  /// nodes, overrides it with values whose bilinear interpolant is at or above height_m
+  /// over every cell (the analytic terrain does; cell_raises.hpp).
   virtual void sample_nodes(HeightGrid& grid) const;
 };
 
