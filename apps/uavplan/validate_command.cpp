@@ -42,13 +42,15 @@ void print_endpoint(std::ostream& out, const char* label, const Vec3& p,
       << fixed(p.z() - obstacle) << " m above the equivalent height\n";
 }
 
-void print_events(std::ostream& out, const Scenario& s, const EquivalentDigitalMap& map) {
+void print_events(std::ostream& out, const Scenario& s) {
   out << "events:            " << s.events.size() << '\n';
   for (const PopUpEvent& e : s.events) {
     const Vec2 anchor = e.anchor();
     const SimulationOptions defaults;
-    const PopUpEvent::ThreatReach reach{defaults.threat_influence_probability,
-                                        map.ground_grid().lowest_node_m() + s.vehicle.min_clearance_m};
+    // As the flight senses it (FlightSimulator::run), from the lower of the start and goal.
+    const PopUpEvent::ThreatReach reach{
+        defaults.threat_influence_probability,
+        std::max(0.5, std::min(s.start.z(), s.goal.z()) - s.vehicle.min_clearance_m - s.vehicle.tracking_tolerance_m)};
     const double from_start = e.reach_distance_m(horizontal(s.start), reach, s.map.horizontal_unit_m);
     out << "  - " << e.name << ": " << (e.threat ? "threat" : "no-fly zone") << " at ("
         << fixed(anchor.x()) << ", " << fixed(anchor.y()) << ") m, appears at "
@@ -144,7 +146,7 @@ void run_validate(const std::string& argument) {
     out << "geo origin:        none (exporters use their documented default)\n";
   }
   out << "seed:              " << s.seed << '\n';
-  print_events(out, s, map);
+  print_events(out, s);
   for (const std::string& note : s.notes) out << "note:              " << note << '\n';
   out << "scenario OK\n";
 }

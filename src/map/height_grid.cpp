@@ -14,12 +14,6 @@ double HeightGrid::node_count(const MapBounds& b, double spacing_m) noexcept {
   return (std::floor(b.width_m() / spacing_m) + 2.0) * (std::floor(b.depth_m() / spacing_m) + 2.0);
 }
 
-double HeightGrid::lowest_node_m() const noexcept {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (const double v : values_) lowest = std::min(lowest, v);
-  return lowest;
-}
-
 HeightGrid::HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m)
     : bounds_(bounds), spacing_m_(spacing_m) {
   // One node past the far edge when the extent is not a whole number of cells, so that

@@ -233,7 +233,10 @@ void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& tr
                 const VehicleState& state) {
   const bool here = approach.pieces.empty();
   m_.plan = truncated;
-  m_.route = approach;
+  // From where the vehicle is, the hold is all of the route; else the way to it, after
+  // the rest of a lead the vehicle may still be on.
+  if (here) m_.lead_pieces = 0;
+  m_.route = here ? approach : m_.keep_lead(approach);
   m_.route.waypoints = truncated;
   if (m_.route.piece_start_m.empty()) m_.route.piece_start_m.push_back(0.0);
   for (const PathPiece& piece : lead) append_piece(piece);
@@ -590,6 +593,7 @@ void Replanning::leave_hold(PathProgress exit_at, std::vector<Vec3> plan, double
   m_.plan = std::move(plan);
   m_.route = std::move(route);
   m_.progress = {0, 0.0};
+  m_.lead_pieces = lead.size();
   m_.hold.reset();
   m_.plan_budget_m = m_.max_range_m - flown_at_exit_m;
 }

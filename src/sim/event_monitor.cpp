@@ -25,7 +25,8 @@ double EventMonitor::distance_m(std::size_t index, const Vec3& position) const {
   return events_[index].reach_distance_m(horizontal(position), reach_, unit_m_);
 }
 
-std::vector<std::size_t> EventMonitor::poll(double time_s, const Vec3& position) {
+std::vector<std::size_t> EventMonitor::poll(double time_s, const Vec3& position, std::optional<double> threat_height_m) {
+  if (threat_height_m) reach_.height_m = *threat_height_m;
   std::vector<std::size_t> found;
   for (std::size_t i = 0; i < events_.size(); ++i) {
     if (known_[i] || time_s < events_[i].appear_time_s) continue;

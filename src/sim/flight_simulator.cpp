@@ -89,10 +89,17 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   const double dt = step_options.time_step_s;
   const PathGuidance guidance(sim_detail::flight_guidance_options(step_options, vehicle_), dt);
   // A threat is sensed by where it matters: where it is probable enough to count as
-  // exposure, and where its field could top the lowest ground plus h_min (it could break
-  // a clearance there).
-  const PopUpEvent::ThreatReach reach{step_options.threat_influence_probability,
-                                      initial_map_.ground_grid().lowest_node_m() + vehicle_.min_clearance_m};
+  // exposure, and where its field reaches within h_min (and the tracking tolerance) of the
+  // lowest the vehicle flies from here on (where it is, the rest of its plan): it could
+  // break a clearance there.
+  const auto threat_height = [&](const VehicleState& s) {
+    double lowest = s.position.z();
+    for (std::size_t i = std::min(mission.current_leg() + 1, mission.plan.size()); i < mission.plan.size(); ++i) {
+      lowest = std::min(lowest, mission.plan[i].z());
+    }
+    return std::max(0.5, lowest - vehicle_.min_clearance_m - vehicle_.tracking_tolerance_m);
+  };
+  const PopUpEvent::ThreatReach reach{step_options.threat_influence_probability, 0.5};
   EventMonitor monitor(events, vehicle_.sensor_range_m, reach, mission.map->spec().horizontal_unit_m);
   Replanning replanning(mission, vehicle_, step_options, local, fallback, seed);
 
@@ -122,7 +129,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
       result.reason = "stopped on request before the goal";
       break;
     }
-    const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position);
+    const std::vector<std::size_t> found = monitor.poll(state.time_s, state.position, threat_height(state));
     if (!found.empty()) replanning.handle(events, found, state, monitor, result);
     replanning.tick(events, state, result);
     if (mission.hold && mission.retries >= std::max<std::size_t>(step_options.max_hold_retries, 1) &&

@@ -83,9 +83,32 @@ struct Mission {
         validator(*map, vehicle),
         cost(*map, weights) {}
 
+  /// The route begins with this many pieces flown before plan[0]: the rest of a hold's
+  /// circle to the exit the plan leaves from.
+  std::size_t lead_pieces = 0;
+
   void set_plan(std::vector<Vec3> waypoints) {
     plan = std::move(waypoints);
-    route = validator.path_of(plan);
+    route = keep_lead(validator.path_of(plan));
+  }
+  /// `path` with what is left of the lead in front of it, while the vehicle is still on
+  /// the lead (a plan changed then would otherwise lose the piece the vehicle is on, and
+  /// the guidance would cut across to the plan); the vehicle is then at its start.
+  FlyablePath keep_lead(FlyablePath path) {
+    if (lead_pieces == 0 || progress.piece >= lead_pieces || progress.piece >= route.pieces.size()) {
+      lead_pieces = 0;
+      return path;
+    }
+    std::vector<PathPiece> lead{route.pieces[progress.piece].sub_piece(progress.u, 1.0)};
+    for (std::size_t k = progress.piece + 1; k < lead_pieces; ++k) lead.push_back(route.pieces[k]);
+    path.pieces.insert(path.pieces.begin(), lead.begin(), lead.end());
+    path.piece_start_m.assign(path.pieces.size() + 1, 0.0);
+    for (std::size_t k = 0; k < path.pieces.size(); ++k) {
+      path.piece_start_m[k + 1] = path.piece_start_m[k] + path.pieces[k].length_m();
+    }
+    lead_pieces = lead.size();
+    progress = {0, 0.0};
+    return path;
   }
   double route_s() const { return arc_length_at(route, progress); }
   bool in_hold_circle() const { return hold && progress.piece >= hold_first; }

@@ -95,8 +95,6 @@ class HeightGrid {
   std::size_t summary_columns() const noexcept { return block_columns_; }
   std::size_t summary_rows() const noexcept { return block_rows_; }
 
-  /// The lowest node value (+inf for an empty grid), by a scan of every node.
-  double lowest_node_m() const noexcept;
   /// Number of nodes a grid over these bounds would have; checked before allocating.
   static double node_count(const MapBounds& bounds, double spacing_m) noexcept;
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -19,7 +20,10 @@ class EventMonitor {
                double horizontal_unit_m);
 
   /// Indices (into the events given) newly known at this time and position, in order.
-  std::vector<std::size_t> poll(double time_s, const Vec3& position);
+  /// threat_height_m, when given, replaces the reach's height for this poll: the lowest a
+  /// threat's field can reach and still matter to the vehicle now (it could come within
+  /// h_min of where it flies).
+  std::vector<std::size_t> poll(double time_s, const Vec3& position, std::optional<double> threat_height_m = {});
   /// Horizontal distance from the position to the nearest part of the event's reach, metres.
   double distance_m(std::size_t index, const Vec3& position) const;
   bool known(std::size_t index) const { return known_[index]; }
