@@ -91,7 +91,9 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
       out << line;
     }
   }
-  out << "result    " << (run.success() ? "SUCCESS" : "FAILURE") << "; files in " << dir.string() << "\n";
+  const bool safe_without_goal = !run.success() && run.flight && run.flight->safe();
+  out << "result    " << (run.success() ? "SUCCESS" : safe_without_goal ? "SAFE WITHOUT THE GOAL (exit 4)" : "FAILURE")
+      << "; files in " << dir.string() << "\n";
   std::cout << out.str();
 }
 
@@ -148,7 +150,10 @@ int run_run(const RunOptions& options) {
   owned.keep();
   print_summary(scenario, run, dir);
   for (const auto& file : figures) std::cout << "figure    " << file.string() << "\n";
-  return run.success() ? 0 : 1;
+  // SPEC §8.1: 0 the goal reached and the flown path feasible, 4 ended safely without it
+  // (back at the start), 1 unsafe or infeasible (a hold with no way out included).
+  if (run.success()) return 0;
+  return run.flight && run.flight->safe() ? 4 : 1;
 }
 
 }  // namespace

@@ -86,6 +86,35 @@ TEST(CliRun, WithoutReplanningTheMissionFailsWithExitOne) {
   fs::remove_all(dir);
 }
 
+TEST(CliRun, ExitsZeroAtTheGoalFourBackAtTheStartOneStrandedHolding) {
+  // SPEC §8.1's exit codes of a flight (issue 31 item 8). F4: the goal closed, the vehicle
+  // comes back along the way it came: safe without the goal, 4.
+  const fs::path findings = fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+  const fs::path back = fresh_dir("exit-back");
+  const CliRun r = run("run " + quoted((findings / "F4-mountain-no-way-back-claimed.yaml").string()) + " --out " +
+                       quoted(back.string()));
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_TRUE(contains(r.out, "returned-to-start")) << r.out;
+  EXPECT_TRUE(contains(r.out, "SAFE WITHOUT THE GOAL (exit 4)")) << r.out;
+  // The same with the start closed too once the vehicle is far from it: it can only hold
+  // until its range is spent, 1.
+  std::string text = slurp(findings / "F4-mountain-no-way-back-claimed.yaml");
+  const std::string closed = "- name: start-closed\n  appear_time_s: 200\n  detection: broadcast\n  no_fly_zone:\n"
+                             "    circle: {x_m: 2000, y_m: 2000, radius_m: 1500}\n";
+  const std::size_t events = text.find("events:\n");
+  ASSERT_NE(events, std::string::npos);
+  text.insert(events + 8, closed);
+  const fs::path stranded = fresh_dir("exit-stranded");
+  fs::create_directories(stranded);
+  std::ofstream(stranded / "scenario.yaml") << text;
+  const CliRun s = run("run " + quoted((stranded / "scenario.yaml").string()) + " --out " + quoted((stranded / "out").string()));
+  EXPECT_EQ(s.exit_code, 1) << s.output;
+  EXPECT_TRUE(contains(s.out, "holding")) << s.out;
+  // At the goal: 0 (the other tests of this file).
+  fs::remove_all(back);
+  fs::remove_all(stranded);
+}
+
 TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
   const fs::path dir = fresh_dir("bad");
   CliRun r = run("run " + quoted(scene.string()) + " --local genetic --out " + quoted(dir.string()));
