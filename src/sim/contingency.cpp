@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "replanning.hpp"
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 
 namespace uavplan::sim_detail {
@@ -509,14 +510,23 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
   // left (Mission::goal_unreachable, home_unreachable). Its paths turn at 45 degrees and
   // are often refused as flown; only its "no path" is used as a proof.
   if (!complete_planner_) complete_planner_ = make_global_planner("grid-astar");
+  // The lattice planners share one fallback budget over all the exits (each call used to
+  // have it whole: 8 exits x 2 planners x 10 s); grid A* has one of its own, for its proof.
+  const Clock::time_point lattice_deadline =
+      deadline_after(Clock::now(), options_.global_fallback_options.time_budget_s);
   for (GlobalPlanner* planner : {fallback_, finer_planner_.get(), complete_planner_.get()}) {
     if (planner == nullptr) continue;
+    const bool lattice = planner != complete_planner_.get();
     for (std::size_t e = 0; e < exits.size() && !(budgeted && decision_spent()); ++e) {
-      if (planner == complete_planner_.get() && e > 0) break;  // the grid ignores the exit's heading
+      if (!lattice && e > 0) break;  // the grid ignores the exit's heading
       const HoldExit& ex = exits[e];
       PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, ex.l, target,
                               std::max(1.0, m_.max_range_m - ex.flown_m - (ex.l - ex.x).norm()), ex.x, depart};
       PlannerOptions budget = options_.global_fallback_options;
+      if (lattice) {
+        budget.time_budget_s = std::min(budget.time_budget_s, seconds_until(lattice_deadline));
+        if (!(budget.time_budget_s > 0.0)) break;
+      }
       if (budgeted) budget.time_budget_s = budget_for(budget.time_budget_s);
       PlanResult plan = planner->plan(problem, budget);
       status = plan.status;

@@ -27,6 +27,8 @@ namespace uavplan::sim_detail {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0);
+/// Seconds left until t (negative once passed).
+inline double seconds_until(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
 std::string_view local_status_name(LocalStatus status) noexcept;
 /// The first few violations in words, for reasons and triggers.
 std::string describe(const std::vector<Violation>& violations);
