@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -27,6 +28,10 @@ namespace uavplan::cli {
 
 namespace {
 
+/// Violations listed by default in the text and in --json; every one is counted.
+constexpr std::size_t max_listed_violations = 20;
+constexpr std::size_t max_json_violations = 1000;
+
 struct CheckOptions {
   std::string first;   // SCENARIO, or TRAJECTORY when it is the only argument
   std::string second;  // TRAJECTORY
@@ -34,6 +39,7 @@ struct CheckOptions {
   bool with_events = false;
   std::string model = "auto";
   std::string plan_path;
+  bool all_violations = false;
 };
 
 /// The violation's amount in words, in the constraint's unit (degrees for angles).
@@ -165,12 +171,24 @@ void run_check(const CheckOptions& options, CommandContext& context) {
     out << " (" << report.violations.size() << (report.violations.size() == 1 ? " violation)" : " violations)");
   }
   out << '\n';
-  for (std::size_t k = 0; k < report.violations.size(); ++k) {
+  // A track that breaks a limit everywhere is summarised, not listed in full (issue 30).
+  const std::size_t listed = options.all_violations ? report.violations.size()
+                                                    : std::min(report.violations.size(), max_listed_violations);
+  for (std::size_t k = 0; k < listed; ++k) {
     const Violation& v = report.violations[k];
     out << "  " << k + 1 << ". " << to_string(v.kind) << ", "
         << (v.kind == ViolationKind::Turn ? "at waypoint " : "segment ") << v.segment << ", at ("
         << fixed(v.where.x()) << ", " << fixed(v.where.y()) << ", " << fixed(v.where.z())
         << ") m: " << describe_amount(v, s.vehicle) << '\n';
+  }
+  if (listed < report.violations.size()) {
+    std::map<std::string, std::size_t> more;
+    for (std::size_t k = listed; k < report.violations.size(); ++k) ++more[std::string(to_string(report.violations[k].kind))];
+    out << "  ... and " << report.violations.size() - listed << " more (";
+    for (auto it = more.begin(); it != more.end(); ++it) {
+      out << (it == more.begin() ? "" : ", ") << it->second << " " << it->first;
+    }
+    out << "); --all-violations lists every one\n";
   }
 
   if (!options.json_path.empty()) {
@@ -180,7 +198,8 @@ void run_check(const CheckOptions& options, CommandContext& context) {
                                 {"waypoints", trajectory.size()},
                                 {"with_events", options.with_events},
                                 {"model", model == PathModel::Flyable ? "plan" : "flown"},
-                                {"verdict", to_json(report)},
+                                {"verdict", to_json(report, options.all_violations ? report.violations.size()
+                                                                                    : max_json_violations)},
                                 {"cost", to_json(cost)}};
     write_file_atomically(options.json_path, doc.dump(2) + "\n");
   }
@@ -203,6 +222,9 @@ void add_check_command(CLI::App& app, CommandContext& context) {
       ->required();
   cmd->add_option("TRAJECTORY", options->second, "trajectory CSV file");
   cmd->add_option("--json", options->json_path, "also write the verdict as JSON to this file");
+  cmd->add_flag("--all-violations", options->all_violations,
+                "list every violation, in the text and in --json (by default the first 20 and 1000, the rest "
+                "counted by kind)");
   cmd->add_option("--plan", options->plan_path,
                   "with a flown track: the waypoints it followed (CSV); samples farther from their certified "
                   "path than the tracking tolerance are violations");

@@ -16,12 +16,19 @@ nlohmann::json to_json(const Violation& v) {
           {"amount", finite_or_null(v.amount)}};
 }
 
-nlohmann::json to_json(const ValidationReport& report) {
+nlohmann::json to_json(const ValidationReport& report, std::size_t most_violations) {
   nlohmann::json violations = nlohmann::json::array();
-  for (const auto& v : report.violations) violations.push_back(to_json(v));
+  nlohmann::json by_kind = nlohmann::json::object();
+  for (std::size_t i = 0; i < report.violations.size(); ++i) {
+    const Violation& v = report.violations[i];
+    if (i < most_violations) violations.push_back(to_json(v));
+    const std::string kind(to_string(v.kind));
+    by_kind[kind] = by_kind.value(kind, std::size_t{0}) + 1;
+  }
   return {{"feasible", report.feasible()},
           {"validated", report.validated},
           {"violation_count", report.violations.size()},
+          {"violations_by_kind", by_kind},
           {"violations", violations},
           {"length_m", report.length_m},
           {"max_range_m", finite_or_null(report.max_range_m)},

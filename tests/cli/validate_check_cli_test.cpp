@@ -21,6 +21,8 @@ const fs::path source_dir = UAVPLAN_SOURCE_DIR;
 
 using uavplan::cli_test::CliRun;
 using uavplan::cli_test::contains;
+using uavplan::cli_test::fresh_dir;
+using uavplan::cli_test::slurp;
 using uavplan::cli_test::quoted;
 using uavplan::cli_test::run;
 
@@ -213,6 +215,38 @@ TEST(CliCheck, AFlownTrackIsCheckedAgainstTheVehiclesDynamicsAndReportedWhereItB
                                " --model plan --plan " + quoted((findings / "P1-straight-line.csv").string()));
   EXPECT_EQ(plan_only.exit_code, 2) << plan_only.output;
   EXPECT_TRUE(contains(plan_only.err, "--plan")) << plan_only.err;
+}
+
+TEST(CliCheck, ATrackBreakingALimitEverywhereIsSummarisedNotListedInFull) {
+  // Issue 30 item 5: a zig-zag of 20,000 samples, a turn violation at nearly every one.
+  const fs::path dir = fresh_dir("check-many");
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "zigzag.csv");
+    csv << "x,y,z\n";
+    for (int i = 0; i < 20000; ++i) csv << 1000 + i * 0.2 << "," << 3000 + (i % 2 ? 5 : -5) << ",400\n";
+  }
+  const fs::path findings = fs::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings";
+  const std::string base = "check " + quoted((findings / "C-flat.yaml").string()) + " " +
+                           quoted((dir / "zigzag.csv").string()) + " --model flown --json " +
+                           quoted((dir / "v.json").string());
+  const CliRun r = run(base);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.out, "  20. turn")) << r.out;
+  EXPECT_FALSE(contains(r.out, "  21. ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "more (") && contains(r.out, "--all-violations lists every one")) << r.out;
+  const auto doc = nlohmann::json::parse(slurp(dir / "v.json"));
+  const std::size_t count = doc["verdict"]["violation_count"].get<std::size_t>();
+  EXPECT_GT(count, 19000u);
+  EXPECT_EQ(doc["verdict"]["violations"].size(), 1000u);
+  std::size_t by_kind = 0;
+  for (const auto& [kind, n] : doc["verdict"]["violations_by_kind"].items()) by_kind += n.get<std::size_t>();
+  EXPECT_EQ(by_kind, count);
+  const CliRun all = run(base + " --all-violations");
+  const auto every = nlohmann::json::parse(slurp(dir / "v.json"));
+  EXPECT_EQ(every["verdict"]["violations"].size(), count);
+  EXPECT_TRUE(contains(all.out, "  21. ")) << all.out.substr(0, 2000);
+  fs::remove_all(dir);
 }
 
 TEST(CliCheck, BadTrajectoryFilesExitTwo) {
