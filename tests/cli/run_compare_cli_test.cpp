@@ -56,11 +56,11 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
 }
 
 TEST(CliRun, TheSameSeedWritesTheSameFilesByteForByte) {
-  // Default budgets: DE stops on stall or convergence long before its 1 s cap, so the same
-  // seed flies the same detour whatever the machine's load (SimulationOptions). Slow
-  // builds (sanitizers, Debug) scale the cap, so that there too it never decides.
-  const std::string budget =
-      UAVPLAN_TEST_TIME_SCALE > 1 ? " --local-budget " + std::to_string(UAVPLAN_TEST_TIME_SCALE) : "";
+  // A cap that never decides: DE stops on stall or convergence (on the mountain's detour
+  // since sensing by the reach, 100-280 ms on a loaded machine, too near the default 1 s
+  // to keep the outcome off the clock), so the same seed flies the same detour whatever
+  // the machine's load.
+  const std::string budget = " --local-budget 60";
   const fs::path a = fresh_dir("seed-a");
   const fs::path b = fresh_dir("seed-b");
   for (const fs::path& dir : {a, b}) {
