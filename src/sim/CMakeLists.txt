@@ -6,6 +6,8 @@ target_sources(uavplan PRIVATE
   mission_runner.cpp
   campaign.cpp
   contingency.cpp
+  hold_exits.cpp
+  least_harm.cpp
   plan_repair.cpp
   point_mass.cpp
   replanning.cpp
