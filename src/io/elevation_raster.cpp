@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -234,6 +235,9 @@ struct Window {
   float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
 };
 
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
+                    const Refusal& refuse);
+
 Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes, const PixelMapping& mapping,
                    const Refusal& refuse) {
   double px0, px1, py0, py1;
@@ -254,17 +258,23 @@ Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes
            number(std::max(lat_a, lat_b)) + " and longitude " + number(std::min(lon_a, lon_b)) + " to " +
            number(std::max(lon_a, lon_b)) + " (a VRT mosaic of neighbouring tiles covers more)");
   }
+  const double samples = double(c1 - c0 + 1) * double(r1 - r0 + 1);
+  if (samples > max_elevation_window_samples) {
+    refuse("the flight area covers " + number(samples, 0) + " raster samples, more than the limit of " +
+           number(max_elevation_window_samples, 0) + "; use a coarser raster (gdalwarp -tr) or a smaller area");
+  }
+  return read_samples(gdal, ds, c0, r0, c1, r1, refuse);
+}
+
+/// Samples c0..c1 x r0..r1 (inside the raster) as metres, voids marked.
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
+                    const Refusal& refuse) {
   Window w;
   w.column0 = c0;
   w.row0 = r0;
   w.columns = c1 - c0 + 1;
   w.rows = r1 - r0 + 1;
-  const double samples = double(w.columns) * double(w.rows);
-  if (samples > max_elevation_window_samples) {
-    refuse("the flight area covers " + number(samples, 0) + " raster samples, more than the limit of " +
-           number(max_elevation_window_samples, 0) + "; use a coarser raster (gdalwarp -tr) or a smaller area");
-  }
-  w.heights.resize(std::size_t(samples));
+  w.heights.resize(std::size_t(w.columns) * std::size_t(w.rows));
   const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
   if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
                         int(w.columns), int(w.rows), GDT_Float32, 0, 0) != CE_None) {
@@ -347,22 +357,31 @@ double bilinear_sample(const Window& w, double px, double py) noexcept {
          (w.at(c, r + 1) * (1 - fu) + w.at(c + 1, r + 1) * fu) * fv;
 }
 
-/// Highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
-double highest_sample(const Window& w, double px0, double px1, double py0, double py1) noexcept {
+/// Lowest and highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
+void sample_range(const Window& w, double px0, double px1, double py0, double py1, double& lowest,
+                  double& highest) noexcept {
   const long c0 = std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0);
   const long c1 = std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0);
   const long r0 = std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0);
   const long r1 = std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0);
-  float best = -std::numeric_limits<float>::infinity();
+  float low = std::numeric_limits<float>::infinity(), high = -low;
   for (long r = r0; r <= r1; ++r) {
     const float* row = &w.heights[std::size_t(r * w.columns)];
-    for (long c = c0; c <= c1; ++c) best = std::max(best, row[c]);
+    for (long c = c0; c <= c1; ++c) {
+      low = std::min(low, row[c]);
+      high = std::max(high, row[c]);
+    }
   }
-  return best;
+  lowest = low;
+  highest = high;
 }
 
-void resample(HeightGrid& grid, const Window& w, const NodePixels& nodes, ElevationResampling how,
-              double datum_m) {
+/// The raster on the grid (real-terrain.md, "Two envelopes of the ground"): into `grid`
+/// the planning ground (the resampling's), into `low` and `high` each node's lowest and
+/// highest sample within one grid cell of it plus one pixel, whatever the resampling (high
+/// only under the bilinear resampling: the conservative one's planning ground is it).
+void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high, const Window& w,
+              const NodePixels& nodes, ElevationResampling how, double datum_m) {
   // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
   // in a ring so that each node row is interpolated once.
   const std::size_t width = grid.columns() + 2;
@@ -378,25 +397,28 @@ void resample(HeightGrid& grid, const Window& w, const NodePixels& nodes, Elevat
     fill_row(j + 2);
     const auto& here = ring[(j + 1) % 3];
     for (std::size_t i = 0; i < grid.columns(); ++i) {
-      double h = 0.0;
-      if (how == ElevationResampling::Bilinear) {
-        h = bilinear_sample(w, here[i + 1][0], here[i + 1][1]);
-      } else {
-        // The node's bilinear weight reaches its eight neighbours: bound that square.
-        double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
-        for (std::size_t dj = 0; dj < 3; ++dj) {
-          const auto& row = ring[(j + dj) % 3];
-          for (std::size_t di = 0; di < 3; ++di) {
-            const auto& p = row[i + di];
-            px0 = std::min(px0, p[0]);
-            px1 = std::max(px1, p[0]);
-            py0 = std::min(py0, p[1]);
-            py1 = std::max(py1, p[1]);
-          }
+      // The node's bilinear weight reaches its eight neighbours: bound that square. Any
+      // point of the node's cells is inside it, and the raster's bilinear value there
+      // blends four samples within a pixel of the point, so within this reach: the
+      // highest bounds it from above (conservative), the lowest from below (low).
+      double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
+      for (std::size_t dj = 0; dj < 3; ++dj) {
+        const auto& row = ring[(j + dj) % 3];
+        for (std::size_t di = 0; di < 3; ++di) {
+          const auto& p = row[i + di];
+          px0 = std::min(px0, p[0]);
+          px1 = std::max(px1, p[0]);
+          py0 = std::min(py0, p[1]);
+          py1 = std::max(py1, p[1]);
         }
-        h = highest_sample(w, px0, px1, py0, py1);
       }
+      double lowest = 0.0, highest = 0.0;
+      sample_range(w, px0, px1, py0, py1, lowest, highest);
+      const double h = how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1])
+                                                             : highest;
       grid.at(i, j) = h - datum_m;
+      low.at(i, j) = lowest - datum_m;
+      if (high) high->at(i, j) = highest - datum_m;
     }
   }
 }
@@ -405,36 +427,90 @@ const char* resampling_name(ElevationResampling how) {
   return how == ElevationResampling::Bilinear ? "bilinear" : "conservative";
 }
 
+/// GDAL's table, its drivers registered.
+const GdalApi& registered_gdal(const ElevationRequest& request) {
+  const GdalApi& gdal = io_detail::gdal_api(request.scenario_file, request.field);
+  register_drivers(gdal);
+  return gdal;
+}
+
+/// The raster a request names, opened for reading, with its pixel mapping; GDAL's own
+/// messages are held back meanwhile (they go into ours).
+struct OpenRaster {
+  OpenRaster(const ElevationRequest& request, const LocalGeodeticFrame& frame)
+      : refuse(request), gdal(registered_gdal(request)), quiet(gdal), ds(gdal, open(request)),
+        mapping(gdal, ds.get(), frame, refuse) {}
+
+  const Refusal refuse;
+  const GdalApi& gdal;
+  const QuietGdal quiet;
+  const GdalDataset ds;
+  const PixelMapping mapping;
+
+ private:
+  /// The dataset, or a refusal; called once refuse, gdal and quiet are set.
+  GDALDatasetH open(const ElevationRequest& request) const {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
+    const GDALDatasetH h =
+        gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+    if (!h) refuse("GDAL cannot open it as a raster" + last_gdal_error(gdal));
+    if (gdal.GDALGetRasterCount(h) < 1) {
+      gdal.GDALClose(h);
+      refuse("has no raster band");
+    }
+    return h;
+  }
+};
+
 }  // namespace
 
 std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
                                                   const LocalGeodeticFrame& frame,
                                                   const MapBounds& bounds, double spacing_m) {
-  const Refusal refuse(request);
-  const GdalApi& gdal = io_detail::gdal_api(request.scenario_file, request.field);
-  register_drivers(gdal);
-  const QuietGdal quiet(gdal);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
-  const GdalDataset ds(gdal, gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
-                                         nullptr, nullptr));
-  if (!ds.get()) refuse("GDAL cannot open it as a raster" + last_gdal_error(gdal));
-  if (gdal.GDALGetRasterCount(ds.get()) < 1) refuse("has no raster band");
-  const PixelMapping mapping(gdal, ds.get(), frame, refuse);
+  const OpenRaster raster(request, frame);
+  const Refusal& refuse = raster.refuse;
+  const GdalApi& gdal = raster.gdal;
   HeightGrid grid(bounds, spacing_m);
-  const NodePixels nodes(gdal, mapping, grid, refuse);
-  Window window = read_window(gdal, ds.get(), nodes, mapping, refuse);
+  const NodePixels nodes(gdal, raster.mapping, grid, refuse);
+  Window window = read_window(gdal, raster.ds.get(), nodes, raster.mapping, refuse);
   if (request.voids == ElevationVoids::FillFromRim) {
     fill_voids(window, refuse);
   } else {
-    refuse_voids(window, mapping, refuse);
+    refuse_voids(window, raster.mapping, refuse);
   }
-  resample(grid, window, nodes, request.resampling, frame.origin().altitude_m);
-  grid.rebuild_summary();
+  HeightGrid low(bounds, spacing_m);
+  std::optional<HeightGrid> high;
+  if (request.resampling != ElevationResampling::Conservative) high.emplace(bounds, spacing_m);
+  resample(grid, low, high, window, nodes, request.resampling, frame.origin().altitude_m);
   const std::string description = request.file.filename().string() + " (" +
-                                  gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(ds.get())) + ", " +
+                                  gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(raster.ds.get())) + ", " +
                                   resampling_name(request.resampling) + " resampling)";
-  return std::make_shared<const GridTerrain>(std::move(grid), description);
+  return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
+}
+
+std::vector<double> raster_heights_at(const ElevationRequest& request, const LocalGeodeticFrame& frame,
+                                      std::span<const Vec2> points) {
+  const OpenRaster raster(request, frame);
+  const long width = raster.gdal.GDALGetRasterXSize(raster.ds.get());
+  const long height = raster.gdal.GDALGetRasterYSize(raster.ds.get());
+  std::vector<double> out;
+  out.reserve(points.size());
+  for (const Vec2& p : points) {
+    double px = 0.0, py = 0.0;
+    const bool mapped = raster.mapping.pixel(p.x(), p.y(), px, py);
+    const long c = mapped ? static_cast<long>(std::floor(px - 0.5)) : -1;
+    const long r = mapped ? static_cast<long>(std::floor(py - 0.5)) : -1;
+    if (c < 0 || r < 0 || c + 1 >= width || r + 1 >= height) {
+      out.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const Window w = read_samples(raster.gdal, raster.ds.get(), c, r, c + 1, r + 1, raster.refuse);
+    const bool void_sample = std::find(w.is_void.begin(), w.is_void.end(), 1) != w.is_void.end();
+    out.push_back(void_sample ? std::numeric_limits<double>::quiet_NaN()
+                              : bilinear_sample(w, px, py) - frame.origin().altitude_m);
+  }
+  return out;
 }
 
 }  // namespace uavplan

@@ -450,7 +450,7 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
     if (!floor_clear) violation += shortfalls_[k] * ds / step_m_;
     if (zones && map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
     if (above_ground) {
-      violation += std::max(0.0, q.z() - map_.ground_height_m(q.x(), q.y()) -
+      violation += std::max(0.0, q.z() - map_.low_ground_height_m(q.x(), q.y()) -
                                      (limits_.ceiling.value_m - allowance_m_));
     }
   }

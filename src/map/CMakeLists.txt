@@ -4,6 +4,7 @@ target_sources(uavplan PRIVATE
   equivalent_digital_map.cpp
   footprint_ground.cpp
   grid_dilation.cpp
+  grid_terrain.cpp
   lazy_dilated_grid.cpp
   height_grid.cpp
   no_fly_zone.cpp

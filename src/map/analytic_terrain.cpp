@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -126,6 +128,8 @@ void TerrainSource::sample_nodes(HeightGrid& grid) const {
   }
 }
 
+void TerrainSource::sample_low_nodes(HeightGrid& grid) const { TerrainSource::sample_nodes(grid); }
+
 AnalyticTerrain::AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks,
                                  double horizontal_unit_m)
     : base_(std::move(base)), peaks_(std::move(peaks)), unit_m_(horizontal_unit_m) {}
@@ -147,13 +151,9 @@ double AnalyticTerrain::height_m(double x_m, double y_m) const {
   return std::max(base_height_m(x_m, y_m), peaks_height_m(x_m, y_m));
 }
 
-void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
+template <class Emit>
+void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
   const std::size_t nx = grid.columns(), ny = grid.rows(), np = peaks_.size();
-  if (np == 0 && !base_) {  // flat at the datum (a city): nothing to bound
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) grid.at(i, j) = 0.0;
-    return;
-  }
   const double k = interpolation_error_bound_m(grid.spacing_m(), 1.0, 0.0);  // h^2/8
   // Per peak, its factor at every column and at every row (peak-fastest: the loops over
   // a node's or a cell's peaks read them in a row).
@@ -209,6 +209,7 @@ void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
   }
 
   CellRaiseRows peak_raises(cx, cy), base_raises(cx, cy);
+  std::vector<double> z1_row(nx, 0.0), z2_row(nx, 0.0);
   const BaseCellRaise base_raise(base_.value_or(BaseTerrain{}), unit_m_, grid.spacing_m());
   const HeightGrid& z2_nodes = grid;  // read through const: a non-const at() marks the summary stale
   for (std::size_t j = 0; j < ny; ++j) {
@@ -243,13 +244,116 @@ void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
     const std::span<const double> r1 = base_raises.node_row(j);
     const BaseRow row = base_ ? base_row(*base_, grid.node_y_m(j) / unit_m_) : BaseRow{};
     for (std::size_t i = 0; i < nx; ++i) {
-      // max(z1, z2) node by node: the interpolant is monotone, so the max of two node
-      // values that each bound their layer bounds the max of the layers.
-      const double z2 = grid.at(i, j) + r2[i];
-      const double z1 = base_ ? base_value(*base_, columns[i], row) + r1[i] : 0.0;
-      grid.at(i, j) = std::max(z1, z2);
+      z2_row[i] = z2_nodes.at(i, j) + r2[i];
+      z1_row[i] = base_ ? base_value(*base_, columns[i], row) + r1[i] : 0.0;
+    }
+    // Row j of eq. 9's sum is read no more (cell row j read rows j and j + 1 above).
+    emit(j, std::span<const double>(z1_row), std::span<const double>(z2_row));
+  }
+}
+
+void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
+  if (peaks_.empty() && !base_) {  // flat at the datum (a city): nothing to bound
+    for (std::size_t j = 0; j < grid.rows(); ++j)
+      for (std::size_t i = 0; i < grid.columns(); ++i) grid.at(i, j) = 0.0;
+    return;
+  }
+  bound_layers(grid, [&grid](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+    // max(z1, z2) node by node: the interpolant is monotone, so the max of two node
+    // values that each bound their layer bounds the max of the layers.
+    for (std::size_t i = 0; i < z1.size(); ++i) grid.at(i, j) = std::max(z1[i], z2[i]);
+  });
+}
+
+namespace {
+
+/// The low envelope of max(z1, z2) from the low envelopes L1, L2 of the two layers, node
+/// rows in order (each row once), into the grid a row behind. Bilinear interpolation is
+/// monotone but I(max(L1, L2)) may exceed max(z1, z2) where the layers' order changes
+/// between a cell's corners; by no more, though, than the smaller of the two layers'
+/// largest leads over each other at the corners, d(C): I(max(a, b)) = I(a) + I((b - a)+)
+/// <= I(a) + max (b - a)+, and likewise with a and b swapped, while I(L_k) <= z_k. So each
+/// node takes max(L1, L2) less the largest d of the cells it is a corner of (0 where one
+/// layer is at or above the other at every corner: most of a map).
+class LowLayerMerge {
+ public:
+  explicit LowLayerMerge(HeightGrid& grid)
+      : grid_(grid), nx_(grid.columns()), ny_(grid.rows()), l1_(3 * nx_), l2_(3 * nx_),
+        lowerings_(nx_ - 1, ny_ - 1) {}
+
+  /// Node row j of both layers' low envelopes.
+  void add_row(std::size_t j, std::span<const double> l1, std::span<const double> l2) {
+    std::copy(l1.begin(), l1.end(), l1_.begin() + std::ptrdiff_t((j % 3) * nx_));
+    std::copy(l2.begin(), l2.end(), l2_.begin() + std::ptrdiff_t((j % 3) * nx_));
+    if (j == 0) {
+      if (ny_ == 1) write_row(0, lowerings_.node_row(0));  // a grid of one row (no cells)
+      return;
+    }
+    cell_row(j - 1);
+    write_row(j - 1, lowerings_.node_row(j - 1));
+    if (j + 1 == ny_) write_row(j, lowerings_.node_row(j));
+  }
+
+ private:
+  const double* row1(std::size_t j) const noexcept { return &l1_[(j % 3) * nx_]; }
+  const double* row2(std::size_t j) const noexcept { return &l2_[(j % 3) * nx_]; }
+
+  /// d(C) of each cell of cell row c (node rows c and c + 1).
+  void cell_row(std::size_t c) {
+    const double *a1 = row1(c), *b1 = row1(c + 1), *a2 = row2(c), *b2 = row2(c + 1);
+    const std::span<double> out = lowerings_.cells();
+    for (std::size_t i = 0; i + 1 < nx_; ++i) {
+      const double lead[4] = {a1[i] - a2[i], a1[i + 1] - a2[i + 1], b1[i] - b2[i], b1[i + 1] - b2[i + 1]};
+      double one = 0.0, two = 0.0;  // L1's largest lead over L2, and L2's over L1
+      bool known = true;
+      for (const double d : lead) one = std::max(one, d), two = std::max(two, -d), known = known && d == d;
+      // A NaN (a NaN layer) is unbounded for CellRaiseRows.
+      out[i] = known ? std::min(one, two) : std::numeric_limits<double>::quiet_NaN();
     }
   }
+
+  void write_row(std::size_t j, std::span<const double> lowering) {
+    const double *l1 = row1(j), *l2 = row2(j);
+    for (std::size_t i = 0; i < nx_; ++i) {
+      // std::max would drop a NaN layer: a node with one has no bound.
+      const double top =
+          l1[i] == l1[i] && l2[i] == l2[i] ? std::max(l1[i], l2[i]) : std::numeric_limits<double>::quiet_NaN();
+      grid_.at(i, j) = top - lowering[i];
+    }
+  }
+
+  HeightGrid& grid_;
+  std::size_t nx_, ny_;
+  std::vector<double> l1_, l2_;  ///< three node rows of each layer, a ring
+  CellRaiseRows lowerings_;      ///< the cells' d, as raises are
+};
+
+}  // namespace
+
+void AnalyticTerrain::sample_low_nodes(HeightGrid& grid) const {
+  if (peaks_.empty() && !base_) {  // flat at the datum: exact
+    for (std::size_t j = 0; j < grid.rows(); ++j)
+      for (std::size_t i = 0; i < grid.columns(); ++i) grid.at(i, j) = 0.0;
+    return;
+  }
+  // Each layer's low envelope is minus the upper bound of the layer negated: eq. 8 with
+  // its scale negated, eq. 9 with every height negated (exactly -z1 and -z2 at the nodes,
+  // the sign of a product being exact). Where eq. 8's cone is a pit it now needs the
+  // lowering a peak needed, and the other way round.
+  std::optional<BaseTerrain> base = base_;
+  if (base) base->scale_m = -base->scale_m;
+  std::vector<Peak> peaks = peaks_;
+  for (Peak& p : peaks) p.height_m = -p.height_m;
+  const AnalyticTerrain negated(base, std::move(peaks), unit_m_);
+  LowLayerMerge merge(grid);
+  std::vector<double> l1(grid.columns()), l2(grid.columns());
+  negated.bound_layers(grid, [&](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+    for (std::size_t i = 0; i < z1.size(); ++i) {
+      l1[i] = 0.0 - z1[i];  // 0.0 - v, not -v: no negative zeros
+      l2[i] = 0.0 - z2[i];
+    }
+    merge.add_row(j, l1, l2);
+  });
 }
 
 }  // namespace uavplan

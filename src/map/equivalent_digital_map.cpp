@@ -89,9 +89,11 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
     if (raster.spacing_m() == spec_.resolution_m && raster.columns() == probe.columns() &&
         raster.rows() == probe.rows() && raster.bounds().x_min_m == spec_.bounds.x_min_m &&
         raster.bounds().y_min_m == spec_.bounds.y_min_m) {
-      HeightGrid ground = raster;  // already resampled to this grid: copy, do not resample twice
-      ground.rebuild_summary();
-      ground_ = std::make_shared<HeightGrid>(std::move(ground));  // made non-const: see writable()
+      // Already resampled to this grid: both envelopes are shared as they are (their
+      // summaries are built), neither resampled again nor copied. The fused layer starts as
+      // the ground, and the raster holds it too, so a threat that tops it copies it first.
+      ground_ = spec_.elevation->shared_grid();
+      low_ground_ = spec_.elevation->shared_low_grid();
       fuse_layers();
     } else {
       build_ground(*spec_.elevation);
@@ -125,6 +127,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(const EquivalentDigitalMap& other, do
     : spec_(other.spec_),
       margin_m_(lateral_margin_m),
       ground_(other.ground_),
+      low_ground_(other.low_ground_),
       threat_field_(other.threat_field_),
       fused_(other.fused_),
       revision_(other.revision_),
@@ -134,7 +137,24 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   HeightGrid ground(spec_.bounds, spec_.resolution_m);
   source.sample_nodes(ground);
   ground.rebuild_summary();
+  HeightGrid low(spec_.bounds, spec_.resolution_m);
+  source.sample_low_nodes(low);
+  // Held once where the envelopes agree at every node (flat ground, a source exact at
+  // its nodes): compared bit for bit.
+  bool same = true;
+  for (std::size_t j = 0; j < low.rows() && same; ++j) {
+    for (std::size_t i = 0; i < low.columns() && same; ++i) {
+      same = std::bit_cast<std::uint64_t>(std::as_const(low).at(i, j)) ==
+             std::bit_cast<std::uint64_t>(std::as_const(ground).at(i, j));
+    }
+  }
   ground_ = std::make_shared<HeightGrid>(std::move(ground));  // made non-const: see writable()
+  if (same) {
+    low_ground_ = ground_;
+  } else {
+    low.rebuild_summary();
+    low_ground_ = std::make_shared<HeightGrid>(std::move(low));
+  }
   fuse_layers();
 }
 
@@ -281,6 +301,10 @@ void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
 
 double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
   return ground_->bilinear(x_m, y_m);
+}
+
+double EquivalentDigitalMap::low_ground_height_m(double x_m, double y_m) const {
+  return low_ground_->bilinear(x_m, y_m);
 }
 
 double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
@@ -447,7 +471,7 @@ double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
 
 PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece,
                                                             const PieceQuery& query) const {
-  return ground_->max_on_piece(piece, -1.0, 1.0, query);
+  return low_ground_->max_on_piece(piece, -1.0, 1.0, query);
 }
 
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {

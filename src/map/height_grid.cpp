@@ -54,6 +54,19 @@ double HeightGrid::max_node_in(const MapBounds& box) const noexcept {
   return best;
 }
 
+double HeightGrid::min_node_in(const MapBounds& box) const noexcept {
+  std::size_t i0, i1, j0, j1;
+  node_range(box, i0, i1, j0, j1);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = j0; j <= j1; ++j) {
+    const double* row = &values_[j * columns_];
+    for (std::size_t i = i0; i <= i1; ++i) {
+      best = row[i] == row[i] ? std::min(best, row[i]) : -std::numeric_limits<double>::infinity();
+    }
+  }
+  return best;
+}
+
 void HeightGrid::node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1,
                             std::size_t& j0, std::size_t& j1) const noexcept {
   auto to_index = [this](double offset, std::size_t count, bool up) {

@@ -48,10 +48,11 @@ std::string explain_point_infeasible(const TrajectoryValidator& validator, const
     return "above the ceiling: altitude " + metres(p.z()) + ", ceiling " + metres(c.value_m - allowance) +
            " after the tracking tolerance";
   }
-  const double above_ground = p.z() - map.ground_height_m(p.x(), p.y());
+  // Measured, as the validator does, from the low ground: at or below the real ground.
+  const double above_ground = p.z() - map.low_ground_height_m(p.x(), p.y());
   if (c.reference == Ceiling::Reference::AboveGround && above_ground > c.value_m - allowance) {
-    return "above the ceiling: " + metres(above_ground) + " above ground, ceiling " + metres(c.value_m - allowance) +
-           " above ground after the tracking tolerance";
+    return "above the ceiling: " + metres(above_ground) + " above the low ground, ceiling " +
+           metres(c.value_m - allowance) + " above ground after the tracking tolerance";
   }
   return "rejected by the validator";
 }

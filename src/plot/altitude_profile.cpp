@@ -12,6 +12,7 @@ void push_sample(AltitudeProfile& profile, const MapQuery& map, const Vec3& p, d
   profile.distance_m.push_back(s);
   profile.altitude_m.push_back(p.z());
   profile.ground_m.push_back(map.ground_height_m(p.x(), p.y()));
+  profile.low_ground_m.push_back(map.low_ground_height_m(p.x(), p.y()));
   profile.equivalent_m.push_back(map.obstacle_height_m(p.x(), p.y()));
 }
 

@@ -55,7 +55,7 @@ void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigi
   for (std::size_t k = 0; k < p.size(); ++k) {
     floor[k] = p.equivalent_m[k] + data.min_clearance_m;
     ceiling[k] = data.ceiling.reference == Ceiling::Reference::AboveGround
-                     ? p.ground_m[k] + data.ceiling.value_m
+                     ? p.low_ground_m[k] + data.ceiling.value_m
                      : data.ceiling.value_m;
     low = std::min(low, p.ground_m[k]);
     high = std::max({high, p.altitude_m[k], floor[k]});

@@ -55,7 +55,7 @@ std::vector<double> escape_altitudes(const EquivalentDigitalMap& map, const Vehi
   const double below = std::max(v.tracking_tolerance_m, 1.0);
   if (v.ceiling.reference == Ceiling::Reference::AboveDatum) top = v.ceiling.value_m - below;
   if (v.ceiling.reference == Ceiling::Reference::AboveGround) {
-    top = map.ground_height_m(p.x(), p.y()) + v.ceiling.value_m - below;
+    top = map.low_ground_height_m(p.x(), p.y()) + v.ceiling.value_m - below;
   }
   if (top > p.z() + 1.0) out.push_back(top);
   // Down: to h_min (and a metre) over the equivalent height below, as a first guess.
@@ -171,7 +171,7 @@ double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits&
   }
   if (v.ceiling.reference == Ceiling::Reference::AboveDatum) worst = std::max(worst, p.z() - v.ceiling.value_m);
   if (v.ceiling.reference == Ceiling::Reference::AboveGround) {
-    worst = std::max(worst, p.z() - map.ground_height_m(p.x(), p.y()) - v.ceiling.value_m);
+    worst = std::max(worst, p.z() - map.low_ground_height_m(p.x(), p.y()) - v.ceiling.value_m);
   }
   return worst;
 }

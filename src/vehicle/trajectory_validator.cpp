@@ -192,7 +192,7 @@ bool TrajectoryValidator::point_ok(const Vec3& p) const {
   if (!map_.floor_clears(p.x(), p.y(), p.z(), clearance_m_ - length_tolerance_m)) return false;
   if (map_.no_fly_zone_at(p, allowance_m_) != nullptr) return false;
   if (limits_.ceiling.reference == Ceiling::Reference::AboveGround &&
-      !(p.z() - map_.ground_height_m(p.x(), p.y()) <= ceiling)) {
+      !(p.z() - map_.low_ground_height_m(p.x(), p.y()) <= ceiling)) {
     return false;
   }
   return true;

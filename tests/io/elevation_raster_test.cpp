@@ -46,6 +46,12 @@ class SrtmTile {
     const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
     return std::max({at(r0, c0), at(r0 + 1, c0), at(r0, c0 + 1), at(r0 + 1, c0 + 1)});
   }
+  /// ... and their minimum bounds it from below.
+  double lowest_around(double lat, double lon) const {
+    const double r = (south_ + 1.0 - lat) * 1200.0, c = (lon - west_) * 1200.0;
+    const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
+    return std::min({at(r0, c0), at(r0 + 1, c0), at(r0, c0 + 1), at(r0 + 1, c0 + 1)});
+  }
   double bilinear(double lat, double lon) const {
     const double r = (south_ + 1.0 - lat) * 1200.0, c = (lon - west_) * 1200.0;
     const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
@@ -191,6 +197,141 @@ TEST(ElevationRaster, ConservativeResamplingIsNeverBelowTheRawSamples) {
     EXPECT_GE(worst_excess, 0.0) << "the planning ground dips below a raw sample";
     EXPECT_GT(largest_lift, 0.0);
   }
+}
+
+TEST(ElevationRaster, TheLowGroundIsNeverAboveTheRawSamplesWhateverTheResampling) {
+  // Issue 29: the low envelope (what above-ground ceilings and zone floors are measured
+  // from) at or below the four raw samples around any point, the high envelope at or above
+  // them, under either resampling and at grids finer and coarser than the tile.
+  const SrtmTile tile(shared_dem / "N00E010.hgt", 0, 10);
+  const LocalGeodeticFrame frame(GeoOrigin{0.42, 10.6, 0.0});
+  for (ElevationResampling how : {ElevationResampling::Conservative, ElevationResampling::Bilinear}) {
+    for (double spacing : {30.0, 90.0, 250.0}) {
+      SCOPED_TRACE(std::to_string(spacing) + (how == ElevationResampling::Bilinear ? " bilinear" : " conservative"));
+      const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt", how), frame, square(6000), spacing);
+      EXPECT_EQ(&terrain->high_grid() == &terrain->grid(), how == ElevationResampling::Conservative);
+      std::mt19937 rng(29);
+      std::uniform_real_distribution<double> u(-5900.0, 5900.0);
+      double low_over = -1e9, high_under = -1e9, deepest = 0.0;
+      for (int k = 0; k < 3000; ++k) {
+        const double x = u(rng), y = u(rng);
+        const GeodeticPoint g = frame.to_geodetic(Vec3(x, y, 0.0));
+        low_over =
+            std::max(low_over, terrain->low_height_m(x, y) - tile.lowest_around(g.latitude_deg, g.longitude_deg));
+        high_under = std::max(high_under, tile.highest_around(g.latitude_deg, g.longitude_deg) -
+                                              terrain->high_grid().bilinear(x, y));
+        deepest = std::max(deepest, tile.bilinear(g.latitude_deg, g.longitude_deg) - terrain->low_height_m(x, y));
+      }
+      EXPECT_LE(low_over, 0.0) << "the low ground rises above a raw sample";
+      EXPECT_LE(high_under, 0.0) << "the high envelope dips below a raw sample";
+      EXPECT_GT(deepest, 0.0);
+    }
+  }
+}
+
+TEST(ElevationRaster, OnACliffAndASpikeBothEnvelopesHoldTheRaster) {
+  // A raster the test writes: 30 m pixels (0.00027 degrees), a cliff rising 1,500 m over
+  // five pixels (84 degrees), a one-pixel spike of 800 m on the lowland (2.7 km west of the
+  // middle) and a pit of 300 m on the plateau (3 km east), and noise of 20 m from sample
+  // to sample; the planning grids at 90 and 45 m. Measured with the test's own arithmetic on
+  // the values it wrote.
+  TempDir dir;
+  const fs::path file = dir.path() / "cliff.tif";
+  const double pixel = 0.00027;
+  const int n = 700;
+  std::mt19937 noise_rng(5);
+  std::uniform_real_distribution<double> noise(-20.0, 20.0);
+  std::vector<double> h(std::size_t(n) * n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      double v = 100.0 + 1500.0 * std::clamp((c - 340) / 5.0, 0.0, 1.0) + noise(noise_rng);
+      if (c == 260 && r == 351) v += 800.0;
+      if (c == 450 && r == 349) v -= 300.0;
+      h[std::size_t(r) * n + c] = v;
+    }
+  }
+  RasterSpec spec{n, n, {10.0, pixel, 0.0, 1.0, 0.0, -pixel}, 4326, std::nullopt, ""};
+  write_geotiff(file, spec, [&](int c, int r) { return h[std::size_t(r) * n + c]; });
+  const auto sample = [&](int c, int r) { return double(float(h[std::size_t(r) * n + c])); };
+  const auto around = [&](double lat, double lon, double& lowest, double& highest, double& bilinear) {
+    const double r = (1.0 - lat) / pixel - 0.5, c = (lon - 10.0) / pixel - 0.5;
+    const int r0 = int(std::floor(r)), c0 = int(std::floor(c));
+    const double fr = r - r0, fc = c - c0;
+    const double s00 = sample(c0, r0), s10 = sample(c0 + 1, r0), s01 = sample(c0, r0 + 1), s11 = sample(c0 + 1, r0 + 1);
+    lowest = std::min({s00, s10, s01, s11});
+    highest = std::max({s00, s10, s01, s11});
+    bilinear = (s00 * (1 - fc) + s10 * fc) * (1 - fr) + (s01 * (1 - fc) + s11 * fc) * fr;
+  };
+  const double lat0 = 1.0 - 350 * pixel, lon0 = 10.0 + 350 * pixel;  // the middle: the cliff just east
+  const LocalGeodeticFrame frame(GeoOrigin{lat0, lon0, 0.0});
+  for (ElevationResampling how : {ElevationResampling::Conservative, ElevationResampling::Bilinear}) {
+    for (double spacing : {90.0, 45.0}) {
+      SCOPED_TRACE(std::to_string(spacing) + (how == ElevationResampling::Bilinear ? " bilinear" : " conservative"));
+      const auto terrain = load_elevation(request_for(file, how), frame, square(4500), spacing);
+      std::mt19937 rng(8);
+      std::uniform_real_distribution<double> u(-4400.0, 4400.0), near(-300.0, 300.0);
+      const Vec3 spike = frame.to_local(GeodeticPoint{1.0 - 351.5 * pixel, 10.0 + 260.5 * pixel, 0.0});
+      const Vec3 pit = frame.to_local(GeodeticPoint{1.0 - 349.5 * pixel, 10.0 + 450.5 * pixel, 0.0});
+      const Vec3 cliff = frame.to_local(GeodeticPoint{lat0, 10.0 + 343.0 * pixel, 0.0});
+      double low_over = -1e9, high_under = -1e9, widest = 0.0;
+      for (int k = 0; k < 8000; ++k) {
+        // A quarter each at random, by the spike, by the pit, across the cliff.
+        const Vec3& at = k % 4 == 1 ? spike : k % 4 == 2 ? pit : cliff;
+        // Inside the map: beyond it the grids hold their edge nodes.
+        const double x = std::clamp(k % 4 == 0 ? u(rng) : at.x() + near(rng), -4499.0, 4499.0);
+        const double y = std::clamp(k % 4 == 0 ? u(rng) : at.y() + near(rng), -4499.0, 4499.0);
+        const GeodeticPoint g = frame.to_geodetic(Vec3(x, y, 0.0));
+        double lowest = 0.0, highest = 0.0, bilinear = 0.0;
+        around(g.latitude_deg, g.longitude_deg, lowest, highest, bilinear);
+        low_over = std::max(low_over, terrain->low_height_m(x, y) - lowest);
+        high_under = std::max(high_under, highest - terrain->high_grid().bilinear(x, y));
+        widest = std::max(widest, terrain->high_grid().bilinear(x, y) - terrain->low_height_m(x, y));
+      }
+      EXPECT_LE(low_over, 1e-3) << "the low ground rises above a raw sample (float rounding allowed)";
+      EXPECT_LE(high_under, 1e-3) << "the high envelope dips below a raw sample";
+      EXPECT_GT(widest, 1400.0) << "the cliff is within a cell of some point";
+      // The spike and the pit are held by their envelope at their own sample.
+      EXPECT_GE(terrain->high_grid().bilinear(spike.x(), spike.y()), 900.0 - 20.0);
+      EXPECT_LE(terrain->low_height_m(pit.x(), pit.y()), 1300.0 + 20.0);
+    }
+  }
+}
+
+TEST(ElevationRaster, RealGabonsLowGroundAgainstTheRawTile) {
+  // The measurement quoted in docs/real-terrain.md ("Two envelopes of the ground"): on the
+  // real-gabon scenario's grid (40 km square at 90 m, conservative), how far the low ground
+  // sits below the raw tile at every raw sample inside the map, and the planning ground
+  // above it. Rerun: build/release/tests/io/uavplan_io_tests --gtest_filter='*RealGabonsLow*'
+  const SrtmTile tile(shared_dem / "N00E010.hgt", 0, 10);
+  const LocalGeodeticFrame frame(GeoOrigin{0.545, 10.275, 0.0});
+  const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt", ElevationResampling::Conservative),
+                                      frame, square(20000), 90.0);
+  struct Stat {
+    double max = -1e300, min = 1e300, sum = 0.0;
+    std::size_t n = 0;
+    void add(double v) { max = std::max(max, v), min = std::min(min, v), sum += v, ++n; }
+  } below, above, nodes;
+  for (int r = 0; r <= 1200; ++r) {
+    for (int c = 0; c <= 1200; ++c) {
+      const double lat = 1.0 - r / 1200.0, lon = 10.0 + c / 1200.0;
+      if (std::abs(lat - 0.545) > 0.19 || std::abs(lon - 10.275) > 0.19) continue;
+      const Vec3 p = frame.to_local(GeodeticPoint{lat, lon, 0.0});
+      if (std::abs(p.x()) > 20000.0 || std::abs(p.y()) > 20000.0) continue;
+      below.add(tile.at(r, c) - terrain->low_height_m(p.x(), p.y()));
+      above.add(terrain->height_m(p.x(), p.y()) - tile.at(r, c));
+    }
+  }
+  const HeightGrid& g = terrain->grid();
+  for (std::size_t j = 0; j < g.rows(); ++j)
+    for (std::size_t i = 0; i < g.columns(); ++i) nodes.add(g.at(i, j) - terrain->low_grid().at(i, j));
+  std::printf("real-gabon at 90 m, %zu raw samples: the low ground below them by %.1f m on average, at most %.1f m "
+              "(least %.1f m); the planning ground above them by %.1f m on average, at most %.1f m; the envelopes "
+              "%.1f m apart at a node on average, at most %.1f m\n",
+              below.n, below.sum / double(below.n), below.max, below.min, above.sum / double(above.n), above.max,
+              nodes.sum / double(nodes.n), nodes.max);
+  EXPECT_GT(below.n, 150000u);
+  EXPECT_GE(below.min, 0.0) << "the low ground is above a raw sample";
+  EXPECT_GE(above.min, 0.0) << "the planning ground is below a raw sample";
 }
 
 TEST(ElevationRaster, AnotherProjectionIsTransformed) {

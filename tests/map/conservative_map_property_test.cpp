@@ -419,5 +419,163 @@ TEST(ConservativeMap, ThePaperMountainReadsAboutAMetreAboveTheFormula) {
   EXPECT_LT(ground.mean(), 0.5);
 }
 
+// ---- the low envelope (issue 29) ----
+//
+// The map's low ground (what above-ground ceilings are measured from) must be at or below
+// eqs. 8-9 everywhere between nodes. Its margin: each layer k is lowered at a node by R_k,
+// the largest cell bound of the cells the node is a corner of, at most half the test's m_k
+// over those cells (m doubles the bound for the interpolation error); the node takes
+// max(L1, L2) less D, the largest over those cells of d(C') = the smaller of L1's and L2's
+// largest leads over each other at C''s corners. At a point p of C, with the nodes'
+// L_k >= z_k - m_k / 2:
+//   ground(p) - I(low)(p) <= (ground - I ground)(p) + max_k R_k + D
+//                          <= (m_1 + m_2) / 2 + (m_1 + m_2) / 2 + D,
+// since ground - I(ground) <= max_k (z_k - I z_k) (I(max) >= max(I)). D is bounded from
+// the formula at the nodes of the 5 x 5 cells round C: L1 - L2 <= z1 - z2 + m_2 / 2.
+
+void measure_low(const MapSpec& s, const EquivalentDigitalMap& map, std::mt19937_64& rng, std::size_t samples,
+                 Worst& low) {
+  const Formula f{s};
+  const HeightGrid& g = map.low_ground_grid();
+  const double h = g.spacing_m(), k = h * h / 8.0, u = s.horizontal_unit_m;
+  std::uniform_real_distribution<double> frac(1e-3, 1.0 - 1e-3), sym(-2.0, 2.0);
+  std::vector<Vec2> centres;
+  for (const Peak& p : s.peaks) centres.emplace_back(p.x_m, p.y_m);
+  if (s.base_terrain) centres.emplace_back(0.0, 0.0);
+  const auto bounds_over = [&](const Box& b, double& m_base, double& m_peaks) {
+    m_peaks = 0.0;
+    for (const Peak& p : s.peaks) m_peaks += 2.0 * peak_bound(p, b, k);
+    m_base = s.base_terrain ? 2.0 * base_bound(*s.base_terrain, u, b, k) : 0.0;
+  };
+  for (std::size_t n = 0; n < samples; ++n) {
+    double cx, cy;
+    if (!centres.empty() && n % 2 == 0) {
+      const Vec2 c = centres[std::uniform_int_distribution<std::size_t>(0, centres.size() - 1)(rng)];
+      cx = (c.x() - g.bounds().x_min_m) / h + sym(rng);
+      cy = (c.y() - g.bounds().y_min_m) / h + sym(rng);
+    } else {
+      cx = std::uniform_real_distribution<double>(0.0, double(g.columns() - 1))(rng);
+      cy = std::uniform_real_distribution<double>(0.0, double(g.rows() - 1))(rng);
+    }
+    const double ci = std::clamp(std::floor(cx), 0.0, double(g.columns() - 2));
+    const double cj = std::clamp(std::floor(cy), 0.0, double(g.rows() - 2));
+    const double xa = g.node_x_m(std::size_t(ci)), ya = g.node_y_m(std::size_t(cj));
+    const double x = xa + frac(rng) * h, y = ya + frac(rng) * h;
+    double m_base = 0.0, m_peaks = 0.0, m5_base = 0.0, m5_peaks = 0.0;
+    bounds_over(Box{xa - h, xa + 2.0 * h, ya - h, ya + 2.0 * h}, m_base, m_peaks);
+    bounds_over(Box{xa - 2.0 * h, xa + 3.0 * h, ya - 2.0 * h, ya + 3.0 * h}, m5_base, m5_peaks);
+    // D: over the 9 cells whose corners C's corners are (their corners are the 16 nodes
+    // from xa - h to xa + 2h).
+    double d_bound = 0.0;
+    for (int a = -1; a <= 1; ++a) {
+      for (int b = -1; b <= 1; ++b) {
+        double one = 0.0, two = 0.0;
+        for (int da = 0; da <= 1; ++da) {
+          for (int db = 0; db <= 1; ++db) {
+            const double X = xa + (a + da) * h, Y = ya + (b + db) * h;
+            const double lead = f.z1(X, Y) - f.z2(X, Y);
+            one = std::max(one, lead + 0.5 * m5_peaks);
+            two = std::max(two, -lead + 0.5 * m5_base);
+          }
+        }
+        d_bound = std::max(d_bound, std::min(one, two));
+      }
+    }
+    const double margin = m_base + m_peaks + d_bound;
+    char where[160];
+    std::snprintf(where, sizeof where, "(%.3f, %.3f), cell %g %g", x, y, ci, cj);
+    const double formula = f.ground(x, y);
+    // Mirrored: the "map" is minus the low ground, the "formula" minus eqs. 8-9, so that
+    // observe's under-read is the low ground reading above the formula.
+    observe(low, {-g.bilinear(x, y), -formula, margin + 1e-12, -formula}, where);
+  }
+}
+
+TEST(ConservativeMap, BetweenNodesTheLowGroundIsAtOrBelowEqs8To9AndWithinTheMargin) {
+  std::mt19937_64 rng(20260429);
+  Worst low;
+  int shared = 0;
+  for (const double h : {10.0, 100.0, 250.0}) {
+    for (int world = 0; world < 24; ++world) {
+      MapSpec s = random_world(rng, h);
+      s.threats.clear();  // the ground alone
+      SCOPED_TRACE("spacing " + std::to_string(h) + " world " + std::to_string(world));
+      const EquivalentDigitalMap map(s);
+      shared += &map.low_ground_grid() == &map.ground_grid();
+      measure_low(s, map, rng, 1500, low);
+    }
+  }
+  std::printf("low ground: %zu points, worst reading above eqs. 8-9 %.3g m, worst under-read %.4g m, %.3f of its "
+              "margin\n",
+              low.points, low.below_m, low.above_m, low.ratio);
+  EXPECT_LE(low.below_m, 0.0) << "the low ground reads above the formula at " << low.where;
+  EXPECT_LE(low.ratio, 1.0) << "the low ground reads below the formula by more than the margin at " << low.where;
+  EXPECT_LT(shared, 3 * 24) << "the worlds had relief";
+}
+
+TEST(ConservativeMap, FlatGroundHoldsOneGridForBothEnvelopes) {
+  MapSpec s;
+  s.bounds = {0.0, 3000.0, 0.0, 2000.0};
+  s.resolution_m = 50.0;
+  const EquivalentDigitalMap flat(s);
+  EXPECT_EQ(&flat.low_ground_grid(), &flat.ground_grid()) << "a second grid of zeros";
+  s.peaks = {{"hill", 1500, 1000, 300, 400, 400}};
+  const EquivalentDigitalMap hill(s);
+  EXPECT_NE(&hill.low_ground_grid(), &hill.ground_grid());
+  // The copies of a map share both envelopes.
+  const EquivalentDigitalMap judged = hill.with_lateral_margin(5.0);
+  EXPECT_EQ(&judged.low_ground_grid(), &hill.low_ground_grid());
+  EXPECT_EQ(&judged.ground_grid(), &hill.ground_grid());
+  // At the top of the hill the low ground is below it by the interpolation error bound of
+  // the cells round the top: h^2/8 (|f_xx| + |f_yy|) <= 50^2/8 * 2 * (2 * 300 / 400^2) =
+  // 2.34 m (the bound is two-sided, though bilinear blends of a concave top are below it
+  // anyway).
+  EXPECT_LE(hill.low_ground_height_m(1500, 1000), 300.0);
+  EXPECT_GT(hill.low_ground_height_m(1500, 1000), 300.0 - 2.35);
+}
+
+TEST(ConservativeMap, ThePaperMountainsLowGroundReadsAboutAMetreBelowTheFormula) {
+  // How far below eqs. 8-9 the paper mountain's low ground reads between nodes (quoted in
+  // docs/real-terrain.md, "Two envelopes of the ground"), apart from the cells where z1
+  // and z2 cross near it, where a cell takes the lower layer.
+  const Scenario sc = load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-mountain.yaml");
+  const EquivalentDigitalMap map(sc.map);
+  const Formula f{sc.map};
+  const HeightGrid& g = map.low_ground_grid();
+  double worst = 0.0, sum = 0.0, crease_worst = 0.0, above = -1e300;
+  std::size_t n = 0, crease_n = 0;
+  for (std::size_t j = 2; j + 3 < g.rows(); ++j) {
+    for (std::size_t i = 2; i + 3 < g.columns(); ++i) {
+      const double x0 = g.node_x_m(i), y0 = g.node_y_m(j), h = g.spacing_m();
+      // The layers' order at the 6 x 6 nodes round the cell: where it changes, a node of the
+      // cell may be lowered by their lead (LowLayerMerge).
+      int sides = 0;
+      for (int a = -2; a <= 3; ++a)
+        for (int b = -2; b <= 3; ++b) sides |= f.z1(x0 + a * h, y0 + b * h) > f.z2(x0 + a * h, y0 + b * h) ? 1 : 2;
+      for (const double a : {0.25, 0.5, 0.75}) {
+        for (const double b : {0.25, 0.5, 0.75}) {
+          const double x = x0 + a * h, y = y0 + b * h;
+          const double under = f.ground(x, y) - g.bilinear(x, y);
+          above = std::max(above, -under);
+          if (sides == 3) {
+            crease_worst = std::max(crease_worst, under);
+            ++crease_n;
+          } else {
+            worst = std::max(worst, under);
+            sum += under;
+            ++n;
+          }
+        }
+      }
+    }
+  }
+  std::printf("paper mountain, low ground: below eqs. 8-9 by at most %.3f m (mean %.3f m) over %zu points, %.2f m in "
+              "the %zu points of cells next to where z1 and z2 cross; highest reading %.2e m above\n",
+              worst, sum / double(n), n, crease_worst, crease_n, above);
+  EXPECT_LE(above, 1e-9);
+  EXPECT_LT(worst, 2.0);
+  EXPECT_LT(sum / double(n), 0.5);
+}
+
 }  // namespace
 }  // namespace uavplan

@@ -420,14 +420,19 @@ TEST(TrajectoryValidator, CeilingAboveGroundOnSlopedTerrain) {
   const auto report = validator.validate(std::vector<Vec3>{a, b}, std::nullopt);
   ASSERT_EQ(report.violations.size(), 1u);
   EXPECT_EQ(report.violations.front().kind, ViolationKind::Ceiling);
-  // The amount is the largest height above the grid's ground less the ceiling (295 m),
-  // measured here by brute force on the map's own ground query.
-  double worst = 0.0;
+  // The amount is the largest height above the grid's low ground (at or below eq. 9,
+  // from which an above-ground ceiling is measured) less the ceiling (295 m), measured here
+  // by brute force on the map's own low-ground query; and that ground is not above the hill.
+  double worst = 0.0, low_above_formula = -1e300;
   for (int k = 0; k <= 150000; ++k) {
     const Vec3 p = a + (double(k) / 150000.0) * (b - a);
-    worst = std::max(worst, p.z() - map.ground_height_m(p.x(), p.y()));
+    worst = std::max(worst, p.z() - map.low_ground_height_m(p.x(), p.y()));
+    const double dx = (p.x() - 3000) / 1000, dy = (p.y() - 2000) / 1000;
+    low_above_formula =
+        std::max(low_above_formula, map.low_ground_height_m(p.x(), p.y()) - 500 * std::exp(-dx * dx - dy * dy));
   }
   EXPECT_NEAR(report.violations.front().amount, worst - 295.0, 1e-3);
+  EXPECT_LE(low_above_formula, 1e-9);
   EXPECT_TRUE(validator.point_ok(a));
   EXPECT_FALSE(validator.point_ok(b));
   // Descending with the ground keeps under it: the twin passes.

@@ -2,7 +2,11 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
+
+#include "uavplan/core/vec.hpp"
 
 #include "uavplan/map/grid_terrain.hpp"
 #include "uavplan/map/map_bounds.hpp"
@@ -11,7 +15,10 @@ namespace uavplan {
 
 class LocalGeodeticFrame;
 
-/// How raster samples become planning-grid heights.
+/// How raster samples become planning-grid heights (the planning ground, from which
+/// clearance is measured). The low ground, from which the limits that bound the vehicle
+/// from above are measured, is the same whatever this says: each node the lowest sample
+/// within one grid cell of it plus one pixel (docs/real-terrain.md, "Two envelopes").
 enum class ElevationResampling {
   /// Each node takes the highest sample within one grid cell of it (plus one raster
   /// pixel), so the planning map's bilinear ground is nowhere below the raster's own
@@ -48,8 +55,18 @@ inline constexpr double max_elevation_window_samples = 1.0e8;
 /// frame origin's altitude, so z stays "above the map's datum". Throws InputError naming
 /// the file and the reason: unreadable, no CRS or geotransform, area outside the raster,
 /// voids under the Refuse rule, a window beyond max_elevation_window_samples.
+/// The GridTerrain holds the raster on that grid: `grid()` the planning ground (the
+/// resampling's), `low_grid()` and `high_grid()` its two envelopes (each node the lowest
+/// and the highest sample within one cell of it plus one pixel).
 std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
                                                   const LocalGeodeticFrame& frame,
                                                   const MapBounds& bounds, double spacing_m);
+
+/// The raster's own bilinear surface at local positions (its four samples around each),
+/// metres above the map's datum as load_elevation's heights: what the data says there,
+/// not resampled. NaN where a sample is a void or the point is off the raster. Opens the
+/// file again: meant for a few points (the loader's notes on heights above ground).
+std::vector<double> raster_heights_at(const ElevationRequest& request, const LocalGeodeticFrame& frame,
+                                      std::span<const Vec2> points);
 
 }  // namespace uavplan

@@ -48,6 +48,12 @@ class AnalyticTerrain final : public TerrainSource {
   /// per column or row: each node costs two trigonometric calls and a square root, and
   /// each cell a few multiplications a peak.
   void sample_nodes(HeightGrid& grid) const override;
+  /// Node values whose bilinear interpolant is at or below height_m everywhere in every
+  /// cell: each layer lowered by the same cell bounds (those of the layer negated), then
+  /// their max node by node, lowered again where the layers' order changes between a
+  /// cell's corners by the smaller of their largest leads over each other there
+  /// (LowLayerMerge in the source). Costs what sample_nodes does, and three rows.
+  void sample_low_nodes(HeightGrid& grid) const override;
   /// Eq. 8 alone, metres (0 when the scenario has no base terrain).
   double base_height_m(double x_m, double y_m) const;
   /// Eq. 9 alone, metres. Each peak's exp(-u^2 - v^2) is taken as exp(-u^2) exp(-v^2),
@@ -55,6 +61,12 @@ class AnalyticTerrain final : public TerrainSource {
   double peaks_height_m(double x_m, double y_m) const;
 
  private:
+  /// Each layer's upper node bounds (eq. 8's, 0 without a base; eq. 9's sum), one node row
+  /// at a time in order: emit(j, z1_row, z2_row). The grid holds eq. 9's sum meanwhile;
+  /// emit may write node rows up to j (the bounds read rows j and j + 1 before it).
+  template <class Emit>
+  void bound_layers(HeightGrid& grid, Emit&& emit) const;
+
   std::optional<BaseTerrain> base_;
   std::vector<Peak> peaks_;
   double unit_m_;

@@ -55,6 +55,7 @@ class EquivalentDigitalMap final : public MapQuery {
   const MapBounds& bounds() const override { return spec_.bounds; }
   double resolution_m() const override { return spec_.resolution_m; }
   double ground_height_m(double x_m, double y_m) const override;
+  double low_ground_height_m(double x_m, double y_m) const override;
   double obstacle_height_m(double x_m, double y_m) const override;
   double threat_probability(const Vec3& p) const override;
   void threat_probabilities(std::span<const Vec3> points, std::span<double> out) const override;
@@ -97,6 +98,9 @@ class EquivalentDigitalMap final : public MapQuery {
 
   const MapSpec& spec() const noexcept { return spec_; }
   const HeightGrid& ground_grid() const noexcept { return *ground_; }
+  /// The low envelope of the ground (MapQuery::low_ground_height_m): the same grid object
+  /// as ground_grid() where the two agree at every node.
+  const HeightGrid& low_ground_grid() const noexcept { return *low_ground_; }
   const HeightGrid& threat_grid() const noexcept { return *threat_field_; }
   /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
   const HeightGrid& fused_grid() const noexcept { return *fused_; }
@@ -148,11 +152,13 @@ class EquivalentDigitalMap final : public MapQuery {
   double margin_m_ = 0.0;
   // The grids are shared with the copies of this map (a flight's, a judge's) until one of
   // them changes a grid: a copy costs no memory until a threat is fused into it, and the
-  // ground, which nothing changes, is held once however many copies there are. The fused
-  // layer is the ground grid itself until a threat tops the ground somewhere.
+  // ground, which nothing changes, is held once however many copies there are (both its
+  // envelopes; over a raster on this grid, once with the raster). The fused layer is the
+  // ground grid itself until a threat tops the ground somewhere.
   // Held through const: writes go through writable() alone, so no read in a const call can
   // touch a grid another map shares (a non-const at() marks the block summary stale).
   std::shared_ptr<const HeightGrid> ground_;
+  std::shared_ptr<const HeightGrid> low_ground_;  ///< the low envelope; ground_ where they agree
   std::shared_ptr<const HeightGrid> threat_field_;
   std::shared_ptr<const HeightGrid> fused_;
   LazyDilatedGrid floor_;  ///< of *fused_

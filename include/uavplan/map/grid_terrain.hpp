@@ -1,4 +1,6 @@
 #pragma once
+#include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -8,21 +10,48 @@
 namespace uavplan {
 
 /// Ground already sampled on a regular local-frame grid: an elevation raster resampled to
-/// the planning grid (io/elevation_raster.hpp). When its grid is the map's grid the
-/// equivalent digital map copies the nodes exactly.
+/// the planning grid (io/elevation_raster.hpp), with the two envelopes of the raster
+/// (docs/real-terrain.md, "Two envelopes of the ground"):
+/// - `grid`: the planning ground, from which clearance is measured (the resampling's);
+/// - `low_grid`: at or below the raster's samples whatever the resampling, from which the
+///   limits measured up from the ground that bound the vehicle from above are measured;
+/// - `high_grid`: at or above them whatever the resampling (the grid itself under the
+///   conservative resampling, its own grid under the bilinear one), for what must hold
+///   above every sample: an above-ground zone ceiling.
+/// When its grid is the map's grid the equivalent digital map shares the first two
+/// without a copy.
 class GridTerrain final : public TerrainSource {
  public:
-  /// `description` says where the heights came from (file, driver, resampling), for
-  /// reports.
-  GridTerrain(HeightGrid grid, std::string description)
-      : grid_(std::move(grid)), description_(std::move(description)) {}
+  /// The planning ground and both envelopes, on the same grid (no high_grid: the planning
+  /// ground is the high envelope). `description` says where the heights came from (file,
+  /// driver, resampling), for reports.
+  GridTerrain(HeightGrid grid, HeightGrid low_grid, std::optional<HeightGrid> high_grid, std::string description);
+  /// A grid that is the ground itself (exact at its nodes, bilinear between them): both
+  /// envelopes are that grid, held once.
+  GridTerrain(HeightGrid grid, std::string description);
 
-  double height_m(double x_m, double y_m) const override { return grid_.bilinear(x_m, y_m); }
-  const HeightGrid& grid() const noexcept { return grid_; }
+  double height_m(double x_m, double y_m) const override { return grid_->bilinear(x_m, y_m); }
+  /// The low envelope at a point (bilinear between its nodes).
+  double low_height_m(double x_m, double y_m) const { return low_grid_->bilinear(x_m, y_m); }
+  /// On this grid, the low grid's nodes; on another, each node the lowest low-grid node
+  /// within one of its cells and one of this grid's: the target's bilinear interpolant is
+  /// then nowhere above the low grid's.
+  void sample_low_nodes(HeightGrid& grid) const override;
+
+  const HeightGrid& grid() const noexcept { return *grid_; }
+  const HeightGrid& low_grid() const noexcept { return *low_grid_; }
+  const HeightGrid& high_grid() const noexcept { return *high_grid_; }
+  /// The grids themselves, for maps that share them (their block summaries are built).
+  const std::shared_ptr<const HeightGrid>& shared_grid() const noexcept { return grid_; }
+  const std::shared_ptr<const HeightGrid>& shared_low_grid() const noexcept { return low_grid_; }
   const std::string& description() const noexcept { return description_; }
 
  private:
-  HeightGrid grid_;
+  // Made as non-const grids (make_shared<HeightGrid>), held through const: a map that
+  // shares them may pass them to writable() (shared_grid.hpp), which copies a shared grid.
+  std::shared_ptr<const HeightGrid> grid_;
+  std::shared_ptr<const HeightGrid> low_grid_;
+  std::shared_ptr<const HeightGrid> high_grid_;
   std::string description_;
 };
 

@@ -59,6 +59,9 @@ class HeightGrid {
   /// Largest node value of node_range(box): no bilinear query inside the box (or clamped
   /// into it) exceeds it.
   double max_node_in(const MapBounds& box) const noexcept;
+  /// Smallest node value of node_range(box): no bilinear query inside the box (or clamped
+  /// into it) is below it. A NaN node counts as -infinity (nothing is known to be above it).
+  double min_node_in(const MapBounds& box) const noexcept;
 
   /// Largest value over u in [0, 1] of  field_sign * h(x(u), y(u)) + altitude_sign * z(u)
   /// along a piece (SPEC §4.1 "exact, not sampled"). On a line the walk visits every

@@ -27,8 +27,17 @@ class MapQuery {
   virtual const MapBounds& bounds() const = 0;
   /// Grid spacing of the underlying height data, metres.
   virtual double resolution_m() const = 0;
-  /// Natural ground alone (terrain and peaks), metres above the datum.
+  /// Natural ground alone (terrain and peaks), metres above the datum: the planning
+  /// ground, at or above the real ground (the analytic layers' formulas, a raster's
+  /// bilinear surface under the conservative resampling) everywhere between nodes, from
+  /// which clearance is measured.
   virtual double ground_height_m(double x_m, double y_m) const = 0;
+  /// The low envelope of the natural ground, metres above the datum: at or below the real
+  /// ground everywhere (the formulas; every raster sample within a cell). Heights above
+  /// the ground that bound the vehicle from above (an above-ground ceiling) are measured
+  /// from it, so that they hold over the real ground (docs/real-terrain.md, "Two envelopes
+  /// of the ground").
+  virtual double low_ground_height_m(double x_m, double y_m) const = 0;
   /// Physical equivalent height of eq. 12: max(terrain, peaks, threat field, buildings).
   virtual double obstacle_height_m(double x_m, double y_m) const = 0;
   /// Combined threat probability 1 - prod(1 - p_k) at a point, in [0, 1].
@@ -85,7 +94,8 @@ class MapQuery {
   /// surface, without the margin (exact like max_floor_excess). With it the validator
   /// tells a vertical clearance violation from a lateral one.
   virtual PieceExtremum max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
-  /// Largest height above the (physical) ground along a piece, for a ceiling above ground.
+  /// Largest height above the low ground (low_ground_height_m) along a piece, for a ceiling
+  /// above ground: exact on lines, bounded on arcs like max_floor_excess.
   virtual PieceExtremum max_height_above_ground(const PathPiece& piece,
                                                 const PieceQuery& query) const = 0;
   /// Every no-fly zone (physical footprints; buffer them by lateral_margin_m).

@@ -21,6 +21,13 @@ class TerrainSource {
   /// nodes, overrides it with values whose bilinear interpolant is at or above height_m
   /// over every cell (the analytic terrain does; cell_raises.hpp).
   virtual void sample_nodes(HeightGrid& grid) const;
+  /// The low envelope's node values: a grid whose bilinear interpolant is at or below
+  /// height_m over every cell, for the limits measured up from the ground that bound the
+  /// vehicle from above (an above-ground ceiling; docs/real-terrain.md, "Two envelopes of
+  /// the ground"). This default takes height_m at every node, as sample_nodes does, and is
+  /// as exact as it; the analytic terrain lowers its nodes by its cell bounds, a raster
+  /// resampled onto the grid takes the lowest sample within a cell of each node.
+  virtual void sample_low_nodes(HeightGrid& grid) const;
 };
 
 }  // namespace uavplan

@@ -11,7 +11,8 @@ namespace uavplan::plot {
 struct AltitudeProfile {
   std::vector<double> distance_m;    ///< horizontal distance from the first point
   std::vector<double> altitude_m;    ///< path altitude
-  std::vector<double> ground_m;      ///< natural ground below
+  std::vector<double> ground_m;      ///< natural ground below (the planning ground)
+  std::vector<double> low_ground_m;  ///< its low envelope, which an above-ground ceiling follows
   std::vector<double> equivalent_m;  ///< eq. 12 height below (threats, buildings fused)
   /// Horizontal distance of each input point (the waypoints' positions on the x axis).
   std::vector<double> vertex_distance_m;
