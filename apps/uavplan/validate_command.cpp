@@ -37,9 +37,15 @@ std::string ceiling_text(const Ceiling& c) {
 void print_endpoint(std::ostream& out, const char* label, const Vec3& p,
                     const EquivalentDigitalMap& map) {
   const double ground = map.ground_height_m(p.x(), p.y());
+  const double low_ground = map.low_ground_height_m(p.x(), p.y());
   const double obstacle = map.obstacle_height_m(p.x(), p.y());
-  out << label << point(p) << ", " << fixed(p.z() - ground) << " m above ground, clearance "
-      << fixed(p.z() - obstacle) << " m above the equivalent height\n";
+  out << label << point(p) << ", " << fixed(p.z() - ground) << " m above ground";
+  // Where the envelopes differ (a raster coarser than its cells' relief), the height an
+  // above-ground ceiling is measured by.
+  if (fixed(p.z() - low_ground) != fixed(p.z() - ground)) {
+    out << " (" << fixed(p.z() - low_ground) << " m above the low ground)";
+  }
+  out << ", clearance " << fixed(p.z() - obstacle) << " m above the equivalent height\n";
 }
 
 void print_events(std::ostream& out, const Scenario& s, const EquivalentDigitalMap& map) {
@@ -75,14 +81,19 @@ void run_validate(const std::string& argument) {
 
   const MapBounds& b = s.map.bounds;
   const HeightGrid& ground = map.ground_grid();
+  const HeightGrid& low_ground = map.low_ground_grid();
   double lowest = std::numeric_limits<double>::infinity();
   double highest = -lowest;
   double equivalent = -lowest;
+  double low_lowest = lowest, low_highest = -lowest, widest = 0.0;
   for (std::size_t j = 0; j < ground.rows(); ++j) {
     for (std::size_t i = 0; i < ground.columns(); ++i) {
       lowest = std::min(lowest, ground.at(i, j));
       highest = std::max(highest, ground.at(i, j));
       equivalent = std::max(equivalent, map.fused_grid().at(i, j));
+      low_lowest = std::min(low_lowest, low_ground.at(i, j));
+      low_highest = std::max(low_highest, low_ground.at(i, j));
+      widest = std::max(widest, ground.at(i, j) - low_ground.at(i, j));
     }
   }
   for (const Building& bd : s.map.buildings) equivalent = std::max(equivalent, bd.height_m);
@@ -98,6 +109,11 @@ void run_validate(const std::string& argument) {
   out << "terrain:           ground " << fixed(lowest) << " to " << fixed(highest)
       << " m; highest equivalent height (eq. 12, with threats and buildings) "
       << fixed(equivalent) << " m\n";
+  if (&low_ground != &ground) {
+    out << "low ground:        " << fixed(low_lowest) << " to " << fixed(low_highest)
+        << " m, up to " << fixed(widest) << " m below the ground at a node (ceilings above ground are measured "
+           "from it)\n";
+  }
   if (s.map.elevation) {
     out << "elevation:         " << s.map.elevation->description() << ", heights above mean sea level"
         << (s.origin && s.origin->altitude_m != 0.0 ? " less the origin's altitude" : "") << '\n';

@@ -11,10 +11,13 @@
 #include <memory>
 #include <new>
 #include <numbers>
+#include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
@@ -588,30 +591,52 @@ void read_elevation(const Reader& r, const YAML::Node& n, const std::string& pat
   }
 }
 
-/// Lowest and highest ground under a footprint's bounding box, sampled at the grid's
-/// resolution (used to turn heights above ground into heights above the datum).
-std::pair<double, double> ground_range(const MapSpec& spec, const MapBounds& box) {
-  const AnalyticTerrain analytic(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);
-  const TerrainSource& ground = spec.elevation ? static_cast<const TerrainSource&>(*spec.elevation) : analytic;
-  const double x0 = std::max(box.x_min_m, spec.bounds.x_min_m), x1 = std::min(box.x_max_m, spec.bounds.x_max_m);
-  const double y0 = std::max(box.y_min_m, spec.bounds.y_min_m), y1 = std::min(box.y_max_m, spec.bounds.y_max_m);
-  const double step = spec.resolution_m;
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (double y = y0;; y = std::min(y + step, y1)) {
-    for (double x = x0;; x = std::min(x + step, x1)) {
-      const double h = ground.height_m(x, y);
-      low = std::min(low, h);
-      high = std::max(high, h);
-      if (x >= x1) break;
+/// The two envelopes of the scenario's ground on the map's grid (docs/real-terrain.md, "Two
+/// envelopes of the ground"): the raster's own grids, or the analytic layers' node bounds
+/// (built here once, the same as the map's bit for bit). A raster on another grid than the
+/// map's (the loader makes none) is resampled as the map would resample it.
+class GroundEnvelopes {
+ public:
+  explicit GroundEnvelopes(const MapSpec& spec) {
+    const HeightGrid probe(spec.bounds, spec.resolution_m);
+    if (spec.elevation && spec.elevation->grid().spacing_m() == probe.spacing_m() &&
+        spec.elevation->grid().columns() == probe.columns() && spec.elevation->grid().rows() == probe.rows() &&
+        spec.elevation->grid().bounds().x_min_m == probe.bounds().x_min_m &&
+        spec.elevation->grid().bounds().y_min_m == probe.bounds().y_min_m) {
+      // The high envelope is the planning grid itself under the conservative resampling,
+      // a grid of the raster's own under the bilinear one.
+      high_ = std::shared_ptr<const HeightGrid>(spec.elevation, &spec.elevation->high_grid());
+      low_ = spec.elevation->shared_low_grid();
+      return;
     }
-    if (y >= y1) break;
+    const AnalyticTerrain analytic(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);
+    const TerrainSource& source = spec.elevation ? static_cast<const TerrainSource&>(*spec.elevation) : analytic;
+    HeightGrid high = probe, low = probe;
+    source.sample_nodes(high);
+    source.sample_low_nodes(low);
+    high_ = std::make_shared<const HeightGrid>(std::move(high));
+    low_ = std::make_shared<const HeightGrid>(std::move(low));
   }
-  return {low, high};
-}
+
+  /// The lowest low-ground node and the highest high-envelope node of the cells that meet
+  /// the box (clamped to the map): no point of the box has real ground below the first or
+  /// above the second (over a raster, no sample round any of its points).
+  std::pair<double, double> range(const MapBounds& box) const {
+    const MapBounds& b = high_->bounds();
+    const MapBounds clamped{std::max(box.x_min_m, b.x_min_m), std::min(box.x_max_m, b.x_max_m),
+                            std::max(box.y_min_m, b.y_min_m), std::min(box.y_max_m, b.y_max_m)};
+    return {low_->min_node_in(clamped), high_->max_node_in(clamped)};
+  }
+
+ private:
+  std::shared_ptr<const HeightGrid> high_, low_;
+};
 
 /// The zones of an airspace file that reach the flight area, in the local frame. A lower
-/// limit above ground becomes a floor above the lowest ground under the zone and an upper
-/// one a ceiling above the highest, so the zone only grows.
+/// limit above ground becomes a floor above the lowest ground under the zone, of the low
+/// envelope (at or below every raster sample there), and an upper one a ceiling above the
+/// highest, of the high envelope (at or above them): the flat band holds the zone's own at
+/// every point under it, so the zone only grows.
 std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n, const std::string& path,
                                            const MapSpec& spec, std::vector<std::string>& notes,
                                            std::vector<std::filesystem::path>& files) {
@@ -621,6 +646,7 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
   files.push_back(file);
   const double datum = r.frame()->origin().altitude_m;
   std::vector<NoFlyZone> zones;
+  std::optional<GroundEnvelopes> envelopes;  // once a zone has a limit above ground
   for (const AirspaceFeature& f : read_airspace_file(file)) {
     NoFlyZone z;
     z.name = f.name;
@@ -633,7 +659,8 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
     }
     const bool agl = (f.lower && f.lower->reference == AirspaceLimit::Reference::Agl) ||
                      (f.upper && f.upper->reference == AirspaceLimit::Reference::Agl);
-    const auto [low, high] = agl ? ground_range(spec, z.footprint_bounds()) : std::pair{0.0, 0.0};
+    if (agl && !envelopes) envelopes.emplace(spec);
+    const auto [low, high] = agl ? envelopes->range(z.footprint_bounds()) : std::pair{0.0, 0.0};
     const auto datum_height = [&](const AirspaceLimit& l, double ground) {
       return l.reference == AirspaceLimit::Reference::Agl ? ground + l.value_m : l.value_m - datum;
     };
@@ -841,13 +868,35 @@ PositionSpec read_position(const Reader& r, const YAML::Node& n, const std::stri
   return out;
 }
 
-/// Resolves a height above ground against the scenario's own ground layer.
-Vec3 resolve_position(const PositionSpec& p, const MapSpec& map) {
+/// Resolves a height above ground against the scenario's own ground layer: the formula
+/// (eqs. 8-9), exact; over a raster the planning ground, the resampling's, so that the
+/// point is at least as high above the raster's samples around it as asked (with the
+/// conservative resampling). Where that is not the raster's own surface at the point (by
+/// half a metre or more), a note says how high above it the point is: a height above
+/// ground asked for a start or goal is a request about the real ground, and the planning
+/// ground is raised above it by up to the relief within a cell.
+Vec3 resolve_position(const Reader& r, const YAML::Node& root, const PositionSpec& p, const std::string& field,
+                      const MapSpec& map, std::vector<std::string>& notes) {
   if (!p.above_ground) return p.point;
-  const double ground =
-      map.elevation ? map.elevation->height_m(p.point.x(), p.point.y())
-                    : AnalyticTerrain(map.base_terrain, map.peaks, map.horizontal_unit_m).height_m(p.point.x(), p.point.y());
-  return {p.point.x(), p.point.y(), ground + p.point.z()};
+  if (!map.elevation) {
+    const AnalyticTerrain terrain(map.base_terrain, map.peaks, map.horizontal_unit_m);
+    return {p.point.x(), p.point.y(), terrain.height_m(p.point.x(), p.point.y()) + p.point.z()};
+  }
+  const double ground = map.elevation->height_m(p.point.x(), p.point.y());
+  const Vec3 out{p.point.x(), p.point.y(), ground + p.point.z()};
+  const ElevationRequest request = read_elevation_request(r, root["map"]["elevation"], "map.elevation");
+  const Vec2 where(p.point.x(), p.point.y());
+  const double raw = raster_heights_at(request, *r.frame(), std::span<const Vec2>(&where, 1)).front();
+  if (std::abs(ground - raw) >= 0.5) {  // false for NaN (a void there): nothing to say
+    const char* how = request.resampling == ElevationResampling::Conservative
+                          ? "the conservative resampling raises it to the highest raster sample within a grid cell"
+                          : "the bilinear resampling blends the raster at the grid's nodes";
+    notes.push_back(field + ": " + metres(p.point.z()) + " m above the planning ground (" + metres(ground) +
+                    " m above the datum here; " + how + ") puts it " + metres(out.z() - raw) +
+                    " m above the raster's own ground there (" + metres(raw) +
+                    " m, its bilinear surface); give altitude_reference: amsl for an exact altitude");
+  }
+  return out;
 }
 
 GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::string& path) {
@@ -930,10 +979,19 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
     return "altitude " + format_number(p.z()) + " m is above the ceiling of " +
            format_number(v.ceiling.value_m) + " m above the datum" + less_allowance;
   }
+  // Measured as the validator does, from the low ground (at or below the real ground).
+  const double low_ground = map.low_ground_height_m(p.x(), p.y());
   if (v.ceiling.reference == Ceiling::Reference::AboveGround &&
-      p.z() - ground > v.ceiling.value_m - allowance) {
-    return "altitude " + format_number(p.z() - ground) + " m above ground is above the ceiling of " +
-           format_number(v.ceiling.value_m) + " m above ground" + less_allowance;
+      p.z() - low_ground > v.ceiling.value_m - allowance) {
+    std::string envelopes;
+    if (ground - low_ground >= 0.05) {
+      envelopes = "; the low ground, from which a ceiling above ground is measured, is " + metres(low_ground) +
+                  " m here (the lowest ground within a grid cell), the planning ground, from which clearance is "
+                  "measured, " +
+                  metres(ground) + " m (docs/real-terrain.md, \"Two envelopes of the ground\")";
+    }
+    return "altitude " + format_number(p.z() - low_ground) + " m above the low ground is above the ceiling of " +
+           format_number(v.ceiling.value_m) + " m above ground" + less_allowance + envelopes;
   }
   const double margin = map.lateral_margin_m();
   if (const NoFlyZone* zone = map.no_fly_zone_at(p, allowance)) {
@@ -1030,8 +1088,9 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
   if (s.map.elevation) s.external_files.push_back(s.map.elevation_file);
   if (Reader::has(root, "vehicle")) s.vehicle = read_vehicle(r, root["vehicle"], "vehicle");
   if (Reader::has(root, "cost")) s.cost = read_cost(r, root["cost"], "cost");
-  s.start = resolve_position(read_position(r, r.required(root, "", "start"), "start"), s.map);
-  s.goal = resolve_position(read_position(r, r.required(root, "", "goal"), "goal"), s.map);
+  s.start =
+      resolve_position(r, root, read_position(r, r.required(root, "", "start"), "start"), "start", s.map, s.notes);
+  s.goal = resolve_position(r, root, read_position(r, r.required(root, "", "goal"), "goal"), "goal", s.map, s.notes);
   if (Reader::has(root, "events")) {
     for (const YAML::Node& item : r.list(root["events"], "events", max_list_items)) {
       const std::string path = indexed("events", s.events.size());

@@ -6,9 +6,13 @@
 #include "../support/lon_lat_polygon.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "uavplan/core/input_error.hpp"
@@ -104,6 +108,32 @@ TEST(GeographicScenario, PositionsThreatsAndZonesInWgs84MatchTheFrame) {
   const EquivalentDigitalMap map(s.map);
   EXPECT_NEAR(s.start.z() - map.ground_height_m(s.start.x(), s.start.y()), 100.0, 1e-6);
   EXPECT_GT(map.ground_height_m(s.start.x(), s.start.y()), 20.0);  // real ground, not the datum
+  // ... and a note says how high above the raster's own surface that is (issue 29): the
+  // tile's bilinear value there, by the test's own reading of the big-endian samples.
+  std::ifstream in(shared / "dem/N00E010.hgt", std::ios::binary);
+  std::vector<unsigned char> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(b.size(), 1201u * 1201u * 2u);
+  const auto sample = [&](int r, int c) {
+    const std::size_t k = std::size_t(r) * 1201 + std::size_t(c);
+    return double(std::int16_t((b[2 * k] << 8) | b[2 * k + 1]));
+  };
+  const double r = (1.0 - 0.545) * 1200.0, c = (10.131 - 10.0) * 1200.0;
+  const int r0 = int(r), c0 = int(c);
+  const double fr = r - r0, fc = c - c0;
+  const double raw = (sample(r0, c0) * (1 - fc) + sample(r0, c0 + 1) * fc) * (1 - fr) +
+                     (sample(r0 + 1, c0) * (1 - fc) + sample(r0 + 1, c0 + 1) * fc) * fr;
+  std::ostringstream above, ground;
+  above.precision(10), ground.precision(10);
+  above << std::round((s.start.z() - raw) * 10.0) / 10.0;
+  ground << std::round(raw * 10.0) / 10.0;
+  bool noted = false;
+  for (const std::string& note : s.notes) {
+    noted = noted || (note.starts_with("start: 100 m above the planning ground") &&
+                      note.find(above.str() + " m above the raster's own ground there (" + ground.str() + " m") !=
+                          std::string::npos);
+  }
+  EXPECT_TRUE(noted) << "no note on the start's height above the raster (" << above.str() << " m over " << ground.str()
+                     << " m)";
 }
 
 TEST(GeographicScenario, AirspaceHeightsAboveGroundBecomeAConservativeBand) {
@@ -139,6 +169,65 @@ TEST(GeographicScenario, AirspaceHeightsAboveGroundBecomeAConservativeBand) {
   ASSERT_GT(high - low, 50.0) << "the zone should lie over uneven ground";
   EXPECT_LE(z.floor_m, low + 30.0 + 1e-6);
   EXPECT_GE(z.ceiling_m, high + 120.0 - 1e-6);
+  // The floor over the low ground (issue 29), the ceiling over the high envelope: every
+  // point of them under the zone's box.
+  double lowest = 1e9, highest = -1e9;
+  for (double y = box.y_min_m; y <= box.y_max_m; y += 45.0)
+    for (double x = box.x_min_m; x <= box.x_max_m; x += 45.0) {
+      lowest = std::min(lowest, map.low_ground_height_m(x, y));
+      highest = std::max(highest, s.map.elevation->high_grid().bilinear(x, y));
+    }
+  EXPECT_LE(z.floor_m, lowest + 30.0 + 1e-6);
+  EXPECT_GE(z.ceiling_m, highest + 120.0 - 1e-6);
+  EXPECT_LT(lowest, low - 10.0) << "the low ground is well below the planning ground here";
+}
+
+TEST(GeographicScenario, AirspaceHeightsAboveAnalyticGroundHoldTheFormula) {
+  // An airspace file's limits above ground over eqs. 8-9 (a hill and a ripple of base
+  // terrain): the floor at or below the formula's lowest under the zone plus the limit, the
+  // ceiling at or above its highest, swept here every 5 m with the test's own arithmetic.
+  const fs::path dir = fs::temp_directory_path() / ("uavplan-geo-analytic-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "zone.geojson")
+      << R"({"type": "Feature", "properties": {"name": "hill zone", "lowerLimit": 50, "lowerVerticalReference": "AGL",
+             "upperLimit": 200, "upperVerticalReference": "AGL"},
+             "geometry": {"type": "Polygon", "coordinates": [[[10.493, 0.4935], [10.507, 0.4935], [10.507, 0.5065],
+             [10.493, 0.5065], [10.493, 0.4935]]]}})";
+  const std::string text =
+      "geo_origin: {latitude_deg: 0.5, longitude_deg: 10.5, altitude_m: 0}\n"
+      "map:\n"
+      "  bounds: {x_min_m: -5000, x_max_m: 5000, y_min_m: -5000, y_max_m: 5000}\n"
+      "  resolution_m: 100\n"
+      "  base_terrain: {a: 0.3, b: 0.5, c: 0.2, d: 1.5, e: 0.4, f: 0.3, g: 2.0, scale_m: 40, offset: 2}\n"
+      "  peaks: [{name: hill, x_m: 130, y_m: -70, height_m: 600, x_decay_m: 350, y_decay_m: 500}]\n"
+      "  airspace: [{file: zone.geojson}]\n"
+      "vehicle: {ceiling: {reference: above_datum, value_m: 2000}}\n"
+      "start: {x_m: -4500, y_m: -4500, z_m: 400}\n"
+      "goal: {x_m: 4500, y_m: 4500, z_m: 1200}\n";
+  const Scenario s = load_scenario_text(text, "analytic-band.yaml", dir);
+  fs::remove_all(dir);
+  ASSERT_EQ(s.map.no_fly_zones.size(), 1u);
+  const NoFlyZone& z = s.map.no_fly_zones[0];
+  const auto formula = [](double x_m, double y_m) {
+    const double x = x_m / 1000.0, y = y_m / 1000.0, r = std::sqrt(x * x + y * y);
+    const double z1 = 40.0 * (std::sin(y + 0.3) + 0.5 * std::sin(x) + 0.2 * std::cos(1.5 * r) + 0.4 * std::cos(y) +
+                              0.3 * std::sin(2.0 * r) + 2.0);
+    const double u = (x_m - 130.0) / 350.0, v = (y_m + 70.0) / 500.0;
+    return std::max(z1, 600.0 * std::exp(-u * u - v * v));
+  };
+  const MapBounds box = z.footprint_bounds();
+  double low = 1e9, high = -1e9;
+  for (double y = box.y_min_m; y <= box.y_max_m; y += 5.0)
+    for (double x = box.x_min_m; x <= box.x_max_m; x += 5.0) {
+      low = std::min(low, formula(x, y));
+      high = std::max(high, formula(x, y));
+    }
+  ASSERT_GT(high - low, 300.0) << "the zone should lie over the hill";
+  EXPECT_LE(z.floor_m, low + 50.0);
+  EXPECT_GE(z.ceiling_m, high + 200.0);
+  // Not far off: within a few cells' relief of the formula's own extremes.
+  EXPECT_GT(z.floor_m, low + 50.0 - 150.0);
+  EXPECT_LT(z.ceiling_m, high + 200.0 + 50.0);
 }
 
 TEST(GeographicScenario, AZoneFilePublishedInFlightBecomesOneEventPerZone) {
