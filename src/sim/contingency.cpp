@@ -105,7 +105,9 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
   truncated.push_back(here ? state.position : entry.at_waypoint ? m_.plan[entry.segment_end] : entry.point);
   // A hold from where the vehicle is has no way to it to fly (or judge) first.
   const FlyablePath approach = here ? FlyablePath{} : m_.validator.path_of(truncated);
-  if (!here && !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - 1.0)).safe()) {
+  // (approach runs from plan[0]; the route from the lead's start, if any, which must clear too)
+  if (!here && (!m_.lead_clear() ||
+                !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - m_.lead_m() - 1.0)).safe())) {
     rec.reason = "the way to the hold entry is not safe";
     return false;
   }
@@ -165,19 +167,27 @@ void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& tr
                 const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
                 const VehicleState& state) {
   const bool here = approach.pieces.empty();
+  const std::size_t leg = m_.current_leg();
+  const bool on_lead = m_.lead_pieces > 0 && m_.progress.piece < m_.lead_pieces;
   m_.plan = truncated;
   // From where the vehicle is, the hold is all of the route; else the way to it, after
   // the rest of a lead the vehicle may still be on.
   if (here) m_.lead_pieces = 0;
   m_.route = here ? approach : m_.keep_lead(approach);
   m_.route.waypoints = truncated;
+  // A new hold needs proofs of its own that nothing is reachable from it.
+  m_.goal_unreachable = m_.home_unreachable = false;
   if (m_.route.piece_start_m.empty()) m_.route.piece_start_m.push_back(0.0);
   for (const PathPiece& piece : lead) append_piece(piece);
   m_.hold_first = m_.route.pieces.size();
   for (int lap = 0; lap < 2; ++lap) {  // twice: see the lap wrap in FlightSimulator::run
     for (const PathPiece& piece : circle) append_piece(piece);
   }
-  if (here) m_.progress = {0, 0.0};
+  if (here) {
+    m_.progress = {0, 0.0};
+  } else if (!on_lead) {
+    relocate(state, leg);  // the old route's indices counted a lead the approach has not
+  }
   m_.hold = hold;
   m_.retries = 0;
   const double lap_s = 2.0 * std::numbers::pi * hold.radius_m / vehicle_.speed_mps;

@@ -229,7 +229,7 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
 
 bool Replanning::circle_safe_to(const PathProgress& exit_at) const {
   PathProgress at = m_.progress;
-  for (int guard = 0; guard < 8; ++guard) {
+  for (std::size_t guard = 0; guard < m_.route.pieces.size() + 4; ++guard) {
     const PathPiece& arc = m_.route.pieces[at.piece];
     const bool last = at.piece == exit_at.piece && exit_at.u >= at.u;
     const double to = last ? exit_at.u : 1.0;

@@ -46,8 +46,7 @@ MapBounds footprint_of(const PopUpEvent& event, double min_probability, double u
 
 void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
             const VehicleState& state, const EventMonitor& monitor, SimulationResult& result) {
-  const double s_now = m_.route_s();
-  const double exposure_before = check_remaining(m_.validator, m_.cost, m_.route, s_now).exposure_m;
+  const double exposure_before = check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m;
   std::vector<MapBounds> footprints;
   const std::size_t first_record = result.detections.size();
   for (std::size_t i : found) {
@@ -99,17 +98,16 @@ void Replanning::tick(std::span<const PopUpEvent> events, const VehicleState& st
     return;
   }
   ++pending_.retries;
-  respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, m_.route_s()).exposure_m, result);
+  respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m, result);
 }
 
 Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
                  SimulationResult& result) {
   Response r;
   const double s_now = m_.route_s();
-  // A hold is flown round and round: all of its circle is ahead, not only the rest of
-  // this lap.
-  const double s_check = m_.in_hold_circle() ? m_.route.piece_start_m[m_.hold_first] : s_now;
-  RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, s_check);
+  RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, check_from_m());
+  // first_bad_s_m and last_bad_s_m are already the plan's polyline lengths (check_remaining
+  // locates them on the plan's legs), not the route's: the lead needs no shift.
   r.added_exposure_m = check.exposure_m - exposure_before;
   r.violations = check.safety.size();
   std::string trigger;
@@ -130,8 +128,9 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   const bool in_hold = m_.hold.has_value();
   least_harm_m_.reset();
   if (in_hold) {
-    // The hold itself is no longer acceptable: leave it at once if anything is.
-    ok = retry_from_hold(state, result, true);
+    // The hold itself is no longer acceptable (or too exposed): leave it if anything is,
+    // at once and by the way back too when it became unsafe.
+    ok = retry_from_hold(state, result, !check.safe());
   } else {
     ok = repair(events, pending_.found, state, check, trigger, pending_.footprints, result);
   }
@@ -348,6 +347,8 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
   }
   const FlyablePath path = m_.validator.path_of(new_plan);
   if (const std::string join = unflyable_leg_from(path, vehicle_leg); !join.empty()) return join;
+  // The plan is flown after what is left of a hold's circle to its exit: that too.
+  if (!m_.lead_clear()) return "the rest of the hold's circle to its exit is no longer safe";
   const double from = std::max(0.0, arc_on(path, position, vehicle_leg, options_.time_step_s) - 1.0);
   const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, from);
   if (!after.safe()) return "the plan after the detour is still unsafe: " + describe(after.safety);
@@ -375,11 +376,17 @@ void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, Replan
 }
 
 double Replanning::range_left_m(double plan_s_m, const PlanPosition& where) const {
-  return m_.max_range_m - m_.flown_m - std::max(0.0, plan_s_m - where.s_m);
+  return m_.max_range_m - m_.flown_m - m_.lead_left_m() - std::max(0.0, plan_s_m - where.s_m);
 }
 
 void Replanning::note_plan_budget(const VehicleState& state) {
-  m_.plan_budget_m = m_.max_range_m - m_.flown_m + where_on_plan(state).s_m;
+  m_.plan_budget_m = m_.max_range_m - m_.flown_m - m_.lead_left_m() + where_on_plan(state).s_m;
+}
+
+double Replanning::check_from_m() const {
+  // A hold is flown round and round: all of its circle is ahead, not only the rest of
+  // this lap.
+  return m_.in_hold_circle() ? m_.route.piece_start_m[m_.hold_first] : m_.route_s();
 }
 
 void Replanning::relocate(const VehicleState& state, std::size_t leg) {

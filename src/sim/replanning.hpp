@@ -101,7 +101,8 @@ struct Mission {
       lead_pieces = 0;
       return path;
     }
-    std::vector<PathPiece> lead{route.pieces[progress.piece].sub_piece(progress.u, 1.0)};
+    std::vector<PathPiece> lead;
+    if (progress.u < 1.0) lead.push_back(route.pieces[progress.piece].sub_piece(progress.u, 1.0));
     for (std::size_t k = progress.piece + 1; k < lead_pieces; ++k) lead.push_back(route.pieces[k]);
     path.pieces.insert(path.pieces.begin(), lead.begin(), lead.end());
     path.piece_start_m.assign(path.pieces.size() + 1, 0.0);
@@ -113,6 +114,22 @@ struct Mission {
     return path;
   }
   double route_s() const { return arc_length_at(route, progress); }
+  /// The route's length before plan[0] (the lead), and what of it is still to fly: the
+  /// route's arc lengths less the first are the plan's.
+  double lead_m() const {
+    return lead_pieces > 0 && lead_pieces < route.piece_start_m.size() ? route.piece_start_m[lead_pieces] : 0.0;
+  }
+  double lead_left_m() const { return std::max(0.0, lead_m() - route_s()); }
+  /// Whether what is left of the lead is certified on the map as it is now (an event may
+  /// have made it unsafe: a plan adopted then keeps it in front).
+  bool lead_clear() const {
+    if (lead_pieces == 0 || progress.piece >= lead_pieces) return true;
+    if (!validator.piece_ok(route.pieces[progress.piece].sub_piece(progress.u, 1.0))) return false;
+    for (std::size_t k = progress.piece + 1; k < lead_pieces; ++k) {
+      if (!validator.piece_ok(route.pieces[k])) return false;
+    }
+    return true;
+  }
   bool in_hold_circle() const { return hold && progress.piece >= hold_first; }
   /// The leg of `plan` the vehicle is flying (a splice keeps the legs up to it).
   std::size_t current_leg() const {
@@ -217,6 +234,8 @@ class Replanning {
   /// plan (SPEC §4 eq. 4 counts the whole flight: what was flown, holds included, and
   /// what is left to fly). One number that every repair, hold exit and way back draws on.
   double range_left_m(double plan_s_m, const PlanPosition& where) const;
+  /// Where the check of the rest of the route starts: the vehicle, or a hold's whole circle.
+  double check_from_m() const;
   /// Mission::plan_budget_m for a plan just adopted, the vehicle on it.
   void note_plan_budget(const VehicleState& state);
   void try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec);

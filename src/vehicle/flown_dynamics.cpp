@@ -64,7 +64,8 @@ std::vector<Violation> check_flown_dynamics(std::span<const Vec3> p, std::span<c
       const double dpsi = std::abs(wrap(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x())));
       // The radius that passes within corner_m of the corner, and the rate it takes.
       const double cut = 1.0 / std::cos(0.5 * dpsi) - 1.0;
-      const double radius = cut > 0.0 ? tol.corner_m / cut : std::numeric_limits<double>::infinity();
+      const double corner_m = tol.corner_m > 0.0 ? tol.corner_m : v.tracking_tolerance_m;
+      const double radius = cut > 0.0 ? corner_m / cut : std::numeric_limits<double>::infinity();
       const double turn = std::max(dpsi / mid_dt, v.speed_mps / radius);
       yaw.observe(turn > yaw_max, turn - v.max_yaw_rate_radps, i, p[i], out);
     }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -302,6 +303,8 @@ struct BadCase {
   const char* reason;
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
+
 class MalformedScenario : public testing::TestWithParam<BadCase> {};
 
 TEST_P(MalformedScenario, NamesFileFieldAndReason) {
@@ -350,7 +353,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_yaml_syntax_error.yaml", "", "YAML syntax error at line 6"},
         BadCase{"bad_peaks_not_a_list.yaml", "map.peaks", "expected a list"},
         BadCase{"bad_unsupported_version.yaml", "format_version", "unsupported version 2"},
-        BadCase{"bad_range_shorter_than_line.yaml", "vehicle.max_range_m", "shorter than the straight-line"}));
+        BadCase{"bad_range_shorter_than_line.yaml", "vehicle.max_range_m", "shorter than the straight-line"}),
+    // Named by the file, not by the struct's bytes (pointers that change from run to run).
+    [](const testing::TestParamInfo<BadCase>& param_info) {
+      std::string name = std::filesystem::path(param_info.param.file).stem().string();
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
 
 // Inline cases that are easier to build in code than to store.
 

@@ -85,6 +85,8 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
     for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
     const test_support::JudgeReport judged = test_support::judge_independently(one, r.flown.points, t, r.max_range_m);
     const bool ended_well = r.status == MissionStatus::GoalReached || r.status == MissionStatus::ReturnedToStart;
+    std::printf("event %zu: %s%s\n", i, std::string(to_string(r.status)).c_str(),
+                r.destinations_closed ? " (destinations closed)" : "");
     if (judged.safe(0.5) && ended_well) {
       ++n.safe;
       continue;

@@ -46,8 +46,16 @@ TEST(FlownDynamics, AnInstantCornerBetweenSparseSamplesIsATurnRateViolation) {
   EXPECT_EQ(v[0].kind, ViolationKind::TurnRate);
   EXPECT_EQ(v[0].segment, 1u);
   EXPECT_NEAR(v[0].where.x(), 2000.0, 1e-9);
-  // The rate needed to pass within 1 m: V / (1 / (sqrt 2 - 1)).
-  EXPECT_NEAR(v[0].amount, 60.0 * (std::sqrt(2.0) - 1.0) - 0.2, 1e-9);
+  // The rate needed to pass within the 5 m tracking tolerance: V / (5 / (sqrt 2 - 1)).
+  EXPECT_NEAR(v[0].amount, 60.0 * (std::sqrt(2.0) - 1.0) / 5.0 - 0.2, 1e-9);
+}
+
+TEST(FlownDynamics, ATurnAtTheLimitLoggedAtOneHertzPasses) {
+  // A 1 Hz log of a turn at exactly the yaw-rate limit: its corners are cut by 1.25 m.
+  std::vector<Vec3> p;
+  std::vector<double> t;
+  circle(60.0 / 0.2, 1.0, p, t);
+  EXPECT_TRUE(check_flown_dynamics(p, t, vehicle()).empty());
 }
 
 TEST(FlownDynamics, SpeedAndTimeOrder) {

@@ -20,9 +20,9 @@ class EventMonitor {
                double horizontal_unit_m);
 
   /// Indices (into the events given) newly known at this time and position, in order.
-  /// threat_height_m, when given, replaces the reach's height for this poll: the lowest a
-  /// threat's field can reach and still matter to the vehicle now (it could come within
-  /// h_min of where it flies).
+  /// threat_height_m, when given, replaces the reach's height from this poll on (distance_m
+  /// too): the lowest a threat's field can reach and still matter to the vehicle now (it
+  /// could come within h_min of where it flies).
   std::vector<std::size_t> poll(double time_s, const Vec3& position, std::optional<double> threat_height_m = {});
   /// Horizontal distance from the position to the nearest part of the event's reach, metres.
   double distance_m(std::size_t index, const Vec3& position) const;

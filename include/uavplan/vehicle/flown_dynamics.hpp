@@ -19,14 +19,17 @@ struct FlownDynamicsTolerance {
   double rate_floor_radps = 1e-6;
   /// A corner at a sample is flyable only if the tightest turn the vehicle can fly (at its
   /// yaw-rate limit) passes within this of it: sparse samples cannot hide an instant turn.
-  double corner_m = 1.0;
+  /// 0: the vehicle's tracking tolerance (a turn at the limit logged at 1 Hz cuts its
+  /// corners by about 1.25 m; at 5 s spacing by 35 m, when the polyline no longer stands
+  /// for the track it judges).
+  double corner_m = 0.0;
 };
 
 /// SPEC §4 for what flies (issue 30 item 2): a flown track's samples with their times,
 /// against the point-mass model of eq. 2 at constant speed V: time strictly increasing,
 /// the speed between samples V, the yaw rate (heading change between consecutive chords
-/// over the time between their middles, and the rate a turn needs to pass within
-/// corner_m of the corner: R (sec(dpsi / 2) - 1) <= corner_m) and the pitch rate (the
+/// over the time between their middles, and the rate a turn needs to pass within the
+/// corner tolerance of the corner: R (sec(dpsi / 2) - 1) <= it) and the pitch rate (the
 /// same for the chords' flight-path angles) within the vehicle's limits. Each break is a violation at the
 /// sample where it happens, with its amount; a stretch of one kind is reported once, at
 /// its worst.
