@@ -237,7 +237,7 @@ void check_options(const SparseAStarOptions& o) {
   }
   auto positive = [](const std::optional<double>& v) { return !v || (*v > 0 && std::isfinite(*v)); };
   if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) ||
-      !positive(o.cell_z_m)) {
+      !positive(o.cell_z_m) || !positive(o.max_fan_turn_rad) || !positive(o.max_fan_climb_rad)) {
     throw std::invalid_argument("sparse A*: lengths must be positive and finite");
   }
   if (!(o.heuristic_weight >= 1.0 && std::isfinite(o.heuristic_weight))) {
@@ -257,7 +257,9 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.cell_z_m = o.cell_z_m.value_or(0.5 * s.step_m);
   s.goal_radius_m = o.goal_radius_m.value_or(1.5 * s.step_m);
   s.fan_half = (o.heading_branches - 1) / 2;
-  s.heading_spacing_rad = s.fan_half > 0 ? lim.max_turn_rad / s.fan_half : two_pi / 36.0;
+  const double fan_turn = std::min(lim.max_turn_rad, o.max_fan_turn_rad.value_or(lim.max_turn_rad));
+  const double fan_climb = std::min(lim.max_climb_rad, o.max_fan_climb_rad.value_or(lim.max_climb_rad));
+  s.heading_spacing_rad = s.fan_half > 0 ? fan_turn / s.fan_half : two_pi / 36.0;
   s.heading_bins = o.heading_bins.value_or(std::clamp(
       static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
   s.heading_bin_width_rad = two_pi / s.heading_bins;
@@ -267,7 +269,7 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.lazy = o.lazy_edge_checks;
   const int climb_half = (o.climb_branches - 1) / 2;
   for (int j = 0; j < s.climbs; ++j) {
-    const double phi = climb_half > 0 ? lim.max_climb_rad * double(j - climb_half) / climb_half : 0.0;
+    const double phi = climb_half > 0 ? fan_climb * double(j - climb_half) / climb_half : 0.0;
     s.climb_horizontal_m[j] = s.step_m * std::cos(phi);
     s.climb_vertical_m[j] = s.step_m * std::sin(phi);
   }
@@ -296,6 +298,126 @@ SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const S
     }
   }
   return search.run(search_problem, start, limits);
+}
+
+
+/// The straight flight start -> goal, certified by the validator: every rule of SPEC §4 on
+/// the two-waypoint path, the range, and the corners to approach_from and depart_to.
+bool direct_flight_certified(const PlanningProblem& pb) {
+  const TrajectoryValidator& v = pb.validator;
+  if ((pb.goal - pb.start).norm() > pb.max_range_m) return false;
+  if (pb.approach_from && !v.corner_ok(*pb.approach_from, pb.start, pb.goal)) return false;
+  if (pb.depart_to && !v.corner_ok(pb.start, pb.goal, *pb.depart_to)) return false;
+  const std::vector<Vec3> points{pb.start, pb.goal};
+  return v.screen(points, pb.max_range_m).feasible();
+}
+
+/// The largest turn whose fillet, at `radius_m`, fits in half a leg of `leg_m`: what
+/// corner_ok's half-leg rule lets a lattice of equal steps fly.
+double fitting_turn_rad(double leg_m, double radius_m) {
+  return radius_m > 0.0 ? 2.0 * std::atan(0.5 * leg_m / radius_m) : std::numbers::pi;
+}
+
+/// The searches after an exhausted one, in order (each runs only if the one before was
+/// exhausted too).
+std::vector<SparseAStarOptions> exhausted_retries(const SparseAStarOptions& o, const PlanningProblem& pb) {
+  std::vector<SparseAStarOptions> out;
+  SparseAStarOptions next = o;
+  if (o.lazy_edge_checks) {  // a lazy search may miss a path the eager one finds
+    next.lazy_edge_checks = false;
+    out.push_back(next);
+  }
+  if (o.exhausted_retry_climb_branches > o.climb_branches) {
+    next.climb_branches = o.exhausted_retry_climb_branches;
+    out.push_back(next);
+  }
+  if (!o.exhausted_refinement) return out;
+  const double step = o.step_length_m.value_or(pb.vehicle.min_leg_length_m);
+  const TurnRadii radii = pb.vehicle.turn_radii();
+  const double turn = std::min(pb.vehicle.max_turn_rad, o.max_fan_turn_rad.value_or(pb.vehicle.max_turn_rad));
+  const double climb = std::min(pb.vehicle.max_climb_rad, o.max_fan_climb_rad.value_or(pb.vehicle.max_climb_rad));
+  const int fan_half = (o.heading_branches - 1) / 2;
+  const int climb_half = (next.climb_branches - 1) / 2;
+  // Longer steps first, the cheap lattice: long enough that the fan's first turn and
+  // climb change fit in half a leg (5 % inside the half-leg rule, for the corner's own
+  // rounding), and a fortieth of the way at least, so a short l_min on a wide map does
+  // not make the lattice millions of nodes. Legs only have to be at least l_min long.
+  const double spacing = fan_half > 0 ? turn / fan_half : 0.0;
+  const double climb_spacing = climb_half > 0 ? climb / climb_half : 0.0;
+  const double fit_step = std::max(2.0 * radii.horizontal_m * std::tan(0.5 * spacing),
+                                   2.0 * radii.vertical_m * std::tan(0.5 * climb_spacing)) / 0.95;
+  const double long_step = std::max(fit_step, (pb.goal - pb.start).norm() / 40.0);
+  if (long_step > 1.5 * step) {
+    SparseAStarOptions coarse = next;
+    coarse.step_length_m = long_step;
+    coarse.cell_xy_m.reset();
+    coarse.cell_z_m.reset();
+    coarse.goal_radius_m.reset();
+    out.push_back(coarse);
+  }
+  // At the step itself, the fan narrowed to the turns and climb changes that fit.
+  const double turn_fit = 0.95 * fitting_turn_rad(step, radii.horizontal_m);
+  const double climb_fit = 0.95 * fitting_turn_rad(step, radii.vertical_m);
+  if (turn_fit < turn || climb_fit < climb) {
+    next.max_fan_turn_rad = std::min(turn, turn_fit);
+    next.max_fan_climb_rad = std::min(climb, climb_fit);
+    out.push_back(next);
+  }
+  // Then twice the headings: a gap between two of the fan's rays.
+  if (next.heading_branches < max_branches) {
+    next.heading_branches = std::min(max_branches, 2 * next.heading_branches + 1);
+    next.heading_bins.reset();
+    out.push_back(next);
+  }
+  return out;
+}
+
+/// "7 headings x 5 climbs", with the fan's width when it is not the vehicle's.
+std::string lattice_name(const SparseAStarOptions& o) {
+  std::string name = std::to_string(o.heading_branches) + " headings x " + std::to_string(o.climb_branches) + " climbs";
+  char buf[64];
+  if (o.step_length_m) {
+    std::snprintf(buf, sizeof buf, " at %.0f m steps", *o.step_length_m);
+    name += buf;
+  }
+  if (o.max_fan_turn_rad) {
+    std::snprintf(buf, sizeof buf, " within +-%.1f deg", *o.max_fan_turn_rad * 180.0 / std::numbers::pi);
+    name += buf;
+  }
+  if (o.lazy_edge_checks) name += ", lazy";
+  return name;
+}
+
+std::string describe_tries(const std::vector<std::string>& tried, const SearchStats& stats) {
+  std::string out = std::to_string(stats.expanded) + " expansions";
+  if (tried.size() > 1) out += " in " + std::to_string(tried.size()) + " searches";
+  out += ": ";
+  for (std::size_t i = 0; i < tried.size(); ++i) out += (i ? "; " : "") + tried[i];
+  return out;
+}
+
+/// The best partial path, finished by a straight leg into the goal from the last of its
+/// states that can take one under the goal leg's own rules (range, climb, the corner, the
+/// departure, clearance); empty when none can.
+std::vector<Vec3> finish_partial(const PlanningProblem& pb, const std::vector<SparseState>& partial) {
+  const TrajectoryValidator& v = pb.validator;
+  for (std::size_t i = partial.size(); i-- > 0;) {
+    const SparseState& st = partial[i];
+    if (st.goal) continue;
+    const double leg = (pb.goal - st.p).norm();
+    if (st.length_m + leg > pb.max_range_m || !v.climb_ok(st.p, pb.goal)) continue;
+    if (i > 0 && !st.free_heading && !v.corner_ok(st.from, st.p, pb.goal)) continue;
+    if (i == 0 && pb.approach_from && !v.corner_ok(*pb.approach_from, st.p, pb.goal)) continue;
+    if (pb.depart_to && !v.corner_ok(st.p, pb.goal, *pb.depart_to)) continue;
+    if (!v.segment_ok(st.p, pb.goal)) continue;
+    std::vector<Vec3> points;
+    points.reserve(i + 2);
+    for (std::size_t k = 0; k <= i; ++k) points.push_back(partial[k].p);
+    points.push_back(pb.goal);
+    // The validator has the last word: the whole path, not only the new leg.
+    if (v.screen(points, pb.max_range_m).feasible()) return points;
+  }
+  return {};
 }
 
 }  // namespace
@@ -339,6 +461,18 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   };
   if (!check_endpoints(problem, result)) return finish({});
 
+  // The cheapest certain answer first: the straight flight, when it is certified.
+  std::optional<double> direct_cost;
+  if (options_.try_direct_flight && direct_flight_certified(problem)) {
+    direct_cost = problem.cost.segment_cost(problem.start, problem.goal);
+    // No exposure: J is the heuristic's own lower bound, so no path is cheaper.
+    if (*direct_cost <= problem.cost.lower_bound(problem.start, problem.goal) * (1.0 + 1e-12)) {
+      result.status = PlanStatus::Success;
+      result.reason = "the direct flight is certified and has no exposure: no path is cheaper";
+      return finish({problem.start, problem.goal});
+    }
+  }
+
   const CostToGoGrid* cost_to_go = nullptr;
   // h is w1 x a length bound: admissible only with w1 >= 0 and w2 >= 0.
   const CostWeights& w = problem.cost.weights();
@@ -357,20 +491,23 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   limits.max_seconds = seconds_left();
   limits.stop = options.stop;
   auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search);
-  // Further searches after an exhausted one (lazy -> eager, then the finer climb fan):
-  // what the searches before used comes off both budgets, so together they stay within
-  // what the caller gave, and the statistics add up. A later search that runs out of budget
-  // leaves the answer at the exhausted one's: callers treat "no path" and "out of budget"
-  // differently (a hold turns back at once only on no path), and a search cut short
-  // proves nothing either way.
-  int searches = 1;
+  std::vector<std::vector<SparseState>> partials;
+  if (!found.closest_path.empty()) partials.push_back(found.closest_path);
+  // Further searches after an exhausted one (lazy -> eager, the finer climb fan, the fan
+  // fitted to the step, finer headings): what the searches before used comes off both
+  // budgets, so together they stay within what the caller gave, and the statistics add
+  // up. A later search that runs out of budget leaves the answer at the exhausted one's:
+  // callers treat "no path" and "out of budget" differently (a hold turns back at once
+  // only on no path), and a search cut short proves nothing either way.
+  std::vector<std::string> tried{lattice_name(options_)};
   bool later_cut_short = false;
   auto search_again = [&](const SparseAStarOptions& lattice) {
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
     rest.max_seconds = seconds_left();
     auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search);
-    ++searches;
+    tried.push_back(lattice_name(lattice));
+    if (!next.closest_path.empty()) partials.push_back(std::move(next.closest_path));
     next.stats.expanded += found.stats.expanded;
     next.stats.generated += found.stats.generated;
     next.stats.refused += found.stats.refused;
@@ -384,17 +521,9 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       found = std::move(next);
     }
   };
-  SparseAStarOptions eager = options_;
-  eager.lazy_edge_checks = false;
-  // A lazy search may miss a path the eager one finds (see lazy_edge_checks).
-  if (found.status == SearchStatus::Exhausted && options_.lazy_edge_checks) search_again(eager);
-  const int retry_climbs = options_.exhausted_retry_climb_branches;
-  const bool finer_ran =
-      found.status == SearchStatus::Exhausted && !later_cut_short && retry_climbs > options_.climb_branches;
-  if (finer_ran) {
-    SparseAStarOptions finer = eager;
-    finer.climb_branches = retry_climbs;
-    search_again(finer);
+  for (const SparseAStarOptions& lattice : exhausted_retries(options_, problem)) {
+    if (found.status != SearchStatus::Exhausted || later_cut_short) break;
+    search_again(lattice);
   }
   result.stats.nodes_expanded = found.stats.expanded;
   result.stats.nodes_generated = found.stats.generated;
@@ -403,26 +532,49 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   result.status = to_plan_status(found.status);
 
   std::vector<Vec3> points;
+  if (found.status == SearchStatus::Found) {
+    points.reserve(found.path.size());
+    for (const SparseState& st : found.path) points.push_back(st.p);
+    if (tried.size() > 1) {
+      result.reason = "found by the last of " + std::to_string(tried.size()) + " searches, the ones before exhausted (" +
+                      describe_tries(tried, found.stats) + ")";
+    }
+    if (direct_cost && *direct_cost <= found.cost) {
+      result.reason = "the direct flight is certified and no dearer than the lattice's path";
+      points = {problem.start, problem.goal};
+    }
+    return finish(std::move(points));
+  }
+  if (direct_cost) {
+    result.status = PlanStatus::Success;
+    result.reason = "the direct flight is certified; the lattice found no path (" + describe_tries(tried, found.stats) + ")";
+    return finish({problem.start, problem.goal});
+  }
+  // The best partial paths finished by a straight leg into the goal.
+  if (!options.stop.stop_requested() && options_.exhausted_refinement) {
+    for (auto it = partials.rbegin(); it != partials.rend(); ++it) {
+      if (points = finish_partial(problem, *it); !points.empty()) break;
+    }
+    if (!points.empty()) {
+      result.status = PlanStatus::Success;
+      result.reason = "the best partial path of the lattice, finished by a straight leg into the goal (" +
+                      describe_tries(tried, found.stats) + ")";
+      return finish(std::move(points));
+    }
+  }
   switch (found.status) {
     case SearchStatus::Found:
-      points.reserve(found.path.size());
-      for (const SparseState& s : found.path) points.push_back(s.p);
       break;
     case SearchStatus::Exhausted: {
       // The lattice (steps of l_min, the heading fan, one node per cell and heading) is
       // not every path: a narrow passage can lie between its nodes, so this is not a proof
       // that no feasible path exists (docs/performance.md, "Random start/goal pairs").
-      std::string searched = std::to_string(found.stats.expanded) + " expansions";
-      if (searches > 1) {
-        searched += " in " + std::to_string(searches) + " searches";
-        if (finer_ran) {
-          searched += ", the last with " + std::to_string(retry_climbs) + " climb branches";
-        }
-        if (later_cut_short) searched += ", which ran out of budget";
-      }
+      std::string searched = describe_tries(tried, found.stats);
+      if (later_cut_short) searched += ", the last of which ran out of budget";
       result.reason = "no path on the search lattice: every lattice route within l_max = " +
                       format_m(problem.max_range_m) + " breaks a constraint (search space exhausted after " +
-                      searched + "); a finer lattice or another planner may still find one";
+                      searched + "); the direct flight is not certified and no partial path ends in a "
+                      "certified straight leg into the goal; a finer lattice or another planner may still find one";
       break;
     }
     case SearchStatus::NodeBudget:
@@ -436,7 +588,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
                                 " s exhausted before reaching the goal";
       break;
   }
-  return finish(std::move(points));
+  return finish({});
 }
 
 }  // namespace uavplan

@@ -289,7 +289,9 @@ TEST(CliCampaign, AMixSetsEachFlightsSceneAndTheEventFileHoldsIt) {
 TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {
   const fs::path paper = fresh_dir("campaign-paper");
   const fs::path refined = fresh_dir("campaign-refined");
-  const std::string base = "campaign " + quoted(scene.string()) + " --events 1 --local sparse-astar --out ";
+  // The paper mountain (the default scene): the small scene's direct flight is certified,
+  // which every sparse planner returns before its lattice, so both would plan the same.
+  const std::string base = "campaign - --events 1 --local sparse-astar --out ";
   const CliRun a = run(base + quoted(paper.string()));
   const CliRun b = run(base + quoted(refined.string()) + " --global refined-sparse-astar");
   ASSERT_TRUE(a.exit_code == 0 || a.exit_code == 1) << a.output;
@@ -302,9 +304,10 @@ TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {
   EXPECT_EQ(db["global_planner"], "refined-sparse-astar");
   ASSERT_EQ(da["reference"]["status"], "success");
   ASSERT_EQ(db["reference"]["status"], "success");
-  // And it planned: on this scene the refined planner's 9 climb branches generate more
-  // successors than the paper's 5 for the same few expansions.
-  EXPECT_GT(db["reference"]["stats"]["nodes_generated"].get<double>(), da["reference"]["stats"]["nodes_generated"].get<double>());
+  // And it planned: the refined planner's reference is another path (its weighted search,
+  // 9 climb branches and relaxation), not the paper planner's.
+  EXPECT_NE(db["reference"]["cost"]["cost_j"].get<double>(), da["reference"]["cost"]["cost_j"].get<double>());
+  EXPECT_NE(db["reference"]["stats"]["nodes_generated"].get<double>(), da["reference"]["stats"]["nodes_generated"].get<double>());
   fs::remove_all(paper);
   fs::remove_all(refined);
 }

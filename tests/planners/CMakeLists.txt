@@ -20,3 +20,9 @@ else()
   target_compile_definitions(uavplan_reference_optimum_tests PRIVATE UAVPLAN_REFERENCE_WORLDS=10)
 endif()
 uavplan_optimise_test_sources(reference_optimum_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/relaxed_reference.cpp)
+
+# Issue 30 item 1: wherever the test certified a path, every sparse planner finds one.
+uavplan_add_test(uavplan_planner_completeness_tests planner_completeness_property_test.cpp)
+if(UAVPLAN_SANITIZE)
+  target_compile_definitions(uavplan_planner_completeness_tests PRIVATE UAVPLAN_SANITIZED)
+endif()

@@ -40,7 +40,17 @@ void expect_direct_route_blocked_only_by(const World& w, const Vec3& a, const Ve
 TEST(SparseAStar, FlatWorldGoesStraightToTheGoal) {
   World w(test::flat_spec(10'000, 4'000), VehicleLimits{});
   const Vec3 start(1000, 2000, 200), goal(9000, 2000, 200);
-  SparseAStar planner;
+  // The certified direct flight, before any lattice: two waypoints, no expansion.
+  const auto direct = SparseAStar().plan(w.problem(start, goal), {});
+  ASSERT_EQ(direct.status, PlanStatus::Success) << direct.reason;
+  EXPECT_TRUE(direct.verdict.feasible());
+  EXPECT_EQ(direct.trajectory.points, (std::vector<Vec3>{start, goal}));
+  EXPECT_EQ(direct.stats.nodes_expanded, 0u);
+  EXPECT_NE(direct.reason.find("direct flight is certified"), std::string::npos) << direct.reason;
+  // The lattice alone finds the same line.
+  SparseAStarOptions lattice_only;
+  lattice_only.try_direct_flight = false;
+  SparseAStar planner(lattice_only);
   const auto r = planner.plan(w.problem(start, goal), {});
   ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
   EXPECT_TRUE(r.verdict.feasible());
@@ -255,6 +265,7 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
 
   SparseAStarOptions coarse_only;
   coarse_only.exhausted_retry_climb_branches = 0;
+  coarse_only.exhausted_refinement = false;
   const auto coarse = SparseAStar(coarse_only).plan(w.problem(start, goal), {});
   ASSERT_EQ(coarse.status, PlanStatus::NoPath) << coarse.reason;
   EXPECT_EQ(coarse.reason.find("second time"), std::string::npos) << coarse.reason;
@@ -283,7 +294,7 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
   World w2(closed, lim);
   const auto none = SparseAStar().plan(w2.problem(start, goal), {});
   EXPECT_EQ(none.status, PlanStatus::NoPath);
-  EXPECT_NE(none.reason.find("in 2 searches, the last with 13 climb branches"), std::string::npos) << none.reason;
+  EXPECT_NE(none.reason.find("searches: 7 headings x 5 climbs; 7 headings x 13 climbs"), std::string::npos) << none.reason;
 
   // A budget that runs out in the second search leaves the first one's answer: the coarse
   // lattice was exhausted, and "no path" is what a caller acts on (a hold turns back).
@@ -348,6 +359,7 @@ TEST(SparseAStar, AnExhaustedLazySearchIsRunAgainEagerly) {
   SparseAStarOptions lazy;
   lazy.lazy_edge_checks = true;
   lazy.exhausted_retry_climb_branches = 0;
+  lazy.exhausted_refinement = false;
   const auto r = SparseAStar(lazy).plan(w.problem(start, goal), {});
   EXPECT_EQ(r.status, PlanStatus::NoPath);
   SparseAStarOptions eager = lazy;

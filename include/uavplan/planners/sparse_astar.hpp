@@ -17,6 +17,12 @@ struct SparseAStarOptions {
   int heading_branches = 7;
   /// Climb angles spread evenly over [-phi_max, +phi_max]. Odd, so level flight is a child.
   int climb_branches = 5;
+  /// The fan's widest turn and climb; unset = the vehicle's theta_max and phi_max. Never
+  /// wider than those. A turn whose fillet needs more than half a step is refused at every
+  /// node (corner_ok's half-leg rule), so a fan wider than that only wastes children: the
+  /// retry after an exhausted search narrows it to what fits (see exhausted_retry_*).
+  std::optional<double> max_fan_turn_rad;
+  std::optional<double> max_fan_climb_rad;
   /// 3D length of every edge; unset = the vehicle's l_min (eq. 3), the paper's choice.
   std::optional<double> step_length_m;
   /// Duplicate-detection cell, horizontal side; unset = the step. Half the step costs
@@ -60,6 +66,18 @@ struct SparseAStarOptions {
   /// finer retry above). Off everywhere: on the paper scenes it was no faster and its paths
   /// were worse (docs/performance.md, "Refined sparse A*").
   bool lazy_edge_checks = false;
+  /// Before the lattice, the straight flight start -> goal: when the validator certifies it
+  /// and it has no exposure it is optimal (J is the heuristic's lower bound), and it is
+  /// returned at once; certified with exposure, it is kept and returned when the lattice
+  /// finds nothing cheaper or nothing at all.
+  bool try_direct_flight = true;
+  /// When the lattice is exhausted (and after the finer-climb retry): search again with
+  /// the fan fitted to the step (turns and climb changes whose fillets fit in half a leg,
+  /// when the vehicle's limits allow wider ones) and then with twice the heading branches,
+  /// and finish the best partial path of any search by a straight leg into the goal, before
+  /// no path is reported. Only a search that would have failed runs more, so a path found
+  /// at the first attempt is unchanged.
+  bool exhausted_refinement = true;
 };
 
 /// The paper's baseline global planner (Szczerba et al. 2000): A* over position + heading,

@@ -48,6 +48,9 @@ template <class State>
 struct SearchResult {
   SearchStatus status = SearchStatus::Exhausted;
   std::vector<State> path;  ///< start .. goal when Found
+  /// When not Found: start .. the expanded state the heuristic put nearest the goal (the
+  /// best partial path, for a caller that tries to finish it another way).
+  std::vector<State> closest_path;
   double cost = 0.0;
   SearchStats stats;
 };
@@ -99,6 +102,8 @@ class BestFirstSearch {
 
     push_node(problem, start, 0.0, no_parent);
     stats.generated = 1;
+    std::uint32_t closest = 0;
+    double closest_h = std::numeric_limits<double>::infinity();
     while (!open_.empty()) {
       const OpenEntry top = open_.top();
       open_.pop();
@@ -129,6 +134,7 @@ class BestFirstSearch {
         break;
       }
       ++stats.expanded;
+      if (const double h = top.f - top.g; h < closest_h) closest_h = h, closest = top.node;
       // At the first expansion (a stop already requested, or no time at all, ends the run
       // before any work) and every clock_poll_interval-th after.
       if (stats.expanded % SearchLimits::clock_poll_interval == 1 &&
@@ -156,6 +162,7 @@ class BestFirstSearch {
       }
       stats.open_peak = std::max(stats.open_peak, open_.size());
     }
+    if (result.status != SearchStatus::Found && !nodes_.empty()) extract_path(closest, result.closest_path);
     stats.seconds = elapsed_s(t0);
     return result;
   }
