@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgdal-dev gdal-bin libgeographiclib-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # scripts/docs_numbers.py (the docs' numbers against the program, a test of its own)
+  python3
   # The fuzz preset (fuzz/run.sh): clang, and its libFuzzer and sanitizer runtimes, which
   # clang only recommends.
   clang libclang-rt-dev

@@ -29,4 +29,14 @@ if(TARGET uavplan_cli)
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:uavplan_cli> -DTWIN=$<TARGET_FILE:uavplan_peers_cli>
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/peers_beside -P ${CMAKE_CURRENT_SOURCE_DIR}/peers_beside_the_program.cmake)
   endif()
+  # Issue 30 item 4: every number the README and docs mark is what the program gives now
+  # (deterministic runs; the tables' times are not compared). Release only: the sanitized
+  # program would take minutes over the grid A* rows for the same answer.
+  if(NOT UAVPLAN_SANITIZE)
+    find_package(Python3 COMPONENTS Interpreter REQUIRED)
+    add_test(NAME DocsNumbers.AgreeWithTheProgram
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/docs_numbers.py --check
+                     --uavplan $<TARGET_FILE:uavplan_cli>)
+    set_tests_properties(DocsNumbers.AgreeWithTheProgram PROPERTIES TIMEOUT 300)
+  endif()
 endif()
