@@ -128,6 +128,17 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
         start.at_waypoint = true;
       }
       start.approach_from = plan[k - 1];
+      // On the leg the vehicle flies, the straight before the start begins at the vehicle,
+      // not at the waypoint behind it: the detour's first fillet must fit in what is left
+      // (a fillet that began behind the vehicle is an arc it can no longer fly). The join
+      // is judged from twice that far back, so that the half-leg rule of the corner leaves
+      // the fillet exactly the straight from the vehicle (none is flown at the vehicle).
+      if (k == std::max<std::size_t>(vehicle.target, 1)) {
+        const Vec3 along = plan[k] - plan[k - 1];
+        const Vec3 dir = along.norm() > 1e-9 ? Vec3(along.normalized()) : Vec3::UnitX();
+        const double back = std::min(2.0 * std::max(start.s_m - vehicle.s_m, 1.0), start.s_m - s[k - 1]);
+        start.approach_from = start.point - back * dir;
+      }
       if (start.s_m > limit) return std::nullopt;
       return start;
     }

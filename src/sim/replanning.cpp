@@ -8,6 +8,12 @@
 
 namespace uavplan::sim_detail {
 
+namespace {
+// How much further off a joined plan than off its route the vehicle may be where it is:
+// the two paths coincide there up to the fillets' own rounding.
+constexpr double late_join_slack_m = 1.0;
+}  // namespace
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -347,12 +353,27 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
   }
   const FlyablePath path = m_.validator.path_of(new_plan);
   if (const std::string join = unflyable_leg_from(path, vehicle_leg); !join.empty()) return join;
+  if (const std::string off = late_join(path, position, vehicle_leg); !off.empty()) return off;
   // The plan is flown after what is left of a hold's circle to its exit: that too.
   if (!m_.lead_clear()) return "the rest of the hold's circle to its exit is no longer safe";
   const double from = std::max(0.0, arc_on(path, position, vehicle_leg, options_.time_step_s) - 1.0);
   const RemainingCheck after = check_remaining(m_.validator, m_.cost, path, from);
   if (!after.safe()) return "the plan after the detour is still unsafe: " + describe(after.safety);
   return {};
+}
+
+std::string Replanning::late_join(const FlyablePath& path, const Vec3& position, std::size_t vehicle_leg) const {
+  // The joined plan is certified along its own pieces; the vehicle must be on them where
+  // it is, as it is on the plan it flies now (a first turn whose fillet began behind the
+  // vehicle would leave it off the certified path by more than the tracking tolerance).
+  const PathGuidance finder(PathGuidanceOptions{}, options_.time_step_s);
+  const TrackError now = finder.locate(m_.route, position, m_.progress);
+  const TrackError joined = finder.locate(path, position, progress_on(path, position, vehicle_leg, options_.time_step_s));
+  const double off = std::max(std::abs(joined.cross_track_m) - std::abs(now.cross_track_m),
+                              std::abs(joined.above_m) - std::abs(now.above_m));
+  if (off <= late_join_slack_m) return {};
+  return "the vehicle is " + std::to_string(std::lround(off)) +
+         " m off the joined plan where it is: its first turn begins behind the vehicle";
 }
 
 CostBreakdown Replanning::replaced_cost(const DetourStart& start, std::size_t goal) const {

@@ -234,6 +234,9 @@ class Replanning {
   /// plan (SPEC §4 eq. 4 counts the whole flight: what was flown, holds included, and
   /// what is left to fly). One number that every repair, hold exit and way back draws on.
   double range_left_m(double plan_s_m, const PlanPosition& where) const;
+  /// Non-empty when the vehicle, where it is, would be further off `path` (a joined plan)
+  /// than it is off the route it flies: the join is behind it.
+  std::string late_join(const FlyablePath& path, const Vec3& position, std::size_t vehicle_leg) const;
   /// Where the check of the rest of the route starts: the vehicle, or a hold's whole circle.
   double check_from_m() const;
   /// Mission::plan_budget_m for a plan just adopted, the vehicle on it.

@@ -34,6 +34,10 @@ constexpr std::size_t events_per_mix = 3;
 constexpr std::size_t events_per_mix = 20;
 #endif
 
+/// The guidance's tracking bound the README states for every flight (measured at most
+/// 1.6 m on the turn-backs of these draws, 0.5 m on straight legs and fillets).
+constexpr double max_tracking_m = 2.0;
+
 struct Counts {
   std::size_t safe = 0, unavoidable = 0, stranded = 0, unsafe = 0;
   std::string unsafe_flights;
@@ -85,8 +89,22 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
     for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
     const test_support::JudgeReport judged = test_support::judge_independently(one, r.flown.points, t, r.max_range_m);
     const bool ended_well = r.status == MissionStatus::GoalReached || r.status == MissionStatus::ReturnedToStart;
-    std::printf("event %zu: %s%s\n", i, std::string(to_string(r.status)).c_str(),
-                r.destinations_closed ? " (destinations closed)" : "");
+    std::printf("event %zu: %s%s, tracking %.3f m across, %.3f / %.3f m above / below\n", i,
+                std::string(to_string(r.status)).c_str(), r.destinations_closed ? " (destinations closed)" : "",
+                r.max_cross_track_m, r.max_above_plan_m, r.max_below_plan_m);
+    // The tracking claim at its stated bound (README, docs/safety.md): within 2 m of the
+    // certified path across, on flights that replan, hold and turn back; up and down too,
+    // but for a hold that climbs or descends on its turn or a least-harm escape, which are
+    // judged as flown (their pitch transients leave the path's profile by design).
+    bool judged_as_flown = false;
+    for (const ContingencyRecord& c : r.contingencies) {
+      judged_as_flown = judged_as_flown || c.action == "least-harm" || c.reason.find("climbing") != std::string::npos ||
+                        c.reason.find("descending") != std::string::npos;
+    }
+    EXPECT_LE(r.max_cross_track_m, max_tracking_m) << "event " << i;
+    if (!judged_as_flown) {
+      EXPECT_LE(std::max(r.max_above_plan_m, r.max_below_plan_m), max_tracking_m) << "event " << i;
+    }
     if (judged.safe(0.5) && ended_well) {
       ++n.safe;
       continue;
@@ -156,7 +174,9 @@ TEST(PaperMountainCampaignJudged, AThreatBesideTheHold) {
   expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::DuringHold), 15, 4, 1);
 }
 TEST(PaperMountainCampaignJudged, AThreatOnTheWayBack) {
-  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::OnWayBack), 15, 2, 2, 1);
+  // Event 0 was safe by 14 safe, 2 stranded until its detour was refused for starting
+  // behind the vehicle's turn (it flew 26 m off the certified path): now stranded.
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::OnWayBack), 14, 2, 3, 1);
 }
 TEST(PaperMountainCampaignJudged, WideSensedZonesAndElongatedThreats) {
   expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::WideSensed), 16, 4, 0);

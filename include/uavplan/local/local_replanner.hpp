@@ -21,7 +21,11 @@ struct LocalProblem {
   const VehicleLimits& vehicle;
   const TrajectoryValidator& validator;
   const CostModel& cost;
-  Vec3 approach_from;  ///< waypoint flown before local_start (for the join turn)
+  /// Where the straight flown into local_start begins (for the join turn): the waypoint
+  /// before it, or the vehicle itself when the start lies on the leg it flies. The leg
+  /// from it is a remainder, so it may be shorter than l_min (validate with
+  /// first_leg_may_be_short); only the join's fillet must fit on it.
+  Vec3 approach_from;
   Vec3 local_start;
   Vec3 local_goal;
   Vec3 depart_to;      ///< reference waypoint after local_goal (for the join turn)
