@@ -1,5 +1,6 @@
 #include "uavplan/io/scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -1055,9 +1056,9 @@ void check_consistency(const Reader& r, Scenario& s) {
   s.checked_map = std::move(map);
 }
 
-Scenario read_scenario(const YAML::Node& root, const std::string& source,
-                       const std::filesystem::path& base_dir, const ScenarioLimits& limits) {
-  Reader r(source, base_dir, limits);
+/// Everything but the consistency check, which needs the map and not the YAML tree.
+Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& source,
+                       const std::filesystem::path& base_dir) {
   if (!root.IsDefined() || root.IsNull()) r.fail("", "the scenario is empty");
   r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "file_base_dir",
                           "map", "vehicle", "cost", "start", "goal", "events"});
@@ -1114,9 +1115,36 @@ Scenario read_scenario(const YAML::Node& root, const std::string& source,
       }
     }
   }
-  check_consistency(r, s);
   return s;
 }
+
+/// Counts the values of a YAML document as the parser streams them, and stops the parse
+/// past the limit. An alias adds none: yaml-cpp's tree shares the anchored node.
+class ValueCounter final : public YAML::EventHandler {
+ public:
+  struct TooMany {};
+  explicit ValueCounter(std::size_t limit) : limit_(limit) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { add(); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { add(); }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    add();
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    add();
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void add() {
+    if (++count_ > limit_) throw TooMany{};
+  }
+  std::size_t limit_;
+  std::size_t count_ = 0;
+};
 
 }  // namespace
 
@@ -1125,9 +1153,34 @@ Scenario load_scenario_text(std::string_view yaml_text, const std::string& sourc
   if (const std::size_t bad = io_detail::first_invalid_utf8(yaml_text); bad != std::string_view::npos) {
     throw InputError(source_name, "", "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }
-  YAML::Node root;
+  // yaml-cpp's tree is the loader's largest cost by far (about 0.5 KB a value, 12 KB for
+  // a building with a 6-vertex footprint): the values are counted first, in a streaming
+  // pass that holds nothing, and a document with more is refused before the tree is built.
+  const std::size_t value_limit = limits.max_yaml_values;
+  std::optional<Scenario> scenario;
+  std::optional<Reader> reader;
   try {
-    root = YAML::Load(std::string(yaml_text));
+    {
+      std::istringstream in{std::string(yaml_text)};
+      YAML::Parser parser(in);
+      ValueCounter counter(value_limit);
+      parser.HandleNextDocument(counter);
+    }
+    // One copy of the text, moved into the stream (YAML::Load(std::string) makes two).
+    std::istringstream in{std::string(yaml_text)};
+    const YAML::Node root = YAML::Load(in);
+    try {
+      reader.emplace(source_name, base_dir, limits);
+      scenario = read_scenario(*reader, root, source_name, base_dir);
+    } catch (const YAML::Exception& e) {
+      // Defensive: the reader checks node types first, so this means a yaml-cpp surprise.
+      throw InputError(source_name, "", std::string("malformed YAML structure: ") + e.what());
+    }
+  } catch (const ValueCounter::TooMany&) {
+    throw InputError(source_name, "",
+                     "the YAML document has more than " + std::to_string(value_limit) +
+                         " values (mappings, lists and scalars), the limit that bounds the loader's memory "
+                         "(docs/performance.md, \"Memory per building and per zone\")");
   } catch (const YAML::Exception& e) {
     std::string where;
     if (!e.mark.is_null()) {
@@ -1136,12 +1189,9 @@ Scenario load_scenario_text(std::string_view yaml_text, const std::string& sourc
     }
     throw InputError(source_name, "", "YAML syntax error" + where + ": " + e.msg);
   }
-  try {
-    return read_scenario(root, source_name, base_dir, limits);
-  } catch (const YAML::Exception& e) {
-    // Defensive: the reader checks node types first, so this means a yaml-cpp surprise.
-    throw InputError(source_name, "", std::string("malformed YAML structure: ") + e.what());
-  }
+  // The tree is gone (root went out of scope): the planning map is built without it.
+  check_consistency(*reader, *scenario);
+  return std::move(*scenario);
 }
 
 Scenario load_scenario_file(const std::filesystem::path& path) {

@@ -19,3 +19,9 @@ uavplan_add_test(uavplan_real_ground_tests
   elevation_raster_test.cpp
   geographic_scenario_test.cpp)
 target_link_libraries(uavplan_real_ground_tests PRIVATE GDAL::GDAL ${GeographicLib_LIBRARIES})
+
+# A city of 10^5 buildings written at run time (issue 30 item 5); 10^4 under the sanitizers.
+uavplan_add_test(uavplan_large_scenario_tests large_scenario_test.cpp)
+if(UAVPLAN_SANITIZE)
+  target_compile_definitions(uavplan_large_scenario_tests PRIVATE UAVPLAN_SANITIZED=1)
+endif()

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -15,6 +16,13 @@ namespace uavplan {
 struct ScenarioLimits {
   /// Nodes of the map grid (bounds / resolution_m), checked before anything is built.
   double max_grid_nodes = EquivalentDigitalMap::max_grid_nodes;
+  /// Values (mappings, lists and scalars) of the YAML document, counted in a streaming
+  /// pass before the tree is built: yaml-cpp's tree costs about 0.5 KB a value, so this
+  /// bounds the loader's memory whatever the file holds (docs/performance.md, "Memory per
+  /// building and per zone"). The default admits the 200,000 buildings of the format's
+  /// limit with footprints of 8 vertices.
+  std::size_t max_yaml_values = default_max_yaml_values;
+  static constexpr std::size_t default_max_yaml_values = 8'000'000;
 };
 
 /// Reads a YAML scenario file (docs/scenario-format.md). Every problem, from a YAML
