@@ -58,3 +58,12 @@ endforeach()
 if(UAVPLAN_WITH_PEERS)
   add_subdirectory(peers)
 endif()
+
+# scripts/mutants.sh is a long run of its own (docs/mutants.md); CI keeps its patches
+# applicable to the tree, so the script does not rot between its runs.
+find_program(UAVPLAN_GIT git)
+if(UAVPLAN_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME Mutants.PatchesApplyToTheTree
+           COMMAND sh -c "for p in scripts/mutants/*.patch; do '${UAVPLAN_GIT}' apply --check \"$p\" || exit 1; done"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
