@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -21,6 +24,28 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
   return tmp;
 }
 
+/// Test-only (tests/cli/interrupt_cli_test.cpp): UAVPLAN_TEST_SIGNAL_AT_WRITE=N raises
+/// SIGINT (N:TERM, SIGTERM) in the N-th file this process writes, after its last byte and
+/// before the rename, the worst place for a signal, so a test can interrupt every write
+/// point of a command without racing the clock. Unset, it costs one static read.
+void signal_if_asked_at_this_write() {
+  struct Asked {
+    long write = 0;
+    int signal = SIGINT;
+  };
+  static const Asked asked = [] {
+    Asked a;
+    const char* v = std::getenv("UAVPLAN_TEST_SIGNAL_AT_WRITE");
+    if (v == nullptr) return a;
+    char* end = nullptr;
+    a.write = std::strtol(v, &end, 10);
+    if (end != nullptr && std::strcmp(end, ":TERM") == 0) a.signal = SIGTERM;
+    return a;
+  }();
+  static std::atomic<long> writes{0};
+  if (asked.write > 0 && writes.fetch_add(1) + 1 == asked.write) std::raise(asked.signal);
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path,
@@ -34,6 +59,7 @@ void write_file_atomically(const std::filesystem::path& path,
       out.flush();
       if (!out) throw std::runtime_error("write failed");
     }
+    signal_if_asked_at_this_write();
     std::filesystem::rename(tmp, path);
   } catch (const std::exception& e) {
     std::error_code ignored;

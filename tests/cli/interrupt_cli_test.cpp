@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -293,6 +294,80 @@ TEST(CliInterrupt, AFinishedRunRemovesTheFilesAnEarlierRunDerived) {
   const auto again = uavplan::cli_test::run("run " + quoted(dir.string()) + " --out " + quoted(dir.string()));
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_TRUE(fs::is_regular_file(dir / "scenario.yaml"));
+  fs::remove_all(dir);
+}
+
+/// One command interrupted at each of its write points in turn (issue 31 item 5): the
+/// program raises the signal itself in its N-th file write, after the temporary's last
+/// byte and before the rename (UAVPLAN_TEST_SIGNAL_AT_WRITE, src/io/atomic_file.cpp), so
+/// no timing decides where it lands. After every one: exit 128 + signal, one line, and the
+/// directory holds exactly `kept` (no temporary, none of this run's files, none of an
+/// earlier run's). `prepare` fills the directory before each attempt (an earlier run's
+/// files, the user's). Returns how many write points were interrupted.
+int interrupt_every_write(const std::string& arguments, const fs::path& dir, const std::function<void()>& prepare,
+                          const std::vector<std::string>& kept, int sig) {
+  int interrupted = 0;
+  for (int n = 1; n <= 60; ++n) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    prepare();
+    const std::string value = std::to_string(n) + (sig == SIGTERM ? ":TERM" : "");
+    ::setenv("UAVPLAN_TEST_SIGNAL_AT_WRITE", value.c_str(), 1);
+    const auto r = uavplan::cli_test::run(arguments);
+    ::unsetenv("UAVPLAN_TEST_SIGNAL_AT_WRITE");
+    if (r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 4) {
+      // Past the command's last write: it ran to its end and kept its files.
+      EXPECT_FALSE(contains(r.err, "interrupted")) << r.err;
+      break;
+    }
+    ++interrupted;
+    EXPECT_EQ(r.exit_code, 128 + sig) << "write " << n << ": " << r.output;
+    EXPECT_EQ(count_lines_with(r.err, "interrupted"), 1u) << r.err;
+    std::vector<std::string> left = files_under(dir);
+    std::sort(left.begin(), left.end());
+    std::vector<std::string> expected = kept;
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(left, expected) << "interrupted at write " << n << " of `" << arguments << "`";
+  }
+  return interrupted;
+}
+
+TEST(CliInterrupt, ASignalAtEveryWritePointLeavesNothingHalfWrittenNorMixed) {
+  const fs::path dir = fresh_dir("every-write");
+  const fs::path out = dir / "out";
+  const std::string scene = quoted(small_scene.string());
+  auto earlier_run = [&] {
+    for (const char* f : {"events.json", "trajectory.csv", "metrics.json", "mission.kml", "figures/top.png"})
+      write_stale(out / f);
+    write_stale(out / "notes.txt");
+  };
+  // run: every file of the run directory, its mission files and its figures.
+  const int run_writes = interrupt_every_write("run " + scene + " --export all --plot --out " + quoted(out.string()),
+                                               out, earlier_run, {"notes.txt"}, SIGINT);
+  EXPECT_GE(run_writes, 10);
+  // plan, by SIGTERM.
+  const int plan_writes = interrupt_every_write("plan " + scene + " --export all --out " + quoted(out.string()), out,
+                                                earlier_run, {"notes.txt"}, SIGTERM);
+  EXPECT_GE(plan_writes, 5);
+  // export into a finished run directory: its mission files go, the run's own stay.
+  const fs::path run_dir = dir / "finished-run";
+  const auto finished = uavplan::cli_test::run("run " + scene + " --out " + quoted(run_dir.string()));
+  ASSERT_EQ(finished.exit_code, 0) << finished.output;
+  std::vector<std::string> run_files = files_under(run_dir);
+  const int export_writes = interrupt_every_write(
+      "export " + quoted(run_dir.string()) + " --format all --out " + quoted(out.string()), out,
+      [&] { write_stale(out / "mission.plan"); write_stale(out / "notes.txt"); }, {"notes.txt"}, SIGINT);
+  EXPECT_EQ(export_writes, 5);  // .plan, .waypoints, .kml, .geojson, .csv
+  // check's verdict file: an earlier verdict at the same path is removed, not left.
+  const fs::path verdict = out / "verdict.json";
+  const int check_writes = interrupt_every_write(
+      "check " + scene + " " + quoted((run_dir / "waypoints.csv").string()) + " --json " + quoted(verdict.string()),
+      out, [&] { write_stale(verdict); write_stale(out / "notes.txt"); }, {"notes.txt"}, SIGINT);
+  EXPECT_EQ(check_writes, 1);
+  // campaign: its JSON and its table.
+  const int campaign_writes = interrupt_every_write("campaign " + scene + " --events 2 --out " + quoted(out.string()),
+                                                    out, [&] { write_stale(out / "campaign.md"); }, {}, SIGINT);
+  EXPECT_GE(campaign_writes, 2);
   fs::remove_all(dir);
 }
 
