@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -51,15 +52,16 @@ constexpr int determinism_every = 32;
 /// The first seed: worlds are seeds first_seed, first_seed + 1, ...
 constexpr std::uint64_t first_seed = 1000;
 
-/// The budgets of the planner property. The node budget is what normally stops a search
-/// (grid A* gets a small one, so that it often runs out: a failure with a reason); the
-/// time budget is the property under test: honoured within a generous slack.
+/// The budgets of the planner property. The node budget is what stops a search (grid A*
+/// gets a small one, so that it often runs out: a failure with a reason); the time budget
+/// is still asserted honoured within a generous slack, but it never decides.
 PlannerOptions property_options(std::string_view planner) {
   PlannerOptions o;
-  // UAVPLAN_RANDOM_WORLDS_BUDGET_S in the environment gives the searches longer (a hunt).
+  // UAVPLAN_RANDOM_WORLDS_BUDGET_S in the environment sets another time budget. By default
+  // it never decides (the slowest call is 1.3 s in Release): the node budgets do, so the
+  // counts below do not depend on the machine's speed or load (issue 31 item 4).
   const char* env = std::getenv("UAVPLAN_RANDOM_WORLDS_BUDGET_S");
-  // Slow builds (sanitizers) get the same work in the budget: it scales with the build.
-  o.time_budget_s = env != nullptr ? std::max(0.01, std::atof(env)) : 0.2 * UAVPLAN_TEST_TIME_SCALE;
+  o.time_budget_s = env != nullptr ? std::max(0.01, std::atof(env)) : 30.0 * UAVPLAN_TEST_TIME_SCALE;
   o.node_budget = planner == "grid-astar" ? 20'000 : 10'000;
   return o;
 }
@@ -327,6 +329,18 @@ struct PlannerTally {
 
 class RandomWorldShard : public ::testing::TestWithParam<int> {};
 
+/// Feasible paths per planner and shard in the Release build's 160 worlds (25 Dec 2026);
+/// -1 for any other draw (the sanitizers' 12 worlds, UAVPLAN_RANDOM_WORLDS_COUNT).
+int pinned_feasible(int shard, const std::string& planner) {
+  if (world_count != 160 || UAVPLAN_RANDOM_WORLD_SHARDS != 4) return -1;
+  static const std::map<std::string, std::array<int, 4>> counts{{"grid-astar", {20, 13, 17, 11}},
+                                                                 {"improved-sparse-astar", {38, 36, 37, 20}},
+                                                                 {"refined-sparse-astar", {38, 38, 38, 20}},
+                                                                 {"sparse-astar", {38, 36, 37, 20}}};
+  const auto it = counts.find(planner);
+  return it == counts.end() || shard < 0 || shard >= 4 ? -1 : it->second[std::size_t(shard)];
+}
+
 TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBudgetAndFeasibleMeansSafe) {
   std::map<std::string, PlannerTally> tally;
   const int shard = GetParam();
@@ -416,6 +430,13 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
     // Easy worlds are easy: every planner must find feasible paths in some of them.
     if (only == nullptr) {
       EXPECT_GT(t.feasible, 0) << name << " (shard " << shard << " of " << UAVPLAN_RANDOM_WORLD_SHARDS << ")";
+    }
+    // The Release draw's counts, pinned (node budgets decide, never the clock): a change
+    // that finds fewer feasible paths fails here, one that finds more updates the table
+    // and says why in its commit.
+    if (const int pinned = pinned_feasible(shard, name);
+        pinned >= 0 && only == nullptr && std::getenv("UAVPLAN_RANDOM_WORLDS_BUDGET_S") == nullptr) {
+      EXPECT_EQ(t.feasible, pinned) << name << " (shard " << shard << ")";
     }
   }
 }
