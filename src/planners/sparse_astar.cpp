@@ -401,7 +401,11 @@ std::string describe_tries(const std::vector<std::string>& tried, const SearchSt
 /// departure, clearance); empty when none can.
 std::vector<Vec3> finish_partial(const PlanningProblem& pb, const std::vector<SparseState>& partial) {
   const TrajectoryValidator& v = pb.validator;
+  // At most 64 states, evenly back from the end: each try checks a leg that may cross the
+  // whole map, so a long partial path must not cost hundreds of them.
+  const std::size_t stride = std::max<std::size_t>(1, partial.size() / 64);
   for (std::size_t i = partial.size(); i-- > 0;) {
+    if ((partial.size() - 1 - i) % stride != 0 && i != 0) continue;
     const SparseState& st = partial[i];
     if (st.goal) continue;
     const double leg = (pb.goal - st.p).norm();

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <random>
 #include <string>
@@ -107,6 +109,7 @@ std::string describe(const VehicleLimits& v) {
 TEST(PlannerCompleteness, EveryPlannerFindsAPathWhereTheTestCertifiedOne) {
   std::mt19937_64 rng(20261225);
   int built = 0, tries = 0;
+  std::map<std::string, int> found_by;
   while (built < worlds && tries < 20 * worlds) {
     ++tries;
     WitnessWorld w = tries % 2 ? zone_world(rng) : ridge_world(rng);
@@ -125,12 +128,16 @@ TEST(PlannerCompleteness, EveryPlannerFindsAPathWhereTheTestCertifiedOne) {
       const PlanResult r = planner->plan(world.problem(start, goal, range), {});
       EXPECT_TRUE(r.feasible()) << name << " in world " << built << " (" << w.what << "; " << describe(w.vehicle)
                                 << "): " << to_string(r.status) << ": " << r.reason;
+      // How each was found, for the record (docs/planners.md).
+      const std::string how = r.reason.empty() ? "the first lattice" : r.reason.substr(0, r.reason.find(" ("));
+      ++found_by[how];
       if (r.found()) {
         EXPECT_EQ(r.trajectory.points.front(), start);
         EXPECT_EQ(r.trajectory.points.back(), goal);
       }
     }
   }
+  for (const auto& [how, n] : found_by) std::printf("[ found by ] %3d x %s\n", n, how.c_str());
   ASSERT_EQ(built, worlds) << "only " << built << " witnesses in " << tries << " draws";
 }
 

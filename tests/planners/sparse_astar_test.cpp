@@ -377,6 +377,44 @@ TEST(SparseAStar, AnExhaustedLazySearchIsRunAgainEagerly) {
   EXPECT_TRUE(found.verdict.feasible());
 }
 
+// An exhausted lattice whose best partial path ends in reach of the goal is finished by a
+// straight leg into it (issue 30 item 1): a goal radius of 1 m no lattice node lands in,
+// and nothing else left to retry (the fan already fits its steps, 63 headings, the finer
+// climbs off), so only the finish can answer; the zone on the straight line keeps the
+// direct flight from answering first.
+TEST(SparseAStar, AnExhaustedLatticeFinishesItsBestPartialPathStraightIntoTheGoal) {
+  MapSpec spec = test::flat_spec(10'000, 8'000);
+  spec.no_fly_zones.push_back(test::circle_zone("zone", 5000, 4000, 800));
+  VehicleLimits lim;
+  lim.max_yaw_rate_radps = 1.0;  // radius 62.5 m: every turn of the fan fits a 1 km step
+  World w(spec, lim);
+  const Vec3 start(1000, 4000, 200), goal(9000, 4000, 200);
+  expect_direct_route_blocked_only_by(w, start, goal, ViolationKind::NoFlyZone);
+  SparseAStarOptions o;
+  o.goal_radius_m = 1.0;
+  o.heading_branches = 63;
+  o.exhausted_retry_climb_branches = 0;
+  const auto r = SparseAStar(o).plan(w.problem(start, goal), {});
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
+  EXPECT_TRUE(r.verdict.feasible());
+  EXPECT_NE(r.reason.find("best partial path"), std::string::npos) << r.reason;
+  ASSERT_GE(r.trajectory.points.size(), 3u);
+  EXPECT_EQ(r.trajectory.points.back(), goal);
+  // Round the zone, by the test's own arithmetic: every sample of every leg outside its
+  // circle grown by the lateral margin.
+  const double keep_out = 800.0 + lim.certified_lateral_margin_m();
+  const auto& p = r.trajectory.points;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    for (int k = 0; k <= 100; ++k) {
+      const Vec3 q = p[i - 1] + (k / 100.0) * (p[i] - p[i - 1]);
+      EXPECT_GT(std::hypot(q.x() - 5000.0, q.y() - 4000.0), keep_out - 1e-6) << "leg " << i << ", sample " << k;
+    }
+  }
+  // Without the refinement the same lattice answers no path.
+  o.exhausted_refinement = false;
+  EXPECT_EQ(SparseAStar(o).plan(w.problem(start, goal), {}).status, PlanStatus::NoPath);
+}
+
 TEST(SparseAStar, InfeasibleStartAndGoalAreReportedWithTheReason) {
   MapSpec spec = test::flat_spec(10'000, 10'000);
   spec.no_fly_zones.push_back(test::circle_zone("tower", 8000, 8000, 500));
