@@ -942,10 +942,24 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
     e.no_fly_zone = read_no_fly_zone(r, n["no_fly_zone"], join(path, "no_fly_zone"), e.name);
   }
   const Vec2 anchor = e.anchor();
-  if (!bounds.contains(anchor.x(), anchor.y())) {
-    r.fail(join(path, threat ? "threat" : "no_fly_zone"),
-           "its centre (" + format_number(anchor.x()) + ", " + format_number(anchor.y()) +
-               ") is outside the map bounds");
+  if (threat && !bounds.contains(anchor.x(), anchor.y())) {
+    r.fail(join(path, "threat"), "its centre (" + format_number(anchor.x()) + ", " + format_number(anchor.y()) +
+                                     ") is outside the map bounds");
+  }
+  // A zone may cross the map's edge (airspace does), as long as some of it is on the map.
+  if (!threat) {
+    double x0 = anchor.x(), x1 = anchor.x(), y0 = anchor.y(), y1 = anchor.y();
+    const NoFlyZone& z = *e.no_fly_zone;
+    if (z.shape == NoFlyZone::Shape::Circle) {
+      x0 -= z.radius_m, x1 += z.radius_m, y0 -= z.radius_m, y1 += z.radius_m;
+    }
+    for (const Vec2& v : z.polygon) {
+      x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
+    }
+    if (x1 < bounds.x_min_m || x0 > bounds.x_max_m || y1 < bounds.y_min_m || y0 > bounds.y_max_m) {
+      r.fail(join(path, "no_fly_zone"), "lies wholly outside the map bounds (its centre (" +
+                                            format_number(anchor.x()) + ", " + format_number(anchor.y()) + "))");
+    }
   }
   return e;
 }

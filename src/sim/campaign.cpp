@@ -269,7 +269,11 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
     Vec3 at;
     Vec2 normal;
     along(reference, s, at, normal);
-    const Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
+    // On the map, or the event could not be written for `run` (the loader refuses a centre
+    // outside it): a centre drawn past an edge is moved onto it (the others keep theirs).
+    const MapBounds& b = scenario.map.bounds;
+    Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
+    centre = {std::clamp(centre.x(), b.x_min_m, b.x_max_m), std::clamp(centre.y(), b.y_min_m, b.y_max_m)};
     PopUpEvent e;
     e.name = "campaign-" + std::to_string(i);
     e.appear_time_s = rng.uniform(r.appear_min, r.appear_max) * s / scenario.vehicle.speed_mps;

@@ -475,6 +475,14 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "events[0].appear_time_s", "negative");
   expect_error(tiny_with("", "events:\n  - {threat: {x_m: 5000, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
                "events[0].threat", "outside the map");
+  // A zone event may cross the map's edge (its centre off the map), not lie wholly off it.
+  EXPECT_NO_THROW(load_scenario_text(
+      tiny_with("", "events:\n  - {no_fly_zone: {circle: {x_m: 1100, y_m: 500, radius_m: 200}}}\n"), "inline.yaml"));
+  EXPECT_NO_THROW(load_scenario_text(
+      tiny_with("", "events:\n  - {no_fly_zone: {polygon: [[900, 400], [1400, 400], [1400, 500], [900, 500]]}}\n"),
+      "inline.yaml"));
+  expect_error(tiny_with("", "events:\n  - {no_fly_zone: {circle: {x_m: 1300, y_m: 500, radius_m: 200}}}\n"),
+               "events[0].no_fly_zone", "wholly outside the map");
   expect_error(tiny_with("", "name: [a, b]\n"), "name", "expected a text value");
   expect_error(tiny_with("  bounds_extra: 1\n"), "map.bounds_extra", "unknown field");
   expect_error(tiny_with("  resolution_m_typo: 1\n"), "map.resolution_m_typo", "unknown field");

@@ -14,11 +14,15 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "independent_escape.hpp"
 #include "independent_judge.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/io/scenario_with_events.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/campaign.hpp"
 #include "uavplan/sim/mission_runner.hpp"
@@ -165,6 +169,57 @@ void expect_counts(const Counts& n, std::size_t safe, std::size_t unavoidable, s
   EXPECT_EQ(n.safe, safe);
   EXPECT_EQ(n.unavoidable, unavoidable);
   EXPECT_EQ(n.stranded, stranded);
+}
+
+// Every event a campaign draws can be written alone for `uavplan run` (campaign --only):
+// its centre is on the map, where the loader wants it (a single-mix threat drawn past the
+// mountain's southern edge, event 44 of 200, used to make `run` of its file refuse it).
+TEST(CampaignDraw, EveryEventOfEveryMixIsOnTheMapWhereTheLoaderWantsIt) {
+  for (const char* file : {"paper-mountain.yaml", "paper-urban.yaml", "real-gabon.yaml"}) {
+    const fs::path dir = fs::path(UAVPLAN_SOURCE_DIR) / "scenarios";
+    std::ifstream in(dir / file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Scenario scenario = load_scenario_file(dir / file);
+    const auto map = shared_planning_map(scenario);
+    const PlanResult reference = plan_reference(scenario, *map, campaign_config());
+    ASSERT_TRUE(reference.feasible()) << file << ": " << reference.reason;
+    const MapBounds& b = scenario.map.bounds;
+    for (const CampaignMix mix :
+         {CampaignMix::Single, CampaignMix::DuringHold, CampaignMix::OnWayBack, CampaignMix::WideSensed}) {
+      const CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, 200, 1,
+                                              campaign_kind_of(scenario), mix);
+      ASSERT_EQ(draw.events.size(), 200u);
+      for (std::size_t i = 0; i < draw.events.size(); ++i) {
+        const PopUpEvent& e = draw.events[i];
+        const Vec2 c = e.anchor();
+        // A threat's centre on the map; a zone with a vertex or its circle's centre on it
+        // (zones may cross the edge).
+        bool on_map = c.x() >= b.x_min_m && c.x() <= b.x_max_m && c.y() >= b.y_min_m && c.y() <= b.y_max_m;
+        if (e.no_fly_zone) {
+          for (const Vec2& v : e.no_fly_zone->polygon) {
+            on_map = on_map || (v.x() >= b.x_min_m && v.x() <= b.x_max_m && v.y() >= b.y_min_m && v.y() <= b.y_max_m);
+          }
+        }
+        EXPECT_TRUE(on_map) << file << ", mix " << int(mix) << ", event " << i << " at (" << c.x() << ", " << c.y()
+                            << ")";
+      }
+      // And the loader reads events written alone, as `campaign --only` writes them for
+      // `run` (every 25th, and every event the rule above is about: at the edge).
+      for (std::size_t i = 0; i < draw.events.size(); ++i) {
+        const Vec2 c = draw.events[i].anchor();
+        const bool edge = c.x() <= b.x_min_m + 1.0 || c.x() >= b.x_max_m - 1.0 || c.y() <= b.y_min_m + 1.0 ||
+                          c.y() >= b.y_max_m - 1.0 || !b.contains(c.x(), c.y());
+        if (i % 25 != 0 && !edge) continue;
+        std::vector<PopUpEvent> one = draw.setups.empty() ? std::vector<PopUpEvent>{} : draw.setups[i];
+        one.push_back(draw.events[i]);
+        try {
+          (void)load_scenario_text(scenario_text_with_events(text, file, one, 1, ""), file, dir);
+        } catch (const InputError& err) {
+          ADD_FAILURE() << file << ", mix " << int(mix) << ", event " << i << ": " << err.what();
+        }
+      }
+    }
+  }
 }
 
 TEST(PaperMountainCampaignJudged, SingleRandomThreats) {
