@@ -366,6 +366,9 @@ std::string Replanning::late_join(const FlyablePath& path, const Vec3& position,
   // The joined plan is certified along its own pieces; the vehicle must be on them where
   // it is, as it is on the plan it flies now (a first turn whose fillet began behind the
   // vehicle would leave it off the certified path by more than the tracking tolerance).
+  // On a hold's lead the new plan is flown after the rest of the circle (keep_lead): the
+  // join is where the lead ends, not here, and the lead's own pieces are kept as they are.
+  if (m_.lead_pieces > 0 && m_.progress.piece < m_.lead_pieces) return {};
   const PathGuidance finder(PathGuidanceOptions{}, options_.time_step_s);
   const TrackError now = finder.locate(m_.route, position, m_.progress);
   const TrackError joined = finder.locate(path, position, progress_on(path, position, vehicle_leg, options_.time_step_s));
