@@ -58,9 +58,24 @@ double round_tenth(double v) { return std::round(v * 10.0) / 10.0; }
 std::vector<WrittenBuilding> write_city(const std::filesystem::path& file, std::size_t n,
                                         const std::string& start) {
   const double side = 15000.0;
-  const auto per_side = static_cast<std::size_t>(std::ceil(std::sqrt(double(n + 8))));
-  const double lot = side / double(per_side);
   const Vec2 open_start(0.05 * side, 0.05 * side), open_goal(0.95 * side, 0.95 * side);
+  // Lots on a square grid, less the open squares round the start and the goal: as many
+  // per side as it takes to hold n (the open squares take a larger share of a coarse grid).
+  auto open = [&](const Vec2& c, double lot) {
+    return std::min((c - open_start).norm(), (c - open_goal).norm()) < 2.0 * lot + 100.0;
+  };
+  auto per_side = static_cast<std::size_t>(std::ceil(std::sqrt(double(n))));
+  for (;; ++per_side) {
+    const double lot = side / double(per_side);
+    std::size_t lots = 0;
+    for (std::size_t j = 0; j < per_side; ++j) {
+      for (std::size_t i = 0; i < per_side; ++i) {
+        lots += open({(double(i) + 0.5) * lot, (double(j) + 0.5) * lot}, lot) ? 0 : 1;
+      }
+    }
+    if (lots >= n) break;
+  }
+  const double lot = side / double(per_side);
   std::mt19937 rng(30);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<int> vertices(4, 8);
@@ -74,7 +89,7 @@ std::vector<WrittenBuilding> write_city(const std::filesystem::path& file, std::
   for (std::size_t j = 0; j < per_side && out.size() < n; ++j) {
     for (std::size_t i = 0; i < per_side && out.size() < n; ++i) {
       const Vec2 c((double(i) + 0.5) * lot, (double(j) + 0.5) * lot);
-      if (std::min((c - open_start).norm(), (c - open_goal).norm()) < 2.0 * lot + 100.0) continue;
+      if (open(c, lot)) continue;
       WrittenBuilding b{"b" + std::to_string(i) + "-" + std::to_string(j), tenths(rng) / 10.0, c, {}};
       const int k = vertices(rng);
       for (int v = 0; v < k; ++v) {

@@ -41,6 +41,18 @@ struct Flight {
 
 /// Plans and flies the scenario as `uavplan run` does (its defaults), and judges it.
 Flight fly_and_judge(Scenario scenario, MissionConfig config = {}) {
+  // Budgets that never decide unless a test sets its own: the searches stop on their node
+  // budgets and DE on its own rules, so a flight is the same on a slow build (the
+  // sanitizers') as on a fast one, and two flights of a test agree up to where they differ
+  // by their events (issue 31 item 4).
+  const MissionConfig defaults;
+  if (config.simulation.local_time_budget_s == defaults.simulation.local_time_budget_s) {
+    config.simulation.local_time_budget_s = 600.0;
+  }
+  if (config.simulation.global_fallback_options.time_budget_s ==
+      defaults.simulation.global_fallback_options.time_budget_s) {
+    config.simulation.global_fallback_options.time_budget_s = 600.0;
+  }
   Flight f;
   f.scenario = std::move(scenario);
   f.run = run_mission(f.scenario, config);
