@@ -9,10 +9,13 @@
 // design, and allocating and filling the grid (up to 16 MiB below 2^24) was about half of
 // the target's time, while the reader runs the same code for any size. Sizes beyond the
 // limit still reach the reader, which must refuse them.
+// Oracles, for every accepted input: a map of positive sizes, at most max_voxels, one
+// byte per voxel; problems with non-negative cells and finite, non-negative lengths.
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 
-#include "fuzz_input.hpp"
+#include "oracles.hpp"
 #include "uavplan/io/moving_ai.hpp"
 
 namespace {
@@ -46,11 +49,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = uavplan::fuzz::as_text(data, size);
   const double voxels = declared_voxels(text);
   if (voxels <= double(uavplan::VoxelMap::max_voxels) && voxels > max_fuzzed_voxels) return 0;
-  uavplan::fuzz::run_reader(data, size, [](std::string_view t) {
-    (void)uavplan::parse_voxel_map(t, "fuzz.3dmap");
-  });
-  uavplan::fuzz::run_reader(data, size, [](std::string_view t) {
-    (void)uavplan::parse_voxel_scenarios(t, "fuzz.3dscen");
-  });
+  using namespace uavplan::fuzz;
+  if (const auto map = accepted(data, size, [](std::string_view t) { return uavplan::parse_voxel_map(t, "fuzz.3dmap"); }))
+    UAVPLAN_ORACLE("3d map: sizes", map->size_x() > 0 && map->size_y() > 0 && map->size_z() > 0 &&
+                                        double(map->voxel_count()) <= double(uavplan::VoxelMap::max_voxels) &&
+                                        map->voxel_count() == std::size_t(map->size_x()) * std::size_t(map->size_y()) *
+                                                                  std::size_t(map->size_z()));
+  if (const auto scen =
+          accepted(data, size, [](std::string_view t) { return uavplan::parse_voxel_scenarios(t, "fuzz.3dscen"); })) {
+    for (const auto& p : scen->problems)
+      UAVPLAN_ORACLE("3d scen: problem", p.start.x >= 0 && p.start.y >= 0 && p.start.z >= 0 && p.goal.x >= 0 &&
+                                             p.goal.y >= 0 && p.goal.z >= 0 && finite_in(p.optimal_length, 0.0, INFINITY) &&
+                                             finite_in(p.heuristic_ratio, 0.0, INFINITY));
+  }
   return 0;
 }

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Builds the fuzz preset (clang, libFuzzer, ASan + UBSan) and runs every reader's fuzz
-# target for the given seconds (default 60). Seeds are copied into a scratch corpus under
-# build/fuzz/corpus/<target>, which keeps what earlier runs found. Exits non-zero when any
-# target reports a finding (a crash, a sanitizer report, an uncaught exception, a timeout
-# or running out of memory) and prints the file that reproduces it:
+# target for the given seconds (default 60). The committed corpus (fuzz/corpus/<target>)
+# and the seeds are copied into a scratch corpus under build/fuzz/corpus/<target>
+# (FUZZ_CORPUS changes the directory), which keeps what earlier runs found; libFuzzer runs
+# every file of it once before it mutates. Exits non-zero when any target reports a
+# finding (a crash, a sanitizer report, an uncaught exception, a timeout, running out of
+# memory or an oracle violation, "ORACLE VIOLATED") and prints the file that reproduces it:
 #   build/fuzz/fuzz/fuzz_<target> build/fuzz/findings/<target>-crash-...
+# FUZZ_CLEAR_SEEDS_ONLY=1 leaves out the seeds from ../shared/data whose licence is unclear
+# (scripts/fuzz-nightly.sh, which merges the corpus back into fuzz/corpus/).
 # FUZZ_TARGETS="wpl qgc_plan" runs only those; FUZZ_TIMEOUT (default 10) is the seconds one
 # input may take; FUZZ_JOBS (default: the number of cores) how many targets run at once. docs/robustness.md, "Fuzzing".
 set -euo pipefail
@@ -21,7 +25,8 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)"
 
 bin=build/fuzz/fuzz
-corpus=build/fuzz/corpus
+corpus=${FUZZ_CORPUS:-build/fuzz/corpus}
+clear_only=${FUZZ_CLEAR_SEEDS_ONLY:-0}
 findings=build/fuzz/findings
 logs=build/fuzz/logs
 mkdir -p "$findings" "$logs"
@@ -39,10 +44,19 @@ seed() {
 # project's scenarios (fuzz/seeds/scenario_loader, up to 1,581 nodes) rather than the
 # scenarios themselves (150,801 nodes, 1-2 s per input under ASan), and real-gabon.yaml,
 # whose raster is refused before any map is built.
+# The committed corpora (fuzz/corpus/README.md): minimised by libFuzzer's -merge=1.
+for t in "${targets[@]}"; do
+  mkdir -p "$corpus/$t"
+  if [ -d "fuzz/corpus/$t" ]; then cp fuzz/corpus/"$t"/* "$corpus/$t"/ 2>/dev/null || true; fi
+done
 seed scenario_loader fuzz/seeds/scenario_loader/*.yaml tests/io/data/*.yaml scenarios/real-gabon.yaml
 seed trajectory_csv tests/*/data/*.csv
 seed qgc_plan "$shared"/missions/*.plan
-seed wpl "$shared"/missions/*.txt
+seed wpl "$shared"/missions/mavsdk_*.txt
+# Unclear licences (../shared/data/SOURCES.md): the QGroundControl waypoint file and KML,
+# the Moving AI 3D copy in a repository without a licence, the Finnish zones.
+if [ "$clear_only" != 1 ]; then
+seed wpl "$shared"/missions/qgc_*.txt
 if [ -f "$shared/voxel3d/Simple.3dmap" ]; then
   # Not Simple.3dmap itself: every input allocates its whole grid (105 x 132 x 105 there,
   # 1.46 M voxels); its obstacles below 64 in a 64^3 grid instead.
@@ -53,8 +67,7 @@ fi
 if [ -f "$shared/voxel3d/Simple.3dmap.3dscen" ]; then
   head -n 40 "$shared/voxel3d/Simple.3dmap.3dscen" >"$corpus/moving_ai_3d/seed-Simple-head.3dscen"
 fi
-seed moving_ai_2d "$shared"/grid2d/arena.map "$shared"/grid2d/arena.map.scen
-seed airspace fuzz/seeds/airspace/* scenarios/data/*.geojson "$shared"/nofly/*.kml
+seed airspace "$shared"/nofly/*.kml
 # The first 3 zones of each Finnish file (51 and 28 zones, 59 KB and 19 KB): every zone has
 # the same form, and the reader's time grows with the input's length.
 for f in "$shared"/nofly/*.geojson; do
@@ -63,6 +76,10 @@ for f in "$shared"/nofly/*.geojson; do
       "$f" >"$corpus/airspace/seed-$(basename "$f" .geojson)-head.geojson"
   fi
 done
+fi
+seed moving_ai_3d fuzz/seeds/moving_ai_3d/*
+seed moving_ai_2d "$shared"/grid2d/arena.map "$shared"/grid2d/arena.map.scen
+seed airspace fuzz/seeds/airspace/* scenarios/data/*.geojson
 
 dict_of() {
   case $1 in
@@ -126,7 +143,7 @@ done
 if ((${#failed[@]} > 0)); then
   for t in "${failed[@]}"; do
     echo "== finding in fuzz_$t (log: $logs/$t.log)" >&2
-    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|.*uncaught exception|.*terminate called)' "$logs/$t.log" | head -n 5 >&2 || true
+    grep -E '^(==[0-9]+==ERROR|==uavplan-fuzz==|SUMMARY|.*runtime error|.*uncaught exception|.*terminate called)' "$logs/$t.log" | head -n 5 >&2 || true
     sed -n 's/^.*Test unit written to \(.*\)$/reproduce: '"${bin//\//\\/}"'\/fuzz_'"$t"' \1/p' "$logs/$t.log" >&2
   done
   exit 1

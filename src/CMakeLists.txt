@@ -44,4 +44,9 @@ set_source_files_properties(io/airspace_file.cpp io/qgc_plan_reader.cpp PROPERTI
 set_source_files_properties(io/geojson_export.cpp io/qgc_plan_export.cpp io/report_json.cpp
                             io/simulation_json.cpp plot/run_directory_plot.cpp
                             PROPERTIES UNITY_GROUP json_writers)
+# The fuzz build has no planners or simulation, which the report and simulation writers
+# refer to: there the .plan writer (fuzz_qgc_plan's round trip) joins the readers' unit.
+if(UAVPLAN_FUZZ)
+  set_source_files_properties(io/qgc_plan_export.cpp PROPERTIES UNITY_GROUP json_readers)
+endif()
 set_target_properties(uavplan PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
