@@ -248,6 +248,14 @@ void check_options(const SparseAStarOptions& o) {
   }
 }
 
+/// The fan's widest turn and climb: the options', never wider than the vehicle's.
+double fan_turn_rad(const SparseAStarOptions& o, const VehicleLimits& lim) {
+  return std::min(lim.max_turn_rad, o.max_fan_turn_rad.value_or(lim.max_turn_rad));
+}
+double fan_climb_rad(const SparseAStarOptions& o, const VehicleLimits& lim) {
+  return std::min(lim.max_climb_rad, o.max_fan_climb_rad.value_or(lim.max_climb_rad));
+}
+
 SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   SparseSetup s;
   const VehicleLimits& lim = pb.vehicle;
@@ -257,8 +265,8 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   s.cell_z_m = o.cell_z_m.value_or(0.5 * s.step_m);
   s.goal_radius_m = o.goal_radius_m.value_or(1.5 * s.step_m);
   s.fan_half = (o.heading_branches - 1) / 2;
-  const double fan_turn = std::min(lim.max_turn_rad, o.max_fan_turn_rad.value_or(lim.max_turn_rad));
-  const double fan_climb = std::min(lim.max_climb_rad, o.max_fan_climb_rad.value_or(lim.max_climb_rad));
+  const double fan_turn = fan_turn_rad(o, lim);
+  const double fan_climb = fan_climb_rad(o, lim);
   s.heading_spacing_rad = s.fan_half > 0 ? fan_turn / s.fan_half : two_pi / 36.0;
   s.heading_bins = o.heading_bins.value_or(std::clamp(
       static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
@@ -334,8 +342,8 @@ std::vector<SparseAStarOptions> exhausted_retries(const SparseAStarOptions& o, c
   if (!o.exhausted_refinement) return out;
   const double step = o.step_length_m.value_or(pb.vehicle.min_leg_length_m);
   const TurnRadii radii = pb.vehicle.turn_radii();
-  const double turn = std::min(pb.vehicle.max_turn_rad, o.max_fan_turn_rad.value_or(pb.vehicle.max_turn_rad));
-  const double climb = std::min(pb.vehicle.max_climb_rad, o.max_fan_climb_rad.value_or(pb.vehicle.max_climb_rad));
+  const double turn = fan_turn_rad(o, pb.vehicle);
+  const double climb = fan_climb_rad(o, pb.vehicle);
   const int fan_half = (o.heading_branches - 1) / 2;
   const int climb_half = (next.climb_branches - 1) / 2;
   // Longer steps first, the cheap lattice: long enough that the fan's first turn and

@@ -131,10 +131,11 @@ PopUpEvent threat_event(std::string name, double appear_s, const Vec2& centre, d
   return e;
 }
 
-// Inside the map by a margin, so that a drawn centre is a valid event.
-Vec2 kept_inside(const Scenario& s, Vec2 p) {
+// Inside the map by a margin (a fraction of its smaller side), so that a drawn centre is
+// a valid event: the loader refuses a threat centre off the map.
+Vec2 kept_inside(const Scenario& s, Vec2 p, double margin_fraction = 0.01) {
   const MapBounds& b = s.map.bounds;
-  const double m = 0.01 * std::min(b.width_m(), b.depth_m());
+  const double m = margin_fraction * std::min(b.width_m(), b.depth_m());
   return {std::clamp(p.x(), b.x_min_m + m, b.x_max_m - m), std::clamp(p.y(), b.y_min_m + m, b.y_max_m - m)};
 }
 
@@ -269,11 +270,9 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
     Vec3 at;
     Vec2 normal;
     along(reference, s, at, normal);
-    // On the map, or the event could not be written for `run` (the loader refuses a centre
-    // outside it): a centre drawn past an edge is moved onto it (the others keep theirs).
-    const MapBounds& b = scenario.map.bounds;
-    Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
-    centre = {std::clamp(centre.x(), b.x_min_m, b.x_max_m), std::clamp(centre.y(), b.y_min_m, b.y_max_m)};
+    // A centre drawn past an edge is moved onto it, no margin: the others keep theirs.
+    const Vec2 centre =
+        kept_inside(scenario, horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal, 0.0);
     PopUpEvent e;
     e.name = "campaign-" + std::to_string(i);
     e.appear_time_s = rng.uniform(r.appear_min, r.appear_max) * s / scenario.vehicle.speed_mps;

@@ -324,12 +324,16 @@ std::string unflyable_leg_from(const FlyablePath& path, std::size_t leg) {
   return {};
 }
 
-PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
+TrackError track_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
   if (path.pieces.empty()) return {};
   std::size_t k = 0;
   while (k + 1 < path.pieces.size() && path.pieces[k].leg < leg) ++k;
   const PathGuidance finder(PathGuidanceOptions{}, time_step_s);
-  return finder.locate(path, position, {k, 0.0}).at;
+  return finder.locate(path, position, {k, 0.0});
+}
+
+PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
+  return track_on(path, position, leg, time_step_s).at;
 }
 
 std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
@@ -371,7 +375,7 @@ std::string Replanning::late_join(const FlyablePath& path, const Vec3& position,
   if (m_.lead_pieces > 0 && m_.progress.piece < m_.lead_pieces) return {};
   const PathGuidance finder(PathGuidanceOptions{}, options_.time_step_s);
   const TrackError now = finder.locate(m_.route, position, m_.progress);
-  const TrackError joined = finder.locate(path, position, progress_on(path, position, vehicle_leg, options_.time_step_s));
+  const TrackError joined = track_on(path, position, vehicle_leg, options_.time_step_s);
   const double off = std::max(std::abs(joined.cross_track_m) - std::abs(now.cross_track_m),
                               std::abs(joined.above_m) - std::abs(now.above_m));
   if (off <= late_join_slack_m) return {};

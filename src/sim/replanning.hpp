@@ -139,6 +139,8 @@ struct Mission {
 
 /// The vehicle's place on a plan's flyable path, found from the first piece of the leg it
 /// is flying, as the guidance finds it.
+/// The vehicle's place and error on `path`, found from the first piece of leg `leg`.
+TrackError track_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s);
 PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s);
 /// Its arc length.
 inline double arc_on(const FlyablePath& path, const Vec3& position, std::size_t leg, double time_step_s) {
