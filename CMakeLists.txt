@@ -19,6 +19,18 @@ option(UAVPLAN_WITH_PEERS "Build the OMPL and pagmo2 peers (uavplan_peers) and `
 # The libFuzzer targets of fuzz/ (clang only; the fuzz preset, docs/robustness.md): the
 # library is then instrumented for coverage and built with ASan + UBSan.
 option(UAVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+# The Python package (python/, docs/python.md): on when pybind11 is found (Debian
+# pybind11-dev), never in the fuzz build. Set Python_EXECUTABLE (the presets say
+# /usr/bin/python3) since `python3` on PATH may be another interpreter.
+set(uavplan_python_default OFF)
+# FindPython (Python_EXECUTABLE), not pybind11's older FindPythonLibsNew, which takes the
+# first python on PATH.
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(pybind11_FOUND AND NOT UAVPLAN_FUZZ)
+  set(uavplan_python_default ON)
+endif()
+option(UAVPLAN_BUILD_PYTHON "Build the uavplan Python package (pybind11)" ${uavplan_python_default})
 
 include(GNUInstallDirs)
 # Debian ships GeographicLib's find module outside CMake's default module path.
@@ -73,6 +85,12 @@ endif()
 
 if(UAVPLAN_FUZZ)
   add_subdirectory(fuzz)
+endif()
+
+if(UAVPLAN_BUILD_PYTHON)
+  # The static library goes into the extension module, a shared object.
+  set_target_properties(uavplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/uavplan_install.cmake)

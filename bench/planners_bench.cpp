@@ -7,48 +7,25 @@
 #include <string>
 #include <type_traits>
 
-#include "uavplan/cost/cost_model.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/planners/refined_sparse_astar.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace {
 
 using namespace uavplan;
 
-struct Scene {
-  explicit Scene(const std::string& file)
-      : scenario(load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/" + file)),
-        map(scenario.map, scenario.vehicle.certified_lateral_margin_m()),
-        validator(map, scenario.vehicle),
-        cost(map, scenario.cost) {}
-
-  PlanningProblem problem() const {
-    return {map,  scenario.vehicle, validator, cost, scenario.start, scenario.goal,
-            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-            std::nullopt, std::nullopt};
-  }
-
-  Scenario scenario;
-  EquivalentDigitalMap map;
-  TrajectoryValidator validator;
-  CostModel cost;
-};
-
-const Scene& scene(const std::string& file) {
+const Mission& scene(const std::string& which) {
   // One map per scene for the whole run: building it is not what is measured.
-  static const Scene mountain("paper-mountain.yaml");
-  static const Scene urban("paper-urban.yaml");
-  return file == "mountain" ? mountain : urban;
+  static const Mission mountain = Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-mountain.yaml");
+  static const Mission urban = Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-urban.yaml");
+  return which == "mountain" ? mountain : urban;
 }
 
 template <class Planner, class Options = void>
 void plan_scene(benchmark::State& state, const std::string& which, const Options* options = nullptr) {
-  const Scene& s = scene(which);
-  const PlanningProblem pb = s.problem();
+  const PlanningProblem pb = scene(which).problem();
   Planner planner = [&] {
     if constexpr (std::is_void_v<Options>) return Planner();
     else return options ? Planner(*options) : Planner();
@@ -137,8 +114,7 @@ BENCHMARK(BM_RefinedSweep_Urban)
 // 2 = (a)+(b) redundant-point rejection, 3 = (a)+(b)+(c) without terrain following,
 // 4 = all (the default). The counters give length and J per configuration.
 void ablation(benchmark::State& state, const std::string& which) {
-  const Scene& s = scene(which);
-  const PlanningProblem pb = s.problem();
+  const PlanningProblem pb = scene(which).problem();
   const auto stages = state.range(0);
   ImprovedSparseAStarOptions o;
   o.extract_feature_points = stages >= 1;
@@ -160,6 +136,23 @@ void BM_Ablation_Mountain(benchmark::State& st) { ablation(st, "mountain"); }
 void BM_Ablation_Urban(benchmark::State& st) { ablation(st, "urban"); }
 BENCHMARK(BM_Ablation_Mountain)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ablation_Urban)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+// The facade's call, a new planner each time: what `uavplan.Mission.plan()` runs, so that
+// bench/python/plan_overhead.py measures Python's own cost against it in the same run.
+void facade_plan(benchmark::State& state, const std::string& which) {
+  const Mission& mission = scene(which);
+  PlanResult r;
+  for (auto _ : state) {
+    r = mission.plan();
+    benchmark::DoNotOptimize(r.trajectory.points.data());
+  }
+  if (!r.found()) state.SkipWithError(r.reason.c_str());
+  state.counters["J"] = r.cost.total;
+}
+void BM_MissionPlan_Mountain(benchmark::State& st) { facade_plan(st, "mountain"); }
+void BM_MissionPlan_Urban(benchmark::State& st) { facade_plan(st, "urban"); }
+BENCHMARK(BM_MissionPlan_Mountain)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MissionPlan_Urban)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_SparseAStar_Mountain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedSparseAStar_Mountain)->Unit(benchmark::kMillisecond);

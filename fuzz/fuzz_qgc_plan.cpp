@@ -3,7 +3,7 @@
 // Oracles, for every accepted input: cruise and hover speed, planned home, every fence
 // vertex, circle centre and radius and every non-null item parameter finite (JSON has no
 // NaN or infinity; null parameters read as NaN by design). Round trip through
-// format_qgc_plan, which writes a Mission (local frame) and so takes only what a Mission
+// format_qgc_plan, which writes an ExportedMission (local frame) and so takes only what an ExportedMission
 // holds: the items whose latitude, longitude and altitude (params 4-6) are finite and
 // within 1 degree of the first such item (the tangent-plane frame maps back one to one
 // only near its origin; |latitude| <= 85, |altitude| <= 10^6 m), at most 64, as
@@ -14,7 +14,7 @@
 // frame's conversion; JSON numbers round-trip exactly), p2, radii and speeds bit for bit,
 // planned home at the first waypoint, the circles as exclusion circles. Fence polygons
 // are not round-tripped: the exporter writes a zone's ring counter-clockwise and a
-// Mission's polygon zone must be a valid simple ring, which a .plan's need not be.
+// ExportedMission's polygon zone must be a valid simple ring, which a .plan's need not be.
 #include <cmath>
 #include <vector>
 
@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     UAVPLAN_ORACLE("plan: finite fence circle", std::isfinite(c.latitude_deg) && std::isfinite(c.longitude_deg) &&
                                                     std::isfinite(c.radius_m));
 
-  uavplan::Mission mission;
+  uavplan::ExportedMission mission;
   std::vector<uavplan::GeodeticPoint> kept;
   for (const auto& item : plan->items) {
     const double lat = item.params[4], lon = item.params[5], alt = item.params[6];

@@ -6,7 +6,7 @@
 // longitude and altitude are finite and within 1 degree of the first such item (the
 // exporter writes a mission in the local tangent-plane frame, which only maps back one to
 // one near its origin; |latitude| <= 85, |altitude| <= 10^6 m), at most 64, become a
-// Mission (origin at the first, acceptance radius p2 when it is finite and in [0, 10^6],
+// ExportedMission (origin at the first, acceptance radius p2 when it is finite and in [0, 10^6],
 // else 5 m); format_wpl's text must read back as home + one NAV_WAYPOINT per waypoint,
 // frame 0, with latitude and longitude within 1e-8 degrees (printed with 8 decimals) and
 // altitude and p2 within 1e-6 m (6 decimals).
@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (kept.size() == max_round_trip_waypoints) break;
   }
   if (kept.empty()) return 0;
-  uavplan::Mission mission;
+  uavplan::ExportedMission mission;
   mission.origin = {kept[0].latitude_deg, kept[0].longitude_deg, kept[0].altitude_m};
   const uavplan::LocalGeodeticFrame frame(mission.origin);
   for (const auto& g : kept) mission.waypoints.points.push_back(frame.to_local(g));

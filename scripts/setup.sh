@@ -9,6 +9,9 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgdal-dev gdal-bin libgeographiclib-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The Python package (python/, docs/python.md) and its tests and examples; built
+  # against /usr/bin/python3.
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   # scripts/docs_numbers.py (the docs' numbers against the program, a test of its own)
   python3
   # The fuzz preset (fuzz/run.sh): clang, and its libFuzzer and sanitizer runtimes, which

@@ -22,13 +22,13 @@ target_link_libraries(uavplan
 uavplan_precompile(uavplan)
 
 # Each component lists its own sources (explicitly, no globs) in its folder.
-set(uavplan_components core path map vehicle cost search planners local sim scenario io plot)
+set(uavplan_components core path map vehicle cost search planners local sim scenario io plot facade)
 # The fuzz targets read files: they need the readers and what a scenario's checks use (the
 # map, the validator), not the planners, the simulation or the figures. The library is a
 # static archive, so leaving those out of the fuzz build costs nothing at link time (no
 # reader's object refers to them) and saves compiling half the library a third time in CI.
 if(UAVPLAN_FUZZ)
-  list(REMOVE_ITEM uavplan_components search planners local sim plot)
+  list(REMOVE_ITEM uavplan_components search planners local sim plot facade)
 endif()
 foreach(component ${uavplan_components})
   add_subdirectory(${component})

@@ -67,3 +67,8 @@ if(UAVPLAN_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
            COMMAND sh -c "for p in scripts/mutants/*.patch; do '${UAVPLAN_GIT}' apply --check \"$p\" || exit 1; done"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# The Python package's tests (pytest, Debian python3-pytest), one ctest test per file.
+if(UAVPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

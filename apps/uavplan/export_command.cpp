@@ -62,7 +62,7 @@ void export_run_directory(const std::filesystem::path& dir, const std::vector<st
   const Trajectory waypoints = read_trajectory_csv(waypoint_file(dir));
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';
-  const Mission mission = make_mission(scenario, waypoints);
+  const ExportedMission mission = make_mission(scenario, waypoints);
   for (const MissionFormat format : chosen) {
     throw_if_interrupted();
     std::cout << export_mission(mission, format, out_dir.empty() ? dir : out_dir).string() << '\n';

@@ -17,17 +17,14 @@
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
-#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/io/atomic_file.hpp"
 #include "uavplan/io/report_json.hpp"
 #include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/io/mission.hpp"
 #include "uavplan/io/trajectory_csv.hpp"
-#include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/planner_factory.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
 
@@ -121,7 +118,8 @@ int run_plan(const PlanCommandOptions& o) {
       throw InputError("", "--node-budget", "must be in [1, 100000000]");
     options.node_budget = *o.node_budget;
   }
-  const Scenario scenario = load_scenario_argument(o.scenario);
+  const Mission mission(load_scenario_argument(o.scenario));
+  const Scenario& scenario = mission.scenario();
   const std::string text = scenario_argument_text(o.scenario);
   const std::filesystem::path dir(o.out);
   std::error_code ec;
@@ -138,16 +136,8 @@ int run_plan(const PlanCommandOptions& o) {
   owned.own(run_directory_derived_files());
   own_scenario_copy(owned, dir, o.scenario);
   options.stop = interrupt_token();
-  const auto shared_map = shared_planning_map(scenario);
-  const EquivalentDigitalMap& map = *shared_map;
-  const TrajectoryValidator validator(map, scenario.vehicle);
-  const CostModel cost(map, scenario.cost);
-  const PlanningProblem problem{map,           scenario.vehicle,
-                                validator,     cost,
-                                scenario.start, scenario.goal,
-                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt,  std::nullopt};
-  const PlanResult result = planner->plan(problem, options);
+  const PlanningProblem problem = mission.problem();
+  const PlanResult result = mission.plan(*planner, options);
   throw_if_interrupted();
   write_file_atomically(dir / "scenario.yaml", relocatable_scenario_text(text, scenario));
   write_trajectory_csv(dir / "trajectory.csv", result.trajectory);

@@ -16,6 +16,7 @@
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/plot/run_directory_plot.hpp"
 #include "uavplan/sim/mission_runner.hpp"
@@ -119,7 +120,8 @@ int run_run(const RunOptions& options) {
     throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
   }
 
-  const Scenario scenario = load_scenario_argument(options.scenario);
+  const Mission mission(load_scenario_argument(options.scenario));
+  const Scenario& scenario = mission.scenario();
   const std::string text = scenario_argument_text(options.scenario);
   const std::filesystem::path dir(options.out);
   // The run directory holds this run's files only: an earlier run's are removed now, and
@@ -129,7 +131,7 @@ int run_run(const RunOptions& options) {
   owned.own(run_directory_derived_files());
   own_scenario_copy(owned, dir, options.scenario);
   config.stop = interrupt_token();
-  const MissionRun run = run_mission(scenario, config);
+  const MissionRun run = mission.fly(config);
   throw_if_interrupted();
   write_run_directory(dir, text, scenario, run);
   std::vector<std::filesystem::path> figures;

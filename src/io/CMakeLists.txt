@@ -17,18 +17,22 @@ target_sources(uavplan PRIVATE
   wpl_reader.cpp
   report_json.cpp
   scenario_loader.cpp
+  scenario_overrides.cpp
   scenario_with_events.cpp
   simulation_json.cpp
   trajectory_csv.cpp)
 
-# The built-in scene is compiled from scenarios/paper-mountain.yaml so that the file stays
-# the single source of truth; editing it re-runs the configure step.
-set(uavplan_paper_mountain_yaml ${PROJECT_SOURCE_DIR}/scenarios/paper-mountain.yaml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${uavplan_paper_mountain_yaml})
-file(READ ${uavplan_paper_mountain_yaml} UAVPLAN_PAPER_MOUNTAIN_YAML)
-if(UAVPLAN_PAPER_MOUNTAIN_YAML MATCHES "\\)uavplan_yaml")
-  message(FATAL_ERROR "paper-mountain.yaml contains the raw-string delimiter used to embed it")
-endif()
+# The built-in scenes are compiled from scenarios/paper-*.yaml so that the files stay the
+# single source of truth; editing one re-runs the configure step.
+foreach(scene mountain urban)
+  string(TOUPPER ${scene} scene_upper)
+  set(scene_yaml ${PROJECT_SOURCE_DIR}/scenarios/paper-${scene}.yaml)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_yaml})
+  file(READ ${scene_yaml} UAVPLAN_PAPER_${scene_upper}_YAML)
+  if(UAVPLAN_PAPER_${scene_upper}_YAML MATCHES "\\)uavplan_yaml")
+    message(FATAL_ERROR "paper-${scene}.yaml contains the raw-string delimiter used to embed it")
+  endif()
+endforeach()
 configure_file(builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp @ONLY)
 target_sources(uavplan PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 

@@ -5,7 +5,7 @@
 
 namespace uavplan {
 
-Trajectory with_geodetic_columns(const Mission& mission) {
+Trajectory with_geodetic_columns(const ExportedMission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   const Trajectory& in = mission.waypoints;
   Trajectory out;
@@ -22,7 +22,7 @@ Trajectory with_geodetic_columns(const Mission& mission) {
   return out;
 }
 
-void write_geodetic_csv(const std::filesystem::path& path, const Mission& mission) {
+void write_geodetic_csv(const std::filesystem::path& path, const ExportedMission& mission) {
   write_trajectory_csv(path, with_geodetic_columns(mission));
 }
 

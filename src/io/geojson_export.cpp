@@ -51,7 +51,7 @@ json zone_feature(const LocalGeodeticFrame& frame, const MissionNoFlyZone& entry
 
 }  // namespace
 
-json geojson_feature_collection(const Mission& mission) {
+json geojson_feature_collection(const ExportedMission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   json line = json::array();
   // The flyable path (fillets and pitch transitions), densified: what is flown.
@@ -81,11 +81,11 @@ json geojson_feature_collection(const Mission& mission) {
   return {{"type", "FeatureCollection"}, {"uavplan_origin", origin}, {"features", features}};
 }
 
-std::string format_geojson(const Mission& mission) {
+std::string format_geojson(const ExportedMission& mission) {
   return geojson_feature_collection(mission).dump(2) + "\n";
 }
 
-void write_geojson(const std::filesystem::path& path, const Mission& mission) {
+void write_geojson(const std::filesystem::path& path, const ExportedMission& mission) {
   write_file_atomically(path, format_geojson(mission));
 }
 

@@ -95,7 +95,7 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
-std::string format_kml(const Mission& mission) {
+std::string format_kml(const ExportedMission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   double highest = std::max(mission.start.z(), mission.goal.z());
   // The flyable path never rises above its highest waypoint (a pitch transition lies
@@ -157,7 +157,7 @@ std::string format_kml(const Mission& mission) {
   return out;
 }
 
-void write_kml(const std::filesystem::path& path, const Mission& mission) {
+void write_kml(const std::filesystem::path& path, const ExportedMission& mission) {
   write_file_atomically(path, format_kml(mission));
 }
 

@@ -12,7 +12,7 @@
 
 namespace uavplan {
 
-Mission make_mission(const Scenario& scenario, const Trajectory& waypoints) {
+ExportedMission make_mission(const Scenario& scenario, const Trajectory& waypoints) {
   if (waypoints.empty())
     throw InputError(scenario.source, "waypoints", "the trajectory has no waypoints to export");
   const MapBounds& b = scenario.map.bounds;
@@ -40,7 +40,7 @@ Mission make_mission(const Scenario& scenario, const Trajectory& waypoints) {
     if (scenario.events[i].no_fly_zone)
       check_zone(*scenario.events[i].no_fly_zone, "events[" + std::to_string(i) + "].no_fly_zone");
 
-  Mission mission;
+  ExportedMission mission;
   mission.name = scenario.name.empty() ? std::string("uavplan mission") : scenario.name;
   mission.origin = origin_or_default(scenario);
   mission.origin_is_default = !scenario.origin.has_value();

@@ -70,7 +70,7 @@ std::vector<MissionFormat> parse_mission_formats(const std::vector<std::string>&
   return out;
 }
 
-std::filesystem::path export_mission(const Mission& mission, MissionFormat format,
+std::filesystem::path export_mission(const ExportedMission& mission, MissionFormat format,
                                      const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
@@ -91,7 +91,7 @@ std::vector<std::filesystem::path> export_mission(const Scenario& scenario,
                                                   std::string_view format,
                                                   const std::filesystem::path& out_dir) {
   const auto chosen = parse_mission_formats({std::string(format)});
-  const Mission mission = make_mission(scenario, waypoints);
+  const ExportedMission mission = make_mission(scenario, waypoints);
   std::vector<std::filesystem::path> written;
   for (const MissionFormat f : chosen) written.push_back(export_mission(mission, f, out_dir));
   return written;

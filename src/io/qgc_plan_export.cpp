@@ -29,7 +29,7 @@ nlohmann::json waypoint_item(const GeodeticPoint& g, int jump_id, double accepta
   return item;
 }
 
-nlohmann::json geofence(const Mission& mission, const LocalGeodeticFrame& frame) {
+nlohmann::json geofence(const ExportedMission& mission, const LocalGeodeticFrame& frame) {
   nlohmann::json polygons = nlohmann::json::array();
   nlohmann::json circles = nlohmann::json::array();
   for (const auto& entry : mission.no_fly_zones) {
@@ -54,7 +54,7 @@ nlohmann::json geofence(const Mission& mission, const LocalGeodeticFrame& frame)
 
 }  // namespace
 
-nlohmann::json qgc_plan_json(const Mission& mission, const QgcPlanOptions& options) {
+nlohmann::json qgc_plan_json(const ExportedMission& mission, const QgcPlanOptions& options) {
   const LocalGeodeticFrame frame(mission.origin);
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t i = 0; i < mission.waypoints.size(); ++i)
@@ -81,11 +81,11 @@ nlohmann::json qgc_plan_json(const Mission& mission, const QgcPlanOptions& optio
   return plan;
 }
 
-std::string format_qgc_plan(const Mission& mission, const QgcPlanOptions& options) {
+std::string format_qgc_plan(const ExportedMission& mission, const QgcPlanOptions& options) {
   return qgc_plan_json(mission, options).dump(4) + "\n";
 }
 
-void write_qgc_plan(const std::filesystem::path& path, const Mission& mission,
+void write_qgc_plan(const std::filesystem::path& path, const ExportedMission& mission,
                     const QgcPlanOptions& options) {
   write_file_atomically(path, format_qgc_plan(mission, options));
 }

@@ -1234,6 +1234,20 @@ Scenario builtin_paper_mountain() {
   return load_scenario_text(builtin_paper_mountain_yaml(), "<built-in paper-mountain>");
 }
 
+std::vector<std::string> builtin_scenario_names() { return {"paper-mountain", "paper-urban"}; }
+
+std::string_view builtin_scenario_yaml(std::string_view name) {
+  if (name == "paper-mountain") return builtin_paper_mountain_yaml();
+  if (name == "paper-urban") return builtin_paper_urban_yaml();
+  std::string valid;
+  for (const auto& n : builtin_scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("", "scene", "no built-in scene '" + std::string(name) + "' (valid: " + valid + ")");
+}
+
+Scenario builtin_scenario(std::string_view name) {
+  return load_scenario_text(builtin_scenario_yaml(name), "<built-in " + std::string(name) + ">");
+}
+
 std::string relocatable_scenario_text(std::string_view text, const Scenario& scenario) {
   std::string out(text);
   if (scenario.external_files.empty()) return out;

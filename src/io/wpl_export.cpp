@@ -29,7 +29,7 @@ void append_item(std::string& out, std::size_t seq, int current, const GeodeticP
 
 }  // namespace
 
-std::string format_wpl(const Mission& mission) {
+std::string format_wpl(const ExportedMission& mission) {
   const LocalGeodeticFrame frame(mission.origin);
   std::string out = "QGC WPL 110\n";
   append_item(out, 0, 1, frame.to_geodetic(mission.waypoints.points.front()), 0.0);
@@ -38,7 +38,7 @@ std::string format_wpl(const Mission& mission) {
   return out;
 }
 
-void write_wpl(const std::filesystem::path& path, const Mission& mission) {
+void write_wpl(const std::filesystem::path& path, const ExportedMission& mission) {
   write_file_atomically(path, format_wpl(mission));
 }
 

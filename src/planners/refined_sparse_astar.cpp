@@ -1,5 +1,7 @@
 #include "uavplan/planners/refined_sparse_astar.hpp"
 
+#include <utility>
+
 namespace uavplan {
 
 ImprovedSparseAStarOptions refined_sparse_astar_options() {
@@ -16,5 +18,6 @@ ImprovedSparseAStarOptions refined_sparse_astar_options() {
 }
 
 RefinedSparseAStar::RefinedSparseAStar() : planner_(refined_sparse_astar_options()) {}
+RefinedSparseAStar::RefinedSparseAStar(ImprovedSparseAStarOptions options) : planner_(std::move(options)) {}
 
 }  // namespace uavplan

@@ -66,12 +66,12 @@ Vec3 local_of(const LocalGeodeticFrame& frame, const OGRPoint& p) {
   return frame.to_local({p.getY(), p.getX(), p.getZ()});
 }
 
-Mission fixture_mission() { return make_mission(test::export_scenario(), test::export_waypoints()); }
+ExportedMission fixture_mission() { return make_mission(test::export_scenario(), test::export_waypoints()); }
 
 class ExportKml : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExportKml, ParsesBackWithTrajectoryPointsAndZones) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   ASSERT_TRUE(driver_registered(GetParam()));
   const test::ScratchDirectory dir(std::string("kml_") + GetParam());
   write_kml(dir / "m.kml", mission);
@@ -159,7 +159,7 @@ TEST(ExportKmlText, UsesAbsoluteAltitudeAndEscapesXml) {
 }
 
 TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const json doc = json::parse(format_geojson(mission));
   EXPECT_EQ(doc["type"], "FeatureCollection");
   EXPECT_FALSE(doc.contains("crs"));  // RFC 7946 removed it: WGS84 lon/lat only
@@ -217,7 +217,7 @@ TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
 }
 
 TEST(ExportGeoJson, GdalReadsIt) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const test::ScratchDirectory dir("geojson_gdal");
   write_geojson(dir / "m.geojson", mission);
   const Dataset ds = open_vector(dir / "m.geojson", "GeoJSON");
@@ -248,7 +248,7 @@ TEST(ExportGeodeticCsv, AddsLatLonAltColumnsThatRoundTrip) {
   Trajectory waypoints = test::export_waypoints();
   waypoints.extra_columns = {"t"};
   for (std::size_t i = 0; i < waypoints.size(); ++i) waypoints.extra_values.push_back(10.0 * double(i));
-  const Mission mission = make_mission(test::export_scenario(), waypoints);
+  const ExportedMission mission = make_mission(test::export_scenario(), waypoints);
   const test::ScratchDirectory dir("csv");
   write_geodetic_csv(dir / "m.csv", mission);
   const Trajectory back = read_trajectory_csv(dir / "m.csv");
@@ -300,7 +300,7 @@ TEST(ExportDispatcher, RejectsAnEmptyTrajectoryAndWarnsAboutTheDefaultOrigin) {
   EXPECT_TRUE(default_origin_warning(no_origin).empty());
   no_origin.origin.reset();
   EXPECT_NE(default_origin_warning(no_origin).find("default origin"), std::string::npos);
-  const Mission mission = make_mission(no_origin, test::export_waypoints());
+  const ExportedMission mission = make_mission(no_origin, test::export_waypoints());
   EXPECT_TRUE(mission.origin_is_default);
   EXPECT_DOUBLE_EQ(mission.origin.latitude_deg, default_geo_origin().latitude_deg);
 }

@@ -53,7 +53,7 @@ void expect_same_shape(const json& ours, const json& real, const std::string& wh
   }
 }
 
-Mission fixture_mission() { return make_mission(test::export_scenario(), test::export_waypoints()); }
+ExportedMission fixture_mission() { return make_mission(test::export_scenario(), test::export_waypoints()); }
 
 TEST(ExportQgcPlan, MatchesTheRealPlanStructure) {
   const json real = json::parse(slurp(missions / "mavsdk_qgroundcontrol_sample.plan"));
@@ -89,7 +89,7 @@ TEST(ExportQgcPlan, MatchesTheRealPlanStructure) {
 }
 
 TEST(ExportQgcPlan, CoordinatesConvertBackToTheWaypoints) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const json plan = json::parse(format_qgc_plan(mission));
   const LocalGeodeticFrame frame(mission.origin);
   const auto& items = plan["mission"]["items"];
@@ -110,7 +110,7 @@ TEST(ExportQgcPlan, AcceptanceRadiusIsWhereTheFilletLeavesTheLeg) {
   // Own arithmetic: tangent length R tan(theta / 2) with R = V / (yaw rate x the planning
   // fraction) and theta the horizontal turn at the waypoint; the ends have no turn.
   const Scenario scenario = test::export_scenario();
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const json plan = json::parse(format_qgc_plan(mission));
   const auto& items = plan["mission"]["items"];
   const auto& w = mission.waypoints.points;
@@ -144,7 +144,7 @@ TEST(ExportQgcPlan, AcceptanceRadiusIsWhereTheFilletLeavesTheLeg) {
 }
 
 TEST(ExportQgcPlan, GeofenceHoldsEveryNoFlyZoneAsExclusion) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const LocalGeodeticFrame frame(mission.origin);
   const QgcPlan plan = parse_qgc_plan(format_qgc_plan(mission), "ours.plan");
   // One static polygon; one static and one pop-up circle.
@@ -166,7 +166,7 @@ TEST(ExportQgcPlan, GeofenceHoldsEveryNoFlyZoneAsExclusion) {
 }
 
 TEST(ExportQgcPlan, ReaderRoundTripsOurPlan) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const test::ScratchDirectory dir("plan_round_trip");
   write_qgc_plan(dir / "m.plan", mission);
   const QgcPlan plan = read_qgc_plan(dir / "m.plan");
@@ -298,7 +298,7 @@ TEST(ExportWpl, MatchesTheRealWaypointFilesLayout) {
 }
 
 TEST(ExportWpl, CoordinatesConvertBackWithinACentimetre) {
-  const Mission mission = fixture_mission();
+  const ExportedMission mission = fixture_mission();
   const auto items = parse_wpl(format_wpl(mission), "ours.waypoints");
   ASSERT_FALSE(mission.waypoints.points.empty());
   ASSERT_EQ(items.size(), mission.waypoints.size() + 1);  // home + waypoints

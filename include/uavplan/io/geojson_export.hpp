@@ -13,9 +13,9 @@ namespace uavplan {
 /// zone with its altitude band in the properties (null for an open end); circles become
 /// regular polygons of circle_polygon_vertices vertices. The third coordinate is the
 /// altitude AMSL (origin altitude + z), not an ellipsoidal height (docs/exports.md).
-nlohmann::json geojson_feature_collection(const Mission& mission);
-std::string format_geojson(const Mission& mission);
+nlohmann::json geojson_feature_collection(const ExportedMission& mission);
+std::string format_geojson(const ExportedMission& mission);
 /// Written atomically.
-void write_geojson(const std::filesystem::path& path, const Mission& mission);
+void write_geojson(const std::filesystem::path& path, const ExportedMission& mission);
 
 }  // namespace uavplan

@@ -17,9 +17,9 @@ inline constexpr double kml_open_ceiling_margin_m = 500.0;
 /// zone starts at the ground, otherwise a MultiGeometry prism (floor, ceiling and
 /// walls). Floor and ceiling are also given as ExtendedData. Circles become regular
 /// polygons of circle_polygon_vertices vertices.
-std::string format_kml(const Mission& mission);
+std::string format_kml(const ExportedMission& mission);
 /// Written atomically.
-void write_kml(const std::filesystem::path& path, const Mission& mission);
+void write_kml(const std::filesystem::path& path, const ExportedMission& mission);
 
 /// Text with &, <, >, " and ' replaced by their XML entities.
 std::string xml_escape(std::string_view text);

@@ -21,7 +21,7 @@ struct MissionNoFlyZone {
 
 /// Everything the mission exporters need, gathered once from a scenario and a run's final
 /// waypoints, all in the local frame; each exporter converts through the origin.
-struct Mission {
+struct ExportedMission {
   std::string name;
   GeoOrigin origin;
   /// The scenario had no origin and default_geo_origin() stands in for it.
@@ -42,13 +42,13 @@ struct Mission {
   std::vector<MissionNoFlyZone> no_fly_zones;
 };
 
-/// Spacing of Mission::flyable, metres.
+/// Spacing of ExportedMission::flyable, metres.
 inline constexpr double flyable_step_m = 10.0;
 /// Smallest acceptance radius written (a waypoint without a turn still needs one).
 inline constexpr double min_acceptance_radius_m = 5.0;
 
 /// Throws InputError when the waypoints are empty or not finite.
-Mission make_mission(const Scenario& scenario, const Trajectory& waypoints);
+ExportedMission make_mission(const Scenario& scenario, const Trajectory& waypoints);
 
 /// Vertices used for a circular zone when a format needs a polygon.
 inline constexpr int circle_polygon_vertices = 64;

@@ -29,7 +29,7 @@ MissionFormat parse_mission_format(std::string_view name);
 std::vector<MissionFormat> parse_mission_formats(const std::vector<std::string>& names);
 
 /// Writes one file into out_dir (created if missing) and returns its path.
-std::filesystem::path export_mission(const Mission& mission, MissionFormat format,
+std::filesystem::path export_mission(const ExportedMission& mission, MissionFormat format,
                                      const std::filesystem::path& out_dir);
 
 /// The entry point for `--export FORMAT` on run/plan and for `uavplan export`: the

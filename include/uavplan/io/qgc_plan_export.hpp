@@ -22,11 +22,11 @@ struct QgcPlanOptions {
 /// AltitudeMode 2 (absolute), planned home at the first waypoint, the no-fly zones as
 /// exclusion geofence polygons and circles, no rally points. Altitude bands of the zones
 /// have no place in a QGC geofence and are dropped (docs/exports.md).
-nlohmann::json qgc_plan_json(const Mission& mission, const QgcPlanOptions& options = {});
+nlohmann::json qgc_plan_json(const ExportedMission& mission, const QgcPlanOptions& options = {});
 /// The JSON text, indented by 4 as QGroundControl writes it.
-std::string format_qgc_plan(const Mission& mission, const QgcPlanOptions& options = {});
+std::string format_qgc_plan(const ExportedMission& mission, const QgcPlanOptions& options = {});
 /// Written atomically.
-void write_qgc_plan(const std::filesystem::path& path, const Mission& mission,
+void write_qgc_plan(const std::filesystem::path& path, const ExportedMission& mission,
                     const QgcPlanOptions& options = {});
 
 }  // namespace uavplan

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/scenario/scenario.hpp"
@@ -43,5 +44,12 @@ std::string relocatable_scenario_text(std::string_view text, const Scenario& sce
 /// The paper's mountain scene (scenarios/paper-mountain.yaml, compiled in).
 Scenario builtin_paper_mountain();
 std::string_view builtin_paper_mountain_yaml();
+/// The paper's city (scenarios/paper-urban.yaml, compiled in).
+std::string_view builtin_paper_urban_yaml();
+/// The compiled-in scenes by name ("paper-mountain", "paper-urban"), for programs that do
+/// not ship the scenarios/ folder (the Python package); InputError names the valid ones.
+std::vector<std::string> builtin_scenario_names();
+std::string_view builtin_scenario_yaml(std::string_view name);
+Scenario builtin_scenario(std::string_view name);
 
 }  // namespace uavplan

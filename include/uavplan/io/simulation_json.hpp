@@ -34,7 +34,7 @@ struct ReplanStatistics {
 ReplanStatistics replan_statistics(const SimulationResult& result);
 nlohmann::json to_json(const ReplanStatistics& stats);
 
-/// Mission status, flown path (verdict, cost, length, time, deviations), final waypoints
+/// ExportedMission status, flown path (verdict, cost, length, time, deviations), final waypoints
 /// (verdict, cost) and the replanning statistics.
 nlohmann::json simulation_summary_json(const SimulationResult& result);
 

@@ -11,8 +11,8 @@ namespace uavplan {
 /// autocontinue). Item 0 is home (the first waypoint, current = 1) in frame 0; then one
 /// NAV_WAYPOINT (16) per waypoint in frame 0 (MAV_FRAME_GLOBAL, altitude AMSL).
 /// Latitude and longitude with 8 decimals (about 1 mm), the rest with 6, LF line ends.
-std::string format_wpl(const Mission& mission);
+std::string format_wpl(const ExportedMission& mission);
 /// Written atomically.
-void write_wpl(const std::filesystem::path& path, const Mission& mission);
+void write_wpl(const std::filesystem::path& path, const ExportedMission& mission);
 
 }  // namespace uavplan

@@ -21,6 +21,8 @@ ImprovedSparseAStarOptions refined_sparse_astar_options();
 class RefinedSparseAStar final : public GlobalPlanner {
  public:
   RefinedSparseAStar();
+  /// The refined planner with options changed from refined_sparse_astar_options().
+  explicit RefinedSparseAStar(ImprovedSparseAStarOptions options);
 
   std::string_view name() const override { return "refined-sparse-astar"; }
   std::vector<PlannerParameter> parameters() const override { return planner_.parameters(); }

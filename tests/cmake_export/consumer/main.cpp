@@ -1,25 +1,17 @@
 // Built against an installed uavplan: checks that headers, library and dependencies are
 // all found through the package config, and runs the README's library example (on the
-// built-in scene instead of a file) to check it still compiles and plans. It then reads a
+// built-in city instead of its file) to check it still compiles and plans. It then reads a
 // KML zone, which makes the installed library open GDAL on first use (the consumer does
 // not link GDAL; src/io/gdal_library.hpp).
 #include <cstdio>
 
+#include <uavplan/uavplan.hpp>
+
 #include "uavplan/io/airspace_file.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/map/equivalent_digital_map.hpp"
-#include "uavplan/planners/planner_factory.hpp"
 
 int main() {
-  const auto scenario = uavplan::builtin_paper_mountain();
-  uavplan::EquivalentDigitalMap map(scenario.map, scenario.vehicle.certified_lateral_margin_m());
-  uavplan::TrajectoryValidator validator(map, scenario.vehicle);
-  uavplan::CostModel cost(map, scenario.cost);
-  auto planner = uavplan::make_global_planner("improved-sparse-astar");
-  auto result = planner->plan({map, scenario.vehicle, validator, cost, scenario.start, scenario.goal,
-                               scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                             std::nullopt, std::nullopt},
-                              {});
+  const auto mission = uavplan::Mission::builtin("paper-urban");
+  const uavplan::PlanResult result = mission.plan({.planner = "improved-sparse-astar"});
   if (!result.feasible()) {
     std::printf("consumer: plan not feasible: %s\n", result.reason.c_str());
     return 1;
@@ -30,6 +22,11 @@ int main() {
       uavplan::AirspaceFormat::Kml, "consumer.kml");
   if (zones.size() != 1 || zones[0].ring_lat_lon_deg.size() != 3) {
     std::printf("consumer: the KML zone was not read back\n");
+    return 1;
+  }
+  const uavplan::MissionRun run = mission.fly(result, {});
+  if (!run.flight || !run.flight->flown_verdict.validated) {
+    std::printf("consumer: the flight was not flown and judged\n");
     return 1;
   }
   std::printf("consumer: find_package(uavplan) works; planned %.2f km, J %.1f, feasible; read a KML zone through GDAL\n",
