@@ -3,7 +3,7 @@
 //
 //   #include <uavplan/uavplan.hpp>
 //   const uavplan::Mission mission = uavplan::Mission::from_file("scenarios/paper-mountain.yaml");
-//   const uavplan::PlanResult plan = mission.plan({.planner = "improved-sparse-astar"});
+//   const uavplan::PlanResult plan = mission.plan();  // improved sparse A*; a PlanRequest picks another
 //   const uavplan::MissionRun run = mission.fly(plan, {});
 //
 // and, to extend it, the interfaces people implement: GlobalPlanner (planners/),

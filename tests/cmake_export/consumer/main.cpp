@@ -11,7 +11,7 @@
 
 int main() {
   const auto mission = uavplan::Mission::builtin("paper-urban");
-  const uavplan::PlanResult result = mission.plan({.planner = "improved-sparse-astar"});
+  const uavplan::PlanResult result = mission.plan();  // improved sparse A*; a PlanRequest picks another
   if (!result.feasible()) {
     std::printf("consumer: plan not feasible: %s\n", result.reason.c_str());
     return 1;

@@ -1,0 +1,3 @@
+uavplan_add_test(uavplan_facade_tests
+  mission_test.cpp
+  planner_parameters_test.cpp)
