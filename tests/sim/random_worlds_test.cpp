@@ -122,49 +122,135 @@ double threat_sum_m(const Scenario& s, double x_m, double y_m) {
   return f;
 }
 
-/// How far below the analytic surface the map's clearance floor may lie between its
-/// nodes. The ground and threat grids bound eqs. 8-11 from above over every cell
-/// (tests/map/conservative_map_property_test.cpp), but the floor within the lateral margin
-/// is bilinear between its dilated nodes, and between them it can read below the exact
-/// dilation by a second-order amount of the cell size (docs/safety.md, "Limits"; with no
-/// tolerance one world of this test, seed 1044, was 0.25 m short): the bilinear
-/// interpolation error h^2/8 (max|f_xx| + max|f_yy|) bounds that here, with the second
-/// derivatives bounded from the coefficients (derivation in docs/robustness.md), plus the
-/// threat tails the map leaves out (EquivalentDigitalMap::threat_tail_bound_m).
-struct Tolerances {
+// What the map may read below eqs. 8-11, and so how far under the analytic surface a
+// certified path may pass (docs/robustness.md, "Random worlds", item 3). The map's ground
+// and threat grids B bound eqs. 8-11 from above at every point (architecture.md, "Bounded
+// between nodes"; tests/map/conservative_map_property_test.cpp checks it), and its
+// clearance floor is bilinear between nodes dilated by the margin, at or above B. So:
+//
+// - Directly below (h_min), no allowance: the floor at the point is at or above B there,
+//   which is at or above the formula, less the threat tails the map leaves out.
+// - Within the lateral margin r, the floor between nodes can lie below the exact dilation
+//   D f(x) = max over the disc of radius r round x of f (with no allowance one world, seed
+//   1044, was 0.25 m short). D f is a max of translates f(. + y), each of whose bilinear
+//   interpolants over the cell C holding x lies under the floor's, so D f can exceed the
+//   floor at x by at most the largest interpolation error of a translate: per feature the
+//   smaller of h^2/8 (max |f_xx| + max |f_yy|) and the feature's oscillation, both over C
+//   grown by r. They are bounded here per cell, from the coefficients, at the box point
+//   nearest each feature's centre: small where the field is smooth, large only beside a
+//   crest narrower than a few cells. (One bound per world, at every feature's crest, was
+//   up to hundreds of metres: more than the clearance checked, so a path through a threat
+//   would have passed.)
+
+/// A horizontal box, metres.
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+/// The grid cell holding (x, y) (nodes at x_min + i h, y_min + j h: SPEC §3's grid),
+/// grown by r on every side: where the translates read in the interpolation error at x.
+Box cell_box(const Scenario& s, double x, double y, double r) {
+  const double h = s.map.resolution_m;
+  const MapBounds& b = s.map.bounds;
+  const double i = std::max(0.0, std::floor((x - b.x_min_m) / h)), j = std::max(0.0, std::floor((y - b.y_min_m) / h));
+  return {b.x_min_m + i * h - r, b.x_min_m + (i + 1.0) * h + r, b.y_min_m + j * h - r, b.y_min_m + (j + 1.0) * h + r};
+}
+
+/// max |sin t| over [lo, hi].
+double max_abs_sin(double lo, double hi) {
+  const double pi = std::numbers::pi;
+  if (hi - lo >= pi) return 1.0;
+  // The first crest of |sin| (pi/2 + k pi) at or after lo.
+  if (pi / 2.0 + std::ceil((lo - pi / 2.0) / pi) * pi <= hi) return 1.0;
+  return std::max(std::abs(std::sin(lo)), std::abs(std::sin(hi)));
+}
+double max_abs_cos(double lo, double hi) { return max_abs_sin(lo + std::numbers::pi / 2.0, hi + std::numbers::pi / 2.0); }
+
+/// The coordinate of [lo, hi] nearest c, and the largest distance from c to it.
+double nearest_offset(double c, double lo, double hi) { return std::clamp(c, lo, hi) - c; }
+double farthest_offset(double c, double lo, double hi) { return std::max(std::abs(lo - c), std::abs(hi - c)); }
+
+/// max over |u| in [u_near, u_far] of |4u^2 - 2| e^{-u^2} (a Gaussian's second derivative,
+/// up to its scale): 2 at u = 0; for u^2 >= 1/2 below (4u^2 + 2) e^{-u^2}, which falls.
+double gaussian_bend(double u_near) {
+  const double s = u_near * u_near;
+  return s < 0.5 ? 2.0 : std::min(2.0, (4.0 * s + 2.0) * std::exp(-s));
+}
+
+/// Eq. 8 over the box: h^2/8 (max |z_xx| + max |z_yy|), or its variation (slope bound
+/// times the box's diagonal) where that is smaller (next to the formula's origin, where
+/// f sin(g r) is a cone).
+double base_allowance(const Scenario& s, const Box& g) {
+  if (!s.map.base_terrain) return 0.0;
+  const BaseTerrain& t = *s.map.base_terrain;
+  const double u = s.map.horizontal_unit_m, h = s.map.resolution_m;
+  const double X0 = g.x0 / u, X1 = g.x1 / u, Y0 = g.y0 / u, Y1 = g.y1 / u;
+  const double r_min = std::hypot(nearest_offset(0.0, X0, X1), nearest_offset(0.0, Y0, Y1));
+  // A radial term phi(r) has |phi_XX| <= max(|phi''|, |phi'| / r): c cos(d r) at most
+  // |c| d^2 (|sin t| <= |t|), f sin(g r) at most max(|f| g^2, |f g| / r).
+  const double radial = std::abs(t.c) * t.d * t.d +
+                        std::max(std::abs(t.f) * t.g * t.g, r_min > 0.0 ? std::abs(t.f * t.g) / r_min : 1e300);
+  const double zxx = std::abs(t.b) * max_abs_sin(X0, X1) + radial;
+  const double zyy = max_abs_sin(Y0 + t.a, Y1 + t.a) + std::abs(t.e) * max_abs_cos(Y0, Y1) + radial;
+  const double bend = h * h / 8.0 * std::abs(t.scale_m) / (u * u) * (zxx + zyy);
+  const double slope = std::abs(t.scale_m) / u *
+                       (1.0 + std::abs(t.b) + std::abs(t.e) + std::abs(t.c * t.d) + std::abs(t.f * t.g));
+  return std::min(bend, slope * std::hypot(g.x1 - g.x0, g.y1 - g.y0));
+}
+
+/// Eq. 9's sum over the box: per peak the smaller of its bend and its oscillation.
+double peaks_allowance(const Scenario& s, const Box& g) {
+  const double h = s.map.resolution_m;
+  double sum = 0.0;
+  for (const Peak& p : s.map.peaks) {
+    const double sx = p.x_decay_m, sy = p.y_decay_m;
+    const double a_near = nearest_offset(p.x_m, g.x0, g.x1) / sx, b_near = nearest_offset(p.y_m, g.y0, g.y1) / sy;
+    const double a_far = farthest_offset(p.x_m, g.x0, g.x1) / sx, b_far = farthest_offset(p.y_m, g.y0, g.y1) / sy;
+    const double ea = std::exp(-a_near * a_near), eb = std::exp(-b_near * b_near);
+    const double fxx = std::abs(p.height_m) / (sx * sx) * gaussian_bend(a_near) * eb;
+    const double fyy = std::abs(p.height_m) / (sy * sy) * ea * gaussian_bend(b_near);
+    const double oscillation = std::abs(p.height_m) * (ea * eb - std::exp(-(a_far * a_far + b_far * b_far)));
+    sum += std::min(h * h / 8.0 * (fxx + fyy), oscillation);
+  }
+  return sum;
+}
+
+/// What the map may leave out of eq. 11's sum: a tail per threat
+/// (EquivalentDigitalMap::threat_tail_bound_m).
+double threat_tails(const Scenario& s) {
+  return double(s.map.threats.size()) * 0.5 / double(EquivalentDigitalMap::max_threats_within_cutoff);
+}
+
+/// Eqs. 10-11 over the box: per threat the smaller of its bend and its oscillation, plus
+/// the tails. For f = alpha / D^n, D = b + c X^2 + d Y^2: f_XX = alpha n c D^{-n-1}
+/// (4 (n + 1) q - 2), q = c X^2 / D in [0, q_max], D at least its value nearest the centre.
+double threats_allowance(const Scenario& s, const Box& g) {
+  const double u = s.map.horizontal_unit_m, h = s.map.resolution_m;
+  double sum = 0.0;
+  for (const Threat& t : s.map.threats) {
+    const double xn = nearest_offset(t.x_m, g.x0, g.x1) / u, yn = nearest_offset(t.y_m, g.y0, g.y1) / u;
+    const double xf = farthest_offset(t.x_m, g.x0, g.x1) / u, yf = farthest_offset(t.y_m, g.y0, g.y1) / u;
+    const double d_min = t.b + t.c * xn * xn + t.d * yn * yn, d_max = t.b + t.c * xf * xf + t.d * yf * yf;
+    const double qx = t.c * xf * xf / (t.b + t.c * xf * xf + t.d * yn * yn);
+    const double qy = t.d * yf * yf / (t.b + t.c * xn * xn + t.d * yf * yf);
+    const double lead = std::abs(t.alpha) * t.n / std::pow(d_min, t.n + 1.0) / (u * u);
+    const double fxx = lead * t.c * std::max(2.0, 4.0 * (t.n + 1.0) * qx - 2.0);
+    const double fyy = lead * t.d * std::max(2.0, 4.0 * (t.n + 1.0) * qy - 2.0);
+    const double oscillation = std::abs(t.alpha) * (std::pow(d_min, -t.n) - std::pow(d_max, -t.n));
+    sum += std::min(h * h / 8.0 * (fxx + fyy), oscillation);
+  }
+  return sum + threat_tails(s);
+}
+
+/// The allowances of the lateral check at (x, y) with margin r, metres.
+struct Allowance {
   double ground_m = 0.0;
   double threat_m = 0.0;
 };
-Tolerances interpolation_tolerances(const Scenario& s) {
-  const double h = s.map.resolution_m, u = s.map.horizontal_unit_m;
-  const double k = h * h / 8.0;
-  Tolerances tol;
-  double base = 0.0;
-  if (s.map.base_terrain) {
-    const BaseTerrain& t = *s.map.base_terrain;
-    const MapBounds& b = s.map.bounds;
-    // Distance of the map from the origin of eq. 8, formula units (sin(g r) bends as 1/r).
-    const double dx = std::max({b.x_min_m, 0.0, -b.x_max_m}), dy = std::max({b.y_min_m, 0.0, -b.y_max_m});
-    const double r_min = std::max(std::hypot(dx, dy) / u, 1e-9);
-    const double radial = 2.0 * std::abs(t.c) * t.d * t.d + std::abs(t.f) * (t.g * t.g + std::abs(t.g) / r_min);
-    const double fxx = std::abs(t.b) + radial, fyy = 1.0 + std::abs(t.e) + radial;
-    base = k * std::abs(t.scale_m) / (u * u) * (fxx + fyy);
-  }
-  double peaks = 0.0;
-  for (const Peak& p : s.map.peaks) {
-    peaks += k * 2.0 * p.height_m * (1.0 / (p.x_decay_m * p.x_decay_m) + 1.0 / (p.y_decay_m * p.y_decay_m));
-  }
-  // max(z1, z2) lies at most max(e1, e2) above the interpolant of the max.
-  tol.ground_m = std::max(base, peaks);
-  double threats = 0.0;
-  for (const Threat& t : s.map.threats) {
-    const double lead = t.alpha * t.n * (2.0 + 4.0 * (t.n + 1.0)) / std::pow(t.b, t.n + 1.0) / (u * u);
-    // Plus the tail below which the map leaves a threat out of its grid, 0.5 m over the
-    // most threats a scenario holds (threat_tail_m in src/map/equivalent_digital_map.cpp).
-    threats += k * lead * (t.c + t.d) + 0.5 / double(EquivalentDigitalMap::max_threats_within_cutoff);
-  }
-  tol.threat_m = threats;
-  return tol;
+Allowance lateral_allowance(const Scenario& s, double x, double y, double r) {
+  const Box g = cell_box(s, x, y, r);
+  // The ground is max(eq. 8, eq. 9) (0 without either): a max of translates of both.
+  return {std::max(base_allowance(s, g), peaks_allowance(s, g)), s.map.threats.empty() ? 0.0 : threats_allowance(s, g)};
 }
 
 double box_distance(const Building& b, const Vec2& p) {
@@ -196,24 +282,33 @@ double zone_distance(const NoFlyZone& z, const Vec2& p) {
   return inside ? 0.0 : best;
 }
 
+/// Rounding: the test's and the map's evaluations of the same formula may differ in
+/// their last bits.
+constexpr double rounding_m = 1e-6;
+
 /// The worst amount (metres) by which a sampled path breaks each safety rule; <= 0: kept.
 struct SafetyMeasure {
-  double terrain_m = -1e300, threat_m = -1e300, building_m = -1e300, zone_m = -1e300, ceiling_m = -1e300,
-         bounds_m = -1e300;
+  // Under h_min (+ tracking tolerance) directly below, and within the lateral margin.
+  double terrain_below_m = -1e300, threat_below_m = -1e300, terrain_m = -1e300, threat_m = -1e300;
+  double building_m = -1e300, zone_m = -1e300, ceiling_m = -1e300, bounds_m = -1e300;
+  /// The largest lateral allowances used (lateral_allowance), metres.
+  double ground_allowance_m = 0.0, threat_allowance_m = 0.0;
   std::string where;
   std::size_t samples = 0;
 };
 
 /// Samples the path every step_m and checks it against the raw layers: clearance of
 /// h_min + tracking tolerance (what a plan is certified with) above the analytic ground
-/// and threat sum less their interpolation tolerances, and above every building roof
-/// within the certified lateral margin; outside every zone grown by that margin within its
-/// band widened by the tracking tolerance; under an above-datum ceiling less the tolerance.
+/// and threat sum directly below (less the threat tails only) and within the certified
+/// lateral margin (less the cell's allowance), and above every building roof within the
+/// margin; outside every zone grown by that margin within its band widened by the tracking
+/// tolerance; under an above-datum ceiling less the tolerance.
 SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples) {
   const VehicleLimits& v = s.vehicle;
   const double need = v.min_clearance_m + v.tracking_tolerance_m;
   const double margin = v.min_lateral_clearance_m + v.tracking_tolerance_m;
-  const Tolerances tol = interpolation_tolerances(s);
+  const bool threats = !s.map.threats.empty();
+  const double tails = threat_tails(s);
   const MapBounds& b = s.map.bounds;
   SafetyMeasure m;
   auto worst = [&](double& slot, double amount, const Vec3& p, const char* what) {
@@ -229,22 +324,32 @@ SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples
   for (const Vec3& p : samples) {
     ++m.samples;
     const Vec2 q(p.x(), p.y());
-    // The ground and the threat field directly below and within the lateral margin
-    // (SPEC §4.1: no slope within it): the point and rings at half and the full margin.
-    double ground_near = ground_m(s, p.x(), p.y());
-    double threat_near = s.map.threats.empty() ? -1e300 : threat_sum_m(s, p.x(), p.y());
+    worst(m.terrain_below_m, ground_m(s, p.x(), p.y()) + need - rounding_m - p.z(), p, "below h_min over the ground by");
+    if (threats) {
+      worst(m.threat_below_m, threat_sum_m(s, p.x(), p.y()) + need - tails - rounding_m - p.z(), p,
+            "below h_min over the threat field by");
+    }
+    // The ground and the threat field within the lateral margin (SPEC §4.1: no slope
+    // within it): rings at half and the full margin.
     if (margin > 1e-3) {
+      double ground_near = -1e300, threat_near = -1e300;
       for (int k = 0; k < 12; ++k) {
         const double t = 2.0 * std::numbers::pi * k / 12.0;
         for (double r : {0.5 * margin, margin - 1e-3}) {
           const double x = p.x() + r * std::cos(t), y = p.y() + r * std::sin(t);
           ground_near = std::max(ground_near, ground_m(s, x, y));
-          if (!s.map.threats.empty()) threat_near = std::max(threat_near, threat_sum_m(s, x, y));
+          if (threats) threat_near = std::max(threat_near, threat_sum_m(s, x, y));
         }
       }
+      const Allowance a = lateral_allowance(s, p.x(), p.y(), margin);
+      m.ground_allowance_m = std::max(m.ground_allowance_m, a.ground_m);
+      m.threat_allowance_m = std::max(m.threat_allowance_m, a.threat_m);
+      worst(m.terrain_m, ground_near + need - a.ground_m - rounding_m - p.z(), p, "terrain clearance within the margin short by");
+      if (threats) {
+        worst(m.threat_m, threat_near + need - a.threat_m - rounding_m - p.z(), p,
+              "threat clearance within the margin short by");
+      }
     }
-    worst(m.terrain_m, ground_near + need - tol.ground_m - p.z(), p, "terrain clearance short by");
-    if (!s.map.threats.empty()) worst(m.threat_m, threat_near + need - tol.threat_m - p.z(), p, "threat clearance short by");
     for (const Building& bd : s.map.buildings) {
       if (box_distance(bd, q) < margin - 1e-6) worst(m.building_m, bd.height_m + need - p.z(), p, "building clearance short by");
     }
@@ -310,7 +415,7 @@ TEST(RandomWorlds, TheIndependentCheckBitesOnPointsInsideEachLayer) {
     const NoFlyZone& z = s.map.no_fly_zones.front();
     const Vec2 zc = z.shape == NoFlyZone::Shape::Circle ? z.centre : z.polygon.front();
     const double zone_z = std::isfinite(z.floor_m) ? z.floor_m + 1.0 : std::min(z.ceiling_m - 1.0, 0.0);
-    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), ground_m(s, s.start.x(), s.start.y()) - 100.0)}).terrain_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), ground_m(s, s.start.x(), s.start.y()) - 100.0)}).terrain_below_m, 0.0);
     EXPECT_GT(measure_safety(s, {Vec3(c.x(), c.y(), b.height_m)}).building_m, 0.0);
     EXPECT_GT(measure_safety(s, {Vec3(zc.x(), zc.y(), zone_z)}).zone_m, 0.0);
     EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), s.vehicle.ceiling.value_m + 1.0)}).ceiling_m, 0.0);
@@ -318,6 +423,113 @@ TEST(RandomWorlds, TheIndependentCheckBitesOnPointsInsideEachLayer) {
     ++checked;
   }
   EXPECT_EQ(checked, 1) << "no generated world has a zone, a building and an above-datum ceiling";
+  // On the threat-equivalent ground itself, at every threat's centre: below h_min by all
+  // of it, less the tails (the global allowance of before let such points pass).
+  int threats = 0;
+  for (int i = 0; i < world_count; ++i) {
+    const Scenario& s = world(i).scenario;
+    for (const Threat& t : s.map.threats) {
+      const double on_the_field = threat_sum_m(s, t.x_m, t.y_m);
+      const SafetyMeasure m = measure_safety(s, {Vec3(t.x_m, t.y_m, on_the_field)});
+      EXPECT_NEAR(m.threat_below_m, s.vehicle.min_clearance_m + s.vehicle.tracking_tolerance_m, 0.01) << label(world(i));
+      ++threats;
+    }
+  }
+  EXPECT_GT(threats, 0);
+}
+
+/// A hand-built world for the checker's own cases: no ground layer (flat at 0), 100 m
+/// cells, kilometre units, h_min 40 m, tracking 5 m, lateral 20 m (margin 25, need 45).
+Scenario hand_built_world() {
+  Scenario s;
+  s.map.bounds = MapBounds{0.0, 2000.0, 0.0, 2000.0};
+  s.map.resolution_m = 100.0;
+  s.map.horizontal_unit_m = 1000.0;
+  s.vehicle.min_clearance_m = 40.0;
+  s.vehicle.tracking_tolerance_m = 5.0;
+  s.vehicle.min_lateral_clearance_m = 20.0;
+  return s;
+}
+
+/// The checker at z = threshold +- 1 cm over (x, y): `amount` picks the measure.
+template <class Amount>
+void expect_just_inside_and_just_outside(const Scenario& s, double x, double y, double threshold, Amount amount,
+                                         const char* what) {
+  const SafetyMeasure inside = measure_safety(s, {Vec3(x, y, threshold + 0.01)});
+  const SafetyMeasure outside = measure_safety(s, {Vec3(x, y, threshold - 0.01)});
+  EXPECT_NEAR(amount(inside), -0.01, 1e-6) << what << ", 1 cm inside: " << inside.where;
+  EXPECT_NEAR(amount(outside), 0.01, 1e-6) << what << ", 1 cm outside";
+  // Just inside, nothing else bites either (the case is about this one measure).
+  for (double other : {inside.terrain_below_m, inside.threat_below_m, inside.terrain_m, inside.threat_m})
+    EXPECT_LE(other, 0.0) << what << ": " << inside.where;
+}
+
+TEST(RandomWorlds, TheThreatCheckPassesJustInsideItsMarginAndFailsJustOutside) {
+  Scenario s = hand_built_world();
+  Threat t;  // 300 m at its centre, half of it 320 m away
+  t.x_m = 1000.0, t.y_m = 1000.0, t.alpha = 300.0, t.b = 1.0, t.c = 4.0, t.d = 4.0, t.n = 2.0;
+  s.map.threats = {t};
+  const double need = 45.0, margin = 25.0, tails = 0.5 / double(EquivalentDigitalMap::max_threats_within_cutoff);
+  auto field = [&](double x, double y) {
+    const double dx = (x - 1000.0) / 1000.0, dy = (y - 1000.0) / 1000.0;
+    return 300.0 / std::pow(1.0 + 4.0 * dx * dx + 4.0 * dy * dy, 2.0);
+  };
+  // Below h_min, over the centre: no allowance but the tail.
+  expect_just_inside_and_just_outside(s, 1000.0, 1000.0, field(1000.0, 1000.0) + need - tails - rounding_m,
+                                      [](const SafetyMeasure& m) { return m.threat_below_m; }, "over the centre");
+  // Within the margin, on the flank 300 m west of the centre: the ring's point nearest the
+  // centre reads the field there, less the cell's allowance. Cell [700, 800] x [1000, 1100]
+  // grown by 25 m: D >= 1 + 4 (0.175^2) = 1.1225 in it, so |f_xx|, |f_yy| <= 300 * 2 * 4 *
+  // 2 / 1.1225^3 / 1000^2 per m^2, and h^2/8 times their sum is 8.48 m (less than the
+  // threat's variation over the box, 102 m).
+  const double x = 700.0, y = 1000.0;
+  const double allowance = 100.0 * 100.0 / 8.0 * 2.0 * (300.0 * 2.0 * 4.0 * 2.0 / std::pow(1.1225, 3.0) / 1e6) + tails;
+  EXPECT_NEAR(lateral_allowance(s, x, y, margin).threat_m, allowance, 1e-9);
+  const double lateral = field(x + margin - 1e-3, y) + need - allowance - rounding_m;
+  ASSERT_GT(lateral, field(x, y) + need + 1.0) << "the case must be one of the margin, not of the point below";
+  expect_just_inside_and_just_outside(s, x, y, lateral, [](const SafetyMeasure& m) { return m.threat_m; },
+                                      "on the flank");
+  // Not vacuous: level with the field beside (no clearance left within the margin) fails.
+  EXPECT_GT(measure_safety(s, {Vec3(x, y, field(x + margin - 1e-3, y))}).threat_m, need / 2.0);
+}
+
+TEST(RandomWorlds, TheTerrainCheckPassesJustInsideItsMarginAndFailsJustOutside) {
+  Scenario s = hand_built_world();
+  Peak p;  // 300 m, decaying over 500 m
+  p.x_m = 1000.0, p.y_m = 1000.0, p.height_m = 300.0, p.x_decay_m = 500.0, p.y_decay_m = 500.0;
+  s.map.peaks = {p};
+  const double need = 45.0, margin = 25.0;
+  auto ground = [&](double x, double y) {
+    const double a = (x - 1000.0) / 500.0, b = (y - 1000.0) / 500.0;
+    return 300.0 * std::exp(-(a * a + b * b));
+  };
+  expect_just_inside_and_just_outside(s, 1000.0, 1000.0, ground(1000.0, 1000.0) + need - rounding_m,
+                                      [](const SafetyMeasure& m) { return m.terrain_below_m; }, "over the top");
+  // 300 m west of the top, cell [700, 800] x [1000, 1100] grown by 25 m: nearest the top
+  // at a = 0.35 (a^2 < 1/2: the bend's bound 2), b = 0; farthest a = 0.65, b = 0.25. The
+  // bend h^2/8 * 300 * (2 + e^{-0.35^2} * 2) / 500^2 = 5.65 m, below the variation (80.7 m).
+  const double x = 700.0, y = 1000.0;
+  const double allowance = 100.0 * 100.0 / 8.0 * 300.0 * (2.0 + std::exp(-0.35 * 0.35) * 2.0) / (500.0 * 500.0);
+  EXPECT_NEAR(lateral_allowance(s, x, y, margin).ground_m, allowance, 1e-9);
+  const double lateral = ground(x + margin - 1e-3, y) + need - allowance - rounding_m;
+  ASSERT_GT(lateral, ground(x, y) + need + 1.0) << "the case must be one of the margin, not of the point below";
+  expect_just_inside_and_just_outside(s, x, y, lateral, [](const SafetyMeasure& m) { return m.terrain_m; },
+                                      "on the flank");
+  EXPECT_GT(measure_safety(s, {Vec3(x, y, ground(x + margin - 1e-3, y))}).terrain_m, need / 2.0);
+}
+
+TEST(RandomWorlds, TheAllowanceIsLargeOnlyBesideACrestNarrowerThanTheCells) {
+  // A threat 300 m high, half of it within 50 m of its centre: beside it the map's floor
+  // may truly read tens of metres low between nodes; 900 m away, not a centimetre.
+  Scenario s = hand_built_world();
+  Threat t;
+  t.x_m = 1000.0, t.y_m = 1000.0, t.alpha = 300.0, t.b = 1.0, t.c = 400.0, t.d = 400.0, t.n = 1.0;
+  s.map.threats = {t};
+  const double near = lateral_allowance(s, 1050.0, 1050.0, 25.0).threat_m;
+  const double far = lateral_allowance(s, 1950.0, 1950.0, 25.0).threat_m;
+  EXPECT_GT(near, 45.0);
+  EXPECT_LE(near, 300.0 + 1e-9);  // never more than the threat's height (its variation)
+  EXPECT_LT(far, 0.01);
 }
 
 struct PlannerTally {
@@ -402,12 +614,18 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
       const double step = std::min(5.0, s.map.resolution_m / 10.0);
       const SafetyMeasure m = measure_safety(s, r.path.densify(step));
       ++t.checked_safe;
+      EXPECT_LE(m.terrain_below_m, 0.0) << where << ": " << m.where;
+      EXPECT_LE(m.threat_below_m, 0.0) << where << ": " << m.where;
       EXPECT_LE(m.terrain_m, 0.0) << where << ": " << m.where;
       EXPECT_LE(m.threat_m, 0.0) << where << ": " << m.where;
       EXPECT_LE(m.building_m, exact_tolerance_m) << where << ": " << m.where;
       EXPECT_LE(m.zone_m, exact_tolerance_m) << where << ": " << m.where;
       EXPECT_LE(m.ceiling_m, exact_tolerance_m) << where << ": " << m.where;
       EXPECT_LE(m.bounds_m, exact_tolerance_m) << where << ": " << m.where;
+      t.worst.terrain_below_m = std::max(t.worst.terrain_below_m, m.terrain_below_m);
+      t.worst.threat_below_m = std::max(t.worst.threat_below_m, m.threat_below_m);
+      t.worst.ground_allowance_m = std::max(t.worst.ground_allowance_m, m.ground_allowance_m);
+      t.worst.threat_allowance_m = std::max(t.worst.threat_allowance_m, m.threat_allowance_m);
       t.worst.terrain_m = std::max(t.worst.terrain_m, m.terrain_m);
       t.worst.threat_m = std::max(t.worst.threat_m, m.threat_m);
       t.worst.building_m = std::max(t.worst.building_m, m.building_m);
@@ -421,10 +639,13 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
     for (const auto& [status, count] : t.statuses) statuses += " " + status + "=" + std::to_string(count);
     auto shown = [](double v) { return v < -1e299 ? std::string("none near") : std::to_string(v); };
     std::printf("[ planner  ] %-22s feasible %d, found-infeasible %d, failed %d (%s ); slowest call %.3f s; "
-                "%zu samples checked, worst margins (m, <= 0 kept): terrain %s threat %s building %s zone %s\n",
+                "%zu samples checked, worst margins (m, <= 0 kept): below h_min over terrain %s threat %s, within the "
+                "margin terrain %s threat %s, building %s zone %s; largest allowance within the margin: ground %.3f m, "
+                "threat %.3f m\n",
                 name.c_str(), t.feasible, t.infeasible_found, t.failed, statuses.c_str(), t.slowest_s,
-                t.worst.samples, shown(t.worst.terrain_m).c_str(), shown(t.worst.threat_m).c_str(),
-                shown(t.worst.building_m).c_str(), shown(t.worst.zone_m).c_str());
+                t.worst.samples, shown(t.worst.terrain_below_m).c_str(), shown(t.worst.threat_below_m).c_str(),
+                shown(t.worst.terrain_m).c_str(), shown(t.worst.threat_m).c_str(), shown(t.worst.building_m).c_str(),
+                shown(t.worst.zone_m).c_str(), t.worst.ground_allowance_m, t.worst.threat_allowance_m);
     RecordProperty(name + "_feasible", t.feasible);
     RecordProperty(name + "_failed", t.failed);
     // Easy worlds are easy: every planner must find feasible paths in some of them.
