@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "interruption.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/test_hooks.hpp"
 #include "uavplan/plot/run_directory_plot.hpp"
 
 namespace uavplan::cli {
@@ -56,6 +57,7 @@ void run_plot(const PlotOptions& options) {
   for (const plot::FigureFormat format : formats) {
     for (const auto& view : views) {
       // A figure takes up to seconds; the signal is looked at between them.
+      if (!written.empty()) test_hooks::under_way(test_hooks::Phase::Figures, interrupt_token());
       throw_if_interrupted();
       written.push_back(figures / (view.name + std::string(plot::figure_extension(format))));
       view.render(*contents.map, contents.data, written.back(), {options.width_px, options.height_px});

@@ -1,1 +1,1 @@
-target_sources(uavplan PRIVATE sample_quantile.cpp trajectory.cpp)
+target_sources(uavplan PRIVATE sample_quantile.cpp test_hooks.cpp trajectory.cpp)

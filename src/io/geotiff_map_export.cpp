@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/test_hooks.hpp"
 #include "uavplan/io/local_geodetic_frame.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "gdal_library.hpp"
@@ -66,6 +67,7 @@ bool fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map,
     if (band <= static_cast<int>(MapBand::ThreatHeight) || band == static_cast<int>(MapBand::ClearanceFloor))
       gdal.GDALSetRasterUnitType(raster, "m");
     for (std::size_t row = 0; row < layout.rows; ++row) {
+      if (row > 0) test_hooks::under_way(test_hooks::Phase::MapWrite, stop);
       if (stop.stop_requested()) return false;
       const double y = layout.centre_y_m(row);
       for (std::size_t col = 0; col < layout.columns; ++col)

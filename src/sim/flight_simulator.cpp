@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "replanning.hpp"
+#include "uavplan/core/test_hooks.hpp"
 #include "uavplan/sim/event_monitor.hpp"
 #include "flown_track_judge.hpp"
 #include "uavplan/sim/point_mass.hpp"
@@ -125,6 +126,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.reason = "simulated-time limit reached before the goal";
   Vec3 last_position = state.position;
   while (state.time_s < time_limit) {
+    if (state.time_s > 0.0) test_hooks::under_way(test_hooks::Phase::Flight, step_options.stop);
     if (step_options.stop.stop_requested()) {
       result.reason = "stopped on request before the goal";
       break;

@@ -11,12 +11,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "cli_runner.hpp"
@@ -37,12 +39,15 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-/// The program running as a child process, stdout discarded, stderr to a file.
+/// The program running as a child process, stdout discarded, stderr to a file, with
+/// `env` ("NAME=value") added to its environment.
 class Child {
  public:
-  Child(const std::vector<std::string>& args, const fs::path& err_file) : err_file_(err_file) {
+  Child(const std::vector<std::string>& args, const fs::path& err_file, const std::vector<std::string>& env = {})
+      : err_file_(err_file) {
     pid_ = ::fork();
     if (pid_ == 0) {
+      for (const std::string& e : env) ::putenv(::strdup(e.c_str()));
       const int out = ::open("/dev/null", O_WRONLY);
       const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (out < 0 || err < 0) ::_exit(127);
@@ -83,6 +88,16 @@ class Child {
       if (contains(slurp(err_file_), text)) return true;
       if (!running()) return false;
       std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  /// Waits until `file` exists (true) or the child exits or the time is up (false).
+  bool wait_for_file(const fs::path& file, std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+      if (fs::exists(file)) return true;
+      if (!running()) return false;
+      std::this_thread::sleep_for(10ms);
     }
     return false;
   }
@@ -142,21 +157,39 @@ std::size_t count_lines_with(const std::string& text, const std::string& part) {
   return n;
 }
 
-/// Starts the command, waits until it is working (`progress` on stderr, else `delay`),
-/// fails loudly if it ended before the signal, sends the signal, and checks the exit
-/// code, the one-line message and that the output directory holds nothing but `kept`.
-void interrupt_and_check(const std::vector<std::string>& args, const fs::path& dir, int sig,
-                         const std::string& progress, const std::vector<std::string>& kept) {
+/// Where the signal is sent: once the command's own progress line is on stderr, or once a
+/// long phase is under way. For the latter the program writes a file and holds inside the
+/// phase until the signal has arrived (UAVPLAN_TEST_READY=PHASE:FILE, src/core/test_hooks.cpp):
+/// after a sleep instead, a loaded machine could still be loading and a fast one done
+/// with the phase, and the test would pass or fail by the machine's speed.
+struct Inside {
+  std::string progress;  ///< text on stderr
+  std::string phase;     ///< "search", "flight", "map-write", "figures"
+};
+Inside after_progress(std::string text) { return {std::move(text), {}}; }
+Inside in_phase(std::string name) { return {{}, std::move(name)}; }
+
+/// Starts the command, waits until it is inside its long work, fails loudly if it ended
+/// before, sends the signal, and checks the exit code, the one-line message and that the
+/// output directory holds nothing but `kept`.
+void interrupt_and_check(const std::vector<std::string>& args, const fs::path& dir, int sig, const Inside& inside,
+                         const std::vector<std::string>& kept) {
   const fs::path err_file = dir.parent_path() / (dir.filename().string() + ".stderr");
-  Child child(args, err_file);
+  const fs::path ready = dir.parent_path() / (dir.filename().string() + ".ready");
+  fs::remove(ready);
+  std::vector<std::string> env;
+  if (!inside.phase.empty()) env.push_back("UAVPLAN_TEST_READY=" + inside.phase + ":" + ready.string());
+  Child child(args, err_file, env);
   ASSERT_TRUE(child.started());
   ASSERT_TRUE(child.wait_until_catching(sig, 120s))
       << "the command never installed its signal handler (ended early?):\n" << child.err();
-  if (!progress.empty()) {
-    ASSERT_TRUE(child.wait_for_stderr(progress, 120s))
-        << "the command never showed progress '" << progress << "' (ended early?):\n" << child.err();
+  // The limits only fail a program that never gets there; they decide nothing else.
+  if (!inside.progress.empty()) {
+    ASSERT_TRUE(child.wait_for_stderr(inside.progress, 300s))
+        << "the command never showed progress '" << inside.progress << "' (ended early?):\n" << child.err();
   } else {
-    std::this_thread::sleep_for(500ms);  // into the long work (loading takes less)
+    ASSERT_TRUE(child.wait_for_file(ready, 300s))
+        << "the command never reached its phase '" << inside.phase << "' (ended early?):\n" << child.err();
   }
   ASSERT_TRUE(child.running())
       << "the command finished before the signal: the test would prove nothing; make it longer\n"
@@ -176,6 +209,7 @@ void interrupt_and_check(const std::vector<std::string>& args, const fs::path& d
   EXPECT_EQ(left, expected) << "the interrupted command left files behind (or removed the user's)";
   for (const std::string& f : left) EXPECT_FALSE(contains(f, ".tmp")) << f;
   fs::remove(err_file);
+  fs::remove(ready);
 }
 
 void write_stale(const fs::path& file) {
@@ -190,8 +224,9 @@ TEST(CliInterrupt, RunStoppedBySigtermLeavesNoFileOfItsOwnNorOfAnEarlierRun) {
                         "mission.kml"})
     write_stale(dir / f);
   write_stale(dir / "notes.txt");
-  // The grid A* reference on the paper mountain takes seconds (tens under sanitizers).
-  interrupt_and_check({"run", "-", "--global", "grid-astar", "--out", dir.string()}, dir, SIGTERM, "", {"notes.txt"});
+  // Inside the grid A* search of the reference (the paper mountain: seconds of it).
+  interrupt_and_check({"run", "-", "--global", "grid-astar", "--out", dir.string()}, dir, SIGTERM, in_phase("search"),
+                      {"notes.txt"});
   fs::remove_all(dir);
 }
 
@@ -201,7 +236,7 @@ TEST(CliInterrupt, CompareStoppedBySigintBetweenSeeds) {
   write_stale(dir / "compare.md");
   // 200 seeds take minutes; the signal comes after the first seed's progress line.
   interrupt_and_check({"compare", small_scene.string(), "--seeds", "200", "--out", dir.string()}, dir, SIGINT,
-                      "/ seed ", {});
+                      after_progress("/ seed "), {});
   fs::remove_all(dir);
 }
 
@@ -210,15 +245,16 @@ TEST(CliInterrupt, PlanStoppedBySigintInsideTheSearch) {
   write_stale(dir / "trajectory.csv");
   write_stale(dir / "events.json");  // from an earlier `run` into the same directory
   interrupt_and_check({"plan", "-", "--planner", "grid-astar", "--time-budget", "600", "--out", dir.string()}, dir,
-                      SIGINT, "", {});
+                      SIGINT, in_phase("search"), {});
   fs::remove_all(dir);
 }
 
 TEST(CliInterrupt, CampaignStoppedBySigint) {
   const fs::path dir = fresh_dir("campaign");
   write_stale(dir / "campaign.json");
-  interrupt_and_check({"campaign", small_scene.string(), "--events", "5000", "--out", dir.string()}, dir, SIGINT, "",
-                      {});
+  // Inside the first event's flight (after the reference's search).
+  interrupt_and_check({"campaign", small_scene.string(), "--events", "5000", "--out", dir.string()}, dir, SIGINT,
+                      in_phase("flight"), {});
   fs::remove_all(dir);
 }
 
@@ -226,9 +262,9 @@ TEST(CliInterrupt, MapStoppedBySigtermInsideTheGeoTiffWriteLeavesNoTemporaryNorA
   const fs::path dir = fresh_dir("map");
   write_stale(dir / "map.tif");  // an earlier map at the same path (removed: not this run's)
   write_stale(dir / "notes.txt");
-  // A 20 m map of the paper mountain: 3.75 million pixels x 6 bands, tens of seconds.
-  interrupt_and_check({"map", "-", "--resolution", "20", "--out", (dir / "map.tif").string()}, dir, SIGTERM, "",
-                      {"notes.txt"});
+  // A 20 m map of the paper mountain (3.75 million pixels x 6 bands), past its first row.
+  interrupt_and_check({"map", "-", "--resolution", "20", "--out", (dir / "map.tif").string()}, dir, SIGTERM,
+                      in_phase("map-write"), {"notes.txt"});
   fs::remove_all(dir);
 }
 
@@ -241,10 +277,8 @@ TEST(CliInterrupt, PlotStoppedBySigintBetweenFiguresRemovesEveryFigureItOwns) {
   // Figures of an earlier drawing (removed: they would sit beside this one's).
   write_stale(dir / "figures/top.png");
   write_stale(dir / "figures/profile.svg");
-  // Six figures of 3000 x 3000 pixels: about 3 s of processor time (the PNGs most), so the
-  // signal meets the first or second figure; the one being drawn is finished, then removed.
-  interrupt_and_check({"plot", dir.string(), "--format", "both", "--width", "3000", "--height", "3000"}, dir, SIGINT,
-                      "", plan_files);
+  // Between the first of six figures, written, and the second: the written one is removed.
+  interrupt_and_check({"plot", dir.string(), "--format", "both"}, dir, SIGINT, in_phase("figures"), plan_files);
   fs::remove_all(dir);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "uavplan/core/stop_token.hpp"
+#include "uavplan/core/test_hooks.hpp"
 #include "uavplan/search/flat_node_index.hpp"
 
 namespace uavplan {
@@ -137,10 +138,12 @@ class BestFirstSearch {
       if (const double h = top.f - top.g; h < closest_h) closest_h = h, closest = top.node;
       // At the first expansion (a stop already requested, or no time at all, ends the run
       // before any work) and every clock_poll_interval-th after.
-      if (stats.expanded % SearchLimits::clock_poll_interval == 1 &&
-          (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested())) {
-        result.status = SearchStatus::TimeBudget;
-        break;
+      if (stats.expanded % SearchLimits::clock_poll_interval == 1) {
+        if (stats.expanded > 1) test_hooks::under_way(test_hooks::Phase::Search, limits.stop);
+        if (elapsed_s(t0) > limits.max_seconds || limits.stop.stop_requested()) {
+          result.status = SearchStatus::TimeBudget;
+          break;
+        }
       }
       const std::uint32_t parent = top.node;
       const State parent_state = node.state;  // nodes_ may reallocate while expanding
