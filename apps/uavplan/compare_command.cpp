@@ -1,5 +1,6 @@
 // `uavplan compare`: the paper's Table 2 (SPEC §9) — sparse A* (global and local) against
-// improved sparse A* + DE, on each scene, over several seeds.
+// improved sparse A* + the paper's DE and against improved sparse A* + our DE, on each
+// scene, over several seeds; with --ablation, the paper's DE with each of our additions.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,16 +28,39 @@ namespace uavplan::cli {
 
 namespace {
 
+/// What the paper's Table 2 printed for a method (its scenes together, MATLAB on an
+/// i7-9700K): convergence speed s / path length km / overall cost. Only A and B-paper are
+/// the paper's methods; B and the ablation are ours, and have none.
+struct PaperFigures {
+  double time_s, length_km, cost;
+};
+constexpr PaperFigures paper_sparse_astar{21.97, 197.67, 247.39};
+constexpr PaperFigures paper_combined{22.78, 156.52, 201.44};
+
 struct Method {
   std::string label;
   std::string global;
   std::string local;
+  std::optional<PaperFigures> paper;
 };
 
-const std::vector<Method>& table2_methods() {
-  static const std::vector<Method> methods{
-      {"A: sparse A* + sparse A*", "sparse-astar", "sparse-astar"},
-      {"B: improved sparse A* + DE", "improved-sparse-astar", "de"}};
+const Method method_a{"A: sparse A* + sparse A*", "sparse-astar", "sparse-astar", paper_sparse_astar};
+const Method method_b{"B: improved sparse A* + DE", "improved-sparse-astar", "de", std::nullopt};
+
+std::vector<Method> table2_methods(bool ablation) {
+  std::vector<Method> methods{
+      method_a,
+      {"B-paper: improved sparse A* + the paper's DE", "improved-sparse-astar", "de-paper", paper_combined}};
+  if (ablation) {
+    // One of our additions at a time on the paper's DE (docs/results.md); all of them
+    // together are B.
+    for (const char* addition : {"seed", "polish", "shade", "rescue", "finalists", "stall"}) {
+      const std::string local = std::string("de-paper+") + addition;
+      methods.push_back({"B-paper+" + std::string(addition) + ": improved sparse A* + " + local,
+                         "improved-sparse-astar", local, std::nullopt});
+    }
+  }
+  methods.push_back(method_b);
   return methods;
 }
 
@@ -51,13 +76,14 @@ std::vector<std::string> default_scenarios() {
 
 struct CompareOptions {
   std::vector<std::string> scenarios;
-  std::size_t seeds = 5;
+  std::size_t seeds = 10;
   std::string out = "compare";
   bool plan_once = false;
   double global_budget_s = 60.0;
   double local_budget_s = 1.0;
   // Figures: DIR/<scene>-comparison.png, the first seed of each method side by side.
   bool plot = false;
+  bool ablation = false;
 };
 
 /// Mean, standard deviation (population), min and max of a sample.
@@ -102,6 +128,10 @@ struct Row {
   std::size_t final_feasible = 0;   // final waypoints pass the validator
   std::size_t reference_feasible = 0;
   std::size_t flights = 0;
+  // Calls of the local replanner, and those whose detour the validator certified (the
+  // simulator may still reject a certified detour on the spliced plan's checks).
+  std::size_t local_calls = 0;
+  std::size_t local_certified = 0;
 };
 
 void add_run(Row& row, const MissionRun& run) {
@@ -128,6 +158,11 @@ void add_run(Row& row, const MissionRun& run) {
     row.fallbacks.push_back(double(st.global_fallbacks));
     for (const ReplanRecord& rec : f.replans) {
       if (rec.accepted) row.detour_cost.push_back(rec.detour_cost.total);
+      for (const ReplanAttempt& a : rec.attempts) {
+        if (a.global) continue;
+        ++row.local_calls;
+        if (a.status == "success") ++row.local_certified;
+      }
     }
     if (st.events > 0) {
       row.latency_mean_s.push_back(st.latency_mean_s);
@@ -165,13 +200,19 @@ nlohmann::json row_json(const Row& r, std::size_t seeds) {
           {"reference_feasible", r.reference_feasible},
           {"final_waypoints_feasible", r.final_feasible},
           {"flown_feasible", r.flown_feasible},
+          {"local_calls", r.local_calls},
+          {"local_certified", r.local_certified},
+          {"paper_table2", r.method.paper ? nlohmann::json{{"convergence_s", r.method.paper->time_s},
+                                                            {"length_km", r.method.paper->length_km},
+                                                            {"overall_cost", r.method.paper->cost}}
+                                          : nlohmann::json(nullptr)},
           {"runs", r.runs}};
 }
 
 std::vector<std::string> header() {
   return {"scene",        "method",       "plan time s",  "nodes",       "final length km",
           "final J",      "exposure m",   "flown km",     "replans",     "calls",       "fallbacks",   "detour J",    "replan ms mean",
-          "replan ms max", "feasible"};
+          "replan ms max", "certified", "feasible", "paper s / km / J"};
 }
 
 std::vector<std::string> cells(const Row& r, std::size_t seeds) {
@@ -180,6 +221,13 @@ std::vector<std::string> cells(const Row& r, std::size_t seeds) {
   std::snprintf(worst, sizeof worst, "%.1f", lat_max.max * 1000.0);
   char ok[64];
   std::snprintf(ok, sizeof ok, "%zu/%zu", r.flown_feasible, seeds);
+  char certified[64];
+  std::snprintf(certified, sizeof certified, "%zu/%zu", r.local_certified, r.local_calls);
+  char paper[96] = "-";
+  if (r.method.paper) {
+    std::snprintf(paper, sizeof paper, "%.2f / %.2f / %.2f", r.method.paper->time_s, r.method.paper->length_km,
+                  r.method.paper->cost);
+  }
   return {r.scene,
           r.method.label,
           fmt(spread(r.plan_time_s), 1.0, 2),
@@ -194,7 +242,9 @@ std::vector<std::string> cells(const Row& r, std::size_t seeds) {
           fmt(spread(r.detour_cost), 1.0, 0),
           fmt(spread(r.latency_mean_s), 1000.0, 1),
           lat_max.n ? std::string(worst) : "-",
-          ok};
+          certified,
+          ok,
+          paper};
 }
 
 std::string markdown(const std::vector<Row>& rows, std::size_t seeds, const std::string& command) {
@@ -205,8 +255,11 @@ std::string markdown(const std::vector<Row>& rows, std::size_t seeds, const std:
         "(reference with detours spliced in), flown km is the simulated flight; replan latency is the "
         "wall time of all the replanning calls of one event (calls = replanner calls per flight: local "
         "attempts plus any global fallback; fallbacks = replans solved by the global planner after "
-        "every local attempt failed; detour J = eq. 13 cost of each accepted detour); feasible = goal reached and the flown path passes the "
-        "validator against the final map. Wall times depend on the machine and its load.\n\n";
+        "every local attempt failed; detour J = eq. 13 cost of each accepted detour); certified = local replanner calls whose "
+        "detour the validator certified, of all local calls; feasible = goal reached and the flown path passes the "
+        "validator against the final map; paper = the paper's own Table 2 for its two methods (both scenes together, "
+        "MATLAB, units its own: convergence s / path length km / overall cost). Wall times depend on the machine and "
+        "its load.\n\n";
   const auto h = header();
   md << "|";
   for (const auto& c : h) md << " " << c << " |";
@@ -262,11 +315,13 @@ int run_compare(const CompareOptions& options, const std::string& command) {
 
   std::vector<Row> rows;
   bool all_ok = true;
+  const std::vector<Method> methods = table2_methods(options.ablation);
   for (const Scenario& scene : scenes) {
     const auto shared_map = shared_planning_map(scene);
     const EquivalentDigitalMap& map = *shared_map;
-    std::vector<MissionRun> plotted;
-    for (const Method& method : table2_methods()) {
+    // The figure sets the paper's baseline beside our method (A and B), as before B-paper.
+    std::optional<MissionRun> plotted_a, plotted_b;
+    for (const Method& method : methods) {
       Row row;
       row.scene = scene.name;
       row.method = method;
@@ -283,7 +338,8 @@ int run_compare(const CompareOptions& options, const std::string& command) {
         throw_if_interrupted();
         const MissionRun run = fly_reference(scene, map, config, *once);
         throw_if_interrupted();
-        if (options.plot && k == 0) plotted.push_back(run);
+        if (options.plot && k == 0 && method.label == method_a.label) plotted_a = run;
+        if (options.plot && k == 0 && method.label == method_b.label) plotted_b = run;
         all_ok = all_ok && run.success();
         add_run(row, run);
         std::cerr << "  " << scene.name << " / " << method.label << " / seed " << *config.seed << ": "
@@ -291,17 +347,17 @@ int run_compare(const CompareOptions& options, const std::string& command) {
       }
       rows.push_back(std::move(row));
     }
-    if (plotted.size() == 2) {
+    if (plotted_a && plotted_b) {
       const auto figure = dir / (scene.name + "-comparison.png");
-      plot::draw_mission_comparison(scene, plotted[0], table2_methods()[0].label, plotted[1],
-                                    table2_methods()[1].label, figure);
+      plot::draw_mission_comparison(scene, *plotted_a, method_a.label, *plotted_b, method_b.label, figure);
       std::cout << "figure: " << figure.string() << '\n';
     }
   }
 
   nlohmann::json j = {{"command", command}, {"seeds", options.seeds}, {"plan_once", options.plan_once},
                       {"global_budget_s", options.global_budget_s},
-                      {"local_budget_s", options.local_budget_s}, {"rows", nlohmann::json::array()}};
+                      {"local_budget_s", options.local_budget_s}, {"ablation", options.ablation},
+      {"rows", nlohmann::json::array()}};
   for (const Row& r : rows) j["rows"].push_back(row_json(r, options.seeds));
   write_file_atomically(dir / "compare.json", j.dump(2) + "\n");
   write_file_atomically(dir / "compare.md", markdown(rows, options.seeds, command));
@@ -316,18 +372,22 @@ int run_compare(const CompareOptions& options, const std::string& command) {
 void add_compare_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<CompareOptions>();
   auto* cmd = app.add_subcommand(
-      "compare", "the paper's Table 2: sparse A* (global + local) against improved sparse A* + DE, "
-                 "on each scene over several seeds; writes DIR/compare.json and DIR/compare.md");
+      "compare", "the paper's Table 2: sparse A* (global + local) against improved sparse A* + the paper's DE "
+                 "(B-paper) and improved sparse A* + our DE (B), on each scene over several seeds; writes "
+                 "DIR/compare.json and DIR/compare.md");
   cmd->add_option("SCENARIO", options->scenarios,
                   "scenario files or run directories ('-' = built-in paper mountain); default: the "
                   "built-in mountain and scenarios/paper-urban.yaml (run from the repository root)");
-  cmd->add_option("--seeds", options->seeds, "number of seeds, from each scenario's seed on (default 5)");
+  cmd->add_option("--seeds", options->seeds, "number of seeds, from each scenario's seed on (default 10)");
   cmd->add_option("--out", options->out, "output directory (default: compare)");
   cmd->add_flag("--plan-once", options->plan_once,
                 "plan each reference once per scene and method instead of once per seed (the global "
                 "planners are deterministic; only their timing varies)");
   cmd->add_flag("--plot", options->plot,
-                "also draw DIR/<scene>-comparison.png: both methods side by side (first seed)");
+                "also draw DIR/<scene>-comparison.png: methods A and B side by side (first seed)");
+  cmd->add_flag("--ablation", options->ablation,
+                "also the paper's DE with each of our additions alone (local replanners de-paper+seed, "
+                "+polish, +shade, +rescue, +finalists, +stall), between B-paper and B");
   cmd->add_option("--global-budget", options->global_budget_s,
                   "wall-clock budget of one global plan, seconds (default 60)");
   cmd->add_option("--local-budget", options->local_budget_s,
@@ -339,6 +399,7 @@ void add_compare_command(CLI::App& app, CommandContext& context) {
     for (const auto& s : options->scenarios) command += " " + s;
     command += " --seeds " + std::to_string(options->seeds);
     if (options->plan_once) command += " --plan-once";
+    if (options->ablation) command += " --ablation";
     (void)cmd;
     context.exit_code = run_compare(*options, command);
   });

@@ -236,6 +236,64 @@ std::string_view to_string(DeInitialPopulation start) noexcept {
   return "unknown";
 }
 
+namespace {
+
+/// The additions in the order their names are spelt (paper_de_options' naming).
+struct AdditionName {
+  std::string_view suffix;
+  bool DeAdditions::*flag;
+};
+constexpr AdditionName addition_names[] = {
+    {"+seed", &DeAdditions::seeding},     {"+polish", &DeAdditions::polish},
+    {"+shade", &DeAdditions::shade},      {"+rescue", &DeAdditions::rescue},
+    {"+finalists", &DeAdditions::finalists}, {"+stall", &DeAdditions::stall},
+};
+constexpr std::string_view paper_name = "de-paper";
+
+}  // namespace
+
+DeLocalReplannerOptions paper_de_options(DeAdditions additions) {
+  // Each addition is taken from our defaults rather than restated, so that with all of
+  // them this is `de` exactly, and an ablation row cannot drift from the replanner it
+  // explains. The encoding, the fitness and the split of the budget are shared: the
+  // paper leaves them open, and the validator's verdict needs the same question asked.
+  const DeLocalReplannerOptions ours;
+  DeLocalReplannerOptions o;
+  o.de = DeOptions{};  // Table 1, rand/1/bin, the spread stop, no stall stop
+  if (additions.shade) o.de.strategy = ours.de.strategy;
+  if (additions.stall) o.de.stall_generations = ours.de.stall_generations;
+  o.initial_population = additions.seeding ? ours.initial_population : DeInitialPopulation::Uniform;
+  o.polish_evaluations = additions.polish ? ours.polish_evaluations : 0;
+  o.lattice_frame_budget_fraction = additions.rescue ? ours.lattice_frame_budget_fraction : 0.0;
+  o.lattice_use = ours.lattice_use;
+  o.finalists = additions.finalists ? ours.finalists : 0;
+  o.sparse_astar_seed_budget_fraction = 0.0;
+  o.name = paper_name;
+  for (const AdditionName& a : addition_names) {
+    if (additions.*a.flag) o.name += a.suffix;
+  }
+  return o;
+}
+
+std::optional<DeAdditions> parse_paper_de_name(std::string_view name) {
+  if (!name.starts_with(paper_name)) return std::nullopt;
+  name.remove_prefix(paper_name.size());
+  DeAdditions additions;
+  while (!name.empty()) {
+    const AdditionName* match = nullptr;
+    for (const AdditionName& a : addition_names) {
+      // "+seed" must not match the start of a longer suffix: the next one begins with '+'.
+      if (name.starts_with(a.suffix) && (name.size() == a.suffix.size() || name[a.suffix.size()] == '+')) {
+        match = &a;
+      }
+    }
+    if (match == nullptr || additions.*match->flag) return std::nullopt;
+    additions.*match->flag = true;
+    name.remove_prefix(match->suffix.size());
+  }
+  return additions;
+}
+
 DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(options) {
   if (options_.waypoints == 0) {
     throw std::invalid_argument("DE local replanner: waypoints must be at least 1");

@@ -12,7 +12,11 @@
 namespace uavplan {
 
 std::vector<std::string> local_replanner_names() {
-  return {"de", "de-chord", "de-lattice", "sparse-astar", "none"};
+  // The paper's DE and the ablation's rows, each with one of our additions; any other
+  // combination is taken too (make_local_replanner), but is not a row anyone reads.
+  return {"de",          "de-chord",        "de-lattice",         "de-paper",   "de-paper+seed",
+          "de-paper+polish", "de-paper+shade", "de-paper+rescue", "de-paper+finalists",
+          "de-paper+stall", "sparse-astar",    "none"};
 }
 
 std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
@@ -31,6 +35,9 @@ std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
     o.lattice_frame_budget_fraction = 0.3;
     o.lattice_use = DeLatticeUse::Beside;
     return std::make_unique<DeLocalReplanner>(o);
+  }
+  if (const std::optional<DeAdditions> additions = parse_paper_de_name(name)) {
+    return std::make_unique<DeLocalReplanner>(paper_de_options(*additions));
   }
   if (name == "sparse-astar") return std::make_unique<SparseAStarLocalReplanner>();
   if (name == "none") return nullptr;

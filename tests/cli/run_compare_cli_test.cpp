@@ -55,6 +55,38 @@ TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   fs::remove_all(dir);
 }
 
+// The paper's DE flies the paper's mountain: the flight's result and verdict are printed
+// and written, and every local call was the paper's DE (no stall stop of ours), its
+// detour certified or, if not, the reason said.
+TEST(CliRun, ThePapersDeFliesThePaperMountain) {
+  const fs::path dir = fresh_dir("run-de-paper");
+  const CliRun r = run("run - --local de-paper --out " + quoted(dir.string()));
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 4) << r.output;
+  EXPECT_TRUE(contains(r.output, "local de-paper")) << r.output;
+  EXPECT_TRUE(contains(r.output, "verdict   flown path")) << r.output;
+  EXPECT_TRUE(contains(r.output, "result    ")) << r.output;
+  const auto metrics = nlohmann::json::parse(slurp(dir / "metrics.json"));
+  EXPECT_EQ(metrics["local_replanner"], "de-paper");
+  EXPECT_EQ(r.exit_code == 0, metrics["success"].get<bool>());
+  EXPECT_EQ(contains(r.output, "SUCCESS"), metrics["success"].get<bool>());
+  const auto events = nlohmann::json::parse(slurp(dir / "events.json"));
+  ASSERT_GE(events["replans"].size(), 1u);
+  std::size_t local_calls = 0;
+  for (const auto& event : events["replans"]) {
+    for (const auto& attempt : event["attempts"]) {
+      if (attempt["global"].get<bool>()) continue;
+      ++local_calls;
+      EXPECT_EQ(attempt["planner"], "de-paper");
+      EXPECT_NE(attempt["stop_reason"], "stalled");
+      if (attempt["status"] != "success") {
+        EXPECT_TRUE(contains(attempt["reason"].get<std::string>(), "no feasible detour"));
+      }
+    }
+  }
+  EXPECT_GE(local_calls, 1u);
+  fs::remove_all(dir);
+}
+
 TEST(CliRun, TheSameSeedWritesTheSameFilesByteForByte) {
   // A cap that never decides: DE stops on stall or convergence (on the mountain's detour
   // since sensing by the reach, 100-280 ms on a loaded machine, too near the default 1 s
@@ -136,6 +168,51 @@ TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
   fs::remove_all(dir);
 }
 
+// B-paper is the paper's own method, so its row carries the paper's Table 2 figures, and
+// how often its replans were certified; B (ours) has no paper figures.
+TEST(CliCompare, PrintsThePapersDeBesideOurs) {
+  const fs::path dir = fresh_dir("compare-paper");
+  // A tight cap: the paper's DE runs to its 20,000 generations or the clock.
+  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 0.2 --out " +
+                       quoted(dir.string()));
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+  std::string b_paper_line;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    // The table's row, not the progress lines ("  scene / method / seed k: ok").
+    if (line.find("B-paper: improved sparse A* + the paper's DE") != std::string::npos && line.rfind("  ", 0) != 0) {
+      b_paper_line = line;
+    }
+  }
+  ASSERT_FALSE(b_paper_line.empty()) << r.output;
+  EXPECT_NE(b_paper_line.find("22.78 / 156.52 / 201.44"), std::string::npos) << b_paper_line;
+  EXPECT_NE(r.output.find("certified"), std::string::npos);
+  EXPECT_NE(r.output.find("paper s / km / J"), std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(dir / "compare.json"));
+  EXPECT_EQ(j["seeds"], 2);
+  ASSERT_EQ(j["rows"].size(), 3u);
+  const auto& paper = j["rows"][1];
+  EXPECT_EQ(paper["local_replanner"], "de-paper");
+  EXPECT_EQ(paper["paper_table2"]["overall_cost"], 201.44);
+  EXPECT_TRUE(j["rows"][2]["paper_table2"].is_null());
+  // Every local call is counted, certified or not, and each one is the paper's DE.
+  std::size_t calls = 0;
+  for (const auto& flight : paper["runs"]) {
+    for (const auto& event : flight["events"]["replans"]) {
+      for (const auto& attempt : event["attempts"]) {
+        if (attempt["global"].get<bool>()) continue;
+        EXPECT_EQ(attempt["planner"], "de-paper");
+        EXPECT_NE(attempt["stop_reason"], "stalled");  // the paper has no stall stop
+        ++calls;
+      }
+    }
+  }
+  EXPECT_GE(calls, 2u);
+  EXPECT_EQ(paper["local_calls"].get<std::size_t>(), calls);
+  EXPECT_LE(paper["local_certified"].get<std::size_t>(), calls);
+  fs::remove_all(dir);
+}
+
 TEST(CliCompare, WritesTableTwoFiles) {
   const fs::path dir = fresh_dir("compare");
   const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 1 --out " + quoted(dir.string()));
@@ -143,14 +220,15 @@ TEST(CliCompare, WritesTableTwoFiles) {
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.json")) << r.output;
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.md"));
   const auto j = nlohmann::json::parse(slurp(dir / "compare.json"));
-  ASSERT_EQ(j["rows"].size(), 2u);  // methods A and B on the one scene
+  ASSERT_EQ(j["rows"].size(), 3u);  // methods A, B-paper and B on the one scene
   for (const auto& row : j["rows"]) {
     EXPECT_EQ(row["runs"].size(), 2u);
     EXPECT_EQ(row["flown_feasible"], 2);
     EXPECT_GT(row["final_length_m"]["mean"].get<double>(), 12100.0);  // a detour
   }
   EXPECT_EQ(j["rows"][0]["global_planner"], "sparse-astar");
-  EXPECT_EQ(j["rows"][1]["local_replanner"], "de");
+  EXPECT_EQ(j["rows"][1]["local_replanner"], "de-paper");
+  EXPECT_EQ(j["rows"][2]["local_replanner"], "de");
   EXPECT_NE(slurp(dir / "compare.md").find("| scene |"), std::string::npos);
   fs::remove_all(dir);
 }

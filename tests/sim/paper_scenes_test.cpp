@@ -141,7 +141,11 @@ TEST(MissionRunner, EveryLocalReplannerReportsTheNameItWasMadeBy) {
     EXPECT_EQ(local->name(), name);
     ++made;
   }
-  EXPECT_EQ(made, 4);
+  EXPECT_EQ(made, 11);  // de, de-chord, de-lattice, de-paper and its six one-addition rows, sparse-astar
+  // A de-paper name not listed (two additions, any order) is taken, and reports its
+  // additions in their canonical order; a misspelt one is refused.
+  EXPECT_EQ(make_local_replanner("de-paper+polish+seed")->name(), "de-paper+seed+polish");
+  EXPECT_THROW((void)make_local_replanner("de-paper+polsih"), InputError);
   const auto chord = make_local_replanner("de-chord");
   const auto* de = dynamic_cast<const DeLocalReplanner*>(chord.get());
   ASSERT_NE(de, nullptr);

@@ -1,6 +1,8 @@
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -98,7 +100,32 @@ struct DeLocalReplannerOptions {
   /// The local sparse A* whose detour the lattice frame (and the A* seeding above) starts
   /// from; its own options, so that it may search otherwise than the Table 2 baseline.
   SparseAStarLocalReplannerOptions lattice_search{};
+  /// The name the replanner reports; empty = the one its lattice settings give (name()).
+  /// Set by paper_de_options, whose configurations the lattice settings cannot tell apart.
+  std::string name;
 };
+
+/// Our additions to the paper's DE (docs/results.md, "Table 2"), each of which can be put
+/// back alone into Algorithm 1 to measure what it buys; all of them together are the
+/// default replanner `de`.
+struct DeAdditions {
+  bool seeding = false;    ///< "+seed": the structured start instead of the uniform one
+  bool polish = false;     ///< "+polish": the pattern search on the winner
+  bool shade = false;      ///< "+shade": SHADE's adaptive F and CR instead of rand/1/bin
+  bool rescue = false;     ///< "+rescue": the lattice frame when the chord frame fails
+  bool finalists = false;  ///< "+finalists": the validator judges the 8 fittest, not the best alone
+  bool stall = false;      ///< "+stall": stop after 40 generations without a 1e-4 gain
+};
+
+/// The paper's DE (Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP 40, F 0.6,
+/// CR 0.2, D 20 = 10 waypoints, the spread stop at epsilon 0.01 and 20,000 generations),
+/// the best member alone judged by the validator, with `additions` put back. Its name is
+/// "de-paper" followed by "+seed", "+polish", ... for each addition, in that order.
+DeLocalReplannerOptions paper_de_options(DeAdditions additions = {});
+
+/// The additions a name "de-paper[+seed][+polish][+shade][+rescue][+finalists][+stall]"
+/// spells (any order, each at most once); nullopt for any other name.
+std::optional<DeAdditions> parse_paper_de_name(std::string_view name);
 
 /// Local replanning by differential evolution (SPEC §7): the detour from local_start to
 /// local_goal is K waypoints at fixed, even stations along the start-goal chord, each
@@ -111,6 +138,7 @@ class DeLocalReplanner final : public LocalReplanner {
   explicit DeLocalReplanner(DeLocalReplannerOptions options = {});
 
   std::string_view name() const override {
+    if (!options_.name.empty()) return options_.name;
     // Each configuration the CLI offers reports its own name (make_local_replanner); the
     // lattice frame alone is not offered there, and must not pass for one that is.
     if (!(options_.lattice_frame_budget_fraction > 0.0)) return "de-chord";
