@@ -84,6 +84,8 @@ struct CompareOptions {
   // Figures: DIR/<scene>-comparison.png, the first seed of each method side by side.
   bool plot = false;
   bool ablation = false;
+  // Only the rows whose local replanner is named here (A's is sparse-astar); empty = all.
+  std::vector<std::string> only;
 };
 
 /// Mean, standard deviation (population), min and max of a sample.
@@ -315,7 +317,17 @@ int run_compare(const CompareOptions& options, const std::string& command) {
 
   std::vector<Row> rows;
   bool all_ok = true;
-  const std::vector<Method> methods = table2_methods(options.ablation);
+  std::vector<Method> methods;
+  for (Method& m : table2_methods(options.ablation || !options.only.empty())) {
+    if (options.only.empty() || std::find(options.only.begin(), options.only.end(), m.local) != options.only.end()) {
+      methods.push_back(std::move(m));
+    }
+  }
+  for (const std::string& name : options.only) {
+    if (std::none_of(methods.begin(), methods.end(), [&name](const Method& m) { return m.local == name; })) {
+      throw InputError("", "--only", "no row has the local replanner '" + name + "'");
+    }
+  }
   for (const Scenario& scene : scenes) {
     const auto shared_map = shared_planning_map(scene);
     const EquivalentDigitalMap& map = *shared_map;
@@ -388,6 +400,10 @@ void add_compare_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--ablation", options->ablation,
                 "also the paper's DE with each of our additions alone (local replanners de-paper+seed, "
                 "+polish, +shade, +rescue, +finalists, +stall), between B-paper and B");
+  cmd->add_option("--only", options->only,
+                  "fly only the rows whose local replanner is named (comma-separated: sparse-astar = A, "
+                  "de-paper = B-paper, de = B, de-paper+seed ... = an ablation row), to measure one row again")
+      ->delimiter(',');
   cmd->add_option("--global-budget", options->global_budget_s,
                   "wall-clock budget of one global plan, seconds (default 60)");
   cmd->add_option("--local-budget", options->local_budget_s,
@@ -400,6 +416,15 @@ void add_compare_command(CLI::App& app, CommandContext& context) {
     command += " --seeds " + std::to_string(options->seeds);
     if (options->plan_once) command += " --plan-once";
     if (options->ablation) command += " --ablation";
+    if (!options->only.empty()) {
+      command += " --only ";
+      for (std::size_t i = 0; i < options->only.size(); ++i) command += (i ? "," : "") + options->only[i];
+    }
+    if (options->local_budget_s != CompareOptions{}.local_budget_s) {
+      char budget[32];
+      std::snprintf(budget, sizeof budget, "%g", options->local_budget_s);
+      command += std::string(" --local-budget ") + budget;
+    }
     (void)cmd;
     context.exit_code = run_compare(*options, command);
   });
