@@ -39,17 +39,20 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   uavplan::cli::CommandContext context;
   context.arguments = std::span<char* const>(argv, std::size_t(argc));
+  // `--help` lists the subcommands in the order of a user's work: read the scenario, plan,
+  // fly, test it against many events, judge a trajectory, hand it on, then compare and
+  // measure.
   uavplan::cli::add_validate_command(app, context);
+  uavplan::cli::add_plan_command(app, context);
+  uavplan::cli::add_run_command(app, context);
+  uavplan::cli::add_campaign_command(app, context);
   uavplan::cli::add_check_command(app, context);
   uavplan::cli::add_export_command(app, context);
   uavplan::cli::add_map_command(app, context);
-  uavplan::cli::add_run_command(app, context);
-  uavplan::cli::add_compare_command(app, context);
   uavplan::cli::add_plot_command(app, context);
-  uavplan::cli::add_bench_voxel_command(app, context);
-  uavplan::cli::add_plan_command(app, context);
-  uavplan::cli::add_campaign_command(app, context);
+  uavplan::cli::add_compare_command(app, context);
   uavplan::cli::add_bench_command(app, context);
+  uavplan::cli::add_bench_voxel_command(app, context);
   using uavplan::cli::interrupt_signal;
   try {
     // For the exit-3 test only (docs/robustness.md): no input reaches an internal error

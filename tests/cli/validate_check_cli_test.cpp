@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +34,15 @@ TEST(CliBasics, HelpAndVersion) {
   EXPECT_EQ(help.exit_code, 0) << help.output;
   EXPECT_TRUE(contains(help.output, "validate")) << help.output;
   EXPECT_TRUE(contains(help.output, "check")) << help.output;
+  // In the order of a user's work (issue 32).
+  const std::vector<std::string> order{"validate", "plan", "run", "campaign", "check", "export",
+                                       "map", "plot", "compare", "bench"};
+  std::size_t at = 0;
+  for (const std::string& name : order) {
+    const std::size_t found = help.output.find("\n  " + name + " ", at);
+    ASSERT_NE(found, std::string::npos) << name << " not after the one before it in:\n" << help.output;
+    at = found + 1;
+  }
   const CliRun version = run("--version");
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_TRUE(contains(version.output, "uavplan ")) << version.output;

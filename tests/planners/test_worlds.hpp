@@ -8,6 +8,7 @@
 
 #include "../support/circle_zone.hpp"
 #include "uavplan/cost/cost_model.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -15,24 +16,37 @@
 
 namespace uavplan::test {
 
-/// Owns everything a PlanningProblem borrows.
+/// A map spec and vehicle as a Mission (the facade owns what a PlanningProblem borrows),
+/// with the names the planner tests use for its parts.
 struct World {
-  std::unique_ptr<EquivalentDigitalMap> map;
+  Mission mission;
+  std::shared_ptr<const EquivalentDigitalMap> map;
   VehicleLimits vehicle;
-  std::unique_ptr<TrajectoryValidator> validator;
-  std::unique_ptr<CostModel> cost;
+  const TrajectoryValidator* validator;
+  const CostModel* cost;
 
   World(MapSpec spec, VehicleLimits limits, CostWeights weights = {})
-      : map(std::make_unique<EquivalentDigitalMap>(std::move(spec), limits.certified_lateral_margin_m())),
+      : mission(scenario_of(std::move(spec), limits, weights)),
+        map(mission.shared_map()),
         vehicle(limits),
-        validator(std::make_unique<TrajectoryValidator>(*map, vehicle)),
-        cost(std::make_unique<CostModel>(*map, weights)) {}
+        validator(&mission.validator()),
+        cost(&mission.cost_model()) {}
 
   PlanningProblem problem(const Vec3& start, const Vec3& goal,
                           std::optional<double> range_m = std::nullopt) const {
-    return PlanningProblem{*map, vehicle, *validator, *cost, start, goal,
-                           range_m.value_or(vehicle.resolved_max_range_m(start, goal)),
-                           std::nullopt, std::nullopt};
+    PlanningProblem p = mission.problem(start, goal);
+    if (range_m) p.max_range_m = *range_m;
+    return p;
+  }
+
+ private:
+  static Scenario scenario_of(MapSpec spec, const VehicleLimits& limits, const CostWeights& weights) {
+    Scenario s;
+    s.name = "test world";
+    s.map = std::move(spec);
+    s.vehicle = limits;
+    s.cost = weights;
+    return s;
   }
 };
 
