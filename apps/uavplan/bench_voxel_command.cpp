@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/io/moving_ai.hpp"
 #include "uavplan/search/voxel_astar.hpp"
@@ -92,7 +93,7 @@ int run_bench_voxel(const BenchVoxelArgs& a) {
     }
   }
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds_since(t0);
   std::printf(
       "matched %zu/%zu (tolerance %g) in %.3f s: %.3f ms per problem, %.0f expansions "
       "per problem\n",

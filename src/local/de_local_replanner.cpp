@@ -20,9 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 /// Coordinate pattern search from x (in place) on the same fitness: each coordinate is
 /// stepped up and down, steps halve after a sweep that finds nothing. DE is good at

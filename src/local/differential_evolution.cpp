@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "uavplan/core/deadline.hpp"
+
 namespace uavplan {
 
 std::string_view to_string(DeStopReason reason) noexcept {
@@ -114,9 +116,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
                                          std::span<const std::vector<double>> initial) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const auto elapsed_s = [&t0] {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
+  const auto elapsed_s = [&t0] { return seconds_since(t0); };
   const std::size_t np = options_.population;
   const std::size_t dim = lower_.size();
   const double inf = std::numeric_limits<double>::infinity();

@@ -37,8 +37,8 @@ ValidationReport judge_joined(const LocalProblem& p, std::span<const Vec3> detou
   // The approach leg is what is left of the leg being flown: l_min was the reference's
   // business (a normal start keeps it, a late start cannot); its fillet must still fit.
   const double range = p.max_length_m + fixed_legs;
-  return screening ? p.validator.screen(all, range, /*last_leg_may_be_short=*/true, /*first_leg_may_be_short=*/true)
-                   : p.validator.validate(all, range, /*last_leg_may_be_short=*/true, /*first_leg_may_be_short=*/true);
+  return screening ? p.validator.screen(all, ValidationScope::detour(range))
+                   : p.validator.validate(all, ValidationScope::detour(range));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ std::string_view to_string(LocalStatus status) noexcept {
     case LocalStatus::Success: return "success";
     case LocalStatus::Infeasible: return "infeasible";
     case LocalStatus::Budget: return "budget";
-    case LocalStatus::InvalidProblem: return "invalid problem";
+    case LocalStatus::InvalidProblem: return "invalid-problem";
   }
   return "unknown";
 }

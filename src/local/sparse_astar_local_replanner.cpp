@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "local_replan_support.hpp"
+#include "uavplan/core/deadline.hpp"
 
 namespace uavplan {
 
@@ -39,7 +40,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
     // report that would read as feasible.
     if (result.detour.empty()) result.verdict = problem.validator.validate(std::span<const Vec3>{}, std::nullopt);
     result.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds_since(t0);
     return result;
   };
   if (auto why = local_detail::invalid_problem_reason(problem)) {

@@ -23,6 +23,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/planners/planner_support.hpp"
 
@@ -243,7 +244,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
   PlanResult result;
   if (!check_endpoints(problem, result)) {
     finish_plan_result(problem, {}, result);
-    result.stats.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.stats.wall_time_s = seconds_since(t0);
     return result;
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -276,7 +277,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
   pdef->setIntermediateSolutionCallback(
       [this, &solve_start](const ob::Planner*, const std::vector<const ob::State*>& states,
                            const ob::Cost cost) {
-        const double t = std::chrono::duration<double>(Clock::now() - solve_start).count();
+        const double t = seconds_since(solve_start);
         history_.push_back({t, cost.value(), to_points(states)});
       });
 
@@ -286,7 +287,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
   solve_start = Clock::now();
   const ob::PlannerStatus status =
       planner->solve(ob::timedPlannerTerminationCondition(options.time_budget_s));
-  const double solve_s = std::chrono::duration<double>(Clock::now() - solve_start).count();
+  const double solve_s = seconds_since(solve_start);
 
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
   std::vector<Vec3> best;
@@ -320,7 +321,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
     result.reason = std::string(name()) + ": no exact solution (" + status.asString() + ")";
     finish_plan_result(problem, {}, result);
   }
-  result.stats.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.stats.wall_time_s = seconds_since(t0);
   return result;
 }
 

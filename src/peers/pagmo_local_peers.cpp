@@ -18,6 +18,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/types.hpp>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/local/detour_objective.hpp"
 
 namespace uavplan {
@@ -136,7 +137,7 @@ LocalResult run_pagmo_local(const LocalProblem& problem, const PagmoLocalOptions
   result.stop_reason = "generation limit";
   result.status = feasible ? LocalStatus::Success : LocalStatus::Infeasible;
   result.reason = feasible ? "feasible detour" : "no feasible detour among the champion and the finalists";
-  result.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.wall_time_s = seconds_since(t0);
   return result;
 }
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/planners/planner_support.hpp"
 #include "uavplan/search/best_first_search.hpp"
@@ -138,9 +139,6 @@ std::vector<Vec3> pull_string(const TrajectoryValidator& v, const std::vector<Ve
   return out;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/planners/planner_support.hpp"
 
@@ -284,7 +285,7 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
   }
   finish_plan_result(problem, std::move(q), result);
   result.stats.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      seconds_since(t0);
   return result;
 }
 

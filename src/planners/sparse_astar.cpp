@@ -11,6 +11,7 @@
 #include <string>
 #include <limits>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/planners/cost_to_go_grid.hpp"
 #include "uavplan/planners/planner_support.hpp"
 #include "uavplan/search/best_first_search.hpp"
@@ -468,7 +469,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   auto finish = [&](std::vector<Vec3> points) {
     finish_plan_result(problem, std::move(points), result);
     result.stats.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds_since(t0);
     return std::move(result);
   };
   if (!check_endpoints(problem, result)) return finish({});
@@ -493,7 +494,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
   }
   auto seconds_left = [&] {
-    return options.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return options.time_budget_s - seconds_since(t0);
   };
   // The budget is the whole call's: the endpoint checks and the heuristic's grid come off
   // it too (a tiny budget used to leave the search a microsecond of its own, and a fast

@@ -192,7 +192,7 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
   result.final_waypoints = mission.plan;
   result.flight_time_s = state.time_s;
   result.flown_length_m = polyline_length_m(result.flown.points);
-  result.final_waypoints_verdict = mission.validator.validate(mission.plan, mission.plan_budget_m, true);
+  result.final_waypoints_verdict = mission.validator.validate(mission.plan, mission.plan_budget_m);
   result.final_waypoints_cost = mission.cost.evaluate(mission.validator.path_of(mission.plan));
   result.flown_verdict = judge_flown_track(initial_map_, vehicle_, events, result.flown, mission.max_range_m);
   result.flown_cost = mission.cost.evaluate(result.flown.points);

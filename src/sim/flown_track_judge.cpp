@@ -67,7 +67,7 @@ ValidationReport judge_flown_track(const EquivalentDigitalMap& initial, const Ve
   judge_part(begin, n == 0 ? 0 : n - 1);
   // The constraints that are not about the map: the samples' turns and climbs, the range.
   const TrajectoryValidator judge(map(), vehicle, polyline);
-  const ValidationReport whole = judge.validate(flown.points, max_range_m, true);
+  const ValidationReport whole = judge.validate(flown.points, max_range_m);
   for (const Violation& v : whole.violations) {
     switch (v.kind) {
       case ViolationKind::Turn:

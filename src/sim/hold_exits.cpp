@@ -160,7 +160,7 @@ std::vector<Vec3> Replanning::way_back_along_reference(const std::vector<HoldExi
       std::vector<Vec3> back{ex.x, ex.l};
       for (std::size_t i = j + 1; i-- > 0;) back.push_back(old[i]);
       const double range = m_.max_range_m - ex.flown_m;
-      if (!m_.validator.validate(back, range, true).feasible()) break;  // farther joins turn more
+      if (!m_.validator.validate(back, range).feasible()) break;  // farther joins turn more
       if (!unflyable_leg_from(m_.validator.path_of(back), 0).empty()) break;
       used = e;
       return back;

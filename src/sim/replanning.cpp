@@ -14,20 +14,6 @@ namespace {
 constexpr double late_join_slack_m = 1.0;
 }  // namespace
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string_view local_status_name(LocalStatus status) noexcept {
-  switch (status) {
-    case LocalStatus::Success: return "success";
-    case LocalStatus::Infeasible: return "infeasible";
-    case LocalStatus::Budget: return "budget";
-    case LocalStatus::InvalidProblem: return "invalid-problem";
-  }
-  return "unknown";
-}
-
 std::string describe(const std::vector<Violation>& violations) {
   std::ostringstream out;
   std::size_t shown = 0;
@@ -174,7 +160,7 @@ void Replanning::start_decision() {
 
 double Replanning::budget_for(double cap) const {
   if (!decision_deadline_) return cap;
-  const double left = std::chrono::duration<double>(*decision_deadline_ - Clock::now()).count();
+  const double left = seconds_until(*decision_deadline_);
   return std::min(cap, std::max(0.0, left));
 }
 
@@ -196,7 +182,7 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
   const auto t0 = Clock::now();
   LocalResult local = local_->replan(problem);
   attempt.latency_s = seconds_since(t0);
-  attempt.status = std::string(local_status_name(local.status));
+  attempt.status = std::string(to_string(local.status));
   attempt.stop_reason = local.stop_reason;
   attempt.iterations = local.iterations;
   attempt.evaluations = local.evaluations;
@@ -348,7 +334,7 @@ std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& appr
   joined.push_back(approach);
   joined.insert(joined.end(), detour.begin(), detour.end());
   joined.push_back(depart);
-  const ValidationReport verdict = m_.validator.validate(joined, std::nullopt, true, true);
+  const ValidationReport verdict = m_.validator.validate(joined, ValidationScope::detour());
   if (!verdict.feasible()) return "validator rejects the detour: " + describe(verdict.violations);
   const double len = polyline_length_m(detour);
   if (len > max_length_m + length_tolerance_m) {

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/sim/event_monitor.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
@@ -26,10 +27,6 @@ namespace uavplan::sim_detail {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0);
-/// Seconds left until t (negative once passed).
-inline double seconds_until(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
-std::string_view local_status_name(LocalStatus status) noexcept;
 /// The first few violations in words, for reasons and triggers.
 std::string describe(const std::vector<Violation>& violations);
 /// Where a new event reaches: a zone's footprint, or where a threat's probability is at

@@ -309,27 +309,40 @@ bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, con
   return map_.floor_upper_bound_m(box) - z_low <= decide_at;
 }
 
-ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points,
-                                               std::optional<double> max_range_m,
-                                               bool last_leg_may_be_short, bool first_leg_may_be_short) const {
-  return judge(points, max_range_m, last_leg_may_be_short, first_leg_may_be_short, false);
+namespace {
+
+ValidationScope whole_plan(std::optional<double> max_range_m) {
+  ValidationScope scope;
+  scope.max_range_m = max_range_m;
+  return scope;
 }
 
-ValidationReport TrajectoryValidator::screen(std::span<const Vec3> points,
-                                             std::optional<double> max_range_m,
-                                             bool last_leg_may_be_short, bool first_leg_may_be_short) const {
-  return judge(points, max_range_m, last_leg_may_be_short, first_leg_may_be_short, true);
+}  // namespace
+
+ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points, std::optional<double> max_range_m) const {
+  return judge(points, whole_plan(max_range_m), false);
 }
 
-ValidationReport TrajectoryValidator::judge(std::span<const Vec3> points, std::optional<double> max_range_m,
-                                            bool last_leg_may_be_short, bool first_leg_may_be_short,
+ValidationReport TrajectoryValidator::validate(std::span<const Vec3> points, const ValidationScope& scope) const {
+  return judge(points, scope, false);
+}
+
+ValidationReport TrajectoryValidator::screen(std::span<const Vec3> points, std::optional<double> max_range_m) const {
+  return judge(points, whole_plan(max_range_m), true);
+}
+
+ValidationReport TrajectoryValidator::screen(std::span<const Vec3> points, const ValidationScope& scope) const {
+  return judge(points, scope, true);
+}
+
+ValidationReport TrajectoryValidator::judge(std::span<const Vec3> points, const ValidationScope& scope,
                                             bool screening) const {
   for (const Vec3& p : points) {
     if (!p.allFinite() || p.cwiseAbs().maxCoeff() > max_coordinate_m) {
       // No geometry to build; report the bad coordinates alone.
       ValidationReport report;
       report.validated = true;
-      report.max_range_m = max_range_m.value_or(inf);
+      report.max_range_m = scope.max_range_m.value_or(inf);
       for (std::size_t i = 0; i < points.size(); ++i) {
         const Vec3& q = points[i];
         if (!q.allFinite()) {
@@ -344,18 +357,20 @@ ValidationReport TrajectoryValidator::judge(std::span<const Vec3> points, std::o
       return report;
     }
   }
-  return judge(path_of(points), max_range_m, last_leg_may_be_short, first_leg_may_be_short, screening);
+  return judge(path_of(points), scope, screening);
 }
 
-ValidationReport TrajectoryValidator::validate(const FlyablePath& path,
-                                               std::optional<double> max_range_m,
-                                               bool last_leg_may_be_short, bool first_leg_may_be_short) const {
-  return judge(path, max_range_m, last_leg_may_be_short, first_leg_may_be_short, false);
+ValidationReport TrajectoryValidator::validate(const FlyablePath& path, std::optional<double> max_range_m) const {
+  return judge(path, whole_plan(max_range_m), false);
 }
 
-ValidationReport TrajectoryValidator::judge(const FlyablePath& path, std::optional<double> max_range_m,
-                                            bool last_leg_may_be_short, bool first_leg_may_be_short,
+ValidationReport TrajectoryValidator::validate(const FlyablePath& path, const ValidationScope& scope) const {
+  return judge(path, scope, false);
+}
+
+ValidationReport TrajectoryValidator::judge(const FlyablePath& path, const ValidationScope& scope,
                                             bool screening) const {
+  const std::optional<double>& max_range_m = scope.max_range_m;
   ValidationReport report;
   report.validated = true;
   report.min_clearance_m = inf;
@@ -377,7 +392,7 @@ ValidationReport TrajectoryValidator::judge(const FlyablePath& path, std::option
     const Vec3& a = points[i];
     const Vec3& b = points[i + 1];
     const double len = (b - a).norm();
-    const bool exempt = (last_leg_may_be_short && i + 1 == legs) || (first_leg_may_be_short && i == 0);
+    const bool exempt = (scope.last_leg_may_be_short && i + 1 == legs) || (scope.first_leg_may_be_short && i == 0);
     if (!exempt && len + length_tolerance_m < limits_.min_leg_length_m) {
       out.push_back({ViolationKind::MinLegLength, i, a, limits_.min_leg_length_m - len});
     }

@@ -71,7 +71,8 @@ TEST(DeLocalReplanner, StatusNames) {
   EXPECT_EQ(to_string(LocalStatus::Success), "success");
   EXPECT_EQ(to_string(LocalStatus::Infeasible), "infeasible");
   EXPECT_EQ(to_string(LocalStatus::Budget), "budget");
-  EXPECT_EQ(to_string(LocalStatus::InvalidProblem), "invalid problem");
+  // One spelling in metrics.json and the peers JSON alike (issue 32).
+  EXPECT_EQ(to_string(LocalStatus::InvalidProblem), "invalid-problem");
 }
 
 TEST(DeLocalReplanner, ClearChordIsKeptNearlyStraight) {

@@ -96,7 +96,7 @@ class SidestepReplanner final : public LocalReplanner {
         joined.insert(joined.end(), d.begin(), d.end());
         joined.push_back(p.depart_to);
         ++r.evaluations;
-        ValidationReport v = p.validator.validate(joined, std::nullopt, true, /*first_leg_may_be_short=*/true);
+        ValidationReport v = p.validator.validate(joined, ValidationScope::detour());
         if (v.feasible() && polyline_length_m(d) <= p.max_length_m) {
           r.status = LocalStatus::Success;
           r.detour = d;

@@ -134,7 +134,9 @@ TEST_F(ValidatorTest, MinLegLengthExceptLast) {
   expect_only(report, ViolationKind::MinLegLength);  // the last short leg is exempt
   EXPECT_EQ(report.violations.front().segment, 0u);
   EXPECT_NEAR(report.violations.front().amount, 200.0, 1e-9);
-  EXPECT_EQ(validator_.validate(pts, std::nullopt, false).count(ViolationKind::MinLegLength), 2u);
+  ValidationScope last_leg_counts;
+  last_leg_counts.last_leg_may_be_short = false;
+  EXPECT_EQ(validator_.validate(pts, last_leg_counts).count(ViolationKind::MinLegLength), 2u);
   EXPECT_TRUE(check({{1000, 3000, 200}, {1500, 3000, 200}, {2500, 3000, 200}}).feasible());
 }
 

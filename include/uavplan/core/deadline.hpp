@@ -1,6 +1,6 @@
 #pragma once
-// A wall-clock deadline from a budget in seconds, for the replanners' and the simulator's
-// time budgets.
+// The steady clock in seconds: a deadline from a budget, and the time since or until an
+// instant, for every budget and latency the planners, replanners and simulator keep.
 #include <chrono>
 #include <cmath>
 
@@ -17,6 +17,16 @@ inline std::chrono::steady_clock::time_point deadline_after(std::chrono::steady_
   constexpr double century_s = 100.0 * 365.25 * 86400.0;
   if (!(seconds < century_s)) return Clock::time_point::max();
   return start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+/// Seconds elapsed since `t0` on the steady clock.
+inline double seconds_since(std::chrono::steady_clock::time_point t0) noexcept {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Seconds left until `t` (negative once it has passed).
+inline double seconds_until(std::chrono::steady_clock::time_point t) noexcept {
+  return std::chrono::duration<double>(t - std::chrono::steady_clock::now()).count();
 }
 
 }  // namespace uavplan

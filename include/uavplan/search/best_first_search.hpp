@@ -11,6 +11,7 @@
 #include <queue>
 #include <vector>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/core/stop_token.hpp"
 #include "uavplan/core/test_hooks.hpp"
 #include "uavplan/search/flat_node_index.hpp"
@@ -279,7 +280,7 @@ class BestFirstSearch {
   }
 
   static double elapsed_s(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return seconds_since(t0);
   }
 
   std::vector<Node> nodes_;

@@ -29,6 +29,25 @@ struct ValidatorOptions {
   PathModel path_model = PathModel::Flyable;
 };
 
+/// How much of a path a verdict is about. The defaults are a whole plan's: l_max when
+/// set, and the final leg exempt from eq. 3 (it ends where the goal is, not a step on).
+struct ValidationScope {
+  /// l_max to check against (eq. 4); nullopt skips it (a detour judged as part of a whole).
+  std::optional<double> max_range_m;
+  bool last_leg_may_be_short = true;
+  /// The first leg is the remainder of a leg being flown (a detour judged from where the
+  /// vehicle is): only its fillet is held to the leg, not l_min.
+  bool first_leg_may_be_short = false;
+
+  /// A detour from where the vehicle is, judged on its own.
+  static ValidationScope detour(std::optional<double> max_range_m = std::nullopt) {
+    ValidationScope s;
+    s.max_range_m = max_range_m;
+    s.first_leg_may_be_short = true;
+    return s;
+  }
+};
+
 /// The single source of truth for SPEC §4 and §4.1. validate() checks a whole path;
 /// the smaller checks are the same code, exposed so planners prune with exactly the rules
 /// that will judge them. Every check is exact on the map's geometry (no sampling), see
@@ -48,22 +67,20 @@ class TrajectoryValidator {
   /// The path flown along these points under this validator's model.
   FlyablePath path_of(std::span<const Vec3> points) const;
 
-  /// Every violation of the path along the points. max_range_m: l_max to check against
-  /// (eq. 4, on the flown length); nullopt skips it (a local detour is judged as part of
-  /// a whole). last_leg_may_be_short: eq. 3 exempts the final leg. first_leg_may_be_short:
-  /// the first leg is the remainder of a leg being flown (a detour judged from where the
-  /// vehicle is), so only its fillet is held to it, not l_min.
-  ValidationReport validate(std::span<const Vec3> points, std::optional<double> max_range_m,
-                            bool last_leg_may_be_short = true, bool first_leg_may_be_short = false) const;
-  ValidationReport validate(const FlyablePath& path, std::optional<double> max_range_m,
-                            bool last_leg_may_be_short = true,
-                            bool first_leg_may_be_short = false) const;
+  /// Every violation of the path along the points, with l_max (eq. 4, on the flown
+  /// length) when max_range_m is set; nullopt skips it.
+  ValidationReport validate(std::span<const Vec3> points, std::optional<double> max_range_m) const;
+  ValidationReport validate(const FlyablePath& path, std::optional<double> max_range_m) const;
+  /// The same, judging the path as `scope` says (a detour from where the vehicle is, a
+  /// last leg held to l_min).
+  ValidationReport validate(std::span<const Vec3> points, const ValidationScope& scope) const;
+  ValidationReport validate(const FlyablePath& path, const ValidationScope& scope) const;
   /// validate()'s verdict, found sooner: it stops at the first violation and does not
   /// measure how far inside the margin a lateral intrusion comes. A feasible path gets
   /// validate()'s whole report; an infeasible one at least one violation, whose amount and
   /// place are not for reporting. For choosing among candidates.
-  ValidationReport screen(std::span<const Vec3> points, std::optional<double> max_range_m,
-                          bool last_leg_may_be_short = true, bool first_leg_may_be_short = false) const;
+  ValidationReport screen(std::span<const Vec3> points, std::optional<double> max_range_m) const;
+  ValidationReport screen(std::span<const Vec3> points, const ValidationScope& scope) const;
   /// Only the safety constraints (bounds, clearance, lateral clearance, no-fly zones,
   /// ceiling) of the pieces that end after 3D arc length from_m, clipped there: the rest
   /// of a plan being flown.
@@ -105,10 +122,8 @@ class TrajectoryValidator {
   const MapBounds& flyable_bounds() const noexcept { return flyable_bounds_; }
 
  private:
-  ValidationReport judge(std::span<const Vec3> points, std::optional<double> max_range_m,
-                         bool last_leg_may_be_short, bool first_leg_may_be_short, bool screening) const;
-  ValidationReport judge(const FlyablePath& path, std::optional<double> max_range_m,
-                         bool last_leg_may_be_short, bool first_leg_may_be_short, bool screening) const;
+  ValidationReport judge(std::span<const Vec3> points, const ValidationScope& scope, bool screening) const;
+  ValidationReport judge(const FlyablePath& path, const ValidationScope& scope, bool screening) const;
   /// screening: stop at the first violation and leave lateral intrusions unmeasured.
   void check_pieces(const FlyablePath& path, double from_m, ValidationReport& report, bool screening) const;
   /// Whether the corner's judged pieces (altitudes within [z_low, z_high]) all pass
