@@ -44,7 +44,9 @@ std::string Replanning::contingency(const VehicleState& state, const RemainingCh
   if (!entry && rec.reason.empty()) rec.reason = "no room to enter a hold or turn back: " + why;
   // A least-harm hold is retried from as any hold is: from where it interrupted the plan.
   remember_resume(entry ? *entry : now, check, footprints, found, events, event_index);
-  return taken(least_harm(state, rec));
+  std::optional<double> unsafe_ahead;
+  if (check.last_bad_s_m) unsafe_ahead = std::max(0.0, *check.last_bad_s_m - where.s_m);
+  return taken(least_harm(state, rec, unsafe_ahead));
 }
 
 DetourStart Replanning::here(const VehicleState& state) const {

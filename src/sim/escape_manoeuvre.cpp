@@ -118,21 +118,32 @@ std::vector<EscapeManoeuvre> way_out_set(const Vec3& position, double heading, c
   const double grade = std::tan(std::clamp(v.max_climb_rad, 0.0, 1.4));
   for (const double z : altitudes) {
     const double climb = z - position.z();
-    for (int turn_deg = 30; turn_deg < 360; turn_deg += 30) {
-      // Out of a zone as wide as many laps: straights up to 16 laps (pruned early when worse).
-      for (const double laps : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+    // 0: straight on at once (climbing or descending on it); else a full-rate turn.
+    for (int turn_deg = 0; turn_deg < 360; turn_deg += 30) {
+      // Out of a zone or a threat as wide as many laps: straights of a quarter lap to 8
+      // laps (pruned early when worse).
+      for (const double laps : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
         const double straight = laps * lap_m;
-        if (std::abs(climb) > grade * straight) continue;  // cannot get there on this straight
+        const double arc_m = radius * turn_deg * std::numbers::pi / 180.0;
+        if (std::abs(climb) > grade * (arc_m + straight)) continue;  // cannot get there on this way
         for (const bool left : {true, false}) {
+          if (turn_deg == 0 && !left) continue;  // straight on has no side
           EscapeManoeuvre m;
           const double sign = left ? 1.0 : -1.0;
-          const HoldPattern first = HoldPattern::at(position, heading, radius, left);
           const double sweep = sign * turn_deg * std::numbers::pi / 180.0;
-          m.lead.push_back(arc_piece(first.centre, radius, first.entry_angle_rad, sweep, position.z(), position.z(), leg));
-          const Vec3 turned = m.lead.back().at(1.0);
+          // The climb (or descent) begins at once, on the turn: out of a threat's field
+          // both the turn away and the climb gain from the first second.
+          const double on_arc = std::clamp(climb, -grade * arc_m, grade * arc_m);
+          Vec3 turned = position;
+          if (turn_deg > 0) {
+            const HoldPattern first = HoldPattern::at(position, heading, radius, left);
+            m.lead.push_back(arc_piece(first.centre, radius, first.entry_angle_rad, sweep, position.z(),
+                                       position.z() + on_arc, leg));
+            turned = m.lead.back().at(1.0);
+          }
           const double out_heading = heading + sweep;
           const Vec3 end = turned + straight * Vec3(std::cos(out_heading), std::sin(out_heading), 0.0) +
-                           Vec3(0.0, 0.0, climb);
+                           Vec3(0.0, 0.0, climb - on_arc);
           m.lead.push_back(PathPiece::line(turned, end, leg));
           m.hold = HoldPattern::at(end, out_heading, radius, left);
           m.straight_m = straight;
@@ -152,6 +163,15 @@ double collision_depth_m(const EquivalentDigitalMap& map, const Vec3& p) {
   return std::max(0.0, top - p.z());
 }
 
+double zone_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const NoFlyZone& z : map.no_fly_zones()) {
+    if (p.z() < z.floor_m || p.z() > z.ceiling_m) continue;
+    worst = std::max(worst, v.min_lateral_clearance_m - signed_zone_distance(z, horizontal(p)));
+  }
+  return worst;
+}
+
 double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p) {
   const MapBounds& b = map.bounds();
   double worst = std::max({b.x_min_m - p.x(), p.x() - b.x_max_m, b.y_min_m - p.y(), p.y() - b.y_max_m});
@@ -165,10 +185,7 @@ double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits&
   if (r > 0.0 && below < r && !floor_clear) {
     worst = std::max(worst, r - map.obstacle_distance_m(p, p.z() - v.min_clearance_m, r));
   }
-  for (const NoFlyZone& z : map.no_fly_zones()) {
-    if (p.z() < z.floor_m || p.z() > z.ceiling_m) continue;
-    worst = std::max(worst, r - signed_zone_distance(z, horizontal(p)));
-  }
+  worst = std::max(worst, zone_excess_m(map, v, p));
   if (v.ceiling.reference == Ceiling::Reference::AboveDatum) worst = std::max(worst, p.z() - v.ceiling.value_m);
   if (v.ceiling.reference == Ceiling::Reference::AboveGround) {
     worst = std::max(worst, p.z() - map.low_ground_height_m(p.x(), p.y()) - v.ceiling.value_m);
@@ -197,16 +214,17 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   Harm harm;
   harm.worst_m = bare_limit_excess_m(map, v, state.position);
   // It cannot leave less than to_beat once it is worse at its worst, or as bad and
-  // longer past a limit: the rest is not flown.
-  // (While it may still end clear, its worst and distance past decide against to_beat only
-  // if that ends clear too.)
+  // (as it may still end clear, or not) ending inside where to_beat ends clear, or as bad
+  // and longer past a limit: the rest is not flown. Its worst and distance past only grow,
+  // and it can only stop ending clear.
   const auto lost = [&] {
     if (harm.collision_m > to_beat.collision_m + Harm::worst_resolution_m) return true;
     if (harm.collision_m < to_beat.collision_m - Harm::worst_resolution_m) return false;
+    if (harm.worst_m > to_beat.worst_m + Harm::worst_resolution_m) return true;
+    if (harm.worst_m < to_beat.worst_m - Harm::worst_resolution_m) return false;
     if (to_beat.ends_clear && !harm.ends_clear) return true;
     if (!to_beat.ends_clear && harm.ends_clear) return false;
-    return harm.worst_m > to_beat.worst_m + Harm::worst_resolution_m ||
-           (harm.worst_m >= to_beat.worst_m - Harm::worst_resolution_m && harm.past_m > to_beat.past_m);
+    return harm.past_m > to_beat.past_m;
   };
   if (path.pieces.empty() || lost()) return harm;
   const double dt = flight.time_step_s;
@@ -214,6 +232,8 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   const int steps = int(std::ceil(horizontal / std::max(v.speed_mps * dt, 1e-9))) + 2;
   VehicleState s = state;
   PathProgress progress;
+  const std::span<const NoFlyZone> zones = map.no_fly_zones();
+  double zone_run_m = 0.0;  // flown inside a zone since the vehicle last was outside
   double next_m = escape_sample_spacing_m;  // the next sample, metres into the next step
   for (int k = 0; k < steps; ++k) {
     const TrackError where = flight.guidance.locate(path, s.position, progress);
@@ -237,6 +257,13 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
       // stride inside, the worst then known to a quarter of its depth.
       const double step = std::clamp(std::abs(e) * (e > 0.0 ? 0.5 : 1.0), escape_sample_spacing_m, 25.0);
       if (e > 0.0) harm.past_m += step;
+      // A zone is judged by how far the track flies inside it (its margin) in one stretch,
+      // as the flown verdict measures it; a circle settled inside is flown there for ever.
+      if (!zones.empty()) {
+        const double ze = e > 0.0 ? zone_excess_m(map, v, q) : -1.0;
+        zone_run_m = ze > 0.0 ? zone_run_m + step : 0.0;
+        harm.worst_m = std::max(harm.worst_m, settled && ze > 0.0 ? settled_inside_zone_m : zone_run_m);
+      }
       if (lost()) return harm;
       at += step;
       next_m = at - len;

@@ -45,9 +45,10 @@ std::vector<EscapeManoeuvre> escape_set(const Vec3& position, double heading_rad
                                         double radius_m, std::span<const double> altitudes_m, std::size_t leg,
                                         int straight_quarters = 8);
 
-/// Ways out: a full-rate turn through 30, 60, ..., 330 degrees either way, then straight
-/// on for half a lap to 8 laps (climbing or descending on it to each altitude), then
-/// the circle: the shortest way out of a zone the vehicle is already in, or off a slope.
+/// Ways out: straight on, or a full-rate turn through 30, 60, ..., 330 degrees either way,
+/// then straight on for a quarter lap to 8 laps, climbing or descending to each altitude
+/// from the start of the turn at the climb limit, then the circle: the shortest way out of
+/// a zone the vehicle is already in, out of a threat's field, or off a slope.
 std::vector<EscapeManoeuvre> way_out_set(const Vec3& position, double heading_rad, const VehicleLimits& v,
                                          double radius_m, std::span<const double> altitudes_m, std::size_t leg);
 
@@ -57,17 +58,26 @@ std::vector<EscapeManoeuvre> way_out_set(const Vec3& position, double heading_ra
 double bare_limit_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p);
 
 /// What a manoeuvre leaves, as flown: the worst excess (positive: past a limit by that
-/// much), and how far it flies past one. Ranked by the worst first (to the half metre),
-/// then by the distance past a limit: of two ways out of a zone the vehicle is already in,
-/// as deep at their worst (where the vehicle is now), the shorter wins.
+/// much), and how far it flies past one. Ranked by a crash first, then by the worst (to the
+/// half metre), then whether it ends clear, then by the distance past a limit: of two ways
+/// out of a zone the vehicle is already in, as deep at their worst (where the vehicle is
+/// now), the shorter wins.
+///
+/// The worst is the measure the flown track is judged by (the flown verdict: metres below
+/// h_min over the equivalent map, past the lateral margin or the ceiling, and for a zone the
+/// length flown inside it in one stretch), so that the escape taken is the one that leaves
+/// the least by that measure (issue 31 item 7: ranked by whether it ends clear first, an
+/// escape that went deeper to get out was preferred to one that stayed as shallow as where
+/// the vehicle learnt of the event; and a zone entered was counted by how far inside its edge
+/// the track went, not how long it flew in it).
 struct Harm {
   double worst_m = -std::numeric_limits<double>::infinity();
   double past_m = 0.0;
   /// How deep into the ground or a building it flies (0: never): a crash outranks every
   /// other harm, however deep a zone the vehicle is already in.
   double collision_m = 0.0;
-  /// Whether it ends clear of every limit (its settled part, the last circle, is): one
-  /// that gets out, however deep it goes first, outranks one that circles inside.
+  /// Whether it ends clear of every limit (its settled part, the last circle, is): of two
+  /// as deep at their worst, the one that gets out wins.
   bool ends_clear = true;
   static constexpr double worst_resolution_m = 0.5;
   bool clear() const noexcept { return worst_m <= 0.0 && collision_m <= 0.0; }
@@ -80,12 +90,17 @@ struct Harm {
   friend bool operator<(const Harm& a, const Harm& b) noexcept {
     if (a.collision_m < b.collision_m - worst_resolution_m) return true;
     if (a.collision_m > b.collision_m + worst_resolution_m) return false;
-    if (a.ends_clear != b.ends_clear) return a.ends_clear;
     if (a.worst_m < b.worst_m - worst_resolution_m) return true;
     if (a.worst_m > b.worst_m + worst_resolution_m) return false;
+    if (a.ends_clear != b.ends_clear) return a.ends_clear;
     return a.past_m < b.past_m || (a.past_m == b.past_m && a.worst_m < b.worst_m);
   }
 };
+
+/// How far p is past a no-fly zone's lateral margin in the zone's band (positive: within
+/// the margin or inside, by that much), or -infinity when no zone's band holds p: the part
+/// of bare_limit_excess_m a zone gives.
+double zone_excess_m(const EquivalentDigitalMap& map, const VehicleLimits& v, const Vec3& p);
 
 /// How far below the ground or a roof p is (0 above them): the physical obstacles, not
 /// the threat field or zones.
@@ -93,6 +108,10 @@ double collision_depth_m(const EquivalentDigitalMap& map, const Vec3& p);
 
 /// The pieces a manoeuvre flies before it is settled: its lead and one lap of its circle.
 std::vector<PathPiece> pieces_to_judge(const EscapeManoeuvre& m, std::size_t leg);
+
+/// What a circle settled inside a zone's margin counts as flown inside it: a hold is flown
+/// until something better is found, so more than any way out.
+inline constexpr double settled_inside_zone_m = 1.0e6;
 
 /// Samples of the excess measure along a manoeuvre, metres apart.
 inline constexpr double escape_sample_spacing_m = 1.0;

@@ -31,7 +31,8 @@ Harm Replanning::fly_on_harm(const VehicleState& state, double horizon_m) const 
   return flown_harm(*m_.map, vehicle_, escape_flight(), state, ahead, ahead.empty() ? 0 : ahead.size() - 1);
 }
 
-std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec) {
+std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec,
+                                   std::optional<double> unsafe_ahead_m) {
   const double certified = m_.validator.radii().horizontal_m;
   std::vector<double> radii;
   if (vehicle_.max_yaw_rate_radps > 0.0) radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
@@ -40,7 +41,14 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
   const EscapeChoice best = least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, leg);
   double horizon = 0.0;
   for (const PathPiece& p : pieces_to_judge(best.manoeuvre, leg)) horizon += p.horizontal_length_m;
-  const Harm on = fly_on_harm(state, best.found ? horizon : 2.0 * std::numbers::pi * 500.0);
+  // Flying on is judged through the whole unsafe part of the plan and a lap past it, not
+  // only as far as the escape flies: judged over the escape's length alone, a plan that
+  // goes deeper further on looked shallower than turning away, and was flown (issue 31
+  // item 7: mountain event 100 flew on for 16 s before it turned away).
+  const double lap_m = radii.empty() ? 2.0 * std::numbers::pi * 500.0 : 2.0 * std::numbers::pi * radii.front();
+  if (!best.found) horizon = lap_m;
+  if (unsafe_ahead_m) horizon = std::max(horizon, *unsafe_ahead_m + lap_m);
+  const Harm on = fly_on_harm(state, horizon);
   const auto amount = [](double e) {
     char text[32];
     std::snprintf(text, sizeof text, "%.1f", std::max(0.0, e));

@@ -274,7 +274,10 @@ class Replanning {
   /// When nothing is certified (SPEC §8.1): the escape manoeuvre that leaves the least
   /// violation, flown as a hold, or flying on when that leaves less. Returns the action
   /// ("least-harm" or "replan-failed") and sets least_harm_m_.
-  std::string least_harm(const VehicleState& state, ContingencyRecord& rec);
+  /// unsafe_ahead_m: how far along the plan from the vehicle its unsafe part ends, when
+  /// known: flying on is judged that far (and a lap on) at least.
+  std::string least_harm(const VehicleState& state, ContingencyRecord& rec,
+                         std::optional<double> unsafe_ahead_m = std::nullopt);
   /// The harm of flying on along the route from the vehicle for horizon_m.
   Harm fly_on_harm(const VehicleState& state, double horizon_m) const;
   /// The route becomes the way to the hold (if any), the straight lead-in and the circle.
