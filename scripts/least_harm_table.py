@@ -11,6 +11,12 @@ the worst amount by which its flown track breaks a safety limit on the map with 
 verdict in metrics.json. The table gives how often the library's flight is at most half
 as deep as flying on.
 
+The oracle column (tests/sim/least_harm_oracle.cpp, uavplan_least_harm_oracle): from the
+state in which the vehicle learnt of the event, a brute-force search over piecewise-constant
+turn and climb manoeuvres at the vehicle's limits, measured with its own arithmetic (no
+lateral dilation: a lower bound of the verdict's depth); it measures both flown tracks the
+same way, and the depth already reached when the vehicle learnt of the event.
+
     scripts/least_harm_table.py [--events 200] [--gabon-events 100] [--jobs 2]
 
 Takes about 10 minutes on 2 cores (Release build). The output is written atomically.
@@ -45,7 +51,7 @@ def depth_of(metrics_file):
     return max(amounts, default=0.0)
 
 
-def measure(binary, scene, source, events, jobs, scratch):
+def measure(binary, oracle, scene, source, events, jobs, scratch):
     out = Path(scratch) / scene
     common = ["--events", str(events), "--seed", "1", "--local", "de", "--local-budget", "60"]
     uavplan(binary, "campaign", source, *common, "--jobs", str(jobs), "--out", str(out / "campaign"))
@@ -62,8 +68,18 @@ def measure(binary, scene, source, events, jobs, scratch):
             run_dir = out / f"event-{i}-{local}"
             uavplan(binary, "run", str(event), "--local", local, "--local-budget", "60", "--out", str(run_dir))
             depths.append(depth_of(run_dir / "metrics.json"))
-        rows.append((i, depths[0], depths[1]))
+        detected = json.loads((out / f"event-{i}-de" / "events.json").read_text())["detections"][0]["time_s"]
+        done = subprocess.run([oracle, str(event), str(detected), str(out / f"event-{i}-de" / "trajectory.csv"),
+                               str(out / f"event-{i}-none" / "trajectory.csv")], capture_output=True, text=True)
+        if done.returncode != 0:
+            sys.exit(f"least_harm_table: the oracle on event {i} exited {done.returncode}: {done.stderr.strip()}")
+        o = json.loads(done.stdout)
+        rows.append((i, depths[0], depths[1], o["oracle"], o["at_detection"], o["tracks"][0], o["tracks"][1]))
     return len(flights), rows
+
+
+def half(ours, on):
+    return ours <= 0.5 * on + 1e-9
 
 
 def render(results, args):
@@ -74,32 +90,56 @@ def render(results, args):
         f"on {date.today().isoformat()} (Release build; seeded, budgets that never decide). For every flight a "
         "seeded campaign calls unavoidable, the same event flown as the library flies it (`--local de`) and "
         "flying on along the plan (`--local none`); depth = the worst amount by which the flown track breaks a "
-        "safety limit on the map with the event (metres below h_min, inside a zone, past the lateral margin "
-        "or the ceiling), from the flown verdict. The bar of issue 31: at most half as deep as flying on in at "
-        "least 80 % of such events.",
+        "safety limit on the map with the event (metres below h_min, past the lateral margin or the ceiling; "
+        "for a zone the length flown inside its margin), from the flown verdict. The bar of issue 31: at most "
+        "half as deep as flying on in at least 80 % of such events.",
         "",
-        "| scene | flights | unavoidable | at most half as deep as flying on | median depth, ours / flying on (m) | "
-        "median ratio | deeper than flying on |",
-        "|---|---|---|---|---|---|---|",
+        "The oracle (`uavplan_least_harm_oracle`, tests/sim/least_harm_oracle.cpp) searches, from the state in "
+        "which the vehicle learnt of the event, every piecewise-constant manoeuvre of 4 segments of 6 s (turn "
+        "rate -w, -w/2, 0, w/2, w; climbing to the ceiling, level, or descending 150 m, at the climb and "
+        "pitch-rate limits), each held for a minute more, and measures it with arithmetic of its own (below "
+        "h_min over max(ground, the summed threat fields, roofs), the ceiling, the length inside a zone's "
+        "margin; no lateral dilation, so it reads at most the verdict's depth), what was flown between the "
+        "event's appearance and the detection included. Its columns compare like with like: the oracle, the "
+        "depth already reached when the vehicle learnt of the event, and flying on, all by the oracle's "
+        "measure.",
+        "",
+        "| scene | flights | unavoidable | ours at most half as deep as flying on | oracle at most half | "
+        "already deeper than half when learnt | median depth, ours / oracle / flying on (m) | median ratio, "
+        "ours / oracle | ours deeper than flying on | ours within 5 % (or 2 m) of the oracle |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for scene, (flights, rows) in results.items():
         if not rows:
-            lines.append(f"| {scene} | {flights} | 0 | - | - | - | - |")
+            lines.append(f"| {scene} | {flights} | 0 | - | - | - | - | - | - | - |")
             continue
-        half = sum(1 for _, ours, on in rows if ours <= 0.5 * on + 1e-9)
-        deeper = sum(1 for _, ours, on in rows if ours > on + 0.5)
-        ratios = [ours / on for _, ours, on in rows if on > 0.0]
-        med_ratio = f"{statistics.median(ratios):.2f}" if ratios else "-"
+        n = len(rows)
+        ours_half = sum(1 for r in rows if half(r[1], r[2]))
+        oracle_half = sum(1 for r in rows if half(r[3], r[6]))
+        learnt = sum(1 for r in rows if not half(r[4], r[6]))
+        deeper = sum(1 for r in rows if r[1] > r[2] + 0.5)
+        near = sum(1 for r in rows if r[5] <= max(1.05 * r[3], r[3] + 2.0))
+        ratios = [r[1] / r[2] for r in rows if r[2] > 0.0]
+        oracle_ratios = [r[3] / r[6] for r in rows if r[6] > 0.0]
+        med = lambda xs: f"{statistics.median(xs):.2f}" if xs else "-"
+        pct = lambda k: f"{k} ({100.0 * k / n:.0f} %)"
         lines.append(
-            f"| {scene} | {flights} | {len(rows)} | {half} ({100.0 * half / len(rows):.0f} %) | "
-            f"{statistics.median(r[1] for r in rows):.1f} / {statistics.median(r[2] for r in rows):.1f} | "
-            f"{med_ratio} | {deeper} |")
-    lines += ["", "Every unavoidable flight (event index as in the campaign's `campaign.json`):", "",
-              "| scene | event | ours (m) | flying on (m) | ratio |", "|---|---|---|---|---|"]
+            f"| {scene} | {flights} | {n} | {pct(ours_half)} | {pct(oracle_half)} | {pct(learnt)} | "
+            f"{statistics.median(r[1] for r in rows):.1f} / {statistics.median(r[3] for r in rows):.1f} / "
+            f"{statistics.median(r[2] for r in rows):.1f} | {med(ratios)} / {med(oracle_ratios)} | {deeper} | "
+            f"{pct(near)} |")
+    lines += ["", "Every unavoidable flight (event index as in the campaign's `campaign.json`; ours and flying on "
+              "by the flown verdict, then the oracle's measure of the oracle, of the depth when the vehicle "
+              "learnt, of ours and of flying on):", "",
+              "| scene | event | ours (m) | flying on (m) | ratio | oracle (m) | when learnt (m) | ours, oracle's "
+              "measure (m) | flying on, oracle's measure (m) | oracle ratio |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     for scene, (_, rows) in results.items():
-        for i, ours, on in rows:
+        for i, ours, on, oracle, learnt, ours_own, on_own in rows:
             ratio = f"{ours / on:.2f}" if on > 0.0 else "-"
-            lines.append(f"| {scene} | {i} | {ours:.1f} | {on:.1f} | {ratio} |")
+            oracle_ratio = f"{oracle / on_own:.2f}" if on_own > 0.0 else "-"
+            lines.append(f"| {scene} | {i} | {ours:.1f} | {on:.1f} | {ratio} | {oracle:.1f} | {learnt:.1f} | "
+                         f"{ours_own:.1f} | {on_own:.1f} | {oracle_ratio} |")
     return "\n".join(lines) + "\n"
 
 
@@ -109,13 +149,14 @@ def main():
     ap.add_argument("--gabon-events", type=int, default=100, help="events on real-gabon (default 100)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--uavplan", default=str(ROOT / "build/release/apps/uavplan/uavplan"))
+    ap.add_argument("--oracle", default=str(ROOT / "build/release/tests/sim/uavplan_least_harm_oracle"))
     ap.add_argument("--out", default=str(ROOT / "docs/least-harm.md"))
     args = ap.parse_args()
     results = {}
     with tempfile.TemporaryDirectory(prefix="uavplan-least-harm-") as scratch:
         for scene, source in SCENES:
             events = args.gabon_events if scene == "real-gabon" else args.events
-            results[scene] = measure(args.uavplan, scene, source, events, args.jobs, scratch)
+            results[scene] = measure(args.uavplan, args.oracle, scene, source, events, args.jobs, scratch)
             print(f"least_harm_table: {scene}: {len(results[scene][1])} unavoidable of {results[scene][0]}")
     text = render(results, args)
     out = Path(args.out)

@@ -233,6 +233,13 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   VehicleState s = state;
   PathProgress progress;
   const std::span<const NoFlyZone> zones = map.no_fly_zones();
+  // The distance past a limit, and flown inside a zone in one stretch, is the track between
+  // a sample past it and the next one actually taken (a stride counted as such when the
+  // next sample came sooner, at the end of a step, counted up to 3 times what was flown).
+  double flown_m = 0.0;          // along the track to the start of this step
+  double last_at_m = 0.0;        // along the track to the last sample
+  bool last_past = harm.worst_m > 0.0;
+  bool last_in_zone = !zones.empty() && zone_excess_m(map, v, state.position) > 0.0;
   double zone_run_m = 0.0;  // flown inside a zone since the vehicle last was outside
   double next_m = escape_sample_spacing_m;  // the next sample, metres into the next step
   for (int k = 0; k < steps; ++k) {
@@ -253,22 +260,26 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
       // Only below h_min can it be in the ground: look there alone.
       if (e > v.min_clearance_m - 1.0) harm.collision_m = std::max(harm.collision_m, collision_depth_m(map, q));
       if (settled && e > 0.0) harm.ends_clear = false;
-      // Deep inside (or far clear) the sign holds for about |e| metres: half of it is a safe
-      // stride inside, the worst then known to a quarter of its depth.
-      const double step = std::clamp(std::abs(e) * (e > 0.0 ? 0.5 : 1.0), escape_sample_spacing_m, 25.0);
-      if (e > 0.0) harm.past_m += step;
+      const double since_m = flown_m + at - last_at_m;
+      last_at_m = flown_m + at;
+      if (last_past) harm.past_m += since_m;
+      last_past = e > 0.0;
       // A zone is judged by how far the track flies inside it (its margin) in one stretch,
       // as the flown verdict measures it; a circle settled inside is flown there for ever.
       if (!zones.empty()) {
-        const double ze = e > 0.0 ? zone_excess_m(map, v, q) : -1.0;
-        zone_run_m = ze > 0.0 ? zone_run_m + step : 0.0;
-        harm.worst_m = std::max(harm.worst_m, settled && ze > 0.0 ? settled_inside_zone_m : zone_run_m);
+        const bool in_zone = e > 0.0 && zone_excess_m(map, v, q) > 0.0;
+        zone_run_m = in_zone ? zone_run_m + (last_in_zone ? since_m : 0.0) : 0.0;
+        last_in_zone = in_zone;
+        harm.worst_m = std::max(harm.worst_m, settled && in_zone ? settled_inside_zone_m : zone_run_m);
       }
       if (lost()) return harm;
-      at += step;
+      // Deep inside (or far clear) the sign holds for about |e| metres: half of it is a safe
+      // stride inside, the worst then known to a quarter of its depth.
+      at += std::clamp(std::abs(e) * (e > 0.0 ? 0.5 : 1.0), escape_sample_spacing_m, 25.0);
       next_m = at - len;
     }
     next_m = std::max(next_m, 0.0);
+    flown_m += len;
   }
   return harm;
 }

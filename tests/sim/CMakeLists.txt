@@ -41,3 +41,9 @@ else()
                              UAVPLAN_RANDOM_WORLD_SHARDS=4)
 endif()
 uavplan_optimise_test_sources(random_worlds_test.cpp)
+
+# The oracle of what is reachable when nothing is certified (issue 31 item 7): a tool for
+# scripts/least_harm_table.py, not a test (it searches one event's manoeuvres by brute force).
+add_executable(uavplan_least_harm_oracle least_harm_oracle.cpp ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+target_link_libraries(uavplan_least_harm_oracle PRIVATE uavplan::uavplan uavplan_compile_options)
+target_include_directories(uavplan_least_harm_oracle PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
