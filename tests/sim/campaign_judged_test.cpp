@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 
 #include "independent_escape.hpp"
@@ -231,7 +232,10 @@ TEST(PaperMountainCampaignJudged, AThreatBesideTheHold) {
 TEST(PaperMountainCampaignJudged, AThreatOnTheWayBack) {
   // Event 0 was safe by 14 safe, 2 stranded until its detour was refused for starting
   // behind the vehicle's turn (it flew 26 m off the certified path): now stranded.
-  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::OnWayBack), 14, 2, 3, 1);
+  // Its one flight known to leave more than the own escape search (docs/safety.md,
+  // "Limits") is within it since least harm is ranked by the depth first (issue 31 item 7):
+  // unavoidable, no longer unsafe.
+  expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::OnWayBack), 14, 3, 3);
 }
 TEST(PaperMountainCampaignJudged, WideSensedZonesAndElongatedThreats) {
   expect_counts(fly_campaign("paper-mountain.yaml", CampaignMix::WideSensed), 16, 4, 0);
@@ -247,6 +251,79 @@ TEST(PaperUrbanCampaignJudged, AZoneOnTheWayBack) {
 }
 TEST(PaperUrbanCampaignJudged, WideSensedZones) {
   expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::WideSensed), 10, 9, 1);
+}
+
+// ---- least harm when nothing is certified (issue 31 item 7) ----
+
+/// One event of the mountain's seeded 200-event single campaign, flown as the library flies
+/// it and flying on along the plan (no replanner: no contingency), each judged by the
+/// independent judge on the map with the event: its worst excess over the bare limits.
+struct LeastHarmPair {
+  double ours_m = 0.0, flying_on_m = 0.0;
+  bool least_harm_taken = false;
+};
+
+struct MountainCampaign {
+  Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / "scenarios" / "paper-mountain.yaml");
+  std::shared_ptr<const EquivalentDigitalMap> map = shared_planning_map(scenario);
+  MissionConfig config = [] {
+    MissionConfig c = campaign_config();
+    c.simulation.local_time_budget_s = 60.0;  // as scripts/least_harm_table.py flies them
+    return c;
+  }();
+  PlanResult reference = plan_reference(scenario, *map, config);
+  CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, 200, 1, campaign_kind_of(scenario),
+                                    CampaignMix::Single);
+};
+
+LeastHarmPair fly_mountain_event(std::size_t index) {
+  static const MountainCampaign campaign;  // planned once for every event
+  const auto& [scenario, map, config, reference, draw] = campaign;
+  EXPECT_TRUE(reference.feasible()) << reference.reason;
+  const Scenario one = campaign_event_scenario(scenario, draw.events, index, 1, draw.setups);
+  LeastHarmPair out;
+  for (const bool on : {false, true}) {
+    MissionConfig c = config;
+    c.seed = one.seed;
+    if (on) c.local_replanner = "none", c.global_fallback = false;
+    const MissionRun run = fly_reference(one, *map, c, reference);
+    EXPECT_TRUE(run.flight.has_value());
+    if (!run.flight) return out;
+    const SimulationResult& r = *run.flight;
+    std::vector<double> t;
+    for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
+    const double worst = test_support::worst_excess(test_support::judge_independently(one, r.flown.points, t, 0.0));
+    (on ? out.flying_on_m : out.ours_m) = worst;
+    for (const ContingencyRecord& rec : r.contingencies) out.least_harm_taken |= !on && rec.action == "least-harm";
+  }
+  std::printf("event %zu: ours %.1f m, flying on %.1f m\n", index, out.ours_m, out.flying_on_m);
+  return out;
+}
+
+// Mountain event 100: a threat (alpha 1996) appears 1.4 km from the vehicle, already 460 m
+// below h_min over its field. The escapes were ranked by whether they end clear first, and
+// the one that got out went deeper than flying on over the escape's own length (691.7 m
+// against 679.2), so the vehicle flew on for 16 s, to 676 m, before it turned away: 679.5 m
+// by the flown verdict, as deep as flying on. Ranked by the depth first, it turns away at
+// once, climbing: 491.3 m by the verdict (the oracle's least is 488.7 m, 476 m already when
+// it learnt). Judged here by the independent judge.
+TEST(LeastHarm, MountainEvent100TurnsAwayAtOnceAndIsShallowerThanFlyingOn) {
+  const LeastHarmPair p = fly_mountain_event(100);
+  EXPECT_TRUE(p.least_harm_taken);
+  EXPECT_GT(p.flying_on_m, 650.0);  // the event is as deep as it was when pinned
+  EXPECT_LT(p.ours_m, 520.0);       // it was as deep as flying on
+  EXPECT_LT(p.ours_m, 0.8 * p.flying_on_m);
+}
+
+// Never deeper than flying on, on events where the least harm is taken: ones that learn
+// deep inside the reach (6, 134, 192), one where it may get to half (28, 139).
+TEST(LeastHarm, NeverDeeperThanFlyingOnForFixedMountainEvents) {
+  for (const std::size_t i : {6u, 28u, 134u, 139u, 192u}) {
+    const LeastHarmPair p = fly_mountain_event(i);
+    EXPECT_TRUE(p.least_harm_taken) << "event " << i;
+    EXPECT_GT(p.flying_on_m, 0.0) << "event " << i;
+    EXPECT_LE(p.ours_m, p.flying_on_m + 0.5) << "event " << i;
+  }
 }
 
 }  // namespace
