@@ -62,7 +62,7 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
     for (const auto& d : f.detections) {
       std::snprintf(line, sizeof line, "detected  %s (%s, %s) at t = %.1f s, %.0f m away: %s%s\n",
                     d.name.c_str(), d.kind.c_str(), d.detection.c_str(), d.time_s, d.distance_m,
-                    d.action.c_str(),
+                    std::string(to_string(d.action)).c_str(),
                     d.no_reaction_distance ? " (no reaction distance: no continuation found, and no straight-then-full-rate-turn escape keeps clear of it)" : "");
       out << line;
     }
@@ -75,7 +75,7 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
       out << line;
     }
     for (const auto& c : f.contingencies) {
-      out << "safe      " << c.action << " at t = " << std::lround(c.time_s) << " s: " << c.reason << "\n";
+      out << "safe      " << to_string(c.action) << " at t = " << std::lround(c.time_s) << " s: " << c.reason << "\n";
     }
     std::snprintf(line, sizeof line, "flight    %s after %.1f s: flown %.2f km, J %.1f, exposure %.1f m\n",
                   std::string(to_string(f.status)).c_str(), f.flight_time_s, f.flown_length_m / 1000.0,

@@ -20,7 +20,7 @@ nlohmann::json to_json(const DetectionRecord& r) {
           {"time_s", r.time_s},
           {"position", point(r.position)},
           {"distance_m", r.distance_m},
-          {"action", r.action},
+          {"action", std::string(to_string(r.action))},
           {"added_exposure_m", r.added_exposure_m},
           {"violations_on_remaining_plan", r.violations},
           {"no_reaction_distance", r.no_reaction_distance}};
@@ -29,7 +29,7 @@ nlohmann::json to_json(const DetectionRecord& r) {
 nlohmann::json to_json(const ContingencyRecord& r) {
   nlohmann::json out = {{"time_s", r.time_s},
                         {"position", point(r.position)},
-                        {"action", r.action},
+                        {"action", std::string(to_string(r.action))},
                         {"reason", r.reason}};
   if (r.radius_m > 0.0) {
     out["hold_centre"] = point(r.centre);
@@ -130,7 +130,7 @@ nlohmann::json simulation_summary_json(const SimulationResult& r) {
           {"success", r.success()},
           {"safe", r.safe()},
           {"unavoidable_event", r.had_unavoidable_event()},
-          {"contingency", r.contingencies.empty() ? std::string("none") : r.contingencies.back().action},
+          {"contingency", r.contingencies.empty() ? std::string("none") : std::string(to_string(r.contingencies.back().action))},
           {"flight_time_s", r.flight_time_s},
           {"max_range_m", r.max_range_m},
           {"flown",

@@ -9,6 +9,7 @@ target_sources(uavplan PRIVATE
   hold_exits.cpp
   least_harm.cpp
   plan_repair.cpp
+  replan_action.cpp
   point_mass.cpp
   replanning.cpp
   path_guidance.cpp)

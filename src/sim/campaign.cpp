@@ -48,7 +48,7 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   out.outcome = classify_flight(f);
   out.status = f.status;
   out.reason = f.reason;
-  if (!f.contingencies.empty()) out.contingency = f.contingencies.back().action;
+  if (!f.contingencies.empty()) out.contingency = std::string(to_string(f.contingencies.back().action));
   out.decision_max_s = f.slowest_decision_s();
   out.replans = f.replans.size();
   for (const ReplanRecord& r : f.replans) {

@@ -9,14 +9,14 @@
 
 namespace uavplan::sim_detail {
 
-std::string Replanning::contingency(const VehicleState& state, const RemainingCheck& check,
+ReplanAction Replanning::contingency(const VehicleState& state, const RemainingCheck& check,
                         const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
                         std::span<const PopUpEvent> events, std::size_t event_index,
                         SimulationResult& result) {
   ContingencyRecord rec;
   rec.time_s = state.time_s;
   rec.position = state.position;
-  const auto taken = [&](std::string action) {
+  const auto taken = [&](ReplanAction action) {
     result.contingencies.push_back(rec);
     return action;
   };
@@ -29,17 +29,17 @@ std::string Replanning::contingency(const VehicleState& state, const RemainingCh
   // On the way back a hold resumes the way back; a new event there gets every answer a
   // plan gets, but turning back again.
   if (entry && enter_hold(*entry, HoldMode::AtDetourStart, check, footprints, found, events, event_index, state, rec)) {
-    return taken("hold");
+    return taken(ReplanAction::Hold);
   }
   // The unsafe part is too close to reach a hold entry ahead: turn onto a loiter at once.
   if (enter_hold(now, HoldMode::Immediate, check, footprints, found, events, event_index, state, rec)) {
-    return taken("hold");
+    return taken(ReplanAction::Hold);
   }
-  if (entry && !m_.returning && turn_back(*entry, state, rec)) return taken("return");
+  if (entry && !m_.returning && turn_back(*entry, state, rec)) return taken(ReplanAction::Return);
   // The last resort before flying on: a loiter the guidance can still fly safely,
   // judged without most of the tracking tolerance.
   if (enter_hold(now, HoldMode::Emergency, check, footprints, found, events, event_index, state, rec)) {
-    return taken("emergency-hold");
+    return taken(ReplanAction::EmergencyHold);
   }
   if (!entry && rec.reason.empty()) rec.reason = "no room to enter a hold or turn back: " + why;
   // A least-harm hold is retried from as any hold is: from where it interrupted the plan.
@@ -59,20 +59,20 @@ DetourStart Replanning::here(const VehicleState& state) const {
   return h;
 }
 
-std::string Replanning::leave_unsafe_hold(const VehicleState& state, SimulationResult& result) {
+ReplanAction Replanning::leave_unsafe_hold(const VehicleState& state, SimulationResult& result) {
   least_harm_m_.reset();
   ContingencyRecord rec;
   rec.time_s = state.time_s;
   rec.position = state.position;
-  const auto taken = [&](std::string action) {
+  const auto taken = [&](ReplanAction action) {
     result.contingencies.push_back(rec);
     return action;
   };
   const DetourStart now = here(state);
   const RemainingCheck none;
-  if (enter_hold(now, HoldMode::Immediate, none, {}, {}, {}, m_.resume_event, state, rec, true)) return taken("hold");
+  if (enter_hold(now, HoldMode::Immediate, none, {}, {}, {}, m_.resume_event, state, rec, true)) return taken(ReplanAction::Hold);
   if (enter_hold(now, HoldMode::Emergency, none, {}, {}, {}, m_.resume_event, state, rec, true)) {
-    return taken("emergency-hold");
+    return taken(ReplanAction::EmergencyHold);
   }
   return taken(least_harm(state, rec));
 }
@@ -154,7 +154,7 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
       const double to_entry_s = here ? lead_m / vehicle_.speed_mps
                                      : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps;
       adopt_hold(m.hold, truncated, approach, m.lead, circle, to_entry_s, state);
-      rec.action = mode == HoldMode::Emergency ? "emergency-hold" : "hold";
+      rec.action = mode == HoldMode::Emergency ? ReplanAction::EmergencyHold : ReplanAction::Hold;
       rec.centre = Vec3(m.hold.centre.x(), m.hold.centre.y(), m.hold.altitude_m);
       rec.radius_m = r;
       rec.reason = hold_reason(mode, m, truncated.back(), judge.band_allowance_m());
@@ -273,7 +273,7 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
   relocate(state, leg);
   note_plan_budget(state);
   m_.returning = true;
-  rec.action = "return";
+  rec.action = ReplanAction::Return;
   rec.reason = "no feasible continuation and no hold fits; turning back to the start (" +
                std::to_string(std::lround(plan.cost.length_m)) + " m)";
   return true;

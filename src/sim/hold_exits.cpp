@@ -20,7 +20,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
   ContingencyRecord rec;
   rec.time_s = state.time_s;
   rec.position = state.position;
-  rec.action = "hold-retry";
+  rec.action = ReplanAction::HoldRetry;
   rec.centre = Vec3(hold.centre.x(), hold.centre.y(), hold.altitude_m);
   rec.radius_m = hold.radius_m;
 
@@ -121,7 +121,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       how = "by a global plan";
     }
     if (!accepted.empty()) {
-      rec.action = "return";
+      rec.action = ReplanAction::Return;
       rec.reason = "no continuation from the hold (" + why + "); turning back to the start from it, " + how;
       leave_hold(back_at, std::move(accepted), back_flown);
       m_.returning = true;
@@ -139,7 +139,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     return false;
   }
   leave_hold(exit_at, std::move(accepted), flown_m);
-  rec.action = "hold-exit";
+  rec.action = ReplanAction::HoldExit;
   rec.decision_s = seconds_since(t0);
   result.contingencies.push_back(rec);
   return true;

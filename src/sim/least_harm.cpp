@@ -31,7 +31,7 @@ Harm Replanning::fly_on_harm(const VehicleState& state, double horizon_m) const 
   return flown_harm(*m_.map, vehicle_, escape_flight(), state, ahead, ahead.empty() ? 0 : ahead.size() - 1);
 }
 
-std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec,
+ReplanAction Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec,
                                    std::optional<double> unsafe_ahead_m) {
   const double certified = m_.validator.radii().horizontal_m;
   std::vector<double> radii;
@@ -56,11 +56,11 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
   };
   if (!best.found || !(best.harm < on)) {
     least_harm_m_ = on.worst_m;
-    rec.action = "none";
+    rec.action = ReplanAction::None;
     rec.reason += std::string(rec.reason.empty() ? "" : "; ") + "nothing certified: flying on leaves the least (" +
                   amount(on.worst_m) + " m past a limit" +
                   (best.found ? "; the best escape " + amount(best.harm.worst_m) + " m)" : ")");
-    return "replan-failed";
+    return ReplanAction::ReplanFailed;
   }
   least_harm_m_ = best.harm.worst_m;
   std::vector<Vec3> truncated(m_.plan.begin(), m_.plan.begin() + std::ptrdiff_t(here(state).segment_end));
@@ -71,7 +71,7 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
   double lead_m = 0.0;
   for (const PathPiece& p : lead) lead_m += p.horizontal_length_m;
   adopt_hold(best.manoeuvre.hold, truncated, FlyablePath{}, lead, circle, lead_m / vehicle_.speed_mps, state);
-  rec.action = "least-harm";
+  rec.action = ReplanAction::LeastHarm;
   rec.centre = Vec3(best.manoeuvre.hold.centre.x(), best.manoeuvre.hold.centre.y(), best.manoeuvre.hold.altitude_m);
   rec.radius_m = best.manoeuvre.hold.radius_m;
   rec.reason = "nothing certified: " + best.manoeuvre.describe() +
@@ -79,7 +79,7 @@ std::string Replanning::least_harm(const VehicleState& state, ContingencyRecord&
                                          std::to_string(std::lround(best.harm.past_m)) + " m (flying on: " +
                                          amount(on.worst_m) + " m for " + std::to_string(std::lround(on.past_m)) + " m)"
                                    : " keeps clear of the bare limits (flying on: " + amount(on.worst_m) + " m past one)");
-  return "least-harm";
+  return ReplanAction::LeastHarm;
 }
 
 }  // namespace uavplan::sim_detail

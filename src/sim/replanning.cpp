@@ -60,7 +60,7 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
   // A repair, hold or way back is itself an escape; only when none was found, and the
   // rest of the plan is unsafe, is the event judged by the escape set: the contingency
   // measured its least harm, or (without one) it is measured here.
-  const bool answered = r.action != "none" && r.action != "replan-failed" && r.action != "least-harm";
+  const bool answered = answers_the_event(r.action);
   bool around = false;
   if (!answered && r.violations > 0) {
     if (least_harm_m_) {
@@ -126,7 +126,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   } else {
     ok = repair(events, pending_.found, state, check, trigger, pending_.footprints, result);
   }
-  r.action = ok ? "replanned" : "replan-failed";
+  r.action = ok ? ReplanAction::Replanned : ReplanAction::ReplanFailed;
   // Without any replanner the vehicle flies its plan unchanged (a baseline, not a
   // mission): the contingency belongs to replanning.
   const bool replanners = local_ != nullptr || fallback_ != nullptr;
@@ -138,7 +138,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
     }
   }
   if (event_index < result.replans.size()) result.replans[event_index].decision_s = seconds_since(t0);
-  if (r.action == "replan-failed" && replanners && options_.contingency && !check.safe()) {
+  if (r.action == ReplanAction::ReplanFailed && replanners && options_.contingency && !check.safe()) {
     pending_.unresolved = true;
     pending_.next_s = state.time_s + options_.replan_lead_time_s;
   }

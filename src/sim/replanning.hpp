@@ -186,7 +186,7 @@ class Replanning {
     double next_s = 0.0;
   };
   struct Response {
-    std::string action = "none";
+    ReplanAction action = ReplanAction::None;
     double added_exposure_m = 0.0;
     std::size_t violations = 0;
   };
@@ -243,7 +243,7 @@ class Replanning {
   void try_global(const DetourStart& start, const VehicleState& state, ReplanRecord& rec);
   static void fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt);
   // ---- contingency (SPEC §4.1: a safe answer when no detour exists) ----
-  std::string contingency(const VehicleState& state, const RemainingCheck& check,
+  ReplanAction contingency(const VehicleState& state, const RemainingCheck& check,
                           const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
                           std::span<const PopUpEvent> events, std::size_t event_index,
                           SimulationResult& result);
@@ -267,13 +267,13 @@ class Replanning {
   DetourStart here(const VehicleState& state) const;
   /// The hold became unsafe and no way out of it was found: a new hold from where the
   /// vehicle is (certified, then emergency), else the least harm.
-  std::string leave_unsafe_hold(const VehicleState& state, SimulationResult& result);
+  ReplanAction leave_unsafe_hold(const VehicleState& state, SimulationResult& result);
   /// When nothing is certified (SPEC §8.1): the escape manoeuvre that leaves the least
   /// violation, flown as a hold, or flying on when that leaves less. Returns the action
   /// ("least-harm" or "replan-failed") and sets least_harm_m_.
   /// unsafe_ahead_m: how far along the plan from the vehicle its unsafe part ends, when
   /// known: flying on is judged that far (and a lap on) at least.
-  std::string least_harm(const VehicleState& state, ContingencyRecord& rec,
+  ReplanAction least_harm(const VehicleState& state, ContingencyRecord& rec,
                          std::optional<double> unsafe_ahead_m = std::nullopt);
   /// The harm of flying on along the route from the vehicle for horizon_m.
   Harm fly_on_harm(const VehicleState& state, double horizon_m) const;

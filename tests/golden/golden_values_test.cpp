@@ -124,7 +124,7 @@ json flight_record(const Scene& scene, std::uint64_t seed) {
   for (const ReplanRecord& rec : r.replans) accepted += rec.accepted ? 1 : 0;
   json detections = json::array();
   for (const DetectionRecord& d : r.detections) {
-    detections.push_back({{"name", d.name}, {"time_s", d.time_s}, {"action", d.action}});
+    detections.push_back({{"name", d.name}, {"time_s", d.time_s}, {"action", std::string(to_string(d.action))}});
   }
   // Positions every digest_interval_s (the first sample at or after each multiple) and at
   // the end, in whole millimetres, with the sample's time.

@@ -103,7 +103,7 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
     // judged as flown (their pitch transients leave the path's profile by design).
     bool judged_as_flown = false;
     for (const ContingencyRecord& c : r.contingencies) {
-      judged_as_flown = judged_as_flown || c.action == "least-harm" || c.reason.find("climbing") != std::string::npos ||
+      judged_as_flown = judged_as_flown || c.action == ReplanAction::LeastHarm || c.reason.find("climbing") != std::string::npos ||
                         c.reason.find("descending") != std::string::npos;
     }
     EXPECT_LE(r.max_cross_track_m, max_tracking_m) << "event " << i;
@@ -294,7 +294,7 @@ LeastHarmPair fly_mountain_event(std::size_t index) {
     for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
     const double worst = test_support::worst_excess(test_support::judge_independently(one, r.flown.points, t, 0.0));
     (on ? out.flying_on_m : out.ours_m) = worst;
-    for (const ContingencyRecord& rec : r.contingencies) out.least_harm_taken |= !on && rec.action == "least-harm";
+    for (const ContingencyRecord& rec : r.contingencies) out.least_harm_taken |= !on && rec.action == ReplanAction::LeastHarm;
   }
   std::printf("event %zu: ours %.1f m, flying on %.1f m\n", index, out.ours_m, out.flying_on_m);
   return out;

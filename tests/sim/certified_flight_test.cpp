@@ -156,7 +156,7 @@ TEST(CertifiedFlight, NoDetourMeansAValidatedHoldThenTheWayBackNeverTheZone) {
   ASSERT_FALSE(r.replans.empty());
   EXPECT_FALSE(r.replans.front().accepted);
   std::vector<std::string> actions;
-  for (const ContingencyRecord& c : r.contingencies) actions.push_back(c.action);
+  for (const ContingencyRecord& c : r.contingencies) actions.push_back(std::string(to_string(c.action)));
   ASSERT_FALSE(actions.empty());
   EXPECT_EQ(actions.front(), "hold") << r.contingencies.front().reason;
   EXPECT_NE(std::find(actions.begin(), actions.end(), "return"), actions.end());
@@ -204,11 +204,11 @@ TEST(CertifiedFlight, ASpentDecisionBudgetStartsNoCallAndTheContingencyKeepsClea
   }
   EXPECT_NE(r.replans.front().reason.find("budget ran out"), std::string::npos) << r.replans.front().reason;
   ASSERT_FALSE(r.contingencies.empty());
-  EXPECT_EQ(r.contingencies.front().action, "hold") << r.contingencies.front().reason;
+  EXPECT_EQ(r.contingencies.front().action, ReplanAction::Hold) << r.contingencies.front().reason;
   // Each retry from the hold is a decision of its own, cut as short, and timed.
   std::size_t retries = 0;
   for (const ContingencyRecord& c : r.contingencies) {
-    if (c.action != "hold-retry") continue;
+    if (c.action != ReplanAction::HoldRetry) continue;
     ++retries;
     EXPECT_GT(c.decision_s, 0.0);
     EXPECT_NE(c.reason.find("budget ran out"), std::string::npos) << c.reason;

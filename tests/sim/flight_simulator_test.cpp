@@ -66,7 +66,7 @@ TEST(FlightSimulator, ThreatThatNeverTouchesThePlanCausesNoReplan) {
   const SimulationResult r = sim.run(test::straight_reference(), events, &local, nullptr, 1);
   EXPECT_EQ(r.status, MissionStatus::GoalReached);
   ASSERT_EQ(r.detections.size(), 1u);
-  EXPECT_EQ(r.detections[0].action, "none");
+  EXPECT_EQ(r.detections[0].action, ReplanAction::None);
   EXPECT_TRUE(r.replans.empty());
   EXPECT_EQ(local.calls, 0);
   EXPECT_EQ(r.final_waypoints, r.reference);
@@ -88,7 +88,7 @@ TEST(FlightSimulator, PopUpThreatCuttingThePlanIsDetectedInFlightAndAvoided) {
   ASSERT_EQ(r.detections.size(), 1u);
   EXPECT_GT(r.detections[0].time_s, 0.0);
   EXPECT_NEAR(r.detections[0].distance_m, scene.vehicle.sensor_range_m, 60.0);
-  EXPECT_EQ(r.detections[0].action, "replanned");
+  EXPECT_EQ(r.detections[0].action, ReplanAction::Replanned);
   ASSERT_EQ(r.replans.size(), 1u);
   const ReplanRecord& rec = r.replans[0];
   EXPECT_TRUE(rec.accepted) << rec.reason;
@@ -115,7 +115,7 @@ TEST(FlightSimulator, NoReplannerFliesThroughAndTheVerdictSaysSo) {
   ASSERT_EQ(r.replans.size(), 1u);
   EXPECT_FALSE(r.replans[0].accepted);
   EXPECT_FALSE(r.replans[0].reason.empty());
-  EXPECT_EQ(r.detections[0].action, "replan-failed");
+  EXPECT_EQ(r.detections[0].action, ReplanAction::ReplanFailed);
   EXPECT_FALSE(r.flown_verdict.feasible());
   EXPECT_GT(r.flown_verdict.count(ViolationKind::Clearance), 0u);
   EXPECT_FALSE(r.success());

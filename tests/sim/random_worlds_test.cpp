@@ -717,7 +717,7 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
       for (const DetectionRecord& d : f.detections)
         std::printf("  detection %s %s %s t=%.1f at (%.0f %.0f %.0f) dist %.0f action %s unavoidable %d\n", d.name.c_str(),
                     d.kind.c_str(), d.detection.c_str(), d.time_s, d.position.x(), d.position.y(), d.position.z(),
-                    d.distance_m, d.action.c_str(), int(d.no_reaction_distance));
+                    d.distance_m, std::string(to_string(d.action)).c_str(), int(d.no_reaction_distance));
       for (const Violation& v : f.flown_verdict.violations)
         std::printf("  flown %s amount %.2f at (%.0f %.0f %.0f)\n", std::string(to_string(v.kind)).c_str(), v.amount,
                     v.where.x(), v.where.y(), v.where.z());

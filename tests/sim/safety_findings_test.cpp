@@ -72,7 +72,7 @@ std::string summary(const Flight& f) {
   if (!f.run.flight) return "no flight";
   const SimulationResult& r = *f.run.flight;
   std::string s = std::string(to_string(r.status)) + ": " + r.reason + "; judge: " + f.judged.describe(0.5);
-  for (const ContingencyRecord& c : r.contingencies) s += "\n  " + c.action + " at " + std::to_string(c.time_s) + ": " + c.reason;
+  for (const ContingencyRecord& c : r.contingencies) s += "\n  " + std::string(to_string(c.action)) + " at " + std::to_string(c.time_s) + ": " + c.reason;
   for (const ReplanRecord& p : r.replans) {
     s += "\n  replan at " + std::to_string(p.time_s) + (p.accepted ? " accepted: " : " refused: ") + p.reason;
   }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/sim/replan_action.hpp"
 #include "uavplan/core/trajectory.hpp"
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/local/local_replanner.hpp"
@@ -105,9 +106,9 @@ struct DetectionRecord {
   double time_s = 0.0;
   Vec3 position = Vec3::Zero();
   double distance_m = 0.0;  ///< horizontal distance to the nearest part of the event's reach
-  /// What the check of the remaining plan decided: "none" (unaffected), "replanned",
-  /// "replan-failed".
-  std::string action;
+  /// What the check of the remaining plan decided: none (unaffected), replanned,
+  /// replan-failed, or the contingency taken (hold, return, least-harm, ...).
+  ReplanAction action = ReplanAction::None;
   /// Added exposure of the remaining plan caused by this detection batch, metres.
   double added_exposure_m = 0.0;
   std::size_t violations = 0;  ///< safety violations found on the remaining plan
@@ -125,10 +126,10 @@ struct DetectionRecord {
 struct ContingencyRecord {
   double time_s = 0.0;
   Vec3 position = Vec3::Zero();
-  /// "hold" (entered a validated loiter), "hold-retry" (looked for a continuation from
-  /// it), "hold-exit" (left it on an accepted continuation), "return" (turned back to the
-  /// start), "none" (no hold or return could be validated).
-  std::string action;
+  /// hold (entered a validated loiter), emergency-hold, hold-retry (looked for a
+  /// continuation from it), hold-exit (left it on an accepted continuation), return
+  /// (turned back to the start), least-harm, none (no hold or return could be validated).
+  ReplanAction action = ReplanAction::None;
   std::string reason;
   /// The loiter: centre, radius and altitude (for "hold").
   Vec3 centre = Vec3::Zero();
