@@ -1,7 +1,7 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What a Python call costs over the same C++ call: `uavplan.Mission.plan()` against the
 facade's Mission::plan (BM_MissionPlan_* of uavplan_bench_planners), both on the paper
-scenes, measured in the same run and alternated (C++, Python, C++, ...) so that a noisy
+scenes, in CPU time, measured in the same run and alternated (C++, Python, C++, ...) so that a noisy
 shared machine moves both sides alike. Prints the medians and their ratio; asserts nothing
 (speed is measured, not tested). Usage:
 
@@ -25,16 +25,18 @@ def cpp_median_ms(bench, scene, repetitions):
                          check=True, capture_output=True, text=True).stdout
     for b in json.loads(out)["benchmarks"]:
         if b.get("aggregate_name") == "median":
-            return b["real_time"]  # milliseconds (the benchmark's unit)
+            return b["cpu_time"]  # milliseconds of this process's CPU (the benchmark's unit)
     raise RuntimeError("no median in the benchmark's output")
 
 
 def python_median_ms(mission, repetitions):
     times = []
     for _ in range(repetitions):
-        t0 = time.perf_counter()
+        # Process CPU time: the plan runs on the package's worker thread, and CPU time is
+        # what a busy shared machine disturbs least.
+        t0 = time.process_time()
         plan = mission.plan()
-        times.append(1000.0 * (time.perf_counter() - t0))
+        times.append(1000.0 * (time.process_time() - t0))
         assert plan.found
     return statistics.median(times)
 

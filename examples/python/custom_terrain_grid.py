@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Your own ground from numpy: a synthetic valley between two ridges as a height array
 with its geotransform, planned over, the plan's clearance measured over the raw array with
 numpy, and a flight checked for speed and turn rate. Writes custom-terrain.png.
 
-    PYTHONPATH=build/release/python python3 examples/python/custom_terrain_grid.py
+    PYTHONPATH=build/release/python /usr/bin/python3 examples/python/custom_terrain_grid.py
 """
 
 import matplotlib

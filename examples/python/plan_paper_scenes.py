@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plan both paper scenes with the improved sparse A* and plot them with matplotlib:
 terrain (or buildings) from the planning map as a shaded top view, the planned path, and
 the altitude profile over the ground beneath it. Writes paper-scenes.png.
 
-    PYTHONPATH=build/release/python python3 examples/python/plan_paper_scenes.py
+    PYTHONPATH=build/release/python /usr/bin/python3 examples/python/plan_paper_scenes.py
 """
 
 import matplotlib

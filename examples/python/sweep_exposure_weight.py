@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A parameter sweep: how the threat-exposure weight w_exposure (eq. 13's w2) trades path
 length for exposure on the paper mountain. Each weight is a field override of the same
 scenario; every plan is the validator's. Writes exposure-sweep.png.
 
-    PYTHONPATH=build/release/python python3 examples/python/sweep_exposure_weight.py
+    PYTHONPATH=build/release/python /usr/bin/python3 examples/python/sweep_exposure_weight.py
 """
 
 import matplotlib
