@@ -31,7 +31,7 @@
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_comparison.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"

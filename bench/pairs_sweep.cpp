@@ -25,7 +25,7 @@
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/refined_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/random_endpoints.hpp"

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/mission_runner.hpp"

@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/io/moving_ai.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/formats/moving_ai.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/planners/grid_astar.hpp"

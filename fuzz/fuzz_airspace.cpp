@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "oracles.hpp"
-#include "uavplan/io/airspace_file.hpp"
+#include "uavplan/geo/airspace_file.hpp"
 
 namespace {
 

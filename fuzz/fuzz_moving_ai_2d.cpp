@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "oracles.hpp"
-#include "uavplan/io/moving_ai.hpp"
+#include "uavplan/formats/moving_ai.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavplan::fuzz;

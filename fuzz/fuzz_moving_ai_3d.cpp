@@ -16,7 +16,7 @@
 #include <cstdint>
 
 #include "oracles.hpp"
-#include "uavplan/io/moving_ai.hpp"
+#include "uavplan/formats/moving_ai.hpp"
 
 namespace {
 

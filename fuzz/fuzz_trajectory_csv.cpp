@@ -7,7 +7,7 @@
 #include <string>
 
 #include "oracles.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavplan::fuzz;

@@ -1,4 +1,4 @@
-# GDAL is not linked: src/io/gdal_library.cpp opens it on first use (dlopen), so that a
+# GDAL is not linked: src/geo/gdal_library.cpp opens it on first use (dlopen), so that a
 # run that reads no raster, KML or GeoTIFF never maps it (docs/architecture.md). Only its
 # headers are needed to build (in GDAL's place among the dependencies, so that the
 # compile commands, and with them ccache's keys, stay as they were).
@@ -40,13 +40,13 @@ endforeach()
 # archive, and the readers' object must not pull the writers' references to the planners
 # and the simulation into a program that links only the readers (the fuzz targets, built
 # without those components). Every other file compiles on its own as usual.
-set_source_files_properties(io/airspace_file.cpp io/qgc_plan_reader.cpp PROPERTIES UNITY_GROUP json_readers)
-set_source_files_properties(io/geojson_export.cpp io/qgc_plan_export.cpp io/report_json.cpp
-                            io/simulation_json.cpp plot/run_directory_plot.cpp
+set_source_files_properties(geo/airspace_file.cpp formats/qgc_plan_reader.cpp PROPERTIES UNITY_GROUP json_readers)
+set_source_files_properties(formats/geojson_export.cpp formats/qgc_plan_export.cpp reports/report_json.cpp
+                            reports/simulation_json.cpp plot/run_directory_plot.cpp
                             PROPERTIES UNITY_GROUP json_writers)
 # The fuzz build has no planners or simulation, which the report and simulation writers
 # refer to: there the .plan writer (fuzz_qgc_plan's round trip) joins the readers' unit.
 if(UAVPLAN_FUZZ)
-  set_source_files_properties(io/qgc_plan_export.cpp PROPERTIES UNITY_GROUP json_readers)
+  set_source_files_properties(formats/qgc_plan_export.cpp PROPERTIES UNITY_GROUP json_readers)
 endif()
 set_target_properties(uavplan PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

@@ -10,7 +10,7 @@
 
 #include "command.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/moving_ai.hpp"
+#include "uavplan/formats/moving_ai.hpp"
 #include "uavplan/search/voxel_astar.hpp"
 
 namespace uavplan::cli {

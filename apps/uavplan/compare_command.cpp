@@ -16,9 +16,9 @@
 #include "scenario_argument.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/atomic_file.hpp"
-#include "uavplan/io/report_json.hpp"
-#include "uavplan/io/simulation_json.hpp"
+#include "uavplan/core/atomic_file.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/plot/mission_figures.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 

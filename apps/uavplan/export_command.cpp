@@ -8,9 +8,9 @@
 #include "interruption.hpp"
 #include "run_directory_export.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/mission_export.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/formats/mission_export.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan::cli {

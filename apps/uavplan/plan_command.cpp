@@ -19,11 +19,11 @@
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/facade/mission.hpp"
-#include "uavplan/io/atomic_file.hpp"
-#include "uavplan/io/report_json.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/mission.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/core/atomic_file.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/formats/exported_mission.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 
 namespace uavplan::cli {

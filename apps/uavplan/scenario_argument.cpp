@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::cli {
 

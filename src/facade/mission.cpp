@@ -4,8 +4,8 @@
 #include <utility>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/mission_export.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/formats/mission_export.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/plot/mission_figures.hpp"
 #include "uavplan/scenario/planning_map.hpp"

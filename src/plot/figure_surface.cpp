@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/core/atomic_file.hpp"
 
 namespace uavplan::plot {
 

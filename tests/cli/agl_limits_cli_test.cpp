@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace fs = std::filesystem;
 using namespace uavplan::cli_test;

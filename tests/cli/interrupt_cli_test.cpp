@@ -333,7 +333,7 @@ TEST(CliInterrupt, AFinishedRunRemovesTheFilesAnEarlierRunDerived) {
 
 /// One command interrupted at each of its write points in turn (issue 31 item 5): the
 /// program raises the signal itself in its N-th file write, after the temporary's last
-/// byte and before the rename (UAVPLAN_TEST_SIGNAL_AT_WRITE, src/io/atomic_file.cpp), so
+/// byte and before the rename (UAVPLAN_TEST_SIGNAL_AT_WRITE, src/core/atomic_file.cpp), so
 /// no timing decides where it lands. After every one: exit 128 + signal, one line, and the
 /// directory holds exactly `kept` (no temporary, none of this run's files, none of an
 /// earlier run's). `prepare` fills the directory before each attempt (an earlier run's

@@ -1,4 +1,4 @@
-// GDAL is loaded on first use (src/io/gdal_library.hpp): with the library made unloadable
+// GDAL is loaded on first use (src/geo/gdal_library.hpp): with the library made unloadable
 // through UAVPLAN_GDAL_LIBRARY, every command that needs no raster, KML or GeoTIFF still
 // works, and each of the three that do fails with exit code 2 and one line naming the
 // file, the field and the library. Each case is paired with the same command with GDAL

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/uavplan.hpp"
 

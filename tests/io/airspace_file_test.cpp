@@ -1,4 +1,4 @@
-#include "uavplan/io/airspace_file.hpp"
+#include "uavplan/geo/airspace_file.hpp"
 
 #include <gtest/gtest.h>
 

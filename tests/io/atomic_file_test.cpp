@@ -1,4 +1,4 @@
-#include "uavplan/io/atomic_file.hpp"
+#include "uavplan/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/elevation_raster.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/geo/elevation_raster.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace fs = std::filesystem;
 using namespace uavplan;

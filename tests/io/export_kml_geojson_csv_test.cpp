@@ -15,12 +15,12 @@
 
 #include "export_test_fixtures.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/geodetic_csv_export.hpp"
-#include "uavplan/io/geojson_export.hpp"
-#include "uavplan/io/kml_export.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
-#include "uavplan/io/mission_export.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/formats/geodetic_csv_export.hpp"
+#include "uavplan/formats/geojson_export.hpp"
+#include "uavplan/formats/kml_export.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
+#include "uavplan/formats/mission_export.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 
 namespace uavplan {
 namespace {

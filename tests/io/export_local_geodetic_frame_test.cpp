@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan {

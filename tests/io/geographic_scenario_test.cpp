@@ -16,8 +16,8 @@
 #include <unistd.h>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 namespace fs = std::filesystem;

@@ -12,8 +12,8 @@
 
 #include "export_test_fixtures.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/geotiff_map_export.hpp"
-#include "uavplan/io/local_geodetic_frame.hpp"
+#include "uavplan/geo/geotiff_map_export.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 namespace uavplan {

@@ -1,4 +1,4 @@
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
 

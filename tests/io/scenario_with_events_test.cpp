@@ -1,4 +1,4 @@
-#include "uavplan/io/scenario_with_events.hpp"
+#include "uavplan/scenario_io/scenario_with_events.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "../support/circle_zone.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {

@@ -1,4 +1,4 @@
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 
 #include <gtest/gtest.h>
 

@@ -31,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 
 namespace uavplan {

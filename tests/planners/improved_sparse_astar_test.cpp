@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "test_worlds.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {

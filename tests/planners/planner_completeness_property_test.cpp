@@ -16,7 +16,7 @@
 #include <string>
 
 #include "test_worlds.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/atomic_file.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/core/atomic_file.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 
 namespace uavplan::plot {
 

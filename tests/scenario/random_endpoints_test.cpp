@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 
 namespace uavplan {

@@ -1,4 +1,4 @@
-#include "uavplan/io/moving_ai.hpp"
+#include "uavplan/formats/moving_ai.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "uavplan/io/moving_ai.hpp"
+#include "uavplan/formats/moving_ai.hpp"
 
 namespace uavplan {
 namespace {

@@ -9,8 +9,8 @@
 #include <limits>
 
 #include "sim_test_support.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/path/flyable_path.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/trajectory_csv.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/flight_simulator.hpp"

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "random_world.hpp"
-#include "uavplan/io/report_json.hpp"
-#include "uavplan/io/scenario_loader.hpp"
-#include "uavplan/io/simulation_json.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/mission_runner.hpp"

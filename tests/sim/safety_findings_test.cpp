@@ -13,7 +13,7 @@
 
 #include "independent_escape.hpp"
 #include "independent_judge.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
 namespace uavplan {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::test {
 namespace {

@@ -3,7 +3,7 @@
 #include <span>
 
 #include "uavplan/core/vec.hpp"
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 
 namespace uavplan {
 

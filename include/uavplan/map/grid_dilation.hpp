@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "uavplan/map/height_grid.hpp"
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 
 namespace uavplan {
 

@@ -10,7 +10,7 @@
 namespace uavplan {
 
 /// Ground already sampled on a regular local-frame grid: an elevation raster resampled to
-/// the planning grid (io/elevation_raster.hpp), with the two envelopes of the raster
+/// the planning grid (geo/elevation_raster.hpp), with the two envelopes of the raster
 /// (docs/real-terrain.md, "Two envelopes of the ground"):
 /// - `grid`: the planning ground, from which clearance is measured (the resampling's);
 /// - `low_grid`: at or below the raster's samples whatever the resampling, from which the

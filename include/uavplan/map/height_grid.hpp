@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/piece_extremum.hpp"
 #include "uavplan/map/zero_page_allocator.hpp"
 #include "uavplan/path/path_piece.hpp"

@@ -8,7 +8,7 @@
 
 #include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/height_grid.hpp"
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 
 namespace uavplan {
 

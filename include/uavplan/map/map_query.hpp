@@ -4,7 +4,7 @@
 #include <span>
 
 #include "uavplan/core/vec.hpp"
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/piece_extremum.hpp"
 #include "uavplan/path/path_piece.hpp"
 

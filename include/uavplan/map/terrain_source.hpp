@@ -1,6 +1,6 @@
 #pragma once
 
-#include "uavplan/map/map_bounds.hpp"
+#include "uavplan/core/map_bounds.hpp"
 
 namespace uavplan {
 

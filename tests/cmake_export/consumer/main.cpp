@@ -2,12 +2,12 @@
 // all found through the package config, and runs the README's library example (on the
 // built-in city instead of its file) to check it still compiles and plans. It then reads a
 // KML zone, which makes the installed library open GDAL on first use (the consumer does
-// not link GDAL; src/io/gdal_library.hpp).
+// not link GDAL; src/geo/gdal_library.hpp).
 #include <cstdio>
 
 #include <uavplan/uavplan.hpp>
 
-#include "uavplan/io/airspace_file.hpp"
+#include "uavplan/geo/airspace_file.hpp"
 
 int main() {
   const auto mission = uavplan::Mission::builtin("paper-urban");

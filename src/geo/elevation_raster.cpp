@@ -1,0 +1,516 @@
+#include "uavplan/geo/elevation_raster.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
+#include "gdal_library.hpp"
+
+namespace uavplan {
+
+namespace {
+
+using io_detail::GdalApi;
+using io_detail::GdalDataset;
+
+// The local -> pixel mapping is computed exactly every this many metres and interpolated
+// in between: it is smooth (its second derivative is of order 1 / Earth radius), so the
+// interpolation is off by about (500 m)^2 / (8 x 6371 km) = 5 mm, far below a pixel.
+constexpr double exact_pixel_step_m = 500.0;
+
+/// A spatial reference we own (created or cloned), released when it goes out of scope.
+class SpatialReference {
+ public:
+  SpatialReference(const GdalApi& gdal, OGRSpatialReferenceH handle) : gdal_(gdal), handle_(handle) {}
+  ~SpatialReference() {
+    if (handle_ != nullptr) gdal_.OSRRelease(handle_);
+  }
+  SpatialReference(const SpatialReference&) = delete;
+  SpatialReference& operator=(const SpatialReference&) = delete;
+  OGRSpatialReferenceH get() const noexcept { return handle_; }
+
+ private:
+  const GdalApi& gdal_;
+  OGRSpatialReferenceH handle_;
+};
+
+/// GDAL reports through a global handler; the error is put into our own message instead.
+class QuietGdal {
+ public:
+  explicit QuietGdal(const GdalApi& gdal) : gdal_(gdal) {
+    gdal_.CPLPushErrorHandler(gdal_.CPLQuietErrorHandler);
+    gdal_.CPLErrorReset();
+  }
+  ~QuietGdal() { gdal_.CPLPopErrorHandler(); }
+  QuietGdal(const QuietGdal&) = delete;
+  QuietGdal& operator=(const QuietGdal&) = delete;
+
+ private:
+  const GdalApi& gdal_;
+};
+
+/// GDAL's last error message as ": message", or nothing.
+std::string last_gdal_error(const GdalApi& gdal) {
+  const char* msg = gdal.CPLGetLastErrorMsg();
+  return msg && *msg ? std::string(": ") + msg : std::string();
+}
+
+/// As OGRSpatialReference::IsEmpty, which the C API lacks: only an empty reference has no
+/// WKT2 form (WKT2, unlike WKT1, expresses every CRS that PROJ holds).
+bool is_empty(const GdalApi& gdal, OGRSpatialReferenceH crs) {
+  const char* const options[] = {"FORMAT=WKT2_2019", nullptr};
+  char* wkt = nullptr;
+  const bool empty = gdal.OSRExportToWktEx(crs, &wkt, options) != OGRERR_NONE || wkt == nullptr || *wkt == '\0';
+  gdal.VSIFree(wkt);
+  return empty;
+}
+
+void register_drivers(const GdalApi& gdal) {
+  static std::once_flag once;
+  std::call_once(once, [&gdal] { gdal.GDALAllRegister(); });
+}
+
+std::string number(double v, int precision = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, v);
+  return buf;
+}
+
+class Refusal {
+ public:
+  explicit Refusal(const ElevationRequest& r) : r_(r) {}
+  [[noreturn]] void operator()(const std::string& reason) const {
+    throw InputError(r_.scenario_file, r_.field + ".file", "'" + r_.file.string() + "': " + reason);
+  }
+
+ private:
+  const ElevationRequest& r_;
+};
+
+double metres_per_unit(const std::string& unit, const Refusal& refuse) {
+  std::string u;
+  for (char c : unit) u += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (u.empty() || u == "m" || u == "metre" || u == "meter" || u == "metres" || u == "meters") return 1.0;
+  if (u == "ft" || u == "foot" || u == "feet" || u == "international foot") return 0.3048;
+  if (u == "us survey foot" || u == "us-ft" || u == "ftus") return 1200.0 / 3937.0;
+  refuse("band 1 has the vertical unit '" + unit + "'; metres or feet are understood");
+}
+
+/// Local frame position -> continuous pixel coordinates of the raster (pixel corners at
+/// integers, so sample (c, r) is at (c + 0.5, r + 0.5)).
+class PixelMapping {
+ public:
+  PixelMapping(const GdalApi& gdal, GDALDatasetH ds, const LocalGeodeticFrame& frame, const Refusal& refuse)
+      : gdal_(gdal), frame_(frame), to_raster_(nullptr, {&gdal}), to_wgs84_(nullptr, {&gdal}) {
+    std::array<double, 6> gt{};
+    if (gdal.GDALGetGeoTransform(ds, gt.data()) != CE_None) {
+      refuse("has no geotransform (georeferencing); give a GeoTIFF, .hgt or VRT with one");
+    }
+    std::copy(gt.begin(), gt.end(), forward_.begin());
+    if (!gdal.GDALInvGeoTransform(gt.data(), inverse_.data())) refuse("its geotransform cannot be inverted");
+    const OGRSpatialReferenceH crs = gdal.GDALGetSpatialRef(ds);
+    if (!crs || is_empty(gdal, crs)) refuse("has no coordinate reference system");
+    // A copy, as the dataset's own reference must keep its axis order.
+    const SpatialReference raster_crs(gdal, gdal.OSRClone(crs));
+    gdal.OSRSetAxisMappingStrategy(raster_crs.get(), OAMS_TRADITIONAL_GIS_ORDER);
+    const SpatialReference wgs84(gdal, gdal.OSRNewSpatialReference(nullptr));
+    gdal.OSRSetWellKnownGeogCS(wgs84.get(), "WGS84");
+    gdal.OSRSetAxisMappingStrategy(wgs84.get(), OAMS_TRADITIONAL_GIS_ORDER);
+    if (!gdal.OSRIsSame(raster_crs.get(), wgs84.get())) {
+      // The transformations keep copies of both references.
+      to_raster_.reset(gdal.OCTNewCoordinateTransformation(wgs84.get(), raster_crs.get()));
+      to_wgs84_.reset(gdal.OCTNewCoordinateTransformation(raster_crs.get(), wgs84.get()));
+      if (!to_raster_ || !to_wgs84_) refuse("no transformation from WGS84 to its CRS" + last_gdal_error(gdal));
+    }
+  }
+
+  /// Pixel coordinates of a local (x, y); false when the CRS transformation fails.
+  bool pixel(double x_m, double y_m, double& px, double& py) const {
+    const GeodeticPoint g = frame_.to_geodetic(Vec3(x_m, y_m, 0.0));
+    double u = g.longitude_deg, v = g.latitude_deg;
+    if (to_raster_ && !gdal_.OCTTransform(to_raster_.get(), 1, &u, &v, nullptr)) return false;
+    px = inverse_[0] + u * inverse_[1] + v * inverse_[2];
+    py = inverse_[3] + u * inverse_[4] + v * inverse_[5];
+    return std::isfinite(px) && std::isfinite(py);
+  }
+
+  /// WGS84 latitude and longitude of a sample, for messages.
+  std::pair<double, double> lat_lon_of_sample(double column, double row) const {
+    double u = forward_[0] + (column + 0.5) * forward_[1] + (row + 0.5) * forward_[2];
+    double v = forward_[3] + (column + 0.5) * forward_[4] + (row + 0.5) * forward_[5];
+    if (to_wgs84_) gdal_.OCTTransform(to_wgs84_.get(), 1, &u, &v, nullptr);
+    return {v, u};
+  }
+
+ private:
+  struct TransformDeleter {
+    const GdalApi* gdal;
+    void operator()(OGRCoordinateTransformationH t) const noexcept { gdal->OCTDestroyCoordinateTransformation(t); }
+  };
+  using Transform = std::unique_ptr<std::remove_pointer_t<OGRCoordinateTransformationH>, TransformDeleter>;
+  const GdalApi& gdal_;
+  const LocalGeodeticFrame& frame_;
+  std::array<double, 6> forward_{};
+  std::array<double, 6> inverse_{};
+  Transform to_raster_;
+  Transform to_wgs84_;
+};
+
+/// Pixel coordinates of every node (i, j) of the planning grid, i in [-1, columns] and j
+/// in [-1, rows] (one node beyond each edge, the reach of the edge nodes' cells),
+/// interpolated from exact values on a coarser lattice.
+class NodePixels {
+ public:
+  NodePixels(const GdalApi& gdal, const PixelMapping& mapping, const HeightGrid& grid, const Refusal& refuse) {
+    step_ = std::max<std::size_t>(1, static_cast<std::size_t>(exact_pixel_step_m / grid.spacing_m()));
+    lattice_columns_ = (grid.columns() + 1) / step_ + 2;
+    lattice_rows_ = (grid.rows() + 1) / step_ + 2;
+    lattice_.resize(lattice_columns_ * lattice_rows_);
+    for (std::size_t b = 0; b < lattice_rows_; ++b) {
+      for (std::size_t a = 0; a < lattice_columns_; ++a) {
+        const double x = grid.bounds().x_min_m + (double(a * step_) - 1.0) * grid.spacing_m();
+        const double y = grid.bounds().y_min_m + (double(b * step_) - 1.0) * grid.spacing_m();
+        auto& p = lattice_[b * lattice_columns_ + a];
+        if (!mapping.pixel(x, y, p[0], p[1])) {
+          refuse("the flight area cannot be transformed into the raster's CRS" + last_gdal_error(gdal));
+        }
+      }
+    }
+  }
+
+  /// Pixel coordinates of node (i - 1, j - 1): indices are shifted by one so that the
+  /// node beyond the west and south edges is index 0.
+  std::array<double, 2> at(std::size_t i, std::size_t j) const noexcept {
+    const std::size_t a = std::min(i / step_, lattice_columns_ - 2);
+    const std::size_t b = std::min(j / step_, lattice_rows_ - 2);
+    const double fu = double(i - a * step_) / double(step_);
+    const double fv = double(j - b * step_) / double(step_);
+    std::array<double, 2> out{};
+    for (int k = 0; k < 2; ++k) {
+      const double p00 = lattice_[b * lattice_columns_ + a][k];
+      const double p10 = lattice_[b * lattice_columns_ + a + 1][k];
+      const double p01 = lattice_[(b + 1) * lattice_columns_ + a][k];
+      const double p11 = lattice_[(b + 1) * lattice_columns_ + a + 1][k];
+      out[k] = (p00 * (1 - fu) + p10 * fu) * (1 - fv) + (p01 * (1 - fu) + p11 * fu) * fv;
+    }
+    return out;
+  }
+
+  /// Smallest and largest pixel coordinates over every node (the lattice bounds them).
+  void extent(double& px0, double& px1, double& py0, double& py1) const noexcept {
+    px0 = py0 = std::numeric_limits<double>::infinity();
+    px1 = py1 = -std::numeric_limits<double>::infinity();
+    for (const auto& p : lattice_) {
+      px0 = std::min(px0, p[0]);
+      px1 = std::max(px1, p[0]);
+      py0 = std::min(py0, p[1]);
+      py1 = std::max(py1, p[1]);
+    }
+  }
+
+ private:
+  std::size_t step_ = 1;
+  std::size_t lattice_columns_ = 0;
+  std::size_t lattice_rows_ = 0;
+  std::vector<std::array<double, 2>> lattice_;
+};
+
+/// The raster samples around the flight area, as metres.
+struct Window {
+  long column0 = 0, row0 = 0;
+  long columns = 0, rows = 0;
+  std::vector<float> heights;
+  std::vector<unsigned char> is_void;
+
+  float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
+};
+
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
+                    const Refusal& refuse);
+
+Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes, const PixelMapping& mapping,
+                   const Refusal& refuse) {
+  double px0, px1, py0, py1;
+  nodes.extent(px0, px1, py0, py1);
+  // Sample indices: sample c sits at pixel coordinate c + 0.5; two samples more on every
+  // side cover the conservative rule's one-pixel reach.
+  const long c0 = static_cast<long>(std::floor(px0 - 0.5)) - 2;
+  const long c1 = static_cast<long>(std::ceil(px1 - 0.5)) + 2;
+  const long r0 = static_cast<long>(std::floor(py0 - 0.5)) - 2;
+  const long r1 = static_cast<long>(std::ceil(py1 - 0.5)) + 2;
+  const long width = gdal.GDALGetRasterXSize(ds), height = gdal.GDALGetRasterYSize(ds);
+  if (c0 < 0 || r0 < 0 || c1 >= width || r1 >= height) {
+    const auto [lat_a, lon_a] = mapping.lat_lon_of_sample(0, double(height - 1));
+    const auto [lat_b, lon_b] = mapping.lat_lon_of_sample(double(width - 1), 0);
+    std::string side = c0 < 0 ? "west" : c1 >= width ? "east" : r0 < 0 ? "north" : "south";
+    refuse("the flight area (map.bounds, plus one grid cell) reaches beyond the raster's " + side +
+           " edge; the raster's samples cover latitude " + number(std::min(lat_a, lat_b)) + " to " +
+           number(std::max(lat_a, lat_b)) + " and longitude " + number(std::min(lon_a, lon_b)) + " to " +
+           number(std::max(lon_a, lon_b)) + " (a VRT mosaic of neighbouring tiles covers more)");
+  }
+  const double samples = double(c1 - c0 + 1) * double(r1 - r0 + 1);
+  if (samples > max_elevation_window_samples) {
+    refuse("the flight area covers " + number(samples, 0) + " raster samples, more than the limit of " +
+           number(max_elevation_window_samples, 0) + "; use a coarser raster (gdalwarp -tr) or a smaller area");
+  }
+  return read_samples(gdal, ds, c0, r0, c1, r1, refuse);
+}
+
+/// Samples c0..c1 x r0..r1 (inside the raster) as metres, voids marked.
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
+                    const Refusal& refuse) {
+  Window w;
+  w.column0 = c0;
+  w.row0 = r0;
+  w.columns = c1 - c0 + 1;
+  w.rows = r1 - r0 + 1;
+  w.heights.resize(std::size_t(w.columns) * std::size_t(w.rows));
+  const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
+  if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
+                        int(w.columns), int(w.rows), GDT_Float32, 0, 0) != CE_None) {
+    refuse("cannot read its samples" + last_gdal_error(gdal));
+  }
+  int has_nodata = 0;
+  const double nodata = gdal.GDALGetRasterNoDataValue(band, &has_nodata);
+  int has_scale = 0, has_offset = 0;
+  const double scale = gdal.GDALGetRasterScale(band, &has_scale);
+  const double offset = gdal.GDALGetRasterOffset(band, &has_offset);
+  const char* unit_type = gdal.GDALGetRasterUnitType(band);
+  const double unit = metres_per_unit(unit_type ? unit_type : "", refuse);
+  w.is_void.assign(w.heights.size(), 0);
+  for (std::size_t k = 0; k < w.heights.size(); ++k) {
+    const float v = w.heights[k];
+    if (!std::isfinite(v) || (has_nodata && double(v) == double(float(nodata)))) {
+      w.is_void[k] = 1;
+      continue;
+    }
+    w.heights[k] = float(((has_scale ? scale : 1.0) * v + (has_offset ? offset : 0.0)) * unit);
+  }
+  return w;
+}
+
+/// Fills every 8-connected void region with the highest valid sample touching it.
+void fill_voids(Window& w, const Refusal& refuse) {
+  std::vector<long> stack, region;
+  std::vector<unsigned char> seen(w.is_void.size(), 0);
+  for (std::size_t start = 0; start < w.is_void.size(); ++start) {
+    if (!w.is_void[start] || seen[start]) continue;
+    float rim = -std::numeric_limits<float>::infinity();
+    region.clear();
+    stack.assign(1, long(start));
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const long k = stack.back();
+      stack.pop_back();
+      region.push_back(k);
+      const long c = k % w.columns, r = k / w.columns;
+      for (long dr = -1; dr <= 1; ++dr) {
+        for (long dc = -1; dc <= 1; ++dc) {
+          const long cc = c + dc, rr = r + dr;
+          if (cc < 0 || rr < 0 || cc >= w.columns || rr >= w.rows) continue;
+          const long n = rr * w.columns + cc;
+          if (!w.is_void[std::size_t(n)]) {
+            rim = std::max(rim, w.heights[std::size_t(n)]);
+          } else if (!seen[std::size_t(n)]) {
+            seen[std::size_t(n)] = 1;
+            stack.push_back(n);
+          }
+        }
+      }
+    }
+    if (!std::isfinite(rim)) refuse("every sample around the flight area is a void (nodata)");
+    for (long k : region) w.heights[std::size_t(k)] = rim;
+  }
+  std::fill(w.is_void.begin(), w.is_void.end(), 0);
+}
+
+void refuse_voids(const Window& w, const PixelMapping& mapping, const Refusal& refuse) {
+  std::size_t count = 0, first = 0;
+  for (std::size_t k = 0; k < w.is_void.size(); ++k) {
+    if (w.is_void[k] && count++ == 0) first = k;
+  }
+  if (count == 0) return;
+  const long c = w.column0 + long(first) % w.columns, r = w.row0 + long(first) / w.columns;
+  const auto [lat, lon] = mapping.lat_lon_of_sample(double(c), double(r));
+  refuse(std::to_string(count) + " void (nodata) samples lie under the flight area, the first at latitude " +
+         number(lat) + ", longitude " + number(lon) + " (column " + std::to_string(c) + ", row " +
+         std::to_string(r) + "); fill them (map.elevation.voids: fill_from_rim) or choose another area");
+}
+
+double bilinear_sample(const Window& w, double px, double py) noexcept {
+  const double sx = std::clamp(px - 0.5 - double(w.column0), 0.0, double(w.columns - 1));
+  const double sy = std::clamp(py - 0.5 - double(w.row0), 0.0, double(w.rows - 1));
+  const long c = std::min(static_cast<long>(sx), w.columns - 2);
+  const long r = std::min(static_cast<long>(sy), w.rows - 2);
+  const double fu = sx - double(c), fv = sy - double(r);
+  return (w.at(c, r) * (1 - fu) + w.at(c + 1, r) * fu) * (1 - fv) +
+         (w.at(c, r + 1) * (1 - fu) + w.at(c + 1, r + 1) * fu) * fv;
+}
+
+/// Lowest and highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
+void sample_range(const Window& w, double px0, double px1, double py0, double py1, double& lowest,
+                  double& highest) noexcept {
+  const long c0 = std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0);
+  const long c1 = std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0);
+  const long r0 = std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0);
+  const long r1 = std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0);
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (long r = r0; r <= r1; ++r) {
+    const float* row = &w.heights[std::size_t(r * w.columns)];
+    for (long c = c0; c <= c1; ++c) {
+      low = std::min(low, row[c]);
+      high = std::max(high, row[c]);
+    }
+  }
+  lowest = low;
+  highest = high;
+}
+
+/// The raster on the grid (real-terrain.md, "Two envelopes of the ground"): into `grid`
+/// the planning ground (the resampling's), into `low` and `high` each node's lowest and
+/// highest sample within one grid cell of it plus one pixel, whatever the resampling (high
+/// only under the bilinear resampling: the conservative one's planning ground is it).
+void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high, const Window& w,
+              const NodePixels& nodes, ElevationResampling how, double datum_m) {
+  // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
+  // in a ring so that each node row is interpolated once.
+  const std::size_t width = grid.columns() + 2;
+  std::array<std::vector<std::array<double, 2>>, 3> ring;
+  const auto fill_row = [&](std::size_t shifted_j) {
+    auto& row = ring[shifted_j % 3];
+    row.resize(width);
+    for (std::size_t i = 0; i < width; ++i) row[i] = nodes.at(i, shifted_j);
+  };
+  fill_row(0);
+  fill_row(1);
+  for (std::size_t j = 0; j < grid.rows(); ++j) {
+    fill_row(j + 2);
+    const auto& here = ring[(j + 1) % 3];
+    for (std::size_t i = 0; i < grid.columns(); ++i) {
+      // The node's bilinear weight reaches its eight neighbours: bound that square. Any
+      // point of the node's cells is inside it, and the raster's bilinear value there
+      // blends four samples within a pixel of the point, so within this reach: the
+      // highest bounds it from above (conservative), the lowest from below (low).
+      double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
+      for (std::size_t dj = 0; dj < 3; ++dj) {
+        const auto& row = ring[(j + dj) % 3];
+        for (std::size_t di = 0; di < 3; ++di) {
+          const auto& p = row[i + di];
+          px0 = std::min(px0, p[0]);
+          px1 = std::max(px1, p[0]);
+          py0 = std::min(py0, p[1]);
+          py1 = std::max(py1, p[1]);
+        }
+      }
+      double lowest = 0.0, highest = 0.0;
+      sample_range(w, px0, px1, py0, py1, lowest, highest);
+      const double h = how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1])
+                                                             : highest;
+      grid.at(i, j) = h - datum_m;
+      low.at(i, j) = lowest - datum_m;
+      if (high) high->at(i, j) = highest - datum_m;
+    }
+  }
+}
+
+const char* resampling_name(ElevationResampling how) {
+  return how == ElevationResampling::Bilinear ? "bilinear" : "conservative";
+}
+
+/// GDAL's table, its drivers registered.
+const GdalApi& registered_gdal(const ElevationRequest& request) {
+  const GdalApi& gdal = io_detail::gdal_api(request.scenario_file, request.field);
+  register_drivers(gdal);
+  return gdal;
+}
+
+/// The raster a request names, opened for reading, with its pixel mapping; GDAL's own
+/// messages are held back meanwhile (they go into ours).
+struct OpenRaster {
+  OpenRaster(const ElevationRequest& request, const LocalGeodeticFrame& frame)
+      : refuse(request), gdal(registered_gdal(request)), quiet(gdal), ds(gdal, open(request)),
+        mapping(gdal, ds.get(), frame, refuse) {}
+
+  const Refusal refuse;
+  const GdalApi& gdal;
+  const QuietGdal quiet;
+  const GdalDataset ds;
+  const PixelMapping mapping;
+
+ private:
+  /// The dataset, or a refusal; called once refuse, gdal and quiet are set.
+  GDALDatasetH open(const ElevationRequest& request) const {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(request.file, ec)) refuse("missing or not a regular file");
+    const GDALDatasetH h =
+        gdal.GDALOpenEx(request.file.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+    if (!h) refuse("GDAL cannot open it as a raster" + last_gdal_error(gdal));
+    if (gdal.GDALGetRasterCount(h) < 1) {
+      gdal.GDALClose(h);
+      refuse("has no raster band");
+    }
+    return h;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
+                                                  const LocalGeodeticFrame& frame,
+                                                  const MapBounds& bounds, double spacing_m) {
+  const OpenRaster raster(request, frame);
+  const Refusal& refuse = raster.refuse;
+  const GdalApi& gdal = raster.gdal;
+  HeightGrid grid(bounds, spacing_m);
+  const NodePixels nodes(gdal, raster.mapping, grid, refuse);
+  Window window = read_window(gdal, raster.ds.get(), nodes, raster.mapping, refuse);
+  if (request.voids == ElevationVoids::FillFromRim) {
+    fill_voids(window, refuse);
+  } else {
+    refuse_voids(window, raster.mapping, refuse);
+  }
+  HeightGrid low(bounds, spacing_m);
+  std::optional<HeightGrid> high;
+  if (request.resampling != ElevationResampling::Conservative) high.emplace(bounds, spacing_m);
+  resample(grid, low, high, window, nodes, request.resampling, frame.origin().altitude_m);
+  const std::string description = request.file.filename().string() + " (" +
+                                  gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(raster.ds.get())) + ", " +
+                                  resampling_name(request.resampling) + " resampling)";
+  return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
+}
+
+std::vector<double> raster_heights_at(const ElevationRequest& request, const LocalGeodeticFrame& frame,
+                                      std::span<const Vec2> points) {
+  const OpenRaster raster(request, frame);
+  const long width = raster.gdal.GDALGetRasterXSize(raster.ds.get());
+  const long height = raster.gdal.GDALGetRasterYSize(raster.ds.get());
+  std::vector<double> out;
+  out.reserve(points.size());
+  for (const Vec2& p : points) {
+    double px = 0.0, py = 0.0;
+    const bool mapped = raster.mapping.pixel(p.x(), p.y(), px, py);
+    const long c = mapped ? static_cast<long>(std::floor(px - 0.5)) : -1;
+    const long r = mapped ? static_cast<long>(std::floor(py - 0.5)) : -1;
+    if (c < 0 || r < 0 || c + 1 >= width || r + 1 >= height) {
+      out.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const Window w = read_samples(raster.gdal, raster.ds.get(), c, r, c + 1, r + 1, raster.refuse);
+    const bool void_sample = std::find(w.is_void.begin(), w.is_void.end(), 1) != w.is_void.end();
+    out.push_back(void_sample ? std::numeric_limits<double>::quiet_NaN()
+                              : bilinear_sample(w, px, py) - frame.origin().altitude_m);
+  }
+  return out;
+}
+
+}  // namespace uavplan
