@@ -88,8 +88,9 @@ if(UAVPLAN_FUZZ)
 endif()
 
 if(UAVPLAN_BUILD_PYTHON)
-  # The static library goes into the extension module, a shared object.
-  set_target_properties(uavplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # The static libraries go into the extension module, a shared object (and the
+  # components' precompiled header must be built as they are).
+  set_target_properties(${uavplan_component_targets} uavplan_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()
 

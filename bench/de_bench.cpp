@@ -20,10 +20,10 @@
 
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace {

@@ -25,10 +25,10 @@
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/refined_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/random_endpoints.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace {

@@ -10,11 +10,11 @@
 #include <string>
 
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace {

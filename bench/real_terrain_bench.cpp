@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 

@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
 namespace {

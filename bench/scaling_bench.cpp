@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace {

@@ -10,10 +10,10 @@
 
 #include "uavplan/cost/cost_model.hpp"
 #include "uavplan/formats/moving_ai.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
-#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/planners/grid_astar.hpp"
+#include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/search/voxel_astar.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 

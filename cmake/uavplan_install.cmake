@@ -1,6 +1,7 @@
 include(CMakePackageConfigHelpers)
 
-install(TARGETS uavplan EXPORT uavplanTargets
+# uavplan (uavplan::uavplan) and every component it links (uavplan::core, uavplan::map, ...).
+install(TARGETS uavplan ${uavplan_component_targets} EXPORT uavplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

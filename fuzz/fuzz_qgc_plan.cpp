@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "oracles.hpp"
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/exported_mission.hpp"
 #include "uavplan/formats/qgc_plan_export.hpp"
 #include "uavplan/formats/qgc_plan_reader.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace {
 

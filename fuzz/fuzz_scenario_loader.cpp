@@ -26,9 +26,9 @@
 #include <system_error>
 
 #include "oracles.hpp"
+#include "uavplan/scenario/scenario.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/scenario_io/scenario_with_events.hpp"
-#include "uavplan/scenario/scenario.hpp"
 
 namespace {
 

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "oracles.hpp"
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/exported_mission.hpp"
 #include "uavplan/formats/wpl_export.hpp"
 #include "uavplan/formats/wpl_reader.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace {
 

@@ -16,16 +16,17 @@
 
 #include "command.hpp"
 #include "interruption.hpp"
+#include "option_errors.hpp"
 #include "run_directory.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/core/atomic_file.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/round_trip_number.hpp"
 #include "uavplan/core/sample_quantile.hpp"
-#include "uavplan/core/atomic_file.hpp"
+#include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/reports/report_json.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/scenario_io/scenario_with_events.hpp"
-#include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/sim/campaign.hpp"
 
 namespace uavplan::cli {
@@ -253,7 +254,8 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.mix = *mix;
   OwnedOutputs owned(dir, {"campaign.json", "campaign.md"});
   for (const std::size_t e : o.only) owned.own(event_file_name(e));
-  const CampaignResult result = run_campaign(scenario, options);
+  const CampaignResult result =
+      naming_options({{"local_replanner", "--local"}}, [&] { return run_campaign(scenario, options); });
   throw_if_interrupted();
   const std::vector<std::string> event_files =
       write_event_scenarios(o, methods, command, scenario, scenario_argument_text(o.scenario), result, dir);

@@ -14,12 +14,12 @@
 #include "command.hpp"
 #include "interruption.hpp"
 #include "scenario_argument.hpp"
-#include "uavplan/scenario/planning_map.hpp"
-#include "uavplan/core/input_error.hpp"
 #include "uavplan/core/atomic_file.hpp"
+#include "uavplan/core/input_error.hpp"
+#include "uavplan/plot/mission_figures.hpp"
 #include "uavplan/reports/report_json.hpp"
 #include "uavplan/reports/simulation_json.hpp"
-#include "uavplan/plot/mission_figures.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
 namespace uavplan::cli {

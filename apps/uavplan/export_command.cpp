@@ -6,12 +6,13 @@
 
 #include "command.hpp"
 #include "interruption.hpp"
+#include "option_errors.hpp"
 #include "run_directory_export.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/formats/mission_export.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/scenario/scenario.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::cli {
 
@@ -65,7 +66,9 @@ void export_run_directory(const std::filesystem::path& dir, const std::vector<st
   const ExportedMission mission = make_mission(scenario, waypoints);
   for (const MissionFormat format : chosen) {
     throw_if_interrupted();
-    std::cout << export_mission(mission, format, out_dir.empty() ? dir : out_dir).string() << '\n';
+    const std::filesystem::path written = naming_options(
+        {{"out_dir", "--out"}}, [&] { return export_mission(mission, format, out_dir.empty() ? dir : out_dir); });
+    std::cout << written.string() << '\n';
   }
 }
 
@@ -90,8 +93,8 @@ void add_export_command(CLI::App& app, CommandContext& context) {
     // mission file is left from an earlier export beside half of this one's.
     const std::filesystem::path out = options->out_dir.empty() ? options->run_dir : options->out_dir;
     OwnedOutputs owned(out, {});
-    for (const MissionFormat format : parse_mission_formats(options->formats))
-      owned.add(out / mission_file_name(format));
+    const auto formats = naming_options({{"format", "--format"}}, [&] { return parse_mission_formats(options->formats); });
+    for (const MissionFormat format : formats) owned.add(out / mission_file_name(format));
     export_run_directory(options->run_dir, options->formats, options->out_dir);
     owned.keep();
     context.exit_code = 0;

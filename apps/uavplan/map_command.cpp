@@ -6,11 +6,12 @@
 
 #include "command.hpp"
 #include "interruption.hpp"
+#include "option_errors.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/formats/mission_export.hpp"
 #include "uavplan/geo/geotiff_map_export.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
-#include "uavplan/formats/mission_export.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/scenario.hpp"
@@ -56,7 +57,10 @@ void run_map(const MapOptions& options) {
   GeoTiffMapOptions tiff;
   tiff.pixel_size_m = options.resolution_m;
   tiff.stop = interrupt_token();
-  if (!write_geotiff_map(options.out, map, origin_or_default(scenario), tiff)) throw_if_interrupted();
+  const bool written = naming_options({{"pixel_size_m", "--resolution"}, {"path", "--out"}}, [&] {
+    return write_geotiff_map(options.out, map, origin_or_default(scenario), tiff);
+  });
+  if (!written) throw_if_interrupted();
   owned.keep();
   std::cout << options.out << '\n';
 }

@@ -20,18 +20,19 @@
 
 #include "bench_peers.hpp"
 #include "fixed_format.hpp"
+#include "option_errors.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/core/atomic_file.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/sample_quantile.hpp"
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/core/atomic_file.hpp"
-#include "uavplan/reports/report_json.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/local_seed_summary.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
 #include "uavplan/peers/pagmo_local_peers.hpp"
 #include "uavplan/peers/pop_up_problem.hpp"
 #include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/reports/report_json.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/random_endpoints.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -359,8 +360,9 @@ int run_bench_peers_pairs(const PeersArgs& a) {
   const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
-  const std::vector<EndpointPair> pairs =
-      random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
+  const std::vector<EndpointPair> pairs = naming_options({{"count", "--pairs"}}, [&] {
+    return random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
+  });
 
   std::printf("uavplan bench peers --pairs %zu: %s (seed %llu), OMPL budget %gs per planner and pair\n"
               "J of each pair by ours (improved = the paper's planner; refined = refined-sparse-astar) and by the best\n"

@@ -17,14 +17,14 @@
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
+#include "uavplan/core/atomic_file.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/facade/mission.hpp"
-#include "uavplan/core/atomic_file.hpp"
-#include "uavplan/reports/report_json.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/formats/exported_mission.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::cli {
 

@@ -12,11 +12,13 @@
 
 #include "command.hpp"
 #include "interruption.hpp"
+#include "option_errors.hpp"
 #include "run_directory.hpp"
 #include "run_directory_export.hpp"
 #include "scenario_argument.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/facade/mission.hpp"
+#include "uavplan/local/local_replanner_factory.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/plot/run_directory_plot.hpp"
 #include "uavplan/sim/mission_runner.hpp"
@@ -110,7 +112,7 @@ int run_run(const RunOptions& options) {
   config.simulation.decision_budget_s = options.decision_budget_s;
   // Fail on a bad name before any work.
   (void)make_global_planner(options.global);
-  (void)make_local_replanner(options.local);
+  naming_options({{"local_replanner", "--local"}}, [&] { (void)make_local_replanner(options.local); });
   check_export_formats(options.export_formats);
   if (!(options.time_step_s >= 0.01) || options.time_step_s > 10.0) {
     throw InputError("", "--time-step", "must be in [0.01, 10] seconds");

@@ -3,13 +3,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "uavplan/core/input_error.hpp"
 #include "uavplan/core/atomic_file.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/formats/exported_mission.hpp"
-#include "uavplan/reports/report_json.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
-#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/reports/simulation_json.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::cli {
 

@@ -14,12 +14,12 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "interruptible_call.hpp"
-#include "uavplan/reports/report_json.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
-#include "uavplan/scenario_io/scenario_overrides.hpp"
-#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/map/grid_terrain.hpp"
 #include "uavplan/planners/planner_support.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/reports/simulation_json.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/scenario_io/scenario_overrides.hpp"
 #include "uavplan/uavplan.hpp"
 
 namespace py = pybind11;

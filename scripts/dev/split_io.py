@@ -100,7 +100,26 @@ def rewrite(text):
     # Private headers that became public are included by their public name.
     for stem in TO_PUBLIC:
         text = re.sub(rf'#include "{stem}\.hpp"', f'#include "uavplan/{COMPONENT[stem]}/{stem}.hpp"', text)
-    return text
+    return sort_include_blocks(text)
+
+
+NEW_PLACES = tuple(f'#include "uavplan/{c}/' for c in ("formats", "geo", "scenario_io", "reports")) + tuple(
+    f'#include "uavplan/{c}/{s}.' for (s, c) in list(COMPONENT.items()) + [(s, c) for (_, s), c in OTHER_MOVES.items()]
+    if c == "core")
+
+
+def sort_include_blocks(text):
+    """Keeps a run of our includes sorted where it names a moved file."""
+    lines = text.split("\n")
+    i = 0
+    while i < len(lines):
+        j = i
+        while j < len(lines) and lines[j].startswith('#include "uavplan/'):
+            j += 1
+        if j > i + 1 and any(line.startswith(NEW_PLACES) for line in lines[i:j]):
+            lines[i:j] = sorted(lines[i:j])
+        i = max(j, i + 1)
+    return "\n".join(lines)
 
 
 def main():

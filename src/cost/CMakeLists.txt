@@ -1,1 +1,5 @@
-target_sources(uavplan PRIVATE cost_model.cpp)
+uavplan_component(cost
+  PUBLIC_COMPONENTS core map path
+  SOURCES
+    cost_model.cpp
+)

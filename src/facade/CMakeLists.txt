@@ -1,2 +1,6 @@
-target_sources(uavplan PRIVATE
-  mission.cpp)
+uavplan_component(facade
+  PUBLIC_COMPONENTS core cost local map planners scenario sim vehicle
+  PRIVATE_COMPONENTS formats plot scenario_io
+  SOURCES
+    mission.cpp
+)

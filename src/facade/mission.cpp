@@ -5,10 +5,11 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/formats/mission_export.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/local/local_replanner_factory.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/plot/mission_figures.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/flown_dynamics.hpp"
 
 namespace uavplan {

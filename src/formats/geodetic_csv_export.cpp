@@ -1,7 +1,7 @@
 #include "uavplan/formats/geodetic_csv_export.hpp"
 
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace uavplan {
 

@@ -8,9 +8,9 @@
 #include "uavplan/formats/geodetic_csv_export.hpp"
 #include "uavplan/formats/geojson_export.hpp"
 #include "uavplan/formats/kml_export.hpp"
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/qgc_plan_export.hpp"
 #include "uavplan/formats/wpl_export.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/scenario/scenario.hpp"
 
 namespace uavplan {
@@ -50,7 +50,7 @@ std::string_view mission_file_name(MissionFormat format) noexcept {
 MissionFormat parse_mission_format(std::string_view name) {
   for (const MissionFormat f : formats)
     if (mission_format_name(f) == name) return f;
-  throw InputError("", "--format",
+  throw InputError("", "format",
                    "unknown format '" + std::string(name) +
                        "' (expected qgc-plan, wpl, kml, geojson, csv or all)");
 }
@@ -74,7 +74,7 @@ std::filesystem::path export_mission(const ExportedMission& mission, MissionForm
                                      const std::filesystem::path& out_dir) {
   std::error_code error;
   std::filesystem::create_directories(out_dir, error);
-  if (error) throw InputError(out_dir.string(), "--out", "cannot create the directory: " + error.message());
+  if (error) throw InputError(out_dir.string(), "out_dir", "cannot create the directory: " + error.message());
   const std::filesystem::path path = out_dir / mission_file_name(format);
   switch (format) {
     case MissionFormat::QgcPlan: write_qgc_plan(path, mission); break;

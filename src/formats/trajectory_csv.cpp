@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "uavplan/core/input_error.hpp"
 #include "uavplan/core/atomic_file.hpp"
+#include "uavplan/core/input_error.hpp"
 
 namespace uavplan {
 

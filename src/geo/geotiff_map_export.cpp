@@ -110,7 +110,7 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
                                     const GeoTiffMapOptions& options) {
   const double s = options.pixel_size_m.value_or(map.resolution_m());
   if (!std::isfinite(s) || s <= 0.0)
-    throw InputError("", "--resolution", "the pixel size must be a positive number of metres");
+    throw InputError("", "pixel_size_m", "the pixel size must be a positive number of metres");
   const MapBounds& b = map.bounds();
   GeoTiffMapLayout layout;
   layout.pixel_size_m = s;
@@ -119,9 +119,9 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
   const double columns = pixel_count(b.width_m(), s);
   const double rows = pixel_count(b.depth_m(), s);
   if (!(columns * rows <= EquivalentDigitalMap::max_grid_nodes))
-    throw InputError("", "--resolution", "the pixel size gives more pixels than a map grid may hold");
+    throw InputError("", "pixel_size_m", "the pixel size gives more pixels than a map grid may hold");
   if (s > std::max(b.width_m(), b.depth_m()))
-    throw InputError("", "--resolution", "the pixel size is larger than the map");
+    throw InputError("", "pixel_size_m", "the pixel size is larger than the map");
   layout.columns = static_cast<std::size_t>(columns);
   layout.rows = static_cast<std::size_t>(rows);
   layout.x_first_centre_m = b.x_min_m;
@@ -132,7 +132,7 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
 bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options) {
   const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
-  const GdalApi& gdal = io_detail::gdal_api(path.string(), "--out");
+  const GdalApi& gdal = io_detail::gdal_api(path.string(), "path");
   gdal.GDALAllRegister();
   const GDALDriverH driver = gdal.GDALGetDriverByName("GTiff");
   if (driver == nullptr) throw std::runtime_error(path.string() + ": GDAL has no GTiff driver");
@@ -175,7 +175,7 @@ bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
     // The output path is the user's input: report it like any bad input (exit 2).
-    throw InputError(path.string(), "--out", std::string("cannot write the GeoTIFF: ") + e.what());
+    throw InputError(path.string(), "path", std::string("cannot write the GeoTIFF: ") + e.what());
   }
 }
 

@@ -1,9 +1,13 @@
-target_sources(uavplan PRIVATE
-  de_local_replanner.cpp
-  detour_objective.cpp
-  differential_evolution.cpp
-  local_replan_support.cpp
-  local_seed_summary.cpp
-  local_status.cpp
-  sparse_astar_local_replanner.cpp
-  threat_probability_grid.cpp)
+uavplan_component(local
+  PUBLIC_COMPONENTS core cost map planners vehicle
+  SOURCES
+    de_local_replanner.cpp
+    detour_objective.cpp
+    differential_evolution.cpp
+    local_replan_support.cpp
+    local_replanner_factory.cpp
+    local_seed_summary.cpp
+    local_status.cpp
+    sparse_astar_local_replanner.cpp
+    threat_probability_grid.cpp
+)

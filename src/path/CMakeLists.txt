@@ -1,3 +1,6 @@
-target_sources(uavplan PRIVATE
-  flyable_path.cpp
-  path_piece.cpp)
+uavplan_component(path
+  PUBLIC_COMPONENTS core
+  SOURCES
+    flyable_path.cpp
+    path_piece.cpp
+)

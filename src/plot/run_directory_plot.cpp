@@ -6,8 +6,8 @@
 #include <string>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::plot {
 

@@ -1,3 +1,6 @@
-target_sources(uavplan PRIVATE
-  pop_up_event.cpp
-  random_endpoints.cpp)
+uavplan_component(scenario
+  PUBLIC_COMPONENTS core cost map vehicle
+  SOURCES
+    pop_up_event.cpp
+    random_endpoints.cpp
+)

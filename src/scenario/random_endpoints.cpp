@@ -49,7 +49,7 @@ std::vector<EndpointPair> random_endpoint_pairs(const EquivalentDigitalMap& map,
     pairs.push_back(pair);
   }
   if (pairs.size() < options.count) {
-    throw InputError("", "--pairs",
+    throw InputError("", "count",
                      "could place only " + std::to_string(pairs.size()) + " of " + std::to_string(options.count) +
                          " start/goal pairs clear of the ground, the no-fly zones and the ceiling in " +
                          std::to_string(attempts) + " draws");

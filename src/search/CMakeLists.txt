@@ -1,1 +1,5 @@
-target_sources(uavplan PRIVATE voxel_astar.cpp)
+uavplan_component(search
+  PUBLIC_COMPONENTS core map
+  SOURCES
+    voxel_astar.cpp
+)

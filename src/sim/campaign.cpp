@@ -10,6 +10,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/local/differential_evolution.hpp"
+#include "uavplan/local/local_replanner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/plan_repair.hpp"
 

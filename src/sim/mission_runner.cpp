@@ -1,43 +1,12 @@
 #include "uavplan/sim/mission_runner.hpp"
 
-#include "uavplan/core/input_error.hpp"
 #include "uavplan/cost/cost_model.hpp"
-#include "uavplan/local/de_local_replanner.hpp"
-#include "uavplan/local/sparse_astar_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
-
-std::vector<std::string> local_replanner_names() {
-  return {"de", "de-chord", "de-lattice", "sparse-astar", "none"};
-}
-
-std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {
-  if (name == "de") return std::make_unique<DeLocalReplanner>();
-  if (name == "de-chord") {
-    // The chord frame alone, without the lattice frame's rescue: DE as it was before the
-    // rescue became the default (docs/local-replanning.md, "A lattice frame").
-    DeLocalReplannerOptions o;
-    o.lattice_frame_budget_fraction = 0.0;
-    return std::make_unique<DeLocalReplanner>(o);
-  }
-  if (name == "de-lattice") {
-    // DE in both frames, the chord's and the local sparse A*'s detour's
-    // (docs/local-replanning.md, "A lattice frame").
-    DeLocalReplannerOptions o;
-    o.lattice_frame_budget_fraction = 0.3;
-    o.lattice_use = DeLatticeUse::Beside;
-    return std::make_unique<DeLocalReplanner>(o);
-  }
-  if (name == "sparse-astar") return std::make_unique<SparseAStarLocalReplanner>();
-  if (name == "none") return nullptr;
-  std::string valid;
-  for (const auto& n : local_replanner_names()) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError("", "--local", "unknown local replanner '" + std::string(name) + "' (valid: " + valid + ")");
-}
 
 PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
                           const MissionConfig& config) {
@@ -67,7 +36,7 @@ MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& m
   run.global = reference;
   if (reference.trajectory.size() < 2) return run;
   std::unique_ptr<LocalReplanner> local = make_local_replanner(config.local_replanner);
-  // The fallback belongs to replanning: "--local none" flies the reference unchanged.
+  // The fallback belongs to replanning: the "none" local replanner flies the reference unchanged.
   std::unique_ptr<GlobalPlanner> fallback = config.global_fallback && local != nullptr
                                                 ? make_global_planner(config.global_planner)
                                                 : nullptr;

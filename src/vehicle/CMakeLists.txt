@@ -1,4 +1,7 @@
-target_sources(uavplan PRIVATE
-  flown_dynamics.cpp
-  trajectory_validator.cpp
-  violation.cpp)
+uavplan_component(vehicle
+  PUBLIC_COMPONENTS core map path
+  SOURCES
+    flown_dynamics.cpp
+    trajectory_validator.cpp
+    violation.cpp
+)

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/uavplan.hpp"
 
 namespace uavplan {

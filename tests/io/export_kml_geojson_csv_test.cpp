@@ -18,9 +18,9 @@
 #include "uavplan/formats/geodetic_csv_export.hpp"
 #include "uavplan/formats/geojson_export.hpp"
 #include "uavplan/formats/kml_export.hpp"
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/mission_export.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace uavplan {
 namespace {
@@ -271,7 +271,7 @@ TEST(ExportDispatcher, FormatNamesAndAll) {
     parse_mission_format("shapefile");
     FAIL() << "unknown format accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--format");
+    EXPECT_EQ(e.field(), "format");
   }
   for (const MissionFormat f : all_mission_formats())
     EXPECT_EQ(parse_mission_format(mission_format_name(f)), f);

@@ -12,11 +12,11 @@
 
 #include "export_test_fixtures.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/formats/qgc_plan_export.hpp"
 #include "uavplan/formats/qgc_plan_reader.hpp"
 #include "uavplan/formats/wpl_export.hpp"
 #include "uavplan/formats/wpl_reader.hpp"
+#include "uavplan/geo/local_geodetic_frame.hpp"
 
 namespace uavplan {
 namespace {

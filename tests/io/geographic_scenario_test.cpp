@@ -17,8 +17,8 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace uavplan;

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {

@@ -31,8 +31,8 @@
 #include <utility>
 #include <vector>
 
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {

@@ -16,9 +16,9 @@
 #include <string>
 
 #include "test_worlds.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {

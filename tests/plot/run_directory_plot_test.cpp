@@ -5,10 +5,10 @@
 
 #include <algorithm>
 
-#include "uavplan/core/input_error.hpp"
 #include "uavplan/core/atomic_file.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan::plot {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {
@@ -94,7 +94,7 @@ TEST(RandomEndpoints, AMapWithNoRoomIsAClearError) {
                           {.count = 5, .seed = 1, .min_distance_fraction = 1.5, .attempts_per_pair = 50});
     FAIL() << "pairs 7.5 km apart were placed on a 5 km map";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--pairs");
+    EXPECT_EQ(e.field(), "count");
     EXPECT_NE(e.reason().find("could place only 0 of 5"), std::string::npos) << e.what();
   }
 }

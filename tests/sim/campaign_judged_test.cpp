@@ -21,9 +21,9 @@
 #include "independent_escape.hpp"
 #include "independent_judge.hpp"
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/scenario_io/scenario_with_events.hpp"
-#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/sim/campaign.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 

@@ -9,11 +9,11 @@
 #include <limits>
 
 #include "sim_test_support.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/path/flyable_path.hpp"
 #include "uavplan/planners/sparse_astar.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/campaign.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/sim/mission_runner.hpp"

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 

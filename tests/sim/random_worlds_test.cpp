@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "random_world.hpp"
-#include "uavplan/reports/report_json.hpp"
-#include "uavplan/scenario_io/scenario_loader.hpp"
-#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/planners/planner_factory.hpp"
+#include "uavplan/reports/report_json.hpp"
+#include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
 #ifndef UAVPLAN_RANDOM_WORLDS

@@ -23,7 +23,7 @@ std::string_view mission_format_name(MissionFormat format) noexcept;
 /// mission.geojson, mission.csv.
 std::string_view mission_file_name(MissionFormat format) noexcept;
 
-/// Throws InputError(field "--format") for an unknown name.
+/// Throws InputError(field "format") for an unknown name.
 MissionFormat parse_mission_format(std::string_view name);
 /// Names in order, "all" expanding to every format; duplicates are dropped.
 std::vector<MissionFormat> parse_mission_formats(const std::vector<std::string>& names);

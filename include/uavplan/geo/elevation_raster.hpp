@@ -8,8 +8,8 @@
 
 #include "uavplan/core/vec.hpp"
 
-#include "uavplan/map/grid_terrain.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/map/grid_terrain.hpp"
 
 namespace uavplan {
 

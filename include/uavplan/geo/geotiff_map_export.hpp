@@ -72,8 +72,8 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
 /// metadata, for AMSL). The CRS is the local frame's: the ellipsoidal orthographic
 /// projection centred at the origin (LocalGeodeticFrame::proj_string), so pixel
 /// coordinates are local x, y metres. Written to a temporary file and renamed; throws
-/// InputError for a bad pixel size (field "--resolution") and for a failed write (the
-/// path, field "--out", with GDAL's reason), leaving no temporary file.
+/// InputError for a bad pixel size (field "pixel_size_m") and for a failed write (the
+/// path, field "path", with GDAL's reason), leaving no temporary file.
 /// Returns false, having written nothing, when options.stop asked to stop.
 bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
                        const GeoOrigin& origin, const GeoTiffMapOptions& options = {});

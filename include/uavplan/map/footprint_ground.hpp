@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <span>
 
-#include "uavplan/core/vec.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/core/vec.hpp"
 
 namespace uavplan {
 

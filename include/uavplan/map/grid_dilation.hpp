@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <memory>
 
-#include "uavplan/map/height_grid.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/map/height_grid.hpp"
 
 namespace uavplan {
 

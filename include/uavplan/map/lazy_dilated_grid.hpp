@@ -6,9 +6,9 @@
 #include <mutex>
 #include <vector>
 
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/height_grid.hpp"
-#include "uavplan/core/map_bounds.hpp"
 
 namespace uavplan {
 

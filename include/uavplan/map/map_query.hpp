@@ -3,8 +3,8 @@
 #include <limits>
 #include <span>
 
-#include "uavplan/core/vec.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/core/vec.hpp"
 #include "uavplan/map/piece_extremum.hpp"
 #include "uavplan/path/path_piece.hpp"
 

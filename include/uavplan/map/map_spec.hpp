@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/building.hpp"
 #include "uavplan/map/grid_terrain.hpp"
-#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/no_fly_zone.hpp"
 #include "uavplan/map/threat.hpp"
 

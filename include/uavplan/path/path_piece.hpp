@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "uavplan/core/vec.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/core/vec.hpp"
 
 namespace uavplan {
 

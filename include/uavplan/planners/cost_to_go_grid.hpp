@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "uavplan/core/vec.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/core/vec.hpp"
 
 namespace uavplan {
 

@@ -1,8 +1,8 @@
 #pragma once
 #include <span>
 
-#include "uavplan/core/vec.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/core/vec.hpp"
 
 namespace uavplan::plot {
 

@@ -34,7 +34,7 @@ struct RandomEndpointOptions {
 /// count pairs, each endpoint accepted by validator.point_ok and inside the map by the
 /// validator's flyable bounds. The draws use only the top 53 bits of std::mt19937_64, so
 /// the same seed gives the same pairs with every standard library. Throws InputError
-/// (field "--pairs") when the map leaves too little room to place them.
+/// (field "count") when the map leaves too little room to place them.
 std::vector<EndpointPair> random_endpoint_pairs(const EquivalentDigitalMap& map, const TrajectoryValidator& validator,
                                                 const VehicleLimits& vehicle, const RandomEndpointOptions& options);
 

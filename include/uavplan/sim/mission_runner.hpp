@@ -10,19 +10,13 @@
 #include <vector>
 
 #include "uavplan/local/local_replanner.hpp"
+#include "uavplan/local/local_replanner_factory.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
 #include "uavplan/scenario/scenario.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 
 namespace uavplan {
-
-/// A local replanner by its command-line name: "de" (DeLocalReplanner: the chord frame,
-/// rescued by the lattice frame), "de-chord" (the chord frame alone), "de-lattice" (both
-/// frames), "sparse-astar" (SparseAStarLocalReplanner) or "none" (nullptr: never replan);
-/// each reports that name. Throws InputError naming the valid names otherwise.
-std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name);
-std::vector<std::string> local_replanner_names();
 
 struct MissionConfig {
   std::string global_planner = "improved-sparse-astar";

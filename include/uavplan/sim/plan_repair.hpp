@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "uavplan/cost/cost_model.hpp"
 #include "uavplan/core/map_bounds.hpp"
+#include "uavplan/cost/cost_model.hpp"
 #include "uavplan/path/flyable_path.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
