@@ -12,7 +12,10 @@ private header in src/<c>/) also c's PRIVATE ones. include/uavplan/uavplan.hpp b
 the facade. A folder of include/uavplan/ or src/ that is no component, and a cycle in the
 table, are errors too. Prints one line per violation (file:line) and exits 1 if any.
 
-  check_layering.py --table BUILD/uavplan_layering.txt [--root SOURCE_DIR]
+  check_layering.py --table BUILD/uavplan_layering.txt [--root SOURCE_DIR] [--component NAME]
+
+With --component, only that component's files are checked (the build runs it so before
+archiving each component, making a bad include a build error).
 """
 import argparse
 import pathlib
@@ -70,7 +73,7 @@ def owner(rel):
     return None  # src/CMakeLists.txt, src/pch_host.cpp
 
 
-def check(root, table):
+def check(root, table, only=None):
     errors = []
     if found := cycles(table):  # the first is enough to show
         errors.append("src/CMakeLists.txt: the components depend on each other in a cycle: " + " -> ".join(found[0]))
@@ -82,6 +85,8 @@ def check(root, table):
             if who is None:
                 continue
             component, public_header = who
+            if only is not None and component != only:
+                continue
             if component not in table:
                 undeclared.setdefault(component, f"include/uavplan/{component}" if public_header else f"src/{component}")
                 continue
@@ -121,15 +126,17 @@ def main():
     ap.add_argument("--table", required=True, help="<build>/uavplan_layering.txt")
     ap.add_argument("--root", default=pathlib.Path(__file__).resolve().parent.parent, type=pathlib.Path,
                     help="source tree (default: this script's)")
+    ap.add_argument("--component", help="check this component's files only")
     args = ap.parse_args()
     table = read_table(args.table)
-    errors = check(args.root.resolve(), table)
+    errors = check(args.root.resolve(), table, args.component)
     for e in errors:
         print(e)
     if errors:
         print(f"check_layering: {len(errors)} violation(s) of the layering", file=sys.stderr)
         return 1
-    print(f"check_layering: {len(table)} components, every include within their declared dependencies")
+    if args.component is None:
+        print(f"check_layering: {len(table)} components, every include within their declared dependencies")
     return 0
 
 

@@ -17,6 +17,8 @@ add_library(uavplan_pch OBJECT pch_host.cpp)
 target_link_libraries(uavplan_pch PRIVATE $<BUILD_INTERFACE:uavplan_compile_options> Eigen3::Eigen)
 uavplan_precompile(uavplan_pch)
 
+# The layering check (scripts/check_layering.py) runs before each component is archived.
+find_package(Python3 COMPONENTS Interpreter QUIET)
 set_property(GLOBAL PROPERTY uavplan_component_targets)
 set_property(GLOBAL PROPERTY uavplan_layering_table)
 
@@ -58,6 +60,13 @@ function(uavplan_component name)
   # Files with a UNITY_GROUP compile as one unit (the JSON files, below); every other file
   # compiles on its own as usual.
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  # A component whose files include another it does not declare fails to build.
+  if(Python3_Interpreter_FOUND)
+    add_custom_command(TARGET ${target} PRE_LINK
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+              --table ${PROJECT_BINARY_DIR}/uavplan_layering.txt --root ${PROJECT_SOURCE_DIR} --component ${name}
+      VERBATIM)
+  endif()
   set_property(GLOBAL APPEND PROPERTY uavplan_component_targets ${target})
   uavplan_declare_layering(${name} PUBLIC_COMPONENTS ${arg_PUBLIC_COMPONENTS}
                            PRIVATE_COMPONENTS ${arg_PRIVATE_COMPONENTS})

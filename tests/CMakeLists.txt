@@ -52,7 +52,7 @@ function(uavplan_optimise_test_sources)
   endif()
 endfunction()
 
-foreach(component core map vehicle cost search planners local sim scenario io plot facade cli golden)
+foreach(component core map vehicle cost search planners local sim scenario io plot facade cli golden layering)
   add_subdirectory(${component})
 endforeach()
 if(UAVPLAN_WITH_PEERS)

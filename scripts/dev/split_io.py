@@ -138,7 +138,8 @@ def main():
     changed = 0
     for rel in filter(None, files):
         path = root / rel
-        if path.resolve() == SELF or not path.is_file() or rel.startswith("tests/golden/"):
+        # The golden values are data; the layering test plants includes of the old io/ on purpose.
+        if path.resolve() == SELF or not path.is_file() or rel.startswith(("tests/golden/", "tests/layering/")):
             continue
         try:
             text = path.read_text(encoding="utf-8")

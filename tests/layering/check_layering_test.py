@@ -82,7 +82,7 @@ class CheckLayering(unittest.TestCase):
         self.assert_fails_naming("src/io", "'io' is no component")
 
     def test_an_include_of_no_component_fails(self):
-        n = self.plant("src/core/trajectory.cpp", '#include "uavplan/scenario_io/scenario_loader.hpp"')
+        n = self.plant("src/core/trajectory.cpp", '#include "uavplan/io/scenario_loader.hpp"')
         self.assert_fails_naming(f"src/core/trajectory.cpp:{n}:", "'io' is no component")
 
     def test_a_cycle_in_the_table_fails(self):
