@@ -139,7 +139,7 @@ def main():
     for rel in filter(None, files):
         path = root / rel
         # The golden values are data; the layering test plants includes of the old io/ on purpose.
-        if path.resolve() == SELF or not path.is_file() or rel.startswith(("tests/golden/", "tests/layering/")):
+        if path.resolve() == SELF or not path.is_file() or rel.startswith("tests/layering/") or (rel.startswith("tests/golden/") and rel.endswith(".json")):
             continue
         try:
             text = path.read_text(encoding="utf-8")

@@ -27,9 +27,9 @@
 #include <string_view>
 #include <vector>
 
-#include "uavplan/io/atomic_file.hpp"
-#include "uavplan/io/scenario_loader.hpp"
+#include "uavplan/core/atomic_file.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 
 namespace uavplan {
