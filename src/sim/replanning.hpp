@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "uavplan/core/deadline.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/sim/event_monitor.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
@@ -26,10 +27,6 @@ namespace uavplan::sim_detail {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0);
-/// Seconds left until t (negative once passed).
-inline double seconds_until(Clock::time_point t) { return std::chrono::duration<double>(t - Clock::now()).count(); }
-std::string_view local_status_name(LocalStatus status) noexcept;
 /// The first few violations in words, for reasons and triggers.
 std::string describe(const std::vector<Violation>& violations);
 /// Where a new event reaches: a zone's footprint, or where a threat's probability is at
@@ -274,7 +271,10 @@ class Replanning {
   /// When nothing is certified (SPEC §8.1): the escape manoeuvre that leaves the least
   /// violation, flown as a hold, or flying on when that leaves less. Returns the action
   /// ("least-harm" or "replan-failed") and sets least_harm_m_.
-  std::string least_harm(const VehicleState& state, ContingencyRecord& rec);
+  /// unsafe_ahead_m: how far along the plan from the vehicle its unsafe part ends, when
+  /// known: flying on is judged that far (and a lap on) at least.
+  std::string least_harm(const VehicleState& state, ContingencyRecord& rec,
+                         std::optional<double> unsafe_ahead_m = std::nullopt);
   /// The harm of flying on along the route from the vehicle for horizon_m.
   Harm fly_on_harm(const VehicleState& state, double horizon_m) const;
   /// The route becomes the way to the hold (if any), the straight lead-in and the circle.
