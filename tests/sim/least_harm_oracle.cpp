@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "independent_judge.hpp"
-#include "uavplan/io/scenario_loader.hpp"
 #include "uavplan/scenario/planning_map.hpp"
+#include "uavplan/scenario_io/scenario_loader.hpp"
 
 namespace uavplan {
 namespace {
