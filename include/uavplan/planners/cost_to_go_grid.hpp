@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/core/vec.hpp"
-#include "uavplan/map/map_bounds.hpp"
 
 namespace uavplan {
 

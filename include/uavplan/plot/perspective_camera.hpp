@@ -1,8 +1,8 @@
 #pragma once
 #include <span>
 
+#include "uavplan/core/map_bounds.hpp"
 #include "uavplan/core/vec.hpp"
-#include "uavplan/map/map_bounds.hpp"
 
 namespace uavplan::plot {
 

@@ -10,23 +10,13 @@
 #include <vector>
 
 #include "uavplan/local/local_replanner.hpp"
+#include "uavplan/local/local_replanner_factory.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
 #include "uavplan/scenario/scenario.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 
 namespace uavplan {
-
-/// A local replanner by its command-line name: "de" (DeLocalReplanner: the chord frame,
-/// rescued by the lattice frame), "de-chord" (the chord frame alone), "de-lattice" (both
-/// frames), "de-paper" (the paper's Algorithm 1 and Table 1, paper_de_options), the same
-/// with some of our additions ("de-paper+seed", "de-paper+seed+polish", ...,
-/// parse_paper_de_name), "sparse-astar" (SparseAStarLocalReplanner) or "none" (nullptr:
-/// never replan); each reports that name (a de-paper name with its additions in their
-/// canonical order). Throws InputError naming the valid names otherwise.
-std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name);
-/// The names make_local_replanner takes, de-paper with one addition at a time among them.
-std::vector<std::string> local_replanner_names();
 
 struct MissionConfig {
   std::string global_planner = "improved-sparse-astar";
