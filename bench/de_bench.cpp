@@ -55,9 +55,17 @@ struct PopUpScene {
   }
 
   LocalProblem problem(std::uint64_t seed, double budget_s) const {
-    return LocalProblem{map,        scenario.vehicle, validator,  cost,
-                        approach_from, local_start,   local_goal, depart_to,
-                        1.5 * (local_goal - local_start).norm(), budget_s, seed};
+    return LocalProblem{map,
+                        scenario.vehicle,
+                        validator,
+                        cost,
+                        approach_from,
+                        local_start,
+                        local_goal,
+                        depart_to,
+                        1.5 * (local_goal - local_start).norm(),
+                        budget_s,
+                        seed};
   }
 };
 
@@ -74,8 +82,7 @@ struct RepetitionSeeds {
 
 // The mission's cap (SimulationOptions::local_time_budget_s): every replanner stops on its
 // own rule long before it, so the result does not depend on the machine's load.
-void run_replans(benchmark::State& state, LocalReplanner& replanner, RepetitionSeeds& seeds,
-                 double budget_s = 1.0) {
+void run_replans(benchmark::State& state, LocalReplanner& replanner, RepetitionSeeds& seeds, double budget_s = 1.0) {
   const PopUpScene& s = scene();
   const std::uint64_t seed = seeds.next();
   LocalResult r;

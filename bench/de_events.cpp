@@ -48,21 +48,37 @@ using namespace uavplan;
 class CapturedProblem {
  public:
   CapturedProblem(const LocalProblem& seen, const EquivalentDigitalMap& map_then)
-      : map_(map_then), vehicle_(seen.vehicle),
+      : map_(map_then),
+        vehicle_(seen.vehicle),
         validator_(map_, vehicle_, ValidatorOptions{seen.validator.path_model()}),
-        cost_(map_, seen.cost.weights()), seen_(seen) {}
+        cost_(map_, seen.cost.weights()),
+        seen_(seen) {}
   LocalProblem problem() const {
-    return LocalProblem{map_, vehicle_, validator_, cost_, seen_.approach_from, seen_.local_start,
-                        seen_.local_goal, seen_.depart_to, seen_.max_length_m, seen_.time_budget_s,
-                        seen_.seed, seen_.window_scale};
+    return LocalProblem{map_,
+                        vehicle_,
+                        validator_,
+                        cost_,
+                        seen_.approach_from,
+                        seen_.local_start,
+                        seen_.local_goal,
+                        seen_.depart_to,
+                        seen_.max_length_m,
+                        seen_.time_budget_s,
+                        seen_.seed,
+                        seen_.window_scale};
   }
 
  private:
   struct Geometry {
     explicit Geometry(const LocalProblem& p)
-        : approach_from(p.approach_from), local_start(p.local_start), local_goal(p.local_goal),
-          depart_to(p.depart_to), max_length_m(p.max_length_m), time_budget_s(p.time_budget_s),
-          seed(p.seed), window_scale(p.window_scale) {}
+        : approach_from(p.approach_from),
+          local_start(p.local_start),
+          local_goal(p.local_goal),
+          depart_to(p.depart_to),
+          max_length_m(p.max_length_m),
+          time_budget_s(p.time_budget_s),
+          seed(p.seed),
+          window_scale(p.window_scale) {}
     Vec3 approach_from, local_start, local_goal, depart_to;
     double max_length_m, time_budget_s;
     std::uint64_t seed;
@@ -101,8 +117,8 @@ struct Variant {
   DeLocalReplannerOptions options;
 };
 
-DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, bool generations,
-                             bool polish, std::size_t stall = 40) {
+DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, bool generations, bool polish,
+                             std::size_t stall = 40) {
   DeLocalReplannerOptions o;
   // The chord frame alone: these rows are the ablation of the paper's encoding (the
   // replanner's default adds the lattice rescue: row "default").
@@ -136,40 +152,47 @@ std::vector<Variant> all_variants() {
       {"default", DeLocalReplannerOptions{}},
       {"cr9-spread1e-4-archive", default_with(0.9, 1e-4, true)},
       {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
-      {"margin0", [] {
+      {"margin0",
+       [] {
          DeLocalReplannerOptions o;
          o.coarse_clearance_margin_m = 0.0;
          return o;
        }()},
-      {"margin2", [] {
+      {"margin2",
+       [] {
          DeLocalReplannerOptions o;
          o.coarse_clearance_margin_m = 2.0;
          return o;
        }()},
-      {"de-lattice-margin0", [] {
+      {"de-lattice-margin0",
+       [] {
          DeLocalReplannerOptions o;
          o.coarse_clearance_margin_m = 0.0;
          o.lattice_use = DeLatticeUse::Beside;
          return o;
        }()},
-      {"rescue-cost-to-go", [] {
+      {"rescue-cost-to-go",
+       [] {
          DeLocalReplannerOptions o;
          o.lattice_search.search.obstacle_aware_heuristic = true;
          return o;
        }()},
-      {"rescue-cost-to-go-w11", [] {
+      {"rescue-cost-to-go-w11",
+       [] {
          DeLocalReplannerOptions o;
          o.lattice_search.search.obstacle_aware_heuristic = true;
          o.lattice_search.search.heuristic_weight = 1.1;
          return o;
        }()},
-      {"de-lattice-cost-to-go", [] {
+      {"de-lattice-cost-to-go",
+       [] {
          DeLocalReplannerOptions o;
          o.lattice_search.search.obstacle_aware_heuristic = true;
          o.lattice_use = DeLatticeUse::Beside;
          return o;
        }()},
-      {"cr9-spread1e-4-archive-chord", [] {
+      {"cr9-spread1e-4-archive-chord",
+       [] {
          DeLocalReplannerOptions o = default_with(0.9, 1e-4, true);
          o.lattice_frame_budget_fraction = 0.0;
          return o;
@@ -189,46 +212,54 @@ std::vector<Variant> all_variants() {
       {"jde-both-stall10", make(P::Seeded, S::JDE, true, true, 10)},
       {"shade-both-stall10", make(P::Seeded, S::Shade, true, true, 10)},
       {"shade-both-stall20", make(P::Seeded, S::Shade, true, true, 20)},
-      {"shade-both-k20", [] {
+      {"shade-both-k20",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.waypoints = 20;
          return o;
        }()},
-      {"shade-both-k30", [] {
+      {"shade-both-k30",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.waypoints = 30;
          return o;
        }()},
-      {"shade-lattice", [] {
+      {"shade-lattice",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.lattice_frame_budget_fraction = 0.3;
          o.lattice_use = DeLatticeUse::Instead;
          return o;
        }()},
-      {"shade-lattice-and-chord", [] {
+      {"shade-lattice-and-chord",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.lattice_frame_budget_fraction = 0.3;
          o.lattice_use = DeLatticeUse::Beside;
          return o;
        }()},
-      {"shade-chord-then-lattice", [] {
+      {"shade-chord-then-lattice",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.lattice_frame_budget_fraction = 0.3;
          o.lattice_use = DeLatticeUse::WhenChordFails;
          return o;
        }()},
-      {"lattice-seeding-only", [] {
+      {"lattice-seeding-only",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, false, true);
          o.lattice_frame_budget_fraction = 0.3;
          o.lattice_use = DeLatticeUse::Instead;
          return o;
        }()},
-      {"shade-astar-seed", [] {
+      {"shade-astar-seed",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, true, true);
          o.sparse_astar_seed_budget_fraction = 0.3;
          return o;
        }()},
-      {"astar-seed-only", [] {
+      {"astar-seed-only",
+       [] {
          DeLocalReplannerOptions o = make(P::Seeded, S::Shade, false, true);
          o.sparse_astar_seed_budget_fraction = 0.3;
          return o;
@@ -283,8 +314,9 @@ int run(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: uavplan_de_events [scenario.yaml] [--events N] [--seed S] [--variants a,b,...] "
-                  "[--per-problem]\n");
+      std::printf(
+          "usage: uavplan_de_events [scenario.yaml] [--events N] [--seed S] [--variants a,b,...] "
+          "[--per-problem]\n");
       return 0;
     }
     if (a == "--events" && i + 1 < argc) {
@@ -321,8 +353,8 @@ int run(int argc, char** argv) {
     return 1;
   }
   // Three times the wanted number are drawn: an event that never touches the plan poses no problem.
-  const std::vector<PopUpEvent> events = draw_campaign_events(
-      scenario, reference.trajectory.points, 3 * wanted, seed, campaign_kind_of(scenario));
+  const std::vector<PopUpEvent> events =
+      draw_campaign_events(scenario, reference.trajectory.points, 3 * wanted, seed, campaign_kind_of(scenario));
 
   std::vector<Variant> variants;
   for (Variant& v : all_variants()) {
@@ -337,20 +369,23 @@ int run(int argc, char** argv) {
   std::size_t flown = 0;
   std::size_t solvable = 0;  // problems where some replanner found a feasible detour
   const auto print_table = [&] {
-  const std::size_t n = astar_out.size();
-    std::printf("%s: %zu local problems from %zu events flown (campaign seed %llu); %zu have a feasible detour "
-                "from some replanner\n\n", scenario.name.c_str(), n, flown, static_cast<unsigned long long>(seed),
-                solvable);
-    std::printf("| replanner | feasible | beats A* on J | A* only feasible | J / J_A* (median, both feasible) "
-                "| J / J_A* (mean) | better / worse than seeding-only | J / J_seeding (mean) | evaluations p50 "
-                "| CPU ms p50 | CPU ms p99 |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    const std::size_t n = astar_out.size();
+    std::printf(
+        "%s: %zu local problems from %zu events flown (campaign seed %llu); %zu have a feasible detour "
+        "from some replanner\n\n",
+        scenario.name.c_str(), n, flown, static_cast<unsigned long long>(seed), solvable);
+    std::printf(
+        "| replanner | feasible | beats A* on J | A* only feasible | J / J_A* (median, both feasible) "
+        "| J / J_A* (mean) | better / worse than seeding-only | J / J_seeding (mean) | evaluations p50 "
+        "| CPU ms p50 | CPU ms p99 |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     std::vector<double> ams;
     std::size_t afeas = 0;
     for (const Outcome& a : astar_out) {
       ams.push_back(a.ms);
       afeas += a.feasible;
     }
-    std::printf("| sparse-astar | %zu | | | | | | | | %.1f | %.1f |\n", afeas, nearest_rank_quantile(ams, 0.5), nearest_rank_quantile(ams, 0.99));
+    std::printf("| sparse-astar | %zu | | | | | | | | %.1f | %.1f |\n", afeas, nearest_rank_quantile(ams, 0.5),
+                nearest_rank_quantile(ams, 0.99));
     for (std::size_t v = 0; v < variants.size(); ++v) {
       std::size_t feasible = 0, wins = 0, astar_only = 0, better = 0, worse = 0, both_seeded = 0;
       std::vector<double> ratio, ms, evals;
@@ -380,8 +415,8 @@ int run(int argc, char** argv) {
       }
       std::printf("| %s | %zu | %zu (%.1f %%) | %zu | %.4f | %.4f | %zu / %zu | %.4f | %.0f | %.1f | %.1f |\n",
                   variants[v].name.c_str(), feasible, wins, 100.0 * double(wins) / double(n), astar_only,
-                  nearest_rank_quantile(ratio, 0.5), ratio_sum / double(std::max<std::size_t>(1, ratio.size())), better, worse,
-                  seeded_sum / double(std::max<std::size_t>(1, both_seeded)), nearest_rank_quantile(evals, 0.5),
+                  nearest_rank_quantile(ratio, 0.5), ratio_sum / double(std::max<std::size_t>(1, ratio.size())), better,
+                  worse, seeded_sum / double(std::max<std::size_t>(1, both_seeded)), nearest_rank_quantile(evals, 0.5),
                   nearest_rank_quantile(ms, 0.5), nearest_rank_quantile(ms, 0.99));
     }
     std::fflush(stdout);

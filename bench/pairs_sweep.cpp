@@ -8,8 +8,8 @@
 //   uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]
 //                       [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]
 //
-// Defaults: the refined planner's options (--cell-z: the duplicate cell's height, metres). Prints the pairs over 1.02 x the peer, the ones
-// only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
+// Defaults: the refined planner's options (--cell-z: the duplicate cell's height, metres). Prints the pairs over 1.02 x
+// the peer, the ones only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,15 +121,23 @@ int run(int argc, char** argv) {
   const auto map = shared_planning_map(scenario);
   const TrajectoryValidator validator(*map, scenario.vehicle);
   const CostModel cost(*map, scenario.cost);
-  const auto pairs = random_endpoint_pairs(*map, validator, scenario.vehicle,
-                                           {.count = stored["pairs"].size(), .seed = stored["seed"].get<std::uint64_t>()});
+  const auto pairs =
+      random_endpoint_pairs(*map, validator, scenario.vehicle,
+                            {.count = stored["pairs"].size(), .seed = stored["seed"].get<std::uint64_t>()});
   ImprovedSparseAStar planner(options);
   std::vector<double> ratios, cpu;
   int only_peer = 0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const EndpointPair& p = pairs[i];
-    const PlanningProblem pb{*map, scenario.vehicle, validator, cost, p.start, p.goal,
-                             scenario.vehicle.resolved_max_range_m(p.start, p.goal), std::nullopt, std::nullopt};
+    const PlanningProblem pb{*map,
+                             scenario.vehicle,
+                             validator,
+                             cost,
+                             p.start,
+                             p.goal,
+                             scenario.vehicle.resolved_max_range_m(p.start, p.goal),
+                             std::nullopt,
+                             std::nullopt};
     const std::clock_t c0 = std::clock();
     const PlanResult r = planner.plan(pb, {.time_budget_s = 60.0});
     cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
@@ -143,12 +151,18 @@ int run(int argc, char** argv) {
     ratios.push_back(r.cost.total / peer.get<double>());
     if (ratios.back() > 1.02) std::printf("pair %zu: ratio %.3f\n", i, ratios.back());
   }
-  std::printf("weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d: %zu compared, "
-              "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
-              options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
-              options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
-              interpolated_quantile(ratios, 0.5), ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()),
-              interpolated_quantile(cpu, 0.5), cpu.empty() ? 0.0 : [&] { double s = 0; for (double c : cpu) s += c; return s / double(cpu.size()); }());
+  std::printf(
+      "weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d: %zu compared, "
+      "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
+      options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
+      options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
+      interpolated_quantile(ratios, 0.5),
+      ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()), interpolated_quantile(cpu, 0.5),
+      cpu.empty() ? 0.0 : [&] {
+        double s = 0;
+        for (double c : cpu) s += c;
+        return s / double(cpu.size());
+      }());
   return 0;
 }
 

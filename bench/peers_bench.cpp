@@ -29,9 +29,15 @@ struct Scene {
         cost(map, scenario.cost) {}
 
   PlanningProblem problem() const {
-    return {map,  scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+    return {map,
+            scenario.vehicle,
+            validator,
+            cost,
+            scenario.start,
+            scenario.goal,
             scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-            std::nullopt, std::nullopt};
+            std::nullopt,
+            std::nullopt};
   }
 
   Scenario scenario;
@@ -82,9 +88,17 @@ struct PopUp {
     }
   }
   LocalProblem problem(std::uint64_t seed) const {
-    return LocalProblem{map,        scenario.vehicle, validator,  cost,
-                        approach_from, local_start,   local_goal, depart_to,
-                        1.5 * (local_goal - local_start).norm(), 0.05, seed};
+    return LocalProblem{map,
+                        scenario.vehicle,
+                        validator,
+                        cost,
+                        approach_from,
+                        local_start,
+                        local_goal,
+                        depart_to,
+                        1.5 * (local_goal - local_start).norm(),
+                        0.05,
+                        seed};
   }
 };
 
@@ -118,7 +132,9 @@ void pagmo_replan(benchmark::State& state, PagmoAlgorithm algorithm) {
 }
 
 void BM_Ompl_RrtStar_Mountain(benchmark::State& s) { ompl_plan(s, OmplPlannerKind::RrtStar, "mountain"); }
-void BM_Ompl_InformedRrtStar_Mountain(benchmark::State& s) { ompl_plan(s, OmplPlannerKind::InformedRrtStar, "mountain"); }
+void BM_Ompl_InformedRrtStar_Mountain(benchmark::State& s) {
+  ompl_plan(s, OmplPlannerKind::InformedRrtStar, "mountain");
+}
 void BM_Ompl_BitStar_Mountain(benchmark::State& s) { ompl_plan(s, OmplPlannerKind::BitStar, "mountain"); }
 void BM_Ompl_RrtConnect_Mountain(benchmark::State& s) { ompl_plan(s, OmplPlannerKind::RrtConnect, "mountain"); }
 void BM_Ompl_RrtStar_Urban(benchmark::State& s) { ompl_plan(s, OmplPlannerKind::RrtStar, "urban"); }

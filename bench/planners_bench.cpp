@@ -18,7 +18,8 @@ using namespace uavplan;
 
 const Mission& scene(const std::string& which) {
   // One map per scene for the whole run: building it is not what is measured.
-  static const Mission mountain = Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-mountain.yaml");
+  static const Mission mountain =
+      Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-mountain.yaml");
   static const Mission urban = Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-urban.yaml");
   return which == "mountain" ? mountain : urban;
 }
@@ -27,8 +28,10 @@ template <class Planner, class Options = void>
 void plan_scene(benchmark::State& state, const std::string& which, const Options* options = nullptr) {
   const PlanningProblem pb = scene(which).problem();
   Planner planner = [&] {
-    if constexpr (std::is_void_v<Options>) return Planner();
-    else return options ? Planner(*options) : Planner();
+    if constexpr (std::is_void_v<Options>)
+      return Planner();
+    else
+      return options ? Planner(*options) : Planner();
   }();
   PlanResult r;
   for (auto _ : state) {
@@ -72,12 +75,22 @@ ImprovedSparseAStarOptions heuristic_only_improved() {
 const SparseAStarOptions fast_sparse_options = fast_search();
 const ImprovedSparseAStarOptions fast_improved_options = fast_improved();
 const ImprovedSparseAStarOptions heuristic_improved_options = heuristic_only_improved();
-void BM_SparseAStarCostToGo_Mountain(benchmark::State& st) { plan_scene<SparseAStar>(st, "mountain", &fast_sparse_options); }
+void BM_SparseAStarCostToGo_Mountain(benchmark::State& st) {
+  plan_scene<SparseAStar>(st, "mountain", &fast_sparse_options);
+}
 void BM_SparseAStarCostToGo_Urban(benchmark::State& st) { plan_scene<SparseAStar>(st, "urban", &fast_sparse_options); }
-void BM_ImprovedCostToGo_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain", &heuristic_improved_options); }
-void BM_ImprovedCostToGo_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban", &heuristic_improved_options); }
-void BM_ImprovedCostToGoRelaxed_Mountain(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "mountain", &fast_improved_options); }
-void BM_ImprovedCostToGoRelaxed_Urban(benchmark::State& st) { plan_scene<ImprovedSparseAStar>(st, "urban", &fast_improved_options); }
+void BM_ImprovedCostToGo_Mountain(benchmark::State& st) {
+  plan_scene<ImprovedSparseAStar>(st, "mountain", &heuristic_improved_options);
+}
+void BM_ImprovedCostToGo_Urban(benchmark::State& st) {
+  plan_scene<ImprovedSparseAStar>(st, "urban", &heuristic_improved_options);
+}
+void BM_ImprovedCostToGoRelaxed_Mountain(benchmark::State& st) {
+  plan_scene<ImprovedSparseAStar>(st, "mountain", &fast_improved_options);
+}
+void BM_ImprovedCostToGoRelaxed_Urban(benchmark::State& st) {
+  plan_scene<ImprovedSparseAStar>(st, "urban", &fast_improved_options);
+}
 BENCHMARK(BM_SparseAStarCostToGo_Mountain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGo_Mountain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImprovedCostToGoRelaxed_Mountain)->Unit(benchmark::kMillisecond);

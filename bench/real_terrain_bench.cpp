@@ -34,7 +34,8 @@ const fs::path& raster() {
     const fs::path f = fs::temp_directory_path() / ("uavplan-bench-100km-" + std::to_string(::getpid()) + ".tif");
     GDALAllRegister();
     const int n = 3420;
-    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(f.c_str(), n, n, 1, GDT_Float32, nullptr);
+    GDALDataset* ds =
+        GetGDALDriverManager()->GetDriverByName("GTiff")->Create(f.c_str(), n, n, 1, GDT_Float32, nullptr);
     double gt[6] = {10.025, arc_second, 0.0, 0.975, 0.0, -arc_second};
     ds->SetGeoTransform(gt);
     OGRSpatialReference wgs84;
@@ -53,7 +54,8 @@ const fs::path& raster() {
       }
     }
     GDALClose(ds);
-    std::atexit([] { fs::remove(fs::temp_directory_path() / ("uavplan-bench-100km-" + std::to_string(::getpid()) + ".tif")); });
+    std::atexit(
+        [] { fs::remove(fs::temp_directory_path() / ("uavplan-bench-100km-" + std::to_string(::getpid()) + ".tif")); });
     return f;
   }();
   return file;
@@ -65,7 +67,9 @@ std::string scenario_text() {
          "map:\n"
          "  bounds: {x_min_m: -50000, x_max_m: 50000, y_min_m: -50000, y_max_m: 50000}\n"
          "  resolution_m: 30\n"
-         "  elevation: {file: " + raster().string() + "}\n"
+         "  elevation: {file: " +
+         raster().string() +
+         "}\n"
          "vehicle: {speed_mps: 60, ceiling: {reference: above_datum, value_m: 1300}, max_range_factor: 1.5}\n"
          "start: {x_m: -45000, y_m: -45000, z_m: 900}\n"
          "goal: {x_m: 45000, y_m: 45000, z_m: 900}\n";
@@ -106,8 +110,9 @@ void BM_Plan100km(benchmark::State& state) {
   const EquivalentDigitalMap map = planning_map(s);
   const TrajectoryValidator validator(map, s.vehicle);
   const CostModel cost(map, s.cost);
-  const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal,
-                                s.vehicle.resolved_max_range_m(s.start, s.goal), std::nullopt, std::nullopt};
+  const PlanningProblem problem{
+      map,          s.vehicle,   validator, cost, s.start, s.goal, s.vehicle.resolved_max_range_m(s.start, s.goal),
+      std::nullopt, std::nullopt};
   ImprovedSparseAStar planner;
   PlanResult r;
   for (auto _ : state) r = planner.plan(problem, {});

@@ -26,7 +26,7 @@ std::string stretched_mountain(double side_km, double cell_m) {
   const double k = side_km / 50.0;
   const auto m = [k](double paper_km) { return std::to_string(paper_km * 1000.0 * k); };
   std::string peaks;
-  const double p[7][5] = {{10, 8, 1900, 4, 4}, {18, 16, 2300, 5, 3.5}, {26, 9, 2100, 4.5, 5}, {28, 22, 1800, 4, 4},
+  const double p[7][5] = {{10, 8, 1900, 4, 4},  {18, 16, 2300, 5, 3.5},   {26, 9, 2100, 4.5, 5}, {28, 22, 1800, 4, 4},
                           {15, 25, 1600, 5, 4}, {36, 13, 1700, 3.5, 4.5}, {22, 4, 1500, 4, 3}};
   for (const auto& q : p) {
     peaks += "    - {x_m: " + m(q[0]) + ", y_m: " + m(q[1]) + ", height_m: " + std::to_string(q[2]) +
@@ -34,14 +34,24 @@ std::string stretched_mountain(double side_km, double cell_m) {
   }
   return "name: stretched-mountain\n"
          "map:\n"
-         "  bounds: {x_min_m: 0, x_max_m: " + m(50) + ", y_min_m: 0, y_max_m: " + m(50) + "}\n"
-         "  resolution_m: " + std::to_string(cell_m) + "\n"
-         "  horizontal_unit_m: " + std::to_string(1000.0 * k) + "\n"
+         "  bounds: {x_min_m: 0, x_max_m: " +
+         m(50) + ", y_min_m: 0, y_max_m: " + m(50) +
+         "}\n"
+         "  resolution_m: " +
+         std::to_string(cell_m) +
+         "\n"
+         "  horizontal_unit_m: " +
+         std::to_string(1000.0 * k) +
+         "\n"
          "  base_terrain: {a: 1.0, b: 0.3, c: 0.6, d: 0.2, e: 0.4, f: 0.5, g: 0.35, scale_m: 120, offset: 2.5}\n"
-         "  peaks:\n" + peaks +
+         "  peaks:\n" +
+         peaks +
          "vehicle: {speed_mps: 60, max_range_factor: 1.5, ceiling: {reference: above_datum, value_m: 1000}}\n"
-         "start: {x_m: " + m(2) + ", y_m: " + m(2) + ", z_m: 600}\n"
-         "goal: {x_m: " + m(35) + ", y_m: " + m(20) + ", z_m: 900}\n";
+         "start: {x_m: " +
+         m(2) + ", y_m: " + m(2) +
+         ", z_m: 600}\n"
+         "goal: {x_m: " +
+         m(35) + ", y_m: " + m(20) + ", z_m: 900}\n";
 }
 
 double heap_bytes() {
@@ -56,8 +66,7 @@ void BM_PlanScaling(benchmark::State& state) {
   state.counters["nodes"] = nodes;
   if (nodes > EquivalentDigitalMap::max_grid_nodes) {
     state.SkipWithError("grid over the 2e7-node cap (refused by the map)");
-    for (auto _ : state) {
-    }
+    for (auto _ : state) {}
     return;
   }
   const Scenario s = load_scenario_text(stretched_mountain(side_km, cell_m), "stretched-mountain");
@@ -69,8 +78,9 @@ void BM_PlanScaling(benchmark::State& state) {
   state.counters["map_MB"] = (heap_bytes() - heap_before) / 1e6;
   const TrajectoryValidator validator(*map, s.vehicle);
   const CostModel cost(*map, s.cost);
-  const PlanningProblem problem{*map, s.vehicle, validator, cost, s.start, s.goal,
-                                s.vehicle.resolved_max_range_m(s.start, s.goal), std::nullopt, std::nullopt};
+  const PlanningProblem problem{
+      *map,         s.vehicle,   validator, cost, s.start, s.goal, s.vehicle.resolved_max_range_m(s.start, s.goal),
+      std::nullopt, std::nullopt};
   ImprovedSparseAStar planner;
   PlanResult r;
   for (auto _ : state) r = planner.plan(problem, {});
@@ -88,9 +98,16 @@ void BM_PlanScaling(benchmark::State& state) {
 // Map size at 100 m cells, then cell size on the 50 km square, then the largest grids.
 BENCHMARK(BM_PlanScaling)
     ->ArgNames({"side_km", "cell_m"})
-    ->Args({50, 100})->Args({100, 100})->Args({150, 100})->Args({200, 100})
-    ->Args({50, 200})->Args({50, 50})->Args({50, 25})
-    ->Args({100, 25})->Args({200, 50})->Args({200, 25})
+    ->Args({50, 100})
+    ->Args({100, 100})
+    ->Args({150, 100})
+    ->Args({200, 100})
+    ->Args({50, 200})
+    ->Args({50, 50})
+    ->Args({50, 25})
+    ->Args({100, 25})
+    ->Args({200, 50})
+    ->Args({200, 25})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 

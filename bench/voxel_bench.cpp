@@ -59,16 +59,18 @@ void BM_VoxelAllScenarios(benchmark::State& state, const std::string& name) {
   state.counters["problems"] = double(solved);
   state.counters["mismatches"] = double(mismatched);
   state.counters["expanded_per_problem"] = double(expanded) / double(solved);
-  state.counters["problems_per_s"] =
-      benchmark::Counter(double(solved), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["problems_per_s"] = benchmark::Counter(double(solved), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 BENCHMARK_CAPTURE(BM_VoxelAllScenarios, Simple, std::string("Simple"))
-    ->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_VoxelAllScenarios, Complex, std::string("Complex"))
-    ->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_VoxelAllScenarios, DA1, std::string("DA1"))
-    ->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_VoxelAllScenarios, DA1, std::string("DA1"))->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// GridAStar on the built-in paper mountain scene; range(0) = horizontal cell, range(1)
 /// = vertical cell, metres.
@@ -77,9 +79,15 @@ void BM_GridAStarPaperMountain(benchmark::State& state) {
   const uavplan::EquivalentDigitalMap map = uavplan::planning_map(scene);
   const uavplan::TrajectoryValidator validator(map, scene.vehicle);
   const uavplan::CostModel cost(map, scene.cost);
-  const uavplan::PlanningProblem problem{
-      map, scene.vehicle, validator, cost, scene.start, scene.goal,
-      scene.vehicle.resolved_max_range_m(scene.start, scene.goal), std::nullopt, std::nullopt};
+  const uavplan::PlanningProblem problem{map,
+                                         scene.vehicle,
+                                         validator,
+                                         cost,
+                                         scene.start,
+                                         scene.goal,
+                                         scene.vehicle.resolved_max_range_m(scene.start, scene.goal),
+                                         std::nullopt,
+                                         std::nullopt};
   uavplan::GridAStarOptions options;
   options.horizontal_cell_m = double(state.range(0));
   options.vertical_cell_m = double(state.range(1));
@@ -96,13 +104,15 @@ void BM_GridAStarPaperMountain(benchmark::State& state) {
   state.counters["length_km"] = r.cost.length_m / 1000.0;
   state.counters["expanded"] = double(r.stats.nodes_expanded);
   state.counters["violations"] = double(r.verdict.violations.size());
-  state.counters["clearance_violations"] =
-      double(r.verdict.count(uavplan::ViolationKind::Clearance));
+  state.counters["clearance_violations"] = double(r.verdict.count(uavplan::ViolationKind::Clearance));
 }
 
 BENCHMARK(BM_GridAStarPaperMountain)
-    ->Args({500, 100})->Args({200, 50})->Args({100, 50})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Args({500, 100})
+    ->Args({200, 50})
+    ->Args({100, 50})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

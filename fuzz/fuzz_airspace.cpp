@@ -14,8 +14,9 @@ namespace {
 
 void check_limit(const std::optional<uavplan::AirspaceLimit>& limit) {
   if (!limit) return;
-  UAVPLAN_ORACLE("airspace: limit", uavplan::fuzz::finite_in(limit->value_m, -1e5, 1e5) &&
-                                        (limit->reference != uavplan::AirspaceLimit::Reference::Agl || limit->value_m >= 0.0));
+  UAVPLAN_ORACLE("airspace: limit",
+                 uavplan::fuzz::finite_in(limit->value_m, -1e5, 1e5) &&
+                     (limit->reference != uavplan::AirspaceLimit::Reference::Agl || limit->value_m >= 0.0));
 }
 
 }  // namespace

@@ -24,8 +24,7 @@ int run_reader(const std::uint8_t* data, std::size_t size, Read read) {
   if (size > max_input_bytes) return 0;
   try {
     read(as_text(data, size));
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
   return 0;
 }
 

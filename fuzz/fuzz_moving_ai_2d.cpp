@@ -10,7 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavplan::fuzz;
-  if (const auto map = accepted(data, size, [](std::string_view t) { return uavplan::parse_grid_map_2d(t, "fuzz.map"); }))
+  if (const auto map =
+          accepted(data, size, [](std::string_view t) { return uavplan::parse_grid_map_2d(t, "fuzz.map"); }))
     UAVPLAN_ORACLE("2d map: sizes", map->size_x() > 0 && map->size_y() > 0 && map->size_z() == 1 &&
                                         map->voxel_count() == std::size_t(map->size_x()) * std::size_t(map->size_y()));
   if (const auto problems =

@@ -50,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double voxels = declared_voxels(text);
   if (voxels <= double(uavplan::VoxelMap::max_voxels) && voxels > max_fuzzed_voxels) return 0;
   using namespace uavplan::fuzz;
-  if (const auto map = accepted(data, size, [](std::string_view t) { return uavplan::parse_voxel_map(t, "fuzz.3dmap"); }))
+  if (const auto map =
+          accepted(data, size, [](std::string_view t) { return uavplan::parse_voxel_map(t, "fuzz.3dmap"); }))
     UAVPLAN_ORACLE("3d map: sizes", map->size_x() > 0 && map->size_y() > 0 && map->size_z() > 0 &&
                                         double(map->voxel_count()) <= double(uavplan::VoxelMap::max_voxels) &&
                                         map->voxel_count() == std::size_t(map->size_x()) * std::size_t(map->size_y()) *
@@ -59,7 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           accepted(data, size, [](std::string_view t) { return uavplan::parse_voxel_scenarios(t, "fuzz.3dscen"); })) {
     for (const auto& p : scen->problems)
       UAVPLAN_ORACLE("3d scen: problem", p.start.x >= 0 && p.start.y >= 0 && p.start.z >= 0 && p.goal.x >= 0 &&
-                                             p.goal.y >= 0 && p.goal.z >= 0 && finite_in(p.optimal_length, 0.0, INFINITY) &&
+                                             p.goal.y >= 0 && p.goal.z >= 0 &&
+                                             finite_in(p.optimal_length, 0.0, INFINITY) &&
                                              finite_in(p.heuristic_ratio, 0.0, INFINITY));
   }
   return 0;

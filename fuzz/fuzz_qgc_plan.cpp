@@ -39,7 +39,8 @@ bool near_origin(double lat, double lon, const uavplan::GeoOrigin& o) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavplan::fuzz;
-  const auto plan = accepted(data, size, [](std::string_view text) { return uavplan::parse_qgc_plan(text, "fuzz.plan"); });
+  const auto plan =
+      accepted(data, size, [](std::string_view text) { return uavplan::parse_qgc_plan(text, "fuzz.plan"); });
   if (!plan) return 0;
   UAVPLAN_ORACLE("plan: finite speeds", std::isfinite(plan->cruise_speed_mps) && std::isfinite(plan->hover_speed_mps));
   UAVPLAN_ORACLE("plan: finite home", std::isfinite(plan->planned_home.latitude_deg) &&
@@ -48,10 +49,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& item : plan->items)
     for (const double p : item.params) UAVPLAN_ORACLE("plan: parameter finite or null", !std::isinf(p));
   for (const auto& polygon : plan->fence_polygons)
-    for (const auto& v : polygon.vertices) UAVPLAN_ORACLE("plan: finite fence vertex", std::isfinite(v[0]) && std::isfinite(v[1]));
+    for (const auto& v : polygon.vertices)
+      UAVPLAN_ORACLE("plan: finite fence vertex", std::isfinite(v[0]) && std::isfinite(v[1]));
   for (const auto& c : plan->fence_circles)
-    UAVPLAN_ORACLE("plan: finite fence circle", std::isfinite(c.latitude_deg) && std::isfinite(c.longitude_deg) &&
-                                                    std::isfinite(c.radius_m));
+    UAVPLAN_ORACLE("plan: finite fence circle",
+                   std::isfinite(c.latitude_deg) && std::isfinite(c.longitude_deg) && std::isfinite(c.radius_m));
 
   uavplan::ExportedMission mission;
   std::vector<uavplan::GeodeticPoint> kept;
@@ -69,7 +71,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& g : kept) mission.waypoints.points.push_back(frame.to_local(g));
   std::vector<uavplan::QgcGeofenceCircle> circles;
   for (const auto& c : plan->fence_circles) {
-    if (!near_origin(c.latitude_deg, c.longitude_deg, mission.origin) || !(c.radius_m > 0.0 && c.radius_m <= 1e6)) continue;
+    if (!near_origin(c.latitude_deg, c.longitude_deg, mission.origin) || !(c.radius_m > 0.0 && c.radius_m <= 1e6))
+      continue;
     uavplan::MissionNoFlyZone zone;
     zone.zone.shape = uavplan::NoFlyZone::Shape::Circle;
     const uavplan::Vec3 centre = frame.to_local({c.latitude_deg, c.longitude_deg, 0.0});
@@ -85,8 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   UAVPLAN_ORACLE("plan round trip: items", back.items.size() == kept.size());
   for (std::size_t i = 0; i < kept.size(); ++i) {
     const auto& item = back.items[i];
-    UAVPLAN_ORACLE("plan round trip: fields", item.command == 16 && item.frame == 0 && item.auto_continue &&
-                                                  item.do_jump_id == int(i) + 1);
+    UAVPLAN_ORACLE("plan round trip: fields",
+                   item.command == 16 && item.frame == 0 && item.auto_continue && item.do_jump_id == int(i) + 1);
     UAVPLAN_ORACLE("plan round trip: latitude", within(item.params[4], kept[i].latitude_deg, 1e-9));
     UAVPLAN_ORACLE("plan round trip: longitude", within(item.params[5], kept[i].longitude_deg, 1e-9));
     UAVPLAN_ORACLE("plan round trip: altitude", within(item.params[6], kept[i].altitude_m, 1e-6));

@@ -114,7 +114,8 @@ void check_bounds(const uavplan::Scenario& s) {
                  finite_in(v.planning_rate_fraction, 0.0, 1.0) && v.planning_rate_fraction > 0.0);
   using Reference = uavplan::Ceiling::Reference;
   if (v.ceiling.reference != Reference::None) UAVPLAN_ORACLE("scenario: ceiling", std::isfinite(v.ceiling.value_m));
-  if (v.ceiling.reference == Reference::AboveGround) UAVPLAN_ORACLE("scenario: ceiling above ground", v.ceiling.value_m > 0.0);
+  if (v.ceiling.reference == Reference::AboveGround)
+    UAVPLAN_ORACLE("scenario: ceiling above ground", v.ceiling.value_m > 0.0);
   UAVPLAN_ORACLE("scenario: w_length", finite_in(s.cost.length, 0.0, inf) && s.cost.length > 0.0);
   UAVPLAN_ORACLE("scenario: w_exposure", finite_in(s.cost.exposure, 0.0, inf));
   UAVPLAN_ORACLE("scenario: start and goal", s.start.allFinite() && s.goal.allFinite() && s.start != s.goal);
@@ -169,14 +170,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const std::string text = uavplan::scenario_text_with_events(as_text(data, size), "fuzz.yaml", s->events, s->seed,
                                                               "written back by fuzz_scenario_loader");
-  const auto back = reread("scenario round trip", [&] { return uavplan::load_scenario_text(text, "fuzz-written.yaml", base, limits); });
+  const auto back = reread("scenario round trip",
+                           [&] { return uavplan::load_scenario_text(text, "fuzz-written.yaml", base, limits); });
   UAVPLAN_ORACLE("scenario round trip: name", back.name == s->name && back.description == s->description);
   // The elevation grid is compared by identity in MapSpec ==; the empty base directory
   // leaves none to load.
   UAVPLAN_ORACLE("scenario round trip: map", back.map == s->map);
   UAVPLAN_ORACLE("scenario round trip: vehicle", same_vehicle(back.vehicle, s->vehicle));
-  UAVPLAN_ORACLE("scenario round trip: cost", same_bits(back.cost.length, s->cost.length) &&
-                                                  same_bits(back.cost.exposure, s->cost.exposure));
+  UAVPLAN_ORACLE("scenario round trip: cost",
+                 same_bits(back.cost.length, s->cost.length) && same_bits(back.cost.exposure, s->cost.exposure));
   UAVPLAN_ORACLE("scenario round trip: start and goal", back.start == s->start && back.goal == s->goal);
   UAVPLAN_ORACLE("scenario round trip: seed", back.seed == s->seed);
   UAVPLAN_ORACLE("scenario round trip: origin",

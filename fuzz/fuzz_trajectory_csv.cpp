@@ -31,7 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   UAVPLAN_ORACLE("csv round trip: extra columns", u.extra_columns == t->extra_columns);
   UAVPLAN_ORACLE("csv round trip: extra values", u.extra_values.size() == t->extra_values.size());
   for (std::size_t i = 0; i < t->points.size(); ++i)
-    for (int k = 0; k < 3; ++k) UAVPLAN_ORACLE("csv round trip: point bits", same_bits(u.points[i][k], t->points[i][k]));
+    for (int k = 0; k < 3; ++k)
+      UAVPLAN_ORACLE("csv round trip: point bits", same_bits(u.points[i][k], t->points[i][k]));
   for (std::size_t i = 0; i < t->extra_values.size(); ++i)
     UAVPLAN_ORACLE("csv round trip: extra bits", same_bits(u.extra_values[i], t->extra_values[i]));
   return 0;

@@ -27,7 +27,8 @@ constexpr std::size_t max_round_trip_waypoints = 64;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace uavplan::fuzz;
-  const auto items = accepted(data, size, [](std::string_view text) { return uavplan::parse_wpl(text, "fuzz.waypoints"); });
+  const auto items =
+      accepted(data, size, [](std::string_view text) { return uavplan::parse_wpl(text, "fuzz.waypoints"); });
   if (!items) return 0;
   for (std::size_t i = 0; i < items->size(); ++i) UAVPLAN_ORACLE("wpl: sequence", (*items)[i].seq == int(i));
 
@@ -36,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& item : *items) {
     const double lat = item.params[4], lon = item.params[5], alt = item.params[6];
     if (!finite_in(lat, -85.0, 85.0) || !finite_in(lon, -180.0, 180.0) || !finite_in(alt, -1e6, 1e6)) continue;
-    if (!kept.empty() && (!within(lat, kept[0].latitude_deg, 1.0) || !within(lon, kept[0].longitude_deg, 1.0))) continue;
+    if (!kept.empty() && (!within(lat, kept[0].latitude_deg, 1.0) || !within(lon, kept[0].longitude_deg, 1.0)))
+      continue;
     kept.push_back({lat, lon, alt});
     radii.push_back(finite_in(item.params[1], 0.0, 1e6) ? item.params[1] : 5.0);
     if (kept.size() == max_round_trip_waypoints) break;

@@ -21,8 +21,7 @@ namespace uavplan::fuzz {
 }
 
 /// UAVPLAN_ORACLE("name", condition): aborts with both when the condition is false.
-#define UAVPLAN_ORACLE(oracle, ...) \
-  ((__VA_ARGS__) ? void(0) : ::uavplan::fuzz::oracle_failed(oracle, #__VA_ARGS__))
+#define UAVPLAN_ORACLE(oracle, ...) ((__VA_ARGS__) ? void(0) : ::uavplan::fuzz::oracle_failed(oracle, #__VA_ARGS__))
 
 inline bool same_bits(double a, double b) noexcept {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
@@ -40,7 +39,8 @@ inline bool verbose() {
 /// read(text) when the reader accepts the input; nullopt for an InputError (bad input,
 /// the documented answer) or an input over max_input_bytes.
 template <class Read>
-auto accepted(const std::uint8_t* data, std::size_t size, Read read) -> std::optional<decltype(read(std::string_view{}))> {
+auto accepted(const std::uint8_t* data, std::size_t size, Read read)
+    -> std::optional<decltype(read(std::string_view{}))> {
   if (size > max_input_bytes) return std::nullopt;
   try {
     auto value = read(as_text(data, size));

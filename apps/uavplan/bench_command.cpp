@@ -19,7 +19,8 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("SCENARIO", args->scenario, scenario_argument_help);
   cmd->add_option("--budgets", args->budgets, "wall-clock budgets of the OMPL planners, seconds (default 0.01,0.1,1)")
       ->delimiter(',');
-  cmd->add_option("--seed", args->seed, "seed of OMPL, pagmo, the flight and the random pairs (default: the scenario's)");
+  cmd->add_option("--seed", args->seed,
+                  "seed of OMPL, pagmo, the flight and the random pairs (default: the scenario's)");
   cmd->add_option("--json", args->json, "also write the results as JSON to this file");
   cmd->add_option("--pairs", args->pairs,
                   "plan N seeded random start/goal pairs over the scenario's map instead of its own pair "

@@ -40,12 +40,10 @@ VoxelMap load(const BenchVoxelArgs& a, std::vector<Problem>& problems) {
   const std::filesystem::path dir = scen.parent_path();
   if (scen.extension() == ".3dscen") {
     const VoxelScenarioFile file = read_voxel_scenarios(scen);
-    const std::filesystem::path map_file =
-        a.map_path.empty() ? dir / file.map_name : std::filesystem::path(a.map_path);
+    const std::filesystem::path map_file = a.map_path.empty() ? dir / file.map_name : std::filesystem::path(a.map_path);
     VoxelMap map = read_voxel_map(map_file);
     check_problems_fit_map(file, map, scen.string());
-    for (const auto& p : file.problems)
-      problems.push_back({p.start, p.goal, p.optimal_length, p.line});
+    for (const auto& p : file.problems) problems.push_back({p.start, p.goal, p.optimal_length, p.line});
     return map;
   }
   if (scen.extension() == ".scen") {
@@ -73,9 +71,8 @@ VoxelMap load(const BenchVoxelArgs& a, std::vector<Problem>& problems) {
 int run_bench_voxel(const BenchVoxelArgs& a) {
   std::vector<Problem> problems;
   const VoxelMap map = load(a, problems);
-  std::printf("map %d x %d x %d, %zu blocked voxels; %zu problems in %s\n", map.size_x(),
-              map.size_y(), map.size_z(), map.blocked_count(), problems.size(),
-              a.scenario_path.c_str());
+  std::printf("map %d x %d x %d, %zu blocked voxels; %zu problems in %s\n", map.size_x(), map.size_y(), map.size_z(),
+              map.blocked_count(), problems.size(), a.scenario_path.c_str());
   VoxelAStar astar(map);
   std::size_t total = 0, matched = 0, expanded = 0, reported = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,12 +85,10 @@ int run_bench_voxel(const BenchVoxelArgs& a) {
     if (r.found() && std::abs(r.length - p.optimal) <= a.tolerance) {
       ++matched;
     } else if (reported++ < 10) {
-      std::printf("  mismatch at line %zu: optimal %.8f, found %.8f\n", p.line, p.optimal,
-                  r.length);
+      std::printf("  mismatch at line %zu: optimal %.8f, found %.8f\n", p.line, p.optimal, r.length);
     }
   }
-  const double seconds =
-      seconds_since(t0);
+  const double seconds = seconds_since(t0);
   std::printf(
       "matched %zu/%zu (tolerance %g) in %.3f s: %.3f ms per problem, %.0f expansions "
       "per problem\n",
@@ -106,18 +101,15 @@ int run_bench_voxel(const BenchVoxelArgs& a) {
 
 void add_bench_voxel_command(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<BenchVoxelArgs>();
-  auto* cmd = app.add_subcommand(
-      "bench-voxel",
-      "solve Moving AI benchmark problems (.3dscen voxel or .scen 2D grid) with grid A* and "
-      "report how many optimal lengths match; exit 1 on any mismatch");
+  auto* cmd = app.add_subcommand("bench-voxel",
+                                 "solve Moving AI benchmark problems (.3dscen voxel or .scen 2D grid) with grid A* and "
+                                 "report how many optimal lengths match; exit 1 on any mismatch");
   cmd->add_option("SCENARIOS", args->scenario_path, "a .3dscen or .scen file")->required();
-  cmd->add_option("--map", args->map_path,
-                  "the map file (default: the name the scenario file gives, next to it)");
+  cmd->add_option("--map", args->map_path, "the map file (default: the name the scenario file gives, next to it)");
   cmd->add_option("--limit", args->limit, "solve at most N problems (0 = all)");
   cmd->add_option("--stride", args->stride, "solve every K-th problem (spread over buckets)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--tolerance", args->tolerance, "largest accepted length difference")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--tolerance", args->tolerance, "largest accepted length difference")->check(CLI::NonNegativeNumber);
   cmd->callback([args, &context] { context.exit_code = run_bench_voxel(*args); });
 }
 

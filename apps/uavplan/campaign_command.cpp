@@ -89,7 +89,9 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
 }
 
 /// 0 when no flight was affected (no replan, no latency): the table's and the JSON's zero.
-double quantile_or_zero(const std::vector<double>& v, double q) { return v.empty() ? 0.0 : interpolated_quantile(v, q); }
+double quantile_or_zero(const std::vector<double>& v, double q) {
+  return v.empty() ? 0.0 : interpolated_quantile(v, q);
+}
 double latency_quantile(const Tally& t, double q) { return quantile_or_zero(t.latency_s, q); }
 double largest(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
@@ -118,10 +120,14 @@ nlohmann::json to_json(const PopUpEvent& event) {
                       {"appear_time_s", event.appear_time_s},
                       {"detection", event.detection == PopUpEvent::Detection::Sensor ? "sensor" : "broadcast"}};
   if (event.threat) {
-    e["threat"] = {{"x_m", event.threat->x_m}, {"y_m", event.threat->y_m}, {"alpha", event.threat->alpha},
-                   {"c", event.threat->c}, {"d", event.threat->d}};
+    e["threat"] = {{"x_m", event.threat->x_m},
+                   {"y_m", event.threat->y_m},
+                   {"alpha", event.threat->alpha},
+                   {"c", event.threat->c},
+                   {"d", event.threat->d}};
   } else if (event.no_fly_zone && event.no_fly_zone->shape == NoFlyZone::Shape::Circle) {
-    e["no_fly_zone"] = {{"x_m", event.no_fly_zone->centre.x()}, {"y_m", event.no_fly_zone->centre.y()},
+    e["no_fly_zone"] = {{"x_m", event.no_fly_zone->centre.x()},
+                        {"y_m", event.no_fly_zone->centre.y()},
                         {"radius_m", event.no_fly_zone->radius_m}};
   } else if (event.no_fly_zone) {
     nlohmann::json ring = nlohmann::json::array();
@@ -173,9 +179,16 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8]};
 }
 
-const std::vector<std::string> campaign_columns{"local", "flights", "affected", "safe", "unavoidable", "unsafe",
-                                       "replan ms p50 / p99", "detour J mean", "slowest local call ms",
-                                       "decision ms p99 / max"};
+const std::vector<std::string> campaign_columns{"local",
+                                                "flights",
+                                                "affected",
+                                                "safe",
+                                                "unavoidable",
+                                                "unsafe",
+                                                "replan ms p50 / p99",
+                                                "detour J mean",
+                                                "slowest local call ms",
+                                                "decision ms p99 / max"};
 
 std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
 
@@ -208,7 +221,8 @@ std::vector<std::string> write_event_scenarios(const CampaignCliOptions& o, cons
                           "Written by uavplan campaign --only; fly it as the campaign did with:\n";
     for (const std::string& local : methods) comment += "  " + run_command_of(o, file, local) + "\n";
     write_file_atomically(file, scenario_text_with_events(relocatable, scenario.source, one.events, one.seed, comment));
-    lines.push_back("event " + std::to_string(e) + ": " + file.string() + " (" + run_command_of(o, file, methods.front()) + ")");
+    lines.push_back("event " + std::to_string(e) + ": " + file.string() + " (" +
+                    run_command_of(o, file, methods.front()) + ")");
   }
   return lines;
 }
@@ -217,7 +231,8 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   install_interrupt_handlers();
   if (o.events == 0 || o.events > 100000) throw InputError("", "--events", "must be in [1, 100000]");
   if (o.jobs == 0 || o.jobs > 64) throw InputError("", "--jobs", "must be in [1, 64]");
-  if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0)) throw InputError("", "--local-budget", "must be in (0, 60] s");
+  if (!(o.local_budget_s > 0.0 && o.local_budget_s <= 60.0))
+    throw InputError("", "--local-budget", "must be in (0, 60] s");
   if (!(o.decision_budget_s >= 0.0 && o.decision_budget_s <= 600.0)) {
     throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
   }
@@ -229,9 +244,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   }
   try {
     (void)make_global_planner(o.global);  // an unknown name fails before any work
-  } catch (const InputError& e) {
-    throw InputError("", "--global", e.reason());
-  }
+  } catch (const InputError& e) { throw InputError("", "--global", e.reason()); }
   const Scenario scenario = load_scenario_argument(o.scenario);
   const std::filesystem::path dir(o.out);
   std::error_code ec;
@@ -325,10 +338,10 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
 
 void add_campaign_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<CampaignCliOptions>();
-  auto* cmd = app.add_subcommand(
-      "campaign",
-      "fly seeded random pop-up events along the scene's reference with each local replanner and "
-      "classify every flight safe, unavoidable or unsafe; exit 1 if any is unsafe");
+  auto* cmd =
+      app.add_subcommand("campaign",
+                         "fly seeded random pop-up events along the scene's reference with each local replanner and "
+                         "classify every flight safe, unavoidable or unsafe; exit 1 if any is unsafe");
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
   cmd->add_option("--events", options->events, "number of random events (default 200)");
   cmd->add_option("--seed", options->seed, "seed of the draw and of the flights (default 1)");
@@ -336,7 +349,10 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
                   "what each flight meets: single (one random event, default), hold (the goal closed, then an event "
                   "beside the hold), way-back (the goal closed, then an event on the way back), wide (sensed zones "
                   "wider than the sensor range, thin polygons, elongated threats)");
-  cmd->add_option("--local", options->local, "comma-separated local replanners: de, de-chord, de-lattice, de-paper (the paper's DE), de-paper+seed, +polish, +shade, +rescue, +finalists, +stall (with our additions), sparse-astar (default de,sparse-astar)");
+  cmd->add_option(
+      "--local", options->local,
+      "comma-separated local replanners: de, de-chord, de-lattice, de-paper (the paper's DE), de-paper+seed, +polish, "
+      "+shade, +rescue, +finalists, +stall (with our additions), sparse-astar (default de,sparse-astar)");
   cmd->add_option("--global", options->global,
                   "global planner of the reference and of the fallback (default improved-sparse-astar)");
   cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");

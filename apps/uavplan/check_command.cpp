@@ -50,28 +50,28 @@ std::string describe_amount(const Violation& v, const VehicleLimits& limits) {
       return "only " + fixed(v.amount, 0) + " waypoint(s); a trajectory needs at least 2";
     case ViolationKind::OutOfBounds: return fixed(v.amount) + " m outside the map bounds";
     case ViolationKind::MinLegLength:
-      return "segment is " + fixed(v.amount) + " m shorter than l_min (" +
-             fixed(limits.min_leg_length_m) + " m)";
+      return "segment is " + fixed(v.amount) + " m shorter than l_min (" + fixed(limits.min_leg_length_m) + " m)";
     case ViolationKind::MaxRange: return "path is " + fixed(v.amount) + " m longer than l_max";
     case ViolationKind::Clearance:
-      return fixed(v.amount) + " m short of the required clearance above the equivalent height "
-             "(h_min " + fixed(limits.min_clearance_m) + " m)";
+      return fixed(v.amount) +
+             " m short of the required clearance above the equivalent height "
+             "(h_min " +
+             fixed(limits.min_clearance_m) + " m)";
     case ViolationKind::LateralClearance:
       return "an obstacle " + fixed(v.amount) + " m inside the lateral margin (" +
              fixed(limits.min_lateral_clearance_m) + " m)";
-    case ViolationKind::TurnRadius:
-      return "leg " + fixed(v.amount) + " m too short to hold the turn arcs at its ends";
-    case ViolationKind::PitchRadius:
-      return "leg " + fixed(v.amount) + " m too short to hold its pitch transitions";
+    case ViolationKind::TurnRadius: return "leg " + fixed(v.amount) + " m too short to hold the turn arcs at its ends";
+    case ViolationKind::PitchRadius: return "leg " + fixed(v.amount) + " m too short to hold its pitch transitions";
     case ViolationKind::Turn:
       return "turn exceeds the " + fixed(limits.max_turn_rad * rad_to_deg) + " deg limit by " +
              fixed(v.amount * rad_to_deg, 2) + " deg";
     case ViolationKind::Climb:
-      return "climb/dive angle exceeds the " + fixed(limits.max_climb_rad * rad_to_deg) +
-             " deg limit by " + fixed(v.amount * rad_to_deg, 2) + " deg";
+      return "climb/dive angle exceeds the " + fixed(limits.max_climb_rad * rad_to_deg) + " deg limit by " +
+             fixed(v.amount * rad_to_deg, 2) + " deg";
     case ViolationKind::NoFlyZone: return fixed(v.amount) + " m flown inside a no-fly zone";
     case ViolationKind::Ceiling: return fixed(v.amount) + " m above the ceiling";
-    case ViolationKind::TimeOrder: return "time does not advance: " + fixed(v.amount, 3) + " s back from the sample before";
+    case ViolationKind::TimeOrder:
+      return "time does not advance: " + fixed(v.amount, 3) + " s back from the sample before";
     case ViolationKind::Speed:
       return "speed " + fixed(v.amount, 2) + " m/s outside the vehicle's " + fixed(limits.speed_mps) +
              " m/s (10 % either way)";
@@ -145,7 +145,8 @@ void run_check(const CheckOptions& options, CommandContext& context) {
       report.violations.insert(report.violations.end(), off.begin(), off.end());
     }
   } else if (!options.plan_path.empty()) {
-    throw InputError(options.plan_path, "--plan", "a plan is compared with a flown track (--model flown, or a 't' column)");
+    throw InputError(options.plan_path, "--plan",
+                     "a plan is compared with a flown track (--model flown, or a 't' column)");
   }
   const CostBreakdown cost = CostModel(map, s.cost).evaluate(path);
   // The judging is done in one go (seconds for a long track); the signal is looked at after.
@@ -160,30 +161,29 @@ void run_check(const CheckOptions& options, CommandContext& context) {
                                       : " samples of a flown track, judged with the bare limits)\n");
   out << "length:        " << fixed(report.length_m) << " m (l_max " << fixed(l_max) << " m)\n";
   if (std::isfinite(report.min_clearance_m)) {
-    out << "min clearance: " << fixed(report.min_clearance_m) << " m (h_min "
-        << fixed(s.vehicle.min_clearance_m) << " m, lateral margin " << fixed(map.lateral_margin_m())
-        << " m)\n";
+    out << "min clearance: " << fixed(report.min_clearance_m) << " m (h_min " << fixed(s.vehicle.min_clearance_m)
+        << " m, lateral margin " << fixed(map.lateral_margin_m()) << " m)\n";
   }
-  out << "cost:          J " << fixed(cost.total) << " (length " << fixed(cost.length_m)
-      << " m, exposure " << fixed(cost.exposure_m) << " m)\n";
+  out << "cost:          J " << fixed(cost.total) << " (length " << fixed(cost.length_m) << " m, exposure "
+      << fixed(cost.exposure_m) << " m)\n";
   out << "verdict:       " << (report.feasible() ? "FEASIBLE" : "INFEASIBLE");
   if (!report.feasible()) {
     out << " (" << report.violations.size() << (report.violations.size() == 1 ? " violation)" : " violations)");
   }
   out << '\n';
   // A track that breaks a limit everywhere is summarised, not listed in full (issue 30).
-  const std::size_t listed = options.all_violations ? report.violations.size()
-                                                    : std::min(report.violations.size(), max_listed_violations);
+  const std::size_t listed =
+      options.all_violations ? report.violations.size() : std::min(report.violations.size(), max_listed_violations);
   for (std::size_t k = 0; k < listed; ++k) {
     const Violation& v = report.violations[k];
     out << "  " << k + 1 << ". " << to_string(v.kind) << ", "
-        << (v.kind == ViolationKind::Turn ? "at waypoint " : "segment ") << v.segment << ", at ("
-        << fixed(v.where.x()) << ", " << fixed(v.where.y()) << ", " << fixed(v.where.z())
-        << ") m: " << describe_amount(v, s.vehicle) << '\n';
+        << (v.kind == ViolationKind::Turn ? "at waypoint " : "segment ") << v.segment << ", at (" << fixed(v.where.x())
+        << ", " << fixed(v.where.y()) << ", " << fixed(v.where.z()) << ") m: " << describe_amount(v, s.vehicle) << '\n';
   }
   if (listed < report.violations.size()) {
     std::map<std::string, std::size_t> more;
-    for (std::size_t k = listed; k < report.violations.size(); ++k) ++more[std::string(to_string(report.violations[k].kind))];
+    for (std::size_t k = listed; k < report.violations.size(); ++k)
+      ++more[std::string(to_string(report.violations[k].kind))];
     out << "  ... and " << report.violations.size() - listed << " more (";
     for (auto it = more.begin(); it != more.end(); ++it) {
       out << (it == more.begin() ? "" : ", ") << it->second << " " << it->first;
@@ -192,15 +192,15 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   }
 
   if (!options.json_path.empty()) {
-    const nlohmann::json doc = {{"scenario", s.name},
-                                {"scenario_source", s.source},
-                                {"trajectory", trajectory_path},
-                                {"waypoints", trajectory.size()},
-                                {"with_events", options.with_events},
-                                {"model", model == PathModel::Flyable ? "plan" : "flown"},
-                                {"verdict", to_json(report, options.all_violations ? report.violations.size()
-                                                                                    : max_json_violations)},
-                                {"cost", to_json(cost)}};
+    const nlohmann::json doc = {
+        {"scenario", s.name},
+        {"scenario_source", s.source},
+        {"trajectory", trajectory_path},
+        {"waypoints", trajectory.size()},
+        {"with_events", options.with_events},
+        {"model", model == PathModel::Flyable ? "plan" : "flown"},
+        {"verdict", to_json(report, options.all_violations ? report.violations.size() : max_json_violations)},
+        {"cost", to_json(cost)}};
     write_file_atomically(options.json_path, doc.dump(2) + "\n");
   }
   owned.keep();
@@ -211,10 +211,10 @@ void run_check(const CheckOptions& options, CommandContext& context) {
 
 void add_check_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<CheckOptions>();
-  auto* cmd = app.add_subcommand(
-      "check",
-      "check a trajectory CSV (x,y,z,... metres, local frame) against every constraint of the "
-      "scenario; exit 0 if feasible, 1 if not, 2 on bad input");
+  auto* cmd =
+      app.add_subcommand("check",
+                         "check a trajectory CSV (x,y,z,... metres, local frame) against every constraint of the "
+                         "scenario; exit 0 if feasible, 1 if not, 2 on bad input");
   cmd->add_option("SCENARIO", options->first,
                   std::string(scenario_argument_help) +
                       "; with a single argument, that argument is the trajectory and the "

@@ -49,8 +49,7 @@ const Method method_b{"B: improved sparse A* + DE", "improved-sparse-astar", "de
 
 std::vector<Method> table2_methods(bool ablation) {
   std::vector<Method> methods{
-      method_a,
-      {"B-paper: improved sparse A* + the paper's DE", "improved-sparse-astar", "de-paper", paper_combined}};
+      method_a, {"B-paper: improved sparse A* + the paper's DE", "improved-sparse-astar", "de-paper", paper_combined}};
   if (ablation) {
     // One of our additions at a time on the paper's DE (docs/results.md); all of them
     // together are B.
@@ -123,11 +122,10 @@ struct Row {
   std::string scene;
   Method method;
   std::vector<nlohmann::json> runs;
-  std::vector<double> plan_time_s, nodes, ref_length_m, ref_cost, final_length_m, final_cost,
-      final_exposure_m, flown_length_m, flown_cost, replans, calls, fallbacks, latency_mean_s,
-      latency_max_s, detour_cost;
-  std::size_t flown_feasible = 0;   // goal reached and flown path passes the validator
-  std::size_t final_feasible = 0;   // final waypoints pass the validator
+  std::vector<double> plan_time_s, nodes, ref_length_m, ref_cost, final_length_m, final_cost, final_exposure_m,
+      flown_length_m, flown_cost, replans, calls, fallbacks, latency_mean_s, latency_max_s, detour_cost;
+  std::size_t flown_feasible = 0;  // goal reached and flown path passes the validator
+  std::size_t final_feasible = 0;  // final waypoints pass the validator
   std::size_t reference_feasible = 0;
   std::size_t flights = 0;
   // Calls of the local replanner, and those whose detour the validator certified (the
@@ -205,16 +203,16 @@ nlohmann::json row_json(const Row& r, std::size_t seeds) {
           {"local_calls", r.local_calls},
           {"local_certified", r.local_certified},
           {"paper_table2", r.method.paper ? nlohmann::json{{"convergence_s", r.method.paper->time_s},
-                                                            {"length_km", r.method.paper->length_km},
-                                                            {"overall_cost", r.method.paper->cost}}
+                                                           {"length_km", r.method.paper->length_km},
+                                                           {"overall_cost", r.method.paper->cost}}
                                           : nlohmann::json(nullptr)},
           {"runs", r.runs}};
 }
 
 std::vector<std::string> header() {
-  return {"scene",        "method",       "plan time s",  "nodes",       "final length km",
-          "final J",      "exposure m",   "flown km",     "replans",     "calls",       "fallbacks",   "detour J",    "replan ms mean",
-          "replan ms max", "certified", "feasible", "paper s / km / J"};
+  return {"scene",          "method",        "plan time s", "nodes",    "final length km", "final J",
+          "exposure m",     "flown km",      "replans",     "calls",    "fallbacks",       "detour J",
+          "replan ms mean", "replan ms max", "certified",   "feasible", "paper s / km / J"};
 }
 
 std::vector<std::string> cells(const Row& r, std::size_t seeds) {
@@ -253,11 +251,13 @@ std::string markdown(const std::vector<Row>& rows, std::size_t seeds, const std:
   std::ostringstream md;
   md << "# Table 2 reproduction\n\n";
   md << "Command: `" << command << "`\n\n";
-  md << "Mean ± standard deviation over " << seeds << " seeds. Lengths and J are of the final waypoints "
+  md << "Mean ± standard deviation over " << seeds
+     << " seeds. Lengths and J are of the final waypoints "
         "(reference with detours spliced in), flown km is the simulated flight; replan latency is the "
         "wall time of all the replanning calls of one event (calls = replanner calls per flight: local "
         "attempts plus any global fallback; fallbacks = replans solved by the global planner after "
-        "every local attempt failed; detour J = eq. 13 cost of each accepted detour); certified = local replanner calls whose "
+        "every local attempt failed; detour J = eq. 13 cost of each accepted detour); certified = local replanner "
+        "calls whose "
         "detour the validator certified, of all local calls; feasible = goal reached and the flown path passes the "
         "validator against the final map; paper = the paper's own Table 2 for its two methods (both scenes together, "
         "MATLAB, units its own: convergence s / path length km / overall cost). Wall times depend on the machine and "
@@ -290,9 +290,7 @@ void print_table(const std::vector<Row>& rows, std::size_t seeds) {
     for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], columns(row[i]));
   std::ostringstream out;
   for (const auto& row : table) {
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      out << row[i] << std::string(width[i] - columns(row[i]) + 2, ' ');
-    }
+    for (std::size_t i = 0; i < row.size(); ++i) { out << row[i] << std::string(width[i] - columns(row[i]) + 2, ' '); }
     out << "\n";
   }
   std::cout << out.str();
@@ -366,10 +364,13 @@ int run_compare(const CompareOptions& options, const std::string& command) {
     }
   }
 
-  nlohmann::json j = {{"command", command}, {"seeds", options.seeds}, {"plan_once", options.plan_once},
+  nlohmann::json j = {{"command", command},
+                      {"seeds", options.seeds},
+                      {"plan_once", options.plan_once},
                       {"global_budget_s", options.global_budget_s},
-                      {"local_budget_s", options.local_budget_s}, {"ablation", options.ablation},
-      {"rows", nlohmann::json::array()}};
+                      {"local_budget_s", options.local_budget_s},
+                      {"ablation", options.ablation},
+                      {"rows", nlohmann::json::array()}};
   for (const Row& r : rows) j["rows"].push_back(row_json(r, options.seeds));
   write_file_atomically(dir / "compare.json", j.dump(2) + "\n");
   write_file_atomically(dir / "compare.md", markdown(rows, options.seeds, command));
@@ -383,10 +384,11 @@ int run_compare(const CompareOptions& options, const std::string& command) {
 
 void add_compare_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<CompareOptions>();
-  auto* cmd = app.add_subcommand(
-      "compare", "the paper's Table 2: sparse A* (global + local) against improved sparse A* + the paper's DE "
-                 "(B-paper) and improved sparse A* + our DE (B), on each scene over several seeds; writes "
-                 "DIR/compare.json and DIR/compare.md");
+  auto* cmd =
+      app.add_subcommand("compare",
+                         "the paper's Table 2: sparse A* (global + local) against improved sparse A* + the paper's DE "
+                         "(B-paper) and improved sparse A* + our DE (B), on each scene over several seeds; writes "
+                         "DIR/compare.json and DIR/compare.md");
   cmd->add_option("SCENARIO", options->scenarios,
                   "scenario files or run directories ('-' = built-in paper mountain); default: the "
                   "built-in mountain and scenarios/paper-urban.yaml (run from the repository root)");

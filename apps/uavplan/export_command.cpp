@@ -47,9 +47,7 @@ void add_export_option(CLI::App& command, std::vector<std::string>& formats) {
 void check_export_formats(const std::vector<std::string>& formats) {
   try {
     (void)parse_mission_formats(formats);
-  } catch (const InputError& e) {
-    throw InputError("", "--export", e.reason());
-  }
+  } catch (const InputError& e) { throw InputError("", "--export", e.reason()); }
 }
 
 void export_run_directory(const std::filesystem::path& dir, const std::vector<std::string>& formats,
@@ -74,9 +72,9 @@ void export_run_directory(const std::filesystem::path& dir, const std::vector<st
 
 void add_export_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<ExportOptions>();
-  auto* cmd = app.add_subcommand(
-      "export", "write a run's final waypoints as mission files (QGroundControl .plan, QGC WPL 110, "
-                "KML, GeoJSON, CSV with lat/lon)");
+  auto* cmd = app.add_subcommand("export",
+                                 "write a run's final waypoints as mission files (QGroundControl .plan, QGC WPL 110, "
+                                 "KML, GeoJSON, CSV with lat/lon)");
   cmd->add_option("DIR", options->run_dir, "run directory (scenario.yaml + waypoints.csv or trajectory.csv)")
       ->required();
   cmd->add_option("--format", options->formats,
@@ -93,7 +91,8 @@ void add_export_command(CLI::App& app, CommandContext& context) {
     // mission file is left from an earlier export beside half of this one's.
     const std::filesystem::path out = options->out_dir.empty() ? options->run_dir : options->out_dir;
     OwnedOutputs owned(out, {});
-    const auto formats = naming_options({{"format", "--format"}}, [&] { return parse_mission_formats(options->formats); });
+    const auto formats =
+        naming_options({{"format", "--format"}}, [&] { return parse_mission_formats(options->formats); });
     for (const MissionFormat format : formats) owned.add(out / mission_file_name(format));
     export_run_directory(options->run_dir, options->formats, options->out_dir);
     owned.keep();

@@ -41,8 +41,7 @@ void throw_if_interrupted() {
   if (const int signal = interrupt_signal(); signal != 0) throw Interrupted(signal);
 }
 
-OwnedOutputs::OwnedOutputs(std::filesystem::path dir, std::initializer_list<const char*> names)
-    : dir_(std::move(dir)) {
+OwnedOutputs::OwnedOutputs(std::filesystem::path dir, std::initializer_list<const char*> names) : dir_(std::move(dir)) {
   for (const char* name : names) own(name);
 }
 
@@ -71,11 +70,17 @@ void OwnedOutputs::keep() {
 }
 
 std::span<const char* const> run_directory_derived_files() noexcept {
-  static constexpr const char* files[] = {
-      "figures/perspective.png", "figures/top.png",   "figures/profile.png",
-      "figures/perspective.svg", "figures/top.svg",   "figures/profile.svg",
-      "mission.plan",            "mission.waypoints", "mission.kml",
-      "mission.geojson",         "mission.csv"};
+  static constexpr const char* files[] = {"figures/perspective.png",
+                                          "figures/top.png",
+                                          "figures/profile.png",
+                                          "figures/perspective.svg",
+                                          "figures/top.svg",
+                                          "figures/profile.svg",
+                                          "mission.plan",
+                                          "mission.waypoints",
+                                          "mission.kml",
+                                          "mission.geojson",
+                                          "mission.csv"};
   return files;
 }
 

@@ -20,7 +20,10 @@ constexpr int exit_bad_input = 2;
 constexpr int exit_internal_error = 3;
 
 int interrupted(int signal) {
-  std::cerr << "uavplan: interrupted by " << (signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal")
+  std::cerr << "uavplan: interrupted by "
+            << (signal == SIGINT    ? "SIGINT"
+                : signal == SIGTERM ? "SIGTERM"
+                                    : "a signal")
             << "; the command's unfinished output was removed\n";
   return 128 + signal;
 }
@@ -87,8 +90,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     if (interrupt_signal() != 0) return interrupted(interrupt_signal());
     return internal_error(e.what());
-  } catch (...) {
-    return internal_error("unknown exception");
-  }
+  } catch (...) { return internal_error("unknown exception"); }
   return context.exit_code;
 }

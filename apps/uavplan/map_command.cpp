@@ -69,9 +69,9 @@ void run_map(const MapOptions& options) {
 
 void add_map_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<MapOptions>();
-  auto* cmd = app.add_subcommand(
-      "map", "write the equivalent digital map as a GeoTIFF (bands: fused height, terrain, threat "
-             "height, threat probability, no-fly mask)");
+  auto* cmd = app.add_subcommand("map",
+                                 "write the equivalent digital map as a GeoTIFF (bands: fused height, terrain, threat "
+                                 "height, threat probability, no-fly mask)");
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
   cmd->add_option("--out", options->out, "output GeoTIFF (default: map.tif)");
   cmd->add_option("--resolution", options->resolution_m, "pixel size in metres (default: the map's grid)");

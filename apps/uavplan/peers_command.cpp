@@ -278,11 +278,12 @@ nlohmann::json print_local_seeds(const std::vector<LocalComparison>& runs, std::
                      {"evaluations_p50", row.evaluations_p50},
                      {"ours_cheaper", i == 0 ? nlohmann::json() : nlohmann::json(row.ours_cheaper)}});
   }
-  std::printf("ours J / best feasible peer: median %s, worst %s (over %zu seeds where both found one); "
-              "ours cheapest of all in %zu of %zu\n",
-              std::isfinite(sum.ratio_median) ? fixed(sum.ratio_median, 4).c_str() : "n/a",
-              std::isfinite(sum.ratio_worst) ? fixed(sum.ratio_worst, 4).c_str() : "n/a", sum.ratios.size(),
-              sum.ours_cheapest, n);
+  std::printf(
+      "ours J / best feasible peer: median %s, worst %s (over %zu seeds where both found one); "
+      "ours cheapest of all in %zu of %zu\n",
+      std::isfinite(sum.ratio_median) ? fixed(sum.ratio_median, 4).c_str() : "n/a",
+      std::isfinite(sum.ratio_worst) ? fixed(sum.ratio_worst, 4).c_str() : "n/a", sum.ratios.size(), sum.ours_cheapest,
+      n);
   return {{"seeds", n},
           {"first_seed", seed},
           {"rows", jrows},
@@ -364,24 +365,30 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     return random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
   });
 
-  std::printf("uavplan bench peers --pairs %zu: %s (seed %llu), OMPL budget %gs per planner and pair\n"
-              "J of each pair by ours (improved = the paper's planner; refined = refined-sparse-astar) and by the best\n"
-              "OMPL path our validator accepts within the budget; ratio = ours / that peer\n\n",
-              a.pairs, scenario.name.c_str(), static_cast<unsigned long long>(seed), a.pair_budget_s);
+  std::printf(
+      "uavplan bench peers --pairs %zu: %s (seed %llu), OMPL budget %gs per planner and pair\n"
+      "J of each pair by ours (improved = the paper's planner; refined = refined-sparse-astar) and by the best\n"
+      "OMPL path our validator accepts within the budget; ratio = ours / that peer\n\n",
+      a.pairs, scenario.name.c_str(), static_cast<unsigned long long>(seed), a.pair_budget_s);
   std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %-22s %7s %7s\n", "pair", "chord m", "ours J", "s", "refined J", "s",
               "peer J", "s", "best peer", "ratio", "refined");
   std::vector<PairRow> rows;
   rows.reserve(pairs.size());
-  std::unique_ptr<GlobalPlanner> planners[2] = {make_global_planner(ours_names[0]),
-                                                make_global_planner(ours_names[1])};
+  std::unique_ptr<GlobalPlanner> planners[2] = {make_global_planner(ours_names[0]), make_global_planner(ours_names[1])};
   auto j_text = [](const PlanResult& r) { return r.feasible() ? fixed(r.cost.total, 0) : std::string("-"); };
   auto ratio_text = [](double v) { return std::isfinite(v) ? fixed(v, 3) : std::string("-"); };
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     PairRow row;
     row.pair = pairs[i];
-    const PlanningProblem pb{map, scenario.vehicle, validator, cost, row.pair.start, row.pair.goal,
+    const PlanningProblem pb{map,
+                             scenario.vehicle,
+                             validator,
+                             cost,
+                             row.pair.start,
+                             row.pair.goal,
                              scenario.vehicle.resolved_max_range_m(row.pair.start, row.pair.goal),
-                             std::nullopt, std::nullopt};
+                             std::nullopt,
+                             std::nullopt};
     for (int v = 0; v < 2; ++v) row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
     for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
                               OmplPlannerKind::RrtConnect}) {
@@ -395,8 +402,7 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     }
     std::printf("%4zu %8.0f %9s %7.3f %9s %7.3f %9s %7s %-22s %7s %7s\n", i, (row.pair.goal - row.pair.start).norm(),
                 j_text(row.ours[0]).c_str(), row.ours[0].stats.wall_time_s, j_text(row.ours[1]).c_str(),
-                row.ours[1].stats.wall_time_s,
-                std::isfinite(row.best_peer_j) ? fixed(row.best_peer_j, 0).c_str() : "-",
+                row.ours[1].stats.wall_time_s, std::isfinite(row.best_peer_j) ? fixed(row.best_peer_j, 0).c_str() : "-",
                 std::isfinite(row.best_peer_time_s) ? fixed(row.best_peer_time_s, 3).c_str() : "-",
                 row.best_peer.empty() ? "none feasible" : row.best_peer.c_str(), ratio_text(row.ratio(0)).c_str(),
                 ratio_text(row.ratio(1)).c_str());
@@ -411,16 +417,17 @@ int run_bench_peers_pairs(const PeersArgs& a) {
   const double peer_time = interpolated_quantile(peer_times, 0.5);
   const PairSummary sums[2] = {summarise(rows, 0), summarise(rows, 1)};
   nlohmann::json jsums = nlohmann::json::object();
-  std::printf("\n%zu pairs; the best peer's path was reported at %.4f s (median; budget %gs)\n", rows.size(),
-              peer_time, a.pair_budget_s);
+  std::printf("\n%zu pairs; the best peer's path was reported at %.4f s (median; budget %gs)\n", rows.size(), peer_time,
+              a.pair_budget_s);
   for (int v = 0; v < 2; ++v) {
     const PairSummary& m = sums[v];
     const double t = interpolated_quantile(m.times, 0.5);
-    std::printf("%-28s both feasible %zu, only ours %zu, only a peer %zu, neither %zu; J ratio median %s, "
-                "p90 %s, worst %s; median time %.4f s (%.4f of the peer's)\n",
-                ours_names[v], m.ratios.size(), m.only_ours, m.only_peer, m.neither,
-                fixed(interpolated_quantile(m.ratios, 0.5), 3).c_str(), fixed(interpolated_quantile(m.ratios, 0.9), 3).c_str(),
-                fixed(m.worst(), 3).c_str(), t, t / peer_time);
+    std::printf(
+        "%-28s both feasible %zu, only ours %zu, only a peer %zu, neither %zu; J ratio median %s, "
+        "p90 %s, worst %s; median time %.4f s (%.4f of the peer's)\n",
+        ours_names[v], m.ratios.size(), m.only_ours, m.only_peer, m.neither,
+        fixed(interpolated_quantile(m.ratios, 0.5), 3).c_str(), fixed(interpolated_quantile(m.ratios, 0.9), 3).c_str(),
+        fixed(m.worst(), 3).c_str(), t, t / peer_time);
     jsums[ours_names[v]] = {{"both_feasible", m.ratios.size()},
                             {"only_ours_feasible", m.only_ours},
                             {"only_peer_feasible", m.only_peer},
@@ -485,7 +492,8 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
   for (double b : a.budgets) {
-    if (!(b > 0.0) || !std::isfinite(b)) throw InputError("", "--budgets", "every budget must be a positive number of seconds");
+    if (!(b > 0.0) || !std::isfinite(b))
+      throw InputError("", "--budgets", "every budget must be a positive number of seconds");
   }
   std::sort(a.budgets.begin(), a.budgets.end());
   const Scenario scenario = load_scenario_argument(a.scenario);
@@ -495,9 +503,15 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
-  const PlanningProblem pb{map,           scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+  const PlanningProblem pb{map,
+                           scenario.vehicle,
+                           validator,
+                           cost,
+                           scenario.start,
+                           scenario.goal,
                            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                           std::nullopt,  std::nullopt};
+                           std::nullopt,
+                           std::nullopt};
 
   // Ours: one plan per configuration (deterministic; neither has an anytime result).
   PlanResult ours_runs[2];
@@ -516,9 +530,10 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   std::printf("uavplan bench peers: %s (seed %llu), budgets", scenario.name.c_str(),
               static_cast<unsigned long long>(seed));
   for (double b : a.budgets) std::printf(" %gs", b);
-  std::printf("\n\nglobal planning: J of the flyable path at each budget, as \"latest / best feasible\":\n"
-              "latest = the planner's best path by then (by its own straight-line J), * = our validator rejects it;\n"
-              "best feasible = the cheapest path reported by then that our validator accepts\n");
+  std::printf(
+      "\n\nglobal planning: J of the flyable path at each budget, as \"latest / best feasible\":\n"
+      "latest = the planner's best path by then (by its own straight-line J), * = our validator rejects it;\n"
+      "best feasible = the cheapest path reported by then that our validator accepts\n");
   std::printf("%-24s %9s %10s %6s", "planner", "first s", "feasible s", "paths");
   for (double b : a.budgets) std::printf("  %-17s", ("J @ " + budget_label(b)).c_str());
   std::printf("\n");
@@ -592,9 +607,10 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
                   ours_names[v], r.stats.wall_time_s);
     }
   }
-  std::printf("verdicts on each planner's latest path at %s (OMPL cannot honour the turn limit, l_min,\n"
-              "the fillets or the range; every verdict is in the JSON):\n",
-              budget_label(a.budgets.back()).c_str());
+  std::printf(
+      "verdicts on each planner's latest path at %s (OMPL cannot honour the turn limit, l_min,\n"
+      "the fillets or the range; every verdict is in the JSON):\n",
+      budget_label(a.budgets.back()).c_str());
   for (const PeerRun& p : peers) {
     const BudgetPoint& last = p.at.back();
     std::printf("  %-22s %s\n", p.name.c_str(),
@@ -632,23 +648,22 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
     for (const PeerRun& p : peers) {
       nlohmann::json at = nlohmann::json::array();
       for (const BudgetPoint& b : p.at) {
-        at.push_back({{"budget_s", b.budget_s},
-                      {"has_solution", b.has_solution},
-                      {"latest",
-                       b.has_solution ? nlohmann::json{{"reported_at_s", num(b.time_s)},
-                                                       {"J", num(b.judged.cost.total)},
-                                                       {"length_m", num(b.judged.cost.length_m)},
-                                                       {"feasible", b.judged.feasible()},
-                                                       {"waypoints", b.judged.trajectory.size()},
-                                                       {"violations", violation_counts(b.judged.verdict)},
-                                                       {"verdict", to_json(b.judged.verdict)}}
-                                      : nlohmann::json()},
-                      {"best_feasible",
-                       b.has_feasible ? nlohmann::json{{"reported_at_s", num(b.feasible_time_s)},
-                                                       {"J", num(b.best_feasible.cost.total)},
-                                                       {"length_m", num(b.best_feasible.cost.length_m)},
-                                                       {"waypoints", b.best_feasible.trajectory.size()}}
-                                      : nlohmann::json()}});
+        at.push_back(
+            {{"budget_s", b.budget_s},
+             {"has_solution", b.has_solution},
+             {"latest", b.has_solution ? nlohmann::json{{"reported_at_s", num(b.time_s)},
+                                                        {"J", num(b.judged.cost.total)},
+                                                        {"length_m", num(b.judged.cost.length_m)},
+                                                        {"feasible", b.judged.feasible()},
+                                                        {"waypoints", b.judged.trajectory.size()},
+                                                        {"violations", violation_counts(b.judged.verdict)},
+                                                        {"verdict", to_json(b.judged.verdict)}}
+                                       : nlohmann::json()},
+             {"best_feasible", b.has_feasible ? nlohmann::json{{"reported_at_s", num(b.feasible_time_s)},
+                                                               {"J", num(b.best_feasible.cost.total)},
+                                                               {"length_m", num(b.best_feasible.cost.length_m)},
+                                                               {"waypoints", b.best_feasible.trajectory.size()}}
+                                              : nlohmann::json()}});
       }
       jp.push_back({{"name", p.name},
                     {"status", std::string(to_string(p.status))},

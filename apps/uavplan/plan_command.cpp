@@ -43,9 +43,8 @@ struct PlanCommandOptions {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-nlohmann::json metrics_json(const Scenario& scenario, const GlobalPlanner& planner,
-                            const PlannerOptions& options, const PlanningProblem& problem,
-                            const PlanResult& result) {
+nlohmann::json metrics_json(const Scenario& scenario, const GlobalPlanner& planner, const PlannerOptions& options,
+                            const PlanningProblem& problem, const PlanResult& result) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : planner.parameters()) params[name] = finite_or_null(value);
   return {{"command", "plan"},
@@ -60,39 +59,35 @@ nlohmann::json metrics_json(const Scenario& scenario, const GlobalPlanner& plann
           {"feasible", result.feasible()}};
 }
 
-void print_summary(const Scenario& scenario, const GlobalPlanner& planner,
-                   const PlanningProblem& problem, const PlanResult& r, const std::filesystem::path& dir) {
+void print_summary(const Scenario& scenario, const GlobalPlanner& planner, const PlanningProblem& problem,
+                   const PlanResult& r, const std::filesystem::path& dir) {
   std::ostringstream out;
   char line[320];
   out << "scenario  " << scenario.name << "  (" << scenario.source << ")\n";
   for (const std::string& note : scenario.notes) out << "note      " << note << '\n';
   std::snprintf(line, sizeof line, "problem   start (%.0f, %.0f, %.0f) -> goal (%.0f, %.0f, %.0f), l_max %.2f km\n",
-                problem.start.x(), problem.start.y(), problem.start.z(), problem.goal.x(),
-                problem.goal.y(), problem.goal.z(), problem.max_range_m / 1000.0);
+                problem.start.x(), problem.start.y(), problem.start.z(), problem.goal.x(), problem.goal.y(),
+                problem.goal.z(), problem.max_range_m / 1000.0);
   out << line;
   std::snprintf(line, sizeof line, "planner   %s: %s%s%s\n", std::string(planner.name()).c_str(),
                 std::string(to_string(r.status)).c_str(), r.reason.empty() ? "" : ": ", r.reason.c_str());
   out << line;
-  std::snprintf(line, sizeof line,
-                "search    %.1f ms, %zu nodes expanded, %zu generated, open peak %zu\n",
-                1000.0 * r.stats.wall_time_s, r.stats.nodes_expanded, r.stats.nodes_generated,
-                r.stats.open_peak);
+  std::snprintf(line, sizeof line, "search    %.1f ms, %zu nodes expanded, %zu generated, open peak %zu\n",
+                1000.0 * r.stats.wall_time_s, r.stats.nodes_expanded, r.stats.nodes_generated, r.stats.open_peak);
   out << line;
   if (r.found()) {
-    std::snprintf(line, sizeof line,
-                  "path      %zu waypoints, %.2f km, J %.1f, exposure %.1f m, min clearance %.1f m\n",
-                  r.trajectory.size(), r.cost.length_m / 1000.0, r.cost.total, r.cost.exposure_m,
-                  r.verdict.min_clearance_m);
+    std::snprintf(
+        line, sizeof line, "path      %zu waypoints, %.2f km, J %.1f, exposure %.1f m, min clearance %.1f m\n",
+        r.trajectory.size(), r.cost.length_m / 1000.0, r.cost.total, r.cost.exposure_m, r.verdict.min_clearance_m);
     out << line;
   }
-  std::snprintf(line, sizeof line, "verdict   %s (%zu violations)\n",
-                r.verdict.feasible() ? "feasible" : "INFEASIBLE", r.verdict.violations.size());
+  std::snprintf(line, sizeof line, "verdict   %s (%zu violations)\n", r.verdict.feasible() ? "feasible" : "INFEASIBLE",
+                r.verdict.violations.size());
   out << line;
   for (std::size_t i = 0; i < r.verdict.violations.size() && i < 8; ++i) {
     const Violation& v = r.verdict.violations[i];
     std::snprintf(line, sizeof line, "          %s on segment %zu at (%.0f, %.0f, %.0f) by %.3g\n",
-                  std::string(to_string(v.kind)).c_str(), v.segment, v.where.x(), v.where.y(),
-                  v.where.z(), v.amount);
+                  std::string(to_string(v.kind)).c_str(), v.segment, v.where.x(), v.where.y(), v.where.z(), v.amount);
     out << line;
   }
   if (r.verdict.violations.size() > 8) out << "          ... (all of them in metrics.json)\n";
@@ -125,14 +120,14 @@ int run_plan(const PlanCommandOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
-    throw InputError(dir.string(), "--out", "cannot create the output directory" +
-                                                (ec ? ": " + ec.message() : std::string()));
+    throw InputError(dir.string(), "--out",
+                     "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
   }
   // A plan directory holds one plan: files an earlier `run` or `plan` left here would
   // otherwise be read by plot and export as if they belonged to this plan; an interrupted
   // or failed plan removes its own (docs/robustness.md).
-  OwnedOutputs owned(dir, {"trajectory.csv", "path.csv", "metrics.json", "reference.csv", "waypoints.csv",
-                           "events.json"});
+  OwnedOutputs owned(dir,
+                     {"trajectory.csv", "path.csv", "metrics.json", "reference.csv", "waypoints.csv", "events.json"});
   owned.own(run_directory_derived_files());
   own_scenario_copy(owned, dir, o.scenario);
   options.stop = interrupt_token();
@@ -166,9 +161,9 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
   auto o = std::make_shared<PlanCommandOptions>();
   std::string names;
   for (const auto& n : global_planner_names()) names += (names.empty() ? "" : ", ") + n;
-  auto* cmd = app.add_subcommand(
-      "plan", "plan a global reference trajectory and write DIR/trajectory.csv, DIR/metrics.json "
-              "and DIR/scenario.yaml; exit 0 when the plan is feasible, 1 when it is not");
+  auto* cmd = app.add_subcommand("plan",
+                                 "plan a global reference trajectory and write DIR/trajectory.csv, DIR/metrics.json "
+                                 "and DIR/scenario.yaml; exit 0 when the plan is feasible, 1 when it is not");
   cmd->add_option("SCENARIO", o->scenario, scenario_argument_help);
   cmd->add_option("--planner", o->planner, "global planner: " + names + " (default improved-sparse-astar)");
   cmd->add_option("--out", o->out, "output directory (created if missing)")->required();

@@ -31,8 +31,7 @@ std::vector<plot::FigureFormat> formats_from(const std::string& name) {
 
 void run_plot(const PlotOptions& options) {
   const auto formats = formats_from(options.format);
-  if (options.width_px < 200 || options.height_px < 150 || options.width_px > 8000 ||
-      options.height_px > 8000) {
+  if (options.width_px < 200 || options.height_px < 150 || options.width_px > 8000 || options.height_px > 8000) {
     throw InputError("", "--width/--height", "width must be 200..8000 and height 150..8000 pixels");
   }
   install_interrupt_handlers();
@@ -41,8 +40,8 @@ void run_plot(const PlotOptions& options) {
   // finish removes all of them (as `export` does its files), so that the directory never
   // shows some figures of this drawing beside others of an earlier one.
   const std::filesystem::path figures = std::filesystem::path(options.directory) / "figures";
-  using Render = void (*)(const EquivalentDigitalMap&, const plot::RunPlotData&, const std::filesystem::path&,
-                          plot::FigureSize);
+  using Render =
+      void (*)(const EquivalentDigitalMap&, const plot::RunPlotData&, const std::filesystem::path&, plot::FigureSize);
   const struct {
     const char* name;
     Render render;
@@ -71,10 +70,9 @@ void run_plot(const PlotOptions& options) {
 
 void add_plot_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<PlotOptions>();
-  auto* cmd = app.add_subcommand(
-      "plot",
-      "draw a run or plan directory's figures into DIR/figures/: perspective (3D view), "
-      "top (contours), profile (altitude along the path)");
+  auto* cmd = app.add_subcommand("plot",
+                                 "draw a run or plan directory's figures into DIR/figures/: perspective (3D view), "
+                                 "top (contours), profile (altitude along the path)");
   cmd->add_option("DIR", options->directory, "run or plan output directory")->required();
   cmd->add_option("--format", options->format, "png (default), svg or both");
   cmd->add_option("--width", options->width_px, "figure width in pixels (default 1200)");

@@ -47,25 +47,26 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
   char line[256];
   out << "scenario  " << scenario.name << "  (" << scenario.source << ")\n";
   for (const std::string& note : scenario.notes) out << "note      " << note << '\n';
-  out << "methods   global " << run.global_planner << ", local " << run.local_replanner << ", seed "
-      << run.seed << "\n";
+  out << "methods   global " << run.global_planner << ", local " << run.local_replanner << ", seed " << run.seed
+      << "\n";
   const auto& g = run.global;
-  std::snprintf(line, sizeof line,
-                "reference %s: %zu waypoints, %.2f km, J %.1f, exposure %.1f m, %.3f s, %zu nodes, %s\n",
-                std::string(to_string(g.status)).c_str(), g.trajectory.size(), g.cost.length_m / 1000.0,
-                g.cost.total, g.cost.exposure_m, g.stats.wall_time_s, g.stats.nodes_expanded,
-                g.verdict.feasible() ? "feasible"
-                                     : (std::to_string(g.verdict.violations.size()) + " violations").c_str());
+  std::snprintf(
+      line, sizeof line, "reference %s: %zu waypoints, %.2f km, J %.1f, exposure %.1f m, %.3f s, %zu nodes, %s\n",
+      std::string(to_string(g.status)).c_str(), g.trajectory.size(), g.cost.length_m / 1000.0, g.cost.total,
+      g.cost.exposure_m, g.stats.wall_time_s, g.stats.nodes_expanded,
+      g.verdict.feasible() ? "feasible" : (std::to_string(g.verdict.violations.size()) + " violations").c_str());
   out << line;
   if (!run.flight) {
     out << "flight    not flown: " << g.reason << "\n";
   } else {
     const SimulationResult& f = *run.flight;
     for (const auto& d : f.detections) {
-      std::snprintf(line, sizeof line, "detected  %s (%s, %s) at t = %.1f s, %.0f m away: %s%s\n",
-                    d.name.c_str(), d.kind.c_str(), d.detection.c_str(), d.time_s, d.distance_m,
+      std::snprintf(line, sizeof line, "detected  %s (%s, %s) at t = %.1f s, %.0f m away: %s%s\n", d.name.c_str(),
+                    d.kind.c_str(), d.detection.c_str(), d.time_s, d.distance_m,
                     std::string(to_string(d.action)).c_str(),
-                    d.no_reaction_distance ? " (no reaction distance: no continuation found, and no straight-then-full-rate-turn escape keeps clear of it)" : "");
+                    d.no_reaction_distance ? " (no reaction distance: no continuation found, and no "
+                                             "straight-then-full-rate-turn escape keeps clear of it)"
+                                           : "");
       out << line;
     }
     for (const auto& r : f.replans) {
@@ -95,7 +96,10 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
     }
   }
   const bool safe_without_goal = !run.success() && run.flight && run.flight->safe();
-  out << "result    " << (run.success() ? "SUCCESS" : safe_without_goal ? "SAFE WITHOUT THE GOAL (exit 4)" : "FAILURE")
+  out << "result    "
+      << (run.success()       ? "SUCCESS"
+          : safe_without_goal ? "SAFE WITHOUT THE GOAL (exit 4)"
+                              : "FAILURE")
       << "; files in " << dir.string() << "\n";
   std::cout << out.str();
 }
@@ -128,8 +132,8 @@ int run_run(const RunOptions& options) {
   const std::filesystem::path dir(options.out);
   // The run directory holds this run's files only: an earlier run's are removed now, and
   // an interrupted or failed run removes its own (docs/robustness.md).
-  OwnedOutputs owned(dir, {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json",
-                           "metrics.json"});
+  OwnedOutputs owned(dir,
+                     {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json", "metrics.json"});
   owned.own(run_directory_derived_files());
   own_scenario_copy(owned, dir, options.scenario);
   config.stop = interrupt_token();
@@ -143,8 +147,7 @@ int run_run(const RunOptions& options) {
   }
   if (!options.export_formats.empty()) {
     // waypoints.csv holds the final waypoints, or the reference when nothing was flown.
-    const bool has_waypoints =
-        run.flight ? !run.flight->final_waypoints.empty() : !run.global.trajectory.empty();
+    const bool has_waypoints = run.flight ? !run.flight->final_waypoints.empty() : !run.global.trajectory.empty();
     if (has_waypoints) {
       export_run_directory(dir, options.export_formats);
     } else {
@@ -164,20 +167,25 @@ int run_run(const RunOptions& options) {
 
 void add_run_command(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand(
-      "run", "plan a reference trajectory, fly it in simulation with pop-up events and local "
-             "replanning, and write a run directory (reference.csv, waypoints.csv, trajectory.csv, "
-             "events.json, metrics.json, scenario.yaml)");
+  auto* cmd = app.add_subcommand("run",
+                                 "plan a reference trajectory, fly it in simulation with pop-up events and local "
+                                 "replanning, and write a run directory (reference.csv, waypoints.csv, trajectory.csv, "
+                                 "events.json, metrics.json, scenario.yaml)");
   cmd->add_option("SCENARIO", options->scenario, scenario_argument_help);
   std::string names;
   for (const auto& n : global_planner_names()) names += (names.empty() ? "" : ", ") + n;
-  cmd->add_option("--global", options->global,
-                  "global planner: " + names + " (default: improved-sparse-astar)");
-  cmd->add_option("--local", options->local, "local replanner: de (default: the chord frame, rescued round the local sparse A*'s detour when it fails), de-chord (the chord frame alone), de-lattice (both frames always), de-paper (the paper's Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP 40, F 0.6, CR 0.2, D 20, none of our additions), de-paper+seed, +polish, +shade, +rescue, +finalists, +stall (the paper's DE with those of our additions, any together), sparse-astar, none");
+  cmd->add_option("--global", options->global, "global planner: " + names + " (default: improved-sparse-astar)");
+  cmd->add_option("--local", options->local,
+                  "local replanner: de (default: the chord frame, rescued round the local sparse A*'s detour when it "
+                  "fails), de-chord (the chord frame alone), de-lattice (both frames always), de-paper (the paper's "
+                  "Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP 40, F 0.6, CR 0.2, D 20, none of our "
+                  "additions), de-paper+seed, +polish, +shade, +rescue, +finalists, +stall (the paper's DE with those "
+                  "of our additions, any together), sparse-astar, none");
   cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
-  cmd->add_option("--time-step", options->time_step_s,
-                  "simulation step, seconds (default 0.5; a longer one is flown and recorded in sub-steps of at most 0.5 s)");
+  cmd->add_option(
+      "--time-step", options->time_step_s,
+      "simulation step, seconds (default 0.5; a longer one is flown and recorded in sub-steps of at most 0.5 s)");
   cmd->add_option("--local-budget", options->local_budget_s,
                   "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
                   "earlier on stall, so results do not depend on the load; smaller values bound "
@@ -185,8 +193,7 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--decision-budget", options->decision_budget_s,
                   "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
                   "when spent the contingency (a hold, or the way back) answers (default 0: none)");
-  cmd->add_flag("--plot", options->plot,
-                "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
+  cmd->add_flag("--plot", options->plot, "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
   cmd->add_flag("--no-global-fallback", options->no_fallback,
                 "do not fall back to a global re-plan when every local attempt fails");
   add_export_option(*cmd, options->export_formats);

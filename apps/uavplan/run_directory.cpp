@@ -24,8 +24,7 @@ std::string scenario_argument_text(const std::string& argument) {
   return text.str();
 }
 
-void own_scenario_copy(OwnedOutputs& owned, const std::filesystem::path& dir,
-                       const std::string& scenario_argument) {
+void own_scenario_copy(OwnedOutputs& owned, const std::filesystem::path& dir, const std::string& scenario_argument) {
   const std::filesystem::path copy = dir / "scenario.yaml";
   if (!scenario_argument.empty() && scenario_argument != "-") {
     std::filesystem::path input(scenario_argument);
@@ -46,8 +45,8 @@ Trajectory waypoints(const std::vector<Vec3>& points) {
 
 }  // namespace
 
-void write_run_directory(const std::filesystem::path& dir, const std::string& scenario_text,
-                         const Scenario& scenario, const MissionRun& run) {
+void write_run_directory(const std::filesystem::path& dir, const std::string& scenario_text, const Scenario& scenario,
+                         const MissionRun& run) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -70,9 +69,9 @@ void write_run_directory(const std::filesystem::path& dir, const std::string& sc
     write_trajectory_csv(dir / "waypoints.csv", waypoints(f.final_waypoints));
     // The certified flyable path of the final waypoints, densified (what a consumer that
     // needs a line rather than waypoints should draw or fly).
-    write_trajectory_csv(dir / "path.csv",
-                         waypoints(make_flyable_path(f.final_waypoints, scenario.vehicle.turn_radii())
-                                       .densify(flyable_step_m)));
+    write_trajectory_csv(
+        dir / "path.csv",
+        waypoints(make_flyable_path(f.final_waypoints, scenario.vehicle.turn_radii()).densify(flyable_step_m)));
     write_trajectory_csv(dir / "trajectory.csv", f.flown);
     metrics["flight"] = simulation_summary_json(f);
     events = simulation_events_json(f);

@@ -21,9 +21,7 @@ namespace uavplan::cli {
 
 namespace {
 
-std::string point(const Vec3& p) {
-  return "(" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) + ") m";
-}
+std::string point(const Vec3& p) { return "(" + fixed(p.x()) + ", " + fixed(p.y()) + ", " + fixed(p.z()) + ") m"; }
 
 std::string ceiling_text(const Ceiling& c) {
   switch (c.reference) {
@@ -34,8 +32,7 @@ std::string ceiling_text(const Ceiling& c) {
   return "none";
 }
 
-void print_endpoint(std::ostream& out, const char* label, const Vec3& p,
-                    const EquivalentDigitalMap& map) {
+void print_endpoint(std::ostream& out, const char* label, const Vec3& p, const EquivalentDigitalMap& map) {
   const double ground = map.ground_height_m(p.x(), p.y());
   const double low_ground = map.low_ground_height_m(p.x(), p.y());
   const double obstacle = map.obstacle_height_m(p.x(), p.y());
@@ -58,9 +55,8 @@ void print_events(std::ostream& out, const Scenario& s) {
         defaults.threat_influence_probability,
         std::max(0.5, std::min(s.start.z(), s.goal.z()) - s.vehicle.min_clearance_m - s.vehicle.tracking_tolerance_m)};
     const double from_start = e.reach_distance_m(horizontal(s.start), reach, s.map.horizontal_unit_m);
-    out << "  - " << e.name << ": " << (e.threat ? "threat" : "no-fly zone") << " at ("
-        << fixed(anchor.x()) << ", " << fixed(anchor.y()) << ") m, appears at "
-        << fixed(e.appear_time_s) << " s, ";
+    out << "  - " << e.name << ": " << (e.threat ? "threat" : "no-fly zone") << " at (" << fixed(anchor.x()) << ", "
+        << fixed(anchor.y()) << ") m, appears at " << fixed(e.appear_time_s) << " s, ";
     if (e.detection == PopUpEvent::Detection::Broadcast) {
       out << "broadcast (known as soon as it appears)";
     } else {
@@ -102,43 +98,38 @@ void run_validate(const std::string& argument) {
 
   out << "scenario:          " << s.name << " (" << s.source << ")\n";
   if (!s.description.empty()) out << "description:       " << s.description << '\n';
-  out << "bounds:            x [" << fixed(b.x_min_m) << ", " << fixed(b.x_max_m) << "] m, y ["
-      << fixed(b.y_min_m) << ", " << fixed(b.y_max_m) << "] m (" << fixed(b.width_m() / 1000.0, 2)
-      << " km x " << fixed(b.depth_m() / 1000.0, 2) << " km)\n";
-  out << "resolution:        " << fixed(s.map.resolution_m) << " m, grid " << ground.columns()
-      << " x " << ground.rows() << " = " << ground.columns() * ground.rows()
-      << " nodes; formula unit " << fixed(s.map.horizontal_unit_m) << " m\n";
+  out << "bounds:            x [" << fixed(b.x_min_m) << ", " << fixed(b.x_max_m) << "] m, y [" << fixed(b.y_min_m)
+      << ", " << fixed(b.y_max_m) << "] m (" << fixed(b.width_m() / 1000.0, 2) << " km x "
+      << fixed(b.depth_m() / 1000.0, 2) << " km)\n";
+  out << "resolution:        " << fixed(s.map.resolution_m) << " m, grid " << ground.columns() << " x " << ground.rows()
+      << " = " << ground.columns() * ground.rows() << " nodes; formula unit " << fixed(s.map.horizontal_unit_m)
+      << " m\n";
   out << "terrain:           ground " << fixed(lowest) << " to " << fixed(highest)
-      << " m; highest equivalent height (eq. 12, with threats and buildings) "
-      << fixed(equivalent) << " m\n";
+      << " m; highest equivalent height (eq. 12, with threats and buildings) " << fixed(equivalent) << " m\n";
   if (&low_ground != &ground) {
-    out << "low ground:        " << fixed(low_lowest) << " to " << fixed(low_highest)
-        << " m, up to " << fixed(widest) << " m below the ground at a node (ceilings above ground are measured "
+    out << "low ground:        " << fixed(low_lowest) << " to " << fixed(low_highest) << " m, up to " << fixed(widest)
+        << " m below the ground at a node (ceilings above ground are measured "
            "from it)\n";
   }
   if (s.map.elevation) {
     out << "elevation:         " << s.map.elevation->description() << ", heights above mean sea level"
         << (s.origin && s.origin->altitude_m != 0.0 ? " less the origin's altitude" : "") << '\n';
   }
-  out << "layers:            base terrain " << (s.map.base_terrain ? "yes" : "no") << ", "
-      << s.map.peaks.size() << " peaks, " << s.map.threats.size() << " threats, "
-      << s.map.buildings.size() << " buildings, " << s.map.no_fly_zones.size()
-      << " no-fly zones\n";
+  out << "layers:            base terrain " << (s.map.base_terrain ? "yes" : "no") << ", " << s.map.peaks.size()
+      << " peaks, " << s.map.threats.size() << " threats, " << s.map.buildings.size() << " buildings, "
+      << s.map.no_fly_zones.size() << " no-fly zones\n";
   const VehicleLimits& v = s.vehicle;
-  out << "vehicle:           speed " << fixed(v.speed_mps) << " m/s, l_min "
-      << fixed(v.min_leg_length_m) << " m, h_min " << fixed(v.min_clearance_m)
-      << " m, max turn " << fixed(v.max_turn_rad * rad_to_deg) << " deg, max climb "
-      << fixed(v.max_climb_rad * rad_to_deg) << " deg, ceiling " << ceiling_text(v.ceiling)
+  out << "vehicle:           speed " << fixed(v.speed_mps) << " m/s, l_min " << fixed(v.min_leg_length_m)
+      << " m, h_min " << fixed(v.min_clearance_m) << " m, max turn " << fixed(v.max_turn_rad * rad_to_deg)
+      << " deg, max climb " << fixed(v.max_climb_rad * rad_to_deg) << " deg, ceiling " << ceiling_text(v.ceiling)
       << ", sensor range " << fixed(v.sensor_range_m) << " m\n";
-  out << "cost weights:      w_length " << s.cost.length << ", w_exposure " << s.cost.exposure
-      << '\n';
+  out << "cost weights:      w_length " << s.cost.length << ", w_exposure " << s.cost.exposure << '\n';
   print_endpoint(out, "start:             ", s.start, map);
   print_endpoint(out, "goal:              ", s.goal, map);
   const double distance = (s.goal - s.start).norm();
   const double l_max = v.resolved_max_range_m(s.start, s.goal);
   out << "straight line:     " << fixed(distance) << " m; l_max " << fixed(l_max) << " m ("
-      << (v.max_range_m ? std::string("absolute") : fixed(v.max_range_factor, 2) + " x straight line")
-      << ")\n";
+      << (v.max_range_m ? std::string("absolute") : fixed(v.max_range_factor, 2) + " x straight line") << ")\n";
   const std::vector<Vec3> line{s.start, s.goal};
   const ValidationReport direct = validator.validate(line, l_max);
   out << "direct flight:     " << (direct.feasible() ? "feasible" : "infeasible");
@@ -156,8 +147,7 @@ void run_validate(const std::string& argument) {
   out << '\n';
   if (s.origin) {
     out << "geo origin:        latitude " << fixed(s.origin->latitude_deg, 6) << " deg, longitude "
-        << fixed(s.origin->longitude_deg, 6) << " deg, altitude " << fixed(s.origin->altitude_m)
-        << " m\n";
+        << fixed(s.origin->longitude_deg, 6) << " deg, altitude " << fixed(s.origin->altitude_m) << " m\n";
   } else {
     out << "geo origin:        none (exporters use their documented default)\n";
   }
@@ -171,8 +161,7 @@ void run_validate(const std::string& argument) {
 
 void add_validate_command(CLI::App& app, CommandContext& context) {
   auto argument = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand(
-      "validate", "load and check a scenario, build its map and print a summary");
+  auto* cmd = app.add_subcommand("validate", "load and check a scenario, build its map and print a summary");
   cmd->add_option("SCENARIO", *argument, scenario_argument_help);
   cmd->callback([argument, &context] {
     run_validate(*argument);

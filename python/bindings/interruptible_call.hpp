@@ -91,9 +91,7 @@ auto interruptible_call(Work&& work) -> decltype(work(StopToken{})) {
     worker.start([&] {
       try {
         result.emplace(work(StopToken(&stop_flag)));
-      } catch (...) {
-        error = std::current_exception();
-      }
+      } catch (...) { error = std::current_exception(); }
     });
     while (!worker.wait_for(std::chrono::milliseconds(50))) {
       if (interrupted) continue;

@@ -29,9 +29,7 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-py::object json_to_python(const nlohmann::json& doc) {
-  return py::module_::import("json").attr("loads")(doc.dump());
-}
+py::object json_to_python(const nlohmann::json& doc) { return py::module_::import("json").attr("loads")(doc.dump()); }
 
 Array points_array(std::span<const Vec3> points) {
   Array a({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
@@ -57,7 +55,8 @@ std::vector<Vec3> points_from(const py::handle& object, const char* field) {
   }
   auto r = a.unchecked<2>();
   std::vector<Vec3> points(static_cast<std::size_t>(a.shape(0)));
-  for (std::size_t i = 0; i < points.size(); ++i) points[i] = Vec3(r(py::ssize_t(i), 0), r(py::ssize_t(i), 1), r(py::ssize_t(i), 2));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    points[i] = Vec3(r(py::ssize_t(i), 0), r(py::ssize_t(i), 1), r(py::ssize_t(i), 2));
   return points;
 }
 
@@ -65,9 +64,7 @@ Vec3 point_from(const py::handle& object, const char* field) {
   Array a;
   try {
     a = py::cast<Array>(object);
-  } catch (const py::cast_error&) {
-    throw InputError("", field, "must be 3 numbers (x, y, z metres)");
-  }
+  } catch (const py::cast_error&) { throw InputError("", field, "must be 3 numbers (x, y, z metres)"); }
   if (a.size() != 3) throw InputError("", field, "must be 3 numbers (x, y, z metres), got " + std::to_string(a.size()));
   const double* d = a.data();
   return Vec3(d[0], d[1], d[2]);
@@ -92,7 +89,8 @@ struct PyViolation {
 std::vector<PyViolation> violations_of(const ValidationReport& report) {
   std::vector<PyViolation> out;
   out.reserve(report.violations.size());
-  for (const Violation& v : report.violations) out.push_back({std::string(to_string(v.kind)), v.segment, v.where, v.amount});
+  for (const Violation& v : report.violations)
+    out.push_back({std::string(to_string(v.kind)), v.segment, v.where, v.amount});
   return out;
 }
 
@@ -115,9 +113,7 @@ std::vector<std::string> strings_from(const py::handle& object, const char* fiel
   if (py::isinstance<py::str>(object)) return {py::cast<std::string>(object)};
   try {
     return py::cast<std::vector<std::string>>(object);
-  } catch (const py::cast_error&) {
-    throw InputError("", field, "must be a string or a list of strings");
-  }
+  } catch (const py::cast_error&) { throw InputError("", field, "must be a string or a list of strings"); }
 }
 
 std::vector<PlannerParameter> parameters_from(const py::dict& parameters) {
@@ -130,9 +126,7 @@ std::vector<PlannerParameter> parameters_from(const py::dict& parameters) {
     } else {
       try {
         v = py::cast<double>(value);
-      } catch (const py::cast_error&) {
-        throw InputError("planner parameters", name, "must be a number or a bool");
-      }
+      } catch (const py::cast_error&) { throw InputError("planner parameters", name, "must be a number or a bool"); }
     }
     out.emplace_back(name, v);
   }
@@ -148,18 +142,18 @@ Scenario with_terrain(const Scenario& base, const py::handle& heights_object, do
   Array heights;
   try {
     heights = py::cast<Array>(heights_object);
-  } catch (const py::cast_error&) {
-    throw InputError(source, "heights", "must be a 2D array of numbers (metres)");
-  }
+  } catch (const py::cast_error&) { throw InputError(source, "heights", "must be a 2D array of numbers (metres)"); }
   if (heights.ndim() != 2 || heights.shape(0) < 2 || heights.shape(1) < 2) {
     throw InputError(source, "heights", "must be a 2D array (rows along y, columns along x) of at least 2 x 2");
   }
   if (!std::isfinite(x_min) || !std::isfinite(y_min)) throw InputError(source, "x_min/y_min", "must be finite");
-  if (!(spacing > 0.0) || !std::isfinite(spacing)) throw InputError(source, "spacing", "must be a positive number of metres");
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    throw InputError(source, "spacing", "must be a positive number of metres");
   const auto rows = static_cast<std::size_t>(heights.shape(0)), cols = static_cast<std::size_t>(heights.shape(1));
   if (double(rows) * double(cols) > EquivalentDigitalMap::max_grid_nodes) {
-    throw InputError(source, "heights", "has more nodes than a map may (" +
-                                            std::to_string(static_cast<long long>(EquivalentDigitalMap::max_grid_nodes)) + ")");
+    throw InputError(source, "heights",
+                     "has more nodes than a map may (" +
+                         std::to_string(static_cast<long long>(EquivalentDigitalMap::max_grid_nodes)) + ")");
   }
   Scenario s = base;
   s.checked_map.reset();
@@ -208,14 +202,20 @@ Array map_layer(const Mission& m, const std::string& layer) {
   auto out = a.mutable_unchecked<2>();
   auto sample = [&](auto&& f) {
     for (std::size_t j = 0; j < shape.rows(); ++j) {
-      for (std::size_t i = 0; i < shape.columns(); ++i) out(py::ssize_t(j), py::ssize_t(i)) = f(shape.node_x_m(i), shape.node_y_m(j));
+      for (std::size_t i = 0; i < shape.columns(); ++i)
+        out(py::ssize_t(j), py::ssize_t(i)) = f(shape.node_x_m(i), shape.node_y_m(j));
     }
   };
-  if (layer == "ground") sample([&](double x, double y) { return map.ground_height_m(x, y); });
-  else if (layer == "obstacles") sample([&](double x, double y) { return map.obstacle_height_m(x, y); });
-  else if (layer == "floor") sample([&](double x, double y) { return map.clearance_floor_m(x, y); });
-  else if (layer == "threat") sample([&](double x, double y) { return map.threat_height_m(x, y); });
-  else throw InputError("", "layer", "unknown map layer '" + layer + "' (valid: ground, obstacles, floor, threat)");
+  if (layer == "ground")
+    sample([&](double x, double y) { return map.ground_height_m(x, y); });
+  else if (layer == "obstacles")
+    sample([&](double x, double y) { return map.obstacle_height_m(x, y); });
+  else if (layer == "floor")
+    sample([&](double x, double y) { return map.clearance_floor_m(x, y); });
+  else if (layer == "threat")
+    sample([&](double x, double y) { return map.threat_height_m(x, y); });
+  else
+    throw InputError("", "layer", "unknown map layer '" + layer + "' (valid: ground, obstacles, floor, threat)");
   return a;
 }
 
@@ -274,51 +274,71 @@ PYBIND11_MODULE(_uavplan, m) {
       .def_readonly("source", &Scenario::source)
       .def_readonly("seed", &Scenario::seed)
       .def_readonly("notes", &Scenario::notes)
-      .def_property_readonly("start", [](const Scenario& s) { return points_array({&s.start, 1}).attr("reshape")(3); })
-      .def_property_readonly("goal", [](const Scenario& s) { return points_array({&s.goal, 1}).attr("reshape")(3); })
-      .def_property_readonly("bounds", [](const Scenario& s) {
-        const MapBounds& b = s.map.bounds;
-        return py::make_tuple(b.x_min_m, b.x_max_m, b.y_min_m, b.y_max_m);
-      }, "(x_min, x_max, y_min, y_max) in metres, the local frame")
+      .def_property_readonly("start",
+                             [](const Scenario& s) {
+                               return points_array({&s.start, 1}).attr("reshape")(3);
+                             })
+      .def_property_readonly("goal",
+                             [](const Scenario& s) {
+                               return points_array({&s.goal, 1}).attr("reshape")(3);
+                             })
+      .def_property_readonly(
+          "bounds",
+          [](const Scenario& s) {
+            const MapBounds& b = s.map.bounds;
+            return py::make_tuple(b.x_min_m, b.x_max_m, b.y_min_m, b.y_max_m);
+          },
+          "(x_min, x_max, y_min, y_max) in metres, the local frame")
       .def_property_readonly("resolution_m", [](const Scenario& s) { return s.map.resolution_m; })
       .def_property_readonly("event_count", [](const Scenario& s) { return s.events.size(); })
       .def("with_terrain", &with_terrain, py::arg("heights"), py::arg("x_min"), py::arg("y_min"), py::arg("spacing"),
            "This scenario over a grid of ground heights (rows along y, columns along x).")
       .def("__repr__", [](const Scenario& s) { return "<uavplan.Scenario '" + s.name + "' from " + s.source + ">"; });
 
-  m.def("load_file", [](const std::filesystem::path& p) { return load_scenario_file(p); }, py::arg("path"));
-  m.def("load_text",
-        [](const std::string& text, const std::string& source, const std::filesystem::path& base_dir) {
-          return load_scenario_text(text, source, base_dir);
-        },
-        py::arg("text"), py::arg("source"), py::arg("base_dir"));
-  m.def("builtin", [](const std::string& name) { return builtin_scenario(name); }, py::arg("name"));
+  m.def(
+      "load_file", [](const std::filesystem::path& p) { return load_scenario_file(p); }, py::arg("path"));
+  m.def(
+      "load_text",
+      [](const std::string& text, const std::string& source, const std::filesystem::path& base_dir) {
+        return load_scenario_text(text, source, base_dir);
+      },
+      py::arg("text"), py::arg("source"), py::arg("base_dir"));
+  m.def(
+      "builtin", [](const std::string& name) { return builtin_scenario(name); }, py::arg("name"));
   m.def("builtin_names", &builtin_scenario_names);
-  m.def("builtin_text", [](const std::string& name) { return std::string(builtin_scenario_yaml(name)); }, py::arg("name"));
-  m.def("with_overrides",
-        [](const std::string& text, const std::string& source, const std::vector<ScenarioOverride>& overrides) {
-          return scenario_text_with_overrides(text, source, overrides);
-        },
-        py::arg("text"), py::arg("source"), py::arg("overrides"));
+  m.def(
+      "builtin_text", [](const std::string& name) { return std::string(builtin_scenario_yaml(name)); },
+      py::arg("name"));
+  m.def(
+      "with_overrides",
+      [](const std::string& text, const std::string& source, const std::vector<ScenarioOverride>& overrides) {
+        return scenario_text_with_overrides(text, source, overrides);
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"));
   m.def("planner_names", &global_planner_names);
   m.def("local_replanner_names", &local_replanner_names);
 
-  py::class_<PyViolation>(m, "Violation", "One broken constraint (SPEC §4): which, on which segment, where, by how much.")
+  py::class_<PyViolation>(m, "Violation",
+                          "One broken constraint (SPEC §4): which, on which segment, where, by how much.")
       .def_readonly("kind", &PyViolation::kind)
       .def_readonly("segment", &PyViolation::segment)
-      .def_property_readonly("where", [](const PyViolation& v) { return py::make_tuple(v.where.x(), v.where.y(), v.where.z()); })
+      .def_property_readonly("where",
+                             [](const PyViolation& v) { return py::make_tuple(v.where.x(), v.where.y(), v.where.z()); })
       .def_readonly("amount", &PyViolation::amount)
       .def("__repr__", [](const PyViolation& v) {
-        return "<Violation " + v.kind + " on segment " + std::to_string(v.segment) + " by " + std::to_string(v.amount) + ">";
+        return "<Violation " + v.kind + " on segment " + std::to_string(v.segment) + " by " + std::to_string(v.amount) +
+               ">";
       });
 
   py::class_<PlanResult>(m, "PlanResult", "A planner's result, judged by the one validator.")
       .def_property_readonly("status", [](const PlanResult& r) { return std::string(to_string(r.status)); })
       .def_readonly("reason", &PlanResult::reason)
       .def_property_readonly("waypoints", [](const PlanResult& r) { return points_array(r.trajectory.points); })
-      .def_property_readonly("path", [](const PlanResult& r) { return points_array(r.path.densify(10.0)); },
-                             "the flyable path the verdict is about (fillets, pitch transitions), every 10 m")
-      .def_property_readonly("cost", [](const PlanResult& r) { return r.cost.total; }, "J (eq. 13)")
+      .def_property_readonly(
+          "path", [](const PlanResult& r) { return points_array(r.path.densify(10.0)); },
+          "the flyable path the verdict is about (fillets, pitch transitions), every 10 m")
+      .def_property_readonly(
+          "cost", [](const PlanResult& r) { return r.cost.total; }, "J (eq. 13)")
       .def_property_readonly("cost_terms", [](const PlanResult& r) { return cost_dict(r.cost); })
       .def_property_readonly("feasible", &PlanResult::feasible)
       .def_property_readonly("found", &PlanResult::found)
@@ -347,34 +367,46 @@ PYBIND11_MODULE(_uavplan, m) {
   py::class_<MissionRun>(m, "FlightResult", "A planned and flown mission (SPEC §8).")
       .def_property_readonly("reference", [](const MissionRun& r) { return r.global; })
       .def_property_readonly("flown", [](const MissionRun& r) { return r.flight.has_value(); })
-      .def_property_readonly("trajectory", [](const MissionRun& r) {
-        return r.flight ? trajectory_array(r.flight->flown).first : trajectory_array({}).first;
-      })
-      .def_property_readonly("trajectory_columns", [](const MissionRun& r) {
-        return r.flight ? trajectory_array(r.flight->flown).second : trajectory_array({}).second;
-      })
-      .def_property_readonly("final_waypoints", [](const MissionRun& r) {
-        return points_array(r.flight ? std::span<const Vec3>(r.flight->final_waypoints) : std::span<const Vec3>());
-      })
-      .def_property_readonly("status", [](const MissionRun& r) {
-        return r.flight ? std::string(to_string(r.flight->status)) : std::string("not-flown");
-      })
-      .def_property_readonly("outcome", [](const MissionRun& r) {
-        return r.flight ? std::string(to_string(classify_flight(*r.flight))) : std::string("not-flown");
-      }, "safe, unavoidable or unsafe (docs/safety.md), not-flown when no reference was found")
-      .def_property_readonly("reason", [](const MissionRun& r) { return r.flight ? r.flight->reason : r.global.reason; })
+      .def_property_readonly("trajectory",
+                             [](const MissionRun& r) {
+                               return r.flight ? trajectory_array(r.flight->flown).first : trajectory_array({}).first;
+                             })
+      .def_property_readonly("trajectory_columns",
+                             [](const MissionRun& r) {
+                               return r.flight ? trajectory_array(r.flight->flown).second : trajectory_array({}).second;
+                             })
+      .def_property_readonly(
+          "final_waypoints",
+          [](const MissionRun& r) {
+            return points_array(r.flight ? std::span<const Vec3>(r.flight->final_waypoints) : std::span<const Vec3>());
+          })
+      .def_property_readonly("status",
+                             [](const MissionRun& r) {
+                               return r.flight ? std::string(to_string(r.flight->status)) : std::string("not-flown");
+                             })
+      .def_property_readonly(
+          "outcome",
+          [](const MissionRun& r) {
+            return r.flight ? std::string(to_string(classify_flight(*r.flight))) : std::string("not-flown");
+          },
+          "safe, unavoidable or unsafe (docs/safety.md), not-flown when no reference was found")
+      .def_property_readonly("reason",
+                             [](const MissionRun& r) { return r.flight ? r.flight->reason : r.global.reason; })
       .def_property_readonly("success", &MissionRun::success)
       .def_property_readonly("safe", [](const MissionRun& r) { return r.flight && r.flight->safe(); })
-      .def_property_readonly("feasible", [](const MissionRun& r) { return r.flight && r.flight->flown_verdict.feasible(); },
-                             "the flown track passes the validator")
-      .def_property_readonly("violations", [](const MissionRun& r) {
-        return r.flight ? violations_of(r.flight->flown_verdict) : std::vector<PyViolation>{};
-      })
+      .def_property_readonly(
+          "feasible", [](const MissionRun& r) { return r.flight && r.flight->flown_verdict.feasible(); },
+          "the flown track passes the validator")
+      .def_property_readonly("violations",
+                             [](const MissionRun& r) {
+                               return r.flight ? violations_of(r.flight->flown_verdict) : std::vector<PyViolation>{};
+                             })
       .def_property_readonly("cost", [](const MissionRun& r) { return r.flight ? r.flight->flown_cost.total : 0.0; })
       .def_readonly("seed", &MissionRun::seed)
-      .def_property_readonly("metrics", [](const MissionRun& r) {
-        return r.flight ? json_to_python(simulation_summary_json(*r.flight)) : py::dict();
-      })
+      .def_property_readonly("metrics",
+                             [](const MissionRun& r) {
+                               return r.flight ? json_to_python(simulation_summary_json(*r.flight)) : py::dict();
+                             })
       .def_property_readonly("events", [](const MissionRun& r) {
         return r.flight ? json_to_python(simulation_events_json(*r.flight)) : py::dict();
       });
@@ -389,121 +421,133 @@ PYBIND11_MODULE(_uavplan, m) {
            py::arg("scenario"), py::arg("check_endpoints"))
       .def_property_readonly("scenario", &Mission::scenario)
       .def_property_readonly("max_range_m", &Mission::max_range_m)
-      .def("plan",
-           [](const Mission& self, const std::string& planner, double time_budget_s, std::size_t node_budget,
-              const py::dict& parameters, const py::object& start, const py::object& goal) {
-             PlanRequest request;
-             request.planner = planner;
-             if (!(time_budget_s > 0.0) || !std::isfinite(time_budget_s)) {
-               throw InputError("", "time_budget_s", "must be a positive number of seconds");
-             }
-             if (node_budget == 0) throw InputError("", "node_budget", "must be positive");
-             request.budgets.time_budget_s = time_budget_s;
-             request.budgets.node_budget = node_budget;
-             request.parameters = parameters_from(parameters);
-             if (!start.is_none()) request.start = point_from(start, "start");
-             if (!goal.is_none()) request.goal = point_from(goal, "goal");
-             (void)make_global_planner(request.planner, request.parameters);  // bad input fails here, not in the worker
-             return python::interruptible_call([&](StopToken stop) {
-               PlanRequest r = request;
-               r.budgets.stop = stop;
-               return self.plan(r);
-             });
-           },
-           py::arg("planner"), py::arg("time_budget_s"), py::arg("node_budget"), py::arg("parameters"),
-           py::arg("start"), py::arg("goal"))
-      .def("check",
-           [](const Mission& self, const py::object& points, const std::string& model, const py::object& times,
-              const py::object& followed_plan, bool with_events) {
-             CheckRequest request;
-             if (model == "flown") request.model = PathModel::Polyline;
-             else if (model != "plan") throw InputError("", "model", "must be 'plan' or 'flown', got '" + model + "'");
-             if (!times.is_none()) {
-               const Array t = py::cast<Array>(times);
-               request.times_s.assign(t.data(), t.data() + t.size());
-             }
-             if (!followed_plan.is_none()) request.followed_plan = points_from(followed_plan, "followed_plan");
-             request.with_events = with_events;
-             const std::vector<Vec3> p = points_from(points, "points");
-             return python::interruptible_call([&](StopToken) { return self.check(p, request); });
-           },
-           py::arg("points"), py::arg("model"), py::arg("times"), py::arg("followed_plan"), py::arg("with_events"))
-      .def("fly",
-           [](const Mission& self, const py::object& seed, const std::string& local, const std::string& global,
-              double time_step_s, double local_budget_s, double decision_budget_s, bool global_fallback,
-              const py::object& reference) {
-             MissionConfig config;
-             config.global_planner = global;
-             config.local_replanner = local;
-             if (!seed.is_none()) config.seed = py::cast<std::uint64_t>(seed);
-             if (!(time_step_s >= 0.01) || time_step_s > 10.0) throw InputError("", "time_step_s", "must be in [0.01, 10] seconds");
-             if (!(local_budget_s > 0.0)) throw InputError("", "local_budget_s", "must be positive");
-             if (!(decision_budget_s >= 0.0 && decision_budget_s <= 600.0)) {
-               throw InputError("", "decision_budget_s", "must be in [0, 600] s (0: none)");
-             }
-             config.simulation.time_step_s = time_step_s;
-             config.simulation.local_time_budget_s = local_budget_s;
-             config.simulation.decision_budget_s = decision_budget_s;
-             config.global_fallback = global_fallback;
-             (void)make_global_planner(global);
-             (void)make_local_replanner(local);
-             std::optional<PlanResult> ref;
-             if (!reference.is_none()) ref = py::cast<PlanResult>(reference);
-             return python::interruptible_call([&](StopToken stop) {
-               MissionConfig c = config;
-               c.stop = stop;
-               return ref ? self.fly(*ref, c) : self.fly(c);
-             });
-           },
-           py::arg("seed"), py::arg("local"), py::arg("global_planner"), py::arg("time_step_s"),
-           py::arg("local_budget_s"), py::arg("decision_budget_s"), py::arg("global_fallback"), py::arg("reference"))
-      .def("campaign",
-           [](const Mission& self, std::size_t events, std::uint64_t seed, const py::object& local,
-              const std::string& mix, std::size_t jobs) {
-             CampaignOptions options;
-             if (events == 0 || events > 100000) throw InputError("", "events", "must be in [1, 100000]");
-             options.events = events;
-             options.seed = seed;
-             options.local_replanners = strings_from(local, "local");
-             for (const std::string& name : options.local_replanners) {
-               if (name == "none") throw InputError("", "local", "'none' never replans: a campaign compares replanners");
-               (void)make_local_replanner(name);
-             }
-             const auto named = campaign_mix_named(mix);
-             if (!named) throw InputError("", "mix", "must be single, hold, way-back or wide, got '" + mix + "'");
-             options.mix = *named;
-             options.jobs = std::max<std::size_t>(1, jobs);
-             const CampaignResult result = python::interruptible_call([&](StopToken stop) {
-               CampaignOptions o = options;
-               o.mission.stop = stop;
-               return self.campaign(o);
-             });
-             return campaign_dict(result);
-           },
-           py::arg("events"), py::arg("seed"), py::arg("local"), py::arg("mix"), py::arg("jobs"))
-      .def("export",
-           [](const Mission& self, const py::object& waypoints, const std::string& format,
-              const std::filesystem::path& out_dir) {
-             Trajectory t;
-             t.points = points_from(waypoints, "waypoints");
-             return self.export_files(t, format, out_dir);
-           },
-           py::arg("waypoints"), py::arg("format"), py::arg("out_dir"))
-      .def("figures",
-           [](const Mission& self, const py::object& result, const std::filesystem::path& out_dir,
-              const py::object& formats) {
-             const std::vector<std::string> f = strings_from(formats, "formats");
-             if (py::isinstance<MissionRun>(result)) {
-               const MissionRun run = py::cast<MissionRun>(result);
-               return python::interruptible_call([&](StopToken) { return self.figures(run, out_dir, f); });
-             }
-             const PlanResult plan = py::cast<PlanResult>(result);
-             return python::interruptible_call([&](StopToken) { return self.figures(plan, out_dir, f); });
-           },
-           py::arg("result"), py::arg("out_dir"), py::arg("formats"))
+      .def(
+          "plan",
+          [](const Mission& self, const std::string& planner, double time_budget_s, std::size_t node_budget,
+             const py::dict& parameters, const py::object& start, const py::object& goal) {
+            PlanRequest request;
+            request.planner = planner;
+            if (!(time_budget_s > 0.0) || !std::isfinite(time_budget_s)) {
+              throw InputError("", "time_budget_s", "must be a positive number of seconds");
+            }
+            if (node_budget == 0) throw InputError("", "node_budget", "must be positive");
+            request.budgets.time_budget_s = time_budget_s;
+            request.budgets.node_budget = node_budget;
+            request.parameters = parameters_from(parameters);
+            if (!start.is_none()) request.start = point_from(start, "start");
+            if (!goal.is_none()) request.goal = point_from(goal, "goal");
+            (void)make_global_planner(request.planner, request.parameters);  // bad input fails here, not in the worker
+            return python::interruptible_call([&](StopToken stop) {
+              PlanRequest r = request;
+              r.budgets.stop = stop;
+              return self.plan(r);
+            });
+          },
+          py::arg("planner"), py::arg("time_budget_s"), py::arg("node_budget"), py::arg("parameters"), py::arg("start"),
+          py::arg("goal"))
+      .def(
+          "check",
+          [](const Mission& self, const py::object& points, const std::string& model, const py::object& times,
+             const py::object& followed_plan, bool with_events) {
+            CheckRequest request;
+            if (model == "flown")
+              request.model = PathModel::Polyline;
+            else if (model != "plan")
+              throw InputError("", "model", "must be 'plan' or 'flown', got '" + model + "'");
+            if (!times.is_none()) {
+              const Array t = py::cast<Array>(times);
+              request.times_s.assign(t.data(), t.data() + t.size());
+            }
+            if (!followed_plan.is_none()) request.followed_plan = points_from(followed_plan, "followed_plan");
+            request.with_events = with_events;
+            const std::vector<Vec3> p = points_from(points, "points");
+            return python::interruptible_call([&](StopToken) { return self.check(p, request); });
+          },
+          py::arg("points"), py::arg("model"), py::arg("times"), py::arg("followed_plan"), py::arg("with_events"))
+      .def(
+          "fly",
+          [](const Mission& self, const py::object& seed, const std::string& local, const std::string& global,
+             double time_step_s, double local_budget_s, double decision_budget_s, bool global_fallback,
+             const py::object& reference) {
+            MissionConfig config;
+            config.global_planner = global;
+            config.local_replanner = local;
+            if (!seed.is_none()) config.seed = py::cast<std::uint64_t>(seed);
+            if (!(time_step_s >= 0.01) || time_step_s > 10.0)
+              throw InputError("", "time_step_s", "must be in [0.01, 10] seconds");
+            if (!(local_budget_s > 0.0)) throw InputError("", "local_budget_s", "must be positive");
+            if (!(decision_budget_s >= 0.0 && decision_budget_s <= 600.0)) {
+              throw InputError("", "decision_budget_s", "must be in [0, 600] s (0: none)");
+            }
+            config.simulation.time_step_s = time_step_s;
+            config.simulation.local_time_budget_s = local_budget_s;
+            config.simulation.decision_budget_s = decision_budget_s;
+            config.global_fallback = global_fallback;
+            (void)make_global_planner(global);
+            (void)make_local_replanner(local);
+            std::optional<PlanResult> ref;
+            if (!reference.is_none()) ref = py::cast<PlanResult>(reference);
+            return python::interruptible_call([&](StopToken stop) {
+              MissionConfig c = config;
+              c.stop = stop;
+              return ref ? self.fly(*ref, c) : self.fly(c);
+            });
+          },
+          py::arg("seed"), py::arg("local"), py::arg("global_planner"), py::arg("time_step_s"),
+          py::arg("local_budget_s"), py::arg("decision_budget_s"), py::arg("global_fallback"), py::arg("reference"))
+      .def(
+          "campaign",
+          [](const Mission& self, std::size_t events, std::uint64_t seed, const py::object& local,
+             const std::string& mix, std::size_t jobs) {
+            CampaignOptions options;
+            if (events == 0 || events > 100000) throw InputError("", "events", "must be in [1, 100000]");
+            options.events = events;
+            options.seed = seed;
+            options.local_replanners = strings_from(local, "local");
+            for (const std::string& name : options.local_replanners) {
+              if (name == "none") throw InputError("", "local", "'none' never replans: a campaign compares replanners");
+              (void)make_local_replanner(name);
+            }
+            const auto named = campaign_mix_named(mix);
+            if (!named) throw InputError("", "mix", "must be single, hold, way-back or wide, got '" + mix + "'");
+            options.mix = *named;
+            options.jobs = std::max<std::size_t>(1, jobs);
+            const CampaignResult result = python::interruptible_call([&](StopToken stop) {
+              CampaignOptions o = options;
+              o.mission.stop = stop;
+              return self.campaign(o);
+            });
+            return campaign_dict(result);
+          },
+          py::arg("events"), py::arg("seed"), py::arg("local"), py::arg("mix"), py::arg("jobs"))
+      .def(
+          "export",
+          [](const Mission& self, const py::object& waypoints, const std::string& format,
+             const std::filesystem::path& out_dir) {
+            Trajectory t;
+            t.points = points_from(waypoints, "waypoints");
+            return self.export_files(t, format, out_dir);
+          },
+          py::arg("waypoints"), py::arg("format"), py::arg("out_dir"))
+      .def(
+          "figures",
+          [](const Mission& self, const py::object& result, const std::filesystem::path& out_dir,
+             const py::object& formats) {
+            const std::vector<std::string> f = strings_from(formats, "formats");
+            if (py::isinstance<MissionRun>(result)) {
+              const MissionRun run = py::cast<MissionRun>(result);
+              return python::interruptible_call([&](StopToken) { return self.figures(run, out_dir, f); });
+            }
+            const PlanResult plan = py::cast<PlanResult>(result);
+            return python::interruptible_call([&](StopToken) { return self.figures(plan, out_dir, f); });
+          },
+          py::arg("result"), py::arg("out_dir"), py::arg("formats"))
       .def("layer", &map_layer, py::arg("layer"))
-      .def_property_readonly("geotransform", [](const Mission& self) {
-        const MapBounds& b = self.map().bounds();
-        return py::make_tuple(b.x_min_m, b.y_min_m, self.map().resolution_m());
-      }, "(x_min, y_min, spacing) of layer()'s grid: node (j, i) is at (x_min + i spacing, y_min + j spacing)");
+      .def_property_readonly(
+          "geotransform",
+          [](const Mission& self) {
+            const MapBounds& b = self.map().bounds();
+            return py::make_tuple(b.x_min_m, b.y_min_m, self.map().resolution_m());
+          },
+          "(x_min, y_min, spacing) of layer()'s grid: node (j, i) is at (x_min + i spacing, y_min + j spacing)");
 }

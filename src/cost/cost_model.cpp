@@ -16,8 +16,8 @@ constexpr int first_panels = 2 << min_levels;  // the samples at levels up to mi
 
 /// Adaptive Simpson on [a, b] of f, with the classic Richardson correction.
 template <class F>
-double simpson(F& f, double a, double fa, double m, double fm, double b, double fb, double whole,
-               double tol, int level) {
+double simpson(F& f, double a, double fa, double m, double fm, double b, double fb, double whole, double tol,
+               int level) {
   const double lm = 0.5 * (a + m);
   const double rm = 0.5 * (m + b);
   const double flm = f(lm);
@@ -65,17 +65,18 @@ double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
   if (!(len > 0.0) || !std::isfinite(len)) return 0.0;
   const Vec3 d = b - a;
-  return len * integrate_probability(map_, [&](double u) -> Vec3 { return a + u * d; },
-                                     [](double, double p) { return p; }, exposure_tolerance_m / len);
+  return len * integrate_probability(
+                   map_, [&](double u) -> Vec3 { return a + u * d; }, [](double, double p) { return p; },
+                   exposure_tolerance_m / len);
 }
 
 double CostModel::piece_exposure_m(const PathPiece& piece) const {
   const double h = piece.horizontal_length_m;
   if (!(piece.length_m() > 0.0)) return 0.0;
   // p times the 3D length element |dP/du|.
-  return integrate_probability(map_, [&](double u) { return piece.at(u); },
-                               [&](double u, double p) { return p * std::hypot(h, piece.z.slope(u)); },
-                               exposure_tolerance_m);
+  return integrate_probability(
+      map_, [&](double u) { return piece.at(u); },
+      [&](double u, double p) { return p * std::hypot(h, piece.z.slope(u)); }, exposure_tolerance_m);
 }
 
 double CostModel::segment_cost(const Vec3& a, const Vec3& b) const {

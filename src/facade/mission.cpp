@@ -85,8 +85,9 @@ CheckResult Mission::check(std::span<const Vec3> points, const CheckRequest& req
     throw InputError("", "model", "sample times and a followed plan are for flown tracks (the polyline model)");
   }
   if (!request.times_s.empty() && request.times_s.size() != points.size()) {
-    throw InputError("", "times_s", "has " + std::to_string(request.times_s.size()) + " values for " +
-                                        std::to_string(points.size()) + " points");
+    throw InputError(
+        "", "times_s",
+        "has " + std::to_string(request.times_s.size()) + " values for " + std::to_string(points.size()) + " points");
   }
   // The plan model with no events is judged on the planning map itself; anything else on
   // a map of its own (another margin, or the events fused in).
@@ -116,7 +117,8 @@ CheckResult Mission::check(std::span<const Vec3> points, const CheckRequest& req
       found.insert(found.end(), dynamics.begin(), dynamics.end());
     }
     if (!request.followed_plan.empty()) {
-      const std::vector<Violation> off = check_tracking(points, state_->validator.path_of(request.followed_plan), s.vehicle);
+      const std::vector<Violation> off =
+          check_tracking(points, state_->validator.path_of(request.followed_plan), s.vehicle);
       found.insert(found.end(), off.begin(), off.end());
     }
   }
@@ -133,9 +135,7 @@ MissionRun Mission::fly(const PlanResult& reference, const MissionConfig& config
   return fly_reference(scenario(), map(), config, reference);
 }
 
-CampaignResult Mission::campaign(const CampaignOptions& options) const {
-  return run_campaign(scenario(), options);
-}
+CampaignResult Mission::campaign(const CampaignOptions& options) const { return run_campaign(scenario(), options); }
 
 std::vector<std::filesystem::path> Mission::export_files(const Trajectory& waypoints, std::string_view format,
                                                          const std::filesystem::path& out_dir) const {
@@ -148,9 +148,12 @@ std::vector<plot::FigureFormat> figure_formats(std::span<const std::string> name
   std::vector<plot::FigureFormat> formats;
   for (const std::string& n : names) {
     plot::FigureFormat f;
-    if (n == "png") f = plot::FigureFormat::Png;
-    else if (n == "svg") f = plot::FigureFormat::Svg;
-    else throw InputError("", "formats", "unknown figure format '" + n + "' (valid: png, svg)");
+    if (n == "png")
+      f = plot::FigureFormat::Png;
+    else if (n == "svg")
+      f = plot::FigureFormat::Svg;
+    else
+      throw InputError("", "formats", "unknown figure format '" + n + "' (valid: png, svg)");
     if (std::find(formats.begin(), formats.end(), f) == formats.end()) formats.push_back(f);
   }
   if (formats.empty()) formats.push_back(plot::FigureFormat::Png);

@@ -13,14 +13,12 @@
 namespace uavplan {
 
 ExportedMission make_mission(const Scenario& scenario, const Trajectory& waypoints) {
-  if (waypoints.empty())
-    throw InputError(scenario.source, "waypoints", "the trajectory has no waypoints to export");
+  if (waypoints.empty()) throw InputError(scenario.source, "waypoints", "the trajectory has no waypoints to export");
   const MapBounds& b = scenario.map.bounds;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Vec3& p = waypoints.points[i];
     if (!p.allFinite())
-      throw InputError(scenario.source, "waypoints[" + std::to_string(i) + "]",
-                       "coordinates must be finite");
+      throw InputError(scenario.source, "waypoints[" + std::to_string(i) + "]", "coordinates must be finite");
     // Outside the map the local tangent plane is no longer the scenario's frame (far enough
     // out it is not even on the Earth), so geodetic coordinates would be silently wrong.
     if (!b.contains(p.x(), p.y()) || std::abs(p.z()) > 1.0e5)

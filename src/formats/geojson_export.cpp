@@ -11,9 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-json position(const GeodeticPoint& g) {
-  return json::array({g.longitude_deg, g.latitude_deg, g.altitude_m});
-}
+json position(const GeodeticPoint& g) { return json::array({g.longitude_deg, g.latitude_deg, g.altitude_m}); }
 
 json band_end(double local_m, double origin_altitude_m) {
   return std::isfinite(local_m) ? json(local_m + origin_altitude_m) : json(nullptr);
@@ -45,8 +43,7 @@ json zone_feature(const LocalGeodeticFrame& frame, const MissionNoFlyZone& entry
     properties["center_lon_lat"] = {c.longitude_deg, c.latitude_deg};
     properties["radius_m"] = zone.radius_m;
   }
-  return feature({{"type", "Polygon"}, {"coordinates", json::array({coordinates})}},
-                 std::move(properties));
+  return feature({{"type", "Polygon"}, {"coordinates", json::array({coordinates})}}, std::move(properties));
 }
 
 }  // namespace
@@ -58,14 +55,14 @@ json geojson_feature_collection(const ExportedMission& mission) {
   for (const Vec3& p : mission.flyable) line.push_back(position(frame.to_geodetic(p)));
 
   json features = json::array();
-  features.push_back(feature({{"type", "LineString"}, {"coordinates", line}},
-                             {{"kind", "trajectory"},
-                              {"name", mission.name},
-                              {"waypoint_count", mission.waypoints.size()},
-                              {"length_m", polyline_length_m(mission.flyable)},
-                              {"densified_every_m", flyable_step_m},
-                              {"cruise_speed_mps", mission.cruise_speed_mps},
-                              {"altitude_reference", "AMSL"}}));
+  features.push_back(
+      feature({{"type", "LineString"}, {"coordinates", line}}, {{"kind", "trajectory"},
+                                                                {"name", mission.name},
+                                                                {"waypoint_count", mission.waypoints.size()},
+                                                                {"length_m", polyline_length_m(mission.flyable)},
+                                                                {"densified_every_m", flyable_step_m},
+                                                                {"cruise_speed_mps", mission.cruise_speed_mps},
+                                                                {"altitude_reference", "AMSL"}}));
   features.push_back(feature({{"type", "Point"}, {"coordinates", position(frame.to_geodetic(mission.start))}},
                              {{"kind", "start"}, {"name", "Start"}}));
   features.push_back(feature({{"type", "Point"}, {"coordinates", position(frame.to_geodetic(mission.goal))}},

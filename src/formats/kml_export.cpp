@@ -15,8 +15,7 @@ namespace {
 
 void append_coordinate(std::string& out, const GeodeticPoint& g) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "%.9f,%.9f,%.3f", g.longitude_deg, g.latitude_deg,
-                g.altitude_m);
+  std::snprintf(buffer, sizeof buffer, "%.9f,%.9f,%.3f", g.longitude_deg, g.latitude_deg, g.altitude_m);
   out += buffer;
 }
 
@@ -28,8 +27,7 @@ std::string format_number(double value) {
 }
 
 /// A closed ring at one altitude, in KML's lon,lat,alt order.
-std::string ring_coordinates(const LocalGeodeticFrame& frame, const std::vector<Vec2>& ring,
-                             double z) {
+std::string ring_coordinates(const LocalGeodeticFrame& frame, const std::vector<Vec2>& ring, double z) {
   std::string out;
   for (std::size_t k = 0; k <= ring.size(); ++k) {
     const Vec2& v = ring[k % ring.size()];
@@ -56,9 +54,8 @@ std::string zone_geometry(const LocalGeodeticFrame& frame, const NoFlyZone& zone
     const Vec2& a = ring[k];
     const Vec2& b = ring[(k + 1) % ring.size()];
     std::string wall;
-    for (const Vec3& p : {Vec3(a.x(), a.y(), zone.floor_m), Vec3(b.x(), b.y(), zone.floor_m),
-                          Vec3(b.x(), b.y(), top), Vec3(a.x(), a.y(), top),
-                          Vec3(a.x(), a.y(), zone.floor_m)}) {
+    for (const Vec3& p : {Vec3(a.x(), a.y(), zone.floor_m), Vec3(b.x(), b.y(), zone.floor_m), Vec3(b.x(), b.y(), top),
+                          Vec3(a.x(), a.y(), top), Vec3(a.x(), a.y(), zone.floor_m)}) {
       if (!wall.empty()) wall += ' ';
       append_coordinate(wall, frame.to_geodetic(p));
     }
@@ -67,12 +64,12 @@ std::string zone_geometry(const LocalGeodeticFrame& frame, const NoFlyZone& zone
   return out + "</MultiGeometry>";
 }
 
-void append_point(std::string& out, const LocalGeodeticFrame& frame, const char* name,
-                  const Vec3& p) {
+void append_point(std::string& out, const LocalGeodeticFrame& frame, const char* name, const Vec3& p) {
   out += "<Placemark><name>";
   out += name;
-  out += "</name><styleUrl>#endpoint</styleUrl><Point><altitudeMode>absolute</altitudeMode>"
-         "<coordinates>";
+  out +=
+      "</name><styleUrl>#endpoint</styleUrl><Point><altitudeMode>absolute</altitudeMode>"
+      "<coordinates>";
   append_coordinate(out, frame.to_geodetic(p));
   out += "</coordinates></Point></Placemark>\n";
 }
@@ -110,18 +107,19 @@ std::string format_kml(const ExportedMission& mission) {
   char origin[200];
   std::snprintf(origin, sizeof origin,
                 "uavplan mission. Local origin %.9f N, %.9f E, %.3f m AMSL%s. Altitudes are AMSL.",
-                mission.origin.latitude_deg, mission.origin.longitude_deg,
-                mission.origin.altitude_m, mission.origin_is_default ? " (default origin)" : "");
+                mission.origin.latitude_deg, mission.origin.longitude_deg, mission.origin.altitude_m,
+                mission.origin_is_default ? " (default origin)" : "");
   out += xml_escape(origin);
-  out += "</description>\n"
-         "<Style id=\"trajectory\"><LineStyle><color>ff00c000</color><width>3</width>"
-         "</LineStyle></Style>\n"
-         "<Style id=\"endpoint\"><IconStyle><scale>1.1</scale></IconStyle></Style>\n"
-         "<Style id=\"no_fly_zone\"><LineStyle><color>ff0000ff</color><width>2</width>"
-         "</LineStyle><PolyStyle><color>550000ff</color></PolyStyle></Style>\n"
-         "<Placemark><name>Trajectory</name><styleUrl>#trajectory</styleUrl>"
-         "<LineString><extrude>0</extrude><tessellate>0</tessellate>"
-         "<altitudeMode>absolute</altitudeMode><coordinates>";
+  out +=
+      "</description>\n"
+      "<Style id=\"trajectory\"><LineStyle><color>ff00c000</color><width>3</width>"
+      "</LineStyle></Style>\n"
+      "<Style id=\"endpoint\"><IconStyle><scale>1.1</scale></IconStyle></Style>\n"
+      "<Style id=\"no_fly_zone\"><LineStyle><color>ff0000ff</color><width>2</width>"
+      "</LineStyle><PolyStyle><color>550000ff</color></PolyStyle></Style>\n"
+      "<Placemark><name>Trajectory</name><styleUrl>#trajectory</styleUrl>"
+      "<LineString><extrude>0</extrude><tessellate>0</tessellate>"
+      "<altitudeMode>absolute</altitudeMode><coordinates>";
   // The flyable path (fillets and pitch transitions), densified: what is flown.
   for (std::size_t i = 0; i < mission.flyable.size(); ++i) {
     if (i > 0) out += ' ';
@@ -135,15 +133,13 @@ std::string format_kml(const ExportedMission& mission) {
   for (const auto& entry : mission.no_fly_zones) {
     const NoFlyZone& zone = entry.zone;
     const double floor_shown = std::isfinite(zone.floor_m) ? zone.floor_m : highest;
-    const double top = std::isfinite(zone.ceiling_m)
-                           ? zone.ceiling_m
-                           : std::max(highest, floor_shown) + kml_open_ceiling_margin_m;
+    const double top =
+        std::isfinite(zone.ceiling_m) ? zone.ceiling_m : std::max(highest, floor_shown) + kml_open_ceiling_margin_m;
     out += "<Placemark><name>";
     out += xml_escape(zone.name.empty() ? std::string("no-fly zone") : zone.name);
     out += "</name><styleUrl>#no_fly_zone</styleUrl><ExtendedData>";
     auto data = [&out](const char* key, const std::string& value) {
-      out += std::string("<Data name=\"") + key + "\"><value>" + xml_escape(value) +
-             "</value></Data>";
+      out += std::string("<Data name=\"") + key + "\"><value>" + xml_escape(value) + "</value></Data>";
     };
     data("floor_m", format_number(zone.floor_m));
     data("ceiling_m", format_number(zone.ceiling_m));

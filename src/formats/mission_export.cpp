@@ -17,9 +17,8 @@ namespace uavplan {
 
 namespace {
 
-constexpr std::array<MissionFormat, 5> formats = {MissionFormat::QgcPlan, MissionFormat::Wpl,
-                                                  MissionFormat::Kml, MissionFormat::GeoJson,
-                                                  MissionFormat::Csv};
+constexpr std::array<MissionFormat, 5> formats = {MissionFormat::QgcPlan, MissionFormat::Wpl, MissionFormat::Kml,
+                                                  MissionFormat::GeoJson, MissionFormat::Csv};
 
 }  // namespace
 
@@ -51,8 +50,7 @@ MissionFormat parse_mission_format(std::string_view name) {
   for (const MissionFormat f : formats)
     if (mission_format_name(f) == name) return f;
   throw InputError("", "format",
-                   "unknown format '" + std::string(name) +
-                       "' (expected qgc-plan, wpl, kml, geojson, csv or all)");
+                   "unknown format '" + std::string(name) + "' (expected qgc-plan, wpl, kml, geojson, csv or all)");
 }
 
 std::vector<MissionFormat> parse_mission_formats(const std::vector<std::string>& names) {
@@ -86,10 +84,8 @@ std::filesystem::path export_mission(const ExportedMission& mission, MissionForm
   return path;
 }
 
-std::vector<std::filesystem::path> export_mission(const Scenario& scenario,
-                                                  const Trajectory& waypoints,
-                                                  std::string_view format,
-                                                  const std::filesystem::path& out_dir) {
+std::vector<std::filesystem::path> export_mission(const Scenario& scenario, const Trajectory& waypoints,
+                                                  std::string_view format, const std::filesystem::path& out_dir) {
   const auto chosen = parse_mission_formats({std::string(format)});
   const ExportedMission mission = make_mission(scenario, waypoints);
   std::vector<std::filesystem::path> written;

@@ -34,9 +34,7 @@ class LineReader {
     return true;
   }
   /// True when only blank lines remain.
-  bool rest_blank() const {
-    return text_.find_first_not_of(" \t\r\n", pos_) == std::string_view::npos;
-  }
+  bool rest_blank() const { return text_.find_first_not_of(" \t\r\n", pos_) == std::string_view::npos; }
 
   [[noreturn]] void fail(const std::string& reason) const {
     throw InputError(source_, "line " + std::to_string(line_no_), reason);
@@ -102,9 +100,7 @@ void read_version_line(LineReader& r) {
   std::string_view line;
   if (!r.next(line)) r.fail("empty file: expected 'version 1'");
   const auto tok = tokens(line);
-  if (tok.size() != 2 || tok[0] != "version") {
-    r.fail("expected 'version 1', found '" + std::string(line) + "'");
-  }
+  if (tok.size() != 2 || tok[0] != "version") { r.fail("expected 'version 1', found '" + std::string(line) + "'"); }
   double version = 0.0;
   const auto [end, ec] = std::from_chars(tok[1].data(), tok[1].data() + tok[1].size(), version);
   if (ec != std::errc{} || end != tok[1].data() + tok[1].size() || version != 1.0) {
@@ -128,39 +124,32 @@ VoxelMap parse_voxel_map(std::string_view text, const std::string& source) {
   std::string_view line;
   if (!r.next(line)) r.fail("empty file: expected 'voxel X Y Z'");
   const auto head = tokens(line);
-  if (head.size() != 4 || head[0] != "voxel") {
-    r.fail("expected 'voxel X Y Z', found '" + std::string(line) + "'");
-  }
+  if (head.size() != 4 || head[0] != "voxel") { r.fail("expected 'voxel X Y Z', found '" + std::string(line) + "'"); }
   const std::int32_t nx = parse_int(r, head[1], "size X");
   const std::int32_t ny = parse_int(r, head[2], "size Y");
   const std::int32_t nz = parse_int(r, head[3], "size Z");
   if (nx <= 0 || ny <= 0 || nz <= 0) r.fail("map sizes must be positive");
   if (double(nx) * double(ny) * double(nz) > double(VoxelMap::max_voxels)) {
-    r.fail("map of " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-           std::to_string(nz) + " voxels is too large");
+    r.fail("map of " + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
+           " voxels is too large");
   }
   VoxelMap map(nx, ny, nz);
   while (next_data_line(r, line)) {
     const auto tok = tokens(line);
-    if (tok.size() != 3) {
-      r.fail("expected 'x y z', found " + std::to_string(tok.size()) + " fields");
-    }
+    if (tok.size() != 3) { r.fail("expected 'x y z', found " + std::to_string(tok.size()) + " fields"); }
     const std::int32_t x = parse_int(r, tok[0], "x");
     const std::int32_t y = parse_int(r, tok[1], "y");
     const std::int32_t z = parse_int(r, tok[2], "z");
     if (!map.in_bounds(x, y, z)) {
-      r.fail("voxel (" + std::to_string(x) + ", " + std::to_string(y) + ", " +
-             std::to_string(z) + ") is outside the " + std::to_string(nx) + " x " +
-             std::to_string(ny) + " x " + std::to_string(nz) + " map");
+      r.fail("voxel (" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + ") is outside the " +
+             std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " map");
     }
     map.set_blocked(x, y, z);
   }
   return map;
 }
 
-VoxelMap read_voxel_map(const std::filesystem::path& path) {
-  return parse_voxel_map(read_text(path), path.string());
-}
+VoxelMap read_voxel_map(const std::filesystem::path& path) { return parse_voxel_map(read_text(path), path.string()); }
 
 VoxelScenarioFile parse_voxel_scenarios(std::string_view text, const std::string& source) {
   LineReader r(text, source);
@@ -194,22 +183,18 @@ VoxelScenarioFile read_voxel_scenarios(const std::filesystem::path& path) {
   return parse_voxel_scenarios(read_text(path), path.string());
 }
 
-void check_problems_fit_map(const VoxelScenarioFile& scenarios, const VoxelMap& map,
-                            const std::string& source) {
+void check_problems_fit_map(const VoxelScenarioFile& scenarios, const VoxelMap& map, const std::string& source) {
   const auto describe = [](const LatticeCell& c) {
-    return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) +
-           ")";
+    return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
   };
   for (const VoxelBenchmarkProblem& p : scenarios.problems) {
     for (const LatticeCell* c : {&p.start, &p.goal}) {
       const char* which = c == &p.start ? "start " : "goal ";
       if (!map.in_bounds(c->x, c->y, c->z)) {
-        throw InputError(source, "line " + std::to_string(p.line),
-                         which + describe(*c) + " is outside the map");
+        throw InputError(source, "line " + std::to_string(p.line), which + describe(*c) + " is outside the map");
       }
       if (map.blocked(c->x, c->y, c->z)) {
-        throw InputError(source, "line " + std::to_string(p.line),
-                         which + describe(*c) + " is a blocked voxel");
+        throw InputError(source, "line " + std::to_string(p.line), which + describe(*c) + " is a blocked voxel");
       }
     }
   }
@@ -235,9 +220,7 @@ VoxelMap parse_grid_map_2d(std::string_view text, const std::string& source) {
   expect_header("type");
   const std::int32_t height = expect_header("height");
   const std::int32_t width = expect_header("width");
-  if (!r.next(line) || tokens(line).size() != 1 || tokens(line)[0] != "map") {
-    r.fail("expected 'map'");
-  }
+  if (!r.next(line) || tokens(line).size() != 1 || tokens(line)[0] != "map") { r.fail("expected 'map'"); }
   if (double(width) * double(height) > double(VoxelMap::max_voxels)) r.fail("map too large");
   // Two passes over the rows: the first checks them all, the second fills the map, so that
   // a 44-byte header declaring 46,000 x 46,000 cells is refused by its missing rows before
@@ -246,22 +229,25 @@ VoxelMap parse_grid_map_2d(std::string_view text, const std::string& source) {
   const auto scan = [&](LineReader& reader, VoxelMap* map) {
     for (std::int32_t y = 0; y < height; ++y) {
       if (!reader.next(line)) {
-        reader.fail("map ends after " + std::to_string(y) + " of " + std::to_string(height) +
-                    " rows");
+        reader.fail("map ends after " + std::to_string(y) + " of " + std::to_string(height) + " rows");
       }
       if (std::int32_t(line.size()) != width) {
-        reader.fail("row has " + std::to_string(line.size()) + " characters, expected " +
-                    std::to_string(width));
+        reader.fail("row has " + std::to_string(line.size()) + " characters, expected " + std::to_string(width));
       }
       for (std::int32_t x = 0; x < width; ++x) {
         switch (line[std::size_t(x)]) {
-          case '.': case 'G': case 'S': break;
-          case '@': case 'O': case 'T': case 'W':
+          case '.':
+          case 'G':
+          case 'S': break;
+          case '@':
+          case 'O':
+          case 'T':
+          case 'W':
             if (map) map->set_blocked(x, y, 0);
             break;
           default:
-            reader.fail("unknown terrain character '" + std::string(1, line[std::size_t(x)]) +
-                        "' at column " + std::to_string(x));
+            reader.fail("unknown terrain character '" + std::string(1, line[std::size_t(x)]) + "' at column " +
+                        std::to_string(x));
         }
       }
     }
@@ -281,8 +267,7 @@ VoxelMap read_grid_map_2d(const std::filesystem::path& path) {
   return parse_grid_map_2d(read_text(path), path.string());
 }
 
-std::vector<GridBenchmarkProblem> parse_grid_scenarios_2d(std::string_view text,
-                                                          const std::string& source) {
+std::vector<GridBenchmarkProblem> parse_grid_scenarios_2d(std::string_view text, const std::string& source) {
   LineReader r(text, source);
   read_version_line(r);
   std::vector<GridBenchmarkProblem> out;
@@ -290,8 +275,7 @@ std::vector<GridBenchmarkProblem> parse_grid_scenarios_2d(std::string_view text,
   while (next_data_line(r, line)) {
     const auto tok = tokens(line);
     if (tok.size() != 9) {
-      r.fail("expected 9 fields 'bucket map width height sx sy gx gy optimal', found " +
-             std::to_string(tok.size()));
+      r.fail("expected 9 fields 'bucket map width height sx sy gx gy optimal', found " + std::to_string(tok.size()));
     }
     GridBenchmarkProblem p;
     p.bucket = parse_nonnegative(r, tok[0], "bucket");

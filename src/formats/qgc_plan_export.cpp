@@ -23,8 +23,8 @@ nlohmann::json waypoint_item(const GeodeticPoint& g, int jump_id, double accepta
   item["frame"] = mav_frame_global;
   // hold time, acceptance radius, pass radius, yaw (NaN: keep heading), lat, lon, alt.
   // The acceptance radius is where the certified path leaves the leg for its fillet.
-  item["params"] = nlohmann::json::array({0, acceptance_radius_m, 0, nullptr, g.latitude_deg,
-                                          g.longitude_deg, g.altitude_m});
+  item["params"] =
+      nlohmann::json::array({0, acceptance_radius_m, 0, nullptr, g.latitude_deg, g.longitude_deg, g.altitude_m});
   item["type"] = "SimpleItem";
   return item;
 }
@@ -36,8 +36,7 @@ nlohmann::json geofence(const ExportedMission& mission, const LocalGeodeticFrame
     const NoFlyZone& zone = entry.zone;
     if (zone.shape == NoFlyZone::Shape::Circle) {
       const GeodeticPoint c = frame.to_geodetic(Vec3(zone.centre.x(), zone.centre.y(), 0.0));
-      circles.push_back({{"circle",
-                          {{"center", {c.latitude_deg, c.longitude_deg}}, {"radius", zone.radius_m}}},
+      circles.push_back({{"circle", {{"center", {c.latitude_deg, c.longitude_deg}}, {"radius", zone.radius_m}}},
                          {"inclusion", false},
                          {"version", 1}});
     } else {
@@ -58,24 +57,23 @@ nlohmann::json qgc_plan_json(const ExportedMission& mission, const QgcPlanOption
   const LocalGeodeticFrame frame(mission.origin);
   nlohmann::json items = nlohmann::json::array();
   for (std::size_t i = 0; i < mission.waypoints.size(); ++i)
-    items.push_back(waypoint_item(frame.to_geodetic(mission.waypoints.points[i]), int(i) + 1,
-                                  mission.acceptance_radius_m.at(i)));
+    items.push_back(
+        waypoint_item(frame.to_geodetic(mission.waypoints.points[i]), int(i) + 1, mission.acceptance_radius_m.at(i)));
   const GeodeticPoint home = frame.to_geodetic(mission.waypoints.points.front());
 
   nlohmann::json plan;
   plan["fileType"] = "Plan";
   plan["geoFence"] = geofence(mission, frame);
   plan["groundStation"] = "QGroundControl";
-  plan["mission"] = {
-      {"cruiseSpeed", mission.cruise_speed_mps},
-      {"firmwareType", options.firmware_type},
-      {"globalPlanAltitudeMode", qgc_altitude_mode_absolute},
-      // A constant-speed vehicle: the same speed whichever vehicle type QGC assumes.
-      {"hoverSpeed", mission.cruise_speed_mps},
-      {"items", items},
-      {"plannedHomePosition", {home.latitude_deg, home.longitude_deg, home.altitude_m}},
-      {"vehicleType", options.vehicle_type},
-      {"version", 2}};
+  plan["mission"] = {{"cruiseSpeed", mission.cruise_speed_mps},
+                     {"firmwareType", options.firmware_type},
+                     {"globalPlanAltitudeMode", qgc_altitude_mode_absolute},
+                     // A constant-speed vehicle: the same speed whichever vehicle type QGC assumes.
+                     {"hoverSpeed", mission.cruise_speed_mps},
+                     {"items", items},
+                     {"plannedHomePosition", {home.latitude_deg, home.longitude_deg, home.altitude_m}},
+                     {"vehicleType", options.vehicle_type},
+                     {"version", 2}};
   plan["rallyPoints"] = {{"points", nlohmann::json::array()}, {"version", 2}};
   plan["version"] = 1;
   return plan;
@@ -85,8 +83,7 @@ std::string format_qgc_plan(const ExportedMission& mission, const QgcPlanOptions
   return qgc_plan_json(mission, options).dump(4) + "\n";
 }
 
-void write_qgc_plan(const std::filesystem::path& path, const ExportedMission& mission,
-                    const QgcPlanOptions& options) {
+void write_qgc_plan(const std::filesystem::path& path, const ExportedMission& mission, const QgcPlanOptions& options) {
   write_file_atomically(path, format_qgc_plan(mission, options));
 }
 

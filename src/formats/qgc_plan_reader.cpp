@@ -51,8 +51,7 @@ class PlanParser {
     const int version = integer(object, "version", path);
     if (version != expected)
       fail(path.empty() ? "version" : path + ".version",
-           "unsupported version " + std::to_string(version) + " (expected " +
-               std::to_string(expected) + ")");
+           "unsupported version " + std::to_string(version) + " (expected " + std::to_string(expected) + ")");
   }
 
   QgcMissionItem simple_item(const json& item, const std::string& path) const {
@@ -64,8 +63,7 @@ class PlanParser {
     if (!auto_continue.is_boolean()) fail(path + ".autoContinue", "must be true or false");
     out.auto_continue = auto_continue.get<bool>();
     const json& params = member(item, "params", path);
-    if (!params.is_array() || params.size() != 7)
-      fail(path + ".params", "must be an array of 7 numbers or nulls");
+    if (!params.is_array() || params.size() != 7) fail(path + ".params", "must be an array of 7 numbers or nulls");
     for (std::size_t k = 0; k < 7; ++k) {
       if (params[k].is_null()) {
         out.params[k] = std::numeric_limits<double>::quiet_NaN();
@@ -78,12 +76,10 @@ class PlanParser {
     return out;
   }
 
-  void items(const json& list, const std::string& path, std::vector<QgcMissionItem>& out,
-             int depth = 0) const {
+  void items(const json& list, const std::string& path, std::vector<QgcMissionItem>& out, int depth = 0) const {
     if (!list.is_array()) fail(path, "must be an array");
     if (depth > max_complex_item_depth) {
-      fail(path, "ComplexItems nested more than " + std::to_string(max_complex_item_depth) +
-                     " deep");
+      fail(path, "ComplexItems nested more than " + std::to_string(max_complex_item_depth) + " deep");
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string item_path = path + "[" + std::to_string(i) + "]";
@@ -104,9 +100,7 @@ class PlanParser {
     json root;
     try {
       root = json::parse(text);
-    } catch (const json::parse_error& e) {
-      fail("", std::string("not valid JSON: ") + e.what());
-    }
+    } catch (const json::parse_error& e) { fail("", std::string("not valid JSON: ") + e.what()); }
     if (!root.is_object()) fail("", "a .plan file must hold a JSON object");
     const json& file_type = member(root, "fileType", "");
     if (file_type != "Plan") fail("fileType", "must be \"Plan\"");
@@ -120,8 +114,7 @@ class PlanParser {
     plan.cruise_speed_mps = number(mission, "cruiseSpeed", "mission");
     plan.hover_speed_mps = number(mission, "hoverSpeed", "mission");
     const json& home = member(mission, "plannedHomePosition", "mission");
-    if (!home.is_array() || home.size() != 3 || !home[0].is_number() || !home[1].is_number() ||
-        !home[2].is_number())
+    if (!home.is_array() || home.size() != 3 || !home[0].is_number() || !home[1].is_number() || !home[2].is_number())
       fail("mission.plannedHomePosition", "must be [latitude, longitude, altitude]");
     plan.planned_home = {home[0].get<double>(), home[1].get<double>(), home[2].get<double>()};
     items(member(mission, "items", "mission"), "mission.items", plan.items);

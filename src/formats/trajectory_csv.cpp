@@ -71,8 +71,8 @@ Trajectory parse_trajectory_csv(std::istream& in, const std::string& source) {
     const auto cells = split(line);
     const std::string where = "line " + std::to_string(line_no);
     if (cells.size() != columns) {
-      throw InputError(source, where, "expected " + std::to_string(columns) + " columns, found " +
-                                          std::to_string(cells.size()));
+      throw InputError(source, where,
+                       "expected " + std::to_string(columns) + " columns, found " + std::to_string(cells.size()));
     }
     Vec3 p;
     for (int k = 0; k < 3; ++k) p[k] = parse_number(cells[k], source, where + ", column " + header[k]);
@@ -101,7 +101,8 @@ void format_trajectory_csv(std::ostream& out, const Trajectory& traj) {
   auto append = [&line](double v) {
     char digits[32];
     const auto end = std::to_chars(digits, digits + sizeof digits, v, std::chars_format::general,
-                                   std::numeric_limits<double>::max_digits10).ptr;
+                                   std::numeric_limits<double>::max_digits10)
+                         .ptr;
     line.append(digits, end);
   };
   const std::size_t extra = traj.extra_columns.size();

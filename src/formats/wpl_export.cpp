@@ -12,11 +12,9 @@ namespace {
 constexpr int mav_cmd_nav_waypoint = 16;
 constexpr int mav_frame_global = 0;
 
-void append_item(std::string& out, std::size_t seq, int current, const GeodeticPoint& g,
-                 double acceptance_radius_m) {
+void append_item(std::string& out, std::size_t seq, int current, const GeodeticPoint& g, double acceptance_radius_m) {
   // p2 is the acceptance radius: where the certified path leaves the leg for its fillet.
-  constexpr const char* layout =
-      "%zu\t%d\t%d\t%d\t0.000000\t%.6f\t0.000000\t0.000000\t%.8f\t%.8f\t%.6f\t1\n";
+  constexpr const char* layout = "%zu\t%d\t%d\t%d\t0.000000\t%.6f\t0.000000\t0.000000\t%.8f\t%.8f\t%.6f\t1\n";
   // Sized from snprintf's own count, so no value can truncate a row.
   const int n = std::snprintf(nullptr, 0, layout, seq, current, mav_frame_global, mav_cmd_nav_waypoint,
                               acceptance_radius_m, g.latitude_deg, g.longitude_deg, g.altitude_m);

@@ -46,27 +46,23 @@ std::vector<WplItem> parse_wpl(std::string_view text, const std::string& source_
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::string where = "line " + std::to_string(line_number);
     if (line_number == 1) {
-      if (line != "QGC WPL 110")
-        throw InputError(source_name, where, "the first line must be 'QGC WPL 110'");
+      if (line != "QGC WPL 110") throw InputError(source_name, where, "the first line must be 'QGC WPL 110'");
       continue;
     }
     if (line.empty()) continue;
     const auto fields = split_tabs(line);
     if (fields.size() != 12)
-      throw InputError(source_name, where,
-                       "expected 12 TAB-separated fields, found " + std::to_string(fields.size()));
+      throw InputError(source_name, where, "expected 12 TAB-separated fields, found " + std::to_string(fields.size()));
     WplItem item;
     item.seq = parse_number<int>(fields[0], source_name, where + " seq");
     item.current = parse_number<int>(fields[1], source_name, where + " current");
     item.frame = parse_number<int>(fields[2], source_name, where + " frame");
     item.command = parse_number<int>(fields[3], source_name, where + " command");
     for (std::size_t k = 0; k < 7; ++k)
-      item.params[k] = parse_number<double>(fields[4 + k], source_name,
-                                            where + " field " + std::to_string(5 + k));
+      item.params[k] = parse_number<double>(fields[4 + k], source_name, where + " field " + std::to_string(5 + k));
     item.auto_continue = parse_number<int>(fields[11], source_name, where + " autocontinue");
     if (item.seq != static_cast<int>(items.size()))
-      throw InputError(source_name, where + " seq",
-                       "expected sequence number " + std::to_string(items.size()));
+      throw InputError(source_name, where + " seq", "expected sequence number " + std::to_string(items.size()));
     items.push_back(item);
   }
   if (line_number == 0) throw InputError(source_name, "line 1", "empty file, expected 'QGC WPL 110'");

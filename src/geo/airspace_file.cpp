@@ -41,9 +41,7 @@ std::string format_number(double v) {
   return s.str();
 }
 
-std::string indexed(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string join(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
@@ -78,30 +76,24 @@ struct FeatureSite {
 // Ring checks shared by both formats, in lon/lat degrees
 
 void check_position(double lon, double lat, const FeatureSite& site, const std::string& field) {
-  if (!std::isfinite(lon) || !std::isfinite(lat))
-    site.fail(field, "coordinates must be finite numbers");
-  if (lon < -180.0 || lon > 180.0) {
-    site.fail(field, "longitude " + format_number(lon) + " is outside [-180, 180]");
-  }
-  if (lat < -90.0 || lat > 90.0) {
-    site.fail(field, "latitude " + format_number(lat) + " is outside [-90, 90]");
-  }
+  if (!std::isfinite(lon) || !std::isfinite(lat)) site.fail(field, "coordinates must be finite numbers");
+  if (lon < -180.0 || lon > 180.0) { site.fail(field, "longitude " + format_number(lon) + " is outside [-180, 180]"); }
+  if (lat < -90.0 || lat > 90.0) { site.fail(field, "latitude " + format_number(lat) + " is outside [-90, 90]"); }
 }
 
 void check_vertex_count(std::size_t positions, const FeatureSite& site, const std::string& field) {
   // One more than the cap: a closed ring repeats its first vertex.
   if (positions > max_ring_vertices + 1) {
-    site.fail(field, "ring has " + std::to_string(positions) +
-                         " positions, more than the limit of " + std::to_string(max_ring_vertices) +
-                         " vertices");
+    site.fail(field, "ring has " + std::to_string(positions) + " positions, more than the limit of " +
+                         std::to_string(max_ring_vertices) + " vertices");
   }
 }
 
 std::string describe_edge(const std::vector<LonLat>& ring, std::size_t i) {
   const LonLat& a = ring[i];
   const LonLat& b = ring[(i + 1) % ring.size()];
-  return "(lat " + format_number(a[1]) + ", lon " + format_number(a[0]) + ")-(lat " +
-         format_number(b[1]) + ", lon " + format_number(b[0]) + ")";
+  return "(lat " + format_number(a[1]) + ", lon " + format_number(a[0]) + ")-(lat " + format_number(b[1]) + ", lon " +
+         format_number(b[0]) + ")";
 }
 
 void drop_repeated_vertices(std::vector<LonLat>& ring) {
@@ -111,26 +103,22 @@ void drop_repeated_vertices(std::vector<LonLat>& ring) {
 
 /// Checks an outer ring that no longer repeats its first vertex and returns it as
 /// [lat, lon].
-std::vector<std::array<double, 2>> finish_outer_ring(std::vector<LonLat> ring,
-                                                     const FeatureSite& site,
+std::vector<std::array<double, 2>> finish_outer_ring(std::vector<LonLat> ring, const FeatureSite& site,
                                                      const std::string& field) {
   drop_repeated_vertices(ring);
   if (ring.size() < 3) {
-    site.fail(field, "the outer ring has " + std::to_string(ring.size()) +
-                         " distinct vertices, fewer than 3");
+    site.fail(field, "the outer ring has " + std::to_string(ring.size()) + " distinct vertices, fewer than 3");
   }
   // The geometry is map/polygon's, the one rule for every source of zones and footprints,
   // applied here in degrees: x is the longitude, y the latitude.
   std::vector<Vec2> degrees;
   degrees.reserve(ring.size());
   for (const LonLat& p : ring) degrees.emplace_back(p[0], p[1]);
-  if (ring_is_collinear(degrees))
-    site.fail(field, "the outer ring has zero area (its vertices are collinear)");
+  if (ring_is_collinear(degrees)) site.fail(field, "the outer ring has zero area (its vertices are collinear)");
   if (const auto crossing = first_self_crossing(degrees)) {
     site.fail(field, "the outer ring crosses itself: edge " + describe_edge(ring, crossing->first_edge) +
                          " meets edge " + describe_edge(ring, crossing->second_edge) + " at (lat " +
-                         format_number(crossing->point.y()) + ", lon " +
-                         format_number(crossing->point.x()) + ")");
+                         format_number(crossing->point.y()) + ", lon " + format_number(crossing->point.x()) + ")");
   }
   std::vector<std::array<double, 2>> lat_lon;
   lat_lon.reserve(ring.size());
@@ -140,8 +128,7 @@ std::vector<std::array<double, 2>> finish_outer_ring(std::vector<LonLat> ring,
 
 void check_feature_count(std::size_t count, const std::string& source, const std::string& field) {
   if (count > max_features) {
-    throw InputError(source, field,
-                     "more than the limit of " + std::to_string(max_features) + " features");
+    throw InputError(source, field, "more than the limit of " + std::to_string(max_features) + " features");
   }
 }
 
@@ -162,10 +149,8 @@ struct LimitKeys {
   bool is_lower;
 };
 
-constexpr LimitKeys lower_keys{"floor_m", "floor_reference", "lowerLimit", "lowerVerticalReference",
-                               true};
-constexpr LimitKeys upper_keys{"ceiling_m", "ceiling_reference", "upperLimit",
-                               "upperVerticalReference", false};
+constexpr LimitKeys lower_keys{"floor_m", "floor_reference", "lowerLimit", "lowerVerticalReference", true};
+constexpr LimitKeys upper_keys{"ceiling_m", "ceiling_reference", "upperLimit", "upperVerticalReference", false};
 
 /// A value quoted in a message, cut short: a misplaced array could be megabytes long.
 std::string shown(const json& value) { return shortened(value.dump()); }
@@ -233,8 +218,7 @@ class GeoJsonReader {
     const FeatureSite site{source_, feature_name(f, props, index)};
     const VerticalLimits limits = vertical_limits(props, join(path, "properties"), site);
     const auto geometry_it = f.find("geometry");
-    if (geometry_it == f.end())
-      site.fail(join(path, "geometry"), "missing (write null for no geometry)");
+    if (geometry_it == f.end()) site.fail(join(path, "geometry"), "missing (write null for no geometry)");
     // RFC 7946 §3.2: an unlocated feature has a null geometry; it restricts nothing.
     if (geometry_it->is_null()) return;
     geometry(*geometry_it, join(path, "geometry"), site, path, limits);
@@ -249,23 +233,20 @@ class GeoJsonReader {
     }
     // RFC 7946 §3.2: the feature's own identifier, outside the properties.
     const auto id = f.find("id");
-    if (id != f.end() && id->is_string() && !id->get<std::string>().empty())
-      return id->get<std::string>();
+    if (id != f.end() && id->is_string() && !id->get<std::string>().empty()) return id->get<std::string>();
     if (id != f.end() && id->is_number()) return id->dump();
     return "feature " + std::to_string(index);
   }
 
-  void geometry(const json& g, const std::string& path, const FeatureSite& site,
-                const std::string& feature_field, const VerticalLimits& limits) {
+  void geometry(const json& g, const std::string& path, const FeatureSite& site, const std::string& feature_field,
+                const VerticalLimits& limits) {
     if (!g.is_object()) site.fail(path, "a geometry must be an object or null");
     const std::string type = type_of(g, path);
-    if (type == "Point" || type == "MultiPoint" || type == "LineString" ||
-        type == "MultiLineString") {
+    if (type == "Point" || type == "MultiPoint" || type == "LineString" || type == "MultiLineString") {
       return;  // not an area: nothing can be inside it
     }
     if (type == "GeometryCollection") {
-      site.fail(join(path, "type"),
-                "GeometryCollection is not supported: give each polygon its own Feature");
+      site.fail(join(path, "type"), "GeometryCollection is not supported: give each polygon its own Feature");
     }
     if (type != "Polygon" && type != "MultiPolygon") {
       site.fail(join(path, "type"), "unknown geometry type '" + shortened(type) + "'");
@@ -301,8 +282,7 @@ class GeoJsonReader {
   }
 
   /// rings: the polygon's coordinates array; the outer ring and the holes.
-  AirspaceFeature polygon(const json& rings, const std::string& path,
-                          const FeatureSite& site) const {
+  AirspaceFeature polygon(const json& rings, const std::string& path, const FeatureSite& site) const {
     if (rings.empty()) site.fail(path, "a polygon needs an outer ring");
     AirspaceFeature f;
     // Holes are read to refuse broken ones, then dropped: the zone is treated as solid.
@@ -315,8 +295,7 @@ class GeoJsonReader {
   }
 
   /// A closed linear ring (RFC 7946 §3.1.6), returned as read.
-  std::vector<LonLat> ring(const json& positions, const std::string& path,
-                           const FeatureSite& site) const {
+  std::vector<LonLat> ring(const json& positions, const std::string& path, const FeatureSite& site) const {
     if (!positions.is_array()) site.fail(path, "a ring must be an array of positions");
     check_vertex_count(positions.size(), site, path);
     if (positions.size() < 4) {
@@ -327,22 +306,17 @@ class GeoJsonReader {
     }
     std::vector<LonLat> out;
     out.reserve(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i)
-      out.push_back(position(positions[i], indexed(path, i), site));
+    for (std::size_t i = 0; i < positions.size(); ++i) out.push_back(position(positions[i], indexed(path, i), site));
     if (out.front() != out.back()) {
-      site.fail(
-          path,
-          "the ring is not closed: its last position must repeat the first (RFC 7946 §3.1.6)");
+      site.fail(path, "the ring is not closed: its last position must repeat the first (RFC 7946 §3.1.6)");
     }
     return out;
   }
 
   static LonLat position(const json& p, const std::string& path, const FeatureSite& site) {
-    if (!p.is_array() || p.size() < 2)
-      site.fail(path, "a position must be an array [lon, lat] or [lon, lat, alt]");
+    if (!p.is_array() || p.size() < 2) site.fail(path, "a position must be an array [lon, lat] or [lon, lat, alt]");
     for (std::size_t c = 0; c < p.size(); ++c) {
-      if (!p[c].is_number())
-        site.fail(indexed(path, c), "coordinates must be numbers, got " + shown(p[c]));
+      if (!p[c].is_number()) site.fail(indexed(path, c), "coordinates must be numbers, got " + shown(p[c]));
     }
     const double lon = p[0].get<double>(), lat = p[1].get<double>();
     check_position(lon, lat, site, path);
@@ -351,20 +325,17 @@ class GeoJsonReader {
 
   // --- vertical limits --------------------------------------------------------------
 
-  VerticalLimits vertical_limits(const json& props, const std::string& path,
-                                 const FeatureSite& site) const {
+  VerticalLimits vertical_limits(const json& props, const std::string& path, const FeatureSite& site) const {
     VerticalLimits v{limit(props, path, site, lower_keys), limit(props, path, site, upper_keys)};
-    if (v.lower && v.upper && v.lower->reference == v.upper->reference &&
-        !(v.lower->value_m < v.upper->value_m)) {
-      site.fail(path, "the lower limit " + format_number(v.lower->value_m) +
-                          " m is not below the upper limit " + format_number(v.upper->value_m) +
-                          " m");
+    if (v.lower && v.upper && v.lower->reference == v.upper->reference && !(v.lower->value_m < v.upper->value_m)) {
+      site.fail(path, "the lower limit " + format_number(v.lower->value_m) + " m is not below the upper limit " +
+                          format_number(v.upper->value_m) + " m");
     }
     return v;
   }
 
-  std::optional<AirspaceLimit> limit(const json& props, const std::string& path,
-                                     const FeatureSite& site, const LimitKeys& keys) const {
+  std::optional<AirspaceLimit> limit(const json& props, const std::string& path, const FeatureSite& site,
+                                     const LimitKeys& keys) const {
     const bool simple = present(props, keys.simple_value);
     const bool ed269 = present(props, keys.ed269_value);
     if (simple && ed269) {
@@ -373,45 +344,37 @@ class GeoJsonReader {
     }
     if (simple) {
       const double v = number(props, path, keys.simple_value, site);
-      return checked(v, reference(props, path, keys.simple_reference, site, false), path,
-                     keys.simple_value, site);
+      return checked(v, reference(props, path, keys.simple_reference, site, false), path, keys.simple_value, site);
     }
     if (!ed269) return std::nullopt;
     const std::string ref = reference_text(props, path, keys.ed269_reference, site);
     if (ref == "SFC" || ref == "GND") return ground(props, path, site, keys);
     const double v = number(props, path, keys.ed269_value, site) * ed269_unit(props, path, site);
-    return checked(v, reference(props, path, keys.ed269_reference, site, true), path,
-                   keys.ed269_value, site);
+    return checked(v, reference(props, path, keys.ed269_reference, site, true), path, keys.ed269_value, site);
   }
 
-  std::optional<AirspaceLimit> ground(const json& props, const std::string& path,
-                                      const FeatureSite& site, const LimitKeys& keys) const {
-    if (!keys.is_lower)
-      site.fail(join(path, keys.ed269_reference), "the surface can only be a lower limit");
+  std::optional<AirspaceLimit> ground(const json& props, const std::string& path, const FeatureSite& site,
+                                      const LimitKeys& keys) const {
+    if (!keys.is_lower) site.fail(join(path, keys.ed269_reference), "the surface can only be a lower limit");
     if (present(props, keys.ed269_value) && number(props, path, keys.ed269_value, site) != 0.0) {
-      site.fail(join(path, keys.ed269_value),
-                "must be 0 (or absent) when the reference is the surface");
+      site.fail(join(path, keys.ed269_value), "must be 0 (or absent) when the reference is the surface");
     }
     return std::nullopt;  // from the ground
   }
 
-  std::optional<AirspaceLimit> checked(double value_m, AirspaceLimit::Reference ref,
-                                       const std::string& path, const char* key,
-                                       const FeatureSite& site) const {
+  std::optional<AirspaceLimit> checked(double value_m, AirspaceLimit::Reference ref, const std::string& path,
+                                       const char* key, const FeatureSite& site) const {
     if (std::abs(value_m) > max_abs_limit_m) {
-      site.fail(join(path, key), "magnitude " + format_number(value_m) +
-                                     " m is beyond the limit of " + format_number(max_abs_limit_m) +
-                                     " m");
+      site.fail(join(path, key), "magnitude " + format_number(value_m) + " m is beyond the limit of " +
+                                     format_number(max_abs_limit_m) + " m");
     }
     if (ref == AirspaceLimit::Reference::Agl && value_m < 0.0) {
-      site.fail(join(path, key),
-                "a height above ground must not be negative, got " + format_number(value_m));
+      site.fail(join(path, key), "a height above ground must not be negative, got " + format_number(value_m));
     }
     return AirspaceLimit{value_m, ref};
   }
 
-  double number(const json& props, const std::string& path, const char* key,
-                const FeatureSite& site) const {
+  double number(const json& props, const std::string& path, const char* key, const FeatureSite& site) const {
     const json& v = props.at(key);
     if (!v.is_number()) site.fail(join(path, key), "must be a number, got " + shown(v));
     const double d = v.get<double>();
@@ -447,8 +410,8 @@ class GeoJsonReader {
                 "geoid undulation (up to about 100 m); convert the limit to AMSL");
     }
     site.fail(join(path, key), "must be \"AMSL\" or \"AGL\"" +
-                                   std::string(ed269 ? " (or \"SFC\" for a lower limit)" : "") +
-                                   ", got '" + shortened(ref) + "'");
+                                   std::string(ed269 ? " (or \"SFC\" for a lower limit)" : "") + ", got '" +
+                                   shortened(ref) + "'");
   }
 
   const std::string& source_;
@@ -465,9 +428,7 @@ std::string_view local_name(const CPLXMLNode* n) {
   return colon == std::string_view::npos ? name : name.substr(colon + 1);
 }
 
-bool is_element(const CPLXMLNode* n, std::string_view name) {
-  return n->eType == CXT_Element && local_name(n) == name;
-}
+bool is_element(const CPLXMLNode* n, std::string_view name) { return n->eType == CXT_Element && local_name(n) == name; }
 
 std::vector<const CPLXMLNode*> children(const CPLXMLNode* n, std::string_view name) {
   std::vector<const CPLXMLNode*> out;
@@ -503,7 +464,7 @@ class KmlReader {
   std::vector<AirspaceFeature> read(std::string_view text) {
     const io_detail::GdalApi& gdal = io_detail::gdal_api(source_, "");
     const std::unique_ptr<CPLXMLNode, decltype(gdal.CPLDestroyXMLNode)> tree(parse(gdal, std::string(text)),
-                                                                              gdal.CPLDestroyXMLNode);
+                                                                             gdal.CPLDestroyXMLNode);
     const CPLXMLNode* kml = nullptr;
     for (const CPLXMLNode* n = tree.get(); n; n = n->psNext) {
       if (is_element(n, "kml")) kml = n;
@@ -522,9 +483,7 @@ class KmlReader {
     gdal.CPLPopErrorHandler();
     if (!tree || !message.empty()) {
       gdal.CPLDestroyXMLNode(tree);
-      throw InputError(
-          source_, "",
-          "not valid XML: " + (message.empty() ? std::string("empty document") : message));
+      throw InputError(source_, "", "not valid XML: " + (message.empty() ? std::string("empty document") : message));
     }
     return tree;
   }
@@ -554,8 +513,7 @@ class KmlReader {
     collect_polygons(p, polygons);
     for (std::size_t k = 0; k < polygons.size(); ++k) {
       const bool multi = polygons.size() > 1;
-      const FeatureSite site{source_,
-                             multi ? name + " (part " + std::to_string(k + 1) + ")" : name};
+      const FeatureSite site{source_, multi ? name + " (part " + std::to_string(k + 1) + ")" : name};
       const std::string field = multi ? indexed(path + ".MultiGeometry.Polygon", k) : path;
       add(polygon(polygons[k], multi ? field : path + ".Polygon", site), site.name, field);
     }
@@ -577,28 +535,24 @@ class KmlReader {
     out_.push_back(std::move(f));  // KML has no vertical limits: ground to unbounded
   }
 
-  AirspaceFeature polygon(const CPLXMLNode* poly, const std::string& path,
-                          const FeatureSite& site) const {
+  AirspaceFeature polygon(const CPLXMLNode* poly, const std::string& path, const FeatureSite& site) const {
     const auto outer = children(poly, "outerBoundaryIs");
     if (outer.size() != 1) {
-      site.fail(join(path, "outerBoundaryIs"),
-                "a Polygon needs exactly one, got " + std::to_string(outer.size()));
+      site.fail(join(path, "outerBoundaryIs"), "a Polygon needs exactly one, got " + std::to_string(outer.size()));
     }
     AirspaceFeature f;
     const auto inner = children(poly, "innerBoundaryIs");
-    for (std::size_t r = 0; r < inner.size(); ++r)
-      boundary(inner[r], indexed(join(path, "innerBoundaryIs"), r), site);
+    for (std::size_t r = 0; r < inner.size(); ++r) boundary(inner[r], indexed(join(path, "innerBoundaryIs"), r), site);
     f.holes_ignored = inner.size();
     const std::string outer_path = join(path, "outerBoundaryIs.LinearRing.coordinates");
-    f.ring_lat_lon_deg = finish_outer_ring(
-        boundary(outer.front(), join(path, "outerBoundaryIs"), site), site, outer_path);
+    f.ring_lat_lon_deg =
+        finish_outer_ring(boundary(outer.front(), join(path, "outerBoundaryIs"), site), site, outer_path);
     return f;
   }
 
   /// The ring of an outerBoundaryIs or innerBoundaryIs; open rings are accepted, as
   /// Google Earth and QGroundControl do.
-  std::vector<LonLat> boundary(const CPLXMLNode* b, const std::string& path,
-                               const FeatureSite& site) const {
+  std::vector<LonLat> boundary(const CPLXMLNode* b, const std::string& path, const FeatureSite& site) const {
     const auto rings = children(b, "LinearRing");
     if (rings.size() != 1) site.fail(join(path, "LinearRing"), "expected exactly one LinearRing");
     const auto coords = children(rings.front(), "coordinates");
@@ -607,8 +561,7 @@ class KmlReader {
     return tuples(text_of(coords.front()), coords_path, site);
   }
 
-  static std::vector<LonLat> tuples(const std::string& text, const std::string& path,
-                                    const FeatureSite& site) {
+  static std::vector<LonLat> tuples(const std::string& text, const std::string& path, const FeatureSite& site) {
     std::vector<LonLat> out;
     std::istringstream in(text);
     for (std::string tuple; in >> tuple;) {
@@ -618,8 +571,7 @@ class KmlReader {
     return out;
   }
 
-  static LonLat lon_lat(const std::string& tuple, std::size_t index, const std::string& path,
-                        const FeatureSite& site) {
+  static LonLat lon_lat(const std::string& tuple, std::size_t index, const std::string& path, const FeatureSite& site) {
     std::array<double, 3> v{};
     std::size_t count = 0;
     std::string_view rest = tuple;
@@ -631,8 +583,7 @@ class KmlReader {
       rest.remove_prefix(comma + 1);
     }
     if (!ok || count < 2) {
-      site.fail(path, "tuple " + std::to_string(index) + " '" + shortened(tuple) +
-                          "' is not lon,lat[,alt]");
+      site.fail(path, "tuple " + std::to_string(index) + " '" + shortened(tuple) + "' is not lon,lat[,alt]");
     }
     check_position(v[0], v[1], site, path);
     return {v[0], v[1]};
@@ -649,23 +600,21 @@ AirspaceFormat airspace_format_of(const std::filesystem::path& file) {
   const std::string ext = upper_case(file.extension().string());
   if (ext == ".GEOJSON" || ext == ".JSON") return AirspaceFormat::GeoJson;
   if (ext == ".KML") return AirspaceFormat::Kml;
-  const std::string hint =
-      ext == ".KMZ" ? " (a .kmz is zipped: unzip it and read its doc.kml)" : "";
-  throw InputError(file.string(), "",
-                   "unknown airspace file extension '" + file.extension().string() +
-                       "': expected .geojson, .json or .kml" + hint);
+  const std::string hint = ext == ".KMZ" ? " (a .kmz is zipped: unzip it and read its doc.kml)" : "";
+  throw InputError(
+      file.string(), "",
+      "unknown airspace file extension '" + file.extension().string() + "': expected .geojson, .json or .kml" + hint);
 }
 
 std::vector<AirspaceFeature> read_airspace_text(std::string_view text, AirspaceFormat format,
                                                 const std::string& source_name) {
   if (text.size() > max_file_bytes) {
     throw InputError(source_name, "",
-                     "airspace file is " + std::to_string(text.size()) +
-                         " bytes, more than the limit of " + std::to_string(max_file_bytes));
+                     "airspace file is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                         std::to_string(max_file_bytes));
   }
   if (const std::size_t bad = io_detail::first_invalid_utf8(text); bad != std::string_view::npos) {
-    throw InputError(source_name, "",
-                     "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
+    throw InputError(source_name, "", "the file is not valid UTF-8 (byte " + std::to_string(bad) + ")");
   }
   try {
     if (format == AirspaceFormat::Kml) return KmlReader(source_name).read(text);
@@ -687,8 +636,8 @@ std::vector<AirspaceFeature> read_airspace_file(const std::filesystem::path& fil
   if (ec) throw InputError(source, "", "cannot read airspace file: " + ec.message());
   if (size > max_file_bytes) {
     throw InputError(source, "",
-                     "airspace file is " + std::to_string(size) +
-                         " bytes, more than the limit of " + std::to_string(max_file_bytes));
+                     "airspace file is " + std::to_string(size) + " bytes, more than the limit of " +
+                         std::to_string(max_file_bytes));
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(source, "", "cannot open airspace file");

@@ -235,8 +235,7 @@ struct Window {
   float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
 };
 
-Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
-                    const Refusal& refuse);
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1, const Refusal& refuse);
 
 Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes, const PixelMapping& mapping,
                    const Refusal& refuse) {
@@ -267,8 +266,7 @@ Window read_window(const GdalApi& gdal, GDALDatasetH ds, const NodePixels& nodes
 }
 
 /// Samples c0..c1 x r0..r1 (inside the raster) as metres, voids marked.
-Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1,
-                    const Refusal& refuse) {
+Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1, const Refusal& refuse) {
   Window w;
   w.column0 = c0;
   w.row0 = r0;
@@ -276,8 +274,8 @@ Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long
   w.rows = r1 - r0 + 1;
   w.heights.resize(std::size_t(w.columns) * std::size_t(w.rows));
   const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
-  if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(),
-                        int(w.columns), int(w.rows), GDT_Float32, 0, 0) != CE_None) {
+  if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(), int(w.columns),
+                        int(w.rows), GDT_Float32, 0, 0) != CE_None) {
     refuse("cannot read its samples" + last_gdal_error(gdal));
   }
   int has_nodata = 0;
@@ -343,8 +341,8 @@ void refuse_voids(const Window& w, const PixelMapping& mapping, const Refusal& r
   const long c = w.column0 + long(first) % w.columns, r = w.row0 + long(first) / w.columns;
   const auto [lat, lon] = mapping.lat_lon_of_sample(double(c), double(r));
   refuse(std::to_string(count) + " void (nodata) samples lie under the flight area, the first at latitude " +
-         number(lat) + ", longitude " + number(lon) + " (column " + std::to_string(c) + ", row " +
-         std::to_string(r) + "); fill them (map.elevation.voids: fill_from_rim) or choose another area");
+         number(lat) + ", longitude " + number(lon) + " (column " + std::to_string(c) + ", row " + std::to_string(r) +
+         "); fill them (map.elevation.voids: fill_from_rim) or choose another area");
 }
 
 double bilinear_sample(const Window& w, double px, double py) noexcept {
@@ -414,8 +412,8 @@ void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high
       }
       double lowest = 0.0, highest = 0.0;
       sample_range(w, px0, px1, py0, py1, lowest, highest);
-      const double h = how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1])
-                                                             : highest;
+      const double h =
+          how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1]) : highest;
       grid.at(i, j) = h - datum_m;
       low.at(i, j) = lowest - datum_m;
       if (high) high->at(i, j) = highest - datum_m;
@@ -438,7 +436,10 @@ const GdalApi& registered_gdal(const ElevationRequest& request) {
 /// messages are held back meanwhile (they go into ours).
 struct OpenRaster {
   OpenRaster(const ElevationRequest& request, const LocalGeodeticFrame& frame)
-      : refuse(request), gdal(registered_gdal(request)), quiet(gdal), ds(gdal, open(request)),
+      : refuse(request),
+        gdal(registered_gdal(request)),
+        quiet(gdal),
+        ds(gdal, open(request)),
         mapping(gdal, ds.get(), frame, refuse) {}
 
   const Refusal refuse;
@@ -465,8 +466,7 @@ struct OpenRaster {
 
 }  // namespace
 
-std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
-                                                  const LocalGeodeticFrame& frame,
+std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request, const LocalGeodeticFrame& frame,
                                                   const MapBounds& bounds, double spacing_m) {
   const OpenRaster raster(request, frame);
   const Refusal& refuse = raster.refuse;

@@ -25,9 +25,7 @@ using io_detail::GdalDataset;
 
 // Same node count rule as HeightGrid: one past the far edge when the extent is not a
 // whole number of pixels, so the raster covers the whole map.
-double pixel_count(double extent_m, double pixel_m) {
-  return std::ceil(extent_m / pixel_m - 1e-9) + 1.0;
-}
+double pixel_count(double extent_m, double pixel_m) { return std::ceil(extent_m / pixel_m - 1e-9) + 1.0; }
 
 const char* band_name(int band) {
   switch (static_cast<MapBand>(band)) {
@@ -73,8 +71,7 @@ bool fill(const GdalApi& gdal, GDALDatasetH ds, const EquivalentDigitalMap& map,
       for (std::size_t col = 0; col < layout.columns; ++col)
         row_values[col] = band_value(map, band, layout.centre_x_m(col), y);
       if (gdal.GDALRasterIO(raster, GF_Write, 0, static_cast<int>(row), static_cast<int>(layout.columns), 1,
-                            row_values.data(), static_cast<int>(layout.columns), 1, GDT_Float32, 0,
-                            0) != CE_None)
+                            row_values.data(), static_cast<int>(layout.columns), 1, GDT_Float32, 0, 0) != CE_None)
         throw std::runtime_error(std::string("writing band failed: ") + gdal.CPLGetLastErrorMsg());
     }
   }
@@ -106,8 +103,7 @@ void georeference(const GdalApi& gdal, GDALDatasetH ds, const GeoTiffMapLayout& 
 
 }  // namespace
 
-GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
-                                    const GeoTiffMapOptions& options) {
+GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map, const GeoTiffMapOptions& options) {
   const double s = options.pixel_size_m.value_or(map.resolution_m());
   if (!std::isfinite(s) || s <= 0.0)
     throw InputError("", "pixel_size_m", "the pixel size must be a positive number of metres");
@@ -129,8 +125,8 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
   return layout;
 }
 
-bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
-                       const GeoOrigin& origin, const GeoTiffMapOptions& options) {
+bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map, const GeoOrigin& origin,
+                       const GeoTiffMapOptions& options) {
   const GeoTiffMapLayout layout = geotiff_map_layout(map, options);
   const GdalApi& gdal = io_detail::gdal_api(path.string(), "path");
   gdal.GDALAllRegister();
@@ -150,9 +146,9 @@ bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigita
     gdal.CPLErrorReset();
     bool complete = false;
     {
-      const GdalDataset ds(gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns),
-                                             static_cast<int>(layout.rows), map_band_count, GDT_Float32,
-                                             const_cast<char**>(create_options)));
+      const GdalDataset ds(
+          gdal, gdal.GDALCreate(driver, tmp.c_str(), static_cast<int>(layout.columns), static_cast<int>(layout.rows),
+                                map_band_count, GDT_Float32, const_cast<char**>(create_options)));
       if (!ds.get()) throw std::runtime_error(std::string("cannot create: ") + gdal.CPLGetLastErrorMsg());
       georeference(gdal, ds.get(), layout, origin);
       complete = fill(gdal, ds.get(), map, layout, options.stop);

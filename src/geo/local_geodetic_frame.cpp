@@ -22,17 +22,13 @@ void check_origin(const GeoOrigin& o) {
   if (!std::isfinite(o.latitude_deg) || o.latitude_deg < -90.0 || o.latitude_deg > 90.0)
     throw InputError("", "origin.latitude_deg", "must be a finite latitude in [-90, 90] degrees");
   if (!std::isfinite(o.longitude_deg) || o.longitude_deg < -180.0 || o.longitude_deg > 180.0)
-    throw InputError("", "origin.longitude_deg",
-                     "must be a finite longitude in [-180, 180] degrees");
-  if (!std::isfinite(o.altitude_m))
-    throw InputError("", "origin.altitude_m", "must be a finite altitude in metres");
+    throw InputError("", "origin.longitude_deg", "must be a finite longitude in [-180, 180] degrees");
+  if (!std::isfinite(o.altitude_m)) throw InputError("", "origin.altitude_m", "must be a finite altitude in metres");
 }
 
 }  // namespace
 
-GeoOrigin default_geo_origin() noexcept {
-  return GeoOrigin{47.397742, 8.545594, 488.0};
-}
+GeoOrigin default_geo_origin() noexcept { return GeoOrigin{47.397742, 8.545594, 488.0}; }
 
 GeoOrigin origin_or_default(const Scenario& scenario) noexcept {
   return scenario.origin ? *scenario.origin : default_geo_origin();
@@ -46,8 +42,7 @@ struct LocalGeodeticFrame::Impl {
 
 LocalGeodeticFrame::LocalGeodeticFrame(const GeoOrigin& origin) : origin_(origin) {
   check_origin(origin);
-  impl_ = std::make_unique<Impl>(
-      Impl{GeographicLib::LocalCartesian(origin.latitude_deg, origin.longitude_deg, 0.0)});
+  impl_ = std::make_unique<Impl>(Impl{GeographicLib::LocalCartesian(origin.latitude_deg, origin.longitude_deg, 0.0)});
 }
 
 LocalGeodeticFrame::~LocalGeodeticFrame() = default;

@@ -20,13 +20,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
 /// Coordinate pattern search from x (in place) on the same fitness: each coordinate is
 /// stepped up and down, steps halve after a sweep that finds nothing. DE is good at
 /// finding the basin and slow at its floor; this takes the last metres off cheaply.
-double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
-              std::span<const double> lower, std::span<const double> upper,
-              std::size_t max_evaluations, Clock::time_point deadline,
+double polish(DetourObjective& fitness, std::vector<double>& x, double cost, std::span<const double> lower,
+              std::span<const double> upper, std::size_t max_evaluations, Clock::time_point deadline,
               std::size_t& evaluations) {
   std::vector<double> step(x.size());
   for (std::size_t j = 0; j < x.size(); ++j) step[j] = 0.02 * (upper[j] - lower[j]);
@@ -67,8 +65,8 @@ double polish(DetourObjective& fitness, std::vector<double>& x, double cost,
 /// detour in `out` is feasible, and sets its detour, verdict and cost. Candidates are
 /// screened (the same verdict, without measuring the violations of the rejected ones);
 /// only a winner that no finalist replaces is judged in full, for its report.
-bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run,
-                 std::size_t finalists, Clock::time_point deadline, LocalResult& out) {
+bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const DeResult& run, std::size_t finalists,
+                 Clock::time_point deadline, LocalResult& out) {
   std::vector<std::size_t> order(run.costs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
@@ -100,9 +98,8 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   std::optional<ValidationReport> winner_screen;
   for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
     if (f > 0 && (Clock::now() >= deadline || problem.stop.stop_requested())) break;
-    const std::span<const double> x =
-        f == 0 ? std::span<const double>(run.best)
-               : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
+    const std::span<const double> x = f == 0 ? std::span<const double>(run.best)
+                                             : std::span<const double>(run.population.data() + order[f - 1] * dim, dim);
     frame.decode(x, detour);
     ValidationReport verdict = local_detail::screen_detour(problem, detour);
     if (f == 0 && !verdict.feasible()) winner_screen = verdict;
@@ -141,8 +138,8 @@ LocalResult lattice_search(const LocalProblem& problem, const DeLocalReplannerOp
 
 /// One evolution in one frame: DE from the frame's starting members, the polish, the
 /// finalists judged. seeding_s: what the lattice search took, off the evolution's share.
-LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& problem,
-                   const DetourSearchSpace& space, double seeding_s, Clock::time_point t0) {
+LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& problem, const DetourSearchSpace& space,
+                   double seeding_s, Clock::time_point t0) {
   LocalResult result;
   const DetourEncoding& frame = space.encoding();
   const std::vector<double>& lower = space.lower();
@@ -170,20 +167,21 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
   de.time_budget_s = std::max(instant_s, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);
   DifferentialEvolution optimiser(lower, upper, de);
   DetourObjective fitness(problem, frame, options);
-  const DifferentialEvolution::BoundedObjective objective =
-      [&fitness](std::span<const double> x, double cutoff) { return fitness(x, cutoff); };
+  const DifferentialEvolution::BoundedObjective objective = [&fitness](std::span<const double> x, double cutoff) {
+    return fitness(x, cutoff);
+  };
   DeResult run = optimiser.minimise(objective, seeds);
   if (options.polish_evaluations > 0) {
     const auto deadline = deadline_after(t0, problem.time_budget_s * options.polish_budget_fraction);
-    run.best_cost = polish(fitness, run.best, run.best_cost, lower, upper,
-                           options.polish_evaluations, deadline, run.evaluations);
+    run.best_cost =
+        polish(fitness, run.best, run.best_cost, lower, upper, options.polish_evaluations, deadline, run.evaluations);
   }
 
   // When local_start or local_goal itself breaks a constraint no detour can pass, and
   // judging the finalists (a full validation each, the dearest step of a replan when the
   // candidates violate) would only confirm it: the winner alone is judged.
-  const bool endpoint_bad = !problem.validator.point_ok(problem.local_start) ||
-                            !problem.validator.point_ok(problem.local_goal);
+  const bool endpoint_bad =
+      !problem.validator.point_ok(problem.local_start) || !problem.validator.point_ok(problem.local_goal);
   const auto deadline = deadline_after(t0, problem.time_budget_s);
   const bool feasible = pick_detour(problem, frame, run, endpoint_bad ? 0 : options.finalists, deadline, result);
   result.iterations = run.generations;
@@ -193,9 +191,8 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
     result.status = LocalStatus::Success;
     result.reason = "feasible detour";
   } else {
-    result.status = run.stop_reason == DeStopReason::TimeBudget && !endpoint_bad
-                        ? LocalStatus::Budget
-                        : LocalStatus::Infeasible;
+    result.status =
+        run.stop_reason == DeStopReason::TimeBudget && !endpoint_bad ? LocalStatus::Budget : LocalStatus::Infeasible;
     result.reason = "no feasible detour found (" + result.stop_reason + "); best candidate: " +
                     local_detail::describe_violations(problem, result.verdict, result.detour.size());
   }
@@ -206,7 +203,8 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
 /// in `into`, counting both replans' generations and evaluations.
 void keep_better(LocalResult& into, LocalResult other) {
   const bool ok_into = into.status == LocalStatus::Success, ok_other = other.status == LocalStatus::Success;
-  const std::size_t evaluations = into.evaluations + other.evaluations, generations = into.iterations + other.iterations;
+  const std::size_t evaluations = into.evaluations + other.evaluations,
+                    generations = into.iterations + other.iterations;
   if (ok_other != ok_into ? ok_other : other.cost.total < into.cost.total) into = std::move(other);
   into.evaluations = evaluations;
   into.iterations = generations;
@@ -241,9 +239,8 @@ struct AdditionName {
   bool DeAdditions::*flag;
 };
 constexpr AdditionName addition_names[] = {
-    {"+seed", &DeAdditions::seeding},     {"+polish", &DeAdditions::polish},
-    {"+shade", &DeAdditions::shade},      {"+rescue", &DeAdditions::rescue},
-    {"+finalists", &DeAdditions::finalists}, {"+stall", &DeAdditions::stall},
+    {"+seed", &DeAdditions::seeding},  {"+polish", &DeAdditions::polish},       {"+shade", &DeAdditions::shade},
+    {"+rescue", &DeAdditions::rescue}, {"+finalists", &DeAdditions::finalists}, {"+stall", &DeAdditions::stall},
 };
 constexpr std::string_view paper_name = "de-paper";
 
@@ -292,14 +289,11 @@ std::optional<DeAdditions> parse_paper_de_name(std::string_view name) {
 }
 
 DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(options) {
-  if (options_.waypoints == 0) {
-    throw std::invalid_argument("DE local replanner: waypoints must be at least 1");
-  }
+  if (options_.waypoints == 0) { throw std::invalid_argument("DE local replanner: waypoints must be at least 1"); }
   if (!(options_.evolution_budget_fraction > 0.0 &&
         options_.evolution_budget_fraction <= options_.polish_budget_fraction &&
         options_.polish_budget_fraction <= 1.0)) {
-    throw std::invalid_argument(
-        "DE local replanner: budget fractions must satisfy 0 < evolution <= polish <= 1");
+    throw std::invalid_argument("DE local replanner: budget fractions must satisfy 0 < evolution <= polish <= 1");
   }
 }
 

@@ -89,10 +89,8 @@ double plateau(double t, double t0, double t1, double ramp) {
 /// of the chord at several sizes; whole-chord bumps; random smooth shapes (three sine
 /// modes per axis). DE then refines. Uniform random members (Algorithm 1) would be
 /// zig-zags that break the turn limit almost everywhere.
-std::vector<std::vector<double>> initial_members(std::size_t members, std::size_t k,
-                                                 const Box& box,
-                                                 std::pair<double, double> blocked,
-                                                 std::uint64_t seed) {
+std::vector<std::vector<double>> initial_members(std::size_t members, std::size_t k, const Box& box,
+                                                 std::pair<double, double> blocked, std::uint64_t seed) {
   std::vector<std::vector<double>> out;
   auto shape = [&](auto lateral, auto vertical) {
     std::vector<double> x(2 * k);
@@ -209,8 +207,8 @@ std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<
       const double t = double(i + 1) / double(k + 1);
       const double wl = three_modes(lat, t), wv = three_modes(ver, t);
       x[2 * i] = std::clamp(size * (wl >= 0.0 ? wl * upper[2 * i] : -wl * lower[2 * i]), lower[2 * i], upper[2 * i]);
-      x[2 * i + 1] = std::clamp(size * (wv >= 0.0 ? wv * upper[2 * i + 1] : -wv * lower[2 * i + 1]),
-                                lower[2 * i + 1], upper[2 * i + 1]);
+      x[2 * i + 1] = std::clamp(size * (wv >= 0.0 ? wv * upper[2 * i + 1] : -wv * lower[2 * i + 1]), lower[2 * i + 1],
+                                upper[2 * i + 1]);
     }
     out.push_back(std::move(x));
   }
@@ -222,8 +220,7 @@ std::vector<std::vector<double>> lattice_members(std::size_t members, std::span<
 DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalReplannerOptions& options,
                                      std::span<const Vec3> lattice_detour)
     : problem_(problem),
-      encoding_(problem.local_start, problem.local_goal, turning_points(lattice_detour),
-                std::vector<Vec3>{}) {
+      encoding_(problem.local_start, problem.local_goal, turning_points(lattice_detour), std::vector<Vec3>{}) {
   encoding_.normals = bisector_normals(problem.local_start, encoding_.base_points, problem.local_goal);
   // The box is per waypoint (lattice_members reads it): lateral_, up_ and down_ serve the
   // chord frame's structured members only.
@@ -257,18 +254,18 @@ DetourSearchSpace::DetourSearchSpace(const LocalProblem& problem, const DeLocalR
     lower_[2 * i] = -box.lateral;
     upper_[2 * i] = box.lateral;
     const double t = double(i + 1) / double(k + 1);
-    clip_to_box(problem.validator.flyable_bounds(), problem.local_start + t * (problem.local_goal - problem.local_start),
-                encoding_.normal, lower_[2 * i], upper_[2 * i]);
+    clip_to_box(problem.validator.flyable_bounds(),
+                problem.local_start + t * (problem.local_goal - problem.local_start), encoding_.normal, lower_[2 * i],
+                upper_[2 * i]);
     lower_[2 * i + 1] = -box.down;
     upper_[2 * i + 1] = box.up;
   }
 }
 
-std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t members,
-                                                                    std::uint64_t seed) const {
+std::vector<std::vector<double>> DetourSearchSpace::initial_members(std::size_t members, std::uint64_t seed) const {
   if (!encoding_.base_points.empty()) return lattice_members(members, lower_, upper_, seed);
-  return uavplan::initial_members(members, encoding_.waypoints, Box{lateral_, up_, down_},
-                                  blocked_stretch(problem_), seed);
+  return uavplan::initial_members(members, encoding_.waypoints, Box{lateral_, up_, down_}, blocked_stretch(problem_),
+                                  seed);
 }
 
 namespace {
@@ -301,9 +298,14 @@ ThreatProbabilityGrid window_grid(const LocalProblem& p, const DetourEncoding& f
 }  // namespace
 
 DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& frame, const DeLocalReplannerOptions& o)
-    : p_(p), frame_(frame), limits_(p.validator.limits()), map_(p.map),
-      radii_(p.validator.radii()), clearance_m_(p.validator.required_clearance_m()),
-      allowance_m_(p.validator.band_allowance_m()), points_(frame.waypoints + 4),
+    : p_(p),
+      frame_(frame),
+      limits_(p.validator.limits()),
+      map_(p.map),
+      radii_(p.validator.radii()),
+      clearance_m_(p.validator.required_clearance_m()),
+      allowance_m_(p.validator.band_allowance_m()),
+      points_(frame.waypoints + 4),
       threat_(window_grid(p, frame, o)) {
   step_m_ = o.coarse_step_m > 0.0 ? o.coarse_step_m : p.map.resolution_m();
   exposure_step_m_ = o.exposure_step_m > 0.0 ? o.exposure_step_m : 4.0 * step_m_;
@@ -321,7 +323,6 @@ DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& fr
   skip_climb_ = limits_.max_climb_rad > 0.0 && limits_.max_climb_rad < 1.5 && std::isfinite(angle_m_);
   climb_grade_ = skip_climb_ ? 0.999 * std::tan(limits_.max_climb_rad) : 0.0;
 }
-
 
 double DetourObjective::operator()(std::span<const double> x, double cutoff) {
   // A non-finite offset (another optimiser's candidate) has no detour to judge; its legs'
@@ -366,8 +367,8 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     // a horizontal direction; it is 0 below 1e-9 m, where turn_angle_rad still measures.
     const double before = (horizontal(b) - horizontal(a)).norm();
     const double after = (horizontal(c) - horizontal(b)).norm();
-    const double turn = before >= 1e-9 && after >= 1e-9 ? std::abs(e.turn_rad)
-                                                        : TrajectoryValidator::turn_angle_rad(a, b, c);
+    const double turn =
+        before >= 1e-9 && after >= 1e-9 ? std::abs(e.turn_rad) : TrajectoryValidator::turn_angle_rad(a, b, c);
     CornerTerms t;
     t.turn = angle_m_ * std::max(0.0, turn - limits_.max_turn_rad);
     // The approach leg has no fillet at its far end (it is where the vehicle is), so the
@@ -385,9 +386,7 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
   for (const CornerTerms& t : corners_) {
     violation += t.turn;
     violation += t.fit;
-    if (t.floor_index != no_floor) {
-      violation += shortfalls_[t.floor_index];
-    }
+    if (t.floor_index != no_floor) { violation += shortfalls_[t.floor_index]; }
   }
   violation += std::max(0.0, length - p_.max_length_m);
   // Bounds are a box and an above-datum ceiling a plane: checking waypoints is exact. The
@@ -416,8 +415,7 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
 }
 
 /// Samples a leg (its end point only for the last leg, so shared waypoints count once).
-void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
-                double& violation) {
+void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure, double& violation) {
   const double len = (b - a).norm();
   const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / step_m_)));
   const double ds = len / double(cells);
@@ -428,10 +426,9 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
   // clearance when the leg stays above it by the clearance and a micrometre for the
   // bilinear's rounding: each sample's deficit is then exactly 0, as the walk would find.
   const MapBounds box =
-      MapBounds{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())}
-          .grown(1.0);
-  const bool floor_clear =
-      map_.floor_upper_bound_m(box) + clearance_m_ + margin_m_ + 1e-6 <= std::min(a.z(), b.z());
+      MapBounds{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())}.grown(
+          1.0);
+  const bool floor_clear = map_.floor_upper_bound_m(box) + clearance_m_ + margin_m_ + 1e-6 <= std::min(a.z(), b.z());
   const bool zones = !map_.no_fly_zones().empty();
   if (floor_clear && !zones && !above_ground) {
     if (exposure_counts) exposure += leg_exposure(a, b, len);
@@ -450,8 +447,8 @@ void DetourObjective::sample_leg(const Vec3& a, const Vec3& b, bool include_end,
     if (!floor_clear) violation += shortfalls_[k] * ds / step_m_;
     if (zones && map_.no_fly_zone_at(q, allowance_m_) != nullptr) violation += ds;
     if (above_ground) {
-      violation += std::max(0.0, q.z() - map_.low_ground_height_m(q.x(), q.y()) -
-                                     (limits_.ceiling.value_m - allowance_m_));
+      violation +=
+          std::max(0.0, q.z() - map_.low_ground_height_m(q.x(), q.y()) - (limits_.ceiling.value_m - allowance_m_));
     }
   }
   if (exposure_counts) exposure += leg_exposure(a, b, len);
@@ -480,9 +477,7 @@ std::optional<Vec3> DetourObjective::fillet_middle(const Vec3& a, const Vec3& b,
 double DetourObjective::leg_exposure(const Vec3& a, const Vec3& b, double len) {
   const auto cells = std::max<std::size_t>(1, std::size_t(std::ceil(len / exposure_step_m_)));
   double sum = 0.0;
-  for (std::size_t k = 0; k < cells; ++k) {
-    sum += threat_(a + ((double(k) + 0.5) / double(cells)) * (b - a));
-  }
+  for (std::size_t k = 0; k < cells; ++k) { sum += threat_(a + ((double(k) + 0.5) / double(cells)) * (b - a)); }
   return sum * len / double(cells);
 }
 

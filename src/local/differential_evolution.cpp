@@ -25,8 +25,8 @@ std::string_view to_string(DeStopReason reason) noexcept {
 std::size_t DeRandom::below(std::size_t n) noexcept {
   const auto range = static_cast<std::uint64_t>(n);
   // Draws under `limit` split evenly into `range` classes; the rest are redrawn.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % range;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
   std::uint64_t draw = engine_();
   while (draw >= limit) draw = engine_();
   return static_cast<std::size_t>(draw % range);
@@ -69,12 +69,12 @@ bool converged(std::span<const double> costs, const DeOptions& o) noexcept {
 
 }  // namespace
 
-DifferentialEvolution::DifferentialEvolution(std::vector<double> lower, std::vector<double> upper,
-                                             DeOptions options)
+DifferentialEvolution::DifferentialEvolution(std::vector<double> lower, std::vector<double> upper, DeOptions options)
     : lower_(std::move(lower)), upper_(std::move(upper)), options_(options) {
   if (lower_.empty() || lower_.size() != upper_.size()) {
-    throw std::invalid_argument("differential evolution: lower and upper bounds must be non-empty "
-                                "and of the same dimension");
+    throw std::invalid_argument(
+        "differential evolution: lower and upper bounds must be non-empty "
+        "and of the same dimension");
   }
   for (std::size_t j = 0; j < lower_.size(); ++j) {
     if (!std::isfinite(lower_[j]) || !std::isfinite(upper_[j]) || lower_[j] > upper_[j]) {
@@ -82,9 +82,7 @@ DifferentialEvolution::DifferentialEvolution(std::vector<double> lower, std::vec
                                   " must be finite with lower <= upper");
     }
   }
-  if (options_.population < 4) {
-    throw std::invalid_argument("differential evolution: population must be at least 4");
-  }
+  if (options_.population < 4) { throw std::invalid_argument("differential evolution: population must be at least 4"); }
   if (!(options_.scale_factor > 0.0 && options_.scale_factor <= 2.0)) {
     throw std::invalid_argument("differential evolution: F must be in (0, 2]");
   }
@@ -106,14 +104,12 @@ DifferentialEvolution::DifferentialEvolution(std::vector<double> lower, std::vec
   }
 }
 
-DeResult DifferentialEvolution::minimise(const Objective& f,
-                                         std::span<const std::vector<double>> initial) {
+DeResult DifferentialEvolution::minimise(const Objective& f, std::span<const std::vector<double>> initial) {
   const BoundedObjective bounded = [&f](std::span<const double> x, double) { return f(x); };
   return minimise(bounded, initial);
 }
 
-DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
-                                         std::span<const std::vector<double>> initial) {
+DeResult DifferentialEvolution::minimise(const BoundedObjective& f, std::span<const std::vector<double>> initial) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const auto elapsed_s = [&t0] { return seconds_since(t0); };
@@ -131,8 +127,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
     double* x = &members_[i * dim];
     const bool given = i < initial.size() && initial[i].size() == dim;
     for (std::size_t j = 0; j < dim; ++j) {
-      x[j] = given ? std::clamp(initial[i][j], lower_[j], upper_[j])
-                   : rng.uniform(lower_[j], upper_[j]);
+      x[j] = given ? std::clamp(initial[i][j], lower_[j], upper_[j]) : rng.uniform(lower_[j], upper_[j]);
     }
   }
   for (std::size_t i = 0; i < np; ++i) {
@@ -170,8 +165,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
     }
     if (options_.stall_generations > 0) {
       const double best_now = *std::min_element(costs_.begin(), costs_.end());
-      const double step = options_.stall_improvement *
-                          std::max(std::abs(best_ref), options_.convergence_floor);
+      const double step = options_.stall_improvement * std::max(std::abs(best_ref), options_.convergence_floor);
       if (best_now < best_ref - step || (std::isinf(best_ref) && std::isfinite(best_now))) {
         best_ref = best_now;
         improved_at = result.generations;
@@ -230,8 +224,7 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f,
   return result;
 }
 
-DifferentialEvolution::Control DifferentialEvolution::control(DeRandom& rng,
-                                                              std::size_t i) const noexcept {
+DifferentialEvolution::Control DifferentialEvolution::control(DeRandom& rng, std::size_t i) const noexcept {
   switch (options_.strategy) {
     case DeStrategy::RandOneBin: return {options_.scale_factor, options_.crossover_rate};
     case DeStrategy::JDE: {
@@ -252,23 +245,26 @@ DifferentialEvolution::Control DifferentialEvolution::control(DeRandom& rng,
   return {options_.scale_factor, options_.crossover_rate};
 }
 
-void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Control& c,
-                                       std::size_t pbest) noexcept {
+void DifferentialEvolution::make_trial(DeRandom& rng, std::size_t i, const Control& c, std::size_t pbest) noexcept {
   const std::size_t np = options_.population;
   const std::size_t dim = lower_.size();
   const double* xi = &members_[i * dim];
   std::size_t p1, p2, p3;
-  do p1 = rng.below(np); while (p1 == i);
-  do p2 = rng.below(np); while (p2 == i || p2 == p1);
+  do p1 = rng.below(np);
+  while (p1 == i);
+  do p2 = rng.below(np);
+  while (p2 == i || p2 == p1);
   const bool to_pbest = options_.strategy == DeStrategy::Shade;
   const double* x3 = nullptr;
   if (!archive_.empty()) {
     // SHADE draws X_p3 from the population and the archive, distinct from i and p2. p1,
     // drawn above for rand/1, is no term of current-to-pbest's vector, so p3 may equal it.
-    do p3 = rng.below(np + archived_); while (p3 == i || p3 == p2);
+    do p3 = rng.below(np + archived_);
+    while (p3 == i || p3 == p2);
     x3 = p3 < np ? &members_[p3 * dim] : &archive_[(p3 - np) * dim];
   } else {
-    do p3 = rng.below(np); while (p3 == i || p3 == p1 || p3 == p2);
+    do p3 = rng.below(np);
+    while (p3 == i || p3 == p1 || p3 == p2);
     x3 = &members_[p3 * dim];
   }
   // rand/1: V = X_p1 + F (X_p2 - X_p3), eq. 16. current-to-pbest/1:

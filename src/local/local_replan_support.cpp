@@ -32,8 +32,7 @@ namespace {
 
 ValidationReport judge_joined(const LocalProblem& p, std::span<const Vec3> detour, bool screening) {
   const std::vector<Vec3> all = joined_polyline(p, detour);
-  const double fixed_legs =
-      (p.local_start - p.approach_from).norm() + (p.depart_to - p.local_goal).norm();
+  const double fixed_legs = (p.local_start - p.approach_from).norm() + (p.depart_to - p.local_goal).norm();
   // The approach leg is what is left of the leg being flown: l_min was the reference's
   // business (a normal start keeps it, a late start cannot); its fillet must still fit.
   const double range = p.max_length_m + fixed_legs;
@@ -51,13 +50,13 @@ ValidationReport screen_detour(const LocalProblem& p, std::span<const Vec3> deto
   return judge_joined(p, detour, true);
 }
 
-std::string describe_violations(const LocalProblem& p, const ValidationReport& verdict,
-                                std::size_t detour_points) {
+std::string describe_violations(const LocalProblem& p, const ValidationReport& verdict, std::size_t detour_points) {
   std::string text;
   const TrajectoryValidator& v = p.validator;
   if (!v.point_ok(p.local_start)) {
-    text += "local_start itself breaks a constraint (inside terrain, a threat or a no-fly "
-            "zone), so no detour from it can be feasible; ";
+    text +=
+        "local_start itself breaks a constraint (inside terrain, a threat or a no-fly "
+        "zone), so no detour from it can be feasible; ";
   }
   if (!v.point_ok(p.local_goal)) {
     text += "local_goal itself breaks a constraint, so no detour to it can be feasible; ";
@@ -70,10 +69,7 @@ std::string describe_violations(const LocalProblem& p, const ValidationReport& v
     ++count;
     worst = std::max(worst, vi.amount);
     const bool on_fixed_leg = vi.segment == 0 || vi.segment == last_segment;
-    if (!on_fixed_leg || vi.kind == ViolationKind::MaxRange ||
-        vi.kind == ViolationKind::Turn) {
-      fixed_only = false;
-    }
+    if (!on_fixed_leg || vi.kind == ViolationKind::MaxRange || vi.kind == ViolationKind::Turn) { fixed_only = false; }
   }
   if (by_kind.empty()) return text.empty() ? "feasible" : text;
   text += "violations:";

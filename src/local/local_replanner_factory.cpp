@@ -11,9 +11,18 @@ namespace uavplan {
 std::vector<std::string> local_replanner_names() {
   // The paper's DE and the ablation's rows, each with one of our additions; any other
   // combination is taken too (make_local_replanner), but is not a row anyone reads.
-  return {"de",          "de-chord",        "de-lattice",         "de-paper",   "de-paper+seed",
-          "de-paper+polish", "de-paper+shade", "de-paper+rescue", "de-paper+finalists",
-          "de-paper+stall", "sparse-astar",    "none"};
+  return {"de",
+          "de-chord",
+          "de-lattice",
+          "de-paper",
+          "de-paper+seed",
+          "de-paper+polish",
+          "de-paper+shade",
+          "de-paper+rescue",
+          "de-paper+finalists",
+          "de-paper+stall",
+          "sparse-astar",
+          "none"};
 }
 
 std::unique_ptr<LocalReplanner> make_local_replanner(std::string_view name) {

@@ -39,8 +39,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
     // No detour still gets the validator's verdict (too few points), never an empty
     // report that would read as feasible.
     if (result.detour.empty()) result.verdict = problem.validator.validate(std::span<const Vec3>{}, std::nullopt);
-    result.wall_time_s =
-        seconds_since(t0);
+    result.wall_time_s = seconds_since(t0);
     return result;
   };
   if (auto why = local_detail::invalid_problem_reason(problem)) {
@@ -48,8 +47,8 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
     result.reason = *why;
     return finish();
   }
-  const PlanningProblem query{problem.map,        problem.vehicle,     problem.validator,
-                              problem.cost,       problem.local_start, problem.local_goal,
+  const PlanningProblem query{problem.map,          problem.vehicle,       problem.validator,
+                              problem.cost,         problem.local_start,   problem.local_goal,
                               problem.max_length_m, problem.approach_from, problem.depart_to};
   PlannerOptions budget;
   budget.time_budget_s = problem.time_budget_s;
@@ -60,8 +59,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
   result.evaluations = plan.stats.nodes_generated;
   result.stop_reason = std::string(to_string(plan.status));
   if (!plan.found()) {
-    const bool budget_hit =
-        plan.status == PlanStatus::TimeBudget || plan.status == PlanStatus::NodeBudget;
+    const bool budget_hit = plan.status == PlanStatus::TimeBudget || plan.status == PlanStatus::NodeBudget;
     result.status = budget_hit ? LocalStatus::Budget : LocalStatus::Infeasible;
     result.reason = "sparse A* found no detour (" + result.stop_reason + "): " + plan.reason;
     return finish();
@@ -76,8 +74,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
   } else {
     result.status = LocalStatus::Infeasible;
     result.reason = "sparse A* detour rejected by the validator: " +
-                    local_detail::describe_violations(problem, result.verdict,
-                                                      result.detour.size());
+                    local_detail::describe_violations(problem, result.verdict, result.detour.size());
   }
   return finish();
 }

@@ -28,8 +28,8 @@ BaseRow base_row(const BaseTerrain& t, double y) { return {y, std::sin(y + t.a),
 
 double base_value(const BaseTerrain& t, const BaseColumn& c, const BaseRow& r) {
   const double radius = std::sqrt(c.x * c.x + r.y * r.y);
-  const double z1 = r.sin_y_a + t.b * c.sin_x + t.c * std::cos(t.d * radius) + t.e * r.cos_y +
-                    t.f * std::sin(t.g * radius);
+  const double z1 =
+      r.sin_y_a + t.b * c.sin_x + t.c * std::cos(t.d * radius) + t.e * r.cos_y + t.f * std::sin(t.g * radius);
   return t.scale_m * (z1 + t.offset);
 }
 
@@ -130,8 +130,7 @@ void TerrainSource::sample_nodes(HeightGrid& grid) const {
 
 void TerrainSource::sample_low_nodes(HeightGrid& grid) const { TerrainSource::sample_nodes(grid); }
 
-AnalyticTerrain::AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks,
-                                 double horizontal_unit_m)
+AnalyticTerrain::AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks, double horizontal_unit_m)
     : base_(std::move(base)), peaks_(std::move(peaks)), unit_m_(horizontal_unit_m) {}
 
 double AnalyticTerrain::base_height_m(double x_m, double y_m) const {
@@ -228,8 +227,8 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
           top += up;
           each += std::min(c[p].bend_x * r[p].near_k + c[p].near_x * r[p].bend_k, up - c[p].low * r[p].low_h);
         }
-        const double lowest = std::min(
-            {z2_nodes.at(i, j), z2_nodes.at(i + 1, j), z2_nodes.at(i, j + 1), z2_nodes.at(i + 1, j + 1)});
+        const double lowest =
+            std::min({z2_nodes.at(i, j), z2_nodes.at(i + 1, j), z2_nodes.at(i, j + 1), z2_nodes.at(i + 1, j + 1)});
         const double least = std::min(each, top - lowest);
         e2[i] = least < 0.0 ? 0.0 : least;
       }
@@ -278,8 +277,7 @@ namespace {
 class LowLayerMerge {
  public:
   explicit LowLayerMerge(HeightGrid& grid)
-      : grid_(grid), nx_(grid.columns()), ny_(grid.rows()), l1_(3 * nx_), l2_(3 * nx_),
-        lowerings_(nx_ - 1, ny_ - 1) {}
+      : grid_(grid), nx_(grid.columns()), ny_(grid.rows()), l1_(3 * nx_), l2_(3 * nx_), lowerings_(nx_ - 1, ny_ - 1) {}
 
   /// Node row j of both layers' low envelopes.
   void add_row(std::size_t j, std::span<const double> l1, std::span<const double> l2) {

@@ -39,9 +39,8 @@ std::size_t clamp_index(double v, std::size_t count) {
 
 }  // namespace
 
-void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m,
-                                  double cell_m, std::size_t columns, std::size_t rows,
-                                  std::span<double> out) {
+void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m, double cell_m,
+                                  std::size_t columns, std::size_t rows, std::span<double> out) {
   constexpr double unknown = -std::numeric_limits<double>::infinity();
   if (columns == 0 || rows == 0 || out.size() < columns * rows || !(cell_m > 0.0)) return;
   const HeightGrid& g = map.floor_grid();
@@ -95,8 +94,8 @@ void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, 
       for (std::size_t i = i0; i <= i1; ++i) {
         double& v = out[j * columns + i];
         if (!(bd.height_m > v)) continue;
-        const bool covered = corner_within(i, j) && corner_within(i + 1, j) && corner_within(i, j + 1) &&
-                             corner_within(i + 1, j + 1);
+        const bool covered =
+            corner_within(i, j) && corner_within(i + 1, j) && corner_within(i, j + 1) && corner_within(i + 1, j + 1);
         if (covered) v = bd.height_m;
       }
     }

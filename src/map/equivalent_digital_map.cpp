@@ -32,13 +32,11 @@ namespace {
 // 196 m field (finding M3). The cost of the small tail: a threat with n = 1 falls off as
 // 1/r^2 and now reaches every node of most maps (the paper's did already at 0.5 m).
 constexpr double threat_cutoff_m = 0.5;
-constexpr double threat_tail_m =
-    threat_cutoff_m / double(EquivalentDigitalMap::max_threats_within_cutoff);
+constexpr double threat_tail_m = threat_cutoff_m / double(EquivalentDigitalMap::max_threats_within_cutoff);
 
 void check_spec(const MapSpec& spec, double margin_m) {
   const MapBounds& b = spec.bounds;
-  if (!(std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) &&
-        std::isfinite(b.y_max_m)) ||
+  if (!(std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) && std::isfinite(b.y_max_m)) ||
       !(b.x_max_m > b.x_min_m) || !(b.y_max_m > b.y_min_m)) {
     throw std::invalid_argument("map bounds must be finite with max > min");
   }
@@ -54,15 +52,14 @@ void check_spec(const MapSpec& spec, double margin_m) {
   }
   const double nodes = HeightGrid::node_count(b, spec.resolution_m);
   if (nodes > EquivalentDigitalMap::max_grid_nodes) {
-    throw std::invalid_argument("map grid would have " + std::to_string(nodes) +
-                                " nodes, more than the limit of " +
+    throw std::invalid_argument("map grid would have " + std::to_string(nodes) + " nodes, more than the limit of " +
                                 std::to_string(EquivalentDigitalMap::max_grid_nodes));
   }
 }
 
 MapBounds unite(const MapBounds& a, const MapBounds& b) {
-  return {std::min(a.x_min_m, b.x_min_m), std::max(a.x_max_m, b.x_max_m),
-          std::min(a.y_min_m, b.y_min_m), std::max(a.y_max_m, b.y_max_m)};
+  return {std::min(a.x_min_m, b.x_min_m), std::max(a.x_max_m, b.x_max_m), std::min(a.y_min_m, b.y_min_m),
+          std::max(a.y_max_m, b.y_max_m)};
 }
 
 MapBounds threat_box(const Threat& threat, double unit_m) {
@@ -104,8 +101,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
   build_ground(terrain);
 }
 
-EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground,
-                                           double lateral_margin_m)
+EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground, double lateral_margin_m)
     : spec_(std::move(spec)), margin_m_(lateral_margin_m) {
   check_spec(spec_, margin_m_);
   build_ground(ground);
@@ -197,9 +193,7 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
       // Read through const: a non-const read would mark the grid's block summary stale.
       const double top = std::max(ground.at(i, j), std::as_const(field).at(i, j));
       // Compared bit for bit: a node whose value stands needs no new dilation.
-      if (std::bit_cast<std::uint64_t>(top) == std::bit_cast<std::uint64_t>(fused_->at(i, j))) {
-        continue;
-      }
+      if (std::bit_cast<std::uint64_t>(top) == std::bit_cast<std::uint64_t>(fused_->at(i, j))) { continue; }
       if (fused == nullptr) fused = &writable(fused_);
       fused->at(i, j) = top;
       ci0 = std::min(ci0, i), ci1 = std::max(ci1, i), cj0 = std::min(cj0, j), cj1 = std::max(cj1, j);
@@ -222,8 +216,8 @@ inline std::size_t bucket_of(double v, double origin, double per_m, std::size_t 
 
 }  // namespace
 
-void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1,
-                                       std::size_t& r0, std::size_t& r1) const noexcept {
+void EquivalentDigitalMap::bucket_span(const MapBounds& box, std::size_t& c0, std::size_t& c1, std::size_t& r0,
+                                       std::size_t& r1) const noexcept {
   const MapBounds& b = spec_.bounds;
   c0 = bucket_of(box.x_min_m, b.x_min_m, buckets_per_m_, bucket_columns_);
   c1 = bucket_of(box.x_max_m, b.x_min_m, buckets_per_m_, bucket_columns_);
@@ -299,17 +293,13 @@ void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
   }
 }
 
-double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
-  return ground_->bilinear(x_m, y_m);
-}
+double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const { return ground_->bilinear(x_m, y_m); }
 
 double EquivalentDigitalMap::low_ground_height_m(double x_m, double y_m) const {
   return low_ground_->bilinear(x_m, y_m);
 }
 
-double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
-  return threat_field_->bilinear(x_m, y_m);
-}
+double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const { return threat_field_->bilinear(x_m, y_m); }
 
 double EquivalentDigitalMap::threat_tail_bound_m() const noexcept {
   return double(spec_.threats.size()) * threat_tail_m;
@@ -403,18 +393,16 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
   return clear;
 }
 
-PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece,
-                                                     const PieceQuery& query) const {
+PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece, const PieceQuery& query) const {
   return max_excess(piece, query, floor_.over(*fused_, piece), margin_m_);
 }
 
-PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece,
-                                                        const PieceQuery& query) const {
+PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const {
   return max_excess(piece, query, *fused_, 0.0);
 }
 
-PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const PieceQuery& query,
-                                               const HeightGrid& grid, double margin_m) const {
+PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const PieceQuery& query, const HeightGrid& grid,
+                                               double margin_m) const {
   PieceExtremum best = grid.max_on_piece(piece, 1.0, -1.0, query);
   if (best.value > query.decide_at || building_boxes_.empty()) return best;
   PieceIntervals near;
@@ -469,16 +457,13 @@ double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
   return top;
 }
 
-PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece,
-                                                            const PieceQuery& query) const {
+PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece, const PieceQuery& query) const {
   return low_ground_->max_on_piece(piece, -1.0, 1.0, query);
 }
 
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
   double safe = 1.0;
-  for (const Threat& t : spec_.threats) {
-    safe *= 1.0 - t.probability(p.x(), p.y(), spec_.horizontal_unit_m);
-  }
+  for (const Threat& t : spec_.threats) { safe *= 1.0 - t.probability(p.x(), p.y(), spec_.horizontal_unit_m); }
   return 1.0 - safe;
 }
 

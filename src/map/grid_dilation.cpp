@@ -88,9 +88,8 @@ struct DilationStencil {
         reach = std::max({reach, std::abs(di) + 1, std::abs(dj) + 1});
       }
     }
-    std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& p, const Piece& q) {
-      return std::pair(p.dj, p.di) < std::pair(q.dj, q.di);
-    });
+    std::stable_sort(pieces.begin(), pieces.end(),
+                     [](const Piece& p, const Piece& q) { return std::pair(p.dj, p.di) < std::pair(q.dj, q.di); });
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       if (cells.empty() || cells.back().di != pieces[k].di || cells.back().dj != pieces[k].dj) {
         cells.push_back({pieces[k].di, pieces[k].dj, k, 0});
@@ -185,7 +184,8 @@ struct CellBound {
 };
 
 template <class Nodes>
-inline __attribute__((always_inline)) void bound_cell(const Nodes& node, const DilationStencil::Cell& cell, long i, long j, double top, CellBound& out) {
+inline __attribute__((always_inline)) void bound_cell(const Nodes& node, const DilationStencil::Cell& cell, long i,
+                                                      long j, double top, CellBound& out) {
   const long ci = i + cell.di, cj = j + cell.dj;
   const double h00 = node(ci, cj), h10 = node(ci + 1, cj), h01 = node(ci, cj + 1), h11 = node(ci + 1, cj + 1);
   if (std::isnan(h00 + h10 + h01 + h11)) {
@@ -257,8 +257,11 @@ class WindowMax {
  public:
   WindowMax() = default;  ///< empty: not to be read
   WindowMax(const HeightGrid& f, long reach, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1)
-      : reach_(reach), i0_(long(i0)), columns_(long(i1 - i0 + 1)),
-        r0_(std::max(0L, long(j0) - reach)), r1_(std::min(long(f.rows()) - 1, long(j1) + reach)) {
+      : reach_(reach),
+        i0_(long(i0)),
+        columns_(long(i1 - i0 + 1)),
+        r0_(std::max(0L, long(j0) - reach)),
+        r1_(std::min(long(f.rows()) - 1, long(j1) + reach)) {
     const long last_i = long(f.columns()) - 1;
     rows_.resize(std::size_t((r1_ - r0_ + 1) * columns_));
     for (long r = r0_; r <= r1_; ++r) {
@@ -298,9 +301,9 @@ struct GridDilator::Stencil {
   /// would cost more than it saves on a mountain's slopes).
   bool use_window;
   Stencil(double radius_m, double spacing_m)
-      : polygon(radius_m), stencil(polygon, spacing_m),
-        use_window(stencil.inside.size() + 4 * stencil.cells.size() >
-                   std::size_t(8 * (2 * stencil.reach + 1))) {}
+      : polygon(radius_m),
+        stencil(polygon, spacing_m),
+        use_window(stencil.inside.size() + 4 * stencil.cells.size() > std::size_t(8 * (2 * stencil.reach + 1))) {}
 };
 
 GridDilator::GridDilator(double radius_m, double spacing_m) {
@@ -311,8 +314,8 @@ MapBounds GridDilator::reach(const MapBounds& box) const {
   return stencil_ ? box.grown(stencil_->polygon.circumradius_m) : box;
 }
 
-void GridDilator::dilate(const HeightGrid& field, std::size_t i0, std::size_t i1, std::size_t j0,
-                         std::size_t j1, HeightGrid& out) const {
+void GridDilator::dilate(const HeightGrid& field, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
+                         HeightGrid& out) const {
   if (!stencil_) {
     for (std::size_t j = j0; j <= j1; ++j)
       for (std::size_t i = i0; i <= i1; ++i) out.set_keeping_summary(i, j, field.at(i, j));
@@ -336,8 +339,9 @@ void GridDilator::dilate(const HeightGrid& field, std::size_t i0, std::size_t i1
       }
       const long li = long(i), lj = long(j);
       const bool interior = li >= r && lj >= r && li + r < long(field.columns()) && lj + r < long(field.rows());
-      out.set_keeping_summary(i, j, interior ? stencil_dilation(interior_nodes, stencil, li, lj)
-                                             : stencil_dilation(clamped_nodes, stencil, li, lj));
+      out.set_keeping_summary(i, j,
+                              interior ? stencil_dilation(interior_nodes, stencil, li, lj)
+                                       : stencil_dilation(clamped_nodes, stencil, li, lj));
     }
   }
 }

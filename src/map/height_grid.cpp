@@ -61,8 +61,8 @@ double HeightGrid::min_node_in(const MapBounds& box) const noexcept {
   return best;
 }
 
-void HeightGrid::node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1,
-                            std::size_t& j0, std::size_t& j1) const noexcept {
+void HeightGrid::node_range(const MapBounds& box, std::size_t& i0, std::size_t& i1, std::size_t& j0,
+                            std::size_t& j1) const noexcept {
   auto to_index = [this](double offset, std::size_t count, bool up) {
     const double cell = offset / spacing_m_;
     const double r = up ? std::ceil(cell) : std::floor(cell);
@@ -102,7 +102,7 @@ double quadratic(double c0, double c1, double c2, double u) noexcept { return c0
 }  // namespace
 
 struct HeightGrid::CellPatch {
-  double x0 = 0.0, y0 = 0.0;  // position of the cell's lower-left node
+  double x0 = 0.0, y0 = 0.0;                  // position of the cell's lower-left node
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0;  // h = a + b fx + c fy + d fx fy
   double value(double fx, double fy) const noexcept { return a + b * fx + c * fy + d * fx * fy; }
 };
@@ -215,8 +215,8 @@ double HeightGrid::summary_bound(const PathPiece& piece, double fs, double zs) c
   return field + (zs > 0.0 ? zs * z_max : zs * z_min);
 }
 
-PieceExtremum HeightGrid::max_on_piece(const PathPiece& piece, double field_sign,
-                                       double altitude_sign, const PieceQuery& query) const noexcept {
+PieceExtremum HeightGrid::max_on_piece(const PathPiece& piece, double field_sign, double altitude_sign,
+                                       const PieceQuery& query) const noexcept {
   PieceExtremum best;
   if (values_.empty()) return best;
   if (!query.precise) {
@@ -391,8 +391,7 @@ void HeightGrid::max_on_arc(const PathPiece& piece, double fs, double zs, const 
     };
     // |g''(u)| <= M: the bilinear patch along the circle (fx, fy in [0, 1] in the cell)
     // and the altitude polynomial.
-    const double h2 = (std::abs(cp.b) + std::abs(cp.c) + 2.0 * std::abs(cp.d)) * rs +
-                      std::abs(cp.d) * rs * rs;
+    const double h2 = (std::abs(cp.b) + std::abs(cp.c) + 2.0 * std::abs(cp.d)) * rs + std::abs(cp.d) * rs * rs;
     const double M = sweep * sweep * h2 * std::abs(fs) + 2.0 * std::abs(piece.z.c2 * zs);
     struct Span {
       double u0, u1, g0, g1;

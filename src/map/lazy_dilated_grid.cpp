@@ -34,10 +34,16 @@ LazyDilatedGrid& LazyDilatedGrid::operator=(const LazyDilatedGrid& other) {
 }
 
 LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
-    : dilator_(std::move(other.dilator_)), grid_(std::move(other.grid_)), tile_columns_(other.tile_columns_),
-      tile_rows_(other.tile_rows_), tiles_per_m_(other.tiles_per_m_), ready_(std::move(other.ready_)),
-      around_ready_(std::move(other.around_ready_)), block_known_(std::move(other.block_known_)),
-      ready_count_(other.ready_count_), all_ready_(other.all_ready_.load()) {
+    : dilator_(std::move(other.dilator_)),
+      grid_(std::move(other.grid_)),
+      tile_columns_(other.tile_columns_),
+      tile_rows_(other.tile_rows_),
+      tiles_per_m_(other.tiles_per_m_),
+      ready_(std::move(other.ready_)),
+      around_ready_(std::move(other.around_ready_)),
+      block_known_(std::move(other.block_known_)),
+      ready_count_(other.ready_count_),
+      all_ready_(other.all_ready_.load()) {
   other.forget_shape();
 }
 
@@ -210,7 +216,7 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
     fill_whole(field);
     return;
   }
-  std::vector<std::size_t> filled;                // published only once their blocks are summarised
+  std::vector<std::size_t> filled;                 // published only once their blocks are summarised
   std::vector<std::uint8_t> filled_now(tiles, 0);  // so that done() is a lookup, not a search
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {

@@ -11,8 +11,7 @@ bool NoFlyZone::contains_horizontal(const Vec2& p) const noexcept {
 
 MapBounds NoFlyZone::footprint_bounds() const noexcept {
   if (shape == Shape::Circle) {
-    return {centre.x() - radius_m, centre.x() + radius_m, centre.y() - radius_m,
-            centre.y() + radius_m};
+    return {centre.x() - radius_m, centre.x() + radius_m, centre.y() - radius_m, centre.y() + radius_m};
   }
   return polygon_bounds(polygon);
 }

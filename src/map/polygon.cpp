@@ -47,8 +47,8 @@ int orientation(const Vec2& o, const Vec2& a, const Vec2& b) {
 
 /// c is known to be collinear with a-b: does it lie within the segment?
 bool within(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
+  return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= c.y() &&
+         c.y() <= std::max(a.y(), b.y());
 }
 
 /// A point the closed segments p and q share, or nullopt: touching and collinear overlap
@@ -89,8 +89,8 @@ std::vector<EdgeBox> edge_boxes(std::span<const Vec2> ring) {
   boxes.reserve(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const Vec2 &a = ring[i], &b = ring[(i + 1) % ring.size()];
-    boxes.push_back({std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
-                     std::max(a.y(), b.y()), i});
+    boxes.push_back(
+        {std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y()), i});
   }
   std::sort(boxes.begin(), boxes.end(), [](const EdgeBox& l, const EdgeBox& r) { return l.x_min < r.x_min; });
   return boxes;

@@ -32,8 +32,8 @@ class Candidates {
     }
   }
   std::span<double> sorted() {
-    std::span<double> all = large_.empty() ? std::span<double>(small_.data(), n_)
-                                           : std::span<double>(large_.data(), large_.size());
+    std::span<double> all =
+        large_.empty() ? std::span<double>(small_.data(), n_) : std::span<double>(large_.data(), large_.size());
     std::sort(all.begin(), all.end());
     return all;
   }
@@ -89,8 +89,8 @@ void cross_circle(const PathPiece& p, const Vec2& v, double r, Candidates& out) 
 }
 
 bool boxes_apart(const MapBounds& a, const MapBounds& b, double margin) noexcept {
-  return a.x_max_m < b.x_min_m - margin || b.x_max_m + margin < a.x_min_m ||
-         a.y_max_m < b.y_min_m - margin || b.y_max_m + margin < a.y_min_m;
+  return a.x_max_m < b.x_min_m - margin || b.x_max_m + margin < a.x_min_m || a.y_max_m < b.y_min_m - margin ||
+         b.y_max_m + margin < a.y_min_m;
 }
 
 template <class Inside>
@@ -198,8 +198,7 @@ double distance_to_polygon(const Vec2& p, std::span<const Vec2> ring) noexcept {
   return distance_to_ring(p, ring);
 }
 
-void intervals_near_polygon(const PathPiece& piece, std::span<const Vec2> ring, double margin_m,
-                            PieceIntervals& out) {
+void intervals_near_polygon(const PathPiece& piece, std::span<const Vec2> ring, double margin_m, PieceIntervals& out) {
   out.clear();
   if (ring.empty()) return;
   if (boxes_apart(piece.horizontal_bounds(), polygon_bounds(ring), margin_m)) return;
@@ -222,20 +221,19 @@ void intervals_near_polygon(const PathPiece& piece, std::span<const Vec2> ring, 
       cross_circle(piece, b, margin_m, cand);
     }
   }
-  classify(piece, cand,
-           [&](const Vec2& q) { return distance_to_polygon(q, ring) <= margin_m; }, out);
+  classify(
+      piece, cand, [&](const Vec2& q) { return distance_to_polygon(q, ring) <= margin_m; }, out);
 }
 
-void intervals_in_circle(const PathPiece& piece, const Vec2& centre, double radius_m,
-                         PieceIntervals& out) {
+void intervals_in_circle(const PathPiece& piece, const Vec2& centre, double radius_m, PieceIntervals& out) {
   out.clear();
-  const MapBounds circle{centre.x() - radius_m, centre.x() + radius_m, centre.y() - radius_m,
-                         centre.y() + radius_m};
+  const MapBounds circle{centre.x() - radius_m, centre.x() + radius_m, centre.y() - radius_m, centre.y() + radius_m};
   if (boxes_apart(piece.horizontal_bounds(), circle, 0.0)) return;
   Candidates cand;
   cross_circle(piece, centre, radius_m, cand);
   const double r2 = radius_m * radius_m;
-  classify(piece, cand, [&](const Vec2& q) { return (q - centre).squaredNorm() <= r2; }, out);
+  classify(
+      piece, cand, [&](const Vec2& q) { return (q - centre).squaredNorm() <= r2; }, out);
 }
 
 }  // namespace uavplan

@@ -18,9 +18,7 @@ double nearest_offset(double a_m, double b_m, double centre_m, double unit_m) {
 }  // namespace
 
 ThreatNodeBounds::ThreatNodeBounds(const Threat& threat, double unit_m, const HeightGrid& grid, const Window& w)
-    : threat_(threat),
-      rows_(w.j1 - w.j0 + 1),
-      raises_(w.i1 - w.i0, w.j1 - w.j0) {
+    : threat_(threat), rows_(w.j1 - w.j0 + 1), raises_(w.i1 - w.i0, w.j1 - w.j0) {
   // h^2/8 n / unit^2: times c (or d), |4(n+1)q - 2| and f_max / D_min, a cell's bound.
   curvature_per_field_ = interpolation_error_bound_m(grid.spacing_m(), threat.n / (unit_m * unit_m), 0.0);
   // (c * dx) * dx, as Threat::height_m groups it: a node's field is that of the formula.

@@ -7,13 +7,10 @@ namespace uavplan {
 
 VoxelMap::VoxelMap(std::int32_t size_x, std::int32_t size_y, std::int32_t size_z)
     : nx_(size_x), ny_(size_y), nz_(size_z) {
-  if (size_x <= 0 || size_y <= 0 || size_z <= 0) {
-    throw std::invalid_argument("voxel map sizes must be positive");
-  }
+  if (size_x <= 0 || size_y <= 0 || size_z <= 0) { throw std::invalid_argument("voxel map sizes must be positive"); }
   const double count = double(size_x) * double(size_y) * double(size_z);
   if (count > double(max_voxels)) {
-    throw std::invalid_argument("voxel map of " + std::to_string(count) +
-                                " voxels is larger than the limit of " +
+    throw std::invalid_argument("voxel map of " + std::to_string(count) + " voxels is larger than the limit of " +
                                 std::to_string(max_voxels));
   }
   cells_.assign(std::size_t(count), 0);

@@ -97,7 +97,10 @@ class PathLayout {
     const bool has_end_corner = k + 1 < c_.size() - 1;
     const double t_start = has_start_corner ? c_[k].tangent_m : 0.0;
     const double t_end = has_end_corner ? c_[k + 1].tangent_m : 0.0;
-    std::array<double, 6> cuts{s0, s0 + t_start, s1 - t_end, s1,
+    std::array<double, 6> cuts{s0,
+                               s0 + t_start,
+                               s1 - t_end,
+                               s1,
                                s0 + (has_start_corner ? c_[k].transition_m : 0.0),
                                s1 - (has_end_corner ? c_[k + 1].transition_m : 0.0)};
     for (double& v : cuts) v = std::clamp(v, s0, s1);
@@ -167,8 +170,8 @@ void fit_corners(std::span<const Vec3> w, std::span<const Leg> legs, std::span<C
   auto scale = [&](std::size_t k, bool turn) {
     if (k >= legs.size()) return 1.0;
     const double L = legs[k].length_m;
-    const double need = turn ? corners[k].tangent_m + corners[k + 1].tangent_m
-                             : corners[k].transition_m + corners[k + 1].transition_m;
+    const double need =
+        turn ? corners[k].tangent_m + corners[k + 1].tangent_m : corners[k].transition_m + corners[k + 1].transition_m;
     return need > L && need > 0.0 ? L / need : 1.0;
   };
   for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -306,8 +309,7 @@ Vec3 FlyablePath::at_length(double s_m) const noexcept {
   const double s = std::clamp(s_m, 0.0, length_m());
   const auto it = std::upper_bound(piece_start_m.begin(), piece_start_m.end() - 1, s);
   const std::size_t k = std::min<std::size_t>(
-      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - piece_start_m.begin() - 1, 0)),
-      pieces.size() - 1);
+      static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - piece_start_m.begin() - 1, 0)), pieces.size() - 1);
   const double len = piece_start_m[k + 1] - piece_start_m[k];
   const double u = len > 0.0 ? std::clamp((s - piece_start_m[k]) / len, 0.0, 1.0) : 0.0;
   return pieces[k].at(u);
@@ -320,7 +322,8 @@ std::vector<Vec3> FlyablePath::densify(double max_step_m) const {
   // Equal steps in u are at most this long in 3D: the speed |dP/du| is largest at an end
   // (the altitude's slope is linear in u), so no chord exceeds the step.
   const auto steps_of = [step](const PathPiece& p) {
-    const double fastest = std::hypot(p.horizontal_length_m, std::max(std::abs(p.z.slope(0.0)), std::abs(p.z.slope(1.0))));
+    const double fastest =
+        std::hypot(p.horizontal_length_m, std::max(std::abs(p.z.slope(0.0)), std::abs(p.z.slope(1.0))));
     return static_cast<std::size_t>(std::clamp(std::ceil(fastest / step), 1.0, 1e6));
   };
   // The count is the waypoints' doing (a file's coordinates): bounded before allocating.
@@ -328,8 +331,8 @@ std::vector<Vec3> FlyablePath::densify(double max_step_m) const {
   for (const PathPiece& p : pieces) total += double(steps_of(p));
   if (!(total <= max_densified_points)) {
     char why[160];
-    std::snprintf(why, sizeof why, "densified every %.3g m the path would have %.3g points, more than %.3g",
-                  max_step_m, total, max_densified_points);
+    std::snprintf(why, sizeof why, "densified every %.3g m the path would have %.3g points, more than %.3g", max_step_m,
+                  total, max_densified_points);
     throw InputError("", "waypoints", why);
   }
   out.reserve(static_cast<std::size_t>(total));

@@ -89,8 +89,7 @@ double PathPiece::length_m() const noexcept {
 MapBounds PathPiece::horizontal_bounds() const noexcept {
   const Vec2 a = horizontal_at(0.0);
   const Vec2 b = horizontal_at(1.0);
-  MapBounds box{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()),
-                std::max(a.y(), b.y())};
+  MapBounds box{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())};
   if (shape == Shape::Arc) {
     // The circle's extreme points that the arc passes through.
     const double half_pi = 0.5 * std::numbers::pi;

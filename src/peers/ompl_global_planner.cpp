@@ -69,14 +69,16 @@ class LegValidity final : public ob::MotionValidator {
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const Vec3 a = to_vec(s1), b = to_vec(s2);
     const bool ok = validator_.climb_ok(a, b) && validator_.segment_ok(a, b);
-    if (ok) ++valid_; else ++invalid_;
+    if (ok)
+      ++valid_;
+    else
+      ++invalid_;
     return ok;
   }
 
   /// The last valid point by bisection on segment_ok from s1 (20 halvings); a leg that
   /// climbs too steeply has no valid part beyond s1.
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
     if (checkMotion(s1, s2)) return true;
     const Vec3 a = to_vec(s1), b = to_vec(s2);
     double good = 0.0;
@@ -103,9 +105,8 @@ class JObjective final : public ob::OptimizationObjective {
       : ob::OptimizationObjective(si), cost_(cost) {
     description_ = "J = w1 length + w2 exposure (CostModel::segment_cost)";
     setCostThreshold(identityCost());  // never satisfied: optimise until the time is up
-    setCostToGoHeuristic([this, goal](const ob::State* s, const ob::Goal*) {
-      return ob::Cost(cost_.lower_bound(to_vec(s), goal));
-    });
+    setCostToGoHeuristic(
+        [this, goal](const ob::State* s, const ob::Goal*) { return ob::Cost(cost_.lower_bound(to_vec(s), goal)); });
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
@@ -144,15 +145,9 @@ AltitudeBand altitude_band(const PlanningProblem& p, double headroom_m) {
   band.low = std::min({floor_min + clearance, p.start.z(), p.goal.z()});
   const Ceiling& c = p.vehicle.ceiling;
   switch (c.reference) {
-    case Ceiling::Reference::AboveDatum:
-      band.high = c.value_m - p.validator.band_allowance_m();
-      break;
-    case Ceiling::Reference::AboveGround:
-      band.high = ground_max + c.value_m - p.validator.band_allowance_m();
-      break;
-    case Ceiling::Reference::None:
-      band.high = floor_max + clearance + headroom_m;
-      break;
+    case Ceiling::Reference::AboveDatum: band.high = c.value_m - p.validator.band_allowance_m(); break;
+    case Ceiling::Reference::AboveGround: band.high = ground_max + c.value_m - p.validator.band_allowance_m(); break;
+    case Ceiling::Reference::None: band.high = floor_max + clearance + headroom_m; break;
   }
   band.high = std::max({band.high, p.start.z(), p.goal.z(), band.low + 1.0});
   return band;
@@ -170,8 +165,7 @@ ob::PlannerPtr make_planner(const ob::SpaceInformationPtr& si, const OmplPlanner
       if (o.range_m > 0.0) p->setRange(o.range_m);
       return p;
     }
-    case OmplPlannerKind::BitStar:
-      return std::make_shared<og::BITstar>(si);
+    case OmplPlannerKind::BitStar: return std::make_shared<og::BITstar>(si);
     case OmplPlannerKind::RrtConnect: {
       auto p = std::make_shared<og::RRTConnect>(si);
       if (o.range_m > 0.0) p->setRange(o.range_m);
@@ -275,8 +269,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
 
   Clock::time_point solve_start;
   pdef->setIntermediateSolutionCallback(
-      [this, &solve_start](const ob::Planner*, const std::vector<const ob::State*>& states,
-                           const ob::Cost cost) {
+      [this, &solve_start](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
         const double t = seconds_since(solve_start);
         history_.push_back({t, cost.value(), to_points(states)});
       });
@@ -285,8 +278,7 @@ PlanResult OmplGlobalPlanner::plan(const PlanningProblem& problem, const Planner
   planner->setProblemDefinition(pdef);
   planner->setup();
   solve_start = Clock::now();
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(options.time_budget_s));
+  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(options.time_budget_s));
   const double solve_s = seconds_since(solve_start);
 
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();

@@ -51,10 +51,8 @@ struct DetourUdp {
 pagmo::algorithm make_algorithm(PagmoAlgorithm a, unsigned generations, unsigned seed) {
   // Tolerance stops off (0): every run uses its whole evaluation budget, as ours may.
   switch (a) {
-    case PagmoAlgorithm::De:
-      return pagmo::algorithm(pagmo::de(generations, 0.8, 0.9, 2u, 0.0, 0.0, seed));
-    case PagmoAlgorithm::Sade:
-      return pagmo::algorithm(pagmo::sade(generations, 2u, 1u, 0.0, 0.0, false, seed));
+    case PagmoAlgorithm::De: return pagmo::algorithm(pagmo::de(generations, 0.8, 0.9, 2u, 0.0, 0.0, seed));
+    case PagmoAlgorithm::Sade: return pagmo::algorithm(pagmo::sade(generations, 2u, 1u, 0.0, 0.0, false, seed));
     case PagmoAlgorithm::De1220:
       return pagmo::algorithm(
           pagmo::de1220(generations, pagmo::de1220_statics<void>::allowed_variants, 1u, 0.0, 0.0, false, seed));
@@ -80,8 +78,7 @@ std::string_view to_string(PagmoAlgorithm a) noexcept {
 }
 
 std::vector<PagmoAlgorithm> pagmo_algorithms() {
-  return {PagmoAlgorithm::De, PagmoAlgorithm::Sade, PagmoAlgorithm::De1220, PagmoAlgorithm::Cmaes,
-          PagmoAlgorithm::Pso};
+  return {PagmoAlgorithm::De, PagmoAlgorithm::Sade, PagmoAlgorithm::De1220, PagmoAlgorithm::Cmaes, PagmoAlgorithm::Pso};
 }
 
 double pagmo_detour_fitness(const LocalProblem& problem, const DeLocalReplannerOptions& options,
@@ -108,7 +105,8 @@ LocalResult run_pagmo_local(const LocalProblem& problem, const PagmoLocalOptions
   } else {
     pop = pagmo::population(prob, np, seed);
   }
-  const std::size_t generations = std::max<std::size_t>(1, options.evaluations > np ? (options.evaluations - np) / np : 1);
+  const std::size_t generations =
+      std::max<std::size_t>(1, options.evaluations > np ? (options.evaluations - np) / np : 1);
   pagmo::algorithm algo = make_algorithm(options.algorithm, static_cast<unsigned>(generations), seed);
   pop = algo.evolve(pop);
 

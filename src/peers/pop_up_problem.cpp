@@ -46,16 +46,14 @@ CapturedLocalProblem::CapturedLocalProblem(const LocalProblem& seen, const Equiv
       window_scale_(seen.window_scale) {}
 
 LocalProblem CapturedLocalProblem::problem() const {
-  LocalProblem p{map_,        vehicle_,    validator_, cost_,        approach_from_,
-                 local_start_, local_goal_, depart_to_, max_length_m_, time_budget_s_,
-                 seed_,        window_scale_};
+  LocalProblem p{map_,        vehicle_,   validator_,    cost_,          approach_from_, local_start_,
+                 local_goal_, depart_to_, max_length_m_, time_budget_s_, seed_,          window_scale_};
   return p;
 }
 
 std::unique_ptr<CapturedLocalProblem> capture_first_local_problem(const Scenario& scenario,
                                                                   const EquivalentDigitalMap& map,
-                                                                  std::span<const Vec3> reference,
-                                                                  std::uint64_t seed) {
+                                                                  std::span<const Vec3> reference, std::uint64_t seed) {
   RecordingReplanner recorder;
   const FlightSimulator simulator(map, scenario.vehicle, scenario.cost);
   (void)simulator.run(reference, scenario.events, &recorder, nullptr, seed);

@@ -74,8 +74,7 @@ void CostToGoGrid::build(const PlanningProblem& pb) {
   // A flyable point has z - floor >= clearance - tolerance and z <= ceiling (validator's
   // point_ok and piece_ok); a floor above the difference rules out the whole column.
   const double highest_floor_m = ceiling.value_m - pb.validator.band_allowance_m() -
-                                 pb.validator.required_clearance_m() + 2.0 * length_tolerance_m +
-                                 1e-6;
+                                 pb.validator.required_clearance_m() + 2.0 * length_tolerance_m + 1e-6;
   const Vec2 s = horizontal(pb.start);
   free_.assign(columns_ * rows_, 0);
   blocked_count_ = 0;
@@ -91,8 +90,10 @@ void CostToGoGrid::build(const PlanningProblem& pb) {
     }
   }
   if (blocked_count_ == 0) return;  // the straight line is as good
-  const auto gi = static_cast<std::size_t>(std::clamp(std::floor((goal_.x() - x0_m_) / cell_m_), 0.0, double(columns_ - 1)));
-  const auto gj = static_cast<std::size_t>(std::clamp(std::floor((goal_.y() - y0_m_) / cell_m_), 0.0, double(rows_ - 1)));
+  const auto gi =
+      static_cast<std::size_t>(std::clamp(std::floor((goal_.x() - x0_m_) / cell_m_), 0.0, double(columns_ - 1)));
+  const auto gj =
+      static_cast<std::size_t>(std::clamp(std::floor((goal_.y() - y0_m_) / cell_m_), 0.0, double(rows_ - 1)));
   if (!cell_free(std::ptrdiff_t(gi), std::ptrdiff_t(gj))) return;
   run_dijkstra(gi, gj);
   for (double& d : distance_m_) d /= octile_factor;

@@ -31,20 +31,17 @@ std::string fmt(const char* format, double v) {
 /// Where lattice cells are in the local frame.
 struct LatticeGeometry {
   double x0 = 0.0, y0 = 0.0, z0 = 0.0;  // position of cell (0, 0, 0)
-  double h = 1.0;                         // horizontal spacing
-  double v = 1.0;                         // vertical spacing
+  double h = 1.0;                       // horizontal spacing
+  double v = 1.0;                       // vertical spacing
   LatticeExtent extent;
 
-  Vec3 position(const LatticeCell& c) const noexcept {
-    return Vec3(x0 + h * c.x, y0 + h * c.y, z0 + v * c.z);
-  }
+  Vec3 position(const LatticeCell& c) const noexcept { return Vec3(x0 + h * c.x, y0 + h * c.y, z0 + v * c.z); }
   /// The cell whose node is nearest to p (clamped into the lattice).
   LatticeCell nearest(const Vec3& p) const noexcept {
     const auto clamp = [](double t, std::int32_t n) {
       return std::int32_t(std::clamp(std::lround(t), 0L, long(n) - 1));
     };
-    return {clamp((p.x() - x0) / h, extent.nx), clamp((p.y() - y0) / h, extent.ny),
-            clamp((p.z() - z0) / v, extent.nz)};
+    return {clamp((p.x() - x0) / h, extent.nx), clamp((p.y() - y0) / h, extent.ny), clamp((p.z() - z0) / v, extent.nz)};
   }
 };
 
@@ -53,8 +50,8 @@ struct LatticeGeometry {
 /// bound prunes, and the cost and heuristic are the CostModel's.
 class TerrainLatticePolicy {
  public:
-  TerrainLatticePolicy(const LatticeGeometry& geo, const PlanningProblem& problem,
-                       std::vector<std::uint8_t>& node_memo, bool prune_by_range)
+  TerrainLatticePolicy(const LatticeGeometry& geo, const PlanningProblem& problem, std::vector<std::uint8_t>& node_memo,
+                       bool prune_by_range)
       : geo_(geo), problem_(problem), node_memo_(node_memo), prune_(prune_by_range) {}
 
   std::uint32_t allowed_moves(const LatticeCell& c) const {
@@ -66,17 +63,12 @@ class TerrainLatticePolicy {
     return allowed;
   }
 
-  std::optional<LatticeEdge> edge(const LatticeState& from, const LatticeCell& to,
-                                  std::size_t /*move*/) const {
+  std::optional<LatticeEdge> edge(const LatticeState& from, const LatticeCell& to, std::size_t /*move*/) const {
     const Vec3 a = geo_.position(from.cell);
     const Vec3 b = geo_.position(to);
     const double len = (b - a).norm();
-    if (prune_ && from.length_m + len + (problem_.goal - b).norm() > problem_.max_range_m) {
-      return std::nullopt;
-    }
-    if (!problem_.validator.climb_ok(a, b) || !problem_.validator.segment_ok(a, b)) {
-      return std::nullopt;
-    }
+    if (prune_ && from.length_m + len + (problem_.goal - b).norm() > problem_.max_range_m) { return std::nullopt; }
+    if (!problem_.validator.climb_ok(a, b) || !problem_.validator.segment_ok(a, b)) { return std::nullopt; }
     return LatticeEdge{problem_.cost.segment_cost(a, b), len};
   }
 
@@ -129,8 +121,7 @@ std::vector<Vec3> pull_string(const TrajectoryValidator& v, const std::vector<Ve
   std::size_t i = 0;
   while (i + 1 < points.size()) {
     std::size_t j = i + 1;
-    while (j + 1 < points.size() && v.climb_ok(points[i], points[j + 1]) &&
-           v.segment_ok(points[i], points[j + 1])) {
+    while (j + 1 < points.size() && v.climb_ok(points[i], points[j + 1]) && v.segment_ok(points[i], points[j + 1])) {
       ++j;
     }
     out.push_back(points[j]);
@@ -139,7 +130,6 @@ std::vector<Vec3> pull_string(const TrajectoryValidator& v, const std::vector<Ve
   return out;
 }
 
-
 }  // namespace
 
 struct GridAStar::Workspace {
@@ -147,20 +137,15 @@ struct GridAStar::Workspace {
   BestFirstSearch<TerrainProblem> search;
 };
 
-GridAStar::GridAStar(GridAStarOptions options)
-    : options_(options), workspace_(std::make_unique<Workspace>()) {
+GridAStar::GridAStar(GridAStarOptions options) : options_(options), workspace_(std::make_unique<Workspace>()) {
   if (!(options_.horizontal_cell_m >= 0.0) || !std::isfinite(options_.horizontal_cell_m)) {
-    throw InputError(options_source, "horizontal_cell_m",
-                     "must be positive (or 0 for the map resolution)");
+    throw InputError(options_source, "horizontal_cell_m", "must be positive (or 0 for the map resolution)");
   }
   if (!(options_.vertical_cell_m >= 0.0) || !std::isfinite(options_.vertical_cell_m)) {
     throw InputError(options_source, "vertical_cell_m", "must be positive (or 0 for automatic)");
   }
-  if (options_.snap_radius_cells < 0) {
-    throw InputError(options_source, "snap_radius_cells", "must not be negative");
-  }
-  if (options_.min_altitude_m && options_.max_altitude_m &&
-      *options_.min_altitude_m > *options_.max_altitude_m) {
+  if (options_.snap_radius_cells < 0) { throw InputError(options_source, "snap_radius_cells", "must not be negative"); }
+  if (options_.min_altitude_m && options_.max_altitude_m && *options_.min_altitude_m > *options_.max_altitude_m) {
     throw InputError(options_source, "min_altitude_m", "is above max_altitude_m");
   }
 }
@@ -192,9 +177,7 @@ LatticeGeometry make_geometry(const PlanningProblem& problem, const GridAStarOpt
   // Automatic: at most 50 m, and small enough that a face move (one horizontal cell) may
   // climb one level within the climb limit; otherwise a fine horizontal lattice (a city at
   // 10 m) could never change altitude at all.
-  geo.v = o.vertical_cell_m > 0.0
-              ? o.vertical_cell_m
-              : std::min(50.0, geo.h * std::tan(problem.vehicle.max_climb_rad));
+  geo.v = o.vertical_cell_m > 0.0 ? o.vertical_cell_m : std::min(50.0, geo.h * std::tan(problem.vehicle.max_climb_rad));
   const double nx = std::max(1.0, std::floor(b.width_m() / geo.h + 1e-9));
   const double ny = std::max(1.0, std::floor(b.depth_m() / geo.h + 1e-9));
   // Centre the cells so the outer nodes keep the same margin to both edges.
@@ -246,8 +229,7 @@ LatticeGeometry make_geometry(const PlanningProblem& problem, const GridAStarOpt
 /// The nearest node (within radius cells of the nearest cell) with a feasible leg to or
 /// from p; nullopt when there is none.
 std::optional<LatticeCell> snap(const LatticeGeometry& geo, const TerrainLatticePolicy& policy,
-                                const TrajectoryValidator& validator, const Vec3& p,
-                                int radius, bool leg_from_p) {
+                                const TrajectoryValidator& validator, const Vec3& p, int radius, bool leg_from_p) {
   const LatticeCell c = geo.nearest(p);
   std::optional<LatticeCell> best;
   double best_d = std::numeric_limits<double>::infinity();
@@ -318,34 +300,31 @@ PlanResult GridAStar::plan(const PlanningProblem& problem, const PlannerOptions&
   limits.stop = options.stop;
   const TerrainProblem search_problem(geo.extent, policy, *g);
   const double first_leg_m = (geo.position(*s) - problem.start).norm();
-  const SearchResult<LatticeState> r =
-      ws.search.run(search_problem, LatticeState{*s, first_leg_m}, limits);
+  const SearchResult<LatticeState> r = ws.search.run(search_problem, LatticeState{*s, first_leg_m}, limits);
   result.stats.nodes_expanded = r.stats.expanded;
   result.stats.nodes_generated = r.stats.generated;
   result.stats.open_peak = r.stats.open_peak;
   result.status = to_plan_status(r.status);
 
-  const std::string lattice = std::to_string(geo.extent.nx) + " x " +
-                              std::to_string(geo.extent.ny) + " x " +
-                              std::to_string(geo.extent.nz) + " lattice (" +
-                              fmt("%.0f m", geo.h) + " x " + fmt("%.0f m", geo.v) + " cells)";
+  const std::string lattice = std::to_string(geo.extent.nx) + " x " + std::to_string(geo.extent.ny) + " x " +
+                              std::to_string(geo.extent.nz) + " lattice (" + fmt("%.0f m", geo.h) + " x " +
+                              fmt("%.0f m", geo.v) + " cells)";
   switch (r.status) {
     case SearchStatus::Found: break;
     case SearchStatus::Exhausted:
       result.reason = "no path on the " + lattice +
-                      (options_.prune_by_range
-                           ? " within the range limit l_max = " + fmt("%.1f m", problem.max_range_m)
-                           : std::string());
+                      (options_.prune_by_range ? " within the range limit l_max = " + fmt("%.1f m", problem.max_range_m)
+                                               : std::string());
       return finish();
     case SearchStatus::NodeBudget:
-      result.reason = "node budget of " + std::to_string(options.node_budget) +
-                      " expansions exhausted on the " + lattice;
+      result.reason =
+          "node budget of " + std::to_string(options.node_budget) + " expansions exhausted on the " + lattice;
       return finish();
     case SearchStatus::TimeBudget:
-      result.reason = (options.stop.stop_requested()
-                           ? std::string("stopped on request")
-                           : "time budget of " + fmt("%.3g s", options.time_budget_s) + " exhausted") +
-                      " on the " + lattice;
+      result.reason =
+          (options.stop.stop_requested() ? std::string("stopped on request")
+                                         : "time budget of " + fmt("%.3g s", options.time_budget_s) + " exhausted") +
+          " on the " + lattice;
       return finish();
   }
 

@@ -25,8 +25,8 @@ constexpr double min_gain = 1e-9;
 /// points[i-1] -> points[i+1] touches: clearance/no-fly/ceiling/bounds (segment_ok), climb,
 /// the turns at both neighbours (and at the ends against approach_from / depart_to), l_min
 /// unless it becomes the last leg, and the range. Returns the drop in J, or nullopt.
-std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<Vec3>& q,
-                                   std::size_t i, double total_length_m, bool require_gain) {
+std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<Vec3>& q, std::size_t i,
+                                   double total_length_m, bool require_gain) {
   const std::size_t n = q.size();
   if (i == 0 || i + 1 >= n) return std::nullopt;
   const Vec3& a = q[i - 1];
@@ -38,8 +38,7 @@ std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<
   if (!becomes_last && ac + length_slack_m < pb.vehicle.min_leg_length_m) return std::nullopt;
   const double new_length = total_length_m - (b - a).norm() - (c - b).norm() + ac;
   if (new_length > pb.max_range_m + length_slack_m) return std::nullopt;
-  const double gain = pb.cost.segment_cost(a, b) + pb.cost.segment_cost(b, c) -
-                      pb.cost.segment_cost(a, c);
+  const double gain = pb.cost.segment_cost(a, b) + pb.cost.segment_cost(b, c) - pb.cost.segment_cost(a, c);
   if (require_gain && !(gain > min_gain)) return std::nullopt;
   if (!v.climb_ok(a, c)) return std::nullopt;
   // The corners at both ends of the new leg (and the neighbours' fit, which the
@@ -60,8 +59,7 @@ std::optional<double> removal_gain(const PlanningProblem& pb, const std::vector<
 
 /// Stage (a) with a safety net: a merged run is re-checked with segment_ok (its samples
 /// fall elsewhere than the original legs'), and kept whole when the check fails.
-std::vector<Vec3> keep_feature_points(const PlanningProblem& pb, const std::vector<Vec3>& path,
-                                      double tolerance_m) {
+std::vector<Vec3> keep_feature_points(const PlanningProblem& pb, const std::vector<Vec3>& path, double tolerance_m) {
   const auto idx = ImprovedSparseAStar::feature_point_indices(path, tolerance_m);
   std::vector<Vec3> out;
   out.reserve(idx.size());
@@ -80,8 +78,8 @@ std::vector<Vec3> keep_feature_points(const PlanningProblem& pb, const std::vect
 /// Moves the inner points of one subdivided leg a -> b towards the target clearance, left
 /// to right. Each point tries the full move, then smaller ones; the chord height stays
 /// feasible as a fallback because the leg to the next chord point was checked already.
-void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, std::size_t first,
-                           std::size_t last, const Vec3& b, double clearance_m) {
+void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, std::size_t first, std::size_t last,
+                           const Vec3& b, double clearance_m) {
   const TrajectoryValidator& v = pb.validator;
   for (std::size_t m = first; m < last; ++m) {
     const Vec3& prev = pts[m - 1];
@@ -90,15 +88,13 @@ void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, st
     const double target = pb.map.obstacle_height_m(chord.x(), chord.y()) + clearance_m;
     for (const double s : {1.0, 0.5, 0.25}) {
       const Vec3 cand(chord.x(), chord.y(), chord.z() + s * (target - chord.z()));
-      if (!(v.climb_ok(prev, cand) && v.climb_ok(cand, next) && v.segment_ok(prev, cand) &&
-            v.segment_ok(cand, next))) {
+      if (!(v.climb_ok(prev, cand) && v.climb_ok(cand, next) && v.segment_ok(prev, cand) && v.segment_ok(cand, next))) {
         continue;
       }
       // The pitch transitions at the previous point, this one and the next change too.
       const Vec3 keep = pts[m];
       pts[m] = cand;
-      const std::vector<Vec3> window = {m >= 2 ? pts[m - 2] : prev, prev, cand, next,
-                                        m + 2 < last ? pts[m + 2] : b};
+      const std::vector<Vec3> window = {m >= 2 ? pts[m - 2] : prev, prev, cand, next, m + 2 < last ? pts[m + 2] : b};
       const bool corners = (m < 2 || v.corner_ok(window[0], prev, cand)) && v.corner_ok(prev, cand, next) &&
                            v.corner_ok(cand, next, window[4]);
       if (corners) break;
@@ -107,8 +103,8 @@ void follow_terrain_on_leg(const PlanningProblem& pb, std::vector<Vec3>& pts, st
   }
 }
 
-std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& q, bool follow,
-                            double clearance_m, double max_cost_increase) {
+std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& q, bool follow, double clearance_m,
+                            double max_cost_increase) {
   const double lmin = pb.vehicle.min_leg_length_m;
   if (q.size() < 2) return q;
   std::vector<Vec3> out;
@@ -171,8 +167,7 @@ std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
   return params;
 }
 
-std::vector<std::size_t> ImprovedSparseAStar::feature_point_indices(std::span<const Vec3> path,
-                                                                    double tolerance_m) {
+std::vector<std::size_t> ImprovedSparseAStar::feature_point_indices(std::span<const Vec3> path, double tolerance_m) {
   std::vector<std::size_t> idx;
   if (path.empty()) return idx;
   idx.push_back(0);
@@ -181,16 +176,15 @@ std::vector<std::size_t> ImprovedSparseAStar::feature_point_indices(std::span<co
     const Vec3 after = path[n + 1] - path[n];
     // Eq. 15 on x and y; z is added so that the start or end of a climb survives too
     // (dropping it would change the altitude profile, not just the waypoint count).
-    const double second = std::abs(after.x() - before.x()) + std::abs(after.y() - before.y()) +
-                          std::abs(after.z() - before.z());
+    const double second =
+        std::abs(after.x() - before.x()) + std::abs(after.y() - before.y()) + std::abs(after.z() - before.z());
     if (second >= tolerance_m) idx.push_back(n);
   }
   if (path.size() > 1) idx.push_back(path.size() - 1);
   return idx;
 }
 
-void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb,
-                                                  std::vector<Vec3>& q) {
+void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb, std::vector<Vec3>& q) {
   // Greedy: always drop the point whose removal lowers J most. Only the candidates next to
   // a removal change, so their gains are re-evaluated and the rest are kept.
   constexpr double none = -std::numeric_limits<double>::infinity();
@@ -207,8 +201,7 @@ void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb,
       if (gain[i] > none && (best == 0 || gain[i] > gain[best])) best = i;
     }
     if (best == 0) break;
-    total += (q[best + 1] - q[best - 1]).norm() - (q[best] - q[best - 1]).norm() -
-             (q[best + 1] - q[best]).norm();
+    total += (q[best + 1] - q[best - 1]).norm() - (q[best] - q[best - 1]).norm() - (q[best + 1] - q[best]).norm();
     q.erase(q.begin() + static_cast<std::ptrdiff_t>(best));
     gain.erase(gain.begin() + static_cast<std::ptrdiff_t>(best));
     // Candidate j looks at points j-2 .. j+2, so j in [best-2, best+1] saw the change.
@@ -218,9 +211,8 @@ void ImprovedSparseAStar::reject_redundant_points(const PlanningProblem& pb,
   }
 }
 
-void ImprovedSparseAStar::secondary_optimisation(const PlanningProblem& pb, std::vector<Vec3>& q,
-                                                 bool follow_terrain, double terrain_clearance_m,
-                                                 double max_cost_increase) {
+void ImprovedSparseAStar::secondary_optimisation(const PlanningProblem& pb, std::vector<Vec3>& q, bool follow_terrain,
+                                                 double terrain_clearance_m, double max_cost_increase) {
   // l_min first: a leg (not the last) shorter than l_min loses one of its ends when the
   // result stays feasible, even if J rises a little: eq. 3 is a hard constraint.
   const double lmin = pb.vehicle.min_leg_length_m;
@@ -284,8 +276,7 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
     adopt(std::move(next));
   }
   finish_plan_result(problem, std::move(q), result);
-  result.stats.wall_time_s =
-      seconds_since(t0);
+  result.stats.wall_time_s = seconds_since(t0);
   return result;
 }
 

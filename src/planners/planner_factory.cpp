@@ -53,52 +53,84 @@ using Setter = std::function<bool(const ParameterValue&)>;
 
 bool set_sparse(SparseAStarOptions& o, const ParameterValue& v) {
   const std::string_view n = v.p.first;
-  if (n == "heading_branches") o.heading_branches = v.whole(1, 63);
-  else if (n == "climb_branches") o.climb_branches = v.whole(1, 63);
-  else if (n == "step_length_m") o.step_length_m = v.length_or_unset();
-  else if (n == "cell_xy_m") o.cell_xy_m = v.length_or_unset();
-  else if (n == "cell_z_m") o.cell_z_m = v.length_or_unset();
+  if (n == "heading_branches")
+    o.heading_branches = v.whole(1, 63);
+  else if (n == "climb_branches")
+    o.climb_branches = v.whole(1, 63);
+  else if (n == "step_length_m")
+    o.step_length_m = v.length_or_unset();
+  else if (n == "cell_xy_m")
+    o.cell_xy_m = v.length_or_unset();
+  else if (n == "cell_z_m")
+    o.cell_z_m = v.length_or_unset();
   else if (n == "heading_bins") {
     const int bins = v.whole(0, 4096);
     o.heading_bins = bins == 0 ? std::nullopt : std::optional<int>(bins);
-  } else if (n == "goal_radius_m") o.goal_radius_m = v.length_or_unset();
-  else if (n == "obstacle_aware_heuristic") o.obstacle_aware_heuristic = v.flag();
-  else if (n == "heuristic_weight") o.heuristic_weight = v.real();
-  else if (n == "exhausted_retry_climb_branches") o.exhausted_retry_climb_branches = v.whole(0, 63);
-  else if (n == "lazy_edge_checks") o.lazy_edge_checks = v.flag();
-  else return false;
+  } else if (n == "goal_radius_m")
+    o.goal_radius_m = v.length_or_unset();
+  else if (n == "obstacle_aware_heuristic")
+    o.obstacle_aware_heuristic = v.flag();
+  else if (n == "heuristic_weight")
+    o.heuristic_weight = v.real();
+  else if (n == "exhausted_retry_climb_branches")
+    o.exhausted_retry_climb_branches = v.whole(0, 63);
+  else if (n == "lazy_edge_checks")
+    o.lazy_edge_checks = v.flag();
+  else
+    return false;
   return true;
 }
 
 bool set_improved(ImprovedSparseAStarOptions& o, const ParameterValue& v) {
   if (set_sparse(o.search, v)) return true;
   const std::string_view n = v.p.first;
-  if (n == "extract_feature_points") o.extract_feature_points = v.flag();
-  else if (n == "feature_tolerance_m") o.feature_tolerance_m = v.non_negative();
-  else if (n == "reject_redundant_points") o.reject_redundant_points = v.flag();
-  else if (n == "shortcut") o.shortcut = v.flag();
-  else if (n == "relax_waypoints") o.relax_waypoints = v.flag();
-  else if (n == "relaxation_initial_step_fraction") o.relaxation.initial_step_fraction = v.non_negative();
-  else if (n == "relaxation_min_step_fraction") o.relaxation.min_step_fraction = v.non_negative();
-  else if (n == "relaxation_max_passes") o.relaxation.max_passes = v.whole(0, 100000);
-  else if (n == "relaxation_refinements") o.relaxation.refinements = v.whole(0, 100);
-  else if (n == "secondary_optimisation") o.secondary_optimisation = v.flag();
-  else if (n == "follow_terrain") o.follow_terrain = v.flag();
-  else if (n == "terrain_clearance_m") o.terrain_clearance_m = v.non_negative();
-  else if (n == "terrain_follow_max_cost_increase") o.terrain_follow_max_cost_increase = v.non_negative();
-  else return false;
+  if (n == "extract_feature_points")
+    o.extract_feature_points = v.flag();
+  else if (n == "feature_tolerance_m")
+    o.feature_tolerance_m = v.non_negative();
+  else if (n == "reject_redundant_points")
+    o.reject_redundant_points = v.flag();
+  else if (n == "shortcut")
+    o.shortcut = v.flag();
+  else if (n == "relax_waypoints")
+    o.relax_waypoints = v.flag();
+  else if (n == "relaxation_initial_step_fraction")
+    o.relaxation.initial_step_fraction = v.non_negative();
+  else if (n == "relaxation_min_step_fraction")
+    o.relaxation.min_step_fraction = v.non_negative();
+  else if (n == "relaxation_max_passes")
+    o.relaxation.max_passes = v.whole(0, 100000);
+  else if (n == "relaxation_refinements")
+    o.relaxation.refinements = v.whole(0, 100);
+  else if (n == "secondary_optimisation")
+    o.secondary_optimisation = v.flag();
+  else if (n == "follow_terrain")
+    o.follow_terrain = v.flag();
+  else if (n == "terrain_clearance_m")
+    o.terrain_clearance_m = v.non_negative();
+  else if (n == "terrain_follow_max_cost_increase")
+    o.terrain_follow_max_cost_increase = v.non_negative();
+  else
+    return false;
   return true;
 }
 
 bool set_grid(GridAStarOptions& o, const ParameterValue& v) {
   const std::string_view n = v.p.first;
-  if (n == "horizontal_cell_m") o.horizontal_cell_m = v.non_negative();
-  else if (n == "vertical_cell_m") o.vertical_cell_m = v.non_negative();
-  else if (n == "snap_radius_cells") o.snap_radius_cells = v.whole(0, 1000);
-  else if (n == "prune_by_range") o.prune_by_range = v.flag();
-  else if (n == "min_altitude_m") o.min_altitude_m = v.real();
-  else if (n == "max_altitude_m") o.max_altitude_m = v.real();
-  else return false;
+  if (n == "horizontal_cell_m")
+    o.horizontal_cell_m = v.non_negative();
+  else if (n == "vertical_cell_m")
+    o.vertical_cell_m = v.non_negative();
+  else if (n == "snap_radius_cells")
+    o.snap_radius_cells = v.whole(0, 1000);
+  else if (n == "prune_by_range")
+    o.prune_by_range = v.flag();
+  else if (n == "min_altitude_m")
+    o.min_altitude_m = v.real();
+  else if (n == "max_altitude_m")
+    o.max_altitude_m = v.real();
+  else
+    return false;
   return true;
 }
 
@@ -130,7 +162,8 @@ std::vector<std::string> global_planner_names() {
 
 std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name) { return make_global_planner(name, {}); }
 
-std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name, std::span<const PlannerParameter> parameters) {
+std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name,
+                                                   std::span<const PlannerParameter> parameters) {
   if (name == "sparse-astar") {
     return configured(name, SparseAStarOptions{}, parameters, set_sparse,
                       [](SparseAStarOptions o) { return std::make_unique<SparseAStar>(o); });

@@ -30,12 +30,12 @@ std::string explain_point_infeasible(const TrajectoryValidator& validator, const
   const double need = validator.required_clearance_m();
   const double gap = p.z() - map.obstacle_height_m(p.x(), p.y());
   if (gap < need) {
-    return "too close to the terrain: " + metres(gap) + " above the equivalent height, " +
-           metres(need) + " clearance needed";
+    return "too close to the terrain: " + metres(gap) + " above the equivalent height, " + metres(need) +
+           " clearance needed";
   }
   if (const NoFlyZone* zone = map.no_fly_zone_at(p, validator.band_allowance_m())) {
-    return (zone->contains(p) ? "inside no-fly zone '" : "within the lateral margin of no-fly zone '") +
-           zone->name + "'";
+    return (zone->contains(p) ? "inside no-fly zone '" : "within the lateral margin of no-fly zone '") + zone->name +
+           "'";
   }
   if (p.z() - map.clearance_floor_m(p.x(), p.y()) < need) {
     return "an obstacle is within the lateral margin of " + metres(map.lateral_margin_m());
@@ -81,8 +81,7 @@ PlanStatus to_plan_status(SearchStatus status) noexcept {
   return PlanStatus::NoPath;
 }
 
-void finish_plan_result(const PlanningProblem& problem, std::vector<Vec3> points,
-                        PlanResult& result) {
+void finish_plan_result(const PlanningProblem& problem, std::vector<Vec3> points, PlanResult& result) {
   result.trajectory = Trajectory{};
   result.trajectory.points = std::move(points);
   result.path = problem.validator.path_of(result.trajectory.points);

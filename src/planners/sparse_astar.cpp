@@ -38,9 +38,9 @@ struct SparseSetup {
   double cell_z_m;
   int heading_bins;
   double goal_radius_m;
-  double heading_spacing_rad;  ///< between neighbouring fan headings
+  double heading_spacing_rad;    ///< between neighbouring fan headings
   double heading_bin_width_rad;  ///< 2 pi / heading_bins
-  double base_heading_rad;     ///< the heading lattice is aligned with start -> goal
+  double base_heading_rad;       ///< the heading lattice is aligned with start -> goal
   // Per climb branch: horizontal and vertical part of one step.
   std::array<double, max_branches> climb_horizontal_m{};
   std::array<double, max_branches> climb_vertical_m{};
@@ -88,7 +88,9 @@ class SparseSearchProblem {
 
   /// cost_to_go: nullptr, or an active grid for the heuristic and the range bound.
   SparseSearchProblem(const PlanningProblem& problem, const SparseSetup& setup, const CostToGoGrid* cost_to_go)
-      : pb_(problem), s_(setup), cost_to_go_(cost_to_go),
+      : pb_(problem),
+        s_(setup),
+        cost_to_go_(cost_to_go),
         heuristic_scale_(setup.heuristic_weight * problem.cost.weights().length) {}
 
   Key key(const State& s) const noexcept { return s.goal ? goal_key : key_of(s.p, s.heading_rad); }
@@ -106,8 +108,7 @@ class SparseSearchProblem {
   bool accept(const State& s) const {
     if (!s.unchecked) return true;
     const TrajectoryValidator& v = pb_.validator;
-    if (v.point_ok(s.p) && v.segment_ok(s.from, s.p) &&
-        (!s.check_corner || v.corner_ok(s.corner_from, s.from, s.p))) {
+    if (v.point_ok(s.p) && v.segment_ok(s.from, s.p) && (!s.check_corner || v.corner_ok(s.corner_from, s.from, s.p))) {
       return true;
     }
     return false;  // the core frees its cell (g = inf)
@@ -227,18 +228,14 @@ class SparseSearchProblem {
 
 void check_options(const SparseAStarOptions& o) {
   auto odd = [](int n) { return n >= 1 && n <= max_branches && n % 2 == 1; };
-  if (!odd(o.heading_branches)) {
-    throw std::invalid_argument("sparse A*: heading_branches must be odd, in [1, 63]");
-  }
-  if (!odd(o.climb_branches)) {
-    throw std::invalid_argument("sparse A*: climb_branches must be odd, in [1, 63]");
-  }
+  if (!odd(o.heading_branches)) { throw std::invalid_argument("sparse A*: heading_branches must be odd, in [1, 63]"); }
+  if (!odd(o.climb_branches)) { throw std::invalid_argument("sparse A*: climb_branches must be odd, in [1, 63]"); }
   if (o.exhausted_retry_climb_branches != 0 && !odd(o.exhausted_retry_climb_branches)) {
     throw std::invalid_argument("sparse A*: exhausted_retry_climb_branches must be 0 or odd, in [1, 63]");
   }
   auto positive = [](const std::optional<double>& v) { return !v || (*v > 0 && std::isfinite(*v)); };
-  if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) ||
-      !positive(o.cell_z_m) || !positive(o.max_fan_turn_rad) || !positive(o.max_fan_climb_rad)) {
+  if (!positive(o.step_length_m) || !positive(o.cell_xy_m) || !positive(o.goal_radius_m) || !positive(o.cell_z_m) ||
+      !positive(o.max_fan_turn_rad) || !positive(o.max_fan_climb_rad)) {
     throw std::invalid_argument("sparse A*: lengths must be positive and finite");
   }
   if (!(o.heuristic_weight >= 1.0 && std::isfinite(o.heuristic_weight))) {
@@ -269,8 +266,8 @@ SparseSetup make_setup(const SparseAStarOptions& o, const PlanningProblem& pb) {
   const double fan_turn = fan_turn_rad(o, lim);
   const double fan_climb = fan_climb_rad(o, lim);
   s.heading_spacing_rad = s.fan_half > 0 ? fan_turn / s.fan_half : two_pi / 36.0;
-  s.heading_bins = o.heading_bins.value_or(std::clamp(
-      static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
+  s.heading_bins = o.heading_bins.value_or(
+      std::clamp(static_cast<int>(std::lround(two_pi / s.heading_spacing_rad)), 1, max_heading_bins));
   s.heading_bin_width_rad = two_pi / s.heading_bins;
   s.base_heading_rad = std::atan2(pb.goal.y() - pb.start.y(), pb.goal.x() - pb.start.x());
   s.climbs = o.climb_branches;
@@ -308,7 +305,6 @@ SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const S
   }
   return search.run(search_problem, start, limits);
 }
-
 
 /// The straight flight start -> goal, certified by the validator: every rule of SPEC §4 on
 /// the two-waypoint path, the range, and the corners to approach_from and depart_to.
@@ -354,7 +350,8 @@ std::vector<SparseAStarOptions> exhausted_retries(const SparseAStarOptions& o, c
   const double spacing = fan_half > 0 ? turn / fan_half : 0.0;
   const double climb_spacing = climb_half > 0 ? climb / climb_half : 0.0;
   const double fit_step = std::max(2.0 * radii.horizontal_m * std::tan(0.5 * spacing),
-                                   2.0 * radii.vertical_m * std::tan(0.5 * climb_spacing)) / 0.95;
+                                   2.0 * radii.vertical_m * std::tan(0.5 * climb_spacing)) /
+                          0.95;
   const double long_step = std::max(fit_step, (pb.goal - pb.start).norm() / 40.0);
   if (long_step > 1.5 * step) {
     SparseAStarOptions coarse = next;
@@ -440,8 +437,7 @@ struct SparseAStar::Workspace {
   CostToGoGrid cost_to_go;
 };
 
-SparseAStar::SparseAStar(SparseAStarOptions options)
-    : options_(options), workspace_(std::make_unique<Workspace>()) {
+SparseAStar::SparseAStar(SparseAStarOptions options) : options_(options), workspace_(std::make_unique<Workspace>()) {
   check_options(options_);
 }
 SparseAStar::~SparseAStar() = default;
@@ -468,8 +464,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   PlanResult result;
   auto finish = [&](std::vector<Vec3> points) {
     finish_plan_result(problem, std::move(points), result);
-    result.stats.wall_time_s =
-        seconds_since(t0);
+    result.stats.wall_time_s = seconds_since(t0);
     return std::move(result);
   };
   if (!check_endpoints(problem, result)) return finish({});
@@ -493,9 +488,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     workspace_->cost_to_go.build(problem);
     if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
   }
-  auto seconds_left = [&] {
-    return options.time_budget_s - seconds_since(t0);
-  };
+  auto seconds_left = [&] { return options.time_budget_s - seconds_since(t0); };
   // The budget is the whole call's: the endpoint checks and the heuristic's grid come off
   // it too (a tiny budget used to leave the search a microsecond of its own, and a fast
   // machine could expand 256 nodes in it before the clock was read).
@@ -549,8 +542,8 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     points.reserve(found.path.size());
     for (const SparseState& st : found.path) points.push_back(st.p);
     if (tried.size() > 1) {
-      result.reason = "found by the last of " + std::to_string(tried.size()) + " searches, the ones before exhausted (" +
-                      describe_tries(tried, found.stats) + ")";
+      result.reason = "found by the last of " + std::to_string(tried.size()) +
+                      " searches, the ones before exhausted (" + describe_tries(tried, found.stats) + ")";
     }
     if (direct_cost && *direct_cost <= found.cost) {
       result.reason = "the direct flight is certified and no dearer than the lattice's path";
@@ -560,7 +553,8 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   }
   if (direct_cost) {
     result.status = PlanStatus::Success;
-    result.reason = "the direct flight is certified; the lattice found no path (" + describe_tries(tried, found.stats) + ")";
+    result.reason =
+        "the direct flight is certified; the lattice found no path (" + describe_tries(tried, found.stats) + ")";
     return finish({problem.start, problem.goal});
   }
   // The best partial paths finished by a straight leg into the goal.
@@ -576,29 +570,28 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     }
   }
   switch (found.status) {
-    case SearchStatus::Found:
-      break;
+    case SearchStatus::Found: break;
     case SearchStatus::Exhausted: {
       // The lattice (steps of l_min, the heading fan, one node per cell and heading) is
       // not every path: a narrow passage can lie between its nodes, so this is not a proof
       // that no feasible path exists (docs/performance.md, "Random start/goal pairs").
       std::string searched = describe_tries(tried, found.stats);
       if (later_cut_short) searched += ", the last of which ran out of budget";
-      result.reason = "no path on the search lattice: every lattice route within l_max = " +
-                      format_m(problem.max_range_m) + " breaks a constraint (search space exhausted after " +
-                      searched + "); the direct flight is not certified and no partial path ends in a "
-                      "certified straight leg into the goal; a finer lattice or another planner may still find one";
+      result.reason =
+          "no path on the search lattice: every lattice route within l_max = " + format_m(problem.max_range_m) +
+          " breaks a constraint (search space exhausted after " + searched +
+          "); the direct flight is not certified and no partial path ends in a "
+          "certified straight leg into the goal; a finer lattice or another planner may still find one";
       break;
     }
     case SearchStatus::NodeBudget:
-      result.reason = "node budget of " + std::to_string(options.node_budget) +
-                      " expansions exhausted before reaching the goal";
+      result.reason =
+          "node budget of " + std::to_string(options.node_budget) + " expansions exhausted before reaching the goal";
       break;
     case SearchStatus::TimeBudget:
-      result.reason = options.stop.stop_requested()
-                          ? std::string("stopped on request before reaching the goal")
-                          : "time budget of " + std::to_string(options.time_budget_s) +
-                                " s exhausted before reaching the goal";
+      result.reason = options.stop.stop_requested() ? std::string("stopped on request before reaching the goal")
+                                                    : "time budget of " + std::to_string(options.time_budget_s) +
+                                                          " s exhausted before reaching the goal";
       break;
   }
   return finish({});

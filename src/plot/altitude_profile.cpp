@@ -18,8 +18,7 @@ void push_sample(AltitudeProfile& profile, const MapQuery& map, const Vec3& p, d
 
 }  // namespace
 
-AltitudeProfile sample_altitude_profile(const MapQuery& map, std::span<const Vec3> path,
-                                        double step_m) {
+AltitudeProfile sample_altitude_profile(const MapQuery& map, std::span<const Vec3> path, double step_m) {
   AltitudeProfile profile;
   if (path.empty()) return profile;
   if (!(step_m > 0.0)) step_m = map.resolution_m();

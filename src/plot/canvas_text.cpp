@@ -14,9 +14,7 @@ void select_font(cairo_t* cr, const TextStyle& style) {
 
 }  // namespace
 
-void set_colour(cairo_t* cr, const RgbColour& c) {
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, c.alpha);
-}
+void set_colour(cairo_t* cr, const RgbColour& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.alpha); }
 
 double text_width(cairo_t* cr, std::string_view text, const TextStyle& style) {
   cairo_save(cr);
@@ -49,8 +47,7 @@ void draw_text(cairo_t* cr, double x, double y, std::string_view text, const Tex
 
 void draw_figure_title(cairo_t* cr, double figure_width, double scale, std::string_view title,
                        std::string_view subtitle) {
-  draw_text(cr, 0.5 * figure_width, 10.0 * scale, title,
-            {.size_px = 20.0 * scale, .bold = true, .align_x = 0.5});
+  draw_text(cr, 0.5 * figure_width, 10.0 * scale, title, {.size_px = 20.0 * scale, .bold = true, .align_x = 0.5});
   draw_text(cr, 0.5 * figure_width, 36.0 * scale, subtitle,
             {.size_px = 12.0 * scale, .colour = {0.35, 0.35, 0.38}, .align_x = 0.5});
 }

@@ -13,12 +13,9 @@ FigureFormat figure_format_for(const std::filesystem::path& path) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".png") return FigureFormat::Png;
   if (ext == ".svg") return FigureFormat::Svg;
-  throw std::invalid_argument(path.string() +
-                              ": figure format must be .png or .svg (from the extension)");
+  throw std::invalid_argument(path.string() + ": figure format must be .png or .svg (from the extension)");
 }
 
-std::string_view figure_extension(FigureFormat format) noexcept {
-  return format == FigureFormat::Png ? "png" : "svg";
-}
+std::string_view figure_extension(FigureFormat format) noexcept { return format == FigureFormat::Png ? "png" : "svg"; }
 
 }  // namespace uavplan::plot

@@ -17,9 +17,9 @@ double draw_perspective_panel(cairo_t* cr, const PixelRect& area, const Equivale
                               const RunPlotData& data, bool vector_output, double ui_scale,
                               const CameraSetup& camera = {});
 /// Returns the right edge of what it drew (the colour bar, when asked for).
-double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
-                      const RunPlotData& data, double ui_scale, bool colour_bar);
-void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
-                        const RunPlotData& data, double ui_scale);
+double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map, const RunPlotData& data,
+                      double ui_scale, bool colour_bar);
+void draw_profile_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map, const RunPlotData& data,
+                        double ui_scale);
 
 }  // namespace uavplan::plot

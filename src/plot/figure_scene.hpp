@@ -32,8 +32,7 @@ Vec2 threat_core_half_axes_m(const Threat& threat, double horizontal_unit_m);
 /// metres (negative outside). Eq. 12's maximum also lets the far tails of a strong field
 /// poke out of deep valleys by a few metres; those are left out unless the strongest
 /// threat there still has probability >= 0.05. `strongest` receives that threat.
-double threat_zone_excess_m(const EquivalentDigitalMap& map, double x_m, double y_m,
-                            const Threat** strongest);
+double threat_zone_excess_m(const EquivalentDigitalMap& map, double x_m, double y_m, const Threat** strongest);
 
 /// Buildings in the top view: pale when low, dark when tall; above an AMSL ceiling they
 /// take the darkest shade (they must be flown around, not over).
@@ -42,8 +41,8 @@ RgbColour building_colour(double height_m, double tallest_m, const Ceiling& ceil
 bool ground_is_flat(const SceneExtent& extent);
 
 /// The entries every run figure's legend shows, only for what is present.
-std::vector<LegendEntry> run_legend_entries(const EquivalentDigitalMap& map,
-                                            const RunPlotData& data, bool with_profile_lines);
+std::vector<LegendEntry> run_legend_entries(const EquivalentDigitalMap& map, const RunPlotData& data,
+                                            bool with_profile_lines);
 
 /// Font and line scale for a figure size (1 at 1200 x 800).
 double ui_scale_for(FigureSize size);

@@ -13,8 +13,7 @@ double legend_width(cairo_t* cr, std::span<const LegendEntry> entries, double ui
   return 8.0 * ui_scale + 26.0 * ui_scale + 6.0 * ui_scale + widest + 8.0 * ui_scale;
 }
 
-double draw_legend(cairo_t* cr, double x, double y, std::span<const LegendEntry> entries,
-                   double ui_scale) {
+double draw_legend(cairo_t* cr, double x, double y, std::span<const LegendEntry> entries, double ui_scale) {
   if (entries.empty()) return 0.0;
   const TextStyle style{.size_px = 12.0 * ui_scale, .align_y = 0.5};
   const double row = 20.0 * ui_scale;

@@ -20,7 +20,6 @@ struct LegendEntry {
 /// Draws a boxed legend with its top-left corner at (x, y), entries one per row; returns
 /// its height.
 double legend_width(cairo_t* cr, std::span<const LegendEntry> entries, double ui_scale);
-double draw_legend(cairo_t* cr, double x, double y, std::span<const LegendEntry> entries,
-                   double ui_scale);
+double draw_legend(cairo_t* cr, double x, double y, std::span<const LegendEntry> entries, double ui_scale);
 
 }  // namespace uavplan::plot

@@ -17,8 +17,7 @@ std::vector<ContourSegment> contour_segments(const HeightGrid& field, double lev
   for (std::size_t j = 0; j + 1 < field.rows(); ++j) {
     for (std::size_t i = 0; i + 1 < field.columns(); ++i) {
       // Corners counter-clockwise from the lower left: 0 (i,j), 1 (i+1,j), 2 (i+1,j+1), 3 (i,j+1).
-      const double v[4] = {field.at(i, j), field.at(i + 1, j), field.at(i + 1, j + 1),
-                           field.at(i, j + 1)};
+      const double v[4] = {field.at(i, j), field.at(i + 1, j), field.at(i + 1, j + 1), field.at(i, j + 1)};
       const Vec2 p[4] = {{field.node_x_m(i), field.node_y_m(j)},
                          {field.node_x_m(i + 1), field.node_y_m(j)},
                          {field.node_x_m(i + 1), field.node_y_m(j + 1)},
@@ -33,9 +32,7 @@ std::vector<ContourSegment> contour_segments(const HeightGrid& field, double lev
       int count = 0;
       for (int k = 0; k < 4; ++k) {
         const int n = (k + 1) % 4;
-        if (((mask >> k) & 1) != ((mask >> n) & 1)) {
-          points[count++] = crossing(p[k], v[k], p[n], v[n], level);
-        }
+        if (((mask >> k) & 1) != ((mask >> n) & 1)) { points[count++] = crossing(p[k], v[k], p[n], v[n], level); }
       }
       if (count == 2) {
         out.push_back({points[0], points[1]});

@@ -8,18 +8,13 @@
 
 namespace uavplan::plot {
 
-void draw_marker(cairo_t* cr, double x, double y, MarkerShape shape, double size,
-                 const RgbColour& fill) {
+void draw_marker(cairo_t* cr, double x, double y, MarkerShape shape, double size, const RgbColour& fill) {
   const double r = 0.5 * size;
   cairo_save(cr);
   cairo_new_path(cr);
   switch (shape) {
-    case MarkerShape::Circle:
-      cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi);
-      break;
-    case MarkerShape::Square:
-      cairo_rectangle(cr, x - r, y - r, size, size);
-      break;
+    case MarkerShape::Circle: cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi); break;
+    case MarkerShape::Square: cairo_rectangle(cr, x - r, y - r, size, size); break;
     case MarkerShape::Diamond:
       cairo_move_to(cr, x, y - r);
       cairo_line_to(cr, x + r, y);
@@ -54,8 +49,8 @@ void draw_marker(cairo_t* cr, double x, double y, MarkerShape shape, double size
   cairo_restore(cr);
 }
 
-void stroke_with_halo(cairo_t* cr, std::span<const double> xy, const RgbColour& colour,
-                      double width, bool dashed, bool halo) {
+void stroke_with_halo(cairo_t* cr, std::span<const double> xy, const RgbColour& colour, double width, bool dashed,
+                      bool halo) {
   if (xy.size() < 4) return;
   // Thinner than this, anti-aliasing washes the colour out at small figure sizes.
   width = std::max(width, 1.3);

@@ -31,9 +31,7 @@ double lambert(const Vec3& normal) {
   return std::clamp(0.40 + 0.70 * std::max(0.0, normal.dot(light_direction)), 0.0, 1.05);
 }
 
-RgbColour clamped(const RgbColour& c) {
-  return {std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0), c.alpha};
-}
+RgbColour clamped(const RgbColour& c) { return {std::min(c.r, 1.0), std::min(c.g, 1.0), std::min(c.b, 1.0), c.alpha}; }
 
 double mean_depth(const std::vector<ScreenPoint>& points) {
   double d = 0.0;
@@ -43,13 +41,9 @@ double mean_depth(const std::vector<ScreenPoint>& points) {
 
 class SceneFaces {
  public:
-  SceneFaces(const EquivalentDigitalMap& map, const RunPlotData& data,
-             const PerspectiveCamera& camera, const SceneExtent& extent)
-      : map_(map),
-        data_(data),
-        camera_(camera),
-        extent_(extent),
-        colours_(extent.ground_low_m, extent.ground_high_m) {}
+  SceneFaces(const EquivalentDigitalMap& map, const RunPlotData& data, const PerspectiveCamera& camera,
+             const SceneExtent& extent)
+      : map_(map), data_(data), camera_(camera), extent_(extent), colours_(extent.ground_low_m, extent.ground_high_m) {}
 
   void add_terrain(int cells_long_side);
   void add_buildings();
@@ -76,8 +70,7 @@ RgbColour SceneFaces::cell_colour(double x, double y) const {
   const Threat* top = nullptr;
   const double excess = threat_zone_excess_m(map_, x, y, &top);
   if (top != nullptr && excess > 0.0) {
-    c = c.mixed_with(threat_colour(data_, top->name),
-                     std::clamp(0.45 + excess / 400.0, 0.45, 0.85));
+    c = c.mixed_with(threat_colour(data_, top->name), std::clamp(0.45 + excess / 400.0, 0.45, 0.85));
   }
   return c;
 }
@@ -108,8 +101,7 @@ void SceneFaces::add_terrain(int cells_long_side) {
       const Vec3 c = camera_.to_view_frame(world[index(i, j + 1)]) - v00;
       const Vec3 normal = a.cross(c).normalized();
       const RgbColour base = cell_colour(b.x_min_m + (i + 0.5) * dx, b.y_min_m + (j + 0.5) * dy);
-      add({screen[index(i, j)], screen[index(i + 1, j)], screen[index(i + 1, j + 1)],
-           screen[index(i, j + 1)]},
+      add({screen[index(i, j)], screen[index(i + 1, j)], screen[index(i + 1, j + 1)], screen[index(i, j + 1)]},
           clamped(base.shaded(lambert(normal))), true);
     }
   }
@@ -151,12 +143,11 @@ void SceneFaces::add_buildings() {
       roof.push_back(camera_.project({p.x(), p.y(), bd.height_m}));
       const Vec2 edge = q - p;
       const Vec3 outward = Vec3(edge.y(), -edge.x(), 0.0).normalized() * orientation;
-      const Vec3 centre = camera_.to_view_frame(
-          {0.5 * (p.x() + q.x()), 0.5 * (p.y() + q.y()), 0.5 * (base + bd.height_m)});
+      const Vec3 centre =
+          camera_.to_view_frame({0.5 * (p.x() + q.x()), 0.5 * (p.y() + q.y()), 0.5 * (base + bd.height_m)});
       if (outward.dot(centre - camera_.eye()) >= 0.0) continue;  // faces away
       add({camera_.project({p.x(), p.y(), base}), camera_.project({q.x(), q.y(), base}),
-           camera_.project({q.x(), q.y(), bd.height_m}),
-           camera_.project({p.x(), p.y(), bd.height_m})},
+           camera_.project({q.x(), q.y(), bd.height_m}), camera_.project({p.x(), p.y(), bd.height_m})},
           clamped(FigurePalette::building.shaded(0.45 + 0.6 * lambert(outward))), true);
     }
     add(std::move(roof), clamped(FigurePalette::building.shaded(1.25)), true);
@@ -193,16 +184,14 @@ void SceneFaces::add_no_fly_zones() {
 }
 
 void SceneFaces::draw(cairo_t* cr) {
-  std::sort(faces_.begin(), faces_.end(),
-            [](const Face& a, const Face& b) { return a.depth > b.depth; });
+  std::sort(faces_.begin(), faces_.end(), [](const Face& a, const Face& b) { return a.depth > b.depth; });
   cairo_save(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_width(cr, 0.6);
   for (const Face& f : faces_) {
     cairo_new_path(cr);
     cairo_move_to(cr, f.points[0].x, f.points[0].y);
-    for (std::size_t k = 1; k < f.points.size(); ++k)
-      cairo_line_to(cr, f.points[k].x, f.points[k].y);
+    for (std::size_t k = 1; k < f.points.size(); ++k) cairo_line_to(cr, f.points[k].x, f.points[k].y);
     cairo_close_path(cr);
     set_colour(cr, f.fill);
     if (f.seal_seams) {
@@ -245,8 +234,8 @@ std::vector<double> ground_track(const PerspectiveCamera& camera, const Equivale
   return xy;
 }
 
-void drop_line(cairo_t* cr, const PerspectiveCamera& camera, const EquivalentDigitalMap& map,
-               const Vec3& p, double ui) {
+void drop_line(cairo_t* cr, const PerspectiveCamera& camera, const EquivalentDigitalMap& map, const Vec3& p,
+               double ui) {
   const ScreenPoint top = camera.project(p);
   const ScreenPoint foot = camera.project({p.x(), p.y(), map.obstacle_height_m(p.x(), p.y())});
   cairo_save(cr);
@@ -260,8 +249,8 @@ void drop_line(cairo_t* cr, const PerspectiveCamera& camera, const EquivalentDig
   cairo_restore(cr);
 }
 
-void draw_threat_cores(cairo_t* cr, const PerspectiveCamera& camera,
-                       const EquivalentDigitalMap& map, const RunPlotData& data, double ui) {
+void draw_threat_cores(cairo_t* cr, const PerspectiveCamera& camera, const EquivalentDigitalMap& map,
+                       const RunPlotData& data, double ui) {
   for (const Threat& t : map.spec().threats) {
     const Vec2 half = threat_core_half_axes_m(t, map.spec().horizontal_unit_m);
     std::vector<double> xy;
@@ -276,19 +265,14 @@ void draw_threat_cores(cairo_t* cr, const PerspectiveCamera& camera,
     if (is_pop_up(data, t.name)) {
       const ScreenPoint c = camera.project({t.x_m, t.y_m, map.obstacle_height_m(t.x_m, t.y_m)});
       draw_text(cr, c.x, c.y - 8.0 * ui, t.name.empty() ? "pop-up threat" : t.name,
-                {.size_px = 12.0 * ui,
-                 .bold = true,
-                 .colour = {0.45, 0.2, 0.0},
-                 .align_x = 0.5,
-                 .align_y = 1.0});
+                {.size_px = 12.0 * ui, .bold = true, .colour = {0.45, 0.2, 0.0}, .align_x = 0.5, .align_y = 1.0});
     }
   }
 }
 
-void axis_labels_along(cairo_t* cr, const PerspectiveCamera& camera, const Vec3& from,
-                       const Vec3& to, const Vec3& outward, double value_from, double value_to,
-                       double label_scale, const std::string& title, double ui,
-                       bool skip_first = false) {
+void axis_labels_along(cairo_t* cr, const PerspectiveCamera& camera, const Vec3& from, const Vec3& to,
+                       const Vec3& outward, double value_from, double value_to, double label_scale,
+                       const std::string& title, double ui, bool skip_first = false) {
   const auto ticks = nice_ticks(value_from * label_scale, value_to * label_scale, 6);
   const double step = nice_tick_step(value_from * label_scale, value_to * label_scale, 6);
   const TextStyle style{.size_px = 11.0 * ui};
@@ -325,8 +309,8 @@ void axis_labels_along(cairo_t* cr, const PerspectiveCamera& camera, const Vec3&
   cairo_restore(cr);
 }
 
-void draw_box_axes(cairo_t* cr, const PerspectiveCamera& camera, const MapBounds& b,
-                   const SceneExtent& e, const CameraSetup& setup, double ui) {
+void draw_box_axes(cairo_t* cr, const PerspectiveCamera& camera, const MapBounds& b, const SceneExtent& e,
+                   const CameraSetup& setup, double ui) {
   const double cx = std::cos(setup.azimuth_rad), cy = std::sin(setup.azimuth_rad);
   // Label the two base edges nearest the camera and a vertical edge at a side corner.
   const double y_front = cy < 0.0 ? b.y_min_m : b.y_max_m;
@@ -335,22 +319,20 @@ void draw_box_axes(cairo_t* cr, const PerspectiveCamera& camera, const MapBounds
   const double z0 = e.z_low_m;
   const double reach = 0.04 * std::max(b.width_m(), b.depth_m());
   axis_labels_along(cr, camera, {b.x_min_m, y_front, z0}, {b.x_max_m, y_front, z0},
-                    {0.0, (cy < 0.0 ? -reach : reach), 0.0}, b.x_min_m, b.x_max_m, 1e-3,
-                    "x east (km)", ui);
+                    {0.0, (cy < 0.0 ? -reach : reach), 0.0}, b.x_min_m, b.x_max_m, 1e-3, "x east (km)", ui);
   axis_labels_along(cr, camera, {x_front, b.y_min_m, z0}, {x_front, b.y_max_m, z0},
-                    {(cx < 0.0 ? -reach : reach), 0.0, 0.0}, b.y_min_m, b.y_max_m, 1e-3,
-                    "y north (km)", ui);
+                    {(cx < 0.0 ? -reach : reach), 0.0, 0.0}, b.y_min_m, b.y_max_m, 1e-3, "y north (km)", ui);
   // Labels point away from the y axis so the two sets never meet at the corner.
   axis_labels_along(cr, camera, {x_front, y_back, z0}, {x_front, y_back, e.z_high_m},
-                    {(cx < 0.0 ? -reach : reach), (cy < 0.0 ? reach : -reach), 0.0}, z0, e.z_high_m,
-                    1.0, "altitude (m)", ui, true);
+                    {(cx < 0.0 ? -reach : reach), (cy < 0.0 ? reach : -reach), 0.0}, z0, e.z_high_m, 1.0,
+                    "altitude (m)", ui, true);
 }
 
 /// What the view actually shows (a coarse sample of the surface, building tops, zone
 /// walls, the paths, the base and the altitude axis), so the fit wastes no space on the
 /// empty upper corners of the box.
-std::vector<Vec3> drawn_points(const EquivalentDigitalMap& map, const RunPlotData& data,
-                               const SceneExtent& e, const CameraSetup& setup) {
+std::vector<Vec3> drawn_points(const EquivalentDigitalMap& map, const RunPlotData& data, const SceneExtent& e,
+                               const CameraSetup& setup) {
   const MapBounds& b = map.bounds();
   std::vector<Vec3> pts;
   for (int j = 0; j <= 24; ++j) {
@@ -386,15 +368,12 @@ std::vector<Vec3> drawn_points(const EquivalentDigitalMap& map, const RunPlotDat
 }  // namespace
 
 double draw_perspective_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
-                              const RunPlotData& data, bool vector_output, double ui,
-                              const CameraSetup& setup) {
+                              const RunPlotData& data, bool vector_output, double ui, const CameraSetup& setup) {
   const SceneExtent extent = scene_extent(map, data);
-  const PixelRect view{area.x + 95.0 * ui, area.y + 10.0 * ui, area.width - 130.0 * ui,
-                       area.height - 55.0 * ui};
-  PerspectiveCamera camera(map.bounds(), extent.z_low_m, extent.z_high_m, setup, view.x, view.y,
-                           view.width, view.height);
-  camera.fit_points(drawn_points(map, data, extent, setup), view.x, view.y, view.width,
-                    view.height);
+  const PixelRect view{area.x + 95.0 * ui, area.y + 10.0 * ui, area.width - 130.0 * ui, area.height - 55.0 * ui};
+  PerspectiveCamera camera(map.bounds(), extent.z_low_m, extent.z_high_m, setup, view.x, view.y, view.width,
+                           view.height);
+  camera.fit_points(drawn_points(map, data, extent, setup), view.x, view.y, view.width, view.height);
   cairo_save(cr);
   cairo_rectangle(cr, area.x, area.y, area.width, area.height);
   cairo_clip(cr);

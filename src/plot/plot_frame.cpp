@@ -20,9 +20,7 @@ PlotFrame PlotFrame::with_equal_aspect(const PixelRect& area, AxisRange x, AxisR
   return {{area.x + 0.5 * (area.width - w), area.y + 0.5 * (area.height - h), w, h}, x, y};
 }
 
-double PlotFrame::px(double x) const noexcept {
-  return area_.x + (x - x_.low) / (x_.high - x_.low) * area_.width;
-}
+double PlotFrame::px(double x) const noexcept { return area_.x + (x - x_.low) / (x_.high - x_.low) * area_.width; }
 
 double PlotFrame::py(double y) const noexcept {
   return area_.bottom() - (y - y_.low) / (y_.high - y_.low) * area_.height;
@@ -33,9 +31,8 @@ void PlotFrame::clip(cairo_t* cr) const {
   cairo_clip(cr);
 }
 
-void PlotFrame::draw_axes(cairo_t* cr, const std::string& x_label, const std::string& y_label,
-                          double x_label_scale, double y_label_scale, double ui_scale,
-                          bool grid) const {
+void PlotFrame::draw_axes(cairo_t* cr, const std::string& x_label, const std::string& y_label, double x_label_scale,
+                          double y_label_scale, double ui_scale, bool grid) const {
   const double tick = 5.0 * ui_scale;
   const TextStyle tick_style{.size_px = 11.0 * ui_scale};
   const auto x_ticks = nice_ticks(x_.low * x_label_scale, x_.high * x_label_scale, 8);
@@ -82,13 +79,11 @@ void PlotFrame::draw_axes(cairo_t* cr, const std::string& x_label, const std::st
     draw_text(cr, area_.x - tick - 3.0 * ui_scale, y, label, s);
   }
   const TextStyle label_style{.size_px = 13.0 * ui_scale, .align_x = 0.5};
-  draw_text(cr, area_.x + 0.5 * area_.width, area_.bottom() + tick + 18.0 * ui_scale, x_label,
-            label_style);
+  draw_text(cr, area_.x + 0.5 * area_.width, area_.bottom() + tick + 18.0 * ui_scale, x_label, label_style);
   TextStyle vertical = label_style;
   vertical.angle_rad = 1.5707963267948966;
   vertical.align_y = 1.0;
-  draw_text(cr, area_.x - tick - widest - 8.0 * ui_scale, area_.y + 0.5 * area_.height, y_label,
-            vertical);
+  draw_text(cr, area_.x - tick - widest - 8.0 * ui_scale, area_.y + 0.5 * area_.height, y_label, vertical);
   cairo_restore(cr);
 }
 

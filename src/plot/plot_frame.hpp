@@ -28,8 +28,8 @@ class PlotFrame {
   const AxisRange& y_range() const noexcept { return y_; }
 
   /// Ticks show value * label_scale (e.g. 0.001 to label metres as km).
-  void draw_axes(cairo_t* cr, const std::string& x_label, const std::string& y_label,
-                 double x_label_scale, double y_label_scale, double ui_scale, bool grid) const;
+  void draw_axes(cairo_t* cr, const std::string& x_label, const std::string& y_label, double x_label_scale,
+                 double y_label_scale, double ui_scale, bool grid) const;
   void clip(cairo_t* cr) const;
 
  private:

@@ -39,9 +39,7 @@ std::optional<EventSummary> read_events(const std::filesystem::path& path) {
   EventSummary summary;
   if (!j.is_object()) throw InputError(path.string(), "", "expected a JSON object");
   for (const char* key : {"detections", "replans"}) {
-    if (j.contains(key) && !j[key].is_array()) {
-      throw InputError(path.string(), key, "expected an array");
-    }
+    if (j.contains(key) && !j[key].is_array()) { throw InputError(path.string(), key, "expected an array"); }
   }
   for (const auto& d : j.value("detections", nlohmann::json::array())) {
     if (d.is_object() && d.contains("name") && d["name"].is_string()) {
@@ -64,14 +62,11 @@ std::string methods_from_metrics(const std::filesystem::path& path) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (!j.is_object()) return {};
-  auto text = [&](const nlohmann::json& v) {
-    return v.is_string() ? v.get<std::string>() : std::string();
-  };
+  auto text = [&](const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : std::string(); };
   const std::string global = text(j.value("global_planner", nlohmann::json()));
   const std::string local = text(j.value("local_replanner", nlohmann::json()));
   if (!global.empty()) return local.empty() ? global : global + " + " + local;
-  if (j.contains("planner") && j["planner"].is_object())
-    return text(j["planner"].value("name", nlohmann::json()));
+  if (j.contains("planner") && j["planner"].is_object()) return text(j["planner"].value("name", nlohmann::json()));
   return {};
 }
 
@@ -100,8 +95,7 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
     throw InputError(dir.string(), "", "not a directory (expected a run or plan output directory)");
   }
   if (!std::filesystem::exists(scenario_path)) {
-    throw InputError(scenario_path.string(), "",
-                     "missing: a run directory holds a copy of its scenario");
+    throw InputError(scenario_path.string(), "", "missing: a run directory holds a copy of its scenario");
   }
   const Scenario scenario = load_scenario_file(scenario_path);
   RunDirectoryContents out;
@@ -134,9 +128,7 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
   if (events) data.replan_positions = events->replan_positions;
   const auto reference = dir / "reference.csv";
   const auto trajectory = dir / "trajectory.csv";
-  if (!std::filesystem::exists(trajectory)) {
-    throw InputError(trajectory.string(), "", "missing: nothing to draw");
-  }
+  if (!std::filesystem::exists(trajectory)) { throw InputError(trajectory.string(), "", "missing: nothing to draw"); }
   if (std::filesystem::exists(reference)) {
     data.reference = read_maybe_empty(reference);
     data.flown = read_maybe_empty(trajectory);
@@ -150,8 +142,7 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
 }
 
 std::vector<std::filesystem::path> plot_run_directory(const std::filesystem::path& directory,
-                                                      std::span<const FigureFormat> formats,
-                                                      FigureSize size) {
+                                                      std::span<const FigureFormat> formats, FigureSize size) {
   const RunDirectoryContents contents = load_run_directory(directory);
   return draw_run_figures(*contents.map, contents.data, directory / "figures", formats, size);
 }

@@ -23,19 +23,16 @@ namespace {
 
 /// The map resampled on a lattice of about `cells` nodes along the longer side.
 HeightGrid resampled(const MapBounds& b, double resolution_m, int cells, const auto& value_at) {
-  const double spacing =
-      std::max(resolution_m, std::max(b.width_m(), b.depth_m()) / std::max(cells, 2));
+  const double spacing = std::max(resolution_m, std::max(b.width_m(), b.depth_m()) / std::max(cells, 2));
   HeightGrid grid(b, spacing);
   for (std::size_t j = 0; j < grid.rows(); ++j) {
-    for (std::size_t i = 0; i < grid.columns(); ++i) {
-      grid.at(i, j) = value_at(grid.node_x_m(i), grid.node_y_m(j));
-    }
+    for (std::size_t i = 0; i < grid.columns(); ++i) { grid.at(i, j) = value_at(grid.node_x_m(i), grid.node_y_m(j)); }
   }
   return grid;
 }
 
-void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
-                  const RunPlotData& data, const SceneExtent& extent) {
+void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map, const RunPlotData& data,
+                  const SceneExtent& extent) {
   const MapBounds& b = map.bounds();
   const int w = std::clamp(int(frame.area().width), 8, 900);
   const int h = std::clamp(int(frame.area().height), 8, 900);
@@ -51,9 +48,8 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
   const double px_x = b.width_m() / w, px_y = b.depth_m() / h;
   const Vec3 light = Vec3(-1.0, 1.0, 1.2).normalized();
   // Hill shading exaggerated so that relief reads at map scale.
-  const double relief =
-      std::max(1.0, 0.02 * std::max(b.width_m(), b.depth_m()) /
-                        std::max(extent.ground_high_m - extent.ground_low_m, 1.0));
+  const double relief = std::max(
+      1.0, 0.02 * std::max(b.width_m(), b.depth_m()) / std::max(extent.ground_high_m - extent.ground_low_m, 1.0));
   for (int r = 0; r < h; ++r) {
     const double y = b.y_max_m - (r + 0.5) * px_y;
     auto* row = reinterpret_cast<std::uint32_t*>(pixels + std::ptrdiff_t(r) * stride);
@@ -61,18 +57,15 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
       const double x = b.x_min_m + (c + 0.5) * px_x;
       const double ground = map.ground_height_m(x, y);
       const double e = 0.75 * std::max(px_x, map.resolution_m());
-      const double gx =
-          (map.fused_grid().bilinear(x + e, y) - map.fused_grid().bilinear(x - e, y)) / (2 * e);
-      const double gy =
-          (map.fused_grid().bilinear(x, y + e) - map.fused_grid().bilinear(x, y - e)) / (2 * e);
+      const double gx = (map.fused_grid().bilinear(x + e, y) - map.fused_grid().bilinear(x - e, y)) / (2 * e);
+      const double gy = (map.fused_grid().bilinear(x, y + e) - map.fused_grid().bilinear(x, y - e)) / (2 * e);
       const Vec3 normal = Vec3(-relief * gx, -relief * gy, 1.0).normalized();
       const double shade = std::clamp(0.55 + 0.55 * normal.dot(light), 0.3, 1.1);
       RgbColour colour = colours.at(ground);
       const Threat* top = nullptr;
       const double excess = threat_zone_excess_m(map, x, y, &top);
       if (top != nullptr && excess > 0.0) {
-        colour = colour.mixed_with(threat_colour(data, top->name),
-                                   std::clamp(0.4 + excess / 500.0, 0.4, 0.8));
+        colour = colour.mixed_with(threat_colour(data, top->name), std::clamp(0.4 + excess / 500.0, 0.4, 0.8));
       }
       colour = colour.shaded(shade);
       auto channel = [](double v) { return std::uint32_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
@@ -103,11 +96,10 @@ int contour_cells(const PlotFrame& frame) {
   return std::clamp(int(std::max(frame.area().width, frame.area().height) / 3.0), 20, 250);
 }
 
-void draw_contours(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
-                   const SceneExtent& extent, double ui) {
-  const HeightGrid ground =
-      resampled(map.bounds(), map.resolution_m(), contour_cells(frame),
-                [&](double x, double y) { return map.ground_height_m(x, y); });
+void draw_contours(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map, const SceneExtent& extent,
+                   double ui) {
+  const HeightGrid ground = resampled(map.bounds(), map.resolution_m(), contour_cells(frame),
+                                      [&](double x, double y) { return map.ground_height_m(x, y); });
   const double step = nice_tick_step(extent.ground_low_m, extent.ground_high_m, 12);
   cairo_save(cr);
   for (double level : nice_ticks(extent.ground_low_m, extent.ground_high_m, 12)) {
@@ -119,8 +111,8 @@ void draw_contours(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalM
   cairo_restore(cr);
 }
 
-void draw_threats(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map,
-                  const RunPlotData& data, double ui) {
+void draw_threats(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMap& map, const RunPlotData& data,
+                  double ui) {
   const double unit = map.spec().horizontal_unit_m;
   for (const Threat& t : map.spec().threats) {
     const RgbColour colour = threat_colour(data, t.name);
@@ -222,8 +214,7 @@ std::vector<double> frame_points(const PlotFrame& frame, const std::vector<Vec3>
 }
 
 double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area, double low, double high,
-                       const std::function<RgbColour(double)>& colour_at, const std::string& label,
-                       double ui) {
+                       const std::function<RgbColour(double)>& colour_at, const std::string& label, double ui) {
   const double w = 14.0 * ui;
   const double top = frame_area.y + 0.1 * frame_area.height;
   const double h = 0.8 * frame_area.height;
@@ -252,24 +243,21 @@ double draw_colour_bar(cairo_t* cr, double x, const PixelRect& frame_area, doubl
     widest = std::max(widest, text_width(cr, format_tick(v, step), style));
     draw_text(cr, x + w + 6.0 * ui, y, format_tick(v, step), style);
   }
-  draw_text(
-      cr, x + w + 8.0 * ui + widest, top + 0.5 * h, label,
-      {.size_px = 12.0 * ui, .align_x = 0.5, .align_y = 1.0, .angle_rad = -0.5 * std::numbers::pi});
+  draw_text(cr, x + w + 8.0 * ui + widest, top + 0.5 * h, label,
+            {.size_px = 12.0 * ui, .align_x = 0.5, .align_y = 1.0, .angle_rad = -0.5 * std::numbers::pi});
   cairo_restore(cr);
   return x + w + 30.0 * ui + widest;
 }
 
 }  // namespace
 
-double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map,
-                      const RunPlotData& data, double ui, bool colour_bar) {
+double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigitalMap& map, const RunPlotData& data,
+                      double ui, bool colour_bar) {
   const SceneExtent extent = scene_extent(map, data);
   const MapBounds& b = map.bounds();
   const double bar = colour_bar ? 75.0 * ui : 0.0;
-  const PixelRect inner{area.x + 65.0 * ui, area.y + 8.0 * ui, area.width - 80.0 * ui - bar,
-                        area.height - 55.0 * ui};
-  const PlotFrame frame =
-      PlotFrame::with_equal_aspect(inner, {b.x_min_m, b.x_max_m}, {b.y_min_m, b.y_max_m});
+  const PixelRect inner{area.x + 65.0 * ui, area.y + 8.0 * ui, area.width - 80.0 * ui - bar, area.height - 55.0 * ui};
+  const PlotFrame frame = PlotFrame::with_equal_aspect(inner, {b.x_min_m, b.x_max_m}, {b.y_min_m, b.y_max_m});
   cairo_save(cr);
   frame.clip(cr);
   paint_raster(cr, frame, map, data, extent);
@@ -277,22 +265,18 @@ double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigita
   draw_zones_and_buildings(cr, frame, map, data, ui);
   draw_threats(cr, frame, map, data, ui);
   // As in the 3D view: flown wide underneath, reference thin on top.
-  stroke_with_halo(cr, frame_points(frame, data.flown.points), FigurePalette::flown, 4.4 * ui,
-                   false);
+  stroke_with_halo(cr, frame_points(frame, data.flown.points), FigurePalette::flown, 4.4 * ui, false);
   stroke_with_halo(cr, frame_points(frame, data.reference.points), FigurePalette::reference,
                    data.flown.empty() ? 2.6 * ui : 1.8 * ui, false, data.flown.empty());
   for (const Vec3& w : data.waypoints) {
-    draw_marker(cr, frame.px(w.x()), frame.py(w.y()), MarkerShape::Circle, 6.0 * ui,
-                FigurePalette::flown);
+    draw_marker(cr, frame.px(w.x()), frame.py(w.y()), MarkerShape::Circle, 6.0 * ui, FigurePalette::flown);
   }
   for (const Vec3& r : data.replan_positions) {
-    draw_marker(cr, frame.px(r.x()), frame.py(r.y()), MarkerShape::Diamond, 13.0 * ui,
-                FigurePalette::replan_event);
+    draw_marker(cr, frame.px(r.x()), frame.py(r.y()), MarkerShape::Diamond, 13.0 * ui, FigurePalette::replan_event);
   }
-  draw_marker(cr, frame.px(data.start.x()), frame.py(data.start.y()), MarkerShape::Triangle,
-              16.0 * ui, {1.0, 1.0, 1.0});
-  draw_marker(cr, frame.px(data.goal.x()), frame.py(data.goal.y()), MarkerShape::Star, 20.0 * ui,
-              {1.0, 0.85, 0.1});
+  draw_marker(cr, frame.px(data.start.x()), frame.py(data.start.y()), MarkerShape::Triangle, 16.0 * ui,
+              {1.0, 1.0, 1.0});
+  draw_marker(cr, frame.px(data.goal.x()), frame.py(data.goal.y()), MarkerShape::Star, 20.0 * ui, {1.0, 0.85, 0.1});
   cairo_restore(cr);
   frame.draw_axes(cr, "x east (km)", "y north (km)", 1e-3, 1e-3, ui, false);
   if (!colour_bar) return frame.area().right();
@@ -301,13 +285,13 @@ double draw_top_panel(cairo_t* cr, const PixelRect& area, const EquivalentDigita
     double tallest = 0.0;
     for (const Building& bd : map.spec().buildings) tallest = std::max(tallest, bd.height_m);
     return draw_colour_bar(
-        cr, bar_x, frame.area(), 0.0, std::max(tallest, 1.0),
-        [&](double h) { return building_colour(h, tallest, {}); }, "building height (m)", ui);
+        cr, bar_x, frame.area(), 0.0, std::max(tallest, 1.0), [&](double h) { return building_colour(h, tallest, {}); },
+        "building height (m)", ui);
   }
   const TerrainColourMap colours(extent.ground_low_m, extent.ground_high_m);
   return draw_colour_bar(
-      cr, bar_x, frame.area(), extent.ground_low_m, extent.ground_high_m,
-      [&](double h) { return colours.at(h); }, "ground height (m)", ui);
+      cr, bar_x, frame.area(), extent.ground_low_m, extent.ground_high_m, [&](double h) { return colours.at(h); },
+      "ground height (m)", ui);
 }
 
 }  // namespace uavplan::plot

@@ -33,8 +33,8 @@ std::vector<EndpointPair> random_endpoint_pairs(const EquivalentDigitalMap& map,
   auto endpoint = [&](Vec3& p) {
     const double x = draw.uniform(b.x_min_m + inset, b.x_max_m - inset);
     const double y = draw.uniform(b.y_min_m + inset, b.y_max_m - inset);
-    const double z = map.clearance_floor_m(x, y) + lowest_above_floor +
-                     draw.uniform(options.min_height_m, options.max_height_m);
+    const double z =
+        map.clearance_floor_m(x, y) + lowest_above_floor + draw.uniform(options.min_height_m, options.max_height_m);
     p = Vec3(x, y, z);
     return validator.point_ok(p);
   };

@@ -39,10 +39,10 @@ namespace {
 
 // Caps that keep a hostile or mistyped file from exhausting memory or time. They are far
 // above any real mission (a city district has a few thousand buildings).
-constexpr std::size_t max_list_items = 10'000;      // peaks, threats, zones, events
+constexpr std::size_t max_list_items = 10'000;  // peaks, threats, zones, events
 constexpr std::size_t max_buildings = 200'000;
 constexpr std::size_t max_polygon_vertices = 10'000;
-constexpr double max_abs_coordinate_m = 1.0e8;      // 100,000 km: beyond any local frame
+constexpr double max_abs_coordinate_m = 1.0e8;  // 100,000 km: beyond any local frame
 // Heights far beyond any terrain, but small enough that sums over every layer stay finite:
 // an infinite height would turn into NaN in the bilinear blend and pass clearance checks.
 constexpr double max_abs_height_m = 1.0e5;
@@ -55,9 +55,7 @@ std::string join(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
-std::string indexed(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
@@ -102,12 +100,10 @@ class Reader {
 
   /// A horizontal position given either as local metres (x_key, y_key) or as WGS84
   /// latitude_deg / longitude_deg.
-  Vec2 place(const YAML::Node& n, const std::string& path, const char* x_key = "x_m",
-             const char* y_key = "y_m") const {
+  Vec2 place(const YAML::Node& n, const std::string& path, const char* x_key = "x_m", const char* y_key = "y_m") const {
     const bool geographic = has(n, "latitude_deg") || has(n, "longitude_deg");
     if (geographic && (has(n, x_key) || has(n, y_key))) {
-      fail(path, std::string("give either ") + x_key + ", " + y_key +
-                     " or latitude_deg, longitude_deg, not both");
+      fail(path, std::string("give either ") + x_key + ", " + y_key + " or latitude_deg, longitude_deg, not both");
     }
     if (!geographic) return {coordinate(n, path, x_key), coordinate(n, path, y_key)};
     return local_of(latitude(n, path, "latitude_deg"), longitude(n, path, "longitude_deg"), path);
@@ -137,8 +133,7 @@ class Reader {
   }
 
   /// The node must be a mapping whose keys are all in `allowed`, without duplicates.
-  void expect_map(const YAML::Node& n, const std::string& path,
-                  std::initializer_list<std::string_view> allowed) const {
+  void expect_map(const YAML::Node& n, const std::string& path, std::initializer_list<std::string_view> allowed) const {
     if (!n.IsMap()) fail(path, "expected a mapping, got " + describe(n));
     std::set<std::string> seen;
     for (const auto& entry : n) {
@@ -161,12 +156,10 @@ class Reader {
     return n;
   }
 
-  std::vector<YAML::Node> list(const YAML::Node& n, const std::string& path,
-                               std::size_t max_items) const {
+  std::vector<YAML::Node> list(const YAML::Node& n, const std::string& path, std::size_t max_items) const {
     if (!n.IsSequence()) fail(path, "expected a list, got " + describe(n));
     if (n.size() > max_items) {
-      fail(path, "has " + std::to_string(n.size()) + " items, more than the limit of " +
-                     std::to_string(max_items));
+      fail(path, "has " + std::to_string(n.size()) + " items, more than the limit of " + std::to_string(max_items));
     }
     return {n.begin(), n.end()};
   }
@@ -195,8 +188,7 @@ class Reader {
     return number(required(map, path, key), join(path, key));
   }
 
-  double number_or(const YAML::Node& map, const std::string& path, const char* key,
-                   double fallback) const {
+  double number_or(const YAML::Node& map, const std::string& path, const char* key, double fallback) const {
     return has(map, key) ? number(map[key], join(path, key)) : fallback;
   }
 
@@ -204,10 +196,8 @@ class Reader {
     return check_positive(number(map, path, key), join(path, key));
   }
 
-  double positive_or(const YAML::Node& map, const std::string& path, const char* key,
-                     double fallback) const {
-    return has(map, key) ? check_positive(number(map[key], join(path, key)), join(path, key))
-                         : fallback;
+  double positive_or(const YAML::Node& map, const std::string& path, const char* key, double fallback) const {
+    return has(map, key) ? check_positive(number(map[key], join(path, key)), join(path, key)) : fallback;
   }
 
   double check_positive(double v, const std::string& path) const {
@@ -226,28 +216,27 @@ class Reader {
 
   double check_coordinate(double v, const std::string& path) const {
     if (std::abs(v) > max_abs_coordinate_m) {
-      fail(path, "magnitude " + format_number(v) + " m is beyond the limit of " +
-                     format_number(max_abs_coordinate_m) + " m");
+      fail(path,
+           "magnitude " + format_number(v) + " m is beyond the limit of " + format_number(max_abs_coordinate_m) + " m");
     }
     return v;
   }
 
   double check_height(double v, const std::string& path) const {
     if (std::abs(v) > max_abs_height_m) {
-      fail(path, "magnitude " + format_number(v) + " m is beyond the limit of " +
-                     format_number(max_abs_height_m) + " m");
+      fail(path,
+           "magnitude " + format_number(v) + " m is beyond the limit of " + format_number(max_abs_height_m) + " m");
     }
     return v;
   }
 
   /// Angle in degrees in (0, max_deg], returned in radians.
-  double angle_deg(const YAML::Node& map, const std::string& path, const char* key,
-                   double fallback_rad, double max_deg) const {
+  double angle_deg(const YAML::Node& map, const std::string& path, const char* key, double fallback_rad,
+                   double max_deg) const {
     if (!has(map, key)) return fallback_rad;
     const double deg = number(map[key], join(path, key));
     if (!(deg > 0.0) || deg > max_deg) {
-      fail(join(path, key), "must be in (0, " + format_number(max_deg) + "] degrees, got " +
-                                format_number(deg));
+      fail(join(path, key), "must be in (0, " + format_number(max_deg) + "] degrees, got " + format_number(deg));
     }
     return deg * deg_to_rad;
   }
@@ -257,15 +246,12 @@ class Reader {
     return n.Scalar();
   }
 
-  std::string text_or(const YAML::Node& map, const std::string& path, const char* key,
-                      std::string fallback) const {
+  std::string text_or(const YAML::Node& map, const std::string& path, const char* key, std::string fallback) const {
     return has(map, key) ? text(map[key], join(path, key)) : std::move(fallback);
   }
 
   std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar() || n.Tag() == "!") {
-      fail(path, "expected a non-negative integer, got " + describe(n));
-    }
+    if (!n.IsScalar() || n.Tag() == "!") { fail(path, "expected a non-negative integer, got " + describe(n)); }
     const std::string& s = n.Scalar();
     std::uint64_t v = 0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -276,9 +262,7 @@ class Reader {
   }
 
   Vec2 point2(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsSequence() || n.size() != 2) {
-      fail(path, "expected a vertex [x_m, y_m], got " + describe(n));
-    }
+    if (!n.IsSequence() || n.size() != 2) { fail(path, "expected a vertex [x_m, y_m], got " + describe(n)); }
     return {check_coordinate(number(n[0], path + "[0]"), path + "[0]"),
             check_coordinate(number(n[1], path + "[1]"), path + "[1]")};
   }
@@ -295,9 +279,7 @@ class Reader {
     // A repeated closing vertex is allowed (the point test accepts closed rings).
     std::size_t distinct = ring.size();
     if (distinct > 1 && ring.front() == ring.back()) --distinct;
-    if (distinct < 3) {
-      fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(distinct));
-    }
+    if (distinct < 3) { fail(path, "a polygon needs at least 3 vertices, got " + std::to_string(distinct)); }
     if (ring_is_collinear(ring)) fail(path, "polygon has zero area (its vertices are collinear)");
     // The one rule for every ring of a zone or footprint (map/polygon.hpp): the even-odd
     // test would read the inside of a self-crossing ring as outside.
@@ -327,11 +309,13 @@ class Reader {
     std::vector<Vec2> ring;
     for (const YAML::Node& v : list(n, path, max_polygon_vertices)) {
       const std::string vpath = indexed(path, ring.size());
-      if (!v.IsSequence() || v.size() != 2) fail(vpath, "expected a vertex [latitude_deg, longitude_deg], got " + describe(v));
+      if (!v.IsSequence() || v.size() != 2)
+        fail(vpath, "expected a vertex [latitude_deg, longitude_deg], got " + describe(v));
       const double lat = number(v[0], vpath + "[0]");
       const double lon = number(v[1], vpath + "[1]");
       if (std::abs(lat) > 90.0) fail(vpath + "[0]", "latitude must be in [-90, 90] degrees, got " + format_number(lat));
-      if (std::abs(lon) > 180.0) fail(vpath + "[1]", "longitude must be in [-180, 180] degrees, got " + format_number(lon));
+      if (std::abs(lon) > 180.0)
+        fail(vpath + "[1]", "longitude must be in [-180, 180] degrees, got " + format_number(lon));
       ring.push_back(local_of(lat, lon, vpath));
     }
     return checked_ring(std::move(ring), path);
@@ -342,8 +326,8 @@ class Reader {
  private:
   static bool is_special_float(std::string_view s) {
     if (!s.empty() && s.front() == '-') s.remove_prefix(1);
-    for (std::string_view special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "nan", "NaN",
-                                     "inf", "Inf", "infinity", "Infinity"}) {
+    for (std::string_view special :
+         {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "nan", "NaN", "inf", "Inf", "infinity", "Infinity"}) {
       if (s == special) return true;
     }
     return false;
@@ -360,8 +344,8 @@ class Reader {
 
 MapBounds read_bounds(const Reader& r, const YAML::Node& n, const std::string& path) {
   r.expect_map(n, path, {"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
-  MapBounds b{r.coordinate(n, path, "x_min_m"), r.coordinate(n, path, "x_max_m"),
-              r.coordinate(n, path, "y_min_m"), r.coordinate(n, path, "y_max_m")};
+  MapBounds b{r.coordinate(n, path, "x_min_m"), r.coordinate(n, path, "x_max_m"), r.coordinate(n, path, "y_min_m"),
+              r.coordinate(n, path, "y_max_m")};
   if (!(b.x_max_m > b.x_min_m)) {
     r.fail(join(path, "x_max_m"), "must be greater than x_min_m (" + format_number(b.x_min_m) + ")");
   }
@@ -384,11 +368,11 @@ BaseTerrain read_base_terrain(const Reader& r, const YAML::Node& n, const std::s
   t.scale_m = r.number_or(n, path, "scale_m", 1.0);
   t.offset = r.number_or(n, path, "offset", 0.0);
   // |sin|, |cos| <= 1 bound eq. 8, so this is the highest the base terrain can reach.
-  const double reach = std::abs(t.scale_m) * (1.0 + std::abs(t.b) + std::abs(t.c) + std::abs(t.e) +
-                                              std::abs(t.f) + std::abs(t.offset));
+  const double reach =
+      std::abs(t.scale_m) * (1.0 + std::abs(t.b) + std::abs(t.c) + std::abs(t.e) + std::abs(t.f) + std::abs(t.offset));
   if (!(reach <= max_abs_height_m)) {
-    r.fail(join(path, "scale_m"), "the base terrain could reach " + format_number(reach) +
-                                      " m, beyond the limit of " + format_number(max_abs_height_m) + " m");
+    r.fail(join(path, "scale_m"), "the base terrain could reach " + format_number(reach) + " m, beyond the limit of " +
+                                      format_number(max_abs_height_m) + " m");
   }
   return t;
 }
@@ -399,15 +383,14 @@ Peak read_peak(const Reader& r, const YAML::Node& n, const std::string& path, st
   p.name = r.text_or(n, path, "name", "peak " + std::to_string(i));
   p.x_m = r.coordinate(n, path, "x_m");
   p.y_m = r.coordinate(n, path, "y_m");
-  p.height_m = r.check_height(
-      r.check_non_negative(r.number(n, path, "height_m"), join(path, "height_m")), join(path, "height_m"));
+  p.height_m = r.check_height(r.check_non_negative(r.number(n, path, "height_m"), join(path, "height_m")),
+                              join(path, "height_m"));
   p.x_decay_m = r.positive(n, path, "x_decay_m");
   p.y_decay_m = r.positive(n, path, "y_decay_m");
   return p;
 }
 
-Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path,
-                   const std::string& default_name) {
+Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path, const std::string& default_name) {
   r.expect_map(n, path, {"name", "x_m", "y_m", "latitude_deg", "longitude_deg", "alpha", "b", "c", "d", "n"});
   Threat t;
   t.name = r.text_or(n, path, "name", default_name);
@@ -422,8 +405,7 @@ Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path
   const double peak = t.alpha / std::pow(t.b, t.n);  // the field at the centre (eq. 10)
   if (!(peak <= max_abs_height_m)) {
     r.fail(join(path, "alpha"), "the threat field would reach alpha / b^n = " + format_number(peak) +
-                                    " m at its centre, beyond the limit of " +
-                                    format_number(max_abs_height_m) + " m");
+                                    " m at its centre, beyond the limit of " + format_number(max_abs_height_m) + " m");
   }
   return t;
 }
@@ -431,8 +413,8 @@ Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path
 /// What a building's height_m is measured from.
 enum class HeightReference { AboveDatum, AboveGround };
 
-HeightReference read_height_reference(const Reader& r, const YAML::Node& n, const std::string& path,
-                                      const char* key, HeightReference fallback) {
+HeightReference read_height_reference(const Reader& r, const YAML::Node& n, const std::string& path, const char* key,
+                                      HeightReference fallback) {
   if (!Reader::has(n, key)) return fallback;
   const std::string ref = r.text(n[key], join(path, key));
   if (ref == "above_datum") return HeightReference::AboveDatum;
@@ -474,8 +456,8 @@ Building read_building(const Reader& r, const YAML::Node& n, const std::string& 
   b.name = r.text_or(n, path, "name", "building " + std::to_string(i));
   b.height_m = r.check_height(r.number(n, path, "height_m"), join(path, "height_m"));
   const HeightReference reference = read_height_reference(r, n, path, "height_reference", default_reference);
-  const bool box = Reader::has(n, "x_m") || Reader::has(n, "y_m") || Reader::has(n, "width_m") ||
-                   Reader::has(n, "depth_m");
+  const bool box =
+      Reader::has(n, "x_m") || Reader::has(n, "y_m") || Reader::has(n, "width_m") || Reader::has(n, "depth_m");
   if (Reader::has(n, "footprint")) {
     if (box) r.fail(path, "give either footprint or the box fields x_m, y_m, width_m, depth_m, not both");
     b.footprint = r.polygon(n["footprint"], join(path, "footprint"));
@@ -587,9 +569,7 @@ void read_elevation(const Reader& r, const YAML::Node& n, const std::string& pat
   try {
     spec.elevation = load_elevation(request, *r.frame(), spec.bounds, spec.resolution_m);
     spec.elevation_file = request.file;
-  } catch (const std::bad_alloc&) {
-    r.fail(path, "not enough memory to read the elevation raster");
-  }
+  } catch (const std::bad_alloc&) { r.fail(path, "not enough memory to read the elevation raster"); }
 }
 
 /// The two envelopes of the scenario's ground on the map's grid (docs/real-terrain.md, "Two
@@ -682,24 +662,22 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
 
 MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, std::vector<std::string>& notes,
                  std::vector<std::filesystem::path>& files) {
-  r.expect_map(n, path, {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain",
-                         "peaks", "threats", "buildings", "building_height_reference", "no_fly_zones",
-                         "airspace"});
+  r.expect_map(n, path,
+               {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain", "peaks", "threats",
+                "buildings", "building_height_reference", "no_fly_zones", "airspace"});
   MapSpec spec;
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
   if (spec.resolution_m > std::min(spec.bounds.width_m(), spec.bounds.depth_m())) {
-    r.fail(join(path, "resolution_m"), "is larger than the map itself (" +
-                                           format_number(spec.bounds.width_m()) + " m x " +
-                                           format_number(spec.bounds.depth_m()) + " m)");
+    r.fail(join(path, "resolution_m"), "is larger than the map itself (" + format_number(spec.bounds.width_m()) +
+                                           " m x " + format_number(spec.bounds.depth_m()) + " m)");
   }
   const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
   const double node_limit = std::min(r.limits().max_grid_nodes, EquivalentDigitalMap::max_grid_nodes);
   if (!(nodes <= node_limit)) {
-    r.fail(join(path, "resolution_m"),
-           "the map grid would have " + format_number(nodes) + " nodes, more than the limit of " +
-               format_number(node_limit) +
-               "; use a coarser resolution or a smaller area");
+    r.fail(join(path, "resolution_m"), "the map grid would have " + format_number(nodes) +
+                                           " nodes, more than the limit of " + format_number(node_limit) +
+                                           "; use a coarser resolution or a smaller area");
   }
   spec.horizontal_unit_m = r.positive_or(n, path, "horizontal_unit_m", spec.horizontal_unit_m);
   if (Reader::has(n, "base_terrain")) {
@@ -736,8 +714,7 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
     const std::string p = join(path, "no_fly_zones");
     for (const YAML::Node& item : r.list(n["no_fly_zones"], p, max_list_items)) {
       const std::size_t i = spec.no_fly_zones.size();
-      spec.no_fly_zones.push_back(
-          read_no_fly_zone(r, item, indexed(p, i), "no-fly zone " + std::to_string(i)));
+      spec.no_fly_zones.push_back(read_no_fly_zone(r, item, indexed(p, i), "no-fly zone " + std::to_string(i)));
     }
   }
   if (Reader::has(n, "airspace")) {
@@ -773,10 +750,10 @@ Ceiling read_ceiling(const Reader& r, const YAML::Node& n, const std::string& pa
 }
 
 VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::string& path) {
-  r.expect_map(n, path, {"speed_mps", "min_leg_length_m", "max_range_m", "max_range_factor",
-                         "min_clearance_m", "max_turn_deg", "max_climb_deg", "ceiling",
-                         "sensor_range_m", "max_yaw_rate_deg_s", "max_pitch_rate_deg_s",
-                         "min_lateral_clearance_m", "tracking_tolerance_m", "planning_rate_fraction"});
+  r.expect_map(n, path,
+               {"speed_mps", "min_leg_length_m", "max_range_m", "max_range_factor", "min_clearance_m", "max_turn_deg",
+                "max_climb_deg", "ceiling", "sensor_range_m", "max_yaw_rate_deg_s", "max_pitch_rate_deg_s",
+                "min_lateral_clearance_m", "tracking_tolerance_m", "planning_rate_fraction"});
   VehicleLimits v;
   v.speed_mps = r.positive_or(n, path, "speed_mps", v.speed_mps);
   v.min_leg_length_m = r.positive_or(n, path, "min_leg_length_m", v.min_leg_length_m);
@@ -787,13 +764,11 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
   v.max_range_factor = r.number_or(n, path, "max_range_factor", v.max_range_factor);
   if (!(v.max_range_factor >= 1.0)) {
     r.fail(join(path, "max_range_factor"),
-           "must be at least 1 (no path is shorter than the straight line), got " +
-               format_number(v.max_range_factor));
+           "must be at least 1 (no path is shorter than the straight line), got " + format_number(v.max_range_factor));
   }
   if (Reader::has(n, "min_clearance_m")) {
-    v.min_clearance_m =
-        r.check_non_negative(r.number(n["min_clearance_m"], join(path, "min_clearance_m")),
-                             join(path, "min_clearance_m"));
+    v.min_clearance_m = r.check_non_negative(r.number(n["min_clearance_m"], join(path, "min_clearance_m")),
+                                             join(path, "min_clearance_m"));
   }
   const auto bounded_length = [&](const char* field, double fallback, double max_m) {
     if (!Reader::has(n, field)) return fallback;
@@ -803,13 +778,11 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
     }
     return value;
   };
-  v.min_lateral_clearance_m =
-      bounded_length("min_lateral_clearance_m", v.min_lateral_clearance_m, 1000.0);
+  v.min_lateral_clearance_m = bounded_length("min_lateral_clearance_m", v.min_lateral_clearance_m, 1000.0);
   v.tracking_tolerance_m = bounded_length("tracking_tolerance_m", v.tracking_tolerance_m, 100.0);
   v.planning_rate_fraction = r.number_or(n, path, "planning_rate_fraction", v.planning_rate_fraction);
   if (!(v.planning_rate_fraction > 0.0 && v.planning_rate_fraction <= 1.0)) {
-    r.fail(join(path, "planning_rate_fraction"),
-           "must be in (0, 1], got " + format_number(v.planning_rate_fraction));
+    r.fail(join(path, "planning_rate_fraction"), "must be in (0, 1], got " + format_number(v.planning_rate_fraction));
   }
   v.max_turn_rad = r.angle_deg(n, path, "max_turn_deg", v.max_turn_rad, 180.0);
   v.max_climb_rad = r.angle_deg(n, path, "max_climb_deg", v.max_climb_rad, 90.0);
@@ -830,8 +803,7 @@ CostWeights read_cost(const Reader& r, const YAML::Node& n, const std::string& p
   // w_length > 0 keeps w1 x distance an informative admissible heuristic for A*.
   w.length = r.positive_or(n, path, "w_length", w.length);
   if (Reader::has(n, "w_exposure")) {
-    w.exposure = r.check_non_negative(r.number(n["w_exposure"], join(path, "w_exposure")),
-                                      join(path, "w_exposure"));
+    w.exposure = r.check_non_negative(r.number(n["w_exposure"], join(path, "w_exposure")), join(path, "w_exposure"));
   }
   return w;
 }
@@ -844,8 +816,7 @@ struct PositionSpec {
 };
 
 PositionSpec read_position(const Reader& r, const YAML::Node& n, const std::string& path) {
-  r.expect_map(n, path, {"x_m", "y_m", "z_m", "latitude_deg", "longitude_deg", "altitude_m",
-                         "altitude_reference"});
+  r.expect_map(n, path, {"x_m", "y_m", "z_m", "latitude_deg", "longitude_deg", "altitude_m", "altitude_reference"});
   PositionSpec out;
   const Vec2 xy = r.place(n, path);
   if (!Reader::has(n, "latitude_deg")) {
@@ -906,9 +877,7 @@ GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::strin
   o.latitude_deg = r.number(n, path, "latitude_deg");
   if (std::abs(o.latitude_deg) > 90.0) r.fail(join(path, "latitude_deg"), "must be in [-90, 90]");
   o.longitude_deg = r.number(n, path, "longitude_deg");
-  if (std::abs(o.longitude_deg) > 180.0) {
-    r.fail(join(path, "longitude_deg"), "must be in [-180, 180]");
-  }
+  if (std::abs(o.longitude_deg) > 180.0) { r.fail(join(path, "longitude_deg"), "must be in [-180, 180]"); }
   o.altitude_m = r.number_or(n, path, "altitude_m", 0.0);
   if (std::abs(o.altitude_m) > 1.0e5) r.fail(join(path, "altitude_m"), "must be within 100 km of sea level");
   return o;
@@ -917,8 +886,7 @@ GeoOrigin read_geo_origin(const Reader& r, const YAML::Node& n, const std::strin
 PopUpEvent read_event_timing(const Reader& r, const YAML::Node& n, const std::string& path, std::size_t i) {
   PopUpEvent e;
   e.name = r.text_or(n, path, "name", "event " + std::to_string(i));
-  e.appear_time_s =
-      r.check_non_negative(r.number_or(n, path, "appear_time_s", 0.0), join(path, "appear_time_s"));
+  e.appear_time_s = r.check_non_negative(r.number_or(n, path, "appear_time_s", 0.0), join(path, "appear_time_s"));
   const std::string detection = r.text_or(n, path, "detection", "sensor");
   if (detection == "sensor") {
     e.detection = PopUpEvent::Detection::Sensor;
@@ -930,8 +898,8 @@ PopUpEvent read_event_timing(const Reader& r, const YAML::Node& n, const std::st
   return e;
 }
 
-PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& path,
-                      std::size_t i, const MapBounds& bounds) {
+PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& path, std::size_t i,
+                      const MapBounds& bounds) {
   PopUpEvent e = read_event_timing(r, n, path, i);
   const bool threat = Reader::has(n, "threat");
   const bool zone = Reader::has(n, "no_fly_zone");
@@ -950,15 +918,13 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
   if (!threat) {
     double x0 = anchor.x(), x1 = anchor.x(), y0 = anchor.y(), y1 = anchor.y();
     const NoFlyZone& z = *e.no_fly_zone;
-    if (z.shape == NoFlyZone::Shape::Circle) {
-      x0 -= z.radius_m, x1 += z.radius_m, y0 -= z.radius_m, y1 += z.radius_m;
-    }
+    if (z.shape == NoFlyZone::Shape::Circle) { x0 -= z.radius_m, x1 += z.radius_m, y0 -= z.radius_m, y1 += z.radius_m; }
     for (const Vec2& v : z.polygon) {
       x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
     }
     if (x1 < bounds.x_min_m || x0 > bounds.x_max_m || y1 < bounds.y_min_m || y0 > bounds.y_max_m) {
-      r.fail(join(path, "no_fly_zone"), "lies wholly outside the map bounds (its centre (" +
-                                            format_number(anchor.x()) + ", " + format_number(anchor.y()) + "))");
+      r.fail(join(path, "no_fly_zone"), "lies wholly outside the map bounds (its centre (" + format_number(anchor.x()) +
+                                            ", " + format_number(anchor.y()) + "))");
     }
   }
   return e;
@@ -972,14 +938,12 @@ std::string locate(const Vec3& p) {
 }
 
 /// Why the validator's point check rejects p, or an empty string when it accepts it.
-std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValidator& validator,
-                          const Vec3& p) {
+std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValidator& validator, const Vec3& p) {
   if (validator.point_ok(p)) return {};
   const MapBounds& b = map.bounds();
   if (!b.contains(p.x(), p.y())) {
-    return "position " + locate(p) + " is outside the map bounds x in [" + format_number(b.x_min_m) +
-           ", " + format_number(b.x_max_m) + "], y in [" + format_number(b.y_min_m) + ", " +
-           format_number(b.y_max_m) + "]";
+    return "position " + locate(p) + " is outside the map bounds x in [" + format_number(b.x_min_m) + ", " +
+           format_number(b.x_max_m) + "], y in [" + format_number(b.y_min_m) + ", " + format_number(b.y_max_m) + "]";
   }
   const VehicleLimits& v = validator.limits();
   const double allowance = validator.band_allowance_m();
@@ -991,13 +955,12 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
   }
   const double ground = map.ground_height_m(p.x(), p.y());
   if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m - allowance) {
-    return "altitude " + format_number(p.z()) + " m is above the ceiling of " +
-           format_number(v.ceiling.value_m) + " m above the datum" + less_allowance;
+    return "altitude " + format_number(p.z()) + " m is above the ceiling of " + format_number(v.ceiling.value_m) +
+           " m above the datum" + less_allowance;
   }
   // Measured as the validator does, from the low ground (at or below the real ground).
   const double low_ground = map.low_ground_height_m(p.x(), p.y());
-  if (v.ceiling.reference == Ceiling::Reference::AboveGround &&
-      p.z() - low_ground > v.ceiling.value_m - allowance) {
+  if (v.ceiling.reference == Ceiling::Reference::AboveGround && p.z() - low_ground > v.ceiling.value_m - allowance) {
     std::string envelopes;
     if (ground - low_ground >= 0.05) {
       envelopes = "; the low ground, from which a ceiling above ground is measured, is " + metres(low_ground) +
@@ -1011,13 +974,13 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
   const double margin = map.lateral_margin_m();
   if (const NoFlyZone* zone = map.no_fly_zone_at(p, allowance)) {
     if (zone->contains(p)) return "position " + locate(p) + " is inside no-fly zone '" + zone->name + "'";
-    return "position " + locate(p) + " is within " + format_number(margin) + " m of no-fly zone '" +
-           zone->name + "' (vehicle.min_lateral_clearance_m plus the tracking tolerance)";
+    return "position " + locate(p) + " is within " + format_number(margin) + " m of no-fly zone '" + zone->name +
+           "' (vehicle.min_lateral_clearance_m plus the tracking tolerance)";
   }
   const double need = validator.required_clearance_m();
-  const std::string need_text =
-      "; vehicle.min_clearance_m" + std::string(allowance > 0.0 ? " plus the tracking tolerance" : "") +
-      " requires " + format_number(need) + " m";
+  const std::string need_text = "; vehicle.min_clearance_m" +
+                                std::string(allowance > 0.0 ? " plus the tracking tolerance" : "") + " requires " +
+                                format_number(need) + " m";
   const double obstacle = map.obstacle_height_m(p.x(), p.y());
   const double clearance = p.z() - obstacle;
   if (clearance < need) {
@@ -1039,8 +1002,8 @@ std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValid
   const double floor = map.clearance_floor_m(p.x(), p.y());
   if (p.z() - floor < need) {
     const double distance = map.obstacle_distance_m(p, p.z() - need, margin);
-    return "position " + locate(p) + " is " + format_number(distance) +
-           " m horizontally from an obstacle reaching " + format_number(floor) +
+    return "position " + locate(p) + " is " + format_number(distance) + " m horizontally from an obstacle reaching " +
+           format_number(floor) +
            " m; the lateral margin (vehicle.min_lateral_clearance_m plus the tracking tolerance) is " +
            format_number(margin) + " m";
   }
@@ -1055,17 +1018,15 @@ void check_consistency(const Reader& r, Scenario& s) {
     map = std::make_shared<const EquivalentDigitalMap>(s.map, s.vehicle.certified_lateral_margin_m());
   } catch (const std::bad_alloc&) {
     r.fail("map", "not enough memory to build the map grid");
-  } catch (const std::invalid_argument& e) {
-    r.fail("map", e.what());
-  }
+  } catch (const std::invalid_argument& e) { r.fail("map", e.what()); }
   const TrajectoryValidator validator(*map, s.vehicle);
   if (const std::string why = point_problem(*map, validator, s.start); !why.empty()) r.fail("start", why);
   if (const std::string why = point_problem(*map, validator, s.goal); !why.empty()) r.fail("goal", why);
   const double distance = (s.goal - s.start).norm();
   if (!(distance > 0.0)) r.fail("goal", "coincides with the start");
   if (s.vehicle.max_range_m && *s.vehicle.max_range_m < distance) {
-    r.fail("vehicle.max_range_m", "is shorter than the straight-line distance from start to goal (" +
-                                      format_number(distance) + " m)");
+    r.fail("vehicle.max_range_m",
+           "is shorter than the straight-line distance from start to goal (" + format_number(distance) + " m)");
   }
   s.checked_map = std::move(map);
 }
@@ -1074,13 +1035,13 @@ void check_consistency(const Reader& r, Scenario& s) {
 Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& source,
                        const std::filesystem::path& base_dir) {
   if (!root.IsDefined() || root.IsNull()) r.fail("", "the scenario is empty");
-  r.expect_map(root, "", {"format_version", "name", "description", "seed", "geo_origin", "file_base_dir",
-                          "map", "vehicle", "cost", "start", "goal", "events"});
+  r.expect_map(root, "",
+               {"format_version", "name", "description", "seed", "geo_origin", "file_base_dir", "map", "vehicle",
+                "cost", "start", "goal", "events"});
   if (Reader::has(root, "format_version")) {
     const std::uint64_t version = r.unsigned_integer(root["format_version"], "format_version");
     if (version != supported_format_version) {
-      r.fail("format_version", "unsupported version " + std::to_string(version) +
-                                   " (this program reads version " +
+      r.fail("format_version", "unsupported version " + std::to_string(version) + " (this program reads version " +
                                    std::to_string(supported_format_version) + ")");
     }
   }
@@ -1147,9 +1108,7 @@ class ValueCounter final : public YAML::EventHandler {
     add();
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    add();
-  }
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { add(); }
   void OnMapEnd() override {}
 
  private:
@@ -1198,8 +1157,7 @@ Scenario load_scenario_text(std::string_view yaml_text, const std::string& sourc
   } catch (const YAML::Exception& e) {
     std::string where;
     if (!e.mark.is_null()) {
-      where = " at line " + std::to_string(e.mark.line + 1) + ", column " +
-              std::to_string(e.mark.column + 1);
+      where = " at line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1);
     }
     throw InputError(source_name, "", "YAML syntax error" + where + ": " + e.msg);
   }
@@ -1217,9 +1175,9 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(source, "", "cannot read scenario file: " + ec.message());
   if (size > max_file_bytes) {
-    throw InputError(source, "", "scenario file is " + std::to_string(size) +
-                                     " bytes, more than the limit of " +
-                                     std::to_string(max_file_bytes));
+    throw InputError(source, "",
+                     "scenario file is " + std::to_string(size) + " bytes, more than the limit of " +
+                         std::to_string(max_file_bytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(source, "", "cannot open scenario file");

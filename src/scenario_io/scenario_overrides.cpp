@@ -31,7 +31,8 @@ std::vector<PathStep> parse_path(const std::string& path, const std::string& sou
       if (close == std::string::npos || close == i + 1) fail("an unclosed or empty [index]");
       std::size_t index = 0;
       for (std::size_t k = i + 1; k < close; ++k) {
-        if (!std::isdigit(static_cast<unsigned char>(path[k])) || index > 1'000'000) fail("an index that is not a small whole number");
+        if (!std::isdigit(static_cast<unsigned char>(path[k])) || index > 1'000'000)
+          fail("an index that is not a small whole number");
         index = index * 10 + std::size_t(path[k] - '0');
       }
       step.indices.push_back(index);
@@ -52,9 +53,7 @@ std::string scenario_text_with_overrides(std::string_view text, const std::strin
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "", std::string("YAML syntax error: ") + e.what());
-  }
+  } catch (const YAML::Exception& e) { throw InputError(source, "", std::string("YAML syntax error: ") + e.what()); }
   if (!root.IsMap()) throw InputError(source, "", "a scenario is a YAML mapping");
   for (const auto& [path, value_text] : overrides) {
     YAML::Node value;
@@ -70,7 +69,8 @@ std::string scenario_text_with_overrides(std::string_view text, const std::strin
     for (std::size_t s = 0; s < steps.size(); ++s) {
       const PathStep& step = steps[s];
       const bool last = s + 1 == steps.size() && step.indices.empty();
-      if (!at.IsMap() && !(at.IsNull() && !last)) throw InputError(source, path, "'" + step.key + "' is inside a value that is not a mapping");
+      if (!at.IsMap() && !(at.IsNull() && !last))
+        throw InputError(source, path, "'" + step.key + "' is inside a value that is not a mapping");
       if (last) {
         at[step.key] = value;
         break;

@@ -73,9 +73,7 @@ std::string scenario_text_with_events(std::string_view text, const std::string& 
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, "", std::string("YAML syntax error: ") + e.what());
-  }
+  } catch (const YAML::Exception& e) { throw InputError(source, "", std::string("YAML syntax error: ") + e.what()); }
   if (!root.IsMap()) throw InputError(source, "", "a scenario is a YAML mapping");
   root["seed"] = std::to_string(seed);
   YAML::Node list(YAML::NodeType::Sequence);

@@ -31,8 +31,7 @@ constexpr std::array<std::uint32_t, lattice_move_count> required_free = [] {
   return need;
 }();
 
-constexpr std::array<double, 4> length_by_axes = {0.0, 1.0, 1.4142135623730951,
-                                                  1.7320508075688772};
+constexpr std::array<double, 4> length_by_axes = {0.0, 1.0, 1.4142135623730951, 1.7320508075688772};
 
 }  // namespace
 
@@ -42,8 +41,8 @@ double VoxelMovePolicy::move_length(std::size_t move) noexcept {
 
 std::uint32_t VoxelMovePolicy::blocked_neighbourhood(const LatticeCell& c) const noexcept {
   std::uint32_t occupied = 0;
-  const bool interior = c.x > 0 && c.y > 0 && c.z > 0 && c.x + 1 < map_.size_x() &&
-                        c.y + 1 < map_.size_y() && c.z + 1 < map_.size_z();
+  const bool interior =
+      c.x > 0 && c.y > 0 && c.z > 0 && c.x + 1 < map_.size_x() && c.y + 1 < map_.size_y() && c.z + 1 < map_.size_z();
   if (interior) {
     // No bounds checks away from the border: the hot path of every expansion.
     const std::ptrdiff_t sx = 1;
@@ -81,12 +80,9 @@ std::uint32_t VoxelMovePolicy::allowed_moves(const LatticeCell& c) const noexcep
   return allowed;
 }
 
-VoxelPathResult VoxelAStar::solve(const LatticeCell& start, const LatticeCell& goal,
-                                  const SearchLimits& limits) {
+VoxelPathResult VoxelAStar::solve(const LatticeCell& start, const LatticeCell& goal, const SearchLimits& limits) {
   VoxelPathResult out;
-  if (map_.blocked(start.x, start.y, start.z) || map_.blocked(goal.x, goal.y, goal.z)) {
-    return out;
-  }
+  if (map_.blocked(start.x, start.y, start.z) || map_.blocked(goal.x, goal.y, goal.z)) { return out; }
   const LatticeExtent extent{map_.size_x(), map_.size_y(), map_.size_z()};
   const Lattice26Problem<VoxelMovePolicy> problem(extent, policy_, goal);
   SearchResult<LatticeState> r = search_.run(problem, LatticeState{start, 0.0}, limits);

@@ -87,8 +87,8 @@ std::string_view to_string(CampaignMix mix) noexcept {
 }
 
 std::optional<CampaignMix> campaign_mix_named(std::string_view name) noexcept {
-  for (const CampaignMix m : {CampaignMix::Single, CampaignMix::DuringHold, CampaignMix::OnWayBack,
-                              CampaignMix::WideSensed}) {
+  for (const CampaignMix m :
+       {CampaignMix::Single, CampaignMix::DuringHold, CampaignMix::OnWayBack, CampaignMix::WideSensed}) {
     if (to_string(m) == name) return m;
   }
   return std::nullopt;
@@ -205,8 +205,8 @@ CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> refer
       // Where it holds: about a lead ahead, a turn radius to either side.
       along(reference, std::min(length, s_c + 4.0 * speed), at, normal);
       const Vec2 tangent(normal.y(), -normal.x());
-      const Vec2 centre = horizontal(at) + rng.uniform(-3.0, 3.0) * radius * normal +
-                          rng.uniform(-2.0, 2.0) * radius * tangent;
+      const Vec2 centre =
+          horizontal(at) + rng.uniform(-3.0, 3.0) * radius * normal + rng.uniform(-2.0, 2.0) * radius * tangent;
       const double appear = t_c + rng.uniform(5.0, 5.0 + 2.0 * lap_s);
       if (kind == CampaignEventKind::NoFlyZone) {
         out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Broadcast,
@@ -222,9 +222,9 @@ CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> refer
       const Vec2 centre = horizontal(at) + rng.uniform(-r.offset_units, r.offset_units) * unit * normal;
       const double appear = t_c + lap_s + rng.uniform(0.0, 1.0) * (s_c - s_b) / speed;
       if (kind == CampaignEventKind::NoFlyZone) {
-        out.events.push_back(zone_event(name, appear, PopUpEvent::Detection::Broadcast,
-                                        circle(kept_inside(scenario, centre),
-                                               rng.uniform(r.radius_min_units, r.radius_max_units) * unit)));
+        out.events.push_back(zone_event(
+            name, appear, PopUpEvent::Detection::Broadcast,
+            circle(kept_inside(scenario, centre), rng.uniform(r.radius_min_units, r.radius_max_units) * unit)));
       } else {
         const double spread = rng.uniform(r.spread_min, r.spread_max);
         out.events.push_back(threat_event(name, appear, kept_inside(scenario, centre),
@@ -302,9 +302,8 @@ std::vector<PopUpEvent> draw_campaign_events(const Scenario& scenario, std::span
   return events;
 }
 
-Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
-                                 std::size_t index, std::uint64_t campaign_seed,
-                                 std::span<const std::vector<PopUpEvent>> setups) {
+Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events, std::size_t index,
+                                 std::uint64_t campaign_seed, std::span<const std::vector<PopUpEvent>> setups) {
   if (index >= events.size()) throw std::out_of_range("campaign_event_scenario: no event " + std::to_string(index));
   Scenario one = scenario;
   one.events = index < setups.size() ? setups[index] : std::vector<PopUpEvent>{};
@@ -320,7 +319,8 @@ std::optional<std::string> only_events_problem(std::span<const std::size_t> only
       return "event " + std::to_string(e) + " is not among the " + std::to_string(events) + " drawn (0 to " +
              std::to_string(events - 1) + ")";
     }
-    if (std::find(only_events.begin(), only_events.begin() + std::ptrdiff_t(i), e) != only_events.begin() + std::ptrdiff_t(i)) {
+    if (std::find(only_events.begin(), only_events.begin() + std::ptrdiff_t(i), e) !=
+        only_events.begin() + std::ptrdiff_t(i)) {
       return "event " + std::to_string(e) + " is named twice";
     }
   }

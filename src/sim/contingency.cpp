@@ -10,9 +10,9 @@
 namespace uavplan::sim_detail {
 
 ReplanAction Replanning::contingency(const VehicleState& state, const RemainingCheck& check,
-                        const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
-                        std::span<const PopUpEvent> events, std::size_t event_index,
-                        SimulationResult& result) {
+                                     const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                                     std::span<const PopUpEvent> events, std::size_t event_index,
+                                     SimulationResult& result) {
   ContingencyRecord rec;
   rec.time_s = state.time_s;
   rec.position = state.position;
@@ -70,7 +70,8 @@ ReplanAction Replanning::leave_unsafe_hold(const VehicleState& state, Simulation
   };
   const DetourStart now = here(state);
   const RemainingCheck none;
-  if (enter_hold(now, HoldMode::Immediate, none, {}, {}, {}, m_.resume_event, state, rec, true)) return taken(ReplanAction::Hold);
+  if (enter_hold(now, HoldMode::Immediate, none, {}, {}, {}, m_.resume_event, state, rec, true))
+    return taken(ReplanAction::Hold);
   if (enter_hold(now, HoldMode::Emergency, none, {}, {}, {}, m_.resume_event, state, rec, true)) {
     return taken(ReplanAction::EmergencyHold);
   }
@@ -90,9 +91,9 @@ const TrajectoryValidator& Replanning::emergency_validator() {
 }
 
 bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const RemainingCheck& check,
-                const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
-                std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
-                ContingencyRecord& rec, bool keep_resume) {
+                            const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                            std::span<const PopUpEvent> events, std::size_t event_index, const VehicleState& state,
+                            ContingencyRecord& rec, bool keep_resume) {
   const bool here = mode != HoldMode::AtDetourStart;
   const double radius = m_.validator.radii().horizontal_m;
   const Vec3& a = m_.plan[entry.segment_end - 1];
@@ -108,8 +109,9 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
   // A hold from where the vehicle is has no way to it to fly (or judge) first.
   const FlyablePath approach = here ? FlyablePath{} : m_.validator.path_of(truncated);
   // (approach runs from plan[0]; the route from the lead's start, if any, which must clear too)
-  if (!here && (!m_.lead_clear() ||
-                !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - m_.lead_m() - 1.0)).safe())) {
+  if (!here &&
+      (!m_.lead_clear() ||
+       !check_remaining(m_.validator, m_.cost, approach, std::max(0.0, m_.route_s() - m_.lead_m() - 1.0)).safe())) {
     rec.reason = "the way to the hold entry is not safe";
     return false;
   }
@@ -142,17 +144,16 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
       if (!lead_ok || !judge.piece_ok(circle[0]) || !judge.piece_ok(circle[1])) continue;
       // A climb or descent from level flight begins and ends with pitch transients the
       // path does not hold: it is taken only if it keeps clear as flown.
-      if (std::abs(m.climb_m) >= 0.5 &&
-          !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg), m.lead.size(),
-                      {0.0, 0.0, 0.0, true})
-               .clear()) {
+      if (std::abs(m.climb_m) >= 0.5 && !flown_harm(*m_.map, vehicle_, escape_flight(), state, pieces_to_judge(m, leg),
+                                                    m.lead.size(), {0.0, 0.0, 0.0, true})
+                                             .clear()) {
         continue;
       }
       if (!keep_resume) remember_resume(entry, check, footprints, found, events, event_index);
       double lead_m = 0.0;
       for (const PathPiece& p : m.lead) lead_m += p.horizontal_length_m;
-      const double to_entry_s = here ? lead_m / vehicle_.speed_mps
-                                     : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps;
+      const double to_entry_s =
+          here ? lead_m / vehicle_.speed_mps : (entry.s_m - where_on_plan(state).s_m) / vehicle_.speed_mps;
       adopt_hold(m.hold, truncated, approach, m.lead, circle, to_entry_s, state);
       rec.action = mode == HoldMode::Emergency ? ReplanAction::EmergencyHold : ReplanAction::Hold;
       rec.centre = Vec3(m.hold.centre.x(), m.hold.centre.y(), m.hold.altitude_m);
@@ -166,8 +167,8 @@ bool Replanning::enter_hold(const DetourStart& entry, HoldMode mode, const Remai
 }
 
 void Replanning::adopt_hold(const HoldPattern& hold, const std::vector<Vec3>& truncated, const FlyablePath& approach,
-                const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle, double to_entry_s,
-                const VehicleState& state) {
+                            const std::vector<PathPiece>& lead, const std::array<PathPiece, 2>& circle,
+                            double to_entry_s, const VehicleState& state) {
   const bool here = approach.pieces.empty();
   const std::size_t leg = m_.current_leg();
   const bool on_lead = m_.lead_pieces > 0 && m_.progress.piece < m_.lead_pieces;
@@ -201,9 +202,10 @@ std::string Replanning::hold_reason(HoldMode mode, const EscapeManoeuvre& m, con
   const bool left = m.hold.left;
   const double straight_m = m.straight_m;
   const Vec3 entry = straight_m > 0.0 ? m.lead.front().at(1.0) : start;
-  const std::string at = "(" + std::to_string(std::lround(entry.x())) + ", " + std::to_string(std::lround(entry.y())) + ")";
-  std::string text = std::string("no feasible continuation; loiter ") + (left ? "left" : "right") +
-                     " on the turn radius entered ";
+  const std::string at =
+      "(" + std::to_string(std::lround(entry.x())) + ", " + std::to_string(std::lround(entry.y())) + ")";
+  std::string text =
+      std::string("no feasible continuation; loiter ") + (left ? "left" : "right") + " on the turn radius entered ";
   if (mode == HoldMode::AtDetourStart) {
     text += "at " + at;
   } else if (straight_m > 0.0) {
@@ -227,9 +229,9 @@ void Replanning::append_piece(const PathPiece& piece) {
   m_.route.piece_start_m.push_back(m_.route.piece_start_m.back() + piece.length_m());
 }
 
-void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck& check, const std::vector<MapBounds>& footprints,
-                     const std::vector<std::size_t>& found, std::span<const PopUpEvent> events,
-                     std::size_t event_index) {
+void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck& check,
+                                 const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                                 std::span<const PopUpEvent> events, std::size_t event_index) {
   m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point},
                                  entry.segment_end + (entry.at_waypoint ? 1 : 0));
   m_.resume_entry = entry.segment_end;
@@ -247,8 +249,14 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
     rec.reason += "; no global planner to turn back with";
     return false;
   }
-  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, entry.point, m_.home,
-                          std::max(1.0, range_left_m(entry.s_m, where_on_plan(state))), entry.approach_from,
+  PlanningProblem problem{*m_.map,
+                          vehicle_,
+                          m_.validator,
+                          m_.cost,
+                          entry.point,
+                          m_.home,
+                          std::max(1.0, range_left_m(entry.s_m, where_on_plan(state))),
+                          entry.approach_from,
                           std::nullopt};
   PlanResult plan = fallback_->plan(problem, options_.global_fallback_options);
   if (!plan.found()) {
@@ -263,8 +271,8 @@ bool Replanning::turn_back(const DetourStart& entry, const VehicleState& state, 
     rec.reason += "; the way back: " + join;
     return false;
   }
-  const RemainingCheck after =
-      check_remaining(m_.validator, m_.cost, path, std::max(0.0, arc_on(path, state.position, leg, options_.time_step_s) - 1.0));
+  const RemainingCheck after = check_remaining(
+      m_.validator, m_.cost, path, std::max(0.0, arc_on(path, state.position, leg, options_.time_step_s) - 1.0));
   if (!after.safe() || !plan.verdict.feasible()) {
     rec.reason += "; the way back is not safe: " + describe(after.safe() ? plan.verdict.violations : after.safety);
     return false;

@@ -37,11 +37,11 @@ double signed_zone_distance(const NoFlyZone& z, const Vec2& p) {
 
 std::string EscapeManoeuvre::describe() const {
   std::string text = straight_m > 0.0 ? "straight " + std::to_string(std::lround(straight_m)) + " m, then a " : "a ";
-  text += std::string(hold.left ? "left" : "right") + " turn (radius " + std::to_string(std::lround(hold.radius_m)) +
-          " m)";
+  text +=
+      std::string(hold.left ? "left" : "right") + " turn (radius " + std::to_string(std::lround(hold.radius_m)) + " m)";
   if (std::abs(climb_m) >= 0.5) {
-    text += std::string(climb_m > 0.0 ? " climbing " : " descending ") + std::to_string(std::lround(std::abs(climb_m))) +
-            " m";
+    text += std::string(climb_m > 0.0 ? " climbing " : " descending ") +
+            std::to_string(std::lround(std::abs(climb_m))) + " m";
   }
   return text + " to a level circle at " + std::to_string(std::lround(hold.altitude_m)) + " m";
 }
@@ -236,11 +236,11 @@ Harm flown_harm(const EquivalentDigitalMap& map, const VehicleLimits& v, const E
   // The distance past a limit, and flown inside a zone in one stretch, is the track between
   // a sample past it and the next one actually taken (a stride counted as such when the
   // next sample came sooner, at the end of a step, counted up to 3 times what was flown).
-  double flown_m = 0.0;          // along the track to the start of this step
-  double last_at_m = 0.0;        // along the track to the last sample
+  double flown_m = 0.0;    // along the track to the start of this step
+  double last_at_m = 0.0;  // along the track to the last sample
   bool last_past = harm.worst_m > 0.0;
   bool last_in_zone = !zones.empty() && zone_excess_m(map, v, state.position) > 0.0;
-  double zone_run_m = 0.0;  // flown inside a zone since the vehicle last was outside
+  double zone_run_m = 0.0;                  // flown inside a zone since the vehicle last was outside
   double next_m = escape_sample_spacing_m;  // the next sample, metres into the next step
   for (int k = 0; k < steps; ++k) {
     const TrackError where = flight.guidance.locate(path, s.position, progress);

@@ -23,11 +23,9 @@ std::string_view to_string(MissionStatus status) noexcept {
   return "unknown";
 }
 
-std::uint64_t replan_seed(std::uint64_t mission_seed, std::size_t event_index,
-                          std::size_t attempt) noexcept {
+std::uint64_t replan_seed(std::uint64_t mission_seed, std::size_t event_index, std::size_t attempt) noexcept {
   // splitmix64 finaliser over the three inputs: distinct, well-mixed seeds per call.
-  std::uint64_t z = mission_seed + 0x9E3779B97F4A7C15ULL * (event_index + 1) +
-                    0xBF58476D1CE4E5B9ULL * (attempt + 1);
+  std::uint64_t z = mission_seed + 0x9E3779B97F4A7C15ULL * (event_index + 1) + 0xBF58476D1CE4E5B9ULL * (attempt + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
@@ -47,22 +45,20 @@ bool physically_hit(const EquivalentDigitalMap& map, const Vec3& p) {
 
 void record(Trajectory& flown, const VehicleState& s, const AppliedRates& rates, std::size_t target) {
   flown.points.push_back(s.position);
-  flown.extra_values.insert(flown.extra_values.end(),
-                            {s.time_s, s.yaw_rad, s.pitch_rad, rates.yaw_rate_radps,
-                             rates.pitch_rate_radps, double(target)});
+  flown.extra_values.insert(flown.extra_values.end(), {s.time_s, s.yaw_rad, s.pitch_rad, rates.yaw_rate_radps,
+                                                       rates.pitch_rate_radps, double(target)});
 }
 
 }  // namespace
 
-FlightSimulator::FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle,
-                                 CostWeights weights, SimulationOptions options)
+FlightSimulator::FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle, CostWeights weights,
+                                 SimulationOptions options)
     : initial_map_(initial_map), vehicle_(vehicle), weights_(weights), options_(options) {
   options_.global_fallback_options.stop = options_.stop;
 }
 
-SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
-                                      std::span<const PopUpEvent> events, LocalReplanner* local,
-                                      GlobalPlanner* fallback, std::uint64_t seed) const {
+SimulationResult FlightSimulator::run(std::span<const Vec3> reference, std::span<const PopUpEvent> events,
+                                      LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed) const {
   SimulationResult result;
   result.reference.assign(reference.begin(), reference.end());
   result.flown.extra_columns = {"t", "yaw", "pitch", "yaw_rate", "pitch_rate", "target"};
@@ -139,9 +135,8 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference,
       // It can hold only until its range is spent: with no way out found, that is not a
       // safe end (SimulationResult::safe).
       result.status = MissionStatus::Holding;
-      result.destinations_closed =
-          (mission.home_unreachable || !mission.validator.point_ok(mission.home)) &&
-          (mission.goal_unreachable || !mission.validator.point_ok(reference.back()));
+      result.destinations_closed = (mission.home_unreachable || !mission.validator.point_ok(mission.home)) &&
+                                   (mission.goal_unreachable || !mission.validator.point_ok(reference.back()));
       const double left_m = std::max(0.0, mission.max_range_m - mission.flown_m);
       result.reason = "holding in a validated loiter: no continuation and no way back found after " +
                       std::to_string(mission.retries) + " retries, with " + std::to_string(std::lround(left_m)) +

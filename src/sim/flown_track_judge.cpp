@@ -11,8 +11,7 @@
 namespace uavplan {
 
 ValidationReport judge_flown_track(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle,
-                             std::span<const PopUpEvent> events, const Trajectory& flown,
-                             double max_range_m) {
+                                   std::span<const PopUpEvent> events, const Trajectory& flown, double max_range_m) {
   const double margin_m = TrajectoryValidator::required_lateral_margin_m(vehicle, PathModel::Polyline);
   // Threats that appear before the first judged sample (a pop-up at t = 0) are fused
   // before the map is inflated by the judge's margin: one dilation of the whole grid, not

@@ -14,10 +14,9 @@ namespace uavplan {
 /// the map as it was at each moment: the track is cut at each event's appearance time and
 /// each part judged on `initial` with the events that had appeared by then, detected or
 /// not. Turns, climbs and the range (eq. 4, max_range_m) over the whole track, and its
-/// dynamics (check_flown_dynamics); eq. 3 is left out, samples are not waypoints. `initial` may carry any lateral margin: it is
-/// re-inflated with the bare one.
+/// dynamics (check_flown_dynamics); eq. 3 is left out, samples are not waypoints. `initial` may carry any lateral
+/// margin: it is re-inflated with the bare one.
 ValidationReport judge_flown_track(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle,
-                                   std::span<const PopUpEvent> events, const Trajectory& flown,
-                                   double max_range_m);
+                                   std::span<const PopUpEvent> events, const Trajectory& flown, double max_range_m);
 
 }  // namespace uavplan

@@ -68,8 +68,8 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       std::vector<Vec3> plan{x};
       plan.insert(plan.end(), local.detour.begin(), local.detour.end());
       plan.insert(plan.end(), old.begin() + std::ptrdiff_t(g) + 1, old.end());
-      const std::string reason = accept(local.detour, x, l, old[g], depart_point(old, g, m_.validator),
-                                        max_length, plan, x, 0);
+      const std::string reason =
+          accept(local.detour, x, l, old[g], depart_point(old, g, m_.validator), max_length, plan, x, 0);
       if (reason.empty()) {
         accepted = std::move(plan);
         used = e;
@@ -87,8 +87,8 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     std::string global_why;
     PlanStatus status = PlanStatus::NoPath;
     // On the way back this is the way back: a contingency, not cut by the decision budget.
-    accepted = global_from_hold(exits, old.back(), depart_point(old, old.size() - 1, m_.validator), !m_.returning,
-                                used, global_why, status);
+    accepted = global_from_hold(exits, old.back(), depart_point(old, old.size() - 1, m_.validator), !m_.returning, used,
+                                global_why, status);
     if (!accepted.empty()) {
       rec.reason = "global plan from the hold to the " + std::string(m_.returning ? "start" : "goal");
     } else {
@@ -131,8 +131,8 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
     }
   }
   if (accepted.empty()) {
-    rec.reason = (now ? "the hold became unsafe and " : "") + std::string("no continuation from the hold yet (") +
-                 why + ")";
+    rec.reason =
+        (now ? "the hold became unsafe and " : "") + std::string("no continuation from the hold yet (") + why + ")";
     rec.decision_s = seconds_since(t0);
     result.contingencies.push_back(rec);
     if (no_route) m_.retries = std::max<std::size_t>(options_.max_hold_retries, 1);  // nothing will change
@@ -195,8 +195,15 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
     for (std::size_t e = 0; e < exits.size() && !(budgeted && decision_spent()); ++e) {
       if (!lattice && e > 0) break;  // the grid ignores the exit's heading
       const HoldExit& ex = exits[e];
-      PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, ex.l, target,
-                              std::max(1.0, m_.max_range_m - ex.flown_m - (ex.l - ex.x).norm()), ex.x, depart};
+      PlanningProblem problem{*m_.map,
+                              vehicle_,
+                              m_.validator,
+                              m_.cost,
+                              ex.l,
+                              target,
+                              std::max(1.0, m_.max_range_m - ex.flown_m - (ex.l - ex.x).norm()),
+                              ex.x,
+                              depart};
       PlannerOptions budget = options_.global_fallback_options;
       if (lattice) {
         budget.time_budget_s = std::min(budget.time_budget_s, seconds_until(lattice_deadline));
@@ -216,7 +223,8 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
       }
       std::vector<Vec3> route{ex.x};
       route.insert(route.end(), plan.trajectory.points.begin(), plan.trajectory.points.end());
-      if (!plan.verdict.feasible() || !check_remaining(m_.validator, m_.cost, m_.validator.path_of(route), 0.0).safe()) {
+      if (!plan.verdict.feasible() ||
+          !check_remaining(m_.validator, m_.cost, m_.validator.path_of(route), 0.0).safe()) {
         why = "the validator rejects " + std::string(planner->name()) + "'s plan from the hold";
         continue;
       }

@@ -32,7 +32,7 @@ Harm Replanning::fly_on_harm(const VehicleState& state, double horizon_m) const 
 }
 
 ReplanAction Replanning::least_harm(const VehicleState& state, ContingencyRecord& rec,
-                                   std::optional<double> unsafe_ahead_m) {
+                                    std::optional<double> unsafe_ahead_m) {
   const double certified = m_.validator.radii().horizontal_m;
   std::vector<double> radii;
   if (vehicle_.max_yaw_rate_radps > 0.0) radii.push_back(vehicle_.speed_mps / vehicle_.max_yaw_rate_radps);
@@ -74,11 +74,12 @@ ReplanAction Replanning::least_harm(const VehicleState& state, ContingencyRecord
   rec.action = ReplanAction::LeastHarm;
   rec.centre = Vec3(best.manoeuvre.hold.centre.x(), best.manoeuvre.hold.centre.y(), best.manoeuvre.hold.altitude_m);
   rec.radius_m = best.manoeuvre.hold.radius_m;
-  rec.reason = "nothing certified: " + best.manoeuvre.describe() +
-               (!best.harm.clear() ? " leaves the least, " + amount(best.harm.worst_m) + " m past a limit for " +
-                                         std::to_string(std::lround(best.harm.past_m)) + " m (flying on: " +
-                                         amount(on.worst_m) + " m for " + std::to_string(std::lround(on.past_m)) + " m)"
-                                   : " keeps clear of the bare limits (flying on: " + amount(on.worst_m) + " m past one)");
+  rec.reason =
+      "nothing certified: " + best.manoeuvre.describe() +
+      (!best.harm.clear() ? " leaves the least, " + amount(best.harm.worst_m) + " m past a limit for " +
+                                std::to_string(std::lround(best.harm.past_m)) + " m (flying on: " + amount(on.worst_m) +
+                                " m for " + std::to_string(std::lround(on.past_m)) + " m)"
+                          : " keeps clear of the bare limits (flying on: " + amount(on.worst_m) + " m past one)");
   return ReplanAction::LeastHarm;
 }
 

@@ -8,8 +8,7 @@
 
 namespace uavplan {
 
-PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
-                          const MissionConfig& config) {
+PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map, const MissionConfig& config) {
   std::unique_ptr<GlobalPlanner> global = make_global_planner(config.global_planner);
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
@@ -27,8 +26,8 @@ PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& 
   return global->plan(problem, options);
 }
 
-MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
-                         const MissionConfig& config, const PlanResult& reference) {
+MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map, const MissionConfig& config,
+                         const PlanResult& reference) {
   MissionRun run;
   run.global_planner = config.global_planner;
   run.local_replanner = config.local_replanner;
@@ -37,14 +36,12 @@ MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& m
   if (reference.trajectory.size() < 2) return run;
   std::unique_ptr<LocalReplanner> local = make_local_replanner(config.local_replanner);
   // The fallback belongs to replanning: the "none" local replanner flies the reference unchanged.
-  std::unique_ptr<GlobalPlanner> fallback = config.global_fallback && local != nullptr
-                                                ? make_global_planner(config.global_planner)
-                                                : nullptr;
+  std::unique_ptr<GlobalPlanner> fallback =
+      config.global_fallback && local != nullptr ? make_global_planner(config.global_planner) : nullptr;
   SimulationOptions simulation = config.simulation;
   simulation.stop = config.stop;
   const FlightSimulator simulator(map, scenario.vehicle, scenario.cost, simulation);
-  run.flight = simulator.run(reference.trajectory.points, scenario.events, local.get(), fallback.get(),
-                             run.seed);
+  run.flight = simulator.run(reference.trajectory.points, scenario.events, local.get(), fallback.get(), run.seed);
   return run;
 }
 

@@ -25,9 +25,7 @@ double projection_parameter(const PathPiece& piece, const Vec2& p) noexcept {
 
 }  // namespace
 
-double flight_path_angle_rad(const PathPiece& piece, double u) noexcept {
-  return std::atan(piece.grade_at(u));
-}
+double flight_path_angle_rad(const PathPiece& piece, double u) noexcept { return std::atan(piece.grade_at(u)); }
 
 PathProgress advance_along(const FlyablePath& path, PathProgress from, double horizontal_m) noexcept {
   PathProgress at = from;
@@ -50,8 +48,7 @@ PathProgress advance_along(const FlyablePath& path, PathProgress from, double ho
   return at;
 }
 
-TrackError PathGuidance::locate(const FlyablePath& path, const Vec3& position,
-                                PathProgress hint) const noexcept {
+TrackError PathGuidance::locate(const FlyablePath& path, const Vec3& position, PathProgress hint) const noexcept {
   TrackError e;
   if (path.pieces.empty()) return e;
   const Vec2 p = horizontal(position);
@@ -83,10 +80,8 @@ RateCommand PathGuidance::command(const VehicleState& state, double speed_mps, c
   const double step_h = speed_mps * std::cos(state.pitch_rad) * dt_;
   const PathProgress ahead = advance_along(path, where.at, step_h);
   const PathPiece& piece = path.pieces[ahead.piece];
-  const double heading = piece.heading_at(ahead.u) -
-                         std::atan(where.cross_track_m / options_.cross_track_length_m);
-  const double pitch = flight_path_angle_rad(piece, ahead.u) -
-                       std::atan(where.above_m / options_.altitude_length_m);
+  const double heading = piece.heading_at(ahead.u) - std::atan(where.cross_track_m / options_.cross_track_length_m);
+  const double pitch = flight_path_angle_rad(piece, ahead.u) - std::atan(where.above_m / options_.altitude_length_m);
   cmd.yaw_rate_radps = wrap_angle_rad(heading - state.yaw_rad) / dt_;
   cmd.pitch_rate_radps = (pitch - state.pitch_rad) / dt_;
   return cmd;

@@ -8,12 +8,11 @@ namespace uavplan {
 namespace {
 
 bool inside_grown(const MapBounds& box, double margin_m, const Vec3& p) noexcept {
-  return p.x() >= box.x_min_m - margin_m && p.x() <= box.x_max_m + margin_m &&
-         p.y() >= box.y_min_m - margin_m && p.y() <= box.y_max_m + margin_m;
+  return p.x() >= box.x_min_m - margin_m && p.x() <= box.x_max_m + margin_m && p.y() >= box.y_min_m - margin_m &&
+         p.y() <= box.y_max_m + margin_m;
 }
 
-Vec3 point_at_s(std::span<const Vec3> plan, std::span<const double> s, std::size_t segment_end,
-                double at) noexcept {
+Vec3 point_at_s(std::span<const Vec3> plan, std::span<const double> s, std::size_t segment_end, double at) noexcept {
   const Vec3& a = plan[segment_end - 1];
   const Vec3& b = plan[segment_end];
   const double len = s[segment_end] - s[segment_end - 1];
@@ -64,8 +63,8 @@ Vec3 point_along_plan(std::span<const Vec3> plan, const PlanPosition& from, doub
   return plan.back();
 }
 
-RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost,
-                               const FlyablePath& path, double from_m) {
+RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost, const FlyablePath& path,
+                               double from_m) {
   RemainingCheck check;
   if (path.pieces.empty()) return check;
   check.safety = validator.check_safety(path, from_m).violations;
@@ -90,9 +89,7 @@ RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostM
       return from_start ? bad : 1.0 - bad;
     };
     const std::size_t leg = rest.leg;
-    auto polyline_s = [&](double u) {
-      return locate_on_leg(path.waypoints, rest.at(u), leg).s_m;
-    };
+    auto polyline_s = [&](double u) { return locate_on_leg(path.waypoints, rest.at(u), leg).s_m; };
     const double first = polyline_s(bisect(true));
     const double last = polyline_s(bisect(false));
     if (!check.first_bad_s_m) check.first_bad_s_m = first;
@@ -101,10 +98,8 @@ RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostM
   return check;
 }
 
-std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
-                                               const PlanPosition& vehicle, double lead_m,
-                                               double min_lead_m, double min_leg_m,
-                                               std::optional<double> first_bad_s_m,
+std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan, const PlanPosition& vehicle, double lead_m,
+                                               double min_lead_m, double min_leg_m, std::optional<double> first_bad_s_m,
                                                std::string& reason) {
   if (plan.size() < 2) {
     reason = "the plan has fewer than two waypoints";
@@ -177,8 +172,8 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
 
 std::vector<std::size_t> candidate_local_goals(std::span<const Vec3> plan, const DetourStart& start,
                                                std::optional<double> last_bad_s_m,
-                                               std::span<const MapBounds> footprints,
-                                               double margin_m, std::size_t max_count) {
+                                               std::span<const MapBounds> footprints, double margin_m,
+                                               std::size_t max_count) {
   std::vector<std::size_t> goals;
   if (plan.size() < 2 || max_count == 0) return goals;
   const std::vector<double> s = cumulative_length_m(plan);
@@ -212,8 +207,8 @@ std::vector<std::size_t> candidate_local_goals(std::span<const Vec3> plan, const
   return goals;
 }
 
-std::vector<Vec3> splice_detour(std::span<const Vec3> plan, const DetourStart& start,
-                                std::span<const Vec3> detour, std::size_t goal_index) {
+std::vector<Vec3> splice_detour(std::span<const Vec3> plan, const DetourStart& start, std::span<const Vec3> detour,
+                                std::size_t goal_index) {
   std::vector<Vec3> out(plan.begin(), plan.begin() + static_cast<std::ptrdiff_t>(start.segment_end));
   out.push_back(start.at_waypoint ? plan[start.segment_end] : start.point);
   for (std::size_t i = 1; i + 1 < detour.size(); ++i) out.push_back(detour[i]);
@@ -221,8 +216,7 @@ std::vector<Vec3> splice_detour(std::span<const Vec3> plan, const DetourStart& s
   return out;
 }
 
-Vec3 depart_point(std::span<const Vec3> plan, std::size_t goal_index,
-                  const TrajectoryValidator& validator) {
+Vec3 depart_point(std::span<const Vec3> plan, std::size_t goal_index, const TrajectoryValidator& validator) {
   if (goal_index + 1 < plan.size()) return plan[goal_index + 1];
   const Vec3& g = plan[goal_index];
   Vec2 dir = goal_index > 0 ? Vec2(horizontal(g) - horizontal(plan[goal_index - 1])) : Vec2::UnitX();

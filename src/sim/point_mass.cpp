@@ -19,8 +19,7 @@ double PointMassKinematics::turn_radius_m() const noexcept {
                                           : std::numeric_limits<double>::infinity();
 }
 
-AppliedRates PointMassKinematics::step(VehicleState& state, const RateCommand& command,
-                                       double dt_s) const noexcept {
+AppliedRates PointMassKinematics::step(VehicleState& state, const RateCommand& command, double dt_s) const noexcept {
   const double eta_max = limits_.max_yaw_rate_radps;
   const double mu_max = limits_.max_pitch_rate_radps;
   const double eta = std::clamp(command.yaw_rate_radps, -eta_max, eta_max);
@@ -39,9 +38,9 @@ AppliedRates PointMassKinematics::step(VehicleState& state, const RateCommand& c
   const double yaw_mid = 0.5 * (yaw0 + yaw1);
   const double pitch_mid = 0.5 * (pitch0 + pitch1);
   const double v = limits_.speed_mps;
-  state.position += dt_s * v *
-                    Vec3(std::cos(yaw_mid) * std::cos(pitch_mid),
-                         std::sin(yaw_mid) * std::cos(pitch_mid), std::sin(pitch_mid));
+  state.position +=
+      dt_s * v *
+      Vec3(std::cos(yaw_mid) * std::cos(pitch_mid), std::sin(yaw_mid) * std::cos(pitch_mid), std::sin(pitch_mid));
   state.yaw_rad = wrap_angle_rad(yaw1);
   state.pitch_rad = pitch1;
   state.time_s += dt_s;

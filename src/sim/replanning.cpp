@@ -23,8 +23,8 @@ std::string describe(const std::vector<Violation>& violations) {
       break;
     }
     if (shown > 1) out << ", ";
-    out << to_string(v.kind) << " at (" << std::lround(v.where.x()) << ", " << std::lround(v.where.y())
-        << ", " << std::lround(v.where.z()) << ") by " << v.amount;
+    out << to_string(v.kind) << " at (" << std::lround(v.where.x()) << ", " << std::lround(v.where.y()) << ", "
+        << std::lround(v.where.z()) << ") by " << v.amount;
   }
   return out.str();
 }
@@ -37,7 +37,7 @@ MapBounds footprint_of(const PopUpEvent& event, double min_probability, double u
 }
 
 void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-            const VehicleState& state, const EventMonitor& monitor, SimulationResult& result) {
+                        const VehicleState& state, const EventMonitor& monitor, SimulationResult& result) {
   const double exposure_before = check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m;
   std::vector<MapBounds> footprints;
   const std::size_t first_record = result.detections.size();
@@ -66,7 +66,8 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
     if (least_harm_m_) {
       around = *least_harm_m_ > 0.0;
     } else {
-      const double full_rate = vehicle_.max_yaw_rate_radps > 0.0 ? vehicle_.speed_mps / vehicle_.max_yaw_rate_radps : 0.0;
+      const double full_rate =
+          vehicle_.max_yaw_rate_radps > 0.0 ? vehicle_.speed_mps / vehicle_.max_yaw_rate_radps : 0.0;
       const double radii[] = {full_rate};
       around = !least_harmful_escape(*m_.map, vehicle_, escape_flight(), state, radii, 0).harm.clear();
     }
@@ -93,8 +94,8 @@ void Replanning::tick(std::span<const PopUpEvent> events, const VehicleState& st
   respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m, result);
 }
 
-Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
-                 SimulationResult& result) {
+Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, const VehicleState& state,
+                                         double exposure_before, SimulationResult& result) {
   Response r;
   const double s_now = m_.route_s();
   RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, check_from_m());
@@ -105,8 +106,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   std::string trigger;
   if (!check.safe()) {
     trigger = describe(check.safety);
-  } else if (r.added_exposure_m >
-             options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
+  } else if (r.added_exposure_m > options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
     trigger = "exposure +" + std::to_string(std::lround(r.added_exposure_m)) + " m over the threshold";
   }
   pending_.unresolved = false;
@@ -167,8 +167,8 @@ double Replanning::budget_for(double cap) const {
 bool Replanning::decision_spent() const { return budget_for(1.0) <= 0.0; }
 
 LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
-                      std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
-                      ReplanAttempt& attempt) {
+                                  std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
+                                  ReplanAttempt& attempt) {
   attempt.planner = std::string(local_->name());
   attempt.goal_index = goal;
   attempt.local_goal = plan[goal];
@@ -193,8 +193,8 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
 }
 
 bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-            const VehicleState& state, const RemainingCheck& check, const std::string& trigger,
-            const std::vector<MapBounds>& footprints, SimulationResult& result) {
+                        const VehicleState& state, const RemainingCheck& check, const std::string& trigger,
+                        const std::vector<MapBounds>& footprints, SimulationResult& result) {
   ReplanRecord rec = new_record(events, found, state, trigger, result);
   const PlanPosition where = where_on_plan(state);
   std::string why;
@@ -223,9 +223,9 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
       rec.latency_s += attempt.latency_s;
       if (local.status == LocalStatus::Success) {
         std::vector<Vec3> spliced = splice_detour(m_.plan, *start, local.detour, g);
-        attempt.reason = accept(local.detour, start->approach_from, start->point, m_.plan[g],
-                                depart_point(m_.plan, g, m_.validator), max_length, spliced, state.position,
-                                m_.current_leg());
+        attempt.reason =
+            accept(local.detour, start->approach_from, start->point, m_.plan[g], depart_point(m_.plan, g, m_.validator),
+                   max_length, spliced, state.position, m_.current_leg());
         attempt.accepted = attempt.reason.empty();
         if (attempt.accepted) {
           attempt.reason = "validator accepts the detour and the rest of the plan";
@@ -243,8 +243,9 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
   }
   if (!rec.accepted) {
     rec.reason = local_ == nullptr && (fallback_ == nullptr || !options_.global_fallback) ? "no replanner"
-                 : decision_spent() ? "the decision's budget ran out before an attempt gave a detour the validator accepts"
-                                    : "no attempt gave a detour the validator accepts";
+                 : decision_spent()
+                     ? "the decision's budget ran out before an attempt gave a detour the validator accepts"
+                     : "no attempt gave a detour the validator accepts";
   }
   rec.late = rec.latency_s > rec.lead_distance_m / vehicle_.speed_mps;
   const bool accepted = rec.accepted;
@@ -253,8 +254,8 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
 }
 
 ReplanRecord Replanning::new_record(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-                        const VehicleState& state, const std::string& trigger,
-                        const SimulationResult& result) const {
+                                    const VehicleState& state, const std::string& trigger,
+                                    const SimulationResult& result) const {
   ReplanRecord rec;
   rec.index = result.replans.size();
   rec.time_s = state.time_s;
@@ -268,19 +269,17 @@ ReplanRecord Replanning::new_record(std::span<const PopUpEvent> events, const st
 }
 
 std::optional<DetourStart> Replanning::detour_start(const PlanPosition& where, const RemainingCheck& check,
-                                        std::string& why) const {
+                                                    std::string& why) const {
   const double step_m = vehicle_.speed_mps * options_.time_step_s;
   const double lead_m = vehicle_.speed_mps * options_.replan_lead_time_s;
-  return choose_detour_start(m_.plan, where, lead_m, 2.0 * step_m, vehicle_.min_leg_length_m,
-                             check.first_bad_s_m, why);
+  return choose_detour_start(m_.plan, where, lead_m, 2.0 * step_m, vehicle_.min_leg_length_m, check.first_bad_s_m, why);
 }
 
 std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const RemainingCheck& check,
-                                     const std::vector<MapBounds>& footprints,
-                                     const std::vector<std::size_t>& found,
-                                     std::span<const PopUpEvent> events) const {
-  const double margin = options_.influence_margin_m > 0.0 ? options_.influence_margin_m
-                                                          : vehicle_.min_leg_length_m;
+                                                 const std::vector<MapBounds>& footprints,
+                                                 const std::vector<std::size_t>& found,
+                                                 std::span<const PopUpEvent> events) const {
+  const double margin = options_.influence_margin_m > 0.0 ? options_.influence_margin_m : vehicle_.min_leg_length_m;
   // Past the unsafe part by a margin, and outside every new no-fly zone; a threat's
   // footprint only counts when it made the plan too exposed rather than unsafe (its
   // reach in clearance is what the unsafe part already measures).
@@ -323,8 +322,8 @@ PathProgress progress_on(const FlyablePath& path, const Vec3& position, std::siz
 }
 
 std::string Replanning::accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
-                   const Vec3& goal, const Vec3& depart, double max_length_m,
-                   const std::vector<Vec3>& new_plan, const Vec3& position, std::size_t vehicle_leg) const {
+                               const Vec3& goal, const Vec3& depart, double max_length_m,
+                               const std::vector<Vec3>& new_plan, const Vec3& position, std::size_t vehicle_leg) const {
   if (detour.size() < 2) return "detour has fewer than two points";
   if ((detour.front() - start).norm() > 1.0 || (detour.back() - goal).norm() > 1.0) {
     return "detour does not join the plan at the local start and goal";
@@ -371,14 +370,12 @@ std::string Replanning::late_join(const FlyablePath& path, const Vec3& position,
 
 CostBreakdown Replanning::replaced_cost(const DetourStart& start, std::size_t goal) const {
   std::vector<Vec3> old{start.point};
-  for (std::size_t i = start.segment_end + (start.at_waypoint ? 1 : 0); i <= goal; ++i) {
-    old.push_back(m_.plan[i]);
-  }
+  for (std::size_t i = start.segment_end + (start.at_waypoint ? 1 : 0); i <= goal; ++i) { old.push_back(m_.plan[i]); }
   return m_.cost.evaluate(m_.validator.path_of(old));
 }
 
 void Replanning::adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
-           const ReplanAttempt& attempt) {
+                       const ReplanAttempt& attempt) {
   const std::size_t leg = m_.current_leg();
   m_.set_plan(std::move(plan));
   relocate(state, leg);
@@ -417,8 +414,9 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
   // Judged with the same depart point as the local attempts, so the planner knows the
   // turn it will be held to at the goal.
   const Vec3 depart = depart_point(m_.plan, m_.plan.size() - 1, m_.validator);
-  PlanningProblem problem{*m_.map, vehicle_, m_.validator, m_.cost, start.point, m_.plan.back(),
-                          attempt.max_length_m, start.approach_from, depart};
+  PlanningProblem problem{*m_.map,     vehicle_,       m_.validator,         m_.cost,
+                          start.point, m_.plan.back(), attempt.max_length_m, start.approach_from,
+                          depart};
   PlannerOptions budget = options_.global_fallback_options;
   budget.time_budget_s = budget_for(budget.time_budget_s);
   const auto t0 = Clock::now();
@@ -428,8 +426,8 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
   fill_global_attempt(plan, attempt);
   if (plan.found()) {
     std::vector<Vec3> spliced = splice_detour(m_.plan, start, plan.trajectory.points, m_.plan.size() - 1);
-    attempt.reason = accept(plan.trajectory.points, start.approach_from, start.point, m_.plan.back(),
-                            depart, attempt.max_length_m, spliced, state.position, m_.current_leg());
+    attempt.reason = accept(plan.trajectory.points, start.approach_from, start.point, m_.plan.back(), depart,
+                            attempt.max_length_m, spliced, state.position, m_.current_leg());
     attempt.accepted = attempt.reason.empty();
     if (attempt.accepted) {
       attempt.reason = "global re-plan from the local start accepted by the validator";

@@ -78,9 +78,7 @@ struct Mission {
   std::size_t resume_event = 0;
 
   Mission(const EquivalentDigitalMap& initial, const VehicleLimits& vehicle, CostWeights weights)
-      : map(std::make_shared<EquivalentDigitalMap>(initial)),
-        validator(*map, vehicle),
-        cost(*map, weights) {}
+      : map(std::make_shared<EquivalentDigitalMap>(initial)), validator(*map, vehicle), cost(*map, weights) {}
 
   /// The route begins with this many pieces flown before plan[0]: the rest of a hold's
   /// circle to the exit the plan leaves from.
@@ -157,8 +155,8 @@ inline PathGuidanceOptions flight_guidance_options(const SimulationOptions& opti
 
 class Replanning {
  public:
-  Replanning(Mission& mission, const VehicleLimits& vehicle, const SimulationOptions& options,
-             LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed)
+  Replanning(Mission& mission, const VehicleLimits& vehicle, const SimulationOptions& options, LocalReplanner* local,
+             GlobalPlanner* fallback, std::uint64_t seed)
       : m_(mission),
         vehicle_(vehicle),
         options_(options),
@@ -168,8 +166,8 @@ class Replanning {
         guidance_(flight_guidance_options(options, vehicle), options.time_step_s),
         kinematics_(vehicle) {}
   /// Fuses the newly known events and repairs the plan if it has become unacceptable.
-  void handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-              const VehicleState& state, const EventMonitor& monitor, SimulationResult& result);
+  void handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found, const VehicleState& state,
+              const EventMonitor& monitor, SimulationResult& result);
   /// Called every step: a hold retries on its schedule, and a plan left unsafe after a
   /// failed repair (nothing could be validated) is looked at again every lead time: the
   /// vehicle keeps trying to get out rather than flying on into it.
@@ -202,32 +200,28 @@ class Replanning {
   bool decision_spent() const;
 
   PlanPosition where_on_plan(const VehicleState& state) const;
-  LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
-                        std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
-                        ReplanAttempt& attempt);
-  bool repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-              const VehicleState& state, const RemainingCheck& check, const std::string& trigger,
-              const std::vector<MapBounds>& footprints, SimulationResult& result);
+  LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan, std::size_t goal,
+                        double max_length, std::uint64_t seed, double window, double budget, ReplanAttempt& attempt);
+  bool repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found, const VehicleState& state,
+              const RemainingCheck& check, const std::string& trigger, const std::vector<MapBounds>& footprints,
+              SimulationResult& result);
   ReplanRecord new_record(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
-                          const VehicleState& state, const std::string& trigger,
-                          const SimulationResult& result) const;
+                          const VehicleState& state, const std::string& trigger, const SimulationResult& result) const;
   std::optional<DetourStart> detour_start(const PlanPosition& where, const RemainingCheck& check,
                                           std::string& why) const;
   std::vector<std::size_t> local_goals(const DetourStart& start, const RemainingCheck& check,
-                                       const std::vector<MapBounds>& footprints,
-                                       const std::vector<std::size_t>& found,
+                                       const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
                                        std::span<const PopUpEvent> events) const;
   /// Empty when acceptable, else why not. The detour is judged joined to the plan at both
   /// ends, and the whole new plan from the vehicle (at `position` on leg `vehicle_leg` of
   /// it) on must be flyable and safe as flown.
-  std::string accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start,
-                     const Vec3& goal, const Vec3& depart, double max_length_m,
-                     const std::vector<Vec3>& new_plan, const Vec3& position, std::size_t vehicle_leg) const;
+  std::string accept(const std::vector<Vec3>& detour, const Vec3& approach, const Vec3& start, const Vec3& goal,
+                     const Vec3& depart, double max_length_m, const std::vector<Vec3>& new_plan, const Vec3& position,
+                     std::size_t vehicle_leg) const;
   CostBreakdown replaced_cost(const DetourStart& start, std::size_t goal) const;
   /// The new plan replaces the old one; the vehicle's leg is unchanged (the detour starts
   /// ahead of it), so its progress is found again from the first piece of that leg.
-  void adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec,
-             const ReplanAttempt& attempt);
+  void adopt(std::vector<Vec3> plan, const VehicleState& state, ReplanRecord& rec, const ReplanAttempt& attempt);
   void relocate(const VehicleState& state, std::size_t leg);
   /// The flight's range left for a plan from the vehicle to the point plan_s_m along the
   /// plan (SPEC §4 eq. 4 counts the whole flight: what was flown, holds included, and
@@ -244,9 +238,8 @@ class Replanning {
   static void fill_global_attempt(const PlanResult& plan, ReplanAttempt& attempt);
   // ---- contingency (SPEC §4.1: a safe answer when no detour exists) ----
   ReplanAction contingency(const VehicleState& state, const RemainingCheck& check,
-                          const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
-                          std::span<const PopUpEvent> events, std::size_t event_index,
-                          SimulationResult& result);
+                           const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
+                           std::span<const PopUpEvent> events, std::size_t event_index, SimulationResult& result);
   /// Where a hold starts: tangentially at the detour start on the plan; at once where the
   /// vehicle is, on its heading (the unsafe part is too close for anything else); or, when
   /// no certified hold fits at all, an emergency loiter after up to two laps of straight
@@ -274,7 +267,7 @@ class Replanning {
   /// unsafe_ahead_m: how far along the plan from the vehicle its unsafe part ends, when
   /// known: flying on is judged that far (and a lap on) at least.
   ReplanAction least_harm(const VehicleState& state, ContingencyRecord& rec,
-                         std::optional<double> unsafe_ahead_m = std::nullopt);
+                          std::optional<double> unsafe_ahead_m = std::nullopt);
   /// The harm of flying on along the route from the vehicle for horizon_m.
   Harm fly_on_harm(const VehicleState& state, double horizon_m) const;
   /// The route becomes the way to the hold (if any), the straight lead-in and the circle.

@@ -40,8 +40,8 @@ class Run {
 
 }  // namespace
 
-std::vector<Violation> check_flown_dynamics(std::span<const Vec3> p, std::span<const double> t,
-                                            const VehicleLimits& v, const FlownDynamicsTolerance& tol) {
+std::vector<Violation> check_flown_dynamics(std::span<const Vec3> p, std::span<const double> t, const VehicleLimits& v,
+                                            const FlownDynamicsTolerance& tol) {
   std::vector<Violation> out;
   const std::size_t n = std::min(p.size(), t.size());
   Run order(ViolationKind::TimeOrder), speed(ViolationKind::Speed), yaw(ViolationKind::TurnRate),

@@ -63,8 +63,8 @@ double piece_climb_rad(const PathPiece& p) noexcept {
 /// Where, along a piece, it is inside the zone (grown by the margin) at an altitude
 /// inside the zone's band (widened by the allowance). Returns the horizontal length of
 /// that stretch (0: no conflict) and its middle.
-double zone_conflict(const PathPiece& piece, const NoFlyZone& zone, double margin_m,
-                     double allowance_m, double& u_mid) {
+double zone_conflict(const PathPiece& piece, const NoFlyZone& zone, double margin_m, double allowance_m,
+                     double& u_mid) {
   PieceIntervals near;
   if (zone.shape == NoFlyZone::Shape::Circle) {
     intervals_in_circle(piece, zone.centre, zone.radius_m + margin_m, near);
@@ -99,8 +99,7 @@ struct Stretch {
   Violation worst{};
   double best_piece = 0.0;
 
-  void observe(bool violated, double amount, const Vec3& where, std::size_t leg,
-               std::vector<Violation>& out) {
+  void observe(bool violated, double amount, const Vec3& where, std::size_t leg, std::vector<Violation>& out) {
     if (!violated) {
       flush(out);
       return;
@@ -123,13 +122,11 @@ struct Stretch {
 
 }  // namespace
 
-double TrajectoryValidator::required_lateral_margin_m(const VehicleLimits& limits,
-                                                      PathModel model) noexcept {
+double TrajectoryValidator::required_lateral_margin_m(const VehicleLimits& limits, PathModel model) noexcept {
   return limits.min_lateral_clearance_m + (model == PathModel::Flyable ? limits.tracking_tolerance_m : 0.0);
 }
 
-TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits,
-                                         ValidatorOptions options)
+TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits, ValidatorOptions options)
     : map_(map), limits_(limits), model_(options.path_model) {
   const double need = required_lateral_margin_m(limits, model_);
   if (!(std::abs(map.lateral_margin_m() - need) <= 1e-9)) {
@@ -137,8 +134,7 @@ TrajectoryValidator::TrajectoryValidator(const MapQuery& map, const VehicleLimit
     std::snprintf(buf, sizeof buf,
                   "the map is inflated by a lateral margin of %.3f m but this validator needs "
                   "%.3f m (vehicle min_lateral_clearance_m%s): build the map with that margin",
-                  map.lateral_margin_m(), need,
-                  model_ == PathModel::Flyable ? " + tracking_tolerance_m" : "");
+                  map.lateral_margin_m(), need, model_ == PathModel::Flyable ? " + tracking_tolerance_m" : "");
     throw std::invalid_argument(buf);
   }
   allowance_m_ = model_ == PathModel::Flyable ? limits.tracking_tolerance_m : 0.0;
@@ -198,9 +194,7 @@ bool TrajectoryValidator::point_ok(const Vec3& p) const {
   return true;
 }
 
-bool TrajectoryValidator::segment_ok(const Vec3& a, const Vec3& b) const {
-  return piece_ok(PathPiece::line(a, b, 0));
-}
+bool TrajectoryValidator::segment_ok(const Vec3& a, const Vec3& b) const { return piece_ok(PathPiece::line(a, b, 0)); }
 
 bool TrajectoryValidator::piece_ok(const PathPiece& piece) const {
   if (!finite_piece(piece)) return false;
@@ -282,8 +276,8 @@ bool TrajectoryValidator::corner_clear_uncut(const Vec3& a, const Vec3& b, const
   return corner_clear_at_once(a, b, c, z_low - rounding, z_high + rounding);
 }
 
-bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c,
-                                               double z_low, double z_high) const {
+bool TrajectoryValidator::corner_clear_at_once(const Vec3& a, const Vec3& b, const Vec3& c, double z_low,
+                                               double z_high) const {
   if (!(z_low <= z_high)) return z_low == inf;  // no piece to judge
   // The pieces run along the legs and round an arc tangent to both, so over the triangle
   // of the half legs' ends and b (grown by a metre for the tangent's length tolerance).
@@ -378,8 +372,8 @@ ValidationReport TrajectoryValidator::judge(const FlyablePath& path, const Valid
   auto& out = report.violations;
   const std::vector<Vec3>& points = path.waypoints;
   if (points.size() < 2) {
-    out.push_back({ViolationKind::TooFewPoints, 0,
-                   points.empty() ? Vec3::Zero() : points.front(), double(points.size())});
+    out.push_back(
+        {ViolationKind::TooFewPoints, 0, points.empty() ? Vec3::Zero() : points.front(), double(points.size())});
     return report;
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -458,7 +452,8 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m, V
 
     const MapBounds box = piece.horizontal_bounds();
     const double outside = outside_distance_m(flyable_bounds_, box);
-    bounds.observe(outside > 0.0, outside, outside > 0.0 ? first_exit(piece, flyable_bounds_) : piece.at(0.5), leg, out);
+    bounds.observe(outside > 0.0, outside, outside > 0.0 ? first_exit(piece, flyable_bounds_) : piece.at(0.5), leg,
+                   out);
 
     const PieceExtremum floor = map_.max_floor_excess(piece, precise);
     const double gap = -floor.value;
@@ -519,8 +514,8 @@ void TrajectoryValidator::check_pieces(const FlyablePath& path, double from_m, V
       excess_u = agl.u;
     }
     ceiling.observe(excess > length_tolerance_m, excess, piece.at(excess_u), leg, out);
-    if (screening && (bounds.active || clearance.active || lateral.active || zone.active ||
-                      ceiling.active || climb_stretch.active)) {
+    if (screening && (bounds.active || clearance.active || lateral.active || zone.active || ceiling.active ||
+                      climb_stretch.active)) {
       break;  // the verdict is settled
     }
   }

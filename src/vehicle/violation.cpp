@@ -29,8 +29,8 @@ std::string_view to_string(ViolationKind kind) noexcept {
 }
 
 std::size_t ValidationReport::count(ViolationKind kind) const noexcept {
-  return static_cast<std::size_t>(std::count_if(
-      violations.begin(), violations.end(), [kind](const Violation& v) { return v.kind == kind; }));
+  return static_cast<std::size_t>(
+      std::count_if(violations.begin(), violations.end(), [kind](const Violation& v) { return v.kind == kind; }));
 }
 
 }  // namespace uavplan

@@ -233,9 +233,7 @@ Measured measure(const std::vector<Point>& points, const RawTile& tile, const Li
       }
     }
   }
-  if (limits.ceiling_agl_m) {
-    EXPECT_LE(m.ceiling, 0.0) << what << ": above the ceiling over the raw ground";
-  }
+  if (limits.ceiling_agl_m) { EXPECT_LE(m.ceiling, 0.0) << what << ": above the ceiling over the raw ground"; }
   if (limits.clearance_m) {
     EXPECT_GE(m.clearance, *limits.clearance_m) << what << ": below h_min over the raw ground";
   }
@@ -266,9 +264,7 @@ void check_exported_zones(const fs::path& run, const RawTile& tile, const std::v
     for (const auto& f : mission["features"]) {
       if (f["properties"]["kind"] != "no_fly_zone" || f["properties"]["name"] != z.name) continue;
       found = true;
-      if (z.floor_agl_m) {
-        EXPECT_LE(double(f["properties"]["floor_amsl_m"]), lowest + *z.floor_agl_m) << z.name;
-      }
+      if (z.floor_agl_m) { EXPECT_LE(double(f["properties"]["floor_amsl_m"]), lowest + *z.floor_agl_m) << z.name; }
       if (z.ceiling_agl_m) {
         EXPECT_GE(double(f["properties"]["ceiling_amsl_m"]), highest + *z.ceiling_agl_m) << z.name;
       }
@@ -400,9 +396,7 @@ TEST(AglLimitsCli, RealGabonUnderACeilingAboveGroundWithEitherResampling) {
     const Outcome o = run_and_measure(scenario, dir / resampling, tile, limits, gabon_origin, 20000.0);
     EXPECT_TRUE(o.planned);
     // The ceiling shapes the route: the certified path comes within 40 m of it.
-    if (o.planned) {
-      EXPECT_GT(o.certified.ceiling, -40.0);
-    }
+    if (o.planned) { EXPECT_GT(o.certified.ceiling, -40.0); }
   }
   fs::remove_all(dir);
 }
@@ -417,9 +411,9 @@ TEST(AglLimitsCli, RealGabonZonesWithFloorsAndCeilingsAboveGround) {
   ASSERT_TRUE(tile.loaded());
   const fs::path dir = fresh_dir("agl-gabon-zones");
   fs::create_directories(dir);
-  const std::vector<AglZone> zones{box_zone("agl-floor band", 0.575, 0.585, 10.05, 10.50, 150.0, std::nullopt, 3000.0),
-                                   box_zone("agl-ceiling box", 0.53, 0.56, 10.115, 10.147, std::nullopt, 100.0,
-                                            std::nullopt)};
+  const std::vector<AglZone> zones{
+      box_zone("agl-floor band", 0.575, 0.585, 10.05, 10.50, 150.0, std::nullopt, 3000.0),
+      box_zone("agl-ceiling box", 0.53, 0.56, 10.115, 10.147, std::nullopt, 100.0, std::nullopt)};
   write_zones(dir / "zones.geojson", zones);
   for (const char* resampling : {"conservative", "bilinear"}) {
     SCOPED_TRACE(resampling);
@@ -461,7 +455,7 @@ TEST(AglLimitsCli, ASteepSlopeUnderEveryLimitAboveGroundWithEitherResampling) {
   write_zones(dir / "zones.geojson", zones);
   int planned_conservative = 0, planned_bilinear = 0;
   for (const auto& [resampling, ceiling_m] : {std::pair{"conservative", 250.0}, std::pair{"conservative", 300.0},
-                                             std::pair{"bilinear", 150.0}, std::pair{"bilinear", 250.0}}) {
+                                              std::pair{"bilinear", 150.0}, std::pair{"bilinear", 250.0}}) {
     const std::string name = std::string(resampling) + "-" + std::to_string(int(ceiling_m));
     SCOPED_TRACE(name);
     const fs::path scenario = dir / (name + ".yaml");
@@ -470,12 +464,16 @@ TEST(AglLimitsCli, ASteepSlopeUnderEveryLimitAboveGroundWithEitherResampling) {
                                "map:\n"
                                "  bounds: {x_min_m: -6000, x_max_m: 6000, y_min_m: -4000, y_max_m: 4000}\n"
                                "  resolution_m: 90\n"
-                               "  elevation: {file: N00E020.hgt, resampling: " << resampling << "}\n"
+                               "  elevation: {file: N00E020.hgt, resampling: "
+                            << resampling
+                            << "}\n"
                                "  airspace: [{file: zones.geojson}]\n"
                                "vehicle:\n"
                                "  min_leg_length_m: 500\n"
                                "  max_range_factor: 1.8\n"
-                               "  ceiling: {reference: above_ground, value_m: " << ceiling_m << "}\n"
+                               "  ceiling: {reference: above_ground, value_m: "
+                            << ceiling_m
+                            << "}\n"
                                "start: {latitude_deg: 0.5, longitude_deg: 20.4641, altitude_m: 100, "
                                "altitude_reference: agl}\n"
                                "goal: {latitude_deg: 0.5, longitude_deg: 20.5359, altitude_m: 100, "

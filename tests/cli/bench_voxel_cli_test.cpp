@@ -26,16 +26,14 @@ TEST(BenchVoxelCli, ArenaGridMatchesEveryOptimalLength) {
 }
 
 TEST(BenchVoxelCli, VoxelSampleMatchesAndTheMapIsFoundNextToTheScenarios) {
-  const CliRun r =
-      run("bench-voxel '" + data_dir + "/voxel3d/Simple.3dmap.3dscen' --stride 500 --limit 15");
+  const CliRun r = run("bench-voxel '" + data_dir + "/voxel3d/Simple.3dmap.3dscen' --stride 500 --limit 15");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("matched 15/15"), std::string::npos) << r.output;
 }
 
 TEST(BenchVoxelCli, MismatchExitsOneAndMalformedInputExitsTwo) {
   // The file lists lengths to 8 decimals, so a zero tolerance cannot match.
-  const CliRun strict = run("bench-voxel '" + data_dir +
-                            "/voxel3d/Simple.3dmap.3dscen' --limit 2 --tolerance 0");
+  const CliRun strict = run("bench-voxel '" + data_dir + "/voxel3d/Simple.3dmap.3dscen' --limit 2 --tolerance 0");
   EXPECT_EQ(strict.exit_code, 1) << strict.output;
   EXPECT_NE(strict.output.find("mismatch at line 3"), std::string::npos) << strict.output;
 

@@ -66,8 +66,6 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-inline bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace uavplan::cli_test

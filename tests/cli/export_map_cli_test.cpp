@@ -54,8 +54,8 @@ TEST(CliExport, OutDirectoryRepeatedFormatsAndDefaultOriginWarning) {
   // flat-box.yaml has no geo_origin: the default one is used, with a warning.
   const fs::path dir = run_directory("out", data_dir / "flat-box.yaml");
   const fs::path out = dir / "exports";
-  const CliRun r = run("export " + quoted(dir.string()) + " --format kml --format wpl,geojson --out " +
-                       quoted(out.string()));
+  const CliRun r =
+      run("export " + quoted(dir.string()) + " --format kml --format wpl,geojson --out " + quoted(out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "warning")) << r.output;
   EXPECT_TRUE(contains(r.output, "default origin")) << r.output;
@@ -137,8 +137,7 @@ TEST(CliMap, WritesAGeoTiffGdalOpens) {
   EXPECT_EQ(ds->GetRasterXSize(), 51);  // 10 km / 200 m + 1
   EXPECT_EQ(ds->GetRasterCount(), 6);
   float centre = 0;  // the 300 m tower at (5000, 5000): column 25, row 25
-  EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 25, 25, 1, 1, &centre, 1, 1, GDT_Float32, 0, 0, nullptr),
-            CE_None);
+  EXPECT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Read, 25, 25, 1, 1, &centre, 1, 1, GDT_Float32, 0, 0, nullptr), CE_None);
   EXPECT_NEAR(centre, 300.0, 1e-3);
   // Band 1 is the physical height; band 6 the configuration-space floor, which a tower
   // also sets within the lateral margin outside its walls.

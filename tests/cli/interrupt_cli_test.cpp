@@ -182,14 +182,17 @@ void interrupt_and_check(const std::vector<std::string>& args, const fs::path& d
   Child child(args, err_file, env);
   ASSERT_TRUE(child.started());
   ASSERT_TRUE(child.wait_until_catching(sig, 120s))
-      << "the command never installed its signal handler (ended early?):\n" << child.err();
+      << "the command never installed its signal handler (ended early?):\n"
+      << child.err();
   // The limits only fail a program that never gets there; they decide nothing else.
   if (!inside.progress.empty()) {
     ASSERT_TRUE(child.wait_for_stderr(inside.progress, 300s))
-        << "the command never showed progress '" << inside.progress << "' (ended early?):\n" << child.err();
+        << "the command never showed progress '" << inside.progress << "' (ended early?):\n"
+        << child.err();
   } else {
     ASSERT_TRUE(child.wait_for_file(ready, 300s))
-        << "the command never reached its phase '" << inside.phase << "' (ended early?):\n" << child.err();
+        << "the command never reached its phase '" << inside.phase << "' (ended early?):\n"
+        << child.err();
   }
   ASSERT_TRUE(child.running())
       << "the command finished before the signal: the test would prove nothing; make it longer\n"
@@ -220,8 +223,8 @@ void write_stale(const fs::path& file) {
 TEST(CliInterrupt, RunStoppedBySigtermLeavesNoFileOfItsOwnNorOfAnEarlierRun) {
   const fs::path dir = fresh_dir("run");
   // An earlier run's files, and one file that is not the command's (kept).
-  for (const char* f : {"events.json", "trajectory.csv", "metrics.json", "scenario.yaml", "figures/top.png",
-                        "mission.kml"})
+  for (const char* f :
+       {"events.json", "trajectory.csv", "metrics.json", "scenario.yaml", "figures/top.png", "mission.kml"})
     write_stale(dir / f);
   write_stale(dir / "notes.txt");
   // Inside the grid A* search of the reference (the paper mountain: seconds of it).
@@ -270,7 +273,8 @@ TEST(CliInterrupt, MapStoppedBySigtermInsideTheGeoTiffWriteLeavesNoTemporaryNorA
 
 TEST(CliInterrupt, PlotStoppedBySigintBetweenFiguresRemovesEveryFigureItOwns) {
   const fs::path dir = fresh_dir("plot");
-  const auto planned = uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
+  const auto planned =
+      uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   std::vector<std::string> plan_files = files_under(dir);
   ASSERT_FALSE(plan_files.empty());
@@ -290,16 +294,18 @@ TEST(CliInterrupt, AnUninterruptedMapAndPlotKeepTheirFiles) {
   const auto map = uavplan::cli_test::run("map " + quoted(small_scene.string()) + " --out " + quoted(tif.string()));
   EXPECT_EQ(map.exit_code, 0) << map.output;
   EXPECT_GT(fs::file_size(tif), 0u);
-  const auto bad = uavplan::cli_test::run("map " + quoted((dir / "missing.yaml").string()) + " --out " +
-                                          quoted(tif.string()));
+  const auto bad =
+      uavplan::cli_test::run("map " + quoted((dir / "missing.yaml").string()) + " --out " + quoted(tif.string()));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_TRUE(fs::is_regular_file(tif)) << "a scenario that did not load removed the earlier map";
-  const auto onto_dir = uavplan::cli_test::run("map " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
+  const auto onto_dir =
+      uavplan::cli_test::run("map " + quoted(small_scene.string()) + " --out " + quoted(dir.string()));
   EXPECT_EQ(onto_dir.exit_code, 2) << onto_dir.output;
   EXPECT_TRUE(contains(onto_dir.err, "--out")) << onto_dir.err;
   EXPECT_TRUE(fs::is_directory(dir));
   const fs::path run_dir = dir / "plan";
-  const auto planned = uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(run_dir.string()));
+  const auto planned =
+      uavplan::cli_test::run("plan " + quoted(small_scene.string()) + " --out " + quoted(run_dir.string()));
   ASSERT_EQ(planned.exit_code, 0) << planned.output;
   const auto plotted = uavplan::cli_test::run("plot " + quoted(run_dir.string()) + " --format both");
   EXPECT_EQ(plotted.exit_code, 0) << plotted.output;
@@ -390,17 +396,27 @@ TEST(CliInterrupt, ASignalAtEveryWritePointLeavesNothingHalfWrittenNorMixed) {
   std::vector<std::string> run_files = files_under(run_dir);
   const int export_writes = interrupt_every_write(
       "export " + quoted(run_dir.string()) + " --format all --out " + quoted(out.string()), out,
-      [&] { write_stale(out / "mission.plan"); write_stale(out / "notes.txt"); }, {"notes.txt"}, SIGINT);
+      [&] {
+        write_stale(out / "mission.plan");
+        write_stale(out / "notes.txt");
+      },
+      {"notes.txt"}, SIGINT);
   EXPECT_EQ(export_writes, 5);  // .plan, .waypoints, .kml, .geojson, .csv
   // check's verdict file: an earlier verdict at the same path is removed, not left.
   const fs::path verdict = out / "verdict.json";
   const int check_writes = interrupt_every_write(
       "check " + scene + " " + quoted((run_dir / "waypoints.csv").string()) + " --json " + quoted(verdict.string()),
-      out, [&] { write_stale(verdict); write_stale(out / "notes.txt"); }, {"notes.txt"}, SIGINT);
+      out,
+      [&] {
+        write_stale(verdict);
+        write_stale(out / "notes.txt");
+      },
+      {"notes.txt"}, SIGINT);
   EXPECT_EQ(check_writes, 1);
   // campaign: its JSON and its table.
-  const int campaign_writes = interrupt_every_write("campaign " + scene + " --events 2 --out " + quoted(out.string()),
-                                                    out, [&] { write_stale(out / "campaign.md"); }, {}, SIGINT);
+  const int campaign_writes = interrupt_every_write(
+      "campaign " + scene + " --events 2 --out " + quoted(out.string()), out, [&] { write_stale(out / "campaign.md"); },
+      {}, SIGINT);
   EXPECT_GE(campaign_writes, 2);
   fs::remove_all(dir);
 }

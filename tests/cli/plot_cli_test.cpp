@@ -17,11 +17,11 @@ namespace fs = std::filesystem;
 const fs::path scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
 
 using uavplan::cli_test::CliRun;
-using uavplan::cli_test::fresh_dir;
-using uavplan::cli_test::slurp;
 using uavplan::cli_test::contains;
+using uavplan::cli_test::fresh_dir;
 using uavplan::cli_test::quoted;
 using uavplan::cli_test::run;
+using uavplan::cli_test::slurp;
 
 /// PNG signature (RFC 2083 §3.1), then the IHDR chunk with the image's width and height.
 void expect_png(const fs::path& file, unsigned width, unsigned height) {

@@ -46,7 +46,6 @@ class RawTile {
   std::vector<std::int16_t> heights_;
 };
 
-
 }  // namespace
 
 TEST(RealGabonCli, RunsPlotsExportsAndClearsTheRawTerrainEverywhere) {

@@ -18,19 +18,19 @@ namespace fs = std::filesystem;
 const fs::path scene = fs::path(UAVPLAN_SOURCE_DIR) / "tests/sim/data/small-pop-up.yaml";
 
 using uavplan::cli_test::CliRun;
-using uavplan::cli_test::fresh_dir;
-using uavplan::cli_test::slurp;
 using uavplan::cli_test::contains;
+using uavplan::cli_test::fresh_dir;
 using uavplan::cli_test::quoted;
 using uavplan::cli_test::run;
+using uavplan::cli_test::slurp;
 
 TEST(CliRun, WritesTheWholeRunDirectoryAndAvoidsThePopUp) {
   const fs::path dir = fresh_dir("run");
   const CliRun r = run("run " + quoted(scene.string()) + " --seed 3 --out " + quoted(dir.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("SUCCESS"), std::string::npos) << r.output;
-  for (const char* f : {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json",
-                        "metrics.json", "scenario.yaml"}) {
+  for (const char* f : {"reference.csv", "waypoints.csv", "path.csv", "trajectory.csv", "events.json", "metrics.json",
+                        "scenario.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
   }
   EXPECT_EQ(slurp(dir / "scenario.yaml"), slurp(scene));
@@ -131,15 +131,17 @@ TEST(CliRun, ExitsZeroAtTheGoalFourBackAtTheStartOneStrandedHolding) {
   // The same with the start closed too once the vehicle is far from it: it can only hold
   // until its range is spent, 1.
   std::string text = slurp(findings / "F4-mountain-no-way-back-claimed.yaml");
-  const std::string closed = "- name: start-closed\n  appear_time_s: 200\n  detection: broadcast\n  no_fly_zone:\n"
-                             "    circle: {x_m: 2000, y_m: 2000, radius_m: 1500}\n";
+  const std::string closed =
+      "- name: start-closed\n  appear_time_s: 200\n  detection: broadcast\n  no_fly_zone:\n"
+      "    circle: {x_m: 2000, y_m: 2000, radius_m: 1500}\n";
   const std::size_t events = text.find("events:\n");
   ASSERT_NE(events, std::string::npos);
   text.insert(events + 8, closed);
   const fs::path stranded = fresh_dir("exit-stranded");
   fs::create_directories(stranded);
   std::ofstream(stranded / "scenario.yaml") << text;
-  const CliRun s = run("run " + quoted((stranded / "scenario.yaml").string()) + " --out " + quoted((stranded / "out").string()));
+  const CliRun s =
+      run("run " + quoted((stranded / "scenario.yaml").string()) + " --out " + quoted((stranded / "out").string()));
   EXPECT_EQ(s.exit_code, 1) << s.output;
   EXPECT_TRUE(contains(s.out, "holding")) << s.out;
   // At the goal: 0 (the other tests of this file).
@@ -173,8 +175,8 @@ TEST(CliRun, BadInputExitsTwoWithAClearMessage) {
 TEST(CliCompare, PrintsThePapersDeBesideOurs) {
   const fs::path dir = fresh_dir("compare-paper");
   // A tight cap: the paper's DE runs to its 20,000 generations or the clock.
-  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 0.2 --out " +
-                       quoted(dir.string()));
+  const CliRun r =
+      run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 0.2 --out " + quoted(dir.string()));
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
   std::string b_paper_line;
   std::istringstream lines(r.output);
@@ -215,7 +217,8 @@ TEST(CliCompare, PrintsThePapersDeBesideOurs) {
 
 TEST(CliCompare, WritesTableTwoFiles) {
   const fs::path dir = fresh_dir("compare");
-  const CliRun r = run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 1 --out " + quoted(dir.string()));
+  const CliRun r =
+      run("compare " + quoted(scene.string()) + " --seeds 2 --local-budget 1 --out " + quoted(dir.string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.json")) << r.output;
   ASSERT_TRUE(fs::is_regular_file(dir / "compare.md"));
@@ -250,9 +253,7 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
     EXPECT_TRUE(outcome == "safe" || outcome == "unavoidable" || outcome == "unsafe") << outcome;
     unsafe += outcome == "unsafe";
     // Only a flown track the validator accepts counts as safe.
-    if (outcome == "safe") {
-      EXPECT_EQ(f["flown_violations"], 0) << f.dump();
-    }
+    if (outcome == "safe") { EXPECT_EQ(f["flown_violations"], 0) << f.dump(); }
     // One call of the local replanner is part of one decision (a replan from inside the
     // threat makes no call: both are 0 then).
     EXPECT_LE(f["local_attempt_max_s"].get<double>(), f["replan_latency_max_s"].get<double>()) << f.dump();
@@ -273,7 +274,8 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
   EXPECT_TRUE(contains(slurp(dir / "campaign.md"), "| de |")) << slurp(dir / "campaign.md");
   // The same seed draws the same events and flies them the same way.
   const fs::path again = fresh_dir("campaign-again");
-  ASSERT_EQ(run("campaign " + quoted(scene.string()) + " --events 4 --seed 2 --jobs 2 --out " + quoted(again.string())).exit_code,
+  ASSERT_EQ(run("campaign " + quoted(scene.string()) + " --events 4 --seed 2 --jobs 2 --out " + quoted(again.string()))
+                .exit_code,
             r.exit_code);
   const auto doc2 = nlohmann::json::parse(slurp(again / "campaign.json"));
   for (std::size_t i = 0; i < doc["flights"].size(); ++i) {
@@ -349,8 +351,8 @@ TEST(CliCampaign, AMixSetsEachFlightsSceneAndTheEventFileHoldsIt) {
   // --mix hold: the goal closed first, then the random event; event-0.yaml has both, so
   // `uavplan run` flies what the campaign flew.
   const fs::path dir = fresh_dir("campaign-mix");
-  const CliRun r = run("campaign " + quoted(scene.string()) + " --events 2 --mix hold --local sparse-astar --only 0 --out " +
-                       quoted(dir.string()));
+  const CliRun r = run("campaign " + quoted(scene.string()) +
+                       " --events 2 --mix hold --local sparse-astar --only 0 --out " + quoted(dir.string()));
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
   const auto doc = nlohmann::json::parse(slurp(dir / "campaign.json"));
   EXPECT_EQ(doc["mix"], "hold");
@@ -385,7 +387,8 @@ TEST(CliCampaign, TheGlobalPlannerOptionPlansTheReference) {
   // And it planned: the refined planner's reference is another path (its weighted search,
   // 9 climb branches and relaxation), not the paper planner's.
   EXPECT_NE(db["reference"]["cost"]["cost_j"].get<double>(), da["reference"]["cost"]["cost_j"].get<double>());
-  EXPECT_NE(db["reference"]["stats"]["nodes_generated"].get<double>(), da["reference"]["stats"]["nodes_generated"].get<double>());
+  EXPECT_NE(db["reference"]["stats"]["nodes_generated"].get<double>(),
+            da["reference"]["stats"]["nodes_generated"].get<double>());
   fs::remove_all(paper);
   fs::remove_all(refined);
 }

@@ -23,9 +23,9 @@ const fs::path source_dir = UAVPLAN_SOURCE_DIR;
 using uavplan::cli_test::CliRun;
 using uavplan::cli_test::contains;
 using uavplan::cli_test::fresh_dir;
-using uavplan::cli_test::slurp;
 using uavplan::cli_test::quoted;
 using uavplan::cli_test::run;
+using uavplan::cli_test::slurp;
 
 std::string data(const std::string& name) { return quoted((data_dir / name).string()); }
 
@@ -35,8 +35,8 @@ TEST(CliBasics, HelpAndVersion) {
   EXPECT_TRUE(contains(help.output, "validate")) << help.output;
   EXPECT_TRUE(contains(help.output, "check")) << help.output;
   // In the order of a user's work (issue 32).
-  const std::vector<std::string> order{"validate", "plan", "run", "campaign", "check", "export",
-                                       "map", "plot", "compare", "bench"};
+  const std::vector<std::string> order{"validate", "plan", "run",  "campaign", "check",
+                                       "export",   "map",  "plot", "compare",  "bench"};
   std::size_t at = 0;
   for (const std::string& name : order) {
     const std::size_t found = help.output.find("\n  " + name + " ", at);
@@ -119,8 +119,9 @@ TEST(CliValidate, SelfCrossingZoneRingExitsTwoSayingWhereItCrosses) {
   ASSERT_TRUE(fs::is_regular_file(m1a)) << m1a;
   const CliRun r = run("validate " + quoted(m1a.string()));
   expect_one_error_line_naming(r, m1a.string());
-  EXPECT_TRUE(contains(r.err, "field 'map.no_fly_zones[0].polygon': the ring crosses or overlaps itself: edge 0 "
-                              "(8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m"))
+  EXPECT_TRUE(contains(r.err,
+                       "field 'map.no_fly_zones[0].polygon': the ring crosses or overlaps itself: edge 0 "
+                       "(8000, 3000)-(12000, 3000) meets edge 3 (8000, 7000)-(8000, 3000) at (8000, 3000) m"))
       << r.err;
 }
 
@@ -137,9 +138,11 @@ TEST(CliValidate, NamesEachBuildingWhoseRoofIsUnderTheGround) {
                          "hill-26", "hill-29", "hill-30", "hill-34", "hill-35"};
   for (std::size_t i = 0; i < std::size(names); ++i) {
     EXPECT_TRUE(contains(r.out, "note:              building '" + std::string(names[i]) + "' (map.buildings[" +
-                                    std::to_string(i) + "]): its roof, 70 m above the datum, is at or below "
+                                    std::to_string(i) +
+                                    "]): its roof, 70 m above the datum, is at or below "
                                     "the ground under its footprint, which reaches "))
-        << names[i] << "\n" << r.out;
+        << names[i] << "\n"
+        << r.out;
   }
   EXPECT_TRUE(contains(r.out, "building heights are measured above the datum")) << r.out;
   // The ground that buries hill-20, to the decimetre (eqs. 8-9 under its 300 m box).
@@ -306,10 +309,13 @@ TEST(CliCheck, JsonReportIsWritten) {
   fs::create_directories(dir);
   const fs::path good = dir / "good.json";
   const fs::path bad = dir / "bad.json";
-  EXPECT_EQ(run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " +
-                quoted(good.string())).exit_code, 0);
-  EXPECT_EQ(run("check " + data("flat-box.yaml") + " " + data("through_no_fly_zone.csv") + " --json " +
-                quoted(bad.string())).exit_code, 1);
+  EXPECT_EQ(
+      run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " + quoted(good.string())).exit_code,
+      0);
+  EXPECT_EQ(
+      run("check " + data("flat-box.yaml") + " " + data("through_no_fly_zone.csv") + " --json " + quoted(bad.string()))
+          .exit_code,
+      1);
   const nlohmann::json g = nlohmann::json::parse(std::ifstream(good));
   EXPECT_EQ(g.at("verdict").at("feasible"), true);
   EXPECT_EQ(g.at("waypoints"), 3);
@@ -319,7 +325,7 @@ TEST(CliCheck, JsonReportIsWritten) {
   EXPECT_EQ(b.at("verdict").at("violations").at(0).at("kind"), "no_fly_zone");
   // Writing into a missing directory fails without leaving anything behind.
   const CliRun missing = run("check " + data("flat-box.yaml") + " " + data("feasible.csv") + " --json " +
-                          quoted((dir / "missing" / "x.json").string()));
+                             quoted((dir / "missing" / "x.json").string()));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;  // an output path that cannot be written
   EXPECT_TRUE(contains(missing.output, (dir / "missing" / "x.json").string())) << missing.output;
   EXPECT_FALSE(fs::exists(dir / "missing"));

@@ -20,8 +20,8 @@ TEST(Deadline, ABudgetInSecondsIsThatMuchLater) {
 TEST(Deadline, NoFiniteBudgetIsNoLimitNotOneAlreadySpent) {
   // A plain duration_cast of these overflows and can land before t0.
   const Clock::time_point t0 = Clock::now();
-  for (const double s : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), 1e300,
-                         1e12}) {
+  for (const double s :
+       {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), 1e300, 1e12}) {
     EXPECT_EQ(deadline_after(t0, s), Clock::time_point::max()) << s;
   }
 }

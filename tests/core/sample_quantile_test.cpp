@@ -21,7 +21,7 @@ TEST(SampleQuantile, InterpolatedIsTypeSevenWhateverTheOrder) {
 TEST(SampleQuantile, NearestRankIsAlwaysAValueThatOccurred) {
   std::vector<double> v;
   for (int i = 100; i >= 1; --i) v.push_back(double(i));  // 1..100, reversed
-  EXPECT_DOUBLE_EQ(nearest_rank_quantile(v, 0.5), 50.0);   // rank ceil(50) = 50
+  EXPECT_DOUBLE_EQ(nearest_rank_quantile(v, 0.5), 50.0);  // rank ceil(50) = 50
   EXPECT_DOUBLE_EQ(nearest_rank_quantile(v, 0.99), 99.0);
   EXPECT_DOUBLE_EQ(nearest_rank_quantile(v, 0.991), 100.0);  // rank ceil(99.1) = 100
   EXPECT_DOUBLE_EQ(nearest_rank_quantile(v, 0.0), 1.0);

@@ -54,8 +54,7 @@ TEST(CostModel, JIsAdditiveOverSegmentsAndBoundedBelow) {
   const CostModel cost(map, {1.0, 3.0});
   const std::vector<Vec3> pts{{-8000, -3000, 400}, {-1000, 2000, 400}, {6000, -1000, 400}};
   const CostBreakdown whole = cost.evaluate(pts);
-  EXPECT_NEAR(whole.total, cost.segment_cost(pts[0], pts[1]) + cost.segment_cost(pts[1], pts[2]),
-              1e-9);
+  EXPECT_NEAR(whole.total, cost.segment_cost(pts[0], pts[1]) + cost.segment_cost(pts[1], pts[2]), 1e-9);
   EXPECT_LE(cost.lower_bound(pts[0], pts[2]), whole.total);
   EXPECT_GT(whole.exposure_m, 0.0);
 }
@@ -94,8 +93,8 @@ TEST(CostModel, ExposureIsWithinItsStatedToleranceOnLinesAndArcs) {
 // panels before the error estimate may stop it, at most 20 levels) with one point query
 // per sample: the same bits.
 template <class F>
-double adaptive_simpson(F& f, double lo, double f_lo, double mid, double f_mid, double hi, double f_hi,
-                        double whole, double tol, int level) {
+double adaptive_simpson(F& f, double lo, double f_lo, double mid, double f_mid, double hi, double f_hi, double whole,
+                        double tol, int level) {
   const double lm = 0.5 * (lo + mid), rm = 0.5 * (mid + hi);
   const double f_lm = f(lm), f_rm = f(rm);
   const double left = (mid - lo) / 6.0 * (f_lo + 4.0 * f_lm + f_mid);
@@ -130,9 +129,8 @@ TEST(CostModel, ALegsExposureIsAdaptiveSimpsonOfThePointQueriesBitForBit) {
     const Vec3 d = b - a;
     const double len = d.norm();
     // a + 0 d and a + 1 d are the points CostModel samples at u = 0 and 1.
-    const double expected =
-        len * adaptive_simpson([&](double u) { return map.threat_probability(a + u * d); },
-                               CostModel::exposure_tolerance_m / len);
+    const double expected = len * adaptive_simpson([&](double u) { return map.threat_probability(a + u * d); },
+                                                   CostModel::exposure_tolerance_m / len);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(cost.segment_exposure_m(a, b)), std::bit_cast<std::uint64_t>(expected))
         << "leg " << k << ": " << cost.segment_exposure_m(a, b) << " against " << expected;
   }

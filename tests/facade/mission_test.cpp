@@ -19,9 +19,15 @@ TEST(Mission, PlansWhatAHandBuiltProblemPlansToTheLastDigit) {
   const EquivalentDigitalMap map(scenario.map, scenario.vehicle.certified_lateral_margin_m());
   const TrajectoryValidator validator(map, scenario.vehicle);
   const CostModel cost(map, scenario.cost);
-  const PlanningProblem by_hand{map, scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+  const PlanningProblem by_hand{map,
+                                scenario.vehicle,
+                                validator,
+                                cost,
+                                scenario.start,
+                                scenario.goal,
                                 scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt, std::nullopt};
+                                std::nullopt,
+                                std::nullopt};
   ImprovedSparseAStar planner;
   const PlanResult expected = planner.plan(by_hand, {});
   ASSERT_TRUE(expected.feasible());
@@ -74,13 +80,12 @@ TEST(Mission, RefusesBadRequestsByName) {
   try {
     (void)mission.plan(PlanRequest{"no-such-planner", {}, {}, {}, {}});
     FAIL() << "an unknown planner was accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "planner");
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "planner"); }
   CheckRequest times_for_a_plan;
   times_for_a_plan.times_s = {0.0, 1.0};
-  EXPECT_THROW((void)mission.check(std::vector<Vec3>{mission.scenario().start, mission.scenario().goal}, times_for_a_plan),
-               InputError);
+  EXPECT_THROW(
+      (void)mission.check(std::vector<Vec3>{mission.scenario().start, mission.scenario().goal}, times_for_a_plan),
+      InputError);
   EXPECT_THROW((void)Mission::builtin("paper-moon"), InputError);
 }
 

@@ -47,7 +47,8 @@ TEST(PlannerParameters, TheRefinedPlannerStartsFromItsOwnConfiguration) {
   const auto changed = reported(*make_global_planner("refined-sparse-astar", one));
   EXPECT_EQ(changed.at("heuristic_weight"), refined.at("heuristic_weight"));
   EXPECT_EQ(changed.at("climb_branches"), refined.at("climb_branches"));
-  EXPECT_NE(refined.at("heuristic_weight"), reported(*make_global_planner("improved-sparse-astar")).at("heuristic_weight"));
+  EXPECT_NE(refined.at("heuristic_weight"),
+            reported(*make_global_planner("improved-sparse-astar")).at("heuristic_weight"));
   EXPECT_EQ(make_global_planner("refined-sparse-astar", one)->name(), "refined-sparse-astar");
 }
 
@@ -56,16 +57,16 @@ TEST(PlannerParameters, AWrongNameOrValueIsRefusedNamingIt) {
     const PlannerParameter set[] = {p};
     try {
       (void)make_global_planner(planner, set);
-    } catch (const InputError& e) {
-      return e.field() + ": " + e.reason();
-    }
+    } catch (const InputError& e) { return e.field() + ": " + e.reason(); }
     return "accepted";
   };
   EXPECT_NE(refused("sparse-astar", {"heading_branch", 3}).find("valid: heading_branches"), std::string::npos);
-  EXPECT_EQ(refused("sparse-astar", {"heading_branches", 2.5}).rfind("heading_branches: must be a whole number", 0), 0u);
+  EXPECT_EQ(refused("sparse-astar", {"heading_branches", 2.5}).rfind("heading_branches: must be a whole number", 0),
+            0u);
   EXPECT_EQ(refused("improved-sparse-astar", {"shortcut", 2}).rfind("shortcut: must be 0 or 1", 0), 0u);
   EXPECT_EQ(refused("grid-astar", {"horizontal_cell_m", -1}).rfind("horizontal_cell_m: must not be negative", 0), 0u);
-  EXPECT_EQ(refused("grid-astar", {"heading_branches", 3}).rfind("heading_branches: not a parameter of grid-astar", 0), 0u);
+  EXPECT_EQ(refused("grid-astar", {"heading_branches", 3}).rfind("heading_branches: not a parameter of grid-astar", 0),
+            0u);
   EXPECT_EQ(refused("sparse-astar", {"heuristic_weight", 0.5}).find("accepted"), std::string::npos);
 }
 

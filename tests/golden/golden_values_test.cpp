@@ -298,8 +298,8 @@ void expect_matches(const Scene& scene, const char* part, const json& now) {
                                         << ": rewrite it with UAVPLAN_UPDATE_GOLDEN=1";
   Deviations d;
   compare(golden.at(pointer), now, part, "", d);
-  std::printf("%s %s: largest deviation %.3g m (waypoints), %.3g relative, %lld mm (track digest)\n", scene.name,
-              part, d.waypoint_m, d.relative, static_cast<long long>(d.digest_mm));
+  std::printf("%s %s: largest deviation %.3g m (waypoints), %.3g relative, %lld mm (track digest)\n", scene.name, part,
+              d.waypoint_m, d.relative, static_cast<long long>(d.digest_mm));
   std::string all;
   for (const std::string& m : d.mismatches) all += "\n  " + m;
   EXPECT_TRUE(d.mismatches.empty()) << d.mismatches.size() << " golden values of " << golden_file(scene).string()

@@ -28,25 +28,22 @@ std::vector<AirspaceFeature> read_kml(const std::string& text) {
 /// One feature named `name` with the given properties and geometry.
 std::string feature_json(const std::string& name, const std::string& geometry,
                          const std::string& more_properties = "") {
-  return R"({"type": "Feature", "properties": {"name": ")" + name + "\"" + more_properties +
-         R"(}, "geometry": )" + geometry + "}";
+  return R"({"type": "Feature", "properties": {"name": ")" + name + "\"" + more_properties + R"(}, "geometry": )" +
+         geometry + "}";
 }
 
 std::string collection(const std::string& features) {
   return R"({"type": "FeatureCollection", "features": [)" + features + "]}";
 }
 
-std::string polygon(const std::string& rings) {
-  return R"({"type": "Polygon", "coordinates": [)" + rings + "]}";
-}
+std::string polygon(const std::string& rings) { return R"({"type": "Polygon", "coordinates": [)" + rings + "]}"; }
 
 const std::string square = "[[24.0, 60.0], [24.1, 60.0], [24.1, 60.1], [24.0, 60.1], [24.0, 60.0]]";
 
 /// The read must throw InputError naming the file, a field containing `field`, the
 /// feature and a reason containing `reason`.
-void expect_refused(const std::function<void()>& read, const std::string& file,
-                    const std::string& field, const std::string& feature,
-                    const std::string& reason) {
+void expect_refused(const std::function<void()>& read, const std::string& file, const std::string& field,
+                    const std::string& feature, const std::string& reason) {
   try {
     read();
     ADD_FAILURE() << "accepted, expected a refusal: " << reason;
@@ -58,15 +55,13 @@ void expect_refused(const std::function<void()>& read, const std::string& file,
   }
 }
 
-void expect_geojson_refused(const std::string& text, const std::string& field,
-                            const std::string& feature, const std::string& reason) {
+void expect_geojson_refused(const std::string& text, const std::string& field, const std::string& feature,
+                            const std::string& reason) {
   expect_refused([&] { read_geojson(text); }, source, field, feature, reason);
 }
 
-const AirspaceFeature* find_named(const std::vector<AirspaceFeature>& zones,
-                                  const std::string& name) {
-  const auto it = std::find_if(zones.begin(), zones.end(),
-                               [&](const AirspaceFeature& f) { return f.name == name; });
+const AirspaceFeature* find_named(const std::vector<AirspaceFeature>& zones, const std::string& name) {
+  const auto it = std::find_if(zones.begin(), zones.end(), [&](const AirspaceFeature& f) { return f.name == name; });
   return it == zones.end() ? nullptr : &*it;
 }
 
@@ -117,11 +112,9 @@ TEST(AirspaceFile, QGroundControlKmlPolygonHasFourVertices) {
 // GeoJSON shapes and properties
 
 TEST(AirspaceFile, MultiPolygonPartsBecomeFeaturesOfTheirOwn) {
-  const std::string far_square =
-      "[[25.0, 61.0], [25.1, 61.0], [25.1, 61.1], [25.0, 61.1], [25.0, 61.0]]";
-  const std::string text =
-      collection(feature_json("Twin", R"({"type": "MultiPolygon", "coordinates": [[)" + square +
-                                          "], [" + far_square + "]]}"));
+  const std::string far_square = "[[25.0, 61.0], [25.1, 61.0], [25.1, 61.1], [25.0, 61.1], [25.0, 61.0]]";
+  const std::string text = collection(
+      feature_json("Twin", R"({"type": "MultiPolygon", "coordinates": [[)" + square + "], [" + far_square + "]]}"));
   std::vector<AirspaceFeature> zones;
   ASSERT_NO_THROW(zones = read_geojson(text));
   ASSERT_EQ(zones.size(), 2u);
@@ -134,11 +127,9 @@ TEST(AirspaceFile, MultiPolygonPartsBecomeFeaturesOfTheirOwn) {
 }
 
 TEST(AirspaceFile, HoleIsCountedAndTheZoneKeptSolid) {
-  const std::string hole =
-      "[[24.04, 60.04], [24.04, 60.06], [24.06, 60.06], [24.06, 60.04], [24.04, 60.04]]";
+  const std::string hole = "[[24.04, 60.04], [24.04, 60.06], [24.06, 60.06], [24.06, 60.04], [24.04, 60.04]]";
   std::vector<AirspaceFeature> zones;
-  ASSERT_NO_THROW(zones =
-                      read_geojson(collection(feature_json("Ring", polygon(square + "," + hole)))));
+  ASSERT_NO_THROW(zones = read_geojson(collection(feature_json("Ring", polygon(square + "," + hole)))));
   ASSERT_EQ(zones.size(), 1u);
   EXPECT_EQ(zones[0].holes_ignored, 1u);
   ASSERT_EQ(zones[0].ring_lat_lon_deg.size(), 4u);
@@ -146,9 +137,8 @@ TEST(AirspaceFile, HoleIsCountedAndTheZoneKeptSolid) {
 }
 
 TEST(AirspaceFile, Ed269LimitsInFeetAreConvertedToMetres) {
-  const std::string props =
-      R"(, "uomDimensions": "FT", "lowerLimit": 0, "lowerVerticalReference": "SFC",)"
-      R"( "upperLimit": 400, "upperVerticalReference": "AGL")";
+  const std::string props = R"(, "uomDimensions": "FT", "lowerLimit": 0, "lowerVerticalReference": "SFC",)"
+                            R"( "upperLimit": 400, "upperVerticalReference": "AGL")";
   std::vector<AirspaceFeature> zones;
   ASSERT_NO_THROW(zones = read_geojson(collection(feature_json("Park", polygon(square), props))));
   ASSERT_EQ(zones.size(), 1u);
@@ -193,12 +183,11 @@ TEST(AirspaceFile, BareGeometryAndSingleFeatureAreAccepted) {
 }
 
 TEST(AirspaceFile, NamesFallBackThroughIdToTheIndex) {
-  const std::string text = collection(
-      R"({"type": "Feature", "properties": {"id": 42}, "geometry": )" + polygon(square) + "}," +
-      R"({"type": "Feature", "id": "EFR1", "properties": null, "geometry": )" + polygon(square) +
-      "}," + R"({"type": "Feature", "properties": {"title": "Park"}, "geometry": )" +
-      polygon(square) + "}," + R"({"type": "Feature", "properties": {}, "geometry": )" +
-      polygon(square) + "}");
+  const std::string text =
+      collection(R"({"type": "Feature", "properties": {"id": 42}, "geometry": )" + polygon(square) + "}," +
+                 R"({"type": "Feature", "id": "EFR1", "properties": null, "geometry": )" + polygon(square) + "}," +
+                 R"({"type": "Feature", "properties": {"title": "Park"}, "geometry": )" + polygon(square) + "}," +
+                 R"({"type": "Feature", "properties": {}, "geometry": )" + polygon(square) + "}");
   std::vector<AirspaceFeature> zones;
   ASSERT_NO_THROW(zones = read_geojson(text));
   ASSERT_EQ(zones.size(), 4u);
@@ -209,10 +198,10 @@ TEST(AirspaceFile, NamesFallBackThroughIdToTheIndex) {
 }
 
 TEST(AirspaceFile, PointsLinesAndNullGeometriesAreSkipped) {
-  const std::string text = collection(
-      feature_json("Mast", R"({"type": "Point", "coordinates": [24.0, 60.0]})") + "," +
-      feature_json("Wire", R"({"type": "LineString", "coordinates": [[24, 60], [25, 61]]})") + "," +
-      feature_json("Nowhere", "null") + "," + feature_json("Zone", polygon(square)));
+  const std::string text =
+      collection(feature_json("Mast", R"({"type": "Point", "coordinates": [24.0, 60.0]})") + "," +
+                 feature_json("Wire", R"({"type": "LineString", "coordinates": [[24, 60], [25, 61]]})") + "," +
+                 feature_json("Nowhere", "null") + "," + feature_json("Zone", polygon(square)));
   std::vector<AirspaceFeature> zones;
   ASSERT_NO_THROW(zones = read_geojson(text));
   ASSERT_EQ(zones.size(), 1u);
@@ -255,82 +244,79 @@ TEST(AirspaceFile, KmlPlacemarksInNestedFoldersWithNamespacesAndMultiGeometry) {
 // Refusals: each names the file, the feature's field, the feature and the reason
 
 TEST(AirspaceFile, RefusesSelfIntersectingRing) {
-  const std::string bow_tie =
-      "[[24.0, 60.0], [24.1, 60.1], [24.1, 60.0], [24.0, 60.1], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("Square", polygon(square)) + "," +
-                                    feature_json("Bowtie", polygon(bow_tie))),
-                         "features[1].geometry.coordinates[0]", "Bowtie", "crosses itself");
+  const std::string bow_tie = "[[24.0, 60.0], [24.1, 60.1], [24.1, 60.0], [24.0, 60.1], [24.0, 60.0]]";
+  expect_geojson_refused(
+      collection(feature_json("Square", polygon(square)) + "," + feature_json("Bowtie", polygon(bow_tie))),
+      "features[1].geometry.coordinates[0]", "Bowtie", "crosses itself");
   // Where, by map/polygon's first_self_crossing: the rule the scenario loader applies too.
-  expect_geojson_refused(collection(feature_json("Bowtie", polygon(bow_tie))),
-                         "features[0].geometry.coordinates[0]", "Bowtie",
+  expect_geojson_refused(collection(feature_json("Bowtie", polygon(bow_tie))), "features[0].geometry.coordinates[0]",
+                         "Bowtie",
                          "edge (lat 60, lon 24)-(lat 60.1, lon 24.1) meets edge (lat 60, lon 24.1)-(lat "
                          "60.1, lon 24) at (lat 60.05, lon 24.05)");
   // A figure eight whose loops only touch at one vertex is refused too.
   const std::string eight =
       "[[24.0, 60.0], [24.2, 60.0], [24.1, 60.1], [24.2, 60.2], [24.0, 60.2], [24.1, 60.1], [24.0, "
       "60.0]]";
-  expect_geojson_refused(collection(feature_json("Eight", polygon(eight))),
-                         "features[0].geometry.coordinates[0]", "Eight", "crosses itself");
+  expect_geojson_refused(collection(feature_json("Eight", polygon(eight))), "features[0].geometry.coordinates[0]",
+                         "Eight", "crosses itself");
 }
 
 TEST(AirspaceFile, RefusesRingThatFoldsBackOnItself) {
   const std::string spike =
       "[[24.0, 60.0], [24.1, 60.0], [24.1, 60.1], [24.1, 60.05], [24.1, 60.2], [24.0, 60.1], "
       "[24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("Spike", polygon(spike))),
-                         "features[0].geometry.coordinates[0]", "Spike", "crosses itself");
+  expect_geojson_refused(collection(feature_json("Spike", polygon(spike))), "features[0].geometry.coordinates[0]",
+                         "Spike", "crosses itself");
 }
 
 TEST(AirspaceFile, RefusesOpenGeoJsonRing) {
   const std::string open = "[[24.0, 60.0], [24.1, 60.0], [24.1, 60.1], [24.0, 60.1]]";
-  expect_geojson_refused(collection(feature_json("Open", polygon(open))),
-                         "features[0].geometry.coordinates[0]", "Open", "not closed");
+  expect_geojson_refused(collection(feature_json("Open", polygon(open))), "features[0].geometry.coordinates[0]", "Open",
+                         "not closed");
 }
 
 TEST(AirspaceFile, RefusesLongitudeBeyond180) {
   const std::string ring = "[[24.0, 60.0], [190, 60.0], [24.1, 60.1], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("East", polygon(ring))),
-                         "features[0].geometry.coordinates[0][1]", "East",
-                         "longitude 190 is outside [-180, 180]");
+  expect_geojson_refused(collection(feature_json("East", polygon(ring))), "features[0].geometry.coordinates[0][1]",
+                         "East", "longitude 190 is outside [-180, 180]");
 }
 
 TEST(AirspaceFile, RefusesLatitudeBelowMinus90) {
   const std::string ring = "[[24.0, 60.0], [24.1, -91], [24.1, 60.1], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("South", polygon(ring))),
-                         "features[0].geometry.coordinates[0][1]", "South",
-                         "latitude -91 is outside [-90, 90]");
+  expect_geojson_refused(collection(feature_json("South", polygon(ring))), "features[0].geometry.coordinates[0][1]",
+                         "South", "latitude -91 is outside [-90, 90]");
 }
 
 TEST(AirspaceFile, RefusesTextCoordinate) {
   const std::string ring = R"([[24.0, 60.0], [24.1, "60.0"], [24.1, 60.1], [24.0, 60.0]])";
-  expect_geojson_refused(collection(feature_json("Quoted", polygon(ring))),
-                         "features[0].geometry.coordinates[0][1][1]", "Quoted", "must be numbers");
+  expect_geojson_refused(collection(feature_json("Quoted", polygon(ring))), "features[0].geometry.coordinates[0][1][1]",
+                         "Quoted", "must be numbers");
 }
 
 TEST(AirspaceFile, RefusesRingWithFewerThanThreeDistinctVertices) {
   const std::string ring = "[[24.0, 60.0], [24.1, 60.0], [24.1, 60.0], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("Sliver", polygon(ring))),
-                         "features[0].geometry.coordinates[0]", "Sliver", "fewer than 3");
+  expect_geojson_refused(collection(feature_json("Sliver", polygon(ring))), "features[0].geometry.coordinates[0]",
+                         "Sliver", "fewer than 3");
 }
 
 TEST(AirspaceFile, RefusesZeroAreaRing) {
   const std::string ring = "[[24.0, 60.0], [24.1, 60.1], [24.2, 60.2], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("Line", polygon(ring))),
-                         "features[0].geometry.coordinates[0]", "Line", "zero area");
+  expect_geojson_refused(collection(feature_json("Line", polygon(ring))), "features[0].geometry.coordinates[0]", "Line",
+                         "zero area");
 }
 
 TEST(AirspaceFile, RefusesRingBeyondTheVertexCap) {
   std::string ring = "[";
   for (int i = 0; i <= 10'000; ++i) ring += "[24.0, " + std::to_string(60.0 + i * 1e-5) + "],";
   ring += "[25.0, 60.0], [24.0, 60.0]]";
-  expect_geojson_refused(collection(feature_json("Huge", polygon(ring))),
-                         "features[0].geometry.coordinates[0]", "Huge", "more than the limit");
+  expect_geojson_refused(collection(feature_json("Huge", polygon(ring))), "features[0].geometry.coordinates[0]", "Huge",
+                         "more than the limit");
 }
 
 TEST(AirspaceFile, RefusesLowerLimitNotBelowUpper) {
   const std::string props = R"(, "floor_m": 300, "ceiling_m": 300)";
-  expect_geojson_refused(collection(feature_json("Flat", polygon(square), props)),
-                         "features[0].properties", "Flat", "not below the upper limit");
+  expect_geojson_refused(collection(feature_json("Flat", polygon(square), props)), "features[0].properties", "Flat",
+                         "not below the upper limit");
 }
 
 TEST(AirspaceFile, RefusesWgs84EllipsoidReference) {
@@ -340,12 +326,11 @@ TEST(AirspaceFile, RefusesWgs84EllipsoidReference) {
 }
 
 TEST(AirspaceFile, RefusesUnknownUnitAndBothLimitForms) {
-  expect_geojson_refused(collection(feature_json("Miles", polygon(square),
-                                                 R"(, "uomDimensions": "NM", "upperLimit": 1)")),
-                         "features[0].properties.uomDimensions", "Miles", "\"M\" or \"FT\"");
   expect_geojson_refused(
-      collection(feature_json("Both", polygon(square), R"(, "floor_m": 1, "lowerLimit": 1)")),
-      "features[0].properties.floor_m", "Both", "use one form");
+      collection(feature_json("Miles", polygon(square), R"(, "uomDimensions": "NM", "upperLimit": 1)")),
+      "features[0].properties.uomDimensions", "Miles", "\"M\" or \"FT\"");
+  expect_geojson_refused(collection(feature_json("Both", polygon(square), R"(, "floor_m": 1, "lowerLimit": 1)")),
+                         "features[0].properties.floor_m", "Both", "use one form");
 }
 
 TEST(AirspaceFile, RefusesGeometryCollection) {
@@ -381,15 +366,13 @@ TEST(AirspaceFile, RefusesKmlWithBadCoordinates) {
       "<kml><Placemark><name>Far</name><Polygon><outerBoundaryIs><LinearRing><coordinates>"
       "24,60 24.1,60 24.1,95 24,60</coordinates></LinearRing></outerBoundaryIs></Polygon>"
       "</Placemark></kml>";
-  expect_refused([&] { read_kml(text); }, "zones.kml",
-                 "Placemark[0].Polygon.outerBoundaryIs.LinearRing.coordinates", "Far",
-                 "latitude 95 is outside");
+  expect_refused([&] { read_kml(text); }, "zones.kml", "Placemark[0].Polygon.outerBoundaryIs.LinearRing.coordinates",
+                 "Far", "latitude 95 is outside");
   const std::string words =
       "<kml><Placemark><name>Words</name><Polygon><outerBoundaryIs><LinearRing><coordinates>"
       "24,60 24.1,north 24.1,60.1</coordinates></LinearRing></outerBoundaryIs></Polygon>"
       "</Placemark></kml>";
-  expect_refused([&] { read_kml(words); }, "zones.kml", "Placemark[0]", "Words",
-                 "'24.1,north' is not lon,lat[,alt]");
+  expect_refused([&] { read_kml(words); }, "zones.kml", "Placemark[0]", "Words", "'24.1,north' is not lon,lat[,alt]");
 }
 
 TEST(AirspaceFile, RefusesLatin1Text) {
@@ -403,8 +386,7 @@ TEST(AirspaceFile, RefusesLatin1Text) {
 }
 
 TEST(AirspaceFile, RefusesWrongExtension) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "uavplan_airspace_test_extension";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "uavplan_airspace_test_extension";
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "zones.txt";
   std::ofstream(file) << polygon(square);

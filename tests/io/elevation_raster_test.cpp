@@ -67,8 +67,9 @@ class SrtmTile {
 
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / ("uavplan-dem-" + std::to_string(::getpid()) + "-" +
-                                                 std::to_string(counter()++))) {
+  TempDir()
+      : path_(fs::temp_directory_path() /
+              ("uavplan-dem-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++))) {
     fs::create_directories(path_);
   }
   ~TempDir() { fs::remove_all(path_); }
@@ -109,8 +110,8 @@ void write_geotiff(const fs::path& file, const RasterSpec& spec, F&& f) {
   std::vector<float> values(std::size_t(spec.width) * std::size_t(spec.height));
   for (int r = 0; r < spec.height; ++r)
     for (int c = 0; c < spec.width; ++c) values[std::size_t(r) * spec.width + c] = float(f(c, r));
-  ASSERT_EQ(band->RasterIO(GF_Write, 0, 0, spec.width, spec.height, values.data(), spec.width, spec.height,
-                           GDT_Float32, 0, 0, nullptr),
+  ASSERT_EQ(band->RasterIO(GF_Write, 0, 0, spec.width, spec.height, values.data(), spec.width, spec.height, GDT_Float32,
+                           0, 0, nullptr),
             CE_None);
   GDALClose(ds);
 }
@@ -218,8 +219,8 @@ TEST(ElevationRaster, TheLowGroundIsNeverAboveTheRawSamplesWhateverTheResampling
         const GeodeticPoint g = frame.to_geodetic(Vec3(x, y, 0.0));
         low_over =
             std::max(low_over, terrain->low_height_m(x, y) - tile.lowest_around(g.latitude_deg, g.longitude_deg));
-        high_under = std::max(high_under, tile.highest_around(g.latitude_deg, g.longitude_deg) -
-                                              terrain->high_grid().bilinear(x, y));
+        high_under = std::max(
+            high_under, tile.highest_around(g.latitude_deg, g.longitude_deg) - terrain->high_grid().bilinear(x, y));
         deepest = std::max(deepest, tile.bilinear(g.latitude_deg, g.longitude_deg) - terrain->low_height_m(x, y));
       }
       EXPECT_LE(low_over, 0.0) << "the low ground rises above a raw sample";
@@ -304,8 +305,8 @@ TEST(ElevationRaster, RealGabonsLowGroundAgainstTheRawTile) {
   // above it. Rerun: build/release/tests/io/uavplan_io_tests --gtest_filter='*RealGabonsLow*'
   const SrtmTile tile(shared_dem / "N00E010.hgt", 0, 10);
   const LocalGeodeticFrame frame(GeoOrigin{0.545, 10.275, 0.0});
-  const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt", ElevationResampling::Conservative),
-                                      frame, square(20000), 90.0);
+  const auto terrain = load_elevation(request_for(shared_dem / "N00E010.hgt", ElevationResampling::Conservative), frame,
+                                      square(20000), 90.0);
   struct Stat {
     double max = -1e300, min = 1e300, sum = 0.0;
     std::size_t n = 0;
@@ -324,11 +325,12 @@ TEST(ElevationRaster, RealGabonsLowGroundAgainstTheRawTile) {
   const HeightGrid& g = terrain->grid();
   for (std::size_t j = 0; j < g.rows(); ++j)
     for (std::size_t i = 0; i < g.columns(); ++i) nodes.add(g.at(i, j) - terrain->low_grid().at(i, j));
-  std::printf("real-gabon at 90 m, %zu raw samples: the low ground below them by %.1f m on average, at most %.1f m "
-              "(least %.1f m); the planning ground above them by %.1f m on average, at most %.1f m; the envelopes "
-              "%.1f m apart at a node on average, at most %.1f m\n",
-              below.n, below.sum / double(below.n), below.max, below.min, above.sum / double(above.n), above.max,
-              nodes.sum / double(nodes.n), nodes.max);
+  std::printf(
+      "real-gabon at 90 m, %zu raw samples: the low ground below them by %.1f m on average, at most %.1f m "
+      "(least %.1f m); the planning ground above them by %.1f m on average, at most %.1f m; the envelopes "
+      "%.1f m apart at a node on average, at most %.1f m\n",
+      below.n, below.sum / double(below.n), below.max, below.min, above.sum / double(above.n), above.max,
+      nodes.sum / double(nodes.n), nodes.max);
   EXPECT_GT(below.n, 150000u);
   EXPECT_GE(below.min, 0.0) << "the low ground is above a raw sample";
   EXPECT_GE(above.min, 0.0) << "the planning ground is below a raw sample";
@@ -465,8 +467,8 @@ TEST(ElevationRaster, RefusesWhatItCannotUseNamingTheFileAndReason) {
   const fs::path no_crs = dir.path() / "nocrs.tif";
   {
     GDALAllRegister();
-    GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(no_crs.c_str(), 10, 10, 1,
-                                                                              GDT_Float32, nullptr);
+    GDALDataset* ds =
+        GetGDALDriverManager()->GetDriverByName("GTiff")->Create(no_crs.c_str(), 10, 10, 1, GDT_Float32, nullptr);
     ASSERT_NE(ds, nullptr);
     GDALClose(ds);
   }

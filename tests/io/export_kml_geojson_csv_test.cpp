@@ -35,8 +35,8 @@ using Dataset = std::unique_ptr<GDALDataset, DatasetCloser>;
 Dataset open_vector(const std::filesystem::path& path, const char* driver) {
   GDALAllRegister();
   const char* drivers[] = {driver, nullptr};
-  return Dataset(GDALDataset::FromHandle(
-      GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, nullptr, nullptr)));
+  return Dataset(
+      GDALDataset::FromHandle(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers, nullptr, nullptr)));
 }
 
 /// Every feature of every layer by its name field, geometry cloned.
@@ -167,8 +167,7 @@ TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
   std::map<std::string, const json*> by_kind_name;
   for (const json& f : doc["features"]) {
     EXPECT_EQ(f["type"], "Feature");
-    by_kind_name[f["properties"]["kind"].get<std::string>() + ":" +
-                 f["properties"]["name"].get<std::string>()] = &f;
+    by_kind_name[f["properties"]["kind"].get<std::string>() + ":" + f["properties"]["name"].get<std::string>()] = &f;
   }
   const json& line = (*by_kind_name.at("trajectory:" + mission.name))["geometry"];
   ASSERT_EQ(line["type"], "LineString");
@@ -178,13 +177,12 @@ TEST(ExportGeoJson, IsAnRfc7946FeatureCollection) {
     ASSERT_EQ(c.size(), 3u);  // [lon, lat, alt]
     const Vec3 back = frame.to_local({c[1].get<double>(), c[0].get<double>(), c[2].get<double>()});
     EXPECT_NEAR((back - mission.flyable[i]).norm(), 0.0, 1e-6) << i;
-    if (i > 0) {
-      EXPECT_LE((mission.flyable[i] - mission.flyable[i - 1]).norm(), flyable_step_m + 1e-6);
-    }
+    if (i > 0) { EXPECT_LE((mission.flyable[i] - mission.flyable[i - 1]).norm(), flyable_step_m + 1e-6); }
   }
   const json& start = (*by_kind_name.at("start:Start"))["geometry"]["coordinates"];
-  EXPECT_NEAR((frame.to_local({start[1].get<double>(), start[0].get<double>(), start[2].get<double>()}) -
-               mission.start).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(
+      (frame.to_local({start[1].get<double>(), start[0].get<double>(), start[2].get<double>()}) - mission.start).norm(),
+      0.0, 1e-6);
 
   int zones = 0;
   for (const json& f : doc["features"]) {
@@ -234,9 +232,7 @@ TEST(ExportGeoJson, GdalReadsIt) {
       EXPECT_EQ(type, wkbLineString);
       EXPECT_TRUE(f->GetGeometryRef()->Is3D());
     }
-    if (kind == "no_fly_zone") {
-      EXPECT_EQ(type, wkbPolygon);
-    }
+    if (kind == "no_fly_zone") { EXPECT_EQ(type, wkbPolygon); }
   }
   EXPECT_EQ(kinds["trajectory"], 1);
   EXPECT_EQ(kinds["start"], 1);
@@ -270,11 +266,8 @@ TEST(ExportDispatcher, FormatNamesAndAll) {
   try {
     parse_mission_format("shapefile");
     FAIL() << "unknown format accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "format");
-  }
-  for (const MissionFormat f : all_mission_formats())
-    EXPECT_EQ(parse_mission_format(mission_format_name(f)), f);
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "format"); }
+  for (const MissionFormat f : all_mission_formats()) EXPECT_EQ(parse_mission_format(mission_format_name(f)), f);
 }
 
 TEST(ExportDispatcher, WritesEveryFileAndNoTemporaries) {

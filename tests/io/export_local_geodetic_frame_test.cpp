@@ -38,8 +38,8 @@ TEST(LocalGeodeticFrame, AltitudeIsOriginAltitudePlusZEvenFarAway) {
 
 TEST(LocalGeodeticFrame, RoundTripsWithinMicrometres) {
   const LocalGeodeticFrame frame(GeoOrigin{-33.9, 151.2, 20.0});
-  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(1, -1, 5), Vec3(50000, 40000, 1500),
-                        Vec3(-80000, 20000, -10), Vec3(123.456, -98765.4, 3000)}) {
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(1, -1, 5), Vec3(50000, 40000, 1500), Vec3(-80000, 20000, -10),
+                        Vec3(123.456, -98765.4, 3000)}) {
     const Vec3 back = frame.to_local(frame.to_geodetic(p));
     EXPECT_NEAR((back - p).norm(), 0.0, 1e-6) << p.transpose();
   }
@@ -54,8 +54,7 @@ TEST(LocalGeodeticFrame, AgreesWithProjOrthographic) {
   OGRSpatialReference wgs84;
   wgs84.SetWellKnownGeogCS("WGS84");
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  std::unique_ptr<OGRCoordinateTransformation> to_geographic(
-      OGRCreateCoordinateTransformation(&local, &wgs84));
+  std::unique_ptr<OGRCoordinateTransformation> to_geographic(OGRCreateCoordinateTransformation(&local, &wgs84));
   ASSERT_NE(to_geographic, nullptr);
   for (const Vec3& p : {Vec3(30000, 20000, 0), Vec3(-45000, 5000, 0), Vec3(1000, -60000, 0)}) {
     double x = p.x(), y = p.y();
@@ -69,8 +68,7 @@ TEST(LocalGeodeticFrame, AgreesWithProjOrthographic) {
 TEST(LocalGeodeticFrame, RejectsImpossibleOrigins) {
   EXPECT_THROW(LocalGeodeticFrame(GeoOrigin{91.0, 0.0, 0.0}), InputError);
   EXPECT_THROW(LocalGeodeticFrame(GeoOrigin{0.0, 181.0, 0.0}), InputError);
-  EXPECT_THROW(LocalGeodeticFrame(GeoOrigin{0.0, 0.0, std::numeric_limits<double>::quiet_NaN()}),
-               InputError);
+  EXPECT_THROW(LocalGeodeticFrame(GeoOrigin{0.0, 0.0, std::numeric_limits<double>::quiet_NaN()}), InputError);
 }
 
 TEST(LocalGeodeticFrame, ScenarioWithoutOriginGetsTheDocumentedDefault) {
@@ -88,8 +86,7 @@ TEST(LocalGeodeticFrame, CopiesConvertTheSame) {
   LocalGeodeticFrame b(GeoOrigin{0.0, 0.0, 0.0});
   b = a;
   const LocalGeodeticFrame c(b);
-  EXPECT_DOUBLE_EQ(c.to_geodetic(Vec3(500, 600, 7)).latitude_deg,
-                   a.to_geodetic(Vec3(500, 600, 7)).latitude_deg);
+  EXPECT_DOUBLE_EQ(c.to_geodetic(Vec3(500, 600, 7)).latitude_deg, a.to_geodetic(Vec3(500, 600, 7)).latitude_deg);
 }
 
 }  // namespace

@@ -114,8 +114,8 @@ TEST(ExportQgcPlan, AcceptanceRadiusIsWhereTheFilletLeavesTheLeg) {
   const json plan = json::parse(format_qgc_plan(mission));
   const auto& items = plan["mission"]["items"];
   const auto& w = mission.waypoints.points;
-  const double R = scenario.vehicle.speed_mps /
-                   (scenario.vehicle.max_yaw_rate_radps * scenario.vehicle.planning_rate_fraction);
+  const double R =
+      scenario.vehicle.speed_mps / (scenario.vehicle.max_yaw_rate_radps * scenario.vehicle.planning_rate_fraction);
   ASSERT_EQ(items.size(), w.size());
   int turning = 0;
   for (std::size_t i = 0; i < w.size(); ++i) {
@@ -200,8 +200,7 @@ TEST(ExportQgcPlan, ReaderParsesTheRealPlans) {
 
   // The survey's ComplexItem expands into its transect SimpleItems: 13 items in all.
   EXPECT_EQ(read_qgc_plan(missions / "mavsdk_qgroundcontrol_sample_with_survey.plan").items.size(), 13u);
-  EXPECT_EQ(read_qgc_plan(missions / "mavsdk_qgroundcontrol_sample_with_digicam_control.plan").items.size(),
-            1u);
+  EXPECT_EQ(read_qgc_plan(missions / "mavsdk_qgroundcontrol_sample_with_digicam_control.plan").items.size(), 1u);
 }
 
 TEST(ExportQgcPlan, ReaderRejectsTheWrongOverallVersion) {
@@ -223,9 +222,7 @@ TEST(ExportQgcPlan, ReaderRejectsBrokenPlansWithTheirField) {
   try {
     parse_qgc_plan(plan.dump(), "x.plan");
     FAIL() << "six params accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "mission.items[1].params");
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "mission.items[1].params"); }
   EXPECT_THROW(read_qgc_plan("/nonexistent/none.plan"), InputError);
 }
 
@@ -241,7 +238,8 @@ TEST(ExportQgcPlan, ReaderRefusesComplexItemsNestedTooDeep) {
     for (int k = 0; k < depth; ++k) items += "}}]";
     return R"({"fileType":"Plan","version":1,"mission":{"version":2,"firmwareType":12,)"
            R"("vehicleType":2,"cruiseSpeed":15,"hoverSpeed":5,"plannedHomePosition":[1,2,3],)"
-           R"("items":)" + items + "}}";
+           R"("items":)" +
+           items + "}}";
   };
   EXPECT_TRUE(parse_qgc_plan(nested(3), "x.plan").items.empty());
   try {
@@ -333,9 +331,7 @@ TEST(ExportWpl, ReaderRejectsBrokenFilesWithTheLine) {
   try {
     parse_wpl("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\t3\n", "x");
     FAIL() << "11 fields accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "line 2");
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "line 2"); }
   EXPECT_THROW(parse_wpl("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\tnorth\t2\t3\t1\n", "x"), InputError);
   EXPECT_THROW(parse_wpl("QGC WPL 110\n1\t1\t0\t16\t0\t0\t0\t0\t1\t2\t3\t1\n", "x"), InputError);
 }

@@ -36,19 +36,24 @@ std::string finnish_scene(const std::string& start) {
          "  bounds: {x_min_m: -30000, x_max_m: 30000, y_min_m: -30000, y_max_m: 30000}\n"
          "  resolution_m: 500\n"
          "  airspace:\n"
-         "    - file: " + (shared / "nofly/finland_valvottu_controlled.geojson").string() + "\n"
-         "    - file: " + (shared / "nofly/finland_rajoitukset_restricted.geojson").string() + "\n"
+         "    - file: " +
+         (shared / "nofly/finland_valvottu_controlled.geojson").string() +
+         "\n"
+         "    - file: " +
+         (shared / "nofly/finland_rajoitukset_restricted.geojson").string() +
+         "\n"
          "vehicle: {ceiling: {reference: above_datum, value_m: 1000}}\n"
-         "start: " + start + "\n"
+         "start: " +
+         start +
+         "\n"
          "goal: {latitude_deg: 60.10, longitude_deg: 24.60, altitude_m: 300}\n";
 }
-
 
 }  // namespace
 
 TEST(GeographicScenario, FinnishZonesAreLoadedAndOutsideOnesSkippedWithANote) {
-  const Scenario s = load_scenario_text(finnish_scene("{latitude_deg: 60.10, longitude_deg: 25.30, altitude_m: 300}"),
-                                        "finland.yaml");
+  const Scenario s =
+      load_scenario_text(finnish_scene("{latitude_deg: 60.10, longitude_deg: 25.30, altitude_m: 300}"), "finland.yaml");
   std::size_t helsinki = 0;
   for (const NoFlyZone& z : s.map.no_fly_zones) helsinki += z.name.rfind("Helsinki-Vantaa", 0) == 0;
   EXPECT_EQ(helsinki, 2u);  // CTR N and CTR S lie within 30 km of the origin
@@ -82,7 +87,9 @@ TEST(GeographicScenario, PositionsThreatsAndZonesInWgs84MatchTheFrame) {
       "map:\n"
       "  bounds: {x_min_m: -20000, x_max_m: 20000, y_min_m: -20000, y_max_m: 20000}\n"
       "  resolution_m: 90\n"
-      "  elevation: {file: " + (shared / "dem/N00E010.hgt").string() + "}\n"
+      "  elevation: {file: " +
+      (shared / "dem/N00E010.hgt").string() +
+      "}\n"
       "  threats: [{latitude_deg: 0.60, longitude_deg: 10.20, alpha: 100, b: 1, c: 1, d: 1, n: 1}]\n"
       "  no_fly_zones:\n"
       "    - {name: ring, circle: {latitude_deg: 0.50, longitude_deg: 10.30, radius_m: 800}}\n"
@@ -148,7 +155,9 @@ TEST(GeographicScenario, AirspaceHeightsAboveGroundBecomeAConservativeBand) {
       "map:\n"
       "  bounds: {x_min_m: -20000, x_max_m: 20000, y_min_m: -20000, y_max_m: 20000}\n"
       "  resolution_m: 90\n"
-      "  elevation: {file: " + (shared / "dem/N00E010.hgt").string() + "}\n"
+      "  elevation: {file: " +
+      (shared / "dem/N00E010.hgt").string() +
+      "}\n"
       "  airspace: [{file: zone.geojson}]\n"
       "vehicle: {ceiling: {reference: above_datum, value_m: 2000}}\n"
       "start: {latitude_deg: 0.545, longitude_deg: 10.131, altitude_m: 300}\n"
@@ -269,19 +278,23 @@ TEST(GeographicScenario, GeographicInputNeedsAnOriginAndOneTerrainSource) {
                 .find("needs geo_origin"),
             std::string::npos);
   EXPECT_NE(reason("map: {bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}, resolution_m: 50, "
-                   "elevation: {file: x.tif}}\nstart: {x_m: 100, y_m: 100, z_m: 100}\n" + goal,
+                   "elevation: {file: x.tif}}\nstart: {x_m: 100, y_m: 100, z_m: 100}\n" +
+                       goal,
                    "map.elevation")
                 .find("needs geo_origin"),
             std::string::npos);
   const std::string origin = "geo_origin: {latitude_deg: 0.5, longitude_deg: 10.5}\n";
-  EXPECT_NE(reason(origin + "map: {bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}, resolution_m: 50, "
-                            "peaks: [{x_m: 1, y_m: 1, height_m: 5, x_decay_m: 9, y_decay_m: 9}], elevation: {file: " +
+  EXPECT_NE(reason(origin +
+                       "map: {bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}, resolution_m: 50, "
+                       "peaks: [{x_m: 1, y_m: 1, height_m: 5, x_decay_m: 9, y_decay_m: 9}], elevation: {file: " +
                        (shared / "dem/N00E010.hgt").string() + "}}\nstart: {x_m: 100, y_m: 100, z_m: 900}\n" + goal,
                    "map.elevation")
                 .find("not both"),
             std::string::npos);
-  EXPECT_NE(reason(origin + map + "start: {latitude_deg: 0.5, longitude_deg: 10.5, altitude_m: 100, "
-                                  "altitude_reference: wgs84}\n" + goal,
+  EXPECT_NE(reason(origin + map +
+                       "start: {latitude_deg: 0.5, longitude_deg: 10.5, altitude_m: 100, "
+                       "altitude_reference: wgs84}\n" +
+                       goal,
                    "start.altitude_reference")
                 .find("amsl or agl"),
             std::string::npos);

@@ -46,15 +46,14 @@ MapSpec small_map() {
 
 Dataset open_raster(const std::filesystem::path& path) {
   GDALAllRegister();
-  return Dataset(GDALDataset::FromHandle(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY,
-                                                    nullptr, nullptr, nullptr)));
+  return Dataset(
+      GDALDataset::FromHandle(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
 }
 
 std::vector<float> read_band(GDALDataset& ds, int band) {
   const int w = ds.GetRasterXSize(), h = ds.GetRasterYSize();
   std::vector<float> values(std::size_t(w) * std::size_t(h));
-  EXPECT_EQ(ds.GetRasterBand(band)->RasterIO(GF_Read, 0, 0, w, h, values.data(), w, h, GDT_Float32,
-                                             0, 0, nullptr),
+  EXPECT_EQ(ds.GetRasterBand(band)->RasterIO(GF_Read, 0, 0, w, h, values.data(), w, h, GDT_Float32, 0, 0, nullptr),
             CE_None);
   return values;
 }
@@ -127,8 +126,7 @@ TEST(GeoTiffMapExport, BandsShowTheBuildingTheThreatAndTheZone) {
     const int col = int(std::floor((x - gt[0]) / gt[1]));
     const int row = int(std::floor((y - gt[3]) / gt[5]));
     float v = 0;
-    EXPECT_EQ(ds->GetRasterBand(int(band))->RasterIO(GF_Read, col, row, 1, 1, &v, 1, 1, GDT_Float32, 0, 0,
-                                                     nullptr),
+    EXPECT_EQ(ds->GetRasterBand(int(band))->RasterIO(GF_Read, col, row, 1, 1, &v, 1, 1, GDT_Float32, 0, 0, nullptr),
               CE_None);
     return double(v);
   };
@@ -157,8 +155,7 @@ TEST(GeoTiffMapExport, CrsIsTheLocalFrame) {
   OGRSpatialReference wgs84;
   wgs84.SetWellKnownGeogCS("WGS84");
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  std::unique_ptr<OGRCoordinateTransformation> to_geographic(
-      OGRCreateCoordinateTransformation(srs, &wgs84));
+  std::unique_ptr<OGRCoordinateTransformation> to_geographic(OGRCreateCoordinateTransformation(srs, &wgs84));
   ASSERT_NE(to_geographic, nullptr);
   const LocalGeodeticFrame frame(origin);
   for (const Vec2& p : {Vec2(0, 0), Vec2(5000, 3000), Vec2(2500, 100)}) {

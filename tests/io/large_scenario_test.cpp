@@ -43,8 +43,7 @@ bool inside(const Vec2& p, const std::vector<Vec2>& ring) {
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
     const Vec2& a = ring[i];
     const Vec2& b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
       in = !in;
     }
   }
@@ -55,8 +54,7 @@ double round_tenth(double v) { return std::round(v * 10.0) / 10.0; }
 
 /// Writes the city; returns every building as written. `start_z` and the start's place
 /// are the caller's (a start inside a building makes the file fail).
-std::vector<WrittenBuilding> write_city(const std::filesystem::path& file, std::size_t n,
-                                        const std::string& start) {
+std::vector<WrittenBuilding> write_city(const std::filesystem::path& file, std::size_t n, const std::string& start) {
   const double side = 15000.0;
   const Vec2 open_start(0.05 * side, 0.05 * side), open_goal(0.95 * side, 0.95 * side);
   // Lots on a square grid, less the open squares round the start and the goal: as many
@@ -129,8 +127,7 @@ class LargeScenario : public ::testing::Test {
 
 TEST_F(LargeScenario, HundredThousandBuildingsLoadAndAreHeldExactly) {
   const std::filesystem::path file = dir_ / "city.yaml";
-  const std::vector<WrittenBuilding> written =
-      write_city(file, city_buildings, "{x_m: 750, y_m: 750, z_m: 150}");
+  const std::vector<WrittenBuilding> written = write_city(file, city_buildings, "{x_m: 750, y_m: 750, z_m: 150}");
   const Scenario s = load_scenario_file(file);
   ASSERT_EQ(s.map.buildings.size(), city_buildings);
   ASSERT_NE(s.checked_map, nullptr);
@@ -167,8 +164,7 @@ TEST_F(LargeScenario, StartInsideABuildingIsRefusedNamingIt) {
   ASSERT_TRUE(inside(b.centre, b.ring));
   const std::filesystem::path file = dir_ / "city.yaml";
   char start[96];
-  std::snprintf(start, sizeof start, "{x_m: %.3f, y_m: %.3f, z_m: %.1f}", b.centre.x(), b.centre.y(),
-                b.height_m / 2.0);
+  std::snprintf(start, sizeof start, "{x_m: %.3f, y_m: %.3f, z_m: %.1f}", b.centre.x(), b.centre.y(), b.height_m / 2.0);
   write_city(file, n, start);
   try {
     (void)load_scenario_file(file);
@@ -195,9 +191,7 @@ TEST(ScenarioValueLimit, DocumentsPastTheLimitAreRefusedBeforeTheTreeIsBuilt) {
   try {
     (void)load_scenario_text(text, "values.yaml", std::filesystem::current_path(), {.max_yaml_values = 6});
     FAIL() << "an unknown field was accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "x");
-  }
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "x"); }
 }
 
 }  // namespace

@@ -367,8 +367,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 std::string tiny_with(const std::string& extra_map, const std::string& extra_top = "") {
   return "map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n"
-         "  resolution_m: 10\n" + extra_map +
-         "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 900, y_m: 900, z_m: 50}\n" + extra_top;
+         "  resolution_m: 10\n" +
+         extra_map + "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 900, y_m: 900, z_m: 50}\n" + extra_top;
 }
 
 void expect_error(const std::string& text, const std::string& field, const std::string& reason) {
@@ -402,17 +402,17 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
   EXPECT_NO_THROW(load_scenario_text(text, "inline.yaml", std::filesystem::current_path(),
                                      ScenarioLimits{.max_grid_nodes = 10404}));
   try {
-    load_scenario_text(text, "inline.yaml", std::filesystem::current_path(),
-                       ScenarioLimits{.max_grid_nodes = 10403});
+    load_scenario_text(text, "inline.yaml", std::filesystem::current_path(), ScenarioLimits{.max_grid_nodes = 10403});
     FAIL() << "a 10,404-node map was accepted under a limit of 10,403";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "map.resolution_m");
     EXPECT_NE(e.reason().find("10404 nodes, more than the limit of 10403"), std::string::npos) << e.what();
   }
   // 100 km square at 10 m: 10^8 nodes, past the library's own bound whatever the caller asks.
-  const std::string huge = "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
-                           "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
-                           "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
+  const std::string huge =
+      "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
+      "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
+      "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
   try {
     load_scenario_text(huge, "inline.yaml", std::filesystem::current_path(), ScenarioLimits{.max_grid_nodes = 1e12});
     FAIL() << "a 10^8-node map was accepted under a caller's limit of 10^12";
@@ -446,10 +446,10 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "map.peaks[0].x_decay_m", "greater than 0");
   expect_error(tiny_with("  peaks:\n    - {x_m: 1, y_m: 1, height_m: -5, x_decay_m: 1, y_decay_m: 1}\n"),
                "map.peaks[0].height_m", "must not be negative");
-  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: -1, n: 1}\n"),
-               "map.threats[0].d", "greater than 0");
-  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: 1, n: 0}\n"),
-               "map.threats[0].n", "greater than 0");
+  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: -1, n: 1}\n"), "map.threats[0].d",
+               "greater than 0");
+  expect_error(tiny_with("  threats:\n    - {x_m: 1, y_m: 1, alpha: 5, b: 1, c: 1, d: 1, n: 0}\n"), "map.threats[0].n",
+               "greater than 0");
   expect_error(tiny_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, height_m: 20}\n"),
                "map.buildings[0].depth_m", "missing required field");
   expect_error(tiny_with("  buildings:\n    - {x_m: 500, footprint: [[0, 0], [1, 0], [1, 1]], height_m: 20}\n"),
@@ -458,8 +458,9 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "map.buildings[0].footprint", "zero area");
   expect_error(tiny_with("  buildings:\n    - {footprint: [[0, 0], [1, 0], [1]], height_m: 20}\n"),
                "map.buildings[0].footprint[2]", "expected a vertex");
-  expect_error(tiny_with("  no_fly_zones:\n    - {circle: {x_m: 1, y_m: 1, radius_m: 5}, polygon: [[0, 0], [1, 0], [1, 1]]}\n"),
-               "map.no_fly_zones[0]", "exactly one of circle, polygon or polygon_lat_lon");
+  expect_error(
+      tiny_with("  no_fly_zones:\n    - {circle: {x_m: 1, y_m: 1, radius_m: 5}, polygon: [[0, 0], [1, 0], [1, 1]]}\n"),
+      "map.no_fly_zones[0]", "exactly one of circle, polygon or polygon_lat_lon");
   expect_error(tiny_with("", "vehicle: {max_turn_deg: 0}\n"), "vehicle.max_turn_deg", "(0, 180]");
   expect_error(tiny_with("", "vehicle: {max_range_factor: 0.9}\n"), "vehicle.max_range_factor", "at least 1");
   expect_error(tiny_with("", "vehicle: {speed_mps: -1}\n"), "vehicle.speed_mps", "greater than 0");
@@ -467,12 +468,14 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
   expect_error(tiny_with("", "cost: {w_length: 0}\n"), "cost.w_length", "greater than 0");
   expect_error(tiny_with("", "seed: -3\n"), "seed", "non-negative integer");
   expect_error(tiny_with("", "seed: 1.5\n"), "seed", "non-negative integer");
-  expect_error(tiny_with("", "geo_origin: {latitude_deg: 91, longitude_deg: 0}\n"),
-               "geo_origin.latitude_deg", "[-90, 90]");
-  expect_error(tiny_with("", "events:\n  - {detection: radar, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
-               "events[0].detection", "sensor or broadcast");
-  expect_error(tiny_with("", "events:\n  - {appear_time_s: -1, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
-               "events[0].appear_time_s", "negative");
+  expect_error(tiny_with("", "geo_origin: {latitude_deg: 91, longitude_deg: 0}\n"), "geo_origin.latitude_deg",
+               "[-90, 90]");
+  expect_error(
+      tiny_with("", "events:\n  - {detection: radar, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
+      "events[0].detection", "sensor or broadcast");
+  expect_error(
+      tiny_with("", "events:\n  - {appear_time_s: -1, threat: {x_m: 1, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
+      "events[0].appear_time_s", "negative");
   expect_error(tiny_with("", "events:\n  - {threat: {x_m: 5000, y_m: 1, alpha: 1, b: 1, c: 1, d: 1, n: 1}}\n"),
                "events[0].threat", "outside the map");
   // A zone event may cross the map's edge (its centre off the map), not lie wholly off it.
@@ -500,9 +503,10 @@ TEST(ScenarioLoader, RejectsBadValuesInline) {
                "map.base_terrain.scale_m", "beyond the limit");
   expect_error(tiny_with("  buildings:\n    - {x_m: 500, y_m: 500, width_m: 10, depth_m: 10, height_m: 2e5}\n"),
                "map.buildings[0].height_m", "beyond the limit");
-  expect_error("map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n  resolution_m: 10\n"
-               "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 100, y_m: 100, z_m: 50}\n",
-               "goal", "coincides with the start");
+  expect_error(
+      "map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n  resolution_m: 10\n"
+      "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 100, y_m: 100, z_m: 50}\n",
+      "goal", "coincides with the start");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -556,13 +560,15 @@ TEST(ScenarioLoader, TheSquareOfM1aGivenOnceRefusesTheGoalInstead) {
 TEST(ScenarioLoader, EveryRingOfTheFormatObeysTheOneRule) {
   const std::string bow_tie = "[[400, 400], [600, 600], [600, 400], [400, 600]]";
   expect_error(tiny_with("  buildings:\n    - {footprint: " + bow_tie + ", height_m: 20}\n"),
-               "map.buildings[0].footprint", "edge 0 (400, 400)-(600, 600) meets edge 2 (600, 400)-(400, 600) at (500, 500) m");
+               "map.buildings[0].footprint",
+               "edge 0 (400, 400)-(600, 600) meets edge 2 (600, 400)-(400, 600) at (500, 500) m");
   expect_error(tiny_with("  no_fly_zones:\n    - {polygon: " + bow_tie + "}\n"), "map.no_fly_zones[0].polygon",
                "crosses or overlaps itself");
   expect_error(tiny_with("", "events:\n  - {no_fly_zone: {polygon: " + bow_tie + "}}\n"),
                "events[0].no_fly_zone.polygon", "crosses or overlaps itself");
   // The same in WGS84: the point is in local metres, in the frame at geo_origin.
-  expect_error(tiny_with("  no_fly_zones:\n    - {polygon_lat_lon: [[0.004, 0.004], [0.005, 0.005], [0.004, 0.005], [0.005, 0.004]]}\n",
+  expect_error(tiny_with("  no_fly_zones:\n    - {polygon_lat_lon: [[0.004, 0.004], [0.005, 0.005], [0.004, 0.005], "
+                         "[0.005, 0.004]]}\n",
                          "geo_origin: {latitude_deg: 0, longitude_deg: 0}\n"),
                "map.no_fly_zones[0].polygon_lat_lon", "crosses or overlaps itself");
   // A vertex written twice in a row is a repeated vertex too.
@@ -590,8 +596,8 @@ TEST(ScenarioLoader, RingsClosedByTheirFirstVertexAndConcaveRingsAreAccepted) {
 std::string slope_with(const std::string& extra_map) {
   return "map:\n  bounds: {x_min_m: 0, x_max_m: 1000, y_min_m: 0, y_max_m: 1000}\n"
          "  resolution_m: 10\n"
-         "  base_terrain: {a: 0, b: 1, c: 0, d: 0, e: 0, f: 0, g: 0, scale_m: 100}\n" + extra_map +
-         "start: {x_m: 100, y_m: 100, z_m: 100}\ngoal: {x_m: 900, y_m: 900, z_m: 300}\n";
+         "  base_terrain: {a: 0, b: 1, c: 0, d: 0, e: 0, f: 0, g: 0, scale_m: 100}\n" +
+         extra_map + "start: {x_m: 100, y_m: 100, z_m: 100}\ngoal: {x_m: 900, y_m: 900, z_m: 300}\n";
 }
 
 double slope_ground_m(double x_m, double y_m) { return 100.0 * (std::sin(x_m / 1000.0) + std::sin(y_m / 1000.0)); }
@@ -599,8 +605,10 @@ double slope_ground_m(double x_m, double y_m) { return 100.0 * (std::sin(x_m / 1
 TEST(ScenarioLoader, AboveGroundRoofsStandAboveTheHighestGroundUnderThem) {
   const Scenario s = load_scenario_text(
       slope_with("  buildings:\n"
-                 "    - {name: box, x_m: 500, y_m: 500, width_m: 100, depth_m: 60, height_m: 30, height_reference: above_ground}\n"
-                 "    - {name: shed, footprint: [[300, 700], [360, 690], [330, 740]], height_m: 8, height_reference: above_ground}\n"
+                 "    - {name: box, x_m: 500, y_m: 500, width_m: 100, depth_m: 60, height_m: 30, height_reference: "
+                 "above_ground}\n"
+                 "    - {name: shed, footprint: [[300, 700], [360, 690], [330, 740]], height_m: 8, height_reference: "
+                 "above_ground}\n"
                  "    - {name: datum, x_m: 700, y_m: 300, width_m: 40, depth_m: 40, height_m: 250}\n"),
       "inline.yaml");
   ASSERT_EQ(s.map.buildings.size(), 3u);
@@ -608,8 +616,7 @@ TEST(ScenarioLoader, AboveGroundRoofsStandAboveTheHighestGroundUnderThem) {
   // of its vertices: (550, 530) for the box, the higher of (330, 740) and (360, 690) for
   // the shed.
   EXPECT_NEAR(s.map.buildings[0].height_m, 30.0 + slope_ground_m(550, 530), 1e-9);
-  EXPECT_NEAR(s.map.buildings[1].height_m,
-              8.0 + std::max(slope_ground_m(330, 740), slope_ground_m(360, 690)), 1e-9);
+  EXPECT_NEAR(s.map.buildings[1].height_m, 8.0 + std::max(slope_ground_m(330, 740), slope_ground_m(360, 690)), 1e-9);
   // The default is unchanged: above the datum, as given.
   EXPECT_EQ(s.map.buildings[2].height_m, 250.0);
   EXPECT_TRUE(s.notes.empty()) << s.notes.front();
@@ -617,9 +624,10 @@ TEST(ScenarioLoader, AboveGroundRoofsStandAboveTheHighestGroundUnderThem) {
 
 TEST(ScenarioLoader, AMapWideBuildingHeightReferenceCanBeOverriddenPerBuilding) {
   const Scenario s = load_scenario_text(
-      slope_with("  building_height_reference: above_ground\n  buildings:\n"
-                 "    - {x_m: 500, y_m: 500, width_m: 100, depth_m: 100, height_m: 30}\n"
-                 "    - {x_m: 700, y_m: 300, width_m: 40, depth_m: 40, height_m: 250, height_reference: above_datum}\n"),
+      slope_with(
+          "  building_height_reference: above_ground\n  buildings:\n"
+          "    - {x_m: 500, y_m: 500, width_m: 100, depth_m: 100, height_m: 30}\n"
+          "    - {x_m: 700, y_m: 300, width_m: 40, depth_m: 40, height_m: 250, height_reference: above_datum}\n"),
       "inline.yaml");
   ASSERT_EQ(s.map.buildings.size(), 2u);
   EXPECT_NEAR(s.map.buildings[0].height_m, 30.0 + slope_ground_m(550, 550), 1e-9);
@@ -647,9 +655,11 @@ TEST(ScenarioLoader, RoofsUnderTheGroundOfFindingM4AreNamedInTheNotes) {
     const Building& b = s.map.buildings[i];
     EXPECT_EQ(b.height_m, 70.0);
     const std::string& note = s.notes[i];
-    EXPECT_NE(note.find("building '" + b.name + "' (map.buildings[" + std::to_string(i) + "])"), std::string::npos) << note;
+    EXPECT_NE(note.find("building '" + b.name + "' (map.buildings[" + std::to_string(i) + "])"), std::string::npos)
+        << note;
     EXPECT_NE(note.find("its roof, 70 m above the datum, is at or below the ground under its footprint"),
-              std::string::npos) << note;
+              std::string::npos)
+        << note;
     EXPECT_NE(note.find("building heights are measured above the datum"), std::string::npos) << note;
   }
   // The ground named is the highest of eqs. 8-9 at the box's corners, where its sides cross
@@ -715,9 +725,7 @@ TEST(ScenarioLoader, MutatedFilesGiveInputErrorsNeverCrashes) {
     const std::size_t colon = line.find(": ");
     std::vector<std::string> variants{""};
     if (colon != std::string::npos) {
-      for (const char* junk : {"-1e999", ".nan", "[]", "zzz"}) {
-        variants.push_back(line.substr(0, colon + 2) + junk);
-      }
+      for (const char* junk : {"-1e999", ".nan", "[]", "zzz"}) { variants.push_back(line.substr(0, colon + 2) + junk); }
     }
     for (const std::string& variant : variants) {
       try {
@@ -737,9 +745,7 @@ TEST(ScenarioLoader, MissingFileIsAnInputError) {
   try {
     load_scenario_file(data_dir / "does-not-exist.yaml");
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(e.reason().find("cannot open"), std::string::npos);
-  }
+  } catch (const InputError& e) { EXPECT_NE(e.reason().find("cannot open"), std::string::npos); }
 }
 
 }  // namespace

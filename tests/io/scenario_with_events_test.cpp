@@ -101,9 +101,7 @@ TEST(ScenarioWithEvents, TextThatIsNotAScenarioIsAnInputErrorNamingItsSource) {
     try {
       (void)scenario_text_with_events(text, "bad.yaml", {}, 1, "");
       ADD_FAILURE() << "accepted: " << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
-    }
+    } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what(); }
   }
 }
 

@@ -251,7 +251,8 @@ TEST(DeLocalReplanner, UniformStartIgnoresTheStructuredSeeds) {
   // start with no generations returns it; Algorithm 1's uniform start cannot.
   const LocalWorld w(test::flat_20km(), test::ceiling_1000());
   const LocalProblem p = w.problem();
-  const LocalResult seeded = DeLocalReplanner(ablation(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, 0)).replan(p);
+  const LocalResult seeded =
+      DeLocalReplanner(ablation(DeInitialPopulation::Seeded, DeStrategy::RandOneBin, 0)).replan(p);
   ASSERT_EQ(seeded.status, LocalStatus::Success) << seeded.reason;
   EXPECT_NEAR(seeded.cost.length_m, (p.local_goal - p.local_start).norm(), 1e-6);
   const DeLocalReplannerOptions uniform_options = ablation(DeInitialPopulation::Uniform, DeStrategy::RandOneBin, 0);
@@ -322,7 +323,7 @@ TEST(DeLocalReplanner, TheFitnessPenalisesADetourJustInsideTheClearance) {
   const double f_outside = fitness(space.encoding().sample(outside), inf);
   EXPECT_LT(std::abs(polyline_length_m(inside) - polyline_length_m(outside)), 2.0);
   EXPECT_GT(f_inside, f_outside + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
-  EXPECT_LT(f_outside, 2.0 * polyline_length_m(outside));  // no penalty: about its length
+  EXPECT_LT(f_outside, 2.0 * polyline_length_m(outside));                        // no penalty: about its length
 
   // High above the ground, but through a no-fly zone: the floor bound settles the
   // clearance, never the zone.
@@ -458,7 +459,7 @@ TEST(DeLocalReplanner, TheFitnessPenalisesAClimbJustOverTheLimit) {
   const double inf = std::numeric_limits<double>::infinity();
   const double f_under = fitness(under, inf), f_over = fitness(over, inf);
   const double length_under = polyline_length_m(space.encoding().decode(under));
-  EXPECT_NEAR(f_under, length_under, 0.1 * length_under);  // no penalty: about its length
+  EXPECT_NEAR(f_under, length_under, 0.1 * length_under);                    // no penalty: about its length
   EXPECT_GT(f_over, f_under + 0.5 * (p.local_goal - p.local_start).norm());  // the offset is the chord
 }
 
@@ -495,15 +496,24 @@ TEST(DeLocalReplanner, TheFitnessCountsAVoidInTheGroundAsNoClearance) {
   const CostModel cost(map, CostWeights{});
   const LocalWorld flat(test::flat_20km(), v);
   const LocalProblem clear = flat.problem();
-  const LocalProblem over_void{map, v, validator, cost, clear.approach_from, clear.local_start,
-                               clear.local_goal, clear.depart_to, clear.max_length_m, 30.0, 1};
+  const LocalProblem over_void{map,
+                               v,
+                               validator,
+                               cost,
+                               clear.approach_from,
+                               clear.local_start,
+                               clear.local_goal,
+                               clear.depart_to,
+                               clear.max_length_m,
+                               30.0,
+                               1};
   DeLocalReplannerOptions o = test_options();
   const DetourSearchSpace space(clear, o), void_space(over_void, o);
   DetourObjective f_clear(clear, space.encoding(), o), f_void(over_void, void_space.encoding(), o);
   const std::vector<double> chord(space.encoding().dimension(), 0.0);
   const double inf = std::numeric_limits<double>::infinity();
   const double chord_m = (clear.local_goal - clear.local_start).norm();
-  EXPECT_LT(f_clear(chord, inf), 1.1 * chord_m);  // flat ground: about its length
+  EXPECT_LT(f_clear(chord, inf), 1.1 * chord_m);                       // flat ground: about its length
   EXPECT_GT(f_void(chord, inf), f_clear(chord, inf) + 0.5 * chord_m);  // the offset is the chord
 }
 
@@ -576,7 +586,6 @@ TEST(DeLocalReplanner, ASparseAStarSeedLeavesTheAnswerToTheEvolution) {
   EXPECT_EQ(r.detour.size(), o.waypoints + 2);
 }
 
-
 /// A lattice-frame answer on the tower world: feasible, joined, no dearer than the
 /// lattice detour, round the tower (from its own points), and reproducible.
 void expect_round_the_tower_no_dearer_than(const LocalProblem& p, const DeLocalReplannerOptions& o,
@@ -614,8 +623,8 @@ TEST(DetourSearchSpace, ALatticeFrameKeepsTheTurnsAndBoundsEachMoveByHalfItsShor
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   const LocalProblem p = w.problem();  // local_start (4000, 10000, 200), local_goal (16000, 10000, 200)
   // Straight through (6000, 10000) and (7000, 10500); turns at (8000, 11000) and (12000, 11000).
-  const std::vector<Vec3> lattice{p.local_start,        {6000, 10000, 200}, {7000, 10500, 200},
-                                  {8000, 11000, 200},   {12000, 11000, 300}, p.local_goal};
+  const std::vector<Vec3> lattice{p.local_start,      {6000, 10000, 200},  {7000, 10500, 200},
+                                  {8000, 11000, 200}, {12000, 11000, 300}, p.local_goal};
   const DetourSearchSpace space(p, test_options(), lattice);
   const DetourEncoding& e = space.encoding();
   ASSERT_EQ(e.waypoints, 3u);
@@ -660,7 +669,6 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
   }
 }
 
-
 // The default rescue: a chord frame boxed in against the tower (a few metres sideways)
 // finds nothing feasible, and the lattice frame round the local sparse A*'s detour then
 // answers, feasible, joined, no dearer than that detour, round the tower.
@@ -679,7 +687,6 @@ TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
   EXPECT_EQ(DeLocalReplanner(o).name(), "de");
   expect_round_the_tower_no_dearer_than(p, o, lattice);
 }
-
 
 // The rescue's search is its own (DeLocalReplannerOptions::lattice_search), not the
 // baseline's: a search allowed one node finds no detour to start from, so the boxed-in

@@ -252,8 +252,7 @@ TEST(DifferentialEvolution, RejectsBadConfiguration) {
   EXPECT_THROW(DifferentialEvolution({}, {}), std::invalid_argument);
   EXPECT_THROW(DifferentialEvolution({0.0}, {0.0, 1.0}), std::invalid_argument);
   EXPECT_THROW(DifferentialEvolution({1.0}, {0.0}), std::invalid_argument);
-  EXPECT_THROW(DifferentialEvolution({0.0}, {std::numeric_limits<double>::infinity()}),
-               std::invalid_argument);
+  EXPECT_THROW(DifferentialEvolution({0.0}, {std::numeric_limits<double>::infinity()}), std::invalid_argument);
   DeOptions o;
   o.population = 3;
   EXPECT_THROW(DifferentialEvolution({0.0}, {1.0}, o), std::invalid_argument);
@@ -467,9 +466,7 @@ TEST(DeRandom, NormalAndCauchyHaveTheirCentres) {
 TEST(DeRandom, MappingIsSpelledOut) {
   DeRandom r(12345);
   std::mt19937_64 e(12345);
-  for (int k = 0; k < 100; ++k) {
-    EXPECT_EQ(r.uniform(), double(e() >> 11) * 0x1.0p-53);
-  }
+  for (int k = 0; k < 100; ++k) { EXPECT_EQ(r.uniform(), double(e() >> 11) * 0x1.0p-53); }
   DeRandom q(7);
   for (int k = 0; k < 1000; ++k) {
     const double u = q.uniform();

@@ -27,10 +27,8 @@ struct LocalWorld {
 
   /// approach_from -> local_start ... local_goal -> depart_to along y = 10 km at 200 m.
   LocalProblem problem(double budget_s = 30.0, std::uint64_t seed = 1) const {
-    const Vec3 a(2000, 10000, 200), s(4000, 10000, 200), g(16000, 10000, 200),
-        d(18000, 10000, 200);
-    return LocalProblem{*map, vehicle, *validator, *cost, a, s, g, d,
-                        1.5 * (g - s).norm(), budget_s, seed};
+    const Vec3 a(2000, 10000, 200), s(4000, 10000, 200), g(16000, 10000, 200), d(18000, 10000, 200);
+    return LocalProblem{*map, vehicle, *validator, *cost, a, s, g, d, 1.5 * (g - s).norm(), budget_s, seed};
   }
 };
 

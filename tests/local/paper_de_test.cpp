@@ -48,8 +48,8 @@ TEST(PaperDe, IsAlgorithmOneWithTableOne) {
 }
 
 TEST(PaperDe, AllOurAdditionsTogetherAreDe) {
-  const DeAdditions all{.seeding = true, .polish = true, .shade = true, .rescue = true, .finalists = true,
-                        .stall = true};
+  const DeAdditions all{
+      .seeding = true, .polish = true, .shade = true, .rescue = true, .finalists = true, .stall = true};
   const DeLocalReplannerOptions o = paper_de_options(all);
   const DeLocalReplannerOptions ours;
   EXPECT_EQ(o.de.strategy, ours.de.strategy);
@@ -134,8 +134,12 @@ TEST(PaperDe, ADetourTheValidatorRejectsIsReportedNotHidden) {
 
 TEST(PaperDe, NamesSpellTheirAdditionsAndReadBack) {
   for (unsigned bits = 0; bits < 64; ++bits) {
-    const DeAdditions a{.seeding = (bits & 1) != 0, .polish = (bits & 2) != 0, .shade = (bits & 4) != 0,
-                        .rescue = (bits & 8) != 0, .finalists = (bits & 16) != 0, .stall = (bits & 32) != 0};
+    const DeAdditions a{.seeding = (bits & 1) != 0,
+                        .polish = (bits & 2) != 0,
+                        .shade = (bits & 4) != 0,
+                        .rescue = (bits & 8) != 0,
+                        .finalists = (bits & 16) != 0,
+                        .stall = (bits & 32) != 0};
     const DeLocalReplannerOptions o = paper_de_options(a);
     SCOPED_TRACE(o.name);
     const std::optional<DeAdditions> back = parse_paper_de_name(o.name);
@@ -152,8 +156,8 @@ TEST(PaperDe, NamesSpellTheirAdditionsAndReadBack) {
   const std::optional<DeAdditions> swapped = parse_paper_de_name("de-paper+polish+seed");
   ASSERT_TRUE(swapped);
   EXPECT_EQ(paper_de_options(*swapped).name, "de-paper+seed+polish");
-  for (const char* bad : {"de", "de-chord", "de-paper+", "de-paper+seed+seed", "de-paper+seedling",
-                          "de-paperx", "de-paper+foo", "de-paper++seed", "paper"}) {
+  for (const char* bad : {"de", "de-chord", "de-paper+", "de-paper+seed+seed", "de-paper+seedling", "de-paperx",
+                          "de-paper+foo", "de-paper++seed", "paper"}) {
     EXPECT_FALSE(parse_paper_de_name(bad)) << bad;
   }
 }

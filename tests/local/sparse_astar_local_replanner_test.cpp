@@ -87,13 +87,9 @@ void compare_on(const char* name, MapSpec spec, CostWeights weights) {
   EXPECT_LE(rd.cost.total, 1.01 * ra.cost.total) << name;
 }
 
-TEST(LocalReplannerComparison, RidgeDeMatchesOrBeatsSparseAStar) {
-  compare_on("ridge", test::ridge_world(), {});
-}
+TEST(LocalReplannerComparison, RidgeDeMatchesOrBeatsSparseAStar) { compare_on("ridge", test::ridge_world(), {}); }
 
-TEST(LocalReplannerComparison, TowerDeMatchesOrBeatsSparseAStar) {
-  compare_on("tower", test::tower_world(), {});
-}
+TEST(LocalReplannerComparison, TowerDeMatchesOrBeatsSparseAStar) { compare_on("tower", test::tower_world(), {}); }
 
 TEST(LocalReplannerComparison, TowerWithThreatDeMatchesOrBeatsSparseAStar) {
   MapSpec exposed = test::tower_world();

@@ -58,7 +58,9 @@ double threat_m(const Threat& t, double unit_m, double x_m, double y_m) {
 
 struct Formula {
   const MapSpec& s;
-  double z1(double x, double y) const { return s.base_terrain ? eq8_m(*s.base_terrain, s.horizontal_unit_m, x, y) : 0.0; }
+  double z1(double x, double y) const {
+    return s.base_terrain ? eq8_m(*s.base_terrain, s.horizontal_unit_m, x, y) : 0.0;
+  }
   double z2(double x, double y) const {
     double z = 0.0;
     for (const Peak& p : s.peaks) z += peak_m(p, x, y);
@@ -84,8 +86,10 @@ double farthest_offset(double a, double b, double c) { return std::max(std::abs(
 
 /// min(kappa, osc) of a peak over a box.
 double peak_bound(const Peak& p, const Box& b, double k) {
-  const double nu = nearest_offset(b.x0, b.x1, p.x_m) / p.x_decay_m, nv = nearest_offset(b.y0, b.y1, p.y_m) / p.y_decay_m;
-  const double fu = farthest_offset(b.x0, b.x1, p.x_m) / p.x_decay_m, fv = farthest_offset(b.y0, b.y1, p.y_m) / p.y_decay_m;
+  const double nu = nearest_offset(b.x0, b.x1, p.x_m) / p.x_decay_m,
+               nv = nearest_offset(b.y0, b.y1, p.y_m) / p.y_decay_m;
+  const double fu = farthest_offset(b.x0, b.x1, p.x_m) / p.x_decay_m,
+               fv = farthest_offset(b.y0, b.y1, p.y_m) / p.y_decay_m;
   const double osc = std::abs(p.height_m) * (std::exp(-nu * nu - nv * nv) - std::exp(-fu * fu - fv * fv));
   const double kappa =
       k * 2.0 * std::abs(p.height_m) * (1.0 / (p.x_decay_m * p.x_decay_m) + 1.0 / (p.y_decay_m * p.y_decay_m));
@@ -97,7 +101,8 @@ double threat_bound(const Threat& t, double unit_m, const Box& b, double k) {
   const double fx = farthest_offset(b.x0, b.x1, t.x_m) / unit_m, fy = farthest_offset(b.y0, b.y1, t.y_m) / unit_m;
   const double d_min = t.b + t.c * nx * nx + t.d * ny * ny, d_max = t.b + t.c * fx * fx + t.d * fy * fy;
   const double osc = t.alpha / std::pow(d_min, t.n) - t.alpha / std::pow(d_max, t.n);
-  const double kappa = k * t.alpha * t.n * (4.0 * t.n + 2.0) * (t.c + t.d) / std::pow(d_min, t.n + 1.0) / (unit_m * unit_m);
+  const double kappa =
+      k * t.alpha * t.n * (4.0 * t.n + 2.0) * (t.c + t.d) / std::pow(d_min, t.n + 1.0) / (unit_m * unit_m);
   return std::min(osc, kappa);
 }
 
@@ -138,7 +143,8 @@ double centre_in(std::mt19937_64& rng, double lo, double hi, double h) {
 MapSpec random_world(std::mt19937_64& rng, double h) {
   std::uniform_real_distribution<double> unit01(0.0, 1.0), sym(-1.0, 1.0);
   MapSpec s;
-  const double w = h * std::uniform_int_distribution<int>(30, 70)(rng), d = h * std::uniform_int_distribution<int>(20, 50)(rng);
+  const double w = h * std::uniform_int_distribution<int>(30, 70)(rng),
+               d = h * std::uniform_int_distribution<int>(20, 50)(rng);
   // The origin of eq. 8 (its cone's tip) inside the map about half the time.
   const double x0 = unit01(rng) < 0.5 ? -unit01(rng) * w : unit01(rng) * w;
   const double y0 = unit01(rng) < 0.5 ? -unit01(rng) * d : unit01(rng) * d;
@@ -215,7 +221,9 @@ void observe(Worst& w, const Reading& r, const std::string& where) {
   const double below = r.least_m - r.map_m - slack;
   if (below > w.below_m) {
     w.below_m = below;
-    if (below > 0.0) w.where = where + ": map " + std::to_string(r.map_m) + " formula " + std::to_string(r.formula_m) + " least " + std::to_string(r.least_m);
+    if (below > 0.0)
+      w.where = where + ": map " + std::to_string(r.map_m) + " formula " + std::to_string(r.formula_m) + " least " +
+                std::to_string(r.least_m);
   }
   const double above = r.map_m - r.formula_m;
   w.above_m = std::max(w.above_m, above);
@@ -293,9 +301,10 @@ void measure(const MapSpec& s, const EquivalentDigitalMap& map, std::mt19937_64&
 }
 
 void report(const char* what, const Worst& w) {
-  std::printf("%-7s %zu points: worst under-read %.3g m (beyond the allowance), worst over-read %.4g m, "
-              "%.3f of its margin\n",
-              what, w.points, w.below_m, w.above_m, w.ratio);
+  std::printf(
+      "%-7s %zu points: worst under-read %.3g m (beyond the allowance), worst over-read %.4g m, "
+      "%.3f of its margin\n",
+      what, w.points, w.below_m, w.above_m, w.ratio);
   EXPECT_LE(w.below_m, 0.0) << what << " reads below the formula at " << w.where;
   EXPECT_LE(w.ratio, 1.0) << what << " reads above the formula by more than the margin at " << w.where;
 }
@@ -406,12 +415,13 @@ TEST(ConservativeMap, ThePaperMountainReadsAboutAMetreAboveTheFormula) {
       }
     }
   }
-  std::printf("paper mountain, %zu points between nodes: the ground above eqs. 8-9 by at most %.3f m (mean %.3f m), "
-              "%.3f m (mean %.3f m) in the %zu points of cells where z1 and z2 cross; at the nodes at most %.3f m "
-              "(mean %.3f m); the threat field above eqs. 10-11 by at most %.3f m (mean %.4f m); lowest reading "
-              "%.2e m under (threats' tails: %.1e m)\n",
-              ground.n + crease.n, ground.max, ground.mean(), crease.max, crease.mean(), crease.n, nodes.max,
-              nodes.mean(), threat.max, threat.mean(), below, map.threat_tail_bound_m());
+  std::printf(
+      "paper mountain, %zu points between nodes: the ground above eqs. 8-9 by at most %.3f m (mean %.3f m), "
+      "%.3f m (mean %.3f m) in the %zu points of cells where z1 and z2 cross; at the nodes at most %.3f m "
+      "(mean %.3f m); the threat field above eqs. 10-11 by at most %.3f m (mean %.4f m); lowest reading "
+      "%.2e m under (threats' tails: %.1e m)\n",
+      ground.n + crease.n, ground.max, ground.mean(), crease.max, crease.mean(), crease.n, nodes.max, nodes.mean(),
+      threat.max, threat.mean(), below, map.threat_tail_bound_m());
   EXPECT_LE(below, 1e-9);
   // The raise is the interpolation error bound where the ground is smooth: under a metre
   // at the peaks' tops (h^2/8 * 2 * 2300 m * (1/5 km^2 + 1/3.5 km^2) = 0.7 m for P2).
@@ -505,9 +515,10 @@ TEST(ConservativeMap, BetweenNodesTheLowGroundIsAtOrBelowEqs8To9AndWithinTheMarg
       measure_low(s, map, rng, 1500, low);
     }
   }
-  std::printf("low ground: %zu points, worst reading above eqs. 8-9 %.3g m, worst under-read %.4g m, %.3f of its "
-              "margin\n",
-              low.points, low.below_m, low.above_m, low.ratio);
+  std::printf(
+      "low ground: %zu points, worst reading above eqs. 8-9 %.3g m, worst under-read %.4g m, %.3f of its "
+      "margin\n",
+      low.points, low.below_m, low.above_m, low.ratio);
   EXPECT_LE(low.below_m, 0.0) << "the low ground reads above the formula at " << low.where;
   EXPECT_LE(low.ratio, 1.0) << "the low ground reads below the formula by more than the margin at " << low.where;
   EXPECT_LT(shared, 3 * 24) << "the worlds had relief";
@@ -569,9 +580,10 @@ TEST(ConservativeMap, ThePaperMountainsLowGroundReadsAboutAMetreBelowTheFormula)
       }
     }
   }
-  std::printf("paper mountain, low ground: below eqs. 8-9 by at most %.3f m (mean %.3f m) over %zu points, %.2f m in "
-              "the %zu points of cells next to where z1 and z2 cross; highest reading %.2e m above\n",
-              worst, sum / double(n), n, crease_worst, crease_n, above);
+  std::printf(
+      "paper mountain, low ground: below eqs. 8-9 by at most %.3f m (mean %.3f m) over %zu points, %.2f m in "
+      "the %zu points of cells next to where z1 and z2 cross; highest reading %.2e m above\n",
+      worst, sum / double(n), n, crease_worst, crease_n, above);
   EXPECT_LE(above, 1e-9);
   EXPECT_LT(worst, 2.0);
   EXPECT_LT(sum / double(n), 0.5);

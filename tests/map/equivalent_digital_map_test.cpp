@@ -78,7 +78,8 @@ TEST(EquivalentDigitalMap, ThreatProbabilitiesAreThePointQueriesBitForBit) {
   for (int threats = 0; threats <= 3; ++threats) {
     MapSpec spec = flat_spec();
     spec.horizontal_unit_m = 1000.0;
-    const Threat all[3] = {{"a", 3000, 3000, 100, 1, 1, 1, 1}, {"b", 5200, 2500, 100, 1.5, 0.7, 1.3, 2.0},
+    const Threat all[3] = {{"a", 3000, 3000, 100, 1, 1, 1, 1},
+                           {"b", 5200, 2500, 100, 1.5, 0.7, 1.3, 2.0},
                            {"c", 8000, 4000, 100, 2, 1, 1, 0.5}};
     spec.threats.assign(all, all + threats);
     const EquivalentDigitalMap map(spec);
@@ -92,9 +93,7 @@ TEST(EquivalentDigitalMap, ThreatProbabilitiesAreThePointQueriesBitForBit) {
       EXPECT_EQ(std::bit_cast<std::uint64_t>(batch[k]), std::bit_cast<std::uint64_t>(map.threat_probability(points[k])))
           << threats << " threats, point " << k;
     }
-    if (threats > 0) {
-      EXPECT_GT(*std::max_element(batch.begin(), batch.end()), 0.0);
-    }
+    if (threats > 0) { EXPECT_GT(*std::max_element(batch.begin(), batch.end()), 0.0); }
   }
 }
 
@@ -131,7 +130,7 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
   MapSpec spec = flat_spec();
   spec.peaks = {{"ridge", 5000, 3000, 900, 1500, 1200}};
   spec.threats = {{"static", 2000, 1000, 300.0, 1.0, 1.0, 1.0, 1.0}};
-  const Threat tail{"tail", 3500, 3000, 600.0, 1.0, 0.5, 0.5, 1.0};   // reaches the whole map
+  const Threat tail{"tail", 3500, 3000, 600.0, 1.0, 0.5, 0.5, 1.0};  // reaches the whole map
   // Under the ridge top, and written only within 370 m of it (a threat with n = 1 would
   // write its tail on the flat ground too).
   const Threat buried{"buried", 5000, 3000, 5.0, 1.0, 400.0, 400.0, 3.0};
@@ -199,7 +198,8 @@ TEST(EquivalentDigitalMap, AMapDerivedInFlightAnswersAsTheMapBuiltWithItBeforeIt
   const EquivalentDigitalMap built_130(known, 130.0), built_60(known, 60.0);
   std::mt19937_64 rng(21);
   const MapBounds& b = spec.bounds;
-  std::uniform_real_distribution<double> x(b.x_min_m - 200.0, b.x_max_m + 200.0), y(b.y_min_m - 200.0, b.y_max_m + 200.0);
+  std::uniform_real_distribution<double> x(b.x_min_m - 200.0, b.x_max_m + 200.0),
+      y(b.y_min_m - 200.0, b.y_max_m + 200.0);
   std::uniform_real_distribution<double> z(0.0, 1200.0), leg(-900.0, 900.0);
   PieceQuery precise;
   precise.precise = true;
@@ -343,10 +343,11 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
 TEST(EquivalentDigitalMap, FloorClearsAnswersAsTheFloorDoes) {
   MapSpec spec = flat_spec();
   spec.peaks = {{"hill", 2000, 2000, 120, 600, 600}};
-  spec.buildings = {{"low", {{1000, 1000}, {1300, 1000}, {1300, 1300}, {1000, 1300}}, 40.0},
-                    {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0},
-                    {"inner", {{1100, 1100}, {1200, 1100}, {1200, 1200}, {1100, 1200}}, 90.0},
-                    {"l-shape", {{1700, 1700}, {2100, 1700}, {2100, 1800}, {1800, 1800}, {1800, 2100}, {1700, 2100}}, 130.0}};
+  spec.buildings = {
+      {"low", {{1000, 1000}, {1300, 1000}, {1300, 1300}, {1000, 1300}}, 40.0},
+      {"tall", {{1330, 1000}, {1500, 1000}, {1500, 1200}, {1330, 1200}}, 160.0},
+      {"inner", {{1100, 1100}, {1200, 1100}, {1200, 1200}, {1100, 1200}}, 90.0},
+      {"l-shape", {{1700, 1700}, {2100, 1700}, {2100, 1800}, {1800, 1800}, {1800, 2100}, {1700, 2100}}, 130.0}};
   const EquivalentDigitalMap map(spec, 30.0);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> xy(900.0, 2300.0), z(0.0, 260.0), need(0.0, 60.0);
@@ -412,8 +413,8 @@ TEST(EquivalentDigitalMap, ShortfallsAskedForALegAnswerAsTheFloorAtEachPointDoes
       }
       ASSERT_TRUE(brute == floor || (std::isnan(brute) && std::isnan(floor))) << p.x() << ", " << p.y();
       const double expected = MapQuery::clearance_shortfall_m(want - (p.z() - floor));
-      ASSERT_EQ(shortfalls[k], expected) << "leg " << leg << " point " << k << " (" << p.x() << ", "
-                                         << p.y() << ", " << p.z() << "), need " << want;
+      ASSERT_EQ(shortfalls[k], expected) << "leg " << leg << " point " << k << " (" << p.x() << ", " << p.y() << ", "
+                                         << p.z() << "), need " << want;
       const double grid_only =
           MapQuery::clearance_shortfall_m(want - (p.z() - single.floor_grid().bilinear(p.x(), p.y())));
       nan_is_no_clearance += std::isnan(p.x()) && expected == std::numeric_limits<double>::infinity();

@@ -70,8 +70,7 @@ TEST(ExactChecks, LineMaximumNeverMissesWhatOneCentimetreSamplingFinds) {
   std::mt19937_64 rng(7);
   const HeightGrid g = rough_grid(rng);
   const double slope = slope_bound(g);
-  std::uniform_real_distribution<double> pos(5.0, 75.0), len(0.0, 10.0), ang(0.0, 2.0 * std::numbers::pi),
-      z(0.0, 60.0);
+  std::uniform_real_distribution<double> pos(5.0, 75.0), len(0.0, 10.0), ang(0.0, 2.0 * std::numbers::pi), z(0.0, 60.0);
   PieceQuery precise;
   precise.precise = true;
   int misses = 0;
@@ -225,18 +224,19 @@ TEST(ExactChecks, ALineNearAPolygonIsNotFooledByCollinearOrRepeatedPoints) {
     double margin;
   };
   const std::vector<Case> cases{
-      {&closed_square, {15, -3}, {20, -4}, 5.0},   // 5.83 m from the corner (10, 0)
-      {&closed_square, {15, 0}, {20, 0}, 4.0},     // on the bottom edge's line, 5 m beyond its end
-      {&closed_square, {15, 0}, {20, 0}, 6.0},     // the same, within the margin
-      {&u_shape, {12, 20}, {18, 20}, 1.0},         // across the notch, 2 m from both arms
+      {&closed_square, {15, -3}, {20, -4}, 5.0},  // 5.83 m from the corner (10, 0)
+      {&closed_square, {15, 0}, {20, 0}, 4.0},    // on the bottom edge's line, 5 m beyond its end
+      {&closed_square, {15, 0}, {20, 0}, 6.0},    // the same, within the margin
+      {&u_shape, {12, 20}, {18, 20}, 1.0},        // across the notch, 2 m from both arms
       {&u_shape, {12, 20}, {18, 20}, 2.5},
-      {&closed_square, {0, -7}, {0, -7}, 5.0},     // a point on the left edge's line, 7 m below
+      {&closed_square, {0, -7}, {0, -7}, 5.0},  // a point on the left edge's line, 7 m below
       {&closed_square, {0, -7}, {0, -7}, 7.5},
-      {&closed_square, {2, 0}, {8, 0}, 0.5},       // along an edge
+      {&closed_square, {2, 0}, {8, 0}, 0.5},  // along an edge
   };
   for (const Case& c : cases) {
     double least = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= 10000; ++k) least = std::min(least, own_distance_to_polygon(c.p + (k / 10000.0) * (c.q - c.p), *c.ring));
+    for (int k = 0; k <= 10000; ++k)
+      least = std::min(least, own_distance_to_polygon(c.p + (k / 10000.0) * (c.q - c.p), *c.ring));
     EXPECT_EQ(line_near_polygon(c.p, c.q, *c.ring, c.margin), least <= c.margin)
         << "segment (" << c.p.transpose() << ") - (" << c.q.transpose() << "), margin " << c.margin << ", distance "
         << least;
@@ -279,7 +279,8 @@ TEST(ExactChecks, ValidatorSegmentCheckNeverMissesASampledViolation) {
     const bool ok = validator.segment_ok(a, b);
     const auto n = static_cast<std::size_t>(std::ceil(std::max((b - a).norm(), 1e-9) / sample_m));
     bool sampled_bad = false;
-    for (std::size_t k = 0; k <= n && !sampled_bad; ++k) sampled_bad = !validator.point_ok(a + (double(k) / double(n)) * (b - a));
+    for (std::size_t k = 0; k <= n && !sampled_bad; ++k)
+      sampled_bad = !validator.point_ok(a + (double(k) / double(n)) * (b - a));
     if (sampled_bad && ok) ++misses;
     if (sampled_bad) ++caught;
   }
@@ -394,7 +395,7 @@ TEST(GridDilation, TheCellWithTheHighestBoundNeedNotHoldTheMaximum) {
   HeightGrid g(MapBounds{0.0, 40.0, 0.0, 40.0}, 10.0);
   for (std::size_t j = 0; j < g.rows(); ++j)
     for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = 0.0;
-  g.at(3, 3) = 100.0;                                // north-east of the node (2, 2)
+  g.at(3, 3) = 100.0;                                       // north-east of the node (2, 2)
   g.at(1, 1) = 34.0, g.at(2, 1) = 17.0, g.at(1, 2) = 17.0;  // the south-west cell: 17 (u + v)
   const double r = 4.0;
   const double best = polygon_max(g, Vec2(20.0, 20.0), r, 4000);

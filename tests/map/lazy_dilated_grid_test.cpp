@@ -278,7 +278,7 @@ TEST(LazyDilatedGrid, AQueryBeyondTheFarEdgeReadsTheEdgeNodesDilated) {
     const double x = 320.0 + far, y = 200.0;  // beyond x_max, at the void's row
     EXPECT_TRUE(same(lazy.at_point(field, x, y).bilinear(x, y), ref.bilinear(x, y))) << far;
     EXPECT_TRUE(std::isnan(ref.bilinear(x, y)));  // so the check above could fail:
-    EXPECT_FALSE(std::isnan(field.at(31, 20)));     // what an undilated node would give
+    EXPECT_FALSE(std::isnan(field.at(31, 20)));   // what an undilated node would give
     LazyDilatedGrid boxed;
     boxed.reset(field, r);
     const MapBounds box{200.0, 200.0, 320.0 + far, 320.0 + far};  // beyond y_max

@@ -113,8 +113,7 @@ TEST(GridAStar, GoalWalledInByTerrainIsNoPathFast) {
   MapSpec spec = test::flat_spec(5000, 5000);
   for (int k = 0; k < 40; ++k) {
     const double a = 2.0 * std::numbers::pi * k / 40.0;
-    spec.peaks.push_back(
-        Peak{"ring", 2500 + 1000 * std::cos(a), 2500 + 1000 * std::sin(a), 2000, 300, 300});
+    spec.peaks.push_back(Peak{"ring", 2500 + 1000 * std::cos(a), 2500 + 1000 * std::sin(a), 2000, 300, 300});
   }
   VehicleLimits lim;
   lim.ceiling = {Ceiling::Reference::AboveDatum, 1000.0};
@@ -122,8 +121,7 @@ TEST(GridAStar, GoalWalledInByTerrainIsNoPathFast) {
   GridAStar planner(cells(200.0, 100.0));
   const auto t0 = std::chrono::steady_clock::now();
   const PlanResult r = planner.plan(w.problem({300, 300, 200}, {2500, 2500, 200}), {});
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, PlanStatus::NoPath) << r.reason;
   EXPECT_FALSE(r.reason.empty());
   EXPECT_TRUE(r.trajectory.empty());
@@ -192,8 +190,7 @@ TEST(GridAStar, PaperMountainAtCoarseResolutionIsFeasibleButForTurnsAndLegs) {
   spec.resolution_m = 250.0;  // a coarser map grid keeps the test fast under sanitizers
   World w(spec, test::paper_vehicle());
   GridAStar planner(cells(1000.0, 100.0));
-  const PlanResult r =
-      planner.plan(w.problem(test::paper_mountain_start, test::paper_mountain_goal), {});
+  const PlanResult r = planner.plan(w.problem(test::paper_mountain_start, test::paper_mountain_goal), {});
   ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
   expect_no_enforced_violation(r.verdict);
   EXPECT_LE(r.cost.length_m, 1.5 * (test::paper_mountain_goal - test::paper_mountain_start).norm());

@@ -207,8 +207,7 @@ TEST_P(PaperScenes, ImprovedIsFeasibleShorterAndCheaperThanSparse) {
   EXPECT_LT(improved.cost.total, sparse.cost.total);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PaperScenes,
-                         ::testing::Values("paper-mountain.yaml", "paper-urban.yaml"));
+INSTANTIATE_TEST_SUITE_P(Scenes, PaperScenes, ::testing::Values("paper-mountain.yaml", "paper-urban.yaml"));
 
 }  // namespace
 }  // namespace uavplan

@@ -75,8 +75,8 @@ TEST(PathRelaxation, NoPointIsLeftWithAMoveThatPaysAtTheFinestStep) {
   spec.no_fly_zones.push_back(test::circle_zone("zone", 6'000, 3'500, 2'600));
   const World w = flat_world_with_ceiling(spec);
   const auto pb = w.problem({1'000, 3'500, 200}, {11'000, 3'500, 200}, 40'000.0);
-  std::vector<Vec3> q{pb.start, {2'300, 5'600, 260}, {4'200, 7'000, 180}, {7'800, 7'000, 240},
-                      {9'700, 5'600, 200}, pb.goal};
+  std::vector<Vec3> q{pb.start, {2'300, 5'600, 260}, {4'200, 7'000, 180}, {7'800, 7'000, 240}, {9'700, 5'600, 200},
+                      pb.goal};
   ASSERT_TRUE(w.validator->validate(q, pb.max_range_m).feasible());
   PathRelaxationOptions o;
   o.refinements = 0;
@@ -118,8 +118,8 @@ TEST(PathRelaxation, RememberingRefusalsGivesThePathOfCheckingEveryMoveAgain) {
     for (int k = 0; k < 3; ++k) spec.no_fly_zones.push_back(test::circle_zone("zone", x(rng), y(rng), r(rng)));
     for (int k = 0; k < 6; ++k) {
       const double cx = x(rng), cy = y(rng), h = r(rng);
-      spec.buildings.push_back(
-          Building{"tower", {{cx - 150, cy - 150}, {cx + 150, cy - 150}, {cx + 150, cy + 150}, {cx - 150, cy + 150}}, h});
+      spec.buildings.push_back(Building{
+          "tower", {{cx - 150, cy - 150}, {cx + 150, cy - 150}, {cx + 150, cy + 150}, {cx - 150, cy + 150}}, h});
     }
     test::add_wall(spec, x(rng), 500, 3'000, 450);
     spec.horizontal_unit_m = 1000.0;
@@ -185,7 +185,7 @@ TEST(PathRelaxation, ThePostOptimisedMountainPathKeepsEveryConstraintByOwnArithm
       EXPECT_GE(d.norm(), v.min_leg_length_m - 1e-6) << "leg " << i;  // eq. 3
     }
     EXPECT_LE(std::atan2(std::abs(d.z()), horizontal_m), v.max_climb_rad + 1e-9) << "leg " << i;  // eq. 7
-    if (i + 1 < q.size()) {  // eq. 6 at q[i]
+    if (i + 1 < q.size()) {                                                                       // eq. 6 at q[i]
       const Vec3 e = q[i + 1] - q[i];
       double turn = std::abs(std::atan2(e.y(), e.x()) - std::atan2(d.y(), d.x()));
       if (turn > std::numbers::pi) turn = 2 * std::numbers::pi - turn;

@@ -76,7 +76,8 @@ WitnessWorld zone_world(std::mt19937_64& rng) {
   const double radius = uniform(rng, 0.2, 0.45) * std::abs(offset);
   w.spec.no_fly_zones.push_back(test::circle_zone("block", mid.x(), mid.y(), radius));
   w.witness = {start, via, goal};
-  w.what = "zone r " + std::to_string(int(radius)) + " m on the line, witness " + std::to_string(int(offset)) + " m aside";
+  w.what =
+      "zone r " + std::to_string(int(radius)) + " m on the line, witness " + std::to_string(int(offset)) + " m aside";
   return w;
 }
 
@@ -144,16 +145,21 @@ TEST(PlannerCompleteness, EveryPlannerFindsAPathWhereTheTestCertifiedOne) {
 class SafetyFindingPlan : public testing::TestWithParam<const char*> {};
 
 TEST_P(SafetyFindingPlan, EverySparsePlannerFindsTheCertifiedPath) {
-  const std::filesystem::path file =
-      std::filesystem::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / GetParam();
+  const std::filesystem::path file = std::filesystem::path(UAVPLAN_SHARED_DATA_DIR) / "safety-findings" / GetParam();
   ASSERT_TRUE(std::filesystem::exists(file)) << file;
   const Scenario scenario = load_scenario_file(file);
   const auto map = shared_planning_map(scenario);
   const TrajectoryValidator validator(*map, scenario.vehicle);
   const CostModel cost(*map, scenario.cost);
-  const PlanningProblem problem{*map, scenario.vehicle, validator, cost, scenario.start, scenario.goal,
+  const PlanningProblem problem{*map,
+                                scenario.vehicle,
+                                validator,
+                                cost,
+                                scenario.start,
+                                scenario.goal,
                                 scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt, std::nullopt};
+                                std::nullopt,
+                                std::nullopt};
   for (const char* name : planners) {
     const PlanResult r = make_global_planner(name)->plan(problem, {});
     EXPECT_TRUE(r.feasible()) << name << ": " << to_string(r.status) << ": " << r.reason;
@@ -164,8 +170,8 @@ INSTANTIATE_TEST_SUITE_P(Files, SafetyFindingPlan,
                          testing::Values("P1-flat-short-legs-no-path.yaml", "P1-mountain-lmin50-no-path.yaml",
                                          "P2-diagonal-gap-no-path.yaml"),
                          [](const testing::TestParamInfo<const char*>& param_info) {
-                           std::string name = std::string(param_info.param).substr(0, 2) + "_" +
-                                              std::to_string(param_info.index);
+                           std::string name =
+                               std::string(param_info.param).substr(0, 2) + "_" + std::to_string(param_info.index);
                            return name;
                          });
 

@@ -58,8 +58,8 @@ constexpr Bound bounds[] = {
 /// the reference, so only the reference's own distance above the relaxation's optimum lets
 /// them: between the 100 m and 50 m lattices the better one was up to 6.4 % lower than the
 /// other (seed 7034); after taking the better of the two, no planner came below it (the
-/// lowest ratio, 1.0000, on a world whose optimum is the straight line). 2 % is the margin; a path further below cuts through something the
-/// relaxation cannot pass either.
+/// lowest ratio, 1.0000, on a world whose optimum is the straight line). 2 % is the margin; a path further below cuts
+/// through something the relaxation cannot pass either.
 constexpr double reference_gap = 0.02;
 
 /// Budgets where the clock never decides (speed is not what is tested): the node budget is
@@ -104,10 +104,9 @@ MeasuredCost measure(const MapQuery& map, const CostWeights& w, const std::vecto
 }
 
 /// The lattice with cell_m cells (UAVPLAN_REFERENCE_CELL_M in the environment for one
-/// other size instead of the two the test uses). The altitude band runs from the lowest floor plus the clearance to the highest
-/// obstacle plus the clearance and two levels: no path gains by flying higher (the threat
-/// probability does not depend on altitude, climbing only adds length); an above-datum
-/// ceiling caps it.
+/// other size instead of the two the test uses). The altitude band runs from the lowest floor plus the clearance to the
+/// highest obstacle plus the clearance and two levels: no path gains by flying higher (the threat probability does not
+/// depend on altitude, climbing only adds length); an above-datum ceiling caps it.
 test::RelaxedLattice lattice_for(const Scenario& s, const EquivalentDigitalMap& map, const TrajectoryValidator& v,
                                  double cell_m) {
   const HeightGrid& floor = map.floor_grid();
@@ -182,7 +181,8 @@ TEST(ReferenceOptimum, SparsePlannersStayWithinAStatedFactorOfTheRelaxedOptimum)
       const test::RelaxedReference other =
           test::relaxed_reference_optimum(problem, lattice_for(s, map, validator, std::atof(compare_env)));
       const double j_other = measure(map, s.cost, make_polyline_path(other.path).densify(sample_step_m)).total;
-      std::printf("[ compare ] %s m cells: J %.1f, J / J_reference %.4f\n", compare_env, j_other, j_other / j_ref.total);
+      std::printf("[ compare ] %s m cells: J %.1f, J / J_reference %.4f\n", compare_env, j_other,
+                  j_other / j_ref.total);
     }
     for (const Bound& b : bounds) {
       const PlanResult r = make_global_planner(b.planner)->plan(problem, options());

@@ -29,8 +29,7 @@ double max_z(const std::vector<Vec3>& p) {
 }
 
 // The only rule the straight route start -> goal breaks is `kind`.
-void expect_direct_route_blocked_only_by(const World& w, const Vec3& a, const Vec3& b,
-                                         ViolationKind kind) {
+void expect_direct_route_blocked_only_by(const World& w, const Vec3& a, const Vec3& b, ViolationKind kind) {
   const std::vector<Vec3> direct{a, b};
   const auto report = w.validator->validate(direct, std::nullopt);
   ASSERT_FALSE(report.feasible());
@@ -165,8 +164,7 @@ TEST(SparseAStar, ApproachAndDepartDirectionsLimitTheFirstAndLastTurn) {
   ASSERT_EQ(r.status, PlanStatus::Success) << r.reason;
   const auto& p = r.trajectory.points;
   EXPECT_TRUE(r.verdict.feasible());
-  EXPECT_LE(TrajectoryValidator::turn_angle_rad(*pb.approach_from, p[0], p[1]),
-            w.vehicle.max_turn_rad + 1e-9);
+  EXPECT_LE(TrajectoryValidator::turn_angle_rad(*pb.approach_from, p[0], p[1]), w.vehicle.max_turn_rad + 1e-9);
   EXPECT_LE(TrajectoryValidator::turn_angle_rad(p[p.size() - 2], p.back(), *pb.depart_to),
             w.vehicle.max_turn_rad + 1e-9);
   EXPECT_GT(r.cost.length_m, 4000.0 + 1000.0);  // turning round costs a loop
@@ -294,7 +292,8 @@ TEST(SparseAStar, AnExhaustedLatticeIsSearchedAgainWithAFinerClimbFanBeforeNoPat
   World w2(closed, lim);
   const auto none = SparseAStar().plan(w2.problem(start, goal), {});
   EXPECT_EQ(none.status, PlanStatus::NoPath);
-  EXPECT_NE(none.reason.find("searches: 7 headings x 5 climbs; 7 headings x 13 climbs"), std::string::npos) << none.reason;
+  EXPECT_NE(none.reason.find("searches: 7 headings x 5 climbs; 7 headings x 13 climbs"), std::string::npos)
+      << none.reason;
 
   // A budget that runs out in the second search leaves the first one's answer: the coarse
   // lattice was exhausted, and "no path" is what a caller acts on (a hold turns back).

@@ -41,7 +41,8 @@ TEST(StopRequest, EveryGlobalPlannerStopsAtOnceWithTimeBudgetAndSaysWhy) {
     options.time_budget_s = 600.0;
     options.stop = StopToken(&flag);
     PlanResult r;
-    const double s = seconds_of([&] { r = planner->plan(w.problem(test::paper_mountain_start, test::paper_mountain_goal), options); });
+    const double s = seconds_of(
+        [&] { r = planner->plan(w.problem(test::paper_mountain_start, test::paper_mountain_goal), options); });
     EXPECT_EQ(r.status, PlanStatus::TimeBudget) << r.reason;
     EXPECT_NE(r.reason.find("stopped on request"), std::string::npos) << r.reason;
     EXPECT_LT(s, 5.0 * UAVPLAN_TEST_TIME_SCALE);
@@ -92,9 +93,7 @@ TEST(ResourceLimits, DensifyingAPathPastTheBoundIsRefused) {
   try {
     (void)path.densify(10.0);
     FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("points"), std::string::npos) << e.what();
-  }
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("points"), std::string::npos) << e.what(); }
   EXPECT_LE(path.densify(1e6).size(), 3000u);  // within the bound
 }
 

@@ -32,8 +32,7 @@ struct World {
         validator(&mission.validator()),
         cost(&mission.cost_model()) {}
 
-  PlanningProblem problem(const Vec3& start, const Vec3& goal,
-                          std::optional<double> range_m = std::nullopt) const {
+  PlanningProblem problem(const Vec3& start, const Vec3& goal, std::optional<double> range_m = std::nullopt) const {
     PlanningProblem p = mission.problem(start, goal);
     if (range_m) p.max_range_m = *range_m;
     return p;
@@ -75,8 +74,8 @@ inline MapSpec paper_mountain_spec() {
   spec.resolution_m = 100.0;
   spec.horizontal_unit_m = 1000.0;
   spec.base_terrain = BaseTerrain{1.0, 0.3, 0.6, 0.2, 0.4, 0.5, 0.35, 120.0, 2.5};
-  const double peaks[7][5] = {{10, 8, 1900, 4, 4},    {18, 16, 2300, 5, 3.5}, {26, 9, 2100, 4.5, 5},
-                              {28, 22, 1800, 4, 4},   {15, 25, 1600, 5, 4},   {36, 13, 1700, 3.5, 4.5},
+  const double peaks[7][5] = {{10, 8, 1900, 4, 4},  {18, 16, 2300, 5, 3.5}, {26, 9, 2100, 4.5, 5},
+                              {28, 22, 1800, 4, 4}, {15, 25, 1600, 5, 4},   {36, 13, 1700, 3.5, 4.5},
                               {22, 4, 1500, 4, 3}};
   for (const auto& p : peaks) {
     spec.peaks.push_back(Peak{"peak", p[0] * 1000, p[1] * 1000, p[2], p[3] * 1000, p[4] * 1000});

@@ -14,8 +14,7 @@ EquivalentDigitalMap ramp_map() {
   spec.resolution_m = 100.0;
   // z1 = scale * (a... ) is awkward for a ramp; a wide peak gives smooth known heights.
   spec.peaks.push_back({"hill", 5000.0, 2500.0, 800.0, 2000.0, 2000.0});
-  spec.buildings.push_back(
-      {"tower", {{7000.0, 2000.0}, {7400.0, 2000.0}, {7400.0, 3000.0}, {7000.0, 3000.0}}, 1500.0});
+  spec.buildings.push_back({"tower", {{7000.0, 2000.0}, {7400.0, 2000.0}, {7400.0, 3000.0}, {7000.0, 3000.0}}, 1500.0});
   return EquivalentDigitalMap(spec);
 }
 
@@ -23,10 +22,8 @@ EquivalentDigitalMap ramp_map() {
 
 TEST(AltitudeProfile, SamplesEveryStepAndEndsAtTheHorizontalLength) {
   const auto map = ramp_map();
-  const std::vector<Vec3> path{{1000.0, 2500.0, 900.0},
-                               {4000.0, 2500.0, 1200.0},
-                               {4000.0, 2500.0, 1300.0},
-                               {9000.0, 2500.0, 1000.0}};
+  const std::vector<Vec3> path{
+      {1000.0, 2500.0, 900.0}, {4000.0, 2500.0, 1200.0}, {4000.0, 2500.0, 1300.0}, {9000.0, 2500.0, 1000.0}};
   const AltitudeProfile p = sample_altitude_profile(map, path, 50.0);
   ASSERT_GT(p.size(), 150u);
   EXPECT_DOUBLE_EQ(p.distance_m.front(), 0.0);

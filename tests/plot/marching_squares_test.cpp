@@ -11,8 +11,7 @@ namespace {
 HeightGrid cone(double spacing) {
   HeightGrid g({-1000.0, 1000.0, -1000.0, 1000.0}, spacing);
   for (std::size_t j = 0; j < g.rows(); ++j)
-    for (std::size_t i = 0; i < g.columns(); ++i)
-      g.at(i, j) = 1000.0 - std::hypot(g.node_x_m(i), g.node_y_m(j));
+    for (std::size_t i = 0; i < g.columns(); ++i) g.at(i, j) = 1000.0 - std::hypot(g.node_x_m(i), g.node_y_m(j));
   return g;
 }
 

@@ -41,9 +41,7 @@ TEST(PerspectiveCamera, AutomaticExaggerationMakesReliefAQuarterOfTheWidth) {
   EXPECT_DOUBLE_EQ(camera.vertical_exaggeration(), 0.25 * 50000.0 / 2500.0);
   CameraSetup fixed;
   fixed.vertical_exaggeration = 2.0;
-  EXPECT_DOUBLE_EQ(
-      PerspectiveCamera(bounds, 0.0, 2500.0, fixed, 0.0, 0.0, 10.0, 10.0).vertical_exaggeration(),
-      2.0);
+  EXPECT_DOUBLE_EQ(PerspectiveCamera(bounds, 0.0, 2500.0, fixed, 0.0, 0.0, 10.0, 10.0).vertical_exaggeration(), 2.0);
 }
 
 }  // namespace uavplan::plot

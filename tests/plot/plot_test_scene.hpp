@@ -14,8 +14,7 @@ inline std::unique_ptr<EquivalentDigitalMap> small_map() {
   spec.resolution_m = 100.0;
   spec.peaks.push_back({"hill", 2500.0, 2000.0, 700.0, 900.0, 900.0});
   spec.threats.push_back({"radar", 4500.0, 1000.0, 900.0, 1.0, 2.0, 2.0, 1.0});
-  spec.buildings.push_back(
-      {"tower", {{1000.0, 3000.0}, {1300.0, 3000.0}, {1300.0, 3300.0}, {1000.0, 3300.0}}, 400.0});
+  spec.buildings.push_back({"tower", {{1000.0, 3000.0}, {1300.0, 3000.0}, {1300.0, 3300.0}, {1000.0, 3300.0}}, 400.0});
   NoFlyZone zone;
   zone.name = "airfield";
   zone.centre = {5000.0, 3200.0};
@@ -32,8 +31,7 @@ inline RunPlotData small_run() {
   d.start = {300.0, 300.0, 300.0};
   d.goal = {5700.0, 3700.0, 500.0};
   d.reference.points = {d.start, {2000.0, 500.0, 900.0}, {4000.0, 2500.0, 1400.0}, d.goal};
-  d.flown.points = {
-      d.start, {2000.0, 500.0, 900.0}, {3000.0, 1600.0, 1000.0}, {4600.0, 2000.0, 1100.0}, d.goal};
+  d.flown.points = {d.start, {2000.0, 500.0, 900.0}, {3000.0, 1600.0, 1000.0}, {4600.0, 2000.0, 1100.0}, d.goal};
   d.waypoints = d.flown.points;
   d.replan_positions = {{3000.0, 1600.0, 1000.0}};
   d.pop_up_names = {"pop-up"};

@@ -20,8 +20,7 @@ constexpr FigureSize small{360, 240};
 
 /// A run directory as `uavplan run` writes it (docs/simulation.md), with made-up paths.
 fs::path make_run_dir(const std::string& name, bool with_reference, const std::string& events) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("uavplan_plotdir_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_plotdir_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   // The paper scene on a 500 m grid: the same layers, 25 times fewer nodes to build.
@@ -126,11 +125,8 @@ TEST(RunDirectoryPlot, BadInputNamesTheFile) {
   try {
     (void)load_run_directory(dir);
     FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("events.json"), std::string::npos);
-  }
-  write_file_atomically(dir / "events.json",
-                        R"({"detections": [], "replans": [{"position": [1, 2]}]})");
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("events.json"), std::string::npos); }
+  write_file_atomically(dir / "events.json", R"({"detections": [], "replans": [{"position": [1, 2]}]})");
   EXPECT_THROW(load_run_directory(dir), InputError);
   fs::remove(dir / "events.json");
   fs::remove(dir / "scenario.yaml");

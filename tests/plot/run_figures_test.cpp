@@ -18,8 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("uavplan_plot_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("uavplan_plot_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -55,14 +54,12 @@ int channel(std::uint32_t p, int shift) { return int((p >> shift) & 0xFF); }
 /// for anti-aliasing.
 std::size_t count_red(const Image& img) {
   std::size_t n = 0;
-  for (auto p : img.pixels)
-    n += (channel(p, 16) > 190 && channel(p, 8) < 60 && channel(p, 0) < 60) ? 1 : 0;
+  for (auto p : img.pixels) n += (channel(p, 16) > 190 && channel(p, 8) < 60 && channel(p, 0) < 60) ? 1 : 0;
   return n;
 }
 std::size_t count_green(const Image& img) {
   std::size_t n = 0;
-  for (auto p : img.pixels)
-    n += (channel(p, 8) > 160 && channel(p, 16) < 60 && channel(p, 0) < 90) ? 1 : 0;
+  for (auto p : img.pixels) n += (channel(p, 8) > 160 && channel(p, 16) < 60 && channel(p, 0) < 90) ? 1 : 0;
   return n;
 }
 
@@ -163,8 +160,7 @@ TEST(RunFigures, ComparisonFigureHasBothSides) {
   for (int y = 0; y < img.height - 60; ++y) {
     for (int x = 0; x < img.width; ++x) {
       const auto p = img.pixels[std::size_t(y) * std::size_t(img.width) + std::size_t(x)];
-      if (channel(p, 16) > 190 && channel(p, 8) < 60 && channel(p, 0) < 60)
-        (x < 320 ? red_left : red_right)++;
+      if (channel(p, 16) > 190 && channel(p, 8) < 60 && channel(p, 0) < 60) (x < 320 ? red_left : red_right)++;
     }
   }
   EXPECT_GT(red_left, 20u);

@@ -117,13 +117,13 @@ struct GridProblem {
     if (!knowing) return expand(s, emit);
     ++probes;
     mismatches += known_g(key(s)) != -std::numeric_limits<double>::infinity();  // closed: itself
-    mismatches += !std::isnan(known_g(Key{1} << 60));  // never seen: no comparison holds
+    mismatches += !std::isnan(known_g(Key{1} << 60));                           // never seen: no comparison holds
     children(s, emit, [&](const State& c, double g) {
       const double known = known_g(key(c));
       const auto it = emitted.find(key(c));
-      const double mine = expanded.count(key(c))  ? -std::numeric_limits<double>::infinity()
-                          : it == emitted.end()   ? std::numeric_limits<double>::quiet_NaN()
-                                                  : it->second;
+      const double mine = expanded.count(key(c)) ? -std::numeric_limits<double>::infinity()
+                          : it == emitted.end()  ? std::numeric_limits<double>::quiet_NaN()
+                                                 : it->second;
       mismatches += !(known == mine || (std::isnan(known) && std::isnan(mine)));
       if (g >= known) {
         ++skipped;

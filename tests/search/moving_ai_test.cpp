@@ -76,22 +76,15 @@ TEST(MovingAiVoxelScenarios, RejectsMalformedInputNamingTheLine) {
   EXPECT_EQ(error_field([] { parse_voxel_scenarios("versio 1\nm\n", "t"); }), "line 1");
   EXPECT_EQ(error_field([] { parse_voxel_scenarios("version 1\n", "t"); }), "line 2");
   EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5\n", "t"); }), "line 3");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1 9\n", "t"); }),
-            "line 3");
-  EXPECT_EQ(
-      error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1\n1 2 3 4 5 a 1 1", "t"); }),
-      "line 4");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 nan 1\n", "t"); }),
-            "line 3");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 -2 1\n", "t"); }),
-            "line 3");
-  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "-1 2 3 4 5 6 2 1\n", "t"); }),
-            "line 3");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1 9\n", "t"); }), "line 3");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 7.5 1\n1 2 3 4 5 a 1 1", "t"); }), "line 4");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 nan 1\n", "t"); }), "line 3");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "1 2 3 4 5 6 -2 1\n", "t"); }), "line 3");
+  EXPECT_EQ(error_field([&] { parse_voxel_scenarios(head + "-1 2 3 4 5 6 2 1\n", "t"); }), "line 3");
 }
 
 TEST(MovingAiVoxelScenarios, AcceptsCrlfAndTrailingBlankLines) {
-  const VoxelScenarioFile s =
-      parse_voxel_scenarios("version 1\r\nm.3dmap\r\n1 2 3 4 5 6 7.5 1.25\r\n\r\n", "t");
+  const VoxelScenarioFile s = parse_voxel_scenarios("version 1\r\nm.3dmap\r\n1 2 3 4 5 6 7.5 1.25\r\n\r\n", "t");
   ASSERT_EQ(s.problems.size(), 1u);
   EXPECT_EQ(s.map_name, "m.3dmap");
   EXPECT_EQ(s.problems[0].goal, (LatticeCell{4, 5, 6}));
@@ -101,8 +94,7 @@ TEST(MovingAiVoxelScenarios, AcceptsCrlfAndTrailingBlankLines) {
 TEST(MovingAiVoxelScenarios, ChecksProblemsAgainstTheMap) {
   VoxelMap map(4, 4, 4);
   map.set_blocked(1, 1, 1);
-  const VoxelScenarioFile outside =
-      parse_voxel_scenarios("version 1\nm\n0 0 0 3 3 3 1 1\n0 0 0 4 0 0 1 1\n", "t");
+  const VoxelScenarioFile outside = parse_voxel_scenarios("version 1\nm\n0 0 0 3 3 3 1 1\n0 0 0 4 0 0 1 1\n", "t");
   EXPECT_EQ(error_field([&] { check_problems_fit_map(outside, map, "t"); }), "line 4");
   const VoxelScenarioFile blocked = parse_voxel_scenarios("version 1\nm\n1 1 1 3 3 3 1 1\n", "t");
   EXPECT_EQ(error_field([&] { check_problems_fit_map(blocked, map, "t"); }), "line 3");
@@ -123,8 +115,7 @@ TEST(MovingAiGrid2d, ReadsArenaMapAndScenarios) {
 }
 
 TEST(MovingAiGrid2d, ParsesTerrainCharactersAndRejectsBadMaps) {
-  const VoxelMap map =
-      parse_grid_map_2d("type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@G\r\nTSW", "t");
+  const VoxelMap map = parse_grid_map_2d("type octile\r\nheight 2\r\nwidth 3\r\nmap\r\n.@G\r\nTSW", "t");
   EXPECT_FALSE(map.blocked(0, 0, 0));
   EXPECT_TRUE(map.blocked(1, 0, 0));
   EXPECT_FALSE(map.blocked(2, 0, 0));
@@ -138,8 +129,7 @@ TEST(MovingAiGrid2d, ParsesTerrainCharactersAndRejectsBadMaps) {
   EXPECT_EQ(error_field([&] { parse_grid_map_2d(head + "...\n", "t"); }), "line 6");
   EXPECT_EQ(error_field([&] { parse_grid_map_2d(head + "...\n.x.\n", "t"); }), "line 6");
   EXPECT_EQ(error_field([&] { parse_grid_map_2d(head + "...\n...\n...\n", "t"); }), "line 7");
-  EXPECT_EQ(error_field([] { parse_grid_scenarios_2d("version 1\n0\tm\t3\t3\t0\t0\t1\n", "t"); }),
-            "line 2");
+  EXPECT_EQ(error_field([] { parse_grid_scenarios_2d("version 1\n0\tm\t3\t3\t0\t0\t1\n", "t"); }), "line 2");
 }
 
 // Found by fuzzing (docs/robustness.md): a 44-byte header asked for 46,000 x 46,000 cells
@@ -148,8 +138,7 @@ TEST(MovingAiGrid2d, ParsesTerrainCharactersAndRejectsBadMaps) {
 TEST(MovingAiGrid2d, RefusesMissingRowsBeforeAllocatingTheMap) {
   const std::string huge = "type octile\nheight 46000\nwidth 46000\nmap\n";
   EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge, "t"); }), "line 5");
-  EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge + std::string(46000, '.') + "\n", "t"); }),
-            "line 6");
+  EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge + std::string(46000, '.') + "\n", "t"); }), "line 6");
   EXPECT_EQ(error_field([&] { parse_grid_map_2d(huge + "..x\n", "t"); }), "line 5");
   // A broken last row is refused with its line, and a good map is filled as before.
   const std::string head = "type octile\nheight 2\nwidth 2\nmap\n";

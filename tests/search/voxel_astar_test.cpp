@@ -30,8 +30,7 @@ bool adjacent_and_free(const VoxelMap& map, const LatticeCell& a, const LatticeC
 double path_length(const std::vector<LatticeCell>& path) {
   double len = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const int axes =
-        (path[i].x != path[i - 1].x) + (path[i].y != path[i - 1].y) + (path[i].z != path[i - 1].z);
+    const int axes = (path[i].x != path[i - 1].x) + (path[i].y != path[i - 1].y) + (path[i].z != path[i - 1].z);
     len += axes == 1 ? 1.0 : axes == 2 ? sqrt2 : sqrt3;
   }
   return len;
@@ -65,9 +64,7 @@ TEST(VoxelAStar, BodyDiagonalNeedsAllSixIntermediatesFree) {
   const VoxelPathResult r = astar.solve({0, 0, 0}, {1, 1, 1});
   ASSERT_TRUE(r.found());
   EXPECT_NEAR(r.length, 1.0 + sqrt2, 1e-12);
-  for (std::size_t i = 1; i < r.path.size(); ++i) {
-    EXPECT_TRUE(adjacent_and_free(map, r.path[i - 1], r.path[i]));
-  }
+  for (std::size_t i = 1; i < r.path.size(); ++i) { EXPECT_TRUE(adjacent_and_free(map, r.path[i - 1], r.path[i])); }
 }
 
 TEST(VoxelAStar, WalledInGoalIsExhaustedAndBlockedEndsFindNothing) {
@@ -119,8 +116,7 @@ std::vector<std::size_t> spread(std::size_t count, std::size_t take) {
 
 void expect_benchmark_lengths(const std::string& map_name, std::size_t take) {
   const VoxelMap map = read_voxel_map(data_dir + "/voxel3d/" + map_name);
-  const VoxelScenarioFile scen =
-      read_voxel_scenarios(data_dir + "/voxel3d/" + map_name + ".3dscen");
+  const VoxelScenarioFile scen = read_voxel_scenarios(data_dir + "/voxel3d/" + map_name + ".3dscen");
   ASSERT_EQ(scen.map_name, map_name);
   VoxelAStar astar(map);
   for (const std::size_t i : spread(scen.problems.size(), take)) {
@@ -132,18 +128,13 @@ void expect_benchmark_lengths(const std::string& map_name, std::size_t take) {
     EXPECT_EQ(r.path.front(), p.start);
     EXPECT_EQ(r.path.back(), p.goal);
     for (std::size_t k = 1; k < r.path.size(); ++k) {
-      ASSERT_TRUE(adjacent_and_free(map, r.path[k - 1], r.path[k]))
-          << map_name << " line " << p.line;
+      ASSERT_TRUE(adjacent_and_free(map, r.path[k - 1], r.path[k])) << map_name << " line " << p.line;
     }
   }
 }
 
-TEST(VoxelAStarBenchmark, ReproducesSimpleOptimalLengths) {
-  expect_benchmark_lengths("Simple.3dmap", 12);
-}
-TEST(VoxelAStarBenchmark, ReproducesComplexOptimalLengths) {
-  expect_benchmark_lengths("Complex.3dmap", 10);
-}
+TEST(VoxelAStarBenchmark, ReproducesSimpleOptimalLengths) { expect_benchmark_lengths("Simple.3dmap", 12); }
+TEST(VoxelAStarBenchmark, ReproducesComplexOptimalLengths) { expect_benchmark_lengths("Complex.3dmap", 10); }
 TEST(VoxelAStarBenchmark, ReproducesDA1OptimalLengths) { expect_benchmark_lengths("DA1.3dmap", 6); }
 
 void expect_grid_lengths(const std::string& map_name, std::size_t take) {

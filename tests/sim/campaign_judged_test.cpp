@@ -78,8 +78,8 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
   const MissionConfig config = campaign_config();
   const PlanResult reference = plan_reference(scenario, *map, config);
   EXPECT_TRUE(reference.feasible()) << reference.reason;
-  const CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, events_per_mix, 1,
-                                          campaign_kind_of(scenario), mix);
+  const CampaignDraw draw =
+      draw_campaign(scenario, reference.trajectory.points, events_per_mix, 1, campaign_kind_of(scenario), mix);
   EXPECT_EQ(draw.events.size(), events_per_mix);
   Counts n;
   for (std::size_t i = 0; i < draw.events.size(); ++i) {
@@ -103,7 +103,8 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
     // judged as flown (their pitch transients leave the path's profile by design).
     bool judged_as_flown = false;
     for (const ContingencyRecord& c : r.contingencies) {
-      judged_as_flown = judged_as_flown || c.action == ReplanAction::LeastHarm || c.reason.find("climbing") != std::string::npos ||
+      judged_as_flown = judged_as_flown || c.action == ReplanAction::LeastHarm ||
+                        c.reason.find("climbing") != std::string::npos ||
                         c.reason.find("descending") != std::string::npos;
     }
     EXPECT_LE(r.max_cross_track_m, max_tracking_m) << "event " << i;
@@ -141,8 +142,9 @@ Counts fly_campaign(const char* scene_file, CampaignMix mix) {
       const double flown = test_support::worst_excess(judged);
       own_best = "own least " + std::to_string(own.least_worst_m) + " m (" + own.best + "), ending clear " +
                  std::to_string(own.least_worst_ending_clear_m) + " m";
-      verified = own.least_worst_m > 0.5 && (flown <= own.least_worst_m + slack(own.least_worst_m) ||
-                                             flown <= own.least_worst_ending_clear_m + slack(own.least_worst_ending_clear_m));
+      verified =
+          own.least_worst_m > 0.5 && (flown <= own.least_worst_m + slack(own.least_worst_m) ||
+                                      flown <= own.least_worst_ending_clear_m + slack(own.least_worst_ending_clear_m));
     }
     if (verified) {
       ++n.unavoidable;
@@ -187,8 +189,8 @@ TEST(CampaignDraw, EveryEventOfEveryMixIsOnTheMapWhereTheLoaderWantsIt) {
     const MapBounds& b = scenario.map.bounds;
     for (const CampaignMix mix :
          {CampaignMix::Single, CampaignMix::DuringHold, CampaignMix::OnWayBack, CampaignMix::WideSensed}) {
-      const CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, 200, 1,
-                                              campaign_kind_of(scenario), mix);
+      const CampaignDraw draw =
+          draw_campaign(scenario, reference.trajectory.points, 200, 1, campaign_kind_of(scenario), mix);
       ASSERT_EQ(draw.events.size(), 200u);
       for (std::size_t i = 0; i < draw.events.size(); ++i) {
         const PopUpEvent& e = draw.events[i];
@@ -272,8 +274,8 @@ struct MountainCampaign {
     return c;
   }();
   PlanResult reference = plan_reference(scenario, *map, config);
-  CampaignDraw draw = draw_campaign(scenario, reference.trajectory.points, 200, 1, campaign_kind_of(scenario),
-                                    CampaignMix::Single);
+  CampaignDraw draw =
+      draw_campaign(scenario, reference.trajectory.points, 200, 1, campaign_kind_of(scenario), CampaignMix::Single);
 };
 
 LeastHarmPair fly_mountain_event(std::size_t index) {
@@ -294,7 +296,8 @@ LeastHarmPair fly_mountain_event(std::size_t index) {
     for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
     const double worst = test_support::worst_excess(test_support::judge_independently(one, r.flown.points, t, 0.0));
     (on ? out.flying_on_m : out.ours_m) = worst;
-    for (const ContingencyRecord& rec : r.contingencies) out.least_harm_taken |= !on && rec.action == ReplanAction::LeastHarm;
+    for (const ContingencyRecord& rec : r.contingencies)
+      out.least_harm_taken |= !on && rec.action == ReplanAction::LeastHarm;
   }
   std::printf("event %zu: ours %.1f m, flying on %.1f m\n", index, out.ours_m, out.flying_on_m);
   return out;

@@ -186,8 +186,8 @@ TEST(CertifiedFlight, ASpentDecisionBudgetStartsNoCallAndTheContingencyKeepsClea
   test::SidestepReplanner local;
   SparseAStar fallback;
   const std::vector<PopUpEvent> events{closing_zone()};
-  const SimulationResult free = FlightSimulator(map, vehicle, CostWeights{}).run(test::straight_reference(), events,
-                                                                                 &local, &fallback, 1);
+  const SimulationResult free =
+      FlightSimulator(map, vehicle, CostWeights{}).run(test::straight_reference(), events, &local, &fallback, 1);
   ASSERT_FALSE(free.replans.empty());
   ASSERT_TRUE(free.replans.front().accepted) << free.replans.front().reason;
   ASSERT_EQ(free.status, MissionStatus::GoalReached) << free.reason;
@@ -327,9 +327,7 @@ TEST(CertifiedFlight, AZoneAppearingAroundTheVehicleIsReportedAsUnavoidable) {
   EXPECT_FALSE(r.flown_verdict.feasible());
   // Samples before the zone appeared are judged without it: the violation starts after.
   for (const Violation& v : r.flown_verdict.violations) {
-    if (v.kind == ViolationKind::NoFlyZone) {
-      EXPECT_GE(r.flown.extra(v.segment + 1, 0), 100.0);
-    }
+    if (v.kind == ViolationKind::NoFlyZone) { EXPECT_GE(r.flown.extra(v.segment + 1, 0), 100.0); }
   }
 }
 

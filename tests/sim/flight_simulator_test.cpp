@@ -26,8 +26,8 @@ std::size_t column(const Trajectory& t, std::string_view name) {
 TEST(FlightSimulator, FollowsAZigZagReferenceWithBoundedDeviation) {
   Scene scene;
   // 45-degree turns and climbs/descents at about 11 degrees.
-  const std::vector<Vec3> ref{{1000, 0, 300},     {5000, 0, 300},     {8000, 3000, 900},
-                              {12000, 3000, 900}, {15000, 0, 400},    {20000, 0, 400},
+  const std::vector<Vec3> ref{{1000, 0, 300},      {5000, 0, 300},       {8000, 3000, 900},
+                              {12000, 3000, 900},  {15000, 0, 400},      {20000, 0, 400},
                               {23000, -3000, 400}, {30000, -3000, 1000}, {36000, -3000, 300}};
   const FlightSimulator sim(scene.map, scene.vehicle, scene.weights);
   const SimulationResult r = sim.run(ref, {}, nullptr, nullptr, 1);
@@ -123,8 +123,7 @@ TEST(FlightSimulator, NoReplannerFliesThroughAndTheVerdictSaysSo) {
 
 TEST(FlightSimulator, TwoThreatsInARowGiveTwoReplans) {
   Scene scene;
-  const std::vector<PopUpEvent> events{test::threat_event("first", 12000, 0),
-                                       test::threat_event("second", 28000, 0)};
+  const std::vector<PopUpEvent> events{test::threat_event("first", 12000, 0), test::threat_event("second", 28000, 0)};
   SidestepReplanner local;
   const FlightSimulator sim(scene.map, scene.vehicle, scene.weights);
   const SimulationResult r = sim.run(test::straight_reference(), events, &local, nullptr, 3);
@@ -162,8 +161,7 @@ TEST(FlightSimulator, ThreatAppearingOnTopOfTheVehicleIsAClearFailureNotACrash) 
 
 TEST(FlightSimulator, BroadcastNoFlyZoneIsKnownAtItsTimeAndAvoided) {
   Scene scene;
-  const std::vector<PopUpEvent> events{
-      test::zone_event("atc", 25000, 0, 1200, 60.0, PopUpEvent::Detection::Broadcast)};
+  const std::vector<PopUpEvent> events{test::zone_event("atc", 25000, 0, 1200, 60.0, PopUpEvent::Detection::Broadcast)};
   SidestepReplanner local;
   const FlightSimulator sim(scene.map, scene.vehicle, scene.weights);
   const SimulationResult r = sim.run(test::straight_reference(), events, &local, nullptr, 1);

@@ -30,8 +30,7 @@ Trajectory straight_track(double speed_mps) {
 
 /// Whether a sample flown at or after `appear_s` is lower than the threat's height plus
 /// the clearance: the arithmetic of eq. 10 alone, no map.
-bool track_meets_threat(const Trajectory& t, const Threat& threat, double appear_s, double clearance_m,
-                        double unit_m) {
+bool track_meets_threat(const Trajectory& t, const Threat& threat, double appear_s, double clearance_m, double unit_m) {
   for (std::size_t k = 0; k < t.points.size(); ++k) {
     if (t.extra(k, 0) < appear_s) continue;
     const Vec3& p = t.points[k];
@@ -54,8 +53,8 @@ TEST(FlownTrackJudge, AnEventCountsFromItsAppearanceInEveryOrder) {
     SCOPED_TRACE("threat at " + std::to_string(appear_s) + " s");
     const std::vector<PopUpEvent> events{test::threat_event("pop-up", 20000, 0, appear_s)};
     const ValidationReport r = judge_flown_track(map, vehicle, events, track, range_m);
-    const bool expected = track_meets_threat(track, *events[0].threat, appear_s, vehicle.min_clearance_m,
-                                             spec.horizontal_unit_m);
+    const bool expected =
+        track_meets_threat(track, *events[0].threat, appear_s, vehicle.min_clearance_m, spec.horizontal_unit_m);
     EXPECT_EQ(expected, appear_s <= 300.0);  // the cases are the ones described
     EXPECT_EQ(r.count(ViolationKind::Clearance) > 0, expected);
     EXPECT_EQ(r.feasible(), !expected);

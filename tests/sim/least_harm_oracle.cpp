@@ -53,7 +53,8 @@ class Depth {
         x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
       }
       for (int i = cx(x0); i <= cx(x1); ++i) {
-        for (int j = cy(y0); j <= cy(y1); ++j) buckets_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)].push_back(k);
+        for (int j = cy(y0); j <= cy(y1); ++j)
+          buckets_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)].push_back(k);
       }
     }
     zones_ = s.map.no_fly_zones;
@@ -146,7 +147,8 @@ struct Search {
       const double want = std::clamp((target - x.p.z()) / (2.0 * v.speed_mps), -v.max_climb_rad, v.max_climb_rad);
       x.pitch += std::clamp(want - x.pitch, -v.max_pitch_rate_radps * dt, v.max_pitch_rate_radps * dt);
       const double mid = x.yaw + 0.5 * r * dt;
-      x.p += v.speed_mps * dt * Vec3(std::cos(x.pitch) * std::cos(mid), std::cos(x.pitch) * std::sin(mid), std::sin(x.pitch));
+      x.p += v.speed_mps * dt *
+             Vec3(std::cos(x.pitch) * std::cos(mid), std::cos(x.pitch) * std::sin(mid), std::sin(x.pitch));
       x.yaw += r * dt;
       x.t += dt;
       x.tally.add(depth, x.p, x.t, v.speed_mps * dt * std::cos(x.pitch));
@@ -260,9 +262,10 @@ int main(int argc, char** argv) {
       search.dfs(start, 0, start.p.z());
     }
   }
-  std::printf("{\"oracle\": %.3f, \"oracle_ends_clear\": %s, \"at_detection\": %.3f, \"manoeuvre\": \"%s\", \"tracks\": [",
-              std::max(0.0, search.best), search.best_ends_clear ? "true" : "false", std::max(0.0, at_detection),
-              search.best_text.c_str());
+  std::printf(
+      "{\"oracle\": %.3f, \"oracle_ends_clear\": %s, \"at_detection\": %.3f, \"manoeuvre\": \"%s\", \"tracks\": [",
+      std::max(0.0, search.best), search.best_ends_clear ? "true" : "false", std::max(0.0, at_detection),
+      search.best_text.c_str());
   for (std::size_t k = 0; k < tracks.size(); ++k) std::printf("%s%.3f", k ? ", " : "", std::max(0.0, tracks[k]));
   std::printf("]}\n");
   return 0;

@@ -86,8 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, PaperScene,
     ::testing::Values(PaperCase{"scenarios/paper-mountain.yaml", "paper-mountain-reference.csv", "de"},
                       PaperCase{"scenarios/paper-urban.yaml", "paper-urban-reference.csv", "de", true},
-                      PaperCase{"scenarios/paper-mountain.yaml", "paper-mountain-reference.csv",
-                                "sparse-astar", true}),
+                      PaperCase{"scenarios/paper-mountain.yaml", "paper-mountain-reference.csv", "sparse-astar", true}),
     [](const ::testing::TestParamInfo<PaperCase>& param_info) {
       std::string name = fs::path(param_info.param.scenario).stem().string() + "_" + param_info.param.local;
       for (char& ch : name) {
@@ -111,8 +110,7 @@ namespace uavplan {
 namespace {
 
 TEST(MissionRunner, SmallSceneEndToEndWithRealPlanners) {
-  const Scenario scenario =
-      load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
+  const Scenario scenario = load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
   MissionConfig config;  // improved sparse A* + DE; DE stops on stall, not on a budget
   config.simulation.local_time_budget_s = 120.0;
   const MissionRun run = run_mission(scenario, config);
@@ -171,11 +169,15 @@ namespace {
 /// With a generation limit instead of a wall-clock stop, a flight with DE replanning is
 /// reproducible under its seed.
 TEST(MissionRunner, DeFlightIsReproducibleUnderItsSeed) {
-  const Scenario scenario =
-      load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
+  const Scenario scenario = load_scenario_file(std::filesystem::path(UAVPLAN_TEST_DATA_DIR) / "small-pop-up.yaml");
   const EquivalentDigitalMap map = planning_map(scenario);
-  const Trajectory reference{{{1000, 0, 300}, {3000, 0, 300}, {5000, 0, 300}, {7000, 0, 300},
-                              {9000, 0, 300}, {11000, 0, 300}, {13000, 0, 300}},
+  const Trajectory reference{{{1000, 0, 300},
+                              {3000, 0, 300},
+                              {5000, 0, 300},
+                              {7000, 0, 300},
+                              {9000, 0, 300},
+                              {11000, 0, 300},
+                              {13000, 0, 300}},
                              {},
                              {}};
   SimulationOptions options;

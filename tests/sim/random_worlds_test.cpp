@@ -67,9 +67,7 @@ PlannerOptions property_options(std::string_view planner) {
 }
 /// Generous: the machines are shared (at a load of 9 on 2 cores a 1.5 s budget was once
 /// seen to return after 5.3 s of wall time, 1.1 s when replayed alone).
-double time_bound_s(const PlannerOptions& o) {
-  return 2.0 * o.time_budget_s + 5.0 * UAVPLAN_TEST_TIME_SCALE;
-}
+double time_bound_s(const PlannerOptions& o) { return 2.0 * o.time_budget_s + 5.0 * UAVPLAN_TEST_TIME_SCALE; }
 
 RandomWorld make_world(int index) {
   const auto i = std::uint64_t(index);
@@ -164,7 +162,9 @@ double max_abs_sin(double lo, double hi) {
   if (pi / 2.0 + std::ceil((lo - pi / 2.0) / pi) * pi <= hi) return 1.0;
   return std::max(std::abs(std::sin(lo)), std::abs(std::sin(hi)));
 }
-double max_abs_cos(double lo, double hi) { return max_abs_sin(lo + std::numbers::pi / 2.0, hi + std::numbers::pi / 2.0); }
+double max_abs_cos(double lo, double hi) {
+  return max_abs_sin(lo + std::numbers::pi / 2.0, hi + std::numbers::pi / 2.0);
+}
 
 /// The coordinate of [lo, hi] nearest c, and the largest distance from c to it.
 double nearest_offset(double c, double lo, double hi) { return std::clamp(c, lo, hi) - c; }
@@ -193,8 +193,8 @@ double base_allowance(const Scenario& s, const Box& g) {
   const double zxx = std::abs(t.b) * max_abs_sin(X0, X1) + radial;
   const double zyy = max_abs_sin(Y0 + t.a, Y1 + t.a) + std::abs(t.e) * max_abs_cos(Y0, Y1) + radial;
   const double bend = h * h / 8.0 * std::abs(t.scale_m) / (u * u) * (zxx + zyy);
-  const double slope = std::abs(t.scale_m) / u *
-                       (1.0 + std::abs(t.b) + std::abs(t.e) + std::abs(t.c * t.d) + std::abs(t.f * t.g));
+  const double slope =
+      std::abs(t.scale_m) / u * (1.0 + std::abs(t.b) + std::abs(t.e) + std::abs(t.c * t.d) + std::abs(t.f * t.g));
   return std::min(bend, slope * std::hypot(g.x1 - g.x0, g.y1 - g.y0));
 }
 
@@ -324,7 +324,8 @@ SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples
   for (const Vec3& p : samples) {
     ++m.samples;
     const Vec2 q(p.x(), p.y());
-    worst(m.terrain_below_m, ground_m(s, p.x(), p.y()) + need - rounding_m - p.z(), p, "below h_min over the ground by");
+    worst(m.terrain_below_m, ground_m(s, p.x(), p.y()) + need - rounding_m - p.z(), p,
+          "below h_min over the ground by");
     if (threats) {
       worst(m.threat_below_m, threat_sum_m(s, p.x(), p.y()) + need - tails - rounding_m - p.z(), p,
             "below h_min over the threat field by");
@@ -344,21 +345,24 @@ SafetyMeasure measure_safety(const Scenario& s, const std::vector<Vec3>& samples
       const Allowance a = lateral_allowance(s, p.x(), p.y(), margin);
       m.ground_allowance_m = std::max(m.ground_allowance_m, a.ground_m);
       m.threat_allowance_m = std::max(m.threat_allowance_m, a.threat_m);
-      worst(m.terrain_m, ground_near + need - a.ground_m - rounding_m - p.z(), p, "terrain clearance within the margin short by");
+      worst(m.terrain_m, ground_near + need - a.ground_m - rounding_m - p.z(), p,
+            "terrain clearance within the margin short by");
       if (threats) {
         worst(m.threat_m, threat_near + need - a.threat_m - rounding_m - p.z(), p,
               "threat clearance within the margin short by");
       }
     }
     for (const Building& bd : s.map.buildings) {
-      if (box_distance(bd, q) < margin - 1e-6) worst(m.building_m, bd.height_m + need - p.z(), p, "building clearance short by");
+      if (box_distance(bd, q) < margin - 1e-6)
+        worst(m.building_m, bd.height_m + need - p.z(), p, "building clearance short by");
     }
     for (const NoFlyZone& z : s.map.no_fly_zones) {
       const double inward = margin - zone_distance(z, q);  // > 0: within the grown footprint
       if (inward <= 1e-6) continue;
       const double below_top = z.ceiling_m + v.tracking_tolerance_m - p.z();
       const double above_floor = p.z() - (z.floor_m - v.tracking_tolerance_m);
-      if (below_top > 1e-6 && above_floor > 1e-6) worst(m.zone_m, std::min({inward, below_top, above_floor}), p, "inside a zone by");
+      if (below_top > 1e-6 && above_floor > 1e-6)
+        worst(m.zone_m, std::min({inward, below_top, above_floor}), p, "inside a zone by");
     }
     if (v.ceiling.reference == Ceiling::Reference::AboveDatum)
       worst(m.ceiling_m, p.z() - (v.ceiling.value_m - v.tracking_tolerance_m), p, "above the ceiling by");
@@ -415,7 +419,9 @@ TEST(RandomWorlds, TheIndependentCheckBitesOnPointsInsideEachLayer) {
     const NoFlyZone& z = s.map.no_fly_zones.front();
     const Vec2 zc = z.shape == NoFlyZone::Shape::Circle ? z.centre : z.polygon.front();
     const double zone_z = std::isfinite(z.floor_m) ? z.floor_m + 1.0 : std::min(z.ceiling_m - 1.0, 0.0);
-    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), ground_m(s, s.start.x(), s.start.y()) - 100.0)}).terrain_below_m, 0.0);
+    EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), ground_m(s, s.start.x(), s.start.y()) - 100.0)})
+                  .terrain_below_m,
+              0.0);
     EXPECT_GT(measure_safety(s, {Vec3(c.x(), c.y(), b.height_m)}).building_m, 0.0);
     EXPECT_GT(measure_safety(s, {Vec3(zc.x(), zc.y(), zone_z)}).zone_m, 0.0);
     EXPECT_GT(measure_safety(s, {Vec3(s.start.x(), s.start.y(), s.vehicle.ceiling.value_m + 1.0)}).ceiling_m, 0.0);
@@ -431,7 +437,8 @@ TEST(RandomWorlds, TheIndependentCheckBitesOnPointsInsideEachLayer) {
     for (const Threat& t : s.map.threats) {
       const double on_the_field = threat_sum_m(s, t.x_m, t.y_m);
       const SafetyMeasure m = measure_safety(s, {Vec3(t.x_m, t.y_m, on_the_field)});
-      EXPECT_NEAR(m.threat_below_m, s.vehicle.min_clearance_m + s.vehicle.tracking_tolerance_m, 0.01) << label(world(i));
+      EXPECT_NEAR(m.threat_below_m, s.vehicle.min_clearance_m + s.vehicle.tracking_tolerance_m, 0.01)
+          << label(world(i));
       ++threats;
     }
   }
@@ -475,8 +482,9 @@ TEST(RandomWorlds, TheThreatCheckPassesJustInsideItsMarginAndFailsJustOutside) {
     return 300.0 / std::pow(1.0 + 4.0 * dx * dx + 4.0 * dy * dy, 2.0);
   };
   // Below h_min, over the centre: no allowance but the tail.
-  expect_just_inside_and_just_outside(s, 1000.0, 1000.0, field(1000.0, 1000.0) + need - tails - rounding_m,
-                                      [](const SafetyMeasure& m) { return m.threat_below_m; }, "over the centre");
+  expect_just_inside_and_just_outside(
+      s, 1000.0, 1000.0, field(1000.0, 1000.0) + need - tails - rounding_m,
+      [](const SafetyMeasure& m) { return m.threat_below_m; }, "over the centre");
   // Within the margin, on the flank 300 m west of the centre: the ring's point nearest the
   // centre reads the field there, less the cell's allowance. Cell [700, 800] x [1000, 1100]
   // grown by 25 m: D >= 1 + 4 (0.175^2) = 1.1225 in it, so |f_xx|, |f_yy| <= 300 * 2 * 4 *
@@ -487,8 +495,8 @@ TEST(RandomWorlds, TheThreatCheckPassesJustInsideItsMarginAndFailsJustOutside) {
   EXPECT_NEAR(lateral_allowance(s, x, y, margin).threat_m, allowance, 1e-9);
   const double lateral = field(x + margin - 1e-3, y) + need - allowance - rounding_m;
   ASSERT_GT(lateral, field(x, y) + need + 1.0) << "the case must be one of the margin, not of the point below";
-  expect_just_inside_and_just_outside(s, x, y, lateral, [](const SafetyMeasure& m) { return m.threat_m; },
-                                      "on the flank");
+  expect_just_inside_and_just_outside(
+      s, x, y, lateral, [](const SafetyMeasure& m) { return m.threat_m; }, "on the flank");
   // Not vacuous: level with the field beside (no clearance left within the margin) fails.
   EXPECT_GT(measure_safety(s, {Vec3(x, y, field(x + margin - 1e-3, y))}).threat_m, need / 2.0);
 }
@@ -503,8 +511,9 @@ TEST(RandomWorlds, TheTerrainCheckPassesJustInsideItsMarginAndFailsJustOutside) 
     const double a = (x - 1000.0) / 500.0, b = (y - 1000.0) / 500.0;
     return 300.0 * std::exp(-(a * a + b * b));
   };
-  expect_just_inside_and_just_outside(s, 1000.0, 1000.0, ground(1000.0, 1000.0) + need - rounding_m,
-                                      [](const SafetyMeasure& m) { return m.terrain_below_m; }, "over the top");
+  expect_just_inside_and_just_outside(
+      s, 1000.0, 1000.0, ground(1000.0, 1000.0) + need - rounding_m,
+      [](const SafetyMeasure& m) { return m.terrain_below_m; }, "over the top");
   // 300 m west of the top, cell [700, 800] x [1000, 1100] grown by 25 m: nearest the top
   // at a = 0.35 (a^2 < 1/2: the bend's bound 2), b = 0; farthest a = 0.65, b = 0.25. The
   // bend h^2/8 * 300 * (2 + e^{-0.35^2} * 2) / 500^2 = 5.65 m, below the variation (80.7 m).
@@ -513,8 +522,8 @@ TEST(RandomWorlds, TheTerrainCheckPassesJustInsideItsMarginAndFailsJustOutside) 
   EXPECT_NEAR(lateral_allowance(s, x, y, margin).ground_m, allowance, 1e-9);
   const double lateral = ground(x + margin - 1e-3, y) + need - allowance - rounding_m;
   ASSERT_GT(lateral, ground(x, y) + need + 1.0) << "the case must be one of the margin, not of the point below";
-  expect_just_inside_and_just_outside(s, x, y, lateral, [](const SafetyMeasure& m) { return m.terrain_m; },
-                                      "on the flank");
+  expect_just_inside_and_just_outside(
+      s, x, y, lateral, [](const SafetyMeasure& m) { return m.terrain_m; }, "on the flank");
   EXPECT_GT(measure_safety(s, {Vec3(x, y, ground(x + margin - 1e-3, y))}).terrain_m, need / 2.0);
 }
 
@@ -546,9 +555,9 @@ class RandomWorldShard : public ::testing::TestWithParam<int> {};
 int pinned_feasible(int shard, const std::string& planner) {
   if (world_count != 160 || UAVPLAN_RANDOM_WORLD_SHARDS != 4) return -1;
   static const std::map<std::string, std::array<int, 4>> counts{{"grid-astar", {20, 13, 17, 11}},
-                                                                 {"improved-sparse-astar", {38, 36, 37, 20}},
-                                                                 {"refined-sparse-astar", {38, 38, 38, 20}},
-                                                                 {"sparse-astar", {38, 36, 37, 20}}};
+                                                                {"improved-sparse-astar", {38, 36, 37, 20}},
+                                                                {"refined-sparse-astar", {38, 38, 38, 20}},
+                                                                {"sparse-astar", {38, 36, 37, 20}}};
   const auto it = counts.find(planner);
   return it == counts.end() || shard < 0 || shard >= 4 ? -1 : it->second[std::size_t(shard)];
 }
@@ -579,8 +588,8 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
       t.slowest_s = std::max(t.slowest_s, wall);
       ++t.statuses[std::string(to_string(r.status))];
       const std::string where = label(w) + ", " + name + ", status " + std::string(to_string(r.status));
-      EXPECT_LE(wall, time_bound_s(options)) << where << ": the time budget was " << options.time_budget_s << " s (" << cpu
-                                      << " s of processor time)";
+      EXPECT_LE(wall, time_bound_s(options))
+          << where << ": the time budget was " << options.time_budget_s << " s (" << cpu << " s of processor time)";
       if (!r.found()) {
         ++t.failed;
         EXPECT_FALSE(r.reason.empty()) << where << ": a failure without a reason";
@@ -638,14 +647,15 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
     std::string statuses;
     for (const auto& [status, count] : t.statuses) statuses += " " + status + "=" + std::to_string(count);
     auto shown = [](double v) { return v < -1e299 ? std::string("none near") : std::to_string(v); };
-    std::printf("[ planner  ] %-22s feasible %d, found-infeasible %d, failed %d (%s ); slowest call %.3f s; "
-                "%zu samples checked, worst margins (m, <= 0 kept): below h_min over terrain %s threat %s, within the "
-                "margin terrain %s threat %s, building %s zone %s; largest allowance within the margin: ground %.3f m, "
-                "threat %.3f m\n",
-                name.c_str(), t.feasible, t.infeasible_found, t.failed, statuses.c_str(), t.slowest_s,
-                t.worst.samples, shown(t.worst.terrain_below_m).c_str(), shown(t.worst.threat_below_m).c_str(),
-                shown(t.worst.terrain_m).c_str(), shown(t.worst.threat_m).c_str(), shown(t.worst.building_m).c_str(),
-                shown(t.worst.zone_m).c_str(), t.worst.ground_allowance_m, t.worst.threat_allowance_m);
+    std::printf(
+        "[ planner  ] %-22s feasible %d, found-infeasible %d, failed %d (%s ); slowest call %.3f s; "
+        "%zu samples checked, worst margins (m, <= 0 kept): below h_min over terrain %s threat %s, within the "
+        "margin terrain %s threat %s, building %s zone %s; largest allowance within the margin: ground %.3f m, "
+        "threat %.3f m\n",
+        name.c_str(), t.feasible, t.infeasible_found, t.failed, statuses.c_str(), t.slowest_s, t.worst.samples,
+        shown(t.worst.terrain_below_m).c_str(), shown(t.worst.threat_below_m).c_str(), shown(t.worst.terrain_m).c_str(),
+        shown(t.worst.threat_m).c_str(), shown(t.worst.building_m).c_str(), shown(t.worst.zone_m).c_str(),
+        t.worst.ground_allowance_m, t.worst.threat_allowance_m);
     RecordProperty(name + "_feasible", t.feasible);
     RecordProperty(name + "_failed", t.failed);
     // Easy worlds are easy: every planner must find feasible paths in some of them.
@@ -707,17 +717,17 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
     EXPECT_TRUE(documented(f.status)) << where;
     EXPECT_TRUE(f.flown_verdict.validated) << where << ": the flown track has no verdict";
     EXPECT_GE(f.flown.size(), 2u) << where;
-    if (f.status != MissionStatus::GoalReached) {
-      EXPECT_FALSE(f.reason.empty()) << where;
-    }
+    if (f.status != MissionStatus::GoalReached) { EXPECT_FALSE(f.reason.empty()) << where; }
     // What happened on a flight that is not safe (few lines; the unavoidable ones are
     // expected, docs/robustness.md).
     if (!f.safe()) {
-      std::printf("unsafe %s status %s reason %s\n", where.c_str(), std::string(to_string(f.status)).c_str(), f.reason.c_str());
+      std::printf("unsafe %s status %s reason %s\n", where.c_str(), std::string(to_string(f.status)).c_str(),
+                  f.reason.c_str());
       for (const DetectionRecord& d : f.detections)
-        std::printf("  detection %s %s %s t=%.1f at (%.0f %.0f %.0f) dist %.0f action %s unavoidable %d\n", d.name.c_str(),
-                    d.kind.c_str(), d.detection.c_str(), d.time_s, d.position.x(), d.position.y(), d.position.z(),
-                    d.distance_m, std::string(to_string(d.action)).c_str(), int(d.no_reaction_distance));
+        std::printf("  detection %s %s %s t=%.1f at (%.0f %.0f %.0f) dist %.0f action %s unavoidable %d\n",
+                    d.name.c_str(), d.kind.c_str(), d.detection.c_str(), d.time_s, d.position.x(), d.position.y(),
+                    d.position.z(), d.distance_m, std::string(to_string(d.action)).c_str(),
+                    int(d.no_reaction_distance));
       for (const Violation& v : f.flown_verdict.violations)
         std::printf("  flown %s amount %.2f at (%.0f %.0f %.0f)\n", std::string(to_string(v.kind)).c_str(), v.amount,
                     v.where.x(), v.where.y(), v.where.z());
@@ -731,17 +741,18 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
       EXPECT_TRUE(f.safe() || f.had_unavoidable_event())
           << where << ": unsafe flight, status " << to_string(f.status) << " (" << f.reason << "), "
           << f.flown_verdict.violations.size() << " flown violations"
-          << (f.flown_verdict.violations.empty() ? std::string()
-                                                 : ", first " + std::string(to_string(f.flown_verdict.violations[0].kind)));
+          << (f.flown_verdict.violations.empty()
+                  ? std::string()
+                  : ", first " + std::string(to_string(f.flown_verdict.violations[0].kind)));
     }
-    if (w.kind == WorldKind::WalledIn) {
-      EXPECT_NE(f.status, MissionStatus::GoalReached) << where;
-    }
+    if (w.kind == WorldKind::WalledIn) { EXPECT_NE(f.status, MissionStatus::GoalReached) << where; }
   }
   std::string o;
   for (const auto& [status, count] : outcomes) o += " " + status + "=" + std::to_string(count);
-  std::printf("[ missions ] %d flown (%s ), %d safe, %d reached the goal, %d with an unavoidable event, %d without a reference\n",
-              flown, o.c_str(), safe, reached, unavoidable, no_reference);
+  std::printf(
+      "[ missions ] %d flown (%s ), %d safe, %d reached the goal, %d with an unavoidable event, %d without a "
+      "reference\n",
+      flown, o.c_str(), safe, reached, unavoidable, no_reference);
   RecordProperty("missions_flown", flown);
   RecordProperty("missions_safe", safe);
   EXPECT_GT(reached, 0);
@@ -750,8 +761,8 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
 /// The JSON without its wall-clock fields.
 nlohmann::json without_timing(nlohmann::json j) {
   if (j.is_object()) {
-    for (const char* key : {"wall_time_s", "latency_s", "latency_mean_s", "latency_max_s", "call_latency_max_s", "decision_s",
-                            "decision_max_s", "late"})
+    for (const char* key : {"wall_time_s", "latency_s", "latency_mean_s", "latency_max_s", "call_latency_max_s",
+                            "decision_s", "decision_max_s", "late"})
       j.erase(key);
     for (auto& [k, v] : j.items()) v = without_timing(v);
   } else if (j.is_array()) {

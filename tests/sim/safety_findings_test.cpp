@@ -72,7 +72,8 @@ std::string summary(const Flight& f) {
   if (!f.run.flight) return "no flight";
   const SimulationResult& r = *f.run.flight;
   std::string s = std::string(to_string(r.status)) + ": " + r.reason + "; judge: " + f.judged.describe(0.5);
-  for (const ContingencyRecord& c : r.contingencies) s += "\n  " + std::string(to_string(c.action)) + " at " + std::to_string(c.time_s) + ": " + c.reason;
+  for (const ContingencyRecord& c : r.contingencies)
+    s += "\n  " + std::string(to_string(c.action)) + " at " + std::to_string(c.time_s) + ": " + c.reason;
   for (const ReplanRecord& p : r.replans) {
     s += "\n  replan at " + std::to_string(p.time_s) + (p.accepted ? " accepted: " : " refused: ") + p.reason;
   }
@@ -131,7 +132,6 @@ TEST(SafetyFindingsJudge, NonzeroWindingEnclosesARingListedTwiceAndAPentagram) {
   EXPECT_TRUE(test_support::encloses(star, {0, 0}));  // the pentagon in the middle
   EXPECT_TRUE(test_support::encloses(star, {0, 7}));  // a point of the star
 }
-
 
 // ---- sensing by the nearest part (issue 28, class 2): cases of our own ----
 
@@ -354,8 +354,8 @@ TEST(EventsDuringAHold, AZoneBroadcastOverTheHoldCircleAtEachPlaceAndSizeIsKeptC
           e.appear_time_s = appear;
         }
         const Flight f = fly_and_judge(s);
-        SCOPED_TRACE("zone at " + std::to_string(angle_deg) + " deg, radius " + std::to_string(radius) +
-                     ", at " + std::to_string(appear) + " s");
+        SCOPED_TRACE("zone at " + std::to_string(angle_deg) + " deg, radius " + std::to_string(radius) + ", at " +
+                     std::to_string(appear) + " s");
         expect_safe_or_least_harm(f, appear);
         ++cases;
       }
@@ -426,8 +426,7 @@ TEST(WayBackAndEndurance, AFlightThatCanOnlyHoldUntilItsRangeIsSpentIsNotSafe) {
 TEST(TimeStep, ALongStepIsFlownInSubStepsThatTrackAndHitNothing) {
   // F5: the paper city at 10 s hit a building, at 8 s passed 15 m from a wall; of our own:
   // 3 s in the city, 4 s on the mountain (6-31 m off the path before).
-  const std::vector<std::pair<const char*, double>> cases = {
-      {"F5", 10.0}, {"F5", 8.0}, {"F5", 3.0}, {"mountain", 4.0}};
+  const std::vector<std::pair<const char*, double>> cases = {{"F5", 10.0}, {"F5", 8.0}, {"F5", 3.0}, {"mountain", 4.0}};
   for (const auto& [which, step] : cases) {
     const Scenario s = std::string(which) == "F5" ? load_scenario_file(finding("F5-paper-urban.yaml"))
                                                   : load_scenario_file(scene("paper-mountain.yaml"));
@@ -511,23 +510,20 @@ class SafetyFinding : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SafetyFinding, FliesSafelyByTheIndependentJudge) { expect_safe(fly_finding(GetParam())); }
 
-INSTANTIATE_TEST_SUITE_P(Files, SafetyFinding,
-                         ::testing::Values("F1a-urban-zone-over-hold-undetected.yaml",
-                                           "F1b-urban-zone-over-hold-keeps-holding.yaml",
-                                           "F1c-mountain-threat-over-hold.yaml",
-                                           "F2a-urban-big-sensor-zone-never-seen.yaml",
-                                           "F2b-urban-long-polygon-never-seen.yaml",
-                                           "F2c-mountain-elongated-threat-never-seen.yaml",
-                                           "F3a-mountain-subgrid-threat.yaml", "F3b-mountain-subgrid-peak.yaml",
-                                           "M2-threat-peak-between-nodes.yaml",
-                                           "F4-mountain-no-way-back-claimed.yaml",
-                                           "R1b-range-on-way-back.yaml", "R2a-way-back-blocked-no-contingency.yaml",
-                                           "R3-unavoidable-but-climbing-escape.yaml"),
-                         [](const ::testing::TestParamInfo<const char*>& p) {
-                           std::string n = std::string(p.param).substr(0, 3);
-                           for (char& c : n) c = (c == '-') ? '_' : c;
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Files, SafetyFinding,
+    ::testing::Values("F1a-urban-zone-over-hold-undetected.yaml", "F1b-urban-zone-over-hold-keeps-holding.yaml",
+                      "F1c-mountain-threat-over-hold.yaml", "F2a-urban-big-sensor-zone-never-seen.yaml",
+                      "F2b-urban-long-polygon-never-seen.yaml", "F2c-mountain-elongated-threat-never-seen.yaml",
+                      "F3a-mountain-subgrid-threat.yaml", "F3b-mountain-subgrid-peak.yaml",
+                      "M2-threat-peak-between-nodes.yaml", "F4-mountain-no-way-back-claimed.yaml",
+                      "R1b-range-on-way-back.yaml", "R2a-way-back-blocked-no-contingency.yaml",
+                      "R3-unavoidable-but-climbing-escape.yaml"),
+    [](const ::testing::TestParamInfo<const char*>& p) {
+      std::string n = std::string(p.param).substr(0, 3);
+      for (char& c : n) c = (c == '-') ? '_' : c;
+      return n;
+    });
 
 }  // namespace
 }  // namespace uavplan

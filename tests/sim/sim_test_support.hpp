@@ -59,8 +59,8 @@ inline PopUpEvent threat_event(std::string name, double x_m, double y_m, double 
   return e;
 }
 
-inline PopUpEvent zone_event(std::string name, double x_m, double y_m, double radius_m,
-                             double appear_s, PopUpEvent::Detection detection) {
+inline PopUpEvent zone_event(std::string name, double x_m, double y_m, double radius_m, double appear_s,
+                             PopUpEvent::Detection detection) {
   PopUpEvent e;
   e.name = name;
   e.appear_time_s = appear_s;
@@ -90,8 +90,8 @@ class SidestepReplanner final : public LocalReplanner {
     for (double w : {800.0, 1500.0, 2500.0, 3500.0, 5000.0}) {
       for (double side : {1.0, -1.0}) {
         const Vec3 off(side * w * n.x(), side * w * n.y(), 0.0);
-        std::vector<Vec3> d{p.local_start, p.local_start + 0.25 * chord + off,
-                            p.local_start + 0.75 * chord + off, p.local_goal};
+        std::vector<Vec3> d{p.local_start, p.local_start + 0.25 * chord + off, p.local_start + 0.75 * chord + off,
+                            p.local_goal};
         std::vector<Vec3> joined{p.approach_from};
         joined.insert(joined.end(), d.begin(), d.end());
         joined.push_back(p.depart_to);

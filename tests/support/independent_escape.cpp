@@ -38,7 +38,8 @@ EscapeSearchResult search_escapes(const Scenario& s, const EscapeState& start, c
           pitch += std::clamp(want - pitch, -mu * dt, mu * dt);
           const double yaw_rate = t < straight_s ? 0.0 : turn;
           const double mid_yaw = yaw + 0.5 * yaw_rate * dt;
-          p += speed * dt * Vec3(std::cos(pitch) * std::cos(mid_yaw), std::cos(pitch) * std::sin(mid_yaw), std::sin(pitch));
+          p += speed * dt *
+               Vec3(std::cos(pitch) * std::cos(mid_yaw), std::cos(pitch) * std::sin(mid_yaw), std::sin(pitch));
           yaw += yaw_rate * dt;
           if (int(std::lround(t / dt)) % 10 == 9) {
             track.push_back(p);
@@ -56,8 +57,8 @@ EscapeSearchResult search_escapes(const Scenario& s, const EscapeState& start, c
         }
         if (worst < best.least_worst_m) {
           best.least_worst_m = worst;
-          best.best = "straight " + std::to_string(straight_s) + " s, turn " + (turn > 0 ? "left" : "right") +
-                      " to " + std::to_string(target) + " m";
+          best.best = "straight " + std::to_string(straight_s) + " s, turn " + (turn > 0 ? "left" : "right") + " to " +
+                      std::to_string(target) + " m";
         }
       }
     }

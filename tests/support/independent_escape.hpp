@@ -29,8 +29,7 @@ struct EscapeSearchResult {
 };
 
 /// Searches the set from `state` against the scenario (events from their appear times).
-EscapeSearchResult search_escapes(const Scenario& scenario, const EscapeState& state,
-                                  const JudgeOptions& options = {});
+EscapeSearchResult search_escapes(const Scenario& scenario, const EscapeState& state, const JudgeOptions& options = {});
 
 /// The worst excess of a judge report over the limits an escape is about (zone depth and
 /// margin, lateral, clearance, ceiling, bounds).

@@ -164,16 +164,15 @@ double distance_to_ring_m(std::span<const Vec2> ring, const Vec2& p) {
 bool JudgeReport::safe(double tol) const noexcept {
   const bool range_ok = max_range_m <= 0.0 || length_m <= max_range_m + tol;
   return below_clearance.amount_m <= tol && lateral.amount_m <= tol && zone_depth.amount_m <= tol &&
-         zone_margin.amount_m <= tol && above_ceiling.amount_m <= tol && out_of_bounds.amount_m <= tol &&
-         range_ok;
+         zone_margin.amount_m <= tol && above_ceiling.amount_m <= tol && out_of_bounds.amount_m <= tol && range_ok;
 }
 
 std::string JudgeReport::describe(double tol) const {
   std::ostringstream out;
   auto one = [&](const char* name, const JudgeWorst& w) {
     if (w.amount_m <= tol) return;
-    out << name << " by " << w.amount_m << " m at t = " << w.t_s << " s (" << w.where.x() << ", " << w.where.y()
-        << ", " << w.where.z() << ")" << (w.what.empty() ? "" : " [" + w.what + "]") << "; ";
+    out << name << " by " << w.amount_m << " m at t = " << w.t_s << " s (" << w.where.x() << ", " << w.where.y() << ", "
+        << w.where.z() << ")" << (w.what.empty() ? "" : " [" + w.what + "]") << "; ";
   };
   one("below h_min", below_clearance);
   one("inside the lateral margin", lateral);
@@ -194,8 +193,7 @@ JudgeReport judge_independently(const Scenario& s, std::span<const Vec3> points,
   const VehicleLimits& v = s.vehicle;
   const double h_min = v.min_clearance_m;
   const double margin = v.min_lateral_clearance_m;
-  const double base_slope =
-      s.map.base_terrain ? base_slope_bound(*s.map.base_terrain, s.map.horizontal_unit_m) : 0.0;
+  const double base_slope = s.map.base_terrain ? base_slope_bound(*s.map.base_terrain, s.map.horizontal_unit_m) : 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) r.length_m += (points[i] - points[i - 1]).norm();
 
   auto judge_point = [&](const Vec3& p, double t) {

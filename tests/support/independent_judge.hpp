@@ -63,9 +63,8 @@ struct JudgeReport {
 
 /// Judges the track points (with their times, the same count) against the scenario.
 /// `max_range_m`: eq. 4's l_max of the mission (<= 0: not checked).
-JudgeReport judge_independently(const Scenario& scenario, std::span<const Vec3> points,
-                                std::span<const double> times_s, double max_range_m,
-                                const JudgeOptions& options = {});
+JudgeReport judge_independently(const Scenario& scenario, std::span<const Vec3> points, std::span<const double> times_s,
+                                double max_range_m, const JudgeOptions& options = {});
 
 /// The judge's own ground: max(eq. 8, the sum of eq. 9's peaks), metres.
 double analytic_ground_m(const Scenario& scenario, double x_m, double y_m);

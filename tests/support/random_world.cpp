@@ -29,13 +29,9 @@ class Draw {
   explicit Draw(std::uint64_t seed) : state_(mix(seed)) {}
   std::uint64_t next() noexcept { return state_ = mix(state_); }
   /// Uniform in [lo, hi).
-  double real(double lo, double hi) noexcept {
-    return lo + (hi - lo) * (double(next() >> 11) * 0x1.0p-53);
-  }
+  double real(double lo, double hi) noexcept { return lo + (hi - lo) * (double(next() >> 11) * 0x1.0p-53); }
   /// Uniform integer in [lo, hi].
-  int integer(int lo, int hi) noexcept {
-    return lo + int(next() % std::uint64_t(hi - lo + 1));
-  }
+  int integer(int lo, int hi) noexcept { return lo + int(next() % std::uint64_t(hi - lo + 1)); }
   bool chance(double p) noexcept { return real(0.0, 1.0) < p; }
 
  private:
@@ -73,8 +69,8 @@ struct Ground {
     double z1 = 0.0;
     if (has_base) {
       const double x = x_m / unit, y = y_m / unit, r = std::sqrt(x * x + y * y);
-      z1 = scale * (std::sin(y + a) + b * std::sin(x) + c * std::cos(d * r) + e * std::cos(y) +
-                    f * std::sin(g * r) + offset);
+      z1 = scale *
+           (std::sin(y + a) + b * std::sin(x) + c * std::cos(d * r) + e * std::cos(y) + f * std::sin(g * r) + offset);
     }
     double z2 = 0.0;
     for (const P& p : peaks) {
@@ -192,8 +188,8 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
                                      ground.max_near(goal.x(), goal.y(), lateral + tracking + res));
   const double start_z = ground.max_near(start.x(), start.y(), lateral + tracking + res) + h_min + tracking +
                          rng.real(10, small ? 80 : 200);
-  const double goal_z = ground.max_near(goal.x(), goal.y(), lateral + tracking + res) + h_min + tracking +
-                        rng.real(10, small ? 80 : 200);
+  const double goal_z =
+      ground.max_near(goal.x(), goal.y(), lateral + tracking + res) + h_min + tracking + rng.real(10, small ? 80 : 200);
 
   // The ceiling: above the datum (always when walled in), above the ground, or none.
   const double pick = rng.real(0, 1);
@@ -219,8 +215,8 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
   }
   if (walled) {
     const double top = ceiling_datum + rng.real(100, 500);
-    const double r = ring_inner + ring_thick / 2.0;          // wall centre line
-    const double span = 2.0 * (ring_inner + ring_thick);     // outer side, corners overlap
+    const double r = ring_inner + ring_thick / 2.0;       // wall centre line
+    const double span = 2.0 * (ring_inner + ring_thick);  // outer side, corners overlap
     auto wall = [&](const char* name, double cx, double cy, double ww, double dd) {
       buildings.push_back(std::string("{name: ") + name + ", x_m: " + num(cx) + ", y_m: " + num(cy) +
                           ", width_m: " + num(ww) + ", depth_m: " + num(dd) + ", height_m: " + num(top) + "}");
@@ -267,7 +263,8 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
       // The vertices' mean (an event's anchor, which must be inside the map) is the centre.
       s = "{polygon: [";
       for (int i = 0; i < k; ++i) {
-        s += std::string(i ? ", " : "") + "[" + num(cx + v[i].x() - mean.x()) + ", " + num(cy + v[i].y() - mean.y()) + "]";
+        s += std::string(i ? ", " : "") + "[" + num(cx + v[i].x() - mean.x()) + ", " + num(cy + v[i].y() - mean.y()) +
+             "]";
       }
       s += "]";
     }
@@ -280,7 +277,9 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
     }
     return s + "}";
   };
-  auto anywhere = [&]() { return Vec2(rng.real(bounds.x0 + 10.0, bounds.x1 - 10.0), rng.real(bounds.y0 + 10.0, bounds.y1 - 10.0)); };
+  auto anywhere = [&]() {
+    return Vec2(rng.real(bounds.x0 + 10.0, bounds.x1 - 10.0), rng.real(bounds.y0 + 10.0, bounds.y1 - 10.0));
+  };
   // A point near the straight line start -> goal: where a pop-up matters.
   auto on_the_way = [&]() {
     const double t = rng.real(0.2, 0.8);
@@ -322,8 +321,8 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
   y << "  min_lateral_clearance_m: " << num(lateral) << "\n";
   y << "  tracking_tolerance_m: " << num(tracking) << "\n";
   y << "  planning_rate_fraction: " << num(fraction) << "\n";
-  y << "cost: {w_length: " << num(rng.real(0.5, 2.0)) << ", w_exposure: " << num(rng.chance(0.2) ? 0.0 : rng.real(0.5, 5.0))
-    << "}\n";
+  y << "cost: {w_length: " << num(rng.real(0.5, 2.0))
+    << ", w_exposure: " << num(rng.chance(0.2) ? 0.0 : rng.real(0.5, 5.0)) << "}\n";
   y << "start: {x_m: " << num(start.x()) << ", y_m: " << num(start.y()) << ", z_m: " << num(start_z) << "}\n";
   y << "goal: {x_m: " << num(goal.x()) << ", y_m: " << num(goal.y()) << ", z_m: " << num(goal_z) << "}\n";
 
@@ -346,9 +345,7 @@ std::string generate(std::uint64_t seed, WorldSize size, WorldKind kind) {
   return y.str();
 }
 
-bool is_start_or_goal(const std::string& field) {
-  return field.rfind("start", 0) == 0 || field.rfind("goal", 0) == 0;
-}
+bool is_start_or_goal(const std::string& field) { return field.rfind("start", 0) == 0 || field.rfind("goal", 0) == 0; }
 
 }  // namespace
 
@@ -363,9 +360,7 @@ std::string_view to_string(WorldKind kind) noexcept {
   return "?";
 }
 
-std::string random_world_yaml(std::uint64_t seed, WorldSize size, WorldKind kind) {
-  return generate(seed, size, kind);
-}
+std::string random_world_yaml(std::uint64_t seed, WorldSize size, WorldKind kind) { return generate(seed, size, kind); }
 
 RandomWorld make_random_world(std::uint64_t seed, WorldSize size, WorldKind kind) {
   RandomWorld world;
@@ -388,8 +383,8 @@ RandomWorld make_random_world(std::uint64_t seed, WorldSize size, WorldKind kind
     s = mix(s ^ 0xA5A5A5A5A5A5A5A5ull);
   }
   throw std::runtime_error("random world " + std::to_string(seed) + ": the loader refused " +
-                           std::to_string(max_world_attempts) + " starts or goals in a row; last: " +
-                           world.refusal_reasons.back());
+                           std::to_string(max_world_attempts) +
+                           " starts or goals in a row; last: " + world.refusal_reasons.back());
 }
 
 WorldKind world_kind_for(std::uint64_t index) noexcept {
@@ -402,8 +397,6 @@ WorldKind world_kind_for(std::uint64_t index) noexcept {
   }
 }
 
-WorldSize world_size_for(std::uint64_t index) noexcept {
-  return index % 3 == 2 ? WorldSize::Medium : WorldSize::Small;
-}
+WorldSize world_size_for(std::uint64_t index) noexcept { return index % 3 == 2 ? WorldSize::Medium : WorldSize::Small; }
 
 }  // namespace uavplan::test

@@ -68,9 +68,8 @@ Grid make_grid(const PlanningProblem& p, const RelaxedLattice& lattice) {
 
 /// The 16 horizontal directions, each with every level step its climb allows (at most 2).
 std::vector<Move> make_moves(const Grid& g, double max_climb_rad) {
-  static constexpr int planar[16][2] = {{1, 0},  {1, 1},   {0, 1},   {-1, 1}, {-1, 0}, {-1, -1},
-                                        {0, -1}, {1, -1},  {2, 1},   {1, 2},  {-1, 2}, {-2, 1},
-                                        {-2, -1}, {-1, -2}, {1, -2}, {2, -1}};
+  static constexpr int planar[16][2] = {{1, 0}, {1, 1}, {0, 1},  {-1, 1}, {-1, 0},  {-1, -1}, {0, -1}, {1, -1},
+                                        {2, 1}, {1, 2}, {-1, 2}, {-2, 1}, {-2, -1}, {-1, -2}, {1, -2}, {2, -1}};
   std::vector<Move> moves;
   for (const auto& d : planar) {
     const double run = g.h * std::hypot(d[0], d[1]);
@@ -88,8 +87,14 @@ bool leg_ok(const PlanningProblem& p, const Vec3& a, const Vec3& b) {
 class LatticeSearch {
  public:
   LatticeSearch(const PlanningProblem& p, const RelaxedLattice& lattice)
-      : p_(p), lattice_(lattice), grid_(make_grid(p, lattice)), moves_(make_moves(grid_, p.vehicle.max_climb_rad)),
-        goal_(grid_.count()), g_(goal_ + 1, infinity), parent_(goal_ + 1, npos), closed_(goal_ + 1, 0),
+      : p_(p),
+        lattice_(lattice),
+        grid_(make_grid(p, lattice)),
+        moves_(make_moves(grid_, p.vehicle.max_climb_rad)),
+        goal_(grid_.count()),
+        g_(goal_ + 1, infinity),
+        parent_(goal_ + 1, npos),
+        closed_(goal_ + 1, 0),
         node_state_(goal_, 0) {}
 
   RelaxedReference run() {

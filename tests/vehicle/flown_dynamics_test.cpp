@@ -71,8 +71,8 @@ TEST(FlownDynamics, SpeedAndTimeOrder) {
   EXPECT_NEAR(b.front().amount, 5.0, 1e-9);
   // 5 % slow passes, 15 % slow does not.
   EXPECT_TRUE(check_flown_dynamics(fast, std::vector<double>{0.0, 8000.0 / 57.0}, vehicle()).empty());
-  EXPECT_EQ(count(check_flown_dynamics(fast, std::vector<double>{0.0, 8000.0 / 51.0}, vehicle()),
-                  ViolationKind::Speed), 1u);
+  EXPECT_EQ(count(check_flown_dynamics(fast, std::vector<double>{0.0, 8000.0 / 51.0}, vehicle()), ViolationKind::Speed),
+            1u);
 }
 
 TEST(FlownDynamics, ACircleAtTheRateLimitPassesAndATighterOneDoesNot) {

@@ -67,8 +67,7 @@ class ValidatorTest : public ::testing::Test {
   EquivalentDigitalMap map_{world(), limits_.certified_lateral_margin_m()};
   TrajectoryValidator validator_{map_, limits_};
 
-  ValidationReport check(const std::vector<Vec3>& pts,
-                         std::optional<double> range = std::nullopt) const {
+  ValidationReport check(const std::vector<Vec3>& pts, std::optional<double> range = std::nullopt) const {
     return validator_.validate(pts, range);
   }
   static void expect_only(const ValidationReport& r, ViolationKind kind) {
@@ -78,8 +77,8 @@ class ValidatorTest : public ::testing::Test {
 };
 
 TEST_F(ValidatorTest, FeasibleTrajectoryPasses) {
-  const std::vector<Vec3> pts{{1000, 3000, 200}, {3000, 3000, 200}, {5000, 3500, 200},
-                              {6500, 4200, 200}, {9000, 4000, 450}};
+  const std::vector<Vec3> pts{
+      {1000, 3000, 200}, {3000, 3000, 200}, {5000, 3500, 200}, {6500, 4200, 200}, {9000, 4000, 450}};
   const auto report = check(pts, 20000.0);
   EXPECT_TRUE(report.feasible()) << report.violations.size();
   // The flown length is the flyable path's: shorter than the polyline by the fillets.
@@ -128,8 +127,7 @@ TEST_F(ValidatorTest, LateralClearanceAtAWall) {
 }
 
 TEST_F(ValidatorTest, MinLegLengthExceptLast) {
-  const std::vector<Vec3> pts{{1000, 3000, 200}, {1300, 3000, 200}, {2300, 3000, 200},
-                              {2400, 3000, 200}};
+  const std::vector<Vec3> pts{{1000, 3000, 200}, {1300, 3000, 200}, {2300, 3000, 200}, {2400, 3000, 200}};
   const auto report = check(pts);
   expect_only(report, ViolationKind::MinLegLength);  // the last short leg is exempt
   EXPECT_EQ(report.violations.front().segment, 0u);
@@ -299,9 +297,7 @@ TEST_F(ValidatorTest, ACornerSettledAtOnceHasThePiecesOwnVerdict) {
       continue;
     }
     ++accepted;
-    if (count > 0) {
-      EXPECT_GE(least_clearance, v.required_clearance_m() - 1e-3) << "trial " << trial;
-    }
+    if (count > 0) { EXPECT_GE(least_clearance, v.required_clearance_m() - 1e-3) << "trial " << trial; }
     if (map.floor_upper_bound_m(triangle_box) - z_low <= decide_at - 1.0) {
       ++settled_by_bound;
     } else {
@@ -362,7 +358,9 @@ TEST_F(ValidatorTest, LegTooShortForItsPitchTransitions) {
   v.min_leg_length_m = 100;
   const TrajectoryValidator validator(map_, v);
   auto step = [](double climb_m) {
-    return std::vector<Vec3>{{1000, 4500, 200}, {2000, 4500, 200}, {2000 + climb_m, 4500, 200 + 0.5 * climb_m},
+    return std::vector<Vec3>{{1000, 4500, 200},
+                             {2000, 4500, 200},
+                             {2000 + climb_m, 4500, 200 + 0.5 * climb_m},
                              {3000 + climb_m, 4500, 200 + 0.5 * climb_m}};
   };
   const auto report = validator.validate(step(150), std::nullopt);
@@ -465,9 +463,7 @@ TEST_F(ValidatorTest, EachViolationIsReportedWhereTheLimitIsBroken) {
   const auto east = check({{9000, 1000, 400}, {9600, 1000, 400}, {10400, 1000, 400}});
   ASSERT_EQ(east.count(ViolationKind::OutOfBounds), 1u);
   for (const Violation& v : east.violations) {
-    if (v.kind == ViolationKind::OutOfBounds) {
-      EXPECT_NEAR(v.where.x(), 9995.0, 1e-3);
-    }
+    if (v.kind == ViolationKind::OutOfBounds) { EXPECT_NEAR(v.where.x(), 9995.0, 1e-3); }
   }
   // Through the circular zone: the report lies inside the circle grown by the margin.
   const auto zone = check({{6000, 5200, 300}, {9990, 5200, 300}});
@@ -501,8 +497,7 @@ TEST_F(ValidatorTest, APlanKeepsTheTrackingToleranceFromTheMapEdgeAFlownTrackNee
 
 TEST_F(ValidatorTest, EveryViolationIsReported) {
   // One trajectory breaking five constraints at once: the report lists each.
-  const std::vector<Vec3> pts{{3000, 1000, 200}, {3100, 1000, 200}, {7000, 1000, 200},
-                              {7000, 4000, 900}};
+  const std::vector<Vec3> pts{{3000, 1000, 200}, {3100, 1000, 200}, {7000, 1000, 200}, {7000, 4000, 900}};
   const auto report = check(pts, 3000.0);
   EXPECT_EQ(report.count(ViolationKind::MinLegLength), 1u);
   EXPECT_EQ(report.count(ViolationKind::Clearance), 1u);

@@ -13,7 +13,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 /// Streaming variant: `write` fills the stream; nothing appears at `path` unless it
 /// returns normally and the stream is still good.
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 }  // namespace uavplan

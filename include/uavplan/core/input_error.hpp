@@ -19,8 +19,7 @@ class InputError : public std::runtime_error {
   const std::string& reason() const noexcept { return reason_; }
 
  private:
-  static std::string compose(const std::string& file, const std::string& field,
-                             const std::string& reason) {
+  static std::string compose(const std::string& file, const std::string& field, const std::string& reason) {
     std::string msg = file.empty() ? std::string("<input>") : file;
     if (!field.empty()) msg += ": field '" + field + "'";
     msg += ": " + reason;

@@ -16,9 +16,7 @@ class StopToken {
   StopToken() = default;
   explicit StopToken(const std::atomic<int>* flag) noexcept : flag_(flag) {}
 
-  bool stop_requested() const noexcept {
-    return flag_ != nullptr && flag_->load(std::memory_order_relaxed) != 0;
-  }
+  bool stop_requested() const noexcept { return flag_ != nullptr && flag_->load(std::memory_order_relaxed) != 0; }
 
  private:
   const std::atomic<int>* flag_ = nullptr;

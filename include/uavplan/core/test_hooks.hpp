@@ -10,10 +10,10 @@ namespace uavplan::test_hooks {
 
 /// The long phases a test can wait for, by their names in the environment.
 enum class Phase {
-  Search,   ///< "search": a best-first search past its first poll
-  Flight,   ///< "flight": a simulated flight past its first step
-  MapWrite, ///< "map-write": the GeoTIFF map past its first row
-  Figures,  ///< "figures": a plot past its first figure (written, the next not begun)
+  Search,    ///< "search": a best-first search past its first poll
+  Flight,    ///< "flight": a simulated flight past its first step
+  MapWrite,  ///< "map-write": the GeoTIFF map past its first row
+  Figures,   ///< "figures": a plot past its first figure (written, the next not begun)
 };
 
 /// UAVPLAN_TEST_READY=PHASE:FILE in the environment: the first time `phase` is under way

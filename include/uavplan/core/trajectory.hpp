@@ -18,9 +18,7 @@ struct Trajectory {
 
   bool empty() const noexcept { return points.empty(); }
   std::size_t size() const noexcept { return points.size(); }
-  double extra(std::size_t row, std::size_t column) const {
-    return extra_values[row * extra_columns.size() + column];
-  }
+  double extra(std::size_t row, std::size_t column) const { return extra_values[row * extra_columns.size() + column]; }
 };
 
 /// Sum of segment lengths, metres.

@@ -37,9 +37,7 @@ class CostModel {
   /// J of what is flown: the pieces of a flyable path.
   CostBreakdown evaluate(const FlyablePath& path) const;
   /// Admissible lower bound on the cost from a to b: w1 * |a - b|.
-  double lower_bound(const Vec3& a, const Vec3& b) const noexcept {
-    return weights_.length * (b - a).norm();
-  }
+  double lower_bound(const Vec3& a, const Vec3& b) const noexcept { return weights_.length * (b - a).norm(); }
 
   const CostWeights& weights() const noexcept { return weights_; }
   const MapQuery& map() const noexcept { return map_; }

@@ -121,5 +121,4 @@ class Mission {
   std::shared_ptr<const State> state_;
 };
 
-
 }  // namespace uavplan

@@ -55,7 +55,6 @@ inline constexpr int circle_polygon_vertices = 64;
 
 /// The zone's footprint as an open, counter-clockwise ring (east/north), circles as a
 /// regular polygon with `circle_vertices` vertices on the circle.
-std::vector<Vec2> no_fly_zone_ring(const NoFlyZone& zone,
-                                   int circle_vertices = circle_polygon_vertices);
+std::vector<Vec2> no_fly_zone_ring(const NoFlyZone& zone, int circle_vertices = circle_polygon_vertices);
 
 }  // namespace uavplan

@@ -35,10 +35,8 @@ std::filesystem::path export_mission(const ExportedMission& mission, MissionForm
 /// The entry point for `--export FORMAT` on run/plan and for `uavplan export`: the
 /// scenario's no-fly zones (static and pop-up) and origin (or the default one) with the
 /// run's final waypoints. `format` is a name or "all". Returns the files written.
-std::vector<std::filesystem::path> export_mission(const Scenario& scenario,
-                                                  const Trajectory& waypoints,
-                                                  std::string_view format,
-                                                  const std::filesystem::path& out_dir);
+std::vector<std::filesystem::path> export_mission(const Scenario& scenario, const Trajectory& waypoints,
+                                                  std::string_view format, const std::filesystem::path& out_dir);
 
 /// The warning a command prints when the scenario has no origin (the default one is
 /// used), or an empty string when it has one.

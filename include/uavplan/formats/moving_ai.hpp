@@ -39,8 +39,7 @@ VoxelScenarioFile read_voxel_scenarios(const std::filesystem::path& path);
 
 /// Throws InputError (naming the problem's line) when a start or goal lies outside the map
 /// or in a blocked voxel.
-void check_problems_fit_map(const VoxelScenarioFile& scenarios, const VoxelMap& map,
-                            const std::string& source);
+void check_problems_fit_map(const VoxelScenarioFile& scenarios, const VoxelMap& map, const std::string& source);
 
 /// One line of a 2D .scen file.
 struct GridBenchmarkProblem {
@@ -61,8 +60,7 @@ VoxelMap parse_grid_map_2d(std::string_view text, const std::string& source);
 VoxelMap read_grid_map_2d(const std::filesystem::path& path);
 
 /// `version 1`, then `bucket map width height sx sy gx gy optimal` per line.
-std::vector<GridBenchmarkProblem> parse_grid_scenarios_2d(std::string_view text,
-                                                          const std::string& source);
+std::vector<GridBenchmarkProblem> parse_grid_scenarios_2d(std::string_view text, const std::string& source);
 std::vector<GridBenchmarkProblem> read_grid_scenarios_2d(const std::filesystem::path& path);
 
 }  // namespace uavplan

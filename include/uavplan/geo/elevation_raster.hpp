@@ -31,8 +31,8 @@ enum class ElevationResampling {
 
 /// What to do with nodata samples (SRTM voids) near the flight area.
 enum class ElevationVoids {
-  Refuse,         ///< an InputError naming the file and where the first void is
-  FillFromRim,    ///< each void region takes the height of the highest valid sample around it
+  Refuse,       ///< an InputError naming the file and where the first void is
+  FillFromRim,  ///< each void region takes the height of the highest valid sample around it
 };
 
 /// One elevation raster as a scenario names it (docs/real-terrain.md).
@@ -58,8 +58,7 @@ inline constexpr double max_elevation_window_samples = 1.0e8;
 /// The GridTerrain holds the raster on that grid: `grid()` the planning ground (the
 /// resampling's), `low_grid()` and `high_grid()` its two envelopes (each node the lowest
 /// and the highest sample within one cell of it plus one pixel).
-std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request,
-                                                  const LocalGeodeticFrame& frame,
+std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& request, const LocalGeodeticFrame& frame,
                                                   const MapBounds& bounds, double spacing_m);
 
 /// The raster's own bilinear surface at local positions (its four samples around each),

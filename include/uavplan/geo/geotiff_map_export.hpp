@@ -43,16 +43,12 @@ struct GeoTiffMapLayout {
   double x_first_centre_m = 0.0;
   double y_top_centre_m = 0.0;
 
-  double centre_x_m(std::size_t column) const noexcept {
-    return x_first_centre_m + double(column) * pixel_size_m;
-  }
-  double centre_y_m(std::size_t row) const noexcept {
-    return y_top_centre_m - double(row) * pixel_size_m;
-  }
+  double centre_x_m(std::size_t column) const noexcept { return x_first_centre_m + double(column) * pixel_size_m; }
+  double centre_y_m(std::size_t row) const noexcept { return y_top_centre_m - double(row) * pixel_size_m; }
   /// GDAL geotransform: north-up, metres of the local frame.
   std::array<double, 6> geotransform() const noexcept {
     return {x_first_centre_m - 0.5 * pixel_size_m, pixel_size_m, 0.0,
-            y_top_centre_m + 0.5 * pixel_size_m, 0.0, -pixel_size_m};
+            y_top_centre_m + 0.5 * pixel_size_m,   0.0,          -pixel_size_m};
   }
 };
 
@@ -64,8 +60,7 @@ struct GeoTiffMapOptions {
   StopToken stop{};
 };
 
-GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
-                                    const GeoTiffMapOptions& options = {});
+GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map, const GeoTiffMapOptions& options = {});
 
 /// Writes the map as a Float32 GeoTIFF with map_band_count bands (MapBand), heights in
 /// metres above the map's datum (local z; add the origin altitude, stored in the
@@ -75,7 +70,7 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map,
 /// InputError for a bad pixel size (field "pixel_size_m") and for a failed write (the
 /// path, field "path", with GDAL's reason), leaving no temporary file.
 /// Returns false, having written nothing, when options.stop asked to stop.
-bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map,
-                       const GeoOrigin& origin, const GeoTiffMapOptions& options = {});
+bool write_geotiff_map(const std::filesystem::path& path, const EquivalentDigitalMap& map, const GeoOrigin& origin,
+                       const GeoTiffMapOptions& options = {});
 
 }  // namespace uavplan

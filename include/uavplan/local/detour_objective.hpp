@@ -147,11 +147,8 @@ class DetourObjective {
   double operator()(std::span<const double> x, double cutoff);
 
  private:
-  double penalty(double violation) const noexcept {
-    return violation > 0.0 ? offset_ + weight_ * violation : 0.0;
-  }
-  void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure,
-                  double& violation);
+  double penalty(double violation) const noexcept { return violation > 0.0 ? offset_ + weight_ * violation : 0.0; }
+  void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure, double& violation);
   std::optional<Vec3> fillet_middle(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
   double leg_exposure(const Vec3& a, const Vec3& b, double len);
 
@@ -162,18 +159,18 @@ class DetourObjective {
   TurnRadii radii_;
   double clearance_m_;
   double allowance_m_;
-  std::vector<Vec3> points_;  ///< approach_from, detour, depart_to
+  std::vector<Vec3> points_;        ///< approach_from, detour, depart_to
   std::vector<Vec3> floor_points_;  ///< a leg's samples or the fillets' middles, for one map query
   std::vector<double> shortfalls_;  ///< their clearance shortfalls
   static constexpr std::size_t no_floor = std::size_t(-1);
   struct CornerTerms {
-    double turn = 0.0;  ///< weighted turn excess
-    double fit = 0.0;   ///< fillet or transition longer than its share of the legs
+    double turn = 0.0;                   ///< weighted turn excess
+    double fit = 0.0;                    ///< fillet or transition longer than its share of the legs
     std::size_t floor_index = no_floor;  ///< the fillet middle's place in floor_points_
   };
   std::vector<CornerTerms> corners_;
-  bool skip_climb_ = false;   ///< whether legs under climb_grade_ may skip their atan2
-  double climb_grade_ = 0.0;  ///< a grade surely under the climb limit
+  bool skip_climb_ = false;       ///< whether legs under climb_grade_ may skip their atan2
+  double climb_grade_ = 0.0;      ///< a grade surely under the climb limit
   ThreatProbabilityGrid threat_;  ///< over the search window, at the map's resolution
   double step_m_ = 100.0;
   double exposure_step_m_ = 400.0;

@@ -129,8 +129,7 @@ class DifferentialEvolution {
   /// Throws std::invalid_argument on empty or mismatched bounds, lower > upper,
   /// non-finite bounds, population < 4, F outside (0, 2], CR outside [0, 1], SHADE's
   /// starting F outside (0, 1] or CR outside [0, 1].
-  DifferentialEvolution(std::vector<double> lower, std::vector<double> upper,
-                        DeOptions options = {});
+  DifferentialEvolution(std::vector<double> lower, std::vector<double> upper, DeOptions options = {});
 
   std::size_t dimension() const noexcept { return lower_.size(); }
   const DeOptions& options() const noexcept { return options_; }

@@ -28,7 +28,7 @@ struct LocalProblem {
   Vec3 approach_from;
   Vec3 local_start;
   Vec3 local_goal;
-  Vec3 depart_to;      ///< reference waypoint after local_goal (for the join turn)
+  Vec3 depart_to;  ///< reference waypoint after local_goal (for the join turn)
   /// Longest detour allowed (remaining range budget), metres.
   double max_length_m;
   /// Wall-clock budget for real-time use.

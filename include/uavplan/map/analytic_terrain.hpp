@@ -32,8 +32,7 @@ struct Peak {
 /// Ground from eqs. 8 and 9: max(z1, z2) (the peaks' sum is one layer, eq. 9).
 class AnalyticTerrain final : public TerrainSource {
  public:
-  AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks,
-                  double horizontal_unit_m);
+  AnalyticTerrain(std::optional<BaseTerrain> base, std::vector<Peak> peaks, double horizontal_unit_m);
 
   /// The formula itself (eqs. 8-9), exact at every point.
   double height_m(double x_m, double y_m) const override;

@@ -33,7 +33,10 @@ constexpr double interpolation_error_bound_m(double spacing_m, double max_fxx, d
 class CellRaiseRows {
  public:
   CellRaiseRows(std::size_t cells_x, std::size_t cells_y)
-      : cells_y_(cells_y), cells_(cells_x, 0.0), below_(cells_x + 1, 0.0), here_(cells_x + 1, 0.0),
+      : cells_y_(cells_y),
+        cells_(cells_x, 0.0),
+        below_(cells_x + 1, 0.0),
+        here_(cells_x + 1, 0.0),
         out_(cells_x + 1, 0.0) {}
 
   /// The raises of the current cell row, to be written before node_row().

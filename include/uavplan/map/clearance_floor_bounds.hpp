@@ -13,8 +13,7 @@ namespace uavplan {
 /// nodes of every bilinear patch a cell meets, raised to a building's roof where the
 /// building's footprint (convex ones only) grown by the lateral margin covers the whole
 /// cell. -infinity where the grid holds NaN. Does nothing unless out holds columns x rows.
-void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m,
-                                  double cell_m, std::size_t columns, std::size_t rows,
-                                  std::span<double> out);
+void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m, double cell_m,
+                                  std::size_t columns, std::size_t rows, std::span<double> out);
 
 }  // namespace uavplan

@@ -49,8 +49,7 @@ class EquivalentDigitalMap final : public MapQuery {
   /// flown track is judged with the bare margin, a plan with the tracking allowance too.
   /// `more_threats` are fused first, as add_threat would, but the grid is dilated once
   /// (a threat known before the judged track begins costs no second dilation).
-  EquivalentDigitalMap with_lateral_margin(double lateral_margin_m,
-                                           std::span<const Threat> more_threats = {}) const;
+  EquivalentDigitalMap with_lateral_margin(double lateral_margin_m, std::span<const Threat> more_threats = {}) const;
 
   const MapBounds& bounds() const override { return spec_.bounds; }
   double resolution_m() const override { return spec_.resolution_m; }
@@ -62,8 +61,7 @@ class EquivalentDigitalMap final : public MapQuery {
 
   double lateral_margin_m() const override { return margin_m_; }
   double clearance_floor_m(double x_m, double y_m) const override;
-  void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
-                              std::span<double> shortfalls) const override;
+  void clearance_shortfalls_m(std::span<const Vec3> points, double need_m, std::span<double> shortfalls) const override;
   bool floor_clears(double x_m, double y_m, double z_m, double need_m) const override;
   PieceExtremum max_floor_excess(const PathPiece& piece, const PieceQuery& query) const override;
   double floor_upper_bound_m(const MapBounds& box) const override;
@@ -169,7 +167,7 @@ class EquivalentDigitalMap final : public MapQuery {
   std::size_t bucket_rows_ = 0;
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> bucket_items_;
-  std::vector<MapBounds> building_boxes_;  ///< grown by the margin
+  std::vector<MapBounds> building_boxes_;                                   ///< grown by the margin
   std::vector<std::pair<std::size_t, std::size_t>> building_first_bucket_;  ///< column, row
   std::uint64_t revision_ = 0;
   std::optional<MapBounds> changed_;

@@ -98,11 +98,9 @@ class LazyDilatedGrid {
     return ready_[tj * tile_columns_ + ti].load(std::memory_order_acquire) != 0;
   }
   /// Fills tiles [ti0, ti1] x [tj0, tj1] that are not ready, under the lock.
-  void fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
-            std::size_t tj1) const;
+  void fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0, std::size_t tj1) const;
   /// Tiles holding nodes [n0, n1] along an axis of `tiles` tiles.
-  static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0,
-                        std::size_t& t1) noexcept;
+  static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0, std::size_t& t1) noexcept;
 
   GridDilator dilator_;
   /// Shared between copies only while dilated everywhere (never written then); null before
@@ -116,7 +114,7 @@ class LazyDilatedGrid {
   /// (the guard of over() is under a tile).
   mutable std::unique_ptr<std::atomic<std::uint8_t>[]> around_ready_;
   mutable std::vector<std::uint8_t> block_known_;  ///< under the lock
-  mutable std::size_t ready_count_ = 0;             ///< under the lock
+  mutable std::size_t ready_count_ = 0;            ///< under the lock
   mutable std::atomic<bool> all_ready_{false};
   mutable std::mutex lock_;
 };

@@ -59,8 +59,7 @@ class MapQuery {
   /// values, asked once for a whole leg's samples (shortfalls holds at least as many). A
   /// source may settle what the points share once (the map: where its lazy floor is
   /// ready) and, as floor_clears, skip the obstacles that cannot raise a shortfall.
-  virtual void clearance_shortfalls_m(std::span<const Vec3> points, double need_m,
-                                      std::span<double> shortfalls) const {
+  virtual void clearance_shortfalls_m(std::span<const Vec3> points, double need_m, std::span<double> shortfalls) const {
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec3& p = points[k];
       shortfalls[k] = clearance_shortfall_m(need_m - (p.z() - clearance_floor_m(p.x(), p.y())));
@@ -96,8 +95,7 @@ class MapQuery {
   virtual PieceExtremum max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const = 0;
   /// Largest height above the low ground (low_ground_height_m) along a piece, for a ceiling
   /// above ground: exact on lines, bounded on arcs like max_floor_excess.
-  virtual PieceExtremum max_height_above_ground(const PathPiece& piece,
-                                                const PieceQuery& query) const = 0;
+  virtual PieceExtremum max_height_above_ground(const PathPiece& piece, const PieceQuery& query) const = 0;
   /// Every no-fly zone (physical footprints; buffer them by lateral_margin_m).
   virtual std::span<const NoFlyZone> no_fly_zones() const = 0;
   /// The first no-fly zone whose footprint grown by lateral_margin_m holds p with p's

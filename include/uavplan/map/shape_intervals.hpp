@@ -39,14 +39,12 @@ double distance_to_ellipse(const Vec2& p, const Vec2& centre, const Vec2& half_a
 /// where the track crosses the boundary of that grown polygon (its offset edges and the
 /// arcs of radius margin_m round its vertices) are solved in closed form, and each
 /// stretch between them is classified by its midpoint.
-void intervals_near_polygon(const PathPiece& piece, std::span<const Vec2> ring, double margin_m,
-                            PieceIntervals& out);
+void intervals_near_polygon(const PathPiece& piece, std::span<const Vec2> ring, double margin_m, PieceIntervals& out);
 /// Whether the segment pq comes inside the polygon or within margin_m of it anywhere:
 /// whether intervals_near_polygon of a line piece from p to q would hold any stretch,
 /// without finding where.
 bool line_near_polygon(const Vec2& p, const Vec2& q, std::span<const Vec2> ring, double margin_m) noexcept;
 /// Where the piece is within radius_m of centre.
-void intervals_in_circle(const PathPiece& piece, const Vec2& centre, double radius_m,
-                         PieceIntervals& out);
+void intervals_in_circle(const PathPiece& piece, const Vec2& centre, double radius_m, PieceIntervals& out);
 
 }  // namespace uavplan

@@ -18,8 +18,7 @@ namespace uavplan {
 /// HeightGrid), which every grid these holders take is, so writing it once unshared is
 /// allowed.
 template <class G>
-  requires std::is_same_v<std::remove_const_t<G>, HeightGrid>
-HeightGrid& writable(std::shared_ptr<G>& grid) {
+requires std::is_same_v<std::remove_const_t<G>, HeightGrid> HeightGrid& writable(std::shared_ptr<G>& grid) {
   if (grid.use_count() > 1) {
     auto own = std::make_shared<HeightGrid>(*grid);
     HeightGrid& out = *own;

@@ -45,7 +45,7 @@ class ThreatNodeBounds {
   // likewise by rows.
   std::vector<double> node_cx_, cell_cx_, node_dy_, cell_dy_;
   std::vector<double> cell_far_cx_, cell_far_dy_;  ///< c X^2, d Y^2 at a cell's farther end
-  std::vector<double> here_, above_, out_;  ///< the field at two node rows; the values
+  std::vector<double> here_, above_, out_;         ///< the field at two node rows; the values
   CellRaiseRows raises_;
 };
 

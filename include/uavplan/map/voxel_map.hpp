@@ -36,8 +36,7 @@ class VoxelMap {
   void set_blocked(std::int32_t x, std::int32_t y, std::int32_t z, bool blocked = true);
 
   std::size_t index(std::int32_t x, std::int32_t y, std::int32_t z) const noexcept {
-    return (std::size_t(z) * std::size_t(ny_) + std::size_t(y)) * std::size_t(nx_) +
-           std::size_t(x);
+    return (std::size_t(z) * std::size_t(ny_) + std::size_t(y)) * std::size_t(nx_) + std::size_t(x);
   }
 
  private:

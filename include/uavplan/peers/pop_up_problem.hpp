@@ -43,7 +43,6 @@ class CapturedLocalProblem {
 /// touched the plan).
 std::unique_ptr<CapturedLocalProblem> capture_first_local_problem(const Scenario& scenario,
                                                                   const EquivalentDigitalMap& map,
-                                                                  std::span<const Vec3> reference,
-                                                                  std::uint64_t seed);
+                                                                  std::span<const Vec3> reference, std::uint64_t seed);
 
 }  // namespace uavplan

@@ -46,7 +46,7 @@ enum class PlanStatus {
   Success,          ///< a trajectory was found (see the verdict for feasibility)
   StartInfeasible,  ///< the start breaks a constraint (terrain, no-fly zone, bounds ...)
   GoalInfeasible,
-  NoPath,           ///< the search space is exhausted: unreachable within the limits
+  NoPath,  ///< the search space is exhausted: unreachable within the limits
   NodeBudget,
   TimeBudget,
 };

@@ -50,8 +50,8 @@ struct ImprovedSparseAStarOptions {
 };
 
 /// Sparse A* followed by feature-point extraction, redundant-point rejection, shortcutting
-/// and waypoint relaxation, and the secondary optimisation. Every stage keeps every constraint of SPEC §4 (checked with the
-/// validator's own predicates); the result goes through the validator like any other.
+/// and waypoint relaxation, and the secondary optimisation. Every stage keeps every constraint of SPEC §4 (checked with
+/// the validator's own predicates); the result goes through the validator like any other.
 class ImprovedSparseAStar final : public GlobalPlanner {
  public:
   explicit ImprovedSparseAStar(ImprovedSparseAStarOptions options = {});
@@ -64,14 +64,12 @@ class ImprovedSparseAStar final : public GlobalPlanner {
 
   // The stages on their own, for tests and ablation; each keeps start and goal.
   /// Stage (a): indices of the feature points of `path` (first and last always).
-  static std::vector<std::size_t> feature_point_indices(std::span<const Vec3> path,
-                                                        double tolerance_m);
+  static std::vector<std::size_t> feature_point_indices(std::span<const Vec3> path, double tolerance_m);
   /// Stage (b): removes redundant points in place.
   static void reject_redundant_points(const PlanningProblem& problem, std::vector<Vec3>& points);
   /// Stage (c): l_min repair and terrain-following subdivision, in place.
-  static void secondary_optimisation(const PlanningProblem& problem, std::vector<Vec3>& points,
-                                     bool follow_terrain, double terrain_clearance_m,
-                                     double max_cost_increase = 0.002);
+  static void secondary_optimisation(const PlanningProblem& problem, std::vector<Vec3>& points, bool follow_terrain,
+                                     double terrain_clearance_m, double max_cost_increase = 0.002);
 
  private:
   ImprovedSparseAStarOptions options_;

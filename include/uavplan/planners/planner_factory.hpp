@@ -16,8 +16,7 @@ std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name);
 /// length or bin count means the planner's derived default, 0/1 for a switch). Throws
 /// InputError naming the parameter when a name is not the planner's or a value is out of
 /// its range. The refined planner's parameters start from its refined configuration.
-std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name,
-                                                   std::span<const PlannerParameter> parameters);
+std::unique_ptr<GlobalPlanner> make_global_planner(std::string_view name, std::span<const PlannerParameter> parameters);
 
 /// Every name make_global_planner accepts, in a stable order.
 std::vector<std::string> global_planner_names();

@@ -25,7 +25,6 @@ PlanStatus to_plan_status(SearchStatus status) noexcept;
 
 /// Common tail of every global planner: fills the trajectory, the validator's verdict
 /// (against problem.max_range_m) and the cost breakdown from the final waypoints.
-void finish_plan_result(const PlanningProblem& problem, std::vector<Vec3> points,
-                        PlanResult& result);
+void finish_plan_result(const PlanningProblem& problem, std::vector<Vec3> points, PlanResult& result);
 
 }  // namespace uavplan

@@ -22,8 +22,7 @@ struct AltitudeProfile {
 
 /// Samples every segment at no more than step_m horizontally (and always at every
 /// vertex); vertical segments contribute no distance.
-AltitudeProfile sample_altitude_profile(const MapQuery& map, std::span<const Vec3> path,
-                                        double step_m);
+AltitudeProfile sample_altitude_profile(const MapQuery& map, std::span<const Vec3> path, double step_m);
 
 /// Horizontal distance along `path` of the point of the path nearest to `p` (horizontal).
 double distance_along_path_m(std::span<const Vec3> path, const Vec2& p);

@@ -21,13 +21,11 @@ struct MissionFigureInput {
   std::string summary;
 };
 
-MissionFigureInput mission_figure_input(const Scenario& scenario, const MissionRun& run,
-                                        const std::string& title);
+MissionFigureInput mission_figure_input(const Scenario& scenario, const MissionRun& run, const std::string& title);
 
 /// The side-by-side figure of two methods on one scene (`uavplan compare --plot`).
-void draw_mission_comparison(const Scenario& scenario, const MissionRun& a,
-                             const std::string& label_a, const MissionRun& b,
-                             const std::string& label_b, const std::filesystem::path& out,
+void draw_mission_comparison(const Scenario& scenario, const MissionRun& a, const std::string& label_a,
+                             const MissionRun& b, const std::string& label_b, const std::filesystem::path& out,
                              FigureSize size = {1600, 1100});
 
 }  // namespace uavplan::plot

@@ -33,15 +33,14 @@ struct CameraSetup {
 /// on maps tens of kilometres wide.
 class PerspectiveCamera {
  public:
-  PerspectiveCamera(const MapBounds& bounds, double z_low_m, double z_high_m,
-                    const CameraSetup& setup, double viewport_x, double viewport_y,
-                    double viewport_width, double viewport_height);
+  PerspectiveCamera(const MapBounds& bounds, double z_low_m, double z_high_m, const CameraSetup& setup,
+                    double viewport_x, double viewport_y, double viewport_width, double viewport_height);
 
   ScreenPoint project(const Vec3& world_m) const noexcept;
   /// Re-scales so that these points (what is actually drawn) fill the viewport; the box
   /// fit of the constructor leaves empty corners where the map is low.
-  void fit_points(std::span<const Vec3> world_m, double viewport_x, double viewport_y,
-                  double viewport_width, double viewport_height) noexcept;
+  void fit_points(std::span<const Vec3> world_m, double viewport_x, double viewport_y, double viewport_width,
+                  double viewport_height) noexcept;
   /// Unit vector of the view direction in the exaggerated frame (for back-face tests).
   const Vec3& forward() const noexcept { return forward_; }
   /// Camera position in the same frame.

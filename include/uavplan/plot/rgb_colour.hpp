@@ -11,13 +11,10 @@ struct RgbColour {
 
   /// Linear blend: t = 0 gives *this, t = 1 gives other.
   constexpr RgbColour mixed_with(const RgbColour& other, double t) const noexcept {
-    return {r + (other.r - r) * t, g + (other.g - g) * t, b + (other.b - b) * t,
-            alpha + (other.alpha - alpha) * t};
+    return {r + (other.r - r) * t, g + (other.g - g) * t, b + (other.b - b) * t, alpha + (other.alpha - alpha) * t};
   }
   /// Each channel multiplied by `light` (Lambert shading), alpha unchanged.
-  constexpr RgbColour shaded(double light) const noexcept {
-    return {r * light, g * light, b * light, alpha};
-  }
+  constexpr RgbColour shaded(double light) const noexcept { return {r * light, g * light, b * light, alpha}; }
   constexpr RgbColour with_alpha(double a) const noexcept { return {r, g, b, a}; }
 };
 

@@ -27,7 +27,6 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& directory);
 
 /// load_run_directory + draw_run_figures into DIR/figures/.
 std::vector<std::filesystem::path> plot_run_directory(const std::filesystem::path& directory,
-                                                      std::span<const FigureFormat> formats,
-                                                      FigureSize size = {});
+                                                      std::span<const FigureFormat> formats, FigureSize size = {});
 
 }  // namespace uavplan::plot

@@ -39,20 +39,18 @@ struct RunPlotData {
 /// flown path. The format follows the extension (.png / .svg); files are written
 /// atomically (nothing appears at `out` on failure). Throws std::runtime_error when the
 /// file cannot be written, std::invalid_argument for an unknown extension.
-void render_perspective_view(const EquivalentDigitalMap& map, const RunPlotData& data,
-                             const std::filesystem::path& out, FigureSize size = {});
-void render_top_view(const EquivalentDigitalMap& map, const RunPlotData& data,
-                     const std::filesystem::path& out, FigureSize size = {});
-void render_altitude_profile(const EquivalentDigitalMap& map, const RunPlotData& data,
-                             const std::filesystem::path& out, FigureSize size = {});
+void render_perspective_view(const EquivalentDigitalMap& map, const RunPlotData& data, const std::filesystem::path& out,
+                             FigureSize size = {});
+void render_top_view(const EquivalentDigitalMap& map, const RunPlotData& data, const std::filesystem::path& out,
+                     FigureSize size = {});
+void render_altitude_profile(const EquivalentDigitalMap& map, const RunPlotData& data, const std::filesystem::path& out,
+                             FigureSize size = {});
 
 /// All three into directory/{perspective,top,profile}.<ext> for each format (the
 /// directory is created). Returns the files written, in that order.
-std::vector<std::filesystem::path> draw_run_figures(const EquivalentDigitalMap& map,
-                                                    const RunPlotData& data,
+std::vector<std::filesystem::path> draw_run_figures(const EquivalentDigitalMap& map, const RunPlotData& data,
                                                     const std::filesystem::path& directory,
-                                                    std::span<const FigureFormat> formats,
-                                                    FigureSize size = {});
+                                                    std::span<const FigureFormat> formats, FigureSize size = {});
 
 /// One side of a comparison: a run and the map it ended with.
 struct ComparisonSide {
@@ -63,8 +61,7 @@ struct ComparisonSide {
 };
 
 /// Side by side (method A left, B right): 3D views above, top views below, one legend.
-void draw_comparison_figure(const ComparisonSide& a, const ComparisonSide& b,
-                            const std::string& title, const std::filesystem::path& out,
-                            FigureSize size = {1600, 1100});
+void draw_comparison_figure(const ComparisonSide& a, const ComparisonSide& b, const std::string& title,
+                            const std::filesystem::path& out, FigureSize size = {1600, 1100});
 
 }  // namespace uavplan::plot

@@ -14,8 +14,7 @@ namespace uavplan {
 inline std::shared_ptr<const EquivalentDigitalMap> shared_planning_map(const Scenario& scenario) {
   const double margin = scenario.vehicle.certified_lateral_margin_m();
   const auto& cached = scenario.checked_map;
-  if (cached && cached->revision() == 0 && cached->lateral_margin_m() == margin &&
-      cached->spec() == scenario.map) {
+  if (cached && cached->revision() == 0 && cached->lateral_margin_m() == margin && cached->spec() == scenario.map) {
     return cached;
   }
   return std::make_shared<const EquivalentDigitalMap>(scenario.map, margin);

@@ -18,7 +18,6 @@ namespace uavplan {
 /// InputError naming `source`); make it relocatable first when it is to be written
 /// elsewhere (relocatable_scenario_text).
 std::string scenario_text_with_events(std::string_view text, const std::string& source,
-                                      std::span<const PopUpEvent> events, std::uint64_t seed,
-                                      std::string_view comment);
+                                      std::span<const PopUpEvent> events, std::uint64_t seed, std::string_view comment);
 
 }  // namespace uavplan

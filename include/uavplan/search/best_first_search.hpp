@@ -31,11 +31,11 @@ struct SearchLimits {
 };
 
 enum class SearchStatus {
-  Found,          ///< a goal state was expanded: optimal on the problem's graph when the
-                  ///< heuristic is admissible and no state was refused
-  Exhausted,      ///< the open list ran empty: no path exists under the problem's rules
-  NodeBudget,     ///< max_expansions reached first
-  TimeBudget,     ///< max_seconds reached first
+  Found,       ///< a goal state was expanded: optimal on the problem's graph when the
+               ///< heuristic is admissible and no state was refused
+  Exhausted,   ///< the open list ran empty: no path exists under the problem's rules
+  NodeBudget,  ///< max_expansions reached first
+  TimeBudget,  ///< max_seconds reached first
 };
 
 struct SearchStats {
@@ -159,8 +159,7 @@ class BestFirstSearch {
         problem.expand_knowing(parent_state, emit, [&](const Key& key) { return known_g(key); });
       } else if constexpr (requires { problem.expand(parent_state, emit, closed_probe{}); }) {
         // Problems with costly edges can skip successors that are already closed.
-        problem.expand(parent_state, emit,
-                       [&](const State& child) { return is_closed(problem, child); });
+        problem.expand(parent_state, emit, [&](const State& child) { return is_closed(problem, child); });
       } else {
         problem.expand(parent_state, emit);
       }
@@ -186,9 +185,7 @@ class BestFirstSearch {
     double g;
     std::uint32_t node;
     // Lowest f first; among equal f, deepest (largest g) first.
-    bool operator<(const OpenEntry& o) const noexcept {
-      return f != o.f ? f > o.f : g < o.g;
-    }
+    bool operator<(const OpenEntry& o) const noexcept { return f != o.f ? f > o.f : g < o.g; }
   };
   struct OpenQueue : std::priority_queue<OpenEntry> {
     void clear() noexcept { this->c.clear(); }
@@ -279,9 +276,7 @@ class BestFirstSearch {
     std::reverse(path.begin(), path.end());
   }
 
-  static double elapsed_s(std::chrono::steady_clock::time_point t0) {
-    return seconds_since(t0);
-  }
+  static double elapsed_s(std::chrono::steady_clock::time_point t0) { return seconds_since(t0); }
 
   std::vector<Node> nodes_;
   FlatNodeIndex<Key, typename Problem::KeyHash> index_;  // sparse keys: key -> node id

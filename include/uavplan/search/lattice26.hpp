@@ -38,13 +38,10 @@ struct LatticeExtent {
   bool contains(const LatticeCell& c) const noexcept {
     return c.x >= 0 && c.y >= 0 && c.z >= 0 && c.x < nx && c.y < ny && c.z < nz;
   }
-  std::size_t count() const noexcept {
-    return std::size_t(nx) * std::size_t(ny) * std::size_t(nz);
-  }
+  std::size_t count() const noexcept { return std::size_t(nx) * std::size_t(ny) * std::size_t(nz); }
   /// x fastest, then y, then z.
   std::size_t index(const LatticeCell& c) const noexcept {
-    return (std::size_t(c.z) * std::size_t(ny) + std::size_t(c.y)) * std::size_t(nx) +
-           std::size_t(c.x);
+    return (std::size_t(c.z) * std::size_t(ny) + std::size_t(c.y)) * std::size_t(nx) + std::size_t(c.x);
   }
 };
 
@@ -68,8 +65,7 @@ inline constexpr std::array<LatticeMove, lattice_move_count> lattice_moves = [] 
       for (int dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0 && dz == 0) continue;
         const int axes = (dx != 0) + (dy != 0) + (dz != 0);
-        moves[i++] = LatticeMove{std::int8_t(dx), std::int8_t(dy), std::int8_t(dz),
-                                 std::int8_t(axes)};
+        moves[i++] = LatticeMove{std::int8_t(dx), std::int8_t(dy), std::int8_t(dz), std::int8_t(axes)};
       }
     }
   }
@@ -92,8 +88,7 @@ struct LatticeEdge {
 ///  - edge(from_state, to_cell, m): the edge if it is legal, else nullopt;
 ///  - heuristic(cell, goal): an admissible estimate of the remaining cost.
 template <class P>
-concept LatticePolicy = requires(const P& p, const LatticeState& s, const LatticeCell& c,
-                                 std::size_t m) {
+concept LatticePolicy = requires(const P& p, const LatticeState& s, const LatticeCell& c, std::size_t m) {
   { p.allowed_moves(c) } -> std::convertible_to<std::uint32_t>;
   { p.edge(s, c, m) } -> std::convertible_to<std::optional<LatticeEdge>>;
   { p.heuristic(c, c) } -> std::convertible_to<double>;

@@ -23,9 +23,7 @@ class VoxelMovePolicy {
                                   std::size_t move) const noexcept {
     return LatticeEdge{move_length(move), move_length(move)};
   }
-  double heuristic(const LatticeCell& c, const LatticeCell& goal) const noexcept {
-    return octile_distance_3d(c, goal);
-  }
+  double heuristic(const LatticeCell& c, const LatticeCell& goal) const noexcept { return octile_distance_3d(c, goal); }
 
   /// 1, sqrt 2 or sqrt 3.
   static double move_length(std::size_t move) noexcept;
@@ -56,8 +54,7 @@ class VoxelAStar {
   explicit VoxelAStar(const VoxelMap& map) : map_(map), policy_(map) {}
 
   /// A blocked (or outside) start or goal gives Exhausted with no path.
-  VoxelPathResult solve(const LatticeCell& start, const LatticeCell& goal,
-                        const SearchLimits& limits = {});
+  VoxelPathResult solve(const LatticeCell& start, const LatticeCell& goal, const SearchLimits& limits = {});
 
  private:
   const VoxelMap& map_;

@@ -50,8 +50,8 @@ std::optional<CampaignMix> campaign_mix_named(std::string_view name) noexcept;
 /// The events a flight of a campaign meets: those that set its scene first (none in the
 /// Single mix), then the random one.
 struct CampaignDraw {
-  std::vector<PopUpEvent> events;                 ///< the random event of each flight
-  std::vector<std::vector<PopUpEvent>> setups;    ///< per flight, the events before it
+  std::vector<PopUpEvent> events;               ///< the random event of each flight
+  std::vector<std::vector<PopUpEvent>> setups;  ///< per flight, the events before it
 };
 
 /// `count` flights' events along `reference` for the mix, deterministic in `seed`. The
@@ -153,8 +153,7 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
 /// scenario with that event's setup and the event as its only events, and the flight's
 /// seed (the campaign's seed plus the index) as its seed. Throws std::out_of_range when
 /// `index` is not one of `events`.
-Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events,
-                                 std::size_t index, std::uint64_t campaign_seed,
-                                 std::span<const std::vector<PopUpEvent>> setups = {});
+Scenario campaign_event_scenario(const Scenario& scenario, std::span<const PopUpEvent> events, std::size_t index,
+                                 std::uint64_t campaign_seed, std::span<const std::vector<PopUpEvent>> setups = {});
 
 }  // namespace uavplan

@@ -221,9 +221,7 @@ struct SimulationResult {
   std::shared_ptr<const EquivalentDigitalMap> final_map;
 
   /// The goal was reached and the flown track passes the validator.
-  bool success() const noexcept {
-    return status == MissionStatus::GoalReached && flown_verdict.feasible();
-  }
+  bool success() const noexcept { return status == MissionStatus::GoalReached && flown_verdict.feasible(); }
   /// A safe outcome (SPEC §4.1): the flown track passes the validator and the vehicle
   /// reached the goal or came back to the start. A flight that ends holding with no way
   /// out is not safe: a hold lasts only as long as the range left (issue 28).
@@ -258,14 +256,14 @@ struct SimulationResult {
 /// final one.
 class FlightSimulator {
  public:
-  FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle,
-                  CostWeights weights, SimulationOptions options = {});
+  FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle, CostWeights weights,
+                  SimulationOptions options = {});
 
   /// reference: the global plan (start .. goal). local: the replanner (nullptr: never
   /// replan, fly through). fallback: the global planner used when every local attempt
   /// fails (nullptr: none). seed: every random choice of the replanners derives from it.
-  SimulationResult run(std::span<const Vec3> reference, std::span<const PopUpEvent> events,
-                       LocalReplanner* local, GlobalPlanner* fallback, std::uint64_t seed) const;
+  SimulationResult run(std::span<const Vec3> reference, std::span<const PopUpEvent> events, LocalReplanner* local,
+                       GlobalPlanner* fallback, std::uint64_t seed) const;
 
   const SimulationOptions& options() const noexcept { return options_; }
 

@@ -51,9 +51,8 @@ MissionRun run_mission(const Scenario& scenario, const MissionConfig& config);
 
 /// The two halves of run_mission, for callers that fly one reference several times (the
 /// global planners are deterministic: `compare` plans once per scene and method).
-PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
-                          const MissionConfig& config);
-MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map,
-                         const MissionConfig& config, const PlanResult& reference);
+PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& map, const MissionConfig& config);
+MissionRun fly_reference(const Scenario& scenario, const EquivalentDigitalMap& map, const MissionConfig& config,
+                         const PlanResult& reference);
 
 }  // namespace uavplan

@@ -15,7 +15,7 @@ struct PathProgress {
 
 /// The vehicle against the path it follows.
 struct TrackError {
-  PathProgress at;       ///< the path point closest to the vehicle (horizontally)
+  PathProgress at;  ///< the path point closest to the vehicle (horizontally)
   Vec3 point = Vec3::Zero();
   double cross_track_m = 0.0;  ///< horizontal distance, positive when left of the path
   double above_m = 0.0;        ///< vehicle altitude minus the path's there
@@ -41,8 +41,7 @@ struct PathGuidanceOptions {
 /// even in a turn. Stateless: the progress lives with the caller.
 class PathGuidance {
  public:
-  PathGuidance(PathGuidanceOptions options, double time_step_s) noexcept
-      : options_(options), dt_(time_step_s) {}
+  PathGuidance(PathGuidanceOptions options, double time_step_s) noexcept : options_(options), dt_(time_step_s) {}
 
   /// The closest point, searching forward from `hint` (monotone progress).
   TrackError locate(const FlyablePath& path, const Vec3& position, PathProgress hint) const noexcept;

@@ -43,8 +43,8 @@ struct RemainingCheck {
   bool safe() const noexcept { return safety.empty(); }
 };
 
-RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost,
-                               const FlyablePath& path, double from_m);
+RemainingCheck check_remaining(const TrajectoryValidator& validator, const CostModel& cost, const FlyablePath& path,
+                               double from_m);
 
 /// Where a detour starts: on segment plan[segment_end - 1] -> plan[segment_end], equal to
 /// plan[segment_end] when at_waypoint.
@@ -63,10 +63,8 @@ struct DetourStart {
 /// The earliest start at least lead_m ahead of the vehicle (or min_lead_m when the unsafe
 /// part is closer) whose leg from the previous waypoint keeps l_min; nullopt with a
 /// reason when the unsafe part is closer than min_lead_m.
-std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
-                                               const PlanPosition& vehicle, double lead_m,
-                                               double min_lead_m, double min_leg_m,
-                                               std::optional<double> first_bad_s_m,
+std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan, const PlanPosition& vehicle, double lead_m,
+                                               double min_lead_m, double min_leg_m, std::optional<double> first_bad_s_m,
                                                std::string& reason);
 
 /// Candidate local goals: waypoint indices after the start, from the first one past the
@@ -74,18 +72,17 @@ std::optional<DetourStart> choose_detour_start(std::span<const Vec3> plan,
 /// most max_count, the goal last.
 std::vector<std::size_t> candidate_local_goals(std::span<const Vec3> plan, const DetourStart& start,
                                                std::optional<double> last_bad_s_m,
-                                               std::span<const MapBounds> footprints,
-                                               double margin_m, std::size_t max_count);
+                                               std::span<const MapBounds> footprints, double margin_m,
+                                               std::size_t max_count);
 
 /// plan[0 .. start] + detour (start .. local goal) + plan[goal_index + 1 ..].
-std::vector<Vec3> splice_detour(std::span<const Vec3> plan, const DetourStart& start,
-                                std::span<const Vec3> detour, std::size_t goal_index);
+std::vector<Vec3> splice_detour(std::span<const Vec3> plan, const DetourStart& start, std::span<const Vec3> detour,
+                                std::size_t goal_index);
 
 /// The point flown after plan[goal_index]: the next waypoint, or, at the mission goal, a
 /// virtual point l_min past it, level, on the horizontal line of the last leg (so the
 /// detour arrives in a direction the old plan allowed), pulled in until the validator
 /// accepts it as a point.
-Vec3 depart_point(std::span<const Vec3> plan, std::size_t goal_index,
-                  const TrajectoryValidator& validator);
+Vec3 depart_point(std::span<const Vec3> plan, std::size_t goal_index, const TrajectoryValidator& validator);
 
 }  // namespace uavplan

@@ -58,8 +58,7 @@ struct ValidationScope {
 class TrajectoryValidator {
  public:
   /// Throws std::invalid_argument when the map's lateral margin is not the one needed.
-  TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits,
-                      ValidatorOptions options = {});
+  TrajectoryValidator(const MapQuery& map, const VehicleLimits& limits, ValidatorOptions options = {});
 
   /// The lateral margin a map must carry for this path model.
   static double required_lateral_margin_m(const VehicleLimits& limits, PathModel model) noexcept;

@@ -55,9 +55,7 @@ struct VehicleLimits {
     return {radius(max_yaw_rate_radps), radius(max_pitch_rate_radps)};
   }
   /// Lateral margin a plan is certified with (the map's configuration space for plans).
-  double certified_lateral_margin_m() const noexcept {
-    return min_lateral_clearance_m + tracking_tolerance_m;
-  }
+  double certified_lateral_margin_m() const noexcept { return min_lateral_clearance_m + tracking_tolerance_m; }
 
   /// l_max for a mission from start to goal, metres.
   double resolved_max_range_m(const Vec3& start, const Vec3& goal) const {

@@ -8,25 +8,25 @@
 namespace uavplan {
 
 enum class ViolationKind {
-  NonFinite,     ///< a coordinate is NaN or infinite
-  TooFewPoints,  ///< fewer than two waypoints
-  OutOfBounds,   ///< outside the map's horizontal extent
-  MinLegLength,  ///< eq. 3
-  MaxRange,      ///< eq. 4
-  Clearance,     ///< eq. 5: too low over the obstacle directly below
+  NonFinite,         ///< a coordinate is NaN or infinite
+  TooFewPoints,      ///< fewer than two waypoints
+  OutOfBounds,       ///< outside the map's horizontal extent
+  MinLegLength,      ///< eq. 3
+  MaxRange,          ///< eq. 4
+  Clearance,         ///< eq. 5: too low over the obstacle directly below
   LateralClearance,  ///< SPEC §4.1: an obstacle closer horizontally than the lateral margin
-  Turn,          ///< eq. 6
-  Climb,         ///< eq. 7
-  NoFlyZone,     ///< inside a no-fly zone
-  Ceiling,       ///< above the ceiling
-  TurnRadius,    ///< SPEC §4.1: a leg too short to hold the turn fillets at its ends
-  PitchRadius,   ///< SPEC §4.1: a leg too short to hold its pitch transitions
+  Turn,              ///< eq. 6
+  Climb,             ///< eq. 7
+  NoFlyZone,         ///< inside a no-fly zone
+  Ceiling,           ///< above the ceiling
+  TurnRadius,        ///< SPEC §4.1: a leg too short to hold the turn fillets at its ends
+  PitchRadius,       ///< SPEC §4.1: a leg too short to hold its pitch transitions
   // A flown track's dynamics (eq. 2; vehicle/flown_dynamics.hpp):
-  TimeOrder,     ///< a sample's time not after the one before (amount: by how much, s)
-  Speed,         ///< speed between samples off the vehicle's (amount: m/s off the band)
-  TurnRate,      ///< yaw rate over the limit (amount: rad/s over it)
-  PitchRate,     ///< pitch (flight-path angle) rate over the limit (amount: rad/s over it)
-  Tracking,      ///< farther from the certified path than the tracking tolerance (m over)
+  TimeOrder,  ///< a sample's time not after the one before (amount: by how much, s)
+  Speed,      ///< speed between samples off the vehicle's (amount: m/s off the band)
+  TurnRate,   ///< yaw rate over the limit (amount: rad/s over it)
+  PitchRate,  ///< pitch (flight-path angle) rate over the limit (amount: rad/s over it)
+  Tracking,   ///< farther from the certified path than the tracking tolerance (m over)
 };
 
 std::string_view to_string(ViolationKind kind) noexcept;

@@ -29,7 +29,8 @@ int main() {
     std::printf("consumer: the flight was not flown and judged\n");
     return 1;
   }
-  std::printf("consumer: find_package(uavplan) works; planned %.2f km, J %.1f, feasible; read a KML zone through GDAL\n",
-              result.cost.length_m / 1000.0, result.cost.total);
+  std::printf(
+      "consumer: find_package(uavplan) works; planned %.2f km, J %.1f, feasible; read a KML zone through GDAL\n",
+      result.cost.length_m / 1000.0, result.cost.total);
   return 0;
 }
