@@ -17,6 +17,8 @@ packages=(
   # The fuzz preset (fuzz/run.sh): clang, and its libFuzzer and sanitizer runtimes, which
   # clang only recommends.
   clang libclang-rt-dev
+  # The format check (ctest Format.TheTreeIsFormatted, .clang-format).
+  clang-format
 )
 if [[ "${UAVPLAN_WITH_PEERS:-0}" == "1" ]]; then
   packages+=(libompl-dev libpagmo-dev)

@@ -59,9 +59,18 @@ if(UAVPLAN_WITH_PEERS)
   add_subdirectory(peers)
 endif()
 
+find_program(UAVPLAN_GIT git)
+# The tree is formatted with its .clang-format (Debian's clang-format 14, installed by
+# scripts/setup.sh): `git ls-files '*.cpp' '*.hpp' | xargs clang-format -i` fixes it.
+find_program(UAVPLAN_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(UAVPLAN_CLANG_FORMAT AND UAVPLAN_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME Format.TheTreeIsFormatted
+           COMMAND sh -c "'${UAVPLAN_GIT}' ls-files '*.cpp' '*.hpp' '*.cpp.in' | xargs '${UAVPLAN_CLANG_FORMAT}' --dry-run -Werror --style=file"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 # scripts/mutants.sh is a long run of its own (docs/mutants.md); CI keeps its patches
 # applicable to the tree, so the script does not rot between its runs.
-find_program(UAVPLAN_GIT git)
 if(UAVPLAN_GIT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
   add_test(NAME Mutants.PatchesApplyToTheTree
            COMMAND sh -c "for p in scripts/mutants/*.patch; do '${UAVPLAN_GIT}' apply --check \"$p\" || exit 1; done"
