@@ -135,9 +135,7 @@ int run(int argc, char** argv) {
                              cost,
                              p.start,
                              p.goal,
-                             scenario.vehicle.resolved_max_range_m(p.start, p.goal),
-                             std::nullopt,
-                             std::nullopt};
+                             scenario.vehicle.resolved_max_range_m(p.start, p.goal)};
     const std::clock_t c0 = std::clock();
     const PlanResult r = planner.plan(pb, {.time_budget_s = 60.0});
     cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);

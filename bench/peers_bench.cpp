@@ -35,9 +35,7 @@ struct Scene {
             cost,
             scenario.start,
             scenario.goal,
-            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-            std::nullopt,
-            std::nullopt};
+            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
   }
 
   Scenario scenario;

@@ -111,8 +111,7 @@ void BM_Plan100km(benchmark::State& state) {
   const TrajectoryValidator validator(map, s.vehicle);
   const CostModel cost(map, s.cost);
   const PlanningProblem problem{
-      map,          s.vehicle,   validator, cost, s.start, s.goal, s.vehicle.resolved_max_range_m(s.start, s.goal),
-      std::nullopt, std::nullopt};
+      map, s.vehicle, validator, cost, s.start, s.goal, s.vehicle.resolved_max_range_m(s.start, s.goal)};
   ImprovedSparseAStar planner;
   PlanResult r;
   for (auto _ : state) r = planner.plan(problem, {});

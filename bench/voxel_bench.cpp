@@ -85,9 +85,7 @@ void BM_GridAStarPaperMountain(benchmark::State& state) {
                                          cost,
                                          scene.start,
                                          scene.goal,
-                                         scene.vehicle.resolved_max_range_m(scene.start, scene.goal),
-                                         std::nullopt,
-                                         std::nullopt};
+                                         scene.vehicle.resolved_max_range_m(scene.start, scene.goal)};
   uavplan::GridAStarOptions options;
   options.horizontal_cell_m = double(state.range(0));
   options.vertical_cell_m = double(state.range(1));

@@ -386,9 +386,7 @@ int run_bench_peers_pairs(const PeersArgs& a) {
                              cost,
                              row.pair.start,
                              row.pair.goal,
-                             scenario.vehicle.resolved_max_range_m(row.pair.start, row.pair.goal),
-                             std::nullopt,
-                             std::nullopt};
+                             scenario.vehicle.resolved_max_range_m(row.pair.start, row.pair.goal)};
     for (int v = 0; v < 2; ++v) row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
     for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
                               OmplPlannerKind::RrtConnect}) {
@@ -509,9 +507,7 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
                            cost,
                            scenario.start,
                            scenario.goal,
-                           scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                           std::nullopt,
-                           std::nullopt};
+                           scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
 
   // Ours: one plan per configuration (deterministic; neither has an anytime result).
   PlanResult ours_runs[2];

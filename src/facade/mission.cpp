@@ -64,9 +64,7 @@ PlanningProblem Mission::problem(const Vec3& start, const Vec3& goal) const {
                          s.cost,
                          start,
                          goal,
-                         s.scenario.vehicle.resolved_max_range_m(start, goal),
-                         std::nullopt,
-                         std::nullopt};
+                         s.scenario.vehicle.resolved_max_range_m(start, goal)};
 }
 
 PlanResult Mission::plan(const PlanRequest& request) const {

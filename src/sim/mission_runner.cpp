@@ -18,9 +18,7 @@ PlanResult plan_reference(const Scenario& scenario, const EquivalentDigitalMap& 
                                 cost,
                                 scenario.start,
                                 scenario.goal,
-                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt,
-                                std::nullopt};
+                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
   PlannerOptions options = config.global_options;
   options.stop = config.stop;
   return global->plan(problem, options);

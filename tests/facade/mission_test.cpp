@@ -25,9 +25,7 @@ TEST(Mission, PlansWhatAHandBuiltProblemPlansToTheLastDigit) {
                                 cost,
                                 scenario.start,
                                 scenario.goal,
-                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt,
-                                std::nullopt};
+                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
   ImprovedSparseAStar planner;
   const PlanResult expected = planner.plan(by_hand, {});
   ASSERT_TRUE(expected.feasible());

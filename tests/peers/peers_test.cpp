@@ -23,7 +23,7 @@ LocalWorld tower() { return LocalWorld(test::tower_world(), test::ceiling_1000()
 
 PlanningProblem global_problem(const LocalWorld& w) {
   const Vec3 s(4000, 10000, 200), g(16000, 10000, 200);
-  return {*w.map, w.vehicle, *w.validator, *w.cost, s, g, 1.5 * (g - s).norm(), std::nullopt, std::nullopt};
+  return {*w.map, w.vehicle, *w.validator, *w.cost, s, g, 1.5 * (g - s).norm()};
 }
 
 class OmplPeer : public ::testing::TestWithParam<OmplPlannerKind> {};

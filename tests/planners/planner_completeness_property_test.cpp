@@ -157,9 +157,7 @@ TEST_P(SafetyFindingPlan, EverySparsePlannerFindsTheCertifiedPath) {
                                 cost,
                                 scenario.start,
                                 scenario.goal,
-                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal),
-                                std::nullopt,
-                                std::nullopt};
+                                scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
   for (const char* name : planners) {
     const PlanResult r = make_global_planner(name)->plan(problem, {});
     EXPECT_TRUE(r.feasible()) << name << ": " << to_string(r.status) << ": " << r.reason;

@@ -148,7 +148,7 @@ TEST(ReferenceOptimum, SparsePlannersStayWithinAStatedFactorOfTheRelaxedOptimum)
     const TrajectoryValidator validator(map, s.vehicle);
     const CostModel cost(map, s.cost);
     const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
-    const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal, l_max, std::nullopt, std::nullopt};
+    const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal, l_max};
     const std::string where = label(w);
     // The better of two lattices, 100 m and 50 m cells: each can miss a route the other
     // finds (a gap narrower than two cells; a bend the taut string pulls out better from

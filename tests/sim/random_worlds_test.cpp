@@ -575,7 +575,7 @@ TEST_P(RandomWorldShard, EveryPlannerAnswersWithTheValidatorsVerdictWithinItsBud
     const TrajectoryValidator validator(map, s.vehicle);
     const CostModel cost(map, s.cost);
     const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
-    const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal, l_max, std::nullopt, std::nullopt};
+    const PlanningProblem problem{map, s.vehicle, validator, cost, s.start, s.goal, l_max};
     for (const std::string& name : global_planner_names()) {
       const auto planner = make_global_planner(name);
       const PlannerOptions options = property_options(name);

@@ -16,8 +16,22 @@
 
 namespace uavplan {
 
-/// One planning query. The map, validator and cost are borrowed, never copied.
+/// One planning query. The map, validator and cost are borrowed, never copied; the
+/// facade (uavplan::Mission::problem) makes one from a scenario.
 struct PlanningProblem {
+  PlanningProblem(const MapQuery& map_, const VehicleLimits& vehicle_, const TrajectoryValidator& validator_,
+                  const CostModel& cost_, const Vec3& start_, const Vec3& goal_, double max_range_m_,
+                  std::optional<Vec3> approach_from_ = std::nullopt, std::optional<Vec3> depart_to_ = std::nullopt)
+      : map(map_),
+        vehicle(vehicle_),
+        validator(validator_),
+        cost(cost_),
+        start(start_),
+        goal(goal_),
+        max_range_m(max_range_m_),
+        approach_from(approach_from_),
+        depart_to(depart_to_) {}
+
   const MapQuery& map;
   const VehicleLimits& vehicle;
   const TrajectoryValidator& validator;
