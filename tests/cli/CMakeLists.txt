@@ -16,6 +16,8 @@ if(TARGET uavplan_cli)
   uavplan_add_cli_test(uavplan_cli_bench_voxel_tests bench_voxel_cli_test.cpp)  # bench-voxel
   uavplan_add_cli_test(uavplan_cli_plot_tests plot_cli_test.cpp)             # plot
   uavplan_add_cli_test(uavplan_cli_real_ground_tests real_gabon_cli_test.cpp)  # run on real ground
+  uavplan_add_cli_test(uavplan_cli_real_finland_tests real_finland_cli_test.cpp)  # country scale, 514 km
+  target_link_libraries(uavplan_cli_real_finland_tests PRIVATE GDAL::GDAL)
   uavplan_add_cli_test(uavplan_cli_agl_limits_tests agl_limits_cli_test.cpp)  # limits above real ground
   uavplan_add_cli_test(uavplan_cli_interrupt_tests interrupt_cli_test.cpp)  # signals, exit codes 3/130/143
   uavplan_add_cli_test(uavplan_cli_lazy_gdal_tests lazy_gdal_cli_test.cpp)  # GDAL loaded on first use only
