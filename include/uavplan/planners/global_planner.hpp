@@ -21,16 +21,20 @@ namespace uavplan {
 struct PlanningProblem {
   PlanningProblem(const MapQuery& map_, const VehicleLimits& vehicle_, const TrajectoryValidator& validator_,
                   const CostModel& cost_, const Vec3& start_, const Vec3& goal_, double max_range_m_,
-                  std::optional<Vec3> approach_from_ = std::nullopt, std::optional<Vec3> depart_to_ = std::nullopt)
+                  const std::optional<Vec3>& approach_from_ = std::nullopt,
+                  const std::optional<Vec3>& depart_to_ = std::nullopt)
       : map(map_),
         vehicle(vehicle_),
         validator(validator_),
         cost(cost_),
         start(start_),
         goal(goal_),
-        max_range_m(max_range_m_),
-        approach_from(approach_from_),
-        depart_to(depart_to_) {}
+        max_range_m(max_range_m_) {
+    // Assigned only when set: copying an empty optional<Vec3> trips GCC 12's
+    // -Wmaybe-uninitialized at -O1 (the sanitizer build).
+    if (approach_from_) approach_from = *approach_from_;
+    if (depart_to_) depart_to = *depart_to_;
+  }
 
   const MapQuery& map;
   const VehicleLimits& vehicle;
