@@ -19,22 +19,22 @@ namespace uavplan {
 /// One planning query. The map, validator and cost are borrowed, never copied; the
 /// facade (uavplan::Mission::problem) makes one from a scenario.
 struct PlanningProblem {
+  /// The join points are whatever std::optional<Vec3> takes (a point, an optional,
+  /// std::nullopt), forwarded so that each member is built from it directly: copying an
+  /// empty optional<Vec3> trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.
+  template <class Approach = const std::nullopt_t&, class Depart = const std::nullopt_t&>
   PlanningProblem(const MapQuery& map_, const VehicleLimits& vehicle_, const TrajectoryValidator& validator_,
                   const CostModel& cost_, const Vec3& start_, const Vec3& goal_, double max_range_m_,
-                  const std::optional<Vec3>& approach_from_ = std::nullopt,
-                  const std::optional<Vec3>& depart_to_ = std::nullopt)
+                  Approach&& approach_from_ = std::nullopt, Depart&& depart_to_ = std::nullopt)
       : map(map_),
         vehicle(vehicle_),
         validator(validator_),
         cost(cost_),
         start(start_),
         goal(goal_),
-        max_range_m(max_range_m_) {
-    // Assigned only when set: copying an empty optional<Vec3> trips GCC 12's
-    // -Wmaybe-uninitialized at -O1 (the sanitizer build).
-    if (approach_from_) approach_from = *approach_from_;
-    if (depart_to_) depart_to = *depart_to_;
-  }
+        max_range_m(max_range_m_),
+        approach_from(std::forward<Approach>(approach_from_)),
+        depart_to(std::forward<Depart>(depart_to_)) {}
 
   const MapQuery& map;
   const VehicleLimits& vehicle;
