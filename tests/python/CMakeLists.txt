@@ -3,7 +3,7 @@
 # the tests that compare with the command line, and the shared data.
 set(uavplan_python_tests
   test_scenarios.py test_plan.py test_fly.py test_check.py test_terrain.py test_errors.py
-  test_interrupt.py test_files.py)
+  test_interrupt.py test_files.py test_readme.py)
 foreach(file ${uavplan_python_tests})
   get_filename_component(name ${file} NAME_WE)
   add_test(NAME Python.${name}
