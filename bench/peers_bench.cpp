@@ -10,6 +10,7 @@
 #include <string>
 
 #include "uavplan/cost/cost_model.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
@@ -21,32 +22,10 @@ namespace {
 
 using namespace uavplan;
 
-struct Scene {
-  explicit Scene(const std::string& file)
-      : scenario(load_scenario_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/" + file)),
-        map(scenario.map, scenario.vehicle.certified_lateral_margin_m()),
-        validator(map, scenario.vehicle),
-        cost(map, scenario.cost) {}
-
-  PlanningProblem problem() const {
-    return {map,
-            scenario.vehicle,
-            validator,
-            cost,
-            scenario.start,
-            scenario.goal,
-            scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
-  }
-
-  Scenario scenario;
-  EquivalentDigitalMap map;
-  TrajectoryValidator validator;
-  CostModel cost;
-};
-
-const Scene& scene(const std::string& which) {
-  static const Scene mountain("paper-mountain.yaml");
-  static const Scene urban("paper-urban.yaml");
+const Mission& scene(const std::string& which) {
+  static const Mission mountain =
+      Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-mountain.yaml");
+  static const Mission urban = Mission::from_file(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/paper-urban.yaml");
   return which == "mountain" ? mountain : urban;
 }
 

@@ -25,7 +25,7 @@
 #include "uavplan/core/atomic_file.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/sample_quantile.hpp"
-#include "uavplan/cost/cost_model.hpp"
+#include "uavplan/facade/mission.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/local_seed_summary.hpp"
 #include "uavplan/peers/ompl_global_planner.hpp"
@@ -33,9 +33,7 @@
 #include "uavplan/peers/pop_up_problem.hpp"
 #include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/reports/report_json.hpp"
-#include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario/random_endpoints.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan::cli {
 
@@ -354,15 +352,13 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     throw InputError("", "--pair-budget", "must be a positive number of seconds, at most 3600");
   }
   if (a.pairs > 10000) throw InputError("", "--pairs", "at most 10000 pairs");
-  const Scenario scenario = load_scenario_argument(a.scenario);
+  const Mission mission(load_scenario_argument(a.scenario));
+  const Scenario& scenario = mission.scenario();
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   set_ompl_seed(static_cast<std::uint32_t>(seed));
-  const auto shared_map = shared_planning_map(scenario);
-  const EquivalentDigitalMap& map = *shared_map;
-  const TrajectoryValidator validator(map, scenario.vehicle);
-  const CostModel cost(map, scenario.cost);
   const std::vector<EndpointPair> pairs = naming_options({{"count", "--pairs"}}, [&] {
-    return random_endpoint_pairs(map, validator, scenario.vehicle, {.count = a.pairs, .seed = seed});
+    return random_endpoint_pairs(mission.map(), mission.validator(), scenario.vehicle,
+                                 {.count = a.pairs, .seed = seed});
   });
 
   std::printf(
@@ -380,13 +376,7 @@ int run_bench_peers_pairs(const PeersArgs& a) {
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     PairRow row;
     row.pair = pairs[i];
-    const PlanningProblem pb{map,
-                             scenario.vehicle,
-                             validator,
-                             cost,
-                             row.pair.start,
-                             row.pair.goal,
-                             scenario.vehicle.resolved_max_range_m(row.pair.start, row.pair.goal)};
+    const PlanningProblem pb = mission.problem(row.pair.start, row.pair.goal);
     for (int v = 0; v < 2; ++v) row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
     for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
                               OmplPlannerKind::RrtConnect}) {
@@ -494,20 +484,11 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
       throw InputError("", "--budgets", "every budget must be a positive number of seconds");
   }
   std::sort(a.budgets.begin(), a.budgets.end());
-  const Scenario scenario = load_scenario_argument(a.scenario);
+  const Mission mission(load_scenario_argument(a.scenario));
+  const Scenario& scenario = mission.scenario();
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
   set_ompl_seed(static_cast<std::uint32_t>(seed));  // before any OMPL object exists
-  const auto shared_map = shared_planning_map(scenario);
-  const EquivalentDigitalMap& map = *shared_map;
-  const TrajectoryValidator validator(map, scenario.vehicle);
-  const CostModel cost(map, scenario.cost);
-  const PlanningProblem pb{map,
-                           scenario.vehicle,
-                           validator,
-                           cost,
-                           scenario.start,
-                           scenario.goal,
-                           scenario.vehicle.resolved_max_range_m(scenario.start, scenario.goal)};
+  const PlanningProblem pb = mission.problem();
 
   // Ours: one plan per configuration (deterministic; neither has an anytime result).
   PlanResult ours_runs[2];
@@ -624,7 +605,7 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.de_memory_cr) ours_de.de.shade_memory_cr = *a.de_memory_cr;
   for (std::size_t s = 0; s < a.local_seeds && ours.found(); ++s) {
     const std::unique_ptr<CapturedLocalProblem> captured =
-        capture_first_local_problem(scenario, map, ours.trajectory.points, seed + s);
+        capture_first_local_problem(scenario, mission.map(), ours.trajectory.points, seed + s);
     if (!captured) break;  // the flight's pop-ups do not depend on the seed
     const LocalProblem lp = captured->problem();
     comparisons.push_back(compare_local(lp, ours_de));

@@ -23,8 +23,7 @@ struct PlotOptions {
 };
 
 std::vector<plot::FigureFormat> formats_from(const std::string& name) {
-  if (name == "png") return {plot::FigureFormat::Png};
-  if (name == "svg") return {plot::FigureFormat::Svg};
+  if (const auto one = plot::figure_format_named(name)) return {*one};
   if (name == "both") return {plot::FigureFormat::Png, plot::FigureFormat::Svg};
   throw InputError("", "--format", "must be png, svg or both, not '" + name + "'");
 }

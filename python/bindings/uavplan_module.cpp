@@ -94,18 +94,23 @@ std::vector<PyViolation> violations_of(const ValidationReport& report) {
   return out;
 }
 
-/// A flown track's states as one (n, 3 + k) array and its column names.
-std::pair<Array, std::vector<std::string>> trajectory_array(const Trajectory& t) {
+/// The names of trajectory_array's columns: x, y, z, then the track's own.
+std::vector<std::string> trajectory_columns(const Trajectory& t) {
   std::vector<std::string> columns{"x", "y", "z"};
   columns.insert(columns.end(), t.extra_columns.begin(), t.extra_columns.end());
-  const std::size_t k = columns.size();
+  return columns;
+}
+
+/// A flown track's states as one (n, 3 + k) array.
+Array trajectory_array(const Trajectory& t) {
+  const std::size_t k = 3 + t.extra_columns.size();
   Array a({static_cast<py::ssize_t>(t.size()), static_cast<py::ssize_t>(k)});
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < t.size(); ++i) {
     for (int c = 0; c < 3; ++c) m(py::ssize_t(i), c) = t.points[i][c];
     for (std::size_t c = 3; c < k; ++c) m(py::ssize_t(i), py::ssize_t(c)) = t.extra(i, c - 3);
   }
-  return {std::move(a), std::move(columns)};
+  return a;
 }
 
 std::vector<std::string> strings_from(const py::handle& object, const char* field) {
@@ -367,14 +372,11 @@ PYBIND11_MODULE(_uavplan, m) {
   py::class_<MissionRun>(m, "FlightResult", "A planned and flown mission (SPEC §8).")
       .def_property_readonly("reference", [](const MissionRun& r) { return r.global; })
       .def_property_readonly("flown", [](const MissionRun& r) { return r.flight.has_value(); })
-      .def_property_readonly("trajectory",
-                             [](const MissionRun& r) {
-                               return r.flight ? trajectory_array(r.flight->flown).first : trajectory_array({}).first;
-                             })
-      .def_property_readonly("trajectory_columns",
-                             [](const MissionRun& r) {
-                               return r.flight ? trajectory_array(r.flight->flown).second : trajectory_array({}).second;
-                             })
+      .def_property_readonly(
+          "trajectory", [](const MissionRun& r) { return trajectory_array(r.flight ? r.flight->flown : Trajectory{}); })
+      .def_property_readonly(
+          "trajectory_columns",
+          [](const MissionRun& r) { return trajectory_columns(r.flight ? r.flight->flown : Trajectory{}); })
       .def_property_readonly(
           "final_waypoints",
           [](const MissionRun& r) {
@@ -436,7 +438,6 @@ PYBIND11_MODULE(_uavplan, m) {
             request.parameters = parameters_from(parameters);
             if (!start.is_none()) request.start = point_from(start, "start");
             if (!goal.is_none()) request.goal = point_from(goal, "goal");
-            (void)make_global_planner(request.planner, request.parameters);  // bad input fails here, not in the worker
             return python::interruptible_call([&](StopToken stop) {
               PlanRequest r = request;
               r.budgets.stop = stop;
@@ -483,8 +484,6 @@ PYBIND11_MODULE(_uavplan, m) {
             config.simulation.local_time_budget_s = local_budget_s;
             config.simulation.decision_budget_s = decision_budget_s;
             config.global_fallback = global_fallback;
-            (void)make_global_planner(global);
-            (void)make_local_replanner(local);
             std::optional<PlanResult> ref;
             if (!reference.is_none()) ref = py::cast<PlanResult>(reference);
             return python::interruptible_call([&](StopToken stop) {
@@ -506,7 +505,6 @@ PYBIND11_MODULE(_uavplan, m) {
             options.local_replanners = strings_from(local, "local");
             for (const std::string& name : options.local_replanners) {
               if (name == "none") throw InputError("", "local", "'none' never replans: a campaign compares replanners");
-              (void)make_local_replanner(name);
             }
             const auto named = campaign_mix_named(mix);
             if (!named) throw InputError("", "mix", "must be single, hold, way-back or wide, got '" + mix + "'");

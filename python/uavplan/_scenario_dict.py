@@ -6,6 +6,7 @@ content give the same scenario and the same messages. Only the types YAML has ar
 accepted; anything else raises InputError naming the field.
 """
 
+import json
 import math
 import numbers
 
@@ -30,8 +31,6 @@ def _scalar(value, field):
         return repr(v)
     if isinstance(value, str):
         # A JSON string is a YAML double-quoted scalar: escapes included.
-        import json
-
         return json.dumps(value)
     raise InputError(_SOURCE, field, f"has a value of type {type(value).__name__}, "
                                      "which a scenario cannot hold (numbers, strings, bools, lists, dicts)")

@@ -145,14 +145,9 @@ namespace {
 std::vector<plot::FigureFormat> figure_formats(std::span<const std::string> names) {
   std::vector<plot::FigureFormat> formats;
   for (const std::string& n : names) {
-    plot::FigureFormat f;
-    if (n == "png")
-      f = plot::FigureFormat::Png;
-    else if (n == "svg")
-      f = plot::FigureFormat::Svg;
-    else
-      throw InputError("", "formats", "unknown figure format '" + n + "' (valid: png, svg)");
-    if (std::find(formats.begin(), formats.end(), f) == formats.end()) formats.push_back(f);
+    const std::optional<plot::FigureFormat> f = plot::figure_format_named(n);
+    if (!f) throw InputError("", "formats", "unknown figure format '" + n + "' (valid: png, svg)");
+    if (std::find(formats.begin(), formats.end(), *f) == formats.end()) formats.push_back(*f);
   }
   if (formats.empty()) formats.push_back(plot::FigureFormat::Png);
   return formats;

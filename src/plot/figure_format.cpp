@@ -18,4 +18,11 @@ FigureFormat figure_format_for(const std::filesystem::path& path) {
 
 std::string_view figure_extension(FigureFormat format) noexcept { return format == FigureFormat::Png ? "png" : "svg"; }
 
+std::optional<FigureFormat> figure_format_named(std::string_view name) noexcept {
+  for (const FigureFormat f : {FigureFormat::Png, FigureFormat::Svg}) {
+    if (name == figure_extension(f)) return f;
+  }
+  return std::nullopt;
+}
+
 }  // namespace uavplan::plot

@@ -1,5 +1,6 @@
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
 namespace uavplan::plot {
@@ -11,6 +12,8 @@ enum class FigureFormat { Png, Svg };
 FigureFormat figure_format_for(const std::filesystem::path& path);
 /// "png" or "svg".
 std::string_view figure_extension(FigureFormat format) noexcept;
+/// The format figure_extension names ("png", "svg"); nullopt for any other name.
+std::optional<FigureFormat> figure_format_named(std::string_view name) noexcept;
 
 /// Output size in pixels (for SVG: points, same numbers).
 struct FigureSize {
