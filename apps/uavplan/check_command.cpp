@@ -17,12 +17,9 @@
 #include "scenario_argument.hpp"
 #include "uavplan/core/atomic_file.hpp"
 #include "uavplan/core/input_error.hpp"
-#include "uavplan/cost/cost_model.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
-#include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/reports/report_json.hpp"
-#include "uavplan/vehicle/flown_dynamics.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
+#include "uavplan/scenario/trajectory_check.hpp"
 
 namespace uavplan::cli {
 
@@ -111,44 +108,32 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   }
   // Judged with the margin of the model asked for, not the planning one: the loader's map
   // is let go first so that two large maps are never held at once.
-  s.checked_map.reset();
-  EquivalentDigitalMap map(s.map, TrajectoryValidator::required_lateral_margin_m(s.vehicle, model));
-  if (options.with_events) {
-    for (const PopUpEvent& e : s.events) {
-      if (e.threat) map.add_threat(*e.threat);
-      if (e.no_fly_zone) map.add_no_fly_zone(*e.no_fly_zone);
-    }
-  }
-  const TrajectoryValidator validator(map, s.vehicle, {model});
-  const double l_max = s.vehicle.resolved_max_range_m(s.start, s.goal);
-  const FlyablePath path = validator.path_of(trajectory.points);
-  ValidationReport report = validator.validate(path, l_max);
-  // A flown track's samples are not waypoints: eq. 3 does not apply to them; its times,
-  // when it has them, are checked against the vehicle's dynamics (speed, time order, yaw
-  // and pitch rates), and against the plan it followed when one is given.
+  CheckRequest request;
+  request.model = model;
+  request.with_events = options.with_events;
+  // A flown track's times, when it has them, are checked against the vehicle's dynamics
+  // (speed, time order, yaw and pitch rates), and against the plan it followed when one is
+  // given.
   if (model == PathModel::Polyline) {
-    std::erase_if(report.violations, [](const Violation& v) { return v.kind == ViolationKind::MinLegLength; });
     const auto& cols = trajectory.extra_columns;
     const auto t = std::find(cols.begin(), cols.end(), "t");
     if (t != cols.end()) {
-      std::vector<double> times(trajectory.size());
-      for (std::size_t i = 0; i < times.size(); ++i) times[i] = trajectory.extra(i, std::size_t(t - cols.begin()));
-      const std::vector<Violation> dynamics = check_flown_dynamics(trajectory.points, times, s.vehicle);
-      report.violations.insert(report.violations.end(), dynamics.begin(), dynamics.end());
+      request.times_s.resize(trajectory.size());
+      for (std::size_t i = 0; i < trajectory.size(); ++i) {
+        request.times_s[i] = trajectory.extra(i, std::size_t(t - cols.begin()));
+      }
     }
-    if (!options.plan_path.empty()) {
-      const Trajectory plan = read_trajectory_csv(options.plan_path);
-      const EquivalentDigitalMap plan_map(s.map, s.vehicle.certified_lateral_margin_m());
-      const TrajectoryValidator plan_validator(plan_map, s.vehicle);
-      const std::vector<Violation> off =
-          check_tracking(trajectory.points, plan_validator.path_of(plan.points), s.vehicle);
-      report.violations.insert(report.violations.end(), off.begin(), off.end());
-    }
+    if (!options.plan_path.empty()) request.followed_plan = read_trajectory_csv(options.plan_path).points;
   } else if (!options.plan_path.empty()) {
     throw InputError(options.plan_path, "--plan",
                      "a plan is compared with a flown track (--model flown, or a 't' column)");
   }
-  const CostBreakdown cost = CostModel(map, s.cost).evaluate(path);
+  s.checked_map.reset();
+  const std::shared_ptr<const EquivalentDigitalMap> map = judging_map(s, request);
+  const CheckResult checked = check_trajectory(s, *map, trajectory.points, request);
+  const ValidationReport& report = checked.verdict;
+  const CostBreakdown& cost = checked.cost;
+  const double l_max = checked.max_range_m;
   // The judging is done in one go (seconds for a long track); the signal is looked at after.
   throw_if_interrupted();
 
@@ -162,7 +147,7 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   out << "length:        " << fixed(report.length_m) << " m (l_max " << fixed(l_max) << " m)\n";
   if (std::isfinite(report.min_clearance_m)) {
     out << "min clearance: " << fixed(report.min_clearance_m) << " m (h_min " << fixed(s.vehicle.min_clearance_m)
-        << " m, lateral margin " << fixed(map.lateral_margin_m()) << " m)\n";
+        << " m, lateral margin " << fixed(map->lateral_margin_m()) << " m)\n";
   }
   out << "cost:          J " << fixed(cost.total) << " (length " << fixed(cost.length_m) << " m, exposure "
       << fixed(cost.exposure_m) << " m)\n";

@@ -3,7 +3,9 @@
 // python/uavplan/__init__.py adds scenarios from dicts, keyword options and docs.
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -15,7 +17,7 @@
 
 #include "interruptible_call.hpp"
 #include "uavplan/map/grid_terrain.hpp"
-#include "uavplan/planners/planner_support.hpp"
+#include "uavplan/vehicle/point_refusal.hpp"
 #include "uavplan/reports/report_json.hpp"
 #include "uavplan/reports/simulation_json.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
@@ -113,6 +115,27 @@ Array trajectory_array(const Trajectory& t) {
   return a;
 }
 
+/// A library field and the Python keyword that sets it.
+struct FieldKeyword {
+  std::string_view field;
+  std::string_view keyword;
+};
+
+/// Runs f(); an InputError naming one of the library's fields is thrown again naming the
+/// keyword a Python caller wrote (the library says "local_replanner", the caller wrote
+/// `local=`), as the command line does for its options (apps/uavplan/option_errors.hpp).
+template <class F>
+decltype(auto) naming_keywords(std::initializer_list<FieldKeyword> fields, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    for (const FieldKeyword& fk : fields) {
+      if (e.field() == fk.field) throw InputError(e.file(), std::string(fk.keyword), e.reason());
+    }
+    throw;
+  }
+}
+
 std::vector<std::string> strings_from(const py::handle& object, const char* field) {
   if (object.is_none()) return {};
   if (py::isinstance<py::str>(object)) return {py::cast<std::string>(object)};
@@ -147,7 +170,11 @@ Scenario with_terrain(const Scenario& base, const py::handle& heights_object, do
   Array heights;
   try {
     heights = py::cast<Array>(heights_object);
-  } catch (const py::cast_error&) { throw InputError(source, "heights", "must be a 2D array of numbers (metres)"); }
+  } catch (const py::cast_error&) {
+    throw InputError(source, "heights", "must be a 2D array of numbers (metres)");
+  } catch (const py::error_already_set&) {  // numpy's own refusal (a string that is no number)
+    throw InputError(source, "heights", "must be a 2D array of numbers (metres)");
+  }
   if (heights.ndim() != 2 || heights.shape(0) < 2 || heights.shape(1) < 2) {
     throw InputError(source, "heights", "must be a 2D array (rows along y, columns along x) of at least 2 x 2");
   }
@@ -190,6 +217,42 @@ Scenario with_terrain(const Scenario& base, const py::handle& heights_object, do
   return s;
 }
 
+/// The scenario with a user's threat-probability grid (rows along y from y_min, columns
+/// along x from x_min, `spacing` metres apart) combined with its threats (map/threat_grid.hpp).
+Scenario with_threat_grid(const Scenario& base, const py::handle& probabilities_object, double x_min, double y_min,
+                          double spacing) {
+  const char* source = "<threat grid array>";
+  Array probabilities;
+  try {
+    probabilities = py::cast<Array>(probabilities_object);
+  } catch (const py::cast_error&) {
+    throw InputError(source, "probabilities", "must be a 2D array of numbers (probabilities in [0, 1])");
+  } catch (const py::error_already_set&) {  // numpy's own refusal (a string that is no number)
+    throw InputError(source, "probabilities", "must be a 2D array of numbers (probabilities in [0, 1])");
+  }
+  if (probabilities.ndim() != 2) {
+    throw InputError(source, "probabilities", "must be a 2D array (rows along y, columns along x)");
+  }
+  const auto rows = static_cast<std::size_t>(probabilities.shape(0));
+  const auto cols = static_cast<std::size_t>(probabilities.shape(1));
+  if (double(rows) * double(cols) > ThreatGrid::max_nodes) {
+    throw InputError(
+        source, "probabilities",
+        "has more nodes than a map layer may (" + std::to_string(static_cast<long long>(ThreatGrid::max_nodes)) + ")");
+  }
+  const double* data = probabilities.data();
+  auto grid = std::make_shared<const ThreatGrid>(x_min, y_min, spacing, cols, rows,
+                                                 std::vector<double>(data, data + rows * cols), source);
+  const MapBounds g = grid->bounds();
+  const MapBounds& b = base.map.bounds;
+  if (g.x_max_m < b.x_min_m || g.x_min_m > b.x_max_m || g.y_max_m < b.y_min_m || g.y_min_m > b.y_max_m) {
+    throw InputError(source, "x_min/y_min", "puts the grid wholly outside the map bounds");
+  }
+  Scenario s = base;
+  s.map.threat_grid = std::move(grid);
+  return s;
+}
+
 void check_endpoints_over(const Mission& m) {
   for (const auto& [field, p] : {std::pair{"start", m.scenario().start}, std::pair{"goal", m.scenario().goal}}) {
     if (const std::string why = explain_point_infeasible(m.validator(), p); !why.empty()) {
@@ -219,8 +282,11 @@ Array map_layer(const Mission& m, const std::string& layer) {
     sample([&](double x, double y) { return map.clearance_floor_m(x, y); });
   else if (layer == "threat")
     sample([&](double x, double y) { return map.threat_height_m(x, y); });
+  else if (layer == "threat_probability")
+    sample([&](double x, double y) { return map.threat_probability(Vec3(x, y, map.obstacle_height_m(x, y))); });
   else
-    throw InputError("", "layer", "unknown map layer '" + layer + "' (valid: ground, obstacles, floor, threat)");
+    throw InputError("", "layer",
+                     "unknown map layer '" + layer + "' (valid: ground, obstacles, floor, threat, threat_probability)");
   return a;
 }
 
@@ -296,6 +362,10 @@ PYBIND11_MODULE(_uavplan, m) {
           "(x_min, x_max, y_min, y_max) in metres, the local frame")
       .def_property_readonly("resolution_m", [](const Scenario& s) { return s.map.resolution_m; })
       .def_property_readonly("event_count", [](const Scenario& s) { return s.events.size(); })
+      .def("with_threat_grid", &with_threat_grid, py::arg("probabilities"), py::arg("x_min"), py::arg("y_min"),
+           py::arg("spacing"),
+           "This scenario with a grid of threat probabilities (rows along y, columns along x) combined with "
+           "its threats.")
       .def("with_terrain", &with_terrain, py::arg("heights"), py::arg("x_min"), py::arg("y_min"), py::arg("spacing"),
            "This scenario over a grid of ground heights (rows along y, columns along x).")
       .def("__repr__", [](const Scenario& s) { return "<uavplan.Scenario '" + s.name + "' from " + s.source + ">"; });
@@ -486,10 +556,12 @@ PYBIND11_MODULE(_uavplan, m) {
             config.global_fallback = global_fallback;
             std::optional<PlanResult> ref;
             if (!reference.is_none()) ref = py::cast<PlanResult>(reference);
-            return python::interruptible_call([&](StopToken stop) {
-              MissionConfig c = config;
-              c.stop = stop;
-              return ref ? self.fly(*ref, c) : self.fly(c);
+            return naming_keywords({{"local_replanner", "local"}, {"planner", "global_planner"}}, [&] {
+              return python::interruptible_call([&](StopToken stop) {
+                MissionConfig c = config;
+                c.stop = stop;
+                return ref ? self.fly(*ref, c) : self.fly(c);
+              });
             });
           },
           py::arg("seed"), py::arg("local"), py::arg("global_planner"), py::arg("time_step_s"),
@@ -510,10 +582,12 @@ PYBIND11_MODULE(_uavplan, m) {
             if (!named) throw InputError("", "mix", "must be single, hold, way-back or wide, got '" + mix + "'");
             options.mix = *named;
             options.jobs = std::max<std::size_t>(1, jobs);
-            const CampaignResult result = python::interruptible_call([&](StopToken stop) {
-              CampaignOptions o = options;
-              o.mission.stop = stop;
-              return self.campaign(o);
+            const CampaignResult result = naming_keywords({{"local_replanner", "local"}}, [&] {
+              return python::interruptible_call([&](StopToken stop) {
+                CampaignOptions o = options;
+                o.mission.stop = stop;
+                return self.campaign(o);
+              });
             });
             return campaign_dict(result);
           },

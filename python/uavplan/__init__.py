@@ -17,7 +17,7 @@ See docs/python.md for the tutorial.
 from __future__ import annotations
 
 import os
-from typing import Iterable, Optional, Sequence, Union
+from typing import Iterable, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -37,6 +37,9 @@ FlightResult = _uavplan.FlightResult
 Violation = _uavplan.Violation
 
 ScenarioSource = Union[None, str, "os.PathLike[str]", dict, Scenario]
+#: A 2D array (rows along y, columns along x) with its geotransform (x_min, y_min, spacing),
+#: metres in the local frame: node (j, i) is at (x_min + i * spacing, y_min + j * spacing).
+GridLayer = Tuple[np.ndarray, Tuple[float, float, float]]
 
 
 def builtin_scenes() -> list:
@@ -106,6 +109,16 @@ def load_scenario(source: ScenarioSource = None, *, base_dir: Optional[str] = No
     return _uavplan.load_text(text, name, base)
 
 
+def _grid_argument(value, source: str, field: str, values_name: str):
+    """``(values, (x_min, y_min, spacing))`` unpacked, or InputError naming ``field``."""
+    try:
+        values, (x_min, y_min, spacing) = value
+        x_min, y_min, spacing = float(x_min), float(y_min), float(spacing)
+    except (TypeError, ValueError):
+        raise InputError(source, field, f"must be ({values_name}, (x_min, y_min, spacing))") from None
+    return values, (x_min, y_min, spacing)
+
+
 class Mission:
     """A scenario with the map, validator and cost it is planned and judged on.
 
@@ -114,22 +127,26 @@ class Mission:
     (KeyboardInterrupt) within a second.
     """
 
-    def __init__(self, scenario: ScenarioSource = None, *, terrain=None) -> None:
+    def __init__(self, scenario: ScenarioSource = None, *, terrain: Optional[GridLayer] = None,
+                 threat_grid: Optional[GridLayer] = None) -> None:
         """``scenario``: anything load_scenario takes. ``terrain``: optionally
         ``(heights, (x_min, y_min, spacing))``, a 2D numpy array of ground heights
         (rows along y, columns along x) that replaces the scenario's ground; the map's
-        extent becomes the grid's and the start and goal are checked over it."""
+        extent becomes the grid's and the start and goal are checked over it.
+        ``threat_grid``: optionally ``(probabilities, (x_min, y_min, spacing))``, a 2D
+        array of threat probabilities in [0, 1] on the same kind of grid, bilinear
+        between its nodes and 0 outside them, combined with the scenario's threats as
+        1 - (1 - p_grid) * prod(1 - p_k): it adds to the cost's exposure, never to the
+        obstacles."""
         base = load_scenario(scenario)
         if terrain is not None:
-            try:
-                heights, (x_min, y_min, spacing) = terrain
-            except (TypeError, ValueError):
-                raise InputError("<terrain array>", "terrain",
-                                 "must be (heights, (x_min, y_min, spacing))") from None
-            base = base.with_terrain(np.asarray(heights, dtype=float), float(x_min), float(y_min), float(spacing))
-            self._core = _uavplan.Mission(base, True)
-        else:
-            self._core = _uavplan.Mission(base)
+            heights, (x_min, y_min, spacing) = _grid_argument(terrain, "<terrain array>", "terrain", "heights")
+            base = base.with_terrain(heights, x_min, y_min, spacing)
+        if threat_grid is not None:
+            probabilities, (x_min, y_min, spacing) = _grid_argument(threat_grid, "<threat grid array>", "threat_grid",
+                                                                    "probabilities")
+            base = base.with_threat_grid(probabilities, x_min, y_min, spacing)
+        self._core = _uavplan.Mission(base, True) if terrain is not None else _uavplan.Mission(base)
 
     @property
     def scenario(self) -> Scenario:
@@ -204,7 +221,9 @@ class Mission:
     def layer(self, name: str = "ground") -> np.ndarray:
         """A layer of the planning map at its grid's nodes, (rows along y, columns along
         x): "ground", "obstacles" (terrain and buildings), "floor" (what clearance is
-        measured from, within the lateral margin) or "threat" (eq. 11's threat heights).
+        measured from, within the lateral margin), "threat" (eq. 11's threat heights) or
+        "threat_probability" (the combined probability the cost integrates, a threat grid's
+        included).
         Node (j, i) is at ``geotransform``'s (x_min + i * spacing, y_min + j * spacing)."""
         return self._core.layer(name)
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+
+#include "uavplan/map/equivalent_digital_map.hpp"
 
 namespace uavplan {
 
@@ -44,7 +47,7 @@ double integrate(F&& f, double tol) {
 /// the map in one call. The bisection's u are the same dyadic numbers, so the same points
 /// and values; a deeper sample is asked alone.
 template <class At, class Integrand>
-double integrate_probability(const MapQuery& map, At&& at, Integrand&& integrand, double tol) {
+double integrate_part(const MapQuery& map, At&& at, Integrand&& integrand, double tol) {
   std::array<Vec3, first_panels + 1> points;
   std::array<double, first_panels + 1> first;
   for (int k = 0; k <= first_panels; ++k) points[k] = at(double(k) / first_panels);
@@ -57,9 +60,44 @@ double integrate_probability(const MapQuery& map, At&& at, Integrand&& integrand
   return integrate(f, tol);
 }
 
+/// integrate_part over `parts` equal parts of [0, 1], each to its share of tol; one part
+/// is integrate_part itself, to the bit.
+template <class At, class Integrand>
+double integrate_probability(const MapQuery& map, At&& at, Integrand&& integrand, double tol, std::size_t parts) {
+  if (parts <= 1) return integrate_part(map, at, integrand, tol);
+  const double width = 1.0 / double(parts);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < parts; ++i) {
+    const double u0 = double(i) * width;
+    sum += width * integrate_part(
+                       map, [&](double u) { return at(u0 + u * width); },
+                       [&](double u, double p) { return integrand(u0 + u * width, p); }, tol / double(parts));
+  }
+  return sum;
+}
+
+/// A threat grid's spacing when the map has one (the only map with detail between the
+/// formulas' smooth fields), else +inf.
+double detail_of(const MapQuery& map) {
+  const auto* edm = dynamic_cast<const EquivalentDigitalMap*>(&map);
+  if (edm && edm->spec().threat_grid) return edm->spec().threat_grid->spacing_m();
+  return std::numeric_limits<double>::infinity();
+}
+
+/// Most parts a piece is cut into (a 2,000 km leg over a 1 m grid would ask for more).
+constexpr std::size_t max_parts = 4096;
+
 }  // namespace
 
-CostModel::CostModel(const MapQuery& map, CostWeights weights) : map_(map), weights_(weights) {}
+CostModel::CostModel(const MapQuery& map, CostWeights weights)
+    : map_(map), weights_(weights), detail_m_(detail_of(map)) {}
+
+std::size_t CostModel::first_parts(double horizontal_m) const noexcept {
+  // The first panels of a part (first_panels of them) no wider than the detail.
+  const double parts = horizontal_m / (detail_m_ * first_panels);
+  if (!(parts > 1.0)) return 1;
+  return parts >= double(max_parts) ? max_parts : std::size_t(std::ceil(parts));
+}
 
 double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const double len = (b - a).norm();
@@ -67,7 +105,7 @@ double CostModel::segment_exposure_m(const Vec3& a, const Vec3& b) const {
   const Vec3 d = b - a;
   return len * integrate_probability(
                    map_, [&](double u) -> Vec3 { return a + u * d; }, [](double, double p) { return p; },
-                   exposure_tolerance_m / len);
+                   exposure_tolerance_m / len, first_parts(std::hypot(d.x(), d.y())));
 }
 
 double CostModel::piece_exposure_m(const PathPiece& piece) const {
@@ -76,7 +114,7 @@ double CostModel::piece_exposure_m(const PathPiece& piece) const {
   // p times the 3D length element |dP/du|.
   return integrate_probability(
       map_, [&](double u) { return piece.at(u); },
-      [&](double u, double p) { return p * std::hypot(h, piece.z.slope(u)); }, exposure_tolerance_m);
+      [&](double u, double p) { return p * std::hypot(h, piece.z.slope(u)); }, exposure_tolerance_m, first_parts(h));
 }
 
 double CostModel::segment_cost(const Vec3& a, const Vec3& b) const {

@@ -10,7 +10,6 @@
 #include "uavplan/plot/mission_figures.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
-#include "uavplan/vehicle/flown_dynamics.hpp"
 
 namespace uavplan {
 
@@ -78,50 +77,7 @@ PlanResult Mission::plan(GlobalPlanner& planner, const PlannerOptions& options) 
 }
 
 CheckResult Mission::check(std::span<const Vec3> points, const CheckRequest& request) const {
-  const Scenario& s = scenario();
-  if (request.model == PathModel::Flyable && (!request.times_s.empty() || !request.followed_plan.empty())) {
-    throw InputError("", "model", "sample times and a followed plan are for flown tracks (the polyline model)");
-  }
-  if (!request.times_s.empty() && request.times_s.size() != points.size()) {
-    throw InputError(
-        "", "times_s",
-        "has " + std::to_string(request.times_s.size()) + " values for " + std::to_string(points.size()) + " points");
-  }
-  // The plan model with no events is judged on the planning map itself; anything else on
-  // a map of its own (another margin, or the events fused in).
-  std::shared_ptr<const EquivalentDigitalMap> map = state_->map;
-  const double margin = TrajectoryValidator::required_lateral_margin_m(s.vehicle, request.model);
-  if (request.with_events || margin != map->lateral_margin_m()) {
-    auto own = std::make_shared<EquivalentDigitalMap>(map->with_lateral_margin(margin));
-    if (request.with_events) {
-      for (const PopUpEvent& e : s.events) {
-        if (e.threat) own->add_threat(*e.threat);
-        if (e.no_fly_zone) own->add_no_fly_zone(*e.no_fly_zone);
-      }
-    }
-    map = std::move(own);
-  }
-  const TrajectoryValidator validator(*map, s.vehicle, {request.model});
-  CheckResult result;
-  result.max_range_m = max_range_m();
-  result.path = validator.path_of(points);
-  result.verdict = validator.validate(result.path, result.max_range_m);
-  if (request.model == PathModel::Polyline) {
-    // Samples of a flown track are not waypoints: eq. 3 does not apply to them.
-    std::erase_if(result.verdict.violations, [](const Violation& v) { return v.kind == ViolationKind::MinLegLength; });
-    auto& found = result.verdict.violations;
-    if (!request.times_s.empty()) {
-      const std::vector<Violation> dynamics = check_flown_dynamics(points, request.times_s, s.vehicle);
-      found.insert(found.end(), dynamics.begin(), dynamics.end());
-    }
-    if (!request.followed_plan.empty()) {
-      const std::vector<Violation> off =
-          check_tracking(points, state_->validator.path_of(request.followed_plan), s.vehicle);
-      found.insert(found.end(), off.begin(), off.end());
-    }
-  }
-  result.cost = CostModel(*map, s.cost).evaluate(result.path);
-  return result;
+  return check_trajectory(scenario(), *judging_map(scenario(), request, state_->map), points, request);
 }
 
 MissionRun Mission::fly(const MissionConfig& config) const {

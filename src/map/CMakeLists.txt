@@ -13,6 +13,7 @@ uavplan_component(map
     polygon.cpp
     shape_intervals.cpp
     threat.cpp
+    threat_grid.cpp
     threat_node_bounds.cpp
     voxel_map.cpp
 )

@@ -464,6 +464,7 @@ PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& pie
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {
   double safe = 1.0;
   for (const Threat& t : spec_.threats) { safe *= 1.0 - t.probability(p.x(), p.y(), spec_.horizontal_unit_m); }
+  if (spec_.threat_grid) safe *= 1.0 - spec_.threat_grid->probability(p.x(), p.y());
   return 1.0 - safe;
 }
 
@@ -476,6 +477,9 @@ void EquivalentDigitalMap::threat_probabilities(std::span<const Vec3> points, st
     for (std::size_t k = 0; k < n; ++k) {
       out[k] *= 1.0 - t.probability(points[k].x(), points[k].y(), spec_.horizontal_unit_m);
     }
+  }
+  if (const ThreatGrid* grid = spec_.threat_grid.get()) {
+    for (std::size_t k = 0; k < n; ++k) out[k] *= 1.0 - grid->probability(points[k].x(), points[k].y());
   }
   for (std::size_t k = 0; k < n; ++k) out[k] = 1.0 - out[k];
 }

@@ -1,6 +1,7 @@
 uavplan_component(scenario
-  PUBLIC_COMPONENTS core cost map vehicle
+  PUBLIC_COMPONENTS core cost map path vehicle
   SOURCES
     pop_up_event.cpp
     random_endpoints.cpp
+    trajectory_check.cpp
 )

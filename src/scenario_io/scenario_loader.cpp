@@ -31,6 +31,7 @@
 #include "uavplan/map/footprint_ground.hpp"
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/polygon.hpp"
+#include "uavplan/vehicle/point_refusal.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
 namespace uavplan {
@@ -933,83 +934,6 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
 // ---------------------------------------------------------------------------------------
 // Consistency of start and goal with the built map, judged by the validator's own rules.
 
-std::string locate(const Vec3& p) {
-  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ", " + format_number(p.z()) + ")";
-}
-
-/// Why the validator's point check rejects p, or an empty string when it accepts it.
-std::string point_problem(const EquivalentDigitalMap& map, const TrajectoryValidator& validator, const Vec3& p) {
-  if (validator.point_ok(p)) return {};
-  const MapBounds& b = map.bounds();
-  if (!b.contains(p.x(), p.y())) {
-    return "position " + locate(p) + " is outside the map bounds x in [" + format_number(b.x_min_m) + ", " +
-           format_number(b.x_max_m) + "], y in [" + format_number(b.y_min_m) + ", " + format_number(b.y_max_m) + "]";
-  }
-  const VehicleLimits& v = validator.limits();
-  const double allowance = validator.band_allowance_m();
-  const std::string less_allowance =
-      allowance > 0.0 ? " less the tracking tolerance of " + format_number(allowance) + " m" : "";
-  if (std::min({p.x() - b.x_min_m, b.x_max_m - p.x(), p.y() - b.y_min_m, b.y_max_m - p.y()}) < allowance) {
-    return "position " + locate(p) + " is within the tracking tolerance of " + format_number(allowance) +
-           " m of the map's edge (a plan keeps that far inside the map bounds)";
-  }
-  const double ground = map.ground_height_m(p.x(), p.y());
-  if (v.ceiling.reference == Ceiling::Reference::AboveDatum && p.z() > v.ceiling.value_m - allowance) {
-    return "altitude " + format_number(p.z()) + " m is above the ceiling of " + format_number(v.ceiling.value_m) +
-           " m above the datum" + less_allowance;
-  }
-  // Measured as the validator does, from the low ground (at or below the real ground).
-  const double low_ground = map.low_ground_height_m(p.x(), p.y());
-  if (v.ceiling.reference == Ceiling::Reference::AboveGround && p.z() - low_ground > v.ceiling.value_m - allowance) {
-    std::string envelopes;
-    if (ground - low_ground >= 0.05) {
-      envelopes = "; the low ground, from which a ceiling above ground is measured, is " + metres(low_ground) +
-                  " m here (the lowest ground within a grid cell), the planning ground, from which clearance is "
-                  "measured, " +
-                  metres(ground) + " m (docs/real-terrain.md, \"Two envelopes of the ground\")";
-    }
-    return "altitude " + format_number(p.z() - low_ground) + " m above the low ground is above the ceiling of " +
-           format_number(v.ceiling.value_m) + " m above ground" + less_allowance + envelopes;
-  }
-  const double margin = map.lateral_margin_m();
-  if (const NoFlyZone* zone = map.no_fly_zone_at(p, allowance)) {
-    if (zone->contains(p)) return "position " + locate(p) + " is inside no-fly zone '" + zone->name + "'";
-    return "position " + locate(p) + " is within " + format_number(margin) + " m of no-fly zone '" + zone->name +
-           "' (vehicle.min_lateral_clearance_m plus the tracking tolerance)";
-  }
-  const double need = validator.required_clearance_m();
-  const std::string need_text = "; vehicle.min_clearance_m" +
-                                std::string(allowance > 0.0 ? " plus the tracking tolerance" : "") + " requires " +
-                                format_number(need) + " m";
-  const double obstacle = map.obstacle_height_m(p.x(), p.y());
-  const double clearance = p.z() - obstacle;
-  if (clearance < need) {
-    // Name what the point is too close to: whichever layer sets the equivalent height.
-    std::string what = "the terrain (ground " + format_number(ground) + " m)";
-    const auto building = map.building_height_m(p.x(), p.y());
-    if (building && *building >= obstacle) {
-      std::string name;
-      for (const Building& bd : map.spec().buildings) {
-        if (bd.height_m == *building && point_in_polygon(horizontal(p), bd.footprint)) name = bd.name;
-      }
-      what = "building '" + name + "' (top " + format_number(*building) + " m)";
-    } else if (map.threat_height_m(p.x(), p.y()) > ground) {
-      what = "the threat field (equivalent height " + format_number(obstacle) + " m)";
-    }
-    const std::string relation = clearance < 0.0 ? " is below " : " is only " + format_number(clearance) + " m above ";
-    return "altitude " + format_number(p.z()) + " m" + relation + what + need_text;
-  }
-  const double floor = map.clearance_floor_m(p.x(), p.y());
-  if (p.z() - floor < need) {
-    const double distance = map.obstacle_distance_m(p, p.z() - need, margin);
-    return "position " + locate(p) + " is " + format_number(distance) + " m horizontally from an obstacle reaching " +
-           format_number(floor) +
-           " m; the lateral margin (vehicle.min_lateral_clearance_m plus the tracking tolerance) is " +
-           format_number(margin) + " m";
-  }
-  return "position " + locate(p) + " fails the validator's point check";
-}
-
 // Builds the planning map once, to check the start and goal on it; the scenario keeps it
 // for the command (planning_map.hpp).
 void check_consistency(const Reader& r, Scenario& s) {
@@ -1020,8 +944,8 @@ void check_consistency(const Reader& r, Scenario& s) {
     r.fail("map", "not enough memory to build the map grid");
   } catch (const std::invalid_argument& e) { r.fail("map", e.what()); }
   const TrajectoryValidator validator(*map, s.vehicle);
-  if (const std::string why = point_problem(*map, validator, s.start); !why.empty()) r.fail("start", why);
-  if (const std::string why = point_problem(*map, validator, s.goal); !why.empty()) r.fail("goal", why);
+  if (const std::string why = explain_point_infeasible(validator, s.start); !why.empty()) r.fail("start", why);
+  if (const std::string why = explain_point_infeasible(validator, s.goal); !why.empty()) r.fail("goal", why);
   const double distance = (s.goal - s.start).norm();
   if (!(distance > 0.0)) r.fail("goal", "coincides with the start");
   if (s.vehicle.max_range_m && *s.vehicle.max_range_m < distance) {

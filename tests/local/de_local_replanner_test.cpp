@@ -147,9 +147,7 @@ TEST(DeLocalReplanner, JoinTurnsAreJudged) {
 }
 
 TEST(DeLocalReplanner, StartInsideANewThreatFailsClearly) {
-  LocalWorld w(test::flat_20km(), test::ceiling_1000());
-  // A pop-up threat right on top of the vehicle, far higher than it flies.
-  w.map->add_threat(Threat{"popup", 4000, 10000, 900, 1.0, 4.0, 4.0, 1.0});
+  const LocalWorld w(test::threat_on_start_world(), test::ceiling_1000());
   const LocalProblem p = w.problem();
   ASSERT_FALSE(p.validator.point_ok(p.local_start));
   DeLocalReplanner de(test_options());

@@ -1,29 +1,21 @@
 #pragma once
 // Small hand-built worlds for the local replanner tests: a reference flying east along
 // y = 10 km at 200 m, and one obstacle across it.
-#include <memory>
+#include <cstdint>
 #include <utility>
 
-#include "uavplan/cost/cost_model.hpp"
+#include "../planners/test_worlds.hpp"
 #include "uavplan/local/local_replanner.hpp"
-#include "uavplan/map/equivalent_digital_map.hpp"
-#include "uavplan/vehicle/trajectory_validator.hpp"
-#include "uavplan/vehicle/vehicle_limits.hpp"
 
 namespace uavplan::test {
 
-/// Owns everything a LocalProblem borrows.
-struct LocalWorld {
-  std::unique_ptr<EquivalentDigitalMap> map;
-  VehicleLimits vehicle;
-  std::unique_ptr<TrajectoryValidator> validator;
-  std::unique_ptr<CostModel> cost;
-
-  LocalWorld(MapSpec spec, VehicleLimits limits, CostWeights weights = {})
-      : map(std::make_unique<EquivalentDigitalMap>(std::move(spec), limits.certified_lateral_margin_m())),
-        vehicle(limits),
-        validator(std::make_unique<TrajectoryValidator>(*map, vehicle)),
-        cost(std::make_unique<CostModel>(*map, weights)) {}
+/// A map spec and vehicle as a Mission (test::World: the facade owns what a LocalProblem
+/// borrows), with the local reference of these tests. A threat that pops up is in the
+/// spec it is built from: the map fuses a threat at run time with the values a map built
+/// with it has (EquivalentDigitalMap::add_threat), so the tests need no map of their own
+/// to change.
+struct LocalWorld : World {
+  LocalWorld(MapSpec spec, VehicleLimits limits, CostWeights weights = {}) : World(std::move(spec), limits, weights) {}
 
   /// approach_from -> local_start ... local_goal -> depart_to along y = 10 km at 200 m.
   LocalProblem problem(double budget_s = 30.0, std::uint64_t seed = 1) const {
@@ -49,6 +41,14 @@ inline VehicleLimits ceiling_1000() {
 inline MapSpec ridge_world() {
   MapSpec spec = flat_20km();
   spec.peaks.push_back(Peak{"ridge", 10000, 10000, 300, 800, 1e6});
+  return spec;
+}
+
+/// A pop-up threat on top of the reference's local start (4 km, 10 km), far higher than
+/// it flies.
+inline MapSpec threat_on_start_world() {
+  MapSpec spec = flat_20km();
+  spec.threats.push_back(Threat{"popup", 4000, 10000, 900, 1.0, 4.0, 4.0, 1.0});
   return spec;
 }
 

@@ -39,8 +39,7 @@ TEST(SparseAStarLocalReplanner, SuccessMeansTheValidatorAgrees) {
 }
 
 TEST(SparseAStarLocalReplanner, StartInsideANewThreatFailsClearly) {
-  LocalWorld w(test::flat_20km(), test::ceiling_1000());
-  w.map->add_threat(Threat{"popup", 4000, 10000, 900, 1.0, 4.0, 4.0, 1.0});
+  const LocalWorld w(test::threat_on_start_world(), test::ceiling_1000());
   SparseAStarLocalReplanner astar;
   const LocalResult r = astar.replan(w.problem());
   EXPECT_NE(r.status, LocalStatus::Success);

@@ -8,6 +8,7 @@ uavplan_add_test(uavplan_map_tests
   footprint_ground_test.cpp
   lazy_dilated_grid_test.cpp
   map_copies_threads_test.cpp
-  polygon_test.cpp)
+  polygon_test.cpp
+  threat_grid_test.cpp)
 uavplan_optimise_test_sources(exact_check_property_test.cpp ellipse_distance_test.cpp
                                conservative_map_property_test.cpp)

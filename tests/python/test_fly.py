@@ -42,9 +42,16 @@ def test_flying_without_replanning_and_a_bad_name():
     # goes through it, and the verdict says so where it happens.
     assert none.flown and not none.feasible and not none.safe
     assert any(v.kind == "no_fly_zone" for v in none.violations), [v.kind for v in none.violations]
+    # The error names the keyword the caller wrote, not the library's field.
     with pytest.raises(uavplan.InputError) as e:
         mission.fly(local="dee")
-    assert "valid:" in e.value.reason
+    assert e.value.field == "local" and "valid:" in e.value.reason
+    with pytest.raises(uavplan.InputError) as e:
+        mission.fly(local="de", global_planner="astar-ish")
+    assert e.value.field == "global_planner" and "valid:" in e.value.reason
+    with pytest.raises(uavplan.InputError) as e:
+        mission.campaign(events=1, local=["de", "dee"])
+    assert e.value.field == "local" and "valid:" in e.value.reason
 
 
 def test_a_small_campaign_matches_the_command_lines(cli, tmp_path):

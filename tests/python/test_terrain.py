@@ -96,6 +96,7 @@ def test_a_start_inside_the_numpy_ground_is_refused_naming_the_start():
     (np.full((3,), 1.0), "heights"),
     (np.full((10, 10), np.nan), "heights[0][0]"),
     (np.full((10, 10), 1e9), "heights[0][0]"),
+    ([["a", "b"], ["c", "d"]], "heights"),  # numpy's own refusal, as an InputError
 ])
 def test_bad_terrain_arrays_name_what_is_wrong(bad, field):
     with pytest.raises(uavplan.InputError) as e:

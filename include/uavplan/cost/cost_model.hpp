@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <span>
 
 #include "uavplan/core/vec.hpp"
@@ -22,7 +23,10 @@ struct CostBreakdown {
 
 /// Eq. 13, J = sum(w1 L_i + w2 P_i), with P_i the integral of the threat probability p
 /// along piece i (3D arc length). The integral is adaptive Simpson to within
-/// exposure_tolerance_m per piece (the quadrature's own error estimate; p is smooth).
+/// exposure_tolerance_m per piece (the quadrature's own error estimate; p is smooth). A
+/// threat grid's p has a kink at every cell edge, which an estimate from panels wider
+/// than a cell can miss: over one, the quadrature starts from panels no wider than its
+/// cells (probability_detail_m).
 class CostModel {
  public:
   static constexpr double exposure_tolerance_m = 1e-3;
@@ -41,10 +45,17 @@ class CostModel {
 
   const CostWeights& weights() const noexcept { return weights_; }
   const MapQuery& map() const noexcept { return map_; }
+  /// The finest horizontal detail of the map's threat probability the quadrature resolves
+  /// from its first panels, metres: a threat grid's spacing, +inf without one.
+  double probability_detail_m() const noexcept { return detail_m_; }
 
  private:
+  /// Equal parts of [0, 1] the quadrature starts from for a piece `horizontal_m` long.
+  std::size_t first_parts(double horizontal_m) const noexcept;
+
   const MapQuery& map_;
   CostWeights weights_;
+  double detail_m_;
 };
 
 }  // namespace uavplan

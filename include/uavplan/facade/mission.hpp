@@ -18,6 +18,7 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/planners/global_planner.hpp"
 #include "uavplan/scenario/scenario.hpp"
+#include "uavplan/scenario/trajectory_check.hpp"
 #include "uavplan/sim/campaign.hpp"
 #include "uavplan/sim/mission_runner.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -33,30 +34,6 @@ struct PlanRequest {
   /// Another query on the same map; the scenario's start and goal when unset.
   std::optional<Vec3> start;
   std::optional<Vec3> goal;
-};
-
-/// How to judge a list of points.
-struct CheckRequest {
-  /// Flyable: waypoints of a plan (fillets, pitch transitions, tracking tolerance).
-  /// Polyline: samples of a flown track, judged with the bare limits; eq. 3 left out.
-  PathModel model = PathModel::Flyable;
-  /// Per sample, its time (Polyline only): speed, time order, yaw and pitch rates are
-  /// then checked against the vehicle's (vehicle/flown_dynamics.hpp).
-  std::vector<double> times_s{};
-  /// The waypoints a flown track followed (Polyline only): samples farther from their
-  /// certified path than the tracking tolerance are reported.
-  std::vector<Vec3> followed_plan{};
-  /// Judge against the map with every pop-up threat and no-fly zone of the scenario fused in.
-  bool with_events = false;
-};
-
-/// A judged list of points: the validator's verdict (with the checks CheckRequest asked
-/// for added) and the cost along the path the verdict is about.
-struct CheckResult {
-  ValidationReport verdict;
-  CostBreakdown cost;
-  FlyablePath path;
-  double max_range_m = 0.0;
 };
 
 /// One scenario ready to plan on. Building it builds the planning map once (the loader's
@@ -92,7 +69,8 @@ class Mission {
   /// Plans with the caller's own planner (any GlobalPlanner).
   PlanResult plan(GlobalPlanner& planner, const PlannerOptions& options = {}) const;
 
-  /// Judges any list of points (SPEC §4) with the one validator.
+  /// Judges any list of points (SPEC §4) with the one validator (check_trajectory, on
+  /// the planning map itself for a plan without events).
   CheckResult check(std::span<const Vec3> points, const CheckRequest& request = {}) const;
 
   /// Plans the reference and flies it with the scenario's events (SPEC §8).

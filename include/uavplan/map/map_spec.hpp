@@ -10,6 +10,7 @@
 #include "uavplan/map/grid_terrain.hpp"
 #include "uavplan/map/no_fly_zone.hpp"
 #include "uavplan/map/threat.hpp"
+#include "uavplan/map/threat_grid.hpp"
 
 namespace uavplan {
 
@@ -28,10 +29,14 @@ struct MapSpec {
   std::optional<BaseTerrain> base_terrain;
   std::vector<Peak> peaks;
   std::vector<Threat> threats;
+  /// A gridded threat probability (a user's own, from numpy say) combined with the
+  /// threats' as one more factor of eq. 11's product; shared because it is immutable and
+  /// may be large (compared by identity, like the elevation grid).
+  std::shared_ptr<const ThreatGrid> threat_grid;
   std::vector<Building> buildings;
   std::vector<NoFlyZone> no_fly_zones;
 
-  /// Layer by layer; the elevation grid is compared by identity (it is shared and
+  /// Layer by layer; the elevation and threat grids are compared by identity (it is shared and
   /// immutable, and comparing 10^7 samples would cost what it is meant to save).
   friend bool operator==(const MapSpec&, const MapSpec&) = default;
 };
