@@ -2,7 +2,11 @@
 // hand-built problem, its check is the validator's, and copies share one map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/planners/improved_sparse_astar.hpp"
@@ -85,6 +89,62 @@ TEST(Mission, RefusesBadRequestsByName) {
       (void)mission.check(std::vector<Vec3>{mission.scenario().start, mission.scenario().goal}, times_for_a_plan),
       InputError);
   EXPECT_THROW((void)Mission::builtin("paper-moon"), InputError);
+}
+
+// A scenario read from text, given a threat grid before the Mission is built: the Mission
+// plans on a map with the grid (not the loader's map without it), and the plan goes round
+// a high-probability blob that the plan without the grid flies through, measured by this
+// test's own blend of the raw values along the flown path.
+TEST(Mission, PlansRoundAThreatGridsBlob) {
+  const std::string yaml = R"(format_version: 1
+name: grid-blob
+map:
+  bounds: {x_min_m: 0, x_max_m: 4000, y_min_m: 0, y_max_m: 2000}
+  resolution_m: 20
+  horizontal_unit_m: 100
+vehicle: {speed_mps: 20, max_turn_deg: 60, max_climb_deg: 30, min_leg_length_m: 150, min_clearance_m: 40,
+          max_range_factor: 1.6, ceiling: {reference: above_datum, value_m: 400}}
+cost: {w_length: 1, w_exposure: 20}
+start: {x_m: 300, y_m: 1000, z_m: 100}
+goal: {x_m: 3700, y_m: 1000, z_m: 100}
+)";
+  constexpr double spacing = 40.0;
+  constexpr std::size_t columns = 101, rows = 51;  // 0..4000 x 0..2000
+  std::vector<double> values(columns * rows);
+  for (std::size_t j = 0; j < rows; ++j) {
+    for (std::size_t i = 0; i < columns; ++i) {
+      const double dx = double(i) * spacing - 2000.0, dy = double(j) * spacing - 1000.0;
+      values[j * columns + i] = 0.95 * std::exp(-(dx * dx + dy * dy) / (2.0 * 300.0 * 300.0));
+    }
+  }
+  auto own_probability = [&](const Vec3& p) {
+    const double u = p.x() / spacing, v = p.y() / spacing;
+    if (!(u >= 0 && v >= 0 && u <= double(columns - 1) && v <= double(rows - 1))) return 0.0;
+    const std::size_t i = std::min(std::size_t(u), columns - 2), j = std::min(std::size_t(v), rows - 2);
+    const double fu = u - double(i), fv = v - double(j);
+    auto at = [&](std::size_t ii, std::size_t jj) { return values[jj * columns + ii]; };
+    return (1 - fu) * (1 - fv) * at(i, j) + fu * (1 - fv) * at(i + 1, j) + (1 - fu) * fv * at(i, j + 1) +
+           fu * fv * at(i + 1, j + 1);
+  };
+  auto highest = [&](const PlanResult& plan) {
+    double top = 0.0;
+    for (const Vec3& p : plan.path.densify(5.0)) top = std::max(top, own_probability(p));
+    return top;
+  };
+
+  const Scenario bare = load_scenario_text(yaml, "<grid-blob>");
+  Scenario with_grid = bare;
+  with_grid.map.threat_grid = std::make_shared<const ThreatGrid>(0.0, 0.0, spacing, columns, rows, values);
+  const Mission plain(bare), watched(with_grid);
+  ASSERT_NE(watched.map().spec().threat_grid, nullptr);
+  const PlanResult straight = plain.plan();
+  const PlanResult around = watched.plan();
+  ASSERT_TRUE(straight.feasible()) << straight.reason;
+  ASSERT_TRUE(around.feasible()) << around.reason;
+  EXPECT_GT(highest(straight), 0.9);
+  EXPECT_LT(highest(around), 0.33);
+  // The cheaper path on the map with the grid, by that map's own J.
+  EXPECT_LT(around.cost.total, watched.check(straight.trajectory.points).cost.total);
 }
 
 }  // namespace
