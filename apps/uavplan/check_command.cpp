@@ -106,8 +106,6 @@ void run_check(const CheckOptions& options, CommandContext& context) {
   } else if (options.model != "plan") {
     throw InputError("", "--model", "must be plan, flown or auto, got '" + options.model + "'");
   }
-  // Judged with the margin of the model asked for, not the planning one: the loader's map
-  // is let go first so that two large maps are never held at once.
   CheckRequest request;
   request.model = model;
   request.with_events = options.with_events;
@@ -128,6 +126,8 @@ void run_check(const CheckOptions& options, CommandContext& context) {
     throw InputError(options.plan_path, "--plan",
                      "a plan is compared with a flown track (--model flown, or a 't' column)");
   }
+  // Judged with the margin of the model asked for, not the planning one: the loader's map
+  // is let go first so that two large maps are never held at once.
   s.checked_map.reset();
   const std::shared_ptr<const EquivalentDigitalMap> map = judging_map(s, request);
   const CheckResult checked = check_trajectory(s, *map, trajectory.points, request);
