@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "decision_time_options.hpp"
 #include "interruption.hpp"
 #include "option_errors.hpp"
 #include "run_directory.hpp"
@@ -44,6 +45,7 @@ struct CampaignCliOptions {
   std::size_t jobs = 1;
   double local_budget_s = 1.0;
   double decision_budget_s = 0.0;
+  DecisionTimeOptions decision_time;
   std::vector<std::size_t> only;
 };
 
@@ -60,6 +62,10 @@ std::vector<std::string> split(const std::string& text) {
 struct Tally {
   std::size_t flights = 0, affected = 0, safe = 0, goal = 0, hold = 0, returned = 0, unavoidable = 0, unsafe = 0;
   std::vector<double> latency_s, local_attempt_s, decision_s, detour_cost;
+  /// Per affected flight, its slowest replan decision; per flight that retried from a
+  /// hold, its slowest retry.
+  std::vector<double> replan_decision_s, hold_retry_s;
+  std::size_t late_decisions = 0;
 };
 
 Tally tally(const std::vector<CampaignFlight>& flights, const std::string& method) {
@@ -72,7 +78,10 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
       t.latency_s.push_back(f.latency_max_s);
       t.local_attempt_s.push_back(f.local_attempt_max_s);
       t.decision_s.push_back(f.decision_max_s);
+      if (f.replans > 0) t.replan_decision_s.push_back(f.replan_decision_max_s);
     }
+    if (f.hold_retry_decision_max_s > 0.0) t.hold_retry_s.push_back(f.hold_retry_decision_max_s);
+    t.late_decisions += f.late_decisions;
     if (f.accepted_replans > 0) t.detour_cost.push_back(f.detour_cost);
     switch (f.outcome) {
       case CampaignOutcome::Safe:
@@ -112,6 +121,13 @@ nlohmann::json to_json(const Tally& t) {
           {"local_attempt_max_s", largest(t.local_attempt_s)},
           {"decision_p99_s", quantile_or_zero(t.decision_s, 0.99)},
           {"decision_max_s", largest(t.decision_s)},
+          {"replan_decision_p50_s", quantile_or_zero(t.replan_decision_s, 0.5)},
+          {"replan_decision_p99_s", quantile_or_zero(t.replan_decision_s, 0.99)},
+          {"replan_decision_max_s", largest(t.replan_decision_s)},
+          {"late_replan_decisions", t.late_decisions},
+          {"hold_retry_flights", t.hold_retry_s.size()},
+          {"hold_retry_decision_p99_s", quantile_or_zero(t.hold_retry_s, 0.99)},
+          {"hold_retry_decision_max_s", largest(t.hold_retry_s)},
           {"detour_cost_mean", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size())}};
 }
 
@@ -156,6 +172,9 @@ nlohmann::json to_json(const CampaignFlight& f) {
           {"replan_latency_max_s", f.latency_max_s},
           {"local_attempt_max_s", f.local_attempt_max_s},
           {"decision_max_s", f.decision_max_s},
+          {"replan_decision_max_s", f.replan_decision_max_s},
+          {"hold_retry_decision_max_s", f.hold_retry_decision_max_s},
+          {"late_decisions", f.late_decisions},
           {"detour_cost", f.detour_cost},
           {"flown_cost", f.flown_cost},
           {"flown_violations", f.flown_violations},
@@ -175,8 +194,11 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
   for (double c : t.detour_cost) sum += c;
   std::snprintf(buf[6], 64, "%.0f", t.detour_cost.empty() ? 0.0 : sum / double(t.detour_cost.size()));
   std::snprintf(buf[7], 64, "%.1f", 1e3 * largest(t.local_attempt_s));
-  std::snprintf(buf[8], 64, "%.1f / %.1f", 1e3 * quantile_or_zero(t.decision_s, 0.99), 1e3 * largest(t.decision_s));
-  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8]};
+  std::snprintf(buf[8], 64, "%.1f / %.1f / %.1f", 1e3 * quantile_or_zero(t.replan_decision_s, 0.5),
+                1e3 * quantile_or_zero(t.replan_decision_s, 0.99), 1e3 * largest(t.replan_decision_s));
+  std::snprintf(buf[9], 64, "%zu", t.late_decisions);
+  std::snprintf(buf[10], 64, "%.1f", 1e3 * largest(t.hold_retry_s));
+  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8], buf[9], buf[10]};
 }
 
 const std::vector<std::string> campaign_columns{"local",
@@ -188,7 +210,9 @@ const std::vector<std::string> campaign_columns{"local",
                                                 "replan ms p50 / p99",
                                                 "detour J mean",
                                                 "slowest local call ms",
-                                                "decision ms p99 / max"};
+                                                "replan decision ms p50 / p99 / max",
+                                                "late decisions",
+                                                "hold retry ms max"};
 
 std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
 
@@ -202,7 +226,7 @@ std::string run_command_of(const CampaignCliOptions& o, const std::filesystem::p
   if (o.decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
     command += " --decision-budget " + round_trip_number(o.decision_budget_s);
   }
-  return command;
+  return command + decision_time_arguments(o.decision_time);
 }
 
 /// DIR/event-N.yaml for each --only event: the scenario with that event alone and the
@@ -236,6 +260,8 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   if (!(o.decision_budget_s >= 0.0 && o.decision_budget_s <= 600.0)) {
     throw InputError("", "--decision-budget", "must be in [0, 600] s (0: none)");
   }
+  SimulationOptions simulation;
+  apply_decision_time_options(o.decision_time, simulation);
   if (const auto why = only_events_problem(o.only, o.events)) throw InputError("", "--only", *why);
   const std::vector<std::string> methods = split(o.local);
   if (methods.empty()) throw InputError("", "--local", "name at least one local replanner");
@@ -257,6 +283,7 @@ void run(const CampaignCliOptions& o, const std::string& command, CommandContext
   options.seed = o.seed;
   options.local_replanners = methods;
   options.jobs = o.jobs;
+  options.mission.simulation = simulation;
   options.mission.simulation.local_time_budget_s = o.local_budget_s;
   options.mission.simulation.decision_budget_s = o.decision_budget_s;
   options.mission.global_planner = o.global;
@@ -362,6 +389,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--decision-budget", options->decision_budget_s,
                   "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
                   "when spent the contingency answers (default 0: none)");
+  add_decision_time_options(*cmd, options->decision_time);
   cmd->add_option("--only", options->only,
                   "fly only these events (comma-separated indices of the events drawn, as in campaign.json), "
                   "each as in the whole campaign, and write DIR/event-N.yaml: the scenario with that event "
@@ -379,6 +407,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
     if (options->decision_budget_s != CampaignCliOptions{}.decision_budget_s) {
       command += " --decision-budget " + round_trip_number(options->decision_budget_s);
     }
+    command += decision_time_arguments(options->decision_time);
     if (!options->only.empty()) {
       std::string list;
       for (const std::size_t e : options->only) list += (list.empty() ? "" : ",") + std::to_string(e);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "decision_time_options.hpp"
 #include "interruption.hpp"
 #include "option_errors.hpp"
 #include "run_directory.hpp"
@@ -36,6 +37,7 @@ struct RunOptions {
   double time_step_s = 0.5;
   double local_budget_s = 1.0;
   double decision_budget_s = 0.0;
+  DecisionTimeOptions decision_time;
   bool no_fallback = false;
   // Figures: `--plot` redraws from the finished directory (the same as `uavplan plot DIR`).
   bool plot = false;
@@ -71,9 +73,10 @@ void print_summary(const Scenario& scenario, const MissionRun& run, const std::f
     }
     for (const auto& r : f.replans) {
       std::snprintf(line, sizeof line,
-                    "replan %zu  t = %.1f s, %zu attempt(s), %.1f ms (decision %.1f ms), detour %.2f km (J %.1f): %s\n",
-                    r.index, r.time_s, r.attempts.size(), 1000.0 * r.latency_s, 1000.0 * r.decision_s,
-                    r.detour_cost.length_m / 1000.0, r.detour_cost.total,
+                    "replan %zu  t = %.1f s (asked at %.1f s, budget %.0f ms), %zu attempt(s), %.1f ms (decision %.1f "
+                    "ms%s), detour %.2f km (J %.1f): %s\n",
+                    r.index, r.time_s, r.asked_s, 1000.0 * r.budget_s, r.attempts.size(), 1000.0 * r.latency_s,
+                    1000.0 * r.decision_s, r.late ? ", late" : "", r.detour_cost.length_m / 1000.0, r.detour_cost.total,
                     r.accepted ? "accepted" : ("REJECTED: " + r.reason).c_str());
       out << line;
     }
@@ -114,6 +117,7 @@ int run_run(const RunOptions& options) {
   config.simulation.time_step_s = options.time_step_s;
   config.simulation.local_time_budget_s = options.local_budget_s;
   config.simulation.decision_budget_s = options.decision_budget_s;
+  apply_decision_time_options(options.decision_time, config.simulation);
   // Fail on a bad name before any work.
   (void)make_global_planner(options.global);
   naming_options({{"local_replanner", "--local"}}, [&] { (void)make_local_replanner(options.local); });
@@ -193,6 +197,7 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--decision-budget", options->decision_budget_s,
                   "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
                   "when spent the contingency (a hold, or the way back) answers (default 0: none)");
+  add_decision_time_options(*cmd, options->decision_time);
   cmd->add_flag("--plot", options->plot, "also draw DIR/figures/{perspective,top,profile}.png (as `uavplan plot DIR`)");
   cmd->add_flag("--no-global-fallback", options->no_fallback,
                 "do not fall back to a global re-plan when every local attempt fails");

@@ -239,6 +239,9 @@ py::dict campaign_dict(const CampaignResult& r) {
     d["accepted_replans"] = f.accepted_replans;
     d["latency_max_s"] = f.latency_max_s;
     d["decision_max_s"] = f.decision_max_s;
+    d["replan_decision_max_s"] = f.replan_decision_max_s;
+    d["hold_retry_decision_max_s"] = f.hold_retry_decision_max_s;
+    d["late_decisions"] = f.late_decisions;
     d["detour_cost"] = f.detour_cost;
     d["affected"] = f.affected;
     d["detection_distance_m"] = f.detection_distance_m;
@@ -468,7 +471,8 @@ PYBIND11_MODULE(_uavplan, m) {
       .def(
           "fly",
           [](const Mission& self, const py::object& seed, const std::string& local, const std::string& global,
-             double time_step_s, double local_budget_s, double decision_budget_s, bool global_fallback,
+             double time_step_s, double local_budget_s, double decision_budget_s, double decision_time_s,
+             double decision_fraction, const std::string& decision_clock, bool global_fallback,
              const py::object& reference) {
             MissionConfig config;
             config.global_planner = global;
@@ -483,6 +487,19 @@ PYBIND11_MODULE(_uavplan, m) {
             config.simulation.time_step_s = time_step_s;
             config.simulation.local_time_budget_s = local_budget_s;
             config.simulation.decision_budget_s = decision_budget_s;
+            if (!(decision_time_s >= 0.0 && decision_time_s <= 600.0)) {
+              throw InputError("", "decision_time_s", "must be in [0, 600] s");
+            }
+            if (!(decision_fraction >= 0.0 && decision_fraction <= 1.0)) {
+              throw InputError("", "decision_fraction", "must be in [0, 1]");
+            }
+            const auto clock = decision_clock_named(decision_clock);
+            if (!clock) {
+              throw InputError("", "decision_clock", "must be simulated or measured, not '" + decision_clock + "'");
+            }
+            config.simulation.decision_time_cap_s = decision_time_s;
+            config.simulation.decision_time_fraction = decision_fraction;
+            config.simulation.decision_clock = *clock;
             config.global_fallback = global_fallback;
             std::optional<PlanResult> ref;
             if (!reference.is_none()) ref = py::cast<PlanResult>(reference);
@@ -493,7 +510,8 @@ PYBIND11_MODULE(_uavplan, m) {
             });
           },
           py::arg("seed"), py::arg("local"), py::arg("global_planner"), py::arg("time_step_s"),
-          py::arg("local_budget_s"), py::arg("decision_budget_s"), py::arg("global_fallback"), py::arg("reference"))
+          py::arg("local_budget_s"), py::arg("decision_budget_s"), py::arg("decision_time_s"),
+          py::arg("decision_fraction"), py::arg("decision_clock"), py::arg("global_fallback"), py::arg("reference"))
       .def(
           "campaign",
           [](const Mission& self, std::size_t events, std::uint64_t seed, const py::object& local,

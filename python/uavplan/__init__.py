@@ -172,12 +172,17 @@ class Mission:
     def fly(self, seed: Optional[int] = None, local: str = "de", *,
             global_planner: str = "improved-sparse-astar", reference: Optional[PlanResult] = None,
             time_step_s: float = 0.5, local_budget_s: float = 1.0, decision_budget_s: float = 0.0,
+            decision_time_s: float = 1.0, decision_fraction: float = 0.1, decision_clock: str = "simulated",
             global_fallback: bool = True) -> FlightResult:
         """Plans the reference (or flies ``reference``) and flies it with the scenario's
         pop-up events, replanning locally with ``local`` (``uavplan.local_replanners()``).
-        The same seed flies the same track, as ``uavplan run --seed`` does."""
+        The same seed flies the same track, as ``uavplan run --seed`` does. A replan
+        decision is given min(``decision_time_s``, ``decision_fraction`` x the time to
+        contact) of simulated time, flown on the plan first (``decision_clock="measured"``
+        makes it the wall-clock deadline too: not reproducible)."""
         return self._core.fly(seed, local, global_planner, float(time_step_s), float(local_budget_s),
-                              float(decision_budget_s), bool(global_fallback), reference)
+                              float(decision_budget_s), float(decision_time_s), float(decision_fraction),
+                              str(decision_clock), bool(global_fallback), reference)
 
     def campaign(self, events: int = 20, seed: int = 1, local: Union[str, Iterable[str]] = ("de", "sparse-astar"),
                  *, mix: str = "single", jobs: int = 1) -> dict:

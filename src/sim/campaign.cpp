@@ -51,10 +51,13 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   out.reason = f.reason;
   if (!f.contingencies.empty()) out.contingency = std::string(to_string(f.contingencies.back().action));
   out.decision_max_s = f.slowest_decision_s();
+  out.replan_decision_max_s = f.slowest_replan_decision_s();
+  out.hold_retry_decision_max_s = f.slowest_hold_retry_s();
   out.replans = f.replans.size();
   for (const ReplanRecord& r : f.replans) {
     out.affected = true;
     out.latency_max_s = std::max(out.latency_max_s, r.latency_s);
+    if (r.late) ++out.late_decisions;
     for (const ReplanAttempt& a : r.attempts) {
       if (!a.global) out.local_attempt_max_s = std::max(out.local_attempt_max_s, a.latency_s);
     }
@@ -155,6 +158,7 @@ CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> refer
   const double length = polyline_length_m(reference);
   const double speed = std::max(v.speed_mps, 1e-9);
   const double radius = v.turn_radii().horizontal_m > 0.0 ? v.turn_radii().horizontal_m : unit;
+  const double lead_s = r.hold_lead_s;
   const double lap_s = 2.0 * std::numbers::pi * radius / speed;
   // Each mix its own stream, so that a mix's draw does not depend on another's.
   DeRandom rng(seed * 0x9E3779B97F4A7C15ULL + 0x1D8E4E27C47D124FULL * (std::uint64_t(mix) + 1));
@@ -203,7 +207,7 @@ CampaignDraw draw_campaign(const Scenario& scenario, std::span<const Vec3> refer
     const double s_c = std::min(length, speed * t_c);
     if (mix == CampaignMix::DuringHold) {
       // Where it holds: about a lead ahead, a turn radius to either side.
-      along(reference, std::min(length, s_c + 4.0 * speed), at, normal);
+      along(reference, std::min(length, s_c + lead_s * speed), at, normal);
       const Vec2 tangent(normal.y(), -normal.x());
       const Vec2 centre =
           horizontal(at) + rng.uniform(-3.0, 3.0) * radius * normal + rng.uniform(-2.0, 2.0) * radius * tangent;
@@ -344,8 +348,10 @@ CampaignResult run_campaign(const Scenario& scenario, const CampaignOptions& opt
                          " found none: " + result.reference.reason);
   }
   result.mix = options.mix;
+  CampaignEventRanges ranges = options.ranges;
+  ranges.hold_lead_s = options.mission.simulation.replan_lead_time_s;
   CampaignDraw draw = draw_campaign(scenario, result.reference.trajectory.points, options.events, options.seed,
-                                    result.kind, options.mix, options.ranges);
+                                    result.kind, options.mix, ranges);
   result.events = std::move(draw.events);
   result.setups = std::move(draw.setups);
   const std::vector<PopUpEvent>& events = result.events;

@@ -23,6 +23,16 @@ std::string_view to_string(MissionStatus status) noexcept {
   return "unknown";
 }
 
+std::string_view to_string(DecisionClock clock) noexcept {
+  return clock == DecisionClock::Measured ? "measured" : "simulated";
+}
+
+std::optional<DecisionClock> decision_clock_named(std::string_view name) noexcept {
+  if (name == "simulated") return DecisionClock::Simulated;
+  if (name == "measured") return DecisionClock::Measured;
+  return std::nullopt;
+}
+
 std::uint64_t replan_seed(std::uint64_t mission_seed, std::size_t event_index, std::size_t attempt) noexcept {
   // splitmix64 finaliser over the three inputs: distinct, well-mixed seeds per call.
   std::uint64_t z = mission_seed + 0x9E3779B97F4A7C15ULL * (event_index + 1) + 0xBF58476D1CE4E5B9ULL * (attempt + 1);
@@ -172,7 +182,12 @@ SimulationResult FlightSimulator::run(std::span<const Vec3> reference, std::span
     result.max_below_plan_m = std::max(result.max_below_plan_m, -where.above_m);
 
     const RateCommand command = guidance.command(state, vehicle_.speed_mps, mission.route, where);
-    rates = kinematics.step(state, command, dt);
+    // A decision asked for is made when its budget has been flown: the step ends then.
+    double step = dt;
+    if (const auto due = replanning.decision_due_s(); due && *due > state.time_s && *due < state.time_s + dt) {
+      step = *due - state.time_s;
+    }
+    rates = kinematics.step(state, command, step);
     record(result.flown, state, rates, mission.route.pieces.empty() ? 0 : mission.route.pieces[where.at.piece].leg + 1);
     mission.flown_m += (state.position - last_position).norm();
     last_position = state.position;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "uavplan/core/deadline.hpp"
@@ -38,9 +39,14 @@ MapBounds footprint_of(const PopUpEvent& event, double min_probability, double u
 
 void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found,
                         const VehicleState& state, const EventMonitor& monitor, SimulationResult& result) {
-  const double exposure_before = check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m;
+  // A batch found while a decision is being flown is folded into it: the exposure is
+  // still the one before the first batch.
+  const bool folded = asked_ && asked_->detection;
+  const double exposure_before =
+      folded ? asked_->exposure_before : check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m;
   std::vector<MapBounds> footprints;
   const std::size_t first_record = result.detections.size();
+  double reach_m = std::numeric_limits<double>::infinity();
   for (std::size_t i : found) {
     const PopUpEvent& e = events[i];
     if (e.threat) m_.map->add_threat(*e.threat);
@@ -53,10 +59,82 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
     rec.time_s = state.time_s;
     rec.position = state.position;
     rec.distance_m = monitor.distance_m(i, state.position);
+    reach_m = std::min(reach_m, rec.distance_m);
     result.detections.push_back(rec);
   }
-  pending_ = {found, footprints, 0};
-  const Response r = respond(events, state, exposure_before, result);
+  if (folded) {
+    pending_.found.insert(pending_.found.end(), found.begin(), found.end());
+    pending_.footprints.insert(pending_.footprints.end(), footprints.begin(), footprints.end());
+  } else {
+    pending_ = {found, footprints, 0};
+  }
+  ask(events, state, exposure_before, reach_m, first_record, result);
+}
+
+std::string Replanning::trigger_of(const RemainingCheck& check, double exposure_before) const {
+  if (!check.safe()) return describe(check.safety);
+  const double added = check.exposure_m - exposure_before;
+  if (added > options_.exposure_threshold_fraction * std::max(m_.route.length_m() - m_.route_s(), 1.0)) {
+    return "exposure +" + std::to_string(std::lround(added)) + " m over the threshold";
+  }
+  return {};
+}
+
+double Replanning::decision_budget(const RemainingCheck& check, const VehicleState& state, double reach_m,
+                                   double& contact_s) const {
+  contact_s = 0.0;
+  const double cap = options_.decision_time_cap_s, fraction = options_.decision_time_fraction;
+  if (!(cap > 0.0) || !(fraction > 0.0) || !std::isfinite(cap) || !std::isfinite(fraction)) return 0.0;
+  // The plan's unsafe part is what the vehicle would fly into; a plan only too exposed
+  // meets the event where its reach begins.
+  double contact_m = reach_m;
+  if (check.first_bad_s_m) contact_m = *check.first_bad_s_m - where_on_plan(state).s_m + m_.lead_left_m();
+  if (!std::isfinite(contact_m)) return 0.0;
+  contact_s = std::max(0.0, contact_m) / vehicle_.speed_mps;
+  return std::min(cap, fraction * contact_s);
+}
+
+void Replanning::ask(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
+                     double reach_m, std::optional<std::size_t> first_record, SimulationResult& result) {
+  Asked a;
+  a.asked_s = state.time_s;
+  a.exposure_before = exposure_before;
+  a.detection = first_record.has_value();
+  a.first_record = first_record.value_or(result.detections.size());
+  if (asked_) {
+    a.asked_s = asked_->asked_s;
+    a.first_record = std::min(a.first_record, asked_->first_record);
+    a.detection = a.detection || asked_->detection;
+  }
+  // In a hold (or on the way into one) the vehicle decides at once, as before: the hold
+  // is the safe answer it flies meanwhile, and its circle is not on the plan's legs that
+  // a time to contact is measured along.
+  if (!m_.hold) {
+    const RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, check_from_m());
+    if (!trigger_of(check, exposure_before).empty()) {
+      const double budget = decision_budget(check, state, reach_m, a.contact_s);
+      a.due_s = state.time_s + budget;
+    }
+  }
+  a.due_s = std::max(a.due_s, state.time_s);
+  if (asked_) a.due_s = std::max(a.due_s, asked_->due_s);
+  a.budget_s = a.due_s - a.asked_s;
+  asked_.reset();
+  if (a.due_s <= state.time_s) {
+    decide(events, state, a, result);
+  } else {
+    asked_ = a;
+  }
+}
+
+void Replanning::decide(std::span<const PopUpEvent> events, const VehicleState& state, const Asked& asked,
+                        SimulationResult& result) {
+  deciding_ = asked;
+  deciding_.due_s = state.time_s;
+  const Response r = respond(events, state, asked.exposure_before, result);
+  deciding_ = {};
+  if (!asked.detection) return;
+  const std::size_t first_record = asked.first_record;
   // A repair, hold or way back is itself an escape; only when none was found, and the
   // rest of the plan is unsafe, is the event judged by the escape set: the contingency
   // measured its least harm, or (without one) it is measured here.
@@ -81,34 +159,37 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
 }
 
 void Replanning::tick(std::span<const PopUpEvent> events, const VehicleState& state, SimulationResult& result) {
+  // The flight's step is cut to end at the due time (decision_due_s); the slack is its
+  // rounding.
+  if (asked_ && state.time_s >= asked_->due_s - 1e-9) {
+    const Asked a = *asked_;
+    asked_.reset();
+    decide(events, state, a, result);
+  }
   if (m_.in_hold_circle()) {
     if (state.time_s >= m_.next_retry_s) retry_from_hold(state, result, false);
     return;
   }
-  if (!pending_.unresolved || state.time_s < pending_.next_s) return;
+  if (asked_ || !pending_.unresolved || state.time_s < pending_.next_s) return;
   if (pending_.retries >= max_unresolved_retries) {
     pending_.unresolved = false;
     return;
   }
   ++pending_.retries;
-  respond(events, state, check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m, result);
+  pending_.unresolved = false;
+  ask(events, state, check_remaining(m_.validator, m_.cost, m_.route, check_from_m()).exposure_m,
+      std::numeric_limits<double>::infinity(), std::nullopt, result);
 }
 
 Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, const VehicleState& state,
                                          double exposure_before, SimulationResult& result) {
   Response r;
-  const double s_now = m_.route_s();
   RemainingCheck check = check_remaining(m_.validator, m_.cost, m_.route, check_from_m());
   // first_bad_s_m and last_bad_s_m are already the plan's polyline lengths (check_remaining
   // locates them on the plan's legs), not the route's: the lead needs no shift.
   r.added_exposure_m = check.exposure_m - exposure_before;
   r.violations = check.safety.size();
-  std::string trigger;
-  if (!check.safe()) {
-    trigger = describe(check.safety);
-  } else if (r.added_exposure_m > options_.exposure_threshold_fraction * std::max(m_.route.length_m() - s_now, 1.0)) {
-    trigger = "exposure +" + std::to_string(std::lround(r.added_exposure_m)) + " m over the threshold";
-  }
+  const std::string trigger = trigger_of(check, exposure_before);
   pending_.unresolved = false;
   if (trigger.empty()) return r;
   const std::size_t event_index = result.replans.size();
@@ -137,7 +218,13 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
       r.action = leave_unsafe_hold(state, result);
     }
   }
-  if (event_index < result.replans.size()) result.replans[event_index].decision_s = seconds_since(t0);
+  if (event_index < result.replans.size()) {
+    ReplanRecord& rec = result.replans[event_index];
+    rec.decision_s = seconds_since(t0);
+    // A decision with a budget is late when it took longer; one made at once (no time to
+    // contact, or no budget asked for) as before, when it took longer than the lead.
+    rec.late = rec.decision_s > (rec.budget_s > 0.0 ? rec.budget_s : options_.replan_lead_time_s);
+  }
   if (r.action == ReplanAction::ReplanFailed && replanners && options_.contingency && !check.safe()) {
     pending_.unresolved = true;
     pending_.next_s = state.time_s + options_.replan_lead_time_s;
@@ -153,9 +240,15 @@ PlanPosition Replanning::where_on_plan(const VehicleState& state) const {
 void Replanning::start_decision() {
   decision_deadline_.reset();
   // Zero, negative, NaN or infinite: no budget (deadline_after saturates a huge one).
+  double budget = std::numeric_limits<double>::infinity();
   if (options_.decision_budget_s > 0.0 && std::isfinite(options_.decision_budget_s)) {
-    decision_deadline_ = deadline_after(Clock::now(), options_.decision_budget_s);
+    budget = options_.decision_budget_s;
   }
+  // On the measured clock the time the flight gave the decision is its deadline too.
+  if (options_.decision_clock == DecisionClock::Measured && deciding_.budget_s > 0.0) {
+    budget = std::min(budget, deciding_.budget_s);
+  }
+  if (std::isfinite(budget)) decision_deadline_ = deadline_after(Clock::now(), budget);
 }
 
 double Replanning::budget_for(double cap) const {
@@ -247,7 +340,6 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
                      ? "the decision's budget ran out before an attempt gave a detour the validator accepts"
                      : "no attempt gave a detour the validator accepts";
   }
-  rec.late = rec.latency_s > rec.lead_distance_m / vehicle_.speed_mps;
   const bool accepted = rec.accepted;
   result.replans.push_back(std::move(rec));
   return accepted;
@@ -265,13 +357,19 @@ ReplanRecord Replanning::new_record(std::span<const PopUpEvent> events, const st
     rec.cause_kinds.push_back(events[i].threat ? "threat" : "no-fly zone");
   }
   rec.trigger = trigger;
+  rec.asked_s = deciding_.asked_s;
+  rec.contact_s = deciding_.contact_s;
+  rec.budget_s = deciding_.budget_s;
   return rec;
 }
 
 std::optional<DetourStart> Replanning::detour_start(const PlanPosition& where, const RemainingCheck& check,
                                                     std::string& why) const {
   const double step_m = vehicle_.speed_mps * options_.time_step_s;
-  const double lead_m = vehicle_.speed_mps * options_.replan_lead_time_s;
+  // The decision's budget was flown on the old plan: the lead is counted from where the
+  // vehicle was when it was asked for, so the detour starts where it would have.
+  const double flown_s = std::max(0.0, deciding_.due_s - deciding_.asked_s);
+  const double lead_m = std::max(2.0 * step_m, vehicle_.speed_mps * (options_.replan_lead_time_s - flown_s));
   return choose_detour_start(m_.plan, where, lead_m, 2.0 * step_m, vehicle_.min_leg_length_m, check.first_bad_s_m, why);
 }
 

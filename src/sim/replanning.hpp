@@ -168,10 +168,14 @@ class Replanning {
   /// Fuses the newly known events and repairs the plan if it has become unacceptable.
   void handle(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found, const VehicleState& state,
               const EventMonitor& monitor, SimulationResult& result);
-  /// Called every step: a hold retries on its schedule, and a plan left unsafe after a
-  /// failed repair (nothing could be validated) is looked at again every lead time: the
-  /// vehicle keeps trying to get out rather than flying on into it.
+  /// Called every step: a decision asked for is made once its budget has been flown, a
+  /// hold retries on its schedule, and a plan left unsafe after a failed repair (nothing
+  /// could be validated) is looked at again every lead time: the vehicle keeps trying to
+  /// get out rather than flying on into it.
   void tick(std::span<const PopUpEvent> events, const VehicleState& state, SimulationResult& result);
+  /// The simulated time a decision asked for is due (the flight's step is cut to reach
+  /// it exactly), or nothing.
+  std::optional<double> decision_due_s() const { return asked_ ? std::optional<double>(asked_->due_s) : std::nullopt; }
 
  private:
   static constexpr std::size_t max_unresolved_retries = 4;
@@ -188,12 +192,38 @@ class Replanning {
     double added_exposure_m = 0.0;
     std::size_t violations = 0;
   };
+  /// A decision asked for and not yet made: the vehicle flies its budget on its plan
+  /// first (SimulationOptions::decision_time_cap_s).
+  struct Asked {
+    double asked_s = 0.0;
+    double due_s = 0.0;
+    double contact_s = 0.0;
+    double budget_s = 0.0;
+    double exposure_before = 0.0;
+    /// The detection records it answers, from this one on (none for a retry).
+    std::size_t first_record = 0;
+    bool detection = false;
+  };
+  /// Why the rest of the plan (its check) is unacceptable, or empty.
+  std::string trigger_of(const RemainingCheck& check, double exposure_before) const;
+  /// The decision's budget for a plan check made where the vehicle is: B of
+  /// SimulationOptions::decision_time_cap_s, from its time to contact (set).
+  double decision_budget(const RemainingCheck& check, const VehicleState& state, double reach_m,
+                         double& contact_s) const;
+  /// Asks for a decision: made at once when its budget is zero, else when the budget has
+  /// been flown (tick).
+  void ask(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before, double reach_m,
+           std::optional<std::size_t> first_record, SimulationResult& result);
+  /// Makes the decision asked for, and notes its answer on the detections it answers.
+  void decide(std::span<const PopUpEvent> events, const VehicleState& state, const Asked& asked,
+              SimulationResult& result);
   /// Checks the rest of the plan on the current map and, when it is unacceptable,
   /// repairs it, or takes a contingency.
   Response respond(std::span<const PopUpEvent> events, const VehicleState& state, double exposure_before,
                    SimulationResult& result);
 
-  /// Starts the clock of a decision (SimulationOptions::decision_budget_s).
+  /// Starts the clock of a decision (SimulationOptions::decision_budget_s, and its own
+  /// budget on the measured clock).
   void start_decision();
   /// `cap`, or what is left of the decision's budget when that is less (0 when spent).
   double budget_for(double cap) const;
@@ -326,6 +356,10 @@ class Replanning {
   /// a certified answer was taken, or none was looked for).
   std::optional<double> least_harm_m_;
   std::optional<Clock::time_point> decision_deadline_;
+  std::optional<Asked> asked_;
+  /// The decision being made: when asked for, its time to contact and budget (zeros
+  /// outside one, and for a decision made at once).
+  Asked deciding_{};
   VehicleLimits emergency_limits_;
   std::unique_ptr<EquivalentDigitalMap> emergency_map_;
   std::unique_ptr<TrajectoryValidator> emergency_validator_;

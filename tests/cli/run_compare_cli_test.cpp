@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -264,6 +266,33 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
   }
   ASSERT_GT(slowest_decision, 0.0) << "no flight replanned: the calls are not checked";
   EXPECT_GT(slowest_call, 0.0);
+  // The decisions' two kinds apart (issue 34): a flight's slowest decision is its slowest
+  // replan decision or its slowest retry from a hold, and the summary's figures are those
+  // of its flights.
+  for (const char* method : {"de", "sparse-astar"}) {
+    std::vector<double> replan;
+    double hold_retry = 0.0;
+    std::size_t late = 0;
+    for (const auto& f : doc["flights"]) {
+      if (f["local_replanner"] != method) continue;
+      const double r_s = f["replan_decision_max_s"].get<double>(), h_s = f["hold_retry_decision_max_s"].get<double>();
+      EXPECT_EQ(std::max(r_s, h_s), f["decision_max_s"].get<double>()) << f.dump();
+      if (f["replans"].get<std::size_t>() == 0) EXPECT_EQ(r_s, 0.0) << f.dump();
+      if (f["replans"].get<std::size_t>() > 0) replan.push_back(r_s);
+      hold_retry = std::max(hold_retry, h_s);
+      late += f["late_decisions"].get<std::size_t>();
+      EXPECT_LE(f["late_decisions"].get<std::size_t>(), f["replans"].get<std::size_t>()) << f.dump();
+    }
+    const auto& s = doc["summary"][method];
+    ASSERT_FALSE(replan.empty()) << method;
+    EXPECT_EQ(s["replan_decision_max_s"].get<double>(), *std::max_element(replan.begin(), replan.end()));
+    EXPECT_LE(s["replan_decision_p50_s"].get<double>(), s["replan_decision_p99_s"].get<double>());
+    EXPECT_LE(s["replan_decision_p99_s"].get<double>(), s["replan_decision_max_s"].get<double>());
+    EXPECT_GE(s["replan_decision_p50_s"].get<double>(), *std::min_element(replan.begin(), replan.end()));
+    EXPECT_EQ(s["hold_retry_decision_max_s"].get<double>(), hold_retry);
+    EXPECT_EQ(s["late_replan_decisions"].get<std::size_t>(), late);
+  }
+  EXPECT_TRUE(contains(r.output, "replan decision ms p50 / p99 / max")) << r.output;
   // The exit status says whether any flight was unsafe.
   EXPECT_EQ(r.exit_code, unsafe == 0 ? 0 : 1) << r.output;
   for (const char* method : {"de", "sparse-astar"}) {
@@ -338,10 +367,13 @@ TEST(CliCampaign, OnlyFliesTheNamedEventsAsTheWholeCampaignAndWritesEachForRun) 
 
 TEST(CliCampaign, BadOptionsExitTwo) {
   for (const char* args : {"--events 0", "--local none", "--local genetic", "--jobs 0", "--global rrt",
-                           "--decision-budget -1", "--decision-budget nan", "--only 1,1", "--mix twice"}) {
+                           "--decision-budget -1", "--decision-budget nan", "--only 1,1", "--mix twice",
+                           "--decision-time -1", "--decision-fraction 2", "--decision-clock wall"}) {
     const CliRun r = run("campaign " + quoted(scene.string()) + " " + args + " --out /tmp/uavplan-never");
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
   }
+  const CliRun clock = run("campaign " + quoted(scene.string()) + " --decision-clock wall --out /tmp/uavplan-never");
+  EXPECT_TRUE(contains(clock.err, "--decision-clock") && contains(clock.err, "simulated or measured")) << clock.err;
   const CliRun r = run("campaign " + quoted(scene.string()) + " --global rrt --out /tmp/uavplan-never");
   EXPECT_TRUE(contains(r.err, "--global") && contains(r.err, "refined-sparse-astar")) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/uavplan-never/campaign.json"));

@@ -1,5 +1,6 @@
 uavplan_add_test(uavplan_sim_tests
   certified_flight_test.cpp
+  decision_time_test.cpp
   flight_simulator_test.cpp
   flown_track_judge_test.cpp
   paper_scenes_test.cpp

@@ -34,6 +34,10 @@ struct CampaignEventRanges {
   /// Appearance time as a fraction of the time the vehicle needs to reach the event's
   /// place along the reference: late events can appear around the vehicle.
   double appear_min = 0.0, appear_max = 1.05;
+  /// The hold mix puts its event beside where the vehicle holds: about this much flight
+  /// time past where the goal was closed (run_campaign sets it to the flights' own
+  /// SimulationOptions::replan_lead_time_s, where a hold is entered).
+  double hold_lead_s = SimulationOptions{}.replan_lead_time_s;
 };
 
 /// What each flight meets (docs/safety.md, "The campaign's mixes"). Single: one random
@@ -114,6 +118,13 @@ struct CampaignFlight {
   double local_attempt_max_s = 0.0;
   /// Slowest whole decision (ReplanRecord::decision_s; a retry from a hold's too), seconds.
   double decision_max_s = 0.0;
+  /// Its two kinds apart (docs/simulation.md, "Decisions in time"): the slowest replan
+  /// decision (made while the vehicle flies on towards the event), and the slowest retry
+  /// from a hold (made while it loiters in a validated circle), seconds.
+  double replan_decision_max_s = 0.0;
+  double hold_retry_decision_max_s = 0.0;
+  /// Replan decisions that took longer than their budget (ReplanRecord::late).
+  std::size_t late_decisions = 0;
   /// Sum of the accepted detours' J, and of the parts of the plan they replaced.
   double detour_cost = 0.0;
   bool affected = false;  ///< the event made the plan unacceptable (a replan was asked for)

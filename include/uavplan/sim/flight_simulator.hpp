@@ -29,6 +29,18 @@ inline constexpr double max_simulation_steps = 1.0e7;
 /// scenes within 0.4 m at 0.5 s, 1.6 m at 1 s, 6 m at 2 s (docs/simulation.md).
 inline constexpr double max_integration_step_s = 0.5;
 
+/// What clock a decision's time is on (docs/simulation.md, "Decisions in time").
+/// Simulated: the flight waits the decision's budget in simulated time whatever the
+/// computer took (the same seed gives the same flight on every machine); the wall time is
+/// only measured, and a decision that took longer than its budget is flagged late.
+/// Measured: the budget is also the decision's wall-clock deadline: a slower computer
+/// gets a decision cut short (the contingency answers, SPEC §4.1) instead of a late one;
+/// the flight then depends on the machine and its load.
+enum class DecisionClock { Simulated, Measured };
+std::string_view to_string(DecisionClock clock) noexcept;
+/// By the names to_string gives ("simulated", "measured"); nullopt otherwise.
+std::optional<DecisionClock> decision_clock_named(std::string_view name) noexcept;
+
 struct SimulationOptions {
   /// Integration, event-polling and recording step of simulated time, seconds. A step
   /// over max_integration_step_s is split into equal sub-steps no longer than that, each
@@ -40,9 +52,20 @@ struct SimulationOptions {
   double cross_track_length_m = 0.0;
   /// The mission ends when the vehicle comes this close (3D) to the goal, metres.
   double goal_radius_m = 100.0;
-  /// The detour starts this much flight time ahead of the vehicle (covers the replanner's
-  /// latency and the turn onto the detour), seconds.
+  /// The detour starts this much flight time ahead of where the vehicle was when the
+  /// decision was asked for (covers the decision's time and the turn onto the detour),
+  /// seconds: the decision's budget is flown first, then the detour starts the rest of
+  /// this lead (at least two steps) ahead of where the vehicle is.
   double replan_lead_time_s = 4.0;
+  /// The time budget B of a decision (docs/simulation.md, "Decisions in time"): the
+  /// lesser of decision_time_cap_s and decision_time_fraction of the time to contact
+  /// (the flight time along the plan to its first unsafe point, or to the event's reach
+  /// when the plan is only too exposed). The vehicle flies on along its plan for B
+  /// (rounded to the integration step's end that reaches it, never less), then the
+  /// decision is made from where it is. Either zero: decide at once (B = 0).
+  double decision_time_cap_s = 1.0;
+  double decision_time_fraction = 0.1;
+  DecisionClock decision_clock = DecisionClock::Simulated;
   /// Replan also when a new threat adds more exposure (integral of p, metres) to the
   /// remaining plan than this fraction of the remaining plan's length, although the plan
   /// stays feasible.
@@ -179,8 +202,17 @@ struct ReplanRecord {
   std::size_t iterations = 0;
   CostBreakdown detour_cost;
   CostBreakdown replaced_cost;  ///< the part of the old plan it replaced, on the new map
-  /// The decision came later than the lead time allowed (wall latency > lead time).
+  /// The decision took longer than its budget (decision_s > budget_s): on the measured
+  /// clock only by the contingency's own time, on the simulated one the flight waited
+  /// budget_s only.
   bool late = false;
+  /// When the decision was asked for (the detection, or the retry of a plan left unsafe);
+  /// time_s is when it was made, after the vehicle flew its budget on its plan.
+  double asked_s = 0.0;
+  /// The time to contact it was given (SimulationOptions::decision_time_fraction), and
+  /// its budget B, seconds.
+  double contact_s = 0.0;
+  double budget_s = 0.0;
 };
 
 struct SimulationResult {
@@ -230,9 +262,18 @@ struct SimulationResult {
            (status == MissionStatus::GoalReached || status == MissionStatus::ReturnedToStart);
   }
   /// The longest whole decision: a replan's decision_s, or a retry from a hold's.
-  double slowest_decision_s() const noexcept {
+  double slowest_decision_s() const noexcept { return std::max(slowest_replan_decision_s(), slowest_hold_retry_s()); }
+  /// The longest replan decision (ReplanRecord::decision_s): made while the vehicle flies
+  /// on towards the event.
+  double slowest_replan_decision_s() const noexcept {
     double s = 0.0;
     for (const ReplanRecord& r : replans) s = std::max(s, r.decision_s);
+    return s;
+  }
+  /// The longest retry from a hold (ContingencyRecord::decision_s): made while the
+  /// vehicle loiters in a validated circle.
+  double slowest_hold_retry_s() const noexcept {
+    double s = 0.0;
     for (const ContingencyRecord& c : contingencies) s = std::max(s, c.decision_s);
     return s;
   }
