@@ -85,10 +85,15 @@ double Replanning::decision_budget(const RemainingCheck& check, const VehicleSta
   contact_s = 0.0;
   const double cap = options_.decision_time_cap_s, fraction = options_.decision_time_fraction;
   if (!(cap > 0.0) || !(fraction > 0.0) || !std::isfinite(cap) || !std::isfinite(fraction)) return 0.0;
-  // The plan's unsafe part is what the vehicle would fly into; a plan only too exposed
-  // meets the event where its reach begins.
+  // The plan's unsafe part is what the vehicle would fly into, and no flight reaches an
+  // event sooner than the straight line to its reach: the lesser of the two. On a lead
+  // (the rest of a hold's circle before the plan) the vehicle's place on the plan's legs
+  // is not its distance along the route, so only the straight line counts there.
   double contact_m = reach_m;
-  if (check.first_bad_s_m) contact_m = *check.first_bad_s_m - where_on_plan(state).s_m + m_.lead_left_m();
+  const bool on_lead = m_.lead_pieces > 0 && m_.progress.piece < m_.lead_pieces;
+  if (check.first_bad_s_m && !on_lead) {
+    contact_m = std::min(contact_m, *check.first_bad_s_m - where_on_plan(state).s_m);
+  }
   if (!std::isfinite(contact_m)) return 0.0;
   contact_s = std::max(0.0, contact_m) / vehicle_.speed_mps;
   return std::min(cap, fraction * contact_s);

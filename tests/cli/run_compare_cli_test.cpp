@@ -277,8 +277,11 @@ TEST(CliCampaign, ClassifiesEveryFlightAndWritesItsTable) {
       if (f["local_replanner"] != method) continue;
       const double r_s = f["replan_decision_max_s"].get<double>(), h_s = f["hold_retry_decision_max_s"].get<double>();
       EXPECT_EQ(std::max(r_s, h_s), f["decision_max_s"].get<double>()) << f.dump();
-      if (f["replans"].get<std::size_t>() == 0) EXPECT_EQ(r_s, 0.0) << f.dump();
-      if (f["replans"].get<std::size_t>() > 0) replan.push_back(r_s);
+      if (f["replans"].get<std::size_t>() == 0) {
+        EXPECT_EQ(r_s, 0.0) << f.dump();
+      } else {
+        replan.push_back(r_s);
+      }
       hold_retry = std::max(hold_retry, h_s);
       late += f["late_decisions"].get<std::size_t>();
       EXPECT_LE(f["late_decisions"].get<std::size_t>(), f["replans"].get<std::size_t>()) << f.dump();

@@ -57,3 +57,19 @@ def test_a_small_campaign_matches_the_command_lines(cli, tmp_path):
     ours = sorted((f["event"], f["outcome"], f["status"]) for f in result["flights"])
     assert len(theirs) == 2 and theirs == ours
     assert all(f["outcome"] in ("safe", "unavoidable") for f in result["flights"])
+    # The decisions' two kinds apart, as in campaign.json.
+    for f in result["flights"]:
+        assert max(f["replan_decision_max_s"], f["hold_retry_decision_max_s"]) == f["decision_max_s"]
+
+
+def test_the_decision_time_options_fly_as_the_command_lines_and_a_bad_clock_is_refused(cli, tmp_path):
+    scene = SCENARIOS / "paper-urban.yaml"
+    cli("run", scene, "--seed", 3, "--decision-time", 0, "--out", tmp_path)
+    flown = read_csv(tmp_path / "trajectory.csv")
+    flight = uavplan.Mission(str(scene)).fly(seed=3, decision_time_s=0.0)
+    cols = flight.trajectory_columns
+    for name in cols:
+        assert np.array_equal(flight.trajectory[:, cols.index(name)], flown[name]), name
+    with pytest.raises(uavplan.InputError) as e:
+        uavplan.Mission(str(scene)).fly(seed=3, decision_clock="wall")
+    assert e.value.field == "decision_clock" and "simulated or measured" in e.value.reason

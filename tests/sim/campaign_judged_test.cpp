@@ -246,7 +246,11 @@ TEST(PaperUrbanCampaignJudged, SingleRandomZones) {
   expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::Single), 17, 3, 0);
 }
 TEST(PaperUrbanCampaignJudged, AZoneBesideTheHold) {
-  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::DuringHold), 16, 4, 0);
+  // Event 7 was safe by 16 safe, 0 stranded until decisions took time (issue 34): its
+  // second zone is broadcast 85 m away on the way back, so the decision gets a tenth of
+  // the 5.7 s to contact; the vehicle holds 8 m further on, and from there no exit finds
+  // a way out within the range left (before, one did): stranded, its track still clear.
+  expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::DuringHold), 15, 4, 1);
 }
 TEST(PaperUrbanCampaignJudged, AZoneOnTheWayBack) {
   expect_counts(fly_campaign("paper-urban.yaml", CampaignMix::OnWayBack), 18, 0, 2);

@@ -72,6 +72,9 @@ TEST(DecisionTime, TheBudgetIsTheLesserOfTheCapAndAFractionOfTheTimeToContact) {
   // The plan is checked in pieces: its first unsafe point is found within a few metres.
   EXPECT_NEAR(rec.contact_s, expected_contact, 20.0 / scene.vehicle.speed_mps);
   EXPECT_GT(rec.contact_s, 300.0);  // the zone is far ahead: the fraction, not the cap, binds
+  // Never later than the straight line to the zone's edge allows.
+  ASSERT_EQ(r.detections.size(), 1u);
+  EXPECT_LE(rec.contact_s, r.detections[0].distance_m / scene.vehicle.speed_mps + 1e-9);
   EXPECT_NEAR(rec.budget_s, 0.1 * rec.contact_s, 1e-9);
   EXPECT_NEAR(rec.time_s, rec.asked_s + rec.budget_s, 1e-9);
   EXPECT_TRUE(rec.accepted) << rec.reason;

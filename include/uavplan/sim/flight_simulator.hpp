@@ -59,10 +59,10 @@ struct SimulationOptions {
   double replan_lead_time_s = 4.0;
   /// The time budget B of a decision (docs/simulation.md, "Decisions in time"): the
   /// lesser of decision_time_cap_s and decision_time_fraction of the time to contact
-  /// (the flight time along the plan to its first unsafe point, or to the event's reach
-  /// when the plan is only too exposed). The vehicle flies on along its plan for B
-  /// (rounded to the integration step's end that reaches it, never less), then the
-  /// decision is made from where it is. Either zero: decide at once (B = 0).
+  /// (the flight time along the plan to its first unsafe point, or the straight line to
+  /// the nearest new event's reach when that is shorter or the plan is only too exposed). The vehicle flies on along
+  /// its plan for B (rounded to the integration step's end that reaches it, never less), then the decision is made from
+  /// where it is. Either zero: decide at once (B = 0).
   double decision_time_cap_s = 1.0;
   double decision_time_fraction = 0.1;
   DecisionClock decision_clock = DecisionClock::Simulated;
