@@ -291,14 +291,16 @@ nlohmann::json print_local_seeds(const std::vector<LocalComparison>& runs, std::
           {"ours_cheapest", sum.ours_cheapest}};
 }
 
-/// Our two configurations in every comparison: the paper's improved sparse A* (the default
-/// reference planner) and the refined one (docs/performance.md, "Refined sparse A*").
-constexpr const char* ours_names[2] = {"improved-sparse-astar", "refined-sparse-astar"};
+/// Our configurations in every comparison: the paper's improved sparse A* (the default
+/// reference planner), the refined one (docs/performance.md, "Refined sparse A*") and the
+/// paper's baseline sparse A*, so that a pair any of them leaves unsolved is seen (issue 34).
+constexpr int ours_count = 3;
+constexpr const char* ours_names[ours_count] = {"improved-sparse-astar", "refined-sparse-astar", "sparse-astar"};
 
-/// One random pair: ours (both configurations) and the best feasible peer at the budget.
+/// One random pair: ours (every configuration) and the best feasible peer at the budget.
 struct PairRow {
   EndpointPair pair;
-  PlanResult ours[2];
+  PlanResult ours[ours_count];
   double best_peer_j = std::numeric_limits<double>::infinity();
   double best_peer_time_s = std::numeric_limits<double>::quiet_NaN();  ///< when it reported that path
   std::string best_peer;
@@ -366,18 +368,20 @@ int run_bench_peers_pairs(const PeersArgs& a) {
       "J of each pair by ours (improved = the paper's planner; refined = refined-sparse-astar) and by the best\n"
       "OMPL path our validator accepts within the budget; ratio = ours / that peer\n\n",
       a.pairs, scenario.name.c_str(), static_cast<unsigned long long>(seed), a.pair_budget_s);
-  std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %-22s %7s %7s\n", "pair", "chord m", "ours J", "s", "refined J", "s",
-              "peer J", "s", "best peer", "ratio", "refined");
+  std::printf("%4s %8s %9s %7s %9s %7s %9s %7s %9s %7s %-22s %7s %7s %7s\n", "pair", "chord m", "ours J", "s",
+              "refined J", "s", "sparse J", "s", "peer J", "s", "best peer", "ratio", "refined", "sparse");
   std::vector<PairRow> rows;
   rows.reserve(pairs.size());
-  std::unique_ptr<GlobalPlanner> planners[2] = {make_global_planner(ours_names[0]), make_global_planner(ours_names[1])};
+  std::unique_ptr<GlobalPlanner> planners[ours_count] = {
+      make_global_planner(ours_names[0]), make_global_planner(ours_names[1]), make_global_planner(ours_names[2])};
   auto j_text = [](const PlanResult& r) { return r.feasible() ? fixed(r.cost.total, 0) : std::string("-"); };
   auto ratio_text = [](double v) { return std::isfinite(v) ? fixed(v, 3) : std::string("-"); };
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     PairRow row;
     row.pair = pairs[i];
     const PlanningProblem pb = mission.problem(row.pair.start, row.pair.goal);
-    for (int v = 0; v < 2; ++v) row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
+    for (int v = 0; v < ours_count; ++v)
+      row.ours[v] = planners[v]->plan(pb, {.time_budget_s = std::max(60.0, a.pair_budget_s)});
     for (OmplPlannerKind k : {OmplPlannerKind::RrtStar, OmplPlannerKind::InformedRrtStar, OmplPlannerKind::BitStar,
                               OmplPlannerKind::RrtConnect}) {
       row.peers.push_back(run_ompl(k, pb, {a.pair_budget_s}));
@@ -388,12 +392,13 @@ int run_bench_peers_pairs(const PeersArgs& a) {
         row.best_peer = row.peers.back().name;
       }
     }
-    std::printf("%4zu %8.0f %9s %7.3f %9s %7.3f %9s %7s %-22s %7s %7s\n", i, (row.pair.goal - row.pair.start).norm(),
-                j_text(row.ours[0]).c_str(), row.ours[0].stats.wall_time_s, j_text(row.ours[1]).c_str(),
-                row.ours[1].stats.wall_time_s, std::isfinite(row.best_peer_j) ? fixed(row.best_peer_j, 0).c_str() : "-",
+    std::printf("%4zu %8.0f %9s %7.3f %9s %7.3f %9s %7.3f %9s %7s %-22s %7s %7s %7s\n", i,
+                (row.pair.goal - row.pair.start).norm(), j_text(row.ours[0]).c_str(), row.ours[0].stats.wall_time_s,
+                j_text(row.ours[1]).c_str(), row.ours[1].stats.wall_time_s, j_text(row.ours[2]).c_str(),
+                row.ours[2].stats.wall_time_s, std::isfinite(row.best_peer_j) ? fixed(row.best_peer_j, 0).c_str() : "-",
                 std::isfinite(row.best_peer_time_s) ? fixed(row.best_peer_time_s, 3).c_str() : "-",
                 row.best_peer.empty() ? "none feasible" : row.best_peer.c_str(), ratio_text(row.ratio(0)).c_str(),
-                ratio_text(row.ratio(1)).c_str());
+                ratio_text(row.ratio(1)).c_str(), ratio_text(row.ratio(2)).c_str());
     std::fflush(stdout);
     rows.push_back(std::move(row));
   }
@@ -403,11 +408,11 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     if (std::isfinite(r.best_peer_time_s)) peer_times.push_back(r.best_peer_time_s);
   }
   const double peer_time = interpolated_quantile(peer_times, 0.5);
-  const PairSummary sums[2] = {summarise(rows, 0), summarise(rows, 1)};
+  const PairSummary sums[ours_count] = {summarise(rows, 0), summarise(rows, 1), summarise(rows, 2)};
   nlohmann::json jsums = nlohmann::json::object();
   std::printf("\n%zu pairs; the best peer's path was reported at %.4f s (median; budget %gs)\n", rows.size(), peer_time,
               a.pair_budget_s);
-  for (int v = 0; v < 2; ++v) {
+  for (int v = 0; v < ours_count; ++v) {
     const PairSummary& m = sums[v];
     const double t = interpolated_quantile(m.times, 0.5);
     std::printf(
@@ -439,14 +444,19 @@ int run_bench_peers_pairs(const PeersArgs& a) {
                       {"best_feasible_reported_at_s", b.has_feasible ? num(b.feasible_time_s) : nlohmann::json()},
                       {"latest_verdict", b.has_solution ? to_json(b.judged.verdict) : nlohmann::json()}});
       }
-      jrows.push_back({{"start", {r.pair.start.x(), r.pair.start.y(), r.pair.start.z()}},
-                       {"goal", {r.pair.goal.x(), r.pair.goal.y(), r.pair.goal.z()}},
-                       {"ours", {{ours_names[0], ours_json(r.ours[0])}, {ours_names[1], ours_json(r.ours[1])}}},
-                       {"best_feasible_peer", r.best_peer.empty() ? nlohmann::json() : nlohmann::json(r.best_peer)},
-                       {"best_feasible_peer_J", num(r.best_peer_j)},
-                       {"best_feasible_peer_reported_at_s", num(r.best_peer_time_s)},
-                       {"ratio", {{ours_names[0], num(r.ratio(0))}, {ours_names[1], num(r.ratio(1))}}},
-                       {"peers", jp}});
+      jrows.push_back(
+          {{"start", {r.pair.start.x(), r.pair.start.y(), r.pair.start.z()}},
+           {"goal", {r.pair.goal.x(), r.pair.goal.y(), r.pair.goal.z()}},
+           {"ours",
+            {{ours_names[0], ours_json(r.ours[0])},
+             {ours_names[1], ours_json(r.ours[1])},
+             {ours_names[2], ours_json(r.ours[2])}}},
+           {"best_feasible_peer", r.best_peer.empty() ? nlohmann::json() : nlohmann::json(r.best_peer)},
+           {"best_feasible_peer_J", num(r.best_peer_j)},
+           {"best_feasible_peer_reported_at_s", num(r.best_peer_time_s)},
+           {"ratio",
+            {{ours_names[0], num(r.ratio(0))}, {ours_names[1], num(r.ratio(1))}, {ours_names[2], num(r.ratio(2))}}},
+           {"peers", jp}});
     }
     const nlohmann::json doc = {
         {"command", "bench peers --pairs"},
@@ -458,7 +468,11 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     write_file_atomically(a.json, doc.dump(2) + "\n");
     std::printf("\nwrote %s\n", a.json.c_str());
   }
-  return sums[0].only_peer == 0 ? 0 : 1;
+  // Every configuration is held to it: a planner may answer "no path" only where no peer found one.
+  for (const PairSummary& m : sums) {
+    if (m.only_peer != 0) return 1;
+  }
+  return 0;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "uavplan/core/deadline.hpp"
 #include "uavplan/planners/cost_to_go_grid.hpp"
 #include "uavplan/planners/planner_support.hpp"
+#include "uavplan/planners/refined_sparse_astar.hpp"
 #include "uavplan/search/best_first_search.hpp"
 
 namespace uavplan {
@@ -378,6 +379,51 @@ std::vector<SparseAStarOptions> exhausted_retries(const SparseAStarOptions& o, c
   return out;
 }
 
+/// The searches after every retry and the partial finish found nothing (issue 34: "no
+/// path" only after a finer lattice and another planner failed too), in order. Another
+/// planner's search first: the refined planner's (the cost-to-go heuristic, weighted A*,
+/// 9 climbs) for the paper's lattice, the paper's for the refined one; a different order
+/// of expansion keeps other states in the merged cells, and other climbs. Then the finest
+/// lattice: twice the headings and bins, the finer climbs, cells half as wide and tall,
+/// with the cost-to-go heuristic, so that where the grid proves the goal out of reach it
+/// costs nothing.
+std::vector<SparseAStarOptions> last_resorts(const SparseAStarOptions& o, const PlanningProblem& pb) {
+  std::vector<SparseAStarOptions> out;
+  SparseAStarOptions other = o.obstacle_aware_heuristic ? SparseAStarOptions{} : refined_sparse_astar_options().search;
+  // The caller's geometry stays; only the search's order and climbs change.
+  other.step_length_m = o.step_length_m;
+  other.cell_xy_m = o.cell_xy_m;
+  other.cell_z_m = o.cell_z_m;
+  other.heading_bins = o.heading_bins;
+  other.goal_radius_m = o.goal_radius_m;
+  other.max_fan_turn_rad = o.max_fan_turn_rad;
+  other.max_fan_climb_rad = o.max_fan_climb_rad;
+  other.heading_branches = o.heading_branches;
+  other.lazy_edge_checks = false;
+  out.push_back(other);
+
+  SparseAStarOptions fine = o;
+  const double step = o.step_length_m.value_or(pb.vehicle.min_leg_length_m);
+  fine.lazy_edge_checks = false;
+  fine.obstacle_aware_heuristic = true;
+  fine.heuristic_weight = 1.0;
+  fine.climb_branches = std::max(o.climb_branches, o.exhausted_retry_climb_branches);
+  fine.heading_branches = std::min(max_branches, 2 * o.heading_branches + 1);
+  const TurnRadii radii = pb.vehicle.turn_radii();
+  const double turn_fit = 0.95 * fitting_turn_rad(step, radii.horizontal_m);
+  const double climb_fit = 0.95 * fitting_turn_rad(step, radii.vertical_m);
+  const double turn = std::min(fan_turn_rad(o, pb.vehicle), turn_fit);
+  fine.max_fan_turn_rad = turn;
+  fine.max_fan_climb_rad = std::min(fan_climb_rad(o, pb.vehicle), climb_fit);
+  const int fan_half = (fine.heading_branches - 1) / 2;
+  const double spacing = fan_half > 0 ? turn / fan_half : two_pi / 36.0;
+  fine.heading_bins = std::clamp(static_cast<int>(std::lround(2.0 * two_pi / spacing)), 1, max_heading_bins);
+  fine.cell_xy_m = 0.5 * o.cell_xy_m.value_or(step);
+  fine.cell_z_m = 0.5 * o.cell_z_m.value_or(0.5 * step);
+  out.push_back(fine);
+  return out;
+}
+
 /// "7 headings x 5 climbs", with the fan's width when it is not the vehicle's.
 std::string lattice_name(const SparseAStarOptions& o) {
   std::string name = std::to_string(o.heading_branches) + " headings x " + std::to_string(o.climb_branches) + " climbs";
@@ -390,6 +436,15 @@ std::string lattice_name(const SparseAStarOptions& o) {
     std::snprintf(buf, sizeof buf, " within +-%.1f deg", *o.max_fan_turn_rad * 180.0 / std::numbers::pi);
     name += buf;
   }
+  if (o.cell_xy_m) {
+    std::snprintf(buf, sizeof buf, " in %.0f m cells", *o.cell_xy_m);
+    name += buf;
+  }
+  if (o.heuristic_weight != 1.0) {
+    std::snprintf(buf, sizeof buf, ", weight %.2g", o.heuristic_weight);
+    name += buf;
+  }
+  if (o.obstacle_aware_heuristic) name += ", cost-to-go heuristic";
   if (o.lazy_edge_checks) name += ", lazy";
   return name;
 }
@@ -481,13 +536,19 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     }
   }
 
-  const CostToGoGrid* cost_to_go = nullptr;
-  // h is w1 x a length bound: admissible only with w1 >= 0 and w2 >= 0.
+  // h is w1 x a length bound: admissible only with w1 >= 0 and w2 >= 0. The grid is built
+  // once per plan, when the first search that asks for it runs.
   const CostWeights& w = problem.cost.weights();
-  if (options_.obstacle_aware_heuristic && w.length > 0.0 && w.exposure >= 0.0) {
-    workspace_->cost_to_go.build(problem);
-    if (workspace_->cost_to_go.active()) cost_to_go = &workspace_->cost_to_go;
-  }
+  bool grid_built = false;
+  auto grid_for = [&](const SparseAStarOptions& lattice) -> const CostToGoGrid* {
+    if (!lattice.obstacle_aware_heuristic || !(w.length > 0.0 && w.exposure >= 0.0)) return nullptr;
+    if (!grid_built) {
+      workspace_->cost_to_go.build(problem);
+      grid_built = true;
+    }
+    return workspace_->cost_to_go.active() ? &workspace_->cost_to_go : nullptr;
+  };
+  const CostToGoGrid* cost_to_go = grid_for(options_);
   auto seconds_left = [&] { return options.time_budget_s - seconds_since(t0); };
   // The budget is the whole call's: the endpoint checks and the heuristic's grid come off
   // it too (a tiny budget used to leave the search a microsecond of its own, and a fast
@@ -511,7 +572,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
     rest.max_seconds = seconds_left();
-    auto next = search_lattice(problem, lattice, cost_to_go, rest, workspace_->search);
+    auto next = search_lattice(problem, lattice, grid_for(lattice), rest, workspace_->search);
     tried.push_back(lattice_name(lattice));
     if (!next.closest_path.empty()) partials.push_back(std::move(next.closest_path));
     next.stats.expanded += found.stats.expanded;
@@ -569,6 +630,25 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       return finish(std::move(points));
     }
   }
+  // The last resorts: another planner's search, then the finest lattice.
+  if (options_.exhausted_refinement) {
+    for (const SparseAStarOptions& lattice : last_resorts(options_, problem)) {
+      if (found.status != SearchStatus::Exhausted || later_cut_short || options.stop.stop_requested()) break;
+      search_again(lattice);
+    }
+    result.stats.nodes_expanded = found.stats.expanded;
+    result.stats.nodes_generated = found.stats.generated;
+    result.stats.nodes_refused = found.stats.refused;
+    result.stats.open_peak = found.stats.open_peak;
+    result.status = to_plan_status(found.status);
+    if (found.status == SearchStatus::Found) {
+      points.clear();
+      for (const SparseState& st : found.path) points.push_back(st.p);
+      result.reason = "found by the last resort, after every lattice before it and the partial finish failed (" +
+                      describe_tries(tried, found.stats) + ")";
+      return finish(std::move(points));
+    }
+  }
   switch (found.status) {
     case SearchStatus::Found: break;
     case SearchStatus::Exhausted: {
@@ -581,7 +661,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
           "no path on the search lattice: every lattice route within l_max = " + format_m(problem.max_range_m) +
           " breaks a constraint (search space exhausted after " + searched +
           "); the direct flight is not certified and no partial path ends in a "
-          "certified straight leg into the goal; a finer lattice or another planner may still find one";
+          "certified straight leg into the goal";
       break;
     }
     case SearchStatus::NodeBudget:

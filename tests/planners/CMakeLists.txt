@@ -26,3 +26,9 @@ uavplan_add_test(uavplan_planner_completeness_tests planner_completeness_propert
 if(UAVPLAN_SANITIZE)
   target_compile_definitions(uavplan_planner_completeness_tests PRIVATE UAVPLAN_SANITIZED)
 endif()
+
+# Issue 34 decision 3: the random mountain pairs the paper's planner left unsolved while
+# another planner found a certified path; the plans judged by the test's own arithmetic.
+uavplan_add_test(uavplan_random_pair_completeness_tests random_pair_completeness_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/independent_judge.cpp)
+target_include_directories(uavplan_random_pair_completeness_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
