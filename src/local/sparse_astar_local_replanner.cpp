@@ -54,6 +54,7 @@ LocalResult SparseAStarLocalReplanner::replan(const LocalProblem& problem) {
   budget.time_budget_s = problem.time_budget_s;
   budget.stop = problem.stop;
   budget.node_budget = options_.node_budget;
+  budget.last_resorts = false;  // a replan in flight: PlannerOptions::last_resorts
   PlanResult plan = planner_.plan(query, budget);
   result.iterations = plan.stats.nodes_expanded;
   result.evaluations = plan.stats.nodes_generated;

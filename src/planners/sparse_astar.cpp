@@ -631,7 +631,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     }
   }
   // The last resorts: another planner's search, then the finest lattice.
-  if (options_.exhausted_refinement) {
+  if (options_.exhausted_refinement && options.last_resorts) {
     for (const SparseAStarOptions& lattice : last_resorts(options_, problem)) {
       if (found.status != SearchStatus::Exhausted || later_cut_short || options.stop.stop_requested()) break;
       search_again(lattice);

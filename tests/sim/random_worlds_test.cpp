@@ -693,7 +693,7 @@ MissionConfig mission_config() {
   MissionConfig c;
   c.global_options = {60.0, 30'000};
   c.simulation.local_time_budget_s = 60.0;
-  c.simulation.global_fallback_options = {60.0, 30'000};
+  c.simulation.global_fallback_options = {60.0, 30'000, {}, false};
   return c;
 }
 

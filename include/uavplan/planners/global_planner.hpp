@@ -58,6 +58,11 @@ struct PlannerOptions {
   /// A stop request ends the search as the time budget would (status TimeBudget, a reason
   /// that says it was stopped).
   StopToken stop{};
+  /// The sparse planners' last resorts before no path (another planner's search, then the
+  /// finest lattice: docs/planners.md, "No path only when the lattices have run out"). In
+  /// flight the replanners switch them off: there a decision's time counts, the hold exits
+  /// run a finer planner and grid A* of their own, and no path is answered by a safe hold.
+  bool last_resorts = true;
 };
 
 enum class PlanStatus {

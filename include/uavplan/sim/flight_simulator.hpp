@@ -73,7 +73,8 @@ struct SimulationOptions {
   /// When every local attempt fails, re-plan from the local start to the goal with the
   /// global planner (if one is given).
   bool global_fallback = true;
-  PlannerOptions global_fallback_options{10.0, 2'000'000};
+  /// The last resorts off: a decision in flight (PlannerOptions::last_resorts).
+  PlannerOptions global_fallback_options{10.0, 2'000'000, {}, false};
   /// SPEC §4.1: when no feasible continuation is found, hold in a validated loiter (or,
   /// where no hold fits, turn back to the start), and keep retrying from the hold.
   bool contingency = true;
