@@ -1,9 +1,9 @@
 // Scaling of global planning (issue 10, item 5): the paper's mountain terrain stretched
 // over squares of 50 to 200 km, planned on grids of 200 m to 25 m cells. Per case: the
 // planning map's build time and heap, one improved sparse A* plan (the timed loop) and its
-// expansions per second. Cases whose grid is over the 2e7-node cap are refused by the map
-// and reported as skipped. bench/tools/scaling_table.py turns the JSON output into the
-// table and plot of docs/performance.md.
+// expansions per second. Cases whose grids would take more than the default memory budget
+// (map_memory_budget.hpp) are refused by the map and reported as skipped. bench/tools/scaling_table.py turns the JSON
+// output into the table and plot of docs/performance.md.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -64,8 +64,11 @@ void BM_PlanScaling(benchmark::State& state) {
   const double cell_m = double(state.range(1));
   const double nodes = HeightGrid::node_count(MapBounds{0, side_km * 1000, 0, side_km * 1000}, cell_m);
   state.counters["nodes"] = nodes;
-  if (nodes > EquivalentDigitalMap::max_grid_nodes) {
-    state.SkipWithError("grid over the 2e7-node cap (refused by the map)");
+  MapSpec probe;
+  probe.bounds = MapBounds{0, side_km * 1000, 0, side_km * 1000};
+  probe.resolution_m = cell_m;
+  if (map_grid_bytes(probe) > probe.memory_budget_bytes) {
+    state.SkipWithError("grids over the default memory budget (refused by the map)");
     for (auto _ : state) {}
     return;
   }

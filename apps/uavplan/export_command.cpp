@@ -56,8 +56,14 @@ void export_run_directory(const std::filesystem::path& dir, const std::vector<st
   const std::filesystem::path scenario_path = dir / "scenario.yaml";
   if (!std::filesystem::is_regular_file(scenario_path))
     throw InputError(scenario_path.string(), "", "missing: the run directory must hold scenario.yaml");
+  (void)parse_mission_formats(formats);  // before the scenario (and its raster) is read
+  export_run_directory(dir, formats, load_scenario_file(scenario_path), out_dir);
+}
+
+void export_run_directory(const std::filesystem::path& dir, const std::vector<std::string>& formats,
+                          const Scenario& scenario, const std::filesystem::path& out_dir) {
+  if (formats.empty()) return;
   const auto chosen = parse_mission_formats(formats);
-  const Scenario scenario = load_scenario_file(scenario_path);
   const Trajectory waypoints = read_trajectory_csv(waypoint_file(dir));
   if (const std::string warning = default_origin_warning(scenario); !warning.empty())
     std::cerr << "uavplan: warning: " << warning << '\n';

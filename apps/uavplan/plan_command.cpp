@@ -147,7 +147,7 @@ int run_plan(const PlanCommandOptions& o) {
     if (result.trajectory.empty()) {
       std::cerr << "uavplan: warning: no trajectory, so no mission files were exported\n";
     } else {
-      export_run_directory(dir, o.export_formats);
+      export_run_directory(dir, o.export_formats, scenario);
     }
   }
   owned.keep();

@@ -149,7 +149,7 @@ int run_run(const RunOptions& options) {
     // waypoints.csv holds the final waypoints, or the reference when nothing was flown.
     const bool has_waypoints = run.flight ? !run.flight->final_waypoints.empty() : !run.global.trajectory.empty();
     if (has_waypoints) {
-      export_run_directory(dir, options.export_formats);
+      export_run_directory(dir, options.export_formats, scenario);
     } else {
       std::cerr << "uavplan: warning: no waypoints, so no mission files were exported\n";
     }

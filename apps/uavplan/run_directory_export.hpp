@@ -7,6 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
+namespace uavplan {
+struct Scenario;
+}
+
 namespace uavplan::cli {
 
 /// Adds `--export FORMAT` (qgc-plan, wpl, kml, geojson, csv or all; repeatable or
@@ -21,5 +25,9 @@ void check_export_formats(const std::vector<std::string>& formats);
 /// their paths; does nothing when `formats` is empty. Warns when the default origin is used.
 void export_run_directory(const std::filesystem::path& dir, const std::vector<std::string>& formats,
                           const std::filesystem::path& out_dir = {});
+/// The same for the scenario the command has already loaded (the one DIR/scenario.yaml
+/// holds): the command's map and raster are not read a second time.
+void export_run_directory(const std::filesystem::path& dir, const std::vector<std::string>& formats,
+                          const Scenario& scenario, const std::filesystem::path& out_dir = {});
 
 }  // namespace uavplan::cli

@@ -155,10 +155,12 @@ Scenario with_terrain(const Scenario& base, const py::handle& heights_object, do
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw InputError(source, "spacing", "must be a positive number of metres");
   const auto rows = static_cast<std::size_t>(heights.shape(0)), cols = static_cast<std::size_t>(heights.shape(1));
-  if (double(rows) * double(cols) > EquivalentDigitalMap::max_grid_nodes) {
+  // The map's memory budget (map_memory_budget.hpp) bounds the nodes, checked before a copy.
+  const double most_nodes = base.map.memory_budget_bytes / plainest_map_bytes_per_node();
+  if (double(rows) * double(cols) > most_nodes) {
     throw InputError(source, "heights",
-                     "has more nodes than a map may (" +
-                         std::to_string(static_cast<long long>(EquivalentDigitalMap::max_grid_nodes)) + ")");
+                     "has more nodes than the map's memory budget admits (" +
+                         std::to_string(static_cast<long long>(most_nodes)) + ")");
   }
   Scenario s = base;
   s.checked_map.reset();

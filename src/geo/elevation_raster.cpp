@@ -355,17 +355,25 @@ double bilinear_sample(const Window& w, double px, double py) noexcept {
          (w.at(c, r + 1) * (1 - fu) + w.at(c + 1, r + 1) * fu) * fv;
 }
 
-/// Lowest and highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
-void sample_range(const Window& w, double px0, double px1, double py0, double py1, double& lowest,
-                  double& highest) noexcept {
-  const long c0 = std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0);
-  const long c1 = std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0);
-  const long r0 = std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0);
-  const long r1 = std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0);
+/// The window's samples within one pixel of a pixel-space box: columns c0..c1, rows r0..r1.
+struct SampleSpan {
+  long c0 = 0, c1 = -1, r0 = 0, r1 = -1;
+  friend bool operator==(const SampleSpan&, const SampleSpan&) = default;
+};
+
+SampleSpan sample_span(const Window& w, double px0, double px1, double py0, double py1) noexcept {
+  return {std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0),
+          std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0),
+          std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0),
+          std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0)};
+}
+
+/// Lowest and highest sample of a span.
+void sample_range(const Window& w, const SampleSpan& s, double& lowest, double& highest) noexcept {
   float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (long r = r0; r <= r1; ++r) {
+  for (long r = s.r0; r <= s.r1; ++r) {
     const float* row = &w.heights[std::size_t(r * w.columns)];
-    for (long c = c0; c <= c1; ++c) {
+    for (long c = s.c0; c <= s.c1; ++c) {
       low = std::min(low, row[c]);
       high = std::max(high, row[c]);
     }
@@ -391,6 +399,11 @@ void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high
   };
   fill_row(0);
   fill_row(1);
+  // Neighbouring nodes of a grid finer than the raster mostly reach the same samples (at
+  // 30 m cells over 9 arc-second pixels, four nodes in five along a row): the span's range
+  // is taken once for them (the same samples give the same lowest and highest).
+  SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};  // no span: the first node takes its own
+  double last_lowest = 0.0, last_highest = 0.0;
   for (std::size_t j = 0; j < grid.rows(); ++j) {
     fill_row(j + 2);
     const auto& here = ring[(j + 1) % 3];
@@ -410,8 +423,12 @@ void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high
           py1 = std::max(py1, p[1]);
         }
       }
-      double lowest = 0.0, highest = 0.0;
-      sample_range(w, px0, px1, py0, py1, lowest, highest);
+      const SampleSpan span = sample_span(w, px0, px1, py0, py1);
+      if (!(span == last)) {
+        sample_range(w, span, last_lowest, last_highest);
+        last = span;
+      }
+      const double lowest = last_lowest, highest = last_highest;
       const double h =
           how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1]) : highest;
       grid.at(i, j) = h - datum_m;

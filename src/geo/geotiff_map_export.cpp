@@ -114,7 +114,8 @@ GeoTiffMapLayout geotiff_map_layout(const EquivalentDigitalMap& map, const GeoTi
   // size_t, a huge one would give a 1 x 1 raster far outside the map.
   const double columns = pixel_count(b.width_m(), s);
   const double rows = pixel_count(b.depth_m(), s);
-  if (!(columns * rows <= EquivalentDigitalMap::max_grid_nodes))
+  // As many pixels as the map's own budget admits nodes (map_memory_budget.hpp).
+  if (!(columns * rows <= map.spec().memory_budget_bytes / plainest_map_bytes_per_node()))
     throw InputError("", "pixel_size_m", "the pixel size gives more pixels than a map grid may hold");
   if (s > std::max(b.width_m(), b.depth_m()))
     throw InputError("", "pixel_size_m", "the pixel size is larger than the map");

@@ -40,24 +40,39 @@ std::size_t clamp_index(double v, std::size_t count) {
 }  // namespace
 
 void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, double y0_m, double cell_m,
-                                  std::size_t columns, std::size_t rows, std::span<double> out) {
+                                  std::size_t columns, std::size_t rows, std::span<double> out, double only_above_m) {
   constexpr double unknown = -std::numeric_limits<double>::infinity();
   if (columns == 0 || rows == 0 || out.size() < columns * rows || !(cell_m > 0.0)) return;
-  const HeightGrid& g = map.floor_grid();
+  // The grid's shape without dilating it: a floor dilated where it is read is dilated
+  // below only over the cells whose bound can matter.
+  const HeightGrid& shape = map.fused_grid();
   const double margin_m = map.lateral_margin_m();
-  const double sp = g.spacing_m();
-  const MapBounds& gb = g.bounds();
+  const double sp = shape.spacing_m();
+  const MapBounds& gb = shape.bounds();
+  const bool thresholded = only_above_m > unknown;
+  const HeightGrid* whole = thresholded ? nullptr : &map.floor_grid();
   // A bilinear patch is a convex combination of its four nodes, and outside the grid the
   // height clamps to the edge nodes: the smallest node of every patch a cell meets bounds
   // the floor grid over the cell from below.
   for (std::size_t j = 0; j < rows; ++j) {
     const double y_lo = y0_m + double(j) * cell_m;
-    const std::size_t r0 = clamp_index(std::floor((y_lo - gb.y_min_m) / sp), g.rows());
-    const std::size_t r1 = clamp_index(std::ceil((y_lo + cell_m - gb.y_min_m) / sp), g.rows());
+    const std::size_t r0 = clamp_index(std::floor((y_lo - gb.y_min_m) / sp), shape.rows());
+    const std::size_t r1 = clamp_index(std::ceil((y_lo + cell_m - gb.y_min_m) / sp), shape.rows());
     for (std::size_t i = 0; i < columns; ++i) {
       const double x_lo = x0_m + double(i) * cell_m;
-      const std::size_t c0 = clamp_index(std::floor((x_lo - gb.x_min_m) / sp), g.columns());
-      const std::size_t c1 = clamp_index(std::ceil((x_lo + cell_m - gb.x_min_m) / sp), g.columns());
+      const std::size_t c0 = clamp_index(std::floor((x_lo - gb.x_min_m) / sp), shape.columns());
+      const std::size_t c1 = clamp_index(std::ceil((x_lo + cell_m - gb.x_min_m) / sp), shape.columns());
+      const HeightGrid* floor = whole;
+      if (thresholded) {
+        // Every node read below, as a box (node_range of it holds them all).
+        const MapBounds nodes{shape.node_x_m(c0), shape.node_x_m(c1), shape.node_y_m(r0), shape.node_y_m(r1)};
+        if (map.floor_node_upper_bound_m(nodes) <= only_above_m) {
+          out[j * columns + i] = unknown;
+          continue;
+        }
+        floor = &map.floor_grid_over(nodes);
+      }
+      const HeightGrid& g = *floor;
       double low = std::numeric_limits<double>::infinity();
       for (std::size_t r = r0; r <= r1; ++r) {
         for (std::size_t c = c0; c <= c1; ++c) low = std::min(low, g.at(c, r));

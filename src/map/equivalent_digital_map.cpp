@@ -50,10 +50,12 @@ void check_spec(const MapSpec& spec, double margin_m) {
     throw std::invalid_argument("lateral margin must be in [0, " +
                                 std::to_string(EquivalentDigitalMap::max_lateral_margin_m) + "] m");
   }
-  const double nodes = HeightGrid::node_count(b, spec.resolution_m);
-  if (nodes > EquivalentDigitalMap::max_grid_nodes) {
-    throw std::invalid_argument("map grid would have " + std::to_string(nodes) + " nodes, more than the limit of " +
-                                std::to_string(EquivalentDigitalMap::max_grid_nodes));
+  // Before anything is allocated: the budget bounds the map's size (the node cap of before).
+  const double bytes = map_grid_bytes(spec);
+  if (!(bytes <= spec.memory_budget_bytes)) {
+    throw std::invalid_argument("map grids would take about " + std::to_string(std::llround(bytes / 1048576.0)) +
+                                " MB, more than the memory budget of " +
+                                std::to_string(std::llround(spec.memory_budget_bytes / 1048576.0)) + " MB");
   }
 }
 
@@ -162,12 +164,16 @@ void EquivalentDigitalMap::fuse_layers() {
   fused_ = ground_;
   bool raised = false;
   for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
-  // The planning map is dilated whole, at once: a search reads much of it, and a query
+  // A small planning map is dilated whole, at once: a search reads much of it, and a query
   // of a grid dilated everywhere skips the tile checks (measured: lazily, the paper
-  // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). The
-  // maps derived from it in flight are dilated where they are read.
+  // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). A large
+  // one is read along a corridor, and is dilated there (FloorBuild), as the maps derived
+  // from it in flight are.
   floor_.reset(*fused_, margin_m_);
-  (void)floor_.everywhere(*fused_);
+  const bool whole = spec_.floor_build == FloorBuild::whole ||
+                     (spec_.floor_build == FloorBuild::automatic &&
+                      double(fused_->columns()) * double(fused_->rows()) <= whole_floor_max_nodes);
+  if (whole) (void)floor_.everywhere(*fused_);
   if (raised) writable(fused_).rebuild_summary();  // else it is the ground's, built with it
   index_buildings();
 }
@@ -354,7 +360,14 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
     box.y_min_m = std::min(box.y_min_m, p.y());
     box.y_max_m = std::max(box.y_max_m, p.y());
   }
-  const HeightGrid& grid = finite ? floor_.over(*fused_, box) : floor_.everywhere(*fused_);
+  // A long leg's samples span a box much larger than the cells round them: each point is
+  // then made ready on its own, as clearance_floor_m would.
+  const bool one_by_one = finite && floor_.too_wide_to_fill(box);
+  if (one_by_one) {
+    for (const Vec3& p : points) (void)floor_.at_point(*fused_, p.x(), p.y());
+  }
+  const HeightGrid& grid = one_by_one ? floor_.at_point(*fused_, box.x_min_m, box.y_min_m)
+                                      : (finite ? floor_.over(*fused_, box) : floor_.everywhere(*fused_));
   // need - (z - h) is monotone in h and the floor is the highest of the grid and the roofs
   // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
   // own is at most 0 cannot change it and needs no distance (nor do those under the
@@ -446,7 +459,27 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
   return best;
 }
 
+double EquivalentDigitalMap::floor_node_upper_bound_m(const MapBounds& box) const {
+  // The nodes of node_range(box) lie within a cell of the box. A NaN node makes the
+  // dilation near it +inf (max_on_piece's "never clear"), so it bounds nothing.
+  const HeightGrid& fused = *fused_;
+  std::size_t i0, i1, j0, j1;
+  fused.node_range(floor_.reach(box.grown(fused.spacing_m())), i0, i1, j0, j1);
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t j = j0; j <= j1; ++j) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const double v = fused.at(i, j);
+      if (!(v == v)) return std::numeric_limits<double>::infinity();
+      top = std::max(top, v);
+    }
+  }
+  return top;
+}
+
 double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
+  // The summary of a box this wide is never read (more blocks than it bounds): +inf, as
+  // summary_max_in would say once the box had been dilated for nothing.
+  if (floor_.too_wide_to_fill(box)) return std::numeric_limits<double>::infinity();
   double top = floor_.over(*fused_, box).summary_max_in(box);
   if (!(top < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
   // Within a building's grown footprint the floor is its roof.

@@ -20,11 +20,14 @@ HeightGrid::HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m)
   // every point inside the bounds lies between nodes.
   columns_ = static_cast<std::size_t>(std::ceil(bounds.width_m() / spacing_m - 1e-9)) + 1;
   rows_ = static_cast<std::size_t>(std::ceil(bounds.depth_m() / spacing_m - 1e-9)) + 1;
-  if (std::bit_cast<std::uint64_t>(fill_m) == 0) {
-    values_ = decltype(values_)(columns_ * rows_);  // calloc's zeros, no page touched
-  } else {
-    values_.assign(columns_ * rows_, fill_m);
-  }
+  size_storage();  // calloc's zeros, no page touched
+  if (std::bit_cast<std::uint64_t>(fill_m) != 0) std::fill(values_.begin(), values_.end(), fill_m);
+}
+
+void HeightGrid::size_storage() {
+  storage_tile_columns_ = (columns_ + storage_tile - 1) / storage_tile;
+  const std::size_t tile_rows = (rows_ + storage_tile - 1) / storage_tile;
+  values_ = decltype(values_)(storage_tile_columns_ * tile_rows * storage_tile * storage_tile);
 }
 
 HeightGrid HeightGrid::zeros_shaped_like(const HeightGrid& other) {
@@ -33,7 +36,7 @@ HeightGrid HeightGrid::zeros_shaped_like(const HeightGrid& other) {
   out.spacing_m_ = other.spacing_m_;
   out.columns_ = other.columns_;
   out.rows_ = other.rows_;
-  out.values_ = decltype(out.values_)(other.values_.size());
+  out.size_storage();
   return out;
 }
 
@@ -42,8 +45,7 @@ double HeightGrid::max_node_in(const MapBounds& box) const noexcept {
   node_range(box, i0, i1, j0, j1);
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t j = j0; j <= j1; ++j) {
-    const double* row = &values_[j * columns_];
-    for (std::size_t i = i0; i <= i1; ++i) best = std::max(best, row[i]);
+    for (std::size_t i = i0; i <= i1; ++i) best = std::max(best, at(i, j));
   }
   return best;
 }
@@ -53,9 +55,9 @@ double HeightGrid::min_node_in(const MapBounds& box) const noexcept {
   node_range(box, i0, i1, j0, j1);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t j = j0; j <= j1; ++j) {
-    const double* row = &values_[j * columns_];
     for (std::size_t i = i0; i <= i1; ++i) {
-      best = row[i] == row[i] ? std::min(best, row[i]) : -std::numeric_limits<double>::infinity();
+      const double v = at(i, j);
+      best = v == v ? std::min(best, v) : -std::numeric_limits<double>::infinity();
     }
   }
   return best;
@@ -170,7 +172,7 @@ void HeightGrid::refresh_summary_block(std::size_t bi, std::size_t bj) noexcept 
   bool poisoned = false;  // NaN poisons the block: never a bound below the truth
   for (std::size_t j = j0; j <= j1 && !poisoned; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
-      const double v = values_[j * columns_ + i];
+      const double v = values_[index(i, j)];  // not at(): a non-const read marks the summary stale
       poisoned |= std::isnan(v);
       lo = std::min(lo, v);
       hi = std::max(hi, v);

@@ -76,31 +76,42 @@ const HeightGrid& LazyDilatedGrid::nodes() const noexcept {
 }
 
 void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
-  // Another thread may be filling the source's tiles: copy a consistent state. A grid
-  // dilated everywhere is never written by reads, so its copies (a campaign's flights
-  // each copy the planning map) need not wait for each other, and share its nodes.
+  // A grid dilated everywhere is never written by reads, so its copies (a campaign's
+  // flights each copy the planning map) need not wait for each other, and share its nodes.
+  // One that is not starts again with nothing dilated: the owner's copy has the same field,
+  // so the same values come back where the copy reads, and a large planning map dilated
+  // along its search corridor (FloorBuild) is not copied whole (its pages, zero where
+  // nothing was read, would all be touched) for a flight that reads another corridor.
   std::unique_lock guard(other.lock_, std::defer_lock);
   const bool shareable = other.all_ready_.load(std::memory_order_acquire);
   if (!shareable) guard.lock();
   dilator_ = other.dilator_;
-  if (shareable || !other.grid_) {
-    grid_ = other.grid_;
-  } else {
-    grid_ = std::make_shared<HeightGrid>(*other.grid_);
-  }
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
   tiles_per_m_ = other.tiles_per_m_;
   const std::size_t tiles = tile_columns_ * tile_rows_;
   ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
   around_ready_ = tiles ? std::make_unique<std::atomic<std::uint8_t>[]>(tiles) : nullptr;
-  for (std::size_t t = 0; t < tiles; ++t) {
-    ready_[t].store(other.ready_[t].load(std::memory_order_relaxed));
-    around_ready_[t].store(other.around_ready_[t].load(std::memory_order_relaxed));
+  if (shareable || !other.grid_) {
+    grid_ = other.grid_;
+    for (std::size_t t = 0; t < tiles; ++t) {
+      ready_[t].store(1, std::memory_order_relaxed);
+      around_ready_[t].store(1, std::memory_order_relaxed);
+    }
+    block_known_ = other.block_known_;
+    ready_count_ = other.ready_count_;
+    all_ready_.store(other.all_ready_.load());
+    return;
   }
-  block_known_ = other.block_known_;
-  ready_count_ = other.ready_count_;
-  all_ready_.store(other.all_ready_.load());
+  grid_ = std::make_shared<HeightGrid>(HeightGrid::zeros_shaped_like(*other.grid_));
+  grid_->clear_summary();
+  for (std::size_t t = 0; t < tiles; ++t) {
+    ready_[t].store(0, std::memory_order_relaxed);
+    around_ready_[t].store(0, std::memory_order_relaxed);
+  }
+  block_known_.assign(other.block_known_.size(), 0);
+  ready_count_ = 0;
+  all_ready_.store(tiles == 0, std::memory_order_release);
 }
 
 void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
@@ -189,6 +200,24 @@ const HeightGrid& LazyDilatedGrid::over_tiles(const HeightGrid& field, const Map
         return *grid_;
       }
     }
+  }
+  return *grid_;
+}
+
+const HeightGrid& LazyDilatedGrid::over_piece(const HeightGrid& field, const PathPiece& piece) const {
+  const MapBounds box = piece.horizontal_bounds();
+  if (piece.is_arc() || !too_wide_to_fill(box)) return over_tiles(field, box);
+  // The cells a line crosses lie in the boxes of its stretches of at most a tile each way;
+  // over_tiles' guard covers the rounding of where the walk puts them.
+  const Vec2 a = piece.from, d = piece.to - piece.from;
+  const double tile_m = 1.0 / tiles_per_m_;
+  const auto steps = static_cast<std::size_t>(std::ceil(std::max(std::abs(d.x()), std::abs(d.y())) / tile_m));
+  Vec2 p = a;
+  for (std::size_t k = 1; k <= steps; ++k) {
+    const Vec2 q = k == steps ? piece.to : Vec2(a + d * (double(k) / double(steps)));
+    (void)over_tiles(field, MapBounds{std::min(p.x(), q.x()), std::max(p.x(), q.x()), std::min(p.y(), q.y()),
+                                      std::max(p.y(), q.y())});
+    p = q;
   }
   return *grid_;
 }

@@ -69,12 +69,14 @@ void CostToGoGrid::build(const PlanningProblem& pb) {
   x0_m_ = region.x_min_m;
   y0_m_ = region.y_min_m;
 
-  floor_bound_m_.assign(columns_ * rows_, 0.0);
-  clearance_floor_lower_bounds(*map, x0_m_, y0_m_, cell_m_, columns_, rows_, floor_bound_m_);
   // A flyable point has z - floor >= clearance - tolerance and z <= ceiling (validator's
   // point_ok and piece_ok); a floor above the difference rules out the whole column.
   const double highest_floor_m = ceiling.value_m - pb.validator.band_allowance_m() -
                                  pb.validator.required_clearance_m() + 2.0 * length_tolerance_m + 1e-6;
+  floor_bound_m_.assign(columns_ * rows_, 0.0);
+  // Only whether a bound is above highest_floor_m is asked: a floor dilated where it is
+  // read is then dilated only where the ground comes near the ceiling.
+  clearance_floor_lower_bounds(*map, x0_m_, y0_m_, cell_m_, columns_, rows_, floor_bound_m_, highest_floor_m);
   const Vec2 s = horizontal(pb.start);
   free_.assign(columns_ * rows_, 0);
   blocked_count_ = 0;

@@ -422,6 +422,27 @@ HeightReference read_height_reference(const Reader& r, const YAML::Node& n, cons
   r.fail(join(path, key), "must be above_datum or above_ground, got '" + ref + "'");
 }
 
+FloorBuild read_floor_build(const Reader& r, const YAML::Node& n, const std::string& path) {
+  if (!Reader::has(n, "floor_build")) return FloorBuild::automatic;
+  const std::string how = r.text(n["floor_build"], join(path, "floor_build"));
+  if (how == "automatic") return FloorBuild::automatic;
+  if (how == "whole") return FloorBuild::whole;
+  if (how == "on_demand") return FloorBuild::on_demand;
+  r.fail(join(path, "floor_build"), "must be automatic, whole or on_demand, got '" + how + "'");
+}
+
+/// The map's size is bounded by the memory of its grids (map_memory_budget.hpp): refused
+/// at the resolution, with the budget's own field named.
+void check_memory_budget(const Reader& r, const MapSpec& spec, const std::string& path) {
+  const double bytes = map_grid_bytes(spec);
+  if (bytes <= spec.memory_budget_bytes) return;
+  const auto mb = [](double b) { return format_number(std::round(b / 1048576.0 * 10.0) / 10.0); };
+  r.fail(join(path, "resolution_m"), "the map's grids would take about " + mb(bytes) + " MB, more than the limit of " +
+                                         mb(spec.memory_budget_bytes) + " MB (" + join(path, "memory_budget_mb") +
+                                         "); use a coarser resolution or a smaller area, or raise " +
+                                         join(path, "memory_budget_mb") + " if the machine has the memory");
+}
+
 /// The ground of the scenario as read so far (the buildings come after every ground
 /// layer): the elevation raster, else eqs. 8-9, sampled under footprints on the map's grid.
 class ScenarioGround {
@@ -662,9 +683,10 @@ std::vector<NoFlyZone> read_airspace_zones(const Reader& r, const YAML::Node& n,
 
 MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, std::vector<std::string>& notes,
                  std::vector<std::filesystem::path>& files) {
-  r.expect_map(n, path,
-               {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain", "peaks", "threats",
-                "buildings", "building_height_reference", "no_fly_zones", "airspace"});
+  r.expect_map(
+      n, path,
+      {"bounds", "resolution_m", "horizontal_unit_m", "elevation", "base_terrain", "peaks", "threats", "buildings",
+       "building_height_reference", "no_fly_zones", "airspace", "memory_budget_mb", "floor_build"});
   MapSpec spec;
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
@@ -673,12 +695,17 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
                                            " m x " + format_number(spec.bounds.depth_m()) + " m)");
   }
   const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
-  const double node_limit = std::min(r.limits().max_grid_nodes, EquivalentDigitalMap::max_grid_nodes);
-  if (!(nodes <= node_limit)) {
-    r.fail(join(path, "resolution_m"), "the map grid would have " + format_number(nodes) +
-                                           " nodes, more than the limit of " + format_number(node_limit) +
-                                           "; use a coarser resolution or a smaller area");
+  if (!(nodes <= r.limits().max_grid_nodes)) {
+    r.fail(join(path, "resolution_m"),
+           "the map grid would have " + format_number(nodes) + " nodes, more than the limit of " +
+               format_number(r.limits().max_grid_nodes) + "; use a coarser resolution or a smaller area");
   }
+  if (Reader::has(n, "memory_budget_mb")) {
+    spec.memory_budget_bytes = r.positive(n, path, "memory_budget_mb") * 1048576.0;
+  }
+  spec.floor_build = read_floor_build(r, n, path);
+  // Before the raster is read; once more with the threats when all is read.
+  check_memory_budget(r, spec, path);
   spec.horizontal_unit_m = r.positive_or(n, path, "horizontal_unit_m", spec.horizontal_unit_m);
   if (Reader::has(n, "base_terrain")) {
     spec.base_terrain = read_base_terrain(r, n["base_terrain"], join(path, "base_terrain"));
@@ -727,6 +754,7 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
       }
     }
   }
+  check_memory_budget(r, spec, path);
   return spec;
 }
 

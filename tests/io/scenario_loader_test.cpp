@@ -395,6 +395,32 @@ TEST(ScenarioLoader, RejectsTooManyItems) {
   expect_error(tiny_with(peaks + "]\n"), "map.peaks", "more than the limit");
 }
 
+TEST(ScenarioLoader, TheMapsSizeIsBoundedByAMemoryBudgetTheScenarioCanSet) {
+  // 10,404 nodes of three grids (ground, low ground, floor) at 8.25 bytes a node: 0.25 MB.
+  expect_error(tiny_with("  memory_budget_mb: 0.1\n"), "map.resolution_m",
+               "about 0.2 MB, more than the limit of 0.1 MB (map.memory_budget_mb)");
+  const Scenario s = load_scenario_text(tiny_with("  memory_budget_mb: 0.3\n"), "inline.yaml");
+  EXPECT_EQ(s.map.memory_budget_bytes, 0.3 * 1048576.0);
+  expect_error(tiny_with("  memory_budget_mb: -1\n"), "map.memory_budget_mb", "");
+  // 50 km square at 10 m (2.5 x 10^7 nodes, over the 2 x 10^7 of the old node cap) fits the
+  // default budget.
+  const Scenario large = load_scenario_text(
+      "map:\n  bounds: {x_min_m: 0, x_max_m: 50000, y_min_m: 0, y_max_m: 50000}\n  resolution_m: 10\n"
+      "start: {x_m: 100, y_m: 100, z_m: 50}\ngoal: {x_m: 900, y_m: 900, z_m: 50}\n",
+      "inline.yaml");
+  EXPECT_GT(HeightGrid::node_count(large.map.bounds, large.map.resolution_m), 2.0e7);
+  ASSERT_TRUE(large.checked_map);
+  EXPECT_FALSE(large.checked_map->floor_dilated_everywhere());
+}
+
+TEST(ScenarioLoader, ReadsWhenTheFloorIsDilated) {
+  EXPECT_EQ(load_scenario_text(tiny_with(""), "inline.yaml").map.floor_build, FloorBuild::automatic);
+  EXPECT_EQ(load_scenario_text(tiny_with("  floor_build: whole\n"), "inline.yaml").map.floor_build, FloorBuild::whole);
+  EXPECT_EQ(load_scenario_text(tiny_with("  floor_build: on_demand\n"), "inline.yaml").map.floor_build,
+            FloorBuild::on_demand);
+  expect_error(tiny_with("  floor_build: lazy\n"), "map.floor_build", "must be automatic, whole or on_demand");
+}
+
 TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
   // The tiny map is 1 km square at 10 m cells; the loader counts (1000 / 10 + 2)^2 =
   // 10,404 nodes (HeightGrid::node_count, which allows a node past each far edge).
@@ -408,7 +434,8 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
     EXPECT_EQ(e.field(), "map.resolution_m");
     EXPECT_NE(e.reason().find("10404 nodes, more than the limit of 10403"), std::string::npos) << e.what();
   }
-  // 100 km square at 10 m: 10^8 nodes, past the library's own bound whatever the caller asks.
+  // 100 km square at 10 m: 10^8 nodes, 2.4 GB of grids, past the default memory budget
+  // whatever the caller asks.
   const std::string huge =
       "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
       "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
@@ -419,7 +446,7 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
   } catch (const InputError& e) {
     // The loader's own refusal, before any map is built, at the library's bound.
     EXPECT_EQ(e.field(), "map.resolution_m") << e.what();
-    EXPECT_NE(e.reason().find("more than the limit of 20000000"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("more than the limit of 2048 MB (map.memory_budget_mb)"), std::string::npos) << e.what();
   }
 }
 

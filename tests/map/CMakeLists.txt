@@ -4,6 +4,7 @@ uavplan_add_test(uavplan_map_tests
   ellipse_distance_test.cpp
   equivalent_digital_map_test.cpp
   exact_check_property_test.cpp
+  floor_build_test.cpp
   flyable_path_test.cpp
   footprint_ground_test.cpp
   lazy_dilated_grid_test.cpp

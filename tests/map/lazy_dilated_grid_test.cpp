@@ -176,7 +176,7 @@ TEST(LazyDilatedGrid, AChangedFieldIsDilatedAgainWhereItsDilationCanChange) {
   expect_whole_grid_matches(lazy, field, ref);
 }
 
-TEST(LazyDilatedGrid, ACopyKeepsWhatWasDilatedAndGoesOnExactly) {
+TEST(LazyDilatedGrid, ACopyOfAPartlyDilatedGridGoesOnExactly) {
   const Case c(120, 100, 9, 14.0);
   const HeightGrid& field = c.field;
   const HeightGrid& ref = c.ref;

@@ -27,11 +27,11 @@ namespace uavplan {
 /// the lateral margin (grid_dilation.hpp) and a building index over footprints grown by
 /// it; no-fly footprints are buffered exactly at query time. A pop-up threat forgets the
 /// floor only where it can change it, and that is dilated again where a query next reads
-/// (LazyDilatedGrid).
+/// (LazyDilatedGrid). A large planning map is dilated where it is read too
+/// (MapSpec::floor_build), with the same values; its size is bounded by the memory its grids
+/// take (MapSpec::memory_budget_bytes, map_memory_budget.hpp).
 class EquivalentDigitalMap final : public MapQuery {
  public:
-  /// Largest grid accepted, in nodes per layer (about 0.6 GiB over all layers).
-  static constexpr double max_grid_nodes = 2.0e7;
   /// Largest lateral margin accepted, metres (a margin is a safety distance, not a
   /// planning-area change).
   static constexpr double max_lateral_margin_m = 5000.0;
@@ -105,6 +105,16 @@ class EquivalentDigitalMap final : public MapQuery {
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
   /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
   const HeightGrid& floor_grid() const { return floor_.everywhere(*fused_); }
+  /// The floor grid, exact at the nodes of node_range(box) and the blocks over them; the
+  /// rest may not be dilated yet (LazyDilatedGrid::over).
+  const HeightGrid& floor_grid_over(const MapBounds& box) const { return floor_.over(*fused_, box); }
+  /// At or above every node of floor_grid() in node_range(box), dilating nothing: the
+  /// largest fused node within the dilation's reach of the box (a dilated node is the
+  /// highest bilinear value within the margin, so a node value of the cells there);
+  /// +inf when a NaN node is there.
+  double floor_node_upper_bound_m(const MapBounds& box) const;
+  /// Whether the floor has been dilated everywhere (for tests and reports).
+  bool floor_dilated_everywhere() const noexcept { return floor_.dilated_everywhere(); }
 
  private:
   struct WithoutFloor {};

@@ -33,9 +33,15 @@ class HeightGrid {
   /// Writing a node makes the block summary stale until rebuild_summary().
   double& at(std::size_t i, std::size_t j) noexcept {
     summary_stale_ = true;
-    return values_[j * columns_ + i];
+    return values_[index(i, j)];
   }
-  double at(std::size_t i, std::size_t j) const noexcept { return values_[j * columns_ + i]; }
+  double at(std::size_t i, std::size_t j) const noexcept { return values_[index(i, j)]; }
+
+  /// Nodes are stored a square of storage_tile x storage_tile at a time (8 KB, two pages;
+  /// LazyDilatedGrid's tile): a grid written along a corridor, as a floor dilated where it
+  /// is read is, touches the pages of the tiles there, where rows of nodes would have it
+  /// touch a page or two of every row it crosses (all of them, for a route along a map).
+  static constexpr std::size_t storage_tile = 32;
 
   /// Inline: every map query comes here.
   double bilinear(double x_m, double y_m) const noexcept {
@@ -87,7 +93,7 @@ class HeightGrid {
   // summary is then never stale as a whole, and a block it has not refreshed is unknown
   // (no bound, as for a NaN node).
   /// Writes a node and leaves the summary as it is.
-  void set_keeping_summary(std::size_t i, std::size_t j, double v) noexcept { values_[j * columns_ + i] = v; }
+  void set_keeping_summary(std::size_t i, std::size_t j, double v) noexcept { values_[index(i, j)] = v; }
   /// Every block unknown.
   void clear_summary();
   /// Block (bi, bj) from its nodes, or unknown again. Blocks are summary_block cells wide;
@@ -106,7 +112,18 @@ class HeightGrid {
   double spacing_m_ = 1.0;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
-  std::vector<double, ZeroPageAllocator<double>> values_;
+  std::size_t storage_tile_columns_ = 0;
+  std::vector<double, ZeroPageAllocator<double>> values_;  ///< tile by tile, each row-major
+
+  static constexpr std::size_t tile_shift = 5;  // log2(storage_tile)
+  static_assert(std::size_t{1} << tile_shift == storage_tile);
+  std::size_t index(std::size_t i, std::size_t j) const noexcept {
+    constexpr std::size_t mask = storage_tile - 1;
+    return (((j >> tile_shift) * storage_tile_columns_ + (i >> tile_shift)) << (2 * tile_shift)) |
+           ((j & mask) << tile_shift) | (i & mask);
+  }
+  /// Sizes the storage for columns_ x rows_ (whole tiles), zeros from calloc.
+  void size_storage();
   // Block summary: min and max of the nodes of each summary_block x summary_block cells.
   std::size_t block_columns_ = 0;
   std::size_t block_rows_ = 0;

@@ -28,7 +28,10 @@ namespace uavplan {
 /// A copy of a grid dilated everywhere shares its nodes (a flight's map and a judge's are
 /// copies of the planning map, and most never change its floor): a shared grid is never
 /// written, since reads write only a grid that is not yet dilated everywhere, and reset()
-/// and forget() give this copy nodes of its own first.
+/// and forget() give this copy nodes of its own first. A copy of a grid not yet dilated
+/// everywhere starts with nothing dilated (the owner's copy has the same field, so the same
+/// values come back where it reads): a planning map dilated along its search corridor is
+/// not copied whole for each flight.
 class LazyDilatedGrid {
  public:
   /// Tiles are this many summary blocks wide, so a tile's blocks are its own.
@@ -56,11 +59,22 @@ class LazyDilatedGrid {
     if (all_ready_.load(std::memory_order_acquire)) return *grid_;
     return over_tiles(field, box);
   }
-  /// over() the piece's horizontal box, which is computed only if the grid is not yet
-  /// dilated everywhere (an arc's box costs a few trigonometric calls).
+  /// The grid, exact at every node a query along the piece reads (max_on_piece): over() the
+  /// piece's horizontal box, or for a long diagonal line, whose box is too large for the
+  /// block summary to be read (more than HeightGrid::max_summary_blocks blocks), the tiles
+  /// along the line alone (a search's straight line across a country would otherwise dilate
+  /// the rectangle it spans). Computed only if the grid is not yet dilated everywhere.
   const HeightGrid& over(const HeightGrid& field, const PathPiece& piece) const {
     if (all_ready_.load(std::memory_order_acquire)) return *grid_;
-    return over_tiles(field, piece.horizontal_bounds());
+    return over_piece(field, piece);
+  }
+  /// Whether a box is one over() would rather not fill whole: at least five summary blocks
+  /// each way (so more than HeightGrid::max_summary_blocks of them, and the block summary
+  /// over it is never read) and not dilated everywhere yet.
+  bool too_wide_to_fill(const MapBounds& box) const noexcept {
+    if (all_ready_.load(std::memory_order_acquire) || tile_columns_ == 0) return false;
+    const double wide_m = 5.0 * double(HeightGrid::summary_block) * grid_->spacing_m();
+    return box.width_m() >= wide_m && box.depth_m() >= wide_m;
   }
   /// The grid, exact at the nodes a bilinear query at (x, y) reads: over() for a point,
   /// checked with one flag (the hot query: a point's floor).
@@ -79,6 +93,10 @@ class LazyDilatedGrid {
   }
   /// The grid, exact everywhere.
   const HeightGrid& everywhere(const HeightGrid& field) const;
+  /// Whether every tile is dilated (a query then checks nothing).
+  bool dilated_everywhere() const noexcept { return all_ready_.load(std::memory_order_acquire); }
+  /// The box within which the field can change the dilation of the nodes inside `box`.
+  MapBounds reach(const MapBounds& box) const { return dilator_.reach(box); }
 
  private:
   void copy_from(const LazyDilatedGrid& other);
@@ -88,6 +106,7 @@ class LazyDilatedGrid {
   /// The whole grid in one pass, when nothing is ready yet (under the lock).
   void fill_whole(const HeightGrid& field) const;
   const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
+  const HeightGrid& over_piece(const HeightGrid& field, const PathPiece& piece) const;
   /// The tile along an axis of `tiles` holding position f (in tiles), clamped.
   static std::size_t tile_of(double f, std::size_t tiles) noexcept {
     return f > 0.0 ? std::size_t(std::int64_t(f < double(tiles - 1) ? f : double(tiles - 1))) : std::size_t{0};

@@ -7,7 +7,9 @@
 #include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/building.hpp"
+#include "uavplan/map/floor_build.hpp"
 #include "uavplan/map/grid_terrain.hpp"
+#include "uavplan/map/map_memory_budget.hpp"
 #include "uavplan/map/no_fly_zone.hpp"
 #include "uavplan/map/threat.hpp"
 
@@ -30,6 +32,11 @@ struct MapSpec {
   std::vector<Threat> threats;
   std::vector<Building> buildings;
   std::vector<NoFlyZone> no_fly_zones;
+  /// The most the map's grids may take, bytes (map_grid_bytes; the scenario's
+  /// map.memory_budget_mb).
+  double memory_budget_bytes = default_map_memory_budget_bytes;
+  /// When the floor is dilated: the same results either way (the scenario's map.floor_build).
+  FloorBuild floor_build = FloorBuild::automatic;
 
   /// Layer by layer; the elevation grid is compared by identity (it is shared and
   /// immutable, and comparing 10^7 samples would cost what it is meant to save).

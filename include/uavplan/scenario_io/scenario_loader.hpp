@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,13 +11,14 @@
 
 namespace uavplan {
 
-/// What the loader lets a scenario ask for. The default is the library's own bound; a
-/// caller with less memory or time (a fuzzer, a service loading untrusted files) can
-/// lower it, and a larger map is then refused with the same InputError as one past the
-/// library's bound.
+/// What the loader lets a scenario ask for. The map's own bound is the memory of its grids
+/// (map.memory_budget_mb, map_memory_budget.hpp); a caller with less memory or time (a
+/// fuzzer, a service loading untrusted files) can bound its nodes too, and a larger map is
+/// then refused with the same InputError at map.resolution_m.
 struct ScenarioLimits {
-  /// Nodes of the map grid (bounds / resolution_m), checked before anything is built.
-  double max_grid_nodes = EquivalentDigitalMap::max_grid_nodes;
+  /// Nodes of the map grid (bounds / resolution_m), checked before anything is built; no
+  /// bound but the memory budget by default.
+  double max_grid_nodes = std::numeric_limits<double>::infinity();
   /// Values (mappings, lists and scalars) of the YAML document, counted in a streaming
   /// pass before the tree is built: yaml-cpp's tree costs about 0.5 KB a value, so this
   /// bounds the loader's memory whatever the file holds (docs/performance.md, "Memory per

@@ -1,0 +1,98 @@
+// Issue 34: a planning map whose floor is dilated where it is read (FloorBuild::on_demand)
+// plans exactly as one dilated whole, waypoint for waypoint and J to the last bit, on the
+// paper scenes, real-gabon and the Finnish corridor at 100 m. Both plans must succeed: a
+// comparison of two failures would prove nothing.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "uavplan/scenario_io/scenario_loader.hpp"
+#include "uavplan/uavplan.hpp"
+
+namespace uavplan {
+namespace {
+
+const std::string scenarios = std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/";
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Scenario with_floor_build(Scenario s, FloorBuild how) {
+  s.map.floor_build = how;
+  return s;
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+/// Plans the scenario on both floors and compares everything a plan reports.
+void expect_same_plans(const Scenario& scenario, bool expect_lazy_somewhere) {
+  const Mission whole(with_floor_build(scenario, FloorBuild::whole));
+  const Mission lazy(with_floor_build(scenario, FloorBuild::on_demand));
+  ASSERT_TRUE(whole.map().floor_dilated_everywhere());
+  const PlanResult a = whole.plan();
+  const PlanResult b = lazy.plan();
+  ASSERT_TRUE(a.found()) << scenario.name << ": " << a.reason;
+  ASSERT_TRUE(b.found()) << scenario.name << ": " << b.reason;
+  // The lazy map really was lazy: the search and the judge read a corridor of it.
+  if (expect_lazy_somewhere) { EXPECT_FALSE(lazy.map().floor_dilated_everywhere()) << scenario.name; }
+  ASSERT_EQ(a.trajectory.points.size(), b.trajectory.points.size()) << scenario.name;
+  for (std::size_t k = 0; k < a.trajectory.points.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_TRUE(same_bits(a.trajectory.points[k][c], b.trajectory.points[k][c]))
+          << scenario.name << " waypoint " << k << " coordinate " << c << ": " << a.trajectory.points[k][c] << " vs "
+          << b.trajectory.points[k][c];
+    }
+  }
+  EXPECT_TRUE(same_bits(a.cost.total, b.cost.total))
+      << scenario.name << ": J " << a.cost.total << " vs " << b.cost.total;
+  EXPECT_TRUE(same_bits(a.cost.length_m, b.cost.length_m)) << scenario.name;
+  EXPECT_TRUE(same_bits(a.cost.exposure_m, b.cost.exposure_m)) << scenario.name;
+  EXPECT_EQ(a.verdict.feasible(), b.verdict.feasible()) << scenario.name;
+  EXPECT_TRUE(same_bits(a.verdict.min_clearance_m, b.verdict.min_clearance_m)) << scenario.name;
+  EXPECT_EQ(a.verdict.violations.size(), b.verdict.violations.size()) << scenario.name;
+  EXPECT_EQ(a.stats.nodes_expanded, b.stats.nodes_expanded) << scenario.name;
+}
+
+TEST(FloorBuildExactness, PaperScenesPlanTheSameOnAFloorDilatedWhereItIsRead) {
+  for (const char* name : {"paper-mountain.yaml", "paper-urban.yaml"}) {
+    expect_same_plans(load_scenario_file(scenarios + name), false);
+  }
+}
+
+TEST(FloorBuildExactness, RealGabonPlansTheSameOnAFloorDilatedWhereItIsRead) {
+  expect_same_plans(load_scenario_file(scenarios + "real-gabon.yaml"), false);
+}
+
+TEST(FloorBuildExactness, TheFinnishCorridorAt100mPlansTheSameOnAFloorDilatedWhereItIsRead) {
+  std::string text = text_of(scenarios + "real-finland.yaml");
+  const std::string::size_type at = text.find("\n  resolution_m: ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string::size_type end = text.find('\n', at + 1);
+  text.replace(at, end - at, "\n  resolution_m: 100");
+  const Scenario s = load_scenario_text(text, "real-finland-100m.yaml", scenarios);
+  ASSERT_EQ(s.map.resolution_m, 100.0);
+  expect_same_plans(s, true);
+}
+
+TEST(FloorBuildExactness, AutomaticDilatesTheSmallMapsWholeAndTheLargeOnesWhereRead) {
+  EXPECT_TRUE(Mission::builtin("paper-mountain").map().floor_dilated_everywhere());
+  std::string text = text_of(scenarios + "real-finland.yaml");
+  const std::string::size_type at = text.find("\n  resolution_m: ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at + 1) - at, "\n  resolution_m: 150");
+  const Scenario s = load_scenario_text(text, "real-finland-150m.yaml", scenarios);
+  ASSERT_EQ(s.map.floor_build, FloorBuild::automatic);
+  ASSERT_GT(HeightGrid::node_count(s.map.bounds, s.map.resolution_m), whole_floor_max_nodes);
+  EXPECT_FALSE(Mission(s).map().floor_dilated_everywhere());
+}
+
+}  // namespace
+}  // namespace uavplan
