@@ -14,6 +14,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
+#include "uavplan/map/tile_filler.hpp"
 #include "gdal_library.hpp"
 
 namespace uavplan {
@@ -386,7 +387,7 @@ void sample_range(const Window& w, const SampleSpan& s, double& lowest, double& 
 /// the planning ground (the resampling's), into `low` and `high` each node's lowest and
 /// highest sample within one grid cell of it plus one pixel, whatever the resampling (high
 /// only under the bilinear resampling: the conservative one's planning ground is it).
-void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high, const Window& w,
+void resample(HeightGrid& grid, HeightGrid* low, std::optional<HeightGrid>& high, const Window& w,
               const NodePixels& nodes, ElevationResampling how, double datum_m) {
   // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
   // in a ring so that each node row is interpolated once.
@@ -432,11 +433,53 @@ void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high
       const double h =
           how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1]) : highest;
       grid.at(i, j) = h - datum_m;
-      low.at(i, j) = lowest - datum_m;
+      if (low) low->at(i, j) = lowest - datum_m;
       if (high) high->at(i, j) = highest - datum_m;
     }
   }
 }
+
+/// The low envelope of resample() a tile at a time, where a query first reads it: each
+/// node the lowest sample of the same span, taken from the same pixel coordinates of the
+/// node and its eight neighbours (a minimum and a maximum, so in any order the same), so
+/// the same values as resample() writes.
+class RasterLowFiller final : public TileFiller {
+ public:
+  RasterLowFiller(Window w, NodePixels nodes, double datum_m)
+      : w_(std::move(w)), nodes_(std::move(nodes)), datum_m_(datum_m) {
+    w_.is_void = {};  // settled before: the samples alone are read
+  }
+
+  void fill(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, HeightGrid& out) const override {
+    SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};
+    double lowest = 0.0, highest = 0.0;
+    for (std::size_t j = j0; j <= j1; ++j) {
+      for (std::size_t i = i0; i <= i1; ++i) {
+        double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
+        for (std::size_t dj = 0; dj < 3; ++dj) {
+          for (std::size_t di = 0; di < 3; ++di) {
+            const auto p = nodes_.at(i + di, j + dj);  // shifted indices, as resample's rows
+            px0 = std::min(px0, p[0]);
+            px1 = std::max(px1, p[0]);
+            py0 = std::min(py0, p[1]);
+            py1 = std::max(py1, p[1]);
+          }
+        }
+        const SampleSpan span = sample_span(w_, px0, px1, py0, py1);
+        if (!(span == last)) {
+          sample_range(w_, span, lowest, highest);
+          last = span;
+        }
+        out.set_keeping_summary(i, j, lowest - datum_m_);
+      }
+    }
+  }
+
+ private:
+  Window w_;
+  NodePixels nodes_;
+  double datum_m_;
+};
 
 const char* resampling_name(ElevationResampling how) {
   return how == ElevationResampling::Bilinear ? "bilinear" : "conservative";
@@ -489,20 +532,26 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
   const Refusal& refuse = raster.refuse;
   const GdalApi& gdal = raster.gdal;
   HeightGrid grid(bounds, spacing_m);
-  const NodePixels nodes(gdal, raster.mapping, grid, refuse);
+  NodePixels nodes(gdal, raster.mapping, grid, refuse);
   Window window = read_window(gdal, raster.ds.get(), nodes, raster.mapping, refuse);
   if (request.voids == ElevationVoids::FillFromRim) {
     fill_voids(window, refuse);
   } else {
     refuse_voids(window, raster.mapping, refuse);
   }
-  HeightGrid low(bounds, spacing_m);
   std::optional<HeightGrid> high;
   if (request.resampling != ElevationResampling::Conservative) high.emplace(bounds, spacing_m);
-  resample(grid, low, high, window, nodes, request.resampling, frame.origin().altitude_m);
+  const double datum_m = frame.origin().altitude_m;
   const std::string description = request.file.filename().string() + " (" +
                                   gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(raster.ds.get())) + ", " +
                                   resampling_name(request.resampling) + " resampling)";
+  if (request.low_on_demand) {
+    resample(grid, nullptr, high, window, nodes, request.resampling, datum_m);
+    auto low = std::make_shared<const RasterLowFiller>(std::move(window), std::move(nodes), datum_m);
+    return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
+  }
+  HeightGrid low(bounds, spacing_m);
+  resample(grid, &low, high, window, nodes, request.resampling, datum_m);
   return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
 }
 

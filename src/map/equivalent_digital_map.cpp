@@ -93,6 +93,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
       // the ground, and the raster holds it too, so a threat that tops it copies it first.
       ground_ = spec_.elevation->shared_grid();
       low_ground_ = spec_.elevation->shared_low_grid();
+      lazy_low_ground_ = spec_.elevation->lazy_low_grid();  // the spec holds the raster, so it lives as long
       fuse_layers();
     } else {
       build_ground(*spec_.elevation);
@@ -126,6 +127,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(const EquivalentDigitalMap& other, do
       margin_m_(lateral_margin_m),
       ground_(other.ground_),
       low_ground_(other.low_ground_),
+      lazy_low_ground_(other.lazy_low_ground_),
       threat_field_(other.threat_field_),
       fused_(other.fused_),
       revision_(other.revision_),
@@ -302,6 +304,7 @@ void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
 double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const { return ground_->bilinear(x_m, y_m); }
 
 double EquivalentDigitalMap::low_ground_height_m(double x_m, double y_m) const {
+  if (lazy_low_ground_ != nullptr) return lazy_low_ground_->at_point(*ground_, x_m, y_m).bilinear(x_m, y_m);
   return low_ground_->bilinear(x_m, y_m);
 }
 
@@ -491,7 +494,8 @@ double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
 }
 
 PieceExtremum EquivalentDigitalMap::max_height_above_ground(const PathPiece& piece, const PieceQuery& query) const {
-  return low_ground_->max_on_piece(piece, -1.0, 1.0, query);
+  const HeightGrid& low = lazy_low_ground_ != nullptr ? lazy_low_ground_->over(*ground_, piece) : *low_ground_;
+  return low.max_on_piece(piece, -1.0, 1.0, query);
 }
 
 double EquivalentDigitalMap::threat_probability(const Vec3& p) const {

@@ -26,11 +26,20 @@ GridTerrain::GridTerrain(HeightGrid grid, HeightGrid low_grid, std::optional<Hei
       high_grid_(high_grid ? summarised(std::move(*high_grid)) : grid_),
       description_(std::move(description)) {}
 
+GridTerrain::GridTerrain(HeightGrid grid, std::shared_ptr<const TileFiller> low_filler,
+                         std::optional<HeightGrid> high_grid, std::string description)
+    : grid_(summarised(std::move(grid))),
+      high_grid_(high_grid ? summarised(std::move(*high_grid)) : grid_),
+      lazy_low_(std::make_unique<LazyDilatedGrid>()),
+      description_(std::move(description)) {
+  lazy_low_->reset(std::move(low_filler), *grid_);
+}
+
 GridTerrain::GridTerrain(HeightGrid grid, std::string description)
     : grid_(summarised(std::move(grid))), low_grid_(grid_), high_grid_(grid_), description_(std::move(description)) {}
 
 void GridTerrain::sample_low_nodes(HeightGrid& grid) const {
-  const HeightGrid& low = *low_grid_;
+  const HeightGrid& low = low_grid();
   if (same_nodes(grid, low)) {
     for (std::size_t j = 0; j < grid.rows(); ++j)
       for (std::size_t i = 0; i < grid.columns(); ++i) grid.at(i, j) = low.at(i, j);

@@ -35,6 +35,7 @@ LazyDilatedGrid& LazyDilatedGrid::operator=(const LazyDilatedGrid& other) {
 
 LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
     : dilator_(std::move(other.dilator_)),
+      filler_(std::move(other.filler_)),
       grid_(std::move(other.grid_)),
       tile_columns_(other.tile_columns_),
       tile_rows_(other.tile_rows_),
@@ -50,6 +51,7 @@ LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
 LazyDilatedGrid& LazyDilatedGrid::operator=(LazyDilatedGrid&& other) noexcept {
   if (this == &other) return *this;
   dilator_ = std::move(other.dilator_);
+  filler_ = std::move(other.filler_);
   grid_ = std::move(other.grid_);
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
@@ -86,6 +88,7 @@ void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
   const bool shareable = other.all_ready_.load(std::memory_order_acquire);
   if (!shareable) guard.lock();
   dilator_ = other.dilator_;
+  filler_ = other.filler_;
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
   tiles_per_m_ = other.tiles_per_m_;
@@ -114,8 +117,14 @@ void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
   all_ready_.store(tiles == 0, std::memory_order_release);
 }
 
+void LazyDilatedGrid::reset(std::shared_ptr<const TileFiller> filler, const HeightGrid& shape) {
+  reset(shape, 0.0);
+  filler_ = std::move(filler);
+}
+
 void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
   dilator_ = GridDilator(radius_m, field.spacing_m());
+  filler_.reset();
   // The field's shape, zeros that touch no page: every node is written before it is
   // read, and a lazy floor is written only along the corridor that is read.
   grid_ = std::make_shared<HeightGrid>(HeightGrid::zeros_shaped_like(field));
@@ -250,8 +259,13 @@ void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {
     for (std::size_t ti = ti0; ti <= ti1; ++ti) {
       if (ready_[tj * tile_columns_ + ti].load(std::memory_order_relaxed)) continue;
-      dilator_.dilate(field, ti * tile_nodes, last_node_of_tile(ti, grid.columns()), tj * tile_nodes,
-                      last_node_of_tile(tj, grid.rows()), grid);
+      const std::size_t i0 = ti * tile_nodes, i1 = last_node_of_tile(ti, grid.columns());
+      const std::size_t j0 = tj * tile_nodes, j1 = last_node_of_tile(tj, grid.rows());
+      if (filler_) {
+        filler_->fill(i0, i1, j0, j1, grid);
+      } else {
+        dilator_.dilate(field, i0, i1, j0, j1, grid);
+      }
       filled.push_back(tj * tile_columns_ + ti);
       filled_now[tj * tile_columns_ + ti] = 1;
     }
@@ -295,7 +309,11 @@ void LazyDilatedGrid::fill_whole(const HeightGrid& field) const {
   // Nothing is ready, so no reader looks at any node or block: the grid is dilated in one
   // pass as dilate_height_grid does (one window for a wide stencil, not one per tile).
   HeightGrid& grid = *grid_;  // not shared: not dilated everywhere
-  dilator_.dilate(field, 0, grid.columns() - 1, 0, grid.rows() - 1, grid);
+  if (filler_) {
+    filler_->fill(0, grid.columns() - 1, 0, grid.rows() - 1, grid);
+  } else {
+    dilator_.dilate(field, 0, grid.columns() - 1, 0, grid.rows() - 1, grid);
+  }
   grid.rebuild_summary();
   std::fill(block_known_.begin(), block_known_.end(), std::uint8_t{1});
   const std::size_t tiles = tile_columns_ * tile_rows_;

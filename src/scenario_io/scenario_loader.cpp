@@ -608,7 +608,8 @@ class GroundEnvelopes {
       // The high envelope is the planning grid itself under the conservative resampling,
       // a grid of the raster's own under the bilinear one.
       high_ = std::shared_ptr<const HeightGrid>(spec.elevation, &spec.elevation->high_grid());
-      low_ = spec.elevation->shared_low_grid();
+      // Filled everywhere if it is filled where read: zones above ground are few and wide.
+      low_ = std::shared_ptr<const HeightGrid>(spec.elevation, &spec.elevation->low_grid());
       return;
     }
     const AnalyticTerrain analytic(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);

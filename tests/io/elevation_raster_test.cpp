@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -334,6 +335,41 @@ TEST(ElevationRaster, RealGabonsLowGroundAgainstTheRawTile) {
   EXPECT_GT(below.n, 150000u);
   EXPECT_GE(below.min, 0.0) << "the low ground is above a raw sample";
   EXPECT_GE(above.min, 0.0) << "the planning ground is below a raw sample";
+}
+
+TEST(ElevationRaster, ALowGroundFilledWhereReadIsTheOneFilledWhole) {
+  // Issue 34: the low envelope is resampled a tile at a time where it is first read; every
+  // node and every block bound of it must be the whole resampling's, under both rules.
+  const LocalGeodeticFrame frame(GeoOrigin{0.545, 10.275, 0.0});
+  for (const ElevationResampling how : {ElevationResampling::Conservative, ElevationResampling::Bilinear}) {
+    ElevationRequest whole_request = request_for(shared_dem / "N00E010.hgt", how);
+    whole_request.low_on_demand = false;
+    const auto whole = load_elevation(whole_request, frame, square(6000), 70.0);
+    const auto lazy = load_elevation(request_for(shared_dem / "N00E010.hgt", how), frame, square(6000), 70.0);
+    ASSERT_EQ(whole->lazy_low_grid(), nullptr);
+    ASSERT_NE(lazy->lazy_low_grid(), nullptr);
+    // Points first (tiles filled one by one), then the whole grid.
+    std::mt19937_64 rng(34);
+    std::uniform_real_distribution<double> u(-6100.0, 6100.0);
+    for (int k = 0; k < 500; ++k) {
+      const double x = u(rng), y = u(rng);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(lazy->low_height_m(x, y)),
+                std::bit_cast<std::uint64_t>(whole->low_height_m(x, y)))
+          << x << ", " << y;
+    }
+    const HeightGrid& a = whole->low_grid();
+    const HeightGrid& b = lazy->low_grid();
+    ASSERT_EQ(a.columns(), b.columns());
+    ASSERT_EQ(a.rows(), b.rows());
+    for (std::size_t j = 0; j < a.rows(); ++j)
+      for (std::size_t i = 0; i < a.columns(); ++i)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(a.at(i, j)), std::bit_cast<std::uint64_t>(b.at(i, j))) << i << ", " << j;
+    for (int k = 0; k < 200; ++k) {
+      const double x = u(rng), y = u(rng);
+      const MapBounds box{x, x + 300.0, y, y + 200.0};
+      ASSERT_EQ(a.summary_max_in(box), b.summary_max_in(box));
+    }
+  }
 }
 
 TEST(ElevationRaster, AnotherProjectionIsTransformed) {

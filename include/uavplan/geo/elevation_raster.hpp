@@ -40,6 +40,10 @@ struct ElevationRequest {
   std::filesystem::path file;
   ElevationResampling resampling = ElevationResampling::Conservative;
   ElevationVoids voids = ElevationVoids::Refuse;
+  /// The low envelope resampled a tile at a time where it is first read (the same values
+  /// as resampled whole; a plan under ceilings above the datum reads little of it), or
+  /// whole with the planning ground.
+  bool low_on_demand = true;
   /// The scenario file and field named in errors.
   std::string scenario_file;
   std::string field = "map.elevation";

@@ -98,7 +98,9 @@ class EquivalentDigitalMap final : public MapQuery {
   const HeightGrid& ground_grid() const noexcept { return *ground_; }
   /// The low envelope of the ground (MapQuery::low_ground_height_m): the same grid object
   /// as ground_grid() where the two agree at every node.
-  const HeightGrid& low_ground_grid() const noexcept { return *low_ground_; }
+  const HeightGrid& low_ground_grid() const {
+    return lazy_low_ground_ != nullptr ? lazy_low_ground_->everywhere(*ground_) : *low_ground_;
+  }
   const HeightGrid& threat_grid() const noexcept { return *threat_field_; }
   /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
   const HeightGrid& fused_grid() const noexcept { return *fused_; }
@@ -167,6 +169,9 @@ class EquivalentDigitalMap final : public MapQuery {
   // touch a grid another map shares (a non-const at() marks the block summary stale).
   std::shared_ptr<const HeightGrid> ground_;
   std::shared_ptr<const HeightGrid> low_ground_;  ///< the low envelope; ground_ where they agree
+  /// The raster's low envelope filled where read (GridTerrain::lazy_low_grid), instead of
+  /// low_ground_; owned by spec_.elevation.
+  const LazyDilatedGrid* lazy_low_ground_ = nullptr;
   std::shared_ptr<const HeightGrid> threat_field_;
   std::shared_ptr<const HeightGrid> fused_;
   LazyDilatedGrid floor_;  ///< of *fused_

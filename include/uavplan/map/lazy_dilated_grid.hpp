@@ -9,11 +9,13 @@
 #include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/tile_filler.hpp"
 
 namespace uavplan {
 
 /// The dilation of a height field (dilate_height_grid), computed a tile of nodes at a time
-/// when a query first reads there. A flight's maps are read along a corridor: the judge's
+/// when a query first reads there (or any grid a TileFiller writes a tile at a time: a
+/// raster's low envelope). A flight's maps are read along a corridor: the judge's
 /// map along the flown track, the flight's map round a pop-up after it is fused, a search's
 /// map where the search went, so most of a grid is never dilated at all. Every node read
 /// holds exactly the value the whole dilation gives it, and the block summary over it is
@@ -48,6 +50,10 @@ class LazyDilatedGrid {
   /// The dilation of `field` by radius_m, nothing computed yet. Every later call takes
   /// the same field (the owner's), changed only between calls to forget().
   void reset(const HeightGrid& field, double radius_m);
+  /// A grid of `shape`'s shape whose nodes `filler` writes a tile at a time where a query
+  /// first reads (a raster's low envelope); the field the queries pass is then only the
+  /// shape (pass `shape` itself), and forget() is not used.
+  void reset(std::shared_ptr<const TileFiller> filler, const HeightGrid& shape);
   /// The field changed inside `box`: the nodes whose dilation that can alter are computed
   /// again when next read.
   void forget(const HeightGrid& field, const MapBounds& box);
@@ -122,6 +128,7 @@ class LazyDilatedGrid {
   static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0, std::size_t& t1) noexcept;
 
   GridDilator dilator_;
+  std::shared_ptr<const TileFiller> filler_;  ///< the nodes' source instead of the dilation, if set
   /// Shared between copies only while dilated everywhere (never written then); null before
   /// the first reset. Reads fill the nodes of a grid that is not shared.
   std::shared_ptr<HeightGrid> grid_;
