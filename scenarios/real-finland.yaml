@@ -5,13 +5,14 @@
 # way. docs/real-terrain.md ("Large areas") measures it; docs/scenario-format.md explains
 # every field.
 #
-# Cell size: 50 m, the finest round size the map's cap of 2 x 10^7 nodes
-# (EquivalentDigitalMap::max_grid_nodes) admits for this area: 1,501 x 10,801 = 16.2 million
-# nodes (46 m would be 19.2 million, 45 m 20.0 million and is refused, 30 m 45 million).
-# The raster itself is coarser (9 arc-seconds: 278 m north-south, 139 m east-west at 60 N),
-# so finer cells than 50 m would add nodes, not terrain; with the conservative resampling a
-# node takes the highest sample within a cell and a pixel of it, so 50 m cells raise the
-# planning ground over the raster less than 100 m cells do.
+# Cell size: 30 m, finer than the raster either way (9 arc-seconds: 278 m north-south,
+# 117-139 m east-west between 65 and 60 N): 2,501 x 18,001 = 45 million nodes. The map's
+# node cap of 2 x 10^7 is gone (issue 34): its
+# grids take about 1.1 GB at most (map.memory_budget_mb, default 2048), and what a plan
+# touches is less, as the floor and the low ground are built where they are read
+# (docs/real-terrain.md, "Large areas"). With the conservative resampling a node takes the
+# highest sample within a cell and a pixel of it, so finer cells raise the planning ground
+# over the raster less than coarser ones.
 #
 # The ground is low (0-265 m AMSL in the corridor); the ceiling of 400 m AMSL and the 40 m
 # clearance leave the route free over it. Restricted areas (no limits in the file: from the
@@ -26,7 +27,7 @@ format_version: 1
 name: real-finland
 description: >-
   Helsinki-Vantaa to Oulu (514 km) over the 9 arc-second DEM of Finland, 75 km x 540 km at
-  50 m cells (16.2 million nodes), ceiling 400 m AMSL, the AIP's restricted areas from a
+  30 m cells (45 million nodes), ceiling 400 m AMSL, the AIP's restricted areas from a
   GeoJSON file and a pop-up radar sensed in flight.
 seed: 3
 # Half way between the two airports; altitude 0 makes the local z an altitude above mean sea
@@ -35,7 +36,7 @@ geo_origin: {latitude_deg: 62.62365, longitude_deg: 25.15895, altitude_m: 0}
 
 map:
   bounds: {x_min_m: -37500, x_max_m: 37500, y_min_m: -270000, y_max_m: 270000}
-  resolution_m: 50
+  resolution_m: 30
   elevation:
     # A lossless crop of the mosaic (24.3-26.0 E, 60.1-65.2 N, 680 x 2,040 samples, 665 KB),
     # made by scenarios/tools/make_real_finland_data.sh; see scenarios/data/README.md.

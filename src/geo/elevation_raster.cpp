@@ -405,25 +405,30 @@ void resample(HeightGrid& grid, HeightGrid* low, std::optional<HeightGrid>& high
   // is taken once for them (the same samples give the same lowest and highest).
   SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};  // no span: the first node takes its own
   double last_lowest = 0.0, last_highest = 0.0;
+  // Per shifted column, the extremes of the pixel coordinates over the three node rows
+  // (lowest x, highest x, lowest y, highest y): a node's square is three such columns.
+  // Minima and maxima, so the same in any order as over the nine nodes one by one.
+  std::vector<std::array<double, 4>> column(width);
   for (std::size_t j = 0; j < grid.rows(); ++j) {
     fill_row(j + 2);
     const auto& here = ring[(j + 1) % 3];
+    const auto& r0 = ring[j % 3];
+    const auto& r1 = ring[(j + 1) % 3];
+    const auto& r2 = ring[(j + 2) % 3];
+    for (std::size_t i = 0; i < width; ++i) {
+      column[i] = {std::min({r0[i][0], r1[i][0], r2[i][0]}), std::max({r0[i][0], r1[i][0], r2[i][0]}),
+                   std::min({r0[i][1], r1[i][1], r2[i][1]}), std::max({r0[i][1], r1[i][1], r2[i][1]})};
+    }
     for (std::size_t i = 0; i < grid.columns(); ++i) {
       // The node's bilinear weight reaches its eight neighbours: bound that square. Any
       // point of the node's cells is inside it, and the raster's bilinear value there
       // blends four samples within a pixel of the point, so within this reach: the
       // highest bounds it from above (conservative), the lowest from below (low).
-      double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
-      for (std::size_t dj = 0; dj < 3; ++dj) {
-        const auto& row = ring[(j + dj) % 3];
-        for (std::size_t di = 0; di < 3; ++di) {
-          const auto& p = row[i + di];
-          px0 = std::min(px0, p[0]);
-          px1 = std::max(px1, p[0]);
-          py0 = std::min(py0, p[1]);
-          py1 = std::max(py1, p[1]);
-        }
-      }
+      const auto& a = column[i];
+      const auto& b = column[i + 1];
+      const auto& c = column[i + 2];
+      const double px0 = std::min({a[0], b[0], c[0]}), px1 = std::max({a[1], b[1], c[1]});
+      const double py0 = std::min({a[2], b[2], c[2]}), py1 = std::max({a[3], b[3], c[3]});
       const SampleSpan span = sample_span(w, px0, px1, py0, py1);
       if (!(span == last)) {
         sample_range(w, span, last_lowest, last_highest);

@@ -1,5 +1,6 @@
 // Country scale (issue 34): `uavplan plan scenarios/real-finland.yaml --export geojson`,
-// Helsinki-Vantaa to Oulu over 75 km x 540 km at 50 m cells, then the exported path checked
+// Helsinki-Vantaa to Oulu over 75 km x 540 km at 30 m cells (45 million nodes, past the old
+// node cap: the planning map is built where it is read), then the exported path checked
 // with the test's own reader (GDAL for the pixels, not the map code): clearance over the
 // highest of the four raw samples round every point, the ceiling, and no point inside a
 // restricted area (the test's own point-in-polygon over the GeoJSON's rings). The shipped
