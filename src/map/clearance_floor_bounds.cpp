@@ -49,7 +49,9 @@ void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, 
   const double margin_m = map.lateral_margin_m();
   const double sp = shape.spacing_m();
   const MapBounds& gb = shape.bounds();
-  const bool thresholded = only_above_m > unknown;
+  // A floor dilated everywhere is read as it is: the fused nodes' bound would cost more
+  // than it saves (and the answers above only_above_m are the same either way).
+  const bool thresholded = only_above_m > unknown && !map.floor_dilated_everywhere();
   const HeightGrid* whole = thresholded ? nullptr : &map.floor_grid();
   // A bilinear patch is a convex combination of its four nodes, and outside the grid the
   // height clamps to the edge nodes: the smallest node of every patch a cell meets bounds

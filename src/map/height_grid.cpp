@@ -25,6 +25,11 @@ HeightGrid::HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m)
 }
 
 void HeightGrid::size_storage() {
+  if (double(columns_) * double(rows_) <= tiled_storage_min_nodes) {
+    storage_tile_columns_ = 0;
+    values_ = decltype(values_)(columns_ * rows_);
+    return;
+  }
   storage_tile_columns_ = (columns_ + storage_tile - 1) / storage_tile;
   const std::size_t tile_rows = (rows_ + storage_tile - 1) / storage_tile;
   values_ = decltype(values_)(storage_tile_columns_ * tile_rows * storage_tile * storage_tile);

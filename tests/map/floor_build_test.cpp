@@ -2,11 +2,14 @@
 // dilated whole, and the memory budget bounds a map's size in place of a node cap.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "uavplan/map/clearance_floor_bounds.hpp"
@@ -93,6 +96,41 @@ TEST(FloorBuild, ThresholdedFloorBoundsRuleOutTheSameCellsWithoutDilatingTheRest
   EXPECT_GT(above, 0u);
   EXPECT_GT(below, 0u);
   EXPECT_FALSE(lazy.floor_dilated_everywhere());
+}
+
+TEST(HeightGridStorage, AGridStoredInTilesAnswersAsOneStoredInRows) {
+  // 1,100 x 1,000 nodes, over tiled_storage_min_nodes: stored in 32 x 32 tiles, the last
+  // ones partial. Its twin of the same values is cut into grids of rows (each under the
+  // threshold) to compare against: nodes, bilinear heights, node extremes and summaries.
+  const double spacing = 10.0;
+  HeightGrid tiled(MapBounds{0.0, 10990.0, 0.0, 9990.0}, spacing);
+  ASSERT_EQ(tiled.columns(), 1100u);
+  ASSERT_EQ(tiled.rows(), 1000u);
+  ASSERT_GT(double(tiled.columns()) * double(tiled.rows()), HeightGrid::tiled_storage_min_nodes);
+  // Rows 300..699 only, 1,100 x 400 = 440,000 nodes: stored in rows.
+  HeightGrid rows(MapBounds{0.0, 10990.0, 3000.0, 6990.0}, spacing);
+  ASSERT_LE(double(rows.columns()) * double(rows.rows()), HeightGrid::tiled_storage_min_nodes);
+  const auto h = [](std::size_t i, std::size_t j) {
+    return std::sin(0.013 * double(i)) * 300.0 + 0.7 * double(j % 97);
+  };
+  for (std::size_t j = 0; j < tiled.rows(); ++j)
+    for (std::size_t i = 0; i < tiled.columns(); ++i) tiled.at(i, j) = h(i, j);
+  for (std::size_t j = 0; j < rows.rows(); ++j)
+    for (std::size_t i = 0; i < rows.columns(); ++i) rows.at(i, j) = h(i, j + 300);
+  tiled.rebuild_summary();
+  rows.rebuild_summary();
+  for (std::size_t j = 0; j < tiled.rows(); ++j)
+    for (std::size_t i = 0; i < tiled.columns(); ++i)
+      ASSERT_EQ(std::as_const(tiled).at(i, j), h(i, j)) << i << ", " << j;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(0.0, 10900.0), y(3050.0, 6900.0), size(0.0, 400.0);
+  for (int k = 0; k < 500; ++k) {
+    const double x0 = x(rng), y0 = y(rng);
+    ASSERT_TRUE(same_bits(tiled.bilinear(x0, y0), rows.bilinear(x0, y0)));
+    const MapBounds box{x0, std::min(x0 + size(rng), 10990.0), y0, std::min(y0 + size(rng), 6990.0)};
+    ASSERT_EQ(tiled.max_node_in(box), rows.max_node_in(box));
+    ASSERT_EQ(tiled.min_node_in(box), rows.min_node_in(box));
+  }
 }
 
 TEST(MapMemoryBudget, AMapOverItsBudgetIsRefusedBeforeAnythingIsAllocated) {

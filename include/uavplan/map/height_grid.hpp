@@ -37,11 +37,14 @@ class HeightGrid {
   }
   double at(std::size_t i, std::size_t j) const noexcept { return values_[index(i, j)]; }
 
-  /// Nodes are stored a square of storage_tile x storage_tile at a time (8 KB, two pages;
-  /// LazyDilatedGrid's tile): a grid written along a corridor, as a floor dilated where it
-  /// is read is, touches the pages of the tiles there, where rows of nodes would have it
-  /// touch a page or two of every row it crosses (all of them, for a route along a map).
+  /// A grid of more than tiled_storage_min_nodes nodes stores them a square of
+  /// storage_tile x storage_tile at a time (8 KB, two pages; LazyDilatedGrid's tile): a grid
+  /// written along a corridor, as a floor dilated where it is read is, touches the pages of
+  /// the tiles there, where rows of nodes would have it touch a page or two of every row it
+  /// crosses (all of them, for a route along a map). A smaller grid keeps rows of nodes: it
+  /// is read nearly everywhere anyway.
   static constexpr std::size_t storage_tile = 32;
+  static constexpr double tiled_storage_min_nodes = 1048576.0;
 
   /// Inline: every map query comes here.
   double bilinear(double x_m, double y_m) const noexcept {
@@ -112,12 +115,13 @@ class HeightGrid {
   double spacing_m_ = 1.0;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
-  std::size_t storage_tile_columns_ = 0;
-  std::vector<double, ZeroPageAllocator<double>> values_;  ///< tile by tile, each row-major
+  std::size_t storage_tile_columns_ = 0;                   ///< 0: rows of nodes
+  std::vector<double, ZeroPageAllocator<double>> values_;  ///< tile by tile, each row-major; or row by row
 
   static constexpr std::size_t tile_shift = 5;  // log2(storage_tile)
   static_assert(std::size_t{1} << tile_shift == storage_tile);
   std::size_t index(std::size_t i, std::size_t j) const noexcept {
+    if (storage_tile_columns_ == 0) return j * columns_ + i;  // the same for every query of a grid: predicted
     constexpr std::size_t mask = storage_tile - 1;
     return (((j >> tile_shift) * storage_tile_columns_ + (i >> tile_shift)) << (2 * tile_shift)) |
            ((j & mask) << tile_shift) | (i & mask);
