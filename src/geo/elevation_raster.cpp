@@ -14,6 +14,7 @@
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
+#include "uavplan/map/tile_filler.hpp"
 #include "gdal_library.hpp"
 
 namespace uavplan {
@@ -355,17 +356,25 @@ double bilinear_sample(const Window& w, double px, double py) noexcept {
          (w.at(c, r + 1) * (1 - fu) + w.at(c + 1, r + 1) * fu) * fv;
 }
 
-/// Lowest and highest sample within one pixel of the pixel-space box [px0, px1] x [py0, py1].
-void sample_range(const Window& w, double px0, double px1, double py0, double py1, double& lowest,
-                  double& highest) noexcept {
-  const long c0 = std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0);
-  const long c1 = std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0);
-  const long r0 = std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0);
-  const long r1 = std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0);
+/// The window's samples within one pixel of a pixel-space box: columns c0..c1, rows r0..r1.
+struct SampleSpan {
+  long c0 = 0, c1 = -1, r0 = 0, r1 = -1;
+  friend bool operator==(const SampleSpan&, const SampleSpan&) = default;
+};
+
+SampleSpan sample_span(const Window& w, double px0, double px1, double py0, double py1) noexcept {
+  return {std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0),
+          std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0),
+          std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0),
+          std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0)};
+}
+
+/// Lowest and highest sample of a span.
+void sample_range(const Window& w, const SampleSpan& s, double& lowest, double& highest) noexcept {
   float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (long r = r0; r <= r1; ++r) {
+  for (long r = s.r0; r <= s.r1; ++r) {
     const float* row = &w.heights[std::size_t(r * w.columns)];
-    for (long c = c0; c <= c1; ++c) {
+    for (long c = s.c0; c <= s.c1; ++c) {
       low = std::min(low, row[c]);
       high = std::max(high, row[c]);
     }
@@ -378,7 +387,7 @@ void sample_range(const Window& w, double px0, double px1, double py0, double py
 /// the planning ground (the resampling's), into `low` and `high` each node's lowest and
 /// highest sample within one grid cell of it plus one pixel, whatever the resampling (high
 /// only under the bilinear resampling: the conservative one's planning ground is it).
-void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high, const Window& w,
+void resample(HeightGrid& grid, HeightGrid* low, std::optional<HeightGrid>& high, const Window& w,
               const NodePixels& nodes, ElevationResampling how, double datum_m) {
   // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
   // in a ring so that each node row is interpolated once.
@@ -391,35 +400,91 @@ void resample(HeightGrid& grid, HeightGrid& low, std::optional<HeightGrid>& high
   };
   fill_row(0);
   fill_row(1);
+  // Neighbouring nodes of a grid finer than the raster mostly reach the same samples (at
+  // 30 m cells over 9 arc-second pixels, four nodes in five along a row): the span's range
+  // is taken once for them (the same samples give the same lowest and highest).
+  SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};  // no span: the first node takes its own
+  double last_lowest = 0.0, last_highest = 0.0;
+  // Per shifted column, the extremes of the pixel coordinates over the three node rows
+  // (lowest x, highest x, lowest y, highest y): a node's square is three such columns.
+  // Minima and maxima, so the same in any order as over the nine nodes one by one.
+  std::vector<std::array<double, 4>> column(width);
   for (std::size_t j = 0; j < grid.rows(); ++j) {
     fill_row(j + 2);
     const auto& here = ring[(j + 1) % 3];
+    const auto& r0 = ring[j % 3];
+    const auto& r1 = ring[(j + 1) % 3];
+    const auto& r2 = ring[(j + 2) % 3];
+    for (std::size_t i = 0; i < width; ++i) {
+      column[i] = {std::min({r0[i][0], r1[i][0], r2[i][0]}), std::max({r0[i][0], r1[i][0], r2[i][0]}),
+                   std::min({r0[i][1], r1[i][1], r2[i][1]}), std::max({r0[i][1], r1[i][1], r2[i][1]})};
+    }
     for (std::size_t i = 0; i < grid.columns(); ++i) {
       // The node's bilinear weight reaches its eight neighbours: bound that square. Any
       // point of the node's cells is inside it, and the raster's bilinear value there
       // blends four samples within a pixel of the point, so within this reach: the
       // highest bounds it from above (conservative), the lowest from below (low).
-      double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
-      for (std::size_t dj = 0; dj < 3; ++dj) {
-        const auto& row = ring[(j + dj) % 3];
-        for (std::size_t di = 0; di < 3; ++di) {
-          const auto& p = row[i + di];
-          px0 = std::min(px0, p[0]);
-          px1 = std::max(px1, p[0]);
-          py0 = std::min(py0, p[1]);
-          py1 = std::max(py1, p[1]);
-        }
+      const auto& a = column[i];
+      const auto& b = column[i + 1];
+      const auto& c = column[i + 2];
+      const double px0 = std::min({a[0], b[0], c[0]}), px1 = std::max({a[1], b[1], c[1]});
+      const double py0 = std::min({a[2], b[2], c[2]}), py1 = std::max({a[3], b[3], c[3]});
+      const SampleSpan span = sample_span(w, px0, px1, py0, py1);
+      if (!(span == last)) {
+        sample_range(w, span, last_lowest, last_highest);
+        last = span;
       }
-      double lowest = 0.0, highest = 0.0;
-      sample_range(w, px0, px1, py0, py1, lowest, highest);
+      const double lowest = last_lowest, highest = last_highest;
       const double h =
           how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1]) : highest;
       grid.at(i, j) = h - datum_m;
-      low.at(i, j) = lowest - datum_m;
+      if (low) low->at(i, j) = lowest - datum_m;
       if (high) high->at(i, j) = highest - datum_m;
     }
   }
 }
+
+/// The low envelope of resample() a tile at a time, where a query first reads it: each
+/// node the lowest sample of the same span, taken from the same pixel coordinates of the
+/// node and its eight neighbours (a minimum and a maximum, so in any order the same), so
+/// the same values as resample() writes.
+class RasterLowFiller final : public TileFiller {
+ public:
+  RasterLowFiller(Window w, NodePixels nodes, double datum_m)
+      : w_(std::move(w)), nodes_(std::move(nodes)), datum_m_(datum_m) {
+    w_.is_void = {};  // settled before: the samples alone are read
+  }
+
+  void fill(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, HeightGrid& out) const override {
+    SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};
+    double lowest = 0.0, highest = 0.0;
+    for (std::size_t j = j0; j <= j1; ++j) {
+      for (std::size_t i = i0; i <= i1; ++i) {
+        double px0 = std::numeric_limits<double>::infinity(), px1 = -px0, py0 = px0, py1 = -px0;
+        for (std::size_t dj = 0; dj < 3; ++dj) {
+          for (std::size_t di = 0; di < 3; ++di) {
+            const auto p = nodes_.at(i + di, j + dj);  // shifted indices, as resample's rows
+            px0 = std::min(px0, p[0]);
+            px1 = std::max(px1, p[0]);
+            py0 = std::min(py0, p[1]);
+            py1 = std::max(py1, p[1]);
+          }
+        }
+        const SampleSpan span = sample_span(w_, px0, px1, py0, py1);
+        if (!(span == last)) {
+          sample_range(w_, span, lowest, highest);
+          last = span;
+        }
+        out.set_keeping_summary(i, j, lowest - datum_m_);
+      }
+    }
+  }
+
+ private:
+  Window w_;
+  NodePixels nodes_;
+  double datum_m_;
+};
 
 const char* resampling_name(ElevationResampling how) {
   return how == ElevationResampling::Bilinear ? "bilinear" : "conservative";
@@ -472,20 +537,26 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
   const Refusal& refuse = raster.refuse;
   const GdalApi& gdal = raster.gdal;
   HeightGrid grid(bounds, spacing_m);
-  const NodePixels nodes(gdal, raster.mapping, grid, refuse);
+  NodePixels nodes(gdal, raster.mapping, grid, refuse);
   Window window = read_window(gdal, raster.ds.get(), nodes, raster.mapping, refuse);
   if (request.voids == ElevationVoids::FillFromRim) {
     fill_voids(window, refuse);
   } else {
     refuse_voids(window, raster.mapping, refuse);
   }
-  HeightGrid low(bounds, spacing_m);
   std::optional<HeightGrid> high;
   if (request.resampling != ElevationResampling::Conservative) high.emplace(bounds, spacing_m);
-  resample(grid, low, high, window, nodes, request.resampling, frame.origin().altitude_m);
+  const double datum_m = frame.origin().altitude_m;
   const std::string description = request.file.filename().string() + " (" +
                                   gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(raster.ds.get())) + ", " +
                                   resampling_name(request.resampling) + " resampling)";
+  if (request.low_on_demand) {
+    resample(grid, nullptr, high, window, nodes, request.resampling, datum_m);
+    auto low = std::make_shared<const RasterLowFiller>(std::move(window), std::move(nodes), datum_m);
+    return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
+  }
+  HeightGrid low(bounds, spacing_m);
+  resample(grid, &low, high, window, nodes, request.resampling, datum_m);
   return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
 }
 

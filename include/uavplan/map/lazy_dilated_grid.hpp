@@ -9,11 +9,13 @@
 #include "uavplan/core/map_bounds.hpp"
 #include "uavplan/map/grid_dilation.hpp"
 #include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/tile_filler.hpp"
 
 namespace uavplan {
 
 /// The dilation of a height field (dilate_height_grid), computed a tile of nodes at a time
-/// when a query first reads there. A flight's maps are read along a corridor: the judge's
+/// when a query first reads there (or any grid a TileFiller writes a tile at a time: a
+/// raster's low envelope). A flight's maps are read along a corridor: the judge's
 /// map along the flown track, the flight's map round a pop-up after it is fused, a search's
 /// map where the search went, so most of a grid is never dilated at all. Every node read
 /// holds exactly the value the whole dilation gives it, and the block summary over it is
@@ -28,7 +30,10 @@ namespace uavplan {
 /// A copy of a grid dilated everywhere shares its nodes (a flight's map and a judge's are
 /// copies of the planning map, and most never change its floor): a shared grid is never
 /// written, since reads write only a grid that is not yet dilated everywhere, and reset()
-/// and forget() give this copy nodes of its own first.
+/// and forget() give this copy nodes of its own first. A copy of a grid not yet dilated
+/// everywhere starts with nothing dilated (the owner's copy has the same field, so the same
+/// values come back where it reads): a planning map dilated along its search corridor is
+/// not copied whole for each flight.
 class LazyDilatedGrid {
  public:
   /// Tiles are this many summary blocks wide, so a tile's blocks are its own.
@@ -45,6 +50,10 @@ class LazyDilatedGrid {
   /// The dilation of `field` by radius_m, nothing computed yet. Every later call takes
   /// the same field (the owner's), changed only between calls to forget().
   void reset(const HeightGrid& field, double radius_m);
+  /// A grid of `shape`'s shape whose nodes `filler` writes a tile at a time where a query
+  /// first reads (a raster's low envelope); the field the queries pass is then only the
+  /// shape (pass `shape` itself), and forget() is not used.
+  void reset(std::shared_ptr<const TileFiller> filler, const HeightGrid& shape);
   /// The field changed inside `box`: the nodes whose dilation that can alter are computed
   /// again when next read.
   void forget(const HeightGrid& field, const MapBounds& box);
@@ -56,11 +65,22 @@ class LazyDilatedGrid {
     if (all_ready_.load(std::memory_order_acquire)) return *grid_;
     return over_tiles(field, box);
   }
-  /// over() the piece's horizontal box, which is computed only if the grid is not yet
-  /// dilated everywhere (an arc's box costs a few trigonometric calls).
+  /// The grid, exact at every node a query along the piece reads (max_on_piece): over() the
+  /// piece's horizontal box, or for a long diagonal line, whose box is too large for the
+  /// block summary to be read (more than HeightGrid::max_summary_blocks blocks), the tiles
+  /// along the line alone (a search's straight line across a country would otherwise dilate
+  /// the rectangle it spans). Computed only if the grid is not yet dilated everywhere.
   const HeightGrid& over(const HeightGrid& field, const PathPiece& piece) const {
     if (all_ready_.load(std::memory_order_acquire)) return *grid_;
-    return over_tiles(field, piece.horizontal_bounds());
+    return over_piece(field, piece);
+  }
+  /// Whether a box is one over() would rather not fill whole: at least five summary blocks
+  /// each way (so more than HeightGrid::max_summary_blocks of them, and the block summary
+  /// over it is never read) and not dilated everywhere yet.
+  bool too_wide_to_fill(const MapBounds& box) const noexcept {
+    if (all_ready_.load(std::memory_order_acquire) || tile_columns_ == 0) return false;
+    const double wide_m = 5.0 * double(HeightGrid::summary_block) * grid_->spacing_m();
+    return box.width_m() >= wide_m && box.depth_m() >= wide_m;
   }
   /// The grid, exact at the nodes a bilinear query at (x, y) reads: over() for a point,
   /// checked with one flag (the hot query: a point's floor).
@@ -79,6 +99,10 @@ class LazyDilatedGrid {
   }
   /// The grid, exact everywhere.
   const HeightGrid& everywhere(const HeightGrid& field) const;
+  /// Whether every tile is dilated (a query then checks nothing).
+  bool dilated_everywhere() const noexcept { return all_ready_.load(std::memory_order_acquire); }
+  /// The box within which the field can change the dilation of the nodes inside `box`.
+  MapBounds reach(const MapBounds& box) const { return dilator_.reach(box); }
 
  private:
   void copy_from(const LazyDilatedGrid& other);
@@ -88,6 +112,7 @@ class LazyDilatedGrid {
   /// The whole grid in one pass, when nothing is ready yet (under the lock).
   void fill_whole(const HeightGrid& field) const;
   const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
+  const HeightGrid& over_piece(const HeightGrid& field, const PathPiece& piece) const;
   /// The tile along an axis of `tiles` holding position f (in tiles), clamped.
   static std::size_t tile_of(double f, std::size_t tiles) noexcept {
     return f > 0.0 ? std::size_t(std::int64_t(f < double(tiles - 1) ? f : double(tiles - 1))) : std::size_t{0};
@@ -103,6 +128,7 @@ class LazyDilatedGrid {
   static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0, std::size_t& t1) noexcept;
 
   GridDilator dilator_;
+  std::shared_ptr<const TileFiller> filler_;  ///< the nodes' source instead of the dilation, if set
   /// Shared between copies only while dilated everywhere (never written then); null before
   /// the first reset. Reads fill the nodes of a grid that is not shared.
   std::shared_ptr<HeightGrid> grid_;
