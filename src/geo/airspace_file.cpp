@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "uavplan/core/message_number.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/map/polygon.hpp"
 #include "gdal_library.hpp"
@@ -33,13 +34,6 @@ constexpr std::uintmax_t max_file_bytes = 64u << 20;
 // Far above any airspace: 100 km is where space begins.
 constexpr double max_abs_limit_m = 1.0e5;
 constexpr double metres_per_foot = 0.3048;
-
-std::string format_number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
@@ -77,8 +71,8 @@ struct FeatureSite {
 
 void check_position(double lon, double lat, const FeatureSite& site, const std::string& field) {
   if (!std::isfinite(lon) || !std::isfinite(lat)) site.fail(field, "coordinates must be finite numbers");
-  if (lon < -180.0 || lon > 180.0) { site.fail(field, "longitude " + format_number(lon) + " is outside [-180, 180]"); }
-  if (lat < -90.0 || lat > 90.0) { site.fail(field, "latitude " + format_number(lat) + " is outside [-90, 90]"); }
+  if (lon < -180.0 || lon > 180.0) { site.fail(field, "longitude " + message_number(lon) + " is outside [-180, 180]"); }
+  if (lat < -90.0 || lat > 90.0) { site.fail(field, "latitude " + message_number(lat) + " is outside [-90, 90]"); }
 }
 
 void check_vertex_count(std::size_t positions, const FeatureSite& site, const std::string& field) {
@@ -92,8 +86,8 @@ void check_vertex_count(std::size_t positions, const FeatureSite& site, const st
 std::string describe_edge(const std::vector<LonLat>& ring, std::size_t i) {
   const LonLat& a = ring[i];
   const LonLat& b = ring[(i + 1) % ring.size()];
-  return "(lat " + format_number(a[1]) + ", lon " + format_number(a[0]) + ")-(lat " + format_number(b[1]) + ", lon " +
-         format_number(b[0]) + ")";
+  return "(lat " + message_number(a[1]) + ", lon " + message_number(a[0]) + ")-(lat " + message_number(b[1]) +
+         ", lon " + message_number(b[0]) + ")";
 }
 
 void drop_repeated_vertices(std::vector<LonLat>& ring) {
@@ -118,7 +112,7 @@ std::vector<std::array<double, 2>> finish_outer_ring(std::vector<LonLat> ring, c
   if (const auto crossing = first_self_crossing(degrees)) {
     site.fail(field, "the outer ring crosses itself: edge " + describe_edge(ring, crossing->first_edge) +
                          " meets edge " + describe_edge(ring, crossing->second_edge) + " at (lat " +
-                         format_number(crossing->point.y()) + ", lon " + format_number(crossing->point.x()) + ")");
+                         message_number(crossing->point.y()) + ", lon " + message_number(crossing->point.x()) + ")");
   }
   std::vector<std::array<double, 2>> lat_lon;
   lat_lon.reserve(ring.size());
@@ -328,8 +322,8 @@ class GeoJsonReader {
   VerticalLimits vertical_limits(const json& props, const std::string& path, const FeatureSite& site) const {
     VerticalLimits v{limit(props, path, site, lower_keys), limit(props, path, site, upper_keys)};
     if (v.lower && v.upper && v.lower->reference == v.upper->reference && !(v.lower->value_m < v.upper->value_m)) {
-      site.fail(path, "the lower limit " + format_number(v.lower->value_m) + " m is not below the upper limit " +
-                          format_number(v.upper->value_m) + " m");
+      site.fail(path, "the lower limit " + message_number(v.lower->value_m) + " m is not below the upper limit " +
+                          message_number(v.upper->value_m) + " m");
     }
     return v;
   }
@@ -365,11 +359,11 @@ class GeoJsonReader {
   std::optional<AirspaceLimit> checked(double value_m, AirspaceLimit::Reference ref, const std::string& path,
                                        const char* key, const FeatureSite& site) const {
     if (std::abs(value_m) > max_abs_limit_m) {
-      site.fail(join(path, key), "magnitude " + format_number(value_m) + " m is beyond the limit of " +
-                                     format_number(max_abs_limit_m) + " m");
+      site.fail(join(path, key), "magnitude " + message_number(value_m) + " m is beyond the limit of " +
+                                     message_number(max_abs_limit_m) + " m");
     }
     if (ref == AirspaceLimit::Reference::Agl && value_m < 0.0) {
-      site.fail(join(path, key), "a height above ground must not be negative, got " + format_number(value_m));
+      site.fail(join(path, key), "a height above ground must not be negative, got " + message_number(value_m));
     }
     return AirspaceLimit{value_m, ref};
   }

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "uavplan/core/message_number.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/utf8_validation.hpp"
 #include "uavplan/geo/airspace_file.hpp"
@@ -69,13 +70,6 @@ std::string describe(const YAML::Node& n) {
   return "nothing";
 }
 
-std::string format_number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 /// Strict typed access to a YAML tree: every failure names the file, the dotted field
 /// path and the reason.
 class Reader {
@@ -112,13 +106,13 @@ class Reader {
 
   double latitude(const YAML::Node& n, const std::string& path, const char* key) const {
     const double v = number(n, path, key);
-    if (std::abs(v) > 90.0) fail(join(path, key), "must be in [-90, 90] degrees, got " + format_number(v));
+    if (std::abs(v) > 90.0) fail(join(path, key), "must be in [-90, 90] degrees, got " + message_number(v));
     return v;
   }
 
   double longitude(const YAML::Node& n, const std::string& path, const char* key) const {
     const double v = number(n, path, key);
-    if (std::abs(v) > 180.0) fail(join(path, key), "must be in [-180, 180] degrees, got " + format_number(v));
+    if (std::abs(v) > 180.0) fail(join(path, key), "must be in [-180, 180] degrees, got " + message_number(v));
     return v;
   }
 
@@ -202,12 +196,12 @@ class Reader {
   }
 
   double check_positive(double v, const std::string& path) const {
-    if (!(v > 0.0)) fail(path, "must be greater than 0, got " + format_number(v));
+    if (!(v > 0.0)) fail(path, "must be greater than 0, got " + message_number(v));
     return v;
   }
 
   double check_non_negative(double v, const std::string& path) const {
-    if (v < 0.0) fail(path, "must not be negative, got " + format_number(v));
+    if (v < 0.0) fail(path, "must not be negative, got " + message_number(v));
     return v;
   }
 
@@ -217,8 +211,8 @@ class Reader {
 
   double check_coordinate(double v, const std::string& path) const {
     if (std::abs(v) > max_abs_coordinate_m) {
-      fail(path,
-           "magnitude " + format_number(v) + " m is beyond the limit of " + format_number(max_abs_coordinate_m) + " m");
+      fail(path, "magnitude " + message_number(v) + " m is beyond the limit of " +
+                     message_number(max_abs_coordinate_m) + " m");
     }
     return v;
   }
@@ -226,7 +220,7 @@ class Reader {
   double check_height(double v, const std::string& path) const {
     if (std::abs(v) > max_abs_height_m) {
       fail(path,
-           "magnitude " + format_number(v) + " m is beyond the limit of " + format_number(max_abs_height_m) + " m");
+           "magnitude " + message_number(v) + " m is beyond the limit of " + message_number(max_abs_height_m) + " m");
     }
     return v;
   }
@@ -237,7 +231,7 @@ class Reader {
     if (!has(map, key)) return fallback_rad;
     const double deg = number(map[key], join(path, key));
     if (!(deg > 0.0) || deg > max_deg) {
-      fail(join(path, key), "must be in (0, " + format_number(max_deg) + "] degrees, got " + format_number(deg));
+      fail(join(path, key), "must be in (0, " + message_number(max_deg) + "] degrees, got " + message_number(deg));
     }
     return deg * deg_to_rad;
   }
@@ -302,7 +296,7 @@ class Reader {
   }
 
   static std::string describe_point(const Vec2& p) {
-    return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
+    return "(" + message_number(p.x()) + ", " + message_number(p.y()) + ")";
   }
 
   /// A polygon given as [latitude_deg, longitude_deg] vertices, in local metres.
@@ -314,9 +308,10 @@ class Reader {
         fail(vpath, "expected a vertex [latitude_deg, longitude_deg], got " + describe(v));
       const double lat = number(v[0], vpath + "[0]");
       const double lon = number(v[1], vpath + "[1]");
-      if (std::abs(lat) > 90.0) fail(vpath + "[0]", "latitude must be in [-90, 90] degrees, got " + format_number(lat));
+      if (std::abs(lat) > 90.0)
+        fail(vpath + "[0]", "latitude must be in [-90, 90] degrees, got " + message_number(lat));
       if (std::abs(lon) > 180.0)
-        fail(vpath + "[1]", "longitude must be in [-180, 180] degrees, got " + format_number(lon));
+        fail(vpath + "[1]", "longitude must be in [-180, 180] degrees, got " + message_number(lon));
       ring.push_back(local_of(lat, lon, vpath));
     }
     return checked_ring(std::move(ring), path);
@@ -348,10 +343,10 @@ MapBounds read_bounds(const Reader& r, const YAML::Node& n, const std::string& p
   MapBounds b{r.coordinate(n, path, "x_min_m"), r.coordinate(n, path, "x_max_m"), r.coordinate(n, path, "y_min_m"),
               r.coordinate(n, path, "y_max_m")};
   if (!(b.x_max_m > b.x_min_m)) {
-    r.fail(join(path, "x_max_m"), "must be greater than x_min_m (" + format_number(b.x_min_m) + ")");
+    r.fail(join(path, "x_max_m"), "must be greater than x_min_m (" + message_number(b.x_min_m) + ")");
   }
   if (!(b.y_max_m > b.y_min_m)) {
-    r.fail(join(path, "y_max_m"), "must be greater than y_min_m (" + format_number(b.y_min_m) + ")");
+    r.fail(join(path, "y_max_m"), "must be greater than y_min_m (" + message_number(b.y_min_m) + ")");
   }
   return b;
 }
@@ -372,8 +367,8 @@ BaseTerrain read_base_terrain(const Reader& r, const YAML::Node& n, const std::s
   const double reach =
       std::abs(t.scale_m) * (1.0 + std::abs(t.b) + std::abs(t.c) + std::abs(t.e) + std::abs(t.f) + std::abs(t.offset));
   if (!(reach <= max_abs_height_m)) {
-    r.fail(join(path, "scale_m"), "the base terrain could reach " + format_number(reach) + " m, beyond the limit of " +
-                                      format_number(max_abs_height_m) + " m");
+    r.fail(join(path, "scale_m"), "the base terrain could reach " + message_number(reach) + " m, beyond the limit of " +
+                                      message_number(max_abs_height_m) + " m");
   }
   return t;
 }
@@ -405,8 +400,8 @@ Threat read_threat(const Reader& r, const YAML::Node& n, const std::string& path
   t.n = r.positive(n, path, "n");
   const double peak = t.alpha / std::pow(t.b, t.n);  // the field at the centre (eq. 10)
   if (!(peak <= max_abs_height_m)) {
-    r.fail(join(path, "alpha"), "the threat field would reach alpha / b^n = " + format_number(peak) +
-                                    " m at its centre, beyond the limit of " + format_number(max_abs_height_m) + " m");
+    r.fail(join(path, "alpha"), "the threat field would reach alpha / b^n = " + message_number(peak) +
+                                    " m at its centre, beyond the limit of " + message_number(max_abs_height_m) + " m");
   }
   return t;
 }
@@ -437,7 +432,7 @@ FloorBuild read_floor_build(const Reader& r, const YAML::Node& n, const std::str
 void check_memory_budget(const Reader& r, const MapSpec& spec, const std::string& path) {
   const double bytes = map_grid_bytes(spec);
   if (bytes <= spec.memory_budget_bytes) return;
-  const auto mb = [](double b) { return format_number(std::round(b / 1048576.0 * 10.0) / 10.0); };
+  const auto mb = [](double b) { return message_number(std::round(b / 1048576.0 * 10.0) / 10.0); };
   r.fail(join(path, "resolution_m"), "the map's grids would take about " + mb(bytes) + " MB, more than the limit of " +
                                          mb(spec.memory_budget_bytes) + " MB (" + join(path, "memory_budget_mb") +
                                          "); use a coarser resolution or a smaller area, or raise " +
@@ -504,17 +499,16 @@ Building read_building(const Reader& r, const YAML::Node& n, const std::string& 
 }
 
 /// A length for a message: to the decimetre, which is all a roof or the ground needs.
-std::string metres(double v) { return format_number(std::round(v * 10.0) / 10.0); }
 
 /// Notes naming the buried roofs: the first ten, then how many more.
 void note_buried_roofs(const std::vector<BuriedRoof>& buried, std::vector<std::string>& notes) {
   constexpr std::size_t named = 10;
   for (std::size_t k = 0; k < std::min(buried.size(), named); ++k) {
     const BuriedRoof& b = buried[k];
-    notes.push_back("building '" + b.name + "' (" + b.field + "): its roof, " + metres(b.roof_m) +
+    notes.push_back("building '" + b.name + "' (" + b.field + "): its roof, " + message_metres(b.roof_m) +
                     " m above the datum, is at or below the ground under its footprint, which reaches " +
-                    metres(b.ground.height_m) + " m at (" + metres(b.ground.where.x()) + ", " +
-                    metres(b.ground.where.y()) +
+                    message_metres(b.ground.height_m) + " m at (" + message_metres(b.ground.where.x()) + ", " +
+                    message_metres(b.ground.where.y()) +
                     ") m: building heights are measured above the datum (height_reference: above_ground "
                     "measures them from the highest ground under the footprint)");
   }
@@ -552,7 +546,7 @@ NoFlyZone read_no_fly_zone(const Reader& r, const YAML::Node& n, const std::stri
   z.floor_m = r.number_or(n, path, "floor_m", z.floor_m);
   z.ceiling_m = r.number_or(n, path, "ceiling_m", z.ceiling_m);
   if (!(z.floor_m < z.ceiling_m)) {
-    r.fail(join(path, "floor_m"), "must be below ceiling_m (" + format_number(z.ceiling_m) + ")");
+    r.fail(join(path, "floor_m"), "must be below ceiling_m (" + message_number(z.ceiling_m) + ")");
   }
   return z;
 }
@@ -693,14 +687,14 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
   spec.bounds = read_bounds(r, r.required(n, path, "bounds"), join(path, "bounds"));
   spec.resolution_m = r.positive(n, path, "resolution_m");
   if (spec.resolution_m > std::min(spec.bounds.width_m(), spec.bounds.depth_m())) {
-    r.fail(join(path, "resolution_m"), "is larger than the map itself (" + format_number(spec.bounds.width_m()) +
-                                           " m x " + format_number(spec.bounds.depth_m()) + " m)");
+    r.fail(join(path, "resolution_m"), "is larger than the map itself (" + message_number(spec.bounds.width_m()) +
+                                           " m x " + message_number(spec.bounds.depth_m()) + " m)");
   }
   const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
   if (!(nodes <= r.limits().max_grid_nodes)) {
     r.fail(join(path, "resolution_m"),
-           "the map grid would have " + format_number(nodes) + " nodes, more than the limit of " +
-               format_number(r.limits().max_grid_nodes) + "; use a coarser resolution or a smaller area");
+           "the map grid would have " + message_number(nodes) + " nodes, more than the limit of " +
+               message_number(r.limits().max_grid_nodes) + "; use a coarser resolution or a smaller area");
   }
   if (Reader::has(n, "memory_budget_mb")) {
     spec.memory_budget_bytes = r.positive(n, path, "memory_budget_mb") * 1048576.0;
@@ -794,7 +788,7 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
   v.max_range_factor = r.number_or(n, path, "max_range_factor", v.max_range_factor);
   if (!(v.max_range_factor >= 1.0)) {
     r.fail(join(path, "max_range_factor"),
-           "must be at least 1 (no path is shorter than the straight line), got " + format_number(v.max_range_factor));
+           "must be at least 1 (no path is shorter than the straight line), got " + message_number(v.max_range_factor));
   }
   if (Reader::has(n, "min_clearance_m")) {
     v.min_clearance_m = r.check_non_negative(r.number(n["min_clearance_m"], join(path, "min_clearance_m")),
@@ -804,7 +798,7 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
     if (!Reader::has(n, field)) return fallback;
     const double value = r.check_non_negative(r.number(n[field], join(path, field)), join(path, field));
     if (value > max_m) {
-      r.fail(join(path, field), "must be at most " + format_number(max_m) + " m, got " + format_number(value));
+      r.fail(join(path, field), "must be at most " + message_number(max_m) + " m, got " + message_number(value));
     }
     return value;
   };
@@ -812,7 +806,7 @@ VehicleLimits read_vehicle(const Reader& r, const YAML::Node& n, const std::stri
   v.tracking_tolerance_m = bounded_length("tracking_tolerance_m", v.tracking_tolerance_m, 100.0);
   v.planning_rate_fraction = r.number_or(n, path, "planning_rate_fraction", v.planning_rate_fraction);
   if (!(v.planning_rate_fraction > 0.0 && v.planning_rate_fraction <= 1.0)) {
-    r.fail(join(path, "planning_rate_fraction"), "must be in (0, 1], got " + format_number(v.planning_rate_fraction));
+    r.fail(join(path, "planning_rate_fraction"), "must be in (0, 1], got " + message_number(v.planning_rate_fraction));
   }
   v.max_turn_rad = r.angle_deg(n, path, "max_turn_deg", v.max_turn_rad, 180.0);
   v.max_climb_rad = r.angle_deg(n, path, "max_climb_deg", v.max_climb_rad, 90.0);
@@ -893,9 +887,9 @@ Vec3 resolve_position(const Reader& r, const YAML::Node& root, const PositionSpe
     const char* how = request.resampling == ElevationResampling::Conservative
                           ? "the conservative resampling raises it to the highest raster sample within a grid cell"
                           : "the bilinear resampling blends the raster at the grid's nodes";
-    notes.push_back(field + ": " + metres(p.point.z()) + " m above the planning ground (" + metres(ground) +
-                    " m above the datum here; " + how + ") puts it " + metres(out.z() - raw) +
-                    " m above the raster's own ground there (" + metres(raw) +
+    notes.push_back(field + ": " + message_metres(p.point.z()) + " m above the planning ground (" +
+                    message_metres(ground) + " m above the datum here; " + how + ") puts it " +
+                    message_metres(out.z() - raw) + " m above the raster's own ground there (" + message_metres(raw) +
                     " m, its bilinear surface); give altitude_reference: amsl for an exact altitude");
   }
   return out;
@@ -941,7 +935,7 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
   }
   const Vec2 anchor = e.anchor();
   if (threat && !bounds.contains(anchor.x(), anchor.y())) {
-    r.fail(join(path, "threat"), "its centre (" + format_number(anchor.x()) + ", " + format_number(anchor.y()) +
+    r.fail(join(path, "threat"), "its centre (" + message_number(anchor.x()) + ", " + message_number(anchor.y()) +
                                      ") is outside the map bounds");
   }
   // A zone may cross the map's edge (airspace does), as long as some of it is on the map.
@@ -953,8 +947,8 @@ PopUpEvent read_event(const Reader& r, const YAML::Node& n, const std::string& p
       x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
     }
     if (x1 < bounds.x_min_m || x0 > bounds.x_max_m || y1 < bounds.y_min_m || y0 > bounds.y_max_m) {
-      r.fail(join(path, "no_fly_zone"), "lies wholly outside the map bounds (its centre (" + format_number(anchor.x()) +
-                                            ", " + format_number(anchor.y()) + "))");
+      r.fail(join(path, "no_fly_zone"), "lies wholly outside the map bounds (its centre (" +
+                                            message_number(anchor.x()) + ", " + message_number(anchor.y()) + "))");
     }
   }
   return e;
@@ -979,7 +973,7 @@ void check_consistency(const Reader& r, Scenario& s) {
   if (!(distance > 0.0)) r.fail("goal", "coincides with the start");
   if (s.vehicle.max_range_m && *s.vehicle.max_range_m < distance) {
     r.fail("vehicle.max_range_m",
-           "is shorter than the straight-line distance from start to goal (" + format_number(distance) + " m)");
+           "is shorter than the straight-line distance from start to goal (" + message_number(distance) + " m)");
   }
   s.checked_map = std::move(map);
 }
