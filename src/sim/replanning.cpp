@@ -59,7 +59,9 @@ void Replanning::handle(std::span<const PopUpEvent> events, const std::vector<st
     rec.time_s = state.time_s;
     rec.position = state.position;
     rec.distance_m = monitor.distance_m(i, state.position);
-    reach_m = std::min(reach_m, rec.distance_m);
+    // The vehicle must not come within the certified margin of the event's reach while the
+    // decision is computed, so its contact is that much nearer than the bare reach.
+    reach_m = std::min(reach_m, std::max(0.0, rec.distance_m - vehicle_.certified_lateral_margin_m()));
     result.detections.push_back(rec);
   }
   if (folded) {
@@ -122,7 +124,9 @@ void Replanning::ask(std::span<const PopUpEvent> events, const VehicleState& sta
     }
   }
   a.due_s = std::max(a.due_s, state.time_s);
-  if (asked_) a.due_s = std::max(a.due_s, asked_->due_s);
+  // A batch folded into a pending decision can only bring it forward: a nearer event
+  // leaves less time, and deciding sooner is never less safe.
+  if (asked_) a.due_s = std::max(std::min(a.due_s, asked_->due_s), state.time_s);
   a.budget_s = a.due_s - a.asked_s;
   asked_.reset();
   if (a.due_s <= state.time_s) {

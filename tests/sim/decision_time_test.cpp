@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim_test_support.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
@@ -74,7 +75,9 @@ TEST(DecisionTime, TheBudgetIsTheLesserOfTheCapAndAFractionOfTheTimeToContact) {
   EXPECT_GT(rec.contact_s, 300.0);  // the zone is far ahead: the fraction, not the cap, binds
   // Never later than the straight line to the zone's edge allows.
   ASSERT_EQ(r.detections.size(), 1u);
-  EXPECT_LE(rec.contact_s, r.detections[0].distance_m / scene.vehicle.speed_mps + 1e-9);
+  // ... less the certified margin, which the vehicle must not enter while it decides.
+  EXPECT_LE(rec.contact_s,
+            (r.detections[0].distance_m - scene.vehicle.certified_lateral_margin_m()) / scene.vehicle.speed_mps + 1e-9);
   EXPECT_NEAR(rec.budget_s, 0.1 * rec.contact_s, 1e-9);
   EXPECT_NEAR(rec.time_s, rec.asked_s + rec.budget_s, 1e-9);
   EXPECT_TRUE(rec.accepted) << rec.reason;
@@ -196,6 +199,49 @@ TEST(DecisionTime, OnTheMeasuredClockTheBudgetIsTheDecisionsDeadlineAndOnTheSimu
   EXPECT_FALSE(s.replans[0].attempts.empty());
   EXPECT_TRUE(s.replans[0].accepted) << s.replans[0].reason;
   EXPECT_TRUE(s.success()) << s.reason;
+}
+
+// Found by review: a nearer event broadcast while a decision is pending must bring the
+// decision forward. It used to keep the first event's (later) time, and the vehicle flew on
+// through the second zone meanwhile.
+TEST(DecisionTime, ANearerEventFoundWhileADecisionIsPendingBringsItForward) {
+  const Scene scene;
+  SimulationOptions options;
+  options.decision_time_cap_s = 100.0;  // the far zone alone leaves about 40 s
+  const double v = scene.vehicle.speed_mps;
+
+  SidestepReplanner first;
+  const std::vector<PopUpEvent> far = zone();
+  const SimulationResult alone = fly(scene, options, first, far);
+  ASSERT_EQ(alone.replans.size(), 1u);
+  const double far_due_s = alone.replans[0].time_s;
+  const double near_s = appear_s + 5.0;
+  ASSERT_GT(far_due_s, near_s + 20.0);
+  const std::size_t at_near = sample_at(alone.flown, near_s);
+  ASSERT_LT(at_near, alone.flown.size());
+  // Where the vehicle is when the second zone is broadcast (the flight is the same up to
+  // then), and the zone 1.2 km ahead of it: 18 s away, less the margin.
+  const Vec3 there = alone.flown.points[at_near];
+  const double near_x = there.x() + 1200.0, near_r = 300.0;
+  std::vector<PopUpEvent> both = far;
+  both.push_back(test::zone_event("near", near_x, 0.0, near_r, near_s, PopUpEvent::Detection::Broadcast));
+
+  SidestepReplanner second;
+  const SimulationResult r = fly(scene, options, second, both);
+  ASSERT_FALSE(r.replans.empty());
+  const double contact_s = (near_x - near_r - scene.vehicle.certified_lateral_margin_m() - there.x()) / v;
+  // Decided no later than a tenth of the near zone's time to contact after it was found
+  // (one 0.5 s poll of slack for when it is found).
+  EXPECT_LE(r.replans[0].time_s, near_s + 0.5 + 0.1 * contact_s + 1e-6);
+  EXPECT_LT(r.replans[0].time_s, far_due_s);
+  // The test's own distance: the flown track never comes within the bare lateral clearance
+  // of the near zone's circle, whatever the decision answered.
+  double least_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < r.flown.size(); ++i) {
+    const double d = std::hypot(r.flown.points[i].x() - near_x, r.flown.points[i].y()) - near_r;
+    least_m = std::min(least_m, d);
+  }
+  EXPECT_GE(least_m, scene.vehicle.min_lateral_clearance_m) << r.reason;
 }
 
 TEST(DecisionTime, ClocksAreNamed) {
