@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 #include "uavplan/core/message_number.hpp"
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/core/utf8_validation.hpp"
@@ -427,6 +429,12 @@ FloorBuild read_floor_build(const Reader& r, const YAML::Node& n, const std::str
   r.fail(join(path, "floor_build"), "must be automatic, whole or on_demand, got '" + how + "'");
 }
 
+/// Physical memory of this machine, bytes; 0 when the system does not say.
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
 /// The map's size is bounded by the memory of its grids (map_memory_budget.hpp): refused
 /// at the resolution, with the budget's own field named.
 void check_memory_budget(const Reader& r, const MapSpec& spec, const std::string& path) {
@@ -698,6 +706,14 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
   }
   if (Reader::has(n, "memory_budget_mb")) {
     spec.memory_budget_bytes = r.positive(n, path, "memory_budget_mb") * 1048576.0;
+    // A budget beyond the machine's memory bounds nothing: the map would be allocated and
+    // then swapped or killed, not refused with a reason.
+    const double physical = physical_memory_bytes();
+    if (physical > 0.0 && spec.memory_budget_bytes > physical) {
+      r.fail(join(path, "memory_budget_mb"), "is " + message_number(spec.memory_budget_bytes / 1048576.0) +
+                                                 " MB, more than this machine's " +
+                                                 message_number(std::floor(physical / 1048576.0)) + " MB of memory");
+    }
   }
   spec.floor_build = read_floor_build(r, n, path);
   // Before the raster is read; once more with the threats when all is read.

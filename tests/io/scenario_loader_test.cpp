@@ -402,6 +402,8 @@ TEST(ScenarioLoader, TheMapsSizeIsBoundedByAMemoryBudgetTheScenarioCanSet) {
   const Scenario s = load_scenario_text(tiny_with("  memory_budget_mb: 0.3\n"), "inline.yaml");
   EXPECT_EQ(s.map.memory_budget_bytes, 0.3 * 1048576.0);
   expect_error(tiny_with("  memory_budget_mb: -1\n"), "map.memory_budget_mb", "");
+  // A budget no machine has bounds nothing (the map would be swapped or killed): refused.
+  expect_error(tiny_with("  memory_budget_mb: 1e12\n"), "map.memory_budget_mb", "MB of memory");
   // 50 km square at 10 m (2.5 x 10^7 nodes, over the 2 x 10^7 of the old node cap) fits the
   // default budget.
   const Scenario large = load_scenario_text(
