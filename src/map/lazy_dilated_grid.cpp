@@ -219,6 +219,8 @@ const HeightGrid& LazyDilatedGrid::over_piece(const HeightGrid& field, const Pat
   // The cells a line crosses lie in the boxes of its stretches of at most a tile each way;
   // over_tiles' guard covers the rounding of where the walk puts them.
   const Vec2 a = piece.from, d = piece.to - piece.from;
+  // A non-finite piece has no stretches to walk (the step count would be UB): its box.
+  if (!std::isfinite(d.x()) || !std::isfinite(d.y())) return over_tiles(field, box);
   const double tile_m = 1.0 / tiles_per_m_;
   const auto steps = static_cast<std::size_t>(std::ceil(std::max(std::abs(d.x()), std::abs(d.y())) / tile_m));
   Vec2 p = a;
