@@ -1012,6 +1012,14 @@ Scenario read_scenario(Reader& r, const YAML::Node& root, const std::string& sou
   s.source = source;
   s.name = r.text_or(root, "", "name", "");
   s.description = r.text_or(root, "", "description", "");
+  // Control characters (a NUL, a bell) cannot be written back into a scenario file as read.
+  for (const auto& [field, text] : {std::pair{"name", &s.name}, std::pair{"description", &s.description}}) {
+    for (const char c : *text) {
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+        r.fail(field, "must not hold control characters");
+      }
+    }
+  }
   if (Reader::has(root, "seed")) s.seed = r.unsigned_integer(root["seed"], "seed");
   if (Reader::has(root, "geo_origin")) {
     s.origin = read_geo_origin(r, root["geo_origin"], "geo_origin");

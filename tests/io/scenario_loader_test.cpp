@@ -395,6 +395,12 @@ TEST(ScenarioLoader, RejectsTooManyItems) {
   expect_error(tiny_with(peaks + "]\n"), "map.peaks", "more than the limit");
 }
 
+// Found by the fuzzer: a description with a control character did not read back as written.
+TEST(ScenarioLoader, ANameOrDescriptionWithAControlCharacterIsRefused) {
+  expect_error("description: \"a\\x01b\"\n" + tiny_with(""), "description", "control characters");
+  expect_error("name: \"a\\0b\"\n" + tiny_with(""), "name", "control characters");
+}
+
 TEST(ScenarioLoader, TheMapsSizeIsBoundedByAMemoryBudgetTheScenarioCanSet) {
   // 10,404 nodes of three grids (ground, low ground, floor) at 8.25 bytes a node: 0.25 MB.
   expect_error(tiny_with("  memory_budget_mb: 0.1\n"), "map.resolution_m",
