@@ -592,11 +592,15 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     if (found.status != SearchStatus::Exhausted || later_cut_short) break;
     search_again(lattice);
   }
-  result.stats.nodes_expanded = found.stats.expanded;
-  result.stats.nodes_generated = found.stats.generated;
-  result.stats.nodes_refused = found.stats.refused;
-  result.stats.open_peak = found.stats.open_peak;
-  result.status = to_plan_status(found.status);
+  // The statistics and status of the last search, counted over every search run.
+  auto take_found = [&] {
+    result.stats.nodes_expanded = found.stats.expanded;
+    result.stats.nodes_generated = found.stats.generated;
+    result.stats.nodes_refused = found.stats.refused;
+    result.stats.open_peak = found.stats.open_peak;
+    result.status = to_plan_status(found.status);
+  };
+  take_found();
 
   std::vector<Vec3> points;
   if (found.status == SearchStatus::Found) {
@@ -636,11 +640,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
       if (found.status != SearchStatus::Exhausted || later_cut_short || options.stop.stop_requested()) break;
       search_again(lattice);
     }
-    result.stats.nodes_expanded = found.stats.expanded;
-    result.stats.nodes_generated = found.stats.generated;
-    result.stats.nodes_refused = found.stats.refused;
-    result.stats.open_peak = found.stats.open_peak;
-    result.status = to_plan_status(found.status);
+    take_found();
     if (found.status == SearchStatus::Found) {
       points.clear();
       for (const SparseState& st : found.path) points.push_back(st.p);
