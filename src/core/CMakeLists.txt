@@ -3,6 +3,7 @@ uavplan_component(core
   PRIVATE_LIBRARIES Threads::Threads
   SOURCES
     atomic_file.cpp
+    large_pages.cpp
     sample_quantile.cpp
     test_hooks.cpp
     trajectory.cpp

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
+#include "uavplan/core/large_pages.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/map/tile_filler.hpp"
+#include "uavplan/map/zero_page_allocator.hpp"
 #include "gdal_library.hpp"
 
 namespace uavplan {
@@ -187,24 +189,35 @@ class NodePixels {
         }
       }
     }
+    column_weights_ = weights(grid.columns() + 2, lattice_columns_);
+    row_weights_ = weights(grid.rows() + 2, lattice_rows_);
   }
 
   /// Pixel coordinates of node (i - 1, j - 1): indices are shifted by one so that the
   /// node beyond the west and south edges is index 0.
   std::array<double, 2> at(std::size_t i, std::size_t j) const noexcept {
-    const std::size_t a = std::min(i / step_, lattice_columns_ - 2);
-    const std::size_t b = std::min(j / step_, lattice_rows_ - 2);
-    const double fu = double(i - a * step_) / double(step_);
-    const double fv = double(j - b * step_) / double(step_);
-    std::array<double, 2> out{};
-    for (int k = 0; k < 2; ++k) {
-      const double p00 = lattice_[b * lattice_columns_ + a][k];
-      const double p10 = lattice_[b * lattice_columns_ + a + 1][k];
-      const double p01 = lattice_[(b + 1) * lattice_columns_ + a][k];
-      const double p11 = lattice_[(b + 1) * lattice_columns_ + a + 1][k];
-      out[k] = (p00 * (1 - fu) + p10 * fu) * (1 - fv) + (p01 * (1 - fu) + p11 * fu) * fv;
-    }
-    return out;
+    return blend_rows(column_blends(i, row_weights_[j].cell), row_weights_[j].fraction);
+  }
+
+  // at(i, j) in two steps, for a writer of whole node rows: the blends along x of the two
+  // lattice rows around node row j (the same for every node row between those two), then
+  // their blend along y. The same operations on the same values as at(), so the same bits.
+
+  /// Node row j's lattice row b (it lies between lattice rows b and b + 1) and its weight.
+  std::size_t lattice_row(std::size_t j) const noexcept { return row_weights_[j].cell; }
+  double row_fraction(std::size_t j) const noexcept { return row_weights_[j].fraction; }
+  /// Along x at column i: x and y on lattice row b, then x and y on lattice row b + 1.
+  std::array<double, 4> column_blends(std::size_t i, std::size_t b) const noexcept {
+    const auto [a, fu] = column_weights_[i];
+    const auto& p00 = lattice_[b * lattice_columns_ + a];
+    const auto& p10 = lattice_[b * lattice_columns_ + a + 1];
+    const auto& p01 = lattice_[(b + 1) * lattice_columns_ + a];
+    const auto& p11 = lattice_[(b + 1) * lattice_columns_ + a + 1];
+    return {p00[0] * (1 - fu) + p10[0] * fu, p00[1] * (1 - fu) + p10[1] * fu, p01[0] * (1 - fu) + p11[0] * fu,
+            p01[1] * (1 - fu) + p11[1] * fu};
+  }
+  static std::array<double, 2> blend_rows(const std::array<double, 4>& c, double fv) noexcept {
+    return {c[0] * (1 - fv) + c[2] * fv, c[1] * (1 - fv) + c[3] * fv};
   }
 
   /// Smallest and largest pixel coordinates over every node (the lattice bounds them).
@@ -224,16 +237,35 @@ class NodePixels {
   std::size_t lattice_columns_ = 0;
   std::size_t lattice_rows_ = 0;
   std::vector<std::array<double, 2>> lattice_;
+  /// Where a shifted node index falls on the lattice: after lattice point `cell`, at
+  /// `fraction` of the step to the next. Per column and per row, taken once.
+  struct Weight {
+    std::size_t cell = 0;
+    double fraction = 0.0;
+  };
+  std::vector<Weight> column_weights_;
+  std::vector<Weight> row_weights_;
+
+  std::vector<Weight> weights(std::size_t nodes, std::size_t lattice_points) const {
+    std::vector<Weight> out(nodes);
+    for (std::size_t n = 0; n < nodes; ++n) {
+      out[n].cell = std::min(n / step_, lattice_points - 2);
+      out[n].fraction = double(n - out[n].cell * step_) / double(step_);
+    }
+    return out;
+  }
 };
 
-/// The raster samples around the flight area, as metres.
+/// The raster samples around the flight area, as metres; a void (nodata) sample is NaN.
 struct Window {
   long column0 = 0, row0 = 0;
   long columns = 0, rows = 0;
-  std::vector<float> heights;
-  std::vector<unsigned char> is_void;
+  // Not value-initialised (calloc's pages, untouched until GDAL writes them): the samples
+  // are written once, by the read.
+  std::vector<float, ZeroPageAllocator<float>> heights;
 
   float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
+  const float* row(long r) const noexcept { return &heights[std::size_t(r * columns)]; }
 };
 
 Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long c1, long r1, const Refusal& refuse);
@@ -274,6 +306,7 @@ Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long
   w.columns = c1 - c0 + 1;
   w.rows = r1 - r0 + 1;
   w.heights.resize(std::size_t(w.columns) * std::size_t(w.rows));
+  advise_large_pages(w.heights.data(), w.heights.size() * sizeof(float));
   const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
   if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(), int(w.columns),
                         int(w.rows), GDT_Float32, 0, 0) != CE_None) {
@@ -286,24 +319,24 @@ Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long
   const double offset = gdal.GDALGetRasterOffset(band, &has_offset);
   const char* unit_type = gdal.GDALGetRasterUnitType(band);
   const double unit = metres_per_unit(unit_type ? unit_type : "", refuse);
-  w.is_void.assign(w.heights.size(), 0);
-  for (std::size_t k = 0; k < w.heights.size(); ++k) {
-    const float v = w.heights[k];
+  for (float& v : w.heights) {
     if (!std::isfinite(v) || (has_nodata && double(v) == double(float(nodata)))) {
-      w.is_void[k] = 1;
+      v = std::numeric_limits<float>::quiet_NaN();
       continue;
     }
-    w.heights[k] = float(((has_scale ? scale : 1.0) * v + (has_offset ? offset : 0.0)) * unit);
+    v = float(((has_scale ? scale : 1.0) * v + (has_offset ? offset : 0.0)) * unit);
   }
   return w;
 }
 
+bool is_void(float height) noexcept { return std::isnan(height); }
+
 /// Fills every 8-connected void region with the highest valid sample touching it.
 void fill_voids(Window& w, const Refusal& refuse) {
   std::vector<long> stack, region;
-  std::vector<unsigned char> seen(w.is_void.size(), 0);
-  for (std::size_t start = 0; start < w.is_void.size(); ++start) {
-    if (!w.is_void[start] || seen[start]) continue;
+  std::vector<unsigned char> seen(w.heights.size(), 0);
+  for (std::size_t start = 0; start < w.heights.size(); ++start) {
+    if (!is_void(w.heights[start]) || seen[start]) continue;
     float rim = -std::numeric_limits<float>::infinity();
     region.clear();
     stack.assign(1, long(start));
@@ -318,7 +351,7 @@ void fill_voids(Window& w, const Refusal& refuse) {
           const long cc = c + dc, rr = r + dr;
           if (cc < 0 || rr < 0 || cc >= w.columns || rr >= w.rows) continue;
           const long n = rr * w.columns + cc;
-          if (!w.is_void[std::size_t(n)]) {
+          if (!is_void(w.heights[std::size_t(n)])) {
             rim = std::max(rim, w.heights[std::size_t(n)]);
           } else if (!seen[std::size_t(n)]) {
             seen[std::size_t(n)] = 1;
@@ -328,15 +361,15 @@ void fill_voids(Window& w, const Refusal& refuse) {
       }
     }
     if (!std::isfinite(rim)) refuse("every sample around the flight area is a void (nodata)");
+    // Written after the region is complete: a filled sample must not count as a rim.
     for (long k : region) w.heights[std::size_t(k)] = rim;
   }
-  std::fill(w.is_void.begin(), w.is_void.end(), 0);
 }
 
 void refuse_voids(const Window& w, const PixelMapping& mapping, const Refusal& refuse) {
   std::size_t count = 0, first = 0;
-  for (std::size_t k = 0; k < w.is_void.size(); ++k) {
-    if (w.is_void[k] && count++ == 0) first = k;
+  for (std::size_t k = 0; k < w.heights.size(); ++k) {
+    if (is_void(w.heights[k]) && count++ == 0) first = k;
   }
   if (count == 0) return;
   const long c = w.column0 + long(first) % w.columns, r = w.row0 + long(first) / w.columns;
@@ -362,11 +395,20 @@ struct SampleSpan {
   friend bool operator==(const SampleSpan&, const SampleSpan&) = default;
 };
 
+// std::floor and std::ceil as integers for the pixel coordinates' range (|v| < 2^52),
+// without a call into libm per node: truncation, then one step where it went the wrong way.
+long floor_long(double v) noexcept {
+  const long t = static_cast<long>(v);
+  return double(t) > v ? t - 1 : t;
+}
+long ceil_long(double v) noexcept {
+  const long t = static_cast<long>(v);
+  return double(t) < v ? t + 1 : t;
+}
+
 SampleSpan sample_span(const Window& w, double px0, double px1, double py0, double py1) noexcept {
-  return {std::max(0L, static_cast<long>(std::floor(px0 - 1.5)) - w.column0),
-          std::min(w.columns - 1, static_cast<long>(std::ceil(px1 + 0.5)) - w.column0),
-          std::max(0L, static_cast<long>(std::floor(py0 - 1.5)) - w.row0),
-          std::min(w.rows - 1, static_cast<long>(std::ceil(py1 + 0.5)) - w.row0)};
+  return {std::max(0L, floor_long(px0 - 1.5) - w.column0), std::min(w.columns - 1, ceil_long(px1 + 0.5) - w.column0),
+          std::max(0L, floor_long(py0 - 1.5) - w.row0), std::min(w.rows - 1, ceil_long(py1 + 0.5) - w.row0)};
 }
 
 /// Lowest and highest sample of a span.
@@ -383,60 +425,160 @@ void sample_range(const Window& w, const SampleSpan& s, double& lowest, double& 
   highest = high;
 }
 
+/// The lowest and highest sample of each span of a node row, a run of spans over the same
+/// sample rows at a time: the extremes of each sample column over those rows are taken once
+/// for the run, and a span's are the extremes of its columns' (a node row of a grid finer
+/// than the raster reads the same samples for many nodes). The same samples as
+/// sample_range's scan, so the same lowest and highest value; which of equal samples is
+/// taken may differ, which only the sign of a zero shows (-0 == +0): a span whose extreme is
+/// zero is scanned as sample_range scans it, so every bit is the scan's.
+class RowSpanExtremes {
+ public:
+  /// Into out[k] the lowest and highest sample of spans[k].
+  void take(const Window& w, const std::vector<SampleSpan>& spans, std::vector<std::array<double, 2>>& out) {
+    out.resize(spans.size());
+    for (std::size_t begin = 0; begin < spans.size();) {
+      const std::size_t end = run_end(spans, begin);
+      take_run(w, spans, begin, end, out);
+      begin = end;
+    }
+  }
+
+ private:
+  std::vector<float> column_low_, column_high_;
+  long first_column_ = 0;
+
+  /// One past the last span from `begin` on over the same sample rows.
+  static std::size_t run_end(const std::vector<SampleSpan>& spans, std::size_t begin) noexcept {
+    std::size_t end = begin + 1;
+    while (end < spans.size() && spans[end].r0 == spans[begin].r0 && spans[end].r1 == spans[begin].r1) ++end;
+    return end;
+  }
+
+  void take_run(const Window& w, const std::vector<SampleSpan>& spans, std::size_t begin, std::size_t end,
+                std::vector<std::array<double, 2>>& out) {
+    long c0 = spans[begin].c0, c1 = spans[begin].c1;
+    for (std::size_t k = begin + 1; k < end; ++k) {
+      c0 = std::min(c0, spans[k].c0);
+      c1 = std::max(c1, spans[k].c1);
+    }
+    take_columns(w, spans[begin].r0, spans[begin].r1, c0, c1);
+    for (std::size_t k = begin; k < end; ++k) {
+      if (k > begin && spans[k] == spans[k - 1]) {
+        out[k] = out[k - 1];
+        continue;
+      }
+      float low = std::numeric_limits<float>::infinity(), high = -low;
+      for (long c = spans[k].c0 - first_column_; c <= spans[k].c1 - first_column_; ++c) {
+        low = std::min(low, column_low_[std::size_t(c)]);
+        high = std::max(high, column_high_[std::size_t(c)]);
+      }
+      if (low == 0.0f || high == 0.0f) {
+        sample_range(w, spans[k], out[k][0], out[k][1]);
+      } else {
+        out[k] = {low, high};
+      }
+    }
+  }
+
+  /// The extremes of columns c0..c1 over rows r0..r1, row by row (contiguous samples).
+  void take_columns(const Window& w, long r0, long r1, long c0, long c1) {
+    first_column_ = c0;
+    const std::size_t n = c1 >= c0 ? std::size_t(c1 - c0 + 1) : 0;
+    column_low_.assign(n, std::numeric_limits<float>::infinity());
+    column_high_.assign(n, -std::numeric_limits<float>::infinity());
+    for (long r = r0; r <= r1; ++r) {
+      const float* row = w.row(r) + c0;
+      for (std::size_t k = 0; k < n; ++k) {
+        column_low_[k] = std::min(column_low_[k], row[k]);
+        column_high_[k] = std::max(column_high_[k], row[k]);
+      }
+    }
+  }
+};
+
+/// The pixel coordinates of the planning grid's nodes a node row at a time, and the span of
+/// samples each node of the row reaches.
+class NodeRowSpans {
+ public:
+  NodeRowSpans(const NodePixels& nodes, std::size_t columns) : nodes_(nodes), width_(columns + 2), column_(width_) {
+    fill_row(0);
+    fill_row(1);
+  }
+
+  /// Moves on to node row j (called for j = 0, 1, 2, ... in turn): into `spans` the span of
+  /// each of its nodes.
+  void next(std::size_t j, const Window& w, std::vector<SampleSpan>& spans) {
+    fill_row(j + 2);
+    const auto& r0 = ring_[j % 3];
+    const auto& r1 = ring_[(j + 1) % 3];
+    const auto& r2 = ring_[(j + 2) % 3];
+    // Per shifted column, the extremes of the pixel coordinates over the three node rows
+    // (lowest x, highest x, lowest y, highest y): a node's square is three such columns.
+    // Minima and maxima, so the same in any order as over the nine nodes one by one.
+    for (std::size_t i = 0; i < width_; ++i) {
+      column_[i] = {std::min({r0[i][0], r1[i][0], r2[i][0]}), std::max({r0[i][0], r1[i][0], r2[i][0]}),
+                    std::min({r0[i][1], r1[i][1], r2[i][1]}), std::max({r0[i][1], r1[i][1], r2[i][1]})};
+    }
+    spans.resize(width_ - 2);
+    for (std::size_t i = 0; i + 2 < width_; ++i) {
+      // The node's bilinear weight reaches its eight neighbours: bound that square. Any
+      // point of the node's cells is inside it, and the raster's bilinear value there
+      // blends four samples within a pixel of the point, so within this reach: the
+      // highest bounds it from above (conservative), the lowest from below (low).
+      const auto& a = column_[i];
+      const auto& b = column_[i + 1];
+      const auto& c = column_[i + 2];
+      spans[i] = sample_span(w, std::min({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}),
+                             std::min({a[2], b[2], c[2]}), std::max({a[3], b[3], c[3]}));
+    }
+  }
+
+  /// Pixel coordinates of node (i, j) of the row last moved to.
+  const std::array<double, 2>& node(std::size_t i, std::size_t j) const noexcept { return ring_[(j + 1) % 3][i + 1]; }
+
+ private:
+  const NodePixels& nodes_;
+  std::size_t width_;
+  // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
+  // in a ring so that each node row is interpolated once.
+  std::array<std::vector<std::array<double, 2>>, 3> ring_;
+  std::vector<std::array<double, 4>> column_;
+  // NodePixels::column_blends of every column for lattice row blended_row_.
+  std::vector<std::array<double, 4>> blends_;
+  std::size_t blended_row_ = std::numeric_limits<std::size_t>::max();
+
+  void fill_row(std::size_t shifted_j) {
+    const std::size_t b = nodes_.lattice_row(shifted_j);
+    if (b != blended_row_) {
+      blends_.resize(width_);
+      for (std::size_t i = 0; i < width_; ++i) blends_[i] = nodes_.column_blends(i, b);
+      blended_row_ = b;
+    }
+    const double fv = nodes_.row_fraction(shifted_j);
+    auto& row = ring_[shifted_j % 3];
+    row.resize(width_);
+    for (std::size_t i = 0; i < width_; ++i) row[i] = NodePixels::blend_rows(blends_[i], fv);
+  }
+};
+
 /// The raster on the grid (real-terrain.md, "Two envelopes of the ground"): into `grid`
 /// the planning ground (the resampling's), into `low` and `high` each node's lowest and
 /// highest sample within one grid cell of it plus one pixel, whatever the resampling (high
 /// only under the bilinear resampling: the conservative one's planning ground is it).
 void resample(HeightGrid& grid, HeightGrid* low, std::optional<HeightGrid>& high, const Window& w,
               const NodePixels& nodes, ElevationResampling how, double datum_m) {
-  // Pixel coordinates of node rows j - 1, j, j + 1 (shifted indices j, j + 1, j + 2), kept
-  // in a ring so that each node row is interpolated once.
-  const std::size_t width = grid.columns() + 2;
-  std::array<std::vector<std::array<double, 2>>, 3> ring;
-  const auto fill_row = [&](std::size_t shifted_j) {
-    auto& row = ring[shifted_j % 3];
-    row.resize(width);
-    for (std::size_t i = 0; i < width; ++i) row[i] = nodes.at(i, shifted_j);
-  };
-  fill_row(0);
-  fill_row(1);
-  // Neighbouring nodes of a grid finer than the raster mostly reach the same samples (at
-  // 30 m cells over 9 arc-second pixels, four nodes in five along a row): the span's range
-  // is taken once for them (the same samples give the same lowest and highest).
-  SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};  // no span: the first node takes its own
-  double last_lowest = 0.0, last_highest = 0.0;
-  // Per shifted column, the extremes of the pixel coordinates over the three node rows
-  // (lowest x, highest x, lowest y, highest y): a node's square is three such columns.
-  // Minima and maxima, so the same in any order as over the nine nodes one by one.
-  std::vector<std::array<double, 4>> column(width);
+  NodeRowSpans rows(nodes, grid.columns());
+  RowSpanExtremes extremes;
+  std::vector<SampleSpan> spans;
+  std::vector<std::array<double, 2>> range;  // per node of the row: lowest, highest sample
   for (std::size_t j = 0; j < grid.rows(); ++j) {
-    fill_row(j + 2);
-    const auto& here = ring[(j + 1) % 3];
-    const auto& r0 = ring[j % 3];
-    const auto& r1 = ring[(j + 1) % 3];
-    const auto& r2 = ring[(j + 2) % 3];
-    for (std::size_t i = 0; i < width; ++i) {
-      column[i] = {std::min({r0[i][0], r1[i][0], r2[i][0]}), std::max({r0[i][0], r1[i][0], r2[i][0]}),
-                   std::min({r0[i][1], r1[i][1], r2[i][1]}), std::max({r0[i][1], r1[i][1], r2[i][1]})};
-    }
+    rows.next(j, w, spans);
+    extremes.take(w, spans, range);
     for (std::size_t i = 0; i < grid.columns(); ++i) {
-      // The node's bilinear weight reaches its eight neighbours: bound that square. Any
-      // point of the node's cells is inside it, and the raster's bilinear value there
-      // blends four samples within a pixel of the point, so within this reach: the
-      // highest bounds it from above (conservative), the lowest from below (low).
-      const auto& a = column[i];
-      const auto& b = column[i + 1];
-      const auto& c = column[i + 2];
-      const double px0 = std::min({a[0], b[0], c[0]}), px1 = std::max({a[1], b[1], c[1]});
-      const double py0 = std::min({a[2], b[2], c[2]}), py1 = std::max({a[3], b[3], c[3]});
-      const SampleSpan span = sample_span(w, px0, px1, py0, py1);
-      if (!(span == last)) {
-        sample_range(w, span, last_lowest, last_highest);
-        last = span;
-      }
-      const double lowest = last_lowest, highest = last_highest;
-      const double h =
-          how == ElevationResampling::Bilinear ? bilinear_sample(w, here[i + 1][0], here[i + 1][1]) : highest;
+      const double lowest = range[i][0], highest = range[i][1];
+      const auto& p = rows.node(i, j);
+      const double h = how == ElevationResampling::Bilinear ? bilinear_sample(w, p[0], p[1]) : highest;
       grid.at(i, j) = h - datum_m;
       if (low) low->at(i, j) = lowest - datum_m;
       if (high) high->at(i, j) = highest - datum_m;
@@ -451,9 +593,7 @@ void resample(HeightGrid& grid, HeightGrid* low, std::optional<HeightGrid>& high
 class RasterLowFiller final : public TileFiller {
  public:
   RasterLowFiller(Window w, NodePixels nodes, double datum_m)
-      : w_(std::move(w)), nodes_(std::move(nodes)), datum_m_(datum_m) {
-    w_.is_void = {};  // settled before: the samples alone are read
-  }
+      : w_(std::move(w)), nodes_(std::move(nodes)), datum_m_(datum_m) {}
 
   void fill(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, HeightGrid& out) const override {
     SampleSpan last{std::numeric_limits<long>::max(), 0, 0, 0};
@@ -537,6 +677,7 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
   const Refusal& refuse = raster.refuse;
   const GdalApi& gdal = raster.gdal;
   HeightGrid grid(bounds, spacing_m);
+  grid.prefer_large_pages();  // resample() writes every node
   NodePixels nodes(gdal, raster.mapping, grid, refuse);
   Window window = read_window(gdal, raster.ds.get(), nodes, raster.mapping, refuse);
   if (request.voids == ElevationVoids::FillFromRim) {
@@ -545,7 +686,10 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
     refuse_voids(window, raster.mapping, refuse);
   }
   std::optional<HeightGrid> high;
-  if (request.resampling != ElevationResampling::Conservative) high.emplace(bounds, spacing_m);
+  if (request.resampling != ElevationResampling::Conservative) {
+    high.emplace(bounds, spacing_m);
+    high->prefer_large_pages();
+  }
   const double datum_m = frame.origin().altitude_m;
   const std::string description = request.file.filename().string() + " (" +
                                   gdal.GDALGetDescription(gdal.GDALGetDatasetDriver(raster.ds.get())) + ", " +
@@ -556,6 +700,7 @@ std::shared_ptr<const GridTerrain> load_elevation(const ElevationRequest& reques
     return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
   }
   HeightGrid low(bounds, spacing_m);
+  low.prefer_large_pages();
   resample(grid, &low, high, window, nodes, request.resampling, datum_m);
   return std::make_shared<const GridTerrain>(std::move(grid), std::move(low), std::move(high), description);
 }
@@ -577,7 +722,7 @@ std::vector<double> raster_heights_at(const ElevationRequest& request, const Loc
       continue;
     }
     const Window w = read_samples(raster.gdal, raster.ds.get(), c, r, c + 1, r + 1, raster.refuse);
-    const bool void_sample = std::find(w.is_void.begin(), w.is_void.end(), 1) != w.is_void.end();
+    const bool void_sample = std::any_of(w.heights.begin(), w.heights.end(), is_void);
     out.push_back(void_sample ? std::numeric_limits<double>::quiet_NaN()
                               : bilinear_sample(w, px, py) - frame.origin().altitude_m);
   }

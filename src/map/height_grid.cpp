@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 
+#include "uavplan/core/large_pages.hpp"
+
 namespace uavplan {
 
 double HeightGrid::node_count(const MapBounds& b, double spacing_m) noexcept {
@@ -34,6 +36,8 @@ void HeightGrid::size_storage() {
   const std::size_t tile_rows = (rows_ + storage_tile - 1) / storage_tile;
   values_ = decltype(values_)(storage_tile_columns_ * tile_rows * storage_tile * storage_tile);
 }
+
+void HeightGrid::prefer_large_pages() noexcept { advise_large_pages(values_.data(), values_.size() * sizeof(double)); }
 
 HeightGrid HeightGrid::zeros_shaped_like(const HeightGrid& other) {
   HeightGrid out;

@@ -17,6 +17,7 @@ uavplan_add_test(uavplan_io_tests
 # Real ground (issue 9): elevation rasters through GDAL, geographic scenarios, airspace.
 uavplan_add_test(uavplan_real_ground_tests
   elevation_raster_test.cpp
+  elevation_resampling_test.cpp
   geographic_scenario_test.cpp)
 target_link_libraries(uavplan_real_ground_tests PRIVATE GDAL::GDAL ${GeographicLib_LIBRARIES})
 

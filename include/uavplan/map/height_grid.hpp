@@ -22,6 +22,10 @@ class HeightGrid {
   HeightGrid(const MapBounds& bounds, double spacing_m, double fill_m = 0.0);
   /// A grid of `other`'s bounds, spacing and node counts, every node zero (untouched).
   static HeightGrid zeros_shaped_like(const HeightGrid& other);
+  /// For a grid about to be written whole (a raster resampled onto it), before the first
+  /// write: its storage asks for 2 MB pages (advise_large_pages), so that writing it takes a
+  /// page fault per 2 MB rather than per 4 KB. Never for a grid written where it is read.
+  void prefer_large_pages() noexcept;
 
   std::size_t columns() const noexcept { return columns_; }  // along x
   std::size_t rows() const noexcept { return rows_; }        // along y
