@@ -16,7 +16,6 @@
 #include "uavplan/core/large_pages.hpp"
 #include "uavplan/geo/local_geodetic_frame.hpp"
 #include "uavplan/map/tile_filler.hpp"
-#include "uavplan/map/zero_page_allocator.hpp"
 #include "gdal_library.hpp"
 
 namespace uavplan {
@@ -236,7 +235,7 @@ class NodePixels {
   std::size_t step_ = 1;
   std::size_t lattice_columns_ = 0;
   std::size_t lattice_rows_ = 0;
-  std::vector<std::array<double, 2>> lattice_;
+  std::vector<std::array<double, 2>, LargePageAllocator<std::array<double, 2>>> lattice_;  // written whole
   /// Where a shifted node index falls on the lattice: after lattice point `cell`, at
   /// `fraction` of the step to the next. Per column and per row, taken once.
   struct Weight {
@@ -260,9 +259,8 @@ class NodePixels {
 struct Window {
   long column0 = 0, row0 = 0;
   long columns = 0, rows = 0;
-  // Not value-initialised (calloc's pages, untouched until GDAL writes them): the samples
-  // are written once, by the read.
-  std::vector<float, ZeroPageAllocator<float>> heights;
+  // Written whole by the read, and only then: large pages and no zeros first.
+  std::vector<float, LargePageAllocator<float>> heights;
 
   float at(long c, long r) const noexcept { return heights[std::size_t(r * columns + c)]; }
   const float* row(long r) const noexcept { return &heights[std::size_t(r * columns)]; }
@@ -306,7 +304,6 @@ Window read_samples(const GdalApi& gdal, GDALDatasetH ds, long c0, long r0, long
   w.columns = c1 - c0 + 1;
   w.rows = r1 - r0 + 1;
   w.heights.resize(std::size_t(w.columns) * std::size_t(w.rows));
-  advise_large_pages(w.heights.data(), w.heights.size() * sizeof(float));
   const GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
   if (gdal.GDALRasterIO(band, GF_Read, int(c0), int(r0), int(w.columns), int(w.rows), w.heights.data(), int(w.columns),
                         int(w.rows), GDT_Float32, 0, 0) != CE_None) {
