@@ -403,7 +403,9 @@ long ceil_long(double v) noexcept {
   return double(t) < v ? t + 1 : t;
 }
 
-SampleSpan sample_span(const Window& w, double px0, double px1, double py0, double py1) noexcept {
+// Inlined: a call per node of the ground was a tenth of the resampling's time.
+inline __attribute__((always_inline)) SampleSpan sample_span(const Window& w, double px0, double px1, double py0,
+                                                             double py1) noexcept {
   return {std::max(0L, floor_long(px0 - 1.5) - w.column0), std::min(w.columns - 1, ceil_long(px1 + 0.5) - w.column0),
           std::max(0L, floor_long(py0 - 1.5) - w.row0), std::min(w.rows - 1, ceil_long(py1 + 0.5) - w.row0)};
 }
