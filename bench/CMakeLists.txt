@@ -26,6 +26,7 @@ target_compile_definitions(uavplan_bench_planners PRIVATE UAVPLAN_SOURCE_DIR="${
 # Real ground at scale: a 100 km x 100 km area at 30 m cells (load, map, plan, fly, memory).
 add_executable(uavplan_bench_real_terrain real_terrain_bench.cpp)
 target_link_libraries(uavplan_bench_real_terrain PRIVATE uavplan::uavplan uavplan_compile_options benchmark::benchmark GDAL::GDAL)
+target_compile_definitions(uavplan_bench_real_terrain PRIVATE UAVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Global planning against map size and cell size (table and plot in docs/performance.md).
 add_executable(uavplan_bench_scaling scaling_bench.cpp)

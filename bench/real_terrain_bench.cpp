@@ -3,6 +3,8 @@
 // samples, 47 MB). Measured: loading the scenario (raster read, resampling, the loader's
 // consistency map), building the planning map, one global plan across the area, and the
 // whole flight. Counters: grid nodes and the process's peak resident memory.
+// And loading scenarios/real-finland.yaml at 100 m cells (issue 34: the raster read and
+// resampled onto 751 x 5,401 nodes, most of `uavplan plan`'s time there).
 #include <benchmark/benchmark.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
@@ -11,6 +13,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -91,6 +95,30 @@ void BM_Load100kmScenario(benchmark::State& state) {
   report_memory(state);
 }
 
+/// scenarios/real-finland.yaml with map.resolution_m set to `cells_m`.
+std::string real_finland_text(int cells_m) {
+  std::ifstream in(std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/real-finland.yaml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::string::size_type at = text.find("\n  resolution_m: ");
+  if (at == std::string::npos) throw std::runtime_error("scenarios/real-finland.yaml has no map.resolution_m");
+  text.replace(at, text.find('\n', at + 1) - at, "\n  resolution_m: " + std::to_string(cells_m));
+  return text;
+}
+
+void BM_LoadRealFinlandAt100m(benchmark::State& state) {
+  const std::string text = real_finland_text(100);
+  const std::string scenarios = std::string(UAVPLAN_SOURCE_DIR) + "/scenarios/";
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const Scenario s = load_scenario_text(text, "real-finland-100m.yaml", scenarios);
+    nodes = s.map.elevation->grid().columns() * s.map.elevation->grid().rows();
+  }
+  state.counters["nodes"] = double(nodes);
+  report_memory(state);
+}
+
 const Scenario& scenario() {
   static const Scenario s = load_scenario_text(scenario_text(), "synthetic-100km.yaml");
   return s;
@@ -134,6 +162,7 @@ void BM_Fly100km(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Load100kmScenario)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LoadRealFinlandAt100m)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_Build100kmPlanningMap)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Plan100km)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Fly100km)->Unit(benchmark::kMillisecond)->Iterations(1);
