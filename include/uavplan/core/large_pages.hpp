@@ -11,10 +11,10 @@ namespace uavplan {
 /// Asks the kernel to back the 2 MB-aligned pieces of [data, data + bytes) with 2 MB pages
 /// (Linux transparent huge pages; in "madvise" mode they come only where asked for). A
 /// buffer about to be written whole then takes one page fault per 2 MB instead of one per
-/// 4 KB: on this project's VMs a minor fault costs about 9 microseconds, so a 32 MB grid's
-/// 8,000 faults cost 75 ms (docs/real-terrain.md, "Large areas"). A hint: where the system
-/// has no huge pages or refuses, nothing changes. Not for a buffer written in a few places,
-/// as a huge page once touched is resident whole.
+/// 4 KB, and on this project's VMs a minor fault costs several microseconds: writing the
+/// Finnish corridor's ground at 100 m took 8,000 of them (docs/real-terrain.md, "Large
+/// areas"). A hint: where the system has no huge pages or refuses, nothing changes. Not for
+/// a buffer written in a few places, as a huge page once touched is resident whole.
 void advise_large_pages(void* data, std::size_t bytes) noexcept;
 
 inline constexpr std::size_t large_page_bytes = std::size_t{2} << 20;
