@@ -14,7 +14,7 @@ ${CXX:-c++} -std=gnu++20 -O1 -g -fsanitize=thread -Wall -Wextra -Werror \
   src/map/lazy_dilated_grid.cpp src/map/grid_dilation.cpp src/map/height_grid.cpp \
   src/map/equivalent_digital_map.cpp src/map/analytic_terrain.cpp src/map/threat.cpp \
   src/map/polygon.cpp src/map/shape_intervals.cpp src/map/no_fly_zone.cpp src/map/threat_node_bounds.cpp \
-  src/map/map_memory_budget.cpp src/map/threat_grid.cpp \
+  src/map/map_memory_budget.cpp src/map/threat_grid.cpp src/core/large_pages.cpp \
   src/path/path_piece.cpp src/path/flyable_path.cpp \
   tests/map/lazy_dilated_grid_test.cpp tests/map/map_copies_threads_test.cpp \
   -lgtest -lgtest_main -pthread -o "$out/shared_grids_tsan"
