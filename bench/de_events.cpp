@@ -34,7 +34,6 @@
 #include "uavplan/local/de_local_replanner.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
-#include "uavplan/planners/path_relaxation.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/campaign.hpp"
@@ -116,10 +115,6 @@ class Recorder final : public LocalReplanner {
 struct Variant {
   std::string name;
   DeLocalReplannerOptions options;
-  /// An experiment (issue 34, the city's ties): DE's detour then pulled taut by the global
-  /// planners' shortcut and waypoint relaxation, kept when the validator accepts it joined
-  /// and it is cheaper.
-  bool relax_after = false;
 };
 
 DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, bool generations, bool polish,
@@ -134,6 +129,7 @@ DeLocalReplannerOptions make(DeInitialPopulation start, DeStrategy strategy, boo
   o.de = DeOptions{.strategy = strategy, .stall_generations = stall};
   if (!generations) o.de.max_generations = 0;
   if (!polish) o.polish_evaluations = 0;
+  o.taut_pull = false;  // the encoding's rows, before the pull existed
   return o;
 }
 
@@ -155,15 +151,28 @@ std::vector<Variant> all_variants() {
   using P = DeInitialPopulation;
   return {
       {"default", DeLocalReplannerOptions{}},
-      {"default-relaxed", DeLocalReplannerOptions{}, true},
-      {"de-lattice-margin0-relaxed",
+      // Issue 34, the city's ties: the default without the pull of its detour (taut_pull,
+      // docs/local-replanning.md "Pulled taut"), and both frames with and without it.
+      {"default-slack",
+       [] {
+         DeLocalReplannerOptions o;
+         o.taut_pull = false;
+         return o;
+       }()},
+      {"de-lattice",
+       [] {
+         DeLocalReplannerOptions o;
+         o.lattice_use = DeLatticeUse::Beside;
+         return o;
+       }()},
+      {"de-lattice-margin0-slack",
        [] {
          DeLocalReplannerOptions o;
          o.coarse_clearance_margin_m = 0.0;
          o.lattice_use = DeLatticeUse::Beside;
+         o.taut_pull = false;
          return o;
-       }(),
-       true},
+       }()},
       {"cr9-spread1e-4-archive", default_with(0.9, 1e-4, true)},
       {"cr9-spread1e-4", default_with(0.9, 1e-4, false)},
       {"margin0",
@@ -317,37 +326,6 @@ Outcome solve(LocalReplanner& r, LocalProblem p) {
   return o;
 }
 
-/// solve(), then the detour pulled taut (Variant::relax_after); the CPU time includes it.
-Outcome solve_relaxed(LocalReplanner& r, LocalProblem p) {
-  p.time_budget_s = 60.0;
-  const double t0 = thread_cpu_ms();
-  const LocalResult res = r.replan(p);
-  Outcome o;
-  o.feasible = res.status == LocalStatus::Success;
-  o.j = res.cost.total;
-  o.evaluations = double(res.evaluations);
-  o.waypoints = res.detour.size();
-  if (o.feasible && res.detour.size() > 2) {
-    const PlanningProblem pb{p.map,        p.vehicle,      p.validator,     p.cost,     p.local_start,
-                             p.local_goal, p.max_length_m, p.approach_from, p.depart_to};
-    std::vector<Vec3> pts = res.detour;
-    shortcut_path(pb, pts);
-    relax_waypoints(pb, pts);
-    std::vector<Vec3> joined{p.approach_from};
-    joined.insert(joined.end(), pts.begin(), pts.end());
-    joined.push_back(p.depart_to);
-    // The replanner's own judgement of a detour (local_replan_support.cpp, judge_joined).
-    const double fixed = (p.local_start - p.approach_from).norm() + (p.depart_to - p.local_goal).norm();
-    const double j = p.cost.evaluate(pts).total;
-    if (j < o.j && p.validator.validate(joined, ValidationScope::detour(p.max_length_m + fixed)).feasible()) {
-      o.j = j;
-      o.waypoints = pts.size();
-    }
-  }
-  o.ms = thread_cpu_ms() - t0;
-  return o;
-}
-
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -486,7 +464,7 @@ int run(int argc, char** argv) {
     bool any = astar_out.back().feasible || seeding.back().feasible;
     for (std::size_t v = 0; v < variants.size(); ++v) {
       DeLocalReplanner de(variants[v].options);
-      out[v].push_back(variants[v].relax_after ? solve_relaxed(de, p) : solve(de, p));
+      out[v].push_back(solve(de, p));
       any |= out[v].back().feasible;
     }
     solvable += any;

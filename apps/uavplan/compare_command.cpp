@@ -53,7 +53,7 @@ std::vector<Method> table2_methods(bool ablation) {
   if (ablation) {
     // One of our additions at a time on the paper's DE (docs/results.md); all of them
     // together are B.
-    for (const char* addition : {"seed", "polish", "shade", "rescue", "finalists", "stall"}) {
+    for (const char* addition : {"seed", "polish", "shade", "rescue", "finalists", "stall", "taut"}) {
       const std::string local = std::string("de-paper+") + addition;
       methods.push_back({"B-paper+" + std::string(addition) + ": improved sparse A* + " + local,
                          "improved-sparse-astar", local, std::nullopt});

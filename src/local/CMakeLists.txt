@@ -9,5 +9,6 @@ uavplan_component(local
     local_seed_summary.cpp
     local_status.cpp
     sparse_astar_local_replanner.cpp
+    taut_detour.cpp
     threat_probability_grid.cpp
 )

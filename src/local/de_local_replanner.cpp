@@ -13,6 +13,7 @@
 #include "uavplan/core/deadline.hpp"
 #include "uavplan/local/detour_objective.hpp"
 #include "uavplan/local/sparse_astar_local_replanner.hpp"
+#include "uavplan/local/taut_detour.hpp"
 
 namespace uavplan {
 
@@ -241,6 +242,7 @@ struct AdditionName {
 constexpr AdditionName addition_names[] = {
     {"+seed", &DeAdditions::seeding},  {"+polish", &DeAdditions::polish},       {"+shade", &DeAdditions::shade},
     {"+rescue", &DeAdditions::rescue}, {"+finalists", &DeAdditions::finalists}, {"+stall", &DeAdditions::stall},
+    {"+taut", &DeAdditions::taut},
 };
 constexpr std::string_view paper_name = "de-paper";
 
@@ -262,6 +264,7 @@ DeLocalReplannerOptions paper_de_options(DeAdditions additions) {
   o.lattice_use = ours.lattice_use;
   o.finalists = additions.finalists ? ours.finalists : 0;
   o.sparse_astar_seed_budget_fraction = 0.0;
+  o.taut_pull = additions.taut && ours.taut_pull;
   o.name = paper_name;
   for (const AdditionName& a : addition_names) {
     if (additions.*a.flag) o.name += a.suffix;
@@ -295,6 +298,8 @@ DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(o
         options_.polish_budget_fraction <= 1.0)) {
     throw std::invalid_argument("DE local replanner: budget fractions must satisfy 0 < evolution <= polish <= 1");
   }
+  // Every DE the CLI names pulls its detour taut: one that does not must not pass for it.
+  if (!options_.taut_pull && options_.name.empty()) options_.name = std::string(name()) + "-slack";
 }
 
 LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
@@ -341,6 +346,9 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
       result = evolve(options_, half, DetourSearchSpace(problem, options_), 0.0, Clock::now());
       keep_better(result, evolve(options_, half, *lattice, 0.0, Clock::now()));
     }
+  }
+  if (options_.taut_pull && pull_detour_taut(problem, result, deadline_after(t0, problem.time_budget_s))) {
+    result.reason += ", pulled taut";
   }
   result.wall_time_s = seconds_since(t0);
   return result;

@@ -21,6 +21,7 @@ std::vector<std::string> local_replanner_names() {
           "de-paper+rescue",
           "de-paper+finalists",
           "de-paper+stall",
+          "de-paper+taut",
           "sparse-astar",
           "none"};
 }

@@ -183,6 +183,12 @@ class PatternMemory {
   std::uint64_t clock_ = 1, step_set_at_ = 1;  // ticks once per move and per step
 };
 
+/// Whether the options' deadline has passed or a stop was requested.
+bool out_of_time(const PathRelaxationOptions& o) {
+  return o.stop.stop_requested() ||
+         (o.deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= o.deadline);
+}
+
 /// One pattern search over the inner points at the given starting step.
 double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRelaxationOptions& o,
                   const std::vector<Vec3>& directions) {
@@ -195,6 +201,7 @@ double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRel
   constexpr unsigned cost_reads = reads_bit(-1) | reads_bit(0) | reads_bit(1);
   double step = o.initial_step_fraction * lmin;
   for (int pass = 0; pass < o.max_passes && step >= o.min_step_fraction * lmin; ++pass) {
+    if (out_of_time(o)) break;
     bool improved = false;
     for (std::size_t i = 1; i + 1 < q.size(); ++i) {
       if (o.remember_refusals && memory.is_stuck(i)) continue;
@@ -275,6 +282,7 @@ double relax_waypoints(const PlanningProblem& pb, std::vector<Vec3>& q, const Pa
   const std::vector<Vec3> directions = pattern_directions();
   const double before = pb.cost.evaluate(q).total;
   for (int round = 0; round <= o.refinements; ++round) {
+    if (out_of_time(o)) break;
     if (round > 0) {
       // A midpoint adds a straight-through corner and leaves J as it was, but the fillets
       // at the leg's ends must now fit in half of a half leg: keep the split only where

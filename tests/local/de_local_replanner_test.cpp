@@ -241,6 +241,7 @@ DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy,
   o.de.strategy = strategy;
   o.de.max_generations = generations;
   o.polish_evaluations = 0;
+  o.taut_pull = false;  // the evolution's own answer, in its encoding
   return o;
 }
 
@@ -574,6 +575,7 @@ TEST(DeLocalReplanner, ASparseAStarSeedLeavesTheAnswerToTheEvolution) {
   ASSERT_EQ(SparseAStarLocalReplanner().replan(first).status, LocalStatus::Success);  // there is a seed
   DeLocalReplannerOptions o = test_options();
   o.sparse_astar_seed_budget_fraction = 0.3;
+  o.taut_pull = false;  // the evolution's own answer, in its encoding (checked below)
   DeLocalReplanner de(o);
   const LocalResult r = de.replan(p);
   ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;

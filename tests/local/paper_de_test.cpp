@@ -39,6 +39,7 @@ TEST(PaperDe, IsAlgorithmOneWithTableOne) {
   EXPECT_EQ(o.lattice_frame_budget_fraction, 0.0);
   EXPECT_EQ(o.sparse_astar_seed_budget_fraction, 0.0);
   EXPECT_EQ(o.finalists, 0u);  // "return the best": the winner alone is judged
+  EXPECT_FALSE(o.taut_pull);   // its detour as evolution left it
   EXPECT_EQ(DeLocalReplanner(o).name(), "de-paper");
 
   // D = 20 on a chord long enough for all ten waypoints.
@@ -49,7 +50,7 @@ TEST(PaperDe, IsAlgorithmOneWithTableOne) {
 
 TEST(PaperDe, AllOurAdditionsTogetherAreDe) {
   const DeAdditions all{
-      .seeding = true, .polish = true, .shade = true, .rescue = true, .finalists = true, .stall = true};
+      .seeding = true, .polish = true, .shade = true, .rescue = true, .finalists = true, .stall = true, .taut = true};
   const DeLocalReplannerOptions o = paper_de_options(all);
   const DeLocalReplannerOptions ours;
   EXPECT_EQ(o.de.strategy, ours.de.strategy);
@@ -59,7 +60,8 @@ TEST(PaperDe, AllOurAdditionsTogetherAreDe) {
   EXPECT_EQ(o.lattice_frame_budget_fraction, ours.lattice_frame_budget_fraction);
   EXPECT_EQ(o.lattice_use, ours.lattice_use);
   EXPECT_EQ(o.finalists, ours.finalists);
-  EXPECT_EQ(o.name, "de-paper+seed+polish+shade+rescue+finalists+stall");
+  EXPECT_EQ(o.taut_pull, ours.taut_pull);
+  EXPECT_EQ(o.name, "de-paper+seed+polish+shade+rescue+finalists+stall+taut");
   // And it searches as `de` does: the same detour from the same evaluations (SHADE's
   // stall stop ends both long before the clock).
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
@@ -133,13 +135,14 @@ TEST(PaperDe, ADetourTheValidatorRejectsIsReportedNotHidden) {
 }
 
 TEST(PaperDe, NamesSpellTheirAdditionsAndReadBack) {
-  for (unsigned bits = 0; bits < 64; ++bits) {
+  for (unsigned bits = 0; bits < 128; ++bits) {
     const DeAdditions a{.seeding = (bits & 1) != 0,
                         .polish = (bits & 2) != 0,
                         .shade = (bits & 4) != 0,
                         .rescue = (bits & 8) != 0,
                         .finalists = (bits & 16) != 0,
-                        .stall = (bits & 32) != 0};
+                        .stall = (bits & 32) != 0,
+                        .taut = (bits & 64) != 0};
     const DeLocalReplannerOptions o = paper_de_options(a);
     SCOPED_TRACE(o.name);
     const std::optional<DeAdditions> back = parse_paper_de_name(o.name);
@@ -150,6 +153,7 @@ TEST(PaperDe, NamesSpellTheirAdditionsAndReadBack) {
     EXPECT_EQ(back->rescue, a.rescue);
     EXPECT_EQ(back->finalists, a.finalists);
     EXPECT_EQ(back->stall, a.stall);
+    EXPECT_EQ(back->taut, a.taut);
     EXPECT_EQ(DeLocalReplanner(o).name(), o.name);
   }
   // Any order is read; the name reported is the canonical one.

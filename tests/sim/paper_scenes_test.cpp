@@ -139,7 +139,7 @@ TEST(MissionRunner, EveryLocalReplannerReportsTheNameItWasMadeBy) {
     EXPECT_EQ(local->name(), name);
     ++made;
   }
-  EXPECT_EQ(made, 11);  // de, de-chord, de-lattice, de-paper and its six one-addition rows, sparse-astar
+  EXPECT_EQ(made, 12);  // de, de-chord, de-lattice, de-paper and its seven one-addition rows, sparse-astar
   // A de-paper name not listed (two additions, any order) is taken, and reports its
   // additions in their canonical order; a misspelt one is refused.
   EXPECT_EQ(make_local_replanner("de-paper+polish+seed")->name(), "de-paper+seed+polish");

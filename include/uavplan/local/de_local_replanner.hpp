@@ -100,6 +100,14 @@ struct DeLocalReplannerOptions {
   /// The local sparse A* whose detour the lattice frame (and the A* seeding above) starts
   /// from; its own options, so that it may search otherwise than the Table 2 baseline.
   SparseAStarLocalReplannerOptions lattice_search{};
+  /// DE's certified detour pulled taut afterwards with the global planners' shortcut and
+  /// waypoint relaxation (taut_detour.hpp), in what is left of the time budget; kept only
+  /// when the validator certifies the joined detour and its J is lower, otherwise DE's
+  /// answer stands. A lattice frame's detour keeps the zig-zag of the lattice's headings
+  /// that evolution cannot straighten; measured over random pop-up events the pull turns
+  /// most of the city's ties with the local sparse A* into wins (docs/local-replanning.md,
+  /// "Pulled taut").
+  bool taut_pull = true;
   /// The name the replanner reports; empty = the one its lattice settings give (name()).
   /// Set by paper_de_options, whose configurations the lattice settings cannot tell apart.
   std::string name;
@@ -115,15 +123,17 @@ struct DeAdditions {
   bool rescue = false;     ///< "+rescue": the lattice frame when the chord frame fails
   bool finalists = false;  ///< "+finalists": the validator judges the 8 fittest, not the best alone
   bool stall = false;      ///< "+stall": stop after 40 generations without a 1e-4 gain
+  bool taut = false;       ///< "+taut": the certified detour pulled taut (taut_pull)
 };
 
 /// The paper's DE (Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP 40, F 0.6,
 /// CR 0.2, D 20 = 10 waypoints, the spread stop at epsilon 0.01 and 20,000 generations),
-/// the best member alone judged by the validator, with `additions` put back. Its name is
-/// "de-paper" followed by "+seed", "+polish", ... for each addition, in that order.
+/// the best member alone judged by the validator, its detour as evolution left it, with
+/// `additions` put back. Its name is "de-paper" followed by "+seed", "+polish", ... for
+/// each addition, in that order.
 DeLocalReplannerOptions paper_de_options(DeAdditions additions = {});
 
-/// The additions a name "de-paper[+seed][+polish][+shade][+rescue][+finalists][+stall]"
+/// The additions a name "de-paper[+seed][+polish][+shade][+rescue][+finalists][+stall][+taut]"
 /// spells (any order, each at most once); nullopt for any other name.
 std::optional<DeAdditions> parse_paper_de_name(std::string_view name);
 

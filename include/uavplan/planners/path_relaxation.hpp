@@ -1,7 +1,9 @@
 #pragma once
+#include <chrono>
 #include <cstddef>
 #include <vector>
 
+#include "uavplan/core/stop_token.hpp"
 #include "uavplan/core/vec.hpp"
 
 namespace uavplan {
@@ -24,6 +26,11 @@ struct PathRelaxationOptions {
   /// check read have not moved) and the points none of whose moves can have changed. It
   /// gives the same path as trying everything again, only faster; off is for checking that.
   bool remember_refusals = true;
+  /// Checked before every pass and round: past the deadline, or once a stop is requested,
+  /// the search ends with the path as it stands (every move made kept its constraints).
+  /// A replan in flight has a budget; the global planners' own use keeps the default.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  StopToken stop{};
 };
 
 /// Shortcutting: joins points[i] directly to the farthest points[j] it can (every point in
