@@ -152,7 +152,8 @@ std::vector<Variant> all_variants() {
   return {
       {"default", DeLocalReplannerOptions{}},
       // Issue 34, the city's ties: the default without the pull of its detour (taut_pull,
-      // docs/local-replanning.md "Pulled taut"), and both frames with and without it.
+      // docs/local-replanning.md "Pulled taut"), the rescue on failure alone with and
+      // without it, and both frames always.
       {"default-slack",
        [] {
          DeLocalReplannerOptions o;
@@ -163,6 +164,19 @@ std::vector<Variant> all_variants() {
        [] {
          DeLocalReplannerOptions o;
          o.lattice_use = DeLatticeUse::Beside;
+         return o;
+       }()},
+      {"when-chord-fails",
+       [] {
+         DeLocalReplannerOptions o;
+         o.lattice_use = DeLatticeUse::WhenChordFails;
+         return o;
+       }()},
+      {"when-chord-fails-slack",  // the default before issue 34's decision 2
+       [] {
+         DeLocalReplannerOptions o;
+         o.lattice_use = DeLatticeUse::WhenChordFails;
+         o.taut_pull = false;
          return o;
        }()},
       {"de-lattice-margin0-slack",

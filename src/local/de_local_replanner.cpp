@@ -222,6 +222,11 @@ std::optional<DetourSearchSpace> make_lattice_space(const LocalProblem& problem,
   return space;
 }
 
+/// J of the lattice search's own detour (the lattice frame at x = 0).
+double lattice_detour_cost(const LocalProblem& problem, const DetourSearchSpace& lattice) {
+  return problem.cost.evaluate(lattice.encoding().decode(std::vector<double>(lattice.lower().size(), 0.0))).total;
+}
+
 }  // namespace
 
 std::string_view to_string(DeInitialPopulation start) noexcept {
@@ -313,21 +318,28 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     return result;
   }
   const bool lattice_on = options_.lattice_frame_budget_fraction > 0.0;
-  if (!lattice_on || options_.lattice_use == DeLatticeUse::WhenChordFails) {
+  const bool chord_first = options_.lattice_use == DeLatticeUse::WhenChordFails ||
+                           options_.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
+  if (!lattice_on || chord_first) {
     // The chord frame exactly as without the lattice (the whole budget, so a replan it
     // solves is the same even when the clock stops it); the lattice search and its frame
-    // only when it finds no feasible detour, with what is left.
+    // with what is left, when it finds no feasible detour, or (WhenChordFailsOrDearer) the
+    // lattice frame also when the lattice search's detour is cheaper than the chord's: in
+    // the city the chord frame's basin is often the dearer side of a building.
     result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
     // Any time left, however little, is worth the rescue: in the city the lattice search
     // then often hands back a feasible detour, cheaper than the next attempt. Waiting for a
     // tenth of the budget instead made the city's decisions slower (p50 12 -> 19 ms over
     // 200 random events at 10 ms a call) and dearer (J +8 %).
-    if (lattice_on && result.status != LocalStatus::Success && problem.time_budget_s - seconds_since(t0) > 0.0) {
+    const bool solved = result.status == LocalStatus::Success;
+    const bool search_anyway = options_.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
+    if (lattice_on && (!solved || search_anyway) && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));
       const auto t1 = Clock::now();
       double lattice_s = 0.0;
-      if (std::optional<DetourSearchSpace> lattice = make_lattice_space(rest, options_, lattice_s)) {
+      std::optional<DetourSearchSpace> lattice = make_lattice_space(rest, options_, lattice_s);
+      if (lattice && (!solved || lattice_detour_cost(problem, *lattice) < result.cost.total)) {
         LocalResult b = evolve(options_, rest, *lattice, lattice_s, t1);
         keep_better(result, std::move(b));
       }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../support/circle_zone.hpp"
@@ -241,7 +242,10 @@ DeLocalReplannerOptions ablation(DeInitialPopulation start, DeStrategy strategy,
   o.de.strategy = strategy;
   o.de.max_generations = generations;
   o.polish_evaluations = 0;
-  o.taut_pull = false;  // the evolution's own answer, in its encoding
+  // The chord frame's evolution alone, its answer in its own encoding: no lattice frame
+  // (which evolves when the chord frame's detour is dearer than the lattice search's), no pull.
+  o.lattice_frame_budget_fraction = 0.0;
+  o.taut_pull = false;
   return o;
 }
 
@@ -659,12 +663,15 @@ TEST(DeLocalReplanner, ALatticeFrameNeverEndsDearerThanTheLatticeDetour) {
   first.time_budget_s = 0.3 * p.time_budget_s;
   const LocalResult lattice = SparseAStarLocalReplanner().replan(first);
   ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
-  for (const DeLatticeUse use : {DeLatticeUse::Instead, DeLatticeUse::Beside}) {
-    SCOPED_TRACE(int(use));
+  const std::pair<DeLatticeUse, const char*> uses[] = {{DeLatticeUse::Instead, "de-lattice-only"},
+                                                       {DeLatticeUse::Beside, "de-lattice"},
+                                                       {DeLatticeUse::WhenChordFailsOrDearer, "de"}};
+  for (const auto& [use, name] : uses) {
+    SCOPED_TRACE(name);
     DeLocalReplannerOptions o = test_options();
     o.lattice_frame_budget_fraction = 0.3;
     o.lattice_use = use;
-    EXPECT_EQ(DeLocalReplanner(o).name(), use == DeLatticeUse::Beside ? "de-lattice" : "de-lattice-only");
+    EXPECT_EQ(DeLocalReplanner(o).name(), name);
     expect_round_the_tower_no_dearer_than(p, o, lattice);
   }
 }
@@ -676,7 +683,7 @@ TEST(DeLocalReplanner, ABoxedInChordFrameIsRescuedByTheLatticeFrame) {
   const LocalWorld w(test::tower_world(), test::ceiling_1000());
   const LocalProblem p = w.problem();
   const DeLocalReplannerOptions o = boxed_in(test_options());
-  ASSERT_EQ(o.lattice_use, DeLatticeUse::WhenChordFails);  // the default
+  ASSERT_EQ(o.lattice_use, DeLatticeUse::WhenChordFailsOrDearer);  // the default
   DeLocalReplannerOptions chord_only = o;
   chord_only.lattice_frame_budget_fraction = 0.0;
   ASSERT_NE(DeLocalReplanner(chord_only).replan(p).status, LocalStatus::Success);
@@ -735,9 +742,10 @@ TEST(DeLocalReplanner, AReplanTheClockStoppedGivesTheScreensVerdictOfItsWinner) 
   EXPECT_EQ(screened.verdict.violations.front().kind, judged.verdict.violations.front().kind);
 }
 
-// The rescue leaves a replan that the chord frame solves as it was: the same detour as
-// the chord frame alone (stall and generation stops, so no clock decides here).
-TEST(DeLocalReplanner, TheRescueLeavesASolvedReplanAsTheChordFrameAloneGivesIt) {
+// The rescue on failure alone leaves a replan that the chord frame solves as it was: the
+// same detour as the chord frame alone (stall and generation stops, so no clock decides
+// here).
+TEST(DeLocalReplanner, TheRescueOnFailureLeavesASolvedReplanAsTheChordFrameAloneGivesIt) {
   for (const MapSpec& spec : {test::tower_world(), test::ridge_world()}) {
     const LocalWorld w(spec, test::ceiling_1000());
     const LocalProblem p = w.problem();
@@ -745,9 +753,33 @@ TEST(DeLocalReplanner, TheRescueLeavesASolvedReplanAsTheChordFrameAloneGivesIt) 
     chord_only.lattice_frame_budget_fraction = 0.0;
     const LocalResult alone = DeLocalReplanner(chord_only).replan(p);
     ASSERT_EQ(alone.status, LocalStatus::Success) << alone.reason;
-    const LocalResult rescued = DeLocalReplanner(test_options()).replan(p);
+    DeLocalReplannerOptions on_failure = test_options();
+    on_failure.lattice_use = DeLatticeUse::WhenChordFails;
+    EXPECT_EQ(DeLocalReplanner(on_failure).name(), "de-when-chord-fails");
+    const LocalResult rescued = DeLocalReplanner(on_failure).replan(p);
     EXPECT_EQ(rescued.detour, alone.detour);
     EXPECT_EQ(rescued.evaluations, alone.evaluations);
+  }
+}
+
+// The default also evolves the lattice frame when the chord frame's detour is dearer than
+// the lattice search's: its answer is never dearer than either (the pull only lowers J).
+TEST(DeLocalReplanner, TheDefaultIsNeverDearerThanTheChordFrameOrTheLatticeDetour) {
+  for (const MapSpec& spec : {test::tower_world(), test::ridge_world()}) {
+    const LocalWorld w(spec, test::ceiling_1000());
+    const LocalProblem p = w.problem();
+    DeLocalReplannerOptions chord_only = test_options();
+    chord_only.lattice_frame_budget_fraction = 0.0;
+    const LocalResult alone = DeLocalReplanner(chord_only).replan(p);
+    ASSERT_EQ(alone.status, LocalStatus::Success) << alone.reason;
+    LocalProblem rest = p;
+    rest.time_budget_s = 0.3 * p.time_budget_s;  // 9 s: the search is never cut short here
+    const LocalResult lattice = SparseAStarLocalReplanner().replan(rest);
+    ASSERT_EQ(lattice.status, LocalStatus::Success) << lattice.reason;
+    const LocalResult r = DeLocalReplanner(test_options()).replan(p);
+    ASSERT_EQ(r.status, LocalStatus::Success) << r.reason;
+    expect_valid_join(p, r);
+    EXPECT_LE(r.cost.total, std::min(alone.cost.total, lattice.cost.total) + 1e-9);
   }
 }
 

@@ -29,6 +29,9 @@ enum class DeLatticeUse {
   Beside,          ///< both frames, each with half the budget left
   WhenChordFails,  ///< the chord frame (the whole budget), then the lattice frame with what is
                    ///< left, only when the chord frame found no feasible detour
+  /// As WhenChordFails, but the local sparse A* searches after every chord frame, and its
+  /// frame evolves also when the chord frame's detour is dearer than A*'s own.
+  WhenChordFailsOrDearer,
 };
 
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
@@ -89,14 +92,16 @@ struct DeLocalReplannerOptions {
   /// The evolution still decides: the answer is DE's, never A*'s as such.
   double sparse_astar_seed_budget_fraction = 0.0;
   /// 0 = off (the chord frame alone). Otherwise the local sparse A* gets this fraction of
-  /// the time budget (of what is left, after a failed chord frame), and when it finds a
+  /// the time budget (of what is left, after the chord frame), and when it finds a
   /// detour DE evolves that detour's own waypoints (a lattice frame, DetourSearchSpace)
   /// as `lattice_use` says. By default the lattice frame rescues a replan whose chord
-  /// frame found no feasible detour: measured over random pop-up events it then finds one
-  /// wherever any replanner does, and a chord frame that succeeds is as before
-  /// (docs/local-replanning.md, "A lattice frame").
+  /// frame found no feasible detour (measured over random pop-up events it then finds one
+  /// wherever any replanner does, docs/local-replanning.md, "A lattice frame") or one
+  /// dearer than the lattice search's: with the pull below, that is what makes DE beat
+  /// the local sparse A* on 98 % of the city's solvable events instead of 90 %, for less
+  /// work than both frames always (docs/local-replanning.md, "Pulled taut").
   double lattice_frame_budget_fraction = 0.3;
-  DeLatticeUse lattice_use = DeLatticeUse::WhenChordFails;
+  DeLatticeUse lattice_use = DeLatticeUse::WhenChordFailsOrDearer;
   /// The local sparse A* whose detour the lattice frame (and the A* seeding above) starts
   /// from; its own options, so that it may search otherwise than the Table 2 baseline.
   SparseAStarLocalReplannerOptions lattice_search{};
@@ -120,7 +125,7 @@ struct DeAdditions {
   bool seeding = false;    ///< "+seed": the structured start instead of the uniform one
   bool polish = false;     ///< "+polish": the pattern search on the winner
   bool shade = false;      ///< "+shade": SHADE's adaptive F and CR instead of rand/1/bin
-  bool rescue = false;     ///< "+rescue": the lattice frame when the chord frame fails
+  bool rescue = false;     ///< "+rescue": the lattice frame when the chord frame fails or is dearer
   bool finalists = false;  ///< "+finalists": the validator judges the 8 fittest, not the best alone
   bool stall = false;      ///< "+stall": stop after 40 generations without a 1e-4 gain
   bool taut = false;       ///< "+taut": the certified detour pulled taut (taut_pull)
@@ -153,7 +158,8 @@ class DeLocalReplanner final : public LocalReplanner {
     // lattice frame alone is not offered there, and must not pass for one that is.
     if (!(options_.lattice_frame_budget_fraction > 0.0)) return "de-chord";
     switch (options_.lattice_use) {
-      case DeLatticeUse::WhenChordFails: return "de";
+      case DeLatticeUse::WhenChordFailsOrDearer: return "de";
+      case DeLatticeUse::WhenChordFails: return "de-when-chord-fails";
       case DeLatticeUse::Beside: return "de-lattice";
       case DeLatticeUse::Instead: return "de-lattice-only";
     }
