@@ -379,7 +379,7 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option(
       "--local", options->local,
       "comma-separated local replanners: de, de-chord, de-lattice, de-paper (the paper's DE), de-paper+seed, +polish, "
-      "+shade, +rescue, +finalists, +stall (with our additions), sparse-astar (default de,sparse-astar)");
+      "+shade, +rescue, +finalists, +stall, +taut (with our additions), sparse-astar (default de,sparse-astar)");
   cmd->add_option("--global", options->global,
                   "global planner of the reference and of the fallback (default improved-sparse-astar)");
   cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");

@@ -180,11 +180,12 @@ void add_run_command(CLI::App& app, CommandContext& context) {
   for (const auto& n : global_planner_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("--global", options->global, "global planner: " + names + " (default: improved-sparse-astar)");
   cmd->add_option("--local", options->local,
-                  "local replanner: de (default: the chord frame, rescued round the local sparse A*'s detour when it "
-                  "fails), de-chord (the chord frame alone), de-lattice (both frames always), de-paper (the paper's "
-                  "Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP 40, F 0.6, CR 0.2, D 20, none of our "
-                  "additions), de-paper+seed, +polish, +shade, +rescue, +finalists, +stall (the paper's DE with those "
-                  "of our additions, any together), sparse-astar, none");
+                  "local replanner: de (default: the chord frame, then round the local sparse A*'s detour when it "
+                  "fails or is dearer, the detour pulled taut), de-chord (the chord frame alone), de-lattice (both "
+                  "frames always), de-paper (the paper's Algorithm 1 with Table 1: uniform start, DE/rand/1/bin, NP "
+                  "40, F 0.6, CR 0.2, D 20, none of our additions), de-paper+seed, +polish, +shade, +rescue, "
+                  "+finalists, +stall, +taut (the paper's DE with those of our additions, any together), "
+                  "sparse-astar, none");
   cmd->add_option("--seed", options->seed, "seed of every random choice (default: the scenario's)");
   cmd->add_option("--out", options->out, "run directory to write (default: run)");
   cmd->add_option(

@@ -10,6 +10,9 @@ A row that does not win is a tie (J equal within the tolerance), dearer or infea
 
     bench/tools/de_events_wins.py FILE... [--rows a,b,...]
 
+With --rows, the problems solvable are counted over those rows (and the two references)
+only, as in a run of `--variants a,b,...`.
+
 Prints one line per row: wins / solvable (%), ties / dearer / infeasible, CPU ms p50 / p99
 (nearest rank, over every problem).
 """
@@ -58,11 +61,13 @@ def quantile(values, q):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("files", nargs="+")
-    ap.add_argument("--rows", help="rows to report (default: every row but sparse-astar and seeding-only)")
+    ap.add_argument("--rows", help="rows to report and count as the run's (default: every row but the two references)")
     a = ap.parse_args()
     ps = merged(a.files)
-    solvable = [p for p in ps if any(r[0] for r in p.values())]
     names = a.rows.split(",") if a.rows else [n for n in ps[0] if n not in ("sparse-astar", "seeding-only")]
+    # Solvable as in a run of these rows alone: the other rows of the files are left out.
+    counted = set(names) | {"sparse-astar", "seeding-only"}
+    solvable = [p for p in ps if any(r[0] for n, r in p.items() if n in counted)]
     print(f"{len(ps)} problems, {len(solvable)} solvable")
     for name in names:
         wins = ties = dearer = infeasible = 0
