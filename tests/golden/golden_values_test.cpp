@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "independent_judge.hpp"
 #include "uavplan/core/atomic_file.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
@@ -315,7 +316,25 @@ void check_plan(const Scene& scene) {
   expect_matches(scene, "/reference_plan", plan_record(plan));
 }
 
+/// The pinned flight reaches the goal and is safe by tests/support's independent judge
+/// (its own arithmetic, never the validator), so that a pin moves only with a flight that
+/// stays safe; in both modes, rewriting too.
+void expect_judged_safe(const Scene& scene, std::uint64_t seed) {
+  const Planned& p = planned(scene);
+  const MissionRun run = fly_reference(p.scenario, *p.map, golden_config(seed), p.reference);
+  ASSERT_TRUE(run.flight.has_value());
+  const SimulationResult& r = *run.flight;
+  EXPECT_EQ(r.status, MissionStatus::GoalReached) << r.reason;
+  std::vector<double> t;
+  for (std::size_t k = 0; k < r.flown.points.size(); ++k) t.push_back(r.flown.extra(k, 0));
+  const test_support::JudgeReport judged =
+      test_support::judge_independently(p.scenario, r.flown.points, t, r.max_range_m);
+  EXPECT_TRUE(judged.safe(0.5)) << judged.describe(0.5);
+  EXPECT_GT(judged.length_m, 0.0);  // a track was judged
+}
+
 void check_flight(const Scene& scene, std::uint64_t seed) {
+  expect_judged_safe(scene, seed);
   if (updating()) return rewrite(scene);
   expect_matches(scene, ("/flights/" + flight_key(seed)).c_str(), flight_record(scene, seed));
 }
