@@ -15,10 +15,10 @@ std::vector<Vec3> taut_candidate(const LocalProblem& p, std::span<const Vec3> de
   const PlanningProblem pb{p.map,        p.vehicle,      p.validator,     p.cost,     p.local_start,
                            p.local_goal, p.max_length_m, p.approach_from, p.depart_to};
   std::vector<Vec3> points(detour.begin(), detour.end());
-  shortcut_path(pb, points);
   PathRelaxationOptions relax;
   relax.deadline = deadline;
   relax.stop = p.stop;
+  shortcut_path(pb, points, relax);
   relax_waypoints(pb, points, relax);
   return points;
 }

@@ -15,6 +15,12 @@ namespace {
 // A move must lower J by more than rounding noise, or the search could cycle on ties.
 constexpr double min_gain = 1e-9;
 
+/// Whether the options' deadline has passed or a stop was requested.
+bool out_of_time(const PathRelaxationOptions& o) {
+  return o.stop.stop_requested() ||
+         (o.deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= o.deadline);
+}
+
 /// The bit that names the point `offset` places from a moved point (-2 to 2) among those a
 /// check read.
 constexpr unsigned reads_bit(int offset) { return 1u << unsigned(offset + 2); }
@@ -85,6 +91,10 @@ class LocalCheck {
 }  // namespace
 
 std::size_t shortcut_path(const PlanningProblem& pb, std::vector<Vec3>& q) {
+  return shortcut_path(pb, q, PathRelaxationOptions{});
+}
+
+std::size_t shortcut_path(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRelaxationOptions& bounds) {
   std::size_t removed = 0;
   // Prefix sums of the legs' cost and length, so a candidate shortcut costs one new
   // segment cost instead of the sum of all the legs it replaces.
@@ -98,7 +108,7 @@ std::size_t shortcut_path(const PlanningProblem& pb, std::vector<Vec3>& q) {
     }
   };
   prefix();
-  for (std::size_t i = 0; i + 2 < q.size(); ++i) {
+  for (std::size_t i = 0; i + 2 < q.size() && !out_of_time(bounds); ++i) {
     // The farthest j first: the longest shortcut that pays removes the most.
     for (std::size_t j = q.size() - 1; j > i + 1; --j) {
       const double old_cost = cost_before[j] - cost_before[i];
@@ -182,12 +192,6 @@ class PatternMemory {
   std::vector<bool> stuck_;
   std::uint64_t clock_ = 1, step_set_at_ = 1;  // ticks once per move and per step
 };
-
-/// Whether the options' deadline has passed or a stop was requested.
-bool out_of_time(const PathRelaxationOptions& o) {
-  return o.stop.stop_requested() ||
-         (o.deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= o.deadline);
-}
 
 /// One pattern search over the inner points at the given starting step.
 double relax_once(const PlanningProblem& pb, std::vector<Vec3>& q, const PathRelaxationOptions& o,
@@ -297,7 +301,7 @@ double relax_waypoints(const PlanningProblem& pb, std::vector<Vec3>& q, const Pa
       q = std::move(split);
     }
     if (q.size() >= 3) relax_once(pb, q, o, directions);
-    shortcut_path(pb, q);
+    shortcut_path(pb, q, o);
   }
   return before - pb.cost.evaluate(q).total;
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -44,6 +46,28 @@ TEST(PathRelaxation, ShortcutJoinsAcrossSeveralPointsWhenThatIsFeasible) {
   std::vector<Vec3> q{pb.start, {3'500, 3'300, 200}, {6'000, 3'000, 200}, {8'500, 2'700, 200}, pb.goal};
   EXPECT_EQ(shortcut_path(pb, q), 3u);
   EXPECT_EQ(q.size(), 2u);
+}
+
+// A replan in flight bounds them (src/local/taut_detour.cpp): past the deadline or after a
+// stop request neither moves a point; without the bound the same path changes.
+TEST(PathRelaxation, NothingMovesPastTheDeadlineOrAfterAStop) {
+  const World w = flat_world_with_ceiling(test::flat_spec(12'000, 6'000));
+  const auto pb = w.problem({1'000, 3'000, 200}, {11'000, 3'000, 200}, 40'000.0);
+  const std::vector<Vec3> kinked{pb.start, {3'500, 3'300, 200}, {6'000, 4'000, 200}, {8'500, 2'700, 200}, pb.goal};
+  PathRelaxationOptions late;
+  late.deadline = std::chrono::steady_clock::now();
+  std::atomic<int> flag{1};
+  PathRelaxationOptions stopped;
+  stopped.stop = StopToken(&flag);
+  for (const PathRelaxationOptions& bound : {late, stopped}) {
+    std::vector<Vec3> q = kinked;
+    EXPECT_EQ(shortcut_path(pb, q, bound), 0u);
+    EXPECT_EQ(relax_waypoints(pb, q, bound), 0.0);
+    EXPECT_EQ(q, kinked);
+  }
+  std::vector<Vec3> free = kinked;
+  EXPECT_GT(relax_waypoints(pb, free), 100.0);
+  EXPECT_LT(free.size(), kinked.size());
 }
 
 TEST(PathRelaxation, TheRelaxedDetourStaysOutOfANoFlyZoneByOwnArithmetic) {

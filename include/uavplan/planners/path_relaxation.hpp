@@ -38,6 +38,10 @@ struct PathRelaxationOptions {
 /// Unlike stage (b)'s one-at-a-time removal it skips over points whose single removal
 /// would not pay. Start and goal stay. Returns the number of points removed.
 std::size_t shortcut_path(const PlanningProblem& problem, std::vector<Vec3>& points);
+/// The same, ending at `bounds`' deadline or stop request (checked before each point it
+/// shortcuts from) with the path as it stands; its other fields are not read.
+std::size_t shortcut_path(const PlanningProblem& problem, std::vector<Vec3>& points,
+                          const PathRelaxationOptions& bounds);
 
 /// Waypoint relaxation: a pattern search that moves each inner waypoint in 26 directions
 /// (steps shrinking from initial_step_fraction to min_step_fraction of l_min) while that
