@@ -32,7 +32,7 @@ void build_map(benchmark::State& state, const std::string& which) {
   const Scenario s = load_scenario_file(scene_file(which));
   for (auto _ : state) {
     const EquivalentDigitalMap map(s.map, s.vehicle.certified_lateral_margin_m());
-    benchmark::DoNotOptimize(map.fused_grid().spacing_m());
+    benchmark::DoNotOptimize(map.fused_grid_everywhere().spacing_m());
   }
 }
 

@@ -80,6 +80,7 @@ void run_validate(const std::string& argument) {
   const MapBounds& b = s.map.bounds;
   const HeightGrid& ground = map.ground_grid();
   const HeightGrid& low_ground = map.low_ground_grid();
+  const HeightGrid& fused = map.fused_grid_everywhere();
   double lowest = std::numeric_limits<double>::infinity();
   double highest = -lowest;
   double equivalent = -lowest;
@@ -88,7 +89,7 @@ void run_validate(const std::string& argument) {
     for (std::size_t i = 0; i < ground.columns(); ++i) {
       lowest = std::min(lowest, ground.at(i, j));
       highest = std::max(highest, ground.at(i, j));
-      equivalent = std::max(equivalent, map.fused_grid().at(i, j));
+      equivalent = std::max(equivalent, fused.at(i, j));
       low_lowest = std::min(low_lowest, low_ground.at(i, j));
       low_highest = std::max(low_highest, low_ground.at(i, j));
       widest = std::max(widest, ground.at(i, j) - low_ground.at(i, j));

@@ -9,6 +9,7 @@ uavplan_component(map
     grid_terrain.cpp
     height_grid.cpp
     lazy_dilated_grid.cpp
+    lazy_fused_layer.cpp
     map_memory_budget.cpp
     no_fly_zone.cpp
     polygon.cpp

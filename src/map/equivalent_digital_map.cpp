@@ -14,6 +14,7 @@
 
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/grid_dilation.hpp"
+#include "uavplan/map/lazy_fused_layer.hpp"
 #include "uavplan/map/polygon.hpp"
 #include "uavplan/map/shared_grid.hpp"
 #include "uavplan/map/shape_intervals.hpp"
@@ -69,6 +70,14 @@ MapBounds threat_box(const Threat& threat, double unit_m) {
   return {threat.x_m - half.x(), threat.x_m + half.x(), threat.y_m - half.y(), threat.y_m + half.y()};
 }
 
+/// The nodes a threat is written over: every cell that meets its box has its four corners
+/// in the window, and outside the window the threat is below threat_tail_m.
+ThreatNodeBounds::Window window_of(const Threat& threat, double unit_m, const HeightGrid& grid) {
+  ThreatNodeBounds::Window w;
+  grid.node_range(threat_box(threat, unit_m), w.i0, w.i1, w.j0, w.j1);
+  return w;
+}
+
 bool zone_holds_horizontally(const NoFlyZone& z, const Vec2& p, double margin_m) {
   if (z.shape == NoFlyZone::Shape::Circle) {
     const double r = z.radius_m + margin_m;
@@ -116,8 +125,13 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
   EquivalentDigitalMap out(*this, lateral_margin_m, WithoutFloor{});
   bool raised = false;
   for (const Threat& t : more_threats) raised = out.record_threat(t).has_value() || raised;
-  out.floor_.reset(*out.fused_, lateral_margin_m);
-  if (raised) writable(out.fused_).rebuild_summary();  // owned once raised: no copy
+  if (out.layer_ != nullptr) {
+    // Fused where read: the copy's threats are listed, and its floor dilates their tiles.
+    out.floor_.reset(out.layer_->fused_source(), out.floor_field(), lateral_margin_m);
+  } else {
+    out.floor_.reset(*out.fused_, lateral_margin_m);
+    if (raised) writable(out.fused_).rebuild_summary();  // owned once raised: no copy
+  }
   out.index_buildings();
   return out;
 }
@@ -130,6 +144,7 @@ EquivalentDigitalMap::EquivalentDigitalMap(const EquivalentDigitalMap& other, do
       lazy_low_ground_(other.lazy_low_ground_),
       threat_field_(other.threat_field_),
       fused_(other.fused_),
+      layer_(other.layer_),
       revision_(other.revision_),
       changed_(other.changed_) {}
 
@@ -159,36 +174,48 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
 }
 
 void EquivalentDigitalMap::fuse_layers() {
-  threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
   // The fused layer starts as the ground itself: ground_ holds it too, so writable() copies
   // it before the first threat that tops the ground writes a node, and a map without such a
   // threat (a city) holds one grid for both.
   fused_ = ground_;
-  bool raised = false;
-  for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
   // A small planning map is dilated whole, at once: a search reads much of it, and a query
   // of a grid dilated everywhere skips the tile checks (measured: lazily, the paper
   // missions took 1.3x (mountain) and 1.3x (city) the time; docs/performance.md). A large
   // one is read along a corridor, and is dilated there (FloorBuild), as the maps derived
-  // from it in flight are.
-  floor_.reset(*fused_, margin_m_);
+  // from it in flight are; its threats are fused there too (LazyFusedLayer), so a pop-up
+  // with a long tail is not written over the whole map by the flight and again by its judge.
   const bool whole = spec_.floor_build == FloorBuild::whole ||
                      (spec_.floor_build == FloorBuild::automatic &&
-                      double(fused_->columns()) * double(fused_->rows()) <= whole_floor_max_nodes);
-  if (whole) (void)floor_.everywhere(*fused_);
+                      double(ground_->columns()) * double(ground_->rows()) <= whole_floor_max_nodes);
+  if (!whole) {
+    std::vector<LazyFusedLayer::Recorded> threats;
+    for (const Threat& t : spec_.threats) threats.push_back({t, window_of(t, spec_.horizontal_unit_m, *ground_)});
+    layer_ = std::make_shared<const LazyFusedLayer>(ground_, spec_.horizontal_unit_m, std::move(threats));
+    floor_.reset(layer_->fused_source(), floor_field(), margin_m_);
+    index_buildings();
+    return;
+  }
+  threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
+  bool raised = false;
+  for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
+  floor_.reset(*fused_, margin_m_);
+  (void)floor_.everywhere(floor_field());
   if (raised) writable(fused_).rebuild_summary();  // else it is the ground's, built with it
   index_buildings();
 }
 
 std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threat& threat) {
+  const ThreatNodeBounds::Window w = window_of(threat, spec_.horizontal_unit_m, *ground_);
+  if (layer_ != nullptr) {
+    // Listed, not written: the copies that record the same threat share the new layer.
+    layer_ = layer_->with_threat(threat, w);
+    const HeightGrid& g = *ground_;
+    return MapBounds{g.node_x_m(w.i0), g.node_x_m(w.i1), g.node_y_m(w.j0), g.node_y_m(w.j1)};
+  }
   HeightGrid& field = writable(threat_field_);
   const HeightGrid& ground = *ground_;
   HeightGrid* fused = nullptr;  // owned at its first change: a threat under the ground copies nothing
-  ThreatNodeBounds::Window w;
-  field.node_range(threat_box(threat, spec_.horizontal_unit_m), w.i0, w.i1, w.j0, w.j1);
-  // Every cell that meets the box has its four corners in the window, and each is bounded
-  // from above by the threat's raised values; outside the window the threat is below
-  // threat_tail_m.
+  // Each corner of the window's cells is bounded from above by the threat's raised values.
   ThreatNodeBounds values(threat, spec_.horizontal_unit_m, field, w);
   std::size_t ci0 = w.i1 + 1, ci1 = 0, cj0 = w.j1 + 1, cj1 = 0;
   for (std::size_t j = w.j0; j <= w.j1; ++j) {
@@ -308,7 +335,35 @@ double EquivalentDigitalMap::low_ground_height_m(double x_m, double y_m) const {
   return low_ground_->bilinear(x_m, y_m);
 }
 
-double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const { return threat_field_->bilinear(x_m, y_m); }
+double EquivalentDigitalMap::threat_height_m(double x_m, double y_m) const {
+  if (layer_ != nullptr) return layer_->threat_at_point(x_m, y_m).bilinear(x_m, y_m);
+  return threat_field_->bilinear(x_m, y_m);
+}
+
+const HeightGrid& EquivalentDigitalMap::threat_grid_everywhere() const {
+  return layer_ != nullptr ? layer_->threat_everywhere() : *threat_field_;
+}
+
+const HeightGrid& EquivalentDigitalMap::fused_grid_everywhere() const {
+  return layer_ != nullptr ? layer_->fused_everywhere() : *fused_;
+}
+
+const HeightGrid& EquivalentDigitalMap::fused_grid_over(const MapBounds& box) const {
+  return layer_ != nullptr ? layer_->fused_over(box) : *fused_;
+}
+
+const HeightGrid& EquivalentDigitalMap::fused_over(const PathPiece& piece) const {
+  return layer_ != nullptr ? layer_->fused_over(piece) : *fused_;
+}
+
+const HeightGrid& EquivalentDigitalMap::fused_at_point(double x_m, double y_m) const {
+  return layer_ != nullptr ? layer_->fused_at_point(x_m, y_m) : *fused_;
+}
+
+std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::fused_tiles() const {
+  if (layer_ == nullptr) return std::nullopt;
+  return FusedTiles{layer_->fused_tiles_filled(), layer_->fused_tile_count()};
+}
 
 double EquivalentDigitalMap::threat_tail_bound_m() const noexcept {
   return double(spec_.threats.size()) * threat_tail_m;
@@ -326,7 +381,7 @@ std::optional<double> EquivalentDigitalMap::building_height_m(double x_m, double
 }
 
 double EquivalentDigitalMap::obstacle_height_m(double x_m, double y_m) const {
-  const double h = fused_->bilinear(x_m, y_m);
+  const double h = fused_at_point(x_m, y_m).bilinear(x_m, y_m);
   const auto building = building_height_m(x_m, y_m);
   return building ? std::max(h, *building) : h;
 }
@@ -344,7 +399,7 @@ double EquivalentDigitalMap::with_roofs_near(const Vec2& p, double h, Counts cou
 }
 
 double EquivalentDigitalMap::clearance_floor_m(double x_m, double y_m) const {
-  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(*fused_, x_m, y_m).bilinear(x_m, y_m),
+  return with_roofs_near(Vec2(x_m, y_m), floor_.at_point(floor_field(), x_m, y_m).bilinear(x_m, y_m),
                          [](double) { return true; });
 }
 
@@ -367,10 +422,10 @@ void EquivalentDigitalMap::clearance_shortfalls_m(std::span<const Vec3> points, 
   // then made ready on its own, as clearance_floor_m would.
   const bool one_by_one = finite && floor_.too_wide_to_fill(box);
   if (one_by_one) {
-    for (const Vec3& p : points) (void)floor_.at_point(*fused_, p.x(), p.y());
+    for (const Vec3& p : points) (void)floor_.at_point(floor_field(), p.x(), p.y());
   }
-  const HeightGrid& grid = one_by_one ? floor_.at_point(*fused_, box.x_min_m, box.y_min_m)
-                                      : (finite ? floor_.over(*fused_, box) : floor_.everywhere(*fused_));
+  const HeightGrid& grid = one_by_one ? floor_.at_point(floor_field(), box.x_min_m, box.y_min_m)
+                                      : (finite ? floor_.over(floor_field(), box) : floor_.everywhere(floor_field()));
   // need - (z - h) is monotone in h and the floor is the highest of the grid and the roofs
   // within the margin, so the shortfall is the largest of theirs and of 0: a roof whose
   // own is at most 0 cannot change it and needs no distance (nor do those under the
@@ -395,7 +450,7 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
   // grid and for every building within the margin: only a roof that would break it needs
   // its distance, and the first such decides.
   // (A roof that is not above the grid never counts, as in clearance_floor_m: a NaN one.)
-  const double h = floor_.at_point(*fused_, x_m, y_m).bilinear(x_m, y_m);
+  const double h = floor_.at_point(floor_field(), x_m, y_m).bilinear(x_m, y_m);
   if (!(z_m - h >= need_m)) return false;
   const Vec2 p(x_m, y_m);
   bool clear = true;
@@ -410,11 +465,11 @@ bool EquivalentDigitalMap::floor_clears(double x_m, double y_m, double z_m, doub
 }
 
 PieceExtremum EquivalentDigitalMap::max_floor_excess(const PathPiece& piece, const PieceQuery& query) const {
-  return max_excess(piece, query, floor_.over(*fused_, piece), margin_m_);
+  return max_excess(piece, query, floor_.over(floor_field(), piece), margin_m_);
 }
 
 PieceExtremum EquivalentDigitalMap::max_obstacle_excess(const PathPiece& piece, const PieceQuery& query) const {
-  return max_excess(piece, query, *fused_, 0.0);
+  return max_excess(piece, query, fused_over(piece), 0.0);
 }
 
 PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const PieceQuery& query, const HeightGrid& grid,
@@ -465,9 +520,10 @@ PieceExtremum EquivalentDigitalMap::max_excess(const PathPiece& piece, const Pie
 double EquivalentDigitalMap::floor_node_upper_bound_m(const MapBounds& box) const {
   // The nodes of node_range(box) lie within a cell of the box. A NaN node makes the
   // dilation near it +inf (max_on_piece's "never clear"), so it bounds nothing.
-  const HeightGrid& fused = *fused_;
+  const MapBounds reach = floor_.reach(box.grown(ground_->spacing_m()));
+  const HeightGrid& fused = fused_grid_over(reach);
   std::size_t i0, i1, j0, j1;
-  fused.node_range(floor_.reach(box.grown(fused.spacing_m())), i0, i1, j0, j1);
+  fused.node_range(reach, i0, i1, j0, j1);
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t j = j0; j <= j1; ++j) {
     for (std::size_t i = i0; i <= i1; ++i) {
@@ -483,7 +539,7 @@ double EquivalentDigitalMap::floor_upper_bound_m(const MapBounds& box) const {
   // The summary of a box this wide is never read (more blocks than it bounds): +inf, as
   // summary_max_in would say once the box had been dilated for nothing.
   if (floor_.too_wide_to_fill(box)) return std::numeric_limits<double>::infinity();
-  double top = floor_.over(*fused_, box).summary_max_in(box);
+  double top = floor_.over(floor_field(), box).summary_max_in(box);
   if (!(top < std::numeric_limits<double>::infinity())) return std::numeric_limits<double>::infinity();
   // Within a building's grown footprint the floor is its roof.
   for_buildings_near(box, [&](std::uint32_t id) {
@@ -545,7 +601,7 @@ double EquivalentDigitalMap::obstacle_distance_m(const Vec3& p, double level_m, 
   // samples of a piece that passes one obstacle end here.
   // Only while the box holds fewer nodes than the rings sample, so that the check never
   // costs more than what it saves (a wide margin on a fine grid).
-  const HeightGrid& fused = *fused_;
+  const HeightGrid& fused = fused_grid_over(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(best));
   const double side_nodes = 2.0 * best / fused.spacing_m() + 2.0;
   if (side_nodes * side_nodes <= double(rings * spokes)) {
     const double top = fused.max_node_in(MapBounds{q.x(), q.x(), q.y(), q.y()}.grown(best));
@@ -584,10 +640,18 @@ std::optional<MapBounds> EquivalentDigitalMap::record_threat(const Threat& threa
 void EquivalentDigitalMap::add_threat(const Threat& threat) {
   // A long-tailed threat reaches most of the map, but it only raises the nodes where it
   // tops the ground: the floor is dilated again round those alone.
-  if (const std::optional<MapBounds> raised = record_threat(threat)) {
-    floor_.forget(*fused_, *raised);
-    writable(fused_).rebuild_summary();  // owned since it was raised: no copy
+  refresh_after_raise(record_threat(threat));
+}
+
+void EquivalentDigitalMap::refresh_after_raise(const std::optional<MapBounds>& raised) {
+  if (!raised) return;
+  if (layer_ != nullptr) {
+    // The fused tiles are the new layer's, filled where read: the floor reads them.
+    floor_.forget(floor_field(), *raised, layer_->fused_source());
+    return;
   }
+  floor_.forget(*fused_, *raised);
+  writable(fused_).rebuild_summary();  // owned since it was raised: no copy
 }
 
 void EquivalentDigitalMap::add_no_fly_zone(const NoFlyZone& zone) {

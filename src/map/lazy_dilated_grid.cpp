@@ -36,6 +36,7 @@ LazyDilatedGrid& LazyDilatedGrid::operator=(const LazyDilatedGrid& other) {
 LazyDilatedGrid::LazyDilatedGrid(LazyDilatedGrid&& other) noexcept
     : dilator_(std::move(other.dilator_)),
       filler_(std::move(other.filler_)),
+      source_(std::move(other.source_)),
       grid_(std::move(other.grid_)),
       tile_columns_(other.tile_columns_),
       tile_rows_(other.tile_rows_),
@@ -52,6 +53,7 @@ LazyDilatedGrid& LazyDilatedGrid::operator=(LazyDilatedGrid&& other) noexcept {
   if (this == &other) return *this;
   dilator_ = std::move(other.dilator_);
   filler_ = std::move(other.filler_);
+  source_ = std::move(other.source_);
   grid_ = std::move(other.grid_);
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
@@ -89,6 +91,7 @@ void LazyDilatedGrid::copy_from(const LazyDilatedGrid& other) {
   if (!shareable) guard.lock();
   dilator_ = other.dilator_;
   filler_ = other.filler_;
+  source_ = other.source_;
   tile_columns_ = other.tile_columns_;
   tile_rows_ = other.tile_rows_;
   tiles_per_m_ = other.tiles_per_m_;
@@ -122,9 +125,15 @@ void LazyDilatedGrid::reset(std::shared_ptr<const TileFiller> filler, const Heig
   filler_ = std::move(filler);
 }
 
+void LazyDilatedGrid::reset(std::shared_ptr<const LazyDilatedGrid> source, const HeightGrid& shape, double radius_m) {
+  reset(shape, radius_m);
+  source_ = std::move(source);
+}
+
 void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
   dilator_ = GridDilator(radius_m, field.spacing_m());
   filler_.reset();
+  source_.reset();
   // The field's shape, zeros that touch no page: every node is written before it is
   // read, and a lazy floor is written only along the corridor that is read.
   grid_ = std::make_shared<HeightGrid>(HeightGrid::zeros_shaped_like(field));
@@ -142,6 +151,12 @@ void LazyDilatedGrid::reset(const HeightGrid& field, double radius_m) {
   block_known_.assign(grid_->summary_columns() * grid_->summary_rows(), 0);
   ready_count_ = 0;
   all_ready_.store(tiles == 0, std::memory_order_release);
+}
+
+void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box,
+                             std::shared_ptr<const LazyDilatedGrid> source) {
+  source_ = std::move(source);
+  forget(field, box);
 }
 
 void LazyDilatedGrid::forget(const HeightGrid& field, const MapBounds& box) {
@@ -247,15 +262,41 @@ const HeightGrid& LazyDilatedGrid::everywhere(const HeightGrid& field) const {
   return *grid_;
 }
 
-void LazyDilatedGrid::fill(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
+std::size_t LazyDilatedGrid::tiles_filled() const {
+  const std::lock_guard guard(lock_);
+  return ready_count_;
+}
+
+const HeightGrid& LazyDilatedGrid::field_of_tiles(const HeightGrid& field, std::size_t ti0, std::size_t ti1,
+                                                  std::size_t tj0, std::size_t tj1) const {
+  if (!source_) return field;
+  // Only the tiles still to fill need the source (a query's range is mostly ready).
+  std::size_t a0 = ti1 + 1, a1 = 0, b0 = tj1 + 1, b1 = 0;
+  for (std::size_t tj = tj0; tj <= tj1; ++tj) {
+    for (std::size_t ti = ti0; ti <= ti1; ++ti) {
+      if (ready(ti, tj)) continue;
+      a0 = std::min(a0, ti), a1 = std::max(a1, ti), b0 = std::min(b0, tj), b1 = std::max(b1, tj);
+    }
+  }
+  if (a0 > a1) return field;  // nothing to dilate
+  const std::size_t last_i = last_node_of_tile(a1, field.columns()), last_j = last_node_of_tile(b1, field.rows());
+  const MapBounds nodes{field.node_x_m(a0 * tile_nodes), field.node_x_m(last_i), field.node_y_m(b0 * tile_nodes),
+                        field.node_y_m(last_j)};
+  // The stencil reads the corners of the cells it crosses, up to two cells past the reach
+  // of its polygon.
+  return source_->over(field, reach(nodes).grown(2.0 * field.spacing_m()));
+}
+
+void LazyDilatedGrid::fill(const HeightGrid& shape_or_field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
                            std::size_t tj1) const {
   const std::lock_guard guard(lock_);
   HeightGrid& grid = *grid_;  // not shared: not dilated everywhere
   const std::size_t tiles = tile_columns_ * tile_rows_;
   if (ready_count_ == 0 && ti0 == 0 && tj0 == 0 && ti1 + 1 == tile_columns_ && tj1 + 1 == tile_rows_) {
-    fill_whole(field);
+    fill_whole(source_ ? source_->everywhere(shape_or_field) : shape_or_field);
     return;
   }
+  const HeightGrid& field = field_of_tiles(shape_or_field, ti0, ti1, tj0, tj1);
   std::vector<std::size_t> filled;                 // published only once their blocks are summarised
   std::vector<std::uint8_t> filled_now(tiles, 0);  // so that done() is a lookup, not a search
   for (std::size_t tj = tj0; tj <= tj1; ++tj) {

@@ -8,7 +8,7 @@ namespace uavplan::plot {
 SceneExtent scene_extent(const EquivalentDigitalMap& map, const RunPlotData& data) {
   SceneExtent e;
   const HeightGrid& ground = map.ground_grid();
-  const HeightGrid& fused = map.fused_grid();
+  const HeightGrid& fused = map.fused_grid_everywhere();
   double g_low = std::numeric_limits<double>::infinity(), g_high = -g_low, f_high = -g_low;
   for (std::size_t j = 0; j < ground.rows(); ++j) {
     for (std::size_t i = 0; i < ground.columns(); ++i) {

@@ -78,7 +78,7 @@ RgbColour SceneFaces::cell_colour(double x, double y) const {
 void SceneFaces::add_terrain(int cells_long_side) {
   const MapBounds& b = map_.bounds();
   const double longer = std::max(b.width_m(), b.depth_m());
-  const HeightGrid& fused = map_.fused_grid();
+  const HeightGrid& fused = map_.fused_grid_everywhere();
   const int max_x = std::max(1, int(fused.columns()) - 1);
   const int max_y = std::max(1, int(fused.rows()) - 1);
   const int nx = std::clamp(int(std::lround(cells_long_side * b.width_m() / longer)), 2, max_x);
@@ -335,10 +335,11 @@ std::vector<Vec3> drawn_points(const EquivalentDigitalMap& map, const RunPlotDat
                                const CameraSetup& setup) {
   const MapBounds& b = map.bounds();
   std::vector<Vec3> pts;
+  const HeightGrid& fused = map.fused_grid_everywhere();
   for (int j = 0; j <= 24; ++j) {
     for (int i = 0; i <= 40; ++i) {
       const double x = b.x_min_m + b.width_m() * i / 40.0, y = b.y_min_m + b.depth_m() * j / 24.0;
-      pts.emplace_back(x, y, map.fused_grid().bilinear(x, y));
+      pts.emplace_back(x, y, fused.bilinear(x, y));
     }
   }
   for (int k = 0; k < 4; ++k) {

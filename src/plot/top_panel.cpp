@@ -50,6 +50,7 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
   // Hill shading exaggerated so that relief reads at map scale.
   const double relief = std::max(
       1.0, 0.02 * std::max(b.width_m(), b.depth_m()) / std::max(extent.ground_high_m - extent.ground_low_m, 1.0));
+  const HeightGrid& fused = map.fused_grid_everywhere();  // shaded over the whole map
   for (int r = 0; r < h; ++r) {
     const double y = b.y_max_m - (r + 0.5) * px_y;
     auto* row = reinterpret_cast<std::uint32_t*>(pixels + std::ptrdiff_t(r) * stride);
@@ -57,8 +58,8 @@ void paint_raster(cairo_t* cr, const PlotFrame& frame, const EquivalentDigitalMa
       const double x = b.x_min_m + (c + 0.5) * px_x;
       const double ground = map.ground_height_m(x, y);
       const double e = 0.75 * std::max(px_x, map.resolution_m());
-      const double gx = (map.fused_grid().bilinear(x + e, y) - map.fused_grid().bilinear(x - e, y)) / (2 * e);
-      const double gy = (map.fused_grid().bilinear(x, y + e) - map.fused_grid().bilinear(x, y - e)) / (2 * e);
+      const double gx = (fused.bilinear(x + e, y) - fused.bilinear(x - e, y)) / (2 * e);
+      const double gy = (fused.bilinear(x, y + e) - fused.bilinear(x, y - e)) / (2 * e);
       const Vec3 normal = Vec3(-relief * gx, -relief * gy, 1.0).normalized();
       const double shade = std::clamp(0.55 + 0.55 * normal.dot(light), 0.3, 1.1);
       RgbColour colour = colours.at(ground);

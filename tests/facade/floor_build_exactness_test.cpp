@@ -82,6 +82,50 @@ TEST(FloorBuildExactness, TheFinnishCorridorAt100mPlansTheSameOnAFloorDilatedWhe
   expect_same_plans(s, true);
 }
 
+/// Flies the scenario on a map fused and dilated whole and on one fused and dilated where
+/// read: the same reference, detours, flown track, J and verdicts, and the flight's map
+/// fused only where it was read.
+void expect_same_flights(const Scenario& scenario) {
+  const Mission whole(with_floor_build(scenario, FloorBuild::whole));
+  const Mission lazy(with_floor_build(scenario, FloorBuild::on_demand));
+  ASSERT_FALSE(whole.map().fused_tiles().has_value());
+  ASSERT_TRUE(lazy.map().fused_tiles().has_value());
+  const MissionRun a = whole.fly();
+  const MissionRun b = lazy.fly();
+  ASSERT_TRUE(a.flight.has_value() && b.flight.has_value()) << scenario.name;
+  ASSERT_TRUE(a.success()) << scenario.name << ": " << a.flight->reason;
+  ASSERT_TRUE(b.success()) << scenario.name << ": " << b.flight->reason;
+  const SimulationResult& fa = *a.flight;
+  const SimulationResult& fb = *b.flight;
+  ASSERT_FALSE(fa.detections.empty()) << scenario.name << ": the pop-up was sensed";
+  ASSERT_EQ(fa.detections.size(), fb.detections.size()) << scenario.name;
+  ASSERT_EQ(fa.final_waypoints.size(), fb.final_waypoints.size()) << scenario.name;
+  for (std::size_t k = 0; k < fa.final_waypoints.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_TRUE(same_bits(fa.final_waypoints[k][c], fb.final_waypoints[k][c]))
+          << scenario.name << " waypoint " << k << " coordinate " << c;
+    }
+  }
+  ASSERT_EQ(fa.flown.points.size(), fb.flown.points.size()) << scenario.name;
+  for (std::size_t k = 0; k < fa.flown.points.size(); ++k) {
+    ASSERT_TRUE(same_bits(fa.flown.points[k].x(), fb.flown.points[k].x())) << scenario.name << " sample " << k;
+    ASSERT_TRUE(same_bits(fa.flown.points[k].z(), fb.flown.points[k].z())) << scenario.name << " sample " << k;
+  }
+  EXPECT_TRUE(same_bits(fa.flown_cost.total, fb.flown_cost.total)) << scenario.name;
+  EXPECT_TRUE(same_bits(fa.final_waypoints_cost.total, fb.final_waypoints_cost.total)) << scenario.name;
+  EXPECT_EQ(fa.flown_verdict.violations.size(), fb.flown_verdict.violations.size()) << scenario.name;
+  EXPECT_TRUE(same_bits(fa.flown_verdict.min_clearance_m, fb.flown_verdict.min_clearance_m)) << scenario.name;
+  EXPECT_EQ(fa.final_waypoints_verdict.feasible(), fb.final_waypoints_verdict.feasible()) << scenario.name;
+  // The flight's map took the pop-up where it was read, not over the whole map.
+  ASSERT_TRUE(fb.final_map && fb.final_map->fused_tiles().has_value());
+  EXPECT_GT(fb.final_map->fused_tiles()->filled, 0u) << scenario.name;
+  EXPECT_LT(fb.final_map->fused_tiles()->filled, fb.final_map->fused_tiles()->total) << scenario.name;
+}
+
+TEST(FloorBuildExactness, PaperMountainFliesTheSameOnAMapFusedWhereItIsRead) {
+  expect_same_flights(load_scenario_file(scenarios + "paper-mountain.yaml"));
+}
+
 TEST(FloorBuildExactness, AutomaticDilatesTheSmallMapsWholeAndTheLargeOnesWhereRead) {
   EXPECT_TRUE(Mission::builtin("paper-mountain").map().floor_dilated_everywhere());
   std::string text = text_of(scenarios + "real-finland.yaml");

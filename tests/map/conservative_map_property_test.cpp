@@ -289,13 +289,15 @@ void measure(const MapSpec& s, const EquivalentDigitalMap& map, std::mt19937_64&
     // A margin of 0 (a flat layer) still allows the rounding slack.
     const double tiny = 1e-12;
     observe(ground, {g.bilinear(x, y), g_formula, m_ground + tiny, g_formula}, where);
-    observe(threat, {map.threat_grid().bilinear(x, y), t_formula, m_threats + tiny, t_formula - tail}, where);
+    observe(threat, {map.threat_grid_everywhere().bilinear(x, y), t_formula, m_threats + tiny, t_formula - tail},
+            where);
     // Where the sum is under the tails' allowance (or there is none) some corner may be
     // outside every threat's box, and a node no threat reached holds the ground, which can
     // be below the datum (eq. 12's max with a 0 or tiny field is not taken there).
     const double fused_least =
         !s.threats.empty() && t_formula >= tail ? std::max(g_formula, t_formula - tail) : g_formula;
-    observe(fused, {map.fused_grid().bilinear(x, y), std::max(g_formula, t_formula), m_fused + tiny, fused_least},
+    observe(fused,
+            {map.fused_grid_everywhere().bilinear(x, y), std::max(g_formula, t_formula), m_fused + tiny, fused_least},
             where);
   }
 }
@@ -337,14 +339,14 @@ TEST(ConservativeMap, SubCellFeaturesAndCrestsBetweenNodesAreHeld) {
   s.threats = {{"spike", 2750, 1550, 2000, 1, 2000, 2000, 1}, {"ridge", 1050, 500, 0.6, 0.1, 0.5, 0.0001, 3}};
   const EquivalentDigitalMap map(s);
   EXPECT_GE(map.ground_grid().bilinear(1250, 1550), 1500.0);
-  EXPECT_GE(map.threat_grid().bilinear(2750, 1550), 2000.0 - map.threat_tail_bound_m());
+  EXPECT_GE(map.threat_grid_everywhere().bilinear(2750, 1550), 2000.0 - map.threat_tail_bound_m());
   // The ridge's crest (x = 1050, between the nodes at 1000 and 1100): 600 m at y = 500.
   const double crest = s.threats[1].height_m(1050, 500, 1000.0);
   EXPECT_NEAR(crest, 600.0, 1e-9);
-  EXPECT_GE(map.threat_grid().bilinear(1050, 500), crest);
+  EXPECT_GE(map.threat_grid_everywhere().bilinear(1050, 500), crest);
   // And not far above it: a node beside the crest is raised by the cell's own bound
   // (22 m from 578), not by its steep neighbour's.
-  EXPECT_LT(map.threat_grid().bilinear(1050, 500), crest + 25.0);
+  EXPECT_LT(map.threat_grid_everywhere().bilinear(1050, 500), crest + 25.0);
 }
 
 TEST(ConservativeMap, AThreatAddedInFlightGivesTheNodesOfTheMapBuiltWithIt) {
@@ -364,11 +366,11 @@ TEST(ConservativeMap, AThreatAddedInFlightGivesTheNodesOfTheMapBuiltWithIt) {
     const std::vector<Threat> more(s.threats.begin() + std::ptrdiff_t(known), s.threats.end());
     const EquivalentDigitalMap judged = EquivalentDigitalMap(before, 10.0).with_lateral_margin(30.0, more);
     std::size_t differing = 0;
-    for (std::size_t j = 0; j < built.fused_grid().rows(); ++j) {
-      for (std::size_t i = 0; i < built.fused_grid().columns(); ++i) {
+    for (std::size_t j = 0; j < built.fused_grid_everywhere().rows(); ++j) {
+      for (std::size_t i = 0; i < built.fused_grid_everywhere().columns(); ++i) {
         for (const EquivalentDigitalMap* m : {&std::as_const(in_flight), &judged}) {
-          differing += m->threat_grid().at(i, j) != built.threat_grid().at(i, j) ||
-                       m->fused_grid().at(i, j) != built.fused_grid().at(i, j) ||
+          differing += m->threat_grid_everywhere().at(i, j) != built.threat_grid_everywhere().at(i, j) ||
+                       m->fused_grid_everywhere().at(i, j) != built.fused_grid_everywhere().at(i, j) ||
                        m->floor_grid().at(i, j) != built.floor_grid().at(i, j);
         }
       }
@@ -407,7 +409,7 @@ TEST(ConservativeMap, ThePaperMountainReadsAboutAMetreAboveTheFormula) {
         for (const double b : {0.25, 0.5, 0.75}) {
           const double x = x0 + a * h, y = y0 + b * h;
           const double dg = g.bilinear(x, y) - f.ground(x, y);
-          const double dt = map.threat_grid().bilinear(x, y) - f.threats(x, y);
+          const double dt = map.threat_grid_everywhere().bilinear(x, y) - f.threats(x, y);
           (sides == 3 ? crease : ground).add(dg);
           threat.add(dt);
           below = std::max({below, -dg, -dt - map.threat_tail_bound_m()});

@@ -143,7 +143,8 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
     std::size_t differing = 0;
     for (std::size_t j = 0; j < std::min(a.rows(), b.rows()); ++j)
       for (std::size_t i = 0; i < std::min(a.columns(), b.columns()); ++i)
-        differing += a.at(i, j) != b.at(i, j) || x.fused_grid().at(i, j) != y.fused_grid().at(i, j);
+        differing +=
+            a.at(i, j) != b.at(i, j) || x.fused_grid_everywhere().at(i, j) != y.fused_grid_everywhere().at(i, j);
     return differing;
   };
   // 130 m: more than a cell, the stencil reaches two nodes out; 350 m: a stencil wide
@@ -174,9 +175,9 @@ TEST(EquivalentDigitalMap, AThreatAddedInFlightGivesTheMapBuiltWithIt) {
   EquivalentDigitalMap with_buried(spec, 130.0);
   with_buried.add_threat(buried);
   std::size_t raised = 0;
-  for (std::size_t j = 0; j < bare.fused_grid().rows(); ++j)
-    for (std::size_t i = 0; i < bare.fused_grid().columns(); ++i)
-      raised += with_buried.fused_grid().at(i, j) != bare.fused_grid().at(i, j);
+  for (std::size_t j = 0; j < bare.fused_grid_everywhere().rows(); ++j)
+    for (std::size_t i = 0; i < bare.fused_grid_everywhere().columns(); ++i)
+      raised += with_buried.fused_grid_everywhere().at(i, j) != bare.fused_grid_everywhere().at(i, j);
   EXPECT_EQ(raised, 0u);
 }
 
@@ -250,21 +251,23 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
     return true;
   };
   auto as_built = [&](const EquivalentDigitalMap& m) {
-    return same_nodes(m.ground_grid(), twin.ground_grid()) && same_nodes(m.threat_grid(), twin.threat_grid()) &&
-           same_nodes(m.fused_grid(), twin.fused_grid()) && same_nodes(m.floor_grid(), twin.floor_grid());
+    return same_nodes(m.ground_grid(), twin.ground_grid()) &&
+           same_nodes(m.threat_grid_everywhere(), twin.threat_grid_everywhere()) &&
+           same_nodes(m.fused_grid_everywhere(), twin.fused_grid_everywhere()) &&
+           same_nodes(m.floor_grid(), twin.floor_grid());
   };
 
   EquivalentDigitalMap in_flight = planning;
   EXPECT_EQ(&in_flight.ground_grid(), &planning.ground_grid());
-  EXPECT_EQ(&in_flight.threat_grid(), &planning.threat_grid());
-  EXPECT_EQ(&in_flight.fused_grid(), &planning.fused_grid());
+  EXPECT_EQ(&in_flight.threat_grid_everywhere(), &planning.threat_grid_everywhere());
+  EXPECT_EQ(&in_flight.fused_grid_everywhere(), &planning.fused_grid_everywhere());
   EXPECT_EQ(&in_flight.floor_grid(), &planning.floor_grid());
   in_flight.add_threat(buried);  // its tail writes the threat layer, raises nothing
-  EXPECT_NE(&in_flight.threat_grid(), &planning.threat_grid());
-  EXPECT_EQ(&in_flight.fused_grid(), &planning.fused_grid());
+  EXPECT_NE(&in_flight.threat_grid_everywhere(), &planning.threat_grid_everywhere());
+  EXPECT_EQ(&in_flight.fused_grid_everywhere(), &planning.fused_grid_everywhere());
   in_flight.add_threat(added);
   EXPECT_EQ(&in_flight.ground_grid(), &planning.ground_grid());
-  EXPECT_NE(&in_flight.fused_grid(), &planning.fused_grid());
+  EXPECT_NE(&in_flight.fused_grid_everywhere(), &planning.fused_grid_everywhere());
   EXPECT_NE(&in_flight.floor_grid(), &planning.floor_grid());
   EXPECT_TRUE(as_built(planning));
 
@@ -273,9 +276,9 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   known.threats.push_back(buried);
   known.threats.push_back(added);
   const EquivalentDigitalMap built(known, 130.0);
-  EXPECT_FALSE(same_nodes(in_flight.fused_grid(), planning.fused_grid()));
-  EXPECT_TRUE(same_nodes(in_flight.fused_grid(), built.fused_grid()));
-  EXPECT_TRUE(same_nodes(in_flight.threat_grid(), built.threat_grid()));
+  EXPECT_FALSE(same_nodes(in_flight.fused_grid_everywhere(), planning.fused_grid_everywhere()));
+  EXPECT_TRUE(same_nodes(in_flight.fused_grid_everywhere(), built.fused_grid_everywhere()));
+  EXPECT_TRUE(same_nodes(in_flight.threat_grid_everywhere(), built.threat_grid_everywhere()));
   EXPECT_TRUE(same_nodes(in_flight.floor_grid(), built.floor_grid()));
   // And so are the block summaries the decisions read (a copy made while the summary is
   // rebuilt in place would show here, not in the nodes).
@@ -284,29 +287,29 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   for (int q = 0; q < 300; ++q) {
     const double x0 = x(rng), y0 = y(rng);
     const MapBounds box{x0, x0 + size(rng), y0, y0 + size(rng)};
-    ASSERT_EQ(in_flight.fused_grid().summary_max_in(box), built.fused_grid().summary_max_in(box));
+    ASSERT_EQ(in_flight.fused_grid_everywhere().summary_max_in(box), built.fused_grid_everywhere().summary_max_in(box));
     ASSERT_EQ(in_flight.floor_upper_bound_m(box), built.floor_upper_bound_m(box));
-    ASSERT_EQ(planning.fused_grid().summary_max_in(box), twin.fused_grid().summary_max_in(box));
+    ASSERT_EQ(planning.fused_grid_everywhere().summary_max_in(box), twin.fused_grid_everywhere().summary_max_in(box));
     ASSERT_EQ(planning.floor_upper_bound_m(box), twin.floor_upper_bound_m(box));
   }
   // A map no other holds changes its grids in place: no copy, the same result.
   EquivalentDigitalMap alone(spec, 130.0);
-  const HeightGrid* fused_before = &alone.fused_grid();
-  const HeightGrid* threat_before = &alone.threat_grid();
+  const HeightGrid* fused_before = &alone.fused_grid_everywhere();
+  const HeightGrid* threat_before = &alone.threat_grid_everywhere();
   const HeightGrid* floor_before = &alone.floor_grid();
   alone.add_threat(buried);
   alone.add_threat(added);
-  EXPECT_EQ(&alone.fused_grid(), fused_before);
-  EXPECT_EQ(&alone.threat_grid(), threat_before);
+  EXPECT_EQ(&alone.fused_grid_everywhere(), fused_before);
+  EXPECT_EQ(&alone.threat_grid_everywhere(), threat_before);
   EXPECT_EQ(&alone.floor_grid(), floor_before);
-  EXPECT_TRUE(same_nodes(alone.fused_grid(), built.fused_grid()));
+  EXPECT_TRUE(same_nodes(alone.fused_grid_everywhere(), built.fused_grid_everywhere()));
   EXPECT_TRUE(same_nodes(alone.floor_grid(), built.floor_grid()));
 
   // The judge's map at another margin shares the layers and dilates its own floor; a
   // threat fused into it later leaves the planning map alone too.
   EquivalentDigitalMap judged = planning.with_lateral_margin(60.0);
-  EXPECT_EQ(&judged.fused_grid(), &planning.fused_grid());
-  EXPECT_EQ(&judged.threat_grid(), &planning.threat_grid());
+  EXPECT_EQ(&judged.fused_grid_everywhere(), &planning.fused_grid_everywhere());
+  EXPECT_EQ(&judged.threat_grid_everywhere(), &planning.threat_grid_everywhere());
   EXPECT_EQ(&judged.ground_grid(), &planning.ground_grid());
   EXPECT_GT(planning.clearance_floor_m(5000, 2500), judged.clearance_floor_m(5000, 2500));
   judged.add_threat(added);
@@ -318,23 +321,24 @@ TEST(EquivalentDigitalMap, ACopyChangedInFlightLeavesTheMapItCameFromAsItWas) {
   MapSpec hills = flat_spec();
   hills.peaks = spec.peaks;
   const EquivalentDigitalMap city(hills, 130.0);
-  EXPECT_EQ(&city.fused_grid(), &city.ground_grid());
+  EXPECT_EQ(&city.fused_grid_everywhere(), &city.ground_grid());
   EquivalentDigitalMap city_in_flight = city;
   city_in_flight.add_threat(added);
-  EXPECT_NE(&city_in_flight.fused_grid(), &city_in_flight.ground_grid());
+  EXPECT_NE(&city_in_flight.fused_grid_everywhere(), &city_in_flight.ground_grid());
   EXPECT_EQ(&city_in_flight.ground_grid(), &city.ground_grid());
-  EXPECT_TRUE(same_nodes(city.fused_grid(), EquivalentDigitalMap(hills, 130.0).ground_grid()));
+  EXPECT_TRUE(same_nodes(city.fused_grid_everywhere(), EquivalentDigitalMap(hills, 130.0).ground_grid()));
   MapSpec hills_known = hills;
   hills_known.threats.push_back(added);
-  EXPECT_TRUE(same_nodes(city_in_flight.fused_grid(), EquivalentDigitalMap(hills_known, 130.0).fused_grid()));
-  EXPECT_FALSE(same_nodes(city_in_flight.fused_grid(), city.fused_grid()));
-  EXPECT_NE(&planning.fused_grid(), &planning.ground_grid());  // its static threat tops the flat
+  EXPECT_TRUE(same_nodes(city_in_flight.fused_grid_everywhere(),
+                         EquivalentDigitalMap(hills_known, 130.0).fused_grid_everywhere()));
+  EXPECT_FALSE(same_nodes(city_in_flight.fused_grid_everywhere(), city.fused_grid_everywhere()));
+  EXPECT_NE(&planning.fused_grid_everywhere(), &planning.ground_grid());  // its static threat tops the flat
   // And a copy of a copy changed after it keeps what it copied.
   const EquivalentDigitalMap later = in_flight;
   in_flight.add_threat(Threat{"third", 3000, 4500, 800.0, 1.0, 8.0, 8.0, 1.0});
-  EXPECT_TRUE(same_nodes(later.fused_grid(), built.fused_grid()));
+  EXPECT_TRUE(same_nodes(later.fused_grid_everywhere(), built.fused_grid_everywhere()));
   EXPECT_TRUE(same_nodes(later.floor_grid(), built.floor_grid()));
-  EXPECT_FALSE(same_nodes(in_flight.fused_grid(), built.fused_grid()));
+  EXPECT_FALSE(same_nodes(in_flight.fused_grid_everywhere(), built.fused_grid_everywhere()));
 }
 
 // The validator's point check asks floor_clears, which stops at the first roof that

@@ -14,6 +14,8 @@
 
 namespace uavplan {
 
+class LazyFusedLayer;
+
 /// The equivalent digital map of eq. 12: the ground and the threat field held once in
 /// grids (bilinear between nodes), buildings and no-fly zones kept as exact geometry.
 /// The analytic layers (eqs. 8-11) are not sampled at the nodes but bounded: the node
@@ -29,7 +31,9 @@ namespace uavplan {
 /// floor only where it can change it, and that is dilated again where a query next reads
 /// (LazyDilatedGrid). A large planning map is dilated where it is read too
 /// (MapSpec::floor_build), with the same values; its size is bounded by the memory its grids
-/// take (MapSpec::memory_budget_bytes, map_memory_budget.hpp).
+/// take (MapSpec::memory_budget_bytes, map_memory_budget.hpp). Such a map fuses its threats
+/// where they are read as well (LazyFusedLayer): a threat recorded is listed, and the
+/// fused grid's and the threat field's tiles take it when first read, with the same values.
 class EquivalentDigitalMap final : public MapQuery {
  public:
   /// Largest lateral margin accepted, metres (a margin is a safety distance, not a
@@ -101,15 +105,26 @@ class EquivalentDigitalMap final : public MapQuery {
   const HeightGrid& low_ground_grid() const {
     return lazy_low_ground_ != nullptr ? lazy_low_ground_->everywhere(*ground_) : *low_ground_;
   }
-  const HeightGrid& threat_grid() const noexcept { return *threat_field_; }
-  /// max(ground, threat field) at the nodes; buildings are added exactly at query time.
-  const HeightGrid& fused_grid() const noexcept { return *fused_; }
+  /// The threat field at every node: on a map fused where read, filled everywhere first.
+  const HeightGrid& threat_grid_everywhere() const;
+  /// max(ground, threat field) at every node (buildings are added exactly at query time):
+  /// on a map fused where read, filled everywhere first (a whole-map reader: a plot).
+  const HeightGrid& fused_grid_everywhere() const;
+  /// The fused grid, exact at every node and summary block a query over `box` reads.
+  const HeightGrid& fused_grid_over(const MapBounds& box) const;
+  /// Tiles of the fused grid filled so far and in all, or nullopt when it is not fused where
+  /// read (a small map, fused whole; for tests and reports).
+  struct FusedTiles {
+    std::size_t filled = 0;
+    std::size_t total = 0;
+  };
+  std::optional<FusedTiles> fused_tiles() const;
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
   /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
-  const HeightGrid& floor_grid() const { return floor_.everywhere(*fused_); }
+  const HeightGrid& floor_grid() const { return floor_.everywhere(floor_field()); }
   /// The floor grid, exact at the nodes of node_range(box) and the blocks over them; the
   /// rest may not be dilated yet (LazyDilatedGrid::over).
-  const HeightGrid& floor_grid_over(const MapBounds& box) const { return floor_.over(*fused_, box); }
+  const HeightGrid& floor_grid_over(const MapBounds& box) const { return floor_.over(floor_field(), box); }
   /// At or above every node of floor_grid() in node_range(box), dilating nothing: the
   /// largest fused node within the dilation's reach of the box (a dilated node is the
   /// highest bilinear value within the margin, so a node value of the cells there);
@@ -132,7 +147,18 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Adds the threat's bounding node values (ThreatNodeBounds) to the threat grid over the
   /// box where its field is at least the tail, and the fused grid; returns the box of the
   /// nodes whose fused value it changed, if any.
+  /// On a map fused where read, the threat is listed instead, and the box is its window's
+  /// (every node it may change; its callers need no more).
   std::optional<MapBounds> fuse_threat_into_grid(const Threat& threat);
+  /// The floor after a threat raised the fused grid in `raised`: forgotten there (and its
+  /// summary made good), as add_threat and with_lateral_margin need.
+  void refresh_after_raise(const std::optional<MapBounds>& raised);
+  /// The floor's field: the fused grid, or on a map fused where read the grid's shape (the
+  /// floor reads the layer's tiles itself, LazyDilatedGrid's source).
+  const HeightGrid& floor_field() const noexcept { return *fused_; }
+  /// The fused grid over what a piece's query reads, or at a point's cell.
+  const HeightGrid& fused_over(const PathPiece& piece) const;
+  const HeightGrid& fused_at_point(double x_m, double y_m) const;
   /// A threat found at run time: added to the spec, fused and marked changed (at this
   /// map's margin); returns what fuse_threat_into_grid does. The floor is the caller's.
   std::optional<MapBounds> record_threat(const Threat& threat);
@@ -172,9 +198,12 @@ class EquivalentDigitalMap final : public MapQuery {
   /// The raster's low envelope filled where read (GridTerrain::lazy_low_grid), instead of
   /// low_ground_; owned by spec_.elevation.
   const LazyDilatedGrid* lazy_low_ground_ = nullptr;
-  std::shared_ptr<const HeightGrid> threat_field_;
-  std::shared_ptr<const HeightGrid> fused_;
-  LazyDilatedGrid floor_;  ///< of *fused_
+  std::shared_ptr<const HeightGrid> threat_field_;  ///< null when fused where read
+  std::shared_ptr<const HeightGrid> fused_;         ///< the ground when fused where read
+  /// The threats fused where read (a large map), shared with the copies holding the same
+  /// threats; null on a map fused whole.
+  std::shared_ptr<const LazyFusedLayer> layer_;
+  LazyDilatedGrid floor_;  ///< of *fused_, or of layer_'s fused tiles
   // Buildings bucketed by their footprint boxes grown by the margin (CSR layout), so a
   // query looks at a few.
   double buckets_per_m_ = 1.0;

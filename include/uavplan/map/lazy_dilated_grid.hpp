@@ -27,6 +27,10 @@ namespace uavplan {
 /// derived in flight are each flight's own.) Changes (reset, forget) are not thread-safe,
 /// like any non-const call.
 ///
+/// The field may itself be filled where read (a lazily fused layer, LazyFusedLayer): a
+/// tile is then dilated once that source is filled over every node its dilation reads, the
+/// source's lock taken under this one's (never the other way round).
+///
 /// A copy of a grid dilated everywhere shares its nodes (a flight's map and a judge's are
 /// copies of the planning map, and most never change its floor): a shared grid is never
 /// written, since reads write only a grid that is not yet dilated everywhere, and reset()
@@ -54,9 +58,15 @@ class LazyDilatedGrid {
   /// first reads (a raster's low envelope); the field the queries pass is then only the
   /// shape (pass `shape` itself), and forget() is not used.
   void reset(std::shared_ptr<const TileFiller> filler, const HeightGrid& shape);
+  /// The dilation by radius_m of the grid `source` fills where it is read; the field the
+  /// queries pass is then only the shape (pass `shape` itself).
+  void reset(std::shared_ptr<const LazyDilatedGrid> source, const HeightGrid& shape, double radius_m);
   /// The field changed inside `box`: the nodes whose dilation that can alter are computed
   /// again when next read.
   void forget(const HeightGrid& field, const MapBounds& box);
+  /// forget(), the field now being `source`'s (null: `field` itself): the tiles outside the
+  /// reach of `box` keep the dilation of the old field, whose nodes there are the new ones.
+  void forget(const HeightGrid& field, const MapBounds& box, std::shared_ptr<const LazyDilatedGrid> source);
   /// The grid, exact at every node a query over `box` reads: the nodes of the cells it
   /// meets and those of the summary blocks over them (bilinear, max_on_piece and
   /// summary_max_in within the box read nothing else).
@@ -103,6 +113,9 @@ class LazyDilatedGrid {
   bool dilated_everywhere() const noexcept { return all_ready_.load(std::memory_order_acquire); }
   /// The box within which the field can change the dilation of the nodes inside `box`.
   MapBounds reach(const MapBounds& box) const { return dilator_.reach(box); }
+  /// Tiles filled so far, and in all (for tests and reports).
+  std::size_t tiles_filled() const;
+  std::size_t tile_count() const noexcept { return tile_columns_ * tile_rows_; }
 
  private:
   void copy_from(const LazyDilatedGrid& other);
@@ -111,6 +124,10 @@ class LazyDilatedGrid {
   void forget_shape() noexcept;
   /// The whole grid in one pass, when nothing is ready yet (under the lock).
   void fill_whole(const HeightGrid& field) const;
+  /// What the tiles [ti0, ti1] x [tj0, tj1] are dilated from: `field`, or the source once
+  /// it is filled over every node their dilation reads (under the lock).
+  const HeightGrid& field_of_tiles(const HeightGrid& field, std::size_t ti0, std::size_t ti1, std::size_t tj0,
+                                   std::size_t tj1) const;
   const HeightGrid& over_tiles(const HeightGrid& field, const MapBounds& box) const;
   const HeightGrid& over_piece(const HeightGrid& field, const PathPiece& piece) const;
   /// The tile along an axis of `tiles` holding position f (in tiles), clamped.
@@ -128,7 +145,8 @@ class LazyDilatedGrid {
   static void tile_span(std::size_t n0, std::size_t n1, std::size_t tiles, std::size_t& t0, std::size_t& t1) noexcept;
 
   GridDilator dilator_;
-  std::shared_ptr<const TileFiller> filler_;  ///< the nodes' source instead of the dilation, if set
+  std::shared_ptr<const TileFiller> filler_;       ///< the nodes' source instead of the dilation, if set
+  std::shared_ptr<const LazyDilatedGrid> source_;  ///< the field, filled where read, if set
   /// Shared between copies only while dilated everywhere (never written then); null before
   /// the first reset. Reads fill the nodes of a grid that is not shared.
   std::shared_ptr<HeightGrid> grid_;
