@@ -86,8 +86,9 @@ class EquivalentDigitalMap final : public MapQuery {
   /// Top of the tallest building whose footprint holds the point, or nullopt.
   std::optional<double> building_height_m(double x_m, double y_m) const;
 
-  /// Fuse a threat discovered in flight; touches only the cells it reaches, with the
-  /// values a map built with it has.
+  /// Fuse a threat discovered in flight; touches only the cells it reaches (none on a map
+  /// fused where read, whose tiles take it when read), with the values a map built with it
+  /// has.
   void add_threat(const Threat& threat);
   /// Declare a no-fly zone in flight.
   void add_no_fly_zone(const NoFlyZone& zone);
