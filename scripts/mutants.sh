@@ -2,7 +2,7 @@
 # Mutation check (issue 31, docs/mutants.md): applies each of the named mutants in
 # scripts/mutants/*.patch to the source, one at a time, rebuilds in a build directory of its
 # own (build/mutants, configured from the release preset), runs the tests, restores the
-# source, and reports each mutant killed or survived. Exits 1 if fewer than 9 are killed,
+# source, and reports each mutant killed or survived. Exits 1 if fewer than 10 are killed,
 # 2 on a usage error or when the script cannot do its job (a patch does not apply, a mutant
 # does not build, the unmutated tests fail).
 #
@@ -42,8 +42,9 @@ mutants=(
   "dem-reader-ignores-nodata|^(ElevationRaster|GeographicScenario)\\."
   "wpl-export-swaps-lat-lon|^(ExportWpl|ExportDispatcher)\\."
   "atomic-writer-writes-in-place|^(AtomicFile|TrajectoryCsv)\\."
+  "lazy-floor-keeps-raised-tiles|^(LazyFusedLayer|FloorBuildExactness|FloorBuild|LazyDilatedGrid)\\."
 )
-min_killed=9
+min_killed=10
 
 usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 

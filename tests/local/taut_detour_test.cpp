@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "../support/circle_zone.hpp"
@@ -180,7 +181,11 @@ TEST(TautDetour, TheReplannerReturnsItsPulledDetourWithItsOwnVerdictAndCost) {
   const LocalResult slack = DeLocalReplanner(o).replan(p);
   ASSERT_EQ(taut.status, LocalStatus::Success) << taut.reason;
   ASSERT_EQ(slack.status, LocalStatus::Success) << slack.reason;
-  EXPECT_LE(taut.cost.total, slack.cost.total);
+  // The same evolution (same seed) before the pull: the pull was taken, so it is cheaper.
+  EXPECT_NE(taut.reason.find("pulled taut"), std::string::npos) << taut.reason;
+  EXPECT_EQ(slack.reason.find("pulled taut"), std::string::npos) << slack.reason;
+  EXPECT_LT(taut.cost.total, slack.cost.total);
+  EXPECT_NE(taut.detour, slack.detour);
   EXPECT_NEAR(taut.cost.total, p.cost.evaluate(taut.detour).total, 1e-9);
   EXPECT_TRUE(taut.verdict.feasible());
   EXPECT_GE(zone_distance_m(p, taut.detour), w.vehicle.min_lateral_clearance_m);

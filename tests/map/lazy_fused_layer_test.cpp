@@ -156,6 +156,45 @@ TEST(LazyFusedLayer, ThreatsKnownAtBuildAndPopUpsRecordedAfterReadAsTheEagerFusi
   }
 }
 
+// The case the other tests leave out: a pop-up with a small window recorded after the
+// tiles round it were filled (the floor keeps the tiles out of the new window's reach and
+// forgets the rest). Read before and after, the lazy map must answer as the eager one, and
+// the pop-up must raise the fused grid somewhere there (else nothing is tested).
+TEST(LazyFusedLayer, APopUpRecordedAfterItsTilesWereReadReadsAsTheEagerFusion) {
+  const EquivalentDigitalMap eager(hills(FloorBuild::whole), 150.0);
+  EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
+  EquivalentDigitalMap eager_flight = eager;
+  std::vector<std::pair<double, double>> points;
+  for (double px = 2000; px <= 8000; px += 131)
+    for (double py = 6000; py <= 12000; py += 137) points.emplace_back(px, py);
+  for (const auto& [px, py] : points) {
+    ASSERT_TRUE(same_bits(lazy.clearance_floor_m(px, py), eager.clearance_floor_m(px, py))) << px << ", " << py;
+    ASSERT_TRUE(same_bits(lazy.obstacle_height_m(px, py), eager.obstacle_height_m(px, py))) << px << ", " << py;
+  }
+  ASSERT_GT(lazy.fused_tiles()->filled, 0u);
+  ASSERT_FALSE(lazy.floor_dilated_everywhere());
+
+  const Threat late{"late", 5200, 8800, 700.0, 1.0, 6.0, 6.0, 3.0};
+  lazy.add_threat(late);
+  eager_flight.add_threat(late);
+  std::size_t raised = 0;
+  for (const auto& [px, py] : points)
+    raised += eager_flight.obstacle_height_m(px, py) > eager.obstacle_height_m(px, py);
+  ASSERT_GT(raised, 10u) << "the pop-up raises the fused grid where the tiles were read";
+  for (const auto& [px, py] : points) {
+    ASSERT_TRUE(same_bits(lazy.clearance_floor_m(px, py), eager_flight.clearance_floor_m(px, py))) << px << ", " << py;
+    ASSERT_TRUE(same_bits(lazy.obstacle_height_m(px, py), eager_flight.obstacle_height_m(px, py))) << px << ", " << py;
+    ASSERT_TRUE(same_bits(lazy.threat_height_m(px, py), eager_flight.threat_height_m(px, py))) << px << ", " << py;
+  }
+  EXPECT_LT(lazy.fused_tiles()->filled, lazy.fused_tiles()->total);
+  expect_same_answers(lazy, eager_flight, 5);
+  expect_same_nodes(lazy, eager_flight);
+  const HeightGrid& lf = lazy.floor_grid();
+  const HeightGrid& ef = eager_flight.floor_grid();
+  for (std::size_t j = 0; j < ef.rows(); ++j)
+    for (std::size_t i = 0; i < ef.columns(); ++i) ASSERT_TRUE(same_bits(lf.at(i, j), ef.at(i, j))) << i << ", " << j;
+}
+
 TEST(LazyFusedLayer, TheFlightAndItsJudgeRecordingOnePopUpShareOneLayer) {
   const EquivalentDigitalMap planning(hills(FloorBuild::on_demand), 150.0);
   EquivalentDigitalMap flight = planning;
