@@ -13,6 +13,8 @@
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/uavplan.hpp"
 
+#include "../support/same_bits.hpp"
+
 namespace uavplan {
 namespace {
 
@@ -30,7 +32,7 @@ Scenario with_floor_build(Scenario s, FloorBuild how) {
   return s;
 }
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using test_support::same_bits;
 
 /// Plans the scenario on both floors and compares everything a plan reports.
 void expect_same_plans(const Scenario& scenario, bool expect_lazy_somewhere) {

@@ -32,6 +32,13 @@ DeLocalReplannerOptions test_options() {
   return o;
 }
 
+/// test_options() with the lattice frame off: the chord frame alone.
+DeLocalReplannerOptions chord_frame_only() {
+  DeLocalReplannerOptions o = test_options();
+  o.lattice_frame_budget_fraction = 0.0;
+  return o;
+}
+
 /// `o` with the chord frame boxed in against the tower world's tower (a few metres
 /// sideways, ten up) and stopped after 20 generations: no chord-frame member is feasible.
 DeLocalReplannerOptions boxed_in(DeLocalReplannerOptions o) {
@@ -749,9 +756,7 @@ TEST(DeLocalReplanner, TheRescueOnFailureLeavesASolvedReplanAsTheChordFrameAlone
   for (const MapSpec& spec : {test::tower_world(), test::ridge_world()}) {
     const LocalWorld w(spec, test::ceiling_1000());
     const LocalProblem p = w.problem();
-    DeLocalReplannerOptions chord_only = test_options();
-    chord_only.lattice_frame_budget_fraction = 0.0;
-    const LocalResult alone = DeLocalReplanner(chord_only).replan(p);
+    const LocalResult alone = DeLocalReplanner(chord_frame_only()).replan(p);
     ASSERT_EQ(alone.status, LocalStatus::Success) << alone.reason;
     DeLocalReplannerOptions on_failure = test_options();
     on_failure.lattice_use = DeLatticeUse::WhenChordFails;
@@ -768,9 +773,7 @@ TEST(DeLocalReplanner, TheDefaultIsNeverDearerThanTheChordFrameOrTheLatticeDetou
   for (const MapSpec& spec : {test::tower_world(), test::ridge_world()}) {
     const LocalWorld w(spec, test::ceiling_1000());
     const LocalProblem p = w.problem();
-    DeLocalReplannerOptions chord_only = test_options();
-    chord_only.lattice_frame_budget_fraction = 0.0;
-    const LocalResult alone = DeLocalReplanner(chord_only).replan(p);
+    const LocalResult alone = DeLocalReplanner(chord_frame_only()).replan(p);
     ASSERT_EQ(alone.status, LocalStatus::Success) << alone.reason;
     LocalProblem rest = p;
     rest.time_budget_s = 0.3 * p.time_budget_s;  // 9 s: the search is never cut short here

@@ -16,10 +16,12 @@
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/map/map_memory_budget.hpp"
 
+#include "../support/same_bits.hpp"
+
 namespace uavplan {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using test_support::same_bits;
 
 /// Rough hills, a threat and a tower on 200 x 150 nodes: the floor differs from the ground
 /// nearly everywhere, so a node read before it was dilated shows.

@@ -17,10 +17,12 @@
 
 #include "uavplan/map/equivalent_digital_map.hpp"
 
+#include "../support/same_bits.hpp"
+
 namespace uavplan {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using test_support::same_bits;
 
 // Coarse hills under three threats: a steep one, an n = 3 one half off the map (its window
 // clamped to the edge) and a weak one under the ground (written, never raising it).
