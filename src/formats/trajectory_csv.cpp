@@ -45,6 +45,19 @@ double parse_number(std::string_view cell, const std::string& source, const std:
   return value;
 }
 
+// A column without a name, or with another's, would be read back as the wrong quantity by
+// whoever looks columns up by name (the plots, a user's script), so both are refused.
+void check_column_names(const std::vector<std::string>& header, const std::string& source) {
+  for (std::size_t k = 3; k < header.size(); ++k) {
+    const std::string where = "header, column " + std::to_string(k + 1);
+    if (header[k].empty()) throw InputError(source, where, "the column has no name");
+    for (std::size_t j = 0; j < k; ++j) {
+      if (header[j] == header[k])
+        throw InputError(source, where, "'" + header[k] + "' repeats column " + std::to_string(j + 1));
+    }
+  }
+}
+
 }  // namespace
 
 Trajectory parse_trajectory_csv(std::istream& in, const std::string& source) {
@@ -63,6 +76,7 @@ Trajectory parse_trajectory_csv(std::istream& in, const std::string& source) {
   if (header.size() < 3 || header[0] != "x" || header[1] != "y" || header[2] != "z") {
     throw InputError(source, "header", "the first three columns must be x,y,z");
   }
+  check_column_names(header, source);
   for (std::size_t k = 3; k < header.size(); ++k) traj.extra_columns.emplace_back(header[k]);
   const std::size_t columns = header.size();
   while (std::getline(in, line)) {

@@ -76,6 +76,13 @@ TEST(TrajectoryCsv, RejectsBadHeader) {
   expect_csv_error("1,2,3\n4,5,6\n", "header", "x,y,z");
 }
 
+TEST(TrajectoryCsv, RejectsExtraColumnsWithoutANameOrWithAnothersName) {
+  expect_csv_error("x,y,z,\n1,2,3,4\n", "header, column 4", "no name");
+  expect_csv_error("x,y,z,t, \n1,2,3,4,5\n", "header, column 5", "no name");
+  expect_csv_error("x,y,z,t,t\n1,2,3,4,5\n", "header, column 5", "'t' repeats column 4");
+  expect_csv_error("x,y,z,x\n1,2,3,4\n", "header, column 4", "'x' repeats column 1");
+}
+
 TEST(TrajectoryCsv, RejectsWrongColumnCount) {
   expect_csv_error("x,y,z\n1,2,3\n4,5\n", "line 3", "expected 3 columns, found 2");
   expect_csv_error("x,y,z,t\n1,2,3,4,5\n", "line 2", "expected 4 columns, found 5");
