@@ -99,7 +99,12 @@ RunDirectoryContents load_run_directory(const std::filesystem::path& dir) {
   }
   const Scenario scenario = load_scenario_file(scenario_path);
   RunDirectoryContents out;
-  out.map = std::make_unique<EquivalentDigitalMap>(scenario.map);
+  // The figures read only the ground and the fused grid, which the loader's map already
+  // holds: sharing them saves the command a second build of the map (issue 34, one map per
+  // command); only its floor, which no figure reads, is dilated again.
+  out.map = scenario.checked_map ? std::make_unique<EquivalentDigitalMap>(scenario.checked_map->with_lateral_margin(
+                                       scenario.checked_map->lateral_margin_m()))
+                                 : std::make_unique<EquivalentDigitalMap>(scenario.map);
   const std::optional<EventSummary> events = read_events(dir / "events.json");
   RunPlotData& data = out.data;
   for (const PopUpEvent& e : scenario.events) {
