@@ -28,6 +28,8 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
                   "prints the median and worst ratio of J");
   cmd->add_option("--pair-budget", args->pair_budget_s,
                   "with --pairs: each OMPL planner's budget per pair, seconds (default 1)");
+  cmd->add_option("--only-pair", args->only_pair,
+                  "with --pairs N: plan only pair K (counted from 0) of the N drawn, e.g. to run it again");
   cmd->add_option("--local-seeds", args->local_seeds,
                   "run the local comparison for N seeds (--seed, --seed + 1, ...) and print, per optimiser, "
                   "the feasible count, the median J and how often ours was cheaper (default 1)");
@@ -35,6 +37,9 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
                   "our DE's spread stop in the local comparison (the replanner's default otherwise)");
   cmd->add_option("--de-archive", args->de_archive, "our DE with (1) or without (0) SHADE's archive");
   cmd->add_option("--de-memory-cr", args->de_memory_cr, "where our DE's SHADE CR history starts, in [0, 1]");
+  cmd->add_option("--taut-pull", args->taut_pull,
+                  "who pulls a certified detour taut in the local comparison: ours (default, as our DE "
+                  "does), all (every pagmo2 result too) or none (nothing beyond the equal evaluations)");
   cmd->callback([args, &context] { context.exit_code = run_bench_peers(*args, context.arguments); });
 }
 

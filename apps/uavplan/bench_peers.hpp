@@ -22,6 +22,9 @@ struct PeersArgs {
   /// With pairs > 0: random start/goal pairs instead of the scenario's own (no local part).
   std::size_t pairs = 0;
   double pair_budget_s = 1.0;
+  /// With pairs: plan only pair K (from 0) of the N drawn, to see how a peer's anytime path
+  /// on one pair varies from run to run.
+  std::optional<std::size_t> only_pair;
   /// The local comparison on this many seeds (seed, seed + 1, ...): one seed is one draw of
   /// each stochastic optimiser, so the medians and win counts over several are the result.
   std::size_t local_seeds = 1;
@@ -30,6 +33,10 @@ struct PeersArgs {
   std::optional<double> de_tolerance;
   std::optional<bool> de_archive;
   std::optional<double> de_memory_cr;
+  /// Who pulls a certified detour taut in the local comparison: "ours" (the replanner's
+  /// default; the peers' answers as they are), "all" (every peer's too, by the same step)
+  /// or "none" (nothing beyond the evaluations): the pull is work outside the count.
+  std::optional<std::string> taut_pull;
 };
 
 /// Runs the comparison and returns the exit code. command_line: the program's argv.

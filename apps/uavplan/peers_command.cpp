@@ -162,6 +162,8 @@ nlohmann::json local_json(const LocalRow& r) {
 struct LocalComparison {
   std::vector<LocalRow> rows;  ///< ours first
   DeOptions ours_de;           ///< our DE's engine settings (the time budget and seed aside)
+  bool ours_pull = true;       ///< our DE's certified detour pulled taut (its taut_pull)
+  bool peers_pull = false;     ///< every peer's certified detour pulled taut by the same step
   std::size_t evaluations = 0;
   double best_peer = std::numeric_limits<double>::infinity();
   std::string best_name;
@@ -175,9 +177,11 @@ struct LocalComparison {
 
 std::string row_label(const LocalRow& r) { return r.name + (r.seeded ? " (seeded)" : " (uniform)"); }
 
-LocalComparison compare_local(const LocalProblem& lp, const DeLocalReplannerOptions& ours) {
+LocalComparison compare_local(const LocalProblem& lp, const DeLocalReplannerOptions& ours, bool peers_pull) {
   LocalComparison c;
   c.ours_de = ours.de;
+  c.ours_pull = ours.taut_pull;
+  c.peers_pull = peers_pull;
   DeLocalReplanner de(ours);
   c.rows.push_back({"de (ours, seeds + DE + polish)", true, de.replan(lp)});
   c.evaluations = std::max<std::size_t>(c.rows.front().result.evaluations, 80);
@@ -187,6 +191,7 @@ LocalComparison compare_local(const LocalProblem& lp, const DeLocalReplannerOpti
       o.algorithm = alg;
       o.evaluations = c.evaluations;
       o.seeded_population = seeded;
+      o.taut_pull = peers_pull;
       c.rows.push_back({std::string(to_string(alg)), seeded, run_pagmo_local(lp, o)});
     }
   }
@@ -206,6 +211,8 @@ void print_local(const LocalComparison& c, const LocalProblem& lp) {
   std::printf("ours: %s, archive %s, CR history from %g, spread stop %g, stall %zu generations\n",
               std::string(to_string(c.ours_de.strategy)).c_str(), c.ours_de.archive ? "on" : "off",
               c.ours_de.shade_memory_cr, c.ours_de.tolerance, c.ours_de.stall_generations);
+  std::printf("taut pull (beyond the evaluations): ours %s, the peers %s\n", c.ours_pull ? "on" : "off",
+              c.peers_pull ? "on" : "off");
   std::printf("%-32s %-8s %10s %8s %10s %8s  %s\n", "replanner", "start", "J", "evals", "time ms", "J ratio",
               "verdict");
   const double ours_j = c.rows.front().result.cost.total;
@@ -239,7 +246,9 @@ nlohmann::json local_json(const LocalComparison& c, const LocalProblem& lp) {
             {"stall_generations", c.ours_de.stall_generations},
             {"archive", c.ours_de.archive},
             {"shade_memory_f", c.ours_de.shade_memory_f},
-            {"shade_memory_cr", c.ours_de.shade_memory_cr}}},
+            {"shade_memory_cr", c.ours_de.shade_memory_cr},
+            {"taut_pull", c.ours_pull}}},
+          {"peers_taut_pull", c.peers_pull},
           {"rows", jrows},
           {"best_feasible_peer", c.best_name.empty() ? nlohmann::json() : nlohmann::json(c.best_name)},
           {"ratio_ours_to_best_feasible_peer", num(c.ratio())}};
@@ -299,6 +308,7 @@ constexpr const char* ours_names[ours_count] = {"improved-sparse-astar", "refine
 
 /// One random pair: ours (every configuration) and the best feasible peer at the budget.
 struct PairRow {
+  std::size_t index = 0;  ///< in the draw of --pairs N
   EndpointPair pair;
   PlanResult ours[ours_count];
   double best_peer_j = std::numeric_limits<double>::infinity();
@@ -337,10 +347,20 @@ PairSummary summarise(const std::vector<PairRow>& rows, int v) {
   return m;
 }
 
+/// [[x, y, z], ...]: the waypoints, so that a pair's routes can be compared afterwards.
+nlohmann::json points_json(const std::vector<Vec3>& points) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Vec3& p : points) j.push_back({p.x(), p.y(), p.z()});
+  return j;
+}
+
 nlohmann::json ours_json(const PlanResult& r) {
   return {{"status", std::string(to_string(r.status))},
           {"feasible", r.feasible()},
           {"J", r.found() ? num(r.cost.total) : nlohmann::json()},
+          {"length_m", r.found() ? num(r.cost.length_m) : nlohmann::json()},
+          {"exposure_m", r.found() ? num(r.cost.exposure_m) : nlohmann::json()},
+          {"waypoints", points_json(r.trajectory.points)},
           {"wall_time_s", r.stats.wall_time_s},
           {"verdict", to_json(r.verdict)}};
 }
@@ -354,6 +374,7 @@ int run_bench_peers_pairs(const PeersArgs& a) {
     throw InputError("", "--pair-budget", "must be a positive number of seconds, at most 3600");
   }
   if (a.pairs > 10000) throw InputError("", "--pairs", "at most 10000 pairs");
+  if (a.only_pair && *a.only_pair >= a.pairs) throw InputError("", "--only-pair", "give a pair index below --pairs");
   const Mission mission(load_scenario_argument(a.scenario));
   const Scenario& scenario = mission.scenario();
   const std::uint64_t seed = a.seed.value_or(scenario.seed);
@@ -377,7 +398,9 @@ int run_bench_peers_pairs(const PeersArgs& a) {
   auto j_text = [](const PlanResult& r) { return r.feasible() ? fixed(r.cost.total, 0) : std::string("-"); };
   auto ratio_text = [](double v) { return std::isfinite(v) ? fixed(v, 3) : std::string("-"); };
   for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (a.only_pair && i != *a.only_pair) continue;  // the same draw, one pair of it again
     PairRow row;
+    row.index = i;
     row.pair = pairs[i];
     const PlanningProblem pb = mission.problem(row.pair.start, row.pair.goal);
     for (int v = 0; v < ours_count; ++v)
@@ -437,15 +460,21 @@ int run_bench_peers_pairs(const PeersArgs& a) {
       nlohmann::json jp = nlohmann::json::array();
       for (const PeerRun& p : r.peers) {
         const BudgetPoint& b = p.at.front();
-        jp.push_back({{"name", p.name},
-                      {"first_solution_s", num(p.first_solution_s)},
-                      {"first_feasible_s", num(p.first_feasible_s)},
-                      {"best_feasible_J", b.has_feasible ? num(b.best_feasible.cost.total) : nlohmann::json()},
-                      {"best_feasible_reported_at_s", b.has_feasible ? num(b.feasible_time_s) : nlohmann::json()},
-                      {"latest_verdict", b.has_solution ? to_json(b.judged.verdict) : nlohmann::json()}});
+        jp.push_back(
+            {{"name", p.name},
+             {"first_solution_s", num(p.first_solution_s)},
+             {"first_feasible_s", num(p.first_feasible_s)},
+             {"best_feasible_J", b.has_feasible ? num(b.best_feasible.cost.total) : nlohmann::json()},
+             {"best_feasible_length_m", b.has_feasible ? num(b.best_feasible.cost.length_m) : nlohmann::json()},
+             {"best_feasible_exposure_m", b.has_feasible ? num(b.best_feasible.cost.exposure_m) : nlohmann::json()},
+             {"best_feasible_waypoints",
+              b.has_feasible ? points_json(b.best_feasible.trajectory.points) : nlohmann::json()},
+             {"best_feasible_reported_at_s", b.has_feasible ? num(b.feasible_time_s) : nlohmann::json()},
+             {"latest_verdict", b.has_solution ? to_json(b.judged.verdict) : nlohmann::json()}});
       }
       jrows.push_back(
-          {{"start", {r.pair.start.x(), r.pair.start.y(), r.pair.start.z()}},
+          {{"index", r.index},
+           {"start", {r.pair.start.x(), r.pair.start.y(), r.pair.start.z()}},
            {"goal", {r.pair.goal.x(), r.pair.goal.y(), r.pair.goal.z()}},
            {"ours",
             {{ours_names[0], ours_json(r.ours[0])},
@@ -490,6 +519,13 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   }
   if (a.pairs > 0 && (a.de_tolerance || a.de_archive || a.de_memory_cr)) {
     throw InputError("", "--de-*", "--pairs compares the global planners only; it has no local part");
+  }
+  if (a.taut_pull && *a.taut_pull != "ours" && *a.taut_pull != "all" && *a.taut_pull != "none") {
+    throw InputError("", "--taut-pull", "give ours, all or none");
+  }
+  if (a.only_pair && a.pairs == 0) throw InputError("", "--only-pair", "needs --pairs N (the draw it indexes)");
+  if (a.pairs > 0 && a.taut_pull) {
+    throw InputError("", "--taut-pull", "--pairs compares the global planners only; it has no local part");
   }
   if (a.pairs > 0) return run_bench_peers_pairs(a);
   if (a.budgets.empty()) throw InputError("", "--budgets", "give at least one budget");
@@ -617,12 +653,14 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.de_tolerance) ours_de.de.tolerance = *a.de_tolerance;
   if (a.de_archive) ours_de.de.archive = *a.de_archive;
   if (a.de_memory_cr) ours_de.de.shade_memory_cr = *a.de_memory_cr;
+  if (a.taut_pull) ours_de.taut_pull = *a.taut_pull != "none";
+  const bool peers_pull = a.taut_pull == "all";
   for (std::size_t s = 0; s < a.local_seeds && ours.found(); ++s) {
     const std::unique_ptr<CapturedLocalProblem> captured =
         capture_first_local_problem(scenario, mission.map(), ours.trajectory.points, seed + s);
     if (!captured) break;  // the flight's pop-ups do not depend on the seed
     const LocalProblem lp = captured->problem();
-    comparisons.push_back(compare_local(lp, ours_de));
+    comparisons.push_back(compare_local(lp, ours_de, peers_pull));
     if (s == 0) {
       print_local(comparisons.front(), lp);
       local = local_json(comparisons.front(), lp);

@@ -20,6 +20,7 @@
 
 #include "uavplan/core/deadline.hpp"
 #include "uavplan/local/detour_objective.hpp"
+#include "uavplan/local/taut_detour.hpp"
 
 namespace uavplan {
 
@@ -135,6 +136,9 @@ LocalResult run_pagmo_local(const LocalProblem& problem, const PagmoLocalOptions
   result.stop_reason = "generation limit";
   result.status = feasible ? LocalStatus::Success : LocalStatus::Infeasible;
   result.reason = feasible ? "feasible detour" : "no feasible detour among the champion and the finalists";
+  if (options.taut_pull && pull_detour_taut(problem, result, deadline_after(Clock::now(), problem.time_budget_s))) {
+    result.reason += ", pulled taut";
+  }
   result.wall_time_s = seconds_since(t0);
   return result;
 }

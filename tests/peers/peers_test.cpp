@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "../local/local_test_worlds.hpp"
@@ -119,6 +120,33 @@ TEST_P(PagmoPeer, ResultCarriesTheValidatorsVerdict) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, PagmoPeer, ::testing::ValuesIn(pagmo_algorithms()));
+
+// `bench peers --taut-pull all`: a peer's certified detour pulled taut by our replanner's
+// own step, so that ours and the peers get the same work beyond the evaluations.
+TEST(PagmoPeerTest, TautPullAdoptsOnlyACertifiedCheaperDetourAfterTheSameEvolution) {
+  const LocalWorld w = tower();
+  const LocalProblem p = w.problem();
+  PagmoLocalOptions o;
+  o.algorithm = PagmoAlgorithm::Cmaes;
+  o.evaluations = 400;
+  const LocalResult slack = run_pagmo_local(p, o);
+  o.taut_pull = true;
+  const LocalResult taut = run_pagmo_local(p, o);
+  ASSERT_EQ(slack.status, LocalStatus::Success) << slack.reason;
+  ASSERT_EQ(taut.status, LocalStatus::Success) << taut.reason;
+  // The same seed, so the same evolution and count: the pull is not an evaluation.
+  EXPECT_EQ(taut.evaluations, slack.evaluations);
+  EXPECT_EQ(slack.reason.find("pulled taut"), std::string::npos) << slack.reason;
+  ASSERT_NE(taut.reason.find("pulled taut"), std::string::npos) << taut.reason;
+  EXPECT_LT(taut.cost.total, slack.cost.total);
+  EXPECT_NE(taut.detour, slack.detour);
+  EXPECT_EQ(taut.detour.front(), p.local_start);
+  EXPECT_EQ(taut.detour.back(), p.local_goal);
+  // Its verdict and cost are the pulled detour's own.
+  EXPECT_NEAR(taut.cost.total, p.cost.evaluate(taut.detour).total, 1e-9);
+  EXPECT_TRUE(taut.verdict.feasible());
+  EXPECT_TRUE(judge_local_detour(p, taut.detour).feasible());
+}
 
 }  // namespace
 }  // namespace uavplan

@@ -36,13 +36,19 @@ struct PagmoLocalOptions {
   bool seeded_population = true;
   /// The encoding and objective settings: those of the DE replanner, defaults included.
   DeLocalReplannerOptions replanner{};
+  /// The certified detour then pulled taut as the DE replanner pulls its own
+  /// (pull_detour_taut, within the problem's time budget counted from the pull's start).
+  /// Off by default: the optimiser's own answer. The pull is work beyond `evaluations`, as
+  /// it is for ours, so a comparison at equal evaluations gives it to both or to neither.
+  bool taut_pull = false;
 };
 
 /// Minimises the DE replanner's objective (DetourObjective, cutoff +infinity) over its
 /// encoding (DetourSearchSpace) with a pagmo algorithm, then judges like the replanner:
 /// the champion, then the best population members in order (replanner.finalists), the
 /// first the TrajectoryValidator accepts on approach_from + detour + depart_to wins;
-/// without one the champion is returned with its verdict (status Infeasible). The seed
+/// without one the champion is returned with its verdict (status Infeasible); with
+/// taut_pull, a winner is then pulled taut (the reason says so when it was). The seed
 /// is problem.seed; the problem's time budget is not used (the budget is `evaluations`).
 /// LocalResult::evaluations is pagmo's count of fitness calls, iterations its generations.
 LocalResult run_pagmo_local(const LocalProblem& problem, const PagmoLocalOptions& options);
