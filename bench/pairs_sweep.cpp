@@ -7,9 +7,13 @@
 //
 //   uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]
 //                       [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]
+//                       [--loose-range F]
 //
 // Defaults: the refined planner's options (--cell-z: the duplicate cell's height, metres). Prints the pairs over 1.02 x
 // the peer, the ones only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
+// --loose-range F (> 1) also plans each pair with F x its range and keeps that path when it is cheaper and the
+// validator certifies it against the true range: the search prunes by the lattice path's length, which the
+// relaxation then shortens (docs/performance.md, "Measured again with the last resorts", pair 72).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +41,8 @@ using namespace uavplan;
 
 constexpr const char* usage =
     "usage: uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]\n"
-    "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]\n";
+    "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]\n"
+    "                           [--loose-range F]\n";
 
 double number(std::string_view flag, const char* text) {
   char* end = nullptr;
@@ -60,8 +65,14 @@ bool switch_value(std::string_view flag, double v) {
   return v == 1.0;
 }
 
-ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
-  ImprovedSparseAStarOptions o = refined_sparse_astar_options();
+struct SweepOptions {
+  ImprovedSparseAStarOptions planner = refined_sparse_astar_options();
+  double loose_range = 1.0;  ///< 1: one search per pair at its range
+};
+
+SweepOptions parse_options(int argc, char** argv) {
+  SweepOptions sweep;
+  ImprovedSparseAStarOptions& o = sweep.planner;
   for (int i = 3; i < argc; i += 2) {
     const std::string_view flag = argv[i];
     if (i + 1 >= argc) throw InputError("", std::string(flag), "needs a value");
@@ -80,11 +91,27 @@ ImprovedSparseAStarOptions parse_options(int argc, char** argv) {
     } else if (flag == "--cell-z") {
       if (!(v > 0.0 && v <= 1e5)) throw InputError("", "--cell-z", "must be in (0, 100000] m");
       o.search.cell_z_m = v;
+    } else if (flag == "--loose-range") {
+      if (!(v >= 1.0 && v <= 10.0)) throw InputError("", "--loose-range", "must be in [1, 10]");
+      sweep.loose_range = v;
     } else {
       throw InputError("", std::string(flag), "unknown option");
     }
   }
-  return o;
+  return sweep;
+}
+
+/// The pair planned again with `factor` x its range, when that path is cheaper than `r` and
+/// certified against the true range; `r` otherwise.
+PlanResult with_loose_range(ImprovedSparseAStar& planner, const PlanningProblem& pb, double factor, PlanResult r) {
+  if (!(factor > 1.0)) return r;
+  PlanningProblem loose = pb;
+  loose.max_range_m = factor * pb.max_range_m;
+  PlanResult l = planner.plan(loose, {.time_budget_s = 60.0});
+  if (!l.feasible() || (r.feasible() && !(l.cost.total < r.cost.total))) return r;
+  const TrajectoryValidator& v = pb.validator;
+  l.verdict = v.validate(v.path_of(l.trajectory.points), pb.max_range_m);
+  return l.feasible() ? l : r;
 }
 
 nlohmann::json read_pairs_run(const std::string& file) {
@@ -110,7 +137,8 @@ int run(int argc, char** argv) {
     std::fputs(usage, stderr);
     return 2;
   }
-  const ImprovedSparseAStarOptions options = parse_options(argc, argv);
+  const SweepOptions sweep = parse_options(argc, argv);
+  const ImprovedSparseAStarOptions& options = sweep.planner;
   const Scenario scenario = load_scenario_file(argv[1]);
   const nlohmann::json stored = read_pairs_run(argv[2]);
   // The pairs are drawn again from the scenario's map: another scenario gives other pairs.
@@ -137,7 +165,7 @@ int run(int argc, char** argv) {
                              p.goal,
                              scenario.vehicle.resolved_max_range_m(p.start, p.goal)};
     const std::clock_t c0 = std::clock();
-    const PlanResult r = planner.plan(pb, {.time_budget_s = 60.0});
+    const PlanResult r = with_loose_range(planner, pb, sweep.loose_range, planner.plan(pb, {.time_budget_s = 60.0}));
     cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
     const nlohmann::json peer = stored["pairs"][i].value("best_feasible_peer_J", nlohmann::json());
     if (!peer.is_number()) continue;
@@ -150,11 +178,11 @@ int run(int argc, char** argv) {
     if (ratios.back() > 1.02) std::printf("pair %zu: ratio %.3f\n", i, ratios.back());
   }
   std::printf(
-      "weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d: %zu compared, "
-      "%d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
+      "weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d, loose range %.3f: "
+      "%zu compared, %d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
       options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
-      options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, ratios.size(), only_peer,
-      interpolated_quantile(ratios, 0.5),
+      options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, sweep.loose_range, ratios.size(),
+      only_peer, interpolated_quantile(ratios, 0.5),
       ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()), interpolated_quantile(cpu, 0.5),
       cpu.empty() ? 0.0 : [&] {
         double s = 0;
