@@ -49,7 +49,8 @@ struct PagmoLocalOptions {
 /// first the TrajectoryValidator accepts on approach_from + detour + depart_to wins;
 /// without one the champion is returned with its verdict (status Infeasible); with
 /// taut_pull, a winner is then pulled taut (the reason says so when it was). The seed
-/// is problem.seed; the problem's time budget is not used (the budget is `evaluations`).
+/// is problem.seed; the problem's time budget bounds only the pull (the optimiser's budget
+/// is `evaluations`).
 /// LocalResult::evaluations is pagmo's count of fitness calls, iterations its generations.
 LocalResult run_pagmo_local(const LocalProblem& problem, const PagmoLocalOptions& options);
 
