@@ -150,29 +150,33 @@ double AnalyticTerrain::height_m(double x_m, double y_m) const {
   return std::max(base_height_m(x_m, y_m), peaks_height_m(x_m, y_m));
 }
 
-template <class Emit>
-void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
-  const std::size_t nx = grid.columns(), ny = grid.rows(), np = peaks_.size();
-  const double k = interpolation_error_bound_m(grid.spacing_m(), 1.0, 0.0);  // h^2/8
+template <class Z2, class Emit>
+void AnalyticTerrain::bound_layers(const HeightGrid& shape, const NodeWindow& w, Z2&& z2, Emit&& emit) const {
+  const std::size_t nx = w.i1 - w.i0 + 1, ny = w.j1 - w.j0 + 1, np = peaks_.size();
+  const double k = interpolation_error_bound_m(shape.spacing_m(), 1.0, 0.0);  // h^2/8
+  // Positions from the map's own node indices, so that a window's nodes are where the
+  // whole grid's are, bit for bit.
+  const auto node_x = [&](std::size_t i) { return shape.node_x_m(w.i0 + i); };
+  const auto node_y = [&](std::size_t j) { return shape.node_y_m(w.j0 + j); };
   // Per peak, its factor at every column and at every row (peak-fastest: the loops over
   // a node's or a cell's peaks read them in a row).
   std::vector<double> fx(np * nx), fy(np * ny);
   std::vector<BaseColumn> columns;
   for (std::size_t i = 0; i < nx; ++i) {
-    const double x_m = grid.node_x_m(i);
+    const double x_m = node_x(i);
     for (std::size_t p = 0; p < np; ++p) fx[i * np + p] = peak_factor(x_m - peaks_[p].x_m, peaks_[p].x_decay_m);
     if (base_) columns.push_back(base_column(*base_, x_m / unit_m_));
   }
   for (std::size_t j = 0; j < ny; ++j) {
-    const double y_m = grid.node_y_m(j);
+    const double y_m = node_y(j);
     for (std::size_t p = 0; p < np; ++p) fy[j * np + p] = peak_factor(y_m - peaks_[p].y_m, peaks_[p].y_decay_m);
   }
   // Eq. 9 at every node first: a cell's bound needs the sum at its four corners.
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
-      double z2 = 0.0;
-      for (std::size_t p = 0; p < np; ++p) z2 += peaks_[p].height_m * (fx[i * np + p] * fy[j * np + p]);
-      grid.at(i, j) = z2;
+      double z2_sum = 0.0;
+      for (std::size_t p = 0; p < np; ++p) z2_sum += peaks_[p].height_m * (fx[i * np + p] * fy[j * np + p]);
+      z2(i, j) = z2_sum;
     }
   }
 
@@ -190,8 +194,8 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
   for (std::size_t i = 0; i < cx; ++i) {
     for (std::size_t p = 0; p < np; ++p) {
       const Peak& pk = peaks_[p];
-      const PeakInterval v = peak_interval(grid.node_x_m(i), grid.node_x_m(i + 1), pk, pk.x_m, pk.x_decay_m,
-                                           fx[i * np + p], fx[(i + 1) * np + p]);
+      const PeakInterval v =
+          peak_interval(node_x(i), node_x(i + 1), pk, pk.x_m, pk.x_decay_m, fx[i * np + p], fx[(i + 1) * np + p]);
       const double xs2 = pk.x_decay_m * pk.x_decay_m;
       cell_columns[i * np + p] = {v.up, v.low, v.near, v.bend / xs2};
     }
@@ -199,8 +203,8 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
   for (std::size_t j = 0; j < cy; ++j) {
     for (std::size_t p = 0; p < np; ++p) {
       const Peak& pk = peaks_[p];
-      const PeakInterval v = peak_interval(grid.node_y_m(j), grid.node_y_m(j + 1), pk, pk.y_m, pk.y_decay_m,
-                                           fy[j * np + p], fy[(j + 1) * np + p]);
+      const PeakInterval v =
+          peak_interval(node_y(j), node_y(j + 1), pk, pk.y_m, pk.y_decay_m, fy[j * np + p], fy[(j + 1) * np + p]);
       const double a = k * std::abs(pk.height_m);
       const double ys2 = pk.y_decay_m * pk.y_decay_m;
       cell_rows[j * np + p] = {pk.height_m * v.up, pk.height_m * v.low, a * v.near, a * v.bend / ys2};
@@ -209,8 +213,7 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
 
   CellRaiseRows peak_raises(cx, cy), base_raises(cx, cy);
   std::vector<double> z1_row(nx, 0.0), z2_row(nx, 0.0);
-  const BaseCellRaise base_raise(base_.value_or(BaseTerrain{}), unit_m_, grid.spacing_m());
-  const HeightGrid& z2_nodes = grid;  // read through const: a non-const at() marks the summary stale
+  const BaseCellRaise base_raise(base_.value_or(BaseTerrain{}), unit_m_, shape.spacing_m());
   for (std::size_t j = 0; j < ny; ++j) {
     // Rows j and j + 1 still hold eq. 9's sum: row j is written below, after this.
     if (j < cy && np > 0) {
@@ -227,8 +230,7 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
           top += up;
           each += std::min(c[p].bend_x * r[p].near_k + c[p].near_x * r[p].bend_k, up - c[p].low * r[p].low_h);
         }
-        const double lowest =
-            std::min({z2_nodes.at(i, j), z2_nodes.at(i + 1, j), z2_nodes.at(i, j + 1), z2_nodes.at(i + 1, j + 1)});
+        const double lowest = std::min({z2(i, j), z2(i + 1, j), z2(i, j + 1), z2(i + 1, j + 1)});
         const double least = std::min(each, top - lowest);
         e2[i] = least < 0.0 ? 0.0 : least;
       }
@@ -236,19 +238,30 @@ void AnalyticTerrain::bound_layers(HeightGrid& grid, Emit&& emit) const {
     if (j < cy && base_) {
       const std::span<double> e1 = base_raises.cells();
       for (std::size_t i = 0; i < cx; ++i) {
-        e1[i] = base_raise.of_cell(grid.node_x_m(i), grid.node_x_m(i + 1), grid.node_y_m(j), grid.node_y_m(j + 1));
+        e1[i] = base_raise.of_cell(node_x(i), node_x(i + 1), node_y(j), node_y(j + 1));
       }
     }
     const std::span<const double> r2 = peak_raises.node_row(j);
     const std::span<const double> r1 = base_raises.node_row(j);
-    const BaseRow row = base_ ? base_row(*base_, grid.node_y_m(j) / unit_m_) : BaseRow{};
+    const BaseRow row = base_ ? base_row(*base_, node_y(j) / unit_m_) : BaseRow{};
     for (std::size_t i = 0; i < nx; ++i) {
-      z2_row[i] = z2_nodes.at(i, j) + r2[i];
+      z2_row[i] = z2(i, j) + r2[i];
       z1_row[i] = base_ ? base_value(*base_, columns[i], row) + r1[i] : 0.0;
     }
     // Row j of eq. 9's sum is read no more (cell row j read rows j and j + 1 above).
-    emit(j, std::span<const double>(z1_row), std::span<const double>(z2_row));
+    emit(w.j0 + j, std::span<const double>(z1_row), std::span<const double>(z2_row));
   }
+}
+
+AnalyticTerrain::NodeWindow AnalyticTerrain::whole(const HeightGrid& grid) {
+  return {0, grid.columns() - 1, 0, grid.rows() - 1};
+}
+
+AnalyticTerrain::NodeWindow AnalyticTerrain::grown(const HeightGrid& shape, const NodeWindow& w, std::size_t by) {
+  // A node's bound reads the cells it is a corner of, and their corners: nodes a ring
+  // out; the low envelope reads the bounds of its cells' corners, two rings out.
+  return {w.i0 > by ? w.i0 - by : 0, std::min(w.i1 + by, shape.columns() - 1), w.j0 > by ? w.j0 - by : 0,
+          std::min(w.j1 + by, shape.rows() - 1)};
 }
 
 void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
@@ -257,10 +270,31 @@ void AnalyticTerrain::sample_nodes(HeightGrid& grid) const {
       for (std::size_t i = 0; i < grid.columns(); ++i) grid.at(i, j) = 0.0;
     return;
   }
-  bound_layers(grid, [&grid](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
-    // max(z1, z2) node by node: the interpolant is monotone, so the max of two node
-    // values that each bound their layer bounds the max of the layers.
-    for (std::size_t i = 0; i < z1.size(); ++i) grid.at(i, j) = std::max(z1[i], z2[i]);
+  // Eq. 9's sum is held in the grid itself until its row is written: no second grid.
+  const auto held_sum = [&grid](std::size_t i, std::size_t j) -> double& { return grid.at(i, j); };
+  bound_layers(grid, whole(grid), held_sum,
+               [&grid](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+                 // max(z1, z2) node by node: the interpolant is monotone, so the max of two node
+                 // values that each bound their layer bounds the max of the layers.
+                 for (std::size_t i = 0; i < z1.size(); ++i) grid.at(i, j) = std::max(z1[i], z2[i]);
+               });
+}
+
+void AnalyticTerrain::sample_nodes_in(const NodeWindow& tile, HeightGrid& out) const {
+  if (peaks_.empty() && !base_) {
+    for (std::size_t j = tile.j0; j <= tile.j1; ++j)
+      for (std::size_t i = tile.i0; i <= tile.i1; ++i) out.set_keeping_summary(i, j, 0.0);
+    return;
+  }
+  const NodeWindow w = grown(out, tile, 1);
+  const std::size_t width = w.i1 - w.i0 + 1;
+  std::vector<double> sum(width * (w.j1 - w.j0 + 1));
+  const auto held_sum = [&](std::size_t i, std::size_t j) -> double& { return sum[j * width + i]; };
+  bound_layers(out, w, held_sum, [&](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+    if (j < tile.j0 || j > tile.j1) return;
+    for (std::size_t i = tile.i0; i <= tile.i1; ++i) {
+      out.set_keeping_summary(i, j, std::max(z1[i - w.i0], z2[i - w.i0]));
+    }
   });
 }
 
@@ -274,10 +308,13 @@ namespace {
 /// <= I(a) + max (b - a)+, and likewise with a and b swapped, while I(L_k) <= z_k. So each
 /// node takes max(L1, L2) less the largest d of the cells it is a corner of (0 where one
 /// layer is at or above the other at every corner: most of a map).
+/// Over a window of nx x ny nodes, rows numbered from the window's first: out(i, j, v)
+/// takes node (i, j)'s value.
+template <class Out>
 class LowLayerMerge {
  public:
-  explicit LowLayerMerge(HeightGrid& grid)
-      : grid_(grid), nx_(grid.columns()), ny_(grid.rows()), l1_(3 * nx_), l2_(3 * nx_), lowerings_(nx_ - 1, ny_ - 1) {}
+  LowLayerMerge(std::size_t nx, std::size_t ny, Out out)
+      : out_(std::move(out)), nx_(nx), ny_(ny), l1_(3 * nx_), l2_(3 * nx_), lowerings_(nx_ - 1, ny_ - 1) {}
 
   /// Node row j of both layers' low envelopes.
   void add_row(std::size_t j, std::span<const double> l1, std::span<const double> l2) {
@@ -316,11 +353,11 @@ class LowLayerMerge {
       // std::max would drop a NaN layer: a node with one has no bound.
       const double top =
           l1[i] == l1[i] && l2[i] == l2[i] ? std::max(l1[i], l2[i]) : std::numeric_limits<double>::quiet_NaN();
-      grid_.at(i, j) = top - lowering[i];
+      out_(i, j, top - lowering[i]);
     }
   }
 
-  HeightGrid& grid_;
+  Out out_;
   std::size_t nx_, ny_;
   std::vector<double> l1_, l2_;  ///< three node rows of each layer, a ring
   CellRaiseRows lowerings_;      ///< the cells' d, as raises are
@@ -334,6 +371,49 @@ void AnalyticTerrain::sample_low_nodes(HeightGrid& grid) const {
       for (std::size_t i = 0; i < grid.columns(); ++i) grid.at(i, j) = 0.0;
     return;
   }
+  const AnalyticTerrain negated = negated_layers();
+  const auto out = [&grid](std::size_t i, std::size_t j, double v) { grid.at(i, j) = v; };
+  LowLayerMerge merge(grid.columns(), grid.rows(), out);
+  std::vector<double> l1(grid.columns()), l2(grid.columns());
+  // Eq. 9's sum of the negated peaks is held in the grid until the merge writes its row
+  // (a row behind the bounds, which have read it by then).
+  const auto held_sum = [&grid](std::size_t i, std::size_t j) -> double& { return grid.at(i, j); };
+  negated.bound_layers(grid, whole(grid), held_sum,
+                       [&](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+                         for (std::size_t i = 0; i < z1.size(); ++i) {
+                           l1[i] = 0.0 - z1[i];  // 0.0 - v, not -v: no negative zeros
+                           l2[i] = 0.0 - z2[i];
+                         }
+                         merge.add_row(j, l1, l2);
+                       });
+}
+
+void AnalyticTerrain::sample_low_nodes_in(const NodeWindow& tile, HeightGrid& out) const {
+  if (peaks_.empty() && !base_) {
+    for (std::size_t j = tile.j0; j <= tile.j1; ++j)
+      for (std::size_t i = tile.i0; i <= tile.i1; ++i) out.set_keeping_summary(i, j, 0.0);
+    return;
+  }
+  const AnalyticTerrain negated = negated_layers();
+  const NodeWindow w = grown(out, tile, 2);
+  const std::size_t width = w.i1 - w.i0 + 1, depth = w.j1 - w.j0 + 1;
+  const auto write = [&](std::size_t i, std::size_t j, double v) {
+    i += w.i0, j += w.j0;
+    if (i >= tile.i0 && i <= tile.i1 && j >= tile.j0 && j <= tile.j1) out.set_keeping_summary(i, j, v);
+  };
+  LowLayerMerge merge(width, depth, write);
+  std::vector<double> l1(width), l2(width), sum(width * depth);
+  const auto held_sum = [&](std::size_t i, std::size_t j) -> double& { return sum[j * width + i]; };
+  negated.bound_layers(out, w, held_sum, [&](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
+    for (std::size_t i = 0; i < width; ++i) {
+      l1[i] = 0.0 - z1[i];
+      l2[i] = 0.0 - z2[i];
+    }
+    merge.add_row(j - w.j0, l1, l2);
+  });
+}
+
+AnalyticTerrain AnalyticTerrain::negated_layers() const {
   // Each layer's low envelope is minus the upper bound of the layer negated: eq. 8 with
   // its scale negated, eq. 9 with every height negated (exactly -z1 and -z2 at the nodes,
   // the sign of a product being exact). Where eq. 8's cone is a pit it now needs the
@@ -342,16 +422,19 @@ void AnalyticTerrain::sample_low_nodes(HeightGrid& grid) const {
   if (base) base->scale_m = -base->scale_m;
   std::vector<Peak> peaks = peaks_;
   for (Peak& p : peaks) p.height_m = -p.height_m;
-  const AnalyticTerrain negated(base, std::move(peaks), unit_m_);
-  LowLayerMerge merge(grid);
-  std::vector<double> l1(grid.columns()), l2(grid.columns());
-  negated.bound_layers(grid, [&](std::size_t j, std::span<const double> z1, std::span<const double> z2) {
-    for (std::size_t i = 0; i < z1.size(); ++i) {
-      l1[i] = 0.0 - z1[i];  // 0.0 - v, not -v: no negative zeros
-      l2[i] = 0.0 - z2[i];
-    }
-    merge.add_row(j, l1, l2);
-  });
+  return AnalyticTerrain(base, std::move(peaks), unit_m_);
+}
+
+AnalyticGroundFiller::AnalyticGroundFiller(AnalyticTerrain terrain, Envelope envelope)
+    : terrain_(std::move(terrain)), envelope_(envelope) {}
+
+void AnalyticGroundFiller::fill(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, HeightGrid& out) const {
+  const AnalyticTerrain::NodeWindow tile{i0, i1, j0, j1};
+  if (envelope_ == Envelope::low) {
+    terrain_.sample_low_nodes_in(tile, out);
+  } else {
+    terrain_.sample_nodes_in(tile, out);
+  }
 }
 
 }  // namespace uavplan

@@ -9,6 +9,7 @@ uavplan_add_test(uavplan_map_tests
   footprint_ground_test.cpp
   lazy_dilated_grid_test.cpp
   lazy_fused_layer_test.cpp
+  lazy_ground_test.cpp
   map_copies_threads_test.cpp
   polygon_test.cpp
   threat_grid_test.cpp)
