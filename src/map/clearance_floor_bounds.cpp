@@ -45,7 +45,7 @@ void clearance_floor_lower_bounds(const EquivalentDigitalMap& map, double x0_m, 
   if (columns == 0 || rows == 0 || out.size() < columns * rows || !(cell_m > 0.0)) return;
   // The grid's shape without dilating it: a floor dilated where it is read is dilated
   // below only over the cells whose bound can matter.
-  const HeightGrid& shape = map.ground_grid();
+  const HeightGrid& shape = map.grid_shape();
   const double margin_m = map.lateral_margin_m();
   const double sp = shape.spacing_m();
   const MapBounds& gb = shape.bounds();

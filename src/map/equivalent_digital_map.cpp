@@ -35,7 +35,7 @@ namespace {
 constexpr double threat_cutoff_m = 0.5;
 constexpr double threat_tail_m = threat_cutoff_m / double(EquivalentDigitalMap::max_threats_within_cutoff);
 
-void check_spec(const MapSpec& spec, double margin_m) {
+void check_spec(const MapSpec& spec, double margin_m, bool ground_sampled_whole = false) {
   const MapBounds& b = spec.bounds;
   if (!(std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) && std::isfinite(b.y_max_m)) ||
       !(b.x_max_m > b.x_min_m) || !(b.y_max_m > b.y_min_m)) {
@@ -52,7 +52,7 @@ void check_spec(const MapSpec& spec, double margin_m) {
                                 std::to_string(EquivalentDigitalMap::max_lateral_margin_m) + "] m");
   }
   // Before anything is allocated: the budget bounds the map's size (the node cap of before).
-  const double bytes = map_grid_bytes(spec);
+  const double bytes = map_grid_bytes(spec, ground_sampled_whole);
   if (!(bytes <= spec.memory_budget_bytes)) {
     throw std::invalid_argument("map grids would take about " + std::to_string(std::llround(bytes / 1048576.0)) +
                                 " MB, more than the memory budget of " +
@@ -110,12 +110,16 @@ EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, double lateral_margin_m
     return;
   }
   const AnalyticTerrain terrain(spec_.base_terrain, spec_.peaks, spec_.horizontal_unit_m);
-  build_ground(terrain);
+  if (ground_sampled_where_read(spec_)) {
+    sample_ground_where_read(terrain);
+  } else {
+    build_ground(terrain);
+  }
 }
 
 EquivalentDigitalMap::EquivalentDigitalMap(MapSpec spec, const TerrainSource& ground, double lateral_margin_m)
     : spec_(std::move(spec)), margin_m_(lateral_margin_m) {
-  check_spec(spec_, margin_m_);
+  check_spec(spec_, margin_m_, true);
   build_ground(ground);
 }
 
@@ -142,6 +146,8 @@ EquivalentDigitalMap::EquivalentDigitalMap(const EquivalentDigitalMap& other, do
       ground_(other.ground_),
       low_ground_(other.low_ground_),
       lazy_low_ground_(other.lazy_low_ground_),
+      lazy_ground_(other.lazy_ground_),
+      lazy_low_owned_(other.lazy_low_owned_),
       threat_field_(other.threat_field_),
       fused_(other.fused_),
       layer_(other.layer_),
@@ -173,6 +179,20 @@ void EquivalentDigitalMap::build_ground(const TerrainSource& source) {
   fuse_layers();
 }
 
+void EquivalentDigitalMap::sample_ground_where_read(const AnalyticTerrain& terrain) {
+  // The shape alone: calloc's zeros, never written, so none of its pages is touched.
+  ground_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m);
+  auto ground = std::make_shared<LazyDilatedGrid>();
+  ground->reset(std::make_shared<const AnalyticGroundFiller>(terrain, AnalyticGroundFiller::Envelope::ground),
+                *ground_);
+  auto low = std::make_shared<LazyDilatedGrid>();
+  low->reset(std::make_shared<const AnalyticGroundFiller>(terrain, AnalyticGroundFiller::Envelope::low), *ground_);
+  lazy_ground_ = std::move(ground);
+  lazy_low_owned_ = std::move(low);
+  lazy_low_ground_ = lazy_low_owned_.get();
+  fuse_layers();
+}
+
 void EquivalentDigitalMap::fuse_layers() {
   // The fused layer starts as the ground itself: ground_ holds it too, so writable() copies
   // it before the first threat that tops the ground writes a node, and a map without such a
@@ -184,13 +204,10 @@ void EquivalentDigitalMap::fuse_layers() {
   // one is read along a corridor, and is dilated there (FloorBuild), as the maps derived
   // from it in flight are; its threats are fused there too (LazyFusedLayer), so a pop-up
   // with a long tail is not written over the whole map by the flight and again by its judge.
-  const bool whole = spec_.floor_build == FloorBuild::whole ||
-                     (spec_.floor_build == FloorBuild::automatic &&
-                      double(ground_->columns()) * double(ground_->rows()) <= whole_floor_max_nodes);
-  if (!whole) {
+  if (floor_built_where_read(spec_)) {
     std::vector<LazyFusedLayer::Recorded> threats;
     for (const Threat& t : spec_.threats) threats.push_back({t, window_of(t, spec_.horizontal_unit_m, *ground_)});
-    layer_ = std::make_shared<const LazyFusedLayer>(ground_, spec_.horizontal_unit_m, std::move(threats));
+    layer_ = std::make_shared<const LazyFusedLayer>(ground_, spec_.horizontal_unit_m, std::move(threats), lazy_ground_);
     floor_.reset(layer_->fused_source(), floor_field(), margin_m_);
     index_buildings();
     return;
@@ -328,7 +345,10 @@ void EquivalentDigitalMap::for_buildings_at(const Vec2& p, F&& f) const {
   }
 }
 
-double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const { return ground_->bilinear(x_m, y_m); }
+double EquivalentDigitalMap::ground_height_m(double x_m, double y_m) const {
+  if (lazy_ground_) return lazy_ground_->at_point(*ground_, x_m, y_m).bilinear(x_m, y_m);
+  return ground_->bilinear(x_m, y_m);
+}
 
 double EquivalentDigitalMap::low_ground_height_m(double x_m, double y_m) const {
   if (lazy_low_ground_ != nullptr) return lazy_low_ground_->at_point(*ground_, x_m, y_m).bilinear(x_m, y_m);
@@ -363,6 +383,16 @@ const HeightGrid& EquivalentDigitalMap::fused_at_point(double x_m, double y_m) c
 std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::fused_tiles() const {
   if (layer_ == nullptr) return std::nullopt;
   return FusedTiles{layer_->fused_tiles_filled(), layer_->fused_tile_count()};
+}
+
+std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::ground_tiles() const {
+  if (lazy_ground_ == nullptr) return std::nullopt;
+  return FusedTiles{lazy_ground_->tiles_filled(), lazy_ground_->tile_count()};
+}
+
+std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::floor_tiles() const {
+  if (layer_ == nullptr) return std::nullopt;  // dilated whole with the fusion
+  return FusedTiles{floor_.tiles_filled(), floor_.tile_count()};
 }
 
 double EquivalentDigitalMap::threat_tail_bound_m() const noexcept {

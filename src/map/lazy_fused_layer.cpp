@@ -60,7 +60,9 @@ class LazyFusedLayer::FusedFiller final : public TileFiller {
     std::vector<double> sum;
     std::vector<unsigned char> written;
     sources_->sum_threats(i0, i1, j0, j1, sum, written);
-    const HeightGrid& ground = *sources_->ground;
+    const HeightGrid& shape = sources_->shape();
+    const HeightGrid& ground = sources_->ground_over(
+        MapBounds{shape.node_x_m(i0), shape.node_x_m(i1), shape.node_y_m(j0), shape.node_y_m(j1)});
     const std::size_t width = i1 - i0 + 1;
     for (std::size_t j = j0; j <= j1; ++j) {
       for (std::size_t i = i0; i <= i1; ++i) {
@@ -77,9 +79,10 @@ class LazyFusedLayer::FusedFiller final : public TileFiller {
 };
 
 LazyFusedLayer::LazyFusedLayer(std::shared_ptr<const HeightGrid> ground, double horizontal_unit_m,
-                               std::vector<Recorded> threats) {
+                               std::vector<Recorded> threats, std::shared_ptr<const LazyDilatedGrid> lazy_ground) {
   auto sources = std::make_shared<Sources>();
   sources->ground = std::move(ground);
+  sources->lazy_ground = std::move(lazy_ground);
   sources->unit_m = horizontal_unit_m;
   sources->threats = std::move(threats);
   sources_ = sources;
@@ -109,7 +112,8 @@ std::shared_ptr<const LazyFusedLayer> LazyFusedLayer::with_threat(const Threat& 
   }
   std::vector<Recorded> threats = sources_->threats;
   threats.push_back({threat, window});
-  auto out = std::make_shared<const LazyFusedLayer>(sources_->ground, sources_->unit_m, std::move(threats));
+  auto out = std::make_shared<const LazyFusedLayer>(sources_->ground, sources_->unit_m, std::move(threats),
+                                                    sources_->lazy_ground);
   next_.emplace_back(threat, out);
   return out;
 }

@@ -437,8 +437,9 @@ double physical_memory_bytes() {
 
 /// The map's size is bounded by the memory of its grids (map_memory_budget.hpp): refused
 /// at the resolution, with the budget's own field named.
-void check_memory_budget(const Reader& r, const MapSpec& spec, const std::string& path) {
-  const double bytes = map_grid_bytes(spec);
+void check_memory_budget(const Reader& r, const MapSpec& spec, const std::string& path,
+                         bool ground_sampled_whole = false) {
+  const double bytes = map_grid_bytes(spec, ground_sampled_whole);
   if (bytes <= spec.memory_budget_bytes) return;
   const auto mb = [](double b) { return message_number(std::round(b / 1048576.0 * 10.0) / 10.0); };
   r.fail(join(path, "resolution_m"), "the map's grids would take about " + mb(bytes) + " MB, more than the limit of " +
@@ -716,8 +717,9 @@ MapSpec read_map(const Reader& r, const YAML::Node& n, const std::string& path, 
     }
   }
   spec.floor_build = read_floor_build(r, n, path);
-  // Before the raster is read; once more with the threats when all is read.
-  check_memory_budget(r, spec, path);
+  // Before the raster is read (whose ground is resampled whole); once more with the
+  // threats when all is read.
+  check_memory_budget(r, spec, path, Reader::has(n, "elevation"));
   spec.horizontal_unit_m = r.positive_or(n, path, "horizontal_unit_m", spec.horizontal_unit_m);
   if (Reader::has(n, "base_terrain")) {
     spec.base_terrain = read_base_terrain(r, n["base_terrain"], join(path, "base_terrain"));

@@ -128,6 +128,39 @@ TEST(FloorBuildExactness, PaperMountainFliesTheSameOnAMapFusedWhereItIsRead) {
   expect_same_flights(load_scenario_file(scenarios + "paper-mountain.yaml"));
 }
 
+/// The paper mountain stretched k times each way (relief, threats, start and goal), on
+/// the same 100 m grid: k^2 times the nodes, the same search in the scaled frame.
+Scenario stretched_mountain(double k) {
+  Scenario s = load_scenario_file(scenarios + "paper-mountain.yaml");
+  s.checked_map = nullptr;
+  MapBounds& b = s.map.bounds;
+  b = {b.x_min_m * k, b.x_max_m * k, b.y_min_m * k, b.y_max_m * k};
+  s.map.horizontal_unit_m *= k;
+  for (Peak& p : s.map.peaks) p.x_m *= k, p.y_m *= k, p.x_decay_m *= k, p.y_decay_m *= k;
+  for (Threat& t : s.map.threats) t.x_m *= k, t.y_m *= k;
+  for (PopUpEvent& e : s.events) {
+    if (e.threat) e.threat->x_m *= k, e.threat->y_m *= k;
+  }
+  s.start.x() *= k, s.start.y() *= k, s.goal.x() *= k, s.goal.y() *= k;
+  return s;
+}
+
+TEST(FloorBuildExactness, AStretchedMountainPlansTheSameOnAGroundSampledWhereItIsRead) {
+  // 1501 x 901 nodes, past whole_floor_max_nodes: the automatic build samples the ground
+  // where it is read.
+  const Scenario s = stretched_mountain(3.0);
+  ASSERT_TRUE(ground_sampled_where_read(s.map));
+  expect_same_plans(s, true);
+  const Mission lazy(with_floor_build(s, FloorBuild::automatic));
+  ASSERT_TRUE(lazy.map().ground_tiles().has_value());
+  EXPECT_EQ(lazy.map().ground_tiles()->filled, 0u);
+  ASSERT_TRUE(lazy.plan().found());
+  // The search and its judge read a part of the ground, not all of it.
+  const auto tiles = *lazy.map().ground_tiles();
+  EXPECT_GT(tiles.filled, 0u);
+  EXPECT_LT(tiles.filled, tiles.total * 9 / 10) << tiles.filled << " of " << tiles.total;
+}
+
 TEST(FloorBuildExactness, AutomaticDilatesTheSmallMapsWholeAndTheLargeOnesWhereRead) {
   EXPECT_TRUE(Mission::builtin("paper-mountain").map().floor_dilated_everywhere());
   std::string text = text_of(scenarios + "real-finland.yaml");

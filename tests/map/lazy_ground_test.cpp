@@ -6,11 +6,14 @@
 #include <cstddef>
 #include <optional>
 #include <random>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "uavplan/map/analytic_terrain.hpp"
+#include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/map/height_grid.hpp"
+#include "uavplan/map/map_memory_budget.hpp"
 
 #include "../support/same_bits.hpp"
 
@@ -96,6 +99,88 @@ TEST(LazyGround, TheEnvelopesSampledInTilesDifferWhereTheTerrainBends) {
     }
   }
   EXPECT_GT(below, shape.columns() * shape.rows() / 2);
+}
+
+/// Rough hills with a threat on 231 x 171 nodes, the origin inside (eq. 8's cone there).
+MapSpec hills(FloorBuild how) {
+  MapSpec spec;
+  spec.bounds = {-3000.0, 20050.0, -2000.0, 15030.0};
+  spec.resolution_m = 100.0;
+  spec.base_terrain = BaseTerrain{1.0, 0.3, 0.6, 0.2, 0.4, 0.5, 0.35, 120.0, 2.5};
+  spec.peaks = {{"a", 6000, 5000, 900, 1500, 1200}, {"b", 14000, 9000, 700, 900, 2000}};
+  spec.threats = {{"radar", 10000, 7000, 400.0, 1.0, 1.0, 1.0, 1.0}};
+  spec.floor_build = how;
+  return spec;
+}
+
+TEST(LazyGround, AMapBuiltWhereReadSamplesItsGroundThereWithTheWholeMapsValues) {
+  const EquivalentDigitalMap whole(hills(FloorBuild::whole), 150.0);
+  const EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
+  ASSERT_FALSE(whole.ground_tiles().has_value());
+  ASSERT_TRUE(lazy.ground_tiles().has_value());
+  EXPECT_EQ(lazy.ground_tiles()->filled, 0u);  // nothing read yet
+  // Points in one corner of the map: the ground, its low envelope, the floor over them.
+  std::mt19937_64 rng(34);
+  std::uniform_real_distribution<double> x(-3500.0, 4000.0), y(-2500.0, 3000.0);
+  for (int k = 0; k < 500; ++k) {
+    const double px = x(rng), py = y(rng);
+    ASSERT_TRUE(same_bits(whole.ground_height_m(px, py), lazy.ground_height_m(px, py))) << px << " " << py;
+    ASSERT_TRUE(same_bits(whole.low_ground_height_m(px, py), lazy.low_ground_height_m(px, py))) << px << " " << py;
+    ASSERT_TRUE(same_bits(whole.clearance_floor_m(px, py), lazy.clearance_floor_m(px, py))) << px << " " << py;
+  }
+  const std::size_t read = lazy.ground_tiles()->filled, total = lazy.ground_tiles()->total;
+  EXPECT_GT(read, 0u);
+  EXPECT_LT(read, total / 2) << "the corner's tiles alone";
+  // Every node, once sampled everywhere.
+  EXPECT_EQ(differing_nodes(whole.ground_grid(), lazy.ground_grid()), 0u);
+  EXPECT_EQ(differing_nodes(whole.low_ground_grid(), lazy.low_ground_grid()), 0u);
+  EXPECT_EQ(lazy.ground_tiles()->filled, total);
+}
+
+TEST(LazyGround, AMapOfAnalyticGroundIsChargedOnlyForWhatItBuildsWhole) {
+  MapSpec spec;
+  spec.bounds = {0.0, 500000.0, 0.0, 500000.0};
+  spec.resolution_m = 16.0;  // 9.8 x 10^8 nodes: 23 GB whole, under 1 GB built where read
+  const double nodes = HeightGrid::node_count(spec.bounds, spec.resolution_m);
+  ASSERT_TRUE(ground_sampled_where_read(spec));
+  const double lazy_bytes = map_grid_bytes(spec);
+  EXPECT_LT(lazy_bytes, spec.memory_budget_bytes);
+  EXPECT_GT(lazy_bytes, nodes * 3.0 * 0.25) << "three grids' block summaries at least";
+  // A raster (or any ground given whole) is charged its 8 bytes a node.
+  EXPECT_GT(map_grid_bytes(spec, true), nodes * 2.0 * 8.0);
+  spec.floor_build = FloorBuild::whole;
+  EXPECT_FALSE(ground_sampled_where_read(spec));
+  EXPECT_GT(map_grid_bytes(spec), nodes * 3.0 * 8.0);
+}
+
+TEST(LazyGround, ThreadsReadingTheGroundWhereItIsSampledReadTheWholeMapsValues) {
+  // A campaign's flights share the planning map, whose ground reads fill (also under
+  // ThreadSanitizer: tests/tsan/run.sh).
+  const EquivalentDigitalMap whole(hills(FloorBuild::whole), 150.0);
+  const EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
+  constexpr int threads = 4;
+  std::vector<int> mismatches(threads, 0), reads(threads, 0);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([&, t] {
+      const EquivalentDigitalMap flight = lazy;  // shares the ground sampled where read
+      std::mt19937_64 rng(400 + t);
+      std::uniform_real_distribution<double> x(-3000.0, 20050.0), y(-2000.0, 15030.0);
+      for (int q = 0; q < 300; ++q) {
+        const double px = x(rng), py = y(rng);
+        const EquivalentDigitalMap& map = q % 2 ? flight : lazy;
+        mismatches[t] += !same_bits(map.ground_height_m(px, py), whole.ground_height_m(px, py));
+        mismatches[t] += !same_bits(map.low_ground_height_m(px, py), whole.low_ground_height_m(px, py));
+        mismatches[t] += !same_bits(map.clearance_floor_m(px, py), whole.clearance_floor_m(px, py));
+        reads[t] += 3;
+      }
+    });
+  }
+  for (std::thread& th : pool) th.join();
+  for (int t = 0; t < threads; ++t) {
+    EXPECT_EQ(mismatches[t], 0) << "thread " << t;
+    EXPECT_EQ(reads[t], 900) << "thread " << t;
+  }
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ ${CXX:-c++} -std=gnu++20 -O1 -g -fsanitize=thread -Wall -Wextra -Werror \
   src/map/map_memory_budget.cpp src/map/threat_grid.cpp src/core/large_pages.cpp \
   src/path/path_piece.cpp src/path/flyable_path.cpp \
   tests/map/lazy_dilated_grid_test.cpp tests/map/lazy_fused_layer_test.cpp tests/map/map_copies_threads_test.cpp \
+  tests/map/lazy_ground_test.cpp \
   -lgtest -lgtest_main -pthread -o "$out/shared_grids_tsan"
 # halt_on_error: a race fails the step even if every assertion held.
 TSAN_OPTIONS="halt_on_error=1 ${TSAN_OPTIONS:-}" "$out/shared_grids_tsan"

@@ -14,6 +14,7 @@
 
 namespace uavplan {
 
+class AnalyticTerrain;
 class LazyFusedLayer;
 
 /// The equivalent digital map of eq. 12: the ground and the threat field held once in
@@ -34,6 +35,9 @@ class LazyFusedLayer;
 /// take (MapSpec::memory_budget_bytes, map_memory_budget.hpp). Such a map fuses its threats
 /// where they are read as well (LazyFusedLayer): a threat recorded is listed, and the
 /// fused grid's and the threat field's tiles take it when first read, with the same values.
+/// Over analytic ground (no raster) such a map samples the ground and its low envelope where
+/// they are read as well (AnalyticGroundFiller), bit for bit the whole sampling: a map of
+/// 10^9 nodes holds the tiles its queries read (docs/performance.md, "Scaling").
 class EquivalentDigitalMap final : public MapQuery {
  public:
   /// Largest lateral margin accepted, metres (a margin is a safety distance, not a
@@ -100,7 +104,12 @@ class EquivalentDigitalMap final : public MapQuery {
   void clear_changes() noexcept { changed_.reset(); }
 
   const MapSpec& spec() const noexcept { return spec_; }
-  const HeightGrid& ground_grid() const noexcept { return *ground_; }
+  /// The ground at every node: on a map that samples it where read, sampled everywhere
+  /// first (a whole-map reader: a plot, validate).
+  const HeightGrid& ground_grid() const { return lazy_ground_ ? lazy_ground_->everywhere(*ground_) : *ground_; }
+  /// The grids' shape (bounds, spacing, node counts), sampling nothing: on a map that
+  /// samples its ground where read, its nodes are not the ground's.
+  const HeightGrid& grid_shape() const noexcept { return *ground_; }
   /// The low envelope of the ground (MapQuery::low_ground_height_m): the same grid object
   /// as ground_grid() where the two agree at every node.
   const HeightGrid& low_ground_grid() const {
@@ -120,6 +129,10 @@ class EquivalentDigitalMap final : public MapQuery {
     std::size_t total = 0;
   };
   std::optional<FusedTiles> fused_tiles() const;
+  /// Tiles of the ground sampled so far and in all, or nullopt when it was sampled whole (a
+  /// small map, a raster's); and of the floor, or nullopt when it was dilated whole.
+  std::optional<FusedTiles> ground_tiles() const;
+  std::optional<FusedTiles> floor_tiles() const;
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
   /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
   const HeightGrid& floor_grid() const { return floor_.everywhere(floor_field()); }
@@ -143,6 +156,9 @@ class EquivalentDigitalMap final : public MapQuery {
   EquivalentDigitalMap(const EquivalentDigitalMap& other, double lateral_margin_m, WithoutFloor);
 
   void build_ground(const TerrainSource& ground);
+  /// The ground and its low envelope sampled where read (a large analytic map), then
+  /// fuse_layers().
+  void sample_ground_where_read(const AnalyticTerrain& terrain);
   /// Threats, the fused and dilated grids and the building index, once ground_ is set.
   void fuse_layers();
   /// Adds the threat's bounding node values (ThreatNodeBounds) to the threat grid over the
@@ -199,6 +215,11 @@ class EquivalentDigitalMap final : public MapQuery {
   /// The raster's low envelope filled where read (GridTerrain::lazy_low_grid), instead of
   /// low_ground_; owned by spec_.elevation.
   const LazyDilatedGrid* lazy_low_ground_ = nullptr;
+  /// The ground sampled where read (ground_ is then only the shape, its nodes untouched
+  /// zeros), and the low envelope likewise (lazy_low_ground_ points to it); null otherwise.
+  /// Shared by the copies, which fill the same tiles.
+  std::shared_ptr<const LazyDilatedGrid> lazy_ground_;
+  std::shared_ptr<const LazyDilatedGrid> lazy_low_owned_;
   std::shared_ptr<const HeightGrid> threat_field_;  ///< null when fused where read
   std::shared_ptr<const HeightGrid> fused_;         ///< the ground when fused where read
   /// The threats fused where read (a large map), shared with the copies holding the same

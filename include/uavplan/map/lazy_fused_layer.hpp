@@ -35,8 +35,10 @@ class LazyFusedLayer {
     ThreatNodeBounds::Window window;
   };
 
-  LazyFusedLayer(std::shared_ptr<const HeightGrid> ground, double horizontal_unit_m,
-                 std::vector<Recorded> threats = {});
+  /// `ground` holds the ground's nodes, or only its shape when `lazy_ground` samples them
+  /// where read (a large analytic map's, AnalyticGroundFiller).
+  LazyFusedLayer(std::shared_ptr<const HeightGrid> ground, double horizontal_unit_m, std::vector<Recorded> threats = {},
+                 std::shared_ptr<const LazyDilatedGrid> lazy_ground = nullptr);
   LazyFusedLayer(const LazyFusedLayer&) = delete;
   LazyFusedLayer& operator=(const LazyFusedLayer&) = delete;
 
@@ -49,17 +51,20 @@ class LazyFusedLayer {
   /// The fused grid, exact at every node (and summary block) a query over `box` reads, as
   /// LazyDilatedGrid::over; the ground itself while there is no threat.
   const HeightGrid& fused_over(const MapBounds& box) const {
-    return fused_ ? fused_->over(sources_->shape(), box) : *sources_->ground;
+    return fused_ ? fused_->over(sources_->shape(), box) : sources_->ground_over(box);
   }
   const HeightGrid& fused_over(const PathPiece& piece) const {
-    return fused_ ? fused_->over(sources_->shape(), piece) : *sources_->ground;
+    if (fused_) return fused_->over(sources_->shape(), piece);
+    return sources_->lazy_ground ? sources_->lazy_ground->over(sources_->shape(), piece) : *sources_->ground;
   }
   const HeightGrid& fused_at_point(double x_m, double y_m) const {
-    return fused_ ? fused_->at_point(sources_->shape(), x_m, y_m) : *sources_->ground;
+    if (fused_) return fused_->at_point(sources_->shape(), x_m, y_m);
+    return sources_->lazy_ground ? sources_->lazy_ground->at_point(sources_->shape(), x_m, y_m) : *sources_->ground;
   }
   /// The fused grid filled everywhere (a whole-map reader: a plot, validate).
   const HeightGrid& fused_everywhere() const {
-    return fused_ ? fused_->everywhere(sources_->shape()) : *sources_->ground;
+    if (fused_) return fused_->everywhere(sources_->shape());
+    return sources_->lazy_ground ? sources_->lazy_ground->everywhere(sources_->shape()) : *sources_->ground;
   }
   /// The threat field, likewise (zeros while there is no threat).
   const HeightGrid& threat_at_point(double x_m, double y_m) const {
@@ -68,8 +73,9 @@ class LazyFusedLayer {
   const HeightGrid& threat_everywhere() const { return threat_grid().everywhere(sources_->shape()); }
 
   /// The fused grid as a floor dilated where it is read takes it (LazyDilatedGrid's
-  /// source); null while it is the ground, which is then the floor's field itself.
-  std::shared_ptr<const LazyDilatedGrid> fused_source() const { return fused_; }
+  /// source): while there is no threat the ground sampled where read, or null when the
+  /// ground is whole (it is then the floor's field itself).
+  std::shared_ptr<const LazyDilatedGrid> fused_source() const { return fused_ ? fused_ : sources_->lazy_ground; }
   /// Fused tiles filled so far and in all (0 and 0 while the fused grid is the ground).
   std::size_t fused_tiles_filled() const { return fused_ ? fused_->tiles_filled() : 0; }
   std::size_t fused_tile_count() const noexcept { return fused_ ? fused_->tile_count() : 0; }
@@ -77,10 +83,15 @@ class LazyFusedLayer {
  private:
   /// What the tiles are filled from, shared by the fillers.
   struct Sources {
-    std::shared_ptr<const HeightGrid> ground;
+    std::shared_ptr<const HeightGrid> ground;  ///< the nodes, or the shape alone when lazy_ground is set
+    std::shared_ptr<const LazyDilatedGrid> lazy_ground;
     double unit_m = 1000.0;
     std::vector<Recorded> threats;
     const HeightGrid& shape() const noexcept { return *ground; }
+    /// The ground, exact at every node a query over `box` reads.
+    const HeightGrid& ground_over(const MapBounds& box) const {
+      return lazy_ground ? lazy_ground->over(*ground, box) : *ground;
+    }
     /// Nodes [i0, i1] x [j0, j1] of the threat field, row by row, into `sum`; `written`
     /// marks those some threat's window holds.
     void sum_threats(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, std::vector<double>& sum,

@@ -10,13 +10,24 @@ struct MapSpec;
 /// (map.memory_budget_mb) and by the map itself.
 inline constexpr double default_map_memory_budget_bytes = 2.0 * 1024.0 * 1024.0 * 1024.0;
 
-/// The most the planning map over `spec` holds in its grids, bytes: 8 bytes a node for the
-/// ground, its low envelope and the floor (counted whole, as a query of the whole floor may
-/// dilate it all), the threat field and the fused layer when the spec has threats (a map
-/// without any leaves the field's zero pages untouched and fuses nothing), a raster's high
-/// envelope when it has one of its own, and the block summaries. A run's maps derived in
-/// flight share these grids until a pop-up threat changes one.
-double map_grid_bytes(const MapSpec& spec);
+/// Whether the planning map over `spec` dilates its floor and fuses its threats where they
+/// are read (MapSpec::floor_build; automatic: above whole_floor_max_nodes nodes).
+bool floor_built_where_read(const MapSpec& spec);
+/// Whether it samples its ground where read too: analytic ground (no raster) on a map
+/// built where read (AnalyticGroundFiller).
+bool ground_sampled_where_read(const MapSpec& spec);
+
+/// The memory the planning map over `spec` allocates when it is built, bytes: 8 bytes a node
+/// and the block summaries for each grid built whole (the ground, its low envelope and the
+/// floor, the threat field and the fused layer when the spec has threats, a raster's high
+/// envelope when it has one of its own), and for a grid filled where read its block
+/// summary and tile flags alone. A grid filled where read then takes 8 KB a tile it reads
+/// (32 x 32 nodes), and nothing evicts them: such a map is bounded by the tiles its queries
+/// read, which the budget does not bound (docs/performance.md, "Scaling"). A run's maps
+/// derived in flight share these grids until a pop-up threat changes one.
+/// `ground_sampled_whole`: the ground comes whole from elsewhere (a raster not read yet, a
+/// TerrainSource given to the map), whatever the spec says.
+double map_grid_bytes(const MapSpec& spec, bool ground_sampled_whole = false);
 
 /// Bytes a node of the plainest map takes (ground, low envelope, floor and their summaries),
 /// for callers that hold a grid of nodes without a spec (an exported raster, an array
