@@ -1,17 +1,25 @@
-// Scaling of global planning (issue 10, item 5): the paper's mountain terrain stretched
-// over squares of 50 to 200 km, planned on grids of 200 m to 25 m cells. Per case: the
-// planning map's build time and heap, one improved sparse A* plan (the timed loop) and its
-// expansions per second. Cases whose grids would take more than the default memory budget
-// (map_memory_budget.hpp) are refused by the map and reported as skipped. bench/tools/scaling_table.py turns the JSON
-// output into the table and plot of docs/performance.md.
+// Scaling of global planning (issue 10, item 5; issue 34, item 4): the paper's mountain
+// terrain stretched over squares of 50 to 500 km, planned on grids of 200 m to 16 m cells,
+// up to 10^9 nodes a layer. Per case: the scenario's load (which builds the planning map),
+// one improved sparse A* plan on the fresh map (so it pays for every tile it samples), its
+// expansions, the process's peak resident memory over the case (VmHWM, reset at its start)
+// and the share of the ground's and the floor's tiles the plan read. build:1 is the
+// automatic build (where read above 2^20 nodes), build:0 the map built whole for
+// comparison. Cases whose map would take more than the default memory budget
+// (map_memory_budget.hpp) are refused by the map and reported as skipped.
+// bench/tools/scaling_table.py turns the JSON output into the table and plot of
+// docs/performance.md ("Scaling").
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
 #include <ctime>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "uavplan/planners/improved_sparse_astar.hpp"
+#include "uavplan/map/map_memory_budget.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
@@ -59,24 +67,59 @@ double heap_bytes() {
   return double(info.uordblks) + double(info.hblkhd);
 }
 
-void BM_PlanScaling(benchmark::State& state) {
-  const double side_km = double(state.range(0));
-  const double cell_m = double(state.range(1));
-  const double nodes = HeightGrid::node_count(MapBounds{0, side_km * 1000, 0, side_km * 1000}, cell_m);
-  state.counters["nodes"] = nodes;
+/// A field of /proc/self/status in MB (VmRSS, VmHWM: kB there), or 0 where there is none.
+double status_mb(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  double kb = 0.0;
+  while (in >> key) {
+    if (key == field + ":") {
+      in >> kb;
+      return kb / 1024.0;
+    }
+    in.ignore(4096, '\n');
+  }
+  return 0.0;
+}
+
+/// Resets the peak resident memory (VmHWM) to the current one, so that each case reports
+/// its own peak (Linux: clear_refs 5).
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+MapSpec probe_spec(double side_km, double cell_m, FloorBuild build) {
   MapSpec probe;
   probe.bounds = MapBounds{0, side_km * 1000, 0, side_km * 1000};
   probe.resolution_m = cell_m;
+  probe.floor_build = build;
+  return probe;
+}
+
+void report_tiles(benchmark::State& state, const char* name,
+                  const std::optional<EquivalentDigitalMap::FusedTiles>& tiles) {
+  // A grid built whole has every tile: 1.
+  state.counters[name] = tiles ? double(tiles->filled) / double(tiles->total) : 1.0;
+}
+
+void BM_PlanScaling(benchmark::State& state) {
+  const double side_km = double(state.range(0));
+  const double cell_m = double(state.range(1));
+  const FloorBuild build = state.range(2) ? FloorBuild::automatic : FloorBuild::whole;
+  state.counters["nodes"] = HeightGrid::node_count(MapBounds{0, side_km * 1000, 0, side_km * 1000}, cell_m);
+  const MapSpec probe = probe_spec(side_km, cell_m, build);
   if (map_grid_bytes(probe) > probe.memory_budget_bytes) {
     state.SkipWithError("grids over the default memory budget (refused by the map)");
     for (auto _ : state) {}
     return;
   }
-  const Scenario s = load_scenario_text(stretched_mountain(side_km, cell_m), "stretched-mountain");
-  const double heap_before = heap_bytes();
-  // CPU time, like the plan's: the machines are shared.
+  std::string text = stretched_mountain(side_km, cell_m);
+  if (build == FloorBuild::whole) text.replace(text.find("  resolution_m:"), 0, "  floor_build: whole\n");
+  reset_peak_rss();
+  const double rss_before = status_mb("VmRSS"), heap_before = heap_bytes();
+  // CPU time, like the plan's: the machines are shared. The loader builds the map (to
+  // check the start and goal on it) and the scenario hands it on.
   const std::clock_t t0 = std::clock();
-  const auto map = std::make_unique<EquivalentDigitalMap>(planning_map(s));
+  const Scenario s = load_scenario_text(text, "stretched-mountain");
+  const std::shared_ptr<const EquivalentDigitalMap> map = shared_planning_map(s);
   state.counters["map_build_s"] = double(std::clock() - t0) / CLOCKS_PER_SEC;
   state.counters["map_MB"] = (heap_bytes() - heap_before) / 1e6;
   const TrajectoryValidator validator(*map, s.vehicle);
@@ -90,6 +133,10 @@ void BM_PlanScaling(benchmark::State& state) {
     state.SkipWithError(r.reason.c_str());
     return;
   }
+  state.counters["peak_rss_MB"] = status_mb("VmHWM");
+  state.counters["rss_before_MB"] = rss_before;
+  report_tiles(state, "ground_tiles_read", map->ground_tiles());
+  report_tiles(state, "floor_tiles_read", map->floor_tiles());
   state.counters["expanded"] = double(r.stats.nodes_expanded);
   state.counters["expanded_per_s"] =
       benchmark::Counter(double(r.stats.nodes_expanded) * double(state.iterations()), benchmark::Counter::kIsRate);
@@ -97,19 +144,27 @@ void BM_PlanScaling(benchmark::State& state) {
   state.counters["feasible"] = r.verdict.feasible() ? 1.0 : 0.0;
 }
 
-// Map size at 100 m cells, then cell size on the 50 km square, then the largest grids.
+// One plan a case, on the fresh map: a second plan would find its tiles sampled already.
+// Map size at 100 m cells, then cell size on the 50 km square, then the 500 km square
+// (10^8 to 10^9 nodes); build:0 is the same map built whole, where it fits the budget.
+// The 500 km cases are for a quiet machine with the memory: run them by hand
+// (docs/performance.md, "Scaling"); the CI smoke runs side_km:50/cell_m:200 alone.
 BENCHMARK(BM_PlanScaling)
-    ->ArgNames({"side_km", "cell_m"})
-    ->Args({50, 100})
-    ->Args({100, 100})
-    ->Args({150, 100})
-    ->Args({200, 100})
-    ->Args({50, 200})
-    ->Args({50, 50})
-    ->Args({50, 25})
-    ->Args({100, 25})
-    ->Args({200, 50})
-    ->Args({200, 25})
+    ->ArgNames({"side_km", "cell_m", "build"})
+    ->Args({50, 200, 1})
+    ->Args({50, 100, 1})
+    ->Args({100, 100, 1})
+    ->Args({200, 100, 1})
+    ->Args({50, 50, 1})
+    ->Args({50, 25, 1})
+    ->Args({100, 25, 1})
+    ->Args({100, 25, 0})
+    ->Args({200, 25, 1})
+    ->Args({500, 100, 1})
+    ->Args({500, 50, 1})
+    ->Args({500, 25, 1})
+    ->Args({500, 16, 1})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
