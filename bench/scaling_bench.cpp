@@ -121,7 +121,9 @@ void BM_PlanScaling(benchmark::State& state) {
   const Scenario s = load_scenario_text(text, "stretched-mountain");
   const std::shared_ptr<const EquivalentDigitalMap> map = shared_planning_map(s);
   state.counters["map_build_s"] = double(std::clock() - t0) / CLOCKS_PER_SEC;
-  state.counters["map_MB"] = (heap_bytes() - heap_before) / 1e6;
+  // Address space: calloc's zeros of a grid filled where read are counted here but take
+  // memory only where written (peak_rss_MB).
+  state.counters["map_allocated_MB"] = (heap_bytes() - heap_before) / 1e6;
   const TrajectoryValidator validator(*map, s.vehicle);
   const CostModel cost(*map, s.cost);
   const PlanningProblem problem{
@@ -133,7 +135,7 @@ void BM_PlanScaling(benchmark::State& state) {
     state.SkipWithError(r.reason.c_str());
     return;
   }
-  state.counters["peak_rss_MB"] = status_mb("VmHWM");
+  state.counters["peak_rss_MB"] = status_mb("VmHWM");  // the process's, since the case began
   state.counters["rss_before_MB"] = rss_before;
   report_tiles(state, "ground_tiles_read", map->ground_tiles());
   report_tiles(state, "floor_tiles_read", map->floor_tiles());
