@@ -129,8 +129,10 @@ void BM_PlanScaling(benchmark::State& state) {
   const PlanningProblem problem{
       *map, s.vehicle, validator, cost, s.start, s.goal, s.vehicle.resolved_max_range_m(s.start, s.goal)};
   ImprovedSparseAStar planner;
+  PlannerOptions options;
+  options.time_budget_s = 900.0;  // measured, not bounded: the 10^9-node case takes about a minute
   PlanResult r;
-  for (auto _ : state) r = planner.plan(problem, {});
+  for (auto _ : state) r = planner.plan(problem, options);
   if (!r.found()) {
     state.SkipWithError(r.reason.c_str());
     return;

@@ -1,13 +1,19 @@
 #!/usr/bin/env python3
 """Turns the JSON of uavplan_bench_scaling into the Markdown table and the SVG plot of
-docs/performance.md (standard library only).
+docs/performance.md ("Scaling"): CPU time (map build, one plan) and peak resident memory
+against the grid's nodes, each case marked by its square and cell.
 
     build/release/bench/uavplan_bench_scaling --benchmark_format=json > scaling.json
-    bench/tools/scaling_table.py scaling.json docs/figures/scaling.svg
+    /usr/bin/python3 bench/tools/scaling_table.py scaling.json docs/figures/scaling.svg
 """
 import json
 import math
+import os
 import sys
+
+
+def field(name, key):
+    return int(name.split(key + ":")[1].split("/")[0])
 
 
 def cases(path):
@@ -15,59 +21,68 @@ def cases(path):
         data = json.load(f)
     for b in data["benchmarks"]:
         name = b["name"]
-        side = int(name.split("side_km:")[1].split("/")[0])
-        cell = int(name.split("cell_m:")[1].split("/")[0])
-        yield side, cell, b
+        build = field(name, "build") if "build:" in name else 1
+        yield field(name, "side_km"), field(name, "cell_m"), build, b
+
+
+def nodes_of(side, cell, b):
+    # Errored cases drop their counters: HeightGrid::node_count's arithmetic.
+    return b.get("nodes") or (math.floor(side * 1000 / cell) + 2) ** 2
 
 
 def table(rows):
-    out = ["| square | cell | grid nodes | map build (CPU) | map heap | plan (CPU) | expanded | expanded / s | path |",
-           "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    for side, cell, b in rows:
-        nodes = b.get("nodes") or (math.floor(side * 1000 / cell) + 2) ** 2  # errored cases drop counters
+    out = ["| square | cell | grid nodes | built | map build (CPU) | plan (CPU) | expanded | peak RSS | "
+           "ground tiles read | floor tiles read | path |",
+           "|---:|---:|---:|:--|---:|---:|---:|---:|---:|---:|---:|"]
+    for side, cell, build, b in rows:
+        nodes = nodes_of(side, cell, b)
+        how = "where read" if build and nodes > 2 ** 20 else "whole"  # floor_build.hpp's whole_floor_max_nodes
         if b.get("error_occurred"):
-            out.append(f"| {side} km | {cell} m | {nodes / 1e6:.1f} M | refused: {b['error_message']} | | | | | |")
+            out.append(f"| {side} km | {cell} m | {nodes / 1e6:.1f} M | {how} | refused: {b['error_message']} "
+                       "| | | | | | |")
             continue
-        out.append(f"| {side} km | {cell} m | {nodes / 1e6:.2f} M | {b['map_build_s']:.2f} s | {b['map_MB']:.0f} MB | "
-                   f"{b['cpu_time']:.0f} ms | {b['expanded']:.0f} | {b['expanded_per_s'] / 1e3:.0f} k | "
+        out.append(f"| {side} km | {cell} m | {nodes / 1e6:.2f} M | {how} | {b['map_build_s']:.2f} s | "
+                   f"{b['cpu_time'] / 1e3:.2f} s | {b['expanded']:.0f} | {b['peak_rss_MB']:.0f} MB | "
+                   f"{100 * b['ground_tiles_read']:.0f} % | {100 * b['floor_tiles_read']:.0f} % | "
                    f"{b['length_km']:.1f} km |")
     return "\n".join(out)
 
 
-def svg(rows, path):
-    ok = [(side, cell, b) for side, cell, b in rows if not b.get("error_occurred")]
-    w, h, m = 640, 400, 60
-    xs = [math.log10(b["nodes"]) for _, _, b in ok]
-    ys = [math.log10(max(v, 1e-3)) for _, _, b in ok for v in (b["cpu_time"], b["map_build_s"] * 1e3)]
-    x0, x1 = math.floor(min(xs)), math.ceil(max(xs))
-    y0, y1 = math.floor(min(ys)), math.ceil(max(ys))
-    px = lambda v: m + (math.log10(v) - x0) / (x1 - x0) * (w - 2 * m)
-    py = lambda v: h - m - (math.log10(max(v, 1e-3)) - y0) / (y1 - y0) * (h - 2 * m)
-    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="12">',
-             f'<rect width="{w}" height="{h}" fill="white"/>',
-             f'<text x="{w / 2}" y="20" text-anchor="middle" font-size="14">Improved sparse A*: CPU time against grid size</text>']
-    for e in range(x0, x1 + 1):
-        x = px(10 ** e)
-        parts.append(f'<line x1="{x}" y1="{m}" x2="{x}" y2="{h - m}" stroke="#ddd"/>')
-        parts.append(f'<text x="{x}" y="{h - m + 16}" text-anchor="middle">1e{e}</text>')
-    for e in range(y0, y1 + 1):
-        y = py(10 ** e)
-        parts.append(f'<line x1="{m}" y1="{y}" x2="{w - m}" y2="{y}" stroke="#ddd"/>')
-        parts.append(f'<text x="{m - 6}" y="{y + 4}" text-anchor="end">{10 ** e:g} ms</text>')
-    parts.append(f'<text x="{w / 2}" y="{h - 15}" text-anchor="middle">grid nodes per layer</text>')
-    for key, colour, label, scale in (("cpu_time", "#c03030", "one plan", 1.0), ("map_build_s", "#3060c0", "map build", 1e3)):
-        for side, cell, b in ok:
-            x, y = px(b["nodes"]), py(b[key] * scale)
-            parts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" fill="{colour}"/>')
-            if key == "cpu_time":
-                parts.append(f'<text x="{x + 6:.1f}" y="{y - 6:.1f}" font-size="10">{side} km / {cell} m</text>')
-        ly = 40 if key == "cpu_time" else 58
-        parts.append(f'<circle cx="{m + 10}" cy="{ly}" r="4" fill="{colour}"/><text x="{m + 20}" y="{ly + 4}">{label}</text>')
-    parts.append("</svg>")
-    with open(path + ".tmp", "w") as f:
-        f.write("\n".join(parts) + "\n")
-    import os
-    os.replace(path + ".tmp", path)
+def plot(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    matplotlib.rcParams["svg.hashsalt"] = "uavplan-scaling"  # the same file for the same numbers
+    import matplotlib.pyplot as plt
+
+    ok = [(s, c, w, b) for s, c, w, b in rows if not b.get("error_occurred")]
+    fig, (ax_t, ax_m) = plt.subplots(1, 2, figsize=(11, 4.4))
+    cells = sorted({c for _, c, _, _ in ok}, reverse=True)
+    colours = dict(zip(cells, plt.cm.viridis([i / max(1, len(cells) - 1) for i in range(len(cells))])))
+    for side, cell, build, b in ok:
+        n = nodes_of(side, cell, b)
+        marker = "o" if build else "s"
+        face = colours[cell] if build else "none"
+        ax_t.scatter(n, b["cpu_time"] / 1e3, marker=marker, color=colours[cell], facecolors=face, zorder=3)
+        ax_t.scatter(n, b["map_build_s"], marker="v", color=colours[cell], facecolors="none", zorder=3)
+        ax_m.scatter(n, b["peak_rss_MB"], marker=marker, color=colours[cell], facecolors=face, zorder=3)
+        for ax, y in ((ax_t, b["cpu_time"] / 1e3), (ax_m, b["peak_rss_MB"])):
+            ax.annotate(f"{side} km" + ("" if build else " whole"), (n, y), textcoords="offset points",
+                        xytext=(5, 4), fontsize=7)
+    for ax in (ax_t, ax_m):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("grid nodes per layer")
+        ax.grid(True, which="major", color="#ddd")
+    ax_t.set_ylabel("CPU time, s")
+    ax_t.set_title("one plan (filled), map build (open triangles)", fontsize=10)
+    ax_m.set_ylabel("peak resident memory, MB")
+    ax_m.set_title("peak RSS of the case (squares: built whole)", fontsize=10)
+    handles = [plt.Line2D([], [], marker="o", linestyle="", color=colours[c], label=f"{c} m cells") for c in cells]
+    ax_m.legend(handles=handles, fontsize=8, loc="upper left")
+    fig.suptitle("Improved sparse A* on the paper mountain stretched to 50-500 km squares", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path + ".tmp.svg", format="svg", metadata={"Date": None})
+    os.replace(path + ".tmp.svg", path)
 
 
 def main():
@@ -75,7 +90,7 @@ def main():
         sys.exit(__doc__)
     rows = list(cases(sys.argv[1]))
     print(table(rows))
-    svg(rows, sys.argv[2])
+    plot(rows, sys.argv[2])
 
 
 if __name__ == "__main__":
