@@ -442,11 +442,11 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
     EXPECT_EQ(e.field(), "map.resolution_m");
     EXPECT_NE(e.reason().find("10404 nodes, more than the limit of 10403"), std::string::npos) << e.what();
   }
-  // 100 km square at 10 m: 10^8 nodes, 2.4 GB of grids, past the default memory budget
-  // whatever the caller asks.
+  // 100 km square at 10 m built whole: 10^8 nodes, 2.4 GB of grids, past the default
+  // memory budget whatever the caller asks.
   const std::string huge =
       "map:\n  bounds: {x_min_m: 0, x_max_m: 100000, y_min_m: 0, y_max_m: 100000}\n"
-      "  resolution_m: 10\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
+      "  resolution_m: 10\n  floor_build: whole\nstart: {x_m: 100, y_m: 100, z_m: 50}\n"
       "goal: {x_m: 900, y_m: 900, z_m: 50}\n";
   try {
     load_scenario_text(huge, "inline.yaml", std::filesystem::current_path(), ScenarioLimits{.max_grid_nodes = 1e12});
@@ -456,6 +456,16 @@ TEST(ScenarioLoader, ACallerCanLowerTheNodeLimitButNotRaiseIt) {
     EXPECT_EQ(e.field(), "map.resolution_m") << e.what();
     EXPECT_NE(e.reason().find("more than the limit of 2048 MB (map.memory_budget_mb)"), std::string::npos) << e.what();
   }
+  // Built where read (the automatic build) the same map allocates its grids' block
+  // summaries alone, 80 MB, and its ground is sampled where read: it is not refused for
+  // memory it never takes.
+  std::string where_read = huge;
+  where_read.erase(where_read.find("  floor_build: whole\n"), std::string("  floor_build: whole\n").size());
+  const Scenario s = load_scenario_text(where_read, "inline.yaml", std::filesystem::current_path(),
+                                        ScenarioLimits{.max_grid_nodes = 1e12});
+  ASSERT_TRUE(s.checked_map);
+  ASSERT_TRUE(s.checked_map->ground_tiles().has_value());
+  EXPECT_LT(s.checked_map->ground_tiles()->filled, s.checked_map->ground_tiles()->total / 100);
 }
 
 TEST(ScenarioLoader, RejectsEmptyAndNonMappingDocuments) {
