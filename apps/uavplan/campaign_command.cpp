@@ -43,7 +43,7 @@ struct CampaignCliOptions {
   std::string out = "campaign";
   std::string mix = "single";
   std::size_t jobs = 1;
-  double local_budget_s = 1.0;
+  double local_budget_s = 10.0;
   double decision_budget_s = 0.0;
   DecisionTimeOptions decision_time;
   std::vector<std::size_t> only;
@@ -65,6 +65,8 @@ struct Tally {
   /// Per affected flight, its slowest replan decision; per flight that retried from a
   /// hold, its slowest retry.
   std::vector<double> replan_decision_s, hold_retry_s;
+  /// Per affected flight, its replan decision of the most thread CPU time.
+  std::vector<double> replan_decision_cpu_s;
   std::size_t late_decisions = 0;
 };
 
@@ -79,6 +81,7 @@ Tally tally(const std::vector<CampaignFlight>& flights, const std::string& metho
       t.local_attempt_s.push_back(f.local_attempt_max_s);
       t.decision_s.push_back(f.decision_max_s);
       if (f.replans > 0) t.replan_decision_s.push_back(f.replan_decision_max_s);
+      if (f.replans > 0) t.replan_decision_cpu_s.push_back(f.replan_decision_cpu_max_s);
     }
     if (f.hold_retry_decision_max_s > 0.0) t.hold_retry_s.push_back(f.hold_retry_decision_max_s);
     t.late_decisions += f.late_decisions;
@@ -124,6 +127,9 @@ nlohmann::json to_json(const Tally& t) {
           {"replan_decision_p50_s", quantile_or_zero(t.replan_decision_s, 0.5)},
           {"replan_decision_p99_s", quantile_or_zero(t.replan_decision_s, 0.99)},
           {"replan_decision_max_s", largest(t.replan_decision_s)},
+          {"replan_decision_cpu_p50_s", quantile_or_zero(t.replan_decision_cpu_s, 0.5)},
+          {"replan_decision_cpu_p99_s", quantile_or_zero(t.replan_decision_cpu_s, 0.99)},
+          {"replan_decision_cpu_max_s", largest(t.replan_decision_cpu_s)},
           {"late_replan_decisions", t.late_decisions},
           {"hold_retry_flights", t.hold_retry_s.size()},
           {"hold_retry_decision_p99_s", quantile_or_zero(t.hold_retry_s, 0.99)},
@@ -173,6 +179,7 @@ nlohmann::json to_json(const CampaignFlight& f) {
           {"local_attempt_max_s", f.local_attempt_max_s},
           {"decision_max_s", f.decision_max_s},
           {"replan_decision_max_s", f.replan_decision_max_s},
+          {"replan_decision_cpu_max_s", f.replan_decision_cpu_max_s},
           {"hold_retry_decision_max_s", f.hold_retry_decision_max_s},
           {"late_decisions", f.late_decisions},
           {"detour_cost", f.detour_cost},
@@ -198,7 +205,9 @@ std::vector<std::string> row(const std::string& method, const Tally& t) {
                 1e3 * quantile_or_zero(t.replan_decision_s, 0.99), 1e3 * largest(t.replan_decision_s));
   std::snprintf(buf[9], 64, "%zu", t.late_decisions);
   std::snprintf(buf[10], 64, "%.1f", 1e3 * largest(t.hold_retry_s));
-  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8], buf[9], buf[10]};
+  std::snprintf(buf[11], 64, "%.1f / %.1f / %.1f", 1e3 * quantile_or_zero(t.replan_decision_cpu_s, 0.5),
+                1e3 * quantile_or_zero(t.replan_decision_cpu_s, 0.99), 1e3 * largest(t.replan_decision_cpu_s));
+  return {method, buf[0], buf[1], buf[2], buf[3], buf[4], buf[5], buf[6], buf[7], buf[8], buf[9], buf[10], buf[11]};
 }
 
 const std::vector<std::string> campaign_columns{"local",
@@ -212,7 +221,8 @@ const std::vector<std::string> campaign_columns{"local",
                                                 "slowest local call ms",
                                                 "replan decision ms p50 / p99 / max",
                                                 "late decisions",
-                                                "hold retry ms max"};
+                                                "hold retry ms max",
+                                                "replan decision CPU ms p50 / p99 / max"};
 
 std::string event_file_name(std::size_t event) { return "event-" + std::to_string(event) + ".yaml"; }
 
@@ -385,7 +395,8 @@ void add_campaign_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--out", options->out, "output directory for campaign.json and campaign.md (default campaign)");
   cmd->add_option("--jobs", options->jobs, "flights run in parallel (default 1; results do not depend on it)");
   cmd->add_option("--local-budget", options->local_budget_s,
-                  "wall-clock cap of one local replanning call, seconds (default 1)");
+                  "wall-clock cap of one local replanning call, seconds (default 10; counts bound its work "
+                  "far below it, so results do not depend on the load)");
   cmd->add_option("--decision-budget", options->decision_budget_s,
                   "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "
                   "when spent the contingency answers (default 0: none)");

@@ -35,7 +35,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::string out = "run";
   double time_step_s = 0.5;
-  double local_budget_s = 1.0;
+  double local_budget_s = 10.0;
   double decision_budget_s = 0.0;
   DecisionTimeOptions decision_time;
   bool no_fallback = false;
@@ -192,8 +192,8 @@ void add_run_command(CLI::App& app, CommandContext& context) {
       "--time-step", options->time_step_s,
       "simulation step, seconds (default 0.5; a longer one is flown and recorded in sub-steps of at most 0.5 s)");
   cmd->add_option("--local-budget", options->local_budget_s,
-                  "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
-                  "earlier on stall, so results do not depend on the load; smaller values bound "
+                  "wall-clock cap of one local replanning call, seconds (default 10; counts bound DE's work "
+                  "far below it, so results do not depend on the load; smaller values bound "
                   "latency harder but can cut DE short)");
   cmd->add_option("--decision-budget", options->decision_budget_s,
                   "wall-clock cap of one whole decision (every local call and the global fallback), seconds; "

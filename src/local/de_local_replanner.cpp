@@ -92,10 +92,10 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   };
   // The winner alone (no finalists) is judged once, in full, below: a screen first would
   // only be done again.
-  // Past the problem's deadline the screens stop; and when the clock ended the evolution,
-  // an infeasible winner keeps its screen's report (the same verdict, its violations not
-  // all listed: only the reason's text reads them) instead of a full judgement, which took
-  // 2-5 ms on the mountain (half a 10 ms budget).
+  // Past the problem's deadline the screens stop; and when the clock ended the evolution
+  // (or it gave up, having found nothing feasible), an infeasible winner keeps its screen's report (the same verdict,
+  // its violations not all listed: only the reason's text reads them) instead of a full judgement, which took 2-5 ms on
+  // the mountain (half a 10 ms budget).
   std::optional<ValidationReport> winner_screen;
   for (std::size_t f = 0; finalists > 0 && f <= finalists; ++f) {
     if (f > 0 && (Clock::now() >= deadline || problem.stop.stop_requested())) break;
@@ -119,7 +119,8 @@ bool pick_detour(const LocalProblem& problem, const DetourEncoding& frame, const
   }
   if (lattice) return take(std::move(lattice->first), std::move(lattice->second));
   std::vector<Vec3> winner = frame.decode(run.best);
-  if (winner_screen && (run.stop_reason == DeStopReason::TimeBudget || Clock::now() >= deadline)) {
+  const bool cut_short = run.stop_reason == DeStopReason::TimeBudget || run.stop_reason == DeStopReason::GaveUp;
+  if (winner_screen && (cut_short || Clock::now() >= deadline)) {
     return take(std::move(winner), std::move(*winner_screen));
   }
   ValidationReport verdict = local_detail::judge_detour(problem, winner);
@@ -135,6 +136,25 @@ LocalResult lattice_search(const LocalProblem& problem, const DeLocalReplannerOp
   LocalResult lattice = SparseAStarLocalReplanner(o.lattice_search).replan(first);
   seconds = seconds_since(a0);
   return lattice;
+}
+
+/// DeLocalReplannerOptions::give_up_generations' rule over `fitness`: asked once a
+/// generation, it keeps the best fitness of each generation (the population's best, as
+/// selection is greedy) to see whether the last half-window still gained.
+DeOptions::GiveUp give_up_rule(const DetourObjective& fitness, const DeLocalReplannerOptions& o) {
+  struct Rule {
+    const DetourObjective* fitness;
+    std::size_t after;
+    double gain;
+    std::vector<double> best{};
+    bool operator()(std::size_t generations) {
+      best.push_back(fitness->best_fitness());
+      if (generations < after || fitness->feasible_evaluations() > 0) return false;
+      const double then = best[best.size() - 1 - std::min(best.size() - 1, after / 2)];
+      return !(best.back() < then - gain * std::abs(then));
+    }
+  };
+  return Rule{&fitness, o.give_up_generations, o.give_up_improvement};
 }
 
 /// One evolution in one frame: DE from the frame's starting members, the polish, the
@@ -158,21 +178,23 @@ LocalResult evolve(const DeLocalReplannerOptions& options, const LocalProblem& p
     }
     seeding_s += search_s;
   }
+  DetourObjective fitness(problem, frame, options);
   DeOptions de = options.de;
   de.seed = problem.seed;
   de.stop = problem.stop;
+  if (options.give_up_generations > 0) de.give_up = give_up_rule(fitness, options);
   // What the sparse A* seeding took comes off the evolution's share of the budget. A
   // search that overran it (it reads the clock every 16 expansions) leaves the
   // evolution an instant: the starting members are still evaluated and judged.
   constexpr double instant_s = 1e-6;
   de.time_budget_s = std::max(instant_s, problem.time_budget_s * options.evolution_budget_fraction - seeding_s);
   DifferentialEvolution optimiser(lower, upper, de);
-  DetourObjective fitness(problem, frame, options);
   const DifferentialEvolution::BoundedObjective objective = [&fitness](std::span<const double> x, double cutoff) {
     return fitness(x, cutoff);
   };
   DeResult run = optimiser.minimise(objective, seeds);
-  if (options.polish_evaluations > 0) {
+  // A frame given up found nothing feasible to polish.
+  if (options.polish_evaluations > 0 && run.stop_reason != DeStopReason::GaveUp) {
     const auto deadline = deadline_after(t0, problem.time_budget_s * options.polish_budget_fraction);
     run.best_cost =
         polish(fitness, run.best, run.best_cost, lower, upper, options.polish_evaluations, deadline, run.evaluations);
@@ -222,6 +244,21 @@ std::optional<DetourSearchSpace> make_lattice_space(const LocalProblem& problem,
   return space;
 }
 
+/// `o` with its counts of work (generations, the give-up, the lattice search's
+/// expansions) multiplied by the problem's work_scale (LocalProblem).
+DeLocalReplannerOptions scaled_counts(const DeLocalReplannerOptions& o, double scale) {
+  if (!(scale > 1.0) || !std::isfinite(scale)) return o;
+  const auto times = [scale](std::size_t n) {
+    const double m = std::round(double(n) * scale);
+    return m < 1e18 ? std::size_t(m) : std::size_t(1e18);
+  };
+  DeLocalReplannerOptions more = o;
+  more.de.max_generations = times(o.de.max_generations);
+  more.give_up_generations = times(o.give_up_generations);
+  more.lattice_search.node_budget = times(o.lattice_search.node_budget);
+  return more;
+}
+
 /// J of the lattice search's own detour (the lattice frame at x = 0).
 double lattice_detour_cost(const LocalProblem& problem, const DetourSearchSpace& lattice) {
   return problem.cost.evaluate(lattice.encoding().decode(std::vector<double>(lattice.lower().size(), 0.0))).total;
@@ -262,7 +299,15 @@ DeLocalReplannerOptions paper_de_options(DeAdditions additions) {
   DeLocalReplannerOptions o;
   o.de = DeOptions{};  // Table 1, rand/1/bin, the spread stop, no stall stop
   if (additions.shade) o.de.strategy = ours.de.strategy;
-  if (additions.stall) o.de.stall_generations = ours.de.stall_generations;
+  // Our stop rules come together: the stall stop, the count of generations and the give-up
+  // of a frame with nothing feasible (the paper's DE stops on its spread or 20,000).
+  if (additions.stall) {
+    o.de.stall_generations = ours.de.stall_generations;
+    o.de.max_generations = ours.de.max_generations;
+    o.give_up_generations = ours.give_up_generations;
+  } else {
+    o.give_up_generations = 0;
+  }
   o.initial_population = additions.seeding ? ours.initial_population : DeInitialPopulation::Uniform;
   o.polish_evaluations = additions.polish ? ours.polish_evaluations : 0;
   o.lattice_frame_budget_fraction = additions.rescue ? ours.lattice_frame_budget_fraction : 0.0;
@@ -296,6 +341,32 @@ std::optional<DeAdditions> parse_paper_de_name(std::string_view name) {
   return additions;
 }
 
+namespace {
+
+/// The counts that bound a call's work, checked when the replanner is made rather than at
+/// its first replan in flight. DifferentialEvolution checks its own options on a box of
+/// one dimension.
+void validate_work_bounds(const DeLocalReplannerOptions& o) {
+  const auto fraction_ok = [](double f) { return f >= 0.0 && f <= 1.0; };
+  if (!fraction_ok(o.lattice_frame_budget_fraction) || !fraction_ok(o.sparse_astar_seed_budget_fraction)) {
+    throw std::invalid_argument(
+        "DE local replanner: lattice_frame_budget_fraction and sparse_astar_seed_budget_fraction must be in [0, 1]");
+  }
+  const bool searches = o.lattice_frame_budget_fraction > 0.0 || o.sparse_astar_seed_budget_fraction > 0.0;
+  if (searches && o.lattice_search.node_budget == 0) {
+    throw std::invalid_argument(
+        "DE local replanner: lattice_search.node_budget must be at least 1 expansion when the lattice frame or the "
+        "sparse A* seeding is on");
+  }
+  if (!(o.give_up_improvement >= 0.0 && o.give_up_improvement < 1.0)) {
+    throw std::invalid_argument("DE local replanner: give_up_improvement must be in [0, 1)");
+  }
+  DifferentialEvolution check({0.0}, {1.0}, o.de);
+  (void)check;
+}
+
+}  // namespace
+
 DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(options) {
   if (options_.waypoints == 0) { throw std::invalid_argument("DE local replanner: waypoints must be at least 1"); }
   if (!(options_.evolution_budget_fraction > 0.0 &&
@@ -303,12 +374,14 @@ DeLocalReplanner::DeLocalReplanner(DeLocalReplannerOptions options) : options_(o
         options_.polish_budget_fraction <= 1.0)) {
     throw std::invalid_argument("DE local replanner: budget fractions must satisfy 0 < evolution <= polish <= 1");
   }
+  validate_work_bounds(options_);
   // Every DE the CLI names pulls its detour taut: one that does not must not pass for it.
   if (!options_.taut_pull && options_.name.empty()) options_.name = std::string(name()) + "-slack";
 }
 
 LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
   const auto t0 = Clock::now();
+  const DeLocalReplannerOptions o = scaled_counts(options_, problem.work_scale);
   LocalResult result;
   if (auto why = local_detail::invalid_problem_reason(problem)) {
     result.status = LocalStatus::InvalidProblem;
@@ -317,49 +390,49 @@ LocalResult DeLocalReplanner::replan(const LocalProblem& problem) {
     result.wall_time_s = seconds_since(t0);
     return result;
   }
-  const bool lattice_on = options_.lattice_frame_budget_fraction > 0.0;
-  const bool chord_first = options_.lattice_use == DeLatticeUse::WhenChordFails ||
-                           options_.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
+  const bool lattice_on = o.lattice_frame_budget_fraction > 0.0;
+  const bool chord_first =
+      o.lattice_use == DeLatticeUse::WhenChordFails || o.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
   if (!lattice_on || chord_first) {
     // The chord frame exactly as without the lattice (the whole budget, so a replan it
     // solves is the same even when the clock stops it); the lattice search and its frame
     // with what is left, when it finds no feasible detour, or (WhenChordFailsOrDearer) the
     // lattice frame also when the lattice search's detour is cheaper than the chord's: in
     // the city the chord frame's basin is often the dearer side of a building.
-    result = evolve(options_, problem, DetourSearchSpace(problem, options_), 0.0, t0);
+    result = evolve(o, problem, DetourSearchSpace(problem, o), 0.0, t0);
     // Any time left, however little, is worth the rescue: in the city the lattice search
     // then often hands back a feasible detour, cheaper than the next attempt. Waiting for a
     // tenth of the budget instead made the city's decisions slower (p50 12 -> 19 ms over
     // 200 random events at 10 ms a call) and dearer (J +8 %).
     const bool solved = result.status == LocalStatus::Success;
-    const bool search_anyway = options_.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
+    const bool search_anyway = o.lattice_use == DeLatticeUse::WhenChordFailsOrDearer;
     if (lattice_on && (!solved || search_anyway) && problem.time_budget_s - seconds_since(t0) > 0.0) {
       LocalProblem rest = problem;
       rest.time_budget_s = std::max(0.0, problem.time_budget_s - seconds_since(t0));
       const auto t1 = Clock::now();
       double lattice_s = 0.0;
-      std::optional<DetourSearchSpace> lattice = make_lattice_space(rest, options_, lattice_s);
+      std::optional<DetourSearchSpace> lattice = make_lattice_space(rest, o, lattice_s);
       if (lattice && (!solved || lattice_detour_cost(problem, *lattice) < result.cost.total)) {
-        LocalResult b = evolve(options_, rest, *lattice, lattice_s, t1);
+        LocalResult b = evolve(o, rest, *lattice, lattice_s, t1);
         keep_better(result, std::move(b));
       }
     }
   } else {
     double lattice_s = 0.0;
-    std::optional<DetourSearchSpace> lattice = make_lattice_space(problem, options_, lattice_s);
+    std::optional<DetourSearchSpace> lattice = make_lattice_space(problem, o, lattice_s);
     if (!lattice) {
-      result = evolve(options_, problem, DetourSearchSpace(problem, options_), lattice_s, t0);
-    } else if (options_.lattice_use == DeLatticeUse::Instead) {
-      result = evolve(options_, problem, *lattice, lattice_s, t0);
+      result = evolve(o, problem, DetourSearchSpace(problem, o), lattice_s, t0);
+    } else if (o.lattice_use == DeLatticeUse::Instead) {
+      result = evolve(o, problem, *lattice, lattice_s, t0);
     } else {
       // Both frames, each with half of what is left of the budget.
       LocalProblem half = problem;
       half.time_budget_s = 0.5 * std::max(0.0, problem.time_budget_s - seconds_since(t0));
-      result = evolve(options_, half, DetourSearchSpace(problem, options_), 0.0, Clock::now());
-      keep_better(result, evolve(options_, half, *lattice, 0.0, Clock::now()));
+      result = evolve(o, half, DetourSearchSpace(problem, o), 0.0, Clock::now());
+      keep_better(result, evolve(o, half, *lattice, 0.0, Clock::now()));
     }
   }
-  if (options_.taut_pull && pull_detour_taut(problem, result, deadline_after(t0, problem.time_budget_s))) {
+  if (o.taut_pull && pull_detour_taut(problem, result, deadline_after(t0, problem.time_budget_s))) {
     result.reason += ", pulled taut";
   }
   result.wall_time_s = seconds_since(t0);

@@ -325,6 +325,12 @@ DetourObjective::DetourObjective(const LocalProblem& p, const DetourEncoding& fr
 }
 
 double DetourObjective::operator()(std::span<const double> x, double cutoff) {
+  const double f = evaluate(x, cutoff);
+  best_ = std::min(best_, f);
+  return f;
+}
+
+double DetourObjective::evaluate(std::span<const double> x, double cutoff) {
   // A non-finite offset (another optimiser's candidate) has no detour to judge; its legs'
   // sample counts would be ceil(NaN).
   for (const double v : x) {
@@ -411,6 +417,7 @@ double DetourObjective::operator()(std::span<const double> x, double cutoff) {
     fitness = w.length * length + w.exposure * exposure + penalty(violation + sampled);
     if (fitness > cutoff) return fitness;
   }
+  if (!(violation + sampled > 0.0)) ++feasible_;
   return fitness;
 }
 

@@ -18,6 +18,7 @@ std::string_view to_string(DeStopReason reason) noexcept {
     case DeStopReason::Stalled: return "stalled";
     case DeStopReason::GenerationLimit: return "generation limit";
     case DeStopReason::TimeBudget: return "time budget";
+    case DeStopReason::GaveUp: return "gave up";
   }
   return "unknown";
 }
@@ -175,6 +176,10 @@ DeResult DifferentialEvolution::minimise(const BoundedObjective& f, std::span<co
       }
     }
     if (result.generations >= options_.max_generations) break;
+    if (options_.give_up && result.generations > 0 && options_.give_up(result.generations)) {
+      result.stop_reason = DeStopReason::GaveUp;
+      break;
+    }
     if (shade) {
       std::iota(ranked_.begin(), ranked_.end(), std::size_t{0});
       std::partial_sort(ranked_.begin(), ranked_.begin() + std::ptrdiff_t(pbest), ranked_.end(),

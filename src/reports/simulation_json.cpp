@@ -72,6 +72,7 @@ nlohmann::json to_json(const ReplanRecord& r) {
           {"reason", r.reason},
           {"latency_s", r.latency_s},
           {"decision_s", r.decision_s},
+          {"decision_cpu_s", r.decision_cpu_s},
           {"late", r.late},
           {"asked_s", r.asked_s},
           {"contact_s", r.contact_s},

@@ -53,6 +53,7 @@ CampaignFlight summarise(std::size_t index, const std::string& local, const PopU
   out.decision_max_s = f.slowest_decision_s();
   out.replan_decision_max_s = f.slowest_replan_decision_s();
   out.hold_retry_decision_max_s = f.slowest_hold_retry_s();
+  out.replan_decision_cpu_max_s = f.slowest_replan_decision_cpu_s();
   out.replans = f.replans.size();
   for (const ReplanRecord& r : f.replans) {
     out.affected = true;

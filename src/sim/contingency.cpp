@@ -235,7 +235,9 @@ void Replanning::remember_resume(const DetourStart& entry, const RemainingCheck&
   m_.resume_plan = splice_detour(m_.plan, entry, std::vector<Vec3>{entry.point, entry.point},
                                  entry.segment_end + (entry.at_waypoint ? 1 : 0));
   m_.resume_entry = entry.segment_end;
-  m_.resume_goals = local_goals(entry, check, footprints, found, events);
+  // A retry is made while the vehicle loiters safely: it may try farther goals than the
+  // decision in flight could afford.
+  m_.resume_goals = local_goals(entry, check, footprints, found, events, options_.hold_local_goal_tries);
   for (std::size_t& g : m_.resume_goals) g += entry.at_waypoint ? 0 : 1;
   std::erase_if(m_.resume_goals, [&](std::size_t g) { return g >= m_.resume_plan.size(); });
   if (m_.resume_goals.empty() || m_.resume_goals.back() != m_.resume_plan.size() - 1) {

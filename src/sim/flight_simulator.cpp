@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "replanning.hpp"
 #include "uavplan/core/test_hooks.hpp"
@@ -59,11 +60,33 @@ void record(Trajectory& flown, const VehicleState& s, const AppliedRates& rates,
                                                        rates.pitch_rate_radps, double(target)});
 }
 
+/// The counts that bound a decision's work: zero would end every call at once, so it is
+/// a setting's mistake, not a way to turn a stage off (local = none, global_fallback).
+void validate_counts(const SimulationOptions& o) {
+  if (o.max_local_goal_tries == 0) {
+    throw std::invalid_argument("simulation: max_local_goal_tries must be at least 1");
+  }
+  if (!(o.hold_work_scale >= 1.0 && std::isfinite(o.hold_work_scale))) {
+    throw std::invalid_argument("simulation: hold_work_scale must be finite and at least 1");
+  }
+  if (o.hold_local_goal_tries == 0) {
+    throw std::invalid_argument("simulation: hold_local_goal_tries must be at least 1");
+  }
+  if (o.hold_search_expansions == 0) {
+    throw std::invalid_argument("simulation: hold_search_expansions must be at least 1");
+  }
+  if (o.decision_fallback_expansions == 0) {
+    throw std::invalid_argument(
+        "simulation: decision_fallback_expansions must be at least 1 (turn the fallback off with global_fallback)");
+  }
+}
+
 }  // namespace
 
 FlightSimulator::FlightSimulator(const EquivalentDigitalMap& initial_map, VehicleLimits vehicle, CostWeights weights,
                                  SimulationOptions options)
     : initial_map_(initial_map), vehicle_(vehicle), weights_(weights), options_(options) {
+  validate_counts(options_);
   options_.global_fallback_options.stop = options_.stop;
 }
 

@@ -60,7 +60,7 @@ bool Replanning::retry_from_hold(const VehicleState& state, SimulationResult& re
       if (!(max_length > 0.0)) continue;
       LocalResult local = run_local(x, l, old, g, max_length,
                                     replan_seed(seed_, 1000 + m_.resume_event, m_.retries * 256 + attempt_no++),
-                                    options_.hold_window_scale, budget, attempt);
+                                    options_.hold_window_scale, budget, attempt, options_.hold_work_scale);
       if (local.status != LocalStatus::Success) {
         why = attempt.reason;
         continue;
@@ -186,9 +186,12 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
   // are often refused as flown; only its "no path" is used as a proof.
   if (!complete_planner_) complete_planner_ = make_global_planner("grid-astar");
   // The lattice planners share one fallback budget over all the exits (each call used to
-  // have it whole: 8 exits x 2 planners x 10 s); grid A* has one of its own, for its proof.
+  // have it whole: 8 exits x 2 planners x 60 s); grid A* has one of its own, for its proof.
   const Clock::time_point lattice_deadline =
       deadline_after(Clock::now(), options_.global_fallback_options.time_budget_s);
+  // What bounds them is this count of expansions, shared the same way; the deadline is a
+  // safety cap (with the clock alone, a loaded machine's retries found other ways out).
+  std::size_t lattice_expansions_left = options_.hold_search_expansions;
   for (GlobalPlanner* planner : {fallback_, finer_planner_.get(), complete_planner_.get()}) {
     if (planner == nullptr) continue;
     const bool lattice = planner != complete_planner_.get();
@@ -207,10 +210,12 @@ std::vector<Vec3> Replanning::global_from_hold(const std::vector<HoldExit>& exit
       PlannerOptions budget = options_.global_fallback_options;
       if (lattice) {
         budget.time_budget_s = std::min(budget.time_budget_s, seconds_until(lattice_deadline));
-        if (!(budget.time_budget_s > 0.0)) break;
+        if (!(budget.time_budget_s > 0.0) || lattice_expansions_left == 0) break;
+        budget.node_budget = std::min(budget.node_budget, lattice_expansions_left);
       }
       if (budgeted) budget.time_budget_s = budget_for(budget.time_budget_s);
       PlanResult plan = planner->plan(problem, budget);
+      if (lattice) lattice_expansions_left -= std::min(lattice_expansions_left, plan.stats.nodes_expanded);
       status = plan.status;
       if (planner == complete_planner_.get() && plan.status == PlanStatus::NoPath) {
         ((target - m_.home).norm() < 1.0 ? m_.home_unreachable : m_.goal_unreachable) = true;

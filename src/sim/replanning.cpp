@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "uavplan/core/deadline.hpp"
+#include "uavplan/core/thread_cpu_time.hpp"
 
 namespace uavplan::sim_detail {
 
@@ -203,6 +204,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   if (trigger.empty()) return r;
   const std::size_t event_index = result.replans.size();
   const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_seconds();
   start_decision();
   bool ok = false;
   // On the way into a hold as in it: the plan is cut at the hold's entry, and what the
@@ -230,6 +232,7 @@ Replanning::Response Replanning::respond(std::span<const PopUpEvent> events, con
   if (event_index < result.replans.size()) {
     ReplanRecord& rec = result.replans[event_index];
     rec.decision_s = seconds_since(t0);
+    rec.decision_cpu_s = thread_cpu_seconds() - cpu0;
     // A decision with a budget is late when it took longer; one made at once (no time to
     // contact, or no budget asked for) as before, when it took longer than the lead.
     rec.late = rec.decision_s > (rec.budget_s > 0.0 ? rec.budget_s : options_.replan_lead_time_s);
@@ -270,7 +273,7 @@ bool Replanning::decision_spent() const { return budget_for(1.0) <= 0.0; }
 
 LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan,
                                   std::size_t goal, double max_length, std::uint64_t seed, double window, double budget,
-                                  ReplanAttempt& attempt) {
+                                  ReplanAttempt& attempt, double work) {
   attempt.planner = std::string(local_->name());
   attempt.goal_index = goal;
   attempt.local_goal = plan[goal];
@@ -281,6 +284,7 @@ LocalResult Replanning::run_local(const Vec3& approach, const Vec3& start, const
   problem.stop = options_.stop;
   problem.seed = seed;
   problem.window_scale = window;
+  problem.work_scale = work;
   const auto t0 = Clock::now();
   LocalResult local = local_->replan(problem);
   attempt.latency_s = seconds_since(t0);
@@ -310,19 +314,25 @@ bool Replanning::repair(std::span<const PopUpEvent> events, const std::vector<st
   rec.approach_from = start->approach_from;
   rec.lead_distance_m = start->s_m - where.s_m;
   const std::vector<double> s = cumulative_length_m(m_.plan);
-  const std::vector<std::size_t> goals = local_goals(*start, check, footprints, found, events);
+  const std::vector<std::size_t> goals =
+      local_goals(*start, check, footprints, found, events, options_.max_local_goal_tries);
 
   std::size_t attempt_no = 0;
+  std::size_t evaluations = 0;  // of the decision's local calls so far
   if (local_ != nullptr) {
     for (std::size_t g : goals) {
       // A call with no time left would be refused as an invalid problem: none starts.
       const double budget = budget_for(options_.local_time_budget_s);
       if (!(budget > 0.0)) break;
+      // A count, not the clock, decides whether a farther goal is worth a call.
+      const std::size_t work_cap = options_.decision_local_evaluations;
+      if (attempt_no > 0 && work_cap > 0 && evaluations >= work_cap) break;
       ReplanAttempt attempt;
       const double max_length = range_left_m(start->s_m, where) - (s.back() - s[g]);
       LocalResult local = run_local(start->approach_from, start->point, m_.plan, g, max_length,
                                     replan_seed(seed_, rec.index, attempt_no++), 1.0, budget, attempt);
       rec.latency_s += attempt.latency_s;
+      evaluations += local.evaluations;
       if (local.status == LocalStatus::Success) {
         std::vector<Vec3> spliced = splice_detour(m_.plan, *start, local.detour, g);
         attempt.reason =
@@ -385,7 +395,7 @@ std::optional<DetourStart> Replanning::detour_start(const PlanPosition& where, c
 std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const RemainingCheck& check,
                                                  const std::vector<MapBounds>& footprints,
                                                  const std::vector<std::size_t>& found,
-                                                 std::span<const PopUpEvent> events) const {
+                                                 std::span<const PopUpEvent> events, std::size_t tries) const {
   const double margin = options_.influence_margin_m > 0.0 ? options_.influence_margin_m : vehicle_.min_leg_length_m;
   // Past the unsafe part by a margin, and outside every new no-fly zone; a threat's
   // footprint only counts when it made the plan too exposed rather than unsafe (its
@@ -396,8 +406,7 @@ std::vector<std::size_t> Replanning::local_goals(const DetourStart& start, const
   }
   std::optional<double> past;
   if (check.last_bad_s_m) past = *check.last_bad_s_m + margin;
-  return candidate_local_goals(m_.plan, start, past, avoid, margin,
-                               std::max<std::size_t>(options_.max_local_goal_tries, 1));
+  return candidate_local_goals(m_.plan, start, past, avoid, margin, std::max<std::size_t>(tries, 1));
 }
 
 // The detour was judged with its own approach leg; the plan the vehicle will fly joins it
@@ -526,6 +535,7 @@ void Replanning::try_global(const DetourStart& start, const VehicleState& state,
                           depart};
   PlannerOptions budget = options_.global_fallback_options;
   budget.time_budget_s = budget_for(budget.time_budget_s);
+  budget.node_budget = std::min(budget.node_budget, options_.decision_fallback_expansions);
   const auto t0 = Clock::now();
   PlanResult plan = fallback_->plan(problem, budget);
   attempt.latency_s = seconds_since(t0);

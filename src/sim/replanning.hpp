@@ -231,7 +231,8 @@ class Replanning {
 
   PlanPosition where_on_plan(const VehicleState& state) const;
   LocalResult run_local(const Vec3& approach, const Vec3& start, const std::vector<Vec3>& plan, std::size_t goal,
-                        double max_length, std::uint64_t seed, double window, double budget, ReplanAttempt& attempt);
+                        double max_length, std::uint64_t seed, double window, double budget, ReplanAttempt& attempt,
+                        double work = 1.0);
   bool repair(std::span<const PopUpEvent> events, const std::vector<std::size_t>& found, const VehicleState& state,
               const RemainingCheck& check, const std::string& trigger, const std::vector<MapBounds>& footprints,
               SimulationResult& result);
@@ -241,7 +242,7 @@ class Replanning {
                                           std::string& why) const;
   std::vector<std::size_t> local_goals(const DetourStart& start, const RemainingCheck& check,
                                        const std::vector<MapBounds>& footprints, const std::vector<std::size_t>& found,
-                                       std::span<const PopUpEvent> events) const;
+                                       std::span<const PopUpEvent> events, std::size_t tries) const;
   /// Empty when acceptable, else why not. The detour is judged joined to the plan at both
   /// ends, and the whole new plan from the vehicle (at `position` on leg `vehicle_leg` of
   /// it) on must be flyable and safe as flown.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -141,6 +142,68 @@ TEST(DeLocalReplanner, ADetourItCannotFindComesWithTheFullVerdict) {
   EXPECT_EQ(r.verdict.min_clearance_m, full.min_clearance_m);
 }
 
+// Boxed in against the tower no chord-frame candidate is feasible: the frame ends after
+// give_up_generations generations, without the polish (the starting members and 20
+// generations of 40 trials), and its answer is reported as unsolved, not as a budget cut.
+TEST(DeLocalReplanner, AFrameWithNothingFeasibleIsGivenUpAfterItsGenerations) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions o = boxed_in(test_options());
+  o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone (the lattice would rescue it)
+  o.de.max_generations = 150;
+  ASSERT_EQ(o.give_up_generations, 20u);  // the default
+  const LocalResult r = DeLocalReplanner(o).replan(p);
+  EXPECT_EQ(r.status, LocalStatus::Infeasible) << r.reason;
+  EXPECT_FALSE(r.verdict.feasible());
+  EXPECT_FALSE(judge_local_detour(p, r.detour).feasible());
+  EXPECT_EQ(r.stop_reason, "gave up");
+  EXPECT_EQ(r.iterations, 20u);
+  EXPECT_EQ(r.evaluations, o.de.population * 21);
+  // Without the give-up the same frame evolves on, and still finds nothing.
+  DeLocalReplannerOptions on = o;
+  on.give_up_generations = 0;
+  const LocalResult longer = DeLocalReplanner(on).replan(p);
+  EXPECT_NE(longer.status, LocalStatus::Success);
+  EXPECT_GT(longer.iterations, 20u);
+  EXPECT_NE(longer.stop_reason, "gave up");
+}
+
+// A retry from a hold asks for more work (LocalProblem::work_scale): the generations and
+// the give-up scale with it, so a frame cut at 10 generations in flight evolves 30.
+TEST(DeLocalReplanner, AWorkScaleMultipliesTheCounts) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  DeLocalReplannerOptions o = boxed_in(test_options());
+  o.lattice_frame_budget_fraction = 0.0;  // the chord frame alone
+  o.de.max_generations = 10;
+  o.give_up_generations = 0;
+  LocalProblem p = w.problem();
+  const LocalResult in_flight = DeLocalReplanner(o).replan(p);
+  p.work_scale = 3.0;
+  const LocalResult from_a_hold = DeLocalReplanner(o).replan(p);
+  EXPECT_EQ(in_flight.stop_reason, "generation limit");
+  EXPECT_EQ(in_flight.iterations, 10u);
+  EXPECT_EQ(from_a_hold.stop_reason, "generation limit");
+  EXPECT_EQ(from_a_hold.iterations, 30u);
+  p.work_scale = 0.5;  // below 1 reads as 1
+  EXPECT_EQ(DeLocalReplanner(o).replan(p).iterations, 10u);
+}
+
+// A frame that finds a feasible candidate is never given up: the tower's detour, found
+// with and without the give-up, is the same from the same work.
+TEST(DeLocalReplanner, AFrameThatFindsAFeasibleCandidateIsNotGivenUp) {
+  const LocalWorld w(test::tower_world(), test::ceiling_1000());
+  const LocalProblem p = w.problem();
+  DeLocalReplannerOptions off = test_options();
+  off.give_up_generations = 0;
+  const LocalResult with = DeLocalReplanner(test_options()).replan(p);
+  const LocalResult without = DeLocalReplanner(off).replan(p);
+  ASSERT_EQ(with.status, LocalStatus::Success) << with.reason;
+  expect_valid_join(p, with);
+  EXPECT_NE(with.stop_reason, "gave up");
+  EXPECT_EQ(with.detour, without.detour);
+  EXPECT_EQ(with.evaluations, without.evaluations);
+}
+
 TEST(DeLocalReplanner, JoinTurnsAreJudged) {
   // The reference arrives from the south-west at 45 deg and leaves to the south-east: the
   // first and last legs of the detour must bend within 60 deg of those headings.
@@ -186,6 +249,54 @@ TEST(DeLocalReplanner, InvalidProblems) {
   // A refusal never carries a verdict that reads as feasible.
   EXPECT_FALSE(r.verdict.feasible());
   EXPECT_FALSE(de.replan(same).verdict.feasible());
+}
+
+TEST(DeLocalReplanner, BadWorkBoundsAreRefusedNamingTheOption) {
+  auto refusal = [](DeLocalReplannerOptions o) -> std::string {
+    try {
+      DeLocalReplanner de(o);
+    } catch (const std::invalid_argument& e) { return e.what(); }
+    return {};
+  };
+  DeLocalReplannerOptions no_expansions;
+  no_expansions.lattice_search.node_budget = 0;
+  EXPECT_NE(refusal(no_expansions).find("lattice_search.node_budget"), std::string::npos) << refusal(no_expansions);
+  DeLocalReplannerOptions chord_only = no_expansions;  // no lattice search: its budget is never used
+  chord_only.lattice_frame_budget_fraction = 0.0;
+  EXPECT_EQ(refusal(chord_only), "");
+  DeLocalReplannerOptions over_one;
+  over_one.lattice_frame_budget_fraction = 1.5;
+  EXPECT_NE(refusal(over_one).find("lattice_frame_budget_fraction"), std::string::npos) << refusal(over_one);
+  DeLocalReplannerOptions small_population;
+  small_population.de.population = 3;
+  EXPECT_NE(refusal(small_population).find("population"), std::string::npos) << refusal(small_population);
+  DeLocalReplannerOptions no_gain_bound;
+  no_gain_bound.give_up_improvement = -0.1;
+  EXPECT_NE(refusal(no_gain_bound).find("give_up_improvement"), std::string::npos) << refusal(no_gain_bound);
+  EXPECT_EQ(refusal(DeLocalReplannerOptions{}), "");
+}
+
+TEST(DeLocalReplanner, TheDefaultsWorkIsBoundedByCountsNotTheClock) {
+  // The defaults' own counts end every stage (DeLocalReplannerOptions): a budget a
+  // thousand times larger gives the same detour from the same work, so a loaded machine
+  // (on which the clock would have cut a stage earlier) gives it too. The tower with a
+  // threat beside it makes the chord frame work; the boxed-in chord frame makes the
+  // lattice frame's rescue (its search, then its evolution) run as well.
+  const LocalWorld tower(test::tower_world(), test::ceiling_1000());
+  DeLocalReplannerOptions boxed = boxed_in(DeLocalReplannerOptions{});
+  boxed.de.max_generations = DeLocalReplannerOptions{}.de.max_generations;
+  for (const DeLocalReplannerOptions& o : {DeLocalReplannerOptions{}, boxed}) {
+    DeLocalReplanner de(o);
+    const LocalResult normal = de.replan(tower.problem(1.0, 3));
+    const LocalResult huge = de.replan(tower.problem(1000.0, 3));
+    ASSERT_EQ(normal.status, LocalStatus::Success) << normal.reason;
+    expect_valid_join(tower.problem(1.0, 3), normal);
+    EXPECT_NE(normal.stop_reason, "time budget");
+    EXPECT_EQ(normal.detour, huge.detour);
+    EXPECT_EQ(normal.evaluations, huge.evaluations);
+    EXPECT_EQ(normal.iterations, huge.iterations);
+    EXPECT_LE(normal.iterations, 2 * (o.de.max_generations));  // two frames at most
+  }
 }
 
 TEST(DeLocalReplanner, RangeTooShortIsReportedNotHidden) {

@@ -163,6 +163,36 @@ TEST(DifferentialEvolution, StopsAtGenerationLimit) {
   EXPECT_EQ(r.evaluations, 10u * 8u);  // initial population + 7 generations
 }
 
+TEST(DifferentialEvolution, TheCallersGiveUpEndsTheRunAtTheGenerationItNames) {
+  DeOptions o;
+  o.max_generations = 50;
+  o.population = 10;
+  std::vector<std::size_t> asked;
+  o.give_up = [&asked](std::size_t generations) {
+    asked.push_back(generations);
+    return generations >= 7;
+  };
+  auto de = make(5, -5.0, 5.0, o);
+  const DeResult r = de.minimise(rastrigin);
+  EXPECT_EQ(r.stop_reason, DeStopReason::GaveUp);
+  EXPECT_EQ(to_string(r.stop_reason), "gave up");
+  EXPECT_EQ(r.generations, 7u);
+  EXPECT_EQ(r.evaluations, 10u * 8u);                                 // initial population + 7 generations
+  EXPECT_EQ(asked, (std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7}));  // once a generation, none before the first
+  // A give-up that never answers yes leaves the run as it was without one.
+  DeOptions never = o;
+  never.give_up = [](std::size_t) { return false; };
+  DeOptions none = o;
+  none.give_up = {};
+  auto a = make(5, -5.0, 5.0, never);
+  auto b = make(5, -5.0, 5.0, none);
+  const DeResult ra = a.minimise(rastrigin), rb = b.minimise(rastrigin);
+  EXPECT_EQ(ra.stop_reason, DeStopReason::GenerationLimit);
+  EXPECT_EQ(ra.generations, 50u);
+  EXPECT_EQ(ra.best, rb.best);
+  EXPECT_EQ(ra.evaluations, rb.evaluations);
+}
+
 TEST(DifferentialEvolution, StopsOnTimeBudget) {
   DeOptions o;
   o.time_budget_s = 0.02;

@@ -32,6 +32,7 @@ TEST(PaperDe, IsAlgorithmOneWithTableOne) {
   EXPECT_EQ(o.de.tolerance, 0.01);  // Table 1's error target
   EXPECT_EQ(o.de.max_generations, 20'000u);
   EXPECT_EQ(o.de.stall_generations, 0u);  // the spread and the generation limit alone
+  EXPECT_EQ(o.give_up_generations, 0u);   // nor our give-up of a frame with nothing feasible
   EXPECT_FALSE(o.de.archive);
   EXPECT_EQ(o.initial_population, DeInitialPopulation::Uniform);
   EXPECT_EQ(o.waypoints, 10u);
@@ -55,6 +56,8 @@ TEST(PaperDe, AllOurAdditionsTogetherAreDe) {
   const DeLocalReplannerOptions ours;
   EXPECT_EQ(o.de.strategy, ours.de.strategy);
   EXPECT_EQ(o.de.stall_generations, ours.de.stall_generations);
+  EXPECT_EQ(o.de.max_generations, ours.de.max_generations);
+  EXPECT_EQ(o.give_up_generations, ours.give_up_generations);
   EXPECT_EQ(o.initial_population, ours.initial_population);
   EXPECT_EQ(o.polish_evaluations, ours.polish_evaluations);
   EXPECT_EQ(o.lattice_frame_budget_fraction, ours.lattice_frame_budget_fraction);

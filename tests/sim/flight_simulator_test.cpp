@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim_test_support.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
@@ -21,6 +23,33 @@ struct Scene {
 std::size_t column(const Trajectory& t, std::string_view name) {
   const auto it = std::find(t.extra_columns.begin(), t.extra_columns.end(), name);
   return static_cast<std::size_t>(it - t.extra_columns.begin());
+}
+
+TEST(FlightSimulator, ADecisionsCountOfZeroIsRefusedNamingTheOption) {
+  const Scene scene;
+  auto refusal = [&scene](SimulationOptions o) -> std::string {
+    try {
+      const FlightSimulator sim(scene.map, scene.vehicle, scene.weights, o);
+    } catch (const std::invalid_argument& e) { return e.what(); }
+    return {};
+  };
+  SimulationOptions no_goals;
+  no_goals.max_local_goal_tries = 0;
+  EXPECT_NE(refusal(no_goals).find("max_local_goal_tries"), std::string::npos) << refusal(no_goals);
+  SimulationOptions no_hold_goals;
+  no_hold_goals.hold_local_goal_tries = 0;
+  EXPECT_NE(refusal(no_hold_goals).find("hold_local_goal_tries"), std::string::npos) << refusal(no_hold_goals);
+  SimulationOptions less_work_in_a_hold;
+  less_work_in_a_hold.hold_work_scale = 0.5;
+  EXPECT_NE(refusal(less_work_in_a_hold).find("hold_work_scale"), std::string::npos) << refusal(less_work_in_a_hold);
+  SimulationOptions no_hold_expansions;
+  no_hold_expansions.hold_search_expansions = 0;
+  EXPECT_NE(refusal(no_hold_expansions).find("hold_search_expansions"), std::string::npos)
+      << refusal(no_hold_expansions);
+  SimulationOptions no_expansions;
+  no_expansions.decision_fallback_expansions = 0;
+  EXPECT_NE(refusal(no_expansions).find("decision_fallback_expansions"), std::string::npos) << refusal(no_expansions);
+  EXPECT_EQ(refusal(SimulationOptions{}), "");
 }
 
 TEST(FlightSimulator, FollowsAZigZagReferenceWithBoundedDeviation) {

@@ -5,13 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "uavplan/core/input_error.hpp"
 #include "uavplan/formats/trajectory_csv.hpp"
 #include "uavplan/local/de_local_replanner.hpp"
+#include "uavplan/planners/planner_factory.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/scenario_io/scenario_loader.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
@@ -94,6 +98,75 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+// Issue 34: with the clock cutting the DE replanner's lattice search at 0.3 s, the
+// demo's detour (`uavplan run -`, seeds 2-4) came out 29,251-30,116 instead of 31,006.5
+// under eight busy loops. Every stage of a decision is now bounded by a count, the clock
+// only a cap far above: the flight with the default budgets on a machine made busy is the
+// flight with budgets a thousand times larger. (An unoptimised build is 10-30 times
+// slower, so there the default caps could cut a stage: there the test is not run.)
+void expect_the_same_flight_busy_and_without_a_clock(const char* scene, const char* reference_csv,
+                                                     std::initializer_list<std::uint64_t> seeds) {
+  const Scenario scenario = load_scenario_file(fs::path(UAVPLAN_SOURCE_DIR) / scene);
+  const Trajectory reference = read_trajectory_csv(fs::path(UAVPLAN_TEST_DATA_DIR) / reference_csv);
+  const EquivalentDigitalMap map = planning_map(scenario);
+  auto fly = [&](const SimulationOptions& options, std::uint64_t seed) {
+    const FlightSimulator sim(map, scenario.vehicle, scenario.cost, options);
+    auto local = make_local_replanner("de");
+    auto fallback = make_global_planner("improved-sparse-astar");
+    return sim.run(reference.points, scenario.events, local.get(), fallback.get(), seed);
+  };
+  SimulationOptions unhurried;
+  unhurried.local_time_budget_s *= 1000.0;
+  unhurried.global_fallback_options.time_budget_s *= 1000.0;
+  for (std::uint64_t seed : seeds) {
+    SCOPED_TRACE(seed);
+    std::atomic<bool> busy{true};
+    std::vector<std::thread> loads;
+    for (int k = 0; k < 4; ++k) {
+      loads.emplace_back([&busy] {
+        volatile double x = 1.0;
+        while (busy.load(std::memory_order_relaxed)) x = x * 1.0000001;
+      });
+    }
+    const SimulationResult loaded = fly(SimulationOptions{}, seed);
+    busy = false;
+    for (std::thread& t : loads) t.join();
+    const SimulationResult alone = fly(unhurried, seed);
+    ASSERT_FALSE(loaded.replans.empty());
+    EXPECT_TRUE(loaded.success()) << loaded.reason;
+    ASSERT_EQ(loaded.replans.size(), alone.replans.size());
+    for (std::size_t i = 0; i < loaded.replans.size(); ++i) {
+      ASSERT_EQ(loaded.replans[i].attempts.size(), alone.replans[i].attempts.size());
+      for (std::size_t k = 0; k < loaded.replans[i].attempts.size(); ++k) {
+        const ReplanAttempt &a = loaded.replans[i].attempts[k], &b = alone.replans[i].attempts[k];
+        EXPECT_NE(a.stop_reason, "time budget");
+        EXPECT_EQ(a.evaluations, b.evaluations);
+        EXPECT_EQ(a.iterations, b.iterations);
+        EXPECT_EQ(a.detour_cost.total, b.detour_cost.total);
+      }
+    }
+    EXPECT_EQ(loaded.final_waypoints, alone.final_waypoints);
+    EXPECT_EQ(loaded.flown.points, alone.flown.points);
+  }
+}
+
+TEST(PaperScene, TheMountainsDecisionIsTheSameOnABusyMachineAsWithoutAClock) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "the default clock caps are set for an optimised build";
+#endif
+  expect_the_same_flight_busy_and_without_a_clock("scenarios/paper-mountain.yaml", "paper-mountain-reference.csv",
+                                                  {2u, 4u});
+}
+
+// The city's pop-up: DE's calls there evolved the longest (tens of thousands of
+// evaluations before the counts), so the clock met them first.
+TEST(PaperScene, TheCitysDecisionIsTheSameOnABusyMachineAsWithoutAClock) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "the default clock caps are set for an optimised build";
+#endif
+  expect_the_same_flight_busy_and_without_a_clock("scenarios/paper-urban.yaml", "paper-urban-reference.csv", {1u, 2u});
+}
 
 TEST(PaperScene, BuiltInMountainIsTheFileAndItsPopUpIsDetectedBySensor) {
   const Scenario builtin = builtin_paper_mountain();

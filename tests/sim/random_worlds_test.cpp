@@ -762,7 +762,7 @@ TEST(RandomWorlds, MissionsEndInADocumentedOutcomeWithAFlownVerdict) {
 nlohmann::json without_timing(nlohmann::json j) {
   if (j.is_object()) {
     for (const char* key : {"wall_time_s", "latency_s", "latency_mean_s", "latency_max_s", "call_latency_max_s",
-                            "decision_s", "decision_max_s", "late"})
+                            "decision_s", "decision_cpu_s", "decision_max_s", "late"})
       j.erase(key);
     for (auto& [k, v] : j.items()) v = without_timing(v);
   } else if (j.is_array()) {

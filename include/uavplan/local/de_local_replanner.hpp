@@ -34,6 +34,15 @@ enum class DeLatticeUse {
   WhenChordFailsOrDearer,
 };
 
+/// The lattice search of DE's rescue by default (DeLocalReplannerOptions::lattice_search):
+/// 3,000 expansions of a weighted sparse A* (f = g + 2 h).
+inline SparseAStarLocalReplannerOptions rescue_lattice_search() {
+  SparseAStarLocalReplannerOptions o;
+  o.search.heuristic_weight = 2.0;
+  o.node_budget = 3'000;
+  return o;
+}
+
 /// Tunables of the DE local replanner (docs/local-replanning.md). Lengths in metres.
 struct DeLocalReplannerOptions {
   /// Table 1's population, SHADE's adaptive F and CR (chosen by measurement over random
@@ -44,8 +53,26 @@ struct DeLocalReplannerOptions {
   /// setting was chosen on their detours are dearer on average, with a heavy tail, and a
   /// few fewer are found in the city, so they are options, not the default
   /// (docs/local-replanning.md, "SHADE's archive and a high starting CR" and "The map's
-  /// edge in the fitness"). The time budget and the seed are taken from the LocalProblem.
-  DeOptions de{.strategy = DeStrategy::Shade, .stall_generations = 40};
+  /// edge in the fitness"). The seed is taken from the LocalProblem, and so is the time
+  /// budget, a safety cap only: the work of a call is bounded by counts (here at most
+  /// `max_generations` generations of each evolution, so 40 + 40 x 150 = 6,040 evaluations;
+  /// the polish and the lattice search below have their own), so the same problem gives
+  /// the same detour on a quiet and on a loaded machine (docs/local-replanning.md, "A
+  /// decision's work bounded by counts"). The mountain's pop-up settles on the stall stop
+  /// at about 100 generations at the median (BM_DeReplan); the city's replans ran on to
+  /// 11,560 evaluations at the median and 37,000 at most (campaign seed 1), the slowest
+  /// decisions, and fewer generations cost DE its city wins (measured there).
+  DeOptions de{.strategy = DeStrategy::Shade, .max_generations = 150, .stall_generations = 40};
+  /// 0 = off. Otherwise an evolution that has evaluated no feasible candidate (by its
+  /// coarse fitness, DetourObjective::feasible_evaluations) after this many generations
+  /// ends there (DeStopReason::GaveUp), without the polish: in the city such a frame's
+  /// candidates cross buildings, an evaluation costs about 15 us against 4 us for a
+  /// feasible one, and the frames that found nothing were a decision's slowest work
+  /// (docs/local-replanning.md, "Decisions in time"). A count, so the same on any machine.
+  std::size_t give_up_generations = 20;
+  /// ... unless its best fitness still fell by more than this fraction over the last half
+  /// of those generations: a frame closing on a feasible detour evolves on.
+  double give_up_improvement = 0.01;
   DeInitialPopulation initial_population = DeInitialPopulation::Seeded;
   /// K intermediate waypoints, D = 2K (lateral and altitude offset each); K = 10 gives
   /// Table 1's D = 20. Fewer are used when the chord is too short for K + 1 legs of at
@@ -83,7 +110,9 @@ struct DeLocalReplannerOptions {
   /// steps, halved when a sweep finds nothing); 0 = pure DE.
   std::size_t polish_evaluations = 400;
   /// Fractions of the problem's time budget: evolution stops at the first, the polish at
-  /// the second; the rest is for the final validation.
+  /// the second; the rest is for the final validation. Safety caps far above the counts'
+  /// work (a call of the defaults takes about 10-40 ms against a 1 s budget in flight):
+  /// where a clock ends a stage, the result depends on the machine.
   double evolution_budget_fraction = 0.8;
   double polish_budget_fraction = 0.95;
   /// 0 = off. Otherwise, with the seeded start, the local sparse A* first gets this fraction
@@ -104,7 +133,15 @@ struct DeLocalReplannerOptions {
   DeLatticeUse lattice_use = DeLatticeUse::WhenChordFailsOrDearer;
   /// The local sparse A* whose detour the lattice frame (and the A* seeding above) starts
   /// from; its own options, so that it may search otherwise than the Table 2 baseline.
-  SparseAStarLocalReplannerOptions lattice_search{};
+  /// Its node budget (expansions, over its retries) is what bounds it, not the fractions
+  /// above: with the baseline's 2,000,000 a search that found no way round ran until the
+  /// clock cut it (0.3 of the budget left), so its answer, and the evolution after, moved
+  /// with the machine's load (issue 34: the demo's detour under eight busy loops). An
+  /// expansion costs about 7-12 us in the city, so a decision affords a few thousand; the
+  /// search is weighted (f = g + 2 h): it reaches a way round within them where plain A*
+  /// needed 10,000-20,000, and evolution and the pull then straighten what the weight
+  /// costs (docs/local-replanning.md, "Decisions bounded by counts").
+  SparseAStarLocalReplannerOptions lattice_search = rescue_lattice_search();
   /// DE's certified detour pulled taut afterwards with the global planners' shortcut and
   /// waypoint relaxation (taut_detour.hpp), in what is left of the time budget; kept only
   /// when the validator certifies the joined detour and its J is lower, otherwise DE's
@@ -127,7 +164,8 @@ struct DeAdditions {
   bool shade = false;      ///< "+shade": SHADE's adaptive F and CR instead of rand/1/bin
   bool rescue = false;     ///< "+rescue": the lattice frame when the chord frame fails or is dearer
   bool finalists = false;  ///< "+finalists": the validator judges the 8 fittest, not the best alone
-  bool stall = false;      ///< "+stall": stop after 40 generations without a 1e-4 gain
+  bool stall = false;      ///< "+stall": our stops: 40 generations without a 1e-4 gain, the
+                           ///< count of generations, a frame with nothing feasible given up
   bool taut = false;       ///< "+taut": the certified detour pulled taut (taut_pull)
 };
 

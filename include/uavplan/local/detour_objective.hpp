@@ -4,6 +4,7 @@
 // built from these; nothing here changes what it does.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -145,8 +146,14 @@ class DetourObjective {
   DetourObjective(const LocalProblem& p, const DetourEncoding& frame, const DeLocalReplannerOptions& o);
 
   double operator()(std::span<const double> x, double cutoff);
+  /// Candidates evaluated in full with no violation (by this coarse fitness) so far; one
+  /// cut off at its parent's cost is not known to be feasible and is not counted.
+  std::size_t feasible_evaluations() const noexcept { return feasible_; }
+  /// The least fitness returned so far (+infinity before the first).
+  double best_fitness() const noexcept { return best_; }
 
  private:
+  double evaluate(std::span<const double> x, double cutoff);
   double penalty(double violation) const noexcept { return violation > 0.0 ? offset_ + weight_ * violation : 0.0; }
   void sample_leg(const Vec3& a, const Vec3& b, bool include_end, double& exposure, double& violation);
   std::optional<Vec3> fillet_middle(const Vec3& a, const Vec3& b, const Vec3& c, const CornerExtent& e) const;
@@ -178,6 +185,8 @@ class DetourObjective {
   double angle_m_ = 1000.0;
   double margin_m_ = 5.0;
   double offset_ = 0.0;
+  std::size_t feasible_ = 0;
+  double best_ = std::numeric_limits<double>::infinity();
 };
 
 /// The validator's verdict on approach_from + detour + depart_to, exactly as the local

@@ -70,9 +70,15 @@ struct DeOptions {
   std::uint64_t seed = 1;
   /// Polled with the clock; a request ends the run as TimeBudget.
   StopToken stop{};
+  /// The caller's reason to stop (not in the paper; empty = none): asked after every
+  /// completed generation with the number completed; true ends the run as GaveUp. A count
+  /// the objective keeps, not the clock, so the run stays the same on any machine (the DE
+  /// replanner gives up a frame in which no candidate has been feasible).
+  using GiveUp = std::function<bool(std::size_t generations)>;
+  GiveUp give_up{};
 };
 
-enum class DeStopReason { Converged, Stalled, GenerationLimit, TimeBudget };
+enum class DeStopReason { Converged, Stalled, GenerationLimit, TimeBudget, GaveUp };
 std::string_view to_string(DeStopReason reason) noexcept;
 
 struct DeResult {
@@ -116,7 +122,8 @@ class DeRandom {
 /// bounces back: it is redrawn uniformly between the bound it crossed and the base
 /// vector's component (which is inside), so the search stays in the box without piling
 /// members onto its faces. NaN costs count as +infinity.
-/// Stops on convergence, the generation limit or the time budget, whichever comes first.
+/// Stops on convergence, the generation limit, the caller's give_up or the time budget,
+/// whichever comes first.
 /// The generation loop does not allocate. Deterministic under a seed (time budget aside).
 class DifferentialEvolution {
  public:

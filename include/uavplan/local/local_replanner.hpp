@@ -37,6 +37,11 @@ struct LocalProblem {
   /// Widens a replanner's search window (DE: its automatic lateral bound) when retrying
   /// from a hold after a normal attempt failed.
   double window_scale = 1.0;
+  /// Multiplies the counts that bound a replanner's work (DE: its generations, the give-up
+  /// of a frame with nothing feasible, the lattice search's expansions) when retrying from
+  /// a hold, where the vehicle loiters in a validated circle and a retry may search longer
+  /// than a decision in flight. Below 1 (or not finite) reads as 1.
+  double work_scale = 1.0;
   /// A stop request ends the attempt as the time budget would (status Budget).
   StopToken stop{};
 };

@@ -123,6 +123,8 @@ struct CampaignFlight {
   /// from a hold (made while it loiters in a validated circle), seconds.
   double replan_decision_max_s = 0.0;
   double hold_retry_decision_max_s = 0.0;
+  /// The most thread CPU time of a replan decision (ReplanRecord::decision_cpu_s), seconds.
+  double replan_decision_cpu_max_s = 0.0;
   /// Replan decisions that took longer than their budget (ReplanRecord::late).
   std::size_t late_decisions = 0;
   /// Sum of the accepted detours' J, and of the parts of the plan they replaced.

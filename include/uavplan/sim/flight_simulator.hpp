@@ -70,11 +70,12 @@ struct SimulationOptions {
   /// remaining plan than this fraction of the remaining plan's length, although the plan
   /// stays feasible.
   double exposure_threshold_fraction = 0.05;
-  /// Wall-clock budget handed to the local replanner per attempt, seconds. A cap, not a
-  /// target: DE normally stops first on stall or convergence (tens of milliseconds on the
-  /// paper scenes), so the same seed gives the same detour whatever the machine's load. A
-  /// tighter budget trades that reproducibility for a hard latency bound.
-  double local_time_budget_s = 1.0;
+  /// Wall-clock budget handed to the local replanner per attempt, seconds. A safety cap,
+  /// not a target: DE's counts end every stage first (tens of milliseconds on the paper
+  /// scenes), and the cap sits far above them (it was 1 s, which a machine loaded ten
+  /// times over its cores met), so the same seed gives the same detour whatever the
+  /// machine's load. A tighter budget trades that reproducibility for a hard latency bound.
+  double local_time_budget_s = 10.0;
   /// Wall-clock budget of one whole decision (a replan: every local call and the global
   /// fallback; a retry from a hold likewise), seconds; zero (or not finite): none, each
   /// call has its own budget only. No replanner call starts once it is spent, and a call
@@ -85,8 +86,27 @@ struct SimulationOptions {
   /// so a tight budget turns holds into returns sooner. Like local_time_budget_s it trades
   /// reproducibility for a latency bound.
   double decision_budget_s = 0.0;
-  /// Local goals tried, each one waypoint farther than the last, before giving up locally.
-  std::size_t max_local_goal_tries = 4;
+  /// Local goals tried (one local replanner call each), each one waypoint farther than the
+  /// last, before giving up locally and asking the global fallback (the mission goal is
+  /// always the last of them). A count, so that a decision's work is bounded on any
+  /// machine (docs/local-replanning.md, "Decisions in time"). At least 1.
+  std::size_t max_local_goal_tries = 2;
+  /// Local goals a retry from a hold tries from each exit (the mission goal the last of
+  /// them): the retry is made while the vehicle loiters in a validated circle, so it may
+  /// afford the farther goals that a decision in flight leaves out (4, as every decision
+  /// had before the counts; docs/local-replanning.md, "Decisions in time"). At least 1.
+  std::size_t hold_local_goal_tries = 4;
+  /// 0 = off. Otherwise a farther local goal is tried only while the decision's local
+  /// calls so far have used fewer objective evaluations than this (LocalResult::evaluations:
+  /// DE's, or the nodes the local sparse A* generated): a call that failed after its whole
+  /// evolution leaves the rest to the fallback and the contingency, one that failed at once
+  /// (an endpoint no detour can pass) does not. A failed DE call in the city is the dearest
+  /// part of a decision (its candidates cross buildings: about 15 us an evaluation against
+  /// 4 us), and two of them make the p99; at 6,000 the city's p99 fell from about 190 to
+  /// 143 ms of CPU, but 3 of its 166 flights that reached the goal turned back instead
+  /// (campaign seed 1), so it is not the default (docs/local-replanning.md, "Decisions in
+  /// time").
+  std::size_t decision_local_evaluations = 0;
   /// A local goal must lie this far (horizontally) outside the new obstacle's footprint;
   /// zero: l_min.
   double influence_margin_m = 0.0;
@@ -97,7 +117,24 @@ struct SimulationOptions {
   /// global planner (if one is given).
   bool global_fallback = true;
   /// The last resorts off: a decision in flight (PlannerOptions::last_resorts).
-  PlannerOptions global_fallback_options{10.0, 2'000'000, {}, false};
+  /// Its clock (60 s; it was 10 s) is a safety cap: the counts (the node budget here,
+  /// decision_fallback_expansions, hold_search_expansions) are what end its searches.
+  PlannerOptions global_fallback_options{60.0, 2'000'000, {}, false};
+  /// Expansions of the global fallback's search within a replan decision (its node budget
+  /// there, over its retries; the way back keeps global_fallback_options'). What bounds it:
+  /// the 60 s clock stays a safety cap far above. Measured on campaign seed 1, the
+  /// fallbacks that found a way needed 7,000-18,500 expansions on the mountain (50-380 ms),
+  /// beyond a decision's means; what a decision can afford finds the short ones, and the
+  /// hold answers the rest, its retries searching with hold_search_expansions (1,000 and
+  /// 500 ended every flight of campaign seed 1 the same; 500 takes 6 ms off a failed
+  /// decision). At least 1 (turn the fallback off with global_fallback).
+  std::size_t decision_fallback_expansions = 500;
+  /// Expansions the lattice planners share over every exit of one retry from a hold
+  /// (global_fallback_options' clock shares its 60 s the same way, and stays a safety cap:
+  /// with the clock alone a loaded machine's retries ended otherwise). The searches of
+  /// the paper scenes' holds that found a way used at most 50,000 (campaign seed 1).
+  /// At least 1.
+  std::size_t hold_search_expansions = 200'000;
   /// SPEC §4.1: when no feasible continuation is found, hold in a validated loiter (or,
   /// where no hold fits, turn back to the start), and keep retrying from the hold.
   bool contingency = true;
@@ -110,6 +147,10 @@ struct SimulationOptions {
   std::size_t max_hold_retries = 3;
   /// Retries from a hold ask the local replanner for a window this many times wider.
   double hold_window_scale = 2.0;
+  /// And for this many times its counts of work (LocalProblem::work_scale): a retry is made
+  /// while the vehicle loiters safely and is reported apart (hold_retry_decision_max_s), so
+  /// it may search as a decision in flight cannot afford to. At least 1.
+  double hold_work_scale = 10.0;
   /// Polled every step and handed to every replanning call (local and fallback): a
   /// request ends the flight early, as the simulated-time limit would (MissionStatus
   /// TimeLimit, a reason that says it was stopped).
@@ -200,6 +241,9 @@ struct ReplanRecord {
   /// Wall time of the whole decision: choosing the detour start, every attempt, the
   /// checks of the spliced plan, and the contingency taken when every attempt failed.
   double decision_s = 0.0;
+  /// The same decision's CPU time on the thread that made it (0 where the system keeps
+  /// none): on a loaded machine the wall time also counts the waits for a core.
+  double decision_cpu_s = 0.0;
   std::size_t iterations = 0;
   CostBreakdown detour_cost;
   CostBreakdown replaced_cost;  ///< the part of the old plan it replaced, on the new map
@@ -269,6 +313,12 @@ struct SimulationResult {
   double slowest_replan_decision_s() const noexcept {
     double s = 0.0;
     for (const ReplanRecord& r : replans) s = std::max(s, r.decision_s);
+    return s;
+  }
+  /// The most CPU time of a replan decision (ReplanRecord::decision_cpu_s).
+  double slowest_replan_decision_cpu_s() const noexcept {
+    double s = 0.0;
+    for (const ReplanRecord& r : replans) s = std::max(s, r.decision_cpu_s);
     return s;
   }
   /// The longest retry from a hold (ContingencyRecord::decision_s): made while the
