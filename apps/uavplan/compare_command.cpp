@@ -79,7 +79,7 @@ struct CompareOptions {
   std::string out = "compare";
   bool plan_once = false;
   double global_budget_s = 60.0;
-  double local_budget_s = 10.0;
+  double local_budget_s = 1.0;
   // Figures: DIR/<scene>-comparison.png, the first seed of each method side by side.
   bool plot = false;
   bool ablation = false;
@@ -409,8 +409,8 @@ void add_compare_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--global-budget", options->global_budget_s,
                   "wall-clock budget of one global plan, seconds (default 60)");
   cmd->add_option("--local-budget", options->local_budget_s,
-                  "wall-clock cap of one local replanning call, seconds (default 10; counts bound DE's work "
-                  "far below it, so results do not depend on the load; smaller values bound "
+                  "wall-clock cap of one local replanning call, seconds (default 1; DE usually stops "
+                  "earlier on stall, so results do not depend on the load; smaller values bound "
                   "latency harder but can cut DE short)");
   cmd->callback([options, &context, cmd] {
     std::string command = "uavplan compare";

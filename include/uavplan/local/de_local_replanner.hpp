@@ -68,7 +68,8 @@ struct DeLocalReplannerOptions {
   /// ends there (DeStopReason::GaveUp), without the polish: in the city such a frame's
   /// candidates cross buildings, an evaluation costs about 15 us against 4 us for a
   /// feasible one, and the frames that found nothing were a decision's slowest work
-  /// (docs/local-replanning.md, "Decisions in time"). A count, so the same on any machine.
+  /// (docs/local-replanning.md, "A decision's work bounded by counts"). A count, so the
+  /// same on any machine.
   std::size_t give_up_generations = 20;
   /// ... unless its best fitness still fell by more than this fraction over the last half
   /// of those generations: a frame closing on a feasible detour evolves on.
@@ -140,7 +141,7 @@ struct DeLocalReplannerOptions {
   /// expansion costs about 7-12 us in the city, so a decision affords a few thousand; the
   /// search is weighted (f = g + 2 h): it reaches a way round within them where plain A*
   /// needed 10,000-20,000, and evolution and the pull then straighten what the weight
-  /// costs (docs/local-replanning.md, "Decisions bounded by counts").
+  /// costs (docs/local-replanning.md, "A decision's work bounded by counts").
   SparseAStarLocalReplannerOptions lattice_search = rescue_lattice_search();
   /// DE's certified detour pulled taut afterwards with the global planners' shortcut and
   /// waypoint relaxation (taut_detour.hpp), in what is left of the time budget; kept only

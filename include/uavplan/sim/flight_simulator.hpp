@@ -94,7 +94,8 @@ struct SimulationOptions {
   /// Local goals a retry from a hold tries from each exit (the mission goal the last of
   /// them): the retry is made while the vehicle loiters in a validated circle, so it may
   /// afford the farther goals that a decision in flight leaves out (4, as every decision
-  /// had before the counts; docs/local-replanning.md, "Decisions in time"). At least 1.
+  /// had before the counts; docs/local-replanning.md, "A decision's work bounded by
+  /// counts"). At least 1.
   std::size_t hold_local_goal_tries = 4;
   /// 0 = off. Otherwise a farther local goal is tried only while the decision's local
   /// calls so far have used fewer objective evaluations than this (LocalResult::evaluations:
