@@ -7,13 +7,15 @@
 //
 //   uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]
 //                       [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]
-//                       [--loose-range F]
+//                       [--loose-range F] [--loose-range-always F]
 //
 // Defaults: the refined planner's options (--cell-z: the duplicate cell's height, metres). Prints the pairs over 1.02 x
-// the peer, the ones only the peer solved, and one summary line: median and worst ratio, CPU time per plan.
-// --loose-range F (> 1) also plans each pair with F x its range and keeps that path when it is cheaper and the
-// validator certifies it against the true range: the search prunes by the lattice path's length, which the
-// relaxation then shortens (docs/performance.md, "Measured again with the last resorts", pair 72).
+// the peer, the ones only the peer solved, and one summary line: median and worst ratio, CPU time per plan (median,
+// p99, mean), and in how many plans a search met the range and the second plan was kept.
+// --loose-range F is the planner's loose_range_factor (1 = off): a second plan at F x the range only where a search
+// of the first dropped a child by the range. --loose-range-always F (> 1), the experiment before it, switches that
+// off and plans every pair again at F x its range outside the planner, keeping that path when it is cheaper and the
+// validator certifies it against the true range (docs/performance.md, "Measured again with the last resorts").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -39,10 +42,13 @@ namespace {
 
 using namespace uavplan;
 
+// How the planner's reason starts when its second plan, at the loosened range, was kept.
+constexpr std::string_view loose_reason = "planned again with l_max loosened";
+
 constexpr const char* usage =
     "usage: uavplan_pairs_sweep SCENARIO.yaml PAIRS.json [--weight W] [--climb-branches N]\n"
     "                           [--heading-branches N] [--relax 0|1] [--lazy 0|1] [--cell-z M]\n"
-    "                           [--loose-range F]\n";
+    "                           [--loose-range F] [--loose-range-always F]\n";
 
 double number(std::string_view flag, const char* text) {
   char* end = nullptr;
@@ -67,7 +73,7 @@ bool switch_value(std::string_view flag, double v) {
 
 struct SweepOptions {
   ImprovedSparseAStarOptions planner = refined_sparse_astar_options();
-  double loose_range = 1.0;  ///< 1: one search per pair at its range
+  double loose_range_always = 1.0;  ///< 1: no plan outside the planner
 };
 
 SweepOptions parse_options(int argc, char** argv) {
@@ -93,7 +99,11 @@ SweepOptions parse_options(int argc, char** argv) {
       o.search.cell_z_m = v;
     } else if (flag == "--loose-range") {
       if (!(v >= 1.0 && v <= 10.0)) throw InputError("", "--loose-range", "must be in [1, 10]");
-      sweep.loose_range = v;
+      o.loose_range_factor = v;
+    } else if (flag == "--loose-range-always") {
+      if (!(v >= 1.0 && v <= 10.0)) throw InputError("", "--loose-range-always", "must be in [1, 10]");
+      sweep.loose_range_always = v;
+      o.loose_range_factor = 1.0;
     } else {
       throw InputError("", std::string(flag), "unknown option");
     }
@@ -112,6 +122,12 @@ PlanResult with_loose_range(ImprovedSparseAStar& planner, const PlanningProblem&
   const TrajectoryValidator& v = pb.validator;
   l.verdict = v.validate(v.path_of(l.trajectory.points), pb.max_range_m);
   return l.feasible() ? l : r;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / double(v.size());
 }
 
 nlohmann::json read_pairs_run(const std::string& file) {
@@ -154,7 +170,7 @@ int run(int argc, char** argv) {
                             {.count = stored["pairs"].size(), .seed = stored["seed"].get<std::uint64_t>()});
   ImprovedSparseAStar planner(options);
   std::vector<double> ratios, cpu;
-  int only_peer = 0;
+  int only_peer = 0, range_met = 0, loose_kept = 0;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const EndpointPair& p = pairs[i];
     const PlanningProblem pb{*map,
@@ -165,7 +181,13 @@ int run(int argc, char** argv) {
                              p.goal,
                              scenario.vehicle.resolved_max_range_m(p.start, p.goal)};
     const std::clock_t c0 = std::clock();
-    const PlanResult r = with_loose_range(planner, pb, sweep.loose_range, planner.plan(pb, {.time_budget_s = 60.0}));
+    PlanResult first = planner.plan(pb, {.time_budget_s = 60.0});
+    range_met += first.stats.nodes_range_pruned > 0 ? 1 : 0;
+    if (first.reason.starts_with(loose_reason)) {
+      ++loose_kept;
+      std::printf("pair %zu: the loosened range's plan kept (%s)\n", i, first.reason.c_str());
+    }
+    const PlanResult r = with_loose_range(planner, pb, sweep.loose_range_always, std::move(first));
     cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
     const nlohmann::json peer = stored["pairs"][i].value("best_feasible_peer_J", nlohmann::json());
     if (!peer.is_number()) continue;
@@ -178,17 +200,14 @@ int run(int argc, char** argv) {
     if (ratios.back() > 1.02) std::printf("pair %zu: ratio %.3f\n", i, ratios.back());
   }
   std::printf(
-      "weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d, loose range %.3f: "
-      "%zu compared, %d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, mean %.4f s\n",
+      "weight %.2f, climb branches %d, heading branches %d, shortcut and relax %d, lazy %d, loose range %.4g, "
+      "always %.4g: %zu compared, %d only the peer solved; ratio median %.4f, worst %.4f; CPU per plan median %.4f s, "
+      "p99 %.4f s, mean %.4f s; the range met in %d plans, the loosened plan kept in %d\n",
       options.search.heuristic_weight, options.search.climb_branches, options.search.heading_branches,
-      options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, sweep.loose_range, ratios.size(),
-      only_peer, interpolated_quantile(ratios, 0.5),
+      options.relax_waypoints ? 1 : 0, options.search.lazy_edge_checks ? 1 : 0, options.loose_range_factor,
+      sweep.loose_range_always, ratios.size(), only_peer, interpolated_quantile(ratios, 0.5),
       ratios.empty() ? std::nan("") : *std::max_element(ratios.begin(), ratios.end()), interpolated_quantile(cpu, 0.5),
-      cpu.empty() ? 0.0 : [&] {
-        double s = 0;
-        for (double c : cpu) s += c;
-        return s / double(cpu.size());
-      }());
+      interpolated_quantile(cpu, 0.99), mean(cpu), range_met, loose_kept);
   return 0;
 }
 

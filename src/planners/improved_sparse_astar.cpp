@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "uavplan/core/deadline.hpp"
 #include "uavplan/core/trajectory.hpp"
@@ -135,13 +138,59 @@ std::vector<Vec3> subdivide(const PlanningProblem& pb, const std::vector<Vec3>& 
   return out;
 }
 
+/// A path between the stages, with the validator's count of its violations.
+struct StagedPath {
+  std::vector<Vec3> points;
+  std::size_t violations;
+};
+
+/// Every stage checks the constraints it touches, but the validator has the last word on
+/// the whole flyable path: a stage's output replaces the current path only when it is
+/// not worse, so a feasible path is never traded for an infeasible one.
+void adopt(const PlanningProblem& pb, StagedPath& path, std::vector<Vec3> next) {
+  const std::size_t v = pb.validator.validate(next, pb.max_range_m).violations.size();
+  if (v <= path.violations) {
+    path.points = std::move(next);
+    path.violations = v;
+  }
+}
+
+/// Stages (a), (b) and (b+) as `o` switches them on.
+void improve_before_secondary(const ImprovedSparseAStarOptions& o, const PlanningProblem& pb, StagedPath& path) {
+  if (o.extract_feature_points) adopt(pb, path, keep_feature_points(pb, path.points, o.feature_tolerance_m));
+  if (o.reject_redundant_points) {
+    std::vector<Vec3> next = path.points;
+    ImprovedSparseAStar::reject_redundant_points(pb, next);
+    adopt(pb, path, std::move(next));
+  }
+  if (o.shortcut || o.relax_waypoints) {
+    std::vector<Vec3> next = path.points;
+    if (o.shortcut) shortcut_path(pb, next);
+    if (o.relax_waypoints) relax_waypoints(pb, next, o.relaxation);
+    // The stage lowers the polyline's J; what is reported is the flyable path's.
+    const double before = pb.cost.evaluate(pb.validator.path_of(path.points)).total;
+    const double after = pb.cost.evaluate(pb.validator.path_of(next)).total;
+    if (after < before) adopt(pb, path, std::move(next));
+  }
+}
+
+/// Stage (c), when `o` switches it on.
+void secondary_stage(const ImprovedSparseAStarOptions& o, const PlanningProblem& pb, StagedPath& path) {
+  if (!o.secondary_optimisation) return;
+  std::vector<Vec3> next = path.points;
+  ImprovedSparseAStar::secondary_optimisation(pb, next, o.follow_terrain, o.terrain_clearance_m,
+                                              o.terrain_follow_max_cost_increase);
+  adopt(pb, path, std::move(next));
+}
+
 }  // namespace
 
 ImprovedSparseAStar::ImprovedSparseAStar(ImprovedSparseAStarOptions options)
     : options_(options), sparse_(options.search) {
   if (!(options_.feature_tolerance_m >= 0.0) || !(options_.terrain_clearance_m >= 0.0) ||
-      !(options_.terrain_follow_max_cost_increase >= 0.0)) {
-    throw std::invalid_argument("improved sparse A*: tolerances must be non-negative");
+      !(options_.terrain_follow_max_cost_increase >= 0.0) || !(options_.loose_range_factor >= 0.0) ||
+      !std::isfinite(options_.loose_range_factor)) {
+    throw std::invalid_argument("improved sparse A*: tolerances and loose_range_factor must be non-negative");
   }
   const PathRelaxationOptions& r = options_.relaxation;
   if (!(r.initial_step_fraction > 0.0) || !(r.min_step_fraction > 0.0) || r.max_passes < 0) {
@@ -164,6 +213,7 @@ std::vector<PlannerParameter> ImprovedSparseAStar::parameters() const {
   params.push_back({"follow_terrain", options_.follow_terrain ? 1.0 : 0.0});
   params.push_back({"terrain_clearance_m", options_.terrain_clearance_m});
   params.push_back({"terrain_follow_max_cost_increase", options_.terrain_follow_max_cost_increase});
+  params.push_back({"loose_range_factor", options_.loose_range_factor});
   return params;
 }
 
@@ -241,43 +291,50 @@ PlanResult ImprovedSparseAStar::plan(const PlanningProblem& problem, const Plann
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result = sparse_.plan(problem, options);
   if (!result.found()) return result;
-
-  // Every stage checks the constraints it touches, but the validator has the last word on
-  // the whole flyable path: a stage's output replaces the current path only when it is
-  // not worse, so a feasible path is never traded for an infeasible one.
-  std::vector<Vec3> q = result.trajectory.points;
-  std::size_t violations = result.verdict.violations.size();
-  auto adopt = [&](std::vector<Vec3> next) {
-    const std::size_t v = problem.validator.validate(next, problem.max_range_m).violations.size();
-    if (v <= violations) {
-      q = std::move(next);
-      violations = v;
-    }
-  };
-  if (options_.extract_feature_points) adopt(keep_feature_points(problem, q, options_.feature_tolerance_m));
-  if (options_.reject_redundant_points) {
-    std::vector<Vec3> next = q;
-    reject_redundant_points(problem, next);
-    adopt(std::move(next));
+  StagedPath path{result.trajectory.points, result.verdict.violations.size()};
+  improve_before_secondary(options_, problem, path);
+  secondary_stage(options_, problem, path);
+  finish_plan_result(problem, std::move(path.points), result);
+  if (options_.loose_range_factor > 1.0 && result.stats.nodes_range_pruned > 0) {
+    replan_with_loose_range(problem, options, seconds_since(t0), result);
   }
-  if (options_.shortcut || options_.relax_waypoints) {
-    std::vector<Vec3> next = q;
-    if (options_.shortcut) shortcut_path(problem, next);
-    if (options_.relax_waypoints) relax_waypoints(problem, next, options_.relaxation);
-    // The stage lowers the polyline's J; what is reported is the flyable path's.
-    const double before = problem.cost.evaluate(problem.validator.path_of(q)).total;
-    const double after = problem.cost.evaluate(problem.validator.path_of(next)).total;
-    if (after < before) adopt(std::move(next));
-  }
-  if (options_.secondary_optimisation) {
-    std::vector<Vec3> next = q;
-    secondary_optimisation(problem, next, options_.follow_terrain, options_.terrain_clearance_m,
-                           options_.terrain_follow_max_cost_increase);
-    adopt(std::move(next));
-  }
-  finish_plan_result(problem, std::move(q), result);
   result.stats.wall_time_s = seconds_since(t0);
   return result;
+}
+
+void ImprovedSparseAStar::replan_with_loose_range(const PlanningProblem& problem, const PlannerOptions& options,
+                                                  double seconds_used, PlanResult& first) {
+  PlannerOptions rest = options;
+  rest.time_budget_s -= seconds_used;
+  rest.node_budget -= std::min(rest.node_budget, first.stats.nodes_expanded);
+  // The first plan found a path: a loosened lattice that finds none proves nothing.
+  rest.last_resorts = false;
+  if (!(rest.time_budget_s > 0.0) || rest.node_budget == 0 || options.stop.stop_requested()) return;
+  PlanningProblem loose = problem;
+  loose.max_range_m = options_.loose_range_factor * problem.max_range_m;
+  PlanResult second = sparse_.plan(loose, rest);
+  first.stats.nodes_expanded += second.stats.nodes_expanded;
+  first.stats.nodes_generated += second.stats.nodes_generated;
+  first.stats.nodes_refused += second.stats.nodes_refused;
+  first.stats.open_peak = std::max(first.stats.open_peak, second.stats.open_peak);
+  if (!second.found() || options.stop.stop_requested()) return;
+  StagedPath path{second.trajectory.points, second.verdict.violations.size()};
+  improve_before_secondary(options_, loose, path);
+  // From here on the true range: the relaxed path must fit it, and stage (c) keeps it so.
+  if (!problem.validator.validate(path.points, problem.max_range_m).feasible()) return;
+  path.violations = 0;
+  secondary_stage(options_, problem, path);
+  // The one validator, against the true range, has the last word (finish_plan_result).
+  finish_plan_result(problem, std::move(path.points), second);
+  if (!second.feasible() || (first.feasible() && !(second.cost.total < first.cost.total))) return;
+  second.stats = first.stats;
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "planned again with l_max loosened to %.4g x (%zu children of the first plan dropped by the range): "
+                "cheaper, certified against the true l_max",
+                options_.loose_range_factor, first.stats.nodes_range_pruned);
+  second.reason = buf;
+  first = std::move(second);
 }
 
 }  // namespace uavplan

@@ -110,6 +110,8 @@ bool set_improved(ImprovedSparseAStarOptions& o, const ParameterValue& v) {
     o.terrain_clearance_m = v.non_negative();
   else if (n == "terrain_follow_max_cost_increase")
     o.terrain_follow_max_cost_increase = v.non_negative();
+  else if (n == "loose_range_factor")
+    o.loose_range_factor = v.non_negative();
   else
     return false;
   return true;

@@ -14,6 +14,10 @@ ImprovedSparseAStarOptions refined_sparse_astar_options() {
   o.search.climb_branches = 9;
   o.shortcut = true;
   o.relax_waypoints = true;
+  // The middle of the factors 1.06-1.3 that bring mountain pair 72 of the random pairs from
+  // 2.5 % over OMPL's best to 0.2 % (docs/performance.md, "The range-limited pair"); 1.05
+  // does not, since the loosened search is as uneven in l_max as the first.
+  o.loose_range_factor = 1.1;
   return o;
 }
 

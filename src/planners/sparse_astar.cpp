@@ -103,6 +103,8 @@ class SparseSearchProblem {
     return heuristic_scale_ * remaining_m(s.p);
   }
   bool is_goal(const State& s) const noexcept { return s.goal; }
+  /// Children dropped by the range bound so far (the goal leg included).
+  std::size_t range_pruned() const noexcept { return range_pruned_; }
 
   /// Lazy edge checks: the validator's checks of the edge that reached s, deferred from
   /// try_heading. A refused edge frees its cell for a later successor.
@@ -188,7 +190,10 @@ class SparseSearchProblem {
       // is a drop, so only the cost depends on the order (callgrind: 0.3-3 % of a plan).
       const double known = known_g(key_of(child, heading));
       if (s.g + pb_.cost.lower_bound(s.p, child) >= known) continue;
-      if (length + remaining_m(child) > pb_.max_range_m) continue;
+      if (length + remaining_m(child) > pb_.max_range_m) {
+        ++range_pruned_;
+        continue;
+      }
       // The end point alone rejects most bad children before the sampled segment check.
       if (!s_.lazy && (!v.point_ok(child) || !v.segment_ok(s.p, child))) continue;
       // Costed at once even when lazy: queued at a lower bound of the cost instead, the
@@ -210,7 +215,11 @@ class SparseSearchProblem {
   void try_goal_leg(const State& s, Emit& emit) const {
     const Vec3& g = pb_.goal;
     const double leg = (g - s.p).norm();
-    if (leg > s_.goal_radius_m || s.length_m + leg > pb_.max_range_m) return;
+    if (leg > s_.goal_radius_m) return;
+    if (s.length_m + leg > pb_.max_range_m) {
+      ++range_pruned_;
+      return;
+    }
     const TrajectoryValidator& v = pb_.validator;
     if (!v.climb_ok(s.p, g)) return;
     if (!s.free_heading && !v.corner_ok(s.from, s.p, g)) return;
@@ -225,6 +234,8 @@ class SparseSearchProblem {
   const SparseSetup& s_;
   const CostToGoGrid* cost_to_go_;
   double heuristic_scale_;  ///< w x w1: the heuristic is this times a length bound
+  // The core holds its problem const; the count is a statistic the search never reads.
+  mutable std::size_t range_pruned_ = 0;
 };
 
 void check_options(const SparseAStarOptions& o) {
@@ -289,10 +300,11 @@ std::string format_m(double v) {
   return buf;
 }
 
-/// One search on the lattice `lattice` describes.
+/// One search on the lattice `lattice` describes; adds the children it dropped by the range
+/// bound to `range_pruned`.
 SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const SparseAStarOptions& lattice,
                                          const CostToGoGrid* cost_to_go, const SearchLimits& limits,
-                                         BestFirstSearch<SparseSearchProblem>& search) {
+                                         BestFirstSearch<SparseSearchProblem>& search, std::size_t& range_pruned) {
   const SparseSetup setup = make_setup(lattice, problem);
   const SparseSearchProblem search_problem(problem, setup, cost_to_go);
   SparseState start{problem.start, problem.start, setup.base_heading_rad, 0.0, 0.0, true, false};
@@ -304,7 +316,9 @@ SearchResult<SparseState> search_lattice(const PlanningProblem& problem, const S
       start.free_heading = false;
     }
   }
-  return search.run(search_problem, start, limits);
+  auto found = search.run(search_problem, start, limits);
+  range_pruned += search_problem.range_pruned();
+  return found;
 }
 
 /// The straight flight start -> goal, certified by the validator: every rule of SPEC §4 on
@@ -557,7 +571,8 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
   limits.max_expansions = options.node_budget;
   limits.max_seconds = seconds_left();
   limits.stop = options.stop;
-  auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search);
+  std::size_t range_pruned = 0;
+  auto found = search_lattice(problem, options_, cost_to_go, limits, workspace_->search, range_pruned);
   std::vector<std::vector<SparseState>> partials;
   if (!found.closest_path.empty()) partials.push_back(found.closest_path);
   // Further searches after an exhausted one (lazy -> eager, the finer climb fan, the fan
@@ -572,7 +587,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     SearchLimits rest = limits;
     rest.max_expansions -= std::min(rest.max_expansions, found.stats.expanded);
     rest.max_seconds = seconds_left();
-    auto next = search_lattice(problem, lattice, grid_for(lattice), rest, workspace_->search);
+    auto next = search_lattice(problem, lattice, grid_for(lattice), rest, workspace_->search, range_pruned);
     tried.push_back(lattice_name(lattice));
     if (!next.closest_path.empty()) partials.push_back(std::move(next.closest_path));
     next.stats.expanded += found.stats.expanded;
@@ -597,6 +612,7 @@ PlanResult SparseAStar::plan(const PlanningProblem& problem, const PlannerOption
     result.stats.nodes_expanded = found.stats.expanded;
     result.stats.nodes_generated = found.stats.generated;
     result.stats.nodes_refused = found.stats.refused;
+    result.stats.nodes_range_pruned = range_pruned;
     result.stats.open_peak = found.stats.open_peak;
     result.status = to_plan_status(found.status);
   };

@@ -44,6 +44,7 @@ nlohmann::json to_json(const PlanStats& s) {
           {"nodes_expanded", s.nodes_expanded},
           {"nodes_generated", s.nodes_generated},
           {"nodes_refused", s.nodes_refused},
+          {"nodes_range_pruned", s.nodes_range_pruned},
           {"open_peak", s.open_peak}};
 }
 

@@ -81,6 +81,11 @@ struct PlanStats {
   std::size_t nodes_generated = 0;
   /// Successors a lazy search queued and then refused when it took them (0 otherwise).
   std::size_t nodes_refused = 0;
+  /// Successors the sparse searches dropped because their length, plus a lower bound on
+  /// the rest, passed the range (0 for the other planners): where the range bound the
+  /// search, its answer need not be the cheapest route that fits (ImprovedSparseAStarOptions::
+  /// loose_range_factor).
+  std::size_t nodes_range_pruned = 0;
   std::size_t open_peak = 0;
 };
 

@@ -47,6 +47,18 @@ struct ImprovedSparseAStarOptions {
   /// J by at most this fraction; otherwise it stays on the chord. J has no altitude term,
   /// so following the ground is never free; this keeps it from undoing stage (b)'s gain.
   double terrain_follow_max_cost_increase = 0.002;
+
+  /// A second plan when the range bound the first: when a search of the first plan dropped
+  /// a child by the range (PlanStats::nodes_range_pruned > 0), the lattice is searched
+  /// again with loose_range_factor x l_max and improved like the first, and its path is
+  /// kept only when, after the shortcut and relaxation, the validator certifies it against
+  /// the true l_max and its J is lower. The search prunes by the lattice path's length and
+  /// keeps one label per cell whatever its length, so a route whose lattice version does
+  /// not fit the range dies even when its relaxed version fits with room to spare
+  /// (docs/performance.md, "The range-limited pair"). It runs on what is left of the
+  /// budget and stops with the stop token; a plan whose searches never met the range is
+  /// unchanged. 1 (or 0) = off, the default here; the refined planner's is measured.
+  double loose_range_factor = 1.0;
 };
 
 /// Sparse A* followed by feature-point extraction, redundant-point rejection, shortcutting
@@ -72,6 +84,11 @@ class ImprovedSparseAStar final : public GlobalPlanner {
                                      double terrain_clearance_m, double max_cost_increase = 0.002);
 
  private:
+  /// The second plan of loose_range_factor on what is left of the budget; replaces `first`
+  /// when it is certified against problem's range and cheaper.
+  void replan_with_loose_range(const PlanningProblem& problem, const PlannerOptions& options, double seconds_used,
+                               PlanResult& first);
+
   ImprovedSparseAStarOptions options_;
   SparseAStar sparse_;
 };
