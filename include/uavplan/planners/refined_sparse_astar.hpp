@@ -12,7 +12,9 @@ namespace uavplan {
 ///   optimum for a fraction of the expansions, pulled taut afterwards;
 /// - 9 climb branches (vertical steps of about 130 m at l_min = 1 km instead of 259 m), so
 ///   that narrow vertical bands between terrain and ceiling are on the lattice;
-/// - shortcutting and waypoint relaxation (path_relaxation.hpp) before stage (c).
+/// - shortcutting and waypoint relaxation (path_relaxation.hpp) before stage (c);
+/// - loose_range_factor 1.1: a second plan at 1.1 x l_max where a search of the first
+///   dropped a child by the range, kept when certified against the true l_max and cheaper.
 ImprovedSparseAStarOptions refined_sparse_astar_options();
 
 /// ImprovedSparseAStar with refined_sparse_astar_options(), under its own name so that
