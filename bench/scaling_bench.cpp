@@ -95,7 +95,7 @@ MapSpec probe_spec(double side_km, double cell_m, FloorBuild build) {
 }
 
 void report_tiles(benchmark::State& state, const char* name,
-                  const std::optional<EquivalentDigitalMap::FusedTiles>& tiles) {
+                  const std::optional<EquivalentDigitalMap::TileCounts>& tiles) {
   // A grid built whole has every tile: 1.
   state.counters[name] = tiles ? double(tiles->filled) / double(tiles->total) : 1.0;
 }

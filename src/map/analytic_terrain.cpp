@@ -429,6 +429,16 @@ AnalyticGroundFiller::AnalyticGroundFiller(AnalyticTerrain terrain, Envelope env
     : terrain_(std::move(terrain)), envelope_(envelope) {}
 
 void AnalyticGroundFiller::fill(std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, HeightGrid& out) const {
+  // The whole grid in place, its eq. 9 sums held in its own nodes (8 B a node): a window
+  // of it would hold them in a second grid as large.
+  if (i0 == 0 && j0 == 0 && i1 + 1 == out.columns() && j1 + 1 == out.rows()) {
+    if (envelope_ == Envelope::low) {
+      terrain_.sample_low_nodes(out);
+    } else {
+      terrain_.sample_nodes(out);
+    }
+    return;
+  }
   const AnalyticTerrain::NodeWindow tile{i0, i1, j0, j1};
   if (envelope_ == Envelope::low) {
     terrain_.sample_low_nodes_in(tile, out);

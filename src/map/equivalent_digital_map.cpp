@@ -35,6 +35,15 @@ namespace {
 constexpr double threat_cutoff_m = 0.5;
 constexpr double threat_tail_m = threat_cutoff_m / double(EquivalentDigitalMap::max_threats_within_cutoff);
 
+/// On a map that samples its ground where read, ground_ and the fused grid it starts as
+/// are the shape alone (zeros): a branch that reads them as the ground would read wrong
+/// values, silently.
+void require_ground_whole(bool ground_sampled_where_read, const char* where) {
+  if (ground_sampled_where_read) {
+    throw std::logic_error(std::string(where) + " reads the ground whole, but this map samples it where read");
+  }
+}
+
 void check_spec(const MapSpec& spec, double margin_m, bool ground_sampled_whole = false) {
   const MapBounds& b = spec.bounds;
   if (!(std::isfinite(b.x_min_m) && std::isfinite(b.x_max_m) && std::isfinite(b.y_min_m) && std::isfinite(b.y_max_m)) ||
@@ -133,6 +142,7 @@ EquivalentDigitalMap EquivalentDigitalMap::with_lateral_margin(double lateral_ma
     // Fused where read: the copy's threats are listed, and its floor dilates their tiles.
     out.floor_.reset(out.layer_->fused_source(), out.floor_field(), lateral_margin_m);
   } else {
+    require_ground_whole(out.lazy_ground_ != nullptr, "with_lateral_margin");
     out.floor_.reset(*out.fused_, lateral_margin_m);
     if (raised) writable(out.fused_).rebuild_summary();  // owned once raised: no copy
   }
@@ -212,6 +222,7 @@ void EquivalentDigitalMap::fuse_layers() {
     index_buildings();
     return;
   }
+  require_ground_whole(lazy_ground_ != nullptr, "fuse_layers");
   threat_field_ = std::make_shared<HeightGrid>(spec_.bounds, spec_.resolution_m, 0.0);
   bool raised = false;
   for (const Threat& t : spec_.threats) raised = fuse_threat_into_grid(t).has_value() || raised;
@@ -229,6 +240,7 @@ std::optional<MapBounds> EquivalentDigitalMap::fuse_threat_into_grid(const Threa
     const HeightGrid& g = *ground_;
     return MapBounds{g.node_x_m(w.i0), g.node_x_m(w.i1), g.node_y_m(w.j0), g.node_y_m(w.j1)};
   }
+  require_ground_whole(lazy_ground_ != nullptr, "fuse_threat_into_grid");
   HeightGrid& field = writable(threat_field_);
   const HeightGrid& ground = *ground_;
   HeightGrid* fused = nullptr;  // owned at its first change: a threat under the ground copies nothing
@@ -380,19 +392,19 @@ const HeightGrid& EquivalentDigitalMap::fused_at_point(double x_m, double y_m) c
   return layer_ != nullptr ? layer_->fused_at_point(x_m, y_m) : *fused_;
 }
 
-std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::fused_tiles() const {
+std::optional<EquivalentDigitalMap::TileCounts> EquivalentDigitalMap::fused_tiles() const {
   if (layer_ == nullptr) return std::nullopt;
-  return FusedTiles{layer_->fused_tiles_filled(), layer_->fused_tile_count()};
+  return TileCounts{layer_->fused_tiles_filled(), layer_->fused_tile_count()};
 }
 
-std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::ground_tiles() const {
+std::optional<EquivalentDigitalMap::TileCounts> EquivalentDigitalMap::ground_tiles() const {
   if (lazy_ground_ == nullptr) return std::nullopt;
-  return FusedTiles{lazy_ground_->tiles_filled(), lazy_ground_->tile_count()};
+  return TileCounts{lazy_ground_->tiles_filled(), lazy_ground_->tile_count()};
 }
 
-std::optional<EquivalentDigitalMap::FusedTiles> EquivalentDigitalMap::floor_tiles() const {
+std::optional<EquivalentDigitalMap::TileCounts> EquivalentDigitalMap::floor_tiles() const {
   if (layer_ == nullptr) return std::nullopt;  // dilated whole with the fusion
-  return FusedTiles{floor_.tiles_filled(), floor_.tile_count()};
+  return TileCounts{floor_.tiles_filled(), floor_.tile_count()};
 }
 
 double EquivalentDigitalMap::threat_tail_bound_m() const noexcept {
@@ -680,6 +692,7 @@ void EquivalentDigitalMap::refresh_after_raise(const std::optional<MapBounds>& r
     floor_.forget(floor_field(), *raised, layer_->fused_source());
     return;
   }
+  require_ground_whole(lazy_ground_ != nullptr, "refresh_after_raise");
   floor_.forget(*fused_, *raised);
   writable(fused_).rebuild_summary();  // owned since it was raised: no copy
 }

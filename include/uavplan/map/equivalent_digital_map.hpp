@@ -110,8 +110,10 @@ class EquivalentDigitalMap final : public MapQuery {
   /// The grids' shape (bounds, spacing, node counts), sampling nothing: on a map that
   /// samples its ground where read, its nodes are not the ground's.
   const HeightGrid& grid_shape() const noexcept { return *ground_; }
-  /// The low envelope of the ground (MapQuery::low_ground_height_m): the same grid object
-  /// as ground_grid() where the two agree at every node.
+  /// The low envelope of the ground (MapQuery::low_ground_height_m) at every node: on a map
+  /// that samples it where read, sampled everywhere first. Built whole, it may be the same
+  /// grid object as ground_grid() (where the two agree at every node); sampled where read,
+  /// never.
   const HeightGrid& low_ground_grid() const {
     return lazy_low_ground_ != nullptr ? lazy_low_ground_->everywhere(*ground_) : *low_ground_;
   }
@@ -122,17 +124,17 @@ class EquivalentDigitalMap final : public MapQuery {
   const HeightGrid& fused_grid_everywhere() const;
   /// The fused grid, exact at every node and summary block a query over `box` reads.
   const HeightGrid& fused_grid_over(const MapBounds& box) const;
-  /// Tiles of the fused grid filled so far and in all, or nullopt when it is not fused where
-  /// read (a small map, fused whole; for tests and reports).
-  struct FusedTiles {
+  /// Tiles of a grid filled where read: so far and in all (for tests and reports).
+  struct TileCounts {
     std::size_t filled = 0;
     std::size_t total = 0;
   };
-  std::optional<FusedTiles> fused_tiles() const;
+  /// The fused grid's, or nullopt when it is not fused where read (a small map, fused whole).
+  std::optional<TileCounts> fused_tiles() const;
   /// Tiles of the ground sampled so far and in all, or nullopt when it was sampled whole (a
   /// small map, a raster's); and of the floor, or nullopt when it was dilated whole.
-  std::optional<FusedTiles> ground_tiles() const;
-  std::optional<FusedTiles> floor_tiles() const;
+  std::optional<TileCounts> ground_tiles() const;
+  std::optional<TileCounts> floor_tiles() const;
   /// The fused grid dilated by the lateral margin (the configuration-space floor without
   /// buildings). Queries dilate it where they read (LazyDilatedGrid); this dilates the rest.
   const HeightGrid& floor_grid() const { return floor_.everywhere(floor_field()); }
