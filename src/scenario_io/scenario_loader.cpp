@@ -616,11 +616,16 @@ class GroundEnvelopes {
       low_ = std::shared_ptr<const HeightGrid>(spec.elevation, &spec.elevation->low_grid());
       return;
     }
-    const AnalyticTerrain analytic(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);
-    const TerrainSource& source = spec.elevation ? static_cast<const TerrainSource&>(*spec.elevation) : analytic;
+    if (!spec.elevation) {
+      // Sampled a zone's window at a time when range() reads it (the nodes the whole
+      // sampling gives, bit for bit): a map of 10^9 nodes is not sampled whole twice here.
+      analytic_.emplace(spec.base_terrain, spec.peaks, spec.horizontal_unit_m);
+      shape_ = std::make_shared<HeightGrid>(spec.bounds, spec.resolution_m);
+      return;
+    }
     HeightGrid high = probe, low = probe;
-    source.sample_nodes(high);
-    source.sample_low_nodes(low);
+    spec.elevation->sample_nodes(high);
+    spec.elevation->sample_low_nodes(low);
     high_ = std::make_shared<const HeightGrid>(std::move(high));
     low_ = std::make_shared<const HeightGrid>(std::move(low));
   }
@@ -629,14 +634,24 @@ class GroundEnvelopes {
   /// the box (clamped to the map): no point of the box has real ground below the first or
   /// above the second (over a raster, no sample round any of its points).
   std::pair<double, double> range(const MapBounds& box) const {
-    const MapBounds& b = high_->bounds();
+    const MapBounds& b = (shape_ ? *shape_ : *high_).bounds();
     const MapBounds clamped{std::max(box.x_min_m, b.x_min_m), std::min(box.x_max_m, b.x_max_m),
                             std::max(box.y_min_m, b.y_min_m), std::min(box.y_max_m, b.y_max_m)};
-    return {low_->min_node_in(clamped), high_->max_node_in(clamped)};
+    if (!shape_) return {low_->min_node_in(clamped), high_->max_node_in(clamped)};
+    AnalyticTerrain::NodeWindow w{};
+    shape_->node_range(clamped, w.i0, w.i1, w.j0, w.j1);
+    // One grid of the map's shape holds each envelope's window in turn: only its pages
+    // are touched.
+    analytic_->sample_low_nodes_in(w, *shape_);
+    const double low = shape_->min_node_in(clamped);
+    analytic_->sample_nodes_in(w, *shape_);
+    return {low, shape_->max_node_in(clamped)};
   }
 
  private:
-  std::shared_ptr<const HeightGrid> high_, low_;
+  std::shared_ptr<const HeightGrid> high_, low_;  ///< a raster's, whole
+  std::optional<AnalyticTerrain> analytic_;       ///< or the analytic ground, sampled where read
+  std::shared_ptr<HeightGrid> shape_;
 };
 
 /// The zones of an airspace file that reach the flight area, in the local frame. A lower
