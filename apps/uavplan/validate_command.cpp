@@ -14,6 +14,7 @@
 #include "scenario_argument.hpp"
 #include "uavplan/scenario/planning_map.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
+#include "uavplan/map/map_memory_budget.hpp"
 #include "uavplan/sim/flight_simulator.hpp"
 #include "uavplan/vehicle/trajectory_validator.hpp"
 
@@ -72,6 +73,8 @@ void print_events(std::ostream& out, const Scenario& s) {
 
 void run_validate(const std::string& argument) {
   const Scenario s = load_scenario_argument(argument);
+  // It reads every node below: a map built where read would be built whole.
+  require_whole_map_within_budget(s.map, "uavplan validate", s.source);
   const auto shared_map = shared_planning_map(s);
   const EquivalentDigitalMap& map = *shared_map;
   const TrajectoryValidator validator(map, s.vehicle);

@@ -1,6 +1,9 @@
 #include "uavplan/map/map_memory_budget.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "uavplan/core/input_error.hpp"
 
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/lazy_dilated_grid.hpp"
@@ -47,6 +50,22 @@ double map_grid_bytes(const MapSpec& spec, bool ground_sampled_whole) {
   if (!spec.threats.empty()) per_node += 2.0 * lazy_or_whole;                              // threat field, fused layer
   if (spec.elevation && &spec.elevation->high_grid() != &spec.elevation->grid()) per_node += grid_bytes_per_node;
   return per_node * HeightGrid::node_count(spec.bounds, spec.resolution_m);
+}
+
+double whole_map_grid_bytes(const MapSpec& spec) {
+  MapSpec whole = spec;
+  whole.floor_build = FloorBuild::whole;
+  return map_grid_bytes(whole);
+}
+
+void require_whole_map_within_budget(const MapSpec& spec, const std::string& reader, const std::string& file) {
+  const double bytes = whole_map_grid_bytes(spec);
+  if (bytes <= spec.memory_budget_bytes) return;
+  const auto mb = [](double b) { return std::to_string(std::llround(b / 1048576.0)); };
+  throw InputError(file, "map.memory_budget_mb",
+                   reader + " reads every node of the map, whose grids would then take about " + mb(bytes) +
+                       " MB, more than the memory budget of " + mb(spec.memory_budget_bytes) +
+                       " MB: raise map.memory_budget_mb, or coarsen map.resolution_m");
 }
 
 }  // namespace uavplan

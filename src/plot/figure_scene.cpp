@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "uavplan/map/map_memory_budget.hpp"
+
 namespace uavplan::plot {
 
 SceneExtent scene_extent(const EquivalentDigitalMap& map, const RunPlotData& data) {
+  // Every figure starts here, and reads every node: a map built where read is built whole.
+  require_whole_map_within_budget(map.spec(), "a figure");
   SceneExtent e;
   const HeightGrid& ground = map.ground_grid();
   const HeightGrid& fused = map.fused_grid_everywhere();

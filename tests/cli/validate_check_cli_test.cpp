@@ -68,6 +68,32 @@ TEST(CliValidate, ShippedUrbanScene) {
   EXPECT_TRUE(contains(r.output, "broadcast")) << r.output;
 }
 
+TEST(CliValidate, AMapBuiltWhereReadPastItsBudgetBuiltWholeIsRefusedNamingTheBudget) {
+  // validate reads every node: on a map built where read it would build the map whole.
+  const fs::path dir = fresh_dir("validate-budget");
+  fs::create_directories(dir);
+  std::string text = slurp(source_dir / "scenarios" / "paper-mountain.yaml");
+  const std::size_t at = text.find("  resolution_m:");
+  ASSERT_NE(at, std::string::npos);
+  const auto write_with_budget = [&](const std::string& mb) {
+    std::string t = text;
+    t.insert(at, "  floor_build: on_demand\n  memory_budget_mb: " + mb + "\n");
+    const fs::path path = dir / ("mountain-" + mb + ".yaml");
+    std::ofstream(path) << t;
+    return path;
+  };
+  const fs::path tight = write_with_budget("1");
+  const CliRun refused = run("validate " + quoted(tight.string()));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_TRUE(contains(refused.err, tight.string())) << refused.err;
+  EXPECT_TRUE(contains(refused.err, "map.memory_budget_mb")) << refused.err;
+  EXPECT_TRUE(contains(refused.err, "uavplan validate")) << refused.err;
+  const CliRun accepted = run("validate " + quoted(write_with_budget("64").string()));
+  EXPECT_EQ(accepted.exit_code, 0) << accepted.output;
+  EXPECT_TRUE(contains(accepted.output, "paper-mountain")) << accepted.output;
+  fs::remove_all(dir);
+}
+
 TEST(CliValidate, MalformedScenarioExitsTwoNamingFileAndField) {
   const fs::path bad = source_dir / "tests" / "io" / "data" / "bad_nan_peak_height.yaml";
   const CliRun r = run("validate " + quoted(bad.string()));
