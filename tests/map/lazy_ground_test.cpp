@@ -6,14 +6,19 @@
 #include <cstddef>
 #include <optional>
 #include <random>
+#include <string>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "uavplan/core/input_error.hpp"
 #include "uavplan/map/analytic_terrain.hpp"
 #include "uavplan/map/equivalent_digital_map.hpp"
 #include "uavplan/map/height_grid.hpp"
 #include "uavplan/map/map_memory_budget.hpp"
+#include "uavplan/map/piece_extremum.hpp"
+#include "uavplan/map/threat.hpp"
+#include "uavplan/path/path_piece.hpp"
 
 #include "../support/same_bits.hpp"
 
@@ -73,7 +78,8 @@ TEST(LazyGround, EveryTileSampledAloneHoldsTheNodesOfTheWholeSampling) {
     c.terrain.sample_low_nodes(low);
     const AnalyticGroundFiller high_filler(c.terrain, AnalyticGroundFiller::Envelope::ground);
     const AnalyticGroundFiller low_filler(c.terrain, AnalyticGroundFiller::Envelope::low);
-    for (const std::size_t tile : {std::size_t{32}, std::size_t{7}, std::size_t{1}}) {
+    // 1000: one tile of the whole grid, sampled in place as sample_nodes does.
+    for (const std::size_t tile : {std::size_t{1000}, std::size_t{32}, std::size_t{7}, std::size_t{1}}) {
       EXPECT_EQ(differing_nodes(ground, filled_in_tiles(high_filler, shape, tile, 34)), 0u) << c.name << " " << tile;
       EXPECT_EQ(differing_nodes(low, filled_in_tiles(low_filler, shape, tile, 35)), 0u) << c.name << " " << tile;
     }
@@ -137,6 +143,58 @@ TEST(LazyGround, AMapBuiltWhereReadSamplesItsGroundThereWithTheWholeMapsValues) 
   EXPECT_EQ(lazy.ground_tiles()->filled, total);
 }
 
+/// The same box and piece queries, bit for bit, on both maps: boxes and pieces across tile
+/// edges (32 nodes, 3200 m here) and points near the far edge, between its last nodes.
+void expect_same_queries(const EquivalentDigitalMap& whole, const EquivalentDigitalMap& lazy, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(-3000.0, 20050.0), y(-2000.0, 15030.0), z(0.0, 1500.0);
+  std::uniform_real_distribution<double> reach(-4000.0, 4000.0), edge(-150.0, 0.0);
+  const PieceQuery precise{};
+  for (int k = 0; k < 200; ++k) {
+    const Vec3 a(x(rng), y(rng), z(rng));
+    const Vec3 b(std::clamp(a.x() + reach(rng), -3000.0, 20050.0), std::clamp(a.y() + reach(rng), -2000.0, 15030.0),
+                 z(rng));
+    const MapBounds box{std::min(a.x(), b.x()), std::max(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.y(), b.y())};
+    ASSERT_TRUE(same_bits(whole.floor_upper_bound_m(box), lazy.floor_upper_bound_m(box))) << k;
+    const PathPiece piece = PathPiece::line(a, b, 0);
+    const PieceExtremum hw = whole.max_height_above_ground(piece, precise);
+    const PieceExtremum hl = lazy.max_height_above_ground(piece, precise);
+    ASSERT_TRUE(same_bits(hw.value, hl.value)) << k;
+    ASSERT_TRUE(same_bits(hw.u, hl.u)) << k;
+    const PieceExtremum fw = whole.max_floor_excess(piece, precise), fl = lazy.max_floor_excess(piece, precise);
+    ASSERT_TRUE(same_bits(fw.value, fl.value)) << k;
+    const double ex = 20050.0 + edge(rng), ey = 15030.0 + edge(rng);
+    ASSERT_TRUE(same_bits(whole.ground_height_m(ex, ey), lazy.ground_height_m(ex, ey))) << ex << " " << ey;
+    ASSERT_TRUE(same_bits(whole.low_ground_height_m(ex, ey), lazy.low_ground_height_m(ex, ey))) << ex << " " << ey;
+    ASSERT_TRUE(same_bits(whole.clearance_floor_m(ex, ey), lazy.clearance_floor_m(ex, ey))) << ex << " " << ey;
+  }
+}
+
+TEST(LazyGround, AMapBuiltWhereReadAnswersBoxAndPieceQueriesAcrossTilesAsTheWholeMap) {
+  const EquivalentDigitalMap whole(hills(FloorBuild::whole), 150.0);
+  const EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
+  ASSERT_TRUE(lazy.ground_tiles().has_value());
+  expect_same_queries(whole, lazy, 71);
+  EXPECT_EQ(differing_nodes(whole.floor_grid(), lazy.floor_grid()), 0u);
+  EXPECT_EQ(differing_nodes(whole.fused_grid_everywhere(), lazy.fused_grid_everywhere()), 0u);
+}
+
+TEST(LazyGround, AMapBuiltWhereReadTakesAPopUpThreatAsTheWholeMap) {
+  EquivalentDigitalMap whole(hills(FloorBuild::whole), 150.0);
+  EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
+  (void)lazy.clearance_floor_m(12000.0, 9000.0);  // tiles read before the threat appears
+  const double before = lazy.clearance_floor_m(12000.0, 9000.0);
+  // Centred between tiles, high enough to top the ground round it.
+  const Threat pop_up{"pop-up", 12800.0, 9600.0, 1500.0, 1.0, 1.0, 1.0, 1.0};
+  whole.add_threat(pop_up);
+  lazy.add_threat(pop_up);
+  ASSERT_TRUE(lazy.ground_tiles().has_value());
+  EXPECT_GT(lazy.clearance_floor_m(12000.0, 9000.0), before) << "the floor takes the threat where it was read";
+  expect_same_queries(whole, lazy, 72);
+  EXPECT_EQ(differing_nodes(whole.floor_grid(), lazy.floor_grid()), 0u);
+  EXPECT_EQ(differing_nodes(whole.fused_grid_everywhere(), lazy.fused_grid_everywhere()), 0u);
+}
+
 TEST(LazyGround, AMapOfAnalyticGroundIsChargedOnlyForWhatItBuildsWhole) {
   MapSpec spec;
   spec.bounds = {0.0, 500000.0, 0.0, 500000.0};
@@ -153,13 +211,33 @@ TEST(LazyGround, AMapOfAnalyticGroundIsChargedOnlyForWhatItBuildsWhole) {
   EXPECT_GT(map_grid_bytes(spec), nodes * 3.0 * 8.0);
 }
 
+TEST(LazyGround, AWholeMapReaderIsRefusedAMapWhoseWholeBuildExceedsTheBudget) {
+  MapSpec spec = hills(FloorBuild::on_demand);
+  EXPECT_NO_THROW(require_whole_map_within_budget(spec, "uavplan validate"));
+  // Built where read, the map fits a budget its whole build (five grids of 39,501 nodes,
+  // about 1.6 MB) does not.
+  spec.memory_budget_bytes = 0.5 * 1048576.0;
+  ASSERT_LT(map_grid_bytes(spec), spec.memory_budget_bytes);
+  ASSERT_GT(whole_map_grid_bytes(spec), spec.memory_budget_bytes);
+  const EquivalentDigitalMap lazy(spec, 150.0);
+  try {
+    require_whole_map_within_budget(lazy.spec(), "uavplan validate");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "map.memory_budget_mb");
+    EXPECT_NE(e.reason().find("uavplan validate"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(lazy.ground_tiles()->filled, 0u) << "refused before anything is sampled";
+}
+
 TEST(LazyGround, ThreadsReadingTheGroundWhereItIsSampledReadTheWholeMapsValues) {
   // A campaign's flights share the planning map, whose ground reads fill (also under
   // ThreadSanitizer: tests/tsan/run.sh).
   const EquivalentDigitalMap whole(hills(FloorBuild::whole), 150.0);
   const EquivalentDigitalMap lazy(hills(FloorBuild::on_demand), 150.0);
   constexpr int threads = 4;
-  std::vector<int> mismatches(threads, 0), reads(threads, 0);
+  std::vector<int> mismatches(threads, 0);
+  std::vector<double> heights(threads, 0.0);  // the ground read, summed in order
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) {
     pool.emplace_back([&, t] {
@@ -172,14 +250,24 @@ TEST(LazyGround, ThreadsReadingTheGroundWhereItIsSampledReadTheWholeMapsValues) 
         mismatches[t] += !same_bits(map.ground_height_m(px, py), whole.ground_height_m(px, py));
         mismatches[t] += !same_bits(map.low_ground_height_m(px, py), whole.low_ground_height_m(px, py));
         mismatches[t] += !same_bits(map.clearance_floor_m(px, py), whole.clearance_floor_m(px, py));
-        reads[t] += 3;
+        heights[t] += map.ground_height_m(px, py);
       }
     });
   }
   for (std::thread& th : pool) th.join();
   for (int t = 0; t < threads; ++t) {
     EXPECT_EQ(mismatches[t], 0) << "thread " << t;
-    EXPECT_EQ(reads[t], 900) << "thread " << t;
+    // The same reads on the whole map, in the same order: the sum of real ground (not the
+    // shape's zeros) to the bit.
+    std::mt19937_64 rng(400 + t);
+    std::uniform_real_distribution<double> x(-3000.0, 20050.0), y(-2000.0, 15030.0);
+    double expected = 0.0;
+    for (int q = 0; q < 300; ++q) {
+      const double px = x(rng), py = y(rng);
+      expected += whole.ground_height_m(px, py);
+    }
+    EXPECT_NE(expected, 0.0);
+    EXPECT_TRUE(same_bits(heights[t], expected)) << "thread " << t;
   }
 }
 
