@@ -12,6 +12,11 @@ import os
 import sys
 
 
+def tiles_read(how, share):
+    """A map built whole has every tile built, none read: '-'."""
+    return "-" if how == "whole" else f"{100 * share:.0f} %"
+
+
 def field(name, key):
     return int(name.split(key + ":")[1].split("/")[0])
 
@@ -43,7 +48,7 @@ def table(rows):
             continue
         out.append(f"| {side} km | {cell} m | {nodes / 1e6:.2f} M | {how} | {b['map_build_s']:.2f} s | "
                    f"{b['cpu_time'] / 1e3:.2f} s | {b['expanded']:.0f} | {b['peak_rss_MB']:.0f} MB | "
-                   f"{100 * b['ground_tiles_read']:.0f} % | {100 * b['floor_tiles_read']:.0f} % | "
+                   f"{tiles_read(how, b['ground_tiles_read'])} | {tiles_read(how, b['floor_tiles_read'])} | "
                    f"{b['length_km']:.1f} km |")
     return "\n".join(out)
 
