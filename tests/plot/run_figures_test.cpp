@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "plot_test_scene.hpp"
+#include "uavplan/core/input_error.hpp"
 
 namespace uavplan::plot {
 
@@ -166,6 +167,25 @@ TEST(RunFigures, ComparisonFigureHasBothSides) {
   EXPECT_GT(red_left, 20u);
   EXPECT_EQ(red_right, 0u);
   EXPECT_GT(count_green(img), 40u);
+  fs::remove_all(dir);
+}
+
+TEST(RunFigures, AMapBuiltWhereReadPastItsBudgetBuiltWholeIsRefusedNamingTheBudget) {
+  // A figure reads every node: built whole, the map's five grids of 2,501 nodes take about
+  // 100 KB, past this budget; built where read it fits.
+  MapSpec spec = test::small_map()->spec();
+  spec.floor_build = FloorBuild::on_demand;
+  spec.memory_budget_bytes = 50.0 * 1024.0;
+  const EquivalentDigitalMap map(spec);
+  const auto dir = fresh_dir("budget");
+  try {
+    render_top_view(map, test::small_run(), dir / "top.png", small);
+    FAIL() << "drawn";
+  } catch (const InputError& e) { EXPECT_EQ(e.field(), "map.memory_budget_mb") << e.what(); }
+  EXPECT_TRUE(fs::is_empty(dir));
+  spec.memory_budget_bytes = 1024.0 * 1024.0;
+  render_top_view(EquivalentDigitalMap(spec), test::small_run(), dir / "top.png", small);
+  EXPECT_TRUE(fs::exists(dir / "top.png"));
   fs::remove_all(dir);
 }
 
