@@ -37,6 +37,9 @@ void add_bench_command(CLI::App& app, CommandContext& context) {
                   "our DE's spread stop in the local comparison (the replanner's default otherwise)");
   cmd->add_option("--de-archive", args->de_archive, "our DE with (1) or without (0) SHADE's archive");
   cmd->add_option("--de-memory-cr", args->de_memory_cr, "where our DE's SHADE CR history starts, in [0, 1]");
+  cmd->add_option("--de-give-up", args->de_give_up,
+                  "generations after which our DE gives a frame with nothing feasible up in the local "
+                  "comparison (0: never; the replanner's default otherwise)");
   cmd->add_option("--taut-pull", args->taut_pull,
                   "who pulls a certified detour taut in the local comparison: ours (default, as our DE "
                   "does), all (every pagmo2 result too) or none (nothing beyond the equal evaluations)");

@@ -33,6 +33,10 @@ struct PeersArgs {
   std::optional<double> de_tolerance;
   std::optional<bool> de_archive;
   std::optional<double> de_memory_cr;
+  /// Generations after which our DE gives a frame with nothing feasible up (0: never): the
+  /// replanner's budget rule, which the chord-frame comparison can switch off to compare
+  /// the optimisers alone.
+  std::optional<std::size_t> de_give_up;
   /// Who pulls a certified detour taut in the local comparison: "ours" (the replanner's
   /// default; the peers' answers as they are), "all" (every peer's too, by the same step)
   /// or "none" (nothing beyond the evaluations): the pull is work outside the count.

@@ -517,7 +517,7 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.de_memory_cr && !(*a.de_memory_cr >= 0.0 && *a.de_memory_cr <= 1.0)) {
     throw InputError("", "--de-memory-cr", "give a number in [0, 1]");
   }
-  if (a.pairs > 0 && (a.de_tolerance || a.de_archive || a.de_memory_cr)) {
+  if (a.pairs > 0 && (a.de_tolerance || a.de_archive || a.de_memory_cr || a.de_give_up)) {
     throw InputError("", "--de-*", "--pairs compares the global planners only; it has no local part");
   }
   if (a.taut_pull && *a.taut_pull != "ours" && *a.taut_pull != "all" && *a.taut_pull != "none") {
@@ -653,6 +653,7 @@ int run_bench_peers(PeersArgs a, std::span<char* const>) {
   if (a.de_tolerance) ours_de.de.tolerance = *a.de_tolerance;
   if (a.de_archive) ours_de.de.archive = *a.de_archive;
   if (a.de_memory_cr) ours_de.de.shade_memory_cr = *a.de_memory_cr;
+  if (a.de_give_up) ours_de.give_up_generations = *a.de_give_up;
   if (a.taut_pull) ours_de.taut_pull = *a.taut_pull != "none";
   const bool peers_pull = a.taut_pull == "all";
   for (std::size_t s = 0; s < a.local_seeds && ours.found(); ++s) {

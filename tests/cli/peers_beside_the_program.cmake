@@ -35,7 +35,7 @@ endif()
 # Its options' own errors name the option, exit 2, and come before any planning (no
 # scenario is read, no JSON is written).
 foreach(bad "--local-seeds;0" "--local-seeds;1001" "--pairs;2;--local-seeds;2" "--de-memory-cr;1.5"
-            "--de-tolerance;-1" "--pairs;2;--de-archive;0" "--taut-pull;both" "--pairs;2;--taut-pull;none"
+            "--de-tolerance;-1" "--pairs;2;--de-archive;0" "--pairs;2;--de-give-up;0" "--taut-pull;both" "--pairs;2;--taut-pull;none"
             "--only-pair;0" "--pairs;2;--only-pair;2")
   list(GET bad 0 option)
   if(bad MATCHES "--pairs")
